@@ -1,0 +1,65 @@
+# supportbench: validation harness for physically plausible support relations.
+cmake_minimum_required(VERSION 3.22)
+# C is needed: PCL's VTK pulls MPI, whose MPI_C component wants a C compiler.
+project(supportbench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Never -march=native: Debian's PCL is built without AVX-512 and Eigen alignment would differ.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SUPPORTBENCH_BUILD_TESTS "Build the test suite" ON)
+option(SUPPORTBENCH_BUILD_BENCH "Build the performance benchmarks" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Version and commit recorded in every manifest.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SUPPORTBENCH_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SUPPORTBENCH_GIT_COMMIT)
+  set(SUPPORTBENCH_GIT_COMMIT "unknown")
+endif()
+
+# One helper for the ctest suite: supportbench_add_test(name SOURCES ... LIBS ... [LABELS ...]).
+function(supportbench_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SUPPORTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SUPPORTBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+if(SUPPORTBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Dependencies point one way: tools -> bench -> robot -> sim -> scenes -> core.
+add_subdirectory(core)
+add_subdirectory(scenes)
+foreach(dir sim robot bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(tools)
+if(SUPPORTBENCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,169 @@
+#include "core/extractor.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <stdexcept>
+
+#include "core/ud.h"
+
+namespace supportbench {
+
+std::string Strategy::Name() const {
+  char deg[32];
+  std::snprintf(deg, sizeof(deg), "%g", alpha_max_deg);
+  std::string name = std::string("a") + deg;
+  if (alpha_max_deg > 0) name += unknown == UnknownPolicy::kSupport ? "S" : "N";
+  if (uncertainty_detection) name += "+UD";
+  return name;
+}
+
+Strategy Strategy::Parse(const std::string& name) {
+  // a<degrees>[N|S][+UD], case-insensitive; the letter is required unless degrees is 0.
+  static const std::regex kPattern(R"(^a([0-9]+(\.[0-9]+)?)([ns])?(\+ud)?$)", std::regex::icase);
+  std::smatch m;
+  if (!std::regex_match(name, m, kPattern)) {
+    throw std::invalid_argument("unknown strategy \"" + name +
+                                "\" (expected a<degrees><N|S>[+UD], e.g. a0, a10N, a10S+UD)");
+  }
+  Strategy s;
+  s.alpha_max_deg = std::stod(m[1].str());
+  if (s.alpha_max_deg > 90) {
+    throw std::invalid_argument("strategy \"" + name + "\": alpha_max must be <= 90 degrees");
+  }
+  const std::string letter = m[3].str();
+  if (letter.empty() && s.alpha_max_deg > 0) {
+    throw std::invalid_argument("strategy \"" + name +
+                                "\": say N (no support) or S (support) for unknown pairs, e.g. a" +
+                                m[1].str() + "N");
+  }
+  s.unknown = (!letter.empty() && std::tolower(letter[0]) == 's') ? UnknownPolicy::kSupport
+                                                                   : UnknownPolicy::kNoSupport;
+  if (s.alpha_max_deg == 0) s.unknown = UnknownPolicy::kNoSupport;
+  s.uncertainty_detection = m[4].matched;
+  return s;
+}
+
+std::vector<Strategy> PaperStrategies() {
+  std::vector<Strategy> out;
+  for (bool ud : {false, true}) {
+    out.push_back({0, UnknownPolicy::kNoSupport, ud});
+    out.push_back({10, UnknownPolicy::kNoSupport, ud});
+    out.push_back({10, UnknownPolicy::kSupport, ud});
+  }
+  return out;
+}
+
+void ExtractorOptions::Validate() const {
+  if (!std::isfinite(contact_margin_m) || contact_margin_m < 0) {
+    throw std::invalid_argument("contact margin must be finite and >= 0 m, got " +
+                                std::to_string(contact_margin_m));
+  }
+  if (!std::isfinite(rs_min) || rs_min < 0 || rs_min > 1) {
+    throw std::invalid_argument("rs-min must be in [0, 1], got " + std::to_string(rs_min));
+  }
+  if (polygon_sides < 8) {
+    throw std::invalid_argument("polygon sides must be >= 8, got " +
+                                std::to_string(polygon_sides));
+  }
+  if (!std::isfinite(strategy.alpha_max_deg) || strategy.alpha_max_deg < 0 ||
+      strategy.alpha_max_deg > 90) {
+    throw std::invalid_argument("alpha_max must be in [0, 90] degrees, got " +
+                                std::to_string(strategy.alpha_max_deg));
+  }
+}
+
+Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options) {
+  options.Validate();
+  return ExtractSupport(scene, options,
+                        ComputeContacts(scene, ContactOptions{options.contact_margin_m}));
+}
+
+Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
+                          std::vector<Contact> contacts) {
+  options.Validate();
+  const double g_norm = scene.gravity_W.norm();
+  if (!(g_norm > 0) || !std::isfinite(g_norm)) {
+    throw std::invalid_argument("gravity must be finite and non-zero");
+  }
+  const Eigen::Vector3d g_hat = scene.gravity_W / g_norm;
+  std::vector<std::string> ids;
+  for (const Object& o : scene.objects) ids.push_back(o.id);
+
+  Extraction out;
+  out.graph = SupportGraph(ids);
+  out.contacts = std::move(contacts);
+  const auto is_static = [&](int i) { return scene.objects[i].is_static; };
+  // Static objects are never supported.
+  auto add = [&](int from, int to, EdgeKind kind) {
+    if (!is_static(to)) out.graph.AddEdge(from, to, kind);
+  };
+
+  // Act relations: with the normal n pointing from a to b, a lies above the separating
+  // plane iff n points along gravity. Planes within alpha_max of vertical are unknown.
+  const Strategy& strategy = options.strategy;
+  for (size_t k = 0; k < out.contacts.size(); ++k) {
+    const Contact& c = out.contacts[k];
+    const double along_g = c.normal_W.dot(g_hat);
+    ActRelation act;
+    act.contact = static_cast<int>(k);
+    act.plane_angle_deg = std::asin(std::min(1.0, std::abs(along_g))) * 180.0 / M_PI;
+    act.unknown = act.plane_angle_deg < strategy.alpha_max_deg;
+    if (act.unknown) {
+      // N: no edge; S: support both ways, labelled unknown.
+      if (strategy.unknown == UnknownPolicy::kSupport) {
+        add(c.a, c.b, EdgeKind::kUnknown);
+        add(c.b, c.a, EdgeKind::kUnknown);
+      }
+    } else if (along_g != 0) {
+      act.acting = along_g > 0 ? c.a : c.b;
+      act.reacting = along_g > 0 ? c.b : c.a;
+      // SUPP(B, A) <=> ACT(A, B): the reacting object supports the acting one (eq. 2).
+      add(act.reacting, act.acting, EdgeKind::kCertain);
+    }
+    out.acts.push_back(act);
+  }
+  if (!strategy.uncertainty_detection) return out;
+
+  // Uncertainty detection: for each base edge (A, B) with A dynamic, if the supporters of
+  // A other than B cover less than rs_min of A's ground projection, B may hold A from above.
+  const SupportGraph base = out.graph;
+  const int n = base.num_nodes();
+  std::vector<Polygon2> projection(n);
+  std::vector<char> projected(n, 0);
+  auto project = [&](int i) -> const Polygon2& {
+    if (!projected[i]) {
+      projection[i] = ProjectToGround(scene.objects[i], scene.gravity_W, options.polygon_sides);
+      projected[i] = 1;
+    }
+    return projection[i];
+  };
+  for (int a = 0; a < n; ++a) {
+    if (is_static(a)) continue;
+    const std::vector<int> supported = base.Successors(a);
+    if (supported.empty()) continue;
+    // P_A ∩ P_C for every supporter C of A, computed once for all edges out of A.
+    const std::vector<int> supporters = base.Predecessors(a);
+    std::vector<Polygon2> others;
+    for (int c : supporters) others.push_back(project(c));
+    const std::vector<Polygon2> pieces = IntersectWith(project(a), others);
+    for (int b : supported) {
+      std::vector<const Polygon2*> used;
+      for (size_t k = 0; k < supporters.size(); ++k) {
+        if (supporters[k] != b) used.push_back(&pieces[k]);
+      }
+      UdCheck check;
+      check.a = a;
+      check.b = b;
+      check.support_ratio = HullAreaRatio(project(a), used);
+      check.added = check.support_ratio < options.rs_min && !base.HasEdge(b, a);
+      if (check.added) out.graph.AddEdge(b, a, EdgeKind::kUncertain);
+      out.ud_checks.push_back(check);
+    }
+  }
+  return out;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,29 @@
+# supportbench::robot — the ARMAR-like bimanual robot: URDF description, KDL kinematics and IK,
+# a Bullet btMultiBody with joint motors, the wrist force sensor and the median-derivative filter.
+if(NOT TARGET PkgConfig::BULLET)
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+endif()
+find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
+
+# Where armar.urdf is found at run time (the environment variable of the same name overrides it).
+set(SUPPORTBENCH_ROBOT_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH
+  "Directory holding armar.urdf, compiled into supportbench::robot")
+
+file(GLOB SUPPORTBENCH_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(supportbench_robot ${SUPPORTBENCH_ROBOT_SOURCES})
+add_library(supportbench::robot ALIAS supportbench_robot)
+target_include_directories(supportbench_robot PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/supportbench>
+  ${urdfdom_INCLUDE_DIRS})
+target_include_directories(supportbench_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(supportbench_robot PRIVATE
+  SUPPORTBENCH_ROBOT_DIR="${SUPPORTBENCH_ROBOT_DIR}")
+target_link_libraries(supportbench_robot
+  PUBLIC supportbench_core PkgConfig::BULLET Eigen3::Eigen ${urdfdom_LIBRARIES}
+  PRIVATE ${orocos_kdl_LIBRARIES})
+if(TARGET supportbench_sim)
+  target_link_libraries(supportbench_robot PUBLIC supportbench_sim)
+endif()
+
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/armar.urdf DESTINATION share/supportbench/robot)

@@ -1,0 +1,368 @@
+#include "robot/kinematics.h"
+
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/tree.hpp>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace supportbench {
+namespace {
+
+KDL::Frame ToKdl(const urdf::Pose& pose) {
+  return KDL::Frame(KDL::Rotation::Quaternion(pose.rotation.x, pose.rotation.y, pose.rotation.z,
+                                              pose.rotation.w),
+                    KDL::Vector(pose.position.x, pose.position.y, pose.position.z));
+}
+
+Eigen::Isometry3d ToEigen(const KDL::Frame& F) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = F.M(r, c);
+    X.translation()(r) = F.p(r);
+  }
+  return X;
+}
+
+// A URDF joint as a KDL joint expressed in the parent link frame (as kdl_parser does it).
+KDL::Joint ToKdlJoint(const urdf::Joint& joint) {
+  const KDL::Frame F_parent_joint = ToKdl(joint.parent_to_joint_origin_transform);
+  const KDL::Vector axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      return KDL::Joint(joint.name, F_parent_joint.p, F_parent_joint.M * axis, KDL::Joint::RotAxis);
+    case urdf::Joint::PRISMATIC:
+      return KDL::Joint(joint.name, F_parent_joint.p, F_parent_joint.M * axis,
+                        KDL::Joint::TransAxis);
+    default:
+      return KDL::Joint(joint.name, KDL::Joint::Fixed);
+  }
+}
+
+// Link inertia for the tree (mass and centre of mass; kinematics does not need the rest).
+KDL::RigidBodyInertia ToKdlInertia(const urdf::Link& link) {
+  if (!link.inertial) return KDL::RigidBodyInertia();
+  const auto& p = link.inertial->origin.position;
+  return KDL::RigidBodyInertia(link.inertial->mass, KDL::Vector(p.x, p.y, p.z));
+}
+
+// Maps raw 64-bit draws to [0, 1) without std::uniform_real_distribution.
+double Uniform01(std::mt19937_64& rng) { return (rng() >> 11) * (1.0 / 9007199254740992.0); }
+
+// Rotation error as an angle-axis vector w with R_target = exp(w) R_current (world frame).
+Eigen::Vector3d RotationErrorVector(const Eigen::Matrix3d& R_target, const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R_target * R.transpose());
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+double PositionError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.translation() - b.translation()).norm();
+}
+
+double RotationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+void IkOptions::Validate() const {
+  const auto fail = [](const std::string& what) {
+    throw std::invalid_argument("IkOptions: " + what);
+  };
+  if (!(tolerance_m > 0)) fail("tolerance_m = " + std::to_string(tolerance_m) + " must be > 0");
+  if (!(tolerance_rad > 0))
+    fail("tolerance_rad = " + std::to_string(tolerance_rad) + " must be > 0");
+  if (max_iterations < 1)
+    fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 1");
+  if (max_restarts < 0) fail("max_restarts = " + std::to_string(max_restarts) + " must be >= 0");
+  if (!(max_step_rad > 0))
+    fail("max_step_rad = " + std::to_string(max_step_rad) + " must be > 0");
+  if (!(initial_damping > 0))
+    fail("initial_damping = " + std::to_string(initial_damping) + " must be > 0");
+}
+
+// A KDL chain from the root to one link with the q index of each of its movable joints.
+struct LinkChain {
+  KDL::Chain chain;
+  std::vector<int> q_index;
+  std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
+  std::unique_ptr<KDL::ChainJntToJacSolver> jac;
+};
+
+struct Kinematics::Impl {
+  RobotDescription description;
+  Eigen::Isometry3d X_WB;
+  KDL::Tree tree;
+  std::map<std::string, std::unique_ptr<LinkChain>> chains;
+
+  const LinkChain& Chain(const std::string& link) const {
+    const auto it = chains.find(link);
+    if (it == chains.end()) {
+      throw std::invalid_argument("Kinematics: unknown link '" + link + "' in " +
+                                  description.source);
+    }
+    return *it->second;
+  }
+
+  void CheckSize(const Eigen::VectorXd& q) const {
+    if (q.size() != description.num_joints()) {
+      throw std::invalid_argument("Kinematics: q has " + std::to_string(q.size()) +
+                                  " entries, the robot has " +
+                                  std::to_string(description.num_joints()) + " joints");
+    }
+  }
+
+  // Root-frame pose of a chain's tip at the full joint vector q.
+  KDL::Frame Fk(const LinkChain& c, const Eigen::VectorXd& q) const {
+    KDL::JntArray qc(c.chain.getNrOfJoints());
+    for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+    KDL::Frame F;
+    c.fk->JntToCart(qc, F);
+    return F;
+  }
+};
+
+Kinematics::Kinematics(RobotDescription description, const Eigen::Isometry3d& X_WB)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.description = std::move(description);
+  m.X_WB = X_WB;
+  const urdf::ModelInterface& model = *m.description.urdf;
+  const std::string root = model.getRoot()->name;
+  m.tree = KDL::Tree(root);
+
+  // Tree: one segment per non-root link, added parent first.
+  std::vector<urdf::LinkConstSharedPtr> stack = {model.getRoot()};
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    for (const auto& joint : link->child_joints) {
+      const urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);
+      const KDL::Segment segment(child->name, ToKdlJoint(*joint),
+                                 ToKdl(joint->parent_to_joint_origin_transform),
+                                 ToKdlInertia(*child));
+      if (!m.tree.addSegment(segment, link->name)) {
+        throw std::runtime_error("Kinematics: cannot add link '" + child->name +
+                                 "' to the KDL tree of " + m.description.source);
+      }
+      stack.push_back(child);
+    }
+  }
+
+  // One chain (with solvers) from the root to every link.
+  for (const auto& [name, element] : m.tree.getSegments()) {
+    auto c = std::make_unique<LinkChain>();
+    if (name != root && !m.tree.getChain(root, name, c->chain)) {
+      throw std::runtime_error("Kinematics: no chain from '" + root + "' to '" + name + "'");
+    }
+    for (const KDL::Segment& s : c->chain.segments) {
+      if (s.getJoint().getType() == KDL::Joint::Fixed) continue;
+      const int index = m.description.JointIndex(s.getJoint().getName());
+      if (index < 0) {
+        throw std::runtime_error("Kinematics: joint '" + s.getJoint().getName() +
+                                 "' is not in the description");
+      }
+      c->q_index.push_back(index);
+    }
+    c->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(c->chain);
+    c->jac = std::make_unique<KDL::ChainJntToJacSolver>(c->chain);
+    m.chains[name] = std::move(c);
+  }
+}
+
+Kinematics::~Kinematics() = default;
+Kinematics::Kinematics(Kinematics&&) noexcept = default;
+Kinematics& Kinematics::operator=(Kinematics&&) noexcept = default;
+
+const RobotDescription& Kinematics::description() const { return impl_->description; }
+const Eigen::Isometry3d& Kinematics::X_WB() const { return impl_->X_WB; }
+int Kinematics::num_joints() const { return impl_->description.num_joints(); }
+
+Eigen::Isometry3d Kinematics::LinkPose(const std::string& link, const Eigen::VectorXd& q) const {
+  impl_->CheckSize(q);
+  return impl_->X_WB * ToEigen(impl_->Fk(impl_->Chain(link), q));
+}
+
+Eigen::Isometry3d Kinematics::PalmPose(Hand hand, const Eigen::VectorXd& q) const {
+  return LinkPose(impl_->description.PalmLink(hand), q);
+}
+
+IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
+                                   const std::optional<Eigen::Isometry3d>& X_WP_right,
+                                   const Eigen::VectorXd& q_seed, const IkOptions& options) const {
+  options.Validate();
+  const Impl& m = *impl_;
+  m.CheckSize(q_seed);
+  const RobotDescription& d = m.description;
+  const int n = d.num_joints();
+
+  // Targets in the root frame B, as the KDL chains work there.
+  struct Target {
+    int hand;
+    const LinkChain* chain;
+    Eigen::Isometry3d X_BP;
+  };
+  std::vector<Target> targets;
+  const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
+  for (int h = 0; h < 2; ++h) {
+    if (*requested[h]) {
+      targets.push_back({h, &m.Chain(d.palm_link[h]), m.X_WB.inverse() * **requested[h]});
+    }
+  }
+  IkResult result;
+  result.q = d.Clamp(q_seed);
+  if (targets.empty()) {
+    result.success = true;
+    result.message = "no targets";
+    return result;
+  }
+  const int rows = 6 * static_cast<int>(targets.size());
+
+  // Residual (position, rotation per target) at q; also the per-hand errors.
+  const auto residual = [&](const Eigen::VectorXd& q, double* pos_err, double* rot_err) {
+    Eigen::VectorXd e(rows);
+    for (size_t t = 0; t < targets.size(); ++t) {
+      const Eigen::Isometry3d X = ToEigen(m.Fk(*targets[t].chain, q));
+      e.segment<3>(6 * t) = targets[t].X_BP.translation() - X.translation();
+      e.segment<3>(6 * t + 3) = RotationErrorVector(targets[t].X_BP.linear(), X.linear());
+      pos_err[targets[t].hand] = e.segment<3>(6 * t).norm();
+      rot_err[targets[t].hand] = e.segment<3>(6 * t + 3).norm();
+    }
+    return e;
+  };
+  // Jacobian of all targets with respect to the full q (reference point at each palm).
+  const auto jacobian = [&](const Eigen::VectorXd& q) {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, n);
+    for (size_t t = 0; t < targets.size(); ++t) {
+      const LinkChain& c = *targets[t].chain;
+      KDL::JntArray qc(c.chain.getNrOfJoints());
+      for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+      KDL::Jacobian Jc(c.chain.getNrOfJoints());
+      c.jac->JntToJac(qc, Jc);
+      for (size_t i = 0; i < c.q_index.size(); ++i) {
+        J.block<6, 1>(6 * t, c.q_index[i]) = Jc.data.col(i);
+      }
+    }
+    return J;
+  };
+  const auto converged = [&](const double* pos_err, const double* rot_err) {
+    for (const Target& t : targets) {
+      if (pos_err[t.hand] > options.tolerance_m || rot_err[t.hand] > options.tolerance_rad) {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  // Joints on the chains of both palms (the hip).
+  std::vector<bool> shared(n, false);
+  if (targets.size() == 2) {
+    for (int i : targets[0].chain->q_index) {
+      for (int j : targets[1].chain->q_index) shared[i] = shared[i] || i == j;
+    }
+  }
+
+  // One Levenberg-Marquardt run from q0; joints at a limit that the step pushes further out are
+  // frozen for that step, and every iterate is clamped into the limits.
+  std::mt19937_64 rng(options.seed);
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int attempt = 0; attempt <= options.max_restarts; ++attempt) {
+    // Attempt 0 starts at the seed; odd restarts keep the best attempt, redraw the joints of
+    // the arms still off target and nudge the hip; even restarts draw every joint.
+    Eigen::VectorXd q = result.q;
+    if (attempt == 0) {
+      q = d.Clamp(q_seed);
+    } else if (attempt % 2 == 1) {
+      for (const Target& t : targets) {
+        if (result.position_error_m[t.hand] <= options.tolerance_m &&
+            result.rotation_error_rad[t.hand] <= options.tolerance_rad) {
+          continue;
+        }
+        for (int i : t.chain->q_index) {
+          // Shared joints move only a little, so that the arm on target stays close to it.
+          const double u = Uniform01(rng);
+          q(i) = shared[i] ? q(i) + (u - 0.5) * 0.3 * (d.upper(i) - d.lower(i))
+                           : d.lower(i) + u * (d.upper(i) - d.lower(i));
+        }
+        q = d.Clamp(q);
+      }
+    } else {
+      for (int i = 0; i < n; ++i) q(i) = d.lower(i) + Uniform01(rng) * (d.upper(i) - d.lower(i));
+    }
+    double pos_err[2] = {0, 0}, rot_err[2] = {0, 0};
+    Eigen::VectorXd e = residual(q, pos_err, rot_err);
+    double cost = e.squaredNorm();
+    double lambda = options.initial_damping;
+    ++result.attempts;
+    for (int it = 0; it < options.max_iterations && !converged(pos_err, rot_err); ++it) {
+      ++result.iterations;
+      Eigen::MatrixXd J = jacobian(q);
+      Eigen::VectorXd dq;
+      for (int pass = 0; pass < 3; ++pass) {
+        const Eigen::MatrixXd A =
+            J * J.transpose() + lambda * Eigen::MatrixXd::Identity(rows, rows);
+        dq = J.transpose() * A.ldlt().solve(e);
+        bool frozen = false;
+        for (int i = 0; i < n; ++i) {
+          const bool at_lower = q(i) <= d.lower(i) + 1e-12 && dq(i) < 0;
+          const bool at_upper = q(i) >= d.upper(i) - 1e-12 && dq(i) > 0;
+          if ((at_lower || at_upper) && J.col(i).squaredNorm() > 0) {
+            J.col(i).setZero();
+            frozen = true;
+          }
+        }
+        if (!frozen) break;
+      }
+      const double step = dq.cwiseAbs().maxCoeff();
+      if (step > options.max_step_rad) dq *= options.max_step_rad / step;
+      const Eigen::VectorXd q_new = d.Clamp(q + dq);
+      double pos_new[2] = {0, 0}, rot_new[2] = {0, 0};
+      const Eigen::VectorXd e_new = residual(q_new, pos_new, rot_new);
+      const double cost_new = e_new.squaredNorm();
+      if (cost_new < cost) {
+        q = q_new;
+        e = e_new;
+        cost = cost_new;
+        std::copy(pos_new, pos_new + 2, pos_err);
+        std::copy(rot_new, rot_new + 2, rot_err);
+        lambda = std::max(lambda * 0.3, 1e-9);
+      } else {
+        lambda *= 4.0;
+        if (lambda > 1e4) break;  // stuck in a local minimum or at the limits
+      }
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      result.q = q;
+      std::copy(pos_err, pos_err + 2, result.position_error_m);
+      std::copy(rot_err, rot_err + 2, result.rotation_error_rad);
+    }
+    if (converged(pos_err, rot_err)) {
+      result.success = true;
+      result.message = "converged";
+      return result;
+    }
+  }
+
+  // No attempt reached the targets: say how far the best one stayed.
+  std::ostringstream msg;
+  msg << "IK: no joint configuration within limits reaches the palm target(s) after "
+      << result.attempts << " attempts; best remaining error";
+  for (const Target& t : targets) {
+    msg << " " << HandName(static_cast<Hand>(t.hand)) << " "
+        << result.position_error_m[t.hand] * 1000 << " mm / "
+        << result.rotation_error_rad[t.hand] * 180 / M_PI << " deg";
+  }
+  result.message = msg.str();
+  return result;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,82 @@
+// Forward and inverse kinematics of the robot on a KDL tree built from its URDF.
+//
+// Joint vectors q follow RobotDescription::joint_names (hip first, then the left arm, then the
+// right arm for armar.urdf). Poses are in the world frame W: the robot's root link sits at X_WB.
+// Palm frames P follow the URDF: origin at the palm surface centre, +z the outward normal.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "robot/robot_description.h"
+
+namespace supportbench {
+
+// Settings of the bimanual IK (damped least squares with joint-limit clamping and restarts).
+struct IkOptions {
+  // Convergence: both palms within these position (m) and rotation (rad) errors.
+  double tolerance_m = 1e-4;
+  double tolerance_rad = 1e-3;
+  // Levenberg-Marquardt iterations per attempt and random restarts after the seeded attempt.
+  int max_iterations = 150;
+  int max_restarts = 20;
+  // Largest joint step per iteration (rad), and the initial damping.
+  double max_step_rad = 0.3;
+  double initial_damping = 1e-2;
+  // Seed of the restart generator (std::mt19937_64 raw draws).
+  std::uint64_t seed = 1;
+  // Throws std::invalid_argument naming the offending value.
+  void Validate() const;
+};
+
+// Outcome of an IK call. `success` is true only when both requested palms are within tolerance
+// and q lies within the joint limits; otherwise `q` is the best attempt and `message` says why.
+struct IkResult {
+  bool success = false;
+  Eigen::VectorXd q;
+  // Remaining errors per hand (0 for a hand without a target).
+  double position_error_m[2] = {0, 0};
+  double rotation_error_rad[2] = {0, 0};
+  int iterations = 0;  // summed over attempts
+  int attempts = 0;
+  std::string message;
+};
+
+class Kinematics {
+ public:
+  // Builds the KDL tree from `description` (kept by value); the root link is placed at X_WB.
+  Kinematics(RobotDescription description, const Eigen::Isometry3d& X_WB);
+  ~Kinematics();
+  Kinematics(Kinematics&&) noexcept;
+  Kinematics& operator=(Kinematics&&) noexcept;
+
+  const RobotDescription& description() const;
+  const Eigen::Isometry3d& X_WB() const;
+  int num_joints() const;
+
+  // World pose of any URDF link's frame at q. Throws std::invalid_argument for an unknown link
+  // or a q of the wrong size.
+  Eigen::Isometry3d LinkPose(const std::string& link, const Eigen::VectorXd& q) const;
+  // World pose of a palm frame X_WP at q.
+  Eigen::Isometry3d PalmPose(Hand hand, const Eigen::VectorXd& q) const;
+
+  // Bimanual IK: joint values placing the left and right palms at X_WP_left and X_WP_right at
+  // once, with the hip shared by both. A hand without a target is free. Starts from q_seed
+  // (clamped into the limits), then from seeded random configurations.
+  IkResult SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
+                         const std::optional<Eigen::Isometry3d>& X_WP_right,
+                         const Eigen::VectorXd& q_seed, const IkOptions& options = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Position (m) and rotation (rad) distance between two poses.
+double PositionError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+double RotationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
+}  // namespace supportbench

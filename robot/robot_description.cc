@@ -1,0 +1,174 @@
+#include "robot/robot_description.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+#ifndef SUPPORTBENCH_ROBOT_DIR
+#define SUPPORTBENCH_ROBOT_DIR "."
+#endif
+
+namespace supportbench {
+namespace {
+
+// Collects urdfdom's console_bridge messages while a parse runs, so they end up in the exception
+// rather than on stderr.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_ += (messages_.empty() ? "" : "; ") + text;
+  }
+  const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+[[noreturn]] void Fail(const std::string& source, const std::string& what) {
+  throw std::runtime_error("robot: URDF '" + source + "': " + what);
+}
+
+bool IsMovable(const urdf::Joint& joint) {
+  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
+         joint.type == urdf::Joint::PRISMATIC;
+}
+
+}  // namespace
+
+const char* HandName(Hand hand) { return hand == Hand::kLeft ? "left" : "right"; }
+
+int RobotDescription::JointIndex(const std::string& name) const {
+  const auto it = std::find(joint_names.begin(), joint_names.end(), name);
+  return it == joint_names.end() ? -1 : static_cast<int>(it - joint_names.begin());
+}
+
+Eigen::VectorXd RobotDescription::Clamp(const Eigen::VectorXd& q) const {
+  return q.cwiseMax(lower).cwiseMin(upper);
+}
+
+Eigen::VectorXd RobotDescription::MidRange() const { return 0.5 * (lower + upper); }
+
+std::string DefaultRobotUrdfPath() {
+  const char* env = std::getenv("SUPPORTBENCH_ROBOT_DIR");
+  const std::string dir = (env && *env) ? env : SUPPORTBENCH_ROBOT_DIR;
+  return dir + "/armar.urdf";
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X;
+}
+
+RobotDescription LoadRobotDescription(const std::string& urdf_path) {
+  std::ifstream in(urdf_path);
+  if (!in) Fail(urdf_path, "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseRobotDescription(text.str(), urdf_path);
+}
+
+RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::string& source) {
+  // Parse with urdfdom, capturing its messages for the error.
+  CapturingHandler handler;
+  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(urdf_xml);
+  } catch (const std::exception& e) {
+    console_bridge::useOutputHandler(previous);
+    Fail(source, std::string("parse error: ") + e.what());
+  }
+  console_bridge::useOutputHandler(previous);
+  if (!model) {
+    Fail(source, "parse error: " + (handler.messages().empty() ? std::string("unknown")
+                                                               : handler.messages()));
+  }
+  if (!model->getRoot()) Fail(source, "no root link");
+
+  RobotDescription d;
+  d.urdf = model;
+  d.source = source;
+
+  // Named frames must exist.
+  for (int h = 0; h < 2; ++h) {
+    for (const std::string& name : {d.palm_link[h], d.sensor_link[h]}) {
+      if (!model->getLink(name)) Fail(source, "missing link '" + name + "'");
+    }
+  }
+
+  // Depth-first walk, children by joint name, collecting movable joints and checking limits.
+  std::vector<double> lower, upper, effort, velocity;
+  std::function<void(const urdf::Link&)> walk = [&](const urdf::Link& link) {
+    if (link.inertial && link.inertial->mass < 0) {
+      Fail(source, "link '" + link.name + "': <mass value=\"" +
+                       std::to_string(link.inertial->mass) + "\"> is negative");
+    }
+    std::vector<urdf::JointSharedPtr> joints = link.child_joints;
+    std::sort(joints.begin(), joints.end(),
+              [](const auto& a, const auto& b) { return a->name < b->name; });
+    for (const auto& joint : joints) {
+      if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR) {
+        Fail(source, "joint '" + joint->name + "': floating and planar joints are not supported");
+      }
+      if (IsMovable(*joint)) {
+        const double axis_norm = std::sqrt(joint->axis.x * joint->axis.x +
+                                           joint->axis.y * joint->axis.y +
+                                           joint->axis.z * joint->axis.z);
+        if (std::abs(axis_norm - 1.0) > 1e-6) {
+          Fail(source, "joint '" + joint->name + "': <axis> has length " +
+                           std::to_string(axis_norm) + ", want 1");
+        }
+        double lo = -M_PI, hi = M_PI, eff = 0, vel = 0;
+        if (joint->limits) {
+          eff = joint->limits->effort;
+          vel = joint->limits->velocity;
+          if (joint->type != urdf::Joint::CONTINUOUS) {
+            lo = joint->limits->lower;
+            hi = joint->limits->upper;
+          }
+        }
+        if (!joint->limits) Fail(source, "joint '" + joint->name + "': missing <limit>");
+        if (!(lo <= hi)) {
+          Fail(source, "joint '" + joint->name + "': <limit lower=\"" + std::to_string(lo) +
+                           "\" upper=\"" + std::to_string(hi) + "\"> has lower > upper");
+        }
+        if (!(eff > 0) || !(vel > 0)) {
+          Fail(source, "joint '" + joint->name + "': <limit effort=\"" + std::to_string(eff) +
+                           "\" velocity=\"" + std::to_string(vel) + "\"> must both be > 0");
+        }
+        d.joint_names.push_back(joint->name);
+        lower.push_back(lo);
+        upper.push_back(hi);
+        effort.push_back(eff);
+        velocity.push_back(vel);
+      }
+      const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
+      if (!child) Fail(source, "joint '" + joint->name + "': child link missing");
+      walk(*child);
+    }
+  };
+  walk(*model->getRoot());
+
+  const auto to_vec = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  };
+  d.lower = to_vec(lower);
+  d.upper = to_vec(upper);
+  d.effort = to_vec(effort);
+  d.velocity = to_vec(velocity);
+  return d;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,65 @@
+#include "robot/wrist_sensor.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace supportbench {
+
+double StandardNormal(std::mt19937_64& rng) {
+  // u1 in (0, 1], u2 in [0, 1) from the top 53 bits of raw draws.
+  constexpr double kTwoPow53 = 9007199254740992.0;
+  const double u1 = static_cast<double>((rng() >> 11) + 1) / kTwoPow53;
+  const double u2 = static_cast<double>(rng() >> 11) / kTwoPow53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+void WristSensorConfig::Validate() const {
+  const auto fail = [](const std::string& what) {
+    throw std::invalid_argument("WristSensorConfig: " + what);
+  };
+  if (!(rate_Hz > 0)) fail("rate_Hz = " + std::to_string(rate_Hz) + " must be > 0");
+  if (!(noise_sigma_N >= 0))
+    fail("noise_sigma_N = " + std::to_string(noise_sigma_N) + " must be >= 0");
+  if (!(drift_N_per_s >= 0))
+    fail("drift_N_per_s = " + std::to_string(drift_N_per_s) + " must be >= 0");
+  if (!(scale_N_per_unit > 0))
+    fail("scale_N_per_unit = " + std::to_string(scale_N_per_unit) + " must be > 0");
+  if (!(gravity_W.norm() > 0)) fail("gravity_W must be non-zero");
+}
+
+WristSensor::WristSensor(const RobotModel& robot, Hand hand, const WristSensorConfig& config,
+                         double t_start_s)
+    : robot_(&robot), hand_(hand), config_(config), rng_(config.seed), t_start_s_(t_start_s) {
+  config_.Validate();
+  // The drift runs in a seeded direction of the sensor frame.
+  Eigen::Vector3d d(StandardNormal(rng_), StandardNormal(rng_), StandardNormal(rng_));
+  drift_direction_S_ = d.norm() > 0 ? d.normalized() : Eigen::Vector3d::UnitZ();
+  t_next_s_ = t_start_s_ + 1.0 / config_.rate_Hz;
+}
+
+std::optional<WristSample> WristSensor::Update(double t_s) {
+  // Accumulate the joint feedback of this step (the sensor's own anti-aliasing mean).
+  sum_force_S_N_ += robot_->SensorForce_S(hand_);
+  ++sum_count_;
+  if (t_s + 1e-12 < t_next_s_) return std::nullopt;
+
+  // One sample: period mean plus drift and noise, then the component along gravity.
+  WristSample s;
+  s.t_s = t_s;
+  s.true_force_S_N = sum_force_S_N_ / sum_count_;
+  const Eigen::Vector3d noise(StandardNormal(rng_), StandardNormal(rng_), StandardNormal(rng_));
+  s.force_S_N = s.true_force_S_N + config_.noise_sigma_N * noise +
+                config_.drift_N_per_s * (t_s - t_start_s_) * drift_direction_S_;
+  const Eigen::Matrix3d R_WS = robot_->SensorPose(hand_).linear();
+  s.force_down_N = (R_WS * s.force_S_N).dot(config_.gravity_W.normalized());
+  s.value = s.force_down_N / config_.scale_N_per_unit;
+  samples_.push_back(s);
+
+  sum_force_S_N_.setZero();
+  sum_count_ = 0;
+  while (t_next_s_ <= t_s + 1e-12) t_next_s_ += 1.0 / config_.rate_Hz;
+  return s;
+}
+
+}  // namespace supportbench

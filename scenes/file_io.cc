@@ -1,0 +1,99 @@
+// Whole-file reads and atomic writes (temp file beside the target, fsync, rename).
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// "<what> <path>: <strerror(errno)>".
+std::string ErrnoMessage(const std::string& what, const std::string& path, int err) {
+  return what + " " + path + ": " + std::strerror(err);
+}
+
+// Writes all bytes to a file descriptor, retrying short writes and EINTR.
+bool WriteAll(int fd, const std::string& content) {
+  const char* p = content.data();
+  size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    p += n;
+    left -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+// Reads the file in binary mode; a missing file or a folder is an InputError.
+std::string ReadTextFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("cannot read " + path + ": is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(ErrnoMessage("cannot open", path, errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(ErrnoMessage("cannot read", path, errno));
+  return text.str();
+}
+
+// Creates the parent folder, writes path.tmp.<pid>, fsyncs, renames over the target.
+void WriteFileAtomic(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  if (target.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+    if (ec) {
+      throw std::runtime_error("cannot create folder " + target.parent_path().string() + " for " +
+                               path + ": " + ec.message());
+    }
+  }
+
+  // Write and flush the temporary file; on any failure remove it.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0)
+    throw std::runtime_error(ErrnoMessage("cannot create temporary file for", path, errno));
+  const bool written = WriteAll(fd, content) && ::fsync(fd) == 0;
+  const int write_errno = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed) {
+    const int err = written ? errno : write_errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(ErrnoMessage("cannot write", path, err));
+  }
+
+  // Replace the target in one step.
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(ErrnoMessage("cannot replace", path, err));
+  }
+
+  // Persist the rename itself (best effort: some file systems refuse fsync on folders).
+  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
+}
+
+}  // namespace supportbench

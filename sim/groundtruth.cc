@@ -1,0 +1,359 @@
+#include "sim/groundtruth.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+const char* GtModeName(GtMode mode) {
+  switch (mode) {
+    case GtMode::kDirect:
+      return "direct";
+    case GtMode::kReduced:
+      return "reduced";
+    case GtMode::kClosure:
+      return "closure";
+  }
+  return "direct";
+}
+
+GtMode ParseGtMode(const std::string& name) {
+  if (name == "direct") return GtMode::kDirect;
+  if (name == "reduced") return GtMode::kReduced;
+  if (name == "closure") return GtMode::kClosure;
+  throw std::invalid_argument("--gt: unknown ground truth mode '" + name +
+                              "' (expected direct, reduced or closure)");
+}
+
+void GroundTruthOptions::Validate() const {
+  auto require = [](bool ok, const std::string& field, double value, const char* what) {
+    if (!ok) {
+      throw std::invalid_argument(field + " = " + std::to_string(value) + ": must be " + what);
+    }
+  };
+  require(std::isfinite(t_gt_s) && t_gt_s > 0 && t_gt_s <= 60, "t_gt_s", t_gt_s,
+          "in (0, 60] seconds");
+  require(std::isfinite(move_mm) && move_mm > 0, "move_mm", move_mm, "> 0");
+  require(std::isfinite(move_deg) && move_deg > 0 && move_deg < 180, "move_deg", move_deg,
+          "in (0, 180)");
+  require(force_window_s > 0 && force_window_s <= t_gt_s, "force_window_s", force_window_s,
+          "in (0, t_gt_s]");
+  require(force_fraction >= 0, "force_fraction", force_fraction, ">= 0");
+  require(quiet_s > 0 && quiet_sample_s > 0 && quiet_sample_s <= quiet_s, "quiet_sample_s",
+          quiet_sample_s, "in (0, quiet_s]");
+  require(quiet_move_mm > 0 && quiet_deg > 0, "quiet_move_mm", quiet_move_mm, "> 0");
+  require(contact_margin_m >= 0, "contact_margin_m", contact_margin_m, ">= 0");
+  require(threads >= 0 && threads <= 1024, "threads", threads, "in [0, 1024]");
+  require(world.time_step_s > 0 && world.time_step_s <= 0.05, "world.time_step_s",
+          world.time_step_s, "in (0, 0.05]");
+  require(world.solver_iterations >= 1, "world.solver_iterations", world.solver_iterations,
+          ">= 1");
+}
+
+const SupportGraph& GroundTruth::Graph(GtMode mode) const {
+  switch (mode) {
+    case GtMode::kReduced:
+      return reduced;
+    case GtMode::kClosure:
+      return closure;
+    case GtMode::kDirect:
+      break;
+  }
+  return direct;
+}
+
+QuietWindow::QuietWindow(int num_objects, int window_samples)
+    : window_samples_(std::max(2, window_samples)) {}
+
+void QuietWindow::Add(const SimWorld& sim) {
+  std::vector<Eigen::Isometry3d> poses(sim.num_objects());
+  for (int i = 0; i < sim.num_objects(); ++i) poses[i] = sim.X_WB(i);
+  samples_.push_back(std::move(poses));
+  if (static_cast<int>(samples_.size()) > window_samples_) samples_.erase(samples_.begin());
+}
+
+bool QuietWindow::Quiet(int i, double move_m, double rot_rad) const {
+  if (static_cast<int>(samples_.size()) < window_samples_) return false;
+  const Eigen::Isometry3d& last = samples_.back()[i];
+  for (const auto& sample : samples_) {
+    const Eigen::Isometry3d& X = sample[i];
+    if ((X.translation() - last.translation()).norm() > move_m) return false;
+    if (Eigen::AngleAxisd(X.linear().transpose() * last.linear()).angle() > rot_rad) return false;
+  }
+  return true;
+}
+
+RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
+                      bool allow_early_end, std::vector<RestForce>* forces) {
+  const int n = static_cast<int>(scene.objects.size());
+  std::vector<bool> include(n, true);
+  if (removed >= 0) include.at(removed) = false;
+  SimWorld sim(scene, options.world, include);
+
+  RunResult result;
+  result.removed = removed;
+  result.motions.assign(n, Motion{});
+  const double dt = options.world.time_step_s;
+  const int steps = std::max(1, static_cast<int>(std::lround(options.t_gt_s / dt)));
+  const int window_steps =
+      std::clamp(static_cast<int>(std::lround(options.force_window_s / dt)), 1, steps);
+  const int sample_steps =
+      std::max(1, static_cast<int>(std::lround(options.quiet_sample_s / dt)));
+  const int window_samples =
+      1 + std::max(1, static_cast<int>(std::lround(options.quiet_s / options.quiet_sample_s)));
+  QuietWindow window(n, window_samples);
+  const double quiet_m = 1e-3 * options.quiet_move_mm;
+  const double quiet_rad = options.quiet_deg * M_PI / 180.0;
+  const double move_m = 1e-3 * options.move_mm;
+  const double move_rad = options.move_deg * M_PI / 180.0;
+
+  // Initial poses; static and removed objects are decided (they cannot move).
+  std::vector<Eigen::Isometry3d> X_WB0(n);
+  std::vector<bool> decided(n, false);
+  for (int i = 0; i < n; ++i) {
+    X_WB0[i] = scene.objects[i].X_WB();
+    decided[i] = !include[i] || scene.objects[i].is_static;
+  }
+
+  std::map<std::pair<int, int>, double> impulse_sum;
+  int step = 0;
+  for (step = 1; step <= steps; ++step) {
+    sim.Step();
+
+    // Largest motion so far per object; an object past a threshold is decided.
+    const bool sample = step % sample_steps == 0;
+    if (sample) window.Add(sim);
+    bool all_decided = true;
+    bool all_quiet = sample;
+    for (int i = 0; i < n; ++i) {
+      if (!include[i] || scene.objects[i].is_static) continue;
+      const Eigen::Isometry3d X = sim.X_WB(i);
+      const double d = (X.translation() - X_WB0[i].translation()).norm();
+      const double a = Eigen::AngleAxisd(X_WB0[i].linear().transpose() * X.linear()).angle();
+      Motion& m = result.motions[i];
+      m.move_mm = std::max(m.move_mm, 1e3 * d);
+      m.rot_deg = std::max(m.rot_deg, a * 180.0 / M_PI);
+      if (d > move_m || a > move_rad) {
+        m.moved = true;
+        decided[i] = true;
+      }
+      if (!decided[i]) {
+        all_decided = false;
+        if (all_quiet && !window.Quiet(i, quiet_m, quiet_rad)) all_quiet = false;
+      }
+    }
+
+    // Rest forces: applied normal impulses of the last window, summed per pair.
+    if (forces != nullptr && step > steps - window_steps) {
+      for (const SimWorld::PairImpulse& p : sim.LastStepNormalImpulses()) {
+        impulse_sum[{p.a, p.b}] += p.impulse_ns;
+      }
+    }
+
+    // Early end: everything decided, or every undecided object quiet long enough.
+    if (allow_early_end && options.early_end && (all_decided || all_quiet)) {
+      break;
+    }
+  }
+  result.simulated_s = std::min(step, steps) * dt;
+
+  if (forces != nullptr) {
+    forces->clear();
+    const double window_s = window_steps * dt;
+    for (const auto& [key, impulse] : impulse_sum) {
+      forces->push_back({key.first, key.second, impulse / window_s});
+    }
+  }
+  return result;
+}
+
+std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options,
+                           RunResult* rest) {
+  RunResult run = SimulateRun(scene, -1, options, /*allow_early_end=*/false);
+  std::vector<int> moved;
+  for (int i = 0; i < static_cast<int>(run.motions.size()); ++i) {
+    if (run.motions[i].moved) moved.push_back(i);
+  }
+  if (rest != nullptr) *rest = std::move(run);
+  return moved;
+}
+
+GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options) {
+  options.Validate();
+  const int n = static_cast<int>(scene.objects.size());
+  GroundTruth gt;
+  for (const Object& obj : scene.objects) gt.ids.push_back(obj.id);
+
+  // All runs at once: run 0 is the rest check (full length, with forces), run k > 0 removes
+  // object k - 1. Each run writes only its own slot, so any thread count gives the same.
+  std::vector<RunResult> runs(n + 1);
+  std::vector<RestForce> forces;
+  auto run_one = [&](int k) {
+    if (k == 0) {
+      runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, &forces);
+    } else {
+      runs[k] = SimulateRun(scene, k - 1, options, /*allow_early_end=*/true);
+    }
+  };
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, n + 1, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int k = r.begin(); k < r.end(); ++k) run_one(k);
+        },
+        tbb::simple_partitioner());
+  });
+
+  // Rest check verdict.
+  gt.rest = std::move(runs[0]);
+  for (int i = 0; i < n; ++i) {
+    if (gt.rest.motions[i].moved) gt.not_at_rest.push_back(i);
+  }
+  gt.rest_forces = std::move(forces);
+  gt.contacts = ComputeContacts(scene, ContactOptions{options.contact_margin_m});
+  gt.removal = SupportGraph(gt.ids);
+  gt.direct = SupportGraph(gt.ids);
+  gt.reduced = SupportGraph(gt.ids);
+  gt.closure = SupportGraph(gt.ids);
+  if (!gt.at_rest()) return gt;
+
+  // Removal relation R.
+  for (int k = 1; k <= n; ++k) gt.removals.push_back(std::move(runs[k]));
+  for (int x = 0; x < n; ++x) {
+    for (int y = 0; y < n; ++y) {
+      if (x != y && gt.removals[x].motions[y].moved) gt.removal.AddEdge(x, y, EdgeKind::kCertain);
+    }
+  }
+  gt.closure = gt.removal;
+
+  // Direct: R edges between objects touching at rest with enough normal force.
+  const double g = scene.gravity_W.norm();
+  std::map<std::pair<int, int>, double> force_of;
+  for (const RestForce& f : gt.rest_forces) force_of[{f.a, f.b}] = f.force_n;
+  for (const Edge& e : gt.removal.Edges()) {
+    const Object& a = scene.objects[e.from];
+    const Object& b = scene.objects[e.to];
+    double lighter = 0;
+    if (!a.is_static && !b.is_static) {
+      lighter = std::min(a.mass_kg, b.mass_kg);
+    } else if (!a.is_static || !b.is_static) {
+      lighter = a.is_static ? b.mass_kg : a.mass_kg;
+    } else {
+      continue;
+    }
+    const auto it = force_of.find({std::min(e.from, e.to), std::max(e.from, e.to)});
+    if (it != force_of.end() && it->second > options.force_fraction * lighter * g) {
+      gt.direct.AddEdge(e.from, e.to, EdgeKind::kCertain);
+    }
+  }
+
+  // Reduced: transitive reduction on the condensation, then only pairs in contact.
+  std::set<std::pair<int, int>> in_contact;
+  for (const Contact& c : gt.contacts) in_contact.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  for (const Edge& e : gt.removal.TransitiveReduction().Edges()) {
+    if (in_contact.count({std::min(e.from, e.to), std::max(e.from, e.to)})) {
+      gt.reduced.AddEdge(e.from, e.to, EdgeKind::kCertain);
+    }
+  }
+  return gt;
+}
+
+namespace {
+
+nlohmann::json EdgesJson(const SupportGraph& graph) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Edge& e : graph.EdgesByName()) {
+    out.push_back({{"from", graph.nodes()[e.from]}, {"to", graph.nodes()[e.to]}});
+  }
+  return out;
+}
+
+nlohmann::json RunJson(const GroundTruth& gt, const RunResult& run) {
+  nlohmann::json motions = nlohmann::json::array();
+  nlohmann::json moved = nlohmann::json::array();
+  for (int i = 0; i < static_cast<int>(run.motions.size()); ++i) {
+    if (i == run.removed) continue;
+    const Motion& m = run.motions[i];
+    motions.push_back(
+        {{"id", gt.ids[i]}, {"move_mm", m.move_mm}, {"rot_deg", m.rot_deg}, {"moved", m.moved}});
+    if (m.moved) moved.push_back(gt.ids[i]);
+  }
+  nlohmann::json out = {{"motions", motions}, {"moved", moved}, {"simulated_s", run.simulated_s}};
+  if (run.removed >= 0) out["removed"] = gt.ids[run.removed];
+  return out;
+}
+
+}  // namespace
+
+std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptions& options) {
+  nlohmann::json doc;
+  doc["format"] = "supportbench.groundtruth_details";
+  doc["version"] = 1;
+  doc["nodes"] = gt.ids;
+  doc["options"] = {{"t_gt_s", options.t_gt_s},
+                    {"move_mm", options.move_mm},
+                    {"move_deg", options.move_deg},
+                    {"force_window_s", options.force_window_s},
+                    {"force_fraction", options.force_fraction},
+                    {"contact_margin_m", options.contact_margin_m},
+                    {"early_end", options.early_end},
+                    {"quiet_s", options.quiet_s},
+                    {"quiet_sample_s", options.quiet_sample_s},
+                    {"quiet_move_mm", options.quiet_move_mm},
+                    {"quiet_deg", options.quiet_deg},
+                    {"time_step_s", options.world.time_step_s},
+                    {"solver_iterations", options.world.solver_iterations},
+                    {"collision_margin_m", options.world.collision_margin_m},
+                    {"split_impulse", options.world.split_impulse},
+                    {"split_impulse_threshold_m", options.world.split_impulse_threshold_m},
+                    {"erp", options.world.erp},
+                    {"erp2", options.world.erp2},
+                    {"rolling_friction_m", options.world.rolling_friction_m},
+                    {"spinning_friction_m", options.world.spinning_friction_m},
+                    {"friction_anchors", options.world.friction_anchors},
+                    {"ccd", options.world.ccd},
+                    {"bullet_version", BulletVersion()}};
+  doc["at_rest"] = gt.at_rest();
+  nlohmann::json not_at_rest = nlohmann::json::array();
+  for (int i : gt.not_at_rest) not_at_rest.push_back(gt.ids[i]);
+  doc["not_at_rest"] = not_at_rest;
+  doc["rest_check"] = RunJson(gt, gt.rest);
+  nlohmann::json removals = nlohmann::json::array();
+  for (const RunResult& run : gt.removals) removals.push_back(RunJson(gt, run));
+  doc["removals"] = removals;
+  doc["R"] = EdgesJson(gt.removal);
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const Contact& c : gt.contacts) {
+    contacts.push_back({{"a", gt.ids[c.a]}, {"b", gt.ids[c.b]}, {"distance_mm", 1e3 * c.distance_m}});
+  }
+  doc["contact_pairs"] = contacts;
+  nlohmann::json forces = nlohmann::json::array();
+  for (const RestForce& f : gt.rest_forces) {
+    forces.push_back({{"a", gt.ids[f.a]}, {"b", gt.ids[f.b]}, {"force_n", f.force_n}});
+  }
+  doc["rest_forces"] = forces;
+  return doc.dump(2) + "\n";
+}
+
+std::string GroundTruthGraphJson(const GroundTruth& gt, GtMode mode) {
+  GraphDocument doc;
+  doc.graph = gt.Graph(mode);
+  doc.kind = "ground_truth";
+  doc.gt_mode = GtModeName(mode);
+  std::string text = GraphToJson(doc);
+  if (text.empty() || text.back() != '\n') text += '\n';
+  return text;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,120 @@
+// Ground truth by removal (paper §III-A definition, §V-A procedure): an object X supports Y
+// iff removing X makes Y lose its motionless state. Each removal runs in a fresh Bullet world
+// built from the scene without X; removals run in parallel and the result does not depend on
+// the thread count.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/contacts.h"
+#include "core/geometry.h"
+#include "core/graph.h"
+#include "sim/world.h"
+
+namespace supportbench {
+
+// Which graph the ground truth reports (issue 3):
+//  kDirect:  E = {(X,Y) in R : X, Y touch at rest with normal force > 2 % of the lighter
+//            dynamic object's weight}  (default; keeps mutual top-down support)
+//  kReduced: transitive reduction of R on its condensation (edges in cycles stay),
+//            restricted to pairs in contact within delta_c (the paper's ground truth)
+//  kClosure: R itself
+enum class GtMode { kDirect, kReduced, kClosure };
+const char* GtModeName(GtMode mode);
+// Parses "direct", "reduced", "closure"; throws std::invalid_argument naming the value.
+GtMode ParseGtMode(const std::string& name);
+
+struct GroundTruthOptions {
+  double t_gt_s = 2.0;       // simulated time of the rest check and of each removal
+  double move_mm = 10.0;     // an object moved if its origin moved more than this ...
+  double move_deg = 5.0;     // ... or it turned more than this
+  double force_window_s = 0.2;     // rest forces are averaged over the last window
+  double force_fraction = 0.02;    // direct edges need this fraction of the lighter weight
+  double contact_margin_m = 0.01;  // delta_c for contact pairs (reduced mode, details)
+  // End a removal early once every undecided object has been quiet for `quiet_s` (its pose
+  // stayed within quiet_move_mm and quiet_deg of its latest pose, sampled every
+  // quiet_sample_s; velocities are too noisy at rest to use) or every object has moved.
+  bool early_end = true;
+  double quiet_s = 0.3;
+  double quiet_sample_s = 0.05;
+  double quiet_move_mm = 1.0;
+  double quiet_deg = 0.5;
+  // Worker threads for the removals; 0 = all cores.
+  int threads = 0;
+  WorldOptions world;
+
+  // Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+// Poses of every object sampled over a sliding window: an object is quiet when all samples
+// stay close to the latest one. Robust to the velocity jitter of resting Bullet contacts.
+class QuietWindow {
+ public:
+  QuietWindow(int num_objects, int window_samples);
+  void Add(const SimWorld& sim);
+  // True once the window is full and object i stayed within the bounds.
+  bool Quiet(int i, double move_m, double rot_rad) const;
+
+ private:
+  int window_samples_;
+  std::vector<std::vector<Eigen::Isometry3d>> samples_;  // oldest first
+};
+
+// Largest displacement of an object during a run, from its initial pose.
+struct Motion {
+  double move_mm = 0;
+  double rot_deg = 0;
+  bool moved = false;  // past either threshold
+};
+
+// One simulation run: the rest check (removed == -1) or the removal of one object.
+struct RunResult {
+  int removed = -1;
+  std::vector<Motion> motions;  // per scene object; the removed object's entry is zero
+  double simulated_s = 0;       // less than t_gt when the run ended early
+};
+
+// Mean normal contact force between two touching objects at rest (a < b, scene indices).
+struct RestForce {
+  int a = 0;
+  int b = 0;
+  double force_n = 0;
+};
+
+struct GroundTruth {
+  std::vector<std::string> ids;      // scene object ids, the graph nodes
+  RunResult rest;                    // the rest check
+  std::vector<int> not_at_rest;      // objects that moved in the rest check
+  std::vector<RunResult> removals;   // one per object, scene order (empty if not at rest)
+  std::vector<RestForce> rest_forces;  // sorted by (a, b)
+  std::vector<Contact> contacts;       // pairs within contact_margin_m
+  SupportGraph removal;  // R: (X, Y) iff removing X moves Y
+  SupportGraph direct;
+  SupportGraph reduced;
+  SupportGraph closure;  // == removal
+
+  bool at_rest() const { return not_at_rest.empty(); }
+  const SupportGraph& Graph(GtMode mode) const;
+};
+
+// Simulates one run: the whole scene (removed == -1) or the scene without `removed`.
+// `forces`, if given, receives the rest forces averaged over the last force window.
+RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
+                      bool allow_early_end, std::vector<RestForce>* forces = nullptr);
+
+// The rest check alone (one run of t_gt): indices of objects that moved.
+std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options,
+                           RunResult* rest = nullptr);
+
+// Rest check, removals (skipped when the scene is not at rest) and all three graphs.
+GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options);
+
+// The details file: options, R, contact pairs, rest forces, each run's motions. Sorted keys.
+std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptions& options);
+
+// The graph file text exactly as `supportbench groundtruth` prints it.
+std::string GroundTruthGraphJson(const GroundTruth& gt, GtMode mode);
+
+}  // namespace supportbench

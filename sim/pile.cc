@@ -1,0 +1,539 @@
+#include "sim/pile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+const char* RecipeName(Recipe recipe) {
+  switch (recipe) {
+    case Recipe::kDrop:
+      return "drop";
+    case Recipe::kStack:
+      return "stack";
+    case Recipe::kBridge:
+      return "bridge";
+    case Recipe::kCounterweight:
+      return "counterweight";
+    case Recipe::kShiftedMass:
+      return "shifted_mass";
+    case Recipe::kLeaning:
+      return "leaning";
+    case Recipe::kSideBySide:
+      return "side_by_side";
+    case Recipe::kCylinderUpright:
+      return "cylinder_upright";
+    case Recipe::kCylinderLying:
+      return "cylinder_lying";
+    case Recipe::kCradle:
+      return "cradle";
+  }
+  return "drop";
+}
+
+void PileOptions::Validate() const {
+  auto fail = [](const std::string& field, const std::string& value, const char* what) {
+    throw std::invalid_argument(field + " = " + value + ": " + what);
+  };
+  if (min_objects < 1 || max_objects < min_objects || max_objects > 500) {
+    fail("objects", std::to_string(min_objects) + ":" + std::to_string(max_objects),
+         "must be MIN:MAX with 1 <= MIN <= MAX <= 500");
+  }
+  if (!(off_centre_fraction >= 0 && off_centre_fraction <= 1)) {
+    fail("off_centre_fraction", std::to_string(off_centre_fraction), "must be in [0, 1]");
+  }
+  if (!(settle_max_s > 0 && settle_min_s >= 0 && settle_quiet_s > 0)) {
+    fail("settle_max_s", std::to_string(settle_max_s), "settle times must be positive");
+  }
+  if (max_attempts < 1) fail("max_attempts", std::to_string(max_attempts), "must be >= 1");
+  gt.Validate();
+}
+
+namespace {
+
+constexpr double kGap = 0.0005;  // placement gap between touching objects, metres
+
+// Objects of one recipe group in the group frame G (origin on the table top at the cell
+// centre, z up); placed into the scene with the group's yaw and cell offset.
+struct Group {
+  std::vector<Object> objects;
+};
+
+Eigen::Quaterniond RandomOrientation(PileRng& rng) {
+  // Shoemake's uniform unit quaternion.
+  const double u1 = rng.Unit(), u2 = rng.Unit(), u3 = rng.Unit();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Eigen::Quaterniond(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2),
+                            a * std::cos(2 * M_PI * u2), b * std::sin(2 * M_PI * u3))
+      .normalized();
+}
+
+double Friction(PileRng& rng) { return rng.Uniform(0.3, 0.9); }
+
+// Mass from a density draw, kept in the household range.
+double Mass(PileRng& rng, const Shape& shape) {
+  return std::clamp(rng.Uniform(200, 900) * ShapeVolume(shape), 0.05, 2.0);
+}
+
+Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_GB,
+                  double mass_kg, double friction) {
+  Object o;
+  o.id = id;
+  o.shape = std::move(shape);
+  o.position_WB = p_GB;
+  o.mass_kg = mass_kg;
+  o.friction = friction;
+  return o;
+}
+
+// A box with a random size, mass and friction; a fraction get an off-centre mass (small
+// enough that a box lying flat stays stable).
+Object RandomBox(PileRng& rng, const std::string& id, const Eigen::Vector3d& lo,
+                 const Eigen::Vector3d& hi, const PileOptions& options) {
+  const Eigen::Vector3d size(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()),
+                             rng.Uniform(lo.z(), hi.z()));
+  Object o = MakeObject(id, Box{size}, Eigen::Vector3d::Zero(), 0, Friction(rng));
+  o.mass_kg = Mass(rng, o.shape);
+  if (rng.Chance(options.off_centre_fraction)) {
+    for (int k = 0; k < 3; ++k) o.p_BoBcm_B[k] = rng.Uniform(-0.2, 0.2) * 0.5 * size[k];
+  }
+  return o;
+}
+
+// Stack of 2-4 boxes, each smaller than the one below and fully on it.
+Group Stack(PileRng& rng, int count, const std::string& g, const PileOptions& options) {
+  Group out;
+  double z = 0;
+  Eigen::Vector2d xy(0, 0);
+  Eigen::Vector3d lo(0.10, 0.10, 0.04), hi(0.25, 0.25, 0.12);
+  for (int k = 0; k < count; ++k) {
+    Object o = RandomBox(rng, g + "_box" + std::to_string(k), lo, hi, options);
+    const Eigen::Vector3d size = std::get<Box>(o.shape).size;
+    if (k > 0) {
+      const Eigen::Vector3d below = std::get<Box>(out.objects.back().shape).size;
+      for (int a = 0; a < 2; ++a) {
+        xy[a] = out.objects.back().position_WB[a] +
+                rng.Uniform(-0.4, 0.4) * 0.5 * (below[a] - size[a]);
+      }
+    }
+    o.position_WB = Eigen::Vector3d(xy.x(), xy.y(), z + 0.5 * size.z() + kGap);
+    z += size.z() + kGap;
+    // The next box fits on this one.
+    lo = Eigen::Vector3d(0.03, 0.03, 0.03);
+    hi = Eigen::Vector3d(size.x() * 0.95, size.y() * 0.95, 0.12);
+    lo = lo.cwiseMin(hi);
+    out.objects.push_back(o);
+  }
+  return out;
+}
+
+// A board across two equal-height boxes.
+Group Bridge(PileRng& rng, const std::string& g) {
+  Group out;
+  const double w = rng.Uniform(0.06, 0.10), h = rng.Uniform(0.06, 0.15);
+  const double depth = rng.Uniform(0.08, 0.15);
+  const double gap = rng.Uniform(0.10, 0.20);
+  const double overlap = rng.Uniform(0.03, w);
+  const double L = std::min(gap + 2 * overlap, 0.40);
+  const double t = rng.Uniform(0.015, 0.03), bw = rng.Uniform(0.06, depth);
+  for (int side = 0; side < 2; ++side) {
+    Shape s = Box{Eigen::Vector3d(w, depth, h)};
+    const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * w);
+    out.objects.push_back(MakeObject(g + (side == 0 ? "_left" : "_right"), s,
+                                     Eigen::Vector3d(x, 0, 0.5 * h), rng.Uniform(0.3, 2.0),
+                                     Friction(rng)));
+  }
+  Shape board = Box{Eigen::Vector3d(L, bw, t)};
+  out.objects.push_back(MakeObject(g + "_board", board,
+                                   Eigen::Vector3d(0, 0, h + kGap + 0.5 * t),
+                                   rng.Uniform(0.1, 0.6), Friction(rng)));
+  return out;
+}
+
+// An overhanging board on a support box with a counterweight on its inner end. With
+// `shifted` the board's centre of mass is moved over the support (counterweight not needed).
+Group Counterweight(PileRng& rng, const std::string& g, bool shifted) {
+  Group out;
+  const double w = rng.Uniform(0.08, 0.12), h = rng.Uniform(0.06, 0.14);
+  const double e = 0.5 * w;  // support edges at x = -e, +e
+  const double L = rng.Uniform(0.28, 0.38), t = rng.Uniform(0.015, 0.025);
+  const double bw = rng.Uniform(0.08, 0.12);
+  const double c = e + rng.Uniform(0.03, 0.06);  // board centre past the right edge
+  const double mb = rng.Uniform(0.1, 0.4);
+  double cw = rng.Uniform(0.04, 0.07);
+  const double left = std::max(c - 0.5 * L, -e) + 0.005;
+  cw = std::min(cw, e - 0.005 - left);
+  const double xc = left + 0.5 * cw;
+  // Counterweight mass: 2.5-4 times what balances the board about the right edge.
+  const double needed = mb * (c - e) / (e - xc);
+  const double mc = std::clamp(needed * rng.Uniform(2.5, 4.0), 0.05, 2.0);
+  out.objects.push_back(MakeObject(g + "_support", Box{Eigen::Vector3d(w, bw + 0.02, h)},
+                                   Eigen::Vector3d(0, 0, 0.5 * h), rng.Uniform(0.8, 2.0),
+                                   rng.Uniform(0.5, 0.9)));
+  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)},
+                            Eigen::Vector3d(c, 0, h + kGap + 0.5 * t), mb,
+                            rng.Uniform(0.5, 0.9));
+  const double x_com = rng.Uniform(-0.3, 0.3) * e;
+  if (shifted) board.p_BoBcm_B = Eigen::Vector3d(x_com - c, 0, 0);
+  out.objects.push_back(board);
+  out.objects.push_back(MakeObject(
+      g + "_weight", Box{Eigen::Vector3d(cw, std::min(cw, bw), cw)},
+      Eigen::Vector3d(xc, 0, h + kGap + t + kGap + 0.5 * cw), std::max(mc, 1.5 * needed),
+      rng.Uniform(0.5, 0.9)));
+  if (out.objects.back().mass_kg > 2.0) {
+    // Keep masses in range: lighten the board instead.
+    out.objects.back().mass_kg = 2.0;
+    out.objects[1].mass_kg = std::max(0.05, std::min(mb, 2.0 / 3.0 * (e - xc) / (c - e)));
+  }
+  return out;
+}
+
+// A board leaning on the top edge of a heavy box, its foot on the table.
+Group Leaning(PileRng& rng, const std::string& g) {
+  Group out;
+  const double theta = rng.Uniform(25.0, 35.0) * M_PI / 180.0;
+  const double frac = rng.Uniform(0.7, 0.85);  // where along the board the edge touches
+  double h = rng.Uniform(0.08, 0.16);
+  double L = h / (std::sin(theta) * frac);
+  if (L > 0.4) {
+    L = 0.4;
+    h = L * std::sin(theta) * frac;
+  }
+  const double t = rng.Uniform(0.012, 0.02);
+  const double sx = rng.Uniform(0.06, 0.12), sy = rng.Uniform(0.12, 0.25);
+  const double bw = rng.Uniform(0.06, std::min(0.15, sy));
+  const Eigen::Vector3d u(std::cos(theta), 0, std::sin(theta));
+  const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));
+  const double xe = h / std::tan(theta);
+  const double x0 = -0.5 * (xe + sx);  // foot corner, so the group is centred
+  const Eigen::Vector3d c = Eigen::Vector3d(x0, 0, kGap) + 0.5 * L * u + 0.5 * t * n;
+  out.objects.push_back(MakeObject(g + "_box", Box{Eigen::Vector3d(sx, sy, h)},
+                                   Eigen::Vector3d(x0 + xe + 0.5 * sx, 0, 0.5 * h),
+                                   rng.Uniform(0.8, 2.0), rng.Uniform(0.8, 0.9)));
+  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c,
+                            rng.Uniform(0.05, 0.3), rng.Uniform(0.8, 0.9));
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
+  out.objects.push_back(board);
+  return out;
+}
+
+// 2-3 boxes in a row along x, touching or nearly.
+Group SideBySide(PileRng& rng, int count, const std::string& g, const PileOptions& options) {
+  Group out;
+  double x = 0;
+  for (int k = 0; k < count; ++k) {
+    Object o = RandomBox(rng, g + "_box" + std::to_string(k), Eigen::Vector3d(0.05, 0.05, 0.05),
+                         Eigen::Vector3d(0.15, 0.15, 0.2), options);
+    const Eigen::Vector3d size = std::get<Box>(o.shape).size;
+    o.position_WB = Eigen::Vector3d(x + 0.5 * size.x(), 0, 0.5 * size.z() + kGap);
+    x += size.x() + rng.Uniform(0.0, 0.002);
+    out.objects.push_back(o);
+  }
+  for (Object& o : out.objects) o.position_WB.x() -= 0.5 * x;
+  return out;
+}
+
+// An upright cylinder, with a box on top when `count` is 2.
+Group CylinderUpright(PileRng& rng, int count, const std::string& g) {
+  Group out;
+  const double r = rng.Uniform(0.02, 0.06);
+  const double height = rng.Uniform(0.05, std::min(0.2, 5 * r));
+  Shape cyl = Cylinder{r, height};
+  out.objects.push_back(MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, 0.5 * height + kGap),
+                                   Mass(rng, cyl), Friction(rng)));
+  if (count == 2) {
+    const double s = rng.Uniform(1.5 * r, 4 * r), tz = rng.Uniform(0.02, 0.06);
+    Shape top = Box{Eigen::Vector3d(s, s, tz)};
+    out.objects.push_back(MakeObject(g + "_top", top,
+                                     Eigen::Vector3d(0, 0, height + 2 * kGap + 0.5 * tz),
+                                     std::min(Mass(rng, top), 1.0), Friction(rng)));
+  }
+  return out;
+}
+
+// A cylinder lying on its side (axis along the group's y).
+Group CylinderLying(PileRng& rng, const std::string& g) {
+  Group out;
+  const double r = rng.Uniform(0.02, 0.06), length = rng.Uniform(0.06, 0.25);
+  Shape cyl = Cylinder{r, length};
+  Object o = MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, r + kGap), Mass(rng, cyl),
+                        Friction(rng));
+  o.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()));
+  out.objects.push_back(o);
+  return out;
+}
+
+// A sphere resting on the inner top edges of two bars.
+Group Cradle(PileRng& rng, const std::string& g) {
+  Group out;
+  const double r = rng.Uniform(0.03, 0.07);
+  const double gap = rng.Uniform(0.6, 1.2) * r;
+  const double h = rng.Uniform(0.03, 0.08);
+  const double bx = rng.Uniform(std::max(0.04, h), 0.1), by = rng.Uniform(0.1, 0.2);
+  const double ms = std::clamp(rng.Uniform(200, 900) * ShapeVolume(Sphere{r}), 0.05, 1.0);
+  for (int side = 0; side < 2; ++side) {
+    const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * bx);
+    out.objects.push_back(MakeObject(g + (side == 0 ? "_left" : "_right"),
+                                     Box{Eigen::Vector3d(bx, by, h)},
+                                     Eigen::Vector3d(x, 0, 0.5 * h),
+                                     std::min(2.0, rng.Uniform(2.0, 4.0) * ms),
+                                     rng.Uniform(0.5, 0.9)));
+  }
+  out.objects.push_back(MakeObject(
+      g + "_sphere", Sphere{r},
+      Eigen::Vector3d(0, 0, h + std::sqrt(r * r - 0.25 * gap * gap) + kGap), ms, Friction(rng)));
+  return out;
+}
+
+// 1-6 boxes and cylinders with random orientations dropped above the cell centre.
+Group Drop(PileRng& rng, int count, const std::string& g, const PileOptions& options) {
+  Group out;
+  double z = 0.01;
+  for (int k = 0; k < count; ++k) {
+    Object o;
+    const std::string id = g + "_item" + std::to_string(k);
+    if (rng.Chance(0.7)) {
+      o = RandomBox(rng, id, Eigen::Vector3d(0.03, 0.03, 0.02), Eigen::Vector3d(0.15, 0.15, 0.1),
+                    options);
+    } else {
+      const double r = rng.Uniform(0.02, 0.06);
+      Shape cyl = Cylinder{r, rng.Uniform(0.04, 0.15)};
+      o = MakeObject(id, cyl, Eigen::Vector3d::Zero(), Mass(rng, cyl), Friction(rng));
+    }
+    o.orientation_WB = RandomOrientation(rng);
+    const double radius = ShapeBoundingRadius(o.shape);
+    o.position_WB = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05),
+                                    z + radius);
+    z += 2 * radius + 0.005;
+    out.objects.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace
+
+PileDraw DrawPile(PileRng& rng, const PileOptions& options) {
+  PileDraw out;
+  const int n = rng.Int(options.min_objects, options.max_objects);
+
+  // Recipes until the object count is reached; a drop group fills any remainder.
+  struct Planned {
+    Recipe recipe;
+    int count;
+  };
+  std::vector<Planned> plan;
+  int remaining = n;
+  while (remaining > 0) {
+    struct Option {
+      Recipe recipe;
+      int min_count, max_count;
+    };
+    static const Option kOptions[] = {
+        {Recipe::kDrop, 1, 6},          {Recipe::kStack, 2, 4},
+        {Recipe::kBridge, 3, 3},        {Recipe::kCounterweight, 3, 3},
+        {Recipe::kShiftedMass, 3, 3},   {Recipe::kLeaning, 2, 2},
+        {Recipe::kSideBySide, 2, 3},    {Recipe::kCylinderUpright, 1, 2},
+        {Recipe::kCylinderLying, 1, 1}, {Recipe::kCradle, 3, 3}};
+    std::vector<Option> fit;
+    for (const Option& o : kOptions) {
+      if (o.min_count <= remaining) fit.push_back(o);
+    }
+    const Option& pick = fit[rng.Int(0, static_cast<int>(fit.size()) - 1)];
+    const int count = rng.Int(pick.min_count, std::min(pick.max_count, remaining));
+    plan.push_back({pick.recipe, count});
+    remaining -= count;
+  }
+
+  // A table with one cell per group, in a grid as square as possible; top face at z = 0.
+  const int groups = static_cast<int>(plan.size());
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(groups))));
+  const int rows = (groups + cols - 1) / cols;
+  const double cell = options.cell_m;
+  Object table;
+  table.id = "table";
+  table.shape = Box{Eigen::Vector3d(cols * cell + 0.1, rows * cell + 0.1, 0.04)};
+  table.position_WB = Eigen::Vector3d(0, 0, -0.02);
+  table.is_static = true;
+  table.friction = 0.8;
+  out.scene.objects.push_back(table);
+
+  // Each group in its cell, turned by a random yaw about the cell centre.
+  for (int k = 0; k < groups; ++k) {
+    const std::string g = "g" + std::to_string(k);
+    Group group;
+    switch (plan[k].recipe) {
+      case Recipe::kDrop:
+        group = Drop(rng, plan[k].count, g, options);
+        break;
+      case Recipe::kStack:
+        group = Stack(rng, plan[k].count, g, options);
+        break;
+      case Recipe::kBridge:
+        group = Bridge(rng, g);
+        break;
+      case Recipe::kCounterweight:
+        group = Counterweight(rng, g, false);
+        break;
+      case Recipe::kShiftedMass:
+        group = Counterweight(rng, g, true);
+        break;
+      case Recipe::kLeaning:
+        group = Leaning(rng, g);
+        break;
+      case Recipe::kSideBySide:
+        group = SideBySide(rng, plan[k].count, g, options);
+        break;
+      case Recipe::kCylinderUpright:
+        group = CylinderUpright(rng, plan[k].count, g);
+        break;
+      case Recipe::kCylinderLying:
+        group = CylinderLying(rng, g);
+        break;
+      case Recipe::kCradle:
+        group = Cradle(rng, g);
+        break;
+    }
+    const Eigen::Vector3d p_WG((k % cols - 0.5 * (cols - 1)) * cell,
+                               (k / cols - 0.5 * (rows - 1)) * cell, 0);
+    const Eigen::Quaterniond R_WG(
+        Eigen::AngleAxisd(rng.Uniform(0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
+    for (Object& o : group.objects) {
+      o.position_WB = p_WG + R_WG * o.position_WB;
+      o.orientation_WB = (R_WG * o.orientation_WB).normalized();
+      out.scene.objects.push_back(o);
+    }
+    out.recipes.push_back(plan[k].recipe);
+  }
+  return out;
+}
+
+bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
+                RejectCounts* rejects) {
+  SimWorld sim(drawn, options.gt.world);
+  const int n = sim.num_objects();
+  const double dt = options.gt.world.time_step_s;
+  const int max_steps = static_cast<int>(std::lround(options.settle_max_s / dt));
+  const int min_steps = static_cast<int>(std::lround(options.settle_min_s / dt));
+  const GroundTruthOptions& gt = options.gt;
+  const int sample_steps = std::max(1, static_cast<int>(std::lround(gt.quiet_sample_s / dt)));
+  QuietWindow window(
+      n, 1 + std::max(1, static_cast<int>(std::lround(options.settle_quiet_s / gt.quiet_sample_s))));
+  const double quiet_m = 1e-3 * gt.quiet_move_mm;
+  const double quiet_rad = gt.quiet_deg * M_PI / 180.0;
+  const Box& table = std::get<Box>(drawn.objects[0].shape);
+  bool done = false;
+  for (int step = 1; step <= max_steps && !done; ++step) {
+    sim.Step();
+    // Explosion: anything faster than a drop from a metre or two. Falling off the table
+    // (centre below the table top by more than 10 cm) ends the draw at once.
+    const bool sample = step % sample_steps == 0;
+    if (sample) window.Add(sim);
+    bool all_quiet = sample;
+    for (int i = 0; i < n; ++i) {
+      if (drawn.objects[i].is_static) continue;
+      const double v = sim.v_WBcm(i).norm();
+      if (!std::isfinite(v) || v > options.explode_speed_mps) {
+        ++rejects->exploded;
+        return false;
+      }
+      if (sim.X_WB(i).translation().z() < -0.1) {
+        ++rejects->off_table;
+        return false;
+      }
+      if (all_quiet && !window.Quiet(i, quiet_m, quiet_rad)) all_quiet = false;
+    }
+    done = step >= min_steps && all_quiet;
+  }
+  if (!done) {
+    ++rejects->not_settled;
+    return false;
+  }
+
+  // Everything must still be on the table.
+  *settled = sim.CurrentScene();
+  for (int i = 0; i < n; ++i) {
+    if (settled->objects[i].is_static) continue;
+    const Eigen::Vector3d& p = settled->objects[i].position_WB;
+    if (p.z() < 0 || std::abs(p.x()) > 0.5 * table.size.x() ||
+        std::abs(p.y()) > 0.5 * table.size.y()) {
+      ++rejects->off_table;
+      return false;
+    }
+  }
+  return true;
+}
+
+GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
+  options.Validate();
+  PileRng rng(seed);
+  GeneratedPile out;
+  for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
+    PileDraw draw = DrawPile(rng, options);
+    draw.scene.name = "pile-" + std::to_string(seed);
+    draw.scene.seed = seed;
+    Scene settled;
+    if (!SettlePile(draw.scene, options, &settled, &out.rejects)) continue;
+
+    // Ground truth on exactly what the scene file will hold.
+    Scene stored = ParseScene(SceneToJson(settled), "generated scene (seed " +
+                                                        std::to_string(seed) + ")");
+    GroundTruth gt = ComputeGroundTruth(stored, options.gt);
+    if (!gt.at_rest()) {
+      ++out.rejects.not_at_rest;
+      continue;
+    }
+    out.scene = std::move(stored);
+    out.gt = std::move(gt);
+    out.recipes = draw.recipes;
+    out.attempts = attempt;
+    return out;
+  }
+  throw std::runtime_error("seed " + std::to_string(seed) + ": no pile passed in " +
+                           std::to_string(options.max_attempts) + " draws");
+}
+
+std::string PileOptionsJson(const PileOptions& options) {
+  const GroundTruthOptions& gt = options.gt;
+  const WorldOptions& w = gt.world;
+  nlohmann::json j = {
+      {"min_objects", options.min_objects},
+      {"max_objects", options.max_objects},
+      {"off_centre_fraction", options.off_centre_fraction},
+      {"cell_m", options.cell_m},
+      {"settle_min_s", options.settle_min_s},
+      {"settle_max_s", options.settle_max_s},
+      {"settle_quiet_s", options.settle_quiet_s},
+      {"explode_speed_mps", options.explode_speed_mps},
+      {"max_attempts", options.max_attempts},
+      {"groundtruth",
+       {{"t_gt_s", gt.t_gt_s},
+        {"move_mm", gt.move_mm},
+        {"move_deg", gt.move_deg},
+        {"force_window_s", gt.force_window_s},
+        {"force_fraction", gt.force_fraction},
+        {"contact_margin_m", gt.contact_margin_m},
+        {"early_end", gt.early_end},
+        {"quiet_s", gt.quiet_s},
+        {"quiet_sample_s", gt.quiet_sample_s},
+        {"quiet_move_mm", gt.quiet_move_mm},
+        {"quiet_deg", gt.quiet_deg}}},
+      {"world",
+       {{"time_step_s", w.time_step_s},
+        {"solver_iterations", w.solver_iterations},
+        {"collision_margin_m", w.collision_margin_m},
+        {"split_impulse", w.split_impulse},
+        {"split_impulse_threshold_m", w.split_impulse_threshold_m},
+        {"erp", w.erp},
+        {"erp2", w.erp2},
+        {"rolling_friction_m", w.rolling_friction_m},
+        {"spinning_friction_m", w.spinning_friction_m},
+        {"friction_anchors", w.friction_anchors},
+        {"ccd", w.ccd}}}};
+  return j.dump(2);
+}
+
+}  // namespace supportbench

@@ -1,0 +1,154 @@
+#include "sim/render/camera.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace supportbench {
+
+namespace {
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+}  // namespace
+
+Eigen::Matrix3d CameraIntrinsics::K() const {
+  Eigen::Matrix3d K;
+  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  return K;
+}
+
+void CameraIntrinsics::Validate() const {
+  // Image size: positive, and small enough for 16-bit-indexed buffers in GL.
+  if (width <= 0 || width > 16384) {
+    throw std::invalid_argument("camera intrinsics: width must be in 1..16384, got " +
+                                std::to_string(width));
+  }
+  if (height <= 0 || height > 16384) {
+    throw std::invalid_argument("camera intrinsics: height must be in 1..16384, got " +
+                                std::to_string(height));
+  }
+  // Focal lengths and principal point: finite, focal lengths positive.
+  if (!(fx > 0) || !std::isfinite(fx)) {
+    throw std::invalid_argument("camera intrinsics: fx must be > 0, got " + Num(fx));
+  }
+  if (!(fy > 0) || !std::isfinite(fy)) {
+    throw std::invalid_argument("camera intrinsics: fy must be > 0, got " + Num(fy));
+  }
+  if (!std::isfinite(cx) || !std::isfinite(cy)) {
+    throw std::invalid_argument("camera intrinsics: cx, cy must be finite, got " + Num(cx) + ", " +
+                                Num(cy));
+  }
+  // Working range: 0 < min < max, and max within what a 16-bit mm PNG can hold.
+  if (!(min_depth_m > 0) || !(max_depth_m > min_depth_m) || !(max_depth_m <= 65.535)) {
+    throw std::invalid_argument(
+        "camera intrinsics: need 0 < min_depth_m < max_depth_m <= 65.535, got min_depth_m " +
+        Num(min_depth_m) + ", max_depth_m " + Num(max_depth_m));
+  }
+}
+
+void ViewRig::Validate() const {
+  if (num_views < 0 || num_views > 999) {
+    throw std::invalid_argument("view rig: num_views must be in 0..999, got " +
+                                std::to_string(num_views));
+  }
+  if (!(distance_m > 0) || !std::isfinite(distance_m)) {
+    throw std::invalid_argument("view rig: distance_m must be > 0, got " + Num(distance_m));
+  }
+  if (!(elevation_deg > -90 && elevation_deg < 90)) {
+    throw std::invalid_argument("view rig: elevation_deg must be in (-90, 90), got " +
+                                Num(elevation_deg));
+  }
+  if (!std::isfinite(azimuth_offset_deg)) {
+    throw std::invalid_argument("view rig: azimuth_offset_deg must be finite, got " +
+                                Num(azimuth_offset_deg));
+  }
+}
+
+Eigen::Isometry3d LookAt(const Eigen::Vector3d& p_WEye, const Eigen::Vector3d& p_WTarget,
+                         const Eigen::Vector3d& up_W) {
+  // Forward is +z_C; right (+x_C) is forward x up; down (+y_C) completes the frame.
+  const Eigen::Vector3d forward = p_WTarget - p_WEye;
+  if (forward.norm() < 1e-12) throw std::invalid_argument("LookAt: eye and target coincide");
+  const Eigen::Vector3d z_C = forward.normalized();
+  const Eigen::Vector3d right = z_C.cross(up_W);
+  if (right.norm() < 1e-9) {
+    throw std::invalid_argument("LookAt: view direction is parallel to the up direction");
+  }
+  const Eigen::Vector3d x_C = right.normalized();
+  const Eigen::Vector3d y_C = z_C.cross(x_C);
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear().col(0) = x_C;
+  X_WC.linear().col(1) = y_C;
+  X_WC.linear().col(2) = z_C;
+  X_WC.translation() = p_WEye;
+  return X_WC;
+}
+
+Eigen::Vector3d PileCentre(const Scene& scene) {
+  // Which objects count: the dynamic ones, or all if the scene has none.
+  bool any_dynamic = false;
+  for (const Object& o : scene.objects) any_dynamic |= !o.is_static;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  bool any = false;
+  // World bounding box from the support function along +-x, +-y, +-z.
+  for (const Object& o : scene.objects) {
+    if (any_dynamic && o.is_static) continue;
+    const Eigen::Isometry3d X_WB = o.X_WB();
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e_B = X_WB.linear().transpose().col(i);
+      const double h = ShapeSupport(o.shape, e_B);
+      lo[i] = std::min(lo[i], X_WB.translation()[i] - h);
+      hi[i] = std::max(hi[i], X_WB.translation()[i] + h);
+    }
+    any = true;
+  }
+  return any ? Eigen::Vector3d(0.5 * (lo + hi)) : Eigen::Vector3d::Zero();
+}
+
+std::vector<CameraView> DefaultViews(const Scene& scene, const ViewRig& rig,
+                                     const CameraIntrinsics& intrinsics) {
+  rig.Validate();
+  intrinsics.Validate();
+  // Up against gravity; a horizontal basis (e1, e2) starting from world x where possible.
+  Eigen::Vector3d up_W = -scene.gravity_W;
+  up_W = up_W.norm() > 1e-12 ? up_W.normalized() : Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - up_W * up_W.x();
+  if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitY() - up_W * up_W.y();
+  e1.normalize();
+  const Eigen::Vector3d e2 = up_W.cross(e1);
+  // Cameras at equal azimuth steps, same elevation and distance.
+  const Eigen::Vector3d p_WTarget = PileCentre(scene);
+  const double el = rig.elevation_deg * M_PI / 180.0;
+  std::vector<CameraView> views;
+  for (int k = 0; k < rig.num_views; ++k) {
+    const double az = (rig.azimuth_offset_deg + 360.0 * k / rig.num_views) * M_PI / 180.0;
+    const Eigen::Vector3d dir =
+        std::cos(el) * (std::cos(az) * e1 + std::sin(az) * e2) + std::sin(el) * up_W;
+    CameraView view;
+    view.intrinsics = intrinsics;
+    view.X_WC = LookAt(p_WTarget + rig.distance_m * dir, p_WTarget, up_W);
+    views.push_back(view);
+  }
+  return views;
+}
+
+Eigen::Vector2d ProjectToPixel(const CameraView& view, const Eigen::Vector3d& p_W,
+                               double* depth_m) {
+  const Eigen::Vector3d p_C = view.X_CW() * p_W;
+  if (depth_m) *depth_m = p_C.z();
+  const CameraIntrinsics& k = view.intrinsics;
+  return {k.fx * p_C.x() / p_C.z() + k.cx, k.fy * p_C.y() / p_C.z() + k.cy};
+}
+
+Eigen::Vector3d BackProjectToWorld(const CameraView& view, double u, double v, double depth_m) {
+  const CameraIntrinsics& k = view.intrinsics;
+  const Eigen::Vector3d p_C((u - k.cx) / k.fx * depth_m, (v - k.cy) / k.fy * depth_m, depth_m);
+  return view.X_WC * p_C;
+}
+
+}  // namespace supportbench

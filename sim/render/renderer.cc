@@ -1,0 +1,507 @@
+#include "sim/render/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace supportbench {
+
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+// One vertex of the scene mesh, in the world frame.
+struct Vertex {
+  float p_W[3];
+  float n_W[3];
+  float color[3];
+  std::uint32_t label;
+};
+
+// Shaders: camera-frame position and normal out of the vertex stage; the fragment stage
+// writes depth p_C.z as a float, |cos| of the incidence angle, the label and Lambert colour.
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 p_W;
+layout(location = 1) in vec3 n_W;
+layout(location = 2) in vec3 color_in;
+layout(location = 3) in uint label_in;
+uniform mat3 R_CW;
+uniform vec3 p_CoWo_C;
+uniform mat4 clip_from_camera;
+out vec3 p_C;
+out vec3 n_C;
+out vec3 color;
+flat out uint label;
+void main() {
+  p_C = R_CW * p_W + p_CoWo_C;
+  n_C = R_CW * n_W;
+  color = color_in;
+  label = label_in;
+  gl_Position = clip_from_camera * vec4(p_C, 1.0);
+}
+)";
+
+const char* kFullFragmentShader = R"(#version 330 core
+in vec3 p_C;
+in vec3 n_C;
+in vec3 color;
+flat in uint label;
+layout(location = 0) out float out_depth;
+layout(location = 1) out float out_cos;
+layout(location = 2) out uint out_label;
+layout(location = 3) out vec4 out_color;
+void main() {
+  float c = abs(dot(normalize(n_C), normalize(p_C)));
+  out_depth = p_C.z;
+  out_cos = c;
+  out_label = label;
+  out_color = vec4(color * (0.25 + 0.75 * c), 1.0);
+}
+)";
+
+const char* kDepthFragmentShader = R"(#version 330 core
+in vec3 p_C;
+layout(location = 0) out float out_depth;
+void main() { out_depth = p_C.z; }
+)";
+
+GLuint CompileShader(GLenum type, const char* source) {
+  GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader compile failed: ") + log);
+  }
+  return shader;
+}
+
+GLuint LinkProgram(const char* vs_source, const char* fs_source) {
+  const GLuint vs = CompileShader(GL_VERTEX_SHADER, vs_source);
+  const GLuint fs = CompileShader(GL_FRAGMENT_SHADER, fs_source);
+  GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(program, sizeof(log), nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader link failed: ") + log);
+  }
+  return program;
+}
+
+void CheckGl(const char* where) {
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) {
+    throw std::runtime_error(std::string("renderer: GL error ") + std::to_string(err) + " in " +
+                             where);
+  }
+}
+
+// Appends a triangle mesh of one object, tessellated in its body frame and posed in W.
+void AppendObject(const Object& object, std::uint32_t label, const Eigen::Vector3f& color,
+                  std::vector<Vertex>* vertices, std::vector<std::uint32_t>* indices) {
+  const Eigen::Isometry3d X_WB = object.X_WB();
+  const std::uint32_t base = static_cast<std::uint32_t>(vertices->size());
+  auto add_vertex = [&](const Eigen::Vector3d& p_B, const Eigen::Vector3d& n_B) {
+    const Eigen::Vector3d p_W = X_WB * p_B;
+    const Eigen::Vector3d n_W = X_WB.linear() * n_B;
+    Vertex v;
+    for (int i = 0; i < 3; ++i) {
+      v.p_W[i] = static_cast<float>(p_W[i]);
+      v.n_W[i] = static_cast<float>(n_W[i]);
+      v.color[i] = color[i];
+    }
+    v.label = label;
+    vertices->push_back(v);
+  };
+  auto add_triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    indices->push_back(base + a);
+    indices->push_back(base + b);
+    indices->push_back(base + c);
+  };
+  std::visit(
+      Overloaded{
+          // Box: six faces of four vertices with the face normal.
+          [&](const Box& box) {
+            const Eigen::Vector3d h = 0.5 * box.size;
+            for (int axis = 0; axis < 3; ++axis) {
+              for (int sign = -1; sign <= 1; sign += 2) {
+                const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+                Eigen::Vector3d n = Eigen::Vector3d::Zero();
+                n[axis] = sign;
+                const std::uint32_t first = static_cast<std::uint32_t>(vertices->size()) - base;
+                const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+                for (const auto& c : corners) {
+                  Eigen::Vector3d p;
+                  p[axis] = sign * h[axis];
+                  p[a1] = c[0] * h[a1];
+                  p[a2] = c[1] * h[a2];
+                  add_vertex(p, n);
+                }
+                add_triangle(first, first + 1, first + 2);
+                add_triangle(first, first + 2, first + 3);
+              }
+            }
+          },
+          // Cylinder: smooth side of kRoundSegments quads, two flat fan caps.
+          [&](const Cylinder& cyl) {
+            const int S = kRoundSegments;
+            const double hz = 0.5 * cyl.height;
+            for (int s = 0; s <= S; ++s) {
+              const double phi = 2 * M_PI * s / S;
+              const Eigen::Vector3d n(std::cos(phi), std::sin(phi), 0);
+              add_vertex(Eigen::Vector3d(cyl.radius * n.x(), cyl.radius * n.y(), -hz), n);
+              add_vertex(Eigen::Vector3d(cyl.radius * n.x(), cyl.radius * n.y(), hz), n);
+            }
+            for (int s = 0; s < S; ++s) {
+              const std::uint32_t b0 = 2 * s, t0 = 2 * s + 1, b1 = 2 * s + 2, t1 = 2 * s + 3;
+              add_triangle(b0, b1, t1);
+              add_triangle(b0, t1, t0);
+            }
+            for (int sign = -1; sign <= 1; sign += 2) {
+              const Eigen::Vector3d n(0, 0, sign);
+              const std::uint32_t centre = static_cast<std::uint32_t>(vertices->size()) - base;
+              add_vertex(Eigen::Vector3d(0, 0, sign * hz), n);
+              for (int s = 0; s <= S; ++s) {
+                const double phi = 2 * M_PI * s / S;
+                add_vertex(Eigen::Vector3d(cyl.radius * std::cos(phi), cyl.radius * std::sin(phi),
+                                           sign * hz),
+                           n);
+              }
+              for (int s = 0; s < S; ++s) add_triangle(centre, centre + 1 + s, centre + 2 + s);
+            }
+          },
+          // Sphere: kSphereRings latitude rings by kRoundSegments longitudes, smooth normals.
+          [&](const Sphere& sphere) {
+            const int S = kRoundSegments, R = kSphereRings;
+            for (int r = 0; r <= R; ++r) {
+              const double theta = M_PI * r / R;
+              for (int s = 0; s <= S; ++s) {
+                const double phi = 2 * M_PI * s / S;
+                const Eigen::Vector3d n(std::sin(theta) * std::cos(phi),
+                                        std::sin(theta) * std::sin(phi), std::cos(theta));
+                add_vertex(sphere.radius * n, n);
+              }
+            }
+            for (int r = 0; r < R; ++r) {
+              for (int s = 0; s < S; ++s) {
+                const std::uint32_t a = r * (S + 1) + s, b = a + 1, c = a + (S + 1), d = c + 1;
+                if (r > 0) add_triangle(a, c, b);
+                if (r < R - 1) add_triangle(b, c, d);
+              }
+            }
+          }},
+      object.shape);
+}
+
+}  // namespace
+
+Eigen::Vector3d ObjectColor(int index, bool is_static) {
+  if (is_static) return {150, 150, 150};
+  // Hue by the golden ratio, full saturation-ish, bright value.
+  const double hue = std::fmod(0.1 + 0.61803398875 * index, 1.0) * 6.0;
+  const double s = 0.75, v = 0.95;
+  const int sector = static_cast<int>(hue) % 6;
+  const double f = hue - std::floor(hue);
+  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  Eigen::Vector3d rgb;
+  switch (sector) {
+    case 0:
+      rgb = {v, t, p};
+      break;
+    case 1:
+      rgb = {q, v, p};
+      break;
+    case 2:
+      rgb = {p, v, t};
+      break;
+    case 3:
+      rgb = {p, q, v};
+      break;
+    case 4:
+      rgb = {t, p, v};
+      break;
+    default:
+      rgb = {v, p, q};
+      break;
+  }
+  return 255.0 * rgb;
+}
+
+struct Renderer::Impl {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> default_buffer = std::vector<unsigned char>(4 * 4 * 4);
+  bool reverse_z = false;
+  GLuint full_program = 0, depth_program = 0;
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei index_count = 0;
+  GLuint fbo = 0, depth_rb = 0;
+  GLuint color_rb[4] = {0, 0, 0, 0};  // depth_m, cos_incidence, label, rgba
+  int fbo_width = 0, fbo_height = 0;
+
+  // Makes the context current on the calling thread.
+  void MakeCurrent() {
+    if (OSMesaGetCurrentContext() == context) return;
+    if (!OSMesaMakeCurrent(context, default_buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+      throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+    }
+  }
+
+  // (Re)allocates the framebuffer: float depth, float cos, 16-bit label, RGBA8, depth32F.
+  void EnsureFramebuffer(int width, int height) {
+    if (fbo && width == fbo_width && height == fbo_height) return;
+    if (!fbo) {
+      glGenFramebuffers(1, &fbo);
+      glGenRenderbuffers(4, color_rb);
+      glGenRenderbuffers(1, &depth_rb);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum formats[4] = {GL_R32F, GL_R32F, GL_R16UI, GL_RGBA8};
+    for (int i = 0; i < 4; ++i) {
+      glBindRenderbuffer(GL_RENDERBUFFER, color_rb[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_RENDERBUFFER,
+                                color_rb[i]);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("renderer: framebuffer incomplete, status " +
+                               std::to_string(status));
+    }
+    CheckGl("framebuffer setup");
+    fbo_width = width;
+    fbo_height = height;
+  }
+
+  // Clears, sets the camera uniforms and draws the scene with `program` into `n` buffers.
+  void Draw(const CameraView& view, GLuint program, int n_buffers) {
+    const CameraIntrinsics& k = view.intrinsics;
+    k.Validate();
+    MakeCurrent();
+    EnsureFramebuffer(k.width, k.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                               GL_COLOR_ATTACHMENT3};
+    glDrawBuffers(n_buffers, buffers);
+    glViewport(0, 0, k.width, k.height);
+    // Background: depth 0, cos 0, label 0, black.
+    const GLfloat zero_f[4] = {0, 0, 0, 0};
+    const GLuint zero_u[4] = {0, 0, 0, 0};
+    for (int i = 0; i < n_buffers; ++i) {
+      if (i == 2) {
+        glClearBufferuiv(GL_COLOR, i, zero_u);
+      } else {
+        glClearBufferfv(GL_COLOR, i, zero_f);
+      }
+    }
+    const GLfloat clear_depth = reverse_z ? 0.0f : 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+    if (index_count == 0) return;
+
+    // Projection of OpenCV camera coordinates: GL window row j is image row v = j (so the
+    // read-back needs no flip) and pixel centres sample u, v at integer values. Depth for
+    // visibility only: reverse infinite z with [0, 1] clip depth, near plane 5 cm.
+    const double W = k.width, H = k.height, near = 0.05;
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+    P(0, 0) = 2 * k.fx / W;
+    P(0, 2) = (2 * k.cx + 1) / W - 1;
+    P(1, 1) = 2 * k.fy / H;
+    P(1, 2) = (2 * k.cy + 1) / H - 1;
+    P(3, 2) = 1;
+    if (reverse_z) {
+      P(2, 3) = near;  // z_ndc = near / z in (0, 1]
+    } else {
+      const double far = 100.0;
+      P(2, 2) = (far + near) / (far - near);
+      P(2, 3) = -2 * far * near / (far - near);
+    }
+    const Eigen::Isometry3d X_CW = view.X_CW();
+    const Eigen::Matrix4f P_f = P.cast<float>();
+    const Eigen::Matrix3f R_CW = X_CW.linear().cast<float>();
+    const Eigen::Vector3f p_CoWo_C = X_CW.translation().cast<float>();
+
+    glUseProgram(program);
+    glUniformMatrix3fv(glGetUniformLocation(program, "R_CW"), 1, GL_FALSE, R_CW.data());
+    glUniform3fv(glGetUniformLocation(program, "p_CoWo_C"), 1, p_CoWo_C.data());
+    glUniformMatrix4fv(glGetUniformLocation(program, "clip_from_camera"), 1, GL_FALSE, P_f.data());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(reverse_z ? GL_GREATER : GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(vao);
+    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+    CheckGl("draw");
+  }
+
+  // Reads colour attachment `i` into `out` (tightly packed rows, row 0 = image row 0).
+  void Read(int i, GLenum format, GLenum type, void* out, int width, int height) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + i);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, format, type, out);
+    CheckGl("read-back");
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
+  // A GL 4.5 core context; its own 4x4 buffer is unused, all drawing goes to an FBO.
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         4,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         5,
+                         0};
+  impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl_->context) {
+    throw std::runtime_error("renderer: OSMesaCreateContextAttribs (GL 4.5 core) failed");
+  }
+  impl_->MakeCurrent();
+  if (!glGetString(GL_VERSION)) {
+    throw std::runtime_error(
+        "renderer: GL_VERSION is null: gl* calls are not bound to OSMesa (is glvnd's libGL "
+        "on the link line?)");
+  }
+  // Reverse-z needs glClipControl (GL 4.5), which libOSMesa does not export by name.
+  using ClipControlFn = void (*)(GLenum, GLenum);
+  auto clip_control = reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
+  if (clip_control) {
+    clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    impl_->reverse_z = glGetError() == GL_NO_ERROR;
+  }
+  // Programs and the (empty) vertex arrays.
+  impl_->full_program = LinkProgram(kVertexShader, kFullFragmentShader);
+  impl_->depth_program = LinkProgram(kVertexShader, kDepthFragmentShader);
+  glGenVertexArrays(1, &impl_->vao);
+  glGenBuffers(1, &impl_->vbo);
+  glGenBuffers(1, &impl_->ebo);
+  glBindVertexArray(impl_->vao);
+  glBindBuffer(GL_ARRAY_BUFFER, impl_->vbo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl_->ebo);
+  const GLsizei stride = sizeof(Vertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Vertex, p_W)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Vertex, n_W)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Vertex, color)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, stride,
+                         reinterpret_cast<void*>(offsetof(Vertex, label)));
+  CheckGl("context setup");
+}
+
+Renderer::~Renderer() {
+  if (!impl_->context) return;
+  // Free GL objects with the context current, then the context itself.
+  if (OSMesaMakeCurrent(impl_->context, impl_->default_buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+    glDeleteProgram(impl_->full_program);
+    glDeleteProgram(impl_->depth_program);
+    glDeleteBuffers(1, &impl_->vbo);
+    glDeleteBuffers(1, &impl_->ebo);
+    glDeleteVertexArrays(1, &impl_->vao);
+    if (impl_->fbo) {
+      glDeleteFramebuffers(1, &impl_->fbo);
+      glDeleteRenderbuffers(4, impl_->color_rb);
+      glDeleteRenderbuffers(1, &impl_->depth_rb);
+    }
+  }
+  OSMesaDestroyContext(impl_->context);
+}
+
+void Renderer::SetScene(const Scene& scene) {
+  if (scene.objects.size() > 65535) {
+    throw std::invalid_argument("renderer: at most 65535 objects fit 16-bit labels, got " +
+                                std::to_string(scene.objects.size()));
+  }
+  // Tessellate every object in the world frame into one indexed mesh.
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const Eigen::Vector3f color =
+        (ObjectColor(static_cast<int>(i), o.is_static) / 255.0).cast<float>();
+    AppendObject(o, static_cast<std::uint32_t>(i + 1), color, &vertices, &indices);
+  }
+  // Upload once; frames only change uniforms.
+  impl_->MakeCurrent();
+  glBindVertexArray(impl_->vao);
+  glBindBuffer(GL_ARRAY_BUFFER, impl_->vbo);
+  glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl_->ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(),
+               GL_STATIC_DRAW);
+  impl_->index_count = static_cast<GLsizei>(indices.size());
+  CheckGl("scene upload");
+}
+
+std::size_t Renderer::triangle_count() const { return impl_->index_count / 3; }
+
+RenderedImages Renderer::Render(const CameraView& view, unsigned channels) {
+  const int W = view.intrinsics.width, H = view.intrinsics.height;
+  RenderedImages out;
+  out.width = W;
+  out.height = H;
+  // All four buffers are drawn; only the requested ones are read back.
+  impl_->Draw(view, impl_->full_program, 4);
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  if (channels & kRenderDepth) {
+    out.depth_m.resize(n);
+    out.cos_incidence.resize(n);
+    impl_->Read(0, GL_RED, GL_FLOAT, out.depth_m.data(), W, H);
+    impl_->Read(1, GL_RED, GL_FLOAT, out.cos_incidence.data(), W, H);
+  }
+  if (channels & kRenderLabel) {
+    out.label.resize(n);
+    impl_->Read(2, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.label.data(), W, H);
+  }
+  if (channels & kRenderColor) {
+    out.rgb.resize(3 * n);
+    impl_->Read(3, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data(), W, H);
+  }
+  return out;
+}
+
+void Renderer::RenderDepth(const CameraView& view, std::vector<float>* depth_m) {
+  impl_->Draw(view, impl_->depth_program, 1);
+  depth_m->resize(static_cast<std::size_t>(view.intrinsics.width) * view.intrinsics.height);
+  impl_->Read(0, GL_RED, GL_FLOAT, depth_m->data(), view.intrinsics.width, view.intrinsics.height);
+}
+
+Renderer& SharedRenderer() {
+  static Renderer renderer;
+  return renderer;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,265 @@
+#include "sim/world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace supportbench {
+
+namespace {
+
+// Tag in m_userIndex3 marking bodies that stand for scene objects (m_userIndex = index).
+constexpr int kObjectTag = 0x5b0b;
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btTransform ToBt(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBt(X.translation()));
+}
+
+Eigen::Isometry3d FromBt(const btTransform& X) {
+  const btQuaternion q = X.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  out.translation() = FromBt(X.getOrigin());
+  return out;
+}
+
+// Principal moments of a uniform shape about its centre, in the body axes (all three shapes
+// are symmetric about the body axes, so the tensor is diagonal there).
+Eigen::Vector3d UniformInertia(const Shape& shape, double mass_kg) {
+  if (const auto* box = std::get_if<Box>(&shape)) {
+    const Eigen::Vector3d s2 = box->size.cwiseProduct(box->size);
+    return mass_kg / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+  }
+  if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
+    const double r2 = cyl->radius * cyl->radius;
+    const double h2 = cyl->height * cyl->height;
+    const double ixx = mass_kg * (3 * r2 + h2) / 12.0;
+    return Eigen::Vector3d(ixx, ixx, 0.5 * mass_kg * r2);
+  }
+  const double r = std::get<Sphere>(shape).radius;
+  return Eigen::Vector3d::Constant(0.4 * mass_kg * r * r);
+}
+
+// Bullet primitive for a shape with the given margin (outer size kept).
+std::unique_ptr<btConvexShape> MakePrimitive(const Shape& shape, double margin_m) {
+  std::unique_ptr<btConvexShape> out;
+  if (const auto* box = std::get_if<Box>(&shape)) {
+    out = std::make_unique<btBoxShape>(ToBt(0.5 * box->size));
+    out->setMargin(std::min(margin_m, 0.25 * box->size.minCoeff()));
+  } else if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
+    out = std::make_unique<btCylinderShapeZ>(
+        btVector3(cyl->radius, cyl->radius, 0.5 * cyl->height));
+    out->setMargin(std::min(margin_m, 0.25 * std::min(cyl->radius, 0.5 * cyl->height)));
+  } else {
+    out = std::make_unique<btSphereShape>(std::get<Sphere>(shape).radius);
+  }
+  return out;
+}
+
+bool IsRound(const Shape& shape) { return !std::holds_alternative<Box>(shape); }
+
+}  // namespace
+
+struct SimWorld::Impl {
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;  // scene order, null if left out
+  // Centre of mass in body frame per object (rigid body frame = COM frame, body axes).
+  std::vector<Eigen::Vector3d> p_BoBcm_B;
+
+  ~Impl() {
+    // Remove bodies before the world goes, in reverse order of adding.
+    for (auto it = bodies.rbegin(); it != bodies.rend(); ++it) {
+      if (*it) world->removeRigidBody(it->get());
+    }
+  }
+};
+
+SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
+                   const std::vector<bool>& include)
+    : impl_(std::make_unique<Impl>()), scene_(scene), options_(options) {
+  if (!include.empty() && include.size() != scene.objects.size()) {
+    throw std::invalid_argument("SimWorld: include mask has " + std::to_string(include.size()) +
+                                " entries for " + std::to_string(scene.objects.size()) +
+                                " objects");
+  }
+  Impl& d = *impl_;
+
+  // Collision pipeline: default configuration, dynamic AABB tree broadphase, and a
+  // multibody-capable solver so that a robot can join this world later.
+  d.config = std::make_unique<btDefaultCollisionConfiguration>();
+  d.dispatcher = std::make_unique<btCollisionDispatcher>(d.config.get());
+  d.broadphase = std::make_unique<btDbvtBroadphase>();
+  d.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  d.world = std::make_unique<btMultiBodyDynamicsWorld>(d.dispatcher.get(), d.broadphase.get(),
+                                                       d.solver.get(), d.config.get());
+  d.world->setGravity(ToBt(scene.gravity_W));
+  // Overlapping pairs sorted, so the solver sees constraints in the same order every run.
+  d.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
+
+  // Solver settings (see sim/README.md).
+  btContactSolverInfo& info = d.world->getSolverInfo();
+  info.m_timeStep = options.time_step_s;
+  info.m_numIterations = options.solver_iterations;
+  info.m_splitImpulse = options.split_impulse ? 1 : 0;
+  info.m_splitImpulsePenetrationThreshold = options.split_impulse_threshold_m;
+  info.m_erp = options.erp;
+  info.m_erp2 = options.erp2;
+  info.m_restitution = 0;
+  info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD;
+
+  // One body per object in scene order; the rigid body frame sits at the centre of mass with
+  // the body's axes, the shape is a compound child offset by -p_BoBcm_B.
+  const int n = static_cast<int>(scene.objects.size());
+  d.bodies.resize(n);
+  d.p_BoBcm_B.resize(n, Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) {
+    if (!include.empty() && !include[i]) continue;
+    const Object& obj = scene.objects[i];
+    std::unique_ptr<btConvexShape> primitive = MakePrimitive(obj.shape, options.collision_margin_m);
+    btCollisionShape* shape = primitive.get();
+    const Eigen::Vector3d p_cm = obj.is_static ? Eigen::Vector3d::Zero() : obj.p_BoBcm_B;
+    d.p_BoBcm_B[i] = p_cm;
+    if (!p_cm.isZero(0)) {
+      auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, 1);
+      btTransform X_CmB;
+      X_CmB.setIdentity();
+      X_CmB.setOrigin(ToBt(-p_cm));
+      compound->addChildShape(X_CmB, primitive.get());
+      shape = compound.get();
+      d.shapes.push_back(std::move(primitive));
+      d.shapes.push_back(std::move(compound));
+    } else {
+      d.shapes.push_back(std::move(primitive));
+    }
+
+    // Mass and inertia: static objects get zero mass; dynamic ones the uniform shape's
+    // principal moments, used about the centre of mass (the true distribution is unknown).
+    const double mass = obj.is_static ? 0.0 : obj.mass_kg;
+    const Eigen::Vector3d inertia =
+        obj.is_static ? Eigen::Vector3d::Zero() : UniformInertia(obj.shape, mass);
+    Eigen::Isometry3d X_WCm = obj.X_WB();
+    X_WCm.translate(p_cm);
+    btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, shape, ToBt(inertia));
+    ci.m_startWorldTransform = ToBt(X_WCm);
+    // Bullet multiplies the two bodies' friction: sqrt makes the pair's coefficient the
+    // geometric mean of the scene's values (equal values give that value).
+    ci.m_friction = std::sqrt(obj.friction);
+    ci.m_restitution = 0;
+    if (IsRound(obj.shape)) {
+      ci.m_rollingFriction = options.rolling_friction_m;
+      ci.m_spinningFriction = options.spinning_friction_m;
+    }
+    auto body = std::make_unique<btRigidBody>(ci);
+    body->setUserIndex(i);
+    body->setUserIndex3(kObjectTag);
+    // Never sleep: Bullet does not wake bodies resting on a removed one.
+    body->setActivationState(DISABLE_DEACTIVATION);
+    if (options.friction_anchors) {
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    }
+    if (obj.is_static) {
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    } else if (options.ccd) {
+      const double r_min = [&] {
+        if (const auto* b = std::get_if<Box>(&obj.shape)) return 0.5 * b->size.minCoeff();
+        if (const auto* c = std::get_if<Cylinder>(&obj.shape))
+          return std::min(c->radius, 0.5 * c->height);
+        return std::get<Sphere>(obj.shape).radius;
+      }();
+      body->setCcdMotionThreshold(r_min);
+      body->setCcdSweptSphereRadius(0.8 * r_min);
+    }
+    d.world->addRigidBody(body.get());
+    d.bodies[i] = std::move(body);
+  }
+}
+
+SimWorld::~SimWorld() = default;
+
+btMultiBodyDynamicsWorld* SimWorld::world() const { return impl_->world.get(); }
+
+btRigidBody* SimWorld::body(int index) const { return impl_->bodies.at(index).get(); }
+
+int SimWorld::ObjectIndexOf(const btCollisionObject* object) {
+  if (object == nullptr || object->getUserIndex3() != kObjectTag) return -1;
+  return object->getUserIndex();
+}
+
+void SimWorld::Step(int steps) {
+  for (int k = 0; k < steps; ++k) {
+    // maxSubSteps = 0: exactly one step of time_step_s, no interpolation.
+    impl_->world->stepSimulation(options_.time_step_s, 0, options_.time_step_s);
+    time_s_ += options_.time_step_s;
+  }
+}
+
+Eigen::Isometry3d SimWorld::X_WB(int index) const {
+  const btRigidBody* b = body(index);
+  if (b == nullptr) return scene_.objects.at(index).X_WB();
+  Eigen::Isometry3d X = FromBt(b->getWorldTransform());
+  X.translate(-impl_->p_BoBcm_B[index]);
+  return X;
+}
+
+Eigen::Vector3d SimWorld::v_WBcm(int index) const {
+  const btRigidBody* b = body(index);
+  return b ? FromBt(b->getLinearVelocity()) : Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d SimWorld::w_WB(int index) const {
+  const btRigidBody* b = body(index);
+  return b ? FromBt(b->getAngularVelocity()) : Eigen::Vector3d::Zero();
+}
+
+std::vector<SimWorld::PairImpulse> SimWorld::LastStepNormalImpulses() const {
+  // Sum applied normal impulses of every manifold point per object pair.
+  std::map<std::pair<int, int>, double> sum;
+  btDispatcher* dispatcher = impl_->world->getDispatcher();
+  const int num_manifolds = dispatcher->getNumManifolds();
+  for (int m = 0; m < num_manifolds; ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const int a = ObjectIndexOf(manifold->getBody0());
+    const int b = ObjectIndexOf(manifold->getBody1());
+    if (a < 0 || b < 0 || a == b) continue;
+    double impulse = 0;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      impulse += manifold->getContactPoint(p).getAppliedImpulse();
+    }
+    if (impulse > 0) sum[{std::min(a, b), std::max(a, b)}] += impulse;
+  }
+  std::vector<PairImpulse> out;
+  out.reserve(sum.size());
+  for (const auto& [key, value] : sum) out.push_back({key.first, key.second, value});
+  return out;
+}
+
+Scene SimWorld::CurrentScene() const {
+  Scene out = scene_;
+  for (int i = 0; i < num_objects(); ++i) {
+    if (body(i) == nullptr) continue;
+    const Eigen::Isometry3d X = X_WB(i);
+    out.objects[i].position_WB = X.translation();
+    out.objects[i].orientation_WB = Eigen::Quaterniond(X.rotation()).normalized();
+  }
+  return out;
+}
+
+int BulletVersion() { return btGetVersion(); }
+
+}  // namespace supportbench

@@ -1,0 +1,6 @@
+# One test executable per tests/robot/*_test.cc, linked against supportbench::robot.
+file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(src ${tests})
+  get_filename_component(name ${src} NAME_WE)
+  supportbench_add_test(robot_${name} SOURCES ${src} LIBS supportbench_robot LABELS robot)
+endforeach()

@@ -1,0 +1,188 @@
+// Kinematics of armar.urdf: FK landmarks, bimanual IK reach and accuracy over the tabletop,
+// joint limits, and clear failure for unreachable targets.
+#include "robot/kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace supportbench {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Kinematics MakeKinematics() {
+  return Kinematics(LoadRobotDescription(DefaultRobotUrdfPath()),
+                    Eigen::Isometry3d(Eigen::Translation3d(-0.65, 0, 0)));
+}
+
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * ((rng() >> 11) * (1.0 / 9007199254740992.0));
+}
+
+Eigen::VectorXd RandomQ(const RobotDescription& d, std::mt19937_64& rng) {
+  Eigen::VectorXd q(d.num_joints());
+  for (int i = 0; i < d.num_joints(); ++i) q(i) = Uniform(rng, d.lower(i), d.upper(i));
+  return q;
+}
+
+bool OverTabletop(const Eigen::Isometry3d& X_WP) {
+  const Eigen::Vector3d p = X_WP.translation();
+  return std::abs(p.x()) < 0.5 && std::abs(p.y()) < 0.5 && p.z() > 0.02 && p.z() < 0.4;
+}
+
+// A palm facing down (z_P = -z_W) with its fingers along yaw.
+Eigen::Isometry3d PalmDown(const Eigen::Vector3d& p_W, double yaw) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = p_W;
+  return X;
+}
+
+// A "ready" posture: hip upright, forearms forward over the table edge.
+Eigen::VectorXd Ready(const RobotDescription& d) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(d.num_joints());
+  for (const char* side : {"left", "right"}) {
+    q(d.JointIndex(std::string(side) + "_shoulder_pitch")) = -0.6;
+    q(d.JointIndex(std::string(side) + "_elbow")) = -1.2;
+  }
+  q(d.JointIndex("hip_pitch")) = 0.3;
+  return d.Clamp(q);
+}
+
+TEST(Kinematics, JointOrderAndZeroPose) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  ASSERT_EQ(d.num_joints(), 16);
+  EXPECT_EQ(d.joint_names[0], "hip_yaw");
+  EXPECT_EQ(d.joint_names[1], "hip_pitch");
+  EXPECT_EQ(d.joint_names[2], "left_shoulder_pitch");
+  EXPECT_EQ(d.joint_names[8], "left_wrist_roll");
+  EXPECT_EQ(d.joint_names[9], "right_shoulder_pitch");
+  // At q = 0 the arms hang straight down: shoulder 0.43 m up, palm centre 0.715 m below it,
+  // 0.015 m in front of the arm axis, palm normal +x.
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(16);
+  const Eigen::Isometry3d X_WP = k.PalmPose(Hand::kLeft, q0);
+  EXPECT_NEAR((X_WP.translation() - Eigen::Vector3d(-0.635, 0.22, 0.43 - 0.715)).norm(), 0,
+              1e-12);
+  EXPECT_NEAR((X_WP.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
+  EXPECT_NEAR(k.LinkPose("right_shoulder_link1", q0).translation().y(), -0.22, 1e-12);
+  EXPECT_THROW(k.LinkPose("no_such_link", q0), std::invalid_argument);
+  EXPECT_THROW(k.LinkPose("palm_left", Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+// Random reachable targets: both palms from one random configuration over the tabletop,
+// solved together from the ready posture to < 1 mm and < 1 degree, within the joint limits.
+TEST(Kinematics, BimanualIkReachesRandomTabletopPoses) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  std::mt19937_64 rng(7);
+  const int kPoses = 100;
+  int solved = 0, tried = 0, iterations = 0;
+  double worst_mm = 0, worst_deg = 0, total_ms = 0;
+  while (tried < kPoses) {
+    const Eigen::VectorXd q_true = RandomQ(d, rng);
+    const Eigen::Isometry3d X_left = k.PalmPose(Hand::kLeft, q_true);
+    const Eigen::Isometry3d X_right = k.PalmPose(Hand::kRight, q_true);
+    if (!OverTabletop(X_left) || !OverTabletop(X_right)) continue;
+    ++tried;
+    const auto start = std::chrono::steady_clock::now();
+    const IkResult r = k.SolveBimanual(X_left, X_right, Ready(d));
+    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                          start)
+                    .count();
+    iterations += r.iterations;
+    EXPECT_TRUE(r.success) << r.message;
+    if (!r.success) continue;
+    ++solved;
+    // Independent check of the returned q by FK.
+    for (Hand h : {Hand::kLeft, Hand::kRight}) {
+      const Eigen::Isometry3d& target = h == Hand::kLeft ? X_left : X_right;
+      const Eigen::Isometry3d X = k.PalmPose(h, r.q);
+      worst_mm = std::max(worst_mm, 1000 * PositionError(X, target));
+      worst_deg = std::max(worst_deg, RotationError(X, target) / kDeg);
+    }
+    EXPECT_TRUE((r.q.array() >= d.lower.array()).all() && (r.q.array() <= d.upper.array()).all());
+  }
+  EXPECT_EQ(solved, kPoses);
+  EXPECT_LT(worst_mm, 1.0);
+  EXPECT_LT(worst_deg, 1.0);
+  std::printf("bimanual IK: %d/%d solved, worst %.4f mm / %.4f deg, mean %.2f ms, %.0f it\n",
+              solved, tried, worst_mm, worst_deg, total_ms / tried,
+              static_cast<double>(iterations) / tried);
+}
+
+// Palm-down targets mirrored about the robot's midplane over x in [-0.2, 0.3] m, solved for both
+// hands at once. (Near the body, x <= -0.3 m, some mirrored pairs are out of reach: each palm
+// alone is reachable but needs the hip turned its own way.)
+TEST(Kinematics, BimanualIkPalmDownOverTheTable) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  int solved = 0, total = 0;
+  for (double x : {-0.2, -0.1, 0.0, 0.15, 0.3}) {
+    for (double y : {0.05, 0.2, 0.35}) {
+      for (double z : {0.05, 0.15, 0.3}) {
+        const IkResult r = k.SolveBimanual(PalmDown({x, y, z}, 0.0), PalmDown({x, -y, z}, 0.0),
+                                           Ready(d));
+        ++total;
+        solved += r.success;
+        EXPECT_TRUE(r.success) << "x " << x << " y +-" << y << " z " << z << ": " << r.message;
+      }
+    }
+  }
+  std::printf("palm-down grid: %d/%d solved\n", solved, total);
+}
+
+// An out-of-reach target fails clearly (never a fake success), and so does a reachable one
+// paired with an unreachable one.
+TEST(Kinematics, UnreachablePoseReportsFailure) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  const auto start = std::chrono::steady_clock::now();
+  const IkResult far = k.SolveBimanual(PalmDown({0.9, 0.2, 0.1}, 0.0), std::nullopt, Ready(d));
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_FALSE(far.success);
+  EXPECT_NE(far.message.find("no joint configuration"), std::string::npos) << far.message;
+  EXPECT_GT(far.position_error_m[0], 0.1);
+  std::printf("unreachable: %s (%.1f ms)\n", far.message.c_str(), ms);
+
+  const IkResult mixed = k.SolveBimanual(PalmDown({0.0, 0.2, 0.15}, 0.0),
+                                         PalmDown({0.0, -1.5, 0.1}, 0.0), Ready(d));
+  EXPECT_FALSE(mixed.success);
+  EXPECT_NE(mixed.message.find("right"), std::string::npos) << mixed.message;
+
+  // Both hands at the same point cannot be told apart from reachable by distance alone, but
+  // a palm-up pose under the table top far in front of the robot is out of reach too.
+  Eigen::Isometry3d up = PalmDown({0.45, 0.0, 0.02}, 0.0);
+  up.linear() = Eigen::Matrix3d::Identity();
+  EXPECT_FALSE(k.SolveBimanual(up, std::nullopt, Ready(d)).success);
+}
+
+TEST(Kinematics, SolvesFromItsOwnSolutionImmediately) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  const Eigen::VectorXd q = Ready(d);
+  const IkResult r = k.SolveBimanual(k.PalmPose(Hand::kLeft, q), k.PalmPose(Hand::kRight, q), q);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_LT((r.q - q).norm(), 1e-12);
+}
+
+TEST(Kinematics, OptionsAreValidated) {
+  IkOptions o;
+  o.tolerance_m = -1;
+  try {
+    o.Validate();
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tolerance_m = -1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace supportbench

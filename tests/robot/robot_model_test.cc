@@ -1,0 +1,150 @@
+// The Bullet multibody of armar.urdf: added to a caller's world, agreeing with the KDL model,
+// holding poses with its motors, and tracking trajectories.
+#include "robot/robot_model.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "robot/trajectory.h"
+
+namespace supportbench {
+namespace {
+
+constexpr double kDt = 1.0 / 240.0;
+
+Eigen::VectorXd RandomQ(const RobotDescription& d, std::mt19937_64& rng) {
+  Eigen::VectorXd q(d.num_joints());
+  for (int i = 0; i < d.num_joints(); ++i) {
+    q(i) = d.lower(i) + (d.upper(i) - d.lower(i)) * ((rng() >> 11) * (1.0 / 9007199254740992.0));
+  }
+  return q;
+}
+
+Eigen::VectorXd Ready(const RobotDescription& d) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(d.num_joints());
+  for (const char* side : {"left", "right"}) {
+    q(d.JointIndex(std::string(side) + "_shoulder_pitch")) = -0.6;
+    q(d.JointIndex(std::string(side) + "_elbow")) = -1.2;
+  }
+  q(d.JointIndex("hip_pitch")) = 0.3;
+  return q;
+}
+
+TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
+  auto world = MakeMultiBodyWorld();
+  {
+    RobotModel robot(world->get());
+    EXPECT_EQ(world->get()->getNumMultibodies(), 1);
+    EXPECT_EQ(robot.num_joints(), 16);
+    EXPECT_TRUE(robot.multibody()->hasFixedBase());
+    // Two colliders: the hands.
+    EXPECT_EQ(world->get()->getNumCollisionObjects(), 2);
+    ASSERT_NE(robot.HandCollider(Hand::kLeft), nullptr);
+    EXPECT_EQ(robot.HandCollider(Hand::kLeft), robot.Collider("left_hand"));
+    EXPECT_EQ(robot.Collider("torso_link"), nullptr);
+    EXPECT_NEAR(robot.MassBelowSensor(Hand::kLeft), 0.61, 1e-9);
+  }
+  EXPECT_EQ(world->get()->getNumMultibodies(), 0);
+  EXPECT_EQ(world->get()->getNumCollisionObjects(), 0);
+  EXPECT_EQ(world->get()->getNumMultiBodyConstraints(), 0);
+}
+
+// Bullet's forward kinematics and KDL's agree on every link at random configurations.
+TEST(RobotModel, BulletLinkPosesMatchKdl) {
+  auto world = MakeMultiBodyWorld();
+  RobotConfig config;
+  config.X_WB = Eigen::Translation3d(-0.65, 0.1, 0.02) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  RobotModel robot(world->get(), config);
+  const RobotDescription& d = robot.description();
+  std::mt19937_64 rng(11);
+  double worst_m = 0, worst_rad = 0;
+  for (int sample = 0; sample < 20; ++sample) {
+    const Eigen::VectorXd q = RandomQ(d, rng);
+    robot.ResetJointPositions(q);
+    EXPECT_LT((robot.JointPositions() - q).norm(), 1e-12);
+    std::vector<urdf::LinkSharedPtr> links;
+    d.urdf->getLinks(links);
+    for (const auto& link : links) {
+      const Eigen::Isometry3d X_bullet = robot.LinkPose(link->name);
+      const Eigen::Isometry3d X_kdl = robot.kinematics().LinkPose(link->name, q);
+      worst_m = std::max(worst_m, (X_bullet.translation() - X_kdl.translation()).norm());
+      worst_rad = std::max(
+          worst_rad, Eigen::AngleAxisd(X_bullet.linear().transpose() * X_kdl.linear()).angle());
+    }
+  }
+  EXPECT_LT(worst_m, 1e-6);
+  EXPECT_LT(worst_rad, 1e-6);
+  std::printf("Bullet vs KDL over 20 configurations: %.3g m, %.3g rad\n", worst_m, worst_rad);
+}
+
+// The collider sits where the URDF puts the hand box.
+TEST(RobotModel, HandColliderFollowsTheHand) {
+  auto world = MakeMultiBodyWorld();
+  RobotModel robot(world->get());
+  robot.ResetJointPositions(Ready(robot.description()));
+  const btTransform T = robot.HandCollider(Hand::kRight)->getWorldTransform();
+  const Eigen::Isometry3d X_WH = robot.LinkPose("right_hand");
+  const Eigen::Vector3d box_centre_W = X_WH * Eigen::Vector3d(0, 0, -0.07);
+  // The compound's only child is the box at the hand's centre of mass, (0, 0, -0.07).
+  EXPECT_NEAR((Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z()) -
+               box_centre_W)
+                  .norm(),
+              0, 1e-9);
+}
+
+// Under gravity the motors hold a pose, and they track a minimum-jerk move.
+TEST(RobotModel, MotorsHoldAndTrack) {
+  auto world = MakeMultiBodyWorld();
+  RobotModel robot(world->get());
+  const RobotDescription& d = robot.description();
+  const Eigen::VectorXd q0 = Ready(d);
+  robot.ResetJointPositions(q0);
+  for (int i = 0; i < 480; ++i) world->get()->stepSimulation(kDt, 0);
+  const double hold_err = (robot.JointPositions() - q0).cwiseAbs().maxCoeff();
+  EXPECT_LT(hold_err, 2e-3) << "joint error after 2 s of holding";
+
+  Eigen::VectorXd q1 = q0;
+  q1(d.JointIndex("hip_yaw")) = 0.3;
+  q1(d.JointIndex("left_shoulder_pitch")) = -1.2;
+  q1(d.JointIndex("right_elbow")) = -0.5;
+  const double duration = MinJerkTrajectory::Duration(q0, q1, d.velocity, 0.5, 0.5);
+  const MinJerkTrajectory traj(q0, q1, 0.0, duration);
+  double t = 0, track_err = 0;
+  while (t < duration + 0.5) {
+    robot.SetJointTargets(traj.Position(t + kDt), traj.Velocity(t + kDt));
+    world->get()->stepSimulation(kDt, 0);
+    t += kDt;
+    track_err = std::max(track_err,
+                         (robot.JointPositions() - traj.Position(t)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(track_err, 0.01);
+  EXPECT_LT((robot.JointPositions() - q1).cwiseAbs().maxCoeff(), 2e-3);
+  std::printf("motors: hold error %.2g rad, tracking error %.2g rad over %.2f s\n", hold_err,
+              track_err, duration);
+}
+
+TEST(RobotModel, RejectsBadInput) {
+  auto world = MakeMultiBodyWorld();
+  RobotModel robot(world->get());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(16);
+  q(robot.description().JointIndex("left_elbow")) = 0.5;
+  try {
+    robot.ResetJointPositions(q);
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'left_elbow' = 0.5"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(robot.ResetJointPositions(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(robot.LinkPose("nope"), std::invalid_argument);
+  RobotConfig bad;
+  bad.step_dt_s = 0;
+  EXPECT_THROW(RobotModel(world->get(), bad), std::invalid_argument);
+  EXPECT_THROW(RobotModel(nullptr), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace supportbench

@@ -1,0 +1,7 @@
+# One test executable per tests/scenes/*_test.cc.
+file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(src ${tests})
+  get_filename_component(name ${src} NAME_WE)
+  supportbench_add_test(scenes_${name} SOURCES ${src}
+    LIBS supportbench_scenes supportbench_core nlohmann_json::nlohmann_json LABELS scenes)
+endforeach()

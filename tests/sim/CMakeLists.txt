@@ -1,0 +1,12 @@
+# One test executable per tests/sim/*_test.cc (sim_<stem>), linked against supportbench::sim.
+# The CLI tests run the built `supportbench` binary, so they depend on it.
+file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(src ${tests})
+  get_filename_component(name ${src} NAME_WE)
+  supportbench_add_test(sim_${name} SOURCES ${src}
+    LIBS supportbench_sim supportbench_scenes supportbench_core nlohmann_json::nlohmann_json
+    LABELS sim)
+  if(TARGET supportbench)
+    add_dependencies(sim_${name} supportbench)
+  endif()
+endforeach()

@@ -1,0 +1,172 @@
+// Ground truth by removal on hand-built physical cases, the bundled scenes, determinism and
+// the rest check.
+#include "sim/groundtruth.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <utility>
+
+#include "scenes/scene_io.h"
+#include "tests/sim/test_scenes.h"
+
+namespace supportbench {
+namespace {
+
+using EdgeSet = std::set<std::pair<std::string, std::string>>;
+
+EdgeSet Names(const SupportGraph& g) {
+  EdgeSet out;
+  for (const Edge& e : g.Edges()) out.insert({g.nodes()[e.from], g.nodes()[e.to]});
+  return out;
+}
+
+GroundTruthOptions Fast() {
+  GroundTruthOptions o;
+  o.threads = 2;
+  return o;
+}
+
+// Stack of three: direct edges only along the chain; closure has the transitive ones.
+TEST(GroundTruthTest, StackOfThree) {
+  const GroundTruth gt = ComputeGroundTruth(testing::Stack3(), Fast());
+  ASSERT_TRUE(gt.at_rest());
+  EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "A"}, {"A", "B"}, {"B", "C"}}));
+  EXPECT_EQ(Names(gt.reduced), Names(gt.direct));
+  EXPECT_EQ(Names(gt.closure), (EdgeSet{{"table", "A"}, {"table", "B"}, {"table", "C"},
+                                        {"A", "B"}, {"A", "C"}, {"B", "C"}}));
+}
+
+// A board bridging two boxes needs both.
+TEST(GroundTruthTest, Bridge) {
+  const GroundTruth gt = ComputeGroundTruth(testing::Bridge(), Fast());
+  ASSERT_TRUE(gt.at_rest());
+  EXPECT_EQ(Names(gt.direct),
+            (EdgeSet{{"table", "S1"}, {"table", "S2"}, {"S1", "board"}, {"S2", "board"}}));
+}
+
+// Counterweight on an overhanging board: top-down support both ways. The shifted-mass twin
+// has the same geometry but the board needs no counterweight.
+TEST(GroundTruthTest, CounterweightVersusShiftedMass) {
+  const GroundTruth held = ComputeGroundTruth(testing::Counterweight(false), Fast());
+  ASSERT_TRUE(held.at_rest());
+  EXPECT_EQ(Names(held.direct), (EdgeSet{{"table", "support"},
+                                         {"support", "board"},
+                                         {"board", "weight"},
+                                         {"weight", "board"}}));
+  // Reduced keeps the cycle between board and weight.
+  EXPECT_TRUE(Names(held.reduced).count({"weight", "board"}));
+  EXPECT_TRUE(Names(held.reduced).count({"board", "weight"}));
+
+  const GroundTruth twin = ComputeGroundTruth(testing::Counterweight(true), Fast());
+  ASSERT_TRUE(twin.at_rest());
+  EXPECT_EQ(Names(twin.direct),
+            (EdgeSet{{"table", "support"}, {"support", "board"}, {"board", "weight"}}));
+}
+
+// A leaning board rests on the table and on the box: direct keeps both, reduced drops
+// table -> board (implied by table -> box -> board). The board does not hold the box up.
+TEST(GroundTruthTest, LeaningBoard) {
+  const GroundTruth gt = ComputeGroundTruth(testing::LeaningBoard(), Fast());
+  ASSERT_TRUE(gt.at_rest()) << GroundTruthDetailsJson(gt, Fast());
+  EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "box"}, {"table", "board"}, {"box", "board"}}));
+  EXPECT_EQ(Names(gt.reduced), (EdgeSet{{"table", "box"}, {"box", "board"}}));
+}
+
+// Side by side: touching, but neither supports the other.
+TEST(GroundTruthTest, SideBySide) {
+  const GroundTruth gt = ComputeGroundTruth(testing::SideBySide(), Fast());
+  ASSERT_TRUE(gt.at_rest());
+  EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "L"}, {"table", "R"}}));
+  EXPECT_EQ(Names(gt.closure), Names(gt.direct));
+}
+
+// An upright cylinder carries a box.
+TEST(GroundTruthTest, CylinderPedestal) {
+  const GroundTruth gt = ComputeGroundTruth(testing::CylinderPedestal(), Fast());
+  ASSERT_TRUE(gt.at_rest());
+  EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "cyl"}, {"cyl", "top"}}));
+}
+
+// A sphere in a cradle of two bars needs both bars.
+TEST(GroundTruthTest, SphereCradle) {
+  const GroundTruth gt = ComputeGroundTruth(testing::SphereCradle(), Fast());
+  ASSERT_TRUE(gt.at_rest());
+  EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "barL"},
+                                       {"table", "barR"},
+                                       {"barL", "ball"},
+                                       {"barR", "ball"}}));
+}
+
+// Bundled scenes: at rest, and the edges their descriptions state.
+TEST(GroundTruthTest, BundledScenes) {
+  const std::string dir = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundled/";
+  const GroundTruth a = ComputeGroundTruth(ReadSceneFile(dir + "fig3a.json"), Fast());
+  ASSERT_TRUE(a.at_rest());
+  EXPECT_TRUE(Names(a.direct).count({"A", "B"}));
+  EXPECT_TRUE(Names(a.direct).count({"C", "A"}));
+  EXPECT_TRUE(Names(a.direct).count({"D", "A"}));
+  const GroundTruth b = ComputeGroundTruth(ReadSceneFile(dir + "fig3b.json"), Fast());
+  ASSERT_TRUE(b.at_rest());
+  EXPECT_TRUE(Names(b.direct).count({"B", "A"}));  // top-down support
+  EXPECT_TRUE(Names(b.direct).count({"A", "B"}));
+  for (const char* name : {"fig3c.json", "fig4.json"}) {
+    EXPECT_TRUE(ComputeGroundTruth(ReadSceneFile(dir + name), Fast()).at_rest()) << name;
+  }
+}
+
+// The same scene gives bit-identical details for 1 and 2 threads and for repeated runs.
+TEST(GroundTruthTest, DeterministicAcrossThreads) {
+  const Scene scene = testing::Counterweight(false);
+  GroundTruthOptions one = Fast();
+  one.threads = 1;
+  GroundTruthOptions two = Fast();
+  two.threads = 2;
+  const std::string d1 = GroundTruthDetailsJson(ComputeGroundTruth(scene, one), one);
+  const std::string d2 = GroundTruthDetailsJson(ComputeGroundTruth(scene, two), one);
+  const std::string d3 = GroundTruthDetailsJson(ComputeGroundTruth(scene, two), one);
+  EXPECT_EQ(d1, d2);
+  EXPECT_EQ(d2, d3);
+}
+
+// A box floating above the table is not at rest and gets no removal runs.
+TEST(GroundTruthTest, NotAtRest) {
+  Scene s = testing::Stack3();
+  s.objects[3].position_WB.z() += 0.05;
+  const GroundTruth gt = ComputeGroundTruth(s, Fast());
+  EXPECT_FALSE(gt.at_rest());
+  ASSERT_EQ(gt.not_at_rest.size(), 1u);
+  EXPECT_EQ(gt.ids[gt.not_at_rest[0]], "C");
+  EXPECT_TRUE(gt.removals.empty());
+  EXPECT_EQ(gt.direct.num_edges(), 0);
+}
+
+// Rest forces: the table carries the whole stack's weight, B carries C's.
+TEST(GroundTruthTest, RestForcesMatchWeights) {
+  const GroundTruth gt = ComputeGroundTruth(testing::Stack3(), Fast());
+  double table_a = 0, b_c = 0;
+  for (const RestForce& f : gt.rest_forces) {
+    if (gt.ids[f.a] == "table" && gt.ids[f.b] == "A") table_a = f.force_n;
+    if (gt.ids[f.a] == "B" && gt.ids[f.b] == "C") b_c = f.force_n;
+  }
+  EXPECT_NEAR(table_a, 1.8 * 9.81, 0.05 * 1.8 * 9.81);
+  EXPECT_NEAR(b_c, 0.3 * 9.81, 0.05 * 0.3 * 9.81);
+}
+
+// Bad options name the field.
+TEST(GroundTruthTest, ValidateNamesField) {
+  GroundTruthOptions o;
+  o.t_gt_s = -1;
+  try {
+    o.Validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("t_gt_s"), std::string::npos);
+  }
+  EXPECT_THROW(ParseGtMode("transitive"), std::invalid_argument);
+  EXPECT_EQ(ParseGtMode("reduced"), GtMode::kReduced);
+}
+
+}  // namespace
+}  // namespace supportbench

@@ -1,0 +1,119 @@
+// Hand-built physical scenes for the sim tests: each names the ground truth physics gives.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "core/geometry.h"
+
+namespace supportbench::testing {
+
+inline Object MakeBox(const std::string& id, double sx, double sy, double sz, double x, double y,
+                      double z, double mass_kg, double friction = 0.6) {
+  Object o;
+  o.id = id;
+  o.shape = Box{Eigen::Vector3d(sx, sy, sz)};
+  o.position_WB = Eigen::Vector3d(x, y, z);
+  o.mass_kg = mass_kg;
+  o.friction = friction;
+  return o;
+}
+
+// A static table whose top face is z = 0.
+inline Object MakeTable(double sx = 1.0, double sy = 1.0) {
+  Object t = MakeBox("table", sx, sy, 0.04, 0, 0, -0.02, 0, 0.6);
+  t.is_static = true;
+  return t;
+}
+
+inline Scene Stack3() {
+  Scene s;
+  s.name = "stack3";
+  s.objects = {MakeTable(), MakeBox("A", 0.2, 0.2, 0.1, 0, 0, 0.05, 1.0),
+               MakeBox("B", 0.15, 0.15, 0.1, 0, 0, 0.15, 0.5),
+               MakeBox("C", 0.1, 0.1, 0.1, 0, 0, 0.25, 0.3)};
+  return s;
+}
+
+// Board across two boxes.
+inline Scene Bridge() {
+  Scene s;
+  s.name = "bridge";
+  s.objects = {MakeTable(), MakeBox("S1", 0.1, 0.1, 0.1, -0.15, 0, 0.05, 0.8),
+               MakeBox("S2", 0.1, 0.1, 0.1, 0.15, 0, 0.05, 0.8),
+               MakeBox("board", 0.4, 0.1, 0.02, 0, 0, 0.11, 0.3)};
+  return s;
+}
+
+// Board on a support box, centre of mass 5 cm past the support's edge; a heavy counterweight
+// on the board's inner end holds it. With `shifted_mass` the board's centre of mass is moved
+// over the support so the counterweight is not needed (the paper's VL case).
+inline Scene Counterweight(bool shifted_mass) {
+  Scene s;
+  s.name = shifted_mass ? "counterweight_shifted" : "counterweight";
+  Object board = MakeBox("board", 0.36, 0.1, 0.02, 0.10, 0, 0.11, 0.3);
+  if (shifted_mass) board.p_BoBcm_B = Eigen::Vector3d(-0.12, 0, 0);
+  s.objects = {MakeTable(), MakeBox("support", 0.1, 0.1, 0.1, 0, 0, 0.05, 1.0), board,
+               MakeBox("weight", 0.06, 0.06, 0.06, -0.04, 0, 0.15, 1.0)};
+  return s;
+}
+
+// A board leaning on the top edge of a box at 30 degrees, its foot on the table.
+inline Scene LeaningBoard() {
+  const double theta = 30.0 * M_PI / 180.0;
+  const double L = 0.4, t = 0.02, h = 0.16;
+  const Eigen::Vector3d u(std::cos(theta), 0, std::sin(theta));  // along the board
+  const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));  // board's upper normal
+  // Lower foot corner at the origin; the centre is half a length along u, half t along n.
+  const Eigen::Vector3d c = 0.5 * L * u + 0.5 * t * n;
+  const double xe = h / std::tan(theta);  // where the board's underside is at height h
+  Object board = MakeBox("board", L, 0.1, t, c.x(), 0, c.z() + 0.0005, 0.2, 0.9);
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
+  Scene s;
+  s.name = "leaning";
+  Object table = MakeTable();
+  table.friction = 0.9;
+  s.objects = {table, MakeBox("box", 0.1, 0.2, h, xe + 0.05, 0, 0.5 * h, 1.5, 0.9), board};
+  return s;
+}
+
+// Two boxes side by side, touching along a vertical face.
+inline Scene SideBySide() {
+  Scene s;
+  s.name = "side_by_side";
+  s.objects = {MakeTable(), MakeBox("L", 0.1, 0.1, 0.15, -0.05, 0, 0.075, 0.5),
+               MakeBox("R", 0.1, 0.1, 0.1, 0.05, 0, 0.05, 0.5)};
+  return s;
+}
+
+// An upright cylinder carrying a box.
+inline Scene CylinderPedestal() {
+  Scene s;
+  s.name = "pedestal";
+  Object cyl;
+  cyl.id = "cyl";
+  cyl.shape = Cylinder{0.04, 0.15};
+  cyl.position_WB = Eigen::Vector3d(0, 0, 0.075);
+  cyl.mass_kg = 0.4;
+  cyl.friction = 0.6;
+  s.objects = {MakeTable(), cyl, MakeBox("top", 0.12, 0.12, 0.04, 0, 0, 0.17, 0.3)};
+  return s;
+}
+
+// A sphere resting on the inner edges of two bars (a cradle).
+inline Scene SphereCradle() {
+  Scene s;
+  s.name = "cradle";
+  const double r = 0.05, gap = 0.06, h = 0.05;
+  Object ball;
+  ball.id = "ball";
+  ball.shape = Sphere{r};
+  ball.mass_kg = 0.3;
+  ball.position_WB =
+      Eigen::Vector3d(0, 0, h + std::sqrt(r * r - 0.25 * gap * gap));
+  s.objects = {MakeTable(), MakeBox("barL", 0.06, 0.2, h, -0.5 * gap - 0.03, 0, 0.5 * h, 0.5),
+               MakeBox("barR", 0.06, 0.2, h, 0.5 * gap + 0.03, 0, 0.5 * h, 0.5), ball};
+  return s;
+}
+
+}  // namespace supportbench::testing

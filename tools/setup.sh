@@ -1,0 +1,45 @@
+# Shared by tools/run and tools/test: install missing system packages, configure and
+# build Release into build/. Sourced, not executed. Quick when nothing changed.
+set -euo pipefail
+SB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SB_BUILD="${SB_BUILD_DIR:-$SB_ROOT/build}"
+SB_PACKAGES=(build-essential cmake pkg-config ccache libbullet-dev libbullet-extras-dev
+  libeigen3-dev libpcl-dev libfcl-dev libccd-dev libcgal-dev libosmesa6-dev nlohmann-json3-dev
+  libcli11-dev libfmt-dev libspdlog-dev libgtest-dev libbenchmark-dev libtbb-dev libpng-dev
+  graphviz parallel liborocos-kdl-dev liburdfdom-dev)
+
+# Packages: ask dpkg which are missing; install only those (as root), else say how.
+sb_missing=()
+for p in "${SB_PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    sb_missing+=("$p")
+  fi
+done
+if ((${#sb_missing[@]})); then
+  sb_cmd="apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends ${sb_missing[*]}"
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "supportbench: missing system packages: ${sb_missing[*]}" >&2
+    echo "Install them as root, then re-run:" >&2
+    echo "  sudo sh -c '$sb_cmd'" >&2
+    exit 1
+  fi
+  echo "supportbench: installing ${#sb_missing[@]} missing system packages..." >&2
+  sh -c "$sb_cmd" >&2
+fi
+
+# Configure once (Release), then build incrementally with both cores. The compiler's
+# output goes to build/build.log and is shown only when the build fails.
+mkdir -p "$SB_BUILD"
+SB_LOG="$SB_BUILD/build.log"
+if [[ ! -f "$SB_BUILD/CMakeCache.txt" ]]; then
+  echo "supportbench: configuring build/ (Release)..." >&2
+  if ! cmake -S "$SB_ROOT" -B "$SB_BUILD" -DCMAKE_BUILD_TYPE=Release >"$SB_LOG" 2>&1; then
+    cat "$SB_LOG" >&2
+    exit 1
+  fi
+fi
+if ! cmake --build "$SB_BUILD" -j "$(nproc)" >"$SB_LOG" 2>&1; then
+  grep -E "error|Error" -A5 "$SB_LOG" | head -60 >&2
+  echo "supportbench: build failed; full log in $SB_LOG" >&2
+  exit 1
+fi

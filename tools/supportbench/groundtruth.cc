@@ -1,0 +1,87 @@
+// `supportbench groundtruth`: ground truth by removal (Bullet) for one scene file.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "scenes/scene_io.h"
+#include "sim/groundtruth.h"
+#include "tools/supportbench/command.h"
+
+namespace supportbench::cli {
+namespace {
+
+struct GroundTruthArgs {
+  std::string scene_path;
+  std::string gt = "direct";
+  double t_gt_s = 2.0;
+  double move_mm = 10.0;
+  double move_deg = 5.0;
+  int threads = 0;
+  std::string details_path;
+};
+
+std::function<int()> Setup(CLI::App& sub) {
+  auto args = std::make_shared<GroundTruthArgs>();
+  sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
+  sub.add_option("--gt", args->gt,
+                 "direct (removal + touching with force), reduced (paper: transitive reduction "
+                 "of R on contact pairs) or closure (R)")
+      ->capture_default_str();
+  sub.add_option("--t-gt", args->t_gt_s, "Simulated seconds per rest check and removal")
+      ->capture_default_str();
+  sub.add_option("--move-mm", args->move_mm, "An object moved if it moved more than this (mm)")
+      ->capture_default_str();
+  sub.add_option("--move-deg", args->move_deg, "... or turned more than this (degrees)")
+      ->capture_default_str();
+  sub.add_option("--threads", args->threads, "Worker threads for removals (0 = all cores)")
+      ->capture_default_str();
+  sub.add_option("--details", args->details_path,
+                 "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
+  return [args]() {
+    // Flags first: a bad flag is a usage error (exit 2) before any file is read.
+    GtMode mode;
+    GroundTruthOptions options;
+    try {
+      mode = ParseGtMode(args->gt);
+      options.t_gt_s = args->t_gt_s;
+      options.move_mm = args->move_mm;
+      options.move_deg = args->move_deg;
+      options.threads = args->threads;
+      options.force_window_s = std::min(options.force_window_s, options.t_gt_s);
+      options.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    const Scene scene = ReadSceneFile(args->scene_path);
+    const GroundTruth gt = ComputeGroundTruth(scene, options);
+
+    // Details are written even when the scene is not at rest: they show what moved.
+    if (!args->details_path.empty()) {
+      WriteFileAtomic(args->details_path, GroundTruthDetailsJson(gt, options));
+    }
+    if (!gt.at_rest()) {
+      std::string names;
+      for (int i : gt.not_at_rest) {
+        const Motion& m = gt.rest.motions[i];
+        if (!names.empty()) names += ", ";
+        names += scene.objects[i].id + " (" + std::to_string(m.move_mm) + " mm, " +
+                 std::to_string(m.rot_deg) + " deg)";
+      }
+      throw InputError(args->scene_path + ": scene is not at rest: within " +
+                       std::to_string(options.t_gt_s) + " s with nothing removed these objects " +
+                       "moved more than " + std::to_string(options.move_mm) + " mm or " +
+                       std::to_string(options.move_deg) + " deg: " + names);
+    }
+    std::cout << GroundTruthGraphJson(gt, mode);
+    return 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"groundtruth",
+     "Ground truth by removal: simulate the scene without each object (Bullet) and record "
+     "what moves",
+     20, Setup});
+
+}  // namespace
+}  // namespace supportbench::cli
