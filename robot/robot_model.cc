@@ -159,9 +159,25 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
   world_->addMultiBody(multibody_);
 
   // Colliders: a compound of the URDF <collision> primitives, in the link's inertial frame.
+  // Links without <collision> get a 1 mm sphere in broadphase group 0 with mask 0 (it never
+  // touches, is never hit by queries and has no contact response): Bullet 3.24 files a joint
+  // motor or limit under the island of its own link's collider and never solves constraints
+  // of links without one.
   for (int k = 0; k <= num_links; ++k) {
     const urdf::LinkConstSharedPtr link = model.getLink(links_[k].name);
-    if (link->collision_array.empty()) continue;
+    if (link->collision_array.empty()) {
+      if (k == 0) continue;  // the fixed base carries no motor
+      auto sphere = std::make_unique<btSphereShape>(1e-3);
+      auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_, k - 1);
+      collider->setCollisionShape(sphere.get());
+      collider->setCollisionFlags(collider->getCollisionFlags() |
+                                  btCollisionObject::CF_NO_CONTACT_RESPONSE);
+      multibody_->getLink(k - 1).m_collider = collider.get();
+      world_->addCollisionObject(collider.get(), 0, 0);
+      colliders_.push_back(std::move(collider));
+      shapes_.push_back(std::move(sphere));
+      continue;
+    }
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& collision : link->collision_array) {
       std::unique_ptr<btCollisionShape> shape;

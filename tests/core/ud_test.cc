@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <stdexcept>
 
@@ -369,12 +369,10 @@ TEST(IntersectWith, CostOf64GonIntersection) {
   const std::vector<Polygon2> others{b};
   const int reps = 20000;
   size_t vertices = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t t0 = std::clock();
   for (int i = 0; i < reps; ++i) vertices += IntersectWith(a, others)[0].size();
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
-      reps;
-  std::printf("IntersectWith(64-gon, 64-gon): %.2f us per intersection (%zu vertices)\n", us,
+  const double us = 1e6 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / reps;
+  std::printf("IntersectWith(64-gon, 64-gon): %.2f us CPU per intersection (%zu vertices)\n", us,
               vertices / reps);
   // Reference area from CGAL Boolean_set_operations_2 with the exact kernel.
   EXPECT_NEAR(PolygonArea(IntersectWith(a, others)[0]), 0.012456271, 1e-9);
@@ -389,7 +387,7 @@ TEST(ProjectToGround, CostOfPileWorth) {
                  Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX())));
   const int reps = 200;
   double sink = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t t0 = std::clock();
   for (int i = 0; i < reps; ++i) {
     std::vector<Polygon2> p;
     for (int k = 0; k < 20; ++k) {
@@ -400,10 +398,8 @@ TEST(ProjectToGround, CostOfPileWorth) {
     for (int k = 0; k < 30; ++k)
       sink += SupportAreaRatio(p[k % 20], {p[(k + 1) % 20], p[(k + 5) % 20]});
   }
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
-      reps;
-  std::printf("20 cylinder projections + 30 two-supporter ratios: %.1f us (sink %.3f)\n", us,
+  const double us = 1e6 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / reps;
+  std::printf("20 cylinder projections + 30 two-supporter ratios: %.1f us CPU (sink %.3f)\n", us,
               sink / reps);
   EXPECT_LT(us, 20000.0);
 }

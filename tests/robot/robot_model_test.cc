@@ -41,11 +41,17 @@ TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
     EXPECT_EQ(world->get()->getNumMultibodies(), 1);
     EXPECT_EQ(robot.num_joints(), 16);
     EXPECT_TRUE(robot.multibody()->hasFixedBase());
-    // Two colliders: the hands.
-    EXPECT_EQ(world->get()->getNumCollisionObjects(), 2);
+    // One collider per link below the base; only the hands' ever touch anything.
+    EXPECT_EQ(world->get()->getNumCollisionObjects(), 22);
+    int touching = 0;
+    for (int i = 0; i < world->get()->getNumCollisionObjects(); ++i) {
+      touching += world->get()->getCollisionObjectArray()[i]->getBroadphaseHandle()
+                      ->m_collisionFilterMask != 0;
+    }
+    EXPECT_EQ(touching, 2);
     ASSERT_NE(robot.HandCollider(Hand::kLeft), nullptr);
     EXPECT_EQ(robot.HandCollider(Hand::kLeft), robot.Collider("left_hand"));
-    EXPECT_EQ(robot.Collider("torso_link"), nullptr);
+    EXPECT_EQ(robot.Collider("torso_link"), nullptr);  // the placeholder is not reported
     EXPECT_NEAR(robot.MassBelowSensor(Hand::kLeft), 0.61, 1e-9);
   }
   EXPECT_EQ(world->get()->getNumMultibodies(), 0);

@@ -1,0 +1,10 @@
+# Command-line tests: run the built `supportbench` binary and check output and exit codes.
+file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(src ${tests})
+  get_filename_component(name ${src} NAME_WE)
+  supportbench_add_test(tools_${name} SOURCES ${src}
+    LIBS supportbench_scenes supportbench_core nlohmann_json::nlohmann_json LABELS tools)
+  add_dependencies(tools_${name} supportbench)
+  target_compile_definitions(tools_${name} PRIVATE
+    SUPPORTBENCH_CLI="$<TARGET_FILE:supportbench>")
+endforeach()

@@ -1,0 +1,265 @@
+// `supportbench generate`: randomized piles with their ground truth, replayable by seed.
+//
+// Output layout (DIR):
+//   manifest.json                       arguments, parameters, versions (no threads/shard/out:
+//                                       they never change any output byte)
+//   scenes/000000/scene.json            settled scene, its own seed recorded; written last,
+//                                       so its presence marks the scene complete (resume)
+//   scenes/000000/groundtruth.json      direct ground truth, exactly as `groundtruth` prints
+//   scenes/000000/groundtruth_reduced.json, groundtruth_closure.json, groundtruth_details.json
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "scenes/scene_io.h"
+#include "sim/groundtruth.h"
+#include "sim/pile.h"
+#include "tools/supportbench/command.h"
+#include "tools/supportbench/version.h"
+
+namespace supportbench::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GenerateArgs {
+  long long count = 0;
+  std::uint64_t seed = 0;
+  std::string out_dir;
+  std::string objects = "5:15";
+  int threads = 0;
+  std::string shard = "0/1";
+};
+
+const char* const kSceneFiles[] = {"groundtruth.json", "groundtruth_reduced.json",
+                                   "groundtruth_closure.json", "groundtruth_details.json",
+                                   "scene.json"};
+
+// "MIN:MAX" or "N".
+void ParseObjects(const std::string& text, PileOptions* options) {
+  std::smatch m;
+  if (std::regex_match(text, m, std::regex(R"((\d{1,4}):(\d{1,4}))"))) {
+    options->min_objects = std::stoi(m[1]);
+    options->max_objects = std::stoi(m[2]);
+  } else if (std::regex_match(text, m, std::regex(R"((\d{1,4}))"))) {
+    options->min_objects = options->max_objects = std::stoi(m[1]);
+  } else {
+    throw UsageError("--objects '" + text + "': expected MIN:MAX (e.g. 5:15) or N");
+  }
+  if (options->min_objects < 1 || options->max_objects < options->min_objects ||
+      options->max_objects > 500) {
+    throw UsageError("--objects '" + text + "': need 1 <= MIN <= MAX <= 500");
+  }
+}
+
+// "I/K" with 0 <= I < K.
+void ParseShard(const std::string& text, int* index, int* total) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex(R"((\d{1,6})/(\d{1,6}))"))) {
+    throw UsageError("--shard '" + text + "': expected I/K (e.g. 0/2)");
+  }
+  *index = std::stoi(m[1]);
+  *total = std::stoi(m[2]);
+  if (*total < 1 || *index >= *total) {
+    throw UsageError("--shard '" + text + "': need 0 <= I < K");
+  }
+}
+
+std::string SceneDir(const std::string& out, long long i) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06lld", i);
+  return out + "/scenes/" + name;
+}
+
+bool SceneComplete(const std::string& dir) {
+  for (const char* f : kSceneFiles) {
+    if (!fs::exists(dir + "/" + f)) return false;
+  }
+  return true;
+}
+
+// Leftovers of a killed run: temporary files of atomic writes.
+void RemoveStrayTemporaries(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.path().filename().string().find(".tmp.") != std::string::npos) {
+      fs::remove(entry.path(), ec);
+    }
+  }
+}
+
+nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
+  nlohmann::json m;
+  m["format"] = "supportbench.manifest";
+  m["version"] = 1;
+  m["command"] = "generate";
+  m["arguments"] = {{"count", args.count},
+                    {"seed", args.seed},
+                    {"objects", std::to_string(options.min_objects) + ":" +
+                                    std::to_string(options.max_objects)}};
+  m["seed"] = args.seed;
+  m["count"] = args.count;
+  m["scene_seed"] = "seed + index (scene i of the set is what `generate --count 1 --seed S+i` writes)";
+  m["not_recorded"] = "--threads, --shard and --out change no output byte";
+  m["project_version"] = kProjectVersion;
+  m["git_commit"] = kGitCommit;
+  m["bullet_version"] = BulletVersion();
+  m["parameters"] = nlohmann::json::parse(PileOptionsJson(options));
+  m["layout"] = {{"scene_dir", "scenes/NNNNNN"},
+                 {"files", std::vector<std::string>(std::begin(kSceneFiles), std::end(kSceneFiles))}};
+  return m;
+}
+
+// Writes the manifest, or checks an existing one was made with the same arguments.
+void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest) {
+  const std::string path = out + "/manifest.json";
+  if (fs::exists(path)) {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(ReadTextFile(path));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path + ": not valid JSON (" + e.what() + ")");
+    }
+    for (const char* key : {"format", "arguments", "parameters"}) {
+      if (old.value(key, nlohmann::json()) != manifest[key]) {
+        throw UsageError(path + ": field '" + key + "' is " + old.value(key, nlohmann::json()).dump() +
+                         " but this run has " + manifest[key].dump() +
+                         "; use another --out or the same arguments to resume");
+      }
+    }
+    if (old.value("git_commit", "") != manifest["git_commit"] ||
+        old.value("project_version", "") != manifest["project_version"]) {
+      std::cerr << "supportbench generate: warning: " << path
+                << " was written by another build; resuming with this one\n";
+    }
+    return;
+  }
+  WriteFileAtomic(path, manifest.dump(2) + "\n");
+}
+
+std::function<int()> Setup(CLI::App& sub) {
+  auto args = std::make_shared<GenerateArgs>();
+  sub.add_option("--count", args->count, "Number of scenes in the set")->required();
+  sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
+      ->capture_default_str();
+  sub.add_option("--out", args->out_dir, "Output folder (created; re-runs resume)")->required();
+  sub.add_option("--objects", args->objects, "Dynamic objects per scene, MIN:MAX or N")
+      ->capture_default_str();
+  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+      ->capture_default_str();
+  sub.add_option("--shard", args->shard, "Write only scenes i with i % K == I (I/K)")
+      ->capture_default_str();
+  return [args]() {
+    // Arguments.
+    if (args->count < 1 || args->count > 1000000) {
+      throw UsageError("--count " + std::to_string(args->count) + ": must be in [1, 1000000]");
+    }
+    if (args->threads < 0 || args->threads > 1024) {
+      throw UsageError("--threads " + std::to_string(args->threads) + ": must be in [0, 1024]");
+    }
+    if (args->out_dir.empty()) throw UsageError("--out: must not be empty");
+    PileOptions options;
+    ParseObjects(args->objects, &options);
+    options.gt.threads = args->threads;
+    int shard_index = 0, shard_total = 1;
+    ParseShard(args->shard, &shard_index, &shard_total);
+    const auto start = std::chrono::steady_clock::now();
+
+    // Manifest first: a mismatching DIR fails before any work.
+    std::error_code ec;
+    fs::create_directories(args->out_dir + "/scenes", ec);
+    if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
+    WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
+
+    // This shard's scenes that are not complete yet.
+    std::vector<long long> todo;
+    long long skipped = 0;
+    for (long long i = shard_index; i < args->count; i += shard_total) {
+      if (SceneComplete(SceneDir(args->out_dir, i))) {
+        ++skipped;
+      } else {
+        todo.push_back(i);
+      }
+    }
+
+    // Scenes in parallel; each writes only its own folder, scene.json last.
+    const bool bar = ::isatty(2) == 1;
+    std::mutex mutex;
+    std::atomic<long long> done{0};
+    RejectCounts rejects;
+    std::exception_ptr failure;
+    auto run_one = [&](long long i) {
+      const std::string dir = SceneDir(args->out_dir, i);
+      RemoveStrayTemporaries(dir);
+      const GeneratedPile pile = GeneratePile(args->seed + static_cast<std::uint64_t>(i), options);
+      WriteFileAtomic(dir + "/groundtruth.json", GroundTruthGraphJson(pile.gt, GtMode::kDirect));
+      WriteFileAtomic(dir + "/groundtruth_reduced.json",
+                      GroundTruthGraphJson(pile.gt, GtMode::kReduced));
+      WriteFileAtomic(dir + "/groundtruth_closure.json",
+                      GroundTruthGraphJson(pile.gt, GtMode::kClosure));
+      WriteFileAtomic(dir + "/groundtruth_details.json",
+                      GroundTruthDetailsJson(pile.gt, options.gt));
+      WriteFileAtomic(dir + "/scene.json", SceneToJson(pile.scene));
+      std::lock_guard<std::mutex> lock(mutex);
+      rejects.exploded += pile.rejects.exploded;
+      rejects.off_table += pile.rejects.off_table;
+      rejects.not_settled += pile.rejects.not_settled;
+      rejects.not_at_rest += pile.rejects.not_at_rest;
+      const long long k = ++done;
+      if (bar) {
+        const int width = 30;
+        const int filled = static_cast<int>(width * k / static_cast<long long>(todo.size()));
+        std::fprintf(stderr, "\r[%s%s] %lld/%zu scenes", std::string(filled, '#').c_str(),
+                     std::string(width - filled, '.').c_str(), k, todo.size());
+        std::fflush(stderr);
+      }
+    };
+    tbb::task_arena arena(args->threads > 0 ? args->threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t k) {
+        try {
+          run_one(todo[k]);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!failure) failure = std::current_exception();
+        }
+      });
+    });
+    if (bar && !todo.empty()) std::fprintf(stderr, "\n");
+
+    // Summary, always.
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr,
+                 "supportbench generate: %lld scenes written, %lld already complete (shard "
+                 "%d/%d of %lld), %d redraws (exploded %d, off table %d, not settled %d, not at "
+                 "rest %d), %.1f s\n",
+                 done.load(), skipped, shard_index, shard_total, args->count, rejects.total(),
+                 rejects.exploded, rejects.off_table, rejects.not_settled, rejects.not_at_rest,
+                 seconds);
+    if (failure) std::rethrow_exception(failure);
+    return 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"generate",
+     "Randomized piles on a table with their ground truth by removal; scene i has seed S+i",
+     30, Setup});
+
+}  // namespace
+}  // namespace supportbench::cli
