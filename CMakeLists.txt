@@ -54,7 +54,7 @@ endif()
 # Dependencies point one way: tools -> bench -> robot -> sim -> scenes -> core.
 add_subdirectory(core)
 add_subdirectory(scenes)
-foreach(dir sim robot bench)
+foreach(dir sim perception robot bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

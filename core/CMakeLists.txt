@@ -6,6 +6,25 @@ pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_core ${SUPPORTBENCH_CORE_SOURCES})
 add_library(supportbench::core ALIAS supportbench_core)
+set_target_properties(supportbench_core PROPERTIES EXPORT_NAME core)
 target_include_directories(supportbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/supportbench>)
 target_link_libraries(supportbench_core PUBLIC Eigen3::Eigen PRIVATE fcl CGAL::CGAL PkgConfig::CCD)
+
+# Installable, so other projects can find_package(supportbench) and link supportbench::core.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS supportbench_core EXPORT supportbenchTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES actions.h contacts.h extractor.h geometry.h graph.h metrics.h ud.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
+install(EXPORT supportbenchTargets NAMESPACE supportbench::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/supportbenchConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)

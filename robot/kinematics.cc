@@ -1,13 +1,12 @@
 #include "robot/kinematics.h"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
-
-#include <Eigen/Cholesky>
-#include <algorithm>
-#include <cmath>
 #include <map>
 #include <random>
 #include <sstream>
@@ -17,9 +16,9 @@ namespace supportbench {
 namespace {
 
 KDL::Frame ToKdl(const urdf::Pose& pose) {
-  return KDL::Frame(KDL::Rotation::Quaternion(pose.rotation.x, pose.rotation.y, pose.rotation.z,
-                                              pose.rotation.w),
-                    KDL::Vector(pose.position.x, pose.position.y, pose.position.z));
+  return KDL::Frame(
+      KDL::Rotation::Quaternion(pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w),
+      KDL::Vector(pose.position.x, pose.position.y, pose.position.z));
 }
 
 Eigen::Isometry3d ToEigen(const KDL::Frame& F) {
@@ -83,8 +82,7 @@ void IkOptions::Validate() const {
   if (max_iterations < 1)
     fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 1");
   if (max_restarts < 0) fail("max_restarts = " + std::to_string(max_restarts) + " must be >= 0");
-  if (!(max_step_rad > 0))
-    fail("max_step_rad = " + std::to_string(max_step_rad) + " must be > 0");
+  if (!(max_step_rad > 0)) fail("max_step_rad = " + std::to_string(max_step_rad) + " must be > 0");
   if (!(initial_damping > 0))
     fail("initial_damping = " + std::to_string(initial_damping) + " must be > 0");
 }

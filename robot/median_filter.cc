@@ -28,8 +28,7 @@ double Median(std::vector<double> values) {
   return 0.5 * (lower + upper);
 }
 
-MedianDerivativeFilter::MedianDerivativeFilter(const MedianFilterConfig& config)
-    : config_(config) {
+MedianDerivativeFilter::MedianDerivativeFilter(const MedianFilterConfig& config) : config_(config) {
   config_.Validate();
 }
 

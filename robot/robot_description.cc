@@ -22,7 +22,8 @@ namespace {
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_ += (messages_.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages_ += (messages_.empty() ? "" : "; ") + text;
   }
   const std::string& messages() const { return messages_; }
 
@@ -62,10 +63,10 @@ std::string DefaultRobotUrdfPath() {
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return X;
 }
@@ -92,8 +93,8 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::s
   }
   console_bridge::useOutputHandler(previous);
   if (!model) {
-    Fail(source, "parse error: " + (handler.messages().empty() ? std::string("unknown")
-                                                               : handler.messages()));
+    Fail(source, "parse error: " +
+                     (handler.messages().empty() ? std::string("unknown") : handler.messages()));
   }
   if (!model->getRoot()) Fail(source, "no root link");
 
@@ -123,9 +124,9 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::s
         Fail(source, "joint '" + joint->name + "': floating and planar joints are not supported");
       }
       if (IsMovable(*joint)) {
-        const double axis_norm = std::sqrt(joint->axis.x * joint->axis.x +
-                                           joint->axis.y * joint->axis.y +
-                                           joint->axis.z * joint->axis.z);
+        const double axis_norm =
+            std::sqrt(joint->axis.x * joint->axis.x + joint->axis.y * joint->axis.y +
+                      joint->axis.z * joint->axis.z);
         if (std::abs(axis_norm - 1.0) > 1e-6) {
           Fail(source, "joint '" + joint->name + "': <axis> has length " +
                            std::to_string(axis_norm) + ", want 1");

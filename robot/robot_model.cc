@@ -157,6 +157,18 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
   }
   multibody_->finalizeMultiDof();
   world_->addMultiBody(multibody_);
+  try {
+    AttachToWorld();
+  } catch (...) {
+    DetachFromWorld();  // leave the caller's world as it was
+    throw;
+  }
+}
+
+void RobotModel::AttachToWorld() {
+  const RobotDescription& d = description();
+  const urdf::ModelInterface& model = *d.urdf;
+  const int num_links = static_cast<int>(links_.size()) - 1;
 
   // Colliders: a compound of the URDF <collision> primitives, in the link's inertial frame.
   // Links without <collision> get a 1 mm sphere in broadphase group 0 with mask 0 (it never
@@ -190,8 +202,7 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
         }
         case urdf::Geometry::CYLINDER: {
           const auto& c = static_cast<const urdf::Cylinder&>(*collision->geometry);
-          shape = std::make_unique<btCylinderShapeZ>(
-              btVector3(c.radius, c.radius, c.length / 2));
+          shape = std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, c.length / 2));
           break;
         }
         case urdf::Geometry::SPHERE: {
@@ -247,8 +258,8 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
       sensor_child_[h] = k - 1;
     }
     if (sensor_child_[h] < 0) {
-      throw std::runtime_error("robot: URDF '" + d.source + "': sensor link '" +
-                               d.sensor_link[h] + "' has no child link to weigh");
+      throw std::runtime_error("robot: URDF '" + d.source + "': sensor link '" + d.sensor_link[h] +
+                               "' has no child link to weigh");
     }
     feedback_[h] = std::make_unique<btMultiBodyJointFeedback>();
     multibody_->getLink(sensor_child_[h]).m_jointFeedback = feedback_[h].get();
@@ -257,12 +268,15 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
   ResetJointPositions(d.Clamp(Eigen::VectorXd::Zero(d.num_joints())));
 }
 
-RobotModel::~RobotModel() {
+RobotModel::~RobotModel() { DetachFromWorld(); }
+
+void RobotModel::DetachFromWorld() {
   for (auto& motor : motors_) world_->removeMultiBodyConstraint(motor.get());
   for (auto& limit : limits_) world_->removeMultiBodyConstraint(limit.get());
   for (auto& collider : colliders_) world_->removeCollisionObject(collider.get());
-  world_->removeMultiBody(multibody_);
+  if (multibody_) world_->removeMultiBody(multibody_);
   delete multibody_;
+  multibody_ = nullptr;
 }
 
 void RobotModel::ResetJointPositions(const Eigen::VectorXd& q) {
@@ -273,10 +287,9 @@ void RobotModel::ResetJointPositions(const Eigen::VectorXd& q) {
   }
   for (int j = 0; j < d.num_joints(); ++j) {
     if (q(j) < d.lower(j) - 1e-9 || q(j) > d.upper(j) + 1e-9) {
-      throw std::invalid_argument("RobotModel: joint '" + d.joint_names[j] + "' = " +
-                                  std::to_string(q(j)) + " is outside [" +
-                                  std::to_string(d.lower(j)) + ", " +
-                                  std::to_string(d.upper(j)) + "]");
+      throw std::invalid_argument(
+          "RobotModel: joint '" + d.joint_names[j] + "' = " + std::to_string(q(j)) +
+          " is outside [" + std::to_string(d.lower(j)) + ", " + std::to_string(d.upper(j)) + "]");
     }
     multibody_->setJointPos(joint_link_[j], q(j));
     multibody_->setJointVel(joint_link_[j], 0.0);
@@ -359,7 +372,8 @@ Eigen::Vector3d RobotModel::SensorForce_S(Hand hand) const {
   // The feedback is the force the sensor exerts on its child, at the child's inertial frame.
   const int h = static_cast<int>(hand);
   const Eigen::Isometry3d X_WS = SensorPose(hand);
-  const Eigen::Isometry3d X_WI = ToEigen(multibody_->getLink(sensor_child_[h]).m_cachedWorldTransform);
+  const Eigen::Isometry3d X_WI =
+      ToEigen(multibody_->getLink(sensor_child_[h]).m_cachedWorldTransform);
   const Eigen::Matrix3d R_SI = X_WS.linear().transpose() * X_WI.linear();
   return -R_SI * ToEigen(feedback_[h]->m_reactionForces.getLinear());
 }
@@ -381,8 +395,7 @@ MultiBodyWorld::MultiBodyWorld(const Eigen::Vector3d& gravity_W, int solver_iter
   broadphase = std::make_unique<btDbvtBroadphase>();
   solver = std::make_unique<btMultiBodyConstraintSolver>();
   world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
-                                                     solver.get(),
-                                                     collision_configuration.get());
+                                                     solver.get(), collision_configuration.get());
   world->setGravity(ToBt(gravity_W));
   world->getSolverInfo().m_numIterations = solver_iterations;
 }

@@ -78,9 +78,7 @@ class RobotModel {
   // Current world pose of a URDF link frame, from Bullet's own forward kinematics.
   Eigen::Isometry3d LinkPose(const std::string& link) const;
   Eigen::Isometry3d PalmPose(Hand hand) const { return LinkPose(description().PalmLink(hand)); }
-  Eigen::Isometry3d SensorPose(Hand hand) const {
-    return LinkPose(description().SensorLink(hand));
-  }
+  Eigen::Isometry3d SensorPose(Hand hand) const { return LinkPose(description().SensorLink(hand)); }
   // btMultiBody link index of a URDF link (-1 is the base). Throws for unknown names.
   int LinkIndex(const std::string& link) const;
   // The collider of a link, or null when the link has no <collision>.
@@ -97,13 +95,16 @@ class RobotModel {
 
  private:
   struct Link;
+  // Adds colliders, motors, limits and feedback; removes everything again (also on failure).
+  void AttachToWorld();
+  void DetachFromWorld();
   void UpdateKinematics() const;
 
   RobotConfig config_;
   Kinematics kinematics_;
   btMultiBodyDynamicsWorld* world_;
   btMultiBody* multibody_ = nullptr;
-  std::vector<Link> links_;  // URDF links in multibody order; links_[0] is the base
+  std::vector<Link> links_;      // URDF links in multibody order; links_[0] is the base
   std::vector<int> joint_link_;  // multibody link index of each joint of q
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> limits_;

@@ -29,8 +29,8 @@ double MinJerkTrajectory::Duration(const Eigen::VectorXd& q0, const Eigen::Vecto
   // A minimum-jerk move peaks at 1.875 times its mean velocity.
   double duration = min_duration_s;
   for (Eigen::Index i = 0; i < q0.size(); ++i) {
-    duration = std::max(duration, 1.875 * std::abs(q1(i) - q0(i)) /
-                                      (speed_fraction * velocity_limit(i)));
+    duration =
+        std::max(duration, 1.875 * std::abs(q1(i) - q0(i)) / (speed_fraction * velocity_limit(i)));
   }
   return duration;
 }

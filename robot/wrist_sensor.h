@@ -21,10 +21,10 @@ namespace supportbench {
 double StandardNormal(std::mt19937_64& rng);
 
 struct WristSensorConfig {
-  double rate_Hz = 33.0;            // sample rate
-  double noise_sigma_N = 0.05;      // white noise per axis, N
-  double drift_N_per_s = 0.005;     // drift speed (a fixed, seeded direction in S), N/s
-  double scale_N_per_unit = 1.5;    // filter units: force along gravity (N) / scale
+  double rate_Hz = 33.0;                   // sample rate
+  double noise_sigma_N = 0.05;             // white noise per axis, N
+  double drift_N_per_s = 0.005;            // drift speed (a fixed, seeded direction in S), N/s
+  double scale_N_per_unit = 1.5;           // filter units: force along gravity (N) / scale
   Eigen::Vector3d gravity_W{0, 0, -9.81};  // defines "down"
   std::uint64_t seed = 1;
   // Throws std::invalid_argument naming the offending value.
@@ -32,8 +32,8 @@ struct WristSensorConfig {
 };
 
 struct WristSample {
-  double t_s = 0;                                    // time of the sample
-  Eigen::Vector3d force_S_N = Eigen::Vector3d::Zero();  // measured (noise and drift), in S
+  double t_s = 0;                                            // time of the sample
+  Eigen::Vector3d force_S_N = Eigen::Vector3d::Zero();       // measured (noise and drift), in S
   Eigen::Vector3d true_force_S_N = Eigen::Vector3d::Zero();  // period mean without noise
   double force_down_N = 0;  // measured force along gravity (the hand's load is positive)
   double value = 0;         // force_down_N / scale_N_per_unit: the filter input f(k)

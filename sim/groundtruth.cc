@@ -56,8 +56,7 @@ void GroundTruthOptions::Validate() const {
   require(threads >= 0 && threads <= 1024, "threads", threads, "in [0, 1024]");
   require(world.time_step_s > 0 && world.time_step_s <= 0.05, "world.time_step_s",
           world.time_step_s, "in (0, 0.05]");
-  require(world.solver_iterations >= 1, "world.solver_iterations", world.solver_iterations,
-          ">= 1");
+  require(world.solver_iterations >= 1, "world.solver_iterations", world.solver_iterations, ">= 1");
 }
 
 const SupportGraph& GroundTruth::Graph(GtMode mode) const {
@@ -107,8 +106,7 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
   const int steps = std::max(1, static_cast<int>(std::lround(options.t_gt_s / dt)));
   const int window_steps =
       std::clamp(static_cast<int>(std::lround(options.force_window_s / dt)), 1, steps);
-  const int sample_steps =
-      std::max(1, static_cast<int>(std::lround(options.quiet_sample_s / dt)));
+  const int sample_steps = std::max(1, static_cast<int>(std::lround(options.quiet_sample_s / dt)));
   const int window_samples =
       1 + std::max(1, static_cast<int>(std::lround(options.quiet_s / options.quiet_sample_s)));
   QuietWindow window(n, window_samples);
@@ -177,8 +175,7 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
   return result;
 }
 
-std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options,
-                           RunResult* rest) {
+std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options, RunResult* rest) {
   RunResult run = SimulateRun(scene, -1, options, /*allow_early_end=*/false);
   std::vector<int> moved;
   for (int i = 0; i < static_cast<int>(run.motions.size()); ++i) {
@@ -335,7 +332,8 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
   doc["R"] = EdgesJson(gt.removal);
   nlohmann::json contacts = nlohmann::json::array();
   for (const Contact& c : gt.contacts) {
-    contacts.push_back({{"a", gt.ids[c.a]}, {"b", gt.ids[c.b]}, {"distance_mm", 1e3 * c.distance_m}});
+    contacts.push_back(
+        {{"a", gt.ids[c.a]}, {"b", gt.ids[c.b]}, {"distance_mm", 1e3 * c.distance_m}});
   }
   doc["contact_pairs"] = contacts;
   nlohmann::json forces = nlohmann::json::array();

@@ -26,9 +26,9 @@ const char* GtModeName(GtMode mode);
 GtMode ParseGtMode(const std::string& name);
 
 struct GroundTruthOptions {
-  double t_gt_s = 2.0;       // simulated time of the rest check and of each removal
-  double move_mm = 10.0;     // an object moved if its origin moved more than this ...
-  double move_deg = 5.0;     // ... or it turned more than this
+  double t_gt_s = 2.0;             // simulated time of the rest check and of each removal
+  double move_mm = 10.0;           // an object moved if its origin moved more than this ...
+  double move_deg = 5.0;           // ... or it turned more than this
   double force_window_s = 0.2;     // rest forces are averaged over the last window
   double force_fraction = 0.02;    // direct edges need this fraction of the lighter weight
   double contact_margin_m = 0.01;  // delta_c for contact pairs (reduced mode, details)
@@ -84,13 +84,13 @@ struct RestForce {
 };
 
 struct GroundTruth {
-  std::vector<std::string> ids;      // scene object ids, the graph nodes
-  RunResult rest;                    // the rest check
-  std::vector<int> not_at_rest;      // objects that moved in the rest check
-  std::vector<RunResult> removals;   // one per object, scene order (empty if not at rest)
+  std::vector<std::string> ids;        // scene object ids, the graph nodes
+  RunResult rest;                      // the rest check
+  std::vector<int> not_at_rest;        // objects that moved in the rest check
+  std::vector<RunResult> removals;     // one per object, scene order (empty if not at rest)
   std::vector<RestForce> rest_forces;  // sorted by (a, b)
   std::vector<Contact> contacts;       // pairs within contact_margin_m
-  SupportGraph removal;  // R: (X, Y) iff removing X moves Y
+  SupportGraph removal;                // R: (X, Y) iff removing X moves Y
   SupportGraph direct;
   SupportGraph reduced;
   SupportGraph closure;  // == removal

@@ -79,8 +79,8 @@ double Mass(PileRng& rng, const Shape& shape) {
   return std::clamp(rng.Uniform(200, 900) * ShapeVolume(shape), 0.05, 2.0);
 }
 
-Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_GB,
-                  double mass_kg, double friction) {
+Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_GB, double mass_kg,
+                  double friction) {
   Object o;
   o.id = id;
   o.shape = std::move(shape);
@@ -116,8 +116,8 @@ Group Stack(PileRng& rng, int count, const std::string& g, const PileOptions& op
     if (k > 0) {
       const Eigen::Vector3d below = std::get<Box>(out.objects.back().shape).size;
       for (int a = 0; a < 2; ++a) {
-        xy[a] = out.objects.back().position_WB[a] +
-                rng.Uniform(-0.4, 0.4) * 0.5 * (below[a] - size[a]);
+        xy[a] =
+            out.objects.back().position_WB[a] + rng.Uniform(-0.4, 0.4) * 0.5 * (below[a] - size[a]);
       }
     }
     o.position_WB = Eigen::Vector3d(xy.x(), xy.y(), z + 0.5 * size.z() + kGap);
@@ -148,8 +148,7 @@ Group Bridge(PileRng& rng, const std::string& g) {
                                      Friction(rng)));
   }
   Shape board = Box{Eigen::Vector3d(L, bw, t)};
-  out.objects.push_back(MakeObject(g + "_board", board,
-                                   Eigen::Vector3d(0, 0, h + kGap + 0.5 * t),
+  out.objects.push_back(MakeObject(g + "_board", board, Eigen::Vector3d(0, 0, h + kGap + 0.5 * t),
                                    rng.Uniform(0.1, 0.6), Friction(rng)));
   return out;
 }
@@ -175,15 +174,13 @@ Group Counterweight(PileRng& rng, const std::string& g, bool shifted) {
                                    Eigen::Vector3d(0, 0, 0.5 * h), rng.Uniform(0.8, 2.0),
                                    rng.Uniform(0.5, 0.9)));
   Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)},
-                            Eigen::Vector3d(c, 0, h + kGap + 0.5 * t), mb,
-                            rng.Uniform(0.5, 0.9));
+                            Eigen::Vector3d(c, 0, h + kGap + 0.5 * t), mb, rng.Uniform(0.5, 0.9));
   const double x_com = rng.Uniform(-0.3, 0.3) * e;
   if (shifted) board.p_BoBcm_B = Eigen::Vector3d(x_com - c, 0, 0);
   out.objects.push_back(board);
-  out.objects.push_back(MakeObject(
-      g + "_weight", Box{Eigen::Vector3d(cw, std::min(cw, bw), cw)},
-      Eigen::Vector3d(xc, 0, h + kGap + t + kGap + 0.5 * cw), std::max(mc, 1.5 * needed),
-      rng.Uniform(0.5, 0.9)));
+  out.objects.push_back(MakeObject(g + "_weight", Box{Eigen::Vector3d(cw, std::min(cw, bw), cw)},
+                                   Eigen::Vector3d(xc, 0, h + kGap + t + kGap + 0.5 * cw),
+                                   std::max(mc, 1.5 * needed), rng.Uniform(0.5, 0.9)));
   if (out.objects.back().mass_kg > 2.0) {
     // Keep masses in range: lighten the board instead.
     out.objects.back().mass_kg = 2.0;
@@ -214,8 +211,8 @@ Group Leaning(PileRng& rng, const std::string& g) {
   out.objects.push_back(MakeObject(g + "_box", Box{Eigen::Vector3d(sx, sy, h)},
                                    Eigen::Vector3d(x0 + xe + 0.5 * sx, 0, 0.5 * h),
                                    rng.Uniform(0.8, 2.0), rng.Uniform(0.8, 0.9)));
-  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c,
-                            rng.Uniform(0.05, 0.3), rng.Uniform(0.8, 0.9));
+  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c, rng.Uniform(0.05, 0.3),
+                            rng.Uniform(0.8, 0.9));
   board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
   out.objects.push_back(board);
   return out;
@@ -277,11 +274,10 @@ Group Cradle(PileRng& rng, const std::string& g) {
   const double ms = std::clamp(rng.Uniform(200, 900) * ShapeVolume(Sphere{r}), 0.05, 1.0);
   for (int side = 0; side < 2; ++side) {
     const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * bx);
-    out.objects.push_back(MakeObject(g + (side == 0 ? "_left" : "_right"),
-                                     Box{Eigen::Vector3d(bx, by, h)},
-                                     Eigen::Vector3d(x, 0, 0.5 * h),
-                                     std::min(2.0, rng.Uniform(2.0, 4.0) * ms),
-                                     rng.Uniform(0.5, 0.9)));
+    out.objects.push_back(
+        MakeObject(g + (side == 0 ? "_left" : "_right"), Box{Eigen::Vector3d(bx, by, h)},
+                   Eigen::Vector3d(x, 0, 0.5 * h), std::min(2.0, rng.Uniform(2.0, 4.0) * ms),
+                   rng.Uniform(0.5, 0.9)));
   }
   out.objects.push_back(MakeObject(
       g + "_sphere", Sphere{r},
@@ -306,8 +302,7 @@ Group Drop(PileRng& rng, int count, const std::string& g, const PileOptions& opt
     }
     o.orientation_WB = RandomOrientation(rng);
     const double radius = ShapeBoundingRadius(o.shape);
-    o.position_WB = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05),
-                                    z + radius);
+    o.position_WB = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), z + radius);
     z += 2 * radius + 0.005;
     out.objects.push_back(o);
   }
@@ -421,7 +416,8 @@ bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
   const GroundTruthOptions& gt = options.gt;
   const int sample_steps = std::max(1, static_cast<int>(std::lround(gt.quiet_sample_s / dt)));
   QuietWindow window(
-      n, 1 + std::max(1, static_cast<int>(std::lround(options.settle_quiet_s / gt.quiet_sample_s))));
+      n,
+      1 + std::max(1, static_cast<int>(std::lround(options.settle_quiet_s / gt.quiet_sample_s))));
   const double quiet_m = 1e-3 * gt.quiet_move_mm;
   const double quiet_rad = gt.quiet_deg * M_PI / 180.0;
   const Box& table = std::get<Box>(drawn.objects[0].shape);
@@ -479,8 +475,8 @@ GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
     if (!SettlePile(draw.scene, options, &settled, &out.rejects)) continue;
 
     // Ground truth on exactly what the scene file will hold.
-    Scene stored = ParseScene(SceneToJson(settled), "generated scene (seed " +
-                                                        std::to_string(seed) + ")");
+    Scene stored =
+        ParseScene(SceneToJson(settled), "generated scene (seed " + std::to_string(seed) + ")");
     GroundTruth gt = ComputeGroundTruth(stored, options.gt);
     if (!gt.at_rest()) {
       ++out.rejects.not_at_rest;
@@ -499,40 +495,39 @@ GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
 std::string PileOptionsJson(const PileOptions& options) {
   const GroundTruthOptions& gt = options.gt;
   const WorldOptions& w = gt.world;
-  nlohmann::json j = {
-      {"min_objects", options.min_objects},
-      {"max_objects", options.max_objects},
-      {"off_centre_fraction", options.off_centre_fraction},
-      {"cell_m", options.cell_m},
-      {"settle_min_s", options.settle_min_s},
-      {"settle_max_s", options.settle_max_s},
-      {"settle_quiet_s", options.settle_quiet_s},
-      {"explode_speed_mps", options.explode_speed_mps},
-      {"max_attempts", options.max_attempts},
-      {"groundtruth",
-       {{"t_gt_s", gt.t_gt_s},
-        {"move_mm", gt.move_mm},
-        {"move_deg", gt.move_deg},
-        {"force_window_s", gt.force_window_s},
-        {"force_fraction", gt.force_fraction},
-        {"contact_margin_m", gt.contact_margin_m},
-        {"early_end", gt.early_end},
-        {"quiet_s", gt.quiet_s},
-        {"quiet_sample_s", gt.quiet_sample_s},
-        {"quiet_move_mm", gt.quiet_move_mm},
-        {"quiet_deg", gt.quiet_deg}}},
-      {"world",
-       {{"time_step_s", w.time_step_s},
-        {"solver_iterations", w.solver_iterations},
-        {"collision_margin_m", w.collision_margin_m},
-        {"split_impulse", w.split_impulse},
-        {"split_impulse_threshold_m", w.split_impulse_threshold_m},
-        {"erp", w.erp},
-        {"erp2", w.erp2},
-        {"rolling_friction_m", w.rolling_friction_m},
-        {"spinning_friction_m", w.spinning_friction_m},
-        {"friction_anchors", w.friction_anchors},
-        {"ccd", w.ccd}}}};
+  nlohmann::json j = {{"min_objects", options.min_objects},
+                      {"max_objects", options.max_objects},
+                      {"off_centre_fraction", options.off_centre_fraction},
+                      {"cell_m", options.cell_m},
+                      {"settle_min_s", options.settle_min_s},
+                      {"settle_max_s", options.settle_max_s},
+                      {"settle_quiet_s", options.settle_quiet_s},
+                      {"explode_speed_mps", options.explode_speed_mps},
+                      {"max_attempts", options.max_attempts},
+                      {"groundtruth",
+                       {{"t_gt_s", gt.t_gt_s},
+                        {"move_mm", gt.move_mm},
+                        {"move_deg", gt.move_deg},
+                        {"force_window_s", gt.force_window_s},
+                        {"force_fraction", gt.force_fraction},
+                        {"contact_margin_m", gt.contact_margin_m},
+                        {"early_end", gt.early_end},
+                        {"quiet_s", gt.quiet_s},
+                        {"quiet_sample_s", gt.quiet_sample_s},
+                        {"quiet_move_mm", gt.quiet_move_mm},
+                        {"quiet_deg", gt.quiet_deg}}},
+                      {"world",
+                       {{"time_step_s", w.time_step_s},
+                        {"solver_iterations", w.solver_iterations},
+                        {"collision_margin_m", w.collision_margin_m},
+                        {"split_impulse", w.split_impulse},
+                        {"split_impulse_threshold_m", w.split_impulse_threshold_m},
+                        {"erp", w.erp},
+                        {"erp2", w.erp2},
+                        {"rolling_friction_m", w.rolling_friction_m},
+                        {"spinning_friction_m", w.spinning_friction_m},
+                        {"friction_anchors", w.friction_anchors},
+                        {"ccd", w.ccd}}}};
   return j.dump(2);
 }
 

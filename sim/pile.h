@@ -35,16 +35,16 @@ class PileRng {
 
 // Pile recipes, mixed per scene.
 enum class Recipe {
-  kDrop,            // random boxes and cylinders dropped into a pile
-  kStack,           // 2-4 boxes stacked
-  kBridge,          // a board bridging two boxes
-  kCounterweight,   // overhanging board held down by a box on its inner end
-  kShiftedMass,     // same geometry, board's mass shifted so the box is not needed
-  kLeaning,         // a board leaning on a box's top edge
-  kSideBySide,      // 2-3 boxes touching side by side
-  kCylinderUpright, // an upright cylinder, sometimes carrying a box
-  kCylinderLying,   // a cylinder lying on its side
-  kCradle,          // a sphere resting on two bars
+  kDrop,             // random boxes and cylinders dropped into a pile
+  kStack,            // 2-4 boxes stacked
+  kBridge,           // a board bridging two boxes
+  kCounterweight,    // overhanging board held down by a box on its inner end
+  kShiftedMass,      // same geometry, board's mass shifted so the box is not needed
+  kLeaning,          // a board leaning on a box's top edge
+  kSideBySide,       // 2-3 boxes touching side by side
+  kCylinderUpright,  // an upright cylinder, sometimes carrying a box
+  kCylinderLying,    // a cylinder lying on its side
+  kCradle,           // a sphere resting on two bars
 };
 const char* RecipeName(Recipe recipe);
 
@@ -90,10 +90,10 @@ bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
 
 // A generated scene with its ground truth.
 struct GeneratedPile {
-  Scene scene;        // settled poses, scene.seed set; exactly what the scene file holds
-  GroundTruth gt;     // computed on the scene as read back from its JSON
+  Scene scene;     // settled poses, scene.seed set; exactly what the scene file holds
+  GroundTruth gt;  // computed on the scene as read back from its JSON
   std::vector<Recipe> recipes;
-  int attempts = 0;   // draws used (1 = first draw accepted)
+  int attempts = 0;  // draws used (1 = first draw accepted)
   RejectCounts rejects;
 };
 

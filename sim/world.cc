@@ -1,9 +1,9 @@
 #include "sim/world.h"
 
-#include <btBulletDynamicsCommon.h>
-
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -58,8 +58,8 @@ std::unique_ptr<btConvexShape> MakePrimitive(const Shape& shape, double margin_m
     out = std::make_unique<btBoxShape>(ToBt(0.5 * box->size));
     out->setMargin(std::min(margin_m, 0.25 * box->size.minCoeff()));
   } else if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
-    out = std::make_unique<btCylinderShapeZ>(
-        btVector3(cyl->radius, cyl->radius, 0.5 * cyl->height));
+    out =
+        std::make_unique<btCylinderShapeZ>(btVector3(cyl->radius, cyl->radius, 0.5 * cyl->height));
     out->setMargin(std::min(margin_m, 0.25 * std::min(cyl->radius, 0.5 * cyl->height)));
   } else {
     out = std::make_unique<btSphereShape>(std::get<Sphere>(shape).radius);
@@ -171,7 +171,8 @@ SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
     // Never sleep: Bullet does not wake bodies resting on a removed one.
     body->setActivationState(DISABLE_DEACTIVATION);
     if (options.friction_anchors) {
-      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      body->setCollisionFlags(body->getCollisionFlags() |
+                              btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     }
     if (obj.is_static) {
       body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);

@@ -20,6 +20,9 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
+// Near clipping plane of every view (m); the far plane is at infinity.
+constexpr double kNearPlane_m = 0.05;
+
 // One vertex of the scene mesh, in the world frame.
 struct Vertex {
   float p_W[3];
@@ -73,6 +76,11 @@ const char* kDepthFragmentShader = R"(#version 330 core
 in vec3 p_C;
 layout(location = 0) out float out_depth;
 void main() { out_depth = p_C.z; }
+)";
+
+// Depth-buffer-only pass: no colour output; depth is linearised from reverse-z on the CPU.
+const char* kEmptyFragmentShader = R"(#version 330 core
+void main() {}
 )";
 
 GLuint CompileShader(GLenum type, const char* source) {
@@ -157,8 +165,14 @@ void AppendObject(const Object& object, std::uint32_t label, const Eigen::Vector
                   p[a2] = c[1] * h[a2];
                   add_vertex(p, n);
                 }
-                add_triangle(first, first + 1, first + 2);
-                add_triangle(first, first + 2, first + 3);
+                // Counter-clockwise seen from outside (the culling convention).
+                if (sign > 0) {
+                  add_triangle(first, first + 1, first + 2);
+                  add_triangle(first, first + 2, first + 3);
+                } else {
+                  add_triangle(first, first + 2, first + 1);
+                  add_triangle(first, first + 3, first + 2);
+                }
               }
             }
           },
@@ -187,7 +201,13 @@ void AppendObject(const Object& object, std::uint32_t label, const Eigen::Vector
                                            sign * hz),
                            n);
               }
-              for (int s = 0; s < S; ++s) add_triangle(centre, centre + 1 + s, centre + 2 + s);
+              for (int s = 0; s < S; ++s) {
+                if (sign > 0) {
+                  add_triangle(centre, centre + 1 + s, centre + 2 + s);
+                } else {
+                  add_triangle(centre, centre + 2 + s, centre + 1 + s);
+                }
+              }
             }
           },
           // Sphere: kSphereRings latitude rings by kRoundSegments longitudes, smooth normals.
@@ -251,12 +271,13 @@ struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<unsigned char> default_buffer = std::vector<unsigned char>(4 * 4 * 4);
   bool reverse_z = false;
-  GLuint full_program = 0, depth_program = 0;
+  GLuint full_program = 0, depth_program = 0, empty_program = 0;
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei index_count = 0;
   GLuint fbo = 0, depth_rb = 0;
   GLuint color_rb[4] = {0, 0, 0, 0};  // depth_m, cos_incidence, label, rgba
   int fbo_width = 0, fbo_height = 0;
+  std::vector<std::uint8_t> rgba;  // colour read-back scratch
 
   // Makes the context current on the calling thread.
   void MakeCurrent() {
@@ -304,7 +325,11 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
                                GL_COLOR_ATTACHMENT3};
-    glDrawBuffers(n_buffers, buffers);
+    if (n_buffers > 0) {
+      glDrawBuffers(n_buffers, buffers);
+    } else {
+      glDrawBuffer(GL_NONE);
+    }
     glViewport(0, 0, k.width, k.height);
     // Background: depth 0, cos 0, label 0, black.
     const GLfloat zero_f[4] = {0, 0, 0, 0};
@@ -323,7 +348,7 @@ struct Renderer::Impl {
     // Projection of OpenCV camera coordinates: GL window row j is image row v = j (so the
     // read-back needs no flip) and pixel centres sample u, v at integer values. Depth for
     // visibility only: reverse infinite z with [0, 1] clip depth, near plane 5 cm.
-    const double W = k.width, H = k.height, near = 0.05;
+    const double W = k.width, H = k.height, near = kNearPlane_m;
     Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
     P(0, 0) = 2 * k.fx / W;
     P(0, 2) = (2 * k.cx + 1) / W - 1;
@@ -348,7 +373,10 @@ struct Renderer::Impl {
     glUniformMatrix4fv(glGetUniformLocation(program, "clip_from_camera"), 1, GL_FALSE, P_f.data());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(reverse_z ? GL_GREATER : GL_LESS);
-    glDisable(GL_CULL_FACE);
+    // Meshes are closed and counter-clockwise from outside; the y flip makes that clockwise.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CW);
     glBindVertexArray(vao);
     glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
     CheckGl("draw");
@@ -400,6 +428,7 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   // Programs and the (empty) vertex arrays.
   impl_->full_program = LinkProgram(kVertexShader, kFullFragmentShader);
   impl_->depth_program = LinkProgram(kVertexShader, kDepthFragmentShader);
+  impl_->empty_program = LinkProgram(kVertexShader, kEmptyFragmentShader);
   glGenVertexArrays(1, &impl_->vao);
   glGenBuffers(1, &impl_->vbo);
   glGenBuffers(1, &impl_->ebo);
@@ -428,6 +457,7 @@ Renderer::~Renderer() {
   if (OSMesaMakeCurrent(impl_->context, impl_->default_buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
     glDeleteProgram(impl_->full_program);
     glDeleteProgram(impl_->depth_program);
+    glDeleteProgram(impl_->empty_program);
     glDeleteBuffers(1, &impl_->vbo);
     glDeleteBuffers(1, &impl_->ebo);
     glDeleteVertexArrays(1, &impl_->vao);
@@ -469,34 +499,64 @@ void Renderer::SetScene(const Scene& scene) {
 std::size_t Renderer::triangle_count() const { return impl_->index_count / 3; }
 
 RenderedImages Renderer::Render(const CameraView& view, unsigned channels) {
-  const int W = view.intrinsics.width, H = view.intrinsics.height;
   RenderedImages out;
-  out.width = W;
-  out.height = H;
-  // All four buffers are drawn; only the requested ones are read back.
-  impl_->Draw(view, impl_->full_program, 4);
-  const std::size_t n = static_cast<std::size_t>(W) * H;
-  if (channels & kRenderDepth) {
-    out.depth_m.resize(n);
-    out.cos_incidence.resize(n);
-    impl_->Read(0, GL_RED, GL_FLOAT, out.depth_m.data(), W, H);
-    impl_->Read(1, GL_RED, GL_FLOAT, out.cos_incidence.data(), W, H);
-  }
-  if (channels & kRenderLabel) {
-    out.label.resize(n);
-    impl_->Read(2, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.label.data(), W, H);
-  }
-  if (channels & kRenderColor) {
-    out.rgb.resize(3 * n);
-    impl_->Read(3, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data(), W, H);
-  }
+  Render(view, channels, &out);
   return out;
 }
 
+void Renderer::Render(const CameraView& view, unsigned channels, RenderedImages* out) {
+  const int W = view.intrinsics.width, H = view.intrinsics.height;
+  out->width = W;
+  out->height = H;
+  // All four buffers are drawn; only the requested ones are read back.
+  impl_->Draw(view, impl_->full_program, 4);
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  auto read_or_clear = [&](bool wanted, auto* buffer, std::size_t size, auto&& read) {
+    if (!wanted) {
+      buffer->clear();
+      return;
+    }
+    buffer->resize(size);
+    read(buffer->data());
+  };
+  const bool depth = channels & kRenderDepth;
+  read_or_clear(depth, &out->depth_m, n,
+                [&](float* p) { impl_->Read(0, GL_RED, GL_FLOAT, p, W, H); });
+  read_or_clear(depth, &out->cos_incidence, n,
+                [&](float* p) { impl_->Read(1, GL_RED, GL_FLOAT, p, W, H); });
+  read_or_clear(channels & kRenderLabel, &out->label, n, [&](std::uint16_t* p) {
+    impl_->Read(2, GL_RED_INTEGER, GL_UNSIGNED_SHORT, p, W, H);
+  });
+  // Colour: RGBA is the read-back format that needs no conversion; alpha is dropped here.
+  read_or_clear(channels & kRenderColor, &out->rgb, 3 * n, [&](std::uint8_t* p) {
+    impl_->rgba.resize(4 * n);
+    impl_->Read(3, GL_RGBA, GL_UNSIGNED_BYTE, impl_->rgba.data(), W, H);
+    for (std::size_t i = 0; i < n; ++i) {
+      p[3 * i] = impl_->rgba[4 * i];
+      p[3 * i + 1] = impl_->rgba[4 * i + 1];
+      p[3 * i + 2] = impl_->rgba[4 * i + 2];
+    }
+  });
+}
+
 void Renderer::RenderDepth(const CameraView& view, std::vector<float>* depth_m) {
-  impl_->Draw(view, impl_->depth_program, 1);
-  depth_m->resize(static_cast<std::size_t>(view.intrinsics.width) * view.intrinsics.height);
-  impl_->Read(0, GL_RED, GL_FLOAT, depth_m->data(), view.intrinsics.width, view.intrinsics.height);
+  const int W = view.intrinsics.width, H = view.intrinsics.height;
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  depth_m->resize(n);
+  if (!impl_->reverse_z) {
+    // Without glClipControl: the float colour pass.
+    impl_->Draw(view, impl_->depth_program, 1);
+    impl_->Read(0, GL_RED, GL_FLOAT, depth_m->data(), W, H);
+    return;
+  }
+  // Depth buffer only; reverse infinite z stores near / z, so z = near / d, with the
+  // relative precision of a float (~1e-7 m at 1 m). Background (d = 0) stays 0.
+  impl_->Draw(view, impl_->empty_program, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, depth_m->data());
+  CheckGl("depth read-back");
+  const float near = static_cast<float>(kNearPlane_m);
+  for (float& d : *depth_m) d = d > 0 ? near / d : 0.0f;
 }
 
 Renderer& SharedRenderer() {

@@ -56,6 +56,8 @@ class Renderer {
 
   // Renders the uploaded scene from `view`. Throws std::invalid_argument for bad intrinsics.
   RenderedImages Render(const CameraView& view, unsigned channels = kRenderAll);
+  // Same, into caller-owned images whose buffers are reused (no allocation per frame).
+  void Render(const CameraView& view, unsigned channels, RenderedImages* out);
 
   // Fast path: depth only, into a caller-owned buffer (resized to width * height).
   void RenderDepth(const CameraView& view, std::vector<float>* depth_m);

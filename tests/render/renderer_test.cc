@@ -88,15 +88,20 @@ TEST(RendererTest, TiltedPlaneIsExact) {
   // Top face: through the centre + 5 mm along the face normal.
   const Eigen::Vector3d n_W = q * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d p_WTop = Eigen::Vector3d(0.05, 0.02, 0) + 0.005 * n_W;
-  double max_err = 0;
+  std::vector<float> fast;
+  renderer.RenderDepth(view, &fast);
+  double max_err = 0, max_err_fast = 0;
   for (int v = 0; v < images.height; ++v) {
     for (int u = 0; u < images.width; ++u) {
       const Eigen::Vector3d d_W = PixelRay_W(view, u, v);
       const double t = n_W.dot(p_WTop - view.X_WC.translation()) / n_W.dot(d_W);
       const std::size_t i = static_cast<std::size_t>(v) * images.width + u;
       max_err = std::max(max_err, std::abs(images.depth_m[i] - t));
+      max_err_fast = std::max(max_err_fast, std::abs(fast[i] - t));
     }
   }
+  EXPECT_LT(max_err_fast, 1e-4);
+  std::printf("fast path: max depth error %.3g m\n", max_err_fast);
   EXPECT_LT(max_err, 1e-4);
   std::printf("max depth error %.3g m\n", max_err);
   // |cos| of incidence at the principal point is cos(35 deg) (view ray is -z).
@@ -154,6 +159,37 @@ TEST(RendererTest, ObliqueViewsOfRotatedBoxesMatchRayCast) {
     std::printf("max depth error %.3g m, %d px\n", max_err, checked);
     EXPECT_GT(checked, 10000);
     for (int l = 1; l <= 4; ++l) EXPECT_GT(per_label[l], 50) << "label " << l;
+  }
+}
+
+// The depth-buffer fast path (RenderDepth) agrees with the float-shader depth everywhere,
+// including silhouettes, and both see the same background.
+TEST(RendererTest, FastDepthPathMatchesShaderDepth) {
+  Scene scene;
+  scene.objects.push_back(MakeTable());
+  scene.objects.push_back(MakeBox("a", {0.12, 0.08, 0.06}, {0, 0, 0.03}));
+  Object sphere;
+  sphere.id = "s";
+  sphere.shape = Sphere{0.05};
+  sphere.position_WB = {0.15, 0.05, 0.05};
+  scene.objects.push_back(sphere);
+  Renderer& renderer = SharedRenderer();
+  renderer.SetScene(scene);
+  std::vector<float> fast;
+  for (const CameraView& view : DefaultViews(scene, ViewRig{})) {
+    const RenderedImages images = renderer.Render(view, kRenderDepth);
+    renderer.RenderDepth(view, &fast);
+    ASSERT_EQ(fast.size(), images.depth_m.size());
+    // Equal up to float rounding; where two faces tie at an edge the passes may pick
+    // different faces, whose depths there differ by far less than 0.1 mm.
+    int differing = 0, beyond_tolerance = 0;
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      const double diff = std::abs(fast[i] - images.depth_m[i]);
+      differing += diff > 1e-5;
+      beyond_tolerance += diff > 1e-4;
+    }
+    EXPECT_EQ(beyond_tolerance, 0);
+    EXPECT_LT(differing, 20);
   }
 }
 

@@ -67,8 +67,7 @@ TEST(Kinematics, JointOrderAndZeroPose) {
   // 0.015 m in front of the arm axis, palm normal +x.
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(16);
   const Eigen::Isometry3d X_WP = k.PalmPose(Hand::kLeft, q0);
-  EXPECT_NEAR((X_WP.translation() - Eigen::Vector3d(-0.635, 0.22, 0.43 - 0.715)).norm(), 0,
-              1e-12);
+  EXPECT_NEAR((X_WP.translation() - Eigen::Vector3d(-0.635, 0.22, 0.43 - 0.715)).norm(), 0, 1e-12);
   EXPECT_NEAR((X_WP.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
   EXPECT_NEAR(k.LinkPose("right_shoulder_link1", q0).translation().y(), -0.22, 1e-12);
   EXPECT_THROW(k.LinkPose("no_such_link", q0), std::invalid_argument);
@@ -92,9 +91,8 @@ TEST(Kinematics, BimanualIkReachesRandomTabletopPoses) {
     ++tried;
     const auto start = std::chrono::steady_clock::now();
     const IkResult r = k.SolveBimanual(X_left, X_right, Ready(d));
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                          start)
-                    .count();
+    total_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     iterations += r.iterations;
     EXPECT_TRUE(r.success) << r.message;
     if (!r.success) continue;
@@ -126,8 +124,8 @@ TEST(Kinematics, BimanualIkPalmDownOverTheTable) {
   for (double x : {-0.2, -0.1, 0.0, 0.15, 0.3}) {
     for (double y : {0.05, 0.2, 0.35}) {
       for (double z : {0.05, 0.15, 0.3}) {
-        const IkResult r = k.SolveBimanual(PalmDown({x, y, z}, 0.0), PalmDown({x, -y, z}, 0.0),
-                                           Ready(d));
+        const IkResult r =
+            k.SolveBimanual(PalmDown({x, y, z}, 0.0), PalmDown({x, -y, z}, 0.0), Ready(d));
         ++total;
         solved += r.success;
         EXPECT_TRUE(r.success) << "x " << x << " y +-" << y << " z " << z << ": " << r.message;
@@ -151,8 +149,8 @@ TEST(Kinematics, UnreachablePoseReportsFailure) {
   EXPECT_GT(far.position_error_m[0], 0.1);
   std::printf("unreachable: %s (%.1f ms)\n", far.message.c_str(), ms);
 
-  const IkResult mixed = k.SolveBimanual(PalmDown({0.0, 0.2, 0.15}, 0.0),
-                                         PalmDown({0.0, -1.5, 0.1}, 0.0), Ready(d));
+  const IkResult mixed =
+      k.SolveBimanual(PalmDown({0.0, 0.2, 0.15}, 0.0), PalmDown({0.0, -1.5, 0.1}, 0.0), Ready(d));
   EXPECT_FALSE(mixed.success);
   EXPECT_NE(mixed.message.find("right"), std::string::npos) << mixed.message;
 

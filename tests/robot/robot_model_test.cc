@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include "robot/trajectory.h"
@@ -45,7 +46,9 @@ TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
     EXPECT_EQ(world->get()->getNumCollisionObjects(), 22);
     int touching = 0;
     for (int i = 0; i < world->get()->getNumCollisionObjects(); ++i) {
-      touching += world->get()->getCollisionObjectArray()[i]->getBroadphaseHandle()
+      touching += world->get()
+                      ->getCollisionObjectArray()[i]
+                      ->getBroadphaseHandle()
                       ->m_collisionFilterMask != 0;
     }
     EXPECT_EQ(touching, 2);
@@ -63,7 +66,8 @@ TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
 TEST(RobotModel, BulletLinkPosesMatchKdl) {
   auto world = MakeMultiBodyWorld();
   RobotConfig config;
-  config.X_WB = Eigen::Translation3d(-0.65, 0.1, 0.02) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  config.X_WB =
+      Eigen::Translation3d(-0.65, 0.1, 0.02) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
   RobotModel robot(world->get(), config);
   const RobotDescription& d = robot.description();
   std::mt19937_64 rng(11);
@@ -96,10 +100,10 @@ TEST(RobotModel, HandColliderFollowsTheHand) {
   const Eigen::Isometry3d X_WH = robot.LinkPose("right_hand");
   const Eigen::Vector3d box_centre_W = X_WH * Eigen::Vector3d(0, 0, -0.07);
   // The compound's only child is the box at the hand's centre of mass, (0, 0, -0.07).
-  EXPECT_NEAR((Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z()) -
-               box_centre_W)
-                  .norm(),
-              0, 1e-9);
+  EXPECT_NEAR(
+      (Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z()) - box_centre_W)
+          .norm(),
+      0, 1e-9);
 }
 
 // Under gravity the motors hold a pose, and they track a minimum-jerk move.
@@ -124,13 +128,46 @@ TEST(RobotModel, MotorsHoldAndTrack) {
     robot.SetJointTargets(traj.Position(t + kDt), traj.Velocity(t + kDt));
     world->get()->stepSimulation(kDt, 0);
     t += kDt;
-    track_err = std::max(track_err,
-                         (robot.JointPositions() - traj.Position(t)).cwiseAbs().maxCoeff());
+    track_err =
+        std::max(track_err, (robot.JointPositions() - traj.Position(t)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(track_err, 0.01);
   EXPECT_LT((robot.JointPositions() - q1).cwiseAbs().maxCoeff(), 2e-3);
   std::printf("motors: hold error %.2g rad, tracking error %.2g rad over %.2f s\n", hold_err,
               track_err, duration);
+}
+
+// A URDF whose sensor frame weighs nothing fails after the multibody joined the world; the
+// world is left as it was.
+TEST(RobotModel, FailedConstructionLeavesTheWorldUntouched) {
+  const std::string path = std::string(SUPPORTBENCH_BINARY_DIR) + "/robot_leaf_sensor.urdf";
+  {
+    std::ofstream out(path);
+    out << R"(<robot name="leaf">
+  <link name="base"/>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+  <link name="ft_left"/><link name="ft_right"/><link name="palm_left"/><link name="palm_right"/>
+  <joint name="a" type="fixed"><parent link="arm"/><child link="ft_left"/></joint>
+  <joint name="b" type="fixed"><parent link="arm"/><child link="ft_right"/></joint>
+  <joint name="c" type="fixed"><parent link="arm"/><child link="palm_left"/></joint>
+  <joint name="d" type="fixed"><parent link="arm"/><child link="palm_right"/></joint>
+</robot>)";
+  }
+  auto world = MakeMultiBodyWorld();
+  RobotConfig config;
+  config.urdf_path = path;
+  try {
+    RobotModel robot(world->get(), config);
+    FAIL() << "expected a throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor link 'ft_left' has no child link"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(world->get()->getNumMultibodies(), 0);
+  EXPECT_EQ(world->get()->getNumCollisionObjects(), 0);
+  EXPECT_EQ(world->get()->getNumMultiBodyConstraints(), 0);
 }
 
 TEST(RobotModel, RejectsBadInput) {

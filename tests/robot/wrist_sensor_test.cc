@@ -39,8 +39,8 @@ struct HeldBox {
     btVector3 inertia;
     shape.calculateLocalInertia(mass_kg, inertia);
     body = std::make_unique<btRigidBody>(mass_kg, nullptr, &shape, inertia);
-    body->setWorldTransform(btTransform(btQuaternion::getIdentity(),
-                                        btVector3(p_W.x(), p_W.y(), p_W.z())));
+    body->setWorldTransform(
+        btTransform(btQuaternion::getIdentity(), btVector3(p_W.x(), p_W.y(), p_W.z())));
     body->setActivationState(DISABLE_DEACTIVATION);
     world->addRigidBody(body.get(), 0, 0);  // touches nothing; held by the weld only
     // Weld: pivots in the hand link's inertial frame and in the box frame, at the box centre.
@@ -70,8 +70,8 @@ double MeanDownForce(btMultiBodyDynamicsWorld* world, const RobotModel& robot, d
   const int steps = static_cast<int>(seconds / kDt);
   for (int i = 0; i < steps; ++i) {
     world->stepSimulation(kDt, 0);
-    const Eigen::Vector3d f_W = robot.SensorPose(Hand::kLeft).linear() *
-                                robot.SensorForce_S(Hand::kLeft);
+    const Eigen::Vector3d f_W =
+        robot.SensorPose(Hand::kLeft).linear() * robot.SensorForce_S(Hand::kLeft);
     sum += -f_W.z();
   }
   return sum / steps;
@@ -145,18 +145,115 @@ TEST(WristSensor, SeededNoiseAndDrift) {
   ASSERT_EQ(a.samples().size(), b.samples().size());
   ASSERT_EQ(a.samples().size(), 330u);
   double same = 0, diff = 0;
-  Eigen::Vector3d error_sum = Eigen::Vector3d::Zero();
   for (size_t k = 0; k < a.samples().size(); ++k) {
     same += (a.samples()[k].force_S_N - b.samples()[k].force_S_N).norm();
     diff += (a.samples()[k].force_S_N - c.samples()[k].force_S_N).norm();
-    error_sum += a.samples()[k].force_S_N - a.samples()[k].true_force_S_N;
   }
   EXPECT_EQ(same, 0.0);
   EXPECT_GT(diff, 0.0);
   // After 10 s the drift has moved the reading by 1 N (0.1 N/s), noise aside.
   const WristSample& last = a.samples().back();
   EXPECT_NEAR((last.force_S_N - last.true_force_S_N).norm(), 1.0, 0.2);
-  (void)error_sum;
+}
+
+// Runs the sensor and the filter over `seconds`, calling `control(t)` before every step.
+template <typename Control>
+MedianDerivativeFilter RunFiltered(btMultiBodyDynamicsWorld* world, const RobotModel& robot,
+                                   double seconds, Control control, WristSensor* sensor_out,
+                                   double* t_event = nullptr) {
+  WristSensor sensor(robot, Hand::kLeft);
+  MedianDerivativeFilter filter;
+  double t = 0;
+  while (t < seconds) {
+    control(t);
+    world->stepSimulation(kDt, 0);
+    t += kDt;
+    if (const auto s = sensor.Update(t)) {
+      filter.Push(s->value);
+      if (t_event && filter.detected() && *t_event < 0) *t_event = t;
+    }
+  }
+  if (sensor_out) *sensor_out = sensor;
+  return filter;
+}
+
+// Calibration, empty hand: after 3.5 s at rest (a full long window) the left hand moves through
+// a 0.4 rad shoulder and elbow swing (the palm rises and travels ~0.2 m) at half the joint
+// velocity limits, as MoveBody would. The filtered force stays below F_max.
+TEST(WristSensor, EmptyHandMovingStaysBelowThreshold) {
+  auto world = MakeMultiBodyWorld();
+  RobotModel robot(world->get());
+  const RobotDescription& d = robot.description();
+  const Eigen::VectorXd q0 = Holding(d);
+  Eigen::VectorXd q1 = q0;
+  q1(d.JointIndex("left_shoulder_pitch")) -= 0.4;
+  q1(d.JointIndex("left_elbow")) += 0.4;
+  q1(d.JointIndex("left_wrist_yaw")) += 0.4;
+  robot.ResetJointPositions(q0);
+  const double duration = MinJerkTrajectory::Duration(q0, q1, d.velocity, 0.5, 1.0);
+  const MinJerkTrajectory there(q0, q1, 3.5, duration);
+  const MinJerkTrajectory back(q1, q0, 3.5 + duration + 0.5, duration);
+  const auto control = [&](double t) {
+    const MinJerkTrajectory& traj = t < there.end_time_s() + 0.25 ? there : back;
+    robot.SetJointTargets(traj.Position(t + kDt), traj.Velocity(t + kDt));
+  };
+  const MedianDerivativeFilter filter =
+      RunFiltered(world->get(), robot, back.end_time_s() + 1.0, control, nullptr);
+  EXPECT_FALSE(filter.detected());
+  EXPECT_LT(filter.peak(), filter.config().F_max);
+  std::printf("empty hand moving (%.2f s each way): peak f_hat %.4f (F_max %.2f)\n", duration,
+              filter.peak(), filter.config().F_max);
+}
+
+// Calibration, caught object: a box dropped from 2 cm onto the upturned left palm is detected,
+// for the lightest and the heaviest object of the benchmark's range.
+TEST(WristSensor, CaughtObjectClearsThreshold) {
+  for (double mass_kg : {0.05, 2.0}) {
+    auto world = MakeMultiBodyWorld();
+    RobotModel robot(world->get());
+    const RobotDescription& d = robot.description();
+    Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  // palm up: z_P = z_W
+    X_WP.translation() = Eigen::Vector3d(-0.2, 0.2, 0.15);
+    const IkResult ik = robot.kinematics().SolveBimanual(X_WP, std::nullopt, Holding(d));
+    ASSERT_TRUE(ik.success) << ik.message;
+    robot.ResetJointPositions(ik.q);
+
+    // The box: 6 cm cube, released at t = 3.5 s 2 cm above the palm.
+    btBoxShape shape(btVector3(0.03, 0.03, 0.03));
+    shape.setMargin(0.001);
+    btVector3 inertia;
+    shape.calculateLocalInertia(mass_kg, inertia);
+    btRigidBody box(mass_kg, nullptr, &shape, inertia);
+    box.setFriction(0.8);
+    box.setActivationState(DISABLE_DEACTIVATION);
+    const Eigen::Vector3d p = X_WP.translation() + Eigen::Vector3d(0, 0, 0.03 + 0.02);
+    box.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(p.x(), p.y(), p.z())));
+    const auto control = [&](double t) {
+      if (t < 3.5) {  // held still above the palm until released
+        box.setWorldTransform(
+            btTransform(btQuaternion::getIdentity(), btVector3(p.x(), p.y(), p.z())));
+        box.setLinearVelocity(btVector3(0, 0, 0));
+        box.setAngularVelocity(btVector3(0, 0, 0));
+        box.setGravity(btVector3(0, 0, 0));
+      } else {
+        box.setGravity(btVector3(0, 0, -kG));
+      }
+    };
+    world->get()->addRigidBody(&box);
+    double t_detect = -1;
+    WristSensor sensor(robot, Hand::kLeft);
+    const MedianDerivativeFilter filter =
+        RunFiltered(world->get(), robot, 5.0, control, &sensor, &t_detect);
+    world->get()->removeRigidBody(&box);
+    EXPECT_TRUE(filter.detected()) << mass_kg << " kg: peak " << filter.peak();
+    EXPECT_GT(t_detect, 3.5);
+    // The box rests on the palm at the end.
+    EXPECT_NEAR(box.getWorldTransform().getOrigin().z(), X_WP.translation().z() + 0.03, 0.01);
+    const double rise_N = sensor.samples().back().force_down_N - sensor.samples()[50].force_down_N;
+    EXPECT_NEAR(rise_N, mass_kg * kG, 0.05 * mass_kg * kG + 0.15);
+    std::printf("caught %.2f kg: peak f_hat %.3f, detected %.3f s after release, rise %.3f N\n",
+                mass_kg, filter.peak(), t_detect - 3.5, rise_N);
+  }
 }
 
 TEST(WristSensor, StandardNormalIsStandard) {
@@ -172,7 +269,7 @@ TEST(WristSensor, StandardNormalIsStandard) {
   EXPECT_NEAR(sum2 / n, 1, 0.01);
   // Raw mt19937_64 output is standardised, so this value holds on every standard library.
   std::mt19937_64 fixed(42);
-  EXPECT_NEAR(StandardNormal(fixed), StandardNormal(*std::make_unique<std::mt19937_64>(42)), 0);
+  EXPECT_NEAR(StandardNormal(fixed), -0.48121769980184492, 1e-12);
 }
 
 TEST(WristSensor, ConfigIsValidated) {

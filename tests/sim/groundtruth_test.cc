@@ -34,8 +34,10 @@ TEST(GroundTruthTest, StackOfThree) {
   ASSERT_TRUE(gt.at_rest());
   EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "A"}, {"A", "B"}, {"B", "C"}}));
   EXPECT_EQ(Names(gt.reduced), Names(gt.direct));
-  EXPECT_EQ(Names(gt.closure), (EdgeSet{{"table", "A"}, {"table", "B"}, {"table", "C"},
-                                        {"A", "B"}, {"A", "C"}, {"B", "C"}}));
+  EXPECT_EQ(
+      Names(gt.closure),
+      (EdgeSet{
+          {"table", "A"}, {"table", "B"}, {"table", "C"}, {"A", "B"}, {"A", "C"}, {"B", "C"}}));
 }
 
 // A board bridging two boxes needs both.
@@ -51,10 +53,10 @@ TEST(GroundTruthTest, Bridge) {
 TEST(GroundTruthTest, CounterweightVersusShiftedMass) {
   const GroundTruth held = ComputeGroundTruth(testing::Counterweight(false), Fast());
   ASSERT_TRUE(held.at_rest());
-  EXPECT_EQ(Names(held.direct), (EdgeSet{{"table", "support"},
-                                         {"support", "board"},
-                                         {"board", "weight"},
-                                         {"weight", "board"}}));
+  EXPECT_EQ(
+      Names(held.direct),
+      (EdgeSet{
+          {"table", "support"}, {"support", "board"}, {"board", "weight"}, {"weight", "board"}}));
   // Reduced keeps the cycle between board and weight.
   EXPECT_TRUE(Names(held.reduced).count({"weight", "board"}));
   EXPECT_TRUE(Names(held.reduced).count({"board", "weight"}));
@@ -93,10 +95,8 @@ TEST(GroundTruthTest, CylinderPedestal) {
 TEST(GroundTruthTest, SphereCradle) {
   const GroundTruth gt = ComputeGroundTruth(testing::SphereCradle(), Fast());
   ASSERT_TRUE(gt.at_rest());
-  EXPECT_EQ(Names(gt.direct), (EdgeSet{{"table", "barL"},
-                                       {"table", "barR"},
-                                       {"barL", "ball"},
-                                       {"barR", "ball"}}));
+  EXPECT_EQ(Names(gt.direct),
+            (EdgeSet{{"table", "barL"}, {"table", "barR"}, {"barL", "ball"}, {"barR", "ball"}}));
 }
 
 // Bundled scenes: at rest, and the edges their descriptions state.

@@ -62,7 +62,7 @@ inline Scene Counterweight(bool shifted_mass) {
 inline Scene LeaningBoard() {
   const double theta = 30.0 * M_PI / 180.0;
   const double L = 0.4, t = 0.02, h = 0.16;
-  const Eigen::Vector3d u(std::cos(theta), 0, std::sin(theta));  // along the board
+  const Eigen::Vector3d u(std::cos(theta), 0, std::sin(theta));   // along the board
   const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));  // board's upper normal
   // Lower foot corner at the origin; the centre is half a length along u, half t along n.
   const Eigen::Vector3d c = 0.5 * L * u + 0.5 * t * n;
@@ -109,8 +109,7 @@ inline Scene SphereCradle() {
   ball.id = "ball";
   ball.shape = Sphere{r};
   ball.mass_kg = 0.3;
-  ball.position_WB =
-      Eigen::Vector3d(0, 0, h + std::sqrt(r * r - 0.25 * gap * gap));
+  ball.position_WB = Eigen::Vector3d(0, 0, h + std::sqrt(r * r - 0.25 * gap * gap));
   s.objects = {MakeTable(), MakeBox("barL", 0.06, 0.2, h, -0.5 * gap - 0.03, 0, 0.5 * h, 0.5),
                MakeBox("barR", 0.06, 0.2, h, 0.5 * gap + 0.03, 0, 0.5 * h, 0.5), ball};
   return s;

@@ -1,10 +1,9 @@
 // The Bullet world built from a scene: poses, centre of mass, margins, determinism.
 #include "sim/world.h"
 
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
-
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include "tests/sim/test_scenes.h"
 

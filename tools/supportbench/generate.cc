@@ -107,20 +107,22 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   m["format"] = "supportbench.manifest";
   m["version"] = 1;
   m["command"] = "generate";
-  m["arguments"] = {{"count", args.count},
-                    {"seed", args.seed},
-                    {"objects", std::to_string(options.min_objects) + ":" +
-                                    std::to_string(options.max_objects)}};
+  m["arguments"] = {
+      {"count", args.count},
+      {"seed", args.seed},
+      {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)}};
   m["seed"] = args.seed;
   m["count"] = args.count;
-  m["scene_seed"] = "seed + index (scene i of the set is what `generate --count 1 --seed S+i` writes)";
+  m["scene_seed"] =
+      "seed + index (scene i of the set is what `generate --count 1 --seed S+i` writes)";
   m["not_recorded"] = "--threads, --shard and --out change no output byte";
   m["project_version"] = kProjectVersion;
   m["git_commit"] = kGitCommit;
   m["bullet_version"] = BulletVersion();
   m["parameters"] = nlohmann::json::parse(PileOptionsJson(options));
-  m["layout"] = {{"scene_dir", "scenes/NNNNNN"},
-                 {"files", std::vector<std::string>(std::begin(kSceneFiles), std::end(kSceneFiles))}};
+  m["layout"] = {
+      {"scene_dir", "scenes/NNNNNN"},
+      {"files", std::vector<std::string>(std::begin(kSceneFiles), std::end(kSceneFiles))}};
   return m;
 }
 
@@ -136,8 +138,9 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
     }
     for (const char* key : {"format", "arguments", "parameters"}) {
       if (old.value(key, nlohmann::json()) != manifest[key]) {
-        throw UsageError(path + ": field '" + key + "' is " + old.value(key, nlohmann::json()).dump() +
-                         " but this run has " + manifest[key].dump() +
+        throw UsageError(path + ": field '" + key + "' is " +
+                         old.value(key, nlohmann::json()).dump() + " but this run has " +
+                         manifest[key].dump() +
                          "; use another --out or the same arguments to resume");
       }
     }
@@ -258,8 +261,8 @@ std::function<int()> Setup(CLI::App& sub) {
 
 const bool kRegistered = RegisterCommand(
     {"generate",
-     "Randomized piles on a table with their ground truth by removal; scene i has seed S+i",
-     30, Setup});
+     "Randomized piles on a table with their ground truth by removal; scene i has seed S+i", 30,
+     Setup});
 
 }  // namespace
 }  // namespace supportbench::cli

@@ -1,10 +1,11 @@
 // `supportbench groundtruth`: ground truth by removal (Bullet) for one scene file.
+#include "sim/groundtruth.h"
+
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "scenes/scene_io.h"
-#include "sim/groundtruth.h"
 #include "tools/supportbench/command.h"
 
 namespace supportbench::cli {

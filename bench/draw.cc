@@ -1,0 +1,316 @@
+// Bitmap font, overlays, point-cloud views, dot and SVG plots.
+#include "bench/draw.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "scenes/scene_io.h"
+#ifdef SUPPORTBENCH_HAVE_RENDER
+#include <mutex>
+
+#include "sim/render/camera.h"
+#include "sim/render/outputs.h"
+#include "sim/render/renderer.h"
+#endif
+
+namespace supportbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// 5x7 glyphs, one byte per row, bit 4 = leftmost column.
+const std::map<char, std::array<std::uint8_t, 7>>& Font() {
+  static const std::map<char, std::array<std::uint8_t, 7>> font = {
+      {'0', {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}},
+      {'1', {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E}},
+      {'2', {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}},
+      {'3', {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E}},
+      {'4', {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}},
+      {'5', {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E}},
+      {'6', {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}},
+      {'7', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
+      {'8', {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}},
+      {'9', {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C}},
+      {'A', {0x0E, 0x11, 0x11, 0x11, 0x1F, 0x11, 0x11}},
+      {'B', {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E}},
+      {'C', {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E}},
+      {'D', {0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C}},
+      {'E', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F}},
+      {'F', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10}},
+      {'G', {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F}},
+      {'H', {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}},
+      {'I', {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}},
+      {'J', {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C}},
+      {'K', {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11}},
+      {'L', {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F}},
+      {'M', {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11}},
+      {'N', {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11}},
+      {'O', {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}},
+      {'P', {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10}},
+      {'Q', {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D}},
+      {'R', {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11}},
+      {'S', {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E}},
+      {'T', {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04}},
+      {'U', {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}},
+      {'V', {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04}},
+      {'W', {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A}},
+      {'X', {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11}},
+      {'Y', {0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04}},
+      {'Z', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F}},
+      {'_', {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F}},
+      {'-', {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00}},
+      {'+', {0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00}},
+      {'.', {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C}},
+      {'#', {0x0A, 0x0A, 0x1F, 0x0A, 0x1F, 0x0A, 0x0A}},
+      {':', {0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00}},
+      {'/', {0x00, 0x01, 0x02, 0x04, 0x08, 0x10, 0x00}},
+      {'?', {0x0E, 0x11, 0x01, 0x02, 0x04, 0x00, 0x04}},
+      {' ', {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00}},
+  };
+  return font;
+}
+
+// Sets one pixel if inside the image.
+void Put(RgbImage* image, int x, int y, Rgb c) {
+  if (x < 0 || y < 0 || x >= image->width || y >= image->height) return;
+  std::uint8_t* p = &image->rgb[3 * (static_cast<std::size_t>(y) * image->width + x)];
+  p[0] = c[0];
+  p[1] = c[1];
+  p[2] = c[2];
+}
+
+}  // namespace
+
+int TextWidth(const std::string& text, int scale) {
+  return static_cast<int>(text.size()) * 6 * scale + scale;
+}
+
+void DrawText(RgbImage* image, int x, int y, const std::string& text, int scale, Rgb foreground,
+              Rgb background) {
+  // Background box with one unit of padding.
+  const int w = TextWidth(text, scale) + scale, h = 9 * scale;
+  for (int v = y; v < y + h; ++v) {
+    for (int u = x; u < x + w; ++u) Put(image, u, v, background);
+  }
+  // Glyphs, each cell 6 units wide (5 + 1 spacing).
+  int cx = x + scale;
+  for (char ch : text) {
+    const char key = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    auto it = Font().find(key);
+    const auto& glyph = it != Font().end() ? it->second : Font().at('?');
+    for (int row = 0; row < 7; ++row) {
+      for (int col = 0; col < 5; ++col) {
+        if (!(glyph[row] & (0x10 >> col))) continue;
+        for (int dy = 0; dy < scale; ++dy) {
+          for (int dx = 0; dx < scale; ++dx) {
+            Put(image, cx + col * scale + dx, y + scale + row * scale + dy, foreground);
+          }
+        }
+      }
+    }
+    cx += 6 * scale;
+  }
+}
+
+std::string EncodeRgbPng(const RgbImage& image) {
+#ifdef SUPPORTBENCH_HAVE_RENDER
+  return EncodePngRgb8(image.width, image.height, image.rgb);
+#else
+  (void)image;
+  return {};
+#endif
+}
+
+std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {
+#ifdef SUPPORTBENCH_HAVE_RENDER
+  // Render colour and labels with the process-wide context (one thread at a time).
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  const std::vector<CameraView> views = DefaultViews(scene, ViewRig{});
+  if (views.empty()) return std::nullopt;
+  Renderer& renderer = SharedRenderer();
+  renderer.SetScene(scene);
+  const RenderedImages images =
+      renderer.Render(views[std::min<int>(view, views.size() - 1)], kRenderLabel | kRenderColor);
+  RgbImage out{images.width, images.height, images.rgb};
+
+  // Centre of each object's visible pixels; ids of dynamic objects drawn there.
+  const std::size_t n = scene.objects.size();
+  std::vector<double> su(n, 0), sv(n, 0), count(n, 0);
+  for (int v = 0; v < images.height; ++v) {
+    for (int u = 0; u < images.width; ++u) {
+      const int label = images.label[static_cast<std::size_t>(v) * images.width + u];
+      if (label == 0 || static_cast<std::size_t>(label) > n) continue;
+      su[label - 1] += u;
+      sv[label - 1] += v;
+      count[label - 1] += 1;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (scene.objects[i].is_static || count[i] < 20) continue;
+    const std::string& id = scene.objects[i].id;
+    const int x = static_cast<int>(su[i] / count[i]) - TextWidth(id, 1) / 2;
+    const int y = static_cast<int>(sv[i] / count[i]) - 4;
+    DrawText(&out, x, y, id, 1, Rgb{255, 255, 255}, Rgb{20, 20, 20});
+  }
+  return out;
+#else
+  (void)scene;
+  (void)view;
+  return std::nullopt;
+#endif
+}
+
+std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene) {
+#ifdef SUPPORTBENCH_HAVE_RENDER
+  const std::string cloud_path = scene_dir + "/cloud.pcd";
+  const std::string camera_path = scene_dir + "/scene_camera.json";
+  if (!fs::exists(cloud_path) || !fs::exists(camera_path)) return std::nullopt;
+  const std::vector<RecordedCamera> cameras = ReadCameraJson(camera_path);
+  if (cameras.empty()) return std::nullopt;
+  const CameraView& view = cameras[0].view;
+  const std::vector<LabeledPoint> points = ReadCloudPcd(cloud_path);
+
+  // Splat each point as one pixel with a z-buffer, coloured like the renderer colours objects.
+  RgbImage out;
+  out.width = view.intrinsics.width;
+  out.height = view.intrinsics.height;
+  out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, 255);
+  std::vector<double> zbuf(static_cast<std::size_t>(out.width) * out.height,
+                           std::numeric_limits<double>::infinity());
+  for (const LabeledPoint& p : points) {
+    double depth = 0;
+    const Eigen::Vector2d uv = ProjectToPixel(view, p.p_W.cast<double>(), &depth);
+    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+    if (depth <= 0 || u < 0 || v < 0 || u >= out.width || v >= out.height) continue;
+    const std::size_t k = static_cast<std::size_t>(v) * out.width + u;
+    if (depth >= zbuf[k]) continue;
+    zbuf[k] = depth;
+    Eigen::Vector3d c(0.5, 0.5, 0.5);
+    if (p.label > 0 && p.label <= scene.objects.size()) {
+      c = ObjectColor(static_cast<int>(p.label) - 1, scene.objects[p.label - 1].is_static);
+    }
+    // ObjectColor may be 0..1 or 0..255: normalise to bytes.
+    const double scale = c.maxCoeff() > 1.0 ? 1.0 : 255.0;
+    for (int ch = 0; ch < 3; ++ch) {
+      out.rgb[3 * k + ch] = static_cast<std::uint8_t>(std::clamp(c[ch] * scale, 0.0, 255.0));
+    }
+  }
+  return out;
+#else
+  (void)scene_dir;
+  (void)scene;
+  return std::nullopt;
+#endif
+}
+
+bool HaveDot() {
+  static const bool have = std::system("command -v dot >/dev/null 2>&1") == 0;
+  return have;
+}
+
+std::optional<std::string> DotToSvg(const std::string& dot_text) {
+  if (!HaveDot()) return std::nullopt;
+  // Private temporary files: pid plus a counter, so threads never collide.
+  static std::atomic<int> counter{0};
+  const fs::path base = fs::temp_directory_path() /
+                        fmt::format("supportbench_dot_{}_{}", ::getpid(), counter++);
+  const std::string in = base.string() + ".dot", out = base.string() + ".svg";
+  try {
+    WriteFileAtomic(in, dot_text);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const std::string cmd = "dot -Tsvg '" + in + "' -o '" + out + "' 2>/dev/null";
+  const int rc = std::system(cmd.c_str());
+  std::optional<std::string> svg;
+  if (rc == 0 && fs::exists(out)) svg = ReadTextFile(out);
+  std::error_code ec;
+  fs::remove(in, ec);
+  fs::remove(out, ec);
+  return svg;
+}
+
+std::string InlineSvg(const std::string& svg) {
+  const std::size_t start = svg.find("<svg");
+  return start == std::string::npos ? svg : svg.substr(start);
+}
+
+std::string HtmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string PrScatterSvg(const std::string& title,
+                         const std::vector<std::pair<double, double>>& recall_precision,
+                         std::pair<double, double> mean, std::pair<double, double> micro,
+                         int size_px) {
+  // Plot area with margins for the axis labels.
+  const int m = 34, w = size_px, h = size_px, pw = w - m - 10, ph = h - m - 22;
+  const auto X = [&](double r) { return m + r * pw; };
+  const auto Y = [&](double p) { return 22 + (1 - p) * ph; };
+  std::string s = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
+      "viewBox=\"0 0 {} {}\" font-family=\"sans-serif\" font-size=\"10\">\n",
+      w, h, w, h);
+  s += fmt::format("<text x=\"{}\" y=\"14\" text-anchor=\"middle\" font-size=\"12\" "
+                   "font-weight=\"bold\">{}</text>\n",
+                   w / 2, HtmlEscape(title));
+  s += fmt::format("<rect x=\"{}\" y=\"22\" width=\"{}\" height=\"{}\" fill=\"#fafafa\" "
+                   "stroke=\"#888\"/>\n",
+                   m, pw, ph);
+  // Grid and ticks every 0.25.
+  for (int k = 0; k <= 4; ++k) {
+    const double t = k / 4.0;
+    s += fmt::format("<line x1=\"{:.1f}\" y1=\"22\" x2=\"{:.1f}\" y2=\"{}\" stroke=\"#ddd\"/>\n",
+                     X(t), X(t), 22 + ph);
+    s += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#ddd\"/>\n",
+                     m, Y(t), m + pw, Y(t));
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:g}</text>\n", X(t),
+                     22 + ph + 12, t);
+    s += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", m - 3,
+                     Y(t) + 3, t);
+  }
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">recall</text>\n", m + pw / 2,
+                   h - 2);
+  s += fmt::format("<text x=\"10\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 10 "
+                   "{})\">precision</text>\n",
+                   22 + ph / 2, 22 + ph / 2);
+  // Scenes, then the mean (red cross) and micro average (blue diamond).
+  for (const auto& [r, p] : recall_precision) {
+    s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#444\" "
+                     "fill-opacity=\"0.35\"/>\n",
+                     X(r), Y(p));
+  }
+  const double mx = X(mean.first), my = Y(mean.second);
+  s += fmt::format("<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}M{:.1f} {:.1f}L{:.1f} {:.1f}\" "
+                   "stroke=\"#d00\" stroke-width=\"2.5\"/>\n",
+                   mx - 6, my - 6, mx + 6, my + 6, mx - 6, my + 6, mx + 6, my - 6);
+  const double ux = X(micro.first), uy = Y(micro.second);
+  s += fmt::format("<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}Z\" "
+                   "fill=\"none\" stroke=\"#00c\" stroke-width=\"2\"/>\n",
+                   ux, uy - 6, ux + 6, uy, ux, uy + 6, ux - 6, uy);
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,61 @@
+// Pictures for reports without font or plotting libraries: a 5x7 bitmap font drawn into
+// RGB images, object-id overlays on colour renders, point-cloud views, GraphViz SVG via
+// `dot -Tsvg`, and small SVG precision-recall plots.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace supportbench {
+
+// 8-bit RGB, row-major, row 0 at the top.
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  // 3 bytes per pixel
+};
+using Rgb = std::array<std::uint8_t, 3>;
+
+// Width in pixels of `text` in the 5x7 font at `scale` (6 * scale per character).
+int TextWidth(const std::string& text, int scale);
+// Draws `text` with its top-left corner at (x, y) on a filled box of `background`
+// (1 * scale padding); letters are drawn upper-case; unknown characters as '?'. Clips.
+void DrawText(RgbImage* image, int x, int y, const std::string& text, int scale, Rgb foreground,
+              Rgb background);
+
+// PNG bytes of an RGB image (needs the renderer's libpng; empty if not built with it).
+std::string EncodeRgbPng(const RgbImage& image);
+
+// Colour render of view `view` of the default rig with each object's id drawn at the
+// centre of its visible pixels. Empty if this build has no renderer.
+std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view = 0);
+
+// The registered point cloud SCENE_DIR/cloud.pcd seen from view 0 of scene_camera.json,
+// one pixel per point coloured by label as the renderer colours `scene` (nearest wins). Empty if the files are absent
+// or this build has no renderer.
+std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene);
+
+// True if graphviz `dot` is on PATH.
+bool HaveDot();
+// `dot -Tsvg` of DOT text; empty if dot is missing or fails.
+std::optional<std::string> DotToSvg(const std::string& dot_text);
+// An SVG file's text without its XML prolog and DOCTYPE, for inlining into HTML.
+std::string InlineSvg(const std::string& svg);
+
+// Escapes & < > " for HTML text and attributes.
+std::string HtmlEscape(const std::string& text);
+
+// A precision (y) over recall (x) scatter in [0, 1]^2: one dot per scene, the mean marked
+// by a red cross and the micro average by a blue diamond. Returns standalone SVG text.
+std::string PrScatterSvg(const std::string& title, const std::vector<std::pair<double, double>>&
+                                                       recall_precision,
+                         std::pair<double, double> mean, std::pair<double, double> micro,
+                         int size_px = 220);
+
+}  // namespace supportbench

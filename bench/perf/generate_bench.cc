@@ -1,0 +1,116 @@
+// `generate` throughput and per-scene cost against object count.
+//   bench_generate_bench [--count N] [--threads T] [--sizes 5,10,20,40] [--per-size K]
+// Part 1: N scenes (default 100) with 5-15 objects, T threads, all files written to a temp
+// folder as `supportbench generate` does. Part 2: for each size, a child process generates K
+// scenes of exactly that size; wall time per scene and the child's peak RSS (wait4).
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenes/scene_io.h"
+#include "sim/groundtruth.h"
+#include "sim/pile.h"
+
+using namespace supportbench;
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Generates and writes one scene as the CLI does.
+int WriteScene(const std::string& out, std::uint64_t seed, const PileOptions& options) {
+  const GeneratedPile p = GeneratePile(seed, options);
+  const std::string dir = out + "/scenes/" + std::to_string(seed);
+  WriteFileAtomic(dir + "/groundtruth.json", GroundTruthGraphJson(p.gt, GtMode::kDirect));
+  WriteFileAtomic(dir + "/groundtruth_reduced.json", GroundTruthGraphJson(p.gt, GtMode::kReduced));
+  WriteFileAtomic(dir + "/groundtruth_closure.json", GroundTruthGraphJson(p.gt, GtMode::kClosure));
+  WriteFileAtomic(dir + "/groundtruth_details.json", GroundTruthDetailsJson(p.gt, options.gt));
+  WriteFileAtomic(dir + "/scene.json", SceneToJson(p.scene));
+  return p.attempts - 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int count = 100, threads = 2, per_size = 3;
+  std::vector<int> sizes = {5, 10, 20, 40};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--count")) count = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--per-size")) per_size = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--sizes")) {
+      sizes.clear();
+      std::stringstream ss(argv[i + 1]);
+      for (std::string s; std::getline(ss, s, ',');) sizes.push_back(std::stoi(s));
+    }
+  }
+  const std::string out = (std::filesystem::temp_directory_path() /
+                           ("supportbench_generate_bench_" + std::to_string(::getpid())))
+                              .string();
+
+  // Part 1: a set of `count` scenes with 5-15 objects.
+  if (count > 0) {
+    PileOptions options;
+    options.gt.threads = threads;
+    std::vector<int> redraws(count, 0);
+    const double t0 = Now();
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(0, count, [&](int i) { redraws[i] = WriteScene(out, 1000 + i, options); });
+    });
+    const double seconds = Now() - t0;
+    int total = 0;
+    for (int r : redraws) total += r;
+    std::printf(
+        "generate %d scenes (5-15 objects), %d threads: %.1f s (%.3f s/scene), %d redraws\n", count,
+        threads, seconds, seconds / count, total);
+  }
+
+  // Part 2: per-scene time and peak memory against object count, one child per size.
+  std::printf("objects  s/scene  peak_rss_MB  redraws\n");
+  for (int n : sizes) {
+    int fds[2];
+    if (pipe(fds) != 0) return 1;
+    const pid_t pid = fork();
+    if (pid == 0) {
+      close(fds[0]);
+      PileOptions options;
+      options.min_objects = options.max_objects = n;
+      options.gt.threads = threads;
+      int redraws = 0;
+      const double t0 = Now();
+      for (int k = 0; k < per_size; ++k) redraws += WriteScene(out, 5000 + 100 * n + k, options);
+      const double per = (Now() - t0) / per_size;
+      char buf[64];
+      const int len = std::snprintf(buf, sizeof(buf), "%f %d", per, redraws);
+      if (write(fds[1], buf, len) != len) _exit(1);
+      _exit(0);
+    }
+    close(fds[1]);
+    char buf[64] = {0};
+    const ssize_t got = read(fds[0], buf, sizeof(buf) - 1);
+    close(fds[0]);
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    double per = 0;
+    int redraws = 0;
+    if (got > 0) std::sscanf(buf, "%lf %d", &per, &redraws);
+    std::printf("%7d  %7.3f  %11.1f  %7d\n", n, per, usage.ru_maxrss / 1024.0, redraws);
+  }
+  std::filesystem::remove_all(out);
+  return 0;
+}

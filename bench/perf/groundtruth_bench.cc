@@ -1,0 +1,59 @@
+// Ground truth of a 15-object generated pile with 1 and 2 threads (issue 3 targets: <= 1 s
+// wall with 2 threads on the 2-core machine, speed-up >= 1.6x).
+//   bench_groundtruth_bench [--objects N] [--seed S] [--reps R]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "sim/groundtruth.h"
+#include "sim/pile.h"
+
+using namespace supportbench;
+
+int main(int argc, char** argv) {
+  int objects = 15, reps = 5;
+  unsigned long long seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--objects")) objects = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(argv[i + 1], nullptr, 10);
+    if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+  }
+  // The pile: a generated scene with exactly `objects` dynamic objects (plus the table).
+  PileOptions pile;
+  pile.min_objects = pile.max_objects = objects;
+  pile.gt.threads = 2;
+  const GeneratedPile generated = GeneratePile(seed, pile);
+  std::printf("pile: seed %llu, %zu objects incl. table, recipes:", seed,
+              generated.scene.objects.size());
+  for (Recipe r : generated.recipes) std::printf(" %s", RecipeName(r));
+  std::printf("\n");
+
+  // Median wall time of ComputeGroundTruth per thread count.
+  double median[3] = {0, 0, 0};
+  std::string reference;
+  for (int threads : {1, 2}) {
+    GroundTruthOptions options;
+    options.threads = threads;
+    std::vector<double> times;
+    for (int r = 0; r < reps; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const GroundTruth gt = ComputeGroundTruth(generated.scene, options);
+      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      const std::string details = GroundTruthDetailsJson(gt, options);
+      if (reference.empty()) reference = details;
+      if (details != reference) {
+        std::fprintf(stderr, "ground truth differs with %d threads\n", threads);
+        return 1;
+      }
+    }
+    std::sort(times.begin(), times.end());
+    median[threads] = times[times.size() / 2];
+    std::printf("threads %d: median %.3f s (min %.3f, max %.3f) over %d runs\n", threads,
+                median[threads], times.front(), times.back(), reps);
+  }
+  std::printf("speed-up 2 threads: %.2fx; identical output: yes\n", median[1] / median[2]);
+  return 0;
+}

@@ -1,0 +1,311 @@
+// Table I scoring: load scene folders, run every strategy, compare edge sets by name.
+#include "bench/scoring.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cctype>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+namespace fs = std::filesystem;
+
+const char* InputKindName(InputKind kind) {
+  return kind == InputKind::kOracle ? "oracle" : "perceived";
+}
+
+std::vector<InputKind> ParseInputKinds(const std::string& text) {
+  if (text == "oracle") return {InputKind::kOracle};
+  if (text == "perceived") return {InputKind::kPerceived};
+  if (text == "both") return {InputKind::kOracle, InputKind::kPerceived};
+  throw std::invalid_argument("--input '" + text + "': expected oracle, perceived or both");
+}
+
+std::vector<Strategy> ParseStrategyList(const std::string& text) {
+  if (text.empty() || text == "paper") return PaperStrategies();
+  // Comma-separated names; duplicates are an error so columns stay unambiguous.
+  std::vector<Strategy> out;
+  std::set<std::string> seen;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, comma - start);
+    Strategy s;
+    try {
+      s = Strategy::Parse(name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--strategies '" + text + "': bad strategy '" + name +
+                                  "' (" + e.what() + ")");
+    }
+    if (!seen.insert(s.Name()).second) {
+      throw std::invalid_argument("--strategies '" + text + "': '" + s.Name() + "' given twice");
+    }
+    out.push_back(s);
+    start = comma + 1;
+  }
+  return out;
+}
+
+const char* GroundTruthFileName(GtMode mode) {
+  switch (mode) {
+    case GtMode::kDirect: return "groundtruth.json";
+    case GtMode::kReduced: return "groundtruth_reduced.json";
+    case GtMode::kClosure: return "groundtruth_closure.json";
+  }
+  return "groundtruth.json";
+}
+
+// Complete scene folders of a set, in folder-name order.
+static std::vector<std::string> SetScenes(const fs::path& set_dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(set_dir / "scenes", ec)) {
+    if (entry.is_directory() && fs::exists(entry.path() / kSceneFile)) {
+      out.push_back(entry.path().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) {
+  std::vector<std::string> out;
+  for (const std::string& d : dirs) {
+    const fs::path p(d);
+    std::error_code ec;
+    if (!fs::is_directory(p, ec)) {
+      throw InputError(d + ": not a folder (expected a set folder with scenes/ or a scene "
+                           "folder with scene.json)");
+    }
+    if (fs::exists(p / kSceneFile)) {
+      out.push_back(p.string());
+      continue;
+    }
+    if (!fs::is_directory(p / "scenes", ec)) {
+      throw InputError(d + ": neither a scene folder (no " + kSceneFile +
+                       ") nor a set folder (no scenes/)");
+    }
+    const std::vector<std::string> scenes = SetScenes(p);
+    if (scenes.empty()) {
+      throw InputError(d + "/scenes: holds no complete scene (no scenes/*/scene.json)");
+    }
+    out.insert(out.end(), scenes.begin(), scenes.end());
+  }
+  return out;
+}
+
+// Reads a ground-truth graph file and checks it is what its name says.
+static SupportGraph ReadGroundTruth(const std::string& path, GtMode mode) {
+  if (!fs::exists(path)) {
+    throw InputError(path + ": missing (scene folders need the ground truth that "
+                            "`supportbench generate` writes)");
+  }
+  const GraphDocument doc = ReadGraphFile(path);
+  if (doc.kind != "ground_truth") {
+    throw InputError(path + ": field 'kind' is '" + doc.kind + "', expected 'ground_truth'");
+  }
+  if (!doc.gt_mode.empty() && doc.gt_mode != GtModeName(mode)) {
+    throw InputError(path + ": field 'gt_mode' is '" + doc.gt_mode + "', expected '" +
+                     GtModeName(mode) + "'");
+  }
+  return doc.graph;
+}
+
+SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived) {
+  SceneData data;
+  data.dir = dir;
+  const std::string scene_path = dir + "/" + kSceneFile;
+  if (!fs::exists(scene_path)) throw InputError(scene_path + ": missing");
+  data.truth = ReadSceneFile(scene_path);
+  data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
+  data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
+  data.removal = ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure),
+                                 GtMode::kClosure);
+  // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
+  if (need_perceived) {
+    const std::string path = dir + "/" + kPerceivedSceneFile;
+    if (!fs::exists(path)) {
+      throw InputError(path + ": missing; --input perceived needs the perception output "
+                              "(run `supportbench perceive " + dir + "` first)");
+    }
+    data.perceived = ReadSceneFile(path);
+  }
+  return data;
+}
+
+// Runs `fn(i)` for i in [0, n) on `threads` workers (0 = all cores); rethrows the first
+// failure by index so the error message does not depend on scheduling.
+template <typename Fn>
+static void ParallelFor(std::size_t n, int threads, Fn fn) {
+  std::vector<std::exception_ptr> errors(n);
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      try {
+        fn(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+  });
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, GtMode gt_mode,
+                                  bool need_perceived, int threads) {
+  std::vector<SceneData> scenes(scene_dirs.size());
+  ParallelFor(scene_dirs.size(), threads, [&](std::size_t i) {
+    scenes[i] = LoadScene(scene_dirs[i], gt_mode, need_perceived);
+  });
+  // Order by seed, then name, then folder: shards of one set give the set's order.
+  std::stable_sort(scenes.begin(), scenes.end(), [](const SceneData& a, const SceneData& b) {
+    const bool sa = a.truth.seed.has_value(), sb = b.truth.seed.has_value();
+    if (sa != sb) return sa;
+    if (sa && *a.truth.seed != *b.truth.seed) return *a.truth.seed < *b.truth.seed;
+    if (a.label != b.label) return a.label < b.label;
+    return a.dir < b.dir;
+  });
+  // Unique labels: a repeated name gets "#2", "#3", ...
+  std::map<std::string, int> seen;
+  for (SceneData& s : scenes) {
+    const int k = ++seen[s.label];
+    if (k > 1) s.label += "#" + std::to_string(k);
+  }
+  return scenes;
+}
+
+// Dynamic object ids of a scene.
+static std::set<std::string> DynamicIds(const Scene& scene) {
+  std::set<std::string> ids;
+  for (const Object& o : scene.objects) {
+    if (!o.is_static) ids.insert(o.id);
+  }
+  return ids;
+}
+
+// Closure pairs of a graph by node name.
+static std::set<NamedEdge> NamedClosure(const SupportGraph& graph) {
+  std::set<NamedEdge> out;
+  for (const auto& [u, v] : graph.ClosurePairs()) out.emplace(graph.nodes()[u], graph.nodes()[v]);
+  return out;
+}
+
+SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOptions& options) {
+  if (input == InputKind::kPerceived && !scene.perceived) {
+    throw InputError(scene.dir + "/" + kPerceivedSceneFile + ": not loaded");
+  }
+  const Scene& seen = input == InputKind::kOracle ? scene.truth : *scene.perceived;
+  SceneScore out;
+  out.label = scene.label;
+  out.dir = scene.dir;
+  out.seed = scene.truth.seed;
+
+  // Object bookkeeping: perceived ids equal to a true id are matched.
+  const std::set<std::string> truth_ids = DynamicIds(scene.truth);
+  const std::set<std::string> seen_ids = DynamicIds(seen);
+  std::set<std::string> all_truth;
+  for (const Object& o : scene.truth.objects) all_truth.insert(o.id);
+  out.true_objects = static_cast<int>(truth_ids.size());
+  out.input_objects = static_cast<int>(seen_ids.size());
+  for (const std::string& id : seen_ids) {
+    if (truth_ids.count(id)) {
+      ++out.matched_objects;
+    } else {
+      ++out.unmatched_objects;
+    }
+  }
+  for (const std::string& id : truth_ids) {
+    if (!seen_ids.count(id)) ++out.missed_objects;
+  }
+
+  // Contacts once, then every strategy.
+  ExtractorOptions ex_options = options.extractor;
+  ex_options.Validate();
+  const std::vector<Contact> contacts =
+      ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
+  const std::set<NamedEdge> gt = NamedEdges(scene.gt);
+  const std::set<NamedEdge> removal = NamedEdges(scene.removal);
+  for (const Strategy& strategy : options.strategies) {
+    ex_options.strategy = strategy;
+    const Extraction ex = ExtractSupport(seen, ex_options, contacts);
+    StrategyScore s;
+    s.strategy = strategy.Name();
+    const std::set<NamedEdge> hyp = NamedEdges(ex.graph);
+    s.edges = ScoreEdges(hyp, gt);
+    s.closure = ScoreEdges(NamedClosure(ex.graph), removal);
+    for (const NamedEdge& e : hyp) {
+      if (!all_truth.count(e.first) || !all_truth.count(e.second)) ++s.unmatched_edges;
+    }
+    // Robot scoring, only through the robot layer's executor (see robot_scoring.h).
+    if (const RobotExecutorFactory& factory = RobotExecutorFactoryOrNull()) {
+      s.robot = factory()->Run(scene, ex.graph, s.strategy);
+    }
+    out.strategies.push_back(s);
+  }
+  return out;
+}
+
+std::vector<StrategySummary> Summarize(const std::vector<SceneScore>& scenes,
+                                       const std::vector<std::string>& strategies) {
+  std::vector<StrategySummary> out;
+  for (std::size_t k = 0; k < strategies.size(); ++k) {
+    StrategySummary s;
+    s.strategy = strategies[k];
+    // Sums in scene order, so the result is the same for any thread count.
+    for (const SceneScore& scene : scenes) {
+      const StrategyScore& r = scene.strategies.at(k);
+      s.mean_precision += r.edges.precision();
+      s.mean_recall += r.edges.recall();
+      s.micro.true_positives += r.edges.true_positives;
+      s.micro.hypothesis_edges += r.edges.hypothesis_edges;
+      s.micro.ground_truth_edges += r.edges.ground_truth_edges;
+      s.closure.true_positives += r.closure.true_positives;
+      s.closure.hypothesis_edges += r.closure.hypothesis_edges;
+      s.closure.ground_truth_edges += r.closure.ground_truth_edges;
+      if (r.robot) {
+        if (!s.robot) s.robot = RobotScore{};
+        *s.robot += *r.robot;
+      }
+    }
+    if (!scenes.empty()) {
+      s.mean_precision /= static_cast<double>(scenes.size());
+      s.mean_recall /= static_cast<double>(scenes.size());
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions& options) {
+  if (options.strategies.empty()) throw std::invalid_argument("no strategies to score");
+  TableResult result;
+  result.gt = options.gt;
+  for (const Strategy& s : options.strategies) result.strategies.push_back(s.Name());
+  for (InputKind input : options.inputs) {
+    InputTable table;
+    table.input = input;
+    table.scenes.resize(scenes.size());
+    ParallelFor(scenes.size(), options.threads, [&](std::size_t i) {
+      table.scenes[i] = ScoreScene(scenes[i], input, options);
+    });
+    table.summary = Summarize(table.scenes, result.strategies);
+    if (const RobotExecutorFactory& factory = RobotExecutorFactoryOrNull()) {
+      table.robot_executor = factory()->Name();
+    }
+    result.inputs.push_back(std::move(table));
+  }
+  return result;
+}
+
+}  // namespace supportbench

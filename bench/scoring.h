@@ -1,0 +1,130 @@
+// Scoring support hypotheses against ground truth over scene sets: the paper's Table I
+// (§V-A, eq. 6) per scene and strategy, micro averages, and closure scores against the
+// removal relation R ("what falls if X is removed").
+//
+// Inputs are scene folders as `supportbench generate` writes them:
+//   SCENE_DIR/scene.json                  true shapes ("oracle" input)
+//   SCENE_DIR/perceived_scene.json        perceived shapes ("perceived" input, from perception)
+//   SCENE_DIR/groundtruth.json            direct ground truth (--gt direct)
+//   SCENE_DIR/groundtruth_reduced.json    the paper's transitively reduced ground truth
+//   SCENE_DIR/groundtruth_closure.json    R, for the closure scores
+// Edges are compared by node name. Perception gives matched objects their true id and the
+// others `unmatched_K`, so edges touching unmatched objects never match (they count against
+// precision) and edges of missed true objects are never found (they count against recall).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/extractor.h"
+#include "bench/robot_scoring.h"
+#include "core/metrics.h"
+#include "sim/groundtruth.h"
+
+namespace supportbench {
+
+// Which shapes the extractor sees.
+enum class InputKind { kOracle, kPerceived };
+// "oracle", "perceived".
+const char* InputKindName(InputKind kind);
+// Parses "oracle", "perceived" or "both" into a list; throws std::invalid_argument.
+std::vector<InputKind> ParseInputKinds(const std::string& text);
+// Parses a comma-separated strategy list ("a0,a10N+UD"); "paper" or "" = the six.
+std::vector<Strategy> ParseStrategyList(const std::string& text);
+
+// File names inside a scene folder.
+inline constexpr const char* kSceneFile = "scene.json";
+inline constexpr const char* kPerceivedSceneFile = "perceived_scene.json";
+inline constexpr const char* kPerceptionReportFile = "perception_report.json";
+const char* GroundTruthFileName(GtMode mode);  // groundtruth.json, groundtruth_reduced.json, ...
+
+// Expands command-line folders into scene folders: a set folder (with scenes/NNNNNN/) gives
+// each of its complete scenes (scene.json present), a folder with scene.json is one scene.
+// Throws InputError naming a folder that is neither or holds no scene.
+std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs);
+
+// One scene folder read into memory.
+struct SceneData {
+  std::string dir;
+  std::string label;                // column name: the scene name, made unique
+  Scene truth;                      // scene.json
+  std::optional<Scene> perceived;   // perceived_scene.json, if requested
+  SupportGraph gt;                  // the --gt graph
+  SupportGraph removal;             // R (groundtruth_closure.json)
+};
+
+// Reads one scene folder. Throws InputError naming the missing or bad file; a missing
+// perceived_scene.json is an error only when `need_perceived`.
+SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived);
+
+// Reads every scene (in parallel), orders them by (seed, name, folder) so that shards of a
+// set score exactly like the whole set, and makes labels unique.
+std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, GtMode gt_mode,
+                                  bool need_perceived, int threads);
+
+// One strategy on one scene.
+struct StrategyScore {
+  std::string strategy;
+  EdgeScore edges;    // hypothesis vs ground truth (eq. 6)
+  EdgeScore closure;  // closure of the hypothesis vs R
+  int unmatched_edges = 0;  // hypothesis edges touching an unmatched perceived object
+  std::optional<RobotScore> robot;  // only when the robot layer registered an executor
+};
+
+// All strategies on one scene for one input kind.
+struct SceneScore {
+  std::string label;
+  std::string dir;
+  std::optional<std::uint64_t> seed;
+  int true_objects = 0;      // dynamic objects of scene.json
+  int input_objects = 0;     // dynamic objects the extractor saw
+  int matched_objects = 0;   // perceived objects carrying a true id (= true_objects for oracle)
+  int unmatched_objects = 0; // perceived objects without a true id
+  int missed_objects = 0;    // true dynamic objects absent from the input
+  std::vector<StrategyScore> strategies;  // in the order of TableOptions::strategies
+};
+
+// Summary of one strategy over all scenes.
+struct StrategySummary {
+  std::string strategy;
+  double mean_precision = 0;  // mean over scenes of eq. 6
+  double mean_recall = 0;
+  EdgeScore micro;    // edge counts summed over scenes
+  EdgeScore closure;  // closure counts summed over scenes
+  std::optional<RobotScore> robot;  // summed over scenes, if an executor ran
+};
+
+struct InputTable {
+  InputKind input = InputKind::kOracle;
+  std::vector<SceneScore> scenes;
+  std::vector<StrategySummary> summary;  // strategy order
+  std::string robot_executor;            // RobotExecutor::Name(), empty if none ran
+};
+
+struct TableOptions {
+  std::vector<Strategy> strategies = PaperStrategies();
+  std::vector<InputKind> inputs = {InputKind::kOracle};
+  GtMode gt = GtMode::kDirect;
+  ExtractorOptions extractor;  // strategy is overwritten per run
+  int threads = 0;             // 0 = all cores; results never depend on it
+};
+
+struct TableResult {
+  GtMode gt = GtMode::kDirect;
+  std::vector<std::string> strategies;
+  std::vector<InputTable> inputs;
+};
+
+// Scores one scene for one input kind (contacts computed once, reused by every strategy).
+SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOptions& options);
+
+// Scores every scene (in parallel over scenes; output independent of the thread count).
+TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions& options);
+
+// Means and sums over scenes, strategy by strategy.
+std::vector<StrategySummary> Summarize(const std::vector<SceneScore>& scenes,
+                                       const std::vector<std::string>& strategies);
+
+}  // namespace supportbench

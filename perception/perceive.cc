@@ -1,0 +1,331 @@
+// The perception pipeline: depth images and cameras to a scene of fitted primitives.
+#include "perception/perceive.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <map>
+#include <unordered_map>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+// A registered, downsampled point: world position, the camera that saw it, its label.
+struct CloudPoint {
+  Eigen::Vector3d p_W;
+  int view = 0;
+  std::uint32_t label = 0;
+};
+
+// Least-squares intersection of the cameras' optical axes: where the rig looks. With one
+// view (or parallel axes), the centroid of the points.
+Eigen::Vector3d LookAtPoint(const std::vector<RecordedCamera>& cameras,
+                            const std::vector<CloudPoint>& points) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& cam : cameras) {
+    const Eigen::Vector3d d = cam.view.X_WC.linear().col(2).normalized();
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
+    A += P;
+    b += P * cam.view.X_WC.translation();
+  }
+  if (cameras.size() >= 2 && std::abs(A.determinant()) > 1e-6) return A.ldlt().solve(b);
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : points) c += p.p_W;
+  return points.empty() ? c : Eigen::Vector3d(c / points.size());
+}
+
+// Voxel-grid downsampling: one point per occupied voxel at the mean of its points, with the
+// first point's camera and the most frequent label. Voxels keep first-seen order.
+std::vector<CloudPoint> VoxelDownsample(const std::vector<CloudPoint>& points, double voxel_m) {
+  struct Voxel {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+    int view = 0;
+    std::vector<std::pair<std::uint32_t, int>> votes;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Eigen::Vector3i& k) const {
+      return (static_cast<std::size_t>(k.x()) * 73856093u) ^
+             (static_cast<std::size_t>(k.y()) * 19349663u) ^
+             (static_cast<std::size_t>(k.z()) * 83492791u);
+    }
+  };
+  struct KeyEq {
+    bool operator()(const Eigen::Vector3i& a, const Eigen::Vector3i& b) const { return a == b; }
+  };
+  std::unordered_map<Eigen::Vector3i, int, KeyHash, KeyEq> index;
+  std::vector<Voxel> voxels;
+  for (const auto& p : points) {
+    const Eigen::Vector3i key = (p.p_W / voxel_m).array().floor().cast<int>();
+    auto [it, inserted] = index.emplace(key, static_cast<int>(voxels.size()));
+    if (inserted) {
+      voxels.emplace_back();
+      voxels.back().view = p.view;
+    }
+    Voxel& v = voxels[it->second];
+    v.sum += p.p_W;
+    ++v.count;
+    auto vote = std::find_if(v.votes.begin(), v.votes.end(),
+                             [&](const auto& e) { return e.first == p.label; });
+    if (vote == v.votes.end()) {
+      v.votes.emplace_back(p.label, 1);
+    } else {
+      ++vote->second;
+    }
+  }
+  std::vector<CloudPoint> out;
+  out.reserve(voxels.size());
+  for (const Voxel& v : voxels) {
+    CloudPoint c;
+    c.p_W = v.sum / v.count;
+    c.view = v.view;
+    c.label = std::max_element(v.votes.begin(), v.votes.end(), [](const auto& a, const auto& b) {
+                return a.second < b.second;
+              })->first;
+    out.push_back(c);
+  }
+  return out;
+}
+
+double QuantileOf(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  const std::size_t k = static_cast<std::size_t>(std::floor(q * (values.size() - 1) + 0.5));
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
+
+void RequirePositive(double value, const char* field) {
+  if (!(value > 0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("PerceptionOptions.") + field + " must be > 0, got " +
+                                std::to_string(value));
+  }
+}
+
+}  // namespace
+
+SegmentationMethod ParseSegmentationMethod(const std::string& name) {
+  if (name == "pcl") return SegmentationMethod::kPcl;
+  if (name == "oracle") return SegmentationMethod::kOracle;
+  throw std::invalid_argument("--segmentation must be pcl or oracle, got \"" + name + "\"");
+}
+
+const char* SegmentationMethodName(SegmentationMethod method) {
+  return method == SegmentationMethod::kOracle ? "oracle" : "pcl";
+}
+
+void PerceptionOptions::Validate() const {
+  RequirePositive(voxel_m, "voxel_m");
+  RequirePositive(workspace_radius_m, "workspace_radius_m");
+  RequirePositive(workspace_height_m, "workspace_height_m");
+  RequirePositive(normal_radius_m, "normal_radius_m");
+  RequirePositive(table_threshold_m, "table_threshold_m");
+  RequirePositive(table_max_tilt_deg, "table_max_tilt_deg");
+  RequirePositive(table_clearance_m, "table_clearance_m");
+  RequirePositive(max_object_height_m, "max_object_height_m");
+  RequirePositive(table_thickness_m, "table_thickness_m");
+  RequirePositive(default_table_extent_m, "default_table_extent_m");
+  RequirePositive(cluster_tolerance_m, "cluster_tolerance_m");
+  RequirePositive(density_kg_m3, "density_kg_m3");
+  RequirePositive(fit.distance_threshold_m, "fit.distance_threshold_m");
+  RequirePositive(fit.score_threshold_m, "fit.score_threshold_m");
+  if (min_segment_points < 10) {
+    throw std::invalid_argument("PerceptionOptions.min_segment_points must be >= 10, got " +
+                                std::to_string(min_segment_points));
+  }
+}
+
+PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& options,
+                          const std::string& scene_name) {
+  options.Validate();
+  const auto start = std::chrono::steady_clock::now();
+  const bool oracle = options.segmentation == SegmentationMethod::kOracle;
+  if (views.depth_mm.size() != views.cameras.size() ||
+      (oracle && views.label.size() != views.cameras.size())) {
+    throw std::invalid_argument(scene_name + ": " + std::to_string(views.cameras.size()) +
+                                " cameras but " + std::to_string(views.depth_mm.size()) +
+                                " depth and " + std::to_string(views.label.size()) +
+                                " label images" + (oracle ? " (oracle needs labels)" : ""));
+  }
+  PerceptionResult result;
+  const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+
+  // Back-project every view into the world frame.
+  std::vector<CloudPoint> registered;
+  for (std::size_t k = 0; k < views.cameras.size(); ++k) {
+    const std::vector<LabeledPoint> points = BackProjectView(
+        views.cameras[k], views.depth_mm[k], oracle ? &views.label[k] : nullptr);
+    for (const auto& p : points) {
+      registered.push_back({p.p_W.cast<double>(), static_cast<int>(k), p.label});
+    }
+  }
+  result.num_points_registered = static_cast<int>(registered.size());
+
+  // Crop to the workspace around the rig's look-at point, then downsample.
+  const Eigen::Vector3d c_W = LookAtPoint(views.cameras, registered);
+  std::vector<CloudPoint> cropped;
+  for (const auto& p : registered) {
+    const Eigen::Vector3d d = p.p_W - c_W;
+    if (std::hypot(d.x(), d.y()) <= options.workspace_radius_m &&
+        std::abs(d.z()) <= options.workspace_height_m) {
+      cropped.push_back(p);
+    }
+  }
+  registered.clear();
+  registered.shrink_to_fit();
+  const std::vector<CloudPoint> cloud = VoxelDownsample(cropped, options.voxel_m);
+  result.num_points_downsampled = static_cast<int>(cloud.size());
+  std::vector<Eigen::Vector3d> p_W(cloud.size()), p_WView(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    p_W[i] = cloud[i].p_W;
+    p_WView[i] = views.cameras[cloud[i].view].view.X_WC.translation();
+  }
+
+  // The table: the largest plane facing up. Without one, a horizontal plane at the 2 %
+  // height quantile stands in.
+  result.table_plane = FitSupportPlane(p_W, up_W, options.table_max_tilt_deg,
+                                       options.table_threshold_m, 1000, 100);
+  PlaneFit& table = result.table_plane;
+  if (!table.found) {
+    std::vector<double> z(p_W.size());
+    for (std::size_t i = 0; i < p_W.size(); ++i) z[i] = p_W[i].z();
+    table.n_W = up_W;
+    table.offset_m = QuantileOf(z, 0.02);
+  }
+  // In-plane axes of the table (u along world x projected) and the table points' region.
+  const Eigen::Vector3d n_W = table.n_W;
+  const Eigen::Vector3d u_W = (Eigen::Vector3d::UnitX() - n_W.x() * n_W).normalized();
+  const Eigen::Vector3d v_W = n_W.cross(u_W);
+  double u_lo = u_W.dot(c_W) - 0.5 * options.default_table_extent_m;
+  double u_hi = u_lo + options.default_table_extent_m;
+  double v_lo = v_W.dot(c_W) - 0.5 * options.default_table_extent_m;
+  double v_hi = v_lo + options.default_table_extent_m;
+  if (table.inliers.size() >= 100) {
+    std::vector<double> us, vs;
+    for (int i : table.inliers) {
+      us.push_back(u_W.dot(p_W[i]));
+      vs.push_back(v_W.dot(p_W[i]));
+    }
+    u_lo = QuantileOf(us, 0.002);
+    u_hi = QuantileOf(us, 0.998);
+    v_lo = QuantileOf(vs, 0.002);
+    v_hi = QuantileOf(vs, 0.998);
+  }
+
+  // Points standing above the table region (not the table, nothing beside it).
+  std::vector<int> above;
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
+    const double h = table.Height(p_W[i]);
+    const double u = u_W.dot(p_W[i]), v = v_W.dot(p_W[i]);
+    if (h > options.table_clearance_m && h <= options.max_object_height_m &&
+        u >= u_lo - options.table_margin_m && u <= u_hi + options.table_margin_m &&
+        v >= v_lo - options.table_margin_m && v <= v_hi + options.table_margin_m) {
+      above.push_back(static_cast<int>(i));
+    }
+  }
+  result.num_points_above_table = static_cast<int>(above.size());
+  std::vector<Eigen::Vector3d> q_W(above.size()), m_W(above.size()), q_WView(above.size());
+  for (std::size_t i = 0; i < above.size(); ++i) {
+    q_W[i] = p_W[above[i]];
+    q_WView[i] = p_WView[above[i]];
+  }
+  m_W = EstimateNormals(q_W, q_WView, options.normal_radius_m);
+
+  // Segments: label groups (oracle) or LCCP; each keeps its largest connected component.
+  std::vector<std::vector<int>> segments;
+  std::vector<int> segment_labels;
+  if (oracle) {
+    std::map<std::uint32_t, std::vector<int>> by_label;
+    for (std::size_t i = 0; i < above.size(); ++i) {
+      const std::uint32_t label = cloud[above[i]].label;
+      if (label != 0) by_label[label].push_back(static_cast<int>(i));
+    }
+    for (auto& [label, indices] : by_label) {
+      segments.push_back(std::move(indices));
+      segment_labels.push_back(static_cast<int>(label));
+    }
+  } else {
+    segments = SegmentLccp(q_W, m_W, options.lccp);
+    segment_labels.assign(segments.size(), -1);
+  }
+
+  // Fit one primitive per segment.
+  std::vector<PrimitiveFit> fits;
+  std::vector<int> fit_segment;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    SegmentReport report;
+    report.oracle_label = segment_labels[s];
+    std::vector<Eigen::Vector3d> seg_p;
+    for (int i : segments[s]) seg_p.push_back(q_W[i]);
+    const auto components = EuclideanClusters(seg_p, options.cluster_tolerance_m, 1);
+    SegmentPoints points;
+    if (!components.empty()) {
+      for (int i : components.front()) {
+        points.p_W.push_back(q_W[segments[s][i]]);
+        points.n_W.push_back(m_W[segments[s][i]]);
+      }
+    }
+    report.num_points = static_cast<int>(points.p_W.size());
+    if (report.num_points < options.min_segment_points) {
+      report.fit.why_not = "segment has " + std::to_string(report.num_points) + " points (< " +
+                           std::to_string(options.min_segment_points) + ")";
+    } else {
+      report.fit = FitBestPrimitive(points, options.fit);
+      if (report.fit.ok) {
+        fits.push_back(report.fit);
+        fit_segment.push_back(static_cast<int>(result.segments.size()));
+      }
+    }
+    result.segments.push_back(report);
+  }
+
+  // Hidden bottoms reach down to the table or the object below.
+  ExtendHiddenBottoms(SupportPlane{table.n_W, table.offset_m}, options.extension, &fits);
+
+  // The scene: a static table box whose top is the plane, then the fitted objects.
+  Scene& scene = result.scene;
+  scene.name = scene_name;
+  scene.gravity_W = Eigen::Vector3d(0, 0, -9.81);
+  Object table_object;
+  table_object.id = "table";
+  table_object.is_static = true;
+  table_object.friction = kDefaultFriction;
+  table_object.shape = Box{Eigen::Vector3d(std::max(u_hi - u_lo, 0.01),
+                                           std::max(v_hi - v_lo, 0.01), options.table_thickness_m)};
+  Eigen::Matrix3d R_WT;
+  R_WT << u_W, v_W, n_W;
+  table_object.orientation_WB = Eigen::Quaterniond(R_WT).normalized();
+  table_object.position_WB = 0.5 * (u_lo + u_hi) * u_W + 0.5 * (v_lo + v_hi) * v_W +
+                             (table.offset_m - 0.5 * options.table_thickness_m) * n_W;
+  scene.objects.push_back(table_object);
+  for (std::size_t f = 0; f < fits.size(); ++f) {
+    Object o;
+    o.id = "p" + std::to_string(f);
+    o.shape = fits[f].shape;
+    o.position_WB = fits[f].position_WB;
+    o.orientation_WB = fits[f].orientation_WB.normalized();
+    o.mass_kg = options.density_kg_m3 * ShapeVolume(o.shape);
+    o.friction = kDefaultFriction;
+    result.segments[fit_segment[f]].fit = fits[f];
+    result.segments[fit_segment[f]].object_index = static_cast<int>(scene.objects.size());
+    scene.objects.push_back(o);
+  }
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+PerceptionResult PerceiveSceneDir(const std::string& scene_dir, const PerceptionOptions& options) {
+  options.Validate();
+  const RenderedViews views =
+      ReadRenderedViews(scene_dir, options.segmentation == SegmentationMethod::kOracle);
+  std::string name = std::filesystem::path(scene_dir).lexically_normal().filename().string();
+  if (name.empty()) name = std::filesystem::path(scene_dir).lexically_normal().parent_path().filename().string();
+  return Perceive(views, options, name);
+}
+
+}  // namespace supportbench

@@ -1,0 +1,80 @@
+// Perception: a scene folder's depth images and camera poses back to a Scene of primitive
+// shapes (paper §III intro). Steps: back-project every view and register it in the world
+// frame; voxel-downsample; crop to the workspace around the point the cameras look at;
+// find the table plane (RANSAC, normal near up) and keep what stands above the table
+// region; segment (LCCP on supervoxels, or the label images: `oracle`); fit one primitive
+// per segment; extend hidden bottoms; the table becomes a static box whose top is the plane.
+//
+// Only depth, cameras (and, for `oracle`, labels) are read; never the true scene.json.
+// World frame W, up = +z (the perceived scene's gravity is (0, 0, -9.81)), metres.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "perception/fitting.h"
+#include "perception/segmentation.h"
+#include "sim/render/outputs.h"
+
+namespace supportbench {
+
+enum class SegmentationMethod { kPcl, kOracle };
+// "pcl" or "oracle"; throws std::invalid_argument naming the value otherwise.
+SegmentationMethod ParseSegmentationMethod(const std::string& name);
+const char* SegmentationMethodName(SegmentationMethod method);
+
+struct PerceptionOptions {
+  SegmentationMethod segmentation = SegmentationMethod::kPcl;
+  double voxel_m = 0.003;             // downsampling grid
+  double workspace_radius_m = 1.0;    // horizontal crop around the cameras' look-at point
+  double workspace_height_m = 1.0;    // crop this far above and below it
+  double normal_radius_m = 0.012;
+  // Table plane: RANSAC threshold, tilt allowed from up, and the clearance above it below
+  // which points count as table.
+  double table_threshold_m = 0.006;
+  double table_max_tilt_deg = 10;
+  double table_clearance_m = 0.007;
+  double max_object_height_m = 0.8;   // above the table
+  double table_margin_m = 0.02;       // objects may overhang the table points by this
+  double table_thickness_m = 0.1;
+  double default_table_extent_m = 1.0;  // if too few table points to measure it
+  // Segments: each keeps its largest Euclidean component (gaps > cluster_tolerance_m split),
+  // and is dropped if smaller than min_segment_points.
+  double cluster_tolerance_m = 0.012;
+  int min_segment_points = 40;
+  LccpOptions lccp;
+  FitOptions fit;
+  ExtensionOptions extension;
+  double density_kg_m3 = kDefaultDensity;  // perceived objects' mass = density * volume
+  // Throws std::invalid_argument naming the field and value if not usable.
+  void Validate() const;
+};
+
+// What perception did with one segment.
+struct SegmentReport {
+  int num_points = 0;
+  int oracle_label = -1;  // the label image value of an oracle segment
+  PrimitiveFit fit;       // fit.ok = false: dropped (fit.why_not)
+  int object_index = -1;  // index into PerceptionResult::scene.objects, -1 if dropped
+};
+
+struct PerceptionResult {
+  Scene scene;  // objects[0] is the table ("table"); the others "p0", "p1", ...
+  PlaneFit table_plane;
+  std::vector<SegmentReport> segments;
+  int num_points_registered = 0;  // valid depth pixels of all views
+  int num_points_downsampled = 0;
+  int num_points_above_table = 0;
+  double seconds = 0;
+};
+
+// Perceives from already-read views (labels needed for kOracle).
+PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& options,
+                          const std::string& scene_name);
+
+// Reads SCENE_DIR's scene_camera.json, depth/ (and label/ for kOracle) and perceives.
+// Throws InputError naming the file for missing or inconsistent inputs.
+PerceptionResult PerceiveSceneDir(const std::string& scene_dir, const PerceptionOptions& options);
+
+}  // namespace supportbench

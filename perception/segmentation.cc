@@ -1,0 +1,189 @@
+// PCL side of the perception pipeline (one translation unit with fitting.cc: PCL is costly
+// to compile). Every RANSAC here uses PCL's default constant seed (12345).
+#include "perception/segmentation.h"
+
+#include <pcl/features/normal_3d.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/lccp_segmentation.h>
+#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace supportbench {
+namespace {
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToCloud(const std::vector<Eigen::Vector3d>& p_W) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->resize(p_W.size());
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
+    (*cloud)[i].getVector3fMap() = p_W[i].cast<float>();
+  }
+  return cloud;
+}
+
+// Largest first; ties by smallest first index, so the order is deterministic.
+void SortBySize(std::vector<std::vector<int>>* groups) {
+  for (auto& g : *groups) std::sort(g.begin(), g.end());
+  std::sort(groups->begin(), groups->end(), [](const auto& a, const auto& b) {
+    if (a.size() != b.size()) return a.size() > b.size();
+    return a.front() < b.front();
+  });
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& p_W,
+                                             const std::vector<Eigen::Vector3d>& p_WView,
+                                             double radius_m) {
+  std::vector<Eigen::Vector3d> n_W(p_W.size(), Eigen::Vector3d::UnitZ());
+  if (p_W.empty()) return n_W;
+  auto cloud = ToCloud(p_W);
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  // PCA normal per point over its radius neighbourhood, then flipped toward its camera.
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+  ne.setInputCloud(cloud);
+  ne.setSearchMethod(tree);
+  ne.setRadiusSearch(radius_m);
+  pcl::PointCloud<pcl::Normal> normals;
+  ne.compute(normals);
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
+    const Eigen::Vector3d to_view = (p_WView[i] - p_W[i]).normalized();
+    Eigen::Vector3d n = normals[i].getNormalVector3fMap().cast<double>();
+    if (!n.allFinite() || n.norm() < 0.5) {
+      n = to_view;
+    } else {
+      n.normalize();
+      if (n.dot(to_view) < 0) n = -n;
+    }
+    n_W[i] = n;
+  }
+  return n_W;
+}
+
+PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::Vector3d& up_W,
+                         double max_tilt_deg, double threshold_m, int max_iterations,
+                         int min_inliers) {
+  PlaneFit fit;
+  if (static_cast<int>(p_W.size()) < std::max(3, min_inliers)) return fit;
+  auto cloud = ToCloud(p_W);
+  // RANSAC on planes whose normal is within max_tilt_deg of up, refined by least squares.
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setAxis(up_W.normalized().cast<float>());
+  seg.setEpsAngle(max_tilt_deg * M_PI / 180.0);
+  seg.setDistanceThreshold(threshold_m);
+  seg.setMaxIterations(max_iterations);
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  if (static_cast<int>(inliers.indices.size()) < min_inliers || coefficients.values.size() != 4) {
+    return fit;
+  }
+  // a x + b y + c z + d = 0 -> n . p = -d / |n|, with n along up.
+  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+  double d = coefficients.values[3];
+  const double norm = n.norm();
+  n /= norm;
+  d /= norm;
+  if (n.dot(up_W) < 0) {
+    n = -n;
+    d = -d;
+  }
+  fit.found = true;
+  fit.n_W = n;
+  fit.offset_m = -d;
+  fit.inliers.assign(inliers.indices.begin(), inliers.indices.end());
+  return fit;
+}
+
+std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
+                                                double tolerance_m, int min_size) {
+  std::vector<std::vector<int>> out;
+  if (p_W.empty()) return out;
+  auto cloud = ToCloud(p_W);
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(tolerance_m);
+  ec.setMinClusterSize(std::max(1, min_size));
+  ec.setMaxClusterSize(std::numeric_limits<int>::max());
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(cloud);
+  std::vector<pcl::PointIndices> clusters;
+  ec.extract(clusters);
+  for (const auto& c : clusters) out.emplace_back(c.indices.begin(), c.indices.end());
+  SortBySize(&out);
+  return out;
+}
+
+std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_W,
+                                          const std::vector<Eigen::Vector3d>& n_W,
+                                          const LccpOptions& options) {
+  using PointT = pcl::PointXYZRGBA;
+  std::vector<std::vector<int>> out;
+  if (p_W.size() < 10) return out;
+  // Supervoxels over the points with their (camera-oriented) normals; no colour.
+  auto cloud = std::make_shared<pcl::PointCloud<PointT>>();
+  auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
+  cloud->resize(p_W.size());
+  normals->resize(p_W.size());
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
+    (*cloud)[i].getVector3fMap() = p_W[i].cast<float>();
+    (*cloud)[i].rgba = 0xff808080u;
+    (*normals)[i].getNormalVector3fMap() = n_W[i].cast<float>();
+    (*normals)[i].curvature = 0;
+  }
+  pcl::SupervoxelClustering<PointT> super(static_cast<float>(options.voxel_m),
+                                          static_cast<float>(options.seed_m));
+  super.setUseSingleCameraTransform(false);
+  super.setInputCloud(cloud);
+  super.setNormalCloud(normals);
+  super.setColorImportance(static_cast<float>(options.color_importance));
+  super.setSpatialImportance(static_cast<float>(options.spatial_importance));
+  super.setNormalImportance(static_cast<float>(options.normal_importance));
+  std::map<std::uint32_t, pcl::Supervoxel<PointT>::Ptr> clusters;
+  super.extract(clusters);
+  if (clusters.empty()) return out;
+  std::multimap<std::uint32_t, std::uint32_t> adjacency;
+  super.getSupervoxelAdjacency(adjacency);
+
+  // Merge supervoxels across convex edges; concave edges (between touching objects) cut.
+  pcl::LCCPSegmentation<PointT> lccp;
+  lccp.setConcavityToleranceThreshold(static_cast<float>(options.concavity_tolerance_deg));
+  lccp.setSanityCheck(true);
+  lccp.setSmoothnessCheck(true, static_cast<float>(options.voxel_m),
+                          static_cast<float>(options.seed_m),
+                          static_cast<float>(options.smoothness_threshold));
+  lccp.setKFactor(static_cast<std::uint32_t>(options.k_factor));
+  lccp.setMinSegmentSize(static_cast<std::uint32_t>(options.min_segment_size));
+  lccp.setInputSupervoxels(clusters, adjacency);
+  lccp.segment();
+  pcl::PointCloud<pcl::PointXYZL>::Ptr labeled = super.getLabeledCloud();
+  lccp.relabelCloud(*labeled);
+
+  // Group the input points by segment label (getLabeledCloud keeps the input order).
+  std::map<std::uint32_t, std::vector<int>> by_label;
+  const std::size_t n = std::min(labeled->size(), p_W.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t label = (*labeled)[i].label;
+    if (label == 0) continue;
+    by_label[label].push_back(static_cast<int>(i));
+  }
+  for (auto& [label, indices] : by_label) out.push_back(std::move(indices));
+  SortBySize(&out);
+  return out;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,62 @@
+// Point-cloud operations of the perception pipeline that need PCL, behind a PCL-free
+// interface (Eigen vectors in, indices out): normals, the table plane, Euclidean clusters
+// and the default segmentation of touching objects (LCCP on supervoxels).
+//
+// All points are in the world frame W, metres. Randomness: PCL's RANSAC draws from its own
+// boost::mt19937 seeded with the constant 12345 (SampleConsensus(model, random = false)),
+// never std::rand, so every result here is a pure function of its input.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace supportbench {
+
+// Unit normals by PCA over the neighbours within radius_m; normal i is flipped to face
+// p_WView[i] (the camera that saw point i). Points with < 3 neighbours get the direction
+// to their camera.
+std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& p_W,
+                                             const std::vector<Eigen::Vector3d>& p_WView,
+                                             double radius_m);
+
+// A plane n_W . p = offset_m with unit n_W, and its RANSAC inliers.
+struct PlaneFit {
+  bool found = false;
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();
+  double offset_m = 0;
+  std::vector<int> inliers;
+  // Signed height of p above the plane.
+  double Height(const Eigen::Vector3d& p) const { return n_W.dot(p) - offset_m; }
+};
+
+// The largest plane whose normal is within max_tilt_deg of up_W (RANSAC, then least squares
+// on the inliers); n_W points along up_W. found = false if it has < min_inliers points.
+PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::Vector3d& up_W,
+                         double max_tilt_deg, double threshold_m, int max_iterations,
+                         int min_inliers);
+
+// Euclidean clusters (neighbours closer than tolerance_m), largest first, each >= min_size.
+std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
+                                                double tolerance_m, int min_size);
+
+// LCCP (locally convex connected patches) over supervoxels: touching convex objects meet at
+// concave edges and come out as separate segments.
+struct LccpOptions {
+  double voxel_m = 0.005;                 // supervoxel voxel resolution
+  double seed_m = 0.02;                   // supervoxel seed resolution
+  double color_importance = 0;            // depth only
+  double spatial_importance = 1;
+  double normal_importance = 4;
+  double concavity_tolerance_deg = 10;    // edges more concave than this cut segments
+  double smoothness_threshold = 0.1;
+  int k_factor = 0;                       // 1: extended convexity
+  int min_segment_size = 3;               // in supervoxels (smaller ones merge into neighbours)
+};
+
+// Segments of the points (indices into p_W), largest first; points no supervoxel took are
+// left out.
+std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_W,
+                                          const std::vector<Eigen::Vector3d>& n_W,
+                                          const LccpOptions& options);
+
+}  // namespace supportbench

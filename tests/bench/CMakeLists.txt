@@ -1,0 +1,11 @@
+# One test executable per tests/bench/*_test.cc (bench_<stem>), linked against
+# supportbench::bench. CLI tests run the built `supportbench` binary, so they depend on it.
+file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(src ${tests})
+  get_filename_component(name ${src} NAME_WE)
+  supportbench_add_test(bench_${name} SOURCES ${src}
+    LIBS supportbench_bench nlohmann_json::nlohmann_json LABELS bench)
+  if(TARGET supportbench)
+    add_dependencies(bench_${name} supportbench)
+  endif()
+endforeach()

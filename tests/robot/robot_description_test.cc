@@ -1,0 +1,99 @@
+// Loading URDFs: the bundled robot, and errors that name the file and the element.
+#include "robot/robot_description.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+namespace supportbench {
+namespace {
+
+std::string LoadError(const std::string& xml) {
+  try {
+    ParseRobotDescription(xml, "inline.urdf");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A two-link arm with the named frames, with `extra` spliced into the robot element.
+std::string Urdf(const std::string& joint_limit, const std::string& extra = "") {
+  return R"(<?xml version="1.0"?>
+<robot name="mini">
+  <link name="base"/>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>)" +
+         joint_limit + R"(</joint>
+  <link name="ft_left"/><link name="ft_right"/><link name="palm_left"/><link name="palm_right"/>
+  <joint name="a" type="fixed"><parent link="arm"/><child link="ft_left"/></joint>
+  <joint name="b" type="fixed"><parent link="arm"/><child link="ft_right"/></joint>
+  <joint name="c" type="fixed"><parent link="ft_left"/><child link="palm_left"/></joint>
+  <joint name="d" type="fixed"><parent link="ft_right"/><child link="palm_right"/></joint>
+)" + extra +
+         "</robot>\n";
+}
+
+TEST(RobotDescription, LoadsTheBundledRobot) {
+  const RobotDescription d = LoadRobotDescription(DefaultRobotUrdfPath());
+  EXPECT_EQ(d.num_joints(), 16);
+  EXPECT_EQ(d.urdf->getName(), "armar");
+  EXPECT_EQ(d.JointIndex("right_wrist_roll"), 15);
+  EXPECT_EQ(d.JointIndex("left_ft_joint"), -1);  // fixed joints are not in q
+  for (int i = 0; i < d.num_joints(); ++i) {
+    EXPECT_LT(d.lower(i), d.upper(i)) << d.joint_names[i];
+    EXPECT_GT(d.effort(i), 0) << d.joint_names[i];
+    EXPECT_GT(d.velocity(i), 0) << d.joint_names[i];
+  }
+  // Link lengths: upper arm and forearm 0.30 m.
+  EXPECT_DOUBLE_EQ(d.urdf->getJoint("left_elbow")->parent_to_joint_origin_transform.position.z,
+                   -0.30);
+}
+
+TEST(RobotDescription, TheEnvironmentOverridesTheDirectory) {
+  setenv("SUPPORTBENCH_ROBOT_DIR", "/some/where", 1);
+  EXPECT_EQ(DefaultRobotUrdfPath(), "/some/where/armar.urdf");
+  unsetenv("SUPPORTBENCH_ROBOT_DIR");
+  EXPECT_NE(DefaultRobotUrdfPath(), "/some/where/armar.urdf");
+}
+
+TEST(RobotDescription, ParsesAMinimalRobot) {
+  const RobotDescription d = ParseRobotDescription(
+      Urdf(R"(<limit lower="-1" upper="1" effort="10" velocity="1"/>)"), "inline.urdf");
+  ASSERT_EQ(d.num_joints(), 1);
+  EXPECT_EQ(d.joint_names[0], "shoulder");
+  EXPECT_EQ(d.source, "inline.urdf");
+}
+
+TEST(RobotDescription, ErrorsNameTheFileAndTheElement) {
+  EXPECT_NE(LoadError("<robot").find("URDF 'inline.urdf': parse error"), std::string::npos);
+  // urdfdom's own message names the joint.
+  const std::string no_limit = LoadError(Urdf(""));
+  EXPECT_NE(no_limit.find("inline.urdf"), std::string::npos) << no_limit;
+  EXPECT_NE(no_limit.find("shoulder"), std::string::npos) << no_limit;
+  const std::string inverted =
+      LoadError(Urdf(R"(<limit lower="1" upper="-1" effort="10" velocity="1"/>)"));
+  EXPECT_NE(inverted.find("joint 'shoulder': <limit lower=\"1.000000\" upper=\"-1.000000\">"),
+            std::string::npos)
+      << inverted;
+  const std::string lazy =
+      LoadError(Urdf(R"(<limit lower="-1" upper="1" effort="0" velocity="1"/>)"));
+  EXPECT_NE(lazy.find("joint 'shoulder': <limit effort=\"0.000000\""), std::string::npos) << lazy;
+  const std::string no_palm = LoadError(R"(<robot name="x"><link name="base"/></robot>)");
+  EXPECT_NE(no_palm.find("missing link 'palm_left'"), std::string::npos) << no_palm;
+  const std::string bad_link =
+      LoadError(Urdf(R"(<limit lower="-1" upper="1" effort="10" velocity="1"/>)",
+                     R"(<link name="junk"><inertial><mass value="oops"/></inertial></link>)"));
+  EXPECT_NE(bad_link.find("junk"), std::string::npos) << bad_link;
+
+  try {
+    LoadRobotDescription("/no/such/robot.urdf");
+    FAIL() << "expected a throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'/no/such/robot.urdf': cannot open"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace supportbench

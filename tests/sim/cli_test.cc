@@ -1,0 +1,215 @@
+// `supportbench groundtruth` and `supportbench generate` run as a user would: through the
+// built binary, checking exit codes, output files, determinism, shards and resume.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "scenes/scene_io.h"
+#include "tests/sim/test_scenes.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBinary = std::string(SUPPORTBENCH_BINARY_DIR) + "/tools/supportbench";
+const std::string kBundled = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundled/";
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("supportbench_sim_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `supportbench ARGS`, keeping stdout and stderr; returns the exit code.
+  int Run(const std::string& args) {
+    const std::string cmd = kBinary + " " + args + " >" + Path("stdout") + " 2>" + Path("stderr");
+    const int status = std::system(cmd.c_str());
+    out_ = Read(Path("stdout"));
+    err_ = Read(Path("stderr"));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string Read(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  // Every file under `root` with its content, by relative path.
+  static std::map<std::string, std::string> Tree(const fs::path& root) {
+    std::map<std::string, std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+      if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = Read(e.path());
+    }
+    return out;
+  }
+
+  fs::path dir_;
+  std::string out_, err_;
+};
+
+// Ground truth of a bundled scene: graph JSON of kind ground_truth with top-down support.
+TEST_F(CliTest, GroundTruthBundled) {
+  ASSERT_EQ(Run("groundtruth " + kBundled + "fig3b.json --threads 2"), 0) << err_;
+  const nlohmann::json j = nlohmann::json::parse(out_);
+  EXPECT_EQ(j["kind"], "ground_truth");
+  EXPECT_EQ(j["gt_mode"], "direct");
+  bool top_down = false;
+  for (const auto& e : j["edges"]) top_down |= e["from"] == "B" && e["to"] == "A";
+  EXPECT_TRUE(top_down) << out_;
+  for (const char* mode : {"reduced", "closure"}) {
+    ASSERT_EQ(Run("groundtruth " + kBundled + "fig3a.json --gt " + mode), 0) << err_;
+    EXPECT_EQ(nlohmann::json::parse(out_)["gt_mode"], mode);
+  }
+  // --details: R, contacts, rest forces, motions per removal.
+  ASSERT_EQ(Run("groundtruth " + kBundled + "fig3a.json --details " + Path("d.json")), 0);
+  const nlohmann::json d = nlohmann::json::parse(Read(Path("d.json")));
+  for (const char* key : {"R", "contact_pairs", "rest_forces", "removals"}) {
+    EXPECT_TRUE(d.contains(key)) << key;
+  }
+  EXPECT_EQ(d["removals"].size(), 5u);
+}
+
+// Output does not depend on the thread count.
+TEST_F(CliTest, GroundTruthThreadsIdentical) {
+  const std::string scene = kBundled + "fig4.json";
+  ASSERT_EQ(Run("groundtruth " + scene + " --threads 1 --details " + Path("d1")), 0);
+  const std::string one = out_;
+  ASSERT_EQ(Run("groundtruth " + scene + " --threads 2 --details " + Path("d2")), 0);
+  EXPECT_EQ(out_, one);
+  EXPECT_EQ(Read(Path("d1")), Read(Path("d2")));
+}
+
+// Bad arguments and bad files exit 2 with a message naming the problem.
+TEST_F(CliTest, GroundTruthBadArguments) {
+  const std::string scene = kBundled + "fig3a.json";
+  EXPECT_EQ(Run("groundtruth " + scene + " --gt transitive"), 2);
+  EXPECT_NE(err_.find("transitive"), std::string::npos) << err_;
+  EXPECT_EQ(Run("groundtruth " + scene + " --t-gt -1"), 2);
+  EXPECT_NE(err_.find("t_gt"), std::string::npos) << err_;
+  EXPECT_EQ(Run("groundtruth " + scene + " --move-mm 0"), 2);
+  EXPECT_EQ(Run("groundtruth " + scene + " --threads -2"), 2);
+  EXPECT_EQ(Run("groundtruth " + scene + " --t-gt abc"), 2);
+  EXPECT_EQ(Run("groundtruth"), 2);
+  EXPECT_EQ(Run("groundtruth " + Path("missing.json")), 2);
+  EXPECT_NE(err_.find("missing.json"), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
+}
+
+// A scene that is not at rest exits 2 naming the objects that moved.
+TEST_F(CliTest, GroundTruthNotAtRest) {
+  Scene s = testing::Stack3();
+  s.objects[3].position_WB.z() += 0.05;  // C floats 5 cm above B
+  WriteSceneFile(s, Path("floating.json"));
+  EXPECT_EQ(Run("groundtruth " + Path("floating.json")), 2);
+  EXPECT_NE(err_.find("not at rest"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("C ("), std::string::npos) << err_;
+  EXPECT_EQ(err_.find("B ("), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
+}
+
+// Two runs (and two thread counts) give byte-identical folders; the stored ground truth is
+// what `groundtruth` computes again; scene i equals `--count 1 --seed S+i`.
+TEST_F(CliTest, GenerateDeterministicAndReplayable) {
+  ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("a") + " --threads 2"), 0) << err_;
+  EXPECT_NE(err_.find("2 scenes written"), std::string::npos) << err_;
+  ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("b") + " --threads 1"), 0) << err_;
+  const auto a = Tree(Path("a"));
+  EXPECT_EQ(a, Tree(Path("b")));
+  EXPECT_EQ(a.size(), 11u);  // manifest + 2 x 5 files
+  for (const char* f :
+       {"manifest.json", "scenes/000000/scene.json", "scenes/000001/groundtruth.json",
+        "scenes/000001/groundtruth_reduced.json", "scenes/000001/groundtruth_closure.json",
+        "scenes/000001/groundtruth_details.json"}) {
+    EXPECT_TRUE(a.count(f)) << f;
+  }
+  const nlohmann::json manifest = nlohmann::json::parse(a.at("manifest.json"));
+  EXPECT_EQ(manifest["seed"], 7);
+  EXPECT_EQ(manifest["count"], 2);
+  EXPECT_TRUE(manifest.contains("bullet_version"));
+  EXPECT_TRUE(manifest.contains("project_version"));
+
+  // Scene 1 has seed 8 and replays alone.
+  const Scene scene1 = ReadSceneFile(Path("a/scenes/000001/scene.json"));
+  ASSERT_TRUE(scene1.seed.has_value());
+  EXPECT_EQ(*scene1.seed, 8u);
+  ASSERT_EQ(Run("generate --count 1 --seed 8 --out " + Path("c")), 0) << err_;
+  EXPECT_EQ(Tree(Path("c/scenes/000000")), Tree(Path("a/scenes/000001")));
+
+  // Ground truth again on the written scene gives what was stored.
+  ASSERT_EQ(
+      Run("groundtruth " + Path("a/scenes/000001/scene.json") + " --details " + Path("d.json")), 0)
+      << err_;
+  EXPECT_EQ(out_, a.at("scenes/000001/groundtruth.json"));
+  EXPECT_EQ(Read(Path("d.json")), a.at("scenes/000001/groundtruth_details.json"));
+  ASSERT_EQ(Run("groundtruth " + Path("a/scenes/000001/scene.json") + " --gt reduced"), 0);
+  EXPECT_EQ(out_, a.at("scenes/000001/groundtruth_reduced.json"));
+}
+
+// Shards 0/2 and 1/2 into one folder equal one unsharded run.
+TEST_F(CliTest, GenerateShards) {
+  ASSERT_EQ(Run("generate --count 3 --seed 11 --out " + Path("full")), 0) << err_;
+  ASSERT_EQ(Run("generate --count 3 --seed 11 --out " + Path("sh") + " --shard 0/2"), 0) << err_;
+  EXPECT_NE(err_.find("2 scenes written"), std::string::npos) << err_;
+  ASSERT_EQ(Run("generate --count 3 --seed 11 --out " + Path("sh") + " --shard 1/2"), 0) << err_;
+  EXPECT_EQ(Tree(Path("full")), Tree(Path("sh")));
+}
+
+// Resume: complete scenes are skipped; a scene deleted or left half-written (no scene.json,
+// a stray temporary) is written again, identically; a killed run leaves no partial file.
+TEST_F(CliTest, GenerateResume) {
+  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r")), 0) << err_;
+  const auto reference = Tree(Path("r"));
+  fs::remove_all(Path("r/scenes/000001"));
+  fs::remove(Path("r/scenes/000002/scene.json"));
+  std::ofstream(Path("r/scenes/000002/groundtruth.json.tmp.12345")) << "{ partial";
+  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r")), 0) << err_;
+  EXPECT_NE(err_.find("2 scenes written, 1 already complete"), std::string::npos) << err_;
+  EXPECT_EQ(Tree(Path("r")), reference);
+
+  // A run killed at some point, then resumed, ends with the same files.
+  const std::string kill = "timeout -s KILL 0.4 " + kBinary +
+                           " generate --count 3 --seed 3 --out " + Path("k") +
+                           " --threads 1 >/dev/null 2>&1";
+  std::system(kill.c_str());
+  for (const auto& [name, content] : Tree(Path("k"))) {
+    EXPECT_TRUE(reference.count(name) || name.find(".tmp.") != std::string::npos) << name;
+    if (reference.count(name)) {
+      EXPECT_EQ(content, reference.at(name)) << name;
+    }
+  }
+  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("k")), 0) << err_;
+  EXPECT_EQ(Tree(Path("k")), reference);
+}
+
+// Bad arguments exit 2; a folder made with other arguments is refused.
+TEST_F(CliTest, GenerateBadArguments) {
+  const std::string out = " --out " + Path("x");
+  EXPECT_EQ(Run("generate --count 0" + out), 2);
+  EXPECT_NE(err_.find("--count"), std::string::npos) << err_;
+  EXPECT_EQ(Run("generate --count 2 --objects 5:3" + out), 2);
+  EXPECT_NE(err_.find("5:3"), std::string::npos) << err_;
+  EXPECT_EQ(Run("generate --count 2 --objects many" + out), 2);
+  EXPECT_EQ(Run("generate --count 2 --shard 2/2" + out), 2);
+  EXPECT_EQ(Run("generate --count 2 --shard half" + out), 2);
+  EXPECT_EQ(Run("generate --count 2 --threads -1" + out), 2);
+  EXPECT_EQ(Run("generate --count 2"), 2);  // --out missing
+  ASSERT_EQ(Run("generate --count 1 --seed 1 --objects 2:3" + out), 0) << err_;
+  EXPECT_EQ(Run("generate --count 1 --seed 2 --objects 2:3" + out), 2);
+  EXPECT_NE(err_.find("arguments"), std::string::npos) << err_;
+}
+
+}  // namespace
+}  // namespace supportbench

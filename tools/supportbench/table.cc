@@ -1,0 +1,120 @@
+// `supportbench table`: the strategy comparison table (paper Table I) on scene sets.
+//
+// Without DIR it scores the built-in default set (generated once into a cache folder, see
+// bench/dataset.h). Markdown on stdout; --csv / --json / --manifest files are written
+// atomically before stdout, so a failed run prints nothing.
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/dataset.h"
+#include "bench/scoring.h"
+#include "bench/table_output.h"
+#include "scenes/scene_io.h"
+#include "tools/supportbench/command.h"
+#include "tools/supportbench/version.h"
+
+namespace supportbench::cli {
+namespace {
+
+struct TableArgs {
+  std::vector<std::string> dirs;
+  std::string input = "oracle";
+  std::string gt = "direct";
+  std::string strategies = "paper";
+  std::string csv_path;
+  std::string json_path;
+  std::string layout = "auto";
+  double contact_margin_m = 0.01;
+  double rs_min = 0.7;
+  int threads = 0;
+};
+
+std::function<int()> Setup(CLI::App& sub) {
+  auto args = std::make_shared<TableArgs>();
+  sub.add_option("dirs", args->dirs,
+                 "Set folders (with scenes/) or scene folders; none = the built-in default set "
+                 "(24 scenes, seeds 1000..1023, cached in $XDG_CACHE_HOME/supportbench/default-v1 "
+                 "or $SUPPORTBENCH_DEFAULT_SET)");
+  sub.add_option("--input", args->input, "Shapes the extractor sees: oracle, perceived or both")
+      ->capture_default_str();
+  sub.add_option("--gt", args->gt, "Ground truth: direct or reduced (the paper's)")
+      ->capture_default_str();
+  sub.add_option("--strategies", args->strategies,
+                 "Comma-separated strategies, e.g. a0,a10N+UD; 'paper' = the six")
+      ->capture_default_str();
+  sub.add_option("--csv", args->csv_path, "Also write one CSV row per input, scene and strategy");
+  sub.add_option("--json", args->json_path, "Also write the summary and per-scene scores as JSON");
+  sub.add_option("--layout", args->layout,
+                 "Markdown layout: wide (paper Table I, a column per scene), compact (one row per "
+                 "strategy), auto (wide up to 12 scenes)")
+      ->capture_default_str();
+  sub.add_option("--contact-margin", args->contact_margin_m, "Contact margin delta_c in metres")
+      ->capture_default_str();
+  sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min")->capture_default_str();
+  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores); output is the same")
+      ->capture_default_str();
+  return [args]() {
+    // Arguments.
+    if (args->threads < 0 || args->threads > 1024) {
+      throw UsageError("--threads " + std::to_string(args->threads) + ": must be in [0, 1024]");
+    }
+    TableOptions options;
+    try {
+      options.inputs = ParseInputKinds(args->input);
+      options.strategies = ParseStrategyList(args->strategies);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    if (args->gt != "direct" && args->gt != "reduced") {
+      throw UsageError("--gt '" + args->gt +
+                       "': expected direct or reduced (closure R is used by the closure scores)");
+    }
+    options.gt = ParseGtMode(args->gt);
+    const TableLayout layout = [&] {
+      try {
+        return ParseTableLayout(args->layout);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+    }();
+    options.extractor.contact_margin_m = args->contact_margin_m;
+    options.extractor.rs_min = args->rs_min;
+    try {
+      options.extractor.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    options.threads = args->threads;
+
+    // Scenes: the given folders, or the cached default set.
+    RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
+    std::vector<std::string> dirs = args->dirs;
+    if (dirs.empty()) dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1));
+    const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
+                                     InputKind::kPerceived) != options.inputs.end();
+    const std::vector<SceneData> scenes =
+        LoadScenes(ResolveSceneDirs(dirs), options.gt, perceived, args->threads);
+    const TableResult result = ScoreScenes(scenes, options);
+
+    // Files first, then stdout.
+    if (!args->csv_path.empty()) WriteFileAtomic(args->csv_path, TableCsv(result));
+    if (!args->json_path.empty()) WriteFileAtomic(args->json_path, TableJson(result));
+    MarkdownOptions md;
+    md.layout = layout;
+    std::cout << TableMarkdown(result, md);
+    return 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"table", "Strategy comparison table (paper Table I) on scene sets; default set if no DIR",
+     60, Setup});
+
+}  // namespace
+}  // namespace supportbench::cli
