@@ -19,6 +19,11 @@
 #ifdef SUPPORTBENCH_HAVE_RENDER
 #include "sim/render/outputs.h"
 #endif
+#ifdef SUPPORTBENCH_HAVE_PERCEPTION
+#include "perception/matching.h"
+#include "perception/perceive.h"
+#include "perception/report.h"
+#endif
 
 namespace supportbench {
 
@@ -73,8 +78,32 @@ bool RenderSceneViews(const Scene& scene, const std::string& scene_dir) {
 #endif
 }
 
+#ifdef SUPPORTBENCH_HAVE_PERCEPTION
+// What `supportbench perceive SCENE_DIR` does with its defaults (PCL segmentation, 50 mm
+// gate): perceive from depth and cameras, match to scene.json, write both files. Serialised:
+// one scene at a time, so perception's thread safety is never assumed.
+static void PerceiveWithDefaults(const std::string& scene_dir) {
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  const PerceptionOptions options;
+  const PerceptionResult result = PerceiveSceneDir(scene_dir, options);
+  const Scene truth = ReadSceneFile(scene_dir + "/scene.json");
+  const MatchResult match = MatchObjects(truth, result.scene, MatchOptions{});
+  Scene named = ApplyMatchIds(truth, result.scene, match);
+  named.name = truth.name + "_perceived";
+  WriteSceneFile(named, scene_dir + "/perceived_scene.json");
+  WriteFileAtomic(scene_dir + "/perception_report.json",
+                  PerceptionReportJson(result, named, &truth, &match, scene_dir));
+}
+#endif
+
+// The registered perceiver; a build with perception starts with the default one.
 static Perceiver& PerceiverSlot() {
+#ifdef SUPPORTBENCH_HAVE_PERCEPTION
+  static Perceiver perceiver = PerceiveWithDefaults;
+#else
   static Perceiver perceiver;
+#endif
   return perceiver;
 }
 bool RegisterPerceiver(Perceiver perceiver) {
@@ -147,8 +176,17 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
         const std::string scene_dir = tmp + name;
         const GeneratedPile pile = GeneratePile(spec.seed + static_cast<std::uint64_t>(i), options);
         WriteGeneratedScene(pile, options, scene_dir);
-        RenderSceneViews(pile.scene, scene_dir);
-        if (const Perceiver& perceive = PerceiverOrNull()) perceive(scene_dir);
+        if (RenderSceneViews(pile.scene, scene_dir)) {
+          if (const Perceiver& perceive = PerceiverOrNull()) {
+            // A perception failure leaves the scene usable for oracle input.
+            try {
+              perceive(scene_dir);
+            } catch (const std::exception& e) {
+              std::fprintf(stderr, "\nsupportbench: warning: perception failed on %s: %s\n",
+                           scene_dir.c_str(), e.what());
+            }
+          }
+        }
         if (progress) bar.Tick();
       } catch (...) {
         errors[i] = std::current_exception();
@@ -165,9 +203,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   // Manifest with the key, then swap the folder into place (replacing a stale cache).
   nlohmann::json manifest = BaseManifest(info);
   manifest["command"] = "default-set";
-  manifest["arguments"] = {{"count", spec.count},
-                           {"seed", spec.seed},
-                           {"objects", key["objects"]}};
+  manifest["arguments"] = {{"count", spec.count}, {"seed", spec.seed}, {"objects", key["objects"]}};
   manifest["seed"] = spec.seed;
   manifest["count"] = spec.count;
   manifest["equivalent_command"] = "supportbench generate --count " + std::to_string(spec.count) +
@@ -189,8 +225,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
       const std::string why = ec.message();
       fs::remove_all(tmp, ec);
       if (CachedKey(dir) != key) {
-        throw std::runtime_error(dir + ": cannot move the generated set into place (" + why +
-                                 ")");
+        throw std::runtime_error(dir + ": cannot move the generated set into place (" + why + ")");
       }
     }
     fs::remove_all(old, ec);

@@ -156,11 +156,27 @@ std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {
       count[label - 1] += 1;
     }
   }
+  // Labels that would overlap an earlier one move down until they are clear.
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
   for (std::size_t i = 0; i < n; ++i) {
     if (scene.objects[i].is_static || count[i] < 20) continue;
     const std::string& id = scene.objects[i].id;
-    const int x = static_cast<int>(su[i] / count[i]) - TextWidth(id, 1) / 2;
-    const int y = static_cast<int>(sv[i] / count[i]) - 4;
+    const int w = TextWidth(id, 1) + 1, h = 9;
+    const int x = static_cast<int>(su[i] / count[i]) - w / 2;
+    int y = static_cast<int>(sv[i] / count[i]) - h / 2;
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const Box& b : placed) {
+        if (x < b.x1 && b.x0 < x + w && y < b.y1 && b.y0 < y + h) {
+          y = b.y1 + 1;
+          moved = true;
+        }
+      }
+    }
+    placed.push_back({x, y, x + w, y + h});
     DrawText(&out, x, y, id, 1, Rgb{255, 255, 255}, Rgb{20, 20, 20});
   }
   return out;
@@ -223,8 +239,8 @@ std::optional<std::string> DotToSvg(const std::string& dot_text) {
   if (!HaveDot()) return std::nullopt;
   // Private temporary files: pid plus a counter, so threads never collide.
   static std::atomic<int> counter{0};
-  const fs::path base = fs::temp_directory_path() /
-                        fmt::format("supportbench_dot_{}_{}", ::getpid(), counter++);
+  const fs::path base =
+      fs::temp_directory_path() / fmt::format("supportbench_dot_{}_{}", ::getpid(), counter++);
   const std::string in = base.string() + ".dot", out = base.string() + ".svg";
   try {
     WriteFileAtomic(in, dot_text);
@@ -250,11 +266,20 @@ std::string HtmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -272,19 +297,21 @@ std::string PrScatterSvg(const std::string& title,
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
       "viewBox=\"0 0 {} {}\" font-family=\"sans-serif\" font-size=\"10\">\n",
       w, h, w, h);
-  s += fmt::format("<text x=\"{}\" y=\"14\" text-anchor=\"middle\" font-size=\"12\" "
-                   "font-weight=\"bold\">{}</text>\n",
-                   w / 2, HtmlEscape(title));
-  s += fmt::format("<rect x=\"{}\" y=\"22\" width=\"{}\" height=\"{}\" fill=\"#fafafa\" "
-                   "stroke=\"#888\"/>\n",
-                   m, pw, ph);
+  s += fmt::format(
+      "<text x=\"{}\" y=\"14\" text-anchor=\"middle\" font-size=\"12\" "
+      "font-weight=\"bold\">{}</text>\n",
+      w / 2, HtmlEscape(title));
+  s += fmt::format(
+      "<rect x=\"{}\" y=\"22\" width=\"{}\" height=\"{}\" fill=\"#fafafa\" "
+      "stroke=\"#888\"/>\n",
+      m, pw, ph);
   // Grid and ticks every 0.25.
   for (int k = 0; k <= 4; ++k) {
     const double t = k / 4.0;
     s += fmt::format("<line x1=\"{:.1f}\" y1=\"22\" x2=\"{:.1f}\" y2=\"{}\" stroke=\"#ddd\"/>\n",
                      X(t), X(t), 22 + ph);
-    s += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#ddd\"/>\n",
-                     m, Y(t), m + pw, Y(t));
+    s += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#ddd\"/>\n", m,
+                     Y(t), m + pw, Y(t));
     s += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:g}</text>\n", X(t),
                      22 + ph + 12, t);
     s += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", m - 3,
@@ -292,23 +319,27 @@ std::string PrScatterSvg(const std::string& title,
   }
   s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">recall</text>\n", m + pw / 2,
                    h - 2);
-  s += fmt::format("<text x=\"10\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 10 "
-                   "{})\">precision</text>\n",
-                   22 + ph / 2, 22 + ph / 2);
+  s += fmt::format(
+      "<text x=\"10\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 10 "
+      "{})\">precision</text>\n",
+      22 + ph / 2, 22 + ph / 2);
   // Scenes, then the mean (red cross) and micro average (blue diamond).
   for (const auto& [r, p] : recall_precision) {
-    s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#444\" "
-                     "fill-opacity=\"0.35\"/>\n",
-                     X(r), Y(p));
+    s += fmt::format(
+        "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#444\" "
+        "fill-opacity=\"0.35\"/>\n",
+        X(r), Y(p));
   }
   const double mx = X(mean.first), my = Y(mean.second);
-  s += fmt::format("<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}M{:.1f} {:.1f}L{:.1f} {:.1f}\" "
-                   "stroke=\"#d00\" stroke-width=\"2.5\"/>\n",
-                   mx - 6, my - 6, mx + 6, my + 6, mx - 6, my + 6, mx + 6, my - 6);
+  s += fmt::format(
+      "<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}M{:.1f} {:.1f}L{:.1f} {:.1f}\" "
+      "stroke=\"#d00\" stroke-width=\"2.5\"/>\n",
+      mx - 6, my - 6, mx + 6, my + 6, mx - 6, my + 6, mx + 6, my - 6);
   const double ux = X(micro.first), uy = Y(micro.second);
-  s += fmt::format("<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}Z\" "
-                   "fill=\"none\" stroke=\"#00c\" stroke-width=\"2\"/>\n",
-                   ux, uy - 6, ux + 6, uy, ux, uy + 6, ux - 6, uy);
+  s += fmt::format(
+      "<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}Z\" "
+      "fill=\"none\" stroke=\"#00c\" stroke-width=\"2\"/>\n",
+      ux, uy - 6, ux + 6, uy, ux, uy + 6, ux - 6, uy);
   s += "</svg>\n";
   return s;
 }

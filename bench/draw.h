@@ -37,8 +37,8 @@ std::string EncodeRgbPng(const RgbImage& image);
 std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view = 0);
 
 // The registered point cloud SCENE_DIR/cloud.pcd seen from view 0 of scene_camera.json,
-// one pixel per point coloured by label as the renderer colours `scene` (nearest wins). Empty if the files are absent
-// or this build has no renderer.
+// one pixel per point coloured by label as the renderer colours `scene` (nearest wins). Empty if
+// the files are absent or this build has no renderer.
 std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene);
 
 // True if graphviz `dot` is on PATH.
@@ -53,8 +53,8 @@ std::string HtmlEscape(const std::string& text);
 
 // A precision (y) over recall (x) scatter in [0, 1]^2: one dot per scene, the mean marked
 // by a red cross and the micro average by a blue diamond. Returns standalone SVG text.
-std::string PrScatterSvg(const std::string& title, const std::vector<std::pair<double, double>>&
-                                                       recall_precision,
+std::string PrScatterSvg(const std::string& title,
+                         const std::vector<std::pair<double, double>>& recall_precision,
                          std::pair<double, double> mean, std::pair<double, double> micro,
                          int size_px = 220);
 

@@ -43,8 +43,8 @@ std::vector<Strategy> ParseStrategyList(const std::string& text) {
     try {
       s = Strategy::Parse(name);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("--strategies '" + text + "': bad strategy '" + name +
-                                  "' (" + e.what() + ")");
+      throw std::invalid_argument("--strategies '" + text + "': bad strategy '" + name + "' (" +
+                                  e.what() + ")");
     }
     if (!seen.insert(s.Name()).second) {
       throw std::invalid_argument("--strategies '" + text + "': '" + s.Name() + "' given twice");
@@ -57,9 +57,12 @@ std::vector<Strategy> ParseStrategyList(const std::string& text) {
 
 const char* GroundTruthFileName(GtMode mode) {
   switch (mode) {
-    case GtMode::kDirect: return "groundtruth.json";
-    case GtMode::kReduced: return "groundtruth_reduced.json";
-    case GtMode::kClosure: return "groundtruth_closure.json";
+    case GtMode::kDirect:
+      return "groundtruth.json";
+    case GtMode::kReduced:
+      return "groundtruth_reduced.json";
+    case GtMode::kClosure:
+      return "groundtruth_closure.json";
   }
   return "groundtruth.json";
 }
@@ -83,8 +86,9 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) 
     const fs::path p(d);
     std::error_code ec;
     if (!fs::is_directory(p, ec)) {
-      throw InputError(d + ": not a folder (expected a set folder with scenes/ or a scene "
-                           "folder with scene.json)");
+      throw InputError(d +
+                       ": not a folder (expected a set folder with scenes/ or a scene "
+                       "folder with scene.json)");
     }
     if (fs::exists(p / kSceneFile)) {
       out.push_back(p.string());
@@ -106,8 +110,9 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) 
 // Reads a ground-truth graph file and checks it is what its name says.
 static SupportGraph ReadGroundTruth(const std::string& path, GtMode mode) {
   if (!fs::exists(path)) {
-    throw InputError(path + ": missing (scene folders need the ground truth that "
-                            "`supportbench generate` writes)");
+    throw InputError(path +
+                     ": missing (scene folders need the ground truth that "
+                     "`supportbench generate` writes)");
   }
   const GraphDocument doc = ReadGraphFile(path);
   if (doc.kind != "ground_truth") {
@@ -128,14 +133,16 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
   data.truth = ReadSceneFile(scene_path);
   data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
   data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
-  data.removal = ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure),
-                                 GtMode::kClosure);
+  data.removal =
+      ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure), GtMode::kClosure);
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
   if (need_perceived) {
     const std::string path = dir + "/" + kPerceivedSceneFile;
     if (!fs::exists(path)) {
-      throw InputError(path + ": missing; --input perceived needs the perception output "
-                              "(run `supportbench perceive " + dir + "` first)");
+      throw InputError(path +
+                       ": missing; --input perceived needs the perception output "
+                       "(run `supportbench perceive " +
+                       dir + "` first)");
     }
     data.perceived = ReadSceneFile(path);
   }
@@ -296,9 +303,8 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     InputTable table;
     table.input = input;
     table.scenes.resize(scenes.size());
-    ParallelFor(scenes.size(), options.threads, [&](std::size_t i) {
-      table.scenes[i] = ScoreScene(scenes[i], input, options);
-    });
+    ParallelFor(scenes.size(), options.threads,
+                [&](std::size_t i) { table.scenes[i] = ScoreScene(scenes[i], input, options); });
     table.summary = Summarize(table.scenes, result.strategies);
     if (const RobotExecutorFactory& factory = RobotExecutorFactoryOrNull()) {
       table.robot_executor = factory()->Name();

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "core/extractor.h"
 #include "bench/robot_scoring.h"
+#include "core/extractor.h"
 #include "core/metrics.h"
 #include "sim/groundtruth.h"
 
@@ -48,11 +48,11 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs);
 // One scene folder read into memory.
 struct SceneData {
   std::string dir;
-  std::string label;                // column name: the scene name, made unique
-  Scene truth;                      // scene.json
-  std::optional<Scene> perceived;   // perceived_scene.json, if requested
-  SupportGraph gt;                  // the --gt graph
-  SupportGraph removal;             // R (groundtruth_closure.json)
+  std::string label;               // column name: the scene name, made unique
+  Scene truth;                     // scene.json
+  std::optional<Scene> perceived;  // perceived_scene.json, if requested
+  SupportGraph gt;                 // the --gt graph
+  SupportGraph removal;            // R (groundtruth_closure.json)
 };
 
 // Reads one scene folder. Throws InputError naming the missing or bad file; a missing
@@ -67,9 +67,9 @@ std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, Gt
 // One strategy on one scene.
 struct StrategyScore {
   std::string strategy;
-  EdgeScore edges;    // hypothesis vs ground truth (eq. 6)
-  EdgeScore closure;  // closure of the hypothesis vs R
-  int unmatched_edges = 0;  // hypothesis edges touching an unmatched perceived object
+  EdgeScore edges;                  // hypothesis vs ground truth (eq. 6)
+  EdgeScore closure;                // closure of the hypothesis vs R
+  int unmatched_edges = 0;          // hypothesis edges touching an unmatched perceived object
   std::optional<RobotScore> robot;  // only when the robot layer registered an executor
 };
 
@@ -78,11 +78,11 @@ struct SceneScore {
   std::string label;
   std::string dir;
   std::optional<std::uint64_t> seed;
-  int true_objects = 0;      // dynamic objects of scene.json
-  int input_objects = 0;     // dynamic objects the extractor saw
-  int matched_objects = 0;   // perceived objects carrying a true id (= true_objects for oracle)
-  int unmatched_objects = 0; // perceived objects without a true id
-  int missed_objects = 0;    // true dynamic objects absent from the input
+  int true_objects = 0;       // dynamic objects of scene.json
+  int input_objects = 0;      // dynamic objects the extractor saw
+  int matched_objects = 0;    // perceived objects carrying a true id (= true_objects for oracle)
+  int unmatched_objects = 0;  // perceived objects without a true id
+  int missed_objects = 0;     // true dynamic objects absent from the input
   std::vector<StrategyScore> strategies;  // in the order of TableOptions::strategies
 };
 
@@ -91,8 +91,8 @@ struct StrategySummary {
   std::string strategy;
   double mean_precision = 0;  // mean over scenes of eq. 6
   double mean_recall = 0;
-  EdgeScore micro;    // edge counts summed over scenes
-  EdgeScore closure;  // closure counts summed over scenes
+  EdgeScore micro;                  // edge counts summed over scenes
+  EdgeScore closure;                // closure counts summed over scenes
   std::optional<RobotScore> robot;  // summed over scenes, if an executor ran
 };
 

@@ -110,8 +110,9 @@ std::string RobotTable(const InputTable& table) {
            "bench/robot_scoring.h)._\n\n";
   }
   std::string out = "Robot scoring per strategy (" + table.robot_executor + "):\n\n";
-  out += "| Strategy | Tasks | Done clean | Falls caused | Falls caught | Unneeded securing | "
-         "Feasible refused | G_corr = GT |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  out +=
+      "| Strategy | Tasks | Done clean | Falls caused | Falls caught | Unneeded securing | "
+      "Feasible refused | G_corr = GT |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const StrategySummary& s : table.summary) {
     const RobotScore r = s.robot.value_or(RobotScore{});
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {}/{} |\n", s.strategy, r.tasks,
@@ -164,13 +165,15 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
     if (wide) {
       out += "Precision and recall (eq. 6) per scene and their mean over scenes:\n\n";
       out += WideTable(table) + "\n";
-      out += "Micro averages (edge counts summed over scenes) and closure scores (transitive "
-             "closure of the hypothesis vs the removal relation R):\n\n";
+      out +=
+          "Micro averages (edge counts summed over scenes) and closure scores (transitive "
+          "closure of the hypothesis vs the removal relation R):\n\n";
       out += SummaryTable(table, 2) + "\n";
     } else {
-      out += "Mean = mean over scenes of eq. 6; Micro = edge counts summed over scenes; "
-             "Closure = transitive closure of the hypothesis vs the removal relation R. "
-             "Per-scene values: --csv FILE (or --layout wide).\n\n";
+      out +=
+          "Mean = mean over scenes of eq. 6; Micro = edge counts summed over scenes; "
+          "Closure = transitive closure of the hypothesis vs the removal relation R. "
+          "Per-scene values: --csv FILE (or --layout wide).\n\n";
       out += SummaryTable(table, 0) + "\n";
     }
     out += RobotTable(table);
@@ -186,9 +189,10 @@ std::string TableCsv(const TableResult& result) {
       "unmatched_objects,missed_objects,hyp_edges,gt_edges,true_positives,precision,recall,f1,"
       "closure_hyp,closure_gt,closure_tp,closure_precision,closure_recall,unmatched_edges";
   if (robot) {
-    out += ",robot_tasks,robot_done_clean,robot_falls_caused,robot_falls_caught,"
-           "robot_unneeded_securing,robot_feasible_refused,robot_gcorr_checked,"
-           "robot_gcorr_matches";
+    out +=
+        ",robot_tasks,robot_done_clean,robot_falls_caused,robot_falls_caught,"
+        "robot_unneeded_securing,robot_feasible_refused,robot_gcorr_checked,"
+        "robot_gcorr_matches";
   }
   out += "\n";
   for (const InputTable& t : result.inputs) {

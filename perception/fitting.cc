@@ -3,6 +3,7 @@
 #include "perception/fitting.h"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -16,6 +17,16 @@
 
 namespace supportbench {
 namespace {
+
+// PCL prints RANSAC sampling chatter ("Sample points too similar") to stderr; its messages
+// are not shown: results say why a fit failed (process-wide PCL setting, set on first use).
+void QuietPcl() {
+  static const bool once = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)once;
+}
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kMinThickness_m = 0.005;
@@ -42,8 +53,8 @@ pcl::PointCloud<pcl::Normal>::Ptr ToNormals(const std::vector<Eigen::Vector3d>& 
 // The q-quantile of values (copied; nth_element).
 double Quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0;
-  const std::size_t k = std::min(values.size() - 1,
-                                 static_cast<std::size_t>(std::floor(q * (values.size() - 1) + 0.5)));
+  const std::size_t k = std::min(
+      values.size() - 1, static_cast<std::size_t>(std::floor(q * (values.size() - 1) + 0.5)));
   std::nth_element(values.begin(), values.begin() + k, values.end());
   return values[k];
 }
@@ -249,6 +260,7 @@ void ScoreFit(const SegmentPoints& segment, const FitOptions& options, Primitive
 }
 
 PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
+  QuietPcl();
   const auto& p_W = segment.p_W;
   const int n = static_cast<int>(p_W.size());
   if (n < 10) return Failed(PrimitiveKind::kBox, "fewer than 10 points");
@@ -274,8 +286,8 @@ PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
                           options, min_inliers, &face);
     } else {
       const Eigen::Vector3d axis = faces[0].n_W.cross(faces[1].n_W).normalized();
-      found = RansacPlane(cloud, remaining, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, eps,
-                          options, min_inliers, &face);
+      found = RansacPlane(cloud, remaining, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, eps, options,
+                          min_inliers, &face);
     }
     if (!found) break;
     // Outward normal: the box's points lie behind each face.
@@ -375,6 +387,7 @@ PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
 }
 
 PrimitiveFit FitCylinder(const SegmentPoints& segment, const FitOptions& options) {
+  QuietPcl();
   const auto& p_W = segment.p_W;
   const int n = static_cast<int>(p_W.size());
   if (n < 10) return Failed(PrimitiveKind::kCylinder, "fewer than 10 points");
@@ -430,6 +443,7 @@ PrimitiveFit FitCylinder(const SegmentPoints& segment, const FitOptions& options
 }
 
 PrimitiveFit FitSphere(const SegmentPoints& segment, const FitOptions& options) {
+  QuietPcl();
   const auto& p_W = segment.p_W;
   const int n = static_cast<int>(p_W.size());
   if (n < 10) return Failed(PrimitiveKind::kSphere, "fewer than 10 points");

@@ -52,11 +52,11 @@ struct PrimitiveFit {
   Shape shape;
   Eigen::Vector3d position_WB = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation_WB = Eigen::Quaterniond::Identity();
-  double inlier_fraction = 0;  // of the segment's points, by the scoring rule above
-  double rms_m = 0;            // RMS surface distance, each clipped at 3 score thresholds
-  int visible_faces = 0;       // boxes: planes found (1-3)
+  double inlier_fraction = 0;     // of the segment's points, by the scoring rule above
+  double rms_m = 0;               // RMS surface distance, each clipped at 3 score thresholds
+  int visible_faces = 0;          // boxes: planes found (1-3)
   double bottom_extension_m = 0;  // added by ExtendHiddenBottoms
-  std::string why_not;         // if !ok: the reason
+  std::string why_not;            // if !ok: the reason
 
   Eigen::Isometry3d X_WB() const;
 };

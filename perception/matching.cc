@@ -149,8 +149,8 @@ FitErrors ComputeFitErrors(const Object& true_object, const Object& perceived) {
   FitErrors e;
   e.centre_mm = 1000 * (perceived.position_WB - true_object.position_WB).norm();
   e.extent_mm =
-      1000 * (Sorted(ShapeExtents(perceived.shape)) - Sorted(ShapeExtents(true_object.shape)))
-                 .cwiseAbs();
+      1000 *
+      (Sorted(ShapeExtents(perceived.shape)) - Sorted(ShapeExtents(true_object.shape))).cwiseAbs();
   e.mean_extent_mm = e.extent_mm.mean();
   e.same_type = true_object.shape.index() == perceived.shape.index();
   if (!e.same_type) return e;
@@ -160,7 +160,8 @@ FitErrors ComputeFitErrors(const Object& true_object, const Object& perceived) {
     // Smallest angle over the box's axis-permuting symmetries.
     static const std::vector<Eigen::Matrix3d> symmetries = CubeRotations();
     double best = 180;
-    for (const auto& S : symmetries) best = std::min(best, AngleDeg(R_true.transpose() * R_perc * S));
+    for (const auto& S : symmetries)
+      best = std::min(best, AngleDeg(R_true.transpose() * R_perc * S));
     e.orientation_deg = best;
   } else if (std::holds_alternative<Cylinder>(perceived.shape)) {
     // Axis direction up to sign.

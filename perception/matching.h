@@ -49,10 +49,10 @@ struct MatchPair {
 };
 
 struct MatchResult {
-  std::vector<MatchPair> pairs;           // dynamic objects, in perceived order
-  std::vector<int> unmatched_true;        // dynamic true objects without a match
-  std::vector<int> unmatched_perceived;   // dynamic perceived objects without a match
-  int table_true_index = -1;              // true static object the table matched, if any
+  std::vector<MatchPair> pairs;          // dynamic objects, in perceived order
+  std::vector<int> unmatched_true;       // dynamic true objects without a match
+  std::vector<int> unmatched_perceived;  // dynamic perceived objects without a match
+  int table_true_index = -1;             // true static object the table matched, if any
   int num_true_dynamic = 0;
   int num_perceived_dynamic = 0;
   double matched_fraction() const {

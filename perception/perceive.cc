@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
-#include <stdexcept>
 #include <map>
-#include <unordered_map>
+#include <stdexcept>
 
 #include "scenes/scene_io.h"
 
@@ -40,54 +40,48 @@ Eigen::Vector3d LookAtPoint(const std::vector<RecordedCamera>& cameras,
 }
 
 // Voxel-grid downsampling: one point per occupied voxel at the mean of its points, with the
-// first point's camera and the most frequent label. Voxels keep first-seen order.
+// first point's camera and the most frequent label (ties: the smaller label). Voxels are
+// ordered by their grid key, so the result does not depend on hashing.
 std::vector<CloudPoint> VoxelDownsample(const std::vector<CloudPoint>& points, double voxel_m) {
-  struct Voxel {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int count = 0;
-    int view = 0;
-    std::vector<std::pair<std::uint32_t, int>> votes;
+  // 21 bits per axis (2^21 voxels of 3 mm = 6 km): ample for a cropped workspace.
+  const auto key_of = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3i k = (p / voxel_m).array().floor().cast<int>();
+    const auto field = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffff; };
+    return (field(k.x()) << 42) | (field(k.y()) << 21) | field(k.z());
   };
-  struct KeyHash {
-    std::size_t operator()(const Eigen::Vector3i& k) const {
-      return (static_cast<std::size_t>(k.x()) * 73856093u) ^
-             (static_cast<std::size_t>(k.y()) * 19349663u) ^
-             (static_cast<std::size_t>(k.z()) * 83492791u);
-    }
-  };
-  struct KeyEq {
-    bool operator()(const Eigen::Vector3i& a, const Eigen::Vector3i& b) const { return a == b; }
-  };
-  std::unordered_map<Eigen::Vector3i, int, KeyHash, KeyEq> index;
-  std::vector<Voxel> voxels;
-  for (const auto& p : points) {
-    const Eigen::Vector3i key = (p.p_W / voxel_m).array().floor().cast<int>();
-    auto [it, inserted] = index.emplace(key, static_cast<int>(voxels.size()));
-    if (inserted) {
-      voxels.emplace_back();
-      voxels.back().view = p.view;
-    }
-    Voxel& v = voxels[it->second];
-    v.sum += p.p_W;
-    ++v.count;
-    auto vote = std::find_if(v.votes.begin(), v.votes.end(),
-                             [&](const auto& e) { return e.first == p.label; });
-    if (vote == v.votes.end()) {
-      v.votes.emplace_back(p.label, 1);
-    } else {
-      ++vote->second;
-    }
+  std::vector<std::pair<std::uint64_t, int>> keyed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    keyed[i] = {key_of(points[i].p_W), static_cast<int>(i)};
   }
+  std::sort(keyed.begin(), keyed.end());
   std::vector<CloudPoint> out;
-  out.reserve(voxels.size());
-  for (const Voxel& v : voxels) {
+  std::vector<std::uint32_t> labels;
+  for (std::size_t begin = 0; begin < keyed.size();) {
+    std::size_t end = begin;
+    while (end < keyed.size() && keyed[end].first == keyed[begin].first) ++end;
+    // Mean position, first point's camera, majority label of the run.
     CloudPoint c;
-    c.p_W = v.sum / v.count;
-    c.view = v.view;
-    c.label = std::max_element(v.votes.begin(), v.votes.end(), [](const auto& a, const auto& b) {
-                return a.second < b.second;
-              })->first;
+    c.p_W.setZero();
+    labels.clear();
+    for (std::size_t k = begin; k < end; ++k) {
+      c.p_W += points[keyed[k].second].p_W;
+      labels.push_back(points[keyed[k].second].label);
+    }
+    c.p_W /= static_cast<double>(end - begin);
+    c.view = points[keyed[begin].second].view;
+    std::sort(labels.begin(), labels.end());
+    std::size_t best_count = 0;
+    for (std::size_t k = 0; k < labels.size();) {
+      std::size_t m = k;
+      while (m < labels.size() && labels[m] == labels[k]) ++m;
+      if (m - k > best_count) {
+        best_count = m - k;
+        c.label = labels[k];
+      }
+      k = m;
+    }
     out.push_back(c);
+    begin = end;
   }
   return out;
 }
@@ -133,6 +127,10 @@ void PerceptionOptions::Validate() const {
   RequirePositive(density_kg_m3, "density_kg_m3");
   RequirePositive(fit.distance_threshold_m, "fit.distance_threshold_m");
   RequirePositive(fit.score_threshold_m, "fit.score_threshold_m");
+  if (max_fit_points < 100) {
+    throw std::invalid_argument("PerceptionOptions.max_fit_points must be >= 100, got " +
+                                std::to_string(max_fit_points));
+  }
   if (min_segment_points < 10) {
     throw std::invalid_argument("PerceptionOptions.min_segment_points must be >= 10, got " +
                                 std::to_string(min_segment_points));
@@ -152,18 +150,29 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
                                 " label images" + (oracle ? " (oracle needs labels)" : ""));
   }
   PerceptionResult result;
+  auto lap = start;
+  std::clock_t cpu_lap = std::clock();
+  const auto stage = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    const std::clock_t cpu_now = std::clock();
+    result.stage_seconds.emplace_back(name, std::chrono::duration<double>(now - lap).count());
+    result.stage_cpu_seconds.emplace_back(name, double(cpu_now - cpu_lap) / CLOCKS_PER_SEC);
+    lap = now;
+    cpu_lap = cpu_now;
+  };
   const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
 
   // Back-project every view into the world frame.
   std::vector<CloudPoint> registered;
   for (std::size_t k = 0; k < views.cameras.size(); ++k) {
-    const std::vector<LabeledPoint> points = BackProjectView(
-        views.cameras[k], views.depth_mm[k], oracle ? &views.label[k] : nullptr);
+    const std::vector<LabeledPoint> points =
+        BackProjectView(views.cameras[k], views.depth_mm[k], oracle ? &views.label[k] : nullptr);
     for (const auto& p : points) {
       registered.push_back({p.p_W.cast<double>(), static_cast<int>(k), p.label});
     }
   }
   result.num_points_registered = static_cast<int>(registered.size());
+  stage("back_project");
 
   // Crop to the workspace around the rig's look-at point, then downsample.
   const Eigen::Vector3d c_W = LookAtPoint(views.cameras, registered);
@@ -179,6 +188,7 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
   registered.shrink_to_fit();
   const std::vector<CloudPoint> cloud = VoxelDownsample(cropped, options.voxel_m);
   result.num_points_downsampled = static_cast<int>(cloud.size());
+  stage("crop_downsample");
   std::vector<Eigen::Vector3d> p_W(cloud.size()), p_WView(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     p_W[i] = cloud[i].p_W;
@@ -187,9 +197,10 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
 
   // The table: the largest plane facing up. Without one, a horizontal plane at the 2 %
   // height quantile stands in.
-  result.table_plane = FitSupportPlane(p_W, up_W, options.table_max_tilt_deg,
-                                       options.table_threshold_m, 1000, 100);
+  result.table_plane =
+      FitSupportPlane(p_W, up_W, options.table_max_tilt_deg, options.table_threshold_m, 1000, 100);
   PlaneFit& table = result.table_plane;
+  stage("table_plane");
   if (!table.found) {
     std::vector<double> z(p_W.size());
     for (std::size_t i = 0; i < p_W.size(); ++i) z[i] = p_W[i].z();
@@ -234,6 +245,7 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     q_WView[i] = p_WView[above[i]];
   }
   m_W = EstimateNormals(q_W, q_WView, options.normal_radius_m);
+  stage("normals");
 
   // Segments: label groups (oracle) or LCCP; each keeps its largest connected component.
   std::vector<std::vector<int>> segments;
@@ -252,6 +264,8 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     segments = SegmentLccp(q_W, m_W, options.lccp);
     segment_labels.assign(segments.size(), -1);
   }
+
+  stage("segmentation");
 
   // Fit one primitive per segment.
   std::vector<PrimitiveFit> fits;
@@ -274,6 +288,17 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
       report.fit.why_not = "segment has " + std::to_string(report.num_points) + " points (< " +
                            std::to_string(options.min_segment_points) + ")";
     } else {
+      // RANSAC on at most max_fit_points (every k-th point), scored on the same subset.
+      if (static_cast<int>(points.p_W.size()) > options.max_fit_points) {
+        const std::size_t stride =
+            (points.p_W.size() + options.max_fit_points - 1) / options.max_fit_points;
+        SegmentPoints sub;
+        for (std::size_t i = 0; i < points.p_W.size(); i += stride) {
+          sub.p_W.push_back(points.p_W[i]);
+          sub.n_W.push_back(points.n_W[i]);
+        }
+        points = std::move(sub);
+      }
       report.fit = FitBestPrimitive(points, options.fit);
       if (report.fit.ok) {
         fits.push_back(report.fit);
@@ -282,6 +307,8 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     }
     result.segments.push_back(report);
   }
+
+  stage("fitting");
 
   // Hidden bottoms reach down to the table or the object below.
   ExtendHiddenBottoms(SupportPlane{table.n_W, table.offset_m}, options.extension, &fits);
@@ -294,8 +321,8 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
   table_object.id = "table";
   table_object.is_static = true;
   table_object.friction = kDefaultFriction;
-  table_object.shape = Box{Eigen::Vector3d(std::max(u_hi - u_lo, 0.01),
-                                           std::max(v_hi - v_lo, 0.01), options.table_thickness_m)};
+  table_object.shape = Box{Eigen::Vector3d(std::max(u_hi - u_lo, 0.01), std::max(v_hi - v_lo, 0.01),
+                                           options.table_thickness_m)};
   Eigen::Matrix3d R_WT;
   R_WT << u_W, v_W, n_W;
   table_object.orientation_WB = Eigen::Quaterniond(R_WT).normalized();
@@ -314,8 +341,7 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     result.segments[fit_segment[f]].object_index = static_cast<int>(scene.objects.size());
     scene.objects.push_back(o);
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
@@ -324,7 +350,8 @@ PerceptionResult PerceiveSceneDir(const std::string& scene_dir, const Perception
   const RenderedViews views =
       ReadRenderedViews(scene_dir, options.segmentation == SegmentationMethod::kOracle);
   std::string name = std::filesystem::path(scene_dir).lexically_normal().filename().string();
-  if (name.empty()) name = std::filesystem::path(scene_dir).lexically_normal().parent_path().filename().string();
+  if (name.empty())
+    name = std::filesystem::path(scene_dir).lexically_normal().parent_path().filename().string();
   return Perceive(views, options, name);
 }
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/geometry.h"
@@ -26,23 +27,24 @@ const char* SegmentationMethodName(SegmentationMethod method);
 
 struct PerceptionOptions {
   SegmentationMethod segmentation = SegmentationMethod::kPcl;
-  double voxel_m = 0.003;             // downsampling grid
-  double workspace_radius_m = 1.0;    // horizontal crop around the cameras' look-at point
-  double workspace_height_m = 1.0;    // crop this far above and below it
-  double normal_radius_m = 0.012;
+  double voxel_m = 0.003;           // downsampling grid
+  double workspace_radius_m = 1.0;  // horizontal crop around the cameras' look-at point
+  double workspace_height_m = 1.0;  // crop this far above and below it
+  double normal_radius_m = 0.01;
   // Table plane: RANSAC threshold, tilt allowed from up, and the clearance above it below
   // which points count as table.
   double table_threshold_m = 0.006;
   double table_max_tilt_deg = 10;
   double table_clearance_m = 0.007;
-  double max_object_height_m = 0.8;   // above the table
-  double table_margin_m = 0.02;       // objects may overhang the table points by this
+  double max_object_height_m = 0.8;  // above the table
+  double table_margin_m = 0.02;      // objects may overhang the table points by this
   double table_thickness_m = 0.1;
   double default_table_extent_m = 1.0;  // if too few table points to measure it
   // Segments: each keeps its largest Euclidean component (gaps > cluster_tolerance_m split),
   // and is dropped if smaller than min_segment_points.
   double cluster_tolerance_m = 0.012;
   int min_segment_points = 40;
+  int max_fit_points = 1200;  // larger segments are subsampled (every k-th point) for fitting
   LccpOptions lccp;
   FitOptions fit;
   ExtensionOptions extension;
@@ -67,6 +69,9 @@ struct PerceptionResult {
   int num_points_downsampled = 0;
   int num_points_above_table = 0;
   double seconds = 0;
+  // Wall time of each stage, in pipeline order.
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  std::vector<std::pair<std::string, double>> stage_cpu_seconds;  // process CPU time
 };
 
 // Perceives from already-read views (labels needed for kOracle).

@@ -43,6 +43,10 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
   j["scene_dir"] = scene_dir;
   j["scene"] = named.name;
   j["seconds"] = result.seconds;
+  for (const auto& [name, seconds] : result.stage_seconds) j["stage_seconds"][name] = seconds;
+  for (const auto& [name, seconds] : result.stage_cpu_seconds) {
+    j["stage_cpu_seconds"][name] = seconds;
+  }
   j["points"] = {{"registered", result.num_points_registered},
                  {"downsampled", result.num_points_downsampled},
                  {"above_table", result.num_points_above_table}};
@@ -59,9 +63,9 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
     const SegmentReport& seg = result.segments[s];
     if (seg.object_index >= 0) segment_of[seg.object_index] = static_cast<int>(s);
     if (seg.object_index < 0) ++dropped;
-    json sj = {{"points", seg.num_points},
-               {"object", seg.object_index >= 0 ? json(named.objects[seg.object_index].id)
-                                                : json()}};
+    json sj = {
+        {"points", seg.num_points},
+        {"object", seg.object_index >= 0 ? json(named.objects[seg.object_index].id) : json()}};
     if (seg.oracle_label >= 0) sj["label"] = seg.oracle_label;
     if (!seg.fit.ok) sj["dropped_because"] = seg.fit.why_not;
     segments.push_back(sj);
@@ -80,8 +84,7 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
   };
 
   // The match table, unmatched objects on both sides, counts and means.
-  json matches = json::array(), unmatched_true = json::array(),
-       unmatched_perceived = json::array();
+  json matches = json::array(), unmatched_true = json::array(), unmatched_perceived = json::array();
   int perceived_dynamic = 0;
   for (const Object& o : named.objects) perceived_dynamic += o.is_static ? 0 : 1;
   if (match && true_scene) {
@@ -110,7 +113,9 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
   for (int i = 0; i < static_cast<int>(named.objects.size()); ++i) {
     const Object& q = named.objects[i];
     if (q.is_static || !is_unmatched(i)) continue;
-    json uj = {{"id", q.id}, {"type", ShapeTypeName(q.shape)}, {"position", Vec(q.position_WB)},
+    json uj = {{"id", q.id},
+               {"type", ShapeTypeName(q.shape)},
+               {"position", Vec(q.position_WB)},
                {"extents_m", Vec(ShapeExtents(q.shape))}};
     fit_json(i, &uj);
     unmatched_perceived.push_back(uj);
@@ -134,7 +139,8 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
     if (match->table_true_index >= 0 && true_scene) {
       const Object& t = true_scene->objects[match->table_true_index];
       const Eigen::Matrix3d R = t.orientation_WB.normalized().toRotationMatrix();
-      const double true_top = t.position_WB.z() + (R.cwiseAbs() * (0.5 * ShapeExtents(t.shape))).z();
+      const double true_top =
+          t.position_WB.z() + (R.cwiseAbs() * (0.5 * ShapeExtents(t.shape))).z();
       j["table"]["true_id"] = t.id;
       j["table"]["true_top_z_m"] = true_top;
     }

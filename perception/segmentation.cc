@@ -2,6 +2,7 @@
 // to compile). Every RANSAC here uses PCL's default constant seed (12345).
 #include "perception/segmentation.h"
 
+#include <pcl/console/print.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -19,6 +20,16 @@
 
 namespace supportbench {
 namespace {
+
+// PCL prints RANSAC sampling chatter ("Sample points too similar") to stderr; its messages
+// are not shown: results say why a fit failed (process-wide PCL setting, set on first use).
+void QuietPcl() {
+  static const bool once = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)once;
+}
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr ToCloud(const std::vector<Eigen::Vector3d>& p_W) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -43,6 +54,7 @@ void SortBySize(std::vector<std::vector<int>>* groups) {
 std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& p_W,
                                              const std::vector<Eigen::Vector3d>& p_WView,
                                              double radius_m) {
+  QuietPcl();
   std::vector<Eigen::Vector3d> n_W(p_W.size(), Eigen::Vector3d::UnitZ());
   if (p_W.empty()) return n_W;
   auto cloud = ToCloud(p_W);
@@ -72,6 +84,7 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
 PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::Vector3d& up_W,
                          double max_tilt_deg, double threshold_m, int max_iterations,
                          int min_inliers) {
+  QuietPcl();
   PlaneFit fit;
   if (static_cast<int>(p_W.size()) < std::max(3, min_inliers)) return fit;
   auto cloud = ToCloud(p_W);
@@ -110,6 +123,7 @@ PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::V
 
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
                                                 double tolerance_m, int min_size) {
+  QuietPcl();
   std::vector<std::vector<int>> out;
   if (p_W.empty()) return out;
   auto cloud = ToCloud(p_W);
@@ -131,6 +145,7 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
 std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_W,
                                           const std::vector<Eigen::Vector3d>& n_W,
                                           const LccpOptions& options) {
+  QuietPcl();
   using PointT = pcl::PointXYZRGBA;
   std::vector<std::vector<int>> out;
   if (p_W.size() < 10) return out;

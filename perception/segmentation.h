@@ -42,15 +42,15 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
 // LCCP (locally convex connected patches) over supervoxels: touching convex objects meet at
 // concave edges and come out as separate segments.
 struct LccpOptions {
-  double voxel_m = 0.005;                 // supervoxel voxel resolution
-  double seed_m = 0.02;                   // supervoxel seed resolution
-  double color_importance = 0;            // depth only
+  double voxel_m = 0.005;       // supervoxel voxel resolution
+  double seed_m = 0.02;         // supervoxel seed resolution
+  double color_importance = 0;  // depth only
   double spatial_importance = 1;
   double normal_importance = 4;
-  double concavity_tolerance_deg = 10;    // edges more concave than this cut segments
+  double concavity_tolerance_deg = 10;  // edges more concave than this cut segments
   double smoothness_threshold = 0.1;
-  int k_factor = 0;                       // 1: extended convexity
-  int min_segment_size = 3;               // in supervoxels (smaller ones merge into neighbours)
+  int k_factor = 0;          // 1: extended convexity
+  int min_segment_size = 3;  // in supervoxels (smaller ones merge into neighbours)
 };
 
 // Segments of the points (indices into p_W), largest first; points no supervoxel took are

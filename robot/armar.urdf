@@ -3,8 +3,9 @@
   armar.urdf: a bimanual upper body in the manner of ARMAR-III for supportbench.
 
   Frames and units: SI (m, kg, rad, N, N m). base_link is the robot's root and is
-  welded to the world; supportbench places it at X_WB (default: 0.65 m behind the
-  table centre, x = -0.65, on the table-top plane z = 0, facing +x). At the zero
+  welded to the world; supportbench places it at X_WB (default: 0.6 m behind the
+  table centre, x = -0.6, 0.1 m behind the table edge, on the table-top plane z = 0,
+  facing +x). At the zero
   configuration the torso is upright, both arms hang straight down along -z and
   both palms face forward (+x).
 
@@ -29,11 +30,11 @@
     <inertial>
       <origin xyz="0 0 -0.4" rpy="0 0 0"/>
       <mass value="30"/>
-      <inertia ixx="2" ixy="0" ixz="0" iyy="1.825" iyz="0" izz="0.625"/>
+      <inertia ixx="2" ixy="0" ixz="0" iyy="1.7" iyz="0" izz="0.5"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.4" rpy="0 0 0"/>
-      <geometry><box size="0.3 0.4 0.8"/></geometry>
+      <geometry><box size="0.2 0.4 0.8"/></geometry>
     </visual>
   </link>
   <joint name="hip_yaw" type="revolute">

@@ -4,6 +4,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -54,6 +55,10 @@ Eigen::VectorXd RobotDescription::Clamp(const Eigen::VectorXd& q) const {
 }
 
 Eigen::VectorXd RobotDescription::MidRange() const { return 0.5 * (lower + upper); }
+
+Eigen::Isometry3d DefaultRobotBasePose() {
+  return Eigen::Isometry3d(Eigen::Translation3d(-0.6, 0, 0));
+}
 
 std::string DefaultRobotUrdfPath() {
   const char* env = std::getenv("SUPPORTBENCH_ROBOT_DIR");

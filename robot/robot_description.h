@@ -46,6 +46,11 @@ struct RobotDescription {
   Eigen::VectorXd MidRange() const;
 };
 
+// Default pose of the robot's root link in the world: 0.6 m behind the table centre (0.1 m
+// behind the edge of the 1 m table), on the table-top plane z = 0, facing +x. From there each
+// hand reaches the table up to about x = +0.45 m (robot/README.md).
+Eigen::Isometry3d DefaultRobotBasePose();
+
 // Path of the bundled ARMAR-like URDF: $SUPPORTBENCH_ROBOT_DIR/armar.urdf, where the environment
 // variable, when set, overrides the compiled-in SUPPORTBENCH_ROBOT_DIR.
 std::string DefaultRobotUrdfPath();
@@ -53,7 +58,9 @@ std::string DefaultRobotUrdfPath();
 // Loads and validates a URDF file. Throws std::runtime_error naming the file and the offending
 // element: parse errors as urdfdom reports them, and supportbench's own checks (palm and sensor
 // links present, limits on every revolute joint, lower <= upper, positive effort and velocity,
-// non-negative masses).
+// non-negative masses). urdfdom's console_bridge messages are captured for the message while
+// the parse runs (a process-wide handler swap: do not parse concurrently with other
+// console_bridge users).
 RobotDescription LoadRobotDescription(const std::string& urdf_path);
 
 // The same from URDF text; `source` names it in messages.

@@ -30,10 +30,11 @@ namespace supportbench {
 struct RobotConfig {
   // URDF to load; empty means DefaultRobotUrdfPath().
   std::string urdf_path;
-  // Pose of the root link in the world: 0.65 m behind the table centre on the table-top plane,
-  // facing +x.
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d(Eigen::Translation3d(-0.65, 0, 0));
-  // The fixed physics step the world is stepped with (s); motor impulses are effort * step.
+  // Pose of the root link in the world (default DefaultRobotBasePose(): x = -0.6 on the
+  // table-top plane, facing +x).
+  Eigen::Isometry3d X_WB = DefaultRobotBasePose();
+  // The fixed physics step the world is stepped with (s; must equal the world's step, e.g.
+  // WorldOptions::time_step_s); motor impulses are limited to effort * step.
   double step_dt_s = 1.0 / 240.0;
   // btMultiBodyJointMotor gains: the motor drives the joint velocity towards
   // kp * (q_target - q) / step + qd_target (kd weighs the velocity error).

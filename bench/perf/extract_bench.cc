@@ -44,8 +44,9 @@ Scene Pile20() {
       } else if (k % 7 == 6) {
         scene.objects.push_back(Make(id, Sphere{0.05}, {x, y, z}));
       } else {
-        scene.objects.push_back(Make(id, Box{{0.09, 0.11, 0.1}}, {x, y, z},
-                                     Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * u(), Eigen::Vector3d::UnitZ()))));
+        scene.objects.push_back(
+            Make(id, Box{{0.09, 0.11, 0.1}}, {x, y, z},
+                 Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * u(), Eigen::Vector3d::UnitZ()))));
       }
     }
   }
@@ -88,7 +89,8 @@ BENCHMARK(BM_ContactsPile20)->Unit(benchmark::kMillisecond);
 
 // Load from a written file and extract, as `supportbench extract` does.
 void BM_LoadAndExtractGrid(benchmark::State& state) {
-  const std::string path = "/tmp/supportbench_bench_grid_" + std::to_string(state.range(0)) + ".json";
+  const std::string path =
+      "/tmp/supportbench_bench_grid_" + std::to_string(state.range(0)) + ".json";
   WriteSceneFile(Grid(static_cast<int>(state.range(0))), path);
   ExtractorOptions options;
   for (auto _ : state) {
@@ -98,7 +100,10 @@ void BM_LoadAndExtractGrid(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_LoadAndExtractGrid)
-    ->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)
+    ->Arg(200)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
 

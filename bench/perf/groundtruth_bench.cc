@@ -55,5 +55,17 @@ int main(int argc, char** argv) {
                 median[threads], times.front(), times.back(), reps);
   }
   std::printf("speed-up 2 threads: %.2fx; identical output: yes\n", median[1] / median[2]);
+
+  // Load balance: the rest check is the longest single task (full t_gt, no early end); with
+  // 2 free cores the wall time cannot go below max(rest, T1 / 2).
+  GroundTruthOptions options;
+  const auto t0 = std::chrono::steady_clock::now();
+  SimulateRun(generated.scene, -1, options, false);
+  const double rest = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double bound = std::max(rest, 0.5 * median[1]);
+  std::printf(
+      "rest-check task %.3f s of %.3f s serial: 2-thread bound %.3f s (%.2fx) on 2 free "
+      "cores\n",
+      rest, median[1], bound, median[1] / bound);
   return 0;
 }

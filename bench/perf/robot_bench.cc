@@ -13,8 +13,7 @@ namespace supportbench {
 namespace {
 
 const Kinematics& Kdl() {
-  static const Kinematics k(LoadRobotDescription(DefaultRobotUrdfPath()),
-                            Eigen::Isometry3d(Eigen::Translation3d(-0.65, 0, 0)));
+  static const Kinematics k(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
   return k;
 }
 

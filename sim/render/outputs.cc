@@ -502,9 +502,10 @@ void WriteRenderedViews(const Scene& scene, const RenderOptions& options,
 
   std::vector<RecordedCamera> cameras;
   std::vector<LabeledPoint> cloud;
+  RenderedImages images;  // buffers reused across views
   for (int k = 0; k < K; ++k) {
     // Render, then the sensor model on the clean depth.
-    const RenderedImages images = renderer.Render(views[k], kRenderAll);
+    renderer.Render(views[k], kRenderAll, &images);
     const std::vector<float> depth_m =
         ApplySensorModel(images, options.intrinsics, options.sensor, k);
     // Millimetre images: depth rounded to 1 mm, labels as rendered.

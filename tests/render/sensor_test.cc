@@ -92,7 +92,9 @@ TEST(SensorTest, NoiseSigmaOnPlanesMatchesModel) {
     EXPECT_NEAR(s.mean, 0, 0.05 * model) << "z = " << z;
     // Readings are whole millimetres.
     for (float d : noisy) {
-      if (d > 0) ASSERT_NEAR(d * 1000.0, std::round(d * 1000.0), 1e-3);
+      if (d > 0) {
+        ASSERT_NEAR(d * 1000.0, std::round(d * 1000.0), 1e-3);
+      }
     }
   }
 }
@@ -144,8 +146,11 @@ TEST(SensorTest, GrazingAnglesAreMissing) {
     }
     ASSERT_GT(seen, 1000u);
     EXPECT_EQ(grazing_kept, 0u);
-    if (tilt_deg == 60.0) EXPECT_GT(kept, seen * 9 / 10);
-    if (tilt_deg == 85.0) EXPECT_LT(kept, seen / 2);
+    if (tilt_deg == 60.0) {
+      EXPECT_GT(kept, seen * 9 / 10);
+    } else {
+      EXPECT_LT(kept, seen / 2);
+    }
   }
 }
 

@@ -14,8 +14,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 Kinematics MakeKinematics() {
-  return Kinematics(LoadRobotDescription(DefaultRobotUrdfPath()),
-                    Eigen::Isometry3d(Eigen::Translation3d(-0.65, 0, 0)));
+  return Kinematics(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
 }
 
 double Uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -67,7 +66,7 @@ TEST(Kinematics, JointOrderAndZeroPose) {
   // 0.015 m in front of the arm axis, palm normal +x.
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(16);
   const Eigen::Isometry3d X_WP = k.PalmPose(Hand::kLeft, q0);
-  EXPECT_NEAR((X_WP.translation() - Eigen::Vector3d(-0.635, 0.22, 0.43 - 0.715)).norm(), 0, 1e-12);
+  EXPECT_NEAR((X_WP.translation() - Eigen::Vector3d(-0.585, 0.22, 0.43 - 0.715)).norm(), 0, 1e-12);
   EXPECT_NEAR((X_WP.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
   EXPECT_NEAR(k.LinkPose("right_shoulder_link1", q0).translation().y(), -0.22, 1e-12);
   EXPECT_THROW(k.LinkPose("no_such_link", q0), std::invalid_argument);
@@ -115,8 +114,8 @@ TEST(Kinematics, BimanualIkReachesRandomTabletopPoses) {
 }
 
 // Palm-down targets mirrored about the robot's midplane over x in [-0.2, 0.3] m, solved for both
-// hands at once. (Near the body, x <= -0.3 m, some mirrored pairs are out of reach: each palm
-// alone is reachable but needs the hip turned its own way.)
+// hands at once. (Both palms at x = 0.4 m are out of reach together, though each alone is
+// reachable: they pull the shared hip their own ways.)
 TEST(Kinematics, BimanualIkPalmDownOverTheTable) {
   const Kinematics k = MakeKinematics();
   const RobotDescription& d = k.description();
@@ -133,6 +132,31 @@ TEST(Kinematics, BimanualIkPalmDownOverTheTable) {
     }
   }
   std::printf("palm-down grid: %d/%d solved\n", solved, total);
+}
+
+// The poses Algorithm 1 asks for: a securing palm facing up low beside or under an object
+// (z = 3 or 8 cm, turned by 0 or +-0.8 rad) and the acting palm facing down 20 cm up at the
+// same x, 17 cm to its right, over the pile region x in [-0.3, 0.2] m.
+TEST(Kinematics, SecureAndPreposePairs) {
+  const Kinematics k = MakeKinematics();
+  int solved = 0, total = 0;
+  for (double x : {-0.3, -0.2, -0.1, 0.0, 0.1, 0.2}) {
+    for (double y : {0.0, 0.1, 0.2}) {
+      for (double z : {0.03, 0.08}) {
+        for (double yaw : {0.0, 0.8, -0.8}) {
+          Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
+          up.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+          up.translation() = Eigen::Vector3d(x, y + 0.12, z);
+          const IkResult r =
+              k.SolveBimanual(up, PalmDown({x, y - 0.05, 0.2}, 0.0), k.description().MidRange());
+          ++total;
+          solved += r.success;
+          EXPECT_TRUE(r.success) << x << " " << y << " " << z << " " << yaw << ": " << r.message;
+        }
+      }
+    }
+  }
+  std::printf("secure + prepose pairs: %d/%d solved\n", solved, total);
 }
 
 // An out-of-reach target fails clearly (never a fake success), and so does a reachable one

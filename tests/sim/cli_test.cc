@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -50,6 +51,7 @@ class CliTest : public ::testing::Test {
   // Every file under `root` with its content, by relative path.
   static std::map<std::string, std::string> Tree(const fs::path& root) {
     std::map<std::string, std::string> out;
+    if (!fs::exists(root)) return out;
     for (const auto& e : fs::recursive_directory_iterator(root)) {
       if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = Read(e.path());
     }

@@ -1,6 +1,8 @@
 // `supportbench groundtruth`: ground truth by removal (Bullet) for one scene file.
 #include "sim/groundtruth.h"
 
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -64,14 +66,13 @@ std::function<int()> Setup(CLI::App& sub) {
       std::string names;
       for (int i : gt.not_at_rest) {
         const Motion& m = gt.rest.motions[i];
-        if (!names.empty()) names += ", ";
-        names += scene.objects[i].id + " (" + std::to_string(m.move_mm) + " mm, " +
-                 std::to_string(m.rot_deg) + " deg)";
+        names += fmt::format("{}{} (moved {:.1f} mm, turned {:.1f} deg)", names.empty() ? "" : ", ",
+                             scene.objects[i].id, m.move_mm, m.rot_deg);
       }
-      throw InputError(args->scene_path + ": scene is not at rest: within " +
-                       std::to_string(options.t_gt_s) + " s with nothing removed these objects " +
-                       "moved more than " + std::to_string(options.move_mm) + " mm or " +
-                       std::to_string(options.move_deg) + " deg: " + names);
+      throw InputError(fmt::format(
+          "{}: scene is not at rest: with nothing removed, within {:g} s these objects moved "
+          "more than {:g} mm or turned more than {:g} deg: {}",
+          args->scene_path, options.t_gt_s, options.move_mm, options.move_deg, names));
     }
     std::cout << GroundTruthGraphJson(gt, mode);
     return 0;

@@ -1,4 +1,6 @@
 // `supportbench perceive`: a generated scene folder's depth images back to primitive shapes.
+#include "perception/perceive.h"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include <string>
 
 #include "perception/matching.h"
-#include "perception/perceive.h"
 #include "perception/report.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
@@ -93,10 +94,11 @@ std::function<int()> Setup(CLI::App& sub) {
           s.true_objects, 100 * s.matched_fraction, s.mean_centre_mm, s.mean_extent_mm,
           result.seconds, out_path);
     } else {
-      std::cout << fmt::format("{}: {} segmentation, {} objects perceived (no scene.json to "
-                               "match), {:.2f} s -> {}\n",
-                               named.name, SegmentationMethodName(options.segmentation), perceived,
-                               result.seconds, out_path);
+      std::cout << fmt::format(
+          "{}: {} segmentation, {} objects perceived (no scene.json to "
+          "match), {:.2f} s -> {}\n",
+          named.name, SegmentationMethodName(options.segmentation), perceived, result.seconds,
+          out_path);
     }
     return 0;
   };

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -24,7 +25,7 @@ namespace {
 
 struct TableArgs {
   std::vector<std::string> dirs;
-  std::string input = "oracle";
+  std::string input = "auto";
   std::string gt = "direct";
   std::string strategies = "paper";
   std::string csv_path;
@@ -41,7 +42,10 @@ std::function<int()> Setup(CLI::App& sub) {
                  "Set folders (with scenes/) or scene folders; none = the built-in default set "
                  "(24 scenes, seeds 1000..1023, cached in $XDG_CACHE_HOME/supportbench/default-v1 "
                  "or $SUPPORTBENCH_DEFAULT_SET)");
-  sub.add_option("--input", args->input, "Shapes the extractor sees: oracle, perceived or both")
+  sub.add_option(
+         "--input", args->input,
+         "Shapes the extractor sees: oracle, perceived, both, or auto (both when every scene "
+         "folder has perceived_scene.json, else oracle)")
       ->capture_default_str();
   sub.add_option("--gt", args->gt, "Ground truth: direct or reduced (the paper's)")
       ->capture_default_str();
@@ -66,7 +70,7 @@ std::function<int()> Setup(CLI::App& sub) {
     }
     TableOptions options;
     try {
-      options.inputs = ParseInputKinds(args->input);
+      if (args->input != "auto") options.inputs = ParseInputKinds(args->input);
       options.strategies = ParseStrategyList(args->strategies);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
@@ -96,10 +100,26 @@ std::function<int()> Setup(CLI::App& sub) {
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
     std::vector<std::string> dirs = args->dirs;
     if (dirs.empty()) dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1));
+    const std::vector<std::string> scene_dirs = ResolveSceneDirs(dirs);
+    if (args->input == "auto") {
+      // Perceived shapes too when perception ran on every scene.
+      std::size_t with = 0;
+      for (const std::string& d : scene_dirs) {
+        with += std::filesystem::exists(d + "/" + kPerceivedSceneFile) ? 1 : 0;
+      }
+      options.inputs = {InputKind::kOracle};
+      if (with == scene_dirs.size()) {
+        options.inputs.push_back(InputKind::kPerceived);
+      } else if (with > 0) {
+        std::cerr << "supportbench table: note: only " << with << " of " << scene_dirs.size()
+                  << " scenes have " << kPerceivedSceneFile
+                  << "; scoring oracle shapes only (use --input both to see which are missing)\n";
+      }
+    }
     const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
                                      InputKind::kPerceived) != options.inputs.end();
     const std::vector<SceneData> scenes =
-        LoadScenes(ResolveSceneDirs(dirs), options.gt, perceived, args->threads);
+        LoadScenes(scene_dirs, options.gt, perceived, args->threads);
     const TableResult result = ScoreScenes(scenes, options);
 
     // Files first, then stdout.
@@ -113,8 +133,8 @@ std::function<int()> Setup(CLI::App& sub) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"table", "Strategy comparison table (paper Table I) on scene sets; default set if no DIR",
-     60, Setup});
+    {"table", "Strategy comparison table (paper Table I) on scene sets; default set if no DIR", 60,
+     Setup});
 
 }  // namespace
 }  // namespace supportbench::cli

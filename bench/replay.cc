@@ -1,0 +1,213 @@
+// Replay of one pile: regenerate, write every artefact, and the Table II row as HTML.
+#include "bench/replay.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "bench/draw.h"
+#include "bench/scoring.h"
+#include "bench/table_output.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A figure card of the report: caption over an inlined SVG or an image link.
+std::string Card(const std::string& caption, const std::string& body) {
+  return "<figure class=\"card\"><figcaption>" + caption + "</figcaption>" + body + "</figure>\n";
+}
+
+// Writes DOT (and SVG when dot exists) of a graph; returns the inline SVG or a <pre> fallback.
+std::string WriteGraphFiles(const SupportGraph& graph, const std::string& title,
+                            const std::string& base, ReplayResult* result) {
+  const std::string dot = graph.ToDot(title);
+  WriteFileAtomic(base + ".dot", dot);
+  if (const auto svg = DotToSvg(dot)) {
+    WriteFileAtomic(base + ".svg", *svg);
+    return InlineSvg(*svg);
+  }
+  return "<pre>" + HtmlEscape(dot) + "</pre>";
+}
+
+std::string Score(const EdgeScore& s) {
+  return fmt::format("P {} &middot; R {}", Fraction2(s.precision()), Fraction2(s.recall()));
+}
+
+}  // namespace
+
+ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
+  ReplayResult result;
+  const std::string& out = options.out_dir;
+  options.pile.Validate();
+  fs::create_directories(out + "/graphs");
+  if (!HaveDot())
+    result.warnings.push_back("graphviz `dot` not found on PATH: DOT files only, no SVG");
+
+  // The pile exactly as generate makes scene 0 of a set with this seed.
+  const GeneratedPile pile = GeneratePile(options.seed, options.pile);
+  WriteGeneratedScene(pile, options.pile, out);
+  const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
+
+  // Rendered views, then perception from them, when those layers are built.
+  std::error_code ec;
+  fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
+  fs::remove(out + "/" + kPerceptionReportFile, ec);
+  const bool rendered = RenderSceneViews(scene, out);
+  if (!rendered) result.warnings.push_back("built without the renderer: no images or cloud");
+  if (rendered) {
+    if (const Perceiver& perceive = PerceiverOrNull()) {
+      try {
+        perceive(out);
+      } catch (const std::exception& e) {
+        result.warnings.push_back(std::string("perception failed: ") + e.what());
+      }
+    } else {
+      result.warnings.push_back("built without perception: no perceived_scene.json");
+    }
+  }
+  const bool perceived = fs::exists(out + "/" + kPerceivedSceneFile);
+
+  // Pictures: ids on the colour render, the cloud from view 0.
+  std::string cloud_html = "<p>(no renderer in this build)</p>";
+  std::string objects_html = cloud_html;
+  if (const auto cloud = PointCloudImage(out, scene)) {
+    WriteFileAtomic(out + "/pointcloud.png", EncodeRgbPng(*cloud));
+    cloud_html = "<img src=\"pointcloud.png\" alt=\"point cloud\">";
+  }
+  if (const auto ids = RenderIdsImage(scene)) {
+    WriteFileAtomic(out + "/ids.png", EncodeRgbPng(*ids));
+    objects_html = "<img src=\"ids.png\" alt=\"objects with ids\">";
+  }
+
+  // Scores and graphs for each input kind.
+  TableOptions table_options;
+  table_options.strategies = options.strategies;
+  table_options.extractor = options.extractor;
+  table_options.inputs = {InputKind::kOracle};
+  if (perceived) table_options.inputs.push_back(InputKind::kPerceived);
+  std::vector<SceneData> data = {LoadScene(out, GtMode::kDirect, perceived)};
+  const TableResult scores = ScoreScenes(data, table_options);
+  table_options.gt = GtMode::kReduced;
+  const TableResult reduced_scores =
+      ScoreScenes({LoadScene(out, GtMode::kReduced, perceived)}, table_options);
+  WriteFileAtomic(out + "/scores.csv", TableCsv(scores));
+
+  std::string rows;
+  for (std::size_t in = 0; in < scores.inputs.size(); ++in) {
+    const InputKind kind = scores.inputs[in].input;
+    const Scene& seen = kind == InputKind::kOracle ? data[0].truth : *data[0].perceived;
+    const std::string prefix = kind == InputKind::kOracle ? "" : "perceived_";
+    std::string cards;
+    cards += Card("Point cloud view", cloud_html);
+    std::string extracted = objects_html;
+    if (kind == InputKind::kPerceived) {
+      extracted = "<p>(perceived shapes)</p>";
+      if (const auto ids = RenderIdsImage(seen)) {
+        WriteFileAtomic(out + "/perceived_ids.png", EncodeRgbPng(*ids));
+        extracted = "<img src=\"perceived_ids.png\" alt=\"perceived objects\">";
+      }
+    }
+    cards += Card(kind == InputKind::kOracle ? "Extracted objects (true shapes)"
+                                             : "Extracted objects (perceived)",
+                  extracted);
+    // Hypotheses, coloured as Fig. 2: black certain, blue unknown, red uncertain.
+    ExtractorOptions ex_options = options.extractor;
+    const std::vector<Contact> contacts =
+        ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
+    for (std::size_t k = 0; k < options.strategies.size(); ++k) {
+      ex_options.strategy = options.strategies[k];
+      const Extraction ex = ExtractSupport(seen, ex_options, contacts);
+      const std::string name = ex_options.strategy.Name();
+      GraphDocument doc;
+      doc.graph = ex.graph;
+      doc.strategy = name;
+      const std::string base = out + "/graphs/" + prefix + name;
+      WriteFileAtomic(base + ".json", GraphToJson(doc));
+      const std::string svg = WriteGraphFiles(ex.graph, name, base, &result);
+      const StrategyScore& s = scores.inputs[in].scenes[0].strategies[k];
+      const StrategyScore& r = reduced_scores.inputs[in].scenes[0].strategies[k];
+      cards += Card(fmt::format("{}<br><small>direct: {} &middot; reduced: {}</small>",
+                                HtmlEscape(name), Score(s.edges), Score(r.edges)),
+                    svg);
+    }
+    // Ground truth (the paper shows the reduced graph).
+    for (GtMode mode : {GtMode::kReduced, GtMode::kDirect}) {
+      const SupportGraph& g = mode == GtMode::kReduced ? pile.gt.reduced : pile.gt.direct;
+      const std::string mode_name = GtModeName(mode);
+      const std::string svg = WriteGraphFiles(g, "ground truth (" + mode_name + ")",
+                                              out + "/graphs/groundtruth_" + mode_name, &result);
+      if (kind == InputKind::kOracle || mode == GtMode::kReduced) {
+        cards += Card("Ground truth (" + mode_name + ")", svg);
+      }
+    }
+    rows += fmt::format("<h2>{} shapes</h2>\n<div class=\"row\">\n{}</div>\n",
+                        kind == InputKind::kOracle ? "True" : "Perceived", cards);
+  }
+  WriteGraphFiles(pile.gt.closure, "removal relation R", out + "/graphs/groundtruth_closure",
+                  &result);
+
+  // report.html: the Table II row(s), then the scores table and file list.
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>" +
+                     HtmlEscape(scene.name) + " replay</title>\n<style>\n" +
+                     "body{font-family:sans-serif;margin:1.5em}"
+                     ".row{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
+                     ".card{margin:0;border:1px solid #ccc;padding:6px;max-width:420px}"
+                     ".card img{max-width:400px}.card svg{max-width:400px;height:auto}"
+                     "figcaption{font-weight:bold;margin-bottom:4px}"
+                     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;"
+                     "text-align:right}\n</style></head><body>\n";
+  html += fmt::format("<h1>Pile {} (seed {})</h1>\n<p>{} objects; recipes:", HtmlEscape(scene.name),
+                      options.seed, scene.objects.size());
+  for (Recipe r : pile.recipes) html += std::string(" ") + RecipeName(r);
+  html +=
+      ". Paper Table II layout: point cloud view, extracted objects, each strategy's "
+      "hypothesis (black certain, blue unknown, red uncertain edges), ground truth.</p>\n";
+  html += rows;
+  html +=
+      "<h2>Precision and recall (eq. 6) against the direct ground truth</h2>\n<table><tr>"
+      "<th>input</th><th>strategy</th><th>Prec</th><th>Rec</th><th>Closure Prec</th>"
+      "<th>Closure Rec</th></tr>\n";
+  for (const InputTable& t : scores.inputs) {
+    for (const StrategyScore& s : t.scenes[0].strategies) {
+      html += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+          "</tr>\n",
+          InputKindName(t.input), HtmlEscape(s.strategy), Fraction2(s.edges.precision()),
+          Fraction2(s.edges.recall()), Fraction2(s.closure.precision()),
+          Fraction2(s.closure.recall()));
+    }
+  }
+  html +=
+      "</table>\n<p>Files: scene.json, groundtruth*.json, graphs/ (JSON, DOT, SVG), "
+      "scores.csv, manifest.json. Robot runs: not available until the robot layer provides "
+      "an executor.</p>\n</body></html>\n";
+  WriteFileAtomic(out + "/report.html", html);
+
+  // Manifest last, with the list of files.
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (e.is_regular_file() && e.path().filename() != "manifest.json")
+      result.files.push_back(fs::relative(e.path(), out).string());
+  }
+  std::sort(result.files.begin(), result.files.end());
+  nlohmann::json manifest = BaseManifest(info);
+  manifest["seed"] = options.seed;
+  manifest["equivalent_generate"] = fmt::format(
+      "supportbench generate --count 1 --seed {} --objects {}:{} --out DIR "
+      "(scene 0 == this pile)",
+      options.seed, options.pile.min_objects, options.pile.max_objects);
+  manifest["parameters"] = nlohmann::json::parse(PileOptionsJson(options.pile));
+  manifest["recipes"] = nlohmann::json::array();
+  for (Recipe r : pile.recipes) manifest["recipes"].push_back(RecipeName(r));
+  manifest["attempts"] = pile.attempts;
+  manifest["files"] = result.files;
+  manifest["warnings"] = result.warnings;
+  WriteFileAtomic(out + "/manifest.json", manifest.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace supportbench

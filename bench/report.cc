@@ -1,0 +1,176 @@
+// The set report: HTML tables, P-R scatter plots, worst scenes with pictures.
+#include "bench/report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+
+#include "bench/draw.h"
+#include "bench/table_output.h"
+#include "core/metrics.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The summary table of one input kind as HTML.
+std::string SummaryHtml(const InputTable& t) {
+  std::string h =
+      "<table><tr><th>Strategy</th><th>Mean Prec</th><th>Mean Rec</th><th>Micro "
+      "Prec</th><th>Micro Rec</th><th>Micro F1</th><th>Closure Prec</th><th>Closure "
+      "Rec</th></tr>\n";
+  for (const StrategySummary& s : t.summary) {
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}"
+        "</td><td>{}</td></tr>\n",
+        HtmlEscape(s.strategy), Fraction2(s.mean_precision), Fraction2(s.mean_recall),
+        Fraction2(s.micro.precision()), Fraction2(s.micro.recall()), Fraction2(s.micro.f1()),
+        Fraction2(s.closure.precision()), Fraction2(s.closure.recall()));
+  }
+  return h + "</table>\n";
+}
+
+// Per-scene precision/recall, the paper's Table I transposed (a row per scene).
+std::string PerSceneHtml(const InputTable& t, const std::vector<std::string>& strategies) {
+  std::string h = "<table><tr><th>Scene</th><th>objects</th>";
+  for (const std::string& s : strategies) h += "<th>" + HtmlEscape(s) + "<br>Prec / Rec</th>";
+  h += "</tr>\n";
+  for (const SceneScore& s : t.scenes) {
+    h += fmt::format("<tr><td>{}</td><td>{}</td>", HtmlEscape(s.label), s.true_objects);
+    for (const StrategyScore& r : s.strategies) {
+      h += fmt::format("<td>{} / {}</td>", Fraction2(r.edges.precision()),
+                       Fraction2(r.edges.recall()));
+    }
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+// Names of the edges in `a` but not in `b`, as "x→y, ...".
+std::string EdgeList(const std::set<NamedEdge>& a, const std::set<NamedEdge>& b) {
+  std::string out;
+  for (const NamedEdge& e : a) {
+    if (b.count(e)) continue;
+    if (!out.empty()) out += ", ";
+    out += HtmlEscape(e.first) + "&rarr;" + HtmlEscape(e.second);
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::string SvgOrPre(const std::string& dot) {
+  if (const auto svg = DotToSvg(dot)) return InlineSvg(*svg);
+  return "<pre>" + HtmlEscape(dot) + "</pre>";
+}
+
+}  // namespace
+
+std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
+                           const TableResult& result, const TableOptions& table_options,
+                           const ReportOptions& options, const RunInfo& info) {
+  // Which strategy's worst scenes to show.
+  std::size_t focus = 0;
+  const std::string wanted = options.focus_strategy.empty() ? "a10N+UD" : options.focus_strategy;
+  for (std::size_t k = 0; k < result.strategies.size(); ++k) {
+    if (result.strategies[k] == wanted) focus = k;
+  }
+  const std::string focus_name = result.strategies.at(focus);
+
+  std::string html =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>supportbench report</title>\n"
+      "<style>body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;"
+      "margin-bottom:1em}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
+      ".row{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
+      ".card{margin:0;border:1px solid #ccc;padding:6px;max-width:420px}"
+      ".card img{max-width:400px}.card svg{max-width:400px;height:auto}"
+      "figcaption{font-weight:bold}</style></head><body>\n";
+  html += fmt::format(
+      "<h1>Support hypotheses on {} scenes</h1>\n<p>Ground truth: <b>{}</b>. "
+      "supportbench {} ({}). Precision and recall per eq. 6 of the paper; Mean = "
+      "mean over scenes, Micro = counts summed over scenes, Closure = transitive "
+      "closure of the hypothesis vs the removal relation R.</p>\n",
+      scenes.size(), GtModeName(result.gt), HtmlEscape(info.project_version),
+      HtmlEscape(info.git_commit));
+
+  // Tables and plots for each input kind.
+  for (const InputTable& t : result.inputs) {
+    html += fmt::format("<h2>{} shapes</h2>\n", InputKindName(t.input));
+    html += SummaryHtml(t);
+    html +=
+        "<h3>Precision over recall per scene (grey dots), mean (red cross), micro average "
+        "(blue diamond)</h3>\n<div class=\"row\">\n";
+    for (std::size_t k = 0; k < t.summary.size(); ++k) {
+      std::vector<std::pair<double, double>> points;
+      for (const SceneScore& s : t.scenes) {
+        points.emplace_back(s.strategies[k].edges.recall(), s.strategies[k].edges.precision());
+      }
+      const StrategySummary& s = t.summary[k];
+      html += PrScatterSvg(s.strategy, points, {s.mean_recall, s.mean_precision},
+                           {s.micro.recall(), s.micro.precision()});
+    }
+    html += "</div>\n<details><summary>Per-scene values</summary>\n" +
+            PerSceneHtml(t, result.strategies) + "</details>\n";
+  }
+
+  // Worst scenes of the focus strategy (oracle input first), lowest F1 first.
+  const InputTable& t = result.inputs.front();
+  std::vector<std::size_t> order(t.scenes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return t.scenes[a].strategies[focus].edges.f1() < t.scenes[b].strategies[focus].edges.f1();
+  });
+  const std::size_t shown = std::min<std::size_t>(order.size(), std::max(0, options.worst));
+  html += fmt::format("<h2>The {} worst scenes of {} ({} shapes, by F1)</h2>\n", shown,
+                      HtmlEscape(focus_name), InputKindName(t.input));
+  const std::string files_dir = report_dir + "/report_files";
+  for (std::size_t w = 0; w < shown; ++w) {
+    const SceneScore& score = t.scenes[order[w]];
+    const SceneData& data = scenes[order[w]];
+    const Scene& seen = t.input == InputKind::kOracle ? data.truth : *data.perceived;
+    ExtractorOptions ex_options = table_options.extractor;
+    ex_options.strategy = Strategy::Parse(focus_name);
+    const Extraction ex = ExtractSupport(seen, ex_options);
+    const std::set<NamedEdge> hyp = NamedEdges(ex.graph), gt = NamedEdges(data.gt);
+
+    // Picture: ids drawn on a render, else the scene folder's first colour view.
+    std::string picture = "<p>(no picture)</p>";
+    if (const auto ids = RenderIdsImage(seen)) {
+      const std::string name = fmt::format("worst_{}.png", w);
+      WriteFileAtomic(files_dir + "/" + name, EncodeRgbPng(*ids));
+      picture = "<img src=\"report_files/" + name + "\" alt=\"scene\">";
+    } else if (fs::exists(data.dir + "/rgb/000000.png")) {
+      picture = "<img src=\"" +
+                HtmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
+                "\" alt=\"scene\">";
+    }
+    std::string scores;
+    for (const StrategyScore& r : score.strategies) {
+      scores += fmt::format("{}: {}/{} ", HtmlEscape(r.strategy), Fraction2(r.edges.precision()),
+                            Fraction2(r.edges.recall()));
+    }
+    html += fmt::format(
+        "<h3>{}{}</h3>\n<p>{} &mdash; {}: F1 {}; false edges: {}; missed edges: {}.<br>"
+        "<small>Prec/Rec of all strategies: {}</small></p>\n<div class=\"row\">\n",
+        HtmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
+        HtmlEscape(data.dir), HtmlEscape(focus_name), Fraction2(score.strategies[focus].edges.f1()),
+        EdgeList(hyp, gt), EdgeList(gt, hyp), scores);
+    html += "<figure class=\"card\"><figcaption>Objects</figcaption>" + picture + "</figure>\n";
+    html += "<figure class=\"card\"><figcaption>" + HtmlEscape(focus_name) + "</figcaption>" +
+            SvgOrPre(ex.graph.ToDot(focus_name)) + "</figure>\n";
+    html += "<figure class=\"card\"><figcaption>Ground truth (" +
+            std::string(GtModeName(result.gt)) + ")</figcaption>" +
+            SvgOrPre(data.gt.ToDot(std::string("ground truth ") + GtModeName(result.gt))) +
+            "</figure>\n</div>\n";
+  }
+  if (!HaveDot()) html += "<p>(graphviz `dot` not found: graphs shown as DOT text)</p>\n";
+  html += "</body></html>\n";
+  const std::string path = report_dir + "/report.html";
+  WriteFileAtomic(path, html);
+  return path;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,25 @@
+// `supportbench report DIR`: DIR/report.html for a whole scene set — the comparison tables,
+// a precision-recall scatter per strategy (SVG generated here), and the worst scenes of one
+// strategy with their pictures, ground truth and hypothesis graphs. Pictures of the worst
+// scenes go to DIR/report_files/; everything else is inlined, so the page opens offline.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bench/dataset.h"
+#include "bench/scoring.h"
+
+namespace supportbench {
+
+struct ReportOptions {
+  int worst = 5;               // worst scenes shown
+  std::string focus_strategy;  // whose worst scenes; empty = a10N+UD if scored, else first
+};
+
+// Writes report_dir/report.html (and report_files/); returns the report's path.
+std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
+                           const TableResult& result, const TableOptions& table_options,
+                           const ReportOptions& options, const RunInfo& info);
+
+}  // namespace supportbench

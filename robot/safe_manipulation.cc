@@ -1,0 +1,845 @@
+#include "robot/safe_manipulation.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "robot/robot_model.h"
+
+namespace supportbench {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Hand box (robot/armar.urdf): 0.14 m along the fingers, 0.09 m across, 0.03 m thick.
+constexpr double kHandHalfLength_m = 0.07;
+constexpr double kHandHalfWidth_m = 0.045;
+constexpr double kHandThickness_m = 0.03;
+
+using Vec2 = Eigen::Vector2d;
+using Polygon = std::vector<Vec2>;
+
+// "(x, y, z)" with millimetre precision, for messages.
+std::string Str(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+// Palm frame from its normal z_P and finger direction x_P (made orthogonal to z_P).
+Eigen::Isometry3d PalmFrame(const Eigen::Vector3d& p_W, const Eigen::Vector3d& z_P,
+                            const Eigen::Vector3d& x_hint) {
+  const Eigen::Vector3d z = z_P.normalized();
+  const Eigen::Vector3d x = (x_hint - x_hint.dot(z) * z).normalized();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = z.cross(x);
+  X.linear().col(2) = z;
+  X.translation() = p_W;
+  return X;
+}
+
+Eigen::Vector3d Yaw(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad), 0}; }
+
+// Fingers of a palm facing horizontally along n: horizontal and across n, pointing along +x_W
+// (away from the robot) at yaw 0, turned about n by yaw_rad.
+Eigen::Vector3d Fingers(const Eigen::Vector3d& n, double yaw_rad) {
+  Eigen::Vector3d f = Eigen::Vector3d::UnitZ().cross(n).normalized();
+  if (f.x() < 0 || (f.x() == 0 && f.y() < 0)) f = -f;
+  return Eigen::AngleAxisd(yaw_rad, n.normalized()) * f;
+}
+
+// Lowest / highest world z of an object.
+double MinZ(const Object& o) {
+  return o.position_WB.z() - ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1) * -1.0);
+}
+double MaxZ(const Object& o) {
+  return o.position_WB.z() + ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1));
+}
+
+// Extent of an object along a world direction d from its origin.
+double Extent(const Object& o, const Eigen::Vector3d& d_W) {
+  return ShapeSupport(o.shape, o.orientation_WB.inverse() * d_W);
+}
+
+// Convex hull (counter-clockwise) of 2D points, Andrew's monotone chain.
+Polygon Hull(Polygon pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (pts.size() < 3) return pts;
+  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  Polygon h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 1e-15) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 1e-15) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+// The object's vertical projection onto the table plane, as a convex polygon.
+Polygon Footprint(const Object& o) {
+  Polygon pts;
+  const Eigen::Matrix3d R_BW = o.orientation_WB.inverse().toRotationMatrix();
+  for (int k = 0; k < 48; ++k) {
+    const double a = 2 * kPi * k / 48;
+    for (double tilt : {-0.999, 0.0, 0.999}) {
+      const Eigen::Vector3d d_W(std::cos(a) * std::sqrt(1 - tilt * tilt),
+                                std::sin(a) * std::sqrt(1 - tilt * tilt), tilt);
+      const Eigen::Vector3d p = o.X_WB() * ShapeSupportPoint(o.shape, R_BW * d_W);
+      pts.emplace_back(p.x(), p.y());
+    }
+  }
+  return Hull(pts);
+}
+
+bool Inside(const Polygon& poly, const Vec2& p, double margin = 0) {
+  if (poly.size() < 3) return false;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    const Vec2 e = (b - a).normalized();
+    // Signed distance to the left of edge a->b (inside for a CCW polygon).
+    if (e.x() * (p - a).y() - e.y() * (p - a).x() < -margin) return false;
+  }
+  return true;
+}
+
+// Corners and edge samples of the hand's footprint (palm up or palm down, fingers along f).
+Polygon HandFootprint(const Vec2& c, const Vec2& f) {
+  const Vec2 s(-f.y(), f.x());
+  Polygon out;
+  for (int i = -2; i <= 2; ++i) {
+    for (int j = -2; j <= 2; ++j) {
+      out.push_back(c + f * (kHandHalfLength_m * i / 2.0) + s * (kHandHalfWidth_m * j / 2.0));
+    }
+  }
+  return out;
+}
+
+// A joint path through waypoints, timed by a minimum-jerk profile along its whole length.
+class JointPath {
+ public:
+  JointPath(std::vector<Eigen::VectorXd> q, const Eigen::VectorXd& velocity_limit,
+            double speed_fraction, double palm_length_m, double palm_speed_mps, double t0_s)
+      : q_(std::move(q)), t0_s_(t0_s) {
+    // Arc length in "seconds at the velocity limit" per segment.
+    s_.push_back(0);
+    for (size_t i = 1; i < q_.size(); ++i) {
+      const double seg = ((q_[i] - q_[i - 1]).cwiseAbs().cwiseQuotient(velocity_limit)).maxCoeff();
+      s_.push_back(s_.back() + seg);
+    }
+    // Minimum jerk peaks at 1.875 times the mean speed.
+    duration_s_ = std::max({0.3, 1.875 * s_.back() / speed_fraction,
+                            1.875 * palm_length_m / palm_speed_mps});
+  }
+  double end_time_s() const { return t0_s_ + duration_s_; }
+
+  // Position and velocity at time t_s.
+  void At(double t_s, Eigen::VectorXd* q, Eigen::VectorXd* qd) const {
+    const double tau = std::clamp((t_s - t0_s_) / duration_s_, 0.0, 1.0);
+    const double u = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+    const double du = 30 * tau * tau * (1 - tau) * (1 - tau) / duration_s_;
+    const double L = s_.back();
+    if (q_.size() < 2 || L <= 0) {
+      *q = q_.back();
+      *qd = Eigen::VectorXd::Zero(q_.back().size());
+      return;
+    }
+    const double s = u * L;
+    size_t i = std::upper_bound(s_.begin(), s_.end(), s) - s_.begin();
+    i = std::clamp<size_t>(i, 1, q_.size() - 1);
+    const double seg = s_[i] - s_[i - 1];
+    const double a = seg > 0 ? (s - s_[i - 1]) / seg : 1.0;
+    *q = q_[i - 1] + a * (q_[i] - q_[i - 1]);
+    *qd = seg > 0 ? Eigen::VectorXd((q_[i] - q_[i - 1]) / seg * L * du)
+                  : Eigen::VectorXd::Zero(q->size());
+  }
+
+ private:
+  std::vector<Eigen::VectorXd> q_;
+  std::vector<double> s_;
+  double t0_s_;
+  double duration_s_ = 0;
+};
+
+// Infeasibility: an IK target out of reach. Caught by Manipulate and reported.
+struct Infeasible : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// One run: the scene world, the robot in it, the securing sensor and the commanded palm poses.
+class Run {
+ public:
+  Run(const Scene& scene, const ManipulationOptions& options)
+      : options_(options), sim_(scene, options.world) {
+    RobotConfig config;
+    config.X_WB = options.X_WB;
+    config.step_dt_s = options.world.time_step_s;
+    robot_ = std::make_unique<RobotModel>(sim_.world(), config);
+    for (int i = 0; i < sim_.num_objects(); ++i) {
+      if (sim_.body(i)) sim_.body(i)->setActivationState(DISABLE_DEACTIVATION);
+    }
+  }
+  ~Run() {
+    if (weld_) sim_.world()->removeMultiBodyConstraint(weld_.get());
+    weld_.reset();
+    robot_.reset();
+  }
+
+  SimWorld& sim() { return sim_; }
+  RobotModel& robot() { return *robot_; }
+  const Kinematics& kin() const { return robot_->kinematics(); }
+
+  // Places the robot at q (before anything moves) and remembers the palm goals.
+  void Reset(const Eigen::VectorXd& q) {
+    robot_->ResetJointPositions(q);
+    q_ = q;
+    for (Hand h : {Hand::kLeft, Hand::kRight}) goal_[static_cast<int>(h)] = kin().PalmPose(h, q);
+  }
+
+  const Eigen::Isometry3d& goal(Hand h) const { return goal_[static_cast<int>(h)]; }
+
+  // Solves IK along straight palm lines from the current goals to `to` (a hand without a new
+  // goal keeps its own) and returns the joint waypoints. Throws Infeasible naming the pose.
+  std::vector<Eigen::VectorXd> PlanLine(const std::optional<Eigen::Isometry3d> to_left,
+                                        const std::optional<Eigen::Isometry3d> to_right,
+                                        const std::string& what, double* palm_length_m) {
+    const Eigen::Isometry3d from[2] = {goal_[0], goal_[1]};
+    const Eigen::Isometry3d to[2] = {to_left.value_or(goal_[0]), to_right.value_or(goal_[1])};
+    double length = 0;
+    for (int h = 0; h < 2; ++h) {
+      length = std::max(length, (to[h].translation() - from[h].translation()).norm() +
+                                    0.05 * RotationError(from[h], to[h]));
+    }
+    *palm_length_m = length;
+    const int n = std::max(1, static_cast<int>(std::ceil(length / options_.waypoint_spacing_m)));
+    std::vector<Eigen::VectorXd> qs{q_};
+    Eigen::VectorXd seed = q_;
+    for (int k = 1; k <= n; ++k) {
+      const double a = static_cast<double>(k) / n;
+      Eigen::Isometry3d X[2];
+      for (int h = 0; h < 2; ++h) {
+        X[h] = Eigen::Isometry3d::Identity();
+        X[h].translation() = (1 - a) * from[h].translation() + a * to[h].translation();
+        X[h].linear() = Eigen::Quaterniond(from[h].linear())
+                            .slerp(a, Eigen::Quaterniond(to[h].linear()))
+                            .toRotationMatrix();
+      }
+      const IkResult ik = kin().SolveBimanual(X[0], X[1], seed, options_.ik);
+      if (!ik.success) {
+        throw Infeasible(what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
+                         std::to_string(n) + " (left palm " + Str(X[0].translation()) +
+                         ", right palm " + Str(X[1].translation()) + "): " + ik.message);
+      }
+      qs.push_back(ik.q);
+      seed = ik.q;
+    }
+    return qs;
+  }
+
+  // Moves both palms along straight lines to the new goals (motors track the joint path),
+  // then holds for hold_s.
+  void MoveLine(const std::optional<Eigen::Isometry3d>& to_left,
+                const std::optional<Eigen::Isometry3d>& to_right, const std::string& what,
+                double palm_speed_mps) {
+    double length = 0;
+    std::vector<Eigen::VectorXd> qs = PlanLine(to_left, to_right, what, &length);
+    const JointPath path(qs, robot_->description().velocity, options_.speed_fraction, length,
+                         palm_speed_mps, sim_.time_s());
+    Eigen::VectorXd q, qd;
+    if (std::getenv("SB_DEBUG")) std::fprintf(stderr, "%s: %zu waypoints, %.2f m, %.2f s\n", what.c_str(), qs.size(), length, path.end_time_s() - sim_.time_s());
+    while (sim_.time_s() < path.end_time_s()) {
+      path.At(sim_.time_s() + options_.world.time_step_s, &q, &qd);
+      robot_->SetJointTargets(q, qd);
+      Step();
+    }
+    q_ = qs.back();
+    if (to_left) goal_[0] = *to_left;
+    if (to_right) goal_[1] = *to_right;
+    Hold(options_.hold_s);
+  }
+
+  // Holds the current joint goal for `seconds`.
+  void Hold(double seconds) {
+    robot_->SetJointTargets(q_);
+    const double end = sim_.time_s() + seconds;
+    while (sim_.time_s() < end - 1e-12) Step();
+  }
+
+  // Switches the filtered sensor on at the securing hand.
+  void StartSensor(Hand hand) {
+    sensor_ = std::make_unique<WristSensor>(*robot_, hand, options_.sensor, sim_.time_s());
+    filter_ = std::make_unique<MedianDerivativeFilter>(options_.filter);
+  }
+  const MedianDerivativeFilter* filter() const { return filter_.get(); }
+  const std::vector<ForceTraceSample>& trace() const { return trace_; }
+  double detection_time_s() const { return detection_time_s_; }
+
+  // Welds object `index` to the palm of `hand` at their current relative pose.
+  void Weld(Hand hand, int index) {
+    btMultiBody* mb = robot_->multibody();
+    const int link = robot_->LinkIndex(robot_->description().PalmLink(hand));
+    const btTransform X_WL = mb->getLink(link).m_cachedWorldTransform;
+    btRigidBody* body = sim_.body(index);
+    const btTransform X_WO = body->getWorldTransform();
+    const btVector3 pivot_L = X_WL.inverse() * X_WO.getOrigin();
+    const btMatrix3x3 R_LO = X_WL.getBasis().transpose() * X_WO.getBasis();
+    weld_ = std::make_unique<btMultiBodyFixedConstraint>(mb, link, body, pivot_L,
+                                                         btVector3(0, 0, 0), R_LO,
+                                                         btMatrix3x3::getIdentity());
+    weld_->setMaxAppliedImpulse(1000.0);
+    sim_.world()->addMultiBodyConstraint(weld_.get());
+    welded_ = index;
+  }
+  int welded() const { return welded_; }
+
+  // Names of everything touching each scene object, from the contact manifolds.
+  std::vector<std::set<std::string>> Touches(const Scene& scene) const {
+    std::vector<std::set<std::string>> out(scene.objects.size());
+    auto name = [&](const btCollisionObject* o) -> std::string {
+      const int i = SimWorld::ObjectIndexOf(o);
+      if (i >= 0) return scene.objects[i].id;
+      for (Hand h : {Hand::kLeft, Hand::kRight}) {
+        if (o == robot_->HandCollider(h)) return HandNodeName(h);
+      }
+      return "robot";
+    };
+    btDispatcher* dispatcher = sim_.world()->getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      bool touching = false;
+      for (int c = 0; c < manifold->getNumContacts(); ++c) {
+        touching = touching ||
+                   manifold->getContactPoint(c).getDistance() < options_.touch_distance_m;
+      }
+      if (!touching) continue;
+      const int a = SimWorld::ObjectIndexOf(manifold->getBody0());
+      const int b = SimWorld::ObjectIndexOf(manifold->getBody1());
+      if (a >= 0) out[a].insert(name(manifold->getBody1()));
+      if (b >= 0) out[b].insert(name(manifold->getBody0()));
+    }
+    return out;
+  }
+
+ private:
+  // One physics step and, with the sensor on, one sensor update and filter push.
+  void Step() {
+    sim_.Step();
+    if (!sensor_) return;
+    if (const auto s = sensor_->Update(sim_.time_s())) {
+      const double f_hat = filter_->Push(s->value);
+      trace_.push_back({s->t_s, s->force_down_N, f_hat});
+      if (filter_->detected() && detection_time_s_ < 0) detection_time_s_ = s->t_s;
+    }
+  }
+
+  ManipulationOptions options_;
+  SimWorld sim_;
+  std::unique_ptr<RobotModel> robot_;
+  Eigen::VectorXd q_;
+  Eigen::Isometry3d goal_[2];
+  std::unique_ptr<WristSensor> sensor_;
+  std::unique_ptr<MedianDerivativeFilter> filter_;
+  std::vector<ForceTraceSample> trace_;
+  double detection_time_s_ = -1;
+  std::unique_ptr<btMultiBodyFixedConstraint> weld_;
+  int welded_ = -1;
+};
+
+// Finger yaw candidates tried in turn until the IK solves (0 first: fingers along +x_W).
+const double kYawCandidates[] = {0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966,
+                                 -1.5707963267948966};
+
+// Lines of "; "-joined reasons.
+std::string Join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
+void CheckIndex(const Scene& scene, int index, const char* what) {
+  if (index < 0 || index >= static_cast<int>(scene.objects.size())) {
+    throw std::invalid_argument(std::string("Manipulate: ") + what + " index " +
+                                std::to_string(index) + " outside a scene of " +
+                                std::to_string(scene.objects.size()) + " objects");
+  }
+}
+
+}  // namespace
+
+const char* ManipulationModeName(ManipulationMode mode) {
+  switch (mode) {
+    case ManipulationMode::kAuto:
+      return "auto";
+    case ManipulationMode::kSafe:
+      return "safe";
+    case ManipulationMode::kNaive:
+      return "naive";
+  }
+  return "auto";
+}
+
+ManipulationMode ParseManipulationMode(const std::string& name) {
+  if (name == "auto") return ManipulationMode::kAuto;
+  if (name == "safe") return ManipulationMode::kSafe;
+  if (name == "naive") return ManipulationMode::kNaive;
+  throw std::invalid_argument("unknown mode \"" + name + "\" (expected auto, safe or naive)");
+}
+
+std::string HandNodeName(Hand hand) { return std::string("hand_") + HandName(hand); }
+
+void ManipulationOptions::Validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("ManipulationOptions: ") + name +
+                                  " must be finite and > 0, got " + std::to_string(v));
+    }
+  };
+  positive(lift_height_m, "lift_height_m");
+  positive(lift_prepose_m, "lift_prepose_m");
+  positive(push_distance_m, "push_distance_m");
+  positive(push_prepose_m, "push_prepose_m");
+  positive(secure_gap_m, "secure_gap_m");
+  positive(ready_height_m, "ready_height_m");
+  positive(palm_speed_mps, "palm_speed_mps");
+  positive(action_palm_speed_mps, "action_palm_speed_mps");
+  positive(waypoint_spacing_m, "waypoint_spacing_m");
+  positive(moved_m, "moved_m");
+  positive(moved_deg, "moved_deg");
+  positive(touch_distance_m, "touch_distance_m");
+  if (!(speed_fraction > 0 && speed_fraction <= 1)) {
+    throw std::invalid_argument("ManipulationOptions: speed_fraction must be in (0, 1], got " +
+                                std::to_string(speed_fraction));
+  }
+  if (settle_s < 0 || hold_s < 0 || observe_s < 0 || filter_warmup_extra < 0) {
+    throw std::invalid_argument("ManipulationOptions: settle_s, hold_s, observe_s and "
+                                "filter_warmup_extra must be >= 0");
+  }
+  sensor.Validate();
+  filter.Validate();
+  ik.Validate();
+}
+
+std::pair<Hand, Hand> ChooseHands(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WT) {
+  // Right of the base is -y in the base frame (the robot faces +x_B).
+  const Eigen::Vector3d p_BT = X_WB.inverse() * p_WT;
+  return p_BT.y() <= 0 ? std::make_pair(Hand::kRight, Hand::kLeft)
+                       : std::make_pair(Hand::kLeft, Hand::kRight);
+}
+
+Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W) {
+  const Eigen::Vector3d d(direction_W.x(), direction_W.y(), 0);
+  if (!(d.norm() > 1e-6 * std::max(1.0, direction_W.norm())) || !direction_W.allFinite()) {
+    throw std::invalid_argument("push direction " + Str(direction_W) +
+                                " has no horizontal part");
+  }
+  return d.normalized();
+}
+
+SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand /*hand*/,
+                               double finger_yaw_rad, const ManipulationOptions& options) {
+  const Object& S = scene.objects[secured];
+  const Polygon foot_S = Footprint(S);
+  const double z_bottom_S = MinZ(S);
+
+  // Supporters: objects other than T whose top is at S's bottom and whose footprint meets S's.
+  std::vector<Polygon> supporters;
+  std::vector<std::pair<Polygon, double>> below;  // footprint and top of everything under S
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == secured || j == target) continue;
+    const Object& o = scene.objects[j];
+    const double top = MaxZ(o);
+    if (top > z_bottom_S + 0.01) continue;
+    const Polygon foot = Footprint(o);
+    below.push_back({foot, top});
+    if (top > z_bottom_S - 0.01) supporters.push_back(foot);
+  }
+
+  // Grid over S's footprint: centroid of the whole and of the covered part.
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const Vec2& p : foot_S) {
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  const double step = 0.004;
+  Vec2 sum_all = Vec2::Zero(), sum_cov = Vec2::Zero();
+  int n_all = 0, n_cov = 0;
+  for (double x = x0 + step / 2; x < x1; x += step) {
+    for (double y = y0 + step / 2; y < y1; y += step) {
+      const Vec2 p(x, y);
+      if (!Inside(foot_S, p)) continue;
+      sum_all += p, ++n_all;
+      bool covered = false;
+      for (const Polygon& f : supporters) covered = covered || Inside(f, p);
+      if (covered) sum_cov += p, ++n_cov;
+    }
+  }
+  const Vec2 c_S = n_all ? Vec2(sum_all / n_all) : Vec2(S.position_WB.x(), S.position_WB.y());
+  const Vec2 p_T(scene.objects[target].position_WB.x(), scene.objects[target].position_WB.y());
+  const double uncovered_fraction = n_all ? 1.0 - static_cast<double>(n_cov) / n_all : 0.0;
+
+  // Tip direction u: from the covered part to S's centroid; when balanced, away from T.
+  Vec2 u = n_cov ? Vec2(c_S - sum_cov / n_cov) : Vec2(c_S - p_T);
+  if (u.norm() < 0.005) u = c_S - p_T;
+  if (u.norm() < 1e-6) u = Vec2(0, 1);
+  u.normalize();
+  const Vec2 c_cov = n_cov ? Vec2(sum_cov / n_cov) : c_S;
+
+  // Palm up, fingers at the requested yaw; the hand's half extent along u.
+  const Eigen::Vector3d f3 = Yaw(finger_yaw_rad);
+  const Vec2 f(f3.x(), f3.y());
+  const double h_u = std::abs(f.dot(u)) * kHandHalfLength_m +
+                     std::abs(f.x() * u.y() - f.y() * u.x()) * kHandHalfWidth_m;
+  double s_far = -1e9, s_edge = -1e9;
+  for (const Vec2& p : foot_S) s_far = std::max(s_far, (p - c_cov).dot(u));
+  for (const Polygon& f_sup : supporters) {
+    for (const Vec2& p : f_sup) {
+      if (Inside(foot_S, p, 0.01)) s_edge = std::max(s_edge, (p - c_cov).dot(u));
+    }
+  }
+  if (s_edge < -1e8) s_edge = 0;
+  const double s_star = std::max(s_far - h_u - 0.01, s_edge + h_u + 0.01);
+  const Vec2 lateral = (c_S - c_cov) - (c_S - c_cov).dot(u) * u;
+  const Vec2 p_palm = c_cov + lateral + s_star * u;
+  const double z_palm = z_bottom_S - options.secure_gap_m;
+
+  // Room under the overhang: the palm centre under S, the hand clear of the supporters, and
+  // its back above everything below by 5 mm.
+  bool room = uncovered_fraction > 0.05 && s_star <= s_far && Inside(foot_S, p_palm);
+  for (const Vec2& p : HandFootprint(p_palm, f)) {
+    for (const Polygon& f_sup : supporters) room = room && !Inside(f_sup, p, 0.01);
+    for (const auto& [foot, top] : below) {
+      if (Inside(foot, p)) room = room && (z_palm - kHandThickness_m > top + 0.005);
+    }
+  }
+  SecurePose out;
+  if (room) {
+    out.X_WP = PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(),
+                         f3);
+    const Vec2 a = c_cov + lateral + (s_far + h_u + 0.03) * u;
+    out.p_W_approach = Eigen::Vector3d(a.x(), a.y(), z_palm);
+    out.how = "under the overhang";
+    return out;
+  }
+
+  // Beside S on the tip side, palm facing S, fingers horizontal.
+  const Eigen::Vector3d u3(u.x(), u.y(), 0);
+  const double reach = Extent(S, u3) + options.secure_gap_m;
+  const Eigen::Vector3d centre = S.position_WB;
+  const double z = std::max(centre.z(), kHandHalfWidth_m + 0.01);
+  const Eigen::Vector3d p = Eigen::Vector3d(centre.x(), centre.y(), z) + reach * u3;
+  out.X_WP = PalmFrame(p, -u3, Fingers(-u3, finger_yaw_rad));
+  out.p_W_approach = p + 0.08 * u3;
+  out.how = "beside";
+  return out;
+}
+
+Eigen::Isometry3d CalculateTargetPose(const Scene& scene, const ManipulationTask& task,
+                                      Hand /*hand*/, double finger_yaw_rad,
+                                      const ManipulationOptions& options) {
+  const Object& T = scene.objects[task.target];
+  if (task.action == ActionType::kLift) {
+    // Palm down on T's top, at T's horizontal centre.
+    const Eigen::Vector3d p(T.position_WB.x(), T.position_WB.y(),
+                            MaxZ(T) + options.grasp_clearance_m);
+    return PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(finger_yaw_rad));
+  }
+  // Push: palm facing d against T's face opposite d, fingers horizontal.
+  const Eigen::Vector3d d = HorizontalDirection(task.direction_W);
+  Eigen::Vector3d p = T.position_WB - (Extent(T, -d) + options.push_clearance_m) * d;
+  p.z() = std::min(std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + 0.012),
+                   std::max(T.position_WB.z(), MaxZ(T) - 0.01));
+  return PalmFrame(p, d, Fingers(d, finger_yaw_rad));
+}
+
+Eigen::Isometry3d CalculatePrepose(const ManipulationTask& task, const Eigen::Isometry3d& X_WP_T,
+                                   const ManipulationOptions& options) {
+  Eigen::Isometry3d X = X_WP_T;
+  if (task.action == ActionType::kLift) {
+    X.translation().z() += options.lift_prepose_m;
+  } else {
+    X.translation() -= options.push_prepose_m * HorizontalDirection(task.direction_W);
+  }
+  return X;
+}
+
+int DefaultFrom(const SupportGraph& graph, int target) {
+  int any = -1;
+  for (int p : graph.Predecessors(target)) {
+    if (graph.nodes()[p].rfind("hand_", 0) == 0) continue;
+    if (graph.Kind(p, target) == EdgeKind::kCertain) return p;
+    if (any < 0) any = p;
+  }
+  return any;
+}
+
+ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
+                              const ManipulationTask& task, ManipulationMode mode,
+                              const ManipulationOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  options.Validate();
+  CheckIndex(scene, task.target, "target");
+  CheckIndex(scene, task.from, "from");
+  if (graph.num_nodes() < static_cast<int>(scene.objects.size())) {
+    throw std::invalid_argument("Manipulate: graph has " + std::to_string(graph.num_nodes()) +
+                                " nodes for a scene of " + std::to_string(scene.objects.size()) +
+                                " objects");
+  }
+  if (task.action == ActionType::kPush) HorizontalDirection(task.direction_W);
+
+  ManipulationResult r;
+  r.graph_estimated = graph;
+  r.graph_new = graph;
+  r.graph_corrected = graph;
+  std::vector<bool> is_static;
+  for (const Object& o : scene.objects) is_static.push_back(o.is_static);
+  r.check = CheckAction(graph, task.action, task.target, task.from, is_static);
+  const std::string verdict = ActionVerdictName(r.check.verdict);
+
+  // The decision: refused -> nothing happens; unsafe -> Algorithm 1; allowed -> one hand.
+  int S = -1;
+  if (mode == ManipulationMode::kAuto && r.check.verdict == ActionVerdict::kRefused) {
+    r.why = "action check: refused: " + Join(r.check.reasons);
+    r.graph_after_action = graph;
+    r.objects.resize(scene.objects.size());
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return r;
+  }
+  if (mode == ManipulationMode::kSafe ||
+      (mode == ManipulationMode::kAuto && r.check.verdict == ActionVerdict::kUnsafe &&
+       !r.check.objects_to_secure.empty())) {
+    S = task.secure >= 0                      ? task.secure
+        : !r.check.objects_to_secure.empty() ? r.check.objects_to_secure.front()
+                                             : task.from;
+    CheckIndex(scene, S, "secured object");
+    for (int o : r.check.objects_to_secure) {
+      if (o != S) r.not_secured.push_back(o);
+    }
+    r.safe_strategy = true;
+    r.secured_object = S;
+    r.why = mode == ManipulationMode::kSafe
+                ? "mode safe: Algorithm 1 forced, securing " + scene.objects[S].id
+                : "action check: unsafe: " + Join(r.check.reasons) + "; Algorithm 1 secures " +
+                      scene.objects[S].id;
+    if (!r.not_secured.empty()) {
+      std::string others;
+      for (int o : r.not_secured) others += (others.empty() ? "" : ", ") + scene.objects[o].id;
+      r.why += " (also at risk, not secured: " + others + ")";
+    }
+  } else {
+    r.why = mode == ManipulationMode::kNaive
+                ? "mode naive: one hand (action check: " + verdict + ")"
+                : "action check: " + verdict + ": " +
+                      (r.check.reasons.empty() ? std::string("preconditions hold on certain edges")
+                                               : Join(r.check.reasons)) +
+                      "; one hand";
+  }
+  if (S >= 0 && scene.objects[S].is_static) {
+    r.feasible = false;
+    r.why += "; infeasible: secured object " + scene.objects[S].id + " is static";
+    r.graph_after_action = graph;
+    r.objects.resize(scene.objects.size());
+    return r;
+  }
+
+  // ChooseHands by the target's side of the robot base.
+  const auto hands = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+  r.acting = hands.first;
+  if (S >= 0) r.securing = hands.second;
+  const Hand H_T = hands.first, H_S = hands.second;
+  const int iT = static_cast<int>(H_T), iS = static_cast<int>(H_S);
+
+  Run run(scene, options);
+  const Kinematics& kin = run.kin();
+  try {
+    // Ready pose above the pile: both palms down, fingers forward.
+    const double z_ready = options.ready_height_m;
+    std::optional<Eigen::Isometry3d> X_ready[2];
+    for (Hand h : {Hand::kLeft, Hand::kRight}) {
+      const double side = h == Hand::kLeft ? 1.0 : -1.0;
+      const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
+      Eigen::Vector3d p_W = options.X_WB * p_B;
+      p_W.z() = z_ready;
+      X_ready[static_cast<int>(h)] =
+          PalmFrame(p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+    }
+    const IkResult ready =
+        kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik);
+    if (!ready.success) throw Infeasible("ready pose unreachable: " + ready.message);
+    run.Reset(ready.q);
+    run.Hold(options.settle_s);
+
+    // CalculateSecurePose, CalculateTargetPose, CalculatePrepose and SolveBimanualIK, trying
+    // finger yaws until both hands (the acting one alone in one-hand mode) are reachable.
+    std::optional<SecurePose> p_S;
+    Eigen::Isometry3d p_T, p_pre;
+    std::string last_failure = "no candidate tried";
+    bool solved = false;
+    for (double yaw_T : kYawCandidates) {
+      p_T = CalculateTargetPose(scene, task, H_T, yaw_T, options);
+      p_pre = CalculatePrepose(task, p_T, options);
+      const std::vector<double> yaws_S =
+          S >= 0 ? std::vector<double>(std::begin(kYawCandidates), std::end(kYawCandidates))
+                 : std::vector<double>{0.0};
+      for (double yaw_S : yaws_S) {
+        std::optional<Eigen::Isometry3d> X[2];
+        X[iT] = p_pre;
+        if (S >= 0) {
+          p_S = CalculateSecurePose(scene, S, task.target, H_S, yaw_S, options);
+          X[iS] = p_S->X_WP;
+        } else {
+          X[iS] = X_ready[iS];
+        }
+        // The action's end pose must be reachable together with the secure pose too.
+        Eigen::Isometry3d p_end = p_T;
+        if (task.action == ActionType::kLift) {
+          p_end.translation().z() += options.lift_height_m;
+        } else {
+          p_end.translation() += (options.push_distance_m + options.push_clearance_m) *
+                                 HorizontalDirection(task.direction_W);
+        }
+        std::optional<Eigen::Isometry3d> X_end[2] = {X[0], X[1]};
+        X_end[iT] = p_end;
+        const IkResult q_body = kin.SolveBimanual(X[0], X[1], ready.q, options.ik);
+        const IkResult q_end =
+            q_body.success ? kin.SolveBimanual(X_end[0], X_end[1], q_body.q, options.ik) : q_body;
+        if (q_body.success && q_end.success) {
+          solved = true;
+          break;
+        }
+        last_failure = std::string(q_body.success ? "action end pose " : "body pose ") + "(" +
+                       HandName(H_T) + " palm at " +
+                       Str((q_body.success ? p_end : p_pre).translation()) +
+                       (S >= 0 ? ", " + std::string(HandName(H_S)) + " palm at " +
+                                     Str(p_S->X_WP.translation())
+                               : std::string()) +
+                       "): " + q_end.message;
+      }
+      if (solved) break;
+    }
+    if (!solved) throw Infeasible("unreachable: " + last_failure);
+    if (p_S) r.secure_how = p_S->how;
+
+    // MoveBody: the acting palm to high above its prepose and down to it; the securing palm to
+    // high above its approach point, down beside S and in under it.
+    std::optional<Eigen::Isometry3d> X_high[2], X_low[2];
+    X_high[iT] = p_pre;
+    X_high[iT]->translation().z() = std::max(p_pre.translation().z(), z_ready);
+    X_low[iT] = p_pre;
+    if (p_S) {
+      Eigen::Isometry3d a = p_S->X_WP;
+      a.translation() = p_S->p_W_approach;
+      X_low[iS] = a;
+      a.translation().z() = std::max(a.translation().z(), z_ready);
+      X_high[iS] = a;
+    }
+    run.MoveLine(X_high[0], X_high[1], "MoveBody (above the pile)", options.palm_speed_mps);
+    run.MoveLine(X_low[0], X_low[1], "MoveBody (down to the preposes)", options.palm_speed_mps);
+    if (p_S) {
+      std::optional<Eigen::Isometry3d> X_in[2];
+      X_in[iS] = p_S->X_WP;
+      run.MoveLine(X_in[0], X_in[1], "MoveBody (securing palm in)", options.palm_speed_mps);
+      // CreateFilteredForceTorqueSensor(H_S), filled before the action starts.
+      run.StartSensor(H_S);
+      run.Hold((options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz);
+    }
+
+    // ExecuteAction(a, p_T).
+    r.action_start_s = run.sim().time_s();
+    std::optional<Eigen::Isometry3d> X_T[2];
+    X_T[iT] = p_T;
+    run.MoveLine(X_T[0], X_T[1], "ExecuteAction (approach)", options.action_palm_speed_mps);
+    Eigen::Isometry3d p_end = p_T;
+    if (task.action == ActionType::kLift) {
+      run.Weld(H_T, task.target);
+      p_end.translation().z() += options.lift_height_m;
+    } else {
+      p_end.translation() += (options.push_distance_m + options.push_clearance_m) *
+                             HorizontalDirection(task.direction_W);
+    }
+    X_T[iT] = p_end;
+    run.MoveLine(X_T[0], X_T[1],
+                 task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
+                 options.action_palm_speed_mps);
+    run.Hold(options.observe_s);
+    r.executed = true;
+  } catch (const Infeasible& e) {
+    r.feasible = false;
+    r.why += "; infeasible: " + std::string(e.what());
+  }
+
+  // The decision on the securing hand's filtered force, and the graphs (Algorithm 1).
+  if (run.filter()) {
+    r.peak_filtered_force = run.filter()->peak();
+    r.fall_detected = run.filter()->peak() > options.filter.F_max;
+    r.detection_time_s = run.detection_time_s();
+    r.trace = run.trace();
+  }
+  if (r.executed && S >= 0) {
+    if (r.fall_detected) {
+      const int h = r.graph_new.AddNode(HandNodeName(H_S));
+      r.graph_new.AddEdge(h, S, EdgeKind::kCertain);
+    } else {
+      r.graph_corrected.RemoveEdge(task.target, S);
+    }
+  }
+  r.graph_after_action =
+      r.executed ? ApplyEffects(r.graph_new, task.action, task.target, task.from, HandNodeName(H_T))
+                 : r.graph_new;
+
+  // Outcome per object: motion from the scene pose and what touches it now.
+  const std::vector<std::set<std::string>> touches = run.Touches(scene);
+  r.objects.resize(scene.objects.size());
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    ObjectOutcome& o = r.objects[i];
+    const Object& obj = scene.objects[i];
+    if (!run.sim().body(i)) continue;
+    const Eigen::Isometry3d X_end = run.sim().X_WB(i);
+    o.displacement_m = (X_end.translation() - obj.position_WB).norm();
+    o.rotation_deg =
+        Eigen::AngleAxisd(obj.orientation_WB.toRotationMatrix().transpose() * X_end.linear()).angle() *
+        180.0 / kPi;
+    o.moved = o.displacement_m > options.moved_m || o.rotation_deg > options.moved_deg;
+    std::set<std::string> t = touches[i];
+    if (run.welded() == i) t.insert(HandNodeName(H_T));
+    o.touches.assign(t.begin(), t.end());
+  }
+  if (r.executed) {
+    const Eigen::Vector3d delta = run.sim().X_WB(task.target).translation() -
+                                  scene.objects[task.target].position_WB;
+    r.action_succeeded =
+        task.action == ActionType::kLift
+            ? delta.z() >= options.success_fraction * options.lift_height_m
+            : delta.dot(HorizontalDirection(task.direction_W)) >=
+                  options.success_fraction * options.push_distance_m;
+  }
+  r.simulated_s = run.sim().time_s();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,189 @@
+// Lift and push executed by the simulated robot in a scene's Bullet world, one-handed or with
+// the safe bimanual strategy of the paper (§IV-B, Algorithm 1):
+//
+//   H_T, H_S = ChooseHands(H_R, H_L, T, S)          target right of the base -> right hand acts
+//   p_S      = CalculateSecurePose(H_S, S)           palm up under S's overhang (or beside S)
+//   p_T      = CalculateTargetPose(a, H_T, T)        grasp pose (lift) / contact pose (push)
+//   p_pre,T  = CalculatePrepose(a, H_T, p_T)         10 cm above (lift) / 6 cm behind (push)
+//   q_Body   = SolveBimanualIK(H_T, p_pre,T, H_S, p_S)   both arms and the hip at once
+//   MoveBody(q_Body); FT = CreateFilteredForceTorqueSensor(H_S); ExecuteAction(a, p_T)
+//   FT.MaxForceValue > F_max ? E_new = E u {(H_S, S)} : E_corr = E \ {(T, S)}
+//
+// The robot (robot_model.h) is added to a SimWorld built from the scene; joint motors track
+// minimum-jerk joint paths through IK solutions of straight Cartesian palm paths. Lift welds
+// the target to the palm (btMultiBodyFixedConstraint) once the palm is at the grasp pose; the
+// securing hand only ever touches S through contact forces. An unreachable pose makes the
+// action infeasible (`feasible == false`, `why` says which pose); nothing is faked.
+//
+// Frames: W world (table top z = 0), B robot base, P palm (+z palm normal, +x fingers).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/actions.h"
+#include "core/geometry.h"
+#include "core/graph.h"
+#include "robot/kinematics.h"
+#include "robot/median_filter.h"
+#include "robot/robot_description.h"
+#include "robot/wrist_sensor.h"
+#include "sim/world.h"
+
+namespace supportbench {
+
+// Which strategy executes the action.
+enum class ManipulationMode {
+  kAuto,   // CheckAction decides: refused -> not executed, allowed -> one hand, unsafe -> Alg. 1
+  kSafe,   // always Algorithm 1 (needs an object to secure)
+  kNaive,  // always one hand
+};
+const char* ManipulationModeName(ManipulationMode mode);
+// "auto", "safe", "naive"; throws std::invalid_argument naming the value.
+ManipulationMode ParseManipulationMode(const std::string& name);
+
+// "hand_left" / "hand_right": the hand's node name in support graphs and touch lists.
+std::string HandNodeName(Hand hand);
+
+// What to do: lift `target` off `from` or push `target` on `from` along direction_W.
+struct ManipulationTask {
+  ActionType action = ActionType::kLift;
+  int target = -1;                                  // scene index of T
+  int from = -1;                                    // scene index of the object T rests on
+  Eigen::Vector3d direction_W = Eigen::Vector3d::UnitX();  // push direction (horizontal part)
+  // Object to secure in kSafe mode when the check names none (-1: take the check's first).
+  int secure = -1;
+};
+
+// Settings of the execution. Defaults are the ones the validation scenes are tuned with.
+struct ManipulationOptions {
+  // Robot base pose: x = -0.65 m, behind the 1 m table centred at the origin, facing +x.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d(Eigen::Translation3d(-0.65, 0, 0));
+  WorldOptions world;
+  WristSensorConfig sensor;
+  MedianFilterConfig filter;
+  IkOptions ik;
+  // Action geometry (m).
+  double lift_height_m = 0.10;       // raise after the grasp
+  double lift_prepose_m = 0.10;      // prepose above the grasp pose
+  double grasp_clearance_m = 0.002;  // palm above the target's top at the grasp pose
+  double push_distance_m = 0.05;     // push travel of the target
+  double push_prepose_m = 0.06;      // prepose behind the contact pose
+  double push_clearance_m = 0.005;   // contact pose stops this short of the target's face
+  double secure_gap_m = 0.025;       // securing palm below S (or beside it), never touching
+  // Ready pose of both palms before the action (palm down, fingers +x), relative to X_WB.
+  double ready_forward_m = 0.25;
+  double ready_side_m = 0.30;
+  // Also the transit height: palms move there before descending to poses below it.
+  double ready_height_m = 0.30;
+  // Motion: joint speed as a fraction of the velocity limits, Cartesian palm speed cap and the
+  // spacing of IK waypoints along straight palm paths.
+  double speed_fraction = 0.5;
+  double palm_speed_mps = 0.15;
+  double action_palm_speed_mps = 0.04;
+  double waypoint_spacing_m = 0.01;
+  // Phases (simulated s): settle before moving, hold after each move, observe after acting.
+  double settle_s = 0.5;
+  double hold_s = 0.3;
+  double observe_s = 2.0;
+  // The filter fills this many extra samples beyond w before the action starts.
+  int filter_warmup_extra = 5;
+  // Outcome: an object moved if it moved more than this or turned more than this; contact
+  // points closer than touch_distance_m count as touching.
+  double moved_m = 0.01;
+  double moved_deg = 5.0;
+  double touch_distance_m = 0.002;
+  // Lift succeeded if the target rose at least this fraction of lift_height_m; push if it
+  // moved at least this fraction of push_distance_m along the direction.
+  double success_fraction = 0.7;
+  // Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+// One sample of the securing hand's sensor: time, force along gravity (N), filtered value.
+struct ForceTraceSample {
+  double t_s = 0;
+  double raw_N = 0;
+  double filtered = 0;
+};
+
+// Where an object ended up.
+struct ObjectOutcome {
+  double displacement_m = 0;
+  double rotation_deg = 0;
+  bool moved = false;
+  std::vector<std::string> touches;  // ids (scene ids, "hand_left", "hand_right"), sorted
+};
+
+// A securing pose: palm pose, the point the palm approaches from, and how it was chosen.
+struct SecurePose {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d p_W_approach = Eigen::Vector3d::Zero();  // outside S, same height
+  std::string how;  // "under the overhang" / "beside"
+};
+
+struct ManipulationResult {
+  // Decision.
+  ActionCheck check;
+  bool executed = false;       // false when refused or infeasible
+  bool feasible = true;        // false: an IK target was unreachable (why says which)
+  bool safe_strategy = false;  // Algorithm 1 was used
+  std::string why;
+  Hand acting = Hand::kRight;
+  std::optional<Hand> securing;
+  int secured_object = -1;
+  std::vector<int> not_secured;  // further objects_to_secure that Algorithm 1 did not secure
+  std::string secure_how;
+  // Sensor of the securing hand (empty without Algorithm 1).
+  double peak_filtered_force = 0;
+  bool fall_detected = false;
+  double detection_time_s = -1;
+  std::vector<ForceTraceSample> trace;
+  double action_start_s = 0;  // simulated time ExecuteAction started
+  // Graphs: the estimate, Algorithm 1's G_new and G_corr, and G_new with the action's effects.
+  SupportGraph graph_estimated, graph_new, graph_corrected, graph_after_action;
+  // Outcome.
+  bool action_succeeded = false;
+  std::vector<ObjectOutcome> objects;  // scene order
+  double simulated_s = 0;
+  double wall_s = 0;
+};
+
+// ChooseHands: the acting hand is on the target's side of the robot base (right when the target
+// lies right of the base, i.e. y_B < 0); the other hand secures. Returns {H_T, H_S}.
+std::pair<Hand, Hand> ChooseHands(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WT);
+
+// CalculateSecurePose: palm up, secure_gap_m under the part of S's footprint that its
+// supporters (objects below S touching it, other than T) do not cover, on the side S would tip
+// to (its centroid's side of the covered region; ties: away from T). When nothing overhangs or
+// there is no room under S, the palm stands beside S, facing it, secure_gap_m away, on the side
+// away from T. `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W).
+SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
+                               double finger_yaw_rad, const ManipulationOptions& options);
+
+// CalculateTargetPose: lift -> palm down on top of T (grasp_clearance_m above it); push -> palm
+// facing along the direction, at T's face opposite the direction, at T's centre height (raised
+// to keep the hand above T's supporter), push_clearance_m short of it.
+Eigen::Isometry3d CalculateTargetPose(const Scene& scene, const ManipulationTask& task, Hand hand,
+                                      double finger_yaw_rad, const ManipulationOptions& options);
+
+// CalculatePrepose: lift -> lift_prepose_m above p_T; push -> push_prepose_m behind p_T.
+Eigen::Isometry3d CalculatePrepose(const ManipulationTask& task, const Eigen::Isometry3d& X_WP_T,
+                                   const ManipulationOptions& options);
+
+// Unit horizontal push direction; throws std::invalid_argument for a (near) vertical one.
+Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
+
+// Runs the task on `scene` with the decisions `graph` (the strategy's estimate, nodes in scene
+// order) implies. Throws std::invalid_argument for bad indices or options.
+ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
+                              const ManipulationTask& task, ManipulationMode mode,
+                              const ManipulationOptions& options = {});
+
+// The object T rests on: its first certain supporter that is not a hand, else the first
+// supporter of any kind; -1 when the graph has none.
+int DefaultFrom(const SupportGraph& graph, int target);
+
+}  // namespace supportbench

@@ -1,0 +1,143 @@
+// `supportbench table`, `replay` and `report` run as a user runs them: through the built
+// binary on a small generated set, checking exit codes, files, determinism and errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBinary = std::string(SUPPORTBENCH_BINARY_DIR) + "/tools/supportbench";
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A 3-scene set (seeds 7..9, 3-5 objects) shared by every test of the suite.
+class BenchCliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("supportbench_bench_cli_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    const std::string cmd = kBinary + " generate --count 3 --seed 7 --objects 3:5 --out " +
+                            (root_ / "set").string() + " 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  // Runs `supportbench ARGS`; keeps stdout and stderr; returns the exit code.
+  int Run(const std::string& args) {
+    const fs::path out = root_ / "stdout", err = root_ / "stderr";
+    const std::string cmd = kBinary + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    out_ = Read(out);
+    err_ = Read(err);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  static std::string Set() { return (root_ / "set").string(); }
+
+  static fs::path root_;
+  std::string out_, err_;
+};
+fs::path BenchCliTest::root_;
+
+TEST_F(BenchCliTest, TablePrintsTableIAndWritesCsvJson) {
+  const fs::path csv = root_ / "t.csv", json = root_ / "t.json";
+  ASSERT_EQ(Run("table " + Set() + " --csv " + csv.string() + " --json " + json.string()), 0)
+      << err_;
+  EXPECT_NE(out_.find("| a10N+UD | Prec |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("| Mean |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("Micro F1"), std::string::npos);
+  const std::string c = Read(csv);
+  EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 1 + 3 * 6);
+  const auto j = nlohmann::json::parse(Read(json));
+  EXPECT_EQ(j["oracle"]["strategies"].size(), 6u);
+  EXPECT_TRUE(j["oracle"]["strategies"]["a10S+UD"].contains("closure_recall"));
+  // Deterministic for any thread count.
+  const std::string first = out_;
+  ASSERT_EQ(Run("table " + Set() + " --threads 1 --csv " + csv.string() + "1"), 0);
+  EXPECT_EQ(out_, first);
+  EXPECT_EQ(Read(csv.string() + "1"), c);
+}
+
+TEST_F(BenchCliTest, TableOptions) {
+  ASSERT_EQ(Run("table " + Set() + " --strategies a0,a10N+UD --gt reduced --layout compact"), 0)
+      << err_;
+  EXPECT_NE(out_.find("ground truth 'reduced'"), std::string::npos);
+  EXPECT_NE(out_.find("| a0 |"), std::string::npos);
+  EXPECT_EQ(out_.find("| a10S |"), std::string::npos);
+  EXPECT_NE(out_.find("Mean Prec"), std::string::npos);
+  // A single scene folder and a set together.
+  ASSERT_EQ(Run("table " + Set() + "/scenes/000001 " + Set()), 0) << err_;
+  EXPECT_NE(out_.find("pile-8#2"), std::string::npos) << out_;
+}
+
+TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {
+  EXPECT_EQ(Run("table " + (root_ / "nope").string()), 2);
+  EXPECT_NE(err_.find("nope: not a folder"), std::string::npos) << err_;
+  EXPECT_EQ(Run("table " + Set() + " --input perceived"), 2);
+  EXPECT_NE(err_.find("perceived_scene.json: missing"), std::string::npos) << err_;
+  EXPECT_EQ(Run("table " + Set() + " --strategies a0,zz"), 2);
+  EXPECT_NE(err_.find("zz"), std::string::npos) << err_;
+  EXPECT_EQ(Run("table " + Set() + " --gt closure"), 2);
+  EXPECT_EQ(Run("table " + Set() + " --input all"), 2);
+  // A broken ground-truth file in a copy of one scene.
+  const fs::path bad = root_ / "bad";
+  fs::remove_all(bad);
+  fs::copy(Set() + "/scenes/000000", bad);
+  { std::ofstream(bad / "groundtruth.json") << "{ not json"; }
+  EXPECT_EQ(Run("table " + bad.string()), 2);
+  EXPECT_NE(err_.find((bad / "groundtruth.json").string()), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
+  fs::remove(bad / "groundtruth_closure.json");
+  std::ofstream(bad / "groundtruth.json") << Read(Set() + "/scenes/000000/groundtruth.json");
+  EXPECT_EQ(Run("table " + bad.string()), 2);
+  EXPECT_NE(err_.find("groundtruth_closure.json: missing"), std::string::npos) << err_;
+}
+
+TEST_F(BenchCliTest, ReplayRegeneratesSceneZeroExactly) {
+  const fs::path out = root_ / "replay";
+  ASSERT_EQ(Run("replay --seed 7 --objects 3:5 --out " + out.string()), 0) << err_;
+  for (const char* f : {"scene.json", "groundtruth.json", "groundtruth_reduced.json",
+                        "groundtruth_closure.json", "groundtruth_details.json"}) {
+    EXPECT_EQ(Read(out / f), Read(Set() + "/scenes/000000/" + f)) << f;
+  }
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_TRUE(fs::exists(out / "graphs/a10N+UD.dot"));
+  EXPECT_TRUE(fs::exists(out / "graphs/groundtruth_reduced.dot"));
+  const auto m = nlohmann::json::parse(Read(out / "manifest.json"));
+  EXPECT_EQ(m["seed"], 7);
+  EXPECT_EQ(m["arguments"]["objects"], "3:5");
+  const std::string html = Read(out / "report.html");
+  EXPECT_NE(html.find("Point cloud view"), std::string::npos);
+  EXPECT_NE(html.find("Ground truth (reduced)"), std::string::npos);
+  if (std::system("command -v dot >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(fs::exists(out / "graphs/a10N+UD.svg"));
+    EXPECT_NE(html.find("<svg"), std::string::npos);
+  }
+  EXPECT_EQ(Run("replay --seed 7 --objects 9:3 --out " + out.string()), 2);
+}
+
+TEST_F(BenchCliTest, ReportWritesHtmlWithPlots) {
+  ASSERT_EQ(Run("report " + Set() + " --worst 2"), 0) << err_;
+  const std::string html = Read(Set() + "/report.html");
+  EXPECT_NE(html.find("precision</text>"), std::string::npos);  // a scatter plot
+  EXPECT_NE(html.find("worst scenes of a10N+UD"), std::string::npos);
+  EXPECT_EQ(Run("report " + (root_ / "nope").string()), 2);
+}
+
+}  // namespace
+}  // namespace supportbench

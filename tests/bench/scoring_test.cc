@@ -1,0 +1,252 @@
+// Table I scoring on hand-made scene folders: eq. 6 per scene, perceived objects that are
+// unmatched or missed, means vs micro sums, closure scores, errors naming files, thread
+// independence and shard order, the three output formats, and the robot-table seam.
+#include "bench/scoring.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "bench/robot_scoring.h"
+#include "bench/table_output.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Table, box a on it, box b on a: the extractor finds table->a, a->b.
+Scene Stack(std::uint64_t seed) {
+  Scene s;
+  s.name = "stack-" + std::to_string(seed);
+  s.seed = seed;
+  auto box = [](const std::string& id, double z, bool is_static) {
+    Object o;
+    o.id = id;
+    o.shape = Box{is_static ? Eigen::Vector3d(1, 1, 0.1) : Eigen::Vector3d(0.1, 0.1, 0.1)};
+    o.position_WB = Eigen::Vector3d(0, 0, z);
+    o.is_static = is_static;
+    o.mass_kg = is_static ? 0 : 0.5;
+    return o;
+  };
+  s.objects = {box("table", -0.05, true), box("a", 0.05, false), box("b", 0.15, false)};
+  return s;
+}
+
+// Ground-truth graph file text over the scene's ids.
+std::string GtJson(const Scene& scene, const std::vector<NamedEdge>& edges, const char* mode) {
+  std::vector<std::string> ids;
+  for (const Object& o : scene.objects) ids.push_back(o.id);
+  GraphDocument doc;
+  doc.graph = SupportGraph(ids);
+  for (const auto& [f, t] : edges)
+    doc.graph.AddEdge(doc.graph.IndexOf(f), doc.graph.IndexOf(t), EdgeKind::kCertain);
+  doc.kind = "ground_truth";
+  doc.gt_mode = mode;
+  return GraphToJson(doc);
+}
+
+class ScoringTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("supportbench_scoring_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // Writes a complete scene folder; returns its path.
+  std::string WriteScene(const std::string& rel, std::uint64_t seed) {
+    const std::string dir = (root_ / rel).string();
+    const Scene s = Stack(seed);
+    WriteSceneFile(s, dir + "/scene.json");
+    const std::vector<NamedEdge> direct = {{"a", "b"}, {"table", "a"}};
+    WriteFileAtomic(dir + "/groundtruth.json", GtJson(s, direct, "direct"));
+    WriteFileAtomic(dir + "/groundtruth_reduced.json", GtJson(s, direct, "reduced"));
+    WriteFileAtomic(dir + "/groundtruth_closure.json",
+                    GtJson(s, {{"a", "b"}, {"table", "a"}, {"table", "b"}}, "closure"));
+    return dir;
+  }
+
+  fs::path root_;
+};
+
+TableOptions Only(const std::string& strategies) {
+  TableOptions o;
+  o.strategies = ParseStrategyList(strategies);
+  o.threads = 1;
+  return o;
+}
+
+TEST_F(ScoringTest, OracleStackScoresPerfectly) {
+  const SceneData data = LoadScene(WriteScene("s", 1), GtMode::kDirect, false);
+  const SceneScore s = ScoreScene(data, InputKind::kOracle, Only("a10N"));
+  ASSERT_EQ(s.strategies.size(), 1u);
+  EXPECT_EQ(s.strategies[0].strategy, "a10N");
+  EXPECT_EQ(s.strategies[0].edges.true_positives, 2);
+  EXPECT_DOUBLE_EQ(s.strategies[0].edges.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(s.strategies[0].edges.recall(), 1.0);
+  // Closure of {table->a, a->b} is exactly R.
+  EXPECT_EQ(s.strategies[0].closure.hypothesis_edges, 3);
+  EXPECT_DOUBLE_EQ(s.strategies[0].closure.precision(), 1.0);
+  EXPECT_EQ(s.matched_objects, 2);
+  EXPECT_EQ(s.missed_objects, 0);
+}
+
+TEST_F(ScoringTest, UnmatchedPerceivedObjectsCountAgainstPrecisionAndRecall) {
+  const std::string dir = WriteScene("s", 1);
+  Scene perceived = Stack(1);
+  perceived.objects[2].id = "unmatched_0";  // b was seen but not matched
+  WriteSceneFile(perceived, dir + "/perceived_scene.json");
+  const SceneData data = LoadScene(dir, GtMode::kDirect, true);
+  const SceneScore s = ScoreScene(data, InputKind::kPerceived, Only("a10N"));
+  // Hypothesis: table->a (true), a->unmatched_0 (false); a->b is missed.
+  EXPECT_EQ(s.strategies[0].edges.hypothesis_edges, 2);
+  EXPECT_EQ(s.strategies[0].edges.true_positives, 1);
+  EXPECT_DOUBLE_EQ(s.strategies[0].edges.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.strategies[0].edges.recall(), 0.5);
+  EXPECT_EQ(s.strategies[0].unmatched_edges, 1);
+  EXPECT_EQ(s.matched_objects, 1);
+  EXPECT_EQ(s.unmatched_objects, 1);
+  EXPECT_EQ(s.missed_objects, 1);
+}
+
+TEST_F(ScoringTest, MeanIsOverScenesMicroIsOverEdges) {
+  SceneScore a, b;
+  StrategyScore sa, sb;
+  sa.strategy = sb.strategy = "x";
+  sa.edges = {1, 1, 4};  // P 1, R 0.25
+  sb.edges = {3, 6, 3};  // P 0.5, R 1
+  a.strategies = {sa};
+  b.strategies = {sb};
+  const auto sum = Summarize({a, b}, {"x"});
+  ASSERT_EQ(sum.size(), 1u);
+  EXPECT_DOUBLE_EQ(sum[0].mean_precision, 0.75);
+  EXPECT_DOUBLE_EQ(sum[0].mean_recall, 0.625);
+  EXPECT_DOUBLE_EQ(sum[0].micro.precision(), 4.0 / 7.0);
+  EXPECT_DOUBLE_EQ(sum[0].micro.recall(), 4.0 / 7.0);
+}
+
+TEST_F(ScoringTest, ErrorsNameTheFile) {
+  const std::string dir = WriteScene("s", 1);
+  fs::remove(dir + "/groundtruth_reduced.json");
+  try {
+    LoadScene(dir, GtMode::kReduced, false);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/groundtruth_reduced.json"), std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadScene(dir, GtMode::kDirect, true);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("perceived_scene.json: missing"), std::string::npos)
+        << e.what();
+  }
+  // A graph file with the wrong kind.
+  WriteFileAtomic(dir + "/groundtruth.json", "{\"format\": \"supportbench.graph\"}");
+  EXPECT_THROW(LoadScene(dir, GtMode::kDirect, false), InputError);
+  fs::create_directories(root_ / "empty/scenes");
+  EXPECT_THROW(ResolveSceneDirs({(root_ / "empty").string()}), InputError);
+  EXPECT_THROW(ResolveSceneDirs({(root_ / "nope").string()}), InputError);
+}
+
+TEST_F(ScoringTest, ShardsScoreLikeTheWholeSetForAnyThreadCount) {
+  // One set in one folder, and the same scenes split over two shard folders.
+  for (int i = 0; i < 4; ++i) WriteScene("whole/scenes/00000" + std::to_string(i), 10 + i);
+  for (int i = 0; i < 4; ++i) {
+    WriteScene("shard" + std::to_string(i % 2) + "/scenes/00000" + std::to_string(i), 10 + i);
+  }
+  TableOptions options = Only("paper");
+  const auto whole =
+      LoadScenes(ResolveSceneDirs({(root_ / "whole").string()}), GtMode::kDirect, false, 1);
+  const auto shards =
+      LoadScenes(ResolveSceneDirs({(root_ / "shard1").string(), (root_ / "shard0").string()}),
+                 GtMode::kDirect, false, 2);
+  ASSERT_EQ(shards.size(), 4u);
+  EXPECT_EQ(shards[0].label, "stack-10");
+  EXPECT_EQ(shards[3].label, "stack-13");
+  const std::string a = TableMarkdown(ScoreScenes(whole, options));
+  options.threads = 2;
+  const std::string b = TableMarkdown(ScoreScenes(shards, options));
+  EXPECT_EQ(a, b);
+  options.threads = 1;
+  const TableResult r1 = ScoreScenes(whole, options);
+  options.threads = 3;
+  const TableResult r3 = ScoreScenes(whole, options);
+  EXPECT_EQ(TableJson(r1), TableJson(r3));
+  EXPECT_EQ(TableCsv(r1), TableCsv(r3));
+}
+
+TEST_F(ScoringTest, OutputFormats) {
+  for (int i = 0; i < 3; ++i) WriteScene("set/scenes/00000" + std::to_string(i), i);
+  const auto scenes =
+      LoadScenes(ResolveSceneDirs({(root_ / "set").string()}), GtMode::kDirect, false, 1);
+  const TableResult r = ScoreScenes(scenes, Only("a0,a10N+UD"));
+  // CSV: header plus scenes x strategies rows.
+  const std::string csv = TableCsv(r);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 2);
+  EXPECT_EQ(csv.rfind("input,gt,scene,seed,dir,strategy,", 0), 0u);
+  // JSON: the keys per input kind.
+  const auto j = nlohmann::json::parse(TableJson(r));
+  for (const char* key : {"mean_precision", "mean_recall", "micro_precision", "micro_recall",
+                          "micro_f1", "closure_precision", "closure_recall"}) {
+    EXPECT_TRUE(j["oracle"]["strategies"]["a10N+UD"].contains(key)) << key;
+  }
+  EXPECT_EQ(j["oracle"]["scenes"].size(), 3u);
+  EXPECT_EQ(j["gt"], "direct");
+  // Markdown: wide layout (Table I) for few scenes, compact otherwise.
+  const std::string wide = TableMarkdown(r);
+  EXPECT_NE(wide.find("| a10N+UD | Prec |"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("| stack-0 |"), std::string::npos) << wide;
+  MarkdownOptions compact;
+  compact.max_wide_scenes = 2;
+  EXPECT_NE(TableMarkdown(r, compact).find("| Strategy | Mean Prec |"), std::string::npos);
+  EXPECT_NE(wide.find("Robot scoring: not available"), std::string::npos);
+}
+
+TEST(ParseTest, StrategiesAndInputs) {
+  const auto s = ParseStrategyList("a0,A10n+ud");
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[1].Name(), "a10N+UD");
+  EXPECT_EQ(ParseStrategyList("paper").size(), 6u);
+  EXPECT_THROW(ParseStrategyList("a0,a0"), std::invalid_argument);
+  EXPECT_THROW(ParseStrategyList("b7"), std::invalid_argument);
+  EXPECT_THROW(ParseStrategyList("a0,"), std::invalid_argument);
+  EXPECT_EQ(ParseInputKinds("both").size(), 2u);
+  EXPECT_THROW(ParseInputKinds("truth"), std::invalid_argument);
+}
+
+// A stand-in executor that only counts calls: checks the seam, not robot behaviour.
+class CountingExecutor : public RobotExecutor {
+ public:
+  std::string Name() const override { return "counting test executor"; }
+  RobotScore Run(const SceneData&, const SupportGraph& hypothesis, const std::string&) override {
+    RobotScore r;
+    r.tasks = 1;
+    r.done_clean = hypothesis.num_edges();
+    return r;
+  }
+};
+
+TEST_F(ScoringTest, RobotTableAppearsOnlyWithAnExecutor) {
+  const auto scenes = LoadScenes({WriteScene("s", 1)}, GtMode::kDirect, false, 1);
+  RegisterRobotExecutor([] { return std::make_unique<CountingExecutor>(); });
+  const TableResult r = ScoreScenes(scenes, Only("a10N"));
+  RegisterRobotExecutor(nullptr);
+  const std::string md = TableMarkdown(r);
+  EXPECT_NE(md.find("Robot scoring per strategy (counting test executor)"), std::string::npos);
+  EXPECT_NE(md.find("| a10N | 1 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(TableCsv(r).find("robot_tasks"), std::string::npos);
+  const TableResult plain = ScoreScenes(scenes, Only("a10N"));
+  EXPECT_EQ(TableCsv(plain).find("robot_tasks"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace supportbench

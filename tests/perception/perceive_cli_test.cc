@@ -1,0 +1,103 @@
+// `supportbench perceive` end to end: files written, summary line, exit codes; and
+// `supportbench extract` reading the perceived scene.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "scenes/scene_io.h"
+#include "sim/render/outputs.h"
+#include "tests/tools/cli_test.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunCli;
+
+Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p) {
+  Object o;
+  o.id = id;
+  o.shape = shape;
+  o.position_WB = p;
+  o.mass_kg = 0.4;
+  return o;
+}
+
+// A table, a box carrying a cylinder, and a sphere, rendered (noisy) once.
+std::string SceneDir() {
+  static const std::string dir = [] {
+    const fs::path d = fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / "cli_pile";
+    fs::remove_all(d);
+    Scene s;
+    s.name = "cli_pile";
+    Object table = MakeObject("table", Box{{1.0, 1.0, 0.05}}, {0, 0, -0.025});
+    table.is_static = true;
+    table.mass_kg = 0;
+    s.objects = {table, MakeObject("box", Box{{0.12, 0.1, 0.06}}, {0, 0, 0.03}),
+                 MakeObject("can", Cylinder{0.03, 0.08}, {0.01, 0.0, 0.1}),
+                 MakeObject("ball", Sphere{0.04}, {0.2, 0.1, 0.04})};
+    RenderOptions options;
+    options.sensor.seed = 3;
+    WriteRenderedViews(s, options, d.string());
+    WriteSceneFile(s, (d / "scene.json").string());
+    return d.string();
+  }();
+  return dir;
+}
+
+TEST(PerceiveCli, WritesSceneAndReport) {
+  const std::string dir = SceneDir();
+  fs::remove(fs::path(dir) / "perceived_scene.json");
+  const auto r = RunCli("perceive " + dir + " --segmentation oracle", "perceive_ok");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("3/3 true objects matched"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  const Scene perceived = ReadSceneFile(dir + "/perceived_scene.json");
+  EXPECT_NE(perceived.IndexOf("box"), -1);
+  EXPECT_NE(perceived.IndexOf("can"), -1);
+  EXPECT_NE(perceived.IndexOf("ball"), -1);
+  EXPECT_NE(perceived.IndexOf("table"), -1);
+  const auto report = nlohmann::json::parse(ReadTextFile(dir + "/perception_report.json"));
+  EXPECT_EQ(report["format"], "supportbench.perception_report");
+  EXPECT_EQ(report["counts"]["matched"], 3);
+  EXPECT_EQ(report["matches"].size(), 3u);
+  EXPECT_TRUE(report["unmatched_true"].empty());
+
+  // The extractor reads the perceived scene like any scene.
+  const auto ex = RunCli("extract " + dir + "/perceived_scene.json --summary", "perceive_extract");
+  EXPECT_EQ(ex.exit_code, 0) << ex.err;
+}
+
+TEST(PerceiveCli, OutOptionAndPclSegmentation) {
+  const std::string dir = SceneDir();
+  const std::string out =
+      fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / "cli_out" / "mine.json";
+  fs::remove_all(fs::path(out).parent_path());
+  const auto r = RunCli("perceive " + dir + " --out " + out, "perceive_out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("pcl segmentation"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_TRUE(fs::exists(fs::path(out).parent_path() / "perception_report.json"));
+}
+
+TEST(PerceiveCli, BadInputsExitTwo) {
+  const auto bad_flag = RunCli("perceive " + SceneDir() + " --segmentation lccp", "perceive_flag");
+  EXPECT_EQ(bad_flag.exit_code, 2);
+  EXPECT_NE(bad_flag.err.find("lccp"), std::string::npos) << bad_flag.err;
+  const auto no_dir = RunCli("perceive /nonexistent/scene_dir", "perceive_nodir");
+  EXPECT_EQ(no_dir.exit_code, 2);
+  EXPECT_NE(no_dir.err.find("/nonexistent/scene_dir"), std::string::npos) << no_dir.err;
+  // A folder without depth images.
+  const fs::path empty = fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / "cli_empty";
+  fs::remove_all(empty);
+  fs::create_directories(empty);
+  fs::copy_file(fs::path(SceneDir()) / "scene_camera.json", empty / "scene_camera.json");
+  const auto no_depth = RunCli("perceive " + empty.string(), "perceive_nodepth");
+  EXPECT_EQ(no_depth.exit_code, 2);
+  EXPECT_NE(no_depth.err.find("depth/000000.png"), std::string::npos) << no_depth.err;
+}
+
+}  // namespace
+}  // namespace supportbench

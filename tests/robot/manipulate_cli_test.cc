@@ -1,0 +1,84 @@
+// `supportbench manipulate` on the command line: exit codes, the report's fields and --out.
+// Runs the built binary (tools/supportbench under the build folder); skipped when it is absent.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#define SUPPORTBENCH_CLI SUPPORTBENCH_BINARY_DIR "/tools/supportbench"
+#include "tests/tools/cli_test.h"
+
+namespace supportbench {
+namespace {
+
+using testing::RunCli;
+
+const std::string kScenes = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundled/";
+
+class ManipulateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(SUPPORTBENCH_CLI)) GTEST_SKIP() << "no " SUPPORTBENCH_CLI;
+  }
+};
+
+TEST_F(ManipulateCli, UnknownTargetExitsTwoNamingIt) {
+  const auto r = RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target Nope",
+                        "manip_bad_target");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("\"Nope\""), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST_F(ManipulateCli, BadFlagsExitTwo) {
+  const std::string scene = kScenes + "vl_shifted.json";
+  for (const std::string& flags :
+       {std::string("--action wave --target B"), std::string("--action lift --target B --mode rash"),
+        std::string("--action push --target B --direction 0,0,1"),
+        std::string("--action push --target B --direction 1,x"),
+        std::string("--action lift --target B --from Nobody")}) {
+    const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_flags");
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_FALSE(r.err.empty()) << flags;
+  }
+  EXPECT_EQ(RunCli("manipulate /nonexistent.json --action lift --target B", "manip_nofile").exit_code,
+            2);
+}
+
+TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
+  const std::string out = ::testing::TempDir() + "manip_out";
+  std::filesystem::remove_all(out);
+  const auto r = RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target B --out " +
+                            out,
+                        "manip_ok");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(r.out);
+  EXPECT_TRUE(j.at("safe_strategy").get<bool>());
+  EXPECT_FALSE(j.at("why").get<std::string>().empty());
+  EXPECT_EQ(j.at("hands").at("acting"), "right");
+  EXPECT_EQ(j.at("hands").at("securing"), "left");
+  EXPECT_EQ(j.at("secured_object"), "A");
+  EXPECT_TRUE(j.at("peak_filtered_force").is_number());
+  EXPECT_FALSE(j.at("fall_detected").get<bool>());
+  EXPECT_TRUE(j.at("action_succeeded").get<bool>());
+  EXPECT_EQ(j.at("graph_new").at("format"), "supportbench.graph");
+  // G_corr has lost the uncertain edge (B, A).
+  for (const auto& e : j.at("graph_corrected").at("edges")) {
+    EXPECT_FALSE(e.at("from") == "B" && e.at("to") == "A");
+  }
+  const auto& objects = j.at("objects");
+  EXPECT_EQ(objects.size(), 4u);
+  EXPECT_GT(objects.at("B").at("displacement_m").get<double>(), 0.07);
+  const auto touches = objects.at("B").at("touches").get<std::vector<std::string>>();
+  EXPECT_NE(std::find(touches.begin(), touches.end(), "hand_right"), touches.end());
+  EXPECT_EQ(j.items().begin().key(), "scene");
+  EXPECT_EQ((--j.end()).key(), "objects") << "objects must come last";
+  const std::string csv = testing::Slurp(out + "/force_trace.csv");
+  EXPECT_EQ(csv.rfind("t_s,raw_N,filtered\n", 0), 0u);
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 150);
+  EXPECT_NE(testing::Slurp(out + "/force_trace.svg").find("<polyline"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace supportbench

@@ -1,0 +1,115 @@
+// Randomized piles: portable random numbers, replay by seed, recipe coverage, and the
+// ground truth of the recipes that carry the paper's cases.
+#include "sim/pile.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+// Raw mt19937_64 output is standardised: the 10000th draw from the default seed is fixed.
+TEST(PileTest, RngIsPortable) {
+  std::mt19937_64 engine;  // default seed 5489
+  for (int i = 1; i < 10000; ++i) engine();
+  EXPECT_EQ(engine(), 9981545732273789042ull);
+  PileRng a(123), b(123);
+  for (int i = 0; i < 1000; ++i) {
+    const double u = a.Unit();
+    EXPECT_EQ(u, b.Unit());
+    EXPECT_GE(u, 0.0);
+    EXPECT_LT(u, 1.0);
+  }
+  PileRng c(5);
+  for (int i = 0; i < 1000; ++i) {
+    const int k = c.Int(2, 4);
+    EXPECT_GE(k, 2);
+    EXPECT_LE(k, 4);
+  }
+}
+
+// The same seed draws the same pile; counts stay in range; ids are unique.
+TEST(PileTest, DrawIsAFunctionOfTheSeed) {
+  PileOptions options;
+  options.min_objects = 4;
+  options.max_objects = 9;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    PileRng r1(seed), r2(seed);
+    const PileDraw a = DrawPile(r1, options);
+    const PileDraw b = DrawPile(r2, options);
+    EXPECT_EQ(SceneToJson(a.scene), SceneToJson(b.scene));
+    const int dynamic = static_cast<int>(a.scene.objects.size()) - 1;
+    EXPECT_GE(dynamic, 4);
+    EXPECT_LE(dynamic, 9);
+    std::set<std::string> ids;
+    for (const Object& o : a.scene.objects) {
+      EXPECT_TRUE(ids.insert(o.id).second) << o.id;
+      if (!o.is_static) {
+        EXPECT_GE(o.mass_kg, 0.05) << o.id;
+        EXPECT_LE(o.mass_kg, 2.0) << o.id;
+      }
+    }
+    EXPECT_TRUE(a.scene.objects[0].is_static);
+  }
+}
+
+// Over a few dozen seeds every recipe appears.
+TEST(PileTest, EveryRecipeAppears) {
+  std::set<Recipe> seen;
+  PileOptions options;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    PileRng rng(seed);
+    for (Recipe r : DrawPile(rng, options).recipes) seen.insert(r);
+  }
+  EXPECT_EQ(seen.size(), 10u);
+}
+
+// Generated piles: counterweight groups hold their board (edges both ways), shifted-mass
+// twins do not need the weight; every scene is at rest and replays.
+TEST(PileTest, GeneratedCounterweightAndTwin) {
+  PileOptions options;
+  options.min_objects = 6;
+  options.max_objects = 9;
+  options.gt.threads = 2;
+  int held = 0, twins = 0;
+  for (std::uint64_t seed = 0; seed < 12 && (held == 0 || twins == 0); ++seed) {
+    const GeneratedPile p = GeneratePile(seed, options);
+    ASSERT_TRUE(p.gt.at_rest());
+    EXPECT_EQ(p.scene.seed, seed);
+    for (std::size_t k = 0; k < p.recipes.size(); ++k) {
+      const std::string g = "g" + std::to_string(k);
+      const int board = p.scene.IndexOf(g + "_board");
+      const int weight = p.scene.IndexOf(g + "_weight");
+      if (p.recipes[k] == Recipe::kCounterweight) {
+        ++held;
+        EXPECT_TRUE(p.gt.direct.HasEdge(weight, board)) << "seed " << seed << " " << g;
+        EXPECT_TRUE(p.gt.direct.HasEdge(board, weight)) << "seed " << seed << " " << g;
+      } else if (p.recipes[k] == Recipe::kShiftedMass) {
+        ++twins;
+        EXPECT_FALSE(p.gt.direct.HasEdge(weight, board)) << "seed " << seed << " " << g;
+        EXPECT_TRUE(p.gt.direct.HasEdge(board, weight)) << "seed " << seed << " " << g;
+      }
+    }
+  }
+  EXPECT_GT(held, 0);
+  EXPECT_GT(twins, 0);
+}
+
+TEST(PileTest, ValidateNamesField) {
+  PileOptions options;
+  options.min_objects = 5;
+  options.max_objects = 3;
+  try {
+    options.Validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("objects = 5:3"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace supportbench

@@ -1,0 +1,73 @@
+// `supportbench render`: depth, label and colour images, camera JSON and the registered
+// cloud of one scene, as `generate` writes them into each scene folder.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "scenes/scene_io.h"
+#include "sim/render/outputs.h"
+#include "tools/supportbench/command.h"
+
+namespace supportbench::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scene_path;
+  std::string out_dir;
+  int views = 3;
+  std::string noise = "on";
+  std::optional<std::uint64_t> seed;
+  double distance_m = ViewRig{}.distance_m;
+  double elevation_deg = ViewRig{}.elevation_deg;
+};
+
+std::function<int()> Setup(CLI::App& sub) {
+  auto args = std::make_shared<RenderArgs>();
+  sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
+  sub.add_option("--out", args->out_dir,
+                 "Scene folder to write depth/, label/, rgb/, scene_camera.json, cloud.pcd")
+      ->required();
+  sub.add_option("--views", args->views, "Number of cameras around the pile (0 = none)")
+      ->capture_default_str();
+  sub.add_option("--noise", args->noise, "Sensor model: on (noise, dropout) or off (clean)")
+      ->capture_default_str();
+  sub.add_option("--seed", args->seed, "Sensor noise seed (default: the scene's seed, else 0)");
+  sub.add_option("--distance", args->distance_m, "Camera distance from the pile centre (m)")
+      ->capture_default_str();
+  sub.add_option("--elevation", args->elevation_deg, "Camera elevation above horizontal (deg)")
+      ->capture_default_str();
+  return [args]() {
+    // Flags first, so a bad flag never costs a render.
+    if (args->noise != "on" && args->noise != "off") {
+      throw UsageError("--noise must be on or off, got \"" + args->noise + "\"");
+    }
+    if (args->views < 0 || args->views > 999) {
+      throw UsageError("--views must be in 0..999, got " + std::to_string(args->views));
+    }
+    RenderOptions options;
+    options.rig.num_views = args->views;
+    options.rig.distance_m = args->distance_m;
+    options.rig.elevation_deg = args->elevation_deg;
+    options.sensor.noise = args->noise == "on";
+    try {
+      options.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    // Scene, seed, render.
+    const Scene scene = ReadSceneFile(args->scene_path);
+    options.sensor.seed = args->seed ? *args->seed : scene.seed.value_or(0);
+    WriteRenderedViews(scene, options, args->out_dir);
+    std::cout << fmt::format("{}: {} views, noise {}, seed {} -> {}\n", scene.name, args->views,
+                             args->noise, options.sensor.seed, args->out_dir);
+    return 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"render", "Render depth, label and colour views of a scene with the sensor model", 40, Setup});
+
+}  // namespace
+}  // namespace supportbench::cli

@@ -1,0 +1,78 @@
+// `supportbench report DIR`: DIR/report.html with tables, P-R plots and the worst scenes.
+#include "bench/report.h"
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/scoring.h"
+#include "scenes/scene_io.h"
+#include "tools/supportbench/command.h"
+#include "tools/supportbench/version.h"
+
+namespace supportbench::cli {
+namespace {
+
+struct ReportArgs {
+  std::string dir;
+  std::string input = "oracle";
+  std::string gt = "direct";
+  std::string strategies = "paper";
+  std::string focus;
+  int worst = 5;
+  int threads = 0;
+};
+
+std::function<int()> Setup(CLI::App& sub) {
+  auto args = std::make_shared<ReportArgs>();
+  sub.add_option("dir", args->dir, "Set folder (with scenes/) or scene folder")->required();
+  sub.add_option("--input", args->input, "oracle, perceived or both")->capture_default_str();
+  sub.add_option("--gt", args->gt, "direct or reduced")->capture_default_str();
+  sub.add_option("--strategies", args->strategies, "Comma-separated; 'paper' = the six")
+      ->capture_default_str();
+  sub.add_option("--focus", args->focus, "Strategy whose worst scenes are shown (default a10N+UD)");
+  sub.add_option("--worst", args->worst, "Number of worst scenes shown")->capture_default_str();
+  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+      ->capture_default_str();
+  return [args]() {
+    // Arguments.
+    TableOptions options;
+    try {
+      options.inputs = ParseInputKinds(args->input);
+      options.strategies = ParseStrategyList(args->strategies);
+      if (!args->focus.empty()) args->focus = Strategy::Parse(args->focus).Name();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    if (args->gt != "direct" && args->gt != "reduced") {
+      throw UsageError("--gt '" + args->gt + "': expected direct or reduced");
+    }
+    if (args->worst < 0 || args->worst > 1000) {
+      throw UsageError("--worst " + std::to_string(args->worst) + ": must be in [0, 1000]");
+    }
+    options.gt = ParseGtMode(args->gt);
+    options.threads = args->threads;
+
+    // Score, then write the page.
+    const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
+                                     InputKind::kPerceived) != options.inputs.end();
+    const std::vector<SceneData> scenes =
+        LoadScenes(ResolveSceneDirs({args->dir}), options.gt, perceived, args->threads);
+    const TableResult result = ScoreScenes(scenes, options);
+    ReportOptions report;
+    report.worst = args->worst;
+    report.focus_strategy = args->focus;
+    RunInfo info{"report", {{"dir", args->dir}}, kProjectVersion, kGitCommit};
+    const std::string path = WriteSetReport(args->dir, scenes, result, options, report, info);
+    std::cout << "supportbench report: " << scenes.size() << " scenes; wrote " << path << "\n";
+    return 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"report", "DIR/report.html: tables, precision-recall plots and the worst scenes", 80, Setup});
+
+}  // namespace
+}  // namespace supportbench::cli
