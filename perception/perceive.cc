@@ -284,9 +284,12 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
       }
     }
     report.num_points = static_cast<int>(points.p_W.size());
-    if (report.num_points < options.min_segment_points) {
+    const int min_points =
+        oracle ? options.min_segment_points
+               : std::max(options.min_segment_points, options.min_lccp_segment_points);
+    if (report.num_points < min_points) {
       report.fit.why_not = "segment has " + std::to_string(report.num_points) + " points (< " +
-                           std::to_string(options.min_segment_points) + ")";
+                           std::to_string(min_points) + ")";
     } else {
       // RANSAC on at most max_fit_points (every k-th point), scored on the same subset.
       if (static_cast<int>(points.p_W.size()) > options.max_fit_points) {

@@ -44,6 +44,7 @@ struct PerceptionOptions {
   // and is dropped if smaller than min_segment_points.
   double cluster_tolerance_m = 0.012;
   int min_segment_points = 40;
+  int min_lccp_segment_points = 200;  // LCCP fragments (pieces of faces) are dropped below this
   int max_fit_points = 1200;  // larger segments are subsampled (every k-th point) for fitting
   LccpOptions lccp;
   FitOptions fit;

@@ -28,11 +28,16 @@ std::string Fixed(double x, int digits) {
 std::string Xml(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -58,8 +63,7 @@ std::string ForceTraceCsv(const std::vector<ForceTraceSample>& trace) {
 }
 
 std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_max,
-                          double action_start_s, const std::string& title, int width,
-                          int height) {
+                          double action_start_s, const std::string& title, int width, int height) {
   // Data ranges: time over the trace, value over the trace and the threshold, with margins.
   double t0 = 0, t1 = 1, v0 = -0.1, v1 = std::max(0.1, F_max * 1.5);
   if (!trace.empty()) {
@@ -78,16 +82,16 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
   auto Y = [&](double v) { return bottom - (v - v0) / (v1 - v0) * (bottom - top); };
 
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\""
-      << height << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\" "
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\" "
       << "font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">"
       << Xml(title) << "</text>\n";
 
   // Axes with ticks and labels.
   svg << "<line x1=\"" << left << "\" y1=\"" << bottom << "\" x2=\"" << right << "\" y2=\""
-      << bottom << "\" stroke=\"black\"/>\n<line x1=\"" << left << "\" y1=\"" << top
-      << "\" x2=\"" << left << "\" y2=\"" << bottom << "\" stroke=\"black\"/>\n";
+      << bottom << "\" stroke=\"black\"/>\n<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\""
+      << left << "\" y2=\"" << bottom << "\" stroke=\"black\"/>\n";
   const double dt = TickStep(t1 - t0, 8);
   for (double t = std::ceil(t0 / dt) * dt; t <= t1 + 1e-9; t += dt) {
     svg << "<line x1=\"" << Fixed(X(t), 1) << "\" y1=\"" << bottom << "\" x2=\"" << Fixed(X(t), 1)
@@ -114,8 +118,8 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
   svg << "<line x1=\"" << left << "\" y1=\"" << Fixed(Y(F_max), 1) << "\" x2=\"" << right
       << "\" y2=\"" << Fixed(Y(F_max), 1)
       << "\" stroke=\"#d62728\" stroke-dasharray=\"6,4\"/><text x=\"" << right - 4 << "\" y=\""
-      << Fixed(Y(F_max) - 5, 1) << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = "
-      << Num(F_max) << "</text>\n";
+      << Fixed(Y(F_max) - 5, 1) << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = " << Num(F_max)
+      << "</text>\n";
   if (action_start_s >= t0 && action_start_s <= t1) {
     svg << "<line x1=\"" << Fixed(X(action_start_s), 1) << "\" y1=\"" << top << "\" x2=\""
         << Fixed(X(action_start_s), 1) << "\" y2=\"" << bottom

@@ -67,10 +67,12 @@ Eigen::Vector3d Fingers(const Eigen::Vector3d& n, double yaw_rad) {
 
 // Lowest / highest world z of an object.
 double MinZ(const Object& o) {
-  return o.position_WB.z() - ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1) * -1.0);
+  return o.position_WB.z() -
+         ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1) * -1.0);
 }
 double MaxZ(const Object& o) {
-  return o.position_WB.z() + ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1));
+  return o.position_WB.z() +
+         ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1));
 }
 
 // Extent of an object along a world direction d from its origin.
@@ -153,8 +155,8 @@ class JointPath {
       s_.push_back(s_.back() + seg);
     }
     // Minimum jerk peaks at 1.875 times the mean speed.
-    duration_s_ = std::max({0.3, 1.875 * s_.back() / speed_fraction,
-                            1.875 * palm_length_m / palm_speed_mps});
+    duration_s_ =
+        std::max({0.3, 1.875 * s_.back() / speed_fraction, 1.875 * palm_length_m / palm_speed_mps});
   }
   double end_time_s() const { return t0_s_ + duration_s_; }
 
@@ -271,7 +273,9 @@ class Run {
     const JointPath path(qs, robot_->description().velocity, options_.speed_fraction, length,
                          palm_speed_mps, sim_.time_s());
     Eigen::VectorXd q, qd;
-    if (std::getenv("SB_DEBUG")) std::fprintf(stderr, "%s: %zu waypoints, %.2f m, %.2f s\n", what.c_str(), qs.size(), length, path.end_time_s() - sim_.time_s());
+    if (std::getenv("SB_DEBUG"))
+      std::fprintf(stderr, "%s: %zu waypoints, %.2f m, %.2f s\n", what.c_str(), qs.size(), length,
+                   path.end_time_s() - sim_.time_s());
     while (sim_.time_s() < path.end_time_s()) {
       path.At(sim_.time_s() + options_.world.time_step_s, &q, &qd);
       robot_->SetJointTargets(q, qd);
@@ -308,9 +312,8 @@ class Run {
     const btTransform X_WO = body->getWorldTransform();
     const btVector3 pivot_L = X_WL.inverse() * X_WO.getOrigin();
     const btMatrix3x3 R_LO = X_WL.getBasis().transpose() * X_WO.getBasis();
-    weld_ = std::make_unique<btMultiBodyFixedConstraint>(mb, link, body, pivot_L,
-                                                         btVector3(0, 0, 0), R_LO,
-                                                         btMatrix3x3::getIdentity());
+    weld_ = std::make_unique<btMultiBodyFixedConstraint>(
+        mb, link, body, pivot_L, btVector3(0, 0, 0), R_LO, btMatrix3x3::getIdentity());
     weld_->setMaxAppliedImpulse(1000.0);
     sim_.world()->addMultiBodyConstraint(weld_.get());
     welded_ = index;
@@ -333,8 +336,8 @@ class Run {
       const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
       bool touching = false;
       for (int c = 0; c < manifold->getNumContacts(); ++c) {
-        touching = touching ||
-                   manifold->getContactPoint(c).getDistance() < options_.touch_distance_m;
+        touching =
+            touching || manifold->getContactPoint(c).getDistance() < options_.touch_distance_m;
       }
       if (!touching) continue;
       const int a = SimWorld::ObjectIndexOf(manifold->getBody0());
@@ -371,8 +374,8 @@ class Run {
 };
 
 // Finger yaw candidates tried in turn until the IK solves (0 first: fingers along +x_W).
-const double kYawCandidates[] = {0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966,
-                                 -1.5707963267948966};
+const double kYawCandidates[] = {
+    0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966, -1.5707963267948966};
 
 // Lines of "; "-joined reasons.
 std::string Join(const std::vector<std::string>& parts) {
@@ -436,8 +439,9 @@ void ManipulationOptions::Validate() const {
                                 std::to_string(speed_fraction));
   }
   if (settle_s < 0 || hold_s < 0 || observe_s < 0 || filter_warmup_extra < 0) {
-    throw std::invalid_argument("ManipulationOptions: settle_s, hold_s, observe_s and "
-                                "filter_warmup_extra must be >= 0");
+    throw std::invalid_argument(
+        "ManipulationOptions: settle_s, hold_s, observe_s and "
+        "filter_warmup_extra must be >= 0");
   }
   sensor.Validate();
   filter.Validate();
@@ -454,8 +458,7 @@ std::pair<Hand, Hand> ChooseHands(const Eigen::Isometry3d& X_WB, const Eigen::Ve
 Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W) {
   const Eigen::Vector3d d(direction_W.x(), direction_W.y(), 0);
   if (!(d.norm() > 1e-6 * std::max(1.0, direction_W.norm())) || !direction_W.allFinite()) {
-    throw std::invalid_argument("push direction " + Str(direction_W) +
-                                " has no horizontal part");
+    throw std::invalid_argument("push direction " + Str(direction_W) + " has no horizontal part");
   }
   return d.normalized();
 }
@@ -538,8 +541,8 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
   }
   SecurePose out;
   if (room) {
-    out.X_WP = PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(),
-                         f3);
+    out.X_WP =
+        PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(), f3);
     const Vec2 a = c_cov + lateral + (s_far + h_u + 0.03) * u;
     out.p_W_approach = Eigen::Vector3d(a.x(), a.y(), z_palm);
     out.how = "under the overhang";
@@ -632,7 +635,7 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
   if (mode == ManipulationMode::kSafe ||
       (mode == ManipulationMode::kAuto && r.check.verdict == ActionVerdict::kUnsafe &&
        !r.check.objects_to_secure.empty())) {
-    S = task.secure >= 0                      ? task.secure
+    S = task.secure >= 0                     ? task.secure
         : !r.check.objects_to_secure.empty() ? r.check.objects_to_secure.front()
                                              : task.from;
     CheckIndex(scene, S, "secured object");
@@ -684,8 +687,8 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
       const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
       Eigen::Vector3d p_W = options.X_WB * p_B;
       p_W.z() = z_ready;
-      X_ready[static_cast<int>(h)] =
-          PalmFrame(p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+      X_ready[static_cast<int>(h)] = PalmFrame(p_W, -Eigen::Vector3d::UnitZ(),
+                                               options.X_WB.linear() * Eigen::Vector3d::UnitX());
     }
     const IkResult ready =
         kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik);
@@ -731,13 +734,12 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
           solved = true;
           break;
         }
-        last_failure = std::string(q_body.success ? "action end pose " : "body pose ") + "(" +
-                       HandName(H_T) + " palm at " +
-                       Str((q_body.success ? p_end : p_pre).translation()) +
-                       (S >= 0 ? ", " + std::string(HandName(H_S)) + " palm at " +
-                                     Str(p_S->X_WP.translation())
-                               : std::string()) +
-                       "): " + q_end.message;
+        last_failure =
+            std::string(q_body.success ? "action end pose " : "body pose ") + "(" + HandName(H_T) +
+            " palm at " + Str((q_body.success ? p_end : p_pre).translation()) +
+            (S >= 0 ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
+                    : std::string()) +
+            "): " + q_end.message;
       }
       if (solved) break;
     }
@@ -782,9 +784,10 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                              HorizontalDirection(task.direction_W);
     }
     X_T[iT] = p_end;
-    run.MoveLine(X_T[0], X_T[1],
-                 task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-                 options.action_palm_speed_mps);
+    run.MoveLine(
+        X_T[0], X_T[1],
+        task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
+        options.action_palm_speed_mps);
     run.Hold(options.observe_s);
     r.executed = true;
   } catch (const Infeasible& e) {
@@ -821,7 +824,8 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
     const Eigen::Isometry3d X_end = run.sim().X_WB(i);
     o.displacement_m = (X_end.translation() - obj.position_WB).norm();
     o.rotation_deg =
-        Eigen::AngleAxisd(obj.orientation_WB.toRotationMatrix().transpose() * X_end.linear()).angle() *
+        Eigen::AngleAxisd(obj.orientation_WB.toRotationMatrix().transpose() * X_end.linear())
+            .angle() *
         180.0 / kPi;
     o.moved = o.displacement_m > options.moved_m || o.rotation_deg > options.moved_deg;
     std::set<std::string> t = touches[i];
@@ -829,13 +833,12 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
     o.touches.assign(t.begin(), t.end());
   }
   if (r.executed) {
-    const Eigen::Vector3d delta = run.sim().X_WB(task.target).translation() -
-                                  scene.objects[task.target].position_WB;
-    r.action_succeeded =
-        task.action == ActionType::kLift
-            ? delta.z() >= options.success_fraction * options.lift_height_m
-            : delta.dot(HorizontalDirection(task.direction_W)) >=
-                  options.success_fraction * options.push_distance_m;
+    const Eigen::Vector3d delta =
+        run.sim().X_WB(task.target).translation() - scene.objects[task.target].position_WB;
+    r.action_succeeded = task.action == ActionType::kLift
+                             ? delta.z() >= options.success_fraction * options.lift_height_m
+                             : delta.dot(HorizontalDirection(task.direction_W)) >=
+                                   options.success_fraction * options.push_distance_m;
   }
   r.simulated_s = run.sim().time_s();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

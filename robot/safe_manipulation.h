@@ -50,8 +50,8 @@ std::string HandNodeName(Hand hand);
 // What to do: lift `target` off `from` or push `target` on `from` along direction_W.
 struct ManipulationTask {
   ActionType action = ActionType::kLift;
-  int target = -1;                                  // scene index of T
-  int from = -1;                                    // scene index of the object T rests on
+  int target = -1;                                         // scene index of T
+  int from = -1;                                           // scene index of the object T rests on
   Eigen::Vector3d direction_W = Eigen::Vector3d::UnitX();  // push direction (horizontal part)
   // Object to secure in kSafe mode when the check names none (-1: take the check's first).
   int secure = -1;
@@ -121,7 +121,7 @@ struct ObjectOutcome {
 struct SecurePose {
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   Eigen::Vector3d p_W_approach = Eigen::Vector3d::Zero();  // outside S, same height
-  std::string how;  // "under the overhang" / "beside"
+  std::string how;                                         // "under the overhang" / "beside"
 };
 
 struct ManipulationResult {

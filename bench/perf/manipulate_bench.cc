@@ -67,8 +67,8 @@ Task Generated(std::uint64_t seed, ActionType action) {
   t.target = "T";
   t.secured = "S";
   Scene& s = t.scene;
-  s.name = std::string(action == ActionType::kLift ? "gen_lift_" : "gen_push_") +
-           std::to_string(seed);
+  s.name =
+      std::string(action == ActionType::kLift ? "gen_lift_" : "gen_push_") + std::to_string(seed);
   Object table = MakeBox("table", {1, 1, 0.1}, {0, 0, -0.05}, 0, 0.8);
   table.is_static = true;
   const double x = Draw(rng, -0.2, -0.05);
@@ -77,8 +77,8 @@ Task Generated(std::uint64_t seed, ActionType action) {
   const double board_len = Draw(rng, 0.36, 0.42);
   const double y_end = -0.17;  // supported end of the board
   Object C = MakeBox("C", {0.14, c_len, c_h}, {x, y_end + c_len / 2, c_h / 2}, 1.0, 1.0);
-  Object S = MakeBox("S", {0.10, board_len, 0.02}, {x, y_end + board_len / 2, c_h + 0.01}, 0.4,
-                     1.0);
+  Object S =
+      MakeBox("S", {0.10, board_len, 0.02}, {x, y_end + board_len / 2, c_h + 0.01}, 0.4, 1.0);
   // Inner weight: anywhere from over C's middle to well into the overhang.
   S.p_BoBcm_B = Eigen::Vector3d(0, Draw(rng, -board_len / 2 + c_len / 2, 0.08), 0);
   const double t_h = action == ActionType::kLift ? 0.10 : 0.12;
@@ -126,21 +126,21 @@ void Evaluate(const Task& t, Tally* tally) {
   tally->top_down += top_down;
   tally->caught += top_down && caught && !fell_safe;
   tally->naive_falls += fell_naive;
-  std::printf("  %-22s GT(T,S) %d  safe: %s detected %d peak %6.3f caught %d  naive: S moved %d "
-              "(%.3f m)  %.2f s\n",
-              t.scene.name.c_str(), top_down, safe.executed ? "ran" : "NOT RUN", safe.fall_detected,
-              safe.peak_filtered_force, caught, fell_naive, naive.objects[S].displacement_m,
-              safe.wall_s);
+  std::printf(
+      "  %-22s GT(T,S) %d  safe: %s detected %d peak %6.3f caught %d  naive: S moved %d "
+      "(%.3f m)  %.2f s\n",
+      t.scene.name.c_str(), top_down, safe.executed ? "ran" : "NOT RUN", safe.fall_detected,
+      safe.peak_filtered_force, caught, fell_naive, naive.objects[S].displacement_m, safe.wall_s);
   if (!safe.executed) std::printf("    why: %s\n", safe.why.c_str());
 }
 
 void PrintTally(const char* name, const Tally& t) {
-  std::printf("%s: %d tasks, Algorithm 1 ran %d, detection correct %d/%d, false alarms %d, "
-              "G_corr edge removed %d; top-down cases %d, falls prevented %d/%d, one-hand "
-              "falls %d; mean wall %.2f s\n",
-              name, t.tasks, t.executed, t.correct, t.executed, t.false_alarms, t.corrected,
-              t.top_down, t.caught, t.top_down, t.naive_falls,
-              t.tasks ? t.wall_s / t.tasks : 0.0);
+  std::printf(
+      "%s: %d tasks, Algorithm 1 ran %d, detection correct %d/%d, false alarms %d, "
+      "G_corr edge removed %d; top-down cases %d, falls prevented %d/%d, one-hand "
+      "falls %d; mean wall %.2f s\n",
+      name, t.tasks, t.executed, t.correct, t.executed, t.false_alarms, t.corrected, t.top_down,
+      t.caught, t.top_down, t.naive_falls, t.tasks ? t.wall_s / t.tasks : 0.0);
 }
 
 void Summary(int generated) {

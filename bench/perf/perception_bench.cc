@@ -85,7 +85,8 @@ void BM_Perceive15(benchmark::State& state) {
 BENCHMARK(BM_Perceive15)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Optional LCCP overrides for tuning: SUPPORTBENCH_PERCEPTION_LCCP="voxel_m,seed_m,
-// concavity_deg,k_factor,normal_importance,smoothness" (any prefix of the list).
+// concavity_deg,k_factor,normal_importance,smoothness" (any prefix of the list), and
+// SUPPORTBENCH_PERCEPTION_MIN_POINTS (PerceptionOptions::min_lccp_segment_points).
 PerceptionOptions WithOverrides(PerceptionOptions options) {
   if (const char* env = std::getenv("SUPPORTBENCH_PERCEPTION_LCCP")) {
     double v[6] = {options.lccp.voxel_m,
@@ -101,6 +102,9 @@ PerceptionOptions WithOverrides(PerceptionOptions options) {
     options.lccp.k_factor = static_cast<int>(v[3]);
     options.lccp.normal_importance = v[4];
     options.lccp.smoothness_threshold = v[5];
+  }
+  if (const char* env = std::getenv("SUPPORTBENCH_PERCEPTION_MIN_POINTS")) {
+    options.min_lccp_segment_points = std::atoi(env);
   }
   return options;
 }

@@ -54,7 +54,10 @@ TEST(ScaleOutTest, GnuParallelShardsEqualAnUnshardedRun) {
             0);
   ASSERT_EQ(Sh(gen + " --out " + whole + " 2>/dev/null"), 0);
   const auto a = Tree(sharded), b = Tree(whole);
-  EXPECT_EQ(a.size(), 1u + 4u * 5u);  // manifest + 5 files per scene
+  for (const char* s : {"000000", "000001", "000002", "000003"}) {
+    EXPECT_TRUE(a.count(std::string("scenes/") + s + "/scene.json")) << s;
+  }
+  EXPECT_TRUE(a.count("manifest.json"));
   EXPECT_TRUE(a == b) << "sharded and unsharded sets differ";
 
   // Shards in separate folders, scored together, print what the whole set prints.

@@ -33,25 +33,25 @@ TEST_F(ManipulateCli, UnknownTargetExitsTwoNamingIt) {
 
 TEST_F(ManipulateCli, BadFlagsExitTwo) {
   const std::string scene = kScenes + "vl_shifted.json";
-  for (const std::string& flags :
-       {std::string("--action wave --target B"), std::string("--action lift --target B --mode rash"),
-        std::string("--action push --target B --direction 0,0,1"),
-        std::string("--action push --target B --direction 1,x"),
-        std::string("--action lift --target B --from Nobody")}) {
+  for (const std::string& flags : {std::string("--action wave --target B"),
+                                   std::string("--action lift --target B --mode rash"),
+                                   std::string("--action push --target B --direction 0,0,1"),
+                                   std::string("--action push --target B --direction 1,x"),
+                                   std::string("--action lift --target B --from Nobody")}) {
     const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_flags");
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
     EXPECT_FALSE(r.err.empty()) << flags;
   }
-  EXPECT_EQ(RunCli("manipulate /nonexistent.json --action lift --target B", "manip_nofile").exit_code,
-            2);
+  EXPECT_EQ(
+      RunCli("manipulate /nonexistent.json --action lift --target B", "manip_nofile").exit_code, 2);
 }
 
 TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
   const std::string out = ::testing::TempDir() + "manip_out";
   std::filesystem::remove_all(out);
-  const auto r = RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target B --out " +
-                            out,
-                        "manip_ok");
+  const auto r =
+      RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target B --out " + out,
+             "manip_ok");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(r.out);
   EXPECT_TRUE(j.at("safe_strategy").get<bool>());

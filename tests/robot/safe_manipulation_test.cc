@@ -65,13 +65,13 @@ TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
   const SupportGraph graph = Estimate(scene);
   ASSERT_TRUE(graph.HasEdge(T, S)) << c.scene;
   EXPECT_EQ(graph.Kind(T, S), EdgeKind::kUncertain);
-  const ManipulationResult r =
-      Manipulate(scene, graph, TaskOf(scene, c), ManipulationMode::kAuto);
-  std::printf("%s: GT top-down %d, peak f_hat %.3f, detected %d, %s moved %.4f m %.2f deg, "
-              "touches %zu, %.1f s simulated in %.2f s\n",
-              c.scene.c_str(), top_down, r.peak_filtered_force, r.fall_detected,
-              c.secured.c_str(), r.objects[S].displacement_m, r.objects[S].rotation_deg,
-              r.objects[S].touches.size(), r.simulated_s, r.wall_s);
+  const ManipulationResult r = Manipulate(scene, graph, TaskOf(scene, c), ManipulationMode::kAuto);
+  std::printf(
+      "%s: GT top-down %d, peak f_hat %.3f, detected %d, %s moved %.4f m %.2f deg, "
+      "touches %zu, %.1f s simulated in %.2f s\n",
+      c.scene.c_str(), top_down, r.peak_filtered_force, r.fall_detected, c.secured.c_str(),
+      r.objects[S].displacement_m, r.objects[S].rotation_deg, r.objects[S].touches.size(),
+      r.simulated_s, r.wall_s);
   ASSERT_TRUE(r.executed) << r.why;
   EXPECT_TRUE(r.safe_strategy);
   EXPECT_EQ(r.secured_object, S);

@@ -130,9 +130,13 @@ TEST_F(CliTest, GenerateDeterministicAndReplayable) {
   ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("b") + " --threads 1"), 0) << err_;
   const auto a = Tree(Path("a"));
   EXPECT_EQ(a, Tree(Path("b")));
-  EXPECT_EQ(a.size(), 11u);  // manifest + 2 x 5 files
+  // manifest + 2 x (5 files + 3 views x depth/label/rgb + scene_camera.json + cloud.pcd)
+  EXPECT_EQ(a.size(), 33u);
   for (const char* f :
        {"manifest.json", "scenes/000000/scene.json", "scenes/000001/groundtruth.json",
+        "scenes/000001/depth/000002.png", "scenes/000001/label/000000.png",
+        "scenes/000001/rgb/000001.png", "scenes/000001/scene_camera.json",
+        "scenes/000001/cloud.pcd",
         "scenes/000001/groundtruth_reduced.json", "scenes/000001/groundtruth_closure.json",
         "scenes/000001/groundtruth_details.json"}) {
     EXPECT_TRUE(a.count(f)) << f;

@@ -24,9 +24,14 @@ inline std::string Slurp(const std::string& path) {
 }
 
 // `args` is appended to the binary path as shell words (quote them yourself).
+// Output goes to files named after the running test, so tests may run in parallel.
 inline CliResult RunCli(const std::string& args, const std::string& tag = "cli") {
-  const std::string out = ::testing::TempDir() + tag + ".out";
-  const std::string err = ::testing::TempDir() + tag + ".err";
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string stem = ::testing::TempDir() + "supportbench_" +
+                           (info ? std::string(info->test_suite_name()) + "_" + info->name() : "") +
+                           "_" + tag;
+  const std::string out = stem + ".out";
+  const std::string err = stem + ".err";
   const std::string cmd = std::string(SUPPORTBENCH_CLI) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   CliResult r;

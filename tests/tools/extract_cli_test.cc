@@ -25,7 +25,7 @@ TEST(ExtractCli, PrintsTheGraphJson) {
 }
 
 TEST(ExtractCli, StrategyMarginAndDotOptions) {
-  const std::string dot = ::testing::TempDir() + "fig3b.dot";
+  const std::string dot = ::testing::TempDir() + "supportbench_extract_cli_fig3b.dot";
   std::filesystem::remove(dot);
   const auto r = RunCli("extract " + kFig3b + " --strategy A10S --contact-margin 0.005 --dot " + dot);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -50,7 +50,7 @@ TEST(ExtractCli, BadInputExitsTwoWithAMessage) {
   const auto none = RunCli("");
   EXPECT_EQ(none.exit_code, 2);
   // Bad scene content names the field; nothing on stdout.
-  const std::string bad = ::testing::TempDir() + "bad_scene.json";
+  const std::string bad = ::testing::TempDir() + "supportbench_extract_cli_bad_scene.json";
   WriteFileAtomic(bad, R"({"format": "supportbench.scene", "version": 1, "name": "x",
     "objects": [{"id": "A", "shape": {"type": "sphere", "radius": -1}, "position": [0,0,0],
                  "orientation_wxyz": [1,0,0,0]}]})");

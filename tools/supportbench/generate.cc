@@ -7,6 +7,9 @@
 //                                       so its presence marks the scene complete (resume)
 //   scenes/000000/groundtruth.json      direct ground truth, exactly as `groundtruth` prints
 //   scenes/000000/groundtruth_reduced.json, groundtruth_closure.json, groundtruth_details.json
+//   scenes/000000/depth/000000.png ...  with --views K > 0: depth (mm), label and rgb PNGs per
+//   scenes/000000/scene_camera.json     view, BOP-style cameras and the registered cloud.pcd,
+//   scenes/000000/cloud.pcd             the sensor model seeded by the scene's seed
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
@@ -27,6 +30,7 @@
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
+#include "sim/render/outputs.h"
 #include "tools/supportbench/command.h"
 #include "tools/supportbench/version.h"
 
@@ -42,7 +46,19 @@ struct GenerateArgs {
   std::string objects = "5:15";
   int threads = 0;
   std::string shard = "0/1";
+  int views = 3;             // rendered views per scene; 0 = no rendering
+  std::string noise = "on";  // sensor model on the rendered depth
 };
+
+// Rendering options of a set: the default camera and rig, K views, the sensor model
+// seeded per scene.
+RenderOptions SetRenderOptions(const GenerateArgs& args) {
+  RenderOptions options;
+  options.rig.num_views = args.views;
+  options.sensor.noise = args.noise == "on";
+  options.Validate();
+  return options;
+}
 
 const char* const kSceneFiles[] = {"groundtruth.json", "groundtruth_reduced.json",
                                    "groundtruth_closure.json", "groundtruth_details.json",
@@ -110,7 +126,9 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   m["arguments"] = {
       {"count", args.count},
       {"seed", args.seed},
-      {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)}};
+      {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)},
+      {"views", args.views},
+      {"noise", args.noise}};
   m["seed"] = args.seed;
   m["count"] = args.count;
   m["scene_seed"] =
@@ -166,6 +184,10 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--shard", args->shard, "Write only scenes i with i % K == I (I/K)")
       ->capture_default_str();
+  sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
+      ->capture_default_str();
+  sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")
+      ->capture_default_str();
   return [args]() {
     // Arguments.
     if (args->count < 1 || args->count > 1000000) {
@@ -175,6 +197,13 @@ std::function<int()> Setup(CLI::App& sub) {
       throw UsageError("--threads " + std::to_string(args->threads) + ": must be in [0, 1024]");
     }
     if (args->out_dir.empty()) throw UsageError("--out: must not be empty");
+    if (args->views < 0 || args->views > 64) {
+      throw UsageError("--views " + std::to_string(args->views) + ": must be in [0, 64]");
+    }
+    if (args->noise != "on" && args->noise != "off") {
+      throw UsageError("--noise " + args->noise + ": must be on or off");
+    }
+    const RenderOptions render_options = SetRenderOptions(*args);
     PileOptions options;
     ParseObjects(args->objects, &options);
     options.gt.threads = args->threads;
@@ -216,6 +245,11 @@ std::function<int()> Setup(CLI::App& sub) {
                       GroundTruthGraphJson(pile.gt, GtMode::kClosure));
       WriteFileAtomic(dir + "/groundtruth_details.json",
                       GroundTruthDetailsJson(pile.gt, options.gt));
+      if (render_options.rig.num_views > 0) {
+        RenderOptions scene_render = render_options;
+        scene_render.sensor.seed = pile.scene.seed.value_or(args->seed + static_cast<std::uint64_t>(i));
+        WriteRenderedViews(pile.scene, scene_render, dir);
+      }
       WriteFileAtomic(dir + "/scene.json", SceneToJson(pile.scene));
       std::lock_guard<std::mutex> lock(mutex);
       rejects.exploded += pile.rejects.exploded;

@@ -92,8 +92,7 @@ std::function<int()> Setup(CLI::App& sub) {
     const Scene scene = ReadSceneFile(args->scene_path);
     const int target = scene.IndexOf(args->target);
     if (target < 0) {
-      throw InputError(args->scene_path + ": --target: no object with id \"" + args->target +
-                       "\"");
+      throw InputError(args->scene_path + ": --target: no object with id \"" + args->target + "\"");
     }
 
     // The strategy's graph decides; `from` defaults to the target's supporter in it.
@@ -139,12 +138,12 @@ std::function<int()> Setup(CLI::App& sub) {
     j["why"] = r.why;
     j["executed"] = r.executed;
     j["feasible"] = r.feasible;
-    j["hands"] = {{"acting", r.executed || r.feasible ? nlohmann::json(HandName(r.acting))
-                                                      : nlohmann::json()},
-                  {"securing", r.securing ? nlohmann::json(HandName(*r.securing))
-                                          : nlohmann::json()}};
-    j["secured_object"] =
-        r.secured_object >= 0 ? nlohmann::json(scene.objects[r.secured_object].id) : nlohmann::json();
+    j["hands"] = {
+        {"acting",
+         r.executed || r.feasible ? nlohmann::json(HandName(r.acting)) : nlohmann::json()},
+        {"securing", r.securing ? nlohmann::json(HandName(*r.securing)) : nlohmann::json()}};
+    j["secured_object"] = r.secured_object >= 0 ? nlohmann::json(scene.objects[r.secured_object].id)
+                                                : nlohmann::json();
     std::vector<std::string> not_secured;
     for (int o : r.not_secured) not_secured.push_back(scene.objects[o].id);
     j["not_secured"] = not_secured;
