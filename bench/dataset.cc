@@ -43,8 +43,8 @@ nlohmann::json BaseManifest(const RunInfo& info) {
   return m;
 }
 
-void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
-                         const std::string& scene_dir) {
+bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
+                         const std::string& scene_dir, bool render) {
   // Same files, same order as tools/supportbench/generate.cc: scene.json last.
   WriteFileAtomic(scene_dir + "/groundtruth.json", GroundTruthGraphJson(pile.gt, GtMode::kDirect));
   WriteFileAtomic(scene_dir + "/groundtruth_reduced.json",
@@ -53,7 +53,9 @@ void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
                   GroundTruthGraphJson(pile.gt, GtMode::kClosure));
   WriteFileAtomic(scene_dir + "/groundtruth_details.json",
                   GroundTruthDetailsJson(pile.gt, options.gt));
+  const bool rendered = render && RenderSceneViews(pile.scene, scene_dir);
   WriteFileAtomic(scene_dir + "/scene.json", SceneToJson(pile.scene));
+  return rendered;
 }
 
 bool HaveRenderer() {
@@ -69,7 +71,9 @@ bool RenderSceneViews(const Scene& scene, const std::string& scene_dir) {
   // One GL context per process: renders are serialised.
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
-  WriteRenderedViews(scene, RenderOptions{}, scene_dir);
+  RenderOptions options;  // generate's defaults: 3 views, noise on
+  options.sensor.seed = scene.seed.value_or(0);
+  WriteRenderedViews(scene, options, scene_dir);
   return true;
 #else
   (void)scene;
@@ -125,13 +129,14 @@ std::string DefaultSetDir() {
 
 // What the cached set must have been generated with to be reused.
 static nlohmann::json DefaultSetKey(const DefaultSetSpec& spec, const PileOptions& options) {
-  return {{"count", spec.count},
-          {"seed", spec.seed},
-          {"objects", std::to_string(spec.min_objects) + ":" + std::to_string(spec.max_objects)},
-          {"parameters", nlohmann::json::parse(PileOptionsJson(options))},
-          {"bullet_version", BulletVersion()},
-          {"rendered", HaveRenderer()},
-          {"perceived", static_cast<bool>(PerceiverOrNull())}};
+  return {
+      {"count", spec.count},
+      {"seed", spec.seed},
+      {"objects", std::to_string(spec.min_objects) + ":" + std::to_string(spec.max_objects)},
+      {"parameters", nlohmann::json::parse(PileOptionsJson(options))},
+      {"bullet_version", BulletVersion()},
+      {"rendered", HaveRenderer() ? "3 views, sensor noise on, seeded by the scene seed" : "no"},
+      {"perceived", static_cast<bool>(PerceiverOrNull())}};
 }
 
 // The cached set's key, or null if there is no usable cache.
@@ -175,8 +180,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
         std::snprintf(name, sizeof(name), "/scenes/%06d", i);
         const std::string scene_dir = tmp + name;
         const GeneratedPile pile = GeneratePile(spec.seed + static_cast<std::uint64_t>(i), options);
-        WriteGeneratedScene(pile, options, scene_dir);
-        if (RenderSceneViews(pile.scene, scene_dir)) {
+        if (WriteGeneratedScene(pile, options, scene_dir, /*render=*/true)) {
           if (const Perceiver& perceive = PerceiverOrNull()) {
             // A perception failure leaves the scene usable for oracle input.
             try {

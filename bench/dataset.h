@@ -25,15 +25,18 @@ nlohmann::json BaseManifest(const RunInfo& info);
 
 // Writes the files of one generated scene exactly as `supportbench generate` does
 // (groundtruth.json, groundtruth_reduced.json, groundtruth_closure.json,
-// groundtruth_details.json, then scene.json last, so its presence marks the scene complete).
-// Missing from the sim library; tools/supportbench/generate.cc has the same code inline.
-void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
-                         const std::string& scene_dir);
+// groundtruth_details.json, with `render` and a renderer in the build the rendered views of
+// `generate --views 3 --noise on`, then scene.json last, so its presence marks the scene
+// complete). Missing from the sim library; tools/supportbench/generate.cc has the same code
+// inline. Returns whether views were rendered.
+bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
+                         const std::string& scene_dir, bool render = false);
 
 // True when this build can render (sim/render linked): images, camera JSON, cloud.
 bool HaveRenderer();
 // Renders the default rig into scene_dir (depth/ label/ rgb/ scene_camera.json cloud.pcd)
-// if HaveRenderer(); serialised (one GL context per process). Returns false if not built.
+// as generate does (3 views, sensor noise seeded by the scene's seed) if HaveRenderer();
+// serialised (one GL context per process). Returns false if not built.
 bool RenderSceneViews(const Scene& scene, const std::string& scene_dir);
 
 // Perception seam: writes SCENE_DIR/perceived_scene.json (and perception_report.json) from

@@ -50,14 +50,13 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
 
   // The pile exactly as generate makes scene 0 of a set with this seed.
   const GeneratedPile pile = GeneratePile(options.seed, options.pile);
-  WriteGeneratedScene(pile, options.pile, out);
-  const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
-
-  // Rendered views, then perception from them, when those layers are built.
+  // Rendered views as generate renders them, then perception from them, when those layers
+  // are built.
   std::error_code ec;
   fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
   fs::remove(out + "/" + kPerceptionReportFile, ec);
-  const bool rendered = RenderSceneViews(scene, out);
+  const bool rendered = WriteGeneratedScene(pile, options.pile, out, /*render=*/true);
+  const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
   if (!rendered) result.warnings.push_back("built without the renderer: no images or cloud");
   if (rendered) {
     if (const Perceiver& perceive = PerceiverOrNull()) {

@@ -30,6 +30,19 @@ std::vector<InputKind> ParseInputKinds(const std::string& text) {
   throw std::invalid_argument("--input '" + text + "': expected oracle, perceived or both");
 }
 
+std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs,
+                                      std::size_t* with_perceived) {
+  std::size_t with = 0;
+  for (const std::string& d : scene_dirs) {
+    with += fs::exists(d + "/" + kPerceivedSceneFile) ? 1 : 0;
+  }
+  if (with_perceived) *with_perceived = with;
+  if (!scene_dirs.empty() && with == scene_dirs.size()) {
+    return {InputKind::kOracle, InputKind::kPerceived};
+  }
+  return {InputKind::kOracle};
+}
+
 std::vector<Strategy> ParseStrategyList(const std::string& text) {
   if (text.empty() || text == "paper") return PaperStrategies();
   // Comma-separated names; duplicates are an error so columns stay unambiguous.

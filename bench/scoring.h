@@ -31,6 +31,10 @@ enum class InputKind { kOracle, kPerceived };
 const char* InputKindName(InputKind kind);
 // Parses "oracle", "perceived" or "both" into a list; throws std::invalid_argument.
 std::vector<InputKind> ParseInputKinds(const std::string& text);
+// "auto" input: oracle, plus perceived when every scene folder has perceived_scene.json.
+// `with_perceived` (optional) receives how many have it.
+std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs,
+                                      std::size_t* with_perceived = nullptr);
 // Parses a comma-separated strategy list ("a0,a10N+UD"); "paper" or "" = the six.
 std::vector<Strategy> ParseStrategyList(const std::string& text);
 

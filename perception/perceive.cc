@@ -7,7 +7,9 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "scenes/scene_io.h"
 
@@ -82,6 +84,119 @@ std::vector<CloudPoint> VoxelDownsample(const std::vector<CloudPoint>& points, d
     }
     out.push_back(c);
     begin = end;
+  }
+  return out;
+}
+
+// Every k-th point so that at most max_points remain.
+SegmentPoints Subsample(const std::vector<Eigen::Vector3d>& p_W,
+                        const std::vector<Eigen::Vector3d>& n_W, const std::vector<int>& indices,
+                        int max_points) {
+  SegmentPoints out;
+  const std::size_t stride =
+      std::max<std::size_t>(1, (indices.size() + max_points - 1) / max_points);
+  for (std::size_t k = 0; k < indices.size(); k += stride) {
+    out.p_W.push_back(p_W[indices[k]]);
+    out.n_W.push_back(n_W[indices[k]]);
+  }
+  return out;
+}
+
+// Over-segmentation repair: a fragment (small, or badly fitted) merges into an adjacent
+// segment when one primitive explains the union about as well as the parts. Adjacency:
+// points of both within one cell of a 1 cm grid. One greedy pass, smallest fragments first.
+std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>& p_W,
+                                             const std::vector<Eigen::Vector3d>& n_W,
+                                             const std::vector<std::vector<int>>& segments,
+                                             const PerceptionOptions& options) {
+  const int n = static_cast<int>(segments.size());
+  if (n < 2) return segments;
+  // Occupied 1 cm cells per segment, then adjacent pairs (shared or neighbouring cells).
+  const double cell = 0.01;
+  std::map<std::tuple<int, int, int>, std::vector<int>> cells;
+  for (int s = 0; s < n; ++s) {
+    for (int i : segments[s]) {
+      const Eigen::Vector3i k = (p_W[i] / cell).array().floor().cast<int>();
+      auto& owners = cells[{k.x(), k.y(), k.z()}];
+      if (owners.empty() || owners.back() != s) owners.push_back(s);
+    }
+  }
+  std::set<std::pair<int, int>> adjacent;
+  for (const auto& [key, owners] : cells) {
+    const auto [x, y, z] = key;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells.find({x + dx, y + dy, z + dz});
+          if (it == cells.end()) continue;
+          for (int a : owners) {
+            for (int b : it->second) {
+              if (a != b) adjacent.insert({std::min(a, b), std::max(a, b)});
+            }
+          }
+        }
+      }
+    }
+  }
+  // Fit quality of each segment (0 for too few points).
+  std::vector<std::vector<int>> merged = segments;
+  std::vector<double> fraction(n, 0);
+  for (int s = 0; s < n; ++s) {
+    if (static_cast<int>(merged[s].size()) < options.merge_min_fit_points) continue;
+    const PrimitiveFit fit =
+        FitBestPrimitive(Subsample(p_W, n_W, merged[s], options.merge_fit_points), options.fit);
+    fraction[s] = fit.ok ? fit.inlier_fraction : 0;
+  }
+  // Candidates: pairs with a fragment, smallest fragment first.
+  std::vector<std::pair<int, int>> candidates;
+  for (const auto& [a, b] : adjacent) {
+    const bool fragment_a =
+        static_cast<int>(segments[a].size()) < options.merge_max_fragment_points ||
+        fraction[a] < options.merge_min_inlier_fraction;
+    const bool fragment_b =
+        static_cast<int>(segments[b].size()) < options.merge_max_fragment_points ||
+        fraction[b] < options.merge_min_inlier_fraction;
+    // The larger side must be a segment worth keeping: fragments do not merge among
+    // themselves (that is what keeps this step cheap on hundreds of LCCP crumbs).
+    const int larger = static_cast<int>(std::max(segments[a].size(), segments[b].size()));
+    if ((fragment_a || fragment_b) && larger >= options.min_lccp_segment_points) {
+      candidates.push_back({a, b});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& l, const auto& r) {
+    return std::min(segments[l.first].size(), segments[l.second].size()) <
+           std::min(segments[r.first].size(), segments[r.second].size());
+  });
+  std::vector<int> root(n);
+  for (int s = 0; s < n; ++s) root[s] = s;
+  const auto find = [&](int s) {
+    while (root[s] != s) s = root[s] = root[root[s]];
+    return s;
+  };
+  for (const auto& [a0, b0] : candidates) {
+    const int a = find(a0), b = find(b0);
+    if (a == b) continue;
+    std::vector<int> both = merged[a];
+    both.insert(both.end(), merged[b].begin(), merged[b].end());
+    const PrimitiveFit fit =
+        FitBestPrimitive(Subsample(p_W, n_W, both, options.merge_fit_points), options.fit);
+    const double na = static_cast<double>(merged[a].size()),
+                 nb = static_cast<double>(merged[b].size());
+    const double parts = (na * fraction[a] + nb * fraction[b]) / (na + nb);
+    if (!fit.ok || fit.inlier_fraction < options.merge_min_inlier_fraction ||
+        fit.inlier_fraction < parts - options.merge_tolerance) {
+      continue;
+    }
+    // Keep the larger segment as the root.
+    const int keep = na >= nb ? a : b, gone = keep == a ? b : a;
+    merged[keep] = std::move(both);
+    merged[gone].clear();
+    fraction[keep] = fit.inlier_fraction;
+    root[gone] = keep;
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& m : merged) {
+    if (!m.empty()) out.push_back(std::move(m));
   }
   return out;
 }
@@ -262,6 +377,7 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     }
   } else {
     segments = SegmentLccp(q_W, m_W, options.lccp);
+    if (options.merge_fragments) segments = MergeFragments(q_W, m_W, segments, options);
     segment_labels.assign(segments.size(), -1);
   }
 
@@ -273,9 +389,15 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
   for (std::size_t s = 0; s < segments.size(); ++s) {
     SegmentReport report;
     report.oracle_label = segment_labels[s];
+    const int min_points =
+        oracle ? options.min_segment_points
+               : std::max(options.min_segment_points, options.min_lccp_segment_points);
     std::vector<Eigen::Vector3d> seg_p;
     for (int i : segments[s]) seg_p.push_back(q_W[i]);
-    const auto components = EuclideanClusters(seg_p, options.cluster_tolerance_m, 1);
+    // Too small already: no need to look for its components.
+    const auto components = static_cast<int>(seg_p.size()) < min_points
+                                ? std::vector<std::vector<int>>{}
+                                : EuclideanClusters(seg_p, options.cluster_tolerance_m, 1);
     SegmentPoints points;
     if (!components.empty()) {
       for (int i : components.front()) {
@@ -283,11 +405,8 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
         points.n_W.push_back(m_W[segments[s][i]]);
       }
     }
-    report.num_points = static_cast<int>(points.p_W.size());
-    const int min_points =
-        oracle ? options.min_segment_points
-               : std::max(options.min_segment_points, options.min_lccp_segment_points);
-    if (report.num_points < min_points) {
+    report.num_points = static_cast<int>(components.empty() ? seg_p.size() : points.p_W.size());
+    if (static_cast<int>(points.p_W.size()) < min_points) {
       report.fit.why_not = "segment has " + std::to_string(report.num_points) + " points (< " +
                            std::to_string(min_points) + ")";
     } else {

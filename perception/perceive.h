@@ -45,7 +45,18 @@ struct PerceptionOptions {
   double cluster_tolerance_m = 0.012;
   int min_segment_points = 40;
   int min_lccp_segment_points = 200;  // LCCP fragments (pieces of faces) are dropped below this
-  int max_fit_points = 1200;  // larger segments are subsampled (every k-th point) for fitting
+  // LCCP fragment repair: a segment smaller than merge_max_fragment_points or fitted with an
+  // inlier fraction below merge_min_inlier_fraction merges into an adjacent segment of at
+  // least min_lccp_segment_points if one
+  // primitive fits the union with inlier fraction >= merge_min_inlier_fraction and at least
+  // the parts' (size-weighted) fraction minus merge_tolerance. Fits on merge_fit_points.
+  bool merge_fragments = true;
+  int merge_max_fragment_points = 600;
+  double merge_min_inlier_fraction = 0.8;
+  double merge_tolerance = 0.03;
+  int merge_fit_points = 600;
+  int merge_min_fit_points = 50;  // smaller segments count as unfitted (fraction 0)
+  int max_fit_points = 1200;      // larger segments are subsampled (every k-th point) for fitting
   LccpOptions lccp;
   FitOptions fit;
   ExtensionOptions extension;

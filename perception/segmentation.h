@@ -42,14 +42,17 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
 // LCCP (locally convex connected patches) over supervoxels: touching convex objects meet at
 // concave edges and come out as separate segments.
 struct LccpOptions {
-  double voxel_m = 0.005;       // supervoxel voxel resolution
-  double seed_m = 0.02;         // supervoxel seed resolution
+  // Defaults tuned on 10 generated piles (bench_perception_bench, SUPPORTBENCH_PERCEPTION_LCCP):
+  // finer supervoxels and the extended convexity check separate more touching objects, at
+  // the price of fragments that PerceptionOptions::min_lccp_segment_points then drops.
+  double voxel_m = 0.004;       // supervoxel voxel resolution
+  double seed_m = 0.012;        // supervoxel seed resolution
   double color_importance = 0;  // depth only
   double spatial_importance = 1;
   double normal_importance = 4;
-  double concavity_tolerance_deg = 10;  // edges more concave than this cut segments
+  double concavity_tolerance_deg = 8;  // edges more concave than this cut segments
   double smoothness_threshold = 0.1;
-  int k_factor = 0;          // 1: extended convexity
+  int k_factor = 1;          // 1: extended convexity check, 0: plain
   int min_segment_size = 3;  // in supervoxels (smaller ones merge into neighbours)
 };
 

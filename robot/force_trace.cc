@@ -17,6 +17,7 @@ std::string Num(double x) {
 
 // Fixed-point text for SVG coordinates and labels.
 std::string Fixed(double x, int digits) {
+  if (std::abs(x) < 0.5 * std::pow(10.0, -digits)) x = 0;  // no "-0.0"
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(digits);

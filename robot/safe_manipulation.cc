@@ -12,8 +12,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -193,6 +191,53 @@ struct Infeasible : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A planned motion: joint waypoints along straight palm lines, and its palm path length.
+struct Segment {
+  std::string what;
+  std::vector<Eigen::VectorXd> q;
+  double palm_path_m = 0;
+  double palm_speed_mps = 0.1;
+};
+
+// Solves IK along straight palm lines (positions interpolated, rotations slerped) from poses
+// `from` to `to` of both palms, starting at q_from, each waypoint seeded by the previous one.
+// Throws Infeasible naming the phase and the palm positions.
+Segment PlanLine(const Kinematics& kin, const Eigen::Isometry3d from[2],
+                 const Eigen::Isometry3d to[2], const Eigen::VectorXd& q_from,
+                 const ManipulationOptions& options, const std::string& what,
+                 double palm_speed_mps) {
+  Segment seg;
+  seg.what = what;
+  seg.palm_speed_mps = palm_speed_mps;
+  for (int h = 0; h < 2; ++h) {
+    seg.palm_path_m =
+        std::max(seg.palm_path_m, (to[h].translation() - from[h].translation()).norm() +
+                                      0.05 * RotationError(from[h], to[h]));
+  }
+  const int n =
+      std::max(1, static_cast<int>(std::ceil(seg.palm_path_m / options.waypoint_spacing_m)));
+  seg.q.push_back(q_from);
+  for (int k = 1; k <= n; ++k) {
+    const double a = static_cast<double>(k) / n;
+    Eigen::Isometry3d X[2];
+    for (int h = 0; h < 2; ++h) {
+      X[h] = Eigen::Isometry3d::Identity();
+      X[h].translation() = (1 - a) * from[h].translation() + a * to[h].translation();
+      X[h].linear() = Eigen::Quaterniond(from[h].linear())
+                          .slerp(a, Eigen::Quaterniond(to[h].linear()))
+                          .toRotationMatrix();
+    }
+    const IkResult ik = kin.SolveBimanual(X[0], X[1], seg.q.back(), options.ik);
+    if (!ik.success) {
+      throw Infeasible(what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
+                       std::to_string(n) + " (left palm " + Str(X[0].translation()) +
+                       ", right palm " + Str(X[1].translation()) + "): " + ik.message);
+    }
+    seg.q.push_back(ik.q);
+  }
+  return seg;
+}
+
 // One run: the scene world, the robot in it, the securing sensor and the commanded palm poses.
 class Run {
  public:
@@ -216,74 +261,25 @@ class Run {
   RobotModel& robot() { return *robot_; }
   const Kinematics& kin() const { return robot_->kinematics(); }
 
-  // Places the robot at q (before anything moves) and remembers the palm goals.
+  // Places the robot at q (before anything moves).
   void Reset(const Eigen::VectorXd& q) {
     robot_->ResetJointPositions(q);
     q_ = q;
-    for (Hand h : {Hand::kLeft, Hand::kRight}) goal_[static_cast<int>(h)] = kin().PalmPose(h, q);
   }
 
-  const Eigen::Isometry3d& goal(Hand h) const { return goal_[static_cast<int>(h)]; }
-
-  // Solves IK along straight palm lines from the current goals to `to` (a hand without a new
-  // goal keeps its own) and returns the joint waypoints. Throws Infeasible naming the pose.
-  std::vector<Eigen::VectorXd> PlanLine(const std::optional<Eigen::Isometry3d> to_left,
-                                        const std::optional<Eigen::Isometry3d> to_right,
-                                        const std::string& what, double* palm_length_m) {
-    const Eigen::Isometry3d from[2] = {goal_[0], goal_[1]};
-    const Eigen::Isometry3d to[2] = {to_left.value_or(goal_[0]), to_right.value_or(goal_[1])};
-    double length = 0;
-    for (int h = 0; h < 2; ++h) {
-      length = std::max(length, (to[h].translation() - from[h].translation()).norm() +
-                                    0.05 * RotationError(from[h], to[h]));
-    }
-    *palm_length_m = length;
-    const int n = std::max(1, static_cast<int>(std::ceil(length / options_.waypoint_spacing_m)));
-    std::vector<Eigen::VectorXd> qs{q_};
-    Eigen::VectorXd seed = q_;
-    for (int k = 1; k <= n; ++k) {
-      const double a = static_cast<double>(k) / n;
-      Eigen::Isometry3d X[2];
-      for (int h = 0; h < 2; ++h) {
-        X[h] = Eigen::Isometry3d::Identity();
-        X[h].translation() = (1 - a) * from[h].translation() + a * to[h].translation();
-        X[h].linear() = Eigen::Quaterniond(from[h].linear())
-                            .slerp(a, Eigen::Quaterniond(to[h].linear()))
-                            .toRotationMatrix();
-      }
-      const IkResult ik = kin().SolveBimanual(X[0], X[1], seed, options_.ik);
-      if (!ik.success) {
-        throw Infeasible(what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
-                         std::to_string(n) + " (left palm " + Str(X[0].translation()) +
-                         ", right palm " + Str(X[1].translation()) + "): " + ik.message);
-      }
-      qs.push_back(ik.q);
-      seed = ik.q;
-    }
-    return qs;
-  }
-
-  // Moves both palms along straight lines to the new goals (motors track the joint path),
-  // then holds for hold_s.
-  void MoveLine(const std::optional<Eigen::Isometry3d>& to_left,
-                const std::optional<Eigen::Isometry3d>& to_right, const std::string& what,
-                double palm_speed_mps) {
-    double length = 0;
-    std::vector<Eigen::VectorXd> qs = PlanLine(to_left, to_right, what, &length);
-    const JointPath path(qs, robot_->description().velocity, options_.speed_fraction, length,
-                         palm_speed_mps, sim_.time_s());
+  // Tracks a planned segment with the motors, then holds its end for hold_s.
+  void Execute(const Segment& seg, std::vector<MotionPhase>* phases) {
+    const JointPath path(seg.q, robot_->description().velocity, options_.speed_fraction,
+                         seg.palm_path_m, seg.palm_speed_mps, sim_.time_s());
+    phases->push_back({seg.what, sim_.time_s(), path.end_time_s() - sim_.time_s(),
+                       static_cast<int>(seg.q.size()), seg.palm_path_m});
     Eigen::VectorXd q, qd;
-    if (std::getenv("SB_DEBUG"))
-      std::fprintf(stderr, "%s: %zu waypoints, %.2f m, %.2f s\n", what.c_str(), qs.size(), length,
-                   path.end_time_s() - sim_.time_s());
     while (sim_.time_s() < path.end_time_s()) {
       path.At(sim_.time_s() + options_.world.time_step_s, &q, &qd);
       robot_->SetJointTargets(q, qd);
       Step();
     }
-    q_ = qs.back();
-    if (to_left) goal_[0] = *to_left;
-    if (to_right) goal_[1] = *to_right;
+    q_ = seg.q.back();
     Hold(options_.hold_s);
   }
 
@@ -364,7 +360,6 @@ class Run {
   SimWorld sim_;
   std::unique_ptr<RobotModel> robot_;
   Eigen::VectorXd q_;
-  Eigen::Isometry3d goal_[2];
   std::unique_ptr<WristSensor> sensor_;
   std::unique_ptr<MedianDerivativeFilter> filter_;
   std::vector<ForceTraceSample> trace_;
@@ -463,7 +458,7 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W) {
   return d.normalized();
 }
 
-SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand /*hand*/,
+SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options) {
   const Object& S = scene.objects[secured];
   const Polygon foot_S = Footprint(S);
@@ -530,23 +525,54 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
   const Vec2 p_palm = c_cov + lateral + s_star * u;
   const double z_palm = z_bottom_S - options.secure_gap_m;
 
-  // Room under the overhang: the palm centre under S, the hand clear of the supporters, and
-  // its back above everything below by 5 mm.
-  bool room = uncovered_fraction > 0.05 && s_star <= s_far && Inside(foot_S, p_palm);
-  for (const Vec2& p : HandFootprint(p_palm, f)) {
-    for (const Polygon& f_sup : supporters) room = room && !Inside(f_sup, p, 0.01);
-    for (const auto& [foot, top] : below) {
-      if (Inside(foot, p)) room = room && (z_palm - kHandThickness_m > top + 0.005);
+  // Whether the hand (palm up, fingers f, palm at height z) centred at c stays clear of every
+  // object but S, with 5 mm to spare; z_top raises the checked band (vertical descents).
+  const double margin = 0.005;
+  auto clear = [&](const Vec2& c, double z, double z_top) {
+    const Polygon hand_foot = HandFootprint(c, f);
+    for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+      if (j == secured) continue;
+      const Object& o = scene.objects[j];
+      if (MaxZ(o) + margin < z - kHandThickness_m || MinZ(o) - margin > z_top) continue;
+      const Polygon foot = Footprint(o);
+      for (const Vec2& p : hand_foot) {
+        if (Inside(foot, p, margin)) return false;
+      }
     }
-  }
+    return true;
+  };
+
+  // Room under the overhang: the palm centre under S and the hand clear of everything else.
   SecurePose out;
+  const bool room = uncovered_fraction > 0.05 && s_star <= s_far && Inside(foot_S, p_palm) &&
+                    clear(p_palm, z_palm, z_palm);
   if (room) {
     out.X_WP =
         PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(), f3);
-    const Vec2 a = c_cov + lateral + (s_far + h_u + 0.03) * u;
-    out.p_W_approach = Eigen::Vector3d(a.x(), a.y(), z_palm);
     out.how = "under the overhang";
-    return out;
+    // Approach directions: from the robot, beyond the overhang, from the securing hand's side.
+    const Eigen::Vector3d back_W = -(options.X_WB.linear() * Eigen::Vector3d::UnitX());
+    const Eigen::Vector3d side_W =
+        options.X_WB.linear() * Eigen::Vector3d::UnitY() * (hand == Hand::kLeft ? 1.0 : -1.0);
+    for (const Vec2& v : {Vec2(back_W.x(), back_W.y()).normalized(), u,
+                          Vec2(side_W.x(), side_W.y()).normalized()}) {
+      // Slide out along v until the hand is clear of S's footprint by 2 cm; the whole path must
+      // be clear, and so must the vertical descent at its end.
+      bool ok = true;
+      double t = 0;
+      for (; t < 0.6 && ok; t += 0.01) {
+        const Vec2 c = p_palm + t * v;
+        ok = clear(c, z_palm, z_palm);
+        bool outside = true;
+        for (const Vec2& p : HandFootprint(c, f)) outside = outside && !Inside(foot_S, p, 0.02);
+        if (outside) break;
+      }
+      const Vec2 a = p_palm + t * v;
+      if (ok && t < 0.6 && clear(a, z_palm, options.ready_height_m)) {
+        out.approaches_W.emplace_back(a.x(), a.y(), z_palm);
+      }
+    }
+    if (!out.approaches_W.empty()) return out;
   }
 
   // Beside S on the tip side, palm facing S, fingers horizontal.
@@ -556,7 +582,7 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
   const double z = std::max(centre.z(), kHandHalfWidth_m + 0.01);
   const Eigen::Vector3d p = Eigen::Vector3d(centre.x(), centre.y(), z) + reach * u3;
   out.X_WP = PalmFrame(p, -u3, Fingers(-u3, finger_yaw_rad));
-  out.p_W_approach = p + 0.08 * u3;
+  out.approaches_W = {p + 0.08 * u3};
   out.how = "beside";
   return out;
 }
@@ -697,97 +723,113 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
     run.Hold(options.settle_s);
 
     // CalculateSecurePose, CalculateTargetPose, CalculatePrepose and SolveBimanualIK, trying
-    // finger yaws until both hands (the acting one alone in one-hand mode) are reachable.
-    std::optional<SecurePose> p_S;
-    Eigen::Isometry3d p_T, p_pre;
+    // finger yaws and approaches until both hands (the acting one alone in one-hand mode) reach
+    // their poses; then MoveBody and the action are planned in full before anything moves.
+    const Eigen::Vector3d d_push = task.action == ActionType::kPush
+                                       ? HorizontalDirection(task.direction_W)
+                                       : Eigen::Vector3d::UnitX();
+    std::vector<Segment> plan;
+    int move_body_segments = 0;
     std::string last_failure = "no candidate tried";
-    bool solved = false;
-    for (double yaw_T : kYawCandidates) {
-      p_T = CalculateTargetPose(scene, task, H_T, yaw_T, options);
-      p_pre = CalculatePrepose(task, p_T, options);
-      const std::vector<double> yaws_S =
-          S >= 0 ? std::vector<double>(std::begin(kYawCandidates), std::end(kYawCandidates))
-                 : std::vector<double>{0.0};
-      for (double yaw_S : yaws_S) {
-        std::optional<Eigen::Isometry3d> X[2];
+    int full_plans = 0;
+    const std::vector<double> yaws(std::begin(kYawCandidates), std::end(kYawCandidates));
+    for (double yaw_T : yaws) {
+      const Eigen::Isometry3d p_T = CalculateTargetPose(scene, task, H_T, yaw_T, options);
+      const Eigen::Isometry3d p_pre = CalculatePrepose(task, p_T, options);
+      Eigen::Isometry3d p_end = p_T;
+      if (task.action == ActionType::kLift) {
+        p_end.translation().z() += options.lift_height_m;
+      } else {
+        p_end.translation() += (options.push_distance_m + options.push_clearance_m) * d_push;
+      }
+      for (double yaw_S : S >= 0 ? yaws : std::vector<double>{0.0}) {
+        std::optional<SecurePose> p_S;
+        if (S >= 0) p_S = CalculateSecurePose(scene, S, task.target, H_S, yaw_S, options);
+        // SolveBimanualIK(H_T, p_pre, H_S, p_S), and the action's end pose with p_S held.
+        Eigen::Isometry3d X[2];
         X[iT] = p_pre;
-        if (S >= 0) {
-          p_S = CalculateSecurePose(scene, S, task.target, H_S, yaw_S, options);
-          X[iS] = p_S->X_WP;
-        } else {
-          X[iS] = X_ready[iS];
-        }
-        // The action's end pose must be reachable together with the secure pose too.
-        Eigen::Isometry3d p_end = p_T;
-        if (task.action == ActionType::kLift) {
-          p_end.translation().z() += options.lift_height_m;
-        } else {
-          p_end.translation() += (options.push_distance_m + options.push_clearance_m) *
-                                 HorizontalDirection(task.direction_W);
-        }
-        std::optional<Eigen::Isometry3d> X_end[2] = {X[0], X[1]};
+        X[iS] = p_S ? p_S->X_WP : *X_ready[iS];
+        Eigen::Isometry3d X_end[2] = {X[0], X[1]};
         X_end[iT] = p_end;
         const IkResult q_body = kin.SolveBimanual(X[0], X[1], ready.q, options.ik);
         const IkResult q_end =
             q_body.success ? kin.SolveBimanual(X_end[0], X_end[1], q_body.q, options.ik) : q_body;
-        if (q_body.success && q_end.success) {
-          solved = true;
-          break;
+        if (!q_body.success || !q_end.success) {
+          last_failure =
+              std::string(q_body.success ? "action end pose" : "body pose") + " (" + HandName(H_T) +
+              " palm at " + Str((q_body.success ? p_end : p_pre).translation()) +
+              (p_S ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
+                   : std::string()) +
+              "): " + q_end.message;
+          continue;
         }
-        last_failure =
-            std::string(q_body.success ? "action end pose " : "body pose ") + "(" + HandName(H_T) +
-            " palm at " + Str((q_body.success ? p_end : p_pre).translation()) +
-            (S >= 0 ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
-                    : std::string()) +
-            "): " + q_end.message;
+        // MoveBody: the acting palm high above its prepose and down to it; the securing palm
+        // high above an approach point, down beside S and in under it. Then the action.
+        const std::vector<Eigen::Vector3d> approaches =
+            p_S ? p_S->approaches_W : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero()};
+        for (const Eigen::Vector3d& approach : approaches) {
+          if (full_plans >= 12) break;
+          ++full_plans;
+          try {
+            std::vector<Segment> segs;
+            Eigen::Isometry3d cur[2] = {*X_ready[0], *X_ready[1]};
+            Eigen::VectorXd q = ready.q;
+            auto add = [&](Eigen::Isometry3d to[2], const std::string& what, double speed) {
+              segs.push_back(PlanLine(kin, cur, to, q, options, what, speed));
+              q = segs.back().q.back();
+              cur[0] = to[0];
+              cur[1] = to[1];
+            };
+            Eigen::Isometry3d to[2] = {cur[0], cur[1]};
+            to[iT] = p_pre;
+            to[iT].translation().z() = std::max(p_pre.translation().z(), z_ready);
+            Eigen::Isometry3d a_low = X[iS];
+            if (p_S) {
+              a_low.translation() = approach;
+              to[iS] = a_low;
+              to[iS].translation().z() = std::max(approach.z(), z_ready);
+            }
+            add(to, "MoveBody (above the pile)", options.palm_speed_mps);
+            to[iT] = p_pre;
+            to[iS] = a_low;
+            add(to, "MoveBody (down to the preposes)", options.palm_speed_mps);
+            if (p_S) {
+              to[iS] = p_S->X_WP;
+              add(to, "MoveBody (securing palm in)", options.palm_speed_mps);
+            }
+            const int n_body = static_cast<int>(segs.size());
+            to[iT] = p_T;
+            add(to, "ExecuteAction (approach)", options.action_palm_speed_mps);
+            to[iT] = p_end;
+            add(to,
+                task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
+                options.action_palm_speed_mps);
+            plan = std::move(segs);
+            move_body_segments = n_body;
+            if (p_S) r.secure_how = p_S->how;
+            break;
+          } catch (const Infeasible& e) {
+            last_failure = e.what();
+          }
+        }
+        if (!plan.empty() || full_plans >= 12) break;
       }
-      if (solved) break;
+      if (!plan.empty() || full_plans >= 12) break;
     }
-    if (!solved) throw Infeasible("unreachable: " + last_failure);
-    if (p_S) r.secure_how = p_S->how;
+    if (plan.empty()) throw Infeasible("unreachable: " + last_failure);
 
-    // MoveBody: the acting palm to high above its prepose and down to it; the securing palm to
-    // high above its approach point, down beside S and in under it.
-    std::optional<Eigen::Isometry3d> X_high[2], X_low[2];
-    X_high[iT] = p_pre;
-    X_high[iT]->translation().z() = std::max(p_pre.translation().z(), z_ready);
-    X_low[iT] = p_pre;
-    if (p_S) {
-      Eigen::Isometry3d a = p_S->X_WP;
-      a.translation() = p_S->p_W_approach;
-      X_low[iS] = a;
-      a.translation().z() = std::max(a.translation().z(), z_ready);
-      X_high[iS] = a;
-    }
-    run.MoveLine(X_high[0], X_high[1], "MoveBody (above the pile)", options.palm_speed_mps);
-    run.MoveLine(X_low[0], X_low[1], "MoveBody (down to the preposes)", options.palm_speed_mps);
-    if (p_S) {
-      std::optional<Eigen::Isometry3d> X_in[2];
-      X_in[iS] = p_S->X_WP;
-      run.MoveLine(X_in[0], X_in[1], "MoveBody (securing palm in)", options.palm_speed_mps);
-      // CreateFilteredForceTorqueSensor(H_S), filled before the action starts.
+    // MoveBody, then CreateFilteredForceTorqueSensor(H_S), filled before the action starts.
+    for (int k = 0; k < move_body_segments; ++k) run.Execute(plan[k], &r.phases);
+    if (S >= 0) {
       run.StartSensor(H_S);
       run.Hold((options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz);
     }
 
-    // ExecuteAction(a, p_T).
+    // ExecuteAction(a, p_T): approach, weld when lifting, raise or push; then observe.
     r.action_start_s = run.sim().time_s();
-    std::optional<Eigen::Isometry3d> X_T[2];
-    X_T[iT] = p_T;
-    run.MoveLine(X_T[0], X_T[1], "ExecuteAction (approach)", options.action_palm_speed_mps);
-    Eigen::Isometry3d p_end = p_T;
-    if (task.action == ActionType::kLift) {
-      run.Weld(H_T, task.target);
-      p_end.translation().z() += options.lift_height_m;
-    } else {
-      p_end.translation() += (options.push_distance_m + options.push_clearance_m) *
-                             HorizontalDirection(task.direction_W);
-    }
-    X_T[iT] = p_end;
-    run.MoveLine(
-        X_T[0], X_T[1],
-        task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-        options.action_palm_speed_mps);
+    run.Execute(plan[move_body_segments], &r.phases);
+    if (task.action == ActionType::kLift) run.Weld(H_T, task.target);
+    run.Execute(plan[move_body_segments + 1], &r.phases);
     run.Hold(options.observe_s);
     r.executed = true;
   } catch (const Infeasible& e) {

@@ -59,8 +59,9 @@ struct ManipulationTask {
 
 // Settings of the execution. Defaults are the ones the validation scenes are tuned with.
 struct ManipulationOptions {
-  // Robot base pose: x = -0.65 m, behind the 1 m table centred at the origin, facing +x.
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d(Eigen::Translation3d(-0.65, 0, 0));
+  // Robot base pose: DefaultRobotBasePose(), x = -0.6 m behind the 1 m table centred at the
+  // origin, facing +x (robot/README.md).
+  Eigen::Isometry3d X_WB = DefaultRobotBasePose();
   WorldOptions world;
   WristSensorConfig sensor;
   MedianFilterConfig filter;
@@ -117,11 +118,21 @@ struct ObjectOutcome {
   std::vector<std::string> touches;  // ids (scene ids, "hand_left", "hand_right"), sorted
 };
 
-// A securing pose: palm pose, the point the palm approaches from, and how it was chosen.
+// A securing pose: palm pose, the points the palm may approach it from (outside S at the same
+// height, reached by a clear straight path; best first) and how it was chosen.
 struct SecurePose {
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d p_W_approach = Eigen::Vector3d::Zero();  // outside S, same height
-  std::string how;                                         // "under the overhang" / "beside"
+  std::vector<Eigen::Vector3d> approaches_W;
+  std::string how;  // "under the overhang" / "beside"
+};
+
+// One planned or executed motion phase.
+struct MotionPhase {
+  std::string name;
+  double start_s = 0;
+  double duration_s = 0;
+  int waypoints = 0;
+  double palm_path_m = 0;
 };
 
 struct ManipulationResult {
@@ -136,6 +147,7 @@ struct ManipulationResult {
   int secured_object = -1;
   std::vector<int> not_secured;  // further objects_to_secure that Algorithm 1 did not secure
   std::string secure_how;
+  std::vector<MotionPhase> phases;
   // Sensor of the securing hand (empty without Algorithm 1).
   double peak_filtered_force = 0;
   bool fall_detected = false;
@@ -159,7 +171,9 @@ std::pair<Hand, Hand> ChooseHands(const Eigen::Isometry3d& X_WB, const Eigen::Ve
 // supporters (objects below S touching it, other than T) do not cover, on the side S would tip
 // to (its centroid's side of the covered region; ties: away from T). When nothing overhangs or
 // there is no room under S, the palm stands beside S, facing it, secure_gap_m away, on the side
-// away from T. `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W).
+// away from T. `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W). Approaches
+// are tried from the robot's side, from beyond the overhang and from the securing hand's side;
+// only those whose straight path under S is clear of other objects are kept.
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options);
 

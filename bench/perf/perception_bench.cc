@@ -86,7 +86,8 @@ BENCHMARK(BM_Perceive15)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseReal
 
 // Optional LCCP overrides for tuning: SUPPORTBENCH_PERCEPTION_LCCP="voxel_m,seed_m,
 // concavity_deg,k_factor,normal_importance,smoothness" (any prefix of the list), and
-// SUPPORTBENCH_PERCEPTION_MIN_POINTS (PerceptionOptions::min_lccp_segment_points).
+// SUPPORTBENCH_PERCEPTION_MIN_POINTS (PerceptionOptions::min_lccp_segment_points),
+// SUPPORTBENCH_PERCEPTION_NO_MERGE (merge_fragments = false).
 PerceptionOptions WithOverrides(PerceptionOptions options) {
   if (const char* env = std::getenv("SUPPORTBENCH_PERCEPTION_LCCP")) {
     double v[6] = {options.lccp.voxel_m,
@@ -103,6 +104,7 @@ PerceptionOptions WithOverrides(PerceptionOptions options) {
     options.lccp.normal_importance = v[4];
     options.lccp.smoothness_threshold = v[5];
   }
+  if (std::getenv("SUPPORTBENCH_PERCEPTION_NO_MERGE")) options.merge_fragments = false;
   if (const char* env = std::getenv("SUPPORTBENCH_PERCEPTION_MIN_POINTS")) {
     options.min_lccp_segment_points = std::atoi(env);
   }

@@ -115,6 +115,12 @@ TEST_F(BenchCliTest, ReplayRegeneratesSceneZeroExactly) {
                         "groundtruth_closure.json", "groundtruth_details.json"}) {
     EXPECT_EQ(Read(out / f), Read(Set() + "/scenes/000000/" + f)) << f;
   }
+  // Rendered files too, when generate rendered them (its default: 3 views, noise on).
+  for (const char* f : {"scene_camera.json", "cloud.pcd", "depth/000000.png", "rgb/000002.png"}) {
+    if (fs::exists(Set() + "/scenes/000000/" + f)) {
+      EXPECT_EQ(Read(out / f), Read(Set() + "/scenes/000000/" + f)) << f;
+    }
+  }
   EXPECT_TRUE(fs::exists(out / "report.html"));
   EXPECT_TRUE(fs::exists(out / "graphs/a10N+UD.dot"));
   EXPECT_TRUE(fs::exists(out / "graphs/groundtruth_reduced.dot"));

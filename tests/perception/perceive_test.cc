@@ -4,11 +4,11 @@
 #include "perception/perceive.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "core/extractor.h"
 #include "perception/matching.h"
@@ -54,20 +54,34 @@ Scene TestPile() {
   return s;
 }
 
-// Renders the pile once per noise setting into a folder under the test binary dir.
+// Renders the pile once per noise setting into a folder under the test binary dir. A
+// complete folder of the same scene is reused (ctest runs each test in its own process);
+// a new one is rendered beside it and renamed into place, so parallel runs never see half.
 std::string RenderedDir(bool noise) {
   const fs::path dir = fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" /
                        (noise ? "pile_noisy" : "pile_clean");
-  static std::set<std::string> done;
-  if (done.insert(dir.string()).second) {
-    fs::remove_all(dir);
-    const Scene scene = TestPile();
-    RenderOptions options;
-    options.sensor.noise = noise;
-    options.sensor.seed = 11;
-    WriteRenderedViews(scene, options, dir.string());
-    WriteSceneFile(scene, (dir / "scene.json").string());
+  const Scene scene = TestPile();
+  const fs::path scene_path = dir / "scene.json";
+  if (fs::exists(dir / "scene_camera.json") && fs::exists(scene_path) &&
+      ReadTextFile(scene_path.string()) == SceneToJson(scene)) {
+    return dir.string();
   }
+  const fs::path tmp = dir.string() + ".tmp" + std::to_string(::getpid());
+  fs::remove_all(tmp);
+  RenderOptions options;
+  options.sensor.noise = noise;
+  options.sensor.seed = 11;
+  WriteRenderedViews(scene, options, tmp.string());
+  WriteSceneFile(scene, (tmp / "scene.json").string());
+  std::error_code ec;
+  if (fs::exists(dir / "scene_camera.json") && fs::exists(scene_path) &&
+      ReadTextFile(scene_path.string()) == SceneToJson(scene)) {
+    fs::remove_all(tmp);  // another process finished first
+    return dir.string();
+  }
+  fs::remove_all(dir, ec);
+  fs::rename(tmp, dir, ec);
+  if (ec) fs::remove_all(tmp);
   return dir.string();
 }
 

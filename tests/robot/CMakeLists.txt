@@ -8,3 +8,7 @@ foreach(src ${tests})
   endif()
   supportbench_add_test(robot_${name} SOURCES ${src} LIBS supportbench_robot LABELS robot)
 endforeach()
+# The command-line test runs the built binary.
+if(TARGET robot_manipulate_cli_test)
+  add_dependencies(robot_manipulate_cli_test supportbench)
+endif()

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "core/extractor.h"
@@ -37,6 +38,9 @@ struct Case {
   std::string target, secured;
   Eigen::Vector3d direction_W;
 };
+
+// gtest prints a parameter by its scene name.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene; }
 
 ManipulationTask TaskOf(const Scene& scene, const Case& c) {
   ManipulationTask task;
@@ -179,7 +183,10 @@ TEST(SafeManipulation, SecurePoseIsPalmUpUnderTheOverhang) {
   EXPECT_NEAR(p.X_WP.translation().z(), 0.12 - options.secure_gap_m, 1e-9);
   EXPECT_GT(p.X_WP.translation().y() - 0.045, -0.05 + 0.01);
   EXPECT_LT(p.X_WP.translation().y(), 0.23);
-  EXPECT_GT(p.p_W_approach.y(), 0.23);
+  // First approach: from the robot's side (-x), out of A's footprint (x >= -0.2) by 2 cm.
+  ASSERT_FALSE(p.approaches_W.empty());
+  EXPECT_LT(p.approaches_W[0].x(), -0.2 - 0.02 - 0.07 + 1e-9);
+  EXPECT_NEAR(p.approaches_W[0].y(), p.X_WP.translation().y(), 1e-9);
   // Nothing overhangs a box standing on the table: beside it.
   const SecurePose q = CalculateSecurePose(scene, scene.IndexOf("C"), B, Hand::kLeft, 0.0, options);
   EXPECT_EQ(q.how, "beside");

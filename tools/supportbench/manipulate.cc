@@ -139,8 +139,7 @@ std::function<int()> Setup(CLI::App& sub) {
     j["executed"] = r.executed;
     j["feasible"] = r.feasible;
     j["hands"] = {
-        {"acting",
-         r.executed || r.feasible ? nlohmann::json(HandName(r.acting)) : nlohmann::json()},
+        {"acting", r.simulated_s > 0 ? nlohmann::json(HandName(r.acting)) : nlohmann::json()},
         {"securing", r.securing ? nlohmann::json(HandName(*r.securing)) : nlohmann::json()}};
     j["secured_object"] = r.secured_object >= 0 ? nlohmann::json(scene.objects[r.secured_object].id)
                                                 : nlohmann::json();
@@ -159,6 +158,15 @@ std::function<int()> Setup(CLI::App& sub) {
     j["graph_corrected"] = GraphJson(r.graph_corrected, strategy.Name());
     j["graph_after_action"] = GraphJson(r.graph_after_action, strategy.Name());
     j["action_succeeded"] = r.action_succeeded;
+    nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+    for (const MotionPhase& ph : r.phases) {
+      phases.push_back({{"name", ph.name},
+                        {"start_s", ph.start_s},
+                        {"duration_s", ph.duration_s},
+                        {"waypoints", ph.waypoints},
+                        {"palm_path_m", ph.palm_path_m}});
+    }
+    j["phases"] = phases;
     j["simulated_s"] = r.simulated_s;
     j["wall_s"] = r.wall_s;
 

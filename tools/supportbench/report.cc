@@ -17,7 +17,7 @@ namespace {
 
 struct ReportArgs {
   std::string dir;
-  std::string input = "oracle";
+  std::string input = "auto";
   std::string gt = "direct";
   std::string strategies = "paper";
   std::string focus;
@@ -28,7 +28,9 @@ struct ReportArgs {
 std::function<int()> Setup(CLI::App& sub) {
   auto args = std::make_shared<ReportArgs>();
   sub.add_option("dir", args->dir, "Set folder (with scenes/) or scene folder")->required();
-  sub.add_option("--input", args->input, "oracle, perceived or both")->capture_default_str();
+  sub.add_option("--input", args->input,
+                 "oracle, perceived, both, or auto (both if every scene was perceived)")
+      ->capture_default_str();
   sub.add_option("--gt", args->gt, "direct or reduced")->capture_default_str();
   sub.add_option("--strategies", args->strategies, "Comma-separated; 'paper' = the six")
       ->capture_default_str();
@@ -40,7 +42,7 @@ std::function<int()> Setup(CLI::App& sub) {
     // Arguments.
     TableOptions options;
     try {
-      options.inputs = ParseInputKinds(args->input);
+      if (args->input != "auto") options.inputs = ParseInputKinds(args->input);
       options.strategies = ParseStrategyList(args->strategies);
       if (!args->focus.empty()) args->focus = Strategy::Parse(args->focus).Name();
     } catch (const std::invalid_argument& e) {
@@ -56,10 +58,12 @@ std::function<int()> Setup(CLI::App& sub) {
     options.threads = args->threads;
 
     // Score, then write the page.
+    const std::vector<std::string> scene_dirs = ResolveSceneDirs({args->dir});
+    if (args->input == "auto") options.inputs = AutoInputKinds(scene_dirs);
     const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
                                      InputKind::kPerceived) != options.inputs.end();
     const std::vector<SceneData> scenes =
-        LoadScenes(ResolveSceneDirs({args->dir}), options.gt, perceived, args->threads);
+        LoadScenes(scene_dirs, options.gt, perceived, args->threads);
     const TableResult result = ScoreScenes(scenes, options);
     ReportOptions report;
     report.worst = args->worst;

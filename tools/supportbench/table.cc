@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -104,13 +103,8 @@ std::function<int()> Setup(CLI::App& sub) {
     if (args->input == "auto") {
       // Perceived shapes too when perception ran on every scene.
       std::size_t with = 0;
-      for (const std::string& d : scene_dirs) {
-        with += std::filesystem::exists(d + "/" + kPerceivedSceneFile) ? 1 : 0;
-      }
-      options.inputs = {InputKind::kOracle};
-      if (with == scene_dirs.size()) {
-        options.inputs.push_back(InputKind::kPerceived);
-      } else if (with > 0) {
+      options.inputs = AutoInputKinds(scene_dirs, &with);
+      if (with > 0 && with < scene_dirs.size()) {
         std::cerr << "supportbench table: note: only " << with << " of " << scene_dirs.size()
                   << " scenes have " << kPerceivedSceneFile
                   << "; scoring oracle shapes only (use --input both to see which are missing)\n";
