@@ -127,10 +127,14 @@ std::string DefaultSetDir() {
   return "supportbench-default-v1";
 }
 
-// What the cached set must have been generated with to be reused.
-static nlohmann::json DefaultSetKey(const DefaultSetSpec& spec, const PileOptions& options) {
+// What the cached set must have been generated with to be reused. The build's commit is
+// part of it: generator, renderer and perception code change with it.
+static nlohmann::json DefaultSetKey(const DefaultSetSpec& spec, const PileOptions& options,
+                                    const RunInfo& info) {
   return {
       {"count", spec.count},
+      {"git_commit", info.git_commit},
+      {"project_version", info.project_version},
       {"seed", spec.seed},
       {"objects", std::to_string(spec.min_objects) + ":" + std::to_string(spec.max_objects)},
       {"parameters", nlohmann::json::parse(PileOptionsJson(options))},
@@ -157,7 +161,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   options.min_objects = spec.min_objects;
   options.max_objects = spec.max_objects;
   options.gt.threads = threads;
-  const nlohmann::json key = DefaultSetKey(spec, options);
+  const nlohmann::json key = DefaultSetKey(spec, options, info);
   const std::string dir = DefaultSetDir();
   if (CachedKey(dir) == key) return dir;
 

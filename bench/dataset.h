@@ -61,8 +61,9 @@ struct DefaultSetSpec {
 std::string DefaultSetDir();
 
 // Returns the default set folder, generating it first if it is missing or was generated with
-// other parameters. Generation goes to a temporary folder renamed into place, so concurrent
-// or killed runs never leave a half set. Progress on stderr when `progress`.
+// other parameters or by another commit (uncommitted edits are not detected: delete the
+// folder to force regeneration). Generation goes to a temporary folder renamed into place, so
+// concurrent or killed runs never leave a half set. Progress on stderr when `progress`.
 std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
                              const DefaultSetSpec& spec = {});
 

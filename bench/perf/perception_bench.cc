@@ -3,8 +3,7 @@
 // depth, oracle and PCL (LCCP) segmentation (targets on noisy 3-view scenes: >= 90 % matched
 // with oracle, >= 75 % with PCL).
 //   build-perception/bench/bench_perception_bench [--benchmark_filter=Perceive15]
-//   SUPPORTBENCH_PERCEPTION_SCENES=50 build-perception/bench/bench_perception_bench \
-//       --benchmark_filter=Accuracy
+//   SUPPORTBENCH_PERCEPTION_SCENES=50 bench_perception_bench --benchmark_filter=Accuracy
 // Piles come from sim/pile.h (drawn and settled by seed, no ground truth needed) and are
 // rendered with WriteRenderedViews into /tmp/supportbench_perception_bench/.
 #include <benchmark/benchmark.h>
