@@ -17,7 +17,7 @@
 #ifdef SUPPORTBENCH_HAVE_RENDER
 #include <mutex>
 
-#include "sim/render/camera.h"
+#include "scenes/camera.h"
 #include "sim/render/outputs.h"
 #include "sim/render/renderer.h"
 #endif

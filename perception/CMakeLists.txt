@@ -16,7 +16,6 @@ file(GLOB SUPPORTBENCH_PERCEPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOUR
 add_library(supportbench_perception ${SUPPORTBENCH_PERCEPTION_SOURCES})
 add_library(supportbench::perception ALIAS supportbench_perception)
 target_include_directories(supportbench_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-# supportbench_render only for its image/camera readers (ReadRenderedViews, BackProjectView);
-# those move to a GL-free target later.
+# Images and cameras come through scenes/image_io.h: perception links no GL.
 target_link_libraries(supportbench_perception PUBLIC supportbench_scenes supportbench_core
-  supportbench_render PRIVATE ${SUPPORTBENCH_PCL_LIBS} nlohmann_json::nlohmann_json)
+  PRIVATE ${SUPPORTBENCH_PCL_LIBS} nlohmann_json::nlohmann_json)

@@ -16,7 +16,7 @@
 #include "core/geometry.h"
 #include "perception/fitting.h"
 #include "perception/segmentation.h"
-#include "sim/render/outputs.h"
+#include "scenes/image_io.h"
 
 namespace supportbench {
 

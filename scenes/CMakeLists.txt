@@ -1,7 +1,10 @@
-# supportbench::scenes — scene and graph file formats, validation, bundled scenes.
+# supportbench::scenes — scene and graph file formats, validation, bundled scenes, and the
+# per-scene camera/image/cloud formats (camera model, 16-bit PNG, BOP camera JSON, PCD).
 file(GLOB SUPPORTBENCH_SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_scenes ${SUPPORTBENCH_SCENES_SOURCES})
 add_library(supportbench::scenes ALIAS supportbench_scenes)
-target_link_libraries(supportbench_scenes PUBLIC supportbench_core PRIVATE nlohmann_json::nlohmann_json)
+find_package(PNG REQUIRED)
+target_link_libraries(supportbench_scenes PUBLIC supportbench_core
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 target_compile_definitions(supportbench_scenes PUBLIC
   SUPPORTBENCH_BUNDLED_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bundled")

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
-#include "sim/render/camera.h"
+#include "scenes/camera.h"
 
 namespace supportbench {
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "sim/render/camera.h"
+#include "scenes/camera.h"
 #include "sim/render/renderer.h"
 
 namespace supportbench {

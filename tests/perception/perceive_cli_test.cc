@@ -25,10 +25,13 @@ Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p) 
   return o;
 }
 
-// A table, a box carrying a cylinder, and a sphere, rendered (noisy) once.
+// A table, a box carrying a cylinder, and a sphere, rendered (noisy) once per test: ctest runs
+// each test in its own process, in parallel, so every test gets its own folder.
 std::string SceneDir() {
   static const std::string dir = [] {
-    const fs::path d = fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / "cli_pile";
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path d =
+        fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / ("cli_pile_" + test);
     fs::remove_all(d);
     Scene s;
     s.name = "cli_pile";

@@ -1,5 +1,5 @@
 // Camera model: look-at in the OpenCV convention, the default rig, projection round trips.
-#include "sim/render/camera.h"
+#include "scenes/camera.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/geometry.h"
-#include "sim/render/camera.h"
+#include "scenes/camera.h"
 
 namespace supportbench::test {
 

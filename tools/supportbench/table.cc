@@ -33,6 +33,7 @@ struct TableArgs {
   double contact_margin_m = 0.01;
   double rs_min = 0.7;
   int threads = 0;
+  std::string robot = "on";
 };
 
 std::function<int()> Setup(CLI::App& sub) {
@@ -61,6 +62,10 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min")->capture_default_str();
   sub.add_option("--threads", args->threads, "Worker threads (0 = all cores); output is the same")
+      ->capture_default_str();
+  sub.add_option("--robot", args->robot,
+                 "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
+                 "SCENE_DIR/robot_runs.json): on or off")
       ->capture_default_str();
   return [args]() {
     // Arguments.
@@ -94,6 +99,11 @@ std::function<int()> Setup(CLI::App& sub) {
       throw UsageError(e.what());
     }
     options.threads = args->threads;
+    // --robot off: drop the robot layer's executor, so no robot table is computed.
+    if (args->robot != "on" && args->robot != "off") {
+      throw UsageError("--robot '" + args->robot + "': expected on or off");
+    }
+    if (args->robot == "off") RegisterRobotExecutor({});
 
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};

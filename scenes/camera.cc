@@ -1,4 +1,4 @@
-#include "sim/render/camera.h"
+#include "scenes/camera.h"
 
 #include <cmath>
 #include <limits>

@@ -1,0 +1,469 @@
+#include "scenes/image_io.h"
+
+#include <png.h>
+
+#include <cerrno>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+// Reads a whole binary file; InputError naming the path if it cannot.
+std::string ReadBinaryFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// libpng error handling: the message goes to a fixed buffer, then longjmp back.
+struct PngError {
+  char message[256] = {0};
+};
+void PngErrorFn(png_structp png, png_const_charp msg) {
+  auto* err = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(err->message, sizeof(err->message), "%s", msg);
+  png_longjmp(png, 1);
+}
+void PngWarningFn(png_structp, png_const_charp) {}
+
+void PngWriteFn(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<char*>(data), length);
+}
+void PngFlushFn(png_structp) {}
+
+// Encodes rows of `bytes` (already in PNG byte order) to a PNG in memory.
+std::string EncodePng(int width, int height, int bit_depth, int color_type,
+                      const std::vector<std::uint8_t>& bytes, std::size_t row_bytes) {
+  std::string out;
+  PngError err;
+  std::vector<png_bytep> rows(height);
+  for (int v = 0; v < height; ++v) {
+    rows[v] = const_cast<png_bytep>(bytes.data() + v * row_bytes);
+  }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, PngErrorFn, PngWarningFn);
+  if (!png) throw std::runtime_error("png: cannot create write struct");
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error(std::string("png: encoding failed: ") + err.message);
+  }
+  png_set_write_fn(png, &out, PngWriteFn, PngFlushFn);
+  png_set_compression_level(png, 3);
+  png_set_IHDR(png, info, width, height, bit_depth, color_type, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows.data());
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+// Reads from a memory buffer.
+struct PngSource {
+  const std::string* data;
+  std::size_t pos;
+};
+void PngReadFn(png_structp png, png_bytep out, png_size_t length) {
+  auto* src = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (src->pos + length > src->data->size()) png_error(png, "file is truncated");
+  std::memcpy(out, src->data->data() + src->pos, length);
+  src->pos += length;
+}
+
+// Header of a decoded PNG and, if it was 16-bit gray, its pixels in big-endian bytes.
+struct PngDecoded {
+  png_uint_32 width = 0, height = 0;
+  int bit_depth = 0, color_type = 0;
+  std::vector<std::uint8_t> bytes;
+};
+
+// Decodes the header; decodes the pixels only if the image is 16-bit gray. Returns false
+// with err->message set on a libpng error.
+bool DecodePng16(const std::string& data, PngDecoded* out, PngError* err) {
+  PngSource src{&data, 0};
+  std::vector<png_bytep> rows;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, err, PngErrorFn, PngWarningFn);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_read_fn(png, &src, PngReadFn);
+  png_read_info(png, info);
+  out->width = png_get_image_width(png, info);
+  out->height = png_get_image_height(png, info);
+  out->bit_depth = png_get_bit_depth(png, info);
+  out->color_type = png_get_color_type(png, info);
+  if (out->bit_depth == 16 && out->color_type == PNG_COLOR_TYPE_GRAY) {
+    const std::size_t row_bytes = 2 * static_cast<std::size_t>(out->width);
+    out->bytes.resize(row_bytes * out->height);
+    rows.resize(out->height);
+    for (png_uint_32 v = 0; v < out->height; ++v) rows[v] = out->bytes.data() + v * row_bytes;
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+std::string ColorTypeName(int color_type) {
+  switch (color_type) {
+    case PNG_COLOR_TYPE_GRAY:
+      return "gray";
+    case PNG_COLOR_TYPE_GRAY_ALPHA:
+      return "gray+alpha";
+    case PNG_COLOR_TYPE_RGB:
+      return "RGB";
+    case PNG_COLOR_TYPE_RGB_ALPHA:
+      return "RGBA";
+    case PNG_COLOR_TYPE_PALETTE:
+      return "palette";
+    default:
+      return "colour type " + std::to_string(color_type);
+  }
+}
+
+// Reads `count` finite numbers from field `name` of a camera entry.
+std::vector<double> NumberArray(const json& entry, const std::string& name, std::size_t count,
+                                const std::string& where) {
+  if (!entry.contains(name)) throw InputError(where + ": missing field \"" + name + "\"");
+  const json& value = entry.at(name);
+  if (!value.is_array() || value.size() != count) {
+    throw InputError(where + ": field \"" + name + "\" must be an array of " +
+                     std::to_string(count) + " numbers, got " + value.dump());
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) {
+      throw InputError(where + ": field \"" + name + "\"[" + std::to_string(i) +
+                       "] must be a finite number, got " + value[i].dump());
+    }
+    out.push_back(value[i].get<double>());
+  }
+  return out;
+}
+
+// A positive integer field (width, height).
+int PositiveInt(const json& entry, const std::string& name, const std::string& where) {
+  if (!entry.contains(name)) throw InputError(where + ": missing field \"" + name + "\"");
+  const json& value = entry.at(name);
+  if (!value.is_number_integer() || value.get<long long>() <= 0 || value.get<long long>() > 16384) {
+    throw InputError(where + ": field \"" + name + "\" must be an integer in 1..16384, got " +
+                     value.dump());
+  }
+  return static_cast<int>(value.get<long long>());
+}
+
+}  // namespace
+
+std::string EncodePng16(const Image16& image) {
+  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height ||
+      image.width <= 0 || image.height <= 0) {
+    throw std::invalid_argument("png: 16-bit image of " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) + " holds " +
+                                std::to_string(image.pixels.size()) + " pixels");
+  }
+  // PNG stores 16-bit samples big-endian.
+  std::vector<std::uint8_t> bytes(2 * image.pixels.size());
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    bytes[2 * i] = static_cast<std::uint8_t>(image.pixels[i] >> 8);
+    bytes[2 * i + 1] = static_cast<std::uint8_t>(image.pixels[i] & 0xff);
+  }
+  return EncodePng(image.width, image.height, 16, PNG_COLOR_TYPE_GRAY, bytes,
+                   2 * static_cast<std::size_t>(image.width));
+}
+
+std::string EncodePngRgb8(int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != 3 * static_cast<std::size_t>(width) * height) {
+    throw std::invalid_argument("png: RGB image of " + std::to_string(width) + "x" +
+                                std::to_string(height) + " holds " + std::to_string(rgb.size()) +
+                                " bytes");
+  }
+  return EncodePng(width, height, 8, PNG_COLOR_TYPE_RGB, rgb, 3 * static_cast<std::size_t>(width));
+}
+
+Image16 ReadPng16(const std::string& path, const std::string& what) {
+  const std::string data = ReadBinaryFile(path);
+  // Signature first, so a non-PNG gets a plain message.
+  if (data.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8)) {
+    throw InputError(path + ": not a PNG file (" + what + " image expected)");
+  }
+  PngDecoded decoded;
+  PngError err;
+  if (!DecodePng16(data, &decoded, &err)) {
+    throw InputError(path + ": cannot decode PNG: " + err.message);
+  }
+  // Only 16-bit single-channel images are depth or label images.
+  if (decoded.bit_depth != 16 || decoded.color_type != PNG_COLOR_TYPE_GRAY) {
+    throw InputError(
+        path + ": " + what + " image must be a 16-bit single-channel (gray) PNG, got " +
+        std::to_string(decoded.bit_depth) + "-bit " + ColorTypeName(decoded.color_type));
+  }
+  Image16 image;
+  image.width = static_cast<int>(decoded.width);
+  image.height = static_cast<int>(decoded.height);
+  image.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    image.pixels[i] =
+        static_cast<std::uint16_t>((decoded.bytes[2 * i] << 8) | decoded.bytes[2 * i + 1]);
+  }
+  return image;
+}
+
+Image16 ReadDepthPng(const std::string& path) { return ReadPng16(path, "depth"); }
+Image16 ReadLabelPng(const std::string& path) { return ReadPng16(path, "label"); }
+
+std::string ViewFileName(int view_index) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%06d.png", view_index);
+  return buf;
+}
+
+std::string CameraJson(const std::vector<RecordedCamera>& cameras) {
+  json root = json::object();
+  for (std::size_t k = 0; k < cameras.size(); ++k) {
+    const CameraView& view = cameras[k].view;
+    const CameraIntrinsics& in = view.intrinsics;
+    const Eigen::Isometry3d X_CW = view.X_CW();
+    // BOP: row-major K and R_w2c; t_w2c in millimetres.
+    json entry;
+    entry["cam_K"] = {in.fx, 0.0, in.cx, 0.0, in.fy, in.cy, 0.0, 0.0, 1.0};
+    json R = json::array();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R.push_back(X_CW.linear()(r, c));
+    }
+    entry["cam_R_w2c"] = R;
+    const Eigen::Vector3d t_mm = 1000.0 * X_CW.translation();
+    entry["cam_t_w2c"] = {t_mm.x(), t_mm.y(), t_mm.z()};
+    entry["depth_scale"] = cameras[k].depth_scale;
+    entry["width"] = in.width;
+    entry["height"] = in.height;
+    root[std::to_string(k)] = entry;
+  }
+  return root.dump(2) + "\n";
+}
+
+std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
+                                            const std::string& source) {
+  json root;
+  try {
+    root = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    throw InputError(source + ": not valid JSON: " + e.what());
+  }
+  if (!root.is_object() || root.empty()) {
+    throw InputError(source + ": expected an object of views {\"0\": {...}, ...}, got " +
+                     root.dump().substr(0, 80));
+  }
+  // Keys must be the view indices 0..K-1.
+  const std::size_t count = root.size();
+  for (const auto& item : root.items()) {
+    const std::string& key = item.key();
+    const bool numeric = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos &&
+                         key.size() <= 6 && (key == "0" || key[0] != '0');
+    if (!numeric || std::stoul(key) >= count) {
+      throw InputError(source + ": view key \"" + key + "\" is not a view index in 0.." +
+                       std::to_string(count - 1));
+    }
+  }
+  std::vector<RecordedCamera> cameras(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::string where = source + ": view \"" + std::to_string(k) + "\"";
+    const json& entry = root.at(std::to_string(k));
+    if (!entry.is_object()) throw InputError(where + ": expected an object, got " + entry.dump());
+    RecordedCamera& cam = cameras[k];
+    CameraIntrinsics& in = cam.view.intrinsics;
+    // Intrinsics: [fx 0 cx; 0 fy cy; 0 0 1], no skew.
+    const std::vector<double> K = NumberArray(entry, "cam_K", 9, where);
+    if (K[1] != 0 || K[3] != 0 || K[6] != 0 || K[7] != 0 || K[8] != 1) {
+      throw InputError(where + ": field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
+                       entry.at("cam_K").dump());
+    }
+    if (!(K[0] > 0) || !(K[4] > 0)) {
+      throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " + Num(K[0]) +
+                       ", fy " + Num(K[4]));
+    }
+    in.fx = K[0];
+    in.cx = K[2];
+    in.fy = K[4];
+    in.cy = K[5];
+    in.width = PositiveInt(entry, "width", where);
+    in.height = PositiveInt(entry, "height", where);
+    // Extrinsics: a proper rotation and a translation in mm.
+    const std::vector<double> R = NumberArray(entry, "cam_R_w2c", 9, where);
+    Eigen::Matrix3d R_CW;
+    R_CW << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+    const double ortho_err = (R_CW * R_CW.transpose() - Eigen::Matrix3d::Identity()).norm();
+    if (ortho_err > 1e-5 || R_CW.determinant() < 0) {
+      throw InputError(where + ": field \"cam_R_w2c\" is not a rotation (|R R^T - I| = " +
+                       Num(ortho_err) + ", det = " + Num(R_CW.determinant()) + ")");
+    }
+    const std::vector<double> t = NumberArray(entry, "cam_t_w2c", 3, where);
+    Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
+    X_CW.linear() = R_CW;
+    X_CW.translation() = Eigen::Vector3d(t[0], t[1], t[2]) / 1000.0;
+    cam.view.X_WC = X_CW.inverse();
+    // Depth scale: PNG value times depth_scale is millimetres.
+    if (!entry.contains("depth_scale")) {
+      throw InputError(where + ": missing field \"depth_scale\"");
+    }
+    const json& scale = entry.at("depth_scale");
+    if (!scale.is_number() || !(scale.get<double>() > 0) || !std::isfinite(scale.get<double>())) {
+      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " + scale.dump());
+    }
+    cam.depth_scale = scale.get<double>();
+  }
+  return cameras;
+}
+
+std::vector<RecordedCamera> ReadCameraJson(const std::string& path) {
+  return ParseCameraJson(ReadBinaryFile(path), path);
+}
+
+RenderedViews ReadRenderedViews(const std::string& scene_dir, bool with_labels) {
+  const fs::path dir(scene_dir);
+  const std::string camera_path = (dir / "scene_camera.json").string();
+  RenderedViews out;
+  out.cameras = ReadCameraJson(camera_path);
+  // Each view's images must exist and match the size the camera JSON gives.
+  auto read_checked = [&](const std::string& folder, std::size_t k) {
+    const std::string path = (dir / folder / ViewFileName(static_cast<int>(k))).string();
+    Image16 image = ReadPng16(path, folder);
+    const CameraIntrinsics& in = out.cameras[k].view.intrinsics;
+    if (image.width != in.width || image.height != in.height) {
+      throw InputError(path + ": image is " + std::to_string(image.width) + "x" +
+                       std::to_string(image.height) + " but " + camera_path + " view \"" +
+                       std::to_string(k) + "\" says width " + std::to_string(in.width) +
+                       ", height " + std::to_string(in.height));
+    }
+    return image;
+  };
+  for (std::size_t k = 0; k < out.cameras.size(); ++k) {
+    out.depth_mm.push_back(read_checked("depth", k));
+    if (with_labels) out.label.push_back(read_checked("label", k));
+  }
+  return out;
+}
+
+std::vector<LabeledPoint> BackProjectView(const RecordedCamera& camera, const Image16& depth,
+                                          const Image16* label) {
+  const CameraIntrinsics& in = camera.view.intrinsics;
+  if (depth.width != in.width || depth.height != in.height ||
+      (label && (label->width != depth.width || label->height != depth.height))) {
+    throw std::invalid_argument("BackProjectView: image sizes disagree with the camera");
+  }
+  // p_C = z ((u - cx) / fx, (v - cy) / fy, 1), then p_W = X_WC p_C.
+  const Eigen::Matrix3d R_WC = camera.view.X_WC.linear();
+  const Eigen::Vector3d p_WC = camera.view.X_WC.translation();
+  std::vector<LabeledPoint> points;
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      const std::uint16_t d = depth.at(u, v);
+      if (d == 0) continue;
+      const double z = d * camera.depth_scale / 1000.0;
+      const Eigen::Vector3d p_C((u - in.cx) / in.fx * z, (v - in.cy) / in.fy * z, z);
+      LabeledPoint p;
+      p.p_W = (R_WC * p_C + p_WC).cast<float>();
+      p.label = label ? label->at(u, v) : 0;
+      points.push_back(p);
+    }
+  }
+  return points;
+}
+
+std::string EncodePcd(const std::vector<LabeledPoint>& points) {
+  // Header: world-frame cloud, so the viewpoint is the identity.
+  std::string out =
+      "# .PCD v0.7 - Point Cloud Data file format\n"
+      "VERSION 0.7\n"
+      "FIELDS x y z label\n"
+      "SIZE 4 4 4 4\n"
+      "TYPE F F F U\n"
+      "COUNT 1 1 1 1\n"
+      "WIDTH " +
+      std::to_string(points.size()) +
+      "\n"
+      "HEIGHT 1\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\n"
+      "POINTS " +
+      std::to_string(points.size()) +
+      "\n"
+      "DATA binary\n";
+  // Body: packed little-endian records of 16 bytes.
+  const std::size_t header = out.size();
+  out.resize(header + 16 * points.size());
+  char* dst = &out[header];
+  for (const LabeledPoint& p : points) {
+    std::memcpy(dst, p.p_W.data(), 12);
+    std::memcpy(dst + 12, &p.label, 4);
+    dst += 16;
+  }
+  return out;
+}
+
+std::vector<LabeledPoint> ReadCloudPcd(const std::string& path) {
+  const std::string data = ReadBinaryFile(path);
+  // Header lines up to and including DATA; only the layout EncodePcd writes is accepted.
+  std::size_t pos = 0, points = 0;
+  bool fields_ok = false, types_ok = false, sizes_ok = false;
+  while (true) {
+    const std::size_t end = data.find('\n', pos);
+    if (end == std::string::npos) throw InputError(path + ": PCD header has no DATA line");
+    const std::string line = data.substr(pos, end - pos);
+    pos = end + 1;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "FIELDS") fields_ok = line == "FIELDS x y z label";
+    if (key == "SIZE") sizes_ok = line == "SIZE 4 4 4 4";
+    if (key == "TYPE") types_ok = line == "TYPE F F F U";
+    if (key == "POINTS") ls >> points;
+    if (key == "DATA") {
+      if (line != "DATA binary") {
+        throw InputError(path + ": PCD must be binary, got \"" + line + "\"");
+      }
+      break;
+    }
+  }
+  if (!fields_ok || !sizes_ok || !types_ok) {
+    throw InputError(path + ": PCD fields must be x y z label, sizes 4 4 4 4, types F F F U");
+  }
+  if (data.size() - pos != 16 * points) {
+    throw InputError(path + ": PCD says " + std::to_string(points) + " points but holds " +
+                     std::to_string(data.size() - pos) + " data bytes");
+  }
+  std::vector<LabeledPoint> out(points);
+  for (std::size_t i = 0; i < points; ++i) {
+    std::memcpy(out[i].p_W.data(), data.data() + pos + 16 * i, 12);
+    std::memcpy(&out[i].label, data.data() + pos + 16 * i + 12, 4);
+  }
+  return out;
+}
+
+}  // namespace supportbench
