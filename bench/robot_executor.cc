@@ -108,8 +108,13 @@ struct RobotSceneRunner {
       mode = ManipulationMode::kSafe;
       t.secure = st.scene.IndexOf(decision.substr(5));
     }
-    const ManipulationResult r = Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation);
     RobotRun out;
+    ManipulationResult r;
+    try {
+      r = Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation);
+    } catch (const std::exception&) {
+      return out;  // a scene the robot cannot act in: infeasible, never executed
+    }
     out.feasible = r.feasible;
     out.executed = r.executed;
     out.succeeded = r.action_succeeded;
@@ -262,8 +267,12 @@ struct RobotSceneRunner {
     j["scene_hash"] = st.scene_hash;
     j["runs"] = nlohmann::json::object();
     for (const auto& [key, run] : st.runs) j["runs"][key] = RunToJson(run);
-    WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");
-    st.dirty = false;
+    // The disk cache is an optimisation: a read-only scene folder only costs re-running.
+    try {
+      WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");
+      st.dirty = false;
+    } catch (const std::exception&) {
+    }
   }
 
   // Scores one hypothesis on the task list.
