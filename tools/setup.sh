@@ -3,6 +3,8 @@
 set -euo pipefail
 SB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SB_BUILD="${SB_BUILD_DIR:-$SB_ROOT/build}"
+# ccache hits across clones in other folders (CI clones afresh).
+export CCACHE_BASEDIR="$SB_ROOT"
 SB_PACKAGES=(build-essential cmake pkg-config ccache libbullet-dev libbullet-extras-dev
   libeigen3-dev libpcl-dev libfcl-dev libccd-dev libcgal-dev libosmesa6-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libspdlog-dev libgtest-dev libbenchmark-dev libtbb-dev libpng-dev
