@@ -120,8 +120,9 @@ struct RobotSceneRunner {
     out.succeeded = r.action_succeeded;
     out.fall_detected = r.fall_detected;
     out.wall_s = r.wall_s;
-    // Falls: dynamic non-target objects past the motion thresholds; the secured object
-    // lying on the securing hand is caught.
+    // Falls: dynamic non-target objects that dropped or tipped past the motion thresholds
+    // (objects carried along by the target do not count); the secured object lying on the
+    // securing hand is caught.
     const std::string hand = r.securing ? HandNodeName(*r.securing) : std::string();
     for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
       if (i == task.target || st.scene.objects[i].is_static) continue;
@@ -130,7 +131,7 @@ struct RobotSceneRunner {
           !hand.empty() && std::find(o.touches.begin(), o.touches.end(), hand) != o.touches.end();
       if (i == r.secured_object && on_hand && (o.moved || r.fall_detected)) {
         ++out.falls_caught;
-      } else if (o.moved) {
+      } else if (o.fell) {
         ++out.falls_caused;
       }
     }

@@ -870,6 +870,9 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
             .angle() *
         180.0 / kPi;
     o.moved = o.displacement_m > options.moved_m || o.rotation_deg > options.moved_deg;
+    const Eigen::Vector3d g_hat = scene.gravity_W.normalized();
+    o.drop_m = (X_end.translation() - obj.position_WB).dot(g_hat);
+    o.fell = o.drop_m > options.moved_m || o.rotation_deg > options.moved_deg;
     std::set<std::string> t = touches[i];
     if (run.welded() == i) t.insert(HandNodeName(H_T));
     o.touches.assign(t.begin(), t.end());

@@ -114,7 +114,11 @@ struct ForceTraceSample {
 struct ObjectOutcome {
   double displacement_m = 0;
   double rotation_deg = 0;
+  double drop_m = 0;  // how far it went down along gravity (negative: it rose)
   bool moved = false;
+  // Fell: dropped or tipped past the motion thresholds. An object carried along by a pushed
+  // or lifted one moves without falling.
+  bool fell = false;
   std::vector<std::string> touches;  // ids (scene ids, "hand_left", "hand_right"), sorted
 };
 

@@ -186,7 +186,9 @@ std::function<int()> Setup(CLI::App& sub) {
       const ObjectOutcome& o = r.objects[i];
       objects[scene.objects[i].id] = {{"displacement_m", o.displacement_m},
                                       {"rotation_deg", o.rotation_deg},
+                                      {"drop_m", o.drop_m},
                                       {"moved", o.moved},
+                                      {"fell", o.fell},
                                       {"touches", o.touches}};
     }
     j["objects"] = objects;
