@@ -33,6 +33,19 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT SUPPORTBENCH_GIT_COMMIT)
   set(SUPPORTBENCH_GIT_COMMIT "unknown")
 endif()
+# Re-configure when a commit is made, so manifests never record a stale commit.
+execute_process(COMMAND git rev-parse --git-dir WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SUPPORTBENCH_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git symbolic-ref -q HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SUPPORTBENCH_GIT_REF OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(SUPPORTBENCH_GIT_DIR)
+  get_filename_component(SUPPORTBENCH_GIT_DIR ${SUPPORTBENCH_GIT_DIR} ABSOLUTE BASE_DIR ${CMAKE_SOURCE_DIR})
+  foreach(f HEAD ${SUPPORTBENCH_GIT_REF} packed-refs)
+    if(EXISTS ${SUPPORTBENCH_GIT_DIR}/${f})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SUPPORTBENCH_GIT_DIR}/${f})
+    endif()
+  endforeach()
+endif()
 
 # One helper for the ctest suite: supportbench_add_test(name SOURCES ... LIBS ... [LABELS ...]).
 function(supportbench_add_test name)

@@ -15,6 +15,7 @@
 
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
+#include "sim/scene_folder.h"
 #include "sim/world.h"
 #ifdef SUPPORTBENCH_HAVE_RENDER
 #include "sim/render/outputs.h"
@@ -45,16 +46,10 @@ nlohmann::json BaseManifest(const RunInfo& info) {
 
 bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
                          const std::string& scene_dir, bool render) {
-  // Same files, same order as tools/supportbench/generate.cc: scene.json last.
-  WriteFileAtomic(scene_dir + "/groundtruth.json", GroundTruthGraphJson(pile.gt, GtMode::kDirect));
-  WriteFileAtomic(scene_dir + "/groundtruth_reduced.json",
-                  GroundTruthGraphJson(pile.gt, GtMode::kReduced));
-  WriteFileAtomic(scene_dir + "/groundtruth_closure.json",
-                  GroundTruthGraphJson(pile.gt, GtMode::kClosure));
-  WriteFileAtomic(scene_dir + "/groundtruth_details.json",
-                  GroundTruthDetailsJson(pile.gt, options.gt));
-  const bool rendered = render && RenderSceneViews(pile.scene, scene_dir);
-  WriteFileAtomic(scene_dir + "/scene.json", SceneToJson(pile.scene));
+  // Exactly generate's files, with generate's default views (3, noise on).
+  const bool rendered = render && HaveRenderer();
+  const RenderOptions render_options;
+  WriteSceneFolder(pile, options.gt, rendered ? &render_options : nullptr, scene_dir);
   return rendered;
 }
 

@@ -27,8 +27,7 @@ nlohmann::json BaseManifest(const RunInfo& info);
 // (groundtruth.json, groundtruth_reduced.json, groundtruth_closure.json,
 // groundtruth_details.json, with `render` and a renderer in the build the rendered views of
 // `generate --views 3 --noise on`, then scene.json last, so its presence marks the scene
-// complete). Missing from the sim library; tools/supportbench/generate.cc has the same code
-// inline. Returns whether views were rendered.
+// complete), through sim's WriteSceneFolder. Returns whether views were rendered.
 bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
                          const std::string& scene_dir, bool render = false);
 

@@ -1,6 +1,7 @@
 // Primitive fitting by RANSAC (PCL sample_consensus) and the hidden-bottom extension.
 // PCL's RANSAC is seeded with its constant 12345 (SampleConsensus(model, random = false)).
 #include "perception/fitting.h"
+#include "perception/pcl_quiet.h"
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/console/print.h>
@@ -17,16 +18,6 @@
 
 namespace supportbench {
 namespace {
-
-// PCL prints RANSAC sampling chatter ("Sample points too similar") to stderr; its messages
-// are not shown: results say why a fit failed (process-wide PCL setting, set on first use).
-void QuietPcl() {
-  static const bool once = [] {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    return true;
-  }();
-  (void)once;
-}
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kMinThickness_m = 0.005;

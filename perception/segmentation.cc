@@ -1,6 +1,7 @@
 // PCL side of the perception pipeline (one translation unit with fitting.cc: PCL is costly
 // to compile). Every RANSAC here uses PCL's default constant seed (12345).
 #include "perception/segmentation.h"
+#include "perception/pcl_quiet.h"
 
 #include <pcl/console/print.h>
 #include <pcl/features/normal_3d.h>
@@ -20,16 +21,6 @@
 
 namespace supportbench {
 namespace {
-
-// PCL prints RANSAC sampling chatter ("Sample points too similar") to stderr; its messages
-// are not shown: results say why a fit failed (process-wide PCL setting, set on first use).
-void QuietPcl() {
-  static const bool once = [] {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    return true;
-  }();
-  (void)once;
-}
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr ToCloud(const std::vector<Eigen::Vector3d>& p_W) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();

@@ -8,8 +8,9 @@ file(GLOB SUPPORTBENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 if(SUPPORTBENCH_SIM_SOURCES)
   add_library(supportbench_sim ${SUPPORTBENCH_SIM_SOURCES})
   add_library(supportbench::sim ALIAS supportbench_sim)
+  # supportbench_render (defined in render/ below) writes the rendered views of a scene folder.
   target_link_libraries(supportbench_sim PUBLIC supportbench_scenes supportbench_core
-    PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
+    supportbench_render PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)

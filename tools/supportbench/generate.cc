@@ -31,6 +31,7 @@
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
 #include "sim/render/outputs.h"
+#include "sim/scene_folder.h"
 #include "tools/supportbench/command.h"
 #include "tools/supportbench/version.h"
 
@@ -238,19 +239,7 @@ std::function<int()> Setup(CLI::App& sub) {
       const std::string dir = SceneDir(args->out_dir, i);
       RemoveStrayTemporaries(dir);
       const GeneratedPile pile = GeneratePile(args->seed + static_cast<std::uint64_t>(i), options);
-      WriteFileAtomic(dir + "/groundtruth.json", GroundTruthGraphJson(pile.gt, GtMode::kDirect));
-      WriteFileAtomic(dir + "/groundtruth_reduced.json",
-                      GroundTruthGraphJson(pile.gt, GtMode::kReduced));
-      WriteFileAtomic(dir + "/groundtruth_closure.json",
-                      GroundTruthGraphJson(pile.gt, GtMode::kClosure));
-      WriteFileAtomic(dir + "/groundtruth_details.json",
-                      GroundTruthDetailsJson(pile.gt, options.gt));
-      if (render_options.rig.num_views > 0) {
-        RenderOptions scene_render = render_options;
-        scene_render.sensor.seed = pile.scene.seed.value_or(args->seed + static_cast<std::uint64_t>(i));
-        WriteRenderedViews(pile.scene, scene_render, dir);
-      }
-      WriteFileAtomic(dir + "/scene.json", SceneToJson(pile.scene));
+      WriteSceneFolder(pile, options.gt, &render_options, dir);
       std::lock_guard<std::mutex> lock(mutex);
       rejects.exploded += pile.rejects.exploded;
       rejects.off_table += pile.rejects.off_table;
