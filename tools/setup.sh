@@ -5,17 +5,17 @@ SB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SB_BUILD="${SB_BUILD_DIR:-$SB_ROOT/build}"
 # ccache hits across clones in other folders (CI clones afresh).
 export CCACHE_BASEDIR="$SB_ROOT"
-SB_PACKAGES=(build-essential cmake pkg-config ccache libbullet-dev libbullet-extras-dev
+SB_PACKAGES=(build-essential cmake ninja-build pkg-config ccache libbullet-dev libbullet-extras-dev
   libeigen3-dev libpcl-dev libfcl-dev libccd-dev libcgal-dev libosmesa6-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libspdlog-dev libgtest-dev libbenchmark-dev libtbb-dev libpng-dev
   graphviz parallel liborocos-kdl-dev liburdfdom-dev)
 
-# Packages: ask dpkg which are missing; install only those (as root), else say how.
+# Packages: one dpkg query says which are missing; install only those (as root), else say how.
 sb_missing=()
+sb_installed=" $(dpkg-query -W -f='${db:Status-Abbrev} ${Package}\n' "${SB_PACKAGES[@]}" 2>/dev/null |
+  awk '$1 == "ii" { print $2 }' | tr '\n' ' ') "
 for p in "${SB_PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    sb_missing+=("$p")
-  fi
+  [[ "$sb_installed" == *" $p "* ]] || sb_missing+=("$p")
 done
 if ((${#sb_missing[@]})); then
   sb_cmd="apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends ${sb_missing[*]}"
@@ -29,19 +29,24 @@ if ((${#sb_missing[@]})); then
   sh -c "$sb_cmd" >&2
 fi
 
-# Configure once (Release), then build incrementally with both cores. The compiler's
+# Configure once (Release, Ninja: a no-op build takes well under a second), then build
+# incrementally with both cores; a build/ made by another generator is configured afresh.
+# The compiler's
 # output goes to build/build.log and is shown only when the build fails.
 mkdir -p "$SB_BUILD"
 SB_LOG="$SB_BUILD/build.log"
+if [[ -f "$SB_BUILD/CMakeCache.txt" ]] && ! grep -q "^CMAKE_GENERATOR:INTERNAL=Ninja$" "$SB_BUILD/CMakeCache.txt"; then
+  rm -rf "$SB_BUILD/CMakeCache.txt" "$SB_BUILD/CMakeFiles"
+fi
 if [[ ! -f "$SB_BUILD/CMakeCache.txt" ]]; then
   echo "supportbench: configuring build/ (Release)..." >&2
-  if ! cmake -S "$SB_ROOT" -B "$SB_BUILD" -DCMAKE_BUILD_TYPE=Release >"$SB_LOG" 2>&1; then
+  if ! cmake -S "$SB_ROOT" -B "$SB_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >"$SB_LOG" 2>&1; then
     cat "$SB_LOG" >&2
     exit 1
   fi
 fi
 if ! cmake --build "$SB_BUILD" -j "$(nproc)" >"$SB_LOG" 2>&1; then
-  grep -E "error|Error" -A5 "$SB_LOG" | head -60 >&2
+  grep -E "error|Error|FAILED" -A5 "$SB_LOG" | head -60 >&2
   echo "supportbench: build failed; full log in $SB_LOG" >&2
   exit 1
 fi
