@@ -31,8 +31,7 @@ fi
 
 # Configure once (Release, Ninja: a no-op build takes well under a second), then build
 # incrementally with both cores; a build/ made by another generator is configured afresh.
-# The compiler's
-# output goes to build/build.log and is shown only when the build fails.
+# The compiler's output goes to build/build.log and is shown only when the build fails.
 mkdir -p "$SB_BUILD"
 SB_LOG="$SB_BUILD/build.log"
 if [[ -f "$SB_BUILD/CMakeCache.txt" ]] && ! grep -q "^CMAKE_GENERATOR:INTERNAL=Ninja$" "$SB_BUILD/CMakeCache.txt"; then
