@@ -84,15 +84,7 @@ bool RenderSceneViews(const Scene& scene, const std::string& scene_dir) {
 static void PerceiveWithDefaults(const std::string& scene_dir) {
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
-  const PerceptionOptions options;
-  const PerceptionResult result = PerceiveSceneDir(scene_dir, options);
-  const Scene truth = ReadSceneFile(scene_dir + "/scene.json");
-  const MatchResult match = MatchObjects(truth, result.scene, MatchOptions{});
-  Scene named = ApplyMatchIds(truth, result.scene, match);
-  named.name = truth.name + "_perceived";
-  WriteSceneFile(named, scene_dir + "/perceived_scene.json");
-  WriteFileAtomic(scene_dir + "/perception_report.json",
-                  PerceptionReportJson(result, named, &truth, &match, scene_dir));
+  PerceiveAndWrite(scene_dir, PerceptionOptions{}, MatchOptions{});
 }
 #endif
 

@@ -2,7 +2,10 @@
 #include "perception/report.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+
+#include "scenes/scene_io.h"
 
 namespace supportbench {
 namespace {
@@ -147,6 +150,33 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
   }
   j["counts"] = counts;
   return j.dump(2) + "\n";
+}
+
+PerceivedFolder PerceiveAndWrite(const std::string& scene_dir, const PerceptionOptions& options,
+                                 const MatchOptions& match_options, const std::string& out_path) {
+  namespace fs = std::filesystem;
+  const std::string scene_out =
+      out_path.empty() ? (fs::path(scene_dir) / "perceived_scene.json").string() : out_path;
+  const std::string report_path =
+      (fs::path(scene_out).parent_path() / "perception_report.json").string();
+
+  // Perceive from depth and cameras only; the true scene (if present) is read afterwards,
+  // for matching and errors.
+  PerceivedFolder out;
+  out.result = PerceiveSceneDir(scene_dir, options);
+  out.named = out.result.scene;
+  const std::string true_path = (fs::path(scene_dir) / "scene.json").string();
+  if (fs::exists(true_path)) {
+    out.true_scene = ReadSceneFile(true_path);
+    out.match = MatchObjects(*out.true_scene, out.result.scene, match_options);
+    out.named = ApplyMatchIds(*out.true_scene, out.result.scene, *out.match);
+    out.named.name = out.true_scene->name + "_perceived";
+  }
+  WriteSceneFile(out.named, scene_out);
+  WriteFileAtomic(report_path, PerceptionReportJson(out.result, out.named,
+                                                    out.true_scene ? &*out.true_scene : nullptr,
+                                                    out.match ? &*out.match : nullptr, scene_dir));
+  return out;
 }
 
 }  // namespace supportbench

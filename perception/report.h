@@ -4,6 +4,7 @@
 //    fit quality}], "unmatched_true": [...], "unmatched_perceived": [...], "table", ...}
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "perception/matching.h"
@@ -27,5 +28,21 @@ MatchSummary SummarizeMatch(const MatchResult& match);
 std::string PerceptionReportJson(const PerceptionResult& result, const Scene& named,
                                  const Scene* true_scene, const MatchResult* match,
                                  const std::string& scene_dir);
+
+// What `supportbench perceive SCENE_DIR` computes and writes.
+struct PerceivedFolder {
+  PerceptionResult result;
+  Scene named;                      // the perceived scene, matched objects under their true ids
+  std::optional<Scene> true_scene;  // SCENE_DIR/scene.json, if present
+  std::optional<MatchResult> match;
+};
+
+// Perceives a scene folder from its depth images and cameras only, then, if
+// SCENE_DIR/scene.json exists, matches to it and renames (name "<true name>_perceived").
+// Writes the scene to `out_path` (default SCENE_DIR/perceived_scene.json) and
+// perception_report.json beside it, atomically.
+PerceivedFolder PerceiveAndWrite(const std::string& scene_dir, const PerceptionOptions& options,
+                                 const MatchOptions& match_options,
+                                 const std::string& out_path = "");
 
 }  // namespace supportbench

@@ -62,26 +62,11 @@ std::function<int()> Setup(CLI::App& sub) {
     const std::string out_path = args->out_path.empty()
                                      ? (fs::path(args->scene_dir) / "perceived_scene.json").string()
                                      : args->out_path;
-    const std::string report_path =
-        (fs::path(out_path).parent_path() / "perception_report.json").string();
-
-    // Perceive from depth and cameras only; the true scene (if present) is read afterwards,
-    // for matching and errors.
-    const PerceptionResult result = PerceiveSceneDir(args->scene_dir, options);
-    const std::string true_path = (fs::path(args->scene_dir) / "scene.json").string();
-    Scene named = result.scene;
-    std::optional<Scene> true_scene;
-    std::optional<MatchResult> match;
-    if (fs::exists(true_path)) {
-      true_scene = ReadSceneFile(true_path);
-      match = MatchObjects(*true_scene, result.scene, match_options);
-      named = ApplyMatchIds(*true_scene, result.scene, *match);
-      named.name = true_scene->name + "_perceived";
-    }
-    WriteSceneFile(named, out_path);
-    WriteFileAtomic(report_path,
-                    PerceptionReportJson(result, named, true_scene ? &*true_scene : nullptr,
-                                         match ? &*match : nullptr, args->scene_dir));
+    const PerceivedFolder folder =
+        PerceiveAndWrite(args->scene_dir, options, match_options, out_path);
+    const PerceptionResult& result = folder.result;
+    const Scene& named = folder.named;
+    const std::optional<MatchResult>& match = folder.match;
 
     // One summary line.
     const int perceived = static_cast<int>(named.objects.size()) - 1;
