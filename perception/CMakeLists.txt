@@ -12,10 +12,12 @@ find_package(PCL REQUIRED COMPONENTS common io search features segmentation samp
 set(SUPPORTBENCH_PCL_LIBS pcl_common pcl_octree pcl_search pcl_kdtree pcl_features
   pcl_sample_consensus pcl_filters pcl_segmentation)
 
+find_package(TBB REQUIRED)
+
 file(GLOB SUPPORTBENCH_PERCEPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_perception ${SUPPORTBENCH_PERCEPTION_SOURCES})
 add_library(supportbench::perception ALIAS supportbench_perception)
 target_include_directories(supportbench_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # Images and cameras come through scenes/image_io.h: perception links no GL.
 target_link_libraries(supportbench_perception PUBLIC supportbench_scenes supportbench_core
-  PRIVATE ${SUPPORTBENCH_PCL_LIBS} nlohmann_json::nlohmann_json)
+  PRIVATE ${SUPPORTBENCH_PCL_LIBS} nlohmann_json::nlohmann_json TBB::tbb)

@@ -11,6 +11,8 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -467,8 +469,11 @@ PrimitiveFit FitSphere(const SegmentPoints& segment, const FitOptions& options) 
 
 PrimitiveFit FitBestPrimitive(const SegmentPoints& segment, const FitOptions& options,
                               std::vector<PrimitiveFit>* all) {
-  std::vector<PrimitiveFit> fits = {FitBox(segment, options), FitCylinder(segment, options),
-                                    FitSphere(segment, options)};
+  // The three fits are independent: run them side by side.
+  std::vector<PrimitiveFit> fits(3);
+  tbb::parallel_invoke([&] { fits[0] = FitBox(segment, options); },
+                       [&] { fits[1] = FitCylinder(segment, options); },
+                       [&] { fits[2] = FitSphere(segment, options); });
   // Highest inlier fraction wins; near-ties go to the lower RMS residual.
   int best = -1;
   for (int k = 0; k < 3; ++k) {

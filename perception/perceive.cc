@@ -11,6 +11,9 @@
 #include <stdexcept>
 #include <tuple>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -23,10 +26,9 @@ struct CloudPoint {
   std::uint32_t label = 0;
 };
 
-// Least-squares intersection of the cameras' optical axes: where the rig looks. With one
-// view (or parallel axes), the centroid of the points.
-Eigen::Vector3d LookAtPoint(const std::vector<RecordedCamera>& cameras,
-                            const std::vector<CloudPoint>& points) {
+// Least-squares intersection of the cameras' optical axes: where the rig looks. False with
+// one view or parallel axes.
+bool AxesIntersection(const std::vector<RecordedCamera>& cameras, Eigen::Vector3d* c_W) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   for (const auto& cam : cameras) {
@@ -35,42 +37,82 @@ Eigen::Vector3d LookAtPoint(const std::vector<RecordedCamera>& cameras,
     A += P;
     b += P * cam.view.X_WC.translation();
   }
-  if (cameras.size() >= 2 && std::abs(A.determinant()) > 1e-6) return A.ldlt().solve(b);
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : points) c += p.p_W;
-  return points.empty() ? c : Eigen::Vector3d(c / points.size());
+  if (cameras.size() < 2 || std::abs(A.determinant()) <= 1e-6) return false;
+  *c_W = A.ldlt().solve(b);
+  return true;
 }
 
-// Voxel-grid downsampling: one point per occupied voxel at the mean of its points, with the
-// first point's camera and the most frequent label (ties: the smaller label). Voxels are
-// ordered by their grid key, so the result does not depend on hashing.
-std::vector<CloudPoint> VoxelDownsample(const std::vector<CloudPoint>& points, double voxel_m) {
-  // 21 bits per axis (2^21 voxels of 3 mm = 6 km): ample for a cropped workspace.
+// Registration, crop and voxel-grid downsampling without a full-resolution cloud of doubles
+// (allocation and page faults dominated this stage at 1 M points). Every view's valid pixels
+// are back-projected to the world frame (as floats, like cloud.pcd); those within the
+// workspace around c_W are keyed by their voxel; each occupied voxel gives one point at the
+// mean of its points, with the first point's camera and (with labels) the most frequent
+// label (ties: the smaller). Voxels are ordered by key, points within a voxel by (view,
+// pixel): nothing depends on hashing. With centre_on_points, c_W is first set to the
+// points' centroid (one view: no rig axes to intersect).
+std::vector<CloudPoint> RegisterAndDownsample(const RenderedViews& views, bool with_labels,
+                                              const PerceptionOptions& options,
+                                              bool centre_on_points, Eigen::Vector3d* c_W,
+                                              int* num_registered) {
+  std::vector<std::vector<LabeledPoint>> view_points;
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < views.cameras.size(); ++k) {
+    view_points.push_back(BackProjectView(views.cameras[k], views.depth_mm[k],
+                                          with_labels ? &views.label[k] : nullptr));
+    total += view_points.back().size();
+  }
+  *num_registered = static_cast<int>(total);
+  if (centre_on_points) {
+    c_W->setZero();
+    for (const auto& points : view_points) {
+      for (const auto& p : points) *c_W += p.p_W.cast<double>();
+    }
+    if (total > 0) *c_W /= static_cast<double>(total);
+  }
+
+  // Crop, and key the kept points by voxel. 21 bits per axis (2^21 voxels of 3 mm = 6 km):
+  // ample for a cropped workspace.
+  const double voxel_m = options.voxel_m;
   const auto key_of = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3i k = (p / voxel_m).array().floor().cast<int>();
     const auto field = [](int v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1fffff; };
     return (field(k.x()) << 42) | (field(k.y()) << 21) | field(k.z());
   };
-  std::vector<std::pair<std::uint64_t, int>> keyed(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    keyed[i] = {key_of(points[i].p_W), static_cast<int>(i)};
+  struct KeyedPoint {
+    std::uint64_t key;
+    std::uint64_t seq;  // view << 32 | index in view: the registration order
+    bool operator<(const KeyedPoint& o) const { return key != o.key ? key < o.key : seq < o.seq; }
+  };
+  std::vector<KeyedPoint> keyed;
+  keyed.reserve(total);
+  for (std::size_t k = 0; k < view_points.size(); ++k) {
+    for (std::size_t i = 0; i < view_points[k].size(); ++i) {
+      const Eigen::Vector3d p_W = view_points[k][i].p_W.cast<double>();
+      const Eigen::Vector3d d = p_W - *c_W;
+      if (std::hypot(d.x(), d.y()) <= options.workspace_radius_m &&
+          std::abs(d.z()) <= options.workspace_height_m) {
+        keyed.push_back({key_of(p_W), (std::uint64_t(k) << 32) | i});
+      }
+    }
   }
   std::sort(keyed.begin(), keyed.end());
+
+  // One point per run of equal keys.
   std::vector<CloudPoint> out;
   std::vector<std::uint32_t> labels;
   for (std::size_t begin = 0; begin < keyed.size();) {
     std::size_t end = begin;
-    while (end < keyed.size() && keyed[end].first == keyed[begin].first) ++end;
-    // Mean position, first point's camera, majority label of the run.
+    while (end < keyed.size() && keyed[end].key == keyed[begin].key) ++end;
     CloudPoint c;
     c.p_W.setZero();
+    c.view = static_cast<int>(keyed[begin].seq >> 32);
     labels.clear();
     for (std::size_t k = begin; k < end; ++k) {
-      c.p_W += points[keyed[k].second].p_W;
-      labels.push_back(points[keyed[k].second].label);
+      const LabeledPoint& p = view_points[keyed[k].seq >> 32][keyed[k].seq & 0xffffffffu];
+      c.p_W += p.p_W.cast<double>();
+      labels.push_back(p.label);
     }
     c.p_W /= static_cast<double>(end - begin);
-    c.view = points[keyed[begin].second].view;
     std::sort(labels.begin(), labels.end());
     std::size_t best_count = 0;
     for (std::size_t k = 0; k < labels.size();) {
@@ -141,12 +183,12 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
   // Fit quality of each segment (0 for too few points).
   std::vector<std::vector<int>> merged = segments;
   std::vector<double> fraction(n, 0);
-  for (int s = 0; s < n; ++s) {
-    if (static_cast<int>(merged[s].size()) < options.merge_min_fit_points) continue;
+  tbb::parallel_for(0, n, [&](int s) {
+    if (static_cast<int>(merged[s].size()) < options.merge_min_fit_points) return;
     const PrimitiveFit fit =
         FitBestPrimitive(Subsample(p_W, n_W, merged[s], options.merge_fit_points), options.fit);
     fraction[s] = fit.ok ? fit.inlier_fraction : 0;
-  }
+  });
   // Candidates: pairs with a fragment, smallest fragment first.
   std::vector<std::pair<int, int>> candidates;
   for (const auto& [a, b] : adjacent) {
@@ -167,19 +209,50 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
     return std::min(segments[l.first].size(), segments[l.second].size()) <
            std::min(segments[r.first].size(), segments[r.second].size());
   });
-  std::vector<int> root(n);
+  std::vector<int> root(n), version(n, 0);  // version: merges into the segment so far
   for (int s = 0; s < n; ++s) root[s] = s;
   const auto find = [&](int s) {
     while (root[s] != s) s = root[s] = root[root[s]];
     return s;
   };
-  for (const auto& [a0, b0] : candidates) {
-    const int a = find(a0), b = find(b0);
-    if (a == b) continue;
+  // The fit of the union of segments a then b in their current state, keyed by that state:
+  // the greedy pass below is sequential, but a missing fit is computed together with the
+  // next candidates' (on the segments as they stand), in parallel. A speculative fit is used
+  // only if its segments are unchanged when its turn comes, so the outcome is that of the
+  // plain sequential pass.
+  using StateKey = std::tuple<int, int, int, int>;
+  std::map<StateKey, PrimitiveFit> fit_cache;
+  const auto state_of = [&](int a, int b) { return StateKey{a, version[a], b, version[b]}; };
+  const auto union_of = [&](int a, int b) {
     std::vector<int> both = merged[a];
     both.insert(both.end(), merged[b].begin(), merged[b].end());
-    const PrimitiveFit fit =
-        FitBestPrimitive(Subsample(p_W, n_W, both, options.merge_fit_points), options.fit);
+    return both;
+  };
+  const std::size_t batch_size = 2 * static_cast<std::size_t>(std::max(
+                                         1, tbb::this_task_arena::max_concurrency()));
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const int a = find(candidates[c].first), b = find(candidates[c].second);
+    if (a == b) continue;
+    if (!fit_cache.count(state_of(a, b))) {
+      std::vector<std::pair<int, int>> batch = {{a, b}};
+      for (std::size_t d = c + 1; d < candidates.size() && batch.size() < batch_size; ++d) {
+        const int a2 = find(candidates[d].first), b2 = find(candidates[d].second);
+        if (a2 != b2 && !fit_cache.count(state_of(a2, b2)) &&
+            std::find(batch.begin(), batch.end(), std::make_pair(a2, b2)) == batch.end()) {
+          batch.push_back({a2, b2});
+        }
+      }
+      std::vector<PrimitiveFit> fits(batch.size());
+      tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
+        fits[k] = FitBestPrimitive(
+            Subsample(p_W, n_W, union_of(batch[k].first, batch[k].second), options.merge_fit_points),
+            options.fit);
+      });
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        fit_cache[state_of(batch[k].first, batch[k].second)] = std::move(fits[k]);
+      }
+    }
+    const PrimitiveFit& fit = fit_cache.at(state_of(a, b));
     const double na = static_cast<double>(merged[a].size()),
                  nb = static_cast<double>(merged[b].size());
     const double parts = (na * fraction[a] + nb * fraction[b]) / (na + nb);
@@ -189,10 +262,11 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
     }
     // Keep the larger segment as the root.
     const int keep = na >= nb ? a : b, gone = keep == a ? b : a;
-    merged[keep] = std::move(both);
+    merged[keep] = union_of(a, b);
     merged[gone].clear();
     fraction[keep] = fit.inlier_fraction;
     root[gone] = keep;
+    ++version[keep];
   }
   std::vector<std::vector<int>> out;
   for (auto& m : merged) {
@@ -246,15 +320,20 @@ void PerceptionOptions::Validate() const {
     throw std::invalid_argument("PerceptionOptions.max_fit_points must be >= 100, got " +
                                 std::to_string(max_fit_points));
   }
+  if (threads < 0) {
+    throw std::invalid_argument("PerceptionOptions.threads must be >= 0 (0: all cores), got " +
+                                std::to_string(threads));
+  }
   if (min_segment_points < 10) {
     throw std::invalid_argument("PerceptionOptions.min_segment_points must be >= 10, got " +
                                 std::to_string(min_segment_points));
   }
 }
 
-PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& options,
-                          const std::string& scene_name) {
-  options.Validate();
+namespace {
+
+PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOptions& options,
+                                 const std::string& scene_name) {
   const auto start = std::chrono::steady_clock::now();
   const bool oracle = options.segmentation == SegmentationMethod::kOracle;
   if (views.depth_mm.size() != views.cameras.size() ||
@@ -277,33 +356,14 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
   };
   const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
 
-  // Back-project every view into the world frame.
-  std::vector<CloudPoint> registered;
-  for (std::size_t k = 0; k < views.cameras.size(); ++k) {
-    const std::vector<LabeledPoint> points =
-        BackProjectView(views.cameras[k], views.depth_mm[k], oracle ? &views.label[k] : nullptr);
-    for (const auto& p : points) {
-      registered.push_back({p.p_W.cast<double>(), static_cast<int>(k), p.label});
-    }
-  }
-  result.num_points_registered = static_cast<int>(registered.size());
-  stage("back_project");
-
-  // Crop to the workspace around the rig's look-at point, then downsample.
-  const Eigen::Vector3d c_W = LookAtPoint(views.cameras, registered);
-  std::vector<CloudPoint> cropped;
-  for (const auto& p : registered) {
-    const Eigen::Vector3d d = p.p_W - c_W;
-    if (std::hypot(d.x(), d.y()) <= options.workspace_radius_m &&
-        std::abs(d.z()) <= options.workspace_height_m) {
-      cropped.push_back(p);
-    }
-  }
-  registered.clear();
-  registered.shrink_to_fit();
-  const std::vector<CloudPoint> cloud = VoxelDownsample(cropped, options.voxel_m);
+  // Where the rig looks (with one view: the centroid of its points), then registration,
+  // crop to the workspace around it, and downsampling.
+  Eigen::Vector3d c_W = Eigen::Vector3d::Zero();
+  const bool rig_axes = AxesIntersection(views.cameras, &c_W);
+  const std::vector<CloudPoint> cloud = RegisterAndDownsample(
+      views, oracle, options, !rig_axes, &c_W, &result.num_points_registered);
   result.num_points_downsampled = static_cast<int>(cloud.size());
-  stage("crop_downsample");
+  stage("register_downsample");
   std::vector<Eigen::Vector3d> p_W(cloud.size()), p_WView(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     p_W[i] = cloud[i].p_W;
@@ -377,21 +437,22 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     }
   } else {
     segments = SegmentLccp(q_W, m_W, options.lccp);
+    stage("segmentation");
     if (options.merge_fragments) segments = MergeFragments(q_W, m_W, segments, options);
+    stage("merge_fragments");
     segment_labels.assign(segments.size(), -1);
   }
+  if (oracle) stage("segmentation");
 
-  stage("segmentation");
-
-  // Fit one primitive per segment.
-  std::vector<PrimitiveFit> fits;
-  std::vector<int> fit_segment;
-  for (std::size_t s = 0; s < segments.size(); ++s) {
-    SegmentReport report;
+  // Fit one primitive per segment, segments in parallel (each fit depends on its segment
+  // only, so the result is the same for any thread count).
+  const int min_points = oracle ? options.min_segment_points
+                                : std::max(options.min_segment_points,
+                                           options.min_lccp_segment_points);
+  result.segments.resize(segments.size());
+  tbb::parallel_for(std::size_t{0}, segments.size(), [&](std::size_t s) {
+    SegmentReport& report = result.segments[s];
     report.oracle_label = segment_labels[s];
-    const int min_points =
-        oracle ? options.min_segment_points
-               : std::max(options.min_segment_points, options.min_lccp_segment_points);
     std::vector<Eigen::Vector3d> seg_p;
     for (int i : segments[s]) seg_p.push_back(q_W[i]);
     // Too small already: no need to look for its components.
@@ -409,25 +470,27 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
     if (static_cast<int>(points.p_W.size()) < min_points) {
       report.fit.why_not = "segment has " + std::to_string(report.num_points) + " points (< " +
                            std::to_string(min_points) + ")";
-    } else {
-      // RANSAC on at most max_fit_points (every k-th point), scored on the same subset.
-      if (static_cast<int>(points.p_W.size()) > options.max_fit_points) {
-        const std::size_t stride =
-            (points.p_W.size() + options.max_fit_points - 1) / options.max_fit_points;
-        SegmentPoints sub;
-        for (std::size_t i = 0; i < points.p_W.size(); i += stride) {
-          sub.p_W.push_back(points.p_W[i]);
-          sub.n_W.push_back(points.n_W[i]);
-        }
-        points = std::move(sub);
-      }
-      report.fit = FitBestPrimitive(points, options.fit);
-      if (report.fit.ok) {
-        fits.push_back(report.fit);
-        fit_segment.push_back(static_cast<int>(result.segments.size()));
-      }
+      return;
     }
-    result.segments.push_back(report);
+    // RANSAC on at most max_fit_points (every k-th point), scored on the same subset.
+    if (static_cast<int>(points.p_W.size()) > options.max_fit_points) {
+      const std::size_t stride =
+          (points.p_W.size() + options.max_fit_points - 1) / options.max_fit_points;
+      SegmentPoints sub;
+      for (std::size_t i = 0; i < points.p_W.size(); i += stride) {
+        sub.p_W.push_back(points.p_W[i]);
+        sub.n_W.push_back(points.n_W[i]);
+      }
+      points = std::move(sub);
+    }
+    report.fit = FitBestPrimitive(points, options.fit);
+  });
+  std::vector<PrimitiveFit> fits;
+  std::vector<int> fit_segment;
+  for (std::size_t s = 0; s < result.segments.size(); ++s) {
+    if (!result.segments[s].fit.ok) continue;
+    fits.push_back(result.segments[s].fit);
+    fit_segment.push_back(static_cast<int>(s));
   }
 
   stage("fitting");
@@ -465,6 +528,17 @@ PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& o
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+PerceptionResult Perceive(const RenderedViews& views, const PerceptionOptions& options,
+                          const std::string& scene_name) {
+  options.Validate();
+  // Normals, fragment fits and segment fits run on `threads` threads (0: all cores); the
+  // result does not depend on the count.
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  return arena.execute([&] { return PerceiveInArena(views, options, scene_name); });
 }
 
 PerceptionResult PerceiveSceneDir(const std::string& scene_dir, const PerceptionOptions& options) {

@@ -61,6 +61,8 @@ struct PerceptionOptions {
   FitOptions fit;
   ExtensionOptions extension;
   double density_kg_m3 = kDefaultDensity;  // perceived objects' mass = density * volume
+  // Threads for normals and fitting (0: all cores); results are the same for any count.
+  int threads = 0;
   // Throws std::invalid_argument naming the field and value if not usable.
   void Validate() const;
 };

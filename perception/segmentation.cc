@@ -10,10 +10,12 @@
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/sac_segmentation.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,24 +53,28 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
   auto cloud = ToCloud(p_W);
   auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
   tree->setInputCloud(cloud);
-  // PCA normal per point over its radius neighbourhood, then flipped toward its camera.
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-  ne.setInputCloud(cloud);
-  ne.setSearchMethod(tree);
-  ne.setRadiusSearch(radius_m);
-  pcl::PointCloud<pcl::Normal> normals;
-  ne.compute(normals);
-  for (std::size_t i = 0; i < p_W.size(); ++i) {
-    const Eigen::Vector3d to_view = (p_WView[i] - p_W[i]).normalized();
-    Eigen::Vector3d n = normals[i].getNormalVector3fMap().cast<double>();
-    if (!n.allFinite() || n.norm() < 0.5) {
-      n = to_view;
-    } else {
-      n.normalize();
-      if (n.dot(to_view) < 0) n = -n;
-    }
-    n_W[i] = n;
-  }
+  // PCA normal per point over its radius neighbourhood (what pcl::NormalEstimation computes,
+  // point by point, so in parallel: the tree's searches are const), then flipped toward its
+  // camera. Each point's result depends on nothing else: the same for any thread count.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p_W.size(), 512),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      pcl::Indices neighbours;
+                      std::vector<float> sqr_distances;
+                      Eigen::Vector4f plane;
+                      float curvature = 0;
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        const Eigen::Vector3d to_view = (p_WView[i] - p_W[i]).normalized();
+                        Eigen::Vector3d n = to_view;
+                        if (tree->radiusSearch(static_cast<pcl::index_t>(i), radius_m, neighbours,
+                                               sqr_distances) > 0 &&
+                            pcl::computePointNormal(*cloud, neighbours, plane, curvature)) {
+                          const Eigen::Vector3d m = plane.head<3>().cast<double>();
+                          if (m.allFinite() && m.norm() >= 0.5) n = m.normalized();
+                          if (n.dot(to_view) < 0) n = -n;
+                        }
+                        n_W[i] = n;
+                      }
+                    });
   return n_W;
 }
 
@@ -110,27 +116,6 @@ PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::V
   fit.offset_m = -d;
   fit.inliers.assign(inliers.indices.begin(), inliers.indices.end());
   return fit;
-}
-
-std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
-                                                double tolerance_m, int min_size) {
-  QuietPcl();
-  std::vector<std::vector<int>> out;
-  if (p_W.empty()) return out;
-  auto cloud = ToCloud(p_W);
-  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-  tree->setInputCloud(cloud);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(tolerance_m);
-  ec.setMinClusterSize(std::max(1, min_size));
-  ec.setMaxClusterSize(std::numeric_limits<int>::max());
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(cloud);
-  std::vector<pcl::PointIndices> clusters;
-  ec.extract(clusters);
-  for (const auto& c : clusters) out.emplace_back(c.indices.begin(), c.indices.end());
-  SortBySize(&out);
-  return out;
 }
 
 std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_W,

@@ -377,20 +377,14 @@ std::vector<LabeledPoint> BackProjectView(const RecordedCamera& camera, const Im
       (label && (label->width != depth.width || label->height != depth.height))) {
     throw std::invalid_argument("BackProjectView: image sizes disagree with the camera");
   }
-  // p_C = z ((u - cx) / fx, (v - cy) / fy, 1), then p_W = X_WC p_C.
-  const Eigen::Matrix3d R_WC = camera.view.X_WC.linear();
-  const Eigen::Vector3d p_WC = camera.view.X_WC.translation();
+  const PixelBackProjector back_project(camera);
   std::vector<LabeledPoint> points;
+  points.reserve(depth.pixels.size());
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const std::uint16_t d = depth.at(u, v);
       if (d == 0) continue;
-      const double z = d * camera.depth_scale / 1000.0;
-      const Eigen::Vector3d p_C((u - in.cx) / in.fx * z, (v - in.cy) / in.fy * z, z);
-      LabeledPoint p;
-      p.p_W = (R_WC * p_C + p_WC).cast<float>();
-      p.label = label ? label->at(u, v) : 0;
-      points.push_back(p);
+      points.push_back({back_project(u, v, d), label ? label->at(u, v) : 0u});
     }
   }
   return points;

@@ -72,16 +72,22 @@ void BM_Perceive15(benchmark::State& state) {
   const std::string dir = Render(scene, true, 1015, "perceive15");
   PerceptionOptions options;
   options.segmentation = oracle ? SegmentationMethod::kOracle : SegmentationMethod::kPcl;
+  options.threads = static_cast<int>(state.range(1));
   MatchSummary summary;
   for (auto _ : state) {
     const PerceptionResult result = PerceiveSceneDir(dir, options);
     summary = SummarizeMatch(MatchObjects(scene, result.scene, {}));
   }
-  state.SetLabel(oracle ? "oracle" : "pcl");
+  state.SetLabel(std::string(oracle ? "oracle" : "pcl") + ", " +
+                 (options.threads ? std::to_string(options.threads) + " thread(s)" : "all cores"));
   state.counters["objects"] = static_cast<double>(scene.objects.size() - 1);
   state.counters["matched"] = summary.matched;
 }
-BENCHMARK(BM_Perceive15)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Args: segmentation (0 pcl, 1 oracle), threads (0 all cores).
+BENCHMARK(BM_Perceive15)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Optional LCCP overrides for tuning: SUPPORTBENCH_PERCEPTION_LCCP="voxel_m,seed_m,
 // concavity_deg,k_factor,normal_importance,smoothness" (any prefix of the list), and

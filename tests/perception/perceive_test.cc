@@ -146,6 +146,28 @@ TEST(Perceive, DeterministicAcrossRuns) {
   }
 }
 
+// Normals, fragment merging (with its speculative parallel fits) and segment fits run on
+// TBB: one thread, two and all cores give the same scene, segments and fits.
+TEST(Perceive, SameResultForAnyThreadCount) {
+  const std::string dir = RenderedDir(true);
+  const Scene truth = ReadSceneFile(dir + "/scene.json");
+  std::vector<std::string> reports;
+  for (int threads : {1, 2, 0}) {
+    PerceptionOptions o = Options(SegmentationMethod::kPcl);
+    o.threads = threads;
+    PerceptionResult result = PerceiveSceneDir(dir, o);
+    result.seconds = 0;  // timings are the only thing allowed to differ
+    result.stage_seconds.clear();
+    result.stage_cpu_seconds.clear();
+    const MatchResult match = MatchObjects(truth, result.scene, {});
+    const Scene named = ApplyMatchIds(truth, result.scene, match);
+    reports.push_back(SceneToJson(result.scene) +
+                      PerceptionReportJson(result, named, &truth, &match, dir));
+  }
+  EXPECT_EQ(reports[0], reports[1]);
+  EXPECT_EQ(reports[0], reports[2]);
+}
+
 // A copy of the clean folder to break.
 std::string BrokenCopy(const std::string& name) {
   const fs::path src = RenderedDir(false);
@@ -216,6 +238,15 @@ TEST(PerceiveOptions, ParseAndValidate) {
   PerceptionOptions o;
   o.voxel_m = 0;
   EXPECT_THROW(o.Validate(), std::invalid_argument);
+  PerceptionOptions t;
+  t.threads = -1;
+  try {
+    t.Validate();
+    ADD_FAILURE() << "threads = -1 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

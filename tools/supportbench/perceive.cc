@@ -24,6 +24,7 @@ struct PerceiveArgs {
   std::string segmentation = "pcl";
   std::string out_path;
   double gate_mm = 50;
+  int threads = 0;
 };
 
 std::function<int()> Setup(CLI::App& sub) {
@@ -42,12 +43,21 @@ std::function<int()> Setup(CLI::App& sub) {
                  "Matching gate on centroid distance in mm (pairs whose centroids lie in each "
                  "other's shape match too)")
       ->capture_default_str();
+  sub.add_option("--threads", args->threads,
+                 "Worker threads for normals and fitting (0 = all cores; the output is the "
+                 "same for any count)")
+      ->capture_default_str();
   return [args]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     PerceptionOptions options;
     MatchOptions match_options;
     try {
       options.segmentation = ParseSegmentationMethod(args->segmentation);
+      if (args->threads < 0 || args->threads > 1024) {
+        throw std::invalid_argument(
+            fmt::format("--threads {}: must be in [0, 1024]", args->threads));
+      }
+      options.threads = args->threads;
       options.Validate();
       if (!(args->gate_mm > 0)) {
         throw std::invalid_argument(fmt::format("--gate-mm must be > 0, got {}", args->gate_mm));
