@@ -1,7 +1,6 @@
 // Primitive fitting by RANSAC (PCL sample_consensus) and the hidden-bottom extension.
 // PCL's RANSAC is seeded with its constant 12345 (SampleConsensus(model, random = false)).
 #include "perception/fitting.h"
-#include "perception/pcl_quiet.h"
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/console/print.h>
@@ -10,13 +9,14 @@
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
-
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+
+#include "perception/pcl_quiet.h"
 
 namespace supportbench {
 namespace {

@@ -1,6 +1,9 @@
 // The perception pipeline: depth images and cameras to a scene of fitted primitives.
 #include "perception/perceive.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,9 +13,6 @@
 #include <set>
 #include <stdexcept>
 #include <tuple>
-
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "scenes/scene_io.h"
 
@@ -228,8 +228,8 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
     both.insert(both.end(), merged[b].begin(), merged[b].end());
     return both;
   };
-  const std::size_t batch_size = 2 * static_cast<std::size_t>(std::max(
-                                         1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t batch_size =
+      2 * static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const int a = find(candidates[c].first), b = find(candidates[c].second);
     if (a == b) continue;
@@ -244,9 +244,9 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
       }
       std::vector<PrimitiveFit> fits(batch.size());
       tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
-        fits[k] = FitBestPrimitive(
-            Subsample(p_W, n_W, union_of(batch[k].first, batch[k].second), options.merge_fit_points),
-            options.fit);
+        fits[k] = FitBestPrimitive(Subsample(p_W, n_W, union_of(batch[k].first, batch[k].second),
+                                             options.merge_fit_points),
+                                   options.fit);
       });
       for (std::size_t k = 0; k < batch.size(); ++k) {
         fit_cache[state_of(batch[k].first, batch[k].second)] = std::move(fits[k]);
@@ -360,8 +360,8 @@ PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOpt
   // crop to the workspace around it, and downsampling.
   Eigen::Vector3d c_W = Eigen::Vector3d::Zero();
   const bool rig_axes = AxesIntersection(views.cameras, &c_W);
-  const std::vector<CloudPoint> cloud = RegisterAndDownsample(
-      views, oracle, options, !rig_axes, &c_W, &result.num_points_registered);
+  const std::vector<CloudPoint> cloud =
+      RegisterAndDownsample(views, oracle, options, !rig_axes, &c_W, &result.num_points_registered);
   result.num_points_downsampled = static_cast<int>(cloud.size());
   stage("register_downsample");
   std::vector<Eigen::Vector3d> p_W(cloud.size()), p_WView(cloud.size());
@@ -446,9 +446,9 @@ PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOpt
 
   // Fit one primitive per segment, segments in parallel (each fit depends on its segment
   // only, so the result is the same for any thread count).
-  const int min_points = oracle ? options.min_segment_points
-                                : std::max(options.min_segment_points,
-                                           options.min_lccp_segment_points);
+  const int min_points =
+      oracle ? options.min_segment_points
+             : std::max(options.min_segment_points, options.min_lccp_segment_points);
   result.segments.resize(segments.size());
   tbb::parallel_for(std::size_t{0}, segments.size(), [&](std::size_t s) {
     SegmentReport& report = result.segments[s];

@@ -1,7 +1,6 @@
 // PCL side of the perception pipeline (one translation unit with fitting.cc: PCL is costly
 // to compile). Every RANSAC here uses PCL's default constant seed (12345).
 #include "perception/segmentation.h"
-#include "perception/pcl_quiet.h"
 
 #include <pcl/console/print.h>
 #include <pcl/features/normal_3d.h>
@@ -13,13 +12,14 @@
 #include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/sac_segmentation.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "perception/pcl_quiet.h"
 
 namespace supportbench {
 namespace {
