@@ -16,7 +16,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS supportbench_core EXPORT supportbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES actions.h contacts.h extractor.h geometry.h graph.h metrics.h ud.h
+install(FILES actions.h contacts.h extractor.h format.h geometry.h graph.h metrics.h ud.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
 install(EXPORT supportbenchTargets NAMESPACE supportbench::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)

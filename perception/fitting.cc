@@ -16,7 +16,7 @@
 #include <cmath>
 #include <limits>
 
-#include "perception/pcl_quiet.h"
+#include "perception/pcl_util.h"
 
 namespace supportbench {
 namespace {
@@ -24,26 +24,6 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kMinThickness_m = 0.005;
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr ToCloud(const std::vector<Eigen::Vector3d>& p_W) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->resize(p_W.size());
-  for (std::size_t i = 0; i < p_W.size(); ++i) {
-    (*cloud)[i].getVector3fMap() = p_W[i].cast<float>();
-  }
-  return cloud;
-}
-
-pcl::PointCloud<pcl::Normal>::Ptr ToNormals(const std::vector<Eigen::Vector3d>& n_W) {
-  auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-  normals->resize(n_W.size());
-  for (std::size_t i = 0; i < n_W.size(); ++i) {
-    (*normals)[i].getNormalVector3fMap() = n_W[i].cast<float>();
-    (*normals)[i].curvature = 0;
-  }
-  return normals;
-}
-
-// The q-quantile of values (copied; nth_element).
 double Quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0;
   const std::size_t k = std::min(
@@ -61,45 +41,6 @@ double Spread(const std::vector<Eigen::Vector3d>& p_W) {
     hi = hi.cwiseMax(p);
   }
   return p_W.empty() ? 0 : (hi - lo).maxCoeff();
-}
-
-// One RANSAC plane among `indices`: any plane, or constrained by `axis` (PCL model types
-// SACMODEL_PARALLEL_PLANE: normal perpendicular to axis; SACMODEL_PERPENDICULAR_PLANE:
-// normal along axis). Returns false if fewer than min_inliers.
-struct FoundPlane {
-  Eigen::Vector3d n_W;
-  double offset_m = 0;
-  std::vector<int> inliers;
-};
-bool RansacPlane(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, const std::vector<int>& indices,
-                 pcl::SacModel model, const Eigen::Vector3d& axis, double eps_rad,
-                 const FitOptions& options, int min_inliers, FoundPlane* out) {
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(model);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(options.distance_threshold_m);
-  seg.setMaxIterations(options.max_iterations);
-  if (model != pcl::SACMODEL_PLANE) {
-    seg.setAxis(axis.cast<float>());
-    seg.setEpsAngle(eps_rad);
-  }
-  seg.setInputCloud(cloud);
-  auto idx = std::make_shared<pcl::Indices>(indices.begin(), indices.end());
-  seg.setIndices(idx);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
-  if (static_cast<int>(inliers.indices.size()) < min_inliers || coefficients.values.size() != 4) {
-    return false;
-  }
-  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-  const double norm = n.norm();
-  if (!(norm > 0)) return false;
-  out->n_W = n / norm;
-  out->offset_m = -coefficients.values[3] / norm;
-  out->inliers.assign(inliers.indices.begin(), inliers.indices.end());
-  return true;
 }
 
 // Axis-aligned half extents of a shape at a rotation, in the world frame.
@@ -272,15 +213,15 @@ PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
     FoundPlane face;
     bool found = false;
     if (k == 0) {
-      found = RansacPlane(cloud, remaining, pcl::SACMODEL_PLANE, Eigen::Vector3d::UnitZ(), 0,
-                          options, min_inliers, &face);
+      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PLANE, Eigen::Vector3d::UnitZ(), 0,
+                          options.distance_threshold_m, options.max_iterations, min_inliers, &face);
     } else if (k == 1) {
-      found = RansacPlane(cloud, remaining, pcl::SACMODEL_PARALLEL_PLANE, faces[0].n_W, eps,
-                          options, min_inliers, &face);
+      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PARALLEL_PLANE, faces[0].n_W, eps,
+                          options.distance_threshold_m, options.max_iterations, min_inliers, &face);
     } else {
       const Eigen::Vector3d axis = faces[0].n_W.cross(faces[1].n_W).normalized();
-      found = RansacPlane(cloud, remaining, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, eps, options,
-                          min_inliers, &face);
+      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, eps,
+                          options.distance_threshold_m, options.max_iterations, min_inliers, &face);
     }
     if (!found) break;
     // Outward normal: the box's points lie behind each face.

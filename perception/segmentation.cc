@@ -19,19 +19,10 @@
 #include <cmath>
 #include <map>
 
-#include "perception/pcl_quiet.h"
+#include "perception/pcl_util.h"
 
 namespace supportbench {
 namespace {
-
-pcl::PointCloud<pcl::PointXYZ>::Ptr ToCloud(const std::vector<Eigen::Vector3d>& p_W) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->resize(p_W.size());
-  for (std::size_t i = 0; i < p_W.size(); ++i) {
-    (*cloud)[i].getVector3fMap() = p_W[i].cast<float>();
-  }
-  return cloud;
-}
 
 // Largest first; ties by smallest first index, so the order is deterministic.
 void SortBySize(std::vector<std::vector<int>>* groups) {
@@ -84,37 +75,23 @@ PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::V
   QuietPcl();
   PlaneFit fit;
   if (static_cast<int>(p_W.size()) < std::max(3, min_inliers)) return fit;
-  auto cloud = ToCloud(p_W);
   // RANSAC on planes whose normal is within max_tilt_deg of up, refined by least squares.
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setAxis(up_W.normalized().cast<float>());
-  seg.setEpsAngle(max_tilt_deg * M_PI / 180.0);
-  seg.setDistanceThreshold(threshold_m);
-  seg.setMaxIterations(max_iterations);
-  seg.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
-  if (static_cast<int>(inliers.indices.size()) < min_inliers || coefficients.values.size() != 4) {
+  FoundPlane plane;
+  if (!RansacPlane(ToCloud(p_W), nullptr, pcl::SACMODEL_PERPENDICULAR_PLANE, up_W.normalized(),
+                   max_tilt_deg * M_PI / 180.0, threshold_m, max_iterations, min_inliers, &plane)) {
     return fit;
   }
-  // a x + b y + c z + d = 0 -> n . p = -d / |n|, with n along up.
-  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-  double d = coefficients.values[3];
-  const double norm = n.norm();
-  n /= norm;
-  d /= norm;
+  // n . p = offset with n along up.
+  Eigen::Vector3d n = plane.n_W;
+  double offset = plane.offset_m;
   if (n.dot(up_W) < 0) {
     n = -n;
-    d = -d;
+    offset = -offset;
   }
   fit.found = true;
   fit.n_W = n;
-  fit.offset_m = -d;
-  fit.inliers.assign(inliers.indices.begin(), inliers.indices.end());
+  fit.offset_m = offset;
+  fit.inliers = std::move(plane.inliers);
   return fit;
 }
 

@@ -5,15 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace supportbench {
+#include "core/format.h"
 
-namespace {
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-}  // namespace
+namespace supportbench {
 
 Eigen::Matrix3d CameraIntrinsics::K() const {
   Eigen::Matrix3d K;
@@ -33,20 +27,20 @@ void CameraIntrinsics::Validate() const {
   }
   // Focal lengths and principal point: finite, focal lengths positive.
   if (!(fx > 0) || !std::isfinite(fx)) {
-    throw std::invalid_argument("camera intrinsics: fx must be > 0, got " + Num(fx));
+    throw std::invalid_argument("camera intrinsics: fx must be > 0, got " + ExactNumber(fx));
   }
   if (!(fy > 0) || !std::isfinite(fy)) {
-    throw std::invalid_argument("camera intrinsics: fy must be > 0, got " + Num(fy));
+    throw std::invalid_argument("camera intrinsics: fy must be > 0, got " + ExactNumber(fy));
   }
   if (!std::isfinite(cx) || !std::isfinite(cy)) {
-    throw std::invalid_argument("camera intrinsics: cx, cy must be finite, got " + Num(cx) + ", " +
-                                Num(cy));
+    throw std::invalid_argument("camera intrinsics: cx, cy must be finite, got " + ExactNumber(cx) +
+                                ", " + ExactNumber(cy));
   }
   // Working range: 0 < min < max, and max within what a 16-bit mm PNG can hold.
   if (!(min_depth_m > 0) || !(max_depth_m > min_depth_m) || !(max_depth_m <= 65.535)) {
     throw std::invalid_argument(
         "camera intrinsics: need 0 < min_depth_m < max_depth_m <= 65.535, got min_depth_m " +
-        Num(min_depth_m) + ", max_depth_m " + Num(max_depth_m));
+        ExactNumber(min_depth_m) + ", max_depth_m " + ExactNumber(max_depth_m));
   }
 }
 
@@ -56,15 +50,15 @@ void ViewRig::Validate() const {
                                 std::to_string(num_views));
   }
   if (!(distance_m > 0) || !std::isfinite(distance_m)) {
-    throw std::invalid_argument("view rig: distance_m must be > 0, got " + Num(distance_m));
+    throw std::invalid_argument("view rig: distance_m must be > 0, got " + ExactNumber(distance_m));
   }
   if (!(elevation_deg > -90 && elevation_deg < 90)) {
     throw std::invalid_argument("view rig: elevation_deg must be in (-90, 90), got " +
-                                Num(elevation_deg));
+                                ExactNumber(elevation_deg));
   }
   if (!std::isfinite(azimuth_offset_deg)) {
     throw std::invalid_argument("view rig: azimuth_offset_deg must be finite, got " +
-                                Num(azimuth_offset_deg));
+                                ExactNumber(azimuth_offset_deg));
   }
 }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/format.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -21,12 +22,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
 
 // Reads a whole binary file; InputError naming the path if it cannot.
 std::string ReadBinaryFile(const std::string& path) {
@@ -305,8 +300,8 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
                        entry.at("cam_K").dump());
     }
     if (!(K[0] > 0) || !(K[4] > 0)) {
-      throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " + Num(K[0]) +
-                       ", fy " + Num(K[4]));
+      throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " +
+                       ExactNumber(K[0]) + ", fy " + ExactNumber(K[4]));
     }
     in.fx = K[0];
     in.cx = K[2];
@@ -321,7 +316,7 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
     const double ortho_err = (R_CW * R_CW.transpose() - Eigen::Matrix3d::Identity()).norm();
     if (ortho_err > 1e-5 || R_CW.determinant() < 0) {
       throw InputError(where + ": field \"cam_R_w2c\" is not a rotation (|R R^T - I| = " +
-                       Num(ortho_err) + ", det = " + Num(R_CW.determinant()) + ")");
+                       ExactNumber(ortho_err) + ", det = " + ExactNumber(R_CW.determinant()) + ")");
     }
     const std::vector<double> t = NumberArray(entry, "cam_t_w2c", 3, where);
     Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();

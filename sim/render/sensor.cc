@@ -5,19 +5,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/format.h"
+
 namespace supportbench {
 
 namespace {
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
 
 void RequireNonNegative(const char* field, double value) {
   if (!(value >= 0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("sensor options: ") + field +
-                                " must be finite and >= 0, got " + Num(value));
+                                " must be finite and >= 0, got " + ExactNumber(value));
   }
 }
 }  // namespace
@@ -30,11 +27,11 @@ void SensorOptions::Validate() const {
   RequireNonNegative("discontinuity_jump_per_m", discontinuity_jump_per_m);
   if (!(quantization_m > 0) || !(quantization_m <= 0.1)) {
     throw std::invalid_argument("sensor options: quantization_m must be in (0, 0.1], got " +
-                                Num(quantization_m));
+                                ExactNumber(quantization_m));
   }
   if (!(grazing_max_deg > 0 && grazing_max_deg <= 90)) {
     throw std::invalid_argument("sensor options: grazing_max_deg must be in (0, 90], got " +
-                                Num(grazing_max_deg));
+                                ExactNumber(grazing_max_deg));
   }
 }
 

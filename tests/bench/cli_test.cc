@@ -1,5 +1,7 @@
 // `supportbench table`, `replay` and `report` run as a user runs them: through the built
 // binary on a small generated set, checking exit codes, files, determinism and errors.
+#include "tests/tools/cli_test.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,14 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBinary = std::string(SUPPORTBENCH_BINARY_DIR) + "/tools/supportbench";
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+const std::string kBinary = SUPPORTBENCH_CLI;
+using testing::Slurp;
 
 // A 3-scene set (seeds 7..9, 3-5 objects) shared by every test of the suite.
 class BenchCliTest : public ::testing::Test {
@@ -40,12 +36,10 @@ class BenchCliTest : public ::testing::Test {
 
   // Runs `supportbench ARGS`; keeps stdout and stderr; returns the exit code.
   int Run(const std::string& args) {
-    const fs::path out = root_ / "stdout", err = root_ / "stderr";
-    const std::string cmd = kBinary + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    out_ = Read(out);
-    err_ = Read(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const testing::CliResult r = testing::RunCli(args);
+    out_ = r.out;
+    err_ = r.err;
+    return r.exit_code;
   }
   static std::string Set() { return (root_ / "set").string(); }
 
@@ -61,16 +55,16 @@ TEST_F(BenchCliTest, TablePrintsTableIAndWritesCsvJson) {
   EXPECT_NE(out_.find("| a10N+UD | Prec |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("| Mean |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("Micro F1"), std::string::npos);
-  const std::string c = Read(csv);
+  const std::string c = Slurp(csv);
   EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 1 + 3 * 6);
-  const auto j = nlohmann::json::parse(Read(json));
+  const auto j = nlohmann::json::parse(Slurp(json));
   EXPECT_EQ(j["oracle"]["strategies"].size(), 6u);
   EXPECT_TRUE(j["oracle"]["strategies"]["a10S+UD"].contains("closure_recall"));
   // Deterministic for any thread count.
   const std::string first = out_;
   ASSERT_EQ(Run("table " + Set() + " --threads 1 --csv " + csv.string() + "1"), 0);
   EXPECT_EQ(out_, first);
-  EXPECT_EQ(Read(csv.string() + "1"), c);
+  EXPECT_EQ(Slurp(csv.string() + "1"), c);
 }
 
 TEST_F(BenchCliTest, TableOptions) {
@@ -103,7 +97,7 @@ TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {
   EXPECT_NE(err_.find((bad / "groundtruth.json").string()), std::string::npos) << err_;
   EXPECT_TRUE(out_.empty());
   fs::remove(bad / "groundtruth_closure.json");
-  std::ofstream(bad / "groundtruth.json") << Read(Set() + "/scenes/000000/groundtruth.json");
+  std::ofstream(bad / "groundtruth.json") << Slurp(Set() + "/scenes/000000/groundtruth.json");
   EXPECT_EQ(Run("table " + bad.string()), 2);
   EXPECT_NE(err_.find("groundtruth_closure.json: missing"), std::string::npos) << err_;
 }
@@ -113,21 +107,21 @@ TEST_F(BenchCliTest, ReplayRegeneratesSceneZeroExactly) {
   ASSERT_EQ(Run("replay --seed 7 --objects 3:5 --out " + out.string()), 0) << err_;
   for (const char* f : {"scene.json", "groundtruth.json", "groundtruth_reduced.json",
                         "groundtruth_closure.json", "groundtruth_details.json"}) {
-    EXPECT_EQ(Read(out / f), Read(Set() + "/scenes/000000/" + f)) << f;
+    EXPECT_EQ(Slurp(out / f), Slurp(Set() + "/scenes/000000/" + f)) << f;
   }
   // Rendered files too, when generate rendered them (its default: 3 views, noise on).
   for (const char* f : {"scene_camera.json", "cloud.pcd", "depth/000000.png", "rgb/000002.png"}) {
     if (fs::exists(Set() + "/scenes/000000/" + f)) {
-      EXPECT_EQ(Read(out / f), Read(Set() + "/scenes/000000/" + f)) << f;
+      EXPECT_EQ(Slurp(out / f), Slurp(Set() + "/scenes/000000/" + f)) << f;
     }
   }
   EXPECT_TRUE(fs::exists(out / "report.html"));
   EXPECT_TRUE(fs::exists(out / "graphs/a10N+UD.dot"));
   EXPECT_TRUE(fs::exists(out / "graphs/groundtruth_reduced.dot"));
-  const auto m = nlohmann::json::parse(Read(out / "manifest.json"));
+  const auto m = nlohmann::json::parse(Slurp(out / "manifest.json"));
   EXPECT_EQ(m["seed"], 7);
   EXPECT_EQ(m["arguments"]["objects"], "3:5");
-  const std::string html = Read(out / "report.html");
+  const std::string html = Slurp(out / "report.html");
   EXPECT_NE(html.find("Point cloud view"), std::string::npos);
   EXPECT_NE(html.find("Ground truth (reduced)"), std::string::npos);
   if (std::system("command -v dot >/dev/null 2>&1") == 0) {
@@ -139,7 +133,7 @@ TEST_F(BenchCliTest, ReplayRegeneratesSceneZeroExactly) {
 
 TEST_F(BenchCliTest, ReportWritesHtmlWithPlots) {
   ASSERT_EQ(Run("report " + Set() + " --worst 2"), 0) << err_;
-  const std::string html = Read(Set() + "/report.html");
+  const std::string html = Slurp(Set() + "/report.html");
   EXPECT_NE(html.find("precision</text>"), std::string::npos);  // a scatter plot
   EXPECT_NE(html.find("worst scenes of a10N+UD"), std::string::npos);
   EXPECT_EQ(Run("report " + (root_ / "nope").string()), 2);

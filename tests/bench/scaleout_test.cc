@@ -11,25 +11,21 @@
 #include <sstream>
 #include <string>
 
+#include "tests/tools/cli_test.h"
+
 namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBinary = std::string(SUPPORTBENCH_BINARY_DIR) + "/tools/supportbench";
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+const std::string kBinary = SUPPORTBENCH_CLI;
+using testing::Slurp;
 
 // Every file under `root` with its content, by relative path.
 std::map<std::string, std::string> Tree(const fs::path& root) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = Read(e.path());
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = Slurp(e.path());
   }
   return out;
 }
@@ -69,10 +65,10 @@ TEST(ScaleOutTest, GnuParallelShardsEqualAnUnshardedRun) {
   ASSERT_EQ(Sh(kBinary + " table " + (root / "part1").string() + " " + (root / "part0").string() +
                " > " + (root / "parts.md").string()),
             0);
-  const std::string md = Read(root / "whole.md");
+  const std::string md = Slurp(root / "whole.md");
   EXPECT_NE(md.find("4 scenes"), std::string::npos) << md;
-  EXPECT_EQ(Read(root / "sharded.md"), md);
-  EXPECT_EQ(Read(root / "parts.md"), md);
+  EXPECT_EQ(Slurp(root / "sharded.md"), md);
+  EXPECT_EQ(Slurp(root / "parts.md"), md);
   fs::remove_all(root);
 }
 

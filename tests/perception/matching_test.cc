@@ -8,6 +8,8 @@
 #include <numeric>
 #include <random>
 
+#include "tests/core/test_scenes.h"
+
 namespace supportbench {
 namespace {
 
@@ -70,16 +72,7 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
   }
 }
 
-Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p,
-                  const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  Object o;
-  o.id = id;
-  o.shape = shape;
-  o.position_WB = p;
-  o.orientation_WB = q;
-  o.mass_kg = 1;
-  return o;
-}
+using testing::MakeObject;
 
 TEST(MatchObjects, GateAndIds) {
   Scene truth, perceived;

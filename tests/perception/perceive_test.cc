@@ -15,22 +15,14 @@
 #include "perception/report.h"
 #include "scenes/scene_io.h"
 #include "sim/render/outputs.h"
+#include "tests/core/test_scenes.h"
 
 namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
 
-Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p,
-                  const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  Object o;
-  o.id = id;
-  o.shape = shape;
-  o.position_WB = p;
-  o.orientation_WB = q;
-  o.mass_kg = 0.5;
-  return o;
-}
+using testing::MakeObject;
 
 Eigen::Quaterniond Yaw(double deg) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitZ()));

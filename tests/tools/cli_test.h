@@ -1,6 +1,7 @@
 // Runs the supportbench command line in tests: exit code, stdout and stderr.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -16,8 +17,9 @@ struct CliResult {
   std::string err;
 };
 
+// A whole file, byte for byte ("" if it cannot be read).
 inline std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
