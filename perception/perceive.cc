@@ -344,6 +344,7 @@ PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOpt
                                 " label images" + (oracle ? " (oracle needs labels)" : ""));
   }
   PerceptionResult result;
+  result.segmentation = options.segmentation;
   auto lap = start;
   std::clock_t cpu_lap = std::clock();
   const auto stage = [&](const char* name) {

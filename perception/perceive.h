@@ -76,6 +76,7 @@ struct SegmentReport {
 };
 
 struct PerceptionResult {
+  SegmentationMethod segmentation = SegmentationMethod::kPcl;  // what made the segments
   Scene scene;  // objects[0] is the table ("table"); the others "p0", "p1", ...
   PlaneFit table_plane;
   std::vector<SegmentReport> segments;

@@ -45,6 +45,7 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
   j["version"] = 1;
   j["scene_dir"] = scene_dir;
   j["scene"] = named.name;
+  j["segmentation"] = SegmentationMethodName(result.segmentation);
   j["seconds"] = result.seconds;
   for (const auto& [name, seconds] : result.stage_seconds) j["stage_seconds"][name] = seconds;
   for (const auto& [name, seconds] : result.stage_cpu_seconds) {

@@ -64,6 +64,7 @@ TEST(PerceiveCli, WritesSceneAndReport) {
   EXPECT_NE(perceived.IndexOf("table"), -1);
   const auto report = nlohmann::json::parse(ReadTextFile(dir + "/perception_report.json"));
   EXPECT_EQ(report["format"], "supportbench.perception_report");
+  EXPECT_EQ(report["segmentation"], "oracle");
   EXPECT_EQ(report["counts"]["matched"], 3);
   EXPECT_EQ(report["matches"].size(), 3u);
   EXPECT_TRUE(report["unmatched_true"].empty());
@@ -83,6 +84,51 @@ TEST(PerceiveCli, OutOptionAndPclSegmentation) {
   EXPECT_NE(r.out.find("pcl segmentation"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out));
   EXPECT_TRUE(fs::exists(fs::path(out).parent_path() / "perception_report.json"));
+}
+
+// A set folder: every scene perceived with progress and one summary line; a re-run with the
+// same segmentation skips them (resume), another segmentation redoes them; a broken scene
+// is named and the rest still written (exit 2); --out is for one scene only.
+TEST(PerceiveCli, SetFolderResumesAndReportsBadScenes) {
+  const fs::path set = fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / "cli_set";
+  fs::remove_all(set);
+  for (const char* name : {"000000", "000001"}) {
+    fs::create_directories(set / "scenes");
+    fs::copy(SceneDir(), set / "scenes" / name, fs::copy_options::recursive);
+    fs::remove(set / "scenes" / name / "perceived_scene.json");
+    fs::remove(set / "scenes" / name / "perception_report.json");
+  }
+  const auto first = RunCli("perceive " + set.string() + " --segmentation oracle", "set_first");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("2 scene folders: 2 perceived (oracle"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("6/6 true objects matched"), std::string::npos) << first.out;
+  const std::string scene0 = ReadTextFile((set / "scenes/000000/perceived_scene.json").string());
+
+  const auto again = RunCli("perceive " + set.string() + " --segmentation oracle", "set_again");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("0 perceived"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("2 already perceived and skipped"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("6/6 true objects matched"), std::string::npos) << again.out;
+  EXPECT_EQ(ReadTextFile((set / "scenes/000000/perceived_scene.json").string()), scene0);
+
+  const auto pcl = RunCli("perceive " + set.string(), "set_pcl");
+  ASSERT_EQ(pcl.exit_code, 0) << pcl.err;
+  EXPECT_NE(pcl.out.find("2 perceived (pcl"), std::string::npos) << pcl.out;
+  const auto report =
+      nlohmann::json::parse(ReadTextFile((set / "scenes/000001/perception_report.json").string()));
+  EXPECT_EQ(report["segmentation"], "pcl");
+
+  fs::remove(set / "scenes/000001/depth/000001.png");
+  fs::remove(set / "scenes/000000/perceived_scene.json");
+  const auto broken = RunCli("perceive " + set.string() + " --force", "set_broken");
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.err.find("000001/depth/000001.png"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.out.find("1 failed"), std::string::npos) << broken.out;
+  EXPECT_TRUE(fs::exists(set / "scenes/000000/perceived_scene.json"));
+
+  const auto out = RunCli("perceive " + set.string() + " --out /tmp/x.json", "set_out");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_NE(out.err.find("--out"), std::string::npos) << out.err;
 }
 
 TEST(PerceiveCli, BadInputsExitTwo) {

@@ -1,4 +1,4 @@
-// `supportbench perceive`: a generated scene folder's depth images back to primitive shapes.
+// `supportbench perceive`: generated scene folders' depth images back to primitive shapes.
 #include "perception/perceive.h"
 
 #include <fmt/format.h>
@@ -6,9 +6,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "bench/dataset.h"
+#include "bench/scoring.h"
 #include "perception/matching.h"
 #include "perception/report.h"
 #include "scenes/scene_io.h"
@@ -20,25 +24,68 @@ namespace {
 namespace fs = std::filesystem;
 
 struct PerceiveArgs {
-  std::string scene_dir;
+  std::vector<std::string> dirs;
   std::string segmentation = "pcl";
   std::string out_path;
   double gate_mm = 50;
   int threads = 0;
+  bool force = false;
 };
+
+// The scene folders named on the command line: a set folder (scenes/ and no
+// scene_camera.json of its own) gives each of its complete scenes; anything else is taken
+// as a scene folder and checked when it is perceived.
+std::vector<std::string> SceneFolders(const std::vector<std::string>& dirs, bool* any_set) {
+  std::vector<std::string> out;
+  *any_set = false;
+  for (const std::string& d : dirs) {
+    if (!fs::is_directory(d)) {
+      throw InputError(d + ": not a scene folder (no such directory)");
+    }
+    if (fs::is_directory(fs::path(d) / "scenes") &&
+        !fs::exists(fs::path(d) / "scene_camera.json")) {
+      const std::vector<std::string> scenes = ResolveSceneDirs({d});
+      out.insert(out.end(), scenes.begin(), scenes.end());
+      *any_set = true;
+    } else {
+      out.push_back(d);
+    }
+  }
+  return out;
+}
+
+// One line about one perceived scene.
+std::string SummaryLine(const PerceivedFolder& folder, SegmentationMethod method,
+                        const std::string& out_path) {
+  const int perceived = static_cast<int>(folder.named.objects.size()) - 1;
+  if (!folder.match) {
+    return fmt::format(
+        "{}: {} segmentation, {} objects perceived (no scene.json to match), "
+        "{:.2f} s -> {}",
+        folder.named.name, SegmentationMethodName(method), perceived, folder.result.seconds,
+        out_path);
+  }
+  const MatchSummary s = SummarizeMatch(*folder.match);
+  return fmt::format(
+      "{}: {} segmentation, {} objects perceived, {}/{} true objects matched ({:.0f} %), "
+      "mean centre error {:.1f} mm, extent error {:.1f} mm, {:.2f} s -> {}",
+      folder.named.name, SegmentationMethodName(method), perceived, s.matched, s.true_objects,
+      100 * s.matched_fraction, s.mean_centre_mm, s.mean_extent_mm, folder.result.seconds,
+      out_path);
+}
 
 std::function<int()> Setup(CLI::App& sub) {
   auto args = std::make_shared<PerceiveArgs>();
-  sub.add_option("scene_dir", args->scene_dir,
-                 "Scene folder from `supportbench generate --views K` (scene_camera.json, "
-                 "depth/, label/)")
+  sub.add_option("dirs", args->dirs,
+                 "Scene folders from `supportbench generate --views K` (scene_camera.json, "
+                 "depth/, label/), or set folders (every scene in scenes/)")
       ->required();
   sub.add_option("--segmentation", args->segmentation,
                  "pcl (LCCP on supervoxels) or oracle (the label images)")
       ->capture_default_str();
   sub.add_option("--out", args->out_path,
-                 "Perceived scene file (default SCENE_DIR/perceived_scene.json); "
-                 "perception_report.json is written beside it");
+                 "Perceived scene file for a single scene folder (default "
+                 "SCENE_DIR/perceived_scene.json); perception_report.json is written beside it");
   sub.add_option("--gate-mm", args->gate_mm,
                  "Matching gate on centroid distance in mm (pairs whose centroids lie in each "
                  "other's shape match too)")
@@ -47,6 +94,10 @@ std::function<int()> Setup(CLI::App& sub) {
                  "Worker threads for normals and fitting (0 = all cores; the output is the "
                  "same for any count)")
       ->capture_default_str();
+  sub.add_flag("--force", args->force,
+               "In set folders, perceive again the scenes that already have perceived_scene.json "
+               "and perception_report.json from the same --segmentation (default: skip them, so "
+               "a re-run resumes)");
   return [args]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     PerceptionOptions options;
@@ -66,34 +117,83 @@ std::function<int()> Setup(CLI::App& sub) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
-    if (!fs::is_directory(args->scene_dir)) {
-      throw InputError(args->scene_dir + ": not a scene folder (no such directory)");
+    bool any_set = false;
+    const std::vector<std::string> scenes = SceneFolders(args->dirs, &any_set);
+    if (!args->out_path.empty() && (scenes.size() != 1 || any_set)) {
+      throw UsageError("--out names one file: give exactly one scene folder, not " +
+                       std::to_string(scenes.size()) + (any_set ? " (from a set folder)" : ""));
     }
-    const std::string out_path = args->out_path.empty()
-                                     ? (fs::path(args->scene_dir) / "perceived_scene.json").string()
-                                     : args->out_path;
-    const PerceivedFolder folder =
-        PerceiveAndWrite(args->scene_dir, options, match_options, out_path);
-    const PerceptionResult& result = folder.result;
-    const Scene& named = folder.named;
-    const std::optional<MatchResult>& match = folder.match;
 
-    // One summary line.
-    const int perceived = static_cast<int>(named.objects.size()) - 1;
-    if (match) {
-      const MatchSummary s = SummarizeMatch(*match);
-      std::cout << fmt::format(
-          "{}: {} segmentation, {} objects perceived, {}/{} true objects matched ({:.0f} %), "
-          "mean centre error {:.1f} mm, extent error {:.1f} mm, {:.2f} s -> {}\n",
-          named.name, SegmentationMethodName(options.segmentation), perceived, s.matched,
-          s.true_objects, 100 * s.matched_fraction, s.mean_centre_mm, s.mean_extent_mm,
-          result.seconds, out_path);
-    } else {
-      std::cout << fmt::format(
-          "{}: {} segmentation, {} objects perceived (no scene.json to "
-          "match), {:.2f} s -> {}\n",
-          named.name, SegmentationMethodName(options.segmentation), perceived, result.seconds,
-          out_path);
+    // One scene folder: perceive it, whatever is there already.
+    if (scenes.size() == 1 && !any_set) {
+      const std::string out_path = args->out_path.empty()
+                                       ? (fs::path(scenes[0]) / kPerceivedSceneFile).string()
+                                       : args->out_path;
+      const PerceivedFolder folder = PerceiveAndWrite(scenes[0], options, match_options, out_path);
+      std::cout << SummaryLine(folder, options.segmentation, out_path) << "\n";
+      return 0;
+    }
+
+    // Many: in order, with progress; set scenes already perceived are skipped (resume); a bad
+    // scene is reported and the others still run (exit 2 at the end, naming each).
+    // Done: both files there, the report written with the same segmentation; its match
+    // counts join the summary.
+    int skipped = 0, matched = 0, true_objects = 0;
+    const auto done = [&](const std::string& dir) {
+      const fs::path report = fs::path(dir) / kPerceptionReportFile;
+      if (!fs::exists(fs::path(dir) / kPerceivedSceneFile) || !fs::exists(report)) return false;
+      const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report.string()), nullptr, false);
+      if (!j.is_object() || j.value("segmentation", "") !=
+                                std::string(SegmentationMethodName(options.segmentation))) {
+        return false;
+      }
+      try {
+        const nlohmann::json counts = j.value("counts", nlohmann::json::object());
+        const int m = counts.value("matched", 0), t = counts.value("true_objects", 0);
+        matched += m;
+        true_objects += t;
+        return true;
+      } catch (const nlohmann::json::exception&) {
+        return false;  // not a report this version wrote: perceive again
+      }
+    };
+    double seconds = 0;
+    std::vector<std::string> failed;
+    Progress progress("scenes perceived", static_cast<long>(scenes.size()));
+    for (const std::string& dir : scenes) {
+      if (any_set && !args->force && done(dir)) {
+        ++skipped;
+        progress.Tick();
+        continue;
+      }
+      try {
+        const std::string out_path = (fs::path(dir) / kPerceivedSceneFile).string();
+        const PerceivedFolder folder = PerceiveAndWrite(dir, options, match_options, out_path);
+        if (folder.match) {
+          const MatchSummary s = SummarizeMatch(*folder.match);
+          matched += s.matched;
+          true_objects += s.true_objects;
+        }
+        seconds += folder.result.seconds;
+      } catch (const InputError& e) {
+        std::cerr << "\nsupportbench perceive: " << e.what() << "\n";
+        failed.push_back(dir);
+      }
+      progress.Tick();
+    }
+    const int perceived =
+        static_cast<int>(scenes.size()) - skipped - static_cast<int>(failed.size());
+    std::cout << fmt::format(
+        "{} scene folders: {} perceived ({} segmentation, {:.1f} s of perception), {} already "
+        "perceived and skipped{}, {} failed; {}/{} true objects matched ({:.1f} %)\n",
+        scenes.size(), perceived, SegmentationMethodName(options.segmentation), seconds, skipped,
+        skipped > 0 ? " (--force to redo)" : "", failed.size(), matched, true_objects,
+        true_objects > 0 ? 100.0 * matched / true_objects : 0.0);
+    if (!failed.empty()) {
+      std::string list;
+      for (const std::string& f : failed) list += "\n  " + f;
+      throw InputError(std::to_string(failed.size()) +
+                       " scene folder(s) could not be perceived:" + list);
     }
     return 0;
   };
@@ -101,7 +201,7 @@ std::function<int()> Setup(CLI::App& sub) {
 
 const bool kRegistered = RegisterCommand(
     {"perceive",
-     "Fit primitive shapes to a scene folder's depth images; match them to the true scene "
+     "Fit primitive shapes to scene folders' depth images; match them to the true scenes "
      "(paper §III)",
      45, Setup});
 
