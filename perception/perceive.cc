@@ -50,6 +50,9 @@ bool AxesIntersection(const std::vector<RecordedCamera>& cameras, Eigen::Vector3
 // label (ties: the smaller). Voxels are ordered by key, points within a voxel by (view,
 // pixel): nothing depends on hashing. With centre_on_points, c_W is first set to the
 // points' centroid (one view: no rig axes to intersect).
+// Pitfall: the points are stored (BackProjectView) before they are summed. With the
+// back-projection inlined into the summing loop, GCC 12 at -O3 (its SLP vectoriser) dropped
+// the double -> float -> double round trip and the voxel means came out unrounded.
 std::vector<CloudPoint> RegisterAndDownsample(const RenderedViews& views, bool with_labels,
                                               const PerceptionOptions& options,
                                               bool centre_on_points, Eigen::Vector3d* c_W,

@@ -2,8 +2,10 @@
 // matched-object rate and mean centre/extent errors over N generated piles, clean and noisy
 // depth, oracle and PCL (LCCP) segmentation (targets on noisy 3-view scenes: >= 90 % matched
 // with oracle, >= 75 % with PCL).
-//   build-perception/bench/bench_perception_bench [--benchmark_filter=Perceive15]
-//   SUPPORTBENCH_PERCEPTION_SCENES=50 bench_perception_bench --benchmark_filter=Accuracy
+//   build/bench/bench_perception_bench --benchmark_filter=Perceive15
+//     (PCL and oracle, all cores and one thread; counters: mean wall ms per stage)
+//   SUPPORTBENCH_PERCEPTION_SCENES=50 build/bench/bench_perception_bench
+//   --benchmark_filter=Accuracy
 // Piles come from sim/pile.h (drawn and settled by seed, no ground truth needed) and are
 // rendered with WriteRenderedViews into /tmp/supportbench_perception_bench/.
 #include <benchmark/benchmark.h>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "perception/matching.h"
 #include "perception/perceive.h"
@@ -74,9 +77,15 @@ void BM_Perceive15(benchmark::State& state) {
   options.segmentation = oracle ? SegmentationMethod::kOracle : SegmentationMethod::kPcl;
   options.threads = static_cast<int>(state.range(1));
   MatchSummary summary;
+  std::map<std::string, double> stage_ms;  // summed over iterations
   for (auto _ : state) {
     const PerceptionResult result = PerceiveSceneDir(dir, options);
     summary = SummarizeMatch(MatchObjects(scene, result.scene, {}));
+    for (const auto& [name, seconds] : result.stage_seconds) stage_ms[name] += 1e3 * seconds;
+  }
+  // Mean wall time per stage, in ms (counters "<stage>_ms").
+  for (const auto& [name, ms] : stage_ms) {
+    state.counters[name + "_ms"] = ms / static_cast<double>(state.iterations());
   }
   state.SetLabel(std::string(oracle ? "oracle" : "pcl") + ", " +
                  (options.threads ? std::to_string(options.threads) + " thread(s)" : "all cores"));
