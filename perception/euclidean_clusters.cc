@@ -1,13 +1,18 @@
-// Euclidean clustering without PCL: connected components of "closer than the tolerance" by a
-// cell grid and union-find. pcl::EuclideanClusterExtraction answers the same question with
-// one kd-tree radius search per point, which took 8 us a point here (0.47 s of a 15-object
-// scene's fitting stage); this takes well under 1 us.
+// Euclidean clustering without PCL: connected components of "distance <= tolerance" by a
+// cell grid and union-find. pcl::EuclideanClusterExtraction answers nearly the same question
+// (float coordinates, strictly closer than the tolerance: pairs within ~1e-7 m of it may go
+// the other way) with one kd-tree radius search per point, which took 8 us a point here
+// (0.47 s of a 15-object scene's fitting stage); this takes well under 1 us.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "core/format.h"
 #include "perception/segmentation.h"
 
 namespace supportbench {
@@ -44,9 +49,19 @@ struct DisjointSets {
 
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
                                                 double tolerance_m, int min_size) {
+  if (!(tolerance_m > 0) || !std::isfinite(tolerance_m)) {
+    throw std::invalid_argument("EuclideanClusters: tolerance_m must be > 0, got " +
+                                ExactNumber(tolerance_m));
+  }
   std::vector<std::vector<int>> out;
   const int n = static_cast<int>(p_W.size());
   if (n == 0) return out;
+  for (int i = 0; i < n; ++i) {
+    if (!p_W[i].allFinite()) {
+      throw std::invalid_argument("EuclideanClusters: point " + std::to_string(i) +
+                                  " is not finite");
+    }
+  }
   // Points sorted by cell (cubes of the tolerance): neighbours lie in the 27 cells around.
   struct Entry {
     std::uint64_t cell;

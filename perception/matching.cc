@@ -174,6 +174,7 @@ FitErrors ComputeFitErrors(const Object& true_object, const Object& perceived) {
 MatchResult MatchObjects(const Scene& true_scene, const Scene& perceived,
                          const MatchOptions& options) {
   MatchResult result;
+  result.gate_m = options.gate_m;
   std::vector<int> true_dyn, perc_dyn;
   for (int i = 0; i < static_cast<int>(true_scene.objects.size()); ++i) {
     if (!true_scene.objects[i].is_static) true_dyn.push_back(i);

@@ -49,6 +49,7 @@ struct MatchPair {
 };
 
 struct MatchResult {
+  double gate_m = 0;                     // MatchOptions::gate_m the match was made with
   std::vector<MatchPair> pairs;          // dynamic objects, in perceived order
   std::vector<int> unmatched_true;       // dynamic true objects without a match
   std::vector<int> unmatched_perceived;  // dynamic perceived objects without a match

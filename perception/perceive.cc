@@ -231,8 +231,9 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
     both.insert(both.end(), merged[b].begin(), merged[b].end());
     return both;
   };
-  const std::size_t batch_size =
-      2 * static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  // Two speculative fits per thread; none on one thread (it would only waste the time).
+  const int concurrency = tbb::this_task_arena::max_concurrency();
+  const std::size_t batch_size = concurrency <= 1 ? 1 : 2 * static_cast<std::size_t>(concurrency);
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const int a = find(candidates[c].first), b = find(candidates[c].second);
     if (a == b) continue;

@@ -42,7 +42,7 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
   using json = nlohmann::json;
   json j;
   j["format"] = "supportbench.perception_report";
-  j["version"] = 1;
+  j["version"] = 2;  // 2: segmentation, match_gate_mm; stages register_downsample, merge_fragments
   j["scene_dir"] = scene_dir;
   j["scene"] = named.name;
   j["segmentation"] = SegmentationMethodName(result.segmentation);
@@ -132,6 +132,7 @@ std::string PerceptionReportJson(const PerceptionResult& result, const Scene& na
                  {"segments_dropped", dropped}};
   if (match) {
     const MatchSummary s = SummarizeMatch(*match);
+    j["match_gate_mm"] = 1e3 * match->gate_m;
     counts["true_objects"] = s.true_objects;
     counts["matched"] = s.matched;
     counts["unmatched_true"] = match->unmatched_true.size();

@@ -35,7 +35,9 @@ PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::V
                          double max_tilt_deg, double threshold_m, int max_iterations,
                          int min_inliers);
 
-// Euclidean clusters (neighbours closer than tolerance_m), largest first, each >= min_size.
+// Euclidean clusters (connected by neighbours at most tolerance_m apart), largest first (ties:
+// the smaller first index), each in index order and >= min_size. Throws
+// std::invalid_argument for a tolerance <= 0 or a non-finite point.
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
                                                 double tolerance_m, int min_size);
 

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "perception/segmentation.h"
@@ -84,6 +87,20 @@ TEST(EuclideanClusters, TiesOrderedByFirstIndex) {
   ASSERT_EQ(clusters.size(), 2u);
   EXPECT_EQ(clusters[0], (std::vector<int>{0, 2}));
   EXPECT_EQ(clusters[1], (std::vector<int>{1, 3}));
+}
+
+TEST(EuclideanClusters, RejectsBadTolerancesAndPoints) {
+  const std::vector<Eigen::Vector3d> p = {{0, 0, 0}, {0.001, 0, 0}};
+  for (double tol : {0.0, -0.01, std::nan("")}) {
+    EXPECT_THROW(EuclideanClusters(p, tol, 1), std::invalid_argument) << tol;
+  }
+  const std::vector<Eigen::Vector3d> bad = {{0, 0, 0}, {std::nan(""), 0, 0}};
+  try {
+    EuclideanClusters(bad, 0.01, 1);
+    ADD_FAILURE() << "no error for a NaN point";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("point 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -111,12 +111,27 @@ TEST(PerceiveCli, SetFolderResumesAndReportsBadScenes) {
   EXPECT_NE(again.out.find("6/6 true objects matched"), std::string::npos) << again.out;
   EXPECT_EQ(ReadTextFile((set / "scenes/000000/perceived_scene.json").string()), scene0);
 
+  // A report of another form (here: segmentation not a string) is perceived again, and so
+  // is every scene under another matching gate.
+  WriteFileAtomic((set / "scenes/000000/perception_report.json").string(),
+                  R"({"segmentation": 3, "counts": {"matched": "x"}})");
+  const auto malformed =
+      RunCli("perceive " + set.string() + " --segmentation oracle", "set_malformed");
+  ASSERT_EQ(malformed.exit_code, 0) << malformed.err;
+  EXPECT_NE(malformed.out.find("1 perceived"), std::string::npos) << malformed.out;
+  EXPECT_NE(malformed.out.find("1 already perceived"), std::string::npos) << malformed.out;
+  const auto gate =
+      RunCli("perceive " + set.string() + " --segmentation oracle --gate-mm 40", "set_gate");
+  ASSERT_EQ(gate.exit_code, 0) << gate.err;
+  EXPECT_NE(gate.out.find("2 perceived"), std::string::npos) << gate.out;
+
   const auto pcl = RunCli("perceive " + set.string(), "set_pcl");
   ASSERT_EQ(pcl.exit_code, 0) << pcl.err;
   EXPECT_NE(pcl.out.find("2 perceived (pcl"), std::string::npos) << pcl.out;
   const auto report =
       nlohmann::json::parse(ReadTextFile((set / "scenes/000001/perception_report.json").string()));
   EXPECT_EQ(report["segmentation"], "pcl");
+  EXPECT_EQ(report["match_gate_mm"], 50);
 
   fs::remove(set / "scenes/000001/depth/000001.png");
   fs::remove(set / "scenes/000000/perceived_scene.json");

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -39,9 +40,8 @@ std::vector<std::string> SceneFolders(const std::vector<std::string>& dirs, bool
   std::vector<std::string> out;
   *any_set = false;
   for (const std::string& d : dirs) {
-    if (!fs::is_directory(d)) {
-      throw InputError(d + ": not a scene folder (no such directory)");
-    }
+    if (!fs::exists(d)) throw InputError(d + ": not a scene folder (no such directory)");
+    if (!fs::is_directory(d)) throw InputError(d + ": not a scene folder (not a directory)");
     if (fs::is_directory(fs::path(d) / "scenes") &&
         !fs::exists(fs::path(d) / "scene_camera.json")) {
       const std::vector<std::string> scenes = ResolveSceneDirs({d});
@@ -96,8 +96,8 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_flag("--force", args->force,
                "In set folders, perceive again the scenes that already have perceived_scene.json "
-               "and perception_report.json from the same --segmentation (default: skip them, so "
-               "a re-run resumes)");
+               "and perception_report.json from the same --segmentation and --gate-mm (default: "
+               "skip them, so a re-run resumes; a single scene folder is always perceived)");
   return [args]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     PerceptionOptions options;
@@ -136,29 +136,35 @@ std::function<int()> Setup(CLI::App& sub) {
 
     // Many: in order, with progress; set scenes already perceived are skipped (resume); a bad
     // scene is reported and the others still run (exit 2 at the end, naming each).
-    // Done: both files there, the report written with the same segmentation; its match
-    // counts join the summary.
+    // Done: both files there, the report written with the same segmentation (and gate, if
+    // it matched); its match counts join the summary. A report that cannot be read or is not
+    // of this form means: perceive again.
     int skipped = 0, matched = 0, true_objects = 0;
     const auto done = [&](const std::string& dir) {
       const fs::path report = fs::path(dir) / kPerceptionReportFile;
       if (!fs::exists(fs::path(dir) / kPerceivedSceneFile) || !fs::exists(report)) return false;
-      const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report.string()), nullptr, false);
-      if (!j.is_object() || j.value("segmentation", "") !=
-                                std::string(SegmentationMethodName(options.segmentation))) {
-        return false;
-      }
       try {
+        const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report.string()));
+        if (j.at("segmentation").get<std::string>() !=
+            SegmentationMethodName(options.segmentation)) {
+          return false;
+        }
+        if (j.contains("match_gate_mm") &&
+            std::abs(j["match_gate_mm"].get<double>() - args->gate_mm) > 1e-9) {
+          return false;
+        }
         const nlohmann::json counts = j.value("counts", nlohmann::json::object());
         const int m = counts.value("matched", 0), t = counts.value("true_objects", 0);
         matched += m;
         true_objects += t;
         return true;
-      } catch (const nlohmann::json::exception&) {
-        return false;  // not a report this version wrote: perceive again
+      } catch (const std::exception&) {
+        return false;
       }
     };
     double seconds = 0;
     std::vector<std::string> failed;
+    bool internal_error = false;
     Progress progress("scenes perceived", static_cast<long>(scenes.size()));
     for (const std::string& dir : scenes) {
       if (any_set && !args->force && done(dir)) {
@@ -178,6 +184,11 @@ std::function<int()> Setup(CLI::App& sub) {
       } catch (const InputError& e) {
         std::cerr << "\nsupportbench perceive: " << e.what() << "\n";
         failed.push_back(dir);
+      } catch (const std::exception& e) {
+        // Not the input's fault as far as we know: reported, the others still run, exit 1.
+        std::cerr << "\nsupportbench perceive: " << dir << ": internal error: " << e.what() << "\n";
+        failed.push_back(dir);
+        internal_error = true;
       }
       progress.Tick();
     }
@@ -192,8 +203,13 @@ std::function<int()> Setup(CLI::App& sub) {
     if (!failed.empty()) {
       std::string list;
       for (const std::string& f : failed) list += "\n  " + f;
-      throw InputError(std::to_string(failed.size()) +
-                       " scene folder(s) could not be perceived:" + list);
+      const std::string message =
+          std::to_string(failed.size()) + " scene folder(s) could not be perceived:" + list;
+      if (internal_error) {
+        std::cerr << "supportbench perceive: " << message << "\n";
+        return 1;
+      }
+      throw InputError(message);
     }
     return 0;
   };
