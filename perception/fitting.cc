@@ -24,14 +24,6 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kMinThickness_m = 0.005;
 
-double Quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0;
-  const std::size_t k = std::min(
-      values.size() - 1, static_cast<std::size_t>(std::floor(q * (values.size() - 1) + 0.5)));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[k];
-}
-
 // Largest dimension of the points' world bounding box.
 double Spread(const std::vector<Eigen::Vector3d>& p_W) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
@@ -104,6 +96,14 @@ PrimitiveFit Failed(PrimitiveKind kind, std::string why) {
 }
 
 }  // namespace
+
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  const std::size_t k = std::min(
+      values.size() - 1, static_cast<std::size_t>(std::floor(q * (values.size() - 1) + 0.5)));
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
 
 const char* PrimitiveKindName(PrimitiveKind kind) {
   switch (kind) {

@@ -74,6 +74,9 @@ PrimitiveFit FitSphere(const SegmentPoints& segment, const FitOptions& options);
 PrimitiveFit FitBestPrimitive(const SegmentPoints& segment, const FitOptions& options,
                               std::vector<PrimitiveFit>* all = nullptr);
 
+// The q-quantile of `values` by nearest rank (index round(q (n - 1)), clamped); 0 if empty.
+double Quantile(std::vector<double> values, double q);
+
 // Fraction of points explained and RMS residual of a shape at a pose (the scoring rule).
 void ScoreFit(const SegmentPoints& segment, const FitOptions& options, PrimitiveFit* fit);
 

@@ -279,13 +279,6 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
   return out;
 }
 
-double QuantileOf(std::vector<double> values, double q) {
-  if (values.empty()) return 0;
-  const std::size_t k = static_cast<std::size_t>(std::floor(q * (values.size() - 1) + 0.5));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[k];
-}
-
 void RequirePositive(double value, const char* field) {
   if (!(value > 0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("PerceptionOptions.") + field + " must be > 0, got " +
@@ -385,7 +378,7 @@ PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOpt
     std::vector<double> z(p_W.size());
     for (std::size_t i = 0; i < p_W.size(); ++i) z[i] = p_W[i].z();
     table.n_W = up_W;
-    table.offset_m = QuantileOf(z, 0.02);
+    table.offset_m = Quantile(z, 0.02);
   }
   // In-plane axes of the table (u along world x projected) and the table points' region.
   const Eigen::Vector3d n_W = table.n_W;
@@ -401,10 +394,10 @@ PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOpt
       us.push_back(u_W.dot(p_W[i]));
       vs.push_back(v_W.dot(p_W[i]));
     }
-    u_lo = QuantileOf(us, 0.002);
-    u_hi = QuantileOf(us, 0.998);
-    v_lo = QuantileOf(vs, 0.002);
-    v_hi = QuantileOf(vs, 0.998);
+    u_lo = Quantile(us, 0.002);
+    u_hi = Quantile(us, 0.998);
+    v_lo = Quantile(vs, 0.002);
+    v_hi = Quantile(vs, 0.998);
   }
 
   // Points standing above the table region (not the table, nothing beside it).
@@ -464,30 +457,19 @@ PerceptionResult PerceiveInArena(const RenderedViews& views, const PerceptionOpt
     const auto components = static_cast<int>(seg_p.size()) < min_points
                                 ? std::vector<std::vector<int>>{}
                                 : EuclideanClusters(seg_p, options.cluster_tolerance_m, 1);
-    SegmentPoints points;
+    // The largest component, as indices into q_W.
+    std::vector<int> kept;
     if (!components.empty()) {
-      for (int i : components.front()) {
-        points.p_W.push_back(q_W[segments[s][i]]);
-        points.n_W.push_back(m_W[segments[s][i]]);
-      }
+      for (int i : components.front()) kept.push_back(segments[s][i]);
     }
-    report.num_points = static_cast<int>(components.empty() ? seg_p.size() : points.p_W.size());
-    if (static_cast<int>(points.p_W.size()) < min_points) {
+    report.num_points = static_cast<int>(components.empty() ? seg_p.size() : kept.size());
+    if (static_cast<int>(kept.size()) < min_points) {
       report.fit.why_not = "segment has " + std::to_string(report.num_points) + " points (< " +
                            std::to_string(min_points) + ")";
       return;
     }
     // RANSAC on at most max_fit_points (every k-th point), scored on the same subset.
-    if (static_cast<int>(points.p_W.size()) > options.max_fit_points) {
-      const std::size_t stride =
-          (points.p_W.size() + options.max_fit_points - 1) / options.max_fit_points;
-      SegmentPoints sub;
-      for (std::size_t i = 0; i < points.p_W.size(); i += stride) {
-        sub.p_W.push_back(points.p_W[i]);
-        sub.n_W.push_back(points.n_W[i]);
-      }
-      points = std::move(sub);
-    }
+    const SegmentPoints points = Subsample(q_W, m_W, kept, options.max_fit_points);
     report.fit = FitBestPrimitive(points, options.fit);
   });
   std::vector<PrimitiveFit> fits;

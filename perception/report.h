@@ -1,5 +1,6 @@
 // The perception report: what `supportbench perceive` writes beside perceived_scene.json.
-//   {"format": "supportbench.perception_report", "version": 1, "segmentation", "counts",
+//   {"format": "supportbench.perception_report", "version": 2, "segmentation",
+//    "match_gate_mm", "seconds", "stage_seconds", "points", "segments", "counts",
 //    "summary": {matched_fraction, mean errors}, "matches": [{true_id, perceived_id, errors,
 //    fit quality}], "unmatched_true": [...], "unmatched_perceived": [...], "table", ...}
 #pragma once
