@@ -372,14 +372,15 @@ std::vector<LabeledPoint> BackProjectView(const RecordedCamera& camera, const Im
       (label && (label->width != depth.width || label->height != depth.height))) {
     throw std::invalid_argument("BackProjectView: image sizes disagree with the camera");
   }
-  const PixelBackProjector back_project(camera);
   std::vector<LabeledPoint> points;
   points.reserve(depth.pixels.size());
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const std::uint16_t d = depth.at(u, v);
       if (d == 0) continue;
-      points.push_back({back_project(u, v, d), label ? label->at(u, v) : 0u});
+      const double depth_m = d * camera.depth_scale / 1000.0;
+      points.push_back({BackProjectToWorld(camera.view, u, v, depth_m).cast<float>(),
+                        label ? label->at(u, v) : 0u});
     }
   }
   return points;

@@ -71,29 +71,6 @@ std::vector<RecordedCamera> ReadCameraJson(const std::string& path);
 // throws InputError if a file is missing or an image's size disagrees with the JSON.
 RenderedViews ReadRenderedViews(const std::string& scene_dir, bool with_labels = true);
 
-// Pixel (u, v) with depth value d (d * depth_scale mm) to the world frame:
-// p_C = z ((u - cx) / fx, (v - cy) / fy, 1), p_W = X_WC p_C, computed in double and rounded
-// to float. Cheap enough for a per-pixel loop (the camera's terms are taken once).
-class PixelBackProjector {
- public:
-  explicit PixelBackProjector(const RecordedCamera& camera)
-      : R_WC_(camera.view.X_WC.linear()),
-        p_WC_(camera.view.X_WC.translation()),
-        in_(camera.view.intrinsics),
-        depth_scale_(camera.depth_scale) {}
-  Eigen::Vector3f operator()(int u, int v, std::uint16_t d) const {
-    const double z = d * depth_scale_ / 1000.0;
-    const Eigen::Vector3d p_C((u - in_.cx) / in_.fx * z, (v - in_.cy) / in_.fy * z, z);
-    return (R_WC_ * p_C + p_WC_).cast<float>();
-  }
-
- private:
-  Eigen::Matrix3d R_WC_;
-  Eigen::Vector3d p_WC_;
-  CameraIntrinsics in_;
-  double depth_scale_;
-};
-
 // Back-projects the valid pixels (depth > 0) of one view to the world frame; labels from
 // `label` if given (same size), else 0.
 std::vector<LabeledPoint> BackProjectView(const RecordedCamera& camera, const Image16& depth,
