@@ -33,6 +33,7 @@
 #include "sim/render/outputs.h"
 #include "sim/scene_folder.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -64,23 +65,6 @@ RenderOptions SetRenderOptions(const GenerateArgs& args) {
 const char* const kSceneFiles[] = {"groundtruth.json", "groundtruth_reduced.json",
                                    "groundtruth_closure.json", "groundtruth_details.json",
                                    "scene.json"};
-
-// "MIN:MAX" or "N".
-void ParseObjects(const std::string& text, PileOptions* options) {
-  std::smatch m;
-  if (std::regex_match(text, m, std::regex(R"((\d{1,4}):(\d{1,4}))"))) {
-    options->min_objects = std::stoi(m[1]);
-    options->max_objects = std::stoi(m[2]);
-  } else if (std::regex_match(text, m, std::regex(R"((\d{1,4}))"))) {
-    options->min_objects = options->max_objects = std::stoi(m[1]);
-  } else {
-    throw UsageError("--objects '" + text + "': expected MIN:MAX (e.g. 5:15) or N");
-  }
-  if (options->min_objects < 1 || options->max_objects < options->min_objects ||
-      options->max_objects > 500) {
-    throw UsageError("--objects '" + text + "': need 1 <= MIN <= MAX <= 500");
-  }
-}
 
 // "I/K" with 0 <= I < K.
 void ParseShard(const std::string& text, int* index, int* total) {
@@ -187,16 +171,13 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
       ->capture_default_str();
-  sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")
-      ->capture_default_str();
+  sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
   return [args]() {
     // Arguments.
     if (args->count < 1 || args->count > 1000000) {
       throw UsageError("--count " + std::to_string(args->count) + ": must be in [1, 1000000]");
     }
-    if (args->threads < 0 || args->threads > 1024) {
-      throw UsageError("--threads " + std::to_string(args->threads) + ": must be in [0, 1024]");
-    }
+    CheckThreads(args->threads);
     if (args->out_dir.empty()) throw UsageError("--out: must not be empty");
     if (args->views < 0 || args->views > 64) {
       throw UsageError("--views " + std::to_string(args->views) + ": must be in [0, 64]");

@@ -18,6 +18,7 @@
 #include "perception/report.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/options.h"
 
 namespace supportbench::cli {
 namespace {
@@ -104,10 +105,7 @@ std::function<int()> Setup(CLI::App& sub) {
     MatchOptions match_options;
     try {
       options.segmentation = ParseSegmentationMethod(args->segmentation);
-      if (args->threads < 0 || args->threads > 1024) {
-        throw std::invalid_argument(
-            fmt::format("--threads {}: must be in [0, 1024]", args->threads));
-      }
+      CheckThreads(args->threads);
       options.threads = args->threads;
       options.Validate();
       if (!(args->gate_mm > 0)) {

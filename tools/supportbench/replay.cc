@@ -5,12 +5,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -39,19 +39,7 @@ std::function<int()> Setup(CLI::App& sub) {
     options.seed = args->seed;
     options.out_dir =
         args->out_dir.empty() ? "replay-" + std::to_string(args->seed) : args->out_dir;
-    std::smatch m;
-    if (std::regex_match(args->objects, m, std::regex(R"((\d{1,4}):(\d{1,4}))"))) {
-      options.pile.min_objects = std::stoi(m[1]);
-      options.pile.max_objects = std::stoi(m[2]);
-    } else if (std::regex_match(args->objects, m, std::regex(R"((\d{1,4}))"))) {
-      options.pile.min_objects = options.pile.max_objects = std::stoi(m[1]);
-    } else {
-      throw UsageError("--objects '" + args->objects + "': expected MIN:MAX (e.g. 5:15) or N");
-    }
-    if (options.pile.min_objects < 1 || options.pile.max_objects < options.pile.min_objects ||
-        options.pile.max_objects > 500) {
-      throw UsageError("--objects '" + args->objects + "': need 1 <= MIN <= MAX <= 500");
-    }
+    ParseObjects(args->objects, &options.pile);
     try {
       options.strategies = ParseStrategyList(args->strategies);
     } catch (const std::invalid_argument& e) {

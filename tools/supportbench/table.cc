@@ -17,6 +17,7 @@
 #include "bench/table_output.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -69,9 +70,7 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   return [args]() {
     // Arguments.
-    if (args->threads < 0 || args->threads > 1024) {
-      throw UsageError("--threads " + std::to_string(args->threads) + ": must be in [0, 1024]");
-    }
+    CheckThreads(args->threads);
     TableOptions options;
     try {
       if (args->input != "auto") options.inputs = ParseInputKinds(args->input);
