@@ -61,22 +61,6 @@ bool HaveRenderer() {
 #endif
 }
 
-bool RenderSceneViews(const Scene& scene, const std::string& scene_dir) {
-#ifdef SUPPORTBENCH_HAVE_RENDER
-  // One GL context per process: renders are serialised.
-  static std::mutex mutex;
-  std::lock_guard<std::mutex> lock(mutex);
-  RenderOptions options;  // generate's defaults: 3 views, noise on
-  options.sensor.seed = scene.seed.value_or(0);
-  WriteRenderedViews(scene, options, scene_dir);
-  return true;
-#else
-  (void)scene;
-  (void)scene_dir;
-  return false;
-#endif
-}
-
 #ifdef SUPPORTBENCH_HAVE_PERCEPTION
 // What `supportbench perceive SCENE_DIR` does with its defaults (PCL segmentation, 50 mm
 // gate): perceive from depth and cameras, match to scene.json, write both files. Serialised:

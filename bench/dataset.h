@@ -33,10 +33,6 @@ bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
 
 // True when this build can render (sim/render linked): images, camera JSON, cloud.
 bool HaveRenderer();
-// Renders the default rig into scene_dir (depth/ label/ rgb/ scene_camera.json cloud.pcd)
-// as generate does (3 views, sensor noise seeded by the scene's seed) if HaveRenderer();
-// serialised (one GL context per process). Returns false if not built.
-bool RenderSceneViews(const Scene& scene, const std::string& scene_dir);
 
 // Perception seam: writes SCENE_DIR/perceived_scene.json (and perception_report.json) from
 // the rendered files. The perception layer registers it; until then nothing is perceived.

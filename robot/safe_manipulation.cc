@@ -466,15 +466,12 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
 
   // Supporters: objects other than T whose top is at S's bottom and whose footprint meets S's.
   std::vector<Polygon> supporters;
-  std::vector<std::pair<Polygon, double>> below;  // footprint and top of everything under S
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
     if (j == secured || j == target) continue;
     const Object& o = scene.objects[j];
     const double top = MaxZ(o);
     if (top > z_bottom_S + 0.01) continue;
-    const Polygon foot = Footprint(o);
-    below.push_back({foot, top});
-    if (top > z_bottom_S - 0.01) supporters.push_back(foot);
+    if (top > z_bottom_S - 0.01) supporters.push_back(Footprint(o));
   }
 
   // Grid over S's footprint: centroid of the whole and of the covered part.

@@ -21,6 +21,7 @@
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
+#include "sim/scene_folder.h"
 
 using namespace supportbench;
 
@@ -33,12 +34,7 @@ double Now() {
 // Generates and writes one scene as the CLI does.
 int WriteScene(const std::string& out, std::uint64_t seed, const PileOptions& options) {
   const GeneratedPile p = GeneratePile(seed, options);
-  const std::string dir = out + "/scenes/" + std::to_string(seed);
-  WriteFileAtomic(dir + "/groundtruth.json", GroundTruthGraphJson(p.gt, GtMode::kDirect));
-  WriteFileAtomic(dir + "/groundtruth_reduced.json", GroundTruthGraphJson(p.gt, GtMode::kReduced));
-  WriteFileAtomic(dir + "/groundtruth_closure.json", GroundTruthGraphJson(p.gt, GtMode::kClosure));
-  WriteFileAtomic(dir + "/groundtruth_details.json", GroundTruthDetailsJson(p.gt, options.gt));
-  WriteFileAtomic(dir + "/scene.json", SceneToJson(p.scene));
+  WriteSceneFolder(p, options.gt, nullptr, out + "/scenes/" + std::to_string(seed));
   return p.attempts - 1;
 }
 

@@ -81,8 +81,9 @@ void WriteRenderedViews(const Scene& scene, const RenderOptions& options,
   // Camera JSON and cloud after the images; stale views of an earlier run removed.
   WriteFileAtomic((dir / "scene_camera.json").string(), CameraJson(cameras));
   if (options.write_cloud) WriteFileAtomic((dir / "cloud.pcd").string(), EncodePcd(cloud));
-  for (const char* folder : {"depth", "label", "rgb"}) RemoveStaleViews(dir / folder, K);
-  if (!options.write_rgb) RemoveStaleViews(dir / "rgb", 0);
+  RemoveStaleViews(dir / "depth", K);
+  RemoveStaleViews(dir / "label", K);
+  RemoveStaleViews(dir / "rgb", options.write_rgb ? K : 0);
 }
 
 }  // namespace supportbench
