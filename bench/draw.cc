@@ -134,8 +134,7 @@ std::string EncodeRgbPng(const RgbImage& image) {
 std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {
 #ifdef SUPPORTBENCH_HAVE_RENDER
   // Render colour and labels with the process-wide context (one thread at a time).
-  static std::mutex mutex;
-  std::lock_guard<std::mutex> lock(mutex);
+  std::lock_guard<std::mutex> lock(SharedRendererMutex());
   const std::vector<CameraView> views = DefaultViews(scene, ViewRig{});
   if (views.empty()) return std::nullopt;
   Renderer& renderer = SharedRenderer();

@@ -42,8 +42,7 @@ void WriteRenderedViews(const Scene& scene, const RenderOptions& options,
   const std::vector<CameraView> views = DefaultViews(scene, options.rig, options.intrinsics);
 
   // One GL context for the process; the scene is uploaded once for all views.
-  static std::mutex render_mutex;
-  std::lock_guard<std::mutex> lock(render_mutex);
+  std::lock_guard<std::mutex> lock(SharedRendererMutex());
   Renderer& renderer = SharedRenderer();
   renderer.SetScene(scene);
 

@@ -564,4 +564,9 @@ Renderer& SharedRenderer() {
   return renderer;
 }
 
+std::mutex& SharedRendererMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 }  // namespace supportbench

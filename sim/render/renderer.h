@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "core/geometry.h"
@@ -71,7 +72,9 @@ class Renderer {
 };
 
 // A process-wide renderer, created on first use, so that one GL context serves every scene.
-// Not for concurrent use from several threads.
+// Not for concurrent use: every user holds SharedRendererMutex() while it sets a scene and
+// renders.
 Renderer& SharedRenderer();
+std::mutex& SharedRendererMutex();
 
 }  // namespace supportbench
