@@ -11,9 +11,12 @@ SB_PACKAGES=(build-essential cmake ninja-build pkg-config ccache libbullet-dev l
   graphviz parallel liborocos-kdl-dev liburdfdom-dev)
 
 # Packages: one dpkg query says which are missing; install only those (as root), else say how.
+# dpkg-query exits 1 when any named package is unknown or not installed, even though it
+# prints the rest: under `set -e -o pipefail` that would end this script silently, so its
+# exit status is ignored and only its output counts.
 sb_missing=()
-sb_installed=" $(dpkg-query -W -f='${db:Status-Abbrev} ${Package}\n' "${SB_PACKAGES[@]}" 2>/dev/null |
-  awk '$1 == "ii" { print $2 }' | tr '\n' ' ') "
+sb_query="$(dpkg-query -W -f='${db:Status-Abbrev} ${Package}\n' "${SB_PACKAGES[@]}" 2>/dev/null || true)"
+sb_installed=" $(awk '$1 == "ii" { print $2 }' <<<"$sb_query" | tr '\n' ' ') "
 for p in "${SB_PACKAGES[@]}"; do
   [[ "$sb_installed" == *" $p "* ]] || sb_missing+=("$p")
 done
