@@ -48,7 +48,7 @@ bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
                          const std::string& scene_dir, bool render) {
   // Exactly generate's files, with generate's default views (3, noise on).
   const bool rendered = render && HaveRenderer();
-  const RenderOptions render_options;
+  const RenderOptions render_options = GeneratedSetRenderOptions(3, true);
   WriteSceneFolder(pile, options.gt, rendered ? &render_options : nullptr, scene_dir);
   return rendered;
 }
@@ -90,12 +90,12 @@ const Perceiver& PerceiverOrNull() { return PerceiverSlot(); }
 std::string DefaultSetDir() {
   if (const char* d = std::getenv("SUPPORTBENCH_DEFAULT_SET"); d && *d) return d;
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
-    return std::string(x) + "/supportbench/default-v1";
+    return std::string(x) + "/supportbench/default-v2";
   }
   if (const char* h = std::getenv("HOME"); h && *h) {
-    return std::string(h) + "/.cache/supportbench/default-v1";
+    return std::string(h) + "/.cache/supportbench/default-v2";
   }
-  return "supportbench-default-v1";
+  return "supportbench-default-v2";
 }
 
 // What the cached set must have been generated with to be reused. The build's commit is
@@ -129,6 +129,7 @@ static nlohmann::json CachedKey(const std::string& dir) {
 std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
                              const DefaultSetSpec& spec) {
   PileOptions options;
+  options.family = spec.family;
   options.min_objects = spec.min_objects;
   options.max_objects = spec.max_objects;
   options.gt.threads = threads;
@@ -182,11 +183,15 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   // Manifest with the key, then swap the folder into place (replacing a stale cache).
   nlohmann::json manifest = BaseManifest(info);
   manifest["command"] = "default-set";
-  manifest["arguments"] = {{"count", spec.count}, {"seed", spec.seed}, {"objects", key["objects"]}};
+  manifest["arguments"] = {{"count", spec.count},
+                           {"seed", spec.seed},
+                           {"family", FamilyChoiceName(spec.family)},
+                           {"objects", key["objects"]}};
   manifest["seed"] = spec.seed;
   manifest["count"] = spec.count;
   manifest["equivalent_command"] = "supportbench generate --count " + std::to_string(spec.count) +
-                                   " --seed " + std::to_string(spec.seed) + " --objects " +
+                                   " --seed " + std::to_string(spec.seed) + " --family " +
+                                   FamilyChoiceName(spec.family) + " --objects " +
                                    key["objects"].get<std::string>() + " --out DIR";
   manifest["scene_seed"] = "seed + index";
   manifest["parameters"] = key["parameters"];

@@ -40,19 +40,20 @@ using Perceiver = std::function<void(const std::string& scene_dir)>;
 bool RegisterPerceiver(Perceiver perceiver);
 const Perceiver& PerceiverOrNull();
 
-// The built-in default set: 24 scenes, seeds 1000..1023, 5..12 objects, the same files as
-// `supportbench generate --count 24 --seed 1000 --objects 5:12 --out DIR` (plus rendered
-// views and perceived scenes when those layers exist).
+// The built-in default set (v2): 24 heaps, seeds 1000..1023, 5..15 objects, the same files
+// as `supportbench generate --count 24 --seed 1000 --family heap --objects 5:15 --out DIR`
+// (plus perceived scenes when perception exists).
 struct DefaultSetSpec {
   std::uint64_t seed = 1000;
   int count = 24;
+  FamilyChoice family = FamilyChoice::kHeap;
   int min_objects = 5;
-  int max_objects = 12;
+  int max_objects = 15;
 };
 
 // Where the default set lives: $SUPPORTBENCH_DEFAULT_SET if set, else
-// $XDG_CACHE_HOME/supportbench/default-v1, else $HOME/.cache/supportbench/default-v1,
-// else ./supportbench-default-v1.
+// $XDG_CACHE_HOME/supportbench/default-v2, else $HOME/.cache/supportbench/default-v2,
+// else ./supportbench-default-v2.
 std::string DefaultSetDir();
 
 // Returns the default set folder, generating it first if it is missing or was generated with

@@ -99,6 +99,7 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
   // Tables and plots for each input kind.
   for (const InputTable& t : result.inputs) {
     html += fmt::format("<h2>{} shapes</h2>\n", InputKindName(t.input));
+    if (t.stats) html += "<p>Scenes: " + HtmlEscape(SceneStatsSummaryLine(*t.stats)) + ".</p>\n";
     html += SummaryHtml(t);
     html +=
         "<h3>Precision over recall per scene (grey dots), mean (red cross), micro average "

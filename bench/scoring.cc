@@ -159,7 +159,43 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
     }
     data.perceived = ReadSceneFile(path);
   }
+  const std::string stats_path = dir + "/" + kSceneStatsFile;
+  if (fs::exists(stats_path)) {
+    try {
+      data.stats = ParseSceneStats(ReadTextFile(stats_path), stats_path);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }
   return data;
+}
+
+const char* SplitByName(SplitBy by) {
+  switch (by) {
+    case SplitBy::kNone:
+      return "none";
+    case SplitBy::kFamily:
+      return "family";
+    case SplitBy::kRecipe:
+      return "recipe";
+  }
+  return "none";
+}
+
+SplitBy ParseSplitBy(const std::string& text) {
+  if (text == "none") return SplitBy::kNone;
+  if (text == "family") return SplitBy::kFamily;
+  if (text == "recipe") return SplitBy::kRecipe;
+  const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
+  throw std::invalid_argument("--by '" + shown + "': expected none, family or recipe");
+}
+
+std::vector<std::string> SceneGroups(const SceneData& scene, SplitBy by) {
+  if (by == SplitBy::kNone) return {"all"};
+  if (!scene.stats || scene.stats->family.empty()) return {"unknown"};
+  if (by == SplitBy::kFamily || scene.stats->recipes.empty()) return {scene.stats->family};
+  std::set<std::string> unique(scene.stats->recipes.begin(), scene.stats->recipes.end());
+  return {unique.begin(), unique.end()};
 }
 
 // Runs `fn(i)` for i in [0, n) on `threads` workers (0 = all cores); rethrows the first
@@ -256,6 +292,26 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
   const std::set<NamedEdge> gt = NamedEdges(scene.gt);
   const std::set<NamedEdge> removal = NamedEdges(scene.removal);
+  out.groups = SceneGroups(scene, options.by);
+  if (scene.stats) {
+    out.family = scene.stats->family;
+    out.recipes = scene.stats->recipes;
+  }
+  // Static ends: static objects of the true scene and of the input.
+  std::set<std::string> static_ids;
+  for (const Scene* sc : {&scene.truth, &seen}) {
+    for (const Object& o : sc->objects) {
+      if (o.is_static) static_ids.insert(o.id);
+    }
+  }
+  auto without_static = [&](const std::set<NamedEdge>& edges) {
+    std::set<NamedEdge> kept;
+    for (const NamedEdge& e : edges) {
+      if (!static_ids.count(e.first) && !static_ids.count(e.second)) kept.insert(e);
+    }
+    return kept;
+  };
+  const std::set<NamedEdge> gt_dynamic = without_static(gt);
   for (const Strategy& strategy : options.strategies) {
     ex_options.strategy = strategy;
     const Extraction ex = ExtractSupport(seen, ex_options, contacts);
@@ -264,6 +320,7 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     const std::set<NamedEdge> hyp = NamedEdges(ex.graph);
     s.edges = ScoreEdges(hyp, gt);
     s.closure = ScoreEdges(NamedClosure(ex.graph), removal);
+    s.dynamic_edges = ScoreEdges(without_static(hyp), gt_dynamic);
     for (const NamedEdge& e : hyp) {
       if (!all_truth.count(e.first) || !all_truth.count(e.second)) ++s.unmatched_edges;
     }
@@ -293,6 +350,9 @@ std::vector<StrategySummary> Summarize(const std::vector<SceneScore>& scenes,
       s.closure.true_positives += r.closure.true_positives;
       s.closure.hypothesis_edges += r.closure.hypothesis_edges;
       s.closure.ground_truth_edges += r.closure.ground_truth_edges;
+      s.dynamic_edges.true_positives += r.dynamic_edges.true_positives;
+      s.dynamic_edges.hypothesis_edges += r.dynamic_edges.hypothesis_edges;
+      s.dynamic_edges.ground_truth_edges += r.dynamic_edges.ground_truth_edges;
       if (r.robot) {
         if (!s.robot) s.robot = RobotScore{};
         *s.robot += *r.robot;
@@ -307,10 +367,47 @@ std::vector<StrategySummary> Summarize(const std::vector<SceneScore>& scenes,
   return out;
 }
 
+// Scene statistics summed over the scenes picked by `take`, if every one of them has them.
+template <typename Take>
+static std::optional<SceneStatsSummary> StatsOf(const std::vector<SceneData>& scenes, Take take) {
+  std::vector<SceneStats> stats;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (!take(i)) continue;
+    if (!scenes[i].stats) return std::nullopt;
+    stats.push_back(*scenes[i].stats);
+  }
+  if (stats.empty()) return std::nullopt;
+  return SummarizeSceneStats(stats);
+}
+
+// One summary per group of scenes, groups sorted by name.
+static std::vector<GroupSummary> GroupSummaries(const std::vector<SceneData>& data,
+                                                const InputTable& table,
+                                                const std::vector<std::string>& strategies) {
+  std::map<std::string, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < table.scenes.size(); ++i) {
+    for (const std::string& g : table.scenes[i].groups) members[g].push_back(i);
+  }
+  std::vector<GroupSummary> out;
+  for (const auto& [group, indices] : members) {
+    std::vector<SceneScore> picked;
+    for (std::size_t i : indices) picked.push_back(table.scenes[i]);
+    GroupSummary g;
+    g.group = group;
+    g.scenes = static_cast<int>(indices.size());
+    g.summary = Summarize(picked, strategies);
+    const std::set<std::size_t> in(indices.begin(), indices.end());
+    g.stats = StatsOf(data, [&](std::size_t i) { return in.count(i) > 0; });
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
 TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions& options) {
   if (options.strategies.empty()) throw std::invalid_argument("no strategies to score");
   TableResult result;
   result.gt = options.gt;
+  result.by = options.by;
   for (const Strategy& s : options.strategies) result.strategies.push_back(s.Name());
   for (InputKind input : options.inputs) {
     InputTable table;
@@ -319,6 +416,10 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     ParallelFor(scenes.size(), options.threads,
                 [&](std::size_t i) { table.scenes[i] = ScoreScene(scenes[i], input, options); });
     table.summary = Summarize(table.scenes, result.strategies);
+    table.stats = StatsOf(scenes, [](std::size_t) { return true; });
+    if (options.by != SplitBy::kNone) {
+      table.groups = GroupSummaries(scenes, table, result.strategies);
+    }
     if (const RobotExecutorFactory& factory = RobotExecutorFactoryOrNull()) {
       table.robot_executor = factory()->Name();
     }

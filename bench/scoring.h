@@ -22,6 +22,7 @@
 #include "core/extractor.h"
 #include "core/metrics.h"
 #include "sim/groundtruth.h"
+#include "sim/scene_stats.h"
 
 namespace supportbench {
 
@@ -42,6 +43,7 @@ std::vector<Strategy> ParseStrategyList(const std::string& text);
 inline constexpr const char* kSceneFile = "scene.json";
 inline constexpr const char* kPerceivedSceneFile = "perceived_scene.json";
 inline constexpr const char* kPerceptionReportFile = "perception_report.json";
+inline constexpr const char* kSceneStatsFile = "stats.json";
 const char* GroundTruthFileName(GtMode mode);  // groundtruth.json, groundtruth_reduced.json, ...
 
 // Expands command-line folders into scene folders: a set folder (with scenes/NNNNNN/) gives
@@ -57,7 +59,19 @@ struct SceneData {
   std::optional<Scene> perceived;  // perceived_scene.json, if requested
   SupportGraph gt;                 // the --gt graph
   SupportGraph removal;            // R (groundtruth_closure.json)
+  // stats.json (family, recipes, pile statistics); absent for scenes made by hand or by
+  // older versions: their family is "unknown".
+  std::optional<SceneStats> stats;
 };
+
+// How tables are split into groups of scenes (`table --by`): none, by scene family, or by
+// recipe (a groups scene counts under each recipe it holds; heaps under "heap").
+enum class SplitBy { kNone, kFamily, kRecipe };
+const char* SplitByName(SplitBy by);
+// Parses "none", "family", "recipe"; throws std::invalid_argument naming the value.
+SplitBy ParseSplitBy(const std::string& text);
+// The groups a scene belongs to under `by` (one "all" group for kNone).
+std::vector<std::string> SceneGroups(const SceneData& scene, SplitBy by);
 
 // Reads one scene folder. Throws InputError naming the missing or bad file; a missing
 // perceived_scene.json is an error only when `need_perceived`.
@@ -71,8 +85,11 @@ std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, Gt
 // One strategy on one scene.
 struct StrategyScore {
   std::string strategy;
-  EdgeScore edges;                  // hypothesis vs ground truth (eq. 6)
-  EdgeScore closure;                // closure of the hypothesis vs R
+  EdgeScore edges;    // hypothesis vs ground truth (eq. 6)
+  EdgeScore closure;  // closure of the hypothesis vs R
+  // Edges with no static end (neither the table nor any other static object): table edges
+  // are almost always right and inflate every strategy's figures.
+  EdgeScore dynamic_edges;
   int unmatched_edges = 0;          // hypothesis edges touching an unmatched perceived object
   std::optional<RobotScore> robot;  // only when the robot layer registered an executor
 };
@@ -82,8 +99,11 @@ struct SceneScore {
   std::string label;
   std::string dir;
   std::optional<std::uint64_t> seed;
-  int true_objects = 0;       // dynamic objects of scene.json
-  int input_objects = 0;      // dynamic objects the extractor saw
+  std::string family;                // from stats.json, "" when absent
+  std::vector<std::string> recipes;  // from stats.json
+  std::vector<std::string> groups;   // SceneGroups under TableOptions::by
+  int true_objects = 0;              // dynamic objects of scene.json
+  int input_objects = 0;             // dynamic objects the extractor saw
   int matched_objects = 0;    // perceived objects carrying a true id (= true_objects for oracle)
   int unmatched_objects = 0;  // perceived objects without a true id
   int missed_objects = 0;     // true dynamic objects absent from the input
@@ -97,14 +117,25 @@ struct StrategySummary {
   double mean_recall = 0;
   EdgeScore micro;                  // edge counts summed over scenes
   EdgeScore closure;                // closure counts summed over scenes
+  EdgeScore dynamic_edges;          // edges without a static end, summed over scenes
   std::optional<RobotScore> robot;  // summed over scenes, if an executor ran
+};
+
+// The summary of one group of scenes (`table --by`).
+struct GroupSummary {
+  std::string group;
+  int scenes = 0;
+  std::vector<StrategySummary> summary;    // strategy order
+  std::optional<SceneStatsSummary> stats;  // when every scene of the group has stats.json
 };
 
 struct InputTable {
   InputKind input = InputKind::kOracle;
   std::vector<SceneScore> scenes;
-  std::vector<StrategySummary> summary;  // strategy order
-  std::string robot_executor;            // RobotExecutor::Name(), empty if none ran
+  std::vector<StrategySummary> summary;    // strategy order
+  std::string robot_executor;              // RobotExecutor::Name(), empty if none ran
+  std::optional<SceneStatsSummary> stats;  // when every scene has stats.json
+  std::vector<GroupSummary> groups;        // by group name; empty for SplitBy::kNone
 };
 
 struct TableOptions {
@@ -113,10 +144,12 @@ struct TableOptions {
   GtMode gt = GtMode::kDirect;
   ExtractorOptions extractor;  // strategy is overwritten per run
   int threads = 0;             // 0 = all cores; results never depend on it
+  SplitBy by = SplitBy::kNone;
 };
 
 struct TableResult {
   GtMode gt = GtMode::kDirect;
+  SplitBy by = SplitBy::kNone;
   std::vector<std::string> strategies;
   std::vector<InputTable> inputs;
 };

@@ -33,6 +33,9 @@ const Column kSummaryColumns[] = {
     {"Micro F1", [](const StrategySummary& s) { return s.micro.f1(); }},
     {"Closure Prec", [](const StrategySummary& s) { return s.closure.precision(); }},
     {"Closure Rec", [](const StrategySummary& s) { return s.closure.recall(); }},
+    {"No-table Prec", [](const StrategySummary& s) { return s.dynamic_edges.precision(); }},
+    {"No-table Rec", [](const StrategySummary& s) { return s.dynamic_edges.recall(); }},
+    {"No-table F1", [](const StrategySummary& s) { return s.dynamic_edges.f1(); }},
 };
 
 // A value, bold when it is the column's best (ties all bold).
@@ -42,7 +45,7 @@ std::string Cell(double value, double best) {
 }
 
 // Summary table over columns [first, end): one row per strategy, the best of each bold.
-std::string SummaryTable(const InputTable& table, std::size_t first) {
+std::string SummaryTable(const std::vector<StrategySummary>& summary, std::size_t first) {
   std::string out = "| Strategy |";
   std::string rule = "|---|";
   const std::size_t end = std::size(kSummaryColumns);
@@ -50,12 +53,12 @@ std::string SummaryTable(const InputTable& table, std::size_t first) {
   for (std::size_t c = first; c < end; ++c) {
     out += std::string(" ") + kSummaryColumns[c].header + " |";
     rule += "---:|";
-    for (const StrategySummary& s : table.summary) {
+    for (const StrategySummary& s : summary) {
       best[c] = std::max(best[c], kSummaryColumns[c].value(s));
     }
   }
   out += "\n" + rule + "\n";
-  for (const StrategySummary& s : table.summary) {
+  for (const StrategySummary& s : summary) {
     out += "| " + s.strategy + " |";
     for (std::size_t c = first; c < end; ++c) {
       out += " " + Cell(kSummaryColumns[c].value(s), best[c]) + " |";
@@ -101,6 +104,23 @@ std::string PerceptionLine(const InputTable& table) {
       "unmatched. Edges touching unmatched objects count against precision, edges of missed "
       "objects against recall.\n\n",
       matched, truth, truth ? 100.0 * matched / truth : 100.0, missed, unmatched);
+}
+
+// What kind of piles the table was scored on, when the scenes carry stats.json.
+std::string StatsLine(const std::optional<SceneStatsSummary>& stats) {
+  return stats ? "Scenes: " + SceneStatsSummaryLine(*stats) + ".\n\n" : std::string();
+}
+
+// `table --by`: one compact summary per group of scenes.
+std::string GroupTables(const InputTable& table, SplitBy by) {
+  std::string out;
+  for (const GroupSummary& g : table.groups) {
+    out += fmt::format("### {} = {}: {} scene{}\n\n", SplitByName(by), g.group, g.scenes,
+                       g.scenes == 1 ? "" : "s");
+    out += StatsLine(g.stats);
+    out += SummaryTable(g.summary, 0) + "\n";
+  }
+  return out;
 }
 
 // The second table: what happens when a robot acts on each strategy's graph.
@@ -150,6 +170,28 @@ nlohmann::json RobotJson(const RobotScore& r) {
           {"gcorr_matches", r.gcorr_matches}};
 }
 
+// One strategy's summary: the seven numbers plus the raw counts behind them.
+nlohmann::json SummaryJson(const StrategySummary& s) {
+  nlohmann::json sj = {{"mean_precision", s.mean_precision},
+                       {"mean_recall", s.mean_recall},
+                       {"micro_precision", s.micro.precision()},
+                       {"micro_recall", s.micro.recall()},
+                       {"micro_f1", s.micro.f1()},
+                       {"closure_precision", s.closure.precision()},
+                       {"closure_recall", s.closure.recall()},
+                       {"micro_counts", EdgeScoreJson(s.micro)},
+                       {"closure_counts", EdgeScoreJson(s.closure)},
+                       {"no_table_counts", EdgeScoreJson(s.dynamic_edges)}};
+  if (s.robot) sj["robot"] = RobotJson(*s.robot);
+  return sj;
+}
+
+std::string Join(const std::vector<std::string>& parts, const char* separator) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
+  return out;
+}
+
 }  // namespace
 
 std::string TableMarkdown(const TableResult& result, const MarkdownOptions& options) {
@@ -162,20 +204,23 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
     out += fmt::format("## Support hypotheses, {} shapes, ground truth '{}': {} scene{}\n\n",
                        InputKindName(table.input), GtModeName(result.gt), n, n == 1 ? "" : "s");
     if (table.input == InputKind::kPerceived) out += PerceptionLine(table);
+    out += StatsLine(table.stats);
     if (wide) {
       out += "Precision and recall (eq. 6) per scene and their mean over scenes:\n\n";
       out += WideTable(table) + "\n";
       out +=
           "Micro averages (edge counts summed over scenes) and closure scores (transitive "
           "closure of the hypothesis vs the removal relation R):\n\n";
-      out += SummaryTable(table, 2) + "\n";
+      out += SummaryTable(table.summary, 2) + "\n";
     } else {
       out +=
           "Mean = mean over scenes of eq. 6; Micro = edge counts summed over scenes; "
-          "Closure = transitive closure of the hypothesis vs the removal relation R. "
+          "Closure = transitive closure of the hypothesis vs the removal relation R; "
+          "No-table = micro scores of the edges with no static end. "
           "Per-scene values: --csv FILE (or --layout wide).\n\n";
-      out += SummaryTable(table, 0) + "\n";
+      out += SummaryTable(table.summary, 0) + "\n";
     }
+    out += GroupTables(table, result.by);
     out += RobotTable(table);
   }
   return out;
@@ -187,7 +232,8 @@ std::string TableCsv(const TableResult& result) {
   std::string out =
       "input,gt,scene,seed,dir,strategy,true_objects,input_objects,matched_objects,"
       "unmatched_objects,missed_objects,hyp_edges,gt_edges,true_positives,precision,recall,f1,"
-      "closure_hyp,closure_gt,closure_tp,closure_precision,closure_recall,unmatched_edges";
+      "closure_hyp,closure_gt,closure_tp,closure_precision,closure_recall,unmatched_edges,"
+      "family,recipes,groups,notable_hyp,notable_gt,notable_tp,notable_precision,notable_recall";
   if (robot) {
     out +=
         ",robot_tasks,robot_done_clean,robot_falls_caused,robot_falls_caught,"
@@ -208,6 +254,11 @@ std::string TableCsv(const TableResult& result) {
             r.edges.true_positives, r.edges.precision(), r.edges.recall(), r.edges.f1(),
             r.closure.hypothesis_edges, r.closure.ground_truth_edges, r.closure.true_positives,
             r.closure.precision(), r.closure.recall(), r.unmatched_edges);
+        out += fmt::format(",{},{},{},{},{},{},{:.6f},{:.6f}", CsvField(s.family),
+                           CsvField(Join(s.recipes, ";")), CsvField(Join(s.groups, ";")),
+                           r.dynamic_edges.hypothesis_edges, r.dynamic_edges.ground_truth_edges,
+                           r.dynamic_edges.true_positives, r.dynamic_edges.precision(),
+                           r.dynamic_edges.recall());
         if (robot) {
           const RobotScore b = r.robot.value_or(RobotScore{});
           out += fmt::format(",{},{},{},{},{},{},{},{}", b.tasks, b.done_clean, b.falls_caused,
@@ -229,20 +280,20 @@ std::string TableJson(const TableResult& result) {
   j["strategy_order"] = result.strategies;
   for (const InputTable& t : result.inputs) {
     nlohmann::json input;
-    // Per strategy: the seven numbers plus the raw counts behind them.
+    // Per strategy, then per group of scenes if split.
     input["strategies"] = nlohmann::json::object();
-    for (const StrategySummary& s : t.summary) {
-      nlohmann::json sj = {{"mean_precision", s.mean_precision},
-                           {"mean_recall", s.mean_recall},
-                           {"micro_precision", s.micro.precision()},
-                           {"micro_recall", s.micro.recall()},
-                           {"micro_f1", s.micro.f1()},
-                           {"closure_precision", s.closure.precision()},
-                           {"closure_recall", s.closure.recall()},
-                           {"micro_counts", EdgeScoreJson(s.micro)},
-                           {"closure_counts", EdgeScoreJson(s.closure)}};
-      if (s.robot) sj["robot"] = RobotJson(*s.robot);
-      input["strategies"][s.strategy] = sj;
+    for (const StrategySummary& s : t.summary) input["strategies"][s.strategy] = SummaryJson(s);
+    if (t.stats) input["scene_stats"] = SceneStatsSummaryJson(*t.stats);
+    // `table --by`: the same summary per group of scenes.
+    if (result.by != SplitBy::kNone) {
+      nlohmann::json groups = nlohmann::json::object();
+      for (const GroupSummary& g : t.groups) {
+        nlohmann::json gj = {{"scenes", g.scenes}, {"strategies", nlohmann::json::object()}};
+        for (const StrategySummary& s : g.summary) gj["strategies"][s.strategy] = SummaryJson(s);
+        if (g.stats) gj["scene_stats"] = SceneStatsSummaryJson(*g.stats);
+        groups[g.group] = gj;
+      }
+      input["by"] = {{"key", SplitByName(result.by)}, {"groups", groups}};
     }
     // Per scene: object bookkeeping and each strategy's scores.
     input["scenes"] = nlohmann::json::array();
@@ -254,11 +305,15 @@ std::string TableJson(const TableResult& result) {
                            {"input_objects", s.input_objects},
                            {"matched_objects", s.matched_objects},
                            {"unmatched_objects", s.unmatched_objects},
-                           {"missed_objects", s.missed_objects}};
+                           {"missed_objects", s.missed_objects},
+                           {"family", s.family},
+                           {"recipes", s.recipes},
+                           {"groups", s.groups}};
       sj["strategies"] = nlohmann::json::object();
       for (const StrategyScore& r : s.strategies) {
         nlohmann::json rj = {{"edges", EdgeScoreJson(r.edges)},
                              {"closure", EdgeScoreJson(r.closure)},
+                             {"no_table", EdgeScoreJson(r.dynamic_edges)},
                              {"unmatched_edges", r.unmatched_edges}};
         if (r.robot) rj["robot"] = RobotJson(*r.robot);
         sj["strategies"][r.strategy] = rj;

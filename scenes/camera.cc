@@ -1,5 +1,6 @@
 #include "scenes/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,6 +57,14 @@ void ViewRig::Validate() const {
     throw std::invalid_argument("view rig: elevation_deg must be in (-90, 90), got " +
                                 ExactNumber(elevation_deg));
   }
+  if (!(fit_margin > 0) || !std::isfinite(fit_margin)) {
+    throw std::invalid_argument("view rig: fit_margin must be > 0, got " + ExactNumber(fit_margin));
+  }
+  if (!(min_distance_m > 0 && min_distance_m <= max_distance_m) || !std::isfinite(max_distance_m)) {
+    throw std::invalid_argument("view rig: need 0 < min_distance_m <= max_distance_m, got " +
+                                ExactNumber(min_distance_m) + " and " +
+                                ExactNumber(max_distance_m));
+  }
   if (!std::isfinite(azimuth_offset_deg)) {
     throw std::invalid_argument("view rig: azimuth_offset_deg must be finite, got " +
                                 ExactNumber(azimuth_offset_deg));
@@ -82,13 +91,11 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& p_WEye, const Eigen::Vector3d& p
   return X_WC;
 }
 
-Eigen::Vector3d PileCentre(const Scene& scene) {
+Eigen::AlignedBox3d PileBounds(const Scene& scene) {
   // Which objects count: the dynamic ones, or all if the scene has none.
   bool any_dynamic = false;
   for (const Object& o : scene.objects) any_dynamic |= !o.is_static;
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  bool any = false;
+  Eigen::AlignedBox3d box;  // empty
   // World bounding box from the support function along +-x, +-y, +-z.
   for (const Object& o : scene.objects) {
     if (any_dynamic && o.is_static) continue;
@@ -96,12 +103,30 @@ Eigen::Vector3d PileCentre(const Scene& scene) {
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d e_B = X_WB.linear().transpose().col(i);
       const double h = ShapeSupport(o.shape, e_B);
-      lo[i] = std::min(lo[i], X_WB.translation()[i] - h);
-      hi[i] = std::max(hi[i], X_WB.translation()[i] + h);
+      Eigen::Vector3d lo = X_WB.translation(), hi = X_WB.translation();
+      lo[i] -= h;
+      hi[i] += h;
+      box.extend(lo);
+      box.extend(hi);
     }
-    any = true;
   }
-  return any ? Eigen::Vector3d(0.5 * (lo + hi)) : Eigen::Vector3d::Zero();
+  return box;
+}
+
+Eigen::Vector3d PileCentre(const Scene& scene) {
+  const Eigen::AlignedBox3d box = PileBounds(scene);
+  return box.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(box.center());
+}
+
+double RigDistance(const Scene& scene, const ViewRig& rig, const CameraIntrinsics& intrinsics) {
+  if (!rig.fit_to_scene) return rig.distance_m;
+  const Eigen::AlignedBox3d box = PileBounds(scene);
+  const double radius = box.isEmpty() ? 0.0 : 0.5 * box.diagonal().norm();
+  // Half the narrower field of view (pixel centres span width - 1 and height - 1).
+  const double half_fov = std::min(std::atan(0.5 * intrinsics.width / intrinsics.fx),
+                                   std::atan(0.5 * intrinsics.height / intrinsics.fy));
+  const double fitted = rig.fit_margin * radius / std::sin(half_fov);
+  return std::clamp(fitted, rig.min_distance_m, rig.max_distance_m);
 }
 
 std::vector<CameraView> DefaultViews(const Scene& scene, const ViewRig& rig,
@@ -117,6 +142,7 @@ std::vector<CameraView> DefaultViews(const Scene& scene, const ViewRig& rig,
   const Eigen::Vector3d e2 = up_W.cross(e1);
   // Cameras at equal azimuth steps, same elevation and distance.
   const Eigen::Vector3d p_WTarget = PileCentre(scene);
+  const double distance_m = RigDistance(scene, rig, intrinsics);
   const double el = rig.elevation_deg * M_PI / 180.0;
   std::vector<CameraView> views;
   for (int k = 0; k < rig.num_views; ++k) {
@@ -125,7 +151,7 @@ std::vector<CameraView> DefaultViews(const Scene& scene, const ViewRig& rig,
         std::cos(el) * (std::cos(az) * e1 + std::sin(az) * e2) + std::sin(el) * up_W;
     CameraView view;
     view.intrinsics = intrinsics;
-    view.X_WC = LookAt(p_WTarget + rig.distance_m * dir, p_WTarget, up_W);
+    view.X_WC = LookAt(p_WTarget + distance_m * dir, p_WTarget, up_W);
     views.push_back(view);
   }
   return views;

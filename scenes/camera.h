@@ -39,11 +39,20 @@ struct CameraView {
 };
 
 // Default rig: `num_views` cameras on a circle around the pile, looking at its centre.
+// With `fit_to_scene` the distance is fitted to the pile instead: the bounding sphere of the
+// dynamic objects' box, times fit_margin, fills the narrower field of view, within
+// [min_distance_m, max_distance_m]. 55 degrees of elevation at about a metre is where a
+// humanoid's head camera (ARMAR-III: some 0.8 m above the table top, 0.5 m back) sees a
+// table-top pile from.
 struct ViewRig {
   int num_views = 3;
-  double distance_m = 1.1;         // from the pile centre to each camera
+  double distance_m = 1.1;         // from the pile centre to each camera (unless fitted)
   double elevation_deg = 55;       // above the horizontal plane (horizontal = normal to gravity)
   double azimuth_offset_deg = 30;  // azimuth of the first camera; the others follow at 360/K
+  bool fit_to_scene = false;
+  double fit_margin = 1.15;
+  double min_distance_m = 0.7;
+  double max_distance_m = 1.6;
   // Throws std::invalid_argument naming the field and value if not usable.
   void Validate() const;
 };
@@ -54,9 +63,14 @@ struct ViewRig {
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& p_WEye, const Eigen::Vector3d& p_WTarget,
                          const Eigen::Vector3d& up_W);
 
-// Centre of the world-frame bounding box of the dynamic objects (all objects if none is
-// dynamic, the origin for an empty scene): where the default rig looks.
+// World-frame bounding box of the dynamic objects (all objects if none is dynamic; empty
+// for an empty scene), and its centre (the origin for an empty scene): where the default rig
+// looks.
+Eigen::AlignedBox3d PileBounds(const Scene& scene);
 Eigen::Vector3d PileCentre(const Scene& scene);
+
+// The distance of the rig's cameras from the pile centre: rig.distance_m, or fitted.
+double RigDistance(const Scene& scene, const ViewRig& rig, const CameraIntrinsics& intrinsics);
 
 // The default rig's views of a scene. "Up" is -gravity (world +z if gravity is zero).
 std::vector<CameraView> DefaultViews(const Scene& scene, const ViewRig& rig,

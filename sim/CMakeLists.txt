@@ -10,7 +10,7 @@ if(SUPPORTBENCH_SIM_SOURCES)
   add_library(supportbench::sim ALIAS supportbench_sim)
   # supportbench_render (defined in render/ below) writes the rendered views of a scene folder.
   target_link_libraries(supportbench_sim PUBLIC supportbench_scenes supportbench_core
-    supportbench_render PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
+    supportbench_render PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -92,6 +93,17 @@ bool QuietWindow::Quiet(int i, double move_m, double rot_rad) const {
   return true;
 }
 
+double LowestStaticTop(const Scene& scene) {
+  const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
+  double top = std::numeric_limits<double>::infinity();
+  for (const Object& o : scene.objects) {
+    if (!o.is_static) continue;
+    const Eigen::Vector3d up_B = o.orientation_WB.conjugate() * up_W;
+    top = std::min(top, up_W.dot(o.position_WB) + ShapeSupport(o.shape, up_B));
+  }
+  return std::isfinite(top) ? top : -std::numeric_limits<double>::infinity();
+}
+
 RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
                       bool allow_early_end, std::vector<RestForce>* forces) {
   const int n = static_cast<int>(scene.objects.size());
@@ -115,7 +127,11 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
   const double move_m = 1e-3 * options.move_mm;
   const double move_rad = options.move_deg * M_PI / 180.0;
 
-  // Initial poses; static and removed objects are decided (they cannot move).
+  // Initial poses; static and removed objects are decided (they cannot move). An object
+  // whose origin drops more than kFellOff_m below the lowest static top has left the scene:
+  // it is moved, and it no longer needs watching.
+  const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
+  const double fell_off_height = LowestStaticTop(scene) - kFellOff_m;
   std::vector<Eigen::Isometry3d> X_WB0(n);
   std::vector<bool> decided(n, false);
   for (int i = 0; i < n; ++i) {
@@ -145,9 +161,12 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
         m.moved = true;
         decided[i] = true;
       }
-      if (!decided[i]) {
-        all_decided = false;
-        if (all_quiet && !window.Quiet(i, quiet_m, quiet_rad)) all_quiet = false;
+      if (!decided[i]) all_decided = false;
+      // Every object still on the scene is watched, moved ones too: a knock-on fall (A
+      // removed, B slides, C falls off B) can start after the undecided objects were quiet.
+      if (all_quiet && up_W.dot(X.translation()) > fell_off_height &&
+          !window.Quiet(i, quiet_m, quiet_rad)) {
+        all_quiet = false;
       }
     }
 
@@ -158,7 +177,7 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
       }
     }
 
-    // Early end: everything decided, or every undecided object quiet long enough.
+    // Early end: everything decided, or every object on the scene quiet long enough.
     if (allow_early_end && options.early_end && (all_decided || all_quiet)) {
       break;
     }

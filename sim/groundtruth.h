@@ -99,6 +99,12 @@ struct GroundTruth {
   const SupportGraph& Graph(GtMode mode) const;
 };
 
+// Height along -gravity of the lowest top of a static object (the table top, normally);
+// minus infinity when nothing is static. An object whose origin drops more than
+// kFellOff_m below it has fallen off the table.
+double LowestStaticTop(const Scene& scene);
+inline constexpr double kFellOff_m = 0.1;
+
 // Simulates one run: the whole scene (removed == -1) or the scene without `removed`.
 // `forces`, if given, receives the rest forces averaged over the last force window.
 RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,

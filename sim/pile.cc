@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/format.h"
 #include "scenes/scene_io.h"
+#include "sim/heap.h"
 
 namespace supportbench {
 
@@ -35,6 +37,78 @@ const char* RecipeName(Recipe recipe) {
   return "drop";
 }
 
+Eigen::Quaterniond RandomRotation(PileRng& rng) {
+  const double u1 = rng.Unit(), u2 = rng.Unit(), u3 = rng.Unit();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Eigen::Quaterniond(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2),
+                            a * std::cos(2 * M_PI * u2), b * std::sin(2 * M_PI * u3))
+      .normalized();
+}
+
+const char* FamilyName(Family family) { return family == Family::kHeap ? "heap" : "groups"; }
+
+const char* FamilyChoiceName(FamilyChoice choice) {
+  switch (choice) {
+    case FamilyChoice::kGroups:
+      return "groups";
+    case FamilyChoice::kHeap:
+      return "heap";
+    case FamilyChoice::kMixed:
+      return "mixed";
+  }
+  return "groups";
+}
+
+FamilyChoice ParseFamilyChoice(const std::string& name) {
+  if (name == "groups") return FamilyChoice::kGroups;
+  if (name == "heap") return FamilyChoice::kHeap;
+  if (name == "mixed") return FamilyChoice::kMixed;
+  const std::string shown = name.size() > 40 ? name.substr(0, 40) + "..." : name;
+  throw std::invalid_argument("family '" + shown +
+                              "': unknown scene family (expected heap, groups or mixed)");
+}
+
+Family SceneFamily(std::uint64_t seed, FamilyChoice choice) {
+  if (choice == FamilyChoice::kGroups) return Family::kGroups;
+  if (choice == FamilyChoice::kHeap) return Family::kHeap;
+  // A stream of its own: the scene's own stream stays that of its family.
+  PileRng rng(seed ^ 0x6d69786564ULL);  // "mixed"
+  return rng.Chance(0.5) ? Family::kHeap : Family::kGroups;
+}
+
+void HeapOptions::Validate() const {
+  auto require = [](bool ok, const char* field, double value, const char* what) {
+    if (!ok) {
+      throw std::invalid_argument(std::string("heap.") + field + " = " + ExactNumber(value) +
+                                  ": must be " + what);
+    }
+  };
+  const double shares[] = {cube_share, brick_share, board_share, cylinder_share, sphere_share};
+  double total = 0;
+  for (double share : shares) {
+    require(std::isfinite(share) && share >= 0, "*_share", share, "finite and >= 0");
+    total += share;
+  }
+  require(total > 0, "*_share (sum)", total, "positive");
+  require(std::isfinite(min_density) && min_density > 0, "min_density", min_density, "> 0");
+  require(std::isfinite(max_density) && max_density >= min_density, "max_density", max_density,
+          ">= min_density");
+  require(std::isfinite(min_mass_kg) && min_mass_kg > 0, "min_mass_kg", min_mass_kg, "> 0");
+  require(std::isfinite(max_mass_kg) && max_mass_kg >= min_mass_kg, "max_mass_kg", max_mass_kg,
+          ">= min_mass_kg");
+  require(off_centre_fraction >= 0 && off_centre_fraction <= 1, "off_centre_fraction",
+          off_centre_fraction, "in [0, 1]");
+  require(off_centre_extent >= 0 && off_centre_extent <= 1, "off_centre_extent", off_centre_extent,
+          "in [0, 1]");
+  require(std::isfinite(fill) && fill >= 0.2 && fill <= 10, "fill", fill, "in [0.2, 10]");
+  require(std::isfinite(wall_height_m) && wall_height_m > 0 && wall_height_m <= 2, "wall_height_m",
+          wall_height_m, "in (0, 2]");
+  require(std::isfinite(walled_max_s) && walled_max_s > 0 && walled_max_s <= 60, "walled_max_s",
+          walled_max_s, "in (0, 60] seconds");
+  require(std::isfinite(table_margin_m) && table_margin_m >= 0 && table_margin_m <= 5,
+          "table_margin_m", table_margin_m, "in [0, 5]");
+}
+
 void PileOptions::Validate() const {
   auto fail = [](const std::string& field, const std::string& value, const char* what) {
     throw std::invalid_argument(field + " = " + value + ": " + what);
@@ -50,6 +124,14 @@ void PileOptions::Validate() const {
     fail("settle_max_s", std::to_string(settle_max_s), "settle times must be positive");
   }
   if (max_attempts < 1) fail("max_attempts", std::to_string(max_attempts), "must be >= 1");
+  if (family != FamilyChoice::kGroups &&
+      (min_objects < kHeapMinObjects || max_objects > kHeapMaxObjects)) {
+    fail("objects", std::to_string(min_objects) + ":" + std::to_string(max_objects),
+         (std::string("a heap holds ") + std::to_string(kHeapMinObjects) + " to " +
+          std::to_string(kHeapMaxObjects) + " objects")
+             .c_str());
+  }
+  heap.Validate();
   gt.Validate();
 }
 
@@ -62,15 +144,6 @@ constexpr double kGap = 0.0005;  // placement gap between touching objects, metr
 struct Group {
   std::vector<Object> objects;
 };
-
-Eigen::Quaterniond RandomOrientation(PileRng& rng) {
-  // Shoemake's uniform unit quaternion.
-  const double u1 = rng.Unit(), u2 = rng.Unit(), u3 = rng.Unit();
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return Eigen::Quaterniond(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2),
-                            a * std::cos(2 * M_PI * u2), b * std::sin(2 * M_PI * u3))
-      .normalized();
-}
 
 double Friction(PileRng& rng) { return rng.Uniform(0.3, 0.9); }
 
@@ -300,7 +373,7 @@ Group Drop(PileRng& rng, int count, const std::string& g, const PileOptions& opt
       Shape cyl = Cylinder{r, rng.Uniform(0.04, 0.15)};
       o = MakeObject(id, cyl, Eigen::Vector3d::Zero(), Mass(rng, cyl), Friction(rng));
     }
-    o.orientation_WB = RandomOrientation(rng);
+    o.orientation_WB = RandomRotation(rng);
     const double radius = ShapeBoundingRadius(o.shape);
     o.position_WB = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), z + radius);
     z += 2 * radius + 0.005;
@@ -406,60 +479,41 @@ PileDraw DrawPile(PileRng& rng, const PileOptions& options) {
   return out;
 }
 
+SettleOptions PileSettleOptions(const PileOptions& options) {
+  SettleOptions settle;
+  settle.min_s = options.settle_min_s;
+  settle.max_s = options.settle_max_s;
+  settle.quiet_s = options.settle_quiet_s;
+  settle.explode_speed_mps = options.explode_speed_mps;
+  settle.gt = options.gt;
+  return settle;
+}
+
+bool CountReject(const SettleResult& result, RejectCounts* rejects) {
+  switch (result.status) {
+    case SettleStatus::kSettled:
+      return true;
+    case SettleStatus::kExploded:
+      ++rejects->exploded;
+      break;
+    case SettleStatus::kOffTable:
+      ++rejects->off_table;
+      break;
+    case SettleStatus::kNotSettled:
+      ++rejects->not_settled;
+      break;
+    case SettleStatus::kNotAtRest:
+      ++rejects->not_at_rest;
+      break;
+  }
+  return false;
+}
+
 bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
                 RejectCounts* rejects) {
-  SimWorld sim(drawn, options.gt.world);
-  const int n = sim.num_objects();
-  const double dt = options.gt.world.time_step_s;
-  const int max_steps = static_cast<int>(std::lround(options.settle_max_s / dt));
-  const int min_steps = static_cast<int>(std::lround(options.settle_min_s / dt));
-  const GroundTruthOptions& gt = options.gt;
-  const int sample_steps = std::max(1, static_cast<int>(std::lround(gt.quiet_sample_s / dt)));
-  QuietWindow window(
-      n,
-      1 + std::max(1, static_cast<int>(std::lround(options.settle_quiet_s / gt.quiet_sample_s))));
-  const double quiet_m = 1e-3 * gt.quiet_move_mm;
-  const double quiet_rad = gt.quiet_deg * M_PI / 180.0;
-  const Box& table = std::get<Box>(drawn.objects[0].shape);
-  bool done = false;
-  for (int step = 1; step <= max_steps && !done; ++step) {
-    sim.Step();
-    // Explosion: anything faster than a drop from a metre or two. Falling off the table
-    // (centre below the table top by more than 10 cm) ends the draw at once.
-    const bool sample = step % sample_steps == 0;
-    if (sample) window.Add(sim);
-    bool all_quiet = sample;
-    for (int i = 0; i < n; ++i) {
-      if (drawn.objects[i].is_static) continue;
-      const double v = sim.v_WBcm(i).norm();
-      if (!std::isfinite(v) || v > options.explode_speed_mps) {
-        ++rejects->exploded;
-        return false;
-      }
-      if (sim.X_WB(i).translation().z() < -0.1) {
-        ++rejects->off_table;
-        return false;
-      }
-      if (all_quiet && !window.Quiet(i, quiet_m, quiet_rad)) all_quiet = false;
-    }
-    done = step >= min_steps && all_quiet;
-  }
-  if (!done) {
-    ++rejects->not_settled;
-    return false;
-  }
-
-  // Everything must still be on the table.
-  *settled = sim.CurrentScene();
-  for (int i = 0; i < n; ++i) {
-    if (settled->objects[i].is_static) continue;
-    const Eigen::Vector3d& p = settled->objects[i].position_WB;
-    if (p.z() < 0 || std::abs(p.x()) > 0.5 * table.size.x() ||
-        std::abs(p.y()) > 0.5 * table.size.y()) {
-      ++rejects->off_table;
-      return false;
-    }
-  }
+  SettleResult result = SettleOnce(drawn, PileSettleOptions(options));
+  if (!CountReject(result, rejects)) return false;
+  *settled = std::move(result.scene);
   return true;
 }
 
@@ -467,16 +521,26 @@ GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
   options.Validate();
   PileRng rng(seed);
   GeneratedPile out;
+  out.family = SceneFamily(seed, options.family);
+  const bool heap = out.family == Family::kHeap;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
-    PileDraw draw = DrawPile(rng, options);
-    draw.scene.name = "pile-" + std::to_string(seed);
+    PileDraw draw = heap ? DrawHeap(rng, options) : DrawPile(rng, options);
+    draw.scene.name = (heap ? "heap-" : "pile-") + std::to_string(seed);
     draw.scene.seed = seed;
     Scene settled;
-    if (!SettlePile(draw.scene, options, &settled, &out.rejects)) continue;
+    bool creeping = false;
+    const bool ok = heap ? SettleHeap(draw.scene, options, &settled, &out.rejects, &creeping)
+                         : SettlePile(draw.scene, options, &settled, &out.rejects);
+    if (!ok) continue;
 
-    // Ground truth on exactly what the scene file will hold.
+    // Ground truth on exactly what the scene file will hold; a heap that was still creeping
+    // must pass the rest check alone first (saves the removals of a draw that is rejected).
     Scene stored =
         ParseScene(SceneToJson(settled), "generated scene (seed " + std::to_string(seed) + ")");
+    if (creeping && !CheckRest(stored, options.gt).empty()) {
+      ++out.rejects.not_at_rest;
+      continue;
+    }
     GroundTruth gt = ComputeGroundTruth(stored, options.gt);
     if (!gt.at_rest()) {
       ++out.rejects.not_at_rest;
@@ -495,7 +559,25 @@ GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
 std::string PileOptionsJson(const PileOptions& options) {
   const GroundTruthOptions& gt = options.gt;
   const WorldOptions& w = gt.world;
-  nlohmann::json j = {{"min_objects", options.min_objects},
+  const HeapOptions& h = options.heap;
+  nlohmann::json j = {{"family", FamilyChoiceName(options.family)},
+                      {"heap",
+                       {{"cube_share", h.cube_share},
+                        {"brick_share", h.brick_share},
+                        {"board_share", h.board_share},
+                        {"cylinder_share", h.cylinder_share},
+                        {"sphere_share", h.sphere_share},
+                        {"min_density", h.min_density},
+                        {"max_density", h.max_density},
+                        {"min_mass_kg", h.min_mass_kg},
+                        {"max_mass_kg", h.max_mass_kg},
+                        {"off_centre_fraction", h.off_centre_fraction},
+                        {"off_centre_extent", h.off_centre_extent},
+                        {"fill", h.fill},
+                        {"wall_height_m", h.wall_height_m},
+                        {"walled_max_s", h.walled_max_s},
+                        {"table_margin_m", h.table_margin_m}}},
+                      {"min_objects", options.min_objects},
                       {"max_objects", options.max_objects},
                       {"off_centre_fraction", options.off_centre_fraction},
                       {"cell_m", options.cell_m},

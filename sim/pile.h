@@ -13,6 +13,7 @@
 
 #include "core/geometry.h"
 #include "sim/groundtruth.h"
+#include "sim/settle.h"
 
 namespace supportbench {
 
@@ -33,6 +34,19 @@ class PileRng {
   std::mt19937_64 engine_;
 };
 
+// A uniformly random rotation (Shoemake), from three draws.
+Eigen::Quaterniond RandomRotation(PileRng& rng);
+
+// Scene families: `groups` lays recipe groups out in cells of the table (the original
+// generator); `heap` drops all objects into one heap (sim/heap.h). `mixed` draws the family
+// per scene.
+enum class Family { kGroups, kHeap };
+enum class FamilyChoice { kGroups, kHeap, kMixed };
+const char* FamilyName(Family family);
+const char* FamilyChoiceName(FamilyChoice choice);
+// Parses "groups", "heap" or "mixed"; throws std::invalid_argument naming the value.
+FamilyChoice ParseFamilyChoice(const std::string& name);
+
 // Pile recipes, mixed per scene.
 enum class Recipe {
   kDrop,             // random boxes and cylinders dropped into a pile
@@ -48,7 +62,35 @@ enum class Recipe {
 };
 const char* RecipeName(Recipe recipe);
 
+// How heaps are drawn (sim/heap.h). Sizes in metres, densities in kg/m^3.
+struct HeapOptions {
+  // Shares of the object kinds (normalised): cubes, bricks, flat boards, cylinders, spheres.
+  double cube_share = 0.2;
+  double brick_share = 0.3;
+  double board_share = 0.2;
+  double cylinder_share = 0.2;
+  double sphere_share = 0.1;
+  double min_density = 150;  // drawn per object
+  double max_density = 900;
+  double min_mass_kg = 0.03;  // masses are kept in the household range
+  double max_mass_kg = 2.0;
+  // Fraction of boxes and cylinders with an off-centre mass; the centre of mass then lies
+  // uniformly within +-off_centre_extent of each half extent.
+  double off_centre_fraction = 0.25;
+  double off_centre_extent = 0.5;
+  // The drop region is a square whose area is the objects' summed footprint / fill, and at
+  // least as wide as the longest object; walls of this height stand around it.
+  double fill = 1.5;
+  double wall_height_m = 0.3;
+  double walled_max_s = 3.0;     // settling time inside the walls, at most
+  double table_margin_m = 0.35;  // table beyond the region on every side
+
+  // Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
 struct PileOptions {
+  FamilyChoice family = FamilyChoice::kGroups;
   int min_objects = 5;  // dynamic objects per scene (the table is extra)
   int max_objects = 15;
   double off_centre_fraction = 0.2;  // fraction of free boxes with an off-centre mass
@@ -60,6 +102,7 @@ struct PileOptions {
   double settle_quiet_s = 0.3;
   double explode_speed_mps = 10.0;  // any faster means the pile exploded
   int max_attempts = 100;           // draws per seed before giving up
+  HeapOptions heap;
   GroundTruthOptions gt;
 
   // Throws std::invalid_argument naming the field and value.
@@ -75,9 +118,11 @@ struct RejectCounts {
   int total() const { return exploded + off_table + not_settled + not_at_rest; }
 };
 
-// One drawn pile before settling (poses as placed), with the recipes used.
+// One drawn pile before settling (poses as placed), with its family and the recipes used
+// (none for a heap).
 struct PileDraw {
   Scene scene;
+  Family family = Family::kGroups;
   std::vector<Recipe> recipes;
 };
 
@@ -88,10 +133,20 @@ PileDraw DrawPile(PileRng& rng, const PileOptions& options);
 bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
                 RejectCounts* rejects);
 
+// The settle parameters of pile generation, and the reject counter for a settle result
+// (returns true when it settled).
+SettleOptions PileSettleOptions(const PileOptions& options);
+bool CountReject(const SettleResult& result, RejectCounts* rejects);
+
+// The family of scene `seed`: the chosen one, or for kMixed a draw from a stream of its own
+// (so a mixed set's groups scene is byte-identical to the groups scene of the same seed).
+Family SceneFamily(std::uint64_t seed, FamilyChoice choice);
+
 // A generated scene with its ground truth.
 struct GeneratedPile {
   Scene scene;     // settled poses, scene.seed set; exactly what the scene file holds
   GroundTruth gt;  // computed on the scene as read back from its JSON
+  Family family = Family::kGroups;
   std::vector<Recipe> recipes;
   int attempts = 0;  // draws used (1 = first draw accepted)
   RejectCounts rejects;

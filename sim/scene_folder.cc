@@ -2,6 +2,7 @@
 
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
+#include "sim/scene_stats.h"
 
 namespace supportbench {
 
@@ -15,6 +16,7 @@ void WriteSceneFolder(const GeneratedPile& pile, const GroundTruthOptions& gt_op
                   GroundTruthGraphJson(pile.gt, GtMode::kClosure));
   WriteFileAtomic(scene_dir + "/groundtruth_details.json",
                   GroundTruthDetailsJson(pile.gt, gt_options));
+  WriteFileAtomic(scene_dir + "/stats.json", SceneStatsJson(GeneratedSceneStats(pile)));
   // Rendered views with the sensor noise seeded by the scene's own seed.
   if (render && render->rig.num_views > 0) {
     RenderOptions options = *render;

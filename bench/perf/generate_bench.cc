@@ -1,8 +1,11 @@
 // `generate` throughput and per-scene cost against object count.
-//   bench_generate_bench [--count N] [--threads T] [--sizes 5,10,20,40] [--per-size K]
-// Part 1: N scenes (default 100) with 5-15 objects, T threads, all files written to a temp
-// folder as `supportbench generate` does. Part 2: for each size, a child process generates K
-// scenes of exactly that size; wall time per scene and the child's peak RSS (wait4).
+//   bench_generate_bench [--family heap|groups|mixed] [--count N] [--threads T]
+//                        [--sizes 5,10,15,20] [--per-size K]
+// Part 1: N scenes (default 100) of the family (default heap; 8-20 objects for heap and
+// mixed, 5-15 for groups), T threads, all files but images written to a temp folder as
+// `supportbench generate --views 0` does. Part 2: for each size, a child process generates K
+// scenes of exactly that size with one thread; wall time per scene and the child's peak RSS
+// (wait4).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <tbb/parallel_for.h>
@@ -42,11 +45,13 @@ int WriteScene(const std::string& out, std::uint64_t seed, const PileOptions& op
 
 int main(int argc, char** argv) {
   int count = 100, threads = 2, per_size = 3;
-  std::vector<int> sizes = {5, 10, 20, 40};
+  std::vector<int> sizes = {5, 10, 15, 20};
+  FamilyChoice family = FamilyChoice::kHeap;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--count")) count = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--per-size")) per_size = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--family")) family = ParseFamilyChoice(argv[i + 1]);
     if (!std::strcmp(argv[i], "--sizes")) {
       sizes.clear();
       std::stringstream ss(argv[i + 1]);
@@ -57,9 +62,14 @@ int main(int argc, char** argv) {
                            ("supportbench_generate_bench_" + std::to_string(::getpid())))
                               .string();
 
-  // Part 1: a set of `count` scenes with 5-15 objects.
+  // Part 1: a set of `count` scenes of the family.
   if (count > 0) {
     PileOptions options;
+    options.family = family;
+    if (family != FamilyChoice::kGroups) {
+      options.min_objects = 8;
+      options.max_objects = 20;
+    }
     options.gt.threads = threads;
     std::vector<int> redraws(count, 0);
     const double t0 = Now();
@@ -71,12 +81,14 @@ int main(int argc, char** argv) {
     int total = 0;
     for (int r : redraws) total += r;
     std::printf(
-        "generate %d scenes (5-15 objects), %d threads: %.1f s (%.3f s/scene), %d redraws\n", count,
-        threads, seconds, seconds / count, total);
+        "generate %d %s scenes (%d-%d objects), %d threads: %.1f s (%.3f s/scene), %d "
+        "redraws\n",
+        count, FamilyChoiceName(family), options.min_objects, options.max_objects, threads, seconds,
+        seconds / count, total);
   }
 
   // Part 2: per-scene time and peak memory against object count, one child per size.
-  std::printf("objects  s/scene  peak_rss_MB  redraws\n");
+  std::printf("%s, one thread: objects  s/scene  peak_rss_MB  redraws\n", FamilyChoiceName(family));
   for (int n : sizes) {
     int fds[2];
     if (pipe(fds) != 0) return 1;
@@ -84,8 +96,9 @@ int main(int argc, char** argv) {
     if (pid == 0) {
       close(fds[0]);
       PileOptions options;
+      options.family = family;
       options.min_objects = options.max_objects = n;
-      options.gt.threads = threads;
+      options.gt.threads = 1;
       int redraws = 0;
       const double t0 = Now();
       for (int k = 0; k < per_size; ++k) redraws += WriteScene(out, 5000 + 100 * n + k, options);

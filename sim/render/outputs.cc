@@ -27,6 +27,15 @@ void RemoveStaleViews(const fs::path& folder, int num_views) {
 
 }  // namespace
 
+RenderOptions GeneratedSetRenderOptions(int num_views, bool noise) {
+  RenderOptions options;
+  options.rig.num_views = num_views;
+  options.rig.fit_to_scene = true;
+  options.sensor.noise = noise;
+  options.Validate();
+  return options;
+}
+
 void RenderOptions::Validate() const {
   intrinsics.Validate();
   rig.Validate();

@@ -23,6 +23,11 @@ struct RenderOptions {
   void Validate() const;
 };
 
+// The rendering of a generated set (`generate --views K --noise on|off`, and the default
+// set with 3 views and noise): the default rig fitted to each pile, the sensor model seeded
+// per scene by the scene folder writer.
+RenderOptions GeneratedSetRenderOptions(int num_views, bool noise);
+
 // Renders the scene from the default rig and writes every output above into scene_dir
 // (creating folders; files of views >= K from an earlier run are removed). Reuses the
 // process-wide GL context. Does nothing if options.rig.num_views == 0.

@@ -76,7 +76,13 @@ TEST_F(BenchCliTest, TableOptions) {
   EXPECT_NE(out_.find("Mean Prec"), std::string::npos);
   // A single scene folder and a set together.
   ASSERT_EQ(Run("table " + Set() + "/scenes/000001 " + Set()), 0) << err_;
-  EXPECT_NE(out_.find("pile-8#2"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("heap-8#2"), std::string::npos) << out_;
+  // --by family: the heaps get a table of their own.
+  ASSERT_EQ(Run("table " + Set() + " --by family --robot off"), 0) << err_;
+  EXPECT_NE(out_.find("### family = heap: 3 scenes"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("No-table F1"), std::string::npos) << out_;
+  EXPECT_EQ(Run("table " + Set() + " --by colour"), 2);
+  EXPECT_NE(err_.find("--by 'colour'"), std::string::npos) << err_;
 }
 
 TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {

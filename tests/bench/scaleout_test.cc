@@ -60,10 +60,12 @@ TEST(ScaleOutTest, GnuParallelShardsEqualAnUnshardedRun) {
   ASSERT_EQ(Sh("parallel --will-cite --halt now,fail=1 -j2 '" + gen + " --out " +
                (root / "part").string() + "{} --shard {}/2' ::: 0 1 2>/dev/null"),
             0);
-  ASSERT_EQ(Sh(kBinary + " table " + whole + " > " + (root / "whole.md").string()), 0);
-  ASSERT_EQ(Sh(kBinary + " table " + sharded + " > " + (root / "sharded.md").string()), 0);
-  ASSERT_EQ(Sh(kBinary + " table " + (root / "part1").string() + " " + (root / "part0").string() +
-               " > " + (root / "parts.md").string()),
+  // (The robot table is left out: its runs are cached per scene and tested elsewhere.)
+  const std::string table = kBinary + " table --robot off ";
+  ASSERT_EQ(Sh(table + whole + " > " + (root / "whole.md").string()), 0);
+  ASSERT_EQ(Sh(table + sharded + " > " + (root / "sharded.md").string()), 0);
+  ASSERT_EQ(Sh(table + (root / "part1").string() + " " + (root / "part0").string() + " > " +
+               (root / "parts.md").string()),
             0);
   const std::string md = Slurp(root / "whole.md");
   EXPECT_NE(md.find("4 scenes"), std::string::npos) << md;

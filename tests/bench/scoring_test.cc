@@ -211,6 +211,65 @@ TEST_F(ScoringTest, OutputFormats) {
   EXPECT_NE(wide.find("Robot scoring: not available"), std::string::npos);
 }
 
+// No-table scores leave out the edges with a static end: in the stack only a->b counts.
+TEST_F(ScoringTest, NoTableScoresLeaveOutStaticEnds) {
+  const SceneData data = LoadScene(WriteScene("s", 1), GtMode::kDirect, false);
+  const SceneScore s = ScoreScene(data, InputKind::kOracle, Only("a10N"));
+  EXPECT_EQ(s.strategies[0].edges.hypothesis_edges, 2);
+  EXPECT_EQ(s.strategies[0].dynamic_edges.hypothesis_edges, 1);
+  EXPECT_EQ(s.strategies[0].dynamic_edges.ground_truth_edges, 1);
+  EXPECT_EQ(s.strategies[0].dynamic_edges.true_positives, 1);
+  const auto sum = Summarize({s, s}, {"a10N"});
+  EXPECT_EQ(sum[0].dynamic_edges.true_positives, 2);
+}
+
+// --by family: scenes are grouped by the family in their stats.json ("unknown" without one);
+// --by recipe puts a groups scene under each of its recipes. Every output shows the groups.
+TEST_F(ScoringTest, SplitByFamilyAndRecipe) {
+  std::vector<std::string> dirs = {WriteScene("h1", 1), WriteScene("h2", 2), WriteScene("g", 3),
+                                   WriteScene("u", 4)};
+  SceneStats heap;
+  heap.family = "heap";
+  heap.dynamic_objects = 2;
+  heap.layers = 2;
+  SceneStats groups = heap;
+  groups.family = "groups";
+  groups.recipes = {"stack", "bridge", "stack"};
+  WriteFileAtomic(dirs[0] + "/stats.json", SceneStatsJson(heap));
+  WriteFileAtomic(dirs[1] + "/stats.json", SceneStatsJson(heap));
+  WriteFileAtomic(dirs[2] + "/stats.json", SceneStatsJson(groups));
+  const std::vector<SceneData> scenes = LoadScenes(dirs, GtMode::kDirect, false, 1);
+  TableOptions options = Only("a10N");
+  options.by = SplitBy::kFamily;
+  const TableResult result = ScoreScenes(scenes, options);
+  const auto& g = result.inputs[0].groups;
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0].group, "groups");
+  EXPECT_EQ(g[0].scenes, 1);
+  EXPECT_EQ(g[1].group, "heap");
+  EXPECT_EQ(g[1].scenes, 2);
+  EXPECT_EQ(g[1].summary[0].micro.true_positives, 4);
+  ASSERT_TRUE(g[1].stats.has_value());
+  EXPECT_DOUBLE_EQ(g[1].stats->mean_layers, 2.0);
+  EXPECT_EQ(g[2].group, "unknown");
+  EXPECT_FALSE(g[2].stats.has_value());
+  EXPECT_FALSE(result.inputs[0].stats.has_value());  // one scene has no stats.json
+  const std::string md = TableMarkdown(result);
+  EXPECT_NE(md.find("### family = heap: 2 scenes"), std::string::npos) << md;
+  const nlohmann::json j = nlohmann::json::parse(TableJson(result));
+  EXPECT_EQ(j["oracle"]["by"]["key"], "family");
+  EXPECT_EQ(j["oracle"]["by"]["groups"]["heap"]["scenes"], 2);
+  EXPECT_NE(TableCsv(result).find(",groups,stack;bridge;stack,groups,"), std::string::npos);
+
+  options.by = SplitBy::kRecipe;
+  const TableResult by_recipe = ScoreScenes(scenes, options);
+  std::vector<std::string> names;
+  for (const GroupSummary& gs : by_recipe.inputs[0].groups) names.push_back(gs.group);
+  EXPECT_EQ(names, (std::vector<std::string>{"bridge", "heap", "stack", "unknown"}));
+  EXPECT_THROW(ParseSplitBy("colour"), std::invalid_argument);
+  EXPECT_EQ(ParseSplitBy("recipe"), SplitBy::kRecipe);
+}
+
 TEST(ParseTest, StrategiesAndInputs) {
   const auto s = ParseStrategyList("a0,A10n+ud");
   ASSERT_EQ(s.size(), 2u);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -125,20 +126,23 @@ TEST_F(CliTest, GroundTruthNotAtRest) {
 // Two runs (and two thread counts) give byte-identical folders; the stored ground truth is
 // what `groundtruth` computes again; scene i equals `--count 1 --seed S+i`.
 TEST_F(CliTest, GenerateDeterministicAndReplayable) {
-  ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("a") + " --threads 2"), 0) << err_;
+  const std::string groups = " --family groups";
+  ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("a") + " --threads 2" + groups), 0)
+      << err_;
   EXPECT_NE(err_.find("2 scenes written"), std::string::npos) << err_;
-  ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("b") + " --threads 1"), 0) << err_;
+  ASSERT_EQ(Run("generate --count 2 --seed 7 --out " + Path("b") + " --threads 1" + groups), 0)
+      << err_;
   const auto a = Tree(Path("a"));
   EXPECT_EQ(a, Tree(Path("b")));
-  // manifest + 2 x (5 files + 3 views x depth/label/rgb + scene_camera.json + cloud.pcd)
-  EXPECT_EQ(a.size(), 33u);
+  // manifest + 2 x (6 files + 3 views x depth/label/rgb + scene_camera.json + cloud.pcd)
+  EXPECT_EQ(a.size(), 35u);
   for (const char* f :
        {"manifest.json", "scenes/000000/scene.json", "scenes/000001/groundtruth.json",
         "scenes/000001/depth/000002.png", "scenes/000001/label/000000.png",
         "scenes/000001/rgb/000001.png", "scenes/000001/scene_camera.json",
-        "scenes/000001/cloud.pcd",
-        "scenes/000001/groundtruth_reduced.json", "scenes/000001/groundtruth_closure.json",
-        "scenes/000001/groundtruth_details.json"}) {
+        "scenes/000001/cloud.pcd", "scenes/000001/groundtruth_reduced.json",
+        "scenes/000001/groundtruth_closure.json", "scenes/000001/groundtruth_details.json",
+        "scenes/000001/stats.json"}) {
     EXPECT_TRUE(a.count(f)) << f;
   }
   const nlohmann::json manifest = nlohmann::json::parse(a.at("manifest.json"));
@@ -151,7 +155,7 @@ TEST_F(CliTest, GenerateDeterministicAndReplayable) {
   const Scene scene1 = ReadSceneFile(Path("a/scenes/000001/scene.json"));
   ASSERT_TRUE(scene1.seed.has_value());
   EXPECT_EQ(*scene1.seed, 8u);
-  ASSERT_EQ(Run("generate --count 1 --seed 8 --out " + Path("c")), 0) << err_;
+  ASSERT_EQ(Run("generate --count 1 --seed 8 --out " + Path("c") + groups), 0) << err_;
   EXPECT_EQ(Tree(Path("c/scenes/000000")), Tree(Path("a/scenes/000001")));
 
   // Ground truth again on the written scene gives what was stored.
@@ -166,28 +170,30 @@ TEST_F(CliTest, GenerateDeterministicAndReplayable) {
 
 // Shards 0/2 and 1/2 into one folder equal one unsharded run.
 TEST_F(CliTest, GenerateShards) {
-  ASSERT_EQ(Run("generate --count 3 --seed 11 --out " + Path("full")), 0) << err_;
-  ASSERT_EQ(Run("generate --count 3 --seed 11 --out " + Path("sh") + " --shard 0/2"), 0) << err_;
+  const std::string args = "generate --count 3 --seed 11 --family groups --out ";
+  ASSERT_EQ(Run(args + Path("full")), 0) << err_;
+  ASSERT_EQ(Run(args + Path("sh") + " --shard 0/2"), 0) << err_;
   EXPECT_NE(err_.find("2 scenes written"), std::string::npos) << err_;
-  ASSERT_EQ(Run("generate --count 3 --seed 11 --out " + Path("sh") + " --shard 1/2"), 0) << err_;
+  ASSERT_EQ(Run(args + Path("sh") + " --shard 1/2"), 0) << err_;
   EXPECT_EQ(Tree(Path("full")), Tree(Path("sh")));
 }
 
 // Resume: complete scenes are skipped; a scene deleted or left half-written (no scene.json,
 // a stray temporary) is written again, identically; a killed run leaves no partial file.
 TEST_F(CliTest, GenerateResume) {
-  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r")), 0) << err_;
+  const std::string groups = " --family groups";
+  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r") + groups), 0) << err_;
   const auto reference = Tree(Path("r"));
   fs::remove_all(Path("r/scenes/000001"));
   fs::remove(Path("r/scenes/000002/scene.json"));
   std::ofstream(Path("r/scenes/000002/groundtruth.json.tmp.12345")) << "{ partial";
-  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r")), 0) << err_;
+  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r") + groups), 0) << err_;
   EXPECT_NE(err_.find("2 scenes written, 1 already complete"), std::string::npos) << err_;
   EXPECT_EQ(Tree(Path("r")), reference);
 
   // A run killed at some point, then resumed, ends with the same files.
   const std::string kill = "timeout -s KILL 0.4 " + kBinary +
-                           " generate --count 3 --seed 3 --out " + Path("k") +
+                           " generate --count 3 --seed 3 --out " + Path("k") + groups +
                            " --threads 1 >/dev/null 2>&1";
   std::system(kill.c_str());
   for (const auto& [name, content] : Tree(Path("k"))) {
@@ -196,7 +202,7 @@ TEST_F(CliTest, GenerateResume) {
       EXPECT_EQ(content, reference.at(name)) << name;
     }
   }
-  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("k")), 0) << err_;
+  ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("k") + groups), 0) << err_;
   EXPECT_EQ(Tree(Path("k")), reference);
 }
 
@@ -212,9 +218,80 @@ TEST_F(CliTest, GenerateBadArguments) {
   EXPECT_EQ(Run("generate --count 2 --shard half" + out), 2);
   EXPECT_EQ(Run("generate --count 2 --threads -1" + out), 2);
   EXPECT_EQ(Run("generate --count 2"), 2);  // --out missing
-  ASSERT_EQ(Run("generate --count 1 --seed 1 --objects 2:3" + out), 0) << err_;
-  EXPECT_EQ(Run("generate --count 1 --seed 2 --objects 2:3" + out), 2);
+  EXPECT_EQ(Run("generate --count 2 --family pyramid" + out), 2);
+  EXPECT_NE(err_.find("--family 'pyramid'"), std::string::npos) << err_;
+  EXPECT_EQ(Run("generate --count 2 --family heap --objects 1:70" + out), 2);
+  EXPECT_NE(err_.find("--objects '1:70'"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("2 to 60"), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(Path("x")));  // nothing written for bad arguments
+  ASSERT_EQ(Run("generate --count 1 --seed 1 --views 0 --objects 2:3" + out), 0) << err_;
+  EXPECT_EQ(Run("generate --count 1 --seed 2 --views 0 --objects 2:3" + out), 2);
   EXPECT_NE(err_.find("arguments"), std::string::npos) << err_;
+}
+
+// Heaps by default: the manifest and every scene's stats.json record the family, the summary
+// reports the statistics, and a mixed set holds both families.
+TEST_F(CliTest, GenerateHeapsAndMixed) {
+  ASSERT_EQ(Run("generate --count 2 --seed 40 --objects 6:8 --views 0 --out " + Path("h")), 0)
+      << err_;
+  EXPECT_NE(err_.find("mean layers"), std::string::npos) << err_;
+  const nlohmann::json manifest = nlohmann::json::parse(Read(Path("h/manifest.json")));
+  EXPECT_EQ(manifest["arguments"]["family"], "heap");
+  EXPECT_EQ(manifest["parameters"]["family"], "heap");
+  for (const char* scene : {"000000", "000001"}) {
+    const std::string dir = Path("h/scenes/") + scene;
+    const nlohmann::json stats = nlohmann::json::parse(Read(dir + "/stats.json"));
+    EXPECT_EQ(stats["format"], "supportbench.scene_stats");
+    EXPECT_EQ(stats["family"], "heap");
+    EXPECT_GE(stats["dynamic_objects"].get<int>(), 6);
+    EXPECT_GE(stats["layers"].get<int>(), 1);
+    // The stored scene is at rest: groundtruth accepts it and agrees with the stored graph.
+    ASSERT_EQ(Run("groundtruth " + dir + "/scene.json"), 0) << err_;
+    EXPECT_EQ(out_, Read(dir + "/groundtruth.json"));
+  }
+  ASSERT_EQ(
+      Run("generate --count 6 --seed 0 --objects 3:5 --views 0 --family mixed --out " + Path("m")),
+      0)
+      << err_;
+  std::set<std::string> families;
+  for (int i = 0; i < 6; ++i) {
+    const std::string path = Path("m/scenes/00000") + std::to_string(i) + "/stats.json";
+    families.insert(nlohmann::json::parse(Read(path))["family"].get<std::string>());
+  }
+  EXPECT_EQ(families, (std::set<std::string>{"groups", "heap"}));
+}
+
+// settle: a dropped scene comes to rest and groundtruth accepts it; a scene with an object
+// that falls off is refused naming it, and nothing is written; bad input exits 2.
+TEST_F(CliTest, SettleThenGroundTruth) {
+  Scene dropped = testing::Stack3();
+  for (std::size_t i = 1; i < dropped.objects.size(); ++i) {
+    dropped.objects[i].position_WB.z() += 0.02 * i;
+  }
+  WriteSceneFile(dropped, Path("dropped.json"));
+  EXPECT_EQ(Run("groundtruth " + Path("dropped.json")), 2);  // not at rest as it is
+  ASSERT_EQ(Run("settle " + Path("dropped.json") + " --out " + Path("settled.json")), 0) << err_;
+  EXPECT_NE(err_.find("at rest"), std::string::npos) << err_;
+  ASSERT_EQ(Run("groundtruth " + Path("settled.json")), 0) << err_;
+  EXPECT_NE(out_.find("\"from\": \"B\""), std::string::npos) << out_;
+
+  Scene stray = dropped;
+  stray.objects.push_back(testing::MakeBox("stray", 0.05, 0.05, 0.05, 0.9, 0, 0.1, 0.2));
+  WriteSceneFile(stray, Path("stray.json"));
+  EXPECT_EQ(Run("settle " + Path("stray.json") + " --out " + Path("s2.json")), 2);
+  EXPECT_NE(err_.find("off table"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("stray"), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(Path("s2.json")));
+
+  std::ofstream(Path("notascene.json")) << "{\"format\": \"supportbench.graph\"}";
+  EXPECT_EQ(Run("settle " + Path("notascene.json") + " --out " + Path("s3.json")), 2);
+  EXPECT_NE(err_.find("notascene.json"), std::string::npos) << err_;
+  EXPECT_EQ(Run("settle " + Path("dropped.json") + " --out " + Path("s4.json") + " --max-s -1"), 2);
+  EXPECT_NE(err_.find("--max-s"), std::string::npos) << err_;
+  std::ofstream(Path("file")) << "x";
+  EXPECT_EQ(Run("settle " + Path("dropped.json") + " --out " + Path("file/out.json")), 2);
+  EXPECT_NE(err_.find("file/out.json"), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(Path("s3.json")));
 }
 
 }  // namespace

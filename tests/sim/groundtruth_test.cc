@@ -154,6 +154,44 @@ TEST(GroundTruthTest, RestForcesMatchWeights) {
   EXPECT_NEAR(b_c, 0.3 * 9.81, 0.05 * 0.3 * 9.81);
 }
 
+// Knock-on falls are recorded however the timing goes: removing A lets B topple onto C,
+// which starts to move only after the others were decided. R(A) holds C, exactly as when
+// every removal runs its full t_GT.
+TEST(GroundTruthTest, KnockOnFallIsRecorded) {
+  const Scene scene = testing::KnockOn();
+  const GroundTruth gt = ComputeGroundTruth(scene, Fast());
+  ASSERT_TRUE(gt.at_rest());
+  const EdgeSet removal = Names(gt.removal);
+  EXPECT_TRUE(removal.count({"A", "B"}));
+  EXPECT_TRUE(removal.count({"A", "C"})) << "the knock-on fall of C was not recorded";
+  EXPECT_FALSE(Names(gt.direct).count({"A", "C"}));  // A and C never touch
+  // C starts to move late: not within the first 0.4 s (when B is decided and C has been
+  // quiet for the whole 0.3 s window), yet the run goes on until it has.
+  const int a = scene.IndexOf("A"), c = scene.IndexOf("C");
+  GroundTruthOptions short_run = Fast();
+  short_run.t_gt_s = 0.4;
+  short_run.force_window_s = 0.1;
+  short_run.early_end = false;
+  EXPECT_FALSE(SimulateRun(scene, a, short_run, false).motions[c].moved);
+  EXPECT_GT(gt.removals[a].simulated_s, 0.4);
+
+  GroundTruthOptions full = Fast();
+  full.early_end = false;
+  EXPECT_EQ(Names(ComputeGroundTruth(scene, full).removal), removal);
+}
+
+// Early end never changes R on the hand-built cases.
+TEST(GroundTruthTest, EarlyEndKeepsTheRemovalRelation) {
+  GroundTruthOptions full = Fast();
+  full.early_end = false;
+  for (const Scene& scene : {testing::Stack3(), testing::Bridge(), testing::Counterweight(false),
+                             testing::LeaningBoard(), testing::SphereCradle()}) {
+    EXPECT_EQ(Names(ComputeGroundTruth(scene, Fast()).removal),
+              Names(ComputeGroundTruth(scene, full).removal))
+        << scene.name;
+  }
+}
+
 // Bad options name the field.
 TEST(GroundTruthTest, ValidateNamesField) {
   GroundTruthOptions o;

@@ -115,4 +115,23 @@ inline Scene SphereCradle() {
   return s;
 }
 
+// A knock-on fall: a tall board B stands on its edge leaning 4 degrees against a heavy post
+// A; a thin box C stands beyond the post. Removing A lets B topple, slowly at first, and
+// B's top knocks C over some 0.4-0.5 s later: C is in R(A) though it never touches A, and
+// it starts to move only after every other object has long been decided or quiet.
+inline Scene KnockOn() {
+  const double theta = 4.0 * M_PI / 180.0, c = std::cos(theta), s = std::sin(theta);
+  // B: 0.02 x 0.1 x 0.4, turned by theta about y; its lower +x edge (the pivot) on the table.
+  Object board =
+      MakeBox("B", 0.02, 0.1, 0.4, 0.2 * s - 0.01 * c, 0, 0.0005 + 0.01 * s + 0.2 * c, 0.3, 0.7);
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()));
+  // A's left face just touches B's upper +x corner, at x = 0.4 sin(theta).
+  const double face_x = 0.4 * s + 0.0005;
+  Scene scene;
+  scene.name = "knock_on";
+  scene.objects = {MakeTable(), MakeBox("A", 0.06, 0.15, 0.45, face_x + 0.03, 0, 0.225, 2.0, 0.7),
+                   board, MakeBox("C", 0.03, 0.1, 0.2, 0.30, 0, 0.1005, 0.1, 0.7)};
+  return scene;
+}
+
 }  // namespace supportbench::testing

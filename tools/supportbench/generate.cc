@@ -32,6 +32,7 @@
 #include "sim/pile.h"
 #include "sim/render/outputs.h"
 #include "sim/scene_folder.h"
+#include "sim/scene_stats.h"
 #include "tools/supportbench/command.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
@@ -45,25 +46,19 @@ struct GenerateArgs {
   long long count = 0;
   std::uint64_t seed = 0;
   std::string out_dir;
-  std::string objects = "5:15";
+  std::string family = "heap";
+  std::string objects;  // empty: the family's default (ParseFamilyAndObjects)
   int threads = 0;
   std::string shard = "0/1";
   int views = 3;             // rendered views per scene; 0 = no rendering
   std::string noise = "on";  // sensor model on the rendered depth
 };
 
-// Rendering options of a set: the default camera and rig, K views, the sensor model
-// seeded per scene.
-RenderOptions SetRenderOptions(const GenerateArgs& args) {
-  RenderOptions options;
-  options.rig.num_views = args.views;
-  options.sensor.noise = args.noise == "on";
-  options.Validate();
-  return options;
-}
-
-const char* const kSceneFiles[] = {"groundtruth.json", "groundtruth_reduced.json",
-                                   "groundtruth_closure.json", "groundtruth_details.json",
+const char* const kSceneFiles[] = {"groundtruth.json",
+                                   "groundtruth_reduced.json",
+                                   "groundtruth_closure.json",
+                                   "groundtruth_details.json",
+                                   "stats.json",
                                    "scene.json"};
 
 // "I/K" with 0 <= I < K.
@@ -103,7 +98,8 @@ void RemoveStrayTemporaries(const std::string& dir) {
   }
 }
 
-nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
+nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options,
+                        const RenderOptions& render) {
   nlohmann::json m;
   m["format"] = "supportbench.manifest";
   m["version"] = 1;
@@ -111,9 +107,20 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   m["arguments"] = {
       {"count", args.count},
       {"seed", args.seed},
+      {"family", FamilyChoiceName(options.family)},
       {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)},
       {"views", args.views},
       {"noise", args.noise}};
+  const ViewRig& rig = render.rig;
+  m["render"] = {{"views", rig.num_views},
+                 {"elevation_deg", rig.elevation_deg},
+                 {"azimuth_offset_deg", rig.azimuth_offset_deg},
+                 {"distance", rig.fit_to_scene ? "fitted to the pile" : "fixed"},
+                 {"distance_m", rig.distance_m},
+                 {"fit_margin", rig.fit_margin},
+                 {"min_distance_m", rig.min_distance_m},
+                 {"max_distance_m", rig.max_distance_m},
+                 {"sensor_noise", render.sensor.noise}};
   m["seed"] = args.seed;
   m["count"] = args.count;
   m["scene_seed"] =
@@ -139,7 +146,7 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path + ": not valid JSON (" + e.what() + ")");
     }
-    for (const char* key : {"format", "arguments", "parameters"}) {
+    for (const char* key : {"format", "arguments", "parameters", "render"}) {
       if (old.value(key, nlohmann::json()) != manifest[key]) {
         throw UsageError(path + ": field '" + key + "' is " +
                          old.value(key, nlohmann::json()).dump() + " but this run has " +
@@ -163,8 +170,13 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
       ->capture_default_str();
   sub.add_option("--out", args->out_dir, "Output folder (created; re-runs resume)")->required();
-  sub.add_option("--objects", args->objects, "Dynamic objects per scene, MIN:MAX or N")
+  sub.add_option("--family", args->family,
+                 "Scene family: heap (one connected heap), groups (recipe groups in cells of "
+                 "the table) or mixed (drawn per scene)")
       ->capture_default_str();
+  sub.add_option("--objects", args->objects,
+                 "Dynamic objects per scene, MIN:MAX or N (default: 8:20 for heap and mixed, "
+                 "5:15 for groups; a heap holds 2 to 60)");
   sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->capture_default_str();
   sub.add_option("--shard", args->shard, "Write only scenes i with i % K == I (I/K)")
@@ -185,9 +197,10 @@ std::function<int()> Setup(CLI::App& sub) {
     if (args->noise != "on" && args->noise != "off") {
       throw UsageError("--noise " + args->noise + ": must be on or off");
     }
-    const RenderOptions render_options = SetRenderOptions(*args);
+    const RenderOptions render_options =
+        GeneratedSetRenderOptions(args->views, args->noise == "on");
     PileOptions options;
-    ParseObjects(args->objects, &options);
+    ParseFamilyAndObjects(args->family, args->objects, &options);
     options.gt.threads = args->threads;
     int shard_index = 0, shard_total = 1;
     ParseShard(args->shard, &shard_index, &shard_total);
@@ -197,7 +210,7 @@ std::function<int()> Setup(CLI::App& sub) {
     std::error_code ec;
     fs::create_directories(args->out_dir + "/scenes", ec);
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
-    WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
+    WriteOrCheckManifest(args->out_dir, Manifest(*args, options, render_options));
 
     // This shard's scenes that are not complete yet.
     std::vector<long long> todo;
@@ -248,7 +261,14 @@ std::function<int()> Setup(CLI::App& sub) {
     });
     if (bar && !todo.empty()) std::fprintf(stderr, "\n");
 
-    // Summary, always.
+    // Summary, always: redraws, and what kind of piles the shard holds.
+    std::vector<SceneStats> stats;
+    if (!failure) {
+      for (long long i = shard_index; i < args->count; i += shard_total) {
+        const std::string path = SceneDir(args->out_dir, i) + "/stats.json";
+        stats.push_back(ParseSceneStats(ReadTextFile(path), path));
+      }
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr,
@@ -258,6 +278,10 @@ std::function<int()> Setup(CLI::App& sub) {
                  done.load(), skipped, shard_index, shard_total, args->count, rejects.total(),
                  rejects.exploded, rejects.off_table, rejects.not_settled, rejects.not_at_rest,
                  seconds);
+    if (!stats.empty()) {
+      std::fprintf(stderr, "supportbench generate: %s\n",
+                   SceneStatsSummaryLine(SummarizeSceneStats(stats)).c_str());
+    }
     if (failure) std::rethrow_exception(failure);
     return 0;
   };

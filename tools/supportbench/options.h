@@ -34,4 +34,25 @@ inline void ParseObjects(const std::string& text, PileOptions* options) {
   }
 }
 
+// --family and --objects together, as generate and replay take them: the family (heap,
+// groups or mixed) and MIN:MAX, by default the family's (8:20 for heap and mixed, 5:15 for
+// groups), checked against what the family supports.
+inline void ParseFamilyAndObjects(const std::string& family, const std::string& objects,
+                                  PileOptions* options) {
+  try {
+    options->family = ParseFamilyChoice(family);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  const std::string range = !objects.empty()                           ? objects
+                            : options->family == FamilyChoice::kGroups ? "5:15"
+                                                                       : "8:20";
+  ParseObjects(range, options);
+  try {
+    options->Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--objects '" + range + "' with --family " + family + ": " + e.what());
+  }
+}
+
 }  // namespace supportbench::cli

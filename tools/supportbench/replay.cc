@@ -19,7 +19,8 @@ namespace {
 struct ReplayArgs {
   std::uint64_t seed = 0;
   std::string out_dir;
-  std::string objects = "5:15";
+  std::string family = "heap";
+  std::string objects;  // empty: the family's default
   std::string strategies = "paper";
 };
 
@@ -28,9 +29,12 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--seed", args->seed, "Seed of the pile (scene i of a generated set has S+i)")
       ->required();
   sub.add_option("--out", args->out_dir, "Output folder (default replay-SEED)");
-  sub.add_option("--objects", args->objects,
-                 "Dynamic objects, MIN:MAX or N; must match the generate run being replayed")
+  sub.add_option("--family", args->family,
+                 "Scene family: heap, groups or mixed; must match the generate run being replayed")
       ->capture_default_str();
+  sub.add_option("--objects", args->objects,
+                 "Dynamic objects, MIN:MAX or N (default: the family's, as in generate); must "
+                 "match the generate run being replayed");
   sub.add_option("--strategies", args->strategies, "Comma-separated strategies; 'paper' = six")
       ->capture_default_str();
   return [args]() {
@@ -39,17 +43,20 @@ std::function<int()> Setup(CLI::App& sub) {
     options.seed = args->seed;
     options.out_dir =
         args->out_dir.empty() ? "replay-" + std::to_string(args->seed) : args->out_dir;
-    ParseObjects(args->objects, &options.pile);
+    ParseFamilyAndObjects(args->family, args->objects, &options.pile);
     try {
       options.strategies = ParseStrategyList(args->strategies);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
-    RunInfo info{
-        "replay",
-        {{"seed", args->seed}, {"objects", args->objects}, {"strategies", args->strategies}},
-        kProjectVersion,
-        kGitCommit};
+    RunInfo info{"replay",
+                 {{"seed", args->seed},
+                  {"family", FamilyChoiceName(options.pile.family)},
+                  {"objects", std::to_string(options.pile.min_objects) + ":" +
+                                  std::to_string(options.pile.max_objects)},
+                  {"strategies", args->strategies}},
+                 kProjectVersion,
+                 kGitCommit};
     const ReplayResult result = RunReplay(options, info);
     for (const std::string& w : result.warnings) {
       std::cerr << "supportbench replay: warning: " << w << "\n";

@@ -35,13 +35,14 @@ struct TableArgs {
   double rs_min = 0.7;
   int threads = 0;
   std::string robot = "on";
+  std::string by = "none";
 };
 
 std::function<int()> Setup(CLI::App& sub) {
   auto args = std::make_shared<TableArgs>();
   sub.add_option("dirs", args->dirs,
                  "Set folders (with scenes/) or scene folders; none = the built-in default set "
-                 "(24 scenes, seeds 1000..1023, cached in $XDG_CACHE_HOME/supportbench/default-v1 "
+                 "(24 heaps, seeds 1000..1023, cached in $XDG_CACHE_HOME/supportbench/default-v2 "
                  "or $SUPPORTBENCH_DEFAULT_SET)");
   sub.add_option(
          "--input", args->input,
@@ -63,6 +64,9 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min")->capture_default_str();
   sub.add_option("--threads", args->threads, "Worker threads (0 = all cores); output is the same")
+      ->capture_default_str();
+  sub.add_option("--by", args->by,
+                 "Also split every table by scene family (heap, groups), by recipe, or none")
       ->capture_default_str();
   sub.add_option("--robot", args->robot,
                  "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
@@ -98,6 +102,11 @@ std::function<int()> Setup(CLI::App& sub) {
       throw UsageError(e.what());
     }
     options.threads = args->threads;
+    try {
+      options.by = ParseSplitBy(args->by);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
     // --robot off: drop the robot layer's executor, so no robot table is computed.
     if (args->robot != "on" && args->robot != "off") {
       throw UsageError("--robot '" + args->robot + "': expected on or off");

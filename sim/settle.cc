@@ -1,0 +1,148 @@
+#include "sim/settle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/format.h"
+#include "scenes/scene_io.h"
+#include "sim/world.h"
+
+namespace supportbench {
+
+void SettleOptions::Validate() const {
+  auto require = [](bool ok, const char* field, double value, const char* what) {
+    if (!ok)
+      throw std::invalid_argument(std::string(field) + " = " + ExactNumber(value) + ": " + what);
+  };
+  require(std::isfinite(max_s) && max_s > 0 && max_s <= 600, "settle max_s", max_s,
+          "must be in (0, 600] seconds");
+  require(std::isfinite(min_s) && min_s >= 0 && min_s <= max_s, "settle min_s", min_s,
+          "must be in [0, max_s]");
+  require(std::isfinite(quiet_s) && quiet_s > 0 && quiet_s <= max_s, "settle quiet_s", quiet_s,
+          "must be in (0, max_s]");
+  require(std::isfinite(explode_speed_mps) && explode_speed_mps > 0, "settle explode_speed_mps",
+          explode_speed_mps, "must be positive");
+  require(max_rounds >= 1 && max_rounds <= 100, "settle max_rounds", max_rounds,
+          "must be in [1, 100]");
+  gt.Validate();
+}
+
+const char* SettleStatusName(SettleStatus status) {
+  switch (status) {
+    case SettleStatus::kSettled:
+      return "settled";
+    case SettleStatus::kExploded:
+      return "exploded";
+    case SettleStatus::kOffTable:
+      return "off table";
+    case SettleStatus::kNotSettled:
+      return "not settled";
+    case SettleStatus::kNotAtRest:
+      return "not at rest";
+  }
+  return "settled";
+}
+
+SettleResult SettleOnce(const Scene& scene, const SettleOptions& options) {
+  SimWorld sim(scene, options.gt.world);
+  const int n = sim.num_objects();
+  const GroundTruthOptions& gt = options.gt;
+  const double dt = gt.world.time_step_s;
+  const int max_steps = static_cast<int>(std::lround(options.max_s / dt));
+  const int min_steps = static_cast<int>(std::lround(options.min_s / dt));
+  const int sample_steps = std::max(1, static_cast<int>(std::lround(gt.quiet_sample_s / dt)));
+  QuietWindow window(
+      n, 1 + std::max(1, static_cast<int>(std::lround(options.quiet_s / gt.quiet_sample_s))));
+  const double quiet_m = 1e-3 * gt.quiet_move_mm;
+  const double quiet_rad = gt.quiet_deg * M_PI / 180.0;
+  const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
+  const double table_top = LowestStaticTop(scene);
+
+  SettleResult result;
+  auto fail = [&](SettleStatus status, std::vector<int> who, int step) {
+    result.status = status;
+    result.offenders = std::move(who);
+    result.simulated_s = step * dt;
+    result.scene = sim.CurrentScene();
+    return result;
+  };
+  // Each step: explosion (too fast or not finite) and falling off the table end the run at
+  // once; every sample, the run ends when all dynamic objects are quiet (after min_s).
+  for (int step = 1; step <= max_steps; ++step) {
+    sim.Step();
+    const bool sample = step % sample_steps == 0 || step == max_steps;
+    if (sample) window.Add(sim);
+    std::vector<int> exploded, fell, moving;
+    for (int i = 0; i < n; ++i) {
+      if (scene.objects[i].is_static) continue;
+      const double v = sim.v_WBcm(i).norm();
+      const Eigen::Vector3d p = sim.X_WB(i).translation();
+      if (!std::isfinite(v) || !p.allFinite() || v > options.explode_speed_mps) {
+        exploded.push_back(i);
+      } else if (up_W.dot(p) < table_top - kFellOff_m) {
+        fell.push_back(i);
+      } else if (sample && !window.Quiet(i, quiet_m, quiet_rad)) {
+        moving.push_back(i);
+      }
+    }
+    if (!exploded.empty()) return fail(SettleStatus::kExploded, exploded, step);
+    if (!fell.empty()) return fail(SettleStatus::kOffTable, fell, step);
+    if (sample && step >= min_steps && moving.empty()) {
+      result.simulated_s = step * dt;
+      result.scene = sim.CurrentScene();
+      // At rest, but below the table top (under it, or beside it on nothing): off the table.
+      std::vector<int> below;
+      for (int i = 0; i < n; ++i) {
+        if (!scene.objects[i].is_static &&
+            up_W.dot(result.scene.objects[i].position_WB) < table_top) {
+          below.push_back(i);
+        }
+      }
+      if (!below.empty()) return fail(SettleStatus::kOffTable, below, step);
+      return result;
+    }
+    if (step == max_steps) return fail(SettleStatus::kNotSettled, moving, step);
+  }
+  return fail(SettleStatus::kNotSettled, {}, 0);
+}
+
+SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
+  options.Validate();
+  SettleResult total;
+  Scene current = scene;
+  for (int round = 1; round <= options.max_rounds; ++round) {
+    SettleResult once = SettleOnce(current, options);
+    total.simulated_s += once.simulated_s;
+    total.rounds = round;
+    if (once.status != SettleStatus::kSettled) {
+      once.simulated_s = total.simulated_s;
+      once.rounds = round;
+      return once;
+    }
+    // Exactly what a scene file holds, then the rest check on it.
+    current = ParseScene(SceneToJson(once.scene), "settled scene");
+    const std::vector<int> moved = CheckRest(current, options.gt);
+    total.simulated_s += options.gt.t_gt_s;
+    total.scene = current;
+    if (moved.empty()) return total;
+    total.status = SettleStatus::kNotAtRest;
+    total.offenders = moved;
+  }
+  return total;
+}
+
+std::string OffenderList(const Scene& scene, const std::vector<int>& offenders, int limit) {
+  std::string out;
+  const int shown = std::min<int>(limit, static_cast<int>(offenders.size()));
+  for (int k = 0; k < shown; ++k) {
+    if (k > 0) out += ", ";
+    out += scene.objects.at(offenders[k]).id;
+  }
+  if (static_cast<int>(offenders.size()) > shown) {
+    out += " and " + std::to_string(offenders.size() - shown) + " more";
+  }
+  return out;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,57 @@
+// Settling a scene in the same Bullet world as generation and ground truth: run it until
+// every dynamic object is quiet, and (for any scene, hand-built or from another engine) until
+// the stored poses pass the ground-truth rest check.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "sim/groundtruth.h"
+
+namespace supportbench {
+
+struct SettleOptions {
+  // Stop once every dynamic object has been quiet for quiet_s (after min_s): its pose stayed
+  // within gt.quiet_move_mm and gt.quiet_deg, sampled every gt.quiet_sample_s. Give up at max_s.
+  double min_s = 0.5;
+  double max_s = 5.0;
+  double quiet_s = 0.3;
+  double explode_speed_mps = 10.0;  // any faster means the scene exploded
+  // SettleToRest: settle, store, rest check; repeat up to this many rounds.
+  int max_rounds = 4;
+  GroundTruthOptions gt;  // world, quiet thresholds and the rest check
+
+  // Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+enum class SettleStatus {
+  kSettled,     // every dynamic object quiet (SettleToRest: and at rest when rebuilt)
+  kExploded,    // an object moved faster than explode_speed_mps, or not finite
+  kOffTable,    // an object fell below the lowest static top
+  kNotSettled,  // still moving at max_s
+  kNotAtRest,   // SettleToRest: still moving in the rest check after max_rounds
+};
+const char* SettleStatusName(SettleStatus status);
+
+struct SettleResult {
+  SettleStatus status = SettleStatus::kSettled;
+  Scene scene;                 // the scene at the last simulated poses (settled if kSettled)
+  std::vector<int> offenders;  // scene indices of the objects behind a failure, sorted
+  double simulated_s = 0;      // total simulated time
+  int rounds = 0;              // SettleToRest rounds used
+};
+
+// Simulates `scene` until its dynamic objects are quiet or a failure (first one wins).
+SettleResult SettleOnce(const Scene& scene, const SettleOptions& options);
+
+// Settles, stores the poses as a scene file would hold them (a JSON round trip), and runs the
+// ground-truth rest check on them; repeats while the check finds motion. kSettled means
+// `groundtruth` accepts the result.
+SettleResult SettleToRest(const Scene& scene, const SettleOptions& options);
+
+// "o3, o7" for the offenders' ids (at most `limit`, then "and N more").
+std::string OffenderList(const Scene& scene, const std::vector<int>& offenders, int limit = 10);
+
+}  // namespace supportbench

@@ -1,0 +1,92 @@
+// `supportbench settle`: settles any scene (hand-built, or from another engine) in the same
+// Bullet world as `generate`, so that `groundtruth` accepts it.
+#include "sim/settle.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "scenes/scene_io.h"
+#include "tools/supportbench/command.h"
+
+namespace supportbench::cli {
+namespace {
+
+struct SettleArgs {
+  std::string scene_path;
+  std::string out_path;
+  double max_s = 5.0;
+  int max_rounds = 4;
+};
+
+// Largest displacement of a dynamic object between the input and the settled scene.
+std::string LargestMove(const Scene& before, const Scene& after) {
+  double best_mm = 0;
+  std::string who = "none";
+  for (std::size_t i = 0; i < before.objects.size(); ++i) {
+    if (before.objects[i].is_static) continue;
+    const double mm = 1e3 * (after.objects[i].position_WB - before.objects[i].position_WB).norm();
+    if (mm > best_mm) {
+      best_mm = mm;
+      who = before.objects[i].id;
+    }
+  }
+  return fmt::format("{:.1f} mm ({})", best_mm, who);
+}
+
+std::function<int()> Setup(CLI::App& sub) {
+  auto args = std::make_shared<SettleArgs>();
+  sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
+  sub.add_option("--out", args->out_path, "Settled scene file (written only on success)")
+      ->required();
+  sub.add_option("--max-s", args->max_s, "Simulated seconds per settling round, at most")
+      ->capture_default_str();
+  sub.add_option("--rounds", args->max_rounds,
+                 "Settle, store and rest-check rounds before giving up")
+      ->capture_default_str();
+  return [args]() {
+    // Flags first, then the scene; nothing is written unless the result is at rest.
+    SettleOptions options;
+    options.max_s = args->max_s;
+    options.min_s = std::min(options.min_s, args->max_s);
+    options.quiet_s = std::min(options.quiet_s, args->max_s);
+    options.max_rounds = args->max_rounds;
+    try {
+      options.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(
+          fmt::format("--max-s {} / --rounds {}: {}", args->max_s, args->max_rounds, e.what()));
+    }
+    if (args->out_path.empty()) throw UsageError("--out: must not be empty");
+    const Scene scene = ReadSceneFile(args->scene_path);
+    const SettleResult result = SettleToRest(scene, options);
+    if (result.status != SettleStatus::kSettled) {
+      throw InputError(
+          fmt::format("{}: cannot settle: {} after {} round(s), {:.2f} s simulated: {}",
+                      args->scene_path, SettleStatusName(result.status), result.rounds,
+                      result.simulated_s, OffenderList(scene, result.offenders)));
+    }
+    try {
+      WriteSceneFile(result.scene, args->out_path);
+    } catch (const std::runtime_error& e) {
+      throw InputError(std::string("--out: ") + e.what());
+    }
+    std::cerr << fmt::format(
+        "supportbench settle: {} at rest after {} round(s), {:.2f} s simulated; largest move "
+        "{}\n",
+        args->out_path, result.rounds, result.simulated_s, LargestMove(scene, result.scene));
+    return 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"settle",
+     "Settle a scene in the generator's Bullet world until it is at rest (groundtruth accepts "
+     "the result)",
+     25, Setup});
+
+}  // namespace
+}  // namespace supportbench::cli
