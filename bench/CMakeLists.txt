@@ -1,27 +1,22 @@
-# supportbench::bench — scoring, comparison tables and reports (bench/*.cc), plus the
-# performance benchmarks (bench/perf/*.cc, one executable each, not part of ctest).
+# supportbench::bench — scoring, comparison tables, scene folders and manifests; links no GL
+# or PCL. supportbench::bench_views — what renders (OSMesa) or perceives (PCL): rendered
+# views, the default set, replay, the set report. Plus the performance benchmarks
+# (bench/perf/*.cc, one executable each, not part of ctest).
+find_package(TBB REQUIRED)
+set(SUPPORTBENCH_BENCH_VIEWS_SOURCES views.cc replay.cc report.cc)
 file(GLOB SUPPORTBENCH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-if(SUPPORTBENCH_BENCH_SOURCES)
-  add_library(supportbench_bench ${SUPPORTBENCH_BENCH_SOURCES})
-  add_library(supportbench::bench ALIAS supportbench_bench)
-  target_link_libraries(supportbench_bench PUBLIC supportbench_scenes supportbench_core)
-  find_package(TBB REQUIRED)
-  target_link_libraries(supportbench_bench PUBLIC nlohmann_json::nlohmann_json TBB::tbb
-    PRIVATE fmt::fmt)
-  foreach(lib supportbench_robot supportbench_sim supportbench_perception)
-    if(TARGET ${lib})
-      target_link_libraries(supportbench_bench PUBLIC ${lib})
-    endif()
-  endforeach()
-  # Rendering (images, clouds, id overlays) only when the renderer target exists.
-  if(TARGET supportbench_render)
-    target_link_libraries(supportbench_bench PUBLIC supportbench_render)
-    target_compile_definitions(supportbench_bench PRIVATE SUPPORTBENCH_HAVE_RENDER=1)
-  endif()
-  if(TARGET supportbench_perception)
-    target_compile_definitions(supportbench_bench PRIVATE SUPPORTBENCH_HAVE_PERCEPTION=1)
-  endif()
-endif()
+list(TRANSFORM SUPPORTBENCH_BENCH_VIEWS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM SUPPORTBENCH_BENCH_SOURCES ${SUPPORTBENCH_BENCH_VIEWS_SOURCES})
+
+add_library(supportbench_bench ${SUPPORTBENCH_BENCH_SOURCES})
+add_library(supportbench::bench ALIAS supportbench_bench)
+target_link_libraries(supportbench_bench PUBLIC supportbench_robot supportbench_sim
+  supportbench_scenes supportbench_core nlohmann_json::nlohmann_json TBB::tbb PRIVATE fmt::fmt)
+
+add_library(supportbench_bench_views ${SUPPORTBENCH_BENCH_VIEWS_SOURCES})
+add_library(supportbench::bench_views ALIAS supportbench_bench_views)
+target_link_libraries(supportbench_bench_views PUBLIC supportbench_bench supportbench_render
+  supportbench_perception PRIVATE fmt::fmt)
 
 if(SUPPORTBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -29,12 +24,7 @@ if(SUPPORTBENCH_BUILD_BENCH)
   foreach(src ${perf_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
-    target_link_libraries(bench_${name} PRIVATE supportbench_scenes supportbench_core
-      benchmark::benchmark nlohmann_json::nlohmann_json)
-    foreach(lib supportbench_bench supportbench_robot supportbench_sim supportbench_render supportbench_perception)
-      if(TARGET ${lib})
-        target_link_libraries(bench_${name} PRIVATE ${lib})
-      endif()
-    endforeach()
+    target_link_libraries(bench_${name} PRIVATE supportbench_bench_views benchmark::benchmark
+      nlohmann_json::nlohmann_json)
   endforeach()
 endif()

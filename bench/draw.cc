@@ -10,17 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <limits>
 #include <map>
 
+#include "scenes/image_io.h"
 #include "scenes/scene_io.h"
-#ifdef SUPPORTBENCH_HAVE_RENDER
-#include <mutex>
-
-#include "scenes/camera.h"
-#include "sim/render/outputs.h"
-#include "sim/render/renderer.h"
-#endif
 
 namespace supportbench {
 
@@ -123,110 +116,7 @@ void DrawText(RgbImage* image, int x, int y, const std::string& text, int scale,
 }
 
 std::string EncodeRgbPng(const RgbImage& image) {
-#ifdef SUPPORTBENCH_HAVE_RENDER
   return EncodePngRgb8(image.width, image.height, image.rgb);
-#else
-  (void)image;
-  return {};
-#endif
-}
-
-std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {
-#ifdef SUPPORTBENCH_HAVE_RENDER
-  // Render colour and labels with the process-wide context (one thread at a time).
-  std::lock_guard<std::mutex> lock(SharedRendererMutex());
-  const std::vector<CameraView> views = DefaultViews(scene, ViewRig{});
-  if (views.empty()) return std::nullopt;
-  Renderer& renderer = SharedRenderer();
-  renderer.SetScene(scene);
-  const RenderedImages images =
-      renderer.Render(views[std::min<int>(view, views.size() - 1)], kRenderLabel | kRenderColor);
-  RgbImage out{images.width, images.height, images.rgb};
-
-  // Centre of each object's visible pixels; ids of dynamic objects drawn there.
-  const std::size_t n = scene.objects.size();
-  std::vector<double> su(n, 0), sv(n, 0), count(n, 0);
-  for (int v = 0; v < images.height; ++v) {
-    for (int u = 0; u < images.width; ++u) {
-      const int label = images.label[static_cast<std::size_t>(v) * images.width + u];
-      if (label == 0 || static_cast<std::size_t>(label) > n) continue;
-      su[label - 1] += u;
-      sv[label - 1] += v;
-      count[label - 1] += 1;
-    }
-  }
-  // Labels that would overlap an earlier one move down until they are clear.
-  struct Box {
-    int x0, y0, x1, y1;
-  };
-  std::vector<Box> placed;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (scene.objects[i].is_static || count[i] < 20) continue;
-    const std::string& id = scene.objects[i].id;
-    const int w = TextWidth(id, 1) + 1, h = 9;
-    const int x = static_cast<int>(su[i] / count[i]) - w / 2;
-    int y = static_cast<int>(sv[i] / count[i]) - h / 2;
-    for (bool moved = true; moved;) {
-      moved = false;
-      for (const Box& b : placed) {
-        if (x < b.x1 && b.x0 < x + w && y < b.y1 && b.y0 < y + h) {
-          y = b.y1 + 1;
-          moved = true;
-        }
-      }
-    }
-    placed.push_back({x, y, x + w, y + h});
-    DrawText(&out, x, y, id, 1, Rgb{255, 255, 255}, Rgb{20, 20, 20});
-  }
-  return out;
-#else
-  (void)scene;
-  (void)view;
-  return std::nullopt;
-#endif
-}
-
-std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene) {
-#ifdef SUPPORTBENCH_HAVE_RENDER
-  const std::string cloud_path = scene_dir + "/cloud.pcd";
-  const std::string camera_path = scene_dir + "/scene_camera.json";
-  if (!fs::exists(cloud_path) || !fs::exists(camera_path)) return std::nullopt;
-  const std::vector<RecordedCamera> cameras = ReadCameraJson(camera_path);
-  if (cameras.empty()) return std::nullopt;
-  const CameraView& view = cameras[0].view;
-  const std::vector<LabeledPoint> points = ReadCloudPcd(cloud_path);
-
-  // Splat each point as one pixel with a z-buffer, coloured like the renderer colours objects.
-  RgbImage out;
-  out.width = view.intrinsics.width;
-  out.height = view.intrinsics.height;
-  out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, 255);
-  std::vector<double> zbuf(static_cast<std::size_t>(out.width) * out.height,
-                           std::numeric_limits<double>::infinity());
-  for (const LabeledPoint& p : points) {
-    double depth = 0;
-    const Eigen::Vector2d uv = ProjectToPixel(view, p.p_W.cast<double>(), &depth);
-    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-    if (depth <= 0 || u < 0 || v < 0 || u >= out.width || v >= out.height) continue;
-    const std::size_t k = static_cast<std::size_t>(v) * out.width + u;
-    if (depth >= zbuf[k]) continue;
-    zbuf[k] = depth;
-    Eigen::Vector3d c(0.5, 0.5, 0.5);
-    if (p.label > 0 && p.label <= scene.objects.size()) {
-      c = ObjectColor(static_cast<int>(p.label) - 1, scene.objects[p.label - 1].is_static);
-    }
-    // ObjectColor may be 0..1 or 0..255: normalise to bytes.
-    const double scale = c.maxCoeff() > 1.0 ? 1.0 : 255.0;
-    for (int ch = 0; ch < 3; ++ch) {
-      out.rgb[3 * k + ch] = static_cast<std::uint8_t>(std::clamp(c[ch] * scale, 0.0, 255.0));
-    }
-  }
-  return out;
-#else
-  (void)scene_dir;
-  (void)scene;
-  return std::nullopt;
-#endif
 }
 
 bool HaveDot() {

@@ -1,6 +1,6 @@
 // Pictures for reports without font or plotting libraries: a 5x7 bitmap font drawn into
-// RGB images, object-id overlays on colour renders, point-cloud views, GraphViz SVG via
-// `dot -Tsvg`, and small SVG precision-recall plots.
+// RGB images, GraphViz SVG via `dot -Tsvg`, and small SVG precision-recall plots (the
+// pictures made by rendering, id overlays and point-cloud views, are in bench/views.h).
 #pragma once
 
 #include <array>
@@ -29,17 +29,8 @@ int TextWidth(const std::string& text, int scale);
 void DrawText(RgbImage* image, int x, int y, const std::string& text, int scale, Rgb foreground,
               Rgb background);
 
-// PNG bytes of an RGB image (needs the renderer's libpng; empty if not built with it).
+// PNG bytes of an RGB image.
 std::string EncodeRgbPng(const RgbImage& image);
-
-// Colour render of view `view` of the default rig with each object's id drawn at the
-// centre of its visible pixels. Empty if this build has no renderer.
-std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view = 0);
-
-// The registered point cloud SCENE_DIR/cloud.pcd seen from view 0 of scene_camera.json,
-// one pixel per point coloured by label as the renderer colours `scene` (nearest wins). Empty if
-// the files are absent or this build has no renderer.
-std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene);
 
 // True if graphviz `dot` is on PATH.
 bool HaveDot();

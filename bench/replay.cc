@@ -9,6 +9,7 @@
 #include "bench/draw.h"
 #include "bench/scoring.h"
 #include "bench/table_output.h"
+#include "bench/views.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -50,30 +51,22 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
 
   // The pile exactly as generate makes scene 0 of a set with this seed.
   const GeneratedPile pile = GeneratePile(options.seed, options.pile);
-  // Rendered views as generate renders them, then perception from them, when those layers
-  // are built.
+  // Rendered views as generate renders them, then perception from them.
   std::error_code ec;
   fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
   fs::remove(out + "/" + kPerceptionReportFile, ec);
-  const bool rendered = WriteGeneratedScene(pile, options.pile, out, /*render=*/true);
+  WriteGeneratedScene(pile, options.pile, out, /*render=*/true);
   const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
-  if (!rendered) result.warnings.push_back("built without the renderer: no images or cloud");
-  if (rendered) {
-    if (const Perceiver& perceive = PerceiverOrNull()) {
-      try {
-        perceive(out);
-      } catch (const std::exception& e) {
-        result.warnings.push_back(std::string("perception failed: ") + e.what());
-      }
-    } else {
-      result.warnings.push_back("built without perception: no perceived_scene.json");
-    }
+  try {
+    PerceiveWithDefaults(out);
+  } catch (const std::exception& e) {
+    result.warnings.push_back(std::string("perception failed: ") + e.what());
   }
   const bool perceived = fs::exists(out + "/" + kPerceivedSceneFile);
 
   // Pictures: ids on the colour render, the cloud from view 0.
-  std::string cloud_html = "<p>(no renderer in this build)</p>";
-  std::string objects_html = cloud_html;
+  std::string cloud_html = "<p>(no point cloud)</p>";
+  std::string objects_html = "<p>(no colour render)</p>";
   if (const auto cloud = PointCloudImage(out, scene)) {
     WriteFileAtomic(out + "/pointcloud.png", EncodeRgbPng(*cloud));
     cloud_html = "<img src=\"pointcloud.png\" alt=\"point cloud\">";

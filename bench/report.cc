@@ -9,6 +9,7 @@
 
 #include "bench/draw.h"
 #include "bench/table_output.h"
+#include "bench/views.h"
 #include "core/metrics.h"
 #include "scenes/scene_io.h"
 

@@ -1,8 +1,6 @@
 # supportbench::robot — the ARMAR-like bimanual robot: URDF description, KDL kinematics and IK,
 # a Bullet btMultiBody with joint motors, the wrist force sensor and the median-derivative filter.
-if(NOT TARGET PkgConfig::BULLET)
-  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-endif()
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 
@@ -20,10 +18,7 @@ target_include_directories(supportbench_robot SYSTEM PRIVATE ${orocos_kdl_INCLUD
 target_compile_definitions(supportbench_robot PRIVATE
   SUPPORTBENCH_ROBOT_DIR="${SUPPORTBENCH_ROBOT_DIR}")
 target_link_libraries(supportbench_robot
-  PUBLIC supportbench_core PkgConfig::BULLET Eigen3::Eigen ${urdfdom_LIBRARIES}
+  PUBLIC supportbench_sim supportbench_core PkgConfig::BULLET Eigen3::Eigen ${urdfdom_LIBRARIES}
   PRIVATE ${orocos_kdl_LIBRARIES})
-if(TARGET supportbench_sim)
-  target_link_libraries(supportbench_robot PUBLIC supportbench_sim)
-endif()
 
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/armar.urdf DESTINATION share/supportbench/robot)

@@ -1,18 +1,13 @@
 # supportbench::sim — Bullet world (double precision), pile generation, ground truth by
-# removal. The OSMesa renderer is its own target in render/ so that its link line holds
-# only OSMesa for GL (see shared notes on glvnd).
+# removal; links no GL. The OSMesa renderer is its own target in render/ so that its link
+# line holds only OSMesa for GL (see shared notes on glvnd).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(TBB REQUIRED)
 
 file(GLOB SUPPORTBENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-if(SUPPORTBENCH_SIM_SOURCES)
-  add_library(supportbench_sim ${SUPPORTBENCH_SIM_SOURCES})
-  add_library(supportbench::sim ALIAS supportbench_sim)
-  # supportbench_render (defined in render/ below) writes the rendered views of a scene folder.
-  target_link_libraries(supportbench_sim PUBLIC supportbench_scenes supportbench_core
-    supportbench_render PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
-endif()
+add_library(supportbench_sim ${SUPPORTBENCH_SIM_SOURCES})
+add_library(supportbench::sim ALIAS supportbench_sim)
+target_link_libraries(supportbench_sim PUBLIC supportbench_scenes supportbench_core
+  PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)

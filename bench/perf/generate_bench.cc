@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "bench/scene_folder.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
-#include "sim/scene_folder.h"
 
 using namespace supportbench;
 
@@ -34,7 +34,7 @@ double Now() {
 // Generates and writes one scene as the CLI does.
 int WriteScene(const std::string& out, std::uint64_t seed, const PileOptions& options) {
   const GeneratedPile p = GeneratePile(seed, options);
-  WriteSceneFolder(p, options.gt, nullptr, out + "/scenes/" + std::to_string(seed));
+  WriteSceneFolder(p, options.gt, {}, out + "/scenes/" + std::to_string(seed));
   return p.attempts - 1;
 }
 

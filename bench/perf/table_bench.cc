@@ -13,6 +13,7 @@
 #include "bench/dataset.h"
 #include "bench/scoring.h"
 #include "bench/table_output.h"
+#include "bench/views.h"
 
 namespace supportbench {
 namespace {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/scoring.h"
+#include "bench/views.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {

@@ -6,7 +6,5 @@ foreach(src ${tests})
   supportbench_add_test(sim_${name} SOURCES ${src}
     LIBS supportbench_sim supportbench_scenes supportbench_core nlohmann_json::nlohmann_json
     LABELS sim)
-  if(TARGET supportbench)
-    add_dependencies(sim_${name} supportbench)
-  endif()
+  add_dependencies(sim_${name} supportbench)
 endforeach()

@@ -8,3 +8,8 @@ foreach(src ${tests})
   target_compile_definitions(tools_${name} PRIVATE
     SUPPORTBENCH_CLI="$<TARGET_FILE:supportbench>")
 endforeach()
+# tools/setup.sh on a machine with one package missing, through PATH shims (never the real
+# apt-get, never a rebuild: the build step is recorded, BUILD_DIR is the one already built).
+add_test(NAME tools_setup_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(tools_setup_test PROPERTIES LABELS tools TIMEOUT 120)

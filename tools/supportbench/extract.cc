@@ -7,7 +7,7 @@
 
 #include "core/extractor.h"
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 
 namespace supportbench::cli {
 namespace {
@@ -51,7 +51,9 @@ std::string DetailsJson(const Scene& scene, const Extraction& ex) {
   return j.dump(2) + "\n";
 }
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<ExtractArgs>();
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--strategy", args->strategy,
@@ -87,10 +89,11 @@ std::function<int()> Setup(CLI::App& sub) {
     if (args->summary) {
       int counts[3] = {0, 0, 0};
       for (const Edge& e : ex.graph.Edges()) ++counts[static_cast<int>(e.kind)];
-      std::cout << fmt::format("{:<12} {:>3} objects {:>4} contacts  {}: {} edges ({} certain, "
-                               "{} unknown, {} uncertain)\n",
-                               scene.name, scene.objects.size(), ex.contacts.size(), doc.strategy,
-                               ex.graph.num_edges(), counts[0], counts[1], counts[2]);
+      std::cout << fmt::format(
+          "{:<12} {:>3} objects {:>4} contacts  {}: {} edges ({} certain, "
+          "{} unknown, {} uncertain)\n",
+          scene.name, scene.objects.size(), ex.contacts.size(), doc.strategy, ex.graph.num_edges(),
+          counts[0], counts[1], counts[2]);
     } else {
       std::cout << GraphToJson(doc);
     }
@@ -98,8 +101,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"extract", "Extract the support graph of a scene with one strategy (paper §III)", 10, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

@@ -27,12 +27,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/scene_folder.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
-#include "sim/render/outputs.h"
-#include "sim/scene_folder.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -51,16 +50,6 @@ struct GenerateArgs {
   int views = 3;             // rendered views per scene; 0 = no rendering
   std::string noise = "on";  // sensor model on the rendered depth
 };
-
-// Rendering options of a set: the default camera and rig, K views, the sensor model
-// seeded per scene.
-RenderOptions SetRenderOptions(const GenerateArgs& args) {
-  RenderOptions options;
-  options.rig.num_views = args.views;
-  options.sensor.noise = args.noise == "on";
-  options.Validate();
-  return options;
-}
 
 const char* const kSceneFiles[] = {"groundtruth.json", "groundtruth_reduced.json",
                                    "groundtruth_closure.json", "groundtruth_details.json",
@@ -157,7 +146,9 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
   WriteFileAtomic(path, manifest.dump(2) + "\n");
 }
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<GenerateArgs>();
   sub.add_option("--count", args->count, "Number of scenes in the set")->required();
   sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
@@ -172,7 +163,7 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
       ->capture_default_str();
   sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
-  return [args]() {
+  return [args, &layers]() {
     // Arguments.
     if (args->count < 1 || args->count > 1000000) {
       throw UsageError("--count " + std::to_string(args->count) + ": must be in [1, 1000000]");
@@ -185,7 +176,13 @@ std::function<int()> Setup(CLI::App& sub) {
     if (args->noise != "on" && args->noise != "off") {
       throw UsageError("--noise " + args->noise + ": must be on or off");
     }
-    const RenderOptions render_options = SetRenderOptions(*args);
+    // Views need the renderer (the default rig, K views, the sensor model seeded per scene);
+    // a binary without it has the full one run this command, before anything is written.
+    ViewWriter write_views;
+    if (args->views > 0) {
+      if (!layers.view_writer) throw NeedsFullBinary("generate --views");
+      write_views = layers.view_writer(args->views, args->noise == "on");
+    }
     PileOptions options;
     ParseObjects(args->objects, &options);
     options.gt.threads = args->threads;
@@ -220,7 +217,7 @@ std::function<int()> Setup(CLI::App& sub) {
       const std::string dir = SceneDir(args->out_dir, i);
       RemoveStrayTemporaries(dir);
       const GeneratedPile pile = GeneratePile(args->seed + static_cast<std::uint64_t>(i), options);
-      WriteSceneFolder(pile, options.gt, &render_options, dir);
+      WriteSceneFolder(pile, options.gt, write_views, dir);
       std::lock_guard<std::mutex> lock(mutex);
       rejects.exploded += pile.rejects.exploded;
       rejects.off_table += pile.rejects.off_table;
@@ -263,10 +260,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"generate",
-     "Randomized piles on a table with their ground truth by removal; scene i has seed S+i", 30,
-     Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

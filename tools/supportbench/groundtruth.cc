@@ -8,7 +8,7 @@
 #include <string>
 
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 
 namespace supportbench::cli {
 namespace {
@@ -23,7 +23,9 @@ struct GroundTruthArgs {
   std::string details_path;
 };
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<GroundTruthArgs>();
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--gt", args->gt,
@@ -79,11 +81,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"groundtruth",
-     "Ground truth by removal: simulate the scene without each object (Bullet) and record "
-     "what moves",
-     20, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

@@ -12,7 +12,7 @@
 #include "robot/force_trace.h"
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 
 namespace supportbench::cli {
 namespace {
@@ -53,7 +53,9 @@ nlohmann::json GraphJson(const SupportGraph& graph, const std::string& strategy)
 // Finite doubles as numbers, others as null.
 nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<ManipulateArgs>();
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--action", args->action, "lift or push")->required();
@@ -197,11 +199,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"manipulate",
-     "Lift or push an object with the simulated two-arm robot: the action check decides between "
-     "one hand and the safe bimanual strategy (Algorithm 1) with fall detection",
-     50, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

@@ -17,7 +17,7 @@
 #include "perception/matching.h"
 #include "perception/report.h"
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
 
 namespace supportbench::cli {
@@ -75,7 +75,9 @@ std::string SummaryLine(const PerceivedFolder& folder, SegmentationMethod method
       out_path);
 }
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<PerceiveArgs>();
   sub.add_option("dirs", args->dirs,
                  "Scene folders from `supportbench generate --views K` (scene_camera.json, "
@@ -213,11 +215,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"perceive",
-     "Fit primitive shapes to scene folders' depth images; match them to the true scenes "
-     "(paper §III)",
-     45, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

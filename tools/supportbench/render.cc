@@ -8,7 +8,7 @@
 
 #include "scenes/scene_io.h"
 #include "sim/render/outputs.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 
 namespace supportbench::cli {
 namespace {
@@ -23,7 +23,9 @@ struct RenderArgs {
   double elevation_deg = ViewRig{}.elevation_deg;
 };
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> RenderSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<RenderArgs>();
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--out", args->out_dir,
@@ -66,8 +68,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"render", "Render depth, label and colour views of a scene with the sensor model", 40, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

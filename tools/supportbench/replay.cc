@@ -9,7 +9,7 @@
 
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -23,7 +23,9 @@ struct ReplayArgs {
   std::string strategies = "paper";
 };
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<ReplayArgs>();
   sub.add_option("--seed", args->seed, "Seed of the pile (scene i of a generated set has S+i)")
       ->required();
@@ -61,8 +63,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"replay", "Regenerate one pile from its seed with images, graphs and report.html", 70, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

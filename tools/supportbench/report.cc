@@ -9,7 +9,7 @@
 
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -25,7 +25,9 @@ struct ReportArgs {
   int threads = 0;
 };
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<ReportArgs>();
   sub.add_option("dir", args->dir, "Set folder (with scenes/) or scene folder")->required();
   sub.add_option("--input", args->input,
@@ -75,8 +77,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"report", "DIR/report.html: tables, precision-recall plots and the worst scenes", 80, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@
 #include "bench/scoring.h"
 #include "bench/table_output.h"
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -37,7 +38,17 @@ struct TableArgs {
   std::string robot = "on";
 };
 
-std::function<int()> Setup(CLI::App& sub) {
+// The default set's folder: the cached one, else generated (rendered and perceived) by the
+// full binary's layer; a binary without it has the full one run this command.
+std::string DefaultSet(const RunInfo& info, int threads, const HeavyLayers& layers) {
+  if (std::optional<std::string> cached = FindDefaultSet(info)) return *cached;
+  if (!layers.ensure_default_set) throw NeedsFullBinary("table (building the default set)");
+  return layers.ensure_default_set(info, threads, ::isatty(2) == 1);
+}
+
+}  // namespace
+
+std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<TableArgs>();
   sub.add_option("dirs", args->dirs,
                  "Set folders (with scenes/) or scene folders; none = the built-in default set "
@@ -68,7 +79,7 @@ std::function<int()> Setup(CLI::App& sub) {
                  "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
                  "SCENE_DIR/robot_runs.json): on or off")
       ->capture_default_str();
-  return [args]() {
+  return [args, &layers]() {
     // Arguments.
     CheckThreads(args->threads);
     TableOptions options;
@@ -107,7 +118,7 @@ std::function<int()> Setup(CLI::App& sub) {
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
     std::vector<std::string> dirs = args->dirs;
-    if (dirs.empty()) dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1));
+    if (dirs.empty()) dirs.push_back(DefaultSet(info, args->threads, layers));
     const std::vector<std::string> scene_dirs = ResolveSceneDirs(dirs);
     if (args->input == "auto") {
       // Perceived shapes too when perception ran on every scene.
@@ -135,9 +146,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"table", "Strategy comparison table (paper Table I) on scene sets; default set if no DIR", 60,
-     Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

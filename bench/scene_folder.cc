@@ -1,4 +1,4 @@
-#include "sim/scene_folder.h"
+#include "bench/scene_folder.h"
 
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
@@ -6,7 +6,7 @@
 namespace supportbench {
 
 void WriteSceneFolder(const GeneratedPile& pile, const GroundTruthOptions& gt_options,
-                      const RenderOptions* render, const std::string& scene_dir) {
+                      const ViewWriter& write_views, const std::string& scene_dir) {
   // Ground truth in all modes, and the details behind it.
   WriteFileAtomic(scene_dir + "/groundtruth.json", GroundTruthGraphJson(pile.gt, GtMode::kDirect));
   WriteFileAtomic(scene_dir + "/groundtruth_reduced.json",
@@ -15,12 +15,8 @@ void WriteSceneFolder(const GeneratedPile& pile, const GroundTruthOptions& gt_op
                   GroundTruthGraphJson(pile.gt, GtMode::kClosure));
   WriteFileAtomic(scene_dir + "/groundtruth_details.json",
                   GroundTruthDetailsJson(pile.gt, gt_options));
-  // Rendered views with the sensor noise seeded by the scene's own seed.
-  if (render && render->rig.num_views > 0) {
-    RenderOptions options = *render;
-    options.sensor.seed = pile.scene.seed.value_or(0);
-    WriteRenderedViews(pile.scene, options, scene_dir);
-  }
+  // Rendered views, when asked for.
+  if (write_views) write_views(pile.scene, scene_dir);
   // The scene last: its presence marks the folder complete.
   WriteFileAtomic(scene_dir + "/scene.json", SceneToJson(pile.scene));
 }

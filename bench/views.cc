@@ -1,0 +1,221 @@
+// Rendered views, perception with the defaults, the default set and rendered pictures.
+#include "bench/views.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+
+#include "perception/matching.h"
+#include "perception/perceive.h"
+#include "perception/report.h"
+#include "scenes/camera.h"
+#include "scenes/scene_io.h"
+#include "sim/render/renderer.h"
+
+namespace supportbench {
+
+namespace fs = std::filesystem;
+
+ViewWriter RenderedViewWriter(RenderOptions options) {
+  options.Validate();
+  if (options.rig.num_views == 0) return {};
+  return [options](const Scene& scene, const std::string& scene_dir) {
+    RenderOptions seeded = options;
+    seeded.sensor.seed = scene.seed.value_or(0);
+    WriteRenderedViews(scene, seeded, scene_dir);
+  };
+}
+
+void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
+                         const std::string& scene_dir, bool render) {
+  // Exactly generate's files, with generate's default views (3, noise on).
+  WriteSceneFolder(pile, options.gt, render ? RenderedViewWriter(RenderOptions{}) : ViewWriter{},
+                   scene_dir);
+}
+
+void PerceiveWithDefaults(const std::string& scene_dir) {
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  PerceiveAndWrite(scene_dir, PerceptionOptions{}, MatchOptions{});
+}
+
+std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
+                             const DefaultSetSpec& spec) {
+  if (std::optional<std::string> cached = FindDefaultSet(info, spec)) return *cached;
+  PileOptions options = DefaultSetPileOptions(spec);
+  options.gt.threads = threads;
+  const nlohmann::json key = DefaultSetKey(info, spec);
+  const std::string dir = DefaultSetDir();
+
+  // Generate into a private temporary folder beside the cache.
+  const auto start = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "supportbench: generating the default set (%d scenes) into %s ...\n",
+               spec.count, dir.c_str());
+  const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp + "/scenes", ec);
+  if (ec) throw std::runtime_error(tmp + ": cannot create folder (" + ec.message() + ")");
+  Progress bar("default set", spec.count);
+  std::vector<std::exception_ptr> errors(spec.count);
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(0, spec.count, [&](int i) {
+      try {
+        char name[32];
+        std::snprintf(name, sizeof(name), "/scenes/%06d", i);
+        const std::string scene_dir = tmp + name;
+        const GeneratedPile pile = GeneratePile(spec.seed + static_cast<std::uint64_t>(i), options);
+        WriteGeneratedScene(pile, options, scene_dir, /*render=*/true);
+        // A perception failure leaves the scene usable for oracle input.
+        try {
+          PerceiveWithDefaults(scene_dir);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "\nsupportbench: warning: perception failed on %s: %s\n",
+                       scene_dir.c_str(), e.what());
+        }
+        if (progress) bar.Tick();
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+  });
+  for (const auto& e : errors) {
+    if (e) {
+      fs::remove_all(tmp, ec);
+      std::rethrow_exception(e);
+    }
+  }
+
+  // Manifest with the key, then swap the folder into place (replacing a stale cache).
+  nlohmann::json manifest = BaseManifest(info);
+  manifest["command"] = "default-set";
+  manifest["arguments"] = {{"count", spec.count}, {"seed", spec.seed}, {"objects", key["objects"]}};
+  manifest["seed"] = spec.seed;
+  manifest["count"] = spec.count;
+  manifest["equivalent_command"] = "supportbench generate --count " + std::to_string(spec.count) +
+                                   " --seed " + std::to_string(spec.seed) + " --objects " +
+                                   key["objects"].get<std::string>() + " --out DIR";
+  manifest["scene_seed"] = "seed + index";
+  manifest["parameters"] = key["parameters"];
+  manifest["default_set_key"] = key;
+  WriteFileAtomic(tmp + "/manifest.json", manifest.dump(2) + "\n");
+  fs::create_directories(fs::path(dir).parent_path(), ec);
+  if (FindDefaultSet(info, spec)) {
+    fs::remove_all(tmp, ec);  // another process finished first
+  } else {
+    const std::string old = dir + ".old." + std::to_string(::getpid());
+    if (fs::exists(dir)) fs::rename(dir, old, ec);
+    fs::rename(tmp, dir, ec);
+    if (ec) {
+      // Lost a race with another process that put the same set in place: use theirs.
+      const std::string why = ec.message();
+      fs::remove_all(tmp, ec);
+      if (!FindDefaultSet(info, spec)) {
+        throw std::runtime_error(dir + ": cannot move the generated set into place (" + why + ")");
+      }
+    }
+    fs::remove_all(old, ec);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "supportbench: default set ready in %.1f s (reused on later runs)\n",
+               seconds);
+  return dir;
+}
+
+std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {
+  // Render colour and labels with the process-wide context (one thread at a time).
+  std::lock_guard<std::mutex> lock(SharedRendererMutex());
+  const std::vector<CameraView> views = DefaultViews(scene, ViewRig{});
+  if (views.empty()) return std::nullopt;
+  Renderer& renderer = SharedRenderer();
+  renderer.SetScene(scene);
+  const RenderedImages images =
+      renderer.Render(views[std::min<int>(view, views.size() - 1)], kRenderLabel | kRenderColor);
+  RgbImage out{images.width, images.height, images.rgb};
+
+  // Centre of each object's visible pixels; ids of dynamic objects drawn there.
+  const std::size_t n = scene.objects.size();
+  std::vector<double> su(n, 0), sv(n, 0), count(n, 0);
+  for (int v = 0; v < images.height; ++v) {
+    for (int u = 0; u < images.width; ++u) {
+      const int label = images.label[static_cast<std::size_t>(v) * images.width + u];
+      if (label == 0 || static_cast<std::size_t>(label) > n) continue;
+      su[label - 1] += u;
+      sv[label - 1] += v;
+      count[label - 1] += 1;
+    }
+  }
+  // Labels that would overlap an earlier one move down until they are clear.
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (scene.objects[i].is_static || count[i] < 20) continue;
+    const std::string& id = scene.objects[i].id;
+    const int w = TextWidth(id, 1) + 1, h = 9;
+    const int x = static_cast<int>(su[i] / count[i]) - w / 2;
+    int y = static_cast<int>(sv[i] / count[i]) - h / 2;
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const Box& b : placed) {
+        if (x < b.x1 && b.x0 < x + w && y < b.y1 && b.y0 < y + h) {
+          y = b.y1 + 1;
+          moved = true;
+        }
+      }
+    }
+    placed.push_back({x, y, x + w, y + h});
+    DrawText(&out, x, y, id, 1, Rgb{255, 255, 255}, Rgb{20, 20, 20});
+  }
+  return out;
+}
+
+std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene) {
+  const std::string cloud_path = scene_dir + "/cloud.pcd";
+  const std::string camera_path = scene_dir + "/scene_camera.json";
+  if (!fs::exists(cloud_path) || !fs::exists(camera_path)) return std::nullopt;
+  const std::vector<RecordedCamera> cameras = ReadCameraJson(camera_path);
+  if (cameras.empty()) return std::nullopt;
+  const CameraView& view = cameras[0].view;
+  const std::vector<LabeledPoint> points = ReadCloudPcd(cloud_path);
+
+  // Splat each point as one pixel with a z-buffer, coloured like the renderer colours objects.
+  RgbImage out;
+  out.width = view.intrinsics.width;
+  out.height = view.intrinsics.height;
+  out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, 255);
+  std::vector<double> zbuf(static_cast<std::size_t>(out.width) * out.height,
+                           std::numeric_limits<double>::infinity());
+  for (const LabeledPoint& p : points) {
+    double depth = 0;
+    const Eigen::Vector2d uv = ProjectToPixel(view, p.p_W.cast<double>(), &depth);
+    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+    if (depth <= 0 || u < 0 || v < 0 || u >= out.width || v >= out.height) continue;
+    const std::size_t k = static_cast<std::size_t>(v) * out.width + u;
+    if (depth >= zbuf[k]) continue;
+    zbuf[k] = depth;
+    Eigen::Vector3d c(0.5, 0.5, 0.5);
+    if (p.label > 0 && p.label <= scene.objects.size()) {
+      c = ObjectColor(static_cast<int>(p.label) - 1, scene.objects[p.label - 1].is_static);
+    }
+    // ObjectColor may be 0..1 or 0..255: normalise to bytes.
+    const double scale = c.maxCoeff() > 1.0 ? 1.0 : 255.0;
+    for (int ch = 0; ch < 3; ++ch) {
+      out.rgb[3 * k + ch] = static_cast<std::uint8_t>(std::clamp(c[ch] * scale, 0.0, 255.0));
+    }
+  }
+  return out;
+}
+
+}  // namespace supportbench
