@@ -25,4 +25,5 @@ target_link_libraries(supportbench_full PRIVATE supportbench_cli supportbench_be
 add_dependencies(supportbench supportbench_full)
 
 include(GNUInstallDirs)
-install(TARGETS supportbench supportbench_full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS supportbench supportbench_full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  COMPONENT tools)
