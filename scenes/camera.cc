@@ -71,6 +71,13 @@ void ViewRig::Validate() const {
   }
 }
 
+ViewRig GeneratedSetRig(int num_views) {
+  ViewRig rig;
+  rig.num_views = num_views;
+  rig.fit_to_scene = true;
+  return rig;
+}
+
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& p_WEye, const Eigen::Vector3d& p_WTarget,
                          const Eigen::Vector3d& up_W) {
   // Forward is +z_C; right (+x_C) is forward x up; down (+y_C) completes the frame.

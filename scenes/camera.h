@@ -57,6 +57,10 @@ struct ViewRig {
   void Validate() const;
 };
 
+// The rig of a generated set (`generate --views K`, the default set): K views fitted to each
+// pile.
+ViewRig GeneratedSetRig(int num_views);
+
 // Pose X_WC (OpenCV convention) of a camera at p_WEye looking at p_WTarget; the image's
 // up direction (-y_C) is as close to `up_W` as possible. Throws if eye == target or the
 // view direction is parallel to up_W.

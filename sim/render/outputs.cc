@@ -29,8 +29,7 @@ void RemoveStaleViews(const fs::path& folder, int num_views) {
 
 RenderOptions GeneratedSetRenderOptions(int num_views, bool noise) {
   RenderOptions options;
-  options.rig.num_views = num_views;
-  options.rig.fit_to_scene = true;
+  options.rig = GeneratedSetRig(num_views);
   options.sensor.noise = noise;
   options.Validate();
   return options;

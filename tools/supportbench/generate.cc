@@ -27,13 +27,13 @@
 #include <string>
 #include <vector>
 
+#include "bench/scene_folder.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
-#include "sim/render/outputs.h"
-#include "sim/scene_folder.h"
+#include "scenes/camera.h"
 #include "sim/scene_stats.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -98,8 +98,7 @@ void RemoveStrayTemporaries(const std::string& dir) {
   }
 }
 
-nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options,
-                        const RenderOptions& render) {
+nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   nlohmann::json m;
   m["format"] = "supportbench.manifest";
   m["version"] = 1;
@@ -111,7 +110,7 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options,
       {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)},
       {"views", args.views},
       {"noise", args.noise}};
-  const ViewRig& rig = render.rig;
+  const ViewRig rig = GeneratedSetRig(args.views);
   m["render"] = {{"views", rig.num_views},
                  {"elevation_deg", rig.elevation_deg},
                  {"azimuth_offset_deg", rig.azimuth_offset_deg},
@@ -120,7 +119,7 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options,
                  {"fit_margin", rig.fit_margin},
                  {"min_distance_m", rig.min_distance_m},
                  {"max_distance_m", rig.max_distance_m},
-                 {"sensor_noise", render.sensor.noise}};
+                 {"sensor_noise", args.noise == "on"}};
   m["seed"] = args.seed;
   m["count"] = args.count;
   m["scene_seed"] =
@@ -164,7 +163,9 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
   WriteFileAtomic(path, manifest.dump(2) + "\n");
 }
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<GenerateArgs>();
   sub.add_option("--count", args->count, "Number of scenes in the set")->required();
   sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
@@ -184,7 +185,7 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
       ->capture_default_str();
   sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
-  return [args]() {
+  return [args, &layers]() {
     // Arguments.
     if (args->count < 1 || args->count > 1000000) {
       throw UsageError("--count " + std::to_string(args->count) + ": must be in [1, 1000000]");
@@ -197,8 +198,13 @@ std::function<int()> Setup(CLI::App& sub) {
     if (args->noise != "on" && args->noise != "off") {
       throw UsageError("--noise " + args->noise + ": must be on or off");
     }
-    const RenderOptions render_options =
-        GeneratedSetRenderOptions(args->views, args->noise == "on");
+    // Views need the renderer (the default rig, K views, the sensor model seeded per scene);
+    // a binary without it has the full one run this command, before anything is written.
+    ViewWriter write_views;
+    if (args->views > 0) {
+      if (!layers.view_writer) throw NeedsFullBinary("generate --views");
+      write_views = layers.view_writer(args->views, args->noise == "on");
+    }
     PileOptions options;
     ParseFamilyAndObjects(args->family, args->objects, &options);
     options.gt.threads = args->threads;
@@ -210,7 +216,7 @@ std::function<int()> Setup(CLI::App& sub) {
     std::error_code ec;
     fs::create_directories(args->out_dir + "/scenes", ec);
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
-    WriteOrCheckManifest(args->out_dir, Manifest(*args, options, render_options));
+    WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
 
     // This shard's scenes that are not complete yet.
     std::vector<long long> todo;
@@ -233,7 +239,7 @@ std::function<int()> Setup(CLI::App& sub) {
       const std::string dir = SceneDir(args->out_dir, i);
       RemoveStrayTemporaries(dir);
       const GeneratedPile pile = GeneratePile(args->seed + static_cast<std::uint64_t>(i), options);
-      WriteSceneFolder(pile, options.gt, &render_options, dir);
+      WriteSceneFolder(pile, options.gt, write_views, dir);
       std::lock_guard<std::mutex> lock(mutex);
       rejects.exploded += pile.rejects.exploded;
       rejects.off_table += pile.rejects.off_table;
@@ -287,10 +293,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"generate",
-     "Randomized piles on a table with their ground truth by removal; scene i has seed S+i", 30,
-     Setup});
-
-}  // namespace
 }  // namespace supportbench::cli

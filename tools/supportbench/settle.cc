@@ -10,7 +10,7 @@
 #include <string>
 
 #include "scenes/scene_io.h"
-#include "tools/supportbench/command.h"
+#include "tools/supportbench/commands.h"
 
 namespace supportbench::cli {
 namespace {
@@ -37,7 +37,9 @@ std::string LargestMove(const Scene& before, const Scene& after) {
   return fmt::format("{:.1f} mm ({})", best_mm, who);
 }
 
-std::function<int()> Setup(CLI::App& sub) {
+}  // namespace
+
+std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<SettleArgs>();
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--out", args->out_path, "Settled scene file (written only on success)")
@@ -82,11 +84,4 @@ std::function<int()> Setup(CLI::App& sub) {
   };
 }
 
-const bool kRegistered = RegisterCommand(
-    {"settle",
-     "Settle a scene in the generator's Bullet world until it is at rest (groundtruth accepts "
-     "the result)",
-     25, Setup});
-
-}  // namespace
 }  // namespace supportbench::cli
