@@ -40,7 +40,7 @@ nlohmann::json BaseManifest(const RunInfo& info) {
   m["git_commit"] = info.git_commit;
   m["bullet_version"] = BulletVersion();
   m["renderer"] = HaveRenderer() ? "osmesa" : "none";
-  m["perception"] = PerceiverOrNull() ? "registered" : "none";
+  m["perception"] = DefaultPerceiver() ? "pcl" : "none";
   return m;
 }
 
@@ -62,9 +62,7 @@ bool HaveRenderer() {
 }
 
 #ifdef SUPPORTBENCH_HAVE_PERCEPTION
-// What `supportbench perceive SCENE_DIR` does with its defaults (PCL segmentation, 50 mm
-// gate): perceive from depth and cameras, match to scene.json, write both files. Serialised:
-// one scene at a time, so perception's thread safety is never assumed.
+// Serialised: one scene at a time, so perception's thread safety is never assumed.
 static void PerceiveWithDefaults(const std::string& scene_dir) {
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
@@ -72,20 +70,13 @@ static void PerceiveWithDefaults(const std::string& scene_dir) {
 }
 #endif
 
-// The registered perceiver; a build with perception starts with the default one.
-static Perceiver& PerceiverSlot() {
+Perceiver DefaultPerceiver() {
 #ifdef SUPPORTBENCH_HAVE_PERCEPTION
-  static Perceiver perceiver = PerceiveWithDefaults;
+  return PerceiveWithDefaults;
 #else
-  static Perceiver perceiver;
+  return {};
 #endif
-  return perceiver;
 }
-bool RegisterPerceiver(Perceiver perceiver) {
-  PerceiverSlot() = std::move(perceiver);
-  return true;
-}
-const Perceiver& PerceiverOrNull() { return PerceiverSlot(); }
 
 std::string DefaultSetDir() {
   if (const char* d = std::getenv("SUPPORTBENCH_DEFAULT_SET"); d && *d) return d;
@@ -101,7 +92,7 @@ std::string DefaultSetDir() {
 // What the cached set must have been generated with to be reused. The build's commit is
 // part of it: generator, renderer and perception code change with it.
 static nlohmann::json DefaultSetKey(const DefaultSetSpec& spec, const PileOptions& options,
-                                    const RunInfo& info) {
+                                    const RunInfo& info, bool perceived) {
   return {
       {"count", spec.count},
       {"git_commit", info.git_commit},
@@ -111,7 +102,7 @@ static nlohmann::json DefaultSetKey(const DefaultSetSpec& spec, const PileOption
       {"parameters", nlohmann::json::parse(PileOptionsJson(options))},
       {"bullet_version", BulletVersion()},
       {"rendered", HaveRenderer() ? "3 views, sensor noise on, seeded by the scene seed" : "no"},
-      {"perceived", static_cast<bool>(PerceiverOrNull())}};
+      {"perceived", perceived}};
 }
 
 // The cached set's key, or null if there is no usable cache.
@@ -127,12 +118,12 @@ static nlohmann::json CachedKey(const std::string& dir) {
 }
 
 std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
-                             const DefaultSetSpec& spec) {
+                             const Perceiver& perceive, const DefaultSetSpec& spec) {
   PileOptions options;
   options.min_objects = spec.min_objects;
   options.max_objects = spec.max_objects;
   options.gt.threads = threads;
-  const nlohmann::json key = DefaultSetKey(spec, options, info);
+  const nlohmann::json key = DefaultSetKey(spec, options, info, static_cast<bool>(perceive));
   const std::string dir = DefaultSetDir();
   if (CachedKey(dir) == key) return dir;
 
@@ -156,7 +147,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
         const std::string scene_dir = tmp + name;
         const GeneratedPile pile = GeneratePile(spec.seed + static_cast<std::uint64_t>(i), options);
         if (WriteGeneratedScene(pile, options, scene_dir, /*render=*/true)) {
-          if (const Perceiver& perceive = PerceiverOrNull()) {
+          if (perceive) {
             // A perception failure leaves the scene usable for oracle input.
             try {
               perceive(scene_dir);

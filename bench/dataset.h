@@ -35,10 +35,11 @@ bool WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
 bool HaveRenderer();
 
 // Perception seam: writes SCENE_DIR/perceived_scene.json (and perception_report.json) from
-// the rendered files. The perception layer registers it; until then nothing is perceived.
+// the rendered files. Callers pass one in; an empty one perceives nothing.
 using Perceiver = std::function<void(const std::string& scene_dir)>;
-bool RegisterPerceiver(Perceiver perceiver);
-const Perceiver& PerceiverOrNull();
+// What `supportbench perceive SCENE_DIR` does with its defaults (PCL segmentation, 50 mm
+// gate), one scene at a time; empty in a build without perception.
+Perceiver DefaultPerceiver();
 
 // The built-in default set: 24 scenes, seeds 1000..1023, 5..12 objects, the same files as
 // `supportbench generate --count 24 --seed 1000 --objects 5:12 --out DIR` (plus rendered
@@ -59,8 +60,9 @@ std::string DefaultSetDir();
 // other parameters or by another commit (uncommitted edits are not detected: delete the
 // folder to force regeneration). Generation goes to a temporary folder renamed into place, so
 // concurrent or killed runs never leave a half set. Progress on stderr when `progress`.
+// `perceive` (may be empty: no perceived scenes) runs on every rendered scene.
 std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
-                             const DefaultSetSpec& spec = {});
+                             const Perceiver& perceive, const DefaultSetSpec& spec = {});
 
 // A progress bar on stderr ("\r[####....] 3/24 label"), only when stderr is a terminal.
 class Progress {

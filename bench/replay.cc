@@ -59,7 +59,7 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
   const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
   if (!rendered) result.warnings.push_back("built without the renderer: no images or cloud");
   if (rendered) {
-    if (const Perceiver& perceive = PerceiverOrNull()) {
+    if (const Perceiver perceive = DefaultPerceiver()) {
       try {
         perceive(out);
       } catch (const std::exception& e) {

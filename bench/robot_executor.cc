@@ -1,4 +1,5 @@
-// Robot scoring per strategy: seeded tasks, decisions from each graph, cached executions.
+// Robot scoring per strategy: seeded tasks, decisions from each graph, classified and cached
+// executions (see robot_executor.h).
 #include "bench/robot_executor.h"
 
 #include <tbb/parallel_for.h>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "bench/scoring.h"
+#include "core/extractor.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -20,10 +22,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One task of a scene's list, with its cache key ("lift:B:A", "push:C:table:+x").
+constexpr int kRunsVersion = 2;
+
+// One task of a scene's list, with its kind and cache key ("lift:B:A", "push:C:table:+x").
 struct RobotTask {
   ManipulationTask task;
+  std::string kind;  // "top-down", "shifted", "lift", "push"
   std::string key;
+};
+
+// A candidate dropped as infeasible: its key, kind and one-hand outcome.
+struct DroppedTask {
+  std::string key, kind;
+  RobotOutcome outcome = RobotOutcome::kError;
+  std::string message;
 };
 
 // FNV-1a, stable across platforms (std::hash is not).
@@ -50,6 +62,21 @@ SupportGraph MapToScene(const SupportGraph& graph, const Scene& scene) {
   return out;
 }
 
+// The ground-truth decision graph: the direct ground truth with every edge (T, X) that the
+// action check's "X rests on T and moves with it" reading gets wrong marked uncertain, so the
+// same check secures X: X lies below T (T holds it down from above), or X also rests on
+// something besides T (it stays behind and falls when T leaves).
+SupportGraph TruthDecisionGraph(const SupportGraph& gt, const Scene& scene) {
+  SupportGraph out(gt.nodes());
+  for (const Edge& e : gt.Edges()) {
+    const bool below =
+        scene.objects[e.to].position_WB.z() < scene.objects[e.from].position_WB.z();
+    const bool shared = gt.Predecessors(e.to).size() > 1;
+    out.AddEdge(e.from, e.to, below || shared ? EdgeKind::kUncertain : EdgeKind::kCertain);
+  }
+  return out;
+}
+
 // Seeded Fisher-Yates with raw mt19937_64 draws (std::shuffle is implementation-defined).
 void SeededShuffle(std::vector<int>& v, std::mt19937_64& rng) {
   for (std::size_t i = v.size(); i > 1; --i) {
@@ -58,38 +85,74 @@ void SeededShuffle(std::vector<int>& v, std::mt19937_64& rng) {
   }
 }
 
+bool Executed(RobotOutcome o) {
+  return o != RobotOutcome::kUnreachable && o != RobotOutcome::kError &&
+         o != RobotOutcome::kRefused;
+}
+
+// Kept for scoring: the one-hand run is clean or a support fall.
+bool Kept(RobotOutcome naive) {
+  return naive == RobotOutcome::kClean || naive == RobotOutcome::kSupportFall;
+}
+
 nlohmann::json RunToJson(const RobotRun& r) {
-  return {{"feasible", r.feasible},
-          {"executed", r.executed},
-          {"succeeded", r.succeeded},
+  return {{"outcome", RobotOutcomeName(r.outcome)},
+          {"message", r.message},
+          {"safe", r.safe},
           {"fall_detected", r.fall_detected},
-          {"falls_caused", r.falls_caused},
+          {"peak_filtered_force_N", r.peak_filtered_force_N},
+          {"secured_moved", r.secured_moved},
+          {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
+          {"collateral", r.collateral},
           {"wall_s", r.wall_s}};
 }
 
 RobotRun RunFromJson(const nlohmann::json& j) {
   RobotRun r;
-  r.feasible = j.at("feasible").get<bool>();
-  r.executed = j.at("executed").get<bool>();
-  r.succeeded = j.at("succeeded").get<bool>();
+  r.outcome = ParseRobotOutcome(j.at("outcome").get<std::string>());
+  r.message = j.at("message").get<std::string>();
+  r.safe = j.at("safe").get<bool>();
   r.fall_detected = j.at("fall_detected").get<bool>();
-  r.falls_caused = j.at("falls_caused").get<int>();
+  r.peak_filtered_force_N = j.at("peak_filtered_force_N").get<double>();
+  r.secured_moved = j.at("secured_moved").get<bool>();
+  r.objects_fallen = j.at("objects_fallen").get<int>();
   r.falls_caught = j.at("falls_caught").get<int>();
+  r.collateral = j.at("collateral").get<std::vector<std::string>>();
   r.wall_s = j.value("wall_s", 0.0);
   return r;
 }
 
 }  // namespace
 
-// Per scene: the true scene, its task list and the executions by "TASK|DECISION".
+std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) {
+  std::vector<DetectionSample> out;
+  const std::string path = scene_dir + "/" + kRobotRunsFile;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return out;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
+    if (j.value("version", 0) != kRunsVersion) return out;
+    for (const auto& [key, run] : j.at("runs").items()) {
+      const RobotRun r = RunFromJson(run);
+      if (r.safe && Executed(r.outcome)) out.push_back({r.peak_filtered_force_N, r.secured_moved});
+    }
+  } catch (const std::exception&) {
+    out.clear();
+  }
+  return out;
+}
+
+// Per scene: the true scene, its graphs, task list and executions by "TASK|DECISION".
 struct RobotRunCache::SceneState {
   std::mutex mutex;
   bool ready = false;
   Scene scene;
-  SupportGraph gt, removal;  // on the scene's indices
+  std::vector<bool> is_static;
+  SupportGraph gt, removal, truth_decisions;  // on the scene's indices
   std::string scene_hash;
   std::vector<RobotTask> tasks;
+  std::vector<DroppedTask> dropped;
   std::map<std::string, RobotRun> runs;
   bool dirty = false;
 };
@@ -101,41 +164,56 @@ struct RobotSceneRunner {
   const SceneData& data;
 
   // Executes (task, decision) once: "naive" = one hand, "safe:S" = Algorithm 1 securing S.
+  // Anything the simulation throws is an `error` run with its message.
   RobotRun Execute(const ManipulationTask& task, const std::string& decision) const {
     ManipulationTask t = task;
     ManipulationMode mode = ManipulationMode::kNaive;
+    RobotRun out;
     if (decision.rfind("safe:", 0) == 0) {
       mode = ManipulationMode::kSafe;
       t.secure = st.scene.IndexOf(decision.substr(5));
+      out.safe = true;
     }
-    RobotRun out;
-    ManipulationResult r;
     try {
-      r = Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation);
-    } catch (const std::exception&) {
-      return out;  // a scene the robot cannot act in: infeasible, never executed
+      Classify(task, Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation), &out);
+    } catch (const std::exception& e) {
+      out.outcome = RobotOutcome::kError;
+      out.message = e.what();
     }
-    out.feasible = r.feasible;
-    out.executed = r.executed;
-    out.succeeded = r.action_succeeded;
-    out.fall_detected = r.fall_detected;
-    out.wall_s = r.wall_s;
-    // Falls: dynamic non-target objects that dropped or tipped past the motion thresholds
-    // (objects carried along by the target do not count); the secured object lying on the
-    // securing hand is caught.
+    return out;
+  }
+
+  // The outcome: a support fall when an object of R(T) fell uncaught; collateral when another
+  // object fell, or moved after a robot part touched it; not achieved when the action's own
+  // criterion failed; else clean. The secured object lying on the securing hand is caught.
+  void Classify(const ManipulationTask& task, const ManipulationResult& r, RobotRun* out) const {
+    out->wall_s = r.wall_s;
+    out->fall_detected = r.fall_detected;
+    out->peak_filtered_force_N = r.peak_filtered_force_N;
+    if (!r.feasible || !r.executed) {
+      out->outcome = RobotOutcome::kUnreachable;
+      out->message = r.why;
+      return;
+    }
     const std::string hand = r.securing ? HandNodeName(*r.securing) : std::string();
     for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
-      if (i == task.target || st.scene.objects[i].is_static) continue;
+      if (i == task.target || st.is_static[i]) continue;
       const ObjectOutcome& o = r.objects[i];
+      if (i == r.secured_object) out->secured_moved = o.moved;
       const bool on_hand =
           !hand.empty() && std::find(o.touches.begin(), o.touches.end(), hand) != o.touches.end();
       if (i == r.secured_object && on_hand && (o.moved || r.fall_detected)) {
-        ++out.falls_caught;
-      } else if (o.fell) {
-        ++out.falls_caused;
+        ++out->falls_caught;
+      } else if (o.fell && st.removal.HasEdge(task.target, i)) {
+        ++out->objects_fallen;
+      } else if (o.fell || (o.moved && o.robot_contact)) {
+        out->collateral.push_back(st.scene.objects[i].id);
       }
     }
-    return out;
+    out->outcome = out->objects_fallen > 0      ? RobotOutcome::kSupportFall
+                   : !out->collateral.empty()   ? RobotOutcome::kCollateral
+                   : !r.action_succeeded        ? RobotOutcome::kNotAchieved
+                                                : RobotOutcome::kClean;
   }
 
   // Makes sure every (task, decision) in `needed` is in the cache, running the missing ones
@@ -167,23 +245,35 @@ struct RobotSceneRunner {
     return st.runs.at(t.key + "|" + decision);
   }
 
-  // Keeps the first `count` candidates (in order) whose one-hand execution is feasible.
-  std::vector<RobotTask> Reachable(const std::vector<RobotTask>& candidates, int count) {
-    std::vector<RobotTask> out;
+  // Keeps the first `count` of the first count + extra_candidates candidates (in order) whose
+  // one-hand run is clean or a support fall; records the others tried as dropped.
+  void Keep(const std::vector<RobotTask>& candidates, int count, std::set<std::string>* taken) {
+    std::vector<RobotTask> fresh;
+    for (const RobotTask& t : candidates) {
+      if (!taken->count(t.key)) fresh.push_back(t);
+    }
+    const std::size_t limit =
+        std::min(fresh.size(), static_cast<std::size_t>(count + cache.options_.extra_candidates));
+    int kept = 0;
     std::size_t next = 0;
-    while (static_cast<int>(out.size()) < count && next < candidates.size()) {
-      // Check as many as are still needed at once.
-      const std::size_t n =
-          std::min(candidates.size() - next, static_cast<std::size_t>(count) - out.size());
+    while (kept < count && next < limit) {
+      // Run as many as are still needed at once.
+      const std::size_t n = std::min(limit - next, static_cast<std::size_t>(count - kept));
       std::vector<std::pair<const RobotTask*, std::string>> batch;
-      for (std::size_t i = next; i < next + n; ++i) batch.emplace_back(&candidates[i], "naive");
+      for (std::size_t i = next; i < next + n; ++i) batch.emplace_back(&fresh[i], "naive");
       Ensure(batch);
       for (std::size_t i = next; i < next + n; ++i) {
-        if (st.runs.at(candidates[i].key + "|naive").feasible) out.push_back(candidates[i]);
+        const RobotRun& naive = st.runs.at(fresh[i].key + "|naive");
+        taken->insert(fresh[i].key);
+        if (Kept(naive.outcome) && kept < count) {
+          st.tasks.push_back(fresh[i]);
+          ++kept;
+        } else {
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message});
+        }
       }
       next += n;
     }
-    return out;
   }
 
   // What `target` rests on: its highest ground-truth supporter below its centre, else the
@@ -198,39 +288,70 @@ struct RobotSceneRunner {
     return best >= 0 ? best : DefaultFrom(st.gt, target);
   }
 
+  RobotTask Lift(int target, const std::string& kind) const {
+    RobotTask t;
+    t.kind = kind;
+    t.task.action = ActionType::kLift;
+    t.task.target = target;
+    t.task.from = From(target);
+    t.key = "lift:" + st.scene.objects[target].id + ":" + st.scene.objects[t.task.from].id;
+    return t;
+  }
+
+  // Targets by kind (see robot_executor.h): top-most objects, those holding something below
+  // down in the ground truth, those with an uncertain edge of the reference extractor that
+  // R does not confirm, and every dynamic object that rests on something.
+  struct Targets {
+    std::vector<int> top_down, shifted, lift, push;
+  };
+  Targets FindTargets() const {
+    const Scene& s = st.scene;
+    auto z = [&](int i) { return s.objects[i].position_WB.z(); };
+    ExtractorOptions reference;
+    reference.strategy = Strategy::Parse("a10N+UD");
+    const SupportGraph ud = ExtractSupport(s, reference).graph;
+    Targets out;
+    for (int i = 0; i < static_cast<int>(s.objects.size()); ++i) {
+      if (s.objects[i].is_static || From(i) < 0) continue;
+      out.push.push_back(i);
+      bool topmost = true, holds_down = false, doubtful = false;
+      for (int j : st.gt.Successors(i)) {
+        topmost = topmost && z(j) <= z(i);
+        holds_down = holds_down || (z(j) < z(i) && !s.objects[j].is_static);
+      }
+      for (int j : ud.Successors(i)) {
+        doubtful = doubtful ||
+                   (ud.Kind(i, j) == EdgeKind::kUncertain && !st.removal.HasEdge(i, j));
+      }
+      if (!topmost) continue;
+      out.lift.push_back(i);
+      if (holds_down) out.top_down.push_back(i);
+      if (doubtful) out.shifted.push_back(i);
+    }
+    return out;
+  }
+
   // The scene's seeded task list.
   void BuildTasks() {
     const Scene& s = st.scene;
     std::mt19937_64 rng(s.seed ? *s.seed : Fnv1a(s.name.empty() ? data.dir : s.name));
-    // Dynamic objects resting on something in the ground truth; top-most ones for lifts.
-    // "Y rests on X": a ground-truth edge (X, Y) with Y's centre above X's (top-down edges
-    // such as a counterweight's (T, S) do not make T a supporter in this sense).
-    auto z = [&](int i) { return s.objects[i].position_WB.z(); };
-    std::vector<int> lift, push;
-    for (int i = 0; i < static_cast<int>(s.objects.size()); ++i) {
-      if (s.objects[i].is_static || From(i) < 0) continue;
-      push.push_back(i);
-      bool topmost = true;
-      for (int j : st.gt.Successors(i)) topmost = topmost && z(j) <= z(i);
-      if (topmost) lift.push_back(i);
+    Targets targets = FindTargets();
+    for (std::vector<int>* v : {&targets.top_down, &targets.shifted, &targets.lift, &targets.push}) {
+      SeededShuffle(*v, rng);
     }
-    SeededShuffle(lift, rng);
-    SeededShuffle(push, rng);
-    std::vector<RobotTask> lifts, pushes;
-    for (int i : lift) {
-      RobotTask t;
-      t.task.action = ActionType::kLift;
-      t.task.target = i;
-      t.task.from = From(i);
-      t.key = "lift:" + s.objects[i].id + ":" + s.objects[t.task.from].id;
-      lifts.push_back(t);
-    }
+    auto lifts = [&](const std::vector<int>& ids, const std::string& kind) {
+      std::vector<RobotTask> out;
+      for (int i : ids) out.push_back(Lift(i, kind));
+      return out;
+    };
     static const char* kDirNames[] = {"+x", "-x", "+y", "-y"};
     static const Eigen::Vector3d kDirs[] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
                                             Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
-    for (int i : push) {
+    std::vector<RobotTask> pushes;
+    for (int i : targets.push) {
       const int d = static_cast<int>(rng() % 4);
       RobotTask t;
+      t.kind = "push";
       t.task.action = ActionType::kPush;
       t.task.target = i;
       t.task.from = From(i);
@@ -238,8 +359,12 @@ struct RobotSceneRunner {
       t.key = "push:" + s.objects[i].id + ":" + s.objects[t.task.from].id + ":" + kDirNames[d];
       pushes.push_back(t);
     }
-    st.tasks = Reachable(lifts, cache.options_.max_lifts);
-    for (const RobotTask& t : Reachable(pushes, cache.options_.pushes)) st.tasks.push_back(t);
+    const RobotTaskOptions& o = cache.options_;
+    std::set<std::string> taken;
+    Keep(lifts(targets.top_down, "top-down"), o.top_down, &taken);
+    Keep(lifts(targets.shifted, "shifted"), o.shifted, &taken);
+    Keep(lifts(targets.lift, "lift"), o.max_lifts, &taken);
+    Keep(pushes, o.pushes, &taken);
   }
 
   // Loads the on-disk cache when it belongs to this commit and scene.
@@ -249,8 +374,9 @@ struct RobotSceneRunner {
     if (!fs::exists(path, ec)) return;
     try {
       const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
-      if (j.value("format", "") != "supportbench.robot_runs" || j.value("version", 0) != 1 ||
-          j.value("commit", "") != cache.commit_ || j.value("scene_hash", "") != st.scene_hash) {
+      if (j.value("format", "") != "supportbench.robot_runs" ||
+          j.value("version", 0) != kRunsVersion || j.value("commit", "") != cache.commit_ ||
+          j.value("scene_hash", "") != st.scene_hash) {
         return;
       }
       for (const auto& [key, run] : j.at("runs").items()) st.runs[key] = RunFromJson(run);
@@ -263,11 +389,26 @@ struct RobotSceneRunner {
     if (!st.dirty) return;
     nlohmann::json j;
     j["format"] = "supportbench.robot_runs";
-    j["version"] = 1;
+    j["version"] = kRunsVersion;
     j["commit"] = cache.commit_;
     j["scene_hash"] = st.scene_hash;
     j["runs"] = nlohmann::json::object();
     for (const auto& [key, run] : st.runs) j["runs"][key] = RunToJson(run);
+    j["tasks"] = nlohmann::json::array();
+    for (const RobotTask& t : st.tasks) {
+      const RobotRun& naive = st.runs.at(t.key + "|naive");
+      j["tasks"].push_back({{"key", t.key},
+                            {"kind", t.kind},
+                            {"kept", true},
+                            {"hazard", naive.outcome == RobotOutcome::kSupportFall}});
+    }
+    for (const DroppedTask& d : st.dropped) {
+      j["tasks"].push_back({{"key", d.key},
+                            {"kind", d.kind},
+                            {"kept", false},
+                            {"one_hand_outcome", RobotOutcomeName(d.outcome)},
+                            {"message", d.message}});
+    }
     // The disk cache is an optimisation: a read-only scene folder only costs re-running.
     try {
       WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");
@@ -276,57 +417,74 @@ struct RobotSceneRunner {
     }
   }
 
-  // Scores one hypothesis on the task list.
-  RobotScore Score(const SupportGraph& hypothesis_by_name) {
-    const Scene& s = st.scene;
-    const SupportGraph hyp = MapToScene(hypothesis_by_name, s);
-    std::vector<bool> is_static;
-    for (const Object& o : s.objects) is_static.push_back(o.is_static);
-    // Decisions first, so that all missing executions run in one parallel batch.
-    std::vector<std::string> decisions;
-    std::vector<ActionCheck> checks;
-    std::vector<std::pair<const RobotTask*, std::string>> needed;
-    for (const RobotTask& t : st.tasks) {
-      ActionCheck c = CheckAction(hyp, t.task.action, t.task.target, t.task.from, is_static);
-      std::string d = "naive";
-      if (c.verdict == ActionVerdict::kRefused) {
-        d = "refused";
-      } else if (c.verdict == ActionVerdict::kUnsafe && !c.objects_to_secure.empty()) {
-        d = "safe:" + s.objects[c.objects_to_secure.front()].id;
-      }
-      // A refusal is judged by the one-hand execution.
-      needed.emplace_back(&t, d == "refused" ? "naive" : d);
-      decisions.push_back(d);
-      checks.push_back(std::move(c));
+  // The decision `graph` implies for a task: "refused", "naive" or "safe:S".
+  std::string Decision(const SupportGraph& graph, const RobotTask& t) const {
+    const ActionCheck c = CheckAction(graph, t.task.action, t.task.target, t.task.from,
+                                      st.is_static);
+    if (c.verdict == ActionVerdict::kRefused) return "refused";
+    if (c.verdict == ActionVerdict::kUnsafe && !c.objects_to_secure.empty()) {
+      return "safe:" + st.scene.objects[c.objects_to_secure.front()].id;
     }
-    Ensure(needed);
+    return "naive";
+  }
+
+  // Scores one decision per task; `graph` (may be null: no G_corr) is the deciding graph.
+  RobotScore ScoreDecisions(const std::vector<std::string>& decisions, const SupportGraph* graph) {
+    std::vector<std::pair<const RobotTask*, std::string>> needed;
+    for (std::size_t k = 0; k < st.tasks.size(); ++k) {
+      if (decisions[k] != "refused") needed.emplace_back(&st.tasks[k], decisions[k]);
+    }
+    Ensure(needed);  // all missing executions in one parallel batch
     RobotScore score;
+    score.dropped = static_cast<int>(st.dropped.size());
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
       const RobotTask& t = st.tasks[k];
       const std::string& d = decisions[k];
+      const bool hazard = Run(t, "naive").outcome == RobotOutcome::kSupportFall;
+      const bool safe = d.rfind("safe:", 0) == 0;
       ++score.tasks;
+      ++(hazard ? score.hazards : score.safe_tasks);
       if (d == "refused") {
-        const RobotRun& naive = Run(t, "naive");
-        if (naive.feasible && naive.succeeded && naive.falls_caused == 0) ++score.feasible_refused;
+        ++score.outcomes[static_cast<int>(RobotOutcome::kRefused)];
+        ++(hazard ? score.hazards_refused : score.safe_refused_needlessly);
         continue;
       }
       const RobotRun& r = Run(t, d);
-      if (r.feasible && r.executed && r.succeeded && r.falls_caused == 0) ++score.done_clean;
-      score.falls_caused += r.falls_caused;
+      ++score.outcomes[static_cast<int>(r.outcome)];
+      score.objects_fallen += r.objects_fallen;
       score.falls_caught += r.falls_caught;
-      if (d.rfind("safe:", 0) == 0) {
-        const int T = t.task.target, S = checks[k].objects_to_secure.front();
-        // Securing not needed: S does not fall when T is removed (no (T, S) in R).
-        if (!st.removal.HasEdge(T, S)) ++score.unneeded_securing;
-        // G_corr keeps (T, S) iff the hypothesis had it and a fall was detected.
-        if (r.executed) {
-          ++score.gcorr_checked;
-          const bool kept = hyp.HasEdge(T, S) && r.fall_detected;
-          if (kept == st.removal.HasEdge(T, S)) ++score.gcorr_matches;
-        }
+      if (hazard) {
+        ++(r.outcome == RobotOutcome::kSupportFall || !safe ? score.hazards_missed
+                                                            : score.hazards_caught);
+      } else {
+        ++(safe ? score.safe_secured_needlessly : score.safe_one_hand);
+      }
+      // G_corr keeps (T, S) iff the graph had it and a fall was detected.
+      if (safe && graph && Executed(r.outcome)) {
+        const int T = t.task.target, S = st.scene.IndexOf(d.substr(5));
+        ++score.gcorr_checked;
+        const bool kept = graph->HasEdge(T, S) && r.fall_detected;
+        if (kept == st.removal.HasEdge(T, S)) ++score.gcorr_matches;
       }
     }
     return score;
+  }
+
+  RobotScore Score(const SupportGraph& hypothesis_by_name) {
+    const SupportGraph hyp = MapToScene(hypothesis_by_name, st.scene);
+    std::vector<std::string> decisions;
+    for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t));
+    return ScoreDecisions(decisions, &hyp);
+  }
+
+  RobotScore ScoreBound(RobotBound bound) {
+    std::vector<std::string> decisions;
+    for (const RobotTask& t : st.tasks) {
+      decisions.push_back(bound == RobotBound::kGroundTruth ? Decision(st.truth_decisions, t)
+                                                            : std::string("naive"));
+    }
+    return ScoreDecisions(decisions,
+                          bound == RobotBound::kGroundTruth ? &st.truth_decisions : nullptr);
   }
 };
 
@@ -349,24 +507,41 @@ RobotRunCache::SceneState& RobotRunCache::State(const SceneData& scene) {
   return *st;
 }
 
+// First use of a scene, with its lock held: graphs on scene indices, the disk cache, the task
+// list.
+void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
+  if (st.ready) return;
+  st.scene = scene.truth;
+  for (const Object& o : st.scene.objects) st.is_static.push_back(o.is_static);
+  st.gt = MapToScene(scene.gt_direct, st.scene);
+  st.removal = MapToScene(scene.removal, st.scene);
+  st.truth_decisions = TruthDecisionGraph(st.gt, st.scene);
+  const std::string scene_path = scene.dir + "/" + kSceneFile;
+  std::error_code ec;
+  st.scene_hash = std::to_string(
+      Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
+  RobotSceneRunner runner{*this, st, scene};
+  runner.Load();
+  runner.BuildTasks();
+  st.ready = true;
+}
+
 RobotScore RobotRunCache::Score(const SceneData& scene, const SupportGraph& hypothesis) {
   SceneState& st = State(scene);
   std::lock_guard<std::mutex> lock(st.mutex);
+  Prepare(st, scene);
   RobotSceneRunner runner{*this, st, scene};
-  // First use of the scene: its graphs on scene indices, the disk cache, the task list.
-  if (!st.ready) {
-    st.scene = scene.truth;
-    st.gt = MapToScene(scene.gt, st.scene);
-    st.removal = MapToScene(scene.removal, st.scene);
-    const std::string scene_path = scene.dir + "/" + kSceneFile;
-    std::error_code ec;
-    st.scene_hash = std::to_string(
-        Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
-    runner.Load();
-    runner.BuildTasks();
-    st.ready = true;
-  }
   const RobotScore score = runner.Score(hypothesis);
+  runner.Save();
+  return score;
+}
+
+RobotScore RobotRunCache::ScoreBound(const SceneData& scene, RobotBound bound) {
+  SceneState& st = State(scene);
+  std::lock_guard<std::mutex> lock(st.mutex);
+  Prepare(st, scene);
+  RobotSceneRunner runner{*this, st, scene};
+  const RobotScore score = runner.ScoreBound(bound);
   runner.Save();
   return score;
 }
@@ -384,6 +559,9 @@ class SimRobotExecutor : public RobotExecutor {
                  const std::string& /*strategy*/) override {
     return cache_->Score(scene, hypothesis);
   }
+  RobotScore RunBound(const SceneData& scene, RobotBound bound) override {
+    return cache_->ScoreBound(scene, bound);
+  }
 
  private:
   std::shared_ptr<RobotRunCache> cache_;
@@ -391,10 +569,8 @@ class SimRobotExecutor : public RobotExecutor {
 
 }  // namespace
 
-RobotExecutorFactory SimRobotExecutorFactory(std::shared_ptr<RobotRunCache> cache) {
-  return [cache]() -> std::unique_ptr<RobotExecutor> {
-    return std::make_unique<SimRobotExecutor>(cache);
-  };
+std::shared_ptr<RobotExecutor> MakeSimRobotExecutor(std::shared_ptr<RobotRunCache> cache) {
+  return std::make_shared<SimRobotExecutor>(std::move(cache));
 }
 
 }  // namespace supportbench

@@ -1,17 +1,24 @@
-// The robot layer's executor for the robot-scoring table (issue 6, item 2): each scene gets a
-// fixed, seeded task list, every strategy's graph decides refuse / one hand / Algorithm 1
+// The robot layer's executor for the robot-scoring table: each scene gets a fixed, seeded task
+// list, every strategy's graph (and the two bound rows) decides refuse / one hand / Algorithm 1
 // (CheckAction, as Manipulate's auto mode), and the simulated ARMAR-III executes.
 //
-// Task list (seeded by the scene's seed, else by its name): up to `max_lifts` lifts of
-// top-most objects (dynamic, nothing rests on them in the ground truth) and up to `pushes`
-// pushes of a sampled dynamic object along one of +x, -x, +y, -y. Each task's `from` is the
-// target's supporter in the ground truth. Candidates are drawn in seeded order and kept only
-// if the robot can reach them (the one-hand execution is feasible).
+// Task list (seeded by the scene's seed, else by its name; independent of the strategies
+// scored), in this order of kinds, each target's `from` being its ground-truth supporter:
+//   top-down  lifts of a top-most T with SUPP(T, S) in the direct ground truth for an S below
+//             T (T holds S down: Algorithm 1 should secure S);
+//   shifted   lifts of a top-most T where the reference extractor (a10N+UD, default options,
+//             true shapes) has an uncertain edge (T, S) that is not in R (securing S is
+//             unneeded);
+//   lift      lifts of other top-most objects (nothing rests on them);
+//   push      pushes of a sampled dynamic object along one of +x, -x, +y, -y.
+// Candidates of each kind are tried in seeded order; each is executed one-handed, and kept
+// when that run is clean or a support fall (a hazard), else dropped as infeasible and
+// recorded with its outcome (the executor cannot do it whatever the decision).
 //
-// A decision does not depend on which strategy made it, so executions are cached by (task,
-// decision): "naive" (one hand) or "safe:S" (Algorithm 1 securing S); each runs once and
-// every strategy is scored from the cache. The cache is persisted in SCENE_DIR/robot_runs.json
-// (atomic write, with the project commit and a hash of scene.json; a mismatch discards it).
+// A decision does not depend on which row made it, so executions are cached by (task,
+// decision): "naive" (one hand) or "safe:S" (Algorithm 1 securing S); each runs once. The cache
+// and the task list are persisted in SCENE_DIR/robot_runs.json (atomic write, with the project
+// commit and a hash of scene.json; a mismatch discards it).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +26,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "bench/robot_scoring.h"
 #include "robot/safe_manipulation.h"
@@ -28,36 +36,53 @@ namespace supportbench {
 inline constexpr const char* kRobotRunsFile = "robot_runs.json";
 
 struct RobotTaskOptions {
-  int max_lifts = 2;  // lifts of top-most objects per scene
+  int top_down = 1;   // top-down lifts per scene
+  int shifted = 1;    // shifted-mass lifts per scene
+  int max_lifts = 2;  // further lifts of top-most objects per scene
   int pushes = 1;     // pushes per scene
+  int extra_candidates = 2;  // candidates tried per kind beyond its count
   ManipulationOptions manipulation;
 };
 
-// What the scoring needs of one execution.
+// One execution, as cached.
 struct RobotRun {
-  bool feasible = false;
-  bool executed = false;
-  bool succeeded = false;      // the action's own success criterion
-  bool fall_detected = false;  // the securing hand's sensor (Algorithm 1 only)
-  int falls_caused = 0;        // non-target objects moved past the thresholds, not caught
-  int falls_caught = 0;        // the secured object moved onto the securing hand
+  RobotOutcome outcome = RobotOutcome::kError;
+  std::string message;  // the error, or why it was unreachable
+  bool safe = false;           // Algorithm 1
+  bool fall_detected = false;  // the securing hand's filter crossed F_max
+  double peak_filtered_force_N = 0;
+  bool secured_moved = false;  // the secured object moved (the ROC's true fall)
+  int objects_fallen = 0;      // objects of R(T) that fell uncaught
+  int falls_caught = 0;        // the secured object lying on the securing hand
+  std::vector<std::string> collateral;  // ids of objects moved by the executor
   double wall_s = 0;
 };
 
-// Process-wide runs of every scene: memory cache over the on-disk cache. Thread-safe; scenes
-// are independent, calls for one scene are serialised.
+// One Algorithm 1 execution's detection: peak filtered force (N) and whether S really fell.
+struct DetectionSample {
+  double peak_filtered_force_N = 0;
+  bool fell = false;
+};
+// The Algorithm 1 executions recorded in SCENE_DIR/robot_runs.json (none if it is absent or
+// unreadable), in key order.
+std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir);
+
+// Runs of every scene: memory cache over the on-disk cache. Thread-safe; scenes are
+// independent, calls for one scene are serialised.
 class RobotRunCache {
  public:
   RobotRunCache(std::string commit, RobotTaskOptions options);
   ~RobotRunCache();
-  // Scores one strategy's graph on one scene.
+  // Scores one strategy's graph, or a bound, on one scene.
   RobotScore Score(const SceneData& scene, const SupportGraph& hypothesis);
+  RobotScore ScoreBound(const SceneData& scene, RobotBound bound);
   // Executions run (not read from a cache) so far.
   int executions() const;
 
  private:
   struct SceneState;
   SceneState& State(const SceneData& scene);
+  void Prepare(SceneState& st, const SceneData& scene);
   std::string commit_;
   RobotTaskOptions options_;
   mutable std::mutex mutex_;
@@ -66,7 +91,7 @@ class RobotRunCache {
   friend struct RobotSceneRunner;
 };
 
-// A factory for RegisterRobotExecutor: every executor it makes shares `cache`.
-RobotExecutorFactory SimRobotExecutorFactory(std::shared_ptr<RobotRunCache> cache);
+// The executor over `cache`, to pass in TableOptions::robot.
+std::shared_ptr<RobotExecutor> MakeSimRobotExecutor(std::shared_ptr<RobotRunCache> cache);
 
 }  // namespace supportbench

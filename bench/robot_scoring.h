@@ -1,41 +1,73 @@
-// The seam for the robot-scoring table (issue 6, item 2; Algorithm 1 lives in robot/).
+// The seam for the robot-scoring table (Algorithm 1 lives in robot/, the executor in
+// bench/robot_executor.h).
 //
 // The comparison table prints a second table, "robot scoring per strategy", only when the
-// robot layer has registered an executor here. Nothing in bench/ invents these numbers.
-// To plug in: in a translation unit that is linked into the binary (e.g. a file under
-// tools/supportbench/ or robot/ referenced from there), call
-//     static const bool kReg = supportbench::RegisterRobotExecutor(
-//         [] { return std::make_unique<MyExecutor>(); });
-// The executor receives each scene and each strategy's hypothesis graph and returns counts.
+// caller passes an executor in TableOptions::robot. Nothing in bench/ invents these numbers.
+// The executor receives each scene and each strategy's hypothesis graph and returns counts;
+// it also scores two bound rows that no strategy produces (RobotBound).
 #pragma once
 
-#include <functional>
-#include <memory>
+#include <array>
 #include <string>
-#include <vector>
 
 #include "core/graph.h"
-#include "sim/groundtruth.h"
 
 namespace supportbench {
 
 struct SceneData;
 
-// Counts for one strategy on one scene (or summed over scenes).
+// What one execution of a task ended as. Only kSupportFall (and falls the securing hand
+// caught, counted apart) are the decision's doing; the others are the executor's.
+enum class RobotOutcome {
+  kClean,        // done: nothing fell, the robot touched nothing it should not have
+  kSupportFall,  // an object of the target's removal set R(T) fell, not caught
+  kCollateral,   // another object moved: the robot touched it, or it fell without being in R(T)
+  kUnreachable,  // IK or planning failed (or a clearance check refused the path)
+  kNotAchieved,  // executed, but the lift did not rise or the push fell short
+  kError,        // the simulation threw; the message is kept
+  kRefused,      // the decision was to refuse (never executed)
+};
+inline constexpr int kRobotOutcomeCount = 7;
+// "clean", "support fall", "collateral", "unreachable", "not achieved", "error", "refused".
+const char* RobotOutcomeName(RobotOutcome outcome);
+// Inverse of RobotOutcomeName; throws std::invalid_argument naming the text.
+RobotOutcome ParseRobotOutcome(const std::string& name);
+
+// Counts for one row (a strategy or a bound) on one scene, or summed over scenes.
+//
+// A task is a hazard when its one-hand execution ends in a support fall. Tasks whose one-hand
+// execution is unreachable, collateral, not achieved or an error are dropped before scoring
+// (the executor cannot do them cleanly whatever the decision) and only counted in `dropped`.
 struct RobotScore {
-  int tasks = 0;              // seeded task list: lift each top-most object, push a few
-  int done_clean = 0;         // tasks done with nothing falling
-  int falls_caused = 0;       // objects that fell and were not caught
-  int falls_caught = 0;       // objects caught by the securing hand
-  int unneeded_securing = 0;  // securing that turned out not to be needed
-  int feasible_refused = 0;   // refused although the ground truth says it was safe
-  int gcorr_checked = 0;      // corrected graphs compared with the ground truth
-  int gcorr_matches = 0;      // ... and found equal
+  int tasks = 0;    // kept tasks
+  int dropped = 0;  // candidate tasks dropped as infeasible (the same for every row)
+  std::array<int, kRobotOutcomeCount> outcomes{};  // per RobotOutcome, sums to tasks
+  int objects_fallen = 0;  // objects of R(T) that fell uncaught (support falls), summed
+  int falls_caught = 0;    // secured objects that fell into the securing hand
+  // Hazards: Algorithm 1 chosen and nothing of R(T) fell uncaught / refused / executed and
+  // something of R(T) fell.
+  int hazards = 0, hazards_caught = 0, hazards_refused = 0, hazards_missed = 0;
+  // Safe tasks: one hand / Algorithm 1 although nothing would fall / refused.
+  int safe_tasks = 0, safe_one_hand = 0, safe_secured_needlessly = 0, safe_refused_needlessly = 0;
+  // Algorithm 1 executions whose G_corr keeps (T, S) exactly when (T, S) is in R.
+  int gcorr_checked = 0, gcorr_matches = 0;
+
+  int outcome(RobotOutcome o) const { return outcomes[static_cast<int>(o)]; }
+  // Falls charged to the decision: support falls plus caught falls.
+  int charged_falls() const { return objects_fallen + falls_caught; }
   RobotScore& operator+=(const RobotScore& o);
 };
 
-// Runs a scene's tasks with the decisions a hypothesis graph implies. Must be deterministic
-// (seeded by the scene) and thread-safe for distinct scenes.
+// The bound rows of every robot table.
+enum class RobotBound {
+  kGroundTruth,    // decisions from the direct ground-truth graph through the same check
+  kAlwaysOneHand,  // no check at all: every task one-handed
+};
+// "ground truth", "always one hand".
+const char* RobotBoundName(RobotBound bound);
+
+// Runs a scene's tasks with the decisions a hypothesis graph (or a bound) implies. Must be
+// deterministic (seeded by the scene) and thread-safe for distinct scenes.
 class RobotExecutor {
  public:
   virtual ~RobotExecutor() = default;
@@ -43,13 +75,7 @@ class RobotExecutor {
   virtual std::string Name() const = 0;
   virtual RobotScore Run(const SceneData& scene, const SupportGraph& hypothesis,
                          const std::string& strategy) = 0;
+  virtual RobotScore RunBound(const SceneData& scene, RobotBound bound) = 0;
 };
-
-using RobotExecutorFactory = std::function<std::unique_ptr<RobotExecutor>()>;
-
-// Registers the robot layer's executor (the last registration wins); returns true.
-bool RegisterRobotExecutor(RobotExecutorFactory factory);
-// The registered factory, or an empty function when the robot layer provides none.
-const RobotExecutorFactory& RobotExecutorFactoryOrNull();
 
 }  // namespace supportbench

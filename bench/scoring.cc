@@ -146,6 +146,10 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
   data.truth = ReadSceneFile(scene_path);
   data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
   data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
+  data.gt_direct = gt_mode == GtMode::kDirect
+                       ? data.gt
+                       : ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kDirect),
+                                         GtMode::kDirect);
   data.removal =
       ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure), GtMode::kClosure);
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
@@ -267,11 +271,14 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     for (const NamedEdge& e : hyp) {
       if (!all_truth.count(e.first) || !all_truth.count(e.second)) ++s.unmatched_edges;
     }
-    // Robot scoring, only through the robot layer's executor (see robot_scoring.h).
-    if (const RobotExecutorFactory& factory = RobotExecutorFactoryOrNull()) {
-      s.robot = factory()->Run(scene, ex.graph, s.strategy);
-    }
+    // Robot scoring, only through the executor passed in (see robot_scoring.h).
+    if (options.robot) s.robot = options.robot->Run(scene, ex.graph, s.strategy);
     out.strategies.push_back(s);
+  }
+  if (options.robot) {
+    for (RobotBound b : {RobotBound::kGroundTruth, RobotBound::kAlwaysOneHand}) {
+      out.robot_bounds.push_back(options.robot->RunBound(scene, b));
+    }
   }
   return out;
 }
@@ -319,8 +326,13 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     ParallelFor(scenes.size(), options.threads,
                 [&](std::size_t i) { table.scenes[i] = ScoreScene(scenes[i], input, options); });
     table.summary = Summarize(table.scenes, result.strategies);
-    if (const RobotExecutorFactory& factory = RobotExecutorFactoryOrNull()) {
-      table.robot_executor = factory()->Name();
+    if (options.robot) {
+      table.robot_executor = options.robot->Name();
+      for (RobotBound b : {RobotBound::kGroundTruth, RobotBound::kAlwaysOneHand}) {
+        RobotScore sum;
+        for (const SceneScore& sc : table.scenes) sum += sc.robot_bounds.at(static_cast<int>(b));
+        table.robot_bounds.emplace_back(RobotBoundName(b), sum);
+      }
     }
     result.inputs.push_back(std::move(table));
   }

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,7 @@ struct SceneData {
   Scene truth;                     // scene.json
   std::optional<Scene> perceived;  // perceived_scene.json, if requested
   SupportGraph gt;                 // the --gt graph
+  SupportGraph gt_direct;          // the direct ground truth (robot decisions of the GT row)
   SupportGraph removal;            // R (groundtruth_closure.json)
 };
 
@@ -88,6 +90,7 @@ struct SceneScore {
   int unmatched_objects = 0;  // perceived objects without a true id
   int missed_objects = 0;     // true dynamic objects absent from the input
   std::vector<StrategyScore> strategies;  // in the order of TableOptions::strategies
+  std::vector<RobotScore> robot_bounds;   // RobotBound order, if an executor ran
 };
 
 // Summary of one strategy over all scenes.
@@ -105,6 +108,8 @@ struct InputTable {
   std::vector<SceneScore> scenes;
   std::vector<StrategySummary> summary;  // strategy order
   std::string robot_executor;            // RobotExecutor::Name(), empty if none ran
+  // The robot table's bound rows (RobotBound order), summed over scenes, if an executor ran.
+  std::vector<std::pair<std::string, RobotScore>> robot_bounds;
 };
 
 struct TableOptions {
@@ -113,6 +118,8 @@ struct TableOptions {
   GtMode gt = GtMode::kDirect;
   ExtractorOptions extractor;  // strategy is overwritten per run
   int threads = 0;             // 0 = all cores; results never depend on it
+  // The robot executor (bench/robot_executor.h) for the robot table; null: no robot table.
+  std::shared_ptr<RobotExecutor> robot;
 };
 
 struct TableResult {

@@ -103,21 +103,63 @@ std::string PerceptionLine(const InputTable& table) {
       matched, truth, truth ? 100.0 * matched / truth : 100.0, missed, unmatched);
 }
 
-// The second table: what happens when a robot acts on each strategy's graph.
+// "n/d (p %)", or "0/0".
+std::string Rate(int n, int d) {
+  return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
+}
+
+// The robot rows: each strategy, then the bounds.
+std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& table) {
+  std::vector<std::pair<std::string, RobotScore>> rows;
+  for (const StrategySummary& s : table.summary) {
+    rows.emplace_back(s.strategy, s.robot.value_or(RobotScore{}));
+  }
+  for (const auto& b : table.robot_bounds) rows.push_back(b);
+  return rows;
+}
+
+// The second and third tables: what happens when a robot acts on each row's decisions.
 std::string RobotTable(const InputTable& table) {
   if (table.robot_executor.empty()) {
-    return "_Robot scoring: not available in this build (no robot executor registered; see "
-           "bench/robot_scoring.h)._\n\n";
+    return "_Robot scoring: off (no robot executor passed in; `table --robot on`)._\n\n";
   }
-  std::string out = "Robot scoring per strategy (" + table.robot_executor + "):\n\n";
+  const auto rows = RobotRows(table);
+  const RobotScore& any = rows.front().second;
+  std::string out = fmt::format(
+      "Robot outcomes per decision source ({}): {} tasks kept, {} dropped as infeasible (their "
+      "one-hand execution is unreachable, collateral, not achieved or an error, whatever the "
+      "decision). Support falls (objects of R(T) that fell uncaught) and caught falls are the "
+      "decision's; collateral, unreachable and not achieved are the executor's. `ground truth`: "
+      "the direct ground-truth graph through the same action check; `always one hand`: no "
+      "check.\n\n",
+      table.robot_executor, any.tasks, any.dropped);
   out +=
-      "| Strategy | Tasks | Done clean | Falls caused | Falls caught | Unneeded securing | "
-      "Feasible refused | G_corr = GT |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const StrategySummary& s : table.summary) {
-    const RobotScore r = s.robot.value_or(RobotScore{});
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {}/{} |\n", s.strategy, r.tasks,
-                       r.done_clean, r.falls_caused, r.falls_caught, r.unneeded_securing,
-                       r.feasible_refused, r.gcorr_matches, r.gcorr_checked);
+      "| Decisions | Clean | Support fall | Collateral | Unreachable | Not achieved | Error | "
+      "Refused | Objects fallen | Caught |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [name, r] : rows) {
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
+                       Rate(r.outcome(RobotOutcome::kClean), r.tasks),
+                       r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
+                       r.outcome(RobotOutcome::kUnreachable),
+                       r.outcome(RobotOutcome::kNotAchieved), r.outcome(RobotOutcome::kError),
+                       r.outcome(RobotOutcome::kRefused), r.objects_fallen, r.falls_caught);
+  }
+  out += fmt::format(
+      "\nSafety ({} hazards: tasks whose one-hand execution is a support fall; {} safe tasks). "
+      "G_corr = R: Algorithm 1 runs whose corrected graph keeps (T, S) exactly when (T, S) is in "
+      "R.\n\n",
+      any.hazards, any.safe_tasks);
+  out +=
+      "| Decisions | Hazards caught | Hazards refused | Hazards missed | Safe: one hand | Safe: "
+      "secured needlessly | Safe: refused needlessly | G_corr = R |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [name, r] : rows) {
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
+                       Rate(r.hazards_caught, r.hazards), Rate(r.hazards_refused, r.hazards),
+                       Rate(r.hazards_missed, r.hazards), Rate(r.safe_one_hand, r.safe_tasks),
+                       Rate(r.safe_secured_needlessly, r.safe_tasks),
+                       Rate(r.safe_refused_needlessly, r.safe_tasks),
+                       Rate(r.gcorr_matches, r.gcorr_checked));
   }
   return out + "\n";
 }
@@ -140,14 +182,49 @@ nlohmann::json EdgeScoreJson(const EdgeScore& e) {
 }
 
 nlohmann::json RobotJson(const RobotScore& r) {
+  nlohmann::json outcomes = nlohmann::json::object();
+  for (int i = 0; i < kRobotOutcomeCount; ++i) {
+    outcomes[RobotOutcomeName(static_cast<RobotOutcome>(i))] = r.outcomes[i];
+  }
   return {{"tasks", r.tasks},
-          {"done_clean", r.done_clean},
-          {"falls_caused", r.falls_caused},
+          {"dropped", r.dropped},
+          {"outcomes", outcomes},
+          {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
-          {"unneeded_securing", r.unneeded_securing},
-          {"feasible_refused", r.feasible_refused},
+          {"charged_falls", r.charged_falls()},
+          {"hazards", r.hazards},
+          {"hazards_caught", r.hazards_caught},
+          {"hazards_refused", r.hazards_refused},
+          {"hazards_missed", r.hazards_missed},
+          {"safe_tasks", r.safe_tasks},
+          {"safe_one_hand", r.safe_one_hand},
+          {"safe_secured_needlessly", r.safe_secured_needlessly},
+          {"safe_refused_needlessly", r.safe_refused_needlessly},
           {"gcorr_checked", r.gcorr_checked},
           {"gcorr_matches", r.gcorr_matches}};
+}
+
+// The robot CSV columns and one row's values.
+std::string RobotCsvHeader() {
+  std::string h = ",robot_tasks,robot_dropped";
+  for (int i = 0; i < kRobotOutcomeCount; ++i) {
+    std::string name = RobotOutcomeName(static_cast<RobotOutcome>(i));
+    std::replace(name.begin(), name.end(), ' ', '_');
+    h += ",robot_" + name;
+  }
+  return h +
+         ",robot_objects_fallen,robot_falls_caught,robot_hazards,robot_hazards_caught,"
+         "robot_hazards_refused,robot_hazards_missed,robot_safe_tasks,robot_safe_one_hand,"
+         "robot_safe_secured_needlessly,robot_safe_refused_needlessly,robot_gcorr_checked,"
+         "robot_gcorr_matches";
+}
+std::string RobotCsvValues(const RobotScore& b) {
+  std::string v = fmt::format(",{},{}", b.tasks, b.dropped);
+  for (int n : b.outcomes) v += fmt::format(",{}", n);
+  return v + fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{}", b.objects_fallen, b.falls_caught,
+                         b.hazards, b.hazards_caught, b.hazards_refused, b.hazards_missed,
+                         b.safe_tasks, b.safe_one_hand, b.safe_secured_needlessly,
+                         b.safe_refused_needlessly, b.gcorr_checked, b.gcorr_matches);
 }
 
 }  // namespace
@@ -188,12 +265,7 @@ std::string TableCsv(const TableResult& result) {
       "input,gt,scene,seed,dir,strategy,true_objects,input_objects,matched_objects,"
       "unmatched_objects,missed_objects,hyp_edges,gt_edges,true_positives,precision,recall,f1,"
       "closure_hyp,closure_gt,closure_tp,closure_precision,closure_recall,unmatched_edges";
-  if (robot) {
-    out +=
-        ",robot_tasks,robot_done_clean,robot_falls_caused,robot_falls_caught,"
-        "robot_unneeded_securing,robot_feasible_refused,robot_gcorr_checked,"
-        "robot_gcorr_matches";
-  }
+  if (robot) out += RobotCsvHeader();
   out += "\n";
   for (const InputTable& t : result.inputs) {
     for (const SceneScore& s : t.scenes) {
@@ -208,13 +280,18 @@ std::string TableCsv(const TableResult& result) {
             r.edges.true_positives, r.edges.precision(), r.edges.recall(), r.edges.f1(),
             r.closure.hypothesis_edges, r.closure.ground_truth_edges, r.closure.true_positives,
             r.closure.precision(), r.closure.recall(), r.unmatched_edges);
-        if (robot) {
-          const RobotScore b = r.robot.value_or(RobotScore{});
-          out += fmt::format(",{},{},{},{},{},{},{},{}", b.tasks, b.done_clean, b.falls_caused,
-                             b.falls_caught, b.unneeded_securing, b.feasible_refused,
-                             b.gcorr_checked, b.gcorr_matches);
-        }
+        if (robot) out += RobotCsvValues(r.robot.value_or(RobotScore{}));
         out += "\n";
+      }
+      // The bound rows: robot columns only.
+      for (std::size_t b = 0; b < s.robot_bounds.size(); ++b) {
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},,,,,,,,,,,,", InputKindName(t.input),
+                           GtModeName(result.gt), CsvField(s.label),
+                           s.seed ? std::to_string(*s.seed) : std::string(), CsvField(s.dir),
+                           RobotBoundName(static_cast<RobotBound>(b)), s.true_objects,
+                           s.input_objects, s.matched_objects, s.unmatched_objects,
+                           s.missed_objects);
+        out += RobotCsvValues(s.robot_bounds[b]) + "\n";
       }
     }
   }
@@ -263,9 +340,16 @@ std::string TableJson(const TableResult& result) {
         if (r.robot) rj["robot"] = RobotJson(*r.robot);
         sj["strategies"][r.strategy] = rj;
       }
+      for (std::size_t b = 0; b < s.robot_bounds.size(); ++b) {
+        sj["robot_bounds"][RobotBoundName(static_cast<RobotBound>(b))] =
+            RobotJson(s.robot_bounds[b]);
+      }
       input["scenes"].push_back(sj);
     }
-    if (!t.robot_executor.empty()) input["robot_executor"] = t.robot_executor;
+    if (!t.robot_executor.empty()) {
+      input["robot_executor"] = t.robot_executor;
+      for (const auto& [name, score] : t.robot_bounds) input["robot_bounds"][name] = RobotJson(score);
+    }
     j[InputKindName(t.input)] = input;
   }
   return j.dump(2) + "\n";

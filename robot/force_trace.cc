@@ -56,23 +56,24 @@ double TickStep(double span, int count) {
 }  // namespace
 
 std::string ForceTraceCsv(const std::vector<ForceTraceSample>& trace) {
-  std::string out = "t_s,raw_N,filtered\n";
+  std::string out = "t_s,raw_N,filtered_units\n";
   for (const ForceTraceSample& s : trace) {
-    out += Num(s.t_s) + "," + Num(s.raw_N) + "," + Num(s.filtered) + "\n";
+    out += Num(s.t_s) + "," + Num(s.raw_N) + "," + Num(s.filtered_units) + "\n";
   }
   return out;
 }
 
-std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_max,
-                          double action_start_s, const std::string& title, int width, int height) {
+std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_max_units,
+                          double scale_N_per_unit, double action_start_s,
+                          const std::string& title, int width, int height) {
   // Data ranges: time over the trace, value over the trace and the threshold, with margins.
-  double t0 = 0, t1 = 1, v0 = -0.1, v1 = std::max(0.1, F_max * 1.5);
+  double t0 = 0, t1 = 1, v0 = -0.1, v1 = std::max(0.1, F_max_units * 1.5);
   if (!trace.empty()) {
     t0 = trace.front().t_s;
     t1 = std::max(t0 + 1e-3, trace.back().t_s);
     for (const ForceTraceSample& s : trace) {
-      v0 = std::min(v0, s.filtered);
-      v1 = std::max(v1, s.filtered);
+      v0 = std::min(v0, s.filtered_units);
+      v1 = std::max(v1, s.filtered_units);
     }
   }
   const double pad = 0.08 * (v1 - v0);
@@ -109,18 +110,18 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
   }
   svg << "<text x=\"" << (left + right) / 2 << "\" y=\"" << height - 12
       << "\" text-anchor=\"middle\">time (s)</text>\n<text transform=\"translate(18,"
-      << (top + bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">filtered force</text>\n";
+      << (top + bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">filtered force (units of " << Num(scale_N_per_unit) << " N)</text>\n";
 
   // Zero line, threshold and the start of the action.
   if (v0 < 0 && v1 > 0) {
     svg << "<line x1=\"" << left << "\" y1=\"" << Fixed(Y(0), 1) << "\" x2=\"" << right
         << "\" y2=\"" << Fixed(Y(0), 1) << "\" stroke=\"#bbbbbb\"/>\n";
   }
-  svg << "<line x1=\"" << left << "\" y1=\"" << Fixed(Y(F_max), 1) << "\" x2=\"" << right
-      << "\" y2=\"" << Fixed(Y(F_max), 1)
+  svg << "<line x1=\"" << left << "\" y1=\"" << Fixed(Y(F_max_units), 1) << "\" x2=\"" << right
+      << "\" y2=\"" << Fixed(Y(F_max_units), 1)
       << "\" stroke=\"#d62728\" stroke-dasharray=\"6,4\"/><text x=\"" << right - 4 << "\" y=\""
-      << Fixed(Y(F_max) - 5, 1) << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = " << Num(F_max)
-      << "</text>\n";
+      << Fixed(Y(F_max_units) - 5, 1) << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = " << Num(F_max_units)
+      << " (" << Fixed(F_max_units * scale_N_per_unit, 2) << " N)</text>\n";
   if (action_start_s >= t0 && action_start_s <= t1) {
     svg << "<line x1=\"" << Fixed(X(action_start_s), 1) << "\" y1=\"" << top << "\" x2=\""
         << Fixed(X(action_start_s), 1) << "\" y2=\"" << bottom
@@ -132,7 +133,7 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
   // The filtered trace.
   svg << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\"";
   for (const ForceTraceSample& s : trace) {
-    svg << Fixed(X(s.t_s), 2) << "," << Fixed(Y(s.filtered), 2) << " ";
+    svg << Fixed(X(s.t_s), 2) << "," << Fixed(Y(s.filtered_units), 2) << " ";
   }
   svg << "\"/>\n</svg>\n";
   return svg.str();

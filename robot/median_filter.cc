@@ -12,8 +12,8 @@ void MedianFilterConfig::Validate() const {
     throw std::invalid_argument("MedianFilterConfig: w = " + std::to_string(w) +
                                 " must exceed v = " + std::to_string(v));
   }
-  if (!(F_max > 0)) {
-    throw std::invalid_argument("MedianFilterConfig: F_max = " + std::to_string(F_max) +
+  if (!(F_max_units > 0)) {
+    throw std::invalid_argument("MedianFilterConfig: F_max_units = " + std::to_string(F_max_units) +
                                 " must be > 0");
   }
 }
@@ -47,9 +47,9 @@ double MedianDerivativeFilter::Push(double f) {
   const std::vector<double> long_window(history_.begin(), history_.end());
   last_ = Median(short_window) - Median(long_window);
 
-  // Track the peak and the first crossing of F_max.
+  // Track the peak and the first crossing of F_max_units.
   peak_ = std::max(peak_, last_);
-  if (first_detection_ < 0 && last_ > config_.F_max) first_detection_ = k;
+  if (first_detection_ < 0 && last_ > config_.F_max_units) first_detection_ = k;
   return last_;
 }
 

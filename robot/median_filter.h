@@ -1,7 +1,8 @@
 // The median-derivative filter of the paper (§IV-B, eq. 4-5):
 //   f_hat(k) = median(F_v(k)) - median(F_w(k)),  F_n(k) = {f(k), ..., f(k-n+1)},
 // which stays near zero under noise and slow drift and shows a clear peak when an object falls
-// into the securing hand; a fall is detected when f_hat exceeds F_max.
+// into the securing hand; a fall is detected when f_hat exceeds F_max (F_max_units: in the
+// sensor's filter units, newtons / WristSensorConfig::scale_N_per_unit).
 //
 // Warm-up (the paper leaves it open): while fewer than v samples exist f_hat is 0; from then on
 // F_w holds all samples so far until there are w of them. A step is therefore seen as soon as
@@ -19,7 +20,7 @@ namespace supportbench {
 struct MedianFilterConfig {
   int v = 11;          // short window (samples)
   int w = 101;         // long window (samples), w > v
-  double F_max = 0.2;  // detection threshold, in the sensor's filter units
+  double F_max_units = 0.2;  // F_max, the detection threshold in filter units (0.3 N at 1.5 N/unit)
   // Throws std::invalid_argument naming the offending value.
   void Validate() const;
 };
@@ -39,10 +40,10 @@ class MedianDerivativeFilter {
   const MedianFilterConfig& config() const { return config_; }
   std::size_t count() const { return count_; }
   double last() const { return last_; }
-  // Largest f_hat so far (the paper's MaxForceValue), and whether it exceeded F_max.
+  // Largest f_hat so far (the paper's MaxForceValue), and whether it exceeded F_max_units.
   double peak() const { return peak_; }
   bool detected() const { return first_detection_ >= 0; }
-  // Sample index k (0-based) at which f_hat first exceeded F_max, or -1.
+  // Sample index k (0-based) at which f_hat first exceeded F_max_units, or -1.
   long first_detection() const { return first_detection_; }
 
  private:

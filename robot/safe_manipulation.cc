@@ -17,6 +17,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/contacts.h"
+#include "core/ud.h"
 #include "robot/robot_model.h"
 
 namespace supportbench {
@@ -29,7 +31,7 @@ constexpr double kHandHalfWidth_m = 0.045;
 constexpr double kHandThickness_m = 0.03;
 
 using Vec2 = Eigen::Vector2d;
-using Polygon = std::vector<Vec2>;
+using Polygon = Polygon2;
 
 // "(x, y, z)" with millimetre precision, for messages.
 std::string Str(const Eigen::Vector3d& p) {
@@ -78,45 +80,13 @@ double Extent(const Object& o, const Eigen::Vector3d& d_W) {
   return ShapeSupport(o.shape, o.orientation_WB.inverse() * d_W);
 }
 
-// Convex hull (counter-clockwise) of 2D points, Andrew's monotone chain.
-Polygon Hull(Polygon pts) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (pts.size() < 3) return pts;
-  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  Polygon h(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 1e-15) --k;
-    h[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 1e-15) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-// The object's vertical projection onto the table plane, as a convex polygon.
+// The object's vertical projection onto the table plane (core/ud.h; gravity is -z_W here).
 Polygon Footprint(const Object& o) {
-  Polygon pts;
-  const Eigen::Matrix3d R_BW = o.orientation_WB.inverse().toRotationMatrix();
-  for (int k = 0; k < 48; ++k) {
-    const double a = 2 * kPi * k / 48;
-    for (double tilt : {-0.999, 0.0, 0.999}) {
-      const Eigen::Vector3d d_W(std::cos(a) * std::sqrt(1 - tilt * tilt),
-                                std::sin(a) * std::sqrt(1 - tilt * tilt), tilt);
-      const Eigen::Vector3d p = o.X_WB() * ShapeSupportPoint(o.shape, R_BW * d_W);
-      pts.emplace_back(p.x(), p.y());
-    }
-  }
-  return Hull(pts);
+  return ProjectToGround(o, Eigen::Vector3d(0, 0, -1), 48);
 }
 
+// Whether p lies inside the convex counter-clockwise polygon, or within `margin` outside it
+// (a negative margin demands that much depth inside).
 bool Inside(const Polygon& poly, const Vec2& p, double margin = 0) {
   if (poly.size() < 3) return false;
   for (size_t i = 0; i < poly.size(); ++i) {
@@ -250,6 +220,7 @@ class Run {
     for (int i = 0; i < sim_.num_objects(); ++i) {
       if (sim_.body(i)) sim_.body(i)->setActivationState(DISABLE_DEACTIVATION);
     }
+    robot_contacts_.assign(sim_.num_objects(), 0u);
   }
   ~Run() {
     if (weld_) sim_.world()->removeMultiBodyConstraint(weld_.get());
@@ -289,6 +260,38 @@ class Run {
     const double end = sim_.time_s() + seconds;
     while (sim_.time_s() < end - 1e-12) Step();
   }
+
+  // Holds the current joint goal for at most max_s: ends, no earlier than min_observe_s, at
+  // the end of a rest_window_s window over which no object moved faster than rest_speed_mps or
+  // turned faster than rest_deg_per_s on average (pose change over the window: per-step
+  // velocities of resting bodies jitter in Bullet).
+  void Observe(double max_s) {
+    robot_->SetJointTargets(q_);
+    const double t0 = sim_.time_s(), end = t0 + max_s;
+    std::vector<Eigen::Isometry3d> window_start = Poses();
+    double window_t0 = t0;
+    while (sim_.time_s() < end - 1e-12) {
+      Step();
+      if (sim_.time_s() - window_t0 < options_.rest_window_s - 1e-12) continue;
+      const std::vector<Eigen::Isometry3d> now = Poses();
+      const double dt = sim_.time_s() - window_t0;
+      bool rest = true;
+      for (std::size_t i = 0; i < now.size(); ++i) {
+        const double v = (now[i].translation() - window_start[i].translation()).norm() / dt;
+        const double w =
+            Eigen::AngleAxisd(window_start[i].linear().transpose() * now[i].linear()).angle() *
+            180.0 / kPi / dt;
+        rest = rest && v <= options_.rest_speed_mps && w <= options_.rest_deg_per_s;
+      }
+      if (rest && sim_.time_s() - t0 >= options_.min_observe_s - 1e-12) break;
+      window_start = now;
+      window_t0 = sim_.time_s();
+    }
+  }
+
+  // Per object: robot parts that touched it so far (bit 0 left hand, 1 right hand, 2 others).
+  const std::vector<unsigned>& robot_contacts() const { return robot_contacts_; }
+  static unsigned HandBit(Hand hand) { return hand == Hand::kLeft ? 1u : 2u; }
 
   // Switches the filtered sensor on at the securing hand.
   void StartSensor(Hand hand) {
@@ -345,9 +348,43 @@ class Run {
   }
 
  private:
-  // One physics step and, with the sensor on, one sensor update and filter push.
+  // Poses of the dynamic objects (static ones as identity).
+  std::vector<Eigen::Isometry3d> Poses() const {
+    std::vector<Eigen::Isometry3d> out(sim_.num_objects(), Eigen::Isometry3d::Identity());
+    for (int i = 0; i < sim_.num_objects(); ++i) {
+      if (sim_.body(i) && sim_.body(i)->getInvMass() > 0) out[i] = sim_.X_WB(i);
+    }
+    return out;
+  }
+
+  // Adds the robot parts touching objects now to robot_contacts_.
+  void RecordRobotContacts() {
+    btDispatcher* dispatcher = sim_.world()->getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      const int a = SimWorld::ObjectIndexOf(manifold->getBody0());
+      const int b = SimWorld::ObjectIndexOf(manifold->getBody1());
+      if ((a >= 0) == (b >= 0)) continue;  // object-object or robot-robot
+      bool touching = false;
+      for (int c = 0; c < manifold->getNumContacts(); ++c) {
+        touching =
+            touching || manifold->getContactPoint(c).getDistance() < options_.touch_distance_m;
+      }
+      if (!touching) continue;
+      const btCollisionObject* part = a >= 0 ? manifold->getBody1() : manifold->getBody0();
+      unsigned bit = 4u;
+      for (Hand h : {Hand::kLeft, Hand::kRight}) {
+        if (part == robot_->HandCollider(h)) bit = HandBit(h);
+      }
+      robot_contacts_[a >= 0 ? a : b] |= bit;
+    }
+  }
+
+  // One physics step, the robot's contacts and, with the sensor on, one sensor update and
+  // filter push.
   void Step() {
     sim_.Step();
+    RecordRobotContacts();
     if (!sensor_) return;
     if (const auto s = sensor_->Update(sim_.time_s())) {
       const double f_hat = filter_->Push(s->value);
@@ -366,6 +403,7 @@ class Run {
   double detection_time_s_ = -1;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
   int welded_ = -1;
+  std::vector<unsigned> robot_contacts_;
 };
 
 // Finger yaw candidates tried in turn until the IK solves (0 first: fingers along +x_W).
@@ -385,6 +423,193 @@ void CheckIndex(const Scene& scene, int index, const char* what) {
                                 std::to_string(index) + " outside a scene of " +
                                 std::to_string(scene.objects.size()) + " objects");
   }
+}
+
+// S's support situation for CalculateSecurePose: its footprint and its supporters' (objects
+// other than T whose top is at S's bottom), the centroids of the whole footprint and of the
+// covered part, the tip direction u (from the covered part to S's centroid; when balanced,
+// away from T) and the uncovered fraction of the footprint.
+struct SupportOfS {
+  Polygon foot_S;
+  std::vector<Polygon> supporters;
+  double z_bottom_S = 0;
+  Vec2 c_S = Vec2::Zero(), c_cov = Vec2::Zero(), u = Vec2::UnitY();
+  double uncovered_fraction = 0;
+};
+
+SupportOfS AnalyseSupport(const Scene& scene, int secured, int target,
+                          const SecurePoseConfig& c) {
+  const Object& S = scene.objects[secured];
+  SupportOfS out;
+  out.foot_S = Footprint(S);
+  out.z_bottom_S = MinZ(S);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == secured || j == target) continue;
+    const double top = MaxZ(scene.objects[j]);
+    if (std::abs(top - out.z_bottom_S) < c.supporter_band_m) {
+      out.supporters.push_back(Footprint(scene.objects[j]));
+    }
+  }
+  // Grid over S's footprint: centroid of the whole and of the covered part.
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const Vec2& p : out.foot_S) {
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  Vec2 sum_all = Vec2::Zero(), sum_cov = Vec2::Zero();
+  int n_all = 0, n_cov = 0;
+  for (double x = x0 + c.grid_step_m / 2; x < x1; x += c.grid_step_m) {
+    for (double y = y0 + c.grid_step_m / 2; y < y1; y += c.grid_step_m) {
+      const Vec2 p(x, y);
+      if (!Inside(out.foot_S, p)) continue;
+      sum_all += p, ++n_all;
+      bool covered = false;
+      for (const Polygon& f : out.supporters) covered = covered || Inside(f, p);
+      if (covered) sum_cov += p, ++n_cov;
+    }
+  }
+  out.c_S = n_all ? Vec2(sum_all / n_all) : Vec2(S.position_WB.x(), S.position_WB.y());
+  const Vec2 p_T(scene.objects[target].position_WB.x(), scene.objects[target].position_WB.y());
+  out.uncovered_fraction = n_all ? 1.0 - static_cast<double>(n_cov) / n_all : 0.0;
+  Vec2 u = n_cov ? Vec2(out.c_S - sum_cov / n_cov) : Vec2(out.c_S - p_T);
+  if (u.norm() < c.balanced_m) u = out.c_S - p_T;
+  if (u.norm() < 1e-6) u = Vec2(0, 1);
+  out.u = u.normalized();
+  out.c_cov = n_cov ? Vec2(sum_cov / n_cov) : out.c_S;
+  return out;
+}
+
+// Whether the hand (palm up, fingers f, palm at height z) centred at c stays clear of every
+// object but S by clearance_m; z_top raises the checked band (vertical descents).
+bool HandClearUnder(const Scene& scene, int secured, const Vec2& c, const Vec2& f, double z,
+                    double z_top, const SecurePoseConfig& cfg) {
+  const Polygon hand_foot = HandFootprint(c, f);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == secured) continue;
+    const Object& o = scene.objects[j];
+    if (MaxZ(o) + cfg.clearance_m < z - kHandThickness_m || MinZ(o) - cfg.clearance_m > z_top) {
+      continue;
+    }
+    const Polygon foot = Footprint(o);
+    for (const Vec2& p : hand_foot) {
+      if (Inside(foot, p, cfg.clearance_m)) return false;
+    }
+  }
+  return true;
+}
+
+// The palm up under S's overhang with clear approaches, or nothing when there is no room.
+std::optional<SecurePose> UnderOverhang(const Scene& scene, int secured, const SupportOfS& a,
+                                        Hand hand, double finger_yaw_rad,
+                                        const ManipulationOptions& options) {
+  const SecurePoseConfig& cfg = options.secure;
+  const Vec2& u = a.u;
+  // Palm up, fingers at the requested yaw; the hand's half extent along u.
+  const Eigen::Vector3d f3 = Yaw(finger_yaw_rad);
+  const Vec2 f(f3.x(), f3.y());
+  const double h_u = std::abs(f.dot(u)) * kHandHalfLength_m +
+                     std::abs(f.x() * u.y() - f.y() * u.x()) * kHandHalfWidth_m;
+  double s_far = -1e9, s_edge = -1e9;
+  for (const Vec2& p : a.foot_S) s_far = std::max(s_far, (p - a.c_cov).dot(u));
+  for (const Polygon& f_sup : a.supporters) {
+    for (const Vec2& p : f_sup) {
+      if (Inside(a.foot_S, p, cfg.edge_margin_m)) s_edge = std::max(s_edge, (p - a.c_cov).dot(u));
+    }
+  }
+  if (s_edge < -1e8) s_edge = 0;
+  const double s_star = std::max(s_far - h_u - cfg.edge_margin_m, s_edge + h_u + cfg.edge_margin_m);
+  const Vec2 lateral = (a.c_S - a.c_cov) - (a.c_S - a.c_cov).dot(u) * u;
+  const Vec2 p_palm = a.c_cov + lateral + s_star * u;
+  const double z_palm = a.z_bottom_S - options.secure_gap_m;
+  const bool room = a.uncovered_fraction > cfg.min_uncovered_fraction && s_star <= s_far &&
+                    Inside(a.foot_S, p_palm) &&
+                    HandClearUnder(scene, secured, p_palm, f, z_palm, z_palm, cfg);
+  if (!room) return std::nullopt;
+
+  SecurePose out;
+  out.X_WP =
+      PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(), f3);
+  out.how = "under the overhang";
+  // Approach directions: from the robot, beyond the overhang, from the securing hand's side.
+  const Eigen::Vector3d back_W = -(options.X_WB.linear() * Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d side_W =
+      options.X_WB.linear() * Eigen::Vector3d::UnitY() * (hand == Hand::kLeft ? 1.0 : -1.0);
+  for (const Vec2& v : {Vec2(back_W.x(), back_W.y()).normalized(), u,
+                        Vec2(side_W.x(), side_W.y()).normalized()}) {
+    // Slide out along v until the hand clears S's footprint; the whole path must be clear,
+    // and so must the vertical descent at its end.
+    bool ok = true;
+    double t = 0;
+    for (; t < cfg.approach_max_m && ok; t += cfg.approach_step_m) {
+      const Vec2 c = p_palm + t * v;
+      ok = HandClearUnder(scene, secured, c, f, z_palm, z_palm, cfg);
+      bool outside = true;
+      for (const Vec2& p : HandFootprint(c, f)) {
+        outside = outside && !Inside(a.foot_S, p, cfg.approach_outside_m);
+      }
+      if (outside) break;
+    }
+    const Vec2 end = p_palm + t * v;
+    if (ok && t < cfg.approach_max_m &&
+        HandClearUnder(scene, secured, end, f, z_palm, options.ready_height_m, cfg)) {
+      out.approaches_W.emplace_back(end.x(), end.y(), z_palm);
+    }
+  }
+  if (out.approaches_W.empty()) return std::nullopt;
+  return out;
+}
+
+// The palm beside S on the tip side, facing S, fingers horizontal.
+SecurePose Beside(const Object& S, const Vec2& u, double finger_yaw_rad,
+                  const ManipulationOptions& options) {
+  const Eigen::Vector3d u3(u.x(), u.y(), 0);
+  const double reach = Extent(S, u3) + options.secure_gap_m;
+  const double z = std::max(S.position_WB.z(), kHandHalfWidth_m + options.secure.beside_floor_m);
+  const Eigen::Vector3d p = Eigen::Vector3d(S.position_WB.x(), S.position_WB.y(), z) + reach * u3;
+  SecurePose out;
+  out.X_WP = PalmFrame(p, -u3, Fingers(-u3, finger_yaw_rad));
+  out.approaches_W = {p + options.secure.beside_approach_m * u3};
+  out.how = "beside";
+  return out;
+}
+
+// The hand's box (robot/armar.urdf: behind the palm surface) at palm pose X_WP.
+Eigen::Isometry3d HandBoxPose(const Eigen::Isometry3d& X_WP) {
+  return X_WP * Eigen::Translation3d(0, 0, -kHandThickness_m / 2);
+}
+
+// The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
+// closer to than margin_m, or -1. Exact box-primitive separation (core/contacts.h).
+int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
+  static const Shape kHand = Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m,
+                                                 kHandThickness_m)};
+  const Eigen::Isometry3d X_WH = HandBoxPose(X_WP);
+  const double r_hand = ShapeBoundingRadius(kHand);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == skip) continue;
+    const Object& o = scene.objects[j];
+    if ((o.position_WB - X_WH.translation()).norm() >
+        r_hand + ShapeBoundingRadius(o.shape) + margin_m) {
+      continue;
+    }
+    if (ComputeSeparation(kHand, X_WH, o.shape, o.X_WB()).distance_m < margin_m) return j;
+  }
+  return -1;
+}
+
+// The first obstacle along the straight palm path from -> to (same orientation), sampled
+// every 5 mm, or -1.
+int PathObstacle(const Scene& scene, const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                 int skip, double margin_m) {
+  const double length = (to.translation() - from.translation()).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.005)));
+  for (int k = 0; k <= n; ++k) {
+    Eigen::Isometry3d X = to;
+    X.translation() = from.translation() + (to.translation() - from.translation()) * k / n;
+    const int j = HandObstacle(scene, X, skip, margin_m);
+    if (j >= 0) return j;
+  }
+  return -1;
 }
 
 }  // namespace
@@ -425,22 +650,50 @@ void ManipulationOptions::Validate() const {
   positive(ready_height_m, "ready_height_m");
   positive(palm_speed_mps, "palm_speed_mps");
   positive(action_palm_speed_mps, "action_palm_speed_mps");
+  positive(approach_palm_speed_mps, "approach_palm_speed_mps");
   positive(waypoint_spacing_m, "waypoint_spacing_m");
   positive(moved_m, "moved_m");
   positive(moved_deg, "moved_deg");
   positive(touch_distance_m, "touch_distance_m");
+  positive(push_floor_m, "push_floor_m");
+  positive(approach_clearance_m, "approach_clearance_m");
+  positive(rest_window_s, "rest_window_s");
+  positive(rest_speed_mps, "rest_speed_mps");
+  positive(rest_deg_per_s, "rest_deg_per_s");
+  if (!std::isfinite(push_below_com_m)) {
+    throw std::invalid_argument("ManipulationOptions: push_below_com_m must be finite, got " +
+                                std::to_string(push_below_com_m));
+  }
   if (!(speed_fraction > 0 && speed_fraction <= 1)) {
     throw std::invalid_argument("ManipulationOptions: speed_fraction must be in (0, 1], got " +
                                 std::to_string(speed_fraction));
   }
-  if (settle_s < 0 || hold_s < 0 || observe_s < 0 || filter_warmup_extra < 0) {
+  if (settle_s < 0 || hold_s < 0 || observe_s < 0 || min_observe_s < 0 ||
+      filter_warmup_extra < 0) {
     throw std::invalid_argument(
-        "ManipulationOptions: settle_s, hold_s, observe_s and "
+        "ManipulationOptions: settle_s, hold_s, observe_s, min_observe_s and "
         "filter_warmup_extra must be >= 0");
   }
+  secure.Validate();
   sensor.Validate();
   filter.Validate();
   ik.Validate();
+}
+
+void SecurePoseConfig::Validate() const {
+  const std::pair<const char*, double> fields[] = {
+      {"supporter_band_m", supporter_band_m},     {"grid_step_m", grid_step_m},
+      {"balanced_m", balanced_m},                 {"edge_margin_m", edge_margin_m},
+      {"clearance_m", clearance_m},               {"approach_step_m", approach_step_m},
+      {"approach_max_m", approach_max_m},         {"approach_outside_m", approach_outside_m},
+      {"beside_floor_m", beside_floor_m},         {"beside_approach_m", beside_approach_m},
+      {"min_uncovered_fraction", min_uncovered_fraction}};
+  for (const auto& [name, v] : fields) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("SecurePoseConfig: ") + name +
+                                  " must be finite and > 0, got " + std::to_string(v));
+    }
+  }
 }
 
 std::pair<Hand, Hand> ChooseHands(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WT) {
@@ -460,128 +713,11 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W) {
 
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options) {
-  const Object& S = scene.objects[secured];
-  const Polygon foot_S = Footprint(S);
-  const double z_bottom_S = MinZ(S);
-
-  // Supporters: objects other than T whose top is at S's bottom and whose footprint meets S's.
-  std::vector<Polygon> supporters;
-  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
-    if (j == secured || j == target) continue;
-    const Object& o = scene.objects[j];
-    const double top = MaxZ(o);
-    if (top > z_bottom_S + 0.01) continue;
-    if (top > z_bottom_S - 0.01) supporters.push_back(Footprint(o));
+  const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
+  if (auto under = UnderOverhang(scene, secured, a, hand, finger_yaw_rad, options)) {
+    return *under;
   }
-
-  // Grid over S's footprint: centroid of the whole and of the covered part.
-  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-  for (const Vec2& p : foot_S) {
-    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
-    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
-  }
-  const double step = 0.004;
-  Vec2 sum_all = Vec2::Zero(), sum_cov = Vec2::Zero();
-  int n_all = 0, n_cov = 0;
-  for (double x = x0 + step / 2; x < x1; x += step) {
-    for (double y = y0 + step / 2; y < y1; y += step) {
-      const Vec2 p(x, y);
-      if (!Inside(foot_S, p)) continue;
-      sum_all += p, ++n_all;
-      bool covered = false;
-      for (const Polygon& f : supporters) covered = covered || Inside(f, p);
-      if (covered) sum_cov += p, ++n_cov;
-    }
-  }
-  const Vec2 c_S = n_all ? Vec2(sum_all / n_all) : Vec2(S.position_WB.x(), S.position_WB.y());
-  const Vec2 p_T(scene.objects[target].position_WB.x(), scene.objects[target].position_WB.y());
-  const double uncovered_fraction = n_all ? 1.0 - static_cast<double>(n_cov) / n_all : 0.0;
-
-  // Tip direction u: from the covered part to S's centroid; when balanced, away from T.
-  Vec2 u = n_cov ? Vec2(c_S - sum_cov / n_cov) : Vec2(c_S - p_T);
-  if (u.norm() < 0.005) u = c_S - p_T;
-  if (u.norm() < 1e-6) u = Vec2(0, 1);
-  u.normalize();
-  const Vec2 c_cov = n_cov ? Vec2(sum_cov / n_cov) : c_S;
-
-  // Palm up, fingers at the requested yaw; the hand's half extent along u.
-  const Eigen::Vector3d f3 = Yaw(finger_yaw_rad);
-  const Vec2 f(f3.x(), f3.y());
-  const double h_u = std::abs(f.dot(u)) * kHandHalfLength_m +
-                     std::abs(f.x() * u.y() - f.y() * u.x()) * kHandHalfWidth_m;
-  double s_far = -1e9, s_edge = -1e9;
-  for (const Vec2& p : foot_S) s_far = std::max(s_far, (p - c_cov).dot(u));
-  for (const Polygon& f_sup : supporters) {
-    for (const Vec2& p : f_sup) {
-      if (Inside(foot_S, p, 0.01)) s_edge = std::max(s_edge, (p - c_cov).dot(u));
-    }
-  }
-  if (s_edge < -1e8) s_edge = 0;
-  const double s_star = std::max(s_far - h_u - 0.01, s_edge + h_u + 0.01);
-  const Vec2 lateral = (c_S - c_cov) - (c_S - c_cov).dot(u) * u;
-  const Vec2 p_palm = c_cov + lateral + s_star * u;
-  const double z_palm = z_bottom_S - options.secure_gap_m;
-
-  // Whether the hand (palm up, fingers f, palm at height z) centred at c stays clear of every
-  // object but S, with 5 mm to spare; z_top raises the checked band (vertical descents).
-  const double margin = 0.005;
-  auto clear = [&](const Vec2& c, double z, double z_top) {
-    const Polygon hand_foot = HandFootprint(c, f);
-    for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
-      if (j == secured) continue;
-      const Object& o = scene.objects[j];
-      if (MaxZ(o) + margin < z - kHandThickness_m || MinZ(o) - margin > z_top) continue;
-      const Polygon foot = Footprint(o);
-      for (const Vec2& p : hand_foot) {
-        if (Inside(foot, p, margin)) return false;
-      }
-    }
-    return true;
-  };
-
-  // Room under the overhang: the palm centre under S and the hand clear of everything else.
-  SecurePose out;
-  const bool room = uncovered_fraction > 0.05 && s_star <= s_far && Inside(foot_S, p_palm) &&
-                    clear(p_palm, z_palm, z_palm);
-  if (room) {
-    out.X_WP =
-        PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(), f3);
-    out.how = "under the overhang";
-    // Approach directions: from the robot, beyond the overhang, from the securing hand's side.
-    const Eigen::Vector3d back_W = -(options.X_WB.linear() * Eigen::Vector3d::UnitX());
-    const Eigen::Vector3d side_W =
-        options.X_WB.linear() * Eigen::Vector3d::UnitY() * (hand == Hand::kLeft ? 1.0 : -1.0);
-    for (const Vec2& v : {Vec2(back_W.x(), back_W.y()).normalized(), u,
-                          Vec2(side_W.x(), side_W.y()).normalized()}) {
-      // Slide out along v until the hand is clear of S's footprint by 2 cm; the whole path must
-      // be clear, and so must the vertical descent at its end.
-      bool ok = true;
-      double t = 0;
-      for (; t < 0.6 && ok; t += 0.01) {
-        const Vec2 c = p_palm + t * v;
-        ok = clear(c, z_palm, z_palm);
-        bool outside = true;
-        for (const Vec2& p : HandFootprint(c, f)) outside = outside && !Inside(foot_S, p, 0.02);
-        if (outside) break;
-      }
-      const Vec2 a = p_palm + t * v;
-      if (ok && t < 0.6 && clear(a, z_palm, options.ready_height_m)) {
-        out.approaches_W.emplace_back(a.x(), a.y(), z_palm);
-      }
-    }
-    if (!out.approaches_W.empty()) return out;
-  }
-
-  // Beside S on the tip side, palm facing S, fingers horizontal.
-  const Eigen::Vector3d u3(u.x(), u.y(), 0);
-  const double reach = Extent(S, u3) + options.secure_gap_m;
-  const Eigen::Vector3d centre = S.position_WB;
-  const double z = std::max(centre.z(), kHandHalfWidth_m + 0.01);
-  const Eigen::Vector3d p = Eigen::Vector3d(centre.x(), centre.y(), z) + reach * u3;
-  out.X_WP = PalmFrame(p, -u3, Fingers(-u3, finger_yaw_rad));
-  out.approaches_W = {p + 0.08 * u3};
-  out.how = "beside";
-  return out;
+  return Beside(scene.objects[secured], a.u, finger_yaw_rad, options);
 }
 
 Eigen::Isometry3d CalculateTargetPose(const Scene& scene, const ManipulationTask& task,
@@ -594,11 +730,15 @@ Eigen::Isometry3d CalculateTargetPose(const Scene& scene, const ManipulationTask
                             MaxZ(T) + options.grasp_clearance_m);
     return PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(finger_yaw_rad));
   }
-  // Push: palm facing d against T's face opposite d, fingers horizontal.
+  // Push: palm facing d against T's face opposite d, fingers horizontal (turned by the yaw),
+  // below T's centre of mass unless that would bring the hand's lower edge down to what T
+  // rests on.
   const Eigen::Vector3d d = HorizontalDirection(task.direction_W);
   Eigen::Vector3d p = T.position_WB - (Extent(T, -d) + options.push_clearance_m) * d;
-  p.z() = std::min(std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + 0.012),
-                   std::max(T.position_WB.z(), MaxZ(T) - 0.01));
+  const double half_height = std::abs(std::cos(finger_yaw_rad)) * kHandHalfWidth_m +
+                             std::abs(std::sin(finger_yaw_rad)) * kHandHalfLength_m;
+  const double z_com = (T.X_WB() * T.p_BoBcm_B).z();
+  p.z() = std::max(MinZ(T) + half_height + options.push_floor_m, z_com - options.push_below_com_m);
   return PalmFrame(p, d, Fingers(d, finger_yaw_rad));
 }
 
@@ -623,241 +763,293 @@ int DefaultFrom(const SupportGraph& graph, int target) {
   return any;
 }
 
-ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
-                              const ManipulationTask& task, ManipulationMode mode,
-                              const ManipulationOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  options.Validate();
-  CheckIndex(scene, task.target, "target");
-  CheckIndex(scene, task.from, "from");
-  if (graph.num_nodes() < static_cast<int>(scene.objects.size())) {
-    throw std::invalid_argument("Manipulate: graph has " + std::to_string(graph.num_nodes()) +
-                                " nodes for a scene of " + std::to_string(scene.objects.size()) +
-                                " objects");
-  }
-  if (task.action == ActionType::kPush) HorizontalDirection(task.direction_W);
+namespace {
 
-  ManipulationResult r;
-  r.graph_estimated = graph;
-  r.graph_new = graph;
-  r.graph_corrected = graph;
+// What Decide settles: whether anything moves, and the object Algorithm 1 secures (-1: none).
+struct Decision {
+  bool act = true;
+  int secured = -1;
+};
+
+// Decide: the action check on `graph` and the mode give refusal, one hand or Algorithm 1.
+// Fills r->check, why, safe_strategy, secured_object and not_secured.
+Decision Decide(const Scene& scene, const SupportGraph& graph, const ManipulationTask& task,
+                ManipulationMode mode, ManipulationResult* r) {
   std::vector<bool> is_static;
   for (const Object& o : scene.objects) is_static.push_back(o.is_static);
-  r.check = CheckAction(graph, task.action, task.target, task.from, is_static);
-  const std::string verdict = ActionVerdictName(r.check.verdict);
-
-  // The decision: refused -> nothing happens; unsafe -> Algorithm 1; allowed -> one hand.
-  int S = -1;
-  if (mode == ManipulationMode::kAuto && r.check.verdict == ActionVerdict::kRefused) {
-    r.why = "action check: refused: " + Join(r.check.reasons);
-    r.graph_after_action = graph;
-    r.objects.resize(scene.objects.size());
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return r;
+  r->check = CheckAction(graph, task.action, task.target, task.from, is_static);
+  const std::string verdict = ActionVerdictName(r->check.verdict);
+  Decision d;
+  if (mode == ManipulationMode::kAuto && r->check.verdict == ActionVerdict::kRefused) {
+    r->why = "action check: refused: " + Join(r->check.reasons);
+    d.act = false;
+    return d;
   }
-  if (mode == ManipulationMode::kSafe ||
-      (mode == ManipulationMode::kAuto && r.check.verdict == ActionVerdict::kUnsafe &&
-       !r.check.objects_to_secure.empty())) {
-    S = task.secure >= 0                     ? task.secure
-        : !r.check.objects_to_secure.empty() ? r.check.objects_to_secure.front()
-                                             : task.from;
-    CheckIndex(scene, S, "secured object");
-    for (int o : r.check.objects_to_secure) {
-      if (o != S) r.not_secured.push_back(o);
-    }
-    r.safe_strategy = true;
-    r.secured_object = S;
-    r.why = mode == ManipulationMode::kSafe
-                ? "mode safe: Algorithm 1 forced, securing " + scene.objects[S].id
-                : "action check: unsafe: " + Join(r.check.reasons) + "; Algorithm 1 secures " +
-                      scene.objects[S].id;
-    if (!r.not_secured.empty()) {
-      std::string others;
-      for (int o : r.not_secured) others += (others.empty() ? "" : ", ") + scene.objects[o].id;
-      r.why += " (also at risk, not secured: " + others + ")";
-    }
+  const bool safe = mode == ManipulationMode::kSafe ||
+                    (mode == ManipulationMode::kAuto &&
+                     r->check.verdict == ActionVerdict::kUnsafe &&
+                     !r->check.objects_to_secure.empty());
+  if (!safe) {
+    r->why = mode == ManipulationMode::kNaive
+                 ? "mode naive: one hand (action check: " + verdict + ")"
+                 : "action check: " + verdict + ": " +
+                       (r->check.reasons.empty() ? std::string("preconditions hold on certain edges")
+                                                 : Join(r->check.reasons)) +
+                       "; one hand";
+    return d;
+  }
+  d.secured = task.secure >= 0 ? task.secure : r->check.objects_to_secure.front();
+  CheckIndex(scene, d.secured, "secured object");
+  for (int o : r->check.objects_to_secure) {
+    if (o != d.secured) r->not_secured.push_back(o);
+  }
+  r->safe_strategy = true;
+  r->secured_object = d.secured;
+  r->why = mode == ManipulationMode::kSafe
+               ? "mode safe: Algorithm 1 forced, securing " + scene.objects[d.secured].id
+               : "action check: unsafe: " + Join(r->check.reasons) + "; Algorithm 1 secures " +
+                     scene.objects[d.secured].id;
+  if (!r->not_secured.empty()) {
+    std::string others;
+    for (int o : r->not_secured) others += (others.empty() ? "" : ", ") + scene.objects[o].id;
+    r->why += " (also at risk, not secured: " + others + ")";
+  }
+  if (scene.objects[d.secured].is_static) {
+    r->feasible = false;
+    r->why += "; infeasible: secured object " + scene.objects[d.secured].id + " is static";
+    d.act = false;
+  }
+  return d;
+}
+
+// Everything PlanMotions fixes before anything moves.
+struct MotionPlan {
+  Eigen::VectorXd q_ready;
+  Eigen::Isometry3d X_ready[2];
+  std::vector<Segment> segments;  // MoveBody segments, then approach and raise/push
+  int move_body = 0;
+  std::string secure_how;
+};
+
+// The ready pose above the pile: both palms down, fingers forward; throws Infeasible.
+void PlanReady(const Kinematics& kin, const ManipulationOptions& options, MotionPlan* plan) {
+  for (Hand h : {Hand::kLeft, Hand::kRight}) {
+    const double side = h == Hand::kLeft ? 1.0 : -1.0;
+    const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
+    Eigen::Vector3d p_W = options.X_WB * p_B;
+    p_W.z() = options.ready_height_m;
+    plan->X_ready[static_cast<int>(h)] = PalmFrame(
+        p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+  }
+  const IkResult ready = kin.SolveBimanual(plan->X_ready[0], plan->X_ready[1],
+                                           kin.description().MidRange(), options.ik);
+  if (!ready.success) throw Infeasible("ready pose unreachable: " + ready.message);
+  plan->q_ready = ready.q;
+}
+
+// The acting palm's poses for one finger yaw: target, prepose and action end.
+struct ActingPoses {
+  Eigen::Isometry3d p_T, p_pre, p_end;
+};
+
+ActingPoses ActingPosesFor(const Scene& scene, const ManipulationTask& task, Hand H_T,
+                           double yaw, const ManipulationOptions& options) {
+  ActingPoses a;
+  a.p_T = CalculateTargetPose(scene, task, H_T, yaw, options);
+  a.p_pre = CalculatePrepose(task, a.p_T, options);
+  a.p_end = a.p_T;
+  if (task.action == ActionType::kLift) {
+    a.p_end.translation().z() += options.lift_height_m;
   } else {
-    r.why = mode == ManipulationMode::kNaive
-                ? "mode naive: one hand (action check: " + verdict + ")"
-                : "action check: " + verdict + ": " +
-                      (r.check.reasons.empty() ? std::string("preconditions hold on certain edges")
-                                               : Join(r.check.reasons)) +
-                      "; one hand";
+    a.p_end.translation() += (options.push_distance_m + options.push_clearance_m) *
+                             HorizontalDirection(task.direction_W);
   }
-  if (S >= 0 && scene.objects[S].is_static) {
-    r.feasible = false;
-    r.why += "; infeasible: secured object " + scene.objects[S].id + " is static";
-    r.graph_after_action = graph;
-    r.objects.resize(scene.objects.size());
-    return r;
-  }
+  return a;
+}
 
-  // ChooseHands by the target's side of the robot base.
-  const auto hands = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
-  r.acting = hands.first;
-  if (S >= 0) r.securing = hands.second;
-  const Hand H_T = hands.first, H_S = hands.second;
+// Clearance of the acting hand: the descent from transit height onto the prepose and the
+// action path keep approach_clearance_m from everything but the target. Returns the first
+// obstacle's id, or "" when clear.
+std::string ActingObstacle(const Scene& scene, const ManipulationTask& task, const ActingPoses& a,
+                           const ManipulationOptions& options) {
+  Eigen::Isometry3d high = a.p_pre;
+  high.translation().z() = std::max(a.p_pre.translation().z(), options.ready_height_m);
+  const double m = options.approach_clearance_m;
+  int j = PathObstacle(scene, high, a.p_pre, task.target, m);
+  if (j < 0) j = PathObstacle(scene, a.p_pre, task.action == ActionType::kLift ? a.p_T : a.p_end,
+                              task.target, m);
+  return j >= 0 ? scene.objects[j].id : std::string();
+}
+
+// MoveBody (the acting palm high above its prepose and down to it; the securing palm high
+// above an approach point, down beside S and in under it), then the action's approach and
+// raise or push. Throws Infeasible naming the waypoint that has no IK solution.
+std::vector<Segment> PlanSegments(const Kinematics& kin, const ManipulationTask& task,
+                                  const MotionPlan& plan, const ActingPoses& a,
+                                  const std::optional<SecurePose>& p_S,
+                                  const Eigen::Vector3d& approach, int iT, int iS,
+                                  const ManipulationOptions& options, int* move_body) {
+  std::vector<Segment> segs;
+  Eigen::Isometry3d cur[2] = {plan.X_ready[0], plan.X_ready[1]};
+  Eigen::VectorXd q = plan.q_ready;
+  auto add = [&](Eigen::Isometry3d to[2], const std::string& what, double speed) {
+    segs.push_back(PlanLine(kin, cur, to, q, options, what, speed));
+    q = segs.back().q.back();
+    cur[0] = to[0];
+    cur[1] = to[1];
+  };
+  const double z_ready = options.ready_height_m;
+  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
+  to[iT] = a.p_pre;
+  to[iT].translation().z() = std::max(a.p_pre.translation().z(), z_ready);
+  Eigen::Isometry3d a_low = plan.X_ready[iS];
+  if (p_S) {
+    a_low = p_S->X_WP;
+    a_low.translation() = approach;
+    to[iS] = a_low;
+    to[iS].translation().z() = std::max(approach.z(), z_ready);
+  }
+  add(to, "MoveBody (above the pile)", options.palm_speed_mps);
+  to[iT] = a.p_pre;
+  to[iS] = a_low;
+  add(to, "MoveBody (down to the preposes)", options.palm_speed_mps);
+  if (p_S) {
+    to[iS] = p_S->X_WP;
+    add(to, "MoveBody (securing palm in)", options.palm_speed_mps);
+  }
+  *move_body = static_cast<int>(segs.size());
+  to[iT] = a.p_T;
+  add(to, "ExecuteAction (approach)", options.approach_palm_speed_mps);
+  to[iT] = a.p_end;
+  add(to, task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
+      options.action_palm_speed_mps);
+  return segs;
+}
+
+// PlanMotions: CalculateSecurePose, CalculateTargetPose, CalculatePrepose and SolveBimanualIK,
+// trying finger yaws and approaches until both hands (the acting one alone without securing)
+// reach their poses on clear paths; MoveBody and the action are planned in full before
+// anything moves. Throws Infeasible with the last failure.
+MotionPlan PlanMotions(const Kinematics& kin, const Scene& scene, const ManipulationTask& task,
+                       int S, Hand H_T, Hand H_S, const ManipulationOptions& options) {
+  constexpr int kMaxFullPlans = 12;
+  MotionPlan plan;
+  PlanReady(kin, options, &plan);
   const int iT = static_cast<int>(H_T), iS = static_cast<int>(H_S);
-
-  Run run(scene, options);
-  const Kinematics& kin = run.kin();
-  try {
-    // Ready pose above the pile: both palms down, fingers forward.
-    const double z_ready = options.ready_height_m;
-    std::optional<Eigen::Isometry3d> X_ready[2];
-    for (Hand h : {Hand::kLeft, Hand::kRight}) {
-      const double side = h == Hand::kLeft ? 1.0 : -1.0;
-      const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
-      Eigen::Vector3d p_W = options.X_WB * p_B;
-      p_W.z() = z_ready;
-      X_ready[static_cast<int>(h)] = PalmFrame(p_W, -Eigen::Vector3d::UnitZ(),
-                                               options.X_WB.linear() * Eigen::Vector3d::UnitX());
+  std::string last_failure = "no candidate tried";
+  int full_plans = 0;
+  const std::vector<double> yaws(std::begin(kYawCandidates), std::end(kYawCandidates));
+  for (double yaw_T : yaws) {
+    const ActingPoses a = ActingPosesFor(scene, task, H_T, yaw_T, options);
+    const std::string obstacle = ActingObstacle(scene, task, a, options);
+    if (!obstacle.empty()) {
+      last_failure = std::string(HandName(H_T)) + " hand's path at finger yaw " +
+                     std::to_string(yaw_T) + " rad passes within " +
+                     std::to_string(options.approach_clearance_m) + " m of " + obstacle;
+      continue;
     }
-    const IkResult ready =
-        kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik);
-    if (!ready.success) throw Infeasible("ready pose unreachable: " + ready.message);
-    run.Reset(ready.q);
-    run.Hold(options.settle_s);
-
-    // CalculateSecurePose, CalculateTargetPose, CalculatePrepose and SolveBimanualIK, trying
-    // finger yaws and approaches until both hands (the acting one alone in one-hand mode) reach
-    // their poses; then MoveBody and the action are planned in full before anything moves.
-    const Eigen::Vector3d d_push = task.action == ActionType::kPush
-                                       ? HorizontalDirection(task.direction_W)
-                                       : Eigen::Vector3d::UnitX();
-    std::vector<Segment> plan;
-    int move_body_segments = 0;
-    std::string last_failure = "no candidate tried";
-    int full_plans = 0;
-    const std::vector<double> yaws(std::begin(kYawCandidates), std::end(kYawCandidates));
-    for (double yaw_T : yaws) {
-      const Eigen::Isometry3d p_T = CalculateTargetPose(scene, task, H_T, yaw_T, options);
-      const Eigen::Isometry3d p_pre = CalculatePrepose(task, p_T, options);
-      Eigen::Isometry3d p_end = p_T;
-      if (task.action == ActionType::kLift) {
-        p_end.translation().z() += options.lift_height_m;
-      } else {
-        p_end.translation() += (options.push_distance_m + options.push_clearance_m) * d_push;
+    for (double yaw_S : S >= 0 ? yaws : std::vector<double>{0.0}) {
+      std::optional<SecurePose> p_S;
+      if (S >= 0) p_S = CalculateSecurePose(scene, S, task.target, H_S, yaw_S, options);
+      // SolveBimanualIK(H_T, p_pre, H_S, p_S), and the action's end pose with p_S held.
+      Eigen::Isometry3d X[2];
+      X[iT] = a.p_pre;
+      X[iS] = p_S ? p_S->X_WP : plan.X_ready[iS];
+      Eigen::Isometry3d X_end[2] = {X[0], X[1]};
+      X_end[iT] = a.p_end;
+      const IkResult q_body = kin.SolveBimanual(X[0], X[1], plan.q_ready, options.ik);
+      const IkResult q_end =
+          q_body.success ? kin.SolveBimanual(X_end[0], X_end[1], q_body.q, options.ik) : q_body;
+      if (!q_body.success || !q_end.success) {
+        last_failure =
+            std::string(q_body.success ? "action end pose" : "body pose") + " (" + HandName(H_T) +
+            " palm at " + Str((q_body.success ? a.p_end : a.p_pre).translation()) +
+            (p_S ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
+                 : std::string()) +
+            "): " + q_end.message;
+        continue;
       }
-      for (double yaw_S : S >= 0 ? yaws : std::vector<double>{0.0}) {
-        std::optional<SecurePose> p_S;
-        if (S >= 0) p_S = CalculateSecurePose(scene, S, task.target, H_S, yaw_S, options);
-        // SolveBimanualIK(H_T, p_pre, H_S, p_S), and the action's end pose with p_S held.
-        Eigen::Isometry3d X[2];
-        X[iT] = p_pre;
-        X[iS] = p_S ? p_S->X_WP : *X_ready[iS];
-        Eigen::Isometry3d X_end[2] = {X[0], X[1]};
-        X_end[iT] = p_end;
-        const IkResult q_body = kin.SolveBimanual(X[0], X[1], ready.q, options.ik);
-        const IkResult q_end =
-            q_body.success ? kin.SolveBimanual(X_end[0], X_end[1], q_body.q, options.ik) : q_body;
-        if (!q_body.success || !q_end.success) {
-          last_failure =
-              std::string(q_body.success ? "action end pose" : "body pose") + " (" + HandName(H_T) +
-              " palm at " + Str((q_body.success ? p_end : p_pre).translation()) +
-              (p_S ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
-                   : std::string()) +
-              "): " + q_end.message;
-          continue;
+      const std::vector<Eigen::Vector3d> approaches =
+          p_S ? p_S->approaches_W : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero()};
+      for (const Eigen::Vector3d& approach : approaches) {
+        if (full_plans >= kMaxFullPlans) break;
+        ++full_plans;
+        try {
+          plan.segments =
+              PlanSegments(kin, task, plan, a, p_S, approach, iT, iS, options, &plan.move_body);
+          if (p_S) plan.secure_how = p_S->how;
+          return plan;
+        } catch (const Infeasible& e) {
+          last_failure = e.what();
         }
-        // MoveBody: the acting palm high above its prepose and down to it; the securing palm
-        // high above an approach point, down beside S and in under it. Then the action.
-        const std::vector<Eigen::Vector3d> approaches =
-            p_S ? p_S->approaches_W : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero()};
-        for (const Eigen::Vector3d& approach : approaches) {
-          if (full_plans >= 12) break;
-          ++full_plans;
-          try {
-            std::vector<Segment> segs;
-            Eigen::Isometry3d cur[2] = {*X_ready[0], *X_ready[1]};
-            Eigen::VectorXd q = ready.q;
-            auto add = [&](Eigen::Isometry3d to[2], const std::string& what, double speed) {
-              segs.push_back(PlanLine(kin, cur, to, q, options, what, speed));
-              q = segs.back().q.back();
-              cur[0] = to[0];
-              cur[1] = to[1];
-            };
-            Eigen::Isometry3d to[2] = {cur[0], cur[1]};
-            to[iT] = p_pre;
-            to[iT].translation().z() = std::max(p_pre.translation().z(), z_ready);
-            Eigen::Isometry3d a_low = X[iS];
-            if (p_S) {
-              a_low.translation() = approach;
-              to[iS] = a_low;
-              to[iS].translation().z() = std::max(approach.z(), z_ready);
-            }
-            add(to, "MoveBody (above the pile)", options.palm_speed_mps);
-            to[iT] = p_pre;
-            to[iS] = a_low;
-            add(to, "MoveBody (down to the preposes)", options.palm_speed_mps);
-            if (p_S) {
-              to[iS] = p_S->X_WP;
-              add(to, "MoveBody (securing palm in)", options.palm_speed_mps);
-            }
-            const int n_body = static_cast<int>(segs.size());
-            to[iT] = p_T;
-            add(to, "ExecuteAction (approach)", options.action_palm_speed_mps);
-            to[iT] = p_end;
-            add(to,
-                task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-                options.action_palm_speed_mps);
-            plan = std::move(segs);
-            move_body_segments = n_body;
-            if (p_S) r.secure_how = p_S->how;
-            break;
-          } catch (const Infeasible& e) {
-            last_failure = e.what();
-          }
-        }
-        if (!plan.empty() || full_plans >= 12) break;
       }
-      if (!plan.empty() || full_plans >= 12) break;
+      if (full_plans >= kMaxFullPlans) break;
     }
-    if (plan.empty()) throw Infeasible("unreachable: " + last_failure);
-
-    // MoveBody, then CreateFilteredForceTorqueSensor(H_S), filled before the action starts.
-    for (int k = 0; k < move_body_segments; ++k) run.Execute(plan[k], &r.phases);
-    if (S >= 0) {
-      run.StartSensor(H_S);
-      run.Hold((options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz);
-    }
-
-    // ExecuteAction(a, p_T): approach, weld when lifting, raise or push; then observe.
-    r.action_start_s = run.sim().time_s();
-    run.Execute(plan[move_body_segments], &r.phases);
-    if (task.action == ActionType::kLift) run.Weld(H_T, task.target);
-    run.Execute(plan[move_body_segments + 1], &r.phases);
-    run.Hold(options.observe_s);
-    r.executed = true;
-  } catch (const Infeasible& e) {
-    r.feasible = false;
-    r.why += "; infeasible: " + std::string(e.what());
+    if (full_plans >= kMaxFullPlans) break;
   }
+  throw Infeasible("unreachable: " + last_failure);
+}
 
-  // The decision on the securing hand's filtered force, and the graphs (Algorithm 1).
-  if (run.filter()) {
-    r.peak_filtered_force = run.filter()->peak();
-    r.fall_detected = run.filter()->peak() > options.filter.F_max;
-    r.detection_time_s = run.detection_time_s();
-    r.trace = run.trace();
+// Execute: MoveBody, CreateFilteredForceTorqueSensor(H_S) filled before the action starts,
+// ExecuteAction(a, p_T) (approach, weld when lifting, raise or push), then observation.
+void Execute(Run& run, const MotionPlan& plan, const ManipulationTask& task, int S, Hand H_T,
+             Hand H_S, const ManipulationOptions& options, ManipulationResult* r) {
+  run.Reset(plan.q_ready);
+  run.Hold(options.settle_s);
+  for (int k = 0; k < plan.move_body; ++k) run.Execute(plan.segments[k], &r->phases);
+  const double sensor_on_s = run.sim().time_s();
+  if (S >= 0) run.StartSensor(H_S);
+  r->action_start_s = run.sim().time_s();
+  run.Execute(plan.segments[plan.move_body], &r->phases);
+  if (S >= 0) {
+    const double warmup_s = (options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz;
+    run.Hold(std::max(0.0, sensor_on_s + warmup_s - run.sim().time_s()));
   }
-  if (r.executed && S >= 0) {
-    if (r.fall_detected) {
-      const int h = r.graph_new.AddNode(HandNodeName(H_S));
-      r.graph_new.AddEdge(h, S, EdgeKind::kCertain);
+  if (task.action == ActionType::kLift) run.Weld(H_T, task.target);
+  run.Execute(plan.segments[plan.move_body + 1], &r->phases);
+  run.Observe(options.observe_s);
+  r->executed = true;
+  r->secure_how = plan.secure_how;
+}
+
+// UpdateGraphs (Algorithm 1): a detected fall adds (H_S, S) to G_new, none drops (T, S) from
+// G_corr; G_new with the action's effects is the graph after the action.
+void UpdateGraphs(const ManipulationTask& task, int S, Hand H_T, Hand H_S,
+                  ManipulationResult* r) {
+  if (r->executed && S >= 0) {
+    if (r->fall_detected) {
+      const int h = r->graph_new.AddNode(HandNodeName(H_S));
+      r->graph_new.AddEdge(h, S, EdgeKind::kCertain);
     } else {
-      r.graph_corrected.RemoveEdge(task.target, S);
+      r->graph_corrected.RemoveEdge(task.target, S);
     }
   }
-  r.graph_after_action =
-      r.executed ? ApplyEffects(r.graph_new, task.action, task.target, task.from, HandNodeName(H_T))
-                 : r.graph_new;
+  r->graph_after_action =
+      r->executed
+          ? ApplyEffects(r->graph_new, task.action, task.target, task.from, HandNodeName(H_T))
+          : r->graph_new;
+}
 
-  // Outcome per object: motion from the scene pose and what touches it now.
+// The securing hand's filter: peak (filter units and newtons), detection and trace.
+void ReadSensor(const Run& run, const ManipulationOptions& options, ManipulationResult* r) {
+  r->F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
+  if (!run.filter()) return;
+  r->peak_filtered_force_units = run.filter()->peak();
+  r->peak_filtered_force_N = r->peak_filtered_force_units * options.sensor.scale_N_per_unit;
+  r->fall_detected = run.filter()->peak() > options.filter.F_max_units;
+  r->detection_time_s = run.detection_time_s();
+  r->trace = run.trace();
+}
+
+// AssessOutcome: per object its motion from the scene pose, whether it fell, what touches it
+// now and whether the robot touched it unexpectedly; the action's own success.
+void AssessOutcome(Run& run, const Scene& scene, const ManipulationTask& task, Hand H_T,
+                   std::optional<Hand> H_S, const ManipulationOptions& options,
+                   ManipulationResult* r) {
   const std::vector<std::set<std::string>> touches = run.Touches(scene);
-  r.objects.resize(scene.objects.size());
+  const Eigen::Vector3d g_hat = scene.gravity_W.normalized();
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
-    ObjectOutcome& o = r.objects[i];
+    ObjectOutcome& o = r->objects[i];
     const Object& obj = scene.objects[i];
     if (!run.sim().body(i)) continue;
     const Eigen::Isometry3d X_end = run.sim().X_WB(i);
@@ -867,22 +1059,85 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
             .angle() *
         180.0 / kPi;
     o.moved = o.displacement_m > options.moved_m || o.rotation_deg > options.moved_deg;
-    const Eigen::Vector3d g_hat = scene.gravity_W.normalized();
     o.drop_m = (X_end.translation() - obj.position_WB).dot(g_hat);
     o.fell = o.drop_m > options.moved_m || o.rotation_deg > options.moved_deg;
+    unsigned expected = 0;
+    if (i == task.target) expected |= Run::HandBit(H_T);
+    if (H_S && i == r->secured_object) expected |= Run::HandBit(*H_S);
+    o.robot_contact = (run.robot_contacts()[i] & ~expected) != 0 && !obj.is_static;
     std::set<std::string> t = touches[i];
     if (run.welded() == i) t.insert(HandNodeName(H_T));
     o.touches.assign(t.begin(), t.end());
   }
-  if (r.executed) {
+  if (r->executed) {
     const Eigen::Vector3d delta =
         run.sim().X_WB(task.target).translation() - scene.objects[task.target].position_WB;
-    r.action_succeeded = task.action == ActionType::kLift
-                             ? delta.z() >= options.success_fraction * options.lift_height_m
-                             : delta.dot(HorizontalDirection(task.direction_W)) >=
-                                   options.success_fraction * options.push_distance_m;
+    r->action_succeeded = task.action == ActionType::kLift
+                              ? delta.z() >= options.success_fraction * options.lift_height_m
+                              : delta.dot(HorizontalDirection(task.direction_W)) >=
+                                    options.success_fraction * options.push_distance_m;
   }
-  r.simulated_s = run.sim().time_s();
+  r->simulated_s = run.sim().time_s();
+}
+
+// Input checks of Manipulate; throws std::invalid_argument naming the value.
+void CheckInput(const Scene& scene, const SupportGraph& graph, const ManipulationTask& task,
+                ManipulationMode mode, const ManipulationOptions& options) {
+  options.Validate();
+  CheckIndex(scene, task.target, "target");
+  CheckIndex(scene, task.from, "from");
+  if (scene.objects[task.target].is_static) {
+    throw std::invalid_argument("Manipulate: target " + scene.objects[task.target].id +
+                                " is static and cannot be moved");
+  }
+  if (task.secure >= 0) CheckIndex(scene, task.secure, "secured object");
+  if (graph.num_nodes() < static_cast<int>(scene.objects.size())) {
+    throw std::invalid_argument("Manipulate: graph has " + std::to_string(graph.num_nodes()) +
+                                " nodes for a scene of " + std::to_string(scene.objects.size()) +
+                                " objects");
+  }
+  if (task.action == ActionType::kPush) HorizontalDirection(task.direction_W);
+  if (mode == ManipulationMode::kSafe && task.secure < 0) {
+    std::vector<bool> is_static;
+    for (const Object& o : scene.objects) is_static.push_back(o.is_static);
+    if (CheckAction(graph, task.action, task.target, task.from, is_static)
+            .objects_to_secure.empty()) {
+      throw std::invalid_argument("Manipulate: mode safe, but the action check names no object "
+                                  "to secure for target " +
+                                  scene.objects[task.target].id + " and none was given");
+    }
+  }
+}
+
+}  // namespace
+
+ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
+                              const ManipulationTask& task, ManipulationMode mode,
+                              const ManipulationOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  CheckInput(scene, graph, task, mode, options);
+  ManipulationResult r;
+  r.graph_estimated = r.graph_new = r.graph_corrected = graph;
+  r.objects.resize(scene.objects.size());
+  r.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
+  const Decision d = Decide(scene, graph, task, mode, &r);
+  const auto hands = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+  const Hand H_T = hands.first, H_S = hands.second;
+  r.acting = H_T;
+  if (d.secured >= 0) r.securing = H_S;
+  if (d.act) {
+    Run run(scene, options);
+    try {
+      const MotionPlan plan = PlanMotions(run.kin(), scene, task, d.secured, H_T, H_S, options);
+      Execute(run, plan, task, d.secured, H_T, H_S, options, &r);
+    } catch (const Infeasible& e) {
+      r.feasible = false;
+      r.why += "; infeasible: " + std::string(e.what());
+    }
+    ReadSensor(run, options, &r);
+    AssessOutcome(run, scene, task, H_T, r.securing, options, &r);
+  }
+  UpdateGraphs(task, d.secured, H_T, H_S, &r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }

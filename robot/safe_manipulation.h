@@ -47,6 +47,23 @@ ManipulationMode ParseManipulationMode(const std::string& name);
 // "hand_left" / "hand_right": the hand's node name in support graphs and touch lists.
 std::string HandNodeName(Hand hand);
 
+// Named parameters of CalculateSecurePose (metres unless stated).
+struct SecurePoseConfig {
+  double supporter_band_m = 0.01;        // an object whose top is this close to S's bottom supports S
+  double grid_step_m = 0.004;            // grid over S's footprint for the covered centroid
+  double balanced_m = 0.005;             // tip direction shorter than this: tip away from T
+  double min_uncovered_fraction = 0.05;  // less overhang than this: stand beside S
+  double edge_margin_m = 0.01;           // palm kept this far inside S and off the supporters' edge
+  double clearance_m = 0.005;            // hand kept this far from every object but S
+  double approach_step_m = 0.01;         // step when sliding the palm out from under S
+  double approach_max_m = 0.6;           // longest slide out from under S
+  double approach_outside_m = 0.02;      // approach point clears S's footprint by this
+  double beside_floor_m = 0.01;          // palm beside S: its lower edge this far above z = 0
+  double beside_approach_m = 0.08;       // approach point this far out from the beside pose
+  // Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
 // What to do: lift `target` off `from` or push `target` on `from` along direction_W.
 struct ManipulationTask {
   ActionType action = ActionType::kLift;
@@ -74,6 +91,14 @@ struct ManipulationOptions {
   double push_prepose_m = 0.06;      // prepose behind the contact pose
   double push_clearance_m = 0.005;   // contact pose stops this short of the target's face
   double secure_gap_m = 0.025;       // securing palm below S (or beside it), never touching
+  SecurePoseConfig secure;
+  // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
+  // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
+  double push_below_com_m = 0.01;
+  double push_floor_m = 0.005;
+  // Clearance: the acting hand's straight approach paths (the descent onto a lifted target, the
+  // push path) keep this far from every object but the target, else the task is unreachable.
+  double approach_clearance_m = 0.003;
   // Ready pose of both palms before the action (palm down, fingers +x), relative to X_WB.
   double ready_forward_m = 0.25;
   double ready_side_m = 0.30;
@@ -81,15 +106,27 @@ struct ManipulationOptions {
   double ready_height_m = 0.30;
   // Motion: joint speed as a fraction of the velocity limits, Cartesian palm speed cap and the
   // spacing of IK waypoints along straight palm paths.
-  double speed_fraction = 0.5;
-  double palm_speed_mps = 0.15;
+  // The acting palm's approach to the target (contact-free until its end, where the
+  // minimum-jerk profile comes to rest) runs at approach_palm_speed_mps; the raise or push
+  // itself at action_palm_speed_mps.
+  double speed_fraction = 0.7;
+  double palm_speed_mps = 0.25;
+  double approach_palm_speed_mps = 0.1;
   double action_palm_speed_mps = 0.04;
   double waypoint_spacing_m = 0.01;
   // Phases (simulated s): settle before moving, hold after each move, observe after acting.
+  // Observation ends early once every object has been at rest (below rest_speed_mps and
+  // rest_deg_per_s) for rest_window_s, but never before min_observe_s.
   double settle_s = 0.5;
-  double hold_s = 0.3;
+  double hold_s = 0.2;
   double observe_s = 2.0;
-  // The filter fills this many extra samples beyond w before the action starts.
+  double min_observe_s = 0.5;
+  double rest_window_s = 0.3;
+  double rest_speed_mps = 0.005;
+  double rest_deg_per_s = 3.0;
+  // The filter fills this many extra samples beyond w before the raise or push starts (the
+  // sensor is switched on when the securing palm is in place; the acting palm's approach runs
+  // meanwhile).
   int filter_warmup_extra = 5;
   // Outcome: an object moved if it moved more than this or turned more than this; contact
   // points closer than touch_distance_m count as touching.
@@ -103,11 +140,12 @@ struct ManipulationOptions {
   void Validate() const;
 };
 
-// One sample of the securing hand's sensor: time, force along gravity (N), filtered value.
+// One sample of the securing hand's sensor: time, force along gravity (N), filtered value in
+// filter units (newtons / WristSensorConfig::scale_N_per_unit).
 struct ForceTraceSample {
   double t_s = 0;
   double raw_N = 0;
-  double filtered = 0;
+  double filtered_units = 0;
 };
 
 // Where an object ended up.
@@ -119,6 +157,9 @@ struct ObjectOutcome {
   // Fell: dropped or tipped past the motion thresholds. An object carried along by a pushed
   // or lifted one moves without falling.
   bool fell = false;
+  // A robot part touched it at some time during the run, other than the acting hand touching
+  // the target and the securing hand touching the secured object.
+  bool robot_contact = false;
   std::vector<std::string> touches;  // ids (scene ids, "hand_left", "hand_right"), sorted
 };
 
@@ -152,8 +193,11 @@ struct ManipulationResult {
   std::vector<int> not_secured;  // further objects_to_secure that Algorithm 1 did not secure
   std::string secure_how;
   std::vector<MotionPhase> phases;
-  // Sensor of the securing hand (empty without Algorithm 1).
-  double peak_filtered_force = 0;
+  // Sensor of the securing hand (empty without Algorithm 1). The filter works in filter units
+  // (newtons / scale_N_per_unit); F_max_N is the threshold in newtons.
+  double peak_filtered_force_units = 0;
+  double peak_filtered_force_N = 0;
+  double F_max_N = 0;
   bool fall_detected = false;
   double detection_time_s = -1;
   std::vector<ForceTraceSample> trace;
@@ -195,7 +239,10 @@ Eigen::Isometry3d CalculatePrepose(const ManipulationTask& task, const Eigen::Is
 Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 
 // Runs the task on `scene` with the decisions `graph` (the strategy's estimate, nodes in scene
-// order) implies. Throws std::invalid_argument for bad indices or options.
+// order) implies: Decide, PlanMotions, Execute, UpdateGraphs, AssessOutcome. Throws
+// std::invalid_argument for bad indices or options, a static or unknown target, a push
+// direction without horizontal part, and kSafe with no object to secure (neither
+// task.secure nor the check names one).
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
                               const ManipulationOptions& options = {});

@@ -130,7 +130,7 @@ void Evaluate(const Task& t, Tally* tally) {
       "  %-22s GT(T,S) %d  safe: %s detected %d peak %6.3f caught %d  naive: S moved %d "
       "(%.3f m)  %.2f s\n",
       t.scene.name.c_str(), top_down, safe.executed ? "ran" : "NOT RUN", safe.fall_detected,
-      safe.peak_filtered_force, caught, fell_naive, naive.objects[S].displacement_m, safe.wall_s);
+      safe.peak_filtered_force_units, caught, fell_naive, naive.objects[S].displacement_m, safe.wall_s);
   if (!safe.executed) std::printf("    why: %s\n", safe.why.c_str());
 }
 
@@ -172,7 +172,7 @@ void BM_ManipulateSafeLift(benchmark::State& state) {
   for (auto _ : state) {
     const ManipulationResult r = Manipulate(scene, graph, task, ManipulationMode::kAuto);
     simulated = r.simulated_s;
-    benchmark::DoNotOptimize(r.peak_filtered_force);
+    benchmark::DoNotOptimize(r.peak_filtered_force_units);
   }
   state.counters["simulated_s"] = simulated;
 }

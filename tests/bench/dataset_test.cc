@@ -31,7 +31,7 @@ TEST(DatasetTest, DefaultSetIsGeneratedOnceAndReused) {
   const RunInfo info{"test", nlohmann::json::object(), "0", "test"};
 
   // First call generates; the scenes are what GeneratePile gives for seeds 40 and 41.
-  ASSERT_EQ(EnsureDefaultSet(info, 1, false, spec), dir.string());
+  ASSERT_EQ(EnsureDefaultSet(info, 1, false, Perceiver{}, spec), dir.string());
   const auto scenes = ResolveSceneDirs({dir.string()});
   ASSERT_EQ(scenes.size(), 2u);
   EXPECT_EQ(ReadSceneFile(scenes[1] + "/scene.json").seed.value_or(0), 41u);
@@ -43,10 +43,10 @@ TEST(DatasetTest, DefaultSetIsGeneratedOnceAndReused) {
 
   // Second call reuses it untouched; other parameters regenerate it.
   const auto stamp = fs::last_write_time(dir / "manifest.json");
-  EnsureDefaultSet(info, 1, false, spec);
+  EnsureDefaultSet(info, 1, false, Perceiver{}, spec);
   EXPECT_EQ(fs::last_write_time(dir / "manifest.json"), stamp);
   spec.count = 1;
-  EnsureDefaultSet(info, 1, false, spec);
+  EnsureDefaultSet(info, 1, false, Perceiver{}, spec);
   EXPECT_EQ(ResolveSceneDirs({dir.string()}).size(), 1u);
   for (const auto& e : fs::directory_iterator(dir.parent_path())) {
     EXPECT_EQ(e.path().string().find(dir.string() + ".tmp."), std::string::npos) << e.path();

@@ -4,6 +4,8 @@
 #include "bench/scoring.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <filesystem>
@@ -230,20 +232,46 @@ class CountingExecutor : public RobotExecutor {
   RobotScore Run(const SceneData&, const SupportGraph& hypothesis, const std::string&) override {
     RobotScore r;
     r.tasks = 1;
-    r.done_clean = hypothesis.num_edges();
+    r.outcomes[static_cast<int>(RobotOutcome::kClean)] = hypothesis.num_edges();
+    return r;
+  }
+  RobotScore RunBound(const SceneData&, RobotBound bound) override {
+    RobotScore r;
+    r.tasks = 1;
+    r.hazards = bound == RobotBound::kGroundTruth ? 7 : 9;
     return r;
   }
 };
 
 TEST_F(ScoringTest, RobotTableAppearsOnlyWithAnExecutor) {
   const auto scenes = LoadScenes({WriteScene("s", 1)}, GtMode::kDirect, false, 1);
-  RegisterRobotExecutor([] { return std::make_unique<CountingExecutor>(); });
-  const TableResult r = ScoreScenes(scenes, Only("a10N"));
-  RegisterRobotExecutor(nullptr);
+  TableOptions with = Only("a10N");
+  with.robot = std::make_shared<CountingExecutor>();
+  const TableResult r = ScoreScenes(scenes, with);
   const std::string md = TableMarkdown(r);
-  EXPECT_NE(md.find("Robot scoring per strategy (counting test executor)"), std::string::npos);
-  EXPECT_NE(md.find("| a10N | 1 | 2 |"), std::string::npos) << md;
-  EXPECT_NE(TableCsv(r).find("robot_tasks"), std::string::npos);
+  EXPECT_NE(md.find("Robot outcomes per decision source (counting test executor)"),
+            std::string::npos);
+  EXPECT_NE(md.find("| a10N | 2/1 (200 %) |"), std::string::npos) << md;
+  // The bound rows follow the strategies, summed over scenes.
+  ASSERT_EQ(r.inputs[0].robot_bounds.size(), 2u);
+  EXPECT_EQ(r.inputs[0].robot_bounds[0].first, "ground truth");
+  EXPECT_EQ(r.inputs[0].robot_bounds[0].second.hazards, 7);
+  EXPECT_EQ(r.inputs[0].robot_bounds[1].first, "always one hand");
+  EXPECT_NE(md.find("| always one hand |"), std::string::npos) << md;
+  const std::string csv = TableCsv(r);
+  EXPECT_NE(csv.find("robot_support_fall"), std::string::npos);
+  EXPECT_NE(csv.find(",ground truth,"), std::string::npos);
+  // Every CSV line has as many fields as the header.
+  std::size_t fields = std::string::npos;
+  std::size_t start = 0;
+  while (start < csv.size()) {
+    const std::size_t end = csv.find('\n', start);
+    const std::string line = csv.substr(start, end - start);
+    const std::size_t n = std::count(line.begin(), line.end(), ',');
+    if (fields == std::string::npos) fields = n;
+    EXPECT_EQ(n, fields) << line;
+    start = end + 1;
+  }
   const TableResult plain = ScoreScenes(scenes, Only("a10N"));
   EXPECT_EQ(TableCsv(plain).find("robot_tasks"), std::string::npos);
 }

@@ -27,7 +27,7 @@ TEST_F(ManipulateCli, UnknownTargetExitsTwoNamingIt) {
   const auto r = RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target Nope",
                         "manip_bad_target");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("\"Nope\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--target 'Nope'"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
 }
 
@@ -46,6 +46,21 @@ TEST_F(ManipulateCli, BadFlagsExitTwo) {
       RunCli("manipulate /nonexistent.json --action lift --target B", "manip_nofile").exit_code, 2);
 }
 
+// Bad tasks exit 2 with a message naming the flag and its value, before anything runs.
+TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
+  const std::string scene = kScenes + "vl_shifted.json";
+  const std::pair<std::string, std::string> cases[] = {
+      {"--action lift --target table", "--target 'table'"},
+      {"--action push --target B --direction 0,0,0", "--direction '0,0,0'"},
+      {"--action lift --target B --strategy a10N --mode safe", "--mode 'safe'"}};
+  for (const auto& [flags, named] : cases) {
+    const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_task");
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << flags << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << flags;
+  }
+}
+
 TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
   const std::string out = ::testing::TempDir() + "manip_out";
   std::filesystem::remove_all(out);
@@ -59,7 +74,7 @@ TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
   EXPECT_EQ(j.at("hands").at("acting"), "right");
   EXPECT_EQ(j.at("hands").at("securing"), "left");
   EXPECT_EQ(j.at("secured_object"), "A");
-  EXPECT_TRUE(j.at("peak_filtered_force").is_number());
+  EXPECT_TRUE(j.at("peak_filtered_force_N").is_number());
   EXPECT_FALSE(j.at("fall_detected").get<bool>());
   EXPECT_TRUE(j.at("action_succeeded").get<bool>());
   EXPECT_EQ(j.at("graph_new").at("format"), "supportbench.graph");
@@ -75,7 +90,7 @@ TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
   EXPECT_EQ(j.items().begin().key(), "scene");
   EXPECT_EQ((--j.end()).key(), "objects") << "objects must come last";
   const std::string csv = testing::Slurp(out + "/force_trace.csv");
-  EXPECT_EQ(csv.rfind("t_s,raw_N,filtered\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("t_s,raw_N,filtered_units\n", 0), 0u);
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 150);
   EXPECT_NE(testing::Slurp(out + "/force_trace.svg").find("<polyline"), std::string::npos);
 }

@@ -24,10 +24,10 @@ TEST(MedianFilter, ConstantSignalIsZero) {
   EXPECT_FALSE(filter.detected());
 }
 
-// A step larger than F_max after a full long window is detected within v samples, at
+// A step larger than F_max_units after a full long window is detected within v samples, at
 // sample v/2 + 1 after the step, and f_hat then equals the step height.
 TEST(MedianFilter, StepIsDetectedWithinVSamples) {
-  const MedianFilterConfig config;  // v = 11, w = 101, F_max = 0.2
+  const MedianFilterConfig config;  // v = 11, w = 101, F_max_units = 0.2
   for (double step : {0.21, 0.3, 1.0, 5.0}) {
     MedianDerivativeFilter filter(config);
     const int k_step = 200;
@@ -42,7 +42,7 @@ TEST(MedianFilter, StepIsDetectedWithinVSamples) {
   }
 }
 
-// A step below F_max is not a fall, and a downward step (an object leaving the hand) is not
+// A step below F_max_units is not a fall, and a downward step (an object leaving the hand) is not
 // either.
 TEST(MedianFilter, SmallAndNegativeStepsAreNotDetected) {
   for (double step : {0.19, -1.0}) {
@@ -54,7 +54,7 @@ TEST(MedianFilter, SmallAndNegativeStepsAreNotDetected) {
 }
 
 // A slow ramp r per sample gives f_hat = (w - v) / 2 * r = 45 r once the long window is full:
-// 0.1 units/s at 33 Hz (r = 0.003) stays at 0.136 < F_max, for as long as it lasts.
+// 0.1 units/s at 33 Hz (r = 0.003) stays at 0.136 < F_max_units, for as long as it lasts.
 TEST(MedianFilter, SlowDriftIsNotDetected) {
   MedianDerivativeFilter filter;
   const double r = 0.1 / 33.0;
@@ -63,14 +63,14 @@ TEST(MedianFilter, SlowDriftIsNotDetected) {
   EXPECT_FALSE(filter.detected());
   EXPECT_NEAR(f_hat, 45 * r, 1e-9);
   EXPECT_LT(filter.peak(), 0.2);
-  // The same ramp at 0.2 units/s would cross F_max: drift up to about 0.14 units/s is tolerated.
+  // The same ramp at 0.2 units/s would cross F_max_units: drift up to about 0.14 units/s is tolerated.
   MedianDerivativeFilter fast;
   for (int k = 0; k < 330; ++k) fast.Push(2.0 * 0.2 / 33.0 * k);
   EXPECT_TRUE(fast.detected());
 }
 
 // sigma = 0.05 N of white noise alone (taken as filter units, i.e. scale 1, the worst case)
-// stays below F_max over 10 minutes at 33 Hz; so does noise on top of a step's far side.
+// stays below F_max_units over 10 minutes at 33 Hz; so does noise on top of a step's far side.
 TEST(MedianFilter, NoiseAloneIsNotDetected) {
   std::mt19937_64 rng(3);
   MedianDerivativeFilter filter;
@@ -109,7 +109,7 @@ TEST(MedianFilter, ConfigIsValidated) {
   };
   EXPECT_NE(message({0, 101, 0.2}).find("v = 0"), std::string::npos);
   EXPECT_NE(message({11, 11, 0.2}).find("w = 11 must exceed v = 11"), std::string::npos);
-  EXPECT_NE(message({11, 101, 0}).find("F_max = 0"), std::string::npos);
+  EXPECT_NE(message({11, 101, 0}).find("F_max_units = 0"), std::string::npos);
   EXPECT_THROW(MedianDerivativeFilter({5, 3, 0.2}), std::invalid_argument);
 }
 

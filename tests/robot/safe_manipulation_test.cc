@@ -73,7 +73,7 @@ TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
   std::printf(
       "%s: GT top-down %d, peak f_hat %.3f, detected %d, %s moved %.4f m %.2f deg, "
       "touches %zu, %.1f s simulated in %.2f s\n",
-      c.scene.c_str(), top_down, r.peak_filtered_force, r.fall_detected, c.secured.c_str(),
+      c.scene.c_str(), top_down, r.peak_filtered_force_units, r.fall_detected, c.secured.c_str(),
       r.objects[S].displacement_m, r.objects[S].rotation_deg, r.objects[S].touches.size(),
       r.simulated_s, r.wall_s);
   ASSERT_TRUE(r.executed) << r.why;
@@ -85,7 +85,7 @@ TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
   EXPECT_TRUE(r.action_succeeded) << r.why;
 
   // Detection exactly when the ground truth has the edge.
-  EXPECT_EQ(r.fall_detected, top_down) << "peak " << r.peak_filtered_force;
+  EXPECT_EQ(r.fall_detected, top_down) << "peak " << r.peak_filtered_force_units;
   const std::string hand = HandNodeName(Hand::kLeft);
   const std::vector<std::string>& touches = r.objects[S].touches;
   if (top_down) {
@@ -101,7 +101,7 @@ TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
     EXPECT_FALSE(Has(touches, hand));
     EXPECT_FALSE(r.graph_corrected.HasEdge(T, S));
     EXPECT_EQ(r.graph_new, graph);
-    EXPECT_LT(r.peak_filtered_force, 0.2);
+    EXPECT_LT(r.peak_filtered_force_units, 0.2);
   }
 }
 
@@ -216,10 +216,10 @@ TEST(SafeManipulation, TargetPoseAndPrepose) {
 
 TEST(ForceTrace, CsvAndSvg) {
   const std::vector<ForceTraceSample> trace{{0.0, 6.0, 0.0}, {0.03, 6.1, 0.05}, {0.06, 8.0, 1.3}};
-  EXPECT_EQ(ForceTraceCsv(trace), "t_s,raw_N,filtered\n0,6,0\n0.03,6.1,0.05\n0.06,8,1.3\n");
-  const std::string svg = ForceTraceSvg(trace, 0.2, 0.03, "a <test>");
+  EXPECT_EQ(ForceTraceCsv(trace), "t_s,raw_N,filtered_units\n0,6,0\n0.03,6.1,0.05\n0.06,8,1.3\n");
+  const std::string svg = ForceTraceSvg(trace, 0.2, 1.5, 0.03, "a <test>");
   EXPECT_NE(svg.find("<polyline"), std::string::npos);
-  EXPECT_NE(svg.find("F_max = 0.2"), std::string::npos);
+  EXPECT_NE(svg.find("F_max = 0.2 (0.30 N)"), std::string::npos);
   EXPECT_NE(svg.find("a &lt;test&gt;"), std::string::npos);
 }
 

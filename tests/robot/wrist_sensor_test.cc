@@ -179,7 +179,7 @@ MedianDerivativeFilter RunFiltered(btMultiBodyDynamicsWorld* world, const RobotM
 
 // Calibration, empty hand: after 3.5 s at rest (a full long window) the left hand moves through
 // a 0.4 rad shoulder and elbow swing (the palm rises and travels ~0.2 m) at half the joint
-// velocity limits, as MoveBody would. The filtered force stays below F_max.
+// velocity limits, as MoveBody would. The filtered force stays below F_max_units.
 TEST(WristSensor, EmptyHandMovingStaysBelowThreshold) {
   auto world = MakeMultiBodyWorld();
   RobotModel robot(world->get());
@@ -200,9 +200,9 @@ TEST(WristSensor, EmptyHandMovingStaysBelowThreshold) {
   const MedianDerivativeFilter filter =
       RunFiltered(world->get(), robot, back.end_time_s() + 1.0, control, nullptr);
   EXPECT_FALSE(filter.detected());
-  EXPECT_LT(filter.peak(), filter.config().F_max);
-  std::printf("empty hand moving (%.2f s each way): peak f_hat %.4f (F_max %.2f)\n", duration,
-              filter.peak(), filter.config().F_max);
+  EXPECT_LT(filter.peak(), filter.config().F_max_units);
+  std::printf("empty hand moving (%.2f s each way): peak f_hat %.4f (F_max_units %.2f)\n", duration,
+              filter.peak(), filter.config().F_max_units);
 }
 
 // Calibration, caught object: a box dropped from 2 cm onto the upturned left palm is detected,

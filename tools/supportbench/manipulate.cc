@@ -67,10 +67,10 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--mode", args->mode,
                  "auto (the action check decides), safe (Algorithm 1) or naive (one hand)")
       ->capture_default_str();
-  sub.add_option("--f-max", args->f_max, "Fall detection threshold F_max (filter units)")
+  sub.add_option("--f-max", args->f_max, "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)")
       ->capture_default_str();
   sub.add_option("--out", args->out_dir,
-                 "Folder for force_trace.csv (t_s, raw_N, filtered) and force_trace.svg");
+                 "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
   return [args]() {
     // Flags first: bad values are usage errors (exit 2) before anything is simulated.
     ActionType action;
@@ -83,8 +83,16 @@ std::function<int()> Setup(CLI::App& sub) {
       mode = ParseManipulationMode(args->mode);
       strategy = Strategy::Parse(args->strategy);
       direction = ParseVector(args->direction);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    try {
       if (action == ActionType::kPush) HorizontalDirection(direction);
-      options.filter.F_max = args->f_max;
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--direction '" + args->direction + "': " + e.what());
+    }
+    try {
+      options.filter.F_max_units = args->f_max;
       options.Validate();
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
@@ -92,7 +100,12 @@ std::function<int()> Setup(CLI::App& sub) {
     const Scene scene = ReadSceneFile(args->scene_path);
     const int target = scene.IndexOf(args->target);
     if (target < 0) {
-      throw InputError(args->scene_path + ": --target: no object with id \"" + args->target + "\"");
+      throw UsageError("--target '" + args->target + "': no object with that id in " +
+                       args->scene_path);
+    }
+    if (scene.objects[target].is_static) {
+      throw UsageError("--target '" + args->target + "': the object is static in " +
+                       args->scene_path + " and cannot be moved");
     }
 
     // The strategy's graph decides; `from` defaults to the target's supporter in it.
@@ -118,6 +131,15 @@ std::function<int()> Setup(CLI::App& sub) {
     task.target = target;
     task.from = from;
     task.direction_W = direction;
+    if (mode == ManipulationMode::kSafe) {
+      std::vector<bool> is_static;
+      for (const Object& o : scene.objects) is_static.push_back(o.is_static);
+      if (CheckAction(graph, action, target, from, is_static).objects_to_secure.empty()) {
+        throw UsageError("--mode 'safe': the " + strategy.Name() + " graph names no object to " +
+                         "secure for " + ActionTypeName(action) + " of '" + args->target +
+                         "' (nothing may fall; use --mode auto or naive)");
+      }
+    }
     const ManipulationResult r = Manipulate(scene, graph, task, mode, options);
 
     // The report: decision, hands, sensor, graphs, success, then every object's outcome.
@@ -147,9 +169,12 @@ std::function<int()> Setup(CLI::App& sub) {
     for (int o : r.not_secured) not_secured.push_back(scene.objects[o].id);
     j["not_secured"] = not_secured;
     j["secure_pose"] = r.secure_how.empty() ? nlohmann::json() : nlohmann::json(r.secure_how);
-    j["peak_filtered_force"] =
-        r.securing && !r.trace.empty() ? Number(r.peak_filtered_force) : nlohmann::json();
-    j["f_max"] = options.filter.F_max;
+    const bool sensed = r.securing && !r.trace.empty();
+    j["peak_filtered_force_units"] =
+        sensed ? Number(r.peak_filtered_force_units) : nlohmann::json();
+    j["peak_filtered_force_N"] = sensed ? Number(r.peak_filtered_force_N) : nlohmann::json();
+    j["F_max_units"] = options.filter.F_max_units;
+    j["F_max_N"] = r.F_max_N;
     j["fall_detected"] = r.fall_detected;
     j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();
     j["action_start_s"] = r.action_start_s;
@@ -175,7 +200,8 @@ std::function<int()> Setup(CLI::App& sub) {
       const std::string csv = args->out_dir + "/force_trace.csv";
       const std::string svg = args->out_dir + "/force_trace.svg";
       WriteFileAtomic(csv, ForceTraceCsv(r.trace));
-      WriteFileAtomic(svg, ForceTraceSvg(r.trace, options.filter.F_max, r.action_start_s,
+      WriteFileAtomic(svg, ForceTraceSvg(r.trace, options.filter.F_max_units,
+                                         options.sensor.scale_N_per_unit, r.action_start_s,
                                          scene.name + ": " + ActionTypeName(action) + " " +
                                              scene.objects[target].id + ", securing hand " +
                                              (r.securing ? HandName(*r.securing) : "none")));
@@ -189,6 +215,7 @@ std::function<int()> Setup(CLI::App& sub) {
                                       {"drop_m", o.drop_m},
                                       {"moved", o.moved},
                                       {"fell", o.fell},
+                                      {"robot_contact", o.robot_contact},
                                       {"touches", o.touches}};
     }
     j["objects"] = objects;

@@ -1,26 +1,14 @@
-// Registers the robot layer's executor for `supportbench table` (bench/robot_executor.h).
-// It lives in the binary because a static initialiser inside the static library is dropped.
-#include <memory>
-#include <mutex>
+// The robot executor for `supportbench table --robot on` (bench/robot_executor.h): one run
+// cache per call, keyed by this build's commit, passed in through TableOptions::robot.
+#include "tools/supportbench/robot_table.h"
 
 #include "bench/robot_executor.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
-namespace {
 
-// The shared run cache, made on first use and keyed by this build's commit.
-std::unique_ptr<RobotExecutor> MakeExecutor() {
-  static std::once_flag once;
-  static RobotExecutorFactory factory;
-  std::call_once(once, [] {
-    factory =
-        SimRobotExecutorFactory(std::make_shared<RobotRunCache>(kGitCommit, RobotTaskOptions{}));
-  });
-  return factory();
+std::shared_ptr<RobotExecutor> MakeTableRobotExecutor() {
+  return MakeSimRobotExecutor(std::make_shared<RobotRunCache>(kGitCommit, RobotTaskOptions{}));
 }
 
-const bool kRobotRegistered = RegisterRobotExecutor(MakeExecutor);
-
-}  // namespace
 }  // namespace supportbench::cli

@@ -18,6 +18,7 @@
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
 #include "tools/supportbench/options.h"
+#include "tools/supportbench/robot_table.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -98,16 +99,17 @@ std::function<int()> Setup(CLI::App& sub) {
       throw UsageError(e.what());
     }
     options.threads = args->threads;
-    // --robot off: drop the robot layer's executor, so no robot table is computed.
+    // --robot on passes the simulated robot's executor in; off computes no robot table.
     if (args->robot != "on" && args->robot != "off") {
       throw UsageError("--robot '" + args->robot + "': expected on or off");
     }
-    if (args->robot == "off") RegisterRobotExecutor({});
+    if (args->robot == "on") options.robot = MakeTableRobotExecutor();
 
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
     std::vector<std::string> dirs = args->dirs;
-    if (dirs.empty()) dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1));
+    if (dirs.empty()) dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1,
+                                                     DefaultPerceiver()));
     const std::vector<std::string> scene_dirs = ResolveSceneDirs(dirs);
     if (args->input == "auto") {
       // Perceived shapes too when perception ran on every scene.
