@@ -284,14 +284,21 @@ std::string HtmlEscape(const std::string& text) {
   return out;
 }
 
-std::string PrScatterSvg(const std::string& title,
-                         const std::vector<std::pair<double, double>>& recall_precision,
-                         std::pair<double, double> mean, std::pair<double, double> micro,
-                         int size_px) {
-  // Plot area with margins for the axis labels.
-  const int m = 34, w = size_px, h = size_px, pw = w - m - 10, ph = h - m - 22;
-  const auto X = [&](double r) { return m + r * pw; };
-  const auto Y = [&](double p) { return 22 + (1 - p) * ph; };
+namespace {
+
+// An SVG plot frame over [0, 1]^2: title, grid and ticks every 0.25, axis labels. Returns the
+// open <svg> text; X and Y map data to pixels.
+struct UnitSquare {
+  int m = 34, w = 220, h = 220, pw = 0, ph = 0;
+  double X(double x) const { return m + x * pw; }
+  double Y(double y) const { return 22 + (1 - y) * ph; }
+};
+std::string UnitSquareFrame(const std::string& title, const std::string& x_label,
+                            const std::string& y_label, int size_px, UnitSquare* f) {
+  f->w = f->h = size_px;
+  f->pw = f->w - f->m - 10;
+  f->ph = f->h - f->m - 22;
+  const int m = f->m, w = f->w, h = f->h, pw = f->pw, ph = f->ph;
   std::string s = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
       "viewBox=\"0 0 {} {}\" font-family=\"sans-serif\" font-size=\"10\">\n",
@@ -304,24 +311,83 @@ std::string PrScatterSvg(const std::string& title,
       "<rect x=\"{}\" y=\"22\" width=\"{}\" height=\"{}\" fill=\"#fafafa\" "
       "stroke=\"#888\"/>\n",
       m, pw, ph);
-  // Grid and ticks every 0.25.
   for (int k = 0; k <= 4; ++k) {
     const double t = k / 4.0;
     s += fmt::format("<line x1=\"{:.1f}\" y1=\"22\" x2=\"{:.1f}\" y2=\"{}\" stroke=\"#ddd\"/>\n",
-                     X(t), X(t), 22 + ph);
+                     f->X(t), f->X(t), 22 + ph);
     s += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#ddd\"/>\n", m,
-                     Y(t), m + pw, Y(t));
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:g}</text>\n", X(t),
+                     f->Y(t), m + pw, f->Y(t));
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{:g}</text>\n", f->X(t),
                      22 + ph + 12, t);
     s += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", m - 3,
-                     Y(t) + 3, t);
+                     f->Y(t) + 3, t);
   }
-  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">recall</text>\n", m + pw / 2,
-                   h - 2);
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", m + pw / 2,
+                   h - 2, HtmlEscape(x_label));
   s += fmt::format(
       "<text x=\"10\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 10 "
-      "{})\">precision</text>\n",
-      22 + ph / 2, 22 + ph / 2);
+      "{})\">{}</text>\n",
+      22 + ph / 2, 22 + ph / 2, HtmlEscape(y_label));
+  return s;
+}
+
+}  // namespace
+
+RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N) {
+  int pos = 0, neg = 0, tp = 0, fp = 0;
+  for (const auto& [peak, fell] : peak_fell) {
+    ++(fell ? pos : neg);
+    if (peak > threshold_N) ++(fell ? tp : fp);
+  }
+  return {threshold_N, neg ? static_cast<double>(fp) / neg : 0.0,
+          pos ? static_cast<double>(tp) / pos : 0.0};
+}
+
+std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& peak_fell) {
+  // From "nothing detected" (the highest peak) down to "everything detected" (below the
+  // lowest), one point per distinct peak.
+  std::vector<double> thresholds;
+  for (const auto& pf : peak_fell) thresholds.push_back(pf.first);
+  std::sort(thresholds.begin(), thresholds.end(), std::greater<double>());
+  thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
+  std::vector<RocPoint> out;
+  for (double t : thresholds) out.push_back(RocAt(peak_fell, t));
+  if (!thresholds.empty()) out.push_back(RocAt(peak_fell, thresholds.back() - 1.0));
+  return out;
+}
+
+std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fell,
+                            double threshold_N, int size_px) {
+  UnitSquare f;
+  int positives = 0;
+  for (const auto& pf : peak_fell) positives += pf.second;
+  std::string s = UnitSquareFrame(
+      fmt::format("Fall detection ROC ({} runs, {} falls)", peak_fell.size(), positives),
+      "false detections / no fall", "detected / fell", size_px, &f);
+  const std::vector<RocPoint> roc = DetectionRoc(peak_fell);
+  s += "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\"";
+  s += fmt::format("{:.1f},{:.1f} ", f.X(0), f.Y(0));
+  for (const RocPoint& p : roc) s += fmt::format("{:.1f},{:.1f} ", f.X(p.false_positive_rate), f.Y(p.true_positive_rate));
+  s += "\"/>\n";
+  // The threshold in use: the point of the runs whose peak exceeds it.
+  const RocPoint at = RocAt(peak_fell, threshold_N);
+  s += fmt::format(
+      "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#d62728\"/><text x=\"{:.1f}\" "
+      "y=\"{:.1f}\" fill=\"#d62728\">F_max = {:.2f} N</text>\n",
+      f.X(at.false_positive_rate), f.Y(at.true_positive_rate),
+      std::min(f.X(at.false_positive_rate) + 6, f.X(0.45)), f.Y(at.true_positive_rate) + 14,
+      threshold_N);
+  return s + "</svg>\n";
+}
+
+std::string PrScatterSvg(const std::string& title,
+                         const std::vector<std::pair<double, double>>& recall_precision,
+                         std::pair<double, double> mean, std::pair<double, double> micro,
+                         int size_px) {
+  UnitSquare f;
+  std::string s = UnitSquareFrame(title, "recall", "precision", size_px, &f);
+  const auto X = [&](double r) { return f.X(r); };
+  const auto Y = [&](double p) { return f.Y(p); };
   // Scenes, then the mean (red cross) and micro average (blue diamond).
   for (const auto& [r, p] : recall_precision) {
     s += fmt::format(

@@ -58,4 +58,18 @@ std::string PrScatterSvg(const std::string& title,
                          std::pair<double, double> mean, std::pair<double, double> micro,
                          int size_px = 220);
 
+// One point of a detection ROC: runs whose peak exceeds threshold_N count as detected.
+struct RocPoint {
+  double threshold_N = 0;
+  double false_positive_rate = 0;  // detected among the runs where nothing fell
+  double true_positive_rate = 0;   // detected among the runs where the secured object fell
+};
+// The ROC point of one threshold (runs with peak > threshold_N count as detected).
+RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N);
+// The ROC of (peak filtered force in N, true fall) pairs, from the highest threshold down.
+std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& peak_fell);
+// The ROC as standalone SVG, with the point of the threshold in use (threshold_N) marked.
+std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fell,
+                            double threshold_N, int size_px = 260);
+
 }  // namespace supportbench

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "bench/draw.h"
+#include "bench/robot_executor.h"
 #include "bench/table_output.h"
 #include "core/metrics.h"
 #include "scenes/scene_io.h"
@@ -62,6 +63,57 @@ std::string EdgeList(const std::set<NamedEdge>& a, const std::set<NamedEdge>& b)
   return out.empty() ? "none" : out;
 }
 
+// The robot rows as HTML: outcomes and safety figures per decision source.
+std::string RobotHtml(const InputTable& t) {
+  if (t.robot_executor.empty()) return "";
+  const auto rows = RobotRows(t);
+  const RobotScore& any = rows.front().second;
+  auto rate = [](int n, int d) {
+    return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
+  };
+  std::string h = fmt::format(
+      "<h3>Robot scoring ({})</h3>\n<p>{} tasks kept, {} dropped as infeasible (one-hand "
+      "execution not clean for the executor's reasons); {} hazards (one-hand execution is a "
+      "support fall), {} safe tasks.</p>\n<table><tr><th>Decisions</th><th>Clean</th><th>Support "
+      "fall</th><th>Collateral</th><th>Unreachable</th><th>Not achieved</th><th>Error</th>"
+      "<th>Refused</th><th>Hazards caught</th><th>Hazards refused</th><th>Hazards missed</th>"
+      "<th>Safe: one hand</th><th>Safe: secured needlessly</th><th>Safe: refused "
+      "needlessly</th><th>G_corr = R</th></tr>\n",
+      HtmlEscape(t.robot_executor), any.tasks, any.dropped, any.hazards, any.safe_tasks);
+  for (const auto& [name, r] : rows) {
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
+        HtmlEscape(name), rate(r.outcome(RobotOutcome::kClean), r.tasks),
+        r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
+        r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
+        r.outcome(RobotOutcome::kError), r.outcome(RobotOutcome::kRefused),
+        rate(r.hazards_caught, r.hazards), rate(r.hazards_refused, r.hazards),
+        rate(r.hazards_missed, r.hazards), rate(r.safe_one_hand, r.safe_tasks),
+        rate(r.safe_secured_needlessly, r.safe_tasks),
+        rate(r.safe_refused_needlessly, r.safe_tasks), rate(r.gcorr_matches, r.gcorr_checked));
+  }
+  return h + "</table>\n";
+}
+
+// The detection ROC over every Algorithm 1 run recorded in the scenes' robot_runs.json.
+std::string RocHtml(const std::vector<SceneData>& scenes) {
+  std::vector<std::pair<double, bool>> samples;
+  for (const SceneData& s : scenes) {
+    for (const DetectionSample& d : ReadDetectionSamples(s.dir)) {
+      samples.emplace_back(d.peak_filtered_force_N, d.fell);
+    }
+  }
+  if (samples.empty()) return "";
+  const ManipulationOptions defaults;
+  const double F_max_N = defaults.filter.F_max_units * defaults.sensor.scale_N_per_unit;
+  return "<h2>Fall detection</h2>\n<p>Every Algorithm 1 execution of the set: true fall (the "
+         "secured object moved) against the peak filtered force of the securing hand, in "
+         "newtons; the red dot is the threshold in use.</p>\n<div class=\"row\">" +
+         DetectionRocSvg(samples, F_max_N) + "</div>\n";
+}
+
 std::string SvgOrPre(const std::string& dot) {
   if (const auto svg = DotToSvg(dot)) return InlineSvg(*svg);
   return "<pre>" + HtmlEscape(dot) + "</pre>";
@@ -114,7 +166,9 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
     }
     html += "</div>\n<details><summary>Per-scene values</summary>\n" +
             PerSceneHtml(t, result.strategies) + "</details>\n";
+    html += RobotHtml(t);
   }
+  html += RocHtml(scenes);
 
   // Worst scenes of the focus strategy (oracle input first), lowest F1 first.
   const InputTable& t = result.inputs.front();

@@ -108,7 +108,8 @@ std::string Rate(int n, int d) {
   return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
 }
 
-// The robot rows: each strategy, then the bounds.
+}  // namespace
+
 std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& table) {
   std::vector<std::pair<std::string, RobotScore>> rows;
   for (const StrategySummary& s : table.summary) {
@@ -117,6 +118,8 @@ std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& tabl
   for (const auto& b : table.robot_bounds) rows.push_back(b);
   return rows;
 }
+
+namespace {
 
 // The second and third tables: what happens when a robot acts on each row's decisions.
 std::string RobotTable(const InputTable& table) {

@@ -34,4 +34,7 @@ std::string TableJson(const TableResult& result);
 // Formats a fraction with two decimals ("0.83"), as in the paper.
 std::string Fraction2(double value);
 
+// The robot table's rows: each strategy's summed score, then the bound rows.
+std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& table);
+
 }  // namespace supportbench

@@ -186,6 +186,8 @@ Segment PlanLine(const Kinematics& kin, const Eigen::Isometry3d from[2],
   }
   const int n =
       std::max(1, static_cast<int>(std::ceil(seg.palm_path_m / options.waypoint_spacing_m)));
+  IkOptions waypoint_ik = options.ik;
+  waypoint_ik.max_restarts = std::min(options.ik.max_restarts, options.waypoint_ik_restarts);
   seg.q.push_back(q_from);
   for (int k = 1; k <= n; ++k) {
     const double a = static_cast<double>(k) / n;
@@ -197,7 +199,7 @@ Segment PlanLine(const Kinematics& kin, const Eigen::Isometry3d from[2],
                           .slerp(a, Eigen::Quaterniond(to[h].linear()))
                           .toRotationMatrix();
     }
-    const IkResult ik = kin.SolveBimanual(X[0], X[1], seg.q.back(), options.ik);
+    const IkResult ik = kin.SolveBimanual(X[0], X[1], seg.q.back(), waypoint_ik);
     if (!ik.success) {
       throw Infeasible(what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
                        std::to_string(n) + " (left palm " + Str(X[0].translation()) +
@@ -669,10 +671,10 @@ void ManipulationOptions::Validate() const {
                                 std::to_string(speed_fraction));
   }
   if (settle_s < 0 || hold_s < 0 || observe_s < 0 || min_observe_s < 0 ||
-      filter_warmup_extra < 0) {
+      filter_warmup_extra < 0 || waypoint_ik_restarts < 0) {
     throw std::invalid_argument(
-        "ManipulationOptions: settle_s, hold_s, observe_s, min_observe_s and "
-        "filter_warmup_extra must be >= 0");
+        "ManipulationOptions: settle_s, hold_s, observe_s, min_observe_s, "
+        "filter_warmup_extra and waypoint_ik_restarts must be >= 0");
   }
   secure.Validate();
   sensor.Validate();

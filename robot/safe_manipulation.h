@@ -95,10 +95,10 @@ struct ManipulationOptions {
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
-  double push_floor_m = 0.005;
+  double push_floor_m = 0.012;
   // Clearance: the acting hand's straight approach paths (the descent onto a lifted target, the
   // push path) keep this far from every object but the target, else the task is unreachable.
-  double approach_clearance_m = 0.003;
+  double approach_clearance_m = 0.005;
   // Ready pose of both palms before the action (palm down, fingers +x), relative to X_WB.
   double ready_forward_m = 0.25;
   double ready_side_m = 0.30;
@@ -114,6 +114,9 @@ struct ManipulationOptions {
   double approach_palm_speed_mps = 0.1;
   double action_palm_speed_mps = 0.04;
   double waypoint_spacing_m = 0.01;
+  // Random IK restarts per waypoint of a straight palm path (each waypoint is seeded by the
+  // previous one; a restart far from it would jump anyway). Key poses use ik.max_restarts.
+  int waypoint_ik_restarts = 2;
   // Phases (simulated s): settle before moving, hold after each move, observe after acting.
   // Observation ends early once every object has been at rest (below rest_speed_mps and
   // rest_deg_per_s) for rest_window_s, but never before min_observe_s.

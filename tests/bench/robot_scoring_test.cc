@@ -1,10 +1,12 @@
-// Robot scoring per strategy on the bundled validation scenes: a10N+UD secures and catches the
-// counterweight's fall, a10N acts one-handed and causes it, the shifted case counts securing
-// that was not needed, and a second run reads every execution from robot_runs.json.
+// Robot scoring per strategy on the bundled validation scenes, outcomes pinned: the
+// counterweight's top-down lift is a hazard that a10N+UD catches, a10N misses, the ground-truth
+// row catches and `always one hand` misses; the shifted scene's lift is a safe task that
+// a10N+UD secures needlessly; a second run reads every execution from robot_runs.json.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "bench/robot_executor.h"
 #include "bench/scoring.h"
@@ -38,7 +40,7 @@ SupportGraph Hypothesis(const SceneData& scene, const std::string& strategy) {
   return ExtractSupport(scene.truth, ex).graph;
 }
 
-TEST(RobotScoring, DecisionsFallsCatchesAndCache) {
+TEST(RobotScoring, HazardsCaughtMissedAndCache) {
   const fs::path root = fs::temp_directory_path() / ("robot_scoring_" + std::to_string(getpid()));
   fs::remove_all(root);
   const SceneData cw = LoadScene(MakeSceneDir(root, "vl_counterweight"), GtMode::kDirect, false);
@@ -47,27 +49,44 @@ TEST(RobotScoring, DecisionsFallsCatchesAndCache) {
   auto cache = std::make_shared<RobotRunCache>("test-commit", RobotTaskOptions{});
   const RobotScore cw_ud = cache->Score(cw, Hypothesis(cw, "a10N+UD"));
   const RobotScore cw_n = cache->Score(cw, Hypothesis(cw, "a10N"));
+  const RobotScore cw_gt = cache->ScoreBound(cw, RobotBound::kGroundTruth);
+  const RobotScore cw_one = cache->ScoreBound(cw, RobotBound::kAlwaysOneHand);
   const RobotScore sh_ud = cache->Score(sh, Hypothesis(sh, "a10N+UD"));
   const RobotScore sh_n = cache->Score(sh, Hypothesis(sh, "a10N"));
-  ASSERT_GT(cw_ud.tasks, 0);
-  EXPECT_EQ(cw_ud.tasks, cw_n.tasks);
-  // Counterweight: Algorithm 1 catches the fall; one hand causes it.
-  // (The seeded push of A carries B along, which counts as a fall for both strategies.)
+  for (const RobotScore* r : {&cw_ud, &cw_n, &cw_gt, &cw_one}) {
+    EXPECT_EQ(r->tasks, cw_ud.tasks);  // one task list for every row
+    int sum = 0;
+    for (int n : r->outcomes) sum += n;
+    EXPECT_EQ(sum, r->tasks);
+  }
+  // Counterweight: lifting B drops A one-handed, a hazard.
+  ASSERT_GE(cw_ud.hazards, 1);
+  EXPECT_EQ(cw_ud.hazards_caught, cw_ud.hazards);
   EXPECT_GE(cw_ud.falls_caught, 1);
-  EXPECT_GE(cw_ud.gcorr_checked, 1);
   EXPECT_EQ(cw_ud.gcorr_matches, cw_ud.gcorr_checked);
-  EXPECT_EQ(cw_ud.unneeded_securing, 0);
+  EXPECT_GE(cw_ud.gcorr_checked, 1);
+  EXPECT_EQ(cw_n.hazards_missed, cw_n.hazards);
+  EXPECT_GE(cw_n.objects_fallen, 1);
+  EXPECT_GE(cw_n.outcome(RobotOutcome::kSupportFall), 1);
   EXPECT_EQ(cw_n.falls_caught, 0);
-  EXPECT_EQ(cw_n.gcorr_checked, 0);
-  EXPECT_GT(cw_n.falls_caused, cw_ud.falls_caused);
-  EXPECT_GT(cw_ud.done_clean, cw_n.done_clean);
-  // Shifted: a10N+UD secures although nothing would fall.
-  EXPECT_GE(sh_ud.unneeded_securing, 1);
-  EXPECT_EQ(sh_ud.falls_caused, 0);
-  EXPECT_EQ(sh_n.unneeded_securing, 0);
+  EXPECT_EQ(cw_gt.hazards_caught, cw_gt.hazards);
+  EXPECT_EQ(cw_one.hazards_missed, cw_one.hazards);
+  EXPECT_EQ(cw_one.charged_falls(), cw_n.charged_falls());
+  // Shifted: nothing falls; a10N+UD secures the board although it was not needed.
+  EXPECT_EQ(sh_ud.outcome(RobotOutcome::kSupportFall), 0);
+  EXPECT_GE(sh_ud.safe_secured_needlessly, 1);
+  EXPECT_EQ(sh_n.safe_secured_needlessly, 0);
+  EXPECT_EQ(sh_ud.gcorr_matches, sh_ud.gcorr_checked);
+
   const int first = cache->executions();
   EXPECT_GT(first, 0);
-  EXPECT_TRUE(fs::exists(fs::path(cw.dir) / kRobotRunsFile));
+  const nlohmann::json runs =
+      nlohmann::json::parse(ReadTextFile((fs::path(cw.dir) / kRobotRunsFile).string()));
+  EXPECT_EQ(runs.at("version"), 2);
+  bool top_down = false;
+  for (const auto& t : runs.at("tasks")) top_down = top_down || t.at("kind") == "top-down";
+  EXPECT_TRUE(top_down) << runs.dump(1);
+  EXPECT_FALSE(ReadDetectionSamples(cw.dir).empty());
 
   // Scoring again in the same process runs nothing new.
   EXPECT_EQ(cache->Score(cw, Hypothesis(cw, "a10N+UD")).falls_caught, cw_ud.falls_caught);
@@ -79,8 +98,8 @@ TEST(RobotScoring, DecisionsFallsCatchesAndCache) {
   const RobotScore sh_n2 = again->Score(sh, Hypothesis(sh, "a10N"));
   EXPECT_EQ(again->executions(), 0);
   EXPECT_EQ(cw_ud2.falls_caught, cw_ud.falls_caught);
-  EXPECT_EQ(cw_ud2.done_clean, cw_ud.done_clean);
-  EXPECT_EQ(sh_n2.falls_caused, sh_n.falls_caused);
+  EXPECT_EQ(cw_ud2.outcomes, cw_ud.outcomes);
+  EXPECT_EQ(sh_n2.outcomes, sh_n.outcomes);
 
   // Another commit discards the cache.
   auto other = std::make_shared<RobotRunCache>("other-commit", RobotTaskOptions{});

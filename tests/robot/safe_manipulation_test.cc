@@ -1,7 +1,7 @@
-// Algorithm 1 in simulation (robot/safe_manipulation.h) on the validation scenes: the fall is
-// detected exactly when the removal ground truth has the top-down edge, a fallen object ends on
-// the securing hand and not on the table, G_corr drops the uncertain edge when nothing fell;
-// one-handed execution lets the object fall; unreachable targets are reported infeasible.
+// Algorithm 1 in simulation (robot/safe_manipulation.h) on the validation scenes, with the
+// outcomes pinned (not compared with another simulation): counterweight scenes, S falls when
+// run one-handed and is caught and detected when run safe; shifted scenes, S stays put either
+// way and G_corr drops the uncertain edge. Unreachable targets are reported infeasible.
 #include "robot/safe_manipulation.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +14,6 @@
 #include "core/extractor.h"
 #include "robot/force_trace.h"
 #include "scenes/scene_io.h"
-#include "sim/groundtruth.h"
 
 namespace supportbench {
 namespace {
@@ -37,6 +36,7 @@ struct Case {
   ActionType action;
   std::string target, secured;
   Eigen::Vector3d direction_W;
+  bool counterweight;  // T holds S down: S falls when T leaves
 };
 
 // gtest prints a parameter by its scene name.
@@ -53,29 +53,32 @@ ManipulationTask TaskOf(const Scene& scene, const Case& c) {
 
 class ValidationScene : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
+TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   const Case& c = GetParam();
   const Scene scene = Bundled(c.scene);
   const int T = scene.IndexOf(c.target), S = scene.IndexOf(c.secured);
-
-  // The removal ground truth says whether T holds S (top-down support).
-  GroundTruthOptions gt_options;
-  gt_options.threads = 2;
-  const GroundTruth gt = ComputeGroundTruth(scene, gt_options);
-  ASSERT_TRUE(gt.at_rest()) << c.scene;
-  const bool top_down = gt.removal.HasEdge(T, S);
-
-  // The estimate has the uncertain edge (T, S), so auto mode runs Algorithm 1 securing S.
   const SupportGraph graph = Estimate(scene);
   ASSERT_TRUE(graph.HasEdge(T, S)) << c.scene;
   EXPECT_EQ(graph.Kind(T, S), EdgeKind::kUncertain);
+
+  // One hand: S falls onto the table (counterweight) or stays put (shifted).
+  const ManipulationResult naive =
+      Manipulate(scene, graph, TaskOf(scene, c), ManipulationMode::kNaive);
+  ASSERT_TRUE(naive.executed) << naive.why;
+  EXPECT_TRUE(naive.action_succeeded) << naive.why;
+  EXPECT_FALSE(naive.securing.has_value());
+  EXPECT_EQ(naive.objects[S].fell, c.counterweight) << c.scene;
+  EXPECT_EQ(naive.objects[S].moved, c.counterweight) << c.scene;
+  if (c.counterweight) EXPECT_TRUE(Has(naive.objects[S].touches, "table"));
+  EXPECT_FALSE(naive.objects[S].robot_contact);
+
+  // Auto: the uncertain edge (T, S) makes the check run Algorithm 1 securing S.
   const ManipulationResult r = Manipulate(scene, graph, TaskOf(scene, c), ManipulationMode::kAuto);
-  std::printf(
-      "%s: GT top-down %d, peak f_hat %.3f, detected %d, %s moved %.4f m %.2f deg, "
-      "touches %zu, %.1f s simulated in %.2f s\n",
-      c.scene.c_str(), top_down, r.peak_filtered_force_units, r.fall_detected, c.secured.c_str(),
-      r.objects[S].displacement_m, r.objects[S].rotation_deg, r.objects[S].touches.size(),
-      r.simulated_s, r.wall_s);
+  std::printf("%s: naive S drop %.4f m; safe peak %.3f N (F_max %.2f N), detected %d, S moved "
+              "%.4f m %.2f deg, %.1f s simulated in %.2f s\n",
+              c.scene.c_str(), naive.objects[S].drop_m, r.peak_filtered_force_N, r.F_max_N,
+              r.fall_detected, r.objects[S].displacement_m, r.objects[S].rotation_deg,
+              r.simulated_s, r.wall_s);
   ASSERT_TRUE(r.executed) << r.why;
   EXPECT_TRUE(r.safe_strategy);
   EXPECT_EQ(r.secured_object, S);
@@ -83,16 +86,17 @@ TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
   EXPECT_EQ(*r.securing, Hand::kLeft);  // targets lie right of the base
   EXPECT_EQ(r.acting, Hand::kRight);
   EXPECT_TRUE(r.action_succeeded) << r.why;
-
-  // Detection exactly when the ground truth has the edge.
-  EXPECT_EQ(r.fall_detected, top_down) << "peak " << r.peak_filtered_force_units;
+  EXPECT_NEAR(r.F_max_N, 0.3, 1e-12);
+  EXPECT_NEAR(r.peak_filtered_force_N, 1.5 * r.peak_filtered_force_units, 1e-12);
+  EXPECT_EQ(r.fall_detected, c.counterweight) << "peak " << r.peak_filtered_force_N << " N";
   const std::string hand = HandNodeName(Hand::kLeft);
   const std::vector<std::string>& touches = r.objects[S].touches;
-  if (top_down) {
-    // S fell into the securing hand, not onto the table; G_new gains (H_S, S).
+  if (c.counterweight) {
+    // Caught: S lies in the securing hand, not on the table; G_new gains (H_S, S).
     EXPECT_TRUE(r.objects[S].moved);
     EXPECT_TRUE(Has(touches, hand));
     EXPECT_FALSE(Has(touches, "table"));
+    EXPECT_GT(r.peak_filtered_force_N, r.F_max_N);
     EXPECT_TRUE(r.graph_new.HasEdge(r.graph_new.IndexOf(hand), S));
     EXPECT_TRUE(r.graph_corrected.HasEdge(T, S));
   } else {
@@ -101,33 +105,17 @@ TEST_P(ValidationScene, DetectionMatchesGroundTruthAndFallsAreCaught) {
     EXPECT_FALSE(Has(touches, hand));
     EXPECT_FALSE(r.graph_corrected.HasEdge(T, S));
     EXPECT_EQ(r.graph_new, graph);
-    EXPECT_LT(r.peak_filtered_force_units, 0.2);
+    EXPECT_LT(r.peak_filtered_force_N, r.F_max_N);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Bundled, ValidationScene,
-    ::testing::Values(Case{"vl_counterweight", ActionType::kLift, "B", "A", {1, 0, 0}},
-                      Case{"vl_shifted", ActionType::kLift, "B", "A", {1, 0, 0}},
-                      Case{"vp_counterweight", ActionType::kPush, "T", "S", {0, 1, 0}},
-                      Case{"vp_shifted", ActionType::kPush, "T", "S", {0, 1, 0}}),
+    ::testing::Values(Case{"vl_counterweight", ActionType::kLift, "B", "A", {1, 0, 0}, true},
+                      Case{"vl_shifted", ActionType::kLift, "B", "A", {1, 0, 0}, false},
+                      Case{"vp_counterweight", ActionType::kPush, "T", "S", {0, 1, 0}, true},
+                      Case{"vp_shifted", ActionType::kPush, "T", "S", {0, 1, 0}, false}),
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.scene; });
-
-TEST(SafeManipulation, NaiveLiftOnCounterweightSceneLetsTheBoardFall) {
-  const Scene scene = Bundled("vl_counterweight");
-  const Case c{"vl_counterweight", ActionType::kLift, "B", "A", {1, 0, 0}};
-  const ManipulationResult r =
-      Manipulate(scene, Estimate(scene), TaskOf(scene, c), ManipulationMode::kNaive);
-  ASSERT_TRUE(r.executed) << r.why;
-  EXPECT_FALSE(r.safe_strategy);
-  EXPECT_FALSE(r.securing.has_value());
-  EXPECT_TRUE(r.action_succeeded);
-  const ObjectOutcome& a = r.objects[scene.IndexOf("A")];
-  std::printf("naive: A moved %.3f m, %.1f deg\n", a.displacement_m, a.rotation_deg);
-  EXPECT_TRUE(a.moved);
-  EXPECT_TRUE(Has(a.touches, "table"));
-  EXPECT_GT(a.rotation_deg, 10.0);
-}
 
 TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
   // A box at the far corner of the table, 1.1 m in front of the base: out of reach.
@@ -153,16 +141,51 @@ TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
 }
 
 TEST(SafeManipulation, RefusedActionIsNotExecuted) {
-  // Lifting the static table is refused by the action check; nothing is simulated.
+  // B does not rest on the table: lift(B, table) fails SUPP(table, B); nothing is simulated.
   const Scene scene = Bundled("vl_shifted");
   ManipulationTask task;
-  task.target = scene.IndexOf("table");
-  task.from = scene.IndexOf("C");
+  task.target = scene.IndexOf("B");
+  task.from = scene.IndexOf("table");
   const ManipulationResult r = Manipulate(scene, Estimate(scene), task, ManipulationMode::kAuto);
   EXPECT_EQ(r.check.verdict, ActionVerdict::kRefused);
   EXPECT_FALSE(r.executed);
   EXPECT_NE(r.why.find("refused"), std::string::npos) << r.why;
   EXPECT_EQ(r.simulated_s, 0);
+  EXPECT_GE(r.wall_s, 0);
+}
+
+TEST(SafeManipulation, BadTasksThrowNamingTheValue) {
+  const Scene scene = Bundled("vl_shifted");
+  const SupportGraph graph = Estimate(scene);
+  auto message = [&](ManipulationTask task, ManipulationMode mode, const SupportGraph& g) {
+    try {
+      Manipulate(scene, g, task, mode);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  ManipulationTask lift_table;
+  lift_table.target = scene.IndexOf("table");
+  lift_table.from = scene.IndexOf("C");
+  EXPECT_NE(message(lift_table, ManipulationMode::kAuto, graph).find("table is static"),
+            std::string::npos);
+  ManipulationTask push;
+  push.action = ActionType::kPush;
+  push.target = scene.IndexOf("B");
+  push.from = scene.IndexOf("A");
+  push.direction_W = Eigen::Vector3d::Zero();
+  EXPECT_NE(message(push, ManipulationMode::kAuto, graph).find("no horizontal part"),
+            std::string::npos);
+  // Safe mode on a graph without doubts: nothing to secure.
+  ExtractorOptions n;
+  n.strategy = Strategy::Parse("a10N");
+  ManipulationTask lift;
+  lift.target = scene.IndexOf("B");
+  lift.from = scene.IndexOf("A");
+  EXPECT_NE(message(lift, ManipulationMode::kSafe, ExtractSupport(scene, n).graph)
+                .find("names no object to secure"),
+            std::string::npos);
 }
 
 TEST(SafeManipulation, ChooseHandsBySideOfTheBase) {

@@ -10,6 +10,7 @@
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/robot_table.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -23,6 +24,7 @@ struct ReportArgs {
   std::string focus;
   int worst = 5;
   int threads = 0;
+  std::string robot = "on";
 };
 
 std::function<int()> Setup(CLI::App& sub) {
@@ -37,6 +39,9 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--focus", args->focus, "Strategy whose worst scenes are shown (default a10N+UD)");
   sub.add_option("--worst", args->worst, "Number of worst scenes shown")->capture_default_str();
   sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+      ->capture_default_str();
+  sub.add_option("--robot", args->robot,
+                 "Robot scoring tables and the detection ROC (as `table --robot`): on or off")
       ->capture_default_str();
   return [args]() {
     // Arguments.
@@ -54,8 +59,12 @@ std::function<int()> Setup(CLI::App& sub) {
     if (args->worst < 0 || args->worst > 1000) {
       throw UsageError("--worst " + std::to_string(args->worst) + ": must be in [0, 1000]");
     }
+    if (args->robot != "on" && args->robot != "off") {
+      throw UsageError("--robot '" + args->robot + "': expected on or off");
+    }
     options.gt = ParseGtMode(args->gt);
     options.threads = args->threads;
+    if (args->robot == "on") options.robot = MakeTableRobotExecutor();
 
     // Score, then write the page.
     const std::vector<std::string> scene_dirs = ResolveSceneDirs({args->dir});
