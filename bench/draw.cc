@@ -322,8 +322,8 @@ std::string UnitSquareFrame(const std::string& title, const std::string& x_label
     s += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", m - 3,
                      f->Y(t) + 3, t);
   }
-  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", m + pw / 2,
-                   h - 2, HtmlEscape(x_label));
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", m + pw / 2, h - 2,
+                   HtmlEscape(x_label));
   s += fmt::format(
       "<text x=\"10\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 10 "
       "{})\">{}</text>\n",
@@ -367,7 +367,8 @@ std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fel
   const std::vector<RocPoint> roc = DetectionRoc(peak_fell);
   s += "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\"";
   s += fmt::format("{:.1f},{:.1f} ", f.X(0), f.Y(0));
-  for (const RocPoint& p : roc) s += fmt::format("{:.1f},{:.1f} ", f.X(p.false_positive_rate), f.Y(p.true_positive_rate));
+  for (const RocPoint& p : roc)
+    s += fmt::format("{:.1f},{:.1f} ", f.X(p.false_positive_rate), f.Y(p.true_positive_rate));
   s += "\"/>\n";
   // The threshold in use: the point of the runs whose peak exceeds it.
   const RocPoint at = RocAt(peak_fell, threshold_N);

@@ -183,8 +183,9 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
   }
   html +=
       "</table>\n<p>Files: scene.json, groundtruth*.json, graphs/ (JSON, DOT, SVG), "
-      "scores.csv, manifest.json. Robot runs: not available until the robot layer provides "
-      "an executor.</p>\n</body></html>\n";
+      "scores.csv, manifest.json. Robot runs of this pile: `supportbench table DIR` (robot "
+      "tables, cached in robot_runs.json) and `supportbench report DIR` (with the detection "
+      "ROC).</p>\n</body></html>\n";
   WriteFileAtomic(out + "/report.html", html);
 
   // Manifest last, with the list of files.

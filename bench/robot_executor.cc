@@ -69,8 +69,7 @@ SupportGraph MapToScene(const SupportGraph& graph, const Scene& scene) {
 SupportGraph TruthDecisionGraph(const SupportGraph& gt, const Scene& scene) {
   SupportGraph out(gt.nodes());
   for (const Edge& e : gt.Edges()) {
-    const bool below =
-        scene.objects[e.to].position_WB.z() < scene.objects[e.from].position_WB.z();
+    const bool below = scene.objects[e.to].position_WB.z() < scene.objects[e.from].position_WB.z();
     const bool shared = gt.Predecessors(e.to).size() > 1;
     out.AddEdge(e.from, e.to, below || shared ? EdgeKind::kUncertain : EdgeKind::kCertain);
   }
@@ -210,10 +209,10 @@ struct RobotSceneRunner {
         out->collateral.push_back(st.scene.objects[i].id);
       }
     }
-    out->outcome = out->objects_fallen > 0      ? RobotOutcome::kSupportFall
-                   : !out->collateral.empty()   ? RobotOutcome::kCollateral
-                   : !r.action_succeeded        ? RobotOutcome::kNotAchieved
-                                                : RobotOutcome::kClean;
+    out->outcome = out->objects_fallen > 0    ? RobotOutcome::kSupportFall
+                   : !out->collateral.empty() ? RobotOutcome::kCollateral
+                   : !r.action_succeeded      ? RobotOutcome::kNotAchieved
+                                              : RobotOutcome::kClean;
   }
 
   // Makes sure every (task, decision) in `needed` is in the cache, running the missing ones
@@ -320,8 +319,7 @@ struct RobotSceneRunner {
         holds_down = holds_down || (z(j) < z(i) && !s.objects[j].is_static);
       }
       for (int j : ud.Successors(i)) {
-        doubtful = doubtful ||
-                   (ud.Kind(i, j) == EdgeKind::kUncertain && !st.removal.HasEdge(i, j));
+        doubtful = doubtful || (ud.Kind(i, j) == EdgeKind::kUncertain && !st.removal.HasEdge(i, j));
       }
       if (!topmost) continue;
       out.lift.push_back(i);
@@ -336,7 +334,8 @@ struct RobotSceneRunner {
     const Scene& s = st.scene;
     std::mt19937_64 rng(s.seed ? *s.seed : Fnv1a(s.name.empty() ? data.dir : s.name));
     Targets targets = FindTargets();
-    for (std::vector<int>* v : {&targets.top_down, &targets.shifted, &targets.lift, &targets.push}) {
+    for (std::vector<int>* v :
+         {&targets.top_down, &targets.shifted, &targets.lift, &targets.push}) {
       SeededShuffle(*v, rng);
     }
     auto lifts = [&](const std::vector<int>& ids, const std::string& kind) {
@@ -419,8 +418,8 @@ struct RobotSceneRunner {
 
   // The decision `graph` implies for a task: "refused", "naive" or "safe:S".
   std::string Decision(const SupportGraph& graph, const RobotTask& t) const {
-    const ActionCheck c = CheckAction(graph, t.task.action, t.task.target, t.task.from,
-                                      st.is_static);
+    const ActionCheck c =
+        CheckAction(graph, t.task.action, t.task.target, t.task.from, st.is_static);
     if (c.verdict == ActionVerdict::kRefused) return "refused";
     if (c.verdict == ActionVerdict::kUnsafe && !c.objects_to_secure.empty()) {
       return "safe:" + st.scene.objects[c.objects_to_secure.front()].id;
@@ -518,32 +517,32 @@ void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
   st.truth_decisions = TruthDecisionGraph(st.gt, st.scene);
   const std::string scene_path = scene.dir + "/" + kSceneFile;
   std::error_code ec;
-  st.scene_hash = std::to_string(
-      Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
+  st.scene_hash =
+      std::to_string(Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
   RobotSceneRunner runner{*this, st, scene};
   runner.Load();
   runner.BuildTasks();
   st.ready = true;
 }
 
-RobotScore RobotRunCache::Score(const SceneData& scene, const SupportGraph& hypothesis) {
+// Runs `score` on the scene's runner with the scene's lock held, then saves the disk cache.
+RobotScore RobotRunCache::ScoreWith(const SceneData& scene,
+                                    const std::function<RobotScore(RobotSceneRunner&)>& score) {
   SceneState& st = State(scene);
   std::lock_guard<std::mutex> lock(st.mutex);
   Prepare(st, scene);
   RobotSceneRunner runner{*this, st, scene};
-  const RobotScore score = runner.Score(hypothesis);
+  const RobotScore out = score(runner);
   runner.Save();
-  return score;
+  return out;
+}
+
+RobotScore RobotRunCache::Score(const SceneData& scene, const SupportGraph& hypothesis) {
+  return ScoreWith(scene, [&](RobotSceneRunner& r) { return r.Score(hypothesis); });
 }
 
 RobotScore RobotRunCache::ScoreBound(const SceneData& scene, RobotBound bound) {
-  SceneState& st = State(scene);
-  std::lock_guard<std::mutex> lock(st.mutex);
-  Prepare(st, scene);
-  RobotSceneRunner runner{*this, st, scene};
-  const RobotScore score = runner.ScoreBound(bound);
-  runner.Save();
-  return score;
+  return ScoreWith(scene, [&](RobotSceneRunner& r) { return r.ScoreBound(bound); });
 }
 
 namespace {

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -36,10 +37,10 @@ namespace supportbench {
 inline constexpr const char* kRobotRunsFile = "robot_runs.json";
 
 struct RobotTaskOptions {
-  int top_down = 1;   // top-down lifts per scene
-  int shifted = 1;    // shifted-mass lifts per scene
-  int max_lifts = 2;  // further lifts of top-most objects per scene
-  int pushes = 1;     // pushes per scene
+  int top_down = 1;          // top-down lifts per scene
+  int shifted = 1;           // shifted-mass lifts per scene
+  int max_lifts = 2;         // further lifts of top-most objects per scene
+  int pushes = 1;            // pushes per scene
   int extra_candidates = 2;  // candidates tried per kind beyond its count
   ManipulationOptions manipulation;
 };
@@ -47,13 +48,13 @@ struct RobotTaskOptions {
 // One execution, as cached.
 struct RobotRun {
   RobotOutcome outcome = RobotOutcome::kError;
-  std::string message;  // the error, or why it was unreachable
+  std::string message;         // the error, or why it was unreachable
   bool safe = false;           // Algorithm 1
   bool fall_detected = false;  // the securing hand's filter crossed F_max
   double peak_filtered_force_N = 0;
-  bool secured_moved = false;  // the secured object moved (the ROC's true fall)
-  int objects_fallen = 0;      // objects of R(T) that fell uncaught
-  int falls_caught = 0;        // the secured object lying on the securing hand
+  bool secured_moved = false;           // the secured object moved (the ROC's true fall)
+  int objects_fallen = 0;               // objects of R(T) that fell uncaught
+  int falls_caught = 0;                 // the secured object lying on the securing hand
   std::vector<std::string> collateral;  // ids of objects moved by the executor
   double wall_s = 0;
 };
@@ -66,6 +67,8 @@ struct DetectionSample {
 // The Algorithm 1 executions recorded in SCENE_DIR/robot_runs.json (none if it is absent or
 // unreadable), in key order.
 std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir);
+
+struct RobotSceneRunner;  // robot_executor.cc: the work done with a scene's lock held
 
 // Runs of every scene: memory cache over the on-disk cache. Thread-safe; scenes are
 // independent, calls for one scene are serialised.
@@ -83,6 +86,8 @@ class RobotRunCache {
   struct SceneState;
   SceneState& State(const SceneData& scene);
   void Prepare(SceneState& st, const SceneData& scene);
+  RobotScore ScoreWith(const SceneData& scene,
+                       const std::function<RobotScore(RobotSceneRunner&)>& score);
   std::string commit_;
   RobotTaskOptions options_;
   mutable std::mutex mutex_;

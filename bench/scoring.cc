@@ -146,10 +146,10 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
   data.truth = ReadSceneFile(scene_path);
   data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
   data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
-  data.gt_direct = gt_mode == GtMode::kDirect
-                       ? data.gt
-                       : ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kDirect),
-                                         GtMode::kDirect);
+  data.gt_direct =
+      gt_mode == GtMode::kDirect
+          ? data.gt
+          : ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kDirect), GtMode::kDirect);
   data.removal =
       ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure), GtMode::kClosure);
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).

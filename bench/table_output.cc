@@ -143,9 +143,9 @@ std::string RobotTable(const InputTable& table) {
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
                        Rate(r.outcome(RobotOutcome::kClean), r.tasks),
                        r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
-                       r.outcome(RobotOutcome::kUnreachable),
-                       r.outcome(RobotOutcome::kNotAchieved), r.outcome(RobotOutcome::kError),
-                       r.outcome(RobotOutcome::kRefused), r.objects_fallen, r.falls_caught);
+                       r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
+                       r.outcome(RobotOutcome::kError), r.outcome(RobotOutcome::kRefused),
+                       r.objects_fallen, r.falls_caught);
   }
   out += fmt::format(
       "\nSafety ({} hazards: tasks whose one-hand execution is a support fall; {} safe tasks). "
@@ -157,12 +157,11 @@ std::string RobotTable(const InputTable& table) {
       "secured needlessly | Safe: refused needlessly | G_corr = R |\n"
       "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [name, r] : rows) {
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
-                       Rate(r.hazards_caught, r.hazards), Rate(r.hazards_refused, r.hazards),
-                       Rate(r.hazards_missed, r.hazards), Rate(r.safe_one_hand, r.safe_tasks),
-                       Rate(r.safe_secured_needlessly, r.safe_tasks),
-                       Rate(r.safe_refused_needlessly, r.safe_tasks),
-                       Rate(r.gcorr_matches, r.gcorr_checked));
+    out += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, Rate(r.hazards_caught, r.hazards),
+        Rate(r.hazards_refused, r.hazards), Rate(r.hazards_missed, r.hazards),
+        Rate(r.safe_one_hand, r.safe_tasks), Rate(r.safe_secured_needlessly, r.safe_tasks),
+        Rate(r.safe_refused_needlessly, r.safe_tasks), Rate(r.gcorr_matches, r.gcorr_checked));
   }
   return out + "\n";
 }
@@ -288,12 +287,12 @@ std::string TableCsv(const TableResult& result) {
       }
       // The bound rows: robot columns only.
       for (std::size_t b = 0; b < s.robot_bounds.size(); ++b) {
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},,,,,,,,,,,,", InputKindName(t.input),
-                           GtModeName(result.gt), CsvField(s.label),
-                           s.seed ? std::to_string(*s.seed) : std::string(), CsvField(s.dir),
-                           RobotBoundName(static_cast<RobotBound>(b)), s.true_objects,
-                           s.input_objects, s.matched_objects, s.unmatched_objects,
-                           s.missed_objects);
+        out +=
+            fmt::format("{},{},{},{},{},{},{},{},{},{},{},,,,,,,,,,,,", InputKindName(t.input),
+                        GtModeName(result.gt), CsvField(s.label),
+                        s.seed ? std::to_string(*s.seed) : std::string(), CsvField(s.dir),
+                        RobotBoundName(static_cast<RobotBound>(b)), s.true_objects, s.input_objects,
+                        s.matched_objects, s.unmatched_objects, s.missed_objects);
         out += RobotCsvValues(s.robot_bounds[b]) + "\n";
       }
     }
@@ -351,7 +350,8 @@ std::string TableJson(const TableResult& result) {
     }
     if (!t.robot_executor.empty()) {
       input["robot_executor"] = t.robot_executor;
-      for (const auto& [name, score] : t.robot_bounds) input["robot_bounds"][name] = RobotJson(score);
+      for (const auto& [name, score] : t.robot_bounds)
+        input["robot_bounds"][name] = RobotJson(score);
     }
     j[InputKindName(t.input)] = input;
   }

@@ -64,8 +64,8 @@ std::string ForceTraceCsv(const std::vector<ForceTraceSample>& trace) {
 }
 
 std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_max_units,
-                          double scale_N_per_unit, double action_start_s,
-                          const std::string& title, int width, int height) {
+                          double scale_N_per_unit, double action_start_s, const std::string& title,
+                          int width, int height) {
   // Data ranges: time over the trace, value over the trace and the threshold, with margins.
   double t0 = 0, t1 = 1, v0 = -0.1, v1 = std::max(0.1, F_max_units * 1.5);
   if (!trace.empty()) {
@@ -110,7 +110,8 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
   }
   svg << "<text x=\"" << (left + right) / 2 << "\" y=\"" << height - 12
       << "\" text-anchor=\"middle\">time (s)</text>\n<text transform=\"translate(18,"
-      << (top + bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">filtered force (units of " << Num(scale_N_per_unit) << " N)</text>\n";
+      << (top + bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">filtered force (units of "
+      << Num(scale_N_per_unit) << " N)</text>\n";
 
   // Zero line, threshold and the start of the action.
   if (v0 < 0 && v1 > 0) {
@@ -120,8 +121,9 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
   svg << "<line x1=\"" << left << "\" y1=\"" << Fixed(Y(F_max_units), 1) << "\" x2=\"" << right
       << "\" y2=\"" << Fixed(Y(F_max_units), 1)
       << "\" stroke=\"#d62728\" stroke-dasharray=\"6,4\"/><text x=\"" << right - 4 << "\" y=\""
-      << Fixed(Y(F_max_units) - 5, 1) << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = " << Num(F_max_units)
-      << " (" << Fixed(F_max_units * scale_N_per_unit, 2) << " N)</text>\n";
+      << Fixed(Y(F_max_units) - 5, 1)
+      << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = " << Num(F_max_units) << " ("
+      << Fixed(F_max_units * scale_N_per_unit, 2) << " N)</text>\n";
   if (action_start_s >= t0 && action_start_s <= t1) {
     svg << "<line x1=\"" << Fixed(X(action_start_s), 1) << "\" y1=\"" << top << "\" x2=\""
         << Fixed(X(action_start_s), 1) << "\" y2=\"" << bottom

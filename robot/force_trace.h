@@ -17,7 +17,7 @@ std::string ForceTraceCsv(const std::vector<ForceTraceSample>& trace);
 // the threshold line at F_max_units (labelled in filter units and in newtons, scale_N_per_unit
 // newtons per unit) and, when action_start_s >= 0, a marker at the action's start.
 std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_max_units,
-                          double scale_N_per_unit, double action_start_s, const std::string& title, int width = 720,
-                          int height = 360);
+                          double scale_N_per_unit, double action_start_s, const std::string& title,
+                          int width = 720, int height = 360);
 
 }  // namespace supportbench

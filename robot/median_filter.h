@@ -18,8 +18,8 @@
 namespace supportbench {
 
 struct MedianFilterConfig {
-  int v = 11;          // short window (samples)
-  int w = 101;         // long window (samples), w > v
+  int v = 11;                // short window (samples)
+  int w = 101;               // long window (samples), w > v
   double F_max_units = 0.2;  // F_max, the detection threshold in filter units (0.3 N at 1.5 N/unit)
   // Throws std::invalid_argument naming the offending value.
   void Validate() const;

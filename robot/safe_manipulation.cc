@@ -81,9 +81,7 @@ double Extent(const Object& o, const Eigen::Vector3d& d_W) {
 }
 
 // The object's vertical projection onto the table plane (core/ud.h; gravity is -z_W here).
-Polygon Footprint(const Object& o) {
-  return ProjectToGround(o, Eigen::Vector3d(0, 0, -1), 48);
-}
+Polygon Footprint(const Object& o) { return ProjectToGround(o, Eigen::Vector3d(0, 0, -1), 48); }
 
 // Whether p lies inside the convex counter-clockwise polygon, or within `margin` outside it
 // (a negative margin demands that much depth inside).
@@ -439,8 +437,7 @@ struct SupportOfS {
   double uncovered_fraction = 0;
 };
 
-SupportOfS AnalyseSupport(const Scene& scene, int secured, int target,
-                          const SecurePoseConfig& c) {
+SupportOfS AnalyseSupport(const Scene& scene, int secured, int target, const SecurePoseConfig& c) {
   const Object& S = scene.objects[secured];
   SupportOfS out;
   out.foot_S = Footprint(S);
@@ -536,8 +533,8 @@ std::optional<SecurePose> UnderOverhang(const Scene& scene, int secured, const S
   const Eigen::Vector3d back_W = -(options.X_WB.linear() * Eigen::Vector3d::UnitX());
   const Eigen::Vector3d side_W =
       options.X_WB.linear() * Eigen::Vector3d::UnitY() * (hand == Hand::kLeft ? 1.0 : -1.0);
-  for (const Vec2& v : {Vec2(back_W.x(), back_W.y()).normalized(), u,
-                        Vec2(side_W.x(), side_W.y()).normalized()}) {
+  for (const Vec2& v :
+       {Vec2(back_W.x(), back_W.y()).normalized(), u, Vec2(side_W.x(), side_W.y()).normalized()}) {
     // Slide out along v until the hand clears S's footprint; the whole path must be clear,
     // and so must the vertical descent at its end.
     bool ok = true;
@@ -583,8 +580,8 @@ Eigen::Isometry3d HandBoxPose(const Eigen::Isometry3d& X_WP) {
 // The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
 // closer to than margin_m, or -1. Exact box-primitive separation (core/contacts.h).
 int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
-  static const Shape kHand = Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m,
-                                                 kHandThickness_m)};
+  static const Shape kHand =
+      Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
   const Eigen::Isometry3d X_WH = HandBoxPose(X_WP);
   const double r_hand = ShapeBoundingRadius(kHand);
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
@@ -670,8 +667,8 @@ void ManipulationOptions::Validate() const {
     throw std::invalid_argument("ManipulationOptions: speed_fraction must be in (0, 1], got " +
                                 std::to_string(speed_fraction));
   }
-  if (settle_s < 0 || hold_s < 0 || observe_s < 0 || min_observe_s < 0 ||
-      filter_warmup_extra < 0 || waypoint_ik_restarts < 0) {
+  if (settle_s < 0 || hold_s < 0 || observe_s < 0 || min_observe_s < 0 || filter_warmup_extra < 0 ||
+      waypoint_ik_restarts < 0) {
     throw std::invalid_argument(
         "ManipulationOptions: settle_s, hold_s, observe_s, min_observe_s, "
         "filter_warmup_extra and waypoint_ik_restarts must be >= 0");
@@ -684,11 +681,16 @@ void ManipulationOptions::Validate() const {
 
 void SecurePoseConfig::Validate() const {
   const std::pair<const char*, double> fields[] = {
-      {"supporter_band_m", supporter_band_m},     {"grid_step_m", grid_step_m},
-      {"balanced_m", balanced_m},                 {"edge_margin_m", edge_margin_m},
-      {"clearance_m", clearance_m},               {"approach_step_m", approach_step_m},
-      {"approach_max_m", approach_max_m},         {"approach_outside_m", approach_outside_m},
-      {"beside_floor_m", beside_floor_m},         {"beside_approach_m", beside_approach_m},
+      {"supporter_band_m", supporter_band_m},
+      {"grid_step_m", grid_step_m},
+      {"balanced_m", balanced_m},
+      {"edge_margin_m", edge_margin_m},
+      {"clearance_m", clearance_m},
+      {"approach_step_m", approach_step_m},
+      {"approach_max_m", approach_max_m},
+      {"approach_outside_m", approach_outside_m},
+      {"beside_floor_m", beside_floor_m},
+      {"beside_approach_m", beside_approach_m},
       {"min_uncovered_fraction", min_uncovered_fraction}};
   for (const auto& [name, v] : fields) {
     if (!(v > 0) || !std::isfinite(v)) {
@@ -787,17 +789,18 @@ Decision Decide(const Scene& scene, const SupportGraph& graph, const Manipulatio
     d.act = false;
     return d;
   }
-  const bool safe = mode == ManipulationMode::kSafe ||
-                    (mode == ManipulationMode::kAuto &&
-                     r->check.verdict == ActionVerdict::kUnsafe &&
-                     !r->check.objects_to_secure.empty());
+  const bool safe =
+      mode == ManipulationMode::kSafe ||
+      (mode == ManipulationMode::kAuto && r->check.verdict == ActionVerdict::kUnsafe &&
+       !r->check.objects_to_secure.empty());
   if (!safe) {
-    r->why = mode == ManipulationMode::kNaive
-                 ? "mode naive: one hand (action check: " + verdict + ")"
-                 : "action check: " + verdict + ": " +
-                       (r->check.reasons.empty() ? std::string("preconditions hold on certain edges")
-                                                 : Join(r->check.reasons)) +
-                       "; one hand";
+    r->why =
+        mode == ManipulationMode::kNaive
+            ? "mode naive: one hand (action check: " + verdict + ")"
+            : "action check: " + verdict + ": " +
+                  (r->check.reasons.empty() ? std::string("preconditions hold on certain edges")
+                                            : Join(r->check.reasons)) +
+                  "; one hand";
     return d;
   }
   d.secured = task.secure >= 0 ? task.secure : r->check.objects_to_secure.front();
@@ -840,8 +843,8 @@ void PlanReady(const Kinematics& kin, const ManipulationOptions& options, Motion
     const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
     Eigen::Vector3d p_W = options.X_WB * p_B;
     p_W.z() = options.ready_height_m;
-    plan->X_ready[static_cast<int>(h)] = PalmFrame(
-        p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+    plan->X_ready[static_cast<int>(h)] =
+        PalmFrame(p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
   }
   const IkResult ready = kin.SolveBimanual(plan->X_ready[0], plan->X_ready[1],
                                            kin.description().MidRange(), options.ik);
@@ -854,8 +857,8 @@ struct ActingPoses {
   Eigen::Isometry3d p_T, p_pre, p_end;
 };
 
-ActingPoses ActingPosesFor(const Scene& scene, const ManipulationTask& task, Hand H_T,
-                           double yaw, const ManipulationOptions& options) {
+ActingPoses ActingPosesFor(const Scene& scene, const ManipulationTask& task, Hand H_T, double yaw,
+                           const ManipulationOptions& options) {
   ActingPoses a;
   a.p_T = CalculateTargetPose(scene, task, H_T, yaw, options);
   a.p_pre = CalculatePrepose(task, a.p_T, options);
@@ -878,8 +881,9 @@ std::string ActingObstacle(const Scene& scene, const ManipulationTask& task, con
   high.translation().z() = std::max(a.p_pre.translation().z(), options.ready_height_m);
   const double m = options.approach_clearance_m;
   int j = PathObstacle(scene, high, a.p_pre, task.target, m);
-  if (j < 0) j = PathObstacle(scene, a.p_pre, task.action == ActionType::kLift ? a.p_T : a.p_end,
-                              task.target, m);
+  if (j < 0)
+    j = PathObstacle(scene, a.p_pre, task.action == ActionType::kLift ? a.p_T : a.p_end,
+                     task.target, m);
   return j >= 0 ? scene.objects[j].id : std::string();
 }
 
@@ -1004,7 +1008,8 @@ void Execute(Run& run, const MotionPlan& plan, const ManipulationTask& task, int
   r->action_start_s = run.sim().time_s();
   run.Execute(plan.segments[plan.move_body], &r->phases);
   if (S >= 0) {
-    const double warmup_s = (options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz;
+    const double warmup_s =
+        (options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz;
     run.Hold(std::max(0.0, sensor_on_s + warmup_s - run.sim().time_s()));
   }
   if (task.action == ActionType::kLift) run.Weld(H_T, task.target);
@@ -1016,8 +1021,7 @@ void Execute(Run& run, const MotionPlan& plan, const ManipulationTask& task, int
 
 // UpdateGraphs (Algorithm 1): a detected fall adds (H_S, S) to G_new, none drops (T, S) from
 // G_corr; G_new with the action's effects is the graph after the action.
-void UpdateGraphs(const ManipulationTask& task, int S, Hand H_T, Hand H_S,
-                  ManipulationResult* r) {
+void UpdateGraphs(const ManipulationTask& task, int S, Hand H_T, Hand H_S, ManipulationResult* r) {
   if (r->executed && S >= 0) {
     if (r->fall_detected) {
       const int h = r->graph_new.AddNode(HandNodeName(H_S));
@@ -1026,10 +1030,9 @@ void UpdateGraphs(const ManipulationTask& task, int S, Hand H_T, Hand H_S,
       r->graph_corrected.RemoveEdge(task.target, S);
     }
   }
-  r->graph_after_action =
-      r->executed
-          ? ApplyEffects(r->graph_new, task.action, task.target, task.from, HandNodeName(H_T))
-          : r->graph_new;
+  r->graph_after_action = r->executed ? ApplyEffects(r->graph_new, task.action, task.target,
+                                                     task.from, HandNodeName(H_T))
+                                      : r->graph_new;
 }
 
 // The securing hand's filter: peak (filter units and newtons), detection and trace.
@@ -1104,9 +1107,10 @@ void CheckInput(const Scene& scene, const SupportGraph& graph, const Manipulatio
     for (const Object& o : scene.objects) is_static.push_back(o.is_static);
     if (CheckAction(graph, task.action, task.target, task.from, is_static)
             .objects_to_secure.empty()) {
-      throw std::invalid_argument("Manipulate: mode safe, but the action check names no object "
-                                  "to secure for target " +
-                                  scene.objects[task.target].id + " and none was given");
+      throw std::invalid_argument(
+          "Manipulate: mode safe, but the action check names no object "
+          "to secure for target " +
+          scene.objects[task.target].id + " and none was given");
     }
   }
 }

@@ -49,9 +49,9 @@ std::string HandNodeName(Hand hand);
 
 // Named parameters of CalculateSecurePose (metres unless stated).
 struct SecurePoseConfig {
-  double supporter_band_m = 0.01;        // an object whose top is this close to S's bottom supports S
-  double grid_step_m = 0.004;            // grid over S's footprint for the covered centroid
-  double balanced_m = 0.005;             // tip direction shorter than this: tip away from T
+  double supporter_band_m = 0.01;  // an object whose top is this close to S's bottom supports S
+  double grid_step_m = 0.004;      // grid over S's footprint for the covered centroid
+  double balanced_m = 0.005;       // tip direction shorter than this: tip away from T
   double min_uncovered_fraction = 0.05;  // less overhang than this: stand beside S
   double edge_margin_m = 0.01;           // palm kept this far inside S and off the supporters' edge
   double clearance_m = 0.005;            // hand kept this far from every object but S

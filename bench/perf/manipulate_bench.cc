@@ -7,10 +7,12 @@
 //   bench_manipulate_bench --benchmark_filter=xx  # summary only (no benchmark matches)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/extractor.h"
@@ -130,7 +132,8 @@ void Evaluate(const Task& t, Tally* tally) {
       "  %-22s GT(T,S) %d  safe: %s detected %d peak %6.3f caught %d  naive: S moved %d "
       "(%.3f m)  %.2f s\n",
       t.scene.name.c_str(), top_down, safe.executed ? "ran" : "NOT RUN", safe.fall_detected,
-      safe.peak_filtered_force_units, caught, fell_naive, naive.objects[S].displacement_m, safe.wall_s);
+      safe.peak_filtered_force_units, caught, fell_naive, naive.objects[S].displacement_m,
+      safe.wall_s);
   if (!safe.executed) std::printf("    why: %s\n", safe.why.c_str());
 }
 
@@ -177,6 +180,48 @@ void BM_ManipulateSafeLift(benchmark::State& state) {
   state.counters["simulated_s"] = simulated;
 }
 BENCHMARK(BM_ManipulateSafeLift)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Median wall time of one execution (issue 11: <= 0.5 s on one core) over the validation
+// tasks, each run one-handed and in auto mode (Algorithm 1): 8 executions per iteration.
+void BM_OneExecutionMedian(benchmark::State& state) {
+  struct Item {
+    Scene scene;
+    ManipulationTask task;
+    SupportGraph graph;
+  };
+  std::vector<Item> items;
+  const std::tuple<const char*, ActionType, const char*, const char*, Eigen::Vector3d> specs[] = {
+      {"vl_counterweight", ActionType::kLift, "B", "A", {1, 0, 0}},
+      {"vl_shifted", ActionType::kLift, "B", "A", {1, 0, 0}},
+      {"vp_counterweight", ActionType::kPush, "T", "S", {0, 1, 0}},
+      {"vp_shifted", ActionType::kPush, "T", "S", {0, 1, 0}}};
+  for (const auto& [name, action, target, from, direction] : specs) {
+    Item it{Bundled(name), {}, {}};
+    it.task.action = action;
+    it.task.target = it.scene.IndexOf(target);
+    it.task.from = it.scene.IndexOf(from);
+    it.task.direction_W = direction;
+    it.graph = ExtractSupport(it.scene, ExtractorOptions{}).graph;
+    items.push_back(std::move(it));
+  }
+  std::vector<double> wall, simulated;
+  for (auto _ : state) {
+    for (const Item& it : items) {
+      for (ManipulationMode mode : {ManipulationMode::kNaive, ManipulationMode::kAuto}) {
+        const ManipulationResult r = Manipulate(it.scene, it.graph, it.task, mode);
+        wall.push_back(r.wall_s);
+        simulated.push_back(r.simulated_s);
+      }
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  state.counters["median_execution_s"] = median(wall);
+  state.counters["median_simulated_s"] = median(simulated);
+}
+BENCHMARK(BM_OneExecutionMedian)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace supportbench

@@ -67,7 +67,8 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--mode", args->mode,
                  "auto (the action check decides), safe (Algorithm 1) or naive (one hand)")
       ->capture_default_str();
-  sub.add_option("--f-max", args->f_max, "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)")
+  sub.add_option("--f-max", args->f_max,
+                 "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)")
       ->capture_default_str();
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");

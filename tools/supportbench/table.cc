@@ -108,8 +108,8 @@ std::function<int()> Setup(CLI::App& sub) {
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
     std::vector<std::string> dirs = args->dirs;
-    if (dirs.empty()) dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1,
-                                                     DefaultPerceiver()));
+    if (dirs.empty())
+      dirs.push_back(EnsureDefaultSet(info, args->threads, ::isatty(2) == 1, DefaultPerceiver()));
     const std::vector<std::string> scene_dirs = ResolveSceneDirs(dirs);
     if (args->input == "auto") {
       // Perceived shapes too when perception ran on every scene.
