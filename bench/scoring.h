@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,7 @@ struct SceneData {
   Scene truth;                     // scene.json
   std::optional<Scene> perceived;  // perceived_scene.json, if requested
   SupportGraph gt;                 // the --gt graph
+  SupportGraph gt_direct;          // the direct ground truth (robot decisions of the GT row)
   SupportGraph removal;            // R (groundtruth_closure.json)
   // stats.json (family, recipes, pile statistics); absent for scenes made by hand or by
   // older versions: their family is "unknown".
@@ -108,6 +110,7 @@ struct SceneScore {
   int unmatched_objects = 0;  // perceived objects without a true id
   int missed_objects = 0;     // true dynamic objects absent from the input
   std::vector<StrategyScore> strategies;  // in the order of TableOptions::strategies
+  std::vector<RobotScore> robot_bounds;   // RobotBound order, if an executor ran
 };
 
 // Summary of one strategy over all scenes.
@@ -132,8 +135,10 @@ struct GroupSummary {
 struct InputTable {
   InputKind input = InputKind::kOracle;
   std::vector<SceneScore> scenes;
-  std::vector<StrategySummary> summary;    // strategy order
-  std::string robot_executor;              // RobotExecutor::Name(), empty if none ran
+  std::vector<StrategySummary> summary;  // strategy order
+  std::string robot_executor;            // RobotExecutor::Name(), empty if none ran
+  // The robot table's bound rows (RobotBound order), summed over scenes, if an executor ran.
+  std::vector<std::pair<std::string, RobotScore>> robot_bounds;
   std::optional<SceneStatsSummary> stats;  // when every scene has stats.json
   std::vector<GroupSummary> groups;        // by group name; empty for SplitBy::kNone
 };
@@ -145,6 +150,8 @@ struct TableOptions {
   ExtractorOptions extractor;  // strategy is overwritten per run
   int threads = 0;             // 0 = all cores; results never depend on it
   SplitBy by = SplitBy::kNone;
+  // The robot executor (bench/robot_executor.h) for the robot table; null: no robot table.
+  std::shared_ptr<RobotExecutor> robot;
 };
 
 struct TableResult {

@@ -19,6 +19,7 @@
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
+#include "tools/supportbench/robot_table.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
@@ -118,11 +119,11 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
-    // --robot off: drop the robot layer's executor, so no robot table is computed.
+    // --robot on passes the simulated robot's executor in; off computes no robot table.
     if (args->robot != "on" && args->robot != "off") {
       throw UsageError("--robot '" + args->robot + "': expected on or off");
     }
-    if (args->robot == "off") RegisterRobotExecutor({});
+    if (args->robot == "on") options.robot = MakeTableRobotExecutor();
 
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
