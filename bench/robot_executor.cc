@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -56,28 +57,6 @@ void SeededShuffle(std::vector<int>& v, std::mt19937_64& rng) {
     const std::size_t j = static_cast<std::size_t>(rng() % i);
     std::swap(v[i - 1], v[j]);
   }
-}
-
-nlohmann::json RunToJson(const RobotRun& r) {
-  return {{"feasible", r.feasible},
-          {"executed", r.executed},
-          {"succeeded", r.succeeded},
-          {"fall_detected", r.fall_detected},
-          {"falls_caused", r.falls_caused},
-          {"falls_caught", r.falls_caught},
-          {"wall_s", r.wall_s}};
-}
-
-RobotRun RunFromJson(const nlohmann::json& j) {
-  RobotRun r;
-  r.feasible = j.at("feasible").get<bool>();
-  r.executed = j.at("executed").get<bool>();
-  r.succeeded = j.at("succeeded").get<bool>();
-  r.fall_detected = j.at("fall_detected").get<bool>();
-  r.falls_caused = j.at("falls_caused").get<int>();
-  r.falls_caught = j.at("falls_caught").get<int>();
-  r.wall_s = j.value("wall_s", 0.0);
-  return r;
 }
 
 }  // namespace
@@ -247,15 +226,16 @@ struct RobotSceneRunner {
     const std::string path = data.dir + "/" + kRobotRunsFile;
     std::error_code ec;
     if (!fs::exists(path, ec)) return;
+    // A stale cache (other commit or scene) is silently replaced; a damaged one is said.
     try {
-      const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
-      if (j.value("format", "") != "supportbench.robot_runs" || j.value("version", 0) != 1 ||
-          j.value("commit", "") != cache.commit_ || j.value("scene_hash", "") != st.scene_hash) {
-        return;
-      }
-      for (const auto& [key, run] : j.at("runs").items()) st.runs[key] = RunFromJson(run);
-    } catch (const std::exception&) {
-      st.runs.clear();  // a damaged cache is rebuilt
+      auto runs = ParseRobotRuns(ReadTextFile(path), path, cache.commit_, st.scene_hash);
+      if (runs) st.runs = std::move(*runs);
+    } catch (const std::exception& e) {
+      st.runs.clear();
+      std::fprintf(stderr,
+                   "\nsupportbench: warning: discarding a damaged robot-runs cache, "
+                   "its executions run again: %s\n",
+                   e.what());
     }
   }
 

@@ -18,30 +18,19 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
+#include "bench/robot_runs_io.h"
 #include "bench/robot_scoring.h"
 #include "robot/safe_manipulation.h"
 
 namespace supportbench {
 
-inline constexpr const char* kRobotRunsFile = "robot_runs.json";
-
 struct RobotTaskOptions {
   int max_lifts = 2;  // lifts of top-most objects per scene
   int pushes = 1;     // pushes per scene
   ManipulationOptions manipulation;
-};
-
-// What the scoring needs of one execution.
-struct RobotRun {
-  bool feasible = false;
-  bool executed = false;
-  bool succeeded = false;      // the action's own success criterion
-  bool fall_detected = false;  // the securing hand's sensor (Algorithm 1 only)
-  int falls_caused = 0;        // non-target objects moved past the thresholds, not caught
-  int falls_caught = 0;        // the secured object moved onto the securing hand
-  double wall_s = 0;
 };
 
 // Process-wide runs of every scene: memory cache over the on-disk cache. Thread-safe; scenes

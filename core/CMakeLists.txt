@@ -16,7 +16,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS supportbench_core EXPORT supportbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES actions.h contacts.h extractor.h format.h geometry.h graph.h metrics.h ud.h
+install(FILES actions.h check.h contacts.h extractor.h format.h geometry.h graph.h metrics.h ud.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
 install(EXPORT supportbenchTargets NAMESPACE supportbench::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)
@@ -28,3 +28,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfigV
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/supportbenchConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)
+
+# Internal invariants (core/check.h SUPPORTBENCH_ASSERT) are checked in Release too when
+# asked for: the sanitizer build (tools/test --sanitize) and the fuzz build (tools/fuzz).
+option(SUPPORTBENCH_ASSERTS "Check internal invariants (SUPPORTBENCH_ASSERT) in every build" OFF)
+if(SUPPORTBENCH_ASSERTS)
+  target_compile_definitions(supportbench_core PUBLIC SUPPORTBENCH_ENABLE_ASSERTS=1)
+endif()

@@ -7,6 +7,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "core/ud.h"
 
 namespace supportbench {
@@ -40,7 +41,7 @@ Strategy Strategy::Parse(const std::string& name) {
                                 m[1].str() + "N");
   }
   s.unknown = (!letter.empty() && std::tolower(letter[0]) == 's') ? UnknownPolicy::kSupport
-                                                                   : UnknownPolicy::kNoSupport;
+                                                                  : UnknownPolicy::kNoSupport;
   if (s.alpha_max_deg == 0) s.unknown = UnknownPolicy::kNoSupport;
   s.uncertainty_detection = m[4].matched;
   return s;
@@ -57,22 +58,12 @@ std::vector<Strategy> PaperStrategies() {
 }
 
 void ExtractorOptions::Validate() const {
-  if (!std::isfinite(contact_margin_m) || contact_margin_m < 0) {
-    throw std::invalid_argument("contact margin must be finite and >= 0 m, got " +
-                                std::to_string(contact_margin_m));
-  }
-  if (!std::isfinite(rs_min) || rs_min < 0 || rs_min > 1) {
-    throw std::invalid_argument("rs-min must be in [0, 1], got " + std::to_string(rs_min));
-  }
-  if (polygon_sides < 8) {
-    throw std::invalid_argument("polygon sides must be >= 8, got " +
-                                std::to_string(polygon_sides));
-  }
-  if (!std::isfinite(strategy.alpha_max_deg) || strategy.alpha_max_deg < 0 ||
-      strategy.alpha_max_deg > 90) {
-    throw std::invalid_argument("alpha_max must be in [0, 90] degrees, got " +
-                                std::to_string(strategy.alpha_max_deg));
-  }
+  ThrowUnless(std::isfinite(contact_margin_m) && contact_margin_m >= 0, "contact margin",
+              "finite and >= 0 m", contact_margin_m);
+  ThrowUnless(rs_min >= 0 && rs_min <= 1, "rs-min", "in [0, 1]", rs_min);
+  ThrowUnless(polygon_sides >= 8, "polygon sides", ">= 8", polygon_sides);
+  ThrowUnless(strategy.alpha_max_deg >= 0 && strategy.alpha_max_deg <= 90, "alpha_max",
+              "in [0, 90] degrees", strategy.alpha_max_deg);
 }
 
 Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options) {

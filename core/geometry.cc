@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/check.h"
+
 namespace supportbench {
 
 namespace {
@@ -14,10 +16,10 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 }  // namespace
 
 const char* ShapeTypeName(const Shape& shape) {
-  return std::visit(Overloaded{[](const Box&) { return "box"; },
-                               [](const Cylinder&) { return "cylinder"; },
-                               [](const Sphere&) { return "sphere"; }},
-                    shape);
+  return std::visit(
+      Overloaded{[](const Box&) { return "box"; }, [](const Cylinder&) { return "cylinder"; },
+                 [](const Sphere&) { return "sphere"; }},
+      shape);
 }
 
 double ShapeVolume(const Shape& shape) {
@@ -29,55 +31,55 @@ double ShapeVolume(const Shape& shape) {
 }
 
 double ShapeBoundingRadius(const Shape& shape) {
-  return std::visit(Overloaded{[](const Box& b) { return 0.5 * b.size.norm(); },
-                               [](const Cylinder& c) {
-                                 return std::hypot(c.radius, 0.5 * c.height);
-                               },
-                               [](const Sphere& s) { return s.radius; }},
-                    shape);
+  return std::visit(
+      Overloaded{[](const Box& b) { return 0.5 * b.size.norm(); },
+                 [](const Cylinder& c) { return std::hypot(c.radius, 0.5 * c.height); },
+                 [](const Sphere& s) { return s.radius; }},
+      shape);
 }
 
 Eigen::Vector3d ShapeSupportPoint(const Shape& shape, const Eigen::Vector3d& n_B) {
   return std::visit(
-      Overloaded{
-          // Corner in the octant of n; ties (n_i == 0) pick the face centre.
-          [&](const Box& b) -> Eigen::Vector3d {
-            Eigen::Vector3d p;
-            for (int i = 0; i < 3; ++i) {
-              p[i] = n_B[i] > 0 ? 0.5 * b.size[i] : (n_B[i] < 0 ? -0.5 * b.size[i] : 0.0);
-            }
-            return p;
-          },
-          // Rim point: radial direction of n, cap chosen by the sign of n_z.
-          [&](const Cylinder& c) -> Eigen::Vector3d {
-            const double rho = std::hypot(n_B.x(), n_B.y());
-            Eigen::Vector3d p = Eigen::Vector3d::Zero();
-            if (rho > 0) {
-              p.x() = c.radius * n_B.x() / rho;
-              p.y() = c.radius * n_B.y() / rho;
-            }
-            p.z() = n_B.z() > 0 ? 0.5 * c.height : (n_B.z() < 0 ? -0.5 * c.height : 0.0);
-            return p;
-          },
-          [&](const Sphere& s) -> Eigen::Vector3d {
-            const double norm = n_B.norm();
-            return norm > 0 ? Eigen::Vector3d(s.radius * n_B / norm) : Eigen::Vector3d::Zero();
-          }},
+      Overloaded{// Corner in the octant of n; ties (n_i == 0) pick the face centre.
+                 [&](const Box& b) -> Eigen::Vector3d {
+                   Eigen::Vector3d p;
+                   for (int i = 0; i < 3; ++i) {
+                     p[i] = n_B[i] > 0 ? 0.5 * b.size[i] : (n_B[i] < 0 ? -0.5 * b.size[i] : 0.0);
+                   }
+                   return p;
+                 },
+                 // Rim point: radial direction of n, cap chosen by the sign of n_z.
+                 [&](const Cylinder& c) -> Eigen::Vector3d {
+                   const double rho = std::hypot(n_B.x(), n_B.y());
+                   Eigen::Vector3d p = Eigen::Vector3d::Zero();
+                   if (rho > 0) {
+                     p.x() = c.radius * n_B.x() / rho;
+                     p.y() = c.radius * n_B.y() / rho;
+                   }
+                   p.z() = n_B.z() > 0 ? 0.5 * c.height : (n_B.z() < 0 ? -0.5 * c.height : 0.0);
+                   return p;
+                 },
+                 [&](const Sphere& s) -> Eigen::Vector3d {
+                   const double norm = n_B.norm();
+                   return norm > 0 ? Eigen::Vector3d(s.radius * n_B / norm)
+                                   : Eigen::Vector3d::Zero();
+                 }},
       shape);
 }
 
 double ShapeSupport(const Shape& shape, const Eigen::Vector3d& n_B) {
-  return std::visit(
-      Overloaded{[&](const Box& b) { return 0.5 * b.size.dot(n_B.cwiseAbs()); },
-                 [&](const Cylinder& c) {
-                   return c.radius * std::hypot(n_B.x(), n_B.y()) +
-                          0.5 * c.height * std::abs(n_B.z());
-                 },
-                 [&](const Sphere& s) { return s.radius * n_B.norm(); }},
-      shape);
+  return std::visit(Overloaded{[&](const Box& b) { return 0.5 * b.size.dot(n_B.cwiseAbs()); },
+                               [&](const Cylinder& c) {
+                                 return c.radius * std::hypot(n_B.x(), n_B.y()) +
+                                        0.5 * c.height * std::abs(n_B.z());
+                               },
+                               [&](const Sphere& s) { return s.radius * n_B.norm(); }},
+                    shape);
 }
 
 Eigen::Isometry3d Object::X_WB() const {
+  // Readers normalise; a non-unit quaternion here would scale every shape.
+  SUPPORTBENCH_ASSERT(std::abs(orientation_WB.squaredNorm() - 1) < 1e-9);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = orientation_WB.toRotationMatrix();
   X.translation() = position_WB;

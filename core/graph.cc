@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace supportbench {
 
 const char* EdgeKindName(EdgeKind kind) {
@@ -73,6 +75,10 @@ std::vector<Edge> SupportGraph::EdgesByName() const {
     if (nodes_[a.from] != nodes_[b.from]) return nodes_[a.from] < nodes_[b.from];
     return nodes_[a.to] < nodes_[b.to];
   });
+  // Node names are unique, so the order is strict: writers rely on it for stable bytes.
+  SUPPORTBENCH_ASSERT(std::adjacent_find(out.begin(), out.end(), [&](const Edge& a, const Edge& b) {
+                        return nodes_[a.from] == nodes_[b.from] && nodes_[a.to] == nodes_[b.to];
+                      }) == out.end());
   return out;
 }
 
@@ -238,8 +244,9 @@ std::string SupportGraph::ToDot(const std::string& title) const {
     const char* color = e.kind == EdgeKind::kCertain   ? "black"
                         : e.kind == EdgeKind::kUnknown ? "blue"
                                                        : "red";
-    os << "  " << DotQuote(nodes_[e.from]) << " -> " << DotQuote(nodes_[e.to]) << " [color=" << color
-       << ", label=" << DotQuote(EdgeKindName(e.kind)) << ", fontcolor=" << color << "];\n";
+    os << "  " << DotQuote(nodes_[e.from]) << " -> " << DotQuote(nodes_[e.to])
+       << " [color=" << color << ", label=" << DotQuote(EdgeKindName(e.kind))
+       << ", fontcolor=" << color << "];\n";
   }
   os << "}\n";
   return os.str();

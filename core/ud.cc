@@ -24,6 +24,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "core/check.h"
+
 namespace supportbench {
 namespace {
 
@@ -294,7 +296,10 @@ Polygon2 ProjectToGround(const Object& object, const Eigen::Vector3d& gravity_W,
       },
       object.shape);
   if (std::holds_alternative<Sphere>(object.shape)) return FromCgal(points);
-  return FromCgal(Hull(points));
+  const Points hull = Hull(points);
+  // Every shape has positive extent, so its silhouette has at least three corners.
+  SUPPORTBENCH_ASSERT(hull.size() >= 3);
+  return FromCgal(hull);
 }
 
 double PolygonArea(const Polygon2& polygon) {

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "core/check.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -279,13 +280,6 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
   return out;
 }
 
-void RequirePositive(double value, const char* field) {
-  if (!(value > 0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("PerceptionOptions.") + field + " must be > 0, got " +
-                                std::to_string(value));
-  }
-}
-
 }  // namespace
 
 SegmentationMethod ParseSegmentationMethod(const std::string& name) {
@@ -299,32 +293,27 @@ const char* SegmentationMethodName(SegmentationMethod method) {
 }
 
 void PerceptionOptions::Validate() const {
-  RequirePositive(voxel_m, "voxel_m");
-  RequirePositive(workspace_radius_m, "workspace_radius_m");
-  RequirePositive(workspace_height_m, "workspace_height_m");
-  RequirePositive(normal_radius_m, "normal_radius_m");
-  RequirePositive(table_threshold_m, "table_threshold_m");
-  RequirePositive(table_max_tilt_deg, "table_max_tilt_deg");
-  RequirePositive(table_clearance_m, "table_clearance_m");
-  RequirePositive(max_object_height_m, "max_object_height_m");
-  RequirePositive(table_thickness_m, "table_thickness_m");
-  RequirePositive(default_table_extent_m, "default_table_extent_m");
-  RequirePositive(cluster_tolerance_m, "cluster_tolerance_m");
-  RequirePositive(density_kg_m3, "density_kg_m3");
-  RequirePositive(fit.distance_threshold_m, "fit.distance_threshold_m");
-  RequirePositive(fit.score_threshold_m, "fit.score_threshold_m");
-  if (max_fit_points < 100) {
-    throw std::invalid_argument("PerceptionOptions.max_fit_points must be >= 100, got " +
-                                std::to_string(max_fit_points));
-  }
-  if (threads < 0) {
-    throw std::invalid_argument("PerceptionOptions.threads must be >= 0 (0: all cores), got " +
-                                std::to_string(threads));
-  }
-  if (min_segment_points < 10) {
-    throw std::invalid_argument("PerceptionOptions.min_segment_points must be >= 10, got " +
-                                std::to_string(min_segment_points));
-  }
+  const auto positive = [](double value, const char* field) {
+    ThrowUnless(value > 0 && std::isfinite(value), field, "finite and > 0", value);
+  };
+  positive(voxel_m, "PerceptionOptions.voxel_m");
+  positive(workspace_radius_m, "PerceptionOptions.workspace_radius_m");
+  positive(workspace_height_m, "PerceptionOptions.workspace_height_m");
+  positive(normal_radius_m, "PerceptionOptions.normal_radius_m");
+  positive(table_threshold_m, "PerceptionOptions.table_threshold_m");
+  positive(table_max_tilt_deg, "PerceptionOptions.table_max_tilt_deg");
+  positive(table_clearance_m, "PerceptionOptions.table_clearance_m");
+  positive(max_object_height_m, "PerceptionOptions.max_object_height_m");
+  positive(table_thickness_m, "PerceptionOptions.table_thickness_m");
+  positive(default_table_extent_m, "PerceptionOptions.default_table_extent_m");
+  positive(cluster_tolerance_m, "PerceptionOptions.cluster_tolerance_m");
+  positive(density_kg_m3, "PerceptionOptions.density_kg_m3");
+  positive(fit.distance_threshold_m, "PerceptionOptions.fit.distance_threshold_m");
+  positive(fit.score_threshold_m, "PerceptionOptions.fit.score_threshold_m");
+  ThrowUnless(max_fit_points >= 100, "PerceptionOptions.max_fit_points", ">= 100", max_fit_points);
+  ThrowUnless(threads >= 0, "PerceptionOptions.threads", ">= 0 (0: all cores)", threads);
+  ThrowUnless(min_segment_points >= 10, "PerceptionOptions.min_segment_points", ">= 10",
+              min_segment_points);
 }
 
 namespace {

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace supportbench {
 namespace {
 
@@ -74,18 +76,12 @@ double RotationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 }
 
 void IkOptions::Validate() const {
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("IkOptions: " + what);
-  };
-  if (!(tolerance_m > 0)) fail("tolerance_m = " + std::to_string(tolerance_m) + " must be > 0");
-  if (!(tolerance_rad > 0))
-    fail("tolerance_rad = " + std::to_string(tolerance_rad) + " must be > 0");
-  if (max_iterations < 1)
-    fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 1");
-  if (max_restarts < 0) fail("max_restarts = " + std::to_string(max_restarts) + " must be >= 0");
-  if (!(max_step_rad > 0)) fail("max_step_rad = " + std::to_string(max_step_rad) + " must be > 0");
-  if (!(initial_damping > 0))
-    fail("initial_damping = " + std::to_string(initial_damping) + " must be > 0");
+  ThrowUnless(tolerance_m > 0, "IkOptions: tolerance_m", "> 0", tolerance_m);
+  ThrowUnless(tolerance_rad > 0, "IkOptions: tolerance_rad", "> 0", tolerance_rad);
+  ThrowUnless(max_iterations >= 1, "IkOptions: max_iterations", ">= 1", max_iterations);
+  ThrowUnless(max_restarts >= 0, "IkOptions: max_restarts", ">= 0", max_restarts);
+  ThrowUnless(max_step_rad > 0, "IkOptions: max_step_rad", "> 0", max_step_rad);
+  ThrowUnless(initial_damping > 0, "IkOptions: initial_damping", "> 0", initial_damping);
 }
 
 // A KDL chain from the root to one link with the q index of each of its movable joints.

@@ -4,18 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
+
 namespace supportbench {
 
 void MedianFilterConfig::Validate() const {
-  if (v < 1) throw std::invalid_argument("MedianFilterConfig: v = " + std::to_string(v) + " < 1");
-  if (w <= v) {
-    throw std::invalid_argument("MedianFilterConfig: w = " + std::to_string(w) +
-                                " must exceed v = " + std::to_string(v));
-  }
-  if (!(F_max > 0)) {
-    throw std::invalid_argument("MedianFilterConfig: F_max = " + std::to_string(F_max) +
-                                " must be > 0");
-  }
+  ThrowUnless(v >= 1, "MedianFilterConfig: v", ">= 1", v);
+  ThrowUnless(w > v, "MedianFilterConfig: w", "> v = " + std::to_string(v), w);
+  ThrowUnless(F_max > 0, "MedianFilterConfig: F_max", "> 0", F_max);
 }
 
 double Median(std::vector<double> values) {

@@ -17,6 +17,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace supportbench {
 namespace {
 
@@ -55,19 +57,16 @@ struct RobotModel::Link {
 };
 
 void RobotConfig::Validate() const {
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("RobotConfig: " + what);
-  };
-  if (!(step_dt_s > 0 && step_dt_s < 0.1))
-    fail("step_dt_s = " + std::to_string(step_dt_s) + " must be in (0, 0.1)");
-  if (!(position_gain >= 0))
-    fail("position_gain = " + std::to_string(position_gain) + " must be >= 0");
-  if (!(velocity_gain >= 0))
-    fail("velocity_gain = " + std::to_string(velocity_gain) + " must be >= 0");
-  if (!(collision_margin_m >= 0))
-    fail("collision_margin_m = " + std::to_string(collision_margin_m) + " must be >= 0");
-  if (!(friction >= 0)) fail("friction = " + std::to_string(friction) + " must be >= 0");
-  if (!X_WB.linear().isUnitary(1e-6)) fail("X_WB has a rotation that is not orthonormal");
+  ThrowUnless(step_dt_s > 0 && step_dt_s < 0.1, "RobotConfig: step_dt_s", "in (0, 0.1)", step_dt_s);
+  ThrowUnless(position_gain >= 0, "RobotConfig: position_gain", ">= 0", position_gain);
+  ThrowUnless(velocity_gain >= 0, "RobotConfig: velocity_gain", ">= 0", velocity_gain);
+  ThrowUnless(collision_margin_m >= 0, "RobotConfig: collision_margin_m", ">= 0",
+              collision_margin_m);
+  ThrowUnless(friction >= 0, "RobotConfig: friction", ">= 0", friction);
+  const double orthonormality_error =
+      (X_WB.linear() * X_WB.linear().transpose() - Eigen::Matrix3d::Identity()).norm();
+  ThrowUnless(orthonormality_error <= 1e-6, "RobotConfig: X_WB rotation |R R^T - I|", "<= 1e-6",
+              orthonormality_error);
 }
 
 RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& config)

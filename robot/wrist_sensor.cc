@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
+
 namespace supportbench {
 
 double StandardNormal(std::mt19937_64& rng) {
@@ -15,17 +17,11 @@ double StandardNormal(std::mt19937_64& rng) {
 }
 
 void WristSensorConfig::Validate() const {
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("WristSensorConfig: " + what);
-  };
-  if (!(rate_Hz > 0)) fail("rate_Hz = " + std::to_string(rate_Hz) + " must be > 0");
-  if (!(noise_sigma_N >= 0))
-    fail("noise_sigma_N = " + std::to_string(noise_sigma_N) + " must be >= 0");
-  if (!(drift_N_per_s >= 0))
-    fail("drift_N_per_s = " + std::to_string(drift_N_per_s) + " must be >= 0");
-  if (!(scale_N_per_unit > 0))
-    fail("scale_N_per_unit = " + std::to_string(scale_N_per_unit) + " must be > 0");
-  if (!(gravity_W.norm() > 0)) fail("gravity_W must be non-zero");
+  ThrowUnless(rate_Hz > 0, "WristSensorConfig: rate_Hz", "> 0", rate_Hz);
+  ThrowUnless(noise_sigma_N >= 0, "WristSensorConfig: noise_sigma_N", ">= 0", noise_sigma_N);
+  ThrowUnless(drift_N_per_s >= 0, "WristSensorConfig: drift_N_per_s", ">= 0", drift_N_per_s);
+  ThrowUnless(scale_N_per_unit > 0, "WristSensorConfig: scale_N_per_unit", "> 0", scale_N_per_unit);
+  ThrowUnless(gravity_W.norm() > 0, "WristSensorConfig: |gravity_W|", "> 0", gravity_W.norm());
 }
 
 WristSensor::WristSensor(const RobotModel& robot, Hand hand, const WristSensorConfig& config,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
 #include "core/format.h"
 
 namespace supportbench {
@@ -17,49 +18,27 @@ Eigen::Matrix3d CameraIntrinsics::K() const {
 
 void CameraIntrinsics::Validate() const {
   // Image size: positive, and small enough for 16-bit-indexed buffers in GL.
-  if (width <= 0 || width > 16384) {
-    throw std::invalid_argument("camera intrinsics: width must be in 1..16384, got " +
-                                std::to_string(width));
-  }
-  if (height <= 0 || height > 16384) {
-    throw std::invalid_argument("camera intrinsics: height must be in 1..16384, got " +
-                                std::to_string(height));
-  }
+  ThrowUnless(width > 0 && width <= 16384, "camera intrinsics: width", "in 1..16384", width);
+  ThrowUnless(height > 0 && height <= 16384, "camera intrinsics: height", "in 1..16384", height);
   // Focal lengths and principal point: finite, focal lengths positive.
-  if (!(fx > 0) || !std::isfinite(fx)) {
-    throw std::invalid_argument("camera intrinsics: fx must be > 0, got " + ExactNumber(fx));
-  }
-  if (!(fy > 0) || !std::isfinite(fy)) {
-    throw std::invalid_argument("camera intrinsics: fy must be > 0, got " + ExactNumber(fy));
-  }
-  if (!std::isfinite(cx) || !std::isfinite(cy)) {
-    throw std::invalid_argument("camera intrinsics: cx, cy must be finite, got " + ExactNumber(cx) +
-                                ", " + ExactNumber(cy));
-  }
+  ThrowUnless(fx > 0 && std::isfinite(fx), "camera intrinsics: fx", "> 0", fx);
+  ThrowUnless(fy > 0 && std::isfinite(fy), "camera intrinsics: fy", "> 0", fy);
+  ThrowUnless(std::isfinite(cx), "camera intrinsics: cx", "finite", cx);
+  ThrowUnless(std::isfinite(cy), "camera intrinsics: cy", "finite", cy);
   // Working range: 0 < min < max, and max within what a 16-bit mm PNG can hold.
-  if (!(min_depth_m > 0) || !(max_depth_m > min_depth_m) || !(max_depth_m <= 65.535)) {
-    throw std::invalid_argument(
-        "camera intrinsics: need 0 < min_depth_m < max_depth_m <= 65.535, got min_depth_m " +
-        ExactNumber(min_depth_m) + ", max_depth_m " + ExactNumber(max_depth_m));
-  }
+  ThrowUnless(min_depth_m > 0, "camera intrinsics: min_depth_m", "> 0", min_depth_m);
+  ThrowUnless(max_depth_m > min_depth_m && max_depth_m <= 65.535, "camera intrinsics: max_depth_m",
+              "in (min_depth_m, 65.535]", max_depth_m);
 }
 
 void ViewRig::Validate() const {
-  if (num_views < 0 || num_views > 999) {
-    throw std::invalid_argument("view rig: num_views must be in 0..999, got " +
-                                std::to_string(num_views));
-  }
-  if (!(distance_m > 0) || !std::isfinite(distance_m)) {
-    throw std::invalid_argument("view rig: distance_m must be > 0, got " + ExactNumber(distance_m));
-  }
-  if (!(elevation_deg > -90 && elevation_deg < 90)) {
-    throw std::invalid_argument("view rig: elevation_deg must be in (-90, 90), got " +
-                                ExactNumber(elevation_deg));
-  }
-  if (!std::isfinite(azimuth_offset_deg)) {
-    throw std::invalid_argument("view rig: azimuth_offset_deg must be finite, got " +
-                                ExactNumber(azimuth_offset_deg));
-  }
+  ThrowUnless(num_views >= 0 && num_views <= 999, "view rig: num_views", "in 0..999", num_views);
+  ThrowUnless(distance_m > 0 && std::isfinite(distance_m), "view rig: distance_m", "> 0",
+              distance_m);
+  ThrowUnless(elevation_deg > -90 && elevation_deg < 90, "view rig: elevation_deg", "in (-90, 90)",
+              elevation_deg);
+  ThrowUnless(std::isfinite(azimuth_offset_deg), "view rig: azimuth_offset_deg", "finite",
+              azimuth_offset_deg);
 }
 
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& p_WEye, const Eigen::Vector3d& p_WTarget,

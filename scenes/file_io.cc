@@ -42,6 +42,12 @@ bool WriteAll(int fd, const std::string& content) {
 
 }  // namespace
 
+// The first max_chars characters, then "... (N characters)".
+std::string Excerpt(const std::string& text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  return text.substr(0, max_chars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 // Reads the file in binary mode; a missing file or a folder is an InputError.
 std::string ReadTextFile(const std::string& path) {
   std::error_code ec;
@@ -54,6 +60,12 @@ std::string ReadTextFile(const std::string& path) {
   return text.str();
 }
 
+void CreateOutputFolder(const std::string& path) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) throw OutputError("cannot create folder " + path + ": " + ec.message());
+}
+
 // Creates the parent folder, writes path.tmp.<pid>, fsyncs, renames over the target.
 void WriteFileAtomic(const std::string& path, const std::string& content) {
   const fs::path target(path);
@@ -61,30 +73,29 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     std::error_code ec;
     fs::create_directories(target.parent_path(), ec);
     if (ec) {
-      throw std::runtime_error("cannot create folder " + target.parent_path().string() + " for " +
-                               path + ": " + ec.message());
+      throw OutputError("cannot create folder " + target.parent_path().string() + " for " + path +
+                        ": " + ec.message());
     }
   }
 
   // Write and flush the temporary file; on any failure remove it.
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0)
-    throw std::runtime_error(ErrnoMessage("cannot create temporary file for", path, errno));
+  if (fd < 0) throw OutputError(ErrnoMessage("cannot create temporary file for", path, errno));
   const bool written = WriteAll(fd, content) && ::fsync(fd) == 0;
   const int write_errno = errno;
   const bool closed = ::close(fd) == 0;
   if (!written || !closed) {
     const int err = written ? errno : write_errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error(ErrnoMessage("cannot write", path, err));
+    throw OutputError(ErrnoMessage("cannot write", path, err));
   }
 
   // Replace the target in one step.
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error(ErrnoMessage("cannot replace", path, err));
+    throw OutputError(ErrnoMessage("cannot replace", path, err));
   }
 
   // Persist the rename itself (best effort: some file systems refuse fsync on folders).

@@ -109,6 +109,9 @@ bool DecodePng16(const std::string& data, PngDecoded* out, PngError* err) {
     return false;
   }
   png_set_read_fn(png, &src, PngReadFn);
+  // No larger than the cameras allow (CameraIntrinsics), so a forged header cannot make
+  // the decoder allocate gigabytes before it finds the data missing.
+  png_set_user_limits(png, kMaxImageSide, kMaxImageSide);
   png_read_info(png, info);
   out->width = png_get_image_width(png, info);
   out->height = png_get_image_height(png, info);
@@ -150,13 +153,13 @@ std::vector<double> NumberArray(const json& entry, const std::string& name, std:
   const json& value = entry.at(name);
   if (!value.is_array() || value.size() != count) {
     throw InputError(where + ": field \"" + name + "\" must be an array of " +
-                     std::to_string(count) + " numbers, got " + value.dump());
+                     std::to_string(count) + " numbers, got " + Excerpt(value.dump()));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < count; ++i) {
     if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) {
       throw InputError(where + ": field \"" + name + "\"[" + std::to_string(i) +
-                       "] must be a finite number, got " + value[i].dump());
+                       "] must be a finite number, got " + Excerpt(value[i].dump()));
     }
     out.push_back(value[i].get<double>());
   }
@@ -169,7 +172,7 @@ int PositiveInt(const json& entry, const std::string& name, const std::string& w
   const json& value = entry.at(name);
   if (!value.is_number_integer() || value.get<long long>() <= 0 || value.get<long long>() > 16384) {
     throw InputError(where + ": field \"" + name + "\" must be an integer in 1..16384, got " +
-                     value.dump());
+                     Excerpt(value.dump()));
   }
   return static_cast<int>(value.get<long long>());
 }
@@ -203,7 +206,11 @@ std::string EncodePngRgb8(int width, int height, const std::vector<std::uint8_t>
 }
 
 Image16 ReadPng16(const std::string& path, const std::string& what) {
-  const std::string data = ReadBinaryFile(path);
+  return DecodePng16Image(ReadBinaryFile(path), path, what);
+}
+
+Image16 DecodePng16Image(const std::string& data, const std::string& path,
+                         const std::string& what) {
   // Signature first, so a non-PNG gets a plain message.
   if (data.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8)) {
     throw InputError(path + ": not a PNG file (" + what + " image expected)");
@@ -268,12 +275,12 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw InputError(source + ": not valid JSON: " + e.what());
+  } catch (const json::exception& e) {
+    throw InputError(source + ": not valid JSON: " + Excerpt(e.what()));
   }
   if (!root.is_object() || root.empty()) {
     throw InputError(source + ": expected an object of views {\"0\": {...}, ...}, got " +
-                     root.dump().substr(0, 80));
+                     Excerpt(root.dump(), 80));
   }
   // Keys must be the view indices 0..K-1.
   const std::size_t count = root.size();
@@ -282,7 +289,7 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
     const bool numeric = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos &&
                          key.size() <= 6 && (key == "0" || key[0] != '0');
     if (!numeric || std::stoul(key) >= count) {
-      throw InputError(source + ": view key \"" + key + "\" is not a view index in 0.." +
+      throw InputError(source + ": view key \"" + Excerpt(key) + "\" is not a view index in 0.." +
                        std::to_string(count - 1));
     }
   }
@@ -290,14 +297,15 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
   for (std::size_t k = 0; k < count; ++k) {
     const std::string where = source + ": view \"" + std::to_string(k) + "\"";
     const json& entry = root.at(std::to_string(k));
-    if (!entry.is_object()) throw InputError(where + ": expected an object, got " + entry.dump());
+    if (!entry.is_object())
+      throw InputError(where + ": expected an object, got " + Excerpt(entry.dump()));
     RecordedCamera& cam = cameras[k];
     CameraIntrinsics& in = cam.view.intrinsics;
     // Intrinsics: [fx 0 cx; 0 fy cy; 0 0 1], no skew.
     const std::vector<double> K = NumberArray(entry, "cam_K", 9, where);
     if (K[1] != 0 || K[3] != 0 || K[6] != 0 || K[7] != 0 || K[8] != 1) {
       throw InputError(where + ": field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
-                       entry.at("cam_K").dump());
+                       Excerpt(entry.at("cam_K").dump()));
     }
     if (!(K[0] > 0) || !(K[4] > 0)) {
       throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " +
@@ -319,6 +327,13 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
                        ExactNumber(ortho_err) + ", det = " + ExactNumber(R_CW.determinant()) + ")");
     }
     const std::vector<double> t = NumberArray(entry, "cam_t_w2c", 3, where);
+    for (int i = 0; i < 3; ++i) {
+      if (!(std::abs(t[i]) <= 1000 * kMaxCoordinate_m)) {
+        throw InputError(where + ": field \"cam_t_w2c\"[" + std::to_string(i) +
+                         "] must be in [-1e7, 1e7] mm (positions are bounded by 1e4 m), got " +
+                         ExactNumber(t[i]));
+      }
+    }
     Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
     X_CW.linear() = R_CW;
     X_CW.translation() = Eigen::Vector3d(t[0], t[1], t[2]) / 1000.0;
@@ -329,7 +344,8 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
     }
     const json& scale = entry.at("depth_scale");
     if (!scale.is_number() || !(scale.get<double>() > 0) || !std::isfinite(scale.get<double>())) {
-      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " + scale.dump());
+      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " +
+                       Excerpt(scale.dump()));
     }
     cam.depth_scale = scale.get<double>();
   }
@@ -417,7 +433,10 @@ std::string EncodePcd(const std::vector<LabeledPoint>& points) {
 }
 
 std::vector<LabeledPoint> ReadCloudPcd(const std::string& path) {
-  const std::string data = ReadBinaryFile(path);
+  return ParseCloudPcd(ReadBinaryFile(path), path);
+}
+
+std::vector<LabeledPoint> ParseCloudPcd(const std::string& data, const std::string& path) {
   // Header lines up to and including DATA; only the layout EncodePcd writes is accepted.
   std::size_t pos = 0, points = 0;
   bool fields_ok = false, types_ok = false, sizes_ok = false;
@@ -436,7 +455,7 @@ std::vector<LabeledPoint> ReadCloudPcd(const std::string& path) {
     if (key == "POINTS") ls >> points;
     if (key == "DATA") {
       if (line != "DATA binary") {
-        throw InputError(path + ": PCD must be binary, got \"" + line + "\"");
+        throw InputError(path + ": PCD must be binary, got \"" + Excerpt(line) + "\"");
       }
       break;
     }
@@ -444,7 +463,8 @@ std::vector<LabeledPoint> ReadCloudPcd(const std::string& path) {
   if (!fields_ok || !sizes_ok || !types_ok) {
     throw InputError(path + ": PCD fields must be x y z label, sizes 4 4 4 4, types F F F U");
   }
-  if (data.size() - pos != 16 * points) {
+  // Compared by division: 16 * points could wrap around for a forged POINTS line.
+  if ((data.size() - pos) % 16 != 0 || points != (data.size() - pos) / 16) {
     throw InputError(path + ": PCD says " + std::to_string(points) + " points but holds " +
                      std::to_string(data.size() - pos) + " data bytes");
   }

@@ -55,6 +55,10 @@ std::string EncodePngRgb8(int width, int height, const std::vector<std::uint8_t>
 // Reads a 16-bit single-channel PNG; `what` ("depth", "label") appears in errors.
 // Throws InputError for a missing/unreadable file, a non-PNG, or another bit depth/format.
 Image16 ReadPng16(const std::string& path, const std::string& what);
+// The same for the bytes of a PNG file; `path` only names it in errors.
+Image16 DecodePng16Image(const std::string& data, const std::string& path, const std::string& what);
+// Largest width or height of an image read (the cameras' limit, CameraIntrinsics::Validate).
+inline constexpr int kMaxImageSide = 16384;
 Image16 ReadDepthPng(const std::string& path);
 Image16 ReadLabelPng(const std::string& path);
 
@@ -79,5 +83,7 @@ std::vector<LabeledPoint> BackProjectView(const RecordedCamera& camera, const Im
 // PCD v0.7 binary text of a world-frame labelled cloud, and a reader for that layout.
 std::string EncodePcd(const std::vector<LabeledPoint>& points);
 std::vector<LabeledPoint> ReadCloudPcd(const std::string& path);
+// The same for the bytes of a PCD file; `path` only names it in errors.
+std::vector<LabeledPoint> ParseCloudPcd(const std::string& data, const std::string& path);
 
 }  // namespace supportbench

@@ -60,9 +60,10 @@ json ParseJson(const std::string& text, const Where& where) {
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
-    where.FailDocument("not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+    where.FailDocument("not valid JSON (byte " + std::to_string(e.byte) +
+                       "): " + Excerpt(e.what()));
   } catch (const json::exception& e) {
-    where.FailDocument(std::string("not valid JSON: ") + e.what());
+    where.FailDocument("not valid JSON: " + Excerpt(e.what()));
   }
 }
 
@@ -104,6 +105,25 @@ double NonNegative(const json& value, const Where& where, const std::string& fie
   return value.get<double>();
 }
 
+// "[lo, hi] unit" with the bounds printed exactly.
+std::string RangeText(double lo, double hi, const std::string& unit) {
+  std::string text = "[" + json(lo).dump() + ", " + json(hi).dump() + "]";
+  return unit.empty() ? text : text + " " + unit;
+}
+
+// Checks lo <= x <= hi (x already finite), naming the sane bound that is exceeded.
+void CheckRange(double x, double lo, double hi, const std::string& unit, const json& value,
+                const Where& where, const std::string& field) {
+  if (!(x >= lo && x <= hi)) where.Fail(field, "must be in " + RangeText(lo, hi, unit), &value);
+}
+
+// A length within the sane bounds (box extents, radii, heights).
+double Length(const json& value, const Where& where, const std::string& field) {
+  const double x = Positive(value, where, field);
+  CheckRange(x, kMinLength_m, kMaxLength_m, "m", value, where, field);
+  return x;
+}
+
 // A string; `non_empty` rejects "".
 std::string String(const json& value, const Where& where, const std::string& field,
                    bool non_empty) {
@@ -134,6 +154,16 @@ Eigen::Vector3d Vector3(const json& value, const Where& where, const std::string
   return {v[0], v[1], v[2]};
 }
 
+// A 3-vector of finite numbers whose components are within +-bound metres.
+Eigen::Vector3d BoundedVector3(const json& value, double bound, const Where& where,
+                               const std::string& field) {
+  const Eigen::Vector3d v = Vector3(value, where, field);
+  for (int i = 0; i < 3; ++i) {
+    CheckRange(v[i], -bound, bound, "m", value[i], where, field + "[" + std::to_string(i) + "]");
+  }
+  return v;
+}
+
 // Checks the "format" and "version" members of a document.
 void CheckHeader(const json& doc, const char* format, const Where& where) {
   if (!doc.is_object()) where.Fail("", "the document must be a JSON object", &doc);
@@ -157,32 +187,40 @@ Shape ParseShape(const json& value, const Where& where) {
     const json& size = Require(value, "size", where, "shape.size");
     const Eigen::Vector3d s = Vector3(size, where, "shape.size");
     for (int i = 0; i < 3; ++i) {
-      Positive(size[i], where, "shape.size[" + std::to_string(i) + "]");
+      Length(size[i], where, "shape.size[" + std::to_string(i) + "]");
     }
     return Box{s};
   }
   if (type == "cylinder") {
     Cylinder c;
-    c.radius = Positive(Require(value, "radius", where, "shape.radius"), where, "shape.radius");
-    c.height = Positive(Require(value, "height", where, "shape.height"), where, "shape.height");
+    c.radius = Length(Require(value, "radius", where, "shape.radius"), where, "shape.radius");
+    c.height = Length(Require(value, "height", where, "shape.height"), where, "shape.height");
     return c;
   }
   if (type == "sphere") {
     Sphere s;
-    s.radius = Positive(Require(value, "radius", where, "shape.radius"), where, "shape.radius");
+    s.radius = Length(Require(value, "radius", where, "shape.radius"), where, "shape.radius");
     return s;
   }
   const json type_value = type;
   where.Fail("shape.type", "unknown shape type (expected box, cylinder or sphere)", &type_value);
 }
 
-// A quaternion [w, x, y, z]; non-unit is normalized, zero norm is an error.
+// A quaternion [w, x, y, z]; non-unit is normalized, zero norm is an error, and so is a
+// norm outside the sane bounds (its squared norm could overflow or lose the rotation).
 Eigen::Quaterniond ParseOrientation(const json& value, const Where& where) {
   const std::string field = "orientation_wxyz";
   const std::vector<double> q = Numbers(value, 4, where, field);
   Eigen::Quaterniond out(q[0], q[1], q[2], q[3]);
+  const double norm = std::hypot(std::hypot(q[0], q[1]), std::hypot(q[2], q[3]));
+  if (!(norm > 0)) where.Fail(field, "must have a non-zero norm", &value);
+  if (!(norm >= kMinQuaternionNorm && norm <= kMaxQuaternionNorm)) {
+    where.Fail(field,
+               "must have a norm in " + RangeText(kMinQuaternionNorm, kMaxQuaternionNorm, "") +
+                   " (norm " + json(norm).dump() + ")",
+               &value);
+  }
   const double n2 = out.squaredNorm();
-  if (!std::isfinite(n2) || !(n2 > 1e-24)) where.Fail(field, "must have a non-zero norm", &value);
   // Leave a quaternion that is unit to rounding untouched so files round-trip bit-exactly.
   if (std::abs(n2 - 1.0) > 1e-14) out.normalize();
   return out;
@@ -198,7 +236,8 @@ Object ParseObject(const json& value, size_t index, const Where& file) {
   where = Where(file, "object \"" + o.id + "\" (" + at_index + ")");
 
   o.shape = ParseShape(Require(value, "shape", where, "shape"), where);
-  o.position_WB = Vector3(Require(value, "position", where, "position"), where, "position");
+  o.position_WB = BoundedVector3(Require(value, "position", where, "position"), kMaxCoordinate_m,
+                                 where, "position");
   o.orientation_WB =
       ParseOrientation(Require(value, "orientation_wxyz", where, "orientation_wxyz"), where);
 
@@ -214,13 +253,19 @@ Object ParseObject(const json& value, size_t index, const Where& file) {
   } else {
     o.mass_kg =
         mass != nullptr ? Positive(*mass, where, "mass") : kDefaultDensity * ShapeVolume(o.shape);
+    const json mass_value = o.mass_kg;
+    CheckRange(o.mass_kg, kMinMass_kg, kMaxMass_kg, "kg", mass != nullptr ? *mass : mass_value,
+               where, mass != nullptr ? "mass" : "mass (default: 500 kg/m^3 x volume)");
   }
 
   // Optional centre of mass (body frame) and friction coefficient.
   if (const json* c = Find(value, "center_of_mass")) {
-    o.p_BoBcm_B = Vector3(*c, where, "center_of_mass");
+    o.p_BoBcm_B = BoundedVector3(*c, kMaxLength_m, where, "center_of_mass");
   }
-  if (const json* f = Find(value, "friction")) o.friction = NonNegative(*f, where, "friction");
+  if (const json* f = Find(value, "friction")) {
+    o.friction = NonNegative(*f, where, "friction");
+    CheckRange(o.friction, 0, kMaxFriction, "", *f, where, "friction");
+  }
   return o;
 }
 
@@ -253,7 +298,15 @@ Scene ParseScene(const std::string& json_text, const std::string& source) {
   scene.name = String(Require(doc, "name", where, "name"), where, "name", /*non_empty=*/false);
   if (const json* g = Find(doc, "gravity")) {
     scene.gravity_W = Vector3(*g, where, "gravity");
-    if (scene.gravity_W.squaredNorm() == 0) where.Fail("gravity", "must be non-zero", g);
+    const double norm =
+        std::hypot(std::hypot(scene.gravity_W.x(), scene.gravity_W.y()), scene.gravity_W.z());
+    if (norm == 0) where.Fail("gravity", "must be non-zero", g);
+    if (!(norm >= kMinGravity_mps2 && norm <= kMaxGravity_mps2)) {
+      where.Fail("gravity",
+                 "must have a norm in " + RangeText(kMinGravity_mps2, kMaxGravity_mps2, "m/s^2") +
+                     " (norm " + json(norm).dump() + ")",
+                 g);
+    }
   }
   if (const json* s = Find(doc, "seed")) {
     if (!s->is_number_unsigned()) where.Fail("seed", "must be an unsigned integer", s);
@@ -264,6 +317,10 @@ Scene ParseScene(const std::string& json_text, const std::string& source) {
   const json& objects = Require(doc, "objects", where, "objects");
   if (!objects.is_array() || objects.empty()) {
     where.Fail("objects", "must be a non-empty array", &objects);
+  }
+  if (objects.size() > kMaxObjects) {
+    where.Fail("objects", "holds " + std::to_string(objects.size()) + " objects, at most " +
+                              std::to_string(kMaxObjects) + " are supported");
   }
   std::map<std::string, size_t> first_index;
   for (size_t i = 0; i < objects.size(); ++i) {

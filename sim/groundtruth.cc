@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -36,27 +37,24 @@ GtMode ParseGtMode(const std::string& name) {
 }
 
 void GroundTruthOptions::Validate() const {
-  auto require = [](bool ok, const std::string& field, double value, const char* what) {
-    if (!ok) {
-      throw std::invalid_argument(field + " = " + std::to_string(value) + ": must be " + what);
-    }
-  };
-  require(std::isfinite(t_gt_s) && t_gt_s > 0 && t_gt_s <= 60, "t_gt_s", t_gt_s,
-          "in (0, 60] seconds");
-  require(std::isfinite(move_mm) && move_mm > 0, "move_mm", move_mm, "> 0");
-  require(std::isfinite(move_deg) && move_deg > 0 && move_deg < 180, "move_deg", move_deg,
-          "in (0, 180)");
-  require(force_window_s > 0 && force_window_s <= t_gt_s, "force_window_s", force_window_s,
-          "in (0, t_gt_s]");
-  require(force_fraction >= 0, "force_fraction", force_fraction, ">= 0");
-  require(quiet_s > 0 && quiet_sample_s > 0 && quiet_sample_s <= quiet_s, "quiet_sample_s",
-          quiet_sample_s, "in (0, quiet_s]");
-  require(quiet_move_mm > 0 && quiet_deg > 0, "quiet_move_mm", quiet_move_mm, "> 0");
-  require(contact_margin_m >= 0, "contact_margin_m", contact_margin_m, ">= 0");
-  require(threads >= 0 && threads <= 1024, "threads", threads, "in [0, 1024]");
-  require(world.time_step_s > 0 && world.time_step_s <= 0.05, "world.time_step_s",
-          world.time_step_s, "in (0, 0.05]");
-  require(world.solver_iterations >= 1, "world.solver_iterations", world.solver_iterations, ">= 1");
+  ThrowUnless(t_gt_s > 0 && t_gt_s <= 60, "ground truth: t_gt_s", "in (0, 60] seconds", t_gt_s);
+  ThrowUnless(move_mm > 0 && std::isfinite(move_mm), "ground truth: move_mm", "finite and > 0",
+              move_mm);
+  ThrowUnless(move_deg > 0 && move_deg < 180, "ground truth: move_deg", "in (0, 180)", move_deg);
+  ThrowUnless(force_window_s > 0 && force_window_s <= t_gt_s, "ground truth: force_window_s",
+              "in (0, t_gt_s]", force_window_s);
+  ThrowUnless(force_fraction >= 0, "ground truth: force_fraction", ">= 0", force_fraction);
+  ThrowUnless(quiet_s > 0, "ground truth: quiet_s", "> 0", quiet_s);
+  ThrowUnless(quiet_sample_s > 0 && quiet_sample_s <= quiet_s, "ground truth: quiet_sample_s",
+              "in (0, quiet_s]", quiet_sample_s);
+  ThrowUnless(quiet_move_mm > 0, "ground truth: quiet_move_mm", "> 0", quiet_move_mm);
+  ThrowUnless(quiet_deg > 0, "ground truth: quiet_deg", "> 0", quiet_deg);
+  ThrowUnless(contact_margin_m >= 0, "ground truth: contact_margin_m", ">= 0", contact_margin_m);
+  ThrowUnless(threads >= 0 && threads <= 1024, "ground truth: threads", "in [0, 1024]", threads);
+  ThrowUnless(world.time_step_s > 0 && world.time_step_s <= 0.05, "ground truth: world.time_step_s",
+              "in (0, 0.05]", world.time_step_s);
+  ThrowUnless(world.solver_iterations >= 1, "ground truth: world.solver_iterations", ">= 1",
+              world.solver_iterations);
 }
 
 const SupportGraph& GroundTruth::Graph(GtMode mode) const {
@@ -92,10 +90,46 @@ bool QuietWindow::Quiet(int i, double move_m, double rot_rad) const {
   return true;
 }
 
+namespace {
+
+// SimulateRun over the objects with among[i] (all if empty), without `removed`.
+RunResult SimulateAmong(const Scene& scene, int removed, const std::vector<bool>& among,
+                        const GroundTruthOptions& options, bool allow_early_end,
+                        std::vector<RestForce>* forces);
+
+// Groups of dynamic objects that touch at rest (within the contact margin), joined through
+// dynamic objects only: static objects never move, so they pass no motion on. Removing an
+// object can only set its own group moving, unless something falls onto another group.
+std::vector<int> RestingGroups(const Scene& scene, const std::vector<Contact>& contacts) {
+  const int n = static_cast<int>(scene.objects.size());
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  const std::function<int(int)> root = [&](int i) {
+    return parent[i] == i ? i : parent[i] = root(parent[i]);
+  };
+  for (const Contact& c : contacts) {
+    if (scene.objects[c.a].is_static || scene.objects[c.b].is_static) continue;
+    parent[root(c.a)] = root(c.b);
+  }
+  std::vector<int> group(n);
+  for (int i = 0; i < n; ++i) group[i] = root(i);
+  return group;
+}
+
+}  // namespace
+
 RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
                       bool allow_early_end, std::vector<RestForce>* forces) {
+  return SimulateAmong(scene, removed, {}, options, allow_early_end, forces);
+}
+
+namespace {
+
+RunResult SimulateAmong(const Scene& scene, int removed, const std::vector<bool>& among,
+                        const GroundTruthOptions& options, bool allow_early_end,
+                        std::vector<RestForce>* forces) {
   const int n = static_cast<int>(scene.objects.size());
-  std::vector<bool> include(n, true);
+  std::vector<bool> include = among.empty() ? std::vector<bool>(n, true) : among;
   if (removed >= 0) include.at(removed) = false;
   SimWorld sim(scene, options.world, include);
 
@@ -175,6 +209,8 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
   return result;
 }
 
+}  // namespace
+
 std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options, RunResult* rest) {
   RunResult run = SimulateRun(scene, -1, options, /*allow_early_end=*/false);
   std::vector<int> moved;
@@ -185,32 +221,67 @@ std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options
   return moved;
 }
 
-GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options) {
+GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options,
+                               const std::function<void()>& on_run_done) {
   options.Validate();
   const int n = static_cast<int>(scene.objects.size());
   GroundTruth gt;
   for (const Object& obj : scene.objects) gt.ids.push_back(obj.id);
 
-  // All runs at once: run 0 is the rest check (full length, with forces), run k > 0 removes
-  // object k - 1. Each run writes only its own slot, so any thread count gives the same.
+  // Run 0 is the rest check (full length, with forces), run k > 0 removes object k - 1.
+  // Each run writes only its own slot, so any thread count gives the same. Small scenes run
+  // all at once (both cores stay busy); large ones check rest first, so a scene that is not
+  // at rest costs one run instead of n + 1.
   std::vector<RunResult> runs(n + 1);
   std::vector<RestForce> forces;
+  // A removal first runs in a world of the static objects and the removed object's resting
+  // group (RestingGroups): if nothing moves there, nothing moves anywhere, and a scene of
+  // many separate groups costs about n small runs instead of n runs of the whole scene. If
+  // something moves it might hit another group, so the run is repeated with every object.
+  // A scene that is one group (a pile) runs the whole world once, as before.
+  const std::vector<Contact> rest_contacts =
+      ComputeContacts(scene, ContactOptions{options.contact_margin_m});
+  const std::vector<int> group = RestingGroups(scene, rest_contacts);
+  auto removal = [&](int removed) {
+    std::vector<bool> among(n, false);
+    bool whole = true;
+    for (int i = 0; i < n; ++i) {
+      among[i] = scene.objects[i].is_static || group[i] == group[removed];
+      whole = whole && among[i];
+    }
+    if (whole) return SimulateRun(scene, removed, options, /*allow_early_end=*/true);
+    RunResult local =
+        SimulateAmong(scene, removed, among, options, /*allow_early_end=*/true, nullptr);
+    const bool moved = std::any_of(local.motions.begin(), local.motions.end(),
+                                   [](const Motion& m) { return m.moved; });
+    return moved ? SimulateRun(scene, removed, options, /*allow_early_end=*/true) : local;
+  };
   auto run_one = [&](int k) {
     if (k == 0) {
       runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, &forces);
     } else {
-      runs[k] = SimulateRun(scene, k - 1, options, /*allow_early_end=*/true);
+      runs[k] = removal(k - 1);
     }
+    if (on_run_done) on_run_done();
   };
+  constexpr int kRestFirstObjects = 32;
+  const bool rest_first = n > kRestFirstObjects;
+  if (rest_first) run_one(0);
+  const bool skip_removals =
+      rest_first && std::any_of(runs[0].motions.begin(), runs[0].motions.end(),
+                                [](const Motion& m) { return m.moved; });
+  const int first = rest_first ? 1 : 0;
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, n + 1, 1),
-        [&](const tbb::blocked_range<int>& r) {
-          for (int k = r.begin(); k < r.end(); ++k) run_one(k);
-        },
-        tbb::simple_partitioner());
-  });
+  if (!skip_removals) {
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<int>(first, n + 1, 1),
+          [&](const tbb::blocked_range<int>& r) {
+            for (int k = r.begin(); k < r.end(); ++k) run_one(k);
+          },
+          tbb::simple_partitioner());
+    });
+  }
 
   // Rest check verdict.
   gt.rest = std::move(runs[0]);
@@ -218,7 +289,7 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
     if (gt.rest.motions[i].moved) gt.not_at_rest.push_back(i);
   }
   gt.rest_forces = std::move(forces);
-  gt.contacts = ComputeContacts(scene, ContactOptions{options.contact_margin_m});
+  gt.contacts = rest_contacts;
   gt.removal = SupportGraph(gt.ids);
   gt.direct = SupportGraph(gt.ids);
   gt.reduced = SupportGraph(gt.ids);

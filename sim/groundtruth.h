@@ -4,6 +4,7 @@
 // the thread count.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -109,7 +110,10 @@ std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options
                            RunResult* rest = nullptr);
 
 // Rest check, removals (skipped when the scene is not at rest) and all three graphs.
-GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options);
+// `on_run_done`, if given, is called (from worker threads) after each of the n + 1 runs,
+// e.g. to tick a progress bar; it does not change the result.
+GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options,
+                               const std::function<void()>& on_run_done = {});
 
 // The details file: options, R, contact pairs, rest forces, each run's motions. Sorted keys.
 std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptions& options);

@@ -43,7 +43,8 @@ if [[ -f "$SB_BUILD/CMakeCache.txt" ]] && ! grep -q "^CMAKE_GENERATOR:INTERNAL=N
 fi
 if [[ ! -f "$SB_BUILD/CMakeCache.txt" ]]; then
   echo "supportbench: configuring build/ (Release)..." >&2
-  if ! cmake -S "$SB_ROOT" -B "$SB_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >"$SB_LOG" 2>&1; then
+  # SB_CMAKE_ARGS (set by `tools/test --sanitize`) adds to or overrides these settings.
+  if ! cmake -S "$SB_ROOT" -B "$SB_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release ${SB_CMAKE_ARGS:-} >"$SB_LOG" 2>&1; then
     cat "$SB_LOG" >&2
     exit 1
   fi

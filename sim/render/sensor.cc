@@ -5,34 +5,27 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
 #include "core/format.h"
 
 namespace supportbench {
 
-namespace {
-
-void RequireNonNegative(const char* field, double value) {
-  if (!(value >= 0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("sensor options: ") + field +
-                                " must be finite and >= 0, got " + ExactNumber(value));
-  }
-}
-}  // namespace
-
 void SensorOptions::Validate() const {
-  RequireNonNegative("sigma_base_m", sigma_base_m);
-  RequireNonNegative("sigma_quadratic_per_m2", sigma_quadratic_per_m2);
-  RequireNonNegative("sigma_offset_m", sigma_offset_m);
-  RequireNonNegative("discontinuity_jump_m", discontinuity_jump_m);
-  RequireNonNegative("discontinuity_jump_per_m", discontinuity_jump_per_m);
-  if (!(quantization_m > 0) || !(quantization_m <= 0.1)) {
-    throw std::invalid_argument("sensor options: quantization_m must be in (0, 0.1], got " +
-                                ExactNumber(quantization_m));
-  }
-  if (!(grazing_max_deg > 0 && grazing_max_deg <= 90)) {
-    throw std::invalid_argument("sensor options: grazing_max_deg must be in (0, 90], got " +
-                                ExactNumber(grazing_max_deg));
-  }
+  ThrowUnless(sigma_base_m >= 0 && std::isfinite(sigma_base_m), "sensor options: sigma_base_m",
+              "finite and >= 0", sigma_base_m);
+  ThrowUnless(sigma_quadratic_per_m2 >= 0 && std::isfinite(sigma_quadratic_per_m2),
+              "sensor options: sigma_quadratic_per_m2", "finite and >= 0", sigma_quadratic_per_m2);
+  ThrowUnless(sigma_offset_m >= 0 && std::isfinite(sigma_offset_m),
+              "sensor options: sigma_offset_m", "finite and >= 0", sigma_offset_m);
+  ThrowUnless(discontinuity_jump_m >= 0 && std::isfinite(discontinuity_jump_m),
+              "sensor options: discontinuity_jump_m", "finite and >= 0", discontinuity_jump_m);
+  ThrowUnless(discontinuity_jump_per_m >= 0 && std::isfinite(discontinuity_jump_per_m),
+              "sensor options: discontinuity_jump_per_m", "finite and >= 0",
+              discontinuity_jump_per_m);
+  ThrowUnless(quantization_m > 0 && quantization_m <= 0.1, "sensor options: quantization_m",
+              "in (0, 0.1]", quantization_m);
+  ThrowUnless(grazing_max_deg > 0 && grazing_max_deg <= 90, "sensor options: grazing_max_deg",
+              "in (0, 90]", grazing_max_deg);
 }
 
 double AxialNoiseSigma(double depth_m, const SensorOptions& options) {

@@ -107,9 +107,9 @@ TEST(MedianFilter, ConfigIsValidated) {
     }
     return std::string();
   };
-  EXPECT_NE(message({0, 101, 0.2}).find("v = 0"), std::string::npos);
-  EXPECT_NE(message({11, 11, 0.2}).find("w = 11 must exceed v = 11"), std::string::npos);
-  EXPECT_NE(message({11, 101, 0}).find("F_max = 0"), std::string::npos);
+  EXPECT_NE(message({0, 101, 0.2}).find("v must be >= 1, got 0"), std::string::npos);
+  EXPECT_NE(message({11, 11, 0.2}).find("w must be > v = 11, got 11"), std::string::npos);
+  EXPECT_NE(message({11, 101, 0}).find("F_max must be > 0, got 0"), std::string::npos);
   EXPECT_THROW(MedianDerivativeFilter({5, 3, 0.2}), std::invalid_argument);
 }
 

@@ -279,7 +279,7 @@ TEST(WristSensor, ConfigIsValidated) {
     config.Validate();
     FAIL() << "expected a throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rate_Hz = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rate_Hz must be > 0, got 0"), std::string::npos) << e.what();
   }
 }
 

@@ -110,7 +110,7 @@ Scene AwkwardScene() {
   Object table;
   table.id = "table";
   table.shape = Box{{1.0 / 3.0, 2.0 / 3.0, 0.1 + 0.2}};
-  table.position_WB = {-0.0, 1e300, -0.05};
+  table.position_WB = {-0.0, std::nextafter(1e4, 0.0), -0.05};  // just inside the bound
   table.is_static = true;
   table.mass_kg = 0;
   table.friction = 0.7000000000000001;
@@ -120,7 +120,7 @@ Scene AwkwardScene() {
   cyl.position_WB = {0.1, 1e-300, 0.06};
   cyl.orientation_WB = Eigen::Quaterniond(0.3, 0.1, -0.7, 0.2).normalized();
   cyl.mass_kg = 0.1 + 0.2;
-  cyl.p_BoBcm_B = {0.02, -1.0 / 7.0, 123456789.123456789};
+  cyl.p_BoBcm_B = {0.02, -1.0 / 7.0, 123.456789123456789};
   cyl.friction = 0;
   Object ball;
   ball.id = "ball";
@@ -426,6 +426,55 @@ TEST(SceneIo, ValidationErrors) {
       {"static number",
        [](json& d) { d["objects"][0]["static"] = 1; },
        {"field \"static\": must be true or false, got 1"}},
+      // Sane bounds (scenes/FORMAT.md "Bounds"): finite but far too large or small.
+      {"position beyond bound",
+       [](json& d) {
+         d["objects"][1]["position"] = {0.1, 1e308, 0};
+       },
+       {A + "field \"position[1]\": must be in [-10000.0, 10000.0] m, got 1e+308"}},
+      {"box size beyond bound",
+       [](json& d) {
+         d["objects"][0]["shape"]["size"] = {1e300, 1e300, 1e300};
+       },
+       {"object \"table\" (index 0): field \"shape.size[0]\": must be in [0.0001, 1000.0] m, "
+        "got 1e+300"}},
+      {"box size denormal",
+       [](json& d) {
+         d["objects"][0]["shape"]["size"] = {1, 5e-324, 1};
+       },
+       {"field \"shape.size[1]\": must be in [0.0001, 1000.0] m, got 5e-324"}},
+      {"sphere radius beyond bound",
+       [](json& d) { d["objects"][2]["shape"]["radius"] = 1e154; },
+       {"object \"s\" (index 2): field \"shape.radius\": must be in [0.0001, 1000.0] m, got "
+        "1e+154"}},
+      {"gravity norm overflows",
+       [](json& d) {
+         d["gravity"] = {0, 0, -1e308};
+       },
+       {"scene.json: field \"gravity\": must have a norm in [0.001, 1000.0] m/s^2 (norm 1e+308), "
+        "got [0,0,-1e+308]"}},
+      {"gravity tiny",
+       [](json& d) {
+         d["gravity"] = {0, 0, -1e-200};
+       },
+       {"field \"gravity\": must have a norm in [0.001, 1000.0] m/s^2"}},
+      {"quaternion norm huge",
+       [](json& d) {
+         d["objects"][1]["orientation_wxyz"] = {1e200, 0, 0, 0};
+       },
+       {A + "field \"orientation_wxyz\": must have a norm in [0.001, 1000.0] (norm 1e+200), got "
+            "[1e+200,0,0,0]"}},
+      {"mass beyond bound",
+       [](json& d) { d["objects"][1]["mass"] = 1e300; },
+       {A + "field \"mass\": must be in [1e-10, 10000000000000.0] kg, got 1e+300"}},
+      {"center of mass beyond bound",
+       [](json& d) {
+         d["objects"][1]["center_of_mass"] = {0, 0, -1e5};
+       },
+       {A + "field \"center_of_mass[2]\": must be in [-1000.0, 1000.0] m, got -100000.0"}},
+      {"friction beyond bound",
+       [](json& d) { d["objects"][1]["friction"] = 1e9; },
+       {A + "field \"friction\": must be in [0.0, 100.0], got 1000000000.0"}},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);
@@ -445,6 +494,16 @@ TEST(SceneIo, NotJson) {
   text.replace(text.find("0.4"), 3, "4e400");
   EXPECT_THROWS_WITH(ParseScene(text, "scene.json"), InputError, "scene.json: not valid JSON",
                      "overflow", "4e400");
+  // An unterminated 1 MB string is quoted in at most ~200 characters.
+  const std::string flood =
+      R"({"format": "supportbench.scene", "name": ")" + std::string(1 << 20, 'a');
+  try {
+    ParseScene(flood, "flood.json");
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+    ExpectMessageHas(e.what(), {"flood.json: not valid JSON", "characters)"});
+  }
 }
 
 // A hypothesis and a ground-truth graph round-trip; edges are written sorted by name.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/dataset.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
 
@@ -56,7 +57,14 @@ std::function<int()> Setup(CLI::App& sub) {
       throw UsageError(e.what());
     }
     const Scene scene = ReadSceneFile(args->scene_path);
-    const GroundTruth gt = ComputeGroundTruth(scene, options);
+    // n + 1 Bullet runs of the whole scene: a bar on a terminal, since thousands of objects
+    // take minutes.
+    GroundTruth gt;
+    {
+      Progress progress("ground-truth runs (rest check + one removal per object)",
+                        static_cast<long>(scene.objects.size()) + 1);
+      gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
+    }
 
     // Details are written even when the scene is not at rest: they show what moved.
     if (!args->details_path.empty()) {

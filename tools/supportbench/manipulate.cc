@@ -118,6 +118,7 @@ std::function<int()> Setup(CLI::App& sub) {
     task.target = target;
     task.from = from;
     task.direction_W = direction;
+    if (!args->out_dir.empty()) CreateOutputFolder(args->out_dir);  // exit 2 before simulating
     const ManipulationResult r = Manipulate(scene, graph, task, mode, options);
 
     // The report: decision, hands, sensor, graphs, success, then every object's outcome.

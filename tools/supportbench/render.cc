@@ -59,6 +59,7 @@ std::function<int()> Setup(CLI::App& sub) {
     // Scene, seed, render.
     const Scene scene = ReadSceneFile(args->scene_path);
     options.sensor.seed = args->seed ? *args->seed : scene.seed.value_or(0);
+    CreateOutputFolder(args->out_dir);  // an unusable --out is exit 2 before any rendering
     WriteRenderedViews(scene, options, args->out_dir);
     std::cout << fmt::format("{}: {} views, noise {}, seed {} -> {}\n", scene.name, args->views,
                              args->noise, options.sensor.seed, args->out_dir);

@@ -50,6 +50,7 @@ std::function<int()> Setup(CLI::App& sub) {
         {{"seed", args->seed}, {"objects", args->objects}, {"strategies", args->strategies}},
         kProjectVersion,
         kGitCommit};
+    CreateOutputFolder(options.out_dir + "/graphs");  // an unusable --out is exit 2
     const ReplayResult result = RunReplay(options, info);
     for (const std::string& w : result.warnings) {
       std::cerr << "supportbench replay: warning: " << w << "\n";

@@ -1,0 +1,66 @@
+// The robot-runs cache reader: current caches load, stale ones are ignored, damaged ones
+// throw an InputError naming the file (the executor then warns and re-runs).
+#include "bench/robot_runs_io.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A cache of one run written by the executor's own writer.
+std::string Cache(const std::string& commit, const RobotRun& run) {
+  nlohmann::json j;
+  j["format"] = "supportbench.robot_runs";
+  j["version"] = 1;
+  j["commit"] = commit;
+  j["scene_hash"] = "h";
+  j["runs"]["lift:B:A|naive"] = RunToJson(run);
+  return j.dump(1);
+}
+
+TEST(RobotRunsIo, CurrentCacheRoundTrips) {
+  RobotRun run;
+  run.feasible = run.executed = run.succeeded = true;
+  run.falls_caused = 2;
+  run.wall_s = 1.5;
+  const auto runs = ParseRobotRuns(Cache("c1", run), "r.json", "c1", "h");
+  ASSERT_TRUE(runs.has_value());
+  ASSERT_EQ(runs->size(), 1u);
+  const RobotRun& back = runs->at("lift:B:A|naive");
+  EXPECT_TRUE(back.succeeded);
+  EXPECT_EQ(back.falls_caused, 2);
+  EXPECT_EQ(back.wall_s, 1.5);
+}
+
+TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
+  EXPECT_FALSE(ParseRobotRuns(Cache("old", RobotRun{}), "r.json", "new", "h").has_value());
+  EXPECT_FALSE(ParseRobotRuns(Cache("c1", RobotRun{}), "r.json", "c1", "other").has_value());
+}
+
+TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
+  for (const std::string text :
+       {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {"k": 3}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {"k":
+          {"feasible": true, "executed": true, "succeeded": true, "fall_detected": false,
+           "falls_caused": 1e300, "falls_caught": 0}}})"),
+        R"({"format": "supportbench.robot_runs", "version": 1, "name": ")" +
+            std::string(100000, 'x')}) {
+    SCOPED_TRACE(text.substr(0, 80));
+    try {
+      ParseRobotRuns(text, "scene/robot_runs.json", "c1", "h");
+      ADD_FAILURE() << "no exception";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("scene/robot_runs.json: "));
+      EXPECT_LT(std::string(e.what()).size(), 400u);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace supportbench
