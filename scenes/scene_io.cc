@@ -233,7 +233,7 @@ Object ParseObject(const json& value, size_t index, const Where& file) {
   if (!value.is_object()) where.Fail("", "must be a JSON object", &value);
   Object o;
   o.id = String(Require(value, "id", where, "id"), where, "id", /*non_empty=*/true);
-  where = Where(file, "object \"" + o.id + "\" (" + at_index + ")");
+  where = Where(file, "object \"" + Excerpt(o.id, 80) + "\" (" + at_index + ")");
 
   o.shape = ParseShape(Require(value, "shape", where, "shape"), where);
   o.position_WB = BoundedVector3(Require(value, "position", where, "position"), kMaxCoordinate_m,
@@ -328,7 +328,7 @@ Scene ParseScene(const std::string& json_text, const std::string& source) {
     auto [it, inserted] = first_index.emplace(o.id, i);
     if (!inserted) {
       const json id = o.id;
-      Where(where, "object \"" + o.id + "\" (index " + std::to_string(i) + ")")
+      Where(where, "object \"" + Excerpt(o.id, 80) + "\" (index " + std::to_string(i) + ")")
           .Fail("id",
                 "duplicate id (first used by object index " + std::to_string(it->second) + ")",
                 &id);
