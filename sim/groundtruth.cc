@@ -90,46 +90,10 @@ bool QuietWindow::Quiet(int i, double move_m, double rot_rad) const {
   return true;
 }
 
-namespace {
-
-// SimulateRun over the objects with among[i] (all if empty), without `removed`.
-RunResult SimulateAmong(const Scene& scene, int removed, const std::vector<bool>& among,
-                        const GroundTruthOptions& options, bool allow_early_end,
-                        std::vector<RestForce>* forces);
-
-// Groups of dynamic objects that touch at rest (within the contact margin), joined through
-// dynamic objects only: static objects never move, so they pass no motion on. Removing an
-// object can only set its own group moving, unless something falls onto another group.
-std::vector<int> RestingGroups(const Scene& scene, const std::vector<Contact>& contacts) {
-  const int n = static_cast<int>(scene.objects.size());
-  std::vector<int> parent(n);
-  for (int i = 0; i < n; ++i) parent[i] = i;
-  const std::function<int(int)> root = [&](int i) {
-    return parent[i] == i ? i : parent[i] = root(parent[i]);
-  };
-  for (const Contact& c : contacts) {
-    if (scene.objects[c.a].is_static || scene.objects[c.b].is_static) continue;
-    parent[root(c.a)] = root(c.b);
-  }
-  std::vector<int> group(n);
-  for (int i = 0; i < n; ++i) group[i] = root(i);
-  return group;
-}
-
-}  // namespace
-
 RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
                       bool allow_early_end, std::vector<RestForce>* forces) {
-  return SimulateAmong(scene, removed, {}, options, allow_early_end, forces);
-}
-
-namespace {
-
-RunResult SimulateAmong(const Scene& scene, int removed, const std::vector<bool>& among,
-                        const GroundTruthOptions& options, bool allow_early_end,
-                        std::vector<RestForce>* forces) {
   const int n = static_cast<int>(scene.objects.size());
-  std::vector<bool> include = among.empty() ? std::vector<bool>(n, true) : among;
+  std::vector<bool> include(n, true);
   if (removed >= 0) include.at(removed) = false;
   SimWorld sim(scene, options.world, include);
 
@@ -209,8 +173,6 @@ RunResult SimulateAmong(const Scene& scene, int removed, const std::vector<bool>
   return result;
 }
 
-}  // namespace
-
 std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options, RunResult* rest) {
   RunResult run = SimulateRun(scene, -1, options, /*allow_early_end=*/false);
   std::vector<int> moved;
@@ -234,33 +196,11 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
   // at rest costs one run instead of n + 1.
   std::vector<RunResult> runs(n + 1);
   std::vector<RestForce> forces;
-  // A removal first runs in a world of the static objects and the removed object's resting
-  // group (RestingGroups): if nothing moves there, nothing moves anywhere, and a scene of
-  // many separate groups costs about n small runs instead of n runs of the whole scene. If
-  // something moves it might hit another group, so the run is repeated with every object.
-  // A scene that is one group (a pile) runs the whole world once, as before.
-  const std::vector<Contact> rest_contacts =
-      ComputeContacts(scene, ContactOptions{options.contact_margin_m});
-  const std::vector<int> group = RestingGroups(scene, rest_contacts);
-  auto removal = [&](int removed) {
-    std::vector<bool> among(n, false);
-    bool whole = true;
-    for (int i = 0; i < n; ++i) {
-      among[i] = scene.objects[i].is_static || group[i] == group[removed];
-      whole = whole && among[i];
-    }
-    if (whole) return SimulateRun(scene, removed, options, /*allow_early_end=*/true);
-    RunResult local =
-        SimulateAmong(scene, removed, among, options, /*allow_early_end=*/true, nullptr);
-    const bool moved = std::any_of(local.motions.begin(), local.motions.end(),
-                                   [](const Motion& m) { return m.moved; });
-    return moved ? SimulateRun(scene, removed, options, /*allow_early_end=*/true) : local;
-  };
   auto run_one = [&](int k) {
     if (k == 0) {
       runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, &forces);
     } else {
-      runs[k] = removal(k - 1);
+      runs[k] = SimulateRun(scene, k - 1, options, /*allow_early_end=*/true);
     }
     if (on_run_done) on_run_done();
   };
@@ -289,7 +229,7 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
     if (gt.rest.motions[i].moved) gt.not_at_rest.push_back(i);
   }
   gt.rest_forces = std::move(forces);
-  gt.contacts = rest_contacts;
+  gt.contacts = ComputeContacts(scene, ContactOptions{options.contact_margin_m});
   gt.removal = SupportGraph(gt.ids);
   gt.direct = SupportGraph(gt.ids);
   gt.reduced = SupportGraph(gt.ids);
