@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -22,7 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kRunsVersion = 2;
 
 // One task of a scene's list, with its kind and cache key ("lift:B:A", "push:C:table:+x").
 struct RobotTask {
@@ -94,34 +94,6 @@ bool Kept(RobotOutcome naive) {
   return naive == RobotOutcome::kClean || naive == RobotOutcome::kSupportFall;
 }
 
-nlohmann::json RunToJson(const RobotRun& r) {
-  return {{"outcome", RobotOutcomeName(r.outcome)},
-          {"message", r.message},
-          {"safe", r.safe},
-          {"fall_detected", r.fall_detected},
-          {"peak_filtered_force_N", r.peak_filtered_force_N},
-          {"secured_moved", r.secured_moved},
-          {"objects_fallen", r.objects_fallen},
-          {"falls_caught", r.falls_caught},
-          {"collateral", r.collateral},
-          {"wall_s", r.wall_s}};
-}
-
-RobotRun RunFromJson(const nlohmann::json& j) {
-  RobotRun r;
-  r.outcome = ParseRobotOutcome(j.at("outcome").get<std::string>());
-  r.message = j.at("message").get<std::string>();
-  r.safe = j.at("safe").get<bool>();
-  r.fall_detected = j.at("fall_detected").get<bool>();
-  r.peak_filtered_force_N = j.at("peak_filtered_force_N").get<double>();
-  r.secured_moved = j.at("secured_moved").get<bool>();
-  r.objects_fallen = j.at("objects_fallen").get<int>();
-  r.falls_caught = j.at("falls_caught").get<int>();
-  r.collateral = j.at("collateral").get<std::vector<std::string>>();
-  r.wall_s = j.value("wall_s", 0.0);
-  return r;
-}
-
 }  // namespace
 
 std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) {
@@ -131,7 +103,7 @@ std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) 
   if (!fs::exists(path, ec)) return out;
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
-    if (j.value("version", 0) != kRunsVersion) return out;
+    if (j.value("version", 0) != kRobotRunsVersion) return out;
     for (const auto& [key, run] : j.at("runs").items()) {
       const RobotRun r = RunFromJson(run);
       if (r.safe && Executed(r.outcome)) out.push_back({r.peak_filtered_force_N, r.secured_moved});
@@ -371,16 +343,16 @@ struct RobotSceneRunner {
     const std::string path = data.dir + "/" + kRobotRunsFile;
     std::error_code ec;
     if (!fs::exists(path, ec)) return;
+    // A stale cache (other commit or scene) is silently replaced; a damaged one is said.
     try {
-      const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
-      if (j.value("format", "") != "supportbench.robot_runs" ||
-          j.value("version", 0) != kRunsVersion || j.value("commit", "") != cache.commit_ ||
-          j.value("scene_hash", "") != st.scene_hash) {
-        return;
-      }
-      for (const auto& [key, run] : j.at("runs").items()) st.runs[key] = RunFromJson(run);
-    } catch (const std::exception&) {
-      st.runs.clear();  // a damaged cache is rebuilt
+      auto runs = ParseRobotRuns(ReadTextFile(path), path, cache.commit_, st.scene_hash);
+      if (runs) st.runs = std::move(*runs);
+    } catch (const std::exception& e) {
+      st.runs.clear();
+      std::fprintf(stderr,
+                   "\nsupportbench: warning: discarding a damaged robot-runs cache, "
+                   "its executions run again: %s\n",
+                   e.what());
     }
   }
 
@@ -388,7 +360,7 @@ struct RobotSceneRunner {
     if (!st.dirty) return;
     nlohmann::json j;
     j["format"] = "supportbench.robot_runs";
-    j["version"] = kRunsVersion;
+    j["version"] = kRobotRunsVersion;
     j["commit"] = cache.commit_;
     j["scene_hash"] = st.scene_hash;
     j["runs"] = nlohmann::json::object();

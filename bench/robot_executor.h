@@ -26,15 +26,15 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bench/robot_runs_io.h"
 #include "bench/robot_scoring.h"
 #include "robot/safe_manipulation.h"
 
 namespace supportbench {
-
-inline constexpr const char* kRobotRunsFile = "robot_runs.json";
 
 struct RobotTaskOptions {
   int top_down = 1;          // top-down lifts per scene
@@ -43,20 +43,6 @@ struct RobotTaskOptions {
   int pushes = 1;            // pushes per scene
   int extra_candidates = 2;  // candidates tried per kind beyond its count
   ManipulationOptions manipulation;
-};
-
-// One execution, as cached.
-struct RobotRun {
-  RobotOutcome outcome = RobotOutcome::kError;
-  std::string message;         // the error, or why it was unreachable
-  bool safe = false;           // Algorithm 1
-  bool fall_detected = false;  // the securing hand's filter crossed F_max
-  double peak_filtered_force_N = 0;
-  bool secured_moved = false;           // the secured object moved (the ROC's true fall)
-  int objects_fallen = 0;               // objects of R(T) that fell uncaught
-  int falls_caught = 0;                 // the secured object lying on the securing hand
-  std::vector<std::string> collateral;  // ids of objects moved by the executor
-  double wall_s = 0;
 };
 
 // One Algorithm 1 execution's detection: peak filtered force (N) and whether S really fell.

@@ -143,6 +143,7 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
                          "' (nothing may fall; use --mode auto or naive)");
       }
     }
+    if (!args->out_dir.empty()) CreateOutputFolder(args->out_dir);  // exit 2 before simulating
     const ManipulationResult r = Manipulate(scene, graph, task, mode, options);
 
     // The report: decision, hands, sensor, graphs, success, then every object's outcome.

@@ -1,0 +1,97 @@
+#include "bench/robot_runs_io.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+
+nlohmann::json RunToJson(const RobotRun& r) {
+  return {{"outcome", RobotOutcomeName(r.outcome)},
+          {"message", r.message},
+          {"safe", r.safe},
+          {"fall_detected", r.fall_detected},
+          {"peak_filtered_force_N", r.peak_filtered_force_N},
+          {"secured_moved", r.secured_moved},
+          {"objects_fallen", r.objects_fallen},
+          {"falls_caught", r.falls_caught},
+          {"collateral", r.collateral},
+          {"wall_s", r.wall_s}};
+}
+
+namespace {
+
+// A non-negative count no larger than any scene holds objects (objects_fallen, falls_caught).
+int Count(const nlohmann::json& run, const char* key) {
+  const nlohmann::json& v = run.at(key);
+  if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1000000) {
+    throw InputError(std::string("field \"") + key + "\" must be an integer in 0..1000000, got " +
+                     Excerpt(v.dump()));
+  }
+  return static_cast<int>(v.get<long long>());
+}
+
+// A finite number (forces in N, seconds).
+double Finite(const nlohmann::json& run, const char* key) {
+  const nlohmann::json& v = run.at(key);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw InputError(std::string("field \"") + key + "\" must be a finite number, got " +
+                     Excerpt(v.dump()));
+  }
+  return v.get<double>();
+}
+
+}  // namespace
+
+RobotRun RunFromJson(const nlohmann::json& j) {
+  if (!j.is_object()) throw InputError("a run must be an object, got " + Excerpt(j.dump()));
+  RobotRun r;
+  try {
+    r.outcome = ParseRobotOutcome(j.at("outcome").get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("field \"outcome\": ") + Excerpt(e.what()));
+  }
+  r.message = j.at("message").get<std::string>();
+  r.safe = j.at("safe").get<bool>();
+  r.fall_detected = j.at("fall_detected").get<bool>();
+  r.peak_filtered_force_N = Finite(j, "peak_filtered_force_N");
+  r.secured_moved = j.at("secured_moved").get<bool>();
+  r.objects_fallen = Count(j, "objects_fallen");
+  r.falls_caught = Count(j, "falls_caught");
+  r.collateral = j.at("collateral").get<std::vector<std::string>>();
+  r.wall_s = j.contains("wall_s") ? Finite(j, "wall_s") : 0.0;
+  return r;
+}
+
+// The document must be a robot_runs object whose runs are all well formed; only then do
+// version, commit and scene hash decide whether it is current.
+std::optional<std::map<std::string, RobotRun>> ParseRobotRuns(const std::string& text,
+                                                              const std::string& source,
+                                                              const std::string& commit,
+                                                              const std::string& scene_hash) {
+  std::map<std::string, RobotRun> runs;
+  bool current = false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (!j.is_object() || j.value("format", "") != "supportbench.robot_runs" ||
+        !j.contains("version") || !j.at("version").is_number_integer()) {
+      throw InputError("not a supportbench.robot_runs document");
+    }
+    if (j.at("version").get<long long>() != kRobotRunsVersion) return std::nullopt;  // older
+    if (!j.contains("runs") || !j.at("runs").is_object()) {
+      throw InputError("field \"runs\" must be an object");
+    }
+    for (const auto& [key, run] : j.at("runs").items()) runs[key] = RunFromJson(run);
+    current = j.value("commit", "") == commit && j.value("scene_hash", "") == scene_hash;
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": " + Excerpt(e.what()));
+  }
+  if (!current) return std::nullopt;
+  return runs;
+}
+
+}  // namespace supportbench

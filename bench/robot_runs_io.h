@@ -1,0 +1,49 @@
+// robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
+// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 2, "commit",
+// "scene_hash", "runs": {"TASK|DECISION": {outcome, message, safe, fall_detected,
+// peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s}},
+// "tasks": [...]}. Only nlohmann_json, scenes/ and the outcome names (bench/robot_scoring)
+// are needed, so the reader can be fuzzed on its own (tests/fuzz).
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/robot_scoring.h"
+
+namespace supportbench {
+
+inline constexpr const char* kRobotRunsFile = "robot_runs.json";
+inline constexpr int kRobotRunsVersion = 2;
+
+// One execution, as cached.
+struct RobotRun {
+  RobotOutcome outcome = RobotOutcome::kError;
+  std::string message;         // the error, or why it was unreachable
+  bool safe = false;           // Algorithm 1
+  bool fall_detected = false;  // the securing hand's filter crossed F_max
+  double peak_filtered_force_N = 0;
+  bool secured_moved = false;           // the secured object moved (the ROC's true fall)
+  int objects_fallen = 0;               // objects of R(T) that fell uncaught
+  int falls_caught = 0;                 // the secured object lying on the securing hand
+  std::vector<std::string> collateral;  // ids of objects moved by the executor
+  double wall_s = 0;
+};
+
+// One run as stored in the cache, and back; RunFromJson throws InputError or a
+// nlohmann::json::exception on a malformed run.
+nlohmann::json RunToJson(const RobotRun& r);
+RobotRun RunFromJson(const nlohmann::json& j);
+
+// Reads robot_runs.json text: the cached runs if it belongs to `commit` and `scene_hash`,
+// nullopt if it is a valid cache of another version, commit or scene. Throws InputError
+// naming `source` if the text is not a well-formed robot_runs document.
+std::optional<std::map<std::string, RobotRun>> ParseRobotRuns(const std::string& text,
+                                                              const std::string& source,
+                                                              const std::string& commit,
+                                                              const std::string& scene_hash);
+
+}  // namespace supportbench
