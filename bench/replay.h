@@ -24,7 +24,7 @@ struct ReplayOptions {
   std::uint64_t seed = 0;
   std::string out_dir;
   PileOptions pile;  // objects range etc.; must match the generate run being replayed
-  std::vector<Strategy> strategies = PaperStrategies();
+  std::vector<Strategy> strategies = DefaultTableStrategies();
   ExtractorOptions extractor;
 };
 

@@ -44,7 +44,8 @@ std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs
 }
 
 std::vector<Strategy> ParseStrategyList(const std::string& text) {
-  if (text.empty() || text == "paper") return PaperStrategies();
+  if (text == "paper") return PaperStrategies();
+  if (text.empty() || text == "default") return DefaultTableStrategies();
   // Comma-separated names; duplicates are an error so columns stay unambiguous.
   std::vector<Strategy> out;
   std::set<std::string> seen;
@@ -261,7 +262,9 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     const Extraction ex = ExtractSupport(seen, ex_options, contacts);
     StrategyScore s;
     s.strategy = strategy.Name();
-    const std::set<NamedEdge> hyp = NamedEdges(ex.graph);
+    s.failed = ex.failed;
+    s.failure = ex.failure;
+    const std::set<NamedEdge> hyp = NamedEdges(ex.graph);  // empty when failed
     s.edges = ScoreEdges(hyp, gt);
     s.closure = ScoreEdges(NamedClosure(ex.graph), removal);
     for (const NamedEdge& e : hyp) {
@@ -285,7 +288,8 @@ std::vector<StrategySummary> Summarize(const std::vector<SceneScore>& scenes,
     // Sums in scene order, so the result is the same for any thread count.
     for (const SceneScore& scene : scenes) {
       const StrategyScore& r = scene.strategies.at(k);
-      s.mean_precision += r.edges.precision();
+      s.mean_precision += r.failed ? 0.0 : r.edges.precision();
+      s.failed_scenes += r.failed ? 1 : 0;
       s.mean_recall += r.edges.recall();
       s.micro.true_positives += r.edges.true_positives;
       s.micro.hypothesis_edges += r.edges.hypothesis_edges;

@@ -35,7 +35,8 @@ std::vector<InputKind> ParseInputKinds(const std::string& text);
 // `with_perceived` (optional) receives how many have it.
 std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs,
                                       std::size_t* with_perceived = nullptr);
-// Parses a comma-separated strategy list ("a0,a10N+UD"); "paper" or "" = the six.
+// Parses a comma-separated strategy list ("a0,a10N+UD,sea"); "paper" = the six, "default"
+// or "" = the six, then sea and sea-certain.
 std::vector<Strategy> ParseStrategyList(const std::string& text);
 
 // File names inside a scene folder.
@@ -71,9 +72,13 @@ std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, Gt
 // One strategy on one scene.
 struct StrategyScore {
   std::string strategy;
-  EdgeScore edges;                  // hypothesis vs ground truth (eq. 6)
-  EdgeScore closure;                // closure of the hypothesis vs R
-  int unmatched_edges = 0;          // hypothesis edges touching an unmatched perceived object
+  EdgeScore edges;          // hypothesis vs ground truth (eq. 6)
+  EdgeScore closure;        // closure of the hypothesis vs R
+  int unmatched_edges = 0;  // hypothesis edges touching an unmatched perceived object
+  // The strategy failed on this scene (e.g. an LP solver failure): scored with no edges and
+  // precision 0 in the means; `failure` says why.
+  bool failed = false;
+  std::string failure;
   std::optional<RobotScore> robot;  // only when the robot layer registered an executor
 };
 
@@ -98,6 +103,7 @@ struct StrategySummary {
   EdgeScore micro;                  // edge counts summed over scenes
   EdgeScore closure;                // closure counts summed over scenes
   std::optional<RobotScore> robot;  // summed over scenes, if an executor ran
+  int failed_scenes = 0;            // scenes where the strategy failed
 };
 
 struct InputTable {
@@ -108,7 +114,7 @@ struct InputTable {
 };
 
 struct TableOptions {
-  std::vector<Strategy> strategies = PaperStrategies();
+  std::vector<Strategy> strategies = DefaultTableStrategies();
   std::vector<InputKind> inputs = {InputKind::kOracle};
   GtMode gt = GtMode::kDirect;
   ExtractorOptions extractor;  // strategy is overwritten per run

@@ -41,6 +41,12 @@ std::string Cell(double value, double best) {
   return Fraction2(best) == text ? "**" + text + "**" : text;
 }
 
+// A strategy's row name, with the number of scenes it failed on, if any.
+std::string StrategyLabel(const StrategySummary& s) {
+  if (s.failed_scenes == 0) return s.strategy;
+  return s.strategy + " (failed on " + std::to_string(s.failed_scenes) + ")";
+}
+
 // Summary table over columns [first, end): one row per strategy, the best of each bold.
 std::string SummaryTable(const InputTable& table, std::size_t first) {
   std::string out = "| Strategy |";
@@ -56,7 +62,7 @@ std::string SummaryTable(const InputTable& table, std::size_t first) {
   }
   out += "\n" + rule + "\n";
   for (const StrategySummary& s : table.summary) {
-    out += "| " + s.strategy + " |";
+    out += "| " + StrategyLabel(s) + " |";
     for (std::size_t c = first; c < end; ++c) {
       out += " " + Cell(kSummaryColumns[c].value(s), best[c]) + " |";
     }
@@ -76,7 +82,7 @@ std::string WideTable(const InputTable& table) {
   out += " Mean |\n" + rule + "---:|\n";
   for (std::size_t k = 0; k < table.summary.size(); ++k) {
     const StrategySummary& s = table.summary[k];
-    std::string prec = "| " + s.strategy + " | Prec |", rec = "| | Rec |";
+    std::string prec = "| " + StrategyLabel(s) + " | Prec |", rec = "| | Rec |";
     for (const SceneScore& scene : table.scenes) {
       prec += " " + Fraction2(scene.strategies[k].edges.precision()) + " |";
       rec += " " + Fraction2(scene.strategies[k].edges.recall()) + " |";
@@ -240,7 +246,8 @@ std::string TableJson(const TableResult& result) {
                            {"closure_precision", s.closure.precision()},
                            {"closure_recall", s.closure.recall()},
                            {"micro_counts", EdgeScoreJson(s.micro)},
-                           {"closure_counts", EdgeScoreJson(s.closure)}};
+                           {"closure_counts", EdgeScoreJson(s.closure)},
+                           {"failed_scenes", s.failed_scenes}};
       if (s.robot) sj["robot"] = RobotJson(*s.robot);
       input["strategies"][s.strategy] = sj;
     }
@@ -260,6 +267,7 @@ std::string TableJson(const TableResult& result) {
         nlohmann::json rj = {{"edges", EdgeScoreJson(r.edges)},
                              {"closure", EdgeScoreJson(r.closure)},
                              {"unmatched_edges", r.unmatched_edges}};
+        if (r.failed) rj["failure"] = r.failure;
         if (r.robot) rj["robot"] = RobotJson(*r.robot);
         sj["strategies"][r.strategy] = rj;
       }

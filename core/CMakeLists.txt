@@ -2,6 +2,8 @@
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+# COIN-OR Clp for the static equilibrium analysis (core/sea.cc).
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_core ${SUPPORTBENCH_CORE_SOURCES})
@@ -9,14 +11,15 @@ add_library(supportbench::core ALIAS supportbench_core)
 set_target_properties(supportbench_core PROPERTIES EXPORT_NAME core)
 target_include_directories(supportbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/supportbench>)
-target_link_libraries(supportbench_core PUBLIC Eigen3::Eigen PRIVATE fcl CGAL::CGAL PkgConfig::CCD)
+target_link_libraries(supportbench_core PUBLIC Eigen3::Eigen PRIVATE fcl CGAL::CGAL PkgConfig::CCD
+  PkgConfig::CLP)
 
 # Installable, so other projects can find_package(supportbench) and link supportbench::core.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS supportbench_core EXPORT supportbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES actions.h contacts.h extractor.h format.h geometry.h graph.h metrics.h ud.h
+install(FILES actions.h contact_region.h contacts.h extractor.h format.h geometry.h graph.h metrics.h sea.h ud.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
 install(EXPORT supportbenchTargets NAMESPACE supportbench::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)

@@ -11,7 +11,17 @@
 
 namespace supportbench {
 
+Strategy Strategy::Sea(bool certain_only) {
+  Strategy s;
+  s.family = StrategyFamily::kSea;
+  s.sea_certain_only = certain_only;
+  s.alpha_max_deg = 0;
+  s.uncertainty_detection = false;
+  return s;
+}
+
 std::string Strategy::Name() const {
+  if (family == StrategyFamily::kSea) return sea_certain_only ? "sea-certain" : "sea";
   char deg[32];
   std::snprintf(deg, sizeof(deg), "%g", alpha_max_deg);
   std::string name = std::string("a") + deg;
@@ -22,11 +32,16 @@ std::string Strategy::Name() const {
 
 Strategy Strategy::Parse(const std::string& name) {
   // a<degrees>[N|S][+UD], case-insensitive; the letter is required unless degrees is 0.
+  std::string lower = name;
+  for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (lower == "sea") return Sea(false);
+  if (lower == "sea-certain") return Sea(true);
   static const std::regex kPattern(R"(^a([0-9]+(\.[0-9]+)?)([ns])?(\+ud)?$)", std::regex::icase);
   std::smatch m;
   if (!std::regex_match(name, m, kPattern)) {
     throw std::invalid_argument("unknown strategy \"" + name +
-                                "\" (expected a<degrees><N|S>[+UD], e.g. a0, a10N, a10S+UD)");
+                                "\" (expected a<degrees><N|S>[+UD], e.g. a0, a10N, a10S+UD, or "
+                                "sea, sea-certain)");
   }
   Strategy s;
   s.alpha_max_deg = std::stod(m[1].str());
@@ -40,7 +55,7 @@ Strategy Strategy::Parse(const std::string& name) {
                                 m[1].str() + "N");
   }
   s.unknown = (!letter.empty() && std::tolower(letter[0]) == 's') ? UnknownPolicy::kSupport
-                                                                   : UnknownPolicy::kNoSupport;
+                                                                  : UnknownPolicy::kNoSupport;
   if (s.alpha_max_deg == 0) s.unknown = UnknownPolicy::kNoSupport;
   s.uncertainty_detection = m[4].matched;
   return s;
@@ -49,10 +64,23 @@ Strategy Strategy::Parse(const std::string& name) {
 std::vector<Strategy> PaperStrategies() {
   std::vector<Strategy> out;
   for (bool ud : {false, true}) {
-    out.push_back({0, UnknownPolicy::kNoSupport, ud});
-    out.push_back({10, UnknownPolicy::kNoSupport, ud});
-    out.push_back({10, UnknownPolicy::kSupport, ud});
+    for (const auto& [deg, policy] :
+         {std::pair{0.0, UnknownPolicy::kNoSupport}, std::pair{10.0, UnknownPolicy::kNoSupport},
+          std::pair{10.0, UnknownPolicy::kSupport}}) {
+      Strategy s;
+      s.alpha_max_deg = deg;
+      s.unknown = policy;
+      s.uncertainty_detection = ud;
+      out.push_back(s);
+    }
   }
+  return out;
+}
+
+std::vector<Strategy> DefaultTableStrategies() {
+  std::vector<Strategy> out = PaperStrategies();
+  out.push_back(Strategy::Sea(false));
+  out.push_back(Strategy::Sea(true));
   return out;
 }
 
@@ -65,14 +93,14 @@ void ExtractorOptions::Validate() const {
     throw std::invalid_argument("rs-min must be in [0, 1], got " + std::to_string(rs_min));
   }
   if (polygon_sides < 8) {
-    throw std::invalid_argument("polygon sides must be >= 8, got " +
-                                std::to_string(polygon_sides));
+    throw std::invalid_argument("polygon sides must be >= 8, got " + std::to_string(polygon_sides));
   }
   if (!std::isfinite(strategy.alpha_max_deg) || strategy.alpha_max_deg < 0 ||
       strategy.alpha_max_deg > 90) {
     throw std::invalid_argument("alpha_max must be in [0, 90] degrees, got " +
                                 std::to_string(strategy.alpha_max_deg));
   }
+  sea.Validate();
 }
 
 Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options) {
@@ -95,6 +123,14 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
   Extraction out;
   out.graph = SupportGraph(ids);
   out.contacts = std::move(contacts);
+  // Static equilibrium analysis instead of the geometric rules.
+  if (options.strategy.family == StrategyFamily::kSea) {
+    out.sea = AnalyzeEquilibrium(scene, out.contacts, options.sea);
+    out.graph = SeaGraph(scene, *out.sea, options.strategy.sea_certain_only);
+    out.failed = out.sea->failed;
+    if (out.failed) out.failure = out.sea->lp_status;
+    return out;
+  }
   const auto is_static = [&](int i) { return scene.objects[i].is_static; };
   // Static objects are never supported.
   auto add = [&](int from, int to, EdgeKind kind) {

@@ -2,29 +2,42 @@
 // strategies for near-vertical planes, and uncertainty detection (UD).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/contacts.h"
 #include "core/geometry.h"
 #include "core/graph.h"
+#include "core/sea.h"
 
 namespace supportbench {
 
 // What a strategy does with pairs whose separating plane is within alpha_max of vertical.
 enum class UnknownPolicy { kNoSupport /* "N" */, kSupport /* "S" */ };
 
-// One extraction strategy: a<degrees><N|S>[+UD]; a0 means alpha_max = 0.
+// Where a strategy's edges come from: the paper's geometric extractor, or static
+// equilibrium analysis (core/sea.h).
+enum class StrategyFamily { kGeometric, kSea };
+
+// One extraction strategy: a<degrees><N|S>[+UD] (a0 means alpha_max = 0), or "sea" (every
+// SEA edge, certain and uncertain) and "sea-certain" (certain SEA edges only).
 struct Strategy {
+  StrategyFamily family = StrategyFamily::kGeometric;
+  bool sea_certain_only = false;  // sea-certain
   double alpha_max_deg = 10;
   UnknownPolicy unknown = UnknownPolicy::kNoSupport;
   bool uncertainty_detection = true;
 
-  // Canonical name: "a0", "a10N", "a10S+UD", "a7.5N+UD". a0 carries no N/S letter.
+  // Canonical name: "a0", "a10N", "a10S+UD", "a7.5N+UD", "sea", "sea-certain". a0 carries
+  // no N/S letter.
   std::string Name() const;
+  static Strategy Sea(bool certain_only);
   // Parses a name, case-insensitive ("A10n+ud" works). Throws std::invalid_argument.
   static Strategy Parse(const std::string& name);
   bool operator==(const Strategy& o) const {
+    if (family != o.family) return false;
+    if (family == StrategyFamily::kSea) return sea_certain_only == o.sea_certain_only;
     return alpha_max_deg == o.alpha_max_deg && unknown == o.unknown &&
            uncertainty_detection == o.uncertainty_detection;
   }
@@ -32,21 +45,24 @@ struct Strategy {
 
 // The paper's six: a0 a10N a10S a0+UD a10N+UD a10S+UD.
 std::vector<Strategy> PaperStrategies();
+// The comparison table's default rows: the paper's six, then sea and sea-certain.
+std::vector<Strategy> DefaultTableStrategies();
 
 struct ExtractorOptions {
-  Strategy strategy;                 // default a10N+UD, the paper's recommendation
-  double contact_margin_m = 0.01;    // delta_c
-  double rs_min = 0.7;               // r_s,min
-  int polygon_sides = 64;            // segments per circle in ground projections
+  Strategy strategy;               // default a10N+UD, the paper's recommendation
+  double contact_margin_m = 0.01;  // delta_c
+  double rs_min = 0.7;             // r_s,min
+  int polygon_sides = 64;          // segments per circle in ground projections
+  SeaOptions sea;                  // used by the sea strategies only
   // Throws std::invalid_argument naming the bad field and value.
   void Validate() const;
 };
 
 // The act relation of one contact pair.
 struct ActRelation {
-  int contact = 0;        // index into Extraction::contacts
-  int acting = -1;        // object above the plane (exerts force), -1 if unknown/none
-  int reacting = -1;      // object below the plane
+  int contact = 0;             // index into Extraction::contacts
+  int acting = -1;             // object above the plane (exerts force), -1 if unknown/none
+  int reacting = -1;           // object below the plane
   double plane_angle_deg = 0;  // asin(|n . g_hat|): 0 vertical plane, 90 horizontal
   bool unknown = false;        // plane angle below alpha_max
 };
@@ -64,6 +80,11 @@ struct Extraction {
   std::vector<Contact> contacts;
   std::vector<ActRelation> acts;
   std::vector<UdCheck> ud_checks;
+  std::optional<SeaAnalysis> sea;  // the sea strategies' regions, LP status and slacks
+  // True when the strategy could not produce a graph (an LP solver failure); the graph is
+  // then empty and `failure` says why. Scoring counts it as a failed scene.
+  bool failed = false;
+  std::string failure;
 };
 
 // Runs the extractor on a scene. Static objects are never supported and never get UD.

@@ -1,5 +1,7 @@
 // Extractor speed: a 20-object pile (target <= 2 ms median) and layered grids of boxes
 // from 200 to 2000 objects (target <= 2 s at 2000 including load; growth ~ n log n).
+// The sea strategy (static equilibrium analysis, every removal under every sample): the
+// 20-object pile (target <= 50 ms on one core) and the grids (target <= 5 s at 2000).
 //   build/bench/bench_extract_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
@@ -106,6 +108,40 @@ BENCHMARK(BM_LoadAndExtractGrid)
     ->Arg(2000)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
+
+// sea on the pile: contacts, regions, the nominal LP and every removal under all 11 samples.
+void BM_SeaPile20(benchmark::State& state) {
+  const Scene scene = Pile20();
+  ExtractorOptions options;
+  options.strategy = Strategy::Parse("sea");
+  int solves = 0, edges = 0;
+  for (auto _ : state) {
+    const Extraction ex = ExtractSupport(scene, options);
+    solves = ex.sea->lp_solves;
+    edges = ex.graph.num_edges();
+  }
+  state.counters["lp_solves"] = solves;
+  state.counters["edges"] = edges;
+}
+BENCHMARK(BM_SeaPile20)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly();
+
+void BM_SeaGrid(benchmark::State& state) {
+  const Scene scene = Grid(static_cast<int>(state.range(0)));
+  ExtractorOptions options;
+  options.strategy = Strategy::Parse("sea");
+  int solves = 0;
+  for (auto _ : state) solves = ExtractSupport(scene, options).sea->lp_solves;
+  state.counters["lp_solves"] = solves;
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_SeaGrid)
+    ->Arg(200)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
 
 }  // namespace
 }  // namespace supportbench

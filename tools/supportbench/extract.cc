@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "core/extractor.h"
 #include "scenes/scene_io.h"
@@ -21,6 +22,56 @@ struct ExtractArgs {
   std::string details_path;
   bool summary = false;
 };
+
+// The sea strategies' evidence: contact regions, LP status, every object's nominal slack,
+// the samples, what falls in each nominal removal and how often each edge held.
+nlohmann::json SeaJson(const Scene& scene, const SeaAnalysis& sea) {
+  const auto id = [&](int i) { return scene.objects[i].id; };
+  const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
+  nlohmann::json j;
+  j["lp_solver"] = "COIN-OR Clp";
+  j["lp_status"] = sea.lp_status;
+  j["failed"] = sea.failed;
+  j["lp_solves"] = sea.lp_solves;
+  j["warnings"] = sea.warnings;
+  j["regions"] = nlohmann::json::array();
+  for (const ContactRegion& r : sea.regions) {
+    nlohmann::json rj = {{"a", id(r.a)},
+                         {"b", id(r.b)},
+                         {"kind", RegionKindName(r.kind)},
+                         {"valid", r.valid},
+                         {"area_m2", r.area_m2},
+                         {"length_m", r.length_m},
+                         {"normal_a_to_b_W", vec(r.normal_W)}};
+    rj["vertices_W"] = nlohmann::json::array();
+    for (const auto& v : r.vertices_W) rj["vertices_W"].push_back(vec(v));
+    if (!r.warning.empty()) rj["warning"] = r.warning;
+    j["regions"].push_back(rj);
+  }
+  j["object_slack"] = nlohmann::json::object();
+  for (size_t i = 0; i < scene.objects.size() && i < sea.object_slack.size(); ++i) {
+    if (!scene.objects[i].is_static)
+      j["object_slack"][id(static_cast<int>(i))] = sea.object_slack[i];
+  }
+  j["samples"] = nlohmann::json::array();
+  for (const SeaSample& s : sea.samples) {
+    nlohmann::json sj = {{"name", s.name}, {"mu", s.mu}};
+    if (s.shift_com) sj["com_direction_W"] = vec(s.direction_W);
+    j["samples"].push_back(sj);
+  }
+  j["removals"] = nlohmann::json::array();
+  for (const SeaRemoval& r : sea.removals) {
+    nlohmann::json falls = nlohmann::json::array();
+    for (int f : r.falls) falls.push_back(id(f));
+    j["removals"].push_back({{"removed", id(r.removed)}, {"falls", falls}});
+  }
+  j["edges"] = nlohmann::json::array();
+  for (const SeaEdgeSamples& e : sea.edges) {
+    j["edges"].push_back(
+        {{"from", id(e.from)}, {"to", id(e.to)}, {"held", e.held}, {"samples", e.samples}});
+  }
+  return j;
+}
 
 // Contacts, act relations and UD ratios, for users who want to see why an edge exists.
 std::string DetailsJson(const Scene& scene, const Extraction& ex) {
@@ -48,6 +99,7 @@ std::string DetailsJson(const Scene& scene, const Extraction& ex) {
     j["ud_checks"].push_back(
         {{"a", id(u.a)}, {"b", id(u.b)}, {"support_ratio", u.support_ratio}, {"added", u.added}});
   }
+  if (ex.sea) j["sea"] = SeaJson(scene, *ex.sea);
   return j.dump(2) + "\n";
 }
 
@@ -55,7 +107,8 @@ std::function<int()> Setup(CLI::App& sub) {
   auto args = std::make_shared<ExtractArgs>();
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--strategy", args->strategy,
-                 "a<deg><N|S>[+UD]: a0 a10N a10S a0+UD a10N+UD a10S+UD (case-insensitive)")
+                 "a<deg><N|S>[+UD]: a0 a10N a10S a0+UD a10N+UD a10S+UD, or sea, sea-certain "
+                 "(static equilibrium analysis); case-insensitive")
       ->capture_default_str();
   sub.add_option("--contact-margin", args->contact_margin_m, "Contact margin delta_c in metres")
       ->capture_default_str();
@@ -63,7 +116,8 @@ std::function<int()> Setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
-                 "Also write contacts, plane angles and UD ratios as JSON to this file");
+                 "Also write contacts, plane angles and UD ratios as JSON to this file (sea: also "
+                 "contact regions, LP status, object slacks, removals)");
   sub.add_flag("--summary", args->summary, "Print one summary line instead of the graph JSON");
   return [args]() {
     ExtractorOptions options;
@@ -83,14 +137,19 @@ std::function<int()> Setup(CLI::App& sub) {
       WriteFileAtomic(args->dot_path, ex.graph.ToDot(scene.name + " " + doc.strategy));
     }
     if (!args->details_path.empty()) WriteFileAtomic(args->details_path, DetailsJson(scene, ex));
+    if (ex.failed) {
+      throw std::runtime_error(args->scene_path + ": strategy " + doc.strategy +
+                               " failed: " + ex.failure);
+    }
 
     if (args->summary) {
       int counts[3] = {0, 0, 0};
       for (const Edge& e : ex.graph.Edges()) ++counts[static_cast<int>(e.kind)];
-      std::cout << fmt::format("{:<12} {:>3} objects {:>4} contacts  {}: {} edges ({} certain, "
-                               "{} unknown, {} uncertain)\n",
-                               scene.name, scene.objects.size(), ex.contacts.size(), doc.strategy,
-                               ex.graph.num_edges(), counts[0], counts[1], counts[2]);
+      std::cout << fmt::format(
+          "{:<12} {:>3} objects {:>4} contacts  {}: {} edges ({} certain, "
+          "{} unknown, {} uncertain)\n",
+          scene.name, scene.objects.size(), ex.contacts.size(), doc.strategy, ex.graph.num_edges(),
+          counts[0], counts[1], counts[2]);
     } else {
       std::cout << GraphToJson(doc);
     }

@@ -20,7 +20,7 @@ struct ReplayArgs {
   std::uint64_t seed = 0;
   std::string out_dir;
   std::string objects = "5:15";
-  std::string strategies = "paper";
+  std::string strategies = "default";
 };
 
 std::function<int()> Setup(CLI::App& sub) {
@@ -31,7 +31,7 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--objects", args->objects,
                  "Dynamic objects, MIN:MAX or N; must match the generate run being replayed")
       ->capture_default_str();
-  sub.add_option("--strategies", args->strategies, "Comma-separated strategies; 'paper' = six")
+  sub.add_option("--strategies", args->strategies, "Comma-separated strategies; 'paper' = six, 'default' = six + sea, sea-certain")
       ->capture_default_str();
   return [args]() {
     // Arguments, parsed as generate parses them.

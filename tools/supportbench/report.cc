@@ -19,7 +19,7 @@ struct ReportArgs {
   std::string dir;
   std::string input = "auto";
   std::string gt = "direct";
-  std::string strategies = "paper";
+  std::string strategies = "default";
   std::string focus;
   int worst = 5;
   int threads = 0;
@@ -32,7 +32,7 @@ std::function<int()> Setup(CLI::App& sub) {
                  "oracle, perceived, both, or auto (both if every scene was perceived)")
       ->capture_default_str();
   sub.add_option("--gt", args->gt, "direct or reduced")->capture_default_str();
-  sub.add_option("--strategies", args->strategies, "Comma-separated; 'paper' = the six")
+  sub.add_option("--strategies", args->strategies, "Comma-separated; 'paper' = the six, 'default' = six + sea, sea-certain")
       ->capture_default_str();
   sub.add_option("--focus", args->focus, "Strategy whose worst scenes are shown (default a10N+UD)");
   sub.add_option("--worst", args->worst, "Number of worst scenes shown")->capture_default_str();

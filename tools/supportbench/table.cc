@@ -27,7 +27,7 @@ struct TableArgs {
   std::vector<std::string> dirs;
   std::string input = "auto";
   std::string gt = "direct";
-  std::string strategies = "paper";
+  std::string strategies = "default";
   std::string csv_path;
   std::string json_path;
   std::string layout = "auto";
@@ -51,7 +51,8 @@ std::function<int()> Setup(CLI::App& sub) {
   sub.add_option("--gt", args->gt, "Ground truth: direct or reduced (the paper's)")
       ->capture_default_str();
   sub.add_option("--strategies", args->strategies,
-                 "Comma-separated strategies, e.g. a0,a10N+UD; 'paper' = the six")
+                 "Comma-separated strategies, e.g. a0,a10N+UD,sea; 'paper' = the six, 'default' = the "
+                 "six, then sea and sea-certain")
       ->capture_default_str();
   sub.add_option("--csv", args->csv_path, "Also write one CSV row per input, scene and strategy");
   sub.add_option("--json", args->json_path, "Also write the summary and per-scene scores as JSON");

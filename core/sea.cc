@@ -1,0 +1,521 @@
+// Static equilibrium analysis with COIN-OR Clp.
+//
+// The LP of a set C of dynamic objects: at every vertex of every contact region with an end in
+// C, a force in the linearised (4-sided, inscribed) friction pyramid, f = sum_e beta_e
+// (n + mu t_e), beta_e >= 0, pushing the object on the normal's side away from the other.
+// Each object of C has 6 balance rows (force over its weight, torque about its centre of mass
+// over weight times bounding radius) with an L1 slack pair per row; the objective is the sum
+// of slacks. Contacts between C and dynamic objects outside C keep the forces of the nominal
+// solution of the whole scene (so objects outside C stay balanced); contacts with static
+// objects are free. A removal starts with C = the removed object's neighbours; objects that
+// cannot balance first widen C by their neighbours and, once that no longer helps, fall
+// (they are removed with their contacts) and the LP runs again, until nothing more falls.
+// A connected group of dynamic objects touching nothing static falls at once (gravity has no
+// counterpart), without an LP.
+#include "core/sea.h"
+
+#include <ClpSimplex.hpp>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "core/format.h"
+#include "core/ud.h"
+
+namespace supportbench {
+namespace {
+
+constexpr int kPyramidEdges = 4;
+constexpr int kRowsPerObject = 6;
+
+// The fixed description of a scene for the LPs: bodies and the usable contact regions.
+struct Body {
+  bool dynamic = false;
+  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  const Shape* shape = nullptr;
+  double weight_N = 1;  // nominal: kDefaultDensity * volume * |g|
+  double length_m = 1;  // bounding radius, the torque scale
+};
+struct Patch {
+  int a = 0, b = 0;  // force on b along +n, on a along -n
+  std::vector<Eigen::Vector3d> vertices_W;
+  Eigen::Vector3d n_W, t1_W, t2_W;
+};
+struct Model {
+  std::vector<Body> bodies;
+  std::vector<Patch> patches;
+  std::vector<std::vector<int>> patches_of;  // per object
+  Eigen::Vector3d g_hat = -Eigen::Vector3d::UnitZ();
+};
+
+// Per-sample parameters.
+struct Params {
+  double mu = 0.5;
+  std::vector<Eigen::Vector3d> com_W;  // per object
+};
+
+// Forces on b at each vertex of each patch (the nominal solution).
+using PatchForces = std::vector<std::vector<Eigen::Vector3d>>;
+
+struct LpResult {
+  bool ok = true;
+  std::string status;
+  std::vector<double> slack;  // per object (only C filled)
+  PatchForces forces;         // only when asked
+};
+
+Model BuildModel(const Scene& scene, const std::vector<ContactRegion>& regions) {
+  Model m;
+  m.g_hat = scene.gravity_W.normalized();
+  const double g = scene.gravity_W.norm();
+  const int n = static_cast<int>(scene.objects.size());
+  m.bodies.resize(n);
+  m.patches_of.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Object& o = scene.objects[i];
+    Body& b = m.bodies[i];
+    b.dynamic = !o.is_static;
+    b.X_WB = o.X_WB();
+    b.centroid_W = o.position_WB;  // primitives are centred on their body origin
+    b.shape = &o.shape;
+    b.weight_N = kDefaultDensity * ShapeVolume(o.shape) * g;
+    b.length_m = ShapeBoundingRadius(o.shape);
+  }
+  for (const ContactRegion& r : regions) {
+    if (!r.valid) continue;
+    Patch p;
+    p.a = r.a;
+    p.b = r.b;
+    p.vertices_W = r.vertices_W;
+    p.n_W = r.normal_W;
+    p.t1_W = p.n_W.unitOrthogonal();
+    p.t2_W = p.n_W.cross(p.t1_W);
+    const int k = static_cast<int>(m.patches.size());
+    m.patches.push_back(p);
+    m.patches_of[r.a].push_back(k);
+    m.patches_of[r.b].push_back(k);
+  }
+  return m;
+}
+
+int Other(const Patch& p, int i) { return p.a == i ? p.b : p.a; }
+
+// Column-major LP in Clp's arrays.
+struct LpArrays {
+  std::vector<CoinBigIndex> start{0};
+  std::vector<int> index;
+  std::vector<double> value, col_lb, col_ub, obj, row_lb, row_ub;
+  void EndColumn(double cost) {
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    col_lb.push_back(0);
+    col_ub.push_back(COIN_DBL_MAX);
+    obj.push_back(cost);
+  }
+};
+
+// Adds one pushing direction at vertex v of patch k to the rows of its ends in C.
+void AddForceEntries(const Model& m, const Params& prm, const Patch& p, const Eigen::Vector3d& v,
+                     const Eigen::Vector3d& f_on_b, const std::vector<int>& row_of, LpArrays* lp) {
+  // Row indices ascending within the column, as Clp's packed matrix expects.
+  const bool b_first = row_of[p.b] < row_of[p.a];
+  for (int side = 0; side < 2; ++side) {
+    const bool is_b = (side == 0) == b_first;
+    const int i = is_b ? p.b : p.a;
+    if (row_of[i] < 0) continue;
+    const Eigen::Vector3d f = is_b ? f_on_b : Eigen::Vector3d(-f_on_b);
+    const Body& body = m.bodies[i];
+    const Eigen::Vector3d tau = (v - prm.com_W[i]).cross(f) / (body.weight_N * body.length_m);
+    const Eigen::Vector3d fs = f / body.weight_N;
+    for (int r = 0; r < 3; ++r) {
+      lp->index.push_back(row_of[i] + r);
+      lp->value.push_back(fs[r]);
+    }
+    for (int r = 0; r < 3; ++r) {
+      lp->index.push_back(row_of[i] + 3 + r);
+      lp->value.push_back(tau[r]);
+    }
+  }
+}
+
+// Solves the LP over the objects in `c` (objects marked gone take no part).
+LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
+                 const std::vector<char>& in_c, const std::vector<char>& gone,
+                 const PatchForces* fixed, bool want_forces, int iteration_limit) {
+  const int n = static_cast<int>(m.bodies.size());
+  std::vector<int> row_of(n, -1);
+  for (size_t k = 0; k < c.size(); ++k) row_of[c[k]] = static_cast<int>(kRowsPerObject * k);
+  const int rows = static_cast<int>(kRowsPerObject * c.size());
+  LpArrays lp;
+  lp.row_lb.assign(rows, 0);
+  // Gravity: the weight over itself is g_hat; balance needs sum of contact terms = -g_hat.
+  for (size_t k = 0; k < c.size(); ++k) {
+    for (int r = 0; r < 3; ++r) lp.row_lb[kRowsPerObject * k + r] = -m.g_hat[r];
+  }
+  // Patches touching C: free columns, or fixed forces moved to the right-hand side.
+  std::vector<int> free_patches;
+  std::vector<int> seen(m.patches.size(), 0);
+  for (int i : c) {
+    for (int k : m.patches_of[i]) {
+      if (seen[k]++) continue;
+      const Patch& p = m.patches[k];
+      const int j = Other(p, i);
+      if (gone[j] || gone[i]) continue;
+      if (!m.bodies[j].dynamic || in_c[j]) {
+        free_patches.push_back(k);
+        continue;
+      }
+      // j dynamic outside C: its nominal forces act on i.
+      for (size_t v = 0; v < p.vertices_W.size(); ++v) {
+        const Eigen::Vector3d f = i == p.b ? (*fixed)[k][v] : Eigen::Vector3d(-(*fixed)[k][v]);
+        const Body& body = m.bodies[i];
+        const Eigen::Vector3d fs = f / body.weight_N;
+        const Eigen::Vector3d tau =
+            (p.vertices_W[v] - prm.com_W[i]).cross(f) / (body.weight_N * body.length_m);
+        for (int r = 0; r < 3; ++r) {
+          lp.row_lb[row_of[i] + r] -= fs[r];
+          lp.row_lb[row_of[i] + 3 + r] -= tau[r];
+        }
+      }
+    }
+  }
+  for (int k : free_patches) {
+    const Patch& p = m.patches[k];
+    for (const Eigen::Vector3d& v : p.vertices_W) {
+      for (int e = 0; e < kPyramidEdges; ++e) {
+        const Eigen::Vector3d t = (e < 2 ? p.t1_W : p.t2_W) * (e % 2 == 0 ? 1.0 : -1.0);
+        AddForceEntries(m, prm, p, v, p.n_W + prm.mu * t, row_of, &lp);
+        lp.EndColumn(0);
+      }
+    }
+  }
+  const int force_columns = static_cast<int>(lp.obj.size());
+  for (int r = 0; r < rows; ++r) {
+    for (double sign : {1.0, -1.0}) {
+      lp.index.push_back(r);
+      lp.value.push_back(sign);
+      lp.EndColumn(1);
+    }
+  }
+  lp.row_ub = lp.row_lb;
+
+  ClpSimplex model;
+  model.setLogLevel(0);
+  model.setMaximumIterations(iteration_limit);
+  model.loadProblem(static_cast<int>(lp.obj.size()), rows, lp.start.data(), lp.index.data(),
+                    lp.value.data(), lp.col_lb.data(), lp.col_ub.data(), lp.obj.data(),
+                    lp.row_lb.data(), lp.row_ub.data());
+  // No scaling: with Clp 1.17's default scaling the dual (and primal) simplex reported
+  // "optimal" at twice the true minimum on these small, badly conditioned LPs (checked
+  // against a hand-built feasible point).
+  model.scaling(0);
+  model.dual();
+  LpResult out;
+  if (model.status() != 0) {
+    out.ok = false;
+    out.status = "Clp status " + std::to_string(model.status()) + " (secondary " +
+                 std::to_string(model.secondaryStatus()) + ") on an LP of " +
+                 std::to_string(c.size()) + " objects";
+    return out;
+  }
+  const double* x = model.primalColumnSolution();
+  out.slack.assign(n, 0);
+  for (size_t k = 0; k < c.size(); ++k) {
+    double s = 0;
+    for (int r = 0; r < 2 * kRowsPerObject; ++r) s += x[force_columns + 2 * kRowsPerObject * k + r];
+    out.slack[c[k]] = s;
+  }
+  if (want_forces) {
+    out.forces.resize(m.patches.size());
+    int col = 0;
+    for (int k : free_patches) {
+      const Patch& p = m.patches[k];
+      out.forces[k].assign(p.vertices_W.size(), Eigen::Vector3d::Zero());
+      for (size_t v = 0; v < p.vertices_W.size(); ++v) {
+        for (int e = 0; e < kPyramidEdges; ++e, ++col) {
+          const Eigen::Vector3d t = (e < 2 ? p.t1_W : p.t2_W) * (e % 2 == 0 ? 1.0 : -1.0);
+          out.forces[k][v] += x[col] * (p.n_W + prm.mu * t);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The equilibrium state of one question: what is gone, which objects the LP covers.
+class Chain {
+ public:
+  Chain(const Model& m, const Params& prm, const PatchForces& fixed,
+        const std::vector<double>& allowance, const SeaOptions& options, int* solves)
+      : m_(m),
+        prm_(prm),
+        fixed_(fixed),
+        allowance_(allowance),
+        tol_(options.slack_tolerance),
+        iteration_limit_(options.lp_iteration_limit),
+        solves_(solves),
+        gone_(m.bodies.size(), 0),
+        in_c_(m.bodies.size(), 0) {}
+
+  void Remove(int i) { gone_[i] = 1; }
+  void Cover(int i) {
+    if (m_.bodies[i].dynamic && !gone_[i] && !in_c_[i]) in_c_[i] = 1, c_.push_back(i);
+  }
+  void CoverNeighbours(int i) {
+    for (int k : m_.patches_of[i]) Cover(Other(m_.patches[k], i));
+  }
+  bool Fell(int i) const { return fallen_mask_.size() > 0 && fallen_mask_[i]; }
+
+  // Widens or drops until every covered object balances. False on a solver failure.
+  bool Run(std::string* status) {
+    fallen_mask_.assign(m_.bodies.size(), 0);
+    for (size_t guard = 0; guard < 4 * m_.bodies.size() + 8 && !c_.empty(); ++guard) {
+      const LpResult r = SolveLp(m_, prm_, c_, in_c_, gone_, &fixed_, false, iteration_limit_);
+      ++*solves_;
+      if (!r.ok) {
+        *status = r.status;
+        return false;
+      }
+      std::vector<int> unbalanced;
+      for (int i : c_) {
+        if (r.slack[i] > allowance_[i] + tol_) unbalanced.push_back(i);
+      }
+      if (unbalanced.empty()) return true;
+      if (DropUngrounded(unbalanced)) continue;
+      const size_t before = c_.size();
+      for (int i : unbalanced) CoverNeighbours(i);
+      if (c_.size() > before) continue;
+      for (int i : unbalanced) Fall(i);
+      for (int i : unbalanced) CoverNeighbours(i);
+    }
+    return true;
+  }
+
+ private:
+  void Fall(int i) {
+    gone_[i] = 1;
+    fallen_mask_[i] = 1;
+    if (in_c_[i]) {
+      in_c_[i] = 0;
+      c_.erase(std::find(c_.begin(), c_.end(), i));
+    }
+  }
+  // Groups of unbalanced objects whose connected dynamic neighbourhood touches nothing
+  // static fall whole. True if any did.
+  bool DropUngrounded(const std::vector<int>& unbalanced) {
+    bool dropped = false;
+    for (int start : unbalanced) {
+      if (gone_[start]) continue;
+      std::vector<char> seen(m_.bodies.size(), 0);
+      std::vector<int> group{start};
+      seen[start] = 1;
+      bool grounded = false;
+      for (size_t q = 0; q < group.size() && !grounded; ++q) {
+        for (int k : m_.patches_of[group[q]]) {
+          const int j = Other(m_.patches[k], group[q]);
+          if (gone_[j] || seen[j]) continue;
+          if (!m_.bodies[j].dynamic) {
+            grounded = true;
+            break;
+          }
+          seen[j] = 1;
+          group.push_back(j);
+        }
+      }
+      if (grounded) continue;
+      for (int i : group) Fall(i);
+      for (int i : group) CoverNeighbours(i);
+      dropped = true;
+    }
+    return dropped;
+  }
+
+  const Model& m_;
+  const Params& prm_;
+  const PatchForces& fixed_;
+  const std::vector<double>& allowance_;
+  double tol_;
+  int iteration_limit_;
+  int* solves_;
+  std::vector<char> gone_, in_c_, fallen_mask_;
+  std::vector<int> c_;
+};
+
+Params MakeParams(const Model& m, const SeaSample& s, double fraction) {
+  Params p;
+  p.mu = s.mu;
+  for (const Body& b : m.bodies) {
+    Eigen::Vector3d c = b.centroid_W;
+    if (s.shift_com) {
+      const Eigen::Vector3d d_B = b.X_WB.linear().transpose() * s.direction_W;
+      c += fraction * (b.X_WB.linear() * ShapeSupportPoint(*b.shape, d_B));
+    }
+    p.com_W.push_back(c);
+  }
+  return p;
+}
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+void SeaOptions::Validate() const {
+  auto check = [](bool ok, const std::string& field, double value, const char* what) {
+    if (!ok) throw std::invalid_argument(field + " = " + ExactNumber(value) + ": " + what);
+  };
+  check(std::isfinite(mu_min) && mu_min >= 0, "sea mu_min", mu_min, "must be finite and >= 0");
+  check(std::isfinite(mu_max) && mu_max >= mu_min, "sea mu_max", mu_max, "must be >= mu_min");
+  check(std::isfinite(mu_nominal) && mu_nominal >= mu_min && mu_nominal <= mu_max, "sea mu_nominal",
+        mu_nominal, "must lie in [mu_min, mu_max]");
+  check(com_directions >= 0 && com_directions <= 64, "sea com_directions", com_directions,
+        "must be in [0, 64]");
+  check(std::isfinite(com_fraction) && com_fraction >= 0 && com_fraction <= 1, "sea com_fraction",
+        com_fraction, "must be in [0, 1]");
+  check(lp_iteration_limit >= 0, "sea lp_iteration_limit", lp_iteration_limit, "must be >= 0");
+  check(std::isfinite(slack_tolerance) && slack_tolerance > 0, "sea slack_tolerance",
+        slack_tolerance, "must be finite and > 0");
+  regions.Validate();
+}
+
+std::vector<SeaSample> SeaSamples(const SeaOptions& options, const Eigen::Vector3d& gravity_W) {
+  std::vector<SeaSample> out;
+  out.push_back({"nominal", options.mu_nominal, false, Eigen::Vector3d::Zero()});
+  out.push_back({"mu=" + Num(options.mu_min), options.mu_min, false, Eigen::Vector3d::Zero()});
+  out.push_back({"mu=" + Num(options.mu_max), options.mu_max, false, Eigen::Vector3d::Zero()});
+  Eigen::Vector3d u, v;
+  GroundAxes(gravity_W, &u, &v);
+  for (int k = 0; k < options.com_directions; ++k) {
+    const double phi = 2 * M_PI * k / options.com_directions;
+    out.push_back({"com+" + Num(360.0 * k / options.com_directions) + "deg", options.mu_nominal,
+                   true, std::cos(phi) * u + std::sin(phi) * v});
+  }
+  return out;
+}
+
+namespace {
+
+// The nominal solution of the whole scene: every object's slack and every contact's forces.
+bool SolveBase(const Model& m, const Params& nominal, int iteration_limit, SeaAnalysis* out,
+               PatchForces* forces) {
+  const int n = static_cast<int>(m.bodies.size());
+  std::vector<int> c;
+  std::vector<char> in_c(n, 0), gone(n, 0);
+  for (int i = 0; i < n; ++i) {
+    if (m.bodies[i].dynamic) c.push_back(i), in_c[i] = 1;
+  }
+  out->object_slack.assign(n, 0);
+  forces->assign(m.patches.size(), {});
+  if (c.empty()) return true;
+  const LpResult r = SolveLp(m, nominal, c, in_c, gone, nullptr, true, iteration_limit);
+  ++out->lp_solves;
+  if (!r.ok) {
+    out->failed = true;
+    out->lp_status = "nominal scene: " + r.status;
+    return false;
+  }
+  out->object_slack = r.slack;
+  *forces = r.forces;
+  return true;
+}
+
+}  // namespace
+
+SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& contacts,
+                               const SeaOptions& options) {
+  options.Validate();
+  const double g = scene.gravity_W.norm();
+  if (!std::isfinite(g) || !(g > 0))
+    throw std::invalid_argument("gravity must be finite and non-zero");
+  SeaAnalysis out;
+  out.regions = ComputeContactRegions(scene, contacts, options.regions);
+  for (const ContactRegion& r : out.regions) {
+    if (!r.warning.empty()) {
+      out.warnings.push_back(scene.objects[r.a].id + "-" + scene.objects[r.b].id + ": " +
+                             r.warning);
+    }
+  }
+  out.samples = SeaSamples(options, scene.gravity_W);
+  const Model m = BuildModel(scene, out.regions);
+  const int n = static_cast<int>(m.bodies.size());
+  std::vector<Params> params;
+  for (const SeaSample& s : out.samples) params.push_back(MakeParams(m, s, options.com_fraction));
+
+  // Each sample's own at-rest solution: the baseline its removals are judged against.
+  std::vector<PatchForces> base(params.size());
+  std::vector<std::vector<double>> rest_slack(params.size());
+  for (size_t s = 0; s < params.size(); ++s) {
+    if (!SolveBase(m, params[s], options.lp_iteration_limit, &out, &base[s])) {
+      out.lp_status = "sample " + out.samples[s].name + ", " + out.lp_status;
+      return out;
+    }
+    rest_slack[s] = out.object_slack;
+  }
+  out.object_slack = rest_slack[0];
+  for (int i = 0; i < n; ++i) {
+    if (out.object_slack[i] > options.slack_tolerance) {
+      out.warnings.push_back(scene.objects[i].id +
+                             ": cannot balance under the nominal model (slack " +
+                             Num(out.object_slack[i]) + "); judged against that slack");
+    }
+  }
+
+  // Every removal under every sample; edges to touching dynamic neighbours.
+  std::map<std::pair<int, int>, int> held;  // (removed, fallen) -> samples it held in
+  for (int a = 0; a < n; ++a) {
+    SeaRemoval removal;
+    removal.removed = a;
+    std::vector<int> neighbours;
+    for (int k : m.patches_of[a]) {
+      const int b = Other(m.patches[k], a);
+      if (m.bodies[b].dynamic) neighbours.push_back(b);
+    }
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+    for (size_t s = 0; s < params.size() && !neighbours.empty(); ++s) {
+      Chain without(m, params[s], base[s], rest_slack[s], options, &out.lp_solves);
+      without.Remove(a);
+      without.CoverNeighbours(a);
+      if (!without.Run(&out.lp_status)) {
+        out.failed = true;
+        out.lp_status = "removing " + scene.objects[a].id + ", sample " + out.samples[s].name +
+                        ": " + out.lp_status;
+        return out;
+      }
+      for (int b : neighbours) {
+        if (without.Fell(b)) ++held[{a, b}];
+      }
+      if (s == 0) {
+        for (int i = 0; i < n; ++i) {
+          if (without.Fell(i)) removal.falls.push_back(i);
+        }
+      }
+    }
+    out.removals.push_back(removal);
+  }
+  for (const auto& [pair, count] : held) {
+    out.edges.push_back({pair.first, pair.second, count, static_cast<int>(out.samples.size())});
+  }
+  return out;
+}
+
+SupportGraph SeaGraph(const Scene& scene, const SeaAnalysis& analysis, bool certain_only) {
+  std::vector<std::string> ids;
+  for (const Object& o : scene.objects) ids.push_back(o.id);
+  SupportGraph graph(ids);
+  if (analysis.failed) return graph;
+  for (const SeaEdgeSamples& e : analysis.edges) {
+    if (scene.objects[e.to].is_static) continue;
+    const bool certain = e.held == e.samples;
+    if (certain_only && !certain) continue;
+    graph.AddEdge(e.from, e.to, certain ? EdgeKind::kCertain : EdgeKind::kUncertain);
+  }
+  return graph;
+}
+
+}  // namespace supportbench

@@ -1,0 +1,256 @@
+// Static equilibrium analysis on held-out-style cases, built inline: top-down support
+// (the paper's Fig. 3b), its shifted-mass twin, a stack, boxes side by side, a leaning board,
+// a loaded bridge and a cylinder cradle; plus bad input and a solver failure.
+#include "core/sea.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/extractor.h"
+#include "tests/core/test_scenes.h"
+
+namespace supportbench {
+namespace {
+
+using testing::AxisAngleDeg;
+using testing::MakeBox;
+using testing::MakeObject;
+using testing::MakeTable;
+
+struct SeaRun {
+  SeaAnalysis analysis;
+  SupportGraph all;
+  SupportGraph certain;
+};
+
+SeaRun Analyze(const Scene& scene, const SeaOptions& options = SeaOptions{}) {
+  SeaRun r;
+  r.analysis = AnalyzeEquilibrium(scene, ComputeContacts(scene, ContactOptions{0.01}), options);
+  r.all = SeaGraph(scene, r.analysis, false);
+  r.certain = SeaGraph(scene, r.analysis, true);
+  return r;
+}
+
+// "certain", "uncertain" or "none" for the edge from -> to.
+std::string KindOf(const Scene& scene, const SupportGraph& g, const std::string& from,
+                   const std::string& to) {
+  const int a = scene.IndexOf(from), b = scene.IndexOf(to);
+  if (!g.HasEdge(a, b)) return "none";
+  return EdgeKindName(g.Kind(a, b));
+}
+
+// The paper's Fig. 3b: board A on box C, 3/4 overhanging, held down by box B.
+Scene Fig3b() {
+  Scene s;
+  s.name = "fig3b";
+  s.objects.push_back(MakeTable());
+  s.objects.push_back(MakeBox("C", {0.1, 0.1, 0.1}, {-0.1, 0, 0.05}));
+  s.objects.push_back(MakeBox("A", {0.4, 0.1, 0.02}, {0.05, 0, 0.11}));
+  s.objects.push_back(MakeBox("B", {0.1, 0.1, 0.1}, {-0.1, 0, 0.17}));
+  return s;
+}
+
+TEST(Sea, TopDownSupportIsUncertainBecauseTheMassIsUnknown) {
+  const Scene s = Fig3b();
+  const SeaRun r = Analyze(s);
+  ASSERT_FALSE(r.analysis.failed) << r.analysis.lp_status;
+  EXPECT_EQ(KindOf(s, r.all, "table", "C"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "C", "A"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "A", "B"), "certain");
+  // Nominally the board tips without B; with its centre of mass a quarter length toward C
+  // it would not: an uncertain edge, dropped by sea-certain.
+  EXPECT_EQ(KindOf(s, r.all, "B", "A"), "uncertain");
+  EXPECT_EQ(KindOf(s, r.certain, "B", "A"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "A", "C"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "B", "C"), "none");
+  EXPECT_EQ(r.all.num_edges(), 4);
+  // Nominal removal of B: A falls (it tips), C stands.
+  const SeaRemoval& rb = r.analysis.removals.at(s.IndexOf("B"));
+  EXPECT_EQ(rb.falls, std::vector<int>{s.IndexOf("A")});
+  // Under uniform density B (volume 1e-3 m^3) cannot hold the board (8e-4 m^3, centroid
+  // 0.1 m past C's edge) down: the nominal model leaves A a slack, and says so; removals are
+  // judged against it.
+  EXPECT_GT(r.analysis.object_slack[s.IndexOf("A")], 0.1);
+  EXPECT_LE(r.analysis.object_slack[s.IndexOf("B")], 1e-6);
+  EXPECT_LE(r.analysis.object_slack[s.IndexOf("C")], 1e-6);
+  ASSERT_EQ(r.analysis.warnings.size(), 1u);
+  EXPECT_EQ(r.analysis.warnings[0].rfind("A: cannot balance", 0), 0u) << r.analysis.warnings[0];
+}
+
+TEST(Sea, ShiftedMassTwinGivesTheSameUncertainEdge) {
+  // The real mass and centre of mass are not known to SEA: the twin whose board would not
+  // tip (mass over C) gets the same uncertain edge.
+  Scene twin = Fig3b();
+  Object& board = twin.objects[twin.IndexOf("A")];
+  board.mass_kg = 3.0;
+  board.p_BoBcm_B = Eigen::Vector3d(-0.17, 0, 0);
+  const SeaRun r = Analyze(twin);
+  EXPECT_EQ(KindOf(twin, r.all, "B", "A"), "uncertain");
+  EXPECT_EQ(r.all, Analyze(Fig3b()).all);
+}
+
+TEST(Sea, StackIsCertainAndOnlyBottomUp) {
+  Scene s;
+  s.objects.push_back(MakeTable());
+  s.objects.push_back(MakeBox("low", {0.1, 0.1, 0.1}, {0, 0, 0.05}));
+  s.objects.push_back(MakeBox("high", {0.08, 0.08, 0.08}, {0.005, 0, 0.14}));
+  const SeaRun r = Analyze(s);
+  EXPECT_EQ(KindOf(s, r.all, "table", "low"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "low", "high"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "high", "low"), "none");
+  EXPECT_EQ(r.all.num_edges(), 2);
+}
+
+TEST(Sea, BoxesSideBySideDoNotSupportEachOther) {
+  Scene s;
+  s.objects.push_back(MakeTable());
+  s.objects.push_back(MakeBox("left", {0.1, 0.1, 0.1}, {-0.05, 0, 0.05}));
+  s.objects.push_back(MakeBox("right", {0.1, 0.1, 0.1}, {0.05, 0, 0.05}));
+  const SeaRun r = Analyze(s);
+  EXPECT_EQ(KindOf(s, r.all, "left", "right"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "right", "left"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "table", "left"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "table", "right"), "certain");
+}
+
+// The leaning recipe of sim/pile.cc: a board at 30 degrees, foot on the table, resting on
+// the top edge of a box at 80 % of its length.
+Scene Leaning() {
+  const double theta = 30 * M_PI / 180, frac = 0.8, h = 0.12, t = 0.015;
+  const double L = h / (std::sin(theta) * frac), sx = 0.1;
+  const Eigen::Vector3d u(std::cos(theta), 0, std::sin(theta));
+  const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));
+  const double xe = h / std::tan(theta);
+  const double x0 = -0.5 * (xe + sx);
+  Scene s;
+  s.objects.push_back(MakeTable());
+  s.objects.push_back(MakeBox("box", {sx, 0.2, h}, {x0 + xe + 0.5 * sx, 0, 0.5 * h}));
+  s.objects.push_back(MakeBox("board", {L, 0.1, t},
+                              Eigen::Vector3d(x0, 0, 0) + 0.5 * L * u + 0.5 * t * n,
+                              AxisAngleDeg(Eigen::Vector3d::UnitY(), -30)));
+  return s;
+}
+
+TEST(Sea, LeaningBoardIsHeldSidewaysByTheBox) {
+  const Scene s = Leaning();
+  const SeaRun r = Analyze(s);
+  ASSERT_FALSE(r.analysis.failed) << r.analysis.lp_status;
+  EXPECT_NE(KindOf(s, r.all, "box", "board"), "none");
+  EXPECT_NE(KindOf(s, r.all, "table", "board"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "board", "box"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "table", "box"), "certain");
+  // The board-edge region is a segment across the board.
+  bool segment = false;
+  for (const ContactRegion& reg : r.analysis.regions) {
+    if ((reg.a == 1 && reg.b == 2) || (reg.a == 2 && reg.b == 1)) {
+      segment = reg.kind == RegionKind::kSegment;
+    }
+  }
+  EXPECT_TRUE(segment);
+}
+
+TEST(Sea, LoadedBridgeIsHeldByBothPillars) {
+  Scene s;
+  s.objects.push_back(MakeTable());
+  s.objects.push_back(MakeBox("left", {0.1, 0.1, 0.1}, {-0.15, 0, 0.05}));
+  s.objects.push_back(MakeBox("right", {0.1, 0.1, 0.1}, {0.15, 0, 0.05}));
+  s.objects.push_back(MakeBox("board", {0.4, 0.1, 0.02}, {0, 0, 0.11}));
+  s.objects.push_back(MakeBox("load", {0.1, 0.1, 0.1}, {0, 0, 0.17}));
+  const SeaRun r = Analyze(s);
+  EXPECT_EQ(KindOf(s, r.all, "left", "board"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "right", "board"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "board", "load"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "load", "board"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "board", "left"), "none");
+}
+
+TEST(Sea, CylinderCradleNeedsBothSides) {
+  const double r_cyl = 0.04, gap = 0.05, h = 0.05, bx = 0.08;
+  Scene s;
+  s.objects.push_back(MakeTable());
+  for (int side : {-1, 1}) {
+    s.objects.push_back(MakeBox(side < 0 ? "left" : "right", {bx, 0.2, h},
+                                {side * (0.5 * gap + 0.5 * bx), 0, 0.5 * h}));
+  }
+  const double zc = h + std::sqrt(r_cyl * r_cyl - 0.25 * gap * gap);
+  s.objects.push_back(MakeObject("cyl", Cylinder{r_cyl, 0.15}, {0, 0, zc},
+                                 AxisAngleDeg(Eigen::Vector3d::UnitX(), 90)));
+  const SeaRun r = Analyze(s);
+  ASSERT_FALSE(r.analysis.failed) << r.analysis.lp_status;
+  EXPECT_EQ(KindOf(s, r.all, "left", "cyl"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "right", "cyl"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "cyl", "left"), "none");
+  EXPECT_EQ(KindOf(s, r.all, "table", "cyl"), "none");  // not touching
+  for (const ContactRegion& reg : r.analysis.regions) {
+    if (reg.b == 3) EXPECT_EQ(reg.kind, RegionKind::kSegment) << reg.a;
+  }
+}
+
+TEST(Sea, SamplesAreExplicitAndDeterministic) {
+  const std::vector<SeaSample> s = SeaSamples(SeaOptions{}, Eigen::Vector3d(0, 0, -9.81));
+  ASSERT_EQ(s.size(), 11u);
+  EXPECT_EQ(s[0].name, "nominal");
+  EXPECT_EQ(s[1].name, "mu=0.3");
+  EXPECT_EQ(s[2].name, "mu=0.9");
+  EXPECT_EQ(s[3].name, "com+0deg");
+  EXPECT_EQ(s[10].name, "com+315deg");
+  for (const SeaSample& x : s) {
+    if (x.shift_com) EXPECT_NEAR(x.direction_W.norm(), 1, 1e-12);
+    if (x.shift_com) EXPECT_NEAR(x.direction_W.z(), 0, 1e-12);
+  }
+}
+
+TEST(Sea, DegeneratePairIsSkippedWithAWarning) {
+  Scene s = Fig3b();
+  s.objects.push_back(MakeBox("flat", {0.1, 0.1, 0.0}, {0.3, 0.3, 0.0}));
+  const SeaRun r = Analyze(s);
+  ASSERT_FALSE(r.analysis.failed) << r.analysis.lp_status;
+  bool warned = false;
+  for (const std::string& w : r.analysis.warnings)
+    warned = warned || w.find("flat") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(KindOf(s, r.all, "B", "A"), "uncertain");
+}
+
+TEST(Sea, SolverFailureMarksTheResultFailed) {
+  SeaOptions o;
+  o.lp_iteration_limit = 0;
+  const SeaRun r = Analyze(Fig3b(), o);
+  EXPECT_TRUE(r.analysis.failed);
+  EXPECT_NE(r.analysis.lp_status.find("Clp status"), std::string::npos) << r.analysis.lp_status;
+  EXPECT_EQ(r.all.num_edges(), 0);
+
+  ExtractorOptions ex;
+  ex.strategy = Strategy::Parse("sea");
+  ex.sea = o;
+  const Extraction e = ExtractSupport(Fig3b(), ex);
+  EXPECT_TRUE(e.failed);
+  EXPECT_FALSE(e.failure.empty());
+}
+
+TEST(Sea, StrategyNamesParseAndTheDefaultTableAddsThem) {
+  EXPECT_EQ(Strategy::Parse("sea").Name(), "sea");
+  EXPECT_EQ(Strategy::Parse("SEA-Certain").Name(), "sea-certain");
+  EXPECT_FALSE(Strategy::Parse("sea") == Strategy::Parse("sea-certain"));
+  EXPECT_THROW(Strategy::Parse("sea-maybe"), std::invalid_argument);
+  const std::vector<Strategy> d = DefaultTableStrategies();
+  ASSERT_EQ(d.size(), 8u);
+  EXPECT_EQ(d[6].Name(), "sea");
+  EXPECT_EQ(d[7].Name(), "sea-certain");
+}
+
+TEST(Sea, BadOptionsNameTheField) {
+  SeaOptions o;
+  o.mu_max = 0.1;
+  try {
+    o.Validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mu_max"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace supportbench
