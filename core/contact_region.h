@@ -23,7 +23,7 @@ struct RegionOptions {
   // the half-width of the strip around a segment or point part when intersecting.
   double band_m = 0.002;
   // Segments per circle for cylinder caps.
-  int polygon_sides = 32;
+  int polygon_sides = 8;
   // Throws std::invalid_argument naming the bad field and value.
   void Validate() const;
 };

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -140,22 +141,30 @@ void AddForceEntries(const Model& m, const Params& prm, const Patch& p, const Ei
   }
 }
 
-// Solves the LP over the objects in `c` (objects marked gone take no part).
-LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
-                 const std::vector<char>& in_c, const std::vector<char>& gone,
-                 const PatchForces* fixed, bool want_forces, int iteration_limit) {
+// The LP over the objects in `c` as arrays, and which patches got columns (in column order).
+struct BuiltLp {
+  LpArrays lp;
+  std::vector<int> free_patches;
+  std::vector<int> first_column;  // per patch in free_patches
+  int force_columns = 0;
+  int rows = 0;
+};
+
+BuiltLp BuildLp(const Model& m, const Params& prm, const std::vector<int>& c,
+                const std::vector<char>& in_c, const std::vector<char>& gone,
+                const PatchForces* fixed) {
   const int n = static_cast<int>(m.bodies.size());
   std::vector<int> row_of(n, -1);
   for (size_t k = 0; k < c.size(); ++k) row_of[c[k]] = static_cast<int>(kRowsPerObject * k);
-  const int rows = static_cast<int>(kRowsPerObject * c.size());
-  LpArrays lp;
-  lp.row_lb.assign(rows, 0);
+  BuiltLp out;
+  out.rows = static_cast<int>(kRowsPerObject * c.size());
+  LpArrays& lp = out.lp;
+  lp.row_lb.assign(out.rows, 0);
   // Gravity: the weight over itself is g_hat; balance needs sum of contact terms = -g_hat.
   for (size_t k = 0; k < c.size(); ++k) {
     for (int r = 0; r < 3; ++r) lp.row_lb[kRowsPerObject * k + r] = -m.g_hat[r];
   }
   // Patches touching C: free columns, or fixed forces moved to the right-hand side.
-  std::vector<int> free_patches;
   std::vector<int> seen(m.patches.size(), 0);
   for (int i : c) {
     for (int k : m.patches_of[i]) {
@@ -164,7 +173,7 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
       const int j = Other(p, i);
       if (gone[j] || gone[i]) continue;
       if (!m.bodies[j].dynamic || in_c[j]) {
-        free_patches.push_back(k);
+        out.free_patches.push_back(k);
         continue;
       }
       // j dynamic outside C: its nominal forces act on i.
@@ -181,8 +190,9 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
       }
     }
   }
-  for (int k : free_patches) {
+  for (int k : out.free_patches) {
     const Patch& p = m.patches[k];
+    out.first_column.push_back(static_cast<int>(lp.obj.size()));
     for (const Eigen::Vector3d& v : p.vertices_W) {
       for (int e = 0; e < kPyramidEdges; ++e) {
         const Eigen::Vector3d t = (e < 2 ? p.t1_W : p.t2_W) * (e % 2 == 0 ? 1.0 : -1.0);
@@ -191,8 +201,8 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
       }
     }
   }
-  const int force_columns = static_cast<int>(lp.obj.size());
-  for (int r = 0; r < rows; ++r) {
+  out.force_columns = static_cast<int>(lp.obj.size());
+  for (int r = 0; r < out.rows; ++r) {
     for (double sign : {1.0, -1.0}) {
       lp.index.push_back(r);
       lp.value.push_back(sign);
@@ -200,18 +210,25 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
     }
   }
   lp.row_ub = lp.row_lb;
+  return out;
+}
 
-  ClpSimplex model;
-  model.setLogLevel(0);
-  model.setMaximumIterations(iteration_limit);
-  model.loadProblem(static_cast<int>(lp.obj.size()), rows, lp.start.data(), lp.index.data(),
-                    lp.value.data(), lp.col_lb.data(), lp.col_ub.data(), lp.obj.data(),
-                    lp.row_lb.data(), lp.row_ub.data());
+void LoadModel(const BuiltLp& built, int iteration_limit, ClpSimplex* model) {
+  const LpArrays& lp = built.lp;
+  model->setLogLevel(0);
+  model->setMaximumIterations(iteration_limit);
+  model->loadProblem(static_cast<int>(lp.obj.size()), built.rows, lp.start.data(), lp.index.data(),
+                     lp.value.data(), lp.col_lb.data(), lp.col_ub.data(), lp.obj.data(),
+                     lp.row_lb.data(), lp.row_ub.data());
   // No scaling: with Clp 1.17's default scaling the dual (and primal) simplex reported
   // "optimal" at twice the true minimum on these small, badly conditioned LPs (checked
   // against a hand-built feasible point).
-  model.scaling(0);
-  model.dual();
+  model->scaling(0);
+}
+
+// Slacks (and, if asked, forces) of a solved model; ok = false with Clp's status otherwise.
+LpResult ReadResult(const ClpSimplex& model, const BuiltLp& built, const Model& m,
+                    const Params& prm, const std::vector<int>& c, bool want_forces) {
   LpResult out;
   if (model.status() != 0) {
     out.ok = false;
@@ -221,28 +238,131 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
     return out;
   }
   const double* x = model.primalColumnSolution();
-  out.slack.assign(n, 0);
+  out.slack.assign(m.bodies.size(), 0);
   for (size_t k = 0; k < c.size(); ++k) {
     double s = 0;
-    for (int r = 0; r < 2 * kRowsPerObject; ++r) s += x[force_columns + 2 * kRowsPerObject * k + r];
+    for (int r = 0; r < 2 * kRowsPerObject; ++r) {
+      s += x[built.force_columns + 2 * kRowsPerObject * k + r];
+    }
     out.slack[c[k]] = s;
   }
-  if (want_forces) {
-    out.forces.resize(m.patches.size());
-    int col = 0;
-    for (int k : free_patches) {
-      const Patch& p = m.patches[k];
-      out.forces[k].assign(p.vertices_W.size(), Eigen::Vector3d::Zero());
-      for (size_t v = 0; v < p.vertices_W.size(); ++v) {
-        for (int e = 0; e < kPyramidEdges; ++e, ++col) {
-          const Eigen::Vector3d t = (e < 2 ? p.t1_W : p.t2_W) * (e % 2 == 0 ? 1.0 : -1.0);
-          out.forces[k][v] += x[col] * (p.n_W + prm.mu * t);
-        }
+  if (!want_forces) return out;
+  out.forces.resize(m.patches.size());
+  int col = 0;
+  for (int k : built.free_patches) {
+    const Patch& p = m.patches[k];
+    out.forces[k].assign(p.vertices_W.size(), Eigen::Vector3d::Zero());
+    for (size_t v = 0; v < p.vertices_W.size(); ++v) {
+      for (int e = 0; e < kPyramidEdges; ++e, ++col) {
+        const Eigen::Vector3d t = (e < 2 ? p.t1_W : p.t2_W) * (e % 2 == 0 ? 1.0 : -1.0);
+        out.forces[k][v] += x[col] * (p.n_W + prm.mu * t);
       }
     }
   }
   return out;
 }
+
+// Solves the LP over the objects in `c` (objects marked gone take no part).
+LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
+                 const std::vector<char>& in_c, const std::vector<char>& gone,
+                 const PatchForces* fixed, bool want_forces, int iteration_limit) {
+  const BuiltLp built = BuildLp(m, prm, c, in_c, gone, fixed);
+  ClpSimplex model;
+  LoadModel(built, iteration_limit, &model);
+  model.dual();
+  return ReadResult(model, built, m, prm, c, want_forces);
+}
+
+// The whole scene's LP for one sample, kept in Clp between removals: a removal fixes the
+// columns of the gone objects' contacts to zero and re-solves with the dual simplex from the
+// rest basis (a bound change keeps that basis dual feasible); then everything is restored.
+class SceneLp {
+ public:
+  SceneLp(const Model& m, const Params& prm, const SeaOptions& options)
+      : m_(m), prm_(prm), tol_(options.slack_tolerance), gone_(m.bodies.size(), 0) {
+    std::vector<char> in_c(m.bodies.size(), 0);
+    for (int i = 0; i < static_cast<int>(m.bodies.size()); ++i) {
+      if (m.bodies[i].dynamic) c_.push_back(i), in_c[i] = 1;
+    }
+    built_ = BuildLp(m, prm, c_, in_c, gone_, nullptr);
+    LoadModel(built_, options.lp_iteration_limit, &model_);
+    column_of_.assign(m.patches.size(), -1);
+    for (size_t q = 0; q < built_.free_patches.size(); ++q) {
+      column_of_[built_.free_patches[q]] = built_.first_column[q];
+    }
+  }
+
+  // The rest solution; keeps its basis for the removals.
+  bool SolveRest(LpResult* rest) {
+    model_.dual();
+    *rest = ReadResult(model_, built_, m_, prm_, c_, true);
+    if (!rest->ok) return false;
+    rest_slack_ = rest->slack;
+    status_.assign(model_.statusArray(),
+                   model_.statusArray() + model_.numberColumns() + model_.numberRows());
+    const double* x = model_.primalColumnSolution();
+    x_.assign(x, x + model_.numberColumns());
+    return true;
+  }
+
+  // Removes `a`, then drops every object whose slack rose above its rest slack, until none
+  // does. `fell` gets a mask of the fallen objects.
+  bool Remove(int a, std::vector<char>* fell, int* solves, std::string* status) {
+    fell->assign(m_.bodies.size(), 0);
+    std::vector<int> fixed_columns;
+    std::vector<int> newly{a};
+    bool ok = true;
+    for (size_t guard = 0; guard <= m_.bodies.size() && !newly.empty(); ++guard) {
+      for (int i : newly) {
+        gone_[i] = 1;
+        for (int k : m_.patches_of[i]) Fix(k, &fixed_columns);
+      }
+      model_.dual();
+      ++*solves;
+      const LpResult r = ReadResult(model_, built_, m_, prm_, c_, false);
+      if (!r.ok) {
+        *status = r.status;
+        ok = false;
+        break;
+      }
+      newly.clear();
+      for (int i : c_) {
+        if (!gone_[i] && r.slack[i] > rest_slack_[i] + tol_) newly.push_back(i), (*fell)[i] = 1;
+      }
+    }
+    Restore(fixed_columns);
+    return ok;
+  }
+
+ private:
+  void Fix(int patch, std::vector<int>* fixed_columns) {
+    const int first = column_of_[patch];
+    if (first < 0) return;
+    const int count = kPyramidEdges * static_cast<int>(m_.patches[patch].vertices_W.size());
+    for (int j = first; j < first + count; ++j) {
+      if (model_.columnUpper()[j] == 0) continue;
+      model_.setColumnUpper(j, 0);
+      fixed_columns->push_back(j);
+    }
+  }
+  void Restore(const std::vector<int>& fixed_columns) {
+    for (int j : fixed_columns) model_.setColumnUpper(j, COIN_DBL_MAX);
+    std::fill(gone_.begin(), gone_.end(), 0);
+    std::copy(status_.begin(), status_.end(), model_.statusArray());
+    std::copy(x_.begin(), x_.end(), model_.primalColumnSolution());
+  }
+
+  const Model& m_;
+  const Params& prm_;
+  double tol_;
+  std::vector<char> gone_;
+  std::vector<int> c_;
+  BuiltLp built_;
+  ClpSimplex model_;
+  std::vector<int> column_of_;
+  std::vector<double> rest_slack_, x_;
+  std::vector<unsigned char> status_;
+};
 
 // The equilibrium state of one question: what is gone, which objects the LP covers.
 class Chain {
@@ -424,6 +544,20 @@ bool SolveBase(const Model& m, const Params& nominal, int iteration_limit, SeaAn
   return true;
 }
 
+// True if every force between object a and its dynamic neighbours is zero in `forces`.
+bool CarriesNothing(const Model& m, const PatchForces& forces, int a) {
+  for (int k : m.patches_of[a]) {
+    const Patch& p = m.patches[k];
+    const int j = Other(p, a);
+    if (!m.bodies[j].dynamic) continue;
+    const double scale = 1e-9 * std::min(m.bodies[a].weight_N, m.bodies[j].weight_N);
+    for (const Eigen::Vector3d& f : forces[k]) {
+      if (f.norm() > scale) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& contacts,
@@ -446,57 +580,89 @@ SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& c
   std::vector<Params> params;
   for (const SeaSample& s : out.samples) params.push_back(MakeParams(m, s, options.com_fraction));
 
-  // Each sample's own at-rest solution: the baseline its removals are judged against.
-  std::vector<PatchForces> base(params.size());
-  std::vector<std::vector<double>> rest_slack(params.size());
-  for (size_t s = 0; s < params.size(); ++s) {
-    if (!SolveBase(m, params[s], options.lp_iteration_limit, &out, &base[s])) {
-      out.lp_status = "sample " + out.samples[s].name + ", " + out.lp_status;
-      return out;
+  // Touching dynamic neighbours of every object: the candidate edges.
+  std::vector<std::vector<int>> neighbours(n);
+  int dynamic = 0;
+  for (int a = 0; a < n; ++a) {
+    dynamic += m.bodies[a].dynamic ? 1 : 0;
+    for (int k : m.patches_of[a]) {
+      const int b = Other(m.patches[k], a);
+      if (m.bodies[b].dynamic) neighbours[a].push_back(b);
     }
-    rest_slack[s] = out.object_slack;
+    std::sort(neighbours[a].begin(), neighbours[a].end());
+    neighbours[a].erase(std::unique(neighbours[a].begin(), neighbours[a].end()),
+                        neighbours[a].end());
   }
-  out.object_slack = rest_slack[0];
+  out.removals.resize(n);
+  for (int a = 0; a < n; ++a) out.removals[a].removed = a;
+
+  // Sample by sample: the rest solution (the baseline its removals are judged against), then
+  // every removal. Small scenes keep the whole-scene LP warm in Clp; large ones solve local
+  // LPs around the removed object (see Chain).
+  std::map<std::pair<int, int>, int> held;  // (removed, fallen) -> samples it held in
+  const bool global = dynamic <= options.global_lp_max_objects;
+  for (size_t s = 0; s < params.size(); ++s) {
+    const std::string where = "sample " + out.samples[s].name;
+    std::optional<SceneLp> scene_lp;
+    PatchForces base;
+    std::vector<double> rest_slack;
+    if (global) {
+      scene_lp.emplace(m, params[s], options);
+      LpResult rest;
+      ++out.lp_solves;
+      if (!scene_lp->SolveRest(&rest)) {
+        out.failed = true;
+        out.lp_status = where + ", at rest: " + rest.status;
+        return out;
+      }
+      base = rest.forces;
+      rest_slack = rest.slack;
+    } else {
+      if (!SolveBase(m, params[s], options.lp_iteration_limit, &out, &base)) {
+        out.lp_status = where + ", at rest: " + out.lp_status;
+        return out;
+      }
+      rest_slack = out.object_slack;
+    }
+    if (s == 0) out.object_slack = rest_slack;
+    for (int a = 0; a < n; ++a) {
+      // If a exerts no force on any dynamic neighbour at rest, the rest solution still holds
+      // without a: nothing can fall, no LP needed.
+      if (neighbours[a].empty() || CarriesNothing(m, base, a)) continue;
+      std::vector<char> fell;
+      std::string status;
+      bool ok = true;
+      if (global) {
+        ok = scene_lp->Remove(a, &fell, &out.lp_solves, &status);
+      } else {
+        Chain without(m, params[s], base, rest_slack, options, &out.lp_solves);
+        without.Remove(a);
+        without.CoverNeighbours(a);
+        ok = without.Run(&status);
+        fell.assign(n, 0);
+        for (int i = 0; i < n; ++i) fell[i] = without.Fell(i) ? 1 : 0;
+      }
+      if (!ok) {
+        out.failed = true;
+        out.lp_status = where + ", removing " + scene.objects[a].id + ": " + status;
+        return out;
+      }
+      for (int b : neighbours[a]) {
+        if (fell[b]) ++held[{a, b}];
+      }
+      if (s == 0) {
+        for (int i = 0; i < n; ++i) {
+          if (fell[i]) out.removals[a].falls.push_back(i);
+        }
+      }
+    }
+  }
   for (int i = 0; i < n; ++i) {
     if (out.object_slack[i] > options.slack_tolerance) {
       out.warnings.push_back(scene.objects[i].id +
                              ": cannot balance under the nominal model (slack " +
                              Num(out.object_slack[i]) + "); judged against that slack");
     }
-  }
-
-  // Every removal under every sample; edges to touching dynamic neighbours.
-  std::map<std::pair<int, int>, int> held;  // (removed, fallen) -> samples it held in
-  for (int a = 0; a < n; ++a) {
-    SeaRemoval removal;
-    removal.removed = a;
-    std::vector<int> neighbours;
-    for (int k : m.patches_of[a]) {
-      const int b = Other(m.patches[k], a);
-      if (m.bodies[b].dynamic) neighbours.push_back(b);
-    }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    for (size_t s = 0; s < params.size() && !neighbours.empty(); ++s) {
-      Chain without(m, params[s], base[s], rest_slack[s], options, &out.lp_solves);
-      without.Remove(a);
-      without.CoverNeighbours(a);
-      if (!without.Run(&out.lp_status)) {
-        out.failed = true;
-        out.lp_status = "removing " + scene.objects[a].id + ", sample " + out.samples[s].name +
-                        ": " + out.lp_status;
-        return out;
-      }
-      for (int b : neighbours) {
-        if (without.Fell(b)) ++held[{a, b}];
-      }
-      if (s == 0) {
-        for (int i = 0; i < n; ++i) {
-          if (without.Fell(i)) removal.falls.push_back(i);
-        }
-      }
-    }
-    out.removals.push_back(removal);
   }
   for (const auto& [pair, count] : held) {
     out.edges.push_back({pair.first, pair.second, count, static_cast<int>(out.samples.size())});

@@ -30,6 +30,10 @@ struct SeaOptions {
   // present, under the same sample, by more than this. (The scene is at rest; an object the
   // model cannot balance at rest is judged by how much worse it gets.)
   double slack_tolerance = 1e-4;
+  // Scenes with at most this many dynamic objects keep one whole-scene LP per sample and
+  // re-solve it warm for each removal; larger ones solve local LPs around the removed object
+  // (contacts to objects outside keep their rest forces), widened while objects cannot balance.
+  int global_lp_max_objects = 150;
   // Simplex iterations allowed per LP; reaching it is a solver failure.
   int lp_iteration_limit = 100000;
   RegionOptions regions;

@@ -188,6 +188,15 @@ TEST(Sea, CylinderCradleNeedsBothSides) {
   }
 }
 
+TEST(Sea, LocalLpsAgreeWithTheWholeSceneLp) {
+  // Large scenes solve local LPs around the removed object; on these cases both must agree.
+  SeaOptions local;
+  local.global_lp_max_objects = 0;
+  for (const Scene& s : {Fig3b(), Leaning()}) {
+    EXPECT_EQ(Analyze(s, local).all, Analyze(s).all) << s.name;
+  }
+}
+
 TEST(Sea, SamplesAreExplicitAndDeterministic) {
   const std::vector<SeaSample> s = SeaSamples(SeaOptions{}, Eigen::Vector3d(0, 0, -9.81));
   ASSERT_EQ(s.size(), 11u);
