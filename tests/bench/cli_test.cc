@@ -58,8 +58,11 @@ TEST_F(BenchCliTest, TablePrintsTableIAndWritesCsvJson) {
   const std::string c = Slurp(csv);
   EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 1 + 3 * 6);
   const auto j = nlohmann::json::parse(Slurp(json));
-  EXPECT_EQ(j["oracle"]["strategies"].size(), 6u);
+  // The default rows: the paper's six, then sea and sea-certain.
+  EXPECT_EQ(j["oracle"]["strategies"].size(), 8u);
   EXPECT_TRUE(j["oracle"]["strategies"]["a10S+UD"].contains("closure_recall"));
+  EXPECT_EQ(j["strategy_order"].back(), "sea-certain");
+  EXPECT_EQ(j["oracle"]["strategies"]["sea"]["failed_scenes"], 0);
   // Deterministic for any thread count.
   const std::string first = out_;
   ASSERT_EQ(Run("table " + Set() + " --threads 1 --csv " + csv.string() + "1"), 0);

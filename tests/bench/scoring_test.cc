@@ -216,6 +216,11 @@ TEST(ParseTest, StrategiesAndInputs) {
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[1].Name(), "a10N+UD");
   EXPECT_EQ(ParseStrategyList("paper").size(), 6u);
+  const auto d = ParseStrategyList("default");
+  ASSERT_EQ(d.size(), 8u);
+  EXPECT_EQ(d[6].Name(), "sea");
+  EXPECT_EQ(ParseStrategyList("").size(), 8u);
+  EXPECT_EQ(ParseStrategyList("sea-certain,a0")[0].Name(), "sea-certain");
   EXPECT_THROW(ParseStrategyList("a0,a0"), std::invalid_argument);
   EXPECT_THROW(ParseStrategyList("b7"), std::invalid_argument);
   EXPECT_THROW(ParseStrategyList("a0,"), std::invalid_argument);

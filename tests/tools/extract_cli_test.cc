@@ -27,10 +27,28 @@ TEST(ExtractCli, PrintsTheGraphJson) {
 TEST(ExtractCli, StrategyMarginAndDotOptions) {
   const std::string dot = ::testing::TempDir() + "supportbench_extract_cli_fig3b.dot";
   std::filesystem::remove(dot);
-  const auto r = RunCli("extract " + kFig3b + " --strategy A10S --contact-margin 0.005 --dot " + dot);
+  const auto r =
+      RunCli("extract " + kFig3b + " --strategy A10S --contact-margin 0.005 --dot " + dot);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(ParseGraph(r.out, "stdout").strategy, "a10S");
   EXPECT_THAT(testing::Slurp(dot), HasSubstr("digraph"));
+}
+
+TEST(ExtractCli, SeaWritesRegionsLpStatusAndSlacks) {
+  const std::string details = ::testing::TempDir() + "supportbench_extract_cli_sea.json";
+  std::filesystem::remove(details);
+  const auto r = RunCli("extract " + kFig3b + " --strategy sea --details " + details);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const GraphDocument doc = ParseGraph(r.out, "stdout");
+  EXPECT_EQ(doc.strategy, "sea");
+  EXPECT_EQ(doc.graph.Kind(3, 2), EdgeKind::kUncertain);  // (B, A)
+  const std::string text = testing::Slurp(details);
+  EXPECT_THAT(text, HasSubstr("\"lp_status\": \"optimal\""));
+  EXPECT_THAT(text, HasSubstr("\"object_slack\""));
+  EXPECT_THAT(text, HasSubstr("\"kind\": \"polygon\""));
+  const auto certain = RunCli("extract " + kFig3b + " --strategy sea-certain");
+  ASSERT_EQ(certain.exit_code, 0) << certain.err;
+  EXPECT_FALSE(ParseGraph(certain.out, "stdout").graph.HasEdge(3, 2));
 }
 
 TEST(ExtractCli, BadInputExitsTwoWithAMessage) {
