@@ -37,7 +37,8 @@ std::vector<InputKind> ParseInputKinds(const std::string& text);
 // `with_perceived` (optional) receives how many have it.
 std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs,
                                       std::size_t* with_perceived = nullptr);
-// Parses a comma-separated strategy list ("a0,a10N+UD"); "paper" or "" = the six.
+// Parses a comma-separated strategy list ("a0,a10N+UD,sea"); "paper" = the six, "default"
+// or "" = the six, then sea and sea-certain.
 std::vector<Strategy> ParseStrategyList(const std::string& text);
 
 // File names inside a scene folder.
@@ -92,7 +93,11 @@ struct StrategyScore {
   // Edges with no static end (neither the table nor any other static object): table edges
   // are almost always right and inflate every strategy's figures.
   EdgeScore dynamic_edges;
-  int unmatched_edges = 0;          // hypothesis edges touching an unmatched perceived object
+  int unmatched_edges = 0;  // hypothesis edges touching an unmatched perceived object
+  // The strategy failed on this scene (e.g. an LP solver failure): scored with no edges and
+  // precision 0 in the means; `failure` says why.
+  bool failed = false;
+  std::string failure;
   std::optional<RobotScore> robot;  // only when the robot layer registered an executor
 };
 
@@ -122,6 +127,7 @@ struct StrategySummary {
   EdgeScore closure;                // closure counts summed over scenes
   EdgeScore dynamic_edges;          // edges without a static end, summed over scenes
   std::optional<RobotScore> robot;  // summed over scenes, if an executor ran
+  int failed_scenes = 0;            // scenes where the strategy failed
 };
 
 // The summary of one group of scenes (`table --by`).
@@ -144,7 +150,7 @@ struct InputTable {
 };
 
 struct TableOptions {
-  std::vector<Strategy> strategies = PaperStrategies();
+  std::vector<Strategy> strategies = DefaultTableStrategies();
   std::vector<InputKind> inputs = {InputKind::kOracle};
   GtMode gt = GtMode::kDirect;
   ExtractorOptions extractor;  // strategy is overwritten per run

@@ -21,7 +21,7 @@ struct ReplayArgs {
   std::string out_dir;
   std::string family = "heap";
   std::string objects;  // empty: the family's default
-  std::string strategies = "paper";
+  std::string strategies = "default";
 };
 
 }  // namespace
@@ -37,7 +37,9 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--objects", args->objects,
                  "Dynamic objects, MIN:MAX or N (default: the family's, as in generate); must "
                  "match the generate run being replayed");
-  sub.add_option("--strategies", args->strategies, "Comma-separated strategies; 'paper' = six")
+  sub.add_option("--strategies", args->strategies,
+                 "Comma-separated strategies; 'paper' = the six, 'default' = six + sea, "
+                 "sea-certain")
       ->capture_default_str();
   return [args]() {
     // Arguments, parsed as generate parses them.
