@@ -73,6 +73,8 @@ foreach(dir sim perception robot bench)
   endif()
 endforeach()
 add_subdirectory(tools)
+# Python bindings (`import supportbench`), when Python 3 headers and pybind11 are present.
+add_subdirectory(python)
 if(SUPPORTBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

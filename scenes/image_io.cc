@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/format.h"
+#include "scenes/json_text.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -150,13 +151,13 @@ std::vector<double> NumberArray(const json& entry, const std::string& name, std:
   const json& value = entry.at(name);
   if (!value.is_array() || value.size() != count) {
     throw InputError(where + ": field \"" + name + "\" must be an array of " +
-                     std::to_string(count) + " numbers, got " + value.dump());
+                     std::to_string(count) + " numbers, got " + ShownJson(value));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < count; ++i) {
     if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) {
       throw InputError(where + ": field \"" + name + "\"[" + std::to_string(i) +
-                       "] must be a finite number, got " + value[i].dump());
+                       "] must be a finite number, got " + ShownJson(value[i]));
     }
     out.push_back(value[i].get<double>());
   }
@@ -169,7 +170,7 @@ int PositiveInt(const json& entry, const std::string& name, const std::string& w
   const json& value = entry.at(name);
   if (!value.is_number_integer() || value.get<long long>() <= 0 || value.get<long long>() > 16384) {
     throw InputError(where + ": field \"" + name + "\" must be an integer in 1..16384, got " +
-                     value.dump());
+                     ShownJson(value));
   }
   return static_cast<int>(value.get<long long>());
 }
@@ -273,7 +274,7 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
   }
   if (!root.is_object() || root.empty()) {
     throw InputError(source + ": expected an object of views {\"0\": {...}, ...}, got " +
-                     root.dump().substr(0, 80));
+                     ShownJson(root));
   }
   // Keys must be the view indices 0..K-1.
   const std::size_t count = root.size();
@@ -290,14 +291,14 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
   for (std::size_t k = 0; k < count; ++k) {
     const std::string where = source + ": view \"" + std::to_string(k) + "\"";
     const json& entry = root.at(std::to_string(k));
-    if (!entry.is_object()) throw InputError(where + ": expected an object, got " + entry.dump());
+    if (!entry.is_object()) throw InputError(where + ": expected an object, got " + ShownJson(entry));
     RecordedCamera& cam = cameras[k];
     CameraIntrinsics& in = cam.view.intrinsics;
     // Intrinsics: [fx 0 cx; 0 fy cy; 0 0 1], no skew.
     const std::vector<double> K = NumberArray(entry, "cam_K", 9, where);
     if (K[1] != 0 || K[3] != 0 || K[6] != 0 || K[7] != 0 || K[8] != 1) {
       throw InputError(where + ": field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
-                       entry.at("cam_K").dump());
+                       ShownJson(entry.at("cam_K")));
     }
     if (!(K[0] > 0) || !(K[4] > 0)) {
       throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " +
@@ -329,7 +330,7 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
     }
     const json& scale = entry.at("depth_scale");
     if (!scale.is_number() || !(scale.get<double>() > 0) || !std::isfinite(scale.get<double>())) {
-      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " + scale.dump());
+      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " + ShownJson(scale));
     }
     cam.depth_scale = scale.get<double>();
   }

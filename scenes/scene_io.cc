@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include "scenes/json_text.h"
+
 namespace supportbench {
 namespace {
 
@@ -44,12 +46,7 @@ class Where {
 
  private:
   // A JSON value as text, shortened so a huge array does not flood the message.
-  static std::string Shown(const json& value) {
-    std::string text = value.dump();
-    constexpr size_t kMax = 80;
-    if (text.size() > kMax) text = text.substr(0, kMax) + "...";
-    return text;
-  }
+  static std::string Shown(const json& value) { return ShownJson(value); }
 
   std::string source_;
   std::string location_;

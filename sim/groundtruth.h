@@ -117,4 +117,10 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
 // The graph file text exactly as `supportbench groundtruth` prints it.
 std::string GroundTruthGraphJson(const GroundTruth& gt, GtMode mode);
 
+// The error of a scene that is not at rest, naming each object that moved in the rest check:
+// "<source>: scene is not at rest: with nothing removed, within 2 s these objects moved more
+// than 10 mm or turned more than 5 deg: A (moved 31.2 mm, turned 0.4 deg), ...".
+std::string NotAtRestMessage(const Scene& scene, const GroundTruth& gt,
+                             const GroundTruthOptions& options, const std::string& source);
+
 }  // namespace supportbench

@@ -140,6 +140,13 @@ TEST(GroundTruthTest, NotAtRest) {
   EXPECT_EQ(gt.ids[gt.not_at_rest[0]], "C");
   EXPECT_TRUE(gt.removals.empty());
   EXPECT_EQ(gt.direct.num_edges(), 0);
+  // The message names the source, the thresholds and what moved, with its motion.
+  const std::string message = NotAtRestMessage(s, gt, Fast(), "stack.json");
+  const std::string head = "stack.json: scene is not at rest: with nothing removed, within ";
+  EXPECT_EQ(message.rfind(head, 0), 0u) << message;
+  EXPECT_NE(message.find(": C (moved "), std::string::npos) << message;
+  EXPECT_NE(message.find(" mm, turned "), std::string::npos) << message;
+  EXPECT_EQ(message.find(", B"), std::string::npos) << message;
 }
 
 // Rest forces: the table carries the whole stack's weight, B carries C's.

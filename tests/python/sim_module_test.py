@@ -1,0 +1,78 @@
+"""groundtruth (python/sim_module.cc): Bullet ground truth by removal, as the command line."""
+
+import json
+import threading
+import time
+
+import pytest
+
+import supportbench as sb
+from conftest import run_cli
+
+
+def test_graphs_and_details_equal_the_command_line(bundled, tmp_path):
+    path = bundled / "fig3a.json"
+    scene = sb.Scene.from_file(path)
+    for mode in ("direct", "reduced", "closure"):
+        details = tmp_path / f"{mode}.json"
+        _, out, _ = run_cli("groundtruth", path, "--gt", mode, "--threads", 2, "--details", details)
+        graph = sb.groundtruth(scene, mode=mode, threads=2)
+        assert graph.to_json() == out
+        assert graph.details == json.loads(details.read_text())
+        assert graph.kind == "ground_truth" and graph.gt_mode == mode and graph.strategy is None
+    # The board on two boxes, a box on it (paper Fig. 3a): bottom-up support only.
+    direct = sb.groundtruth(path)
+    assert direct.static_ids == ["table"]
+    assert sb.score(sb.extract(scene), direct)["recall"] == 1.0
+
+
+def test_options_match_the_command_line(bundled):
+    path = bundled / "fig3a.json"
+    _, out, _ = run_cli("groundtruth", path, "--t-gt", 1.0, "--move-mm", 5, "--move-deg", 3)
+    assert sb.groundtruth(path, t_gt=1.0, move_mm=5, move_deg=3).to_json() == out
+    with pytest.raises(ValueError, match="unknown ground truth mode 'exact'"):
+        sb.groundtruth(path, mode="exact")
+    for kwargs in ({"t_gt": -1.0}, {"move_mm": float("nan")}, {"threads": -3}):
+        with pytest.raises(ValueError):
+            sb.groundtruth(path, **kwargs)
+    for kwargs in ({"t_gt": "2"}, {"threads": 1.5}, {"mode": None}, {"move_deg": True}):
+        with pytest.raises(TypeError):
+            sb.groundtruth(path, **kwargs)
+
+
+def test_a_scene_not_at_rest_raises_the_command_line_message(bundled, tmp_path):
+    d = json.loads((bundled / "fig3a.json").read_text())
+    d["objects"].append(
+        {
+            "id": "floating",
+            "shape": {"type": "sphere", "radius": 0.03},
+            "position": [0.3, 0.3, 0.5],
+            "orientation_wxyz": [1, 0, 0, 0],
+        }
+    )
+    path = tmp_path / "floating.json"
+    path.write_text(json.dumps(d))
+    code, _, err = run_cli("groundtruth", path, check=False)
+    assert code == 2
+    prefix = "supportbench groundtruth: error: "
+    assert err.startswith(prefix) and "floating (moved" in err
+    with pytest.raises(sb.InputError) as e:
+        sb.groundtruth(path)
+    assert str(e.value) == err[len(prefix) :].rstrip("\n")
+
+
+def test_the_gil_is_released_while_bullet_runs(bundled):
+    scene = sb.Scene.from_file(bundled / "vl_counterweight.json")
+    result = {}
+    worker = threading.Thread(target=lambda: result.update(g=sb.groundtruth(scene, threads=1)))
+    start = time.perf_counter()
+    worker.start()
+    # Pure-Python work on this thread only runs if groundtruth gave the GIL up.
+    spins = 0
+    while worker.is_alive():
+        spins += 1
+    elapsed = time.perf_counter() - start
+    worker.join()
+    assert result["g"].kind == "ground_truth"
+    assert elapsed > 0.05, elapsed  # long enough for the count to mean something
+    assert spins > 10000, (spins, elapsed)
