@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/format.h"
+
 namespace supportbench {
 namespace {
 
@@ -203,9 +205,10 @@ bool CollectPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* dat
 }  // namespace
 
 std::vector<Contact> ComputeContacts(const Scene& scene, const ContactOptions& options) {
-  if (!std::isfinite(options.margin_m) || options.margin_m < 0) {
-    throw std::invalid_argument("contact margin must be finite and >= 0, got " +
-                                std::to_string(options.margin_m));
+  if (!(options.margin_m >= 0 && options.margin_m <= kMaxContactMargin_m)) {
+    throw std::invalid_argument("contact margin must be in [0, " +
+                                ExactNumber(kMaxContactMargin_m) + "] m, got " +
+                                ExactNumber(options.margin_m));
   }
   const int n = static_cast<int>(scene.objects.size());
   std::vector<Eigen::Isometry3d> poses(n);

@@ -14,6 +14,10 @@ struct ContactOptions {
   double margin_m = 0.01;
 };
 
+// Largest accepted contact margin (m). Far past any sensible delta_c (centimetres); beyond it
+// the margin-grown boxes of the broad phase overflow (1e308 crashes FCL's AABB tree).
+inline constexpr double kMaxContactMargin_m = 1000;
+
 // One pair of objects within the contact margin.
 struct Contact {
   int a = 0;  // scene index, a < b

@@ -7,6 +7,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "core/format.h"
 #include "core/ud.h"
 
 namespace supportbench {
@@ -57,9 +58,10 @@ std::vector<Strategy> PaperStrategies() {
 }
 
 void ExtractorOptions::Validate() const {
-  if (!std::isfinite(contact_margin_m) || contact_margin_m < 0) {
-    throw std::invalid_argument("contact margin must be finite and >= 0 m, got " +
-                                std::to_string(contact_margin_m));
+  if (!(contact_margin_m >= 0 && contact_margin_m <= kMaxContactMargin_m)) {
+    throw std::invalid_argument("contact margin must be in [0, " +
+                                ExactNumber(kMaxContactMargin_m) + "] m, got " +
+                                ExactNumber(contact_margin_m));
   }
   if (!std::isfinite(rs_min) || rs_min < 0 || rs_min > 1) {
     throw std::invalid_argument("rs-min must be in [0, 1], got " + std::to_string(rs_min));

@@ -71,7 +71,10 @@ def _real(value, name: str) -> float:
     """A real number argument (not a bool); TypeError naming the argument otherwise."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a number, got {type(value).__name__}")
-    return float(value)
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(f"{name} must be finite, got an integer of {value.bit_length()} bits") from None
 
 
 def _int(value, name: str) -> int:

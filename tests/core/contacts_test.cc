@@ -125,6 +125,9 @@ TEST(Contacts, MarginDecidesContact) {
   EXPECT_EQ(ComputeContacts(scene, {0.0102}).size(), 2u);
   EXPECT_EQ(ComputeContacts(scene, {0.0}).size(), 0u);
   EXPECT_THROW(ComputeContacts(scene, {-0.01}), std::invalid_argument);
+  // A huge margin overflows the grown broad-phase boxes (1e308 crashed FCL's AABB tree).
+  EXPECT_THROW(ComputeContacts(scene, {1e308}), std::invalid_argument);
+  EXPECT_EQ(ComputeContacts(scene, {kMaxContactMargin_m}).size(), 3u);
 }
 
 TEST(Contacts, StaticPairsAreSkipped) {

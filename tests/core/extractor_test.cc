@@ -144,6 +144,9 @@ TEST(Extractor, OptionsAreValidated) {
   options = {};
   options.rs_min = 1.5;
   EXPECT_THROW(options.Validate(), std::invalid_argument);
+  options = {};
+  options.contact_margin_m = 1e308;
+  EXPECT_THROW(options.Validate(), std::invalid_argument);
 }
 
 // A seeded pile of boxes, cylinders and spheres resting roughly on each other.

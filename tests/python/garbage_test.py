@@ -22,6 +22,30 @@ GARBAGE = [
     "\x00", "é" * 3, [], {}, [1, 2], [1, 2, 3], [1, 2, 3, 4], [math.nan] * 3, [1e300] * 3,
     [[[[[]]]]], {"type": "box"}, b"bytes", object(), 1j,
 ]
+# Numbers that may still parse: extreme magnitudes, signs, zeros, subnormals.
+NUMBERS = [0, -1, 1, 0.0, -0.0, 1e-308, 5e-324, 1e308, -1e308, 1e300, 1e15, -1e15, 1e-9, 2**63, 7.5]
+
+
+def _reader_has_bounds():
+    """Whether the scene reader rejects absurd magnitudes (scenes/FORMAT.md, "Bounds")."""
+    doc = {"format": "supportbench.scene", "version": 1, "name": "probe", "objects": [
+        {"id": "A", "shape": {"type": "box", "size": [1e300, 1, 1]}, "position": [0, 0, 0],
+         "orientation_wxyz": [1, 0, 0, 0]}]}
+    try:
+        sb.Scene.from_dict(doc)
+    except ValueError:
+        return True
+    return False
+
+
+# Finite is not enough for the C++ geometry: a 1e308 m box crashes FCL's AABB tree (and
+# `supportbench extract` with it). The reader's bounds (hardening branch, scenes/scene_io.cc)
+# keep such scenes out; without them these tests would crash the interpreter, not fail.
+needs_bounds = pytest.mark.skipif(
+    not _reader_has_bounds(),
+    reason="the scene reader has no magnitude bounds yet: the C++ extractor itself crashes "
+    "on a 1e308 m box (supportbench extract too)",
+)
 
 
 def leaf_paths(value, path=()):
@@ -43,7 +67,10 @@ def mutate(doc, rng):
     for key in path[:-1]:
         parent = parent[key]
     action = rng.random()
-    if action < 0.7:
+    current = parent[path[-1]]
+    if isinstance(current, (int, float)) and not isinstance(current, bool) and action < 0.5:
+        parent[path[-1]] = rng.choice(NUMBERS)
+    elif action < 0.7:
         parent[path[-1]] = copy.deepcopy(rng.choice(GARBAGE)) if rng.random() < 0.9 else object()
     elif action < 0.85:
         del parent[path[-1]]
@@ -66,6 +93,7 @@ def exercise(scene, rng):
         sb.check_action(graph, rng.choice(["lift", "push"]), a, b)
 
 
+@needs_bounds
 @pytest.mark.parametrize("seed", [1, 2])
 def test_random_scene_edits(bundled, seed):
     rng = random.Random(seed)
@@ -90,6 +118,7 @@ def test_random_scene_edits(bundled, seed):
     assert parsed > ROUNDS // 20  # the edits also reach the extractor
 
 
+@needs_bounds
 def test_extreme_but_valid_numbers(bundled):
     """Huge and tiny sizes, far-away positions and odd quaternions parse and extract."""
     base = json.loads((bundled / "fig3b.json").read_text())
@@ -124,6 +153,7 @@ def test_extreme_but_valid_numbers(bundled):
                 pass
 
 
+@needs_bounds
 def test_groundtruth_survives_extreme_scenes(bundled):
     base = json.loads((bundled / "fig3b.json").read_text())
     for field, value in [

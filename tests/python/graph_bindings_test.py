@@ -68,6 +68,7 @@ def test_unknown_strategy_and_bad_options_raise_the_command_line_message(bundled
         (["--strategy", "a10"], {"strategy": "a10"}),
         (["--strategy", "a95N"], {"strategy": "a95N"}),
         (["--contact-margin", "-1"], {"contact_margin": -1}),
+        (["--contact-margin", "1e308"], {"contact_margin": 1e308}),
         (["--rs-min", "1.5"], {"rs_min": 1.5}),
     ]:
         expected = cli_error("extract", path, *args)
