@@ -1,5 +1,6 @@
 // supportbench._sim: ground truth by removal (Bullet), imported on the first groundtruth()
-// call, since supportbench::sim brings Bullet, TBB and the OSMesa renderer with it.
+// call, so that `import supportbench` does not load Bullet and TBB (the renderer that
+// supportbench::sim links is left out: nothing here references it).
 #include <pybind11/pybind11.h>
 
 #include <algorithm>

@@ -132,7 +132,7 @@ def groundtruth(
     cores; the result does not depend on it. The GIL is released while Bullet runs. A scene
     that is not at rest raises InputError naming the objects that moved.
     """
-    from . import _sim  # Bullet and the renderer load on first use, not on import
+    from . import _sim  # Bullet loads on first use, not on import
 
     return _sim.groundtruth(
         as_scene(scene),
