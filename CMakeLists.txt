@@ -69,6 +69,8 @@ foreach(dir core scenes sim perception robot bench)
   add_subdirectory(${dir})
 endforeach()
 add_subdirectory(tools)
+# Python bindings (`import supportbench`), when Python 3 headers and pybind11 are present.
+add_subdirectory(python)
 if(SUPPORTBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/format.h"
 #include "core/ud.h"
 
 namespace supportbench {
@@ -86,8 +87,8 @@ std::vector<Strategy> DefaultTableStrategies() {
 }
 
 void ExtractorOptions::Validate() const {
-  ThrowUnless(std::isfinite(contact_margin_m) && contact_margin_m >= 0, "contact margin",
-              "finite and >= 0 m", contact_margin_m);
+  ThrowUnless(contact_margin_m >= 0 && contact_margin_m <= kMaxContactMargin_m, "contact margin",
+              "in [0, " + ExactNumber(kMaxContactMargin_m) + "] m", contact_margin_m);
   ThrowUnless(rs_min >= 0 && rs_min <= 1, "rs-min", "in [0, 1]", rs_min);
   ThrowUnless(polygon_sides >= 8, "polygon sides", ">= 8", polygon_sides);
   ThrowUnless(strategy.alpha_max_deg >= 0 && strategy.alpha_max_deg <= 90, "alpha_max",
