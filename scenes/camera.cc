@@ -28,7 +28,7 @@ void CameraIntrinsics::Validate() const {
   // Working range: 0 < min < max, and max within what a 16-bit mm PNG can hold.
   ThrowUnless(min_depth_m > 0, "camera intrinsics: min_depth_m", "> 0", min_depth_m);
   ThrowUnless(max_depth_m > min_depth_m && max_depth_m <= 65.535, "camera intrinsics: max_depth_m",
-              "in (min_depth_m, 65.535]", max_depth_m);
+              "in (min_depth_m " + ExactNumber(min_depth_m) + ", 65.535]", max_depth_m);
 }
 
 void ViewRig::Validate() const {

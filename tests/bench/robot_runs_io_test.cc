@@ -43,7 +43,7 @@ TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
 }
 
 TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
-  for (const std::string text :
+  for (const std::string& text :
        {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
         std::string(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {"k": 3}})"),
         std::string(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {"k":
