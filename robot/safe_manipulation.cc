@@ -938,7 +938,11 @@ std::vector<Segment> PlanSegments(const Kinematics& kin, const ManipulationTask&
 // anything moves. Throws Infeasible with the last failure.
 MotionPlan PlanMotions(const Kinematics& kin, const Scene& scene, const ManipulationTask& task,
                        int S, Hand H_T, Hand H_S, const ManipulationOptions& options) {
+  // Caps on the search: full plans tried, and failed key-pose IK solves (each costs up to
+  // ik.max_restarts restarts).
   constexpr int kMaxFullPlans = 12;
+  constexpr int kMaxPoseFailures = 8;
+  int pose_failures = 0;
   MotionPlan plan;
   PlanReady(kin, options, &plan);
   const int iT = static_cast<int>(H_T), iS = static_cast<int>(H_S);
@@ -967,12 +971,14 @@ MotionPlan PlanMotions(const Kinematics& kin, const Scene& scene, const Manipula
       const IkResult q_end =
           q_body.success ? kin.SolveBimanual(X_end[0], X_end[1], q_body.q, options.ik) : q_body;
       if (!q_body.success || !q_end.success) {
+        ++pose_failures;
         last_failure =
             std::string(q_body.success ? "action end pose" : "body pose") + " (" + HandName(H_T) +
             " palm at " + Str((q_body.success ? a.p_end : a.p_pre).translation()) +
             (p_S ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
                  : std::string()) +
             "): " + q_end.message;
+        if (pose_failures >= kMaxPoseFailures) throw Infeasible("unreachable: " + last_failure);
         continue;
       }
       const std::vector<Eigen::Vector3d> approaches =

@@ -30,3 +30,26 @@ TEST(DrawTest, EscapeAndScatter) {
 
 }  // namespace
 }  // namespace supportbench
+
+namespace supportbench {
+namespace {
+
+// ROC of four runs: peaks 0.1 (no fall), 0.5 (no fall), 1.0 (fall), 2.0 (fall).
+TEST(DetectionRoc, RatesPerThresholdAndTheMarkedPoint) {
+  const std::vector<std::pair<double, bool>> runs = {
+      {0.1, false}, {0.5, false}, {1.0, true}, {2.0, true}};
+  const RocPoint at = RocAt(runs, 0.3);  // detects 0.5, 1.0, 2.0
+  EXPECT_DOUBLE_EQ(at.true_positive_rate, 1.0);
+  EXPECT_DOUBLE_EQ(at.false_positive_rate, 0.5);
+  const std::vector<RocPoint> roc = DetectionRoc(runs);
+  ASSERT_EQ(roc.size(), 5u);
+  EXPECT_DOUBLE_EQ(roc.front().true_positive_rate, 0.0);  // threshold 2.0: nothing above it
+  EXPECT_DOUBLE_EQ(roc[1].true_positive_rate, 0.5);       // threshold 1.0: only 2.0
+  EXPECT_DOUBLE_EQ(roc.back().false_positive_rate, 1.0);  // below every peak
+  const std::string svg = DetectionRocSvg(runs, 0.3);
+  EXPECT_NE(svg.find("F_max = 0.30 N"), std::string::npos);
+  EXPECT_NE(svg.find("4 runs, 2 falls"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace supportbench

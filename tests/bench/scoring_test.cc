@@ -209,7 +209,7 @@ TEST_F(ScoringTest, OutputFormats) {
   MarkdownOptions compact;
   compact.max_wide_scenes = 2;
   EXPECT_NE(TableMarkdown(r, compact).find("| Strategy | Mean Prec |"), std::string::npos);
-  EXPECT_NE(wide.find("Robot scoring: not available"), std::string::npos);
+  EXPECT_NE(wide.find("Robot scoring: off"), std::string::npos);
 }
 
 TEST(ParseTest, StrategiesAndInputs) {
