@@ -8,7 +8,7 @@ find_package(CLI11 REQUIRED)
 configure_file(supportbench/version.h.in ${CMAKE_BINARY_DIR}/generated/tools/supportbench/version.h @ONLY)
 
 set(cli ${CMAKE_CURRENT_SOURCE_DIR}/supportbench)
-add_library(supportbench_cli OBJECT ${cli}/run.cc ${cli}/extract.cc ${cli}/groundtruth.cc
+add_library(supportbench_cli OBJECT ${cli}/run.cc ${cli}/extract.cc ${cli}/groundtruth.cc ${cli}/settle.cc
   ${cli}/generate.cc ${cli}/manipulate.cc ${cli}/table.cc ${cli}/robot_table.cc)
 target_include_directories(supportbench_cli PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(supportbench_cli PUBLIC supportbench_bench CLI11::CLI11
