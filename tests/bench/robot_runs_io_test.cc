@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 std::string Cache(const std::string& commit, const RobotRun& run) {
   nlohmann::json j;
   j["format"] = "supportbench.robot_runs";
-  j["version"] = 1;
+  j["version"] = kRobotRunsVersion;
   j["commit"] = commit;
   j["scene_hash"] = "h";
   j["runs"]["lift:B:A|naive"] = RunToJson(run);
@@ -25,31 +25,46 @@ std::string Cache(const std::string& commit, const RobotRun& run) {
 
 TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   RobotRun run;
-  run.feasible = run.executed = run.succeeded = true;
-  run.falls_caused = 2;
+  run.outcome = RobotOutcome::kSupportFall;
+  run.safe = true;
+  run.peak_filtered_force_N = 0.7;
+  run.objects_fallen = 2;
+  run.collateral = {"C"};
   run.wall_s = 1.5;
   const auto runs = ParseRobotRuns(Cache("c1", run), "r.json", "c1", "h");
   ASSERT_TRUE(runs.has_value());
   ASSERT_EQ(runs->size(), 1u);
   const RobotRun& back = runs->at("lift:B:A|naive");
-  EXPECT_TRUE(back.succeeded);
-  EXPECT_EQ(back.falls_caused, 2);
+  EXPECT_EQ(back.outcome, RobotOutcome::kSupportFall);
+  EXPECT_TRUE(back.safe);
+  EXPECT_EQ(back.peak_filtered_force_N, 0.7);
+  EXPECT_EQ(back.objects_fallen, 2);
+  EXPECT_EQ(back.collateral, std::vector<std::string>{"C"});
   EXPECT_EQ(back.wall_s, 1.5);
 }
 
 TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
   EXPECT_FALSE(ParseRobotRuns(Cache("old", RobotRun{}), "r.json", "new", "h").has_value());
   EXPECT_FALSE(ParseRobotRuns(Cache("c1", RobotRun{}), "r.json", "c1", "other").has_value());
+  // A cache of the older run format (version 1) is replaced, not an error.
+  EXPECT_FALSE(ParseRobotRuns(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {}})",
+                              "r.json", "c1", "h")
+                   .has_value());
 }
 
 TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
   for (const std::string& text :
        {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {"k": 3}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 1, "runs": {"k":
-          {"feasible": true, "executed": true, "succeeded": true, "fall_detected": false,
-           "falls_caused": 1e300, "falls_caught": 0}}})"),
-        R"({"format": "supportbench.robot_runs", "version": 1, "name": ")" +
+        std::string(R"({"format": "supportbench.robot_runs", "version": 2, "runs": {"k": 3}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 2, "runs": {"k":
+          {"outcome": "clean", "message": "", "safe": false, "fall_detected": false,
+           "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 1e300,
+           "falls_caught": 0, "collateral": []}}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 2, "runs": {"k":
+          {"outcome": "exploded", "message": "", "safe": false, "fall_detected": false,
+           "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 0,
+           "falls_caught": 0, "collateral": []}}})"),
+        R"({"format": "supportbench.robot_runs", "version": 2, "name": ")" +
             std::string(100000, 'x')}) {
     SCOPED_TRACE(text.substr(0, 80));
     try {

@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!runs) return;
     nlohmann::json j;
     j["format"] = "supportbench.robot_runs";
-    j["version"] = 1;
+    j["version"] = kRobotRunsVersion;
     j["commit"] = "fuzzcommit";
     j["scene_hash"] = "fuzzhash";
     j["runs"] = nlohmann::json::object();
