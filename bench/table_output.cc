@@ -346,8 +346,8 @@ std::string TableCsv(const TableResult& result) {
       // The bound rows: robot columns only.
       for (std::size_t b = 0; b < s.robot_bounds.size(); ++b) {
         out +=
-            fmt::format("{},{},{},{},{},{},{},{},{},{},{},,,,,,,,,,,,,,,,,,,,", InputKindName(t.input),
-                        GtModeName(result.gt), CsvField(s.label),
+            fmt::format("{},{},{},{},{},{},{},{},{},{},{},,,,,,,,,,,,,,,,,,,,",
+                        InputKindName(t.input), GtModeName(result.gt), CsvField(s.label),
                         s.seed ? std::to_string(*s.seed) : std::string(), CsvField(s.dir),
                         RobotBoundName(static_cast<RobotBound>(b)), s.true_objects, s.input_objects,
                         s.matched_objects, s.unmatched_objects, s.missed_objects);

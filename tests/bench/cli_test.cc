@@ -56,7 +56,8 @@ TEST_F(BenchCliTest, TablePrintsTableIAndWritesCsvJson) {
   EXPECT_NE(out_.find("| Mean |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("Micro F1"), std::string::npos);
   const std::string c = Slurp(csv);
-  EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 1 + 3 * 6);
+  // Header, then per scene the eight strategies and the two robot bound rows.
+  EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 1 + 3 * (8 + 2));
   const auto j = nlohmann::json::parse(Slurp(json));
   // The default rows: the paper's six, then sea and sea-certain.
   EXPECT_EQ(j["oracle"]["strategies"].size(), 8u);

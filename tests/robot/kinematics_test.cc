@@ -202,7 +202,7 @@ TEST(Kinematics, OptionsAreValidated) {
     o.Validate();
     FAIL() << "expected a throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("tolerance_m = -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tolerance_m must be > 0, got -1"), std::string::npos) << e.what();
   }
 }
 

@@ -82,8 +82,9 @@ TEST(ExtractCli, HelpOnEverySubcommand) {
   const auto top = RunCli("--help");
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_THAT(top.out, HasSubstr("extract"));
-  for (const std::string& sub : {"extract", "groundtruth", "generate", "render"}) {
-    if (top.out.find(sub) == std::string::npos) continue;  // later layers may be absent
+  for (const std::string sub : {"extract", "groundtruth", "settle", "generate", "render",
+                                "perceive", "manipulate", "table", "replay", "report"}) {
+    EXPECT_THAT(top.out, HasSubstr(sub));
     const auto r = RunCli(sub + " --help", "help_" + sub);
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_THAT(r.out, HasSubstr("Usage")) << sub;

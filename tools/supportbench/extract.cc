@@ -82,16 +82,19 @@ std::string DetailsJson(const Scene& scene, const Extraction& ex) {
   j["contacts"] = nlohmann::json::array();
   for (size_t k = 0; k < ex.contacts.size(); ++k) {
     const Contact& c = ex.contacts[k];
-    const ActRelation& act = ex.acts[k];
     nlohmann::json cj;
     cj["a"] = id(c.a);
     cj["b"] = id(c.b);
     cj["distance_m"] = c.distance_m;
     cj["normal_a_to_b_W"] = {c.normal_W.x(), c.normal_W.y(), c.normal_W.z()};
     cj["p_WPlane"] = {c.p_WPlane.x(), c.p_WPlane.y(), c.p_WPlane.z()};
-    cj["plane_angle_deg"] = act.plane_angle_deg;
-    cj["unknown"] = act.unknown;
-    cj["acting"] = act.acting >= 0 ? nlohmann::json(id(act.acting)) : nlohmann::json();
+    // Act relations exist for the geometric strategies only (sea has its own evidence).
+    if (k < ex.acts.size()) {
+      const ActRelation& act = ex.acts[k];
+      cj["plane_angle_deg"] = act.plane_angle_deg;
+      cj["unknown"] = act.unknown;
+      cj["acting"] = act.acting >= 0 ? nlohmann::json(id(act.acting)) : nlohmann::json();
+    }
     j["contacts"].push_back(cj);
   }
   j["ud_checks"] = nlohmann::json::array();

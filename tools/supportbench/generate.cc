@@ -28,10 +28,10 @@
 #include <vector>
 
 #include "bench/scene_folder.h"
+#include "scenes/camera.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
-#include "scenes/camera.h"
 #include "sim/scene_stats.h"
 #include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
