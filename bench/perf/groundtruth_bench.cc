@@ -1,6 +1,9 @@
 // Ground truth of a 15-object generated pile with 1 and 2 threads (issue 3 targets: <= 1 s
-// wall with 2 threads on the 2-core machine, speed-up >= 1.6x).
-//   bench_groundtruth_bench [--objects N] [--seed S] [--reps R]
+// wall with 2 threads on the 2-core machine, speed-up >= 1.6x), and (issue 10) a whole
+// 15-object heap, drawn, dropped, settled and with its ground truth, on one core
+// (target <= 1.5 s): the median over --heaps seeds, redraws included.
+//   bench_groundtruth_bench [--family groups|heap] [--objects N] [--seed S] [--reps R]
+//                           [--heaps H]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,20 +17,45 @@
 using namespace supportbench;
 
 int main(int argc, char** argv) {
-  int objects = 15, reps = 5;
+  int objects = 15, reps = 5, heaps = 9;
   unsigned long long seed = 1;
+  FamilyChoice family = FamilyChoice::kGroups;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--objects")) objects = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--heaps")) heaps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--family")) family = ParseFamilyChoice(argv[i + 1]);
+  }
+
+  // A whole heap on one core: draw, drop, settle, ground truth, for `heaps` seeds.
+  if (heaps > 0) {
+    PileOptions heap;
+    heap.family = FamilyChoice::kHeap;
+    heap.min_objects = heap.max_objects = objects;
+    heap.gt.threads = 1;
+    std::vector<double> times;
+    int redraws = 0;
+    for (int k = 0; k < heaps; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const GeneratedPile p = GeneratePile(seed + 100 + k, heap);
+      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      redraws += p.attempts - 1;
+    }
+    std::sort(times.begin(), times.end());
+    std::printf(
+        "heap of %d objects with its ground truth, one core: median %.3f s (min %.3f, "
+        "max %.3f) over %d seeds, %d redraws\n",
+        objects, times[times.size() / 2], times.front(), times.back(), heaps, redraws);
   }
   // The pile: a generated scene with exactly `objects` dynamic objects (plus the table).
   PileOptions pile;
+  pile.family = family;
   pile.min_objects = pile.max_objects = objects;
   pile.gt.threads = 2;
   const GeneratedPile generated = GeneratePile(seed, pile);
-  std::printf("pile: seed %llu, %zu objects incl. table, recipes:", seed,
-              generated.scene.objects.size());
+  std::printf("%s pile: seed %llu, %zu objects incl. table, recipes:", FamilyChoiceName(family),
+              seed, generated.scene.objects.size());
   for (Recipe r : generated.recipes) std::printf(" %s", RecipeName(r));
   std::printf("\n");
 
