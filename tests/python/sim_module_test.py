@@ -1,6 +1,7 @@
 """groundtruth (python/sim_module.cc): Bullet ground truth by removal, as the command line."""
 
 import json
+import sys
 import threading
 import time
 
@@ -62,17 +63,37 @@ def test_a_scene_not_at_rest_raises_the_command_line_message(bundled, tmp_path):
 
 
 def test_the_gil_is_released_while_bullet_runs(bundled):
+    # The worker stamps the time just before and just after the C++ call. This
+    # thread stamps every 0.1 ms it gets to run. If groundtruth holds the GIL,
+    # this thread only runs in the switch intervals next to those stamps
+    # (0.5 ms here), so it covers a few percent of the call; if it gives the GIL
+    # up, this thread runs through it. Measured with a C call that holds the GIL
+    # (sorted) and one that releases it (sha256): 0.6 % against 99 %. Timing
+    # free: the ratio does not depend on how fast the machine is.
     scene = sb.Scene.from_file(bundled / "vl_counterweight.json")
     result = {}
-    worker = threading.Thread(target=lambda: result.update(g=sb.groundtruth(scene, threads=1)))
-    start = time.perf_counter()
-    worker.start()
-    # Pure-Python work on this thread only runs if groundtruth gave the GIL up.
-    spins = 0
-    while worker.is_alive():
-        spins += 1
-    elapsed = time.perf_counter() - start
-    worker.join()
+
+    def work():
+        result["t0"] = time.perf_counter()
+        result["g"] = sb.groundtruth(scene, threads=1)
+        result["t1"] = time.perf_counter()
+
+    stamp_s = 1e-4
+    old_interval = sys.getswitchinterval()
+    sys.setswitchinterval(5e-4)
+    try:
+        worker = threading.Thread(target=work)
+        stamps = []
+        worker.start()
+        while worker.is_alive():
+            now = time.perf_counter()
+            if not stamps or now - stamps[-1] > stamp_s:
+                stamps.append(now)
+        worker.join()
+    finally:
+        sys.setswitchinterval(old_interval)
     assert result["g"].kind == "ground_truth"
-    assert elapsed > 0.05, elapsed  # long enough for the count to mean something
-    assert spins > 10000, (spins, elapsed)
+    call_s = result["t1"] - result["t0"]
+    inside = sum(1 for t in stamps if result["t0"] < t < result["t1"])
+    covered = inside * stamp_s / call_s
+    assert covered > 0.2, (covered, call_s)
