@@ -80,7 +80,7 @@ struct HeapOptions {
   double off_centre_extent = 0.5;
   // The drop region is a square whose area is the objects' summed footprint / fill, and at
   // least as wide as the longest object; walls of this height stand around it.
-  double fill = 1.5;
+  double fill = 1.2;
   double wall_height_m = 0.3;
   double walled_max_s = 3.0;     // settling time inside the walls, at most
   double table_margin_m = 0.35;  // table beyond the region on every side

@@ -115,7 +115,11 @@ SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
     SettleResult once = SettleOnce(current, options);
     total.simulated_s += once.simulated_s;
     total.rounds = round;
-    if (once.status != SettleStatus::kSettled) {
+    // An explosion or a fall ends it. A scene still creeping at max_s (balls and lying
+    // cylinders roll by millimetres per second in a heap) goes on to the rest check, which
+    // decides, as it does for generated heaps.
+    const bool creeping = once.status == SettleStatus::kNotSettled;
+    if (once.status != SettleStatus::kSettled && !creeping) {
       once.simulated_s = total.simulated_s;
       once.rounds = round;
       return once;
@@ -125,9 +129,13 @@ SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
     const std::vector<int> moved = CheckRest(current, options.gt);
     total.simulated_s += options.gt.t_gt_s;
     total.scene = current;
-    if (moved.empty()) return total;
-    total.status = SettleStatus::kNotAtRest;
-    total.offenders = moved;
+    if (moved.empty()) {
+      total.status = SettleStatus::kSettled;
+      total.offenders.clear();
+      return total;
+    }
+    total.status = creeping ? SettleStatus::kNotSettled : SettleStatus::kNotAtRest;
+    total.offenders = creeping ? once.offenders : moved;
   }
   return total;
 }

@@ -47,8 +47,9 @@ struct SettleResult {
 SettleResult SettleOnce(const Scene& scene, const SettleOptions& options);
 
 // Settles, stores the poses as a scene file would hold them (a JSON round trip), and runs the
-// ground-truth rest check on them; repeats while the check finds motion. kSettled means
-// `groundtruth` accepts the result.
+// ground-truth rest check on them; repeats while the check finds motion. A round still
+// creeping at max_s goes to the rest check too (the check decides); an explosion or a fall
+// ends it. kSettled means `groundtruth` accepts the result.
 SettleResult SettleToRest(const Scene& scene, const SettleOptions& options);
 
 // "o3, o7" for the offenders' ids (at most `limit`, then "and N more").

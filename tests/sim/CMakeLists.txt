@@ -8,3 +8,9 @@ foreach(src ${tests})
     LABELS sim)
   add_dependencies(sim_${name} supportbench)
 endforeach()
+
+# The foreign-heap test drops its heaps in a second engine, ODE (Debian's libode-dev, which
+# tools/setup.sh installs).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+target_link_libraries(sim_foreign_heap_test PRIVATE PkgConfig::ODE)

@@ -47,7 +47,8 @@ struct GenerateArgs {
   std::uint64_t seed = 0;
   std::string out_dir;
   std::string family = "heap";
-  std::string objects;  // empty: the family's default (ParseFamilyAndObjects)
+  double heap_fill = HeapOptions{}.fill;  // drop region = summed footprint / fill
+  std::string objects;                    // empty: the family's default (ParseFamilyAndObjects)
   int threads = 0;
   std::string shard = "0/1";
   int views = 3;             // rendered views per scene; 0 = no rendering
@@ -178,6 +179,10 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--objects", args->objects,
                  "Dynamic objects per scene, MIN:MAX or N (default: 8:20 for heap and mixed, "
                  "5:15 for groups; a heap holds 2 to 60)");
+  sub.add_option("--heap-fill", args->heap_fill,
+                 "Heap packing: the drop region's area is the objects' summed footprint / "
+                 "FILL (0.2 to 10; larger is a taller, denser heap)")
+      ->capture_default_str();
   sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->capture_default_str();
   sub.add_option("--shard", args->shard, "Write only scenes i with i % K == I (I/K)")
@@ -206,7 +211,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
       write_views = layers.view_writer(args->views, args->noise == "on");
     }
     PileOptions options;
-    ParseFamilyAndObjects(args->family, args->objects, &options);
+    ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options);
     options.gt.threads = args->threads;
     int shard_index = 0, shard_total = 1;
     ParseShard(args->shard, &shard_index, &shard_total);

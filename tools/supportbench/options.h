@@ -5,6 +5,7 @@
 #include <regex>
 #include <string>
 
+#include "core/format.h"
 #include "sim/pile.h"
 #include "tools/supportbench/command.h"
 
@@ -34,11 +35,11 @@ inline void ParseObjects(const std::string& text, PileOptions* options) {
   }
 }
 
-// --family and --objects together, as generate and replay take them: the family (heap,
-// groups or mixed) and MIN:MAX, by default the family's (8:20 for heap and mixed, 5:15 for
-// groups), checked against what the family supports.
+// --family, --objects and --heap-fill together, as generate and replay take them: the family
+// (heap, groups or mixed), MIN:MAX, by default the family's (8:20 for heap and mixed, 5:15
+// for groups), and the heap's drop-region fill, checked against what the family supports.
 inline void ParseFamilyAndObjects(const std::string& family, const std::string& objects,
-                                  PileOptions* options) {
+                                  double heap_fill, PileOptions* options) {
   try {
     options->family = ParseFamilyChoice(family);
   } catch (const std::invalid_argument& e) {
@@ -48,6 +49,12 @@ inline void ParseFamilyAndObjects(const std::string& family, const std::string& 
                             : options->family == FamilyChoice::kGroups ? "5:15"
                                                                        : "8:20";
   ParseObjects(range, options);
+  options->heap.fill = heap_fill;
+  try {
+    options->heap.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--heap-fill " + ExactNumber(heap_fill) + ": " + e.what());
+  }
   try {
     options->Validate();
   } catch (const std::invalid_argument& e) {

@@ -20,7 +20,8 @@ struct ReplayArgs {
   std::uint64_t seed = 0;
   std::string out_dir;
   std::string family = "heap";
-  std::string objects;  // empty: the family's default
+  double heap_fill = HeapOptions{}.fill;  // drop region = summed footprint / fill
+  std::string objects;                    // empty: the family's default
   std::string strategies = "default";
 };
 
@@ -37,6 +38,11 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--objects", args->objects,
                  "Dynamic objects, MIN:MAX or N (default: the family's, as in generate); must "
                  "match the generate run being replayed");
+  sub.add_option("--heap-fill", args->heap_fill,
+                 "Heap packing: the drop region's area is the objects' summed footprint / "
+                 "FILL (0.2 to 10; larger is a taller, denser heap); must match the generate run "
+                 "being replayed")
+      ->capture_default_str();
   sub.add_option("--strategies", args->strategies,
                  "Comma-separated strategies; 'paper' = the six, 'default' = six + sea, "
                  "sea-certain")
@@ -47,7 +53,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
     options.seed = args->seed;
     options.out_dir =
         args->out_dir.empty() ? "replay-" + std::to_string(args->seed) : args->out_dir;
-    ParseFamilyAndObjects(args->family, args->objects, &options.pile);
+    ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options.pile);
     try {
       options.strategies = ParseStrategyList(args->strategies);
     } catch (const std::invalid_argument& e) {
@@ -58,6 +64,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
                   {"family", FamilyChoiceName(options.pile.family)},
                   {"objects", std::to_string(options.pile.min_objects) + ":" +
                                   std::to_string(options.pile.max_objects)},
+                  {"heap_fill", args->heap_fill},
                   {"strategies", args->strategies}},
                  kProjectVersion,
                  kGitCommit};
