@@ -69,13 +69,15 @@ def test_the_gil_is_released_while_bullet_runs(bundled):
     # (0.5 ms here), so it covers a few percent of the call; if it gives the GIL
     # up, this thread runs through it. Measured with a C call that holds the GIL
     # (sorted) and one that releases it (sha256): 0.6 % against 99 %. Timing
-    # free: the ratio does not depend on how fast the machine is.
+    # free: the ratio does not depend on how fast the machine is. t_gt = 20 s
+    # makes the call long (~0.5 s), so the held case stays far below 10 % and
+    # the released one far above it even when other tests load the cores.
     scene = sb.Scene.from_file(bundled / "vl_counterweight.json")
     result = {}
 
     def work():
         result["t0"] = time.perf_counter()
-        result["g"] = sb.groundtruth(scene, threads=1)
+        result["g"] = sb.groundtruth(scene, t_gt=20.0, threads=1)
         result["t1"] = time.perf_counter()
 
     stamp_s = 1e-4
@@ -96,4 +98,4 @@ def test_the_gil_is_released_while_bullet_runs(bundled):
     call_s = result["t1"] - result["t0"]
     inside = sum(1 for t in stamps if result["t0"] < t < result["t1"])
     covered = inside * stamp_s / call_s
-    assert covered > 0.2, (covered, call_s)
+    assert covered > 0.1, (covered, call_s)
