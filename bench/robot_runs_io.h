@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "bench/robot_scoring.h"
+#include "scenes/folder_layout.h"
 
 namespace supportbench {
 
-inline constexpr const char* kRobotRunsFile = "robot_runs.json";
 inline constexpr int kRobotRunsVersion = 2;
 
 // One execution, as cached.

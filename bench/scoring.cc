@@ -72,20 +72,20 @@ std::vector<Strategy> ParseStrategyList(const std::string& text) {
 const char* GroundTruthFileName(GtMode mode) {
   switch (mode) {
     case GtMode::kDirect:
-      return "groundtruth.json";
+      return kGroundTruthDirectFile;
     case GtMode::kReduced:
-      return "groundtruth_reduced.json";
+      return kGroundTruthReducedFile;
     case GtMode::kClosure:
-      return "groundtruth_closure.json";
+      return kGroundTruthClosureFile;
   }
-  return "groundtruth.json";
+  return kGroundTruthDirectFile;
 }
 
 // Complete scene folders of a set, in folder-name order.
 static std::vector<std::string> SetScenes(const fs::path& set_dir) {
   std::vector<std::string> out;
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(set_dir / "scenes", ec)) {
+  for (const auto& entry : fs::directory_iterator(set_dir / kScenesDir, ec)) {
     if (entry.is_directory() && fs::exists(entry.path() / kSceneFile)) {
       out.push_back(entry.path().string());
     }
@@ -108,7 +108,7 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) 
       out.push_back(p.string());
       continue;
     }
-    if (!fs::is_directory(p / "scenes", ec)) {
+    if (!fs::is_directory(p / kScenesDir, ec)) {
       throw InputError(d + ": neither a scene folder (no " + kSceneFile +
                        ") nor a set folder (no scenes/)");
     }

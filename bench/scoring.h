@@ -22,6 +22,7 @@
 #include "bench/robot_scoring.h"
 #include "core/extractor.h"
 #include "core/metrics.h"
+#include "scenes/folder_layout.h"
 #include "sim/groundtruth.h"
 #include "sim/scene_stats.h"
 
@@ -41,11 +42,7 @@ std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs
 // or "" = the six, then sea and sea-certain.
 std::vector<Strategy> ParseStrategyList(const std::string& text);
 
-// File names inside a scene folder.
-inline constexpr const char* kSceneFile = "scene.json";
-inline constexpr const char* kPerceivedSceneFile = "perceived_scene.json";
-inline constexpr const char* kPerceptionReportFile = "perception_report.json";
-inline constexpr const char* kSceneStatsFile = "stats.json";
+// The ground-truth file of a mode (scenes/folder_layout.h names every file of a folder).
 const char* GroundTruthFileName(GtMode mode);  // groundtruth.json, groundtruth_reduced.json, ...
 
 // Expands command-line folders into scene folders: a set folder (with scenes/NNNNNN/) gives

@@ -17,6 +17,7 @@
 #include "perception/perceive.h"
 #include "perception/report.h"
 #include "scenes/camera.h"
+#include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
 #include "sim/render/renderer.h"
 
@@ -63,7 +64,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(tmp, ec);
-  fs::create_directories(tmp + "/scenes", ec);
+  fs::create_directories(tmp + "/" + kScenesDir, ec);
   if (ec) throw std::runtime_error(tmp + ": cannot create folder (" + ec.message() + ")");
   Progress bar("default set", spec.count);
   std::vector<std::exception_ptr> errors(spec.count);
@@ -71,9 +72,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   arena.execute([&] {
     tbb::parallel_for(0, spec.count, [&](int i) {
       try {
-        char name[32];
-        std::snprintf(name, sizeof(name), "/scenes/%06d", i);
-        const std::string scene_dir = tmp + name;
+        const std::string scene_dir = SceneFolderPath(tmp, i);
         const GeneratedPile pile = GeneratePile(spec.seed + static_cast<std::uint64_t>(i), options);
         WriteGeneratedScene(pile, options, scene_dir, /*render=*/true);
         // A perception failure leaves the scene usable for oracle input.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -158,16 +159,16 @@ PerceivedFolder PerceiveAndWrite(const std::string& scene_dir, const PerceptionO
                                  const MatchOptions& match_options, const std::string& out_path) {
   namespace fs = std::filesystem;
   const std::string scene_out =
-      out_path.empty() ? (fs::path(scene_dir) / "perceived_scene.json").string() : out_path;
+      out_path.empty() ? (fs::path(scene_dir) / kPerceivedSceneFile).string() : out_path;
   const std::string report_path =
-      (fs::path(scene_out).parent_path() / "perception_report.json").string();
+      (fs::path(scene_out).parent_path() / kPerceptionReportFile).string();
 
   // Perceive from depth and cameras only; the true scene (if present) is read afterwards,
   // for matching and errors.
   PerceivedFolder out;
   out.result = PerceiveSceneDir(scene_dir, options);
   out.named = out.result.scene;
-  const std::string true_path = (fs::path(scene_dir) / "scene.json").string();
+  const std::string true_path = (fs::path(scene_dir) / kSceneFile).string();
   if (fs::exists(true_path)) {
     out.true_scene = ReadSceneFile(true_path);
     out.match = MatchObjects(*out.true_scene, out.result.scene, match_options);

@@ -241,12 +241,6 @@ Image16 DecodePng16Image(const std::string& data, const std::string& path,
 Image16 ReadDepthPng(const std::string& path) { return ReadPng16(path, "depth"); }
 Image16 ReadLabelPng(const std::string& path) { return ReadPng16(path, "label"); }
 
-std::string ViewFileName(int view_index) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%06d.png", view_index);
-  return buf;
-}
-
 std::string CameraJson(const std::vector<RecordedCamera>& cameras) {
   json root = json::object();
   for (std::size_t k = 0; k < cameras.size(); ++k) {
@@ -298,7 +292,8 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
   for (std::size_t k = 0; k < count; ++k) {
     const std::string where = source + ": view \"" + std::to_string(k) + "\"";
     const json& entry = root.at(std::to_string(k));
-    if (!entry.is_object()) throw InputError(where + ": expected an object, got " + ShownJson(entry));
+    if (!entry.is_object())
+      throw InputError(where + ": expected an object, got " + ShownJson(entry));
     RecordedCamera& cam = cameras[k];
     CameraIntrinsics& in = cam.view.intrinsics;
     // Intrinsics: [fx 0 cx; 0 fy cy; 0 0 1], no skew.
@@ -344,7 +339,8 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
     }
     const json& scale = entry.at("depth_scale");
     if (!scale.is_number() || !(scale.get<double>() > 0) || !std::isfinite(scale.get<double>())) {
-      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " + ShownJson(scale));
+      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " +
+                       ShownJson(scale));
     }
     cam.depth_scale = scale.get<double>();
   }
@@ -357,7 +353,7 @@ std::vector<RecordedCamera> ReadCameraJson(const std::string& path) {
 
 RenderedViews ReadRenderedViews(const std::string& scene_dir, bool with_labels) {
   const fs::path dir(scene_dir);
-  const std::string camera_path = (dir / "scene_camera.json").string();
+  const std::string camera_path = (dir / kCameraFile).string();
   RenderedViews out;
   out.cameras = ReadCameraJson(camera_path);
   // Each view's images must exist and match the size the camera JSON gives.
@@ -374,8 +370,8 @@ RenderedViews ReadRenderedViews(const std::string& scene_dir, bool with_labels) 
     return image;
   };
   for (std::size_t k = 0; k < out.cameras.size(); ++k) {
-    out.depth_mm.push_back(read_checked("depth", k));
-    if (with_labels) out.label.push_back(read_checked("label", k));
+    out.depth_mm.push_back(read_checked(kDepthDir, k));
+    if (with_labels) out.label.push_back(read_checked(kLabelDir, k));
   }
   return out;
 }

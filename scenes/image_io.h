@@ -19,6 +19,7 @@
 
 #include "core/geometry.h"
 #include "scenes/camera.h"
+#include "scenes/folder_layout.h"
 
 namespace supportbench {
 
@@ -61,9 +62,6 @@ Image16 DecodePng16Image(const std::string& data, const std::string& path, const
 inline constexpr int kMaxImageSide = 16384;
 Image16 ReadDepthPng(const std::string& path);
 Image16 ReadLabelPng(const std::string& path);
-
-// File name of view k inside depth/, label/, rgb/: "000000.png".
-std::string ViewFileName(int view_index);
 
 // scene_camera.json text (sorted keys) and its reader.
 std::string CameraJson(const std::vector<RecordedCamera>& cameras);

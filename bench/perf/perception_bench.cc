@@ -20,6 +20,7 @@
 #include "perception/matching.h"
 #include "perception/perceive.h"
 #include "perception/report.h"
+#include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
 #include "sim/pile.h"
 #include "sim/render/outputs.h"
@@ -53,8 +54,8 @@ Scene SettledPile(std::uint64_t seed, int min_objects, int max_objects) {
 // already holds this scene's rendering (same scene.json) is reused.
 std::string Render(const Scene& scene, bool noise, std::uint64_t seed, const std::string& name) {
   const fs::path dir = kRoot / name;
-  const fs::path scene_path = dir / "scene.json";
-  if (fs::exists(scene_path) && fs::exists(dir / "scene_camera.json") &&
+  const fs::path scene_path = dir / kSceneFile;
+  if (fs::exists(scene_path) && fs::exists(dir / kCameraFile) &&
       ReadTextFile(scene_path.string()) == SceneToJson(scene)) {
     return dir.string();
   }

@@ -31,9 +31,7 @@ const std::string& SetDir() {
     options.min_objects = 5;
     options.max_objects = 15;
     for (int i = 0; i < 20; ++i) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "/scenes/%06d", i);
-      WriteGeneratedScene(GeneratePile(3000 + i, options), options, tmp + name);
+      WriteGeneratedScene(GeneratePile(3000 + i, options), options, SceneFolderPath(tmp, i));
     }
     std::atexit([] {
       std::error_code ec;

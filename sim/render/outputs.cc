@@ -4,6 +4,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
 #include "sim/render/renderer.h"
 
@@ -71,10 +72,10 @@ void WriteRenderedViews(const Scene& scene, const RenderOptions& options,
     }
     const Image16 label{images.width, images.height, images.label};
     const std::string name = ViewFileName(k);
-    WriteFileAtomic((dir / "depth" / name).string(), EncodePng16(depth));
-    WriteFileAtomic((dir / "label" / name).string(), EncodePng16(label));
+    WriteFileAtomic((dir / kDepthDir / name).string(), EncodePng16(depth));
+    WriteFileAtomic((dir / kLabelDir / name).string(), EncodePng16(label));
     if (options.write_rgb) {
-      WriteFileAtomic((dir / "rgb" / name).string(),
+      WriteFileAtomic((dir / kRgbDir / name).string(),
                       EncodePngRgb8(images.width, images.height, images.rgb));
     }
     // The cloud from exactly what the depth PNG holds.
@@ -86,11 +87,11 @@ void WriteRenderedViews(const Scene& scene, const RenderOptions& options,
     cameras.push_back(camera);
   }
   // Camera JSON and cloud after the images; stale views of an earlier run removed.
-  WriteFileAtomic((dir / "scene_camera.json").string(), CameraJson(cameras));
-  if (options.write_cloud) WriteFileAtomic((dir / "cloud.pcd").string(), EncodePcd(cloud));
-  RemoveStaleViews(dir / "depth", K);
-  RemoveStaleViews(dir / "label", K);
-  RemoveStaleViews(dir / "rgb", options.write_rgb ? K : 0);
+  WriteFileAtomic((dir / kCameraFile).string(), CameraJson(cameras));
+  if (options.write_cloud) WriteFileAtomic((dir / kCloudFile).string(), EncodePcd(cloud));
+  RemoveStaleViews(dir / kDepthDir, K);
+  RemoveStaleViews(dir / kLabelDir, K);
+  RemoveStaleViews(dir / kRgbDir, options.write_rgb ? K : 0);
 }
 
 }  // namespace supportbench

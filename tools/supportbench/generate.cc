@@ -29,6 +29,7 @@
 
 #include "bench/scene_folder.h"
 #include "scenes/camera.h"
+#include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
@@ -55,13 +56,6 @@ struct GenerateArgs {
   std::string noise = "on";  // sensor model on the rendered depth
 };
 
-const char* const kSceneFiles[] = {"groundtruth.json",
-                                   "groundtruth_reduced.json",
-                                   "groundtruth_closure.json",
-                                   "groundtruth_details.json",
-                                   "stats.json",
-                                   "scene.json"};
-
 // "I/K" with 0 <= I < K.
 void ParseShard(const std::string& text, int* index, int* total) {
   std::smatch m;
@@ -75,14 +69,8 @@ void ParseShard(const std::string& text, int* index, int* total) {
   }
 }
 
-std::string SceneDir(const std::string& out, long long i) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06lld", i);
-  return out + "/scenes/" + name;
-}
-
 bool SceneComplete(const std::string& dir) {
-  for (const char* f : kSceneFiles) {
+  for (const char* f : kGeneratedSceneFiles) {
     if (!fs::exists(dir + "/" + f)) return false;
   }
   return true;
@@ -130,15 +118,15 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   m["git_commit"] = kGitCommit;
   m["bullet_version"] = BulletVersion();
   m["parameters"] = nlohmann::json::parse(PileOptionsJson(options));
-  m["layout"] = {
-      {"scene_dir", "scenes/NNNNNN"},
-      {"files", std::vector<std::string>(std::begin(kSceneFiles), std::end(kSceneFiles))}};
+  m["layout"] = {{"scene_dir", "scenes/NNNNNN"},
+                 {"files", std::vector<std::string>(std::begin(kGeneratedSceneFiles),
+                                                    std::end(kGeneratedSceneFiles))}};
   return m;
 }
 
 // Writes the manifest, or checks an existing one was made with the same arguments.
 void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest) {
-  const std::string path = out + "/manifest.json";
+  const std::string path = out + "/" + kManifestFile;
   if (fs::exists(path)) {
     nlohmann::json old;
     try {
@@ -219,7 +207,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
 
     // Manifest first: a mismatching DIR fails before any work.
     std::error_code ec;
-    fs::create_directories(args->out_dir + "/scenes", ec);
+    fs::create_directories(args->out_dir + "/" + kScenesDir, ec);
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
     WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
 
@@ -227,7 +215,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     std::vector<long long> todo;
     long long skipped = 0;
     for (long long i = shard_index; i < args->count; i += shard_total) {
-      if (SceneComplete(SceneDir(args->out_dir, i))) {
+      if (SceneComplete(SceneFolderPath(args->out_dir, i))) {
         ++skipped;
       } else {
         todo.push_back(i);
@@ -241,7 +229,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     RejectCounts rejects;
     std::exception_ptr failure;
     auto run_one = [&](long long i) {
-      const std::string dir = SceneDir(args->out_dir, i);
+      const std::string dir = SceneFolderPath(args->out_dir, i);
       RemoveStrayTemporaries(dir);
       const GeneratedPile pile = GeneratePile(args->seed + static_cast<std::uint64_t>(i), options);
       WriteSceneFolder(pile, options.gt, write_views, dir);
@@ -276,7 +264,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     std::vector<SceneStats> stats;
     if (!failure) {
       for (long long i = shard_index; i < args->count; i += shard_total) {
-        const std::string path = SceneDir(args->out_dir, i) + "/stats.json";
+        const std::string path = SceneFolderPath(args->out_dir, i) + "/" + kSceneStatsFile;
         stats.push_back(ParseSceneStats(ReadTextFile(path), path));
       }
     }

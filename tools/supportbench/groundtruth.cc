@@ -1,8 +1,6 @@
 // `supportbench groundtruth`: ground truth by removal (Bullet) for one scene file.
 #include "sim/groundtruth.h"
 
-#include <fmt/format.h>
-
 #include <iostream>
 #include <memory>
 #include <string>
@@ -73,16 +71,7 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
       WriteFileAtomic(args->details_path, GroundTruthDetailsJson(gt, options));
     }
     if (!gt.at_rest()) {
-      std::string names;
-      for (int i : gt.not_at_rest) {
-        const Motion& m = gt.rest.motions[i];
-        names += fmt::format("{}{} (moved {:.1f} mm, turned {:.1f} deg)", names.empty() ? "" : ", ",
-                             scene.objects[i].id, m.move_mm, m.rot_deg);
-      }
-      throw InputError(fmt::format(
-          "{}: scene is not at rest: with nothing removed, within {:g} s these objects moved "
-          "more than {:g} mm or turned more than {:g} deg: {}",
-          args->scene_path, options.t_gt_s, options.move_mm, options.move_deg, names));
+      throw InputError(NotAtRestMessage(scene, gt, options, args->scene_path));
     }
     std::cout << GroundTruthGraphJson(gt, mode);
     return 0;

@@ -43,8 +43,7 @@ std::vector<std::string> SceneFolders(const std::vector<std::string>& dirs, bool
   for (const std::string& d : dirs) {
     if (!fs::exists(d)) throw InputError(d + ": not a scene folder (no such directory)");
     if (!fs::is_directory(d)) throw InputError(d + ": not a scene folder (not a directory)");
-    if (fs::is_directory(fs::path(d) / "scenes") &&
-        !fs::exists(fs::path(d) / "scene_camera.json")) {
+    if (fs::is_directory(fs::path(d) / kScenesDir) && !fs::exists(fs::path(d) / kCameraFile)) {
       const std::vector<std::string> scenes = ResolveSceneDirs({d});
       out.insert(out.end(), scenes.begin(), scenes.end());
       *any_set = true;
