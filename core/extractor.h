@@ -25,7 +25,7 @@ enum class StrategyFamily { kGeometric, kSea };
 struct Strategy {
   StrategyFamily family = StrategyFamily::kGeometric;
   bool sea_certain_only = false;  // sea-certain
-  double alpha_max_deg = 10;
+  double alpha_max_deg = 10;  // the paper's α_max (§III-B), in degrees
   UnknownPolicy unknown = UnknownPolicy::kNoSupport;
   bool uncertainty_detection = true;
 

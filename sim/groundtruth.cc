@@ -172,7 +172,7 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
     // Rest forces: applied normal impulses of the last window, summed per pair.
     if (forces != nullptr && step > steps - window_steps) {
       for (const SimWorld::PairImpulse& p : sim.LastStepNormalImpulses()) {
-        impulse_sum[{p.a, p.b}] += p.impulse_ns;
+        impulse_sum[{p.a, p.b}] += p.impulse_Ns;
       }
     }
 
@@ -268,7 +268,7 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
   // Direct: R edges between objects touching at rest with enough normal force.
   const double g = scene.gravity_W.norm();
   std::map<std::pair<int, int>, double> force_of;
-  for (const RestForce& f : gt.rest_forces) force_of[{f.a, f.b}] = f.force_n;
+  for (const RestForce& f : gt.rest_forces) force_of[{f.a, f.b}] = f.force_N;
   for (const Edge& e : gt.removal.Edges()) {
     const Object& a = scene.objects[e.from];
     const Object& b = scene.objects[e.to];
@@ -369,7 +369,7 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
   doc["contact_pairs"] = contacts;
   nlohmann::json forces = nlohmann::json::array();
   for (const RestForce& f : gt.rest_forces) {
-    forces.push_back({{"a", gt.ids[f.a]}, {"b", gt.ids[f.b]}, {"force_n", f.force_n}});
+    forces.push_back({{"a", gt.ids[f.a]}, {"b", gt.ids[f.b]}, {"force_n", f.force_N}});
   }
   doc["rest_forces"] = forces;
   return doc.dump(2) + "\n";

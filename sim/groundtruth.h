@@ -81,7 +81,7 @@ struct RunResult {
 struct RestForce {
   int a = 0;
   int b = 0;
-  double force_n = 0;
+  double force_N = 0;
 };
 
 struct GroundTruth {

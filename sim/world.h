@@ -83,7 +83,7 @@ class SimWorld {
   struct PairImpulse {
     int a = 0;
     int b = 0;
-    double impulse_ns = 0;
+    double impulse_Ns = 0;
   };
   std::vector<PairImpulse> LastStepNormalImpulses() const;
 

@@ -154,8 +154,8 @@ TEST(GroundTruthTest, RestForcesMatchWeights) {
   const GroundTruth gt = ComputeGroundTruth(testing::Stack3(), Fast());
   double table_a = 0, b_c = 0;
   for (const RestForce& f : gt.rest_forces) {
-    if (gt.ids[f.a] == "table" && gt.ids[f.b] == "A") table_a = f.force_n;
-    if (gt.ids[f.a] == "B" && gt.ids[f.b] == "C") b_c = f.force_n;
+    if (gt.ids[f.a] == "table" && gt.ids[f.b] == "A") table_a = f.force_N;
+    if (gt.ids[f.a] == "B" && gt.ids[f.b] == "C") b_c = f.force_N;
   }
   EXPECT_NEAR(table_a, 1.8 * 9.81, 0.05 * 1.8 * 9.81);
   EXPECT_NEAR(b_c, 0.3 * 9.81, 0.05 * 0.3 * 9.81);
