@@ -2,8 +2,10 @@
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
-# COIN-OR Clp for the static equilibrium analysis (core/sea.cc).
-pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+# COIN-OR Clp for the static equilibrium analysis (core/sea.cc): its C interface's header
+# only; libClp.so.1 is loaded with dlopen when the first LP is solved, so linking the core
+# does not load Clp (nor the LAPACK, BLAS and Fortran libraries it brings) at start-up.
+pkg_check_modules(CLP REQUIRED clp)
 
 file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_core ${SUPPORTBENCH_CORE_SOURCES})
@@ -12,7 +14,8 @@ set_target_properties(supportbench_core PROPERTIES EXPORT_NAME core)
 target_include_directories(supportbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/supportbench>)
 target_link_libraries(supportbench_core PUBLIC Eigen3::Eigen PRIVATE fcl CGAL::CGAL PkgConfig::CCD
-  PkgConfig::CLP)
+  ${CMAKE_DL_LIBS})
+target_include_directories(supportbench_core PRIVATE ${CLP_INCLUDE_DIRS})
 
 # Installable, so other projects can find_package(supportbench) and link supportbench::core.
 include(GNUInstallDirs)

@@ -1,4 +1,6 @@
-// Static equilibrium analysis with COIN-OR Clp.
+// Static equilibrium analysis with COIN-OR Clp (through its C interface, loaded when the first
+// LP is solved: a process that never solves one, like most `supportbench extract` runs, does
+// not pay for loading Clp and the LAPACK, BLAS and Fortran libraries it pulls).
 //
 // The LP of a set C of dynamic objects: at every vertex of every contact region with an end in
 // C, a force in the linearised (4-sided, inscribed) friction pyramid, f = sum_e beta_e
@@ -14,13 +16,17 @@
 // counterpart), without an LP.
 #include "core/sea.h"
 
-#include <ClpSimplex.hpp>
+#include <Clp_C_Interface.h>
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/format.h"
 #include "core/ud.h"
@@ -30,6 +36,88 @@ namespace {
 
 constexpr int kPyramidEdges = 4;
 constexpr int kRowsPerObject = 6;
+// Clp's infinite bound (COIN_DBL_MAX).
+constexpr double kInfinity = std::numeric_limits<double>::max();
+
+// The functions of Clp's C interface that the LPs use, from the shared library loaded at the
+// first call of Clp() (with RTLD_LOCAL: nothing else sees its symbols). Their types come from
+// Clp_C_Interface.h; supportbench::core does not link Clp.
+struct ClpApi {
+  decltype(&Clp_newModel) new_model;
+  decltype(&Clp_deleteModel) delete_model;
+  decltype(&Clp_loadProblem) load_problem;
+  decltype(&Clp_setLogLevel) set_log_level;
+  decltype(&Clp_setMaximumIterations) set_maximum_iterations;
+  decltype(&Clp_scaling) scaling;
+  decltype(&Clp_dual) dual;
+  decltype(&Clp_status) status;
+  decltype(&Clp_secondaryStatus) secondary_status;
+  decltype(&Clp_primalColumnSolution) primal_column_solution;
+  decltype(&Clp_chgColumnUpper) chg_column_upper;
+  decltype(&Clp_statusArray) status_array;
+  decltype(&Clp_getNumCols) num_cols;
+  decltype(&Clp_getNumRows) num_rows;
+};
+
+constexpr const char* kClpLibrary = "libClp.so.1";
+
+ClpApi LoadClp() {
+  void* library = ::dlopen(kClpLibrary, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    const char* error = ::dlerror();
+    throw std::runtime_error(std::string("static equilibrium analysis: cannot load COIN-OR Clp (") +
+                             kClpLibrary + "): " + (error ? error : "unknown error") +
+                             " (Debian: coinor-libclp1)");
+  }
+  // Never closed: the functions stay valid for the process.
+  ClpApi api;
+  const auto resolve = [library](auto* function, const char* name) {
+    void* symbol = ::dlsym(library, name);
+    if (symbol == nullptr) {
+      throw std::runtime_error(std::string("static equilibrium analysis: ") + kClpLibrary +
+                               " has no function " + name);
+    }
+    *function = reinterpret_cast<std::remove_pointer_t<decltype(function)>>(symbol);
+  };
+  resolve(&api.new_model, "Clp_newModel");
+  resolve(&api.delete_model, "Clp_deleteModel");
+  resolve(&api.load_problem, "Clp_loadProblem");
+  resolve(&api.set_log_level, "Clp_setLogLevel");
+  resolve(&api.set_maximum_iterations, "Clp_setMaximumIterations");
+  resolve(&api.scaling, "Clp_scaling");
+  resolve(&api.dual, "Clp_dual");
+  resolve(&api.status, "Clp_status");
+  resolve(&api.secondary_status, "Clp_secondaryStatus");
+  resolve(&api.primal_column_solution, "Clp_primalColumnSolution");
+  resolve(&api.chg_column_upper, "Clp_chgColumnUpper");
+  resolve(&api.status_array, "Clp_statusArray");
+  resolve(&api.num_cols, "Clp_getNumCols");
+  resolve(&api.num_rows, "Clp_getNumRows");
+  return api;
+}
+
+// Loaded once per process, on first use (thread-safe; a failed load throws and is retried by
+// the next call).
+const ClpApi& Clp() {
+  static const ClpApi api = LoadClp();
+  return api;
+}
+
+// One Clp simplex model (ClpSimplex behind the C interface), owned.
+class LpModel {
+ public:
+  LpModel() : clp_(Clp()), model_(clp_.new_model()) {}
+  ~LpModel() { clp_.delete_model(model_); }
+  LpModel(const LpModel&) = delete;
+  LpModel& operator=(const LpModel&) = delete;
+
+  const ClpApi& clp() const { return clp_; }
+  Clp_Simplex* get() const { return model_; }
+
+ private:
+  const ClpApi& clp_;
+  Clp_Simplex* model_;
+};
 
 // The fixed description of a scene for the LPs: bodies and the usable contact regions.
 struct Body {
@@ -112,7 +200,7 @@ struct LpArrays {
   void EndColumn(double cost) {
     start.push_back(static_cast<CoinBigIndex>(index.size()));
     col_lb.push_back(0);
-    col_ub.push_back(COIN_DBL_MAX);
+    col_ub.push_back(kInfinity);
     obj.push_back(cost);
   }
 };
@@ -213,31 +301,37 @@ BuiltLp BuildLp(const Model& m, const Params& prm, const std::vector<int>& c,
   return out;
 }
 
-void LoadModel(const BuiltLp& built, int iteration_limit, ClpSimplex* model) {
+void LoadModel(const BuiltLp& built, int iteration_limit, const LpModel& model) {
   const LpArrays& lp = built.lp;
-  model->setLogLevel(0);
-  model->setMaximumIterations(iteration_limit);
-  model->loadProblem(static_cast<int>(lp.obj.size()), built.rows, lp.start.data(), lp.index.data(),
-                     lp.value.data(), lp.col_lb.data(), lp.col_ub.data(), lp.obj.data(),
-                     lp.row_lb.data(), lp.row_ub.data());
+  const ClpApi& clp = model.clp();
+  clp.set_log_level(model.get(), 0);
+  clp.set_maximum_iterations(model.get(), iteration_limit);
+  clp.load_problem(model.get(), static_cast<int>(lp.obj.size()), built.rows, lp.start.data(),
+                   lp.index.data(), lp.value.data(), lp.col_lb.data(), lp.col_ub.data(),
+                   lp.obj.data(), lp.row_lb.data(), lp.row_ub.data());
   // No scaling: with Clp 1.17's default scaling the dual (and primal) simplex reported
   // "optimal" at twice the true minimum on these small, badly conditioned LPs (checked
   // against a hand-built feasible point).
-  model->scaling(0);
+  clp.scaling(model.get(), 0);
 }
 
+// Runs the dual simplex from the model's current basis.
+void SolveDual(const LpModel& model) { model.clp().dual(model.get(), 0); }
+
 // Slacks (and, if asked, forces) of a solved model; ok = false with Clp's status otherwise.
-LpResult ReadResult(const ClpSimplex& model, const BuiltLp& built, const Model& m,
-                    const Params& prm, const std::vector<int>& c, bool want_forces) {
+LpResult ReadResult(const LpModel& model, const BuiltLp& built, const Model& m, const Params& prm,
+                    const std::vector<int>& c, bool want_forces) {
   LpResult out;
-  if (model.status() != 0) {
+  const ClpApi& clp = model.clp();
+  const int status = clp.status(model.get());
+  if (status != 0) {
     out.ok = false;
-    out.status = "Clp status " + std::to_string(model.status()) + " (secondary " +
-                 std::to_string(model.secondaryStatus()) + ") on an LP of " +
+    out.status = "Clp status " + std::to_string(status) + " (secondary " +
+                 std::to_string(clp.secondary_status(model.get())) + ") on an LP of " +
                  std::to_string(c.size()) + " objects";
     return out;
   }
-  const double* x = model.primalColumnSolution();
+  const double* x = clp.primal_column_solution(model.get());
   out.slack.assign(m.bodies.size(), 0);
   for (size_t k = 0; k < c.size(); ++k) {
     double s = 0;
@@ -267,15 +361,17 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
                  const std::vector<char>& in_c, const std::vector<char>& gone,
                  const PatchForces* fixed, bool want_forces, int iteration_limit) {
   const BuiltLp built = BuildLp(m, prm, c, in_c, gone, fixed);
-  ClpSimplex model;
-  LoadModel(built, iteration_limit, &model);
-  model.dual();
+  const LpModel model;
+  LoadModel(built, iteration_limit, model);
+  SolveDual(model);
   return ReadResult(model, built, m, prm, c, want_forces);
 }
 
 // The whole scene's LP for one sample, kept in Clp between removals: a removal fixes the
 // columns of the gone objects' contacts to zero and re-solves with the dual simplex from the
 // rest basis (a bound change keeps that basis dual feasible); then everything is restored.
+// The column upper bounds are kept here too (upper_) and handed to Clp whole
+// (Clp_chgColumnUpper) whenever they change: the C interface has no per-column setter.
 class SceneLp {
  public:
   SceneLp(const Model& m, const Params& prm, const SeaOptions& options)
@@ -285,7 +381,8 @@ class SceneLp {
       if (m.bodies[i].dynamic) c_.push_back(i), in_c[i] = 1;
     }
     built_ = BuildLp(m, prm, c_, in_c, gone_, nullptr);
-    LoadModel(built_, options.lp_iteration_limit, &model_);
+    LoadModel(built_, options.lp_iteration_limit, model_);
+    upper_ = built_.lp.col_ub;
     column_of_.assign(m.patches.size(), -1);
     for (size_t q = 0; q < built_.free_patches.size(); ++q) {
       column_of_[built_.free_patches[q]] = built_.first_column[q];
@@ -294,14 +391,16 @@ class SceneLp {
 
   // The rest solution; keeps its basis for the removals.
   bool SolveRest(LpResult* rest) {
-    model_.dual();
+    SolveDual(model_);
     *rest = ReadResult(model_, built_, m_, prm_, c_, true);
     if (!rest->ok) return false;
     rest_slack_ = rest->slack;
-    status_.assign(model_.statusArray(),
-                   model_.statusArray() + model_.numberColumns() + model_.numberRows());
-    const double* x = model_.primalColumnSolution();
-    x_.assign(x, x + model_.numberColumns());
+    const ClpApi& clp = model_.clp();
+    const int columns = clp.num_cols(model_.get());
+    const unsigned char* status = clp.status_array(model_.get());
+    status_.assign(status, status + columns + clp.num_rows(model_.get()));
+    const double* x = clp.primal_column_solution(model_.get());
+    x_.assign(x, x + columns);
     return true;
   }
 
@@ -317,7 +416,8 @@ class SceneLp {
         gone_[i] = 1;
         for (int k : m_.patches_of[i]) Fix(k, &fixed_columns);
       }
-      model_.dual();
+      model_.clp().chg_column_upper(model_.get(), upper_.data());
+      SolveDual(model_);
       ++*solves;
       const LpResult r = ReadResult(model_, built_, m_, prm_, c_, false);
       if (!r.ok) {
@@ -340,16 +440,18 @@ class SceneLp {
     if (first < 0) return;
     const int count = kPyramidEdges * static_cast<int>(m_.patches[patch].vertices_W.size());
     for (int j = first; j < first + count; ++j) {
-      if (model_.columnUpper()[j] == 0) continue;
-      model_.setColumnUpper(j, 0);
+      if (upper_[j] == 0) continue;
+      upper_[j] = 0;
       fixed_columns->push_back(j);
     }
   }
   void Restore(const std::vector<int>& fixed_columns) {
-    for (int j : fixed_columns) model_.setColumnUpper(j, COIN_DBL_MAX);
+    const ClpApi& clp = model_.clp();
+    for (int j : fixed_columns) upper_[j] = kInfinity;
+    clp.chg_column_upper(model_.get(), upper_.data());
     std::fill(gone_.begin(), gone_.end(), 0);
-    std::copy(status_.begin(), status_.end(), model_.statusArray());
-    std::copy(x_.begin(), x_.end(), model_.primalColumnSolution());
+    std::copy(status_.begin(), status_.end(), clp.status_array(model_.get()));
+    std::copy(x_.begin(), x_.end(), clp.primal_column_solution(model_.get()));
   }
 
   const Model& m_;
@@ -358,7 +460,8 @@ class SceneLp {
   std::vector<char> gone_;
   std::vector<int> c_;
   BuiltLp built_;
-  ClpSimplex model_;
+  LpModel model_;
+  std::vector<double> upper_;  // the column upper bounds Clp has
   std::vector<int> column_of_;
   std::vector<double> rest_slack_, x_;
   std::vector<unsigned char> status_;
