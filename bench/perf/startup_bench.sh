@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # Start-up cost of `supportbench` as whole processes (issue 12 targets: `--version` <= 10 ms;
 # `extract` of a 20-object pile <= 20 ms and <= 30 MB peak RSS; `groundtruth` of one scene
-# loads no GL or PCL: that one is a ctest, tools_startup_test).
+# loads no GL or PCL: that one is a ctest, tools_main_test).
 #   bench/perf/startup_bench.sh [BINARY] [RUNS]     (default build/tools/supportbench, 21)
+# BINARY is the command users run: the dispatcher (tools/supportbench/dispatch.c, libc only),
+# which prints --version itself and execs a binary beside it for the rest, so the figures
+# include that exec: extract runs in supportbench-core (core and scenes: FCL, CGAL; Clp only
+# if an LP is solved, never for the default strategy), groundtruth in supportbench-sim
+# (Bullet, KDL, TBB; no GL or PCL). Most of each figure is the dynamic loader (relocations of
+# the linked libraries, FCL's the largest), not supportbench's own code.
 # Per command: wall time (median and minimum over RUNS, bash's `time` around the bare
 # process), CPU time (user + sys, median: less sensitive than wall time to other load on the
 # machine) and peak RSS (/usr/bin/time -f %M, the largest over RUNS). The pile is generated

@@ -1,7 +1,7 @@
-// The light `supportbench` binary (tools/supportbench/main.cc): what it loads, and that the
-// commands needing GL or PCL still run, through supportbench-full, with the same CLI.
+// The binaries behind `supportbench` (tools/supportbench/command.h): what each command loads,
+// and that every command runs, through whichever binary carries it, with the same CLI.
 // Libraries actually loaded are read from the dynamic loader itself (LD_DEBUG=libs lists every
-// library each process loads, an exec'd full binary included).
+// library each process loads, an exec'd binary included).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli_test.h"
 
@@ -26,6 +27,8 @@ const std::string kFig3b = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundl
 
 // The libraries that mean GL (OSMesa and the libLLVM it brings, glvnd) or PCL (and its VTK).
 const char* const kHeavyLibraries[] = {"libOSMesa", "libLLVM", "libGL", "libpcl_", "libvtk"};
+// What simulation and the robot bring (Bullet, KDL and urdfdom, TBB): not for extract.
+const char* const kSimLibraries[] = {"libBullet", "liborocos-kdl", "liburdfdom", "libtbb"};
 
 // Runs the command line with the loader listing what each process loads (on stderr).
 CliResult RunListingLibraries(const std::string& args) {
@@ -44,28 +47,72 @@ std::string Shell(const std::string& command) {
   return out;
 }
 
-void ExpectNoHeavyLibrary(const CliResult& r) {
-  // The listing is there (Bullet is loaded by every command), so its absence would show.
-  ASSERT_THAT(r.err, HasSubstr("libBullet"));
+// `present`: a library the command does load, so that the listing is known to be there.
+void ExpectNoHeavyLibrary(const CliResult& r, const char* present = "libBullet") {
+  ASSERT_THAT(r.err, HasSubstr(present));
   for (const char* lib : kHeavyLibraries) EXPECT_THAT(r.err, Not(HasSubstr(lib))) << lib;
 }
 
-TEST(LightBinary, LinksNoGlOrPcl) {
-  const std::string ldd = Shell(std::string("ldd ") + SUPPORTBENCH_CLI);
-  ASSERT_THAT(ldd, HasSubstr("libc.so"));
-  for (const char* lib : kHeavyLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << lib;
+void ExpectNoSimLibrary(const CliResult& r) {
+  for (const char* lib : kSimLibraries) EXPECT_THAT(r.err, Not(HasSubstr(lib))) << lib;
 }
 
-TEST(LightBinary, GroundtruthAndExtractLoadNoGlOrPcl) {
+std::string Sibling(const std::string& name) {
+  return std::filesystem::path(SUPPORTBENCH_CLI).parent_path() / name;
+}
+
+TEST(Dispatcher, LinksLibcOnly) {
+  // Statically (ldd: "not a dynamic executable"), except in the sanitizer build.
+  const std::string ldd = Shell(std::string("ldd ") + SUPPORTBENCH_CLI + " 2>&1");
+  ASSERT_THAT(ldd, ::testing::AnyOf(HasSubstr("libc.so"), HasSubstr("not a dynamic executable")));
+  EXPECT_THAT(ldd, Not(HasSubstr("libstdc++")));
+  for (const char* lib : kHeavyLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << lib;
+  for (const char* lib : kSimLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << lib;
+}
+
+TEST(LightBinaries, LinkNoGlOrPcl) {
+  for (const char* binary : {"supportbench-core", "supportbench-sim"}) {
+    const std::string ldd = Shell("ldd " + Sibling(binary));
+    ASSERT_THAT(ldd, HasSubstr("libc.so")) << binary;
+    for (const char* lib : kHeavyLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << binary << lib;
+  }
+  // supportbench-core: no simulation, no robot, and Clp only when an LP is solved.
+  const std::string ldd = Shell("ldd " + Sibling("supportbench-core"));
+  for (const char* lib : kSimLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << lib;
+  EXPECT_THAT(ldd, Not(HasSubstr("libClp")));
+}
+
+TEST(LightBinaries, VersionLoadsNothingButLibc) {
+  // The dispatcher answers it: no other binary runs (the static dispatcher lists nothing).
+  const CliResult r = RunListingLibraries("--version");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr("supportbench 0."));
+  for (const char* lib : {"libstdc++", "libfcl", "libBullet", "libClp"}) {
+    EXPECT_THAT(r.err, Not(HasSubstr(lib))) << lib;
+  }
+}
+
+TEST(LightBinaries, ExtractLoadsNoSimulationAndClpOnlyForAnLp) {
+  const CliResult ex = RunListingLibraries("extract " + kFig3b);
+  ASSERT_EQ(ex.exit_code, 0);
+  ExpectNoHeavyLibrary(ex, "libfcl");
+  ExpectNoSimLibrary(ex);
+  EXPECT_THAT(ex.err, Not(HasSubstr("libClp")));
+  // The static equilibrium analysis loads Clp when it solves its first LP.
+  const CliResult sea = RunListingLibraries("extract " + kFig3b + " --strategy sea --summary");
+  ASSERT_EQ(sea.exit_code, 0) << sea.err.substr(0, 2000);
+  EXPECT_THAT(sea.err, HasSubstr("libClp"));
+  ExpectNoSimLibrary(sea);
+  EXPECT_THAT(sea.out, HasSubstr("sea:"));
+}
+
+TEST(LightBinaries, GroundtruthLoadsNoGlOrPcl) {
   const CliResult gt = RunListingLibraries("groundtruth " + kFig3b + " --threads 1");
   ASSERT_EQ(gt.exit_code, 0) << gt.err.substr(0, 2000);
   ExpectNoHeavyLibrary(gt);
-  const CliResult ex = RunListingLibraries("extract " + kFig3b);
-  ASSERT_EQ(ex.exit_code, 0);
-  ExpectNoHeavyLibrary(ex);
 }
 
-TEST(LightBinary, GenerateWithoutViewsAndTableOnASetLoadNoGlOrPcl) {
+TEST(LightBinaries, GenerateWithoutViewsAndTableOnASetLoadNoGlOrPcl) {
   const std::string set = ::testing::TempDir() + "supportbench_main_test_set";
   std::filesystem::remove_all(set);
   const CliResult gen =
@@ -79,7 +126,7 @@ TEST(LightBinary, GenerateWithoutViewsAndTableOnASetLoadNoGlOrPcl) {
   std::filesystem::remove_all(set);
 }
 
-TEST(LightBinary, CommandsNeedingGlRunInTheFullBinary) {
+TEST(LightBinaries, CommandsNeedingGlRunInTheFullBinary) {
   // The check above can fail: render loads OSMesa, through the full binary.
   const CliResult render = RunListingLibraries("render --help");
   ASSERT_EQ(render.exit_code, 0);
@@ -91,16 +138,24 @@ TEST(LightBinary, CommandsNeedingGlRunInTheFullBinary) {
   EXPECT_THAT(bad.err, HasSubstr("--out"));
 }
 
-TEST(LightBinary, SameCommandLineAsTheFullBinary) {
-  const std::string full =
-      std::filesystem::path(SUPPORTBENCH_CLI).parent_path() / "supportbench-full";
-  for (const std::string args : {"--help", "--version", "extract --help", "table --help",
-                                 "generate --help", "nosuchcommand", ""}) {
-    const std::string light_out = Shell(std::string(SUPPORTBENCH_CLI) + " " + args + " 2>&1");
-    // The full binary as the light one runs it: with the light one's argv[0].
-    const std::string full_out = Shell("bash -c 'exec -a " + std::string(SUPPORTBENCH_CLI) + " " +
-                                       full + " " + args + "' 2>&1");
-    EXPECT_EQ(light_out, full_out) << args;
+TEST(LightBinaries, SameCommandLineAsTheFullBinary) {
+  // Output and exit code of `binary args`, run with the command's argv[0] (as the dispatcher
+  // runs it).
+  const auto run = [](const std::string& binary, const std::string& args) {
+    return Shell("bash -c 'exec -a " + std::string(SUPPORTBENCH_CLI) + " " + binary + " " + args +
+                 "' 2>&1; echo \"exit $?\"");
+  };
+  const std::string full = Sibling("supportbench-full");
+  for (const std::string& args : std::vector<std::string>{
+           "--help", "--version", "", "nosuchcommand", "--version extract", "-h extract",
+           "extract --help", "extract", "extract " + kFig3b + " --strategy nosuch",
+           "groundtruth --help", "generate --help", "settle --help", "manipulate --help",
+           "table --help", "render --help", "perceive --help", "replay --help", "report --help"}) {
+    const std::string expected = run(full, args);
+    for (const std::string& binary : {std::string(SUPPORTBENCH_CLI), Sibling("supportbench-core"),
+                                      Sibling("supportbench-sim")}) {
+      EXPECT_EQ(run(binary, args), expected) << binary << " " << args;
+    }
   }
   EXPECT_THAT(Shell(std::string(SUPPORTBENCH_CLI) + " --help"), HasSubstr("replay"));
 }

@@ -1,11 +1,19 @@
 // What a subcommand of the `supportbench` command line is, and what it is given. The list of
 // subcommands is passed to RunCommandLine explicitly (tools/supportbench/commands.h).
 //
-// The command comes as two binaries behind one name, as git's commands do: `supportbench`
-// itself links no OSMesa or PCL (libLLVM alone costs ~80 ms and ~90 MB before main), and runs
-// the full binary `supportbench-full` beside it, with the same arguments, for a command that
-// needs them: render, perceive, replay and report always; generate with views; table when it
-// must build the default set. The user sees one command with one set of options.
+// The command comes as four binaries behind one name, as git's commands do, so that each
+// process loads only the libraries its command needs (the dynamic loader is most of the start-up
+// time; tools/CMakeLists.txt, tools/supportbench/routes.h):
+//   supportbench       a dispatcher in C (dispatch.c): prints --version itself and runs one of
+//                      the others beside it, with the same argv, for everything else;
+//   supportbench-core  extract (supportbench::core and scenes: no Bullet, KDL, GL or PCL);
+//   supportbench-sim   every command that needs neither GL nor PCL;
+//   supportbench-full  every command, with OSMesa (libLLVM alone costs ~80 ms and ~90 MB before
+//                      main) and PCL.
+// A binary runs the one that can when it lacks a command (render, perceive, replay and report
+// are in supportbench-full only) or when the command finds it needs more (generate with views;
+// table when it must build the default set). Every binary has the whole command line for
+// --help, so the user sees one command with one set of options.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,8 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "bench/dataset.h"
-#include "bench/scene_folder.h"
+namespace supportbench {
+struct RunInfo;  // bench/dataset.h
+struct Scene;    // core/geometry.h
+}  // namespace supportbench
 
 namespace supportbench::cli {
 
@@ -26,7 +36,7 @@ class UsageError : public std::runtime_error {
 };
 
 // Thrown by a command that finds, before it writes anything, that it needs a layer this
-// binary does not have: the light binary then runs the full one with the same arguments.
+// binary does not have: the binary then runs the full one with the same arguments.
 class NeedsFullBinary : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -38,13 +48,14 @@ struct HeavyLayers;
 // returns the process exit code. Throw UsageError / InputError for bad input (exit 2).
 using CommandSetup = std::function<std::function<int()>(CLI::App& sub, const HeavyLayers&)>;
 
-// What the full binary has and the light one lacks (all empty there): the commands that
-// always render or perceive, and the layers other commands call only sometimes.
+// What the full binary has and the others lack (all empty there): the layers that commands
+// other than render, perceive, replay and report call only sometimes.
 struct HeavyLayers {
-  CommandSetup render, perceive, replay, report;
-  // The writer of K rendered views (noise on or off) per scene; throws std::invalid_argument
-  // for unusable options. Empty: throw NeedsFullBinary before writing anything.
-  std::function<ViewWriter(int views, bool noise)> view_writer;
+  // The writer of K rendered views (noise on or off) per scene (a bench/scene_folder.h
+  // ViewWriter); throws std::invalid_argument for unusable options. Empty: throw
+  // NeedsFullBinary before writing anything.
+  std::function<std::function<void(const Scene&, const std::string&)>(int views, bool noise)>
+      view_writer;
   // bench/views.h EnsureDefaultSet. Empty: throw NeedsFullBinary when the cache is not usable.
   std::function<std::string(const RunInfo& info, int threads, bool progress)> ensure_default_set;
 };
@@ -55,11 +66,18 @@ struct CommandInfo {
   CommandSetup setup;  // empty: the command is in the full binary only
 };
 
+// The path of the binary that runs `command` when this one cannot: it does not carry the
+// command, or the command threw NeedsFullBinary. Empty function: none (the full binary).
+using OtherBinary = std::function<std::string(const std::string& command)>;
+
 // Parses argv against `commands` (in --help order) and runs the chosen one: exit 0 on success,
-// 2 for bad input or usage, 1 for an internal error. `full_binary` (empty in the full binary
-// itself) is executed with the same argv for a command this binary does not carry or that
-// throws NeedsFullBinary.
+// 2 for bad input or usage, 1 for an internal error. `elsewhere(command)` is executed with the
+// same argv for a command this binary does not carry (before parsing anything) or that throws
+// NeedsFullBinary.
 int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& commands,
-                   const HeavyLayers& layers, const std::string& full_binary);
+                   const HeavyLayers& layers, const OtherBinary& elsewhere);
+
+// `name` in this executable's folder (/proc/self/exe), or `name` alone if that is unknown.
+std::string SiblingBinary(const std::string& name);
 
 }  // namespace supportbench::cli

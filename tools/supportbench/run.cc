@@ -1,8 +1,9 @@
-// RunCommandLine: parse, dispatch to the chosen subcommand or to the full binary, exit codes.
+// RunCommandLine: parse, dispatch to the chosen subcommand or to another binary, exit codes.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -24,26 +25,32 @@ std::string NamedCommand(int argc, char** argv) {
   return "";
 }
 
-// Replaces this process by the full binary with the same argv; returns only on failure.
-int RunFullBinary(const std::string& full_binary, char** argv) {
+// Replaces this process by `binary` with the same argv; returns only on failure.
+int RunBinary(const std::string& binary, char** argv) {
   std::cout.flush();
   std::cerr.flush();
-  ::execv(full_binary.c_str(), argv);
-  std::cerr << "supportbench: internal error: cannot run " << full_binary << ": "
-            << std::strerror(errno) << "\n";
+  ::execv(binary.c_str(), argv);
+  std::cerr << "supportbench: internal error: cannot run " << binary << ": " << std::strerror(errno)
+            << "\n";
   return 1;
 }
 
 }  // namespace
 
+std::string SiblingBinary(const std::string& name) {
+  char path[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof(path) - 1);
+  if (n <= 0) return name;
+  const std::string self(path, static_cast<std::size_t>(n));
+  return self.substr(0, self.rfind('/') + 1) + name;
+}
+
 int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& commands,
-                   const HeavyLayers& layers, const std::string& full_binary) {
-  // A command only the full binary carries: run that, before parsing anything here.
+                   const HeavyLayers& layers, const OtherBinary& elsewhere) {
+  // A command this binary does not carry: run the one that does, before parsing anything here.
   const std::string named = NamedCommand(argc, argv);
   for (const CommandInfo& info : commands) {
-    if (info.name == named && !info.setup && !full_binary.empty()) {
-      return RunFullBinary(full_binary, argv);
-    }
+    if (info.name == named && !info.setup && elsewhere) return RunBinary(elsewhere(named), argv);
   }
 
   CLI::App app{
@@ -82,12 +89,12 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
     if (runner == runners.end()) throw NeedsFullBinary(name);
     return runner->second();
   } catch (const NeedsFullBinary& e) {
-    if (full_binary.empty()) {
+    if (!elsewhere) {
       std::cerr << "supportbench " << name << ": internal error: " << e.what()
                 << " is not in this binary\n";
       return 1;
     }
-    return RunFullBinary(full_binary, argv);
+    return RunBinary(elsewhere(name), argv);
   } catch (const UsageError& e) {
     std::cerr << "supportbench " << name << ": usage error: " << e.what() << "\n"
               << "Run 'supportbench " << name << " --help' for the options.\n";
