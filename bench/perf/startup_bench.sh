@@ -8,7 +8,9 @@
 # include that exec: extract runs in supportbench-core (core and scenes: FCL, CGAL; Clp only
 # if an LP is solved, never for the default strategy), groundtruth in supportbench-sim
 # (Bullet, KDL, TBB; no GL or PCL). Most of each figure is the dynamic loader (relocations of
-# the linked libraries, FCL's the largest), not supportbench's own code.
+# the linked libraries, FCL's the largest), not supportbench's own code. The first line,
+# /bin/true, is what this harness itself adds to every figure (bash's fork and time);
+# `perf stat -r 30 -e task-clock BINARY ARGS` counts from the exec and is finer.
 # Per command: wall time (median and minimum over RUNS, bash's `time` around the bare
 # process), CPU time (user + sys, median: less sensitive than wall time to other load on the
 # machine) and peak RSS (/usr/bin/time -f %M, the largest over RUNS). The pile is generated
@@ -29,18 +31,18 @@ if [[ ! -f "$pile" ]]; then
   "$bin" generate --count 1 --seed 7 --objects 20:20 --views 0 --out "$work/pile" >/dev/null 2>&1
 fi
 
-# measure NAME RUNS ARGS...: prints "NAME  wall median, min  CPU median  peak RSS".
+# measure NAME RUNS BINARY ARGS...: prints "NAME  wall median, min  CPU median  peak RSS".
 measure() {
-  local name=$1 n=$2
-  shift 2
+  local name=$1 n=$2 exe=$3
+  shift 3
   local wall=() cpu=() rss_max=0 t rss
   local TIMEFORMAT='%3R %3U %3S'
   for ((i = 0; i < n; ++i)); do
-    t=$({ time "$bin" "$@" >/dev/null 2>&1; } 2>&1)
+    t=$({ time "$exe" "$@" >/dev/null 2>&1; } 2>&1)
     read -r real user sys <<<"$t"
     wall+=("$real")
     cpu+=("$(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }')")
-    rss=$(/usr/bin/time -f %M "$bin" "$@" 2>&1 >/dev/null | tail -n 1)
+    rss=$(/usr/bin/time -f %M "$exe" "$@" 2>&1 >/dev/null | tail -n 1)
     ((rss > rss_max)) && rss_max=$rss
   done
   local cpu_median
@@ -52,6 +54,7 @@ measure() {
 }
 
 echo "binary: $bin ($runs runs; load average $(cut -d' ' -f1-3 /proc/loadavg))"
-measure "--version" "$runs" --version
-measure "extract (20 objects)" "$runs" extract "$pile"
-measure "groundtruth (20 objects)" "$(((runs + 2) / 3))" groundtruth "$pile" --threads 1
+measure "(harness: /bin/true)" "$runs" /bin/true
+measure "--version" "$runs" "$bin" --version
+measure "extract (20 objects)" "$runs" "$bin" extract "$pile"
+measure "groundtruth (20 objects)" "$(((runs + 2) / 3))" "$bin" groundtruth "$pile" --threads 1
