@@ -17,7 +17,8 @@
 using namespace supportbench;
 
 int main(int argc, char** argv) {
-  int objects = 15, reps = 5, heaps = 9;
+  int objects = 15, reps = 5,
+      heaps = 41;  // per-heap times spread 0.4-4 s: 15 seeds gave medians 1.2-2.0 s
   unsigned long long seed = 1;
   FamilyChoice family = FamilyChoice::kGroups;
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -94,9 +94,14 @@ void BM_Perceive15(benchmark::State& state) {
   state.counters["matched"] = summary.matched;
 }
 // Args: segmentation (0 pcl, 1 oracle), threads (0 all cores).
+// The first perceptions in a process are slower (register_downsample 243 ms against 78 ms
+// later, table_plane 122 against 43), which made all cores, run first, look slower than one
+// thread. A warm-up run helps only partly: compare medians of --benchmark_repetitions=3 or
+// more (2026-12-15, idle 2 cores: pcl all cores 1.03 s, one thread 1.37 s).
 BENCHMARK(BM_Perceive15)
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
+    ->MinWarmUpTime(1.0)
     ->UseRealTime();
 
 // Optional LCCP overrides for tuning: SUPPORTBENCH_PERCEPTION_LCCP="voxel_m,seed_m,
