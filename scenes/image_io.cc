@@ -99,6 +99,9 @@ struct PngDecoded {
 
 // Decodes the header; decodes the pixels only if the image is 16-bit gray. Returns false
 // with err->message set on a libpng error.
+// The largest ratio deflate reaches (zlib tech notes: 1032:1 for long runs).
+constexpr double kMaxDeflateRatio = 1032.0;
+
 bool DecodePng16(const std::string& data, PngDecoded* out, PngError* err) {
   PngSource src{&data, 0};
   std::vector<png_bytep> rows;
@@ -120,6 +123,19 @@ bool DecodePng16(const std::string& data, PngDecoded* out, PngError* err) {
   out->color_type = png_get_color_type(png, info);
   if (out->bit_depth == 16 && out->color_type == PNG_COLOR_TYPE_GRAY) {
     const std::size_t row_bytes = 2 * static_cast<std::size_t>(out->width);
+    // Deflate compresses by at most 1032:1, so a file this small cannot hold the rows its
+    // header announces (a filter byte each): refuse before allocating them. A 151-byte
+    // header claiming 16384 x 16384 made every read allocate 512 MB (found by fuzzing).
+    const double raw_bytes = static_cast<double>(row_bytes + 1) * out->height;
+    if (static_cast<double>(data.size()) < raw_bytes / kMaxDeflateRatio) {
+      std::snprintf(err->message, sizeof(err->message),
+                    "a file of %zu bytes cannot hold the %u x %u 16-bit image its header "
+                    "announces",
+                    data.size(), static_cast<unsigned>(out->width),
+                    static_cast<unsigned>(out->height));
+      png_destroy_read_struct(&png, &info, nullptr);
+      return false;
+    }
     out->bytes.resize(row_bytes * out->height);
     rows.resize(out->height);
     for (png_uint_32 v = 0; v < out->height; ++v) rows[v] = out->bytes.data() + v * row_bytes;

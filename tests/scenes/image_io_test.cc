@@ -1,0 +1,80 @@
+// 16-bit PNG depth/label images: a round trip keeps every pixel, and bad files are refused
+// with the file named, including a forged header that announces more rows than the file can
+// hold (refused before the rows are allocated).
+#include "scenes/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+Image16 Ramp(int width, int height) {
+  Image16 image{width, height, {}};
+  for (int i = 0; i < width * height; ++i) image.pixels.push_back(static_cast<std::uint16_t>(i));
+  return image;
+}
+
+// CRC-32 of PNG chunks (ISO 3309), to forge a header that passes libpng's CRC check.
+std::uint32_t Crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char c : bytes) {
+    crc ^= c;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+void PutBigEndian(std::uint32_t v, std::string* bytes, std::size_t at) {
+  for (int k = 0; k < 4; ++k) (*bytes)[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xFF);
+}
+
+// `png` with its IHDR width and height replaced (and the chunk's CRC recomputed).
+std::string WithDimensions(std::string png, std::uint32_t width, std::uint32_t height) {
+  // Signature (8), IHDR length (4), "IHDR" (4), width at 16, height at 20, ..., CRC at 29.
+  PutBigEndian(width, &png, 16);
+  PutBigEndian(height, &png, 20);
+  PutBigEndian(Crc32(png.substr(12, 17)), &png, 29);
+  return png;
+}
+
+TEST(ImageIoTest, RoundTripKeepsEveryPixel) {
+  const Image16 image = Ramp(8, 6);
+  const Image16 back = DecodePng16Image(EncodePng16(image), "ramp.png", "depth");
+  EXPECT_EQ(back.width, 8);
+  EXPECT_EQ(back.height, 6);
+  EXPECT_EQ(back.pixels, image.pixels);
+}
+
+// The forged header is a valid PNG header (libpng reads it), so only the size check refuses
+// it; the same bytes with the true dimensions still decode.
+TEST(ImageIoTest, HeaderAnnouncingMoreThanTheFileHoldsIsRefused) {
+  const std::string png = EncodePng16(Ramp(8, 6));
+  EXPECT_EQ(DecodePng16Image(WithDimensions(png, 8, 6), "same.png", "depth").pixels.size(), 48u);
+  try {
+    DecodePng16Image(WithDimensions(png, kMaxImageSide, kMaxImageSide), "forged.png", "depth");
+    FAIL() << "a 16384 x 16384 header in " << png.size() << " bytes was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("forged.png"), std::string::npos) << what;
+    EXPECT_NE(what.find("cannot hold the 16384 x 16384"), std::string::npos) << what;
+  }
+}
+
+TEST(ImageIoTest, NotAPngNamesTheFile) {
+  try {
+    DecodePng16Image("hello", "x.png", "label");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.png: not a PNG file (label image expected)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace supportbench
