@@ -6,6 +6,7 @@
 #define SUPPORTBENCH_TOOLS_SUPPORTBENCH_ROUTES_H_
 
 #include <string.h>
+#include <unistd.h>
 
 #define SUPPORTBENCH_CORE_BINARY "supportbench-core"
 #define SUPPORTBENCH_SIM_BINARY "supportbench-sim"
@@ -20,6 +21,29 @@ static inline const char* SupportbenchBinaryFor(const char* command) {
     if (strcmp(command, kFullOnly[i]) == 0) return SUPPORTBENCH_FULL_BINARY;
   }
   return SUPPORTBENCH_SIM_BINARY;
+}
+
+/* The subcommand argv names: its first argument that is not a flag (the top level has flags
+   only), or "" if none. */
+static inline const char* SupportbenchNamedCommand(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') return argv[i];
+  }
+  return "";
+}
+
+/* Writes to `path` (`size` bytes) the file `name` in this executable's folder
+   (/proc/self/exe), or `name` alone if that folder is unknown or the result too long. */
+static inline void SupportbenchSiblingPath(const char* name, char* path, size_t size) {
+  size_t dir = 0;
+  const ssize_t n = readlink("/proc/self/exe", path, size - 1);
+  if (n > 0) {
+    path[n] = '\0';
+    const char* slash = strrchr(path, '/');
+    if (slash) dir = (size_t)(slash - path) + 1;
+  }
+  if (dir + strlen(name) + 1 > size) dir = 0;
+  memcpy(path + dir, name, strlen(name) + 1);
 }
 
 #endif /* SUPPORTBENCH_TOOLS_SUPPORTBENCH_ROUTES_H_ */

@@ -11,19 +11,11 @@
 
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/routes.h"
 #include "tools/supportbench/version.h"
 
 namespace supportbench::cli {
 namespace {
-
-// The subcommand argv names: its first argument that is not a flag (the top level has flags
-// only), or "" if none.
-std::string NamedCommand(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] != '-') return argv[i];
-  }
-  return "";
-}
 
 // Replaces this process by `binary` with the same argv; returns only on failure.
 int RunBinary(const std::string& binary, char** argv) {
@@ -39,16 +31,14 @@ int RunBinary(const std::string& binary, char** argv) {
 
 std::string SiblingBinary(const std::string& name) {
   char path[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof(path) - 1);
-  if (n <= 0) return name;
-  const std::string self(path, static_cast<std::size_t>(n));
-  return self.substr(0, self.rfind('/') + 1) + name;
+  SupportbenchSiblingPath(name.c_str(), path, sizeof(path));
+  return path;
 }
 
 int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& commands,
                    const HeavyLayers& layers, const OtherBinary& elsewhere) {
   // A command this binary does not carry: run the one that does, before parsing anything here.
-  const std::string named = NamedCommand(argc, argv);
+  const std::string named = SupportbenchNamedCommand(argc, argv);
   for (const CommandInfo& info : commands) {
     if (info.name == named && !info.setup && elsewhere) return RunBinary(elsewhere(named), argv);
   }
