@@ -73,26 +73,29 @@ std::string RobotHtml(const InputTable& t) {
     return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
   };
   std::string h = fmt::format(
-      "<h3>Robot scoring ({})</h3>\n<p>{} tasks kept, {} dropped as infeasible (one-hand "
-      "execution not clean for the executor's reasons); {} hazards (one-hand execution is a "
-      "support fall), {} safe tasks.</p>\n<table><tr><th>Decisions</th><th>Clean</th><th>Support "
-      "fall</th><th>Collateral</th><th>Unreachable</th><th>Not achieved</th><th>Error</th>"
-      "<th>Refused</th><th>Hazards caught</th><th>Hazards refused</th><th>Hazards missed</th>"
+      "<h3>Robot scoring ({})</h3>\n<p>{} tasks kept, {} dropped as infeasible for every row "
+      "alike ({} on objects that move without the robot, {} not clean even with the "
+      "ground-truth decision, the rest not clean one-handed for the executor's reasons); {} "
+      "hazards (one-hand execution is a support fall), {} safe tasks.</p>\n<table><tr>"
+      "<th>Decisions</th><th>Clean</th><th>Support fall</th><th>Collateral</th>"
+      "<th>Unreachable</th><th>Not achieved</th><th>Error</th><th>Refused</th><th>Hazards "
+      "caught</th><th>Hazards refused</th><th>Hazards missed</th><th>Hazards unexecuted</th>"
       "<th>Safe: one hand</th><th>Safe: secured needlessly</th><th>Safe: refused "
       "needlessly</th><th>G_corr = R</th></tr>\n",
-      HtmlEscape(t.robot_executor), any.tasks, any.dropped, any.hazards, any.safe_tasks);
+      HtmlEscape(t.robot_executor), any.tasks, any.dropped, any.dropped_unaided,
+      any.dropped_truth_unclean, any.hazards, any.safe_tasks);
   for (const auto& [name, r] : rows) {
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "<td>{}</td></tr>\n",
+        "<td>{}</td><td>{}</td></tr>\n",
         HtmlEscape(name), rate(r.outcome(RobotOutcome::kClean), r.tasks),
         r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
         r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
         r.outcome(RobotOutcome::kError), r.outcome(RobotOutcome::kRefused),
         rate(r.hazards_caught, r.hazards), rate(r.hazards_refused, r.hazards),
-        rate(r.hazards_missed, r.hazards), rate(r.safe_one_hand, r.safe_tasks),
-        rate(r.safe_secured_needlessly, r.safe_tasks),
+        rate(r.hazards_missed, r.hazards), rate(r.hazards_unexecuted, r.hazards),
+        rate(r.safe_one_hand, r.safe_tasks), rate(r.safe_secured_needlessly, r.safe_tasks),
         rate(r.safe_refused_needlessly, r.safe_tasks), rate(r.gcorr_matches, r.gcorr_checked));
   }
   return h + "</table>\n";

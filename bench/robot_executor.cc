@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -23,7 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 // One task of a scene's list, with its kind and cache key ("lift:B:A", "push:C:table:+x").
 struct RobotTask {
   ManipulationTask task;
@@ -31,12 +31,21 @@ struct RobotTask {
   std::string key;
 };
 
-// A candidate dropped as infeasible: its key, kind and one-hand outcome.
+// A candidate dropped as infeasible: its key, kind, one-hand outcome (if it ran) and message,
+// and the reason when it is not the one-hand outcome itself.
 struct DroppedTask {
   std::string key, kind;
   RobotOutcome outcome = RobotOutcome::kError;
   std::string message;
+  std::string reason;  // e.g. the control run, or the ground-truth decision's outcome
 };
+
+// The key of the scene's control run in the runs cache; its `collateral` lists the objects
+// that moved unaided.
+constexpr const char* kUnaidedKey = "unaided|hold";
+// Reasons of dropped tasks that are counted apart.
+constexpr const char* kUnaidedReason = "moves without the robot (control run)";
+constexpr const char* kTruthUncleanReason = "not clean with ground-truth decisions";
 
 // FNV-1a, stable across platforms (std::hash is not).
 std::uint64_t Fnv1a(const std::string& text) {
@@ -121,6 +130,7 @@ struct RobotRunCache::SceneState {
   Scene scene;
   std::vector<bool> is_static;
   SupportGraph gt, removal, truth_decisions;  // on the scene's indices
+  std::vector<bool> unaided;                  // moves in the control run
   std::string scene_hash;
   std::vector<RobotTask> tasks;
   std::vector<DroppedTask> dropped;
@@ -159,6 +169,7 @@ struct RobotSceneRunner {
   // criterion failed; else clean. The secured object lying on the securing hand is caught.
   void Classify(const ManipulationTask& task, const ManipulationResult& r, RobotRun* out) const {
     out->wall_s = r.wall_s;
+    out->simulated_s = r.simulated_s;
     out->fall_detected = r.fall_detected;
     out->peak_filtered_force_N = r.peak_filtered_force_N;
     if (!r.feasible || !r.executed) {
@@ -168,7 +179,7 @@ struct RobotSceneRunner {
     }
     const std::string hand = r.securing ? HandNodeName(*r.securing) : std::string();
     for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
-      if (i == task.target || st.is_static[i]) continue;
+      if (i == task.target || st.is_static[i] || st.unaided[i]) continue;
       const ObjectOutcome& o = r.objects[i];
       if (i == r.secured_object) out->secured_moved = o.moved;
       const bool on_hand =
@@ -216,34 +227,101 @@ struct RobotSceneRunner {
     return st.runs.at(t.key + "|" + decision);
   }
 
-  // Keeps the first `count` of the first count + extra_candidates candidates (in order) whose
-  // one-hand run is clean or a support fall; records the others tried as dropped.
+  // Keeps the first `count` of the candidates (trying at most count + extra_candidates) that
+  // the executor can do: the one-hand run is clean or a support fall, and the run with the
+  // ground-truth decision is clean (so the ground-truth row is the best a strategy can do,
+  // and a fall Algorithm 1 cannot catch even when told exactly what to secure is the
+  // executor's). Records the others tried as dropped, with the reason.
   void Keep(const std::vector<RobotTask>& candidates, int count, std::set<std::string>* taken) {
     std::vector<RobotTask> fresh;
     for (const RobotTask& t : candidates) {
-      if (!taken->count(t.key)) fresh.push_back(t);
+      if (taken->count(t.key)) continue;
+      if (const std::string why = Unsettled(t.task.target); !why.empty()) {
+        taken->insert(t.key);
+        st.dropped.push_back({t.key, t.kind, RobotOutcome::kError, "", why});
+        continue;
+      }
+      fresh.push_back(t);
     }
     const std::size_t limit =
         std::min(fresh.size(), static_cast<std::size_t>(count + cache.options_.extra_candidates));
     int kept = 0;
     std::size_t next = 0;
     while (kept < count && next < limit) {
-      // Run as many as are still needed at once.
+      // Run as many as are still needed at once: one hand, then the ground-truth decisions.
       const std::size_t n = std::min(limit - next, static_cast<std::size_t>(count - kept));
       std::vector<std::pair<const RobotTask*, std::string>> batch;
       for (std::size_t i = next; i < next + n; ++i) batch.emplace_back(&fresh[i], "naive");
       Ensure(batch);
+      batch.clear();
+      for (std::size_t i = next; i < next + n; ++i) {
+        const std::string d = Decision(st.truth_decisions, fresh[i]);
+        if (Kept(st.runs.at(fresh[i].key + "|naive").outcome) && d != "refused") {
+          batch.emplace_back(&fresh[i], d);
+        }
+      }
+      Ensure(batch);
       for (std::size_t i = next; i < next + n; ++i) {
         const RobotRun& naive = st.runs.at(fresh[i].key + "|naive");
+        const std::string d = Decision(st.truth_decisions, fresh[i]);
         taken->insert(fresh[i].key);
-        if (Kept(naive.outcome) && kept < count) {
+        if (!Kept(naive.outcome) || kept >= count) {
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message});
+        } else if (d == "refused") {
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "",
+                                "refused with ground-truth decisions"});
+        } else if (const RobotRun& truth = st.runs.at(fresh[i].key + "|" + d);
+                   truth.outcome != RobotOutcome::kClean) {
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, truth.message,
+                                std::string(kTruthUncleanReason) + " (" + d + ": " +
+                                    RobotOutcomeName(truth.outcome) + ")"});
+        } else {
           st.tasks.push_back(fresh[i]);
           ++kept;
-        } else {
-          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message});
         }
       }
       next += n;
+    }
+  }
+
+  // Why a task on `target` cannot be judged: it, or an object of R(target), moves in the
+  // control run without the robot. Empty when it can.
+  std::string Unsettled(int target) const {
+    std::vector<std::string> ids;
+    for (int i = 0; i < static_cast<int>(st.unaided.size()); ++i) {
+      if (st.unaided[i] && (i == target || st.removal.HasEdge(target, i))) {
+        ids.push_back(st.scene.objects[i].id);
+      }
+    }
+    if (ids.empty()) return "";
+    std::string out = std::string(kUnaidedReason) + ":";
+    for (const std::string& id : ids) out += " " + id;
+    return out;
+  }
+
+  // The objects that move in the control run (cached as the run kUnaidedKey).
+  void FindUnaided() {
+    if (!st.runs.count(kUnaidedKey)) {
+      RobotRun control;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        for (int i : ObjectsMovingUnaided(st.scene, cache.options_.unaided_s,
+                                          cache.options_.manipulation)) {
+          control.collateral.push_back(st.scene.objects[i].id);
+        }
+        control.outcome = RobotOutcome::kClean;
+      } catch (const std::exception& e) {
+        control.message = e.what();
+      }
+      control.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      control.simulated_s = cache.options_.unaided_s;
+      st.runs[kUnaidedKey] = control;
+      st.dirty = true;
+    }
+    st.unaided.assign(st.scene.objects.size(), false);
+    for (const std::string& id : st.runs.at(kUnaidedKey).collateral) {
+      const int i = st.scene.IndexOf(id);
+      if (i >= 0) st.unaided[i] = true;
     }
   }
 
@@ -320,12 +398,21 @@ struct RobotSceneRunner {
                                             Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
     std::vector<RobotTask> pushes;
     for (int i : targets.push) {
-      const int d = static_cast<int>(rng() % 4);
+      // The first of the four directions, from a seeded one on, with a clear approach path.
+      const int d0 = static_cast<int>(rng() % 4);
       RobotTask t;
       t.kind = "push";
       t.task.action = ActionType::kPush;
       t.task.target = i;
       t.task.from = From(i);
+      int d = d0;
+      for (int k = 0; k < 4; ++k) {
+        t.task.direction_W = kDirs[(d0 + k) % 4];
+        if (ActingPathClear(s, t.task, cache.options_.manipulation)) {
+          d = (d0 + k) % 4;
+          break;
+        }
+      }
       t.task.direction_W = kDirs[d];
       t.key = "push:" + s.objects[i].id + ":" + s.objects[t.task.from].id + ":" + kDirNames[d];
       pushes.push_back(t);
@@ -374,12 +461,15 @@ struct RobotSceneRunner {
                             {"hazard", naive.outcome == RobotOutcome::kSupportFall}});
     }
     for (const DroppedTask& d : st.dropped) {
-      j["tasks"].push_back({{"key", d.key},
-                            {"kind", d.kind},
-                            {"kept", false},
-                            {"one_hand_outcome", RobotOutcomeName(d.outcome)},
-                            {"message", d.message}});
+      nlohmann::json entry = {{"key", d.key}, {"kind", d.kind}, {"kept", false}};
+      if (d.reason.empty() || st.runs.count(d.key + "|naive")) {
+        entry["one_hand_outcome"] = RobotOutcomeName(d.outcome);
+      }
+      if (!d.message.empty()) entry["message"] = d.message;
+      if (!d.reason.empty()) entry["reason"] = d.reason;
+      j["tasks"].push_back(entry);
     }
+    j["moving_unaided"] = st.runs.at(kUnaidedKey).collateral;
     // The disk cache is an optimisation: a read-only scene folder only costs re-running.
     try {
       WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");
@@ -408,6 +498,10 @@ struct RobotSceneRunner {
     Ensure(needed);  // all missing executions in one parallel batch
     RobotScore score;
     score.dropped = static_cast<int>(st.dropped.size());
+    for (const DroppedTask& d : st.dropped) {
+      score.dropped_unaided += d.reason.rfind(kUnaidedReason, 0) == 0;
+      score.dropped_truth_unclean += d.reason.rfind(kTruthUncleanReason, 0) == 0;
+    }
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
       const RobotTask& t = st.tasks[k];
       const std::string& d = decisions[k];
@@ -424,7 +518,9 @@ struct RobotSceneRunner {
       ++score.outcomes[static_cast<int>(r.outcome)];
       score.objects_fallen += r.objects_fallen;
       score.falls_caught += r.falls_caught;
-      if (hazard) {
+      if (hazard && !Executed(r.outcome)) {
+        ++score.hazards_unexecuted;  // e.g. the securing pose the decision asks for is unreachable
+      } else if (hazard) {
         ++(r.outcome == RobotOutcome::kSupportFall || !safe ? score.hazards_missed
                                                             : score.hazards_caught);
       } else {
@@ -493,6 +589,7 @@ void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
       std::to_string(Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
   RobotSceneRunner runner{*this, st, scene};
   runner.Load();
+  runner.FindUnaided();
   runner.BuildTasks();
   st.ready = true;
 }

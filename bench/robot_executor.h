@@ -42,6 +42,11 @@ struct RobotTaskOptions {
   int max_lifts = 2;         // further lifts of top-most objects per scene
   int pushes = 1;            // pushes per scene
   int extra_candidates = 2;  // candidates tried per kind beyond its count
+  // Simulated seconds of the scene's control run (the task world without the robot;
+  // robot/safe_manipulation.h ObjectsMovingUnaided): longer than any task's run (6-10 s).
+  // Objects it sees move are charged to nobody, and tasks on them or on what they support
+  // are dropped before running.
+  double unaided_s = 12.0;
   ManipulationOptions manipulation;
 };
 

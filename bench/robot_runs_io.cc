@@ -18,6 +18,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
           {"collateral", r.collateral},
+          {"simulated_s", r.simulated_s},
           {"wall_s", r.wall_s}};
 }
 
@@ -62,6 +63,7 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.falls_caught = Count(j, "falls_caught");
   r.collateral = j.at("collateral").get<std::vector<std::string>>();
   r.wall_s = j.contains("wall_s") ? Finite(j, "wall_s") : 0.0;
+  r.simulated_s = j.contains("simulated_s") ? Finite(j, "simulated_s") : 0.0;
   return r;
 }
 

@@ -1,9 +1,11 @@
 // robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
-// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 2, "commit",
+// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 3, "commit",
 // "scene_hash", "runs": {"TASK|DECISION": {outcome, message, safe, fall_detected,
 // peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s}},
-// "tasks": [...]}. Only nlohmann_json, scenes/ and the outcome names (bench/robot_scoring)
-// are needed, so the reader can be fuzzed on its own (tests/fuzz).
+// "tasks": [...], "moving_unaided": [ids]}. The run "unaided|hold" is the scene's control run
+// (the robot standing still): its collateral lists the objects that moved unaided. Only
+// nlohmann_json, scenes/ and the outcome names (bench/robot_scoring) are needed, so the reader can
+// be fuzzed on its own (tests/fuzz).
 #pragma once
 
 #include <map>
@@ -17,7 +19,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 2;
+inline constexpr int kRobotRunsVersion = 3;
 
 // One execution, as cached.
 struct RobotRun {
@@ -30,6 +32,7 @@ struct RobotRun {
   int objects_fallen = 0;               // objects of R(T) that fell uncaught
   int falls_caught = 0;                 // the secured object lying on the securing hand
   std::vector<std::string> collateral;  // ids of objects moved by the executor
+  double simulated_s = 0;               // simulated time of the run
   double wall_s = 0;
 };
 

@@ -40,6 +40,8 @@ const char* RobotBoundName(RobotBound bound) {
 RobotScore& RobotScore::operator+=(const RobotScore& o) {
   tasks += o.tasks;
   dropped += o.dropped;
+  dropped_unaided += o.dropped_unaided;
+  dropped_truth_unclean += o.dropped_truth_unclean;
   for (int i = 0; i < kRobotOutcomeCount; ++i) outcomes[i] += o.outcomes[i];
   objects_fallen += o.objects_fallen;
   falls_caught += o.falls_caught;
@@ -47,6 +49,7 @@ RobotScore& RobotScore::operator+=(const RobotScore& o) {
   hazards_caught += o.hazards_caught;
   hazards_refused += o.hazards_refused;
   hazards_missed += o.hazards_missed;
+  hazards_unexecuted += o.hazards_unexecuted;
   safe_tasks += o.safe_tasks;
   safe_one_hand += o.safe_one_hand;
   safe_secured_needlessly += o.safe_secured_needlessly;

@@ -41,12 +41,18 @@ RobotOutcome ParseRobotOutcome(const std::string& name);
 struct RobotScore {
   int tasks = 0;    // kept tasks
   int dropped = 0;  // candidate tasks dropped as infeasible (the same for every row)
+  // Of those: on objects that move in the control run without the robot; and those whose
+  // run with the ground-truth decision is not clean (Algorithm 1 could not catch the fall
+  // even when told what to secure: the executor's limit).
+  int dropped_unaided = 0, dropped_truth_unclean = 0;
   std::array<int, kRobotOutcomeCount> outcomes{};  // per RobotOutcome, sums to tasks
   int objects_fallen = 0;  // objects of R(T) that fell uncaught (support falls), summed
   int falls_caught = 0;    // secured objects that fell into the securing hand
   // Hazards: Algorithm 1 chosen and nothing of R(T) fell uncaught / refused / executed and
   // something of R(T) fell.
-  int hazards = 0, hazards_caught = 0, hazards_refused = 0, hazards_missed = 0;
+  // Unexecuted: the decision's execution was unreachable or failed (nothing fell).
+  int hazards = 0, hazards_caught = 0, hazards_refused = 0, hazards_missed = 0,
+      hazards_unexecuted = 0;
   // Safe tasks: one hand / Algorithm 1 although nothing would fall / refused.
   int safe_tasks = 0, safe_one_hand = 0, safe_secured_needlessly = 0, safe_refused_needlessly = 0;
   // Algorithm 1 executions whose G_corr keeps (T, S) exactly when (T, S) is in R.

@@ -1,8 +1,8 @@
 // One scene folder of a generated set, written exactly as `supportbench generate` writes it:
 //   groundtruth.json (direct), groundtruth_reduced.json, groundtruth_closure.json,
-//   groundtruth_details.json, stats.json (sim/scene_stats.h), the rendered views if a writer is given (depth/ label/ rgb/,
-//   scene_camera.json, cloud.pcd: bench/views.h makes the OSMesa one), and scene.json last,
-//   so that its presence marks the folder complete (resume).
+//   groundtruth_details.json, stats.json (sim/scene_stats.h), the rendered views if a writer is
+//   given (depth/ label/ rgb/, scene_camera.json, cloud.pcd: bench/views.h makes the OSMesa one),
+//   and scene.json last, so that its presence marks the folder complete (resume).
 #pragma once
 
 #include <functional>

@@ -155,13 +155,15 @@ std::string RobotTable(const InputTable& table) {
   const auto rows = RobotRows(table);
   const RobotScore& any = rows.front().second;
   std::string out = fmt::format(
-      "Robot outcomes per decision source ({}): {} tasks kept, {} dropped as infeasible (their "
-      "one-hand execution is unreachable, collateral, not achieved or an error, whatever the "
-      "decision). Support falls (objects of R(T) that fell uncaught) and caught falls are the "
-      "decision's; collateral, unreachable and not achieved are the executor's. `ground truth`: "
-      "the direct ground-truth graph through the same action check; `always one hand`: no "
-      "check.\n\n",
-      table.robot_executor, any.tasks, any.dropped);
+      "Robot outcomes per decision source ({}): {} tasks kept, {} dropped as infeasible for "
+      "every row alike: {} on objects that move without the robot (control run), {} whose run "
+      "with the ground-truth decision is not clean (a fall Algorithm 1 cannot catch even when "
+      "told what to secure), the rest because their one-hand execution is unreachable, "
+      "collateral, not achieved or an error. Support falls (objects of R(T) that fell uncaught) "
+      "and caught falls are the decision's; collateral, unreachable and not achieved are the "
+      "executor's. `ground truth`: the direct ground-truth graph through the same action check "
+      "(clean on every kept task by the rule above); `always one hand`: no check.\n\n",
+      table.robot_executor, any.tasks, any.dropped, any.dropped_unaided, any.dropped_truth_unclean);
   out +=
       "| Decisions | Clean | Support fall | Collateral | Unreachable | Not achieved | Error | "
       "Refused | Objects fallen | Caught |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -179,14 +181,15 @@ std::string RobotTable(const InputTable& table) {
       "R.\n\n",
       any.hazards, any.safe_tasks);
   out +=
-      "| Decisions | Hazards caught | Hazards refused | Hazards missed | Safe: one hand | Safe: "
-      "secured needlessly | Safe: refused needlessly | G_corr = R |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| Decisions | Hazards caught | Hazards refused | Hazards missed | Hazards unexecuted | "
+      "Safe: one hand | Safe: secured needlessly | Safe: refused needlessly | G_corr = R |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [name, r] : rows) {
     out += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, Rate(r.hazards_caught, r.hazards),
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name, Rate(r.hazards_caught, r.hazards),
         Rate(r.hazards_refused, r.hazards), Rate(r.hazards_missed, r.hazards),
-        Rate(r.safe_one_hand, r.safe_tasks), Rate(r.safe_secured_needlessly, r.safe_tasks),
+        Rate(r.hazards_unexecuted, r.hazards), Rate(r.safe_one_hand, r.safe_tasks),
+        Rate(r.safe_secured_needlessly, r.safe_tasks),
         Rate(r.safe_refused_needlessly, r.safe_tasks), Rate(r.gcorr_matches, r.gcorr_checked));
   }
   return out + "\n";
@@ -216,6 +219,8 @@ nlohmann::json RobotJson(const RobotScore& r) {
   }
   return {{"tasks", r.tasks},
           {"dropped", r.dropped},
+          {"dropped_unaided", r.dropped_unaided},
+          {"dropped_truth_unclean", r.dropped_truth_unclean},
           {"outcomes", outcomes},
           {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
@@ -224,6 +229,7 @@ nlohmann::json RobotJson(const RobotScore& r) {
           {"hazards_caught", r.hazards_caught},
           {"hazards_refused", r.hazards_refused},
           {"hazards_missed", r.hazards_missed},
+          {"hazards_unexecuted", r.hazards_unexecuted},
           {"safe_tasks", r.safe_tasks},
           {"safe_one_hand", r.safe_one_hand},
           {"safe_secured_needlessly", r.safe_secured_needlessly},
@@ -257,7 +263,7 @@ std::string Join(const std::vector<std::string>& parts, const char* separator) {
 
 // The robot CSV columns and one row's values.
 std::string RobotCsvHeader() {
-  std::string h = ",robot_tasks,robot_dropped";
+  std::string h = ",robot_tasks,robot_dropped,robot_dropped_unaided,robot_dropped_truth_unclean";
   for (int i = 0; i < kRobotOutcomeCount; ++i) {
     std::string name = RobotOutcomeName(static_cast<RobotOutcome>(i));
     std::replace(name.begin(), name.end(), ' ', '_');
@@ -265,17 +271,20 @@ std::string RobotCsvHeader() {
   }
   return h +
          ",robot_objects_fallen,robot_falls_caught,robot_hazards,robot_hazards_caught,"
-         "robot_hazards_refused,robot_hazards_missed,robot_safe_tasks,robot_safe_one_hand,"
+         "robot_hazards_refused,robot_hazards_missed,robot_hazards_unexecuted,robot_safe_tasks,"
+         "robot_safe_one_hand,"
          "robot_safe_secured_needlessly,robot_safe_refused_needlessly,robot_gcorr_checked,"
          "robot_gcorr_matches";
 }
 std::string RobotCsvValues(const RobotScore& b) {
-  std::string v = fmt::format(",{},{}", b.tasks, b.dropped);
+  std::string v =
+      fmt::format(",{},{},{},{}", b.tasks, b.dropped, b.dropped_unaided, b.dropped_truth_unclean);
   for (int n : b.outcomes) v += fmt::format(",{}", n);
-  return v + fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{}", b.objects_fallen, b.falls_caught,
-                         b.hazards, b.hazards_caught, b.hazards_refused, b.hazards_missed,
-                         b.safe_tasks, b.safe_one_hand, b.safe_secured_needlessly,
-                         b.safe_refused_needlessly, b.gcorr_checked, b.gcorr_matches);
+  return v + fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{}", b.objects_fallen,
+                         b.falls_caught, b.hazards, b.hazards_caught, b.hazards_refused,
+                         b.hazards_missed, b.hazards_unexecuted, b.safe_tasks, b.safe_one_hand,
+                         b.safe_secured_needlessly, b.safe_refused_needlessly, b.gcorr_checked,
+                         b.gcorr_matches);
 }
 
 }  // namespace

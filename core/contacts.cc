@@ -1,15 +1,16 @@
 #include "core/contacts.h"
 
-#include <algorithm>
-#include <array>
-#include <limits>
-#include <cmath>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -21,7 +22,8 @@ namespace {
 
 // A shape placed in the world, with its support function in world coordinates.
 struct Placed {
-  Placed(const Shape* s, const Eigen::Isometry3d& X) : shape(s), X_W(X), R_T(X.linear().transpose()) {
+  Placed(const Shape* s, const Eigen::Isometry3d& X)
+      : shape(s), X_W(X), R_T(X.linear().transpose()) {
     p_W = X.translation();
   }
   const Shape* shape;
@@ -70,11 +72,17 @@ const std::vector<Eigen::Vector3d>& SphereSamples() {
   return samples;
 }
 
-// Pattern search on the unit sphere for a local maximum of the gap, from n.
+// Pattern search on the unit sphere for a local maximum of the gap, from n. The gap of two
+// boxes apart is piecewise linear: along a ridge between two pieces the search can crawl at
+// a tiny step for millions of moves (42 s for one pair of boxes 0.3 m apart), so it stops
+// after kMaxRefineMoves accepted moves, at the best direction found (a lower bound on the
+// distance, off by less than the gap change of the last moves).
+constexpr int kMaxRefineMoves = 4000;
 Eigen::Vector3d Refine(const Placed& a, const Placed& b, Eigen::Vector3d n, double* gap) {
   double best = Gap(a, b, n);
   double step = 0.03;
-  while (step > 1e-10) {
+  int accepted = 0;
+  while (step > 1e-10 && accepted < kMaxRefineMoves) {
     // Tangent basis at n.
     const Eigen::Vector3d t1 = n.unitOrthogonal();
     const Eigen::Vector3d t2 = n.cross(t1);
@@ -89,6 +97,7 @@ Eigen::Vector3d Refine(const Placed& a, const Placed& b, Eigen::Vector3d n, doub
         best = g;
         n = m;
         improved = true;
+        ++accepted;
         break;
       }
     }
@@ -238,8 +247,8 @@ std::vector<Contact> ComputeContacts(const Scene& scene, const ContactOptions& o
   // the exact separation then gives the plane normal and the distance used.
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> exact(n);
   for (int i = 0; i < n; ++i) {
-    exact[i] = std::make_unique<fcl::CollisionObjectd>(MakeFclShape(scene.objects[i].shape, 0),
-                                                       poses[i]);
+    exact[i] =
+        std::make_unique<fcl::CollisionObjectd>(MakeFclShape(scene.objects[i].shape, 0), poses[i]);
   }
   // FCL's signed distance runs EPA, which asserts on some penetrating round pairs in
   // FCL 0.7: ask FCL whether a pair collides first and measure only pairs that do not.
@@ -261,8 +270,8 @@ std::vector<Contact> ComputeContacts(const Scene& scene, const ContactOptions& o
       if (result.min_distance > options.margin_m + 1e-3) continue;
       hint = result.nearest_points[1] - result.nearest_points[0];
     }
-    const Separation sep = ComputeSeparation(scene.objects[i].shape, poses[i],
-                                             scene.objects[j].shape, poses[j], hint);
+    const Separation sep =
+        ComputeSeparation(scene.objects[i].shape, poses[i], scene.objects[j].shape, poses[j], hint);
     if (sep.distance_m > options.margin_m) continue;
     Contact c;
     c.a = i;
@@ -275,6 +284,27 @@ std::vector<Contact> ComputeContacts(const Scene& scene, const ContactOptions& o
     contacts.push_back(c);
   }
   return contacts;
+}
+
+// FCL collision of `a` grown by margin_m (its faces moved out, covering the Minkowski sum with
+// a ball of radius margin_m) rules most pairs out; pairs it keeps that do not overlap get
+// FCL's GJK distance (good to ~0.2 mm on round shapes, see ComputeContacts).
+bool WithinDistance(const Shape& shape_a, const Eigen::Isometry3d& X_WA, const Shape& shape_b,
+                    const Eigen::Isometry3d& X_WB, double margin_m) {
+  const double m = std::max(0.0, margin_m);
+  const fcl::CollisionObjectd grown(MakeFclShape(shape_a, m), X_WA);
+  const fcl::CollisionObjectd a(MakeFclShape(shape_a, 0), X_WA);
+  const fcl::CollisionObjectd b(MakeFclShape(shape_b, 0), X_WB);
+  const fcl::CollisionRequestd request(1, /*enable_contact=*/false);
+  fcl::CollisionResultd near, overlap;
+  fcl::collide(&grown, &b, request, near);
+  if (!near.isCollision()) return false;
+  fcl::collide(&a, &b, request, overlap);
+  if (overlap.isCollision()) return true;
+  const fcl::DistanceRequestd distance_request(false, false, 0.0, 0.0, 1e-9, fcl::GST_LIBCCD);
+  fcl::DistanceResultd distance;
+  fcl::distance(&a, &b, distance_request, distance);
+  return distance.min_distance < m;
 }
 
 }  // namespace supportbench

@@ -35,7 +35,7 @@ struct Contact {
 
 // Separation of two placed shapes.
 struct Separation {
-  double distance_m = 0;  // signed, as in Contact
+  double distance_m = 0;                                // signed, as in Contact
   Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();  // from first toward second
   Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
@@ -49,6 +49,12 @@ struct Separation {
 Separation ComputeSeparation(const Shape& shape_a, const Eigen::Isometry3d& X_WA,
                              const Shape& shape_b, const Eigen::Isometry3d& X_WB,
                              const Eigen::Vector3d& hint_W = Eigen::Vector3d::Zero());
+
+// Whether two placed shapes come closer than margin_m (or overlap), from FCL collision and
+// GJK distance (to ~0.2 mm on round shapes). For clearance checks: microseconds per pair,
+// where ComputeSeparation's direction search on shapes apart can take milliseconds.
+bool WithinDistance(const Shape& shape_a, const Eigen::Isometry3d& X_WA, const Shape& shape_b,
+                    const Eigen::Isometry3d& X_WB, double margin_m);
 
 // Every pair of scene objects within the margin, sorted by (a, b). Uses an FCL dynamic
 // AABB tree over boxes inflated by the margin and FCL signed distance on exact primitives.

@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -578,7 +579,7 @@ Eigen::Isometry3d HandBoxPose(const Eigen::Isometry3d& X_WP) {
 }
 
 // The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
-// closer to than margin_m, or -1. Exact box-primitive separation (core/contacts.h).
+// closer to than margin_m, or -1 (core/contacts.h WithinDistance).
 int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
   static const Shape kHand =
       Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
@@ -591,7 +592,7 @@ int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, do
         r_hand + ShapeBoundingRadius(o.shape) + margin_m) {
       continue;
     }
-    if (ComputeSeparation(kHand, X_WH, o.shape, o.X_WB()).distance_m < margin_m) return j;
+    if (WithinDistance(kHand, X_WH, o.shape, o.X_WB(), margin_m)) return j;
   }
   return -1;
 }
@@ -647,6 +648,7 @@ void ManipulationOptions::Validate() const {
   positive(push_prepose_m, "push_prepose_m");
   positive(secure_gap_m, "secure_gap_m");
   positive(ready_height_m, "ready_height_m");
+  positive(transit_clearance_m, "transit_clearance_m");
   positive(palm_speed_mps, "palm_speed_mps");
   positive(action_palm_speed_mps, "action_palm_speed_mps");
   positive(approach_palm_speed_mps, "approach_palm_speed_mps");
@@ -1004,11 +1006,20 @@ MotionPlan PlanMotions(const Kinematics& kin, const Scene& scene, const Manipula
 
 // Execute: MoveBody, CreateFilteredForceTorqueSensor(H_S) filled before the action starts,
 // ExecuteAction(a, p_T) (approach, weld when lifting, raise or push), then observation.
-void Execute(Run& run, const MotionPlan& plan, const ManipulationTask& task, int S, Hand H_T,
-             Hand H_S, const ManipulationOptions& options, ManipulationResult* r) {
-  run.Reset(plan.q_ready);
+void Execute(Run& run, const Scene& scene, const MotionPlan& plan, const ManipulationTask& task,
+             int S, Hand H_T, Hand H_S, const ManipulationOptions& options, ManipulationResult* r) {
+  // The first MoveBody segment runs at transit height; skipped when nothing reaches up there.
+  double top_m = -std::numeric_limits<double>::infinity();
+  for (const Object& o : scene.objects) {
+    if (!o.is_static) top_m = std::max(top_m, MaxZ(o));
+  }
+  const bool skip_transit = options.start_above_pile && plan.move_body > 0 &&
+                            top_m < options.ready_height_m - options.transit_clearance_m;
+  run.Reset(skip_transit ? plan.segments[0].q.back() : plan.q_ready);
   run.Hold(options.settle_s);
-  for (int k = 0; k < plan.move_body; ++k) run.Execute(plan.segments[k], &r->phases);
+  for (int k = skip_transit ? 1 : 0; k < plan.move_body; ++k) {
+    run.Execute(plan.segments[k], &r->phases);
+  }
   const double sensor_on_s = run.sim().time_s();
   if (S >= 0) run.StartSensor(H_S);
   r->action_start_s = run.sim().time_s();
@@ -1052,6 +1063,20 @@ void ReadSensor(const Run& run, const ManipulationOptions& options, Manipulation
   r->trace = run.trace();
 }
 
+// An object's motion from its scene pose to X_end: displacement, rotation, drop along
+// gravity, and whether it moved or fell by the options' thresholds.
+void MeasureMotion(const Object& obj, const Eigen::Isometry3d& X_end, const Eigen::Vector3d& g_hat,
+                   const ManipulationOptions& options, ObjectOutcome* o) {
+  o->displacement_m = (X_end.translation() - obj.position_WB).norm();
+  o->rotation_deg =
+      Eigen::AngleAxisd(obj.orientation_WB.toRotationMatrix().transpose() * X_end.linear())
+          .angle() *
+      180.0 / kPi;
+  o->moved = o->displacement_m > options.moved_m || o->rotation_deg > options.moved_deg;
+  o->drop_m = (X_end.translation() - obj.position_WB).dot(g_hat);
+  o->fell = o->drop_m > options.moved_m || o->rotation_deg > options.moved_deg;
+}
+
 // AssessOutcome: per object its motion from the scene pose, whether it fell, what touches it
 // now and whether the robot touched it unexpectedly; the action's own success.
 void AssessOutcome(Run& run, const Scene& scene, const ManipulationTask& task, Hand H_T,
@@ -1063,15 +1088,7 @@ void AssessOutcome(Run& run, const Scene& scene, const ManipulationTask& task, H
     ObjectOutcome& o = r->objects[i];
     const Object& obj = scene.objects[i];
     if (!run.sim().body(i)) continue;
-    const Eigen::Isometry3d X_end = run.sim().X_WB(i);
-    o.displacement_m = (X_end.translation() - obj.position_WB).norm();
-    o.rotation_deg =
-        Eigen::AngleAxisd(obj.orientation_WB.toRotationMatrix().transpose() * X_end.linear())
-            .angle() *
-        180.0 / kPi;
-    o.moved = o.displacement_m > options.moved_m || o.rotation_deg > options.moved_deg;
-    o.drop_m = (X_end.translation() - obj.position_WB).dot(g_hat);
-    o.fell = o.drop_m > options.moved_m || o.rotation_deg > options.moved_deg;
+    MeasureMotion(obj, run.sim().X_WB(i), g_hat, options, &o);
     unsigned expected = 0;
     if (i == task.target) expected |= Run::HandBit(H_T);
     if (H_S && i == r->secured_object) expected |= Run::HandBit(*H_S);
@@ -1123,6 +1140,44 @@ void CheckInput(const Scene& scene, const SupportGraph& graph, const Manipulatio
 
 }  // namespace
 
+std::vector<int> ObjectsMovingUnaided(const Scene& scene, double duration_s,
+                                      const ManipulationOptions& options) {
+  options.Validate();
+  if (!(duration_s >= 0 && std::isfinite(duration_s))) {
+    throw std::invalid_argument("ObjectsMovingUnaided: duration_s must be finite and >= 0, got " +
+                                std::to_string(duration_s));
+  }
+  // The task runs' world without the robot (at its ready pose it touches nothing; only its
+  // hands collide), every body kept awake as in Run.
+  SimWorld sim(scene, options.world);
+  for (int i = 0; i < sim.num_objects(); ++i) {
+    if (sim.body(i)) sim.body(i)->setActivationState(DISABLE_DEACTIVATION);
+  }
+  while (sim.time_s() < duration_s - 1e-12) sim.Step();
+  const Eigen::Vector3d g_hat = scene.gravity_W.normalized();
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    if (!sim.body(i) || scene.objects[i].is_static) continue;
+    ObjectOutcome o;
+    MeasureMotion(scene.objects[i], sim.X_WB(i), g_hat, options, &o);
+    if (o.moved) out.push_back(i);
+  }
+  return out;
+}
+
+bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
+                     const ManipulationOptions& options) {
+  CheckIndex(scene, task.target, "target");
+  const Hand H_T = ChooseHands(options.X_WB, scene.objects[task.target].position_WB).first;
+  for (double yaw : kYawCandidates) {
+    if (ActingObstacle(scene, task, ActingPosesFor(scene, task, H_T, yaw, options), options)
+            .empty()) {
+      return true;
+    }
+  }
+  return false;
+}
+
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
                               const ManipulationOptions& options) {
@@ -1141,7 +1196,7 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
     Run run(scene, options);
     try {
       const MotionPlan plan = PlanMotions(run.kin(), scene, task, d.secured, H_T, H_S, options);
-      Execute(run, plan, task, d.secured, H_T, H_S, options, &r);
+      Execute(run, scene, plan, task, d.secured, H_T, H_S, options, &r);
     } catch (const Infeasible& e) {
       r.feasible = false;
       r.why += "; infeasible: " + std::string(e.what());

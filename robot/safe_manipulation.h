@@ -4,7 +4,7 @@
 //   H_T, H_S = ChooseHands(H_R, H_L, T, S)          target right of the base -> right hand acts
 //   p_S      = CalculateSecurePose(H_S, S)           palm up under S's overhang (or beside S)
 //   p_T      = CalculateTargetPose(a, H_T, T)        grasp pose (lift) / contact pose (push)
-//   p_pre,T  = CalculatePrepose(a, H_T, p_T)         10 cm above (lift) / 6 cm behind (push)
+//   p_pre,T  = CalculatePrepose(a, H_T, p_T)         6 cm above (lift) / 6 cm behind (push)
 //   q_Body   = SolveBimanualIK(H_T, p_pre,T, H_S, p_S)   both arms and the hip at once
 //   MoveBody(q_Body); FT = CreateFilteredForceTorqueSensor(H_S); ExecuteAction(a, p_T)
 //   FT.MaxForceValue > F_max ? E_new = E u {(H_S, S)} : E_corr = E \ {(T, S)}
@@ -85,7 +85,7 @@ struct ManipulationOptions {
   IkOptions ik;
   // Action geometry (m).
   double lift_height_m = 0.10;       // raise after the grasp
-  double lift_prepose_m = 0.10;      // prepose above the grasp pose
+  double lift_prepose_m = 0.06;      // prepose above the grasp pose
   double grasp_clearance_m = 0.002;  // palm above the target's top at the grasp pose
   double push_distance_m = 0.05;     // push travel of the target
   double push_prepose_m = 0.06;      // prepose behind the contact pose
@@ -104,6 +104,12 @@ struct ManipulationOptions {
   double ready_side_m = 0.30;
   // Also the transit height: palms move there before descending to poses below it.
   double ready_height_m = 0.30;
+  // Start the simulation with the palms already at transit height above their first poses
+  // (the end of the first MoveBody segment, planned from the ready pose as usual) instead of
+  // simulating that free-space transit, which is a third of a run. Only when every object's
+  // top lies transit_clearance_m below the transit height (only the hands collide).
+  bool start_above_pile = true;
+  double transit_clearance_m = 0.05;
   // Motion: joint speed as a fraction of the velocity limits, Cartesian palm speed cap and the
   // spacing of IK waypoints along straight palm paths.
   // The acting palm's approach to the target (contact-free until its end, where the
@@ -112,7 +118,7 @@ struct ManipulationOptions {
   double speed_fraction = 0.7;
   double palm_speed_mps = 0.25;
   double approach_palm_speed_mps = 0.1;
-  double action_palm_speed_mps = 0.04;
+  double action_palm_speed_mps = 0.06;
   double waypoint_spacing_m = 0.01;
   // Random IK restarts per waypoint of a straight palm path (each waypoint is seeded by the
   // previous one; a restart far from it would jump anyway). Key poses use ik.max_restarts.
@@ -120,8 +126,8 @@ struct ManipulationOptions {
   // Phases (simulated s): settle before moving, hold after each move, observe after acting.
   // Observation ends early once every object has been at rest (below rest_speed_mps and
   // rest_deg_per_s) for rest_window_s, but never before min_observe_s.
-  double settle_s = 0.5;
-  double hold_s = 0.2;
+  double settle_s = 0.25;
+  double hold_s = 0.1;
   double observe_s = 2.0;
   double min_observe_s = 0.5;
   double rest_window_s = 0.3;
@@ -249,6 +255,20 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
                               const ManipulationOptions& options = {});
+
+// The control run of a scene: duration_s of simulated time in the world every task runs in,
+// without the robot (standing at its ready pose it touches nothing). Returns the scene
+// indices of the dynamic objects that moved by moved_m / moved_deg from their scene pose.
+// A heap that passed the 2 s rest check can still creep over the 10-20 s a task lasts; what
+// moves here is no robot's doing and no support hypothesis's.
+std::vector<int> ObjectsMovingUnaided(const Scene& scene, double duration_s,
+                                      const ManipulationOptions& options = {});
+
+// Whether the acting hand has, at some finger yaw, a clear straight path for the task (the
+// descent from transit height onto the prepose and the approach and action path keep
+// approach_clearance_m from everything but the target). Geometry only: no IK, no simulation.
+bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
+                     const ManipulationOptions& options = {});
 
 // The object T rests on: its first certain supporter that is not a hand, else the first
 // supporter of any kind; -1 when the graph has none.

@@ -82,10 +82,16 @@ TEST(RobotScoring, HazardsCaughtMissedAndCache) {
   EXPECT_GT(first, 0);
   const nlohmann::json runs =
       nlohmann::json::parse(ReadTextFile((fs::path(cw.dir) / kRobotRunsFile).string()));
-  EXPECT_EQ(runs.at("version"), 2);
+  EXPECT_EQ(runs.at("version"), kRobotRunsVersion);
   bool top_down = false;
   for (const auto& t : runs.at("tasks")) top_down = top_down || t.at("kind") == "top-down";
   EXPECT_TRUE(top_down) << runs.dump(1);
+  // The control run (no robot) sees nothing move in the validation scene, and every kept
+  // task's run with the ground-truth decision is clean (the bound row's rule).
+  EXPECT_EQ(runs.at("moving_unaided"), nlohmann::json::array());
+  EXPECT_EQ(runs.at("runs").at("unaided|hold").at("outcome"), "clean");
+  EXPECT_EQ(cw_gt.outcome(RobotOutcome::kClean), cw_gt.tasks);
+  EXPECT_EQ(cw_gt.dropped_unaided, 0);
   EXPECT_FALSE(ReadDetectionSamples(cw.dir).empty());
 
   // Scoring again in the same process runs nothing new.

@@ -113,6 +113,52 @@ TEST(Separation, CylindersUprightLyingAndCrossed) {
   EXPECT_LT(AngleDeg(par.normal_W, Eigen::Vector3d(along, 0, dz).normalized()), 1e-5);
 }
 
+// Two boxes 0.30 m apart whose gap is maximal on a ridge between two linear pieces: the
+// direction search used to crawl along it for 42 s (found as a robot clearance check that
+// never ended). It now stops after a bounded number of moves, still at the distance.
+TEST(Separation, BoxesApartOnAGapRidgeEndAtTheDistance) {
+  Eigen::Matrix4d M;
+  M << 0.54030230586813977, 0.8414709848078965, 0, 0.063308256163204749,   //
+      0.8414709848078965, -0.54030230586813977, 0, -0.085287172183812404,  //
+      0, 0, -1, 0.40782243027934667,                                       //
+      0, 0, 0, 1;
+  const Eigen::Isometry3d X_WH(M);
+  const Shape hand = Box{Eigen::Vector3d(0.14, 0.09, 0.03)};
+  Object cube = MakeBox("c", Eigen::Vector3d::Constant(0.09077280084007514),
+                        {-0.054574554542260116, -0.03667990463814474, 0.04538640001019363});
+  cube.orientation_WB = Eigen::Quaterniond(0.7070088334118887, -0.7070088412074925,
+                                           -0.011768766592066111, 0.011768774995741443)
+                            .normalized();
+  const Separation s = ComputeSeparation(hand, X_WH, cube.shape, cube.X_WB());
+  EXPECT_NEAR(s.distance_m, 0.3025, 5e-4);
+  EXPECT_FALSE(WithinDistance(hand, X_WH, cube.shape, cube.X_WB(), 0.30));
+  EXPECT_TRUE(WithinDistance(hand, X_WH, cube.shape, cube.X_WB(), 0.31));
+}
+
+// WithinDistance: apart by more than the margin, within it, touching and overlapping, for
+// box, sphere and cylinder pairs, including a box corner (where the grown box alone would
+// be conservative).
+TEST(Separation, WithinDistanceDecidesByTheMargin) {
+  const Object base = MakeBox("b", {0.2, 0.2, 0.1}, {0, 0, 0.05});
+  const std::vector<Shape> shapes = {Box{Eigen::Vector3d(0.1, 0.1, 0.1)}, Sphere{0.05},
+                                     Cylinder{0.05, 0.1}};
+  for (const Shape& shape : shapes) {
+    for (double gap : {-0.002, 0.0, 0.004, 0.006, 0.02}) {
+      const Eigen::Isometry3d X(Eigen::Translation3d(0.0, 0.0, 0.15 + gap));
+      EXPECT_EQ(WithinDistance(base.shape, base.X_WB(), shape, X, 0.005), gap < 0.005)
+          << shape.index() << " gap " << gap;
+    }
+  }
+  // Sphere off the box's top corner, 4.5 mm from the corner diagonally: farther than a 3 mm
+  // margin, though inside the box grown by 3 mm on every face.
+  const double d = 0.0045, r = 0.02;
+  const Eigen::Vector3d corner(0.1, 0.1, 0.1);
+  const Eigen::Isometry3d X(
+      Eigen::Translation3d(corner + (r + d) * Eigen::Vector3d(1, 1, 1).normalized()));
+  EXPECT_FALSE(WithinDistance(base.shape, base.X_WB(), Sphere{r}, X, 0.003));
+  EXPECT_TRUE(WithinDistance(base.shape, base.X_WB(), Sphere{r}, X, 0.006));
+}
+
 TEST(Contacts, MarginDecidesContact) {
   Scene scene;
   scene.objects = {MakeTable(), MakeBox("in", {0.1, 0.1, 0.1}, {0, 0, 0.0599}),
@@ -155,7 +201,8 @@ Scene RandomCloud(int n, unsigned seed) {
             MakeObject(id, Box{{0.05 + 0.1 * u(), 0.05 + 0.1 * u(), 0.02 + 0.1 * u()}}, p, q));
         break;
       case 1:
-        scene.objects.push_back(MakeObject(id, Cylinder{0.02 + 0.04 * u(), 0.05 + 0.1 * u()}, p, q));
+        scene.objects.push_back(
+            MakeObject(id, Cylinder{0.02 + 0.04 * u(), 0.05 + 0.1 * u()}, p, q));
         break;
       default:
         scene.objects.push_back(MakeObject(id, Sphere{0.02 + 0.05 * u()}, p, q));

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -143,6 +144,46 @@ TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
     EXPECT_NE(r.why.find("unreachable"), std::string::npos) << r.why;
     EXPECT_LT(r.objects[task.target].displacement_m, 0.005);
   }
+}
+
+// The control run: nothing moves in a validation scene left alone; a ball set on a static
+// ramp rolls, and it is the only object reported.
+TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
+  Scene scene = Bundled("vl_shifted");
+  EXPECT_TRUE(ObjectsMovingUnaided(scene, 3.0).empty());
+  Object ramp;
+  ramp.id = "ramp";
+  ramp.is_static = true;
+  ramp.shape = Box{Eigen::Vector3d(0.3, 0.1, 0.02)};
+  ramp.position_WB = Eigen::Vector3d(0.1, 0.35, 0.05);
+  ramp.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
+  Object ball;
+  ball.id = "ball";
+  ball.shape = Sphere{0.02};
+  ball.position_WB = Eigen::Vector3d(0.1, 0.35, 0.05 + 0.01 / std::cos(0.2) + 0.0205);
+  ball.mass_kg = 0.1;
+  scene.objects.push_back(ramp);
+  scene.objects.push_back(ball);
+  EXPECT_EQ(ObjectsMovingUnaided(scene, 3.0), std::vector<int>{scene.IndexOf("ball")});
+  EXPECT_THROW(ObjectsMovingUnaided(scene, -1.0), std::invalid_argument);
+}
+
+// The acting hand's path check: clear above the shifted board's top box; blocked at every
+// finger yaw once a static slab hangs 5 cm above its top.
+TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
+  Scene scene = Bundled("vl_shifted");
+  ManipulationTask task;
+  task.action = ActionType::kLift;
+  task.target = scene.IndexOf("B");
+  task.from = scene.IndexOf("A");
+  EXPECT_TRUE(ActingPathClear(scene, task));
+  Object slab;
+  slab.id = "slab";
+  slab.is_static = true;
+  slab.shape = Box{Eigen::Vector3d(0.4, 0.4, 0.01)};
+  slab.position_WB = scene.objects[task.target].position_WB + Eigen::Vector3d(0, 0, 0.10);
+  scene.objects.push_back(slab);
+  EXPECT_FALSE(ActingPathClear(scene, task));
 }
 
 TEST(SafeManipulation, RefusedActionIsNotExecuted) {
