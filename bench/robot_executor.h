@@ -43,10 +43,10 @@ struct RobotTaskOptions {
   int pushes = 1;            // pushes per scene
   int extra_candidates = 2;  // candidates tried per kind beyond its count
   // Simulated seconds of the scene's control run (the task world without the robot;
-  // robot/safe_manipulation.h ObjectsMovingUnaided): longer than any task's run (6-10 s).
-  // Objects it sees move are charged to nobody, and tasks on them or on what they support
-  // are dropped before running.
-  double unaided_s = 12.0;
+  // robot/safe_manipulation.h ObjectsMovingUnaided): longer than the task runs (median 6.7 s,
+  // longest 15.7 s on the default set). Objects it sees move are charged to nobody, and tasks on
+  // them or on what they support are dropped before running.
+  double unaided_s = 16.0;
   ManipulationOptions manipulation;
 };
 
