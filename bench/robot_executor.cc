@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -16,6 +18,7 @@
 
 #include "bench/scoring.h"
 #include "core/extractor.h"
+#include "core/format.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -40,8 +43,8 @@ struct DroppedTask {
   std::string reason;  // e.g. the control run, or the ground-truth decision's outcome
 };
 
-// The key of the scene's control run in the runs cache; its `collateral` lists the objects
-// that moved unaided.
+// The key of the scene's control run in the runs cache; its moved_at_s says when each object
+// that moved unaided first moved.
 constexpr const char* kUnaidedKey = "unaided|hold";
 // Reasons of dropped tasks that are counted apart.
 constexpr const char* kUnaidedReason = "moves without the robot (control run)";
@@ -130,7 +133,7 @@ struct RobotRunCache::SceneState {
   Scene scene;
   std::vector<bool> is_static;
   SupportGraph gt, removal, truth_decisions;  // on the scene's indices
-  std::vector<bool> unaided;                  // moves in the control run
+  std::vector<double> unaided_s;              // first unaided motion (control run), or +inf
   std::string scene_hash;
   std::vector<RobotTask> tasks;
   std::vector<DroppedTask> dropped;
@@ -179,7 +182,8 @@ struct RobotSceneRunner {
     }
     const std::string hand = r.securing ? HandNodeName(*r.securing) : std::string();
     for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
-      if (i == task.target || st.is_static[i] || st.unaided[i]) continue;
+      // Moved without the robot before this run ended: nobody's doing.
+      if (i == task.target || st.is_static[i] || st.unaided_s[i] <= r.simulated_s) continue;
       const ObjectOutcome& o = r.objects[i];
       if (i == r.secured_object) out->secured_moved = o.moved;
       const bool on_hand =
@@ -236,7 +240,8 @@ struct RobotSceneRunner {
     std::vector<RobotTask> fresh;
     for (const RobotTask& t : candidates) {
       if (taken->count(t.key)) continue;
-      if (const std::string why = Unsettled(t.task.target); !why.empty()) {
+      if (const std::string why = Unsettled(t.task.target, cache.options_.min_task_s);
+          !why.empty()) {
         taken->insert(t.key);
         st.dropped.push_back({t.key, t.kind, RobotOutcome::kError, "", why});
         continue;
@@ -265,16 +270,19 @@ struct RobotSceneRunner {
         const RobotRun& naive = st.runs.at(fresh[i].key + "|naive");
         const std::string d = Decision(st.truth_decisions, fresh[i]);
         taken->insert(fresh[i].key);
+        const RobotRun* truth = d == "refused" ? nullptr : &st.runs.at(fresh[i].key + "|" + d);
+        const double end_s = std::max(naive.simulated_s, truth ? truth->simulated_s : 0.0);
         if (!Kept(naive.outcome) || kept >= count) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message});
+        } else if (const std::string why = Unsettled(fresh[i].task.target, end_s); !why.empty()) {
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "", why});
         } else if (d == "refused") {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "",
                                 "refused with ground-truth decisions"});
-        } else if (const RobotRun& truth = st.runs.at(fresh[i].key + "|" + d);
-                   truth.outcome != RobotOutcome::kClean) {
-          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, truth.message,
+        } else if (truth->outcome != RobotOutcome::kClean) {
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, truth->message,
                                 std::string(kTruthUncleanReason) + " (" + d + ": " +
-                                    RobotOutcomeName(truth.outcome) + ")"});
+                                    RobotOutcomeName(truth->outcome) + ")"});
         } else {
           st.tasks.push_back(fresh[i]);
           ++kept;
@@ -284,30 +292,31 @@ struct RobotSceneRunner {
     }
   }
 
-  // Why a task on `target` cannot be judged: it, or an object of R(target), moves in the
-  // control run without the robot. Empty when it can.
-  std::string Unsettled(int target) const {
+  // Why a task on `target` cannot be judged over its first horizon_s: it, or an object of
+  // R(target), moved in the control run without the robot by then. Empty when it can.
+  std::string Unsettled(int target, double horizon_s) const {
     std::vector<std::string> ids;
-    for (int i = 0; i < static_cast<int>(st.unaided.size()); ++i) {
-      if (st.unaided[i] && (i == target || st.removal.HasEdge(target, i))) {
+    for (int i = 0; i < static_cast<int>(st.unaided_s.size()); ++i) {
+      if (st.unaided_s[i] <= horizon_s && (i == target || st.removal.HasEdge(target, i))) {
         ids.push_back(st.scene.objects[i].id);
       }
     }
     if (ids.empty()) return "";
-    std::string out = std::string(kUnaidedReason) + ":";
+    std::string out = std::string(kUnaidedReason) + " within " + ExactNumber(horizon_s) + " s:";
     for (const std::string& id : ids) out += " " + id;
     return out;
   }
 
-  // The objects that move in the control run (cached as the run kUnaidedKey).
+  // When each object first moves in the control run (cached as the run kUnaidedKey).
   void FindUnaided() {
     if (!st.runs.count(kUnaidedKey)) {
       RobotRun control;
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        for (int i : ObjectsMovingUnaided(st.scene, cache.options_.unaided_s,
-                                          cache.options_.manipulation)) {
-          control.collateral.push_back(st.scene.objects[i].id);
+        const std::vector<double> t =
+            UnaidedMotionTimes(st.scene, cache.options_.unaided_s, cache.options_.manipulation);
+        for (std::size_t i = 0; i < t.size(); ++i) {
+          if (std::isfinite(t[i])) control.moved_at_s[st.scene.objects[i].id] = t[i];
         }
         control.outcome = RobotOutcome::kClean;
       } catch (const std::exception& e) {
@@ -318,10 +327,10 @@ struct RobotSceneRunner {
       st.runs[kUnaidedKey] = control;
       st.dirty = true;
     }
-    st.unaided.assign(st.scene.objects.size(), false);
-    for (const std::string& id : st.runs.at(kUnaidedKey).collateral) {
+    st.unaided_s.assign(st.scene.objects.size(), std::numeric_limits<double>::infinity());
+    for (const auto& [id, t] : st.runs.at(kUnaidedKey).moved_at_s) {
       const int i = st.scene.IndexOf(id);
-      if (i >= 0) st.unaided[i] = true;
+      if (i >= 0) st.unaided_s[i] = t;
     }
   }
 
@@ -469,7 +478,7 @@ struct RobotSceneRunner {
       if (!d.reason.empty()) entry["reason"] = d.reason;
       j["tasks"].push_back(entry);
     }
-    j["moving_unaided"] = st.runs.at(kUnaidedKey).collateral;
+    j["moving_unaided_s"] = st.runs.at(kUnaidedKey).moved_at_s;
     // The disk cache is an optimisation: a read-only scene folder only costs re-running.
     try {
       WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");

@@ -43,10 +43,15 @@ struct RobotTaskOptions {
   int pushes = 1;            // pushes per scene
   int extra_candidates = 2;  // candidates tried per kind beyond its count
   // Simulated seconds of the scene's control run (the task world without the robot;
-  // robot/safe_manipulation.h ObjectsMovingUnaided): longer than the task runs (median 6.7 s,
-  // longest 15.7 s on the default set). Objects it sees move are charged to nobody, and tasks on
-  // them or on what they support are dropped before running.
+  // robot/safe_manipulation.h UnaidedMotionTimes): longer than the task runs (median 6.7 s,
+  // longest 15.7 s on the default set). An object that moved there before a run ended is
+  // charged to nobody in that run, and a task on it, or on a target whose R(T) holds it, is
+  // dropped.
   double unaided_s = 16.0;
+  // No task runs shorter than this (a lift: settle, descent, approach, raise, observation):
+  // candidates whose target or R(target) moves unaided within it are dropped before running;
+  // the others are judged against their runs' own durations.
+  double min_task_s = 5.0;
   ManipulationOptions manipulation;
 };
 

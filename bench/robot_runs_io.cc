@@ -19,6 +19,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"falls_caught", r.falls_caught},
           {"collateral", r.collateral},
           {"simulated_s", r.simulated_s},
+          {"moved_at_s", r.moved_at_s},
           {"wall_s", r.wall_s}};
 }
 
@@ -64,6 +65,13 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.collateral = j.at("collateral").get<std::vector<std::string>>();
   r.wall_s = j.contains("wall_s") ? Finite(j, "wall_s") : 0.0;
   r.simulated_s = j.contains("simulated_s") ? Finite(j, "simulated_s") : 0.0;
+  if (j.contains("moved_at_s")) {
+    const nlohmann::json& m = j.at("moved_at_s");
+    if (!m.is_object()) {
+      throw InputError("field \"moved_at_s\" must be an object, got " + Excerpt(m.dump()));
+    }
+    for (const auto& [id, t] : m.items()) r.moved_at_s[id] = Finite(m, id.c_str());
+  }
   return r;
 }
 

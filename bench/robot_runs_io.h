@@ -2,8 +2,8 @@
 // bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 3, "commit",
 // "scene_hash", "runs": {"TASK|DECISION": {outcome, message, safe, fall_detected,
 // peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s}},
-// "tasks": [...], "moving_unaided": [ids]}. The run "unaided|hold" is the scene's control run
-// (the robot standing still): its collateral lists the objects that moved unaided. Only
+// "tasks": [...], "moving_unaided_s": {id: s}}. The run "unaided|hold" is the scene's control run
+// (no robot): its moved_at_s gives when each object that moved unaided first moved. Only
 // nlohmann_json, scenes/ and the outcome names (bench/robot_scoring) are needed, so the reader can
 // be fuzzed on its own (tests/fuzz).
 #pragma once
@@ -32,7 +32,9 @@ struct RobotRun {
   int objects_fallen = 0;               // objects of R(T) that fell uncaught
   int falls_caught = 0;                 // the secured object lying on the securing hand
   std::vector<std::string> collateral;  // ids of objects moved by the executor
-  double simulated_s = 0;               // simulated time of the run
+  // The control run only: simulated time at which each object that moved unaided first moved.
+  std::map<std::string, double> moved_at_s;
+  double simulated_s = 0;  // simulated time of the run
   double wall_s = 0;
 };
 

@@ -1140,12 +1140,16 @@ void CheckInput(const Scene& scene, const SupportGraph& graph, const Manipulatio
 
 }  // namespace
 
-std::vector<int> ObjectsMovingUnaided(const Scene& scene, double duration_s,
-                                      const ManipulationOptions& options) {
+std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
+                                       const ManipulationOptions& options,
+                                       double check_interval_s) {
   options.Validate();
-  if (!(duration_s >= 0 && std::isfinite(duration_s))) {
-    throw std::invalid_argument("ObjectsMovingUnaided: duration_s must be finite and >= 0, got " +
-                                std::to_string(duration_s));
+  if (!(duration_s >= 0 && std::isfinite(duration_s)) ||
+      !(check_interval_s > 0 && std::isfinite(check_interval_s))) {
+    throw std::invalid_argument(
+        "UnaidedMotionTimes: duration_s must be finite and >= 0 and check_interval_s finite and "
+        "> 0, got " +
+        std::to_string(duration_s) + " and " + std::to_string(check_interval_s));
   }
   // The task runs' world without the robot (at its ready pose it touches nothing; only its
   // hands collide), every body kept awake as in Run.
@@ -1153,14 +1157,20 @@ std::vector<int> ObjectsMovingUnaided(const Scene& scene, double duration_s,
   for (int i = 0; i < sim.num_objects(); ++i) {
     if (sim.body(i)) sim.body(i)->setActivationState(DISABLE_DEACTIVATION);
   }
-  while (sim.time_s() < duration_s - 1e-12) sim.Step();
   const Eigen::Vector3d g_hat = scene.gravity_W.normalized();
-  std::vector<int> out;
-  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
-    if (!sim.body(i) || scene.objects[i].is_static) continue;
-    ObjectOutcome o;
-    MeasureMotion(scene.objects[i], sim.X_WB(i), g_hat, options, &o);
-    if (o.moved) out.push_back(i);
+  const int n = static_cast<int>(scene.objects.size());
+  std::vector<double> out(n, std::numeric_limits<double>::infinity());
+  double next_check_s = 0;
+  while (sim.time_s() < duration_s - 1e-12) {
+    sim.Step();
+    if (sim.time_s() < next_check_s - 1e-12 && sim.time_s() < duration_s - 1e-12) continue;
+    next_check_s = sim.time_s() + check_interval_s;
+    for (int i = 0; i < n; ++i) {
+      if (!sim.body(i) || scene.objects[i].is_static || std::isfinite(out[i])) continue;
+      ObjectOutcome o;
+      MeasureMotion(scene.objects[i], sim.X_WB(i), g_hat, options, &o);
+      if (o.moved) out[i] = sim.time_s();
+    }
   }
   return out;
 }

@@ -257,12 +257,14 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationOptions& options = {});
 
 // The control run of a scene: duration_s of simulated time in the world every task runs in,
-// without the robot (standing at its ready pose it touches nothing). Returns the scene
-// indices of the dynamic objects that moved by moved_m / moved_deg from their scene pose.
-// A heap that passed the 2 s rest check can still creep over the 10-20 s a task lasts; what
-// moves here is no robot's doing and no support hypothesis's.
-std::vector<int> ObjectsMovingUnaided(const Scene& scene, double duration_s,
-                                      const ManipulationOptions& options = {});
+// without the robot (standing at its ready pose it touches nothing). Returns per scene object
+// the simulated time at which it first stood moved_m / moved_deg from its scene pose (checked
+// every check_interval_s), or +infinity (static, or never within duration_s). A heap that
+// passed the 2 s rest check can still creep over the 6-16 s a task lasts; what moves here is
+// no robot's doing and no support hypothesis's.
+std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
+                                       const ManipulationOptions& options = {},
+                                       double check_interval_s = 0.1);
 
 // Whether the acting hand has, at some finger yaw, a clear straight path for the task (the
 // descent from transit height onto the prepose and the approach and action path keep

@@ -35,7 +35,7 @@ struct WorldOptions {
   bool split_impulse = true;
   double split_impulse_threshold_m = -0.0001;
   // Error reduction: erp2 is used for split-impulse position correction, erp for
-  // non-contact constraints (joints of a future robot).
+  // non-contact constraints (the robot's joint motors and limits, robot/robot_model.h).
   double erp = 0.2;
   double erp2 = 0.8;
   // Rolling and spinning friction of round shapes (spheres, cylinders), metres.

@@ -88,7 +88,7 @@ TEST(RobotScoring, HazardsCaughtMissedAndCache) {
   EXPECT_TRUE(top_down) << runs.dump(1);
   // The control run (no robot) sees nothing move in the validation scene, and every kept
   // task's run with the ground-truth decision is clean (the bound row's rule).
-  EXPECT_EQ(runs.at("moving_unaided"), nlohmann::json::array());
+  EXPECT_EQ(runs.at("moving_unaided_s"), nlohmann::json::object());
   EXPECT_EQ(runs.at("runs").at("unaided|hold").at("outcome"), "clean");
   EXPECT_EQ(cw_gt.outcome(RobotOutcome::kClean), cw_gt.tasks);
   EXPECT_EQ(cw_gt.dropped_unaided, 0);

@@ -150,7 +150,7 @@ TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
 // ramp rolls, and it is the only object reported.
 TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
   Scene scene = Bundled("vl_shifted");
-  EXPECT_TRUE(ObjectsMovingUnaided(scene, 3.0).empty());
+  for (double t : UnaidedMotionTimes(scene, 3.0)) EXPECT_TRUE(std::isinf(t));
   Object ramp;
   ramp.id = "ramp";
   ramp.is_static = true;
@@ -164,8 +164,15 @@ TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
   ball.mass_kg = 0.1;
   scene.objects.push_back(ramp);
   scene.objects.push_back(ball);
-  EXPECT_EQ(ObjectsMovingUnaided(scene, 3.0), std::vector<int>{scene.IndexOf("ball")});
-  EXPECT_THROW(ObjectsMovingUnaided(scene, -1.0), std::invalid_argument);
+  const std::vector<double> t = UnaidedMotionTimes(scene, 3.0);
+  for (int i = 0; i < static_cast<int>(t.size()); ++i) {
+    EXPECT_EQ(std::isfinite(t[i]), i == scene.IndexOf("ball")) << scene.objects[i].id;
+  }
+  // It has rolled 10 mm down the 0.2 rad ramp within a second, not at once.
+  EXPECT_GT(t[scene.IndexOf("ball")], 0.05);
+  EXPECT_LT(t[scene.IndexOf("ball")], 1.0);
+  EXPECT_THROW(UnaidedMotionTimes(scene, -1.0), std::invalid_argument);
+  EXPECT_THROW(UnaidedMotionTimes(scene, 1.0, {}, 0.0), std::invalid_argument);
 }
 
 // The acting hand's path check: clear above the shifted board's top box; blocked at every

@@ -1,7 +1,7 @@
 // `supportbench table`: the strategy comparison table (paper Table I) on scene sets.
 //
 // Without DIR it scores the built-in default set (generated once into a cache folder, see
-// bench/dataset.h). Markdown on stdout; --csv / --json / --manifest files are written
+// bench/dataset.h). Markdown on stdout; the --csv and --json files are written
 // atomically before stdout, so a failed run prints nothing.
 #include <unistd.h>
 
