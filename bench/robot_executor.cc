@@ -270,13 +270,15 @@ struct RobotSceneRunner {
         const RobotRun& naive = st.runs.at(fresh[i].key + "|naive");
         const std::string d = Decision(st.truth_decisions, fresh[i]);
         taken->insert(fresh[i].key);
-        const RobotRun* truth = d == "refused" ? nullptr : &st.runs.at(fresh[i].key + "|" + d);
+        // The ground-truth decision ran only for candidates whose one-hand run is kept.
+        const auto truth_it = st.runs.find(fresh[i].key + "|" + d);
+        const RobotRun* truth = truth_it == st.runs.end() ? nullptr : &truth_it->second;
         const double end_s = std::max(naive.simulated_s, truth ? truth->simulated_s : 0.0);
         if (!Kept(naive.outcome) || kept >= count) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message});
         } else if (const std::string why = Unsettled(fresh[i].task.target, end_s); !why.empty()) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "", why});
-        } else if (d == "refused") {
+        } else if (d == "refused" || !truth) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "",
                                 "refused with ground-truth decisions"});
         } else if (truth->outcome != RobotOutcome::kClean) {
