@@ -19,7 +19,8 @@ const std::string kScenes = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bund
 class ManipulateCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(SUPPORTBENCH_CLI)) GTEST_SKIP() << "no " SUPPORTBENCH_CLI;
+    // A missing binary is a broken build, not a reason to pass: fail.
+    ASSERT_TRUE(std::filesystem::exists(SUPPORTBENCH_CLI)) << "no " SUPPORTBENCH_CLI;
   }
 };
 
