@@ -32,16 +32,20 @@ TEST(PileTest, RngIsPortable) {
   }
 }
 
-// The same seed draws the same pile; counts stay in range; ids are unique.
+// The same seed draws the same pile and different seeds draw different piles (a draw that
+// ignored its seed, or reused a stream, would pass the first check alone); counts stay in
+// range; ids are unique.
 TEST(PileTest, DrawIsAFunctionOfTheSeed) {
   PileOptions options;
   options.min_objects = 4;
   options.max_objects = 9;
+  std::set<std::string> distinct;
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     PileRng r1(seed), r2(seed);
     const PileDraw a = DrawPile(r1, options);
     const PileDraw b = DrawPile(r2, options);
     EXPECT_EQ(SceneToJson(a.scene), SceneToJson(b.scene));
+    distinct.insert(SceneToJson(a.scene));
     const int dynamic = static_cast<int>(a.scene.objects.size()) - 1;
     EXPECT_GE(dynamic, 4);
     EXPECT_LE(dynamic, 9);
@@ -55,6 +59,7 @@ TEST(PileTest, DrawIsAFunctionOfTheSeed) {
     }
     EXPECT_TRUE(a.scene.objects[0].is_static);
   }
+  EXPECT_EQ(distinct.size(), 30u);
 }
 
 // Over a few dozen seeds every recipe appears.
