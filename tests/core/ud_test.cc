@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <ctime>
 #include <random>
 #include <stdexcept>
 
@@ -358,8 +356,10 @@ TEST(SupportAreaRatio, GravityNotAlongMinusZ) {
   }
 }
 
-// The cost of one intersection of two overlapping 64-gons (printed; loose bound only).
-TEST(IntersectWith, CostOf64GonIntersection) {
+// Two overlapping 64-gons: the area of their intersection against CGAL
+// Boolean_set_operations_2 with the exact kernel. (Its cost, and a pile's worth of UD work,
+// are measured by bench/perf/ud_bench.cc, not here.)
+TEST(IntersectWith, OverlappingRegular64GonsMatchCgal) {
   Polygon2 a, b;
   for (int k = 0; k < 64; ++k) {
     const double t = 2 * kPi * k / 64;
@@ -367,41 +367,7 @@ TEST(IntersectWith, CostOf64GonIntersection) {
     b.emplace_back(0.07 + 0.08 * std::cos(t + 0.3), 0.02 + 0.08 * std::sin(t + 0.3));
   }
   const std::vector<Polygon2> others{b};
-  const int reps = 20000;
-  size_t vertices = 0;
-  const std::clock_t t0 = std::clock();
-  for (int i = 0; i < reps; ++i) vertices += IntersectWith(a, others)[0].size();
-  const double us = 1e6 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / reps;
-  std::printf("IntersectWith(64-gon, 64-gon): %.2f us CPU per intersection (%zu vertices)\n", us,
-              vertices / reps);
-  // Reference area from CGAL Boolean_set_operations_2 with the exact kernel.
   EXPECT_NEAR(PolygonArea(IntersectWith(a, others)[0]), 0.012456271, 1e-9);
-  EXPECT_LT(us, 1000.0);
-}
-
-// The cost of projecting a tilted cylinder (hull of 128 points) and of a 20-object pile's
-// worth of UD work: 20 projections and 30 ratios against two supporters each (printed).
-TEST(ProjectToGround, CostOfPileWorth) {
-  const Object cyl =
-      MakeObject(Cylinder{0.05, 0.2}, Eigen::Vector3d::Zero(),
-                 Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX())));
-  const int reps = 200;
-  double sink = 0;
-  const std::clock_t t0 = std::clock();
-  for (int i = 0; i < reps; ++i) {
-    std::vector<Polygon2> p;
-    for (int k = 0; k < 20; ++k) {
-      Object o = cyl;
-      o.position_WB = Eigen::Vector3d(0.03 * (k % 5), 0.03 * (k / 5), 0);
-      p.push_back(ProjectToGround(o, kDown));
-    }
-    for (int k = 0; k < 30; ++k)
-      sink += SupportAreaRatio(p[k % 20], {p[(k + 1) % 20], p[(k + 5) % 20]});
-  }
-  const double us = 1e6 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / reps;
-  std::printf("20 cylinder projections + 30 two-supporter ratios: %.1f us CPU (sink %.3f)\n", us,
-              sink / reps);
-  EXPECT_LT(us, 20000.0);
 }
 
 }  // namespace
