@@ -34,6 +34,18 @@ std::string MakeSceneDir(const fs::path& root, const std::string& name) {
   return dir.string();
 }
 
+// A scene folder for `scene` (any scene): scene.json plus the three ground-truth files.
+std::string MakeSceneDirFor(const fs::path& root, const std::string& name, const Scene& scene) {
+  const fs::path dir = root / name;
+  fs::create_directories(dir);
+  WriteFileAtomic((dir / kSceneFile).string(), SceneToJson(scene));
+  const GroundTruth gt = ComputeGroundTruth(scene, GroundTruthOptions{});
+  for (GtMode mode : {GtMode::kDirect, GtMode::kReduced, GtMode::kClosure}) {
+    WriteFileAtomic((dir / GroundTruthFileName(mode)).string(), GroundTruthGraphJson(gt, mode));
+  }
+  return dir.string();
+}
+
 SupportGraph Hypothesis(const SceneData& scene, const std::string& strategy) {
   ExtractorOptions ex;
   ex.strategy = Strategy::Parse(strategy);
@@ -111,6 +123,41 @@ TEST(RobotScoring, HazardsCaughtMissedAndCache) {
   auto other = std::make_shared<RobotRunCache>("other-commit", RobotTaskOptions{});
   other->Score(sh, Hypothesis(sh, "a10N"));
   EXPECT_GT(other->executions(), 0);
+  if (!::getenv("SUPPORTBENCH_KEEP_TEST_DIRS")) fs::remove_all(root);
+}
+
+// A candidate the executor cannot do (a box out of the robot's reach) is dropped with its
+// one-hand outcome, the same for every row, and scoring goes on with the others.
+TEST(RobotScoring, AnUnreachableCandidateIsDroppedNotScored) {
+  const fs::path root =
+      fs::temp_directory_path() / ("robot_scoring_drop_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  Scene scene = ReadSceneFile(kBundled + "vl_shifted.json");
+  Object far;
+  far.id = "far";
+  far.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
+  far.position_WB = Eigen::Vector3d(0.45, -0.45, 0.03);
+  far.mass_kg = 0.2;
+  scene.objects.push_back(far);
+  const SceneData data = LoadScene(MakeSceneDirFor(root, "far", scene), GtMode::kDirect, false);
+  auto cache = std::make_shared<RobotRunCache>("test-commit", RobotTaskOptions{});
+  const RobotScore truth = cache->ScoreBound(data, RobotBound::kGroundTruth);
+  const RobotScore ud = cache->Score(data, Hypothesis(data, "a10N+UD"));
+  EXPECT_GE(truth.dropped, 1);
+  EXPECT_EQ(ud.dropped, truth.dropped);
+  EXPECT_EQ(ud.tasks, truth.tasks);
+  EXPECT_EQ(truth.outcome(RobotOutcome::kClean), truth.tasks);
+  const nlohmann::json runs =
+      nlohmann::json::parse(ReadTextFile((fs::path(data.dir) / kRobotRunsFile).string()));
+  bool far_dropped = false;
+  for (const auto& t : runs.at("tasks")) {
+    const std::string key = t.at("key");
+    if (key.rfind("lift:far:", 0) != 0 && key.rfind("push:far:", 0) != 0) continue;
+    EXPECT_FALSE(t.at("kept").get<bool>()) << t.dump();
+    EXPECT_EQ(t.at("one_hand_outcome"), "unreachable") << t.dump();
+    far_dropped = true;
+  }
+  EXPECT_TRUE(far_dropped) << runs.dump(1);
   if (!::getenv("SUPPORTBENCH_KEEP_TEST_DIRS")) fs::remove_all(root);
 }
 
