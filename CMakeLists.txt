@@ -13,6 +13,29 @@ endif()
 # Never -march=native: Debian's PCL is built without AVX-512 and Eigen alignment would differ.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# The sanitizer build (`tools/test --sanitize` passes -fsanitize=address,undefined in CFLAGS,
+# CXXFLAGS and LDFLAGS): SUPPORTBENCH_SANITIZED for any -fsanitize, SUPPORTBENCH_ASAN for
+# AddressSanitizer.
+set(SUPPORTBENCH_SANITIZED OFF)
+set(SUPPORTBENCH_ASAN OFF)
+if("${CMAKE_C_FLAGS} ${CMAKE_CXX_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}" MATCHES "-fsanitize")
+  set(SUPPORTBENCH_SANITIZED ON)
+endif()
+if("${CMAKE_CXX_FLAGS}" MATCHES "-fsanitize=([a-z,]*,)?address")
+  set(SUPPORTBENCH_ASAN ON)
+  # One Eigen heap layout per process. Eigen's headers choose how aligned_malloc and
+  # aligned_free work, and they choose differently under AddressSanitizer: without it (as in
+  # Debian's PCL, FCL and KDL, and in our Release build) glibc's 16-byte-aligned malloc is used
+  # as is; with __SANITIZE_ADDRESS__ defined Eigen switches to its handmade scheme, which
+  # over-allocates and returns malloc() + 16. Those inline functions are instantiated on both
+  # sides of the library boundary and the dynamic linker picks one copy per symbol, so a
+  # PointCloud filled in libpcl_segmentation through our copy of vector::_M_default_append
+  # was freed by PCL's std::free at the shifted address: a real invalid free (ASan bad-free),
+  # not a false report. ASan's malloc is 16-byte aligned on x86-64 like glibc's (the psABI's
+  # alignof(max_align_t)), so Eigen may use it as is, as every library we link does.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

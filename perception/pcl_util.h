@@ -15,6 +15,16 @@
 #include <memory>
 #include <vector>
 
+// Debian's PCL (like FCL and KDL) is built for plain x86-64 without the sanitizers, so its
+// Eigen hands glibc's malloc and free through as they are (EIGEN_MALLOC_ALREADY_ALIGNED).
+// Clouds cross the library boundary both ways and the dynamic linker picks one copy of each
+// inline Eigen allocator function for the whole process, so ours must do the same: -mavx
+// or -march=native (32-byte alignment), or -fsanitize=address without the definition the
+// top-level CMakeLists.txt then adds, would switch our side to Eigen's offset handmade
+// blocks, and PCL would free() pointers that malloc() never returned.
+static_assert(EIGEN_MALLOC_ALREADY_ALIGNED,
+              "Eigen's heap layout must match Debian's PCL: see perception/pcl_util.h");
+
 namespace supportbench {
 
 // PCL's verbosity set once, process-wide, on first use: its RANSAC prints "Sample points too

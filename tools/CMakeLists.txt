@@ -27,7 +27,7 @@ add_executable(supportbench ${cli}/dispatch.c)
 target_include_directories(supportbench PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 # Static: no dynamic loader and no libc.so to map, about 1 ms less for every command. Not
 # under the sanitizers (tools/test --sanitize), whose runtimes are shared libraries.
-if(NOT "${CMAKE_C_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}" MATCHES "-fsanitize")
+if(NOT SUPPORTBENCH_SANITIZED)
   target_link_options(supportbench PRIVATE -static)
 endif()
 
