@@ -34,6 +34,19 @@ if("${CMAKE_CXX_FLAGS}" MATCHES "-fsanitize=([a-z,]*,)?address")
   # not a false report. ASan's malloc is 16-byte aligned on x86-64 like glibc's (the psABI's
   # alignof(max_align_t)), so Eigen may use it as is, as every library we link does.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # What a non-instrumented program (python3) must preload (LD_PRELOAD) to load our
+  # instrumented modules: the ASan runtime, which must come first, and libstdc++. python3
+  # does not link libstdc++, so without it ASan finds no __cxa_throw to forward its
+  # interceptor to when it starts, and the first C++ exception aborts the process on a
+  # CHECK (google/sanitizers#934, GCC PR 84428).
+  set(preload "")
+  foreach(lib libasan.so libstdc++.so.6)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${lib}
+      OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(path "${path}" REALPATH)
+    list(APPEND preload "${path}")
+  endforeach()
+  string(REPLACE ";" ":" SUPPORTBENCH_ASAN_PRELOAD "${preload}")
 endif()
 
 find_program(CCACHE_PROGRAM ccache)

@@ -18,6 +18,19 @@ set(SB_PY_TEST_ENV
   "PYTHONDONTWRITEBYTECODE=1"
   "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>")
+# The sanitizer build: python3 is not instrumented, so the ASan runtime our modules need must be
+# the first library the interpreter loads, and libstdc++ comes with it (LD_PRELOAD; why:
+# SUPPORTBENCH_ASAN_PRELOAD in the top-level CMakeLists.txt). Leak checking is off for these
+# processes (and the command lines they run, which inherit ASAN_OPTIONS): CPython and numpy
+# do not free what they allocate for the life of the interpreter (`import numpy` alone leaves
+# 218 blocks, 206 kB), and a suppression naming python3 would hide ours as well, since every
+# block our bindings allocate has the interpreter's frames on its stack. What the bindings
+# call is leak-checked by the C++ tests, the command lines by the CLI tests.
+set(SB_PY_TEST_ENV_MODIFICATION "")
+if(SUPPORTBENCH_ASAN)
+  list(APPEND SB_PY_TEST_ENV "LD_PRELOAD=${SUPPORTBENCH_ASAN_PRELOAD}")
+  set(SB_PY_TEST_ENV_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
 foreach(src ${tests})
   get_filename_component(name ${src} NAME_WE)
@@ -25,7 +38,7 @@ foreach(src ${tests})
     COMMAND ${SUPPORTBENCH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${src}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
-    ENVIRONMENT "${SB_PY_TEST_ENV}")
+    ENVIRONMENT "${SB_PY_TEST_ENV}" ENVIRONMENT_MODIFICATION "${SB_PY_TEST_ENV_MODIFICATION}")
 endforeach()
 
 add_test(NAME python_install
@@ -35,6 +48,7 @@ add_test(NAME python_install
     -DPYTHON=${SUPPORTBENCH_PYTHON_EXECUTABLE}
     -DINSTALL_DIR=${SUPPORTBENCH_PYTHON_INSTALL_DIR}
     -DSCENE=${PROJECT_SOURCE_DIR}/scenes/bundled/fig3b.json
+    -DASAN_PRELOAD=${SUPPORTBENCH_ASAN_PRELOAD}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install.cmake)
 set_tests_properties(python_install PROPERTIES LABELS "python;install" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "installed supportbench: 4 edges")
