@@ -7,6 +7,10 @@ foreach(src ${tests})
   add_dependencies(tools_${name} supportbench)
   target_compile_definitions(tools_${name} PRIVATE
     SUPPORTBENCH_CLI="$<TARGET_FILE:supportbench>")
+  # The sanitizer build links the dispatcher dynamically (tools/CMakeLists.txt).
+  if(SUPPORTBENCH_SANITIZED)
+    target_compile_definitions(tools_${name} PRIVATE SUPPORTBENCH_SANITIZED=1)
+  endif()
 endforeach()
 # tools/setup.sh on a machine with one package missing, through PATH shims (never the real
 # apt-get, never a rebuild: the build step is recorded, BUILD_DIR is the one already built).

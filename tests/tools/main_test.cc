@@ -61,13 +61,25 @@ std::string Sibling(const std::string& name) {
   return std::filesystem::path(SUPPORTBENCH_CLI).parent_path() / name;
 }
 
+// The sanitizer build links the dispatcher dynamically, against the sanitizer runtimes (which
+// bring libstdc++): the checks that hold for it still run there, the libc-only ones are skipped.
+#ifdef SUPPORTBENCH_SANITIZED
+#define SKIP_IN_SANITIZER_BUILD()                                                            \
+  GTEST_SKIP() << "sanitizer build: the dispatcher is linked dynamically, with libasan and " \
+                  "libubsan (and their libstdc++), by design (tools/CMakeLists.txt)"
+#else
+#define SKIP_IN_SANITIZER_BUILD() (void)0
+#endif
+
 TEST(Dispatcher, LinksLibcOnly) {
-  // Statically (ldd: "not a dynamic executable"), except in the sanitizer build.
+  // Statically (ldd: "not a dynamic executable").
   const std::string ldd = Shell(std::string("ldd ") + SUPPORTBENCH_CLI + " 2>&1");
   ASSERT_THAT(ldd, ::testing::AnyOf(HasSubstr("libc.so"), HasSubstr("not a dynamic executable")));
-  EXPECT_THAT(ldd, Not(HasSubstr("libstdc++")));
   for (const char* lib : kHeavyLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << lib;
   for (const char* lib : kSimLibraries) EXPECT_THAT(ldd, Not(HasSubstr(lib))) << lib;
+  SKIP_IN_SANITIZER_BUILD();
+  EXPECT_THAT(ldd, HasSubstr("not a dynamic executable"));
+  EXPECT_THAT(ldd, Not(HasSubstr("libstdc++")));
 }
 
 TEST(LightBinaries, LinkNoGlOrPcl) {
@@ -87,9 +99,11 @@ TEST(LightBinaries, VersionLoadsNothingButLibc) {
   const CliResult r = RunListingLibraries("--version");
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.out, HasSubstr("supportbench 0."));
-  for (const char* lib : {"libstdc++", "libfcl", "libBullet", "libClp"}) {
+  for (const char* lib : {"libfcl", "libBullet", "libClp"}) {
     EXPECT_THAT(r.err, Not(HasSubstr(lib))) << lib;
   }
+  SKIP_IN_SANITIZER_BUILD();
+  EXPECT_THAT(r.err, Not(HasSubstr("libstdc++")));
 }
 
 TEST(LightBinaries, ExtractLoadsNoSimulationAndClpOnlyForAnLp) {
