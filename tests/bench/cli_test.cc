@@ -30,9 +30,12 @@ class BenchCliTest : public ::testing::Test {
     fs::create_directories(root_);
     const std::string cmd = kBinary + " generate --count 3 --seed 7 --objects 3:5 --out " +
                             (root_ / "set").string() + " 2>/dev/null";
-    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    generate_status_ = std::system(cmd.c_str());
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
+  // Checked here, not in SetUpTestSuite: a failure there makes gtest skip every test of the
+  // suite, and ctest reports skipped tests as skipped, not failed.
+  void SetUp() override { ASSERT_EQ(generate_status_, 0) << "generating the suite's set failed"; }
 
   // Runs `supportbench ARGS`; keeps stdout and stderr; returns the exit code.
   int Run(const std::string& args) {
@@ -44,9 +47,11 @@ class BenchCliTest : public ::testing::Test {
   static std::string Set() { return (root_ / "set").string(); }
 
   static fs::path root_;
+  static int generate_status_;
   std::string out_, err_;
 };
 fs::path BenchCliTest::root_;
+int BenchCliTest::generate_status_ = -1;
 
 TEST_F(BenchCliTest, TablePrintsTableIAndWritesCsvJson) {
   const fs::path csv = root_ / "t.csv", json = root_ / "t.json";
