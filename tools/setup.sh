@@ -42,8 +42,13 @@ if [[ -f "$SB_BUILD/CMakeCache.txt" ]] && ! grep -q "^CMAKE_GENERATOR:INTERNAL=N
   rm -rf "$SB_BUILD/CMakeCache.txt" "$SB_BUILD/CMakeFiles"
 fi
 if [[ ! -f "$SB_BUILD/CMakeCache.txt" ]]; then
-  echo "supportbench: configuring build/ (Release)..." >&2
-  # SB_CMAKE_ARGS (set by `tools/test --sanitize`) adds to or overrides these settings.
+  # SB_CMAKE_ARGS (set by `tools/test --sanitize`) adds to or overrides these settings; the
+  # last -DCMAKE_BUILD_TYPE= wins, as in cmake itself.
+  sb_type=Release
+  for a in ${SB_CMAKE_ARGS:-}; do
+    [[ "$a" == -DCMAKE_BUILD_TYPE=* ]] && sb_type="${a#-DCMAKE_BUILD_TYPE=}"
+  done
+  echo "supportbench: configuring ${SB_BUILD#"$SB_ROOT"/}/ ($sb_type)..." >&2
   if ! cmake -S "$SB_ROOT" -B "$SB_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release ${SB_CMAKE_ARGS:-} >"$SB_LOG" 2>&1; then
     cat "$SB_LOG" >&2
     exit 1
