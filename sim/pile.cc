@@ -107,6 +107,9 @@ void HeapOptions::Validate() const {
           walled_max_s, "in (0, 60] seconds");
   require(std::isfinite(table_margin_m) && table_margin_m >= 0 && table_margin_m <= 5,
           "table_margin_m", table_margin_m, "in [0, 5]");
+  require(std::isfinite(rest_horizon_s) && rest_horizon_s >= 0 && rest_horizon_s <= 600,
+          "rest_horizon_s", rest_horizon_s, "in [0, 600] seconds");
+  require(rest_rounds >= 1 && rest_rounds <= 100, "rest_rounds", rest_rounds, "in [1, 100]");
 }
 
 void PileOptions::Validate() const {
@@ -537,7 +540,14 @@ GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
     // must pass the rest check alone first (saves the removals of a draw that is rejected).
     Scene stored =
         ParseScene(SceneToJson(settled), "generated scene (seed " + std::to_string(seed) + ")");
-    if (creeping && !CheckRest(stored, options.gt).empty()) {
+    if (heap && options.heap.rest_horizon_s > 0) {
+      // A heap must hold still over a task's length; what holds passes the rest check too
+      // (its first t_gt seconds are the same simulation).
+      SettleResult held = HoldOverHorizon(stored, options.heap.rest_horizon_s,
+                                          options.heap.rest_rounds, PileSettleOptions(options));
+      if (!CountReject(held, &out.rejects)) continue;
+      stored = std::move(held.scene);
+    } else if (creeping && !CheckRest(stored, options.gt).empty()) {
       ++out.rejects.not_at_rest;
       continue;
     }
@@ -576,7 +586,9 @@ std::string PileOptionsJson(const PileOptions& options) {
                         {"fill", h.fill},
                         {"wall_height_m", h.wall_height_m},
                         {"walled_max_s", h.walled_max_s},
-                        {"table_margin_m", h.table_margin_m}}},
+                        {"table_margin_m", h.table_margin_m},
+                        {"rest_horizon_s", h.rest_horizon_s},
+                        {"rest_rounds", h.rest_rounds}}},
                       {"min_objects", options.min_objects},
                       {"max_objects", options.max_objects},
                       {"off_centre_fraction", options.off_centre_fraction},

@@ -84,6 +84,11 @@ struct HeapOptions {
   double wall_height_m = 0.3;
   double walled_max_s = 3.0;     // settling time inside the walls, at most
   double table_margin_m = 0.35;  // table beyond the region on every side
+  // The long rest check (HoldOverHorizon): a settled heap must hold still for rest_horizon_s
+  // (a robot task's length; 0 = only the 2 s rest check). One that creeps goes on from where
+  // it crept, at most rest_rounds horizons in all, and is redrawn if it still creeps.
+  double rest_horizon_s = 16.0;
+  int rest_rounds = 3;
 
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;

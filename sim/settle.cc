@@ -107,6 +107,86 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options) {
   return fail(SettleStatus::kNotSettled, {}, 0);
 }
 
+namespace {
+
+// One horizon round: objects past the move thresholds (largest motion from the start pose),
+// or the first explosion or fall. `end` receives the poses reached.
+SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOptions& options,
+                          Scene* end) {
+  SimWorld sim(scene, options.gt.world);
+  const int n = sim.num_objects();
+  const GroundTruthOptions& gt = options.gt;
+  const int steps = std::max(1, static_cast<int>(std::lround(horizon_s / gt.world.time_step_s)));
+  const double move_m = 1e-3 * gt.move_mm;
+  const double move_rad = gt.move_deg * M_PI / 180.0;
+  const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
+  const double table_top = LowestStaticTop(scene);
+  std::vector<bool> moved(n, false);
+  SettleResult result;
+  result.status = SettleStatus::kSettled;
+  for (int step = 1; step <= steps; ++step) {
+    sim.Step();
+    std::vector<int> exploded, fell;
+    for (int i = 0; i < n; ++i) {
+      if (scene.objects[i].is_static) continue;
+      const Eigen::Isometry3d X_WB = sim.X_WB(i);
+      const double v = sim.v_WBcm(i).norm();
+      if (!std::isfinite(v) || !X_WB.translation().allFinite() || v > options.explode_speed_mps) {
+        exploded.push_back(i);
+      } else if (up_W.dot(X_WB.translation()) < table_top - kFellOff_m) {
+        fell.push_back(i);
+      }
+      const Eigen::Isometry3d X_WB0 = scene.objects[i].X_WB();
+      const double d = (X_WB.translation() - X_WB0.translation()).norm();
+      const double a = Eigen::AngleAxisd(X_WB0.linear().transpose() * X_WB.linear()).angle();
+      if (d > move_m || a > move_rad) moved[i] = true;
+    }
+    if (!exploded.empty() || !fell.empty()) {
+      result.status = exploded.empty() ? SettleStatus::kOffTable : SettleStatus::kExploded;
+      result.offenders = exploded.empty() ? fell : exploded;
+      result.simulated_s = step * gt.world.time_step_s;
+      *end = sim.CurrentScene();
+      return result;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (moved[i]) result.offenders.push_back(i);
+  }
+  if (!result.offenders.empty()) result.status = SettleStatus::kNotAtRest;
+  result.simulated_s = steps * gt.world.time_step_s;
+  *end = sim.CurrentScene();
+  return result;
+}
+
+}  // namespace
+
+SettleResult HoldOverHorizon(const Scene& scene, double horizon_s, int rounds,
+                             const SettleOptions& options) {
+  if (!(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 600)) {
+    throw std::invalid_argument("horizon_s = " + ExactNumber(horizon_s) +
+                                ": must be in (0, 600] seconds");
+  }
+  if (rounds < 1 || rounds > 100) {
+    throw std::invalid_argument("horizon rounds = " + std::to_string(rounds) +
+                                ": must be in [1, 100]");
+  }
+  SettleResult total;
+  Scene current = scene;
+  for (int round = 1; round <= rounds; ++round) {
+    Scene end;
+    SettleResult once = HorizonRound(current, horizon_s, options, &end);
+    total.simulated_s += once.simulated_s;
+    total.rounds = round;
+    total.status = once.status;
+    total.offenders = once.offenders;
+    total.scene = current;
+    if (once.status != SettleStatus::kNotAtRest) return total;
+    // Crept: go on from where the creep led, as a scene file would hold it.
+    current = ParseScene(SceneToJson(end), "heap after creeping");
+  }
+  return total;
+}
+
 SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
   options.Validate();
   SettleResult total;

@@ -52,6 +52,18 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options);
 // ends it. kSettled means `groundtruth` accepts the result.
 SettleResult SettleToRest(const Scene& scene, const SettleOptions& options);
 
+// The long rest check of a generated heap. Bullet heaps that pass a 2 s rest check can still
+// creep (balls and lying cylinders roll, boards slide) over the seconds a robot task takes.
+// Simulates `scene` (poses as a scene file holds them) for horizon_s with no early end; an
+// object whose pose leaves its start by more than gt.move_mm or gt.move_deg creeps. Then the
+// heap goes on from the poses reached (through a JSON round trip, velocities dropped) and the
+// check repeats, at most `rounds` times in all.
+//   kSettled:   no object moved over one whole horizon; `scene` is the scene that held.
+//   kNotAtRest: still creeping after `rounds`; offenders are the last round's movers.
+//   kExploded, kOffTable: as in SettleOnce (an object that creeps off the table ends it).
+SettleResult HoldOverHorizon(const Scene& scene, double horizon_s, int rounds,
+                             const SettleOptions& options);
+
 // "o3, o7" for the offenders' ids (at most `limit`, then "and N more").
 std::string OffenderList(const Scene& scene, const std::vector<int>& offenders, int limit = 10);
 

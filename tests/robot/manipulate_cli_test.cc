@@ -53,7 +53,11 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
   const std::pair<std::string, std::string> cases[] = {
       {"--action lift --target table", "--target 'table'"},
       {"--action push --target B --direction 0,0,0", "--direction '0,0,0'"},
-      {"--action lift --target B --strategy a10N --mode safe", "--mode 'safe'"}};
+      {"--action lift --target B --strategy a10N --mode safe", "--mode 'safe'"},
+      {"--action lift --target B --secure A", "--secure needs --mode safe"},
+      {"--action lift --target B --mode safe --secure Nope", "--secure 'Nope'"},
+      {"--action lift --target B --mode safe --secure table", "--secure 'table'"},
+      {"--action lift --target B --mode safe --secure B", "--secure 'B'"}};
   for (const auto& [flags, named] : cases) {
     const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_task");
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
@@ -94,6 +98,19 @@ TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
   EXPECT_EQ(csv.rfind("t_s,raw_N,filtered_units\n", 0), 0u);
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 150);
   EXPECT_NE(testing::Slurp(out + "/force_trace.svg").find("<polyline"), std::string::npos);
+}
+
+// --secure picks the object Algorithm 1 secures, as the robot table's "safe:ID" runs do, even
+// where the strategy's graph names another or none.
+TEST_F(ManipulateCli, SecureChoosesTheSecuredObject) {
+  const auto r = RunCli("manipulate " + kScenes +
+                            "vl_shifted.json --action lift --target B --strategy a10N "
+                            "--mode safe --secure C",
+                        "manip_secure");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("secured_object"), "C");
+  EXPECT_TRUE(j.at("safe_strategy").get<bool>());
 }
 
 }  // namespace

@@ -67,6 +67,62 @@ TEST(SettleTest, ExplodedIsNamed) {
   EXPECT_EQ(OffenderList(scene, result.offenders), "C");
 }
 
+// A sphere on a 3 degree ramp that ends in a wall: it rolls about 80 mm, then rests against
+// the wall. Poses as placed: the sphere 1 mm above the ramp, 80 mm up from the wall's face.
+Scene RampIntoWall() {
+  const Eigen::Quaterniond R_WR(Eigen::AngleAxisd(3.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()));
+  const Eigen::Vector3d p_WR(0, 0, 0.1);  // ramp centre; its +x end is the lower one
+  auto on_ramp = [&](Object o, const Eigen::Vector3d& p_RO) {
+    o.position_WB = p_WR + R_WR * p_RO;
+    o.orientation_WB = R_WR;
+    return o;
+  };
+  Object ramp = testing::MakeBox("ramp", 0.6, 0.3, 0.04, 0, 0, 0, 0);
+  ramp.is_static = true;
+  Object wall = testing::MakeBox("wall", 0.02, 0.3, 0.1, 0, 0, 0, 0);
+  wall.is_static = true;
+  Object ball = testing::MakeBox("ball", 0, 0, 0, 0, 0, 0, 0.2);
+  ball.shape = Sphere{0.04};
+  Scene s;
+  s.name = "ramp_into_wall";
+  s.objects = {testing::MakeTable(), on_ramp(ramp, Eigen::Vector3d(0, 0, 0)),
+               on_ramp(wall, Eigen::Vector3d(0.29, 0, 0.07)),
+               on_ramp(ball, Eigen::Vector3d(0.16, 0, 0.061))};
+  return s;
+}
+
+// A heap that holds still over the horizon is kept as it is, after one round.
+TEST(SettleTest, HoldOverHorizonKeepsAStillScene) {
+  const Scene scene = ParseScene(SceneToJson(SettleToRest(testing::Stack3(), {}).scene), "stack");
+  const SettleResult held = HoldOverHorizon(scene, 4.0, 3, SettleOptions{});
+  ASSERT_EQ(held.status, SettleStatus::kSettled) << OffenderList(scene, held.offenders);
+  EXPECT_EQ(held.rounds, 1);
+  EXPECT_EQ(SceneToJson(held.scene), SceneToJson(scene));
+}
+
+// An object that moves during the horizon fails the round; the next round starts where it
+// got to. With one round allowed the rolling ball is named; with two it comes to rest at the
+// wall and the scene returned is the one that held.
+TEST(SettleTest, HoldOverHorizonGoesOnFromWhereItCrept) {
+  const Scene scene = RampIntoWall();
+  const SettleResult once = HoldOverHorizon(scene, 2.0, 1, SettleOptions{});
+  EXPECT_EQ(once.status, SettleStatus::kNotAtRest);
+  EXPECT_EQ(OffenderList(scene, once.offenders), "ball");
+
+  const SettleResult held = HoldOverHorizon(scene, 2.0, 3, SettleOptions{});
+  ASSERT_EQ(held.status, SettleStatus::kSettled) << OffenderList(scene, held.offenders);
+  EXPECT_EQ(held.rounds, 2);
+  const double rolled_m = (held.scene.objects[3].position_WB - scene.objects[3].position_WB).norm();
+  EXPECT_GT(rolled_m, 0.07);
+  EXPECT_LT(rolled_m, 0.09);
+  EXPECT_TRUE(CheckRest(held.scene, SettleOptions{}.gt).empty());
+}
+
+TEST(SettleTest, HoldOverHorizonRejectsABadHorizon) {
+  EXPECT_THROW(HoldOverHorizon(testing::Stack3(), 0, 1, SettleOptions{}), std::invalid_argument);
+  EXPECT_THROW(HoldOverHorizon(testing::Stack3(), 1, 0, SettleOptions{}), std::invalid_argument);
+}
+
 TEST(SettleTest, ValidateNamesField) {
   SettleOptions options;
   options.max_s = -1;

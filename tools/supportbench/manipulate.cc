@@ -25,6 +25,7 @@ struct ManipulateArgs {
   std::string direction = "1,0,0";
   std::string strategy = "a10N+UD";
   std::string mode = "auto";
+  std::string secure;
   std::string out_dir;
   double f_max = 0.2;
 };
@@ -69,6 +70,9 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--mode", args->mode,
                  "auto (the action check decides), safe (Algorithm 1) or naive (one hand)")
       ->capture_default_str();
+  sub.add_option("--secure", args->secure,
+                 "With --mode safe: id of the object Algorithm 1 secures (default: the graph's "
+                 "first object at risk), as the robot table's 'safe:ID' runs do");
   sub.add_option("--f-max", args->f_max,
                  "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)")
       ->capture_default_str();
@@ -134,7 +138,18 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
     task.target = target;
     task.from = from;
     task.direction_W = direction;
-    if (mode == ManipulationMode::kSafe) {
+    if (!args->secure.empty()) {
+      if (mode != ManipulationMode::kSafe) throw UsageError("--secure needs --mode safe");
+      task.secure = scene.IndexOf(args->secure);
+      if (task.secure < 0) {
+        throw UsageError("--secure '" + args->secure + "': no object with that id in " +
+                         args->scene_path);
+      }
+      if (scene.objects[task.secure].is_static || task.secure == target) {
+        throw UsageError("--secure '" + args->secure + "': must be a dynamic object other than " +
+                         "the target in " + args->scene_path);
+      }
+    } else if (mode == ManipulationMode::kSafe) {
       std::vector<bool> is_static;
       for (const Object& o : scene.objects) is_static.push_back(o.is_static);
       if (CheckAction(graph, action, target, from, is_static).objects_to_secure.empty()) {
