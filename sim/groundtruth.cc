@@ -6,15 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
 #include "core/check.h"
 #include "scenes/scene_io.h"
+#include "sim/removal_scope.h"
 
 namespace supportbench {
 
@@ -72,20 +74,35 @@ const SupportGraph& GroundTruth::Graph(GtMode mode) const {
 }
 
 QuietWindow::QuietWindow(int num_objects, int window_samples)
-    : window_samples_(std::max(2, window_samples)) {}
+    : QuietWindow(
+          [num_objects] {
+            std::vector<int> all(std::max(0, num_objects));
+            for (int i = 0; i < num_objects; ++i) all[i] = i;
+            return all;
+          }(),
+          num_objects, window_samples) {}
+
+QuietWindow::QuietWindow(std::vector<int> objects, int num_objects, int window_samples)
+    : window_samples_(std::max(2, window_samples)),
+      objects_(std::move(objects)),
+      slot_of_(std::max(0, num_objects), -1) {
+  for (int k = 0; k < static_cast<int>(objects_.size()); ++k) slot_of_.at(objects_[k]) = k;
+}
 
 void QuietWindow::Add(const SimWorld& sim) {
-  std::vector<Eigen::Isometry3d> poses(sim.num_objects());
-  for (int i = 0; i < sim.num_objects(); ++i) poses[i] = sim.X_WB(i);
+  std::vector<Eigen::Isometry3d> poses(objects_.size());
+  for (std::size_t k = 0; k < objects_.size(); ++k) poses[k] = sim.X_WB(objects_[k]);
   samples_.push_back(std::move(poses));
   if (static_cast<int>(samples_.size()) > window_samples_) samples_.erase(samples_.begin());
 }
 
 bool QuietWindow::Quiet(int i, double move_m, double rot_rad) const {
   if (static_cast<int>(samples_.size()) < window_samples_) return false;
-  const Eigen::Isometry3d& last = samples_.back()[i];
+  const int slot = slot_of_.at(i);
+  if (slot < 0) return true;  // not watched: not in the world, it cannot move
+  const Eigen::Isometry3d& last = samples_.back()[slot];
   for (const auto& sample : samples_) {
-    const Eigen::Isometry3d& X = sample[i];
+    const Eigen::Isometry3d& X = sample[slot];
     if ((X.translation() - last.translation()).norm() > move_m) return false;
     if (Eigen::AngleAxisd(X.linear().transpose() * last.linear()).angle() > rot_rad) return false;
   }
@@ -103,89 +120,128 @@ double LowestStaticTop(const Scene& scene) {
   return std::isfinite(top) ? top : -std::numeric_limits<double>::infinity();
 }
 
+Motion RunResult::MotionOf(int i) const {
+  const auto it = std::lower_bound(simulated.begin(), simulated.end(), i);
+  if (it == simulated.end() || *it != i) return Motion{};
+  return simulated_motions[it - simulated.begin()];
+}
+
+std::vector<int> RunResult::Moved() const {
+  std::vector<int> moved;
+  for (std::size_t k = 0; k < simulated.size(); ++k) {
+    if (simulated_motions[k].moved) moved.push_back(simulated[k]);
+  }
+  return moved;
+}
+
 RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
                       bool allow_early_end, std::vector<RestForce>* forces) {
-  const int n = static_cast<int>(scene.objects.size());
-  std::vector<bool> include(n, true);
+  std::vector<bool> include(scene.objects.size(), true);
   if (removed >= 0) include.at(removed) = false;
+  return SimulateRun(scene, removed, include, options, allow_early_end, forces);
+}
+
+namespace {
+
+// Step counts and thresholds of a run, from the options.
+struct RunLimits {
+  int steps = 1;         // t_gt
+  int window_steps = 1;  // the force window
+  int sample_steps = 1;  // between quiet-window samples
+  int window_samples = 2;
+  double quiet_m = 0, quiet_rad = 0, move_m = 0, move_rad = 0;
+};
+
+RunLimits LimitsOf(const GroundTruthOptions& options) {
+  RunLimits l;
+  const double dt = options.world.time_step_s;
+  l.steps = std::max(1, static_cast<int>(std::lround(options.t_gt_s / dt)));
+  l.window_steps =
+      std::clamp(static_cast<int>(std::lround(options.force_window_s / dt)), 1, l.steps);
+  l.sample_steps = std::max(1, static_cast<int>(std::lround(options.quiet_sample_s / dt)));
+  l.window_samples =
+      1 + std::max(1, static_cast<int>(std::lround(options.quiet_s / options.quiet_sample_s)));
+  l.quiet_m = 1e-3 * options.quiet_move_mm;
+  l.quiet_rad = options.quiet_deg * M_PI / 180.0;
+  l.move_m = 1e-3 * options.move_mm;
+  l.move_rad = options.move_deg * M_PI / 180.0;
+  return l;
+}
+
+}  // namespace
+
+RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& include,
+                      const GroundTruthOptions& options, bool allow_early_end,
+                      std::vector<RestForce>* forces) {
+  const int n = static_cast<int>(scene.objects.size());
+  if (removed >= 0 && include.at(removed)) {
+    throw std::invalid_argument("SimulateRun: the removed object is in the include mask");
+  }
   SimWorld sim(scene, options.world, include);
 
+  // Only the dynamic objects in the world are watched (static and removed ones cannot move);
+  // an object whose origin drops more than kFellOff_m below the lowest static top has left
+  // the scene: it is moved, and it no longer needs watching.
   RunResult result;
   result.removed = removed;
-  result.motions.assign(n, Motion{});
-  const double dt = options.world.time_step_s;
-  const int steps = std::max(1, static_cast<int>(std::lround(options.t_gt_s / dt)));
-  const int window_steps =
-      std::clamp(static_cast<int>(std::lround(options.force_window_s / dt)), 1, steps);
-  const int sample_steps = std::max(1, static_cast<int>(std::lround(options.quiet_sample_s / dt)));
-  const int window_samples =
-      1 + std::max(1, static_cast<int>(std::lround(options.quiet_s / options.quiet_sample_s)));
-  QuietWindow window(n, window_samples);
-  const double quiet_m = 1e-3 * options.quiet_move_mm;
-  const double quiet_rad = options.quiet_deg * M_PI / 180.0;
-  const double move_m = 1e-3 * options.move_mm;
-  const double move_rad = options.move_deg * M_PI / 180.0;
-
-  // Initial poses; static and removed objects are decided (they cannot move). An object
-  // whose origin drops more than kFellOff_m below the lowest static top has left the scene:
-  // it is moved, and it no longer needs watching.
+  for (int i = 0; i < n; ++i) {
+    if (include[i] && !scene.objects[i].is_static) result.simulated.push_back(i);
+  }
+  const int m = static_cast<int>(result.simulated.size());
+  result.simulated_motions.assign(m, Motion{});
+  const RunLimits limits = LimitsOf(options);
+  QuietWindow window(result.simulated, n, limits.window_samples);
   const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
   const double fell_off_height = LowestStaticTop(scene) - kFellOff_m;
-  std::vector<Eigen::Isometry3d> X_WB0(n);
-  std::vector<bool> decided(n, false);
-  for (int i = 0; i < n; ++i) {
-    X_WB0[i] = scene.objects[i].X_WB();
-    decided[i] = !include[i] || scene.objects[i].is_static;
-  }
+  std::vector<bool> decided(m, false);
+  std::vector<Eigen::Isometry3d> X_WB0(m);
+  for (int k = 0; k < m; ++k) X_WB0[k] = scene.objects[result.simulated[k]].X_WB();
 
   std::map<std::pair<int, int>, double> impulse_sum;
   int step = 0;
-  for (step = 1; step <= steps; ++step) {
+  for (step = 1; step <= limits.steps; ++step) {
     sim.Step();
 
     // Largest motion so far per object; an object past a threshold is decided.
-    const bool sample = step % sample_steps == 0;
+    const bool sample = step % limits.sample_steps == 0;
     if (sample) window.Add(sim);
     bool all_decided = true;
     bool all_quiet = sample;
-    for (int i = 0; i < n; ++i) {
-      if (!include[i] || scene.objects[i].is_static) continue;
+    for (int k = 0; k < m; ++k) {
+      const int i = result.simulated[k];
       const Eigen::Isometry3d X = sim.X_WB(i);
-      const double d = (X.translation() - X_WB0[i].translation()).norm();
-      const double a = Eigen::AngleAxisd(X_WB0[i].linear().transpose() * X.linear()).angle();
-      Motion& m = result.motions[i];
-      m.move_mm = std::max(m.move_mm, 1e3 * d);
-      m.rot_deg = std::max(m.rot_deg, a * 180.0 / M_PI);
-      if (d > move_m || a > move_rad) {
-        m.moved = true;
-        decided[i] = true;
-      }
-      if (!decided[i]) all_decided = false;
+      const Eigen::Isometry3d& X0 = X_WB0[k];
+      const double d = (X.translation() - X0.translation()).norm();
+      const double a = Eigen::AngleAxisd(X0.linear().transpose() * X.linear()).angle();
+      Motion& motion = result.simulated_motions[k];
+      motion.move_mm = std::max(motion.move_mm, 1e3 * d);
+      motion.rot_deg = std::max(motion.rot_deg, a * 180.0 / M_PI);
+      if (d > limits.move_m || a > limits.move_rad) motion.moved = decided[k] = true;
+      if (!decided[k]) all_decided = false;
       // Every object still on the scene is watched, moved ones too: a knock-on fall (A
       // removed, B slides, C falls off B) can start after the undecided objects were quiet.
       if (all_quiet && up_W.dot(X.translation()) > fell_off_height &&
-          !window.Quiet(i, quiet_m, quiet_rad)) {
+          !window.Quiet(i, limits.quiet_m, limits.quiet_rad)) {
         all_quiet = false;
       }
     }
 
     // Rest forces: applied normal impulses of the last window, summed per pair.
-    if (forces != nullptr && step > steps - window_steps) {
+    if (forces != nullptr && step > limits.steps - limits.window_steps) {
       for (const SimWorld::PairImpulse& p : sim.LastStepNormalImpulses()) {
         impulse_sum[{p.a, p.b}] += p.impulse_Ns;
       }
     }
 
     // Early end: everything decided, or every object on the scene quiet long enough.
-    if (allow_early_end && options.early_end && (all_decided || all_quiet)) {
-      break;
-    }
+    if (allow_early_end && options.early_end && (all_decided || all_quiet)) break;
   }
-  result.simulated_s = std::min(step, steps) * dt;
+  const double dt = options.world.time_step_s;
+  result.simulated_s = std::min(step, limits.steps) * dt;
 
   if (forces != nullptr) {
     forces->clear();
-    const double window_s = window_steps * dt;
+    const double window_s = limits.window_steps * dt;
     for (const auto& [key, impulse] : impulse_sum) {
       forces->push_back({key.first, key.second, impulse / window_s});
     }
@@ -195,30 +251,29 @@ RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions&
 
 std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options, RunResult* rest) {
   RunResult run = SimulateRun(scene, -1, options, /*allow_early_end=*/false);
-  std::vector<int> moved;
-  for (int i = 0; i < static_cast<int>(run.motions.size()); ++i) {
-    if (run.motions[i].moved) moved.push_back(i);
-  }
+  std::vector<int> moved = run.Moved();
   if (rest != nullptr) *rest = std::move(run);
   return moved;
 }
 
-GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options,
-                               const std::function<void()>& on_run_done) {
-  options.Validate();
-  const int n = static_cast<int>(scene.objects.size());
-  GroundTruth gt;
-  for (const Object& obj : scene.objects) gt.ids.push_back(obj.id);
+namespace {
 
-  // Run 0 is the rest check (full length, with forces), run k > 0 removes object k - 1.
-  // Each run writes only its own slot, so any thread count gives the same. Small scenes run
-  // all at once (both cores stay busy); large ones check rest first, so a scene that is not
-  // at rest costs one run instead of n + 1.
+// The rest check (run 0, full length, with forces) and the removals (run k > 0 removes object
+// k - 1), each bounded by `scope` when given. Each run writes only its own slot, so any thread
+// count gives the same. Small scenes run all at once (both cores stay busy); large ones check
+// rest first, so a scene that is not at rest costs one run instead of n + 1. Only the workers'
+// own worlds exist at any time: memory grows with the thread count, not with n.
+std::vector<RunResult> RunAll(const Scene& scene, const GroundTruthOptions& options,
+                              const RemovalScope* scope, std::vector<RestForce>* forces,
+                              const std::function<void()>& on_run_done) {
+  const int n = static_cast<int>(scene.objects.size());
   std::vector<RunResult> runs(n + 1);
-  std::vector<RestForce> forces;
   auto run_one = [&](int k) {
     if (k == 0) {
-      runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, &forces);
+      runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, forces);
+    } else if (scope != nullptr) {
+      runs[k] = SimulateRun(scene, k - 1, scope->IncludeMask(k - 1), options,
+                            /*allow_early_end=*/true);
     } else {
       runs[k] = SimulateRun(scene, k - 1, options, /*allow_early_end=*/true);
     }
@@ -226,50 +281,29 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
   };
   constexpr int kRestFirstObjects = 32;
   const bool rest_first = n > kRestFirstObjects;
-  if (rest_first) run_one(0);
-  const bool skip_removals =
-      rest_first && std::any_of(runs[0].motions.begin(), runs[0].motions.end(),
-                                [](const Motion& m) { return m.moved; });
-  const int first = rest_first ? 1 : 0;
+  if (rest_first) {
+    run_one(0);
+    if (!runs[0].Moved().empty()) return runs;
+  }
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  if (!skip_removals) {
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<int>(first, n + 1, 1),
-          [&](const tbb::blocked_range<int>& r) {
-            for (int k = r.begin(); k < r.end(); ++k) run_one(k);
-          },
-          tbb::simple_partitioner());
-    });
-  }
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(rest_first ? 1 : 0, n + 1, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int k = r.begin(); k < r.end(); ++k) run_one(k);
+        },
+        tbb::simple_partitioner());
+  });
+  return runs;
+}
 
-  // Rest check verdict.
-  gt.rest = std::move(runs[0]);
-  for (int i = 0; i < n; ++i) {
-    if (gt.rest.motions[i].moved) gt.not_at_rest.push_back(i);
-  }
-  gt.rest_forces = std::move(forces);
-  gt.contacts = ComputeContacts(scene, ContactOptions{options.contact_margin_m});
-  gt.removal = SupportGraph(gt.ids);
-  gt.direct = SupportGraph(gt.ids);
-  gt.reduced = SupportGraph(gt.ids);
-  gt.closure = SupportGraph(gt.ids);
-  if (!gt.at_rest()) return gt;
-
-  // Removal relation R.
-  for (int k = 1; k <= n; ++k) gt.removals.push_back(std::move(runs[k]));
-  for (int x = 0; x < n; ++x) {
-    for (int y = 0; y < n; ++y) {
-      if (x != y && gt.removals[x].motions[y].moved) gt.removal.AddEdge(x, y, EdgeKind::kCertain);
-    }
-  }
-  gt.closure = gt.removal;
-
+// Direct and reduced graphs from R, the rest forces and the contact pairs.
+void AddDirectAndReduced(const Scene& scene, const GroundTruthOptions& options, GroundTruth* gt) {
   // Direct: R edges between objects touching at rest with enough normal force.
   const double g = scene.gravity_W.norm();
   std::map<std::pair<int, int>, double> force_of;
-  for (const RestForce& f : gt.rest_forces) force_of[{f.a, f.b}] = f.force_N;
-  for (const Edge& e : gt.removal.Edges()) {
+  for (const RestForce& f : gt->rest_forces) force_of[{f.a, f.b}] = f.force_N;
+  for (const Edge& e : gt->removal.Edges()) {
     const Object& a = scene.objects[e.from];
     const Object& b = scene.objects[e.to];
     double lighter = 0;
@@ -282,18 +316,54 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
     }
     const auto it = force_of.find({std::min(e.from, e.to), std::max(e.from, e.to)});
     if (it != force_of.end() && it->second > options.force_fraction * lighter * g) {
-      gt.direct.AddEdge(e.from, e.to, EdgeKind::kCertain);
+      gt->direct.AddEdge(e.from, e.to, EdgeKind::kCertain);
     }
   }
 
   // Reduced: transitive reduction on the condensation, then only pairs in contact.
   std::set<std::pair<int, int>> in_contact;
-  for (const Contact& c : gt.contacts) in_contact.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
-  for (const Edge& e : gt.removal.TransitiveReduction().Edges()) {
+  for (const Contact& c : gt->contacts) in_contact.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  for (const Edge& e : gt->removal.TransitiveReduction().Edges()) {
     if (in_contact.count({std::min(e.from, e.to), std::max(e.from, e.to)})) {
-      gt.reduced.AddEdge(e.from, e.to, EdgeKind::kCertain);
+      gt->reduced.AddEdge(e.from, e.to, EdgeKind::kCertain);
     }
   }
+}
+
+}  // namespace
+
+GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options,
+                               const std::function<void()>& on_run_done) {
+  options.Validate();
+  const int n = static_cast<int>(scene.objects.size());
+  GroundTruth gt;
+  for (const Object& obj : scene.objects) gt.ids.push_back(obj.id);
+
+  // Contact pairs first: the removal scopes are built from them.
+  gt.contacts = ComputeContacts(scene, ContactOptions{options.contact_margin_m});
+  std::unique_ptr<RemovalScope> scope;
+  if (options.bounded_removals) {
+    scope = std::make_unique<RemovalScope>(scene, gt.contacts, options.t_gt_s,
+                                           options.contact_margin_m);
+  }
+  std::vector<RunResult> runs = RunAll(scene, options, scope.get(), &gt.rest_forces, on_run_done);
+
+  // Rest check verdict.
+  gt.rest = std::move(runs[0]);
+  gt.not_at_rest = gt.rest.Moved();
+  gt.removal = SupportGraph(gt.ids);
+  gt.direct = SupportGraph(gt.ids);
+  gt.reduced = SupportGraph(gt.ids);
+  gt.closure = SupportGraph(gt.ids);
+  if (!gt.at_rest()) return gt;
+
+  // Removal relation R.
+  for (int k = 1; k <= n; ++k) gt.removals.push_back(std::move(runs[k]));
+  for (int x = 0; x < n; ++x) {
+    for (int y : gt.removals[x].Moved()) gt.removal.AddEdge(x, y, EdgeKind::kCertain);
+  }
+  gt.closure = gt.removal;
+  AddDirectAndReduced(scene, options, &gt);
   return gt;
 }
 
@@ -310,14 +380,19 @@ nlohmann::json EdgesJson(const SupportGraph& graph) {
 nlohmann::json RunJson(const GroundTruth& gt, const RunResult& run) {
   nlohmann::json motions = nlohmann::json::array();
   nlohmann::json moved = nlohmann::json::array();
-  for (int i = 0; i < static_cast<int>(run.motions.size()); ++i) {
+  for (int i = 0; i < static_cast<int>(gt.ids.size()); ++i) {
     if (i == run.removed) continue;
-    const Motion& m = run.motions[i];
+    const Motion m = run.MotionOf(i);
     motions.push_back(
         {{"id", gt.ids[i]}, {"move_mm", m.move_mm}, {"rot_deg", m.rot_deg}, {"moved", m.moved}});
     if (m.moved) moved.push_back(gt.ids[i]);
   }
-  nlohmann::json out = {{"motions", motions}, {"moved", moved}, {"simulated_s", run.simulated_s}};
+  // simulated_objects: the dynamic objects in the run's world (a bounded removal leaves out
+  // what it cannot move; their motions read zero).
+  nlohmann::json out = {{"motions", motions},
+                        {"moved", moved},
+                        {"simulated_objects", run.simulated.size()},
+                        {"simulated_s", run.simulated_s}};
   if (run.removed >= 0) out["removed"] = gt.ids[run.removed];
   return out;
 }
@@ -336,6 +411,7 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
                     {"force_fraction", options.force_fraction},
                     {"contact_margin_m", options.contact_margin_m},
                     {"early_end", options.early_end},
+                    {"bounded_removals", options.bounded_removals},
                     {"quiet_s", options.quiet_s},
                     {"quiet_sample_s", options.quiet_sample_s},
                     {"quiet_move_mm", options.quiet_move_mm},
@@ -390,7 +466,7 @@ std::string NotAtRestMessage(const Scene& scene, const GroundTruth& gt,
   std::string names;
   char buf[720];  // two %.1f of any double fit
   for (int i : gt.not_at_rest) {
-    const Motion& m = gt.rest.motions[i];
+    const Motion m = gt.rest.MotionOf(i);
     std::snprintf(buf, sizeof(buf), " (moved %.1f mm, turned %.1f deg)", m.move_mm, m.rot_deg);
     names += (names.empty() ? "" : ", ") + scene.objects[i].id + buf;
   }

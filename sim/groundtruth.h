@@ -43,6 +43,10 @@ struct GroundTruthOptions {
   double quiet_deg = 0.5;
   // Worker threads for the removals; 0 = all cores.
   int threads = 0;
+  // Each removal simulates only the objects it can affect (sim/removal_scope.h); the rest
+  // are recorded as not moved. Off: every removal simulates the whole world (the reference
+  // the bounded removals are tested against, tests/sim/removal_scope_test.cc).
+  bool bounded_removals = true;
   WorldOptions world;
 
   // Throws std::invalid_argument naming the field and value.
@@ -53,14 +57,20 @@ struct GroundTruthOptions {
 // stay close to the latest one. Robust to the velocity jitter of resting Bullet contacts.
 class QuietWindow {
  public:
+  // Watches every object of the scene.
   QuietWindow(int num_objects, int window_samples);
+  // Watches only `objects` (scene indices) of a scene of num_objects.
+  QuietWindow(std::vector<int> objects, int num_objects, int window_samples);
   void Add(const SimWorld& sim);
-  // True once the window is full and object i stayed within the bounds.
+  // True once the window is full and object i stayed within the bounds (always, once the
+  // window is full, for an object not watched).
   bool Quiet(int i, double move_m, double rot_rad) const;
 
  private:
   int window_samples_;
-  std::vector<std::vector<Eigen::Isometry3d>> samples_;  // oldest first
+  std::vector<int> objects_;                             // watched, scene indices
+  std::vector<int> slot_of_;                             // scene index -> slot, or -1
+  std::vector<std::vector<Eigen::Isometry3d>> samples_;  // oldest first, one pose per slot
 };
 
 // Largest displacement of an object during a run, from its initial pose.
@@ -70,11 +80,19 @@ struct Motion {
   bool moved = false;  // past either threshold
 };
 
-// One simulation run: the rest check (removed == -1) or the removal of one object.
+// One simulation run: the rest check (removed == -1) or the removal of one object. Only the
+// dynamic objects in the world have a motion (a bounded removal leaves most out), so a run
+// costs memory for what it simulated, not for the whole scene.
 struct RunResult {
   int removed = -1;
-  std::vector<Motion> motions;  // per scene object; the removed object's entry is zero
-  double simulated_s = 0;       // less than t_gt when the run ended early
+  std::vector<int> simulated;             // dynamic objects in the world, ascending indices
+  std::vector<Motion> simulated_motions;  // simulated_motions[k] is object simulated[k]'s
+  double simulated_s = 0;                 // less than t_gt when the run ended early
+
+  // Motion of scene object i: zero for a static, removed or unsimulated object.
+  Motion MotionOf(int i) const;
+  // Scene indices of the objects that moved, ascending.
+  std::vector<int> Moved() const;
 };
 
 // Mean normal contact force between two touching objects at rest (a < b, scene indices).
@@ -110,12 +128,19 @@ inline constexpr double kFellOff_m = 0.1;
 // `forces`, if given, receives the rest forces averaged over the last force window.
 RunResult SimulateRun(const Scene& scene, int removed, const GroundTruthOptions& options,
                       bool allow_early_end, std::vector<RestForce>* forces = nullptr);
+// The same with the objects in the world given by `include` (one flag per scene object;
+// `removed`, if >= 0, must be left out): a bounded removal.
+RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& include,
+                      const GroundTruthOptions& options, bool allow_early_end,
+                      std::vector<RestForce>* forces = nullptr);
 
 // The rest check alone (one run of t_gt): indices of objects that moved.
 std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options,
                            RunResult* rest = nullptr);
 
-// Rest check, removals (skipped when the scene is not at rest) and all three graphs.
+// Rest check, removals (skipped when the scene is not at rest) and all three graphs. With
+// options.bounded_removals each removal simulates only RemovalScope::IncludeMask; runs hold
+// no world beyond their own, so memory grows with the thread count, not with n.
 // `on_run_done`, if given, is called (from worker threads) after each of the n + 1 runs,
 // e.g. to tick a progress bar; it does not change the result.
 GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options,

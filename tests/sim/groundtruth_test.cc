@@ -179,7 +179,7 @@ TEST(GroundTruthTest, KnockOnFallIsRecorded) {
   short_run.t_gt_s = 0.4;
   short_run.force_window_s = 0.1;
   short_run.early_end = false;
-  EXPECT_FALSE(SimulateRun(scene, a, short_run, false).motions[c].moved);
+  EXPECT_FALSE(SimulateRun(scene, a, short_run, false).MotionOf(c).moved);
   EXPECT_GT(gt.removals[a].simulated_s, 0.4);
 
   GroundTruthOptions full = Fast();

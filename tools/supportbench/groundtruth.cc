@@ -19,6 +19,7 @@ struct GroundTruthArgs {
   double move_mm = 10.0;
   double move_deg = 5.0;
   int threads = 0;
+  bool full_removals = false;
   std::string details_path;
 };
 
@@ -39,6 +40,9 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
       ->capture_default_str();
   sub.add_option("--threads", args->threads, "Worker threads for removals (0 = all cores)")
       ->capture_default_str();
+  sub.add_flag("--full-removals", args->full_removals,
+               "Simulate the whole world in every removal (the reference; by default a removal "
+               "simulates only the objects it can affect, sim/removal_scope.h)");
   sub.add_option("--details", args->details_path,
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
   return [args]() {
@@ -51,14 +55,15 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
       options.move_mm = args->move_mm;
       options.move_deg = args->move_deg;
       options.threads = args->threads;
+      options.bounded_removals = !args->full_removals;
       options.force_window_s = std::min(options.force_window_s, options.t_gt_s);
       options.Validate();
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
     const Scene scene = ReadSceneFile(args->scene_path);
-    // n + 1 Bullet runs of the whole scene: a bar on a terminal, since thousands of objects
-    // take minutes.
+    // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
+    // object): a bar on a terminal, since thousands of objects take minutes.
     GroundTruth gt;
     {
       Progress progress("ground-truth runs (rest check + one removal per object)",
