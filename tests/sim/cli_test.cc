@@ -95,6 +95,23 @@ TEST_F(CliTest, GroundTruthThreadsIdentical) {
   EXPECT_EQ(Read(Path("d1")), Read(Path("d2")));
 }
 
+// --full-removals (every removal simulates the whole world) prints the same graph; its details
+// record the option and that every removal simulated all other dynamic objects.
+TEST_F(CliTest, GroundTruthFullRemovalsSameGraph) {
+  const std::string scene = kBundled + "fig3c.json";
+  ASSERT_EQ(Run("groundtruth " + scene), 0) << err_;
+  const std::string bounded = out_;
+  ASSERT_EQ(Run("groundtruth " + scene + " --full-removals --details " + Path("full")), 0) << err_;
+  EXPECT_EQ(out_, bounded);
+  const nlohmann::json d = nlohmann::json::parse(Read(Path("full")));
+  EXPECT_FALSE(d["options"]["bounded_removals"].get<bool>());
+  // fig3c: a static table and five dynamic objects.
+  for (const auto& run : d["removals"]) {
+    EXPECT_EQ(run["simulated_objects"].get<int>(), run["removed"] == "table" ? 5 : 4)
+        << run["removed"];
+  }
+}
+
 // Bad arguments and bad files exit 2 with a message naming the problem.
 TEST_F(CliTest, GroundTruthBadArguments) {
   const std::string scene = kBundled + "fig3a.json";
