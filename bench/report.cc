@@ -81,14 +81,14 @@ std::string RobotHtml(const InputTable& t) {
       "<th>Unreachable</th><th>Not achieved</th><th>Error</th><th>Refused</th><th>Hazards "
       "caught</th><th>Hazards refused</th><th>Hazards missed</th><th>Hazards unexecuted</th>"
       "<th>Safe: one hand</th><th>Safe: secured needlessly</th><th>Safe: refused "
-      "needlessly</th><th>G_corr = R</th></tr>\n",
+      "needlessly</th><th>G_corr = R</th><th>Dropped hazards flagged</th></tr>\n",
       HtmlEscape(t.robot_executor), any.tasks, any.dropped, any.dropped_unaided,
       any.dropped_truth_unclean, any.hazards, any.safe_tasks);
   for (const auto& [name, r] : rows) {
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "<td>{}</td><td>{}</td></tr>\n",
+        "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
         HtmlEscape(name), rate(r.outcome(RobotOutcome::kClean), r.tasks),
         r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
         r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
@@ -96,7 +96,8 @@ std::string RobotHtml(const InputTable& t) {
         rate(r.hazards_caught, r.hazards), rate(r.hazards_refused, r.hazards),
         rate(r.hazards_missed, r.hazards), rate(r.hazards_unexecuted, r.hazards),
         rate(r.safe_one_hand, r.safe_tasks), rate(r.safe_secured_needlessly, r.safe_tasks),
-        rate(r.safe_refused_needlessly, r.safe_tasks), rate(r.gcorr_matches, r.gcorr_checked));
+        rate(r.safe_refused_needlessly, r.safe_tasks), rate(r.gcorr_matches, r.gcorr_checked),
+        rate(r.dropped_hazards_flagged, r.dropped_hazards));
   }
   return h + "</table>\n";
 }

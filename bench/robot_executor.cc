@@ -137,6 +137,9 @@ struct RobotRunCache::SceneState {
   std::string scene_hash;
   std::vector<RobotTask> tasks;
   std::vector<DroppedTask> dropped;
+  // Dropped candidates whose one-hand run is a support fall and whose ground-truth decision
+  // refuses or does not run clean: hazards the executor cannot catch (scored by decision).
+  std::vector<RobotTask> dropped_hazards;
   std::map<std::string, RobotRun> runs;
   bool dirty = false;
 };
@@ -281,7 +284,9 @@ struct RobotSceneRunner {
         } else if (d == "refused" || !truth) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "",
                                 "refused with ground-truth decisions"});
+          if (naive.outcome == RobotOutcome::kSupportFall) st.dropped_hazards.push_back(fresh[i]);
         } else if (truth->outcome != RobotOutcome::kClean) {
+          if (naive.outcome == RobotOutcome::kSupportFall) st.dropped_hazards.push_back(fresh[i]);
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, truth->message,
                                 std::string(kTruthUncleanReason) + " (" + d + ": " +
                                     RobotOutcomeName(truth->outcome) + ")"});
@@ -548,11 +553,23 @@ struct RobotSceneRunner {
     return score;
   }
 
+  // The dropped hazards that `graph` flags: its decision secures or refuses (null graph: the
+  // always-one-hand bound, which flags none).
+  void ScoreDroppedHazards(const SupportGraph* graph, RobotScore* score) const {
+    score->dropped_hazards = static_cast<int>(st.dropped_hazards.size());
+    if (!graph) return;
+    for (const RobotTask& t : st.dropped_hazards) {
+      score->dropped_hazards_flagged += Decision(*graph, t) != "naive";
+    }
+  }
+
   RobotScore Score(const SupportGraph& hypothesis_by_name) {
     const SupportGraph hyp = MapToScene(hypothesis_by_name, st.scene);
     std::vector<std::string> decisions;
     for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t));
-    return ScoreDecisions(decisions, &hyp);
+    RobotScore score = ScoreDecisions(decisions, &hyp);
+    ScoreDroppedHazards(&hyp, &score);
+    return score;
   }
 
   RobotScore ScoreBound(RobotBound bound) {
@@ -561,8 +578,10 @@ struct RobotSceneRunner {
       decisions.push_back(bound == RobotBound::kGroundTruth ? Decision(st.truth_decisions, t)
                                                             : std::string("naive"));
     }
-    return ScoreDecisions(decisions,
-                          bound == RobotBound::kGroundTruth ? &st.truth_decisions : nullptr);
+    const SupportGraph* graph = bound == RobotBound::kGroundTruth ? &st.truth_decisions : nullptr;
+    RobotScore score = ScoreDecisions(decisions, graph);
+    ScoreDroppedHazards(graph, &score);
+    return score;
   }
 };
 

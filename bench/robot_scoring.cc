@@ -56,6 +56,8 @@ RobotScore& RobotScore::operator+=(const RobotScore& o) {
   safe_refused_needlessly += o.safe_refused_needlessly;
   gcorr_checked += o.gcorr_checked;
   gcorr_matches += o.gcorr_matches;
+  dropped_hazards += o.dropped_hazards;
+  dropped_hazards_flagged += o.dropped_hazards_flagged;
   return *this;
 }
 

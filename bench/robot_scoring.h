@@ -57,6 +57,11 @@ struct RobotScore {
   int safe_tasks = 0, safe_one_hand = 0, safe_secured_needlessly = 0, safe_refused_needlessly = 0;
   // Algorithm 1 executions whose G_corr keeps (T, S) exactly when (T, S) is in R.
   int gcorr_checked = 0, gcorr_matches = 0;
+  // Dropped hazards: candidates dropped because not even the ground-truth decision runs clean
+  // (or it refuses) although their one-hand run is a support fall: real hazards the executor
+  // cannot catch. Of those, the ones this row's decision flags (secures or refuses) rather
+  // than doing one-handed: the graph's prediction alone, no execution.
+  int dropped_hazards = 0, dropped_hazards_flagged = 0;
 
   int outcome(RobotOutcome o) const { return outcomes[static_cast<int>(o)]; }
   // Falls charged to the decision: support falls plus caught falls.

@@ -178,19 +178,24 @@ std::string RobotTable(const InputTable& table) {
   out += fmt::format(
       "\nSafety ({} hazards: tasks whose one-hand execution is a support fall; {} safe tasks). "
       "G_corr = R: Algorithm 1 runs whose corrected graph keeps (T, S) exactly when (T, S) is in "
-      "R.\n\n",
-      any.hazards, any.safe_tasks);
+      "R. Dropped hazards flagged: of the {} dropped candidates whose one-hand run is a support "
+      "fall but which not even the ground-truth decision runs clean (hazards the executor cannot "
+      "catch), those the row's decision secures or refuses instead of doing one-handed (its "
+      "graph's prediction alone).\n\n",
+      any.hazards, any.safe_tasks, any.dropped_hazards);
   out +=
       "| Decisions | Hazards caught | Hazards refused | Hazards missed | Hazards unexecuted | "
-      "Safe: one hand | Safe: secured needlessly | Safe: refused needlessly | G_corr = R |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "Safe: one hand | Safe: secured needlessly | Safe: refused needlessly | G_corr = R | "
+      "Dropped hazards flagged |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [name, r] : rows) {
     out += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name, Rate(r.hazards_caught, r.hazards),
-        Rate(r.hazards_refused, r.hazards), Rate(r.hazards_missed, r.hazards),
-        Rate(r.hazards_unexecuted, r.hazards), Rate(r.safe_one_hand, r.safe_tasks),
-        Rate(r.safe_secured_needlessly, r.safe_tasks),
-        Rate(r.safe_refused_needlessly, r.safe_tasks), Rate(r.gcorr_matches, r.gcorr_checked));
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
+        Rate(r.hazards_caught, r.hazards), Rate(r.hazards_refused, r.hazards),
+        Rate(r.hazards_missed, r.hazards), Rate(r.hazards_unexecuted, r.hazards),
+        Rate(r.safe_one_hand, r.safe_tasks), Rate(r.safe_secured_needlessly, r.safe_tasks),
+        Rate(r.safe_refused_needlessly, r.safe_tasks), Rate(r.gcorr_matches, r.gcorr_checked),
+        Rate(r.dropped_hazards_flagged, r.dropped_hazards));
   }
   return out + "\n";
 }
@@ -235,7 +240,9 @@ nlohmann::json RobotJson(const RobotScore& r) {
           {"safe_secured_needlessly", r.safe_secured_needlessly},
           {"safe_refused_needlessly", r.safe_refused_needlessly},
           {"gcorr_checked", r.gcorr_checked},
-          {"gcorr_matches", r.gcorr_matches}};
+          {"gcorr_matches", r.gcorr_matches},
+          {"dropped_hazards", r.dropped_hazards},
+          {"dropped_hazards_flagged", r.dropped_hazards_flagged}};
 }
 
 // One strategy's summary: the seven numbers plus the raw counts behind them.
@@ -274,17 +281,17 @@ std::string RobotCsvHeader() {
          "robot_hazards_refused,robot_hazards_missed,robot_hazards_unexecuted,robot_safe_tasks,"
          "robot_safe_one_hand,"
          "robot_safe_secured_needlessly,robot_safe_refused_needlessly,robot_gcorr_checked,"
-         "robot_gcorr_matches";
+         "robot_gcorr_matches,robot_dropped_hazards,robot_dropped_hazards_flagged";
 }
 std::string RobotCsvValues(const RobotScore& b) {
   std::string v =
       fmt::format(",{},{},{},{}", b.tasks, b.dropped, b.dropped_unaided, b.dropped_truth_unclean);
   for (int n : b.outcomes) v += fmt::format(",{}", n);
-  return v + fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{}", b.objects_fallen,
+  return v + fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", b.objects_fallen,
                          b.falls_caught, b.hazards, b.hazards_caught, b.hazards_refused,
                          b.hazards_missed, b.hazards_unexecuted, b.safe_tasks, b.safe_one_hand,
                          b.safe_secured_needlessly, b.safe_refused_needlessly, b.gcorr_checked,
-                         b.gcorr_matches);
+                         b.gcorr_matches, b.dropped_hazards, b.dropped_hazards_flagged);
 }
 
 }  // namespace

@@ -161,5 +161,44 @@ TEST(RobotScoring, AnUnreachableCandidateIsDroppedNotScored) {
   if (!::getenv("SUPPORTBENCH_KEEP_TEST_DIRS")) fs::remove_all(root);
 }
 
+// Two counterweighted boards side by side under one weight (the paper's VL scene doubled
+// along x): lifting the weight one-handed drops both boards, and Algorithm 1 secures only one,
+// so not even the ground-truth decision runs clean. The task is dropped, but it is a real
+// hazard: it is counted as a dropped hazard, flagged by the rows whose decision secures or
+// refuses (ground truth, a10N+UD) and not by those that lift one-handed.
+TEST(RobotScoring, AHazardNoDecisionRunsCleanIsCountedAsADroppedHazard) {
+  const fs::path root =
+      fs::temp_directory_path() / ("robot_scoring_twin_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  Scene scene = ReadSceneFile(kBundled + "vl_counterweight.json");
+  Object& support = scene.objects[scene.IndexOf("C")];
+  std::get<Box>(support.shape).size.x() = 0.22;
+  Object& weight = scene.objects[scene.IndexOf("B")];
+  std::get<Box>(weight.shape).size.x() = 0.21;
+  weight.mass_kg = 3.0;  // twice the weight for twice the boards
+  Object board = scene.objects[scene.IndexOf("A")];
+  scene.objects[scene.IndexOf("A")].position_WB.x() = -0.205;
+  board.id = "A2";
+  board.position_WB.x() = -0.095;
+  scene.objects.push_back(board);
+  const SceneData data = LoadScene(MakeSceneDirFor(root, "twin", scene), GtMode::kDirect, false);
+  ASSERT_TRUE(data.gt.HasEdge(data.truth.IndexOf("B"), data.truth.IndexOf("A")));
+  ASSERT_TRUE(data.gt.HasEdge(data.truth.IndexOf("B"), data.truth.IndexOf("A2")));
+
+  auto cache = std::make_shared<RobotRunCache>("test-commit", RobotTaskOptions{});
+  const RobotScore truth = cache->ScoreBound(data, RobotBound::kGroundTruth);
+  const RobotScore one = cache->ScoreBound(data, RobotBound::kAlwaysOneHand);
+  const RobotScore ud = cache->Score(data, Hypothesis(data, "a10N+UD"));
+  const RobotScore n = cache->Score(data, Hypothesis(data, "a10N"));
+  ASSERT_GE(truth.dropped_hazards, 1);
+  for (const RobotScore* r : {&one, &ud, &n}) EXPECT_EQ(r->dropped_hazards, truth.dropped_hazards);
+  EXPECT_EQ(truth.dropped_hazards_flagged, truth.dropped_hazards);
+  EXPECT_EQ(one.dropped_hazards_flagged, 0);
+  EXPECT_EQ(ud.dropped_hazards_flagged, truth.dropped_hazards);
+  EXPECT_EQ(n.dropped_hazards_flagged, 0);
+  EXPECT_GE(truth.dropped_truth_unclean, 1);
+  if (!::getenv("SUPPORTBENCH_KEEP_TEST_DIRS")) fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace supportbench
