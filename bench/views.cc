@@ -61,7 +61,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   const auto start = std::chrono::steady_clock::now();
   std::fprintf(stderr, "supportbench: generating the default set (%d scenes) into %s ...\n",
                spec.count, dir.c_str());
-  const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = TemporaryPathFor(dir);
   std::error_code ec;
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp + "/" + kScenesDir, ec);

@@ -66,7 +66,16 @@ void CreateOutputFolder(const std::string& path) {
   if (ec) throw OutputError("cannot create folder " + path + ": " + ec.message());
 }
 
-// Creates the parent folder, writes path.tmp.<pid>, fsyncs, renames over the target.
+std::string TemporaryPathFor(const std::string& path) {
+  char host[256] = {0};
+  if (::gethostname(host, sizeof(host) - 1) != 0 || host[0] == '\0') std::strcpy(host, "host");
+  for (char* c = host; *c; ++c) {
+    if (*c == '/' || *c == '.') *c = '_';  // one path component, one dot-free field
+  }
+  return path + ".tmp." + host + "." + std::to_string(::getpid());
+}
+
+// Creates the parent folder, writes TemporaryPathFor(path), fsyncs, renames over the target.
 void WriteFileAtomic(const std::string& path, const std::string& content) {
   const fs::path target(path);
   if (target.has_parent_path()) {
@@ -79,7 +88,7 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   }
 
   // Write and flush the temporary file; on any failure remove it.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = TemporaryPathFor(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) throw OutputError(ErrnoMessage("cannot create temporary file for", path, errno));
   const bool written = WriteAll(fd, content) && ::fsync(fd) == 0;

@@ -74,5 +74,8 @@ void CreateOutputFolder(const std::string& path);
 // missing parent folders. Throws OutputError naming the path and the reason on failure;
 // no temporary file is left behind.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+// The private temporary name for `path`: path.tmp.<host>.<pid>. The host name keeps two
+// processes with the same pid on different machines (Slurm nodes sharing a folder) apart.
+std::string TemporaryPathFor(const std::string& path);
 
 }  // namespace supportbench

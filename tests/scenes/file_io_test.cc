@@ -157,5 +157,17 @@ TEST_F(FileIoTest, GraphFileRoundTrip) {
   EXPECT_EQ(back.gt_mode, "reduced");
 }
 
+// The temporary name carries the host and the pid (processes on two Slurm nodes sharing a
+// folder can have the same pid), as one file-name field after ".tmp.".
+TEST(FileIo, TemporaryPathNamesHostAndPid) {
+  char host[256] = {0};
+  ASSERT_EQ(::gethostname(host, sizeof(host) - 1), 0);
+  std::string expected_host = host;
+  std::replace(expected_host.begin(), expected_host.end(), '.', '_');
+  const std::string tmp = TemporaryPathFor("/some/dir/scene.json");
+  EXPECT_EQ(tmp, "/some/dir/scene.json.tmp." + expected_host + "." + std::to_string(::getpid()));
+  EXPECT_EQ(fs::path(tmp).parent_path(), fs::path("/some/dir"));
+}
+
 }  // namespace
 }  // namespace supportbench
