@@ -3,17 +3,9 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/overloaded.h"
 
 namespace supportbench {
-
-namespace {
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-}  // namespace
 
 const char* ShapeTypeName(const Shape& shape) {
   return std::visit(

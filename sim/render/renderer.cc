@@ -9,16 +9,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/overloaded.h"
+
 namespace supportbench {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 // Near clipping plane of every view (m); the far plane is at infinity.
 constexpr double kNearPlane_m = 0.05;
