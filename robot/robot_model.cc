@@ -18,25 +18,10 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "sim/bullet_convert.h"
 
 namespace supportbench {
 namespace {
-
-btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform ToBt(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBt(X.translation()));
-}
-
-Eigen::Isometry3d ToEigen(const btTransform& T) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const btQuaternion q = T.getRotation();
-  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  X.translation() = ToEigen(T.getOrigin());
-  return X;
-}
 
 // Smallest mass and inertia given to links without <inertial> (pure frames), so that the
 // articulated-body algorithm never sees a massless link.
@@ -344,7 +329,7 @@ Eigen::Isometry3d RobotModel::LinkPose(const std::string& link) const {
   UpdateKinematics();
   const btTransform X_WI =
       i < 0 ? multibody_->getBaseWorldTransform() : multibody_->getLink(i).m_cachedWorldTransform;
-  return ToEigen(X_WI) * links_[i + 1].X_LI.inverse();
+  return FromBt(X_WI) * links_[i + 1].X_LI.inverse();
 }
 
 btMultiBodyLinkCollider* RobotModel::Collider(const std::string& link) const {
@@ -372,19 +357,18 @@ Eigen::Vector3d RobotModel::SensorForce_S(Hand hand) const {
   const int h = static_cast<int>(hand);
   const Eigen::Isometry3d X_WS = SensorPose(hand);
   const Eigen::Isometry3d X_WI =
-      ToEigen(multibody_->getLink(sensor_child_[h]).m_cachedWorldTransform);
+      FromBt(multibody_->getLink(sensor_child_[h]).m_cachedWorldTransform);
   const Eigen::Matrix3d R_SI = X_WS.linear().transpose() * X_WI.linear();
-  return -R_SI * ToEigen(feedback_[h]->m_reactionForces.getLinear());
+  return -R_SI * FromBt(feedback_[h]->m_reactionForces.getLinear());
 }
 
 Eigen::Vector3d RobotModel::SensorTorque_S(Hand hand) const {
   const int h = static_cast<int>(hand);
   const Eigen::Isometry3d X_WS = SensorPose(hand);
   const Eigen::Isometry3d X_SI =
-      X_WS.inverse() * ToEigen(multibody_->getLink(sensor_child_[h]).m_cachedWorldTransform);
-  const Eigen::Vector3d f_S = X_SI.linear() * ToEigen(feedback_[h]->m_reactionForces.getLinear());
-  const Eigen::Vector3d tau_S =
-      X_SI.linear() * ToEigen(feedback_[h]->m_reactionForces.getAngular());
+      X_WS.inverse() * FromBt(multibody_->getLink(sensor_child_[h]).m_cachedWorldTransform);
+  const Eigen::Vector3d f_S = X_SI.linear() * FromBt(feedback_[h]->m_reactionForces.getLinear());
+  const Eigen::Vector3d tau_S = X_SI.linear() * FromBt(feedback_[h]->m_reactionForces.getAngular());
   return -(tau_S + X_SI.translation().cross(f_S));
 }
 

@@ -11,28 +11,14 @@
 #include <string>
 #include <utility>
 
+#include "sim/bullet_convert.h"
+
 namespace supportbench {
 
 namespace {
 
 // Tag in m_userIndex3 marking bodies that stand for scene objects (m_userIndex = index).
 constexpr int kObjectTag = 0x5b0b;
-
-btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform ToBt(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.rotation());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBt(X.translation()));
-}
-
-Eigen::Isometry3d FromBt(const btTransform& X) {
-  const btQuaternion q = X.getRotation();
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  out.translation() = FromBt(X.getOrigin());
-  return out;
-}
 
 // Principal moments of a uniform shape about its centre, in the body axes (all three shapes
 // are symmetric about the body axes, so the tensor is diagonal there).
