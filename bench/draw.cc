@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/escape.h"
 #include "scenes/image_io.h"
 #include "scenes/scene_io.h"
 
@@ -151,29 +152,6 @@ std::string InlineSvg(const std::string& svg) {
   return start == std::string::npos ? svg : svg.substr(start);
 }
 
-std::string HtmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 namespace {
 
 // An SVG plot frame over [0, 1]^2: title, grid and ticks every 0.25, axis labels. Returns the
@@ -196,7 +174,7 @@ std::string UnitSquareFrame(const std::string& title, const std::string& x_label
   s += fmt::format(
       "<text x=\"{}\" y=\"14\" text-anchor=\"middle\" font-size=\"12\" "
       "font-weight=\"bold\">{}</text>\n",
-      w / 2, HtmlEscape(title));
+      w / 2, XmlEscape(title));
   s += fmt::format(
       "<rect x=\"{}\" y=\"22\" width=\"{}\" height=\"{}\" fill=\"#fafafa\" "
       "stroke=\"#888\"/>\n",
@@ -213,11 +191,11 @@ std::string UnitSquareFrame(const std::string& title, const std::string& x_label
                      f->Y(t) + 3, t);
   }
   s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", m + pw / 2, h - 2,
-                   HtmlEscape(x_label));
+                   XmlEscape(x_label));
   s += fmt::format(
       "<text x=\"10\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 10 "
       "{})\">{}</text>\n",
-      22 + ph / 2, 22 + ph / 2, HtmlEscape(y_label));
+      22 + ph / 2, 22 + ph / 2, XmlEscape(y_label));
   return s;
 }
 

@@ -39,9 +39,6 @@ std::optional<std::string> DotToSvg(const std::string& dot_text);
 // An SVG file's text without its XML prolog and DOCTYPE, for inlining into HTML.
 std::string InlineSvg(const std::string& svg);
 
-// Escapes & < > " for HTML text and attributes.
-std::string HtmlEscape(const std::string& text);
-
 // A precision (y) over recall (x) scatter in [0, 1]^2: one dot per scene, the mean marked
 // by a red cross and the micro average by a blue diamond. Returns standalone SVG text.
 std::string PrScatterSvg(const std::string& title,

@@ -10,6 +10,7 @@
 #include "bench/scoring.h"
 #include "bench/table_output.h"
 #include "bench/views.h"
+#include "core/escape.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -32,7 +33,7 @@ std::string WriteGraphFiles(const SupportGraph& graph, const std::string& title,
     WriteFileAtomic(base + ".svg", *svg);
     return InlineSvg(*svg);
   }
-  return "<pre>" + HtmlEscape(dot) + "</pre>";
+  return "<pre>" + XmlEscape(dot) + "</pre>";
 }
 
 std::string Score(const EdgeScore& s) {
@@ -124,7 +125,7 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
       const StrategyScore& s = scores.inputs[in].scenes[0].strategies[k];
       const StrategyScore& r = reduced_scores.inputs[in].scenes[0].strategies[k];
       cards += Card(fmt::format("{}<br><small>direct: {} &middot; reduced: {}</small>",
-                                HtmlEscape(name), Score(s.edges), Score(r.edges)),
+                                XmlEscape(name), Score(s.edges), Score(r.edges)),
                     svg);
     }
     // Ground truth (the paper shows the reduced graph).
@@ -145,7 +146,7 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
 
   // report.html: the Table II row(s), then the scores table and file list.
   std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>" +
-                     HtmlEscape(scene.name) + " replay</title>\n<style>\n" +
+                     XmlEscape(scene.name) + " replay</title>\n<style>\n" +
                      "body{font-family:sans-serif;margin:1.5em}"
                      ".row{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
                      ".card{margin:0;border:1px solid #ccc;padding:6px;max-width:420px}"
@@ -153,7 +154,7 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
                      "figcaption{font-weight:bold;margin-bottom:4px}"
                      "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;"
                      "text-align:right}\n</style></head><body>\n";
-  html += fmt::format("<h1>Pile {} (seed {})</h1>\n<p>{} objects; recipes:", HtmlEscape(scene.name),
+  html += fmt::format("<h1>Pile {} (seed {})</h1>\n<p>{} objects; recipes:", XmlEscape(scene.name),
                       options.seed, scene.objects.size());
   for (Recipe r : pile.recipes) html += std::string(" ") + RecipeName(r);
   html +=
@@ -169,7 +170,7 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
       html += fmt::format(
           "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
           "</tr>\n",
-          InputKindName(t.input), HtmlEscape(s.strategy), Fraction2(s.edges.precision()),
+          InputKindName(t.input), XmlEscape(s.strategy), Fraction2(s.edges.precision()),
           Fraction2(s.edges.recall()), Fraction2(s.closure.precision()),
           Fraction2(s.closure.recall()));
     }

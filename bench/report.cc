@@ -11,6 +11,7 @@
 #include "bench/robot_executor.h"
 #include "bench/table_output.h"
 #include "bench/views.h"
+#include "core/escape.h"
 #include "core/metrics.h"
 #include "scenes/scene_io.h"
 
@@ -30,7 +31,7 @@ std::string SummaryHtml(const InputTable& t) {
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}"
         "</td><td>{}</td></tr>\n",
-        HtmlEscape(s.strategy), Fraction2(s.mean_precision), Fraction2(s.mean_recall),
+        XmlEscape(s.strategy), Fraction2(s.mean_precision), Fraction2(s.mean_recall),
         Fraction2(s.micro.precision()), Fraction2(s.micro.recall()), Fraction2(s.micro.f1()),
         Fraction2(s.closure.precision()), Fraction2(s.closure.recall()));
   }
@@ -40,10 +41,10 @@ std::string SummaryHtml(const InputTable& t) {
 // Per-scene precision/recall, the paper's Table I transposed (a row per scene).
 std::string PerSceneHtml(const InputTable& t, const std::vector<std::string>& strategies) {
   std::string h = "<table><tr><th>Scene</th><th>objects</th>";
-  for (const std::string& s : strategies) h += "<th>" + HtmlEscape(s) + "<br>Prec / Rec</th>";
+  for (const std::string& s : strategies) h += "<th>" + XmlEscape(s) + "<br>Prec / Rec</th>";
   h += "</tr>\n";
   for (const SceneScore& s : t.scenes) {
-    h += fmt::format("<tr><td>{}</td><td>{}</td>", HtmlEscape(s.label), s.true_objects);
+    h += fmt::format("<tr><td>{}</td><td>{}</td>", XmlEscape(s.label), s.true_objects);
     for (const StrategyScore& r : s.strategies) {
       h += fmt::format("<td>{} / {}</td>", Fraction2(r.edges.precision()),
                        Fraction2(r.edges.recall()));
@@ -59,7 +60,7 @@ std::string EdgeList(const std::set<NamedEdge>& a, const std::set<NamedEdge>& b)
   for (const NamedEdge& e : a) {
     if (b.count(e)) continue;
     if (!out.empty()) out += ", ";
-    out += HtmlEscape(e.first) + "&rarr;" + HtmlEscape(e.second);
+    out += XmlEscape(e.first) + "&rarr;" + XmlEscape(e.second);
   }
   return out.empty() ? "none" : out;
 }
@@ -82,14 +83,14 @@ std::string RobotHtml(const InputTable& t) {
       "caught</th><th>Hazards refused</th><th>Hazards missed</th><th>Hazards unexecuted</th>"
       "<th>Safe: one hand</th><th>Safe: secured needlessly</th><th>Safe: refused "
       "needlessly</th><th>G_corr = R</th><th>Dropped hazards flagged</th></tr>\n",
-      HtmlEscape(t.robot_executor), any.tasks, any.dropped, any.dropped_unaided,
+      XmlEscape(t.robot_executor), any.tasks, any.dropped, any.dropped_unaided,
       any.dropped_truth_unclean, any.hazards, any.safe_tasks);
   for (const auto& [name, r] : rows) {
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
-        HtmlEscape(name), rate(r.outcome(RobotOutcome::kClean), r.tasks),
+        XmlEscape(name), rate(r.outcome(RobotOutcome::kClean), r.tasks),
         r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
         r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
         r.outcome(RobotOutcome::kError), r.outcome(RobotOutcome::kRefused),
@@ -121,7 +122,7 @@ std::string RocHtml(const std::vector<SceneData>& scenes) {
 
 std::string SvgOrPre(const std::string& dot) {
   if (const auto svg = DotToSvg(dot)) return InlineSvg(*svg);
-  return "<pre>" + HtmlEscape(dot) + "</pre>";
+  return "<pre>" + XmlEscape(dot) + "</pre>";
 }
 
 }  // namespace
@@ -150,13 +151,13 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
       "supportbench {} ({}). Precision and recall per eq. 6 of the paper; Mean = "
       "mean over scenes, Micro = counts summed over scenes, Closure = transitive "
       "closure of the hypothesis vs the removal relation R.</p>\n",
-      scenes.size(), GtModeName(result.gt), HtmlEscape(info.project_version),
-      HtmlEscape(info.git_commit));
+      scenes.size(), GtModeName(result.gt), XmlEscape(info.project_version),
+      XmlEscape(info.git_commit));
 
   // Tables and plots for each input kind.
   for (const InputTable& t : result.inputs) {
     html += fmt::format("<h2>{} shapes</h2>\n", InputKindName(t.input));
-    if (t.stats) html += "<p>Scenes: " + HtmlEscape(SceneStatsSummaryLine(*t.stats)) + ".</p>\n";
+    if (t.stats) html += "<p>Scenes: " + XmlEscape(SceneStatsSummaryLine(*t.stats)) + ".</p>\n";
     html += SummaryHtml(t);
     html +=
         "<h3>Precision over recall per scene (grey dots), mean (red cross), micro average "
@@ -185,7 +186,7 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
   });
   const std::size_t shown = std::min<std::size_t>(order.size(), std::max(0, options.worst));
   html += fmt::format("<h2>The {} worst scenes of {} ({} shapes, by F1)</h2>\n", shown,
-                      HtmlEscape(focus_name), InputKindName(t.input));
+                      XmlEscape(focus_name), InputKindName(t.input));
   const std::string files_dir = report_dir + "/report_files";
   for (std::size_t w = 0; w < shown; ++w) {
     const SceneScore& score = t.scenes[order[w]];
@@ -204,22 +205,22 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
       picture = "<img src=\"report_files/" + name + "\" alt=\"scene\">";
     } else if (fs::exists(data.dir + "/rgb/000000.png")) {
       picture = "<img src=\"" +
-                HtmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
+                XmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
                 "\" alt=\"scene\">";
     }
     std::string scores;
     for (const StrategyScore& r : score.strategies) {
-      scores += fmt::format("{}: {}/{} ", HtmlEscape(r.strategy), Fraction2(r.edges.precision()),
+      scores += fmt::format("{}: {}/{} ", XmlEscape(r.strategy), Fraction2(r.edges.precision()),
                             Fraction2(r.edges.recall()));
     }
     html += fmt::format(
         "<h3>{}{}</h3>\n<p>{} &mdash; {}: F1 {}; false edges: {}; missed edges: {}.<br>"
         "<small>Prec/Rec of all strategies: {}</small></p>\n<div class=\"row\">\n",
-        HtmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
-        HtmlEscape(data.dir), HtmlEscape(focus_name), Fraction2(score.strategies[focus].edges.f1()),
+        XmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
+        XmlEscape(data.dir), XmlEscape(focus_name), Fraction2(score.strategies[focus].edges.f1()),
         EdgeList(hyp, gt), EdgeList(gt, hyp), scores);
     html += "<figure class=\"card\"><figcaption>Objects</figcaption>" + picture + "</figure>\n";
-    html += "<figure class=\"card\"><figcaption>" + HtmlEscape(focus_name) + "</figcaption>" +
+    html += "<figure class=\"card\"><figcaption>" + XmlEscape(focus_name) + "</figcaption>" +
             SvgOrPre(ex.graph.ToDot(focus_name)) + "</figure>\n";
     html += "<figure class=\"card\"><figcaption>Ground truth (" +
             std::string(GtModeName(result.gt)) + ")</figcaption>" +

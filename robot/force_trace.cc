@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/escape.h"
+
 namespace supportbench {
 namespace {
 
@@ -23,24 +25,6 @@ std::string Fixed(double x, int digits) {
   s.precision(digits);
   s << x;
   return s.str();
-}
-
-// Escapes XML special characters of a title.
-std::string Xml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 // A "nice" tick step covering `span` with about `count` ticks.
@@ -88,7 +72,7 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
       << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\" "
       << "font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">"
-      << Xml(title) << "</text>\n";
+      << XmlEscape(title) << "</text>\n";
 
   // Axes with ticks and labels.
   svg << "<line x1=\"" << left << "\" y1=\"" << bottom << "\" x2=\"" << right << "\" y2=\""

@@ -19,8 +19,7 @@ TEST(DrawTest, TextDrawsGlyphPixelsOnItsBox) {
   DrawText(&image, 35, 8, "g1_box", 2, Rgb{1, 2, 3}, Rgb{4, 5, 6});
 }
 
-TEST(DrawTest, EscapeAndScatter) {
-  EXPECT_EQ(HtmlEscape("a<b>&\"c\""), "a&lt;b&gt;&amp;&quot;c&quot;");
+TEST(DrawTest, Scatter) {
   const std::string svg =
       PrScatterSvg("a10N+UD", {{0.5, 1.0}, {1.0, 0.75}}, {0.75, 0.875}, {0.8, 0.9});
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
