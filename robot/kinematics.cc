@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/random.h"
 
 namespace supportbench {
 namespace {
@@ -55,9 +56,6 @@ KDL::RigidBodyInertia ToKdlInertia(const urdf::Link& link) {
   const auto& p = link.inertial->origin.position;
   return KDL::RigidBodyInertia(link.inertial->mass, KDL::Vector(p.x, p.y, p.z));
 }
-
-// Maps raw 64-bit draws to [0, 1) without std::uniform_real_distribution.
-double Uniform01(std::mt19937_64& rng) { return (rng() >> 11) * (1.0 / 9007199254740992.0); }
 
 // Rotation error as an angle-axis vector w with R_target = exp(w) R_current (world frame).
 Eigen::Vector3d RotationErrorVector(const Eigen::Matrix3d& R_target, const Eigen::Matrix3d& R) {

@@ -8,14 +8,6 @@
 
 namespace supportbench {
 
-double StandardNormal(std::mt19937_64& rng) {
-  // u1 in (0, 1], u2 in [0, 1) from the top 53 bits of raw draws.
-  constexpr double kTwoPow53 = 9007199254740992.0;
-  const double u1 = static_cast<double>((rng() >> 11) + 1) / kTwoPow53;
-  const double u2 = static_cast<double>(rng() >> 11) / kTwoPow53;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 void WristSensorConfig::Validate() const {
   ThrowUnless(rate_Hz > 0, "WristSensorConfig: rate_Hz", "> 0", rate_Hz);
   ThrowUnless(noise_sigma_N >= 0, "WristSensorConfig: noise_sigma_N", ">= 0", noise_sigma_N);

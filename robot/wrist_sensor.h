@@ -12,13 +12,10 @@
 #include <random>
 #include <vector>
 
+#include "core/random.h"  // StandardNormal: the sensor noise
 #include "robot/robot_model.h"
 
 namespace supportbench {
-
-// A standard normal draw from raw std::mt19937_64 output (Box-Muller), identical on every
-// standard library, unlike std::normal_distribution.
-double StandardNormal(std::mt19937_64& rng);
 
 struct WristSensorConfig {
   double rate_Hz = 33.0;                   // sample rate

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/extractor.h"
+#include "core/random.h"
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
@@ -44,11 +45,6 @@ ManipulationTask ToTask(const Task& t) {
   return m;
 }
 
-// Uniform in [lo, hi) from raw mt19937_64 output (portable).
-double Draw(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-
 Object MakeBox(const std::string& id, const Eigen::Vector3d& size, const Eigen::Vector3d& p,
                double mass_kg, double friction) {
   Object o;
@@ -73,20 +69,20 @@ Task Generated(std::uint64_t seed, ActionType action) {
       std::string(action == ActionType::kLift ? "gen_lift_" : "gen_push_") + std::to_string(seed);
   Object table = MakeBox("table", {1, 1, 0.1}, {0, 0, -0.05}, 0, 0.8);
   table.is_static = true;
-  const double x = Draw(rng, -0.2, -0.05);
-  const double c_len = Draw(rng, 0.10, 0.16);
-  const double c_h = Draw(rng, 0.11, 0.14);
-  const double board_len = Draw(rng, 0.36, 0.42);
+  const double x = UniformIn(rng, -0.2, -0.05);
+  const double c_len = UniformIn(rng, 0.10, 0.16);
+  const double c_h = UniformIn(rng, 0.11, 0.14);
+  const double board_len = UniformIn(rng, 0.36, 0.42);
   const double y_end = -0.17;  // supported end of the board
   Object C = MakeBox("C", {0.14, c_len, c_h}, {x, y_end + c_len / 2, c_h / 2}, 1.0, 1.0);
   Object S =
       MakeBox("S", {0.10, board_len, 0.02}, {x, y_end + board_len / 2, c_h + 0.01}, 0.4, 1.0);
   // Inner weight: anywhere from over C's middle to well into the overhang.
-  S.p_BoBcm_B = Eigen::Vector3d(0, Draw(rng, -board_len / 2 + c_len / 2, 0.08), 0);
+  S.p_BoBcm_B = Eigen::Vector3d(0, UniformIn(rng, -board_len / 2 + c_len / 2, 0.08), 0);
   const double t_h = action == ActionType::kLift ? 0.10 : 0.12;
   const double t_w = action == ActionType::kLift ? 0.10 : 0.08;
   Object T = MakeBox("T", {t_w, t_w, t_h}, {x, y_end + c_len / 2, c_h + 0.02 + t_h / 2},
-                     Draw(rng, 1.2, 1.8), action == ActionType::kLift ? 0.8 : 0.3);
+                     UniformIn(rng, 1.2, 1.8), action == ActionType::kLift ? 0.8 : 0.3);
   s.objects = {table, C, S, T};
   return t;
 }

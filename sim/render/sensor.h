@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "scenes/camera.h"
 #include "sim/render/renderer.h"
 
@@ -44,7 +45,7 @@ class SeededRandom {
  public:
   explicit SeededRandom(std::uint64_t seed) : engine_(seed) {}
   // Uniform in [0, 1) with 53 random bits.
-  double Uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double Uniform01() { return ::supportbench::Uniform01(engine_); }
   // Standard normal by Box-Muller; the second value of each pair is kept for the next call.
   double Normal();
 

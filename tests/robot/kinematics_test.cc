@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/random.h"
+
 namespace supportbench {
 namespace {
 
@@ -17,13 +19,9 @@ Kinematics MakeKinematics() {
   return Kinematics(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
 }
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * ((rng() >> 11) * (1.0 / 9007199254740992.0));
-}
-
 Eigen::VectorXd RandomQ(const RobotDescription& d, std::mt19937_64& rng) {
   Eigen::VectorXd q(d.num_joints());
-  for (int i = 0; i < d.num_joints(); ++i) q(i) = Uniform(rng, d.lower(i), d.upper(i));
+  for (int i = 0; i < d.num_joints(); ++i) q(i) = UniformIn(rng, d.lower(i), d.upper(i));
   return q;
 }
 
@@ -202,7 +200,8 @@ TEST(Kinematics, OptionsAreValidated) {
     o.Validate();
     FAIL() << "expected a throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("tolerance_m must be > 0, got -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tolerance_m must be > 0, got -1"), std::string::npos)
+        << e.what();
   }
 }
 

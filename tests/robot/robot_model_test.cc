@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 
+#include "core/random.h"
 #include "robot/trajectory.h"
 
 namespace supportbench {
@@ -19,9 +20,7 @@ constexpr double kDt = 1.0 / 240.0;
 
 Eigen::VectorXd RandomQ(const RobotDescription& d, std::mt19937_64& rng) {
   Eigen::VectorXd q(d.num_joints());
-  for (int i = 0; i < d.num_joints(); ++i) {
-    q(i) = d.lower(i) + (d.upper(i) - d.lower(i)) * ((rng() >> 11) * (1.0 / 9007199254740992.0));
-  }
+  for (int i = 0; i < d.num_joints(); ++i) q(i) = UniformIn(rng, d.lower(i), d.upper(i));
   return q;
 }
 

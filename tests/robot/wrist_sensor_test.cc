@@ -256,22 +256,6 @@ TEST(WristSensor, CaughtObjectClearsThreshold) {
   }
 }
 
-TEST(WristSensor, StandardNormalIsStandard) {
-  std::mt19937_64 rng(5);
-  double sum = 0, sum2 = 0;
-  const int n = 200000;
-  for (int i = 0; i < n; ++i) {
-    const double x = StandardNormal(rng);
-    sum += x;
-    sum2 += x * x;
-  }
-  EXPECT_NEAR(sum / n, 0, 0.01);
-  EXPECT_NEAR(sum2 / n, 1, 0.01);
-  // Raw mt19937_64 output is standardised, so this value holds on every standard library.
-  std::mt19937_64 fixed(42);
-  EXPECT_NEAR(StandardNormal(fixed), -0.48121769980184492, 1e-12);
-}
-
 TEST(WristSensor, ConfigIsValidated) {
   WristSensorConfig config;
   config.rate_Hz = 0;
@@ -279,7 +263,8 @@ TEST(WristSensor, ConfigIsValidated) {
     config.Validate();
     FAIL() << "expected a throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rate_Hz must be > 0, got 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rate_Hz must be > 0, got 0"), std::string::npos)
+        << e.what();
   }
 }
 
