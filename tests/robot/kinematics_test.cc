@@ -8,21 +8,18 @@
 #include <cmath>
 #include <random>
 
-#include "core/random.h"
+#include "tests/robot/robot_postures.h"
 
 namespace supportbench {
 namespace {
+
+using testing::RandomQ;
+using testing::Ready;
 
 constexpr double kDeg = M_PI / 180.0;
 
 Kinematics MakeKinematics() {
   return Kinematics(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
-}
-
-Eigen::VectorXd RandomQ(const RobotDescription& d, std::mt19937_64& rng) {
-  Eigen::VectorXd q(d.num_joints());
-  for (int i = 0; i < d.num_joints(); ++i) q(i) = UniformIn(rng, d.lower(i), d.upper(i));
-  return q;
 }
 
 bool OverTabletop(const Eigen::Isometry3d& X_WP) {
@@ -38,17 +35,6 @@ Eigen::Isometry3d PalmDown(const Eigen::Vector3d& p_W, double yaw) {
                    .toRotationMatrix();
   X.translation() = p_W;
   return X;
-}
-
-// A "ready" posture: hip upright, forearms forward over the table edge.
-Eigen::VectorXd Ready(const RobotDescription& d) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(d.num_joints());
-  for (const char* side : {"left", "right"}) {
-    q(d.JointIndex(std::string(side) + "_shoulder_pitch")) = -0.6;
-    q(d.JointIndex(std::string(side) + "_elbow")) = -1.2;
-  }
-  q(d.JointIndex("hip_pitch")) = 0.3;
-  return d.Clamp(q);
 }
 
 TEST(Kinematics, JointOrderAndZeroPose) {

@@ -10,29 +10,16 @@
 #include <fstream>
 #include <random>
 
-#include "core/random.h"
 #include "robot/trajectory.h"
+#include "tests/robot/robot_postures.h"
 
 namespace supportbench {
 namespace {
 
+using testing::RandomQ;
+using testing::Ready;
+
 constexpr double kDt = 1.0 / 240.0;
-
-Eigen::VectorXd RandomQ(const RobotDescription& d, std::mt19937_64& rng) {
-  Eigen::VectorXd q(d.num_joints());
-  for (int i = 0; i < d.num_joints(); ++i) q(i) = UniformIn(rng, d.lower(i), d.upper(i));
-  return q;
-}
-
-Eigen::VectorXd Ready(const RobotDescription& d) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(d.num_joints());
-  for (const char* side : {"left", "right"}) {
-    q(d.JointIndex(std::string(side) + "_shoulder_pitch")) = -0.6;
-    q(d.JointIndex(std::string(side) + "_elbow")) = -1.2;
-  }
-  q(d.JointIndex("hip_pitch")) = 0.3;
-  return q;
-}
 
 TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
   auto world = MakeMultiBodyWorld();
