@@ -54,10 +54,17 @@ nlohmann::json GraphJson(const SupportGraph& graph, const std::string& strategy)
 // Finite doubles as numbers, others as null.
 nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
-}  // namespace
+// The flags parsed and checked: bad values are usage errors (exit 2) before anything is
+// read or simulated.
+struct ManipulateFlags {
+  ActionType action;
+  ManipulationMode mode;
+  Strategy strategy;
+  ManipulationOptions options;
+  Eigen::Vector3d direction;
+};
 
-std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
-  auto args = std::make_shared<ManipulateArgs>();
+void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--action", args->action, "lift or push")->required();
   sub.add_option("--target", args->target, "Id of the object to lift or push")->required();
@@ -78,166 +85,222 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
       ->capture_default_str();
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
+}
+
+ManipulateFlags ParseFlags(const ManipulateArgs& args) {
+  ManipulateFlags f;
+  try {
+    f.action = ParseActionType(args.action);
+    f.mode = ParseManipulationMode(args.mode);
+    f.strategy = Strategy::Parse(args.strategy);
+    f.direction = ParseVector(args.direction);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  try {
+    if (f.action == ActionType::kPush) HorizontalDirection(f.direction);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--direction '" + args.direction + "': " + e.what());
+  }
+  try {
+    f.options.filter.F_max_units = args.f_max;
+    f.options.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return f;
+}
+
+// The index of --target in the scene: it must exist and be dynamic.
+int TargetIndex(const Scene& scene, const ManipulateArgs& args) {
+  const int target = scene.IndexOf(args.target);
+  if (target < 0) {
+    throw UsageError("--target '" + args.target + "': no object with that id in " +
+                     args.scene_path);
+  }
+  if (scene.objects[target].is_static) {
+    throw UsageError("--target '" + args.target + "': the object is static in " + args.scene_path +
+                     " and cannot be moved");
+  }
+  return target;
+}
+
+// The index of --from, or by default the target's supporter in the strategy's graph.
+int FromIndex(const Scene& scene, const SupportGraph& graph, int target, const ManipulateArgs& args,
+              const Strategy& strategy) {
+  if (!args.from.empty()) {
+    const int from = scene.IndexOf(args.from);
+    if (from < 0) {
+      throw InputError(args.scene_path + ": --from: no object with id \"" + args.from + "\"");
+    }
+    if (from == target) throw UsageError("--from and --target are both \"" + args.from + "\"");
+    return from;
+  }
+  const int from = DefaultFrom(graph, target);
+  if (from < 0) {
+    throw InputError(args.scene_path + ": target \"" + args.target + "\" rests on nothing " +
+                     "in the " + strategy.Name() + " graph; pass --from");
+  }
+  return from;
+}
+
+// The object Algorithm 1 secures: --secure (safe mode only; a dynamic object other than the
+// target), or by default the graph's choice, of which there must be one in safe mode.
+void ResolveSecure(const Scene& scene, const SupportGraph& graph, const ManipulateArgs& args,
+                   const ManipulateFlags& flags, ManipulationTask* task) {
+  if (!args.secure.empty()) {
+    if (flags.mode != ManipulationMode::kSafe) throw UsageError("--secure needs --mode safe");
+    task->secure = scene.IndexOf(args.secure);
+    if (task->secure < 0) {
+      throw UsageError("--secure '" + args.secure + "': no object with that id in " +
+                       args.scene_path);
+    }
+    if (scene.objects[task->secure].is_static || task->secure == task->target) {
+      throw UsageError("--secure '" + args.secure + "': must be a dynamic object other than " +
+                       "the target in " + args.scene_path);
+    }
+  } else if (flags.mode == ManipulationMode::kSafe) {
+    std::vector<bool> is_static;
+    for (const Object& o : scene.objects) is_static.push_back(o.is_static);
+    if (CheckAction(graph, flags.action, task->target, task->from, is_static)
+            .objects_to_secure.empty()) {
+      throw UsageError("--mode 'safe': the " + flags.strategy.Name() + " graph names no object " +
+                       "to secure for " + ActionTypeName(flags.action) + " of '" + args.target +
+                       "' (nothing may fall; use --mode auto or naive)");
+    }
+  }
+}
+
+// The task on `target` (TargetIndex), from the flags; `graph` is the strategy's graph.
+ManipulationTask MakeTask(const Scene& scene, const SupportGraph& graph, int target,
+                          const ManipulateArgs& args, const ManipulateFlags& flags) {
+  ManipulationTask task;
+  task.action = flags.action;
+  task.target = target;
+  task.from = FromIndex(scene, graph, task.target, args, flags.strategy);
+  task.direction_W = flags.direction;
+  ResolveSecure(scene, graph, args, flags, &task);
+  return task;
+}
+
+// The decision part of the report: what was asked, what the check said, the hands, the
+// sensor and the detection.
+void AddDecision(const Scene& scene, const ManipulationTask& task, const ManipulateFlags& flags,
+                 const ManipulationResult& r, nlohmann::ordered_json* report) {
+  nlohmann::ordered_json& j = *report;
+  j["scene"] = scene.name;
+  j["action"] = ActionTypeName(flags.action);
+  j["target"] = scene.objects[task.target].id;
+  j["from"] = scene.objects[task.from].id;
+  if (flags.action == ActionType::kPush) {
+    const Eigen::Vector3d d = HorizontalDirection(flags.direction);
+    j["direction"] = {d.x(), d.y(), d.z()};
+  }
+  j["strategy"] = flags.strategy.Name();
+  j["mode"] = ManipulationModeName(flags.mode);
+  j["action_check"] = ActionVerdictName(r.check.verdict);
+  j["check_reasons"] = r.check.reasons;
+  j["safe_strategy"] = r.safe_strategy;
+  j["why"] = r.why;
+  j["executed"] = r.executed;
+  j["feasible"] = r.feasible;
+  j["hands"] = {
+      {"acting", r.simulated_s > 0 ? nlohmann::json(HandName(r.acting)) : nlohmann::json()},
+      {"securing", r.securing ? nlohmann::json(HandName(*r.securing)) : nlohmann::json()}};
+  j["secured_object"] =
+      r.secured_object >= 0 ? nlohmann::json(scene.objects[r.secured_object].id) : nlohmann::json();
+  std::vector<std::string> not_secured;
+  for (int o : r.not_secured) not_secured.push_back(scene.objects[o].id);
+  j["not_secured"] = not_secured;
+  j["secure_pose"] = r.secure_how.empty() ? nlohmann::json() : nlohmann::json(r.secure_how);
+  const bool sensed = r.securing && !r.trace.empty();
+  j["peak_filtered_force_units"] = sensed ? Number(r.peak_filtered_force_units) : nlohmann::json();
+  j["peak_filtered_force_N"] = sensed ? Number(r.peak_filtered_force_N) : nlohmann::json();
+  j["F_max_units"] = flags.options.filter.F_max_units;
+  j["F_max_N"] = r.F_max_N;
+  j["fall_detected"] = r.fall_detected;
+  j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();
+  j["action_start_s"] = r.action_start_s;
+}
+
+// The four graphs, success, the motion phases and the time taken.
+void AddGraphsAndMotion(const ManipulateFlags& flags, const ManipulationResult& r,
+                        nlohmann::ordered_json* report) {
+  nlohmann::ordered_json& j = *report;
+  const std::string strategy = flags.strategy.Name();
+  j["graph_estimated"] = GraphJson(r.graph_estimated, strategy);
+  j["graph_new"] = GraphJson(r.graph_new, strategy);
+  j["graph_corrected"] = GraphJson(r.graph_corrected, strategy);
+  j["graph_after_action"] = GraphJson(r.graph_after_action, strategy);
+  j["action_succeeded"] = r.action_succeeded;
+  nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+  for (const MotionPhase& ph : r.phases) {
+    phases.push_back({{"name", ph.name},
+                      {"start_s", ph.start_s},
+                      {"duration_s", ph.duration_s},
+                      {"waypoints", ph.waypoints},
+                      {"palm_path_m", ph.palm_path_m}});
+  }
+  j["phases"] = phases;
+  j["simulated_s"] = r.simulated_s;
+  j["wall_s"] = r.wall_s;
+}
+
+// OUT/force_trace.csv and the Fig. 5 style OUT/force_trace.svg; returns their paths.
+std::vector<std::string> WriteTraces(const std::string& out_dir, const Scene& scene,
+                                     const ManipulationTask& task, const ManipulateFlags& flags,
+                                     const ManipulationResult& r) {
+  const std::string csv = out_dir + "/force_trace.csv";
+  const std::string svg = out_dir + "/force_trace.svg";
+  WriteFileAtomic(csv, ForceTraceCsv(r.trace));
+  WriteFileAtomic(svg, ForceTraceSvg(r.trace, flags.options.filter.F_max_units,
+                                     flags.options.sensor.scale_N_per_unit, r.action_start_s,
+                                     scene.name + ": " + ActionTypeName(flags.action) + " " +
+                                         scene.objects[task.target].id + ", securing hand " +
+                                         (r.securing ? HandName(*r.securing) : "none")));
+  return {csv, svg};
+}
+
+// Every object's outcome, by id.
+nlohmann::ordered_json ObjectsJson(const Scene& scene, const ManipulationResult& r) {
+  nlohmann::ordered_json objects = nlohmann::ordered_json::object();
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectOutcome& o = r.objects[i];
+    objects[scene.objects[i].id] = {{"displacement_m", o.displacement_m},
+                                    {"rotation_deg", o.rotation_deg},
+                                    {"drop_m", o.drop_m},
+                                    {"moved", o.moved},
+                                    {"fell", o.fell},
+                                    {"robot_contact", o.robot_contact},
+                                    {"touches", o.touches}};
+  }
+  return objects;
+}
+
+}  // namespace
+
+std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
+  auto args = std::make_shared<ManipulateArgs>();
+  AddManipulateOptions(sub, args.get());
   return [args]() {
-    // Flags first: bad values are usage errors (exit 2) before anything is simulated.
-    ActionType action;
-    ManipulationMode mode;
-    Strategy strategy;
-    ManipulationOptions options;
-    Eigen::Vector3d direction;
-    try {
-      action = ParseActionType(args->action);
-      mode = ParseManipulationMode(args->mode);
-      strategy = Strategy::Parse(args->strategy);
-      direction = ParseVector(args->direction);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    try {
-      if (action == ActionType::kPush) HorizontalDirection(direction);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError("--direction '" + args->direction + "': " + e.what());
-    }
-    try {
-      options.filter.F_max_units = args->f_max;
-      options.Validate();
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    const ManipulateFlags flags = ParseFlags(*args);
     const Scene scene = ReadSceneFile(args->scene_path);
-    const int target = scene.IndexOf(args->target);
-    if (target < 0) {
-      throw UsageError("--target '" + args->target + "': no object with that id in " +
-                       args->scene_path);
-    }
-    if (scene.objects[target].is_static) {
-      throw UsageError("--target '" + args->target + "': the object is static in " +
-                       args->scene_path + " and cannot be moved");
-    }
+    const int target = TargetIndex(scene, *args);
 
     // The strategy's graph decides; `from` defaults to the target's supporter in it.
     ExtractorOptions extractor;
-    extractor.strategy = strategy;
+    extractor.strategy = flags.strategy;
     const SupportGraph graph = ExtractSupport(scene, extractor).graph;
-    int from = -1;
-    if (!args->from.empty()) {
-      from = scene.IndexOf(args->from);
-      if (from < 0) {
-        throw InputError(args->scene_path + ": --from: no object with id \"" + args->from + "\"");
-      }
-      if (from == target) throw UsageError("--from and --target are both \"" + args->from + "\"");
-    } else {
-      from = DefaultFrom(graph, target);
-      if (from < 0) {
-        throw InputError(args->scene_path + ": target \"" + args->target + "\" rests on nothing " +
-                         "in the " + strategy.Name() + " graph; pass --from");
-      }
-    }
-    ManipulationTask task;
-    task.action = action;
-    task.target = target;
-    task.from = from;
-    task.direction_W = direction;
-    if (!args->secure.empty()) {
-      if (mode != ManipulationMode::kSafe) throw UsageError("--secure needs --mode safe");
-      task.secure = scene.IndexOf(args->secure);
-      if (task.secure < 0) {
-        throw UsageError("--secure '" + args->secure + "': no object with that id in " +
-                         args->scene_path);
-      }
-      if (scene.objects[task.secure].is_static || task.secure == target) {
-        throw UsageError("--secure '" + args->secure + "': must be a dynamic object other than " +
-                         "the target in " + args->scene_path);
-      }
-    } else if (mode == ManipulationMode::kSafe) {
-      std::vector<bool> is_static;
-      for (const Object& o : scene.objects) is_static.push_back(o.is_static);
-      if (CheckAction(graph, action, target, from, is_static).objects_to_secure.empty()) {
-        throw UsageError("--mode 'safe': the " + strategy.Name() + " graph names no object to " +
-                         "secure for " + ActionTypeName(action) + " of '" + args->target +
-                         "' (nothing may fall; use --mode auto or naive)");
-      }
-    }
+    const ManipulationTask task = MakeTask(scene, graph, target, *args, flags);
     if (!args->out_dir.empty()) CreateOutputFolder(args->out_dir);  // exit 2 before simulating
-    const ManipulationResult r = Manipulate(scene, graph, task, mode, options);
+    const ManipulationResult r = Manipulate(scene, graph, task, flags.mode, flags.options);
 
     // The report: decision, hands, sensor, graphs, success, then every object's outcome.
     nlohmann::ordered_json j;
-    j["scene"] = scene.name;
-    j["action"] = ActionTypeName(action);
-    j["target"] = scene.objects[target].id;
-    j["from"] = scene.objects[from].id;
-    if (action == ActionType::kPush) {
-      const Eigen::Vector3d d = HorizontalDirection(direction);
-      j["direction"] = {d.x(), d.y(), d.z()};
-    }
-    j["strategy"] = strategy.Name();
-    j["mode"] = ManipulationModeName(mode);
-    j["action_check"] = ActionVerdictName(r.check.verdict);
-    j["check_reasons"] = r.check.reasons;
-    j["safe_strategy"] = r.safe_strategy;
-    j["why"] = r.why;
-    j["executed"] = r.executed;
-    j["feasible"] = r.feasible;
-    j["hands"] = {
-        {"acting", r.simulated_s > 0 ? nlohmann::json(HandName(r.acting)) : nlohmann::json()},
-        {"securing", r.securing ? nlohmann::json(HandName(*r.securing)) : nlohmann::json()}};
-    j["secured_object"] = r.secured_object >= 0 ? nlohmann::json(scene.objects[r.secured_object].id)
-                                                : nlohmann::json();
-    std::vector<std::string> not_secured;
-    for (int o : r.not_secured) not_secured.push_back(scene.objects[o].id);
-    j["not_secured"] = not_secured;
-    j["secure_pose"] = r.secure_how.empty() ? nlohmann::json() : nlohmann::json(r.secure_how);
-    const bool sensed = r.securing && !r.trace.empty();
-    j["peak_filtered_force_units"] =
-        sensed ? Number(r.peak_filtered_force_units) : nlohmann::json();
-    j["peak_filtered_force_N"] = sensed ? Number(r.peak_filtered_force_N) : nlohmann::json();
-    j["F_max_units"] = options.filter.F_max_units;
-    j["F_max_N"] = r.F_max_N;
-    j["fall_detected"] = r.fall_detected;
-    j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();
-    j["action_start_s"] = r.action_start_s;
-    j["graph_estimated"] = GraphJson(r.graph_estimated, strategy.Name());
-    j["graph_new"] = GraphJson(r.graph_new, strategy.Name());
-    j["graph_corrected"] = GraphJson(r.graph_corrected, strategy.Name());
-    j["graph_after_action"] = GraphJson(r.graph_after_action, strategy.Name());
-    j["action_succeeded"] = r.action_succeeded;
-    nlohmann::ordered_json phases = nlohmann::ordered_json::array();
-    for (const MotionPhase& ph : r.phases) {
-      phases.push_back({{"name", ph.name},
-                        {"start_s", ph.start_s},
-                        {"duration_s", ph.duration_s},
-                        {"waypoints", ph.waypoints},
-                        {"palm_path_m", ph.palm_path_m}});
-    }
-    j["phases"] = phases;
-    j["simulated_s"] = r.simulated_s;
-    j["wall_s"] = r.wall_s;
-
-    // Traces and the Fig. 5 style plot.
-    if (!args->out_dir.empty()) {
-      const std::string csv = args->out_dir + "/force_trace.csv";
-      const std::string svg = args->out_dir + "/force_trace.svg";
-      WriteFileAtomic(csv, ForceTraceCsv(r.trace));
-      WriteFileAtomic(svg, ForceTraceSvg(r.trace, options.filter.F_max_units,
-                                         options.sensor.scale_N_per_unit, r.action_start_s,
-                                         scene.name + ": " + ActionTypeName(action) + " " +
-                                             scene.objects[target].id + ", securing hand " +
-                                             (r.securing ? HandName(*r.securing) : "none")));
-      j["outputs"] = {csv, svg};
-    }
-    nlohmann::ordered_json objects = nlohmann::ordered_json::object();
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-      const ObjectOutcome& o = r.objects[i];
-      objects[scene.objects[i].id] = {{"displacement_m", o.displacement_m},
-                                      {"rotation_deg", o.rotation_deg},
-                                      {"drop_m", o.drop_m},
-                                      {"moved", o.moved},
-                                      {"fell", o.fell},
-                                      {"robot_contact", o.robot_contact},
-                                      {"touches", o.touches}};
-    }
-    j["objects"] = objects;
+    AddDecision(scene, task, flags, r, &j);
+    AddGraphsAndMotion(flags, r, &j);
+    if (!args->out_dir.empty()) j["outputs"] = WriteTraces(args->out_dir, scene, task, flags, r);
+    j["objects"] = ObjectsJson(scene, r);
     std::cout << j.dump(2) << "\n";
     return 0;
   };
