@@ -74,10 +74,7 @@ std::string SummaryLine(const PerceivedFolder& folder, SegmentationMethod method
       out_path);
 }
 
-}  // namespace
-
-std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
-  auto args = std::make_shared<PerceiveArgs>();
+void AddPerceiveOptions(CLI::App& sub, PerceiveArgs* args) {
   sub.add_option("dirs", args->dirs,
                  "Scene folders from `supportbench generate --views K` (scene_camera.json, "
                  "depth/, label/), or set folders (every scene in scenes/)")
@@ -100,22 +97,123 @@ std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
                "In set folders, perceive again the scenes that already have perceived_scene.json "
                "and perception_report.json from the same --segmentation and --gate-mm (default: "
                "skip them, so a re-run resumes; a single scene folder is always perceived)");
+}
+
+// The flags checked: a bad flag is a usage error (exit 2) before any file is read.
+void ParseFlags(const PerceiveArgs& args, PerceptionOptions* options, MatchOptions* match) {
+  try {
+    options->segmentation = ParseSegmentationMethod(args.segmentation);
+    CheckThreads(args.threads);
+    options->threads = args.threads;
+    options->Validate();
+    if (!(args.gate_mm > 0)) {
+      throw std::invalid_argument(fmt::format("--gate-mm must be > 0, got {}", args.gate_mm));
+    }
+    match->gate_m = args.gate_mm / 1000;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+// Match counts summed over the scene folders of one run.
+struct MatchTally {
+  int matched = 0;
+  int true_objects = 0;
+};
+
+// True if `dir` was perceived already: both files there, the report written with the same
+// segmentation (and gate, if it records one); its match counts are added to `tally`. A
+// report that cannot be read or is not of this form means: perceive again.
+bool AlreadyPerceived(const std::string& dir, const PerceptionOptions& options, double gate_mm,
+                      MatchTally* tally) {
+  const fs::path report = fs::path(dir) / kPerceptionReportFile;
+  if (!fs::exists(fs::path(dir) / kPerceivedSceneFile) || !fs::exists(report)) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report.string()));
+    if (j.at("segmentation").get<std::string>() != SegmentationMethodName(options.segmentation)) {
+      return false;
+    }
+    if (j.contains("match_gate_mm") &&
+        std::abs(j["match_gate_mm"].get<double>() - gate_mm) > 1e-9) {
+      return false;
+    }
+    const nlohmann::json counts = j.value("counts", nlohmann::json::object());
+    const int m = counts.value("matched", 0), t = counts.value("true_objects", 0);
+    tally->matched += m;
+    tally->true_objects += t;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Many scene folders: in order, with progress; set scenes already perceived are skipped
+// (resume); a bad scene is reported and the others still run (exit 2 at the end, naming
+// each; exit 1 if any failed for another reason than its input).
+int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const PerceiveArgs& args,
+                 const PerceptionOptions& options, const MatchOptions& match_options) {
+  int skipped = 0;
+  MatchTally tally;
+  double seconds = 0;
+  std::vector<std::string> failed;
+  bool internal_error = false;
+  Progress progress("scenes perceived", static_cast<long>(scenes.size()));
+  for (const std::string& dir : scenes) {
+    if (any_set && !args.force && AlreadyPerceived(dir, options, args.gate_mm, &tally)) {
+      ++skipped;
+      progress.Tick();
+      continue;
+    }
+    try {
+      const std::string out_path = (fs::path(dir) / kPerceivedSceneFile).string();
+      const PerceivedFolder folder = PerceiveAndWrite(dir, options, match_options, out_path);
+      if (folder.match) {
+        const MatchSummary s = SummarizeMatch(*folder.match);
+        tally.matched += s.matched;
+        tally.true_objects += s.true_objects;
+      }
+      seconds += folder.result.seconds;
+    } catch (const InputError& e) {
+      std::cerr << "\nsupportbench perceive: " << e.what() << "\n";
+      failed.push_back(dir);
+    } catch (const std::exception& e) {
+      // Not the input's fault as far as we know: reported, the others still run, exit 1.
+      std::cerr << "\nsupportbench perceive: " << dir << ": internal error: " << e.what() << "\n";
+      failed.push_back(dir);
+      internal_error = true;
+    }
+    progress.Tick();
+  }
+  const int perceived = static_cast<int>(scenes.size()) - skipped - static_cast<int>(failed.size());
+  std::cout << fmt::format(
+      "{} scene folders: {} perceived ({} segmentation, {:.1f} s of perception), {} already "
+      "perceived and skipped{}, {} failed; {}/{} true objects matched ({:.1f} %)\n",
+      scenes.size(), perceived, SegmentationMethodName(options.segmentation), seconds, skipped,
+      skipped > 0 ? " (--force to redo)" : "", failed.size(), tally.matched, tally.true_objects,
+      tally.true_objects > 0 ? 100.0 * tally.matched / tally.true_objects : 0.0);
+  if (!failed.empty()) {
+    std::string list;
+    for (const std::string& f : failed) list += "\n  " + f;
+    const std::string message =
+        std::to_string(failed.size()) + " scene folder(s) could not be perceived:" + list;
+    if (internal_error) {
+      std::cerr << "supportbench perceive: " << message << "\n";
+      return 1;
+    }
+    throw InputError(message);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
+  auto args = std::make_shared<PerceiveArgs>();
+  AddPerceiveOptions(sub, args.get());
   return [args]() {
-    // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     PerceptionOptions options;
     MatchOptions match_options;
-    try {
-      options.segmentation = ParseSegmentationMethod(args->segmentation);
-      CheckThreads(args->threads);
-      options.threads = args->threads;
-      options.Validate();
-      if (!(args->gate_mm > 0)) {
-        throw std::invalid_argument(fmt::format("--gate-mm must be > 0, got {}", args->gate_mm));
-      }
-      match_options.gate_m = args->gate_mm / 1000;
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    ParseFlags(*args, &options, &match_options);
     bool any_set = false;
     const std::vector<std::string> scenes = SceneFolders(args->dirs, &any_set);
     if (!args->out_path.empty() && (scenes.size() != 1 || any_set)) {
@@ -132,85 +230,7 @@ std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
       std::cout << SummaryLine(folder, options.segmentation, out_path) << "\n";
       return 0;
     }
-
-    // Many: in order, with progress; set scenes already perceived are skipped (resume); a bad
-    // scene is reported and the others still run (exit 2 at the end, naming each).
-    // Done: both files there, the report written with the same segmentation (and gate, if
-    // it matched); its match counts join the summary. A report that cannot be read or is not
-    // of this form means: perceive again.
-    int skipped = 0, matched = 0, true_objects = 0;
-    const auto done = [&](const std::string& dir) {
-      const fs::path report = fs::path(dir) / kPerceptionReportFile;
-      if (!fs::exists(fs::path(dir) / kPerceivedSceneFile) || !fs::exists(report)) return false;
-      try {
-        const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report.string()));
-        if (j.at("segmentation").get<std::string>() !=
-            SegmentationMethodName(options.segmentation)) {
-          return false;
-        }
-        if (j.contains("match_gate_mm") &&
-            std::abs(j["match_gate_mm"].get<double>() - args->gate_mm) > 1e-9) {
-          return false;
-        }
-        const nlohmann::json counts = j.value("counts", nlohmann::json::object());
-        const int m = counts.value("matched", 0), t = counts.value("true_objects", 0);
-        matched += m;
-        true_objects += t;
-        return true;
-      } catch (const std::exception&) {
-        return false;
-      }
-    };
-    double seconds = 0;
-    std::vector<std::string> failed;
-    bool internal_error = false;
-    Progress progress("scenes perceived", static_cast<long>(scenes.size()));
-    for (const std::string& dir : scenes) {
-      if (any_set && !args->force && done(dir)) {
-        ++skipped;
-        progress.Tick();
-        continue;
-      }
-      try {
-        const std::string out_path = (fs::path(dir) / kPerceivedSceneFile).string();
-        const PerceivedFolder folder = PerceiveAndWrite(dir, options, match_options, out_path);
-        if (folder.match) {
-          const MatchSummary s = SummarizeMatch(*folder.match);
-          matched += s.matched;
-          true_objects += s.true_objects;
-        }
-        seconds += folder.result.seconds;
-      } catch (const InputError& e) {
-        std::cerr << "\nsupportbench perceive: " << e.what() << "\n";
-        failed.push_back(dir);
-      } catch (const std::exception& e) {
-        // Not the input's fault as far as we know: reported, the others still run, exit 1.
-        std::cerr << "\nsupportbench perceive: " << dir << ": internal error: " << e.what() << "\n";
-        failed.push_back(dir);
-        internal_error = true;
-      }
-      progress.Tick();
-    }
-    const int perceived =
-        static_cast<int>(scenes.size()) - skipped - static_cast<int>(failed.size());
-    std::cout << fmt::format(
-        "{} scene folders: {} perceived ({} segmentation, {:.1f} s of perception), {} already "
-        "perceived and skipped{}, {} failed; {}/{} true objects matched ({:.1f} %)\n",
-        scenes.size(), perceived, SegmentationMethodName(options.segmentation), seconds, skipped,
-        skipped > 0 ? " (--force to redo)" : "", failed.size(), matched, true_objects,
-        true_objects > 0 ? 100.0 * matched / true_objects : 0.0);
-    if (!failed.empty()) {
-      std::string list;
-      for (const std::string& f : failed) list += "\n  " + f;
-      const std::string message =
-          std::to_string(failed.size()) + " scene folder(s) could not be perceived:" + list;
-      if (internal_error) {
-        std::cerr << "supportbench perceive: " << message << "\n";
-        return 1;
-      }
-      throw InputError(message);
-    }
-    return 0;
+    return PerceiveMany(scenes, any_set, *args, options, match_options);
   };
 }
 
