@@ -12,9 +12,7 @@
 //   scenes/000000/cloud.pcd             the sensor model seeded by the scene's seed
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -27,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/dataset.h"
 #include "bench/scene_folder.h"
 #include "scenes/camera.h"
 #include "scenes/folder_layout.h"
@@ -152,10 +151,7 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
   WriteFileAtomic(path, manifest.dump(2) + "\n");
 }
 
-}  // namespace
-
-std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
-  auto args = std::make_shared<GenerateArgs>();
+void AddGenerateOptions(CLI::App& sub, GenerateArgs* args) {
   sub.add_option("--count", args->count, "Number of scenes in the set")->required();
   sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
       ->capture_default_str();
@@ -178,31 +174,134 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
       ->capture_default_str();
   sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
+}
+
+// The arguments that need no parsing: usage errors (exit 2) before anything is done.
+void CheckArguments(const GenerateArgs& args) {
+  if (args.count < 1 || args.count > 1000000) {
+    throw UsageError("--count " + std::to_string(args.count) + ": must be in [1, 1000000]");
+  }
+  CheckThreads(args.threads);
+  if (args.out_dir.empty()) throw UsageError("--out: must not be empty");
+  if (args.views < 0 || args.views > 64) {
+    throw UsageError("--views " + std::to_string(args.views) + ": must be in [0, 64]");
+  }
+  if (args.noise != "on" && args.noise != "off") {
+    throw UsageError("--noise " + args.noise + ": must be on or off");
+  }
+}
+
+// Views need the renderer (the default rig, K views, the sensor model seeded per scene); a
+// binary without it has the full one run this command, before anything is written. Empty
+// for --views 0.
+ViewWriter MakeViewWriter(const GenerateArgs& args, const HeavyLayers& layers) {
+  ViewWriter write_views;
+  if (args.views > 0) {
+    if (!layers.view_writer) throw NeedsFullBinary("generate --views");
+    write_views = layers.view_writer(args.views, args.noise == "on");
+  }
+  return write_views;
+}
+
+// Scenes i with i % total == index.
+struct Shard {
+  int index = 0;
+  int total = 1;
+};
+
+// This shard's scenes that are not complete yet; `skipped` counts the complete ones.
+std::vector<long long> PendingScenes(const GenerateArgs& args, const Shard& shard,
+                                     long long* skipped) {
+  std::vector<long long> todo;
+  for (long long i = shard.index; i < args.count; i += shard.total) {
+    if (SceneComplete(SceneFolderPath(args.out_dir, i))) {
+      ++*skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  return todo;
+}
+
+// What the workers did: scenes written, redraws summed, the first failure.
+struct GenerateRun {
+  long long done = 0;
+  RejectCounts rejects;
+  std::exception_ptr failure;
+};
+
+// The scenes `todo` in parallel; each writes only its own folder, scene.json last.
+GenerateRun GenerateScenes(const std::vector<long long>& todo, const GenerateArgs& args,
+                           const PileOptions& options, const ViewWriter& write_views) {
+  GenerateRun run;
+  std::mutex mutex;
+  Progress progress("scenes", static_cast<long>(todo.size()));
+  auto run_one = [&](long long i) {
+    const std::string dir = SceneFolderPath(args.out_dir, i);
+    RemoveStrayTemporaries(dir);
+    const GeneratedPile pile = GeneratePile(args.seed + static_cast<std::uint64_t>(i), options);
+    WriteSceneFolder(pile, options.gt, write_views, dir);
+    std::lock_guard<std::mutex> lock(mutex);
+    run.rejects.exploded += pile.rejects.exploded;
+    run.rejects.off_table += pile.rejects.off_table;
+    run.rejects.not_settled += pile.rejects.not_settled;
+    run.rejects.not_at_rest += pile.rejects.not_at_rest;
+    ++run.done;
+    progress.Tick();
+  };
+  tbb::task_arena arena(args.threads > 0 ? args.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t k) {
+      try {
+        run_one(todo[k]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!run.failure) run.failure = std::current_exception();
+      }
+    });
+  });
+  return run;
+}
+
+// The summary on stderr, always: redraws, and (when every scene was written) what kind of
+// piles the shard holds.
+void PrintSummary(const GenerateArgs& args, const Shard& shard, const GenerateRun& run,
+                  long long skipped, std::chrono::steady_clock::time_point start) {
+  std::vector<SceneStats> stats;
+  if (!run.failure) {
+    for (long long i = shard.index; i < args.count; i += shard.total) {
+      const std::string path = SceneFolderPath(args.out_dir, i) + "/" + kSceneStatsFile;
+      stats.push_back(ParseSceneStats(ReadTextFile(path), path));
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr,
+               "supportbench generate: %lld scenes written, %lld already complete (shard "
+               "%d/%d of %lld), %d redraws (exploded %d, off table %d, not settled %d, not at "
+               "rest %d), %.1f s\n",
+               run.done, skipped, shard.index, shard.total, args.count, run.rejects.total(),
+               run.rejects.exploded, run.rejects.off_table, run.rejects.not_settled,
+               run.rejects.not_at_rest, seconds);
+  if (!stats.empty()) {
+    std::fprintf(stderr, "supportbench generate: %s\n",
+                 SceneStatsSummaryLine(SummarizeSceneStats(stats)).c_str());
+  }
+}
+
+}  // namespace
+
+std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
+  auto args = std::make_shared<GenerateArgs>();
+  AddGenerateOptions(sub, args.get());
   return [args, &layers]() {
-    // Arguments.
-    if (args->count < 1 || args->count > 1000000) {
-      throw UsageError("--count " + std::to_string(args->count) + ": must be in [1, 1000000]");
-    }
-    CheckThreads(args->threads);
-    if (args->out_dir.empty()) throw UsageError("--out: must not be empty");
-    if (args->views < 0 || args->views > 64) {
-      throw UsageError("--views " + std::to_string(args->views) + ": must be in [0, 64]");
-    }
-    if (args->noise != "on" && args->noise != "off") {
-      throw UsageError("--noise " + args->noise + ": must be on or off");
-    }
-    // Views need the renderer (the default rig, K views, the sensor model seeded per scene);
-    // a binary without it has the full one run this command, before anything is written.
-    ViewWriter write_views;
-    if (args->views > 0) {
-      if (!layers.view_writer) throw NeedsFullBinary("generate --views");
-      write_views = layers.view_writer(args->views, args->noise == "on");
-    }
+    CheckArguments(*args);
+    const ViewWriter write_views = MakeViewWriter(*args, layers);
     PileOptions options;
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options);
     options.gt.threads = args->threads;
-    int shard_index = 0, shard_total = 1;
-    ParseShard(args->shard, &shard_index, &shard_total);
+    Shard shard;
+    ParseShard(args->shard, &shard.index, &shard.total);
     const auto start = std::chrono::steady_clock::now();
 
     // Manifest first: a mismatching DIR fails before any work.
@@ -211,77 +310,11 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
     WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
 
-    // This shard's scenes that are not complete yet.
-    std::vector<long long> todo;
     long long skipped = 0;
-    for (long long i = shard_index; i < args->count; i += shard_total) {
-      if (SceneComplete(SceneFolderPath(args->out_dir, i))) {
-        ++skipped;
-      } else {
-        todo.push_back(i);
-      }
-    }
-
-    // Scenes in parallel; each writes only its own folder, scene.json last.
-    const bool bar = ::isatty(2) == 1;
-    std::mutex mutex;
-    std::atomic<long long> done{0};
-    RejectCounts rejects;
-    std::exception_ptr failure;
-    auto run_one = [&](long long i) {
-      const std::string dir = SceneFolderPath(args->out_dir, i);
-      RemoveStrayTemporaries(dir);
-      const GeneratedPile pile = GeneratePile(args->seed + static_cast<std::uint64_t>(i), options);
-      WriteSceneFolder(pile, options.gt, write_views, dir);
-      std::lock_guard<std::mutex> lock(mutex);
-      rejects.exploded += pile.rejects.exploded;
-      rejects.off_table += pile.rejects.off_table;
-      rejects.not_settled += pile.rejects.not_settled;
-      rejects.not_at_rest += pile.rejects.not_at_rest;
-      const long long k = ++done;
-      if (bar) {
-        const int width = 30;
-        const int filled = static_cast<int>(width * k / static_cast<long long>(todo.size()));
-        std::fprintf(stderr, "\r[%s%s] %lld/%zu scenes", std::string(filled, '#').c_str(),
-                     std::string(width - filled, '.').c_str(), k, todo.size());
-        std::fflush(stderr);
-      }
-    };
-    tbb::task_arena arena(args->threads > 0 ? args->threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t k) {
-        try {
-          run_one(todo[k]);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-        }
-      });
-    });
-    if (bar && !todo.empty()) std::fprintf(stderr, "\n");
-
-    // Summary, always: redraws, and what kind of piles the shard holds.
-    std::vector<SceneStats> stats;
-    if (!failure) {
-      for (long long i = shard_index; i < args->count; i += shard_total) {
-        const std::string path = SceneFolderPath(args->out_dir, i) + "/" + kSceneStatsFile;
-        stats.push_back(ParseSceneStats(ReadTextFile(path), path));
-      }
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr,
-                 "supportbench generate: %lld scenes written, %lld already complete (shard "
-                 "%d/%d of %lld), %d redraws (exploded %d, off table %d, not settled %d, not at "
-                 "rest %d), %.1f s\n",
-                 done.load(), skipped, shard_index, shard_total, args->count, rejects.total(),
-                 rejects.exploded, rejects.off_table, rejects.not_settled, rejects.not_at_rest,
-                 seconds);
-    if (!stats.empty()) {
-      std::fprintf(stderr, "supportbench generate: %s\n",
-                   SceneStatsSummaryLine(SummarizeSceneStats(stats)).c_str());
-    }
-    if (failure) std::rethrow_exception(failure);
+    const std::vector<long long> todo = PendingScenes(*args, shard, &skipped);
+    const GenerateRun run = GenerateScenes(todo, *args, options, write_views);
+    PrintSummary(*args, shard, run, skipped, start);
+    if (run.failure) std::rethrow_exception(run.failure);
     return 0;
   };
 }
