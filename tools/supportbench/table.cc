@@ -48,10 +48,7 @@ std::string DefaultSet(const RunInfo& info, int threads, const HeavyLayers& laye
   return layers.ensure_default_set(info, threads, ::isatty(2) == 1);
 }
 
-}  // namespace
-
-std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
-  auto args = std::make_shared<TableArgs>();
+void AddTableOptions(CLI::App& sub, TableArgs* args) {
   sub.add_option("dirs", args->dirs,
                  "Set folders (with scenes/) or scene folders; none = the built-in default set "
                  "(24 heaps, seeds 1000..1023, cached in $XDG_CACHE_HOME/supportbench/default-v2 "
@@ -63,9 +60,10 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
       ->capture_default_str();
   sub.add_option("--gt", args->gt, "Ground truth: direct or reduced (the paper's)")
       ->capture_default_str();
-  sub.add_option("--strategies", args->strategies,
-                 "Comma-separated strategies, e.g. a0,a10N+UD,sea; 'paper' = the six, 'default' = the "
-                 "six, then sea and sea-certain")
+  sub.add_option(
+         "--strategies", args->strategies,
+         "Comma-separated strategies, e.g. a0,a10N+UD,sea; 'paper' = the six, 'default' = the "
+         "six, then sea and sea-certain")
       ->capture_default_str();
   sub.add_option("--csv", args->csv_path, "Also write one CSV row per input, scene and strategy");
   sub.add_option("--json", args->json_path, "Also write the summary and per-scene scores as JSON");
@@ -85,62 +83,77 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
                  "SCENE_DIR/robot_runs.json): on or off")
       ->capture_default_str();
+}
+
+// The flags checked and turned into options (usage errors, exit 2, before anything is read);
+// --robot on passes the simulated robot's executor in, off computes no robot table.
+TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
+  CheckThreads(args.threads);
+  TableOptions options;
+  try {
+    if (args.input != "auto") options.inputs = ParseInputKinds(args.input);
+    options.strategies = ParseStrategyList(args.strategies);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (args.gt != "direct" && args.gt != "reduced") {
+    throw UsageError("--gt '" + args.gt +
+                     "': expected direct or reduced (closure R is used by the closure scores)");
+  }
+  options.gt = ParseGtMode(args.gt);
+  try {
+    *layout = ParseTableLayout(args.layout);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  options.extractor.contact_margin_m = args.contact_margin_m;
+  options.extractor.rs_min = args.rs_min;
+  try {
+    options.extractor.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  options.threads = args.threads;
+  try {
+    options.by = ParseSplitBy(args.by);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (args.robot != "on" && args.robot != "off") {
+    throw UsageError("--robot '" + args.robot + "': expected on or off");
+  }
+  if (args.robot == "on") options.robot = MakeTableRobotExecutor();
+  return options;
+}
+
+// --input auto: perceived shapes too when perception ran on every scene (a note on stderr
+// when it ran on some only).
+std::vector<InputKind> AutoInputs(const std::vector<std::string>& scene_dirs) {
+  std::size_t with = 0;
+  std::vector<InputKind> inputs = AutoInputKinds(scene_dirs, &with);
+  if (with > 0 && with < scene_dirs.size()) {
+    std::cerr << "supportbench table: note: only " << with << " of " << scene_dirs.size()
+              << " scenes have " << kPerceivedSceneFile
+              << "; scoring oracle shapes only (use --input both to see which are missing)\n";
+  }
+  return inputs;
+}
+
+}  // namespace
+
+std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
+  auto args = std::make_shared<TableArgs>();
+  AddTableOptions(sub, args.get());
   return [args, &layers]() {
-    // Arguments.
-    CheckThreads(args->threads);
-    TableOptions options;
-    try {
-      if (args->input != "auto") options.inputs = ParseInputKinds(args->input);
-      options.strategies = ParseStrategyList(args->strategies);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    if (args->gt != "direct" && args->gt != "reduced") {
-      throw UsageError("--gt '" + args->gt +
-                       "': expected direct or reduced (closure R is used by the closure scores)");
-    }
-    options.gt = ParseGtMode(args->gt);
-    const TableLayout layout = [&] {
-      try {
-        return ParseTableLayout(args->layout);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
-    }();
-    options.extractor.contact_margin_m = args->contact_margin_m;
-    options.extractor.rs_min = args->rs_min;
-    try {
-      options.extractor.Validate();
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    options.threads = args->threads;
-    try {
-      options.by = ParseSplitBy(args->by);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    // --robot on passes the simulated robot's executor in; off computes no robot table.
-    if (args->robot != "on" && args->robot != "off") {
-      throw UsageError("--robot '" + args->robot + "': expected on or off");
-    }
-    if (args->robot == "on") options.robot = MakeTableRobotExecutor();
+    TableLayout layout = TableLayout::kAuto;
+    TableOptions options = ParseFlags(*args, &layout);
 
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
     std::vector<std::string> dirs = args->dirs;
     if (dirs.empty()) dirs.push_back(DefaultSet(info, args->threads, layers));
     const std::vector<std::string> scene_dirs = ResolveSceneDirs(dirs);
-    if (args->input == "auto") {
-      // Perceived shapes too when perception ran on every scene.
-      std::size_t with = 0;
-      options.inputs = AutoInputKinds(scene_dirs, &with);
-      if (with > 0 && with < scene_dirs.size()) {
-        std::cerr << "supportbench table: note: only " << with << " of " << scene_dirs.size()
-                  << " scenes have " << kPerceivedSceneFile
-                  << "; scoring oracle shapes only (use --input both to see which are missing)\n";
-      }
-    }
+    if (args->input == "auto") options.inputs = AutoInputs(scene_dirs);
     const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
                                      InputKind::kPerceived) != options.inputs.end();
     const std::vector<SceneData> scenes =
