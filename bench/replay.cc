@@ -40,111 +40,104 @@ std::string Score(const EdgeScore& s) {
   return fmt::format("P {} &middot; R {}", Fraction2(s.precision()), Fraction2(s.recall()));
 }
 
-}  // namespace
-
-ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
-  ReplayResult result;
-  const std::string& out = options.out_dir;
-  options.pile.Validate();
-  fs::create_directories(out + "/graphs");
-  if (!HaveDot())
-    result.warnings.push_back("graphviz `dot` not found on PATH: DOT files only, no SVG");
-
-  // The pile exactly as generate makes scene 0 of a set with this seed.
-  const GeneratedPile pile = GeneratePile(options.seed, options.pile);
-  // Rendered views as generate renders them, then perception from them.
-  std::error_code ec;
-  fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
-  fs::remove(out + "/" + kPerceptionReportFile, ec);
-  WriteGeneratedScene(pile, options.pile, out, /*render=*/true);
-  const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
-  try {
-    PerceiveWithDefaults(out);
-  } catch (const std::exception& e) {
-    result.warnings.push_back(std::string("perception failed: ") + e.what());
-  }
-  const bool perceived = fs::exists(out + "/" + kPerceivedSceneFile);
-
-  // Pictures: ids on the colour render, the cloud from view 0.
+// The two pictures every section shows: the cloud from view 0 and the ids on the colour
+// render (HTML, or a note where there is none).
+struct ReplayPictures {
   std::string cloud_html = "<p>(no point cloud)</p>";
   std::string objects_html = "<p>(no colour render)</p>";
+};
+
+ReplayPictures WritePictures(const std::string& out, const Scene& scene) {
+  ReplayPictures p;
   if (const auto cloud = PointCloudImage(out, scene)) {
     WriteFileAtomic(out + "/pointcloud.png", EncodeRgbPng(*cloud));
-    cloud_html = "<img src=\"pointcloud.png\" alt=\"point cloud\">";
+    p.cloud_html = "<img src=\"pointcloud.png\" alt=\"point cloud\">";
   }
   if (const auto ids = RenderIdsImage(scene)) {
     WriteFileAtomic(out + "/ids.png", EncodeRgbPng(*ids));
-    objects_html = "<img src=\"ids.png\" alt=\"objects with ids\">";
+    p.objects_html = "<img src=\"ids.png\" alt=\"objects with ids\">";
   }
+  return p;
+}
 
-  // Scores and graphs for each input kind.
+// The scene's scores against the direct and the reduced ground truth.
+struct ReplayScores {
+  std::vector<SceneData> data;  // the scene, direct ground truth
+  TableResult direct;
+  TableResult reduced;
+};
+
+ReplayScores ScoreReplay(const ReplayOptions& options, const std::string& out, bool perceived) {
+  ReplayScores s;
   TableOptions table_options;
   table_options.strategies = options.strategies;
   table_options.extractor = options.extractor;
   table_options.inputs = {InputKind::kOracle};
   if (perceived) table_options.inputs.push_back(InputKind::kPerceived);
-  std::vector<SceneData> data = {LoadScene(out, GtMode::kDirect, perceived)};
-  const TableResult scores = ScoreScenes(data, table_options);
+  s.data = {LoadScene(out, GtMode::kDirect, perceived)};
+  s.direct = ScoreScenes(s.data, table_options);
   table_options.gt = GtMode::kReduced;
-  const TableResult reduced_scores =
-      ScoreScenes({LoadScene(out, GtMode::kReduced, perceived)}, table_options);
-  WriteFileAtomic(out + "/scores.csv", TableCsv(scores));
+  s.reduced = ScoreScenes({LoadScene(out, GtMode::kReduced, perceived)}, table_options);
+  return s;
+}
 
-  std::string rows;
-  for (std::size_t in = 0; in < scores.inputs.size(); ++in) {
-    const InputKind kind = scores.inputs[in].input;
-    const Scene& seen = kind == InputKind::kOracle ? data[0].truth : *data[0].perceived;
-    const std::string prefix = kind == InputKind::kOracle ? "" : "perceived_";
-    std::string cards;
-    cards += Card("Point cloud view", cloud_html);
-    std::string extracted = objects_html;
-    if (kind == InputKind::kPerceived) {
-      extracted = "<p>(perceived shapes)</p>";
-      if (const auto ids = RenderIdsImage(seen)) {
-        WriteFileAtomic(out + "/perceived_ids.png", EncodeRgbPng(*ids));
-        extracted = "<img src=\"perceived_ids.png\" alt=\"perceived objects\">";
-      }
+// One input kind's section (Table II row): the pictures, each strategy's hypothesis with its
+// scores (coloured as Fig. 2: black certain, blue unknown, red uncertain) and the ground
+// truth (the paper shows the reduced graph); writes the graph files.
+std::string InputSection(const ReplayOptions& options, const GeneratedPile& pile,
+                         const ReplayScores& scores, std::size_t in, const ReplayPictures& pictures,
+                         const std::string& out, ReplayResult* result) {
+  const InputKind kind = scores.direct.inputs[in].input;
+  const Scene& seen = kind == InputKind::kOracle ? scores.data[0].truth : *scores.data[0].perceived;
+  const std::string prefix = kind == InputKind::kOracle ? "" : "perceived_";
+  std::string cards;
+  cards += Card("Point cloud view", pictures.cloud_html);
+  std::string extracted = pictures.objects_html;
+  if (kind == InputKind::kPerceived) {
+    extracted = "<p>(perceived shapes)</p>";
+    if (const auto ids = RenderIdsImage(seen)) {
+      WriteFileAtomic(out + "/perceived_ids.png", EncodeRgbPng(*ids));
+      extracted = "<img src=\"perceived_ids.png\" alt=\"perceived objects\">";
     }
-    cards += Card(kind == InputKind::kOracle ? "Extracted objects (true shapes)"
-                                             : "Extracted objects (perceived)",
-                  extracted);
-    // Hypotheses, coloured as Fig. 2: black certain, blue unknown, red uncertain.
-    ExtractorOptions ex_options = options.extractor;
-    const std::vector<Contact> contacts =
-        ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
-    for (std::size_t k = 0; k < options.strategies.size(); ++k) {
-      ex_options.strategy = options.strategies[k];
-      const Extraction ex = ExtractSupport(seen, ex_options, contacts);
-      const std::string name = ex_options.strategy.Name();
-      GraphDocument doc;
-      doc.graph = ex.graph;
-      doc.strategy = name;
-      const std::string base = out + "/graphs/" + prefix + name;
-      WriteFileAtomic(base + ".json", GraphToJson(doc));
-      const std::string svg = WriteGraphFiles(ex.graph, name, base, &result);
-      const StrategyScore& s = scores.inputs[in].scenes[0].strategies[k];
-      const StrategyScore& r = reduced_scores.inputs[in].scenes[0].strategies[k];
-      cards += Card(fmt::format("{}<br><small>direct: {} &middot; reduced: {}</small>",
-                                XmlEscape(name), Score(s.edges), Score(r.edges)),
-                    svg);
-    }
-    // Ground truth (the paper shows the reduced graph).
-    for (GtMode mode : {GtMode::kReduced, GtMode::kDirect}) {
-      const SupportGraph& g = mode == GtMode::kReduced ? pile.gt.reduced : pile.gt.direct;
-      const std::string mode_name = GtModeName(mode);
-      const std::string svg = WriteGraphFiles(g, "ground truth (" + mode_name + ")",
-                                              out + "/graphs/groundtruth_" + mode_name, &result);
-      if (kind == InputKind::kOracle || mode == GtMode::kReduced) {
-        cards += Card("Ground truth (" + mode_name + ")", svg);
-      }
-    }
-    rows += fmt::format("<h2>{} shapes</h2>\n<div class=\"row\">\n{}</div>\n",
-                        kind == InputKind::kOracle ? "True" : "Perceived", cards);
   }
-  WriteGraphFiles(pile.gt.closure, "removal relation R", out + "/graphs/groundtruth_closure",
-                  &result);
+  cards += Card(kind == InputKind::kOracle ? "Extracted objects (true shapes)"
+                                           : "Extracted objects (perceived)",
+                extracted);
+  ExtractorOptions ex_options = options.extractor;
+  const std::vector<Contact> contacts =
+      ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
+  for (std::size_t k = 0; k < options.strategies.size(); ++k) {
+    ex_options.strategy = options.strategies[k];
+    const Extraction ex = ExtractSupport(seen, ex_options, contacts);
+    const std::string name = ex_options.strategy.Name();
+    GraphDocument doc;
+    doc.graph = ex.graph;
+    doc.strategy = name;
+    const std::string base = out + "/graphs/" + prefix + name;
+    WriteFileAtomic(base + ".json", GraphToJson(doc));
+    const std::string svg = WriteGraphFiles(ex.graph, name, base, result);
+    const StrategyScore& s = scores.direct.inputs[in].scenes[0].strategies[k];
+    const StrategyScore& r = scores.reduced.inputs[in].scenes[0].strategies[k];
+    cards += Card(fmt::format("{}<br><small>direct: {} &middot; reduced: {}</small>",
+                              XmlEscape(name), Score(s.edges), Score(r.edges)),
+                  svg);
+  }
+  for (GtMode mode : {GtMode::kReduced, GtMode::kDirect}) {
+    const SupportGraph& g = mode == GtMode::kReduced ? pile.gt.reduced : pile.gt.direct;
+    const std::string mode_name = GtModeName(mode);
+    const std::string svg = WriteGraphFiles(g, "ground truth (" + mode_name + ")",
+                                            out + "/graphs/groundtruth_" + mode_name, result);
+    if (kind == InputKind::kOracle || mode == GtMode::kReduced) {
+      cards += Card("Ground truth (" + mode_name + ")", svg);
+    }
+  }
+  return fmt::format("<h2>{} shapes</h2>\n<div class=\"row\">\n{}</div>\n",
+                     kind == InputKind::kOracle ? "True" : "Perceived", cards);
+}
 
-  // report.html: the Table II row(s), then the scores table and file list.
+// report.html: the Table II row(s) `rows`, then the scores table and the file list.
+std::string ReportHtml(const ReplayOptions& options, const Scene& scene, const GeneratedPile& pile,
+                       const std::string& rows, const TableResult& scores) {
   std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>" +
                      XmlEscape(scene.name) + " replay</title>\n<style>\n" +
                      "body{font-family:sans-serif;margin:1.5em}"
@@ -180,14 +173,18 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
       "scores.csv, manifest.json. Robot runs of this pile: `supportbench table DIR` (robot "
       "tables, cached in robot_runs.json) and `supportbench report DIR` (with the detection "
       "ROC).</p>\n</body></html>\n";
-  WriteFileAtomic(out + "/report.html", html);
+  return html;
+}
 
-  // Manifest last, with the list of files.
+// The manifest, last, with the list of files (sorted into result->files).
+void WriteReplayManifest(const ReplayOptions& options, const RunInfo& info,
+                         const GeneratedPile& pile, ReplayResult* result) {
+  const std::string& out = options.out_dir;
   for (const auto& e : fs::recursive_directory_iterator(out)) {
-    if (e.is_regular_file() && e.path().filename() != "manifest.json")
-      result.files.push_back(fs::relative(e.path(), out).string());
+    if (e.is_regular_file() && e.path().filename() != kManifestFile)
+      result->files.push_back(fs::relative(e.path(), out).string());
   }
-  std::sort(result.files.begin(), result.files.end());
+  std::sort(result->files.begin(), result->files.end());
   nlohmann::json manifest = BaseManifest(info);
   manifest["seed"] = options.seed;
   manifest["equivalent_generate"] = fmt::format(
@@ -198,9 +195,48 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
   manifest["recipes"] = nlohmann::json::array();
   for (Recipe r : pile.recipes) manifest["recipes"].push_back(RecipeName(r));
   manifest["attempts"] = pile.attempts;
-  manifest["files"] = result.files;
-  manifest["warnings"] = result.warnings;
-  WriteFileAtomic(out + "/manifest.json", manifest.dump(2) + "\n");
+  manifest["files"] = result->files;
+  manifest["warnings"] = result->warnings;
+  WriteFileAtomic(out + "/" + kManifestFile, manifest.dump(2) + "\n");
+}
+
+}  // namespace
+
+ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
+  ReplayResult result;
+  const std::string& out = options.out_dir;
+  options.pile.Validate();
+  fs::create_directories(out + "/graphs");
+  if (!HaveDot())
+    result.warnings.push_back("graphviz `dot` not found on PATH: DOT files only, no SVG");
+
+  // The pile exactly as generate makes scene 0 of a set with this seed.
+  const GeneratedPile pile = GeneratePile(options.seed, options.pile);
+  // Rendered views as generate renders them, then perception from them.
+  std::error_code ec;
+  fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
+  fs::remove(out + "/" + kPerceptionReportFile, ec);
+  WriteGeneratedScene(pile, options.pile, out, /*render=*/true);
+  const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
+  try {
+    PerceiveWithDefaults(out);
+  } catch (const std::exception& e) {
+    result.warnings.push_back(std::string("perception failed: ") + e.what());
+  }
+  const bool perceived = fs::exists(out + "/" + kPerceivedSceneFile);
+
+  // Pictures, scores, then a section with graphs for each input kind.
+  const ReplayPictures pictures = WritePictures(out, scene);
+  const ReplayScores scores = ScoreReplay(options, out, perceived);
+  WriteFileAtomic(out + "/scores.csv", TableCsv(scores.direct));
+  std::string rows;
+  for (std::size_t in = 0; in < scores.direct.inputs.size(); ++in) {
+    rows += InputSection(options, pile, scores, in, pictures, out, &result);
+  }
+  WriteGraphFiles(pile.gt.closure, "removal relation R", out + "/graphs/groundtruth_closure",
+                  &result);
+  WriteFileAtomic(out + "/report.html", ReportHtml(options, scene, pile, rows, scores.direct));
+  WriteReplayManifest(options, info, pile, &result);
   return result;
 }
 
