@@ -125,19 +125,19 @@ std::string SvgOrPre(const std::string& dot) {
   return "<pre>" + XmlEscape(dot) + "</pre>";
 }
 
-}  // namespace
-
-std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
-                           const TableResult& result, const TableOptions& table_options,
-                           const ReportOptions& options, const RunInfo& info) {
-  // Which strategy's worst scenes to show.
+// The index of the strategy whose worst scenes are shown (a10N+UD unless chosen; the first
+// if it was not scored).
+std::size_t FocusStrategy(const TableResult& result, const ReportOptions& options) {
   std::size_t focus = 0;
   const std::string wanted = options.focus_strategy.empty() ? "a10N+UD" : options.focus_strategy;
   for (std::size_t k = 0; k < result.strategies.size(); ++k) {
     if (result.strategies[k] == wanted) focus = k;
   }
-  const std::string focus_name = result.strategies.at(focus);
+  return focus;
+}
 
+// The page head and the introduction.
+std::string HeadHtml(std::size_t scene_count, const TableResult& result, const RunInfo& info) {
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>supportbench report</title>\n"
       "<style>body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;"
@@ -151,33 +151,84 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
       "supportbench {} ({}). Precision and recall per eq. 6 of the paper; Mean = "
       "mean over scenes, Micro = counts summed over scenes, Closure = transitive "
       "closure of the hypothesis vs the removal relation R.</p>\n",
-      scenes.size(), GtModeName(result.gt), XmlEscape(info.project_version),
+      scene_count, GtModeName(result.gt), XmlEscape(info.project_version),
       XmlEscape(info.git_commit));
+  return html;
+}
 
-  // Tables and plots for each input kind.
-  for (const InputTable& t : result.inputs) {
-    html += fmt::format("<h2>{} shapes</h2>\n", InputKindName(t.input));
-    if (t.stats) html += "<p>Scenes: " + XmlEscape(SceneStatsSummaryLine(*t.stats)) + ".</p>\n";
-    html += SummaryHtml(t);
-    html +=
-        "<h3>Precision over recall per scene (grey dots), mean (red cross), micro average "
-        "(blue diamond)</h3>\n<div class=\"row\">\n";
-    for (std::size_t k = 0; k < t.summary.size(); ++k) {
-      std::vector<std::pair<double, double>> points;
-      for (const SceneScore& s : t.scenes) {
-        points.emplace_back(s.strategies[k].edges.recall(), s.strategies[k].edges.precision());
-      }
-      const StrategySummary& s = t.summary[k];
-      html += PrScatterSvg(s.strategy, points, {s.mean_recall, s.mean_precision},
-                           {s.micro.recall(), s.micro.precision()});
+// One input kind: its tables, a precision-over-recall plot per strategy, the per-scene
+// values and the robot table.
+std::string InputHtml(const InputTable& t, const TableResult& result) {
+  std::string html = fmt::format("<h2>{} shapes</h2>\n", InputKindName(t.input));
+  if (t.stats) html += "<p>Scenes: " + XmlEscape(SceneStatsSummaryLine(*t.stats)) + ".</p>\n";
+  html += SummaryHtml(t);
+  html +=
+      "<h3>Precision over recall per scene (grey dots), mean (red cross), micro average "
+      "(blue diamond)</h3>\n<div class=\"row\">\n";
+  for (std::size_t k = 0; k < t.summary.size(); ++k) {
+    std::vector<std::pair<double, double>> points;
+    for (const SceneScore& s : t.scenes) {
+      points.emplace_back(s.strategies[k].edges.recall(), s.strategies[k].edges.precision());
     }
-    html += "</div>\n<details><summary>Per-scene values</summary>\n" +
-            PerSceneHtml(t, result.strategies) + "</details>\n";
-    html += RobotHtml(t);
+    const StrategySummary& s = t.summary[k];
+    html += PrScatterSvg(s.strategy, points, {s.mean_recall, s.mean_precision},
+                         {s.micro.recall(), s.micro.precision()});
   }
-  html += RocHtml(scenes);
+  html += "</div>\n<details><summary>Per-scene values</summary>\n" +
+          PerSceneHtml(t, result.strategies) + "</details>\n";
+  html += RobotHtml(t);
+  return html;
+}
 
-  // Worst scenes of the focus strategy (oracle input first), lowest F1 first.
+// The w-th worst scene of the focus strategy: its picture (ids drawn on a render, written to
+// report_files/, else the scene folder's first colour view), the false and missed edges, the
+// hypothesis and the ground truth.
+std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneData& data,
+                           InputKind input, std::size_t focus, const std::string& focus_name,
+                           const TableResult& result, const TableOptions& table_options,
+                           const std::string& report_dir) {
+  const Scene& seen = input == InputKind::kOracle ? data.truth : *data.perceived;
+  ExtractorOptions ex_options = table_options.extractor;
+  ex_options.strategy = Strategy::Parse(focus_name);
+  const Extraction ex = ExtractSupport(seen, ex_options);
+  const std::set<NamedEdge> hyp = NamedEdges(ex.graph), gt = NamedEdges(data.gt);
+
+  std::string picture = "<p>(no picture)</p>";
+  if (const auto ids = RenderIdsImage(seen)) {
+    const std::string name = fmt::format("worst_{}.png", w);
+    WriteFileAtomic(report_dir + "/report_files/" + name, EncodeRgbPng(*ids));
+    picture = "<img src=\"report_files/" + name + "\" alt=\"scene\">";
+  } else if (fs::exists(data.dir + "/rgb/000000.png")) {
+    picture = "<img src=\"" +
+              XmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
+              "\" alt=\"scene\">";
+  }
+  std::string scores;
+  for (const StrategyScore& r : score.strategies) {
+    scores += fmt::format("{}: {}/{} ", XmlEscape(r.strategy), Fraction2(r.edges.precision()),
+                          Fraction2(r.edges.recall()));
+  }
+  std::string html = fmt::format(
+      "<h3>{}{}</h3>\n<p>{} &mdash; {}: F1 {}; false edges: {}; missed edges: {}.<br>"
+      "<small>Prec/Rec of all strategies: {}</small></p>\n<div class=\"row\">\n",
+      XmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
+      XmlEscape(data.dir), XmlEscape(focus_name), Fraction2(score.strategies[focus].edges.f1()),
+      EdgeList(hyp, gt), EdgeList(gt, hyp), scores);
+  html += "<figure class=\"card\"><figcaption>Objects</figcaption>" + picture + "</figure>\n";
+  html += "<figure class=\"card\"><figcaption>" + XmlEscape(focus_name) + "</figcaption>" +
+          SvgOrPre(ex.graph.ToDot(focus_name)) + "</figure>\n";
+  html += "<figure class=\"card\"><figcaption>Ground truth (" + std::string(GtModeName(result.gt)) +
+          ")</figcaption>" +
+          SvgOrPre(data.gt.ToDot(std::string("ground truth ") + GtModeName(result.gt))) +
+          "</figure>\n</div>\n";
+  return html;
+}
+
+// The worst scenes of the focus strategy (oracle input first), lowest F1 first.
+std::string WorstScenesHtml(const std::vector<SceneData>& scenes, const TableResult& result,
+                            const TableOptions& table_options, const ReportOptions& options,
+                            std::size_t focus, const std::string& report_dir) {
+  const std::string focus_name = result.strategies.at(focus);
   const InputTable& t = result.inputs.front();
   std::vector<std::size_t> order(t.scenes.size());
   std::iota(order.begin(), order.end(), 0);
@@ -185,48 +236,25 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
     return t.scenes[a].strategies[focus].edges.f1() < t.scenes[b].strategies[focus].edges.f1();
   });
   const std::size_t shown = std::min<std::size_t>(order.size(), std::max(0, options.worst));
-  html += fmt::format("<h2>The {} worst scenes of {} ({} shapes, by F1)</h2>\n", shown,
-                      XmlEscape(focus_name), InputKindName(t.input));
-  const std::string files_dir = report_dir + "/report_files";
+  std::string html = fmt::format("<h2>The {} worst scenes of {} ({} shapes, by F1)</h2>\n", shown,
+                                 XmlEscape(focus_name), InputKindName(t.input));
   for (std::size_t w = 0; w < shown; ++w) {
-    const SceneScore& score = t.scenes[order[w]];
-    const SceneData& data = scenes[order[w]];
-    const Scene& seen = t.input == InputKind::kOracle ? data.truth : *data.perceived;
-    ExtractorOptions ex_options = table_options.extractor;
-    ex_options.strategy = Strategy::Parse(focus_name);
-    const Extraction ex = ExtractSupport(seen, ex_options);
-    const std::set<NamedEdge> hyp = NamedEdges(ex.graph), gt = NamedEdges(data.gt);
-
-    // Picture: ids drawn on a render, else the scene folder's first colour view.
-    std::string picture = "<p>(no picture)</p>";
-    if (const auto ids = RenderIdsImage(seen)) {
-      const std::string name = fmt::format("worst_{}.png", w);
-      WriteFileAtomic(files_dir + "/" + name, EncodeRgbPng(*ids));
-      picture = "<img src=\"report_files/" + name + "\" alt=\"scene\">";
-    } else if (fs::exists(data.dir + "/rgb/000000.png")) {
-      picture = "<img src=\"" +
-                XmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
-                "\" alt=\"scene\">";
-    }
-    std::string scores;
-    for (const StrategyScore& r : score.strategies) {
-      scores += fmt::format("{}: {}/{} ", XmlEscape(r.strategy), Fraction2(r.edges.precision()),
-                            Fraction2(r.edges.recall()));
-    }
-    html += fmt::format(
-        "<h3>{}{}</h3>\n<p>{} &mdash; {}: F1 {}; false edges: {}; missed edges: {}.<br>"
-        "<small>Prec/Rec of all strategies: {}</small></p>\n<div class=\"row\">\n",
-        XmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
-        XmlEscape(data.dir), XmlEscape(focus_name), Fraction2(score.strategies[focus].edges.f1()),
-        EdgeList(hyp, gt), EdgeList(gt, hyp), scores);
-    html += "<figure class=\"card\"><figcaption>Objects</figcaption>" + picture + "</figure>\n";
-    html += "<figure class=\"card\"><figcaption>" + XmlEscape(focus_name) + "</figcaption>" +
-            SvgOrPre(ex.graph.ToDot(focus_name)) + "</figure>\n";
-    html += "<figure class=\"card\"><figcaption>Ground truth (" +
-            std::string(GtModeName(result.gt)) + ")</figcaption>" +
-            SvgOrPre(data.gt.ToDot(std::string("ground truth ") + GtModeName(result.gt))) +
-            "</figure>\n</div>\n";
+    html += WorstSceneHtml(w, t.scenes[order[w]], scenes[order[w]], t.input, focus, focus_name,
+                           result, table_options, report_dir);
   }
+  return html;
+}
+
+}  // namespace
+
+std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
+                           const TableResult& result, const TableOptions& table_options,
+                           const ReportOptions& options, const RunInfo& info) {
+  const std::size_t focus = FocusStrategy(result, options);
+  std::string html = HeadHtml(scenes.size(), result, info);
+  for (const InputTable& t : result.inputs) html += InputHtml(t, result);
+  html += RocHtml(scenes);
+  html += WorstScenesHtml(scenes, result, table_options, options, focus, report_dir);
   if (!HaveDot()) html += "<p>(graphviz `dot` not found: graphs shown as DOT text)</p>\n";
   html += "</body></html>\n";
   const std::string path = report_dir + "/report.html";
