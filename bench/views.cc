@@ -49,23 +49,14 @@ void PerceiveWithDefaults(const std::string& scene_dir) {
   PerceiveAndWrite(scene_dir, PerceptionOptions{}, MatchOptions{});
 }
 
-std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
-                             const DefaultSetSpec& spec) {
-  if (std::optional<std::string> cached = FindDefaultSet(info, spec)) return *cached;
-  PileOptions options = DefaultSetPileOptions(spec);
-  options.gt.threads = threads;
-  const nlohmann::json key = DefaultSetKey(info, spec);
-  const std::string dir = DefaultSetDir();
+namespace {
 
-  // Generate into a private temporary folder beside the cache.
-  const auto start = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "supportbench: generating the default set (%d scenes) into %s ...\n",
-               spec.count, dir.c_str());
-  const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
+// The default set's scenes into `tmp`, rendered and perceived, in parallel; a scene that
+// fails removes `tmp` and rethrows. A perception failure leaves the scene usable for oracle
+// input (a warning).
+void GenerateDefaultScenes(const DefaultSetSpec& spec, const PileOptions& options,
+                           const std::string& tmp, int threads, bool progress) {
   std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp + "/" + kScenesDir, ec);
-  if (ec) throw std::runtime_error(tmp + ": cannot create folder (" + ec.message() + ")");
   Progress bar("default set", spec.count);
   std::vector<std::exception_ptr> errors(spec.count);
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
@@ -75,7 +66,6 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
         const std::string scene_dir = SceneFolderPath(tmp, i);
         const GeneratedPile pile = GeneratePile(spec.seed + static_cast<std::uint64_t>(i), options);
         WriteGeneratedScene(pile, options, scene_dir, /*render=*/true);
-        // A perception failure leaves the scene usable for oracle input.
         try {
           PerceiveWithDefaults(scene_dir);
         } catch (const std::exception& e) {
@@ -94,8 +84,11 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
       std::rethrow_exception(e);
     }
   }
+}
 
-  // Manifest with the key, then swap the folder into place (replacing a stale cache).
+// The default set's manifest, holding its key.
+nlohmann::json DefaultSetManifest(const RunInfo& info, const DefaultSetSpec& spec,
+                                  const nlohmann::json& key) {
   nlohmann::json manifest = BaseManifest(info);
   manifest["command"] = "default-set";
   manifest["arguments"] = {{"count", spec.count},
@@ -111,24 +104,57 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
   manifest["scene_seed"] = "seed + index";
   manifest["parameters"] = key["parameters"];
   manifest["default_set_key"] = key;
-  WriteFileAtomic(tmp + "/manifest.json", manifest.dump(2) + "\n");
+  return manifest;
+}
+
+// Swaps the finished `tmp` into `dir` (replacing a stale cache), unless another process put
+// the same set there first: then theirs is used.
+void MoveIntoPlace(const std::string& tmp, const std::string& dir, const RunInfo& info,
+                   const DefaultSetSpec& spec) {
+  std::error_code ec;
   fs::create_directories(fs::path(dir).parent_path(), ec);
   if (FindDefaultSet(info, spec)) {
     fs::remove_all(tmp, ec);  // another process finished first
-  } else {
-    const std::string old = dir + ".old." + std::to_string(::getpid());
-    if (fs::exists(dir)) fs::rename(dir, old, ec);
-    fs::rename(tmp, dir, ec);
-    if (ec) {
-      // Lost a race with another process that put the same set in place: use theirs.
-      const std::string why = ec.message();
-      fs::remove_all(tmp, ec);
-      if (!FindDefaultSet(info, spec)) {
-        throw std::runtime_error(dir + ": cannot move the generated set into place (" + why + ")");
-      }
-    }
-    fs::remove_all(old, ec);
+    return;
   }
+  const std::string old = dir + ".old." + std::to_string(::getpid());
+  if (fs::exists(dir)) fs::rename(dir, old, ec);
+  fs::rename(tmp, dir, ec);
+  if (ec) {
+    // Lost a race with another process that put the same set in place: use theirs.
+    const std::string why = ec.message();
+    fs::remove_all(tmp, ec);
+    if (!FindDefaultSet(info, spec)) {
+      throw std::runtime_error(dir + ": cannot move the generated set into place (" + why + ")");
+    }
+  }
+  fs::remove_all(old, ec);
+}
+
+}  // namespace
+
+std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
+                             const DefaultSetSpec& spec) {
+  if (std::optional<std::string> cached = FindDefaultSet(info, spec)) return *cached;
+  PileOptions options = DefaultSetPileOptions(spec);
+  options.gt.threads = threads;
+  const nlohmann::json key = DefaultSetKey(info, spec);
+  const std::string dir = DefaultSetDir();
+
+  // Generate into a private temporary folder beside the cache.
+  const auto start = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "supportbench: generating the default set (%d scenes) into %s ...\n",
+               spec.count, dir.c_str());
+  const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp + "/" + kScenesDir, ec);
+  if (ec) throw std::runtime_error(tmp + ": cannot create folder (" + ec.message() + ")");
+  GenerateDefaultScenes(spec, options, tmp, threads, progress);
+
+  // Manifest with the key, then the folder into place.
+  WriteFileAtomic(tmp + "/" + kManifestFile, DefaultSetManifest(info, spec, key).dump(2) + "\n");
+  MoveIntoPlace(tmp, dir, info, spec);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "supportbench: default set ready in %.1f s (reused on later runs)\n",
