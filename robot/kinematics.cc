@@ -90,6 +90,15 @@ struct LinkChain {
   std::unique_ptr<KDL::ChainJntToJacSolver> jac;
 };
 
+// Root-frame pose of a chain's tip at the full joint vector q.
+KDL::Frame ChainFk(const LinkChain& c, const Eigen::VectorXd& q) {
+  KDL::JntArray qc(c.chain.getNrOfJoints());
+  for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+  KDL::Frame F;
+  c.fk->JntToCart(qc, F);
+  return F;
+}
+
 struct Kinematics::Impl {
   RobotDescription description;
   Eigen::Isometry3d X_WB;
@@ -113,14 +122,7 @@ struct Kinematics::Impl {
     }
   }
 
-  // Root-frame pose of a chain's tip at the full joint vector q.
-  KDL::Frame Fk(const LinkChain& c, const Eigen::VectorXd& q) const {
-    KDL::JntArray qc(c.chain.getNrOfJoints());
-    for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
-    KDL::Frame F;
-    c.fk->JntToCart(qc, F);
-    return F;
-  }
+  KDL::Frame Fk(const LinkChain& c, const Eigen::VectorXd& q) const { return ChainFk(c, q); }
 };
 
 Kinematics::Kinematics(RobotDescription description, const Eigen::Isometry3d& X_WB)
@@ -188,6 +190,188 @@ Eigen::Isometry3d Kinematics::PalmPose(Hand hand, const Eigen::VectorXd& q) cons
   return LinkPose(impl_->description.PalmLink(hand), q);
 }
 
+namespace {
+
+// A palm target in the root frame B (the KDL chains work there), on its hand's chain.
+struct PalmTarget {
+  int hand;
+  const LinkChain* chain;
+  Eigen::Isometry3d X_BP;
+};
+
+// Where one descent ended: the joints, the squared residual and the per-hand errors.
+struct Descent {
+  Eigen::VectorXd q;
+  double cost = 0;
+  double pos_err[2] = {0, 0};
+  double rot_err[2] = {0, 0};
+};
+
+// The bimanual IK problem over one or two palm targets: residual, Jacobian, convergence, the
+// start point of each attempt and one damped least-squares (Levenberg-Marquardt) descent.
+class BimanualIk {
+ public:
+  BimanualIk(const RobotDescription& d, std::vector<PalmTarget> targets, const IkOptions& options)
+      : d_(d),
+        targets_(std::move(targets)),
+        options_(options),
+        n_(d.num_joints()),
+        rows_(6 * static_cast<int>(targets_.size())),
+        shared_(n_, false) {
+    // Joints on the chains of both palms (the hip).
+    if (targets_.size() == 2) {
+      for (int i : targets_[0].chain->q_index) {
+        for (int j : targets_[1].chain->q_index) shared_[i] = shared_[i] || i == j;
+      }
+    }
+  }
+
+  // Residual (position, rotation per target) at q; also the per-hand errors.
+  Eigen::VectorXd Residual(const Eigen::VectorXd& q, double* pos_err, double* rot_err) const {
+    Eigen::VectorXd e(rows_);
+    for (size_t t = 0; t < targets_.size(); ++t) {
+      const Eigen::Isometry3d X = ToEigen(ChainFk(*targets_[t].chain, q));
+      e.segment<3>(6 * t) = targets_[t].X_BP.translation() - X.translation();
+      e.segment<3>(6 * t + 3) = RotationErrorVector(targets_[t].X_BP.linear(), X.linear());
+      pos_err[targets_[t].hand] = e.segment<3>(6 * t).norm();
+      rot_err[targets_[t].hand] = e.segment<3>(6 * t + 3).norm();
+    }
+    return e;
+  }
+
+  // Jacobian of all targets with respect to the full q (reference point at each palm).
+  Eigen::MatrixXd Jacobian(const Eigen::VectorXd& q) const {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows_, n_);
+    for (size_t t = 0; t < targets_.size(); ++t) {
+      const LinkChain& c = *targets_[t].chain;
+      KDL::JntArray qc(c.chain.getNrOfJoints());
+      for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+      KDL::Jacobian Jc(c.chain.getNrOfJoints());
+      c.jac->JntToJac(qc, Jc);
+      for (size_t i = 0; i < c.q_index.size(); ++i) {
+        J.block<6, 1>(6 * t, c.q_index[i]) = Jc.data.col(i);
+      }
+    }
+    return J;
+  }
+
+  bool Converged(const double* pos_err, const double* rot_err) const {
+    for (const PalmTarget& t : targets_) {
+      if (pos_err[t.hand] > options_.tolerance_m || rot_err[t.hand] > options_.tolerance_rad) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Attempt 0 starts at the seed; odd restarts keep the best attempt so far (`best`), redraw
+  // the joints of the arms still off target and nudge the hip; even restarts draw every joint.
+  Eigen::VectorXd StartPoint(int attempt, const Eigen::VectorXd& q_seed, const IkResult& best,
+                             std::mt19937_64& rng) const {
+    Eigen::VectorXd q = best.q;
+    if (attempt == 0) {
+      q = d_.Clamp(q_seed);
+    } else if (attempt % 2 == 1) {
+      for (const PalmTarget& t : targets_) {
+        if (best.position_error_m[t.hand] <= options_.tolerance_m &&
+            best.rotation_error_rad[t.hand] <= options_.tolerance_rad) {
+          continue;
+        }
+        for (int i : t.chain->q_index) {
+          // Shared joints move only a little, so that the arm on target stays close to it.
+          const double u = Uniform01(rng);
+          q(i) = shared_[i] ? q(i) + (u - 0.5) * 0.3 * (d_.upper(i) - d_.lower(i))
+                            : d_.lower(i) + u * (d_.upper(i) - d_.lower(i));
+        }
+        q = d_.Clamp(q);
+      }
+    } else {
+      for (int i = 0; i < n_; ++i)
+        q(i) = d_.lower(i) + Uniform01(rng) * (d_.upper(i) - d_.lower(i));
+    }
+    return q;
+  }
+
+  // One Levenberg-Marquardt run from q; joints at a limit that the step pushes further out
+  // are frozen for that step, and every iterate is clamped into the limits. Counts the
+  // iterations in `iterations`.
+  Descent Descend(const Eigen::VectorXd& q0, int* iterations) const {
+    Descent r;
+    r.q = q0;
+    Eigen::VectorXd e = Residual(r.q, r.pos_err, r.rot_err);
+    r.cost = e.squaredNorm();
+    double lambda = options_.initial_damping;
+    for (int it = 0; it < options_.max_iterations && !Converged(r.pos_err, r.rot_err); ++it) {
+      ++*iterations;
+      const Eigen::VectorXd dq = Step(r.q, e, lambda);
+      const Eigen::VectorXd q_new = d_.Clamp(r.q + dq);
+      double pos_new[2] = {0, 0}, rot_new[2] = {0, 0};
+      const Eigen::VectorXd e_new = Residual(q_new, pos_new, rot_new);
+      const double cost_new = e_new.squaredNorm();
+      if (cost_new < r.cost) {
+        r.q = q_new;
+        e = e_new;
+        r.cost = cost_new;
+        std::copy(pos_new, pos_new + 2, r.pos_err);
+        std::copy(rot_new, rot_new + 2, r.rot_err);
+        lambda = std::max(lambda * 0.3, 1e-9);
+      } else {
+        lambda *= 4.0;
+        if (lambda > 1e4) break;  // stuck in a local minimum or at the limits
+      }
+    }
+    return r;
+  }
+
+  // How far the best attempt stayed from the targets.
+  std::string FailureMessage(const IkResult& result) const {
+    std::ostringstream msg;
+    msg << "IK: no joint configuration within limits reaches the palm target(s) after "
+        << result.attempts << " attempts; best remaining error";
+    for (const PalmTarget& t : targets_) {
+      msg << " " << HandName(static_cast<Hand>(t.hand)) << " "
+          << result.position_error_m[t.hand] * 1000 << " mm / "
+          << result.rotation_error_rad[t.hand] * 180 / M_PI << " deg";
+    }
+    return msg.str();
+  }
+
+ private:
+  // The damped least-squares step at q for residual e, limited to max_step_rad per joint;
+  // up to three passes freeze the joints it pushes past their limits.
+  Eigen::VectorXd Step(const Eigen::VectorXd& q, const Eigen::VectorXd& e, double lambda) const {
+    Eigen::MatrixXd J = Jacobian(q);
+    Eigen::VectorXd dq;
+    for (int pass = 0; pass < 3; ++pass) {
+      const Eigen::MatrixXd A =
+          J * J.transpose() + lambda * Eigen::MatrixXd::Identity(rows_, rows_);
+      dq = J.transpose() * A.ldlt().solve(e);
+      bool frozen = false;
+      for (int i = 0; i < n_; ++i) {
+        const bool at_lower = q(i) <= d_.lower(i) + 1e-12 && dq(i) < 0;
+        const bool at_upper = q(i) >= d_.upper(i) - 1e-12 && dq(i) > 0;
+        if ((at_lower || at_upper) && J.col(i).squaredNorm() > 0) {
+          J.col(i).setZero();
+          frozen = true;
+        }
+      }
+      if (!frozen) break;
+    }
+    const double step = dq.cwiseAbs().maxCoeff();
+    if (step > options_.max_step_rad) dq *= options_.max_step_rad / step;
+    return dq;
+  }
+
+  const RobotDescription& d_;
+  const std::vector<PalmTarget> targets_;
+  const IkOptions& options_;
+  const int n_;
+  const int rows_;
+  std::vector<bool> shared_;
+};
+
+}  // namespace
+
 IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
                                    const std::optional<Eigen::Isometry3d>& X_WP_right,
                                    const Eigen::VectorXd& q_seed, const IkOptions& options) const {
@@ -195,15 +379,8 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
   const Impl& m = *impl_;
   m.CheckSize(q_seed);
   const RobotDescription& d = m.description;
-  const int n = d.num_joints();
 
-  // Targets in the root frame B, as the KDL chains work there.
-  struct Target {
-    int hand;
-    const LinkChain* chain;
-    Eigen::Isometry3d X_BP;
-  };
-  std::vector<Target> targets;
+  std::vector<PalmTarget> targets;
   const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
   for (int h = 0; h < 2; ++h) {
     if (*requested[h]) {
@@ -217,144 +394,28 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
     result.message = "no targets";
     return result;
   }
-  const int rows = 6 * static_cast<int>(targets.size());
+  const BimanualIk ik(d, std::move(targets), options);
 
-  // Residual (position, rotation per target) at q; also the per-hand errors.
-  const auto residual = [&](const Eigen::VectorXd& q, double* pos_err, double* rot_err) {
-    Eigen::VectorXd e(rows);
-    for (size_t t = 0; t < targets.size(); ++t) {
-      const Eigen::Isometry3d X = ToEigen(m.Fk(*targets[t].chain, q));
-      e.segment<3>(6 * t) = targets[t].X_BP.translation() - X.translation();
-      e.segment<3>(6 * t + 3) = RotationErrorVector(targets[t].X_BP.linear(), X.linear());
-      pos_err[targets[t].hand] = e.segment<3>(6 * t).norm();
-      rot_err[targets[t].hand] = e.segment<3>(6 * t + 3).norm();
-    }
-    return e;
-  };
-  // Jacobian of all targets with respect to the full q (reference point at each palm).
-  const auto jacobian = [&](const Eigen::VectorXd& q) {
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, n);
-    for (size_t t = 0; t < targets.size(); ++t) {
-      const LinkChain& c = *targets[t].chain;
-      KDL::JntArray qc(c.chain.getNrOfJoints());
-      for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
-      KDL::Jacobian Jc(c.chain.getNrOfJoints());
-      c.jac->JntToJac(qc, Jc);
-      for (size_t i = 0; i < c.q_index.size(); ++i) {
-        J.block<6, 1>(6 * t, c.q_index[i]) = Jc.data.col(i);
-      }
-    }
-    return J;
-  };
-  const auto converged = [&](const double* pos_err, const double* rot_err) {
-    for (const Target& t : targets) {
-      if (pos_err[t.hand] > options.tolerance_m || rot_err[t.hand] > options.tolerance_rad) {
-        return false;
-      }
-    }
-    return true;
-  };
-
-  // Joints on the chains of both palms (the hip).
-  std::vector<bool> shared(n, false);
-  if (targets.size() == 2) {
-    for (int i : targets[0].chain->q_index) {
-      for (int j : targets[1].chain->q_index) shared[i] = shared[i] || i == j;
-    }
-  }
-
-  // One Levenberg-Marquardt run from q0; joints at a limit that the step pushes further out are
-  // frozen for that step, and every iterate is clamped into the limits.
+  // Attempts from the seed, then restarts; the best one is kept.
   std::mt19937_64 rng(options.seed);
   double best_cost = std::numeric_limits<double>::infinity();
   for (int attempt = 0; attempt <= options.max_restarts; ++attempt) {
-    // Attempt 0 starts at the seed; odd restarts keep the best attempt, redraw the joints of
-    // the arms still off target and nudge the hip; even restarts draw every joint.
-    Eigen::VectorXd q = result.q;
-    if (attempt == 0) {
-      q = d.Clamp(q_seed);
-    } else if (attempt % 2 == 1) {
-      for (const Target& t : targets) {
-        if (result.position_error_m[t.hand] <= options.tolerance_m &&
-            result.rotation_error_rad[t.hand] <= options.tolerance_rad) {
-          continue;
-        }
-        for (int i : t.chain->q_index) {
-          // Shared joints move only a little, so that the arm on target stays close to it.
-          const double u = Uniform01(rng);
-          q(i) = shared[i] ? q(i) + (u - 0.5) * 0.3 * (d.upper(i) - d.lower(i))
-                           : d.lower(i) + u * (d.upper(i) - d.lower(i));
-        }
-        q = d.Clamp(q);
-      }
-    } else {
-      for (int i = 0; i < n; ++i) q(i) = d.lower(i) + Uniform01(rng) * (d.upper(i) - d.lower(i));
-    }
-    double pos_err[2] = {0, 0}, rot_err[2] = {0, 0};
-    Eigen::VectorXd e = residual(q, pos_err, rot_err);
-    double cost = e.squaredNorm();
-    double lambda = options.initial_damping;
+    const Eigen::VectorXd q0 = ik.StartPoint(attempt, q_seed, result, rng);
     ++result.attempts;
-    for (int it = 0; it < options.max_iterations && !converged(pos_err, rot_err); ++it) {
-      ++result.iterations;
-      Eigen::MatrixXd J = jacobian(q);
-      Eigen::VectorXd dq;
-      for (int pass = 0; pass < 3; ++pass) {
-        const Eigen::MatrixXd A =
-            J * J.transpose() + lambda * Eigen::MatrixXd::Identity(rows, rows);
-        dq = J.transpose() * A.ldlt().solve(e);
-        bool frozen = false;
-        for (int i = 0; i < n; ++i) {
-          const bool at_lower = q(i) <= d.lower(i) + 1e-12 && dq(i) < 0;
-          const bool at_upper = q(i) >= d.upper(i) - 1e-12 && dq(i) > 0;
-          if ((at_lower || at_upper) && J.col(i).squaredNorm() > 0) {
-            J.col(i).setZero();
-            frozen = true;
-          }
-        }
-        if (!frozen) break;
-      }
-      const double step = dq.cwiseAbs().maxCoeff();
-      if (step > options.max_step_rad) dq *= options.max_step_rad / step;
-      const Eigen::VectorXd q_new = d.Clamp(q + dq);
-      double pos_new[2] = {0, 0}, rot_new[2] = {0, 0};
-      const Eigen::VectorXd e_new = residual(q_new, pos_new, rot_new);
-      const double cost_new = e_new.squaredNorm();
-      if (cost_new < cost) {
-        q = q_new;
-        e = e_new;
-        cost = cost_new;
-        std::copy(pos_new, pos_new + 2, pos_err);
-        std::copy(rot_new, rot_new + 2, rot_err);
-        lambda = std::max(lambda * 0.3, 1e-9);
-      } else {
-        lambda *= 4.0;
-        if (lambda > 1e4) break;  // stuck in a local minimum or at the limits
-      }
+    const Descent r = ik.Descend(q0, &result.iterations);
+    if (r.cost < best_cost) {
+      best_cost = r.cost;
+      result.q = r.q;
+      std::copy(r.pos_err, r.pos_err + 2, result.position_error_m);
+      std::copy(r.rot_err, r.rot_err + 2, result.rotation_error_rad);
     }
-    if (cost < best_cost) {
-      best_cost = cost;
-      result.q = q;
-      std::copy(pos_err, pos_err + 2, result.position_error_m);
-      std::copy(rot_err, rot_err + 2, result.rotation_error_rad);
-    }
-    if (converged(pos_err, rot_err)) {
+    if (ik.Converged(r.pos_err, r.rot_err)) {
       result.success = true;
       result.message = "converged";
       return result;
     }
   }
-
-  // No attempt reached the targets: say how far the best one stayed.
-  std::ostringstream msg;
-  msg << "IK: no joint configuration within limits reaches the palm target(s) after "
-      << result.attempts << " attempts; best remaining error";
-  for (const Target& t : targets) {
-    msg << " " << HandName(static_cast<Hand>(t.hand)) << " "
-        << result.position_error_m[t.hand] * 1000 << " mm / "
-        << result.rotation_error_rad[t.hand] * 180 / M_PI << " deg";
-  }
-  result.message = msg.str();
+  result.message = ik.FailureMessage(result);
   return result;
 }
 
