@@ -41,6 +41,109 @@ struct RobotModel::Link {
   btMultiBodyLinkCollider* collider = nullptr;
 };
 
+namespace {
+
+// A link's principal inertial frame I in its link frame L (the inertial origin times the
+// tensor's eigenvectors, right-handed), its mass and principal moments; links without
+// <inertial> (pure frames) get kFrameMass and kFrameInertia.
+struct PrincipalInertia {
+  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();
+  double mass = 0;
+  Eigen::Vector3d inertia_I = Eigen::Vector3d::Zero();
+};
+
+PrincipalInertia LinkInertia(const urdf::Link& link) {
+  PrincipalInertia p;
+  if (link.inertial && link.inertial->mass > 0) {
+    const urdf::Inertial& in = *link.inertial;
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+    Eigen::Matrix3d V = eig.eigenvectors();
+    if (V.determinant() < 0) V.col(2) *= -1;
+    p.X_LI = ToIsometry(in.origin);
+    p.X_LI.linear() = p.X_LI.linear() * V;
+    p.mass = in.mass;
+    p.inertia_I = eig.eigenvalues().cwiseMax(kFrameInertia);
+  } else {
+    p.mass = kFrameMass;
+    p.inertia_I = Eigen::Vector3d::Constant(kFrameInertia);
+  }
+  return p;
+}
+
+// Multibody link i below `parent` (multibody indices, -1 the base) for a URDF joint, with
+// the parent's and the link's inertial frames X_LI_parent and X_LI (as URDF2Bullet does).
+void SetupLink(btMultiBody* multibody, int i, int parent, const urdf::Joint& joint, double mass,
+               const Eigen::Vector3d& inertia_I, const Eigen::Isometry3d& X_LI_parent,
+               const Eigen::Isometry3d& X_LI) {
+  const Eigen::Isometry3d X_PJ = ToIsometry(joint.parent_to_joint_origin_transform);
+  const btTransform offset_in_parent = ToBt(X_LI_parent.inverse() * X_PJ);  // X_IpJ
+  const btTransform offset_in_child = ToBt(X_LI.inverse());                 // X_IcL
+  const btQuaternion rot_parent_to_this =
+      offset_in_child.getRotation() * offset_in_parent.inverse().getRotation();
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS: {
+      const btVector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
+      multibody->setupRevolute(i, mass, ToBt(inertia_I), parent, rot_parent_to_this,
+                               quatRotate(offset_in_child.getRotation(), axis),
+                               offset_in_parent.getOrigin(), -offset_in_child.getOrigin(),
+                               /*disableParentCollision=*/true);
+      break;
+    }
+    case urdf::Joint::PRISMATIC: {
+      const btVector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
+      multibody->setupPrismatic(i, mass, ToBt(inertia_I), parent, rot_parent_to_this,
+                                quatRotate(offset_in_child.getRotation(), axis),
+                                offset_in_parent.getOrigin(), -offset_in_child.getOrigin(),
+                                /*disableParentCollision=*/true);
+      break;
+    }
+    default:
+      multibody->setupFixed(i, mass, ToBt(inertia_I), parent, rot_parent_to_this,
+                            offset_in_parent.getOrigin(), -offset_in_child.getOrigin());
+  }
+}
+
+// A compound of the link's URDF <collision> primitives in its inertial frame (X_LI); the
+// primitives are kept in `shapes`. Throws naming the file and link for other geometry.
+std::unique_ptr<btCompoundShape> CollisionCompound(
+    const urdf::Link& link, const Eigen::Isometry3d& X_LI, double margin_m,
+    const std::string& source, std::vector<std::unique_ptr<btCollisionShape>>* shapes) {
+  auto compound = std::make_unique<btCompoundShape>();
+  for (const auto& collision : link.collision_array) {
+    std::unique_ptr<btCollisionShape> shape;
+    if (!collision->geometry) continue;
+    switch (collision->geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& s = static_cast<const urdf::Box&>(*collision->geometry).dim;
+        shape = std::make_unique<btBoxShape>(btVector3(s.x / 2, s.y / 2, s.z / 2));
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(*collision->geometry);
+        shape = std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, c.length / 2));
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const auto& s = static_cast<const urdf::Sphere&>(*collision->geometry);
+        shape = std::make_unique<btSphereShape>(s.radius);
+        break;
+      }
+      default:
+        throw std::runtime_error("robot: URDF '" + source + "': link '" + link.name +
+                                 "': only box, cylinder and sphere collisions are supported");
+    }
+    shape->setMargin(margin_m);
+    compound->addChildShape(ToBt(X_LI.inverse() * ToIsometry(collision->origin)), shape.get());
+    shapes->push_back(std::move(shape));
+  }
+  return compound;
+}
+
+}  // namespace
+
 void RobotConfig::Validate() const {
   ThrowUnless(step_dt_s > 0 && step_dt_s < 0.1, "RobotConfig: step_dt_s", "in (0, 0.1)", step_dt_s);
   ThrowUnless(position_gain >= 0, "RobotConfig: position_gain", ">= 0", position_gain);
@@ -72,22 +175,10 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
         l.name = link->name;
         l.parent = parent;
         if (link->parent_joint) l.joint = link->parent_joint;
-        // Principal axes of the inertia tensor: X_LI = inertial origin * eigenvectors.
-        if (link->inertial && link->inertial->mass > 0) {
-          const urdf::Inertial& in = *link->inertial;
-          Eigen::Matrix3d I;
-          I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-          Eigen::Matrix3d V = eig.eigenvectors();
-          if (V.determinant() < 0) V.col(2) *= -1;
-          l.X_LI = ToIsometry(in.origin);
-          l.X_LI.linear() = l.X_LI.linear() * V;
-          l.mass = in.mass;
-          l.inertia_I = eig.eigenvalues().cwiseMax(kFrameInertia);
-        } else {
-          l.mass = kFrameMass;
-          l.inertia_I = Eigen::Vector3d::Constant(kFrameInertia);
-        }
+        const PrincipalInertia inertia = LinkInertia(*link);
+        l.X_LI = inertia.X_LI;
+        l.mass = inertia.mass;
+        l.inertia_I = inertia.inertia_I;
         links_.push_back(l);
         const int self = static_cast<int>(links_.size()) - 1;
         std::vector<urdf::JointSharedPtr> joints = link->child_joints;
@@ -108,34 +199,8 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
   for (int k = 1; k <= num_links; ++k) {
     const Link& l = links_[k];
     const Link& p = links_[l.parent];
-    const Eigen::Isometry3d X_PJ = ToIsometry(l.joint->parent_to_joint_origin_transform);
-    const btTransform offset_in_parent = ToBt(p.X_LI.inverse() * X_PJ);  // X_IpJ
-    const btTransform offset_in_child = ToBt(l.X_LI.inverse());          // X_IcL
-    const btQuaternion rot_parent_to_this =
-        offset_in_child.getRotation() * offset_in_parent.inverse().getRotation();
-    const int i = k - 1, parent = l.parent - 1;
-    switch (l.joint->type) {
-      case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS: {
-        const btVector3 axis(l.joint->axis.x, l.joint->axis.y, l.joint->axis.z);
-        multibody_->setupRevolute(i, l.mass, ToBt(l.inertia_I), parent, rot_parent_to_this,
-                                  quatRotate(offset_in_child.getRotation(), axis),
-                                  offset_in_parent.getOrigin(), -offset_in_child.getOrigin(),
-                                  /*disableParentCollision=*/true);
-        break;
-      }
-      case urdf::Joint::PRISMATIC: {
-        const btVector3 axis(l.joint->axis.x, l.joint->axis.y, l.joint->axis.z);
-        multibody_->setupPrismatic(i, l.mass, ToBt(l.inertia_I), parent, rot_parent_to_this,
-                                   quatRotate(offset_in_child.getRotation(), axis),
-                                   offset_in_parent.getOrigin(), -offset_in_child.getOrigin(),
-                                   /*disableParentCollision=*/true);
-        break;
-      }
-      default:
-        multibody_->setupFixed(i, l.mass, ToBt(l.inertia_I), parent, rot_parent_to_this,
-                               offset_in_parent.getOrigin(), -offset_in_child.getOrigin());
-    }
+    const int i = k - 1;
+    SetupLink(multibody_, i, l.parent - 1, *l.joint, l.mass, l.inertia_I, p.X_LI, l.X_LI);
     const int q_index = d.JointIndex(l.joint->name);
     if (q_index >= 0) joint_link_[q_index] = i;
   }
@@ -174,35 +239,8 @@ void RobotModel::AttachToWorld() {
       shapes_.push_back(std::move(sphere));
       continue;
     }
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const auto& collision : link->collision_array) {
-      std::unique_ptr<btCollisionShape> shape;
-      if (!collision->geometry) continue;
-      switch (collision->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& s = static_cast<const urdf::Box&>(*collision->geometry).dim;
-          shape = std::make_unique<btBoxShape>(btVector3(s.x / 2, s.y / 2, s.z / 2));
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& c = static_cast<const urdf::Cylinder&>(*collision->geometry);
-          shape = std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, c.length / 2));
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          const auto& s = static_cast<const urdf::Sphere&>(*collision->geometry);
-          shape = std::make_unique<btSphereShape>(s.radius);
-          break;
-        }
-        default:
-          throw std::runtime_error("robot: URDF '" + d.source + "': link '" + link->name +
-                                   "': only box, cylinder and sphere collisions are supported");
-      }
-      shape->setMargin(config_.collision_margin_m);
-      compound->addChildShape(ToBt(links_[k].X_LI.inverse() * ToIsometry(collision->origin)),
-                              shape.get());
-      shapes_.push_back(std::move(shape));
-    }
+    auto compound =
+        CollisionCompound(*link, links_[k].X_LI, config_.collision_margin_m, d.source, &shapes_);
     auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_, k - 1);
     collider->setCollisionShape(compound.get());
     collider->setFriction(config_.friction);
