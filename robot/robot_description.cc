@@ -84,8 +84,10 @@ RobotDescription LoadRobotDescription(const std::string& urdf_path) {
   return ParseRobotDescription(text.str(), urdf_path);
 }
 
-RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::string& source) {
-  // Parse with urdfdom, capturing its messages for the error.
+namespace {
+
+// The URDF model, parsed with urdfdom whose messages are captured for the error.
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& urdf_xml, const std::string& source) {
   CapturingHandler handler;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&handler);
@@ -102,7 +104,48 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::s
                      (handler.messages().empty() ? std::string("unknown") : handler.messages()));
   }
   if (!model->getRoot()) Fail(source, "no root link");
+  return model;
+}
 
+// A movable joint's limits (a continuous joint's position range is [-pi, pi]).
+struct JointLimits {
+  double lower = -M_PI, upper = M_PI, effort = 0, velocity = 0;
+};
+
+// The limits of a movable joint, checked: a unit axis, a <limit> with lower <= upper and
+// positive effort and velocity.
+JointLimits CheckedLimits(const urdf::Joint& joint, const std::string& source) {
+  const double axis_norm = std::sqrt(joint.axis.x * joint.axis.x + joint.axis.y * joint.axis.y +
+                                     joint.axis.z * joint.axis.z);
+  if (std::abs(axis_norm - 1.0) > 1e-6) {
+    Fail(source,
+         "joint '" + joint.name + "': <axis> has length " + std::to_string(axis_norm) + ", want 1");
+  }
+  JointLimits l;
+  if (joint.limits) {
+    l.effort = joint.limits->effort;
+    l.velocity = joint.limits->velocity;
+    if (joint.type != urdf::Joint::CONTINUOUS) {
+      l.lower = joint.limits->lower;
+      l.upper = joint.limits->upper;
+    }
+  }
+  if (!joint.limits) Fail(source, "joint '" + joint.name + "': missing <limit>");
+  if (!(l.lower <= l.upper)) {
+    Fail(source, "joint '" + joint.name + "': <limit lower=\"" + std::to_string(l.lower) +
+                     "\" upper=\"" + std::to_string(l.upper) + "\"> has lower > upper");
+  }
+  if (!(l.effort > 0) || !(l.velocity > 0)) {
+    Fail(source, "joint '" + joint.name + "': <limit effort=\"" + std::to_string(l.effort) +
+                     "\" velocity=\"" + std::to_string(l.velocity) + "\"> must both be > 0");
+  }
+  return l;
+}
+
+}  // namespace
+
+RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::string& source) {
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_xml, source);
   RobotDescription d;
   d.urdf = model;
   d.source = source;
@@ -129,36 +172,12 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::s
         Fail(source, "joint '" + joint->name + "': floating and planar joints are not supported");
       }
       if (IsMovable(*joint)) {
-        const double axis_norm =
-            std::sqrt(joint->axis.x * joint->axis.x + joint->axis.y * joint->axis.y +
-                      joint->axis.z * joint->axis.z);
-        if (std::abs(axis_norm - 1.0) > 1e-6) {
-          Fail(source, "joint '" + joint->name + "': <axis> has length " +
-                           std::to_string(axis_norm) + ", want 1");
-        }
-        double lo = -M_PI, hi = M_PI, eff = 0, vel = 0;
-        if (joint->limits) {
-          eff = joint->limits->effort;
-          vel = joint->limits->velocity;
-          if (joint->type != urdf::Joint::CONTINUOUS) {
-            lo = joint->limits->lower;
-            hi = joint->limits->upper;
-          }
-        }
-        if (!joint->limits) Fail(source, "joint '" + joint->name + "': missing <limit>");
-        if (!(lo <= hi)) {
-          Fail(source, "joint '" + joint->name + "': <limit lower=\"" + std::to_string(lo) +
-                           "\" upper=\"" + std::to_string(hi) + "\"> has lower > upper");
-        }
-        if (!(eff > 0) || !(vel > 0)) {
-          Fail(source, "joint '" + joint->name + "': <limit effort=\"" + std::to_string(eff) +
-                           "\" velocity=\"" + std::to_string(vel) + "\"> must both be > 0");
-        }
+        const JointLimits l = CheckedLimits(*joint, source);
         d.joint_names.push_back(joint->name);
-        lower.push_back(lo);
-        upper.push_back(hi);
-        effort.push_back(eff);
-        velocity.push_back(vel);
+        lower.push_back(l.lower);
+        upper.push_back(l.upper);
+        effort.push_back(l.effort);
+        velocity.push_back(l.velocity);
       }
       const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
       if (!child) Fail(source, "joint '" + joint->name + "': child link missing");
