@@ -1,0 +1,138 @@
+// The table writers (bench/table_output.h) on a hand-made TableResult: the layout parser,
+// two-decimal fractions, Markdown (wide up to max_wide_scenes, compact beyond, best values
+// bold, failed strategies named), CSV quoting and field counts, JSON format and sorted keys.
+#include "bench/table_output.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace supportbench {
+namespace {
+
+EdgeScore Edges(int true_positives, int hypothesis_edges, int ground_truth_edges) {
+  EdgeScore e;
+  e.true_positives = true_positives;
+  e.hypothesis_edges = hypothesis_edges;
+  e.ground_truth_edges = ground_truth_edges;
+  return e;
+}
+
+StrategyScore Score(const std::string& strategy, const EdgeScore& edges) {
+  StrategyScore s;
+  s.strategy = strategy;
+  s.edges = edges;
+  s.closure = edges;
+  s.dynamic_edges = edges;
+  return s;
+}
+
+// Two scenes (the second's label holds a comma, to be quoted in CSV), two strategies: a10N
+// finds the 3 true edges with 3 claimed; a0 finds 2 with 4 claimed, and fails on the second
+// scene (no edges, precision 0 in the mean).
+TableResult TwoScenes() {
+  TableResult r;
+  r.strategies = {"a0", "a10N"};
+  InputTable t;
+  for (const std::string label : {"pile-1", "pile,2"}) {
+    SceneScore s;
+    s.label = label;
+    s.dir = "set/scenes/" + label;
+    s.seed = 7;
+    s.strategies = {Score("a0", Edges(2, 4, 3)), Score("a10N", Edges(3, 3, 3))};
+    t.scenes.push_back(s);
+  }
+  t.scenes[1].strategies[0] = Score("a0", Edges(0, 0, 3));  // failed: no edges
+  t.scenes[1].strategies[0].failed = true;
+  t.scenes[1].strategies[0].failure = "test failure";
+  t.summary = Summarize(t.scenes, r.strategies);
+  r.inputs.push_back(t);
+  return r;
+}
+
+TEST(TableOutput, ParsesTheThreeLayouts) {
+  EXPECT_EQ(ParseTableLayout("auto"), TableLayout::kAuto);
+  EXPECT_EQ(ParseTableLayout("wide"), TableLayout::kWide);
+  EXPECT_EQ(ParseTableLayout("compact"), TableLayout::kCompact);
+  EXPECT_THROW(ParseTableLayout("tall"), std::invalid_argument);
+}
+
+TEST(TableOutput, FractionsHaveTwoDecimals) {
+  EXPECT_EQ(Fraction2(0.834), "0.83");
+  EXPECT_EQ(Fraction2(0.835001), "0.84");
+  EXPECT_EQ(Fraction2(1), "1.00");
+  EXPECT_EQ(Fraction2(0), "0.00");
+}
+
+TEST(TableOutput, MarkdownIsWideForFewScenesAndCompactForMany) {
+  const TableResult r = TwoScenes();
+  const std::string wide = TableMarkdown(r);
+  EXPECT_NE(wide.find("| pile-1 |"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("| a10N | Prec | 1.00 | 1.00 | 1.00 |"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("| a0 (failed on 1) | Prec | 0.50 | 1.00 | 0.25 |"), std::string::npos)
+      << wide;
+  EXPECT_NE(wide.find("| | Rec | 0.67 | 0.00 | 0.33 |"), std::string::npos) << wide;
+  MarkdownOptions compact;
+  compact.max_wide_scenes = 1;
+  const std::string md = TableMarkdown(r, compact);
+  EXPECT_EQ(md.find("| pile-1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Strategy | Mean Prec |"), std::string::npos) << md;
+  // The column's best is bold: a10N's precision 1.00 beats a0's 0.50.
+  EXPECT_NE(md.find("| a10N | **1.00** |"), std::string::npos) << md;
+  MarkdownOptions forced;
+  forced.layout = TableLayout::kWide;
+  forced.max_wide_scenes = 1;
+  EXPECT_NE(TableMarkdown(r, forced).find("| pile-1 |"), std::string::npos);
+}
+
+TEST(TableOutput, CsvHasOneRowPerSceneAndStrategyAndQuotesCommas) {
+  const std::string csv = TableCsv(TwoScenes());
+  EXPECT_EQ(csv.rfind("input,gt,scene,seed,dir,strategy,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2);
+  EXPECT_NE(csv.find("\"pile,2\""), std::string::npos) << csv;
+  // Every line has as many fields as the header (commas inside quotes do not count).
+  std::size_t header_fields = 0;
+  std::size_t start = 0;
+  for (int line = 0; start < csv.size(); ++line) {
+    const std::size_t end = csv.find('\n', start);
+    std::size_t fields = 1;
+    bool quoted = false;
+    for (std::size_t i = start; i < end; ++i) {
+      if (csv[i] == '"') quoted = !quoted;
+      if (csv[i] == ',' && !quoted) ++fields;
+    }
+    if (line == 0) header_fields = fields;
+    EXPECT_EQ(fields, header_fields) << csv.substr(start, end - start);
+    start = end + 1;
+  }
+}
+
+TEST(TableOutput, JsonIsVersionedWithSortedKeys) {
+  const std::string text = TableJson(TwoScenes());
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["format"], "supportbench.table");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["strategy_order"], nlohmann::json::array({"a0", "a10N"}));
+  EXPECT_EQ(j["oracle"]["scenes"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["oracle"]["strategies"]["a10N"]["mean_precision"].get<double>(), 1.0);
+  // Sorted keys: the text is what a sorted dump of the same document gives.
+  EXPECT_EQ(text, j.dump(2) + "\n");
+}
+
+TEST(TableOutput, RobotRowsAreTheStrategiesThenTheBoundRows) {
+  TableResult r = TwoScenes();
+  EXPECT_EQ(RobotRows(r.inputs[0]).size(), 2u);
+  r.inputs[0].robot_bounds = {{"ground truth", RobotScore{}}, {"always one hand", RobotScore{}}};
+  const auto rows = RobotRows(r.inputs[0]);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].first, "a0");
+  EXPECT_EQ(rows[3].first, "always one hand");
+  EXPECT_NE(TableMarkdown(r).find("Robot scoring: off"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace supportbench
