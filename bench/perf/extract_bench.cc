@@ -10,28 +10,19 @@
 
 #include "core/extractor.h"
 #include "scenes/scene_io.h"
+#include "tests/core/test_scenes.h"
 
 namespace supportbench {
 namespace {
 
-Object Make(const std::string& id, Shape shape, const Eigen::Vector3d& p,
-            const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity(), bool is_static = false) {
-  Object o;
-  o.id = id;
-  o.shape = shape;
-  o.position_WB = p;
-  o.orientation_WB = q.normalized();
-  o.is_static = is_static;
-  o.mass_kg = is_static ? 0 : kDefaultDensity * ShapeVolume(shape);
-  return o;
-}
+using testing::MakeObject;
 
 // A pile of 19 mixed objects on a table: three layers of boxes, cylinders and spheres
 // resting on each other with small gaps and overlaps, as perception would give.
 Scene Pile20() {
   Scene scene;
   scene.name = "pile20";
-  scene.objects.push_back(Make("table", Box{{1, 1, 0.1}}, {0, 0, -0.05}, {1, 0, 0, 0}, true));
+  scene.objects.push_back(MakeObject("table", Box{{1, 1, 0.1}}, {0, 0, -0.05}, {1, 0, 0, 0}, true));
   std::mt19937 rng(42);
   auto u = [&] { return (rng() % 1000001) / 1000000.0; };
   int k = 0;
@@ -42,13 +33,13 @@ Scene Pile20() {
       const double z = 0.05 + 0.1 * layer + 0.004 * (u() - 0.5);
       const std::string id = "o" + std::to_string(k);
       if (k % 4 == 3) {
-        scene.objects.push_back(Make(id, Cylinder{0.04, 0.1}, {x, y, z}));
+        scene.objects.push_back(MakeObject(id, Cylinder{0.04, 0.1}, {x, y, z}));
       } else if (k % 7 == 6) {
-        scene.objects.push_back(Make(id, Sphere{0.05}, {x, y, z}));
+        scene.objects.push_back(MakeObject(id, Sphere{0.05}, {x, y, z}));
       } else {
         scene.objects.push_back(
-            Make(id, Box{{0.09, 0.11, 0.1}}, {x, y, z},
-                 Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * u(), Eigen::Vector3d::UnitZ()))));
+            MakeObject(id, Box{{0.09, 0.11, 0.1}}, {x, y, z},
+                       Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * u(), Eigen::Vector3d::UnitZ()))));
       }
     }
   }
@@ -60,12 +51,13 @@ Scene Grid(int n) {
   Scene scene;
   scene.name = "grid" + std::to_string(n);
   const int per_side = 10;
-  scene.objects.push_back(Make("table", Box{{20, 20, 0.1}}, {0, 0, -0.05}, {1, 0, 0, 0}, true));
+  scene.objects.push_back(
+      MakeObject("table", Box{{20, 20, 0.1}}, {0, 0, -0.05}, {1, 0, 0, 0}, true));
   for (int i = 0; i < n; ++i) {
     const int layer = i / (per_side * per_side), r = (i / per_side) % per_side, c = i % per_side;
     const double off = (layer % 2) * 0.05;
-    scene.objects.push_back(Make("b" + std::to_string(i), Box{{0.1, 0.1, 0.05}},
-                                 {c * 0.1 + off, r * 0.1 + off, 0.025 + 0.05 * layer}));
+    scene.objects.push_back(MakeObject("b" + std::to_string(i), Box{{0.1, 0.1, 0.05}},
+                                       {c * 0.1 + off, r * 0.1 + off, 0.025 + 0.05 * layer}));
   }
   return scene;
 }

@@ -8,20 +8,14 @@
 #include <vector>
 
 #include "core/ud.h"
+#include "tests/core/test_scenes.h"
 
 namespace supportbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 void BM_IntersectWith64Gons(benchmark::State& state) {
-  Polygon2 a, b;
-  for (int k = 0; k < 64; ++k) {
-    const double t = 2 * kPi * k / 64;
-    a.emplace_back(0.1 * std::cos(t), 0.1 * std::sin(t));
-    b.emplace_back(0.07 + 0.08 * std::cos(t + 0.3), 0.02 + 0.08 * std::sin(t + 0.3));
-  }
-  const std::vector<Polygon2> others{b};
+  const Polygon2 a = testing::RegularPolygon(0, 0, 0.1, 64);
+  const std::vector<Polygon2> others{testing::RegularPolygon(0.07, 0.02, 0.08, 64, 0.3)};
   for (auto _ : state) benchmark::DoNotOptimize(IntersectWith(a, others));
 }
 BENCHMARK(BM_IntersectWith64Gons)->Unit(benchmark::kMicrosecond);

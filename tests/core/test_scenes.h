@@ -2,9 +2,11 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 
 #include "core/geometry.h"
+#include "core/ud.h"
 
 namespace supportbench::testing {
 
@@ -31,6 +33,17 @@ inline Object MakeBox(const std::string& id, const Eigen::Vector3d& size,
 inline Object MakeTable() {
   return MakeObject("table", Box{Eigen::Vector3d(1, 1, 0.1)}, Eigen::Vector3d(0, 0, -0.05),
                     Eigen::Quaterniond::Identity(), true);
+}
+
+// A regular n-gon of radius r about (cx, cy), counter-clockwise, its first vertex at angle
+// phase (rad).
+inline Polygon2 RegularPolygon(double cx, double cy, double r, int n, double phase = 0) {
+  Polygon2 p;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * M_PI * k / n + phase;
+    p.emplace_back(cx + r * std::cos(t), cy + r * std::sin(t));
+  }
+  return p;
 }
 
 // Rotation about a world axis by an angle in degrees.

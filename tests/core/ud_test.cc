@@ -9,14 +9,15 @@
 #include <random>
 #include <stdexcept>
 
+#include "tests/core/test_scenes.h"
+
 namespace supportbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Eigen::Vector3d kDown(0, 0, -9.81);
 
 // Exact area of a regular n-gon inscribed in a circle of radius r.
-double NGonArea(double r, int n) { return r * r * 0.5 * n * std::sin(2 * kPi / n); }
+double NGonArea(double r, int n) { return r * r * 0.5 * n * std::sin(2 * M_PI / n); }
 
 Object MakeObject(const Shape& shape, const Eigen::Vector3d& p = Eigen::Vector3d::Zero(),
                   const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
@@ -128,7 +129,7 @@ TEST(ProjectToGround, BoxRotatedAboutGravity) {
 
 // Tilted 45 degrees about x: a 1 x sqrt(2) rectangle (the mid-edge corners are collinear).
 TEST(ProjectToGround, BoxTiltedAboutX) {
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX()));
   const Polygon2 p = ProjectToGround(MakeObject(Box{}, Eigen::Vector3d::Zero(), q), kDown);
   EXPECT_EQ(p.size(), 4u);
   EXPECT_NEAR(PolygonArea(p), std::sqrt(2.0), 1e-12);
@@ -153,7 +154,7 @@ TEST(ProjectToGround, CylinderUpright) {
       ProjectToGround(MakeObject(Cylinder{r, 0.3}, Eigen::Vector3d(0.2, -0.1, 0.5)), kDown);
   EXPECT_EQ(p.size(), 64u);
   EXPECT_NEAR(PolygonArea(p), NGonArea(r, 64), 1e-15);
-  EXPECT_NEAR(PolygonArea(p), kPi * r * r, 0.002 * kPi * r * r);
+  EXPECT_NEAR(PolygonArea(p), M_PI * r * r, 0.002 * M_PI * r * r);
   ExpectCounterClockwiseConvex(p);
   EXPECT_EQ(ProjectToGround(MakeObject(Cylinder{r, 0.3}), kDown, 12).size(), 12u);
 }
@@ -162,16 +163,16 @@ TEST(ProjectToGround, CylinderUpright) {
 // 2r, so the hull is exactly a 2r x h rectangle.
 TEST(ProjectToGround, CylinderLying) {
   const double r = 0.05, h = 0.4;
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   const Polygon2 p = ProjectToGround(MakeObject(Cylinder{r, h}, Eigen::Vector3d::Zero(), q), kDown);
   EXPECT_EQ(p.size(), 4u);
   EXPECT_NEAR(PolygonArea(p), 2 * r * h, 1e-15);
   // Rolled by half a vertex step first: the widest vertex pair sits at +-pi/128 from x.
   const Eigen::Quaterniond rolled =
-      q * Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 128, Eigen::Vector3d::UnitZ()));
+      q * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 128, Eigen::Vector3d::UnitZ()));
   const Polygon2 p2 =
       ProjectToGround(MakeObject(Cylinder{r, h}, Eigen::Vector3d::Zero(), rolled), kDown);
-  EXPECT_NEAR(PolygonArea(p2), 2 * r * std::cos(kPi / 128) * h, 1e-15);
+  EXPECT_NEAR(PolygonArea(p2), 2 * r * std::cos(M_PI / 128) * h, 1e-15);
 }
 
 // Tilted by alpha: the hull of two projected ellipses; matches an independent hull of the
@@ -184,7 +185,7 @@ TEST(ProjectToGround, CylinderTilted) {
   std::vector<Eigen::Vector2d> pts;
   for (double z : {-0.5 * h, 0.5 * h}) {
     for (int k = 0; k < 64; ++k) {
-      const double t = 2 * kPi * k / 64;
+      const double t = 2 * M_PI * k / 64;
       const Eigen::Vector3d p_W = o.X_WB() * Eigen::Vector3d(r * std::cos(t), r * std::sin(t), z);
       pts.emplace_back(p_W.x(), p_W.y());
     }
@@ -192,7 +193,7 @@ TEST(ProjectToGround, CylinderTilted) {
   const Polygon2 ref = ReferenceHull(pts);
   EXPECT_EQ(p.size(), ref.size());
   EXPECT_NEAR(PolygonArea(p), std::abs(SignedArea(ref)), 1e-15);
-  const double exact = kPi * r * r * std::cos(alpha) + 2 * r * h * std::sin(alpha);
+  const double exact = M_PI * r * r * std::cos(alpha) + 2 * r * h * std::sin(alpha);
   EXPECT_NEAR(PolygonArea(p), exact, 0.002 * exact);
   ExpectCounterClockwiseConvex(p);
 }
@@ -360,13 +361,8 @@ TEST(SupportAreaRatio, GravityNotAlongMinusZ) {
 // Boolean_set_operations_2 with the exact kernel. (Its cost, and a pile's worth of UD work,
 // are measured by bench/perf/ud_bench.cc, not here.)
 TEST(IntersectWith, OverlappingRegular64GonsMatchCgal) {
-  Polygon2 a, b;
-  for (int k = 0; k < 64; ++k) {
-    const double t = 2 * kPi * k / 64;
-    a.emplace_back(0.1 * std::cos(t), 0.1 * std::sin(t));
-    b.emplace_back(0.07 + 0.08 * std::cos(t + 0.3), 0.02 + 0.08 * std::sin(t + 0.3));
-  }
-  const std::vector<Polygon2> others{b};
+  const Polygon2 a = testing::RegularPolygon(0, 0, 0.1, 64);
+  const std::vector<Polygon2> others{testing::RegularPolygon(0.07, 0.02, 0.08, 64, 0.3)};
   EXPECT_NEAR(PolygonArea(IntersectWith(a, others)[0]), 0.012456271, 1e-9);
 }
 
