@@ -16,6 +16,7 @@
 #include <string>
 #include <variant>
 
+#include "core/check.h"
 #include "core/format.h"
 
 namespace supportbench {
@@ -251,13 +252,9 @@ const char* RegionKindName(RegionKind kind) {
 }
 
 void RegionOptions::Validate() const {
-  if (!std::isfinite(band_m) || band_m <= 0) {
-    throw std::invalid_argument("region band must be finite and > 0 m, got " + ExactNumber(band_m));
-  }
-  if (polygon_sides < 8) {
-    throw std::invalid_argument("region polygon sides must be >= 8, got " +
-                                std::to_string(polygon_sides));
-  }
+  ThrowUnless(std::isfinite(band_m) && band_m > 0, "region options: band_m", "finite and > 0",
+              band_m);
+  ThrowUnless(polygon_sides >= 8, "region options: polygon_sides", ">= 8", polygon_sides);
 }
 
 ContactRegion ComputeContactRegion(const Scene& scene, const Contact& contact, int contact_index,

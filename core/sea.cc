@@ -28,6 +28,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/check.h"
 #include "core/format.h"
 #include "core/ud.h"
 
@@ -589,20 +590,22 @@ std::string Num(double v) {
 }  // namespace
 
 void SeaOptions::Validate() const {
-  auto check = [](bool ok, const std::string& field, double value, const char* what) {
-    if (!ok) throw std::invalid_argument(field + " = " + ExactNumber(value) + ": " + what);
-  };
-  check(std::isfinite(mu_min) && mu_min >= 0, "sea mu_min", mu_min, "must be finite and >= 0");
-  check(std::isfinite(mu_max) && mu_max >= mu_min, "sea mu_max", mu_max, "must be >= mu_min");
-  check(std::isfinite(mu_nominal) && mu_nominal >= mu_min && mu_nominal <= mu_max, "sea mu_nominal",
-        mu_nominal, "must lie in [mu_min, mu_max]");
-  check(com_directions >= 0 && com_directions <= 64, "sea com_directions", com_directions,
-        "must be in [0, 64]");
-  check(std::isfinite(com_fraction) && com_fraction >= 0 && com_fraction <= 1, "sea com_fraction",
-        com_fraction, "must be in [0, 1]");
-  check(lp_iteration_limit >= 0, "sea lp_iteration_limit", lp_iteration_limit, "must be >= 0");
-  check(std::isfinite(slack_tolerance) && slack_tolerance > 0, "sea slack_tolerance",
-        slack_tolerance, "must be finite and > 0");
+  ThrowUnless(std::isfinite(mu_min) && mu_min >= 0, "sea options: mu_min", "finite and >= 0",
+              mu_min);
+  ThrowUnless(std::isfinite(mu_max) && mu_max >= mu_min, "sea options: mu_max",
+              ">= mu_min = " + ExactNumber(mu_min), mu_max);
+  ThrowUnless(std::isfinite(mu_nominal) && mu_nominal >= mu_min && mu_nominal <= mu_max,
+              "sea options: mu_nominal",
+              "in [mu_min, mu_max] = [" + ExactNumber(mu_min) + ", " + ExactNumber(mu_max) + "]",
+              mu_nominal);
+  ThrowUnless(com_directions >= 0 && com_directions <= 64, "sea options: com_directions",
+              "in [0, 64]", com_directions);
+  ThrowUnless(std::isfinite(com_fraction) && com_fraction >= 0 && com_fraction <= 1,
+              "sea options: com_fraction", "in [0, 1]", com_fraction);
+  ThrowUnless(lp_iteration_limit >= 0, "sea options: lp_iteration_limit", ">= 0",
+              lp_iteration_limit);
+  ThrowUnless(std::isfinite(slack_tolerance) && slack_tolerance > 0, "sea options: slack_tolerance",
+              "finite and > 0", slack_tolerance);
   regions.Validate();
 }
 

@@ -157,12 +157,20 @@ TEST(ContactRegion, DegenerateShapesAndPlanesAreSkippedWithAWarning) {
 }
 
 TEST(ContactRegion, BadOptionsAreRejected) {
+  const auto message = [](const RegionOptions& o) {
+    try {
+      o.Validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
   RegionOptions o;
   o.band_m = 0;
-  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  EXPECT_EQ(message(o), "region options: band_m must be finite and > 0, got 0");
   o = RegionOptions{};
   o.polygon_sides = 3;
-  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  EXPECT_EQ(message(o), "region options: polygon_sides must be >= 8, got 3");
 }
 
 }  // namespace

@@ -257,7 +257,9 @@ TEST(Sea, BadOptionsNameTheField) {
     o.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("mu_max"), std::string::npos);
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("sea options: mu_max must be >= mu_min = ", 0), 0u) << what;
+    EXPECT_NE(what.find(", got 0.10000000000000001"), std::string::npos) << what;
   }
 }
 
