@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 #include "tests/render/render_test_util.h"
 
 namespace supportbench {
@@ -19,18 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::MakeBox;
 using test::MakeTable;
-
-// Expects `statement` to throw ExceptionType with a message containing `needle`.
-#define EXPECT_THROW_MESSAGE(statement, ExceptionType, needle)                 \
-  do {                                                                         \
-    try {                                                                      \
-      statement;                                                               \
-      ADD_FAILURE() << "expected " #ExceptionType " from " #statement;         \
-    } catch (const ExceptionType& e) {                                         \
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)         \
-          << "message: " << e.what() << "\nexpected to contain: " << (needle); \
-    }                                                                          \
-  } while (0)
 
 // A box pile (boxes only, so every point can be checked against an exact surface).
 Scene BoxPile() {
@@ -252,33 +241,33 @@ TEST_F(OutputsTest, BadImagesAreRejectedByMessage) {
   const std::string depth1 = dir + "/depth/000001.png";
 
   fs::remove(depth1);
-  EXPECT_THROW_MESSAGE(ReadRenderedViews(dir), InputError, depth1 + ": cannot open file");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, depth1 + ": cannot open file");
 
   WriteFileAtomic(depth1, "not an image");
-  EXPECT_THROW_MESSAGE(ReadDepthPng(depth1), InputError, depth1 + ": not a PNG file");
+  EXPECT_THROWS_WITH(ReadDepthPng(depth1), InputError, depth1 + ": not a PNG file");
 
   const std::string good = ReadTextFile(clean_dir_ + "/depth/000001.png");
   WriteFileAtomic(depth1, good.substr(0, good.size() / 2));
-  EXPECT_THROW_MESSAGE(ReadDepthPng(depth1), InputError, depth1 + ": cannot decode PNG");
+  EXPECT_THROWS_WITH(ReadDepthPng(depth1), InputError, depth1 + ": cannot decode PNG");
 
   WriteFileAtomic(depth1, EncodePngRgb8(640, 480, std::vector<std::uint8_t>(640 * 480 * 3, 7)));
-  EXPECT_THROW_MESSAGE(ReadRenderedViews(dir), InputError,
-                       depth1 +
-                           ": depth image must be a 16-bit single-channel (gray) PNG, got "
-                           "8-bit RGB");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError,
+                     depth1 +
+                         ": depth image must be a 16-bit single-channel (gray) PNG, got "
+                         "8-bit RGB");
 
   Image16 small{320, 240, std::vector<std::uint16_t>(320 * 240, 1000)};
   WriteFileAtomic(depth1, EncodePng16(small));
-  EXPECT_THROW_MESSAGE(ReadRenderedViews(dir), InputError,
-                       depth1 + ": image is 320x240 but " + dir +
-                           "/scene_camera.json view \"1\" "
-                           "says width 640, height 480");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError,
+                     depth1 + ": image is 320x240 but " + dir +
+                         "/scene_camera.json view \"1\" "
+                         "says width 640, height 480");
 
   // The same checks hold for label images.
   WriteFileAtomic(depth1, good);
   const std::string label2 = dir + "/label/000002.png";
   WriteFileAtomic(label2, EncodePng16(small));
-  EXPECT_THROW_MESSAGE(ReadRenderedViews(dir), InputError, label2 + ": image is 320x240");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, label2 + ": image is 320x240");
   EXPECT_NO_THROW(ReadRenderedViews(dir, /*with_labels=*/false));
 }
 
@@ -295,50 +284,49 @@ TEST_F(OutputsTest, BadCameraJsonIsRejectedByMessage) {
   const std::string v0 = path + ": view \"0\": ";
 
   with([](nlohmann::json& j) { j["0"]["width"] = 800; });
-  EXPECT_THROW_MESSAGE(ReadRenderedViews(dir), InputError,
-                       dir + "/depth/000000.png: image is 640x480 but " + path +
-                           " view \"0\" says width 800, height 480");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError,
+                     dir + "/depth/000000.png: image is 640x480 but " + path +
+                         " view \"0\" says width 800, height 480");
 
   with([](nlohmann::json& j) { j["0"].erase("cam_K"); });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError, v0 + "missing field \"cam_K\"");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError, v0 + "missing field \"cam_K\"");
 
   with([](nlohmann::json& j) { j["0"]["cam_K"][1] = 0.5; });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError,
-                       v0 + "field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1]");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     v0 + "field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1]");
 
   with([](nlohmann::json& j) { j["0"]["cam_K"] = {570.3, 0, 319.5}; });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError,
-                       v0 + "field \"cam_K\" must be an array of 9 numbers, got [570.3,0,319.5]");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     v0 + "field \"cam_K\" must be an array of 9 numbers, got [570.3,0,319.5]");
 
   with([](nlohmann::json& j) { j["0"]["cam_R_w2c"][0] = 2.0; });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError,
-                       v0 + "field \"cam_R_w2c\" is not a rotation");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     v0 + "field \"cam_R_w2c\" is not a rotation");
 
   with([](nlohmann::json& j) { j["0"]["cam_t_w2c"][2] = "far"; });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError,
-                       v0 + "field \"cam_t_w2c\"[2] must be a finite number, got \"far\"");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     v0 + "field \"cam_t_w2c\"[2] must be a finite number, got \"far\"");
 
   with([](nlohmann::json& j) { j["0"]["depth_scale"] = -1; });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError,
-                       v0 + "field \"depth_scale\" must be a number > 0, got -1");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     v0 + "field \"depth_scale\" must be a number > 0, got -1");
 
   with([](nlohmann::json& j) { j["1"]["height"] = 0; });
-  EXPECT_THROW_MESSAGE(
-      ReadCameraJson(path), InputError,
-      path + ": view \"1\": field \"height\" must be an integer in 1..16384, got 0");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     path + ": view \"1\": field \"height\" must be an integer in 1..16384, got 0");
 
   with([](nlohmann::json& j) {
     j["5"] = j["2"];
     j.erase("2");
   });
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError,
-                       path + ": view key \"5\" is not a view index in 0..2");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError,
+                     path + ": view key \"5\" is not a view index in 0..2");
 
   WriteFileAtomic(path, "{\"0\": ");
-  EXPECT_THROW_MESSAGE(ReadCameraJson(path), InputError, path + ": not valid JSON");
+  EXPECT_THROWS_WITH(ReadCameraJson(path), InputError, path + ": not valid JSON");
 
   fs::remove(path);
-  EXPECT_THROW_MESSAGE(ReadRenderedViews(dir), InputError, path + ": cannot open file");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, path + ": cannot open file");
 }
 
 }  // namespace

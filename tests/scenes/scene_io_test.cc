@@ -13,30 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/expect_throws.h"
+
 namespace supportbench {
 namespace {
 
 using nlohmann::json;
-
-// Expects every string of `parts` inside `message`.
-void ExpectMessageHas(const std::string& message, const std::vector<std::string>& parts) {
-  for (const std::string& part : parts) {
-    EXPECT_NE(message.find(part), std::string::npos)
-        << "message: " << message << "\nlacks: " << part;
-  }
-}
-
-// Expects `statement` to throw `Ex` whose message contains every string that follows
-// (in the manner of Drake's DRAKE_EXPECT_THROWS_MESSAGE).
-#define EXPECT_THROWS_WITH(statement, Ex, ...)          \
-  do {                                                  \
-    try {                                               \
-      statement;                                        \
-      ADD_FAILURE() << "no exception from " #statement; \
-    } catch (const Ex& e) {                             \
-      ExpectMessageHas(e.what(), {__VA_ARGS__});        \
-    }                                                   \
-  } while (0)
+using testing::ExpectMessageHas;
 
 // The bits of a double, so comparisons are exact (and -0.0 differs from 0.0).
 std::uint64_t Bits(double x) {
