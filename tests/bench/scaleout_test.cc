@@ -21,14 +21,7 @@ namespace fs = std::filesystem;
 const std::string kBinary = SUPPORTBENCH_CLI;
 using testing::Slurp;
 
-// Every file under `root` with its content, by relative path.
-std::map<std::string, std::string> Tree(const fs::path& root) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = Slurp(e.path());
-  }
-  return out;
-}
+using testing::FileTree;
 
 int Sh(const std::string& cmd) {
   const int status = std::system(cmd.c_str());
@@ -49,7 +42,7 @@ TEST(ScaleOutTest, GnuParallelShardsEqualAnUnshardedRun) {
                " --shard {}/2' ::: 0 1 2>/dev/null"),
             0);
   ASSERT_EQ(Sh(gen + " --out " + whole + " 2>/dev/null"), 0);
-  const auto a = Tree(sharded), b = Tree(whole);
+  const auto a = FileTree(sharded), b = FileTree(whole);
   for (const char* s : {"000000", "000001", "000002", "000003"}) {
     EXPECT_TRUE(a.count(std::string("scenes/") + s + "/scene.json")) << s;
   }

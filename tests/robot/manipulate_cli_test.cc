@@ -1,5 +1,5 @@
 // `supportbench manipulate` on the command line: exit codes, the report's fields and --out.
-// Runs the built binary (tools/supportbench under the build folder); skipped when it is absent.
+// Runs the built binary (tools/supportbench under the build folder); fails when it is absent.
 #include <gtest/gtest.h>
 
 #include <algorithm>

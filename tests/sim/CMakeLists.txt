@@ -7,6 +7,7 @@ foreach(src ${tests})
     LIBS supportbench_sim supportbench_scenes supportbench_core nlohmann_json::nlohmann_json
     LABELS sim)
   add_dependencies(sim_${name} supportbench)
+  target_compile_definitions(sim_${name} PRIVATE SUPPORTBENCH_CLI="$<TARGET_FILE:supportbench>")
 endforeach()
 
 # The foreign-heap test drops its heaps in a second engine, ODE (Debian's libode-dev, which

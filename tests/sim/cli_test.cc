@@ -1,5 +1,7 @@
 // `supportbench groundtruth` and `supportbench generate` run as a user would: through the
 // built binary, checking exit codes, output files, determinism, shards and resume.
+#include "tests/tools/cli_test.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBinary = std::string(SUPPORTBENCH_BINARY_DIR) + "/tools/supportbench";
+const std::string kBinary = SUPPORTBENCH_CLI;
 const std::string kBundled = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundled/";
 
 class CliTest : public ::testing::Test {
@@ -36,27 +38,15 @@ class CliTest : public ::testing::Test {
 
   // Runs `supportbench ARGS`, keeping stdout and stderr; returns the exit code.
   int Run(const std::string& args) {
-    const std::string cmd = kBinary + " " + args + " >" + Path("stdout") + " 2>" + Path("stderr");
-    const int status = std::system(cmd.c_str());
-    out_ = Read(Path("stdout"));
-    err_ = Read(Path("stderr"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const testing::CliResult r = testing::RunCli(args);
+    out_ = r.out;
+    err_ = r.err;
+    return r.exit_code;
   }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string Read(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  // Every file under `root` with its content, by relative path.
+  static std::string Read(const std::string& path) { return testing::Slurp(path); }
   static std::map<std::string, std::string> Tree(const fs::path& root) {
-    std::map<std::string, std::string> out;
-    if (!fs::exists(root)) return out;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-      if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = Read(e.path());
-    }
-    return out;
+    return testing::FileTree(root);
   }
 
   fs::path dir_;

@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -23,6 +25,18 @@ inline std::string Slurp(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// Every file under `root` with its content, by relative path (empty if root is missing).
+inline std::map<std::string, std::string> FileTree(const std::filesystem::path& root) {
+  std::map<std::string, std::string> out;
+  if (!std::filesystem::exists(root)) return out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.is_regular_file()) {
+      out[std::filesystem::relative(e.path(), root).string()] = Slurp(e.path().string());
+    }
+  }
+  return out;
 }
 
 // `args` is appended to the binary path as shell words (quote them yourself).
