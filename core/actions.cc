@@ -82,6 +82,17 @@ ActionCheck CheckAction(const SupportGraph& graph, ActionType type, int target, 
   const std::string action = std::string(ActionTypeName(type)) + "(" + a + ", " + b + ")";
   ActionCheck out;
   bool refused = false, unsafe = false;
+  // A doubtful edge (A, x) of `kind`: A may hold x up, so the action is unsafe unless x is
+  // secured.
+  const auto secure = [&](int x, EdgeKind kind) {
+    const std::string& name = graph.nodes()[x];
+    unsafe = true;
+    out.uncertain_edges.push_back({target, x, kind});
+    out.objects_to_secure.push_back(x);
+    out.reasons.push_back(action + ": edge " + Pair(graph, target, x) + " is " +
+                          EdgeKindName(kind) + ": " + a + " may support " + name +
+                          (kind == EdgeKind::kUncertain ? " from above" : "") + "; secure " + name);
+  };
 
   // The robot cannot move a static object at all.
   if (target < static_cast<int>(is_static.size()) && is_static[target]) {
@@ -114,12 +125,7 @@ ActionCheck CheckAction(const SupportGraph& graph, ActionType type, int target, 
                             ") fails: certain edge " + Pair(graph, target, from) + ", " + a +
                             " supports " + b);
     } else {
-      unsafe = true;
-      out.uncertain_edges.push_back({target, from, kind});
-      out.objects_to_secure.push_back(from);
-      out.reasons.push_back(action + ": edge " + Pair(graph, target, from) + " is " +
-                            EdgeKindName(kind) + ": " + a + " may support " + b +
-                            (kind == EdgeKind::kUncertain ? " from above" : "") + "; secure " + b);
+      secure(from, kind);
     }
   }
 
@@ -133,13 +139,7 @@ ActionCheck CheckAction(const SupportGraph& graph, ActionType type, int target, 
       out.reasons.push_back(action + ": " + name + " rests on " + a + " (certain edge " +
                             Pair(graph, target, x) + ") and moves with it");
     } else {
-      unsafe = true;
-      out.uncertain_edges.push_back({target, x, kind});
-      out.objects_to_secure.push_back(x);
-      out.reasons.push_back(action + ": edge " + Pair(graph, target, x) + " is " +
-                            EdgeKindName(kind) + ": " + a + " may support " + name +
-                            (kind == EdgeKind::kUncertain ? " from above" : "") + "; secure " +
-                            name);
+      secure(x, kind);
     }
   }
 
