@@ -95,7 +95,7 @@ struct StrategyScore {
   // precision 0 in the means; `failure` says why.
   bool failed = false;
   std::string failure;
-  std::optional<RobotScore> robot;  // only when the robot layer registered an executor
+  std::optional<RobotScore> robot;  // only when TableOptions::robot holds an executor
 };
 
 // All strategies on one scene for one input kind.
