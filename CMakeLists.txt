@@ -69,16 +69,26 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT SUPPORTBENCH_GIT_COMMIT)
   set(SUPPORTBENCH_GIT_COMMIT "unknown")
 endif()
-# Re-configure when a commit is made, so manifests never record a stale commit.
+# Re-configure when a commit is made, so manifests never record a stale commit. In a linked
+# worktree (git worktree add) HEAD is in the worktree's own git dir but the branch ref and
+# packed-refs are in the common dir: both are watched.
 execute_process(COMMAND git rev-parse --git-dir WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   OUTPUT_VARIABLE SUPPORTBENCH_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git rev-parse --git-common-dir WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SUPPORTBENCH_GIT_COMMON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 execute_process(COMMAND git symbolic-ref -q HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   OUTPUT_VARIABLE SUPPORTBENCH_GIT_REF OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(SUPPORTBENCH_GIT_DIR)
   get_filename_component(SUPPORTBENCH_GIT_DIR ${SUPPORTBENCH_GIT_DIR} ABSOLUTE BASE_DIR ${CMAKE_SOURCE_DIR})
-  foreach(f HEAD ${SUPPORTBENCH_GIT_REF} packed-refs)
-    if(EXISTS ${SUPPORTBENCH_GIT_DIR}/${f})
-      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SUPPORTBENCH_GIT_DIR}/${f})
+  if(NOT SUPPORTBENCH_GIT_COMMON_DIR)
+    set(SUPPORTBENCH_GIT_COMMON_DIR ${SUPPORTBENCH_GIT_DIR})
+  endif()
+  get_filename_component(SUPPORTBENCH_GIT_COMMON_DIR ${SUPPORTBENCH_GIT_COMMON_DIR} ABSOLUTE
+    BASE_DIR ${CMAKE_SOURCE_DIR})
+  foreach(f ${SUPPORTBENCH_GIT_DIR}/HEAD ${SUPPORTBENCH_GIT_DIR}/${SUPPORTBENCH_GIT_REF}
+      ${SUPPORTBENCH_GIT_COMMON_DIR}/${SUPPORTBENCH_GIT_REF} ${SUPPORTBENCH_GIT_COMMON_DIR}/packed-refs)
+    if(EXISTS ${f})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
     endif()
   endforeach()
 endif()
