@@ -20,16 +20,19 @@ set(SB_PY_TEST_ENV
   "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>")
 # The sanitizer build: python3 is not instrumented, so the ASan runtime our modules need must be
 # the first library the interpreter loads, and libstdc++ comes with it (LD_PRELOAD; why:
-# SUPPORTBENCH_ASAN_PRELOAD in the top-level CMakeLists.txt). Leak checking is off for these
-# processes (and the command lines they run, which inherit ASAN_OPTIONS): CPython and numpy
-# do not free what they allocate for the life of the interpreter (`import numpy` alone leaves
-# 218 blocks, 206 kB), and a suppression naming python3 would hide ours as well, since every
-# block our bindings allocate has the interpreter's frames on its stack. What the bindings
-# call is leak-checked by the C++ tests, the command lines by the CLI tests.
+# SUPPORTBENCH_ASAN_PRELOAD in the top-level CMakeLists.txt). Leak checking is off for the
+# interpreter: CPython and numpy do not free what they allocate for the life of the
+# interpreter (`import numpy` alone leaves 218 blocks, 206 kB), and a suppression naming
+# python3 would hide ours as well, since every block our bindings allocate has the
+# interpreter's frames on its stack. What the bindings call is leak-checked by the C++ tests.
+# The command lines the tests run (conftest.run_cli) get neither setting back
+# (SUPPORTBENCH_ASAN_INTERPRETER names the suffix to take off), so they are leak-checked.
 set(SB_PY_TEST_ENV_MODIFICATION "")
 if(SUPPORTBENCH_ASAN)
-  list(APPEND SB_PY_TEST_ENV "LD_PRELOAD=${SUPPORTBENCH_ASAN_PRELOAD}")
-  set(SB_PY_TEST_ENV_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  set(sb_py_leak_off ":detect_leaks=0")
+  list(APPEND SB_PY_TEST_ENV "LD_PRELOAD=${SUPPORTBENCH_ASAN_PRELOAD}"
+    "SUPPORTBENCH_ASAN_INTERPRETER=${sb_py_leak_off}")
+  set(SB_PY_TEST_ENV_MODIFICATION "ASAN_OPTIONS=string_append:${sb_py_leak_off}")
 endif()
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
 foreach(src ${tests})

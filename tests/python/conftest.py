@@ -15,9 +15,31 @@ BUNDLED = SOURCE_DIR / "scenes" / "bundled"
 CLI = os.environ.get("SUPPORTBENCH_CLI", str(SOURCE_DIR / "build" / "tools" / "supportbench"))
 
 
+def _cli_env():
+    """The environment of the command lines the tests run. In the sanitizer build ctest gives
+    the interpreter, and only it, the ASan runtime (LD_PRELOAD) and ":detect_leaks=0" at the
+    end of ASAN_OPTIONS (CPython and numpy keep their blocks for the interpreter's life;
+    tests/python/CMakeLists.txt) and says so in SUPPORTBENCH_ASAN_INTERPRETER. The command
+    line is instrumented itself: it gets neither, so its leaks are reported as in the C++ tests.
+    Other interpreters the tests start (sys.executable) inherit the interpreter's settings."""
+    env = dict(os.environ)
+    suffix = env.pop("SUPPORTBENCH_ASAN_INTERPRETER", None)
+    if suffix is not None:
+        env.pop("LD_PRELOAD", None)
+        options = env.get("ASAN_OPTIONS", "")
+        assert options.endswith(suffix), (options, suffix)
+        env["ASAN_OPTIONS"] = options[: len(options) - len(suffix)]
+    return env
+
+
+CLI_ENV = _cli_env()
+
+
 def run_cli(*args, check=True):
     """Runs `supportbench ARGS...`; returns (exit code, stdout, stderr)."""
-    r = subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [CLI, *map(str, args)], capture_output=True, text=True, timeout=300, env=CLI_ENV
+    )
     if check and r.returncode != 0:
         raise AssertionError(f"supportbench {' '.join(map(str, args))} -> {r.returncode}\n{r.stderr}")
     return r.returncode, r.stdout, r.stderr
