@@ -1,4 +1,5 @@
-# cmake -P script: install the core component, configure, build and run the consumer.
+# cmake -P script: install the core component, configure, build and run the consumer (with
+# C_FLAGS, CXX_FLAGS and LINKER_FLAGS: the flags the installed library was built with).
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
   --component Unspecified RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -7,6 +8,8 @@ if(rc)
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build
   -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+  "-DCMAKE_C_FLAGS=${C_FLAGS}" "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc)
   message(FATAL_ERROR "consumer configure failed:\n${out}\n${err}")
