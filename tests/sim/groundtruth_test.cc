@@ -14,13 +14,8 @@
 namespace supportbench {
 namespace {
 
-using EdgeSet = std::set<std::pair<std::string, std::string>>;
-
-EdgeSet Names(const SupportGraph& g) {
-  EdgeSet out;
-  for (const Edge& e : g.Edges()) out.insert({g.nodes()[e.from], g.nodes()[e.to]});
-  return out;
-}
+using testing::EdgeSet;
+using testing::Names;
 
 GroundTruthOptions Fast() {
   GroundTruthOptions o;

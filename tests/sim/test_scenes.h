@@ -2,9 +2,12 @@
 #pragma once
 
 #include <cmath>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "core/geometry.h"
+#include "core/graph.h"
 
 namespace supportbench::testing {
 
@@ -132,6 +135,14 @@ inline Scene KnockOn() {
   scene.objects = {MakeTable(), MakeBox("A", 0.06, 0.15, 0.45, face_x + 0.03, 0, 0.225, 2.0, 0.7),
                    board, MakeBox("C", 0.03, 0.1, 0.2, 0.30, 0, 0.1005, 0.1, 0.7)};
   return scene;
+}
+
+// A graph's edges as (from id, to id) pairs, for comparing graphs by name.
+using EdgeSet = std::set<std::pair<std::string, std::string>>;
+inline EdgeSet Names(const SupportGraph& g) {
+  EdgeSet out;
+  for (const Edge& e : g.Edges()) out.insert({g.nodes()[e.from], g.nodes()[e.to]});
+  return out;
 }
 
 }  // namespace supportbench::testing
