@@ -4,11 +4,27 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "core/format.h"
 #include "scenes/scene_io.h"
 #include "sim/world.h"
 
 namespace supportbench {
+namespace {
+
+// What ends a settle or hold run at this step for dynamic object i: an explosion (faster than
+// explode_speed_mps, or not finite), a fall (origin kFellOff_m below the lowest static top),
+// or nothing (kSettled).
+SettleStatus StepFailure(const SimWorld& sim, int i, double explode_speed_mps,
+                         const Eigen::Vector3d& up_W, double table_top) {
+  const double v = sim.v_WBcm(i).norm();
+  const Eigen::Vector3d p = sim.X_WB(i).translation();
+  if (!std::isfinite(v) || !p.allFinite() || v > explode_speed_mps) return SettleStatus::kExploded;
+  if (up_W.dot(p) < table_top - kFellOff_m) return SettleStatus::kOffTable;
+  return SettleStatus::kSettled;
+}
+
+}  // namespace
 
 void SettleOptions::Validate() const {
   auto require = [](bool ok, const char* field, double value, const char* what) {
@@ -76,11 +92,10 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options) {
     std::vector<int> exploded, fell, moving;
     for (int i = 0; i < n; ++i) {
       if (scene.objects[i].is_static) continue;
-      const double v = sim.v_WBcm(i).norm();
-      const Eigen::Vector3d p = sim.X_WB(i).translation();
-      if (!std::isfinite(v) || !p.allFinite() || v > options.explode_speed_mps) {
+      const SettleStatus failure = StepFailure(sim, i, options.explode_speed_mps, up_W, table_top);
+      if (failure == SettleStatus::kExploded) {
         exploded.push_back(i);
-      } else if (up_W.dot(p) < table_top - kFellOff_m) {
+      } else if (failure == SettleStatus::kOffTable) {
         fell.push_back(i);
       } else if (sample && !window.Quiet(i, quiet_m, quiet_rad)) {
         moving.push_back(i);
@@ -129,13 +144,10 @@ SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOpti
     std::vector<int> exploded, fell;
     for (int i = 0; i < n; ++i) {
       if (scene.objects[i].is_static) continue;
+      const SettleStatus failure = StepFailure(sim, i, options.explode_speed_mps, up_W, table_top);
+      if (failure == SettleStatus::kExploded) exploded.push_back(i);
+      if (failure == SettleStatus::kOffTable) fell.push_back(i);
       const Eigen::Isometry3d X_WB = sim.X_WB(i);
-      const double v = sim.v_WBcm(i).norm();
-      if (!std::isfinite(v) || !X_WB.translation().allFinite() || v > options.explode_speed_mps) {
-        exploded.push_back(i);
-      } else if (up_W.dot(X_WB.translation()) < table_top - kFellOff_m) {
-        fell.push_back(i);
-      }
       const Eigen::Isometry3d X_WB0 = scene.objects[i].X_WB();
       const double d = (X_WB.translation() - X_WB0.translation()).norm();
       const double a = Eigen::AngleAxisd(X_WB0.linear().transpose() * X_WB.linear()).angle();
@@ -162,14 +174,9 @@ SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOpti
 
 SettleResult HoldOverHorizon(const Scene& scene, double horizon_s, int rounds,
                              const SettleOptions& options) {
-  if (!(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 600)) {
-    throw std::invalid_argument("horizon_s = " + ExactNumber(horizon_s) +
-                                ": must be in (0, 600] seconds");
-  }
-  if (rounds < 1 || rounds > 100) {
-    throw std::invalid_argument("horizon rounds = " + std::to_string(rounds) +
-                                ": must be in [1, 100]");
-  }
+  ThrowUnless(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 600, "horizon_s",
+              "in (0, 600] seconds", horizon_s);
+  ThrowUnless(rounds >= 1 && rounds <= 100, "horizon rounds", "in [1, 100]", rounds);
   SettleResult total;
   Scene current = scene;
   for (int round = 1; round <= rounds; ++round) {
