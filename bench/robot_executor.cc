@@ -505,7 +505,8 @@ struct RobotSceneRunner {
     return "naive";
   }
 
-  // Scores one decision per task; `graph` (may be null: no G_corr) is the deciding graph.
+  // Scores one decision per task, and the dropped hazards `graph` flags; `graph` (may be null:
+  // no G_corr, nothing flagged) is the deciding graph.
   RobotScore ScoreDecisions(const std::vector<std::string>& decisions, const SupportGraph* graph) {
     std::vector<std::pair<const RobotTask*, std::string>> needed;
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
@@ -550,6 +551,7 @@ struct RobotSceneRunner {
         if (kept == st.removal.HasEdge(T, S)) ++score.gcorr_matches;
       }
     }
+    ScoreDroppedHazards(graph, &score);
     return score;
   }
 
@@ -567,9 +569,7 @@ struct RobotSceneRunner {
     const SupportGraph hyp = MapToScene(hypothesis_by_name, st.scene);
     std::vector<std::string> decisions;
     for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t));
-    RobotScore score = ScoreDecisions(decisions, &hyp);
-    ScoreDroppedHazards(&hyp, &score);
-    return score;
+    return ScoreDecisions(decisions, &hyp);
   }
 
   RobotScore ScoreBound(RobotBound bound) {
@@ -578,10 +578,8 @@ struct RobotSceneRunner {
       decisions.push_back(bound == RobotBound::kGroundTruth ? Decision(st.truth_decisions, t)
                                                             : std::string("naive"));
     }
-    const SupportGraph* graph = bound == RobotBound::kGroundTruth ? &st.truth_decisions : nullptr;
-    RobotScore score = ScoreDecisions(decisions, graph);
-    ScoreDroppedHazards(graph, &score);
-    return score;
+    return ScoreDecisions(decisions,
+                          bound == RobotBound::kGroundTruth ? &st.truth_decisions : nullptr);
   }
 };
 
