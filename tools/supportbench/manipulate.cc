@@ -111,13 +111,20 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
   return f;
 }
 
+// The index of object `id`, named by `flag` ("--target"); a UsageError naming the flag, the
+// id and the scene file when there is none.
+int FlagObjectIndex(const Scene& scene, const std::string& flag, const std::string& id,
+                    const std::string& scene_path) {
+  const int index = scene.IndexOf(id);
+  if (index < 0) {
+    throw UsageError(flag + " '" + id + "': no object with that id in " + scene_path);
+  }
+  return index;
+}
+
 // The index of --target in the scene: it must exist and be dynamic.
 int TargetIndex(const Scene& scene, const ManipulateArgs& args) {
-  const int target = scene.IndexOf(args.target);
-  if (target < 0) {
-    throw UsageError("--target '" + args.target + "': no object with that id in " +
-                     args.scene_path);
-  }
+  const int target = FlagObjectIndex(scene, "--target", args.target, args.scene_path);
   if (scene.objects[target].is_static) {
     throw UsageError("--target '" + args.target + "': the object is static in " + args.scene_path +
                      " and cannot be moved");
@@ -150,11 +157,7 @@ void ResolveSecure(const Scene& scene, const SupportGraph& graph, const Manipula
                    const ManipulateFlags& flags, ManipulationTask* task) {
   if (!args.secure.empty()) {
     if (flags.mode != ManipulationMode::kSafe) throw UsageError("--secure needs --mode safe");
-    task->secure = scene.IndexOf(args.secure);
-    if (task->secure < 0) {
-      throw UsageError("--secure '" + args.secure + "': no object with that id in " +
-                       args.scene_path);
-    }
+    task->secure = FlagObjectIndex(scene, "--secure", args.secure, args.scene_path);
     if (scene.objects[task->secure].is_static || task->secure == task->target) {
       throw UsageError("--secure '" + args.secure + "': must be a dynamic object other than " +
                        "the target in " + args.scene_path);
