@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "bench/draw.h"
 #include "bench/scoring.h"
@@ -106,9 +107,10 @@ std::string InputSection(const ReplayOptions& options, const GeneratedPile& pile
   ExtractorOptions ex_options = options.extractor;
   const std::vector<Contact> contacts =
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
+  std::optional<SeaAnalysis> sea;  // shared by the sea strategies
   for (std::size_t k = 0; k < options.strategies.size(); ++k) {
     ex_options.strategy = options.strategies[k];
-    const Extraction ex = ExtractSupport(seen, ex_options, contacts);
+    const Extraction ex = ExtractSupport(seen, ex_options, contacts, &sea);
     const std::string name = ex_options.strategy.Name();
     GraphDocument doc;
     doc.graph = ex.graph;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -317,9 +318,10 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     return kept;
   };
   const std::set<NamedEdge> gt_dynamic = without_static(gt);
+  std::optional<SeaAnalysis> sea;  // shared by the sea strategies
   for (const Strategy& strategy : options.strategies) {
     ex_options.strategy = strategy;
-    const Extraction ex = ExtractSupport(seen, ex_options, contacts);
+    const Extraction ex = ExtractSupport(seen, ex_options, contacts, &sea);
     StrategyScore s;
     s.strategy = strategy.Name();
     s.failed = ex.failed;

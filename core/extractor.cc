@@ -104,6 +104,12 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options) {
 
 Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
                           std::vector<Contact> contacts) {
+  std::optional<SeaAnalysis> unshared;
+  return ExtractSupport(scene, options, std::move(contacts), &unshared);
+}
+
+Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
+                          std::vector<Contact> contacts, std::optional<SeaAnalysis>* sea_cache) {
   options.Validate();
   const double g_norm = scene.gravity_W.norm();
   if (!(g_norm > 0) || !std::isfinite(g_norm)) {
@@ -118,7 +124,8 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
   out.contacts = std::move(contacts);
   // Static equilibrium analysis instead of the geometric rules.
   if (options.strategy.family == StrategyFamily::kSea) {
-    out.sea = AnalyzeEquilibrium(scene, out.contacts, options.sea);
+    if (!sea_cache->has_value()) *sea_cache = AnalyzeEquilibrium(scene, out.contacts, options.sea);
+    out.sea = **sea_cache;
     out.graph = SeaGraph(scene, *out.sea, options.strategy.sea_certain_only);
     out.failed = out.sea->failed;
     if (out.failed) out.failure = out.sea->lp_status;

@@ -25,7 +25,7 @@ enum class StrategyFamily { kGeometric, kSea };
 struct Strategy {
   StrategyFamily family = StrategyFamily::kGeometric;
   bool sea_certain_only = false;  // sea-certain
-  double alpha_max_deg = 10;  // the paper's α_max (§III-B), in degrees
+  double alpha_max_deg = 10;      // the paper's α_max (§III-B), in degrees
   UnknownPolicy unknown = UnknownPolicy::kNoSupport;
   bool uncertainty_detection = true;
 
@@ -94,5 +94,12 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options);
 // several strategies on one scene).
 Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
                           std::vector<Contact> contacts);
+
+// Same, for several strategies on one scene with the same contacts and options.sea: the
+// static equilibrium analysis, which `sea` and `sea-certain` share (they differ only in the
+// edges they keep), runs once. `sea_cache` starts empty; the first sea strategy fills it and
+// the next reuses it.
+Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
+                          std::vector<Contact> contacts, std::optional<SeaAnalysis>* sea_cache);
 
 }  // namespace supportbench

@@ -58,6 +58,8 @@ struct ClpApi {
   decltype(&Clp_statusArray) status_array;
   decltype(&Clp_getNumCols) num_cols;
   decltype(&Clp_getNumRows) num_rows;
+  decltype(&Clp_numberIterations) iterations;
+  decltype(&Clp_copyinStatus) copyin_status;
 };
 
 constexpr const char* kClpLibrary = "libClp.so.1";
@@ -94,6 +96,8 @@ ClpApi LoadClp() {
   resolve(&api.status_array, "Clp_statusArray");
   resolve(&api.num_cols, "Clp_getNumCols");
   resolve(&api.num_rows, "Clp_getNumRows");
+  resolve(&api.iterations, "Clp_numberIterations");
+  resolve(&api.copyin_status, "Clp_copyinStatus");
   return api;
 }
 
@@ -316,8 +320,18 @@ void LoadModel(const BuiltLp& built, int iteration_limit, const LpModel& model) 
   clp.scaling(model.get(), 0);
 }
 
-// Runs the dual simplex from the model's current basis.
-void SolveDual(const LpModel& model) { model.clp().dual(model.get(), 0); }
+// LP work done so far: solves and simplex iterations.
+struct LpWork {
+  int solves = 0;
+  long iterations = 0;
+};
+
+// Runs the dual simplex from the model's current basis, and counts it.
+void SolveDual(const LpModel& model, LpWork* work) {
+  model.clp().dual(model.get(), 0);
+  ++work->solves;
+  work->iterations += model.clp().iterations(model.get());
+}
 
 // Slacks (and, if asked, forces) of a solved model; ok = false with Clp's status otherwise.
 LpResult ReadResult(const LpModel& model, const BuiltLp& built, const Model& m, const Params& prm,
@@ -360,18 +374,39 @@ LpResult ReadResult(const LpModel& model, const BuiltLp& built, const Model& m, 
 // Solves the LP over the objects in `c` (objects marked gone take no part).
 LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
                  const std::vector<char>& in_c, const std::vector<char>& gone,
-                 const PatchForces* fixed, bool want_forces, int iteration_limit) {
+                 const PatchForces* fixed, bool want_forces, int iteration_limit, LpWork* work) {
   const BuiltLp built = BuildLp(m, prm, c, in_c, gone, fixed);
   const LpModel model;
   LoadModel(built, iteration_limit, model);
-  SolveDual(model);
+  SolveDual(model, work);
   return ReadResult(model, built, m, prm, c, want_forces);
+}
+
+// Which objects reach something static through contacts between objects that are not gone
+// (static objects themselves count as grounded).
+std::vector<char> GroundedMask(const Model& m, const std::vector<char>& gone) {
+  const int n = static_cast<int>(m.bodies.size());
+  std::vector<char> grounded(n, 0);
+  std::vector<int> queue;
+  for (int i = 0; i < n; ++i) {
+    if (!m.bodies[i].dynamic && !gone[i]) grounded[i] = 1, queue.push_back(i);
+  }
+  for (size_t q = 0; q < queue.size(); ++q) {
+    for (int k : m.patches_of[queue[q]]) {
+      const int j = Other(m.patches[k], queue[q]);
+      if (!gone[j] && !grounded[j]) grounded[j] = 1, queue.push_back(j);
+    }
+  }
+  return grounded;
 }
 
 // The whole scene's LP for one sample, kept in Clp between removals: a removal fixes the
 // columns of the gone objects' contacts to zero and re-solves with the dual simplex from the
 // rest basis (a bound change keeps that basis dual feasible); then everything is restored.
-// The column upper bounds are kept here too (upper_) and handed to Clp whole
+// Two exact shortcuts spare solves: objects that a removal cuts off from everything static
+// fall at once (gravity has no counterpart), and when no contact that loses its force carried
+// any in the current solution, that solution still holds for every object left, so nothing
+// more falls. The column upper bounds are kept here too (upper_) and handed to Clp whole
 // (Clp_chgColumnUpper) whenever they change: the C interface has no per-column setter.
 class SceneLp {
  public:
@@ -388,15 +423,18 @@ class SceneLp {
     for (size_t q = 0; q < built_.free_patches.size(); ++q) {
       column_of_[built_.free_patches[q]] = built_.first_column[q];
     }
+    grounded_at_rest_ = GroundedMask(m, gone_);
   }
 
-  // The rest solution; keeps its basis for the removals.
-  bool SolveRest(LpResult* rest) {
-    SolveDual(model_);
+  // The rest solution, from `start` (another sample's rest basis: the LPs share their shape)
+  // when given; keeps its basis for the removals.
+  bool SolveRest(const std::vector<unsigned char>* start, LpWork* work, LpResult* rest) {
+    const ClpApi& clp = model_.clp();
+    if (start != nullptr) clp.copyin_status(model_.get(), start->data());
+    SolveDual(model_, work);
     *rest = ReadResult(model_, built_, m_, prm_, c_, true);
     if (!rest->ok) return false;
     rest_slack_ = rest->slack;
-    const ClpApi& clp = model_.clp();
     const int columns = clp.num_cols(model_.get());
     const unsigned char* status = clp.status_array(model_.get());
     status_.assign(status, status + columns + clp.num_rows(model_.get()));
@@ -404,22 +442,25 @@ class SceneLp {
     x_.assign(x, x + columns);
     return true;
   }
+  const std::vector<unsigned char>& rest_basis() const { return status_; }
 
   // Removes `a`, then drops every object whose slack rose above its rest slack, until none
   // does. `fell` gets a mask of the fallen objects.
-  bool Remove(int a, std::vector<char>* fell, int* solves, std::string* status) {
+  bool Remove(int a, std::vector<char>* fell, LpWork* work, std::string* status) {
     fell->assign(m_.bodies.size(), 0);
     std::vector<int> fixed_columns;
     std::vector<int> newly{a};
     bool ok = true;
     for (size_t guard = 0; guard <= m_.bodies.size() && !newly.empty(); ++guard) {
+      for (int i : newly) gone_[i] = 1;
+      DropCutOff(&newly, fell);
+      bool disturbed = false;
       for (int i : newly) {
-        gone_[i] = 1;
-        for (int k : m_.patches_of[i]) Fix(k, &fixed_columns);
+        for (int k : m_.patches_of[i]) disturbed |= Fix(k, i, &fixed_columns);
       }
+      if (!disturbed) break;
       model_.clp().chg_column_upper(model_.get(), upper_.data());
-      SolveDual(model_);
-      ++*solves;
+      SolveDual(model_, work);
       const LpResult r = ReadResult(model_, built_, m_, prm_, c_, false);
       if (!r.ok) {
         *status = r.status;
@@ -436,15 +477,35 @@ class SceneLp {
   }
 
  private:
-  void Fix(int patch, std::vector<int>* fixed_columns) {
-    const int first = column_of_[patch];
-    if (first < 0) return;
-    const int count = kPyramidEdges * static_cast<int>(m_.patches[patch].vertices_W.size());
-    for (int j = first; j < first + count; ++j) {
-      if (upper_[j] == 0) continue;
-      upper_[j] = 0;
-      fixed_columns->push_back(j);
+  // Objects grounded at rest that the gone ones cut off from everything static fall now;
+  // they join `newly`.
+  void DropCutOff(std::vector<int>* newly, std::vector<char>* fell) {
+    const std::vector<char> grounded = GroundedMask(m_, gone_);
+    for (int i : c_) {
+      if (gone_[i] || grounded[i] || !grounded_at_rest_[i]) continue;
+      gone_[i] = 1;
+      (*fell)[i] = 1;
+      newly->push_back(i);
     }
+  }
+  // Fixes the force columns of `patch` (of the gone object `i`) at zero. True if the patch's
+  // other end is a dynamic object still there and the current solution has a force on it.
+  bool Fix(int patch, int i, std::vector<int>* fixed_columns) {
+    const int first = column_of_[patch];
+    if (first < 0) return false;
+    const int count = kPyramidEdges * static_cast<int>(m_.patches[patch].vertices_W.size());
+    const int j = Other(m_.patches[patch], i);
+    const bool survivor = m_.bodies[j].dynamic && !gone_[j];
+    const double scale = 1e-9 * std::min(m_.bodies[i].weight_N, m_.bodies[j].weight_N);
+    const double* x = model_.clp().primal_column_solution(model_.get());
+    bool carried = false;
+    for (int col = first; col < first + count; ++col) {
+      if (upper_[col] == 0) continue;
+      carried |= survivor && x[col] > scale;
+      upper_[col] = 0;
+      fixed_columns->push_back(col);
+    }
+    return carried;
   }
   void Restore(const std::vector<int>& fixed_columns) {
     const ClpApi& clp = model_.clp();
@@ -458,7 +519,7 @@ class SceneLp {
   const Model& m_;
   const Params& prm_;
   double tol_;
-  std::vector<char> gone_;
+  std::vector<char> gone_, grounded_at_rest_;
   std::vector<int> c_;
   BuiltLp built_;
   LpModel model_;
@@ -472,14 +533,14 @@ class SceneLp {
 class Chain {
  public:
   Chain(const Model& m, const Params& prm, const PatchForces& fixed,
-        const std::vector<double>& allowance, const SeaOptions& options, int* solves)
+        const std::vector<double>& allowance, const SeaOptions& options, LpWork* work)
       : m_(m),
         prm_(prm),
         fixed_(fixed),
         allowance_(allowance),
         tol_(options.slack_tolerance),
         iteration_limit_(options.lp_iteration_limit),
-        solves_(solves),
+        work_(work),
         gone_(m.bodies.size(), 0),
         in_c_(m.bodies.size(), 0) {}
 
@@ -496,8 +557,8 @@ class Chain {
   bool Run(std::string* status) {
     fallen_mask_.assign(m_.bodies.size(), 0);
     for (size_t guard = 0; guard < 4 * m_.bodies.size() + 8 && !c_.empty(); ++guard) {
-      const LpResult r = SolveLp(m_, prm_, c_, in_c_, gone_, &fixed_, false, iteration_limit_);
-      ++*solves_;
+      const LpResult r =
+          SolveLp(m_, prm_, c_, in_c_, gone_, &fixed_, false, iteration_limit_, work_);
       if (!r.ok) {
         *status = r.status;
         return false;
@@ -562,7 +623,7 @@ class Chain {
   const std::vector<double>& allowance_;
   double tol_;
   int iteration_limit_;
-  int* solves_;
+  LpWork* work_;
   std::vector<char> gone_, in_c_, fallen_mask_;
   std::vector<int> c_;
 };
@@ -626,28 +687,22 @@ std::vector<SeaSample> SeaSamples(const SeaOptions& options, const Eigen::Vector
 
 namespace {
 
-// The nominal solution of the whole scene: every object's slack and every contact's forces.
-bool SolveBase(const Model& m, const Params& nominal, int iteration_limit, SeaAnalysis* out,
-               PatchForces* forces) {
+// The LP of every dynamic object at once, solved cold: every object's slack and every
+// contact's forces.
+LpResult SolveWhole(const Model& m, const Params& prm, int iteration_limit, LpWork* work) {
   const int n = static_cast<int>(m.bodies.size());
   std::vector<int> c;
   std::vector<char> in_c(n, 0), gone(n, 0);
   for (int i = 0; i < n; ++i) {
     if (m.bodies[i].dynamic) c.push_back(i), in_c[i] = 1;
   }
-  out->object_slack.assign(n, 0);
-  forces->assign(m.patches.size(), {});
-  if (c.empty()) return true;
-  const LpResult r = SolveLp(m, nominal, c, in_c, gone, nullptr, true, iteration_limit);
-  ++out->lp_solves;
-  if (!r.ok) {
-    out->failed = true;
-    out->lp_status = "nominal scene: " + r.status;
-    return false;
+  if (c.empty()) {
+    LpResult empty;
+    empty.slack.assign(n, 0);
+    empty.forces.assign(m.patches.size(), {});
+    return empty;
   }
-  out->object_slack = r.slack;
-  *forces = r.forces;
-  return true;
+  return SolveLp(m, prm, c, in_c, gone, nullptr, true, iteration_limit, work);
 }
 
 // True if every force between object a and its dynamic neighbours is zero in `forces`.
@@ -662,6 +717,81 @@ bool CarriesNothing(const Model& m, const PatchForces& forces, int a) {
     }
   }
   return true;
+}
+
+// The touching dynamic neighbours of every object (sorted, unique): the candidate edges.
+std::vector<std::vector<int>> DynamicNeighbours(const Model& m) {
+  std::vector<std::vector<int>> neighbours(m.bodies.size());
+  for (size_t a = 0; a < m.bodies.size(); ++a) {
+    for (int k : m.patches_of[a]) {
+      const int b = Other(m.patches[k], static_cast<int>(a));
+      if (m.bodies[b].dynamic) neighbours[a].push_back(b);
+    }
+    std::sort(neighbours[a].begin(), neighbours[a].end());
+    neighbours[a].erase(std::unique(neighbours[a].begin(), neighbours[a].end()),
+                        neighbours[a].end());
+  }
+  return neighbours;
+}
+
+// What one sample predicts: every object's slack at rest and, per removed object, a mask of
+// what falls (empty when nothing can: the object exerts no force on a dynamic neighbour).
+struct SampleOutcome {
+  bool ok = true;
+  std::string status;  // the failing solve, when !ok
+  std::vector<double> rest_slack;
+  std::vector<std::vector<char>> fell;
+};
+
+// One sample: the rest solution (the baseline its removals are judged against), then every
+// removal. Small scenes (`global`) keep the whole-scene LP warm in Clp, starting from `basis`
+// (another sample's rest basis) when it is not empty, and leave their rest basis in it; large
+// ones solve local LPs around the removed object (see Chain).
+SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& prm,
+                            const SeaOptions& options, bool global,
+                            const std::vector<std::vector<int>>& neighbours,
+                            std::vector<unsigned char>* basis, LpWork* work) {
+  const int n = static_cast<int>(m.bodies.size());
+  SampleOutcome out;
+  out.fell.resize(n);
+  std::optional<SceneLp> scene_lp;
+  LpResult rest;
+  if (global) {
+    scene_lp.emplace(m, prm, options);
+    const bool ok = scene_lp->SolveRest(basis->empty() ? nullptr : basis, work, &rest);
+    if (ok) *basis = scene_lp->rest_basis();
+  } else {
+    rest = SolveWhole(m, prm, options.lp_iteration_limit, work);
+  }
+  if (!rest.ok) {
+    out.ok = false;
+    out.status = "at rest: " + rest.status;
+    return out;
+  }
+  out.rest_slack = rest.slack;
+  for (int a = 0; a < n; ++a) {
+    // If a exerts no force on any dynamic neighbour at rest, the rest solution still holds
+    // without a: nothing can fall, no LP needed.
+    if (neighbours[a].empty() || CarriesNothing(m, rest.forces, a)) continue;
+    std::string status;
+    bool ok = true;
+    if (global) {
+      ok = scene_lp->Remove(a, &out.fell[a], work, &status);
+    } else {
+      Chain without(m, prm, rest.forces, rest.slack, options, work);
+      without.Remove(a);
+      without.CoverNeighbours(a);
+      ok = without.Run(&status);
+      out.fell[a].assign(n, 0);
+      for (int i = 0; i < n; ++i) out.fell[a][i] = without.Fell(i) ? 1 : 0;
+    }
+    if (!ok) {
+      out.ok = false;
+      out.status = "removing " + scene.objects[a].id + ": " + status;
+      return out;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -683,83 +813,38 @@ SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& c
   out.samples = SeaSamples(options, scene.gravity_W);
   const Model m = BuildModel(scene, out.regions);
   const int n = static_cast<int>(m.bodies.size());
-  std::vector<Params> params;
-  for (const SeaSample& s : out.samples) params.push_back(MakeParams(m, s, options.com_fraction));
-
-  // Touching dynamic neighbours of every object: the candidate edges.
-  std::vector<std::vector<int>> neighbours(n);
-  int dynamic = 0;
-  for (int a = 0; a < n; ++a) {
-    dynamic += m.bodies[a].dynamic ? 1 : 0;
-    for (int k : m.patches_of[a]) {
-      const int b = Other(m.patches[k], a);
-      if (m.bodies[b].dynamic) neighbours[a].push_back(b);
-    }
-    std::sort(neighbours[a].begin(), neighbours[a].end());
-    neighbours[a].erase(std::unique(neighbours[a].begin(), neighbours[a].end()),
-                        neighbours[a].end());
-  }
+  const std::vector<std::vector<int>> neighbours = DynamicNeighbours(m);
+  const int dynamic = static_cast<int>(
+      std::count_if(m.bodies.begin(), m.bodies.end(), [](const Body& b) { return b.dynamic; }));
+  const bool global = dynamic <= options.global_lp_max_objects;
   out.removals.resize(n);
   for (int a = 0; a < n; ++a) out.removals[a].removed = a;
+  out.object_slack.assign(n, 0);
 
-  // Sample by sample: the rest solution (the baseline its removals are judged against), then
-  // every removal. Small scenes keep the whole-scene LP warm in Clp; large ones solve local
-  // LPs around the removed object (see Chain).
   std::map<std::pair<int, int>, int> held;  // (removed, fallen) -> samples it held in
-  const bool global = dynamic <= options.global_lp_max_objects;
-  for (size_t s = 0; s < params.size(); ++s) {
-    const std::string where = "sample " + out.samples[s].name;
-    std::optional<SceneLp> scene_lp;
-    PatchForces base;
-    std::vector<double> rest_slack;
-    if (global) {
-      scene_lp.emplace(m, params[s], options);
-      LpResult rest;
-      ++out.lp_solves;
-      if (!scene_lp->SolveRest(&rest)) {
-        out.failed = true;
-        out.lp_status = where + ", at rest: " + rest.status;
-        return out;
-      }
-      base = rest.forces;
-      rest_slack = rest.slack;
-    } else {
-      if (!SolveBase(m, params[s], options.lp_iteration_limit, &out, &base)) {
-        out.lp_status = where + ", at rest: " + out.lp_status;
-        return out;
-      }
-      rest_slack = out.object_slack;
+  std::vector<unsigned char> basis;         // the nominal rest basis, once solved
+  LpWork work;
+  for (size_t s = 0; s < out.samples.size(); ++s) {
+    const Params prm = MakeParams(m, out.samples[s], options.com_fraction);
+    const SampleOutcome sample =
+        AnalyzeSample(scene, m, prm, options, global, neighbours, &basis, &work);
+    out.lp_solves = work.solves;
+    out.lp_iterations = work.iterations;
+    if (!sample.ok) {
+      out.failed = true;
+      out.lp_status = "sample " + out.samples[s].name + ", " + sample.status;
+      return out;
     }
-    if (s == 0) out.object_slack = rest_slack;
+    if (s == 0) out.object_slack = sample.rest_slack;
     for (int a = 0; a < n; ++a) {
-      // If a exerts no force on any dynamic neighbour at rest, the rest solution still holds
-      // without a: nothing can fall, no LP needed.
-      if (neighbours[a].empty() || CarriesNothing(m, base, a)) continue;
-      std::vector<char> fell;
-      std::string status;
-      bool ok = true;
-      if (global) {
-        ok = scene_lp->Remove(a, &fell, &out.lp_solves, &status);
-      } else {
-        Chain without(m, params[s], base, rest_slack, options, &out.lp_solves);
-        without.Remove(a);
-        without.CoverNeighbours(a);
-        ok = without.Run(&status);
-        fell.assign(n, 0);
-        for (int i = 0; i < n; ++i) fell[i] = without.Fell(i) ? 1 : 0;
-      }
-      if (!ok) {
-        out.failed = true;
-        out.lp_status = where + ", removing " + scene.objects[a].id + ": " + status;
-        return out;
-      }
+      const std::vector<char>& fell = sample.fell[a];
+      if (fell.empty()) continue;
       for (int b : neighbours[a]) {
         if (fell[b]) ++held[{a, b}];
       }
-      if (s == 0) {
-        for (int i = 0; i < n; ++i) {
-          if (fell[i]) out.removals[a].falls.push_back(i);
-        }
+      if (s != 0) continue;
+      for (int i = 0; i < n; ++i) {
+        if (fell[i]) out.removals[a].falls.push_back(i);
       }
     }
   }

@@ -80,6 +80,7 @@ struct SeaAnalysis {
   std::vector<SeaEdgeSamples> edges;  // touching ordered pairs that held in any sample
   std::vector<SeaSample> samples;
   int lp_solves = 0;
+  long lp_iterations = 0;  // simplex iterations over all solves
 };
 
 // Runs the analysis on a scene with its contacts (from ComputeContacts). Throws

@@ -16,6 +16,7 @@ nlohmann::json SeaJson(const Scene& scene, const SeaAnalysis& sea) {
   j["lp_status"] = sea.lp_status;
   j["failed"] = sea.failed;
   j["lp_solves"] = sea.lp_solves;
+  j["lp_iterations"] = sea.lp_iterations;
   j["warnings"] = sea.warnings;
   j["regions"] = nlohmann::json::array();
   for (const ContactRegion& r : sea.regions) {

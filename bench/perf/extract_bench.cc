@@ -107,12 +107,15 @@ void BM_SeaPile20(benchmark::State& state) {
   ExtractorOptions options;
   options.strategy = Strategy::Parse("sea");
   int solves = 0, edges = 0;
+  long iterations = 0;
   for (auto _ : state) {
     const Extraction ex = ExtractSupport(scene, options);
     solves = ex.sea->lp_solves;
+    iterations = ex.sea->lp_iterations;
     edges = ex.graph.num_edges();
   }
   state.counters["lp_solves"] = solves;
+  state.counters["lp_iterations"] = static_cast<double>(iterations);
   state.counters["edges"] = edges;
 }
 BENCHMARK(BM_SeaPile20)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly();

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "core/extractor.h"
 #include "tests/core/test_scenes.h"
@@ -101,6 +103,45 @@ TEST(Sea, StackIsCertainAndOnlyBottomUp) {
   EXPECT_EQ(KindOf(s, r.all, "low", "high"), "certain");
   EXPECT_EQ(KindOf(s, r.all, "high", "low"), "none");
   EXPECT_EQ(r.all.num_edges(), 2);
+}
+
+TEST(Sea, ObjectsCutOffFromTheTableFallWithoutAnLp) {
+  // A stack of three: removing the table cuts everything off from anything static, so the
+  // whole stack falls at once; removing the top box disturbs nothing. Only the removals of
+  // the two lower boxes solve LPs (once and a confirming solve at most, per sample).
+  Scene s;
+  s.objects.push_back(MakeTable());
+  s.objects.push_back(MakeBox("low", {0.1, 0.1, 0.1}, {0, 0, 0.05}));
+  s.objects.push_back(MakeBox("mid", {0.1, 0.1, 0.1}, {0, 0, 0.15}));
+  s.objects.push_back(MakeBox("top", {0.1, 0.1, 0.1}, {0, 0, 0.25}));
+  const SeaRun r = Analyze(s);
+  ASSERT_FALSE(r.analysis.failed) << r.analysis.lp_status;
+  EXPECT_EQ(r.analysis.removals[0].falls, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(r.analysis.removals[1].falls, (std::vector<int>{2, 3}));
+  EXPECT_TRUE(r.analysis.removals[3].falls.empty());
+  const int samples = static_cast<int>(r.analysis.samples.size());
+  // Per sample: the rest solve, and at most two solves for each of low and mid.
+  EXPECT_LE(r.analysis.lp_solves, samples * (1 + 2 + 2));
+  EXPECT_EQ(KindOf(s, r.all, "table", "low"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "low", "mid"), "certain");
+  EXPECT_EQ(KindOf(s, r.all, "mid", "top"), "certain");
+  EXPECT_EQ(r.all.num_edges(), 3);
+}
+
+TEST(Sea, SeaAndSeaCertainShareOneAnalysis) {
+  const Scene s = Fig3b();
+  const std::vector<Contact> contacts = ComputeContacts(s, ContactOptions{0.01});
+  ExtractorOptions options;
+  std::optional<SeaAnalysis> shared;
+  options.strategy = Strategy::Parse("sea");
+  const Extraction all = ExtractSupport(s, options, contacts, &shared);
+  ASSERT_TRUE(shared.has_value());
+  const int solves = shared->lp_solves;
+  options.strategy = Strategy::Parse("sea-certain");
+  const Extraction certain = ExtractSupport(s, options, contacts, &shared);
+  EXPECT_EQ(shared->lp_solves, solves);  // not analysed again
+  EXPECT_EQ(all.graph, Analyze(s).all);
+  EXPECT_EQ(certain.graph, Analyze(s).certain);
 }
 
 TEST(Sea, BoxesSideBySideDoNotSupportEachOther) {

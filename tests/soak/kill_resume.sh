@@ -21,15 +21,19 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 log() { echo "soak: $*" >&2; }
 
-# Runs "$@" to completion, killing it with SIGKILL after a random delay of up to MAX_MS
-# milliseconds, KILLS times in all (fewer if it finishes first); then runs it to the end.
+# Runs "$@" to completion, killing it with SIGKILL KILLS times, each after a random delay of
+# up to 1.5 MAX_MS / KILLS milliseconds (MAX_MS: the uninterrupted run's time), so that the
+# kills spread over the run (their delays add up to about 3/4 of it) instead of the first
+# few resumptions finishing it; then runs it to the end. Fewer kills than KILLS (the command
+# finished first) fail the soak: it would not show what it claims.
 kill_loop() {
   local max_ms="$1"
   shift
+  local span_ms=$((3 * max_ms / (2 * KILLS) + 1))
   local kills=0 tries=0
   while ((kills < KILLS && tries < 4 * KILLS)); do
     tries=$((tries + 1))
-    local delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % max_ms))
+    local delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % span_ms))
     "$@" >/dev/null 2>&1 &
     local pid=$!
     sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
@@ -43,6 +47,10 @@ kill_loop() {
     fi
   done
   log "$kills kills ($*)"
+  if ((kills < KILLS)); then
+    log "FAIL: only $kills of $KILLS kills landed before the command finished"
+    return 1
+  fi
   "$@" >/dev/null 2>&1
 }
 
