@@ -533,11 +533,13 @@ class SceneLp {
 class Chain {
  public:
   Chain(const Model& m, const Params& prm, const PatchForces& fixed,
-        const std::vector<double>& allowance, const SeaOptions& options, LpWork* work)
+        const std::vector<double>& allowance, const std::vector<char>& grounded_at_rest,
+        const SeaOptions& options, LpWork* work)
       : m_(m),
         prm_(prm),
         fixed_(fixed),
         allowance_(allowance),
+        grounded_at_rest_(grounded_at_rest),
         tol_(options.slack_tolerance),
         iteration_limit_(options.lp_iteration_limit),
         work_(work),
@@ -556,6 +558,13 @@ class Chain {
   // Widens or drops until every covered object balances. False on a solver failure.
   bool Run(std::string* status) {
     fallen_mask_.assign(m_.bodies.size(), 0);
+    // Covered objects the removal cut off from everything static fall before any LP.
+    const std::vector<char> grounded = GroundedMask(m_, gone_);
+    std::vector<int> cut_off;
+    for (int i : c_) {
+      if (!grounded[i] && grounded_at_rest_[i]) cut_off.push_back(i);
+    }
+    DropUngrounded(cut_off);
     for (size_t guard = 0; guard < 4 * m_.bodies.size() + 8 && !c_.empty(); ++guard) {
       const LpResult r =
           SolveLp(m_, prm_, c_, in_c_, gone_, &fixed_, false, iteration_limit_, work_);
@@ -621,6 +630,7 @@ class Chain {
   const Params& prm_;
   const PatchForces& fixed_;
   const std::vector<double>& allowance_;
+  const std::vector<char>& grounded_at_rest_;
   double tol_;
   int iteration_limit_;
   LpWork* work_;
@@ -687,24 +697,6 @@ std::vector<SeaSample> SeaSamples(const SeaOptions& options, const Eigen::Vector
 
 namespace {
 
-// The LP of every dynamic object at once, solved cold: every object's slack and every
-// contact's forces.
-LpResult SolveWhole(const Model& m, const Params& prm, int iteration_limit, LpWork* work) {
-  const int n = static_cast<int>(m.bodies.size());
-  std::vector<int> c;
-  std::vector<char> in_c(n, 0), gone(n, 0);
-  for (int i = 0; i < n; ++i) {
-    if (m.bodies[i].dynamic) c.push_back(i), in_c[i] = 1;
-  }
-  if (c.empty()) {
-    LpResult empty;
-    empty.slack.assign(n, 0);
-    empty.forces.assign(m.patches.size(), {});
-    return empty;
-  }
-  return SolveLp(m, prm, c, in_c, gone, nullptr, true, iteration_limit, work);
-}
-
 // True if every force between object a and its dynamic neighbours is zero in `forces`.
 bool CarriesNothing(const Model& m, const PatchForces& forces, int a) {
   for (int k : m.patches_of[a]) {
@@ -744,9 +736,10 @@ struct SampleOutcome {
 };
 
 // One sample: the rest solution (the baseline its removals are judged against), then every
-// removal. Small scenes (`global`) keep the whole-scene LP warm in Clp, starting from `basis`
-// (another sample's rest basis) when it is not empty, and leave their rest basis in it; large
-// ones solve local LPs around the removed object (see Chain).
+// removal. The rest LP is the whole scene's, started from `basis` (another sample's rest
+// basis) when that is not empty; its own rest basis is left there. Small scenes (`global`)
+// keep that LP warm in Clp for the removals; large ones solve local LPs around the removed
+// object (see Chain).
 SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& prm,
                             const SeaOptions& options, bool global,
                             const std::vector<std::vector<int>>& neighbours,
@@ -754,14 +747,10 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
   const int n = static_cast<int>(m.bodies.size());
   SampleOutcome out;
   out.fell.resize(n);
-  std::optional<SceneLp> scene_lp;
   LpResult rest;
-  if (global) {
-    scene_lp.emplace(m, prm, options);
-    const bool ok = scene_lp->SolveRest(basis->empty() ? nullptr : basis, work, &rest);
-    if (ok) *basis = scene_lp->rest_basis();
-  } else {
-    rest = SolveWhole(m, prm, options.lp_iteration_limit, work);
+  SceneLp scene_lp(m, prm, options);
+  if (scene_lp.SolveRest(basis->empty() ? nullptr : basis, work, &rest)) {
+    *basis = scene_lp.rest_basis();
   }
   if (!rest.ok) {
     out.ok = false;
@@ -769,6 +758,7 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     return out;
   }
   out.rest_slack = rest.slack;
+  const std::vector<char> grounded_at_rest = GroundedMask(m, std::vector<char>(n, 0));
   for (int a = 0; a < n; ++a) {
     // If a exerts no force on any dynamic neighbour at rest, the rest solution still holds
     // without a: nothing can fall, no LP needed.
@@ -776,9 +766,9 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     std::string status;
     bool ok = true;
     if (global) {
-      ok = scene_lp->Remove(a, &out.fell[a], work, &status);
+      ok = scene_lp.Remove(a, &out.fell[a], work, &status);
     } else {
-      Chain without(m, prm, rest.forces, rest.slack, options, work);
+      Chain without(m, prm, rest.forces, rest.slack, grounded_at_rest, options, work);
       without.Remove(a);
       without.CoverNeighbours(a);
       ok = without.Run(&status);
