@@ -7,8 +7,10 @@
 # 2. The same for `perceive SET` (perceived_scene.json per scene).
 # 3. The same for `table SET --robot on` (robot_runs.json per scene): its kills land while
 #    robot executions are written; the table and every cache must match the reference.
-# The kill moments come from a seeded generator (bash $RANDOM with RANDOM=SEED), so a
-# failing run can be repeated exactly. Exit 0 only if every comparison holds.
+# The kill moments come from a seeded generator (bash $RANDOM with RANDOM=SEED) and the
+# measured progress, so a failing run can be repeated closely. Exit 0 only if every
+# comparison holds. SOAK_KEEP_REF=1 keeps an uninterrupted reference set from an earlier
+# run of this script in WORKDIR (generated, not yet perceived) instead of generating it again.
 set -euo pipefail
 SB="$1"
 WORK="$2"
@@ -17,23 +19,41 @@ KILLS="${4:-20}"
 VIEWS="${5:-3}"
 SEED="${6:-7}"
 RANDOM="$SEED"
-rm -rf "$WORK"
-mkdir -p "$WORK"
 log() { echo "soak: $*" >&2; }
+keep_ref=0
+if [[ "${SOAK_KEEP_REF:-0}" == 1 && -f "$WORK/ref_generate_ms" ]] &&
+  ! compgen -G "$WORK/ref/scenes/*/perceived_scene.json" >/dev/null; then
+  keep_ref=1
+  rm -rf "$WORK/killed" "$WORK/ref_table.json" "$WORK/killed_table.json"
+else
+  rm -rf "$WORK"
+fi
+mkdir -p "$WORK"
 
-# Runs "$@" to completion, killing it with SIGKILL KILLS times, each after a random delay of
-# up to 1.5 MAX_MS / KILLS milliseconds (MAX_MS: the uninterrupted run's time), so that the
-# kills spread over the run (their delays add up to about 3/4 of it) instead of the first
-# few resumptions finishing it; then runs it to the end. Fewer kills than KILLS (the command
+# How many files match the glob pattern $1: the items a command has finished.
+items_done() {
+  { compgen -G "$1" || true; } | wc -l
+}
+
+# kill_loop MAX_MS GLOB TOTAL CMD...: runs CMD to completion, killing it with SIGKILL KILLS
+# times at random moments, resuming after each; then runs it to the end. Each delay is drawn
+# from [0.2 s, 1.5 T / (kills left)], T the time left: from the rate the last run finished
+# items at (files matching GLOB, out of TOTAL), or from MAX_MS (the uninterrupted run's
+# time) until a run has finished one, so the kills spread over the whole run at any machine
+# load instead of the first few resumptions finishing it. Fewer kills than KILLS (the command
 # finished first) fail the soak: it would not show what it claims.
 kill_loop() {
-  local max_ms="$1"
-  shift
-  local span_ms=$((3 * max_ms / (2 * KILLS) + 1))
-  local kills=0 tries=0
+  local max_ms="$1" glob="$2" total="$3"
+  shift 3
+  ((total > 0)) || total=1
+  local kills=0 tries=0 ms_per_item=$((max_ms / total + 1))
   while ((kills < KILLS && tries < 4 * KILLS)); do
     tries=$((tries + 1))
-    local delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % span_ms))
+    local before left_ms span_ms delay_ms
+    before=$(items_done "$glob")
+    left_ms=$(((total - before) * ms_per_item))
+    span_ms=$((3 * left_ms / (2 * (KILLS - kills)) + 1))
+    delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % span_ms))
     "$@" >/dev/null 2>&1 &
     local pid=$!
     sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
@@ -41,6 +61,8 @@ kill_loop() {
       kill -KILL "$pid" 2>/dev/null || true
       wait "$pid" 2>/dev/null || true
       kills=$((kills + 1))
+      local finished=$(($(items_done "$glob") - before))
+      ((finished > 0)) && ms_per_item=$((delay_ms / finished + 1))
     else
       wait "$pid" || { log "command failed on its own: $*"; return 1; }
       break  # finished before the kill: the rest of the kills have nothing to interrupt
@@ -69,12 +91,18 @@ same_tree() {
   log "ok $what: byte-identical, no temporary files"
 }
 
-# The time of one uninterrupted generate sets the range of the kill moments.
-start=$(date +%s%N)
-"$SB" generate --count "$COUNT" --seed 5000 --views "$VIEWS" --out "$WORK/ref" --threads 2 >/dev/null
-gen_ms=$((($(date +%s%N) - start) / 1000000))
-log "reference generate: $gen_ms ms"
-kill_loop "$gen_ms" "$SB" generate --count "$COUNT" --seed 5000 --views "$VIEWS" \
+# The time of one uninterrupted generate sets the first range of the kill moments.
+if ((keep_ref)); then
+  gen_ms=$(cat "$WORK/ref_generate_ms")
+  log "reference generate: kept from an earlier run ($gen_ms ms)"
+else
+  start=$(date +%s%N)
+  "$SB" generate --count "$COUNT" --seed 5000 --views "$VIEWS" --out "$WORK/ref" --threads 2 >/dev/null
+  gen_ms=$((($(date +%s%N) - start) / 1000000))
+  echo "$gen_ms" >"$WORK/ref_generate_ms"
+  log "reference generate: $gen_ms ms"
+fi
+kill_loop "$gen_ms" "$WORK/killed/scenes/*/stats.json" "$COUNT" "$SB" generate --count "$COUNT" --seed 5000 --views "$VIEWS" \
   --out "$WORK/killed" --threads 2
 same_tree "$WORK/ref" "$WORK/killed" "generate"
 
@@ -84,7 +112,8 @@ if ((VIEWS > 0)); then
   "$SB" perceive "$WORK/ref" --threads 2 >/dev/null
   per_ms=$((($(date +%s%N) - start) / 1000000))
   log "reference perceive: $per_ms ms"
-  kill_loop "$per_ms" "$SB" perceive "$WORK/killed" --threads 2
+  kill_loop "$per_ms" "$WORK/killed/scenes/*/perceived_scene.json" \
+    "$(items_done "$WORK/ref/scenes/*/perceived_scene.json")" "$SB" perceive "$WORK/killed" --threads 2
   same_tree "$WORK/ref" "$WORK/killed" "perceive"
 fi
 
@@ -93,7 +122,8 @@ start=$(date +%s%N)
 "$SB" table "$WORK/ref" --robot on --threads 2 --json "$WORK/ref_table.json" >/dev/null
 tab_ms=$((($(date +%s%N) - start) / 1000000))
 log "reference table --robot on: $tab_ms ms"
-kill_loop "$tab_ms" "$SB" table "$WORK/killed" --robot on --threads 2 --json "$WORK/killed_table.json"
+kill_loop "$tab_ms" "$WORK/killed/scenes/*/robot_runs.json" \
+  "$(items_done "$WORK/ref/scenes/*/robot_runs.json")" "$SB" table "$WORK/killed" --robot on --threads 2 --json "$WORK/killed_table.json"
 same_tree "$WORK/ref" "$WORK/killed" "table --robot on"
 if ! cmp -s "$WORK/ref_table.json" "$WORK/killed_table.json"; then
   log "FAIL table: the JSON table differs from the uninterrupted run"
