@@ -3,7 +3,8 @@
 #   kill_resume.sh SUPPORTBENCH WORKDIR [COUNT=200] [KILLS=20] [VIEWS=3] [SEED=7]
 # 1. `generate --count COUNT --views VIEWS` once without interruption (reference), and once
 #    killed with SIGKILL at KILLS seeded random moments, resuming after each kill; the two
-#    sets must be byte-identical and hold no temporary (*.tmp.*) files.
+#    sets must be byte-identical (see same_tree for the two files that record their own run
+#    times) and hold no temporary (*.tmp.*) files.
 # 2. The same for `perceive SET` (perceived_scene.json per scene).
 # 3. The same for `table SET --robot on` (robot_runs.json per scene): its kills land while
 #    robot executions are written; the table and every cache must match the reference.
@@ -37,7 +38,7 @@ items_done() {
 
 # kill_loop MAX_MS GLOB TOTAL CMD...: runs CMD to completion, killing it with SIGKILL KILLS
 # times at random moments, resuming after each; then runs it to the end. Each delay is drawn
-# from [0.2 s, 1.5 T / (kills left)], T the time left: from the rate the last run finished
+# from [0.2 s, min(1.5 T / (kills left), T / 2)], T the time left: from the rate the last run finished
 # items at (files matching GLOB, out of TOTAL), or from MAX_MS (the uninterrupted run's
 # time) until a run has finished one, so the kills spread over the whole run at any machine
 # load instead of the first few resumptions finishing it. Fewer kills than KILLS (the command
@@ -52,7 +53,9 @@ kill_loop() {
     local before left_ms span_ms delay_ms
     before=$(items_done "$glob")
     left_ms=$(((total - before) * ms_per_item))
-    span_ms=$((3 * left_ms / (2 * (KILLS - kills)) + 1))
+    span_ms=$((3 * left_ms / (2 * (KILLS - kills))))
+    ((span_ms < left_ms / 2)) || span_ms=$((left_ms / 2))
+    span_ms=$((span_ms + 1))
     delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % span_ms))
     "$@" >/dev/null 2>&1 &
     local pid=$!
@@ -76,7 +79,10 @@ kill_loop() {
   "$@" >/dev/null 2>&1
 }
 
-# Byte-identical trees (file names and contents), with no temporaries left behind.
+# Identical trees with no temporaries left behind: the same file names, and every file
+# byte-identical except the two that record measurements of their own run, which must match
+# once those are taken out: perception_report.json (its wall and CPU seconds per stage and
+# the folder it was run in) and robot_runs.json (each execution's wall_s).
 same_tree() {
   local a="$1" b="$2" what="$3"
   if find "$b" -name '*.tmp.*' | grep -q .; then
@@ -84,11 +90,39 @@ same_tree() {
     find "$b" -name '*.tmp.*' | head >&2
     return 1
   fi
-  if ! diff -r -q "$a" "$b" >&2; then
+  if ! python3 - "$a" "$b" <<'PY'
+import json, os, sys
+a, b = sys.argv[1], sys.argv[2]
+MEASURED = {"perception_report.json": {"scene_dir", "seconds", "stage_seconds", "stage_cpu_seconds"},
+            "robot_runs.json": {"wall_s"}}
+def files(root):
+    return sorted(os.path.relpath(os.path.join(d, f), root) for d, _, fs in os.walk(root) for f in fs)
+def strip(x, keys):
+    if isinstance(x, dict):
+        return {k: strip(v, keys) for k, v in x.items() if k not in keys}
+    if isinstance(x, list):
+        return [strip(v, keys) for v in x]
+    return x
+fa, fb = files(a), files(b)
+bad = [f"only in one: {f}" for f in sorted(set(fa) ^ set(fb))]
+for f in sorted(set(fa) & set(fb)):
+    pa, pb = os.path.join(a, f), os.path.join(b, f)
+    keys = MEASURED.get(os.path.basename(f))
+    if keys is None:
+        same = open(pa, "rb").read() == open(pb, "rb").read()
+    else:
+        same = strip(json.load(open(pa)), keys) == strip(json.load(open(pb)), keys)
+    if not same:
+        bad.append(f"differs: {f}")
+for line in bad[:20]:
+    print(line, file=sys.stderr)
+sys.exit(1 if bad else 0)
+PY
+  then
     log "FAIL $what: differs from the uninterrupted run"
     return 1
   fi
-  log "ok $what: byte-identical, no temporary files"
+  log "ok $what: identical (measured times aside), no temporary files"
 }
 
 # The time of one uninterrupted generate sets the first range of the kill moments.
@@ -125,7 +159,8 @@ log "reference table --robot on: $tab_ms ms"
 kill_loop "$tab_ms" "$WORK/killed/scenes/*/robot_runs.json" \
   "$(items_done "$WORK/ref/scenes/*/robot_runs.json")" "$SB" table "$WORK/killed" --robot on --threads 2 --json "$WORK/killed_table.json"
 same_tree "$WORK/ref" "$WORK/killed" "table --robot on"
-if ! cmp -s "$WORK/ref_table.json" "$WORK/killed_table.json"; then
+# The table names each scene's folder: the killed set's paths stand in for the reference's.
+if ! sed "s#$WORK/killed#$WORK/ref#g" "$WORK/killed_table.json" | cmp -s "$WORK/ref_table.json" -; then
   log "FAIL table: the JSON table differs from the uninterrupted run"
   exit 1
 fi
