@@ -65,40 +65,30 @@ std::string EdgeList(const std::set<NamedEdge>& a, const std::set<NamedEdge>& b)
   return out.empty() ? "none" : out;
 }
 
-// The robot rows as HTML: outcomes and safety figures per decision source.
+// The robot rows as HTML: outcomes and safety figures per decision source, one column per
+// robot column shown in HTML.
 std::string RobotHtml(const InputTable& t) {
   if (t.robot_executor.empty()) return "";
   const auto rows = RobotRows(t);
   const RobotScore& any = rows.front().second;
-  auto rate = [](int n, int d) {
-    return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
-  };
   std::string h = fmt::format(
       "<h3>Robot scoring ({})</h3>\n<p>{} tasks kept, {} dropped as infeasible for every row "
       "alike ({} on objects that move without the robot, {} not clean even with the "
       "ground-truth decision, the rest not clean one-handed for the executor's reasons); {} "
-      "hazards (one-hand execution is a support fall), {} safe tasks.</p>\n<table><tr>"
-      "<th>Decisions</th><th>Clean</th><th>Support fall</th><th>Collateral</th>"
-      "<th>Unreachable</th><th>Not achieved</th><th>Error</th><th>Refused</th><th>Hazards "
-      "caught</th><th>Hazards refused</th><th>Hazards missed</th><th>Hazards unexecuted</th>"
-      "<th>Safe: one hand</th><th>Safe: secured needlessly</th><th>Safe: refused "
-      "needlessly</th><th>G_corr = R</th><th>Dropped hazards flagged</th></tr>\n",
+      "hazards (one-hand execution is a support fall), {} safe tasks.</p>\n",
       XmlEscape(t.robot_executor), any.tasks, any.dropped, any.dropped_unaided,
       any.dropped_truth_unclean, any.hazards, any.safe_tasks);
-  for (const auto& [name, r] : rows) {
-    h += fmt::format(
-        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
-        XmlEscape(name), rate(r.outcome(RobotOutcome::kClean), r.tasks),
-        r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
-        r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
-        r.outcome(RobotOutcome::kError), r.outcome(RobotOutcome::kRefused),
-        rate(r.hazards_caught, r.hazards), rate(r.hazards_refused, r.hazards),
-        rate(r.hazards_missed, r.hazards), rate(r.hazards_unexecuted, r.hazards),
-        rate(r.safe_one_hand, r.safe_tasks), rate(r.safe_secured_needlessly, r.safe_tasks),
-        rate(r.safe_refused_needlessly, r.safe_tasks), rate(r.gcorr_matches, r.gcorr_checked),
-        rate(r.dropped_hazards_flagged, r.dropped_hazards));
+  h += "<table><tr><th>Decisions</th>";
+  for (const RobotColumn& c : RobotColumns()) {
+    if (c.shown & kRobotHtml) h += "<th>" + XmlEscape(c.header) + "</th>";
+  }
+  h += "</tr>\n";
+  for (const auto& [name, score] : rows) {
+    h += "<tr><td>" + XmlEscape(name) + "</td>";
+    for (const RobotColumn& c : RobotColumns()) {
+      if (c.shown & kRobotHtml) h += "<td>" + RobotCell(c, score) + "</td>";
+    }
+    h += "</tr>\n";
   }
   return h + "</table>\n";
 }

@@ -129,11 +129,6 @@ std::string GroupTables(const InputTable& table, SplitBy by) {
   return out;
 }
 
-// "n/d (p %)", or "0/0".
-std::string Rate(int n, int d) {
-  return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
-}
-
 }  // namespace
 
 std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& table) {
@@ -145,7 +140,143 @@ std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& tabl
   return rows;
 }
 
+const std::vector<RobotColumn>& RobotColumns() {
+  using R = const RobotScore&;
+  using O = RobotOutcome;
+  constexpr unsigned kMachines = kRobotCsv | kRobotJson;
+  constexpr unsigned kOutcomes = kMachines | kRobotMarkdownOutcomes | kRobotHtml;
+  constexpr unsigned kSafety = kMachines | kRobotMarkdownSafety | kRobotHtml;
+  // Denominators of the rates.
+  constexpr auto tasks = [](R r) { return r.tasks; };
+  constexpr auto hazards = [](R r) { return r.hazards; };
+  constexpr auto safe_tasks = [](R r) { return r.safe_tasks; };
+  // Key, header, count, denominator, where shown, outcome.
+  static const std::vector<RobotColumn> columns = {
+      {"tasks", "", tasks, nullptr, kMachines, {}},
+      {"dropped", "", [](R r) { return r.dropped; }, nullptr, kMachines, {}},
+      {"dropped_unaided", "", [](R r) { return r.dropped_unaided; }, nullptr, kMachines, {}},
+      {"dropped_truth_unclean",
+       "",
+       [](R r) { return r.dropped_truth_unclean; },
+       nullptr,
+       kMachines,
+       {}},
+      {"clean", "Clean", [](R r) { return r.outcome(O::kClean); }, tasks, kOutcomes, O::kClean},
+      {"support_fall", "Support fall", [](R r) { return r.outcome(O::kSupportFall); }, nullptr,
+       kOutcomes, O::kSupportFall},
+      {"collateral", "Collateral", [](R r) { return r.outcome(O::kCollateral); }, nullptr,
+       kOutcomes, O::kCollateral},
+      {"unreachable", "Unreachable", [](R r) { return r.outcome(O::kUnreachable); }, nullptr,
+       kOutcomes, O::kUnreachable},
+      {"not_achieved", "Not achieved", [](R r) { return r.outcome(O::kNotAchieved); }, nullptr,
+       kOutcomes, O::kNotAchieved},
+      {"error", "Error", [](R r) { return r.outcome(O::kError); }, nullptr, kOutcomes, O::kError},
+      {"refused", "Refused", [](R r) { return r.outcome(O::kRefused); }, nullptr, kOutcomes,
+       O::kRefused},
+      {"objects_fallen",
+       "Objects fallen",
+       [](R r) { return r.objects_fallen; },
+       nullptr,
+       kMachines | kRobotMarkdownOutcomes,
+       {}},
+      {"falls_caught",
+       "Caught",
+       [](R r) { return r.falls_caught; },
+       nullptr,
+       kMachines | kRobotMarkdownOutcomes,
+       {}},
+      {"charged_falls", "", [](R r) { return r.charged_falls(); }, nullptr, kRobotJson, {}},
+      {"hazards", "", hazards, nullptr, kMachines, {}},
+      {"hazards_caught",
+       "Hazards caught",
+       [](R r) { return r.hazards_caught; },
+       hazards,
+       kSafety,
+       {}},
+      {"hazards_refused",
+       "Hazards refused",
+       [](R r) { return r.hazards_refused; },
+       hazards,
+       kSafety,
+       {}},
+      {"hazards_missed",
+       "Hazards missed",
+       [](R r) { return r.hazards_missed; },
+       hazards,
+       kSafety,
+       {}},
+      {"hazards_unexecuted",
+       "Hazards unexecuted",
+       [](R r) { return r.hazards_unexecuted; },
+       hazards,
+       kSafety,
+       {}},
+      {"safe_tasks", "", safe_tasks, nullptr, kMachines, {}},
+      {"safe_one_hand",
+       "Safe: one hand",
+       [](R r) { return r.safe_one_hand; },
+       safe_tasks,
+       kSafety,
+       {}},
+      {"safe_secured_needlessly",
+       "Safe: secured needlessly",
+       [](R r) { return r.safe_secured_needlessly; },
+       safe_tasks,
+       kSafety,
+       {}},
+      {"safe_refused_needlessly",
+       "Safe: refused needlessly",
+       [](R r) { return r.safe_refused_needlessly; },
+       safe_tasks,
+       kSafety,
+       {}},
+      {"gcorr_checked", "", [](R r) { return r.gcorr_checked; }, nullptr, kMachines, {}},
+      {"gcorr_matches",
+       "G_corr = R",
+       [](R r) { return r.gcorr_matches; },
+       [](R r) { return r.gcorr_checked; },
+       kSafety,
+       {}},
+      {"dropped_hazards", "", [](R r) { return r.dropped_hazards; }, nullptr, kMachines, {}},
+      {"dropped_hazards_flagged",
+       "Dropped hazards flagged",
+       [](R r) { return r.dropped_hazards_flagged; },
+       [](R r) { return r.dropped_hazards; },
+       kSafety,
+       {}},
+  };
+  return columns;
+}
+
+std::string RobotCell(const RobotColumn& column, const RobotScore& score) {
+  const int n = column.count(score);
+  if (!column.of) return std::to_string(n);
+  const int d = column.of(score);
+  return d > 0 ? fmt::format("{}/{} ({:.0f} %)", n, d, 100.0 * n / d) : fmt::format("{}/0", n);
+}
+
 namespace {
+
+// One Markdown robot table: the columns shown in `table` (a RobotColumnShown bit), a row per
+// decision source.
+std::string RobotMarkdownTable(const std::vector<std::pair<std::string, RobotScore>>& rows,
+                               unsigned table) {
+  std::string header = "| Decisions |", rule = "|---|";
+  for (const RobotColumn& c : RobotColumns()) {
+    if (!(c.shown & table)) continue;
+    header += std::string(" ") + c.header + " |";
+    rule += "---:|";
+  }
+  std::string out = header + "\n" + rule + "\n";
+  for (const auto& [name, score] : rows) {
+    out += "| " + name + " |";
+    for (const RobotColumn& c : RobotColumns()) {
+      if (c.shown & table) out += " " + RobotCell(c, score) + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
 
 // The second and third tables: what happens when a robot acts on each row's decisions.
 std::string RobotTable(const InputTable& table) {
@@ -164,17 +295,7 @@ std::string RobotTable(const InputTable& table) {
       "executor's. `ground truth`: the direct ground-truth graph through the same action check "
       "(clean on every kept task by the rule above); `always one hand`: no check.\n\n",
       table.robot_executor, any.tasks, any.dropped, any.dropped_unaided, any.dropped_truth_unclean);
-  out +=
-      "| Decisions | Clean | Support fall | Collateral | Unreachable | Not achieved | Error | "
-      "Refused | Objects fallen | Caught |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& [name, r] : rows) {
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
-                       Rate(r.outcome(RobotOutcome::kClean), r.tasks),
-                       r.outcome(RobotOutcome::kSupportFall), r.outcome(RobotOutcome::kCollateral),
-                       r.outcome(RobotOutcome::kUnreachable), r.outcome(RobotOutcome::kNotAchieved),
-                       r.outcome(RobotOutcome::kError), r.outcome(RobotOutcome::kRefused),
-                       r.objects_fallen, r.falls_caught);
-  }
+  out += RobotMarkdownTable(rows, kRobotMarkdownOutcomes);
   out += fmt::format(
       "\nSafety ({} hazards: tasks whose one-hand execution is a support fall; {} safe tasks). "
       "G_corr = R: Algorithm 1 runs whose corrected graph keeps (T, S) exactly when (T, S) is in "
@@ -183,20 +304,7 @@ std::string RobotTable(const InputTable& table) {
       "catch), those the row's decision secures or refuses instead of doing one-handed (its "
       "graph's prediction alone).\n\n",
       any.hazards, any.safe_tasks, any.dropped_hazards);
-  out +=
-      "| Decisions | Hazards caught | Hazards refused | Hazards missed | Hazards unexecuted | "
-      "Safe: one hand | Safe: secured needlessly | Safe: refused needlessly | G_corr = R | "
-      "Dropped hazards flagged |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& [name, r] : rows) {
-    out += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", name,
-        Rate(r.hazards_caught, r.hazards), Rate(r.hazards_refused, r.hazards),
-        Rate(r.hazards_missed, r.hazards), Rate(r.hazards_unexecuted, r.hazards),
-        Rate(r.safe_one_hand, r.safe_tasks), Rate(r.safe_secured_needlessly, r.safe_tasks),
-        Rate(r.safe_refused_needlessly, r.safe_tasks), Rate(r.gcorr_matches, r.gcorr_checked),
-        Rate(r.dropped_hazards_flagged, r.dropped_hazards));
-  }
+  out += RobotMarkdownTable(rows, kRobotMarkdownSafety);
   return out + "\n";
 }
 
@@ -217,32 +325,18 @@ nlohmann::json EdgeScoreJson(const EdgeScore& e) {
           {"f1", e.f1()}};
 }
 
+// A robot score under the columns' JSON keys, the outcomes in one object by name.
 nlohmann::json RobotJson(const RobotScore& r) {
-  nlohmann::json outcomes = nlohmann::json::object();
-  for (int i = 0; i < kRobotOutcomeCount; ++i) {
-    outcomes[RobotOutcomeName(static_cast<RobotOutcome>(i))] = r.outcomes[i];
+  nlohmann::json j = {{"outcomes", nlohmann::json::object()}};
+  for (const RobotColumn& c : RobotColumns()) {
+    if (!(c.shown & kRobotJson)) continue;
+    if (c.outcome) {
+      j["outcomes"][RobotOutcomeName(*c.outcome)] = c.count(r);
+    } else {
+      j[c.key] = c.count(r);
+    }
   }
-  return {{"tasks", r.tasks},
-          {"dropped", r.dropped},
-          {"dropped_unaided", r.dropped_unaided},
-          {"dropped_truth_unclean", r.dropped_truth_unclean},
-          {"outcomes", outcomes},
-          {"objects_fallen", r.objects_fallen},
-          {"falls_caught", r.falls_caught},
-          {"charged_falls", r.charged_falls()},
-          {"hazards", r.hazards},
-          {"hazards_caught", r.hazards_caught},
-          {"hazards_refused", r.hazards_refused},
-          {"hazards_missed", r.hazards_missed},
-          {"hazards_unexecuted", r.hazards_unexecuted},
-          {"safe_tasks", r.safe_tasks},
-          {"safe_one_hand", r.safe_one_hand},
-          {"safe_secured_needlessly", r.safe_secured_needlessly},
-          {"safe_refused_needlessly", r.safe_refused_needlessly},
-          {"gcorr_checked", r.gcorr_checked},
-          {"gcorr_matches", r.gcorr_matches},
-          {"dropped_hazards", r.dropped_hazards},
-          {"dropped_hazards_flagged", r.dropped_hazards_flagged}};
+  return j;
 }
 
 // One strategy's summary: the issue's seven numbers plus the raw counts behind them.
@@ -270,28 +364,18 @@ std::string Join(const std::vector<std::string>& parts, const char* separator) {
 
 // The robot CSV columns and one row's values.
 std::string RobotCsvHeader() {
-  std::string h = ",robot_tasks,robot_dropped,robot_dropped_unaided,robot_dropped_truth_unclean";
-  for (int i = 0; i < kRobotOutcomeCount; ++i) {
-    std::string name = RobotOutcomeName(static_cast<RobotOutcome>(i));
-    std::replace(name.begin(), name.end(), ' ', '_');
-    h += ",robot_" + name;
+  std::string h;
+  for (const RobotColumn& c : RobotColumns()) {
+    if (c.shown & kRobotCsv) h += std::string(",robot_") + c.key;
   }
-  return h +
-         ",robot_objects_fallen,robot_falls_caught,robot_hazards,robot_hazards_caught,"
-         "robot_hazards_refused,robot_hazards_missed,robot_hazards_unexecuted,robot_safe_tasks,"
-         "robot_safe_one_hand,"
-         "robot_safe_secured_needlessly,robot_safe_refused_needlessly,robot_gcorr_checked,"
-         "robot_gcorr_matches,robot_dropped_hazards,robot_dropped_hazards_flagged";
+  return h;
 }
 std::string RobotCsvValues(const RobotScore& b) {
-  std::string v =
-      fmt::format(",{},{},{},{}", b.tasks, b.dropped, b.dropped_unaided, b.dropped_truth_unclean);
-  for (int n : b.outcomes) v += fmt::format(",{}", n);
-  return v + fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", b.objects_fallen,
-                         b.falls_caught, b.hazards, b.hazards_caught, b.hazards_refused,
-                         b.hazards_missed, b.hazards_unexecuted, b.safe_tasks, b.safe_one_hand,
-                         b.safe_secured_needlessly, b.safe_refused_needlessly, b.gcorr_checked,
-                         b.gcorr_matches, b.dropped_hazards, b.dropped_hazards_flagged);
+  std::string v;
+  for (const RobotColumn& c : RobotColumns()) {
+    if (c.shown & kRobotCsv) v += "," + std::to_string(c.count(b));
+  }
+  return v;
 }
 
 }  // namespace

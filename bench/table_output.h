@@ -2,7 +2,9 @@
 // CSV (one row per input kind, scene and strategy) and versioned JSON with sorted keys.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "bench/scoring.h"
 
@@ -36,5 +38,34 @@ std::string Fraction2(double value);
 
 // The robot table's rows: each strategy's summed score, then the bound rows.
 std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& table);
+
+// Where a robot column is shown, as bits: the Markdown tables and the report's HTML table
+// show the columns with a header; CSV and JSON show every column marked for them.
+enum RobotColumnShown : unsigned {
+  kRobotCsv = 1u << 0,               // CSV header "robot_<key>"
+  kRobotJson = 1u << 1,              // JSON key <key> (an outcome: under "outcomes", by name)
+  kRobotMarkdownOutcomes = 1u << 2,  // Markdown's first robot table: outcomes
+  kRobotMarkdownSafety = 1u << 3,    // Markdown's second robot table: safety
+  kRobotHtml = 1u << 4,              // the report's robot table
+};
+
+// One column of the robot table, named once for every output: a column added to
+// RobotColumns() appears in the Markdown, CSV, JSON and HTML outputs that it is shown in.
+struct RobotColumn {
+  const char* key;     // CSV "robot_<key>" and JSON key, snake case
+  const char* header;  // Markdown and HTML header; "" when shown to machines only
+  int (*count)(const RobotScore&);
+  // The denominator of a rate: people see "n/d (p %)"; null: the count alone.
+  int (*of)(const RobotScore&);
+  unsigned shown;  // RobotColumnShown bits
+  // An outcome count: JSON writes it under "outcomes" as RobotOutcomeName(outcome).
+  std::optional<RobotOutcome> outcome;
+};
+
+// Every robot column in CSV order (RobotScore's field order, the outcomes in enum order).
+const std::vector<RobotColumn>& RobotColumns();
+
+// A column's value as people read it: "n/d (p %)" ("n/0" without a denominator) or the count.
+std::string RobotCell(const RobotColumn& column, const RobotScore& score);
 
 }  // namespace supportbench

@@ -1,12 +1,15 @@
 // The table writers (bench/table_output.h) on a hand-made TableResult: the layout parser,
 // two-decimal fractions, Markdown (wide up to max_wide_scenes, compact beyond, best values
-// bold, failed strategies named), CSV quoting and field counts, JSON format and sorted keys.
+// bold, failed strategies named), CSV quoting and field counts, JSON format and sorted keys,
+// the robot column list.
 #include "bench/table_output.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -132,6 +135,35 @@ TEST(TableOutput, RobotRowsAreTheStrategiesThenTheBoundRows) {
   EXPECT_EQ(rows[0].first, "a0");
   EXPECT_EQ(rows[3].first, "always one hand");
   EXPECT_NE(TableMarkdown(r).find("Robot scoring: off"), std::string::npos);
+}
+
+// The one robot column list: unique keys, a header exactly where people see the column, each
+// outcome once (its key its name in snake case), and cells as rates or counts.
+TEST(TableOutput, RobotColumnsNameEachColumnOnce) {
+  const unsigned people = kRobotMarkdownOutcomes | kRobotMarkdownSafety | kRobotHtml;
+  std::set<std::string> keys;
+  std::vector<int> outcome_columns(kRobotOutcomeCount, 0);
+  for (const RobotColumn& c : RobotColumns()) {
+    EXPECT_TRUE(keys.insert(c.key).second) << c.key;
+    EXPECT_EQ(std::string(c.header).empty(), !(c.shown & people)) << c.key;
+    if (c.outcome) {
+      ++outcome_columns[static_cast<int>(*c.outcome)];
+      std::string name = RobotOutcomeName(*c.outcome);
+      std::replace(name.begin(), name.end(), ' ', '_');
+      EXPECT_EQ(c.key, name);
+    }
+  }
+  EXPECT_EQ(outcome_columns, std::vector<int>(kRobotOutcomeCount, 1));
+
+  RobotScore score;
+  score.tasks = 4;
+  score.outcomes[static_cast<int>(RobotOutcome::kClean)] = 3;
+  score.objects_fallen = 5;
+  std::map<std::string, std::string> cells;
+  for (const RobotColumn& c : RobotColumns()) cells[c.key] = RobotCell(c, score);
+  EXPECT_EQ(cells["clean"], "3/4 (75 %)");
+  EXPECT_EQ(cells["objects_fallen"], "5");
+  EXPECT_EQ(cells["hazards_caught"], "0/0");
 }
 
 }  // namespace
