@@ -279,10 +279,8 @@ std::string RobotMarkdownTable(const std::vector<std::pair<std::string, RobotSco
 }
 
 // The second and third tables: what happens when a robot acts on each row's decisions.
-std::string RobotTable(const InputTable& table) {
-  if (table.robot_executor.empty()) {
-    return "_Robot scoring: off (no robot executor passed in; `table --robot on`)._\n\n";
-  }
+std::string RobotTable(const InputTable& table, const std::string& off_caption) {
+  if (table.robot_executor.empty()) return "_" + off_caption + "_\n\n";
   const auto rows = RobotRows(table);
   const RobotScore& any = rows.front().second;
   std::string out = fmt::format(
@@ -407,7 +405,7 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
       out += SummaryTable(table.summary, 0) + "\n";
     }
     out += GroupTables(table, result.by);
-    out += RobotTable(table);
+    out += RobotTable(table, options.robot_off_caption);
   }
   return out;
 }

@@ -21,6 +21,8 @@ TableLayout ParseTableLayout(const std::string& text);
 struct MarkdownOptions {
   TableLayout layout = TableLayout::kAuto;
   int max_wide_scenes = 12;
+  // The caption in place of the robot tables when no robot executor ran, shown in italics.
+  std::string robot_off_caption = "Robot scoring: off.";
 };
 
 // Every input kind's tables, with headings, ready for stdout.

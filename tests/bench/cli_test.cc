@@ -90,6 +90,12 @@ TEST_F(BenchCliTest, TableOptions) {
   ASSERT_EQ(Run("table " + Set() + " --by family --robot off"), 0) << err_;
   EXPECT_NE(out_.find("### family = heap: 3 scenes"), std::string::npos) << out_;
   EXPECT_NE(out_.find("No-table F1"), std::string::npos) << out_;
+  // The caption in place of the robot tables names the flag, not the library's terms.
+  EXPECT_NE(out_.find("_Robot scoring: off (`--robot off`; the default, `--robot on`, adds the "
+                      "robot tables)._"),
+            std::string::npos)
+      << out_;
+  EXPECT_EQ(out_.find("executor"), std::string::npos) << out_;
   EXPECT_EQ(Run("table " + Set() + " --by colour"), 2);
   EXPECT_NE(err_.find("--by 'colour'"), std::string::npos) << err_;
 }

@@ -134,7 +134,10 @@ TEST(TableOutput, RobotRowsAreTheStrategiesThenTheBoundRows) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].first, "a0");
   EXPECT_EQ(rows[3].first, "always one hand");
-  EXPECT_NE(TableMarkdown(r).find("Robot scoring: off"), std::string::npos);
+  EXPECT_NE(TableMarkdown(r).find("_Robot scoring: off._\n"), std::string::npos);
+  MarkdownOptions captioned;
+  captioned.robot_off_caption = "Robot scoring: off (here).";
+  EXPECT_NE(TableMarkdown(r, captioned).find("_Robot scoring: off (here)._\n"), std::string::npos);
 }
 
 // The one robot column list: unique keys, a header exactly where people see the column, each

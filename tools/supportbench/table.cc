@@ -165,6 +165,8 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (!args->json_path.empty()) WriteFileAtomic(args->json_path, TableJson(result));
     MarkdownOptions md;
     md.layout = layout;
+    md.robot_off_caption =
+        "Robot scoring: off (`--robot off`; the default, `--robot on`, adds the robot tables).";
     std::cout << TableMarkdown(result, md);
     return 0;
   };
