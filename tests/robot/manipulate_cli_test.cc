@@ -73,7 +73,11 @@ TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
       RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target B --out " + out,
              "manip_ok");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(r.out);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // Versioned JSON with sorted keys: the text is what a sorted dump of it gives.
+  EXPECT_EQ(j.at("format"), "supportbench.manipulation_report");
+  EXPECT_EQ(j.at("version"), 1);
+  EXPECT_EQ(r.out, j.dump(2) + "\n");
   EXPECT_TRUE(j.at("safe_strategy").get<bool>());
   EXPECT_FALSE(j.at("why").get<std::string>().empty());
   EXPECT_EQ(j.at("hands").at("acting"), "right");
@@ -92,8 +96,6 @@ TEST_F(ManipulateCli, ShiftedLiftReportAndTraces) {
   EXPECT_GT(objects.at("B").at("displacement_m").get<double>(), 0.07);
   const auto touches = objects.at("B").at("touches").get<std::vector<std::string>>();
   EXPECT_NE(std::find(touches.begin(), touches.end(), "hand_right"), touches.end());
-  EXPECT_EQ(j.items().begin().key(), "scene");
-  EXPECT_EQ((--j.end()).key(), "objects") << "objects must come last";
   const std::string csv = testing::Slurp(out + "/force_trace.csv");
   EXPECT_EQ(csv.rfind("t_s,raw_N,filtered_units\n", 0), 0u);
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 150);

@@ -1,5 +1,6 @@
 // `supportbench manipulate`: lift or push one object with the simulated robot, one-handed or
-// with the safe bimanual strategy (Algorithm 1), and report what happened as JSON.
+// with the safe bimanual strategy (Algorithm 1), and report what happened as JSON
+// ({"format": "supportbench.manipulation_report", "version": 1, ...}, keys sorted).
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -189,8 +190,8 @@ ManipulationTask MakeTask(const Scene& scene, const SupportGraph& graph, int tar
 // The decision part of the report: what was asked, what the check said, the hands, the
 // sensor and the detection.
 void AddDecision(const Scene& scene, const ManipulationTask& task, const ManipulateFlags& flags,
-                 const ManipulationResult& r, nlohmann::ordered_json* report) {
-  nlohmann::ordered_json& j = *report;
+                 const ManipulationResult& r, nlohmann::json* report) {
+  nlohmann::json& j = *report;
   j["scene"] = scene.name;
   j["action"] = ActionTypeName(flags.action);
   j["target"] = scene.objects[task.target].id;
@@ -228,15 +229,15 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
 
 // The four graphs, success, the motion phases and the time taken.
 void AddGraphsAndMotion(const ManipulateFlags& flags, const ManipulationResult& r,
-                        nlohmann::ordered_json* report) {
-  nlohmann::ordered_json& j = *report;
+                        nlohmann::json* report) {
+  nlohmann::json& j = *report;
   const std::string strategy = flags.strategy.Name();
   j["graph_estimated"] = GraphJson(r.graph_estimated, strategy);
   j["graph_new"] = GraphJson(r.graph_new, strategy);
   j["graph_corrected"] = GraphJson(r.graph_corrected, strategy);
   j["graph_after_action"] = GraphJson(r.graph_after_action, strategy);
   j["action_succeeded"] = r.action_succeeded;
-  nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+  nlohmann::json phases = nlohmann::json::array();
   for (const MotionPhase& ph : r.phases) {
     phases.push_back({{"name", ph.name},
                       {"start_s", ph.start_s},
@@ -265,8 +266,8 @@ std::vector<std::string> WriteTraces(const std::string& out_dir, const Scene& sc
 }
 
 // Every object's outcome, by id.
-nlohmann::ordered_json ObjectsJson(const Scene& scene, const ManipulationResult& r) {
-  nlohmann::ordered_json objects = nlohmann::ordered_json::object();
+nlohmann::json ObjectsJson(const Scene& scene, const ManipulationResult& r) {
+  nlohmann::json objects = nlohmann::json::object();
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectOutcome& o = r.objects[i];
     objects[scene.objects[i].id] = {{"displacement_m", o.displacement_m},
@@ -298,8 +299,11 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (!args->out_dir.empty()) CreateOutputFolder(args->out_dir);  // exit 2 before simulating
     const ManipulationResult r = Manipulate(scene, graph, task, flags.mode, flags.options);
 
-    // The report: decision, hands, sensor, graphs, success, then every object's outcome.
-    nlohmann::ordered_json j;
+    // The report: versioned JSON with sorted keys, as every output (decision, hands, sensor,
+    // graphs, success, every object's outcome).
+    nlohmann::json j;
+    j["format"] = "supportbench.manipulation_report";
+    j["version"] = 1;
     AddDecision(scene, task, flags, r, &j);
     AddGraphsAndMotion(flags, r, &j);
     if (!args->out_dir.empty()) j["outputs"] = WriteTraces(args->out_dir, scene, task, flags, r);
