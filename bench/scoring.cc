@@ -27,7 +27,7 @@ std::vector<InputKind> ParseInputKinds(const std::string& text) {
   if (text == "oracle") return {InputKind::kOracle};
   if (text == "perceived") return {InputKind::kPerceived};
   if (text == "both") return {InputKind::kOracle, InputKind::kPerceived};
-  throw std::invalid_argument("--input '" + text + "': expected oracle, perceived or both");
+  throw std::invalid_argument("input kinds '" + text + "': expected oracle, perceived or both");
 }
 
 std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs,
@@ -57,11 +57,11 @@ std::vector<Strategy> ParseStrategyList(const std::string& text) {
     try {
       s = Strategy::Parse(name);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("--strategies '" + text + "': bad strategy '" + name + "' (" +
+      throw std::invalid_argument("strategy list '" + text + "': bad strategy '" + name + "' (" +
                                   e.what() + ")");
     }
     if (!seen.insert(s.Name()).second) {
-      throw std::invalid_argument("--strategies '" + text + "': '" + s.Name() + "' given twice");
+      throw std::invalid_argument("strategy list '" + text + "': '" + s.Name() + "' given twice");
     }
     out.push_back(s);
     start = comma + 1;
@@ -158,9 +158,8 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
     const std::string path = dir + "/" + kPerceivedSceneFile;
     if (!fs::exists(path)) {
       throw InputError(path +
-                       ": missing; --input perceived needs the perception output "
-                       "(run `supportbench perceive " +
-                       dir + "` first)");
+                       ": missing (perceived shapes asked for, but perception has not "
+                       "run on this scene)");
     }
     data.perceived = ReadSceneFile(path);
   }
@@ -192,7 +191,7 @@ SplitBy ParseSplitBy(const std::string& text) {
   if (text == "family") return SplitBy::kFamily;
   if (text == "recipe") return SplitBy::kRecipe;
   const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
-  throw std::invalid_argument("--by '" + shown + "': expected none, family or recipe");
+  throw std::invalid_argument("split key '" + shown + "': expected none, family or recipe");
 }
 
 std::vector<std::string> SceneGroups(const SceneData& scene, SplitBy by) {

@@ -13,7 +13,7 @@ TableLayout ParseTableLayout(const std::string& text) {
   if (text == "auto") return TableLayout::kAuto;
   if (text == "wide") return TableLayout::kWide;
   if (text == "compact") return TableLayout::kCompact;
-  throw std::invalid_argument("--layout '" + text + "': expected auto, wide or compact");
+  throw std::invalid_argument("table layout '" + text + "': expected auto, wide or compact");
 }
 
 std::string Fraction2(double value) { return fmt::format("{:.2f}", value); }
@@ -400,8 +400,8 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
       out +=
           "Mean = mean over scenes of eq. 6; Micro = edge counts summed over scenes; "
           "Closure = transitive closure of the hypothesis vs the removal relation R; "
-          "No-table = micro scores of the edges with no static end. "
-          "Per-scene values: --csv FILE (or --layout wide).\n\n";
+          "No-table = micro scores of the edges with no static end. " +
+          options.per_scene_hint + "\n\n";
       out += SummaryTable(table.summary, 0) + "\n";
     }
     out += GroupTables(table, result.by);

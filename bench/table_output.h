@@ -23,6 +23,8 @@ struct MarkdownOptions {
   int max_wide_scenes = 12;
   // The caption in place of the robot tables when no robot executor ran, shown in italics.
   std::string robot_off_caption = "Robot scoring: off.";
+  // The compact layout's closing note: where the per-scene values are.
+  std::string per_scene_hint = "Per-scene values: in the CSV table (or the wide layout).";
 };
 
 // Every input kind's tables, with headings, ready for stdout.

@@ -285,7 +285,7 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
 SegmentationMethod ParseSegmentationMethod(const std::string& name) {
   if (name == "pcl") return SegmentationMethod::kPcl;
   if (name == "oracle") return SegmentationMethod::kOracle;
-  throw std::invalid_argument("--segmentation must be pcl or oracle, got \"" + name + "\"");
+  throw std::invalid_argument("segmentation method must be pcl or oracle, got \"" + name + "\"");
 }
 
 const char* SegmentationMethodName(SegmentationMethod method) {

@@ -36,7 +36,7 @@ GtMode ParseGtMode(const std::string& name) {
   if (name == "direct") return GtMode::kDirect;
   if (name == "reduced") return GtMode::kReduced;
   if (name == "closure") return GtMode::kClosure;
-  throw std::invalid_argument("--gt: unknown ground truth mode '" + name +
+  throw std::invalid_argument("unknown ground truth mode '" + name +
                               "' (expected direct, reduced or closure)");
 }
 

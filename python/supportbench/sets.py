@@ -145,7 +145,7 @@ class SceneRecord:
             raise TypeError(f"mode must be a str, got {type(mode).__name__}")
         if mode not in GROUND_TRUTH_FILES:
             raise ValueError(
-                f"--gt: unknown ground truth mode '{mode}' (expected direct, reduced or closure)"
+                f"unknown ground truth mode '{mode}' (expected direct, reduced or closure)"
             )
         if mode not in self._ground_truth:
             path = os.path.join(self.dir, GROUND_TRUTH_FILES[mode])

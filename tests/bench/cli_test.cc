@@ -97,7 +97,7 @@ TEST_F(BenchCliTest, TableOptions) {
       << out_;
   EXPECT_EQ(out_.find("executor"), std::string::npos) << out_;
   EXPECT_EQ(Run("table " + Set() + " --by colour"), 2);
-  EXPECT_NE(err_.find("--by 'colour'"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--by: split key 'colour'"), std::string::npos) << err_;
 }
 
 TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {
@@ -105,10 +105,15 @@ TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {
   EXPECT_NE(err_.find("nope: not a folder"), std::string::npos) << err_;
   EXPECT_EQ(Run("table " + Set() + " --input perceived"), 2);
   EXPECT_NE(err_.find("perceived_scene.json: missing"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--input perceived needs the perception output"), std::string::npos) << err_;
   EXPECT_EQ(Run("table " + Set() + " --strategies a0,zz"), 2);
-  EXPECT_NE(err_.find("zz"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--strategies: strategy list 'a0,zz': bad strategy 'zz'"), std::string::npos)
+      << err_;
   EXPECT_EQ(Run("table " + Set() + " --gt closure"), 2);
   EXPECT_EQ(Run("table " + Set() + " --input all"), 2);
+  EXPECT_NE(err_.find("--input: input kinds 'all'"), std::string::npos) << err_;
+  EXPECT_EQ(Run("table " + Set() + " --layout tall"), 2);
+  EXPECT_NE(err_.find("--layout: table layout 'tall'"), std::string::npos) << err_;
   // A broken ground-truth file in a copy of one scene.
   const fs::path bad = root_ / "bad";
   fs::remove_all(bad);

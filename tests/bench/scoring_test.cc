@@ -288,6 +288,29 @@ TEST(ParseTest, StrategiesAndInputs) {
   EXPECT_THROW(ParseInputKinds("truth"), std::invalid_argument);
 }
 
+// Library messages name the value, never a command-line flag (the command line adds those).
+TEST(ParseTest, MessagesNameTheValueNotAFlag) {
+  const auto message = [](auto&& parse) {
+    try {
+      parse();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {message([] { ParseInputKinds("truth"); }), "input kinds 'truth'"},
+      {message([] { ParseStrategyList("a0,b7"); }), "strategy list 'a0,b7': bad strategy 'b7'"},
+      {message([] { ParseStrategyList("a0,a0"); }), "'a0' given twice"},
+      {message([] { ParseSplitBy("colour"); }), "split key 'colour'"},
+      {message([] { ParseTableLayout("tall"); }), "table layout 'tall'"},
+  };
+  for (const auto& [text, named] : cases) {
+    EXPECT_NE(text.find(named), std::string::npos) << text;
+    EXPECT_EQ(text.find("--"), std::string::npos) << text;
+  }
+}
+
 // A stand-in executor that only counts calls: checks the seam, not robot behaviour.
 class CountingExecutor : public RobotExecutor {
  public:

@@ -149,7 +149,10 @@ TEST(PerceiveCli, SetFolderResumesAndReportsBadScenes) {
 TEST(PerceiveCli, BadInputsExitTwo) {
   const auto bad_flag = RunCli("perceive " + SceneDir() + " --segmentation lccp", "perceive_flag");
   EXPECT_EQ(bad_flag.exit_code, 2);
-  EXPECT_NE(bad_flag.err.find("lccp"), std::string::npos) << bad_flag.err;
+  EXPECT_NE(bad_flag.err.find("--segmentation: segmentation method must be pcl or oracle, got "
+                              "\"lccp\""),
+            std::string::npos)
+      << bad_flag.err;
   const auto bad_threads = RunCli("perceive " + SceneDir() + " --threads -3", "perceive_threads");
   EXPECT_EQ(bad_threads.exit_code, 2);
   EXPECT_NE(bad_threads.err.find("--threads -3"), std::string::npos) << bad_threads.err;

@@ -16,6 +16,7 @@
 #include "scenes/scene_io.h"
 #include "sim/render/outputs.h"
 #include "tests/core/test_scenes.h"
+#include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
@@ -226,7 +227,8 @@ TEST(PerceiveBadInput, NotAPng) {
 TEST(PerceiveOptions, ParseAndValidate) {
   EXPECT_EQ(ParseSegmentationMethod("oracle"), SegmentationMethod::kOracle);
   EXPECT_EQ(ParseSegmentationMethod("pcl"), SegmentationMethod::kPcl);
-  EXPECT_THROW(ParseSegmentationMethod("lccp"), std::invalid_argument);
+  EXPECT_THROWS_WITH(ParseSegmentationMethod("lccp"), std::invalid_argument,
+                     "segmentation method must be pcl or oracle, got \"lccp\"");
   PerceptionOptions o;
   o.voxel_m = 0;
   EXPECT_THROW(o.Validate(), std::invalid_argument);

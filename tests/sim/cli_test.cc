@@ -106,7 +106,7 @@ TEST_F(CliTest, GroundTruthFullRemovalsSameGraph) {
 TEST_F(CliTest, GroundTruthBadArguments) {
   const std::string scene = kBundled + "fig3a.json";
   EXPECT_EQ(Run("groundtruth " + scene + " --gt transitive"), 2);
-  EXPECT_NE(err_.find("transitive"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--gt: unknown ground truth mode 'transitive'"), std::string::npos) << err_;
   EXPECT_EQ(Run("groundtruth " + scene + " --t-gt -1"), 2);
   EXPECT_NE(err_.find("t_gt"), std::string::npos) << err_;
   EXPECT_EQ(Run("groundtruth " + scene + " --move-mm 0"), 2);

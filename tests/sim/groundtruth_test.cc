@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 #include "tests/sim/test_scenes.h"
 
 namespace supportbench {
@@ -204,7 +205,9 @@ TEST(GroundTruthTest, ValidateNamesField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("t_gt_s"), std::string::npos);
   }
-  EXPECT_THROW(ParseGtMode("transitive"), std::invalid_argument);
+  EXPECT_THROWS_WITH(
+      ParseGtMode("transitive"), std::invalid_argument,
+      "unknown ground truth mode 'transitive' (expected direct, reduced or closure)");
   EXPECT_EQ(ParseGtMode("reduced"), GtMode::kReduced);
 }
 

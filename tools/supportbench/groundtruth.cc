@@ -8,6 +8,7 @@
 #include "bench/dataset.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/options.h"
 
 namespace supportbench::cli {
 namespace {
@@ -47,10 +48,9 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
   return [args]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
-    GtMode mode;
+    const GtMode mode = ParseFlag("--gt", [&] { return ParseGtMode(args->gt); });
     GroundTruthOptions options;
     try {
-      mode = ParseGtMode(args->gt);
       options.t_gt_s = args->t_gt_s;
       options.move_mm = args->move_mm;
       options.move_deg = args->move_deg;

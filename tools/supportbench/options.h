@@ -2,14 +2,43 @@
 // flag and the value.
 #pragma once
 
+#include <filesystem>
 #include <regex>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/format.h"
+#include "scenes/folder_layout.h"
+#include "scenes/scene_io.h"
 #include "sim/pile.h"
 #include "tools/supportbench/command.h"
 
 namespace supportbench::cli {
+
+// A library parser run on a flag's value: its std::invalid_argument, which names the value but
+// not the flag, becomes a UsageError naming the flag first ("--input: input kinds 'x': ...").
+template <typename Parse>
+auto ParseFlag(const std::string& flag, Parse&& parse) -> decltype(parse()) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(flag + ": " + e.what());
+  }
+}
+
+// With perceived input, every scene folder must have been perceived: an InputError naming the
+// first file missing and the command that writes it. `input` is the --input value.
+inline void CheckPerceived(const std::vector<std::string>& scene_dirs, const std::string& input) {
+  for (const std::string& dir : scene_dirs) {
+    const std::string path = dir + "/" + kPerceivedSceneFile;
+    if (!std::filesystem::exists(path)) {
+      throw InputError(path + ": missing; --input " + input +
+                       " needs the perception output (run `supportbench perceive " + dir +
+                       "` first)");
+    }
+  }
+}
 
 // --threads: 0 (all cores) up to 1024.
 inline void CheckThreads(int threads) {

@@ -101,8 +101,9 @@ void AddPerceiveOptions(CLI::App& sub, PerceiveArgs* args) {
 
 // The flags checked: a bad flag is a usage error (exit 2) before any file is read.
 void ParseFlags(const PerceiveArgs& args, PerceptionOptions* options, MatchOptions* match) {
+  options->segmentation =
+      ParseFlag("--segmentation", [&] { return ParseSegmentationMethod(args.segmentation); });
   try {
-    options->segmentation = ParseSegmentationMethod(args.segmentation);
     CheckThreads(args.threads);
     options->threads = args.threads;
     options->Validate();

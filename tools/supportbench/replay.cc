@@ -54,11 +54,8 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
     options.out_dir =
         args->out_dir.empty() ? "replay-" + std::to_string(args->seed) : args->out_dir;
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options.pile);
-    try {
-      options.strategies = ParseStrategyList(args->strategies);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    options.strategies =
+        ParseFlag("--strategies", [&] { return ParseStrategyList(args->strategies); });
     RunInfo info{"replay",
                  {{"seed", args->seed},
                   {"family", FamilyChoiceName(options.pile.family)},

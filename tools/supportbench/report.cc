@@ -10,6 +10,7 @@
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/options.h"
 #include "tools/supportbench/robot_table.h"
 #include "tools/supportbench/version.h"
 
@@ -36,7 +37,8 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "oracle, perceived, both, or auto (both if every scene was perceived)")
       ->capture_default_str();
   sub.add_option("--gt", args->gt, "direct or reduced")->capture_default_str();
-  sub.add_option("--strategies", args->strategies, "Comma-separated; 'paper' = the six, 'default' = six + sea, sea-certain")
+  sub.add_option("--strategies", args->strategies,
+                 "Comma-separated; 'paper' = the six, 'default' = six + sea, sea-certain")
       ->capture_default_str();
   sub.add_option("--focus", args->focus, "Strategy whose worst scenes are shown (default a10N+UD)");
   sub.add_option("--worst", args->worst, "Number of worst scenes shown")->capture_default_str();
@@ -48,9 +50,12 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
   return [args]() {
     // Arguments.
     TableOptions options;
+    if (args->input != "auto") {
+      options.inputs = ParseFlag("--input", [&] { return ParseInputKinds(args->input); });
+    }
+    options.strategies =
+        ParseFlag("--strategies", [&] { return ParseStrategyList(args->strategies); });
     try {
-      if (args->input != "auto") options.inputs = ParseInputKinds(args->input);
-      options.strategies = ParseStrategyList(args->strategies);
       if (!args->focus.empty()) args->focus = Strategy::Parse(args->focus).Name();
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
@@ -73,6 +78,7 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (args->input == "auto") options.inputs = AutoInputKinds(scene_dirs);
     const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
                                      InputKind::kPerceived) != options.inputs.end();
+    if (perceived) CheckPerceived(scene_dirs, args->input);
     const std::vector<SceneData> scenes =
         LoadScenes(scene_dirs, options.gt, perceived, args->threads);
     const TableResult result = ScoreScenes(scenes, options);

@@ -90,22 +90,17 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
 TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
   CheckThreads(args.threads);
   TableOptions options;
-  try {
-    if (args.input != "auto") options.inputs = ParseInputKinds(args.input);
-    options.strategies = ParseStrategyList(args.strategies);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+  if (args.input != "auto") {
+    options.inputs = ParseFlag("--input", [&] { return ParseInputKinds(args.input); });
   }
+  options.strategies =
+      ParseFlag("--strategies", [&] { return ParseStrategyList(args.strategies); });
   if (args.gt != "direct" && args.gt != "reduced") {
     throw UsageError("--gt '" + args.gt +
                      "': expected direct or reduced (closure R is used by the closure scores)");
   }
   options.gt = ParseGtMode(args.gt);
-  try {
-    *layout = ParseTableLayout(args.layout);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  *layout = ParseFlag("--layout", [&] { return ParseTableLayout(args.layout); });
   options.extractor.contact_margin_m = args.contact_margin_m;
   options.extractor.rs_min = args.rs_min;
   try {
@@ -114,11 +109,7 @@ TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
     throw UsageError(e.what());
   }
   options.threads = args.threads;
-  try {
-    options.by = ParseSplitBy(args.by);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  options.by = ParseFlag("--by", [&] { return ParseSplitBy(args.by); });
   if (args.robot != "on" && args.robot != "off") {
     throw UsageError("--robot '" + args.robot + "': expected on or off");
   }
@@ -156,6 +147,7 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (args->input == "auto") options.inputs = AutoInputs(scene_dirs);
     const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
                                      InputKind::kPerceived) != options.inputs.end();
+    if (perceived) CheckPerceived(scene_dirs, args->input);
     const std::vector<SceneData> scenes =
         LoadScenes(scene_dirs, options.gt, perceived, args->threads);
     const TableResult result = ScoreScenes(scenes, options);
@@ -165,6 +157,7 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (!args->json_path.empty()) WriteFileAtomic(args->json_path, TableJson(result));
     MarkdownOptions md;
     md.layout = layout;
+    md.per_scene_hint = "Per-scene values: --csv FILE (or --layout wide).";
     md.robot_off_caption =
         "Robot scoring: off (`--robot off`; the default, `--robot on`, adds the robot tables).";
     std::cout << TableMarkdown(result, md);
