@@ -13,38 +13,16 @@
 #include "core/extractor.h"
 #include "scenes/scene_io.h"
 #include "sim/groundtruth.h"
+#include "tests/bench/scene_dirs.h"
 
 namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBundled = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundled/";
-
-// A scene folder for a bundled scene: scene.json plus the three ground-truth files.
-std::string MakeSceneDir(const fs::path& root, const std::string& name) {
-  const fs::path dir = root / name;
-  fs::create_directories(dir);
-  const Scene scene = ReadSceneFile(kBundled + name + ".json");
-  WriteFileAtomic((dir / kSceneFile).string(), ReadTextFile(kBundled + name + ".json"));
-  const GroundTruth gt = ComputeGroundTruth(scene, GroundTruthOptions{});
-  for (GtMode mode : {GtMode::kDirect, GtMode::kReduced, GtMode::kClosure}) {
-    WriteFileAtomic((dir / GroundTruthFileName(mode)).string(), GroundTruthGraphJson(gt, mode));
-  }
-  return dir.string();
-}
-
-// A scene folder for `scene` (any scene): scene.json plus the three ground-truth files.
-std::string MakeSceneDirFor(const fs::path& root, const std::string& name, const Scene& scene) {
-  const fs::path dir = root / name;
-  fs::create_directories(dir);
-  WriteFileAtomic((dir / kSceneFile).string(), SceneToJson(scene));
-  const GroundTruth gt = ComputeGroundTruth(scene, GroundTruthOptions{});
-  for (GtMode mode : {GtMode::kDirect, GtMode::kReduced, GtMode::kClosure}) {
-    WriteFileAtomic((dir / GroundTruthFileName(mode)).string(), GroundTruthGraphJson(gt, mode));
-  }
-  return dir.string();
-}
+using testing::MakeSceneDir;
+using testing::MakeSceneDirFor;
+const std::string& kBundled = testing::kBundledScenes;
 
 SupportGraph Hypothesis(const SceneData& scene, const std::string& strategy) {
   ExtractorOptions ex;

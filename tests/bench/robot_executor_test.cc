@@ -1,0 +1,159 @@
+// The robot executor (bench/robot_executor.h) in real Bullet on the bundled counterweight
+// scene: through TableOptions::robot as the table passes it, the top-down lift of the weight
+// B off board A is pinned run by run (one-handed: A falls, a support fall; Algorithm 1
+// securing A: A tips into the securing hand, detected and caught); the task list depends on
+// the scene only; the on-disk cache is reused for the same scene file and replaced when that
+// file changes or the cache is damaged; ReadDetectionSamples reads the Algorithm 1 runs.
+#include "bench/robot_executor.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bench/scoring.h"
+#include "scenes/scene_io.h"
+#include "tests/bench/scene_dirs.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::MakeSceneDir;
+
+// A fresh folder under the temporary directory, removed at the end of the test unless
+// SUPPORTBENCH_KEEP_TEST_DIRS is set.
+class RobotExecutorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("robot_executor_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+  }
+  void TearDown() override {
+    if (!::getenv("SUPPORTBENCH_KEEP_TEST_DIRS")) fs::remove_all(root_);
+  }
+  // The counterweight scene's folder under root_/NAME.
+  SceneData Counterweight(const std::string& name) const {
+    return LoadScene(MakeSceneDir(root_ / name, "vl_counterweight"), GtMode::kDirect, false);
+  }
+  static nlohmann::json Runs(const SceneData& scene) {
+    return nlohmann::json::parse(ReadTextFile(scene.dir + "/" + kRobotRunsFile));
+  }
+  // The cache's task list, and its run keys, of a scene folder.
+  static nlohmann::json TasksAndKeys(const SceneData& scene) {
+    const nlohmann::json runs = Runs(scene);
+    nlohmann::json keys = nlohmann::json::array();
+    for (const auto& [key, run] : runs.at("runs").items()) keys.push_back(key);
+    return {{"tasks", runs.at("tasks")}, {"keys", keys}};
+  }
+  fs::path root_;
+};
+
+// The table's way in: the executor scores each strategy's row and both bounds, and the top-down
+// lift's two runs come out as the physics says.
+TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1) {
+  const SceneData scene = Counterweight("cw");
+  auto cache = std::make_shared<RobotRunCache>("test-commit", RobotTaskOptions{});
+  TableOptions options;
+  options.strategies = ParseStrategyList("a10N,a10N+UD");
+  options.robot = MakeSimRobotExecutor(cache);
+  const TableResult result = ScoreScenes({scene}, options);
+  ASSERT_EQ(result.inputs.size(), 1u);
+  const InputTable& table = result.inputs[0];
+  EXPECT_EQ(table.robot_executor,
+            "ARMAR-III in Bullet, Algorithm 1; executions cached in robot_runs.json");
+  ASSERT_EQ(table.summary.size(), 2u);
+  ASSERT_TRUE(table.summary[0].robot && table.summary[1].robot);
+  const RobotScore& a10n = *table.summary[0].robot;
+  const RobotScore& ud = *table.summary[1].robot;
+  // a10N has no uncertain edge (B, A): it lifts one-handed and A falls. a10N+UD secures A.
+  ASSERT_GE(a10n.hazards, 1);
+  EXPECT_EQ(a10n.hazards_missed, a10n.hazards);
+  EXPECT_EQ(a10n.outcome(RobotOutcome::kSupportFall), a10n.hazards);
+  EXPECT_EQ(ud.hazards_caught, ud.hazards);
+  EXPECT_EQ(ud.outcome(RobotOutcome::kSupportFall), 0);
+  ASSERT_EQ(table.robot_bounds.size(), 2u);
+  EXPECT_EQ(table.robot_bounds[0].first, "ground truth");
+  EXPECT_EQ(table.robot_bounds[1].first, "always one hand");
+  EXPECT_EQ(table.robot_bounds[1].second.outcomes, a10n.outcomes);
+
+  // The runs behind it, as cached: the task is kept as a hazard.
+  const nlohmann::json runs = Runs(scene);
+  const nlohmann::json task = {
+      {"key", "lift:B:A"}, {"kind", "top-down"}, {"kept", true}, {"hazard", true}};
+  bool listed = false;
+  for (const auto& t : runs.at("tasks")) listed = listed || t == task;
+  EXPECT_TRUE(listed) << runs.at("tasks").dump(1);
+  const nlohmann::json& naive = runs.at("runs").at("lift:B:A|naive");
+  EXPECT_EQ(naive.at("outcome"), "support fall") << naive.dump(1);
+  EXPECT_EQ(naive.at("objects_fallen"), 1);
+  EXPECT_EQ(naive.at("falls_caught"), 0);
+  const nlohmann::json& safe = runs.at("runs").at("lift:B:A|safe:A");
+  EXPECT_EQ(safe.at("outcome"), "clean") << safe.dump(1);
+  EXPECT_TRUE(safe.at("fall_detected").get<bool>());
+  EXPECT_TRUE(safe.at("secured_moved").get<bool>());
+  EXPECT_EQ(safe.at("falls_caught"), 1);
+  EXPECT_EQ(safe.at("objects_fallen"), 0);
+  EXPECT_GT(safe.at("peak_filtered_force_N").get<double>(),
+            RobotTaskOptions{}.manipulation.filter.F_max_units *
+                RobotTaskOptions{}.manipulation.sensor.scale_N_per_unit);
+
+  // The detection samples are the Algorithm 1 runs: this one a true fall.
+  const std::vector<DetectionSample> samples = ReadDetectionSamples(scene.dir);
+  ASSERT_FALSE(samples.empty());
+  bool fell = false;
+  for (const DetectionSample& d : samples) fell = fell || d.fell;
+  EXPECT_TRUE(fell);
+}
+
+// The same scene in another folder gets the same tasks and runs: the list is seeded by the
+// scene (its name, as it has no seed), not by where it lies.
+TEST_F(RobotExecutorTest, TheTaskListDependsOnTheSceneOnly) {
+  const SceneData first = Counterweight("one");
+  const SceneData second = Counterweight("two");
+  ASSERT_FALSE(first.truth.seed.has_value());
+  for (const SceneData* s : {&first, &second}) {
+    RobotRunCache cache("test-commit", RobotTaskOptions{});
+    cache.ScoreBound(*s, RobotBound::kAlwaysOneHand);
+    EXPECT_GT(cache.executions(), 0);
+  }
+  EXPECT_EQ(TasksAndKeys(first), TasksAndKeys(second));
+}
+
+// robot_runs.json is reused by a new cache of the same commit for the same scene file, and
+// replaced (everything runs again) when scene.json changes, even by one byte, or the cache
+// file is damaged.
+TEST_F(RobotExecutorTest, TheDiskCacheFollowsTheSceneFile) {
+  const SceneData scene = Counterweight("cw");
+  const auto run = [&] {
+    RobotRunCache cache("test-commit", RobotTaskOptions{});
+    cache.ScoreBound(scene, RobotBound::kGroundTruth);
+    return cache.executions();
+  };
+  const int all = run();
+  EXPECT_GT(all, 0);
+  EXPECT_EQ(run(), 0);
+  const std::string scene_path = scene.dir + "/" + kSceneFile;
+  WriteFileAtomic(scene_path, ReadTextFile(scene_path) + "\n");
+  EXPECT_EQ(run(), all);
+  EXPECT_EQ(run(), 0);
+
+  WriteFileAtomic(scene.dir + "/" + kRobotRunsFile, "{ damaged");
+  EXPECT_TRUE(ReadDetectionSamples(scene.dir).empty());
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run(), all);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("discarding a damaged robot-runs cache"), std::string::npos) << err;
+  EXPECT_EQ(Runs(scene).at("version"), kRobotRunsVersion);
+  EXPECT_FALSE(ReadDetectionSamples(scene.dir).empty());
+  fs::remove(scene.dir + "/" + kRobotRunsFile);
+  EXPECT_TRUE(ReadDetectionSamples(scene.dir).empty());
+}
+
+}  // namespace
+}  // namespace supportbench
