@@ -19,6 +19,14 @@ inline double UniformIn(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * Uniform01(rng);
 }
 
+// Uniform integer in [lo, hi] from one draw.
+inline int UniformInt(std::mt19937_64& rng, int lo, int hi) {
+  return lo + static_cast<int>(Uniform01(rng) * static_cast<double>(hi - lo + 1));
+}
+
+// True with probability p, from one draw.
+inline bool Chance(std::mt19937_64& rng, double p) { return Uniform01(rng) < p; }
+
 // A standard normal draw by Box-Muller from two draws: u1 in (0, 1], u2 in [0, 1).
 inline double StandardNormal(std::mt19937_64& rng) {
   constexpr double kTwoPow53 = 9007199254740992.0;

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "core/contacts.h"
 #include "core/ud.h"
 #include "robot/robot_model.h"
@@ -419,11 +420,9 @@ std::string Join(const std::vector<std::string>& parts) {
 }
 
 void CheckIndex(const Scene& scene, int index, const char* what) {
-  if (index < 0 || index >= static_cast<int>(scene.objects.size())) {
-    throw std::invalid_argument(std::string("Manipulate: ") + what + " index " +
-                                std::to_string(index) + " outside a scene of " +
-                                std::to_string(scene.objects.size()) + " objects");
-  }
+  const int n = static_cast<int>(scene.objects.size());
+  ThrowUnless(index >= 0 && index < n, std::string("Manipulate: ") + what + " index",
+              "within a scene of " + std::to_string(n) + " objects", index);
 }
 
 // S's support situation for CalculateSecurePose: its footprint and its supporters' (objects
@@ -636,45 +635,43 @@ ManipulationMode ParseManipulationMode(const std::string& name) {
 std::string HandNodeName(Hand hand) { return std::string("hand_") + HandName(hand); }
 
 void ManipulationOptions::Validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("ManipulationOptions: ") + name +
-                                  " must be finite and > 0, got " + std::to_string(v));
-    }
-  };
-  positive(lift_height_m, "lift_height_m");
-  positive(lift_prepose_m, "lift_prepose_m");
-  positive(push_distance_m, "push_distance_m");
-  positive(push_prepose_m, "push_prepose_m");
-  positive(secure_gap_m, "secure_gap_m");
-  positive(ready_height_m, "ready_height_m");
-  positive(transit_clearance_m, "transit_clearance_m");
-  positive(palm_speed_mps, "palm_speed_mps");
-  positive(action_palm_speed_mps, "action_palm_speed_mps");
-  positive(approach_palm_speed_mps, "approach_palm_speed_mps");
-  positive(waypoint_spacing_m, "waypoint_spacing_m");
-  positive(moved_m, "moved_m");
-  positive(moved_deg, "moved_deg");
-  positive(touch_distance_m, "touch_distance_m");
-  positive(push_floor_m, "push_floor_m");
-  positive(approach_clearance_m, "approach_clearance_m");
-  positive(rest_window_s, "rest_window_s");
-  positive(rest_speed_mps, "rest_speed_mps");
-  positive(rest_deg_per_s, "rest_deg_per_s");
-  if (!std::isfinite(push_below_com_m)) {
-    throw std::invalid_argument("ManipulationOptions: push_below_com_m must be finite, got " +
-                                std::to_string(push_below_com_m));
+  const std::pair<const char*, double> positive[] = {
+      {"ManipulationOptions: lift_height_m", lift_height_m},
+      {"ManipulationOptions: lift_prepose_m", lift_prepose_m},
+      {"ManipulationOptions: push_distance_m", push_distance_m},
+      {"ManipulationOptions: push_prepose_m", push_prepose_m},
+      {"ManipulationOptions: secure_gap_m", secure_gap_m},
+      {"ManipulationOptions: ready_height_m", ready_height_m},
+      {"ManipulationOptions: transit_clearance_m", transit_clearance_m},
+      {"ManipulationOptions: palm_speed_mps", palm_speed_mps},
+      {"ManipulationOptions: action_palm_speed_mps", action_palm_speed_mps},
+      {"ManipulationOptions: approach_palm_speed_mps", approach_palm_speed_mps},
+      {"ManipulationOptions: waypoint_spacing_m", waypoint_spacing_m},
+      {"ManipulationOptions: moved_m", moved_m},
+      {"ManipulationOptions: moved_deg", moved_deg},
+      {"ManipulationOptions: touch_distance_m", touch_distance_m},
+      {"ManipulationOptions: push_floor_m", push_floor_m},
+      {"ManipulationOptions: approach_clearance_m", approach_clearance_m},
+      {"ManipulationOptions: rest_window_s", rest_window_s},
+      {"ManipulationOptions: rest_speed_mps", rest_speed_mps},
+      {"ManipulationOptions: rest_deg_per_s", rest_deg_per_s}};
+  for (const auto& [field, v] : positive) {
+    ThrowUnless(v > 0 && std::isfinite(v), field, "finite and > 0", v);
   }
-  if (!(speed_fraction > 0 && speed_fraction <= 1)) {
-    throw std::invalid_argument("ManipulationOptions: speed_fraction must be in (0, 1], got " +
-                                std::to_string(speed_fraction));
-  }
-  if (settle_s < 0 || hold_s < 0 || observe_s < 0 || min_observe_s < 0 || filter_warmup_extra < 0 ||
-      waypoint_ik_restarts < 0) {
-    throw std::invalid_argument(
-        "ManipulationOptions: settle_s, hold_s, observe_s, min_observe_s, "
-        "filter_warmup_extra and waypoint_ik_restarts must be >= 0");
-  }
+  ThrowUnless(std::isfinite(push_below_com_m), "ManipulationOptions: push_below_com_m", "finite",
+              push_below_com_m);
+  ThrowUnless(speed_fraction > 0 && speed_fraction <= 1, "ManipulationOptions: speed_fraction",
+              "in (0, 1]", speed_fraction);
+  const std::pair<const char*, double> non_negative[] = {
+      {"ManipulationOptions: settle_s", settle_s},
+      {"ManipulationOptions: hold_s", hold_s},
+      {"ManipulationOptions: observe_s", observe_s},
+      {"ManipulationOptions: min_observe_s", min_observe_s}};
+  for (const auto& [field, v] : non_negative) ThrowUnless(v >= 0, field, ">= 0", v);
+  ThrowUnless(filter_warmup_extra >= 0, "ManipulationOptions: filter_warmup_extra", ">= 0",
+              filter_warmup_extra);
+  ThrowUnless(waypoint_ik_restarts >= 0, "ManipulationOptions: waypoint_ik_restarts", ">= 0",
+              waypoint_ik_restarts);
   secure.Validate();
   sensor.Validate();
   filter.Validate();
@@ -695,10 +692,8 @@ void SecurePoseConfig::Validate() const {
       {"beside_approach_m", beside_approach_m},
       {"min_uncovered_fraction", min_uncovered_fraction}};
   for (const auto& [name, v] : fields) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("SecurePoseConfig: ") + name +
-                                  " must be finite and > 0, got " + std::to_string(v));
-    }
+    ThrowUnless(v > 0 && std::isfinite(v), std::string("SecurePoseConfig: ") + name,
+                "finite and > 0", v);
   }
 }
 
@@ -1144,13 +1139,10 @@ std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
                                        const ManipulationOptions& options,
                                        double check_interval_s) {
   options.Validate();
-  if (!(duration_s >= 0 && std::isfinite(duration_s)) ||
-      !(check_interval_s > 0 && std::isfinite(check_interval_s))) {
-    throw std::invalid_argument(
-        "UnaidedMotionTimes: duration_s must be finite and >= 0 and check_interval_s finite and "
-        "> 0, got " +
-        std::to_string(duration_s) + " and " + std::to_string(check_interval_s));
-  }
+  ThrowUnless(duration_s >= 0 && std::isfinite(duration_s), "UnaidedMotionTimes: duration_s",
+              "finite and >= 0", duration_s);
+  ThrowUnless(check_interval_s > 0 && std::isfinite(check_interval_s),
+              "UnaidedMotionTimes: check_interval_s", "finite and > 0", check_interval_s);
   // The task runs' world without the robot (at its ready pose it touches nothing; only its
   // hands collide), every body kept awake as in Run.
   SimWorld sim(scene, options.world);

@@ -31,12 +31,12 @@ const char* HeapItemName(HeapItem item) {
 }
 
 // One kind, drawn with the options' shares.
-HeapItem DrawItem(PileRng& rng, const HeapOptions& h) {
+HeapItem DrawItem(std::mt19937_64& rng, const HeapOptions& h) {
   const double shares[] = {h.cube_share, h.brick_share, h.board_share, h.cylinder_share,
                            h.sphere_share};
   double total = 0;
   for (double s : shares) total += s;
-  double u = rng.Unit() * total;
+  double u = Uniform01(rng) * total;
   for (int k = 0; k < 4; ++k) {
     if (u < shares[k]) return static_cast<HeapItem>(k);
     u -= shares[k];
@@ -45,39 +45,40 @@ HeapItem DrawItem(PileRng& rng, const HeapOptions& h) {
 }
 
 // A box of sorted extents long >= mid >= short along x, y, z.
-Shape DrawBoxShape(PileRng& rng, HeapItem item) {
+Shape DrawBoxShape(std::mt19937_64& rng, HeapItem item) {
   if (item == HeapItem::kCube) {
-    const double s = rng.Uniform(0.04, 0.10);
+    const double s = UniformIn(rng, 0.04, 0.10);
     return Box{Eigen::Vector3d(s, s, s)};
   }
   if (item == HeapItem::kBoard) {
-    const double length = rng.Uniform(0.12, 0.30), width = rng.Uniform(0.05, 0.12);
-    return Box{Eigen::Vector3d(length, width, rng.Uniform(0.01, 0.02))};
+    const double length = UniformIn(rng, 0.12, 0.30), width = UniformIn(rng, 0.05, 0.12);
+    return Box{Eigen::Vector3d(length, width, UniformIn(rng, 0.01, 0.02))};
   }
-  const double length = rng.Uniform(0.08, 0.20), mid = rng.Uniform(0.04, 0.10);
-  return Box{Eigen::Vector3d(length, mid, rng.Uniform(0.03, std::min(mid, 0.07)))};
+  const double length = UniformIn(rng, 0.08, 0.20), mid = UniformIn(rng, 0.04, 0.10);
+  return Box{Eigen::Vector3d(length, mid, UniformIn(rng, 0.03, std::min(mid, 0.07)))};
 }
 
 // Shape, mass, centre of mass and friction of one object; the pose comes later.
-Object DrawHeapObject(PileRng& rng, HeapItem item, const std::string& id, const HeapOptions& h) {
+Object DrawHeapObject(std::mt19937_64& rng, HeapItem item, const std::string& id,
+                      const HeapOptions& h) {
   Object o;
   o.id = id;
   switch (item) {
     case HeapItem::kCylinder:
-      o.shape = Cylinder{rng.Uniform(0.02, 0.05), rng.Uniform(0.04, 0.18)};
+      o.shape = Cylinder{UniformIn(rng, 0.02, 0.05), UniformIn(rng, 0.04, 0.18)};
       break;
     case HeapItem::kSphere:
-      o.shape = Sphere{rng.Uniform(0.025, 0.06)};
+      o.shape = Sphere{UniformIn(rng, 0.025, 0.06)};
       break;
     default:
       o.shape = DrawBoxShape(rng, item);
       break;
   }
-  const double density = rng.Uniform(h.min_density, h.max_density);
+  const double density = UniformIn(rng, h.min_density, h.max_density);
   o.mass_kg = std::clamp(density * ShapeVolume(o.shape), h.min_mass_kg, h.max_mass_kg);
-  o.friction = rng.Uniform(0.3, 0.9);
+  o.friction = UniformIn(rng, 0.3, 0.9);
   // Off-centre mass for some boxes and cylinders (a ball's would only make it roll).
-  if (item != HeapItem::kSphere && rng.Chance(h.off_centre_fraction)) {
+  if (item != HeapItem::kSphere && Chance(rng, h.off_centre_fraction)) {
     Eigen::Vector3d half;
     if (const auto* box = std::get_if<Box>(&o.shape)) {
       half = 0.5 * box->size;
@@ -86,7 +87,7 @@ Object DrawHeapObject(PileRng& rng, HeapItem item, const std::string& id, const 
       half = Eigen::Vector3d(c.radius, c.radius, 0.5 * c.height);
     }
     for (int k = 0; k < 3; ++k) {
-      o.p_BoBcm_B[k] = rng.Uniform(-h.off_centre_extent, h.off_centre_extent) * half[k];
+      o.p_BoBcm_B[k] = UniformIn(rng, -h.off_centre_extent, h.off_centre_extent) * half[k];
     }
   }
   return o;
@@ -94,23 +95,24 @@ Object DrawHeapObject(PileRng& rng, HeapItem item, const std::string& id, const 
 
 // Orientation at the drop: bricks and cubes tumble freely; boards fall roughly flat (tilted
 // up to 30 degrees); cylinders fall upright or lying (half each); spheres as they are.
-Eigen::Quaterniond DrawDropOrientation(PileRng& rng, HeapItem item) {
+Eigen::Quaterniond DrawDropOrientation(std::mt19937_64& rng, HeapItem item) {
   const Eigen::Quaterniond yaw(
-      Eigen::AngleAxisd(rng.Uniform(0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
-  const double tilt_axis = rng.Uniform(0, 2 * M_PI);
+      Eigen::AngleAxisd(UniformIn(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
+  const double tilt_axis = UniformIn(rng, 0, 2 * M_PI);
   const Eigen::Vector3d axis(std::cos(tilt_axis), std::sin(tilt_axis), 0);
   switch (item) {
     case HeapItem::kCube:
     case HeapItem::kBrick:
       return RandomRotation(rng);
     case HeapItem::kBoard:
-      return (Eigen::AngleAxisd(rng.Uniform(0, 30) * M_PI / 180, axis) * yaw).normalized();
+      return (Eigen::AngleAxisd(UniformIn(rng, 0, 30) * M_PI / 180, axis) * yaw).normalized();
     case HeapItem::kCylinder: {
-      const bool lying = rng.Chance(0.5);
+      const bool lying = Chance(rng, 0.5);
       const Eigen::Quaterniond base =
           lying ? Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()))
                 : Eigen::Quaterniond::Identity();
-      return (Eigen::AngleAxisd(rng.Uniform(0, 10) * M_PI / 180, axis) * yaw * base).normalized();
+      return (Eigen::AngleAxisd(UniformIn(rng, 0, 10) * M_PI / 180, axis) * yaw * base)
+          .normalized();
     }
     case HeapItem::kSphere:
       break;
@@ -141,12 +143,12 @@ double LongestExtent(const Shape& shape) {
 // Drop positions in order: a uniform spot in the region (kept inside by the object's
 // bounding radius where it fits), as low as it goes without its bounding sphere meeting
 // those of the objects dropped before it (or the table).
-void PlaceDrops(PileRng& rng, double half_region_m, std::vector<Object>* objects) {
+void PlaceDrops(std::mt19937_64& rng, double half_region_m, std::vector<Object>* objects) {
   std::vector<double> radius;
   for (Object& o : *objects) {
     const double r = ShapeBoundingRadius(o.shape);
     const double room = std::max(0.0, half_region_m - r);
-    const Eigen::Vector2d xy(rng.Uniform(-room, room), rng.Uniform(-room, room));
+    const Eigen::Vector2d xy(UniformIn(rng, -room, room), UniformIn(rng, -room, room));
     double z = r + kDropGap_m;
     for (std::size_t j = 0; j < radius.size(); ++j) {
       const Object& below = (*objects)[j];
@@ -172,11 +174,11 @@ Object StaticBox(const std::string& id, const Eigen::Vector3d& size, const Eigen
 
 }  // namespace
 
-PileDraw DrawHeap(PileRng& rng, const PileOptions& options) {
+PileDraw DrawHeap(std::mt19937_64& rng, const PileOptions& options) {
   const HeapOptions& h = options.heap;
   PileDraw out;
   out.family = Family::kHeap;
-  const int n = rng.Int(options.min_objects, options.max_objects);
+  const int n = UniformInt(rng, options.min_objects, options.max_objects);
 
   // The objects, in drop order; ids name the kind and the drop index.
   std::vector<Object> objects;

@@ -12,7 +12,7 @@ namespace supportbench {
 // Draws the next heap from `rng` as placed before the drop: the table, the four temporary
 // walls (static boxes with ids kHeapWallPrefix + "xn|xp|yn|yp", right after the table), then
 // the dynamic objects in drop order. Pure function of the rng state.
-PileDraw DrawHeap(PileRng& rng, const PileOptions& options);
+PileDraw DrawHeap(std::mt19937_64& rng, const PileOptions& options);
 inline constexpr const char* kHeapWallPrefix = "wall_";
 
 // Drops and settles a drawn heap: settle inside the walls (at most heap.walled_max_s), remove

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "core/format.h"
 #include "scenes/scene_io.h"
 #include "sim/heap.h"
@@ -37,8 +38,8 @@ const char* RecipeName(Recipe recipe) {
   return "drop";
 }
 
-Eigen::Quaterniond RandomRotation(PileRng& rng) {
-  const double u1 = rng.Unit(), u2 = rng.Unit(), u3 = rng.Unit();
+Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
+  const double u1 = Uniform01(rng), u2 = Uniform01(rng), u3 = Uniform01(rng);
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
   return Eigen::Quaterniond(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2),
                             a * std::cos(2 * M_PI * u2), b * std::sin(2 * M_PI * u3))
@@ -72,68 +73,62 @@ Family SceneFamily(std::uint64_t seed, FamilyChoice choice) {
   if (choice == FamilyChoice::kGroups) return Family::kGroups;
   if (choice == FamilyChoice::kHeap) return Family::kHeap;
   // A stream of its own: the scene's own stream stays that of its family.
-  PileRng rng(seed ^ 0x6d69786564ULL);  // "mixed"
-  return rng.Chance(0.5) ? Family::kHeap : Family::kGroups;
+  std::mt19937_64 rng(seed ^ 0x6d69786564ULL);  // "mixed"
+  return Chance(rng, 0.5) ? Family::kHeap : Family::kGroups;
 }
 
 void HeapOptions::Validate() const {
-  auto require = [](bool ok, const char* field, double value, const char* what) {
-    if (!ok) {
-      throw std::invalid_argument(std::string("heap.") + field + " = " + ExactNumber(value) +
-                                  ": must be " + what);
-    }
-  };
-  const double shares[] = {cube_share, brick_share, board_share, cylinder_share, sphere_share};
+  const std::pair<const char*, double> shares[] = {{"heap.cube_share", cube_share},
+                                                   {"heap.brick_share", brick_share},
+                                                   {"heap.board_share", board_share},
+                                                   {"heap.cylinder_share", cylinder_share},
+                                                   {"heap.sphere_share", sphere_share}};
   double total = 0;
-  for (double share : shares) {
-    require(std::isfinite(share) && share >= 0, "*_share", share, "finite and >= 0");
+  for (const auto& [field, share] : shares) {
+    ThrowUnless(std::isfinite(share) && share >= 0, field, "finite and >= 0", share);
     total += share;
   }
-  require(total > 0, "*_share (sum)", total, "positive");
-  require(std::isfinite(min_density) && min_density > 0, "min_density", min_density, "> 0");
-  require(std::isfinite(max_density) && max_density >= min_density, "max_density", max_density,
-          ">= min_density");
-  require(std::isfinite(min_mass_kg) && min_mass_kg > 0, "min_mass_kg", min_mass_kg, "> 0");
-  require(std::isfinite(max_mass_kg) && max_mass_kg >= min_mass_kg, "max_mass_kg", max_mass_kg,
-          ">= min_mass_kg");
-  require(off_centre_fraction >= 0 && off_centre_fraction <= 1, "off_centre_fraction",
-          off_centre_fraction, "in [0, 1]");
-  require(off_centre_extent >= 0 && off_centre_extent <= 1, "off_centre_extent", off_centre_extent,
-          "in [0, 1]");
-  require(std::isfinite(fill) && fill >= 0.2 && fill <= 10, "fill", fill, "in [0.2, 10]");
-  require(std::isfinite(wall_height_m) && wall_height_m > 0 && wall_height_m <= 2, "wall_height_m",
-          wall_height_m, "in (0, 2]");
-  require(std::isfinite(walled_max_s) && walled_max_s > 0 && walled_max_s <= 60, "walled_max_s",
-          walled_max_s, "in (0, 60] seconds");
-  require(std::isfinite(table_margin_m) && table_margin_m >= 0 && table_margin_m <= 5,
-          "table_margin_m", table_margin_m, "in [0, 5]");
-  require(std::isfinite(rest_horizon_s) && rest_horizon_s >= 0 && rest_horizon_s <= 600,
-          "rest_horizon_s", rest_horizon_s, "in [0, 600] seconds");
-  require(rest_rounds >= 1 && rest_rounds <= 100, "rest_rounds", rest_rounds, "in [1, 100]");
+  ThrowUnless(total > 0, "heap.*_share (sum)", "positive", total);
+  ThrowUnless(std::isfinite(min_density) && min_density > 0, "heap.min_density", "> 0",
+              min_density);
+  ThrowUnless(std::isfinite(max_density) && max_density >= min_density, "heap.max_density",
+              ">= min_density", max_density);
+  ThrowUnless(std::isfinite(min_mass_kg) && min_mass_kg > 0, "heap.min_mass_kg", "> 0",
+              min_mass_kg);
+  ThrowUnless(std::isfinite(max_mass_kg) && max_mass_kg >= min_mass_kg, "heap.max_mass_kg",
+              ">= min_mass_kg", max_mass_kg);
+  ThrowUnless(off_centre_fraction >= 0 && off_centre_fraction <= 1, "heap.off_centre_fraction",
+              "in [0, 1]", off_centre_fraction);
+  ThrowUnless(off_centre_extent >= 0 && off_centre_extent <= 1, "heap.off_centre_extent",
+              "in [0, 1]", off_centre_extent);
+  ThrowUnless(std::isfinite(fill) && fill >= 0.2 && fill <= 10, "heap.fill", "in [0.2, 10]", fill);
+  ThrowUnless(std::isfinite(wall_height_m) && wall_height_m > 0 && wall_height_m <= 2,
+              "heap.wall_height_m", "in (0, 2]", wall_height_m);
+  ThrowUnless(std::isfinite(walled_max_s) && walled_max_s > 0 && walled_max_s <= 60,
+              "heap.walled_max_s", "in (0, 60] seconds", walled_max_s);
+  ThrowUnless(std::isfinite(table_margin_m) && table_margin_m >= 0 && table_margin_m <= 5,
+              "heap.table_margin_m", "in [0, 5]", table_margin_m);
+  ThrowUnless(std::isfinite(rest_horizon_s) && rest_horizon_s >= 0 && rest_horizon_s <= 600,
+              "heap.rest_horizon_s", "in [0, 600] seconds", rest_horizon_s);
+  ThrowUnless(rest_rounds >= 1 && rest_rounds <= 100, "heap.rest_rounds", "in [1, 100]",
+              rest_rounds);
 }
 
 void PileOptions::Validate() const {
-  auto fail = [](const std::string& field, const std::string& value, const char* what) {
-    throw std::invalid_argument(field + " = " + value + ": " + what);
-  };
-  if (min_objects < 1 || max_objects < min_objects || max_objects > 500) {
-    fail("objects", std::to_string(min_objects) + ":" + std::to_string(max_objects),
-         "must be MIN:MAX with 1 <= MIN <= MAX <= 500");
-  }
-  if (!(off_centre_fraction >= 0 && off_centre_fraction <= 1)) {
-    fail("off_centre_fraction", std::to_string(off_centre_fraction), "must be in [0, 1]");
-  }
-  if (!(settle_max_s > 0 && settle_min_s >= 0 && settle_quiet_s > 0)) {
-    fail("settle_max_s", std::to_string(settle_max_s), "settle times must be positive");
-  }
-  if (max_attempts < 1) fail("max_attempts", std::to_string(max_attempts), "must be >= 1");
-  if (family != FamilyChoice::kGroups &&
-      (min_objects < kHeapMinObjects || max_objects > kHeapMaxObjects)) {
-    fail("objects", std::to_string(min_objects) + ":" + std::to_string(max_objects),
-         (std::string("a heap holds ") + std::to_string(kHeapMinObjects) + " to " +
-          std::to_string(kHeapMaxObjects) + " objects")
-             .c_str());
-  }
+  const std::string objects = std::to_string(min_objects) + ":" + std::to_string(max_objects);
+  ThrowUnless(min_objects >= 1 && max_objects >= min_objects && max_objects <= 500,
+              "objects MIN:MAX", "1 <= MIN <= MAX <= 500", objects);
+  ThrowUnless(off_centre_fraction >= 0 && off_centre_fraction <= 1, "off_centre_fraction",
+              "in [0, 1]", off_centre_fraction);
+  ThrowUnless(settle_max_s > 0, "settle_max_s", "positive", settle_max_s);
+  ThrowUnless(settle_min_s >= 0, "settle_min_s", ">= 0", settle_min_s);
+  ThrowUnless(settle_quiet_s > 0, "settle_quiet_s", "positive", settle_quiet_s);
+  ThrowUnless(max_attempts >= 1, "max_attempts", ">= 1", max_attempts);
+  const std::string heap_range =
+      "within " + std::to_string(kHeapMinObjects) + " to " + std::to_string(kHeapMaxObjects);
+  ThrowUnless(family == FamilyChoice::kGroups ||
+                  (min_objects >= kHeapMinObjects && max_objects <= kHeapMaxObjects),
+              "objects MIN:MAX of a heap", heap_range, objects);
   heap.Validate();
   gt.Validate();
 }
@@ -148,11 +143,11 @@ struct Group {
   std::vector<Object> objects;
 };
 
-double Friction(PileRng& rng) { return rng.Uniform(0.3, 0.9); }
+double Friction(std::mt19937_64& rng) { return UniformIn(rng, 0.3, 0.9); }
 
 // Mass from a density draw, kept in the household range.
-double Mass(PileRng& rng, const Shape& shape) {
-  return std::clamp(rng.Uniform(200, 900) * ShapeVolume(shape), 0.05, 2.0);
+double Mass(std::mt19937_64& rng, const Shape& shape) {
+  return std::clamp(UniformIn(rng, 200, 900) * ShapeVolume(shape), 0.05, 2.0);
 }
 
 Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_GB, double mass_kg,
@@ -168,20 +163,20 @@ Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_G
 
 // A box with a random size, mass and friction; a fraction get an off-centre mass (small
 // enough that a box lying flat stays stable).
-Object RandomBox(PileRng& rng, const std::string& id, const Eigen::Vector3d& lo,
+Object RandomBox(std::mt19937_64& rng, const std::string& id, const Eigen::Vector3d& lo,
                  const Eigen::Vector3d& hi, const PileOptions& options) {
-  const Eigen::Vector3d size(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()),
-                             rng.Uniform(lo.z(), hi.z()));
+  const Eigen::Vector3d size(UniformIn(rng, lo.x(), hi.x()), UniformIn(rng, lo.y(), hi.y()),
+                             UniformIn(rng, lo.z(), hi.z()));
   Object o = MakeObject(id, Box{size}, Eigen::Vector3d::Zero(), 0, Friction(rng));
   o.mass_kg = Mass(rng, o.shape);
-  if (rng.Chance(options.off_centre_fraction)) {
-    for (int k = 0; k < 3; ++k) o.p_BoBcm_B[k] = rng.Uniform(-0.2, 0.2) * 0.5 * size[k];
+  if (Chance(rng, options.off_centre_fraction)) {
+    for (int k = 0; k < 3; ++k) o.p_BoBcm_B[k] = UniformIn(rng, -0.2, 0.2) * 0.5 * size[k];
   }
   return o;
 }
 
 // Stack of 2-4 boxes, each smaller than the one below and fully on it.
-Group Stack(PileRng& rng, int count, const std::string& g, const PileOptions& options) {
+Group Stack(std::mt19937_64& rng, int count, const std::string& g, const PileOptions& options) {
   Group out;
   double z = 0;
   Eigen::Vector2d xy(0, 0);
@@ -192,8 +187,8 @@ Group Stack(PileRng& rng, int count, const std::string& g, const PileOptions& op
     if (k > 0) {
       const Eigen::Vector3d below = std::get<Box>(out.objects.back().shape).size;
       for (int a = 0; a < 2; ++a) {
-        xy[a] =
-            out.objects.back().position_WB[a] + rng.Uniform(-0.4, 0.4) * 0.5 * (below[a] - size[a]);
+        xy[a] = out.objects.back().position_WB[a] +
+                UniformIn(rng, -0.4, 0.4) * 0.5 * (below[a] - size[a]);
       }
     }
     o.position_WB = Eigen::Vector3d(xy.x(), xy.y(), z + 0.5 * size.z() + kGap);
@@ -208,55 +203,56 @@ Group Stack(PileRng& rng, int count, const std::string& g, const PileOptions& op
 }
 
 // A board across two equal-height boxes.
-Group Bridge(PileRng& rng, const std::string& g) {
+Group Bridge(std::mt19937_64& rng, const std::string& g) {
   Group out;
-  const double w = rng.Uniform(0.06, 0.10), h = rng.Uniform(0.06, 0.15);
-  const double depth = rng.Uniform(0.08, 0.15);
-  const double gap = rng.Uniform(0.10, 0.20);
-  const double overlap = rng.Uniform(0.03, w);
+  const double w = UniformIn(rng, 0.06, 0.10), h = UniformIn(rng, 0.06, 0.15);
+  const double depth = UniformIn(rng, 0.08, 0.15);
+  const double gap = UniformIn(rng, 0.10, 0.20);
+  const double overlap = UniformIn(rng, 0.03, w);
   const double L = std::min(gap + 2 * overlap, 0.40);
-  const double t = rng.Uniform(0.015, 0.03), bw = rng.Uniform(0.06, depth);
+  const double t = UniformIn(rng, 0.015, 0.03), bw = UniformIn(rng, 0.06, depth);
   for (int side = 0; side < 2; ++side) {
     Shape s = Box{Eigen::Vector3d(w, depth, h)};
     const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * w);
     out.objects.push_back(MakeObject(g + (side == 0 ? "_left" : "_right"), s,
-                                     Eigen::Vector3d(x, 0, 0.5 * h), rng.Uniform(0.3, 2.0),
+                                     Eigen::Vector3d(x, 0, 0.5 * h), UniformIn(rng, 0.3, 2.0),
                                      Friction(rng)));
   }
   Shape board = Box{Eigen::Vector3d(L, bw, t)};
   out.objects.push_back(MakeObject(g + "_board", board, Eigen::Vector3d(0, 0, h + kGap + 0.5 * t),
-                                   rng.Uniform(0.1, 0.6), Friction(rng)));
+                                   UniformIn(rng, 0.1, 0.6), Friction(rng)));
   return out;
 }
 
 // An overhanging board on a support box with a counterweight on its inner end. With
 // `shifted` the board's centre of mass is moved over the support (counterweight not needed).
-Group Counterweight(PileRng& rng, const std::string& g, bool shifted) {
+Group Counterweight(std::mt19937_64& rng, const std::string& g, bool shifted) {
   Group out;
-  const double w = rng.Uniform(0.08, 0.12), h = rng.Uniform(0.06, 0.14);
+  const double w = UniformIn(rng, 0.08, 0.12), h = UniformIn(rng, 0.06, 0.14);
   const double e = 0.5 * w;  // support edges at x = -e, +e
-  const double L = rng.Uniform(0.28, 0.38), t = rng.Uniform(0.015, 0.025);
-  const double bw = rng.Uniform(0.08, 0.12);
-  const double c = e + rng.Uniform(0.03, 0.06);  // board centre past the right edge
-  const double mb = rng.Uniform(0.1, 0.4);
-  double cw = rng.Uniform(0.04, 0.07);
+  const double L = UniformIn(rng, 0.28, 0.38), t = UniformIn(rng, 0.015, 0.025);
+  const double bw = UniformIn(rng, 0.08, 0.12);
+  const double c = e + UniformIn(rng, 0.03, 0.06);  // board centre past the right edge
+  const double mb = UniformIn(rng, 0.1, 0.4);
+  double cw = UniformIn(rng, 0.04, 0.07);
   const double left = std::max(c - 0.5 * L, -e) + 0.005;
   cw = std::min(cw, e - 0.005 - left);
   const double xc = left + 0.5 * cw;
   // Counterweight mass: 2.5-4 times what balances the board about the right edge.
   const double needed = mb * (c - e) / (e - xc);
-  const double mc = std::clamp(needed * rng.Uniform(2.5, 4.0), 0.05, 2.0);
+  const double mc = std::clamp(needed * UniformIn(rng, 2.5, 4.0), 0.05, 2.0);
   out.objects.push_back(MakeObject(g + "_support", Box{Eigen::Vector3d(w, bw + 0.02, h)},
-                                   Eigen::Vector3d(0, 0, 0.5 * h), rng.Uniform(0.8, 2.0),
-                                   rng.Uniform(0.5, 0.9)));
-  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)},
-                            Eigen::Vector3d(c, 0, h + kGap + 0.5 * t), mb, rng.Uniform(0.5, 0.9));
-  const double x_com = rng.Uniform(-0.3, 0.3) * e;
+                                   Eigen::Vector3d(0, 0, 0.5 * h), UniformIn(rng, 0.8, 2.0),
+                                   UniformIn(rng, 0.5, 0.9)));
+  Object board =
+      MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)},
+                 Eigen::Vector3d(c, 0, h + kGap + 0.5 * t), mb, UniformIn(rng, 0.5, 0.9));
+  const double x_com = UniformIn(rng, -0.3, 0.3) * e;
   if (shifted) board.p_BoBcm_B = Eigen::Vector3d(x_com - c, 0, 0);
   out.objects.push_back(board);
   out.objects.push_back(MakeObject(g + "_weight", Box{Eigen::Vector3d(cw, std::min(cw, bw), cw)},
                                    Eigen::Vector3d(xc, 0, h + kGap + t + kGap + 0.5 * cw),
-                                   std::max(mc, 1.5 * needed), rng.Uniform(0.5, 0.9)));
+                                   std::max(mc, 1.5 * needed), UniformIn(rng, 0.5, 0.9)));
   if (out.objects.back().mass_kg > 2.0) {
     // Keep masses in range: lighten the board instead.
     out.objects.back().mass_kg = 2.0;
@@ -266,19 +262,19 @@ Group Counterweight(PileRng& rng, const std::string& g, bool shifted) {
 }
 
 // A board leaning on the top edge of a heavy box, its foot on the table.
-Group Leaning(PileRng& rng, const std::string& g) {
+Group Leaning(std::mt19937_64& rng, const std::string& g) {
   Group out;
-  const double theta = rng.Uniform(25.0, 35.0) * M_PI / 180.0;
-  const double frac = rng.Uniform(0.7, 0.85);  // where along the board the edge touches
-  double h = rng.Uniform(0.08, 0.16);
+  const double theta = UniformIn(rng, 25.0, 35.0) * M_PI / 180.0;
+  const double frac = UniformIn(rng, 0.7, 0.85);  // where along the board the edge touches
+  double h = UniformIn(rng, 0.08, 0.16);
   double L = h / (std::sin(theta) * frac);
   if (L > 0.4) {
     L = 0.4;
     h = L * std::sin(theta) * frac;
   }
-  const double t = rng.Uniform(0.012, 0.02);
-  const double sx = rng.Uniform(0.06, 0.12), sy = rng.Uniform(0.12, 0.25);
-  const double bw = rng.Uniform(0.06, std::min(0.15, sy));
+  const double t = UniformIn(rng, 0.012, 0.02);
+  const double sx = UniformIn(rng, 0.06, 0.12), sy = UniformIn(rng, 0.12, 0.25);
+  const double bw = UniformIn(rng, 0.06, std::min(0.15, sy));
   const Eigen::Vector3d u(std::cos(theta), 0, std::sin(theta));
   const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));
   const double xe = h / std::tan(theta);
@@ -286,16 +282,17 @@ Group Leaning(PileRng& rng, const std::string& g) {
   const Eigen::Vector3d c = Eigen::Vector3d(x0, 0, kGap) + 0.5 * L * u + 0.5 * t * n;
   out.objects.push_back(MakeObject(g + "_box", Box{Eigen::Vector3d(sx, sy, h)},
                                    Eigen::Vector3d(x0 + xe + 0.5 * sx, 0, 0.5 * h),
-                                   rng.Uniform(0.8, 2.0), rng.Uniform(0.8, 0.9)));
-  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c, rng.Uniform(0.05, 0.3),
-                            rng.Uniform(0.8, 0.9));
+                                   UniformIn(rng, 0.8, 2.0), UniformIn(rng, 0.8, 0.9)));
+  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c,
+                            UniformIn(rng, 0.05, 0.3), UniformIn(rng, 0.8, 0.9));
   board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
   out.objects.push_back(board);
   return out;
 }
 
 // 2-3 boxes in a row along x, touching or nearly.
-Group SideBySide(PileRng& rng, int count, const std::string& g, const PileOptions& options) {
+Group SideBySide(std::mt19937_64& rng, int count, const std::string& g,
+                 const PileOptions& options) {
   Group out;
   double x = 0;
   for (int k = 0; k < count; ++k) {
@@ -303,7 +300,7 @@ Group SideBySide(PileRng& rng, int count, const std::string& g, const PileOption
                          Eigen::Vector3d(0.15, 0.15, 0.2), options);
     const Eigen::Vector3d size = std::get<Box>(o.shape).size;
     o.position_WB = Eigen::Vector3d(x + 0.5 * size.x(), 0, 0.5 * size.z() + kGap);
-    x += size.x() + rng.Uniform(0.0, 0.002);
+    x += size.x() + UniformIn(rng, 0.0, 0.002);
     out.objects.push_back(o);
   }
   for (Object& o : out.objects) o.position_WB.x() -= 0.5 * x;
@@ -311,15 +308,15 @@ Group SideBySide(PileRng& rng, int count, const std::string& g, const PileOption
 }
 
 // An upright cylinder, with a box on top when `count` is 2.
-Group CylinderUpright(PileRng& rng, int count, const std::string& g) {
+Group CylinderUpright(std::mt19937_64& rng, int count, const std::string& g) {
   Group out;
-  const double r = rng.Uniform(0.02, 0.06);
-  const double height = rng.Uniform(0.05, std::min(0.2, 5 * r));
+  const double r = UniformIn(rng, 0.02, 0.06);
+  const double height = UniformIn(rng, 0.05, std::min(0.2, 5 * r));
   Shape cyl = Cylinder{r, height};
   out.objects.push_back(MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, 0.5 * height + kGap),
                                    Mass(rng, cyl), Friction(rng)));
   if (count == 2) {
-    const double s = rng.Uniform(1.5 * r, 4 * r), tz = rng.Uniform(0.02, 0.06);
+    const double s = UniformIn(rng, 1.5 * r, 4 * r), tz = UniformIn(rng, 0.02, 0.06);
     Shape top = Box{Eigen::Vector3d(s, s, tz)};
     out.objects.push_back(MakeObject(g + "_top", top,
                                      Eigen::Vector3d(0, 0, height + 2 * kGap + 0.5 * tz),
@@ -329,9 +326,9 @@ Group CylinderUpright(PileRng& rng, int count, const std::string& g) {
 }
 
 // A cylinder lying on its side (axis along the group's y).
-Group CylinderLying(PileRng& rng, const std::string& g) {
+Group CylinderLying(std::mt19937_64& rng, const std::string& g) {
   Group out;
-  const double r = rng.Uniform(0.02, 0.06), length = rng.Uniform(0.06, 0.25);
+  const double r = UniformIn(rng, 0.02, 0.06), length = UniformIn(rng, 0.06, 0.25);
   Shape cyl = Cylinder{r, length};
   Object o = MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, r + kGap), Mass(rng, cyl),
                         Friction(rng));
@@ -341,19 +338,19 @@ Group CylinderLying(PileRng& rng, const std::string& g) {
 }
 
 // A sphere resting on the inner top edges of two bars.
-Group Cradle(PileRng& rng, const std::string& g) {
+Group Cradle(std::mt19937_64& rng, const std::string& g) {
   Group out;
-  const double r = rng.Uniform(0.03, 0.07);
-  const double gap = rng.Uniform(0.6, 1.2) * r;
-  const double h = rng.Uniform(0.03, 0.08);
-  const double bx = rng.Uniform(std::max(0.04, h), 0.1), by = rng.Uniform(0.1, 0.2);
-  const double ms = std::clamp(rng.Uniform(200, 900) * ShapeVolume(Sphere{r}), 0.05, 1.0);
+  const double r = UniformIn(rng, 0.03, 0.07);
+  const double gap = UniformIn(rng, 0.6, 1.2) * r;
+  const double h = UniformIn(rng, 0.03, 0.08);
+  const double bx = UniformIn(rng, std::max(0.04, h), 0.1), by = UniformIn(rng, 0.1, 0.2);
+  const double ms = std::clamp(UniformIn(rng, 200, 900) * ShapeVolume(Sphere{r}), 0.05, 1.0);
   for (int side = 0; side < 2; ++side) {
     const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * bx);
     out.objects.push_back(
         MakeObject(g + (side == 0 ? "_left" : "_right"), Box{Eigen::Vector3d(bx, by, h)},
-                   Eigen::Vector3d(x, 0, 0.5 * h), std::min(2.0, rng.Uniform(2.0, 4.0) * ms),
-                   rng.Uniform(0.5, 0.9)));
+                   Eigen::Vector3d(x, 0, 0.5 * h), std::min(2.0, UniformIn(rng, 2.0, 4.0) * ms),
+                   UniformIn(rng, 0.5, 0.9)));
   }
   out.objects.push_back(MakeObject(
       g + "_sphere", Sphere{r},
@@ -362,23 +359,24 @@ Group Cradle(PileRng& rng, const std::string& g) {
 }
 
 // 1-6 boxes and cylinders with random orientations dropped above the cell centre.
-Group Drop(PileRng& rng, int count, const std::string& g, const PileOptions& options) {
+Group Drop(std::mt19937_64& rng, int count, const std::string& g, const PileOptions& options) {
   Group out;
   double z = 0.01;
   for (int k = 0; k < count; ++k) {
     Object o;
     const std::string id = g + "_item" + std::to_string(k);
-    if (rng.Chance(0.7)) {
+    if (Chance(rng, 0.7)) {
       o = RandomBox(rng, id, Eigen::Vector3d(0.03, 0.03, 0.02), Eigen::Vector3d(0.15, 0.15, 0.1),
                     options);
     } else {
-      const double r = rng.Uniform(0.02, 0.06);
-      Shape cyl = Cylinder{r, rng.Uniform(0.04, 0.15)};
+      const double r = UniformIn(rng, 0.02, 0.06);
+      Shape cyl = Cylinder{r, UniformIn(rng, 0.04, 0.15)};
       o = MakeObject(id, cyl, Eigen::Vector3d::Zero(), Mass(rng, cyl), Friction(rng));
     }
     o.orientation_WB = RandomRotation(rng);
     const double radius = ShapeBoundingRadius(o.shape);
-    o.position_WB = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), z + radius);
+    o.position_WB =
+        Eigen::Vector3d(UniformIn(rng, -0.05, 0.05), UniformIn(rng, -0.05, 0.05), z + radius);
     z += 2 * radius + 0.005;
     out.objects.push_back(o);
   }
@@ -387,9 +385,9 @@ Group Drop(PileRng& rng, int count, const std::string& g, const PileOptions& opt
 
 }  // namespace
 
-PileDraw DrawPile(PileRng& rng, const PileOptions& options) {
+PileDraw DrawPile(std::mt19937_64& rng, const PileOptions& options) {
   PileDraw out;
-  const int n = rng.Int(options.min_objects, options.max_objects);
+  const int n = UniformInt(rng, options.min_objects, options.max_objects);
 
   // Recipes until the object count is reached; a drop group fills any remainder.
   struct Planned {
@@ -413,8 +411,8 @@ PileDraw DrawPile(PileRng& rng, const PileOptions& options) {
     for (const Option& o : kOptions) {
       if (o.min_count <= remaining) fit.push_back(o);
     }
-    const Option& pick = fit[rng.Int(0, static_cast<int>(fit.size()) - 1)];
-    const int count = rng.Int(pick.min_count, std::min(pick.max_count, remaining));
+    const Option& pick = fit[UniformInt(rng, 0, static_cast<int>(fit.size()) - 1)];
+    const int count = UniformInt(rng, pick.min_count, std::min(pick.max_count, remaining));
     plan.push_back({pick.recipe, count});
     remaining -= count;
   }
@@ -471,7 +469,7 @@ PileDraw DrawPile(PileRng& rng, const PileOptions& options) {
     const Eigen::Vector3d p_WG((k % cols - 0.5 * (cols - 1)) * cell,
                                (k / cols - 0.5 * (rows - 1)) * cell, 0);
     const Eigen::Quaterniond R_WG(
-        Eigen::AngleAxisd(rng.Uniform(0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
+        Eigen::AngleAxisd(UniformIn(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
     for (Object& o : group.objects) {
       o.position_WB = p_WG + R_WG * o.position_WB;
       o.orientation_WB = (R_WG * o.orientation_WB).normalized();
@@ -522,7 +520,7 @@ bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
 
 GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
   options.Validate();
-  PileRng rng(seed);
+  std::mt19937_64 rng(seed);
   GeneratedPile out;
   out.family = SceneFamily(seed, options.family);
   const bool heap = out.family == Family::kHeap;

@@ -2,8 +2,8 @@
 // situations the paper studies, settled in Bullet and rejected/redrawn deterministically.
 //
 // Replay: everything is a function of the 64-bit seed. Random numbers come from
-// std::mt19937_64's raw output, mapped to doubles here (std::uniform_*_distribution differs
-// across standard libraries).
+// std::mt19937_64's raw output, mapped to values by core/random.h
+// (std::uniform_*_distribution differs across standard libraries).
 #pragma once
 
 #include <cstdint>
@@ -12,30 +12,14 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/random.h"
 #include "sim/groundtruth.h"
 #include "sim/settle.h"
 
 namespace supportbench {
 
-// Portable random numbers from a seed.
-class PileRng {
- public:
-  explicit PileRng(std::uint64_t seed) : engine_(seed) {}
-  // Uniform in [0, 1) with 53 random bits.
-  double Unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double Uniform(double lo, double hi) { return lo + (hi - lo) * Unit(); }
-  // Uniform integer in [lo, hi].
-  int Int(int lo, int hi) {
-    return lo + static_cast<int>(Unit() * static_cast<double>(hi - lo + 1));
-  }
-  bool Chance(double p) { return Unit() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
-
 // A uniformly random rotation (Shoemake), from three draws.
-Eigen::Quaterniond RandomRotation(PileRng& rng);
+Eigen::Quaterniond RandomRotation(std::mt19937_64& rng);
 
 // Scene families: `groups` lays recipe groups out in cells of the table (the original
 // generator); `heap` drops all objects into one heap (sim/heap.h). `mixed` draws the family
@@ -132,7 +116,7 @@ struct PileDraw {
 };
 
 // Draws the next pile from `rng` (unsettled). Pure function of the rng state.
-PileDraw DrawPile(PileRng& rng, const PileOptions& options);
+PileDraw DrawPile(std::mt19937_64& rng, const PileOptions& options);
 
 // Settles a drawn pile; returns false (and counts the reason) if it must be redrawn.
 bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,

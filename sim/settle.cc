@@ -27,20 +27,15 @@ SettleStatus StepFailure(const SimWorld& sim, int i, double explode_speed_mps,
 }  // namespace
 
 void SettleOptions::Validate() const {
-  auto require = [](bool ok, const char* field, double value, const char* what) {
-    if (!ok)
-      throw std::invalid_argument(std::string(field) + " = " + ExactNumber(value) + ": " + what);
-  };
-  require(std::isfinite(max_s) && max_s > 0 && max_s <= 600, "settle max_s", max_s,
-          "must be in (0, 600] seconds");
-  require(std::isfinite(min_s) && min_s >= 0 && min_s <= max_s, "settle min_s", min_s,
-          "must be in [0, max_s]");
-  require(std::isfinite(quiet_s) && quiet_s > 0 && quiet_s <= max_s, "settle quiet_s", quiet_s,
-          "must be in (0, max_s]");
-  require(std::isfinite(explode_speed_mps) && explode_speed_mps > 0, "settle explode_speed_mps",
-          explode_speed_mps, "must be positive");
-  require(max_rounds >= 1 && max_rounds <= 100, "settle max_rounds", max_rounds,
-          "must be in [1, 100]");
+  ThrowUnless(std::isfinite(max_s) && max_s > 0 && max_s <= 600, "settle max_s",
+              "in (0, 600] seconds", max_s);
+  ThrowUnless(std::isfinite(min_s) && min_s >= 0 && min_s <= max_s, "settle min_s", "in [0, max_s]",
+              min_s);
+  ThrowUnless(std::isfinite(quiet_s) && quiet_s > 0 && quiet_s <= max_s, "settle quiet_s",
+              "in (0, max_s]", quiet_s);
+  ThrowUnless(std::isfinite(explode_speed_mps) && explode_speed_mps > 0, "settle explode_speed_mps",
+              "positive", explode_speed_mps);
+  ThrowUnless(max_rounds >= 1 && max_rounds <= 100, "settle max_rounds", "in [1, 100]", max_rounds);
   gt.Validate();
 }
 

@@ -37,7 +37,7 @@ Scene SettledPile(std::uint64_t seed, int min_objects, int max_objects) {
   PileOptions options;
   options.min_objects = min_objects;
   options.max_objects = max_objects;
-  PileRng rng(seed);
+  std::mt19937_64 rng(seed);
   RejectCounts rejects;
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     const PileDraw draw = DrawPile(rng, options);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace supportbench {
 namespace {
 
@@ -25,6 +27,32 @@ TEST(Random, UniformInStaysInItsRange) {
     EXPECT_GE(x, -0.2);
     EXPECT_LT(x, 0.5);
   }
+}
+
+TEST(Random, UniformIntCoversItsClosedRange) {
+  std::mt19937_64 rng(5), raw(5);
+  std::vector<int> seen(3, 0);
+  for (int i = 0; i < 1000; ++i) {
+    const int k = UniformInt(rng, 2, 4);
+    EXPECT_EQ(k, 2 + static_cast<int>(Uniform01(raw) * 3));
+    ASSERT_GE(k, 2);
+    ASSERT_LE(k, 4);
+    ++seen[k - 2];
+  }
+  for (int n : seen) EXPECT_GT(n, 250);
+}
+
+TEST(Random, ChanceIsOneDrawBelowP) {
+  std::mt19937_64 rng(11), raw(11);
+  int hits = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const bool hit = Chance(rng, 0.3);
+    EXPECT_EQ(hit, Uniform01(raw) < 0.3);
+    hits += hit;
+  }
+  EXPECT_NEAR(hits / 10000.0, 0.3, 0.02);
+  EXPECT_FALSE(Chance(rng, 0.0));
+  EXPECT_TRUE(Chance(rng, 1.0));
 }
 
 TEST(Random, StandardNormalIsStandard) {

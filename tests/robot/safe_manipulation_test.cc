@@ -15,6 +15,7 @@
 #include "core/extractor.h"
 #include "robot/force_trace.h"
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
@@ -171,8 +172,10 @@ TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
   // It has rolled 10 mm down the 0.2 rad ramp within a second, not at once.
   EXPECT_GT(t[scene.IndexOf("ball")], 0.05);
   EXPECT_LT(t[scene.IndexOf("ball")], 1.0);
-  EXPECT_THROW(UnaidedMotionTimes(scene, -1.0), std::invalid_argument);
-  EXPECT_THROW(UnaidedMotionTimes(scene, 1.0, {}, 0.0), std::invalid_argument);
+  EXPECT_THROWS_WITH(UnaidedMotionTimes(scene, -1.0), std::invalid_argument,
+                     "UnaidedMotionTimes: duration_s must be finite and >= 0, got -1");
+  EXPECT_THROWS_WITH(UnaidedMotionTimes(scene, 1.0, {}, 0.0), std::invalid_argument,
+                     "UnaidedMotionTimes: check_interval_s must be finite and > 0, got 0");
 }
 
 // The acting hand's path check: clear above the shifted board's top box; blocked at every
@@ -239,6 +242,34 @@ TEST(SafeManipulation, BadTasksThrowNamingTheValue) {
   EXPECT_NE(message(lift, ManipulationMode::kSafe, ExtractSupport(scene, n).graph)
                 .find("names no object to secure"),
             std::string::npos);
+}
+
+// Options and indices are validated as every config is (core/check.h): the field, what it
+// must be, the value.
+TEST(SafeManipulation, OptionsAndIndicesThrowNamingTheField) {
+  ManipulationOptions o;
+  o.lift_height_m = 0;
+  EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
+                     "ManipulationOptions: lift_height_m must be finite and > 0, got 0");
+  o = ManipulationOptions{};
+  o.hold_s = -1;
+  EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
+                     "ManipulationOptions: hold_s must be >= 0, got -1");
+  o = ManipulationOptions{};
+  o.speed_fraction = 1.5;
+  EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
+                     "ManipulationOptions: speed_fraction must be in (0, 1], got 1.5");
+  o = ManipulationOptions{};
+  o.secure.grid_step_m = 0;
+  EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
+                     "SecurePoseConfig: grid_step_m must be finite and > 0, got 0");
+  const Scene scene = Bundled("vl_shifted");
+  ManipulationTask task;
+  task.target = 9;
+  task.from = 0;
+  EXPECT_THROWS_WITH(Manipulate(scene, Estimate(scene), task, ManipulationMode::kNaive),
+                     std::invalid_argument,
+                     "Manipulate: target index must be within a scene of 4 objects, got 9");
 }
 
 TEST(SafeManipulation, ChooseHandsBySideOfTheBase) {

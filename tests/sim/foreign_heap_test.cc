@@ -142,7 +142,7 @@ Scene OdeSettledHeap(std::uint64_t seed, int objects) {
   PileOptions options;
   options.family = FamilyChoice::kHeap;
   options.min_objects = options.max_objects = objects;
-  PileRng rng(seed);
+  std::mt19937_64 rng(seed);
   const Scene drawn = DrawHeap(rng, options).scene;
   OdeHeap ode;
   for (const Object& o : drawn.objects) ode.Add(o);

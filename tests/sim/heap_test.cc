@@ -27,7 +27,7 @@ PileOptions HeapOptionsFor(int min_objects, int max_objects) {
 TEST(HeapTest, DrawIsAFunctionOfTheSeed) {
   const PileOptions options = HeapOptionsFor(8, 20);
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    PileRng a(seed), b(seed);
+    std::mt19937_64 a(seed), b(seed);
     const PileDraw da = DrawHeap(a, options), db = DrawHeap(b, options);
     EXPECT_EQ(SceneToJson(da.scene), SceneToJson(db.scene));
     EXPECT_EQ(da.family, Family::kHeap);
@@ -117,7 +117,10 @@ TEST(HeapTest, ValidateNamesField) {
     options.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("objects = 1:70"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(
+                  "objects MIN:MAX of a heap must be within 2 to 60, got \"1:70\""),
+              std::string::npos)
+        << e.what();
   }
   options = HeapOptionsFor(8, 20);
   options.heap.fill = 0;
@@ -125,7 +128,9 @@ TEST(HeapTest, ValidateNamesField) {
     options.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("heap.fill = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("heap.fill must be in [0.2, 10], got 0"),
+              std::string::npos)
+        << e.what();
   }
 }
 

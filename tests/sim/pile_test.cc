@@ -12,24 +12,12 @@
 namespace supportbench {
 namespace {
 
-// Raw mt19937_64 output is standardised: the 10000th draw from the default seed is fixed.
+// Raw mt19937_64 output is standardised: the 10000th draw from the default seed is fixed (the
+// piles' draws map it to values through core/random.h, tested there).
 TEST(PileTest, RngIsPortable) {
   std::mt19937_64 engine;  // default seed 5489
   for (int i = 1; i < 10000; ++i) engine();
   EXPECT_EQ(engine(), 9981545732273789042ull);
-  PileRng a(123), b(123);
-  for (int i = 0; i < 1000; ++i) {
-    const double u = a.Unit();
-    EXPECT_EQ(u, b.Unit());
-    EXPECT_GE(u, 0.0);
-    EXPECT_LT(u, 1.0);
-  }
-  PileRng c(5);
-  for (int i = 0; i < 1000; ++i) {
-    const int k = c.Int(2, 4);
-    EXPECT_GE(k, 2);
-    EXPECT_LE(k, 4);
-  }
 }
 
 // The same seed draws the same pile and different seeds draw different piles (a draw that
@@ -41,7 +29,7 @@ TEST(PileTest, DrawIsAFunctionOfTheSeed) {
   options.max_objects = 9;
   std::set<std::string> distinct;
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
-    PileRng r1(seed), r2(seed);
+    std::mt19937_64 r1(seed), r2(seed);
     const PileDraw a = DrawPile(r1, options);
     const PileDraw b = DrawPile(r2, options);
     EXPECT_EQ(SceneToJson(a.scene), SceneToJson(b.scene));
@@ -67,7 +55,7 @@ TEST(PileTest, EveryRecipeAppears) {
   std::set<Recipe> seen;
   PileOptions options;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
-    PileRng rng(seed);
+    std::mt19937_64 rng(seed);
     for (Recipe r : DrawPile(rng, options).recipes) seen.insert(r);
   }
   EXPECT_EQ(seen.size(), 10u);
@@ -112,7 +100,10 @@ TEST(PileTest, ValidateNamesField) {
     options.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("objects = 5:3"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("objects MIN:MAX must be 1 <= MIN <= MAX <= 500, got \"5:3\""),
+        std::string::npos)
+        << e.what();
   }
 }
 

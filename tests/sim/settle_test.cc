@@ -130,7 +130,9 @@ TEST(SettleTest, ValidateNamesField) {
     options.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("max_s = -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("settle max_s must be in (0, 600] seconds, got -1"),
+              std::string::npos)
+        << e.what();
   }
 }
 
