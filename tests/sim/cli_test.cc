@@ -155,8 +155,17 @@ TEST_F(CliTest, GenerateDeterministicAndReplayable) {
   const nlohmann::json manifest = nlohmann::json::parse(a.at("manifest.json"));
   EXPECT_EQ(manifest["seed"], 7);
   EXPECT_EQ(manifest["count"], 2);
-  EXPECT_TRUE(manifest.contains("bullet_version"));
-  EXPECT_TRUE(manifest.contains("project_version"));
+  // Every command's manifest fields (BaseManifest), then generate's own; nothing that differs
+  // between runs (no time, host, threads or output folder), as the identical trees show.
+  std::set<std::string> keys;
+  for (const auto& [key, value] : manifest.items()) keys.insert(key);
+  EXPECT_EQ(keys, (std::set<std::string>{"arguments", "bullet_version", "command", "count",
+                                         "format", "git_commit", "layout", "not_recorded",
+                                         "parameters", "perception", "project_version", "render",
+                                         "renderer", "scene_seed", "seed", "version"}));
+  EXPECT_EQ(manifest["command"], "generate");
+  EXPECT_EQ(manifest["renderer"], "osmesa");
+  EXPECT_EQ(manifest["perception"], "pcl");
 
   // Scene 1 has seed 8 and replays alone.
   const Scene scene1 = ReadSceneFile(Path("a/scenes/000001/scene.json"));

@@ -86,18 +86,22 @@ void RemoveStrayTemporaries(const std::string& dir) {
   }
 }
 
+// The set's manifest: what every command's manifest holds (BaseManifest: command, resolved
+// arguments, project, commit and library versions, renderer, perception), then the view rig,
+// the pile parameters and the layout. Nothing that differs between runs of the same arguments
+// (no time, host or --threads/--shard/--out), so shards and resumed runs write the same bytes.
 nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
-  nlohmann::json m;
-  m["format"] = "supportbench.manifest";
-  m["version"] = 1;
-  m["command"] = "generate";
-  m["arguments"] = {
-      {"count", args.count},
-      {"seed", args.seed},
-      {"family", FamilyChoiceName(options.family)},
-      {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)},
-      {"views", args.views},
-      {"noise", args.noise}};
+  const RunInfo info{
+      "generate",
+      {{"count", args.count},
+       {"seed", args.seed},
+       {"family", FamilyChoiceName(options.family)},
+       {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)},
+       {"views", args.views},
+       {"noise", args.noise}},
+      kProjectVersion,
+      kGitCommit};
+  nlohmann::json m = BaseManifest(info);
   const ViewRig rig = GeneratedSetRig(args.views);
   m["render"] = {{"views", rig.num_views},
                  {"elevation_deg", rig.elevation_deg},
@@ -113,9 +117,6 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   m["scene_seed"] =
       "seed + index (scene i of the set is what `generate --count 1 --seed S+i` writes)";
   m["not_recorded"] = "--threads, --shard and --out change no output byte";
-  m["project_version"] = kProjectVersion;
-  m["git_commit"] = kGitCommit;
-  m["bullet_version"] = BulletVersion();
   m["parameters"] = nlohmann::json::parse(PileOptionsJson(options));
   m["layout"] = {{"scene_dir", "scenes/NNNNNN"},
                  {"files", std::vector<std::string>(std::begin(kGeneratedSceneFiles),
