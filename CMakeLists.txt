@@ -93,10 +93,38 @@ if(SUPPORTBENCH_GIT_DIR)
   endforeach()
 endif()
 
+# Include roots, one per target: BUILD/include_roots/TARGET holds symlinks to only the source
+# folders TARGET may include from, and is TARGET's include directory in place of the project
+# root, so an include against the dependency direction (a core file including "sim/...")
+# does not compile. supportbench_include_root(TARGET PUBLIC|PRIVATE PATH...): PATHs are
+# relative to the project root ("core", "sim/render"); PUBLIC for a library, whose users sit
+# above it. Made at configure time, again only when the list changes (tests/layers checks it).
+function(supportbench_include_root target scope)
+  set(root ${CMAKE_BINARY_DIR}/include_roots/${target})
+  set(stamp ${root}/.paths)
+  string(REPLACE ";" "\n" paths "${ARGN}")
+  set(old "")
+  if(EXISTS ${stamp})
+    file(READ ${stamp} old)
+  endif()
+  if(NOT old STREQUAL paths)
+    file(REMOVE_RECURSE ${root})  # removes the links, never what they point to
+    foreach(path ${ARGN})
+      get_filename_component(parent ${root}/${path} DIRECTORY)
+      file(MAKE_DIRECTORY ${parent})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${path} ${root}/${path} SYMBOLIC)
+    endforeach()
+    file(WRITE ${stamp} "${paths}")
+  endif()
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}>)
+endfunction()
+
 # One helper for the ctest suite: supportbench_add_test(name SOURCES ... LIBS ... [LABELS ...]).
+# Tests, like tools/, include from the whole project (tests/..., and every layer).
 function(supportbench_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SUPPORTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -110,7 +138,8 @@ if(SUPPORTBENCH_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# Dependencies point one way: tools -> bench -> robot -> sim -> scenes -> core.
+# Dependencies point one way: tools -> bench -> robot -> sim -> scenes -> core (perception and
+# sim/render beside sim, on scenes); each library's include root holds only what is below it.
 foreach(dir core scenes sim perception robot bench)
   add_subdirectory(${dir})
 endforeach()

@@ -10,11 +10,13 @@ list(REMOVE_ITEM SUPPORTBENCH_BENCH_SOURCES ${SUPPORTBENCH_BENCH_VIEWS_SOURCES})
 
 add_library(supportbench_bench ${SUPPORTBENCH_BENCH_SOURCES})
 add_library(supportbench::bench ALIAS supportbench_bench)
+supportbench_include_root(supportbench_bench PUBLIC core scenes sim robot bench)
 target_link_libraries(supportbench_bench PUBLIC supportbench_robot supportbench_sim
   supportbench_scenes supportbench_core nlohmann_json::nlohmann_json TBB::tbb PRIVATE fmt::fmt)
 
 add_library(supportbench_bench_views ${SUPPORTBENCH_BENCH_VIEWS_SOURCES})
 add_library(supportbench::bench_views ALIAS supportbench_bench_views)
+supportbench_include_root(supportbench_bench_views PUBLIC core scenes sim perception robot bench)
 target_link_libraries(supportbench_bench_views PUBLIC supportbench_bench supportbench_render
   supportbench_perception PRIVATE fmt::fmt)
 
@@ -24,6 +26,7 @@ if(SUPPORTBENCH_BUILD_BENCH)
   foreach(src ${perf_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
+    target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/ fixtures
     target_link_libraries(bench_${name} PRIVATE supportbench_bench_views benchmark::benchmark
       nlohmann_json::nlohmann_json)
   endforeach()

@@ -11,8 +11,8 @@ file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(supportbench_core ${SUPPORTBENCH_CORE_SOURCES})
 add_library(supportbench::core ALIAS supportbench_core)
 set_target_properties(supportbench_core PROPERTIES EXPORT_NAME core)
-target_include_directories(supportbench_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/supportbench>)
+supportbench_include_root(supportbench_core PUBLIC core)
+target_include_directories(supportbench_core PUBLIC $<INSTALL_INTERFACE:include/supportbench>)
 target_link_libraries(supportbench_core PUBLIC Eigen3::Eigen PRIVATE fcl CGAL::CGAL PkgConfig::CCD
   ${CMAKE_DL_LIBS})
 target_include_directories(supportbench_core PRIVATE ${CLP_INCLUDE_DIRS})

@@ -17,6 +17,8 @@ find_package(TBB REQUIRED)
 file(GLOB SUPPORTBENCH_PERCEPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_perception ${SUPPORTBENCH_PERCEPTION_SOURCES})
 add_library(supportbench::perception ALIAS supportbench_perception)
+# Beside sim: core and scenes only.
+supportbench_include_root(supportbench_perception PUBLIC core scenes perception)
 target_include_directories(supportbench_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # Images and cameras come through scenes/image_io.h: perception links no GL.
 target_link_libraries(supportbench_perception PUBLIC supportbench_scenes supportbench_core

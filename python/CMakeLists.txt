@@ -44,8 +44,9 @@ target_link_libraries(supportbench_python_core PRIVATE supportbench_scenes suppo
 pybind11_add_module(supportbench_python_sim MODULE NO_EXTRAS sim_module.cc convert.cc)
 target_link_libraries(supportbench_python_sim PRIVATE supportbench_sim supportbench_scenes
   supportbench_core nlohmann_json::nlohmann_json)
+supportbench_include_root(supportbench_python_core PRIVATE core scenes python)
+supportbench_include_root(supportbench_python_sim PRIVATE core scenes sim python)
 foreach(target core sim)
-  target_include_directories(supportbench_python_${target} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(supportbench_python_${target} PROPERTIES OUTPUT_NAME _${target}
     LIBRARY_OUTPUT_DIRECTORY ${SB_PY_PACKAGE_DIR})
 endforeach()

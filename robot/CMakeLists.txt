@@ -11,9 +11,8 @@ set(SUPPORTBENCH_ROBOT_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH
 file(GLOB SUPPORTBENCH_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_robot ${SUPPORTBENCH_ROBOT_SOURCES})
 add_library(supportbench::robot ALIAS supportbench_robot)
-target_include_directories(supportbench_robot PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/supportbench>
-  ${urdfdom_INCLUDE_DIRS})
+supportbench_include_root(supportbench_robot PUBLIC core scenes sim robot)
+target_include_directories(supportbench_robot PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_include_directories(supportbench_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(supportbench_robot PRIVATE
   SUPPORTBENCH_ROBOT_DIR="${SUPPORTBENCH_ROBOT_DIR}")

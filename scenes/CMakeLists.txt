@@ -3,6 +3,7 @@
 file(GLOB SUPPORTBENCH_SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_scenes ${SUPPORTBENCH_SCENES_SOURCES})
 add_library(supportbench::scenes ALIAS supportbench_scenes)
+supportbench_include_root(supportbench_scenes PUBLIC core scenes)
 find_package(PNG REQUIRED)
 target_link_libraries(supportbench_scenes PUBLIC supportbench_core
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG)

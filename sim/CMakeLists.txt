@@ -7,6 +7,7 @@ find_package(TBB REQUIRED)
 file(GLOB SUPPORTBENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_sim ${SUPPORTBENCH_SIM_SOURCES})
 add_library(supportbench::sim ALIAS supportbench_sim)
+supportbench_include_root(supportbench_sim PUBLIC core scenes sim)
 target_link_libraries(supportbench_sim PUBLIC supportbench_scenes supportbench_core
   PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 

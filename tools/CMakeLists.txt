@@ -15,7 +15,9 @@ configure_file(supportbench/version.h.in ${CMAKE_BINARY_DIR}/generated/tools/sup
 set(cli ${CMAKE_CURRENT_SOURCE_DIR}/supportbench)
 # What every C++ binary has: the command line itself and extract.
 add_library(supportbench_cli_core OBJECT ${cli}/run.cc ${cli}/extract.cc)
-target_include_directories(supportbench_cli_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+# The command line sits on top: it includes from every folder.
+target_include_directories(supportbench_cli_core PUBLIC ${PROJECT_SOURCE_DIR}
+  ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(supportbench_cli_core PUBLIC supportbench_scenes CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt)
 # The commands that simulate (Bullet), plan (KDL) or score sets.

@@ -7,5 +7,7 @@ find_package(PNG REQUIRED)
 file(GLOB SUPPORTBENCH_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_render ${SUPPORTBENCH_RENDER_SOURCES})
 add_library(supportbench::render ALIAS supportbench_render)
+# Beside sim, not above it: sim/render only, not the Bullet world.
+supportbench_include_root(supportbench_render PUBLIC core scenes sim/render)
 target_link_libraries(supportbench_render PUBLIC supportbench_scenes supportbench_core
   PRIVATE PkgConfig::OSMESA PNG::PNG nlohmann_json::nlohmann_json)

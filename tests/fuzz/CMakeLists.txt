@@ -23,6 +23,7 @@ foreach(target ${SUPPORTBENCH_FUZZ_TARGETS})
     set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS fuzz)
     set(exe fuzz_replay_${target})
   endif()
+  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE supportbench_scenes supportbench_core
     nlohmann_json::nlohmann_json)
 endforeach()
