@@ -1,9 +1,11 @@
 // Whole-file reads and atomic writes (temp file beside the target, fsync, rename).
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -66,13 +68,43 @@ void CreateOutputFolder(const std::string& path) {
   if (ec) throw OutputError("cannot create folder " + path + ": " + ec.message());
 }
 
-std::string TemporaryPathFor(const std::string& path) {
+namespace {
+
+// This machine's name as one dot-free path field.
+std::string HostField() {
   char host[256] = {0};
   if (::gethostname(host, sizeof(host) - 1) != 0 || host[0] == '\0') std::strcpy(host, "host");
   for (char* c = host; *c; ++c) {
     if (*c == '/' || *c == '.') *c = '_';  // one path component, one dot-free field
   }
-  return path + ".tmp." + host + "." + std::to_string(::getpid());
+  return host;
+}
+
+// Removes the temporaries of `path` that processes of this machine left when they were
+// killed mid-write: path.tmp.<this host>.<pid> whose pid no longer runs. Temporaries of
+// other machines (a folder shared between Slurm nodes) and of live processes stay.
+void RemoveDeadTemporaries(const fs::path& target) {
+  const std::string prefix = target.filename().string() + ".tmp." + HostField() + ".";
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove(entry.path(), ignored);
+    }
+  }
+}
+
+}  // namespace
+
+std::string TemporaryPathFor(const std::string& path) {
+  return path + ".tmp." + HostField() + "." + std::to_string(::getpid());
 }
 
 // Creates the parent folder, writes TemporaryPathFor(path), fsyncs, renames over the target.
@@ -86,6 +118,9 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
                         ": " + ec.message());
     }
   }
+
+  // A run killed while writing this file left its temporary: remove it now.
+  RemoveDeadTemporaries(target);
 
   // Write and flush the temporary file; on any failure remove it.
   const std::string tmp = TemporaryPathFor(path);

@@ -72,7 +72,8 @@ std::string ReadTextFile(const std::string& path);
 void CreateOutputFolder(const std::string& path);
 // Writes `content` to `path` atomically: temp file beside it, fsync, rename. Creates
 // missing parent folders. Throws OutputError naming the path and the reason on failure;
-// no temporary file is left behind.
+// no temporary file is left behind. Temporaries of `path` that a process of this machine
+// left when it was killed mid-write (its pid no longer runs) are removed first.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 // The private temporary name for `path`: path.tmp.<host>.<pid>. The host name keeps two
 // processes with the same pid on different machines (Slurm nodes sharing a folder) apart.

@@ -1,5 +1,6 @@
 // Tests for scenes/file_io.cc: whole-file reads, atomic writes, scene and graph files.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -65,6 +66,30 @@ TEST_F(FileIoTest, AtomicWriteReplacesAndLeavesNoTemp) {
   WriteFileAtomic(path, "short\n");
   EXPECT_EQ(ReadTextFile(path), "short\n");
   EXPECT_EQ(Entries(dir_), std::vector<std::string>({"out.json"}));
+}
+
+// A run killed mid-write leaves its temporary; the next write of the same file on this
+// machine removes it once its process is gone. A live process's temporary, another
+// machine's and another file's stay.
+TEST_F(FileIoTest, WriteRemovesTheTemporaryOfAKilledRun) {
+  const std::string path = (dir_ / "out.json").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);  // `child` no longer runs
+  const std::string own = TemporaryPathFor(path);  // path.tmp.<host>.<this pid>
+  const std::string stem = own.substr(0, own.rfind('.') + 1);
+  const std::string dead = stem + std::to_string(child);
+  const std::string live = stem + std::to_string(::getppid());
+  const std::string other_host = path + ".tmp.elsewhere." + std::to_string(child);
+  const std::string other_file = (dir_ / "other.json").string() + dead.substr(path.size());
+  for (const std::string& p : {dead, live, other_host, other_file}) std::ofstream(p) << "{ partial";
+  WriteFileAtomic(path, "{}\n");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other_host));
+  EXPECT_TRUE(fs::exists(other_file));
+  EXPECT_EQ(ReadTextFile(path), "{}\n");
 }
 
 // Missing parent folders are created.

@@ -203,9 +203,13 @@ TEST_F(CliTest, GenerateResume) {
   fs::remove_all(Path("r/scenes/000001"));
   fs::remove(Path("r/scenes/000002/scene.json"));
   std::ofstream(Path("r/scenes/000002/groundtruth.json.tmp.12345")) << "{ partial";
+  // One in a subfolder too (depth/, label/, rgb/ hold the views), from another machine.
+  fs::create_directories(Path("r/scenes/000002/depth"));
+  std::ofstream(Path("r/scenes/000002/depth/000000.png.tmp.elsewhere.12345")) << "partial";
   ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("r") + groups), 0) << err_;
   EXPECT_NE(err_.find("2 scenes written, 1 already complete"), std::string::npos) << err_;
   EXPECT_EQ(Tree(Path("r")), reference);
+  EXPECT_FALSE(fs::exists(Path("r/scenes/000002/depth/000000.png.tmp.elsewhere.12345")));
 
   // A run killed at some point, then resumed, ends with the same files.
   const std::string kill = "timeout -s KILL 0.4 " + kBinary +

@@ -22,7 +22,9 @@ SEED="${6:-7}"
 RANDOM="$SEED"
 log() { echo "soak: $*" >&2; }
 keep_ref=0
-if [[ "${SOAK_KEEP_REF:-0}" == 1 && -f "$WORK/ref_generate_ms" ]] &&
+if [[ "${SOAK_FROM:-}" == perceive ]]; then
+  keep_ref=1
+elif [[ "${SOAK_KEEP_REF:-0}" == 1 && -f "$WORK/ref_generate_ms" ]] &&
   ! compgen -G "$WORK/ref/scenes/*/perceived_scene.json" >/dev/null; then
   keep_ref=1
   rm -rf "$WORK/killed" "$WORK/ref_table.json" "$WORK/killed_table.json"
@@ -125,8 +127,19 @@ PY
   log "ok $what: identical (measured times aside), no temporary files"
 }
 
+# SOAK_FROM=perceive starts at step 2 on the sets in WORKDIR from an earlier run whose step 1
+# passed (checked again here), e.g. with a binary rebuilt after a step 2 or 3 fix.
+if [[ "${SOAK_FROM:-}" == perceive ]]; then
+  same_tree "$WORK/ref" "$WORK/killed" "generate (from an earlier run)"
+  skip_generate=1
+else
+  skip_generate=0
+fi
+
 # The time of one uninterrupted generate sets the first range of the kill moments.
-if ((keep_ref)); then
+if ((skip_generate)); then
+  :
+elif ((keep_ref)); then
   gen_ms=$(cat "$WORK/ref_generate_ms")
   log "reference generate: kept from an earlier run ($gen_ms ms)"
 else
@@ -136,9 +149,11 @@ else
   echo "$gen_ms" >"$WORK/ref_generate_ms"
   log "reference generate: $gen_ms ms"
 fi
-kill_loop "$gen_ms" "$WORK/killed/scenes/*/stats.json" "$COUNT" "$SB" generate --count "$COUNT" --seed 5000 --views "$VIEWS" \
-  --out "$WORK/killed" --threads 2
-same_tree "$WORK/ref" "$WORK/killed" "generate"
+if ((!skip_generate)); then
+  kill_loop "$gen_ms" "$WORK/killed/scenes/*/stats.json" "$COUNT" "$SB" generate --count "$COUNT" \
+    --seed 5000 --views "$VIEWS" --out "$WORK/killed" --threads 2
+  same_tree "$WORK/ref" "$WORK/killed" "generate"
+fi
 
 # Perception of both sets (skips scenes done before a kill).
 if ((VIEWS > 0)); then

@@ -75,15 +75,19 @@ bool SceneComplete(const std::string& dir) {
   return true;
 }
 
-// Leftovers of a killed run: temporary files of atomic writes.
+// Leftovers of a killed run: temporary files of atomic writes anywhere in a scene folder
+// (its depth/, label/ and rgb/ subfolders too), from any machine: a pending scene belongs to
+// this shard alone.
 void RemoveStrayTemporaries(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+  std::vector<fs::path> stray;
+  for (const auto& entry : fs::recursive_directory_iterator(dir, ec)) {
     if (entry.path().filename().string().find(".tmp.") != std::string::npos) {
-      fs::remove(entry.path(), ec);
+      stray.push_back(entry.path());
     }
   }
+  for (const fs::path& p : stray) fs::remove(p, ec);
 }
 
 // The set's manifest: what every command's manifest holds (BaseManifest: command, resolved
