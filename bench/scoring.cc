@@ -262,6 +262,24 @@ static std::set<NamedEdge> NamedClosure(const SupportGraph& graph) {
   return out;
 }
 
+// Object bookkeeping of `out`: perceived ids equal to a true id are matched.
+static void CountObjects(const Scene& truth, const Scene& seen, SceneScore* out) {
+  const std::set<std::string> truth_ids = DynamicIds(truth);
+  const std::set<std::string> seen_ids = DynamicIds(seen);
+  out->true_objects = static_cast<int>(truth_ids.size());
+  out->input_objects = static_cast<int>(seen_ids.size());
+  for (const std::string& id : seen_ids) {
+    if (truth_ids.count(id)) {
+      ++out->matched_objects;
+    } else {
+      ++out->unmatched_objects;
+    }
+  }
+  for (const std::string& id : truth_ids) {
+    if (!seen_ids.count(id)) ++out->missed_objects;
+  }
+}
+
 SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOptions& options) {
   if (input == InputKind::kPerceived && !scene.perceived) {
     throw InputError(scene.dir + "/" + kPerceivedSceneFile + ": not loaded");
@@ -272,23 +290,9 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
   out.dir = scene.dir;
   out.seed = scene.truth.seed;
 
-  // Object bookkeeping: perceived ids equal to a true id are matched.
-  const std::set<std::string> truth_ids = DynamicIds(scene.truth);
-  const std::set<std::string> seen_ids = DynamicIds(seen);
+  CountObjects(scene.truth, seen, &out);
   std::set<std::string> all_truth;
   for (const Object& o : scene.truth.objects) all_truth.insert(o.id);
-  out.true_objects = static_cast<int>(truth_ids.size());
-  out.input_objects = static_cast<int>(seen_ids.size());
-  for (const std::string& id : seen_ids) {
-    if (truth_ids.count(id)) {
-      ++out.matched_objects;
-    } else {
-      ++out.unmatched_objects;
-    }
-  }
-  for (const std::string& id : truth_ids) {
-    if (!seen_ids.count(id)) ++out.missed_objects;
-  }
 
   // Contacts once, then every strategy.
   ExtractorOptions ex_options = options.extractor;

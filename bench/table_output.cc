@@ -140,6 +140,8 @@ std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& tabl
   return rows;
 }
 
+// Longer than a function should be, for a reason: it is the column table itself, one entry per
+// column, and splitting it would scatter the one list it exists to keep together.
 const std::vector<RobotColumn>& RobotColumns() {
   using R = const RobotScore&;
   using O = RobotOutcome;
