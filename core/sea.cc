@@ -143,6 +143,9 @@ struct Model {
   std::vector<Patch> patches;
   std::vector<std::vector<int>> patches_of;  // per object
   Eigen::Vector3d g_hat = -Eigen::Vector3d::UnitZ();
+  // Per object: reaches something static through contacts with everything present (see
+  // GroundedMask). Only objects grounded at rest can be cut off by a removal.
+  std::vector<char> grounded_at_rest;
 };
 
 // Per-sample parameters.
@@ -196,6 +199,11 @@ Model BuildModel(const Scene& scene, const std::vector<ContactRegion>& regions) 
 }
 
 int Other(const Patch& p, int i) { return p.a == i ? p.b : p.a; }
+
+// A force between objects a and b below this is none (a tiny fraction of the lighter weight).
+double NegligibleForce_N(const Model& m, int a, int b) {
+  return 1e-9 * std::min(m.bodies[a].weight_N, m.bodies[b].weight_N);
+}
 
 // Column-major LP in Clp's arrays.
 struct LpArrays {
@@ -423,7 +431,6 @@ class SceneLp {
     for (size_t q = 0; q < built_.free_patches.size(); ++q) {
       column_of_[built_.free_patches[q]] = built_.first_column[q];
     }
-    grounded_at_rest_ = GroundedMask(m, gone_);
   }
 
   // The rest solution, from `start` (another sample's rest basis: the LPs share their shape)
@@ -482,7 +489,7 @@ class SceneLp {
   void DropCutOff(std::vector<int>* newly, std::vector<char>* fell) {
     const std::vector<char> grounded = GroundedMask(m_, gone_);
     for (int i : c_) {
-      if (gone_[i] || grounded[i] || !grounded_at_rest_[i]) continue;
+      if (gone_[i] || grounded[i] || !m_.grounded_at_rest[i]) continue;
       gone_[i] = 1;
       (*fell)[i] = 1;
       newly->push_back(i);
@@ -496,7 +503,7 @@ class SceneLp {
     const int count = kPyramidEdges * static_cast<int>(m_.patches[patch].vertices_W.size());
     const int j = Other(m_.patches[patch], i);
     const bool survivor = m_.bodies[j].dynamic && !gone_[j];
-    const double scale = 1e-9 * std::min(m_.bodies[i].weight_N, m_.bodies[j].weight_N);
+    const double scale = NegligibleForce_N(m_, i, j);
     const double* x = model_.clp().primal_column_solution(model_.get());
     bool carried = false;
     for (int col = first; col < first + count; ++col) {
@@ -519,7 +526,7 @@ class SceneLp {
   const Model& m_;
   const Params& prm_;
   double tol_;
-  std::vector<char> gone_, grounded_at_rest_;
+  std::vector<char> gone_;
   std::vector<int> c_;
   BuiltLp built_;
   LpModel model_;
@@ -533,13 +540,11 @@ class SceneLp {
 class Chain {
  public:
   Chain(const Model& m, const Params& prm, const PatchForces& fixed,
-        const std::vector<double>& allowance, const std::vector<char>& grounded_at_rest,
-        const SeaOptions& options, LpWork* work)
+        const std::vector<double>& allowance, const SeaOptions& options, LpWork* work)
       : m_(m),
         prm_(prm),
         fixed_(fixed),
         allowance_(allowance),
-        grounded_at_rest_(grounded_at_rest),
         tol_(options.slack_tolerance),
         iteration_limit_(options.lp_iteration_limit),
         work_(work),
@@ -562,7 +567,7 @@ class Chain {
     const std::vector<char> grounded = GroundedMask(m_, gone_);
     std::vector<int> cut_off;
     for (int i : c_) {
-      if (!grounded[i] && grounded_at_rest_[i]) cut_off.push_back(i);
+      if (!grounded[i] && m_.grounded_at_rest[i]) cut_off.push_back(i);
     }
     DropUngrounded(cut_off);
     for (size_t guard = 0; guard < 4 * m_.bodies.size() + 8 && !c_.empty(); ++guard) {
@@ -630,7 +635,6 @@ class Chain {
   const Params& prm_;
   const PatchForces& fixed_;
   const std::vector<double>& allowance_;
-  const std::vector<char>& grounded_at_rest_;
   double tol_;
   int iteration_limit_;
   LpWork* work_;
@@ -703,7 +707,7 @@ bool CarriesNothing(const Model& m, const PatchForces& forces, int a) {
     const Patch& p = m.patches[k];
     const int j = Other(p, a);
     if (!m.bodies[j].dynamic) continue;
-    const double scale = 1e-9 * std::min(m.bodies[a].weight_N, m.bodies[j].weight_N);
+    const double scale = NegligibleForce_N(m, a, j);
     for (const Eigen::Vector3d& f : forces[k]) {
       if (f.norm() > scale) return false;
     }
@@ -758,7 +762,6 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     return out;
   }
   out.rest_slack = rest.slack;
-  const std::vector<char> grounded_at_rest = GroundedMask(m, std::vector<char>(n, 0));
   for (int a = 0; a < n; ++a) {
     // If a exerts no force on any dynamic neighbour at rest, the rest solution still holds
     // without a: nothing can fall, no LP needed.
@@ -768,7 +771,7 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     if (global) {
       ok = scene_lp.Remove(a, &out.fell[a], work, &status);
     } else {
-      Chain without(m, prm, rest.forces, rest.slack, grounded_at_rest, options, work);
+      Chain without(m, prm, rest.forces, rest.slack, options, work);
       without.Remove(a);
       without.CoverNeighbours(a);
       ok = without.Run(&status);
@@ -801,7 +804,8 @@ SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& c
     }
   }
   out.samples = SeaSamples(options, scene.gravity_W);
-  const Model m = BuildModel(scene, out.regions);
+  Model m = BuildModel(scene, out.regions);
+  m.grounded_at_rest = GroundedMask(m, std::vector<char>(m.bodies.size(), 0));
   const int n = static_cast<int>(m.bodies.size());
   const std::vector<std::vector<int>> neighbours = DynamicNeighbours(m);
   const int dynamic = static_cast<int>(
