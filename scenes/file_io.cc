@@ -80,12 +80,14 @@ std::string HostField() {
   return host;
 }
 
-// Removes the temporaries of `path` that processes of this machine left when they were
-// killed mid-write: path.tmp.<this host>.<pid> whose pid no longer runs. Temporaries of
-// other machines (a folder shared between Slurm nodes) and of live processes stay.
-void RemoveDeadTemporaries(const fs::path& target) {
-  const std::string prefix = target.filename().string() + ".tmp." + HostField() + ".";
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+// Removes the temporaries of the file whose own temporary is `tmp` (TemporaryPathFor) that
+// processes of this machine left when they were killed mid-write: the same name with
+// another pid that no longer runs. Temporaries of other machines (a folder shared between
+// Slurm nodes) and of live processes stay.
+void RemoveDeadTemporaries(const fs::path& tmp) {
+  const std::string own = tmp.filename().string();
+  const std::string prefix = own.substr(0, own.rfind('.') + 1);  // <name>.tmp.<host>.
+  const fs::path dir = tmp.has_parent_path() ? tmp.parent_path() : fs::path(".");
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
@@ -119,11 +121,10 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     }
   }
 
-  // A run killed while writing this file left its temporary: remove it now.
-  RemoveDeadTemporaries(target);
-
-  // Write and flush the temporary file; on any failure remove it.
+  // A run killed while writing this file left its temporary: remove it now. Then write and
+  // flush our own; on any failure remove it.
   const std::string tmp = TemporaryPathFor(path);
+  RemoveDeadTemporaries(tmp);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) throw OutputError(ErrnoMessage("cannot create temporary file for", path, errno));
   const bool written = WriteAll(fd, content) && ::fsync(fd) == 0;
