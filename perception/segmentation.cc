@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "perception/pcl_util.h"
 
@@ -95,6 +96,64 @@ PlaneFit FitSupportPlane(const std::vector<Eigen::Vector3d>& p_W, const Eigen::V
   return fit;
 }
 
+std::map<std::uint32_t, std::uint32_t> MergeSmallSegments(
+    const std::map<std::uint32_t, std::uint32_t>& segment_of_supervoxel,
+    const std::multimap<std::uint32_t, std::uint32_t>& supervoxel_adjacency, int max_small_size) {
+  // Name every segment by its smallest supervoxel (the map iterates in label order).
+  std::map<std::uint32_t, std::uint32_t> name_of_segment;
+  std::map<std::uint32_t, std::uint32_t> out;  // supervoxel -> segment name
+  std::map<std::uint32_t, int> size;           // segment name -> supervoxels
+  for (const auto& [supervoxel, segment] : segment_of_supervoxel) {
+    const std::uint32_t name = name_of_segment.emplace(segment, supervoxel).first->second;
+    out[supervoxel] = name;
+    ++size[name];
+  }
+  std::map<std::uint32_t, std::set<std::uint32_t>> neighbours;
+  for (const auto& [a, b] : supervoxel_adjacency) {
+    const auto ia = out.find(a), ib = out.find(b);
+    if (ia == out.end() || ib == out.end() || ia->second == ib->second) continue;
+    neighbours[ia->second].insert(ib->second);
+    neighbours[ib->second].insert(ia->second);
+  }
+  // Small segments with a neighbour, fewest supervoxels first (ties: smallest name).
+  std::set<std::pair<int, std::uint32_t>> small;
+  for (const auto& [name, count] : size) {
+    if (count <= max_small_size && neighbours.count(name)) small.insert({count, name});
+  }
+  std::map<std::uint32_t, std::uint32_t> joined;  // merged segment -> the one it joined
+  while (!small.empty()) {
+    const auto [count, name] = *small.begin();
+    small.erase(small.begin());
+    std::set<std::uint32_t> around = std::move(neighbours[name]);
+    neighbours.erase(name);
+    // The neighbour of most supervoxels; the set's order breaks ties by the smallest name.
+    std::uint32_t into = *around.begin();
+    for (std::uint32_t m : around) {
+      if (size[m] > size[into]) into = m;
+    }
+    small.erase({size[into], into});
+    size[into] += count;
+    size.erase(name);
+    for (std::uint32_t m : around) {
+      neighbours[m].erase(name);
+      if (m != into) {
+        neighbours[m].insert(into);
+        neighbours[into].insert(m);
+      }
+    }
+    joined[name] = into;
+    if (size[into] <= max_small_size && !neighbours[into].empty()) {
+      small.insert({size[into], into});
+    }
+  }
+  for (auto& [supervoxel, name] : out) {
+    for (auto it = joined.find(name); it != joined.end(); it = joined.find(name)) {
+      name = it->second;
+    }
+  }
+  return out;
+}
+
 std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_W,
                                           const std::vector<Eigen::Vector3d>& n_W,
                                           const LccpOptions& options) {
@@ -135,19 +194,25 @@ std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_
                           static_cast<float>(options.seed_m),
                           static_cast<float>(options.smoothness_threshold));
   lccp.setKFactor(static_cast<std::uint32_t>(options.k_factor));
-  lccp.setMinSegmentSize(static_cast<std::uint32_t>(options.min_segment_size));
+  // 0: PCL's own small-segment merge is off. It visits the graph's vertices in heap-address
+  // order (boost::setS), so which fragment joined which changed from run to run.
+  lccp.setMinSegmentSize(0);
   lccp.setInputSupervoxels(clusters, adjacency);
   lccp.segment();
-  pcl::PointCloud<pcl::PointXYZL>::Ptr labeled = super.getLabeledCloud();
-  lccp.relabelCloud(*labeled);
+  std::map<std::uint32_t, std::uint32_t> segment_of_supervoxel;
+  lccp.getSupervoxelToSegmentMap(segment_of_supervoxel);
+  const std::map<std::uint32_t, std::uint32_t> final_segment =
+      MergeSmallSegments(segment_of_supervoxel, adjacency, options.min_segment_size);
 
-  // Group the input points by segment label (getLabeledCloud keeps the input order).
+  // Group the input points by final segment (getLabeledCloud keeps the input order and
+  // labels each point with its supervoxel, 0 for none).
+  pcl::PointCloud<pcl::PointXYZL>::Ptr labeled = super.getLabeledCloud();
   std::map<std::uint32_t, std::vector<int>> by_label;
   const std::size_t n = std::min(labeled->size(), p_W.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t label = (*labeled)[i].label;
-    if (label == 0) continue;
-    by_label[label].push_back(static_cast<int>(i));
+    const auto it = final_segment.find((*labeled)[i].label);
+    if (it == final_segment.end()) continue;
+    by_label[it->second].push_back(static_cast<int>(i));
   }
   for (auto& [label, indices] : by_label) out.push_back(std::move(indices));
   SortBySize(&out);

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <map>
 #include <vector>
 
 namespace supportbench {
@@ -59,7 +61,19 @@ struct LccpOptions {
 };
 
 // Segments of the points (indices into p_W), largest first; points no supervoxel took are
-// left out.
+// left out. A pure function of its input: PCL's own small-segment merge is not used (it
+// walks a graph whose vertices are ordered by heap address, so its result changed from run
+// to run); MergeSmallSegments does that step instead.
+// The small-segment merge of LCCP, independent of how segments are numbered. Input: the
+// segment of every supervoxel (supervoxel label -> any segment number) and the supervoxel
+// adjacency (pairs of supervoxel labels). A segment is named by its smallest supervoxel
+// label. While a segment of at most max_small_size supervoxels has a neighbour, the one of
+// fewest supervoxels (ties: the smallest name) joins its neighbour of most supervoxels
+// (ties: the smallest name). Returns supervoxel label -> name of its final segment.
+std::map<std::uint32_t, std::uint32_t> MergeSmallSegments(
+    const std::map<std::uint32_t, std::uint32_t>& segment_of_supervoxel,
+    const std::multimap<std::uint32_t, std::uint32_t>& supervoxel_adjacency, int max_small_size);
+
 std::vector<std::vector<int>> SegmentLccp(const std::vector<Eigen::Vector3d>& p_W,
                                           const std::vector<Eigen::Vector3d>& n_W,
                                           const LccpOptions& options);

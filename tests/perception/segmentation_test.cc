@@ -1,12 +1,15 @@
 // The PCL operations behind perception (perception/segmentation.h) on synthetic clouds:
 // normals by PCA facing their camera, the support plane (tilt limit, inlier minimum, height),
-// and LCCP keeping apart two objects that do not touch. EuclideanClusters has its own test.
+// LCCP keeping apart two objects that do not touch, and its small-segment merge being
+// independent of segment numbering. EuclideanClusters has its own test.
 #include "perception/segmentation.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -113,6 +116,66 @@ TEST(Segmentation, LccpKeepsApartObjectsThatDoNotTouch) {
   }
   // Most points are in some segment.
   EXPECT_GT(seen.size(), p.size() / 2);
+}
+
+// A chain of supervoxels 1..10 in segments A = {1..5}, b = {6}, c = {7, 8}, D = {9, 10}
+// (numbers as LCCP might give them), plus a lone small segment e = {11}.
+std::map<std::uint32_t, std::uint32_t> ChainSegments(std::uint32_t a, std::uint32_t b,
+                                                     std::uint32_t c, std::uint32_t d,
+                                                     std::uint32_t e) {
+  std::map<std::uint32_t, std::uint32_t> s;
+  for (std::uint32_t v = 1; v <= 5; ++v) s[v] = a;
+  s[6] = b;
+  s[7] = s[8] = c;
+  s[9] = s[10] = d;
+  s[11] = e;
+  return s;
+}
+
+std::multimap<std::uint32_t, std::uint32_t> ChainAdjacency() {
+  std::multimap<std::uint32_t, std::uint32_t> adjacency;
+  for (std::uint32_t v = 1; v < 10; ++v) {
+    adjacency.insert({v, v + 1});
+    adjacency.insert({v + 1, v});
+  }
+  return adjacency;
+}
+
+TEST(Segmentation, SmallSegmentsJoinTheirLargestNeighbourFewestFirst) {
+  // Small: at most 2 supervoxels. b (1) goes first and joins A (5 > 2); then c (2) and D (2)
+  // tie on size, c has the smaller name (7) and joins A (6 > 2); D then joins A. e has no
+  // neighbour and stays.
+  const auto merged = MergeSmallSegments(ChainSegments(1, 2, 3, 4, 5), ChainAdjacency(), 2);
+  for (std::uint32_t v = 1; v <= 10; ++v) EXPECT_EQ(merged.at(v), 1u) << "supervoxel " << v;
+  EXPECT_EQ(merged.at(11), 11u);
+  // Nothing is small: every segment keeps its name (its smallest supervoxel).
+  const auto kept = MergeSmallSegments(ChainSegments(1, 2, 3, 4, 5), ChainAdjacency(), 0);
+  EXPECT_EQ(kept.at(6), 6u);
+  EXPECT_EQ(kept.at(8), 7u);
+  EXPECT_EQ(kept.at(10), 9u);
+}
+
+TEST(Segmentation, SmallSegmentMergeTieGoesToTheSmallerName) {
+  // b = {6} between c' = {4, 5} and D = {7, 8}, both of 2: b joins the smaller name (4);
+  // nothing else is small at size 1.
+  std::map<std::uint32_t, std::uint32_t> s = {{4, 1}, {5, 1}, {6, 2}, {7, 3}, {8, 3}};
+  const auto merged = MergeSmallSegments(s, ChainAdjacency(), 1);
+  EXPECT_EQ(merged.at(6), 4u);
+  EXPECT_EQ(merged.at(7), 7u);
+}
+
+// The regression: LCCP numbers segments in the order it meets them in a graph ordered by
+// heap address, which changed from run to run. The merge must not depend on the numbers.
+TEST(Segmentation, SmallSegmentMergeIgnoresSegmentNumbering) {
+  const auto reference = MergeSmallSegments(ChainSegments(1, 2, 3, 4, 5), ChainAdjacency(), 2);
+  const std::vector<std::array<std::uint32_t, 5>> numberings = {
+      {5, 4, 3, 2, 1}, {9, 1, 7, 3, 2}, {2, 9, 1, 4, 3}, {100, 7, 8, 6, 1}};
+  for (const auto& k : numberings) {
+    EXPECT_EQ(MergeSmallSegments(ChainSegments(k[0], k[1], k[2], k[3], k[4]), ChainAdjacency(), 2),
+              reference);
+    EXPECT_EQ(MergeSmallSegments(ChainSegments(k[0], k[1], k[2], k[3], k[4]), ChainAdjacency(), 1),
+              MergeSmallSegments(ChainSegments(1, 2, 3, 4, 5), ChainAdjacency(), 1));
+  }
 }
 
 }  // namespace

@@ -71,6 +71,14 @@ std::string Sibling(const std::string& name) {
 #define SKIP_IN_SANITIZER_BUILD() (void)0
 #endif
 
+// Every suite's scratch files live in its own build tree (TEST_TMPDIR, set by
+// supportbench_add_test), so suites of two build trees running at once never share a file.
+TEST(TestScratch, TempDirIsInsideTheBuildTree) {
+  const std::string want = std::string(SUPPORTBENCH_BINARY_DIR) + "/test_tmp/";
+  EXPECT_EQ(::testing::TempDir(), want);
+  EXPECT_TRUE(std::filesystem::is_directory(want));
+}
+
 TEST(Dispatcher, LinksLibcOnly) {
   // Statically (ldd: "not a dynamic executable").
   const std::string ldd = Shell(std::string("ldd ") + SUPPORTBENCH_CLI + " 2>&1");
