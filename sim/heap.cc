@@ -9,6 +9,11 @@
 namespace supportbench {
 namespace {
 
+// Draw order: every random draw is a statement of its own. C++ leaves the order in which a
+// call's arguments are evaluated unspecified (GCC goes last to first, Clang first to last),
+// so two draws in one call would make a scene depend on the compiler. Draws that used to be
+// arguments of one call are made last argument first: the order GCC gave them, so that sets
+// generated before keep their bytes.
 constexpr double kDropGap_m = 0.003;  // clearance between bounding spheres at the drop
 constexpr double kWallThickness_m = 0.02;
 
@@ -148,7 +153,9 @@ void PlaceDrops(std::mt19937_64& rng, double half_region_m, std::vector<Object>*
   for (Object& o : *objects) {
     const double r = ShapeBoundingRadius(o.shape);
     const double room = std::max(0.0, half_region_m - r);
-    const Eigen::Vector2d xy(UniformIn(rng, -room, room), UniformIn(rng, -room, room));
+    const double y = UniformIn(rng, -room, room),
+                 x = UniformIn(rng, -room, room);  // last first (draw order)
+    const Eigen::Vector2d xy(x, y);
     double z = r + kDropGap_m;
     for (std::size_t j = 0; j < radius.size(); ++j) {
       const Object& below = (*objects)[j];

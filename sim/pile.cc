@@ -135,6 +135,11 @@ void PileOptions::Validate() const {
 
 namespace {
 
+// Draw order: every random draw is a statement of its own. C++ leaves the order in which a
+// call's arguments are evaluated unspecified (GCC goes last to first, Clang first to last),
+// so two draws in one call would make a scene depend on the compiler. Draws that used to be
+// arguments of one call are made last argument first: the order GCC gave them, so that sets
+// generated before keep their bytes.
 constexpr double kGap = 0.0005;  // placement gap between touching objects, metres
 
 // Objects of one recipe group in the group frame G (origin on the table top at the cell
@@ -165,8 +170,9 @@ Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_G
 // enough that a box lying flat stays stable).
 Object RandomBox(std::mt19937_64& rng, const std::string& id, const Eigen::Vector3d& lo,
                  const Eigen::Vector3d& hi, const PileOptions& options) {
-  const Eigen::Vector3d size(UniformIn(rng, lo.x(), hi.x()), UniformIn(rng, lo.y(), hi.y()),
-                             UniformIn(rng, lo.z(), hi.z()));
+  const double size_z = UniformIn(rng, lo.z(), hi.z()), size_y = UniformIn(rng, lo.y(), hi.y()),
+               size_x = UniformIn(rng, lo.x(), hi.x());  // last first (draw order)
+  const Eigen::Vector3d size(size_x, size_y, size_z);
   Object o = MakeObject(id, Box{size}, Eigen::Vector3d::Zero(), 0, Friction(rng));
   o.mass_kg = Mass(rng, o.shape);
   if (Chance(rng, options.off_centre_fraction)) {
@@ -214,13 +220,14 @@ Group Bridge(std::mt19937_64& rng, const std::string& g) {
   for (int side = 0; side < 2; ++side) {
     Shape s = Box{Eigen::Vector3d(w, depth, h)};
     const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * w);
+    const double friction = Friction(rng), mass = UniformIn(rng, 0.3, 2.0);
     out.objects.push_back(MakeObject(g + (side == 0 ? "_left" : "_right"), s,
-                                     Eigen::Vector3d(x, 0, 0.5 * h), UniformIn(rng, 0.3, 2.0),
-                                     Friction(rng)));
+                                     Eigen::Vector3d(x, 0, 0.5 * h), mass, friction));
   }
   Shape board = Box{Eigen::Vector3d(L, bw, t)};
+  const double board_friction = Friction(rng), board_mass = UniformIn(rng, 0.1, 0.6);
   out.objects.push_back(MakeObject(g + "_board", board, Eigen::Vector3d(0, 0, h + kGap + 0.5 * t),
-                                   UniformIn(rng, 0.1, 0.6), Friction(rng)));
+                                   board_mass, board_friction));
   return out;
 }
 
@@ -241,9 +248,9 @@ Group Counterweight(std::mt19937_64& rng, const std::string& g, bool shifted) {
   // Counterweight mass: 2.5-4 times what balances the board about the right edge.
   const double needed = mb * (c - e) / (e - xc);
   const double mc = std::clamp(needed * UniformIn(rng, 2.5, 4.0), 0.05, 2.0);
+  const double support_friction = UniformIn(rng, 0.5, 0.9), support_mass = UniformIn(rng, 0.8, 2.0);
   out.objects.push_back(MakeObject(g + "_support", Box{Eigen::Vector3d(w, bw + 0.02, h)},
-                                   Eigen::Vector3d(0, 0, 0.5 * h), UniformIn(rng, 0.8, 2.0),
-                                   UniformIn(rng, 0.5, 0.9)));
+                                   Eigen::Vector3d(0, 0, 0.5 * h), support_mass, support_friction));
   Object board =
       MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)},
                  Eigen::Vector3d(c, 0, h + kGap + 0.5 * t), mb, UniformIn(rng, 0.5, 0.9));
@@ -280,11 +287,13 @@ Group Leaning(std::mt19937_64& rng, const std::string& g) {
   const double xe = h / std::tan(theta);
   const double x0 = -0.5 * (xe + sx);  // foot corner, so the group is centred
   const Eigen::Vector3d c = Eigen::Vector3d(x0, 0, kGap) + 0.5 * L * u + 0.5 * t * n;
+  const double box_friction = UniformIn(rng, 0.8, 0.9), box_mass = UniformIn(rng, 0.8, 2.0);
   out.objects.push_back(MakeObject(g + "_box", Box{Eigen::Vector3d(sx, sy, h)},
-                                   Eigen::Vector3d(x0 + xe + 0.5 * sx, 0, 0.5 * h),
-                                   UniformIn(rng, 0.8, 2.0), UniformIn(rng, 0.8, 0.9)));
-  Object board = MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c,
-                            UniformIn(rng, 0.05, 0.3), UniformIn(rng, 0.8, 0.9));
+                                   Eigen::Vector3d(x0 + xe + 0.5 * sx, 0, 0.5 * h), box_mass,
+                                   box_friction));
+  const double board_friction = UniformIn(rng, 0.8, 0.9), board_mass = UniformIn(rng, 0.05, 0.3);
+  Object board =
+      MakeObject(g + "_board", Box{Eigen::Vector3d(L, bw, t)}, c, board_mass, board_friction);
   board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
   out.objects.push_back(board);
   return out;
@@ -313,14 +322,16 @@ Group CylinderUpright(std::mt19937_64& rng, int count, const std::string& g) {
   const double r = UniformIn(rng, 0.02, 0.06);
   const double height = UniformIn(rng, 0.05, std::min(0.2, 5 * r));
   Shape cyl = Cylinder{r, height};
-  out.objects.push_back(MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, 0.5 * height + kGap),
-                                   Mass(rng, cyl), Friction(rng)));
+  const double friction = Friction(rng), mass = Mass(rng, cyl);
+  out.objects.push_back(
+      MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, 0.5 * height + kGap), mass, friction));
   if (count == 2) {
     const double s = UniformIn(rng, 1.5 * r, 4 * r), tz = UniformIn(rng, 0.02, 0.06);
     Shape top = Box{Eigen::Vector3d(s, s, tz)};
+    const double top_friction = Friction(rng), top_mass = std::min(Mass(rng, top), 1.0);
     out.objects.push_back(MakeObject(g + "_top", top,
-                                     Eigen::Vector3d(0, 0, height + 2 * kGap + 0.5 * tz),
-                                     std::min(Mass(rng, top), 1.0), Friction(rng)));
+                                     Eigen::Vector3d(0, 0, height + 2 * kGap + 0.5 * tz), top_mass,
+                                     top_friction));
   }
   return out;
 }
@@ -330,8 +341,8 @@ Group CylinderLying(std::mt19937_64& rng, const std::string& g) {
   Group out;
   const double r = UniformIn(rng, 0.02, 0.06), length = UniformIn(rng, 0.06, 0.25);
   Shape cyl = Cylinder{r, length};
-  Object o = MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, r + kGap), Mass(rng, cyl),
-                        Friction(rng));
+  const double friction = Friction(rng), mass = Mass(rng, cyl);
+  Object o = MakeObject(g + "_cylinder", cyl, Eigen::Vector3d(0, 0, r + kGap), mass, friction);
   o.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()));
   out.objects.push_back(o);
   return out;
@@ -347,10 +358,11 @@ Group Cradle(std::mt19937_64& rng, const std::string& g) {
   const double ms = std::clamp(UniformIn(rng, 200, 900) * ShapeVolume(Sphere{r}), 0.05, 1.0);
   for (int side = 0; side < 2; ++side) {
     const double x = (side == 0 ? -1 : 1) * (0.5 * gap + 0.5 * bx);
-    out.objects.push_back(
-        MakeObject(g + (side == 0 ? "_left" : "_right"), Box{Eigen::Vector3d(bx, by, h)},
-                   Eigen::Vector3d(x, 0, 0.5 * h), std::min(2.0, UniformIn(rng, 2.0, 4.0) * ms),
-                   UniformIn(rng, 0.5, 0.9)));
+    const double friction = UniformIn(rng, 0.5, 0.9),
+                 mass = std::min(2.0, UniformIn(rng, 2.0, 4.0) * ms);
+    out.objects.push_back(MakeObject(g + (side == 0 ? "_left" : "_right"),
+                                     Box{Eigen::Vector3d(bx, by, h)},
+                                     Eigen::Vector3d(x, 0, 0.5 * h), mass, friction));
   }
   out.objects.push_back(MakeObject(
       g + "_sphere", Sphere{r},
@@ -371,12 +383,13 @@ Group Drop(std::mt19937_64& rng, int count, const std::string& g, const PileOpti
     } else {
       const double r = UniformIn(rng, 0.02, 0.06);
       Shape cyl = Cylinder{r, UniformIn(rng, 0.04, 0.15)};
-      o = MakeObject(id, cyl, Eigen::Vector3d::Zero(), Mass(rng, cyl), Friction(rng));
+      const double friction = Friction(rng), mass = Mass(rng, cyl);
+      o = MakeObject(id, cyl, Eigen::Vector3d::Zero(), mass, friction);
     }
     o.orientation_WB = RandomRotation(rng);
     const double radius = ShapeBoundingRadius(o.shape);
-    o.position_WB =
-        Eigen::Vector3d(UniformIn(rng, -0.05, 0.05), UniformIn(rng, -0.05, 0.05), z + radius);
+    const double y = UniformIn(rng, -0.05, 0.05), x = UniformIn(rng, -0.05, 0.05);
+    o.position_WB = Eigen::Vector3d(x, y, z + radius);
     z += 2 * radius + 0.005;
     out.objects.push_back(o);
   }

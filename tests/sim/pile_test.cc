@@ -4,13 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <set>
 #include <string>
 
 #include "scenes/scene_io.h"
+#include "sim/heap.h"
 
 namespace supportbench {
 namespace {
+
+// FNV-1a hashes of SceneToJson of the drawn (unsettled) scenes of seed 5000 (see below).
+constexpr std::uint64_t kGroupsDraw5000 = 13177759201924681839ull;
+constexpr std::uint64_t kHeapDraw5000 = 15197344336986975352ull;
 
 // Raw mt19937_64 output is standardised: the 10000th draw from the default seed is fixed (the
 // piles' draws map it to values through core/random.h, tested there).
@@ -18,6 +24,29 @@ TEST(PileTest, RngIsPortable) {
   std::mt19937_64 engine;  // default seed 5489
   for (int i = 1; i < 10000; ++i) engine();
   EXPECT_EQ(engine(), 9981545732273789042ull);
+}
+
+// FNV-1a, 64 bit: a hash with no dependence on the standard library's implementation.
+std::uint64_t Fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// The draws of a seed are fixed to the bit, whatever compiler built this: C++ leaves the order
+// of a call's arguments unspecified, so two draws in one call (GCC evaluates them last first,
+// Clang first first) made scenes depend on the compiler. The hashes are of the drawn scenes of
+// seed 5000 in both families as this commit's GCC build draws them; a change of the scene
+// writer changes them too (then recompute them, and check that generated sets are unchanged).
+TEST(PileTest, DrawsAreTheSameWithAnyCompiler) {
+  PileOptions groups;
+  groups.family = FamilyChoice::kGroups;
+  std::mt19937_64 a(5000);
+  EXPECT_EQ(Fnv1a(SceneToJson(DrawPile(a, groups).scene)), kGroupsDraw5000);
+  PileOptions heap;
+  heap.family = FamilyChoice::kHeap;
+  std::mt19937_64 b(5000);
+  EXPECT_EQ(Fnv1a(SceneToJson(DrawHeap(b, heap).scene)), kHeapDraw5000);
 }
 
 // The same seed draws the same pile and different seeds draw different piles (a draw that

@@ -128,8 +128,14 @@ PY
 }
 
 # SOAK_FROM=perceive starts at step 2 on the sets in WORKDIR from an earlier run whose step 1
-# passed (checked again here), e.g. with a binary rebuilt after a step 2 or 3 fix.
+# passed (checked again here), e.g. with a binary rebuilt after a step 2 or 3 fix. What steps
+# 2 and 3 wrote before is removed first: perceive and table would resume from it.
 if [[ "${SOAK_FROM:-}" == perceive ]]; then
+  for set in "$WORK/ref" "$WORK/killed"; do
+    find "$set/scenes" \( -name perceived_scene.json -o -name perception_report.json -o \
+      -name robot_runs.json \) -delete
+  done
+  rm -f "$WORK/ref_table.json" "$WORK/killed_table.json"
   same_tree "$WORK/ref" "$WORK/killed" "generate (from an earlier run)"
   skip_generate=1
 else
