@@ -12,6 +12,8 @@
 # measured progress, so a failing run can be repeated closely. Exit 0 only if every
 # comparison holds. SOAK_KEEP_REF=1 keeps an uninterrupted reference set from an earlier
 # run of this script in WORKDIR (generated, not yet perceived) instead of generating it again.
+# SOAK_ONLY=generate stops after step 1. Run a copy of this script, not this file: bash reads
+# a script as it goes, so editing it under a running soak changes what the soak does.
 set -euo pipefail
 SB="$1"
 WORK="$2"
@@ -159,6 +161,9 @@ if ((!skip_generate)); then
   kill_loop "$gen_ms" "$WORK/killed/scenes/*/stats.json" "$COUNT" "$SB" generate --count "$COUNT" \
     --seed 5000 --views "$VIEWS" --out "$WORK/killed" --threads 2
   same_tree "$WORK/ref" "$WORK/killed" "generate"
+fi
+if [[ "${SOAK_ONLY:-}" == generate ]]; then
+  exit 0
 fi
 
 # Perception of both sets (skips scenes done before a kill).
