@@ -41,39 +41,42 @@ items_done() {
 }
 
 # kill_loop MAX_MS GLOB TOTAL CMD...: runs CMD to completion, killing it with SIGKILL KILLS
-# times at random moments, resuming after each; then runs it to the end. Each delay is drawn
-# from [0.2 s, min(1.5 T / (kills left), T / 2)], T the time left: from the rate the last run finished
-# items at (files matching GLOB, out of TOTAL), or from MAX_MS (the uninterrupted run's
-# time) until a run has finished one, so the kills spread over the whole run at any machine
-# load instead of the first few resumptions finishing it. Fewer kills than KILLS (the command
+# times, resuming after each; then runs it to the end. Kill moments follow progress, not the
+# clock, so a change of machine load cannot make the runs outpace the kills: each run is
+# killed once a seeded random number of further items (files matching GLOB, out of TOTAL)
+# has finished, drawn so the kills spread over the whole set and at least one item per kill
+# still to come is left, plus a seeded random delay of up to half an item's measured time
+# (so kills land inside an item, and its writes, not only between items). MAX_MS (the
+# uninterrupted run's time) gives the first item time. Fewer kills than KILLS (a run
 # finished first) fail the soak: it would not show what it claims.
 kill_loop() {
   local max_ms="$1" glob="$2" total="$3"
   shift 3
   ((total > 0)) || total=1
-  local kills=0 tries=0 ms_per_item=$((max_ms / total + 1))
-  while ((kills < KILLS && tries < 4 * KILLS)); do
-    tries=$((tries + 1))
-    local before left_ms span_ms delay_ms
+  local kills=0 ms_per_item=$((max_ms / total + 1))
+  while ((kills < KILLS)); do
+    local before spare target extra_ms start_ms pid
     before=$(items_done "$glob")
-    left_ms=$(((total - before) * ms_per_item))
-    span_ms=$((3 * left_ms / (2 * (KILLS - kills))))
-    ((span_ms < left_ms / 2)) || span_ms=$((left_ms / 2))
-    span_ms=$((span_ms + 1))
-    delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % span_ms))
+    spare=$((total - before - (KILLS - kills)))  # items that may finish before this kill
+    ((spare >= 0)) || spare=0
+    target=$((before + (RANDOM * 32768 + RANDOM) % (2 * spare / (KILLS - kills) + 1)))
+    ((target <= before + spare)) || target=$((before + spare))
+    extra_ms=$(((RANDOM * 32768 + RANDOM) % (ms_per_item / 2 + 1)))
+    start_ms=$(($(date +%s%N) / 1000000))
     "$@" >/dev/null 2>&1 &
-    local pid=$!
-    sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
-    if kill -0 "$pid" 2>/dev/null; then
-      kill -KILL "$pid" 2>/dev/null || true
-      wait "$pid" 2>/dev/null || true
-      kills=$((kills + 1))
-      local finished=$(($(items_done "$glob") - before))
-      ((finished > 0)) && ms_per_item=$((delay_ms / finished + 1))
-    else
+    pid=$!
+    while kill -0 "$pid" 2>/dev/null && (($(items_done "$glob") < target)); do sleep 0.1; done
+    sleep "$(printf '%d.%03d' $((extra_ms / 1000)) $((extra_ms % 1000)))"
+    if ! kill -0 "$pid" 2>/dev/null; then
       wait "$pid" || { log "command failed on its own: $*"; return 1; }
-      break  # finished before the kill: the rest of the kills have nothing to interrupt
+      break  # finished before the kill: nothing is left to interrupt
     fi
+    kill -KILL "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    kills=$((kills + 1))
+    local finished=$(($(items_done "$glob") - before))
+    local run_ms=$(($(date +%s%N) / 1000000 - start_ms))
+    ((finished > 0)) && ms_per_item=$((run_ms / finished + 1))
   done
   log "$kills kills ($*)"
   if ((kills < KILLS)); then
