@@ -113,6 +113,10 @@ void BM_SeaPile20(benchmark::State& state) {
     solves = ex.sea->lp_solves;
     iterations = ex.sea->lp_iterations;
     edges = ex.graph.num_edges();
+    if (ex.sea->failed) {
+      state.SkipWithError(("sea failed: " + ex.sea->lp_status).c_str());
+      break;
+    }
   }
   state.counters["lp_solves"] = solves;
   state.counters["lp_iterations"] = static_cast<double>(iterations);
@@ -125,7 +129,15 @@ void BM_SeaGrid(benchmark::State& state) {
   ExtractorOptions options;
   options.strategy = Strategy::Parse("sea");
   int solves = 0;
-  for (auto _ : state) solves = ExtractSupport(scene, options).sea->lp_solves;
+  for (auto _ : state) {
+    const Extraction ex = ExtractSupport(scene, options);
+    solves = ex.sea->lp_solves;
+    // A failed analysis stops early: its time is not the time of the analysis.
+    if (ex.sea->failed) {
+      state.SkipWithError(("sea failed: " + ex.sea->lp_status).c_str());
+      break;
+    }
+  }
   state.counters["lp_solves"] = solves;
   state.SetComplexityN(state.range(0));
 }
