@@ -139,7 +139,6 @@ void BM_SeaGrid(benchmark::State& state) {
     }
   }
   state.counters["lp_solves"] = solves;
-  state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_SeaGrid)
     ->Arg(200)
@@ -147,8 +146,7 @@ BENCHMARK(BM_SeaGrid)
     ->Arg(1000)
     ->Arg(2000)
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Complexity(benchmark::oN);
+    ->Iterations(1);  // no Complexity(): a fit over a failed (skipped) run crashed the run
 
 }  // namespace
 }  // namespace supportbench
