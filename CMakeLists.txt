@@ -129,17 +129,18 @@ function(supportbench_add_test name)
   target_compile_definitions(${name} PRIVATE
     SUPPORTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SUPPORTBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  # gtest's TempDir() is TEST_TMPDIR: one folder per build tree, so the fixed scratch names
-  # of two suites running at once (build/ and build-asan/, or two clones) never collide.
-  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_tmp)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}"
-    ENVIRONMENT "TEST_TMPDIR=${CMAKE_BINARY_DIR}/test_tmp/")
+    ENVIRONMENT "TEST_TMPDIR=${SUPPORTBENCH_TEST_TMPDIR}/")
 endfunction()
 
 if(SUPPORTBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # gtest's TempDir() is TEST_TMPDIR: one folder per build tree, so the fixed scratch names
+  # of two suites running at once (build/ and build-asan/, or two clones) never collide.
+  set(SUPPORTBENCH_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test_tmp)
+  file(MAKE_DIRECTORY ${SUPPORTBENCH_TEST_TMPDIR})
 endif()
 
 # Dependencies point one way: tools -> bench -> robot -> sim -> scenes -> core (perception and

@@ -101,6 +101,13 @@ BENCHMARK(BM_LoadAndExtractGrid)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
 
+// A failed analysis stops early, so its time is not that of the analysis: the run is
+// reported as an error instead. True if it was.
+bool SkippedAsFailed(const SeaAnalysis& sea, benchmark::State& state) {
+  if (sea.failed) state.SkipWithError(("sea failed: " + sea.lp_status).c_str());
+  return sea.failed;
+}
+
 // sea on the pile: contacts, regions, the nominal LP and every removal under all 11 samples.
 void BM_SeaPile20(benchmark::State& state) {
   const Scene scene = Pile20();
@@ -113,10 +120,7 @@ void BM_SeaPile20(benchmark::State& state) {
     solves = ex.sea->lp_solves;
     iterations = ex.sea->lp_iterations;
     edges = ex.graph.num_edges();
-    if (ex.sea->failed) {
-      state.SkipWithError(("sea failed: " + ex.sea->lp_status).c_str());
-      break;
-    }
+    if (SkippedAsFailed(*ex.sea, state)) break;
   }
   state.counters["lp_solves"] = solves;
   state.counters["lp_iterations"] = static_cast<double>(iterations);
@@ -132,11 +136,7 @@ void BM_SeaGrid(benchmark::State& state) {
   for (auto _ : state) {
     const Extraction ex = ExtractSupport(scene, options);
     solves = ex.sea->lp_solves;
-    // A failed analysis stops early: its time is not the time of the analysis.
-    if (ex.sea->failed) {
-      state.SkipWithError(("sea failed: " + ex.sea->lp_status).c_str());
-      break;
-    }
+    if (SkippedAsFailed(*ex.sea, state)) break;
   }
   state.counters["lp_solves"] = solves;
 }
