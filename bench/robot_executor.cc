@@ -278,7 +278,7 @@ struct RobotSceneRunner {
         const RobotRun* truth = truth_it == st.runs.end() ? nullptr : &truth_it->second;
         const double end_s = std::max(naive.simulated_s, truth ? truth->simulated_s : 0.0);
         if (!Kept(naive.outcome) || kept >= count) {
-          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message});
+          st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message, ""});
         } else if (const std::string why = Unsettled(fresh[i].task.target, end_s); !why.empty()) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "", why});
         } else if (d == "refused" || !truth) {

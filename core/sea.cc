@@ -7,13 +7,11 @@
 // (n + mu t_e), beta_e >= 0, pushing the object on the normal's side away from the other.
 // Each object of C has 6 balance rows (force over its weight, torque about its centre of mass
 // over weight times bounding radius) with an L1 slack pair per row; the objective is the sum
-// of slacks. Contacts between C and dynamic objects outside C keep the forces of the nominal
-// solution of the whole scene (so objects outside C stay balanced); contacts with static
-// objects are free. A removal starts with C = the removed object's neighbours; objects that
-// cannot balance first widen C by their neighbours and, once that no longer helps, fall
-// (they are removed with their contacts) and the LP runs again, until nothing more falls.
-// A connected group of dynamic objects touching nothing static falls at once (gravity has no
-// counterpart), without an LP.
+// of slacks. C is every dynamic object for the rest LP and for the removals (warm re-solves,
+// see SceneLp). Large scenes first try a local C around the removed object, whose contacts
+// with dynamic objects outside C keep the forces of the rest solution (so objects outside C
+// stay balanced); it can only show that nothing falls (see SettlesLocally). Contacts with
+// static objects are always free.
 #include "core/sea.h"
 
 #include <Clp_C_Interface.h>
@@ -332,6 +330,7 @@ void LoadModel(const BuiltLp& built, int iteration_limit, const LpModel& model) 
 struct LpWork {
   int solves = 0;
   long iterations = 0;
+  int local_settled = 0;  // removals a local LP settled (no whole-scene re-solve)
 };
 
 // Runs the dual simplex from the model's current basis, and counts it.
@@ -536,111 +535,51 @@ class SceneLp {
   std::vector<unsigned char> status_;
 };
 
-// The equilibrium state of one question: what is gone, which objects the LP covers.
-class Chain {
- public:
-  Chain(const Model& m, const Params& prm, const PatchForces& fixed,
-        const std::vector<double>& allowance, const SeaOptions& options, LpWork* work)
-      : m_(m),
-        prm_(prm),
-        fixed_(fixed),
-        allowance_(allowance),
-        tol_(options.slack_tolerance),
-        iteration_limit_(options.lp_iteration_limit),
-        work_(work),
-        gone_(m.bodies.size(), 0),
-        in_c_(m.bodies.size(), 0) {}
-
-  void Remove(int i) { gone_[i] = 1; }
-  void Cover(int i) {
-    if (m_.bodies[i].dynamic && !gone_[i] && !in_c_[i]) in_c_[i] = 1, c_.push_back(i);
+// The local test of one removal (large scenes). The LP covers the removed object's dynamic
+// neighbours, widened by the neighbours of objects that cannot balance, at most `widenings`
+// times; contacts to dynamic objects outside keep their rest forces. Settled (true) if every
+// covered object balances within its rest slack: the local forces with the rest forces
+// elsewhere are then an equilibrium of the whole scene in which no object is worse than at
+// rest, so nothing falls. A local LP cannot show that something falls (objects outside
+// could still help), so otherwise, and when the removal cuts objects off from everything
+// static, the removal is undecided (false) and the whole-scene LP decides. `status` gets the
+// reason of a solver failure (then `*ok` is false).
+bool SettlesLocally(const Model& m, const Params& prm, const LpResult& rest, int removed,
+                    const SeaOptions& options, LpWork* work, bool* ok, std::string* status) {
+  const int n = static_cast<int>(m.bodies.size());
+  std::vector<char> gone(n, 0), in_c(n, 0);
+  gone[removed] = 1;
+  const std::vector<char> grounded = GroundedMask(m, gone);
+  for (int i = 0; i < n; ++i) {
+    if (m.grounded_at_rest[i] && !grounded[i] && !gone[i]) return false;
   }
-  void CoverNeighbours(int i) {
-    for (int k : m_.patches_of[i]) Cover(Other(m_.patches[k], i));
-  }
-  bool Fell(int i) const { return fallen_mask_.size() > 0 && fallen_mask_[i]; }
-
-  // Widens or drops until every covered object balances. False on a solver failure.
-  bool Run(std::string* status) {
-    fallen_mask_.assign(m_.bodies.size(), 0);
-    // Covered objects the removal cut off from everything static fall before any LP.
-    const std::vector<char> grounded = GroundedMask(m_, gone_);
-    std::vector<int> cut_off;
-    for (int i : c_) {
-      if (!grounded[i] && m_.grounded_at_rest[i]) cut_off.push_back(i);
+  std::vector<int> c;
+  const auto cover_neighbours = [&](int i) {
+    for (int k : m.patches_of[i]) {
+      const int j = Other(m.patches[k], i);
+      if (m.bodies[j].dynamic && !gone[j] && !in_c[j]) in_c[j] = 1, c.push_back(j);
     }
-    DropUngrounded(cut_off);
-    for (size_t guard = 0; guard < 4 * m_.bodies.size() + 8 && !c_.empty(); ++guard) {
-      const LpResult r =
-          SolveLp(m_, prm_, c_, in_c_, gone_, &fixed_, false, iteration_limit_, work_);
-      if (!r.ok) {
-        *status = r.status;
-        return false;
-      }
-      std::vector<int> unbalanced;
-      for (int i : c_) {
-        if (r.slack[i] > allowance_[i] + tol_) unbalanced.push_back(i);
-      }
-      if (unbalanced.empty()) return true;
-      if (DropUngrounded(unbalanced)) continue;
-      const size_t before = c_.size();
-      for (int i : unbalanced) CoverNeighbours(i);
-      if (c_.size() > before) continue;
-      for (int i : unbalanced) Fall(i);
-      for (int i : unbalanced) CoverNeighbours(i);
+  };
+  cover_neighbours(removed);
+  for (int widening = 0;; ++widening) {
+    const LpResult r =
+        SolveLp(m, prm, c, in_c, gone, &rest.forces, false, options.lp_iteration_limit, work);
+    if (!r.ok) {
+      *ok = false;
+      *status = r.status;
+      return false;
     }
-    return true;
-  }
-
- private:
-  void Fall(int i) {
-    gone_[i] = 1;
-    fallen_mask_[i] = 1;
-    if (in_c_[i]) {
-      in_c_[i] = 0;
-      c_.erase(std::find(c_.begin(), c_.end(), i));
+    std::vector<int> unbalanced;
+    for (int i : c) {
+      if (r.slack[i] > rest.slack[i] + options.slack_tolerance) unbalanced.push_back(i);
     }
+    if (unbalanced.empty()) return true;
+    if (widening == options.local_widenings) return false;
+    const size_t before = c.size();
+    for (int i : unbalanced) cover_neighbours(i);
+    if (c.size() == before) return false;
   }
-  // Groups of unbalanced objects whose connected dynamic neighbourhood touches nothing
-  // static fall whole. True if any did.
-  bool DropUngrounded(const std::vector<int>& unbalanced) {
-    bool dropped = false;
-    for (int start : unbalanced) {
-      if (gone_[start]) continue;
-      std::vector<char> seen(m_.bodies.size(), 0);
-      std::vector<int> group{start};
-      seen[start] = 1;
-      bool grounded = false;
-      for (size_t q = 0; q < group.size() && !grounded; ++q) {
-        for (int k : m_.patches_of[group[q]]) {
-          const int j = Other(m_.patches[k], group[q]);
-          if (gone_[j] || seen[j]) continue;
-          if (!m_.bodies[j].dynamic) {
-            grounded = true;
-            break;
-          }
-          seen[j] = 1;
-          group.push_back(j);
-        }
-      }
-      if (grounded) continue;
-      for (int i : group) Fall(i);
-      for (int i : group) CoverNeighbours(i);
-      dropped = true;
-    }
-    return dropped;
-  }
-
-  const Model& m_;
-  const Params& prm_;
-  const PatchForces& fixed_;
-  const std::vector<double>& allowance_;
-  double tol_;
-  int iteration_limit_;
-  LpWork* work_;
-  std::vector<char> gone_, in_c_, fallen_mask_;
-  std::vector<int> c_;
-};
+}
 
 Params MakeParams(const Model& m, const SeaSample& s, double fraction) {
   Params p;
@@ -677,6 +616,7 @@ void SeaOptions::Validate() const {
               "in [0, 64]", com_directions);
   ThrowUnless(std::isfinite(com_fraction) && com_fraction >= 0 && com_fraction <= 1,
               "sea options: com_fraction", "in [0, 1]", com_fraction);
+  ThrowUnless(local_widenings >= 0, "sea options: local_widenings", ">= 0", local_widenings);
   ThrowUnless(lp_iteration_limit >= 0, "sea options: lp_iteration_limit", ">= 0",
               lp_iteration_limit);
   ThrowUnless(std::isfinite(slack_tolerance) && slack_tolerance > 0, "sea options: slack_tolerance",
@@ -741,11 +681,11 @@ struct SampleOutcome {
 
 // One sample: the rest solution (the baseline its removals are judged against), then every
 // removal. The rest LP is the whole scene's, started from `basis` (another sample's rest
-// basis) when that is not empty; its own rest basis is left there. Small scenes (`global`)
-// keep that LP warm in Clp for the removals; large ones solve local LPs around the removed
-// object (see Chain).
+// basis) when that is not empty; its own rest basis is left there. Removals re-solve that LP
+// warm; with `local_first` (large scenes), a local LP around the removed object is tried
+// first and spares the re-solve when it shows that nothing falls (see SettlesLocally).
 SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& prm,
-                            const SeaOptions& options, bool global,
+                            const SeaOptions& options, bool local_first,
                             const std::vector<std::vector<int>>& neighbours,
                             std::vector<unsigned char>* basis, LpWork* work) {
   const int n = static_cast<int>(m.bodies.size());
@@ -768,16 +708,10 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     if (neighbours[a].empty() || CarriesNothing(m, rest.forces, a)) continue;
     std::string status;
     bool ok = true;
-    if (global) {
-      ok = scene_lp.Remove(a, &out.fell[a], work, &status);
-    } else {
-      Chain without(m, prm, rest.forces, rest.slack, options, work);
-      without.Remove(a);
-      without.CoverNeighbours(a);
-      ok = without.Run(&status);
-      out.fell[a].assign(n, 0);
-      for (int i = 0; i < n; ++i) out.fell[a][i] = without.Fell(i) ? 1 : 0;
-    }
+    const bool settled =
+        local_first && SettlesLocally(m, prm, rest, a, options, work, &ok, &status);
+    work->local_settled += settled ? 1 : 0;
+    if (ok && !settled) ok = scene_lp.Remove(a, &out.fell[a], work, &status);
     if (!ok) {
       out.ok = false;
       out.status = "removing " + scene.objects[a].id + ": " + status;
@@ -810,7 +744,7 @@ SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& c
   const std::vector<std::vector<int>> neighbours = DynamicNeighbours(m);
   const int dynamic = static_cast<int>(
       std::count_if(m.bodies.begin(), m.bodies.end(), [](const Body& b) { return b.dynamic; }));
-  const bool global = dynamic <= options.global_lp_max_objects;
+  const bool local_first = dynamic > options.local_test_above_objects;
   out.removals.resize(n);
   for (int a = 0; a < n; ++a) out.removals[a].removed = a;
   out.object_slack.assign(n, 0);
@@ -821,9 +755,10 @@ SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& c
   for (size_t s = 0; s < out.samples.size(); ++s) {
     const Params prm = MakeParams(m, out.samples[s], options.com_fraction);
     const SampleOutcome sample =
-        AnalyzeSample(scene, m, prm, options, global, neighbours, &basis, &work);
+        AnalyzeSample(scene, m, prm, options, local_first, neighbours, &basis, &work);
     out.lp_solves = work.solves;
     out.lp_iterations = work.iterations;
+    out.local_settled = work.local_settled;
     if (!sample.ok) {
       out.failed = true;
       out.lp_status = "sample " + out.samples[s].name + ", " + sample.status;

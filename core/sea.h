@@ -30,10 +30,16 @@ struct SeaOptions {
   // present, under the same sample, by more than this. (The scene is at rest; an object the
   // model cannot balance at rest is judged by how much worse it gets.)
   double slack_tolerance = 1e-4;
-  // Scenes with at most this many dynamic objects keep one whole-scene LP per sample and
-  // re-solve it warm for each removal; larger ones solve local LPs around the removed object
-  // (contacts to objects outside keep their rest forces), widened while objects cannot balance.
-  int global_lp_max_objects = 150;
+  // Every removal is decided by re-solving the whole scene's LP warm from its rest basis.
+  // Scenes with more than this many dynamic objects first try a local LP around the removed
+  // object (contacts to objects outside keep their rest forces), widened by the neighbours of
+  // objects that cannot balance at most local_widenings times: if everything in it balances,
+  // nothing falls and the whole-scene LP is not needed. Where the model balances the scene at
+  // rest the two agree (up to slack_tolerance); with objects unbalanced at rest, a settled
+  // local LP means "no object worse than at rest", which the whole-scene LP's optimum need not
+  // pick.
+  int local_test_above_objects = 150;
+  int local_widenings = 2;
   // Simplex iterations allowed per LP; reaching it is a solver failure.
   int lp_iteration_limit = 100000;
   RegionOptions regions;
@@ -81,6 +87,9 @@ struct SeaAnalysis {
   std::vector<SeaSample> samples;
   int lp_solves = 0;
   long lp_iterations = 0;  // simplex iterations over all solves
+  // Removals (over all samples) that a local LP showed to make nothing fall, sparing the
+  // whole-scene re-solve (scenes above local_test_above_objects only).
+  int local_settled = 0;
 };
 
 // Runs the analysis on a scene with its contacts (from ComputeContacts). Throws

@@ -17,6 +17,7 @@ nlohmann::json SeaJson(const Scene& scene, const SeaAnalysis& sea) {
   j["failed"] = sea.failed;
   j["lp_solves"] = sea.lp_solves;
   j["lp_iterations"] = sea.lp_iterations;
+  j["local_settled"] = sea.local_settled;
   j["warnings"] = sea.warnings;
   j["regions"] = nlohmann::json::array();
   for (const ContactRegion& r : sea.regions) {

@@ -229,13 +229,46 @@ TEST(Sea, CylinderCradleNeedsBothSides) {
   }
 }
 
-TEST(Sea, LocalLpsAgreeWithTheWholeSceneLp) {
-  // Large scenes solve local LPs around the removed object; on these cases both must agree.
-  SeaOptions local;
-  local.global_lp_max_objects = 0;
-  for (const Scene& s : {Fig3b(), Leaning()}) {
-    EXPECT_EQ(Analyze(s, local).all, Analyze(s).all) << s.name;
+// A brick grid: `layers` layers of side x side boxes, every other layer shifted by half a
+// box, so each box rests on up to four below and its edge boxes overhang by half.
+Scene BrickGrid(int side, int layers) {
+  Scene s;
+  s.name = "brick-grid";
+  s.objects.push_back(MakeTable());
+  for (int layer = 0; layer < layers; ++layer) {
+    const double shift = (layer % 2) * 0.05;
+    for (int i = 0; i < side * side; ++i) {
+      s.objects.push_back(
+          MakeBox("b" + std::to_string(s.objects.size() - 1), {0.1, 0.1, 0.05},
+                  {(i % side) * 0.1 + shift, (i / side) * 0.1 + shift, 0.025 + 0.05 * layer}));
+    }
   }
+  return s;
+}
+
+TEST(Sea, LocalLpsAgreeWithTheWholeSceneLp) {
+  // Large scenes first try local LPs around the removed object; a local LP can only settle a
+  // removal (nothing falls), never drop an object, so the graphs are those of the whole-scene
+  // LP. On the grid a local LP settles most removals, and the rest (edge boxes that do fall,
+  // and the table) go to the whole-scene LP.
+  SeaOptions local;
+  local.local_test_above_objects = 0;
+  SeaOptions tight = local;
+  tight.local_widenings = 0;
+  for (const Scene& s : {Fig3b(), Leaning(), BrickGrid(3, 2)}) {
+    const SeaRun whole = Analyze(s);
+    EXPECT_EQ(whole.analysis.local_settled, 0) << s.name;
+    for (const SeaOptions& options : {local, tight}) {
+      const SeaRun r = Analyze(s, options);
+      ASSERT_FALSE(r.analysis.failed) << r.analysis.lp_status;
+      EXPECT_EQ(r.all, whole.all) << s.name << ", widenings " << options.local_widenings;
+    }
+  }
+  const Scene grid = BrickGrid(3, 2);
+  const SeaRun r = Analyze(grid, local);
+  EXPECT_GT(r.analysis.local_settled, 0);
+  EXPECT_GT(r.all.num_edges(), 0);  // some removals drop objects: decided by the whole LP
+  EXPECT_GT(r.analysis.local_settled, Analyze(grid, tight).analysis.local_settled);
 }
 
 TEST(Sea, SamplesAreExplicitAndDeterministic) {
