@@ -1,7 +1,8 @@
 // Extractor speed: a 20-object pile (target <= 2 ms median) and layered grids of boxes
 // from 200 to 2000 objects (target <= 2 s at 2000 including load; growth ~ n log n).
 // The sea strategy (static equilibrium analysis, every removal under every sample): the
-// 20-object pile (target <= 50 ms on one core) and the grids (target <= 5 s at 2000).
+// 20-object pile (target <= 50 ms on one core) and grids of 200 and 500 boxes (target
+// <= 5 s at 2000, not met: see README, Speed).
 //   build/bench/bench_extract_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
@@ -140,13 +141,10 @@ void BM_SeaGrid(benchmark::State& state) {
   }
   state.counters["lp_solves"] = solves;
 }
-BENCHMARK(BM_SeaGrid)
-    ->Arg(200)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);  // no Complexity(): a fit over a failed (skipped) run crashed the run
+// 1000 and 2000 boxes are not registered: at 500 the exact analysis already takes most of an
+// hour on a 2-core machine (README, Speed), so a default run of this binary would not end.
+// no Complexity(): a fit over a failed (skipped) run crashed the run.
+BENCHMARK(BM_SeaGrid)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace supportbench

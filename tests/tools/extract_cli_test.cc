@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "cli_test.h"
 #include "scenes/scene_io.h"
@@ -49,6 +50,19 @@ TEST(ExtractCli, SeaWritesRegionsLpStatusAndSlacks) {
   const auto certain = RunCli("extract " + kFig3b + " --strategy sea-certain");
   ASSERT_EQ(certain.exit_code, 0) << certain.err;
   EXPECT_FALSE(ParseGraph(certain.out, "stdout").graph.HasEdge(3, 2));
+}
+
+TEST(ExtractCli, AFailedStrategyExitsOneWithTheReasonAndWritesTheDetails) {
+  const std::string details = ::testing::TempDir() + "supportbench_extract_cli_sea_failed.json";
+  std::filesystem::remove(details);
+  const auto r =
+      RunCli("extract " + kFig3b + " --strategy sea --lp-iteration-limit 0 --details " + details);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("strategy sea failed: sample nominal, at rest: Clp status 3"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("internal error")));
+  EXPECT_EQ(r.out, "");
+  const nlohmann::json j = nlohmann::json::parse(testing::Slurp(details));
+  EXPECT_EQ(j["sea"]["failed"], true);
 }
 
 TEST(ExtractCli, BadInputExitsTwoWithAMessage) {

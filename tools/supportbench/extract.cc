@@ -19,6 +19,7 @@ struct ExtractArgs {
   std::string strategy = "a10N+UD";
   double contact_margin_m = 0.01;
   double rs_min = 0.7;
+  int lp_iteration_limit = SeaOptions{}.lp_iteration_limit;
   std::string dot_path;
   std::string details_path;
   bool summary = false;
@@ -37,6 +38,9 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
       ->capture_default_str();
   sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min on the support area ratio")
       ->capture_default_str();
+  sub.add_option("--lp-iteration-limit", args->lp_iteration_limit,
+                 "sea: simplex iterations allowed per LP; reaching it fails the strategy")
+      ->capture_default_str();
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
                  "Also write contacts, plane angles and UD ratios as JSON to this file (sea: also "
@@ -47,6 +51,7 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
     options.strategy = Strategy::Parse(args->strategy);
     options.contact_margin_m = args->contact_margin_m;
     options.rs_min = args->rs_min;
+    options.sea.lp_iteration_limit = args->lp_iteration_limit;
     options.Validate();
     const Scene scene = ReadSceneFile(args->scene_path);
     const Extraction ex = ExtractSupport(scene, options);
@@ -61,9 +66,12 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
     }
     if (!args->details_path.empty())
       WriteFileAtomic(args->details_path, ExtractionDetailsJson(scene, ex));
+    // A failed strategy (e.g. the LP solver's iteration limit) is a result, not a crash of
+    // the tool: said plainly, exit 1, no graph on stdout.
     if (ex.failed) {
-      throw std::runtime_error(args->scene_path + ": strategy " + doc.strategy +
-                               " failed: " + ex.failure);
+      std::cerr << "supportbench extract: " << args->scene_path << ": strategy " << doc.strategy
+                << " failed: " << ex.failure << "\n";
+      return 1;
     }
 
     if (args->summary) {
