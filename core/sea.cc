@@ -21,7 +21,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -536,16 +535,18 @@ class SceneLp {
 };
 
 // The local test of one removal (large scenes). The LP covers the removed object's dynamic
-// neighbours, widened by the neighbours of objects that cannot balance, at most `widenings`
-// times; contacts to dynamic objects outside keep their rest forces. Settled (true) if every
-// covered object balances within its rest slack: the local forces with the rest forces
-// elsewhere are then an equilibrium of the whole scene in which no object is worse than at
-// rest, so nothing falls. A local LP cannot show that something falls (objects outside
-// could still help), so otherwise, and when the removal cuts objects off from everything
-// static, the removal is undecided (false) and the whole-scene LP decides. `status` gets the
-// reason of a solver failure (then `*ok` is false).
+// neighbours, widened by the neighbours of objects that cannot balance, at most
+// options.local_widenings times; contacts to dynamic objects outside keep their rest forces.
+// Settled (true) if every covered object balances within its rest slack: the local forces
+// with the rest forces elsewhere are then an equilibrium of the whole scene in which no
+// object is worse than at rest, so nothing falls. (Where the scene balances at rest, the
+// whole-scene LP's optimum then has next to no slack either; with objects unbalanced at rest
+// it could load the slack differently.) A local LP cannot show that something falls
+// (objects outside could still help), so otherwise, when the removal cuts objects off from
+// everything static, and when a local LP fails, the removal is undecided (false) and the
+// whole-scene LP decides.
 bool SettlesLocally(const Model& m, const Params& prm, const LpResult& rest, int removed,
-                    const SeaOptions& options, LpWork* work, bool* ok, std::string* status) {
+                    const SeaOptions& options, LpWork* work) {
   const int n = static_cast<int>(m.bodies.size());
   std::vector<char> gone(n, 0), in_c(n, 0);
   gone[removed] = 1;
@@ -564,11 +565,7 @@ bool SettlesLocally(const Model& m, const Params& prm, const LpResult& rest, int
   for (int widening = 0;; ++widening) {
     const LpResult r =
         SolveLp(m, prm, c, in_c, gone, &rest.forces, false, options.lp_iteration_limit, work);
-    if (!r.ok) {
-      *ok = false;
-      *status = r.status;
-      return false;
-    }
+    if (!r.ok) return false;
     std::vector<int> unbalanced;
     for (int i : c) {
       if (r.slack[i] > rest.slack[i] + options.slack_tolerance) unbalanced.push_back(i);
@@ -671,7 +668,8 @@ std::vector<std::vector<int>> DynamicNeighbours(const Model& m) {
 }
 
 // What one sample predicts: every object's slack at rest and, per removed object, a mask of
-// what falls (empty when nothing can: the object exerts no force on a dynamic neighbour).
+// what falls (empty when nothing falls without a whole-scene re-solve: the object exerts no
+// force on a dynamic neighbour, or a local LP settled the removal).
 struct SampleOutcome {
   bool ok = true;
   std::string status;  // the failing solve, when !ok
@@ -708,10 +706,9 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     if (neighbours[a].empty() || CarriesNothing(m, rest.forces, a)) continue;
     std::string status;
     bool ok = true;
-    const bool settled =
-        local_first && SettlesLocally(m, prm, rest, a, options, work, &ok, &status);
+    const bool settled = local_first && SettlesLocally(m, prm, rest, a, options, work);
     work->local_settled += settled ? 1 : 0;
-    if (ok && !settled) ok = scene_lp.Remove(a, &out.fell[a], work, &status);
+    if (!settled) ok = scene_lp.Remove(a, &out.fell[a], work, &status);
     if (!ok) {
       out.ok = false;
       out.status = "removing " + scene.objects[a].id + ": " + status;

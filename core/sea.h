@@ -30,14 +30,14 @@ struct SeaOptions {
   // present, under the same sample, by more than this. (The scene is at rest; an object the
   // model cannot balance at rest is judged by how much worse it gets.)
   double slack_tolerance = 1e-4;
-  // Every removal is decided by re-solving the whole scene's LP warm from its rest basis.
-  // Scenes with more than this many dynamic objects first try a local LP around the removed
+  // Removals are decided by re-solving the whole scene's LP warm from its rest basis, except
+  // that scenes with more than this many dynamic objects first try a local LP around the removed
   // object (contacts to objects outside keep their rest forces), widened by the neighbours of
   // objects that cannot balance at most local_widenings times: if everything in it balances,
-  // nothing falls and the whole-scene LP is not needed. Where the model balances the scene at
-  // rest the two agree (up to slack_tolerance); with objects unbalanced at rest, a settled
-  // local LP means "no object worse than at rest", which the whole-scene LP's optimum need not
-  // pick.
+  // nothing falls and the whole-scene LP is not needed. A settled local LP means "an
+  // equilibrium exists with no object worse than at rest"; the whole-scene LP's optimum
+  // agrees where the scene balances at rest (up to a few slack tolerances) and need not with
+  // objects unbalanced at rest.
   int local_test_above_objects = 150;
   int local_widenings = 2;
   // Simplex iterations allowed per LP; reaching it is a solver failure.

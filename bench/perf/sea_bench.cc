@@ -81,7 +81,7 @@ int Run(int argc, char** argv) {
       times.push_back(ThreadCpuMs() - t0);
     }
     medians.push_back(Median(times));
-    std::printf("%-40s %7zu %8.1f %7d %10ld %6zu%s\n", scene.name.c_str(), scene.objects.size(),
+    std::printf("%-40s %7zu %8.1f %7d %10ld %6d%s\n", scene.name.c_str(), scene.objects.size(),
                 medians.back(), ex.sea->lp_solves, ex.sea->lp_iterations, ex.graph.num_edges(),
                 ex.failed ? "  FAILED" : "");
   }

@@ -64,8 +64,9 @@ TEST(Extractor, StackIsSupportedBottomUp) {
 Scene SpherePair(double deg) {
   Scene scene;
   const double r = 0.05, t = deg * M_PI / 180.0;
-  scene.objects = {MakeObject("low", Sphere{r}, {0, 0, 0.5}),
-                   MakeObject("high", Sphere{r}, {2 * r * std::cos(t), 0, 0.5 + 2 * r * std::sin(t)})};
+  scene.objects = {
+      MakeObject("low", Sphere{r}, {0, 0, 0.5}),
+      MakeObject("high", Sphere{r}, {2 * r * std::cos(t), 0, 0.5 + 2 * r * std::sin(t)})};
   return scene;
 }
 
@@ -82,7 +83,8 @@ TEST(Extractor, PlaneAngleThresholdAtAndAroundAlphaMax) {
     EXPECT_FALSE(ex.graph.HasEdge(1, 0)) << deg;
   }
   // a10S: both directions, labelled unknown; a0: the act relation even at 5 degrees.
-  EXPECT_EQ(EdgesOf(Extract(SpherePair(5), "a10S")), (Named{{"low", "high", U}, {"high", "low", U}}));
+  EXPECT_EQ(EdgesOf(Extract(SpherePair(5), "a10S")),
+            (Named{{"low", "high", U}, {"high", "low", U}}));
   EXPECT_EQ(EdgesOf(Extract(SpherePair(5), "a0")), (Named{{"low", "high", C}}));
   // An exactly vertical plane decides nothing, even with a0.
   EXPECT_TRUE(EdgesOf(Extract(SpherePair(0), "a0")).empty());
@@ -117,11 +119,16 @@ Scene Overhang() {
 TEST(Extractor, UncertaintyDetectionAddsTopDownEdge) {
   ExtractorOptions options;
   const Extraction ex = ExtractSupport(Overhang(), options);
-  EXPECT_EQ(EdgesOf(ex.graph), (Named{{"table", "C", C}, {"C", "A", C}, {"A", "B", C}, {"B", "A", X}}));
+  EXPECT_EQ(EdgesOf(ex.graph),
+            (Named{{"table", "C", C}, {"C", "A", C}, {"A", "B", C}, {"B", "A", X}}));
   ASSERT_EQ(ex.ud_checks.size(), 2u);  // (C, A) and (A, B)
   for (const UdCheck& u : ex.ud_checks) {
-    if (u.a == 2) EXPECT_NEAR(u.support_ratio, 0.25, 1e-9);  // A over C
-    if (u.a == 1) EXPECT_NEAR(u.support_ratio, 1.0, 1e-9);   // C on the table
+    if (u.a == 2) {  // A over C
+      EXPECT_NEAR(u.support_ratio, 0.25, 1e-9);
+    }
+    if (u.a == 1) {  // C on the table
+      EXPECT_NEAR(u.support_ratio, 1.0, 1e-9);
+    }
   }
   // A threshold below 0.25 keeps A "well supported".
   options.rs_min = 0.2;

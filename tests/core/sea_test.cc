@@ -225,7 +225,9 @@ TEST(Sea, CylinderCradleNeedsBothSides) {
   EXPECT_EQ(KindOf(s, r.all, "cyl", "left"), "none");
   EXPECT_EQ(KindOf(s, r.all, "table", "cyl"), "none");  // not touching
   for (const ContactRegion& reg : r.analysis.regions) {
-    if (reg.b == 3) EXPECT_EQ(reg.kind, RegionKind::kSegment) << reg.a;
+    if (reg.b == 3) {
+      EXPECT_EQ(reg.kind, RegionKind::kSegment) << reg.a;
+    }
   }
 }
 
@@ -248,9 +250,9 @@ Scene BrickGrid(int side, int layers) {
 
 TEST(Sea, LocalLpsAgreeWithTheWholeSceneLp) {
   // Large scenes first try local LPs around the removed object; a local LP can only settle a
-  // removal (nothing falls), never drop an object, so the graphs are those of the whole-scene
-  // LP. On the grid a local LP settles most removals, and the rest (edge boxes that do fall,
-  // and the table) go to the whole-scene LP.
+  // removal (nothing falls), never drop an object, so on scenes that balance at rest the
+  // graphs are those of the whole-scene LP. On the grid a local LP settles most removals, and the
+  // rest (edge boxes that do fall, and the table) go to the whole-scene LP.
   SeaOptions local;
   local.local_test_above_objects = 0;
   SeaOptions tight = local;
@@ -280,8 +282,12 @@ TEST(Sea, SamplesAreExplicitAndDeterministic) {
   EXPECT_EQ(s[3].name, "com+0deg");
   EXPECT_EQ(s[10].name, "com+315deg");
   for (const SeaSample& x : s) {
-    if (x.shift_com) EXPECT_NEAR(x.direction_W.norm(), 1, 1e-12);
-    if (x.shift_com) EXPECT_NEAR(x.direction_W.z(), 0, 1e-12);
+    if (x.shift_com) {
+      EXPECT_NEAR(x.direction_W.norm(), 1, 1e-12);
+    }
+    if (x.shift_com) {
+      EXPECT_NEAR(x.direction_W.z(), 0, 1e-12);
+    }
   }
 }
 

@@ -75,7 +75,9 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   // pushing hand under S, so S falls 12 mm onto the hand instead of onto the table. The fall
   // itself is pinned above; where it lands is pinned for the lift case only.
   if (c.scene != "vp_counterweight") {
-    if (c.counterweight) EXPECT_TRUE(Has(naive.objects[S].touches, "table"));
+    if (c.counterweight) {
+      EXPECT_TRUE(Has(naive.objects[S].touches, "table"));
+    }
     EXPECT_FALSE(naive.objects[S].robot_contact);
   }
 
