@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -48,6 +49,7 @@ struct ClpApi {
   decltype(&Clp_setMaximumIterations) set_maximum_iterations;
   decltype(&Clp_scaling) scaling;
   decltype(&Clp_dual) dual;
+  decltype(&Clp_primal) primal;
   decltype(&Clp_status) status;
   decltype(&Clp_secondaryStatus) secondary_status;
   decltype(&Clp_primalColumnSolution) primal_column_solution;
@@ -86,6 +88,7 @@ ClpApi LoadClp() {
   resolve(&api.set_maximum_iterations, "Clp_setMaximumIterations");
   resolve(&api.scaling, "Clp_scaling");
   resolve(&api.dual, "Clp_dual");
+  resolve(&api.primal, "Clp_primal");
   resolve(&api.status, "Clp_status");
   resolve(&api.secondary_status, "Clp_secondaryStatus");
   resolve(&api.primal_column_solution, "Clp_primalColumnSolution");
@@ -332,11 +335,24 @@ struct LpWork {
   int local_settled = 0;  // removals a local LP settled (no whole-scene re-solve)
 };
 
-// Runs the dual simplex from the model's current basis, and counts it.
-void SolveDual(const LpModel& model, LpWork* work) {
-  model.clp().dual(model.get(), 0);
+// Clp's status when a solve stopped at the iteration limit.
+constexpr int kClpStoppedOnLimit = 3;
+
+// Runs the dual simplex from the model's current basis, and counts it. If the dual stops at
+// the iteration limit, `restart` puts the model back at a start (its own or another valid
+// basis) and the primal simplex runs from there with a fresh budget: on large degenerate LPs
+// the dual can stall (a 500-box grid's whole-scene re-solve: 100 000 dual iterations without
+// an end, 1257 primal ones from the rest basis).
+void SolveDual(const LpModel& model, LpWork* work, const std::function<void()>& restart) {
+  const ClpApi& clp = model.clp();
+  clp.dual(model.get(), 0);
   ++work->solves;
-  work->iterations += model.clp().iterations(model.get());
+  work->iterations += clp.iterations(model.get());
+  if (clp.status(model.get()) != kClpStoppedOnLimit) return;
+  restart();
+  clp.primal(model.get(), 0);
+  ++work->solves;
+  work->iterations += clp.iterations(model.get());
 }
 
 // Slacks (and, if asked, forces) of a solved model; ok = false with Clp's status otherwise.
@@ -384,7 +400,7 @@ LpResult SolveLp(const Model& m, const Params& prm, const std::vector<int>& c,
   const BuiltLp built = BuildLp(m, prm, c, in_c, gone, fixed);
   const LpModel model;
   LoadModel(built, iteration_limit, model);
-  SolveDual(model, work);
+  SolveDual(model, work, [&] { LoadModel(built, iteration_limit, model); });
   return ReadResult(model, built, m, prm, c, want_forces);
 }
 
@@ -417,13 +433,17 @@ std::vector<char> GroundedMask(const Model& m, const std::vector<char>& gone) {
 class SceneLp {
  public:
   SceneLp(const Model& m, const Params& prm, const SeaOptions& options)
-      : m_(m), prm_(prm), tol_(options.slack_tolerance), gone_(m.bodies.size(), 0) {
+      : m_(m),
+        prm_(prm),
+        tol_(options.slack_tolerance),
+        iteration_limit_(options.lp_iteration_limit),
+        gone_(m.bodies.size(), 0) {
     std::vector<char> in_c(m.bodies.size(), 0);
     for (int i = 0; i < static_cast<int>(m.bodies.size()); ++i) {
       if (m.bodies[i].dynamic) c_.push_back(i), in_c[i] = 1;
     }
     built_ = BuildLp(m, prm, c_, in_c, gone_, nullptr);
-    LoadModel(built_, options.lp_iteration_limit, model_);
+    LoadModel(built_, iteration_limit_, model_);
     upper_ = built_.lp.col_ub;
     column_of_.assign(m.patches.size(), -1);
     for (size_t q = 0; q < built_.free_patches.size(); ++q) {
@@ -435,8 +455,14 @@ class SceneLp {
   // when given; keeps its basis for the removals.
   bool SolveRest(const std::vector<unsigned char>* start, LpWork* work, LpResult* rest) {
     const ClpApi& clp = model_.clp();
-    if (start != nullptr) clp.copyin_status(model_.get(), start->data());
-    SolveDual(model_, work);
+    const auto begin = [&] {
+      if (start != nullptr) clp.copyin_status(model_.get(), start->data());
+    };
+    begin();
+    SolveDual(model_, work, [&] {
+      LoadModel(built_, iteration_limit_, model_);
+      begin();
+    });
     *rest = ReadResult(model_, built_, m_, prm_, c_, true);
     if (!rest->ok) return false;
     rest_slack_ = rest->slack;
@@ -465,7 +491,7 @@ class SceneLp {
       }
       if (!disturbed) break;
       model_.clp().chg_column_upper(model_.get(), upper_.data());
-      SolveDual(model_, work);
+      SolveDual(model_, work, [this] { RestoreRestBasis(); });
       const LpResult r = ReadResult(model_, built_, m_, prm_, c_, false);
       if (!r.ok) {
         *status = r.status;
@@ -513,10 +539,14 @@ class SceneLp {
     return carried;
   }
   void Restore(const std::vector<int>& fixed_columns) {
-    const ClpApi& clp = model_.clp();
     for (int j : fixed_columns) upper_[j] = kInfinity;
-    clp.chg_column_upper(model_.get(), upper_.data());
+    model_.clp().chg_column_upper(model_.get(), upper_.data());
     std::fill(gone_.begin(), gone_.end(), 0);
+    RestoreRestBasis();
+  }
+  // The rest basis and solution back in Clp (the bounds stay as they are).
+  void RestoreRestBasis() {
+    const ClpApi& clp = model_.clp();
     std::copy(status_.begin(), status_.end(), clp.status_array(model_.get()));
     std::copy(x_.begin(), x_.end(), clp.primal_column_solution(model_.get()));
   }
@@ -524,6 +554,7 @@ class SceneLp {
   const Model& m_;
   const Params& prm_;
   double tol_;
+  int iteration_limit_;
   std::vector<char> gone_;
   std::vector<int> c_;
   BuiltLp built_;
