@@ -40,7 +40,8 @@ struct SeaOptions {
   // objects unbalanced at rest.
   int local_test_above_objects = 150;
   int local_widenings = 2;
-  // Simplex iterations allowed per LP; reaching it is a solver failure.
+  // Simplex iterations allowed per LP solve. A dual simplex that reaches it hands over to the
+  // primal simplex with a fresh budget; a primal that reaches it too is a solver failure.
   int lp_iteration_limit = 100000;
   RegionOptions regions;
   // Throws std::invalid_argument naming the bad field and value.

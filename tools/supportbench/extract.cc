@@ -39,7 +39,8 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min on the support area ratio")
       ->capture_default_str();
   sub.add_option("--lp-iteration-limit", args->lp_iteration_limit,
-                 "sea: simplex iterations allowed per LP; reaching it fails the strategy")
+                 "sea: simplex iterations allowed per LP solve (dual, then primal); reaching it "
+                 "twice fails the strategy")
       ->capture_default_str();
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
