@@ -422,6 +422,17 @@ std::vector<char> GroundedMask(const Model& m, const std::vector<char>& gone) {
   return grounded;
 }
 
+// The objects that `gone` cuts off from everything static: grounded at rest, not gone, and
+// no longer grounded. They fall at once (gravity has no counterpart).
+std::vector<int> CutOff(const Model& m, const std::vector<char>& gone) {
+  const std::vector<char> grounded = GroundedMask(m, gone);
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(m.bodies.size()); ++i) {
+    if (m.grounded_at_rest[i] && !grounded[i] && !gone[i]) out.push_back(i);
+  }
+  return out;
+}
+
 // The whole scene's LP for one sample, kept in Clp between removals: a removal fixes the
 // columns of the gone objects' contacts to zero and re-solves with the dual simplex from the
 // rest basis (a bound change keeps that basis dual feasible); then everything is restored.
@@ -511,9 +522,7 @@ class SceneLp {
   // Objects grounded at rest that the gone ones cut off from everything static fall now;
   // they join `newly`.
   void DropCutOff(std::vector<int>* newly, std::vector<char>* fell) {
-    const std::vector<char> grounded = GroundedMask(m_, gone_);
-    for (int i : c_) {
-      if (gone_[i] || grounded[i] || !m_.grounded_at_rest[i]) continue;
+    for (int i : CutOff(m_, gone_)) {
       gone_[i] = 1;
       (*fell)[i] = 1;
       newly->push_back(i);
@@ -581,10 +590,7 @@ bool SettlesLocally(const Model& m, const Params& prm, const LpResult& rest, int
   const int n = static_cast<int>(m.bodies.size());
   std::vector<char> gone(n, 0), in_c(n, 0);
   gone[removed] = 1;
-  const std::vector<char> grounded = GroundedMask(m, gone);
-  for (int i = 0; i < n; ++i) {
-    if (m.grounded_at_rest[i] && !grounded[i] && !gone[i]) return false;
-  }
+  if (!CutOff(m, gone).empty()) return false;
   std::vector<int> c;
   const auto cover_neighbours = [&](int i) {
     for (int k : m.patches_of[i]) {

@@ -141,9 +141,9 @@ void BM_SeaGrid(benchmark::State& state) {
   }
   state.counters["lp_solves"] = solves;
 }
-// 1000 and 2000 boxes are not registered: the 500-box run alone ends (failing at Clp's
-// iteration limit) after about 55 min on a 2-core machine (README, Speed), and the cost grows
-// faster than the box count.
+// 1000 and 2000 boxes are not registered: the 500-box run alone took 55 min to fail at Clp's
+// iteration limit at a11ffdc (with the later primal fallback its time is unmeasured; README,
+// Speed), and the cost grows faster than the box count.
 // no Complexity(): a fit over a failed (skipped) run crashed the run.
 BENCHMARK(BM_SeaGrid)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->Iterations(1);
 
