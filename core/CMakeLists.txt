@@ -6,6 +6,7 @@ pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 # only; libClp.so.1 is loaded with dlopen when the first LP is solved, so linking the core
 # does not load Clp (nor the LAPACK, BLAS and Fortran libraries it brings) at start-up.
 pkg_check_modules(CLP REQUIRED clp)
+find_package(Threads REQUIRED)
 
 file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(supportbench_core ${SUPPORTBENCH_CORE_SOURCES})
@@ -14,7 +15,7 @@ set_target_properties(supportbench_core PROPERTIES EXPORT_NAME core)
 supportbench_include_root(supportbench_core PUBLIC core)
 target_include_directories(supportbench_core PUBLIC $<INSTALL_INTERFACE:include/supportbench>)
 target_link_libraries(supportbench_core PUBLIC Eigen3::Eigen PRIVATE fcl CGAL::CGAL PkgConfig::CCD
-  ${CMAKE_DL_LIBS})
+  Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(supportbench_core PRIVATE ${CLP_INCLUDE_DIRS})
 
 # Installable, so other projects can find_package(supportbench) and link supportbench::core.

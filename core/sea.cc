@@ -18,12 +18,15 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 
 #include "core/check.h"
@@ -655,6 +658,7 @@ void SeaOptions::Validate() const {
               lp_iteration_limit);
   ThrowUnless(std::isfinite(slack_tolerance) && slack_tolerance > 0, "sea options: slack_tolerance",
               "finite and > 0", slack_tolerance);
+  ThrowUnless(threads >= 0 && threads <= 1024, "sea options: threads", "in [0, 1024]", threads);
   regions.Validate();
 }
 
@@ -715,21 +719,23 @@ struct SampleOutcome {
 };
 
 // One sample: the rest solution (the baseline its removals are judged against), then every
-// removal. The rest LP is the whole scene's, started from `basis` (another sample's rest
-// basis) when that is not empty; its own rest basis is left there. Removals re-solve that LP
-// warm; with `local_first` (large scenes), a local LP around the removed object is tried
-// first and spares the re-solve when it shows that nothing falls (see SettlesLocally).
+// removal. The rest LP is the whole scene's, started from `start` (the nominal sample's rest
+// basis) when that is not empty; `rest_basis`, when given, gets this sample's rest basis.
+// Removals re-solve that LP warm; with `local_first` (large scenes), a local LP around the
+// removed object is tried first and spares the re-solve when it shows that nothing falls
+// (see SettlesLocally).
 SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& prm,
                             const SeaOptions& options, bool local_first,
                             const std::vector<std::vector<int>>& neighbours,
-                            std::vector<unsigned char>* basis, LpWork* work) {
+                            const std::vector<unsigned char>& start,
+                            std::vector<unsigned char>* rest_basis, LpWork* work) {
   const int n = static_cast<int>(m.bodies.size());
   SampleOutcome out;
   out.fell.resize(n);
   LpResult rest;
   SceneLp scene_lp(m, prm, options);
-  if (scene_lp.SolveRest(basis->empty() ? nullptr : basis, work, &rest)) {
-    *basis = scene_lp.rest_basis();
+  if (scene_lp.SolveRest(start.empty() ? nullptr : &start, work, &rest) && rest_basis) {
+    *rest_basis = scene_lp.rest_basis();
   }
   if (!rest.ok) {
     out.ok = false;
@@ -753,6 +759,74 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     }
   }
   return out;
+}
+
+// Every sample's outcome and its LP work, by sample index.
+struct SampleRuns {
+  std::vector<SampleOutcome> outcomes;  // "not run" (ok = false) for samples never started
+  std::vector<LpWork> work;
+};
+
+// Every sample's outcome and LP work, on up to options.threads threads (0: all cores). The
+// nominal sample (index 0) runs first, and its rest basis starts every other sample's rest
+// LP (the LPs share their shape). The start is part of what the analysis computes: on
+// degenerate scenes (brick grids) the slack LP has several optima and the start basis picks
+// one, so a fixed start makes each outcome the same whatever thread runs it, in any order. Samples
+// are taken in index order and, after a failed one, no later sample is started: every sample before
+// the first failure has its outcome. An exception is rethrown when no sample before it failed.
+SampleRuns RunSamples(const Scene& scene, const Model& m, const std::vector<SeaSample>& samples,
+                      const SeaOptions& options, bool local_first,
+                      const std::vector<std::vector<int>>& neighbours) {
+  const size_t count = samples.size();
+  SampleOutcome not_run;
+  not_run.ok = false;
+  not_run.status = "not run";
+  SampleRuns runs{std::vector<SampleOutcome>(count, not_run), std::vector<LpWork>(count)};
+  std::vector<std::exception_ptr> errors(count);
+  std::vector<unsigned char> nominal_basis;
+  const auto run = [&](size_t s, const std::vector<unsigned char>& start,
+                       std::vector<unsigned char>* rest_basis) {
+    try {
+      const Params prm = MakeParams(m, samples[s], options.com_fraction);
+      runs.outcomes[s] = AnalyzeSample(scene, m, prm, options, local_first, neighbours, start,
+                                       rest_basis, &runs.work[s]);
+    } catch (...) {
+      errors[s] = std::current_exception();
+    }
+    return runs.outcomes[s].ok;
+  };
+  if (count > 0 && run(0, {}, &nominal_basis)) {
+    std::atomic<size_t> next{1};
+    std::atomic<size_t> first_failed{count};
+    const auto worker = [&] {
+      for (size_t s = next++; s < count && s < first_failed; s = next++) {
+        if (!run(s, nominal_basis, nullptr)) {
+          size_t seen = first_failed;
+          while (s < seen && !first_failed.compare_exchange_weak(seen, s)) {
+          }
+        }
+      }
+    };
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const size_t threads =
+        std::min(count - 1, static_cast<size_t>(options.threads > 0 ? options.threads : cores));
+    std::vector<std::thread> pool;
+    pool.reserve(threads);
+    for (size_t t = 1; t < threads; ++t) {
+      try {
+        pool.emplace_back(worker);
+      } catch (...) {
+        break;  // no more threads to be had (system_error, bad_alloc): the others do the rest
+      }
+    }
+    worker();
+    for (std::thread& t : pool) t.join();
+  }
+  for (size_t s = 0; s < count; ++s) {
+    if (errors[s]) std::rethrow_exception(errors[s]);
+    if (!runs.outcomes[s].ok) break;
+  }
+  return runs;
 }
 
 }  // namespace
@@ -783,16 +857,13 @@ SeaAnalysis AnalyzeEquilibrium(const Scene& scene, const std::vector<Contact>& c
   for (int a = 0; a < n; ++a) out.removals[a].removed = a;
   out.object_slack.assign(n, 0);
 
+  const SampleRuns runs = RunSamples(scene, m, out.samples, options, local_first, neighbours);
   std::map<std::pair<int, int>, int> held;  // (removed, fallen) -> samples it held in
-  std::vector<unsigned char> basis;         // the nominal rest basis, once solved
-  LpWork work;
   for (size_t s = 0; s < out.samples.size(); ++s) {
-    const Params prm = MakeParams(m, out.samples[s], options.com_fraction);
-    const SampleOutcome sample =
-        AnalyzeSample(scene, m, prm, options, local_first, neighbours, &basis, &work);
-    out.lp_solves = work.solves;
-    out.lp_iterations = work.iterations;
-    out.local_settled = work.local_settled;
+    const SampleOutcome& sample = runs.outcomes[s];
+    out.lp_solves += runs.work[s].solves;
+    out.lp_iterations += runs.work[s].iterations;
+    out.local_settled += runs.work[s].local_settled;
     if (!sample.ok) {
       out.failed = true;
       out.lp_status = "sample " + out.samples[s].name + ", " + sample.status;

@@ -43,6 +43,10 @@ struct SeaOptions {
   // Simplex iterations allowed per LP solve. A dual simplex that reaches it hands over to the
   // primal simplex with a fresh budget; a primal that reaches it too is a solver failure.
   int lp_iteration_limit = 100000;
+  // Samples analysed at once, each on its own thread (0 = all cores, at most 1024). The
+  // analysis is the same for every value: each sample's rest LP starts from the nominal
+  // sample's rest basis. 1 by default, since callers such as `table` run scenes in parallel.
+  int threads = 1;
   RegionOptions regions;
   // Throws std::invalid_argument naming the bad field and value.
   void Validate() const;
@@ -86,8 +90,10 @@ struct SeaAnalysis {
   std::vector<SeaRemoval> removals;   // one per object, in scene order
   std::vector<SeaEdgeSamples> edges;  // touching ordered pairs that held in any sample
   std::vector<SeaSample> samples;
+  // LP solves and simplex iterations over all samples (when failed: up to and including the
+  // first failing sample).
   int lp_solves = 0;
-  long lp_iterations = 0;  // simplex iterations over all solves
+  long lp_iterations = 0;
   // Removals (over all samples) that a local LP showed to make nothing fall, sparing the
   // whole-scene re-solve (scenes above local_test_above_objects only).
   int local_settled = 0;

@@ -129,10 +129,13 @@ void BM_SeaPile20(benchmark::State& state) {
 }
 BENCHMARK(BM_SeaPile20)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly();
 
+// sea on a grid of range(0) boxes with its samples on range(1) threads (0 = all cores);
+// wall time, and the CPU time of all threads.
 void BM_SeaGrid(benchmark::State& state) {
   const Scene scene = Grid(static_cast<int>(state.range(0)));
   ExtractorOptions options;
   options.strategy = Strategy::Parse("sea");
+  options.sea.threads = static_cast<int>(state.range(1));
   int solves = 0;
   for (auto _ : state) {
     const Extraction ex = ExtractSupport(scene, options);
@@ -141,11 +144,18 @@ void BM_SeaGrid(benchmark::State& state) {
   }
   state.counters["lp_solves"] = solves;
 }
-// 1000 and 2000 boxes are not registered: the 500-box run alone took 55 min to fail at Clp's
-// iteration limit at a11ffdc (with the later primal fallback its time is unmeasured; README,
+// 1000 and 2000 boxes are not registered: 500 boxes take over an hour on one core (README,
 // Speed), and the cost grows faster than the box count.
 // no Complexity(): a fit over a failed (skipped) run crashed the run.
-BENCHMARK(BM_SeaGrid)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SeaGrid)
+    ->ArgNames({"boxes", "threads"})
+    ->Args({200, 1})
+    ->Args({200, 0})
+    ->Args({500, 1})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace supportbench

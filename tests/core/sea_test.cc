@@ -1,6 +1,7 @@
 // Static equilibrium analysis on held-out-style cases, built inline: top-down support
 // (the paper's Fig. 3b), its shifted-mass twin, a stack, boxes side by side, a leaning board,
-// a loaded bridge and a cylinder cradle; plus bad input and a solver failure.
+// a loaded bridge and a cylinder cradle; plus bad input, a solver failure, and samples on
+// several threads.
 #include "core/sea.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/extractor.h"
@@ -340,6 +343,65 @@ TEST(Sea, BadOptionsNameTheField) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind("sea options: mu_max must be >= mu_min = ", 0), 0u) << what;
     EXPECT_NE(what.find(", got 0.10000000000000001"), std::string::npos) << what;
+  }
+}
+
+// Everything the analysis reports, for comparing runs.
+void ExpectSameAnalysis(const SeaAnalysis& a, const SeaAnalysis& b, const std::string& what) {
+  EXPECT_EQ(a.failed, b.failed) << what;
+  EXPECT_EQ(a.lp_status, b.lp_status) << what;
+  EXPECT_EQ(a.lp_solves, b.lp_solves) << what;
+  EXPECT_EQ(a.lp_iterations, b.lp_iterations) << what;
+  EXPECT_EQ(a.local_settled, b.local_settled) << what;
+  EXPECT_EQ(a.object_slack, b.object_slack) << what;
+  ASSERT_EQ(a.edges.size(), b.edges.size()) << what;
+  for (size_t k = 0; k < a.edges.size(); ++k) {
+    EXPECT_EQ(a.edges[k].from, b.edges[k].from) << what;
+    EXPECT_EQ(a.edges[k].to, b.edges[k].to) << what;
+    EXPECT_EQ(a.edges[k].held, b.edges[k].held) << what;
+  }
+  ASSERT_EQ(a.removals.size(), b.removals.size()) << what;
+  for (size_t k = 0; k < a.removals.size(); ++k) {
+    EXPECT_EQ(a.removals[k].falls, b.removals[k].falls) << what;
+  }
+}
+
+TEST(Sea, ThreadsDoNotChangeTheAnalysis) {
+  // Samples run on several threads, each from the nominal rest basis: same answer, same LP
+  // work, for any thread count, with large-scene local LPs too.
+  for (const auto& [s, above] : {std::pair{Fig3b(), 150}, {Fig3b(), 0}, {BrickGrid(3, 2), 0}}) {
+    SeaOptions one;
+    one.local_test_above_objects = above;
+    const SeaRun base = Analyze(s, one);
+    ASSERT_FALSE(base.analysis.failed) << base.analysis.lp_status;
+    for (int threads : {3, 0}) {
+      SeaOptions o = one;
+      o.threads = threads;
+      ExpectSameAnalysis(base.analysis, Analyze(s, o).analysis,
+                         s.name + ", threads " + std::to_string(threads));
+    }
+  }
+}
+
+TEST(Sea, AFailureInALaterSampleIsTheSameOnAnyThreadCount) {
+  // At this limit the 12-box grid's nominal sample solves and two later ones stop
+  // (com+45deg and com+90deg with Debian 12's Clp 1.17; limits 100-120 do, found by
+  // scanning): the first failing sample is reported, with the LP work up to it, whichever
+  // thread finished first.
+  SeaOptions one;
+  one.lp_iteration_limit = 110;
+  const Scene grid = BrickGrid(2, 3);
+  const SeaRun base = Analyze(grid, one);
+  ASSERT_TRUE(base.analysis.failed);
+  EXPECT_EQ(base.analysis.lp_status.rfind("sample nominal", 0), std::string::npos)
+      << base.analysis.lp_status;
+  EXPECT_NE(base.analysis.lp_status.find("Clp status 3"), std::string::npos)
+      << base.analysis.lp_status;
+  for (int threads : {2, 3, 0}) {
+    SeaOptions o = one;
+    o.threads = threads;
+    ExpectSameAnalysis(base.analysis, Analyze(grid, o).analysis,
+                       "threads " + std::to_string(threads));
   }
 }
 

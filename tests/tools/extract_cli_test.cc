@@ -47,6 +47,13 @@ TEST(ExtractCli, SeaWritesRegionsLpStatusAndSlacks) {
   EXPECT_THAT(text, HasSubstr("\"lp_status\": \"optimal\""));
   EXPECT_THAT(text, HasSubstr("\"object_slack\""));
   EXPECT_THAT(text, HasSubstr("\"kind\": \"polygon\""));
+  // Samples on three threads: the same graph and the same details, LP work included.
+  const std::string details3 = ::testing::TempDir() + "supportbench_extract_cli_sea3.json";
+  const auto threads =
+      RunCli("extract " + kFig3b + " --strategy sea --threads 3 --details " + details3);
+  ASSERT_EQ(threads.exit_code, 0) << threads.err;
+  EXPECT_EQ(threads.out, r.out);
+  EXPECT_EQ(testing::Slurp(details3), text);
   const auto certain = RunCli("extract " + kFig3b + " --strategy sea-certain");
   ASSERT_EQ(certain.exit_code, 0) << certain.err;
   EXPECT_FALSE(ParseGraph(certain.out, "stdout").graph.HasEdge(3, 2));
@@ -77,6 +84,9 @@ TEST(ExtractCli, BadInputExitsTwoWithAMessage) {
   EXPECT_THAT(margin.err, HasSubstr("contact margin"));
   const auto rs = RunCli("extract " + kFig3b + " --rs-min 2");
   EXPECT_EQ(rs.exit_code, 2);
+  const auto threads = RunCli("extract " + kFig3b + " --strategy sea --threads -1");
+  EXPECT_EQ(threads.exit_code, 2);
+  EXPECT_THAT(threads.err, HasSubstr("sea options: threads must be in [0, 1024], got -1"));
   const auto flag = RunCli("extract " + kFig3b + " --bogus");
   EXPECT_EQ(flag.exit_code, 2);
   const auto none = RunCli("");

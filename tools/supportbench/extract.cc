@@ -20,6 +20,7 @@ struct ExtractArgs {
   double contact_margin_m = 0.01;
   double rs_min = 0.7;
   int lp_iteration_limit = SeaOptions{}.lp_iteration_limit;
+  int threads = 0;
   std::string dot_path;
   std::string details_path;
   bool summary = false;
@@ -42,6 +43,9 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "sea: simplex iterations allowed per LP solve (dual, then primal); reaching it "
                  "twice fails the strategy")
       ->capture_default_str();
+  sub.add_option("--threads", args->threads,
+                 "sea: samples analysed at once (0 = all cores); output is the same")
+      ->capture_default_str();
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
                  "Also write contacts, plane angles and UD ratios as JSON to this file (sea: also "
@@ -53,6 +57,7 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
     options.contact_margin_m = args->contact_margin_m;
     options.rs_min = args->rs_min;
     options.sea.lp_iteration_limit = args->lp_iteration_limit;
+    options.sea.threads = args->threads;
     options.Validate();
     const Scene scene = ReadSceneFile(args->scene_path);
     const Extraction ex = ExtractSupport(scene, options);
