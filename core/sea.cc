@@ -669,10 +669,13 @@ std::vector<SeaSample> SeaSamples(const SeaOptions& options, const Eigen::Vector
   out.push_back({"mu=" + Num(options.mu_max), options.mu_max, false, Eigen::Vector3d::Zero()});
   Eigen::Vector3d u, v;
   GroundAxes(gravity_W, &u, &v);
+  // cos and sin are exactly 0 where they should be (90 deg: cos is 6e-17 in floating point),
+  // so that a shift along a box's face normal reaches the face centre, not a corner.
+  const auto exact = [](double c) { return std::abs(c) < 1e-12 ? 0.0 : c; };
   for (int k = 0; k < options.com_directions; ++k) {
     const double phi = 2 * M_PI * k / options.com_directions;
     out.push_back({"com+" + Num(360.0 * k / options.com_directions) + "deg", options.mu_nominal,
-                   true, std::cos(phi) * u + std::sin(phi) * v});
+                   true, exact(std::cos(phi)) * u + exact(std::sin(phi)) * v});
   }
   return out;
 }

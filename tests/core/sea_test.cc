@@ -68,6 +68,16 @@ TEST(Sea, TopDownSupportIsUncertainBecauseTheMassIsUnknown) {
   // it would not: an uncertain edge, dropped by sea-certain.
   EXPECT_EQ(KindOf(s, r.all, "B", "A"), "uncertain");
   EXPECT_EQ(KindOf(s, r.certain, "B", "A"), "none");
+  // It fails in the three samples that shift A's centre of mass toward C (com+135, +180 and
+  // +225 deg) and holds in the other 8.
+  bool found = false;
+  for (const SeaEdgeSamples& e : r.analysis.edges) {
+    if (e.from != s.IndexOf("B") || e.to != s.IndexOf("A")) continue;
+    found = true;
+    EXPECT_EQ(e.held, 8);
+    EXPECT_EQ(e.samples, 11);
+  }
+  EXPECT_TRUE(found);
   EXPECT_EQ(KindOf(s, r.all, "A", "C"), "none");
   EXPECT_EQ(KindOf(s, r.all, "B", "C"), "none");
   EXPECT_EQ(r.all.num_edges(), 4);
@@ -284,6 +294,11 @@ TEST(Sea, SamplesAreExplicitAndDeterministic) {
   EXPECT_EQ(s[2].name, "mu=0.9");
   EXPECT_EQ(s[3].name, "com+0deg");
   EXPECT_EQ(s[10].name, "com+315deg");
+  // Along the ground axes exactly: a box's face centre, not a corner (a direction 6e-17 off
+  // the axis would pick the corner, and com+90deg would repeat com+45deg).
+  EXPECT_EQ(s[5].direction_W, Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(s[7].direction_W, Eigen::Vector3d(-1, 0, 0));
+  EXPECT_EQ(s[9].direction_W, Eigen::Vector3d(0, -1, 0));
   for (const SeaSample& x : s) {
     if (x.shift_com) {
       EXPECT_NEAR(x.direction_W.norm(), 1, 1e-12);

@@ -44,7 +44,8 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "twice fails the strategy")
       ->capture_default_str();
   sub.add_option("--threads", args->threads,
-                 "sea: samples analysed at once (0 = all cores); output is the same")
+                 "sea only: how many of its 11 samples (friction and centre-of-mass variants) "
+                 "to analyse in parallel; 0 = all cores. Results do not depend on it")
       ->capture_default_str();
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
