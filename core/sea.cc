@@ -366,9 +366,15 @@ LpResult ReadResult(const LpModel& model, const BuiltLp& built, const Model& m, 
   const int status = clp.status(model.get());
   if (status != 0) {
     out.ok = false;
+    // Clp's status codes: 1 primal infeasible, 2 dual infeasible, 3 stopped on a limit,
+    // 4 stopped on errors, 5 stopped by an event handler.
+    const char* meaning = status == kClpStoppedOnLimit
+                              ? ": the iteration limit was reached (lp_iteration_limit, "
+                                "extract --lp-iteration-limit)"
+                              : "";
     out.status = "Clp status " + std::to_string(status) + " (secondary " +
                  std::to_string(clp.secondary_status(model.get())) + ") on an LP of " +
-                 std::to_string(c.size()) + " objects";
+                 std::to_string(c.size()) + " objects" + meaning;
     return out;
   }
   const double* x = clp.primal_column_solution(model.get());

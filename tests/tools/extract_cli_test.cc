@@ -66,6 +66,7 @@ TEST(ExtractCli, AFailedStrategyExitsOneWithTheReasonAndWritesTheDetails) {
       RunCli("extract " + kFig3b + " --strategy sea --lp-iteration-limit 0 --details " + details);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("strategy sea failed: sample nominal, at rest: Clp status 3"));
+  EXPECT_THAT(r.err, HasSubstr("the iteration limit was reached"));
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("internal error")));
   EXPECT_EQ(r.out, "");
   const nlohmann::json j = nlohmann::json::parse(testing::Slurp(details));
