@@ -816,6 +816,8 @@ SampleRuns RunSamples(const Scene& scene, const Model& m, const std::vector<SeaS
         }
       }
     };
+    // Plain std::thread, not TBB as in sim/ and bench/: supportbench::core (and the Python
+    // _core module built on it) stays free of TBB.
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const size_t threads =
         std::min(count - 1, static_cast<size_t>(options.threads > 0 ? options.threads : cores));
