@@ -168,8 +168,14 @@ void BindScene(py::module_& m) {
                                return ids;
                              })
       .def_property_readonly("static_ids", [](const PyScene& s) { return StaticIds(s.scene); })
+      // The accessor `dict["objects"]` points into the temporary dict: convert it to an owning
+      // py::object before the temporary dies (a lambda returning the accessor itself hands
+      // Python freed memory, stack.md pitfall 15).
       .def_property_readonly(
-          "objects", [](const PyScene& s) { return JsonLoads(SceneToJson(s.scene))["objects"]; },
+          "objects",
+          [](const PyScene& s) -> py::object {
+            return JsonLoads(SceneToJson(s.scene))["objects"];
+          },
           "The objects as dicts (a copy).")
       .def("__getitem__", &ObjectDict, py::arg("id"), "The object with this id, as a dict.")
       .def("__contains__",
