@@ -28,7 +28,12 @@ def _properties(obj):
 
 def _same(a, b):
     if isinstance(a, np.ndarray):
-        return isinstance(b, np.ndarray) and a.dtype == b.dtype and np.array_equal(a, b)
+        nan_ok = a.dtype.kind == "f"
+        return (
+            isinstance(b, np.ndarray)
+            and a.dtype == b.dtype
+            and np.array_equal(a, b, equal_nan=nan_ok)
+        )
     if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
         return type(a) is type(b) and len(a) == len(b) and all(map(_same, a, b))
     if isinstance(a, dict) and isinstance(b, dict):
@@ -78,12 +83,14 @@ def _check(obj, copies=True):
     values = _read_twice(obj)
     if not copies:
         return values
+    kept = {}
     for name, value in values.items():
         before = copy.deepcopy(value) if not isinstance(value, np.ndarray) else value.copy()
         _mutate(value)
         gc.collect()
         assert _same(getattr(obj, name), before), f"{type(obj).__name__}.{name} is not a copy"
-    return values
+        kept[name] = before
+    return kept
 
 
 def test_scene_properties_twice(bundled):
