@@ -155,7 +155,7 @@ TEST(PerceiveCli, BadInputsExitTwo) {
       << bad_flag.err;
   const auto bad_threads = RunCli("perceive " + SceneDir() + " --threads -3", "perceive_threads");
   EXPECT_EQ(bad_threads.exit_code, 2);
-  EXPECT_NE(bad_threads.err.find("--threads -3"), std::string::npos) << bad_threads.err;
+  EXPECT_NE(bad_threads.err.find("--threads '-3'"), std::string::npos) << bad_threads.err;
   const auto no_dir = RunCli("perceive /nonexistent/scene_dir", "perceive_nodir");
   EXPECT_EQ(no_dir.exit_code, 2);
   EXPECT_NE(no_dir.err.find("/nonexistent/scene_dir"), std::string::npos) << no_dir.err;

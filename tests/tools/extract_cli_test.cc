@@ -87,7 +87,7 @@ TEST(ExtractCli, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(rs.exit_code, 2);
   const auto threads = RunCli("extract " + kFig3b + " --strategy sea --threads -1");
   EXPECT_EQ(threads.exit_code, 2);
-  EXPECT_THAT(threads.err, HasSubstr("sea options: threads must be in [0, 1024], got -1"));
+  EXPECT_THAT(threads.err, HasSubstr("--threads '-1': must be in [0, 1024]"));
   const auto flag = RunCli("extract " + kFig3b + " --bogus");
   EXPECT_EQ(flag.exit_code, 2);
   const auto none = RunCli("");

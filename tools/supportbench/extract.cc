@@ -10,6 +10,7 @@
 #include "scenes/extraction_io.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 
 namespace supportbench::cli {
 namespace {
@@ -35,18 +36,15 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "a<deg><N|S>[+UD]: a0 a10N a10S a0+UD a10N+UD a10S+UD, or sea, sea-certain "
                  "(static equilibrium analysis); case-insensitive")
       ->capture_default_str();
-  sub.add_option("--contact-margin", args->contact_margin_m, "Contact margin delta_c in metres")
-      ->capture_default_str();
-  sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min on the support area ratio")
-      ->capture_default_str();
-  sub.add_option("--lp-iteration-limit", args->lp_iteration_limit,
-                 "sea: simplex iterations allowed per LP solve (dual, then primal); reaching it "
-                 "twice fails the strategy")
-      ->capture_default_str();
-  sub.add_option("--threads", args->threads,
-                 "sea only: how many of its 11 samples (friction and centre-of-mass variants) "
-                 "to analyse in parallel; 0 = all cores. Results do not depend on it")
-      ->capture_default_str();
+  AddNumberOption(sub, "--contact-margin", &args->contact_margin_m,
+                  "Contact margin delta_c in metres");
+  AddNumberOption(sub, "--rs-min", &args->rs_min, "UD threshold r_s,min on the support area ratio");
+  AddNumberOption(sub, "--lp-iteration-limit", &args->lp_iteration_limit,
+                  "sea: simplex iterations allowed per LP solve (dual, then primal); reaching it "
+                  "twice fails the strategy");
+  AddThreadsOption(sub, &args->threads,
+                   "sea only: how many of its 11 samples (friction and centre-of-mass variants) "
+                   "to analyse in parallel; 0 = all cores. Results do not depend on it");
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
                  "Also write contacts, plane angles and UD ratios as JSON to this file (sea: also "

@@ -21,8 +21,9 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bench/dataset.h"
@@ -34,6 +35,7 @@
 #include "sim/pile.h"
 #include "sim/scene_stats.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -48,25 +50,12 @@ struct GenerateArgs {
   std::string out_dir;
   std::string family = "heap";
   double heap_fill = HeapOptions{}.fill;  // drop region = summed footprint / fill
-  std::string objects;                    // empty: the family's default (ParseFamilyAndObjects)
+  std::optional<std::string> objects;     // unset: the family's default (ParseFamilyAndObjects)
   int threads = 0;
   std::string shard = "0/1";
   int views = 3;             // rendered views per scene; 0 = no rendering
   std::string noise = "on";  // sensor model on the rendered depth
 };
-
-// "I/K" with 0 <= I < K.
-void ParseShard(const std::string& text, int* index, int* total) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,6})/(\d{1,6}))"))) {
-    throw UsageError("--shard '" + text + "': expected I/K (e.g. 0/2)");
-  }
-  *index = std::stoi(m[1]);
-  *total = std::stoi(m[2]);
-  if (*total < 1 || *index >= *total) {
-    throw UsageError("--shard '" + text + "': need 0 <= I < K");
-  }
-}
 
 bool SceneComplete(const std::string& dir) {
   for (const char* f : kGeneratedSceneFiles) {
@@ -157,40 +146,36 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
 }
 
 void AddGenerateOptions(CLI::App& sub, GenerateArgs* args) {
-  sub.add_option("--count", args->count, "Number of scenes in the set")->required();
-  sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
-      ->capture_default_str();
+  AddNumberOption(sub, "--count", &args->count, "Number of scenes in the set",
+                  NumberRange<long long>{1, 1000000})
+      ->required()
+      ->default_str("");
+  AddSeedOption(sub, "--seed", &args->seed,
+                "Seed of scene 0; scene i uses seed + i (the last must be at most 2^64 - 1)");
   sub.add_option("--out", args->out_dir, "Output folder (created; re-runs resume)")->required();
   sub.add_option("--family", args->family,
                  "Scene family: heap (one connected heap), groups (recipe groups in cells of "
                  "the table) or mixed (drawn per scene)")
       ->capture_default_str();
-  sub.add_option("--objects", args->objects,
-                 "Dynamic objects per scene, MIN:MAX or N (default: 8:20 for heap and mixed, "
-                 "5:15 for groups; a heap holds 2 to 60)");
-  sub.add_option("--heap-fill", args->heap_fill,
-                 "Heap packing: the drop region's area is the objects' summed footprint / "
-                 "FILL (0.2 to 10; larger is a taller, denser heap)")
-      ->capture_default_str();
-  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+  AddOptionalText(sub, "--objects", &args->objects,
+                  "Dynamic objects per scene, MIN:MAX or N (default: 8:20 for heap and mixed, "
+                  "5:15 for groups; a heap holds 2 to 60)");
+  AddNumberOption(sub, "--heap-fill", &args->heap_fill,
+                  "Heap packing: the drop region's area is the objects' summed footprint / "
+                  "FILL (0.2 to 10; larger is a taller, denser heap)");
+  AddThreadsOption(sub, &args->threads, "Worker threads (0 = all cores)");
   sub.add_option("--shard", args->shard, "Write only scenes i with i % K == I (I/K)")
       ->capture_default_str();
-  sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--views", &args->views, "Rendered depth views per scene (0 = no rendering)",
+                  NumberRange<int>{0, 64});
   sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
 }
 
-// The arguments that need no parsing: usage errors (exit 2) before anything is done.
+// The arguments checked together (each number was checked when parsed): usage errors
+// (exit 2) before anything is done.
 void CheckArguments(const GenerateArgs& args) {
-  if (args.count < 1 || args.count > 1000000) {
-    throw UsageError("--count " + std::to_string(args.count) + ": must be in [1, 1000000]");
-  }
-  CheckThreads(args.threads);
+  CheckSeedRange(args.seed, args.count);
   if (args.out_dir.empty()) throw UsageError("--out: must not be empty");
-  if (args.views < 0 || args.views > 64) {
-    throw UsageError("--views " + std::to_string(args.views) + ": must be in [0, 64]");
-  }
   if (args.noise != "on" && args.noise != "off") {
     throw UsageError("--noise " + args.noise + ": must be on or off");
   }
@@ -306,7 +291,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options);
     options.gt.threads = args->threads;
     Shard shard;
-    ParseShard(args->shard, &shard.index, &shard.total);
+    std::tie(shard.index, shard.total) = ParseShardFlag(args->shard);
     const auto start = std::chrono::steady_clock::now();
 
     // Manifest first: a mismatching DIR fails before any work.

@@ -8,6 +8,7 @@
 #include "bench/dataset.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 
 namespace supportbench::cli {
@@ -33,14 +34,11 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
                  "direct (removal + touching with force), reduced (paper: transitive reduction "
                  "of R on contact pairs) or closure (R)")
       ->capture_default_str();
-  sub.add_option("--t-gt", args->t_gt_s, "Simulated seconds per rest check and removal")
-      ->capture_default_str();
-  sub.add_option("--move-mm", args->move_mm, "An object moved if it moved more than this (mm)")
-      ->capture_default_str();
-  sub.add_option("--move-deg", args->move_deg, "... or turned more than this (degrees)")
-      ->capture_default_str();
-  sub.add_option("--threads", args->threads, "Worker threads for removals (0 = all cores)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--t-gt", &args->t_gt_s, "Simulated seconds per rest check and removal");
+  AddNumberOption(sub, "--move-mm", &args->move_mm,
+                  "An object moved if it moved more than this (mm)");
+  AddNumberOption(sub, "--move-deg", &args->move_deg, "... or turned more than this (degrees)");
+  AddThreadsOption(sub, &args->threads, "Worker threads for removals (0 = all cores)");
   sub.add_flag("--full-removals", args->full_removals,
                "Simulate the whole world in every removal (the reference; by default a removal "
                "simulates only the objects it can affect, sim/removal_scope.h)");

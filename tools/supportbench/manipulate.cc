@@ -6,7 +6,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "core/extractor.h"
@@ -14,6 +13,7 @@
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 
 namespace supportbench::cli {
 namespace {
@@ -31,18 +31,9 @@ struct ManipulateArgs {
   double f_max = 0.2;
 };
 
-// "x,y,z" -> vector; throws UsageError naming the text.
-Eigen::Vector3d ParseVector(const std::string& text) {
-  std::stringstream ss(text);
-  Eigen::Vector3d v;
-  char c1 = 0, c2 = 0;
-  if (!(ss >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !v.allFinite()) {
-    throw UsageError("--direction: expected X,Y,Z, got \"" + text + "\"");
-  }
-  std::string rest;
-  if (ss >> rest) throw UsageError("--direction: expected X,Y,Z, got \"" + text + "\"");
-  return v;
-}
+// --direction components: only the direction counts, and beyond 1e6 its norm could
+// overflow (1e300,1e300,0 did).
+constexpr NumberRange<double> kDirectionComponentRange{-1e6, 1e6};
 
 // A graph as the JSON object of the graph file format.
 nlohmann::json GraphJson(const SupportGraph& graph, const std::string& strategy) {
@@ -81,9 +72,8 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
   sub.add_option("--secure", args->secure,
                  "With --mode safe: id of the object Algorithm 1 secures (default: the graph's "
                  "first object at risk), as the robot table's 'safe:ID' runs do");
-  sub.add_option("--f-max", args->f_max,
-                 "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--f-max", &args->f_max,
+                  "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)");
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
 }
@@ -94,14 +84,14 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
     f.action = ParseActionType(args.action);
     f.mode = ParseManipulationMode(args.mode);
     f.strategy = Strategy::Parse(args.strategy);
-    f.direction = ParseVector(args.direction);
+    f.direction = ParseVectorFlag("--direction", args.direction, kDirectionComponentRange);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   try {
     if (f.action == ActionType::kPush) HorizontalDirection(f.direction);
   } catch (const std::invalid_argument& e) {
-    throw UsageError("--direction '" + args.direction + "': " + e.what());
+    throw UsageError("--direction " + QuotedValue(args.direction) + ": " + e.what());
   }
   try {
     f.options.filter.F_max_units = args.f_max;

@@ -3,9 +3,10 @@
 #pragma once
 
 #include <filesystem>
-#include <regex>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/format.h"
@@ -13,6 +14,7 @@
 #include "scenes/scene_io.h"
 #include "sim/pile.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/flag_values.h"
 
 namespace supportbench::cli {
 
@@ -40,41 +42,31 @@ inline void CheckPerceived(const std::vector<std::string>& scene_dirs, const std
   }
 }
 
-// --threads: 0 (all cores) up to 1024.
-inline void CheckThreads(int threads) {
-  if (threads < 0 || threads > 1024) {
-    throw UsageError("--threads " + std::to_string(threads) + ": must be in [0, 1024]");
-  }
-}
-
 // --objects "MIN:MAX" or "N", 1 <= MIN <= MAX <= 500, into the pile options.
 inline void ParseObjects(const std::string& text, PileOptions* options) {
-  std::smatch m;
-  if (std::regex_match(text, m, std::regex(R"((\d{1,4}):(\d{1,4}))"))) {
-    options->min_objects = std::stoi(m[1]);
-    options->max_objects = std::stoi(m[2]);
-  } else if (std::regex_match(text, m, std::regex(R"((\d{1,4}))"))) {
-    options->min_objects = options->max_objects = std::stoi(m[1]);
-  } else {
-    throw UsageError("--objects '" + text + "': expected MIN:MAX (e.g. 5:15) or N");
-  }
-  if (options->min_objects < 1 || options->max_objects < options->min_objects ||
-      options->max_objects > 500) {
-    throw UsageError("--objects '" + text + "': need 1 <= MIN <= MAX <= 500");
-  }
+  std::tie(options->min_objects, options->max_objects) = ParseObjectRangeFlag(text);
+}
+
+// A text flag whose absence means a default: unset stays nullopt, and an empty value is kept
+// as "" (CLI11 would read "" as unset), so the flag's parser can refuse it.
+inline CLI::Option* AddOptionalText(CLI::App& sub, const std::string& flag,
+                                    std::optional<std::string>* value, const std::string& help) {
+  return sub.add_option_function<std::string>(
+      flag, [value](const std::string& text) { *value = text; }, help);
 }
 
 // --family, --objects and --heap-fill together, as generate and replay take them: the family
 // (heap, groups or mixed), MIN:MAX, by default the family's (8:20 for heap and mixed, 5:15
 // for groups), and the heap's drop-region fill, checked against what the family supports.
-inline void ParseFamilyAndObjects(const std::string& family, const std::string& objects,
-                                  double heap_fill, PileOptions* options) {
+inline void ParseFamilyAndObjects(const std::string& family,
+                                  const std::optional<std::string>& objects, double heap_fill,
+                                  PileOptions* options) {
   try {
     options->family = ParseFamilyChoice(family);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--") + e.what());
   }
-  const std::string range = !objects.empty()                           ? objects
+  const std::string range = objects                                    ? *objects
                             : options->family == FamilyChoice::kGroups ? "5:15"
                                                                        : "8:20";
   ParseObjects(range, options);
@@ -87,7 +79,8 @@ inline void ParseFamilyAndObjects(const std::string& family, const std::string& 
   try {
     options->Validate();
   } catch (const std::invalid_argument& e) {
-    throw UsageError("--objects '" + range + "' with --family " + family + ": " + e.what());
+    throw UsageError("--objects " + QuotedValue(range) + " with --family " + family + ": " +
+                     e.what());
   }
 }
 

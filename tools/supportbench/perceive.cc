@@ -18,6 +18,7 @@
 #include "perception/report.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 
 namespace supportbench::cli {
@@ -85,14 +86,12 @@ void AddPerceiveOptions(CLI::App& sub, PerceiveArgs* args) {
   sub.add_option("--out", args->out_path,
                  "Perceived scene file for a single scene folder (default "
                  "SCENE_DIR/perceived_scene.json); perception_report.json is written beside it");
-  sub.add_option("--gate-mm", args->gate_mm,
-                 "Matching gate on centroid distance in mm (pairs whose centroids lie in each "
-                 "other's shape match too)")
-      ->capture_default_str();
-  sub.add_option("--threads", args->threads,
-                 "Worker threads for normals and fitting (0 = all cores; the output is the "
-                 "same for any count)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--gate-mm", &args->gate_mm,
+                  "Matching gate on centroid distance in mm (pairs whose centroids lie in each "
+                  "other's shape match too)");
+  AddThreadsOption(sub, &args->threads,
+                   "Worker threads for normals and fitting (0 = all cores; the output is the "
+                   "same for any count)");
   sub.add_flag("--force", args->force,
                "In set folders, perceive again the scenes that already have perceived_scene.json "
                "and perception_report.json from the same --segmentation and --gate-mm (default: "
@@ -104,7 +103,6 @@ void ParseFlags(const PerceiveArgs& args, PerceptionOptions* options, MatchOptio
   options->segmentation =
       ParseFlag("--segmentation", [&] { return ParseSegmentationMethod(args.segmentation); });
   try {
-    CheckThreads(args.threads);
     options->threads = args.threads;
     options->Validate();
     if (!(args.gate_mm > 0)) {

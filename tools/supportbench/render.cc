@@ -2,6 +2,7 @@
 // cloud of one scene, as `generate` writes them into each scene folder.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,9 +10,14 @@
 #include "scenes/scene_io.h"
 #include "sim/render/outputs.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 
 namespace supportbench::cli {
 namespace {
+
+// --distance: beyond the sensor's 4 m range a camera sees nothing; far beyond it the view
+// matrices lose all precision (1e308 overflowed), so the flag stops at 100 m.
+constexpr NumberRange<double> kDistanceRange_m{0.01, 100};
 
 struct RenderArgs {
   std::string scene_path;
@@ -31,22 +37,24 @@ std::function<int()> RenderSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--out", args->out_dir,
                  "Scene folder to write depth/, label/, rgb/, scene_camera.json, cloud.pcd")
       ->required();
-  sub.add_option("--views", args->views, "Number of cameras around the pile (0 = none)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--views", &args->views, "Number of cameras around the pile (0 = none)",
+                  NumberRange<int>{0, 999});
   sub.add_option("--noise", args->noise, "Sensor model: on (noise, dropout) or off (clean)")
       ->capture_default_str();
-  sub.add_option("--seed", args->seed, "Sensor noise seed (default: the scene's seed, else 0)");
-  sub.add_option("--distance", args->distance_m, "Camera distance from the pile centre (m)")
-      ->capture_default_str();
-  sub.add_option("--elevation", args->elevation_deg, "Camera elevation above horizontal (deg)")
-      ->capture_default_str();
+  AddSeedOption(sub, "--seed", &args->seed,
+                "Sensor noise seed (default: the scene's seed, else 0)");
+  AddNumberOption(sub, "--distance", &args->distance_m,
+                  "Camera distance from the pile centre (m, 0.01 to 100)", kDistanceRange_m);
+  AddNumberOption(sub, "--elevation", &args->elevation_deg,
+                  "Camera elevation above horizontal (deg, strictly between -90 and 90)");
   return [args]() {
     // Flags first, so a bad flag never costs a render.
     if (args->noise != "on" && args->noise != "off") {
       throw UsageError("--noise must be on or off, got \"" + args->noise + "\"");
     }
-    if (args->views < 0 || args->views > 999) {
-      throw UsageError("--views must be in 0..999, got " + std::to_string(args->views));
+    if (!(std::abs(args->elevation_deg) < 90)) {
+      throw UsageError("--elevation " + ShortNumber(args->elevation_deg) +
+                       ": must be strictly between -90 and 90 (degrees)");
     }
     RenderOptions options;
     options.rig.num_views = args->views;

@@ -5,11 +5,13 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -21,7 +23,7 @@ struct ReplayArgs {
   std::string out_dir;
   std::string family = "heap";
   double heap_fill = HeapOptions{}.fill;  // drop region = summed footprint / fill
-  std::string objects;                    // empty: the family's default
+  std::optional<std::string> objects;     // unset: the family's default
   std::string strategies = "default";
 };
 
@@ -29,20 +31,20 @@ struct ReplayArgs {
 
 std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<ReplayArgs>();
-  sub.add_option("--seed", args->seed, "Seed of the pile (scene i of a generated set has S+i)")
-      ->required();
+  AddSeedOption(sub, "--seed", &args->seed, "Seed of the pile (scene i of a generated set has S+i)")
+      ->required()
+      ->default_str("");
   sub.add_option("--out", args->out_dir, "Output folder (default replay-SEED)");
   sub.add_option("--family", args->family,
                  "Scene family: heap, groups or mixed; must match the generate run being replayed")
       ->capture_default_str();
-  sub.add_option("--objects", args->objects,
-                 "Dynamic objects, MIN:MAX or N (default: the family's, as in generate); must "
-                 "match the generate run being replayed");
-  sub.add_option("--heap-fill", args->heap_fill,
-                 "Heap packing: the drop region's area is the objects' summed footprint / "
-                 "FILL (0.2 to 10; larger is a taller, denser heap); must match the generate run "
-                 "being replayed")
-      ->capture_default_str();
+  AddOptionalText(sub, "--objects", &args->objects,
+                  "Dynamic objects, MIN:MAX or N (default: the family's, as in generate); must "
+                  "match the generate run being replayed");
+  AddNumberOption(sub, "--heap-fill", &args->heap_fill,
+                  "Heap packing: the drop region's area is the objects' summed footprint / "
+                  "FILL (0.2 to 10; larger is a taller, denser heap); must match the generate "
+                  "run being replayed");
   sub.add_option("--strategies", args->strategies,
                  "Comma-separated strategies; 'paper' = the six, 'default' = six + sea, "
                  "sea-certain")

@@ -10,6 +10,7 @@
 #include "bench/scoring.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/robot_table.h"
 #include "tools/supportbench/version.h"
@@ -41,9 +42,9 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "Comma-separated; 'paper' = the six, 'default' = six + sea, sea-certain")
       ->capture_default_str();
   sub.add_option("--focus", args->focus, "Strategy whose worst scenes are shown (default a10N+UD)");
-  sub.add_option("--worst", args->worst, "Number of worst scenes shown")->capture_default_str();
-  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--worst", &args->worst, "Number of worst scenes shown",
+                  NumberRange<int>{0, 1000});
+  AddThreadsOption(sub, &args->threads, "Worker threads (0 = all cores)");
   sub.add_option("--robot", args->robot,
                  "Robot scoring tables and the detection ROC (as `table --robot`): on or off")
       ->capture_default_str();
@@ -62,9 +63,6 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
     }
     if (args->gt != "direct" && args->gt != "reduced") {
       throw UsageError("--gt '" + args->gt + "': expected direct or reduced");
-    }
-    if (args->worst < 0 || args->worst > 1000) {
-      throw UsageError("--worst " + std::to_string(args->worst) + ": must be in [0, 1000]");
     }
     if (args->robot != "on" && args->robot != "off") {
       throw UsageError("--robot '" + args->robot + "': expected on or off");

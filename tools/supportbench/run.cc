@@ -58,9 +58,14 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
     if (info.setup) runners[info.name] = info.setup(*sub, layers);
   }
 
-  // Parse: usage errors exit 2 with CLI11's message; --help and --version exit 0.
+  // Parse: usage errors exit 2 with CLI11's message, or with the strict number parser's
+  // (tools/supportbench/flag_values.h, run as option callbacks); --help and --version exit 0.
   try {
     app.parse(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "supportbench " << named << ": usage error: " << e.what() << "\n"
+              << "Run 'supportbench " << named << " --help' for the options.\n";
+    return 2;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -11,6 +11,7 @@
 
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 
 namespace supportbench::cli {
 namespace {
@@ -44,11 +45,9 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--out", args->out_path, "Settled scene file (written only on success)")
       ->required();
-  sub.add_option("--max-s", args->max_s, "Simulated seconds per settling round, at most")
-      ->capture_default_str();
-  sub.add_option("--rounds", args->max_rounds,
-                 "Settle, store and rest-check rounds before giving up")
-      ->capture_default_str();
+  AddNumberOption(sub, "--max-s", &args->max_s, "Simulated seconds per settling round, at most");
+  AddNumberOption(sub, "--rounds", &args->max_rounds,
+                  "Settle, store and rest-check rounds before giving up");
   return [args]() {
     // Flags first, then the scene; nothing is written unless the result is at rest.
     SettleOptions options;

@@ -18,6 +18,7 @@
 #include "bench/table_output.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/robot_table.h"
 #include "tools/supportbench/version.h"
@@ -71,11 +72,10 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
                  "Markdown layout: wide (paper Table I, a column per scene), compact (one row per "
                  "strategy), auto (wide up to 12 scenes)")
       ->capture_default_str();
-  sub.add_option("--contact-margin", args->contact_margin_m, "Contact margin delta_c in metres")
-      ->capture_default_str();
-  sub.add_option("--rs-min", args->rs_min, "UD threshold r_s,min")->capture_default_str();
-  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores); output is the same")
-      ->capture_default_str();
+  AddNumberOption(sub, "--contact-margin", &args->contact_margin_m,
+                  "Contact margin delta_c in metres");
+  AddNumberOption(sub, "--rs-min", &args->rs_min, "UD threshold r_s,min");
+  AddThreadsOption(sub, &args->threads, "Worker threads (0 = all cores); output is the same");
   sub.add_option("--by", args->by,
                  "Also split every table by scene family (heap, groups), by recipe, or none")
       ->capture_default_str();
@@ -88,7 +88,6 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
 // The flags checked and turned into options (usage errors, exit 2, before anything is read);
 // --robot on passes the simulated robot's executor in, off computes no robot table.
 TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
-  CheckThreads(args.threads);
   TableOptions options;
   if (args.input != "auto") {
     options.inputs = ParseFlag("--input", [&] { return ParseInputKinds(args.input); });

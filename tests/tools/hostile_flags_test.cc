@@ -1,0 +1,182 @@
+// Hostile and careless command-line values and mismatched inputs (issue 24, items 3, 5, 6, 7,
+// 12 and 13), run through the built binary: every numeric flag is parsed strictly (exit 2
+// naming the flag and a bounded value, before any file is read), seeds are 64-bit unsigned
+// integers whose range must hold the set, a set without its manifest is not resumed, ground
+// truth and perceived scenes must belong to their scene, and valid nonsense is warned about.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_test.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FileTree;
+using ::testing::HasSubstr;
+using ::testing::Not;
+using testing::RunCli;
+
+const std::string kFig3b = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundled/fig3b.json";
+
+// A fresh folder for one test.
+std::string TempFolder(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "supportbench_hostile_flags_" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A flag and the command line it is tried in (the rest of that line is valid and does not
+// hold the flag; folders that do not exist are fine: the value must be refused before
+// anything is read).
+struct FlagCase {
+  std::string command;  // "extract FILE"
+  std::string flag;     // "--rs-min"
+  bool integer;
+};
+
+std::vector<FlagCase> NumericFlags(const std::string& dir) {
+  const std::string out = " --out " + dir + "/out";
+  return {
+      {"extract " + kFig3b, "--contact-margin", false},
+      {"extract " + kFig3b, "--rs-min", false},
+      {"extract " + kFig3b, "--lp-iteration-limit", true},
+      {"extract " + kFig3b, "--threads", true},
+      {"groundtruth " + kFig3b, "--t-gt", false},
+      {"groundtruth " + kFig3b, "--move-mm", false},
+      {"groundtruth " + kFig3b, "--move-deg", false},
+      {"groundtruth " + kFig3b, "--threads", true},
+      {"generate" + out, "--count", true},
+      {"generate --count 1" + out, "--seed", true},
+      {"generate --count 1" + out, "--heap-fill", false},
+      {"generate --count 1" + out, "--threads", true},
+      {"generate --count 1" + out, "--views", true},
+      {"settle " + kFig3b + out, "--max-s", false},
+      {"settle " + kFig3b + out, "--rounds", true},
+      {"render " + kFig3b + out, "--views", true},
+      {"render " + kFig3b + out, "--seed", true},
+      {"render " + kFig3b + out, "--distance", false},
+      {"render " + kFig3b + out, "--elevation", false},
+      {"perceive " + dir + "/none", "--gate-mm", false},
+      {"perceive " + dir + "/none", "--threads", true},
+      {"manipulate " + kFig3b + " --action lift --target B", "--f-max", false},
+      {"table " + dir + "/none --robot off", "--contact-margin", false},
+      {"table " + dir + "/none --robot off", "--rs-min", false},
+      {"table " + dir + "/none --robot off", "--threads", true},
+      {"replay" + out, "--seed", true},
+      {"replay --seed 1" + out, "--heap-fill", false},
+      {"report " + dir + "/none", "--worst", true},
+      {"report " + dir + "/none", "--threads", true},
+  };
+}
+
+// Item 12: "" was 0 for about 17 flags (CLI11 2.1.2); partial numbers, words, non-finite and
+// out-of-range values are refused too. Exit 2 naming the flag and the value, nothing on
+// stdout, nothing written, and an 800-digit value is not echoed whole.
+TEST(HostileFlags, NumericFlagsRefuseEmptyPartialAndHugeValues) {
+  const std::string dir = TempFolder("numbers");
+  const std::string nines(800, '9');
+  for (const FlagCase& c : NumericFlags(dir)) {
+    std::vector<std::pair<std::string, std::string>> values = {
+        {"''", c.flag + " '': empty"},
+        {"1e", c.flag + " '1e': "},
+        {"3x", c.flag + " '3x': "},
+        {nines, c.flag + " '" + nines.substr(0, 200) + "... (800 characters)': "}};
+    if (!c.integer) values.push_back({"nan", c.flag + " 'nan': "});
+    if (!c.integer) values.push_back({"1e999", c.flag + " '1e999': out of range"});
+    if (c.integer) values.push_back({"2.5", c.flag + " '2.5': "});
+    for (const auto& [value, expected] : values) {
+      SCOPED_TRACE(c.command + " " + c.flag + " " + value.substr(0, 20));
+      const auto r = RunCli(c.command + " " + c.flag + " " + value);
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_THAT(r.err, HasSubstr(expected));
+      EXPECT_THAT(r.err, HasSubstr("usage error"));
+      EXPECT_LT(r.err.size(), 700u) << r.err.substr(0, 700);
+      EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// The help still shows each default.
+TEST(HostileFlags, HelpShowsTheDefaults) {
+  const auto r = RunCli("extract --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr("--rs-min FLOAT=0.7"));
+  EXPECT_THAT(r.out, HasSubstr("--contact-margin FLOAT=0.01"));
+  EXPECT_THAT(r.out, HasSubstr("--threads INT=0"));
+}
+
+// Item 3: `report --threads 100000` was a segmentation fault inside TBB and -1 was taken;
+// every subcommand with --threads takes 0 to 1024 only.
+TEST(HostileFlags, ThreadsAreValidatedByEverySubcommand) {
+  const std::string dir = TempFolder("threads");
+  std::set<std::string> commands;
+  for (const FlagCase& c : NumericFlags(dir)) {
+    if (c.flag != "--threads") continue;
+    commands.insert(c.command.substr(0, c.command.find(' ')));
+    for (const char* value : {"100000", "-1", "1025"}) {
+      SCOPED_TRACE(c.command + " --threads " + value);
+      const auto r = RunCli(c.command + " --threads " + value);
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_THAT(r.err, HasSubstr(std::string("--threads '") + value + "': must be in [0, 1024]"));
+    }
+  }
+  EXPECT_EQ(commands, (std::set<std::string>{"extract", "generate", "groundtruth", "perceive",
+                                             "report", "table"}));
+}
+
+// Item 6: seeds are read as the scene reader reads them; -1 and 2^64 saturated to 2^64 - 1.
+// A set's seeds S .. S + N - 1 must all be seeds.
+TEST(HostileFlags, SeedsAreStrictAndTheSetMustFit) {
+  const std::string dir = TempFolder("seeds");
+  const std::string out = " --out " + dir + "/out";
+  for (const std::string command :
+       {"generate --count 1" + out, "render " + kFig3b + out, "replay" + out}) {
+    for (const char* seed : {"-1", "18446744073709551616", "1e3", ""}) {
+      SCOPED_TRACE(command + " --seed " + seed);
+      const auto r = RunCli(command + " --seed '" + seed + "'");
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_THAT(r.err, HasSubstr(std::string("--seed '") + seed + "': "));
+      EXPECT_THAT(r.err, HasSubstr("an unsigned integer in [0, 18446744073709551615]"));
+    }
+  }
+  const auto r = RunCli("generate --count 2 --seed 18446744073709551615 --views 0" + out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--seed 18446744073709551615 with --count 2: "));
+  EXPECT_THAT(r.err, HasSubstr("passes the largest seed"));
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// Item 13: values that failed with messages naming no flag, or an 800-character number.
+TEST(HostileFlags, AbsurdRigAndDirectionValuesNameTheFlag) {
+  const std::string dir = TempFolder("absurd");
+  const auto distance = RunCli("render " + kFig3b + " --out " + dir + "/r --distance 1e308");
+  EXPECT_EQ(distance.exit_code, 2) << distance.err;
+  EXPECT_THAT(distance.err, HasSubstr("--distance '1e308': must be in [0.01, 100]"));
+  const auto elevation = RunCli("render " + kFig3b + " --out " + dir + "/r --elevation 90");
+  EXPECT_EQ(elevation.exit_code, 2) << elevation.err;
+  EXPECT_THAT(elevation.err, HasSubstr("--elevation 90: must be strictly between -90 and 90"));
+  EXPECT_FALSE(fs::exists(dir + "/r"));
+  const std::string scene = kFig3b + " --action push --target B --direction ";
+  const auto huge = RunCli("manipulate " + scene + "1e300,1e300,0");
+  EXPECT_EQ(huge.exit_code, 2) << huge.err;
+  EXPECT_THAT(huge.err, HasSubstr("--direction '1e300,1e300,0': component 1: must be in "
+                                  "[-1000000, 1000000]"));
+  const auto bad = RunCli("manipulate " + scene + "'" + std::string(800, '7') + "x,0,0'");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err.substr(0, 700);
+  EXPECT_THAT(bad.err, HasSubstr("(805 characters)': component 1: out of range"));
+  EXPECT_LT(bad.err.size(), 700u) << bad.err.substr(0, 700);
+}
+
+}  // namespace
+}  // namespace supportbench
