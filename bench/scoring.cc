@@ -8,6 +8,7 @@
 #include <cctype>
 #include <exception>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -140,6 +141,69 @@ static SupportGraph ReadGroundTruth(const std::string& path, GtMode mode) {
   return doc.graph;
 }
 
+// At most 10 ids, each cut to 80 characters, quoted: "\"a\", \"b\" and 3 more".
+static std::string IdList(const std::vector<std::string>& ids) {
+  std::string out;
+  const std::size_t shown = std::min<std::size_t>(ids.size(), 10);
+  for (std::size_t i = 0; i < shown; ++i) {
+    out += (i ? ", \"" : "\"") + Excerpt(ids[i], 80) + "\"";
+  }
+  if (ids.size() > shown) out += " and " + std::to_string(ids.size() - shown) + " more";
+  return out;
+}
+
+// A ground-truth graph belongs to its scene: its nodes are exactly the scene's object ids.
+// A graph copied from another scene was otherwise scored without a word (P = R = 0).
+static void CheckGraphNodes(const SupportGraph& graph, const std::string& graph_path,
+                            const Scene& scene, const std::string& scene_path) {
+  std::set<std::string> objects, nodes(graph.nodes().begin(), graph.nodes().end());
+  for (const Object& o : scene.objects) objects.insert(o.id);
+  if (nodes == objects) return;
+  std::vector<std::string> missing, extra;
+  std::set_difference(objects.begin(), objects.end(), nodes.begin(), nodes.end(),
+                      std::back_inserter(missing));
+  std::set_difference(nodes.begin(), nodes.end(), objects.begin(), objects.end(),
+                      std::back_inserter(extra));
+  std::string what;
+  if (!missing.empty()) what += "lacks the objects " + IdList(missing);
+  if (!extra.empty())
+    what += (what.empty() ? "" : "; ") + std::string("has nodes that are no ") +
+            "objects of the scene: " + IdList(extra);
+  throw InputError(graph_path + ": does not belong to " + scene_path + " (" + what +
+                   "); was it copied from another scene? Write it again with `supportbench "
+                   "groundtruth " +
+                   scene_path + "` or `supportbench generate`");
+}
+
+// A perceived scene belongs to its true scene: perception names each dynamic object by its
+// matched true id or "unmatched_K", and the scene "<true name>_perceived".
+static void CheckPerceivedIds(const Scene& perceived, const std::string& perceived_path,
+                              const Scene& truth, const std::string& scene_path) {
+  std::set<std::string> ids;
+  for (const Object& o : truth.objects) ids.insert(o.id);
+  std::vector<std::string> foreign;
+  for (const Object& o : perceived.objects) {
+    if (o.is_static) continue;  // the table keeps perception's id if the truth has none
+    if (!ids.count(o.id) && o.id.rfind("unmatched_", 0) != 0) foreign.push_back(o.id);
+  }
+  const std::string suffix = "_perceived";
+  const bool named_by_perception =
+      perceived.name.size() > suffix.size() &&
+      perceived.name.compare(perceived.name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool other_name =
+      named_by_perception && perceived.name != truth.name + suffix && !truth.name.empty();
+  if (foreign.empty() && !other_name) return;
+  const std::string what =
+      !foreign.empty()
+          ? "has objects that are neither objects of the scene nor unmatched_K: " + IdList(foreign)
+          : "is named \"" + Excerpt(perceived.name, 80) + "\", not \"" + Excerpt(truth.name, 80) +
+                suffix + "\"";
+  throw InputError(perceived_path + ": does not belong to " + scene_path + " (" + what +
+                   "); was it copied from another scene? Perceive it again with `supportbench "
+                   "perceive " +
+                   fs::path(scene_path).parent_path().string() + "`");
+}
+
 SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived) {
   SceneData data;
   data.dir = dir;
@@ -154,6 +218,11 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
           : ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kDirect), GtMode::kDirect);
   data.removal =
       ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure), GtMode::kClosure);
+  CheckGraphNodes(data.gt, dir + "/" + GroundTruthFileName(gt_mode), data.truth, scene_path);
+  CheckGraphNodes(data.gt_direct, dir + "/" + GroundTruthFileName(GtMode::kDirect), data.truth,
+                  scene_path);
+  CheckGraphNodes(data.removal, dir + "/" + GroundTruthFileName(GtMode::kClosure), data.truth,
+                  scene_path);
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
   if (need_perceived) {
     const std::string path = dir + "/" + kPerceivedSceneFile;
@@ -163,6 +232,7 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
                        "run on this scene)");
     }
     data.perceived = ReadSceneFile(path);
+    CheckPerceivedIds(*data.perceived, path, data.truth, scene_path);
   }
   const std::string stats_path = dir + "/" + kSceneStatsFile;
   if (fs::exists(stats_path)) {

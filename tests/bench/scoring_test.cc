@@ -13,6 +13,7 @@
 #include "bench/robot_scoring.h"
 #include "bench/table_output.h"
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
@@ -115,6 +116,43 @@ TEST_F(ScoringTest, UnmatchedPerceivedObjectsCountAgainstPrecisionAndRecall) {
   EXPECT_EQ(s.matched_objects, 1);
   EXPECT_EQ(s.unmatched_objects, 1);
   EXPECT_EQ(s.missed_objects, 1);
+}
+
+// A ground-truth graph of another scene (other ids) is refused naming both files, for each
+// of the three graphs a scene folder holds; so is a perceived scene of another scene.
+TEST_F(ScoringTest, GraphsAndPerceivedScenesOfAnotherSceneAreRefused) {
+  const std::string dir = WriteScene("s", 1);
+  Scene other = Stack(2);
+  other.objects[1].id = "c";
+  for (const auto& [file, mode] : {std::pair{"groundtruth.json", GtMode::kDirect},
+                                   std::pair{"groundtruth_reduced.json", GtMode::kReduced},
+                                   std::pair{"groundtruth_closure.json", GtMode::kReduced}}) {
+    SCOPED_TRACE(file);
+    const std::string mode_name = std::string(file) == "groundtruth_closure.json" ? "closure"
+                                  : mode == GtMode::kDirect                       ? "direct"
+                                                                                  : "reduced";
+    WriteFileAtomic(dir + "/" + file, GtJson(other, {{"c", "b"}}, mode_name.c_str()));
+    EXPECT_THROWS_WITH(LoadScene(dir, mode, false), InputError,
+                       dir + "/" + file + ": does not belong to " + dir + "/scene.json",
+                       "lacks the objects \"a\"",
+                       "has nodes that are no objects of the scene: \"c\"");
+    WriteScene("s", 1);
+  }
+  Scene perceived = other;
+  perceived.name = "stack-2_perceived";
+  WriteSceneFile(perceived, dir + "/perceived_scene.json");
+  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, true), InputError,
+                     dir + "/perceived_scene.json: does not belong to " + dir + "/scene.json",
+                     "neither objects of the scene nor unmatched_K: \"c\"");
+  // Same ids, but named after another scene by perception.
+  perceived = Stack(1);
+  perceived.name = "stack-2_perceived";
+  WriteSceneFile(perceived, dir + "/perceived_scene.json");
+  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, true), InputError,
+                     "is named \"stack-2_perceived\", not \"stack-1_perceived\"");
+  perceived.name = "stack-1_perceived";
+  WriteSceneFile(perceived, dir + "/perceived_scene.json");
+  EXPECT_TRUE(LoadScene(dir, GtMode::kDirect, true).perceived.has_value());
 }
 
 TEST_F(ScoringTest, MeanIsOverScenesMicroIsOverEdges) {

@@ -178,5 +178,83 @@ TEST(HostileFlags, AbsurdRigAndDirectionValuesNameTheFlag) {
   EXPECT_LT(bad.err.size(), 700u) << bad.err.substr(0, 700);
 }
 
+// A small generated set (seeds 700 and 701, no views) shared by the tests below, which copy
+// it before changing anything.
+class HostileSetTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // Every test runs in a process of its own (ctest): one folder per process.
+    root_ = TempFolder("sets_" + std::to_string(::getpid()));
+    const auto r = RunCli(
+        "generate --count 2 --seed 700 --objects 3:4 --views 0 --threads 2 --out " + root_ + "/set",
+        "set_setup");
+    generate_status_ = r.exit_code;
+    generate_err_ = r.err;
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  // Checked here: a failure in SetUpTestSuite would make ctest report the tests as skipped.
+  void SetUp() override { ASSERT_EQ(generate_status_, 0) << generate_err_; }
+
+  // A copy of the set under ROOT/NAME.
+  static std::string Copy(const std::string& name) {
+    const std::string dir = root_ + "/" + name;
+    fs::remove_all(dir);
+    fs::copy(root_ + "/set", dir, fs::copy_options::recursive);
+    return dir;
+  }
+  // The object ids of a scene folder's scene.json.
+  static std::set<std::string> Ids(const std::string& scene_dir) {
+    std::set<std::string> ids;
+    for (const Object& o : ReadSceneFile(scene_dir + "/scene.json").objects) ids.insert(o.id);
+    return ids;
+  }
+
+  static std::string root_;
+  static int generate_status_;
+  static std::string generate_err_;
+};
+std::string HostileSetTest::root_;
+int HostileSetTest::generate_status_ = -1;
+std::string HostileSetTest::generate_err_;
+
+// Item 5: a groundtruth.json copied from another scene was scored as P = R = 0 with exit 0.
+TEST_F(HostileSetTest, GroundTruthOfAnotherSceneIsRefused) {
+  const std::string set = Copy("foreign_gt");
+  const std::string a = set + "/scenes/000000", b = set + "/scenes/000001";
+  ASSERT_NE(Ids(a), Ids(b)) << "the two scenes must differ for this test";
+  EXPECT_EQ(RunCli("table " + set + " --robot off").exit_code, 0);
+  for (const char* file : {"groundtruth.json", "groundtruth_reduced.json"}) {
+    SCOPED_TRACE(file);
+    const std::string copy = Copy(std::string("foreign_") + file);
+    fs::copy_file(copy + "/scenes/000001/" + file, copy + "/scenes/000000/" + file,
+                  fs::copy_options::overwrite_existing);
+    const std::string gt = std::string(file) == "groundtruth.json" ? "direct" : "reduced";
+    const auto r = RunCli("table " + copy + " --robot off --gt " + gt);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(copy + "/scenes/000000/" + file + ": does not belong to " + copy +
+                                 "/scenes/000000/scene.json"));
+    EXPECT_THAT(r.err, HasSubstr("copied from another scene"));
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+// Item 5: a perceived scene of another scene (its objects carry the other scene's ids).
+TEST_F(HostileSetTest, PerceivedSceneOfAnotherSceneIsRefused) {
+  const std::string set = Copy("foreign_perceived");
+  const std::string a = set + "/scenes/000000", b = set + "/scenes/000001";
+  ASSERT_NE(Ids(a), Ids(b)) << "the two scenes must differ for this test";
+  Scene own = ReadSceneFile(a + "/scene.json"), other = ReadSceneFile(b + "/scene.json");
+  own.name += "_perceived";
+  other.name += "_perceived";
+  WriteSceneFile(own, a + "/perceived_scene.json");
+  // Its own shapes as the perceived ones score; the other scene's do not.
+  ASSERT_EQ(RunCli("table " + a + " --robot off --input perceived").exit_code, 0);
+  WriteSceneFile(other, a + "/perceived_scene.json");
+  const auto r = RunCli("table " + a + " --robot off --input perceived");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err,
+              HasSubstr(a + "/perceived_scene.json: does not belong to " + a + "/scene.json"));
+}
+
 }  // namespace
 }  // namespace supportbench
