@@ -217,6 +217,25 @@ std::string HostileSetTest::root_;
 int HostileSetTest::generate_status_ = -1;
 std::string HostileSetTest::generate_err_;
 
+// Item 7: without manifest.json, `generate --seed 800` over seed-700 scenes said "2 already
+// complete" and wrote a manifest claiming seed 800. Refused, naming the folder and the seed
+// the scenes record; nothing changes.
+TEST_F(HostileSetTest, ResumingASetWithoutItsManifestIsRefused) {
+  const std::string set = Copy("no_manifest");
+  fs::remove(set + "/manifest.json");
+  const auto before = FileTree(set);
+  const auto r = RunCli("generate --count 2 --seed 800 --objects 3:4 --views 0 --out " + set);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(set + ": holds 2 scene folder(s) in scenes/ but no manifest.json"));
+  EXPECT_THAT(r.err, HasSubstr("records seed 700"));
+  EXPECT_THAT(r.err, Not(HasSubstr("already complete")));
+  EXPECT_EQ(FileTree(set), before);
+  // The same arguments as the set's own are refused as well: nothing says they were.
+  EXPECT_EQ(RunCli("generate --count 2 --seed 700 --objects 3:4 --views 0 --out " + set).exit_code,
+            2);
+  EXPECT_EQ(FileTree(set), before);
+}
+
 // Item 5: a groundtruth.json copied from another scene was scored as P = R = 0 with exit 0.
 TEST_F(HostileSetTest, GroundTruthOfAnotherSceneIsRefused) {
   const std::string set = Copy("foreign_gt");

@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -117,8 +118,42 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   return m;
 }
 
-// Writes the manifest, or checks an existing one was made with the same arguments.
-void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest) {
+// The scene folders already in OUT/scenes, by name (none for a new set).
+std::vector<std::string> ExistingSceneFolders(const std::string& out) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(out + "/" + kScenesDir, ec)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Scenes without the manifest that says what made them (it is written before any scene, so
+// it was lost or the scenes came from elsewhere): resuming would count them as this run's and
+// write a manifest claiming this run's seed and parameters, so the folder is refused, naming
+// the first scene and the seed it records.
+void RefuseScenesWithoutManifest(const std::string& out, const GenerateArgs& args) {
+  const std::vector<std::string> scenes = ExistingSceneFolders(out);
+  if (scenes.empty()) return;
+  std::string recorded;
+  const std::string first = out + "/" + kScenesDir + "/" + scenes.front();
+  try {
+    const Scene scene = ReadSceneFile(first + "/" + kSceneFile);
+    if (scene.seed) recorded = " (" + first + " records seed " + std::to_string(*scene.seed) + ")";
+  } catch (const InputError&) {
+    // Incomplete or damaged: the refusal stands without the seed.
+  }
+  throw UsageError(out + ": holds " + std::to_string(scenes.size()) + " scene folder(s) in " +
+                   kScenesDir + "/ but no " + kManifestFile + recorded +
+                   ", so nothing says they were made by --seed " + std::to_string(args.seed) +
+                   " and these arguments; use another --out, or restore " + kManifestFile);
+}
+
+// Writes the manifest, or checks an existing one was made with the same arguments; a folder
+// with scenes and no manifest is refused (RefuseScenesWithoutManifest).
+void WriteOrCheckManifest(const std::string& out, const GenerateArgs& args,
+                          const nlohmann::json& manifest) {
   const std::string path = out + "/" + kManifestFile;
   if (fs::exists(path)) {
     nlohmann::json old;
@@ -142,6 +177,7 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
     }
     return;
   }
+  RefuseScenesWithoutManifest(out, args);
   WriteFileAtomic(path, manifest.dump(2) + "\n");
 }
 
@@ -298,7 +334,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     std::error_code ec;
     fs::create_directories(args->out_dir + "/" + kScenesDir, ec);
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
-    WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
+    WriteOrCheckManifest(args->out_dir, *args, Manifest(*args, options));
 
     long long skipped = 0;
     const std::vector<long long> todo = PendingScenes(*args, shard, &skipped);
