@@ -96,7 +96,26 @@ static std::vector<std::string> SetScenes(const fs::path& set_dir) {
   return out;
 }
 
-std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) {
+// Drops the scene folders of `dirs` whose canonical path came before (into `repeated`).
+static std::vector<std::string> KeepFirstOfEach(const std::vector<std::string>& dirs,
+                                                std::vector<std::string>* repeated) {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (const std::string& d : dirs) {
+    std::error_code ec;
+    fs::path canonical = fs::canonical(d, ec);
+    if (ec) canonical = fs::absolute(d, ec).lexically_normal();
+    if (seen.insert(canonical.string()).second) {
+      out.push_back(d);
+    } else if (repeated) {
+      repeated->push_back(d);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs,
+                                          std::vector<std::string>* repeated) {
   std::vector<std::string> out;
   for (const std::string& d : dirs) {
     const fs::path p(d);
@@ -120,7 +139,7 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) 
     }
     out.insert(out.end(), scenes.begin(), scenes.end());
   }
-  return out;
+  return KeepFirstOfEach(out, repeated);
 }
 
 // Reads a ground-truth graph file and checks it is what its name says.

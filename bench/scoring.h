@@ -47,8 +47,11 @@ const char* GroundTruthFileName(GtMode mode);  // groundtruth.json, groundtruth_
 
 // Expands command-line folders into scene folders: a set folder (with scenes/NNNNNN/) gives
 // each of its complete scenes (scene.json present), a folder with scene.json is one scene.
-// Throws InputError naming a folder that is neither or holds no scene.
-std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs);
+// Throws InputError naming a folder that is neither or holds no scene. A scene folder reached
+// twice (`table A A`, a set and one of its scenes, a symlink to either) is kept once, where
+// it came first; the later ones go to `repeated` (if given) for a warning.
+std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs,
+                                          std::vector<std::string>* repeated = nullptr);
 
 // One scene folder read into memory.
 struct SceneData {

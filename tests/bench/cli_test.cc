@@ -83,9 +83,15 @@ TEST_F(BenchCliTest, TableOptions) {
   EXPECT_NE(out_.find("| a0 |"), std::string::npos);
   EXPECT_EQ(out_.find("| a10S |"), std::string::npos);
   EXPECT_NE(out_.find("Mean Prec"), std::string::npos);
-  // A single scene folder and a set together.
+  // A single scene folder and the set that holds it: the scene is scored once (issue 24), and
+  // the repeat is said.
   ASSERT_EQ(Run("table " + Set() + "/scenes/000001 " + Set()), 0) << err_;
-  EXPECT_NE(out_.find("heap-8#2"), std::string::npos) << out_;
+  EXPECT_EQ(out_.find("heap-8#2"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("3 scenes"), std::string::npos) << out_;
+  EXPECT_NE(err_.find("warning: 1 scene folder(s) given more than once, each scored once: " +
+                      Set() + "/scenes/000001"),
+            std::string::npos)
+      << err_;
   // --by family: the heaps get a table of their own.
   ASSERT_EQ(Run("table " + Set() + " --by family --robot off"), 0) << err_;
   EXPECT_NE(out_.find("### family = heap: 3 scenes"), std::string::npos) << out_;

@@ -155,6 +155,21 @@ TEST_F(ScoringTest, GraphsAndPerceivedScenesOfAnotherSceneAreRefused) {
   EXPECT_TRUE(LoadScene(dir, GtMode::kDirect, true).perceived.has_value());
 }
 
+// Folders reached twice (named twice, or a set and one of its scenes) are kept once, in the
+// order they first came, and the later ones are reported.
+TEST_F(ScoringTest, RepeatedSceneFoldersAreKeptOnce) {
+  const std::string a = WriteScene("set/scenes/000000", 1);
+  const std::string b = WriteScene("set/scenes/000001", 2);
+  const std::string set = (root_ / "set").string();
+  std::vector<std::string> repeated;
+  EXPECT_EQ(ResolveSceneDirs({set, b, set + "/", set + "/scenes/../scenes/000000"}, &repeated),
+            (std::vector<std::string>{a, b}));
+  EXPECT_EQ(repeated.size(), 4u);
+  repeated.clear();
+  EXPECT_EQ(ResolveSceneDirs({b, a}, &repeated), (std::vector<std::string>{b, a}));
+  EXPECT_TRUE(repeated.empty());
+}
+
 TEST_F(ScoringTest, MeanIsOverScenesMicroIsOverEdges) {
   SceneScore a, b;
   StrategyScore sa, sb;

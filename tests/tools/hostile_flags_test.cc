@@ -275,5 +275,37 @@ TEST_F(HostileSetTest, PerceivedSceneOfAnotherSceneIsRefused) {
               HasSubstr(a + "/perceived_scene.json: does not belong to " + a + "/scene.json"));
 }
 
+// Item 13: `table A A` counted every scene twice. Warned, and scored once: the same table.
+TEST_F(HostileSetTest, RepeatedFoldersAreScoredOnce) {
+  const std::string set = root_ + "/set";
+  const auto once = RunCli("table " + set + " --robot off", "once");
+  const auto twice =
+      RunCli("table " + set + " " + set + " " + set + "/scenes/000001 --robot off", "twice");
+  ASSERT_EQ(once.exit_code, 0) << once.err;
+  ASSERT_EQ(twice.exit_code, 0) << twice.err;
+  EXPECT_EQ(twice.out, once.out);
+  EXPECT_THAT(twice.err,
+              HasSubstr("warning: 3 scene folder(s) given more than once, each scored once"));
+  EXPECT_THAT(once.err, Not(HasSubstr("more than once")));
+}
+
+// Item 13: a depth scale 1000x off gave "0 objects perceived" and exit 0 without a word.
+TEST(HostileFlags, DepthScaleOffBy1000IsWarned) {
+  const std::string dir = TempFolder("depth_scale") + "/scene";
+  ASSERT_EQ(RunCli("render " + kFig3b + " --views 2 --out " + dir).exit_code, 0);
+  const auto good = RunCli("perceive " + dir, "good");
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_THAT(good.err, Not(HasSubstr("warning")));
+  const std::string camera = dir + "/scene_camera.json";
+  nlohmann::json cameras = nlohmann::json::parse(ReadTextFile(camera));
+  for (auto& [key, entry] : cameras.items()) entry["depth_scale"] = 1000.0;
+  WriteFileAtomic(camera, cameras.dump());
+  const auto off = RunCli("perceive " + dir, "off");
+  EXPECT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_THAT(off.err, HasSubstr("warning: " + camera + ": view 0: median depth"));
+  EXPECT_THAT(off.err, HasSubstr("is depth_scale off by 1000"));
+  EXPECT_THAT(off.err, HasSubstr("warning: " + dir + ": 0 objects perceived"));
+}
+
 }  // namespace
 }  // namespace supportbench

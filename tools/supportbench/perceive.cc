@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,6 +18,7 @@
 #include "bench/scoring.h"
 #include "perception/matching.h"
 #include "perception/report.h"
+#include "scenes/image_io.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
 #include "tools/supportbench/flag_values.h"
@@ -73,6 +76,57 @@ std::string SummaryLine(const PerceivedFolder& folder, SegmentationMethod method
       folder.named.name, SegmentationMethodName(method), perceived, s.matched, s.true_objects,
       100 * s.matched_fraction, s.mean_centre_mm, s.mean_extent_mm, folder.result.seconds,
       out_path);
+}
+
+// The median depth reading of a view in metres, at its recorded depth_scale (0: no reading).
+double MedianDepth_m(const RecordedCamera& camera, const Image16& depth) {
+  std::vector<std::uint16_t> readings;
+  for (std::uint16_t d : depth.pixels) {
+    if (d != 0) readings.push_back(d);
+  }
+  if (readings.empty()) return 0;
+  std::nth_element(readings.begin(), readings.begin() + readings.size() / 2, readings.end());
+  return readings[readings.size() / 2] * camera.depth_scale / 1000.0;
+}
+
+// Valid input that makes no sense, said on stderr (the scene is still written): nothing was
+// perceived, or a view's median depth is more than 30x nearer or farther than its camera is
+// from the world origin, where the pile stands (a depth_scale in metres where millimetres are
+// meant reads 1000x off).
+std::vector<std::string> PlausibilityWarnings(const std::string& dir,
+                                              const PerceivedFolder& folder) {
+  std::vector<std::string> warnings;
+  RenderedViews views;
+  try {
+    views = ReadRenderedViews(dir, /*with_labels=*/false);
+  } catch (const std::exception&) {
+    // Perception read them already; a folder changed meanwhile gets no depth check.
+  }
+  for (std::size_t k = 0; k < views.cameras.size() && k < views.depth_mm.size(); ++k) {
+    const RecordedCamera& camera = views.cameras[k];
+    const double distance_m = camera.view.X_WC.translation().norm();
+    const double depth_m = MedianDepth_m(camera, views.depth_mm[k]);
+    if (distance_m > 1e-6 && depth_m > 0 &&
+        (depth_m > 30 * distance_m || 30 * depth_m < distance_m)) {
+      warnings.push_back(fmt::format(
+          "{}/{}: view {}: median depth {:.4g} m at depth_scale {:.6g}, but the camera is {:.3g} m "
+          "from the world origin: is depth_scale off by 1000 (metres for millimetres)?",
+          dir, kCameraFile, k, depth_m, camera.depth_scale, distance_m));
+    }
+  }
+  if (folder.named.objects.size() <= 1) {
+    warnings.push_back(dir + ": 0 objects perceived (" +
+                       std::to_string(folder.result.num_points_registered) +
+                       " depth readings); check the depth images and depth_scale");
+  }
+  return warnings;
+}
+
+// PlausibilityWarnings on stderr.
+void PrintWarnings(const std::string& dir, const PerceivedFolder& folder) {
+  for (const std::string& w : PlausibilityWarnings(dir, folder)) {
+    std::cerr << "supportbench perceive: warning: " << w << "\n";
+  }
 }
 
 void AddPerceiveOptions(CLI::App& sub, PerceiveArgs* args) {
@@ -166,6 +220,7 @@ int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const Per
     try {
       const std::string out_path = (fs::path(dir) / kPerceivedSceneFile).string();
       const PerceivedFolder folder = PerceiveAndWrite(dir, options, match_options, out_path);
+      PrintWarnings(dir, folder);
       if (folder.match) {
         const MatchSummary s = SummarizeMatch(*folder.match);
         tally.matched += s.matched;
@@ -227,6 +282,7 @@ std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
                                        : args->out_path;
       const PerceivedFolder folder = PerceiveAndWrite(scenes[0], options, match_options, out_path);
       std::cout << SummaryLine(folder, options.segmentation, out_path) << "\n";
+      PrintWarnings(scenes[0], folder);
       return 0;
     }
     return PerceiveMany(scenes, any_set, *args, options, match_options);
