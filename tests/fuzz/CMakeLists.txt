@@ -4,7 +4,7 @@
 # tools/fuzz configures build-fuzz/ with clang and SUPPORTBENCH_FUZZ=ON to get the libFuzzer
 # executables fuzz_<target> instead.
 option(SUPPORTBENCH_FUZZ "Build libFuzzer targets (clang, -fsanitize=fuzzer)" OFF)
-set(SUPPORTBENCH_FUZZ_TARGETS scene graph camera png pcd robot_runs)
+set(SUPPORTBENCH_FUZZ_TARGETS scene graph camera png pcd robot_runs flags)
 foreach(target ${SUPPORTBENCH_FUZZ_TARGETS})
   set(sources ${CMAKE_CURRENT_SOURCE_DIR}/${target}_fuzz.cc)
   # The robot-runs reader is one source of bench/, compiled in without the robot stack.
@@ -26,4 +26,9 @@ foreach(target ${SUPPORTBENCH_FUZZ_TARGETS})
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE supportbench_scenes supportbench_core
     nlohmann_json::nlohmann_json)
+  # The flag parser is the command line's (tools/supportbench/flag_values.h, on CLI11).
+  if(target STREQUAL "flags")
+    find_package(CLI11 REQUIRED)
+    target_link_libraries(${exe} PRIVATE CLI11::CLI11)
+  endif()
 endforeach()
