@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -21,8 +22,9 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bench/dataset.h"
@@ -34,6 +36,7 @@
 #include "sim/pile.h"
 #include "sim/scene_stats.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
 #include "tools/supportbench/version.h"
 
@@ -48,25 +51,12 @@ struct GenerateArgs {
   std::string out_dir;
   std::string family = "heap";
   double heap_fill = HeapOptions{}.fill;  // drop region = summed footprint / fill
-  std::string objects;                    // empty: the family's default (ParseFamilyAndObjects)
+  std::optional<std::string> objects;     // unset: the family's default (ParseFamilyAndObjects)
   int threads = 0;
   std::string shard = "0/1";
   int views = 3;             // rendered views per scene; 0 = no rendering
   std::string noise = "on";  // sensor model on the rendered depth
 };
-
-// "I/K" with 0 <= I < K.
-void ParseShard(const std::string& text, int* index, int* total) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,6})/(\d{1,6}))"))) {
-    throw UsageError("--shard '" + text + "': expected I/K (e.g. 0/2)");
-  }
-  *index = std::stoi(m[1]);
-  *total = std::stoi(m[2]);
-  if (*total < 1 || *index >= *total) {
-    throw UsageError("--shard '" + text + "': need 0 <= I < K");
-  }
-}
 
 bool SceneComplete(const std::string& dir) {
   for (const char* f : kGeneratedSceneFiles) {
@@ -128,8 +118,42 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   return m;
 }
 
-// Writes the manifest, or checks an existing one was made with the same arguments.
-void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest) {
+// The scene folders already in OUT/scenes, by name (none for a new set).
+std::vector<std::string> ExistingSceneFolders(const std::string& out) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(out + "/" + kScenesDir, ec)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Scenes without the manifest that says what made them (it is written before any scene, so
+// it was lost or the scenes came from elsewhere): resuming would count them as this run's and
+// write a manifest claiming this run's seed and parameters, so the folder is refused, naming
+// the first scene and the seed it records.
+void RefuseScenesWithoutManifest(const std::string& out, const GenerateArgs& args) {
+  const std::vector<std::string> scenes = ExistingSceneFolders(out);
+  if (scenes.empty()) return;
+  std::string recorded;
+  const std::string first = out + "/" + kScenesDir + "/" + scenes.front();
+  try {
+    const Scene scene = ReadSceneFile(first + "/" + kSceneFile);
+    if (scene.seed) recorded = " (" + first + " records seed " + std::to_string(*scene.seed) + ")";
+  } catch (const InputError&) {
+    // Incomplete or damaged: the refusal stands without the seed.
+  }
+  throw UsageError(out + ": holds " + std::to_string(scenes.size()) + " scene folder(s) in " +
+                   kScenesDir + "/ but no " + kManifestFile + recorded +
+                   ", so nothing says they were made by --seed " + std::to_string(args.seed) +
+                   " and these arguments; use another --out, or restore " + kManifestFile);
+}
+
+// Writes the manifest, or checks an existing one was made with the same arguments; a folder
+// with scenes and no manifest is refused (RefuseScenesWithoutManifest).
+void WriteOrCheckManifest(const std::string& out, const GenerateArgs& args,
+                          const nlohmann::json& manifest) {
   const std::string path = out + "/" + kManifestFile;
   if (fs::exists(path)) {
     nlohmann::json old;
@@ -153,44 +177,41 @@ void WriteOrCheckManifest(const std::string& out, const nlohmann::json& manifest
     }
     return;
   }
+  RefuseScenesWithoutManifest(out, args);
   WriteFileAtomic(path, manifest.dump(2) + "\n");
 }
 
 void AddGenerateOptions(CLI::App& sub, GenerateArgs* args) {
-  sub.add_option("--count", args->count, "Number of scenes in the set")->required();
-  sub.add_option("--seed", args->seed, "Seed of scene 0; scene i uses seed + i")
-      ->capture_default_str();
+  AddNumberOption(sub, "--count", &args->count, "Number of scenes in the set",
+                  NumberRange<long long>{1, 1000000})
+      ->required()
+      ->default_str("");
+  AddSeedOption(sub, "--seed", &args->seed,
+                "Seed of scene 0; scene i uses seed + i (the last must be at most 2^64 - 1)");
   sub.add_option("--out", args->out_dir, "Output folder (created; re-runs resume)")->required();
   sub.add_option("--family", args->family,
                  "Scene family: heap (one connected heap), groups (recipe groups in cells of "
                  "the table) or mixed (drawn per scene)")
       ->capture_default_str();
-  sub.add_option("--objects", args->objects,
-                 "Dynamic objects per scene, MIN:MAX or N (default: 8:20 for heap and mixed, "
-                 "5:15 for groups; a heap holds 2 to 60)");
-  sub.add_option("--heap-fill", args->heap_fill,
-                 "Heap packing: the drop region's area is the objects' summed footprint / "
-                 "FILL (0.2 to 10; larger is a taller, denser heap)")
-      ->capture_default_str();
-  sub.add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+  AddOptionalText(sub, "--objects", &args->objects,
+                  "Dynamic objects per scene, MIN:MAX or N (default: 8:20 for heap and mixed, "
+                  "5:15 for groups; a heap holds 2 to 60)");
+  AddNumberOption(sub, "--heap-fill", &args->heap_fill,
+                  "Heap packing: the drop region's area is the objects' summed footprint / "
+                  "FILL (0.2 to 10; larger is a taller, denser heap)");
+  AddThreadsOption(sub, &args->threads, "Worker threads (0 = all cores)");
   sub.add_option("--shard", args->shard, "Write only scenes i with i % K == I (I/K)")
       ->capture_default_str();
-  sub.add_option("--views", args->views, "Rendered depth views per scene (0 = no rendering)")
-      ->capture_default_str();
+  AddNumberOption(sub, "--views", &args->views, "Rendered depth views per scene (0 = no rendering)",
+                  NumberRange<int>{0, 64});
   sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
 }
 
-// The arguments that need no parsing: usage errors (exit 2) before anything is done.
+// The arguments checked together (each number was checked when parsed): usage errors
+// (exit 2) before anything is done.
 void CheckArguments(const GenerateArgs& args) {
-  if (args.count < 1 || args.count > 1000000) {
-    throw UsageError("--count " + std::to_string(args.count) + ": must be in [1, 1000000]");
-  }
-  CheckThreads(args.threads);
+  CheckSeedRange(args.seed, args.count);
   if (args.out_dir.empty()) throw UsageError("--out: must not be empty");
-  if (args.views < 0 || args.views > 64) {
-    throw UsageError("--views " + std::to_string(args.views) + ": must be in [0, 64]");
-  }
   if (args.noise != "on" && args.noise != "off") {
     throw UsageError("--noise " + args.noise + ": must be on or off");
   }
@@ -306,14 +327,14 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options);
     options.gt.threads = args->threads;
     Shard shard;
-    ParseShard(args->shard, &shard.index, &shard.total);
+    std::tie(shard.index, shard.total) = ParseShardFlag(args->shard);
     const auto start = std::chrono::steady_clock::now();
 
     // Manifest first: a mismatching DIR fails before any work.
     std::error_code ec;
     fs::create_directories(args->out_dir + "/" + kScenesDir, ec);
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");
-    WriteOrCheckManifest(args->out_dir, Manifest(*args, options));
+    WriteOrCheckManifest(args->out_dir, *args, Manifest(*args, options));
 
     long long skipped = 0;
     const std::vector<long long> todo = PendingScenes(*args, shard, &skipped);
