@@ -25,7 +25,15 @@ std::string PathArgument(const py::object& path, const char* what) {
   if (!py::isinstance<py::str>(p)) {
     Raise(PyExc_TypeError, std::string(what) + ": path must be text, got " + TypeName(p));
   }
-  return p.cast<std::string>();
+  // The C library would stop at a NUL: 'ok.json\0x' must not open ok.json.
+  const std::string text = p.cast<std::string>();
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    Raise(PyExc_ValueError, std::string(what) + ": path contains a NUL byte at position " +
+                                std::to_string(nul) + ": " +
+                                py::repr(p).cast<std::string>().substr(0, 200));
+  }
+  return text;
 }
 
 void RequireExists(const std::string& path) {

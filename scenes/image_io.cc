@@ -2,15 +2,14 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/format.h"
@@ -23,17 +22,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Reads a whole binary file; InputError naming the path if it cannot.
-std::string ReadBinaryFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // libpng error handling: the message goes to a fixed buffer, then longjmp back.
 struct PngError {
@@ -222,8 +210,24 @@ std::string EncodePngRgb8(int width, int height, const std::vector<std::uint8_t>
   return EncodePng(width, height, 8, PNG_COLOR_TYPE_RGB, rgb, 3 * static_cast<std::size_t>(width));
 }
 
+// A PNG file is read only as far as its header's size can explain: the raw rows (a filter
+// byte each) plus 1/64 for deflate's and the chunks' overhead, plus 1 MiB for other chunks.
+// A file whose first 24 bytes are no PNG header may hold 1 MiB (it is refused when decoded).
 Image16 ReadPng16(const std::string& path, const std::string& what) {
-  return DecodePng16Image(ReadBinaryFile(path), path, what);
+  const std::string head = ReadFileHead(path, 24);  // signature, IHDR length and type, W, H
+  std::uintmax_t max_bytes = std::uintmax_t{1} << 20;
+  if (head.size() == 24 && !png_sig_cmp(reinterpret_cast<png_const_bytep>(head.data()), 0, 8)) {
+    auto be32 = [&](std::size_t at) {
+      std::uintmax_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(head[at + i]);
+      return v;
+    };
+    const std::uintmax_t width = std::min<std::uintmax_t>(be32(16), kMaxImageSide);
+    const std::uintmax_t height = std::min<std::uintmax_t>(be32(20), kMaxImageSide);
+    const std::uintmax_t raw = (2 * width + 1) * height;
+    max_bytes += raw + raw / 64;
+  }
+  return DecodePng16Image(ReadBinaryFile(path, max_bytes), path, what);
 }
 
 Image16 DecodePng16Image(const std::string& data, const std::string& path,
@@ -283,6 +287,7 @@ std::string CameraJson(const std::vector<RecordedCamera>& cameras) {
 
 std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
                                             const std::string& source) {
+  CheckNoNul(json_text, source);  // the parser would stop there and ignore the rest
   json root;
   try {
     root = json::parse(json_text);
@@ -364,7 +369,7 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
 }
 
 std::vector<RecordedCamera> ReadCameraJson(const std::string& path) {
-  return ParseCameraJson(ReadBinaryFile(path), path);
+  return ParseCameraJson(ReadTextFile(path), path);
 }
 
 RenderedViews ReadRenderedViews(const std::string& scene_dir, bool with_labels) {

@@ -54,6 +54,11 @@ class Where {
 
 // Parses JSON text; a syntax error or number overflow names the parser's position.
 json ParseJson(const std::string& text, const Where& where) {
+  // The parser stops at a NUL byte and ignores what follows: refuse it instead.
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    where.FailDocument("not valid JSON: a NUL byte at byte " + std::to_string(nul));
+  }
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
@@ -129,6 +134,10 @@ std::string String(const json& value, const Where& where, const std::string& fie
   }
   std::string s = value.get<std::string>();
   if (non_empty && s.empty()) where.Fail(field, "must be a non-empty string", &value);
+  // "\u0000" decodes to a NUL: C strings, DOT files and terminals cut the text there.
+  if (s.find('\0') != std::string::npos) {
+    where.Fail(field, "must not contain U+0000 (NUL)", &value);
+  }
   return s;
 }
 

@@ -18,6 +18,7 @@ import dataclasses
 import functools
 import json
 import os
+import stat
 from typing import TYPE_CHECKING, Dict, Iterator, List, Optional, Sequence, Union
 
 from . import _core
@@ -47,11 +48,30 @@ def _path(value, name: str) -> str:
     return path
 
 
+# As the C++ readers (scenes/scene_io.h kMaxInputFileBytes): larger inputs are refused unread.
+_MAX_INPUT_BYTES = 256 << 20
+_SPECIAL_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"),
+                  (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                  (stat.S_ISSOCK, "a socket"))
+
+
 def _read_json(path: str) -> dict:
-    """A JSON object file; InputError naming the file if it is not one."""
+    """A JSON object file; InputError naming the file if it is not one. Only a regular file of
+    at most _MAX_INPUT_BYTES is read (checked before opening: a FIFO would block)."""
     try:
+        mode = os.stat(path).st_mode
+        for test, kind in _SPECIAL_KINDS:
+            if test(mode):
+                raise InputError(f"cannot read {path}: is {kind}, and only regular files are read")
         with open(path, "rb") as f:
-            data = json.loads(f.read())
+            raw = f.read(_MAX_INPUT_BYTES + 1)
+        if len(raw) > _MAX_INPUT_BYTES:
+            raise InputError(f"cannot read {path}: larger than the {_MAX_INPUT_BYTES} bytes "
+                             "an input file may have")
+        nul = raw.find(b"\0")
+        if nul >= 0:
+            raise InputError(f"{path}: contains a NUL byte at byte {nul}")
+        data = json.loads(raw)
     except FileNotFoundError:
         raise FileNotFoundError(f"cannot open {path}: No such file or directory") from None
     except (UnicodeDecodeError, json.JSONDecodeError) as e:

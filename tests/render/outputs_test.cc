@@ -191,7 +191,7 @@ TEST_F(OutputsTest, CloudIsRegisteredInTheWorld) {
   EXPECT_LT(max_dist, 0.001);
   for (int l = 1; l <= 4; ++l) EXPECT_GT(per_label[l], 500u) << "label " << l;
   // Header: PCD v0.7 binary with a label field and a viewpoint.
-  const std::string text = ReadTextFile(clean_dir_ + "/cloud.pcd");
+  const std::string text = ReadBinaryFile(clean_dir_ + "/cloud.pcd");
   for (const char* line : {"VERSION 0.7\n", "FIELDS x y z label\n", "TYPE F F F U\n",
                            "VIEWPOINT 0 0 0 1 0 0 0\n", "DATA binary\n"}) {
     EXPECT_NE(text.find(line), std::string::npos) << line;
@@ -209,10 +209,10 @@ TEST_F(OutputsTest, NoisyOutputsReplayBySeed) {
   WriteRenderedViews(BoxPile(), options, b);
   for (int k = 0; k < 3; ++k) {
     const std::string name = "/depth/" + ViewFileName(k);
-    EXPECT_EQ(ReadTextFile(a + name), ReadTextFile(b + name));
-    EXPECT_NE(ReadTextFile(a + name), ReadTextFile(clean_dir_ + name));
-    EXPECT_EQ(ReadTextFile(a + "/label/" + ViewFileName(k)),
-              ReadTextFile(clean_dir_ + "/label/" + ViewFileName(k)));
+    EXPECT_EQ(ReadBinaryFile(a + name), ReadBinaryFile(b + name));
+    EXPECT_NE(ReadBinaryFile(a + name), ReadBinaryFile(clean_dir_ + name));
+    EXPECT_EQ(ReadBinaryFile(a + "/label/" + ViewFileName(k)),
+              ReadBinaryFile(clean_dir_ + "/label/" + ViewFileName(k)));
   }
   EXPECT_FALSE(fs::exists(a + "/rgb"));
   EXPECT_FALSE(fs::exists(a + "/cloud.pcd"));
@@ -241,12 +241,12 @@ TEST_F(OutputsTest, BadImagesAreRejectedByMessage) {
   const std::string depth1 = dir + "/depth/000001.png";
 
   fs::remove(depth1);
-  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, depth1 + ": cannot open file");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, "cannot open " + depth1 + ": No such file");
 
   WriteFileAtomic(depth1, "not an image");
   EXPECT_THROWS_WITH(ReadDepthPng(depth1), InputError, depth1 + ": not a PNG file");
 
-  const std::string good = ReadTextFile(clean_dir_ + "/depth/000001.png");
+  const std::string good = ReadBinaryFile(clean_dir_ + "/depth/000001.png");
   WriteFileAtomic(depth1, good.substr(0, good.size() / 2));
   EXPECT_THROWS_WITH(ReadDepthPng(depth1), InputError, depth1 + ": cannot decode PNG");
 
@@ -326,7 +326,7 @@ TEST_F(OutputsTest, BadCameraJsonIsRejectedByMessage) {
   EXPECT_THROWS_WITH(ReadCameraJson(path), InputError, path + ": not valid JSON");
 
   fs::remove(path);
-  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, path + ": cannot open file");
+  EXPECT_THROWS_WITH(ReadRenderedViews(dir), InputError, "cannot open " + path + ": No such file");
 }
 
 }  // namespace

@@ -1,15 +1,25 @@
 // Tests for scenes/file_io.cc: whole-file reads, atomic writes, scene and graph files.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
@@ -192,6 +202,185 @@ TEST(FileIo, TemporaryPathNamesHostAndPid) {
   const std::string tmp = TemporaryPathFor("/some/dir/scene.json");
   EXPECT_EQ(tmp, "/some/dir/scene.json.tmp." + expected_host + "." + std::to_string(::getpid()));
   EXPECT_EQ(fs::path(tmp).parent_path(), fs::path("/some/dir"));
+}
+
+// ---- Special files (issue 24): nothing but a regular file is read or replaced ----
+
+// A character device node made in `dir` (as root: a copy of /dev/null's numbers), or "" with
+// the reason in *why when mknod is not permitted here.
+std::string MakeCharDevice(const fs::path& dir, std::string* why) {
+  const std::string path = (dir / "null").string();
+  if (::mknod(path.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) {
+    *why = std::string("mknod not permitted: ") + std::strerror(errno);
+    return "";
+  }
+  return path;
+}
+
+// A Unix socket bound at `path` (the socket file stays after the fd is closed).
+bool MakeSocketFile(const std::string& path) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  if (fd < 0) return false;
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  if (path.size() >= sizeof(addr.sun_path)) return ::close(fd), false;
+  std::strcpy(addr.sun_path, path.c_str());
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// A FIFO with no writer, /dev/zero and a symlink to it are refused at once (no block, no
+// endless read), naming the path and what it is.
+TEST_F(FileIoTest, ReadRefusesSpecialFilesWithoutBlocking) {
+  const std::string fifo = (dir_ / "fifo.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string link = (dir_ / "zero.json").string();
+  fs::create_symlink("/dev/zero", link);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROWS_WITH(ReadTextFile(fifo), InputError, fifo, "is a FIFO", "only regular files");
+  EXPECT_THROWS_WITH(ReadTextFile("/dev/zero"), InputError, "/dev/zero", "a character device");
+  EXPECT_THROWS_WITH(ReadSceneFile(link), InputError, link, "a character device");
+  EXPECT_THROWS_WITH(ReadBinaryFile(link), InputError, link, "a character device");
+  EXPECT_THROWS_WITH(ReadFileHead(fifo, 24), InputError, fifo, "is a FIFO");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+// A file larger than the cap is refused before it is read (a sparse file: no disk used).
+TEST_F(FileIoTest, ReadRefusesFilesLargerThanTheCap) {
+  const std::string big = (dir_ / "big.json").string();
+  std::ofstream(big) << "{}";
+  fs::resize_file(big, kMaxInputFileBytes + 1);
+  EXPECT_THROWS_WITH(ReadTextFile(big), InputError, big,
+                     std::to_string(kMaxInputFileBytes + 1) + " bytes, more than the " +
+                         std::to_string(kMaxInputFileBytes));
+  const std::string small = (dir_ / "small.bin").string();
+  std::ofstream(small) << "12345";
+  EXPECT_EQ(ReadBinaryFile(small, 5), "12345");
+  EXPECT_THROWS_WITH(ReadBinaryFile(small, 4), InputError, small, "more than the 4 bytes");
+  EXPECT_EQ(ReadFileHead(small, 3), "123");
+  EXPECT_EQ(ReadFileHead(small, 10), "12345");
+}
+
+// Text after a NUL byte is not ignored: the read names the file and the byte.
+TEST_F(FileIoTest, ReadTextRefusesNulBytes) {
+  const std::string path = (dir_ / "scene.json").string();
+  WriteSceneFile(SmallScene(), path);
+  std::string text = ReadTextFile(path);
+  text += std::string("\0 garbage", 9);
+  WriteFileAtomic(path, text);
+  EXPECT_THROWS_WITH(ReadSceneFile(path), InputError, path,
+                     "NUL byte at byte " + std::to_string(text.size() - 9));
+  EXPECT_THROWS_WITH(ParseScene(text, "mem"), InputError, "mem: not valid JSON: a NUL byte");
+}
+
+// A FIFO, a symlink, a socket, a folder and (where mknod is permitted) a device at an output
+// path are refused by name and left exactly as they were; nothing else appears.
+TEST_F(FileIoTest, AtomicWriteRefusesSpecialFiles) {
+  const std::string fifo = (dir_ / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string victim = (dir_ / "victim.txt").string();
+  std::ofstream(victim) << "keep";
+  const std::string link = (dir_ / "link").string();
+  fs::create_symlink(victim, link);
+  const std::string folder = (dir_ / "folder").string();
+  fs::create_directory(folder);
+  std::vector<std::string> targets = {fifo, link, folder};
+  const std::string socket = (dir_ / "sock").string();
+  if (MakeSocketFile(socket)) targets.push_back(socket);
+  std::string why;
+  const std::string device = MakeCharDevice(dir_, &why);
+  if (!device.empty()) targets.push_back(device);
+  if (device.empty()) std::printf("[  NOTE    ] device node not tested: %s\n", why.c_str());
+  const std::vector<std::string> before = Entries(dir_);
+
+  for (const std::string& target : targets) {
+    const fs::file_type type = fs::symlink_status(target).type();
+    EXPECT_THROWS_WITH(WriteFileAtomic(target, "replaced"), OutputError, target,
+                       "is written only over a regular file or a new path");
+    EXPECT_EQ(fs::symlink_status(target).type(), type) << target;
+  }
+  EXPECT_THROWS_WITH(CheckOutputPath(fifo, "--details"), OutputError,
+                     "--details " + fifo + ": is a FIFO");
+  EXPECT_THROWS_WITH(CheckOutputPath(link, "--csv"), OutputError,
+                     "--csv " + link + ": is a symlink");
+  EXPECT_EQ(Entries(dir_), before);
+  EXPECT_EQ(ReadTextFile(victim), "keep");
+  EXPECT_EQ(fs::read_symlink(link), victim);
+  CheckOutputPath(victim, "--csv");                        // a regular file may be replaced
+  CheckOutputPath((dir_ / "new.json").string(), "--csv");  // so may a new path
+  CheckOutputPath((dir_ / "a" / "b.json").string(), "--csv");
+}
+
+// An output folder may be a folder, a symlink to one or a new path, never a file or FIFO.
+TEST_F(FileIoTest, OutputFolderRefusesFilesAndSpecialFiles) {
+  const std::string file = (dir_ / "file").string();
+  std::ofstream(file) << "keep";
+  const std::string fifo = (dir_ / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROWS_WITH(CreateOutputFolder(file, "--out"), OutputError, "--out " + file,
+                     "not a folder");
+  EXPECT_THROWS_WITH(CreateOutputFolder(fifo, "--out"), OutputError, "--out " + fifo);
+  EXPECT_EQ(ReadTextFile(file), "keep");
+  EXPECT_EQ(fs::symlink_status(fifo).type(), fs::file_type::fifo);
+  fs::create_directory(dir_ / "real");
+  fs::create_directory_symlink(dir_ / "real", dir_ / "to_real");
+  CreateOutputFolder((dir_ / "to_real").string(), "--out");
+  CreateOutputFolder((dir_ / "new" / "deep").string(), "--out");
+  EXPECT_TRUE(fs::is_directory(dir_ / "new" / "deep"));
+}
+
+// Dead temporaries that are folders go too, but only marked (or empty) real folders: an
+// unmarked folder, a symlink to a folder and live processes' folders with the same name stay.
+TEST_F(FileIoTest, DeadTemporaryFoldersAreRemovedOnlyIfMarked) {
+  const std::string path = (dir_ / "default-v2").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  const std::string own = TemporaryPathFor(path);
+  const std::string stem = own.substr(0, own.rfind('.') + 1);
+  const std::string dead_marked = stem + std::to_string(child);
+  fs::create_directories(dead_marked + "/scenes/000000");
+  std::ofstream(dead_marked + "/scenes/000000/scene.json") << "{}";
+  MarkFolderOwned(dead_marked, "test");
+  EXPECT_TRUE(IsOwnedFolder(dead_marked));
+  const std::string live_marked = stem + std::to_string(::getppid());
+  fs::create_directories(live_marked);
+  MarkFolderOwned(live_marked, "test");
+  const std::string dead_empty = stem + "999999997";  // above any pid_max: no such process
+  fs::create_directories(dead_empty);
+  const std::string dead_foreign = stem + "999999999";
+  fs::create_directories(dead_foreign);
+  std::ofstream(dead_foreign + "/notes.txt") << "mine";
+  const std::string user_dir = (dir_ / "user").string();
+  fs::create_directories(user_dir);
+  MarkFolderOwned(user_dir, "test");  // even marked, it is reached only through a symlink
+  const std::string dead_link = stem + "999999998";
+  fs::create_directory_symlink(user_dir, dead_link);
+
+  RemoveDeadTemporaries(path);
+  EXPECT_FALSE(fs::exists(dead_marked));
+  EXPECT_FALSE(fs::exists(dead_empty));
+  EXPECT_TRUE(fs::exists(live_marked));
+  EXPECT_EQ(ReadTextFile(dead_foreign + "/notes.txt"), "mine");
+  EXPECT_TRUE(fs::is_symlink(dead_link));
+  EXPECT_TRUE(IsOwnedFolder(user_dir));
+  EXPECT_FALSE(IsOwnedFolder(dead_link));  // a symlink is never an owned folder
+}
+
+// Lists in messages: at most max_items, each cut to max_chars, then how many were left out.
+TEST(FileIo, ExcerptListBoundsItemsAndLength) {
+  std::vector<std::string> ids;
+  for (int i = 0; i < 2000; ++i) ids.push_back("box_" + std::to_string(i));
+  EXPECT_EQ(ExcerptList(ids, 3), "box_0, box_1, box_2 and 1997 more");
+  EXPECT_EQ(ExcerptList({"a", "b"}), "a, b");
+  EXPECT_EQ(ExcerptList({}), "");
+  const std::string huge(100000, 'x');
+  const std::string shown = ExcerptList({huge, huge});
+  EXPECT_LT(shown.size(), 500u);
+  EXPECT_NE(shown.find("(100000 characters)"), std::string::npos);
+  EXPECT_LT(ExcerptList(ids).size(), 200u);
 }
 
 }  // namespace

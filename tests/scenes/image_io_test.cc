@@ -4,11 +4,17 @@
 #include "scenes/image_io.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
@@ -74,6 +80,35 @@ TEST(ImageIoTest, NotAPngNamesTheFile) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A depth PNG that is a symlink to /dev/zero, or a FIFO with no writer, is refused at once
+// naming the file; a PNG file much larger than its header explains is refused unread.
+TEST(ImageIoTest, SpecialAndOversizedFilesAreRefused) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("supportbench_image_io_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string zero = (dir / "zero.png").string();
+  fs::create_symlink("/dev/zero", zero);
+  const std::string fifo = (dir / "fifo.png").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROWS_WITH(ReadDepthPng(zero), InputError, zero, "a character device");
+  EXPECT_THROWS_WITH(ReadLabelPng(fifo), InputError, fifo, "a FIFO");
+  EXPECT_THROWS_WITH(ReadCameraJson(fifo), InputError, fifo, "a FIFO");
+  EXPECT_THROWS_WITH(ReadCloudPcd(zero), InputError, zero, "a character device");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+
+  // 8 x 6 pixels explain about 100 bytes; 2 MiB of trailing bytes are refused unread.
+  const std::string png = EncodePng16(Ramp(8, 6));
+  const std::string padded = (dir / "padded.png").string();
+  std::ofstream(padded, std::ios::binary) << png;
+  EXPECT_EQ(ReadDepthPng(padded).pixels, Ramp(8, 6).pixels);
+  fs::resize_file(padded, 2u << 20);
+  EXPECT_THROWS_WITH(ReadDepthPng(padded), InputError, padded, "bytes this input may have");
+  fs::remove_all(dir);
 }
 
 }  // namespace

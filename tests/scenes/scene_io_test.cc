@@ -489,6 +489,28 @@ TEST(SceneIo, NotJson) {
   }
 }
 
+// NUL bytes: text after one is not ignored, and no string field (ids above all: DOT files and
+// C strings cut there) may hold U+0000.
+TEST(SceneIo, NulBytesAreRefused) {
+  const std::string text = kExample;
+  EXPECT_NO_THROW(ParseScene(text, "scene.json"));
+  EXPECT_THROWS_WITH(
+      ParseScene(text + std::string("\0 garbage", 9), "scene.json"), InputError,
+      "scene.json: not valid JSON: a NUL byte at byte " + std::to_string(text.size()));
+  json doc = json::parse(text);
+  doc["objects"][1]["id"] = std::string("A\0B", 3);
+  EXPECT_THROWS_WITH(ParseScene(doc.dump(), "scene.json"), InputError,
+                     "scene.json: object index 1: field \"id\": must not contain U+0000 (NUL)",
+                     "got \"A\\u0000B\"");
+  doc = json::parse(text);
+  doc["name"] = std::string("\0", 1);
+  EXPECT_THROWS_WITH(ParseScene(doc.dump(), "scene.json"), InputError,
+                     "field \"name\": must not contain U+0000");
+  const std::string graph = R"({"format": "supportbench.graph", "version": 1, "kind": "hypothesis",
+    "strategy": "a10N+UD", "nodes": ["table", "A\u0000"], "edges": []})";
+  EXPECT_THROWS_WITH(ParseGraph(graph, "g.json"), InputError, "g.json", "U+0000");
+}
+
 // A hypothesis and a ground-truth graph round-trip; edges are written sorted by name.
 TEST(GraphIo, RoundTrip) {
   GraphDocument doc;
