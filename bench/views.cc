@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <set>
 
 #include "perception/matching.h"
 #include "perception/perceive.h"
@@ -107,49 +109,145 @@ nlohmann::json DefaultSetManifest(const RunInfo& info, const DefaultSetSpec& spe
   return manifest;
 }
 
-// Swaps the finished `tmp` into `dir` (replacing a stale cache), unless another process put
-// the same set there first: then theirs is used.
+// The default set's folder as messages name it: the variable that chose it, if one did.
+std::string ShownDefaultSetDir(const std::string& dir) {
+  const char* env = std::getenv("SUPPORTBENCH_DEFAULT_SET");
+  if (env != nullptr && *env != '\0') return "SUPPORTBENCH_DEFAULT_SET " + dir;
+  return "the default set folder " + dir;
+}
+
+// The folder the set goes to: DefaultSetDir(), or where it points if it is a symlink (the
+// link is kept; the set is replaced behind it). InputError if it cannot be followed.
+std::string ResolvedDefaultSetDir() {
+  const std::string dir = DefaultSetDir();
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (ec && st.type() != fs::file_type::not_found) {
+    throw InputError(ShownDefaultSetDir(dir) + ": cannot be used (" + ec.message() + ")");
+  }
+  if (st.type() != fs::file_type::symlink) return dir;
+  const fs::path target = fs::canonical(dir, ec);
+  if (ec) {
+    throw InputError(ShownDefaultSetDir(dir) + ": a symlink that cannot be followed (" +
+                     ec.message() + ")");
+  }
+  return target.string();
+}
+
+// A default set written before sets carried kOwnedFolderMarker (until 2026-12-23): a real
+// folder holding exactly manifest.json and scenes/, the manifest a default-set manifest.
+// Anything added to it (a user's notes.txt) makes it no longer this program's to replace.
+bool IsUnmarkedDefaultSet(const std::string& dir) {
+  std::error_code ec;
+  if (fs::symlink_status(dir, ec).type() != fs::file_type::directory) return false;
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir, ec)) names.insert(e.path().filename());
+  if (ec || names != std::set<std::string>{kManifestFile, kScenesDir}) return false;
+  try {
+    const nlohmann::json m = nlohmann::json::parse(ReadTextFile(dir + "/" + kManifestFile));
+    return m.value("format", "") == "supportbench.manifest" &&
+           m.value("command", "") == "default-set" && m.contains("default_set_key");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Whether this program may replace or delete the set folder `dir`.
+bool IsReplaceableSet(const std::string& dir) {
+  return IsOwnedFolder(dir) || IsUnmarkedDefaultSet(dir);
+}
+
+// InputError unless `dir` is absent or a set this program made (marked with
+// kOwnedFolderMarker, or an unmarked set of an earlier version, IsUnmarkedDefaultSet): a
+// user's file or folder there is never renamed or deleted.
+void CheckDefaultSetReplaceable(const std::string& dir, const std::string& shown) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (st.type() == fs::file_type::not_found) return;
+  const std::string fix =
+      "; it is left as it is: remove it yourself, or set SUPPORTBENCH_DEFAULT_SET to a new path";
+  if (st.type() != fs::file_type::directory) {
+    throw InputError(shown + ": exists and is not a folder" + fix);
+  }
+  if (!IsReplaceableSet(dir)) {
+    throw InputError(shown + ": is a folder that supportbench did not create (it has no " +
+                     kOwnedFolderMarker + " file)" + fix);
+  }
+}
+
+// Swaps the finished `tmp` into `dir` (replacing a stale set this program made), unless
+// another process put the same set there first: then theirs is used. The stale set is renamed
+// to its own temporary (TemporaryPathFor(dir + ".old")) and removed.
 void MoveIntoPlace(const std::string& tmp, const std::string& dir, const RunInfo& info,
                    const DefaultSetSpec& spec) {
   std::error_code ec;
-  fs::create_directories(fs::path(dir).parent_path(), ec);
   if (FindDefaultSet(info, spec)) {
-    fs::remove_all(tmp, ec);  // another process finished first
+    fs::remove_all(tmp, ec);  // another process finished first (tmp is ours)
     return;
   }
-  const std::string old = dir + ".old." + std::to_string(::getpid());
-  if (fs::exists(dir)) fs::rename(dir, old, ec);
+  try {
+    CheckDefaultSetReplaceable(dir, ShownDefaultSetDir(dir));  // again: minutes have passed
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  const std::string old = TemporaryPathFor(dir + ".old");
+  const bool had_old = fs::symlink_status(dir, ec).type() == fs::file_type::directory;
+  if (had_old) fs::rename(dir, old, ec);
   fs::rename(tmp, dir, ec);
   if (ec) {
     // Lost a race with another process that put the same set in place: use theirs.
     const std::string why = ec.message();
     fs::remove_all(tmp, ec);
     if (!FindDefaultSet(info, spec)) {
-      throw std::runtime_error(dir + ": cannot move the generated set into place (" + why + ")");
+      throw OutputError(ShownDefaultSetDir(dir) + ": cannot move the generated set into place (" +
+                        why + ")");
     }
   }
-  fs::remove_all(old, ec);
+  if (had_old && IsReplaceableSet(old)) fs::remove_all(old, ec);
+}
+
+// A private marked temporary folder for the set, beside `dir`, with its scenes/ folder.
+std::string CreateTemporarySet(const std::string& dir) {
+  const std::string tmp = TemporaryPathFor(dir);
+  std::error_code ec;
+  if (IsOwnedFolder(tmp)) fs::remove_all(tmp, ec);  // a dead process with our pid left it
+  fs::create_directories(tmp + "/" + kScenesDir, ec);
+  if (ec) {
+    throw OutputError(ShownDefaultSetDir(dir) + ": cannot create the folder " + tmp + " (" +
+                      ec.message() + ")");
+  }
+  MarkFolderOwned(tmp, "the default set of supportbench table");
+  return tmp;
 }
 
 }  // namespace
 
 std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
                              const DefaultSetSpec& spec) {
+  // Leftovers of killed builds (this machine, dead pids, marked folders only) go first.
+  const std::string dir = ResolvedDefaultSetDir();
+  RemoveDeadTemporaries(dir);
+  RemoveDeadTemporaries(dir + ".old");
   if (std::optional<std::string> cached = FindDefaultSet(info, spec)) return *cached;
+
+  // Refuse before minutes of work if the path holds anything but a set this program made.
+  const std::string shown = ShownDefaultSetDir(dir);
+  CheckDefaultSetReplaceable(dir, shown);
+  if (fs::path(dir).has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir).parent_path(), ec);
+    if (ec) throw OutputError(shown + ": cannot create its parent folder (" + ec.message() + ")");
+  }
   PileOptions options = DefaultSetPileOptions(spec);
   options.gt.threads = threads;
   const nlohmann::json key = DefaultSetKey(info, spec);
-  const std::string dir = DefaultSetDir();
 
   // Generate into a private temporary folder beside the cache.
   const auto start = std::chrono::steady_clock::now();
   std::fprintf(stderr, "supportbench: generating the default set (%d scenes) into %s ...\n",
                spec.count, dir.c_str());
-  const std::string tmp = TemporaryPathFor(dir);
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp + "/" + kScenesDir, ec);
-  if (ec) throw std::runtime_error(tmp + ": cannot create folder (" + ec.message() + ")");
+  const std::string tmp = CreateTemporarySet(dir);
   GenerateDefaultScenes(spec, options, tmp, threads, progress);
 
   // Manifest with the key, then the folder into place.
@@ -159,7 +257,7 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "supportbench: default set ready in %.1f s (reused on later runs)\n",
                seconds);
-  return dir;
+  return DefaultSetDir();
 }
 
 std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {

@@ -33,9 +33,14 @@ void PerceiveWithDefaults(const std::string& scene_dir);
 
 // Returns the default set folder (bench/dataset.h), generating it first, rendered and
 // perceived, if FindDefaultSet finds no usable cache (uncommitted edits are not detected:
-// delete the folder to force regeneration). Generation goes to a temporary folder renamed
-// into place, so concurrent or killed runs never leave a half set. A scene whose perception
-// fails stays usable for oracle input (a warning on stderr). Progress on stderr when `progress`.
+// delete the folder to force regeneration). Generation goes to a marked temporary folder
+// (kOwnedFolderMarker) renamed into place, so concurrent or killed runs never leave a half
+// set; temporaries of killed runs on this machine are removed on the next call. The folder is
+// replaced only if it is absent or carries the marker: a file or a folder this program did not
+// create there is an InputError naming SUPPORTBENCH_DEFAULT_SET (when set) and the path, before
+// any work, and is left untouched. A symlink there is followed (the set goes behind it).
+// A scene whose perception fails stays usable for oracle input (a warning on stderr).
+// Progress on stderr when `progress`.
 std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
                              const DefaultSetSpec& spec = {});
 
