@@ -35,7 +35,7 @@ std::vector<InputKind> AutoInputKinds(const std::vector<std::string>& scene_dirs
                                       std::size_t* with_perceived) {
   std::size_t with = 0;
   for (const std::string& d : scene_dirs) {
-    with += fs::exists(d + "/" + kPerceivedSceneFile) ? 1 : 0;
+    with += InputExists(d + "/" + kPerceivedSceneFile) ? 1 : 0;
   }
   if (with_perceived) *with_perceived = with;
   if (!scene_dirs.empty() && with == scene_dirs.size()) {
@@ -87,10 +87,12 @@ static std::vector<std::string> SetScenes(const fs::path& set_dir) {
   std::vector<std::string> out;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(set_dir / kScenesDir, ec)) {
-    if (entry.is_directory() && fs::exists(entry.path() / kSceneFile)) {
+    // A symlink loop or unreadable entry is exit 2 naming it (InputIsFolder), not a crash.
+    if (InputIsFolder(entry.path().string()) && InputExists((entry.path() / kSceneFile).string())) {
       out.push_back(entry.path().string());
     }
   }
+  if (ec) throw InputError("cannot read " + (set_dir / kScenesDir).string() + ": " + ec.message());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -99,17 +101,16 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) 
   std::vector<std::string> out;
   for (const std::string& d : dirs) {
     const fs::path p(d);
-    std::error_code ec;
-    if (!fs::is_directory(p, ec)) {
+    if (!InputIsFolder(d)) {
       throw InputError(d +
                        ": not a folder (expected a set folder with scenes/ or a scene "
                        "folder with scene.json)");
     }
-    if (fs::exists(p / kSceneFile)) {
+    if (InputExists((p / kSceneFile).string())) {
       out.push_back(p.string());
       continue;
     }
-    if (!fs::is_directory(p / kScenesDir, ec)) {
+    if (!InputIsFolder((p / kScenesDir).string())) {
       throw InputError(d + ": neither a scene folder (no " + kSceneFile +
                        ") nor a set folder (no scenes/)");
     }
@@ -124,7 +125,7 @@ std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs) 
 
 // Reads a ground-truth graph file and checks it is what its name says.
 static SupportGraph ReadGroundTruth(const std::string& path, GtMode mode) {
-  if (!fs::exists(path)) {
+  if (!InputExists(path)) {
     throw InputError(path +
                      ": missing (scene folders need the ground truth that "
                      "`supportbench generate` writes)");
@@ -144,7 +145,7 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
   SceneData data;
   data.dir = dir;
   const std::string scene_path = dir + "/" + kSceneFile;
-  if (!fs::exists(scene_path)) throw InputError(scene_path + ": missing");
+  if (!InputExists(scene_path)) throw InputError(scene_path + ": missing");
   data.truth = ReadSceneFile(scene_path);
   data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
   data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
@@ -157,7 +158,7 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
   if (need_perceived) {
     const std::string path = dir + "/" + kPerceivedSceneFile;
-    if (!fs::exists(path)) {
+    if (!InputExists(path)) {
       throw InputError(path +
                        ": missing (perceived shapes asked for, but perception has not "
                        "run on this scene)");
@@ -165,7 +166,7 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
     data.perceived = ReadSceneFile(path);
   }
   const std::string stats_path = dir + "/" + kSceneStatsFile;
-  if (fs::exists(stats_path)) {
+  if (InputExists(stats_path)) {
     try {
       data.stats = ParseSceneStats(ReadTextFile(stats_path), stats_path);
     } catch (const std::invalid_argument& e) {

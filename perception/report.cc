@@ -169,7 +169,7 @@ PerceivedFolder PerceiveAndWrite(const std::string& scene_dir, const PerceptionO
   out.result = PerceiveSceneDir(scene_dir, options);
   out.named = out.result.scene;
   const std::string true_path = (fs::path(scene_dir) / kSceneFile).string();
-  if (fs::exists(true_path)) {
+  if (InputExists(true_path)) {
     out.true_scene = ReadSceneFile(true_path);
     out.match = MatchObjects(*out.true_scene, out.result.scene, match_options);
     out.named = ApplyMatchIds(*out.true_scene, out.result.scene, *out.match);

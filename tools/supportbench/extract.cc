@@ -60,6 +60,9 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
     options.sea.lp_iteration_limit = args->lp_iteration_limit;
     options.sea.threads = args->threads;
     options.Validate();
+    // A device, FIFO or symlink at an output path is exit 2 naming the flag, before any work.
+    if (!args->dot_path.empty()) CheckOutputPath(args->dot_path, "--dot");
+    if (!args->details_path.empty()) CheckOutputPath(args->details_path, "--details");
     const Scene scene = ReadSceneFile(args->scene_path);
     const Extraction ex = ExtractSupport(scene, options);
 

@@ -83,7 +83,9 @@ void RemoveStrayTemporaries(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) return;
   std::vector<fs::path> stray;
   for (const auto& entry : fs::recursive_directory_iterator(dir, ec)) {
-    if (entry.path().filename().string().find(".tmp.") != std::string::npos) {
+    // Regular files only: a folder, symlink or FIFO with such a name is not this program's.
+    if (entry.path().filename().string().find(".tmp.") != std::string::npos &&
+        entry.symlink_status(ec).type() == fs::file_type::regular) {
       stray.push_back(entry.path());
     }
   }
@@ -310,6 +312,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
     const auto start = std::chrono::steady_clock::now();
 
     // Manifest first: a mismatching DIR fails before any work.
+    CheckOutputFolder(args->out_dir, "--out");
     std::error_code ec;
     fs::create_directories(args->out_dir + "/" + kScenesDir, ec);
     if (ec) throw InputError(args->out_dir + ": cannot create folder (" + ec.message() + ")");

@@ -61,6 +61,7 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
+    if (!args->details_path.empty()) CheckOutputPath(args->details_path, "--details");
     const Scene scene = ReadSceneFile(args->scene_path);
     // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
     // object): a bar on a terminal, since thousands of objects take minutes.

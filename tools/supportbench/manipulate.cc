@@ -296,7 +296,7 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
     extractor.strategy = flags.strategy;
     const SupportGraph graph = ExtractSupport(scene, extractor).graph;
     const ManipulationTask task = MakeTask(scene, graph, target, *args, flags);
-    if (!args->out_dir.empty()) CreateOutputFolder(args->out_dir);  // exit 2 before simulating
+    if (!args->out_dir.empty()) CreateOutputFolder(args->out_dir, "--out");  // exit 2 first
     const ManipulationResult r = Manipulate(scene, graph, task, flags.mode, flags.options);
 
     // The report: versioned JSON with sorted keys, as every output (decision, hands, sensor,

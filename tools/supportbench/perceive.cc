@@ -41,9 +41,9 @@ std::vector<std::string> SceneFolders(const std::vector<std::string>& dirs, bool
   std::vector<std::string> out;
   *any_set = false;
   for (const std::string& d : dirs) {
-    if (!fs::exists(d)) throw InputError(d + ": not a scene folder (no such directory)");
-    if (!fs::is_directory(d)) throw InputError(d + ": not a scene folder (not a directory)");
-    if (fs::is_directory(fs::path(d) / kScenesDir) && !fs::exists(fs::path(d) / kCameraFile)) {
+    if (!InputExists(d)) throw InputError(d + ": not a scene folder (no such directory)");
+    if (!InputIsFolder(d)) throw InputError(d + ": not a scene folder (not a directory)");
+    if (InputIsFolder(d + "/" + kScenesDir) && !InputExists(d + "/" + kCameraFile)) {
       const std::vector<std::string> scenes = ResolveSceneDirs({d});
       out.insert(out.end(), scenes.begin(), scenes.end());
       *any_set = true;
@@ -193,10 +193,9 @@ int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const Per
       skipped > 0 ? " (--force to redo)" : "", failed.size(), tally.matched, tally.true_objects,
       tally.true_objects > 0 ? 100.0 * tally.matched / tally.true_objects : 0.0);
   if (!failed.empty()) {
-    std::string list;
-    for (const std::string& f : failed) list += "\n  " + f;
-    const std::string message =
-        std::to_string(failed.size()) + " scene folder(s) could not be perceived:" + list;
+    const std::string message = std::to_string(failed.size()) +
+                                " scene folder(s) could not be perceived:\n  " +
+                                ExcerptList(failed, 10, 200, "\n  ");
     if (internal_error) {
       std::cerr << "supportbench perceive: " << message << "\n";
       return 1;
@@ -227,6 +226,8 @@ std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
       const std::string out_path = args->out_path.empty()
                                        ? (fs::path(scenes[0]) / kPerceivedSceneFile).string()
                                        : args->out_path;
+      CheckOutputPath(out_path, args->out_path.empty() ? "" : "--out");
+      CheckOutputPath((fs::path(out_path).parent_path() / kPerceptionReportFile).string());
       const PerceivedFolder folder = PerceiveAndWrite(scenes[0], options, match_options, out_path);
       std::cout << SummaryLine(folder, options.segmentation, out_path) << "\n";
       return 0;

@@ -61,7 +61,7 @@ std::function<int()> RenderSetup(CLI::App& sub, const HeavyLayers& layers) {
     // Scene, seed, render.
     const Scene scene = ReadSceneFile(args->scene_path);
     options.sensor.seed = args->seed ? *args->seed : scene.seed.value_or(0);
-    CreateOutputFolder(args->out_dir);  // an unusable --out is exit 2 before any rendering
+    CreateOutputFolder(args->out_dir, "--out");  // an unusable --out is exit 2 before rendering
     WriteRenderedViews(scene, options, args->out_dir);
     std::cout << fmt::format("{}: {} views, noise {}, seed {} -> {}\n", scene.name, args->views,
                              args->noise, options.sensor.seed, args->out_dir);

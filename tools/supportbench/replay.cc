@@ -65,6 +65,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
                   {"strategies", args->strategies}},
                  kProjectVersion,
                  kGitCommit};
+    CheckOutputFolder(options.out_dir, "--out");
     CreateOutputFolder(options.out_dir + "/graphs");  // an unusable --out is exit 2
     const ReplayResult result = RunReplay(options, info);
     for (const std::string& w : result.warnings) {

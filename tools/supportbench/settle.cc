@@ -63,6 +63,7 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
           fmt::format("--max-s {} / --rounds {}: {}", args->max_s, args->max_rounds, e.what()));
     }
     if (args->out_path.empty()) throw UsageError("--out: must not be empty");
+    CheckOutputPath(args->out_path, "--out");
     const Scene scene = ReadSceneFile(args->scene_path);
     const SettleResult result = SettleToRest(scene, options);
     if (result.status != SettleStatus::kSettled) {

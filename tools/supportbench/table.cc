@@ -138,6 +138,8 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
   return [args, &layers]() {
     TableLayout layout = TableLayout::kAuto;
     TableOptions options = ParseFlags(*args, &layout);
+    if (!args->csv_path.empty()) CheckOutputPath(args->csv_path, "--csv");
+    if (!args->json_path.empty()) CheckOutputPath(args->json_path, "--json");
 
     // Scenes: the given folders, or the cached default set.
     RunInfo info{"table", nlohmann::json::object(), kProjectVersion, kGitCommit};
