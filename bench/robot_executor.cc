@@ -309,9 +309,8 @@ struct RobotSceneRunner {
       }
     }
     if (ids.empty()) return "";
-    std::string out = std::string(kUnaidedReason) + " within " + ExactNumber(horizon_s) + " s:";
-    for (const std::string& id : ids) out += " " + id;
-    return out;
+    return std::string(kUnaidedReason) + " within " + ExactNumber(horizon_s) +
+           " s: " + ExcerptList(ids, 10, 200, " ");
   }
 
   // When each object first moves in the control run (cached as the run kUnaidedKey).

@@ -463,18 +463,20 @@ std::string GroundTruthGraphJson(const GroundTruth& gt, GtMode mode) {
 
 std::string NotAtRestMessage(const Scene& scene, const GroundTruth& gt,
                              const GroundTruthOptions& options, const std::string& source) {
-  std::string names;
+  // Each moving object with how far it went; ExcerptList bounds the line (ids and count).
+  std::vector<std::string> moved;
   char buf[720];  // two %.1f of any double fit
   for (int i : gt.not_at_rest) {
     const Motion m = gt.rest.MotionOf(i);
     std::snprintf(buf, sizeof(buf), " (moved %.1f mm, turned %.1f deg)", m.move_mm, m.rot_deg);
-    names += (names.empty() ? "" : ", ") + scene.objects[i].id + buf;
+    moved.push_back(Excerpt(scene.objects[i].id) + buf);
   }
   char limits[200];  // three %g of at most 13 characters each fit
   std::snprintf(limits, sizeof(limits),
                 "within %g s these objects moved more than %g mm or turned more than %g deg: ",
                 options.t_gt_s, options.move_mm, options.move_deg);
-  return source + ": scene is not at rest: with nothing removed, " + limits + names;
+  return source + ": scene is not at rest: with nothing removed, " + limits +
+         ExcerptList(moved, 10, 300);
 }
 
 }  // namespace supportbench

@@ -223,16 +223,9 @@ SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
 }
 
 std::string OffenderList(const Scene& scene, const std::vector<int>& offenders, int limit) {
-  std::string out;
-  const int shown = std::min<int>(limit, static_cast<int>(offenders.size()));
-  for (int k = 0; k < shown; ++k) {
-    if (k > 0) out += ", ";
-    out += scene.objects.at(offenders[k]).id;
-  }
-  if (static_cast<int>(offenders.size()) > shown) {
-    out += " and " + std::to_string(offenders.size() - shown) + " more";
-  }
-  return out;
+  std::vector<std::string> ids;
+  for (int i : offenders) ids.push_back(scene.objects.at(i).id);
+  return ExcerptList(ids, static_cast<std::size_t>(std::max(limit, 0)));
 }
 
 }  // namespace supportbench
