@@ -137,22 +137,7 @@ TEST(HostileCli, UnwritableOutputPathsExitTwo) {
   EXPECT_EQ(names, std::vector<std::string>{"a_file"});
 }
 
-// A set folder whose scenes/ holds a symlink loop: a clear error, no hang.
-TEST(HostileCli, SymlinkLoopInASetFolder) {
-  const std::string set = TempFolder("loop");
-  fs::create_directories(set + "/scenes");
-  fs::create_directory_symlink(set + "/scenes/b", set + "/scenes/a");
-  fs::create_directory_symlink(set + "/scenes/a", set + "/scenes/b");
-  for (const std::string command : {"table ", "perceive "}) {
-    SCOPED_TRACE(command);
-    const auto start = std::chrono::steady_clock::now();
-    const auto r = RunCli(command + set + " --threads 1");
-    EXPECT_NE(r.exit_code, 0);
-    EXPECT_LT(r.exit_code, 128) << "killed by a signal";
-    EXPECT_THAT(r.err, HasSubstr(set));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
-  }
-}
+// The symlink loop in a set folder: tests/tools/hostile_paths_test.cc (exit 2 naming it).
 
 // Thousands of objects that are not at rest: the rest check comes first, so the answer
 // (exit 2 naming the objects) takes one run, not one per object.
