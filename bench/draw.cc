@@ -127,23 +127,22 @@ bool HaveDot() {
 
 std::optional<std::string> DotToSvg(const std::string& dot_text) {
   if (!HaveDot()) return std::nullopt;
-  // Private temporary files: pid plus a counter, so threads never collide.
-  static std::atomic<int> counter{0};
-  const fs::path base =
-      fs::temp_directory_path() / fmt::format("supportbench_dot_{}_{}", ::getpid(), counter++);
-  const std::string in = base.string() + ".dot", out = base.string() + ".svg";
+  // A private folder (mkdtemp: new, mode 0700), so that `dot -o` never writes through a
+  // name someone else put in the shared temp folder; removed with what is in it afterwards.
+  std::string pattern = (fs::temp_directory_path() / "supportbench_dot_XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr) return std::nullopt;
+  const std::string dir = pattern;
+  const std::string in = dir + "/graph.dot", out = dir + "/graph.svg";
+  std::optional<std::string> svg;
   try {
     WriteFileAtomic(in, dot_text);
+    const std::string cmd = "dot -Tsvg '" + in + "' -o '" + out + "' 2>/dev/null";
+    if (std::system(cmd.c_str()) == 0 && InputExists(out)) svg = ReadTextFile(out);
   } catch (const std::exception&) {
-    return std::nullopt;
+    svg.reset();
   }
-  const std::string cmd = "dot -Tsvg '" + in + "' -o '" + out + "' 2>/dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::optional<std::string> svg;
-  if (rc == 0 && fs::exists(out)) svg = ReadTextFile(out);
   std::error_code ec;
-  fs::remove(in, ec);
-  fs::remove(out, ec);
+  fs::remove_all(dir, ec);
   return svg;
 }
 

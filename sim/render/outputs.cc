@@ -22,7 +22,11 @@ void RemoveStaleViews(const fs::path& folder, int num_views) {
     const std::string name = entry.path().filename().string();
     if (name.size() != 10 || name.substr(6) != ".png") continue;
     if (name.find_first_not_of("0123456789") != 6) continue;
-    if (std::stoi(name.substr(0, 6)) >= num_views) fs::remove(entry.path(), ec);
+    // Only regular files: anything else with such a name is not a view this program wrote.
+    if (std::stoi(name.substr(0, 6)) >= num_views &&
+        entry.symlink_status(ec).type() == fs::file_type::regular) {
+      fs::remove(entry.path(), ec);
+    }
   }
 }
 
