@@ -212,6 +212,10 @@ std::string CreateTemporarySet(const std::string& dir) {
   const std::string tmp = TemporaryPathFor(dir);
   std::error_code ec;
   if (IsOwnedFolder(tmp)) fs::remove_all(tmp, ec);  // a dead process with our pid left it
+  if (fs::symlink_status(tmp, ec).type() != fs::file_type::not_found) {
+    throw OutputError(ShownDefaultSetDir(dir) + ": " + tmp +
+                      " is in the way and was not made by supportbench; it is left as it is");
+  }
   fs::create_directories(tmp + "/" + kScenesDir, ec);
   if (ec) {
     throw OutputError(ShownDefaultSetDir(dir) + ": cannot create the folder " + tmp + " (" +

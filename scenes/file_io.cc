@@ -182,8 +182,7 @@ void CheckNoNul(const std::string& text, const std::string& source, const std::s
   if (at == std::string::npos) return;
   std::string msg = source + ": ";
   if (!field.empty()) msg += "field \"" + field + "\": ";
-  msg += "contains a NUL byte at byte " + std::to_string(at) + " (" +
-         Excerpt(text.substr(0, at), 40) + "\\0...)";
+  msg += "contains a NUL byte at byte " + std::to_string(at);
   throw InputError(msg);
 }
 
