@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -448,8 +449,21 @@ std::string EncodePcd(const std::vector<LabeledPoint>& points) {
   return out;
 }
 
+// A PCD file is read only as far as its header declares: the header (at most 4 KiB), then
+// 16 bytes per POINTS (the only layout accepted, EncodePcd's). A header without POINTS and
+// "DATA binary" in its first 4 KiB is refused by ParseCloudPcd from those bytes alone.
 std::vector<LabeledPoint> ReadCloudPcd(const std::string& path) {
-  return ParseCloudPcd(ReadBinaryFile(path), path);
+  constexpr std::size_t kMaxHeaderBytes = 4096;
+  const std::string head = ReadFileHead(path, kMaxHeaderBytes);
+  const std::size_t data_at = head.find("\nDATA binary\n");
+  const std::size_t points_at = head.find("\nPOINTS ");
+  if (data_at == std::string::npos || points_at == std::string::npos || points_at > data_at) {
+    return ParseCloudPcd(head, path);
+  }
+  const unsigned long long points = std::strtoull(head.c_str() + points_at + 8, nullptr, 10);
+  std::uintmax_t max_bytes = data_at + 13;  // through "\nDATA binary\n"
+  if (points <= kMaxInputFileBytes / 16) max_bytes += 16 * points;
+  return ParseCloudPcd(ReadBinaryFile(path, max_bytes), path);
 }
 
 std::vector<LabeledPoint> ParseCloudPcd(const std::string& data, const std::string& path) {

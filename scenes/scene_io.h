@@ -79,7 +79,7 @@ GraphDocument ReadGraphFile(const std::string& path);
 // Outputs: a file is written atomically and only over a regular file or an absent path
 // (CheckOutputPath); a folder this program may replace or delete carries kOwnedFolderMarker.
 
-// The most an input file may hold (JSON, PCD; PNGs are bounded by their declared size too).
+// The most an input file may hold (JSON; PNG and PCD files are bounded by their headers too).
 inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{256} << 20;  // 256 MiB
 
 // Reads a whole regular file of at most max_bytes; throws InputError naming the path.

@@ -108,6 +108,18 @@ TEST(ImageIoTest, SpecialAndOversizedFilesAreRefused) {
   EXPECT_EQ(ReadDepthPng(padded).pixels, Ramp(8, 6).pixels);
   fs::resize_file(padded, 2u << 20);
   EXPECT_THROWS_WITH(ReadDepthPng(padded), InputError, padded, "bytes this input may have");
+
+  // A PCD is read as far as its POINTS line declares: one byte more is refused unread.
+  const std::vector<LabeledPoint> points(3);
+  const std::string pcd = EncodePcd(points);
+  const std::string cloud = (dir / "cloud.pcd").string();
+  std::ofstream(cloud, std::ios::binary) << pcd;
+  EXPECT_EQ(ReadCloudPcd(cloud).size(), 3u);
+  fs::resize_file(cloud, pcd.size() + 1);
+  EXPECT_THROWS_WITH(ReadCloudPcd(cloud), InputError, cloud,
+                     "more than the " + std::to_string(pcd.size()) + " bytes");
+  std::ofstream(cloud, std::ios::binary) << std::string(8192, '#');
+  EXPECT_THROWS_WITH(ReadCloudPcd(cloud), InputError, cloud, "PCD header has no DATA line");
   fs::remove_all(dir);
 }
 
