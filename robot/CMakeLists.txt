@@ -3,6 +3,10 @@
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
+# OMPL 1.5 (libompl-dev): joint-space planning (robot/motion_planner.h). Its config gives only
+# variables, and OMPL_INCLUDE_DIRS lists /usr/include itself, which as -isystem breaks
+# libstdc++'s #include_next: only its own folder goes in, as SYSTEM.
+find_package(ompl REQUIRED)
 
 # Where armar.urdf is found at run time (the environment variable of the same name overrides it).
 set(SUPPORTBENCH_ROBOT_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH
@@ -13,11 +17,12 @@ add_library(supportbench_robot ${SUPPORTBENCH_ROBOT_SOURCES})
 add_library(supportbench::robot ALIAS supportbench_robot)
 supportbench_include_root(supportbench_robot PUBLIC core scenes sim robot)
 target_include_directories(supportbench_robot PUBLIC ${urdfdom_INCLUDE_DIRS})
-target_include_directories(supportbench_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(supportbench_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
+  ${OMPL_INCLUDE_DIR})
 target_compile_definitions(supportbench_robot PRIVATE
   SUPPORTBENCH_ROBOT_DIR="${SUPPORTBENCH_ROBOT_DIR}")
 target_link_libraries(supportbench_robot
   PUBLIC supportbench_sim supportbench_core PkgConfig::BULLET Eigen3::Eigen ${urdfdom_LIBRARIES}
-  PRIVATE ${orocos_kdl_LIBRARIES})
+  PRIVATE ${orocos_kdl_LIBRARIES} ${OMPL_LIBRARIES})
 
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/armar.urdf DESTINATION share/supportbench/robot)
