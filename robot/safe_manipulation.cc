@@ -21,82 +21,21 @@
 #include "core/check.h"
 #include "core/contacts.h"
 #include "core/ud.h"
+#include "robot/collision_model.h"
+#include "robot/manipulation_geometry.h"
+#include "robot/motion_plan.h"
 #include "robot/robot_model.h"
 
 namespace supportbench {
 namespace {
 
+using namespace manipulation;  // NOLINT: the shared palm and extent helpers
 constexpr double kPi = 3.14159265358979323846;
-// Hand box (robot/armar.urdf): 0.14 m along the fingers, 0.09 m across, 0.03 m thick.
-constexpr double kHandHalfLength_m = 0.07;
-constexpr double kHandHalfWidth_m = 0.045;
-constexpr double kHandThickness_m = 0.03;
-
 using Vec2 = Eigen::Vector2d;
 using Polygon = Polygon2;
 
-// "(x, y, z)" with millimetre precision, for messages.
-std::string Str(const Eigen::Vector3d& p) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(3);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
-}
-
-// Palm frame from its normal z_P and finger direction x_P (made orthogonal to z_P).
-Eigen::Isometry3d PalmFrame(const Eigen::Vector3d& p_W, const Eigen::Vector3d& z_P,
-                            const Eigen::Vector3d& x_hint) {
-  const Eigen::Vector3d z = z_P.normalized();
-  const Eigen::Vector3d x = (x_hint - x_hint.dot(z) * z).normalized();
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(0) = x;
-  X.linear().col(1) = z.cross(x);
-  X.linear().col(2) = z;
-  X.translation() = p_W;
-  return X;
-}
-
-Eigen::Vector3d Yaw(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad), 0}; }
-
-// Fingers of a palm facing horizontally along n: horizontal and across n, pointing along +x_W
-// (away from the robot) at yaw 0, turned about n by yaw_rad.
-Eigen::Vector3d Fingers(const Eigen::Vector3d& n, double yaw_rad) {
-  Eigen::Vector3d f = Eigen::Vector3d::UnitZ().cross(n).normalized();
-  if (f.x() < 0 || (f.x() == 0 && f.y() < 0)) f = -f;
-  return Eigen::AngleAxisd(yaw_rad, n.normalized()) * f;
-}
-
-// Lowest / highest world z of an object.
-double MinZ(const Object& o) {
-  return o.position_WB.z() -
-         ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1) * -1.0);
-}
-double MaxZ(const Object& o) {
-  return o.position_WB.z() +
-         ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d(0, 0, 1));
-}
-
-// Extent of an object along a world direction d from its origin.
-double Extent(const Object& o, const Eigen::Vector3d& d_W) {
-  return ShapeSupport(o.shape, o.orientation_WB.inverse() * d_W);
-}
-
 // The object's vertical projection onto the table plane (core/ud.h; gravity is -z_W here).
 Polygon Footprint(const Object& o) { return ProjectToGround(o, Eigen::Vector3d(0, 0, -1), 48); }
-
-// Whether p lies inside the convex counter-clockwise polygon, or within `margin` outside it
-// (a negative margin demands that much depth inside).
-bool Inside(const Polygon& poly, const Vec2& p, double margin = 0) {
-  if (poly.size() < 3) return false;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
-    const Vec2 e = (b - a).normalized();
-    // Signed distance to the left of edge a->b (inside for a CCW polygon).
-    if (e.x() * (p - a).y() - e.y() * (p - a).x() < -margin) return false;
-  }
-  return true;
-}
 
 // Corners and edge samples of the hand's footprint (palm up or palm down, fingers along f).
 Polygon HandFootprint(const Vec2& c, const Vec2& f) {
@@ -155,60 +94,6 @@ class JointPath {
   double t0_s_;
   double duration_s_ = 0;
 };
-
-// Infeasibility: an IK target out of reach. Caught by Manipulate and reported.
-struct Infeasible : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// A planned motion: joint waypoints along straight palm lines, and its palm path length.
-struct Segment {
-  std::string what;
-  std::vector<Eigen::VectorXd> q;
-  double palm_path_m = 0;
-  double palm_speed_mps = 0.1;
-};
-
-// Solves IK along straight palm lines (positions interpolated, rotations slerped) from poses
-// `from` to `to` of both palms, starting at q_from, each waypoint seeded by the previous one.
-// Throws Infeasible naming the phase and the palm positions.
-Segment PlanLine(const Kinematics& kin, const Eigen::Isometry3d from[2],
-                 const Eigen::Isometry3d to[2], const Eigen::VectorXd& q_from,
-                 const ManipulationOptions& options, const std::string& what,
-                 double palm_speed_mps) {
-  Segment seg;
-  seg.what = what;
-  seg.palm_speed_mps = palm_speed_mps;
-  for (int h = 0; h < 2; ++h) {
-    seg.palm_path_m =
-        std::max(seg.palm_path_m, (to[h].translation() - from[h].translation()).norm() +
-                                      0.05 * RotationError(from[h], to[h]));
-  }
-  const int n =
-      std::max(1, static_cast<int>(std::ceil(seg.palm_path_m / options.waypoint_spacing_m)));
-  IkOptions waypoint_ik = options.ik;
-  waypoint_ik.max_restarts = std::min(options.ik.max_restarts, options.waypoint_ik_restarts);
-  seg.q.push_back(q_from);
-  for (int k = 1; k <= n; ++k) {
-    const double a = static_cast<double>(k) / n;
-    Eigen::Isometry3d X[2];
-    for (int h = 0; h < 2; ++h) {
-      X[h] = Eigen::Isometry3d::Identity();
-      X[h].translation() = (1 - a) * from[h].translation() + a * to[h].translation();
-      X[h].linear() = Eigen::Quaterniond(from[h].linear())
-                          .slerp(a, Eigen::Quaterniond(to[h].linear()))
-                          .toRotationMatrix();
-    }
-    const IkResult ik = kin.SolveBimanual(X[0], X[1], seg.q.back(), waypoint_ik);
-    if (!ik.success) {
-      throw Infeasible(what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
-                       std::to_string(n) + " (left palm " + Str(X[0].translation()) +
-                       ", right palm " + Str(X[1].translation()) + "): " + ik.message);
-    }
-    seg.q.push_back(ik.q);
-  }
-  return seg;
-}
 
 // One run: the scene world, the robot in it, the securing sensor and the commanded palm poses.
 class Run {
@@ -408,10 +293,6 @@ class Run {
   std::vector<unsigned> robot_contacts_;
 };
 
-// Finger yaw candidates tried in turn until the IK solves (0 first: fingers along +x_W).
-const double kYawCandidates[] = {
-    0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966, -1.5707963267948966};
-
 // Lines of "; "-joined reasons.
 std::string Join(const std::vector<std::string>& parts) {
   std::string out;
@@ -572,45 +453,6 @@ SecurePose Beside(const Object& S, const Vec2& u, double finger_yaw_rad,
   return out;
 }
 
-// The hand's box (robot/armar.urdf: behind the palm surface) at palm pose X_WP.
-Eigen::Isometry3d HandBoxPose(const Eigen::Isometry3d& X_WP) {
-  return X_WP * Eigen::Translation3d(0, 0, -kHandThickness_m / 2);
-}
-
-// The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
-// closer to than margin_m, or -1 (core/contacts.h WithinDistance).
-int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
-  static const Shape kHand =
-      Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
-  const Eigen::Isometry3d X_WH = HandBoxPose(X_WP);
-  const double r_hand = ShapeBoundingRadius(kHand);
-  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
-    if (j == skip) continue;
-    const Object& o = scene.objects[j];
-    if ((o.position_WB - X_WH.translation()).norm() >
-        r_hand + ShapeBoundingRadius(o.shape) + margin_m) {
-      continue;
-    }
-    if (WithinDistance(kHand, X_WH, o.shape, o.X_WB(), margin_m)) return j;
-  }
-  return -1;
-}
-
-// The first obstacle along the straight palm path from -> to (same orientation), sampled
-// every 5 mm, or -1.
-int PathObstacle(const Scene& scene, const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
-                 int skip, double margin_m) {
-  const double length = (to.translation() - from.translation()).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.005)));
-  for (int k = 0; k <= n; ++k) {
-    Eigen::Isometry3d X = to;
-    X.translation() = from.translation() + (to.translation() - from.translation()) * k / n;
-    const int j = HandObstacle(scene, X, skip, margin_m);
-    if (j >= 0) return j;
-  }
-  return -1;
-}
-
 }  // namespace
 
 const char* ManipulationModeName(ManipulationMode mode) {
@@ -676,6 +518,7 @@ void ManipulationOptions::Validate() const {
   sensor.Validate();
   filter.Validate();
   ik.Validate();
+  planner.Validate();
 }
 
 void SecurePoseConfig::Validate() const {
@@ -824,181 +667,6 @@ Decision Decide(const Scene& scene, const SupportGraph& graph, const Manipulatio
   return d;
 }
 
-// Everything PlanMotions fixes before anything moves.
-struct MotionPlan {
-  Eigen::VectorXd q_ready;
-  Eigen::Isometry3d X_ready[2];
-  std::vector<Segment> segments;  // MoveBody segments, then approach and raise/push
-  int move_body = 0;
-  std::string secure_how;
-};
-
-// The ready pose above the pile: both palms down, fingers forward; throws Infeasible.
-void PlanReady(const Kinematics& kin, const ManipulationOptions& options, MotionPlan* plan) {
-  for (Hand h : {Hand::kLeft, Hand::kRight}) {
-    const double side = h == Hand::kLeft ? 1.0 : -1.0;
-    const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
-    Eigen::Vector3d p_W = options.X_WB * p_B;
-    p_W.z() = options.ready_height_m;
-    plan->X_ready[static_cast<int>(h)] =
-        PalmFrame(p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
-  }
-  const IkResult ready = kin.SolveBimanual(plan->X_ready[0], plan->X_ready[1],
-                                           kin.description().MidRange(), options.ik);
-  if (!ready.success) throw Infeasible("ready pose unreachable: " + ready.message);
-  plan->q_ready = ready.q;
-}
-
-// The acting palm's poses for one finger yaw: target, prepose and action end.
-struct ActingPoses {
-  Eigen::Isometry3d p_T, p_pre, p_end;
-};
-
-ActingPoses ActingPosesFor(const Scene& scene, const ManipulationTask& task, Hand H_T, double yaw,
-                           const ManipulationOptions& options) {
-  ActingPoses a;
-  a.p_T = CalculateTargetPose(scene, task, H_T, yaw, options);
-  a.p_pre = CalculatePrepose(task, a.p_T, options);
-  a.p_end = a.p_T;
-  if (task.action == ActionType::kLift) {
-    a.p_end.translation().z() += options.lift_height_m;
-  } else {
-    a.p_end.translation() += (options.push_distance_m + options.push_clearance_m) *
-                             HorizontalDirection(task.direction_W);
-  }
-  return a;
-}
-
-// Clearance of the acting hand: the descent from transit height onto the prepose and the
-// action path keep approach_clearance_m from everything but the target. Returns the first
-// obstacle's id, or "" when clear.
-std::string ActingObstacle(const Scene& scene, const ManipulationTask& task, const ActingPoses& a,
-                           const ManipulationOptions& options) {
-  Eigen::Isometry3d high = a.p_pre;
-  high.translation().z() = std::max(a.p_pre.translation().z(), options.ready_height_m);
-  const double m = options.approach_clearance_m;
-  int j = PathObstacle(scene, high, a.p_pre, task.target, m);
-  if (j < 0)
-    j = PathObstacle(scene, a.p_pre, task.action == ActionType::kLift ? a.p_T : a.p_end,
-                     task.target, m);
-  return j >= 0 ? scene.objects[j].id : std::string();
-}
-
-// MoveBody (the acting palm high above its prepose and down to it; the securing palm high
-// above an approach point, down beside S and in under it), then the action's approach and
-// raise or push. Throws Infeasible naming the waypoint that has no IK solution.
-std::vector<Segment> PlanSegments(const Kinematics& kin, const ManipulationTask& task,
-                                  const MotionPlan& plan, const ActingPoses& a,
-                                  const std::optional<SecurePose>& p_S,
-                                  const Eigen::Vector3d& approach, int iT, int iS,
-                                  const ManipulationOptions& options, int* move_body) {
-  std::vector<Segment> segs;
-  Eigen::Isometry3d cur[2] = {plan.X_ready[0], plan.X_ready[1]};
-  Eigen::VectorXd q = plan.q_ready;
-  auto add = [&](Eigen::Isometry3d to[2], const std::string& what, double speed) {
-    segs.push_back(PlanLine(kin, cur, to, q, options, what, speed));
-    q = segs.back().q.back();
-    cur[0] = to[0];
-    cur[1] = to[1];
-  };
-  const double z_ready = options.ready_height_m;
-  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
-  to[iT] = a.p_pre;
-  to[iT].translation().z() = std::max(a.p_pre.translation().z(), z_ready);
-  Eigen::Isometry3d a_low = plan.X_ready[iS];
-  if (p_S) {
-    a_low = p_S->X_WP;
-    a_low.translation() = approach;
-    to[iS] = a_low;
-    to[iS].translation().z() = std::max(approach.z(), z_ready);
-  }
-  add(to, "MoveBody (above the pile)", options.palm_speed_mps);
-  to[iT] = a.p_pre;
-  to[iS] = a_low;
-  add(to, "MoveBody (down to the preposes)", options.palm_speed_mps);
-  if (p_S) {
-    to[iS] = p_S->X_WP;
-    add(to, "MoveBody (securing palm in)", options.palm_speed_mps);
-  }
-  *move_body = static_cast<int>(segs.size());
-  to[iT] = a.p_T;
-  add(to, "ExecuteAction (approach)", options.approach_palm_speed_mps);
-  to[iT] = a.p_end;
-  add(to, task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-      options.action_palm_speed_mps);
-  return segs;
-}
-
-// PlanMotions: CalculateSecurePose, CalculateTargetPose, CalculatePrepose and SolveBimanualIK,
-// trying finger yaws and approaches until both hands (the acting one alone without securing)
-// reach their poses on clear paths; MoveBody and the action are planned in full before
-// anything moves. Throws Infeasible with the last failure.
-MotionPlan PlanMotions(const Kinematics& kin, const Scene& scene, const ManipulationTask& task,
-                       int S, Hand H_T, Hand H_S, const ManipulationOptions& options) {
-  // Caps on the search: full plans tried, and failed key-pose IK solves (each costs up to
-  // ik.max_restarts restarts).
-  constexpr int kMaxFullPlans = 12;
-  constexpr int kMaxPoseFailures = 8;
-  int pose_failures = 0;
-  MotionPlan plan;
-  PlanReady(kin, options, &plan);
-  const int iT = static_cast<int>(H_T), iS = static_cast<int>(H_S);
-  std::string last_failure = "no candidate tried";
-  int full_plans = 0;
-  const std::vector<double> yaws(std::begin(kYawCandidates), std::end(kYawCandidates));
-  for (double yaw_T : yaws) {
-    const ActingPoses a = ActingPosesFor(scene, task, H_T, yaw_T, options);
-    const std::string obstacle = ActingObstacle(scene, task, a, options);
-    if (!obstacle.empty()) {
-      last_failure = std::string(HandName(H_T)) + " hand's path at finger yaw " +
-                     std::to_string(yaw_T) + " rad passes within " +
-                     std::to_string(options.approach_clearance_m) + " m of " + obstacle;
-      continue;
-    }
-    for (double yaw_S : S >= 0 ? yaws : std::vector<double>{0.0}) {
-      std::optional<SecurePose> p_S;
-      if (S >= 0) p_S = CalculateSecurePose(scene, S, task.target, H_S, yaw_S, options);
-      // SolveBimanualIK(H_T, p_pre, H_S, p_S), and the action's end pose with p_S held.
-      Eigen::Isometry3d X[2];
-      X[iT] = a.p_pre;
-      X[iS] = p_S ? p_S->X_WP : plan.X_ready[iS];
-      Eigen::Isometry3d X_end[2] = {X[0], X[1]};
-      X_end[iT] = a.p_end;
-      const IkResult q_body = kin.SolveBimanual(X[0], X[1], plan.q_ready, options.ik);
-      const IkResult q_end =
-          q_body.success ? kin.SolveBimanual(X_end[0], X_end[1], q_body.q, options.ik) : q_body;
-      if (!q_body.success || !q_end.success) {
-        ++pose_failures;
-        last_failure =
-            std::string(q_body.success ? "action end pose" : "body pose") + " (" + HandName(H_T) +
-            " palm at " + Str((q_body.success ? a.p_end : a.p_pre).translation()) +
-            (p_S ? ", " + std::string(HandName(H_S)) + " palm at " + Str(p_S->X_WP.translation())
-                 : std::string()) +
-            "): " + q_end.message;
-        if (pose_failures >= kMaxPoseFailures) throw Infeasible("unreachable: " + last_failure);
-        continue;
-      }
-      const std::vector<Eigen::Vector3d> approaches =
-          p_S ? p_S->approaches_W : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero()};
-      for (const Eigen::Vector3d& approach : approaches) {
-        if (full_plans >= kMaxFullPlans) break;
-        ++full_plans;
-        try {
-          plan.segments =
-              PlanSegments(kin, task, plan, a, p_S, approach, iT, iS, options, &plan.move_body);
-          if (p_S) plan.secure_how = p_S->how;
-          return plan;
-        } catch (const Infeasible& e) {
-          last_failure = e.what();
-        }
-      }
-      if (full_plans >= kMaxFullPlans) break;
-    }
-    if (full_plans >= kMaxFullPlans) break;
-  }
-  throw Infeasible("unreachable: " + last_failure);
-}
-
 // Execute: MoveBody, CreateFilteredForceTorqueSensor(H_S) filled before the action starts,
 // ExecuteAction(a, p_T) (approach, weld when lifting, raise or push), then observation.
 void Execute(Run& run, const Scene& scene, const MotionPlan& plan, const ManipulationTask& task,
@@ -1008,7 +676,8 @@ void Execute(Run& run, const Scene& scene, const MotionPlan& plan, const Manipul
   for (const Object& o : scene.objects) {
     if (!o.is_static) top_m = std::max(top_m, MaxZ(o));
   }
-  const bool skip_transit = options.start_above_pile && plan.move_body > 0 &&
+  const bool skip_transit = options.start_above_pile && plan.first_segment_above_pile &&
+                            plan.move_body > 1 &&
                             top_m < options.ready_height_m - options.transit_clearance_m;
   run.Reset(skip_transit ? plan.segments[0].q.back() : plan.q_ready);
   run.Hold(options.settle_s);
@@ -1168,17 +837,53 @@ std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
 }
 
 bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
-                     const ManipulationOptions& options) {
+                     const ManipulationOptions& options, const std::vector<int>& rides_on_T) {
   CheckIndex(scene, task.target, "target");
-  const Hand H_T = ChooseHands(options.X_WB, scene.objects[task.target].position_WB).first;
-  for (double yaw : kYawCandidates) {
-    if (ActingObstacle(scene, task, ActingPosesFor(scene, task, H_T, yaw, options), options)
-            .empty()) {
-      return true;
-    }
+  if (task.action == ActionType::kPush && PushSweepObstacle(scene, task, rides_on_T, options) >= 0) {
+    return false;
   }
-  return false;
+  return !ActingCandidates(scene, task, options).empty();
 }
+
+namespace {
+
+// Objects that move with T: everything T supports, directly or through others, in `graph`
+// (hands and static objects excepted).
+std::vector<int> RidesOn(const Scene& scene, const SupportGraph& graph, int target) {
+  std::vector<int> out;
+  const SupportGraph closure = graph.Closure();
+  for (int j : closure.Successors(target)) {
+    if (j < static_cast<int>(scene.objects.size()) && !scene.objects[j].is_static) out.push_back(j);
+  }
+  return out;
+}
+
+// Plan (PlanManipulation with the whole-body collision model of this scene) and Execute; a
+// task without a plan is infeasible, named by its stage.
+void PlanAndExecute(Run& run, const Scene& scene, const SupportGraph& graph,
+                    const ManipulationTask& task, int S, const ManipulationOptions& options,
+                    ManipulationResult* r) {
+  RobotCollisionModel collision(run.kin());
+  collision.SetObstacles(scene);
+  const PlanStageResult planned = PlanManipulation(run.kin(), collision, scene, task, S,
+                                                   RidesOn(scene, graph, task.target), options);
+  r->planning_s = planned.planning_s;
+  r->candidates_tried = planned.candidates_tried;
+  if (!planned.plan) {
+    r->feasible = false;
+    r->unreachable_stage = PlanFailureName(planned.failure);
+    r->why += "; infeasible: unreachable: " + r->unreachable_stage + ": " + planned.why;
+    return;
+  }
+  const MotionPlan& plan = *planned.plan;
+  r->acting = plan.acting;
+  const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
+  if (S >= 0) r->securing = H_S;
+  r->acting_candidate = plan.acting_candidate;
+  Execute(run, scene, plan, task, S, plan.acting, H_S, options, r);
+}
+
+}  // namespace
 
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
@@ -1190,23 +895,18 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
   r.objects.resize(scene.objects.size());
   r.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   const Decision d = Decide(scene, graph, task, mode, &r);
+  // The side heuristic's hands until the plan picks the arm that reaches.
   const auto hands = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
-  const Hand H_T = hands.first, H_S = hands.second;
-  r.acting = H_T;
-  if (d.secured >= 0) r.securing = H_S;
+  r.acting = hands.first;
+  if (d.secured >= 0) r.securing = hands.second;
   if (d.act) {
     Run run(scene, options);
-    try {
-      const MotionPlan plan = PlanMotions(run.kin(), scene, task, d.secured, H_T, H_S, options);
-      Execute(run, scene, plan, task, d.secured, H_T, H_S, options, &r);
-    } catch (const Infeasible& e) {
-      r.feasible = false;
-      r.why += "; infeasible: " + std::string(e.what());
-    }
+    PlanAndExecute(run, scene, graph, task, d.secured, options, &r);
     ReadSensor(run, options, &r);
-    AssessOutcome(run, scene, task, H_T, r.securing, options, &r);
+    AssessOutcome(run, scene, task, r.acting, r.securing, options, &r);
   }
-  UpdateGraphs(task, d.secured, H_T, H_S, &r);
+  const Hand H_S = r.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
+  UpdateGraphs(task, d.secured, r.acting, H_S, &r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }

@@ -28,6 +28,7 @@
 #include "core/graph.h"
 #include "robot/kinematics.h"
 #include "robot/median_filter.h"
+#include "robot/motion_planner.h"
 #include "robot/robot_description.h"
 #include "robot/wrist_sensor.h"
 #include "sim/world.h"
@@ -96,9 +97,11 @@ struct ManipulationOptions {
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
   double push_floor_m = 0.012;
-  // Clearance: the acting hand's straight approach paths (the descent onto a lifted target, the
-  // push path) keep this far from every object but the target, else the task is unreachable.
+  // Clearance: every robot link keeps this far from every object (the acting hand from every
+  // object but the target) in every planned configuration, else the task is unreachable.
   double approach_clearance_m = 0.005;
+  // Joint-space transits (OMPL RRT-Connect, robot/motion_planner.h); seeded, so runs repeat.
+  PlannerOptions planner;
   // Ready pose of both palms before the action (palm down, fingers +x), relative to X_WB.
   double ready_forward_m = 0.25;
   double ready_side_m = 0.30;
@@ -201,6 +204,12 @@ struct ManipulationResult {
   int secured_object = -1;
   std::vector<int> not_secured;  // further objects_to_secure that Algorithm 1 did not secure
   std::string secure_how;
+  // The Plan stage: wall time, acting candidates taken to IK, the one executed, and for an
+  // unreachable task the stage that failed ("no clear pose", "no IK", "no plan").
+  double planning_s = 0;
+  int candidates_tried = 0;
+  std::string acting_candidate;
+  std::string unreachable_stage;
   std::vector<MotionPhase> phases;
   // Sensor of the securing hand (empty without Algorithm 1). The filter works in filter units
   // (newtons / scale_N_per_unit); F_max_N is the threshold in newtons.
@@ -266,11 +275,14 @@ std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
                                        const ManipulationOptions& options = {},
                                        double check_interval_s = 0.1);
 
-// Whether the acting hand has, at some finger yaw, a clear straight path for the task (the
-// descent from transit height onto the prepose and the approach and action path keep
-// approach_clearance_m from everything but the target). Geometry only: no IK, no simulation.
+// Whether the acting hand has a candidate pose for the task (robot/motion_plan.h
+// ActingCandidates: its hand at the target pose and the prepose keeps approach_clearance_m
+// from everything but the target). Geometry only: no IK, no simulation.
+// For pushes, also that T's swept volume is free of objects that do not ride on it
+// (rides_on_T, e.g. R(T)).
 bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
-                     const ManipulationOptions& options = {});
+                     const ManipulationOptions& options = {},
+                     const std::vector<int>& rides_on_T = {});
 
 // The object T rests on: its first certain supporter that is not a hand, else the first
 // supporter of any kind; -1 when the graph has none.

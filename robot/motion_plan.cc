@@ -1,0 +1,633 @@
+#include "robot/motion_plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "core/contacts.h"
+#include "core/ud.h"
+#include "robot/manipulation_geometry.h"
+#include "robot/motion_planner.h"
+
+namespace supportbench {
+namespace {
+
+using namespace manipulation;  // NOLINT: the shared palm and extent helpers
+
+constexpr double kPi = 3.14159265358979323846;
+// Finger yaws of top grasps (0 first: fingers along +x_W).
+const double kTopYaws[] = {0.0, 0.5, -0.5, 1.0, -1.0, kPi / 2, -kPi / 2};
+// Clearance tiers used to rank candidates (m): the largest the hand at p_T keeps.
+const double kClearanceTiers[] = {0.04, 0.02, 0.01};
+// Search caps per hand assignment: acting candidates taken to IK, securing poses per acting
+// candidate, and OMPL calls.
+constexpr int kMaxActingTried = 10;
+constexpr int kMaxSecureTried = 4;
+constexpr int kMaxTransitPlans = 6;
+
+// The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
+// closer to than margin_m, or -1.
+int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
+  static const Shape kHand =
+      Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
+  const Eigen::Isometry3d X_WH = HandBoxPose(X_WP);
+  const double r_hand = ShapeBoundingRadius(kHand);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == skip) continue;
+    const Object& o = scene.objects[j];
+    if ((o.position_WB - X_WH.translation()).norm() >
+        r_hand + ShapeBoundingRadius(o.shape) + margin_m) {
+      continue;
+    }
+    if (WithinDistance(kHand, X_WH, o.shape, o.X_WB(), margin_m)) return j;
+  }
+  return -1;
+}
+
+// The candidate with its preposes and end, if its hand boxes at p_T and p_pre are clear of
+// every object but T by `margin_m`; its clearance is the largest tier p_T keeps.
+std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandidate c,
+                                     double margin_m) {
+  if (HandObstacle(scene, c.p_T, target, margin_m) >= 0) return std::nullopt;
+  if (HandObstacle(scene, c.p_pre, target, margin_m) >= 0) return std::nullopt;
+  c.clearance_m = margin_m;
+  for (double tier : kClearanceTiers) {
+    if (tier > margin_m && HandObstacle(scene, c.p_T, target, tier) < 0) {
+      c.clearance_m = tier;
+      break;
+    }
+  }
+  return c;
+}
+
+// A candidate from its target pose: lift -> prepose above (top grasp) or out along the palm
+// normal (side grasp), raised by lift_height_m; push -> behind along d, pushed along d.
+ActingCandidate MakeLift(std::string name, const Eigen::Isometry3d& p_T, double prepose_m,
+                         const ManipulationOptions& options) {
+  ActingCandidate c;
+  c.name = std::move(name);
+  c.p_T = p_T;
+  c.p_pre = p_T;
+  // Back out along the palm normal (a top grasp's normal points down: the prepose is above).
+  c.p_pre.translation() -= prepose_m * p_T.linear().col(2);
+  c.p_end = p_T;
+  c.p_end.translation().z() += options.lift_height_m;
+  return c;
+}
+
+// Lift candidates: top grasps (centre at every yaw, then offsets within T's footprint at the
+// axis yaws) and side grasps on faces whose normal is within 20 degrees of horizontal.
+std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
+                                            const ManipulationOptions& options) {
+  const Object& T = scene.objects[target];
+  std::vector<ActingCandidate> out;
+  const double z_top = MaxZ(T) + options.grasp_clearance_m;
+  const Polygon2 foot = ProjectToGround(T, Eigen::Vector3d(0, 0, -1), 48);
+  auto top = [&](const Eigen::Vector2d& offset, double yaw, const std::string& name) {
+    const Eigen::Vector3d p(T.position_WB.x() + offset.x(), T.position_WB.y() + offset.y(), z_top);
+    out.push_back(MakeLift(name, PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(yaw)),
+                           options.lift_prepose_m, options));
+  };
+  for (double yaw : kTopYaws) top(Eigen::Vector2d::Zero(), yaw, "top yaw " + ExactNumber(yaw));
+  // Offsets: a quarter of T's extent along +-x_W and +-y_W, kept where the palm centre stays
+  // over T's footprint.
+  for (const Eigen::Vector3d& d : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Vector3d dir = sign * d;
+      const double reach = 0.5 * Extent(T, dir);
+      const Eigen::Vector2d offset(reach * dir.x(), reach * dir.y());
+      const Eigen::Vector2d centre(T.position_WB.x() + offset.x(), T.position_WB.y() + offset.y());
+      if (reach < 0.01 || !Inside(foot, centre)) continue;
+      for (double yaw : {0.0, kPi / 2}) {
+        top(offset, yaw, "top offset " + Str(Eigen::Vector3d(offset.x(), offset.y(), 0)) +
+                             " yaw " + ExactNumber(yaw));
+      }
+    }
+  }
+  // Side grasps: palm facing -n against the side of T facing n, at T's centre height (the
+  // hand's lower edge kept push_floor_m above T's lowest point).
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d n = Yaw(k * kPi / 4);
+    const double z =
+        std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + options.push_floor_m);
+    const Eigen::Vector3d p = Eigen::Vector3d(T.position_WB.x(), T.position_WB.y(), z) +
+                              (Extent(T, n) + options.grasp_clearance_m) * n;
+    out.push_back(MakeLift("side " + ExactNumber(k * 45.0) + " deg",
+                           PalmFrame(p, -n, Fingers(-n, 0.0)), options.lift_prepose_m, options));
+  }
+  return out;
+}
+
+// Push candidates along d: the palm flat against T's rear face (fingers across or up) or the
+// fingertips first (palm down, fingers along d), at the default height and 1-2 cm higher, at
+// the face's centre and a quarter of T's width to either side.
+std::vector<ActingCandidate> PushCandidates(const Scene& scene, const ManipulationTask& task,
+                                            const ManipulationOptions& options) {
+  const Object& T = scene.objects[task.target];
+  const Eigen::Vector3d d = HorizontalDirection(task.direction_W);
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
+  const double z_com = (T.X_WB() * T.p_BoBcm_B).z();
+  const double rear = Extent(T, -d) + options.push_clearance_m;
+  std::vector<ActingCandidate> out;
+  auto add = [&](const std::string& name, const Eigen::Isometry3d& p_T) {
+    ActingCandidate c;
+    c.name = name;
+    c.p_T = p_T;
+    c.p_pre = p_T;
+    c.p_pre.translation() -= options.push_prepose_m * d;
+    c.p_end = p_T;
+    c.p_end.translation() += (options.push_distance_m + options.push_clearance_m) * d;
+    out.push_back(c);
+  };
+  for (double lateral : {0.0, 0.5, -0.5}) {
+    const double w = lateral * Extent(T, lateral >= 0 ? side : Eigen::Vector3d(-side));
+    for (double raise : {0.0, 0.01, 0.02}) {
+      for (int style = 0; style < 3; ++style) {
+        // style 0/1: palm flat, fingers across (yaw 0) or up (yaw pi/2); 2: fingertips first.
+        const double yaw = style == 1 ? kPi / 2 : 0.0;
+        const double half_h = style == 2 ? kHandThickness_m / 2
+                                         : std::abs(std::cos(yaw)) * kHandHalfWidth_m +
+                                               std::abs(std::sin(yaw)) * kHandHalfLength_m;
+        const double z = std::max(MinZ(T) + half_h + options.push_floor_m,
+                                  z_com - options.push_below_com_m) +
+                         raise;
+        if (z - half_h > MaxZ(T) - 0.005) continue;  // the hand would pass over T
+        Eigen::Vector3d p = T.position_WB - rear * d + w * side;
+        p.z() = z;
+        const std::string name = std::string(style == 2 ? "push fingertips" : "push palm") +
+                                 (style == 1 ? " up" : "") + " h+" + ExactNumber(raise) +
+                                 " lateral " + ExactNumber(w);
+        if (style == 2) {
+          // Palm down, fingers along d, the fingertips at the contact point.
+          Eigen::Isometry3d X = PalmFrame(p, -Eigen::Vector3d::UnitZ(), d);
+          X.translation() += kHandThickness_m / 2 * Eigen::Vector3d::UnitZ() -
+                             kHandHalfLength_m * d;
+          add(name, X);
+        } else {
+          add(name, PalmFrame(p, d, Fingers(d, yaw)));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// T shrunk by 1 mm on every side: the sweep test finds penetration, not resting contact.
+Shape Shrunk(const Shape& s) {
+  if (const auto* b = std::get_if<Box>(&s)) {
+    return Box{(b->size - Eigen::Vector3d::Constant(0.002)).cwiseMax(0.0005)};
+  }
+  if (const auto* c = std::get_if<Cylinder>(&s)) {
+    return Cylinder{std::max(0.0005, c->radius - 0.001), std::max(0.001, c->height - 0.002)};
+  }
+  const auto& sp = std::get<Sphere>(s);
+  return Sphere{std::max(0.0005, sp.radius - 0.001)};
+}
+
+// The collision queries of one plan: free motion (transits, the securing palm's way in), the
+// acting hand's approach (it may touch T) and the action (T carried, or pushed with what rides
+// on it).
+struct Queries {
+  CollisionQuery free, approach, action;
+};
+
+Queries MakeQueries(const RobotCollisionModel& collision, const Kinematics& kin, const Scene& scene,
+                    const ManipulationTask& task, Hand H_T, const std::vector<int>& rides_on_T,
+                    const ManipulationOptions& options) {
+  Queries q;
+  q.free.margin_m = options.approach_clearance_m;
+  q.free.static_margin_m = options.approach_clearance_m;
+  q.free.hand_static_margin_m = 0.0;
+  q.approach = q.free;
+  const int hand_link = collision.HandLink(H_T);
+  q.approach.allowed.push_back({hand_link, task.target});
+  q.action = q.approach;
+  q.action.ignored_obstacles = rides_on_T;
+  (void)kin;
+  (void)scene;
+  return q;
+}
+
+// Objects touching T at rest (within 3 mm): a lifted T may touch them as it leaves.
+std::vector<int> TouchingT(const Scene& scene, int target) {
+  std::vector<int> out;
+  const Object& T = scene.objects[target];
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == target) continue;
+    const Object& o = scene.objects[j];
+    if ((o.position_WB - T.position_WB).norm() >
+        ShapeBoundingRadius(T.shape) + ShapeBoundingRadius(o.shape) + 0.003) {
+      continue;
+    }
+    if (WithinDistance(T.shape, T.X_WB(), o.shape, o.X_WB(), 0.003)) out.push_back(j);
+  }
+  return out;
+}
+
+// The longer of the two palms' paths along joint waypoints (forward kinematics at each).
+double PalmPathLength(const Kinematics& kin, const std::vector<Eigen::VectorXd>& q) {
+  double out = 0;
+  for (Hand h : {Hand::kLeft, Hand::kRight}) {
+    double length = 0;
+    for (std::size_t i = 1; i < q.size(); ++i) {
+      length += (kin.PalmPose(h, q[i]).translation() - kin.PalmPose(h, q[i - 1]).translation())
+                    .norm();
+    }
+    out = std::max(out, length);
+  }
+  return out;
+}
+
+// A straight Cartesian line of both palms (positions interpolated, rotations slerped) from
+// `from` to `to`, starting at q_from, IK at every waypoint seeded by the previous one, and
+// every waypoint checked with `query`. Empty with *why set when a waypoint has no IK solution
+// or collides.
+std::optional<Segment> CheckedLine(const Kinematics& kin, const RobotCollisionModel& collision,
+                                   const Scene& scene, const Eigen::Isometry3d from[2],
+                                   const Eigen::Isometry3d to[2], const Eigen::VectorXd& q_from,
+                                   const CollisionQuery& query, const ManipulationOptions& options,
+                                   const std::string& what, double palm_speed_mps,
+                                   std::string* why) {
+  Segment seg;
+  seg.what = what;
+  seg.palm_speed_mps = palm_speed_mps;
+  for (int h = 0; h < 2; ++h) {
+    seg.palm_path_m =
+        std::max(seg.palm_path_m, (to[h].translation() - from[h].translation()).norm() +
+                                      0.05 * RotationError(from[h], to[h]));
+  }
+  const int n =
+      std::max(1, static_cast<int>(std::ceil(seg.palm_path_m / options.waypoint_spacing_m)));
+  IkOptions waypoint_ik = options.ik;
+  waypoint_ik.max_restarts = std::min(options.ik.max_restarts, options.waypoint_ik_restarts);
+  seg.q.push_back(q_from);
+  for (int k = 1; k <= n; ++k) {
+    const double a = static_cast<double>(k) / n;
+    Eigen::Isometry3d X[2];
+    for (int h = 0; h < 2; ++h) {
+      X[h] = Eigen::Isometry3d::Identity();
+      X[h].translation() = (1 - a) * from[h].translation() + a * to[h].translation();
+      X[h].linear() = Eigen::Quaterniond(from[h].linear())
+                          .slerp(a, Eigen::Quaterniond(to[h].linear()))
+                          .toRotationMatrix();
+    }
+    const IkResult ik = kin.SolveBimanual(X[0], X[1], seg.q.back(), waypoint_ik);
+    if (!ik.success) {
+      *why = what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
+             std::to_string(n) + " (left palm " + Str(X[0].translation()) + ", right palm " +
+             Str(X[1].translation()) + ")";
+      return std::nullopt;
+    }
+    // The joint motion between waypoints is checked too, at the planner's step.
+    const CollisionResult c = collision.Check(ik.q, query);
+    if (!c.free) {
+      *why = what + ": " + collision.Describe(c.hit, &scene) + " at waypoint " +
+             std::to_string(k) + "/" + std::to_string(n);
+      return std::nullopt;
+    }
+    seg.q.push_back(ik.q);
+  }
+  return seg;
+}
+
+// An OMPL transit q_a -> q_b, every configuration free under `query`.
+std::optional<Segment> Transit(const Kinematics& kin, const RobotCollisionModel& collision,
+                               const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
+                               const CollisionQuery& query, const ManipulationOptions& options,
+                               const std::string& what, PlanStageResult* stage, std::string* why) {
+  ++stage->transits_planned;
+  const RobotDescription& d = kin.description();
+  PlannerOptions planner = options.planner;
+  planner.seed = options.planner.seed + static_cast<std::uint64_t>(stage->transits_planned);
+  const PlanResult r = PlanJointPath(
+      q_a, q_b, d.lower, d.upper,
+      [&](const Eigen::VectorXd& q) { return collision.Check(q, query).free; }, planner);
+  if (!r.solved) {
+    *why = what + ": " + r.why;
+    return std::nullopt;
+  }
+  Segment seg;
+  seg.what = what;
+  seg.q = r.path;
+  seg.palm_path_m = PalmPathLength(kin, seg.q);
+  seg.palm_speed_mps = options.palm_speed_mps;
+  return seg;
+}
+
+// The ready pose above the pile: both palms down, fingers forward; empty when unreachable.
+bool PlanReady(const Kinematics& kin, const ManipulationOptions& options, MotionPlan* plan,
+               std::string* why) {
+  for (Hand h : {Hand::kLeft, Hand::kRight}) {
+    const double side = h == Hand::kLeft ? 1.0 : -1.0;
+    const Eigen::Vector3d p_B(options.ready_forward_m, side * options.ready_side_m, 0);
+    Eigen::Vector3d p_W = options.X_WB * p_B;
+    p_W.z() = options.ready_height_m;
+    plan->X_ready[static_cast<int>(h)] =
+        PalmFrame(p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+  }
+  const IkResult ready = kin.SolveBimanual(plan->X_ready[0], plan->X_ready[1],
+                                           kin.description().MidRange(), options.ik);
+  if (!ready.success) {
+    *why = "ready pose unreachable: " + ready.message;
+    return false;
+  }
+  plan->q_ready = ready.q;
+  return true;
+}
+
+// Securing poses of S for hand H_S at the candidate finger yaws, those with approaches only.
+std::vector<SecurePose> SecurePoses(const Scene& scene, int S, int target, Hand H_S,
+                                    const ManipulationOptions& options) {
+  std::vector<SecurePose> out;
+  for (double yaw : kTopYaws) {
+    SecurePose p = CalculateSecurePose(scene, S, target, H_S, yaw, options);
+    if (!p.approaches_W.empty()) out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// One attempt's inputs: the hands, the acting candidate, the securing pose and its approach
+// point (or none), and the other palm's target when it does not secure (none: free).
+struct Attempt {
+  Hand H_T, H_S;
+  const ActingCandidate* acting = nullptr;
+  const SecurePose* secure = nullptr;
+  Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Isometry3d> idle_target;
+};
+
+// Raises f to at least `stage`, keeping the reason of the furthest stage reached.
+void Note(PlanFailure stage, const std::string& why, PlanStageResult* r) {
+  if (static_cast<int>(stage) >= static_cast<int>(r->failure)) {
+    r->failure = stage;
+    r->why = why;
+  }
+}
+
+// Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
+// palm's way in, the approach and the action (Cartesian, checked). Empty on failure, noted.
+std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
+                                     const Scene& scene, const ManipulationTask& task,
+                                     const Attempt& at, const MotionPlan& ready,
+                                     const std::vector<int>& rides_on_T,
+                                     const std::vector<int>& touching_T,
+                                     const ManipulationOptions& options, PlanStageResult* stage) {
+  const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
+  const Queries queries = MakeQueries(collision, kin, scene, task, at.H_T, rides_on_T, options);
+  std::string why;
+  // Key pose: the acting palm at its prepose, the other at the securing approach point (or
+  // its idle target, or free).
+  std::optional<Eigen::Isometry3d> X_low[2];
+  X_low[iT] = at.acting->p_pre;
+  if (at.secure) {
+    Eigen::Isometry3d a = at.secure->X_WP;
+    a.translation() = at.approach_W;
+    X_low[iS] = a;
+  } else {
+    X_low[iS] = at.idle_target;
+  }
+  const IkResult ik_low = kin.SolveBimanual(X_low[0], X_low[1], ready.q_ready, options.ik);
+  if (!ik_low.success) {
+    Note(PlanFailure::kNoIk, "no IK solution with the " + std::string(HandName(at.H_T)) +
+                                 " palm at " + at.acting->name + ": " + ik_low.message,
+         stage);
+    return std::nullopt;
+  }
+  if (const CollisionResult c = collision.Check(ik_low.q, queries.free); !c.free) {
+    Note(PlanFailure::kNoIk,
+         "IK solution for " + at.acting->name + " in collision: " + collision.Describe(c.hit, &scene),
+         stage);
+    return std::nullopt;
+  }
+  MotionPlan plan = ready;
+  plan.acting = at.H_T;
+  plan.acting_candidate = at.acting->name;
+  if (at.secure) plan.secure_how = at.secure->how;
+  Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik_low.q),
+                              kin.PalmPose(Hand::kRight, ik_low.q)};
+  // Transits: above the pile (palms at transit height over their low poses, when that pose is
+  // free), then down; or straight from the ready pose.
+  std::optional<Eigen::Isometry3d> X_high[2] = {cur[0], cur[1]};
+  for (int h = 0; h < 2; ++h) {
+    X_high[h]->translation().z() = std::max(cur[h].translation().z(), options.ready_height_m);
+  }
+  const IkResult ik_high = kin.SolveBimanual(X_high[0], X_high[1], ready.q_ready, options.ik);
+  const bool high_ok = ik_high.success && collision.Check(ik_high.q, queries.free).free;
+  const Eigen::VectorXd q_mid = high_ok ? ik_high.q : ready.q_ready;
+  if (high_ok) {
+    auto s = Transit(kin, collision, ready.q_ready, ik_high.q, queries.free, options,
+                     "MoveBody (above the pile)", stage, &why);
+    if (!s) return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+    plan.segments.push_back(std::move(*s));
+    plan.first_segment_above_pile = true;
+  }
+  auto down = Transit(kin, collision, q_mid, ik_low.q, queries.free, options,
+                      "MoveBody (down to the preposes)", stage, &why);
+  if (!down) return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+  plan.segments.push_back(std::move(*down));
+  Eigen::VectorXd q = ik_low.q;
+  auto line = [&](const Eigen::Isometry3d to[2], const CollisionQuery& query,
+                  const std::string& what, double speed) {
+    auto s = CheckedLine(kin, collision, scene, cur, to, q, query, options, what, speed, &why);
+    if (!s) return false;
+    q = s->q.back();
+    cur[0] = to[0];
+    cur[1] = to[1];
+    plan.segments.push_back(std::move(*s));
+    return true;
+  };
+  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
+  if (at.secure) {
+    to[iS] = at.secure->X_WP;
+    if (!line(to, queries.free, "MoveBody (securing palm in)", options.palm_speed_mps)) {
+      return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+    }
+  }
+  plan.move_body = static_cast<int>(plan.segments.size());
+  to[iT] = at.acting->p_T;
+  if (!line(to, queries.approach, "ExecuteAction (approach)", options.approach_palm_speed_mps)) {
+    return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+  }
+  CollisionQuery action = queries.action;
+  if (task.action == ActionType::kLift) {
+    // T is carried by the acting hand from here on.
+    const int link = collision.HandLink(at.H_T);
+    AttachedObject carried;
+    carried.link = link;
+    carried.shape = scene.objects[task.target].shape;
+    carried.X_LO = collision.LinkPoses(q)[link].inverse() * scene.objects[task.target].X_WB();
+    carried.scene_index = task.target;
+    carried.allowed_obstacles = touching_T;
+    action.attached = carried;
+  }
+  to[iT] = at.acting->p_end;
+  if (!line(to, action,
+            task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
+            options.action_palm_speed_mps)) {
+    return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+  }
+  return plan;
+}
+
+// The attempts of one hand assignment, in order: acting candidates (best first) times
+// securing poses and their approaches, or times the idle palm's targets (free, then ready).
+std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisionModel& collision,
+                                       const Scene& scene, const ManipulationTask& task, int S,
+                                       Hand H_T, Hand H_S,
+                                       const std::vector<ActingCandidate>& acting,
+                                       const MotionPlan& ready, const std::vector<int>& rides_on_T,
+                                       const std::vector<int>& touching_T,
+                                       const ManipulationOptions& options,
+                                       PlanStageResult* stage) {
+  std::vector<SecurePose> secure;
+  if (S >= 0) {
+    secure = SecurePoses(scene, S, task.target, H_S, options);
+    if (secure.empty()) {
+      Note(PlanFailure::kNoClearPose,
+           "no securing pose of " + scene.objects[S].id + " for the " + HandName(H_S) +
+               " hand with a clear approach",
+           stage);
+      return std::nullopt;
+    }
+  }
+  int tried = 0;
+  for (const ActingCandidate& c : acting) {
+    if (tried++ >= kMaxActingTried || stage->transits_planned >= kMaxTransitPlans) break;
+    ++stage->candidates_tried;
+    Attempt at{H_T, H_S, &c, nullptr, Eigen::Vector3d::Zero(), std::nullopt};
+    if (S < 0) {
+      for (const std::optional<Eigen::Isometry3d>& idle :
+           {std::optional<Eigen::Isometry3d>(), std::optional<Eigen::Isometry3d>(
+                                                    ready.X_ready[static_cast<int>(H_S)])}) {
+        at.idle_target = idle;
+        if (auto plan = TryAttempt(kin, collision, scene, task, at, ready, rides_on_T, touching_T,
+                                   options, stage)) {
+          return plan;
+        }
+      }
+      continue;
+    }
+    int secure_tried = 0;
+    for (const SecurePose& p : secure) {
+      if (secure_tried++ >= kMaxSecureTried) break;
+      at.secure = &p;
+      for (const Eigen::Vector3d& a : p.approaches_W) {
+        at.approach_W = a;
+        if (auto plan = TryAttempt(kin, collision, scene, task, at, ready, rides_on_T, touching_T,
+                                   options, stage)) {
+          return plan;
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
+                                 const Scene& scene, const ManipulationTask& task, int S,
+                                 const std::vector<int>& rides_on_T,
+                                 const ManipulationOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanStageResult out;
+  auto done = [&]() -> PlanStageResult {
+    out.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(out);
+  };
+  MotionPlan ready;
+  std::string why;
+  if (!PlanReady(kin, options, &ready, &why)) {
+    Note(PlanFailure::kNoIk, why, &out);
+    return done();
+  }
+  // A push whose target would sweep into an object that does not ride on it is refused
+  // before any arm moves: the robot would knock that object over.
+  if (task.action == ActionType::kPush) {
+    if (const int j = PushSweepObstacle(scene, task, rides_on_T, options); j >= 0) {
+      Note(PlanFailure::kNoClearPose,
+           "pushed, " + scene.objects[task.target].id + " would hit " + scene.objects[j].id, &out);
+      return done();
+    }
+  }
+  const std::vector<ActingCandidate> acting = ActingCandidates(scene, task, options);
+  if (acting.empty()) {
+    Note(PlanFailure::kNoClearPose,
+         std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") +
+             " of " + scene.objects[task.target].id + " clear of the heap",
+         &out);
+    return done();
+  }
+  const std::vector<int> touching_T = TouchingT(scene, task.target);
+  const auto heuristic = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+  for (const auto& [H_T, H_S] : {heuristic, std::make_pair(heuristic.second, heuristic.first)}) {
+    if (auto plan = PlanForHands(kin, collision, scene, task, S, H_T, H_S, acting, ready,
+                                 rides_on_T, touching_T, options, &out)) {
+      out.plan = std::move(plan);
+      out.failure = PlanFailure::kNone;
+      out.why.clear();
+      return done();
+    }
+  }
+  return done();
+}
+
+std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,
+                                              const ManipulationOptions& options) {
+  std::vector<ActingCandidate> all = task.action == ActionType::kLift
+                                         ? LiftCandidates(scene, task.target, options)
+                                         : PushCandidates(scene, task, options);
+  std::vector<ActingCandidate> out;
+  for (ActingCandidate& c : all) {
+    if (auto clear = Clear(scene, task.target, std::move(c), options.approach_clearance_m)) {
+      out.push_back(std::move(*clear));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const ActingCandidate& a, const ActingCandidate& b) {
+    return a.clearance_m > b.clearance_m;
+  });
+  return out;
+}
+
+int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
+                      const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
+  const Object& T = scene.objects[task.target];
+  const Eigen::Vector3d d = HorizontalDirection(task.direction_W);
+  const Shape swept = Shrunk(T.shape);
+  const double length = options.push_distance_m;
+  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.005)));
+  const double r_T = ShapeBoundingRadius(T.shape);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == task.target ||
+        std::find(rides_on_T.begin(), rides_on_T.end(), j) != rides_on_T.end()) {
+      continue;
+    }
+    const Object& o = scene.objects[j];
+    if ((o.position_WB - T.position_WB).norm() > r_T + ShapeBoundingRadius(o.shape) + length) {
+      continue;
+    }
+    for (int k = 1; k <= n; ++k) {
+      Eigen::Isometry3d X = T.X_WB();
+      X.translation() += d * (length * k / n);
+      if (WithinDistance(swept, X, o.shape, o.X_WB(), 0.0)) return j;
+    }
+  }
+  return -1;
+}
+
+const char* PlanFailureName(PlanFailure f) {
+  switch (f) {
+    case PlanFailure::kNone:
+      return "none";
+    case PlanFailure::kNoClearPose:
+      return "no clear pose";
+    case PlanFailure::kNoIk:
+      return "no IK";
+    case PlanFailure::kNoPlan:
+      return "no plan";
+  }
+  return "none";
+}
+
+}  // namespace supportbench

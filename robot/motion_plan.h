@@ -1,0 +1,101 @@
+// The Plan stage of a manipulation (robot/safe_manipulation.h runs Decide -> Plan -> Execute ->
+// Assess): which arm acts, where its palm goes (ranked grasp or push-contact candidates), the
+// securing palm's pose, bimanual IK, whole-body collision checks (robot/collision_model.h) and
+// OMPL joint-space transits (robot/motion_planner.h). Only the final approach, the securing
+// palm's way in and the action itself are straight Cartesian palm lines; every configuration
+// of every segment is checked against the scene, the other arm and the robot itself.
+//
+// Frames: W world, P palm (+z palm normal, +x fingers). Units SI.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/graph.h"
+#include "robot/collision_model.h"
+#include "robot/kinematics.h"
+#include "robot/safe_manipulation.h"
+
+namespace supportbench {
+
+// One candidate pose of the acting palm: at the target (grasp or push contact), its prepose
+// and the action's end.
+struct ActingCandidate {
+  std::string name;  // "top yaw 0.50", "top offset (+0.02, 0) yaw 0", "side -x", "push palm h+0.01"
+  Eigen::Isometry3d p_T = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d p_pre = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d p_end = Eigen::Isometry3d::Identity();
+  double clearance_m = 0;  // the hand at p_T to the nearest object but T (ranking key)
+};
+
+// The acting palm's candidates for `task`, best first: clear ones by clearance (largest
+// first), each pose's hand box kept clear of every object but T by approach_clearance_m
+// (candidates that are not are left out). Lifts: palm down on T's top at its centre and at
+// offsets within T's footprint, at several finger yaws; palm against a side face of a box or
+// a cylinder's side (a side grasp). Pushes: the palm against T's rear face at several heights
+// and lateral offsets, palm flat or fingertips first.
+std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,
+                                              const ManipulationOptions& options);
+
+// Whether T, pushed along the task's direction by push_distance_m, sweeps into an object that
+// does not ride on T (`rides_on_T`: objects the push carries along, e.g. R(T)) and is not what
+// T rests on. Returns the first such object's index, or -1.
+int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
+                      const std::vector<int>& rides_on_T, const ManipulationOptions& options);
+
+// Joint waypoints of one motion, the palm path it moves (m, the longer of the two palms) and
+// its speed cap.
+struct Segment {
+  std::string what;
+  std::vector<Eigen::VectorXd> q;
+  double palm_path_m = 0;
+  double palm_speed_mps = 0.1;
+};
+
+// Why a task has no plan, by the furthest stage any candidate reached.
+enum class PlanFailure {
+  kNone,
+  kNoClearPose,  // no grasp or contact pose (or securing pose) clear of the heap
+  kNoIk,         // clear poses, but no collision-free IK solution for both palms
+  kNoPlan,       // IK solutions, but no collision-free motion to them or along the action
+};
+const char* PlanFailureName(PlanFailure f);  // "no clear pose", "no IK", "no plan"
+
+// Everything the Plan stage fixes before anything moves.
+struct MotionPlan {
+  Hand acting = Hand::kRight;
+  Eigen::VectorXd q_ready;
+  Eigen::Isometry3d X_ready[2];
+  // Transits (the first may be skipped in simulation: options.start_above_pile), the
+  // securing palm's way in, then from index `move_body` on the approach and the raise or push.
+  std::vector<Segment> segments;
+  int move_body = 0;
+  // Segment 0 runs at transit height above the pile, from the ready pose (start_above_pile
+  // may start the simulation at its end).
+  bool first_segment_above_pile = false;
+  std::string secure_how;
+  std::string acting_candidate;
+};
+
+// What the Plan stage returns: a plan, or the failure with its stage and reason, and its cost.
+struct PlanStageResult {
+  std::optional<MotionPlan> plan;
+  PlanFailure failure = PlanFailure::kNone;
+  std::string why;
+  double planning_s = 0;
+  int candidates_tried = 0;  // acting candidates that reached IK
+  int transits_planned = 0;  // OMPL calls
+};
+
+// Plans the task for the securing object S (-1: one hand). Hands: the side heuristic
+// (ChooseHands) first, then the other arm. `rides_on_T`: objects that move with T (lifted
+// along, or carried by a push; checked against nothing as T's load). Never throws for an
+// unreachable task: that is a PlanFailure.
+PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
+                                 const Scene& scene, const ManipulationTask& task, int S,
+                                 const std::vector<int>& rides_on_T,
+                                 const ManipulationOptions& options);
+
+}  // namespace supportbench
