@@ -23,6 +23,17 @@
   outward palm normal, +x points along the fingers, +y = z cross x.
   A palm facing down (to press or push from above) has z_P = -z_W; a palm
   facing up (to catch a falling object) has z_P = +z_W.
+
+  Collision shapes (boxes, cylinders along the link z axis, spheres; URDF has no capsule):
+  pedestal box 0.2 x 0.3 x 0.78 (top 1 cm below the table-top plane; 0.3 m wide so the hands
+  hanging at q = 0, 0.175 m from the midline, clear it by 2.5 cm), hip cylinder r 0.095,
+  torso box 0.18 x 0.32 x 0.38 (1 cm from the shoulder spheres, 2 cm from the upper arms at
+  q = 0); per arm a shoulder sphere r 0.05 at the shoulder centre, the upper arm cylinder
+  r 0.04 from 2 cm below the shoulder centre to the elbow plus an elbow sphere r 0.04, the
+  forearm cylinder r 0.04 (0.12 m) and wrist cylinder r 0.035 (0.16 m, ending 2 cm short of
+  the wrist centre), a wrist-centre sphere r 0.03, the sensor disc r 0.038 and the hand box.
+  Shapes of links joined by one joint overlap at that joint; no other pair touches at q = 0
+  or at the ready pose (robot/README.md).
 -->
 <robot name="armar">
   <!-- Fixed pedestal standing for the lower body and platform; its top is the table-top plane. -->
@@ -34,8 +45,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 -0.4" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.4 0.8"/></geometry>
+      <geometry><box size="0.2 0.3 0.8"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.4" rpy="0 0 0"/>
+      <geometry><box size="0.2 0.3 0.78"/></geometry>
+    </collision>
   </link>
   <joint name="hip_yaw" type="revolute">
     <parent link="base_link"/>
@@ -54,6 +69,10 @@
       <origin xyz="0 0 0.025" rpy="0 0 0"/>
       <geometry><cylinder radius="0.1" length="0.05"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.095" length="0.04"/></geometry>
+    </collision>
   </link>
   <!-- Positive hip pitch leans the torso forward, towards the table. -->
   <joint name="hip_pitch" type="revolute">
@@ -73,6 +92,10 @@
       <origin xyz="0 0 0.2" rpy="0 0 0"/>
       <geometry><box size="0.2 0.34 0.4"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.21" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.32 0.38"/></geometry>
+    </collision>
   </link>
   <!-- Left arm: negative shoulder pitch raises the arm forwards. -->
   <joint name="left_shoulder_pitch" type="revolute">
@@ -88,6 +111,10 @@
       <mass value="0.5"/>
       <inertia ixx="0.000533333" ixy="0" ixz="0" iyy="0.000533333" iyz="0" izz="0.000533333"/>
     </inertial>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
   </link>
   <joint name="left_shoulder_roll" type="revolute">
     <parent link="left_shoulder_link1"/>
@@ -120,6 +147,14 @@
       <origin xyz="0 0 -0.15" rpy="0 0 0"/>
       <geometry><cylinder radius="0.045" length="0.3"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.16" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.28"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 -0.3" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
   </link>
   <!-- Negative elbow flexes the forearm forwards/upwards. -->
   <joint name="left_elbow" type="revolute">
@@ -139,6 +174,10 @@
       <origin xyz="0 0 -0.06" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.12"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.12"/></geometry>
+    </collision>
   </link>
   <joint name="left_wrist_yaw" type="revolute">
     <parent link="left_forearm"/>
@@ -157,6 +196,10 @@
       <origin xyz="0 0 -0.09" rpy="0 0 0"/>
       <geometry><cylinder radius="0.035" length="0.18"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.035" length="0.16"/></geometry>
+    </collision>
   </link>
   <joint name="left_wrist_pitch" type="revolute">
     <parent link="left_wrist_link1"/>
@@ -171,6 +214,10 @@
       <mass value="0.1"/>
       <inertia ixx="2.66667e-05" ixy="0" ixz="0" iyy="2.66667e-05" iyz="0" izz="2.66667e-05"/>
     </inertial>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.03"/></geometry>
+    </collision>
   </link>
   <joint name="left_wrist_roll" type="revolute">
     <parent link="left_wrist_link2"/>
@@ -202,6 +249,10 @@
       <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.015"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.038" length="0.015"/></geometry>
+    </collision>
   </link>
   <!-- Everything from here on hangs from the sensor. -->
   <joint name="left_hand_joint" type="fixed">
@@ -252,6 +303,10 @@
       <mass value="0.5"/>
       <inertia ixx="0.000533333" ixy="0" ixz="0" iyy="0.000533333" iyz="0" izz="0.000533333"/>
     </inertial>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
   </link>
   <joint name="right_shoulder_roll" type="revolute">
     <parent link="right_shoulder_link1"/>
@@ -284,6 +339,14 @@
       <origin xyz="0 0 -0.15" rpy="0 0 0"/>
       <geometry><cylinder radius="0.045" length="0.3"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.16" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.28"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 -0.3" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
   </link>
   <!-- Negative elbow flexes the forearm forwards/upwards. -->
   <joint name="right_elbow" type="revolute">
@@ -303,6 +366,10 @@
       <origin xyz="0 0 -0.06" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.12"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.12"/></geometry>
+    </collision>
   </link>
   <joint name="right_wrist_yaw" type="revolute">
     <parent link="right_forearm"/>
@@ -321,6 +388,10 @@
       <origin xyz="0 0 -0.09" rpy="0 0 0"/>
       <geometry><cylinder radius="0.035" length="0.18"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.035" length="0.16"/></geometry>
+    </collision>
   </link>
   <joint name="right_wrist_pitch" type="revolute">
     <parent link="right_wrist_link1"/>
@@ -335,6 +406,10 @@
       <mass value="0.1"/>
       <inertia ixx="2.66667e-05" ixy="0" ixz="0" iyy="2.66667e-05" iyz="0" izz="2.66667e-05"/>
     </inertial>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.03"/></geometry>
+    </collision>
   </link>
   <joint name="right_wrist_roll" type="revolute">
     <parent link="right_wrist_link2"/>
@@ -366,6 +441,10 @@
       <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.015"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.038" length="0.015"/></geometry>
+    </collision>
   </link>
   <!-- Everything from here on hangs from the sensor. -->
   <joint name="right_hand_joint" type="fixed">

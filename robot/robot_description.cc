@@ -56,6 +56,14 @@ Eigen::VectorXd RobotDescription::Clamp(const Eigen::VectorXd& q) const {
 
 Eigen::VectorXd RobotDescription::MidRange() const { return 0.5 * (lower + upper); }
 
+const std::vector<CollisionShape>* RobotDescription::CollisionShapes(
+    const std::string& link) const {
+  for (const LinkCollision& c : collisions) {
+    if (c.link == link) return &c.shapes;
+  }
+  return nullptr;
+}
+
 Eigen::Isometry3d DefaultRobotBasePose() {
   return Eigen::Isometry3d(Eigen::Translation3d(-0.6, 0, 0));
 }
@@ -142,6 +150,56 @@ JointLimits CheckedLimits(const urdf::Joint& joint, const std::string& source) {
   return l;
 }
 
+// A size attribute of a collision primitive, checked positive and finite.
+double PositiveSize(double value, const std::string& what, const urdf::Link& link,
+                    const std::string& source) {
+  if (!(value > 0) || !std::isfinite(value)) {
+    Fail(source, "link '" + link.name + "': <collision> " + what + " = " + std::to_string(value) +
+                     " must be > 0");
+  }
+  return value;
+}
+
+// A link's <collision> primitives as value types, checked: box, cylinder or sphere of positive
+// size (meshes and other geometry are refused, naming the link).
+LinkCollision LinkCollisionShapes(const urdf::Link& link, const std::string& source) {
+  LinkCollision out;
+  out.link = link.name;
+  for (const auto& collision : link.collision_array) {
+    if (!collision || !collision->geometry) {
+      Fail(source, "link '" + link.name + "': <collision> without <geometry>");
+    }
+    CollisionShape c;
+    c.X_LS = ToIsometry(collision->origin);
+    const urdf::Geometry& g = *collision->geometry;
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const urdf::Vector3& dim = static_cast<const urdf::Box&>(g).dim;
+        c.shape = Box{Eigen::Vector3d(PositiveSize(dim.x, "box size x", link, source),
+                                      PositiveSize(dim.y, "box size y", link, source),
+                                      PositiveSize(dim.z, "box size z", link, source))};
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+        c.shape = Cylinder{PositiveSize(cyl.radius, "cylinder radius", link, source),
+                           PositiveSize(cyl.length, "cylinder length", link, source)};
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        c.shape = Sphere{PositiveSize(static_cast<const urdf::Sphere&>(g).radius,
+                                      "sphere radius", link, source)};
+        break;
+      default:
+        Fail(source, "link '" + link.name +
+                         "': <collision> geometry must be a box, cylinder or sphere (got " +
+                         (g.type == urdf::Geometry::MESH ? "a mesh" : "another type") + ")");
+    }
+    out.shapes.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::string& source) {
@@ -164,6 +222,7 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::s
       Fail(source, "link '" + link.name + "': <mass value=\"" +
                        std::to_string(link.inertial->mass) + "\"> is negative");
     }
+    if (!link.collision_array.empty()) d.collisions.push_back(LinkCollisionShapes(link, source));
     std::vector<urdf::JointSharedPtr> joints = link.child_joints;
     std::sort(joints.begin(), joints.end(),
               [](const auto& a, const auto& b) { return a->name < b->name; });
@@ -185,6 +244,11 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml, const std::s
     }
   };
   walk(*model->getRoot());
+  if (d.collisions.empty()) {
+    Fail(source,
+         "no link has a <collision> shape: whole-body collision checking needs box, cylinder or "
+         "sphere <collision> elements on the robot's links");
+  }
 
   const auto to_vec = [](const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.h"
+
 namespace supportbench {
 
 // The two end-effectors.
@@ -19,6 +21,19 @@ enum class Hand { kLeft = 0, kRight = 1 };
 
 // "left" or "right".
 const char* HandName(Hand hand);
+
+// One <collision> primitive of a link: a Box, a Cylinder (axis along the shape's z) or a
+// Sphere of core/geometry.h, centred at X_LS, its pose in the link frame L (metres).
+struct CollisionShape {
+  Shape shape;
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();
+};
+
+// The collision primitives of one link, in the order the URDF lists them.
+struct LinkCollision {
+  std::string link;
+  std::vector<CollisionShape> shapes;
+};
 
 // The robot model loaded from a URDF file.
 struct RobotDescription {
@@ -34,6 +49,9 @@ struct RobotDescription {
   // Frame links: palm_left/palm_right, ft_left/ft_right.
   std::string palm_link[2] = {"palm_left", "palm_right"};
   std::string sensor_link[2] = {"ft_left", "ft_right"};
+  // Links with at least one <collision>, in the depth-first link order of joint_names (never
+  // empty once loaded).
+  std::vector<LinkCollision> collisions;
 
   int num_joints() const { return static_cast<int>(joint_names.size()); }
   // Index of a joint in q, or -1 when the name is not a movable joint.
@@ -44,6 +62,8 @@ struct RobotDescription {
   Eigen::VectorXd Clamp(const Eigen::VectorXd& q) const;
   // q at the middle of every joint's range.
   Eigen::VectorXd MidRange() const;
+  // The collision primitives of a link, or null when it has none.
+  const std::vector<CollisionShape>* CollisionShapes(const std::string& link) const;
 };
 
 // Default pose of the robot's root link in the world: 0.6 m behind the table centre (0.1 m
@@ -58,7 +78,8 @@ std::string DefaultRobotUrdfPath();
 // Loads and validates a URDF file. Throws std::runtime_error naming the file and the offending
 // element: parse errors as urdfdom reports them, and supportbench's own checks (palm and sensor
 // links present, limits on every revolute joint, lower <= upper, positive effort and velocity,
-// non-negative masses). urdfdom's console_bridge messages are captured for the message while
+// non-negative masses, at least one <collision>, collision geometry a box, cylinder or sphere
+// of positive size). urdfdom's console_bridge messages are captured for the message while
 // the parse runs (a process-wide handler swap: do not parse concurrently with other
 // console_bridge users).
 RobotDescription LoadRobotDescription(const std::string& urdf_path);
