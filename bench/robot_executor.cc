@@ -178,10 +178,18 @@ struct RobotSceneRunner {
     out->simulated_s = r.simulated_s;
     out->fall_detected = r.fall_detected;
     out->peak_filtered_force_N = r.peak_filtered_force_N;
+    out->planning_s = r.planning_s;
+    out->candidates_tried = r.candidates_tried;
+    out->acting_candidate = r.acting_candidate;
+    out->unreachable_stage = r.unreachable_stage;
     if (!r.feasible || !r.executed) {
       out->outcome = RobotOutcome::kUnreachable;
       out->message = r.why;
       return;
+    }
+    for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
+      if (i == task.target || st.is_static[i] || st.unaided_s[i] <= r.simulated_s) continue;
+      out->disturbance_m += r.objects[i].displacement_m;
     }
     const std::string hand = r.securing ? HandNodeName(*r.securing) : std::string();
     for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
@@ -421,10 +429,15 @@ struct RobotSceneRunner {
       t.task.action = ActionType::kPush;
       t.task.target = i;
       t.task.from = From(i);
+      // What the push carries along: R(T), objects that fall or move with T.
+      std::vector<int> rides;
+      for (int j = 0; j < static_cast<int>(s.objects.size()); ++j) {
+        if (st.removal.HasEdge(i, j)) rides.push_back(j);
+      }
       int d = d0;
       for (int k = 0; k < 4; ++k) {
         t.task.direction_W = kDirs[(d0 + k) % 4];
-        if (ActingPathClear(s, t.task, cache.options_.manipulation)) {
+        if (ActingPathClear(s, t.task, cache.options_.manipulation, rides)) {
           d = (d0 + k) % 4;
           break;
         }
@@ -514,11 +527,7 @@ struct RobotSceneRunner {
     }
     Ensure(needed);  // all missing executions in one parallel batch
     RobotScore score;
-    score.dropped = static_cast<int>(st.dropped.size());
-    for (const DroppedTask& d : st.dropped) {
-      score.dropped_unaided += d.reason.rfind(kUnaidedReason, 0) == 0;
-      score.dropped_truth_unclean += d.reason.rfind(kTruthUncleanReason, 0) == 0;
-    }
+    CountDropped(&score);
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
       const RobotTask& t = st.tasks[k];
       const std::string& d = decisions[k];
@@ -533,6 +542,12 @@ struct RobotSceneRunner {
       }
       const RobotRun& r = Run(t, d);
       ++score.outcomes[static_cast<int>(r.outcome)];
+      score.planning_s += r.planning_s;
+      if (Executed(r.outcome)) {
+        ++score.executed;
+        score.secured += safe;
+        score.disturbance_m += r.disturbance_m;
+      }
       score.objects_fallen += r.objects_fallen;
       score.falls_caught += r.falls_caught;
       if (hazard && !Executed(r.outcome)) {
@@ -553,6 +568,24 @@ struct RobotSceneRunner {
     }
     ScoreDroppedHazards(graph, &score);
     return score;
+  }
+
+  // The dropped candidates, by why: moving unaided, not clean with the ground-truth decision,
+  // and, for a one-hand run that did not run clean, its Plan stage or collateral.
+  void CountDropped(RobotScore* score) const {
+    score->dropped = static_cast<int>(st.dropped.size());
+    for (const DroppedTask& d : st.dropped) {
+      score->dropped_unaided += d.reason.rfind(kUnaidedReason, 0) == 0;
+      score->dropped_truth_unclean += d.reason.rfind(kTruthUncleanReason, 0) == 0;
+      if (!d.reason.empty()) continue;
+      if (d.outcome == RobotOutcome::kCollateral) ++score->dropped_collateral;
+      if (d.outcome != RobotOutcome::kUnreachable) continue;
+      const auto it = st.runs.find(d.key + "|naive");
+      const std::string stage = it == st.runs.end() ? "" : it->second.unreachable_stage;
+      score->dropped_no_clear_pose += stage == "no clear pose";
+      score->dropped_no_ik += stage == "no IK";
+      score->dropped_no_plan += stage == "no plan";
+    }
   }
 
   // The dropped hazards that `graph` flags: its decision secures or refuses (null graph: the

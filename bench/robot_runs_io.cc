@@ -20,7 +20,12 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"collateral", r.collateral},
           {"simulated_s", r.simulated_s},
           {"moved_at_s", r.moved_at_s},
-          {"wall_s", r.wall_s}};
+          {"wall_s", r.wall_s},
+          {"planning_s", r.planning_s},
+          {"candidates_tried", r.candidates_tried},
+          {"acting_candidate", r.acting_candidate},
+          {"unreachable_stage", r.unreachable_stage},
+          {"disturbance_m", r.disturbance_m}};
 }
 
 namespace {
@@ -65,6 +70,13 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.collateral = j.at("collateral").get<std::vector<std::string>>();
   r.wall_s = j.contains("wall_s") ? Finite(j, "wall_s") : 0.0;
   r.simulated_s = j.contains("simulated_s") ? Finite(j, "simulated_s") : 0.0;
+  r.planning_s = j.contains("planning_s") ? Finite(j, "planning_s") : 0.0;
+  r.disturbance_m = j.contains("disturbance_m") ? Finite(j, "disturbance_m") : 0.0;
+  r.candidates_tried = j.contains("candidates_tried") ? Count(j, "candidates_tried") : 0;
+  if (j.contains("acting_candidate")) r.acting_candidate = j.at("acting_candidate").get<std::string>();
+  if (j.contains("unreachable_stage")) {
+    r.unreachable_stage = j.at("unreachable_stage").get<std::string>();
+  }
   if (j.contains("moved_at_s")) {
     const nlohmann::json& m = j.at("moved_at_s");
     if (!m.is_object()) {

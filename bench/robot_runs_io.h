@@ -1,7 +1,8 @@
 // robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
 // bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 3, "commit",
 // "scene_hash", "runs": {"TASK|DECISION": {outcome, message, safe, fall_detected,
-// peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s}},
+// peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s,
+// planning_s, candidates_tried, acting_candidate, unreachable_stage, disturbance_m}},
 // "tasks": [...], "moving_unaided_s": {id: s}}. The run "unaided|hold" is the scene's control run
 // (no robot): its moved_at_s gives when each object that moved unaided first moved. Only
 // nlohmann_json, scenes/ and the outcome names (bench/robot_scoring) are needed, so the reader can
@@ -19,7 +20,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 3;
+inline constexpr int kRobotRunsVersion = 4;
 
 // One execution, as cached.
 struct RobotRun {
@@ -36,6 +37,15 @@ struct RobotRun {
   std::map<std::string, double> moved_at_s;
   double simulated_s = 0;  // simulated time of the run
   double wall_s = 0;
+  // The Plan stage: its wall time, the acting candidates it took to IK, the one executed, and
+  // for an unreachable run the stage that failed ("no clear pose", "no IK", "no plan").
+  double planning_s = 0;
+  int candidates_tried = 0;
+  std::string acting_candidate;
+  std::string unreachable_stage;
+  // Summed displacement of the objects other than T (and other than those moving unaided)
+  // from their scene poses at the end of the run (m): how much the run disturbed the heap.
+  double disturbance_m = 0;
 };
 
 // One run as stored in the cache, and back; RunFromJson throws InputError or a

@@ -58,6 +58,14 @@ RobotScore& RobotScore::operator+=(const RobotScore& o) {
   gcorr_matches += o.gcorr_matches;
   dropped_hazards += o.dropped_hazards;
   dropped_hazards_flagged += o.dropped_hazards_flagged;
+  dropped_no_clear_pose += o.dropped_no_clear_pose;
+  dropped_no_ik += o.dropped_no_ik;
+  dropped_no_plan += o.dropped_no_plan;
+  dropped_collateral += o.dropped_collateral;
+  executed += o.executed;
+  secured += o.secured;
+  planning_s += o.planning_s;
+  disturbance_m += o.disturbance_m;
   return *this;
 }
 

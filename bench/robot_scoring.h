@@ -62,6 +62,14 @@ struct RobotScore {
   // cannot catch. Of those, the ones this row's decision flags (secures or refuses) rather
   // than doing one-handed: the graph's prediction alone, no execution.
   int dropped_hazards = 0, dropped_hazards_flagged = 0;
+  // Dropped candidates whose one-hand run is unreachable, by the Plan stage that failed (no
+  // grasp, contact or securing pose clear of the heap / no collision-free IK solution / no
+  // collision-free motion), and those whose one-hand run is collateral.
+  int dropped_no_clear_pose = 0, dropped_no_ik = 0, dropped_no_plan = 0, dropped_collateral = 0;
+  // This row's executions of kept tasks: executed (not refused, reached), Algorithm 1 among
+  // them; their summed planning time (s) and disturbance of the heap (m, objects other than T).
+  int executed = 0, secured = 0;
+  double planning_s = 0, disturbance_m = 0;
 
   int outcome(RobotOutcome o) const { return outcomes[static_cast<int>(o)]; }
   // Falls charged to the decision: support falls plus caught falls.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <set>
 
@@ -25,6 +26,13 @@ const double kClearanceTiers[] = {0.04, 0.02, 0.01};
 constexpr int kMaxActingTried = 10;
 constexpr int kMaxSecureTried = 4;
 constexpr int kMaxTransitPlans = 6;
+
+// A value with two decimals, for candidate names.
+std::string Fixed2(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f", v);
+  return text;
+}
 
 // The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
 // closer to than margin_m, or -1.
@@ -89,10 +97,11 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
     out.push_back(MakeLift(name, PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(yaw)),
                            options.lift_prepose_m, options));
   };
-  for (double yaw : kTopYaws) top(Eigen::Vector2d::Zero(), yaw, "top yaw " + ExactNumber(yaw));
+  for (double yaw : kTopYaws) top(Eigen::Vector2d::Zero(), yaw, "top yaw " + Fixed2(yaw));
   // Offsets: a quarter of T's extent along +-x_W and +-y_W, kept where the palm centre stays
   // over T's footprint.
-  for (const Eigen::Vector3d& d : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+  for (const Eigen::Vector3d& d : axes) {
     for (double sign : {1.0, -1.0}) {
       const Eigen::Vector3d dir = sign * d;
       const double reach = 0.5 * Extent(T, dir);
@@ -101,7 +110,7 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
       if (reach < 0.01 || !Inside(foot, centre)) continue;
       for (double yaw : {0.0, kPi / 2}) {
         top(offset, yaw, "top offset " + Str(Eigen::Vector3d(offset.x(), offset.y(), 0)) +
-                             " yaw " + ExactNumber(yaw));
+                             " yaw " + Fixed2(yaw));
       }
     }
   }
@@ -113,7 +122,7 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
         std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + options.push_floor_m);
     const Eigen::Vector3d p = Eigen::Vector3d(T.position_WB.x(), T.position_WB.y(), z) +
                               (Extent(T, n) + options.grasp_clearance_m) * n;
-    out.push_back(MakeLift("side " + ExactNumber(k * 45.0) + " deg",
+    out.push_back(MakeLift("side " + Fixed2(k * 45.0) + " deg",
                            PalmFrame(p, -n, Fingers(-n, 0.0)), options.lift_prepose_m, options));
   }
   return out;
@@ -156,8 +165,8 @@ std::vector<ActingCandidate> PushCandidates(const Scene& scene, const Manipulati
         Eigen::Vector3d p = T.position_WB - rear * d + w * side;
         p.z() = z;
         const std::string name = std::string(style == 2 ? "push fingertips" : "push palm") +
-                                 (style == 1 ? " up" : "") + " h+" + ExactNumber(raise) +
-                                 " lateral " + ExactNumber(w);
+                                 (style == 1 ? " up" : "") + " h+" + Fixed2(raise) +
+                                 " lateral " + Fixed2(w);
         if (style == 2) {
           // Palm down, fingers along d, the fingertips at the contact point.
           Eigen::Isometry3d X = PalmFrame(p, -Eigen::Vector3d::UnitZ(), d);
