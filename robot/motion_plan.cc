@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "core/contacts.h"
@@ -53,12 +55,19 @@ int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, do
   return -1;
 }
 
-// The candidate with its preposes and end, if its hand boxes at p_T and p_pre are clear of
-// every object but T by `margin_m`; its clearance is the largest tier p_T keeps.
+// The candidate, if its hand box at p_T and along the approach from p_pre is clear of every
+// object but T by `margin_m`; its clearance is the largest tier p_T keeps.
 std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandidate c,
                                      double margin_m) {
-  if (HandObstacle(scene, c.p_T, target, margin_m) >= 0) return std::nullopt;
-  if (HandObstacle(scene, c.p_pre, target, margin_m) >= 0) return std::nullopt;
+  // The hand at the target pose, and along the straight approach from the prepose (every
+  // 5 mm), keeps the margin.
+  const Eigen::Vector3d a = c.p_pre.translation(), b = c.p_T.translation();
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
+  for (int k = n; k >= 0; --k) {
+    Eigen::Isometry3d X = c.p_T;
+    X.translation() = a + (b - a) * (static_cast<double>(k) / n);
+    if (HandObstacle(scene, X, target, margin_m) >= 0) return std::nullopt;
+  }
   c.clearance_m = margin_m;
   for (double tier : kClearanceTiers) {
     if (tier > margin_m && HandObstacle(scene, c.p_T, target, tier) < 0) {
@@ -356,6 +365,52 @@ std::vector<SecurePose> SecurePoses(const Scene& scene, int S, int target, Hand 
   return out;
 }
 
+// IK for both palm targets whose solution is also collision-free under `query`: from q_seed
+// first, then from seeded random starts within the limits (the IK itself does not know about
+// collisions, so another start is another arm posture: elbow out instead of into the torso).
+// Tries at most kFreeIkStarts starts; the result says the last reason when none is free.
+constexpr int kFreeIkStarts = 6;
+struct FreeIkResult {
+  bool ok = false;
+  bool reached = false;  // some start reached the targets (collisions aside)
+  Eigen::VectorXd q;
+  std::string why;
+};
+FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
+                    const Scene& scene, const std::optional<Eigen::Isometry3d> X[2],
+                    const Eigen::VectorXd& q_seed, const CollisionQuery& query,
+                    const ManipulationOptions& options) {
+  const RobotDescription& d = kin.description();
+  std::mt19937_64 gen(options.ik.seed ^ 0x5851f42d4c957f2dull);
+  FreeIkResult out;
+  for (int start = 0; start < kFreeIkStarts; ++start) {
+    Eigen::VectorXd q0 = q_seed;
+    if (start > 0) {
+      for (Eigen::Index i = 0; i < q0.size(); ++i) {
+        const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;
+        q0[i] = d.lower[i] + u * (d.upper[i] - d.lower[i]);
+      }
+    }
+    IkOptions ik = options.ik;
+    ik.seed = options.ik.seed + static_cast<std::uint64_t>(start);
+    if (start > 0) ik.max_restarts = std::min(ik.max_restarts, 2);
+    const IkResult r = kin.SolveBimanual(X[0], X[1], q0, ik);
+    if (!r.success) {
+      if (!out.reached) out.why = r.message;
+      continue;
+    }
+    out.reached = true;
+    const CollisionResult c = collision.Check(r.q, query);
+    if (c.free) {
+      out.ok = true;
+      out.q = r.q;
+      return out;
+    }
+    out.why = "in collision: " + collision.Describe(c.hit, &scene);
+  }
+  return out;
+}
+
 // One attempt's inputs: the hands, the acting candidate, the securing pose and its approach
 // point (or none), and the other palm's target when it does not secure (none: free).
 struct Attempt {
@@ -368,6 +423,7 @@ struct Attempt {
 
 // Raises f to at least `stage`, keeping the reason of the furthest stage reached.
 void Note(PlanFailure stage, const std::string& why, PlanStageResult* r) {
+  if (std::getenv("SB_PLAN_DEBUG")) std::fprintf(stderr, "plan: %s: %s\n", PlanFailureName(stage), why.c_str());
   if (static_cast<int>(stage) >= static_cast<int>(r->failure)) {
     r->failure = stage;
     r->why = why;
@@ -396,16 +452,12 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   } else {
     X_low[iS] = at.idle_target;
   }
-  const IkResult ik_low = kin.SolveBimanual(X_low[0], X_low[1], ready.q_ready, options.ik);
-  if (!ik_low.success) {
-    Note(PlanFailure::kNoIk, "no IK solution with the " + std::string(HandName(at.H_T)) +
-                                 " palm at " + at.acting->name + ": " + ik_low.message,
-         stage);
-    return std::nullopt;
-  }
-  if (const CollisionResult c = collision.Check(ik_low.q, queries.free); !c.free) {
+  const FreeIkResult ik_low =
+      FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free, options);
+  if (!ik_low.ok) {
     Note(PlanFailure::kNoIk,
-         "IK solution for " + at.acting->name + " in collision: " + collision.Describe(c.hit, &scene),
+         "no collision-free IK solution with the " + std::string(HandName(at.H_T)) +
+             " palm at " + at.acting->name + ": " + ik_low.why,
          stage);
     return std::nullopt;
   }
@@ -421,8 +473,9 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   for (int h = 0; h < 2; ++h) {
     X_high[h]->translation().z() = std::max(cur[h].translation().z(), options.ready_height_m);
   }
-  const IkResult ik_high = kin.SolveBimanual(X_high[0], X_high[1], ready.q_ready, options.ik);
-  const bool high_ok = ik_high.success && collision.Check(ik_high.q, queries.free).free;
+  const FreeIkResult ik_high =
+      FreeIk(kin, collision, scene, X_high, ik_low.q, queries.free, options);
+  const bool high_ok = ik_high.ok;
   const Eigen::VectorXd q_mid = high_ok ? ik_high.q : ready.q_ready;
   if (high_ok) {
     auto s = Transit(kin, collision, ready.q_ready, ik_high.q, queries.free, options,

@@ -14,6 +14,7 @@
 
 #include "core/extractor.h"
 #include "robot/force_trace.h"
+#include "robot/motion_plan.h"
 #include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
 
@@ -180,8 +181,9 @@ TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
                      "UnaidedMotionTimes: check_interval_s must be finite and > 0, got 0");
 }
 
-// The acting hand's path check: clear above the shifted board's top box; blocked at every
-// finger yaw once a static slab hangs 5 cm above its top.
+// The acting hand's candidates: clear above the shifted board's top box; once a static slab
+// hangs 10 cm above its centre (5 cm above its top) no top grasp is left, only side grasps;
+// once static walls close in on every side as well, nothing is.
 TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
   Scene scene = Bundled("vl_shifted");
   ManipulationTask task;
@@ -189,12 +191,28 @@ TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
   task.target = scene.IndexOf("B");
   task.from = scene.IndexOf("A");
   EXPECT_TRUE(ActingPathClear(scene, task));
-  Object slab;
-  slab.id = "slab";
-  slab.is_static = true;
-  slab.shape = Box{Eigen::Vector3d(0.4, 0.4, 0.01)};
-  slab.position_WB = scene.objects[task.target].position_WB + Eigen::Vector3d(0, 0, 0.10);
-  scene.objects.push_back(slab);
+  const Eigen::Vector3d p_T = scene.objects[task.target].position_WB;
+  auto add_static = [&](const std::string& id, const Eigen::Vector3d& size,
+                        const Eigen::Vector3d& p) {
+    Object o;
+    o.id = id;
+    o.is_static = true;
+    o.shape = Box{size};
+    o.position_WB = p;
+    scene.objects.push_back(o);
+  };
+  add_static("slab", Eigen::Vector3d(0.4, 0.4, 0.01), p_T + Eigen::Vector3d(0, 0, 0.10));
+  EXPECT_TRUE(ActingPathClear(scene, task));
+  for (const ActingCandidate& c : ActingCandidates(scene, task, {})) {
+    EXPECT_EQ(c.name.rfind("side", 0), 0u) << c.name;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d n(std::cos(k * M_PI / 2), std::sin(k * M_PI / 2), 0);
+    add_static("wall" + std::to_string(k), Eigen::Vector3d(0.01, 0.3, 0.09).cwiseAbs(),
+               p_T + 0.06 * n);
+    scene.objects.back().orientation_WB =
+        Eigen::Quaterniond(Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()));
+  }
   EXPECT_FALSE(ActingPathClear(scene, task));
 }
 

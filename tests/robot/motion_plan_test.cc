@@ -1,0 +1,178 @@
+// The Plan stage (robot/motion_plan.h): acting candidates clear of the heap, the push's swept
+// volume, whole-body collision-free plans on the validation scenes, and failures named by
+// their stage.
+#include "robot/motion_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "robot/manipulation_geometry.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+Scene Bundled(const std::string& name) {
+  return ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/" + name + ".json");
+}
+
+Object Box(const std::string& id, const Eigen::Vector3d& size, const Eigen::Vector3d& p) {
+  Object o;
+  o.id = id;
+  o.shape = supportbench::Box{size};
+  o.position_WB = p;
+  o.mass_kg = 500 * size.prod();
+  return o;
+}
+
+// A table and a 6 cm cube T at (0.1, 0, 0.03).
+Scene TableAndCube() {
+  Scene s;
+  s.name = "cube";
+  Object table = Box("table", Eigen::Vector3d(1, 1, 0.1), Eigen::Vector3d(0, 0, -0.05));
+  table.is_static = true;
+  s.objects = {table, Box("T", Eigen::Vector3d::Constant(0.06), Eigen::Vector3d(0.1, 0, 0.03))};
+  return s;
+}
+
+ManipulationTask Task(const Scene& s, ActionType action, const std::string& target,
+                      const std::string& from, const Eigen::Vector3d& d = Eigen::Vector3d::UnitX()) {
+  ManipulationTask t;
+  t.action = action;
+  t.target = s.IndexOf(target);
+  t.from = s.IndexOf(from);
+  t.direction_W = d;
+  return t;
+}
+
+TEST(ActingCandidates, AFreeCubeHasTopSideAndOffsetGrasps) {
+  const Scene s = TableAndCube();
+  const auto c = ActingCandidates(s, Task(s, ActionType::kLift, "T", "table"), {});
+  ASSERT_FALSE(c.empty());
+  EXPECT_EQ(c.front().name, "top yaw 0.00");
+  int top = 0, side = 0, offset = 0;
+  for (const ActingCandidate& a : c) {
+    top += a.name.rfind("top yaw", 0) == 0;
+    offset += a.name.rfind("top offset", 0) == 0;
+    side += a.name.rfind("side", 0) == 0;
+    // Top grasps: palm down 2 mm above T; the prepose above; the end 10 cm up.
+    if (a.name.rfind("top", 0) == 0) {
+      EXPECT_NEAR(a.p_T.translation().z(), 0.062, 1e-9) << a.name;
+      EXPECT_NEAR(a.p_T.linear().col(2).z(), -1, 1e-9) << a.name;
+      EXPECT_GT(a.p_pre.translation().z(), a.p_T.translation().z()) << a.name;
+    }
+    EXPECT_NEAR(a.p_end.translation().z() - a.p_T.translation().z(), 0.10, 1e-9) << a.name;
+  }
+  EXPECT_EQ(top, 7);
+  EXPECT_EQ(offset, 8);
+  // Side grasps stand at T's centre height, whose hand would reach below the table top: only
+  // those at 57 mm (lower edge 12 mm above T's bottom) remain, the hand clear of the table.
+  EXPECT_EQ(side, 8);
+}
+
+TEST(ActingCandidates, ANeighbourRulesOutTheSideItStandsOn) {
+  Scene s = TableAndCube();
+  // A tall box touching T's +x face.
+  s.objects.push_back(Box("N", Eigen::Vector3d(0.04, 0.2, 0.2), Eigen::Vector3d(0.15, 0, 0.1)));
+  const auto c = ActingCandidates(s, Task(s, ActionType::kLift, "T", "table"), {});
+  for (const ActingCandidate& a : c) EXPECT_NE(a.name, "side 0.00 deg");
+  // The top grasp at yaw 0 puts the fingers over N's top? N is 20 cm tall: the hand 2 mm above
+  // T's top would pass through N wherever it overhangs +x.
+  for (const ActingCandidate& a : c) {
+    EXPECT_LT(manipulation::HandBoxPose(a.p_T).translation().x(), 0.13 + 0.07) << a.name;
+  }
+}
+
+TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
+  Scene s = TableAndCube();
+  s.objects.push_back(Box("ahead", Eigen::Vector3d::Constant(0.05), Eigen::Vector3d(0.16, 0, 0.025)));
+  const int ahead = s.IndexOf("ahead");
+  EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table"), {}, {}), ahead);
+  // Pushing the other way sweeps into nothing; an object that rides on T is not an obstacle.
+  EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX()),
+                              {}, {}),
+            -1);
+  EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table"), {ahead}, {}), -1);
+  // Resting on the table is not a hit.
+  EXPECT_EQ(PushSweepObstacle(TableAndCube(),
+                              Task(TableAndCube(), ActionType::kPush, "T", "table"), {}, {}),
+            -1);
+}
+
+class PlanStage : public ::testing::Test {
+ protected:
+  PlanStage() : kin_(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()) {}
+  // Every configuration of every segment is collision-free under the free-motion margins
+  // with the allowances of its stage (checked again here, independently of the planner).
+  void ExpectCollisionFree(const RobotCollisionModel& model, const Scene& scene,
+                           const ManipulationTask& task, const MotionPlan& plan) {
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      CollisionQuery q;
+      q.margin_m = 0.004;  // a little under the planner's 5 mm
+      q.static_margin_m = 0.004;
+      if (static_cast<int>(k) >= plan.move_body) {
+        q.allowed.push_back({model.HandLink(plan.acting), task.target});
+        q.ignored_obstacles = {task.target};  // carried or pushed
+      }
+      for (const Eigen::VectorXd& c : plan.segments[k].q) {
+        const CollisionResult r = model.Check(c, q);
+        EXPECT_TRUE(r.free) << plan.segments[k].what << ": " << model.Describe(r.hit, &scene);
+      }
+    }
+  }
+  Kinematics kin_;
+};
+
+TEST_F(PlanStage, LiftsTheValidationTargetWithEveryConfigurationFree) {
+  for (const char* name : {"vl_counterweight", "fig3a"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = Bundled(name);
+    RobotCollisionModel model(kin_);
+    model.SetObstacles(scene);
+    // fig3a: B off the board A; vl_counterweight: B off A (as the validation task).
+    const ManipulationTask task = Task(scene, ActionType::kLift, "B", "A");
+    ASSERT_GE(task.target, 0);
+    const PlanStageResult r = PlanManipulation(kin_, model, scene, task, -1, {}, {});
+    ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
+    EXPECT_EQ(r.failure, PlanFailure::kNone);
+    EXPECT_GE(r.plan->segments.size(), 3u);
+    ExpectCollisionFree(model, scene, task, *r.plan);
+    // The same inputs give the same plan.
+    const PlanStageResult again = PlanManipulation(kin_, model, scene, task, -1, {}, {});
+    ASSERT_TRUE(again.plan);
+    ASSERT_EQ(again.plan->segments.size(), r.plan->segments.size());
+    for (std::size_t k = 0; k < r.plan->segments.size(); ++k) {
+      EXPECT_EQ(again.plan->segments[k].q, r.plan->segments[k].q);
+    }
+  }
+}
+
+TEST_F(PlanStage, FailuresNameTheirStage) {
+  RobotCollisionModel model(kin_);
+  // Out of reach: a cube far beyond the table's far edge.
+  Scene far = TableAndCube();
+  far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
+  model.SetObstacles(far);
+  const PlanStageResult unreachable =
+      PlanManipulation(kin_, model, far, Task(far, ActionType::kLift, "T", "table"), -1, {}, {});
+  EXPECT_FALSE(unreachable.plan);
+  EXPECT_EQ(unreachable.failure, PlanFailure::kNoIk) << unreachable.why;
+  // Boxed in: four tall walls around T leave no grasp clear of the heap.
+  Scene boxed = TableAndCube();
+  for (const auto& [id, p, size] :
+       {std::tuple{"w1", Eigen::Vector3d(0.16, 0, 0.1), Eigen::Vector3d(0.04, 0.3, 0.2)},
+        std::tuple{"w2", Eigen::Vector3d(0.04, 0, 0.1), Eigen::Vector3d(0.04, 0.3, 0.2)},
+        std::tuple{"w3", Eigen::Vector3d(0.1, 0.06, 0.1), Eigen::Vector3d(0.08, 0.04, 0.2)},
+        std::tuple{"w4", Eigen::Vector3d(0.1, -0.06, 0.1), Eigen::Vector3d(0.08, 0.04, 0.2)}}) {
+    boxed.objects.push_back(Box(id, size, p));
+  }
+  model.SetObstacles(boxed);
+  const PlanStageResult none =
+      PlanManipulation(kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
+  EXPECT_FALSE(none.plan);
+  EXPECT_EQ(none.failure, PlanFailure::kNoClearPose) << none.why;
+}
+
+}  // namespace
+}  // namespace supportbench
