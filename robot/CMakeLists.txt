@@ -1,8 +1,10 @@
 # supportbench::robot — the ARMAR-like bimanual robot: URDF description, KDL kinematics and IK,
-# a Bullet btMultiBody with joint motors, the wrist force sensor and the median-derivative filter.
+# a Bullet btMultiBody with joint motors, the wrist force sensor and the median-derivative filter,
+# the FCL whole-body collision checker.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
 
 # Where armar.urdf is found at run time (the environment variable of the same name overrides it).
 set(SUPPORTBENCH_ROBOT_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH
@@ -18,6 +20,6 @@ target_compile_definitions(supportbench_robot PRIVATE
   SUPPORTBENCH_ROBOT_DIR="${SUPPORTBENCH_ROBOT_DIR}")
 target_link_libraries(supportbench_robot
   PUBLIC supportbench_sim supportbench_core PkgConfig::BULLET Eigen3::Eigen ${urdfdom_LIBRARIES}
-  PRIVATE ${orocos_kdl_LIBRARIES})
+  PRIVATE ${orocos_kdl_LIBRARIES} fcl)
 
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/armar.urdf DESTINATION share/supportbench/robot)

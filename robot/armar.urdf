@@ -27,11 +27,14 @@
   Collision shapes (boxes, cylinders along the link z axis, spheres; URDF has no capsule):
   pedestal box 0.2 x 0.3 x 0.78 (top 1 cm below the table-top plane; 0.3 m wide so the hands
   hanging at q = 0, 0.175 m from the midline, clear it by 2.5 cm), hip cylinder r 0.095,
-  torso box 0.18 x 0.32 x 0.38 (1 cm from the shoulder spheres, 2 cm from the upper arms at
-  q = 0); per arm a shoulder sphere r 0.05 at the shoulder centre, the upper arm cylinder
+  torso: a chest box 0.18 x 0.32 x 0.1 under the shoulders (1 cm from the shoulder spheres,
+  2 cm from the upper arms at q = 0) on a waist box 0.18 x 0.18 x 0.28 (narrower than the
+  visual, so that a hanging arm can swing in front of the body, as the IK solutions of
+  Algorithm 1 do with shoulder roll up to 0.25 rad inwards); per arm a shoulder sphere r 0.05 at the shoulder centre, the upper arm cylinder
   r 0.04 from 2 cm below the shoulder centre to the elbow plus an elbow sphere r 0.04, the
   forearm cylinder r 0.04 (0.12 m) and wrist cylinder r 0.035 (0.16 m, ending 2 cm short of
-  the wrist centre), a wrist-centre sphere r 0.03, the sensor disc r 0.038 and the hand box.
+  the wrist centre), the sensor disc r 0.038 with a sphere r 0.03 at the wrist centre (on
+  the sensor link: the pitch and roll axes pass through it) and the hand box.
   Shapes of links joined by one joint overlap at that joint; no other pair touches at q = 0
   or at the ready pose (robot/README.md).
 -->
@@ -93,8 +96,12 @@
       <geometry><box size="0.2 0.34 0.4"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0.21" rpy="0 0 0"/>
-      <geometry><box size="0.18 0.32 0.38"/></geometry>
+      <origin xyz="0 0 0.35" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.32 0.1"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.16" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.18 0.28"/></geometry>
     </collision>
   </link>
   <!-- Left arm: negative shoulder pitch raises the arm forwards. -->
@@ -214,10 +221,6 @@
       <mass value="0.1"/>
       <inertia ixx="2.66667e-05" ixy="0" ixz="0" iyy="2.66667e-05" iyz="0" izz="2.66667e-05"/>
     </inertial>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.03"/></geometry>
-    </collision>
   </link>
   <joint name="left_wrist_roll" type="revolute">
     <parent link="left_wrist_link2"/>
@@ -252,6 +255,10 @@
     <collision>
       <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
       <geometry><cylinder radius="0.038" length="0.015"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><sphere radius="0.03"/></geometry>
     </collision>
   </link>
   <!-- Everything from here on hangs from the sensor. -->
@@ -406,10 +413,6 @@
       <mass value="0.1"/>
       <inertia ixx="2.66667e-05" ixy="0" ixz="0" iyy="2.66667e-05" iyz="0" izz="2.66667e-05"/>
     </inertial>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.03"/></geometry>
-    </collision>
   </link>
   <joint name="right_wrist_roll" type="revolute">
     <parent link="right_wrist_link2"/>
@@ -444,6 +447,10 @@
     <collision>
       <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
       <geometry><cylinder radius="0.038" length="0.015"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><sphere radius="0.03"/></geometry>
     </collision>
   </link>
   <!-- Everything from here on hangs from the sensor. -->

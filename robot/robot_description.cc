@@ -187,8 +187,8 @@ LinkCollision LinkCollisionShapes(const urdf::Link& link, const std::string& sou
         break;
       }
       case urdf::Geometry::SPHERE:
-        c.shape = Sphere{PositiveSize(static_cast<const urdf::Sphere&>(g).radius,
-                                      "sphere radius", link, source)};
+        c.shape = Sphere{PositiveSize(static_cast<const urdf::Sphere&>(g).radius, "sphere radius",
+                                      link, source)};
         break;
       default:
         Fail(source, "link '" + link.name +

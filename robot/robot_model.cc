@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "robot/collision_model.h"
 #include "sim/bullet_convert.h"
 
 namespace supportbench {
@@ -27,6 +28,25 @@ namespace {
 // articulated-body algorithm never sees a massless link.
 constexpr double kFrameMass = 1e-3;
 constexpr double kFrameInertia = 1e-7;
+
+// A link collider that, against the robot's own links, collides only with the pairs the
+// whole-body checker checks (RobotCollisionModel::SelfPairChecked: not adjacent, not welded,
+// not always touching); `checked` is indexed by multibody link + 1 (0 the base), row-major.
+class RobotLinkCollider : public btMultiBodyLinkCollider {
+ public:
+  RobotLinkCollider(btMultiBody* multibody, int link, const std::vector<char>* checked, int n)
+      : btMultiBodyLinkCollider(multibody, link), checked_(checked), n_(n) {}
+  bool checkCollideWithOverride(const btCollisionObject* co) const override {
+    const btMultiBodyLinkCollider* other = btMultiBodyLinkCollider::upcast(co);
+    if (!other || other->m_multiBody != m_multiBody) return true;
+    if (!btMultiBodyLinkCollider::checkCollideWithOverride(co)) return false;
+    return (*checked_)[(m_link + 1) * n_ + other->m_link + 1] != 0;
+  }
+
+ private:
+  const std::vector<char>* checked_;
+  int n_;
+};
 
 }  // namespace
 
@@ -194,7 +214,8 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
   multibody_ = new btMultiBody(num_links, base.mass, ToBt(base.inertia_I), /*fixedBase=*/true,
                                /*canSleep=*/false);
   multibody_->setBaseWorldTransform(ToBt(config_.X_WB * base.X_LI));
-  multibody_->setHasSelfCollision(false);
+  // Self-collision on, filtered per pair by RobotLinkCollider (the checker's pair rule).
+  multibody_->setHasSelfCollision(true);
   joint_link_.assign(d.num_joints(), -1);
   for (int k = 1; k <= num_links; ++k) {
     const Link& l = links_[k];
@@ -219,11 +240,26 @@ void RobotModel::AttachToWorld() {
   const urdf::ModelInterface& model = *d.urdf;
   const int num_links = static_cast<int>(links_.size()) - 1;
 
-  // Colliders: a compound of the URDF <collision> primitives, in the link's inertial frame.
-  // Links without <collision> get a 1 mm sphere in broadphase group 0 with mask 0 (it never
-  // touches, is never hit by queries and has no contact response): Bullet 3.24 files a joint
-  // motor or limit under the island of its own link's collider and never solves constraints
-  // of links without one.
+  // Which robot link pairs collide in Bullet: those the whole-body checker checks.
+  const int n = num_links + 1;
+  self_checked_.assign(n * n, 0);
+  {
+    CollisionModelOptions options;
+    const RobotCollisionModel checker(kinematics_, options);
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        self_checked_[a * n + b] = checker.SelfPairChecked(checker.LinkIndex(links_[a].name),
+                                                           checker.LinkIndex(links_[b].name));
+      }
+    }
+  }
+
+  // Colliders: a compound of the URDF <collision> primitives, in the link's inertial frame,
+  // in broadphase group collision_group (the pedestal's mask leaves out static objects: both
+  // are welded to the world). Links without <collision> get a 1 mm sphere in broadphase
+  // group 0 with mask 0 (it never touches, is never hit by queries and has no contact
+  // response): Bullet 3.24 files a joint motor or limit under the island of its own link's
+  // collider and never solves constraints of links without one.
   for (int k = 0; k <= num_links; ++k) {
     const urdf::LinkConstSharedPtr link = model.getLink(links_[k].name);
     if (link->collision_array.empty()) {
@@ -241,15 +277,17 @@ void RobotModel::AttachToWorld() {
     }
     auto compound =
         CollisionCompound(*link, links_[k].X_LI, config_.collision_margin_m, d.source, &shapes_);
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_, k - 1);
+    auto collider = std::make_unique<RobotLinkCollider>(multibody_, k - 1, &self_checked_, n);
     collider->setCollisionShape(compound.get());
     collider->setFriction(config_.friction);
+    int mask = config_.collision_mask;
     if (k == 0) {
       multibody_->setBaseCollider(collider.get());
+      mask &= ~static_cast<int>(btBroadphaseProxy::StaticFilter);
     } else {
       multibody_->getLink(k - 1).m_collider = collider.get();
     }
-    world_->addCollisionObject(collider.get(), config_.collision_group, config_.collision_mask);
+    world_->addCollisionObject(collider.get(), config_.collision_group, mask);
     links_[k].collider = collider.get();
     colliders_.push_back(std::move(collider));
     shapes_.push_back(std::move(compound));

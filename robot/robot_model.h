@@ -1,6 +1,7 @@
 // The robot in Bullet: a fixed-base btMultiBody built from the URDF, with position-tracking
-// joint motors, joint-limit constraints, colliders for links with <collision> (the hands) and
-// joint feedback at the wrist force-torque sensors.
+// joint motors, joint-limit constraints, colliders for every link with <collision> (arms, hands,
+// hip, torso, pedestal; self-collision between the pairs RobotCollisionModel checks) and joint
+// feedback at the wrist force-torque sensors.
 //
 // The model is ADDED to a btMultiBodyDynamicsWorld that the caller owns (the scene world of
 // sim/), and removes itself from it when destroyed; MakeMultiBodyWorld() gives a world of its
@@ -40,7 +41,7 @@ struct RobotConfig {
   // kp * (q_target - q) / step + qd_target (kd weighs the velocity error).
   double position_gain = 0.2;
   double velocity_gain = 1.0;
-  // Collision margin (m) and friction of the hand colliders.
+  // Collision margin (m) and friction of the link colliders.
   double collision_margin_m = 0.001;
   double friction = 0.8;
   // Broadphase group and mask of the robot's colliders.
@@ -112,6 +113,8 @@ class RobotModel {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::unique_ptr<btMultiBodyJointFeedback> feedback_[2];
+  // Robot link pairs that collide, (multibody link + 1) x (multibody link + 1), row-major.
+  std::vector<char> self_checked_;
   int sensor_child_[2] = {-1, -1};  // multibody link carrying the feedback, per hand
   Eigen::VectorXd q_target_;
 };

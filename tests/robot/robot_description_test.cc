@@ -22,7 +22,7 @@ std::string Urdf(const std::string& joint_limit, const std::string& extra = "") 
   return R"(<?xml version="1.0"?>
 <robot name="mini">
   <link name="base"/>
-  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
   <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>)" +
          joint_limit + R"(</joint>
   <link name="ft_left"/><link name="ft_right"/><link name="palm_left"/><link name="palm_right"/>
@@ -93,6 +93,61 @@ TEST(RobotDescription, ErrorsNameTheFileAndTheElement) {
     EXPECT_NE(std::string(e.what()).find("'/no/such/robot.urdf': cannot open"), std::string::npos)
         << e.what();
   }
+}
+
+// Every arm link, the hip, the torso and the pedestal carry collision primitives, read into
+// value types with their poses in the link frame.
+TEST(RobotDescription, ReadsTheCollisionShapes) {
+  const RobotDescription d = LoadRobotDescription(DefaultRobotUrdfPath());
+  for (const char* link : {"base_link", "hip_link", "torso_link", "left_shoulder_link1",
+                           "left_upper_arm", "left_forearm", "left_wrist_link1", "ft_left",
+                           "left_hand", "right_upper_arm", "right_hand"}) {
+    EXPECT_NE(d.CollisionShapes(link), nullptr) << link;
+  }
+  EXPECT_EQ(d.CollisionShapes("palm_left"), nullptr);
+  EXPECT_EQ(d.CollisionShapes("left_wrist_link2"), nullptr);
+  EXPECT_EQ(d.collisions.size(), 15u);
+  EXPECT_EQ(d.collisions.front().link, "base_link");  // depth-first from the root
+  // The hand box as it was: 0.03 x 0.09 x 0.14 m, 7 cm below the hand frame.
+  const std::vector<CollisionShape>& hand = *d.CollisionShapes("right_hand");
+  ASSERT_EQ(hand.size(), 1u);
+  ASSERT_TRUE(std::holds_alternative<Box>(hand[0].shape));
+  EXPECT_TRUE(std::get<Box>(hand[0].shape).size.isApprox(Eigen::Vector3d(0.03, 0.09, 0.14)));
+  EXPECT_TRUE(hand[0].X_LS.translation().isApprox(Eigen::Vector3d(0, 0, -0.07)));
+  // The upper arm: a cylinder along its z axis and the elbow sphere at the elbow (0.30 m).
+  const std::vector<CollisionShape>& upper = *d.CollisionShapes("left_upper_arm");
+  ASSERT_EQ(upper.size(), 2u);
+  ASSERT_TRUE(std::holds_alternative<Cylinder>(upper[0].shape));
+  EXPECT_DOUBLE_EQ(std::get<Cylinder>(upper[0].shape).radius, 0.04);
+  EXPECT_DOUBLE_EQ(std::get<Cylinder>(upper[0].shape).height, 0.28);
+  ASSERT_TRUE(std::holds_alternative<Sphere>(upper[1].shape));
+  EXPECT_DOUBLE_EQ(upper[1].X_LS.translation().z(), -0.30);
+}
+
+// A robot without collision shapes, a mesh or a non-positive size is refused, naming the file,
+// the link and the value.
+TEST(RobotDescription, CollisionErrorsNameTheFileLinkAndValue) {
+  std::string xml = Urdf(R"(<limit lower="-1" upper="1" effort="10" velocity="1"/>)");
+  const std::string sphere =
+      R"(<collision><geometry><sphere radius="0.05"/></geometry></collision>)";
+  const auto with = [&](const std::string& collision) {
+    std::string out = xml;
+    out.replace(out.find(sphere), sphere.size(), collision);
+    return out;
+  };
+  const std::string none = LoadError(with(""));
+  EXPECT_NE(none.find("URDF 'inline.urdf': no link has a <collision> shape"), std::string::npos)
+      << none;
+  const std::string mesh =
+      LoadError(with(R"(<collision><geometry><mesh filename="arm.stl"/></geometry></collision>)"));
+  EXPECT_NE(mesh.find("link 'arm': <collision> geometry must be a box, cylinder or sphere (got a "
+                      "mesh)"),
+            std::string::npos)
+      << mesh;
+  const std::string flat = LoadError(
+      with(R"(<collision><geometry><cylinder radius="0" length="0.1"/></geometry></collision>)"));
+  EXPECT_NE(flat.find("inline.urdf"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("arm"), std::string::npos) << flat;
 }
 
 }  // namespace

@@ -2,12 +2,15 @@
 // holding poses with its motors, and tracking trajectories.
 #include "robot/robot_model.h"
 
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "robot/trajectory.h"
@@ -28,8 +31,9 @@ TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
     EXPECT_EQ(world->get()->getNumMultibodies(), 1);
     EXPECT_EQ(robot.num_joints(), 16);
     EXPECT_TRUE(robot.multibody()->hasFixedBase());
-    // One collider per link below the base; only the hands' ever touch anything.
-    EXPECT_EQ(world->get()->getNumCollisionObjects(), 22);
+    // One collider per link below the base and the pedestal's; the 15 links with <collision>
+    // touch things, the 8 placeholders never do.
+    EXPECT_EQ(world->get()->getNumCollisionObjects(), 23);
     int touching = 0;
     for (int i = 0; i < world->get()->getNumCollisionObjects(); ++i) {
       touching += world->get()
@@ -37,10 +41,11 @@ TEST(RobotModel, AddsItselfToTheWorldAndRemovesItself) {
                       ->getBroadphaseHandle()
                       ->m_collisionFilterMask != 0;
     }
-    EXPECT_EQ(touching, 2);
+    EXPECT_EQ(touching, 15);
     ASSERT_NE(robot.HandCollider(Hand::kLeft), nullptr);
     EXPECT_EQ(robot.HandCollider(Hand::kLeft), robot.Collider("left_hand"));
-    EXPECT_EQ(robot.Collider("torso_link"), nullptr);  // the placeholder is not reported
+    EXPECT_NE(robot.Collider("torso_link"), nullptr);
+    EXPECT_EQ(robot.Collider("left_shoulder_link2"), nullptr);  // the placeholder is not reported
     EXPECT_NEAR(robot.MassBelowSensor(Hand::kLeft), 0.61, 1e-9);
   }
   EXPECT_EQ(world->get()->getNumMultibodies(), 0);
@@ -92,6 +97,72 @@ TEST(RobotModel, HandColliderFollowsTheHand) {
       0, 1e-9);
 }
 
+// Pairs of collision objects with a contact point closer than 1 mm after a collision pass.
+std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>> TouchingPairs(
+    btMultiBodyDynamicsWorld* world) {
+  world->performDiscreteCollisionDetection();
+  std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>> out;
+  btDispatcher* dispatcher = world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      if (manifold->getContactPoint(c).getDistance() < 1e-3) {
+        out.push_back({manifold->getBody0(), manifold->getBody1()});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// Arm links collide in Bullet: with a box through the forearm and with the other arm when the
+// forearms cross (collision_model_test's crossing pose); at q = 0 no robot pair touches,
+// although the shapes of adjacent links overlap at their joints.
+TEST(RobotModel, ArmLinksCollideWithObjectsAndTheOtherArm) {
+  auto world = MakeMultiBodyWorld();
+  RobotModel robot(world->get());
+  const RobotDescription& d = robot.description();
+  EXPECT_TRUE(robot.multibody()->hasSelfCollision());
+  EXPECT_TRUE(TouchingPairs(world->get()).empty());
+
+  // A static 2 cm cube centred on the left forearm's axis.
+  btBoxShape cube_shape(btVector3(0.01, 0.01, 0.01));
+  btRigidBody cube(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &cube_shape));
+  const Eigen::Vector3d p_W = robot.LinkPose("left_forearm") * Eigen::Vector3d(0, 0, -0.06);
+  cube.setWorldTransform(
+      btTransform(btQuaternion::getIdentity(), btVector3(p_W.x(), p_W.y(), p_W.z())));
+  world->get()->addRigidBody(&cube);
+  const auto touching = TouchingPairs(world->get());
+  world->get()->removeRigidBody(&cube);
+  ASSERT_EQ(touching.size(), 1u);
+  const btCollisionObject* forearm = robot.Collider("left_forearm");
+  EXPECT_TRUE((touching[0].first == &cube && touching[0].second == forearm) ||
+              (touching[0].second == &cube && touching[0].first == forearm));
+
+  // Forearms crossing in front of the torso.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(d.num_joints());
+  for (const std::string s : {"left", "right"}) {
+    q(d.JointIndex(s + "_shoulder_pitch")) = -M_PI / 2;
+    q(d.JointIndex(s + "_elbow")) = -M_PI / 2;
+    const double sign = s == "left" ? 1.0 : -1.0;
+    q(d.JointIndex(s + "_shoulder_yaw")) = M_PI / 2;
+    const double y_plus = robot.kinematics().LinkPose(s + "_wrist_link2", q).translation().y();
+    if (sign * y_plus > sign * 0.0) q(d.JointIndex(s + "_shoulder_yaw")) = -M_PI / 2;
+  }
+  robot.ResetJointPositions(q);
+  std::map<const btCollisionObject*, std::string> names;
+  for (const LinkCollision& c : d.collisions) names[robot.Collider(c.link)] = c.link;
+  int arm_pairs = 0;
+  for (const auto& [a, b] : TouchingPairs(world->get())) {
+    ASSERT_TRUE(names.count(a) && names.count(b));
+    const bool left_a = names[a].find("left") != std::string::npos;
+    const bool left_b = names[b].find("left") != std::string::npos;
+    EXPECT_NE(left_a, left_b) << names[a] << " vs " << names[b];
+    arm_pairs += left_a != left_b;
+  }
+  EXPECT_GT(arm_pairs, 0);
+}
+
 // Under gravity the motors hold a pose, and they track a minimum-jerk move.
 TEST(RobotModel, MotorsHoldAndTrack) {
   auto world = MakeMultiBodyWorld();
@@ -131,7 +202,7 @@ TEST(RobotModel, FailedConstructionLeavesTheWorldUntouched) {
     std::ofstream out(path);
     out << R"(<robot name="leaf">
   <link name="base"/>
-  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
   <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
   <link name="ft_left"/><link name="ft_right"/><link name="palm_left"/><link name="palm_right"/>
   <joint name="a" type="fixed"><parent link="arm"/><child link="ft_left"/></joint>
