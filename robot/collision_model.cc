@@ -45,6 +45,7 @@ struct Primitive {
 struct Obstacle {
   Geometry geometry;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
   Eigen::Vector3d half_extents_O = Eigen::Vector3d::Zero();
   bool is_static = false;
 };
@@ -75,12 +76,13 @@ bool PositiveShape(const Shape& shape) {
 // Lower bound on the distance between a sphere (centre p_W, radius r) and an obstacle: the
 // distance from the centre to the obstacle's bounding box, less r.
 double SphereObstacleBound(const Eigen::Vector3d& p_W, double r, const Obstacle& o) {
-  const Eigen::Vector3d p_O = o.X_WO.inverse() * p_W;
+  const Eigen::Vector3d p_O = o.X_OW * p_W;
   return (p_O.cwiseAbs() - o.half_extents_O).cwiseMax(0.0).norm() - r;
 }
 
-// FCL on one pair: `collide` first (touching or penetrating: hit, distance 0), then, only when
-// the margin or the caller needs it, the GJK distance of the pair that is apart.
+// FCL on one pair. Without a margin and no distance wanted: `collide` alone. Otherwise the
+// unsigned GJK distance alone, which reads -1 for overlapping shapes (no EPA: stack.md
+// pitfall 11 is never reached): touching or overlapping is a hit at distance 0.
 struct PairTest {
   bool hit = false;
   double distance_m = kInf;
@@ -89,17 +91,18 @@ struct PairTest {
 PairTest TestPair(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& X_WA,
                   const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& X_WB, double margin_m,
                   bool want_distance, double tolerance_m) {
-  const fcl::CollisionRequestd request(1, /*enable_contact=*/false);
-  fcl::CollisionResultd result;
-  fcl::collide(a, X_WA, b, X_WB, request, result);
-  if (result.isCollision()) return {true, 0.0};
-  if (margin_m <= 0 && !want_distance) return {};
+  if (margin_m <= 0 && !want_distance) {
+    const fcl::CollisionRequestd request(1, /*enable_contact=*/false);
+    fcl::CollisionResultd result;
+    fcl::collide(a, X_WA, b, X_WB, request, result);
+    return result.isCollision() ? PairTest{true, 0.0} : PairTest{};
+  }
   const fcl::DistanceRequestd distance_request(false, false, 0.0, 0.0, tolerance_m,
                                                fcl::GST_LIBCCD);
   fcl::DistanceResultd distance;
   fcl::distance(a, X_WA, b, X_WB, distance_request, distance);
   const double d = std::max(0.0, distance.min_distance);
-  return {d < margin_m, d};
+  return {d <= 0 || d < margin_m, d};
 }
 
 // The running state of one Check: the first hit and, when asked, the closest pair.
@@ -343,7 +346,9 @@ void RobotCollisionModel::SetObstacles(const Scene& scene) {
   for (const Object& o : scene.objects) {
     ThrowUnless(PositiveShape(o.shape), "RobotCollisionModel: obstacle '" + o.id + "' extents",
                 "positive and finite", HalfExtents(o.shape).minCoeff());
-    obstacles.push_back({MakeGeometry(o.shape), o.X_WB(), HalfExtents(o.shape), o.is_static});
+    const Eigen::Isometry3d X_WO = o.X_WB();
+    obstacles.push_back(
+        {MakeGeometry(o.shape), X_WO, X_WO.inverse(), HalfExtents(o.shape), o.is_static});
   }
   impl_->obstacles = std::move(obstacles);
 }

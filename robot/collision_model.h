@@ -4,10 +4,11 @@
 // against the robot's own non-adjacent links, with an optional object carried by a link.
 //
 // Frames: W world, L a link frame, S a collision primitive, O an obstacle or attached object.
-// Distances in metres. FCL 0.7 has no contact margin: a pair within its margin is found with
-// `collide` first (penetration, the round-pair EPA assertion of stack.md pitfall 11 is never
-// reached) and, for pairs that are apart but whose bounding volumes come within the margin,
-// with `distance` < margin.
+// Distances in metres. A bounding-sphere prefilter (sphere vs sphere, sphere vs an obstacle's
+// bounding box) drops pairs that cannot come within their margin. FCL 0.7 has no contact
+// margin: a pair with margin 0 is tested with `collide`; a pair with a margin (or when the
+// distance is asked for) with the unsigned GJK `distance` < margin, which reads -1 for
+// overlapping shapes (never the signed EPA of stack.md pitfall 11).
 //
 // Thread safety: the model is immutable after construction and SetObstacles; Check and the
 // accessors are const and may run concurrently on one instance from several threads (they

@@ -5,6 +5,8 @@
 //   BM_CheckUniform    q uniform within the joint limits (what a sampling planner draws)
 //   BM_CheckOverHeap   q with the left palm over the heap, 2-25 cm above the table (IK)
 //   BM_CheckDistance   as BM_CheckOverHeap, with the minimum distance over every pair
+//   BM_Construct       building the model (self pairs: 200 sampled configurations), which
+//                      every RobotModel also does for its Bullet self-collision filter
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -126,6 +128,14 @@ void BM_CheckDistance(benchmark::State& state) {
   Run(state, qs, query);
 }
 BENCHMARK(BM_CheckDistance)->Unit(benchmark::kMicrosecond);
+
+void BM_Construct(benchmark::State& state) {
+  for (auto _ : state) {
+    const RobotCollisionModel m(Kdl());
+    benchmark::DoNotOptimize(m.num_self_pairs());
+  }
+}
+BENCHMARK(BM_Construct)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace supportbench

@@ -10,6 +10,8 @@
 #include <random>
 #include <thread>
 
+#include "core/random.h"
+#include "sim/pile.h"
 #include "tests/robot/robot_postures.h"
 
 namespace supportbench {
@@ -400,6 +402,59 @@ TEST(CollisionModel, ConcurrentChecksAgree) {
   EXPECT_GT(free, 0);
   EXPECT_LT(free, static_cast<int>(qs.size()));
   std::printf("uniform random q over the table: %d / %zu free\n", free, qs.size());
+}
+
+// Seeded cross-check of the two FCL paths on random configurations among random boxes,
+// cylinders and spheres over the table: `collide` (margin 0) and the GJK distance
+// (compute_distance) agree on every sample, free exactly when the smallest distance is
+// positive; with a margin m, free exactly when it is at least m.
+TEST(CollisionModel, CollideAndDistanceAgree) {
+  RobotCollisionModel m(Kdl());
+  std::mt19937_64 rng(21);
+  Scene scene;
+  scene.objects.push_back(Table());
+  for (int i = 0; i < 20; ++i) {
+    Object o;
+    o.id = "o" + std::to_string(i);
+    const int kind = UniformInt(rng, 0, 2);
+    if (kind == 0) {
+      o.shape = Box{Eigen::Vector3d(UniformIn(rng, 0.02, 0.12), UniformIn(rng, 0.02, 0.12),
+                                    UniformIn(rng, 0.02, 0.12))};
+    } else if (kind == 1) {
+      o.shape = Cylinder{UniformIn(rng, 0.01, 0.05), UniformIn(rng, 0.02, 0.15)};
+    } else {
+      o.shape = Sphere{UniformIn(rng, 0.01, 0.05)};
+    }
+    o.position_WB = Eigen::Vector3d(UniformIn(rng, -0.4, 0.2), UniformIn(rng, -0.4, 0.4),
+                                    UniformIn(rng, 0.02, 0.15));
+    o.orientation_WB = RandomRotation(rng);
+    o.mass_kg = 0.1;
+    scene.objects.push_back(o);
+  }
+  m.SetObstacles(scene);
+  int free = 0, samples = 0;
+  for (int s = 0; s < 2000; ++s) {
+    const Eigen::VectorXd q = RandomQ(Kdl().description(), rng);
+    CollisionQuery exact;
+    exact.margin_m = exact.static_margin_m = 0;
+    const CollisionResult collide = m.Check(q, exact);
+    exact.compute_distance = true;
+    const CollisionResult distance = m.Check(q, exact);
+    ASSERT_EQ(collide.free, distance.free) << "sample " << s;
+    ASSERT_EQ(distance.free, distance.min_distance_m > 0) << "sample " << s;
+    CollisionQuery margin;
+    margin.compute_distance = true;
+    margin.margin_m = margin.static_margin_m = margin.hand_static_margin_m = margin.self_margin_m =
+        0.01;
+    const CollisionResult near = m.Check(q, margin);
+    ASSERT_EQ(near.free, near.min_distance_m >= 0.01) << "sample " << s;
+    ASSERT_EQ(near.min_distance_m, distance.min_distance_m) << "sample " << s;
+    free += collide.free;
+    ++samples;
+  }
+  EXPECT_GT(free, samples / 20);  // both outcomes well represented
+  EXPECT_LT(free, samples * 19 / 20);
+  std::printf("random clutter: %d / %d configurations free\n", free, samples);
 }
 
 TEST(CollisionModel, RejectsBadInput) {
