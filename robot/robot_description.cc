@@ -32,8 +32,9 @@ class CapturingHandler : public console_bridge::OutputHandler {
   std::string messages_;
 };
 
+// A robot file that cannot be used is bad input (the command line exits 2 on it).
 [[noreturn]] void Fail(const std::string& source, const std::string& what) {
-  throw std::runtime_error("robot: URDF '" + source + "': " + what);
+  throw std::invalid_argument("robot: URDF '" + source + "': " + what);
 }
 
 bool IsMovable(const urdf::Joint& joint) {

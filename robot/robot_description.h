@@ -75,13 +75,13 @@ Eigen::Isometry3d DefaultRobotBasePose();
 // variable, when set, overrides the compiled-in SUPPORTBENCH_ROBOT_DIR.
 std::string DefaultRobotUrdfPath();
 
-// Loads and validates a URDF file. Throws std::runtime_error naming the file and the offending
-// element: parse errors as urdfdom reports them, and supportbench's own checks (palm and sensor
-// links present, limits on every revolute joint, lower <= upper, positive effort and velocity,
-// non-negative masses, at least one <collision>, collision geometry a box, cylinder or sphere
-// of positive size). urdfdom's console_bridge messages are captured for the message while
-// the parse runs (a process-wide handler swap: do not parse concurrently with other
-// console_bridge users).
+// Loads and validates a URDF file. Throws std::invalid_argument (bad input: the command line
+// exits 2) naming the file and the offending element: parse errors as urdfdom reports them,
+// and supportbench's own checks (palm and sensor links present, limits on every revolute
+// joint, lower <= upper, positive effort and velocity, non-negative masses, at least one
+// <collision>, collision geometry a box, cylinder or sphere of positive size). urdfdom's
+// console_bridge messages are captured for the message while the parse runs (a process-wide handler
+// swap: do not parse concurrently with other console_bridge users).
 RobotDescription LoadRobotDescription(const std::string& urdf_path);
 
 // The same from URDF text; `source` names it in messages.

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "robot/robot_description.h"
 
 #define SUPPORTBENCH_CLI SUPPORTBENCH_BINARY_DIR "/tools/supportbench"
 #include "tests/tools/cli_test.h"
@@ -45,6 +49,33 @@ TEST_F(ManipulateCli, BadFlagsExitTwo) {
   }
   EXPECT_EQ(
       RunCli("manipulate /nonexistent.json --action lift --target B", "manip_nofile").exit_code, 2);
+}
+
+// A robot description without collision shapes is bad input (issue 25): exit 2 naming the file.
+TEST_F(ManipulateCli, RobotWithoutCollisionShapesExitsTwoNamingTheFile) {
+  std::string urdf = testing::Slurp(DefaultRobotUrdfPath());
+  for (size_t a; (a = urdf.find("<collision>")) != std::string::npos;) {
+    const size_t b = urdf.find("</collision>", a);
+    ASSERT_NE(b, std::string::npos);
+    urdf.erase(a, b + std::string("</collision>").size() - a);
+  }
+  const std::string dir = ::testing::TempDir() + "supportbench_robot_without_collisions";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/armar.urdf") << urdf;
+  const char* before = std::getenv("SUPPORTBENCH_ROBOT_DIR");
+  const std::string saved = before ? before : "";
+  setenv("SUPPORTBENCH_ROBOT_DIR", dir.c_str(), 1);
+  const auto r = RunCli("manipulate " + kScenes + "vl_shifted.json --action lift --target B",
+                        "manip_no_collisions");
+  if (before) {
+    setenv("SUPPORTBENCH_ROBOT_DIR", saved.c_str(), 1);
+  } else {
+    unsetenv("SUPPORTBENCH_ROBOT_DIR");
+  }
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("URDF '" + dir + "/armar.urdf': no link has a <collision> shape"),
+            std::string::npos)
+      << r.err;
 }
 
 // Bad tasks exit 2 with a message naming the flag and its value, before anything runs.

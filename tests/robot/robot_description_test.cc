@@ -11,7 +11,7 @@ namespace {
 std::string LoadError(const std::string& xml) {
   try {
     ParseRobotDescription(xml, "inline.urdf");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     return e.what();
   }
   return "";
@@ -89,7 +89,7 @@ TEST(RobotDescription, ErrorsNameTheFileAndTheElement) {
   try {
     LoadRobotDescription("/no/such/robot.urdf");
     FAIL() << "expected a throw";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'/no/such/robot.urdf': cannot open"), std::string::npos)
         << e.what();
   }
