@@ -182,6 +182,10 @@ struct RobotSceneRunner {
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;
     out->unreachable_stage = r.unreachable_stage;
+    out->plan_attempts.assign(
+        r.plan_attempts.begin(),
+        r.plan_attempts.begin() +
+            std::min<std::size_t>(r.plan_attempts.size(), kMaxPlanAttemptsKept));
     if (!r.feasible || !r.executed) {
       out->outcome = RobotOutcome::kUnreachable;
       out->message = r.why;

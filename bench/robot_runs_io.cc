@@ -25,6 +25,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"candidates_tried", r.candidates_tried},
           {"acting_candidate", r.acting_candidate},
           {"unreachable_stage", r.unreachable_stage},
+          {"plan_attempts", r.plan_attempts},
           {"disturbance_m", r.disturbance_m}};
 }
 
@@ -73,7 +74,11 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.planning_s = j.contains("planning_s") ? Finite(j, "planning_s") : 0.0;
   r.disturbance_m = j.contains("disturbance_m") ? Finite(j, "disturbance_m") : 0.0;
   r.candidates_tried = j.contains("candidates_tried") ? Count(j, "candidates_tried") : 0;
-  if (j.contains("acting_candidate")) r.acting_candidate = j.at("acting_candidate").get<std::string>();
+  if (j.contains("acting_candidate"))
+    r.acting_candidate = j.at("acting_candidate").get<std::string>();
+  if (j.contains("plan_attempts")) {
+    r.plan_attempts = j.at("plan_attempts").get<std::vector<std::string>>();
+  }
   if (j.contains("unreachable_stage")) {
     r.unreachable_stage = j.at("unreachable_stage").get<std::string>();
   }

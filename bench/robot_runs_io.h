@@ -2,7 +2,8 @@
 // bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 3, "commit",
 // "scene_hash", "runs": {"TASK|DECISION": {outcome, message, safe, fall_detected,
 // peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s,
-// planning_s, candidates_tried, acting_candidate, unreachable_stage, disturbance_m}},
+// planning_s, candidates_tried, acting_candidate, unreachable_stage, plan_attempts,
+// disturbance_m}},
 // "tasks": [...], "moving_unaided_s": {id: s}}. The run "unaided|hold" is the scene's control run
 // (no robot): its moved_at_s gives when each object that moved unaided first moved. Only
 // nlohmann_json, scenes/ and the outcome names (bench/robot_scoring) are needed, so the reader can
@@ -21,6 +22,7 @@
 namespace supportbench {
 
 inline constexpr int kRobotRunsVersion = 4;
+inline constexpr int kMaxPlanAttemptsKept = 40;
 
 // One execution, as cached.
 struct RobotRun {
@@ -43,6 +45,8 @@ struct RobotRun {
   int candidates_tried = 0;
   std::string acting_candidate;
   std::string unreachable_stage;
+  // Every failed plan attempt ("<stage>: <why>"), at most kMaxPlanAttemptsKept of them.
+  std::vector<std::string> plan_attempts;
   // Summed displacement of the objects other than T (and other than those moving unaided)
   // from their scene poses at the end of the run (m): how much the run disturbed the heap.
   double disturbance_m = 0;

@@ -164,21 +164,30 @@ const std::vector<RobotColumn>& RobotColumns() {
        nullptr,
        kMachines,
        {}},
-      {"dropped_no_clear_pose", "", [](R r) { return r.dropped_no_clear_pose; }, nullptr,
-       kMachines, {}},
+      {"dropped_no_clear_pose",
+       "",
+       [](R r) { return r.dropped_no_clear_pose; },
+       nullptr,
+       kMachines,
+       {}},
       {"dropped_no_ik", "", [](R r) { return r.dropped_no_ik; }, nullptr, kMachines, {}},
       {"dropped_no_plan", "", [](R r) { return r.dropped_no_plan; }, nullptr, kMachines, {}},
-      {"dropped_collateral", "", [](R r) { return r.dropped_collateral; }, nullptr, kMachines,
-       {}},
+      {"dropped_collateral", "", [](R r) { return r.dropped_collateral; }, nullptr, kMachines, {}},
       {"executed", "", [](R r) { return r.executed; }, nullptr, kMachines, {}},
       {"secured", "", [](R r) { return r.secured; }, nullptr, kMachines, {}},
       // Sums over this row's runs of kept tasks, in ms and mm (integer columns).
-      {"planning_ms", "",
-       [](R r) { return static_cast<int>(std::lround(1000 * r.planning_s)); }, nullptr,
-       kMachines, {}},
-      {"disturbance_mm", "",
-       [](R r) { return static_cast<int>(std::lround(1000 * r.disturbance_m)); }, nullptr,
-       kMachines, {}},
+      {"planning_ms",
+       "",
+       [](R r) { return static_cast<int>(std::lround(1000 * r.planning_s)); },
+       nullptr,
+       kMachines,
+       {}},
+      {"disturbance_mm",
+       "",
+       [](R r) { return static_cast<int>(std::lround(1000 * r.disturbance_m)); },
+       nullptr,
+       kMachines,
+       {}},
       {"clean", "Clean", [](R r) { return r.outcome(O::kClean); }, tasks, kOutcomes, O::kClean},
       {"support_fall", "Support fall", [](R r) { return r.outcome(O::kSupportFall); }, nullptr,
        kOutcomes, O::kSupportFall},
@@ -307,12 +316,14 @@ std::string RobotTable(const InputTable& table, const std::string& off_caption) 
       "run), {} whose run with the ground-truth decision is not clean (a fall Algorithm 1 "
       "cannot catch even when told what to secure), {} whose one-hand run is unreachable ({} no "
       "grasp or contact pose clear of the heap, {} no collision-free IK solution, {} no "
-      "collision-free motion), {} collateral, the rest not achieved or an error. Support falls (objects of R(T) that fell uncaught) "
+      "collision-free motion), {} collateral, the rest not achieved or an error. Support falls "
+      "(objects of R(T) that fell uncaught) "
       "and caught falls are the decision's; collateral, unreachable and not achieved are the "
       "executor's. `ground truth`: the direct ground-truth graph through the same action check "
       "(clean on every kept task by the rule above); `always one hand`: no check.\n\n",
       table.robot_executor, any.tasks, any.tasks + any.dropped, any.dropped, any.dropped_unaided,
-      any.dropped_truth_unclean, any.dropped_no_clear_pose + any.dropped_no_ik + any.dropped_no_plan,
+      any.dropped_truth_unclean,
+      any.dropped_no_clear_pose + any.dropped_no_ik + any.dropped_no_plan,
       any.dropped_no_clear_pose, any.dropped_no_ik, any.dropped_no_plan, any.dropped_collateral);
   out += RobotMarkdownTable(rows, kRobotMarkdownOutcomes);
   out += fmt::format(

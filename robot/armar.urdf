@@ -203,9 +203,10 @@
       <origin xyz="0 0 -0.09" rpy="0 0 0"/>
       <geometry><cylinder radius="0.035" length="0.18"/></geometry>
     </visual>
+    <!-- Slimmer than the visual wrist for the same reason: 2 cm, 0.5 cm past the palm plane. -->
     <collision>
       <origin xyz="0 0 -0.08" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.16"/></geometry>
+      <geometry><cylinder radius="0.02" length="0.16"/></geometry>
     </collision>
   </link>
   <joint name="left_wrist_pitch" type="revolute">
@@ -252,13 +253,17 @@
       <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.015"/></geometry>
     </visual>
+    <!-- In collision the sensor stops 3 mm short of the palm plane (it may stand out behind
+         the hand) and the wrist centre is no thicker than the flat hand (the visual puck is
+         4 cm in radius): a palm laid flat on a box top would otherwise rest on the sensor's
+         rim, 2.3 cm past the palm plane. -->
     <collision>
-      <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.038" length="0.015"/></geometry>
+      <origin xyz="-0.009 0 -0.0075" rpy="0 0 0"/>
+      <geometry><box size="0.042 0.076 0.015"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
-      <geometry><sphere radius="0.03"/></geometry>
+      <geometry><sphere radius="0.015"/></geometry>
     </collision>
   </link>
   <!-- Everything from here on hangs from the sensor. -->
@@ -395,9 +400,10 @@
       <origin xyz="0 0 -0.09" rpy="0 0 0"/>
       <geometry><cylinder radius="0.035" length="0.18"/></geometry>
     </visual>
+    <!-- Slimmer than the visual wrist for the same reason: 2 cm, 0.5 cm past the palm plane. -->
     <collision>
       <origin xyz="0 0 -0.08" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.16"/></geometry>
+      <geometry><cylinder radius="0.02" length="0.16"/></geometry>
     </collision>
   </link>
   <joint name="right_wrist_pitch" type="revolute">
@@ -444,13 +450,17 @@
       <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.015"/></geometry>
     </visual>
+    <!-- In collision the sensor stops 3 mm short of the palm plane (it may stand out behind
+         the hand) and the wrist centre is no thicker than the flat hand (the visual puck is
+         4 cm in radius): a palm laid flat on a box top would otherwise rest on the sensor's
+         rim, 2.3 cm past the palm plane. -->
     <collision>
-      <origin xyz="0 0 -0.0075" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.038" length="0.015"/></geometry>
+      <origin xyz="-0.009 0 -0.0075" rpy="0 0 0"/>
+      <geometry><box size="0.042 0.076 0.015"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
-      <geometry><sphere radius="0.03"/></geometry>
+      <geometry><sphere radius="0.015"/></geometry>
     </collision>
   </link>
   <!-- Everything from here on hangs from the sensor. -->

@@ -59,8 +59,12 @@ inline double Extent(const Object& o, const Eigen::Vector3d& d_W) {
 }
 
 // Lowest / highest world z of an object.
-inline double MinZ(const Object& o) { return o.position_WB.z() - Extent(o, -Eigen::Vector3d::UnitZ()); }
-inline double MaxZ(const Object& o) { return o.position_WB.z() + Extent(o, Eigen::Vector3d::UnitZ()); }
+inline double MinZ(const Object& o) {
+  return o.position_WB.z() - Extent(o, -Eigen::Vector3d::UnitZ());
+}
+inline double MaxZ(const Object& o) {
+  return o.position_WB.z() + Extent(o, Eigen::Vector3d::UnitZ());
+}
 
 // Whether p lies inside the convex counter-clockwise polygon (a footprint from
 // ProjectToGround, world x and y), or within `margin` outside it (a negative margin demands

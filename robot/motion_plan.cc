@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -118,8 +117,9 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
       const Eigen::Vector2d centre(T.position_WB.x() + offset.x(), T.position_WB.y() + offset.y());
       if (reach < 0.01 || !Inside(foot, centre)) continue;
       for (double yaw : {0.0, kPi / 2}) {
-        top(offset, yaw, "top offset " + Str(Eigen::Vector3d(offset.x(), offset.y(), 0)) +
-                             " yaw " + Fixed2(yaw));
+        top(offset, yaw,
+            "top offset " + Str(Eigen::Vector3d(offset.x(), offset.y(), 0)) + " yaw " +
+                Fixed2(yaw));
       }
     }
   }
@@ -127,12 +127,11 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
   // hand's lower edge kept push_floor_m above T's lowest point).
   for (int k = 0; k < 8; ++k) {
     const Eigen::Vector3d n = Yaw(k * kPi / 4);
-    const double z =
-        std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + options.push_floor_m);
+    const double z = std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + options.push_floor_m);
     const Eigen::Vector3d p = Eigen::Vector3d(T.position_WB.x(), T.position_WB.y(), z) +
                               (Extent(T, n) + options.grasp_clearance_m) * n;
-    out.push_back(MakeLift("side " + Fixed2(k * 45.0) + " deg",
-                           PalmFrame(p, -n, Fingers(-n, 0.0)), options.lift_prepose_m, options));
+    out.push_back(MakeLift("side " + Fixed2(k * 45.0) + " deg", PalmFrame(p, -n, Fingers(-n, 0.0)),
+                           options.lift_prepose_m, options));
   }
   return out;
 }
@@ -167,20 +166,20 @@ std::vector<ActingCandidate> PushCandidates(const Scene& scene, const Manipulati
         const double half_h = style == 2 ? kHandThickness_m / 2
                                          : std::abs(std::cos(yaw)) * kHandHalfWidth_m +
                                                std::abs(std::sin(yaw)) * kHandHalfLength_m;
-        const double z = std::max(MinZ(T) + half_h + options.push_floor_m,
-                                  z_com - options.push_below_com_m) +
-                         raise;
+        const double z =
+            std::max(MinZ(T) + half_h + options.push_floor_m, z_com - options.push_below_com_m) +
+            raise;
         if (z - half_h > MaxZ(T) - 0.005) continue;  // the hand would pass over T
         Eigen::Vector3d p = T.position_WB - rear * d + w * side;
         p.z() = z;
         const std::string name = std::string(style == 2 ? "push fingertips" : "push palm") +
-                                 (style == 1 ? " up" : "") + " h+" + Fixed2(raise) +
-                                 " lateral " + Fixed2(w);
+                                 (style == 1 ? " up" : "") + " h+" + Fixed2(raise) + " lateral " +
+                                 Fixed2(w);
         if (style == 2) {
           // Palm down, fingers along d, the fingertips at the contact point.
           Eigen::Isometry3d X = PalmFrame(p, -Eigen::Vector3d::UnitZ(), d);
-          X.translation() += kHandThickness_m / 2 * Eigen::Vector3d::UnitZ() -
-                             kHandHalfLength_m * d;
+          X.translation() +=
+              kHandThickness_m / 2 * Eigen::Vector3d::UnitZ() - kHandHalfLength_m * d;
           add(name, X);
         } else {
           add(name, PalmFrame(p, d, Fingers(d, yaw)));
@@ -249,8 +248,8 @@ double PalmPathLength(const Kinematics& kin, const std::vector<Eigen::VectorXd>&
   for (Hand h : {Hand::kLeft, Hand::kRight}) {
     double length = 0;
     for (std::size_t i = 1; i < q.size(); ++i) {
-      length += (kin.PalmPose(h, q[i]).translation() - kin.PalmPose(h, q[i - 1]).translation())
-                    .norm();
+      length +=
+          (kin.PalmPose(h, q[i]).translation() - kin.PalmPose(h, q[i - 1]).translation()).norm();
     }
     out = std::max(out, length);
   }
@@ -292,16 +291,16 @@ std::optional<Segment> CheckedLine(const Kinematics& kin, const RobotCollisionMo
     }
     const IkResult ik = kin.SolveBimanual(X[0], X[1], seg.q.back(), waypoint_ik);
     if (!ik.success) {
-      *why = what + ": no IK solution at waypoint " + std::to_string(k) + "/" +
-             std::to_string(n) + " (left palm " + Str(X[0].translation()) + ", right palm " +
-             Str(X[1].translation()) + ")";
+      *why = what + ": no IK solution at waypoint " + std::to_string(k) + "/" + std::to_string(n) +
+             " (left palm " + Str(X[0].translation()) + ", right palm " + Str(X[1].translation()) +
+             ")";
       return std::nullopt;
     }
     // The joint motion between waypoints is checked too, at the planner's step.
     const CollisionResult c = collision.Check(ik.q, query);
     if (!c.free) {
-      *why = what + ": " + collision.Describe(c.hit, &scene) + " at waypoint " +
-             std::to_string(k) + "/" + std::to_string(n);
+      *why = what + ": " + collision.Describe(c.hit, &scene) + " at waypoint " + std::to_string(k) +
+             "/" + std::to_string(n);
       return std::nullopt;
     }
     seg.q.push_back(ik.q);
@@ -376,10 +375,9 @@ struct FreeIkResult {
   Eigen::VectorXd q;
   std::string why;
 };
-FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
-                    const Scene& scene, const std::optional<Eigen::Isometry3d> X[2],
-                    const Eigen::VectorXd& q_seed, const CollisionQuery& query,
-                    const ManipulationOptions& options) {
+FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
+                    const std::optional<Eigen::Isometry3d> X[2], const Eigen::VectorXd& q_seed,
+                    const CollisionQuery& query, const ManipulationOptions& options) {
   const RobotDescription& d = kin.description();
   std::mt19937_64 gen(options.ik.seed ^ 0x5851f42d4c957f2dull);
   FreeIkResult out;
@@ -421,9 +419,10 @@ struct Attempt {
   std::optional<Eigen::Isometry3d> idle_target;
 };
 
-// Raises f to at least `stage`, keeping the reason of the furthest stage reached.
+// Records a failed attempt, and raises the failure to `stage` if no attempt got further,
+// keeping the reason of the furthest stage reached.
 void Note(PlanFailure stage, const std::string& why, PlanStageResult* r) {
-  if (std::getenv("SB_PLAN_DEBUG")) std::fprintf(stderr, "plan: %s: %s\n", PlanFailureName(stage), why.c_str());
+  r->attempts.push_back(std::string(PlanFailureName(stage)) + ": " + why);
   if (static_cast<int>(stage) >= static_cast<int>(r->failure)) {
     r->failure = stage;
     r->why = why;
@@ -456,8 +455,8 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
       FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free, options);
   if (!ik_low.ok) {
     Note(PlanFailure::kNoIk,
-         "no collision-free IK solution with the " + std::string(HandName(at.H_T)) +
-             " palm at " + at.acting->name + ": " + ik_low.why,
+         "no collision-free IK solution with the " + std::string(HandName(at.H_T)) + " palm at " +
+             at.acting->name + ": " + ik_low.why,
          stage);
     return std::nullopt;
   }
@@ -540,8 +539,7 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
                                        const std::vector<ActingCandidate>& acting,
                                        const MotionPlan& ready, const std::vector<int>& rides_on_T,
                                        const std::vector<int>& touching_T,
-                                       const ManipulationOptions& options,
-                                       PlanStageResult* stage) {
+                                       const ManipulationOptions& options, PlanStageResult* stage) {
   std::vector<SecurePose> secure;
   if (S >= 0) {
     secure = SecurePoses(scene, S, task.target, H_S, options);
@@ -560,8 +558,8 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
     Attempt at{H_T, H_S, &c, nullptr, Eigen::Vector3d::Zero(), std::nullopt};
     if (S < 0) {
       for (const std::optional<Eigen::Isometry3d>& idle :
-           {std::optional<Eigen::Isometry3d>(), std::optional<Eigen::Isometry3d>(
-                                                    ready.X_ready[static_cast<int>(H_S)])}) {
+           {std::optional<Eigen::Isometry3d>(),
+            std::optional<Eigen::Isometry3d>(ready.X_ready[static_cast<int>(H_S)])}) {
         at.idle_target = idle;
         if (auto plan = TryAttempt(kin, collision, scene, task, at, ready, rides_on_T, touching_T,
                                    options, stage)) {
@@ -616,8 +614,8 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
   const std::vector<ActingCandidate> acting = ActingCandidates(scene, task, options);
   if (acting.empty()) {
     Note(PlanFailure::kNoClearPose,
-         std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") +
-             " of " + scene.objects[task.target].id + " clear of the heap",
+         std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") + " of " +
+             scene.objects[task.target].id + " clear of the heap",
          &out);
     return done();
   }

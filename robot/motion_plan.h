@@ -87,6 +87,8 @@ struct PlanStageResult {
   double planning_s = 0;
   int candidates_tried = 0;  // acting candidates that reached IK
   int transits_planned = 0;  // OMPL calls
+  // Every failed attempt in order, "<stage>: <why>" (candidate, securing pose, what failed).
+  std::vector<std::string> attempts;
 };
 
 // Plans the task for the securing object S (-1: one hand). Hands: the side heuristic

@@ -839,7 +839,8 @@ std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
 bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
                      const ManipulationOptions& options, const std::vector<int>& rides_on_T) {
   CheckIndex(scene, task.target, "target");
-  if (task.action == ActionType::kPush && PushSweepObstacle(scene, task, rides_on_T, options) >= 0) {
+  if (task.action == ActionType::kPush &&
+      PushSweepObstacle(scene, task, rides_on_T, options) >= 0) {
     return false;
   }
   return !ActingCandidates(scene, task, options).empty();
@@ -869,6 +870,7 @@ void PlanAndExecute(Run& run, const Scene& scene, const SupportGraph& graph,
                                                    RidesOn(scene, graph, task.target), options);
   r->planning_s = planned.planning_s;
   r->candidates_tried = planned.candidates_tried;
+  r->plan_attempts = planned.attempts;
   if (!planned.plan) {
     r->feasible = false;
     r->unreachable_stage = PlanFailureName(planned.failure);

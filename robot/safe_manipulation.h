@@ -9,8 +9,10 @@
 //   MoveBody(q_Body); FT = CreateFilteredForceTorqueSensor(H_S); ExecuteAction(a, p_T)
 //   FT.MaxForceValue > F_max ? E_new = E u {(H_S, S)} : E_corr = E \ {(T, S)}
 //
-// The robot (robot_model.h) is added to a SimWorld built from the scene; joint motors track
-// minimum-jerk joint paths through IK solutions of straight Cartesian palm paths. Lift welds
+// The robot (robot_model.h, every link colliding) is added to a SimWorld built from the scene;
+// joint motors track minimum-jerk joint paths from the Plan stage (robot/motion_plan.h):
+// OMPL joint-space transits and straight Cartesian palm lines for the securing palm's way in,
+// the approach and the action, every configuration checked against the whole body. Lift welds
 // the target to the palm (btMultiBodyFixedConstraint) once the palm is at the grasp pose; the
 // securing hand only ever touches S through contact forces. An unreachable pose makes the
 // action infeasible (`feasible == false`, `why` says which pose); nothing is faked.
@@ -108,9 +110,9 @@ struct ManipulationOptions {
   // Also the transit height: palms move there before descending to poses below it.
   double ready_height_m = 0.30;
   // Start the simulation with the palms already at transit height above their first poses
-  // (the end of the first MoveBody segment, planned from the ready pose as usual) instead of
-  // simulating that free-space transit, which is a third of a run. Only when every object's
-  // top lies transit_clearance_m below the transit height (only the hands collide).
+  // (the end of the first MoveBody segment, planned and collision-checked from the ready pose
+  // as usual) instead of simulating that free-space transit, which is a third of a run. Only
+  // when every object's top lies transit_clearance_m below the transit height.
   bool start_above_pile = true;
   double transit_clearance_m = 0.05;
   // Motion: joint speed as a fraction of the velocity limits, Cartesian palm speed cap and the
@@ -210,6 +212,7 @@ struct ManipulationResult {
   int candidates_tried = 0;
   std::string acting_candidate;
   std::string unreachable_stage;
+  std::vector<std::string> plan_attempts;  // every failed plan attempt, "<stage>: <why>"
   std::vector<MotionPhase> phases;
   // Sensor of the securing hand (empty without Algorithm 1). The filter works in filter units
   // (newtons / scale_N_per_unit); F_max_N is the threshold in newtons.

@@ -155,9 +155,9 @@ TEST(CollisionModel, ZeroAndReadyPosesAreFree) {
 
 // Every primitive of every moving link at two configurations (elbows bent, so that the elbow
 // sphere is not hidden inside the two arm cylinders), against a 2 cm cube beside it at gap g
-// (boxes and cylinders on their +x side, spheres on their -x side, away from the bent
-// forearm): penetrating (g = -2 mm) hits that link, g = 3 mm is free at margin 0 and hit at
-// 5 mm, and the measured distance is g.
+// (boxes and cylinders on their +x side, spheres and shapes set back toward -x on their -x
+// side, away from the bent forearm and the hand): penetrating (g = -2 mm) hits that link, g = 3 mm
+// is free at margin 0 and hit at 5 mm, and the measured distance is g.
 TEST(CollisionModel, EachPrimitiveTouchesOrMissesACube) {
   const RobotDescription& d = Kdl().description();
   RobotCollisionModel m(Kdl());
@@ -176,7 +176,10 @@ TEST(CollisionModel, EachPrimitiveTouchesOrMissesACube) {
         const Eigen::Isometry3d X_WS = Kdl().LinkPose(link.link, q) * s.X_LS;
         for (const double gap : {-0.002, 0.003}) {
           const double side = 0.02;
-          const double sign = std::holds_alternative<Sphere>(s.shape) ? -1.0 : 1.0;
+          // The free side: -x for spheres and for shapes set back toward -x in their link
+          // (the sensor box behind the hand), +x otherwise.
+          const double sign =
+              std::holds_alternative<Sphere>(s.shape) || s.X_LS.translation().x() < 0 ? -1.0 : 1.0;
           const Eigen::Isometry3d X_WO =
               X_WS * Eigen::Translation3d(sign * (ExtentX(s.shape) + gap + 0.5 * side), 0, 0);
           Scene scene;

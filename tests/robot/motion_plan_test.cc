@@ -37,7 +37,8 @@ Scene TableAndCube() {
 }
 
 ManipulationTask Task(const Scene& s, ActionType action, const std::string& target,
-                      const std::string& from, const Eigen::Vector3d& d = Eigen::Vector3d::UnitX()) {
+                      const std::string& from,
+                      const Eigen::Vector3d& d = Eigen::Vector3d::UnitX()) {
   ManipulationTask t;
   t.action = action;
   t.target = s.IndexOf(target);
@@ -86,17 +87,18 @@ TEST(ActingCandidates, ANeighbourRulesOutTheSideItStandsOn) {
 
 TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
   Scene s = TableAndCube();
-  s.objects.push_back(Box("ahead", Eigen::Vector3d::Constant(0.05), Eigen::Vector3d(0.16, 0, 0.025)));
+  s.objects.push_back(
+      Box("ahead", Eigen::Vector3d::Constant(0.05), Eigen::Vector3d(0.16, 0, 0.025)));
   const int ahead = s.IndexOf("ahead");
   EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table"), {}, {}), ahead);
   // Pushing the other way sweeps into nothing; an object that rides on T is not an obstacle.
-  EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX()),
-                              {}, {}),
+  EXPECT_EQ(PushSweepObstacle(
+                s, Task(s, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX()), {}, {}),
             -1);
   EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table"), {ahead}, {}), -1);
   // Resting on the table is not a hit.
-  EXPECT_EQ(PushSweepObstacle(TableAndCube(),
-                              Task(TableAndCube(), ActionType::kPush, "T", "table"), {}, {}),
+  EXPECT_EQ(PushSweepObstacle(TableAndCube(), Task(TableAndCube(), ActionType::kPush, "T", "table"),
+                              {}, {}),
             -1);
 }
 
@@ -168,8 +170,8 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
     boxed.objects.push_back(Box(id, size, p));
   }
   model.SetObstacles(boxed);
-  const PlanStageResult none =
-      PlanManipulation(kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
+  const PlanStageResult none = PlanManipulation(
+      kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_FALSE(none.plan);
   EXPECT_EQ(none.failure, PlanFailure::kNoClearPose) << none.why;
 }
