@@ -88,7 +88,10 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
       {"--action lift --target B --secure A", "--secure needs --mode safe"},
       {"--action lift --target B --mode safe --secure Nope", "--secure 'Nope'"},
       {"--action lift --target B --mode safe --secure table", "--secure 'table'"},
-      {"--action lift --target B --mode safe --secure B", "--secure 'B'"}};
+      {"--action lift --target B --mode safe --secure B", "--secure 'B'"},
+      // The planner's time budget must be > 0 (issue 25).
+      {"--action lift --target B --planner-time-budget 0", "--planner-time-budget '0'"},
+      {"--action lift --target B --planner-time-budget -1", "--planner-time-budget '-1'"}};
   for (const auto& [flags, named] : cases) {
     const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_task");
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;

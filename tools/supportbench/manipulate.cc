@@ -29,6 +29,7 @@ struct ManipulateArgs {
   std::string secure;
   std::string out_dir;
   double f_max = 0.2;
+  double planner_time_budget_s = PlannerOptions{}.time_budget_s;
 };
 
 // --direction components: only the direction counts, and beyond 1e6 its norm could
@@ -74,6 +75,9 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
                  "first object at risk), as the robot table's 'safe:ID' runs do");
   AddNumberOption(sub, "--f-max", &args->f_max,
                   "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)");
+  AddNumberOption(sub, "--planner-time-budget", &args->planner_time_budget_s,
+                  "Wall-clock safety budget of each OMPL transit in seconds (> 0; the plan is "
+                  "bounded by an iteration count first, so results repeat)");
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
 }
@@ -98,6 +102,13 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
     f.options.Validate();
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
+  }
+  try {
+    f.options.planner.time_budget_s = args.planner_time_budget_s;
+    f.options.planner.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--planner-time-budget " +
+                     QuotedValue(NumberText(args.planner_time_budget_s)) + ": " + e.what());
   }
   return f;
 }
