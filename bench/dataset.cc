@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -84,22 +85,45 @@ static std::mutex& ProgressMutex() {
   return m;
 }
 
-Progress::Progress(std::string label, long total)
-    : label_(std::move(label)), total_(total), enabled_(::isatty(2) == 1 && total > 0) {}
+Progress::Progress(std::string label, long total, double plain_every_s)
+    : label_(std::move(label)),
+      total_(total),
+      terminal_(::isatty(2) == 1 && total > 0),
+      plain_every_s_(total > 0 ? plain_every_s : 0),
+      last_line_(std::chrono::steady_clock::now()) {}
 
 void Progress::Tick() {
-  if (!enabled_) return;
+  if (!terminal_ && plain_every_s_ <= 0) return;
   std::lock_guard<std::mutex> lock(ProgressMutex());
   ++done_;
-  const int width = 30;
-  const int filled = static_cast<int>(width * done_ / total_);
-  std::fprintf(stderr, "\r[%s%s] %ld/%ld %s", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done_, total_, label_.c_str());
+  Show();
+}
+
+void Progress::Set(long done) {
+  if (!terminal_ && plain_every_s_ <= 0) return;
+  std::lock_guard<std::mutex> lock(ProgressMutex());
+  done_ = done;
+  Show();
+}
+
+void Progress::Show() {
+  if (terminal_) {
+    const int width = 30;
+    const int filled = static_cast<int>(width * std::clamp(done_, 0L, total_) / total_);
+    std::fprintf(stderr, "\r[%s%s] %ld/%ld %s", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), done_, total_, label_.c_str());
+    std::fflush(stderr);
+    return;
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_line_).count() < plain_every_s_) return;
+  last_line_ = now;
+  std::fprintf(stderr, "%s: %ld/%ld\n", label_.c_str(), done_, total_);
   std::fflush(stderr);
 }
 
 Progress::~Progress() {
-  if (enabled_ && done_ > 0) std::fprintf(stderr, "\n");
+  if (terminal_ && done_ > 0) std::fprintf(stderr, "\n");
 }
 
 }  // namespace supportbench

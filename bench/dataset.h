@@ -3,6 +3,7 @@
 // here is only what finds it).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -50,18 +51,24 @@ nlohmann::json DefaultSetKey(const RunInfo& info, const DefaultSetSpec& spec);
 // holds DefaultSetKey), else nullopt: EnsureDefaultSet (bench/views.h) must generate it.
 std::optional<std::string> FindDefaultSet(const RunInfo& info, const DefaultSetSpec& spec = {});
 
-// A progress bar on stderr ("\r[####....] 3/24 label"), only when stderr is a terminal.
+// A progress bar on stderr ("\r[####....] 3/24 label") when stderr is a terminal. Elsewhere
+// (pipes, logs, CI) it is silent, unless `plain_every_s` > 0: then a plain line
+// "label: 3/24" at most every plain_every_s seconds, for commands that can run for minutes.
 class Progress {
  public:
-  Progress(std::string label, long total);
-  void Tick();  // thread-safe
+  Progress(std::string label, long total, double plain_every_s = 0);
+  void Tick();          // thread-safe: one more done
+  void Set(long done);  // thread-safe: this many done
   ~Progress();
 
  private:
+  void Show();  // with the lock held
   std::string label_;
   long total_;
   long done_ = 0;
-  bool enabled_;
+  bool terminal_;
+  double plain_every_s_;
+  std::chrono::steady_clock::time_point last_line_;
 };
 
 }  // namespace supportbench

@@ -23,7 +23,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS supportbench_core EXPORT supportbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES actions.h check.h contact_region.h contacts.h extractor.h format.h geometry.h graph.h
+install(FILES actions.h check.h contact_region.h contacts.h deadline.h extractor.h format.h geometry.h graph.h
   metrics.h sea.h ud.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
 install(EXPORT supportbenchTargets NAMESPACE supportbench::

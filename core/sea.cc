@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
@@ -336,6 +337,7 @@ struct LpWork {
   int solves = 0;
   long iterations = 0;
   int local_settled = 0;  // removals a local LP settled (no whole-scene re-solve)
+  Deadline deadline;      // checked before every solve
 };
 
 // Clp's status when a solve stopped at the iteration limit.
@@ -348,11 +350,13 @@ constexpr int kClpStoppedOnLimit = 3;
 // an end, 1257 primal ones from the rest basis).
 void SolveDual(const LpModel& model, LpWork* work, const std::function<void()>& restart) {
   const ClpApi& clp = model.clp();
+  ThrowIfPassed(work->deadline, [] { return std::string("part of a sample"); });
   clp.dual(model.get(), 0);
   ++work->solves;
   work->iterations += clp.iterations(model.get());
   if (clp.status(model.get()) != kClpStoppedOnLimit) return;
   restart();
+  ThrowIfPassed(work->deadline, [] { return std::string("part of a sample"); });
   clp.primal(model.get(), 0);
   ++work->solves;
   work->iterations += clp.iterations(model.get());
@@ -717,6 +721,11 @@ std::vector<std::vector<int>> DynamicNeighbours(const Model& m) {
   return neighbours;
 }
 
+// "812 of 2001 removals"
+std::string RemovalsDone(int done, int n) {
+  return std::to_string(done) + " of " + std::to_string(n) + " removals";
+}
+
 // What one sample predicts: every object's slack at rest and, per removed object, a mask of
 // what falls (empty when nothing falls without a whole-scene re-solve: the object exerts no
 // force on a dynamic neighbour, or a local LP settled the removal).
@@ -743,8 +752,13 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
   out.fell.resize(n);
   LpResult rest;
   SceneLp scene_lp(m, prm, options);
-  if (scene_lp.SolveRest(start.empty() ? nullptr : &start, work, &rest) && rest_basis) {
-    *rest_basis = scene_lp.rest_basis();
+  try {
+    if (scene_lp.SolveRest(start.empty() ? nullptr : &start, work, &rest) && rest_basis) {
+      *rest_basis = scene_lp.rest_basis();
+    }
+  } catch (const DeadlineExceeded&) {
+    throw DeadlineExceeded(options.deadline,
+                           "its rest LP unsolved, 0 of " + std::to_string(n) + " removals");
   }
   if (!rest.ok) {
     out.ok = false;
@@ -753,14 +767,19 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
   }
   out.rest_slack = rest.slack;
   for (int a = 0; a < n; ++a) {
+    ThrowIfPassed(options.deadline, [&] { return RemovalsDone(a, n); });
     // If a exerts no force on any dynamic neighbour at rest, the rest solution still holds
     // without a: nothing can fall, no LP needed.
     if (neighbours[a].empty() || CarriesNothing(m, rest.forces, a)) continue;
     std::string status;
     bool ok = true;
-    const bool settled = local_first && SettlesLocally(m, prm, rest, a, options, work);
-    work->local_settled += settled ? 1 : 0;
-    if (!settled) ok = scene_lp.Remove(a, &out.fell[a], work, &status);
+    try {
+      const bool settled = local_first && SettlesLocally(m, prm, rest, a, options, work);
+      work->local_settled += settled ? 1 : 0;
+      if (!settled) ok = scene_lp.Remove(a, &out.fell[a], work, &status);
+    } catch (const DeadlineExceeded&) {
+      throw DeadlineExceeded(options.deadline, RemovalsDone(a, n));
+    }
     if (!ok) {
       out.ok = false;
       out.status = "removing " + scene.objects[a].id + ": " + status;
@@ -768,6 +787,39 @@ SampleOutcome AnalyzeSample(const Scene& scene, const Model& m, const Params& pr
     }
   }
   return out;
+}
+
+// With a time limit, after the nominal sample (run alone, from `started`): refuses the
+// analysis (DeadlineExceeded) when the other samples, in waves of `threads` that each take
+// what the nominal one took, would end past the deadline. An estimate: samples differ.
+void RefuseIfTooSlow(const Deadline& deadline, Deadline::Clock::time_point started, size_t count,
+                     size_t threads) {
+  if (!deadline.limited() || count < 2) return;
+  const double nominal_s = std::chrono::duration<double>(Deadline::Clock::now() - started).count();
+  const size_t waves = (count - 1 + threads - 1) / threads;
+  const double more_s = nominal_s * static_cast<double>(waves);
+  if (more_s <= deadline.Remaining_s()) return;
+  throw DeadlineExceeded(
+      deadline, "1 of " + std::to_string(count) + " samples (the nominal one, in " +
+                    Num(nominal_s) + " s), refused: the other " + std::to_string(count - 1) +
+                    " would need about " + Num(more_s) + " s more on " + std::to_string(threads) +
+                    " thread(s), and " + Num(deadline.Remaining_s()) + " s are left");
+}
+
+// Throws DeadlineExceeded naming the samples that finished and where each stopped one was.
+[[noreturn]] void ThrowStopped(const Deadline& deadline, const std::vector<SeaSample>& samples,
+                               const std::vector<SampleOutcome>& outcomes,
+                               const std::vector<std::string>& stopped) {
+  int finished = 0;
+  std::string where;
+  for (size_t s = 0; s < samples.size(); ++s) {
+    finished += outcomes[s].ok ? 1 : 0;
+    if (stopped[s].empty()) continue;
+    where += (where.empty() ? "" : ", ") + std::string("sample ") + samples[s].name + " after " +
+             stopped[s];
+  }
+  throw DeadlineExceeded(deadline, std::to_string(finished) + " of " +
+                                       std::to_string(samples.size()) + " samples (" + where + ")");
 }
 
 // Every sample's outcome and its LP work, by sample index.
@@ -791,7 +843,9 @@ SampleRuns RunSamples(const Scene& scene, const Model& m, const std::vector<SeaS
   not_run.ok = false;
   not_run.status = "not run";
   SampleRuns runs{std::vector<SampleOutcome>(count, not_run), std::vector<LpWork>(count)};
+  for (LpWork& w : runs.work) w.deadline = options.deadline;
   std::vector<std::exception_ptr> errors(count);
+  std::vector<std::string> stopped(count);  // a sample's DeadlineExceeded::finished()
   std::vector<unsigned char> nominal_basis;
   const auto run = [&](size_t s, const std::vector<unsigned char>& start,
                        std::vector<unsigned char>* rest_basis) {
@@ -799,12 +853,22 @@ SampleRuns RunSamples(const Scene& scene, const Model& m, const std::vector<SeaS
       const Params prm = MakeParams(m, samples[s], options.com_fraction);
       runs.outcomes[s] = AnalyzeSample(scene, m, prm, options, local_first, neighbours, start,
                                        rest_basis, &runs.work[s]);
+    } catch (const DeadlineExceeded& e) {
+      stopped[s] = e.finished();
     } catch (...) {
       errors[s] = std::current_exception();
     }
     return runs.outcomes[s].ok;
   };
-  if (count > 0 && run(0, {}, &nominal_basis)) {
+  const auto started = Deadline::Clock::now();
+  const bool nominal_ok = count > 0 && run(0, {}, &nominal_basis);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads =
+      count < 2
+          ? 1
+          : std::min(count - 1, static_cast<size_t>(options.threads > 0 ? options.threads : cores));
+  if (nominal_ok) RefuseIfTooSlow(options.deadline, started, count, threads);
+  if (nominal_ok) {
     std::atomic<size_t> next{1};
     std::atomic<size_t> first_failed{count};
     const auto worker = [&] {
@@ -818,9 +882,6 @@ SampleRuns RunSamples(const Scene& scene, const Model& m, const std::vector<SeaS
     };
     // Plain std::thread, not TBB as in sim/ and bench/: supportbench::core (and the Python
     // _core module built on it) stays free of TBB.
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const size_t threads =
-        std::min(count - 1, static_cast<size_t>(options.threads > 0 ? options.threads : cores));
     std::vector<std::thread> pool;
     pool.reserve(threads);
     for (size_t t = 1; t < threads; ++t) {
@@ -835,6 +896,7 @@ SampleRuns RunSamples(const Scene& scene, const Model& m, const std::vector<SeaS
   }
   for (size_t s = 0; s < count; ++s) {
     if (errors[s]) std::rethrow_exception(errors[s]);
+    if (!stopped[s].empty()) ThrowStopped(options.deadline, samples, runs.outcomes, stopped);
     if (!runs.outcomes[s].ok) break;
   }
   return runs;

@@ -11,6 +11,7 @@
 
 #include "core/contact_region.h"
 #include "core/contacts.h"
+#include "core/deadline.h"
 #include "core/geometry.h"
 #include "core/graph.h"
 
@@ -47,6 +48,12 @@ struct SeaOptions {
   // analysis is the same for every value: each sample's rest LP starts from the nominal
   // sample's rest basis. 1 by default, since callers such as `table` run scenes in parallel.
   int threads = 1;
+  // Once passed, the analysis stops before its next LP solve with DeadlineExceeded naming the
+  // samples and removals done (a solve under way finishes first: at most lp_iteration_limit
+  // iterations). With a limit, the nominal sample runs first and alone; if the other samples,
+  // each costing about what it cost, cannot finish in the time left, the analysis is refused
+  // then and there with DeadlineExceeded saying so (an estimate, not a bound).
+  Deadline deadline;
   RegionOptions regions;
   // Throws std::invalid_argument naming the bad field and value.
   void Validate() const;

@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -59,6 +60,18 @@ void GroundTruthOptions::Validate() const {
               "in (0, 0.05]", world.time_step_s);
   ThrowUnless(world.solver_iterations >= 1, "ground truth: world.solver_iterations", ">= 1",
               world.solver_iterations);
+  ThrowUnless(local_above_objects >= 0, "ground truth: local_above_objects", ">= 0",
+              local_above_objects);
+  ThrowUnless(local_rings >= 1, "ground truth: local_rings", ">= 1", local_rings);
+  ThrowUnless(shell_move_mm > 0 && std::isfinite(shell_move_mm), "ground truth: shell_move_mm",
+              "finite and > 0", shell_move_mm);
+  ThrowUnless(shell_deg > 0 && shell_deg < 180, "ground truth: shell_deg", "in (0, 180)",
+              shell_deg);
+}
+
+int GroundTruth::LocalRemovals() const {
+  return static_cast<int>(std::count_if(removals.begin(), removals.end(),
+                                        [](const RunResult& run) { return run.attempts > 0; }));
 }
 
 const SupportGraph& GroundTruth::Graph(GtMode mode) const {
@@ -168,24 +181,27 @@ RunLimits LimitsOf(const GroundTruthOptions& options) {
   return l;
 }
 
-}  // namespace
-
-RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& include,
-                      const GroundTruthOptions& options, bool allow_early_end,
-                      std::vector<RestForce>* forces) {
+// A run with `frozen` objects in the world held still (empty: none); `touched_frozen`, if
+// given, receives every (simulated, frozen) pair in contact within the contact margin at any
+// step. The deadline is checked every step.
+RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool>& include,
+                         const std::vector<bool>& frozen, const GroundTruthOptions& options,
+                         bool allow_early_end, std::vector<RestForce>* forces,
+                         std::set<std::pair<int, int>>* touched_frozen) {
   const int n = static_cast<int>(scene.objects.size());
   if (removed >= 0 && include.at(removed)) {
     throw std::invalid_argument("SimulateRun: the removed object is in the include mask");
   }
-  SimWorld sim(scene, options.world, include);
+  SimWorld sim(scene, options.world, include, frozen);
 
-  // Only the dynamic objects in the world are watched (static and removed ones cannot move);
-  // an object whose origin drops more than kFellOff_m below the lowest static top has left
-  // the scene: it is moved, and it no longer needs watching.
+  // Only the dynamic objects in the world are watched (static, frozen and removed ones cannot
+  // move); an object whose origin drops more than kFellOff_m below the lowest static top has
+  // left the scene: it is moved, and it no longer needs watching.
   RunResult result;
   result.removed = removed;
   for (int i = 0; i < n; ++i) {
-    if (include[i] && !scene.objects[i].is_static) result.simulated.push_back(i);
+    const bool held = !frozen.empty() && frozen[i];
+    if (include[i] && !scene.objects[i].is_static && !held) result.simulated.push_back(i);
   }
   const int m = static_cast<int>(result.simulated.size());
   result.simulated_motions.assign(m, Motion{});
@@ -200,7 +216,14 @@ RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& 
   std::map<std::pair<int, int>, double> impulse_sum;
   int step = 0;
   for (step = 1; step <= limits.steps; ++step) {
+    ThrowIfPassed(options.deadline, [] { return std::string("part of a run"); });
     sim.Step();
+    if (touched_frozen != nullptr) {
+      for (const auto& [a, b] : sim.TouchingPairs(options.contact_margin_m)) {
+        if (frozen[a] != frozen[b])
+          touched_frozen->insert(frozen[a] ? std::pair{b, a} : std::pair{a, b});
+      }
+    }
 
     // Largest motion so far per object; an object past a threshold is decided.
     const bool sample = step % limits.sample_steps == 0;
@@ -249,6 +272,60 @@ RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& 
   return result;
 }
 
+}  // namespace
+
+RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& include,
+                      const GroundTruthOptions& options, bool allow_early_end,
+                      std::vector<RestForce>* forces) {
+  return SimulateMasked(scene, removed, include, {}, options, allow_early_end, forces, nullptr);
+}
+
+RunResult SimulateLocalRemoval(const Scene& scene, int removed, const RemovalScope& scope,
+                               const GroundTruthOptions& options) {
+  const int n = static_cast<int>(scene.objects.size());
+  std::vector<bool> include(n, true), simulated(n, false);
+  include.at(removed) = false;
+  for (int i : scope.Rings(removed, options.local_rings)) simulated[i] = true;
+  const double shell_m = 1e-3 * options.shell_move_mm;
+  for (int attempt = 1;; ++attempt) {
+    // Everything dynamic outside the simulated set is frozen.
+    std::vector<bool> frozen(n, false);
+    int frozen_count = 0;
+    for (int i = 0; i < n; ++i) {
+      frozen[i] = i != removed && !scene.objects[i].is_static && !simulated[i];
+      frozen_count += frozen[i] ? 1 : 0;
+    }
+    std::set<std::pair<int, int>> touched;
+    RunResult run = SimulateMasked(scene, removed, include, frozen, options,
+                                   /*allow_early_end=*/true, nullptr, &touched);
+    run.frozen = frozen_count;
+    run.attempts = attempt;
+
+    // Disturbed: frozen objects touched, at rest or in the run, by one that moved past the
+    // shell thresholds.
+    std::vector<int> disturbed;
+    for (std::size_t k = 0; k < run.simulated.size(); ++k) {
+      const Motion& m = run.simulated_motions[k];
+      if (1e-3 * m.move_mm <= shell_m && m.rot_deg <= options.shell_deg) continue;
+      const int a = run.simulated[k];
+      for (int f : scope.Touching(a)) {
+        if (frozen[f]) disturbed.push_back(f);
+      }
+      for (auto it = touched.lower_bound({a, -1}); it != touched.end() && it->first == a; ++it) {
+        disturbed.push_back(it->second);
+      }
+    }
+    if (disturbed.empty()) return run;
+    // They and their dynamic neighbours are simulated in the next attempt.
+    for (int f : disturbed) {
+      simulated[f] = true;
+      for (int g : scope.Touching(f)) {
+        if (g != removed && !scene.objects[g].is_static) simulated[g] = true;
+      }
+    }
+  }
+}
+
 std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options, RunResult* rest) {
   RunResult run = SimulateRun(scene, -1, options, /*allow_early_end=*/false);
   std::vector<int> moved = run.Moved();
@@ -259,30 +336,54 @@ std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options
 namespace {
 
 // The rest check (run 0, full length, with forces) and the removals (run k > 0 removes object
-// k - 1), each bounded by `scope` when given. Each run writes only its own slot, so any thread
-// count gives the same. Small scenes run all at once (both cores stay busy); large ones check
-// rest first, so a scene that is not at rest costs one run instead of n + 1. Only the workers'
-// own worlds exist at any time: memory grows with the thread count, not with n.
+// k - 1), each bounded by `scope` when given, and local (SimulateLocalRemoval) when its
+// contact set is large. Each run writes only its own slot, so any thread count gives the same.
+// Small scenes run all at once (both cores stay busy); large ones check rest first, so a scene
+// that is not at rest costs one run instead of n + 1. Only the workers' own worlds exist at
+// any time: memory grows with the thread count, not with n. Past the deadline no run starts
+// and the runs under way stop at their next step; then DeadlineExceeded names what finished.
 std::vector<RunResult> RunAll(const Scene& scene, const GroundTruthOptions& options,
                               const RemovalScope* scope, std::vector<RestForce>* forces,
                               const std::function<void()>& on_run_done) {
   const int n = static_cast<int>(scene.objects.size());
   std::vector<RunResult> runs(n + 1);
+  std::atomic<int> removals_done{0};
+  std::atomic<bool> rest_done{false}, stopped{false};
   auto run_one = [&](int k) {
+    if (stopped) return;
+    try {
+      if (k == 0) {
+        runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, forces);
+      } else if (scope != nullptr && options.local_removals && !scope->IsStatic(k - 1) &&
+                 scope->ContactSetSize(k - 1) > options.local_above_objects) {
+        runs[k] = SimulateLocalRemoval(scene, k - 1, *scope, options);
+      } else if (scope != nullptr) {
+        runs[k] = SimulateRun(scene, k - 1, scope->IncludeMask(k - 1), options,
+                              /*allow_early_end=*/true);
+      } else {
+        runs[k] = SimulateRun(scene, k - 1, options, /*allow_early_end=*/true);
+      }
+    } catch (const DeadlineExceeded&) {
+      stopped = true;
+      return;
+    }
     if (k == 0) {
-      runs[0] = SimulateRun(scene, -1, options, /*allow_early_end=*/false, forces);
-    } else if (scope != nullptr) {
-      runs[k] = SimulateRun(scene, k - 1, scope->IncludeMask(k - 1), options,
-                            /*allow_early_end=*/true);
+      rest_done = true;
     } else {
-      runs[k] = SimulateRun(scene, k - 1, options, /*allow_early_end=*/true);
+      ++removals_done;
     }
     if (on_run_done) on_run_done();
+  };
+  const auto finished = [&] {
+    return std::to_string(removals_done + (rest_done ? 1 : 0)) + " of " + std::to_string(n + 1) +
+           " runs (the rest check " + (rest_done ? "done" : "not done") + ", " +
+           std::to_string(removals_done) + " of " + std::to_string(n) + " removals)";
   };
   constexpr int kRestFirstObjects = 32;
   const bool rest_first = n > kRestFirstObjects;
   if (rest_first) {
     run_one(0);
+    if (stopped) throw DeadlineExceeded(options.deadline, finished());
     if (!runs[0].Moved().empty()) return runs;
   }
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
@@ -294,6 +395,7 @@ std::vector<RunResult> RunAll(const Scene& scene, const GroundTruthOptions& opti
         },
         tbb::simple_partitioner());
   });
+  if (stopped) throw DeadlineExceeded(options.deadline, finished());
   return runs;
 }
 
@@ -394,6 +496,12 @@ nlohmann::json RunJson(const GroundTruth& gt, const RunResult& run) {
                         {"simulated_objects", run.simulated.size()},
                         {"simulated_s", run.simulated_s}};
   if (run.removed >= 0) out["removed"] = gt.ids[run.removed];
+  // A local removal: the objects it held frozen and the runs it took (absent otherwise, so
+  // details of scenes without local removals keep their bytes).
+  if (run.attempts > 0) {
+    out["frozen_objects"] = run.frozen;
+    out["local_attempts"] = run.attempts;
+  }
   return out;
 }
 
@@ -428,6 +536,13 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
                     {"friction_anchors", options.world.friction_anchors},
                     {"ccd", options.world.ccd},
                     {"bullet_version", BulletVersion()}};
+  // The local-removal options, when a removal ran locally (sim/README.md, "Local removals").
+  if (gt.LocalRemovals() > 0) {
+    doc["options"]["local_above_objects"] = options.local_above_objects;
+    doc["options"]["local_rings"] = options.local_rings;
+    doc["options"]["shell_move_mm"] = options.shell_move_mm;
+    doc["options"]["shell_deg"] = options.shell_deg;
+  }
   doc["at_rest"] = gt.at_rest();
   nlohmann::json not_at_rest = nlohmann::json::array();
   for (int i : gt.not_at_rest) not_at_rest.push_back(gt.ids[i]);
@@ -458,6 +573,13 @@ std::string GroundTruthGraphJson(const GroundTruth& gt, GtMode mode) {
   doc.gt_mode = GtModeName(mode);
   std::string text = GraphToJson(doc);
   if (text.empty() || text.back() != '\n') text += '\n';
+  // Local removals are approximate: the file says how many ran (readers ignore the key).
+  const int local = gt.LocalRemovals();
+  if (local > 0) {
+    nlohmann::json marked = nlohmann::json::parse(text);
+    marked["local_removals"] = local;
+    text = marked.dump(2) + "\n";
+  }
   return text;
 }
 

@@ -9,11 +9,14 @@
 #include <vector>
 
 #include "core/contacts.h"
+#include "core/deadline.h"
 #include "core/geometry.h"
 #include "core/graph.h"
 #include "sim/world.h"
 
 namespace supportbench {
+
+class RemovalScope;  // sim/removal_scope.h
 
 // Which graph the ground truth reports (issue 3):
 //  kDirect:  E = {(X,Y) in R : X, Y touch at rest with normal force > 2 % of the lighter
@@ -47,6 +50,26 @@ struct GroundTruthOptions {
   // are recorded as not moved. Off: every removal simulates the whole world (the reference
   // the bounded removals are tested against, tests/sim/removal_scope_test.cc).
   bool bounded_removals = true;
+  // Local removals, an approximation for large heaps (off by default; sim/README.md, "Local
+  // removals"). With local_removals, a bounded removal of a dynamic object X whose contact
+  // set M(X) (sim/removal_scope.h) holds more than local_above_objects dynamic objects
+  // simulates only the dynamic objects within local_rings contact hops of X; every other
+  // object stays in the world frozen at its pose (a static body). A frozen object is
+  // disturbed when a simulated object that touched it (at rest, or within contact_margin_m
+  // during the run) moved more than shell_move_mm or turned more than shell_deg; the
+  // disturbed objects and their contact neighbours then join the simulated ones and the
+  // removal runs again, until nothing frozen is disturbed. Not exact: the frozen shell holds
+  // still where a whole heap creeps over the 2 s (on a 200-box heap the direct graph differs
+  // from the bounded removals' in 6 of 285 edges, R in 105 of 452), so the graph file says
+  // how many removals ran locally.
+  bool local_removals = false;
+  int local_above_objects = 150;
+  int local_rings = 2;
+  double shell_move_mm = 1.0;
+  double shell_deg = 0.5;
+  // Once passed, the work stops at the next simulation step with DeadlineExceeded naming the
+  // runs that finished (core/deadline.h); no result is returned.
+  Deadline deadline;
   WorldOptions world;
 
   // Throws std::invalid_argument naming the field and value.
@@ -88,6 +111,10 @@ struct RunResult {
   std::vector<int> simulated;             // dynamic objects in the world, ascending indices
   std::vector<Motion> simulated_motions;  // simulated_motions[k] is object simulated[k]'s
   double simulated_s = 0;                 // less than t_gt when the run ended early
+  // Local removals only (0 otherwise): frozen objects in the world, and how many runs it took
+  // until nothing frozen was disturbed (the result is the last run's).
+  int frozen = 0;
+  int attempts = 0;
 
   // Motion of scene object i: zero for a static, removed or unsimulated object.
   Motion MotionOf(int i) const;
@@ -115,6 +142,8 @@ struct GroundTruth {
   SupportGraph closure;  // == removal
 
   bool at_rest() const { return not_at_rest.empty(); }
+  // Removals that ran locally (GroundTruthOptions::local_removals): approximate.
+  int LocalRemovals() const;
   const SupportGraph& Graph(GtMode mode) const;
 };
 
@@ -138,6 +167,11 @@ RunResult SimulateRun(const Scene& scene, int removed, const std::vector<bool>& 
 std::vector<int> CheckRest(const Scene& scene, const GroundTruthOptions& options,
                            RunResult* rest = nullptr);
 
+// A local removal of dynamic object `removed` (see GroundTruthOptions::local_above_objects):
+// grows the simulated set from local_rings contact hops until no frozen object is disturbed.
+RunResult SimulateLocalRemoval(const Scene& scene, int removed, const RemovalScope& scope,
+                               const GroundTruthOptions& options);
+
 // Rest check, removals (skipped when the scene is not at rest) and all three graphs. With
 // options.bounded_removals each removal simulates only RemovalScope::IncludeMask; runs hold
 // no world beyond their own, so memory grows with the thread count, not with n.
@@ -149,7 +183,8 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
 // The details file: options, R, contact pairs, rest forces, each run's motions. Sorted keys.
 std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptions& options);
 
-// The graph file text exactly as `supportbench groundtruth` prints it.
+// The graph file text exactly as `supportbench groundtruth` prints it; with local removals it
+// has one more key, "local_removals": how many ran locally.
 std::string GroundTruthGraphJson(const GroundTruth& gt, GtMode mode);
 
 // The error of a scene that is not at rest, naming each object that moved in the rest check:

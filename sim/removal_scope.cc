@@ -167,4 +167,39 @@ std::vector<bool> RemovalScope::IncludeMask(int removed) const {
   return include;
 }
 
+int RemovalScope::ContactSetSize(int removed) const {
+  // Distinct groups: X's own and those of its dynamic neighbours.
+  std::vector<int> groups;
+  if (!static_.at(removed)) groups.push_back(group_[removed]);
+  for (int j : touch_[removed]) {
+    if (!static_[j]) groups.push_back(group_[j]);
+  }
+  std::sort(groups.begin(), groups.end());
+  groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+  int size = 0;
+  for (int g : groups) size += static_cast<int>(groups_[g].size());
+  return static_[removed] ? size : size - 1;
+}
+
+std::vector<int> RemovalScope::Rings(int removed, int rings) const {
+  // Breadth first through dynamic objects, one ring per round.
+  std::vector<bool> seen(static_.size(), false);
+  seen.at(removed) = true;
+  std::vector<int> out, frontier{removed};
+  for (int ring = 0; ring < rings && !frontier.empty(); ++ring) {
+    std::vector<int> next;
+    for (int i : frontier) {
+      for (int j : touch_[i]) {
+        if (static_[j] || seen[j]) continue;
+        seen[j] = true;
+        next.push_back(j);
+      }
+    }
+    out.insert(out.end(), next.begin(), next.end());
+    frontier = std::move(next);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace supportbench

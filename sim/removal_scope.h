@@ -59,6 +59,17 @@ class RemovalScope {
   // `removed`.
   std::vector<bool> IncludeMask(int removed) const;
 
+  // |M(X)| for X = removed: the dynamic objects of the contact groups X touches (its own when
+  // it is dynamic), X left out. Cheap (no reach queries): it decides whether a removal runs
+  // locally (GroundTruthOptions::local_above_objects).
+  int ContactSetSize(int removed) const;
+  // The dynamic objects within `rings` contact hops of `removed` through dynamic objects (ring
+  // 1: its dynamic contact neighbours), `removed` left out; ascending scene indices.
+  std::vector<int> Rings(int removed, int rings) const;
+  // Contact neighbours of object i (pairs within the contact margin), static ones included.
+  const std::vector<int>& Touching(int i) const { return touch_.at(i); }
+  bool IsStatic(int i) const { return static_.at(i); }
+
  private:
   struct Aabb_W {
     Eigen::Vector3d lo = Eigen::Vector3d::Zero();

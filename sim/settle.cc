@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/check.h"
@@ -22,6 +23,13 @@ SettleStatus StepFailure(const SimWorld& sim, int i, double explode_speed_mps,
   if (!std::isfinite(v) || !p.allFinite() || v > explode_speed_mps) return SettleStatus::kExploded;
   if (up_W.dot(p) < table_top - kFellOff_m) return SettleStatus::kOffTable;
   return SettleStatus::kSettled;
+}
+
+// "7.00"
+std::string TwoDecimals(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%.2f", v);
+  return buf;
 }
 
 }  // namespace
@@ -55,7 +63,12 @@ const char* SettleStatusName(SettleStatus status) {
   return "settled";
 }
 
-SettleResult SettleOnce(const Scene& scene, const SettleOptions& options) {
+double SettleBound_s(const SettleOptions& options) {
+  return options.max_rounds * (options.max_s + options.gt.t_gt_s);
+}
+
+SettleResult SettleOnce(const Scene& scene, const SettleOptions& options,
+                        const SettleProgress& on_progress) {
   SimWorld sim(scene, options.gt.world);
   const int n = sim.num_objects();
   const GroundTruthOptions& gt = options.gt;
@@ -81,9 +94,11 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options) {
   // Each step: explosion (too fast or not finite) and falling off the table end the run at
   // once; every sample, the run ends when all dynamic objects are quiet (after min_s).
   for (int step = 1; step <= max_steps; ++step) {
+    ThrowIfPassed(gt.deadline, [] { return std::string("part of a settling run"); });
     sim.Step();
     const bool sample = step % sample_steps == 0 || step == max_steps;
     if (sample) window.Add(sim);
+    if (sample && on_progress) on_progress(step * dt);
     std::vector<int> exploded, fell, moving;
     for (int i = 0; i < n; ++i) {
       if (scene.objects[i].is_static) continue;
@@ -189,12 +204,29 @@ SettleResult HoldOverHorizon(const Scene& scene, double horizon_s, int rounds,
   return total;
 }
 
-SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
+SettleResult SettleToRest(const Scene& scene, const SettleOptions& options,
+                          const SettleProgress& on_progress) {
   options.Validate();
   SettleResult total;
   Scene current = scene;
+  // Past the deadline: what finished, as "1 of at most 4 rounds (round 2 stopped in its rest
+  // check; 7.00 s simulated)".
+  const auto stopped = [&](int round, const char* phase) {
+    return DeadlineExceeded(options.gt.deadline,
+                            std::to_string(round - 1) + " of at most " +
+                                std::to_string(options.max_rounds) + " rounds (round " +
+                                std::to_string(round) + " stopped " + phase + "; " +
+                                TwoDecimals(total.simulated_s) + " s simulated before it)");
+  };
   for (int round = 1; round <= options.max_rounds; ++round) {
-    SettleResult once = SettleOnce(current, options);
+    SettleResult once;
+    try {
+      once = SettleOnce(current, options, [&](double s) {
+        if (on_progress) on_progress(total.simulated_s + s);
+      });
+    } catch (const DeadlineExceeded&) {
+      throw stopped(round, "while settling");
+    }
     total.simulated_s += once.simulated_s;
     total.rounds = round;
     // An explosion or a fall ends it. A scene still creeping at max_s (balls and lying
@@ -208,8 +240,14 @@ SettleResult SettleToRest(const Scene& scene, const SettleOptions& options) {
     }
     // Exactly what a scene file holds, then the rest check on it.
     current = ParseScene(SceneToJson(once.scene), "settled scene");
-    const std::vector<int> moved = CheckRest(current, options.gt);
+    std::vector<int> moved;
+    try {
+      moved = CheckRest(current, options.gt);
+    } catch (const DeadlineExceeded&) {
+      throw stopped(round, "in its rest check");
+    }
     total.simulated_s += options.gt.t_gt_s;
+    if (on_progress) on_progress(total.simulated_s);
     total.scene = current;
     if (moved.empty()) {
       total.status = SettleStatus::kSettled;

@@ -3,6 +3,7 @@
 // the stored poses pass the ground-truth rest check.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,9 @@ struct SettleOptions {
   double explode_speed_mps = 10.0;  // any faster means the scene exploded
   // SettleToRest: settle, store, rest check; repeat up to this many rounds.
   int max_rounds = 4;
-  GroundTruthOptions gt;  // world, quiet thresholds and the rest check
+  // World, quiet thresholds and the rest check. gt.deadline bounds the whole of SettleToRest
+  // (its settling and its rest checks): once passed, DeadlineExceeded names the rounds done.
+  GroundTruthOptions gt;
 
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;
@@ -43,14 +46,23 @@ struct SettleResult {
   int rounds = 0;              // SettleToRest rounds used
 };
 
+// Called with the seconds simulated so far, every quiet sample (0.05 s simulated) and after
+// each rest check; at most SettleBound_s(options) in all.
+using SettleProgress = std::function<void(double simulated_s)>;
+// The most SettleToRest simulates: max_rounds * (max_s + gt.t_gt_s).
+double SettleBound_s(const SettleOptions& options);
+
 // Simulates `scene` until its dynamic objects are quiet or a failure (first one wins).
-SettleResult SettleOnce(const Scene& scene, const SettleOptions& options);
+// Checks options.gt.deadline every step (DeadlineExceeded, "part of a settling run").
+SettleResult SettleOnce(const Scene& scene, const SettleOptions& options,
+                        const SettleProgress& on_progress = {});
 
 // Settles, stores the poses as a scene file would hold them (a JSON round trip), and runs the
 // ground-truth rest check on them; repeats while the check finds motion. A round still
 // creeping at max_s goes to the rest check too (the check decides); an explosion or a fall
 // ends it. kSettled means `groundtruth` accepts the result.
-SettleResult SettleToRest(const Scene& scene, const SettleOptions& options);
+SettleResult SettleToRest(const Scene& scene, const SettleOptions& options,
+                          const SettleProgress& on_progress = {});
 
 // The long rest check of a generated heap. Bullet heaps that pass a 2 s rest check can still
 // creep (balls and lying cylinders roll, boards slide) over the seconds a robot task takes.

@@ -77,12 +77,15 @@ struct SimWorld::Impl {
 };
 
 SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
-                   const std::vector<bool>& include)
+                   const std::vector<bool>& include, const std::vector<bool>& frozen)
     : impl_(std::make_unique<Impl>()), scene_(scene), options_(options) {
-  if (!include.empty() && include.size() != scene.objects.size()) {
-    throw std::invalid_argument("SimWorld: include mask has " + std::to_string(include.size()) +
-                                " entries for " + std::to_string(scene.objects.size()) +
-                                " objects");
+  for (const auto* mask : {&include, &frozen}) {
+    if (!mask->empty() && mask->size() != scene.objects.size()) {
+      throw std::invalid_argument(std::string("SimWorld: ") +
+                                  (mask == &include ? "include" : "frozen") + " mask has " +
+                                  std::to_string(mask->size()) + " entries for " +
+                                  std::to_string(scene.objects.size()) + " objects");
+    }
   }
   Impl& d = *impl_;
 
@@ -117,9 +120,12 @@ SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
   for (int i = 0; i < n; ++i) {
     if (!include.empty() && !include[i]) continue;
     const Object& obj = scene.objects[i];
+    // A frozen object is a static body at its scene pose (mass, inertia and centre of mass
+    // play no part).
+    const bool is_static = obj.is_static || (!frozen.empty() && frozen[i]);
     std::unique_ptr<btConvexShape> primitive = MakePrimitive(obj.shape, options.collision_margin_m);
     btCollisionShape* shape = primitive.get();
-    const Eigen::Vector3d p_cm = obj.is_static ? Eigen::Vector3d::Zero() : obj.p_BoBcm_B;
+    const Eigen::Vector3d p_cm = is_static ? Eigen::Vector3d::Zero() : obj.p_BoBcm_B;
     d.p_BoBcm_B[i] = p_cm;
     if (!p_cm.isZero(0)) {
       auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, 1);
@@ -136,9 +142,9 @@ SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
 
     // Mass and inertia: static objects get zero mass; dynamic ones the uniform shape's
     // principal moments, used about the centre of mass (the true distribution is unknown).
-    const double mass = obj.is_static ? 0.0 : obj.mass_kg;
+    const double mass = is_static ? 0.0 : obj.mass_kg;
     const Eigen::Vector3d inertia =
-        obj.is_static ? Eigen::Vector3d::Zero() : UniformInertia(obj.shape, mass);
+        is_static ? Eigen::Vector3d::Zero() : UniformInertia(obj.shape, mass);
     Eigen::Isometry3d X_WCm = obj.X_WB();
     X_WCm.translate(p_cm);
     btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, shape, ToBt(inertia));
@@ -160,7 +166,7 @@ SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
       body->setCollisionFlags(body->getCollisionFlags() |
                               btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     }
-    if (obj.is_static) {
+    if (is_static) {
       body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     } else if (options.ccd) {
       const double r_min = [&] {
@@ -233,6 +239,25 @@ std::vector<SimWorld::PairImpulse> SimWorld::LastStepNormalImpulses() const {
   std::vector<PairImpulse> out;
   out.reserve(sum.size());
   for (const auto& [key, value] : sum) out.push_back({key.first, key.second, value});
+  return out;
+}
+
+std::vector<std::pair<int, int>> SimWorld::TouchingPairs(double distance_m) const {
+  std::vector<std::pair<int, int>> out;
+  btDispatcher* dispatcher = impl_->world->getDispatcher();
+  const int num_manifolds = dispatcher->getNumManifolds();
+  for (int m = 0; m < num_manifolds; ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const int a = ObjectIndexOf(manifold->getBody0());
+    const int b = ObjectIndexOf(manifold->getBody1());
+    if (a < 0 || b < 0 || a == b) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() <= distance_m) {
+        out.emplace_back(std::min(a, b), std::max(a, b));
+        break;
+      }
+    }
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/geometry.h"
@@ -52,8 +53,11 @@ struct WorldOptions {
 class SimWorld {
  public:
   // Builds the world from `scene`; objects with include[i] == false are left out
-  // (an empty `include` keeps all). Bodies are added in scene order.
-  SimWorld(const Scene& scene, const WorldOptions& options, const std::vector<bool>& include = {});
+  // (an empty `include` keeps all). Objects with frozen[i] == true are in the world but held
+  // at their scene pose as static bodies (an empty `frozen` freezes none; a local removal of
+  // the ground truth, sim/groundtruth.h). Bodies are added in scene order.
+  SimWorld(const Scene& scene, const WorldOptions& options, const std::vector<bool>& include = {},
+           const std::vector<bool>& frozen = {});
   ~SimWorld();
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;
@@ -86,6 +90,10 @@ class SimWorld {
     double impulse_Ns = 0;
   };
   std::vector<PairImpulse> LastStepNormalImpulses() const;
+
+  // Every pair of objects (scene indices, a < b) with a contact point in Bullet's manifolds at
+  // most `distance_m` apart after the last step, in manifold order (a pair may repeat).
+  std::vector<std::pair<int, int>> TouchingPairs(double distance_m) const;
 
   // The scene with every included object at its current simulated pose.
   Scene CurrentScene() const;

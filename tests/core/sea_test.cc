@@ -15,6 +15,7 @@
 
 #include "core/extractor.h"
 #include "tests/core/test_scenes.h"
+#include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
@@ -418,6 +419,60 @@ TEST(Sea, AFailureInALaterSampleIsTheSameOnAnyThreadCount) {
     ExpectSameAnalysis(base.analysis, Analyze(grid, o).analysis,
                        "threads " + std::to_string(threads));
   }
+}
+
+}  // namespace
+}  // namespace supportbench
+
+namespace supportbench {
+namespace {
+
+// A deadline that has already passed.
+Deadline Passed() {
+  const Deadline d = Deadline::After(1e-6);
+  while (!d.Passed()) {
+  }
+  return d;
+}
+
+// Past the time limit the analysis stops before its next LP solve and says how far it got;
+// the table's callers (no limit) are unaffected.
+TEST(Sea, APassedDeadlineStopsWithWhatFinished) {
+  SeaOptions options;
+  options.deadline = Passed();
+  const Scene grid = BrickGrid(3, 2);
+  EXPECT_THROWS_WITH(Analyze(grid, options), DeadlineExceeded,
+                     "stopped at the time limit of 1e-06 s after 0 of 11 samples",
+                     "sample nominal after its rest LP unsolved, 0 of 19 removals");
+}
+
+// A limit that is not reached changes nothing: the same edges, slacks and LP work.
+TEST(Sea, AGenerousDeadlineChangesNothing) {
+  SeaOptions limited;
+  limited.deadline = Deadline::After(1e5);
+  for (const Scene& s : {Fig3b(), BrickGrid(3, 2)}) {
+    const SeaRun free = Analyze(s);
+    const SeaRun bounded = Analyze(s, limited);
+    EXPECT_EQ(bounded.all, free.all) << s.name;
+    EXPECT_EQ(bounded.certain, free.certain) << s.name;
+    EXPECT_EQ(bounded.analysis.object_slack, free.analysis.object_slack) << s.name;
+    EXPECT_EQ(bounded.analysis.lp_iterations, free.analysis.lp_iterations) << s.name;
+  }
+}
+
+// Deadlines are validated: 0 is none, anything but (0, 1e6] seconds is refused by name.
+TEST(Sea, DeadlineLimitsAreValidated) {
+  EXPECT_FALSE(Deadline::After(0).limited());
+  EXPECT_FALSE(Deadline().Passed());
+  for (double bad : {-1.0, 2e6, std::numeric_limits<double>::quiet_NaN(),
+                     std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROWS_WITH(Deadline::After(bad), std::invalid_argument, "time limit must be");
+  }
+  const Deadline d = Deadline::After(60);
+  EXPECT_TRUE(d.limited());
+  EXPECT_FALSE(d.Passed());
+  EXPECT_EQ(d.Describe(), "the time limit of 60 s");
+  EXPECT_LE(d.Remaining_s(), 60);
 }
 
 }  // namespace

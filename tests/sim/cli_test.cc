@@ -314,5 +314,54 @@ TEST_F(CliTest, SettleThenGroundTruth) {
   EXPECT_FALSE(fs::exists(Path("s3.json")));
 }
 
+// --time-limit: past it groundtruth, settle and extract (sea) exit 2 saying what finished and
+// write nothing; a bad value is a usage error naming the flag; a generous one changes nothing.
+TEST_F(CliTest, TimeLimitStopsWithWhatFinishedAndWritesNothing) {
+  const std::string scene = kBundled + "fig3b.json";
+  EXPECT_EQ(Run("groundtruth " + scene + " --time-limit 0.000001 --details " + Path("d.json")), 2);
+  EXPECT_NE(err_.find("stopped at --time-limit 1e-06 s after 0 of 5 runs"), std::string::npos)
+      << err_;
+  EXPECT_NE(err_.find("nothing written"), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
+  EXPECT_FALSE(fs::exists(Path("d.json")));
+
+  Scene dropped = testing::Stack3();
+  for (Object& o : dropped.objects) {
+    if (!o.is_static) o.position_WB.z() += 0.02;
+  }
+  WriteSceneFile(dropped, Path("dropped.json"));
+  EXPECT_EQ(
+      Run("settle " + Path("dropped.json") + " --out " + Path("s.json") + " --time-limit 0.000001"),
+      2);
+  EXPECT_NE(err_.find("stopped at --time-limit 1e-06 s after 0 of at most 4 rounds"),
+            std::string::npos)
+      << err_;
+  EXPECT_FALSE(fs::exists(Path("s.json")));
+
+  EXPECT_EQ(
+      Run("extract " + scene + " --strategy sea --time-limit 0.000001 --details " + Path("x.json")),
+      2);
+  EXPECT_NE(err_.find("stopped at --time-limit 1e-06 s after 0 of 11 samples"), std::string::npos)
+      << err_;
+  EXPECT_FALSE(fs::exists(Path("x.json")));
+
+  for (const std::string& command : {"groundtruth " + scene, "extract " + scene,
+                                     "settle " + scene + " --out " + Path("s.json")}) {
+    EXPECT_EQ(Run(command + " --time-limit -1"), 2) << command;
+    EXPECT_NE(err_.find("--time-limit: time limit must be 0 (none) or in (0, 1e6] seconds, got -1"),
+              std::string::npos)
+        << err_;
+  }
+
+  ASSERT_EQ(Run("groundtruth " + scene), 0) << err_;
+  const std::string free = out_;
+  ASSERT_EQ(Run("groundtruth " + scene + " --time-limit 3600"), 0) << err_;
+  EXPECT_EQ(out_, free);
+  ASSERT_EQ(Run("extract " + scene + " --strategy sea"), 0) << err_;
+  const std::string sea = out_;
+  ASSERT_EQ(Run("extract " + scene + " --strategy sea --time-limit 3600"), 0) << err_;
+  EXPECT_EQ(out_, sea);
+}
+
 }  // namespace
 }  // namespace supportbench

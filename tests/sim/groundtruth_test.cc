@@ -213,3 +213,75 @@ TEST(GroundTruthTest, ValidateNamesField) {
 
 }  // namespace
 }  // namespace supportbench
+
+namespace supportbench {
+namespace {
+
+// A deadline that has already passed.
+Deadline PassedDeadline() {
+  const Deadline d = Deadline::After(1e-6);
+  while (!d.Passed()) {
+  }
+  return d;
+}
+
+// Twelve stacks of two 5 cm cubes on one table, 0.6 m apart (as bench/perf's large-scene
+// bench builds them): 25 objects, 26 runs.
+Scene StackGrid() {
+  Scene s;
+  s.name = "stack_grid";
+  s.objects = {testing::MakeTable(3.0, 3.0)};
+  for (int k = 0; k < 24; ++k) {
+    const int stack = k / 2, level = k % 2;
+    s.objects.push_back(testing::MakeBox("c" + std::to_string(k), 0.05, 0.05, 0.05,
+                                         0.6 * (stack % 4) - 0.9, 0.6 * (stack / 4) - 0.6,
+                                         0.025 + 0.05 * level, 0.2));
+  }
+  return s;
+}
+
+// Past the time limit no run starts, the runs under way stop at their next step, and the
+// exception says how many finished.
+TEST(GroundTruthTest, APassedDeadlineStopsWithWhatFinished) {
+  GroundTruthOptions options = Fast();
+  options.deadline = PassedDeadline();
+  EXPECT_THROWS_WITH(ComputeGroundTruth(StackGrid(), options), DeadlineExceeded,
+                     "stopped at the time limit of 1e-06 s after 0 of 26 runs",
+                     "the rest check not done, 0 of 25 removals");
+}
+
+// A limit that is not reached changes no byte of the graph or the details.
+TEST(GroundTruthTest, AGenerousDeadlineChangesNothing) {
+  GroundTruthOptions limited = Fast();
+  limited.deadline = Deadline::After(1e5);
+  const Scene scene = StackGrid();
+  const GroundTruth free = ComputeGroundTruth(scene, Fast());
+  const GroundTruth bounded = ComputeGroundTruth(scene, limited);
+  ASSERT_TRUE(free.at_rest());
+  EXPECT_EQ(GroundTruthGraphJson(bounded, GtMode::kDirect),
+            GroundTruthGraphJson(free, GtMode::kDirect));
+  EXPECT_EQ(GroundTruthDetailsJson(bounded, limited), GroundTruthDetailsJson(free, Fast()));
+}
+
+// Local removals (forced on every removal here) agree with the bounded ones on the hand-built
+// stacks and bridge, are marked in the graph file, and are off by default.
+TEST(GroundTruthTest, LocalRemovalsAreMarkedAndAgreeOnSmallScenes) {
+  GroundTruthOptions local = Fast();
+  local.local_removals = true;
+  local.local_above_objects = 0;
+  for (const Scene& scene : {testing::Stack3(), testing::Bridge(), StackGrid()}) {
+    const GroundTruth exact = ComputeGroundTruth(scene, Fast());
+    const GroundTruth approx = ComputeGroundTruth(scene, local);
+    EXPECT_EQ(Names(approx.removal), Names(exact.removal)) << scene.name;
+    EXPECT_EQ(Names(approx.direct), Names(exact.direct)) << scene.name;
+    EXPECT_GT(approx.LocalRemovals(), 0) << scene.name;
+    EXPECT_EQ(exact.LocalRemovals(), 0) << scene.name;
+    EXPECT_NE(GroundTruthGraphJson(approx, GtMode::kDirect).find("\"local_removals\": "),
+              std::string::npos);
+    EXPECT_EQ(GroundTruthGraphJson(exact, GtMode::kDirect).find("local_removals"),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace supportbench

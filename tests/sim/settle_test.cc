@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
 #include "tests/sim/test_scenes.h"
 
 namespace supportbench {
@@ -134,6 +137,43 @@ TEST(SettleTest, ValidateNamesField) {
               std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace supportbench
+
+namespace supportbench {
+namespace {
+
+// Past the time limit settling stops at its next step and says which round it was in.
+TEST(SettleTest, APassedDeadlineStopsWithTheRound) {
+  SettleOptions options;
+  options.gt.deadline = Deadline::After(1e-6);
+  while (!options.gt.deadline.Passed()) {
+  }
+  Scene dropped = testing::Stack3();
+  for (Object& o : dropped.objects) {
+    if (!o.is_static) o.position_WB.z() += 0.02;
+  }
+  EXPECT_THROWS_WITH(SettleToRest(dropped, options), DeadlineExceeded,
+                     "stopped at the time limit of 1e-06 s after 0 of at most 4 rounds",
+                     "round 1 stopped while settling");
+}
+
+// Progress reports simulated seconds, rising, within SettleBound_s.
+TEST(SettleTest, ProgressRisesWithinTheBound) {
+  SettleOptions options;
+  Scene dropped = testing::Stack3();
+  for (Object& o : dropped.objects) {
+    if (!o.is_static) o.position_WB.z() += 0.02;
+  }
+  std::vector<double> seen;
+  const SettleResult r = SettleToRest(dropped, options, [&](double s) { seen.push_back(s); });
+  ASSERT_EQ(r.status, SettleStatus::kSettled);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_NEAR(seen.back(), r.simulated_s, 1e-9);
+  EXPECT_LE(seen.back(), SettleBound_s(options));
 }
 
 }  // namespace

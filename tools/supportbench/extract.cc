@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/deadline.h"
 #include "core/extractor.h"
 #include "scenes/extraction_io.h"
 #include "scenes/scene_io.h"
@@ -21,6 +22,7 @@ struct ExtractArgs {
   double rs_min = 0.7;
   int lp_iteration_limit = SeaOptions{}.lp_iteration_limit;
   int threads = 0;
+  double time_limit_s = 0;
   std::string dot_path;
   std::string details_path;
   bool summary = false;
@@ -47,6 +49,11 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "sea only: how many of its 11 samples (friction and centre-of-mass variants) "
                  "to analyse in parallel; 0 = all cores. Results do not depend on it")
       ->capture_default_str();
+  sub.add_option("--time-limit", args->time_limit_s,
+                 "sea only: stop after this many seconds (0 = none), or refuse once the first "
+                 "sample shows the rest cannot finish in time: exit 2 saying how far it got; "
+                 "nothing is written")
+      ->capture_default_str();
   sub.add_option("--dot", args->dot_path, "Also write the graph as GraphViz DOT to this file");
   sub.add_option("--details", args->details_path,
                  "Also write contacts, plane angles and UD ratios as JSON to this file (sea: also "
@@ -59,9 +66,21 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
     options.rs_min = args->rs_min;
     options.sea.lp_iteration_limit = args->lp_iteration_limit;
     options.sea.threads = args->threads;
+    try {
+      options.sea.deadline = Deadline::After(args->time_limit_s);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--time-limit: ") + e.what());
+    }
     options.Validate();
     const Scene scene = ReadSceneFile(args->scene_path);
-    const Extraction ex = ExtractSupport(scene, options);
+    Extraction ex;
+    try {
+      ex = ExtractSupport(scene, options);
+    } catch (const DeadlineExceeded& e) {
+      throw InputError(args->scene_path + ": stopped at --time-limit " +
+                       SecondsText(args->time_limit_s) + " s after " + e.finished() +
+                       "; nothing written");
+    }
 
     // Optional files first, so stdout is only written once everything succeeded.
     GraphDocument doc;

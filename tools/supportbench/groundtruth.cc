@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bench/dataset.h"
+#include "core/deadline.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
 #include "tools/supportbench/options.h"
@@ -21,6 +22,8 @@ struct GroundTruthArgs {
   double move_deg = 5.0;
   int threads = 0;
   bool full_removals = false;
+  bool local_removals = false;
+  double time_limit_s = 0;
   std::string details_path;
 };
 
@@ -44,18 +47,29 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
   sub.add_flag("--full-removals", args->full_removals,
                "Simulate the whole world in every removal (the reference; by default a removal "
                "simulates only the objects it can affect, sim/removal_scope.h)");
+  sub.add_flag("--local-removals", args->local_removals,
+               "Approximate, for heaps of hundreds of objects: a removal whose contact set holds "
+               "more than 150 objects simulates a shell around the removed object, grown until "
+               "nothing outside it is disturbed; the graph says how many did (sim/README.md)");
+  sub.add_option("--time-limit", args->time_limit_s,
+                 "Stop after this many seconds (0 = none): exit 2 saying how many runs finished; "
+                 "nothing is written")
+      ->capture_default_str();
   sub.add_option("--details", args->details_path,
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
   return [args]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     const GtMode mode = ParseFlag("--gt", [&] { return ParseGtMode(args->gt); });
     GroundTruthOptions options;
+    options.deadline =
+        ParseFlag("--time-limit", [&] { return Deadline::After(args->time_limit_s); });
     try {
       options.t_gt_s = args->t_gt_s;
       options.move_mm = args->move_mm;
       options.move_deg = args->move_deg;
       options.threads = args->threads;
       options.bounded_removals = !args->full_removals;
+      options.local_removals = args->local_removals;
       options.force_window_s = std::min(options.force_window_s, options.t_gt_s);
       options.Validate();
     } catch (const std::invalid_argument& e) {
@@ -64,11 +78,16 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     const Scene scene = ReadSceneFile(args->scene_path);
     // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
     // object): a bar on a terminal, since thousands of objects take minutes.
+    // Off a terminal, a plain progress line every 10 s.
     GroundTruth gt;
-    {
+    try {
       Progress progress("ground-truth runs (rest check + one removal per object)",
-                        static_cast<long>(scene.objects.size()) + 1);
+                        static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
       gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
+    } catch (const DeadlineExceeded& e) {
+      throw InputError(args->scene_path + ": stopped at --time-limit " +
+                       SecondsText(args->time_limit_s) + " s after " + e.finished() +
+                       "; nothing written");
     }
 
     // Details are written even when the scene is not at rest: they show what moved.

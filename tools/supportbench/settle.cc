@@ -5,12 +5,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "bench/dataset.h"
+#include "core/deadline.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
+#include "tools/supportbench/options.h"
 
 namespace supportbench::cli {
 namespace {
@@ -20,6 +24,7 @@ struct SettleArgs {
   std::string out_path;
   double max_s = 5.0;
   int max_rounds = 4;
+  double time_limit_s = 0;
 };
 
 // Largest displacement of a dynamic object between the input and the settled scene.
@@ -49,9 +54,15 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--rounds", args->max_rounds,
                  "Settle, store and rest-check rounds before giving up")
       ->capture_default_str();
+  sub.add_option("--time-limit", args->time_limit_s,
+                 "Stop after this many seconds (0 = none): exit 2 saying how many rounds "
+                 "finished; nothing is written")
+      ->capture_default_str();
   return [args]() {
     // Flags first, then the scene; nothing is written unless the result is at rest.
     SettleOptions options;
+    options.gt.deadline =
+        ParseFlag("--time-limit", [&] { return Deadline::After(args->time_limit_s); });
     options.max_s = args->max_s;
     options.min_s = std::min(options.min_s, args->max_s);
     options.quiet_s = std::min(options.quiet_s, args->max_s);
@@ -64,7 +75,19 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
     }
     if (args->out_path.empty()) throw UsageError("--out: must not be empty");
     const Scene scene = ReadSceneFile(args->scene_path);
-    const SettleResult result = SettleToRest(scene, options);
+    // Progress in simulated milliseconds against the most a settle can take; off a terminal
+    // a plain line every 10 s.
+    SettleResult result;
+    try {
+      Progress progress("ms simulated (at most; settle rounds and rest checks)",
+                        std::lround(1e3 * SettleBound_s(options)), /*plain_every_s=*/10);
+      result = SettleToRest(scene, options,
+                            [&progress](double s) { progress.Set(std::lround(1e3 * s)); });
+    } catch (const DeadlineExceeded& e) {
+      throw InputError(args->scene_path + ": stopped at --time-limit " +
+                       SecondsText(args->time_limit_s) + " s after " + e.finished() +
+                       "; nothing written");
+    }
     if (result.status != SettleStatus::kSettled) {
       throw InputError(
           fmt::format("{}: cannot settle: {} after {} round(s), {:.2f} s simulated: {}",
