@@ -217,8 +217,14 @@ Queries MakeQueries(const RobotCollisionModel& collision, const Kinematics& kin,
   q.free.static_margin_m = options.approach_clearance_m;
   q.free.hand_static_margin_m = 0.0;
   q.approach = q.free;
-  const int hand_link = collision.HandLink(H_T);
-  q.approach.allowed.push_back({hand_link, task.target});
+  // The acting hand and its wrist (sensor and wrist links) may touch T: at a grasp the palm is
+  // grasp_clearance_m above T and the sensor only a few mm behind the palm plane.
+  const std::string side = HandName(H_T);
+  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+    if (const int l = collision.LinkIndex(link); l >= 0)
+      q.approach.allowed.push_back({l, task.target});
+  }
+  q.approach.allowed.push_back({collision.HandLink(H_T), task.target});
   q.action = q.approach;
   q.action.ignored_obstacles = rides_on_T;
   (void)kin;
