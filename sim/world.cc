@@ -220,22 +220,34 @@ Eigen::Vector3d SimWorld::w_WB(int index) const {
   return b ? FromBt(b->getAngularVelocity()) : Eigen::Vector3d::Zero();
 }
 
-std::vector<SimWorld::PairImpulse> SimWorld::LastStepNormalImpulses() const {
-  // Sum applied normal impulses of every manifold point per object pair.
-  std::map<std::pair<int, int>, double> sum;
-  btDispatcher* dispatcher = impl_->world->getDispatcher();
+namespace {
+
+// Calls visit(a, b, manifold) for every contact manifold between two distinct scene objects
+// (scene indices a, b in the manifold's body order).
+template <typename Visit>
+void ForEachObjectManifold(btDynamicsWorld* world, Visit&& visit) {
+  btDispatcher* dispatcher = world->getDispatcher();
   const int num_manifolds = dispatcher->getNumManifolds();
   for (int m = 0; m < num_manifolds; ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const int a = ObjectIndexOf(manifold->getBody0());
-    const int b = ObjectIndexOf(manifold->getBody1());
+    const int a = SimWorld::ObjectIndexOf(manifold->getBody0());
+    const int b = SimWorld::ObjectIndexOf(manifold->getBody1());
     if (a < 0 || b < 0 || a == b) continue;
-    double impulse = 0;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      impulse += manifold->getContactPoint(p).getAppliedImpulse();
-    }
-    if (impulse > 0) sum[{std::min(a, b), std::max(a, b)}] += impulse;
+    visit(a, b, *manifold);
   }
+}
+
+}  // namespace
+
+std::vector<SimWorld::PairImpulse> SimWorld::LastStepNormalImpulses() const {
+  // Sum applied normal impulses of every manifold point per object pair.
+  std::map<std::pair<int, int>, double> sum;
+  ForEachObjectManifold(impl_->world.get(), [&](int a, int b, const btPersistentManifold& m) {
+    double impulse = 0;
+    for (int p = 0; p < m.getNumContacts(); ++p)
+      impulse += m.getContactPoint(p).getAppliedImpulse();
+    if (impulse > 0) sum[{std::min(a, b), std::max(a, b)}] += impulse;
+  });
   std::vector<PairImpulse> out;
   out.reserve(sum.size());
   for (const auto& [key, value] : sum) out.push_back({key.first, key.second, value});
@@ -244,20 +256,14 @@ std::vector<SimWorld::PairImpulse> SimWorld::LastStepNormalImpulses() const {
 
 std::vector<std::pair<int, int>> SimWorld::TouchingPairs(double distance_m) const {
   std::vector<std::pair<int, int>> out;
-  btDispatcher* dispatcher = impl_->world->getDispatcher();
-  const int num_manifolds = dispatcher->getNumManifolds();
-  for (int m = 0; m < num_manifolds; ++m) {
-    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const int a = ObjectIndexOf(manifold->getBody0());
-    const int b = ObjectIndexOf(manifold->getBody1());
-    if (a < 0 || b < 0 || a == b) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      if (manifold->getContactPoint(p).getDistance() <= distance_m) {
+  ForEachObjectManifold(impl_->world.get(), [&](int a, int b, const btPersistentManifold& m) {
+    for (int p = 0; p < m.getNumContacts(); ++p) {
+      if (m.getContactPoint(p).getDistance() <= distance_m) {
         out.emplace_back(std::min(a, b), std::max(a, b));
         break;
       }
     }
-  }
+  });
   return out;
 }
 
