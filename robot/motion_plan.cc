@@ -209,9 +209,8 @@ struct Queries {
   CollisionQuery free, approach, action;
 };
 
-Queries MakeQueries(const RobotCollisionModel& collision, const Kinematics& kin, const Scene& scene,
-                    const ManipulationTask& task, Hand H_T, const std::vector<int>& rides_on_T,
-                    const ManipulationOptions& options) {
+Queries MakeQueries(const RobotCollisionModel& collision, const ManipulationTask& task, Hand H_T,
+                    const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
   Queries q;
   q.free.margin_m = options.approach_clearance_m;
   q.free.static_margin_m = options.approach_clearance_m;
@@ -227,8 +226,6 @@ Queries MakeQueries(const RobotCollisionModel& collision, const Kinematics& kin,
   q.approach.allowed.push_back({collision.HandLink(H_T), task.target});
   q.action = q.approach;
   q.action.ignored_obstacles = rides_on_T;
-  (void)kin;
-  (void)scene;
   return q;
 }
 
@@ -435,6 +432,33 @@ void Note(PlanFailure stage, const std::string& why, PlanStageResult* r) {
   }
 }
 
+// Transits from the ready pose to q_low (palms at cur): above the pile first (palms at
+// transit height over their low poses, when that pose has a collision-free IK solution), then
+// down; or straight from the ready pose. Appends the segments to plan; false with *why set
+// when OMPL finds no plan.
+bool PlanTransits(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
+                  const Eigen::VectorXd& q_low, const Eigen::Isometry3d cur[2],
+                  const CollisionQuery& free, const ManipulationOptions& options, MotionPlan* plan,
+                  PlanStageResult* stage, std::string* why) {
+  std::optional<Eigen::Isometry3d> X_high[2] = {cur[0], cur[1]};
+  for (int h = 0; h < 2; ++h) {
+    X_high[h]->translation().z() = std::max(cur[h].translation().z(), options.ready_height_m);
+  }
+  const FreeIkResult ik_high = FreeIk(kin, collision, scene, X_high, q_low, free, options);
+  if (ik_high.ok) {
+    auto s = Transit(kin, collision, plan->q_ready, ik_high.q, free, options,
+                     "MoveBody (above the pile)", stage, why);
+    if (!s) return false;
+    plan->segments.push_back(std::move(*s));
+    plan->first_segment_above_pile = true;
+  }
+  auto down = Transit(kin, collision, ik_high.ok ? ik_high.q : plan->q_ready, q_low, free, options,
+                      "MoveBody (down to the preposes)", stage, why);
+  if (!down) return false;
+  plan->segments.push_back(std::move(*down));
+  return true;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
 // palm's way in, the approach and the action (Cartesian, checked). Empty on failure, noted.
 std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
@@ -444,8 +468,13 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
                                      const std::vector<int>& touching_T,
                                      const ManipulationOptions& options, PlanStageResult* stage) {
   const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
-  const Queries queries = MakeQueries(collision, kin, scene, task, at.H_T, rides_on_T, options);
+  const Queries queries = MakeQueries(collision, task, at.H_T, rides_on_T, options);
   std::string why;
+  // A motion that has no checked plan: noted at the `no plan` stage.
+  auto no_plan = [&]() -> std::optional<MotionPlan> {
+    Note(PlanFailure::kNoPlan, why, stage);
+    return std::nullopt;
+  };
   // Key pose: the acting palm at its prepose, the other at the securing approach point (or
   // its idle target, or free).
   std::optional<Eigen::Isometry3d> X_low[2];
@@ -472,27 +501,10 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   if (at.secure) plan.secure_how = at.secure->how;
   Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik_low.q),
                               kin.PalmPose(Hand::kRight, ik_low.q)};
-  // Transits: above the pile (palms at transit height over their low poses, when that pose is
-  // free), then down; or straight from the ready pose.
-  std::optional<Eigen::Isometry3d> X_high[2] = {cur[0], cur[1]};
-  for (int h = 0; h < 2; ++h) {
-    X_high[h]->translation().z() = std::max(cur[h].translation().z(), options.ready_height_m);
+  if (!PlanTransits(kin, collision, scene, ik_low.q, cur, queries.free, options, &plan, stage,
+                    &why)) {
+    return no_plan();
   }
-  const FreeIkResult ik_high =
-      FreeIk(kin, collision, scene, X_high, ik_low.q, queries.free, options);
-  const bool high_ok = ik_high.ok;
-  const Eigen::VectorXd q_mid = high_ok ? ik_high.q : ready.q_ready;
-  if (high_ok) {
-    auto s = Transit(kin, collision, ready.q_ready, ik_high.q, queries.free, options,
-                     "MoveBody (above the pile)", stage, &why);
-    if (!s) return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
-    plan.segments.push_back(std::move(*s));
-    plan.first_segment_above_pile = true;
-  }
-  auto down = Transit(kin, collision, q_mid, ik_low.q, queries.free, options,
-                      "MoveBody (down to the preposes)", stage, &why);
-  if (!down) return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
-  plan.segments.push_back(std::move(*down));
   Eigen::VectorXd q = ik_low.q;
   auto line = [&](const Eigen::Isometry3d to[2], const CollisionQuery& query,
                   const std::string& what, double speed) {
@@ -508,13 +520,13 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   if (at.secure) {
     to[iS] = at.secure->X_WP;
     if (!line(to, queries.free, "MoveBody (securing palm in)", options.palm_speed_mps)) {
-      return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+      return no_plan();
     }
   }
   plan.move_body = static_cast<int>(plan.segments.size());
   to[iT] = at.acting->p_T;
   if (!line(to, queries.approach, "ExecuteAction (approach)", options.approach_palm_speed_mps)) {
-    return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+    return no_plan();
   }
   CollisionQuery action = queries.action;
   if (task.action == ActionType::kLift) {
@@ -532,7 +544,7 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   if (!line(to, action,
             task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
             options.action_palm_speed_mps)) {
-    return Note(PlanFailure::kNoPlan, why, stage), std::nullopt;
+    return no_plan();
   }
   return plan;
 }
