@@ -27,6 +27,15 @@ inline std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
+// A fresh, empty folder ::testing::TempDir() + prefix + name for one test (removed first if a
+// run before left it).
+inline std::string FreshFolder(const std::string& prefix, const std::string& name) {
+  const std::string dir = ::testing::TempDir() + prefix + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // Every file under `root` with its content, by relative path (empty if root is missing).
 inline std::map<std::string, std::string> FileTree(const std::filesystem::path& root) {
   std::map<std::string, std::string> out;

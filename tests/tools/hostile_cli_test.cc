@@ -26,10 +26,7 @@ const std::string kFig3b = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundl
 
 // A fresh folder for one test.
 std::string TempFolder(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "supportbench_hostile_" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::FreshFolder("supportbench_hostile_", name);
 }
 
 // The seven scenes that crashed extract and groundtruth with SIGSEGV (issue 14): finite

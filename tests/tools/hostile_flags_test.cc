@@ -29,10 +29,7 @@ const std::string kFig3b = std::string(SUPPORTBENCH_SOURCE_DIR) + "/scenes/bundl
 
 // A fresh folder for one test.
 std::string TempFolder(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "supportbench_hostile_flags_" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::FreshFolder("supportbench_hostile_flags_", name);
 }
 
 // A flag and the command line it is tried in (the rest of that line is valid and does not
@@ -140,7 +137,7 @@ TEST(HostileFlags, ThreadsAreValidatedByEverySubcommand) {
 TEST(HostileFlags, SeedsAreStrictAndTheSetMustFit) {
   const std::string dir = TempFolder("seeds");
   const std::string out = " --out " + dir + "/out";
-  for (const std::string command :
+  for (const std::string& command :
        {"generate --count 1" + out, "render " + kFig3b + out, "replay" + out}) {
     for (const char* seed : {"-1", "18446744073709551616", "1e3", ""}) {
       SCOPED_TRACE(command + " --seed " + seed);

@@ -42,10 +42,7 @@ const std::string kFig3b = kBundled + "fig3b.json";
 
 // A fresh folder for one test.
 std::string TempFolder(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "supportbench_paths_" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::FreshFolder("supportbench_paths_", name);
 }
 
 // Runs the command line with `env` (NAME=value words, may be empty) in folder `cwd` (empty:
@@ -314,7 +311,7 @@ TEST(HostilePaths, SymlinkLoopInASetFolder) {
   const std::string whole = TempFolder("loop_whole");
   fs::create_directory_symlink(whole + "/scenes", whole + "/scenes");
   for (const std::string& folder : {set, whole}) {
-    for (const std::string command : std::vector<std::string>{"table ", "report ", "perceive "}) {
+    for (const std::string& command : std::vector<std::string>{"table ", "report ", "perceive "}) {
       SCOPED_TRACE(command + folder);
       const auto start = std::chrono::steady_clock::now();
       const auto r =
