@@ -110,16 +110,26 @@ T ParseNumber(const std::string& flag, const std::string& text, NumberRange<T> r
   return value;
 }
 
+// Adds `flag` to `sub`, its text parsed by ParseNumber<T> and handed to `store`, with the
+// type name --help shows. The two AddNumberOption forms below are this with their stores.
+template <typename T, typename Store>
+CLI::Option* AddParsedNumberOption(CLI::App& sub, const std::string& flag, Store store,
+                                   const std::string& help, NumberRange<T> range) {
+  CLI::Option* option = sub.add_option_function<std::string>(
+      flag,
+      [flag, store, range](const std::string& text) { store(ParseNumber<T>(flag, text, range)); },
+      help);
+  option->type_name(std::is_floating_point_v<T> ? "FLOAT" : std::is_unsigned_v<T> ? "UINT" : "INT");
+  return option;
+}
+
 // Adds `flag` to `sub`, parsed by ParseNumber into `*value` (whose current value is the
 // default shown in --help). Returns the option for further settings (->required()).
 template <typename T>
 CLI::Option* AddNumberOption(CLI::App& sub, const std::string& flag, T* value,
                              const std::string& help, NumberRange<T> range = {}) {
-  CLI::Option* option = sub.add_option_function<std::string>(
-      flag,
-      [flag, value, range](const std::string& text) { *value = ParseNumber<T>(flag, text, range); },
-      help);
-  option->type_name(std::is_floating_point_v<T> ? "FLOAT" : std::is_unsigned_v<T> ? "UINT" : "INT");
+  CLI::Option* option = AddParsedNumberOption<T>(
+      sub, flag, [value](T v) { *value = v; }, help, range);
   option->default_str(NumberText(*value));
   return option;
 }
@@ -128,12 +138,8 @@ CLI::Option* AddNumberOption(CLI::App& sub, const std::string& flag, T* value,
 template <typename T>
 CLI::Option* AddNumberOption(CLI::App& sub, const std::string& flag, std::optional<T>* value,
                              const std::string& help, NumberRange<T> range = {}) {
-  CLI::Option* option = sub.add_option_function<std::string>(
-      flag,
-      [flag, value, range](const std::string& text) { *value = ParseNumber<T>(flag, text, range); },
-      help);
-  option->type_name(std::is_floating_point_v<T> ? "FLOAT" : std::is_unsigned_v<T> ? "UINT" : "INT");
-  return option;
+  return AddParsedNumberOption<T>(
+      sub, flag, [value](T v) { *value = v; }, help, range);
 }
 
 // --threads N, 0 (all cores) to kMaxThreads, for every subcommand that has it.
