@@ -162,7 +162,8 @@ struct RunLimits {
   int window_steps = 1;  // the force window
   int sample_steps = 1;  // between quiet-window samples
   int window_samples = 2;
-  double quiet_m = 0, quiet_rad = 0, move_m = 0, move_rad = 0;
+  double quiet_m = 0, quiet_rad = 0;
+  MotionThresholds motion;
 };
 
 RunLimits LimitsOf(const GroundTruthOptions& options) {
@@ -176,8 +177,7 @@ RunLimits LimitsOf(const GroundTruthOptions& options) {
       1 + std::max(1, static_cast<int>(std::lround(options.quiet_s / options.quiet_sample_s)));
   l.quiet_m = 1e-3 * options.quiet_move_mm;
   l.quiet_rad = options.quiet_deg * M_PI / 180.0;
-  l.move_m = 1e-3 * options.move_mm;
-  l.move_rad = options.move_deg * M_PI / 180.0;
+  l.motion = options.motion();
   return l;
 }
 
@@ -235,11 +235,12 @@ RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool
       const Eigen::Isometry3d X = sim.X_WB(i);
       const Eigen::Isometry3d& X0 = X_WB0[k];
       const double d = (X.translation() - X0.translation()).norm();
-      const double a = Eigen::AngleAxisd(X0.linear().transpose() * X.linear()).angle();
+      const double a_deg =
+          Eigen::AngleAxisd(X0.linear().transpose() * X.linear()).angle() * 180.0 / M_PI;
       Motion& motion = result.simulated_motions[k];
       motion.move_mm = std::max(motion.move_mm, 1e3 * d);
-      motion.rot_deg = std::max(motion.rot_deg, a * 180.0 / M_PI);
-      if (d > limits.move_m || a > limits.move_rad) motion.moved = decided[k] = true;
+      motion.rot_deg = std::max(motion.rot_deg, a_deg);
+      if (limits.motion.Moved(d, a_deg)) motion.moved = decided[k] = true;
       if (!decided[k]) all_decided = false;
       // Every object still on the scene is watched, moved ones too: a knock-on fall (A
       // removed, B slides, C falls off B) can start after the undecided objects were quiet.

@@ -12,6 +12,7 @@
 #include "core/deadline.h"
 #include "core/geometry.h"
 #include "core/graph.h"
+#include "sim/motion_thresholds.h"
 #include "sim/world.h"
 
 namespace supportbench {
@@ -72,6 +73,8 @@ struct GroundTruthOptions {
   Deadline deadline;
   WorldOptions world;
 
+  // move_mm and move_deg as the shared definition of "moved" (sim/motion_thresholds.h).
+  MotionThresholds motion() const { return {1e-3 * move_mm, move_deg}; }
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;
 };

@@ -142,8 +142,7 @@ SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOpti
   const int n = sim.num_objects();
   const GroundTruthOptions& gt = options.gt;
   const int steps = std::max(1, static_cast<int>(std::lround(horizon_s / gt.world.time_step_s)));
-  const double move_m = 1e-3 * gt.move_mm;
-  const double move_rad = gt.move_deg * M_PI / 180.0;
+  const MotionThresholds motion = gt.motion();
   const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
   const double table_top = LowestStaticTop(scene);
   std::vector<bool> moved(n, false);
@@ -160,8 +159,9 @@ SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOpti
       const Eigen::Isometry3d X_WB = sim.X_WB(i);
       const Eigen::Isometry3d X_WB0 = scene.objects[i].X_WB();
       const double d = (X_WB.translation() - X_WB0.translation()).norm();
-      const double a = Eigen::AngleAxisd(X_WB0.linear().transpose() * X_WB.linear()).angle();
-      if (d > move_m || a > move_rad) moved[i] = true;
+      const double a_deg =
+          Eigen::AngleAxisd(X_WB0.linear().transpose() * X_WB.linear()).angle() * 180.0 / M_PI;
+      if (motion.Moved(d, a_deg)) moved[i] = true;
     }
     if (!exploded.empty() || !fell.empty()) {
       result.status = exploded.empty() ? SettleStatus::kOffTable : SettleStatus::kExploded;

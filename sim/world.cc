@@ -222,19 +222,35 @@ Eigen::Vector3d SimWorld::w_WB(int index) const {
 
 namespace {
 
-// Calls visit(a, b, manifold) for every contact manifold between two distinct scene objects
-// (scene indices a, b in the manifold's body order).
+// Calls visit(a, b, manifold) for every contact manifold of the world, a and b the scene
+// indices of its bodies in the manifold's order (-1 for a body that is no scene object).
 template <typename Visit>
-void ForEachObjectManifold(btDynamicsWorld* world, Visit&& visit) {
+void ForEachManifold(btDynamicsWorld* world, Visit&& visit) {
   btDispatcher* dispatcher = world->getDispatcher();
   const int num_manifolds = dispatcher->getNumManifolds();
   for (int m = 0; m < num_manifolds; ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const int a = SimWorld::ObjectIndexOf(manifold->getBody0());
-    const int b = SimWorld::ObjectIndexOf(manifold->getBody1());
-    if (a < 0 || b < 0 || a == b) continue;
-    visit(a, b, *manifold);
+    visit(SimWorld::ObjectIndexOf(manifold->getBody0()),
+          SimWorld::ObjectIndexOf(manifold->getBody1()), *manifold);
   }
+}
+
+// Calls visit(a, b, manifold) for every contact manifold between two distinct scene objects
+// (scene indices a, b in the manifold's body order).
+template <typename Visit>
+void ForEachObjectManifold(btDynamicsWorld* world, Visit&& visit) {
+  ForEachManifold(world, [&](int a, int b, const btPersistentManifold& manifold) {
+    if (a < 0 || b < 0 || a == b) return;
+    visit(a, b, manifold);
+  });
+}
+
+// Whether a manifold holds a contact point closer than distance_m.
+bool Closer(const btPersistentManifold& m, double distance_m) {
+  for (int p = 0; p < m.getNumContacts(); ++p) {
+    if (m.getContactPoint(p).getDistance() < distance_m) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -263,6 +279,16 @@ std::vector<std::pair<int, int>> SimWorld::TouchingPairs(double distance_m) cons
         break;
       }
     }
+  });
+  return out;
+}
+
+std::vector<SimWorld::ObjectTouch> SimWorld::ObjectTouches(double distance_m) const {
+  std::vector<ObjectTouch> out;
+  ForEachManifold(impl_->world.get(), [&](int a, int b, const btPersistentManifold& m) {
+    if ((a < 0 && b < 0) || !Closer(m, distance_m)) return;
+    if (a >= 0) out.push_back({a, b, m.getBody1()});
+    if (b >= 0) out.push_back({b, a, m.getBody0()});
   });
   return out;
 }

@@ -95,6 +95,19 @@ class SimWorld {
   // most `distance_m` apart after the last step, in manifold order (a pair may repeat).
   std::vector<std::pair<int, int>> TouchingPairs(double distance_m) const;
 
+  // One body touching a scene object: another scene object (other_object >= 0) or a body of
+  // the world that stands for none (other_object == -1, e.g. a robot link; `other` says which).
+  struct ObjectTouch {
+    int object = -1;        // scene index
+    int other_object = -1;  // scene index of `other`, or -1
+    const btCollisionObject* other = nullptr;
+  };
+  // What touches each scene object after the last step: for every contact manifold with a
+  // point closer than distance_m (strictly) and a scene object on at least one side, one entry
+  // per side that is a scene object, body 0's side first, in manifold order (a pair may
+  // repeat). Unlike TouchingPairs, bodies that are not scene objects are included.
+  std::vector<ObjectTouch> ObjectTouches(double distance_m) const;
+
   // The scene with every included object at its current simulated pose.
   Scene CurrentScene() const;
 

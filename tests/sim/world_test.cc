@@ -5,6 +5,10 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+#include <utility>
+
 #include "tests/sim/test_scenes.h"
 
 namespace supportbench {
@@ -75,6 +79,54 @@ TEST(WorldTest, BitIdenticalRuns) {
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(a.X_WB(i).matrix(), b.X_WB(i).matrix());
   }
+}
+
+// What touches each object: both sides of every touching object pair (the pairs
+// TouchingPairs finds), and a body that is no scene object (a static box standing for a robot
+// link, pressed against C's side), named by its pointer; a body a metre away touches nothing,
+// and nothing is closer than -1 m.
+TEST(WorldTest, ObjectTouchesNamesEveryBodyOnAnObject) {
+  const Scene s = testing::Stack3();
+  SimWorld sim(s, WorldOptions{});
+  auto make_link = [](const Eigen::Vector3d& p_W) {
+    static btBoxShape shape(btVector3(0.02, 0.02, 0.02));
+    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, &shape);
+    ci.m_startWorldTransform.setIdentity();
+    ci.m_startWorldTransform.setOrigin(btVector3(p_W.x(), p_W.y(), p_W.z()));
+    return std::make_unique<btRigidBody>(ci);
+  };
+  // C spans x in [-0.05, 0.05]: the link's face sits 0.5 mm into it.
+  const auto link = make_link({0.0695, 0, 0.25});
+  const auto far = make_link({1.5, 0, 0.25});
+  sim.world()->addRigidBody(link.get());
+  sim.world()->addRigidBody(far.get());
+  sim.Step(2);  // pairs with a static body have manifolds from the second step on
+  const std::vector<SimWorld::ObjectTouch> touches = sim.ObjectTouches(0.002);
+  std::set<std::pair<int, int>> object_pairs;
+  int link_on_C = 0;
+  for (const SimWorld::ObjectTouch& t : touches) {
+    ASSERT_GE(t.object, 0);
+    EXPECT_NE(t.other, far.get());
+    EXPECT_NE(t.other, sim.body(t.object));
+    if (t.other_object >= 0) {
+      EXPECT_EQ(t.other, sim.body(t.other_object));
+      object_pairs.insert({t.object, t.other_object});
+    } else {
+      EXPECT_EQ(t.other, link.get());
+      EXPECT_EQ(t.object, 3);
+      ++link_on_C;
+    }
+  }
+  EXPECT_EQ(link_on_C, 1);
+  // table-A, A-B, B-C, each from both sides.
+  const std::set<std::pair<int, int>> expected = {{0, 1}, {1, 0}, {1, 2}, {2, 1}, {2, 3}, {3, 2}};
+  EXPECT_EQ(object_pairs, expected);
+  for (const auto& [a, b] : sim.TouchingPairs(0.002)) {
+    EXPECT_TRUE(object_pairs.count({a, b}) && object_pairs.count({b, a})) << a << " " << b;
+  }
+  EXPECT_TRUE(sim.ObjectTouches(-1.0).empty());
+  sim.world()->removeRigidBody(far.get());
+  sim.world()->removeRigidBody(link.get());
 }
 
 }  // namespace
