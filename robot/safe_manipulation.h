@@ -9,6 +9,14 @@
 //   MoveBody(q_Body); FT = CreateFilteredForceTorqueSensor(H_S); ExecuteAction(a, p_T)
 //   FT.MaxForceValue > F_max ? E_new = E u {(H_S, S)} : E_corr = E \ {(T, S)}
 //
+// The stages, each in its own file and returning its own type (robot/README.md):
+//   Decide   robot/decide.h       refuse, one hand or Algorithm 1            -> Decision
+//   Plan     robot/motion_plan.h  arm, palm poses, IK, collision-free paths  -> PlanStageResult
+//            robot/secure_pose.h  the securing palm's pose                   -> SecurePose
+//   Execute  robot/execute.h      the simulated run and the sensor           -> Execution
+//   Assess   robot/assess.h       outcome per object, Algorithm 1's graphs   -> Assessment
+// This header holds the task, the options and the result, and Manipulate, which runs them.
+//
 // The robot (robot_model.h, every link colliding) is added to a SimWorld built from the scene;
 // joint motors track minimum-jerk joint paths from the Plan stage (robot/motion_plan.h):
 // OMPL joint-space transits and straight Cartesian palm lines for the securing palm's way in,
@@ -32,7 +40,9 @@
 #include "robot/median_filter.h"
 #include "robot/motion_planner.h"
 #include "robot/robot_description.h"
+#include "robot/secure_pose.h"
 #include "robot/wrist_sensor.h"
+#include "sim/motion_thresholds.h"
 #include "sim/world.h"
 
 namespace supportbench {
@@ -49,23 +59,6 @@ ManipulationMode ParseManipulationMode(const std::string& name);
 
 // "hand_left" / "hand_right": the hand's node name in support graphs and touch lists.
 std::string HandNodeName(Hand hand);
-
-// Named parameters of CalculateSecurePose (metres unless stated).
-struct SecurePoseConfig {
-  double supporter_band_m = 0.01;  // an object whose top is this close to S's bottom supports S
-  double grid_step_m = 0.004;      // grid over S's footprint for the covered centroid
-  double balanced_m = 0.005;       // tip direction shorter than this: tip away from T
-  double min_uncovered_fraction = 0.05;  // less overhang than this: stand beside S
-  double edge_margin_m = 0.01;           // palm kept this far inside S and off the supporters' edge
-  double clearance_m = 0.005;            // hand kept this far from every object but S
-  double approach_step_m = 0.01;         // step when sliding the palm out from under S
-  double approach_max_m = 0.6;           // longest slide out from under S
-  double approach_outside_m = 0.02;      // approach point clears S's footprint by this
-  double beside_floor_m = 0.01;          // palm beside S: its lower edge this far above z = 0
-  double beside_approach_m = 0.08;       // approach point this far out from the beside pose
-  // Throws std::invalid_argument naming the field and value.
-  void Validate() const;
-};
 
 // What to do: lift `target` off `from` or push `target` on `from` along direction_W.
 struct ManipulationTask {
@@ -147,6 +140,9 @@ struct ManipulationOptions {
   double moved_m = 0.01;
   double moved_deg = 5.0;
   double touch_distance_m = 0.002;
+  // moved_m and moved_deg as the definition of "moved" the ground truth shares
+  // (sim/motion_thresholds.h).
+  MotionThresholds motion_thresholds() const { return {moved_m, moved_deg}; }
   // Lift succeeded if the target rose at least this fraction of lift_height_m; push if it
   // moved at least this fraction of push_distance_m along the direction.
   double success_fraction = 0.7;
@@ -175,14 +171,6 @@ struct ObjectOutcome {
   // the target and the securing hand touching the secured object.
   bool robot_contact = false;
   std::vector<std::string> touches;  // ids (scene ids, "hand_left", "hand_right"), sorted
-};
-
-// A securing pose: palm pose, the points the palm may approach it from (outside S at the same
-// height, reached by a clear straight path; best first) and how it was chosen.
-struct SecurePose {
-  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Vector3d> approaches_W;
-  std::string how;  // "under the overhang" / "beside"
 };
 
 // One planned or executed motion phase.
@@ -236,16 +224,6 @@ struct ManipulationResult {
 // lies right of the base, i.e. y_B < 0); the other hand secures. Returns {H_T, H_S}.
 std::pair<Hand, Hand> ChooseHands(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WT);
 
-// CalculateSecurePose: palm up, secure_gap_m under the part of S's footprint that its
-// supporters (objects below S touching it, other than T) do not cover, on the side S would tip
-// to (its centroid's side of the covered region; ties: away from T). When nothing overhangs or
-// there is no room under S, the palm stands beside S, facing it, secure_gap_m away, on the side
-// away from T. `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W). Approaches
-// are tried from the robot's side, from beyond the overhang and from the securing hand's side;
-// only those whose straight path under S is clear of other objects are kept.
-SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
-                               double finger_yaw_rad, const ManipulationOptions& options);
-
 // CalculateTargetPose: lift -> palm down on top of T (grasp_clearance_m above it); push -> palm
 // facing along the direction, at T's face opposite the direction, at T's centre height (raised
 // to keep the hand above T's supporter), push_clearance_m short of it.
@@ -260,10 +238,10 @@ Eigen::Isometry3d CalculatePrepose(const ManipulationTask& task, const Eigen::Is
 Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 
 // Runs the task on `scene` with the decisions `graph` (the strategy's estimate, nodes in scene
-// order) implies: Decide, PlanMotions, Execute, UpdateGraphs, AssessOutcome. Throws
-// std::invalid_argument for bad indices or options, a static or unknown target, a push
-// direction without horizontal part, and kSafe with no object to secure (neither
-// task.secure nor the check names one).
+// order) implies: Decide, Plan (PlanManipulation), Execute, ReadSensor, AssessOutcome and
+// UpdateGraphs. Throws std::invalid_argument for bad indices or options, a static or unknown
+// target, a push direction without horizontal part, and kSafe with no object to secure
+// (neither task.secure nor the check names one).
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
                               const ManipulationOptions& options = {});

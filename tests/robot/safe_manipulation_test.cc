@@ -1,4 +1,6 @@
-// Algorithm 1 in simulation (robot/safe_manipulation.h) on the validation scenes, with the
+// Manipulate, the stages run together (robot/safe_manipulation.h; each stage's own tests are
+// tests/robot/decide_test.cc, motion_plan_test.cc, secure_pose_test.cc, assess_test.cc).
+// Algorithm 1 in simulation on the validation scenes, with the
 // outcomes pinned (not compared with another simulation): counterweight scenes, S falls when
 // run one-handed and is caught and detected when run safe; shifted scenes, S stays put either
 // way and G_corr drops the uncertain edge. Unreachable targets are reported infeasible.
@@ -227,7 +229,7 @@ TEST(SafeManipulation, RefusedActionIsNotExecuted) {
   EXPECT_FALSE(r.executed);
   EXPECT_NE(r.why.find("refused"), std::string::npos) << r.why;
   EXPECT_EQ(r.simulated_s, 0);
-  EXPECT_GE(r.wall_s, 0);
+  EXPECT_TRUE(r.trace.empty());
 }
 
 TEST(SafeManipulation, BadTasksThrowNamingTheValue) {
@@ -253,15 +255,6 @@ TEST(SafeManipulation, BadTasksThrowNamingTheValue) {
   push.direction_W = Eigen::Vector3d::Zero();
   EXPECT_NE(message(push, ManipulationMode::kAuto, graph).find("no horizontal part"),
             std::string::npos);
-  // Safe mode on a graph without doubts: nothing to secure.
-  ExtractorOptions n;
-  n.strategy = Strategy::Parse("a10N");
-  ManipulationTask lift;
-  lift.target = scene.IndexOf("B");
-  lift.from = scene.IndexOf("A");
-  EXPECT_NE(message(lift, ManipulationMode::kSafe, ExtractSupport(scene, n).graph)
-                .find("names no object to secure"),
-            std::string::npos);
 }
 
 // Options and indices are validated as every config is (core/check.h): the field, what it
@@ -279,10 +272,6 @@ TEST(SafeManipulation, OptionsAndIndicesThrowNamingTheField) {
   o.speed_fraction = 1.5;
   EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
                      "ManipulationOptions: speed_fraction must be in (0, 1], got 1.5");
-  o = ManipulationOptions{};
-  o.secure.grid_step_m = 0;
-  EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
-                     "SecurePoseConfig: grid_step_m must be finite and > 0, got 0");
   const Scene scene = Bundled("vl_shifted");
   ManipulationTask task;
   task.target = 9;
@@ -297,26 +286,6 @@ TEST(SafeManipulation, ChooseHandsBySideOfTheBase) {
   EXPECT_EQ(ChooseHands(X_WB, {0, -0.1, 0.1}).first, Hand::kRight);
   EXPECT_EQ(ChooseHands(X_WB, {0, -0.1, 0.1}).second, Hand::kLeft);
   EXPECT_EQ(ChooseHands(X_WB, {0, 0.1, 0.1}).first, Hand::kLeft);
-}
-
-TEST(SafeManipulation, SecurePoseIsPalmUpUnderTheOverhang) {
-  const Scene scene = Bundled("vl_counterweight");
-  const ManipulationOptions options;
-  const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
-  const SecurePose p = CalculateSecurePose(scene, A, B, Hand::kLeft, 0.0, options);
-  EXPECT_EQ(p.how, "under the overhang");
-  EXPECT_NEAR(p.X_WP.linear().col(2).dot(Eigen::Vector3d::UnitZ()), 1.0, 1e-12);
-  // A's bottom is at z = 0.12; its overhang is y in [-0.05, 0.23] (C ends at y = -0.05).
-  EXPECT_NEAR(p.X_WP.translation().z(), 0.12 - options.secure_gap_m, 1e-9);
-  EXPECT_GT(p.X_WP.translation().y() - 0.045, -0.05 + 0.01);
-  EXPECT_LT(p.X_WP.translation().y(), 0.23);
-  // First approach: from the robot's side (-x), out of A's footprint (x >= -0.2) by 2 cm.
-  ASSERT_FALSE(p.approaches_W.empty());
-  EXPECT_LT(p.approaches_W[0].x(), -0.2 - 0.02 - 0.07 + 1e-9);
-  EXPECT_NEAR(p.approaches_W[0].y(), p.X_WP.translation().y(), 1e-9);
-  // Nothing overhangs a box standing on the table: beside it.
-  const SecurePose q = CalculateSecurePose(scene, scene.IndexOf("C"), B, Hand::kLeft, 0.0, options);
-  EXPECT_EQ(q.how, "beside");
 }
 
 TEST(SafeManipulation, TargetPoseAndPrepose) {

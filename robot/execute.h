@@ -1,0 +1,145 @@
+// The Execute stage of a manipulation (robot/safe_manipulation.h runs Decide -> Plan ->
+// Execute -> Assess): the simulated run. The robot (robot_model.h, every link colliding) joins
+// a SimWorld built from the scene; its joint motors track minimum-jerk joint paths through the
+// Plan stage's segments (robot/motion_plan.h). MoveBody, the securing hand's filtered sensor
+// switched on before the action, ExecuteAction (approach, weld when lifting, raise or push),
+// then observation until the heap is at rest.
+//
+// Frames: W world. Units SI; filter values in filter units (newtons / scale_N_per_unit).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "robot/motion_plan.h"
+#include "robot/safe_manipulation.h"
+#include "sim/world.h"
+
+class btMultiBodyFixedConstraint;
+
+namespace supportbench {
+
+class RobotModel;              // robot/robot_model.h
+class WristSensor;             // robot/wrist_sensor.h
+class MedianDerivativeFilter;  // robot/median_filter.h
+
+// A joint path through waypoints, timed by a minimum-jerk profile along its whole length:
+// arc length in seconds at the velocity limit, scaled so that neither the joints exceed
+// speed_fraction of their limits nor the palm palm_speed_mps at the profile's peak (1.875
+// times its mean); at least 0.3 s.
+class JointPath {
+ public:
+  // @pre q is not empty, every entry and velocity_limit of one size, limits > 0.
+  JointPath(std::vector<Eigen::VectorXd> q, const Eigen::VectorXd& velocity_limit,
+            double speed_fraction, double palm_length_m, double palm_speed_mps, double t0_s);
+  double end_time_s() const { return t0_s_ + duration_s_; }
+  // Position and velocity at time t_s (held at the ends outside [t0, end]).
+  void At(double t_s, Eigen::VectorXd* q, Eigen::VectorXd* qd) const;
+
+ private:
+  std::vector<Eigen::VectorXd> q_;
+  std::vector<double> s_;  // arc length at each waypoint
+  double t0_s_;
+  double duration_s_ = 0;
+};
+
+// One run: the scene world, the robot in it, the securing hand's sensor and filter, the weld
+// of a lifted target, and which robot parts touched each object so far. Every step records
+// the robot's contacts (closer than touch_distance_m) and, with the sensor on, one sensor
+// update and filter push. Every body is kept awake.
+class Run {
+ public:
+  Run(const Scene& scene, const ManipulationOptions& options);
+  ~Run();
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+
+  SimWorld& sim() { return sim_; }
+  const SimWorld& sim() const { return sim_; }
+  RobotModel& robot() { return *robot_; }
+  const Kinematics& kin() const;
+
+  // Places the robot at q (before anything moves).
+  void Reset(const Eigen::VectorXd& q);
+  // Tracks a planned segment with the motors, then holds its end for hold_s; appends the
+  // phase it ran.
+  void Track(const Segment& seg, std::vector<MotionPhase>* phases);
+  // Holds the current joint goal for `seconds`.
+  void Hold(double seconds);
+  // Holds the current joint goal for at most max_s: ends, no earlier than min_observe_s, at
+  // the end of a rest_window_s window over which no object moved faster than rest_speed_mps
+  // or turned faster than rest_deg_per_s on average (pose change over the window: per-step
+  // velocities of resting bodies jitter in Bullet).
+  void Observe(double max_s);
+
+  // Per object: robot parts that touched it so far (HandBit of each hand, 4 for other links).
+  const std::vector<unsigned>& robot_contacts() const { return robot_contacts_; }
+  static unsigned HandBit(Hand hand) { return hand == Hand::kLeft ? 1u : 2u; }
+  // Names of everything touching each scene object now: scene ids, "hand_left",
+  // "hand_right", or "robot" for any other link.
+  std::vector<std::set<std::string>> Touches(const Scene& scene) const;
+
+  // Switches the filtered sensor on at the securing hand.
+  void StartSensor(Hand hand);
+  const MedianDerivativeFilter* filter() const { return filter_.get(); }
+  const std::vector<ForceTraceSample>& trace() const { return trace_; }
+  double detection_time_s() const { return detection_time_s_; }
+
+  // Welds object `index` to the palm of `hand` at their current relative pose.
+  void Weld(Hand hand, int index);
+  int welded() const { return welded_; }
+
+ private:
+  std::vector<Eigen::Isometry3d> Poses() const;
+  // The robot part a body is: its HandBit, or 4 for any other link.
+  unsigned PartBit(const btCollisionObject* part) const;
+  void RecordRobotContacts();
+  void Step();
+
+  ManipulationOptions options_;
+  SimWorld sim_;
+  std::unique_ptr<RobotModel> robot_;
+  Eigen::VectorXd q_;
+  std::unique_ptr<WristSensor> sensor_;
+  std::unique_ptr<MedianDerivativeFilter> filter_;
+  std::vector<ForceTraceSample> trace_;
+  double detection_time_s_ = -1;
+  std::unique_ptr<btMultiBodyFixedConstraint> weld_;
+  int welded_ = -1;
+  std::vector<unsigned> robot_contacts_;
+};
+
+// What the Execute stage ran: its motion phases, when ExecuteAction started (simulated s) and
+// how the securing pose was chosen.
+struct Execution {
+  bool executed = false;
+  std::vector<MotionPhase> phases;
+  double action_start_s = 0;
+  std::string secure_how;
+};
+
+// Execute: MoveBody (its first transit skipped when options.start_above_pile allows),
+// CreateFilteredForceTorqueSensor(H_S) when S >= 0, filled for filter.w +
+// filter_warmup_extra samples before the action starts, ExecuteAction(a, p_T) with the acting
+// hand plan.acting (approach, weld when lifting, raise or push), then observation.
+Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
+                  const ManipulationTask& task, int S, Hand H_S,
+                  const ManipulationOptions& options);
+
+// The securing hand's filter after the run: peak (filter units and newtons), whether it
+// crossed F_max, when it first detected, and the trace. Without a sensor (one hand) the peak
+// is 0, nothing is detected (detection_time_s -1) and the trace is empty.
+struct SensorReading {
+  double peak_filtered_force_units = 0;
+  double peak_filtered_force_N = 0;
+  double F_max_N = 0;
+  bool fall_detected = false;
+  double detection_time_s = -1;
+  std::vector<ForceTraceSample> trace;
+};
+SensorReading ReadSensor(const Run& run, const ManipulationOptions& options);
+
+}  // namespace supportbench

@@ -1,0 +1,232 @@
+#include "robot/secure_pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/check.h"
+#include "robot/manipulation_geometry.h"
+#include "robot/safe_manipulation.h"
+
+namespace supportbench {
+namespace {
+
+using namespace manipulation;  // NOLINT: the shared palm and extent helpers
+using Vec2 = Eigen::Vector2d;
+using Polygon = Polygon2;
+
+// The object's vertical projection onto the table plane (core/ud.h; gravity is -z_W here).
+Polygon Footprint(const Object& o) { return ProjectToGround(o, Eigen::Vector3d(0, 0, -1), 48); }
+
+// Corners and edge samples of the hand's footprint (palm up or palm down, fingers along f).
+Polygon HandFootprint(const Vec2& c, const Vec2& f) {
+  const Vec2 s(-f.y(), f.x());
+  Polygon out;
+  for (int i = -2; i <= 2; ++i) {
+    for (int j = -2; j <= 2; ++j) {
+      out.push_back(c + f * (kHandHalfLength_m * i / 2.0) + s * (kHandHalfWidth_m * j / 2.0));
+    }
+  }
+  return out;
+}
+
+// Whether the hand (palm up, fingers f, palm at height z) centred at c stays clear of every
+// object but S by clearance_m; z_top raises the checked band (vertical descents).
+bool HandClearUnder(const Scene& scene, int secured, const Vec2& c, const Vec2& f, double z,
+                    double z_top, const SecurePoseConfig& cfg) {
+  const Polygon hand_foot = HandFootprint(c, f);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == secured) continue;
+    const Object& o = scene.objects[j];
+    if (MaxZ(o) + cfg.clearance_m < z - kHandThickness_m || MinZ(o) - cfg.clearance_m > z_top) {
+      continue;
+    }
+    const Polygon foot = Footprint(o);
+    for (const Vec2& p : hand_foot) {
+      if (Inside(foot, p, cfg.clearance_m)) return false;
+    }
+  }
+  return true;
+}
+
+// Grid centroids over S's footprint: of the whole, of the part the supporters cover, and the
+// number of grid points in each.
+struct Coverage {
+  Vec2 sum_all = Vec2::Zero(), sum_cov = Vec2::Zero();
+  int n_all = 0, n_cov = 0;
+};
+
+Coverage CoverageOf(const SupportOfS& a, double grid_step_m) {
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const Vec2& p : a.foot_S) {
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  Coverage out;
+  for (double x = x0 + grid_step_m / 2; x < x1; x += grid_step_m) {
+    for (double y = y0 + grid_step_m / 2; y < y1; y += grid_step_m) {
+      const Vec2 p(x, y);
+      if (!Inside(a.foot_S, p)) continue;
+      out.sum_all += p, ++out.n_all;
+      bool covered = false;
+      for (const Polygon& f : a.supporters) covered = covered || Inside(f, p);
+      if (covered) out.sum_cov += p, ++out.n_cov;
+    }
+  }
+  return out;
+}
+
+// The palm centre under S's overhang for fingers along f: as far out along u (s_star from the
+// covered centroid) as the hand fits inside S's footprint (whose farthest point along u is
+// s_far), but clear of the supporters' edge; the lateral offset of S's centroid from the
+// covered centroid is kept.
+struct PalmUnderS {
+  Vec2 p = Vec2::Zero();
+  double s_star = 0, s_far = 0;
+};
+
+PalmUnderS PalmUnder(const SupportOfS& a, const Vec2& f, const SecurePoseConfig& cfg) {
+  const Vec2& u = a.u;
+  // The hand's half extent along u.
+  const double h_u = std::abs(f.dot(u)) * kHandHalfLength_m +
+                     std::abs(f.x() * u.y() - f.y() * u.x()) * kHandHalfWidth_m;
+  PalmUnderS out;
+  double s_edge = -1e9;
+  out.s_far = -1e9;
+  for (const Vec2& p : a.foot_S) out.s_far = std::max(out.s_far, (p - a.c_cov).dot(u));
+  for (const Polygon& f_sup : a.supporters) {
+    for (const Vec2& p : f_sup) {
+      if (Inside(a.foot_S, p, cfg.edge_margin_m)) s_edge = std::max(s_edge, (p - a.c_cov).dot(u));
+    }
+  }
+  if (s_edge < -1e8) s_edge = 0;
+  out.s_star = std::max(out.s_far - h_u - cfg.edge_margin_m, s_edge + h_u + cfg.edge_margin_m);
+  const Vec2 lateral = (a.c_S - a.c_cov) - (a.c_S - a.c_cov).dot(u) * u;
+  out.p = a.c_cov + lateral + out.s_star * u;
+  return out;
+}
+
+// The approach points of a palm under S at p_palm (height z_palm, fingers f): per direction
+// (from the robot, beyond the overhang, from the securing hand's side), the end of a clear
+// slide out along it until the hand clears S's footprint, if the descent there is clear too.
+std::vector<Eigen::Vector3d> ApproachesUnder(const Scene& scene, int secured, const SupportOfS& a,
+                                             const Vec2& p_palm, double z_palm, const Vec2& f,
+                                             Hand hand, const ManipulationOptions& options) {
+  const SecurePoseConfig& cfg = options.secure;
+  const Eigen::Vector3d back_W = -(options.X_WB.linear() * Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d side_W =
+      options.X_WB.linear() * Eigen::Vector3d::UnitY() * (hand == Hand::kLeft ? 1.0 : -1.0);
+  std::vector<Eigen::Vector3d> out;
+  for (const Vec2& v : {Vec2(back_W.x(), back_W.y()).normalized(), a.u,
+                        Vec2(side_W.x(), side_W.y()).normalized()}) {
+    bool ok = true;
+    double t = 0;
+    for (; t < cfg.approach_max_m && ok; t += cfg.approach_step_m) {
+      const Vec2 c = p_palm + t * v;
+      ok = HandClearUnder(scene, secured, c, f, z_palm, z_palm, cfg);
+      bool outside = true;
+      for (const Vec2& p : HandFootprint(c, f)) {
+        outside = outside && !Inside(a.foot_S, p, cfg.approach_outside_m);
+      }
+      if (outside) break;
+    }
+    const Vec2 end = p_palm + t * v;
+    if (ok && t < cfg.approach_max_m &&
+        HandClearUnder(scene, secured, end, f, z_palm, options.ready_height_m, cfg)) {
+      out.emplace_back(end.x(), end.y(), z_palm);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void SecurePoseConfig::Validate() const {
+  const std::pair<const char*, double> fields[] = {
+      {"supporter_band_m", supporter_band_m},
+      {"grid_step_m", grid_step_m},
+      {"balanced_m", balanced_m},
+      {"edge_margin_m", edge_margin_m},
+      {"clearance_m", clearance_m},
+      {"approach_step_m", approach_step_m},
+      {"approach_max_m", approach_max_m},
+      {"approach_outside_m", approach_outside_m},
+      {"beside_floor_m", beside_floor_m},
+      {"beside_approach_m", beside_approach_m},
+      {"min_uncovered_fraction", min_uncovered_fraction}};
+  for (const auto& [name, v] : fields) {
+    ThrowUnless(v > 0 && std::isfinite(v), std::string("SecurePoseConfig: ") + name,
+                "finite and > 0", v);
+  }
+}
+
+SupportOfS AnalyseSupport(const Scene& scene, int secured, int target, const SecurePoseConfig& c) {
+  const Object& S = scene.objects[secured];
+  SupportOfS out;
+  out.foot_S = Footprint(S);
+  out.z_bottom_S = MinZ(S);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == secured || j == target) continue;
+    const double top = MaxZ(scene.objects[j]);
+    if (std::abs(top - out.z_bottom_S) < c.supporter_band_m) {
+      out.supporters.push_back(Footprint(scene.objects[j]));
+    }
+  }
+  const Coverage cov = CoverageOf(out, c.grid_step_m);
+  out.c_S = cov.n_all ? Vec2(cov.sum_all / cov.n_all) : Vec2(S.position_WB.x(), S.position_WB.y());
+  const Vec2 p_T(scene.objects[target].position_WB.x(), scene.objects[target].position_WB.y());
+  out.uncovered_fraction = cov.n_all ? 1.0 - static_cast<double>(cov.n_cov) / cov.n_all : 0.0;
+  Vec2 u = cov.n_cov ? Vec2(out.c_S - cov.sum_cov / cov.n_cov) : Vec2(out.c_S - p_T);
+  if (u.norm() < c.balanced_m) u = out.c_S - p_T;
+  if (u.norm() < 1e-6) u = Vec2(0, 1);
+  out.u = u.normalized();
+  out.c_cov = cov.n_cov ? Vec2(cov.sum_cov / cov.n_cov) : out.c_S;
+  return out;
+}
+
+std::optional<SecurePose> UnderOverhang(const Scene& scene, int secured, const SupportOfS& a,
+                                        Hand hand, double finger_yaw_rad,
+                                        const ManipulationOptions& options) {
+  const SecurePoseConfig& cfg = options.secure;
+  // Palm up, fingers at the requested yaw.
+  const Eigen::Vector3d f3 = Yaw(finger_yaw_rad);
+  const Vec2 f(f3.x(), f3.y());
+  const PalmUnderS palm = PalmUnder(a, f, cfg);
+  const Vec2& p_palm = palm.p;
+  const double z_palm = a.z_bottom_S - options.secure_gap_m;
+  const bool room = a.uncovered_fraction > cfg.min_uncovered_fraction &&
+                    palm.s_star <= palm.s_far && Inside(a.foot_S, p_palm) &&
+                    HandClearUnder(scene, secured, p_palm, f, z_palm, z_palm, cfg);
+  if (!room) return std::nullopt;
+  SecurePose out;
+  out.X_WP =
+      PalmFrame(Eigen::Vector3d(p_palm.x(), p_palm.y(), z_palm), Eigen::Vector3d::UnitZ(), f3);
+  out.how = "under the overhang";
+  out.approaches_W = ApproachesUnder(scene, secured, a, p_palm, z_palm, f, hand, options);
+  if (out.approaches_W.empty()) return std::nullopt;
+  return out;
+}
+
+SecurePose Beside(const Object& S, const Vec2& u, double finger_yaw_rad,
+                  const ManipulationOptions& options) {
+  const Eigen::Vector3d u3(u.x(), u.y(), 0);
+  const double reach = Extent(S, u3) + options.secure_gap_m;
+  const double z = std::max(S.position_WB.z(), kHandHalfWidth_m + options.secure.beside_floor_m);
+  const Eigen::Vector3d p = Eigen::Vector3d(S.position_WB.x(), S.position_WB.y(), z) + reach * u3;
+  SecurePose out;
+  out.X_WP = PalmFrame(p, -u3, Fingers(-u3, finger_yaw_rad));
+  out.approaches_W = {p + options.secure.beside_approach_m * u3};
+  out.how = "beside";
+  return out;
+}
+
+SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
+                               double finger_yaw_rad, const ManipulationOptions& options) {
+  const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
+  if (auto under = UnderOverhang(scene, secured, a, hand, finger_yaw_rad, options)) {
+    return *under;
+  }
+  return Beside(scene.objects[secured], a.u, finger_yaw_rad, options);
+}
+
+}  // namespace supportbench

@@ -1,0 +1,84 @@
+// Where the securing palm goes (paper §IV-B, CalculateSecurePose): palm up under the part of
+// S's footprint that its supporters do not cover, on the side S would tip to, or, when nothing
+// overhangs or there is no room under S, beside S facing it. Geometry only: no IK, no
+// simulation; robot/motion_plan.h checks the pose and its approaches against the whole body.
+//
+// Frames: W world (table top z = 0, gravity -z_W), P palm (+z palm normal, +x fingers).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/ud.h"
+#include "robot/robot_description.h"
+
+namespace supportbench {
+
+struct ManipulationOptions;  // robot/safe_manipulation.h
+
+// Named parameters of CalculateSecurePose (metres unless stated).
+struct SecurePoseConfig {
+  double supporter_band_m = 0.01;  // an object whose top is this close to S's bottom supports S
+  double grid_step_m = 0.004;      // grid over S's footprint for the covered centroid
+  double balanced_m = 0.005;       // tip direction shorter than this: tip away from T
+  double min_uncovered_fraction = 0.05;  // less overhang than this: stand beside S
+  double edge_margin_m = 0.01;           // palm kept this far inside S and off the supporters' edge
+  double clearance_m = 0.005;            // hand kept this far from every object but S
+  double approach_step_m = 0.01;         // step when sliding the palm out from under S
+  double approach_max_m = 0.6;           // longest slide out from under S
+  double approach_outside_m = 0.02;      // approach point clears S's footprint by this
+  double beside_floor_m = 0.01;          // palm beside S: its lower edge this far above z = 0
+  double beside_approach_m = 0.08;       // approach point this far out from the beside pose
+  // Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+// A securing pose: palm pose, the points the palm may approach it from (outside S at the same
+// height, reached by a clear straight path; best first) and how it was chosen.
+struct SecurePose {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3d> approaches_W;
+  std::string how;  // "under the overhang" / "beside"
+};
+
+// S's support situation: its footprint and its supporters' (objects other than T whose top
+// lies within supporter_band_m of S's bottom), the centroids of the whole footprint (c_S) and
+// of the covered part (c_cov), the unit tip direction u (from the covered part to S's
+// centroid; when balanced, away from T) and the uncovered fraction of the footprint. Points
+// are world x and y.
+struct SupportOfS {
+  Polygon2 foot_S;
+  std::vector<Polygon2> supporters;
+  double z_bottom_S = 0;
+  Eigen::Vector2d c_S = Eigen::Vector2d::Zero(), c_cov = Eigen::Vector2d::Zero();
+  Eigen::Vector2d u = Eigen::Vector2d::UnitY();
+  double uncovered_fraction = 0;
+};
+
+// @pre secured and target are distinct scene indices.
+SupportOfS AnalyseSupport(const Scene& scene, int secured, int target, const SecurePoseConfig& c);
+
+// The palm up, secure_gap_m under S's overhang (fingers at finger_yaw_rad about z_W), with the
+// approaches whose straight slide out from under S and descent from transit height are clear
+// of every object but S; nothing when there is too little overhang, no room for the hand or
+// no clear approach. Approaches are tried from the robot's side, from beyond the overhang and
+// from the securing hand's side, in that order.
+std::optional<SecurePose> UnderOverhang(const Scene& scene, int secured, const SupportOfS& a,
+                                        Hand hand, double finger_yaw_rad,
+                                        const ManipulationOptions& options);
+
+// The palm beside S on the tip side u, facing S secure_gap_m from its extent, fingers
+// horizontal (turned by finger_yaw_rad about the palm normal), its lower edge at least
+// beside_floor_m above the table; one approach, beside_approach_m farther out along u.
+SecurePose Beside(const Object& S, const Eigen::Vector2d& u, double finger_yaw_rad,
+                  const ManipulationOptions& options);
+
+// CalculateSecurePose: UnderOverhang when there is room, else Beside on the tip side.
+// `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W).
+SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
+                               double finger_yaw_rad, const ManipulationOptions& options);
+
+}  // namespace supportbench

@@ -1,0 +1,88 @@
+// Where the securing palm goes (robot/secure_pose.h) on the bundled counterweight lift: A, a
+// board on the box C, overhangs C towards +y and is held down by the target B on its C end.
+#include "robot/secure_pose.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "robot/safe_manipulation.h"
+#include "scenes/scene_io.h"
+#include "tests/expect_throws.h"
+
+namespace supportbench {
+namespace {
+
+Scene Bundled(const std::string& name) {
+  return ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/" + name + ".json");
+}
+
+// A (x in [-0.2, -0.1], y in [-0.17, 0.23], bottom z = 0.12) rests on C (y in [-0.17, -0.05],
+// top z = 0.12); B, the target, is left out of the supporters. C covers 0.12 of A's 0.4 m,
+// and A would tip towards +y.
+TEST(SecurePose, AnalyseSupportFindsTheOverhangAndTipSide) {
+  const Scene scene = Bundled("vl_counterweight");
+  const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
+  const SecurePoseConfig config;
+  const SupportOfS a = AnalyseSupport(scene, A, B, config);
+  ASSERT_EQ(a.supporters.size(), 1u);
+  EXPECT_NEAR(a.z_bottom_S, 0.12, 1e-9);
+  EXPECT_NEAR(a.uncovered_fraction, 1.0 - 0.12 / 0.4, 0.02);
+  EXPECT_NEAR(a.u.y(), 1.0, 1e-9);
+  EXPECT_NEAR(a.c_S.y(), 0.03, 0.005);
+  EXPECT_NEAR(a.c_cov.y(), -0.11, 0.005);
+  // With C taken for the target, nothing supports A: no covered part, A tips away from C.
+  const SupportOfS none = AnalyseSupport(scene, A, scene.IndexOf("C"), config);
+  EXPECT_TRUE(none.supporters.empty());
+  EXPECT_NEAR(none.uncovered_fraction, 1.0, 1e-12);
+}
+
+TEST(SecurePose, PalmUpUnderTheOverhang) {
+  const Scene scene = Bundled("vl_counterweight");
+  const ManipulationOptions options;
+  const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
+  const SecurePose p = CalculateSecurePose(scene, A, B, Hand::kLeft, 0.0, options);
+  EXPECT_EQ(p.how, "under the overhang");
+  EXPECT_NEAR(p.X_WP.linear().col(2).dot(Eigen::Vector3d::UnitZ()), 1.0, 1e-12);
+  // A's bottom is at z = 0.12; its overhang is y in [-0.05, 0.23] (C ends at y = -0.05).
+  EXPECT_NEAR(p.X_WP.translation().z(), 0.12 - options.secure_gap_m, 1e-9);
+  EXPECT_GT(p.X_WP.translation().y() - 0.045, -0.05 + 0.01);
+  EXPECT_LT(p.X_WP.translation().y(), 0.23);
+  // First approach: from the robot's side (-x), out of A's footprint (x >= -0.2) by 2 cm.
+  ASSERT_FALSE(p.approaches_W.empty());
+  EXPECT_LT(p.approaches_W[0].x(), -0.2 - 0.02 - 0.07 + 1e-9);
+  EXPECT_NEAR(p.approaches_W[0].y(), p.X_WP.translation().y(), 1e-9);
+}
+
+// Nothing overhangs a box standing on the table: the palm stands beside it, facing it,
+// secure_gap_m off its face, on the side away from the target.
+TEST(SecurePose, BesideWhatDoesNotOverhang) {
+  const Scene scene = Bundled("vl_counterweight");
+  const ManipulationOptions options;
+  const int C = scene.IndexOf("C"), B = scene.IndexOf("B");
+  const SecurePose q = CalculateSecurePose(scene, C, B, Hand::kLeft, 0.0, options);
+  EXPECT_EQ(q.how, "beside");
+  const SupportOfS a = AnalyseSupport(scene, C, B, options.secure);
+  EXPECT_FALSE(UnderOverhang(scene, C, a, Hand::kLeft, 0.0, options).has_value());
+  const Eigen::Vector3d u(a.u.x(), a.u.y(), 0);
+  EXPECT_NEAR(q.X_WP.linear().col(2).dot(-u), 1.0, 1e-9);
+  const Eigen::Vector3d p_C = scene.objects[C].position_WB;
+  EXPECT_NEAR((q.X_WP.translation() - p_C).dot(u), 0.06 + options.secure_gap_m, 1e-9);
+  ASSERT_EQ(q.approaches_W.size(), 1u);
+  EXPECT_NEAR((q.approaches_W[0] - q.X_WP.translation()).dot(u), options.secure.beside_approach_m,
+              1e-9);
+}
+
+TEST(SecurePose, ConfigThrowsNamingTheField) {
+  SecurePoseConfig c;
+  c.grid_step_m = 0;
+  EXPECT_THROWS_WITH(c.Validate(), std::invalid_argument,
+                     "SecurePoseConfig: grid_step_m must be finite and > 0, got 0");
+  ManipulationOptions o;
+  o.secure.approach_max_m = -1;
+  EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
+                     "SecurePoseConfig: approach_max_m must be finite and > 0, got -1");
+}
+
+}  // namespace
+}  // namespace supportbench
