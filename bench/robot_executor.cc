@@ -43,9 +43,6 @@ struct DroppedTask {
   std::string reason;  // e.g. the control run, or the ground-truth decision's outcome
 };
 
-// The key of the scene's control run in the runs cache; its moved_at_s says when each object
-// that moved unaided first moved.
-constexpr const char* kUnaidedKey = "unaided|hold";
 // Reasons of dropped tasks that are counted apart.
 constexpr const char* kUnaidedReason = "moves without the robot (control run)";
 constexpr const char* kTruthUncleanReason = "not clean with ground-truth decisions";
@@ -150,15 +147,20 @@ struct RobotSceneRunner {
   RobotRunCache::SceneState& st;
   const SceneData& data;
 
-  // Executes (task, decision) once: "naive" = one hand, "safe:S" = Algorithm 1 securing S.
+  // The cache key of (task, decision).
+  std::string Key(const std::string& task_key, const RobotDecision& decision) const {
+    return RunKey(task_key, decision, st.scene);
+  }
+
+  // Executes (task, decision) once: one hand, or Algorithm 1 securing decision.secured.
   // Anything the simulation throws is an `error` run with its message.
-  RobotRun Execute(const ManipulationTask& task, const std::string& decision) const {
+  RobotRun Execute(const ManipulationTask& task, const RobotDecision& decision) const {
     ManipulationTask t = task;
     ManipulationMode mode = ManipulationMode::kNaive;
     RobotRun out;
-    if (decision.rfind("safe:", 0) == 0) {
+    if (decision.kind == RobotDecision::Kind::kAlgorithm1) {
       mode = ManipulationMode::kSafe;
-      t.secure = st.scene.IndexOf(decision.substr(5));
+      t.secure = decision.secured;
       out.safe = true;
     }
     try {
@@ -219,11 +221,11 @@ struct RobotSceneRunner {
 
   // Makes sure every (task, decision) in `needed` is in the cache, running the missing ones
   // in parallel (isolated, so a worker never picks up another scene's work under this lock).
-  void Ensure(const std::vector<std::pair<const RobotTask*, std::string>>& needed) {
-    std::vector<std::pair<const RobotTask*, std::string>> missing;
+  void Ensure(const std::vector<std::pair<const RobotTask*, RobotDecision>>& needed) {
+    std::vector<std::pair<const RobotTask*, RobotDecision>> missing;
     std::set<std::string> seen;
     for (const auto& [t, d] : needed) {
-      const std::string key = t->key + "|" + d;
+      const std::string key = Key(t->key, d);
       if (!st.runs.count(key) && seen.insert(key).second) missing.emplace_back(t, d);
     }
     if (missing.empty()) return;
@@ -234,16 +236,21 @@ struct RobotSceneRunner {
       });
     });
     for (std::size_t i = 0; i < missing.size(); ++i) {
-      st.runs[missing[i].first->key + "|" + missing[i].second] = results[i];
+      st.runs[Key(missing[i].first->key, missing[i].second)] = results[i];
     }
     st.dirty = true;
     std::lock_guard<std::mutex> lock(cache.mutex_);
     cache.executions_ += static_cast<int>(missing.size());
   }
 
-  const RobotRun& Run(const RobotTask& t, const std::string& decision) {
+  const RobotRun& Run(const RobotTask& t, const RobotDecision& decision) {
     Ensure({{&t, decision}});
-    return st.runs.at(t.key + "|" + decision);
+    return st.runs.at(Key(t.key, decision));
+  }
+
+  // The one-hand run of a task, which must be in the cache.
+  const RobotRun& OneHandRun(const std::string& task_key) const {
+    return st.runs.at(Key(task_key, RobotDecision::OneHand()));
   }
 
   // Keeps the first `count` of the candidates (trying at most count + extra_candidates) that
@@ -270,37 +277,40 @@ struct RobotSceneRunner {
     while (kept < count && next < limit) {
       // Run as many as are still needed at once: one hand, then the ground-truth decisions.
       const std::size_t n = std::min(limit - next, static_cast<std::size_t>(count - kept));
-      std::vector<std::pair<const RobotTask*, std::string>> batch;
-      for (std::size_t i = next; i < next + n; ++i) batch.emplace_back(&fresh[i], "naive");
+      std::vector<std::pair<const RobotTask*, RobotDecision>> batch;
+      for (std::size_t i = next; i < next + n; ++i) {
+        batch.emplace_back(&fresh[i], RobotDecision::OneHand());
+      }
       Ensure(batch);
       batch.clear();
       for (std::size_t i = next; i < next + n; ++i) {
-        const std::string d = Decision(st.truth_decisions, fresh[i]);
-        if (Kept(st.runs.at(fresh[i].key + "|naive").outcome) && d != "refused") {
+        const RobotDecision d = Decision(st.truth_decisions, fresh[i]);
+        if (Kept(OneHandRun(fresh[i].key).outcome) && d.kind != RobotDecision::Kind::kRefused) {
           batch.emplace_back(&fresh[i], d);
         }
       }
       Ensure(batch);
       for (std::size_t i = next; i < next + n; ++i) {
-        const RobotRun& naive = st.runs.at(fresh[i].key + "|naive");
-        const std::string d = Decision(st.truth_decisions, fresh[i]);
+        const RobotRun& naive = OneHandRun(fresh[i].key);
+        const RobotDecision d = Decision(st.truth_decisions, fresh[i]);
         taken->insert(fresh[i].key);
         // The ground-truth decision ran only for candidates whose one-hand run is kept.
-        const auto truth_it = st.runs.find(fresh[i].key + "|" + d);
+        const auto truth_it = st.runs.find(Key(fresh[i].key, d));
         const RobotRun* truth = truth_it == st.runs.end() ? nullptr : &truth_it->second;
         const double end_s = std::max(naive.simulated_s, truth ? truth->simulated_s : 0.0);
         if (!Kept(naive.outcome) || kept >= count) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, naive.message, ""});
         } else if (const std::string why = Unsettled(fresh[i].task.target, end_s); !why.empty()) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "", why});
-        } else if (d == "refused" || !truth) {
+        } else if (d.kind == RobotDecision::Kind::kRefused || !truth) {
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, "",
                                 "refused with ground-truth decisions"});
           if (naive.outcome == RobotOutcome::kSupportFall) st.dropped_hazards.push_back(fresh[i]);
         } else if (truth->outcome != RobotOutcome::kClean) {
           if (naive.outcome == RobotOutcome::kSupportFall) st.dropped_hazards.push_back(fresh[i]);
           st.dropped.push_back({fresh[i].key, fresh[i].kind, naive.outcome, truth->message,
-                                std::string(kTruthUncleanReason) + " (" + d + ": " +
+                                std::string(kTruthUncleanReason) + " (" +
+                                    RobotDecisionName(d, st.scene) + ": " +
                                     RobotOutcomeName(truth->outcome) + ")"});
         } else {
           st.tasks.push_back(fresh[i]);
@@ -325,9 +335,9 @@ struct RobotSceneRunner {
            " s: " + ExcerptList(ids, 10, 200, " ");
   }
 
-  // When each object first moves in the control run (cached as the run kUnaidedKey).
+  // When each object first moves in the control run (cached as the run kControlRunKey).
   void FindUnaided() {
-    if (!st.runs.count(kUnaidedKey)) {
+    if (!st.runs.count(kControlRunKey)) {
       RobotRun control;
       const auto t0 = std::chrono::steady_clock::now();
       try {
@@ -342,11 +352,11 @@ struct RobotSceneRunner {
       }
       control.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       control.simulated_s = cache.options_.unaided_s;
-      st.runs[kUnaidedKey] = control;
+      st.runs[kControlRunKey] = control;
       st.dirty = true;
     }
     st.unaided_s.assign(st.scene.objects.size(), std::numeric_limits<double>::infinity());
-    for (const auto& [id, t] : st.runs.at(kUnaidedKey).moved_at_s) {
+    for (const auto& [id, t] : st.runs.at(kControlRunKey).moved_at_s) {
       const int i = st.scene.IndexOf(id);
       if (i >= 0) st.unaided_s[i] = t;
     }
@@ -486,7 +496,7 @@ struct RobotSceneRunner {
     for (const auto& [key, run] : st.runs) j["runs"][key] = RunToJson(run);
     j["tasks"] = nlohmann::json::array();
     for (const RobotTask& t : st.tasks) {
-      const RobotRun& naive = st.runs.at(t.key + "|naive");
+      const RobotRun& naive = OneHandRun(t.key);
       j["tasks"].push_back({{"key", t.key},
                             {"kind", t.kind},
                             {"kept", true},
@@ -494,14 +504,14 @@ struct RobotSceneRunner {
     }
     for (const DroppedTask& d : st.dropped) {
       nlohmann::json entry = {{"key", d.key}, {"kind", d.kind}, {"kept", false}};
-      if (d.reason.empty() || st.runs.count(d.key + "|naive")) {
+      if (d.reason.empty() || st.runs.count(Key(d.key, RobotDecision::OneHand()))) {
         entry["one_hand_outcome"] = RobotOutcomeName(d.outcome);
       }
       if (!d.message.empty()) entry["message"] = d.message;
       if (!d.reason.empty()) entry["reason"] = d.reason;
       j["tasks"].push_back(entry);
     }
-    j["moving_unaided_s"] = st.runs.at(kUnaidedKey).moved_at_s;
+    j["moving_unaided_s"] = st.runs.at(kControlRunKey).moved_at_s;
     // The disk cache is an optimisation: a read-only scene folder only costs re-running.
     try {
       WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");
@@ -510,35 +520,39 @@ struct RobotSceneRunner {
     }
   }
 
-  // The decision `graph` implies for a task: "refused", "naive" or "safe:S".
-  std::string Decision(const SupportGraph& graph, const RobotTask& t) const {
+  // The decision `graph` implies for a task: refused, one hand, or Algorithm 1 securing the
+  // check's first object to secure.
+  RobotDecision Decision(const SupportGraph& graph, const RobotTask& t) const {
     const ActionCheck c =
         CheckAction(graph, t.task.action, t.task.target, t.task.from, st.is_static);
-    if (c.verdict == ActionVerdict::kRefused) return "refused";
+    if (c.verdict == ActionVerdict::kRefused) return RobotDecision::Refused();
     if (c.verdict == ActionVerdict::kUnsafe && !c.objects_to_secure.empty()) {
-      return "safe:" + st.scene.objects[c.objects_to_secure.front()].id;
+      return RobotDecision::Algorithm1(c.objects_to_secure.front());
     }
-    return "naive";
+    return RobotDecision::OneHand();
   }
 
   // Scores one decision per task, and the dropped hazards `graph` flags; `graph` (may be null:
   // no G_corr, nothing flagged) is the deciding graph.
-  RobotScore ScoreDecisions(const std::vector<std::string>& decisions, const SupportGraph* graph) {
-    std::vector<std::pair<const RobotTask*, std::string>> needed;
+  RobotScore ScoreDecisions(const std::vector<RobotDecision>& decisions,
+                            const SupportGraph* graph) {
+    std::vector<std::pair<const RobotTask*, RobotDecision>> needed;
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
-      if (decisions[k] != "refused") needed.emplace_back(&st.tasks[k], decisions[k]);
+      if (decisions[k].kind != RobotDecision::Kind::kRefused) {
+        needed.emplace_back(&st.tasks[k], decisions[k]);
+      }
     }
     Ensure(needed);  // all missing executions in one parallel batch
     RobotScore score;
     CountDropped(&score);
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
       const RobotTask& t = st.tasks[k];
-      const std::string& d = decisions[k];
-      const bool hazard = Run(t, "naive").outcome == RobotOutcome::kSupportFall;
-      const bool safe = d.rfind("safe:", 0) == 0;
+      const RobotDecision& d = decisions[k];
+      const bool hazard = Run(t, RobotDecision::OneHand()).outcome == RobotOutcome::kSupportFall;
+      const bool safe = d.kind == RobotDecision::Kind::kAlgorithm1;
       ++score.tasks;
       ++(hazard ? score.hazards : score.safe_tasks);
-      if (d == "refused") {
+      if (d.kind == RobotDecision::Kind::kRefused) {
         ++score.outcomes[static_cast<int>(RobotOutcome::kRefused)];
         ++(hazard ? score.hazards_refused : score.safe_refused_needlessly);
         continue;
@@ -563,7 +577,7 @@ struct RobotSceneRunner {
       }
       // G_corr keeps (T, S) iff the graph had it and a fall was detected.
       if (safe && graph && Executed(r.outcome)) {
-        const int T = t.task.target, S = st.scene.IndexOf(d.substr(5));
+        const int T = t.task.target, S = d.secured;
         ++score.gcorr_checked;
         const bool kept = graph->HasEdge(T, S) && r.fall_detected;
         if (kept == st.removal.HasEdge(T, S)) ++score.gcorr_matches;
@@ -583,7 +597,7 @@ struct RobotSceneRunner {
       if (!d.reason.empty()) continue;
       if (d.outcome == RobotOutcome::kCollateral) ++score->dropped_collateral;
       if (d.outcome != RobotOutcome::kUnreachable) continue;
-      const auto it = st.runs.find(d.key + "|naive");
+      const auto it = st.runs.find(Key(d.key, RobotDecision::OneHand()));
       const std::string stage = it == st.runs.end() ? "" : it->second.unreachable_stage;
       score->dropped_no_clear_pose += stage == "no clear pose";
       score->dropped_no_ik += stage == "no IK";
@@ -597,22 +611,22 @@ struct RobotSceneRunner {
     score->dropped_hazards = static_cast<int>(st.dropped_hazards.size());
     if (!graph) return;
     for (const RobotTask& t : st.dropped_hazards) {
-      score->dropped_hazards_flagged += Decision(*graph, t) != "naive";
+      score->dropped_hazards_flagged += Decision(*graph, t).kind != RobotDecision::Kind::kOneHand;
     }
   }
 
   RobotScore Score(const SupportGraph& hypothesis_by_name) {
     const SupportGraph hyp = MapToScene(hypothesis_by_name, st.scene);
-    std::vector<std::string> decisions;
+    std::vector<RobotDecision> decisions;
     for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t));
     return ScoreDecisions(decisions, &hyp);
   }
 
   RobotScore ScoreBound(RobotBound bound) {
-    std::vector<std::string> decisions;
+    std::vector<RobotDecision> decisions;
     for (const RobotTask& t : st.tasks) {
       decisions.push_back(bound == RobotBound::kGroundTruth ? Decision(st.truth_decisions, t)
-                                                            : std::string("naive"));
+                                                            : RobotDecision::OneHand());
     }
     return ScoreDecisions(decisions,
                           bound == RobotBound::kGroundTruth ? &st.truth_decisions : nullptr);

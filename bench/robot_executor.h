@@ -16,7 +16,8 @@
 // recorded with its outcome (the executor cannot do it whatever the decision).
 //
 // A decision does not depend on which row made it, so executions are cached by (task,
-// decision): "naive" (one hand) or "safe:S" (Algorithm 1 securing S); each runs once. The cache
+// decision), a RobotDecision (one hand, or Algorithm 1 securing S; robot_runs_io.h names it in
+// the cache key, RunKey); each runs once. The cache
 // and the task list are persisted in SCENE_DIR/robot_runs.json (atomic write, with the project
 // commit and a hash of scene.json; a mismatch discards it).
 #pragma once

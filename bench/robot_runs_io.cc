@@ -8,6 +8,28 @@
 
 namespace supportbench {
 
+std::string RobotDecisionName(const RobotDecision& decision, const Scene& scene) {
+  switch (decision.kind) {
+    case RobotDecision::Kind::kRefused:
+      return "refused";
+    case RobotDecision::Kind::kOneHand:
+      return "naive";
+    case RobotDecision::Kind::kAlgorithm1:
+      break;
+  }
+  const int n = static_cast<int>(scene.objects.size());
+  if (decision.secured < 0 || decision.secured >= n) {
+    throw std::invalid_argument("RobotDecision: secured index must be within a scene of " +
+                                std::to_string(n) + " objects, got " +
+                                std::to_string(decision.secured));
+  }
+  return "safe:" + scene.objects[decision.secured].id;
+}
+
+std::string RunKey(const std::string& task_key, const RobotDecision& decision, const Scene& scene) {
+  return task_key + "|" + RobotDecisionName(decision, scene);
+}
+
 nlohmann::json RunToJson(const RobotRun& r) {
   return {{"outcome", RobotOutcomeName(r.outcome)},
           {"message", r.message},

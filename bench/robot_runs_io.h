@@ -1,6 +1,6 @@
 // robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
 // bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 3, "commit",
-// "scene_hash", "runs": {"TASK|DECISION": {outcome, message, safe, fall_detected,
+// "scene_hash", "runs": {"TASK|DECISION" (RunKey): {outcome, message, safe, fall_detected,
 // peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s,
 // planning_s, candidates_tried, acting_candidate, unreachable_stage, plan_attempts,
 // disturbance_m}},
@@ -17,12 +17,40 @@
 #include <vector>
 
 #include "bench/robot_scoring.h"
+#include "core/geometry.h"
 #include "scenes/folder_layout.h"
 
 namespace supportbench {
 
 inline constexpr int kRobotRunsVersion = 4;
 inline constexpr int kMaxPlanAttemptsKept = 40;
+// The key of a scene's control run in "runs": its moved_at_s says when each object that moved
+// unaided first moved.
+inline constexpr const char* kControlRunKey = "unaided|hold";
+
+// What a support graph decides for one robot task (bench/robot_executor.cc, CheckAction as
+// Manipulate's auto mode): refuse, one hand, or Algorithm 1 securing scene object `secured`.
+struct RobotDecision {
+  enum class Kind { kRefused, kOneHand, kAlgorithm1 };
+  Kind kind = Kind::kOneHand;
+  int secured = -1;  // kAlgorithm1: scene index of the object secured; else -1
+
+  static RobotDecision Refused() { return {Kind::kRefused, -1}; }
+  static RobotDecision OneHand() { return {Kind::kOneHand, -1}; }
+  static RobotDecision Algorithm1(int secured) { return {Kind::kAlgorithm1, secured}; }
+  friend bool operator==(const RobotDecision& a, const RobotDecision& b) {
+    return a.kind == b.kind && a.secured == b.secured;
+  }
+  friend bool operator!=(const RobotDecision& a, const RobotDecision& b) { return !(a == b); }
+};
+
+// The decision as robot_runs.json names it, in run keys and messages: "refused", "naive" or
+// "safe:<id of the secured object>".
+// @throws std::invalid_argument when an Algorithm 1 decision's object is not in `scene`.
+std::string RobotDecisionName(const RobotDecision& decision, const Scene& scene);
+
+// The key of one execution in robot_runs.json's "runs": "<task key>|<decision name>".
+std::string RunKey(const std::string& task_key, const RobotDecision& decision, const Scene& scene);
 
 // One execution, as cached.
 struct RobotRun {

@@ -77,5 +77,28 @@ TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
   }
 }
 
+// Decisions are named only in the cache: the keys existing caches hold ("TASK|naive",
+// "TASK|safe:<id>"), "refused" in messages; an Algorithm 1 decision names its object by id.
+TEST(RobotRunsIo, DecisionsAreNamedAsTheCacheKeysThem) {
+  Scene scene;
+  for (const char* id : {"table", "A", "B"}) {
+    Object o;
+    o.id = id;
+    scene.objects.push_back(o);
+  }
+  EXPECT_EQ(RunKey("lift:B:A", RobotDecision::OneHand(), scene), "lift:B:A|naive");
+  EXPECT_EQ(RunKey("lift:B:A", RobotDecision::Algorithm1(1), scene), "lift:B:A|safe:A");
+  EXPECT_EQ(RunKey("push:B:A:+x", RobotDecision::Algorithm1(2), scene), "push:B:A:+x|safe:B");
+  EXPECT_EQ(RobotDecisionName(RobotDecision::Refused(), scene), "refused");
+  EXPECT_NE(RobotDecision::Algorithm1(1), RobotDecision::Algorithm1(2));
+  EXPECT_EQ(RobotDecision{}, RobotDecision::OneHand());
+  try {
+    RobotDecisionName(RobotDecision::Algorithm1(3), scene);
+    ADD_FAILURE() << "no throw for a secured index outside the scene";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("secured index must be within a scene of 3 objects, got 3"));
+  }
+}
+
 }  // namespace
 }  // namespace supportbench
