@@ -1,5 +1,6 @@
 #include "core/geometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -27,6 +28,21 @@ double ShapeBoundingRadius(const Shape& shape) {
       Overloaded{[](const Box& b) { return 0.5 * b.size.norm(); },
                  [](const Cylinder& c) { return std::hypot(c.radius, 0.5 * c.height); },
                  [](const Sphere& s) { return s.radius; }},
+      shape);
+}
+
+Shape ShrunkBy(const Shape& shape, double inset_m) {
+  constexpr double kMin_m = 0.0005;
+  return std::visit(
+      Overloaded{
+          [&](const Box& b) -> Shape {
+            return Box{(b.size - Eigen::Vector3d::Constant(2 * inset_m)).cwiseMax(kMin_m)};
+          },
+          [&](const Cylinder& c) -> Shape {
+            return Cylinder{std::max(kMin_m, c.radius - inset_m),
+                            std::max(kMin_m, c.height - 2 * inset_m)};
+          },
+          [&](const Sphere& s) -> Shape { return Sphere{std::max(kMin_m, s.radius - inset_m)}; }},
       shape);
 }
 

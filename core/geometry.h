@@ -42,6 +42,10 @@ double ShapeVolume(const Shape& shape);
 // Radius of the smallest sphere about the body origin that contains the shape.
 double ShapeBoundingRadius(const Shape& shape);
 
+// The shape with every face moved inward by inset_m (>= 0), each dimension kept at least
+// 0.5 mm: a contact test with it finds penetration deeper than inset_m, not resting contact.
+Shape ShrunkBy(const Shape& shape, double inset_m);
+
 // Support function h(n) = max over points x of the shape (in body frame) of x.n,
 // for a direction n_B given in the body frame (need not be unit length).
 double ShapeSupport(const Shape& shape, const Eigen::Vector3d& n_B);
@@ -59,7 +63,7 @@ struct Object {
   Shape shape;
   Eigen::Vector3d position_WB = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation_WB = Eigen::Quaterniond::Identity();
-  double mass_kg = 0;                                  // > 0 for dynamic objects
+  double mass_kg = 0;                                   // > 0 for dynamic objects
   Eigen::Vector3d p_BoBcm_B = Eigen::Vector3d::Zero();  // centre of mass in body frame
   double friction = kDefaultFriction;
   bool is_static = false;

@@ -390,6 +390,10 @@ void RobotCollisionModel::Impl::CheckQuery(const Eigen::VectorXd& q,
       ThrowUnless(o >= 0 && o < n_obstacles, "CollisionQuery: attached allowed obstacle",
                   "an obstacle index", o);
     }
+    for (const int o : a->near_obstacles) {
+      ThrowUnless(o >= 0 && o < n_obstacles, "CollisionQuery: attached near obstacle",
+                  "an obstacle index", o);
+    }
   }
 }
 
@@ -460,7 +464,9 @@ bool RobotCollisionModel::Impl::ScanAttached(const std::vector<Eigen::Isometry3d
                                    static_cast<int>(o)) != a.allowed_obstacles.end();
     if (skip[o] || allowed) continue;
     const Obstacle& ob = obstacles[o];
-    const double margin = ob.is_static ? query.static_margin_m : query.margin_m;
+    const bool near = std::find(a.near_obstacles.begin(), a.near_obstacles.end(),
+                                static_cast<int>(o)) != a.near_obstacles.end();
+    const double margin = near ? 0.0 : ob.is_static ? query.static_margin_m : query.margin_m;
     pair.obstacle = static_cast<int>(o);
     if (scan->Test(SphereObstacleBound(X_WO.translation(), radius, ob), margin, geometry.get(),
                    X_WO, ob.geometry.get(), ob.X_WO, pair)) {

@@ -52,8 +52,13 @@ struct AttachedObject {
   Shape shape;
   Eigen::Isometry3d X_LO = Eigen::Isometry3d::Identity();  // object pose in the link frame
   int scene_index = -1;  // the scene object it is (ignored as an obstacle), -1 none
-  // Obstacles it may touch (e.g. what it was lifted from, at the start of the raise).
+  // Obstacles it touches at the start (what it was lifted from, neighbours it leans on or
+  // that lean on it): not checked, the contacts the action breaks are the simulation's to
+  // judge.
   std::vector<int> allowed_obstacles;
+  // Obstacles within the query's margin at the start but not touching: checked at zero margin
+  // (the object may pass them closely, never hit them).
+  std::vector<int> near_obstacles;
 };
 
 // A robot link that may touch an obstacle in this query (the acting hand and the target, the

@@ -190,17 +190,11 @@ std::vector<ActingCandidate> PushCandidates(const Scene& scene, const Manipulati
   return out;
 }
 
-// T shrunk by 1 mm on every side: the sweep test finds penetration, not resting contact.
-Shape Shrunk(const Shape& s) {
-  if (const auto* b = std::get_if<Box>(&s)) {
-    return Box{(b->size - Eigen::Vector3d::Constant(0.002)).cwiseMax(0.0005)};
-  }
-  if (const auto* c = std::get_if<Cylinder>(&s)) {
-    return Cylinder{std::max(0.0005, c->radius - 0.001), std::max(0.001, c->height - 0.002)};
-  }
-  const auto& sp = std::get<Sphere>(s);
-  return Sphere{std::max(0.0005, sp.radius - 0.001)};
-}
+// How deep T may press into what it touches before the push sweep counts it as a hit:
+// resting contact is not a collision, penetration is.
+constexpr double kTouchInset_m = 0.001;
+// Objects this close to T at rest touch it: a lifted T may break those contacts.
+constexpr double kTouching_m = 0.003;
 
 // The collision queries of one plan: free motion (transits, the securing palm's way in), the
 // acting hand's approach (it may touch T) and the action (T carried, or pushed with what rides
@@ -229,18 +223,18 @@ Queries MakeQueries(const RobotCollisionModel& collision, const ManipulationTask
   return q;
 }
 
-// Objects touching T at rest (within 3 mm): a lifted T may touch them as it leaves.
-std::vector<int> TouchingT(const Scene& scene, int target) {
+// Objects within near_m of T at rest (T's own index excluded), in scene order.
+std::vector<int> NearT(const Scene& scene, int target, double near_m) {
   std::vector<int> out;
   const Object& T = scene.objects[target];
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
     if (j == target) continue;
     const Object& o = scene.objects[j];
     if ((o.position_WB - T.position_WB).norm() >
-        ShapeBoundingRadius(T.shape) + ShapeBoundingRadius(o.shape) + 0.003) {
+        ShapeBoundingRadius(T.shape) + ShapeBoundingRadius(o.shape) + near_m) {
       continue;
     }
-    if (WithinDistance(T.shape, T.X_WB(), o.shape, o.X_WB(), 0.003)) out.push_back(j);
+    if (WithinDistance(T.shape, T.X_WB(), o.shape, o.X_WB(), near_m)) out.push_back(j);
   }
   return out;
 }
@@ -538,6 +532,11 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
     carried.X_LO = collision.LinkPoses(q)[link].inverse() * scene.objects[task.target].X_WB();
     carried.scene_index = task.target;
     carried.allowed_obstacles = touching_T;
+    // Within the margin but not touching: passed closely, never hit.
+    for (int j : NearT(scene, task.target, options.approach_clearance_m)) {
+      if (std::find(touching_T.begin(), touching_T.end(), j) == touching_T.end())
+        carried.near_obstacles.push_back(j);
+    }
     action.attached = carried;
   }
   to[iT] = at.acting->p_end;
@@ -637,7 +636,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
          &out);
     return done();
   }
-  const std::vector<int> touching_T = TouchingT(scene, task.target);
+  const std::vector<int> touching_T = NearT(scene, task.target, kTouching_m);
   const auto heuristic = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
   for (const auto& [H_T, H_S] : {heuristic, std::make_pair(heuristic.second, heuristic.first)}) {
     if (auto plan = PlanForHands(kin, collision, scene, task, S, H_T, H_S, acting, ready,
@@ -672,7 +671,7 @@ int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
                       const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
   const Object& T = scene.objects[task.target];
   const Eigen::Vector3d d = HorizontalDirection(task.direction_W);
-  const Shape swept = Shrunk(T.shape);
+  const Shape swept = ShrunkBy(T.shape, kTouchInset_m);
   const double length = options.push_distance_m;
   const int n = std::max(1, static_cast<int>(std::ceil(length / 0.005)));
   const double r_T = ShapeBoundingRadius(T.shape);

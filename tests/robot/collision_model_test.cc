@@ -368,6 +368,16 @@ TEST(CollisionModel, AnAttachedObjectMovesWithItsLink) {
   EXPECT_EQ(m.Describe(r.hit, &scene), "object carried by left_hand vs ahead");
   query.attached->allowed_obstacles = {1};
   EXPECT_TRUE(m.Check(Zero(), query).free);
+  // A near obstacle is checked at zero margin: 2 mm into "held" is a hit, 3 mm away is free
+  // although it is inside the query's 5 mm margin.
+  query.attached->allowed_obstacles.clear();
+  query.attached->near_obstacles = {1};
+  EXPECT_FALSE(m.Check(Zero(), query).free);
+  scene.objects[1] = Cube("ahead", 0.02, X_WO * Eigen::Translation3d(0.025 + 0.01 + 0.003, 0, 0));
+  m.SetObstacles(scene);
+  EXPECT_TRUE(m.Check(Zero(), query).free);
+  query.attached->near_obstacles.clear();
+  EXPECT_FALSE(m.Check(Zero(), query).free);  // not near: the 5 mm margin applies
 
   // The rod: 0.3 m along -y from the palm, at the hand's height 0.285 m below the pedestal top.
   AttachedObject rod;
