@@ -6,10 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+
+#include "scenes/scene_io.h"
 
 #ifndef SUPPORTBENCH_ROBOT_DIR
 #define SUPPORTBENCH_ROBOT_DIR "."
@@ -86,11 +87,14 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 }
 
 RobotDescription LoadRobotDescription(const std::string& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) Fail(urdf_path, "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseRobotDescription(text.str(), urdf_path);
+  // The project's one file rule (scenes/file_io): a regular file, at most 256 MiB, no NUL.
+  std::string text;
+  try {
+    text = ReadTextFile(urdf_path);
+  } catch (const std::exception& e) {
+    Fail(urdf_path, e.what());
+  }
+  return ParseRobotDescription(text, urdf_path);
 }
 
 namespace {

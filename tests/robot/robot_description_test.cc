@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <utility>
 
 namespace supportbench {
 namespace {
@@ -93,6 +97,29 @@ TEST(RobotDescription, ErrorsNameTheFileAndTheElement) {
     EXPECT_NE(std::string(e.what()).find("'/no/such/robot.urdf': cannot open"), std::string::npos)
         << e.what();
   }
+}
+
+// The robot file follows the project's file rule: a folder, a FIFO (which would block a
+// plain read forever) or a device is refused by name, without reading.
+TEST(RobotDescription, OnlyRegularFilesAreRead) {
+  const std::string dir = ::testing::TempDir() + "robot_description_special";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/robot.urdf";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& [path, what] : {std::pair<std::string, std::string>{dir, "is a directory"},
+                                   {fifo, "FIFO"},
+                                   {"/dev/zero", "character device"}}) {
+    try {
+      LoadRobotDescription(path);
+      ADD_FAILURE() << path << ": expected a throw";
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("'" + path + "'"), std::string::npos) << message;
+      EXPECT_NE(message.find(what), std::string::npos) << message;
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // Every arm link, the hip, the torso and the pedestal carry collision primitives, read into
