@@ -2,7 +2,6 @@
 #include "robot/robot_description.h"
 
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <cstdlib>
