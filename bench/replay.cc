@@ -218,7 +218,7 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
   std::error_code ec;
   fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
   fs::remove(out + "/" + kPerceptionReportFile, ec);
-  WriteGeneratedScene(pile, options.pile, out, /*render=*/true);
+  WriteGeneratedScene(pile, options.pile, out, /*render=*/true, options.ensemble_members);
   const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
   try {
     PerceiveWithDefaults(out);

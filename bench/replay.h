@@ -16,6 +16,7 @@
 
 #include "bench/dataset.h"
 #include "core/extractor.h"
+#include "sim/ensemble.h"
 #include "sim/pile.h"
 
 namespace supportbench {
@@ -24,6 +25,7 @@ struct ReplayOptions {
   std::uint64_t seed = 0;
   std::string out_dir;
   PileOptions pile;  // objects range etc.; must match the generate run being replayed
+  int ensemble_members = kDefaultEnsembleMembers;  // generate's --gt-ensemble (0: none)
   std::vector<Strategy> strategies = DefaultTableStrategies();
   ExtractorOptions extractor;
 };

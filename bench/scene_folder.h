@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "sim/ensemble.h"
 #include "sim/pile.h"
 
 namespace supportbench {
@@ -16,7 +17,12 @@ namespace supportbench {
 // the sensor model seeded by the scene's own seed). Empty: the folder has no views.
 using ViewWriter = std::function<void(const Scene& scene, const std::string& scene_dir)>;
 
-// Every file is written atomically.
+// Every file is written atomically. With a non-empty `ensemble` (sim/ensemble.h) the three
+// graph files carry its confidences and the details its members and flips.
+void WriteSceneFolder(const GeneratedPile& pile, const GroundTruthOptions& gt_options,
+                      const Ensemble& ensemble, const ViewWriter& write_views,
+                      const std::string& scene_dir);
+// The same without an ensemble (the files of earlier versions).
 void WriteSceneFolder(const GeneratedPile& pile, const GroundTruthOptions& gt_options,
                       const ViewWriter& write_views, const std::string& scene_dir);
 

@@ -11,11 +11,13 @@
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "scenes/scene_io.h"
+#include "sim/ensemble.h"
 
 namespace supportbench {
 
@@ -224,7 +226,65 @@ static void CheckPerceivedIds(const Scene& perceived, const std::string& perceiv
                    fs::path(scene_path).parent_path().string() + "`");
 }
 
-SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived) {
+RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& source) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": not valid JSON (" + e.what() + ")");
+  }
+  const auto it = doc.find("confidence");
+  if (it == doc.end()) {
+    throw InputError(source +
+                     ": field 'confidence' is missing (the ground truth was written without a "
+                     "removal ensemble; write it again with `supportbench generate "
+                     "--gt-ensemble K` or `supportbench groundtruth --gt-ensemble K`)");
+  }
+  if (!it->is_array()) throw InputError(source + ": field 'confidence' must be an array");
+  RobustTruth out;
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const nlohmann::json& c = (*it)[i];
+    const std::string field = "confidence[" + std::to_string(i) + "]";
+    const auto text = [&](const char* key) {
+      if (!c.is_object() || !c.contains(key) || !c[key].is_string() ||
+          c[key].get<std::string>().empty()) {
+        throw InputError(source + ": field '" + field + "." + key + "' must be a node name");
+      }
+      return c[key].get<std::string>();
+    };
+    const NamedEdge e{text("from"), text("to")};
+    const nlohmann::json f = c.value("fraction", nlohmann::json());
+    const nlohmann::json m = c.value("members", nlohmann::json());
+    const nlohmann::json nominal = c.value("nominal", nlohmann::json());
+    if (!f.is_number() || !(f.get<double>() >= 0 && f.get<double>() <= 1)) {
+      throw InputError(source + ": field '" + field +
+                       ".fraction' must be a number in [0, 1], got " + Excerpt(f.dump()));
+    }
+    if (!m.is_number_unsigned()) {
+      throw InputError(source + ": field '" + field + ".members' must be a count of members, got " +
+                       Excerpt(m.dump()));
+    }
+    if (!nominal.is_boolean()) {
+      throw InputError(source + ": field '" + field + ".nominal' must be true or false, got " +
+                       Excerpt(nominal.dump()));
+    }
+    // Contested as sim/ensemble.h defines it, from the fraction and the votes.
+    const double fraction = f.get<double>();
+    const bool contested =
+        m.get<unsigned>() == 0 || (fraction > kContestedLow && fraction < kContestedHigh);
+    ++out.pairs;
+    out.nominal_edges += nominal.get<bool>() ? 1 : 0;
+    if (contested) {
+      out.contested.insert(e);
+      out.nominal_contested += nominal.get<bool>() ? 1 : 0;
+    } else if (fraction >= kRobustMin) {
+      out.edges.insert(e);
+    }
+  }
+  return out;
+}
+
+SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived, bool need_robust) {
   SceneData data;
   data.dir = dir;
   const std::string scene_path = dir + "/" + kSceneFile;
@@ -243,6 +303,21 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived)
                   scene_path);
   CheckGraphNodes(data.removal, dir + "/" + GroundTruthFileName(GtMode::kClosure), data.truth,
                   scene_path);
+  // Robust scoring: the direct file's confidences, between the scene's objects.
+  if (need_robust) {
+    const std::string path = dir + "/" + GroundTruthFileName(GtMode::kDirect);
+    data.robust = ParseRobustTruth(ReadTextFile(path), path);
+    for (const auto* set : {&data.robust->edges, &data.robust->contested}) {
+      for (const NamedEdge& e : *set) {
+        for (const std::string& id : {e.first, e.second}) {
+          if (data.truth.IndexOf(id) < 0) {
+            throw InputError(path + ": field 'confidence' names \"" + Excerpt(id, 80) +
+                             "\", no object of " + scene_path);
+          }
+        }
+      }
+    }
+  }
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
   if (need_perceived) {
     const std::string path = dir + "/" + kPerceivedSceneFile;
@@ -314,10 +389,10 @@ static void ParallelFor(std::size_t n, int threads, Fn fn) {
 }
 
 std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, GtMode gt_mode,
-                                  bool need_perceived, int threads) {
+                                  bool need_perceived, int threads, bool need_robust) {
   std::vector<SceneData> scenes(scene_dirs.size());
   ParallelFor(scene_dirs.size(), threads, [&](std::size_t i) {
-    scenes[i] = LoadScene(scene_dirs[i], gt_mode, need_perceived);
+    scenes[i] = LoadScene(scene_dirs[i], gt_mode, need_perceived, need_robust);
   });
   // Order by seed, then name, then folder: shards of one set give the set's order.
   std::stable_sort(scenes.begin(), scenes.end(), [](const SceneData& a, const SceneData& b) {
@@ -389,8 +464,20 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
   ex_options.Validate();
   const std::vector<Contact> contacts =
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
-  const std::set<NamedEdge> gt = NamedEdges(scene.gt);
+  // Robust: the robust edges are the truth and contested pairs count neither way.
+  if (options.robust && !scene.robust) {
+    throw std::invalid_argument("robust scoring: scene " + scene.dir + " has no confidences");
+  }
+  const std::set<NamedEdge> nominal_gt = NamedEdges(scene.gt);
+  const std::set<NamedEdge> gt = options.robust ? scene.robust->edges : nominal_gt;
   const std::set<NamedEdge> removal = NamedEdges(scene.removal);
+  const auto scored = [&](const std::set<NamedEdge>& edges) {
+    if (!options.robust) return edges;
+    std::set<NamedEdge> kept;
+    std::set_difference(edges.begin(), edges.end(), scene.robust->contested.begin(),
+                        scene.robust->contested.end(), std::inserter(kept, kept.end()));
+    return kept;
+  };
   out.groups = SceneGroups(scene, options.by);
   if (scene.stats) {
     out.family = scene.stats->family;
@@ -420,9 +507,10 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     s.failed = ex.failed;
     s.failure = ex.failure;
     const std::set<NamedEdge> hyp = NamedEdges(ex.graph);  // empty when failed
-    s.edges = ScoreEdges(hyp, gt);
+    s.edges = ScoreEdges(scored(hyp), gt);
+    if (options.robust) s.nominal_edges = ScoreEdges(hyp, nominal_gt);
     s.closure = ScoreEdges(NamedClosure(ex.graph), removal);
-    s.dynamic_edges = ScoreEdges(without_static(hyp), gt_dynamic);
+    s.dynamic_edges = ScoreEdges(without_static(scored(hyp)), gt_dynamic);
     for (const NamedEdge& e : hyp) {
       if (!all_truth.count(e.first) || !all_truth.count(e.second)) ++s.unmatched_edges;
     }
@@ -453,6 +541,12 @@ std::vector<StrategySummary> Summarize(const std::vector<SceneScore>& scenes,
       s.micro.true_positives += r.edges.true_positives;
       s.micro.hypothesis_edges += r.edges.hypothesis_edges;
       s.micro.ground_truth_edges += r.edges.ground_truth_edges;
+      if (r.nominal_edges) {
+        if (!s.nominal_micro) s.nominal_micro = EdgeScore{};
+        s.nominal_micro->true_positives += r.nominal_edges->true_positives;
+        s.nominal_micro->hypothesis_edges += r.nominal_edges->hypothesis_edges;
+        s.nominal_micro->ground_truth_edges += r.nominal_edges->ground_truth_edges;
+      }
       s.closure.true_positives += r.closure.true_positives;
       s.closure.hypothesis_edges += r.closure.hypothesis_edges;
       s.closure.ground_truth_edges += r.closure.ground_truth_edges;
@@ -513,6 +607,7 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
   if (options.strategies.empty()) throw std::invalid_argument("no strategies to score");
   TableResult result;
   result.gt = options.gt;
+  result.robust = options.robust;
   result.by = options.by;
   for (const Strategy& s : options.strategies) result.strategies.push_back(s.Name());
   for (InputKind input : options.inputs) {
@@ -523,6 +618,16 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
                 [&](std::size_t i) { table.scenes[i] = ScoreScene(scenes[i], input, options); });
     table.summary = Summarize(table.scenes, result.strategies);
     table.stats = StatsOf(scenes, [](std::size_t) { return true; });
+    if (options.robust) {
+      ContestedShare share;
+      for (const SceneData& sc : scenes) {
+        share.pairs += sc.robust->pairs;
+        share.contested += static_cast<int>(sc.robust->contested.size());
+        share.nominal_edges += sc.robust->nominal_edges;
+        share.nominal_contested += sc.robust->nominal_contested;
+      }
+      table.contested = share;
+    }
     if (options.by != SplitBy::kNone) {
       table.groups = GroupSummaries(scenes, table, result.strategies);
     }

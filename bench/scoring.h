@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,15 +54,31 @@ const char* GroundTruthFileName(GtMode mode);  // groundtruth.json, groundtruth_
 std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs,
                                           std::vector<std::string>* repeated = nullptr);
 
+// `table --gt robust` (issue 28): the confidences a removal ensemble wrote into
+// groundtruth.json (sim/ensemble.h). Pairs whose fraction lies in (0.1, 0.9), or that no
+// member voted on, are contested and left out of both the false positives and the false
+// negatives; the ground truth is every pair with fraction >= 0.9.
+struct RobustTruth {
+  std::set<NamedEdge> edges;      // fraction >= kRobustMin
+  std::set<NamedEdge> contested;  // scored neither way
+  int pairs = 0;                  // pairs the file lists (nominal edges and member edges)
+  int nominal_edges = 0;          // the nominal direct edges among them
+  int nominal_contested = 0;      // ... of which contested
+};
+// Reads the "confidence" list of a graph file's text; InputError naming `source` and the
+// field (a file without one: written without an ensemble, say how to get one).
+RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& source);
+
 // One scene folder read into memory.
 struct SceneData {
   std::string dir;
-  std::string label;               // column name: the scene name, made unique
-  Scene truth;                     // scene.json
-  std::optional<Scene> perceived;  // perceived_scene.json, if requested
-  SupportGraph gt;                 // the --gt graph
-  SupportGraph gt_direct;          // the direct ground truth (robot decisions of the GT row)
-  SupportGraph removal;            // R (groundtruth_closure.json)
+  std::string label;                  // column name: the scene name, made unique
+  Scene truth;                        // scene.json
+  std::optional<Scene> perceived;     // perceived_scene.json, if requested
+  SupportGraph gt;                    // the --gt graph
+  SupportGraph gt_direct;             // the direct ground truth (robot decisions of the GT row)
+  SupportGraph removal;               // R (groundtruth_closure.json)
+  std::optional<RobustTruth> robust;  // groundtruth.json's confidences, if asked for
   // stats.json (family, recipes, pile statistics); absent for scenes made by hand or by
   // older versions: their family is "unknown".
   std::optional<SceneStats> stats;
@@ -77,19 +94,22 @@ SplitBy ParseSplitBy(const std::string& text);
 std::vector<std::string> SceneGroups(const SceneData& scene, SplitBy by);
 
 // Reads one scene folder. Throws InputError naming the missing or bad file; a missing
-// perceived_scene.json is an error only when `need_perceived`.
-SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived);
+// perceived_scene.json is an error only when `need_perceived`, missing confidences only when
+// `need_robust` (with the direct ground truth).
+SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived,
+                    bool need_robust = false);
 
 // Reads every scene (in parallel), orders them by (seed, name, folder) so that shards of a
 // set score exactly like the whole set, and makes labels unique.
 std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, GtMode gt_mode,
-                                  bool need_perceived, int threads);
+                                  bool need_perceived, int threads, bool need_robust = false);
 
 // One strategy on one scene.
 struct StrategyScore {
   std::string strategy;
-  EdgeScore edges;    // hypothesis vs ground truth (eq. 6)
-  EdgeScore closure;  // closure of the hypothesis vs R
+  EdgeScore edges;  // hypothesis vs ground truth (eq. 6); robust: contested pairs left out
+  std::optional<EdgeScore> nominal_edges;  // robust only: the same against the direct edges
+  EdgeScore closure;                       // closure of the hypothesis vs R
   // Edges with no static end (neither the table nor any other static object): table edges
   // are almost always right and inflate every strategy's figures.
   EdgeScore dynamic_edges;
@@ -123,11 +143,12 @@ struct StrategySummary {
   std::string strategy;
   double mean_precision = 0;  // mean over scenes of eq. 6
   double mean_recall = 0;
-  EdgeScore micro;                  // edge counts summed over scenes
-  EdgeScore closure;                // closure counts summed over scenes
-  EdgeScore dynamic_edges;          // edges without a static end, summed over scenes
-  std::optional<RobotScore> robot;  // summed over scenes, if an executor ran
-  int failed_scenes = 0;            // scenes where the strategy failed
+  EdgeScore micro;                         // edge counts summed over scenes
+  std::optional<EdgeScore> nominal_micro;  // robust only: micro against the direct edges
+  EdgeScore closure;                       // closure counts summed over scenes
+  EdgeScore dynamic_edges;                 // edges without a static end, summed over scenes
+  std::optional<RobotScore> robot;         // summed over scenes, if an executor ran
+  int failed_scenes = 0;                   // scenes where the strategy failed
 };
 
 // The summary of one group of scenes (`table --by`).
@@ -138,8 +159,17 @@ struct GroupSummary {
   std::optional<SceneStatsSummary> stats;  // when every scene of the group has stats.json
 };
 
+// Robust scoring: the confidences summed over the scenes.
+struct ContestedShare {
+  int pairs = 0;
+  int contested = 0;
+  int nominal_edges = 0;
+  int nominal_contested = 0;
+};
+
 struct InputTable {
   InputKind input = InputKind::kOracle;
+  std::optional<ContestedShare> contested;  // robust only
   std::vector<SceneScore> scenes;
   std::vector<StrategySummary> summary;  // strategy order
   std::string robot_executor;            // RobotExecutor::Name(), empty if none ran
@@ -153,6 +183,9 @@ struct TableOptions {
   std::vector<Strategy> strategies = DefaultTableStrategies();
   std::vector<InputKind> inputs = {InputKind::kOracle};
   GtMode gt = GtMode::kDirect;
+  // Score against the robust edges of the direct ground truth (SceneData::robust, which every
+  // scene must have), each strategy's direct score beside.
+  bool robust = false;
   ExtractorOptions extractor;  // strategy is overwritten per run
   int threads = 0;             // 0 = all cores; results never depend on it
   SplitBy by = SplitBy::kNone;
@@ -162,6 +195,7 @@ struct TableOptions {
 
 struct TableResult {
   GtMode gt = GtMode::kDirect;
+  bool robust = false;  // scored against the robust direct edges
   SplitBy by = SplitBy::kNone;
   std::vector<std::string> strategies;
   std::vector<InputTable> inputs;

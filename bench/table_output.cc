@@ -408,6 +408,30 @@ std::string RobotCsvValues(const RobotScore& b) {
   return v;
 }
 
+// `table --gt robust`: the contested share of the set and each strategy's micro F1 against
+// the direct edges and against the robust ones.
+std::string RobustSection(const InputTable& table) {
+  if (!table.contested) return "";
+  const ContestedShare& c = *table.contested;
+  const auto percent = [](int part, int whole) {
+    return whole > 0 ? fmt::format("{:.1f} %", 100.0 * part / whole) : std::string("n/a");
+  };
+  std::string out = fmt::format(
+      "Robust ground truth: the direct edges that at least 90 % of the removal ensemble's "
+      "members find. Contested pairs (in 10-90 % of the members) count neither as false "
+      "positives nor as false negatives: {} of {} pairs ({}), {} of {} nominal direct edges "
+      "({}).\n\n",
+      c.contested, c.pairs, percent(c.contested, c.pairs), c.nominal_contested, c.nominal_edges,
+      percent(c.nominal_contested, c.nominal_edges));
+  out += "| Strategy | Micro F1 direct | Micro F1 robust | Change |\n|---|---:|---:|---:|\n";
+  for (const StrategySummary& s : table.summary) {
+    const double direct = s.nominal_micro ? s.nominal_micro->f1() : 0.0;
+    out += fmt::format("| {} | {} | {} | {:+.2f} |\n", StrategyLabel(s), Fraction2(direct),
+                       Fraction2(s.micro.f1()), s.micro.f1() - direct);
+  }
+  return out + "\n";
+}
+
 }  // namespace
 
 std::string TableMarkdown(const TableResult& result, const MarkdownOptions& options) {
@@ -418,7 +442,8 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
                       (options.layout == TableLayout::kAuto &&
                        n <= static_cast<std::size_t>(options.max_wide_scenes));
     out += fmt::format("## Support hypotheses, {} shapes, ground truth '{}': {} scene{}\n\n",
-                       InputKindName(table.input), GtModeName(result.gt), n, n == 1 ? "" : "s");
+                       InputKindName(table.input), result.robust ? "robust" : GtModeName(result.gt),
+                       n, n == 1 ? "" : "s");
     if (table.input == InputKind::kPerceived) out += PerceptionLine(table);
     out += StatsLine(table.stats);
     if (wide) {
@@ -436,6 +461,7 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
           options.per_scene_hint + "\n\n";
       out += SummaryTable(table.summary, 0) + "\n";
     }
+    out += RobustSection(table);
     out += GroupTables(table, result.by);
     out += RobotTable(table, options.robot_off_caption);
   }
@@ -492,7 +518,7 @@ std::string TableJson(const TableResult& result) {
   nlohmann::json j;
   j["format"] = "supportbench.table";
   j["version"] = 1;
-  j["gt"] = GtModeName(result.gt);
+  j["gt"] = result.robust ? "robust" : GtModeName(result.gt);
   j["strategy_order"] = result.strategies;
   for (const InputTable& t : result.inputs) {
     nlohmann::json input;
@@ -500,6 +526,17 @@ std::string TableJson(const TableResult& result) {
     input["strategies"] = nlohmann::json::object();
     for (const StrategySummary& s : t.summary) input["strategies"][s.strategy] = SummaryJson(s);
     if (t.stats) input["scene_stats"] = SceneStatsSummaryJson(*t.stats);
+    // Robust scoring: the contested share and each strategy's direct micro score.
+    if (t.contested) {
+      input["contested"] = {{"pairs", t.contested->pairs},
+                            {"contested_pairs", t.contested->contested},
+                            {"nominal_edges", t.contested->nominal_edges},
+                            {"nominal_contested", t.contested->nominal_contested}};
+      for (const StrategySummary& s : t.summary) {
+        if (s.nominal_micro)
+          input["strategies"][s.strategy]["direct"] = EdgeScoreJson(*s.nominal_micro);
+      }
+    }
     // `table --by`: the same summary per group of scenes.
     if (result.by != SplitBy::kNone) {
       nlohmann::json groups = nlohmann::json::object();

@@ -38,9 +38,11 @@ ViewWriter RenderedViewWriter(RenderOptions options) {
 }
 
 void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
-                         const std::string& scene_dir, bool render) {
+                         const std::string& scene_dir, bool render, int ensemble_members) {
   // Exactly generate's files, with generate's default views (3, noise on).
-  WriteSceneFolder(pile, options.gt,
+  EnsembleOptions ensemble;
+  ensemble.members = ensemble_members;
+  WriteSceneFolder(pile, options.gt, ComputeEnsemble(pile.scene, pile.gt, options.gt, ensemble),
                    render ? RenderedViewWriter(GeneratedSetRenderOptions(3, true)) : ViewWriter{},
                    scene_dir);
 }

@@ -12,6 +12,7 @@
 #include "bench/dataset.h"
 #include "bench/draw.h"
 #include "bench/scene_folder.h"
+#include "sim/ensemble.h"
 #include "sim/pile.h"
 #include "sim/render/outputs.h"
 
@@ -22,9 +23,11 @@ namespace supportbench {
 ViewWriter RenderedViewWriter(RenderOptions options);
 
 // Writes the files of one generated scene exactly as `supportbench generate` does
-// (WriteSceneFolder), with `render` the views of `generate --views 3 --noise on`.
+// (WriteSceneFolder, the ground truth's confidences from a removal ensemble of
+// `ensemble_members`, 0 for none), with `render` the views of `generate --views 3 --noise on`.
 void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
-                         const std::string& scene_dir, bool render = false);
+                         const std::string& scene_dir, bool render = false,
+                         int ensemble_members = kDefaultEnsembleMembers);
 
 // What `supportbench perceive SCENE_DIR` does with its defaults (PCL segmentation, 50 mm
 // gate): perceive from depth and cameras, match to scene.json, write perceived_scene.json and

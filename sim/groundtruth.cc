@@ -384,7 +384,7 @@ std::vector<RunResult> RunAll(const Scene& scene, const GroundTruthOptions& opti
   if (rest_first) {
     run_one(0);
     if (stopped) throw DeadlineExceeded(options.deadline, finished());
-    if (!runs[0].Moved().empty()) return runs;
+    if (!runs[0].Moved().empty() && !options.removals_when_not_at_rest) return runs;
   }
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
@@ -457,12 +457,17 @@ GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& opt
   gt.direct = SupportGraph(gt.ids);
   gt.reduced = SupportGraph(gt.ids);
   gt.closure = SupportGraph(gt.ids);
-  if (!gt.at_rest()) return gt;
+  if (!gt.at_rest() && !options.removals_when_not_at_rest) return gt;
 
-  // Removal relation R.
+  // Removal relation R (objects that moved in the rest check are no target: see
+  // removals_when_not_at_rest).
+  std::vector<bool> unstable(n, false);
+  for (int i : gt.not_at_rest) unstable[i] = true;
   for (int k = 1; k <= n; ++k) gt.removals.push_back(std::move(runs[k]));
   for (int x = 0; x < n; ++x) {
-    for (int y : gt.removals[x].Moved()) gt.removal.AddEdge(x, y, EdgeKind::kCertain);
+    for (int y : gt.removals[x].Moved()) {
+      if (!unstable[y]) gt.removal.AddEdge(x, y, EdgeKind::kCertain);
+    }
   }
   gt.closure = gt.removal;
   AddDirectAndReduced(scene, options, &gt);

@@ -46,6 +46,10 @@ struct GroundTruthOptions {
   double quiet_deg = 0.5;
   // Worker threads for the removals; 0 = all cores.
   int threads = 0;
+  // For the members of a removal ensemble (sim/ensemble.h): the removals run even when some
+  // objects move in the rest check, and R leaves those objects out as targets (the member
+  // abstains on them). Off: a scene not at rest gets no removals and empty graphs.
+  bool removals_when_not_at_rest = false;
   // Each removal simulates only the objects it can affect (sim/removal_scope.h); the rest
   // are recorded as not moved. Off: every removal simulates the whole world (the reference
   // the bounded removals are tested against, tests/sim/removal_scope_test.cc).

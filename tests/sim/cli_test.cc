@@ -159,10 +159,10 @@ TEST_F(CliTest, GenerateDeterministicAndReplayable) {
   // between runs (no time, host, threads or output folder), as the identical trees show.
   std::set<std::string> keys;
   for (const auto& [key, value] : manifest.items()) keys.insert(key);
-  EXPECT_EQ(keys, (std::set<std::string>{"arguments", "bullet_version", "command", "count",
-                                         "format", "git_commit", "layout", "not_recorded",
-                                         "parameters", "perception", "project_version", "render",
-                                         "renderer", "scene_seed", "seed", "version"}));
+  EXPECT_EQ(keys, (std::set<std::string>{
+                      "arguments", "bullet_version", "command", "count", "format", "git_commit",
+                      "ground_truth_ensemble", "layout", "not_recorded", "parameters", "perception",
+                      "project_version", "render", "renderer", "scene_seed", "seed", "version"}));
   EXPECT_EQ(manifest["command"], "generate");
   EXPECT_EQ(manifest["renderer"], "osmesa");
   EXPECT_EQ(manifest["perception"], "pcl");

@@ -32,6 +32,7 @@
 #include "scenes/camera.h"
 #include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
+#include "sim/ensemble.h"
 #include "sim/groundtruth.h"
 #include "sim/pile.h"
 #include "sim/scene_stats.h"
@@ -56,6 +57,8 @@ struct GenerateArgs {
   std::string shard = "0/1";
   int views = 3;             // rendered views per scene; 0 = no rendering
   std::string noise = "on";  // sensor model on the rendered depth
+  EnsembleFlags ensemble_flags;
+  EnsembleOptions ensemble;  // resolved from the two flags
 };
 
 bool SceneComplete(const std::string& dir) {
@@ -94,7 +97,8 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
        {"family", FamilyChoiceName(options.family)},
        {"objects", std::to_string(options.min_objects) + ":" + std::to_string(options.max_objects)},
        {"views", args.views},
-       {"noise", args.noise}},
+       {"noise", args.noise},
+       {"gt_ensemble", args.ensemble.members}},
       kProjectVersion,
       kGitCommit};
   nlohmann::json m = BaseManifest(info);
@@ -114,6 +118,18 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
       "seed + index (scene i of the set is what `generate --count 1 --seed S+i` writes)";
   m["not_recorded"] = "--threads, --shard and --out change no output byte";
   m["parameters"] = nlohmann::json::parse(PileOptionsJson(options));
+  // The removal ensemble behind every scene's confidences (sim/ensemble.h); 0 members: none.
+  const EnsembleOptions& e = args.ensemble;
+  m["ground_truth_ensemble"] = {
+      {"members", e.members},
+      {"engines", e.members > 0 ? nlohmann::json{{"bullet", e.members}} : nlohmann::json::object()},
+      {"friction_scale", {e.friction_scale_lo, e.friction_scale_hi}},
+      {"mass_scale", {e.mass_scale_lo, e.mass_scale_hi}},
+      {"com_shift_max_mm", 1e3 * e.com_shift_max_m},
+      {"solver_iterations", {e.solver_iterations_lo, e.solver_iterations_hi}},
+      {"time_step_s", {e.time_step_lo_s, e.time_step_hi_s}},
+      {"member_seed", "from the scene seed and the member index"},
+      {"contested_fraction", {kContestedLow, kContestedHigh}}};
   m["layout"] = {{"scene_dir", "scenes/NNNNNN"},
                  {"files", std::vector<std::string>(std::begin(kGeneratedSceneFiles),
                                                     std::end(kGeneratedSceneFiles))}};
@@ -207,6 +223,7 @@ void AddGenerateOptions(CLI::App& sub, GenerateArgs* args) {
   AddNumberOption(sub, "--views", &args->views, "Rendered depth views per scene (0 = no rendering)",
                   NumberRange<int>{0, 64});
   sub.add_option("--noise", args->noise, "Depth sensor noise model: on|off")->capture_default_str();
+  AddEnsembleOptions(sub, &args->ensemble_flags);
 }
 
 // The arguments checked together (each number was checked when parsed): usage errors
@@ -268,7 +285,8 @@ GenerateRun GenerateScenes(const std::vector<long long>& todo, const GenerateArg
     const std::string dir = SceneFolderPath(args.out_dir, i);
     RemoveStrayTemporaries(dir);
     const GeneratedPile pile = GeneratePile(args.seed + static_cast<std::uint64_t>(i), options);
-    WriteSceneFolder(pile, options.gt, write_views, dir);
+    const Ensemble ensemble = ComputeEnsemble(pile.scene, pile.gt, options.gt, args.ensemble);
+    WriteSceneFolder(pile, options.gt, ensemble, write_views, dir);
     std::lock_guard<std::mutex> lock(mutex);
     run.rejects.exploded += pile.rejects.exploded;
     run.rejects.off_table += pile.rejects.off_table;
@@ -324,6 +342,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
   AddGenerateOptions(sub, args.get());
   return [args, &layers]() {
     CheckArguments(*args);
+    args->ensemble.members = args->ensemble_flags.Resolve();
     const ViewWriter write_views = MakeViewWriter(*args, layers);
     PileOptions options;
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options);

@@ -8,6 +8,7 @@
 #include "bench/dataset.h"
 #include "core/deadline.h"
 #include "scenes/scene_io.h"
+#include "sim/ensemble.h"
 #include "tools/supportbench/commands.h"
 #include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/options.h"
@@ -26,6 +27,7 @@ struct GroundTruthArgs {
   bool local_removals = false;
   double time_limit_s = 0;
   std::string details_path;
+  EnsembleFlags ensemble_flags;
 };
 
 }  // namespace
@@ -52,6 +54,7 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
   AddNumberOption(sub, "--time-limit", &args->time_limit_s,
                   "Stop after this many seconds (0 = none): exit 2 saying how many runs finished; "
                   "nothing is written");
+  AddEnsembleOptions(sub, &args->ensemble_flags);
   sub.add_option("--details", args->details_path,
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
   return [args]() {
@@ -72,16 +75,21 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
+    EnsembleOptions ensemble_options;
+    ensemble_options.members = args->ensemble_flags.Resolve();
     if (!args->details_path.empty()) CheckOutputPath(args->details_path, "--details");
     const Scene scene = ReadSceneFile(args->scene_path);
     // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
     // object): a bar on a terminal, since thousands of objects take minutes.
     // Off a terminal, a plain progress line every 10 s.
+    // Then the ensemble's K perturbed removal ground truths (sim/ensemble.h), if at rest.
     GroundTruth gt;
+    Ensemble ensemble;
     try {
       Progress progress("ground-truth runs (rest check + one removal per object)",
                         static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
       gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
+      if (gt.at_rest()) ensemble = ComputeEnsemble(scene, gt, options, ensemble_options);
     } catch (const DeadlineExceeded& e) {
       throw InputError(args->scene_path + ": stopped at --time-limit " +
                        SecondsText(args->time_limit_s) + " s after " + e.finished() +
@@ -90,12 +98,12 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
 
     // Details are written even when the scene is not at rest: they show what moved.
     if (!args->details_path.empty()) {
-      WriteFileAtomic(args->details_path, GroundTruthDetailsJson(gt, options));
+      WriteFileAtomic(args->details_path, GroundTruthDetailsJson(gt, options, ensemble));
     }
     if (!gt.at_rest()) {
       throw InputError(NotAtRestMessage(scene, gt, options, args->scene_path));
     }
-    std::cout << GroundTruthGraphJson(gt, mode);
+    std::cout << GroundTruthGraphJson(gt, mode, ensemble);
     return 0;
   };
 }

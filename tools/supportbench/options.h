@@ -12,6 +12,7 @@
 #include "core/format.h"
 #include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
+#include "sim/ensemble.h"
 #include "sim/pile.h"
 #include "tools/supportbench/command.h"
 #include "tools/supportbench/flag_values.h"
@@ -27,6 +28,35 @@ auto ParseFlag(const std::string& flag, Parse&& parse) -> decltype(parse()) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(flag + ": " + e.what());
   }
+}
+
+// --gt-ensemble K (1 to kMaxEnsembleMembers perturbed removal ground truths, sim/ensemble.h)
+// and --no-gt-ensemble (the nominal run alone), as groundtruth and generate take them. The
+// strict parser refuses 0, negative and absurd K while the command line is parsed.
+struct EnsembleFlags {
+  int members = kDefaultEnsembleMembers;
+  bool none = false;
+  const CLI::Option* members_option = nullptr;  // to tell a given K from the default
+
+  // The members to run: 0 with --no-gt-ensemble; both flags given is a usage error.
+  int Resolve() const {
+    if (none && members_option != nullptr && members_option->count() > 0) {
+      throw UsageError("--no-gt-ensemble: cannot be combined with --gt-ensemble " +
+                       std::to_string(members));
+    }
+    return none ? 0 : members;
+  }
+};
+
+inline void AddEnsembleOptions(CLI::App& sub, EnsembleFlags* flags) {
+  flags->members_option = AddNumberOption(
+      sub, "--gt-ensemble", &flags->members,
+      "Removal ensemble: K perturbed worlds (friction and mass x[0.8, 1.25] per object, centre "
+      "of mass up to 5 mm, solver iterations and time step) give every pair the fraction of "
+      "members in which its edge holds",
+      NumberRange<int>{1, kMaxEnsembleMembers});
+  sub.add_flag("--no-gt-ensemble", flags->none,
+               "Nominal ground truth alone (no confidences; the files of earlier versions)");
 }
 
 // With perceived input, every scene folder must have been perceived: an InputError naming the

@@ -25,6 +25,7 @@ struct ReplayArgs {
   double heap_fill = HeapOptions{}.fill;  // drop region = summed footprint / fill
   std::optional<std::string> objects;     // unset: the family's default
   std::string strategies = "default";
+  EnsembleFlags ensemble_flags;
 };
 
 }  // namespace
@@ -49,6 +50,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
                  "Comma-separated strategies; 'paper' = the six, 'default' = six + sea, "
                  "sea-certain")
       ->capture_default_str();
+  AddEnsembleOptions(sub, &args->ensemble_flags);
   return [args]() {
     // Arguments, parsed as generate parses them.
     ReplayOptions options;
@@ -56,6 +58,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
     options.out_dir =
         args->out_dir.empty() ? "replay-" + std::to_string(args->seed) : args->out_dir;
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options.pile);
+    options.ensemble_members = args->ensemble_flags.Resolve();
     options.strategies =
         ParseFlag("--strategies", [&] { return ParseStrategyList(args->strategies); });
     RunInfo info{"replay",
@@ -64,6 +67,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
                   {"objects", std::to_string(options.pile.min_objects) + ":" +
                                   std::to_string(options.pile.max_objects)},
                   {"heap_fill", args->heap_fill},
+                  {"gt_ensemble", options.ensemble_members},
                   {"strategies", args->strategies}},
                  kProjectVersion,
                  kGitCommit};

@@ -59,7 +59,10 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
          "Shapes the extractor sees: oracle, perceived, both, or auto (both when every scene "
          "folder has perceived_scene.json, else oracle)")
       ->capture_default_str();
-  sub.add_option("--gt", args->gt, "Ground truth: direct or reduced (the paper's)")
+  sub.add_option("--gt", args->gt,
+                 "Ground truth: direct, reduced (the paper's) or robust (direct edges that at "
+                 "least 90 % of the removal ensemble find; contested pairs left out of FP and "
+                 "FN; needs groundtruth.json written with --gt-ensemble)")
       ->capture_default_str();
   sub.add_option(
          "--strategies", args->strategies,
@@ -94,11 +97,14 @@ TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
   }
   options.strategies =
       ParseFlag("--strategies", [&] { return ParseStrategyList(args.strategies); });
-  if (args.gt != "direct" && args.gt != "reduced") {
+  if (args.gt != "direct" && args.gt != "reduced" && args.gt != "robust") {
     throw UsageError("--gt '" + args.gt +
-                     "': expected direct or reduced (closure R is used by the closure scores)");
+                     "': expected direct, reduced or robust (closure R is used by the closure "
+                     "scores)");
   }
-  options.gt = ParseGtMode(args.gt);
+  // robust: the direct ground truth's confident edges, contested pairs left out.
+  options.robust = args.gt == "robust";
+  options.gt = options.robust ? GtMode::kDirect : ParseGtMode(args.gt);
   *layout = ParseFlag("--layout", [&] { return ParseTableLayout(args.layout); });
   options.extractor.contact_margin_m = args.contact_margin_m;
   options.extractor.rs_min = args.rs_min;
@@ -163,7 +169,7 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
                                      InputKind::kPerceived) != options.inputs.end();
     if (perceived) CheckPerceived(scene_dirs, args->input);
     const std::vector<SceneData> scenes =
-        LoadScenes(scene_dirs, options.gt, perceived, args->threads);
+        LoadScenes(scene_dirs, options.gt, perceived, args->threads, options.robust);
     const TableResult result = ScoreScenes(scenes, options);
 
     // Files first, then stdout.
