@@ -104,6 +104,17 @@ TEST_F(BenchCliTest, TableOptions) {
   EXPECT_EQ(out_.find("executor"), std::string::npos) << out_;
   EXPECT_EQ(Run("table " + Set() + " --by colour"), 2);
   EXPECT_NE(err_.find("--by: split key 'colour'"), std::string::npos) << err_;
+  // --gt robust on the set (generated with the default ensemble): the contested share and
+  // each strategy's F1 change.
+  ASSERT_EQ(Run("table " + Set() + " --gt robust --robot off --strategies a0,sea"), 0) << err_;
+  EXPECT_NE(out_.find("ground truth 'robust'"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("Robust ground truth: "), std::string::npos) << out_;
+  EXPECT_NE(out_.find("| Strategy | Micro F1 direct | Micro F1 robust | Change |"),
+            std::string::npos)
+      << out_;
+  EXPECT_EQ(Run("table " + Set() + " --gt certain"), 2);
+  EXPECT_NE(err_.find("--gt 'certain': expected direct, reduced or robust"), std::string::npos)
+      << err_;
 }
 
 TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {

@@ -417,3 +417,69 @@ TEST_F(ScoringTest, RobotTableAppearsOnlyWithAnExecutor) {
 
 }  // namespace
 }  // namespace supportbench
+
+namespace supportbench {
+namespace {
+
+// groundtruth.json with confidences: table->a held by every member, a->b by half of them
+// (contested), table->b by every member though the nominal run lacks it.
+std::string RobustGtJson(const Scene& s) {
+  nlohmann::json doc = nlohmann::json::parse(GtJson(s, {{"a", "b"}, {"table", "a"}}, "direct"));
+  const auto pair = [](const char* from, const char* to, double fraction, bool nominal) {
+    return nlohmann::json{{"from", from}, {"to", to},           {"fraction", fraction},
+                          {"members", 4}, {"nominal", nominal}, {"contested", false}};
+  };
+  doc["confidence"] = {pair("a", "b", 0.5, true), pair("table", "a", 1.0, true),
+                       pair("table", "b", 1.0, false)};
+  return doc.dump(2) + "\n";
+}
+
+TEST_F(ScoringTest, RobustLeavesContestedPairsOutOfBothErrors) {
+  const std::string dir = WriteScene("s", 1);
+  WriteFileAtomic(dir + "/groundtruth.json", RobustGtJson(Stack(1)));
+  const SceneData data = LoadScene(dir, GtMode::kDirect, false, /*need_robust=*/true);
+  ASSERT_TRUE(data.robust);
+  EXPECT_EQ(data.robust->contested, (std::set<NamedEdge>{{"a", "b"}}));
+  EXPECT_EQ(data.robust->edges, (std::set<NamedEdge>{{"table", "a"}, {"table", "b"}}));
+  EXPECT_EQ(data.robust->nominal_contested, 1);
+  TableOptions options = Only("a10N");
+  options.robust = true;
+  const SceneScore s = ScoreScene(data, InputKind::kOracle, options);
+  // a10N says table->a, a->b: a->b is contested (not counted), table->b is missed.
+  const StrategyScore& r = s.strategies[0];
+  EXPECT_EQ(r.edges.hypothesis_edges, 1);
+  EXPECT_EQ(r.edges.true_positives, 1);
+  EXPECT_EQ(r.edges.ground_truth_edges, 2);
+  ASSERT_TRUE(r.nominal_edges);
+  EXPECT_DOUBLE_EQ(r.nominal_edges->f1(), 1.0);
+  // The table says so: the contested share and the change of F1.
+  const TableResult table = ScoreScenes({data}, options);
+  ASSERT_TRUE(table.inputs[0].contested);
+  EXPECT_EQ(table.inputs[0].contested->contested, 1);
+  const std::string md = TableMarkdown(table);
+  EXPECT_NE(md.find("ground truth 'robust'"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 of 3 pairs (33.3 %), 1 of 2 nominal direct edges (50.0 %)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| a10N | 1.00 | 0.67 | -0.33 |"), std::string::npos) << md;
+  EXPECT_EQ(nlohmann::json::parse(TableJson(table))["gt"], "robust");
+}
+
+TEST_F(ScoringTest, RobustNeedsConfidencesAndNamesTheBadField) {
+  const std::string dir = WriteScene("s", 1);
+  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, false, true), InputError,
+                     dir + "/groundtruth.json", "'confidence' is missing", "--gt-ensemble");
+  nlohmann::json doc = nlohmann::json::parse(RobustGtJson(Stack(1)));
+  doc["confidence"][1]["fraction"] = 1.5;
+  WriteFileAtomic(dir + "/groundtruth.json", doc.dump());
+  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, false, true), InputError,
+                     "confidence[1].fraction", "1.5");
+  doc = nlohmann::json::parse(RobustGtJson(Stack(1)));
+  doc["confidence"][0]["to"] = "z";
+  WriteFileAtomic(dir + "/groundtruth.json", doc.dump());
+  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, false, true), InputError, "\"z\"",
+                     "no object of");
+}
+
+}  // namespace
+}  // namespace supportbench

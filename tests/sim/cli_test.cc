@@ -112,6 +112,15 @@ TEST_F(CliTest, GroundTruthBadArguments) {
   EXPECT_EQ(Run("groundtruth " + scene + " --move-mm 0"), 2);
   EXPECT_EQ(Run("groundtruth " + scene + " --threads -2"), 2);
   EXPECT_EQ(Run("groundtruth " + scene + " --t-gt abc"), 2);
+  // The ensemble's K: 0, negative and absurd values name the flag and the value.
+  for (const char* k : {"0", "-3", "65", "1000000000000"}) {
+    EXPECT_EQ(Run("groundtruth " + scene + " --gt-ensemble " + k), 2) << k;
+    EXPECT_NE(err_.find(std::string("--gt-ensemble '") + k + "'"), std::string::npos) << err_;
+  }
+  EXPECT_EQ(Run("groundtruth " + scene + " --gt-ensemble 2 --no-gt-ensemble"), 2);
+  EXPECT_NE(err_.find("--no-gt-ensemble: cannot be combined with --gt-ensemble 2"),
+            std::string::npos)
+      << err_;
   EXPECT_EQ(Run("groundtruth"), 2);
   EXPECT_EQ(Run("groundtruth " + Path("missing.json")), 2);
   EXPECT_NE(err_.find("missing.json"), std::string::npos) << err_;
