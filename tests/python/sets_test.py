@@ -20,7 +20,12 @@ def test_a_set_reads_as_the_generator_wrote_it(generated_set):
         for mode in ("direct", "reduced", "closure"):
             gt = record.groundtruth(mode)
             assert gt.gt_mode == mode and gt.nodes == truth.ids
-            assert gt.to_json() == open(f"{record.dir}/groundtruth{'' if mode == 'direct' else '_' + mode}.json").read()
+            # The graph as written; the removal ensemble's keys (README, "Ensemble and
+            # confidences") are the file's additions beside it.
+            written = json.loads(open(f"{record.dir}/groundtruth{'' if mode == 'direct' else '_' + mode}.json").read())
+            assert written["ensemble"]["members"] == 4 and isinstance(written["confidence"], list)
+            extra = ("ensemble", "confidence")
+            assert json.loads(gt.to_json()) == {k: v for k, v in written.items() if k not in extra}
         assert record.groundtruth() is record.groundtruth("direct")  # read once
         assert record.has_perceived and isinstance(record.perceived, sb.Scene)
         assert record.perception_report is not None

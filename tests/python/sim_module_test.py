@@ -16,7 +16,9 @@ def test_graphs_and_details_equal_the_command_line(bundled, tmp_path):
     scene = sb.Scene.from_file(path)
     for mode in ("direct", "reduced", "closure"):
         details = tmp_path / f"{mode}.json"
-        _, out, _ = run_cli("groundtruth", path, "--gt", mode, "--threads", 2, "--details", details)
+        # The binding computes the nominal ground truth: the command line without its ensemble.
+        _, out, _ = run_cli("groundtruth", path, "--gt", mode, "--threads", 2, "--details", details,
+                            "--no-gt-ensemble")
         graph = sb.groundtruth(scene, mode=mode, threads=2)
         assert graph.to_json() == out
         assert graph.details == json.loads(details.read_text())
@@ -29,7 +31,8 @@ def test_graphs_and_details_equal_the_command_line(bundled, tmp_path):
 
 def test_options_match_the_command_line(bundled):
     path = bundled / "fig3a.json"
-    _, out, _ = run_cli("groundtruth", path, "--t-gt", 1.0, "--move-mm", 5, "--move-deg", 3)
+    _, out, _ = run_cli("groundtruth", path, "--t-gt", 1.0, "--move-mm", 5, "--move-deg", 3,
+                        "--no-gt-ensemble")
     assert sb.groundtruth(path, t_gt=1.0, move_mm=5, move_deg=3).to_json() == out
     with pytest.raises(ValueError, match="unknown ground truth mode 'exact'"):
         sb.groundtruth(path, mode="exact")
