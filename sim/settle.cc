@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "core/check.h"
@@ -258,6 +259,57 @@ SettleResult SettleToRest(const Scene& scene, const SettleOptions& options,
     total.offenders = creeping ? once.offenders : moved;
   }
   return total;
+}
+
+std::vector<ObjectMove> MovedObjects(const Scene& before, const Scene& after, double move_mm,
+                                     double move_deg) {
+  if (before.objects.size() != after.objects.size()) {
+    throw std::invalid_argument("MovedObjects: the scenes have " +
+                                std::to_string(before.objects.size()) + " and " +
+                                std::to_string(after.objects.size()) + " objects");
+  }
+  std::vector<ObjectMove> out;
+  for (std::size_t i = 0; i < before.objects.size(); ++i) {
+    const Object& a = before.objects[i];
+    if (a.is_static) continue;
+    const Object& b = after.objects[i];
+    ObjectMove m;
+    m.index = static_cast<int>(i);
+    m.move_mm = 1e3 * (b.position_WB - a.position_WB).norm();
+    m.turn_deg = a.orientation_WB.angularDistance(b.orientation_WB) * 180.0 / M_PI;
+    // Not finite (an exploded scene) counts as moved.
+    if (!(m.move_mm <= move_mm) || !(m.turn_deg <= move_deg)) out.push_back(m);
+  }
+  return out;
+}
+
+std::string SettleReportJson(const Scene& before, const SettleResult& result, double move_mm,
+                             double move_deg) {
+  nlohmann::json moved = nlohmann::json::array();
+  int dynamic = 0;
+  for (const Object& o : before.objects) dynamic += o.is_static ? 0 : 1;
+  const auto finite = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  for (const ObjectMove& m : MovedObjects(before, result.scene, move_mm, move_deg)) {
+    moved.push_back({{"id", before.objects[m.index].id},
+                     {"move_mm", finite(m.move_mm)},
+                     {"turn_deg", finite(m.turn_deg)}});
+  }
+  nlohmann::json offenders = nlohmann::json::array();
+  for (int i : result.offenders) offenders.push_back(before.objects.at(i).id);
+  const nlohmann::json doc = {{"format", "supportbench.settle_report"},
+                              {"version", 1},
+                              {"scene", before.name},
+                              {"status", SettleStatusName(result.status)},
+                              {"rounds", result.rounds},
+                              {"simulated_s", result.simulated_s},
+                              {"move_mm", move_mm},
+                              {"move_deg", move_deg},
+                              {"dynamic_objects", dynamic},
+                              {"moved", moved},
+                              {"offenders", offenders}};
+  return doc.dump(2) + "\n";
 }
 
 std::string OffenderList(const Scene& scene, const std::vector<int>& offenders, int limit) {

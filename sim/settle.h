@@ -76,6 +76,21 @@ SettleResult SettleToRest(const Scene& scene, const SettleOptions& options,
 SettleResult HoldOverHorizon(const Scene& scene, double horizon_s, int rounds,
                              const SettleOptions& options);
 
+// How far a dynamic object went between two poses of one scene (`settle --report`).
+struct ObjectMove {
+  int index = 0;
+  double move_mm = 0;   // of the body origin
+  double turn_deg = 0;  // the rotation between the two orientations
+};
+// Every dynamic object of `before` that moved more than move_mm or turned more than move_deg
+// in `after` (the same objects in the same order), in scene order.
+std::vector<ObjectMove> MovedObjects(const Scene& before, const Scene& after, double move_mm,
+                                     double move_deg);
+// The settle report (`settle --report FILE`, sorted keys): status, rounds, simulated time, the
+// thresholds and every object MovedObjects lists, with its id.
+std::string SettleReportJson(const Scene& before, const SettleResult& result, double move_mm,
+                             double move_deg);
+
 // "o3, o7" for the offenders' ids (at most `limit`, then "and N more").
 std::string OffenderList(const Scene& scene, const std::vector<int>& offenders, int limit = 10);
 

@@ -312,6 +312,39 @@ TEST_F(CliTest, SettleThenGroundTruth) {
   EXPECT_NE(err_.find("stray"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(Path("s2.json")));
 
+  // --report lists every object that moved past 10 mm or 5 deg, written also on failure.
+  Scene raised = testing::Stack3();
+  raised.objects[1].position_WB.z() += 0.002;
+  raised.objects[2].position_WB.z() += 0.004;
+  raised.objects[3].position_WB.z() += 0.03;
+  WriteSceneFile(raised, Path("raised.json"));
+  ASSERT_EQ(Run("settle " + Path("raised.json") + " --out " + Path("r.json") + " --report " +
+                Path("report.json")),
+            0)
+      << err_;
+  const nlohmann::json report = nlohmann::json::parse(Read(Path("report.json")));
+  EXPECT_EQ(report["format"], "supportbench.settle_report");
+  EXPECT_EQ(report["status"], "settled");
+  EXPECT_EQ(report["dynamic_objects"], 3);
+  ASSERT_EQ(report["moved"].size(), 1u) << report.dump();
+  EXPECT_EQ(report["moved"][0]["id"], "C");
+  EXPECT_GT(report["moved"][0]["move_mm"].get<double>(), 20.0);
+  EXPECT_NE(err_.find("1 of 3 objects moved more than 10 mm or turned more than 5 deg: C ("),
+            std::string::npos)
+      << err_;
+  EXPECT_EQ(Run("settle " + Path("stray.json") + " --out " + Path("s2.json") + " --report " +
+                Path("report2.json")),
+            2);
+  const nlohmann::json failed = nlohmann::json::parse(Read(Path("report2.json")));
+  EXPECT_EQ(failed["status"], "off table");
+  EXPECT_EQ(failed["offenders"], nlohmann::json::array({"stray"}));
+  EXPECT_FALSE(fs::exists(Path("s2.json")));
+  std::ofstream(Path("plain")) << "x";
+  EXPECT_EQ(Run("settle " + Path("raised.json") + " --out " + Path("r.json") + " --report " +
+                Path("plain/report.json")),
+            2);
+  EXPECT_NE(err_.find("plain/report.json"), std::string::npos) << err_;
+
   std::ofstream(Path("notascene.json")) << "{\"format\": \"supportbench.graph\"}";
   EXPECT_EQ(Run("settle " + Path("notascene.json") + " --out " + Path("s3.json")), 2);
   EXPECT_NE(err_.find("notascene.json"), std::string::npos) << err_;

@@ -126,6 +126,24 @@ TEST(SettleTest, HoldOverHorizonRejectsABadHorizon) {
   EXPECT_THROW(HoldOverHorizon(testing::Stack3(), 1, 0, SettleOptions{}), std::invalid_argument);
 }
 
+// MovedObjects: past either threshold, dynamic objects only, in scene order.
+TEST(SettleTest, MovedObjectsListsWhatPassedEitherThreshold) {
+  const Scene before = testing::Stack3();
+  Scene after = before;
+  after.objects[0].position_WB.x() += 1.0;  // the static table: never listed
+  after.objects[1].position_WB.x() += 0.009;
+  after.objects[2].orientation_WB = Eigen::AngleAxisd(6 * M_PI / 180, Eigen::Vector3d::UnitZ());
+  after.objects[3].position_WB.z() -= 0.011;
+  const std::vector<ObjectMove> moved = MovedObjects(before, after, 10.0, 5.0);
+  ASSERT_EQ(moved.size(), 2u);
+  EXPECT_EQ(moved[0].index, 2);
+  EXPECT_NEAR(moved[0].turn_deg, 6.0, 1e-9);
+  EXPECT_EQ(moved[1].index, 3);
+  EXPECT_NEAR(moved[1].move_mm, 11.0, 1e-9);
+  after.objects.pop_back();
+  EXPECT_THROW(MovedObjects(before, after, 10.0, 5.0), std::invalid_argument);
+}
+
 TEST(SettleTest, ValidateNamesField) {
   SettleOptions options;
   options.max_s = -1;

@@ -26,6 +26,7 @@ struct SettleArgs {
   double max_s = 5.0;
   int max_rounds = 4;
   double time_limit_s = 0;
+  std::string report_path;
 };
 
 // Largest displacement of a dynamic object between the input and the settled scene.
@@ -43,6 +44,24 @@ std::string LargestMove(const Scene& before, const Scene& after) {
   return fmt::format("{:.1f} mm ({})", best_mm, who);
 }
 
+// "supportbench settle: 2 of 12 objects moved more than 10 mm or turned more than 5 deg: a
+// (31.2 mm, 2.0 deg), b (...)": every one of them, for --report.
+std::string MovedLine(const Scene& before, const Scene& after, double move_mm, double move_deg) {
+  const std::vector<ObjectMove> moved = MovedObjects(before, after, move_mm, move_deg);
+  int dynamic = 0;
+  for (const Object& o : before.objects) dynamic += o.is_static ? 0 : 1;
+  std::string line = fmt::format(
+      "supportbench settle: {} of {} objects moved more than {:g} mm or turned more than {:g} "
+      "deg",
+      moved.size(), dynamic, move_mm, move_deg);
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    line += fmt::format("{} {} ({:.1f} mm, {:.1f} deg)", k == 0 ? ":" : ",",
+                        Excerpt(before.objects[moved[k].index].id, 80), moved[k].move_mm,
+                        moved[k].turn_deg);
+  }
+  return line + "\n";
+}
+
 }  // namespace
 
 std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
@@ -56,6 +75,9 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
   AddNumberOption(sub, "--time-limit", &args->time_limit_s,
                   "Stop after this many seconds (0 = none): exit 2 saying how many rounds "
                   "finished; nothing is written");
+  sub.add_option("--report", args->report_path,
+                 "Also write which objects moved more than 10 mm or turned more than 5 degrees "
+                 "(JSON), also when the scene cannot settle; the list is on stderr too");
   return [args]() {
     // Flags first, then the scene; nothing is written unless the result is at rest.
     SettleOptions options;
@@ -73,6 +95,7 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
     }
     if (args->out_path.empty()) throw UsageError("--out: must not be empty");
     CheckOutputPath(args->out_path, "--out");
+    if (!args->report_path.empty()) CheckOutputPath(args->report_path, "--report");
     const Scene scene = ReadSceneFile(args->scene_path);
     // Progress in simulated milliseconds against the most a settle can take; off a terminal
     // a plain line every 10 s.
@@ -86,6 +109,13 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
       throw InputError(args->scene_path + ": stopped at --time-limit " +
                        SecondsText(args->time_limit_s) + " s after " + e.finished() +
                        "; nothing written");
+    }
+    // The report first: what moved is what a scene from another engine needs to know, and it
+    // is written whether or not the scene settled.
+    if (!args->report_path.empty()) {
+      const GroundTruthOptions& gt = options.gt;
+      WriteFileAtomic(args->report_path, SettleReportJson(scene, result, gt.move_mm, gt.move_deg));
+      std::cerr << MovedLine(scene, result.scene, gt.move_mm, gt.move_deg);
     }
     if (result.status != SettleStatus::kSettled) {
       throw InputError(
