@@ -112,6 +112,15 @@ TEST_F(CliTest, GroundTruthBadArguments) {
   EXPECT_EQ(Run("groundtruth " + scene + " --move-mm 0"), 2);
   EXPECT_EQ(Run("groundtruth " + scene + " --threads -2"), 2);
   EXPECT_EQ(Run("groundtruth " + scene + " --t-gt abc"), 2);
+  // The ensemble's K: 0, negative and absurd values name the flag and the value.
+  for (const char* k : {"0", "-3", "65", "1000000000000"}) {
+    EXPECT_EQ(Run("groundtruth " + scene + " --gt-ensemble " + k), 2) << k;
+    EXPECT_NE(err_.find(std::string("--gt-ensemble '") + k + "'"), std::string::npos) << err_;
+  }
+  EXPECT_EQ(Run("groundtruth " + scene + " --gt-ensemble 2 --no-gt-ensemble"), 2);
+  EXPECT_NE(err_.find("--no-gt-ensemble: cannot be combined with --gt-ensemble 2"),
+            std::string::npos)
+      << err_;
   EXPECT_EQ(Run("groundtruth"), 2);
   EXPECT_EQ(Run("groundtruth " + Path("missing.json")), 2);
   EXPECT_NE(err_.find("missing.json"), std::string::npos) << err_;
@@ -159,10 +168,10 @@ TEST_F(CliTest, GenerateDeterministicAndReplayable) {
   // between runs (no time, host, threads or output folder), as the identical trees show.
   std::set<std::string> keys;
   for (const auto& [key, value] : manifest.items()) keys.insert(key);
-  EXPECT_EQ(keys, (std::set<std::string>{"arguments", "bullet_version", "command", "count",
-                                         "format", "git_commit", "layout", "not_recorded",
-                                         "parameters", "perception", "project_version", "render",
-                                         "renderer", "scene_seed", "seed", "version"}));
+  EXPECT_EQ(keys, (std::set<std::string>{
+                      "arguments", "bullet_version", "command", "count", "format", "git_commit",
+                      "ground_truth_ensemble", "layout", "not_recorded", "parameters", "perception",
+                      "project_version", "render", "renderer", "scene_seed", "seed", "version"}));
   EXPECT_EQ(manifest["command"], "generate");
   EXPECT_EQ(manifest["renderer"], "osmesa");
   EXPECT_EQ(manifest["perception"], "pcl");
@@ -302,6 +311,39 @@ TEST_F(CliTest, SettleThenGroundTruth) {
   EXPECT_NE(err_.find("off table"), std::string::npos) << err_;
   EXPECT_NE(err_.find("stray"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(Path("s2.json")));
+
+  // --report lists every object that moved past 10 mm or 5 deg, written also on failure.
+  Scene raised = testing::Stack3();
+  raised.objects[1].position_WB.z() += 0.002;
+  raised.objects[2].position_WB.z() += 0.004;
+  raised.objects[3].position_WB.z() += 0.03;
+  WriteSceneFile(raised, Path("raised.json"));
+  ASSERT_EQ(Run("settle " + Path("raised.json") + " --out " + Path("r.json") + " --report " +
+                Path("report.json")),
+            0)
+      << err_;
+  const nlohmann::json report = nlohmann::json::parse(Read(Path("report.json")));
+  EXPECT_EQ(report["format"], "supportbench.settle_report");
+  EXPECT_EQ(report["status"], "settled");
+  EXPECT_EQ(report["dynamic_objects"], 3);
+  ASSERT_EQ(report["moved"].size(), 1u) << report.dump();
+  EXPECT_EQ(report["moved"][0]["id"], "C");
+  EXPECT_GT(report["moved"][0]["move_mm"].get<double>(), 20.0);
+  EXPECT_NE(err_.find("1 of 3 objects moved more than 10 mm or turned more than 5 deg: C ("),
+            std::string::npos)
+      << err_;
+  EXPECT_EQ(Run("settle " + Path("stray.json") + " --out " + Path("s2.json") + " --report " +
+                Path("report2.json")),
+            2);
+  const nlohmann::json failed = nlohmann::json::parse(Read(Path("report2.json")));
+  EXPECT_EQ(failed["status"], "off table");
+  EXPECT_EQ(failed["offenders"], nlohmann::json::array({"stray"}));
+  EXPECT_FALSE(fs::exists(Path("s2.json")));
+  std::ofstream(Path("plain")) << "x";
+  EXPECT_EQ(Run("settle " + Path("raised.json") + " --out " + Path("r.json") + " --report " +
+                Path("plain/report.json")),
+            2);
+  EXPECT_NE(err_.find("plain/report.json"), std::string::npos) << err_;
 
   std::ofstream(Path("notascene.json")) << "{\"format\": \"supportbench.graph\"}";
   EXPECT_EQ(Run("settle " + Path("notascene.json") + " --out " + Path("s3.json")), 2);
