@@ -223,8 +223,22 @@ std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& p
   return out;
 }
 
+double DetectionAuc(const std::vector<std::pair<double, bool>>& peak_fell) {
+  double wins = 0;
+  long pairs = 0;
+  for (const auto& [p, fell_p] : peak_fell) {
+    if (!fell_p) continue;
+    for (const auto& [n, fell_n] : peak_fell) {
+      if (fell_n) continue;
+      wins += p > n ? 1.0 : p == n ? 0.5 : 0.0;
+      ++pairs;
+    }
+  }
+  return pairs ? wins / static_cast<double>(pairs) : 0.0;
+}
+
 std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fell,
-                            double threshold_N, int size_px) {
+                            double threshold_N, int size_px, const std::string& threshold_label) {
   UnitSquare f;
   int positives = 0;
   for (const auto& pf : peak_fell) positives += pf.second;
@@ -241,10 +255,11 @@ std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fel
   const RocPoint at = RocAt(peak_fell, threshold_N);
   s += fmt::format(
       "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#d62728\"/><text x=\"{:.1f}\" "
-      "y=\"{:.1f}\" fill=\"#d62728\">F_max = {:.2f} N</text>\n",
+      "y=\"{:.1f}\" fill=\"#d62728\">{}</text>\n",
       f.X(at.false_positive_rate), f.Y(at.true_positive_rate),
       std::min(f.X(at.false_positive_rate) + 6, f.X(0.45)), f.Y(at.true_positive_rate) + 14,
-      threshold_N);
+      threshold_label.empty() ? fmt::format("F_max = {:.2f} N", threshold_N)
+                              : XmlEscape(threshold_label));
   return s + "</svg>\n";
 }
 

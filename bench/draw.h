@@ -56,8 +56,13 @@ struct RocPoint {
 RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N);
 // The ROC of (peak filtered force in N, true fall) pairs, from the highest threshold down.
 std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& peak_fell);
-// The ROC as standalone SVG, with the point of the threshold in use (threshold_N) marked.
+// The area under the ROC: the chance that a run where S fell scores above one where it did
+// not (ties count half; Mann-Whitney). 0 without runs of both kinds.
+double DetectionAuc(const std::vector<std::pair<double, bool>>& peak_fell);
+// The ROC as standalone SVG, with the point of the threshold in use (threshold_N) marked and
+// labelled `threshold_label` (default "F_max = <threshold_N> N").
 std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fell,
-                            double threshold_N, int size_px = 260);
+                            double threshold_N, int size_px = 260,
+                            const std::string& threshold_label = "");
 
 }  // namespace supportbench

@@ -98,16 +98,19 @@ std::string RocHtml(const std::vector<SceneData>& scenes) {
   std::vector<std::pair<double, bool>> samples;
   for (const SceneData& s : scenes) {
     for (const DetectionSample& d : ReadDetectionSamples(s.dir)) {
-      samples.emplace_back(d.peak_filtered_force_N, d.fell);
+      samples.emplace_back(d.peak_load_fraction, d.fell);
     }
   }
   if (samples.empty()) return "";
-  const ManipulationOptions defaults;
-  const double F_max_N = defaults.filter.F_max_units * defaults.sensor.scale_N_per_unit;
-  return "<h2>Fall detection</h2>\n<p>Every Algorithm 1 execution of the set: true fall (the "
-         "secured object moved) against the peak filtered force of the securing hand, in "
-         "newtons; the red dot is the threshold in use.</p>\n<div class=\"row\">" +
-         DetectionRocSvg(samples, F_max_N) + "</div>\n";
+  const double threshold = ManipulationOptions{}.load_fraction_threshold;
+  return "<h2>Support detection</h2>\n<p>Every executed Algorithm 1 run of the set whose "
+         "one-hand run was executed too: the support existed (S fell in the one-hand run) "
+         "against the securing wrist's peak load change as a fraction of S's weight; AUC " +
+         fmt::format("{:.3f}", DetectionAuc(samples)) +
+         "; the red dot is the threshold in use.</p>\n<div class=\"row\">" +
+         DetectionRocSvg(samples, threshold, 260,
+                         fmt::format("threshold {:.2f} x weight", threshold)) +
+         "</div>\n";
 }
 
 std::string SvgOrPre(const std::string& dot) {

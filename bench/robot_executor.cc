@@ -113,9 +113,20 @@ std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) 
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
     if (j.value("version", 0) != kRobotRunsVersion) return out;
-    for (const auto& [key, run] : j.at("runs").items()) {
+    const nlohmann::json& runs = j.at("runs");
+    for (const auto& [key, run] : runs.items()) {
       const RobotRun r = RunFromJson(run);
-      if (r.safe && Executed(r.outcome)) out.push_back({r.peak_filtered_force_N, r.secured_moved});
+      // "TASK|safe:ID" against "TASK|naive".
+      const std::size_t bar = key.rfind('|');
+      if (!r.safe || !Executed(r.outcome) || bar == std::string::npos) continue;
+      const std::string secured = key.substr(bar + 1 + std::string("safe:").size());
+      const auto naive_it = runs.find(key.substr(0, bar) + "|naive");
+      if (naive_it == runs.end()) continue;
+      const RobotRun naive = RunFromJson(*naive_it);
+      if (!Executed(naive.outcome)) continue;
+      const bool fell =
+          std::find(naive.fallen.begin(), naive.fallen.end(), secured) != naive.fallen.end();
+      out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell});
     }
   } catch (const std::exception&) {
     out.clear();
@@ -180,6 +191,7 @@ struct RobotSceneRunner {
     out->simulated_s = r.simulated_s;
     out->fall_detected = r.fall_detected;
     out->peak_filtered_force_N = r.peak_filtered_force_N;
+    out->peak_load_fraction = r.peak_load_fraction;
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;
@@ -205,6 +217,9 @@ struct RobotSceneRunner {
       if (i == r.secured_object) out->secured_moved = o.moved;
       const bool on_hand =
           !hand.empty() && std::find(o.touches.begin(), o.touches.end(), hand) != o.touches.end();
+      if (o.fell && !(i == r.secured_object && on_hand)) {
+        out->fallen.push_back(st.scene.objects[i].id);
+      }
       if (i == r.secured_object && on_hand && (o.moved || r.fall_detected)) {
         ++out->falls_caught;
       } else if (o.fell && st.removal.HasEdge(task.target, i)) {

@@ -56,13 +56,16 @@ struct RobotTaskOptions {
   ManipulationOptions manipulation;
 };
 
-// One Algorithm 1 execution's detection: peak filtered force (N) and whether S really fell.
+// One Algorithm 1 execution's detection: the securing wrist's peak load change as a
+// fraction of S's weight, the paper's peak filtered force (N), and whether the support
+// existed: S fell in the same task's one-hand run.
 struct DetectionSample {
+  double peak_load_fraction = 0;
   double peak_filtered_force_N = 0;
   bool fell = false;
 };
-// The Algorithm 1 executions recorded in SCENE_DIR/robot_runs.json (none if it is absent or
-// unreadable), in key order.
+// The executed Algorithm 1 runs recorded in SCENE_DIR/robot_runs.json whose task's one-hand
+// run was executed too (none if the file is absent or unreadable), in key order.
 std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir);
 
 struct RobotSceneRunner;  // robot_executor.cc: the work done with a scene's lock held

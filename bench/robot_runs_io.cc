@@ -37,6 +37,8 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"fall_detected", r.fall_detected},
           {"peak_filtered_force_N", r.peak_filtered_force_N},
           {"secured_moved", r.secured_moved},
+          {"peak_load_fraction", r.peak_load_fraction},
+          {"fallen", r.fallen},
           {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
           {"collateral", r.collateral},
@@ -88,6 +90,8 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.fall_detected = j.at("fall_detected").get<bool>();
   r.peak_filtered_force_N = Finite(j, "peak_filtered_force_N");
   r.secured_moved = j.at("secured_moved").get<bool>();
+  r.peak_load_fraction = Finite(j, "peak_load_fraction");
+  r.fallen = j.at("fallen").get<std::vector<std::string>>();
   r.objects_fallen = Count(j, "objects_fallen");
   r.falls_caught = Count(j, "falls_caught");
   r.collateral = j.at("collateral").get<std::vector<std::string>>();

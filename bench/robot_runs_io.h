@@ -22,7 +22,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 4;
+inline constexpr int kRobotRunsVersion = 5;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
@@ -59,7 +59,13 @@ struct RobotRun {
   bool safe = false;           // Algorithm 1
   bool fall_detected = false;  // the securing hand's filter crossed F_max
   double peak_filtered_force_N = 0;
-  bool secured_moved = false;           // the secured object moved (the ROC's true fall)
+  bool secured_moved = false;  // the secured object moved
+  // The detection signal with a held S: the securing wrist's peak load change as a fraction
+  // of S's weight in the decision source's scene (robot/execute.h SensorReading).
+  double peak_load_fraction = 0;
+  // Ids of the objects that fell in this run (uncaught, other than T, not moving unaided):
+  // a one-hand run's tell whether the support an Algorithm 1 run secured existed.
+  std::vector<std::string> fallen;
   int objects_fallen = 0;               // objects of R(T) that fell uncaught
   int falls_caught = 0;                 // the secured object lying on the securing hand
   std::vector<std::string> collateral;  // ids of objects moved by the executor

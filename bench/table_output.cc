@@ -6,7 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
+
+#include "bench/draw.h"
+#include "bench/robot_executor.h"
 
 namespace supportbench {
 
@@ -488,8 +492,48 @@ std::string TableCsv(const TableResult& result) {
   return out;
 }
 
+namespace {
+
+// Support detection over the executed Algorithm 1 runs cached in the scenes' robot_runs.json
+// (bench/robot_executor.h ReadDetectionSamples): runs, supports that existed, AUC, the rates
+// at the threshold in use and the ROC; null without runs.
+nlohmann::json DetectionJson(const TableResult& result) {
+  std::set<std::string> dirs;
+  for (const InputTable& t : result.inputs) {
+    for (const SceneScore& s : t.scenes) dirs.insert(s.dir);
+  }
+  std::vector<std::pair<double, bool>> samples;
+  for (const std::string& dir : dirs) {
+    for (const DetectionSample& d : ReadDetectionSamples(dir)) {
+      samples.emplace_back(d.peak_load_fraction, d.fell);
+    }
+  }
+  if (samples.empty()) return nullptr;
+  const double threshold = ManipulationOptions{}.load_fraction_threshold;
+  int positives = 0;
+  for (const auto& sample : samples) positives += sample.second;
+  const RocPoint at = RocAt(samples, threshold);
+  nlohmann::json roc = nlohmann::json::array();
+  for (const RocPoint& p : DetectionRoc(samples)) {
+    roc.push_back({{"threshold", p.threshold_N},
+                   {"false_positive_rate", p.false_positive_rate},
+                   {"true_positive_rate", p.true_positive_rate}});
+  }
+  return {{"signal", "peak load change / S weight"},
+          {"runs", samples.size()},
+          {"support_existed", positives},
+          {"auc", DetectionAuc(samples)},
+          {"threshold", threshold},
+          {"true_positive_rate", at.true_positive_rate},
+          {"false_positive_rate", at.false_positive_rate},
+          {"roc", roc}};
+}
+
+}  // namespace
+
 std::string TableJson(const TableResult& result) {
   nlohmann::json j;
+  j["detection"] = DetectionJson(result);
   j["format"] = "supportbench.table";
   j["version"] = 1;
   j["gt"] = GtModeName(result.gt);

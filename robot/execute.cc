@@ -73,6 +73,7 @@ Run::~Run() {
   // The weld goes before the robot, the robot before the world.
   if (weld_) sim_.world()->removeMultiBodyConstraint(weld_.get());
   weld_.reset();
+
   robot_.reset();
 }
 
@@ -164,6 +165,111 @@ void Run::Weld(Hand hand, int index) {
   welded_ = index;
 }
 
+// Grip parameters: the compliance of the holding hand (an impedance-controlled grip, soft
+// fingers: 500 N/m, 2 N per 4 mm) and the grip radius that turns the force limit into a
+// torque limit (half the hand's width). A stiffer grip on the position-controlled arm picks
+// up the arm's own tracking forces: on vl_shifted, whose board T does not hold, the filtered
+// wrist peak while T was raised was 0.21 N at 1000 N/m and 0.36 N at 3000 N/m (1-3 N swings,
+// the board dragged 4.8 cm), 0.045 / 0.078 / 0.085 N at 300 / 500 / 600 N/m (robot/README.md).
+constexpr double kGripStiffness_N_per_m = 500.0;
+constexpr double kGripRadius_m = 0.045;
+constexpr double kGripDampingRatio = 0.7;
+// An explicit spring on a body of mass m is stable at time step dt while k dt^2 / m stays
+// well below 4; the grip keeps it at or below this.
+constexpr double kStableSpringFactor = 0.5;
+
+void Run::Grasp(Hand hand, int index, double max_force_N) {
+  GraspState g;
+  g.hand = hand;
+  g.index = index;
+  g.link = robot_->LinkIndex(robot_->description().PalmLink(hand));
+  const Eigen::Isometry3d X_WP = robot_->PalmPose(hand);
+  const Eigen::Isometry3d X_WO = sim_.X_WB(index);
+  g.p_OG = X_WO.inverse() * X_WP.translation();
+  g.R_PO = X_WP.linear().transpose() * X_WO.linear();
+  // Stiffness and damping, capped by S's mass and smallest principal inertia.
+  btRigidBody* body = sim_.body(index);
+  const double dt = options_.world.time_step_s;
+  const double m = 1.0 / body->getInvMass();
+  const btVector3 inv_I = body->getInvInertiaDiagLocal();
+  const double I_min = 1.0 / std::max({inv_I.x(), inv_I.y(), inv_I.z()});
+  g.k_N_per_m = std::min(kGripStiffness_N_per_m, kStableSpringFactor * m / (dt * dt));
+  g.c_Ns_per_m = 2 * kGripDampingRatio * std::sqrt(g.k_N_per_m * m);
+  g.k_Nm_per_rad = std::min(kGripStiffness_N_per_m * kGripRadius_m * kGripRadius_m,
+                            kStableSpringFactor * I_min / (dt * dt));
+  g.c_Nms_per_rad = 2 * kGripDampingRatio * std::sqrt(g.k_Nm_per_rad * I_min);
+  g.max_force_N = max_force_N;
+  g.max_torque_Nm = max_force_N * kGripRadius_m;
+  g.p_WP_prev = X_WP.translation();
+  g.R_WP_prev = X_WP.linear();
+  grasp_ = g;
+}
+
+void Run::MarkActionStart() { action_sample_ = sensor_ ? sensor_->samples().size() : 0; }
+
+// The grip's forces for the coming step: spring-damper between the palm centre and S's grip
+// point and between their orientations, clipped at the limits (clipping slides the grip:
+// slip), applied to S and, opposite, to the palm link.
+void Run::ApplyGrasp() {
+  GraspState& g = *grasp_;
+  btMultiBody* mb = robot_->multibody();
+  btRigidBody* body = sim_.body(g.index);
+  const double dt = options_.world.time_step_s;
+  const Eigen::Isometry3d X_WP = robot_->PalmPose(g.hand);  // updates the link transforms
+  const btTransform X_WL_bt = mb->getLink(g.link).m_cachedWorldTransform;
+  const Eigen::Isometry3d X_WO = sim_.X_WB(g.index);
+  const Eigen::Vector3d p_WG = X_WO * g.p_OG;
+  // Bullet's rigid body frame sits at S's centre of mass.
+  const btVector3 com_O = body->getWorldTransform().getOrigin();
+  const Eigen::Vector3d r_G = p_WG - Eigen::Vector3d(com_O.x(), com_O.y(), com_O.z());
+  const btVector3 v_G_bt = body->getVelocityInLocalPoint(btVector3(r_G.x(), r_G.y(), r_G.z()));
+  const Eigen::Vector3d v_P = (X_WP.translation() - g.p_WP_prev) / dt;
+  const Eigen::Vector3d e = X_WP.translation() - p_WG;
+  Eigen::Vector3d F =
+      g.k_N_per_m * e + g.c_Ns_per_m * (v_P - Eigen::Vector3d(v_G_bt.x(), v_G_bt.y(), v_G_bt.z()));
+  if (F.norm() > g.max_force_N) {
+    // Slip: the grip point slides towards the palm until the spring alone is at the limit.
+    const double e_max = g.max_force_N / g.k_N_per_m;
+    if (e.norm() > e_max) {
+      const Eigen::Vector3d p_new = X_WP.translation() - e.normalized() * e_max;
+      g.slip_m += (p_new - p_WG).norm();
+      g.p_OG = X_WO.inverse() * p_new;
+    }
+    F *= g.max_force_N / F.norm();
+  }
+  // Orientation: S's target R_WP R_PO against its pose.
+  const Eigen::AngleAxisd err(X_WP.linear() * g.R_PO * X_WO.linear().transpose());
+  const Eigen::Vector3d theta = err.angle() * err.axis();
+  const Eigen::AngleAxisd turn(X_WP.linear() * g.R_WP_prev.transpose());
+  const Eigen::Vector3d w_P = turn.angle() * turn.axis() / dt;
+  const btVector3 w_S_bt = body->getAngularVelocity();
+  Eigen::Vector3d tau =
+      g.k_Nm_per_rad * theta +
+      g.c_Nms_per_rad * (w_P - Eigen::Vector3d(w_S_bt.x(), w_S_bt.y(), w_S_bt.z()));
+  if (tau.norm() > g.max_torque_Nm) {
+    const double theta_max = g.max_torque_Nm / g.k_Nm_per_rad;
+    if (theta.norm() > theta_max) {
+      // Slip in rotation: the held orientation turns towards S's until the spring is at the limit.
+      const double back = theta.norm() - theta_max;
+      const Eigen::Matrix3d R_back(Eigen::AngleAxisd(-back, theta.normalized()));
+      g.R_PO = X_WP.linear().transpose() * R_back * X_WP.linear() * g.R_PO;
+      g.slip_rad += back;
+    }
+    tau *= g.max_torque_Nm / tau.norm();
+  }
+  body->activate(true);
+  body->applyForce(btVector3(F.x(), F.y(), F.z()), btVector3(r_G.x(), r_G.y(), r_G.z()));
+  body->applyTorque(btVector3(tau.x(), tau.y(), tau.z()));
+  // The palm feels the opposite force at its centre and the opposite torque.
+  const Eigen::Vector3d com_L(X_WL_bt.getOrigin().x(), X_WL_bt.getOrigin().y(),
+                              X_WL_bt.getOrigin().z());
+  const Eigen::Vector3d tau_L = (X_WP.translation() - com_L).cross(-F) - tau;
+  mb->addLinkForce(g.link, btVector3(-F.x(), -F.y(), -F.z()));
+  mb->addLinkTorque(g.link, btVector3(tau_L.x(), tau_L.y(), tau_L.z()));
+  g.p_WP_prev = X_WP.translation();
+  g.R_WP_prev = X_WP.linear();
+}
+
 // Poses of the dynamic objects (static ones as identity).
 std::vector<Eigen::Isometry3d> Run::Poses() const {
   std::vector<Eigen::Isometry3d> out(sim_.num_objects(), Eigen::Isometry3d::Identity());
@@ -191,6 +297,7 @@ void Run::RecordRobotContacts() {
 // One physics step, the robot's contacts and, with the sensor on, one sensor update and
 // filter push.
 void Run::Step() {
+  if (grasp_) ApplyGrasp();
   sim_.Step();
   RecordRobotContacts();
   if (!sensor_) return;
@@ -218,7 +325,9 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
   for (int k = skip_transit ? 1 : 0; k < plan.move_body; ++k) {
     run.Track(plan.segments[k], &out.phases);
   }
-  // The sensor fills while the acting palm approaches; the action waits for it.
+  // The securing palm, closed on S, holds it; then the sensor fills while the acting palm
+  // approaches, and the action waits for it.
+  if (S >= 0) run.Grasp(H_S, S, options.grasp_friction * options.grasp_force_limit_N);
   const double sensor_on_s = run.sim().time_s();
   if (S >= 0) run.StartSensor(H_S);
   out.action_start_s = run.sim().time_s();
@@ -228,6 +337,7 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
         (options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz;
     run.Hold(std::max(0.0, sensor_on_s + warmup_s - run.sim().time_s()));
   }
+  run.MarkActionStart();
   if (task.action == ActionType::kLift) run.Weld(plan.acting, task.target);
   run.Track(plan.segments[plan.move_body + 1], &out.phases);
   run.Observe(options.observe_s);
@@ -236,15 +346,43 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
   return out;
 }
 
-SensorReading ReadSensor(const Run& run, const ManipulationOptions& options) {
+double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
+  if (start == 0 || start >= samples.size()) return 0.0;
+  // Component-wise median of samples [begin, end).
+  auto median = [&](std::size_t begin, std::size_t end) {
+    Eigen::Vector3d m;
+    std::vector<double> values;
+    for (int a = 0; a < 3; ++a) {
+      values.clear();
+      for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_S_N[a]);
+      m[a] = Median(values);
+    }
+    return m;
+  };
+  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
+  const Eigen::Vector3d base = median(start > w_u ? start - w_u : 0, start);
+  double peak = 0;
+  for (std::size_t k = start; k < samples.size(); ++k) {
+    const std::size_t begin = k + 1 > v_u ? k + 1 - v_u : 0;
+    peak = std::max(peak, (median(begin, k + 1) - base).norm());
+  }
+  return peak;
+}
+
+SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N) {
   SensorReading out;
   out.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   if (!run.filter()) return out;
   out.peak_filtered_force_units = run.filter()->peak();
   out.peak_filtered_force_N = out.peak_filtered_force_units * options.sensor.scale_N_per_unit;
-  out.fall_detected = run.filter()->peak() > options.filter.F_max_units;
   out.detection_time_s = run.detection_time_s();
   out.trace = run.trace();
+  // The load-change signal against S's weight.
+  out.S_weight_N = S_weight_N;
+  out.peak_load_change_N = PeakLoadChange_N(run.sensor()->samples(), run.action_sample(),
+                                            options.filter.v, options.filter.w);
+  out.peak_load_fraction = S_weight_N > 0 ? out.peak_load_change_N / S_weight_N : 0.0;
+  out.fall_detected = out.peak_load_fraction > options.load_fraction_threshold;
   return out;
 }
 

@@ -1,21 +1,23 @@
 // The Execute stage of a manipulation (robot/safe_manipulation.h runs Decide -> Plan ->
 // Execute -> Assess): the simulated run. The robot (robot_model.h, every link colliding) joins
 // a SimWorld built from the scene; its joint motors track minimum-jerk joint paths through the
-// Plan stage's segments (robot/motion_plan.h). MoveBody, the securing hand's filtered sensor
-// switched on before the action, ExecuteAction (approach, weld when lifting, raise or push),
-// then observation until the heap is at rest.
+// Plan stage's segments (robot/motion_plan.h). MoveBody, the securing hand's friction-limited
+// grasp of S, its filtered sensor switched on before the action, ExecuteAction (approach, weld when
+// lifting, raise or push), then observation until the heap is at rest.
 //
 // Frames: W world. Units SI; filter values in filter units (newtons / scale_N_per_unit).
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "robot/motion_plan.h"
 #include "robot/safe_manipulation.h"
+#include "robot/wrist_sensor.h"
 #include "sim/world.h"
 
 class btMultiBodyFixedConstraint;
@@ -91,6 +93,21 @@ class Run {
   // Welds object `index` to the palm of `hand` at their current relative pose.
   void Weld(Hand hand, int index);
   int welded() const { return welded_; }
+  // The securing grasp: from now on object `index` is held at its current pose relative to
+  // the palm of `hand` by a compliant, friction-limited grip (soft fingers): a spring-damper
+  // force at the palm centre and a torsional one, equal and opposite on S and on the palm,
+  // never more than max_force_N (and max_force_N times the grip radius of torque). Beyond it
+  // S slips: the grip point slides so the force stays at the limit. Never a rigid weld.
+  void Grasp(Hand hand, int index, double max_force_N);
+  int grasped() const { return grasp_ ? grasp_->index : -1; }
+  // Total slip of the grip so far (m of the grip point on S, rad).
+  double grasp_slip_m() const { return grasp_ ? grasp_->slip_m : 0.0; }
+  double grasp_slip_rad() const { return grasp_ ? grasp_->slip_rad : 0.0; }
+  // Marks the start of the raise or push: the sensor samples before it are the baseline of
+  // the load-change signal (ReadSensor).
+  void MarkActionStart();
+  std::size_t action_sample() const { return action_sample_; }
+  const WristSensor* sensor() const { return sensor_.get(); }
 
  private:
   std::vector<Eigen::Isometry3d> Poses() const;
@@ -109,6 +126,24 @@ class Run {
   double detection_time_s_ = -1;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
   int welded_ = -1;
+  // The grip: S's grip point (palm centre at the grasp) and orientation in S's frame O, the
+  // palm link, stiffnesses (limited by S's mass and inertia so the explicit spring is stable
+  // at the time step), dampings, limits, and the slip so far.
+  struct GraspState {
+    Hand hand = Hand::kLeft;
+    int index = -1;
+    int link = -1;
+    Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R_PO = Eigen::Matrix3d::Identity();
+    double k_N_per_m = 0, c_Ns_per_m = 0, k_Nm_per_rad = 0, c_Nms_per_rad = 0;
+    double max_force_N = 0, max_torque_Nm = 0;
+    Eigen::Vector3d p_WP_prev = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R_WP_prev = Eigen::Matrix3d::Identity();
+    double slip_m = 0, slip_rad = 0;
+  };
+  void ApplyGrasp();
+  std::optional<GraspState> grasp_;
+  std::size_t action_sample_ = 0;
   std::vector<unsigned> robot_contacts_;
 };
 
@@ -121,25 +156,39 @@ struct Execution {
   std::string secure_how;
 };
 
-// Execute: MoveBody (its first transit skipped when options.start_above_pile allows),
-// CreateFilteredForceTorqueSensor(H_S) when S >= 0, filled for filter.w +
+// Execute: MoveBody (its first transit skipped when options.start_above_pile allows; with
+// S >= 0 it ends with the securing palm closed on S, which Run::Grasp then holds with the
+// grasp force limit), CreateFilteredForceTorqueSensor(H_S) when S >= 0, filled for filter.w +
 // filter_warmup_extra samples before the action starts, ExecuteAction(a, p_T) with the acting
 // hand plan.acting (approach, weld when lifting, raise or push), then observation.
 Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
                   const ManipulationTask& task, int S, Hand H_S,
                   const ManipulationOptions& options);
 
-// The securing hand's filter after the run: peak (filter units and newtons), whether it
-// crossed F_max, when it first detected, and the trace. Without a sensor (one hand) the peak
-// is 0, nothing is detected (detection_time_s -1) and the trace is empty.
+// The securing hand's sensor after the run. The paper's filter: peak (filter units and
+// newtons), when it first crossed F_max, and the trace. The detection signal with a held S:
+// the load change, |median of the last filter.v force samples - median of the filter.w
+// samples before the raise or push| (force vectors in the sensor frame, N), at its peak over
+// the action and observation, and that peak as a fraction of S's weight (S_weight_N, from
+// the scene the decision source sees); fall_detected when the fraction exceeds
+// options.load_fraction_threshold. Without a sensor (one hand) everything is 0, nothing is
+// detected (detection_time_s -1) and the trace is empty.
 struct SensorReading {
   double peak_filtered_force_units = 0;
   double peak_filtered_force_N = 0;
   double F_max_N = 0;
+  double S_weight_N = 0;
+  double peak_load_change_N = 0;
+  double peak_load_fraction = 0;
   bool fall_detected = false;
   double detection_time_s = -1;
   std::vector<ForceTraceSample> trace;
 };
-SensorReading ReadSensor(const Run& run, const ManipulationOptions& options);
+SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N);
+
+// The peak load change after sample `start` (see SensorReading): baseline the component-wise
+// median of the w samples before it, each later sample's the median of the last v; 0 when
+// there is no sample before or after `start`.
+double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w);
 
 }  // namespace supportbench

@@ -356,12 +356,15 @@ bool PlanReady(const Kinematics& kin, const ManipulationOptions& options, Motion
   return true;
 }
 
-// Securing poses of S for hand H_S at the candidate finger yaws, those with approaches only.
+// Securing poses of S for hand H_S (SecurePoseCandidates at the candidate finger yaws: the
+// rule's grasp, then the other grasps of S), those with approaches only.
 std::vector<SecurePose> SecurePoses(const Scene& scene, int S, int target, Hand H_S,
                                     const ManipulationOptions& options) {
   std::vector<SecurePose> out;
-  for (double yaw : kTopYaws) {
-    SecurePose p = CalculateSecurePose(scene, S, target, H_S, yaw, options);
+  for (SecurePose& p : SecurePoseCandidates(scene, S, target, H_S,
+                                            std::vector<double>(std::begin(kTopYaws),
+                                                                std::end(kTopYaws)),
+                                            options)) {
     if (!p.approaches_W.empty()) out.push_back(std::move(p));
   }
   return out;
@@ -468,7 +471,21 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
                                      const std::vector<int>& touching_T,
                                      const ManipulationOptions& options, PlanStageResult* stage) {
   const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
-  const Queries queries = MakeQueries(collision, task, at.H_T, rides_on_T, options);
+  Queries queries = MakeQueries(collision, task, at.H_T, rides_on_T, options);
+  // Once the securing palm grasps S, it and its wrist may touch S.
+  CollisionQuery grasp = queries.free;
+  if (at.secure) {
+    const std::string side = HandName(at.H_S);
+    std::vector<int> links = {collision.HandLink(at.H_S)};
+    for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+      if (const int l = collision.LinkIndex(link); l >= 0) links.push_back(l);
+    }
+    for (int l : links) {
+      for (CollisionQuery* q : {&grasp, &queries.approach, &queries.action}) {
+        q->allowed.push_back({l, at.secure->secured});
+      }
+    }
+  }
   std::string why;
   // A motion that has no checked plan: noted at the `no plan` stage.
   auto no_plan = [&]() -> std::optional<MotionPlan> {
@@ -520,6 +537,10 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   if (at.secure) {
     to[iS] = at.secure->X_WP;
     if (!line(to, queries.free, "MoveBody (securing palm in)", options.palm_speed_mps)) {
+      return no_plan();
+    }
+    to[iS] = at.secure->X_WP_grasp;
+    if (!line(to, grasp, "MoveBody (securing grasp)", options.approach_palm_speed_mps)) {
       return no_plan();
     }
   }

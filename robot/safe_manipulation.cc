@@ -71,6 +71,10 @@ void ManipulationOptions::Validate() const {
       {"ManipulationOptions: push_distance_m", push_distance_m},
       {"ManipulationOptions: push_prepose_m", push_prepose_m},
       {"ManipulationOptions: secure_gap_m", secure_gap_m},
+      {"ManipulationOptions: grasp_force_limit_N", grasp_force_limit_N},
+      {"ManipulationOptions: grasp_friction", grasp_friction},
+      {"ManipulationOptions: grasp_gap_m", grasp_gap_m},
+      {"ManipulationOptions: load_fraction_threshold", load_fraction_threshold},
       {"ManipulationOptions: ready_height_m", ready_height_m},
       {"ManipulationOptions: transit_clearance_m", transit_clearance_m},
       {"ManipulationOptions: palm_speed_mps", palm_speed_mps},
@@ -88,6 +92,8 @@ void ManipulationOptions::Validate() const {
   for (const auto& [field, v] : positive) {
     ThrowUnless(v > 0 && std::isfinite(v), field, "finite and > 0", v);
   }
+  ThrowUnless(grasp_gap_m < secure_gap_m, "ManipulationOptions: grasp_gap_m", "< secure_gap_m",
+              grasp_gap_m);
   ThrowUnless(std::isfinite(push_below_com_m), "ManipulationOptions: push_below_com_m", "finite",
               push_below_com_m);
   ThrowUnless(speed_fraction > 0 && speed_fraction <= 1, "ManipulationOptions: speed_fraction",
@@ -273,8 +279,12 @@ void RunStages(const Scene& scene, const SupportGraph& graph, const Manipulation
     r->action_start_s = e.action_start_s;
     r->secure_how = std::move(e.secure_how);
   }
-  SensorReading s = ReadSensor(run, options);
+  SensorReading s =
+      ReadSensor(run, options, S >= 0 ? scene.objects[S].mass_kg * scene.gravity_W.norm() : 0.0);
   r->F_max_N = s.F_max_N;
+  r->S_weight_N = s.S_weight_N;
+  r->peak_load_change_N = s.peak_load_change_N;
+  r->peak_load_fraction = s.peak_load_fraction;
   r->peak_filtered_force_units = s.peak_filtered_force_units;
   r->peak_filtered_force_N = s.peak_filtered_force_N;
   r->fall_detected = s.fall_detected;

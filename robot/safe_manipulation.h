@@ -86,8 +86,21 @@ struct ManipulationOptions {
   double push_distance_m = 0.05;     // push travel of the target
   double push_prepose_m = 0.06;      // prepose behind the contact pose
   double push_clearance_m = 0.005;   // contact pose stops this short of the target's face
-  double secure_gap_m = 0.025;       // securing palm below S (or beside it), never touching
+  double secure_gap_m = 0.025;       // securing palm below S (or beside it) on its way in
   SecurePoseConfig secure;
+  // The securing grasp (robot/execute.h Run::Grasp): from secure_gap_m the securing palm
+  // closes along its normal to grasp_gap_m from S and holds S with a friction-limited
+  // constraint, at most grasp_friction * grasp_force_limit_N per constraint row (the impulse
+  // per step is that times the time step), so an overloaded S slips out of the hand. The
+  // default grip holds the heaviest heap object (2 kg, 19.6 N) at mu 0.8: 30 N x 0.8 = 24 N.
+  double grasp_force_limit_N = 30.0;
+  double grasp_friction = 0.8;
+  double grasp_gap_m = 0.001;
+  // Detection with a held S (robot/execute.h ReadSensor): S's support existed (T held it)
+  // when the securing wrist's peak load change since the raise or push began exceeds this
+  // fraction of S's weight in the scene the decision source sees. Chosen from the ROC on
+  // calibration heaps of other seeds (robot/README.md), never on the reported sets.
+  double load_fraction_threshold = 0.2;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
@@ -207,8 +220,14 @@ struct ManipulationResult {
   double peak_filtered_force_units = 0;
   double peak_filtered_force_N = 0;
   double F_max_N = 0;
+  // The detection signal with a held S (robot/execute.h SensorReading): S's weight in the
+  // decision source's scene, the wrist's peak load change since the action began and that
+  // as a fraction of the weight; fall_detected when it exceeds load_fraction_threshold.
+  double S_weight_N = 0;
+  double peak_load_change_N = 0;
+  double peak_load_fraction = 0;
   bool fall_detected = false;
-  double detection_time_s = -1;
+  double detection_time_s = -1;  // the paper's filter first crossing F_max
   std::vector<ForceTraceSample> trace;
   double action_start_s = 0;  // simulated time ExecuteAction started
   // Graphs: the estimate, Algorithm 1's G_new and G_corr, and G_new with the action's effects.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <variant>
 
 #include "core/check.h"
 #include "robot/manipulation_geometry.h"
@@ -14,6 +15,7 @@ namespace {
 using namespace manipulation;  // NOLINT: the shared palm and extent helpers
 using Vec2 = Eigen::Vector2d;
 using Polygon = Polygon2;
+constexpr double kPi = 3.14159265358979323846;
 
 // The object's vertical projection onto the table plane (core/ud.h; gravity is -z_W here).
 Polygon Footprint(const Object& o) { return ProjectToGround(o, Eigen::Vector3d(0, 0, -1), 48); }
@@ -139,6 +141,16 @@ std::vector<Eigen::Vector3d> ApproachesUnder(const Scene& scene, int secured, co
   return out;
 }
 
+// The pose with its grasp: the palm closed along its normal (towards S) to grasp_gap_m
+// from S.
+SecurePose WithGrasp(SecurePose p, int secured, const ManipulationOptions& options) {
+  p.secured = secured;
+  p.X_WP_grasp = p.X_WP;
+  p.X_WP_grasp.translation() +=
+      (options.secure_gap_m - options.grasp_gap_m) * p.X_WP.linear().col(2);
+  return p;
+}
+
 }  // namespace
 
 void SecurePoseConfig::Validate() const {
@@ -153,6 +165,7 @@ void SecurePoseConfig::Validate() const {
       {"approach_outside_m", approach_outside_m},
       {"beside_floor_m", beside_floor_m},
       {"beside_approach_m", beside_approach_m},
+      {"lean_deg", lean_deg},
       {"min_uncovered_fraction", min_uncovered_fraction}};
   for (const auto& [name, v] : fields) {
     ThrowUnless(v > 0 && std::isfinite(v), std::string("SecurePoseConfig: ") + name,
@@ -220,13 +233,76 @@ SecurePose Beside(const Object& S, const Vec2& u, double finger_yaw_rad,
   return out;
 }
 
+SecurePose TopGrasp(const Object& S, double finger_yaw_rad, const ManipulationOptions& options) {
+  // A box's face whose outward normal points most upward; else S's top point, palm level.
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d p_face_W(S.position_WB.x(), S.position_WB.y(), MaxZ(S));
+  if (const Box* box = std::get_if<Box>(&S.shape)) {
+    const Eigen::Matrix3d R_WB = S.orientation_WB.toRotationMatrix();
+    int axis = 0;
+    double sign = 1, best_z = -2;
+    for (int i = 0; i < 3; ++i) {
+      for (double sg : {1.0, -1.0}) {
+        if (sg * R_WB(2, i) > best_z) best_z = sg * R_WB(2, i), axis = i, sign = sg;
+      }
+    }
+    n_W = sign * R_WB.col(axis);
+    p_face_W = S.position_WB + n_W * (box->size[axis] / 2);
+  }
+  // Palm down on that face's centre, secure_gap_m off it; the approach out along the normal.
+  const Eigen::Vector3d p_W = p_face_W + options.secure_gap_m * n_W;
+  SecurePose out;
+  out.X_WP = PalmFrame(p_W, -n_W, Yaw(finger_yaw_rad));
+  out.approaches_W = {p_W + options.secure.beside_approach_m * n_W};
+  out.how = "on top";
+  return out;
+}
+
+std::optional<SecurePose> OnTop(const Object& S, double finger_yaw_rad,
+                                const ManipulationOptions& options) {
+  if (!std::holds_alternative<Box>(S.shape)) return std::nullopt;
+  SecurePose top = TopGrasp(S, finger_yaw_rad, options);
+  const double n_z = -top.X_WP.linear().col(2).z();
+  const double tilt_deg = std::acos(std::clamp(n_z, -1.0, 1.0)) * 180.0 / kPi;
+  if (tilt_deg <= options.secure.lean_deg) return std::nullopt;
+  return top;
+}
+
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options) {
   const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
-  if (auto under = UnderOverhang(scene, secured, a, hand, finger_yaw_rad, options)) {
-    return *under;
+  SecurePose out;
+  if (auto top = OnTop(scene.objects[secured], finger_yaw_rad, options)) {
+    out = std::move(*top);
+  } else if (auto under = UnderOverhang(scene, secured, a, hand, finger_yaw_rad, options)) {
+    out = std::move(*under);
+  } else {
+    out = Beside(scene.objects[secured], a.u, finger_yaw_rad, options);
   }
-  return Beside(scene.objects[secured], a.u, finger_yaw_rad, options);
+  return WithGrasp(std::move(out), secured, options);
+}
+
+std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, int target, Hand hand,
+                                             const std::vector<double>& yaws_rad,
+                                             const ManipulationOptions& options) {
+  const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
+  const Object& S = scene.objects[secured];
+  std::vector<SecurePose> out;
+  for (double yaw : yaws_rad) {
+    // The rule's pose, then the other grasps that are not it.
+    const SecurePose rule = CalculateSecurePose(scene, secured, target, hand, yaw, options);
+    std::vector<SecurePose> alternatives;
+    alternatives.push_back(TopGrasp(S, yaw, options));
+    if (auto under = UnderOverhang(scene, secured, a, hand, yaw, options)) {
+      alternatives.push_back(std::move(*under));
+    }
+    alternatives.push_back(Beside(S, a.u, yaw, options));
+    out.push_back(rule);
+    for (SecurePose& p : alternatives) {
+      if (p.how != rule.how) out.push_back(WithGrasp(std::move(p), secured, options));
+    }
+  }
+  return out;
 }
 
 }  // namespace supportbench

@@ -1,7 +1,11 @@
-// Where the securing palm goes (paper §IV-B, CalculateSecurePose): palm up under the part of
-// S's footprint that its supporters do not cover, on the side S would tip to, or, when nothing
-// overhangs or there is no room under S, beside S facing it. Geometry only: no IK, no
-// simulation; robot/motion_plan.h checks the pose and its approaches against the whole body.
+// Where the securing palm goes (paper §IV-B, CalculateSecurePose) and where it grasps S: on
+// S's top face when S leans (tilted past lean_deg), else palm up under the part of S's
+// footprint that its supporters do not cover, on the side S would tip to, or, when nothing
+// overhangs or there is no room under S, beside S on the face S would move toward. Each pose
+// stands secure_gap_m off S; its grasp pose is the same palm closed along its normal to
+// grasp_gap_m from S, where robot/execute.h holds S with a friction-limited constraint.
+// Geometry only: no IK, no simulation; robot/motion_plan.h checks the poses and approaches
+// against the whole body. The scene is the one the decision source sees.
 //
 // Frames: W world (table top z = 0, gravity -z_W), P palm (+z palm normal, +x fingers).
 #pragma once
@@ -32,6 +36,7 @@ struct SecurePoseConfig {
   double approach_outside_m = 0.02;      // approach point clears S's footprint by this
   double beside_floor_m = 0.01;          // palm beside S: its lower edge this far above z = 0
   double beside_approach_m = 0.08;       // approach point this far out from the beside pose
+  double lean_deg = 10.0;  // S's most upward face tilted more than this: S leans, grasp its top
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;
 };
@@ -40,8 +45,11 @@ struct SecurePoseConfig {
 // height, reached by a clear straight path; best first) and how it was chosen.
 struct SecurePose {
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  // The grasp: X_WP moved along its palm normal to grasp_gap_m from S.
+  Eigen::Isometry3d X_WP_grasp = Eigen::Isometry3d::Identity();
+  int secured = -1;  // scene index of S
   std::vector<Eigen::Vector3d> approaches_W;
-  std::string how;  // "under the overhang" / "beside"
+  std::string how;  // "on top" / "under the overhang" / "beside"
 };
 
 // S's support situation: its footprint and its supporters' (objects other than T whose top
@@ -76,9 +84,28 @@ std::optional<SecurePose> UnderOverhang(const Scene& scene, int secured, const S
 SecurePose Beside(const Object& S, const Eigen::Vector2d& u, double finger_yaw_rad,
                   const ManipulationOptions& options);
 
-// CalculateSecurePose: UnderOverhang when there is room, else Beside on the tip side.
+// The palm down on S's most upward face (for a box; the top point of a cylinder or sphere,
+// palm level), secure_gap_m above it, fingers at finger_yaw_rad about z_W projected onto the
+// face; one approach beside_approach_m farther out along the face normal.
+SecurePose TopGrasp(const Object& S, double finger_yaw_rad, const ManipulationOptions& options);
+
+// TopGrasp for a leaning box: nothing when S is no box or its most upward face is tilted
+// lean_deg or less from level.
+std::optional<SecurePose> OnTop(const Object& S, double finger_yaw_rad,
+                                const ManipulationOptions& options);
+
+// CalculateSecurePose: OnTop when S leans, else UnderOverhang when there is room, else Beside
+// on the tip side; the grasp pose and S's index filled in.
 // `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W).
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options);
+
+// The securing poses the Plan stage tries, per finger yaw in order: the rule's pose
+// (CalculateSecurePose), then, for reach, the other grasps of S that differ from it: palm
+// down on its top (TopGrasp), under the overhang (when there is room), beside it on the tip
+// side. Grasp poses and S's index filled in.
+std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, int target, Hand hand,
+                                             const std::vector<double>& yaws_rad,
+                                             const ManipulationOptions& options);
 
 }  // namespace supportbench

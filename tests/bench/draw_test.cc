@@ -48,6 +48,16 @@ TEST(DetectionRoc, RatesPerThresholdAndTheMarkedPoint) {
   const std::string svg = DetectionRocSvg(runs, 0.3);
   EXPECT_NE(svg.find("F_max = 0.30 N"), std::string::npos);
   EXPECT_NE(svg.find("4 runs, 2 falls"), std::string::npos);
+  EXPECT_NE(DetectionRocSvg(runs, 0.3, 260, "threshold 0.30 x weight").find("threshold 0.30"),
+            std::string::npos);
+}
+
+// AUC: the share of (fell, did not fall) pairs ranked right, ties half; 0 without both kinds.
+TEST(DetectionRoc, AucCountsPairsRankedRight) {
+  EXPECT_DOUBLE_EQ(DetectionAuc({{0.1, false}, {0.5, false}, {1.0, true}, {2.0, true}}), 1.0);
+  EXPECT_DOUBLE_EQ(DetectionAuc({{0.1, true}, {0.5, false}, {1.0, true}}), 0.5);
+  EXPECT_DOUBLE_EQ(DetectionAuc({{0.5, true}, {0.5, false}}), 0.5);
+  EXPECT_DOUBLE_EQ(DetectionAuc({{0.5, true}, {0.7, true}}), 0.0);
 }
 
 }  // namespace

@@ -94,16 +94,19 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_EQ(naive.at("objects_fallen"), 1);
   EXPECT_EQ(naive.at("falls_caught"), 0);
   const nlohmann::json& safe = runs.at("runs").at("lift:B:A|safe:A");
+  // The securing hand holds A (issue 26): A stays put, nothing falls, and the wrist's load
+  // change against A's weight detects the support.
   EXPECT_EQ(safe.at("outcome"), "clean") << safe.dump(1);
   EXPECT_TRUE(safe.at("fall_detected").get<bool>());
-  EXPECT_TRUE(safe.at("secured_moved").get<bool>());
-  EXPECT_EQ(safe.at("falls_caught"), 1);
+  EXPECT_FALSE(safe.at("secured_moved").get<bool>());
   EXPECT_EQ(safe.at("objects_fallen"), 0);
-  EXPECT_GT(safe.at("peak_filtered_force_N").get<double>(),
-            RobotTaskOptions{}.manipulation.filter.F_max_units *
-                RobotTaskOptions{}.manipulation.sensor.scale_N_per_unit);
+  EXPECT_TRUE(safe.at("fallen").empty());
+  EXPECT_GT(safe.at("peak_load_fraction").get<double>(),
+            RobotTaskOptions{}.manipulation.load_fraction_threshold);
+  EXPECT_EQ(naive.at("fallen"), nlohmann::json::array({"A"}));
 
-  // The detection samples are the Algorithm 1 runs: this one a true fall.
+  // The detection samples are the Algorithm 1 runs: this one's support existed (A fell in the
+  // one-hand run).
   const std::vector<DetectionSample> samples = ReadDetectionSamples(scene.dir);
   ASSERT_FALSE(samples.empty());
   bool fell = false;

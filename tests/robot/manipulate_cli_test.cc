@@ -91,7 +91,15 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
       {"--action lift --target B --mode safe --secure B", "--secure 'B'"},
       // The planner's time budget must be > 0 (issue 25).
       {"--action lift --target B --planner-time-budget 0", "--planner-time-budget '0'"},
-      {"--action lift --target B --planner-time-budget -1", "--planner-time-budget '-1'"}};
+      {"--action lift --target B --planner-time-budget -1", "--planner-time-budget '-1'"},
+      // The securing grasp's force limit and the detection threshold must be finite and > 0
+      // (issue 26).
+      {"--action lift --target B --grasp-force-limit 0", "--grasp-force-limit '0'"},
+      {"--action lift --target B --grasp-force-limit -3", "--grasp-force-limit '-3'"},
+      {"--action lift --target B --grasp-force-limit inf", "--grasp-force-limit 'inf'"},
+      {"--action lift --target B --load-threshold 0", "--load-threshold '0'"},
+      {"--action lift --target B --load-threshold -0.5", "--load-threshold '-0.5'"},
+      {"--action lift --target B --load-threshold nan", "--load-threshold 'nan'"}};
   for (const auto& [flags, named] : cases) {
     const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_task");
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;

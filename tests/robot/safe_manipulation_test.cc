@@ -2,8 +2,9 @@
 // tests/robot/decide_test.cc, motion_plan_test.cc, secure_pose_test.cc, assess_test.cc).
 // Algorithm 1 in simulation on the validation scenes, with the
 // outcomes pinned (not compared with another simulation): counterweight scenes, S falls when
-// run one-handed and is caught and detected when run safe; shifted scenes, S stays put either
-// way and G_corr drops the uncertain edge. Unreachable targets are reported infeasible.
+// run one-handed and is held by the securing grasp and detected when run safe; shifted
+// scenes, S stays put either way and G_corr drops the uncertain edge. Unreachable targets are
+// reported infeasible.
 #include "robot/safe_manipulation.h"
 
 #include <gtest/gtest.h>
@@ -104,17 +105,18 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   const std::string hand = HandNodeName(Hand::kLeft);
   const std::vector<std::string>& touches = r.objects[S].touches;
   if (c.counterweight) {
-    // Caught: S lies in the securing hand, not on the table; G_new gains (H_S, S).
-    EXPECT_TRUE(r.objects[S].moved);
+    // Held: S stays in the securing hand's grasp, pressing on the palm, off the table;
+    // G_new gains (H_S, S).
+    EXPECT_FALSE(r.objects[S].fell);
+    EXPECT_LT(r.objects[S].displacement_m, 0.01);
     EXPECT_TRUE(Has(touches, hand));
     EXPECT_FALSE(Has(touches, "table"));
     EXPECT_GT(r.peak_filtered_force_N, r.F_max_N);
     EXPECT_TRUE(r.graph_new.HasEdge(r.graph_new.IndexOf(hand), S));
     EXPECT_TRUE(r.graph_corrected.HasEdge(T, S));
   } else {
-    // Nothing fell: S stayed, untouched by the hand, and G_corr drops (T, S).
+    // Nothing fell: S stayed, and G_corr drops (T, S).
     EXPECT_FALSE(r.objects[S].moved);
-    EXPECT_FALSE(Has(touches, hand));
     EXPECT_FALSE(r.graph_corrected.HasEdge(T, S));
     EXPECT_EQ(r.graph_new, graph);
     EXPECT_LT(r.peak_filtered_force_N, r.F_max_N);

@@ -13,6 +13,12 @@
 namespace supportbench {
 namespace {
 
+// Highest world z of a box (its top face when level).
+double MaxZTop(const Object& o) {
+  return o.position_WB.z() +
+         ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d::UnitZ());
+}
+
 Scene Bundled(const std::string& name) {
   return ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/" + name + ".json");
 }
@@ -71,6 +77,73 @@ TEST(SecurePose, BesideWhatDoesNotOverhang) {
   ASSERT_EQ(q.approaches_W.size(), 1u);
   EXPECT_NEAR((q.approaches_W[0] - q.X_WP.translation()).dot(u), options.secure.beside_approach_m,
               1e-9);
+}
+
+// Every securing pose has a grasp pose: the same palm, closed along its normal to grasp_gap_m
+// from S (under the overhang: up to A's bottom; beside: onto C's face).
+TEST(SecurePose, GraspPoseClosesOnS) {
+  const Scene scene = Bundled("vl_counterweight");
+  const ManipulationOptions options;
+  const int A = scene.IndexOf("A"), B = scene.IndexOf("B"), C = scene.IndexOf("C");
+  const SecurePose under = CalculateSecurePose(scene, A, B, Hand::kLeft, 0.0, options);
+  EXPECT_EQ(under.secured, A);
+  EXPECT_NEAR(under.X_WP_grasp.translation().z(), 0.12 - options.grasp_gap_m, 1e-9);
+  EXPECT_TRUE(under.X_WP_grasp.linear().isApprox(under.X_WP.linear(), 1e-12));
+  const SecurePose beside = CalculateSecurePose(scene, C, B, Hand::kLeft, 0.0, options);
+  const SupportOfS a = AnalyseSupport(scene, C, B, options.secure);
+  const Eigen::Vector3d u(a.u.x(), a.u.y(), 0);
+  EXPECT_NEAR((beside.X_WP_grasp.translation() - scene.objects[C].position_WB).dot(u),
+              0.06 + options.grasp_gap_m, 1e-9);
+}
+
+// A board leaning at 30 deg: the palm goes down on its upward face (normal tilted 30 deg),
+// facing into it, secure_gap_m off the face centre, approached along the face normal; a
+// level board gets no top pose (lean_deg 10), and nor does a cylinder.
+TEST(SecurePose, OnTopOfALeaningBoard) {
+  ManipulationOptions options;
+  Object board;
+  board.id = "S";
+  board.shape = Box{Eigen::Vector3d(0.3, 0.1, 0.02)};
+  board.position_WB = Eigen::Vector3d(0.1, 0.0, 0.08);
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5236, Eigen::Vector3d::UnitY()));
+  const std::optional<SecurePose> top = OnTop(board, 0.0, options);
+  ASSERT_TRUE(top.has_value());
+  EXPECT_EQ(top->how, "on top");
+  const Eigen::Vector3d n_W = board.orientation_WB * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(n_W.z(), std::cos(0.5236), 1e-9);
+  EXPECT_NEAR(top->X_WP.linear().col(2).dot(-n_W), 1.0, 1e-9);
+  EXPECT_NEAR((top->X_WP.translation() - board.position_WB).dot(n_W), 0.01 + options.secure_gap_m,
+              1e-9);
+  ASSERT_EQ(top->approaches_W.size(), 1u);
+  EXPECT_NEAR((top->approaches_W[0] - top->X_WP.translation()).dot(n_W),
+              options.secure.beside_approach_m, 1e-9);
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
+  EXPECT_FALSE(OnTop(board, 0.0, options).has_value());
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5236, Eigen::Vector3d::UnitY()));
+  board.shape = Cylinder{};
+  EXPECT_FALSE(OnTop(board, 0.0, options).has_value());
+}
+
+// The Plan stage's candidates per yaw: the rule's pose first (under A's overhang), then the
+// other grasps (on top, beside), each with its grasp pose.
+TEST(SecurePose, CandidatesPutTheRuleFirst) {
+  const Scene scene = Bundled("vl_counterweight");
+  const ManipulationOptions options;
+  const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
+  const std::vector<SecurePose> c =
+      SecurePoseCandidates(scene, A, B, Hand::kLeft, {0.0, 0.5}, options);
+  ASSERT_EQ(c.size(), 6u);
+  const char* kinds[] = {"under the overhang", "on top", "beside"};
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c[i].how, kinds[i % 3]) << i;
+    EXPECT_EQ(c[i].secured, A);
+    const double closed =
+        (c[i].X_WP_grasp.translation() - c[i].X_WP.translation()).dot(c[i].X_WP.linear().col(2));
+    EXPECT_NEAR(closed, options.secure_gap_m - options.grasp_gap_m, 1e-12);
+  }
+  // On top of the level board A: palm down, secure_gap_m above its top face.
+  EXPECT_NEAR(c[1].X_WP.linear().col(2).z(), -1.0, 1e-9);
+  EXPECT_NEAR(c[1].X_WP.translation().z(), MaxZTop(scene.objects[A]) + options.secure_gap_m, 1e-9);
 }
 
 TEST(SecurePose, ConfigThrowsNamingTheField) {

@@ -14,6 +14,7 @@
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
 #include "tools/supportbench/flag_values.h"
+#include "tools/supportbench/robot_table.h"
 
 namespace supportbench::cli {
 namespace {
@@ -30,6 +31,8 @@ struct ManipulateArgs {
   std::string out_dir;
   double f_max = 0.2;
   double planner_time_budget_s = PlannerOptions{}.time_budget_s;
+  double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N;
+  double load_threshold = ManipulationOptions{}.load_fraction_threshold;
 };
 
 // --direction components: only the direction counts, and beyond 1e6 its norm could
@@ -78,6 +81,10 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
   AddNumberOption(sub, "--planner-time-budget", &args->planner_time_budget_s,
                   "Wall-clock safety budget of each OMPL transit in seconds (> 0; the plan is "
                   "bounded by an iteration count first, so results repeat)");
+  AddGraspForceLimitOption(sub, &args->grasp_force_limit_N);
+  AddNumberOption(sub, "--load-threshold", &args->load_threshold,
+                  "Support detection threshold: the securing wrist's peak load change as a "
+                  "fraction of S's weight (> 0)");
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
 }
@@ -97,6 +104,12 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError("--direction " + QuotedValue(args.direction) + ": " + e.what());
   }
+  f.options.grasp_force_limit_N = CheckedGraspForceLimit(args.grasp_force_limit_N);
+  if (!(args.load_threshold > 0 && std::isfinite(args.load_threshold))) {
+    throw UsageError("--load-threshold " + QuotedValue(NumberText(args.load_threshold)) +
+                     ": must be finite and > 0 (a fraction of S's weight)");
+  }
+  f.options.load_fraction_threshold = args.load_threshold;
   try {
     f.options.filter.F_max_units = args.f_max;
     f.options.Validate();
@@ -223,6 +236,10 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   j["peak_filtered_force_N"] = sensed ? Number(r.peak_filtered_force_N) : nlohmann::json();
   j["F_max_units"] = flags.options.filter.F_max_units;
   j["F_max_N"] = r.F_max_N;
+  j["S_weight_N"] = sensed ? Number(r.S_weight_N) : nlohmann::json();
+  j["peak_load_change_N"] = sensed ? Number(r.peak_load_change_N) : nlohmann::json();
+  j["peak_load_fraction"] = sensed ? Number(r.peak_load_fraction) : nlohmann::json();
+  j["load_fraction_threshold"] = flags.options.load_fraction_threshold;
   j["fall_detected"] = r.fall_detected;
   j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();
   j["action_start_s"] = r.action_start_s;

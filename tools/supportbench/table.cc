@@ -39,6 +39,7 @@ struct TableArgs {
   int threads = 0;
   std::string robot = "on";
   std::string by = "none";
+  double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N;
 };
 
 // The default set's folder: the cached one, else generated (rendered and perceived) by the
@@ -79,6 +80,7 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
   sub.add_option("--by", args->by,
                  "Also split every table by scene family (heap, groups), by recipe, or none")
       ->capture_default_str();
+  AddGraspForceLimitOption(sub, &args->grasp_force_limit_N);
   sub.add_option("--robot", args->robot,
                  "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
                  "SCENE_DIR/robot_runs.json): on or off")
@@ -112,7 +114,8 @@ TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
   if (args.robot != "on" && args.robot != "off") {
     throw UsageError("--robot '" + args.robot + "': expected on or off");
   }
-  if (args.robot == "on") options.robot = MakeTableRobotExecutor();
+  const double grasp_force_limit_N = CheckedGraspForceLimit(args.grasp_force_limit_N);
+  if (args.robot == "on") options.robot = MakeTableRobotExecutor(grasp_force_limit_N);
   return options;
 }
 
