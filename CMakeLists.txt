@@ -125,7 +125,9 @@ function(supportbench_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # gmock too: its matchers' descriptions live in libgmock, and an unoptimised or -O2 -g build
+  # (the sanitizer's) emits calls to them.
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SUPPORTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SUPPORTBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")

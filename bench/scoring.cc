@@ -1,9 +1,6 @@
 // Table I scoring: load scene folders, run every strategy, compare edge sets by name.
 #include "bench/scoring.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cctype>
 #include <exception>
@@ -16,6 +13,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/parallel.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
 
@@ -100,9 +98,8 @@ static std::vector<std::string> SetScenes(const fs::path& set_dir) {
   return out;
 }
 
-// Drops the scene folders of `dirs` whose canonical path came before (into `repeated`).
-static std::vector<std::string> KeepFirstOfEach(const std::vector<std::string>& dirs,
-                                                std::vector<std::string>* repeated) {
+std::vector<std::string> KeepFirstOfEach(const std::vector<std::string>& dirs,
+                                         std::vector<std::string>* repeated) {
   std::vector<std::string> out;
   std::set<std::string> seen;
   for (const std::string& d : dirs) {
@@ -368,30 +365,10 @@ std::vector<std::string> SceneGroups(const SceneData& scene, SplitBy by) {
   return {unique.begin(), unique.end()};
 }
 
-// Runs `fn(i)` for i in [0, n) on `threads` workers (0 = all cores); rethrows the first
-// failure by index so the error message does not depend on scheduling.
-template <typename Fn>
-static void ParallelFor(std::size_t n, int threads, Fn fn) {
-  std::vector<std::exception_ptr> errors(n);
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-      try {
-        fn(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    });
-  });
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-}
-
 std::vector<SceneData> LoadScenes(const std::vector<std::string>& scene_dirs, GtMode gt_mode,
                                   bool need_perceived, int threads, bool need_robust) {
   std::vector<SceneData> scenes(scene_dirs.size());
-  ParallelFor(scene_dirs.size(), threads, [&](std::size_t i) {
+  ParallelForEach(0, scene_dirs.size(), threads, [&](std::size_t i) {
     scenes[i] = LoadScene(scene_dirs[i], gt_mode, need_perceived, need_robust);
   });
   // Order by seed, then name, then folder: shards of one set give the set's order.
@@ -614,8 +591,9 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     InputTable table;
     table.input = input;
     table.scenes.resize(scenes.size());
-    ParallelFor(scenes.size(), options.threads,
-                [&](std::size_t i) { table.scenes[i] = ScoreScene(scenes[i], input, options); });
+    ParallelForEach(0, scenes.size(), options.threads, [&](std::size_t i) {
+      table.scenes[i] = ScoreScene(scenes[i], input, options);
+    });
     table.summary = Summarize(table.scenes, result.strategies);
     table.stats = StatsOf(scenes, [](std::size_t) { return true; });
     if (options.robust) {

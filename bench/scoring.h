@@ -53,6 +53,10 @@ const char* GroundTruthFileName(GtMode mode);  // groundtruth.json, groundtruth_
 // it came first; the later ones go to `repeated` (if given) for a warning.
 std::vector<std::string> ResolveSceneDirs(const std::vector<std::string>& dirs,
                                           std::vector<std::string>* repeated = nullptr);
+// The folders of `dirs` whose canonical path (absolute and normal, if it has none) did not
+// come before, in order; the others go to `repeated` (if given).
+std::vector<std::string> KeepFirstOfEach(const std::vector<std::string>& dirs,
+                                         std::vector<std::string>* repeated = nullptr);
 
 // `table --gt robust` (issue 28): the confidences a removal ensemble wrote into
 // groundtruth.json (sim/ensemble.h). Pairs whose fraction lies in (0.1, 0.9), or that no

@@ -2,13 +2,14 @@
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
-# COIN-OR Clp for the static equilibrium analysis (core/sea.cc): its C interface's header
+# COIN-OR Clp for the static equilibrium analysis (core/sea/): its C interface's header
 # only; libClp.so.1 is loaded with dlopen when the first LP is solved, so linking the core
 # does not load Clp (nor the LAPACK, BLAS and Fortran libraries it brings) at start-up.
 pkg_check_modules(CLP REQUIRED clp)
 find_package(Threads REQUIRED)
 
-file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+file(GLOB SUPPORTBENCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/sea/*.cc)
 add_library(supportbench_core ${SUPPORTBENCH_CORE_SOURCES})
 add_library(supportbench::core ALIAS supportbench_core)
 set_target_properties(supportbench_core PROPERTIES EXPORT_NAME core)
@@ -24,7 +25,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS supportbench_core EXPORT supportbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES actions.h check.h contact_region.h contacts.h deadline.h extractor.h format.h geometry.h graph.h
-  metrics.h sea.h ud.h
+  metrics.h parallel.h sea.h ud.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
 install(EXPORT supportbenchTargets NAMESPACE supportbench::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)

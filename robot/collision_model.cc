@@ -459,14 +459,22 @@ bool RobotCollisionModel::Impl::ScanAttached(const std::vector<Eigen::Isometry3d
   CollisionPair pair;
   pair.link = a.link;
   pair.attached = true;
+  // Per obstacle: 1 allowed (not checked), 2 near (checked at zero margin), 0 neither; an
+  // index that names no obstacle matches none.
+  std::vector<char> role(obstacles.size(), 0);
+  const auto mark = [&role](const std::vector<int>& indices, char value) {
+    for (int o : indices) {
+      if (o >= 0 && o < static_cast<int>(role.size())) role[o] = value;
+    }
+  };
+  mark(a.near_obstacles, 2);
+  mark(a.allowed_obstacles, 1);
   for (size_t o = 0; o < obstacles.size() && query.check_obstacles; ++o) {
-    const bool allowed = std::find(a.allowed_obstacles.begin(), a.allowed_obstacles.end(),
-                                   static_cast<int>(o)) != a.allowed_obstacles.end();
-    if (skip[o] || allowed) continue;
+    if (skip[o] || role[o] == 1) continue;
     const Obstacle& ob = obstacles[o];
-    const bool near = std::find(a.near_obstacles.begin(), a.near_obstacles.end(),
-                                static_cast<int>(o)) != a.near_obstacles.end();
-    const double margin = near ? 0.0 : ob.is_static ? query.static_margin_m : query.margin_m;
+    const double margin = role[o] == 2   ? 0.0
+                          : ob.is_static ? query.static_margin_m
+                                         : query.margin_m;
     pair.obstacle = static_cast<int>(o);
     if (scan->Test(SphereObstacleBound(X_WO.translation(), radius, ob), margin, geometry.get(),
                    X_WO, ob.geometry.get(), ob.X_WO, pair)) {

@@ -35,6 +35,12 @@ std::string Fixed2(double v) {
   return text;
 }
 
+// The bounding-sphere test before an exact distance query: false if object o certainly stays
+// farther than margin_m from a shape of bounding radius r_m centred at c_W.
+bool SpheresWithin(const Object& o, const Eigen::Vector3d& c_W, double r_m, double margin_m) {
+  return (o.position_WB - c_W).norm() <= r_m + ShapeBoundingRadius(o.shape) + margin_m;
+}
+
 // The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
 // closer to than margin_m, or -1.
 int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
@@ -45,10 +51,7 @@ int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, do
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
     if (j == skip) continue;
     const Object& o = scene.objects[j];
-    if ((o.position_WB - X_WH.translation()).norm() >
-        r_hand + ShapeBoundingRadius(o.shape) + margin_m) {
-      continue;
-    }
+    if (!SpheresWithin(o, X_WH.translation(), r_hand, margin_m)) continue;
     if (WithinDistance(kHand, X_WH, o.shape, o.X_WB(), margin_m)) return j;
   }
   return -1;
@@ -230,10 +233,7 @@ std::vector<int> NearT(const Scene& scene, int target, double near_m) {
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
     if (j == target) continue;
     const Object& o = scene.objects[j];
-    if ((o.position_WB - T.position_WB).norm() >
-        ShapeBoundingRadius(T.shape) + ShapeBoundingRadius(o.shape) + near_m) {
-      continue;
-    }
+    if (!SpheresWithin(o, T.position_WB, ShapeBoundingRadius(T.shape), near_m)) continue;
     if (WithinDistance(T.shape, T.X_WB(), o.shape, o.X_WB(), near_m)) out.push_back(j);
   }
   return out;
@@ -355,10 +355,9 @@ bool PlanReady(const Kinematics& kin, const ManipulationOptions& options, Motion
 std::vector<SecurePose> SecurePoses(const Scene& scene, int S, int target, Hand H_S,
                                     const ManipulationOptions& options) {
   std::vector<SecurePose> out;
-  for (SecurePose& p : SecurePoseCandidates(scene, S, target, H_S,
-                                            std::vector<double>(std::begin(kTopYaws),
-                                                                std::end(kTopYaws)),
-                                            options)) {
+  for (SecurePose& p : SecurePoseCandidates(
+           scene, S, target, H_S, std::vector<double>(std::begin(kTopYaws), std::end(kTopYaws)),
+           options)) {
     if (!p.approaches_W.empty()) out.push_back(std::move(p));
   }
   return out;
@@ -702,9 +701,7 @@ int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
       continue;
     }
     const Object& o = scene.objects[j];
-    if ((o.position_WB - T.position_WB).norm() > r_T + ShapeBoundingRadius(o.shape) + length) {
-      continue;
-    }
+    if (!SpheresWithin(o, T.position_WB, r_T, length)) continue;
     for (int k = 1; k <= n; ++k) {
       Eigen::Isometry3d X = T.X_WB();
       X.translation() += d * (length * k / n);

@@ -3,6 +3,7 @@
 // program's, and the cleanup of the temporaries that killed processes left.
 #include <fcntl.h>
 #include <signal.h>
+#include <stdio.h>  // renameat2 (glibc >= 2.28)
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include <system_error>
 #include <vector>
 
+#include "scenes/file_io_internal.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -347,6 +349,37 @@ int OpenTemporary(const std::string& tmp, const std::string& path) {
 
 }  // namespace
 
+// RENAME_EXCHANGE swaps the names atomically and what came back to `tmp` is inspected; anything
+// but a regular file is swapped back. An absent target is taken with RENAME_NOREPLACE, so one
+// created meanwhile is judged by the exchange again. Without renameat2's flags (EINVAL):
+// check, then rename.
+void MoveOverRegularOrAbsent(const std::string& tmp, const std::string& path) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+      struct stat st {};
+      if (::lstat(tmp.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
+        ::unlink(tmp.c_str());  // the old regular file, now under the temporary's name
+        return;
+      }
+      // Something else appeared at the target: put it back, and refuse as CheckOutputPath does.
+      ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE);
+      CheckOutputPath(path);
+      throw OutputError("cannot replace " + path + ": it is " + ModeName(st.st_mode));
+    }
+    if (errno == ENOENT) {
+      if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_NOREPLACE) == 0) return;
+      if (errno == EEXIST) continue;  // created meanwhile: judge it by the exchange
+    }
+    if (errno != EINVAL && errno != ENOSYS)
+      throw OutputError(ErrnoMessage("cannot replace", path, errno));
+    break;  // the file system has no renameat2 flags
+  }
+  CheckOutputPath(path);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    throw OutputError(ErrnoMessage("cannot replace", path, errno));
+  }
+}
+
 // Refuses a special file at the target, creates the parent folder, writes
 // TemporaryPathFor(path), fsyncs, checks the target again and renames over it.
 void WriteFileAtomic(const std::string& path, const std::string& content) {
@@ -377,15 +410,10 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 
   // Replace the target in one step, if it is still a regular file or absent.
   try {
-    CheckOutputPath(path);
+    MoveOverRegularOrAbsent(tmp, path);
   } catch (...) {
     ::unlink(tmp.c_str());
     throw;
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw OutputError(ErrnoMessage("cannot replace", path, err));
   }
 
   // Persist the rename itself (best effort: some file systems refuse fsync on folders).

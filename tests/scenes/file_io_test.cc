@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/file_io_internal.h"
 #include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
 
@@ -310,6 +311,39 @@ TEST_F(FileIoTest, AtomicWriteRefusesSpecialFiles) {
   CheckOutputPath(victim, "--csv");                        // a regular file may be replaced
   CheckOutputPath((dir_ / "new.json").string(), "--csv");  // so may a new path
   CheckOutputPath((dir_ / "a" / "b.json").string(), "--csv");
+}
+
+// The rename step alone, as if a special file appeared at the target after every check:
+// it is swapped back untouched and the temporary stays; regular and absent targets are taken.
+TEST_F(FileIoTest, MoveOverKeepsASpecialFileThatAppearsLate) {
+  const std::string tmp = (dir_ / "out.json.tmp").string();
+  const std::string fifo = (dir_ / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string folder = (dir_ / "folder").string();
+  fs::create_directory(folder);
+  std::ofstream(folder + "/notes.txt") << "mine";
+  const std::string link = (dir_ / "link").string();
+  fs::create_symlink(folder, link);
+  for (const std::string& target : {fifo, folder, link}) {
+    std::ofstream(tmp) << "new";
+    const fs::file_type type = fs::symlink_status(target).type();
+    EXPECT_THROWS_WITH(MoveOverRegularOrAbsent(tmp, target), OutputError, target);
+    EXPECT_EQ(fs::symlink_status(target).type(), type) << target;
+    EXPECT_EQ(ReadTextFile(tmp), "new") << target;
+  }
+  EXPECT_EQ(ReadTextFile(folder + "/notes.txt"), "mine");
+
+  const std::string regular = (dir_ / "regular.json").string();
+  std::ofstream(regular) << "old";
+  MoveOverRegularOrAbsent(tmp, regular);
+  EXPECT_EQ(ReadTextFile(regular), "new");
+  EXPECT_FALSE(fs::exists(tmp));
+  std::ofstream(tmp) << "fresh";
+  const std::string absent = (dir_ / "absent.json").string();
+  MoveOverRegularOrAbsent(tmp, absent);
+  EXPECT_EQ(ReadTextFile(absent), "fresh");
+  EXPECT_FALSE(fs::exists(tmp));
+  EXPECT_EQ(fs::symlink_status(fifo).type(), fs::file_type::fifo);
 }
 
 // An output folder may be a folder, a symlink to one or a new path, never a file or FIFO.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -307,6 +308,17 @@ TEST(HostileFlags, DepthScaleOffBy1000IsWarned) {
   EXPECT_THAT(off.err, HasSubstr("warning: " + camera + ": view 0: median depth"));
   EXPECT_THAT(off.err, HasSubstr("is depth_scale off by 1000"));
   EXPECT_THAT(off.err, HasSubstr("warning: " + dir + ": 0 objects perceived"));
+}
+
+// `perceive A A` perceived A twice. Warned, and perceived once.
+TEST(HostileFlags, RepeatedFoldersArePerceivedOnce) {
+  const std::string dir = TempFolder("perceive_twice") + "/scene";
+  ASSERT_EQ(RunCli("render " + kFig3b + " --views 1 --out " + dir).exit_code, 0);
+  const auto twice = RunCli("perceive " + dir + " " + dir + "/ " + dir, "twice");
+  ASSERT_EQ(twice.exit_code, 0) << twice.err;
+  EXPECT_EQ(std::count(twice.out.begin(), twice.out.end(), '\n'), 1) << twice.out;
+  EXPECT_THAT(twice.err, HasSubstr("supportbench perceive: warning: 2 scene folder(s) given more "
+                                   "than once, each perceived once"));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,17 @@
 #include "tools/supportbench/flag_values.h"
 
 namespace supportbench::cli {
+
+// Scene folders reached more than once (`table A A`, `perceive A A`) are taken once: said on
+// stderr ("supportbench COMMAND: warning: N scene folder(s) given more than once, each VERB
+// once: ..."), with at most 10 of them named.
+inline void WarnRepeated(const std::string& command, const std::string& verb,
+                         const std::vector<std::string>& repeated) {
+  if (repeated.empty()) return;
+  std::cerr << "supportbench " << command << ": warning: " << repeated.size()
+            << " scene folder(s) given more than once, each " << verb
+            << " once: " << ExcerptList(repeated, 10, 200, " ") << "\n";
+}
 
 // A library parser run on a flag's value: its std::invalid_argument, which names the value but
 // not the flag, becomes a UsageError naming the flag first ("--input: input kinds 'x': ...").

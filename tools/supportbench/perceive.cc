@@ -40,7 +40,8 @@ struct PerceiveArgs {
 
 // The scene folders named on the command line: a set folder (scenes/ and no
 // scene_camera.json of its own) gives each of its complete scenes; anything else is taken
-// as a scene folder and checked when it is perceived.
+// as a scene folder and checked when it is perceived. A folder reached twice (`perceive A A`)
+// is perceived once, with a warning.
 std::vector<std::string> SceneFolders(const std::vector<std::string>& dirs, bool* any_set) {
   std::vector<std::string> out;
   *any_set = false;
@@ -55,6 +56,9 @@ std::vector<std::string> SceneFolders(const std::vector<std::string>& dirs, bool
       out.push_back(d);
     }
   }
+  std::vector<std::string> repeated;
+  out = KeepFirstOfEach(out, &repeated);
+  WarnRepeated("perceive", "perceived", repeated);
   return out;
 }
 

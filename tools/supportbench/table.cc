@@ -125,17 +125,6 @@ TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
   return options;
 }
 
-// Scene folders reached more than once (`table A A`) are scored once: said on stderr, with at
-// most 10 of them named.
-void WarnRepeated(const std::vector<std::string>& repeated) {
-  if (repeated.empty()) return;
-  std::string list;
-  for (std::size_t i = 0; i < repeated.size() && i < 10; ++i) list += " " + Excerpt(repeated[i]);
-  if (repeated.size() > 10) list += " and " + std::to_string(repeated.size() - 10) + " more";
-  std::cerr << "supportbench table: warning: " << repeated.size()
-            << " scene folder(s) given more than once, each scored once:" << list << "\n";
-}
-
 // --input auto: perceived shapes too when perception ran on every scene (a note on stderr
 // when it ran on some only).
 std::vector<InputKind> AutoInputs(const std::vector<std::string>& scene_dirs) {
@@ -166,7 +155,7 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (dirs.empty()) dirs.push_back(DefaultSet(info, args->threads, layers));
     std::vector<std::string> repeated;
     const std::vector<std::string> scene_dirs = ResolveSceneDirs(dirs, &repeated);
-    WarnRepeated(repeated);
+    WarnRepeated("table", "scored", repeated);
     if (args->input == "auto") options.inputs = AutoInputs(scene_dirs);
     const bool perceived = std::find(options.inputs.begin(), options.inputs.end(),
                                      InputKind::kPerceived) != options.inputs.end();
