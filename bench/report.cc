@@ -174,12 +174,12 @@ std::string InputHtml(const InputTable& t, const TableResult& result) {
 }
 
 // The w-th worst scene of the focus strategy: its picture (ids drawn on a render, written to
-// report_files/, else the scene folder's first colour view), the false and missed edges, the
-// hypothesis and the ground truth.
+// the page's files folder, else the scene folder's first colour view), the false and missed edges,
+// the hypothesis and the ground truth.
 std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneData& data,
                            InputKind input, std::size_t focus, const std::string& focus_name,
                            const TableResult& result, const TableOptions& table_options,
-                           const std::string& report_dir) {
+                           const std::string& report_dir, const std::string& files_dir) {
   const Scene& seen = input == InputKind::kOracle ? data.truth : *data.perceived;
   ExtractorOptions ex_options = table_options.extractor;
   ex_options.strategy = Strategy::Parse(focus_name);
@@ -189,8 +189,8 @@ std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneDa
   std::string picture = "<p>(no picture)</p>";
   if (const auto ids = RenderIdsImage(seen)) {
     const std::string name = fmt::format("worst_{}.png", w);
-    WriteFileAtomic(report_dir + "/report_files/" + name, EncodeRgbPng(*ids));
-    picture = "<img src=\"report_files/" + name + "\" alt=\"scene\">";
+    WriteFileAtomic(report_dir + "/" + files_dir + "/" + name, EncodeRgbPng(*ids));
+    picture = "<img src=\"" + XmlEscape(files_dir + "/" + name) + "\" alt=\"scene\">";
   } else if (fs::exists(data.dir + "/rgb/000000.png")) {
     picture = "<img src=\"" +
               XmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
@@ -233,12 +233,16 @@ std::string WorstScenesHtml(const std::vector<SceneData>& scenes, const TableRes
                                  XmlEscape(focus_name), InputKindName(t.input));
   for (std::size_t w = 0; w < shown; ++w) {
     html += WorstSceneHtml(w, t.scenes[order[w]], scenes[order[w]], t.input, focus, focus_name,
-                           result, table_options, report_dir);
+                           result, table_options, report_dir, ReportFilesFolder(options.page_name));
   }
   return html;
 }
 
 }  // namespace
+
+std::string ReportFilesFolder(const std::string& page_name) {
+  return fs::path(page_name).stem().string() + "_files";
+}
 
 std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
                            const TableResult& result, const TableOptions& table_options,
@@ -250,7 +254,7 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
   html += WorstScenesHtml(scenes, result, table_options, options, focus, report_dir);
   if (!HaveDot()) html += "<p>(graphviz `dot` not found: graphs shown as DOT text)</p>\n";
   html += "</body></html>\n";
-  const std::string path = report_dir + "/report.html";
+  const std::string path = report_dir + "/" + options.page_name;
   WriteFileAtomic(path, html);
   return path;
 }

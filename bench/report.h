@@ -1,7 +1,8 @@
 // `supportbench report DIR`: DIR/report.html for a whole scene set — the comparison tables,
 // a precision-recall scatter per strategy (SVG generated here), and the worst scenes of one
 // strategy with their pictures, ground truth and hypothesis graphs. Pictures of the worst
-// scenes go to DIR/report_files/; everything else is inlined, so the page opens offline.
+// scenes go to the files folder beside the page (DIR/report_files/ by default, or beside
+// `report --out FILE`); everything else is inlined, so the page opens offline.
 #pragma once
 
 #include <string>
@@ -15,9 +16,14 @@ namespace supportbench {
 struct ReportOptions {
   int worst = 5;               // worst scenes shown
   std::string focus_strategy;  // whose worst scenes; empty = a10N+UD if scored, else first
+  std::string page_name = "report.html";  // a file name (no folder) in report_dir
 };
 
-// Writes report_dir/report.html (and report_files/); returns the report's path.
+// The folder beside a page that holds its pictures: the page's stem + "_files"
+// ("report.html" -> "report_files", as a browser saves a page).
+std::string ReportFilesFolder(const std::string& page_name);
+
+// Writes report_dir/page_name (and its files folder beside it); returns the page's path.
 std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
                            const TableResult& result, const TableOptions& table_options,
                            const ReportOptions& options, const RunInfo& info);

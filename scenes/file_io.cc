@@ -205,10 +205,32 @@ bool InputExists(const std::string& path) { return InputType(path) != fs::file_t
 
 bool InputIsFolder(const std::string& path) { return InputType(path) == fs::file_type::directory; }
 
+namespace {
+
+// A path the user named (a flag is given) goes into a folder that exists: the program creates
+// the file or folder named, never the folders above it, so a mistyped parent is an error and
+// not a stray tree. A permission error is left for the write to report.
+void CheckNamedParent(const std::string& path, const std::string& flag) {
+  if (flag.empty()) return;
+  fs::path p(path);
+  if (!p.has_filename()) p = p.parent_path();  // "out/" names the folder out
+  const fs::path parent = p.parent_path();
+  if (parent.empty()) return;  // the current folder
+  std::error_code ec;
+  const fs::file_type type = fs::status(parent, ec).type();
+  if (type == fs::file_type::directory || (ec && type != fs::file_type::not_found)) return;
+  throw OutputError(Named(flag, path) + ": the folder " + parent.string() +
+                    (type == fs::file_type::not_found ? " does not exist" : " is not a folder") +
+                    " (only the file or folder named is created, never the folders above it)");
+}
+
+}  // namespace
+
 void CheckOutputPath(const std::string& path, const std::string& flag) {
   // symlink_status: a symlink is refused as such, not judged by what it points at.
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(path, ec);
+  if (st.type() == fs::file_type::not_found) CheckNamedParent(path, flag);
   if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::regular) return;
   if (ec) return;  // unknown (no permission on a parent): the write reports the real error
   std::string kind;
@@ -244,6 +266,7 @@ void CheckOutputFolder(const std::string& path, const std::string& flag) {
   // A folder, or a symlink to one (what is written goes inside it and replaces nothing).
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) CheckNamedParent(path, flag);
   if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::directory) return;
   if (ec) {
     throw OutputError("cannot use " + Named(flag, path) + " as an output folder: " + ec.message());

@@ -100,16 +100,20 @@ bool InputIsFolder(const std::string& path);
 
 // OutputError unless `path` is absent or a regular file (checked with symlink_status: a
 // symlink, device, FIFO, socket or folder is refused and left as it is). The message starts
-// "<flag> <path>" when `flag` is given, else "<path>".
+// "<flag> <path>" when `flag` is given, else "<path>". A path the user named (`flag` given)
+// that is absent must be in a folder that exists: only what is named is ever created.
 void CheckOutputPath(const std::string& path, const std::string& flag = "");
-// OutputError unless `path` is absent or a folder (or a symlink to one).
+// OutputError unless `path` is absent or a folder (or a symlink to one); with `flag`, an
+// absent path's parent folder must exist, as for CheckOutputPath.
 void CheckOutputFolder(const std::string& path, const std::string& flag = "");
-// CheckOutputFolder, then creates the folder and its parents; OutputError naming the flag and
-// path and the reason if it cannot (a file in the way, no permission, a symlink loop).
+// CheckOutputFolder, then creates the folder (and, without `flag`, its parents); OutputError
+// naming the flag and path and the reason if it cannot (a file in the way, no permission, a
+// symlink loop).
 void CreateOutputFolder(const std::string& path, const std::string& flag = "");
 // Writes `content` to `path` atomically: temp file beside it, fsync, rename. Creates
 // missing parent folders. Refuses (OutputError) a target that is not a regular file or
-// absent, before writing and again just before the rename. Throws OutputError naming the path
+// absent, before writing and in the rename itself (renameat2 RENAME_EXCHANGE: a special file
+// that appears meanwhile is swapped back untouched). Throws OutputError naming the path
 // and the reason on failure; no temporary file is left behind. Temporaries of `path` that a
 // process of this machine left when it was killed mid-write are removed first
 // (RemoveDeadTemporaries).

@@ -292,6 +292,25 @@ TEST_F(HostileSetTest, RepeatedFoldersAreScoredOnce) {
   EXPECT_THAT(once.err, Not(HasSubstr("more than once")));
 }
 
+// `report --out FILE` writes the page (and its pictures' folder) there, and nothing into the
+// set, so a shared or read-only set can be reported on.
+TEST_F(HostileSetTest, ReportOutWritesOnlyTheNamedPage) {
+  const std::string set = Copy("report_out");
+  const std::string out = root_ + "/pages";
+  fs::create_directories(out);
+  const auto r = RunCli("report " + set + " --robot off --worst 1 --out " + out + "/mine.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(out + "/mine.html"));
+  EXPECT_FALSE(fs::exists(set + "/report.html"));
+  EXPECT_FALSE(fs::exists(set + "/report_files"));
+  const std::string html = ReadTextFile(out + "/mine.html");
+  if (fs::exists(out + "/mine_files"))
+    EXPECT_THAT(html, HasSubstr("src=\"mine_files/worst_0.png\""));
+  const auto bad = RunCli("report " + set + " --robot off --out " + root_ + "/none/x.html");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr("--out " + root_ + "/none/x.html: the folder"));
+}
+
 // Item 13: a depth scale 1000x off gave "0 objects perceived" and exit 0 without a word.
 TEST(HostileFlags, DepthScaleOffBy1000IsWarned) {
   const std::string dir = TempFolder("depth_scale") + "/scene";
@@ -308,6 +327,29 @@ TEST(HostileFlags, DepthScaleOffBy1000IsWarned) {
   EXPECT_THAT(off.err, HasSubstr("warning: " + camera + ": view 0: median depth"));
   EXPECT_THAT(off.err, HasSubstr("is depth_scale off by 1000"));
   EXPECT_THAT(off.err, HasSubstr("warning: " + dir + ": 0 objects perceived"));
+}
+
+// A named output whose folder is missing was written after creating the folders above it
+// (`table --csv /nonexistent/dir/t.csv` made /nonexistent/dir). Exit 2; nothing is created.
+TEST(HostileFlags, NamedOutputsNeverCreateTheFoldersAboveThem) {
+  const std::string root = TempFolder("no_parent");
+  const std::string missing = root + "/missing/deeper";
+  const std::vector<std::string> commands = {
+      "extract " + kFig3b + " --details " + missing + "/d.json",
+      "extract " + kFig3b + " --dot " + missing + "/g.dot",
+      "groundtruth " + kFig3b + " --details " + missing + "/d.json",
+      "settle " + kFig3b + " --out " + missing + "/s.json",
+      "render " + kFig3b + " --views 1 --out " + missing + "/scene",
+      "generate --count 1 --views 0 --out " + missing + "/set"};
+  for (const std::string& command : commands) {
+    const auto r = RunCli(command, "no_parent");
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr("the folder " + missing + " does not exist")) << command;
+    EXPECT_FALSE(fs::exists(root + "/missing")) << command;
+  }
+  // A new file or folder in a folder that exists is still fine.
+  EXPECT_EQ(RunCli("extract " + kFig3b + " --details " + root + "/d.json").exit_code, 0);
+  EXPECT_TRUE(fs::exists(root + "/d.json"));
 }
 
 // `perceive A A` perceived A twice. Warned, and perceived once.

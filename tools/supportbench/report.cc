@@ -2,6 +2,7 @@
 #include "bench/report.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -18,6 +19,8 @@
 namespace supportbench::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct ReportArgs {
   std::string dir;
   std::string input = "auto";
@@ -27,6 +30,7 @@ struct ReportArgs {
   int worst = 5;
   int threads = 0;
   std::string robot = "on";
+  std::string out_path;  // empty: DIR/report.html
 };
 
 }  // namespace
@@ -48,6 +52,9 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--robot", args->robot,
                  "Robot scoring tables and the detection ROC (as `table --robot`): on or off")
       ->capture_default_str();
+  sub.add_option("--out", args->out_path,
+                 "The page to write (default DIR/report.html); its pictures go to the folder "
+                 "FILE-stem_files/ beside it, so a read-only or shared set can be reported on");
   return [args]() {
     // Arguments.
     TableOptions options;
@@ -69,6 +76,16 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
     }
     options.gt = ParseGtMode(args->gt);
     options.threads = args->threads;
+    ReportOptions report;
+    std::string report_dir = args->dir;
+    if (!args->out_path.empty()) {
+      CheckOutputPath(args->out_path, "--out");  // exit 2 before any scoring
+      const fs::path out(args->out_path);
+      if (!out.has_filename())
+        throw UsageError("--out '" + args->out_path + "': names a folder, not a file");
+      report_dir = out.has_parent_path() ? out.parent_path().string() : ".";
+      report.page_name = out.filename().string();
+    }
     if (args->robot == "on") options.robot = MakeTableRobotExecutor();
 
     // Score, then write the page.
@@ -80,11 +97,10 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
     const std::vector<SceneData> scenes =
         LoadScenes(scene_dirs, options.gt, perceived, args->threads);
     const TableResult result = ScoreScenes(scenes, options);
-    ReportOptions report;
     report.worst = args->worst;
     report.focus_strategy = args->focus;
     RunInfo info{"report", {{"dir", args->dir}}, kProjectVersion, kGitCommit};
-    const std::string path = WriteSetReport(args->dir, scenes, result, options, report, info);
+    const std::string path = WriteSetReport(report_dir, scenes, result, options, report, info);
     std::cout << "supportbench report: " << scenes.size() << " scenes; wrote " << path << "\n";
     return 0;
   };
