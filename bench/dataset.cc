@@ -92,21 +92,33 @@ Progress::Progress(std::string label, long total, double plain_every_s)
       plain_every_s_(total > 0 ? plain_every_s : 0),
       last_line_(std::chrono::steady_clock::now()) {}
 
+Progress::Progress(std::string label, long total, ProgressSink sink)
+    : label_(std::move(label)),
+      total_(total),
+      terminal_(false),
+      plain_every_s_(0),
+      sink_(std::move(sink)),
+      last_line_(std::chrono::steady_clock::now()) {}
+
 void Progress::Tick() {
-  if (!terminal_ && plain_every_s_ <= 0) return;
+  if (!terminal_ && plain_every_s_ <= 0 && !sink_) return;
   std::lock_guard<std::mutex> lock(ProgressMutex());
   ++done_;
   Show();
 }
 
 void Progress::Set(long done) {
-  if (!terminal_ && plain_every_s_ <= 0) return;
+  if (!terminal_ && plain_every_s_ <= 0 && !sink_) return;
   std::lock_guard<std::mutex> lock(ProgressMutex());
   done_ = done;
   Show();
 }
 
 void Progress::Show() {
+  if (sink_) {
+    sink_(label_, done_, total_);
+    return;
+  }
   if (terminal_) {
     const int width = 30;
     const int filled = static_cast<int>(width * std::clamp(done_, 0L, total_) / total_);

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -54,9 +55,13 @@ std::optional<std::string> FindDefaultSet(const RunInfo& info, const DefaultSetS
 // A progress bar on stderr ("\r[####....] 3/24 label") when stderr is a terminal. Elsewhere
 // (pipes, logs, CI) it is silent, unless `plain_every_s` > 0: then a plain line
 // "label: 3/24" at most every plain_every_s seconds, for commands that can run for minutes.
+// With a sink (in-process runs: the Python bindings' progress callback) every change goes to
+// the sink instead, as (label, done, total), called with the lock held.
+using ProgressSink = std::function<void(const std::string& label, long done, long total)>;
 class Progress {
  public:
   Progress(std::string label, long total, double plain_every_s = 0);
+  Progress(std::string label, long total, ProgressSink sink);
   void Tick();          // thread-safe: one more done
   void Set(long done);  // thread-safe: this many done
   ~Progress();
@@ -68,6 +73,7 @@ class Progress {
   long done_ = 0;
   bool terminal_;
   double plain_every_s_;
+  ProgressSink sink_;
   std::chrono::steady_clock::time_point last_line_;
 };
 

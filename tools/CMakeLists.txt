@@ -41,11 +41,16 @@ add_executable(supportbench_sim_cli ${cli}/main_sim.cc)
 set_target_properties(supportbench_sim_cli PROPERTIES OUTPUT_NAME supportbench-sim)
 target_link_libraries(supportbench_sim_cli PRIVATE supportbench_cli_core supportbench_cli)
 
-add_executable(supportbench_full ${cli}/main_full.cc ${cli}/render.cc ${cli}/perceive.cc
-  ${cli}/replay.cc ${cli}/report.cc)
+# The commands only the full binary carries; the Python bindings run them in-process too
+# (python/cli_module.cc).
+add_library(supportbench_cli_full OBJECT ${cli}/render.cc ${cli}/perceive.cc ${cli}/replay.cc
+  ${cli}/report.cc)
+target_link_libraries(supportbench_cli_full PUBLIC supportbench_cli supportbench_bench_views)
+
+add_executable(supportbench_full ${cli}/main_full.cc)
 set_target_properties(supportbench_full PROPERTIES OUTPUT_NAME supportbench-full)
 target_link_libraries(supportbench_full PRIVATE supportbench_cli_core supportbench_cli
-  supportbench_bench_views)
+  supportbench_cli_full supportbench_bench_views)
 # Building (or depending on) the command builds every binary behind it.
 add_dependencies(supportbench supportbench_core_cli supportbench_sim_cli supportbench_full)
 

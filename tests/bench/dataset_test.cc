@@ -8,6 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
 
 #include "bench/scoring.h"
 #include "bench/views.h"
@@ -17,6 +21,29 @@ namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
+
+// With a sink, every Tick and Set reaches it with the label and total, in order, from any
+// thread (the sink runs under the progress lock), and nothing is printed.
+TEST(ProgressTest, SinkGetsEveryChange) {
+  std::vector<std::tuple<std::string, long, long>> calls;
+  {
+    Progress progress("scenes", 40, [&calls](const std::string& label, long done, long total) {
+      calls.emplace_back(label, done, total);
+    });
+    std::vector<std::thread> workers;
+    for (int t = 0; t < 4; ++t) {
+      workers.emplace_back([&progress] {
+        for (int i = 0; i < 10; ++i) progress.Tick();
+      });
+    }
+    for (std::thread& w : workers) w.join();
+    progress.Set(7);
+  }
+  ASSERT_EQ(calls.size(), 41u);
+  for (long k = 0; k < 40; ++k)
+    EXPECT_EQ(calls[k], std::make_tuple(std::string("scenes"), k + 1, 40L));
+  EXPECT_EQ(calls.back(), std::make_tuple(std::string("scenes"), 7L, 40L));
+}
 
 TEST(DatasetTest, DefaultSetIsGeneratedOnceAndReused) {
   const fs::path dir =

@@ -58,6 +58,10 @@ struct HeavyLayers {
       view_writer;
   // bench/views.h EnsureDefaultSet. Empty: throw NeedsFullBinary when the cache is not usable.
   std::function<std::string(const RunInfo& info, int threads, bool progress)> ensure_default_set;
+  // In-process runs (the Python bindings, RunInProcess): where the commands' progress goes,
+  // as (what is counted, done, total), in place of the bar on a terminal. Called with a lock
+  // held, from worker threads. Empty: the bar (or nothing) as on the command line.
+  std::function<void(const std::string& label, long done, long total)> progress;
 };
 
 struct CommandInfo {
@@ -76,6 +80,15 @@ using OtherBinary = std::function<std::string(const std::string& command)>;
 // NeedsFullBinary.
 int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& commands,
                    const HeavyLayers& layers, const OtherBinary& elsewhere);
+
+// Runs one subcommand in this process, for callers that are not `main` (the Python bindings):
+// parses `args` (what follows the program name) against `commands`, all of which must carry
+// their setup, and runs the chosen one. Nothing is caught or printed: bad flags, CLI11's parse
+// errors included, throw UsageError with the message the command line prints after "usage
+// error: "; the command's InputError and std::invalid_argument come through as thrown.
+// --help and --version write to std::cout and return 0. Returns the command's exit code.
+int RunInProcess(const std::vector<std::string>& args, const std::vector<CommandInfo>& commands,
+                 const HeavyLayers& layers);
 
 // `name` in this executable's folder (/proc/self/exe), or `name` alone if that is unknown.
 std::string SiblingBinary(const std::string& name);

@@ -277,10 +277,11 @@ struct GenerateRun {
 
 // The scenes `todo` in parallel; each writes only its own folder, scene.json last.
 GenerateRun GenerateScenes(const std::vector<long long>& todo, const GenerateArgs& args,
-                           const PileOptions& options, const ViewWriter& write_views) {
+                           const PileOptions& options, const ViewWriter& write_views,
+                           const HeavyLayers& layers) {
   GenerateRun run;
   std::mutex mutex;
-  Progress progress("scenes", static_cast<long>(todo.size()));
+  Progress progress = CommandProgress(layers, "scenes", static_cast<long>(todo.size()));
   auto run_one = [&](long long i) {
     const std::string dir = SceneFolderPath(args.out_dir, i);
     RemoveStrayTemporaries(dir);
@@ -360,7 +361,7 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
 
     long long skipped = 0;
     const std::vector<long long> todo = PendingScenes(*args, shard, &skipped);
-    const GenerateRun run = GenerateScenes(todo, *args, options, write_views);
+    const GenerateRun run = GenerateScenes(todo, *args, options, write_views, layers);
     PrintSummary(*args, shard, run, skipped, start);
     if (run.failure) std::rethrow_exception(run.failure);
     return 0;

@@ -57,7 +57,7 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
   AddEnsembleOptions(sub, &args->ensemble_flags);
   sub.add_option("--details", args->details_path,
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
-  return [args]() {
+  return [args, &layers]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     const GtMode mode = ParseFlag("--gt", [&] { return ParseGtMode(args->gt); });
     GroundTruthOptions options;
@@ -86,8 +86,9 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     GroundTruth gt;
     Ensemble ensemble;
     try {
-      Progress progress("ground-truth runs (rest check + one removal per object)",
-                        static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
+      Progress progress =
+          CommandProgress(layers, "ground-truth runs (rest check + one removal per object)",
+                          static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
       gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
       if (gt.at_rest()) ensemble = ComputeEnsemble(scene, gt, options, ensemble_options);
     } catch (const DeadlineExceeded& e) {

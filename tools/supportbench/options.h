@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench/dataset.h"
 #include "core/format.h"
 #include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
@@ -28,6 +29,15 @@ auto ParseFlag(const std::string& flag, Parse&& parse) -> decltype(parse()) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(flag + ": " + e.what());
   }
+}
+
+// A command's progress: to the in-process sink when there is one (HeavyLayers::progress, the
+// Python bindings' callback), else the bar on a terminal (with a plain line every
+// plain_every_s seconds off one, when > 0).
+inline Progress CommandProgress(const HeavyLayers& layers, std::string label, long total,
+                                double plain_every_s = 0) {
+  if (layers.progress) return Progress(std::move(label), total, layers.progress);
+  return Progress(std::move(label), total, plain_every_s);
 }
 
 // --gt-ensemble K (1 to kMaxEnsembleMembers perturbed removal ground truths, sim/ensemble.h)

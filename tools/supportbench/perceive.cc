@@ -204,13 +204,14 @@ bool AlreadyPerceived(const std::string& dir, const PerceptionOptions& options, 
 // (resume); a bad scene is reported and the others still run (exit 2 at the end, naming
 // each; exit 1 if any failed for another reason than its input).
 int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const PerceiveArgs& args,
-                 const PerceptionOptions& options, const MatchOptions& match_options) {
+                 const PerceptionOptions& options, const MatchOptions& match_options,
+                 const HeavyLayers& layers) {
   int skipped = 0;
   MatchTally tally;
   double seconds = 0;
   std::vector<std::string> failed;
   bool internal_error = false;
-  Progress progress("scenes perceived", static_cast<long>(scenes.size()));
+  Progress progress = CommandProgress(layers, "scenes perceived", static_cast<long>(scenes.size()));
   for (const std::string& dir : scenes) {
     if (any_set && !args.force && AlreadyPerceived(dir, options, args.gate_mm, &tally)) {
       ++skipped;
@@ -263,7 +264,7 @@ int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const Per
 std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
   auto args = std::make_shared<PerceiveArgs>();
   AddPerceiveOptions(sub, args.get());
-  return [args]() {
+  return [args, &layers]() {
     PerceptionOptions options;
     MatchOptions match_options;
     ParseFlags(*args, &options, &match_options);
@@ -286,7 +287,7 @@ std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers) {
       PrintWarnings(scenes[0], folder);
       return 0;
     }
-    return PerceiveMany(scenes, any_set, *args, options, match_options);
+    return PerceiveMany(scenes, any_set, *args, options, match_options, layers);
   };
 }
 

@@ -27,6 +27,28 @@ int RunBinary(const std::string& binary, char** argv) {
   return 1;
 }
 
+// The top-level app with every command's options added; the runners of the commands that
+// carry a setup, by name.
+std::map<std::string, std::function<int()>> AddCommands(CLI::App& app,
+                                                        const std::vector<CommandInfo>& commands,
+                                                        const HeavyLayers& layers) {
+  app.set_version_flag("--version",
+                       std::string("supportbench ") + kProjectVersion + " (" + kGitCommit + ")");
+  app.require_subcommand(1);
+  // Subcommands in the given order, each with its own options and runner (a command this
+  // binary does not carry has its name and description only, for --help).
+  std::map<std::string, std::function<int()>> runners;
+  for (const CommandInfo& info : commands) {
+    CLI::App* sub = app.add_subcommand(info.name, info.description);
+    if (info.setup) runners[info.name] = info.setup(*sub, layers);
+  }
+  return runners;
+}
+
+constexpr const char* kAppDescription =
+    "supportbench: a validation harness for physically plausible support relations between "
+    "objects in cluttered piles.";
+
 }  // namespace
 
 std::string SiblingBinary(const std::string& name) {
@@ -43,20 +65,8 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
     if (info.name == named && !info.setup && elsewhere) return RunBinary(elsewhere(named), argv);
   }
 
-  CLI::App app{
-      "supportbench: a validation harness for physically plausible support relations "
-      "between objects in cluttered piles."};
-  app.set_version_flag("--version",
-                       std::string("supportbench ") + kProjectVersion + " (" + kGitCommit + ")");
-  app.require_subcommand(1);
-
-  // Subcommands in the given order, each with its own options and runner (a command this
-  // binary does not carry has its name and description only, for --help).
-  std::map<std::string, std::function<int()>> runners;
-  for (const CommandInfo& info : commands) {
-    CLI::App* sub = app.add_subcommand(info.name, info.description);
-    if (info.setup) runners[info.name] = info.setup(*sub, layers);
-  }
+  CLI::App app{kAppDescription};
+  const std::map<std::string, std::function<int()>> runners = AddCommands(app, commands, layers);
 
   // Parse: usage errors exit 2 with CLI11's message, or with the strict number parser's
   // (tools/supportbench/flag_values.h, run as option callbacks); --help and --version exit 0.
@@ -104,6 +114,29 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
     std::cerr << "supportbench " << name << ": internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+int RunInProcess(const std::vector<std::string>& args, const std::vector<CommandInfo>& commands,
+                 const HeavyLayers& layers) {
+  CLI::App app{kAppDescription};
+  const std::map<std::string, std::function<int()>> runners = AddCommands(app, commands, layers);
+  // CLI11 takes the arguments last first.
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e, std::cout, std::cout);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, std::cout, std::cout);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e, std::cout, std::cout);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
+  }
+  const std::string name = app.get_subcommands().front()->get_name();
+  const auto runner = runners.find(name);
+  if (runner == runners.end()) throw std::logic_error(name + " is not in this module");
+  return runner->second();
 }
 
 }  // namespace supportbench::cli

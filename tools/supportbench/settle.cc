@@ -78,7 +78,7 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--report", args->report_path,
                  "Also write which objects moved more than 10 mm or turned more than 5 degrees "
                  "(JSON), also when the scene cannot settle; the list is on stderr too");
-  return [args]() {
+  return [args, &layers]() {
     // Flags first, then the scene; nothing is written unless the result is at rest.
     SettleOptions options;
     options.gt.deadline =
@@ -101,8 +101,9 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
     // a plain line every 10 s.
     SettleResult result;
     try {
-      Progress progress("ms simulated (at most; settle rounds and rest checks)",
-                        std::lround(1e3 * SettleBound_s(options)), /*plain_every_s=*/10);
+      Progress progress =
+          CommandProgress(layers, "ms simulated (at most; settle rounds and rest checks)",
+                          std::lround(1e3 * SettleBound_s(options)), /*plain_every_s=*/10);
       result = SettleToRest(scene, options,
                             [&progress](double s) { progress.Set(std::lround(1e3 * s)); });
     } catch (const DeadlineExceeded& e) {
