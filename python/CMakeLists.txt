@@ -39,20 +39,27 @@ set(SB_PY_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/supportbench)
 # the first groundtruth() call). _sim uses _core's Scene and Graph types.
 pybind11_add_module(supportbench_python_core MODULE NO_EXTRAS
   core_module.cc convert.cc scene_bindings.cc graph_bindings.cc image_bindings.cc)
+find_package(PNG REQUIRED)  # the rgb/ reader (image_bindings.cc)
 target_link_libraries(supportbench_python_core PRIVATE supportbench_scenes supportbench_core
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json PNG::PNG)
 pybind11_add_module(supportbench_python_sim MODULE NO_EXTRAS sim_module.cc convert.cc)
 target_link_libraries(supportbench_python_sim PRIVATE supportbench_sim supportbench_scenes
   supportbench_core nlohmann_json::nlohmann_json)
 supportbench_include_root(supportbench_python_core PRIVATE core scenes python)
 supportbench_include_root(supportbench_python_sim PRIVATE core scenes sim python)
-foreach(target core sim)
+# _cli: the command line's subcommands in-process (the pipeline functions of
+# supportbench/pipeline.py), with everything supportbench-full links; loaded on first use.
+pybind11_add_module(supportbench_python_cli MODULE NO_EXTRAS cli_module.cc convert.cc)
+target_link_libraries(supportbench_python_cli PRIVATE supportbench_cli_core supportbench_cli
+  supportbench_cli_full supportbench_bench_views)
+foreach(target core sim cli)
   set_target_properties(supportbench_python_${target} PROPERTIES OUTPUT_NAME _${target}
     LIBRARY_OUTPUT_DIRECTORY ${SB_PY_PACKAGE_DIR})
 endforeach()
 
 # The pure-Python layer, copied beside the modules at build time.
-file(GLOB SB_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/supportbench/*.py)
+file(GLOB SB_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/supportbench/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/supportbench/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/supportbench/py.typed)
 set(SB_PY_COPIES)
 foreach(src ${SB_PY_SOURCES})
   get_filename_component(name ${src} NAME)
@@ -62,7 +69,8 @@ foreach(src ${SB_PY_SOURCES})
   list(APPEND SB_PY_COPIES ${SB_PY_PACKAGE_DIR}/${name})
 endforeach()
 add_custom_target(supportbench_python ALL DEPENDS ${SB_PY_COPIES})
-add_dependencies(supportbench_python supportbench_python_core supportbench_python_sim)
+add_dependencies(supportbench_python supportbench_python_core supportbench_python_sim
+  supportbench_python_cli)
 
 # Install into the interpreter's own kind of folder under the prefix: Debian's python3 looks in
 # PREFIX/lib/python3.X/dist-packages for /usr/local, others in site-packages.
@@ -75,7 +83,7 @@ endif()
 set(SUPPORTBENCH_PYTHON_INSTALL_DIR
   lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${SB_PY_SITE_NAME}
   CACHE STRING "Where `cmake --install` puts the supportbench package (relative to the prefix)")
-install(TARGETS supportbench_python_core supportbench_python_sim
+install(TARGETS supportbench_python_core supportbench_python_sim supportbench_python_cli
   LIBRARY DESTINATION ${SUPPORTBENCH_PYTHON_INSTALL_DIR}/supportbench COMPONENT python)
 install(FILES ${SB_PY_SOURCES}
   DESTINATION ${SUPPORTBENCH_PYTHON_INSTALL_DIR}/supportbench COMPONENT python)

@@ -1,5 +1,6 @@
 // Rendered views and clouds of a scene folder as numpy arrays, with the camera matrices, read
 // by the same readers as perception (scenes/image_io.h, BOP conventions).
+#include <png.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -73,11 +74,43 @@ py::tuple ReadCloud(const py::object& path) {
   return py::make_tuple(xyz, labels);
 }
 
+// An 8-bit RGB PNG (rgb/NNNNNN.png) as a (height, width, 3) uint8 array, by libpng's
+// simplified reader (any PNG converts to RGB; the renderer writes RGB8). InputError naming the
+// file if it is not a PNG or too large.
+py::array_t<std::uint8_t> ReadRgb(const py::object& path) {
+  const std::string p = PathArgument(path, "read_png_rgb8");
+  RequireExists(p);
+  const std::string data = ReadBinaryFile(p);
+  png_image image;
+  std::memset(&image, 0, sizeof(image));
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, data.data(), data.size())) {
+    throw InputError(p + ": not a PNG image (" + image.message + ")");
+  }
+  if (static_cast<int>(image.width) > kMaxImageSide ||
+      static_cast<int>(image.height) > kMaxImageSide) {
+    png_image_free(&image);
+    throw InputError(p + ": image of " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height) + " pixels, larger than " +
+                     std::to_string(kMaxImageSide) + " on a side");
+  }
+  image.format = PNG_FORMAT_RGB;
+  py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(image.height),
+                                 static_cast<py::ssize_t>(image.width), py::ssize_t{3}});
+  if (!png_image_finish_read(&image, nullptr, out.mutable_data(), 0, nullptr)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw InputError(p + ": bad PNG data (" + why + ")");
+  }
+  return out;
+}
+
 }  // namespace
 
 void BindImages(py::module_& m) {
   m.def("_read_views", &ReadViews, py::arg("scene_dir"), py::arg("labels") = true,
         "Per view: depth_mm, label (uint16 arrays), K, R_w2c, t_w2c_mm, X_WC, depth_scale.");
+  m.def("_read_rgb", &ReadRgb, py::arg("path"), "rgb/NNNNNN.png as (height, width, 3) uint8.");
   m.def("read_cloud", &ReadCloud, py::arg("path"),
         "cloud.pcd: (points (N, 3) float32 in metres, world frame; labels (N,) uint32).");
 }

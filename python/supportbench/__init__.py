@@ -11,6 +11,11 @@ gives it to Python:
     sb.score(graph, truth)                               # precision / recall / F1 (eq. 6)
     sb.check_action(graph, "lift", "B", "A")             # allowed / refused / unsafe
 
+    heaps = sb.generate("heaps", count=5, seed=1, views=1)  # the command line's code, in-process
+    heaps[0].views()[0].depth_mm                         # numpy arrays; scene.positions too
+    sb.table("heaps", robot="off").frame()               # a tidy pandas DataFrame
+    graph.to_networkx()                                  # networkx.DiGraph, edge kind attributes
+
 Scenes and graphs are in SI units and in the file formats of the command line
 (scenes/FORMAT.md). Bad input raises ValueError (supportbench.InputError) with the message the
 command line prints, wrong argument types raise TypeError, a missing file FileNotFoundError.
@@ -25,9 +30,24 @@ from typing import Iterable, Optional, Sequence, Union
 from . import _core
 from ._core import Graph, InputError, Scene, apply_effects as _apply_effects, read_cloud, strategy_name
 from ._core import check_action as _check_action, score as _score
-from .sets import SceneRecord, SceneSet, View, load_set, read_table, read_views
+from .sets import SceneRecord, SceneSet, View, load_set, read_png_rgb8, read_table, read_views
+from . import frames as _frames
+from .pipeline import (
+    CommandOutput,
+    Table,
+    generate,
+    manipulate,
+    perceive,
+    render,
+    replay,
+    report,
+    run_cli,
+    settle,
+    table,
+)
 
 __all__ = [
+    "CommandOutput",
     "Graph",
     "InputError",
     "Scene",
@@ -35,18 +55,55 @@ __all__ = [
     "SceneSet",
     "View",
     "apply_effects",
+    "Table",
     "as_scene",
     "check_action",
     "extract",
+    "generate",
     "groundtruth",
     "load_set",
+    "manipulate",
     "micro_score",
+    "perceive",
     "read_cloud",
+    "read_png_rgb8",
     "read_table",
     "read_views",
+    "render",
+    "replay",
+    "report",
+    "run_cli",
     "score",
+    "settle",
     "strategy_name",
+    "table",
 ]
+
+# numpy views of a scene and networkx conversions of a graph, as methods of the bound types
+# (supportbench/frames.py; numpy and networkx load on first use).
+def _positions(self: Scene):
+    """p_WO: (N, 3) float64 object positions in the world, metres, scene order (a copy)."""
+    return _frames.scene_arrays(self)["p_WO"]
+
+
+def _quaternions(self: Scene):
+    """q_WO: (N, 4) float64 unit quaternions (w, x, y, z), scene order (a copy)."""
+    return _frames.scene_arrays(self)["q_WO_wxyz"]
+
+
+def _sizes(self: Scene):
+    """(N, 3) float64 extents along each object's axes in metres: a box's size, a cylinder's
+    (2r, 2r, h), a sphere's (2r, 2r, 2r) (a copy)."""
+    return _frames.scene_arrays(self)["extent_m"]
+
+
+Scene.positions = property(_positions)
+Scene.quaternions_wxyz = property(_quaternions)
+Scene.sizes = property(_sizes)
+Scene.arrays = _frames.scene_arrays
+Scene.with_poses = _frames.scene_with_poses
+Graph.to_networkx = _frames.graph_to_networkx
+Graph.from_networkx = staticmethod(_frames.graph_from_networkx)
 
 SceneLike = Union[Scene, dict, str, "os.PathLike[str]"]
 

@@ -19,7 +19,7 @@ import functools
 import json
 import os
 import stat
-from typing import TYPE_CHECKING, Dict, Iterator, List, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, Dict, Iterator, List, Optional, Sequence, Union
 
 from . import _core
 from ._core import Graph, InputError, Scene
@@ -32,6 +32,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 SCENE_FILE = "scene.json"
 PERCEIVED_SCENE_FILE = "perceived_scene.json"
 PERCEPTION_REPORT_FILE = "perception_report.json"
+ROBOT_RUNS_FILE = "robot_runs.json"
 GROUND_TRUTH_FILES = {
     "direct": "groundtruth.json",
     "reduced": "groundtruth_reduced.json",
@@ -89,6 +90,9 @@ class View:
     label: (height, width) uint16, object index + 1 in scene order, 0 = background (or None).
     K: 3x3 camera matrix. R_w2c, t_w2c_mm: p_C[mm] = R_w2c @ p_W[mm] + t_w2c_mm.
     X_WC: 4x4 pose of the camera in the world, metres.
+    rgb: (height, width, 3) uint8 colour image (rgb/NNNNNN.png), None if not rendered.
+    label_ids: label value -> object id (label k is the k-th object of the scene, from 1),
+    empty when the scene is not known.
     """
 
     depth_mm: np.ndarray
@@ -100,6 +104,8 @@ class View:
     depth_scale: float
     width: int
     height: int
+    rgb: Optional[np.ndarray] = None
+    label_ids: Dict[int, str] = dataclasses.field(default_factory=dict)
 
     @property
     def depth_m(self) -> np.ndarray:
@@ -111,11 +117,30 @@ class View:
         return depth
 
 
-def read_views(scene_dir: PathLike, labels: bool = True) -> List[View]:
-    """Every view of a rendered scene folder: scene_camera.json, depth/ and label/ PNGs."""
+def read_png_rgb8(path: PathLike) -> np.ndarray:
+    """An 8-bit RGB PNG (what the renderer writes to rgb/) as a (height, width, 3) uint8
+    array (libpng). InputError naming the file if it is not a PNG; FileNotFoundError if absent."""
+    return _core._read_rgb(_path(path, "path"))
+
+
+def read_views(scene_dir: PathLike, labels: bool = True,
+               label_ids: Optional[Sequence[str]] = None) -> List[View]:
+    """Every view of a rendered scene folder: scene_camera.json, depth/, label/ and (when
+    rendered) rgb/ PNGs. label_ids: the scene's object ids in scene order (label k is the
+    k-th); by default those of the folder's scene.json, if it has one."""
     if not isinstance(labels, bool):
         raise TypeError(f"labels must be a bool, got {type(labels).__name__}")
-    return [View(**v) for v in _core._read_views(_path(scene_dir, "scene_dir"), labels)]
+    scene_dir = _path(scene_dir, "scene_dir")
+    views = _core._read_views(scene_dir, labels)
+    if label_ids is None and os.path.isfile(os.path.join(scene_dir, SCENE_FILE)):
+        label_ids = Scene.from_file(os.path.join(scene_dir, SCENE_FILE)).ids
+    ids = {k + 1: i for k, i in enumerate(label_ids or [])}
+    out = []
+    for k, v in enumerate(views):
+        rgb_path = os.path.join(scene_dir, "rgb", f"{k:06d}.png")
+        rgb = read_png_rgb8(rgb_path) if os.path.isfile(rgb_path) else None
+        out.append(View(**v, rgb=rgb, label_ids=dict(ids)))
+    return out
 
 
 class SceneRecord:
@@ -195,8 +220,16 @@ class SceneRecord:
         raise ValueError(f"input must be 'oracle' or 'perceived', got {input!r}")
 
     def views(self, labels: bool = True) -> List[View]:
-        """The rendered views (generate --views K): depth and labels with their cameras."""
-        return read_views(self.dir, labels)
+        """The rendered views (generate --views K): depth, labels and colour with their cameras
+        and the label -> object id map."""
+        return read_views(self.dir, labels, self.scene.ids)
+
+    @functools.cached_property
+    def robot_runs(self) -> Optional[dict]:
+        """robot_runs.json (the robot executions `table` ran on this scene, per strategy and
+        task; docs/table.md), None if the robot never ran here."""
+        path = os.path.join(self.dir, ROBOT_RUNS_FILE)
+        return _read_json(path) if os.path.exists(path) else None
 
     def cloud(self):
         """cloud.pcd: (points (N, 3) float32 in metres, world frame; labels (N,) uint32)."""
