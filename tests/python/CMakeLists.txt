@@ -17,7 +17,8 @@ set(SB_PY_TEST_ENV
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   "PYTHONDONTWRITEBYTECODE=1"
   "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-  "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>")
+  "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>"
+  "SUPPORTBENCH_BUILD_DIR=${CMAKE_BINARY_DIR}")
 # The sanitizer build: python3 is not instrumented, so the ASan runtime our modules need must be
 # the first library the interpreter loads, and libstdc++ comes with it (LD_PRELOAD; why:
 # SUPPORTBENCH_ASAN_PRELOAD in the top-level CMakeLists.txt). Leak checking is off for the
