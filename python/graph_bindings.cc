@@ -2,6 +2,8 @@
 // (paper §III), the STRIPS action check (§IV-A) and eq. 6 on graphs held by Python.
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <chrono>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -86,6 +88,25 @@ PyGraph Extract(const PyScene& s, const std::string& strategy, double contact_ma
   g.static_ids = StaticIds(s.scene);
   g.details_json = ExtractionDetailsJson(s.scene, ex);
   return g;
+}
+
+// bench/perf/python_bench.py: the extractor alone, `repeats` times on one scene with the GIL
+// released; the median seconds per call (what a Python extract() adds is measured against it).
+double ExtractSeconds(const PyScene& s, const std::string& strategy, int repeats) {
+  if (repeats < 1) throw std::invalid_argument("repeats must be >= 1");
+  ExtractorOptions options;
+  options.strategy = ParseStrategy(strategy);
+  options.Validate();
+  std::vector<double> seconds;
+  py::gil_scoped_release release;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const Extraction ex = ExtractSupport(s.scene, options);
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+  return seconds[seconds.size() / 2];
 }
 
 // Per node: is it static? From `static_ids` (ids absent from the graph are ignored).
@@ -326,6 +347,8 @@ void BindGraph(py::module_& m) {
         "Precision, recall and F1 of eq. 6 by node name, with the edge counts.");
   m.def("_score_counts", &ScoreCounts, py::arg("true_positives"), py::arg("hypothesis_edges"),
         py::arg("ground_truth_edges"));
+  m.def("_extract_seconds", &ExtractSeconds, py::arg("scene"), py::arg("strategy"),
+        py::arg("repeats"), "Median seconds of the bare C++ extractor (bench/perf).");
   m.def(
       "strategy_name", [](const std::string& name) { return ParseStrategy(name).Name(); },
       py::arg("name"), "The canonical name of a strategy (ValueError if unknown).");
