@@ -52,29 +52,53 @@ nlohmann::json DefaultSetKey(const RunInfo& info, const DefaultSetSpec& spec);
 // holds DefaultSetKey), else nullopt: EnsureDefaultSet (bench/views.h) must generate it.
 std::optional<std::string> FindDefaultSet(const RunInfo& info, const DefaultSetSpec& spec = {});
 
-// A progress bar on stderr ("\r[####....] 3/24 label") when stderr is a terminal. Elsewhere
-// (pipes, logs, CI) it is silent, unless `plain_every_s` > 0: then a plain line
-// "label: 3/24" at most every plain_every_s seconds, for commands that can run for minutes.
-// With a sink (in-process runs: the Python bindings' progress callback) every change goes to
-// the sink instead, as (label, done, total), called with the lock held.
+// Progress of a long command on stderr, one component for every command.
+//  * On a terminal: a live line, redrawn at most 10 times a second and at the end,
+//    "\r[#######.......] 12/24 scenes  1.3/s  0:09 elapsed  ETA 0:09"; the destructor ends it
+//    with a newline, so what the command prints next starts on its own line.
+//  * Elsewhere (pipes, nohup, Slurm logs): nothing during the first 2 s (quick commands stay
+//    silent), then a plain line "scenes: 12/24 (50 %), 1.3/s, 0:09 elapsed, ETA 0:09" every
+//    `plain_every_s` seconds or each time another 10 % is done, whichever comes first, and a
+//    last line "scenes: 24/24 in 0:18" if the run took longer than those 2 s.
+//  * With a sink (in-process runs: the Python bindings' progress callback) every change goes to
+//    the sink instead, as (label, done, total), called with the lock held.
+//  * quiet: nothing at all (`--quiet`).
+// The rate and ETA count from the first Tick/Set (set-up time is not a rate).
 using ProgressSink = std::function<void(const std::string& label, long done, long total)>;
 class Progress {
  public:
-  Progress(std::string label, long total, double plain_every_s = 0);
+  static constexpr double kPlainEvery_s = 10;
+  static constexpr double kSilentFor_s = 2;  // off a terminal: nothing before this
+  Progress(std::string label, long total, double plain_every_s = kPlainEvery_s, bool quiet = false);
   Progress(std::string label, long total, ProgressSink sink);
   void Tick();          // thread-safe: one more done
   void Set(long done);  // thread-safe: this many done
+  // Ends the line (terminal) or prints the last line (elsewhere), so that what the command
+  // prints next starts on its own line; later changes are not shown. The destructor calls it.
+  void Done();
   ~Progress();
 
  private:
   void Show();  // with the lock held
+  // "12/24 (50 %), 1.3/s, 0:09 elapsed, ETA 0:09" (separator ", "; the bar uses "  ").
+  std::string Figures(const std::string& separator) const;
+  using Clock = std::chrono::steady_clock;
   std::string label_;
   long total_;
   long done_ = 0;
   bool terminal_;
+  bool quiet_;
   double plain_every_s_;
   ProgressSink sink_;
-  std::chrono::steady_clock::time_point last_line_;
+  Clock::time_point created_;
+  Clock::time_point first_;  // the first change (rate and ETA)
+  bool started_ = false;
+  Clock::time_point last_line_;
+  long last_decile_ = 0;
+  bool printed_ = false;
 };
+
+// "0:09", "12:05", "1:02:03".
+std::string FormatDuration(double seconds);
 
 }  // namespace supportbench

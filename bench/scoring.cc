@@ -13,6 +13,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "bench/dataset.h"
 #include "core/parallel.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
@@ -591,9 +592,16 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     InputTable table;
     table.input = input;
     table.scenes.resize(scenes.size());
+    const std::unique_ptr<Progress> progress =
+        options.progress
+            ? options.progress(std::string("scenes scored (") + InputKindName(input) + " shapes)",
+                               static_cast<long>(scenes.size()))
+            : nullptr;
     ParallelForEach(0, scenes.size(), options.threads, [&](std::size_t i) {
       table.scenes[i] = ScoreScene(scenes[i], input, options);
+      if (progress) progress->Tick();
     });
+    if (progress) progress->Done();
     table.summary = Summarize(table.scenes, result.strategies);
     table.stats = StatsOf(scenes, [](std::size_t) { return true; });
     if (options.robust) {

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -28,6 +29,8 @@
 #include "sim/scene_stats.h"
 
 namespace supportbench {
+
+class Progress;  // bench/dataset.h
 
 // Which shapes the extractor sees.
 enum class InputKind { kOracle, kPerceived };
@@ -195,6 +198,9 @@ struct TableOptions {
   SplitBy by = SplitBy::kNone;
   // The robot executor (bench/robot_executor.h) for the robot table; null: no robot table.
   std::shared_ptr<RobotExecutor> robot;
+  // Where ScoreScenes reports the scenes scored (robot executions included), per input kind:
+  // a Progress (bench/dataset.h) made for (label, total); empty: none.
+  std::function<std::unique_ptr<Progress>(const std::string& label, long total)> progress;
 };
 
 struct TableResult {

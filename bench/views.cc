@@ -61,7 +61,7 @@ namespace {
 void GenerateDefaultScenes(const DefaultSetSpec& spec, const PileOptions& options,
                            const std::string& tmp, int threads, bool progress) {
   std::error_code ec;
-  Progress bar("default set", spec.count);
+  Progress bar("default set", spec.count, Progress::kPlainEvery_s, !progress);
   std::vector<std::exception_ptr> errors(spec.count);
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {

@@ -79,6 +79,11 @@ TEST(PerceiveCli, OutOptionAndPclSegmentation) {
   const std::string out =
       fs::path(SUPPORTBENCH_BINARY_DIR) / "tests" / "perception" / "cli_out" / "mine.json";
   fs::remove_all(fs::path(out).parent_path());
+  // --out's folder must exist: only the file named is created.
+  const auto missing = RunCli("perceive " + dir + " --out " + out, "perceive_out_missing");
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_FALSE(fs::exists(fs::path(out).parent_path()));
+  fs::create_directories(fs::path(out).parent_path());
   const auto r = RunCli("perceive " + dir + " --out " + out, "perceive_out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pcl segmentation"), std::string::npos) << r.out;

@@ -310,7 +310,13 @@ TEST_F(FileIoTest, AtomicWriteRefusesSpecialFiles) {
   EXPECT_EQ(fs::read_symlink(link), victim);
   CheckOutputPath(victim, "--csv");                        // a regular file may be replaced
   CheckOutputPath((dir_ / "new.json").string(), "--csv");  // so may a new path
-  CheckOutputPath((dir_ / "a" / "b.json").string(), "--csv");
+  // A named path's folder must exist (only what is named is created); unnamed paths (files
+  // inside folders this program makes) may be new all the way down.
+  EXPECT_THROWS_WITH(CheckOutputPath((dir_ / "a" / "b.json").string(), "--csv"), OutputError,
+                     "--csv " + (dir_ / "a" / "b.json").string() + ": the folder " +
+                         (dir_ / "a").string() + " does not exist");
+  CheckOutputPath((dir_ / "a" / "b.json").string());
+  EXPECT_FALSE(fs::exists(dir_ / "a"));
 }
 
 // The rename step alone, as if a special file appeared at the target after every check:
@@ -360,8 +366,14 @@ TEST_F(FileIoTest, OutputFolderRefusesFilesAndSpecialFiles) {
   fs::create_directory(dir_ / "real");
   fs::create_directory_symlink(dir_ / "real", dir_ / "to_real");
   CreateOutputFolder((dir_ / "to_real").string(), "--out");
+  EXPECT_THROWS_WITH(CreateOutputFolder((dir_ / "new" / "deep").string(), "--out"), OutputError,
+                     "the folder " + (dir_ / "new").string() + " does not exist");
+  EXPECT_FALSE(fs::exists(dir_ / "new"));
+  CreateOutputFolder((dir_ / "new").string(), "--out");
   CreateOutputFolder((dir_ / "new" / "deep").string(), "--out");
   EXPECT_TRUE(fs::is_directory(dir_ / "new" / "deep"));
+  CreateOutputFolder((dir_ / "made" / "for" / "us").string());  // no flag: parents too
+  EXPECT_TRUE(fs::is_directory(dir_ / "made" / "for" / "us"));
 }
 
 // Dead temporaries that are folders go too, but only marked (or empty) real folders: an

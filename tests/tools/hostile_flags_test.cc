@@ -352,6 +352,21 @@ TEST(HostileFlags, NamedOutputsNeverCreateTheFoldersAboveThem) {
   EXPECT_TRUE(fs::exists(root + "/d.json"));
 }
 
+// A mistyped subcommand said "A subcommand is required". Now it is named, with the nearest.
+TEST(HostileFlags, AMistypedSubcommandIsNamedWithTheNearest) {
+  const auto typo = RunCli("extrct " + kFig3b);
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_THAT(typo.err, HasSubstr("supportbench: usage error: unknown subcommand 'extrct'; did "
+                                  "you mean 'extract'?"));
+  const auto swapped = RunCli("tabel");
+  EXPECT_THAT(swapped.err, HasSubstr("did you mean 'table'?"));
+  const auto prefix = RunCli("gen --count 1");
+  EXPECT_THAT(prefix.err, HasSubstr("did you mean 'generate'?"));
+  const auto far = RunCli("frobnicate");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_THAT(far.err, HasSubstr("unknown subcommand 'frobnicate'; the subcommands are extract, "));
+}
+
 // `perceive A A` perceived A twice. Warned, and perceived once.
 TEST(HostileFlags, RepeatedFoldersArePerceivedOnce) {
   const std::string dir = TempFolder("perceive_twice") + "/scene";

@@ -62,6 +62,9 @@ struct HeavyLayers {
   // as (what is counted, done, total), in place of the bar on a terminal. Called with a lock
   // held, from worker threads. Empty: the bar (or nothing) as on the command line.
   std::function<void(const std::string& label, long done, long total)> progress;
+  // Every subcommand's --quiet, set by parsing (RunCommandLine and RunInProcess point it at
+  // their own flag): no progress on stderr. Null: not quiet.
+  const bool* quiet = nullptr;
 };
 
 struct CommandInfo {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -43,13 +44,25 @@ auto ParseFlag(const std::string& flag, Parse&& parse) -> decltype(parse()) {
   }
 }
 
+// Whether the command runs with --quiet.
+inline bool Quiet(const HeavyLayers& layers) { return layers.quiet != nullptr && *layers.quiet; }
+
 // A command's progress: to the in-process sink when there is one (HeavyLayers::progress, the
 // Python bindings' callback), else the bar on a terminal (with a plain line every
 // plain_every_s seconds off one, when > 0).
 inline Progress CommandProgress(const HeavyLayers& layers, std::string label, long total,
-                                double plain_every_s = 0) {
+                                double plain_every_s = Progress::kPlainEvery_s) {
   if (layers.progress) return Progress(std::move(label), total, layers.progress);
-  return Progress(std::move(label), total, plain_every_s);
+  return Progress(std::move(label), total, plain_every_s, Quiet(layers));
+}
+
+// TableOptions::progress for a command: CommandProgress's kind of Progress, on the heap.
+inline std::function<std::unique_ptr<Progress>(const std::string&, long)> ProgressFactory(
+    const HeavyLayers& layers) {
+  return [&layers](const std::string& label, long total) {
+    if (layers.progress) return std::make_unique<Progress>(label, total, layers.progress);
+    return std::make_unique<Progress>(label, total, Progress::kPlainEvery_s, Quiet(layers));
+  };
 }
 
 // --gt-ensemble K (1 to kMaxEnsembleMembers perturbed removal ground truths, sim/ensemble.h)

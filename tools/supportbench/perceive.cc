@@ -243,6 +243,7 @@ int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const Per
     }
     progress.Tick();
   }
+  progress.Done();  // the summary on its own line
   const int perceived = static_cast<int>(scenes.size()) - skipped - static_cast<int>(failed.size());
   std::cout << fmt::format(
       "{} scene folders: {} perceived ({} segmentation, {:.1f} s of perception), {} already "

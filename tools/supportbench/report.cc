@@ -55,7 +55,7 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
   sub.add_option("--out", args->out_path,
                  "The page to write (default DIR/report.html); its pictures go to the folder "
                  "FILE-stem_files/ beside it, so a read-only or shared set can be reported on");
-  return [args]() {
+  return [args, &layers]() {
     // Arguments.
     TableOptions options;
     if (args->input != "auto") {
@@ -87,6 +87,7 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
       report.page_name = out.filename().string();
     }
     if (args->robot == "on") options.robot = MakeTableRobotExecutor();
+    options.progress = ProgressFactory(layers);
 
     // Score, then write the page.
     const std::vector<std::string> scene_dirs = ResolveSceneDirs({args->dir});

@@ -2,12 +2,15 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstring>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
@@ -31,7 +34,7 @@ int RunBinary(const std::string& binary, char** argv) {
 // carry a setup, by name.
 std::map<std::string, std::function<int()>> AddCommands(CLI::App& app,
                                                         const std::vector<CommandInfo>& commands,
-                                                        const HeavyLayers& layers) {
+                                                        const HeavyLayers& layers, bool* quiet) {
   app.set_version_flag("--version",
                        std::string("supportbench ") + kProjectVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);
@@ -40,9 +43,47 @@ std::map<std::string, std::function<int()>> AddCommands(CLI::App& app,
   std::map<std::string, std::function<int()>> runners;
   for (const CommandInfo& info : commands) {
     CLI::App* sub = app.add_subcommand(info.name, info.description);
+    sub->add_flag("--quiet", *quiet, "No progress lines on stderr (errors and warnings stay)");
     if (info.setup) runners[info.name] = info.setup(*sub, layers);
   }
   return runners;
+}
+
+// The edit distance of two words (insertions, deletions, substitutions, and swaps of two
+// neighbours: "extrct" and "exrtact" are both one from "extract").
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// For a first word that names no subcommand: "unknown subcommand 'extrct'; did you mean
+// 'extract'?" (the nearest within 2 edits, or that the word begins), else the list. Empty
+// when `word` is a subcommand or empty.
+std::string UnknownCommandMessage(const std::string& word,
+                                  const std::vector<CommandInfo>& commands) {
+  if (word.empty()) return "";
+  std::string nearest, all;
+  std::size_t best = 3;
+  for (const CommandInfo& info : commands) {
+    if (info.name == word) return "";
+    all += (all.empty() ? "" : ", ") + info.name;
+    const std::size_t d = info.name.rfind(word, 0) == 0 ? 1 : EditDistance(word, info.name);
+    if (d < best) best = d, nearest = info.name;
+  }
+  std::string message = "unknown subcommand '" + Excerpt(word) + "'";
+  message += nearest.empty() ? "; the subcommands are " + all : "; did you mean '" + nearest + "'?";
+  return message;
 }
 
 constexpr const char* kAppDescription =
@@ -61,12 +102,23 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
                    const HeavyLayers& layers, const OtherBinary& elsewhere) {
   // A command this binary does not carry: run the one that does, before parsing anything here.
   const std::string named = SupportbenchNamedCommand(argc, argv);
+  if (const std::string unknown = UnknownCommandMessage(named, commands); !unknown.empty()) {
+    std::cerr << "supportbench: usage error: " << unknown << "\n"
+              << "Run 'supportbench --help' for the subcommands.\n";
+    return 2;
+  }
   for (const CommandInfo& info : commands) {
     if (info.name == named && !info.setup && elsewhere) return RunBinary(elsewhere(named), argv);
   }
 
   CLI::App app{kAppDescription};
-  const std::map<std::string, std::function<int()>> runners = AddCommands(app, commands, layers);
+  // The layers as the commands see them: with --quiet, which parsing sets (both live until the
+  // runner returns; the commands hold the layers by reference).
+  bool quiet = false;
+  HeavyLayers run_layers = layers;
+  run_layers.quiet = &quiet;
+  const std::map<std::string, std::function<int()>> runners =
+      AddCommands(app, commands, run_layers, &quiet);
 
   // Parse: usage errors exit 2 with CLI11's message, or with the strict number parser's
   // (tools/supportbench/flag_values.h, run as option callbacks); --help and --version exit 0.
@@ -118,8 +170,21 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
 
 int RunInProcess(const std::vector<std::string>& args, const std::vector<CommandInfo>& commands,
                  const HeavyLayers& layers) {
+  for (const std::string& arg : args) {
+    if (arg.empty() || arg[0] == '-') continue;
+    if (const std::string unknown = UnknownCommandMessage(arg, commands); !unknown.empty()) {
+      throw UsageError(unknown);
+    }
+    break;
+  }
   CLI::App app{kAppDescription};
-  const std::map<std::string, std::function<int()>> runners = AddCommands(app, commands, layers);
+  // The layers as the commands see them: with --quiet, which parsing sets (both live until the
+  // runner returns; the commands hold the layers by reference).
+  bool quiet = false;
+  HeavyLayers run_layers = layers;
+  run_layers.quiet = &quiet;
+  const std::map<std::string, std::function<int()>> runners =
+      AddCommands(app, commands, run_layers, &quiet);
   // CLI11 takes the arguments last first.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {

@@ -47,7 +47,7 @@ struct TableArgs {
 std::string DefaultSet(const RunInfo& info, int threads, const HeavyLayers& layers) {
   if (std::optional<std::string> cached = FindDefaultSet(info)) return *cached;
   if (!layers.ensure_default_set) throw NeedsFullBinary("table (building the default set)");
-  return layers.ensure_default_set(info, threads, ::isatty(2) == 1);
+  return layers.ensure_default_set(info, threads, !Quiet(layers));
 }
 
 void AddTableOptions(CLI::App& sub, TableArgs* args) {
@@ -146,6 +146,7 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
   return [args, &layers]() {
     TableLayout layout = TableLayout::kAuto;
     TableOptions options = ParseFlags(*args, &layout);
+    options.progress = ProgressFactory(layers);
     if (!args->csv_path.empty()) CheckOutputPath(args->csv_path, "--csv");
     if (!args->json_path.empty()) CheckOutputPath(args->json_path, "--json");
 
