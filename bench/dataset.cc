@@ -138,8 +138,8 @@ std::string Progress::Figures(const std::string& separator) const {
   std::string out = std::to_string(done_) + "/" + std::to_string(total_);
   if (separator != "  ") out += " (" + std::to_string(100 * done_ / total_) + " %)";
   // The first change starts the clock, so the rate counts the changes after it.
-  if (started_ && rated_s > 0.5 && done_ > 0) {
-    const double rate = static_cast<double>(done_) / std::max(rated_s, 1e-9);
+  if (started_ && rated_s > 0.5 && done_ > first_done_) {
+    const double rate = static_cast<double>(done_ - first_done_) / rated_s;
     char text[32];
     std::snprintf(text, sizeof(text), rate >= 10 ? "%.0f/s" : "%.2g/s", rate);
     out += separator + text;
@@ -157,7 +157,7 @@ void Progress::Show() {
     return;
   }
   const Clock::time_point now = Clock::now();
-  if (!started_) started_ = true, first_ = now;
+  if (!started_) started_ = true, first_ = now, first_done_ = done_;
   const double since_line_s = std::chrono::duration<double>(now - last_line_).count();
   if (terminal_) {
     if (since_line_s < 0.1 && done_ < total_ && printed_) return;

@@ -63,7 +63,8 @@ std::optional<std::string> FindDefaultSet(const RunInfo& info, const DefaultSetS
 //  * With a sink (in-process runs: the Python bindings' progress callback) every change goes to
 //    the sink instead, as (label, done, total), called with the lock held.
 //  * quiet: nothing at all (`--quiet`).
-// The rate and ETA count from the first Tick/Set (set-up time is not a rate).
+// The rate and ETA count from the first Tick/Set (set-up time is not a rate): the items done
+// after it over the time since.
 using ProgressSink = std::function<void(const std::string& label, long done, long total)>;
 class Progress {
  public:
@@ -92,6 +93,7 @@ class Progress {
   ProgressSink sink_;
   Clock::time_point created_;
   Clock::time_point first_;  // the first change (rate and ETA)
+  long first_done_ = 0;      // done at the first change
   bool started_ = false;
   Clock::time_point last_line_;
   long last_decile_ = 0;

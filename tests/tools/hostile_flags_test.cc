@@ -365,6 +365,14 @@ TEST(HostileFlags, AMistypedSubcommandIsNamedWithTheNearest) {
   const auto far = RunCli("frobnicate");
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_THAT(far.err, HasSubstr("unknown subcommand 'frobnicate'; the subcommands are extract, "));
+  // CLI11's own parse errors carry the same prefix as every other message.
+  const auto bogus = RunCli("table --bogus");
+  EXPECT_EQ(bogus.exit_code, 2);
+  EXPECT_THAT(bogus.err, HasSubstr("supportbench table: usage error: The following argument was "
+                                   "not expected: --bogus"));
+  const auto none = RunCli("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_THAT(none.err, HasSubstr("supportbench: usage error: A subcommand is required"));
 }
 
 // `perceive A A` perceived A twice. Warned, and perceived once.

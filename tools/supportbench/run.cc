@@ -135,7 +135,11 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // CLI11's own message ("The following argument was not expected: --bogus"), with the
+    // prefix every other message has.
+    const std::string who = named.empty() ? "supportbench" : "supportbench " + named;
+    std::cerr << who << ": usage error: " << e.what() << "\n"
+              << "Run '" << who << " --help' for the options.\n";
     return 2;
   }
 
