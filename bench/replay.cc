@@ -218,7 +218,8 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
   std::error_code ec;
   fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
   fs::remove(out + "/" + kPerceptionReportFile, ec);
-  WriteGeneratedScene(pile, options.pile, out, /*render=*/true, options.ensemble_members);
+  WriteGeneratedScene(pile, options.pile, out, /*render=*/true, options.ensemble_members,
+                      options.ensemble_engines);
   const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
   try {
     PerceiveWithDefaults(out);

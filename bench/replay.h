@@ -26,6 +26,7 @@ struct ReplayOptions {
   std::string out_dir;
   PileOptions pile;  // objects range etc.; must match the generate run being replayed
   int ensemble_members = kDefaultEnsembleMembers;  // generate's --gt-ensemble (0: none)
+  std::vector<RemovalEngine> ensemble_engines;     // generate's --gt-engines beside Bullet
   std::vector<Strategy> strategies = DefaultTableStrategies();
   ExtractorOptions extractor;
 };

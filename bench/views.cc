@@ -38,10 +38,12 @@ ViewWriter RenderedViewWriter(RenderOptions options) {
 }
 
 void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
-                         const std::string& scene_dir, bool render, int ensemble_members) {
+                         const std::string& scene_dir, bool render, int ensemble_members,
+                         const std::vector<RemovalEngine>& other_engines) {
   // Exactly generate's files, with generate's default views (3, noise on).
   EnsembleOptions ensemble;
   ensemble.members = ensemble_members;
+  ensemble.other_engines = other_engines;
   WriteSceneFolder(pile, options.gt, ComputeEnsemble(pile.scene, pile.gt, options.gt, ensemble),
                    render ? RenderedViewWriter(GeneratedSetRenderOptions(3, true)) : ViewWriter{},
                    scene_dir);

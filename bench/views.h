@@ -24,10 +24,12 @@ ViewWriter RenderedViewWriter(RenderOptions options);
 
 // Writes the files of one generated scene exactly as `supportbench generate` does
 // (WriteSceneFolder, the ground truth's confidences from a removal ensemble of
-// `ensemble_members`, 0 for none), with `render` the views of `generate --views 3 --noise on`.
+// `ensemble_members`, 0 for none, plus one member per engine of `other_engines`, as
+// `generate --gt-engines`), with `render` the views of `generate --views 3 --noise on`.
 void WriteGeneratedScene(const GeneratedPile& pile, const PileOptions& options,
                          const std::string& scene_dir, bool render = false,
-                         int ensemble_members = kDefaultEnsembleMembers);
+                         int ensemble_members = kDefaultEnsembleMembers,
+                         const std::vector<RemovalEngine>& other_engines = {});
 
 // What `supportbench perceive SCENE_DIR` does with its defaults (PCL segmentation, 50 mm
 // gate): perceive from depth and cameras, match to scene.json, write perceived_scene.json and

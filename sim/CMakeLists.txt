@@ -12,3 +12,4 @@ target_link_libraries(supportbench_sim PUBLIC supportbench_scenes supportbench_c
   PkgConfig::BULLET TBB::tbb PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 add_subdirectory(render)
+add_subdirectory(mujoco)

@@ -40,6 +40,14 @@ void EnsembleOptions::Validate() const {
   ThrowUnless(time_step_lo_s > 0 && time_step_lo_s <= time_step_hi_s && time_step_hi_s <= 0.05,
               "ensemble: time_step_lo_s", "in (0, time_step_hi_s] with time_step_hi_s <= 0.05",
               time_step_lo_s);
+  for (std::size_t i = 0; i < other_engines.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (other_engines[i].name == other_engines[j].name) {
+        throw std::invalid_argument("ensemble: other_engines: engine '" + other_engines[i].name +
+                                    "' given twice");
+      }
+    }
+  }
 }
 
 const char* PerturbationPartName(PerturbationPart part) {
@@ -52,6 +60,8 @@ const char* PerturbationPartName(PerturbationPart part) {
       return "center_of_mass";
     case PerturbationPart::kSolver:
       return "solver";
+    case PerturbationPart::kEngine:
+      return "engine";
   }
   return "friction";
 }
@@ -138,6 +148,7 @@ void ApplyPart(const MemberDraw& draw, PerturbationPart part, Scene* scene) {
         obj.p_BoBcm_B += draw.com_shift_B_m.at(i);
         break;
       case PerturbationPart::kSolver:
+      case PerturbationPart::kEngine:
         break;
     }
   }
@@ -297,16 +308,50 @@ SettledWorld SettleMember(const Scene& nominal, const Scene& perturbed,
   return out;
 }
 
+// The world a member starts from: settled in Bullet (SettleMember); another engine starts
+// from the perturbed poses as they are (its rest check says what moves).
+SettledWorld StartWorld(const Scene& nominal, const Scene& perturbed,
+                        const GroundTruthOptions& options) {
+  if (options.engine.is_bullet()) return SettleMember(nominal, perturbed, options);
+  return SettledWorld{perturbed, {}};
+}
+
 // One member: settled, then its removal ground truth on the settled poses.
 EnsembleMember RunMember(const Scene& scene, const MemberDraw& draw,
                          const GroundTruthOptions& gt_options) {
   EnsembleMember m;
   m.draw = draw;
+  m.engine = gt_options.engine.name;
   const GroundTruthOptions options = PerturbedOptions(gt_options, draw);
-  const SettledWorld world = SettleMember(scene, PerturbedScene(scene, draw), options);
+  const SettledWorld world = StartWorld(scene, PerturbedScene(scene, draw), options);
   const GroundTruth gt = ComputeGroundTruth(world.scene, options);
   std::set_union(world.moved.begin(), world.moved.end(), gt.not_at_rest.begin(),
                  gt.not_at_rest.end(), std::back_inserter(m.not_at_rest));
+  m.direct = gt.direct;
+  m.reduced = gt.reduced;
+  m.closure = gt.closure;
+  return m;
+}
+
+// Another engine's nominal run as a member: the identity draw, the scene's own poses, and
+// the objects that move in that engine's rest check abstained on.
+EnsembleMember RunEngineMember(const Scene& scene, const RemovalEngine& engine,
+                               const GroundTruthOptions& gt_options) {
+  EnsembleMember m;
+  m.engine = engine.name;
+  m.perturbed = false;
+  const std::size_t n = scene.objects.size();
+  m.draw.friction_scale.assign(n, 1.0);
+  m.draw.mass_scale.assign(n, 1.0);
+  m.draw.com_shift_B_m.assign(n, Eigen::Vector3d::Zero());
+  m.draw.solver_iterations = gt_options.world.solver_iterations;
+  m.draw.time_step_s = gt_options.world.time_step_s;
+  GroundTruthOptions options = gt_options;
+  options.engine = engine;
+  options.removals_when_not_at_rest = true;
+  options.local_removals = options.local_removals && engine.local_removals;
+  const GroundTruth gt = ComputeGroundTruth(scene, options);
+  m.not_at_rest = gt.not_at_rest;
   m.direct = gt.direct;
   m.reduced = gt.reduced;
   m.closure = gt.closure;
@@ -335,6 +380,7 @@ void AttributeFlips(const Scene& scene, const GroundTruthOptions& gt_options,
   std::vector<PartWorld> worlds;
   std::set<std::pair<int, int>> removals;  // (member, removed)
   for (const EnsembleFlip& f : *flips) {
+    if (!members[f.member].perturbed) continue;  // another engine: attributed by the caller
     removals.insert({f.member, f.from});
     for (PerturbationPart p : kParts) {
       if (world_of.emplace(std::pair{f.member, p}, worlds.size()).second) {
@@ -355,7 +401,7 @@ void AttributeFlips(const Scene& scene, const GroundTruthOptions& gt_options,
       // leave a heap at rest in nominal physics at rest, or make it slide, which the removal
       // run sees): the other one-part worlds start from the nominal poses.
       if (pw.part == PerturbationPart::kCom) {
-        pw.world = SettleMember(scene, PerturbedScene(scene, draw, pw.part), pw.options);
+        pw.world = StartWorld(scene, PerturbedScene(scene, draw, pw.part), pw.options);
       } else {
         pw.world.scene = PerturbedScene(scene, draw, pw.part);
       }
@@ -391,6 +437,7 @@ void AttributeFlips(const Scene& scene, const GroundTruthOptions& gt_options,
   std::map<std::pair<std::size_t, int>, const RunResult*> run_of;
   for (const Task& t : tasks) run_of[{t.world, t.removed}] = &t.run;
   for (EnsembleFlip& f : *flips) {
+    if (!members[f.member].perturbed) continue;
     for (PerturbationPart p : kParts) {
       const std::size_t w = world_of.at({f.member, p});
       const std::vector<int>& moved = worlds[w].world.moved;
@@ -412,19 +459,36 @@ Ensemble ComputeEnsemble(const Scene& scene, const GroundTruth& nominal,
   if (!nominal.at_rest()) {
     throw std::invalid_argument("ensemble: the nominal ground truth is not at rest");
   }
+  for (const RemovalEngine& e : options.other_engines) {
+    if (e.name == gt_options.engine.name) {
+      throw std::invalid_argument("ensemble: other_engines: '" + e.name +
+                                  "' is the nominal engine");
+    }
+  }
   ens.seed = EnsembleSeed(scene);
-  ens.members.resize(options.members);
+  const int perturbed = options.members;
+  const int total = perturbed + static_cast<int>(options.other_engines.size());
+  ens.members.resize(total);
 
-  // The members in parallel, each its own removal ground truth; each writes its own slot.
+  // The members in parallel, each its own removal ground truth; each writes its own slot: the
+  // K perturbed ones, then one per other engine.
   tbb::task_arena arena(gt_options.threads > 0 ? gt_options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(0, options.members, [&](int k) {
-      ens.members[k] = RunMember(scene, DrawMember(scene, ens.seed, k, options), gt_options);
+    tbb::parallel_for(0, total, [&](int k) {
+      ens.members[k] =
+          k < perturbed ? RunMember(scene, DrawMember(scene, ens.seed, k, options), gt_options)
+                        : RunEngineMember(scene, options.other_engines[k - perturbed], gt_options);
     });
   });
 
-  // The flips against the nominal R and, if asked, what each one takes.
+  // The flips against the nominal R and, if asked, what each one takes (another engine's
+  // flips: the engine).
   ens.flips = FindFlips(nominal, ens.members);
+  for (EnsembleFlip& f : ens.flips) {
+    if (ens.members[f.member].perturbed) continue;
+    f.flipped_by = {PerturbationPart::kEngine};
+    f.attributed = true;
+  }
   if (options.attribute_flips && !ens.flips.empty()) {
     AttributeFlips(scene, gt_options, ens.members, &ens.flips);
   }
@@ -504,15 +568,18 @@ nlohmann::json MemberJson(const GroundTruth& gt, const EnsembleMember& m, int in
   }
   nlohmann::json not_at_rest = nlohmann::json::array();
   for (int i : m.not_at_rest) not_at_rest.push_back(gt.ids[i]);
-  return {{"index", index},
-          {"engine", m.engine},
-          {"seed", m.draw.seed},
-          {"solver_iterations", m.draw.solver_iterations},
-          {"time_step_s", m.draw.time_step_s},
-          {"not_at_rest", not_at_rest},
-          {"R_edges", m.closure.num_edges()},
-          {"direct_edges", m.direct.num_edges()},
-          {"objects", objects}};
+  nlohmann::json out = {{"index", index},
+                        {"engine", m.engine},
+                        {"seed", m.draw.seed},
+                        {"solver_iterations", m.draw.solver_iterations},
+                        {"time_step_s", m.draw.time_step_s},
+                        {"not_at_rest", not_at_rest},
+                        {"R_edges", m.closure.num_edges()},
+                        {"direct_edges", m.direct.num_edges()},
+                        {"objects", objects}};
+  // Another engine's nominal run (absent for perturbed members: their bytes are kept).
+  if (!m.perturbed) out["perturbed"] = false;
+  return out;
 }
 
 }  // namespace

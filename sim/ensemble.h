@@ -26,6 +26,11 @@
 //    perturbation each (friction, mass, centre of mass, solver; the centre-of-mass world
 //    settled first, as a member is): the parts that alone reproduce the member's verdict.
 //    None: the parts flip it only together.
+//  * Other engines (EnsembleOptions::other_engines, e.g. MuJoCo beside Bullet): each adds its
+//    nominal run as one more member, unperturbed and not settled (the scene's own poses; what
+//    moves in that engine's rest check is abstained on). Its flips are attributed to
+//    "engine". The K perturbed members run in the nominal engine (GroundTruthOptions::engine);
+//    only Bullet members settle first (the settle is Bullet's).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -63,6 +68,9 @@ struct EnsembleOptions {
   double time_step_hi_s = 1.0 / 200.0;
   // Re-run each flipped removal with one part of the perturbation at a time (see contract).
   bool attribute_flips = true;
+  // Engines besides the nominal one whose nominal run joins as one member each (names unique
+  // and not the nominal engine's; see contract).
+  std::vector<RemovalEngine> other_engines;
 
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;
@@ -79,7 +87,8 @@ struct MemberDraw {
 };
 
 // The parts of a perturbation, for applying one alone (flip attribution).
-enum class PerturbationPart { kFriction, kMass, kCom, kSolver };
+// kEngine: the member runs in another engine (its nominal run), nothing else differs.
+enum class PerturbationPart { kFriction, kMass, kCom, kSolver, kEngine };
 const char* PerturbationPartName(PerturbationPart part);
 
 // The seed members are drawn from: scene.seed, else a 64-bit FNV-1a hash of SceneToJson.
@@ -97,6 +106,7 @@ GroundTruthOptions PerturbedOptions(const GroundTruthOptions& nominal, const Mem
 struct EnsembleMember {
   MemberDraw draw;
   std::string engine = "bullet";
+  bool perturbed = true;         // false: another engine's nominal run (the draw is the identity)
   std::vector<int> not_at_rest;  // objects that moved in its rest check (it abstains on them)
   SupportGraph direct;
   SupportGraph reduced;

@@ -67,6 +67,10 @@ void GroundTruthOptions::Validate() const {
               "finite and > 0", shell_move_mm);
   ThrowUnless(shell_deg > 0 && shell_deg < 180, "ground truth: shell_deg", "in (0, 180)",
               shell_deg);
+  if (local_removals && !engine.local_removals) {
+    throw std::invalid_argument("ground truth: local_removals: not supported by engine '" +
+                                engine.name + "' (Bullet only)");
+  }
 }
 
 int GroundTruth::LocalRemovals() const {
@@ -102,11 +106,23 @@ QuietWindow::QuietWindow(std::vector<int> objects, int num_objects, int window_s
   for (int k = 0; k < static_cast<int>(objects_.size()); ++k) slot_of_.at(objects_[k]) = k;
 }
 
-void QuietWindow::Add(const SimWorld& sim) {
-  std::vector<Eigen::Isometry3d> poses(objects_.size());
-  for (std::size_t k = 0; k < objects_.size(); ++k) poses[k] = sim.X_WB(objects_[k]);
-  samples_.push_back(std::move(poses));
-  if (static_cast<int>(samples_.size()) > window_samples_) samples_.erase(samples_.begin());
+namespace {
+
+template <typename World>
+void AddSample(const World& world, const std::vector<int>& objects, int window_samples,
+               std::vector<std::vector<Eigen::Isometry3d>>* samples) {
+  std::vector<Eigen::Isometry3d> poses(objects.size());
+  for (std::size_t k = 0; k < objects.size(); ++k) poses[k] = world.X_WB(objects[k]);
+  samples->push_back(std::move(poses));
+  if (static_cast<int>(samples->size()) > window_samples) samples->erase(samples->begin());
+}
+
+}  // namespace
+
+void QuietWindow::Add(const SimWorld& sim) { AddSample(sim, objects_, window_samples_, &samples_); }
+
+void QuietWindow::Add(const RunWorld& world) {
+  AddSample(world, objects_, window_samples_, &samples_);
 }
 
 bool QuietWindow::Quiet(int i, double move_m, double rot_rad) const {
@@ -131,6 +147,17 @@ double LowestStaticTop(const Scene& scene) {
     top = std::min(top, up_W.dot(o.position_WB) + ShapeSupport(o.shape, up_B));
   }
   return std::isfinite(top) ? top : -std::numeric_limits<double>::infinity();
+}
+
+double LowestStaticPoint(const Scene& scene) {
+  const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
+  double low = std::numeric_limits<double>::infinity();
+  for (const Object& o : scene.objects) {
+    if (!o.is_static) continue;
+    const Eigen::Vector3d down_B = o.orientation_WB.conjugate() * (-up_W);
+    low = std::min(low, up_W.dot(o.position_WB) - ShapeSupport(o.shape, down_B));
+  }
+  return std::isfinite(low) ? low : -std::numeric_limits<double>::infinity();
 }
 
 Motion RunResult::MotionOf(int i) const {
@@ -192,11 +219,13 @@ RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool
   if (removed >= 0 && include.at(removed)) {
     throw std::invalid_argument("SimulateRun: the removed object is in the include mask");
   }
-  SimWorld sim(scene, options.world, include, frozen);
+  const std::unique_ptr<RunWorld> world =
+      options.engine.Make(scene, options.world, include, frozen);
+  RunWorld& sim = *world;
 
   // Only the dynamic objects in the world are watched (static, frozen and removed ones cannot
-  // move); an object whose origin drops more than kFellOff_m below the lowest static top has
-  // left the scene: it is moved, and it no longer needs watching.
+  // move); an object whose origin drops more than kFellOff_m below the lowest point of every
+  // static object has left the scene: it is moved, and it no longer needs watching.
   RunResult result;
   result.removed = removed;
   for (int i = 0; i < n; ++i) {
@@ -208,7 +237,7 @@ RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool
   const RunLimits limits = LimitsOf(options);
   QuietWindow window(result.simulated, n, limits.window_samples);
   const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
-  const double fell_off_height = LowestStaticTop(scene) - kFellOff_m;
+  const double fell_off_height = LowestStaticPoint(scene) - kFellOff_m;
   std::vector<bool> decided(m, false);
   std::vector<Eigen::Isometry3d> X_WB0(m);
   for (int k = 0; k < m; ++k) X_WB0[k] = scene.objects[result.simulated[k]].X_WB();
@@ -542,6 +571,8 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
                     {"friction_anchors", options.world.friction_anchors},
                     {"ccd", options.world.ccd},
                     {"bullet_version", BulletVersion()}};
+  // Another engine than Bullet: its name (Bullet's details keep their bytes).
+  if (!options.engine.is_bullet()) doc["options"]["engine"] = options.engine.name;
   // The local-removal options, when a removal ran locally (sim/README.md, "Local removals").
   if (gt.LocalRemovals() > 0) {
     doc["options"]["local_above_objects"] = options.local_above_objects;

@@ -13,6 +13,7 @@
 #include "core/geometry.h"
 #include "core/graph.h"
 #include "sim/motion_thresholds.h"
+#include "sim/run_world.h"
 #include "sim/world.h"
 
 namespace supportbench {
@@ -76,6 +77,10 @@ struct GroundTruthOptions {
   // runs that finished (core/deadline.h); no result is returned.
   Deadline deadline;
   WorldOptions world;
+  // The engine every run simulates in (sim/run_world.h): Bullet by default. The engine gets
+  // `world` (time step, solver iterations, rolling and spinning friction); what else it
+  // reads of it is its own (sim/mujoco/mujoco_world.h).
+  RemovalEngine engine;
 
   // move_mm and move_deg as the shared definition of "moved" (sim/motion_thresholds.h).
   MotionThresholds motion() const { return {1e-3 * move_mm, move_deg}; }
@@ -92,6 +97,7 @@ class QuietWindow {
   // Watches only `objects` (scene indices) of a scene of num_objects.
   QuietWindow(std::vector<int> objects, int num_objects, int window_samples);
   void Add(const SimWorld& sim);
+  void Add(const RunWorld& world);
   // True once the window is full and object i stayed within the bounds (always, once the
   // window is full, for an object not watched).
   bool Quiet(int i, double move_m, double rot_rad) const;
@@ -155,9 +161,13 @@ struct GroundTruth {
 };
 
 // Height along -gravity of the lowest top of a static object (the table top, normally);
-// minus infinity when nothing is static. An object whose origin drops more than
-// kFellOff_m below it has fallen off the table.
+// minus infinity when nothing is static (the removal scope's energy bound measures from it).
 double LowestStaticTop(const Scene& scene);
+// Height along -gravity of the lowest point of any static object; minus infinity when nothing
+// is static. An object whose origin drops more than kFellOff_m below it has fallen off: no
+// static object is left below to hold it. (Not the lowest static top: an object resting on
+// the low end of a tilted slab lies far below the slab's top corner and is still on it.)
+double LowestStaticPoint(const Scene& scene);
 inline constexpr double kFellOff_m = 0.1;
 
 // Simulates one run: the whole scene (removed == -1) or the scene without `removed`.

@@ -20,23 +20,6 @@ namespace {
 // Tag in m_userIndex3 marking bodies that stand for scene objects (m_userIndex = index).
 constexpr int kObjectTag = 0x5b0b;
 
-// Principal moments of a uniform shape about its centre, in the body axes (all three shapes
-// are symmetric about the body axes, so the tensor is diagonal there).
-Eigen::Vector3d UniformInertia(const Shape& shape, double mass_kg) {
-  if (const auto* box = std::get_if<Box>(&shape)) {
-    const Eigen::Vector3d s2 = box->size.cwiseProduct(box->size);
-    return mass_kg / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
-  }
-  if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
-    const double r2 = cyl->radius * cyl->radius;
-    const double h2 = cyl->height * cyl->height;
-    const double ixx = mass_kg * (3 * r2 + h2) / 12.0;
-    return Eigen::Vector3d(ixx, ixx, 0.5 * mass_kg * r2);
-  }
-  const double r = std::get<Sphere>(shape).radius;
-  return Eigen::Vector3d::Constant(0.4 * mass_kg * r * r);
-}
-
 // Bullet primitive for a shape with the given margin (outer size kept).
 std::unique_ptr<btConvexShape> MakePrimitive(const Shape& shape, double margin_m) {
   std::unique_ptr<btConvexShape> out;
@@ -56,6 +39,22 @@ std::unique_ptr<btConvexShape> MakePrimitive(const Shape& shape, double margin_m
 bool IsRound(const Shape& shape) { return !std::holds_alternative<Box>(shape); }
 
 }  // namespace
+
+// All three shapes are symmetric about the body axes, so the tensor is diagonal there.
+Eigen::Vector3d UniformInertia(const Shape& shape, double mass_kg) {
+  if (const auto* box = std::get_if<Box>(&shape)) {
+    const Eigen::Vector3d s2 = box->size.cwiseProduct(box->size);
+    return mass_kg / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+  }
+  if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
+    const double r2 = cyl->radius * cyl->radius;
+    const double h2 = cyl->height * cyl->height;
+    const double ixx = mass_kg * (3 * r2 + h2) / 12.0;
+    return Eigen::Vector3d(ixx, ixx, 0.5 * mass_kg * r2);
+  }
+  const double r = std::get<Sphere>(shape).radius;
+  return Eigen::Vector3d::Constant(0.4 * mass_kg * r * r);
+}
 
 struct SimWorld::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> config;

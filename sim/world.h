@@ -119,6 +119,10 @@ class SimWorld {
   double time_s_ = 0;
 };
 
+// Principal moments of inertia (kg m^2) of a uniform shape of mass_kg about its centre, in the
+// body axes: what every engine uses about the centre of mass (sim/README.md).
+Eigen::Vector3d UniformInertia(const Shape& shape, double mass_kg);
+
 // Bullet's version number, e.g. 324 for 3.24 (btGetVersion()).
 int BulletVersion();
 

@@ -23,7 +23,8 @@ target_link_libraries(supportbench_cli_core PUBLIC supportbench_scenes CLI11::CL
 # The commands that simulate (Bullet), plan (KDL) or score sets.
 add_library(supportbench_cli OBJECT ${cli}/groundtruth.cc ${cli}/settle.cc ${cli}/generate.cc
   ${cli}/manipulate.cc ${cli}/table.cc ${cli}/robot_table.cc)
-target_link_libraries(supportbench_cli PUBLIC supportbench_cli_core supportbench_bench)
+target_link_libraries(supportbench_cli PUBLIC supportbench_cli_core supportbench_bench
+  supportbench_sim_mujoco)
 
 add_executable(supportbench ${cli}/dispatch.c)
 target_include_directories(supportbench PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

@@ -9,7 +9,7 @@ SB_PACKAGES=(build-essential cmake ninja-build pkg-config ccache libbullet-dev l
   libeigen3-dev libpcl-dev libfcl-dev libccd-dev libcgal-dev libosmesa6-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libspdlog-dev libgtest-dev libbenchmark-dev libtbb-dev libpng-dev
   graphviz parallel liborocos-kdl-dev liburdfdom-dev coinor-libclp-dev pybind11-dev python3-dev
-  python3-pytest python3-numpy libode-dev libompl-dev)
+  python3-pytest python3-numpy libode-dev libompl-dev libmujoco-dev)
 
 # Packages: one dpkg query says which are missing; install only those (as root), else say how.
 # dpkg-query exits 1 when any named package is unknown or not installed, even though it

@@ -7,6 +7,7 @@ set(SB_LAYER_PROBES
   "supportbench_core|core/graph.h|scenes/scene_io.h,sim/world.h"
   "supportbench_scenes|scenes/scene_io.h|sim/world.h,perception/perceive.h"
   "supportbench_sim|sim/world.h|robot/robot_model.h,perception/perceive.h,bench/scoring.h"
+  "supportbench_sim_mujoco|sim/mujoco/mujoco_world.h|robot/robot_model.h,bench/scoring.h"
   "supportbench_render|sim/render/renderer.h|sim/world.h,perception/perceive.h"
   "supportbench_perception|perception/perceive.h|sim/world.h,robot/robot_model.h"
   "supportbench_robot|robot/safe_manipulation.h|bench/scoring.h,perception/perceive.h"

@@ -15,3 +15,6 @@ endforeach()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 target_link_libraries(sim_foreign_heap_test PRIVATE PkgConfig::ODE)
+
+# The MuJoCo removal engine's tests (sim/mujoco/).
+add_subdirectory(mujoco)

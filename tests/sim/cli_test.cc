@@ -127,6 +127,59 @@ TEST_F(CliTest, GroundTruthBadArguments) {
   EXPECT_TRUE(out_.empty());
 }
 
+// --engine mujoco: the same graph file (format and, on a bundled scene, edges) as Bullet's;
+// the details say which engine; --gt-engines adds MuJoCo's nominal run as a member.
+TEST_F(CliTest, GroundTruthInMujoco) {
+  const std::string scene = kBundled + "fig3a.json";
+  ASSERT_EQ(Run("groundtruth " + scene + " --no-gt-ensemble"), 0) << err_;
+  const nlohmann::json bullet = nlohmann::json::parse(out_);
+  ASSERT_EQ(
+      Run("groundtruth " + scene + " --no-gt-ensemble --engine mujoco --details " + Path("d.json")),
+      0)
+      << err_;
+  const nlohmann::json mujoco = nlohmann::json::parse(out_);
+  EXPECT_EQ(mujoco, bullet);
+  EXPECT_EQ(nlohmann::json::parse(Read(Path("d.json")))["options"]["engine"], "mujoco");
+  ASSERT_EQ(Run("groundtruth " + scene + " --gt-ensemble 2 --gt-engines bullet,mujoco"), 0) << err_;
+  const nlohmann::json both = nlohmann::json::parse(out_);
+  EXPECT_EQ(both["ensemble"]["engines"], (nlohmann::json{{"bullet", 2}, {"mujoco", 1}}));
+  EXPECT_EQ(both["edges"], bullet["edges"]);
+}
+
+// Unknown engines, malformed engine lists, local removals in MuJoCo and a body MuJoCo cannot
+// take exit 2 naming the flag (or the object) and the value.
+TEST_F(CliTest, GroundTruthEngineBadInput) {
+  const std::string scene = kBundled + "fig3a.json";
+  EXPECT_EQ(Run("groundtruth " + scene + " --engine ode"), 2);
+  EXPECT_NE(err_.find("--engine: unknown engine 'ode' (expected bullet or mujoco)"),
+            std::string::npos)
+      << err_;
+  EXPECT_EQ(Run("groundtruth " + scene + " --gt-engines bullet,physx"), 2);
+  EXPECT_NE(err_.find("--gt-engines: unknown engine 'physx'"), std::string::npos) << err_;
+  EXPECT_EQ(Run("groundtruth " + scene + " --gt-engines bullet,mujoco,mujoco"), 2);
+  EXPECT_NE(err_.find("--gt-engines: engine 'mujoco' given twice"), std::string::npos) << err_;
+  EXPECT_EQ(Run("groundtruth " + scene + " --gt-engines mujoco"), 2);
+  EXPECT_NE(err_.find("leaves out the nominal engine 'bullet'"), std::string::npos) << err_;
+  EXPECT_EQ(Run("groundtruth " + scene + " --engine mujoco --local-removals"), 2);
+  EXPECT_NE(err_.find("--local-removals"), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
+
+  // A 0.1 mm grain of default mass: Bullet takes it, MuJoCo's compiler cannot.
+  Scene s = testing::Stack3();
+  Object grain;
+  grain.id = "grain";
+  grain.shape = Sphere{1e-4};
+  grain.mass_kg = kDefaultDensity * ShapeVolume(grain.shape);
+  grain.position_WB = Eigen::Vector3d(0.3, 0.3, 1e-4);
+  s.objects.push_back(grain);
+  WriteSceneFile(s, Path("grain.json"));
+  EXPECT_EQ(Run("groundtruth " + Path("grain.json") + " --engine mujoco --no-gt-ensemble"), 2);
+  EXPECT_NE(err_.find("grain.json: object 'grain' (index 4): field 'shape': MuJoCo cannot"),
+            std::string::npos)
+      << err_;
+  EXPECT_TRUE(out_.empty());
+}
+
 // A scene that is not at rest exits 2 naming the objects that moved.
 TEST_F(CliTest, GroundTruthNotAtRest) {
   Scene s = testing::Stack3();

@@ -102,6 +102,14 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
       kProjectVersion,
       kGitCommit};
   nlohmann::json m = BaseManifest(info);
+  // --gt-engines when it adds engines (absent otherwise: earlier sets resume with their bytes).
+  const EnsembleOptions& e = args.ensemble;
+  if (!e.other_engines.empty()) {
+    std::string engines = "bullet";
+    for (const RemovalEngine& other : e.other_engines) engines += "," + other.name;
+    m["arguments"]["gt_engines"] = engines;
+    m["mujoco_version"] = MujocoVersion();
+  }
   const ViewRig rig = GeneratedSetRig(args.views);
   m["render"] = {{"views", rig.num_views},
                  {"elevation_deg", rig.elevation_deg},
@@ -119,10 +127,15 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
   m["not_recorded"] = "--threads, --shard and --out change no output byte";
   m["parameters"] = nlohmann::json::parse(PileOptionsJson(options));
   // The removal ensemble behind every scene's confidences (sim/ensemble.h); 0 members: none.
-  const EnsembleOptions& e = args.ensemble;
+  // Engines: the K perturbed Bullet members, and one nominal member per other engine.
+  nlohmann::json engine_members = nlohmann::json::object();
+  if (e.members > 0) {
+    engine_members["bullet"] = e.members;
+    for (const RemovalEngine& other : e.other_engines) engine_members[other.name] = 1;
+  }
   m["ground_truth_ensemble"] = {
-      {"members", e.members},
-      {"engines", e.members > 0 ? nlohmann::json{{"bullet", e.members}} : nlohmann::json::object()},
+      {"members", e.members > 0 ? e.members + static_cast<int>(e.other_engines.size()) : 0},
+      {"engines", engine_members},
       {"friction_scale", {e.friction_scale_lo, e.friction_scale_hi}},
       {"mass_scale", {e.mass_scale_lo, e.mass_scale_hi}},
       {"com_shift_max_mm", 1e3 * e.com_shift_max_m},
@@ -343,6 +356,8 @@ std::function<int()> GenerateSetup(CLI::App& sub, const HeavyLayers& layers) {
   return [args, &layers]() {
     CheckArguments(*args);
     args->ensemble.members = args->ensemble_flags.Resolve();
+    args->ensemble.other_engines = ResolveGtEnginesFlag(args->ensemble_flags.engines, "bullet");
+    if (!args->ensemble.other_engines.empty()) RouteMujocoMessagesToStderr();
     const ViewWriter write_views = MakeViewWriter(*args, layers);
     PileOptions options;
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options);

@@ -1,4 +1,5 @@
-// `supportbench groundtruth`: ground truth by removal (Bullet) for one scene file.
+// `supportbench groundtruth`: ground truth by removal (Bullet, or MuJoCo with --engine) for one
+// scene file.
 #include "sim/groundtruth.h"
 
 #include <iostream>
@@ -27,6 +28,7 @@ struct GroundTruthArgs {
   bool local_removals = false;
   double time_limit_s = 0;
   std::string details_path;
+  std::string engine = "bullet";
   EnsembleFlags ensemble_flags;
 };
 
@@ -54,6 +56,10 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
   AddNumberOption(sub, "--time-limit", &args->time_limit_s,
                   "Stop after this many seconds (0 = none): exit 2 saying how many runs finished; "
                   "nothing is written");
+  sub.add_option("--engine", args->engine,
+                 "Engine of the removal ground truth: bullet or mujoco (MuJoCo 2.2, "
+                 "sim/mujoco/mujoco_world.h); the same output either way")
+      ->capture_default_str();
   AddEnsembleOptions(sub, &args->ensemble_flags);
   sub.add_option("--details", args->details_path,
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
@@ -61,6 +67,14 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     const GtMode mode = ParseFlag("--gt", [&] { return ParseGtMode(args->gt); });
     GroundTruthOptions options;
+    options.engine = ResolveEngineFlag(args->engine);
+    EnsembleOptions ensemble_options;
+    ensemble_options.other_engines =
+        ResolveGtEnginesFlag(args->ensemble_flags.engines, options.engine.name);
+    if (args->local_removals && !options.engine.local_removals) {
+      throw UsageError("--local-removals: not supported with --engine " + args->engine +
+                       " (Bullet only)");
+    }
     options.deadline =
         ParseFlag("--time-limit", [&] { return Deadline::After(args->time_limit_s); });
     try {
@@ -75,10 +89,14 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
-    EnsembleOptions ensemble_options;
     ensemble_options.members = args->ensemble_flags.Resolve();
+    if (!options.engine.is_bullet() || !ensemble_options.other_engines.empty()) {
+      RouteMujocoMessagesToStderr();  // stdout carries the graph
+    }
     if (!args->details_path.empty()) CheckOutputPath(args->details_path, "--details");
     const Scene scene = ReadSceneFile(args->scene_path);
+    // A scene the engine cannot take (a MuJoCo body below its compiler's minimum inertia) is
+    // an input error naming the object.
     // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
     // object): a bar on a terminal, since thousands of objects take minutes.
     // Off a terminal, a plain progress line every 10 s.
@@ -94,6 +112,8 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
       throw InputError(args->scene_path + ": stopped at --time-limit " +
                        SecondsText(args->time_limit_s) + " s after " + e.finished() +
                        "; nothing written");
+    } catch (const std::invalid_argument& e) {
+      throw InputError(args->scene_path + ": " + e.what());
     }
 
     // Details are written even when the scene is not at rest: they show what moved.

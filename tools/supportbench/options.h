@@ -2,6 +2,7 @@
 // flag and the value.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
+#include "sim/mujoco/mujoco_world.h"
 #include "sim/pile.h"
 #include "tools/supportbench/command.h"
 #include "tools/supportbench/flag_values.h"
@@ -36,6 +38,7 @@ auto ParseFlag(const std::string& flag, Parse&& parse) -> decltype(parse()) {
 struct EnsembleFlags {
   int members = kDefaultEnsembleMembers;
   bool none = false;
+  std::string engines;                          // --gt-engines, as given (ResolveGtEnginesFlag)
   const CLI::Option* members_option = nullptr;  // to tell a given K from the default
 
   // The members to run: 0 with --no-gt-ensemble; both flags given is a usage error.
@@ -48,6 +51,48 @@ struct EnsembleFlags {
   }
 };
 
+// --engine NAME: the engine of the nominal removal ground truth, "bullet" or "mujoco"
+// (sim/mujoco/mujoco_world.h); anything else is a UsageError naming the flag and the value.
+inline RemovalEngine ResolveEngineFlag(const std::string& name) {
+  return ParseFlag("--engine", [&] { return EngineNamed(name); });
+}
+
+// --gt-engines LIST: the engines of the ensemble, comma-separated, each once, the nominal
+// engine among them; the nominal engine's members are the K perturbed ones, every other engine
+// adds its nominal run as one member (sim/ensemble.h). Empty: the nominal engine alone.
+// Returns the other engines; anything malformed is a UsageError naming the flag and value.
+inline std::vector<RemovalEngine> ResolveGtEnginesFlag(const std::string& list,
+                                                       const std::string& nominal) {
+  std::vector<RemovalEngine> others;
+  if (list.empty()) return others;
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    names.push_back(list.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  bool has_nominal = false;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const RemovalEngine engine = ParseFlag("--gt-engines", [&] { return EngineNamed(names[i]); });
+    if (std::find(names.begin(), names.begin() + i, names[i]) != names.begin() + i) {
+      throw UsageError("--gt-engines: engine '" + names[i] + "' given twice in " +
+                       QuotedValue(list));
+    }
+    if (engine.name == nominal) {
+      has_nominal = true;
+    } else {
+      others.push_back(engine);
+    }
+  }
+  if (!has_nominal) {
+    throw UsageError("--gt-engines: " + QuotedValue(list) + " leaves out the nominal engine '" +
+                     nominal + "' (its perturbed members are the ensemble's K)");
+  }
+  return others;
+}
+
 inline void AddEnsembleOptions(CLI::App& sub, EnsembleFlags* flags) {
   flags->members_option = AddNumberOption(
       sub, "--gt-ensemble", &flags->members,
@@ -57,6 +102,10 @@ inline void AddEnsembleOptions(CLI::App& sub, EnsembleFlags* flags) {
       NumberRange<int>{1, kMaxEnsembleMembers});
   sub.add_flag("--no-gt-ensemble", flags->none,
                "Nominal ground truth alone (no confidences; the files of earlier versions)");
+  sub.add_option("--gt-engines", flags->engines,
+                 "Engines of the ensemble, comma-separated (bullet, mujoco): the K perturbed "
+                 "members run in the nominal engine, each other engine adds its nominal run as "
+                 "one member (default: the nominal engine alone)");
 }
 
 // With perceived input, every scene folder must have been perceived: an InputError naming the

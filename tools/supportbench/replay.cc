@@ -59,6 +59,8 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
         args->out_dir.empty() ? "replay-" + std::to_string(args->seed) : args->out_dir;
     ParseFamilyAndObjects(args->family, args->objects, args->heap_fill, &options.pile);
     options.ensemble_members = args->ensemble_flags.Resolve();
+    options.ensemble_engines = ResolveGtEnginesFlag(args->ensemble_flags.engines, "bullet");
+    if (!options.ensemble_engines.empty()) RouteMujocoMessagesToStderr();
     options.strategies =
         ParseFlag("--strategies", [&] { return ParseStrategyList(args->strategies); });
     RunInfo info{"replay",
@@ -71,6 +73,12 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
                   {"strategies", args->strategies}},
                  kProjectVersion,
                  kGitCommit};
+    // --gt-engines when it adds engines, as generate records it.
+    if (!options.ensemble_engines.empty()) {
+      std::string engines = "bullet";
+      for (const RemovalEngine& e : options.ensemble_engines) engines += "," + e.name;
+      info.arguments["gt_engines"] = engines;
+    }
     CheckOutputFolder(options.out_dir, "--out");
     CreateOutputFolder(options.out_dir + "/graphs");  // an unusable --out is exit 2
     const ReplayResult result = RunReplay(options, info);
