@@ -35,8 +35,8 @@ set(SUPPORTBENCH_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "Python 
 
 set(SB_PY_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/supportbench)
 
-# Two extension modules: _core (core + scenes: light to import) and _sim (Bullet, TBB; loaded on
-# the first groundtruth() call). _sim uses _core's Scene and Graph types.
+# Three extension modules: _core (core + scenes: light to import), _sim (Bullet, TBB; loaded on
+# the first groundtruth() call) and _cli (below). _sim and _cli use _core's types.
 pybind11_add_module(supportbench_python_core MODULE NO_EXTRAS
   core_module.cc convert.cc scene_bindings.cc graph_bindings.cc image_bindings.cc)
 find_package(PNG REQUIRED)  # the rgb/ reader (image_bindings.cc)

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """What Python adds over the C++ (issue 27 targets):
-  import       `import supportbench` in a fresh interpreter: <= 150 ms (median of RUNS)
+  import       `import supportbench` in a fresh interpreter: <= 150 ms (median of RUNS, wall
+               and CPU time)
   extract      sb.extract() on a 20-object heap minus the bare C++ extractor on the same scene
                in the same process (_core._extract_seconds): <= 1 ms per call
   table        sb.table() (the CLI's code in-process) against the `supportbench table`
@@ -30,12 +31,22 @@ def cli_path() -> str:
     return os.environ.get("SUPPORTBENCH_CLI", os.path.join(ROOT, "build", "tools", "supportbench"))
 
 
-def import_ms(runs: int) -> float:
-    code = ("import time; t = time.perf_counter(); import supportbench; "
-            "print((time.perf_counter() - t) * 1e3)")
-    values = [float(subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
-                                   text=True).stdout) for _ in range(runs)]
-    return statistics.median(values)
+def import_ms(runs: int):
+    """Median wall and CPU (user + sys of the interpreter: what other load on a shared machine
+    does not inflate) milliseconds of `import supportbench`, each in a fresh interpreter."""
+    code = ("import time; t, c = time.perf_counter(), time.process_time(); import supportbench; "
+            "print((time.perf_counter() - t) * 1e3, (time.process_time() - c) * 1e3)")
+    # From / (no package in the working folder), with PYTHONPATH made absolute for that.
+    path = os.environ.get("PYTHONPATH", "")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(os.path.abspath(p) for p in
+                                                      path.split(os.pathsep) if p))
+    wall, cpu = [], []
+    for _ in range(runs):
+        out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
+                             text=True, cwd="/", env=env).stdout.split()
+        wall.append(float(out[0]))
+        cpu.append(float(out[1]))
+    return statistics.median(wall), statistics.median(cpu)
 
 
 def heap20() -> str:
@@ -85,8 +96,9 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=11)
     parser.add_argument("dirs", nargs="*", help="set folders for table (default: the default set)")
     args = parser.parse_args()
-    ms = import_ms(args.runs)
-    print(f"import supportbench: {ms:.1f} ms (median of {args.runs}; target <= 150 ms)")
+    wall_ms, cpu_ms = import_ms(args.runs)
+    print(f"import supportbench: {wall_ms:.1f} ms wall, {cpu_ms:.1f} ms CPU (medians of "
+          f"{args.runs}; target <= 150 ms)")
     py_ms, cpp_ms = extract_overhead_ms(max(args.runs, 101))
     print(f"extract, 20-object heap: Python {py_ms:.3f} ms, C++ {cpp_ms:.3f} ms, overhead "
           f"{py_ms - cpp_ms:.3f} ms per call (target <= 1 ms)")
