@@ -94,7 +94,7 @@ std::string RobotHtml(const InputTable& t) {
 }
 
 // The detection ROC over every Algorithm 1 run recorded in the scenes' robot_runs.json.
-std::string RocHtml(const std::vector<SceneData>& scenes) {
+std::string RocHtml(const std::vector<SceneData>& scenes, double threshold) {
   std::vector<std::pair<double, bool>> samples;
   for (const SceneData& s : scenes) {
     for (const DetectionSample& d : ReadDetectionSamples(s.dir)) {
@@ -102,7 +102,6 @@ std::string RocHtml(const std::vector<SceneData>& scenes) {
     }
   }
   if (samples.empty()) return "";
-  const double threshold = ManipulationOptions{}.load_fraction_threshold;
   return "<h2>Support detection</h2>\n<p>Every executed Algorithm 1 run of the set whose "
          "one-hand run was executed too: the support existed (S fell in the one-hand run) "
          "against the securing wrist's peak load change as a fraction of S's weight; AUC " +
@@ -246,7 +245,7 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
   const std::size_t focus = FocusStrategy(result, options);
   std::string html = HeadHtml(scenes.size(), result, info);
   for (const InputTable& t : result.inputs) html += InputHtml(t, result);
-  html += RocHtml(scenes);
+  html += RocHtml(scenes, result.load_fraction_threshold);
   html += WorstScenesHtml(scenes, result, table_options, options, focus, report_dir);
   if (!HaveDot()) html += "<p>(graphviz `dot` not found: graphs shown as DOT text)</p>\n";
   html += "</body></html>\n";

@@ -43,6 +43,10 @@ struct DroppedTask {
   std::string reason;  // e.g. the control run, or the ground-truth decision's outcome
 };
 
+// A securing phase that moved a bystander more than this disturbed the heap (the ground
+// truth's "moved", sim/motion_thresholds.h).
+constexpr double kSecuringDisturbed_m = 0.01;
+
 // Reasons of dropped tasks that are counted apart.
 constexpr const char* kUnaidedReason = "moves without the robot (control run)";
 constexpr const char* kTruthUncleanReason = "not clean with ground-truth decisions";
@@ -119,14 +123,16 @@ std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) 
       // "TASK|safe:ID" against "TASK|naive".
       const std::size_t bar = key.rfind('|');
       if (!r.safe || !Executed(r.outcome) || bar == std::string::npos) continue;
-      const std::string secured = key.substr(bar + 1 + std::string("safe:").size());
+      std::string secured = key.substr(bar + 1 + std::string("safe:").size());
+      secured = secured.substr(0, secured.rfind("@perceived"));
       const auto naive_it = runs.find(key.substr(0, bar) + "|naive");
       if (naive_it == runs.end()) continue;
       const RobotRun naive = RunFromJson(*naive_it);
       if (!Executed(naive.outcome)) continue;
       const bool fell =
           std::find(naive.fallen.begin(), naive.fallen.end(), secured) != naive.fallen.end();
-      out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell});
+      out.push_back(
+          {r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction});
     }
   } catch (const std::exception&) {
     out.clear();
@@ -150,6 +156,9 @@ struct RobotRunCache::SceneState {
   std::vector<RobotTask> dropped_hazards;
   std::map<std::string, RobotRun> runs;
   bool dirty = false;
+  // groundtruth_closure.json's contested pairs (sim/ensemble.h), when it has confidences.
+  bool has_confidence = false;
+  std::set<NamedEdge> contested;
 };
 
 // Everything that runs with a scene's lock held.
@@ -175,7 +184,16 @@ struct RobotSceneRunner {
       out.safe = true;
     }
     try {
-      Classify(task, Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation), &out);
+      // A perceived decision secures S as the perceived scene shows it.
+      const Scene* seen = nullptr;
+      if (decision.perceived) {
+        if (!data.perceived) {
+          throw std::invalid_argument("a perceived decision without " +
+                                      std::string(kPerceivedSceneFile) + " loaded");
+        }
+        seen = &*data.perceived;
+      }
+      Classify(task, Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation, seen), &out);
     } catch (const std::exception& e) {
       out.outcome = RobotOutcome::kError;
       out.message = e.what();
@@ -185,13 +203,15 @@ struct RobotSceneRunner {
 
   // The outcome: a support fall when an object of R(T) fell uncaught; collateral when another
   // object fell, or moved after a robot part touched it; not achieved when the action's own
-  // criterion failed; else clean. The secured object lying on the securing hand is caught.
+  // criterion failed; else clean. The secured object lying on the securing hand, or still in
+  // its grip (ManipulationResult::secured_held), is caught.
   void Classify(const ManipulationTask& task, const ManipulationResult& r, RobotRun* out) const {
     out->wall_s = r.wall_s;
     out->simulated_s = r.simulated_s;
     out->fall_detected = r.fall_detected;
     out->peak_filtered_force_N = r.peak_filtered_force_N;
     out->peak_load_fraction = r.peak_load_fraction;
+    out->peak_load_down_fraction = r.peak_load_down_fraction;
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;
@@ -209,14 +229,26 @@ struct RobotSceneRunner {
       if (i == task.target || st.is_static[i] || st.unaided_s[i] <= r.simulated_s) continue;
       out->disturbance_m += r.objects[i].displacement_m;
     }
+    // What the securing phase moved: bystanders (not T, not S) when the grasp had closed.
+    for (std::size_t i = 0; i < r.securing_displacement_m.size(); ++i) {
+      const int j = static_cast<int>(i);
+      if (j == task.target || j == r.secured_object || st.is_static[i] ||
+          st.unaided_s[i] <= r.securing_end_s) {
+        continue;
+      }
+      out->securing_disturbance_m =
+          std::max(out->securing_disturbance_m, r.securing_displacement_m[i]);
+    }
     const std::string hand = r.securing ? HandNodeName(*r.securing) : std::string();
     for (int i = 0; i < static_cast<int>(r.objects.size()); ++i) {
       // Moved without the robot before this run ended: nobody's doing.
       if (i == task.target || st.is_static[i] || st.unaided_s[i] <= r.simulated_s) continue;
       const ObjectOutcome& o = r.objects[i];
       if (i == r.secured_object) out->secured_moved = o.moved;
-      const bool on_hand =
-          !hand.empty() && std::find(o.touches.begin(), o.touches.end(), hand) != o.touches.end();
+      // The securing hand has S: S lies on it, or S is still in its grip.
+      const bool on_hand = !hand.empty() && (std::find(o.touches.begin(), o.touches.end(), hand) !=
+                                                 o.touches.end() ||
+                                             (i == r.secured_object && r.secured_held));
       if (o.fell && !(i == r.secured_object && on_hand)) {
         out->fallen.push_back(st.scene.objects[i].id);
       }
@@ -482,6 +514,22 @@ struct RobotSceneRunner {
     Keep(pushes, o.pushes, &taken);
   }
 
+  // The contested pairs of the scene's removal ground truth, when groundtruth_closure.json
+  // carries the ensemble's confidences (a file without them, or an unreadable one, adds none:
+  // LoadScene has checked the graph itself).
+  void LoadContested() {
+    const std::string path = data.dir + "/" + GroundTruthFileName(GtMode::kClosure);
+    try {
+      const std::string text = ReadTextFile(path);
+      if (!nlohmann::json::parse(text).contains("confidence")) return;
+      st.contested = ParseRobustTruth(text, path).contested;
+      st.has_confidence = true;
+    } catch (const std::exception&) {
+      st.contested.clear();
+      st.has_confidence = false;
+    }
+  }
+
   // Loads the on-disk cache when it belongs to this commit and scene.
   void Load() {
     const std::string path = data.dir + "/" + kRobotRunsFile;
@@ -536,15 +584,52 @@ struct RobotSceneRunner {
   }
 
   // The decision `graph` implies for a task: refused, one hand, or Algorithm 1 securing the
-  // check's first object to secure.
-  RobotDecision Decision(const SupportGraph& graph, const RobotTask& t) const {
+  // check's first object to secure (`perceived`: the graph comes from perceived shapes).
+  RobotDecision Decision(const SupportGraph& graph, const RobotTask& t,
+                         bool perceived = false) const {
     const ActionCheck c =
         CheckAction(graph, t.task.action, t.task.target, t.task.from, st.is_static);
     if (c.verdict == ActionVerdict::kRefused) return RobotDecision::Refused();
     if (c.verdict == ActionVerdict::kUnsafe && !c.objects_to_secure.empty()) {
-      return RobotDecision::Algorithm1(c.objects_to_secure.front());
+      return RobotDecision::Algorithm1(c.objects_to_secure.front(), perceived);
     }
     return RobotDecision::OneHand();
+  }
+
+  // A hazard's S (the first object of R(T) that fell in its one-hand run), its kind
+  // (robot/hazard_kind.h, in the true scene) and whether the ensemble contests (T, S).
+  struct Hazard {
+    int S = -1;
+    HazardKind kind = HazardKind::kOther;
+    bool contested = false;
+  };
+  Hazard HazardOf(const RobotTask& t) const {
+    Hazard h;
+    const int T = t.task.target;
+    for (const std::string& id : OneHandRun(t.key).fallen) {
+      const int i = st.scene.IndexOf(id);
+      if (i >= 0 && i != T && st.removal.HasEdge(T, i)) {
+        h.S = i;
+        break;
+      }
+    }
+    if (h.S < 0) return h;
+    h.kind = ClassifyHazard(st.scene, h.S, T);
+    h.contested = st.contested.count({st.scene.objects[T].id, st.scene.objects[h.S].id}) > 0;
+    return h;
+  }
+
+  // The cost of one executed Algorithm 1 run: securing an S that did not fall one-handed,
+  // and what the securing phase moved.
+  void CountSecuring(const RobotTask& t, const RobotDecision& d, const RobotRun& r,
+                     RobotScore* score) const {
+    const std::vector<std::string>& fallen = OneHandRun(t.key).fallen;
+    const std::string& S = st.scene.objects[d.secured].id;
+    score->secured_without_support += std::find(fallen.begin(), fallen.end(), S) == fallen.end();
+    score->securing_disturbance_m += r.securing_disturbance_m;
+    score->securing_disturbance_max_m =
+        std::max(score->securing_disturbance_max_m, r.securing_disturbance_m);
+    score->securing_disturbed += r.securing_disturbance_m > kSecuringDisturbed_m;
   }
 
   // Scores one decision per task, and the dropped hazards `graph` flags; `graph` (may be null:
@@ -560,6 +645,7 @@ struct RobotSceneRunner {
     Ensure(needed);  // all missing executions in one parallel batch
     RobotScore score;
     CountDropped(&score);
+    score.confidence_scenes = st.has_confidence ? 1 : 0;
     for (std::size_t k = 0; k < st.tasks.size(); ++k) {
       const RobotTask& t = st.tasks[k];
       const RobotDecision& d = decisions[k];
@@ -567,6 +653,11 @@ struct RobotSceneRunner {
       const bool safe = d.kind == RobotDecision::Kind::kAlgorithm1;
       ++score.tasks;
       ++(hazard ? score.hazards : score.safe_tasks);
+      if (hazard) {
+        const Hazard h = HazardOf(t);
+        ++score.hazards_by_kind[static_cast<int>(h.kind)];
+        score.hazards_contested += h.contested;
+      }
       if (d.kind == RobotDecision::Kind::kRefused) {
         ++score.outcomes[static_cast<int>(RobotOutcome::kRefused)];
         ++(hazard ? score.hazards_refused : score.safe_refused_needlessly);
@@ -579,14 +670,18 @@ struct RobotSceneRunner {
         ++score.executed;
         score.secured += safe;
         score.disturbance_m += r.disturbance_m;
+        if (safe) CountSecuring(t, d, r, &score);
       }
       score.objects_fallen += r.objects_fallen;
       score.falls_caught += r.falls_caught;
       if (hazard && !Executed(r.outcome)) {
         ++score.hazards_unexecuted;  // e.g. the securing pose the decision asks for is unreachable
       } else if (hazard) {
-        ++(r.outcome == RobotOutcome::kSupportFall || !safe ? score.hazards_missed
-                                                            : score.hazards_caught);
+        const bool caught = r.outcome != RobotOutcome::kSupportFall && safe;
+        ++(caught ? score.hazards_caught : score.hazards_missed);
+        const Hazard h = HazardOf(t);
+        score.hazards_caught_by_kind[static_cast<int>(h.kind)] += caught;
+        score.hazards_contested_caught += caught && h.contested;
       } else {
         ++(safe ? score.safe_secured_needlessly : score.safe_one_hand);
       }
@@ -624,16 +719,22 @@ struct RobotSceneRunner {
   // always-one-hand bound, which flags none).
   void ScoreDroppedHazards(const SupportGraph* graph, RobotScore* score) const {
     score->dropped_hazards = static_cast<int>(st.dropped_hazards.size());
-    if (!graph) return;
     for (const RobotTask& t : st.dropped_hazards) {
-      score->dropped_hazards_flagged += Decision(*graph, t).kind != RobotDecision::Kind::kOneHand;
+      const Hazard h = HazardOf(t);
+      const int k = static_cast<int>(h.kind);
+      const bool flagged = graph && Decision(*graph, t).kind != RobotDecision::Kind::kOneHand;
+      ++score->dropped_hazards_by_kind[k];
+      score->dropped_hazards_contested += h.contested;
+      score->dropped_hazards_flagged += flagged;
+      score->dropped_hazards_flagged_by_kind[k] += flagged;
+      score->dropped_hazards_contested_flagged += flagged && h.contested;
     }
   }
 
-  RobotScore Score(const SupportGraph& hypothesis_by_name) {
+  RobotScore Score(const SupportGraph& hypothesis_by_name, bool perceived) {
     const SupportGraph hyp = MapToScene(hypothesis_by_name, st.scene);
     std::vector<RobotDecision> decisions;
-    for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t));
+    for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t, perceived));
     return ScoreDecisions(decisions, &hyp);
   }
 
@@ -681,6 +782,7 @@ void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
   st.scene_hash =
       std::to_string(Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
   RobotSceneRunner runner{*this, st, scene};
+  runner.LoadContested();
   runner.Load();
   runner.FindUnaided();
   runner.BuildTasks();
@@ -699,8 +801,11 @@ RobotScore RobotRunCache::ScoreWith(const SceneData& scene,
   return out;
 }
 
-RobotScore RobotRunCache::Score(const SceneData& scene, const SupportGraph& hypothesis) {
-  return ScoreWith(scene, [&](RobotSceneRunner& r) { return r.Score(hypothesis); });
+RobotScore RobotRunCache::Score(const SceneData& scene, const SupportGraph& hypothesis,
+                                const Scene* decision_scene) {
+  return ScoreWith(scene, [&](RobotSceneRunner& r) {
+    return r.Score(hypothesis, decision_scene && decision_scene != &scene.truth);
+  });
 }
 
 RobotScore RobotRunCache::ScoreBound(const SceneData& scene, RobotBound bound) {
@@ -717,8 +822,8 @@ class SimRobotExecutor : public RobotExecutor {
     return "ARMAR-III in Bullet, Algorithm 1; executions cached in " + std::string(kRobotRunsFile);
   }
   RobotScore Run(const SceneData& scene, const SupportGraph& hypothesis,
-                 const std::string& /*strategy*/) override {
-    return cache_->Score(scene, hypothesis);
+                 const std::string& /*strategy*/, const Scene* decision_scene) override {
+    return cache_->Score(scene, hypothesis, decision_scene);
   }
   RobotScore RunBound(const SceneData& scene, RobotBound bound) override {
     return cache_->ScoreBound(scene, bound);

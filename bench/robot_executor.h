@@ -63,6 +63,7 @@ struct DetectionSample {
   double peak_load_fraction = 0;
   double peak_filtered_force_N = 0;
   bool fell = false;
+  double peak_load_down_fraction = 0;  // the load change along gravity, / S's weight
 };
 // The executed Algorithm 1 runs recorded in SCENE_DIR/robot_runs.json whose task's one-hand
 // run was executed too (none if the file is absent or unreadable), in key order.
@@ -77,7 +78,10 @@ class RobotRunCache {
   RobotRunCache(std::string commit, RobotTaskOptions options);
   ~RobotRunCache();
   // Scores one strategy's graph, or a bound, on one scene.
-  RobotScore Score(const SceneData& scene, const SupportGraph& hypothesis);
+  // `decision_scene`: the perceived scene the hypothesis came from (null or &scene.truth:
+  // true shapes); its Algorithm 1 runs secure S as that scene shows it.
+  RobotScore Score(const SceneData& scene, const SupportGraph& hypothesis,
+                   const Scene* decision_scene = nullptr);
   RobotScore ScoreBound(const SceneData& scene, RobotBound bound);
   // Executions run (not read from a cache) so far.
   int executions() const;

@@ -23,7 +23,7 @@ std::string RobotDecisionName(const RobotDecision& decision, const Scene& scene)
                                 std::to_string(n) + " objects, got " +
                                 std::to_string(decision.secured));
   }
-  return "safe:" + scene.objects[decision.secured].id;
+  return "safe:" + scene.objects[decision.secured].id + (decision.perceived ? "@perceived" : "");
 }
 
 std::string RunKey(const std::string& task_key, const RobotDecision& decision, const Scene& scene) {
@@ -38,6 +38,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"peak_filtered_force_N", r.peak_filtered_force_N},
           {"secured_moved", r.secured_moved},
           {"peak_load_fraction", r.peak_load_fraction},
+          {"peak_load_down_fraction", r.peak_load_down_fraction},
           {"fallen", r.fallen},
           {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
@@ -50,7 +51,8 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"acting_candidate", r.acting_candidate},
           {"unreachable_stage", r.unreachable_stage},
           {"plan_attempts", r.plan_attempts},
-          {"disturbance_m", r.disturbance_m}};
+          {"disturbance_m", r.disturbance_m},
+          {"securing_disturbance_m", r.securing_disturbance_m}};
 }
 
 namespace {
@@ -91,6 +93,8 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.peak_filtered_force_N = Finite(j, "peak_filtered_force_N");
   r.secured_moved = j.at("secured_moved").get<bool>();
   r.peak_load_fraction = Finite(j, "peak_load_fraction");
+  r.peak_load_down_fraction =
+      j.contains("peak_load_down_fraction") ? Finite(j, "peak_load_down_fraction") : 0.0;
   r.fallen = j.at("fallen").get<std::vector<std::string>>();
   r.objects_fallen = Count(j, "objects_fallen");
   r.falls_caught = Count(j, "falls_caught");
@@ -99,6 +103,8 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.simulated_s = j.contains("simulated_s") ? Finite(j, "simulated_s") : 0.0;
   r.planning_s = j.contains("planning_s") ? Finite(j, "planning_s") : 0.0;
   r.disturbance_m = j.contains("disturbance_m") ? Finite(j, "disturbance_m") : 0.0;
+  r.securing_disturbance_m =
+      j.contains("securing_disturbance_m") ? Finite(j, "securing_disturbance_m") : 0.0;
   r.candidates_tried = j.contains("candidates_tried") ? Count(j, "candidates_tried") : 0;
   if (j.contains("acting_candidate"))
     r.acting_candidate = j.at("acting_candidate").get<std::string>();

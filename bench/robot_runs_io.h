@@ -1,9 +1,9 @@
 // robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
-// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 3, "commit",
+// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 6, "commit",
 // "scene_hash", "runs": {"TASK|DECISION" (RunKey): {outcome, message, safe, fall_detected,
 // peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s,
 // planning_s, candidates_tried, acting_candidate, unreachable_stage, plan_attempts,
-// disturbance_m}},
+// disturbance_m, securing_disturbance_m}},
 // "tasks": [...], "moving_unaided_s": {id: s}}. The run "unaided|hold" is the scene's control run
 // (no robot): its moved_at_s gives when each object that moved unaided first moved. Only
 // nlohmann_json, scenes/ and the outcome names (bench/robot_scoring) are needed, so the reader can
@@ -22,7 +22,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 5;
+inline constexpr int kRobotRunsVersion = 6;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
@@ -30,22 +30,28 @@ inline constexpr const char* kControlRunKey = "unaided|hold";
 
 // What a support graph decides for one robot task (bench/robot_executor.cc, CheckAction as
 // Manipulate's auto mode): refuse, one hand, or Algorithm 1 securing scene object `secured`.
+// An Algorithm 1 decision of a perceived strategy chooses its securing pose and S's weight in
+// the perceived scene (`perceived`), so its run is another execution than the true-shape
+// decision's; a one-hand run does not depend on what the decision source saw.
 struct RobotDecision {
   enum class Kind { kRefused, kOneHand, kAlgorithm1 };
   Kind kind = Kind::kOneHand;
-  int secured = -1;  // kAlgorithm1: scene index of the object secured; else -1
+  int secured = -1;        // kAlgorithm1: scene index of the object secured; else -1
+  bool perceived = false;  // kAlgorithm1: decided on perceived shapes
 
-  static RobotDecision Refused() { return {Kind::kRefused, -1}; }
-  static RobotDecision OneHand() { return {Kind::kOneHand, -1}; }
-  static RobotDecision Algorithm1(int secured) { return {Kind::kAlgorithm1, secured}; }
+  static RobotDecision Refused() { return {Kind::kRefused, -1, false}; }
+  static RobotDecision OneHand() { return {Kind::kOneHand, -1, false}; }
+  static RobotDecision Algorithm1(int secured, bool perceived = false) {
+    return {Kind::kAlgorithm1, secured, perceived};
+  }
   friend bool operator==(const RobotDecision& a, const RobotDecision& b) {
-    return a.kind == b.kind && a.secured == b.secured;
+    return a.kind == b.kind && a.secured == b.secured && a.perceived == b.perceived;
   }
   friend bool operator!=(const RobotDecision& a, const RobotDecision& b) { return !(a == b); }
 };
 
-// The decision as robot_runs.json names it, in run keys and messages: "refused", "naive" or
-// "safe:<id of the secured object>".
+// The decision as robot_runs.json names it, in run keys and messages: "refused", "naive",
+// "safe:<id of the secured object>", or for a perceived decision "safe:<id>@perceived".
 // @throws std::invalid_argument when an Algorithm 1 decision's object is not in `scene`.
 std::string RobotDecisionName(const RobotDecision& decision, const Scene& scene);
 
@@ -63,6 +69,8 @@ struct RobotRun {
   // The detection signal with a held S: the securing wrist's peak load change as a fraction
   // of S's weight in the decision source's scene (robot/execute.h SensorReading).
   double peak_load_fraction = 0;
+  // Its part along gravity (the hand taking up load), as a fraction of S's weight.
+  double peak_load_down_fraction = 0;
   // Ids of the objects that fell in this run (uncaught, other than T, not moving unaided):
   // a one-hand run's tell whether the support an Algorithm 1 run secured existed.
   std::vector<std::string> fallen;
@@ -84,6 +92,9 @@ struct RobotRun {
   // Summed displacement of the objects other than T (and other than those moving unaided)
   // from their scene poses at the end of the run (m): how much the run disturbed the heap.
   double disturbance_m = 0;
+  // Algorithm 1 only: the largest displacement of an object other than T and S (and other
+  // than those moving unaided) when the securing grasp had closed (m): what securing did.
+  double securing_disturbance_m = 0;
 };
 
 // One run as stored in the cache, and back; RunFromJson throws InputError or a

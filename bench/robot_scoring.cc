@@ -1,6 +1,7 @@
 // Robot scores: outcome names and sums (see robot_scoring.h).
 #include "bench/robot_scoring.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace supportbench {
@@ -66,6 +67,21 @@ RobotScore& RobotScore::operator+=(const RobotScore& o) {
   secured += o.secured;
   planning_s += o.planning_s;
   disturbance_m += o.disturbance_m;
+  for (int k = 0; k < kHazardKindCount; ++k) {
+    hazards_by_kind[k] += o.hazards_by_kind[k];
+    hazards_caught_by_kind[k] += o.hazards_caught_by_kind[k];
+    dropped_hazards_by_kind[k] += o.dropped_hazards_by_kind[k];
+    dropped_hazards_flagged_by_kind[k] += o.dropped_hazards_flagged_by_kind[k];
+  }
+  hazards_contested += o.hazards_contested;
+  hazards_contested_caught += o.hazards_contested_caught;
+  dropped_hazards_contested += o.dropped_hazards_contested;
+  dropped_hazards_contested_flagged += o.dropped_hazards_contested_flagged;
+  confidence_scenes += o.confidence_scenes;
+  secured_without_support += o.secured_without_support;
+  securing_disturbed += o.securing_disturbed;
+  securing_disturbance_m += o.securing_disturbance_m;
+  securing_disturbance_max_m = std::max(securing_disturbance_max_m, o.securing_disturbance_max_m);
   return *this;
 }
 

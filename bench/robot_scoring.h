@@ -11,10 +11,12 @@
 #include <string>
 
 #include "core/graph.h"
+#include "robot/hazard_kind.h"
 
 namespace supportbench {
 
 struct SceneData;
+struct Scene;
 
 // What one execution of a task ended as. Only kSupportFall (and falls the securing hand
 // caught, counted apart) are the decision's doing; the others are the executor's.
@@ -70,6 +72,24 @@ struct RobotScore {
   // them; their summed planning time (s) and disturbance of the heap (m, objects other than T).
   int executed = 0, secured = 0;
   double planning_s = 0, disturbance_m = 0;
+  // Hazards by kind (robot/hazard_kind.h, in HazardKind order; S is the first object of R(T)
+  // that fell in the task's one-hand run, classified in the true scene): kept hazards and
+  // those this row catches; dropped hazards and those this row flags.
+  std::array<int, kHazardKindCount> hazards_by_kind{}, hazards_caught_by_kind{},
+      dropped_hazards_by_kind{}, dropped_hazards_flagged_by_kind{};
+  // Hazards whose support fall is contested in the ground-truth ensemble (the pair (T, S) in
+  // groundtruth_closure.json's confidences has a fraction in (0.1, 0.9) or no vote,
+  // sim/ensemble.h), reported apart (they are in the figures above too): kept and caught,
+  // dropped and flagged; and the scenes whose ground truth carries confidences at all.
+  int hazards_contested = 0, hazards_contested_caught = 0, dropped_hazards_contested = 0,
+      dropped_hazards_contested_flagged = 0, confidence_scenes = 0;
+  // What securing cost this row, over its executed Algorithm 1 runs of kept tasks: runs whose
+  // S did not fall in the task's one-hand run (the support did not exist: needless securing);
+  // and the securing phase's disturbance of the heap, per run the largest displacement of an
+  // object other than T and S when the securing grasp had closed (robot/execute.h
+  // Execution), summed and the largest (m), and the runs where it exceeded 1 cm.
+  int secured_without_support = 0, securing_disturbed = 0;
+  double securing_disturbance_m = 0, securing_disturbance_max_m = 0;
 
   int outcome(RobotOutcome o) const { return outcomes[static_cast<int>(o)]; }
   // Falls charged to the decision: support falls plus caught falls.
@@ -92,8 +112,10 @@ class RobotExecutor {
   virtual ~RobotExecutor() = default;
   // Short name for the table caption, e.g. "ARMAR-III sim, Algorithm 1".
   virtual std::string Name() const = 0;
+  // `decision_scene`: the scene the hypothesis was extracted from when it is not the true one
+  // (perceived shapes); Algorithm 1 then chooses its securing pose and S's weight there.
   virtual RobotScore Run(const SceneData& scene, const SupportGraph& hypothesis,
-                         const std::string& strategy) = 0;
+                         const std::string& strategy, const Scene* decision_scene = nullptr) = 0;
   virtual RobotScore RunBound(const SceneData& scene, RobotBound bound) = 0;
 };
 

@@ -515,7 +515,10 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
       if (!all_truth.count(e.first) || !all_truth.count(e.second)) ++s.unmatched_edges;
     }
     // Robot scoring, only through the executor passed in (see robot_scoring.h).
-    if (options.robot) s.robot = options.robot->Run(scene, ex.graph, s.strategy);
+    if (options.robot) {
+      s.robot = options.robot->Run(scene, ex.graph, s.strategy,
+                                   input == InputKind::kPerceived ? &seen : nullptr);
+    }
     out.strategies.push_back(s);
   }
   if (options.robot) {
@@ -609,6 +612,7 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
   result.gt = options.gt;
   result.robust = options.robust;
   result.by = options.by;
+  result.load_fraction_threshold = options.load_fraction_threshold;
   for (const Strategy& s : options.strategies) result.strategies.push_back(s.Name());
   for (InputKind input : options.inputs) {
     InputTable table;

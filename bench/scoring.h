@@ -191,6 +191,10 @@ struct TableOptions {
   SplitBy by = SplitBy::kNone;
   // The robot executor (bench/robot_executor.h) for the robot table; null: no robot table.
   std::shared_ptr<RobotExecutor> robot;
+  // The support-detection threshold the executor runs with (a fraction of S's weight,
+  // ManipulationOptions::load_fraction_threshold; the same default), at which the detection
+  // figures (rates, the ROC's marked point) are read.
+  double load_fraction_threshold = 0.2;
 };
 
 struct TableResult {
@@ -199,6 +203,7 @@ struct TableResult {
   SplitBy by = SplitBy::kNone;
   std::vector<std::string> strategies;
   std::vector<InputTable> inputs;
+  double load_fraction_threshold = 0.2;  // TableOptions'
 };
 
 // Scores one scene for one input kind (contacts computed once, reused by every strategy).

@@ -153,6 +153,27 @@ const std::vector<RobotColumn>& RobotColumns() {
   constexpr unsigned kMachines = kRobotCsv | kRobotJson;
   constexpr unsigned kOutcomes = kMachines | kRobotMarkdownOutcomes | kRobotHtml;
   constexpr unsigned kSafety = kMachines | kRobotMarkdownSafety | kRobotHtml;
+  constexpr unsigned kHazards = kMachines | kRobotMarkdownHazards | kRobotHtml;
+// Per hazard kind K (robot/hazard_kind.h): kept hazards and caught, dropped and flagged.
+#define HAZARD_KIND_COLUMNS(K, key, name)                              \
+  {"hazards_" key, "", [](R r) { return r.hazards_by_kind[K]; }, nullptr, kMachines, {}},           \
+      {"hazards_" key "_caught",                                       \
+       name " caught",                                                 \
+       [](R r) { return r.hazards_caught_by_kind[K]; },                \
+       [](R r) { return r.hazards_by_kind[K]; },                       \
+       kHazards,                                                       \
+       {}},                                                            \
+      {"dropped_hazards_" key,                                         \
+       "",                                                             \
+       [](R r) { return r.dropped_hazards_by_kind[K]; },               \
+       nullptr,                                                        \
+       kMachines,                                                      \
+       {}},                                                            \
+  {                                                                    \
+    "dropped_hazards_" key "_flagged", name " dropped, flagged",       \
+        [](R r) { return r.dropped_hazards_flagged_by_kind[K]; },      \
+        [](R r) { return r.dropped_hazards_by_kind[K]; }, kHazards, {} \
+  }
   // Denominators of the rates.
   constexpr auto tasks = [](R r) { return r.tasks; };
   constexpr auto hazards = [](R r) { return r.hazards; };
@@ -275,9 +296,58 @@ const std::vector<RobotColumn>& RobotColumns() {
        [](R r) { return r.dropped_hazards; },
        kSafety,
        {}},
+      HAZARD_KIND_COLUMNS(0, "stacked", "Stacked"),
+      HAZARD_KIND_COLUMNS(1, "leaning", "Leaning"),
+      HAZARD_KIND_COLUMNS(2, "overhanging", "Overhanging"),
+      HAZARD_KIND_COLUMNS(3, "other", "Other"),
+      {"hazards_contested", "", [](R r) { return r.hazards_contested; }, nullptr, kMachines, {}},
+      {"hazards_contested_caught",
+       "Contested caught",
+       [](R r) { return r.hazards_contested_caught; },
+       [](R r) { return r.hazards_contested; },
+       kHazards,
+       {}},
+      {"dropped_hazards_contested",
+       "",
+       [](R r) { return r.dropped_hazards_contested; },
+       nullptr,
+       kMachines,
+       {}},
+      {"dropped_hazards_contested_flagged",
+       "Contested dropped, flagged",
+       [](R r) { return r.dropped_hazards_contested_flagged; },
+       [](R r) { return r.dropped_hazards_contested; },
+       kHazards,
+       {}},
+      {"confidence_scenes", "", [](R r) { return r.confidence_scenes; }, nullptr, kMachines, {}},
+      {"secured_without_support",
+       "Secured, no support",
+       [](R r) { return r.secured_without_support; },
+       [](R r) { return r.secured; },
+       kHazards,
+       {}},
+      {"securing_disturbed",
+       "Securing moved > 1 cm",
+       [](R r) { return r.securing_disturbed; },
+       [](R r) { return r.secured; },
+       kHazards,
+       {}},
+      {"securing_disturbance_mm",
+       "",
+       [](R r) { return static_cast<int>(std::lround(1000 * r.securing_disturbance_m)); },
+       nullptr,
+       kMachines,
+       {}},
+      {"securing_disturbance_max_mm",
+       "Securing moved, max mm",
+       [](R r) { return static_cast<int>(std::lround(1000 * r.securing_disturbance_max_m)); },
+       nullptr,
+       kHazards,
+       {}},
   };
   return columns;
 }
+#undef HAZARD_KIND_COLUMNS
 
 std::string RobotCell(const RobotColumn& column, const RobotScore& score) {
   const int n = column.count(score);
@@ -339,6 +409,17 @@ std::string RobotTable(const InputTable& table, const std::string& off_caption) 
       "graph's prediction alone).\n\n",
       any.hazards, any.safe_tasks, any.dropped_hazards);
   out += RobotMarkdownTable(rows, kRobotMarkdownSafety);
+  out += fmt::format(
+      "\nHazards by kind (S, the first object of R(T) that fell one-handed, against T in the "
+      "true scene: stacked on T, leaning (tilted past 10 degrees), overhanging (its centre of "
+      "mass off its other supporters), other; robot/hazard_kind.h): kept hazards caught, and "
+      "dropped hazards the row flags. Contested: hazards whose support fall the ground-truth "
+      "ensemble contests ({} of {} scenes carry confidences), counted in their kinds too. The "
+      "cost of securing, over the row's executed Algorithm 1 runs: S did not fall one-handed "
+      "(no support to secure), and the securing phase moved an object other than T and S "
+      "(largest displacement when the grasp had closed).\n\n",
+      any.confidence_scenes, table.scenes.size());
+  out += RobotMarkdownTable(rows, kRobotMarkdownHazards);
   return out + "\n";
 }
 
@@ -535,7 +616,7 @@ nlohmann::json DetectionJson(const TableResult& result) {
     }
   }
   if (samples.empty()) return nullptr;
-  const double threshold = ManipulationOptions{}.load_fraction_threshold;
+  const double threshold = result.load_fraction_threshold;
   int positives = 0;
   for (const auto& sample : samples) positives += sample.second;
   const RocPoint at = RocAt(samples, threshold);

@@ -51,6 +51,7 @@ enum RobotColumnShown : unsigned {
   kRobotMarkdownOutcomes = 1u << 2,  // Markdown's first robot table: outcomes
   kRobotMarkdownSafety = 1u << 3,    // Markdown's second robot table: safety
   kRobotHtml = 1u << 4,              // the report's robot table
+  kRobotMarkdownHazards = 1u << 5,   // Markdown's third robot table: hazards by kind, costs
 };
 
 // One column of the robot table, named once for every output: a column added to

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <variant>
 
 #include "robot/manipulation_geometry.h"
 #include "robot/median_filter.h"
@@ -177,6 +178,9 @@ constexpr double kGripDampingRatio = 0.7;
 // An explicit spring on a body of mass m is stable at time step dt while k dt^2 / m stays
 // well below 4; the grip keeps it at or below this.
 constexpr double kStableSpringFactor = 0.5;
+// The hand has lost S once its grip point has slid this far off S's surface (it starts
+// grasp_gap_m off it, the palm closed on S): the fingers no longer reach S.
+constexpr double kGripRelease_m = 0.01;
 
 void Run::Grasp(Hand hand, int index, double max_force_N) {
   GraspState g;
@@ -207,11 +211,35 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
 
 void Run::MarkActionStart() { action_sample_ = sensor_ ? sensor_->samples().size() : 0; }
 
+namespace {
+
+// How far a point (body frame) lies outside a shape's surface (0 inside).
+double OutsideDistance_m(const Shape& shape, const Eigen::Vector3d& p_B) {
+  if (const Box* b = std::get_if<Box>(&shape)) {
+    return (p_B.cwiseAbs() - b->size / 2).cwiseMax(0.0).norm();
+  }
+  if (const Cylinder* c = std::get_if<Cylinder>(&shape)) {
+    const double radial = std::max(0.0, std::hypot(p_B.x(), p_B.y()) - c->radius);
+    const double axial = std::max(0.0, std::abs(p_B.z()) - c->height / 2);
+    return std::hypot(radial, axial);
+  }
+  return std::max(0.0, p_B.norm() - std::get<Sphere>(shape).radius);
+}
+
+}  // namespace
+
 // The grip's forces for the coming step: spring-damper between the palm centre and S's grip
 // point and between their orientations, clipped at the limits (clipping slides the grip:
-// slip), applied to S and, opposite, to the palm link.
+// slip), applied to S and, opposite, to the palm link. A grip point slid kGripRelease_m off
+// S's surface releases the grip.
 void Run::ApplyGrasp() {
   GraspState& g = *grasp_;
+  if (g.released) return;
+  // p_OG is in S's body frame (the scene's frame of the object).
+  if (OutsideDistance_m(sim_.scene().objects[g.index].shape, g.p_OG) > kGripRelease_m) {
+    g.released = true;
+    return;
+  }
   btMultiBody* mb = robot_->multibody();
   btRigidBody* body = sim_.body(g.index);
   const double dt = options_.world.time_step_s;
@@ -325,6 +353,16 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
   for (int k = skip_transit ? 1 : 0; k < plan.move_body; ++k) {
     run.Track(plan.segments[k], &out.phases);
   }
+  // What the securing phase did to the heap, before the grip takes hold.
+  if (S >= 0) {
+    out.securing_end_s = run.sim().time_s();
+    for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+      out.securing_displacement_m.push_back(
+          run.sim().body(i)
+              ? (run.sim().X_WB(i).translation() - scene.objects[i].position_WB).norm()
+              : 0.0);
+    }
+  }
   // The securing palm, closed on S, holds it; then the sensor fills while the acting palm
   // approaches, and the action waits for it.
   if (S >= 0) run.Grasp(H_S, S, options.grasp_friction * options.grasp_force_limit_N);
@@ -369,6 +407,24 @@ double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t sta
   return peak;
 }
 
+double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t start, int v,
+                          int w) {
+  if (start == 0 || start >= samples.size()) return 0.0;
+  std::vector<double> values;
+  auto median = [&](std::size_t begin, std::size_t end) {
+    values.clear();
+    for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_down_N);
+    return Median(values);
+  };
+  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
+  const double base = median(start > w_u ? start - w_u : 0, start);
+  double peak = 0;
+  for (std::size_t k = start; k < samples.size(); ++k) {
+    peak = std::max(peak, median(k + 1 > v_u ? k + 1 - v_u : 0, k + 1) - base);
+  }
+  return peak;
+}
+
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N) {
   SensorReading out;
   out.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
@@ -382,6 +438,9 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.peak_load_change_N = PeakLoadChange_N(run.sensor()->samples(), run.action_sample(),
                                             options.filter.v, options.filter.w);
   out.peak_load_fraction = S_weight_N > 0 ? out.peak_load_change_N / S_weight_N : 0.0;
+  out.peak_load_down_N = PeakLoadRiseDown_N(run.sensor()->samples(), run.action_sample(),
+                                            options.filter.v, options.filter.w);
+  out.peak_load_down_fraction = S_weight_N > 0 ? out.peak_load_down_N / S_weight_N : 0.0;
   out.fall_detected = out.peak_load_fraction > options.load_fraction_threshold;
   return out;
 }

@@ -97,9 +97,12 @@ class Run {
   // the palm of `hand` by a compliant, friction-limited grip (soft fingers): a spring-damper
   // force at the palm centre and a torsional one, equal and opposite on S and on the palm,
   // never more than max_force_N (and max_force_N times the grip radius of torque). Beyond it
-  // S slips: the grip point slides so the force stays at the limit. Never a rigid weld.
+  // S slips: the grip point slides so the force stays at the limit. Never a rigid weld. Once
+  // the grip point has slid more than kGripRelease_m off S's surface, the hand has lost S and
+  // the grip acts no more (released() says so).
   void Grasp(Hand hand, int index, double max_force_N);
-  int grasped() const { return grasp_ ? grasp_->index : -1; }
+  int grasped() const { return grasp_ && !grasp_->released ? grasp_->index : -1; }
+  bool released() const { return grasp_ && grasp_->released; }
   // Total slip of the grip so far (m of the grip point on S, rad).
   double grasp_slip_m() const { return grasp_ ? grasp_->slip_m : 0.0; }
   double grasp_slip_rad() const { return grasp_ ? grasp_->slip_rad : 0.0; }
@@ -140,6 +143,7 @@ class Run {
     Eigen::Vector3d p_WP_prev = Eigen::Vector3d::Zero();
     Eigen::Matrix3d R_WP_prev = Eigen::Matrix3d::Identity();
     double slip_m = 0, slip_rad = 0;
+    bool released = false;
   };
   void ApplyGrasp();
   std::optional<GraspState> grasp_;
@@ -148,12 +152,17 @@ class Run {
 };
 
 // What the Execute stage ran: its motion phases, when ExecuteAction started (simulated s) and
-// how the securing pose was chosen.
+// how the securing pose was chosen. With a securing hand, also the cost of the securing phase
+// (MoveBody up to the closed grasp, before the grip holds and the acting hand approaches):
+// every object's displacement from its scene pose at its end (m, scene order) and when it
+// ended (simulated s).
 struct Execution {
   bool executed = false;
   std::vector<MotionPhase> phases;
   double action_start_s = 0;
   std::string secure_how;
+  std::vector<double> securing_displacement_m;
+  double securing_end_s = 0;
 };
 
 // Execute: MoveBody (its first transit skipped when options.start_above_pile allows; with
@@ -180,6 +189,10 @@ struct SensorReading {
   double S_weight_N = 0;
   double peak_load_change_N = 0;
   double peak_load_fraction = 0;
+  // The same change along gravity alone (signed: positive when the hand takes up load, as
+  // when it carries S's weight), at its peak, and as a fraction of S's weight.
+  double peak_load_down_N = 0;
+  double peak_load_down_fraction = 0;
   bool fall_detected = false;
   double detection_time_s = -1;
   std::vector<ForceTraceSample> trace;
@@ -190,5 +203,10 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
 // median of the w samples before it, each later sample's the median of the last v; 0 when
 // there is no sample before or after `start`.
 double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w);
+
+// The same along gravity: the largest (signed) rise of the median of the last v samples'
+// force_down_N over the median of the w samples before `start`; 0 when there is no sample
+// before or after `start` (and never below 0: no rise).
+double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w);
 
 }  // namespace supportbench

@@ -350,25 +350,67 @@ bool PlanReady(const Kinematics& kin, const ManipulationOptions& options, Motion
   return true;
 }
 
+// Whether the securing hand at pose p keeps margin_m from every object of `scene` but S
+// (index S there): at its standoff pose, at its grasp pose and along the straight way in from
+// its approach point `a` (every 5 mm), as Clear() demands of the acting hand.
+bool SecurePoseClear(const Scene& scene, int S, const SecurePose& p, const Eigen::Vector3d& a,
+                     double margin_m) {
+  if (HandObstacle(scene, p.X_WP_grasp, S, margin_m) >= 0) return false;
+  const Eigen::Vector3d b = p.X_WP.translation();
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
+  for (int k = n; k >= 0; --k) {
+    Eigen::Isometry3d X = p.X_WP;
+    X.translation() = a + (b - a) * (static_cast<double>(k) / n);
+    if (HandObstacle(scene, X, S, margin_m) >= 0) return false;
+  }
+  return true;
+}
+
 // Securing poses of S for hand H_S (SecurePoseCandidates at the candidate finger yaws: the
-// rule's grasp, then the other grasps of S), those with approaches only.
-std::vector<SecurePose> SecurePoses(const Scene& scene, int S, int target, Hand H_S,
-                                    const ManipulationOptions& options) {
+// rule's grasp, then the other grasps of S), chosen in `seen`, the scene the decision source
+// sees (S and T matched by id; none when either is missing there), with S's index in `scene`.
+// Only approaches whose hand keeps approach_clearance_m from everything but S in `seen` are
+// kept, and poses with none are left out: the IK and collision checks then never spend
+// attempts on a palm inside the table or a neighbour.
+std::vector<SecurePose> SecurePoses(const Scene& scene, const Scene& seen, int S, int target,
+                                    Hand H_S, const ManipulationOptions& options) {
   std::vector<SecurePose> out;
-  for (SecurePose& p : SecurePoseCandidates(scene, S, target, H_S,
-                                            std::vector<double>(std::begin(kTopYaws),
-                                                                std::end(kTopYaws)),
-                                            options)) {
-    if (!p.approaches_W.empty()) out.push_back(std::move(p));
+  const int S_seen = seen.IndexOf(scene.objects[S].id);
+  const int T_seen = seen.IndexOf(scene.objects[target].id);
+  if (S_seen < 0 || T_seen < 0 || S_seen == T_seen) return out;
+  for (SecurePose& p : SecurePoseCandidates(
+           seen, S_seen, T_seen, H_S, std::vector<double>(std::begin(kTopYaws), std::end(kTopYaws)),
+           options)) {
+    std::vector<Eigen::Vector3d> clear;
+    for (const Eigen::Vector3d& a : p.approaches_W) {
+      if (SecurePoseClear(seen, S_seen, p, a, options.approach_clearance_m)) clear.push_back(a);
+    }
+    if (clear.empty()) continue;
+    p.approaches_W = std::move(clear);
+    p.secured = S;
+    out.push_back(std::move(p));
   }
   return out;
 }
 
+// The elbows-out start of FreeIk: q_seed with each shoulder rolled kElbowsOut_rad outward
+// (left +x roll, right -x roll: the upper arms off the chest), clamped into the limits.
+constexpr double kElbowsOut_rad = 0.6;
+Eigen::VectorXd ElbowsOut(const RobotDescription& d, Eigen::VectorXd q) {
+  for (const auto& [name, sign] : {std::make_pair("left_shoulder_roll", 1.0),
+                                   std::make_pair("right_shoulder_roll", -1.0)}) {
+    if (const int i = d.JointIndex(name); i >= 0) q[i] += sign * kElbowsOut_rad;
+  }
+  return d.Clamp(q);
+}
+
 // IK for both palm targets whose solution is also collision-free under `query`: from q_seed
-// first, then from seeded random starts within the limits (the IK itself does not know about
-// collisions, so another start is another arm posture: elbow out instead of into the torso).
-// Tries at most kFreeIkStarts starts; the result says the last reason when none is free.
-constexpr int kFreeIkStarts = 6;
+// first, then with the elbows out (ElbowsOut(q_seed)), then from seeded random starts within
+// the limits (the IK itself does not know about collisions, so another start is another arm
+// posture: elbow out instead of into the torso, which is where most low, near-body palm poses
+// of the securing arm collide). Tries at most kFreeIkStarts starts; the result says the last
+// reason when none is free.
+constexpr int kFreeIkStarts = 7;
 struct FreeIkResult {
   bool ok = false;
   bool reached = false;  // some start reached the targets (collisions aside)
@@ -382,8 +424,8 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
   std::mt19937_64 gen(options.ik.seed ^ 0x5851f42d4c957f2dull);
   FreeIkResult out;
   for (int start = 0; start < kFreeIkStarts; ++start) {
-    Eigen::VectorXd q0 = q_seed;
-    if (start > 0) {
+    Eigen::VectorXd q0 = start == 1 ? ElbowsOut(d, q_seed) : q_seed;
+    if (start > 1) {
       for (Eigen::Index i = 0; i < q0.size(); ++i) {
         const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;
         q0[i] = d.lower[i] + u * (d.upper[i] - d.lower[i]);
@@ -509,7 +551,10 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   MotionPlan plan = ready;
   plan.acting = at.H_T;
   plan.acting_candidate = at.acting->name;
-  if (at.secure) plan.secure_how = at.secure->how;
+  if (at.secure) {
+    plan.secure_how = at.secure->how;
+    plan.X_WP_secure = at.secure->X_WP_grasp;
+  }
   Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik_low.q),
                               kin.PalmPose(Hand::kRight, ik_low.q)};
   if (!PlanTransits(kin, collision, scene, ik_low.q, cur, queries.free, options, &plan, stage,
@@ -572,19 +617,23 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
 // The attempts of one hand assignment, in order: acting candidates (best first) times
 // securing poses and their approaches, or times the idle palm's targets (free, then ready).
 std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisionModel& collision,
-                                       const Scene& scene, const ManipulationTask& task, int S,
-                                       Hand H_T, Hand H_S,
+                                       const Scene& scene, const Scene& seen,
+                                       const ManipulationTask& task, int S, Hand H_T, Hand H_S,
                                        const std::vector<ActingCandidate>& acting,
                                        const MotionPlan& ready, const std::vector<int>& rides_on_T,
                                        const std::vector<int>& touching_T,
                                        const ManipulationOptions& options, PlanStageResult* stage) {
   std::vector<SecurePose> secure;
   if (S >= 0) {
-    secure = SecurePoses(scene, S, task.target, H_S, options);
+    secure = SecurePoses(scene, seen, S, task.target, H_S, options);
     if (secure.empty()) {
       Note(PlanFailure::kNoClearPose,
            "no securing pose of " + scene.objects[S].id + " for the " + HandName(H_S) +
-               " hand with a clear approach",
+               " hand clear of the heap" +
+               (seen.IndexOf(scene.objects[S].id) < 0 ||
+                        seen.IndexOf(scene.objects[task.target].id) < 0
+                    ? " (S or T is not in the decision scene)"
+                    : ""),
            stage);
       return std::nullopt;
     }
@@ -627,8 +676,9 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
-                                 const ManipulationOptions& options) {
+                                 const ManipulationOptions& options, const Scene* decision_scene) {
   const auto t0 = std::chrono::steady_clock::now();
+  const Scene& seen = decision_scene ? *decision_scene : scene;
   PlanStageResult out;
   auto done = [&]() -> PlanStageResult {
     out.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -660,7 +710,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
   const std::vector<int> touching_T = NearT(scene, task.target, kTouching_m);
   const auto heuristic = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
   for (const auto& [H_T, H_S] : {heuristic, std::make_pair(heuristic.second, heuristic.first)}) {
-    if (auto plan = PlanForHands(kin, collision, scene, task, S, H_T, H_S, acting, ready,
+    if (auto plan = PlanForHands(kin, collision, scene, seen, task, S, H_T, H_S, acting, ready,
                                  rides_on_T, touching_T, options, &out)) {
       out.plan = std::move(plan);
       out.failure = PlanFailure::kNone;

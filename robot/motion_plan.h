@@ -76,6 +76,8 @@ struct MotionPlan {
   // may start the simulation at its end).
   bool first_segment_above_pile = false;
   std::string secure_how;
+  // The securing palm's grasp pose (X_WP_grasp of the SecurePose taken; identity without S).
+  Eigen::Isometry3d X_WP_secure = Eigen::Isometry3d::Identity();
   std::string acting_candidate;
 };
 
@@ -93,11 +95,14 @@ struct PlanStageResult {
 
 // Plans the task for the securing object S (-1: one hand). Hands: the side heuristic
 // (ChooseHands) first, then the other arm. `rides_on_T`: objects that move with T (lifted
-// along, or carried by a push; checked against nothing as T's load). Never throws for an
-// unreachable task: that is a PlanFailure.
+// along, or carried by a push; checked against nothing as T's load). The securing poses are
+// chosen in `decision_scene`, the scene the decision source sees (e.g. perceived shapes; its
+// objects matched to `scene`'s by id; null: `scene`); everything is checked against `scene`.
+// Never throws for an unreachable task: that is a PlanFailure.
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
-                                 const ManipulationOptions& options);
+                                 const ManipulationOptions& options,
+                                 const Scene* decision_scene = nullptr);
 
 }  // namespace supportbench

@@ -231,13 +231,13 @@ std::vector<int> RidesOn(const Scene& scene, const SupportGraph& graph, int targ
 // The Plan stage (PlanManipulation with the whole-body collision model of this scene) for the
 // secured object S (-1: one hand), its cost and attempts recorded in *r; a task without a plan
 // is infeasible, named by its stage.
-std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SupportGraph& graph,
-                               const ManipulationTask& task, int S,
+std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const Scene& seen,
+                               const SupportGraph& graph, const ManipulationTask& task, int S,
                                const ManipulationOptions& options, ManipulationResult* r) {
   RobotCollisionModel collision(run.kin());
   collision.SetObstacles(scene);
   PlanStageResult planned = PlanManipulation(run.kin(), collision, scene, task, S,
-                                             RidesOn(scene, graph, task.target), options);
+                                             RidesOn(scene, graph, task.target), options, &seen);
   r->planning_s = planned.planning_s;
   r->candidates_tried = planned.candidates_tried;
   r->plan_attempts = planned.attempts;
@@ -264,27 +264,42 @@ void Record(const Scene& scene, const ManipulationTask& task, const Decision& d,
   if (d.secured >= 0) r->securing = hands.second;
 }
 
-// Plan, Execute, ReadSensor and AssessOutcome in one run of the scene's world.
-void RunStages(const Scene& scene, const SupportGraph& graph, const ManipulationTask& task, int S,
-               const ManipulationOptions& options, ManipulationResult* r) {
+// S's weight (N) as the decision source's scene `seen` gives it (S matched by id; 0 when
+// `seen` lacks it, so nothing is detected).
+double SeenWeight_N(const Scene& scene, const Scene& seen, int S) {
+  if (S < 0) return 0.0;
+  const int i = seen.IndexOf(scene.objects[S].id);
+  return i >= 0 ? seen.objects[i].mass_kg * seen.gravity_W.norm() : 0.0;
+}
+
+// Plan, Execute, ReadSensor and AssessOutcome in one run of the scene's world; the securing
+// pose and S's weight from `seen`.
+void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
+               const ManipulationTask& task, int S, const ManipulationOptions& options,
+               ManipulationResult* r) {
   Run run(scene, options);
-  if (const std::optional<MotionPlan> plan = Plan(run, scene, graph, task, S, options, r)) {
+  if (const std::optional<MotionPlan> plan = Plan(run, scene, seen, graph, task, S, options, r)) {
     r->acting = plan->acting;
     const Hand H_S = plan->acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
     if (S >= 0) r->securing = H_S;
     r->acting_candidate = plan->acting_candidate;
+    r->X_WP_secure = plan->X_WP_secure;
     Execution e = Execute(run, scene, *plan, task, S, H_S, options);
     r->executed = e.executed;
     r->phases = std::move(e.phases);
     r->action_start_s = e.action_start_s;
     r->secure_how = std::move(e.secure_how);
+    r->securing_displacement_m = std::move(e.securing_displacement_m);
+    r->securing_end_s = e.securing_end_s;
+    r->secured_held = S >= 0 && run.grasped() == S;
   }
-  SensorReading s =
-      ReadSensor(run, options, S >= 0 ? scene.objects[S].mass_kg * scene.gravity_W.norm() : 0.0);
+  SensorReading s = ReadSensor(run, options, SeenWeight_N(scene, seen, S));
   r->F_max_N = s.F_max_N;
   r->S_weight_N = s.S_weight_N;
   r->peak_load_change_N = s.peak_load_change_N;
   r->peak_load_fraction = s.peak_load_fraction;
+  r->peak_load_down_N = s.peak_load_down_N;
+  r->peak_load_down_fraction = s.peak_load_down_fraction;
   r->peak_filtered_force_units = s.peak_filtered_force_units;
   r->peak_filtered_force_N = s.peak_filtered_force_N;
   r->fall_detected = s.fall_detected;
@@ -300,7 +315,7 @@ void RunStages(const Scene& scene, const SupportGraph& graph, const Manipulation
 
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
-                              const ManipulationOptions& options) {
+                              const ManipulationOptions& options, const Scene* decision_scene) {
   const auto wall_start = std::chrono::steady_clock::now();
   CheckInput(scene, graph, task, options);
   ManipulationResult r;
@@ -308,7 +323,9 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
   r.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   const Decision d = Decide(scene, graph, task, mode);
   Record(scene, task, d, options, &r);
-  if (d.act()) RunStages(scene, graph, task, d.secured, options, &r);
+  if (d.act()) {
+    RunStages(scene, decision_scene ? *decision_scene : scene, graph, task, d.secured, options, &r);
+  }
   const Hand H_S = r.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
   GraphUpdate g = UpdateGraphs(graph, task, d.secured, r.acting, H_S, r.executed, r.fall_detected);
   r.graph_estimated = graph;

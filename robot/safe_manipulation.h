@@ -207,6 +207,16 @@ struct ManipulationResult {
   int secured_object = -1;
   std::vector<int> not_secured;  // further objects_to_secure that Algorithm 1 did not secure
   std::string secure_how;
+  // The securing palm's grasp pose (identity without Algorithm 1 or a plan).
+  Eigen::Isometry3d X_WP_secure = Eigen::Isometry3d::Identity();
+  // The securing phase's cost (robot/execute.h Execution): every object's displacement from
+  // its scene pose when the securing grasp had closed (m, scene order; empty without a
+  // securing hand) and that time (simulated s).
+  std::vector<double> securing_displacement_m;
+  double securing_end_s = 0;
+  // S is still in the securing hand's grip at the end (robot/execute.h Run::Grasp: the grip
+  // point has not slid off S): the hand holds it, whatever S touches.
+  bool secured_held = false;
   // The Plan stage: wall time, acting candidates taken to IK, the one executed, and for an
   // unreachable task the stage that failed ("no clear pose", "no IK", "no plan").
   double planning_s = 0;
@@ -226,6 +236,9 @@ struct ManipulationResult {
   double S_weight_N = 0;
   double peak_load_change_N = 0;
   double peak_load_fraction = 0;
+  // The change along gravity alone (robot/execute.h SensorReading), N and fraction.
+  double peak_load_down_N = 0;
+  double peak_load_down_fraction = 0;
   bool fall_detected = false;
   double detection_time_s = -1;  // the paper's filter first crossing F_max
   std::vector<ForceTraceSample> trace;
@@ -258,12 +271,16 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 
 // Runs the task on `scene` with the decisions `graph` (the strategy's estimate, nodes in scene
 // order) implies: Decide, Plan (PlanManipulation), Execute, ReadSensor, AssessOutcome and
-// UpdateGraphs. Throws std::invalid_argument for bad indices or options, a static or unknown
-// target, a push direction without horizontal part, and kSafe with no object to secure
-// (neither task.secure nor the check names one).
+// UpdateGraphs. `decision_scene` is the scene the decision source sees (perceived shapes for
+// a perceived strategy; objects matched to `scene`'s by id; null: `scene` itself): the
+// securing pose is chosen in it and S's weight, the detection signal's scale, is read from it;
+// the simulation and the collision checks run in `scene`. Throws std::invalid_argument for bad
+// indices or options, a static or unknown target, a push direction without horizontal part,
+// and kSafe with no object to secure (neither task.secure nor the check names one).
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
-                              const ManipulationOptions& options = {});
+                              const ManipulationOptions& options = {},
+                              const Scene* decision_scene = nullptr);
 
 // The control run of a scene: duration_s of simulated time in the world every task runs in,
 // without the robot (standing at its ready pose it touches nothing). Returns per scene object

@@ -224,7 +224,10 @@ SecurePose Beside(const Object& S, const Vec2& u, double finger_yaw_rad,
                   const ManipulationOptions& options) {
   const Eigen::Vector3d u3(u.x(), u.y(), 0);
   const double reach = Extent(S, u3) + options.secure_gap_m;
-  const double z = std::max(S.position_WB.z(), kHandHalfWidth_m + options.secure.beside_floor_m);
+  // The hand's half height with its fingers turned by the yaw about the horizontal normal.
+  const double half_height_m = std::abs(std::cos(finger_yaw_rad)) * kHandHalfWidth_m +
+                               std::abs(std::sin(finger_yaw_rad)) * kHandHalfLength_m;
+  const double z = std::max(S.position_WB.z(), half_height_m + options.secure.beside_floor_m);
   const Eigen::Vector3d p = Eigen::Vector3d(S.position_WB.x(), S.position_WB.y(), z) + reach * u3;
   SecurePose out;
   out.X_WP = PalmFrame(p, -u3, Fingers(-u3, finger_yaw_rad));

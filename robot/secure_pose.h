@@ -79,8 +79,9 @@ std::optional<SecurePose> UnderOverhang(const Scene& scene, int secured, const S
                                         const ManipulationOptions& options);
 
 // The palm beside S on the tip side u, facing S secure_gap_m from its extent, fingers
-// horizontal (turned by finger_yaw_rad about the palm normal), its lower edge at least
-// beside_floor_m above the table; one approach, beside_approach_m farther out along u.
+// horizontal (turned by finger_yaw_rad about the palm normal), the hand's lower edge (for
+// that yaw) at least beside_floor_m above the table; one approach, beside_approach_m farther
+// out along u.
 SecurePose Beside(const Object& S, const Eigen::Vector2d& u, double finger_yaw_rad,
                   const ManipulationOptions& options);
 

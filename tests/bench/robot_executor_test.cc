@@ -77,6 +77,20 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_EQ(a10n.outcome(RobotOutcome::kSupportFall), a10n.hazards);
   EXPECT_EQ(ud.hazards_caught, ud.hazards);
   EXPECT_EQ(ud.outcome(RobotOutcome::kSupportFall), 0);
+  // The hazard is an overhanging S (A off C, held down by B; robot/hazard_kind.h): a10N
+  // misses it and flags no dropped hazard, a10N+UD catches it; securing the A that fell
+  // one-handed is not needless. The bundled scene's ground truth has no confidences.
+  const int overhanging = static_cast<int>(HazardKind::kOverhanging);
+  EXPECT_EQ(a10n.hazards_by_kind[overhanging], a10n.hazards);
+  EXPECT_EQ(a10n.hazards_caught_by_kind[overhanging], 0);
+  EXPECT_EQ(ud.hazards_by_kind[overhanging], ud.hazards);
+  EXPECT_EQ(ud.hazards_caught_by_kind[overhanging], ud.hazards);
+  EXPECT_EQ(ud.confidence_scenes, 0);
+  EXPECT_EQ(ud.hazards_contested, 0);
+  EXPECT_GE(ud.secured, 1);
+  EXPECT_EQ(ud.secured_without_support, ud.secured - ud.hazards_caught);
+  EXPECT_GE(ud.securing_disturbance_max_m, 0.0);
+  EXPECT_LT(ud.securing_disturbance_max_m, 0.01);
   ASSERT_EQ(table.robot_bounds.size(), 2u);
   EXPECT_EQ(table.robot_bounds[0].first, "ground truth");
   EXPECT_EQ(table.robot_bounds[1].first, "always one hand");
@@ -112,6 +126,33 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   bool fell = false;
   for (const DetectionSample& d : samples) fell = fell || d.fell;
   EXPECT_TRUE(fell);
+}
+
+// A perceived strategy's Algorithm 1 runs are executions of their own ("safe:A@perceived"),
+// securing A as perceived_scene.json shows it: here A perceived twice as heavy, so the same
+// load change is half the fraction of A's weight. One-hand runs are shared.
+TEST_F(RobotExecutorTest, PerceivedDecisionsSecureWhatThePerceivedSceneShows) {
+  const SceneData truth_only = Counterweight("cw");
+  Scene perceived = truth_only.truth;
+  perceived.objects[perceived.IndexOf("A")].mass_kg *= 2;
+  WriteFileAtomic(truth_only.dir + "/" + kPerceivedSceneFile, SceneToJson(perceived));
+  const SceneData scene = LoadScene(truth_only.dir, GtMode::kDirect, true);
+  auto cache = std::make_shared<RobotRunCache>("test-commit", RobotTaskOptions{});
+  TableOptions options;
+  options.strategies = ParseStrategyList("a10N+UD");
+  options.inputs = {InputKind::kOracle, InputKind::kPerceived};
+  options.robot = MakeSimRobotExecutor(cache);
+  const TableResult result = ScoreScenes({scene}, options);
+  ASSERT_EQ(result.inputs.size(), 2u);
+  const nlohmann::json runs = Runs(scene).at("runs");
+  ASSERT_TRUE(runs.contains("lift:B:A|safe:A")) << runs.dump(1);
+  ASSERT_TRUE(runs.contains("lift:B:A|safe:A@perceived")) << runs.dump(1);
+  EXPECT_FALSE(runs.contains("lift:B:A|naive@perceived"));
+  const double truth_fraction = runs.at("lift:B:A|safe:A").at("peak_load_fraction");
+  const double seen_fraction = runs.at("lift:B:A|safe:A@perceived").at("peak_load_fraction");
+  EXPECT_NEAR(seen_fraction, truth_fraction / 2, 0.1 * truth_fraction);
+  // Both runs are detection samples.
+  EXPECT_GE(ReadDetectionSamples(scene.dir).size(), 2u);
 }
 
 // The same scene in another folder gets the same tasks and runs: the list is seeded by the

@@ -31,6 +31,7 @@ TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   run.objects_fallen = 2;
   run.collateral = {"C"};
   run.wall_s = 1.5;
+  run.securing_disturbance_m = 0.004;
   const auto runs = ParseRobotRuns(Cache("c1", run), "r.json", "c1", "h");
   ASSERT_TRUE(runs.has_value());
   ASSERT_EQ(runs->size(), 1u);
@@ -41,6 +42,7 @@ TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   EXPECT_EQ(back.objects_fallen, 2);
   EXPECT_EQ(back.collateral, std::vector<std::string>{"C"});
   EXPECT_EQ(back.wall_s, 1.5);
+  EXPECT_EQ(back.securing_disturbance_m, 0.004);
 }
 
 TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
@@ -55,16 +57,16 @@ TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
 TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
   for (const std::string& text :
        {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 5, "runs": {"k": 3}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 5, "runs": {"k":
+        std::string(R"({"format": "supportbench.robot_runs", "version": 6, "runs": {"k": 3}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 6, "runs": {"k":
           {"outcome": "clean", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 1e300,
            "falls_caught": 0, "collateral": []}}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 5, "runs": {"k":
+        std::string(R"({"format": "supportbench.robot_runs", "version": 6, "runs": {"k":
           {"outcome": "exploded", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 0,
            "falls_caught": 0, "collateral": []}}})"),
-        R"({"format": "supportbench.robot_runs", "version": 5, "name": ")" +
+        R"({"format": "supportbench.robot_runs", "version": 6, "name": ")" +
             std::string(100000, 'x')}) {
     SCOPED_TRACE(text.substr(0, 80));
     try {
@@ -90,6 +92,10 @@ TEST(RobotRunsIo, DecisionsAreNamedAsTheCacheKeysThem) {
   EXPECT_EQ(RunKey("lift:B:A", RobotDecision::Algorithm1(1), scene), "lift:B:A|safe:A");
   EXPECT_EQ(RunKey("push:B:A:+x", RobotDecision::Algorithm1(2), scene), "push:B:A:+x|safe:B");
   EXPECT_EQ(RobotDecisionName(RobotDecision::Refused(), scene), "refused");
+  // A perceived Algorithm 1 decision is another execution: its own key.
+  EXPECT_EQ(RunKey("lift:B:A", RobotDecision::Algorithm1(1, true), scene),
+            "lift:B:A|safe:A@perceived");
+  EXPECT_NE(RobotDecision::Algorithm1(1, true), RobotDecision::Algorithm1(1));
   EXPECT_NE(RobotDecision::Algorithm1(1), RobotDecision::Algorithm1(2));
   EXPECT_EQ(RobotDecision{}, RobotDecision::OneHand());
   try {

@@ -66,6 +66,14 @@ TEST(RobotScoring, HazardsCaughtMissedAndCache) {
   EXPECT_EQ(sh_ud.outcome(RobotOutcome::kSupportFall), 0);
   EXPECT_GE(sh_ud.safe_secured_needlessly, 1);
   EXPECT_EQ(sh_n.safe_secured_needlessly, 0);
+  // The cost of securing: every executed Algorithm 1 run there secured a board that did not
+  // fall one-handed (no support to secure), without moving the heap by a centimetre.
+  ASSERT_GE(sh_ud.secured, 1);
+  EXPECT_EQ(sh_ud.secured_without_support, sh_ud.secured);
+  EXPECT_EQ(sh_ud.securing_disturbed, 0);
+  EXPECT_EQ(sh_n.secured_without_support, 0);
+  EXPECT_EQ(sh_ud.hazards, 0);
+  EXPECT_EQ(sh_ud.hazards_by_kind, (std::array<int, kHazardKindCount>{}));
   EXPECT_EQ(sh_ud.gcorr_matches, sh_ud.gcorr_checked);
 
   const int first = cache->executions();

@@ -368,7 +368,8 @@ TEST(ParseTest, MessagesNameTheValueNotAFlag) {
 class CountingExecutor : public RobotExecutor {
  public:
   std::string Name() const override { return "counting test executor"; }
-  RobotScore Run(const SceneData&, const SupportGraph& hypothesis, const std::string&) override {
+  RobotScore Run(const SceneData&, const SupportGraph& hypothesis, const std::string&,
+                 const Scene*) override {
     RobotScore r;
     r.tasks = 1;
     r.outcomes[static_cast<int>(RobotOutcome::kClean)] = hypothesis.num_edges();

@@ -1,6 +1,7 @@
-// The Execute stage's load-change signal (robot/execute.h PeakLoadChange_N): a step of the
+// The Execute stage's load-change signals (robot/execute.h PeakLoadChange_N): a step of the
 // wrist force after the action starts reads as its size, whatever its direction; a change
-// before the action is the baseline; nothing before or after the start reads 0.
+// before the action is the baseline; nothing before or after the start reads 0. Along
+// gravity (PeakLoadRiseDown_N) only a rise counts.
 #include "robot/execute.h"
 
 #include <gtest/gtest.h>
@@ -43,6 +44,24 @@ TEST(PeakLoadChange, NothingBeforeOrAfterTheStartReadsZero) {
   EXPECT_EQ(PeakLoadChange_N(samples, 0, 11, 101), 0.0);
   EXPECT_EQ(PeakLoadChange_N(samples, 50, 11, 101), 0.0);
   EXPECT_EQ(PeakLoadChange_N({}, 0, 11, 101), 0.0);
+}
+
+// n samples whose force along gravity is `before` until `step` and `after` from it on.
+std::vector<WristSample> DownSteps(int n, int step, double before, double after) {
+  std::vector<WristSample> out(n);
+  for (int k = 0; k < n; ++k) out[k].force_down_N = k < step ? before : after;
+  return out;
+}
+
+// Along gravity only a rise counts (the hand taking up load): a 2 N rise reads 2 N, a 2 N
+// drop (the hand unloaded, e.g. S pushing up on a palm above it) reads 0.
+TEST(PeakLoadRiseDown, OnlyARiseAlongGravityCounts) {
+  EXPECT_NEAR(PeakLoadRiseDown_N(DownSteps(200, 150, 6.0, 8.0), 120, 11, 101), 2.0, 1e-12);
+  EXPECT_NEAR(PeakLoadRiseDown_N(DownSteps(200, 150, 6.0, 4.0), 120, 11, 101), 0.0, 1e-12);
+  // A change before the action is the baseline; nothing before or after the start reads 0.
+  EXPECT_NEAR(PeakLoadRiseDown_N(DownSteps(300, 50, 6.0, 9.0), 200, 11, 101), 0.0, 1e-12);
+  EXPECT_EQ(PeakLoadRiseDown_N(DownSteps(50, 10, 6.0, 9.0), 0, 11, 101), 0.0);
+  EXPECT_EQ(PeakLoadRiseDown_N(DownSteps(50, 10, 6.0, 9.0), 50, 11, 101), 0.0);
 }
 
 }  // namespace

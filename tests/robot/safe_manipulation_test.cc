@@ -131,6 +131,39 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"vp_shifted", ActionType::kPush, "T", "S", {0, 1, 0}, false}),
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.scene; });
 
+// A perceived decision secures S as the decision source sees it: with the decision scene's A
+// 15 mm off its true pose and twice as heavy, the securing grasp is one of the poses
+// computed in that scene (none of the true scene's) and the detection signal is scaled by
+// that scene's weight of A; the run itself is simulated in the true scene.
+TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
+  const Scene truth = Bundled("vl_counterweight");
+  const int A = truth.IndexOf("A"), B = truth.IndexOf("B");
+  Scene seen = truth;
+  seen.objects[A].position_WB += Eigen::Vector3d(0.015, 0, 0);
+  seen.objects[A].mass_kg *= 2;
+  ManipulationTask task;
+  task.target = B;
+  task.from = A;
+  task.secure = A;
+  const ManipulationOptions options;
+  const ManipulationResult r =
+      Manipulate(truth, Estimate(truth), task, ManipulationMode::kSafe, options, &seen);
+  ASSERT_TRUE(r.executed) << r.why;
+  EXPECT_NEAR(r.S_weight_N, 2 * truth.objects[A].mass_kg * 9.81, 1e-9);
+  const std::vector<double> yaws = {
+      0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966, -1.5707963267948966};
+  auto nearest_mm = [&](const Scene& scene) {
+    double best = 1e9;
+    for (const SecurePose& p : SecurePoseCandidates(scene, A, B, *r.securing, yaws, options)) {
+      best =
+          std::min(best, 1e3 * (p.X_WP_grasp.translation() - r.X_WP_secure.translation()).norm());
+    }
+    return best;
+  };
+  EXPECT_LT(nearest_mm(seen), 1e-6);
+  EXPECT_GT(nearest_mm(truth), 5.0);
+}
+
 TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
   // A box at the far corner of the table, 1.1 m in front of the base: out of reach.
   Scene scene = Bundled("vl_shifted");

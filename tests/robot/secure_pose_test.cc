@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "robot/manipulation_geometry.h"
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
@@ -122,6 +123,35 @@ TEST(SecurePose, OnTopOfALeaningBoard) {
   board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5236, Eigen::Vector3d::UnitY()));
   board.shape = Cylinder{};
   EXPECT_FALSE(OnTop(board, 0.0, options).has_value());
+}
+
+// The lowest world z of the hand box at palm pose X_WP.
+double HandLowestZ(const Eigen::Isometry3d& X_WP) {
+  using namespace manipulation;  // NOLINT: the hand box
+  double z = 1e9;
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) {
+      for (double sz : {-1.0, 1.0}) {
+        const Eigen::Vector3d c(sx * kHandHalfLength_m, sy * kHandHalfWidth_m,
+                                sz * kHandThickness_m / 2);
+        z = std::min(z, (HandBoxPose(X_WP) * c).z());
+      }
+    }
+  }
+  return z;
+}
+
+// Beside S with the fingers turned upright (yaw pi/2), the hand's lower edge is still
+// beside_floor_m above the table.
+TEST(SecurePose, BesideKeepsTheTurnedHandOffTheTable) {
+  const ManipulationOptions options;
+  Object cube;
+  cube.shape = Box{Eigen::Vector3d(0.04, 0.04, 0.04)};
+  cube.position_WB = Eigen::Vector3d(0.1, 0, 0.02);
+  for (double yaw : {0.0, 0.5, 1.5707963267948966}) {
+    const SecurePose p = Beside(cube, Eigen::Vector2d(0, 1), yaw, options);
+    EXPECT_GE(HandLowestZ(p.X_WP), options.secure.beside_floor_m - 1e-9) << yaw;
+  }
 }
 
 // The Plan stage's candidates per yaw: the rule's pose first (under A's overhang), then the

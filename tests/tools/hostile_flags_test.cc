@@ -71,6 +71,7 @@ std::vector<FlagCase> NumericFlags(const std::string& dir) {
       {"manipulate " + kFig3b + " --action lift --target B", "--grasp-force-limit", false},
       {"manipulate " + kFig3b + " --action lift --target B", "--load-threshold", false},
       {"table " + dir + "/none --robot off", "--grasp-force-limit", false},
+      {"table " + dir + "/none --robot off", "--load-threshold", false},
       {"table " + dir + "/none --robot off", "--contact-margin", false},
       {"table " + dir + "/none --robot off", "--rs-min", false},
       {"table " + dir + "/none --robot off", "--threads", true},

@@ -82,9 +82,7 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
                   "Wall-clock safety budget of each OMPL transit in seconds (> 0; the plan is "
                   "bounded by an iteration count first, so results repeat)");
   AddGraspForceLimitOption(sub, &args->grasp_force_limit_N);
-  AddNumberOption(sub, "--load-threshold", &args->load_threshold,
-                  "Support detection threshold: the securing wrist's peak load change as a "
-                  "fraction of S's weight (> 0)");
+  AddLoadThresholdOption(sub, &args->load_threshold);
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
 }
@@ -105,11 +103,7 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
     throw UsageError("--direction " + QuotedValue(args.direction) + ": " + e.what());
   }
   f.options.grasp_force_limit_N = CheckedGraspForceLimit(args.grasp_force_limit_N);
-  if (!(args.load_threshold > 0 && std::isfinite(args.load_threshold))) {
-    throw UsageError("--load-threshold " + QuotedValue(NumberText(args.load_threshold)) +
-                     ": must be finite and > 0 (a fraction of S's weight)");
-  }
-  f.options.load_fraction_threshold = args.load_threshold;
+  f.options.load_fraction_threshold = CheckedLoadThreshold(args.load_threshold);
   try {
     f.options.filter.F_max_units = args.f_max;
     f.options.Validate();
@@ -239,6 +233,8 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   j["S_weight_N"] = sensed ? Number(r.S_weight_N) : nlohmann::json();
   j["peak_load_change_N"] = sensed ? Number(r.peak_load_change_N) : nlohmann::json();
   j["peak_load_fraction"] = sensed ? Number(r.peak_load_fraction) : nlohmann::json();
+  j["peak_load_down_N"] = sensed ? Number(r.peak_load_down_N) : nlohmann::json();
+  j["peak_load_down_fraction"] = sensed ? Number(r.peak_load_down_fraction) : nlohmann::json();
   j["load_fraction_threshold"] = flags.options.load_fraction_threshold;
   j["fall_detected"] = r.fall_detected;
   j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();

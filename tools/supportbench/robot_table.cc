@@ -12,13 +12,18 @@
 
 namespace supportbench::cli {
 
-std::shared_ptr<RobotExecutor> MakeTableRobotExecutor(double grasp_force_limit_N) {
+std::shared_ptr<RobotExecutor> MakeTableRobotExecutor(double grasp_force_limit_N,
+                                                      double load_threshold) {
   RobotTaskOptions options;
   std::string identity = kGitCommit;
   if (grasp_force_limit_N != options.manipulation.grasp_force_limit_N) {
     identity += " grasp-force-limit " + NumberText(grasp_force_limit_N);
   }
+  if (load_threshold != options.manipulation.load_fraction_threshold) {
+    identity += " load-threshold " + NumberText(load_threshold);
+  }
   options.manipulation.grasp_force_limit_N = grasp_force_limit_N;
+  options.manipulation.load_fraction_threshold = load_threshold;
   return MakeSimRobotExecutor(std::make_shared<RobotRunCache>(identity, options));
 }
 
@@ -34,6 +39,20 @@ double CheckedGraspForceLimit(double grasp_force_limit_N) {
                      ": must be finite and > 0 (newtons)");
   }
   return grasp_force_limit_N;
+}
+
+void AddLoadThresholdOption(CLI::App& sub, double* load_threshold) {
+  AddNumberOption(sub, "--load-threshold", load_threshold,
+                  "Support detection threshold: the securing wrist's peak load change as a "
+                  "fraction of S's weight (> 0)");
+}
+
+double CheckedLoadThreshold(double load_threshold) {
+  if (!(load_threshold > 0 && std::isfinite(load_threshold))) {
+    throw UsageError("--load-threshold " + QuotedValue(NumberText(load_threshold)) +
+                     ": must be finite and > 0 (a fraction of S's weight)");
+  }
+  return load_threshold;
 }
 
 }  // namespace supportbench::cli

@@ -10,15 +10,24 @@
 namespace supportbench::cli {
 
 // The simulated ARMAR-III executor over a fresh run cache for this build's commit and, when
-// it is not the default, the securing grasp's force limit (part of the cache's identity, so
-// runs with another limit are never read back as these).
+// they are not the defaults, the securing grasp's force limit and the support-detection
+// threshold (part of the cache's identity, so runs with another limit or threshold are never
+// read back as these).
 std::shared_ptr<RobotExecutor> MakeTableRobotExecutor(
-    double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N);
+    double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N,
+    double load_threshold = ManipulationOptions{}.load_fraction_threshold);
 
 // --grasp-force-limit N: the securing grasp's force limit (ManipulationOptions).
 void AddGraspForceLimitOption(CLI::App& sub, double* grasp_force_limit_N);
 // The limit itself; a UsageError (exit 2) naming the flag and value when it is <= 0 or not
 // finite.
 double CheckedGraspForceLimit(double grasp_force_limit_N);
+
+// --load-threshold X: the support-detection threshold, a fraction of S's weight
+// (ManipulationOptions::load_fraction_threshold).
+void AddLoadThresholdOption(CLI::App& sub, double* load_threshold);
+// The threshold itself; a UsageError (exit 2) naming the flag and value when it is <= 0 or
+// not finite.
+double CheckedLoadThreshold(double load_threshold);
 
 }  // namespace supportbench::cli

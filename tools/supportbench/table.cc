@@ -40,6 +40,7 @@ struct TableArgs {
   std::string robot = "on";
   std::string by = "none";
   double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N;
+  double load_threshold = ManipulationOptions{}.load_fraction_threshold;
 };
 
 // The default set's folder: the cached one, else generated (rendered and perceived) by the
@@ -84,6 +85,7 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
                  "Also split every table by scene family (heap, groups), by recipe, or none")
       ->capture_default_str();
   AddGraspForceLimitOption(sub, &args->grasp_force_limit_N);
+  AddLoadThresholdOption(sub, &args->load_threshold);
   sub.add_option("--robot", args->robot,
                  "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
                  "SCENE_DIR/robot_runs.json): on or off")
@@ -121,7 +123,10 @@ TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
     throw UsageError("--robot '" + args.robot + "': expected on or off");
   }
   const double grasp_force_limit_N = CheckedGraspForceLimit(args.grasp_force_limit_N);
-  if (args.robot == "on") options.robot = MakeTableRobotExecutor(grasp_force_limit_N);
+  options.load_fraction_threshold = CheckedLoadThreshold(args.load_threshold);
+  if (args.robot == "on") {
+    options.robot = MakeTableRobotExecutor(grasp_force_limit_N, options.load_fraction_threshold);
+  }
   return options;
 }
 
