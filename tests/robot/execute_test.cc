@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <vector>
+
+#include "robot/robot_model.h"
 
 namespace supportbench {
 namespace {
@@ -62,6 +65,53 @@ TEST(PeakLoadRiseDown, OnlyARiseAlongGravityCounts) {
   EXPECT_NEAR(PeakLoadRiseDown_N(DownSteps(300, 50, 6.0, 9.0), 200, 11, 101), 0.0, 1e-12);
   EXPECT_EQ(PeakLoadRiseDown_N(DownSteps(50, 10, 6.0, 9.0), 0, 11, 101), 0.0);
   EXPECT_EQ(PeakLoadRiseDown_N(DownSteps(50, 10, 6.0, 9.0), 50, 11, 101), 0.0);
+}
+
+// A scene of one 0.1 kg, 4 cm cube whose face lies gap_m in front of the left palm of the
+// robot at rest (q = 0), and the run, with the cube grasped by that palm.
+struct GraspedCube {
+  Scene scene;
+  std::unique_ptr<supportbench::Run> run;  // qualified: gtest's Test::Run shadows it
+};
+GraspedCube GraspCubeAt(double gap_m) {
+  GraspedCube g;
+  const ManipulationOptions options;
+  Object cube;
+  cube.id = "cube";
+  cube.shape = Box{Eigen::Vector3d::Constant(0.04)};
+  cube.mass_kg = 0.1;
+  g.scene.objects.push_back(cube);
+  {
+    supportbench::Run probe(g.scene, options);
+    probe.Reset(probe.robot().JointPositions());
+    const Eigen::Isometry3d X_WP = probe.robot().PalmPose(Hand::kLeft);
+    g.scene.objects[0].position_WB = X_WP * Eigen::Vector3d(0, 0, gap_m + 0.02);
+    g.scene.objects[0].orientation_WB = Eigen::Quaterniond(X_WP.linear());
+  }
+  g.run = std::make_unique<supportbench::Run>(g.scene, options);
+  g.run->Reset(g.run->robot().JointPositions());
+  g.run->Grasp(Hand::kLeft, 0, 24.0);
+  return g;
+}
+
+// The grip holds a cube closed on the palm (1 mm) against gravity; a grip point more than
+// 1 cm off the cube's surface (the palm 3 cm away) is no grasp: released at the first step,
+// and the cube falls.
+TEST(Grasp, HoldsWhatThePalmClosedOnAndReleasesWhatItCannotReach) {
+  GraspedCube held = GraspCubeAt(0.001);
+  held.run->Hold(0.5);
+  EXPECT_EQ(held.run->grasped(), 0);
+  EXPECT_FALSE(held.run->released());
+  // The soft grip (500 N/m) and the arm settling at its motors let the cube move 13.6 mm
+  // (measured) in 0.5 s; held, it stays within 2 cm, where a free fall drops 1.2 m.
+  EXPECT_LT((held.run->sim().X_WB(0).translation() - held.scene.objects[0].position_WB).norm(),
+            0.02);
+  GraspedCube far = GraspCubeAt(0.03);
+  far.run->Hold(0.5);
+  EXPECT_EQ(far.run->grasped(), -1);
+  EXPECT_TRUE(far.run->released());
+  // Free fall for 0.5 s: 1.2 m.
+  EXPECT_LT(far.run->sim().X_WB(0).translation().z(), far.scene.objects[0].position_WB.z() - 1.0);
 }
 
 }  // namespace
