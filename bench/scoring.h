@@ -201,6 +201,10 @@ struct TableOptions {
   // Where ScoreScenes reports the scenes scored (robot executions included), per input kind:
   // a Progress (bench/dataset.h) made for (label, total); empty: none.
   std::function<std::unique_ptr<Progress>(const std::string& label, long total)> progress;
+  // The support-detection threshold the executor runs with (a fraction of S's weight,
+  // ManipulationOptions::load_fraction_threshold; the same default), at which the detection
+  // figures (rates, the ROC's marked point) are read.
+  double load_fraction_threshold = 0.2;
 };
 
 struct TableResult {
@@ -209,6 +213,7 @@ struct TableResult {
   SplitBy by = SplitBy::kNone;
   std::vector<std::string> strategies;
   std::vector<InputTable> inputs;
+  double load_fraction_threshold = 0.2;  // TableOptions'
 };
 
 // Scores one scene for one input kind (contacts computed once, reused by every strategy).
