@@ -165,13 +165,7 @@ TEST_F(CliTest, GroundTruthEngineBadInput) {
   EXPECT_TRUE(out_.empty());
 
   // A 0.1 mm grain of default mass: Bullet takes it, MuJoCo's compiler cannot.
-  Scene s = testing::Stack3();
-  Object grain;
-  grain.id = "grain";
-  grain.shape = Sphere{1e-4};
-  grain.mass_kg = kDefaultDensity * ShapeVolume(grain.shape);
-  grain.position_WB = Eigen::Vector3d(0.3, 0.3, 1e-4);
-  s.objects.push_back(grain);
+  const Scene s = testing::Stack3WithGrain();
   WriteSceneFile(s, Path("grain.json"));
   EXPECT_EQ(Run("groundtruth " + Path("grain.json") + " --engine mujoco --no-gt-ensemble"), 2);
   EXPECT_NE(err_.find("grain.json: object 'grain' (index 4): field 'shape': MuJoCo cannot"),

@@ -206,10 +206,8 @@ TEST(GroundTruthTest, EarlyEndWatchesObjectsLowOnATiltedSlab) {
   const double theta = 10.0 * M_PI / 180.0;
   const Eigen::Quaterniond R_WS(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()));
   const Eigen::Vector3d p_WSo(0, 0, 0.5);
-  const auto place = [&](Object o, const Eigen::Vector3d& p_S) {
-    o.position_WB = p_WSo + R_WS * p_S;
-    o.orientation_WB = R_WS;
-    return o;
+  const auto place = [&](const Object& o, const Eigen::Vector3d& p_S) {
+    return testing::OnSlab(o, R_WS, p_WSo, p_S);
   };
   Object slab = testing::MakeBox("slab", 1.0, 0.4, 0.05, 0, 0, 0, 0, 0.171);
   slab.is_static = true;

@@ -38,6 +38,27 @@ inline Scene Stack3() {
   return s;
 }
 
+// Stack3 with a 0.1 mm sphere of default mass beside it, "grain" (index 4): Bullet takes it;
+// MuJoCo's compiler refuses its principal moment (~8e-18 kg m^2, below mjMINVAL).
+inline Scene Stack3WithGrain() {
+  Scene s = Stack3();
+  Object grain;
+  grain.id = "grain";
+  grain.shape = Sphere{1e-4};
+  grain.mass_kg = kDefaultDensity * ShapeVolume(grain.shape);
+  grain.position_WB = Eigen::Vector3d(0.3, 0.3, 1e-4);
+  s.objects.push_back(grain);
+  return s;
+}
+
+// `o` at p_S in the frame of a slab turned by R_WS about its origin p_WSo, turned with it.
+inline Object OnSlab(Object o, const Eigen::Quaterniond& R_WS, const Eigen::Vector3d& p_WSo,
+                     const Eigen::Vector3d& p_S) {
+  o.position_WB = p_WSo + R_WS * p_S;
+  o.orientation_WB = R_WS;
+  return o;
+}
+
 // Board across two boxes.
 inline Scene Bridge() {
   Scene s;

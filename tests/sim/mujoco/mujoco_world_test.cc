@@ -121,13 +121,7 @@ TEST(MujocoWorldTest, FullContactBufferThrows) {
 // moment ~8e-18 kg m^2) is std::invalid_argument naming the object and the field; Bullet takes
 // the same scene.
 TEST(MujocoWorldTest, ShapeMujocoCannotTakeNamesTheObject) {
-  Scene s = testing::Stack3();
-  Object grain;
-  grain.id = "grain";
-  grain.shape = Sphere{1e-4};
-  grain.mass_kg = kDefaultDensity * ShapeVolume(grain.shape);
-  grain.position_WB = Eigen::Vector3d(0.3, 0.3, 1e-4);
-  s.objects.push_back(grain);
+  const Scene s = testing::Stack3WithGrain();
   EXPECT_THROWS_WITH(MujocoWorld(s, WorldOptions{}), std::invalid_argument,
                      "object 'grain' (index 4): field 'shape': MuJoCo cannot simulate this sphere");
   EXPECT_THROWS_WITH(ComputeGroundTruth(s, InEngine(MujocoEngine())), std::invalid_argument,
