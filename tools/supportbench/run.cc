@@ -30,25 +30,6 @@ int RunBinary(const std::string& binary, char** argv) {
   return 1;
 }
 
-// The top-level app with every command's options added; the runners of the commands that
-// carry a setup, by name.
-std::map<std::string, std::function<int()>> AddCommands(CLI::App& app,
-                                                        const std::vector<CommandInfo>& commands,
-                                                        const HeavyLayers& layers, bool* quiet) {
-  app.set_version_flag("--version",
-                       std::string("supportbench ") + kProjectVersion + " (" + kGitCommit + ")");
-  app.require_subcommand(1);
-  // Subcommands in the given order, each with its own options and runner (a command this
-  // binary does not carry has its name and description only, for --help).
-  std::map<std::string, std::function<int()>> runners;
-  for (const CommandInfo& info : commands) {
-    CLI::App* sub = app.add_subcommand(info.name, info.description);
-    sub->add_flag("--quiet", *quiet, "No progress lines on stderr (errors and warnings stay)");
-    if (info.setup) runners[info.name] = info.setup(*sub, layers);
-  }
-  return runners;
-}
-
 // The edit distance of two words (insertions, deletions, substitutions, and swaps of two
 // neighbours: "extrct" and "exrtact" are both one from "extract").
 std::size_t EditDistance(const std::string& a, const std::string& b) {
@@ -90,6 +71,33 @@ constexpr const char* kAppDescription =
     "supportbench: a validation harness for physically plausible support relations between "
     "objects in cluttered piles.";
 
+// The top-level app with every command's options added, the layers as the commands see them
+// (with every subcommand's --quiet, which parsing sets), and the runners of the commands that
+// carry a setup, by name. Not copyable: the commands hold `layers` by reference, CLI11 holds
+// `quiet`.
+struct CommandApp {
+  CommandApp(const std::vector<CommandInfo>& commands, const HeavyLayers& base) : layers(base) {
+    layers.quiet = &quiet;
+    app.set_version_flag("--version",
+                         std::string("supportbench ") + kProjectVersion + " (" + kGitCommit + ")");
+    app.require_subcommand(1);
+    // Subcommands in the given order, each with its own options and runner (a command this
+    // binary does not carry has its name and description only, for --help).
+    for (const CommandInfo& info : commands) {
+      CLI::App* sub = app.add_subcommand(info.name, info.description);
+      sub->add_flag("--quiet", quiet, "No progress lines on stderr (errors and warnings stay)");
+      if (info.setup) runners[info.name] = info.setup(*sub, layers);
+    }
+  }
+  CommandApp(const CommandApp&) = delete;
+  CommandApp& operator=(const CommandApp&) = delete;
+
+  CLI::App app{kAppDescription};
+  bool quiet = false;
+  HeavyLayers layers;
+  std::map<std::string, std::function<int()>> runners;
+};
+
 }  // namespace
 
 std::string SiblingBinary(const std::string& name) {
@@ -111,14 +119,9 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
     if (info.name == named && !info.setup && elsewhere) return RunBinary(elsewhere(named), argv);
   }
 
-  CLI::App app{kAppDescription};
-  // The layers as the commands see them: with --quiet, which parsing sets (both live until the
-  // runner returns; the commands hold the layers by reference).
-  bool quiet = false;
-  HeavyLayers run_layers = layers;
-  run_layers.quiet = &quiet;
-  const std::map<std::string, std::function<int()>> runners =
-      AddCommands(app, commands, run_layers, &quiet);
+  CommandApp cli(commands, layers);
+  CLI::App& app = cli.app;
+  const std::map<std::string, std::function<int()>>& runners = cli.runners;
 
   // Parse: usage errors exit 2 with CLI11's message, or with the strict number parser's
   // (tools/supportbench/flag_values.h, run as option callbacks); --help and --version exit 0.
@@ -181,14 +184,9 @@ int RunInProcess(const std::vector<std::string>& args, const std::vector<Command
     }
     break;
   }
-  CLI::App app{kAppDescription};
-  // The layers as the commands see them: with --quiet, which parsing sets (both live until the
-  // runner returns; the commands hold the layers by reference).
-  bool quiet = false;
-  HeavyLayers run_layers = layers;
-  run_layers.quiet = &quiet;
-  const std::map<std::string, std::function<int()>> runners =
-      AddCommands(app, commands, run_layers, &quiet);
+  CommandApp cli(commands, layers);
+  CLI::App& app = cli.app;
+  const std::map<std::string, std::function<int()>>& runners = cli.runners;
   // CLI11 takes the arguments last first.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
