@@ -15,14 +15,15 @@ namespace supportbench {
 namespace {
 
 // What ends a settle or hold run at this step for dynamic object i: an explosion (faster than
-// explode_speed_mps, or not finite), a fall (origin kFellOff_m below the lowest static top),
+// explode_speed_mps, or not finite), a fall (origin kFellOff_m below the lowest point of any
+// static object, as in the ground truth: low on a tilted slab is still on it),
 // or nothing (kSettled).
 SettleStatus StepFailure(const SimWorld& sim, int i, double explode_speed_mps,
-                         const Eigen::Vector3d& up_W, double table_top) {
+                         const Eigen::Vector3d& up_W, double lowest_static_m) {
   const double v = sim.v_WBcm(i).norm();
   const Eigen::Vector3d p = sim.X_WB(i).translation();
   if (!std::isfinite(v) || !p.allFinite() || v > explode_speed_mps) return SettleStatus::kExploded;
-  if (up_W.dot(p) < table_top - kFellOff_m) return SettleStatus::kOffTable;
+  if (up_W.dot(p) < lowest_static_m - kFellOff_m) return SettleStatus::kOffTable;
   return SettleStatus::kSettled;
 }
 
@@ -82,7 +83,7 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options,
   const double quiet_m = 1e-3 * gt.quiet_move_mm;
   const double quiet_rad = gt.quiet_deg * M_PI / 180.0;
   const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
-  const double table_top = LowestStaticTop(scene);
+  const double lowest_static_m = LowestStaticPoint(scene);
 
   SettleResult result;
   auto fail = [&](SettleStatus status, std::vector<int> who, int step) {
@@ -103,7 +104,8 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options,
     std::vector<int> exploded, fell, moving;
     for (int i = 0; i < n; ++i) {
       if (scene.objects[i].is_static) continue;
-      const SettleStatus failure = StepFailure(sim, i, options.explode_speed_mps, up_W, table_top);
+      const SettleStatus failure =
+          StepFailure(sim, i, options.explode_speed_mps, up_W, lowest_static_m);
       if (failure == SettleStatus::kExploded) {
         exploded.push_back(i);
       } else if (failure == SettleStatus::kOffTable) {
@@ -117,11 +119,11 @@ SettleResult SettleOnce(const Scene& scene, const SettleOptions& options,
     if (sample && step >= min_steps && moving.empty()) {
       result.simulated_s = step * dt;
       result.scene = sim.CurrentScene();
-      // At rest, but below the table top (under it, or beside it on nothing): off the table.
+      // At rest, but below every static object: nothing holds it there, off the table.
       std::vector<int> below;
       for (int i = 0; i < n; ++i) {
         if (!scene.objects[i].is_static &&
-            up_W.dot(result.scene.objects[i].position_WB) < table_top) {
+            up_W.dot(result.scene.objects[i].position_WB) < lowest_static_m) {
           below.push_back(i);
         }
       }
@@ -145,7 +147,7 @@ SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOpti
   const int steps = std::max(1, static_cast<int>(std::lround(horizon_s / gt.world.time_step_s)));
   const MotionThresholds motion = gt.motion();
   const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
-  const double table_top = LowestStaticTop(scene);
+  const double lowest_static_m = LowestStaticPoint(scene);
   std::vector<bool> moved(n, false);
   SettleResult result;
   result.status = SettleStatus::kSettled;
@@ -154,7 +156,8 @@ SettleResult HorizonRound(const Scene& scene, double horizon_s, const SettleOpti
     std::vector<int> exploded, fell;
     for (int i = 0; i < n; ++i) {
       if (scene.objects[i].is_static) continue;
-      const SettleStatus failure = StepFailure(sim, i, options.explode_speed_mps, up_W, table_top);
+      const SettleStatus failure =
+          StepFailure(sim, i, options.explode_speed_mps, up_W, lowest_static_m);
       if (failure == SettleStatus::kExploded) exploded.push_back(i);
       if (failure == SettleStatus::kOffTable) fell.push_back(i);
       const Eigen::Isometry3d X_WB = sim.X_WB(i);

@@ -32,7 +32,7 @@ struct SettleOptions {
 enum class SettleStatus {
   kSettled,     // every dynamic object quiet (SettleToRest: and at rest when rebuilt)
   kExploded,    // an object moved faster than explode_speed_mps, or not finite
-  kOffTable,    // an object fell below the lowest static top
+  kOffTable,    // an object fell below the lowest static point (LowestStaticPoint)
   kNotSettled,  // still moving at max_s
   kNotAtRest,   // SettleToRest: still moving in the rest check after max_rounds
 };

@@ -195,29 +195,13 @@ TEST(GroundTruthTest, EarlyEndKeepsTheRemovalRelation) {
   }
 }
 
-// Bad options name the field.
-// A box B on the low end of a static slab tilted 10 degrees, pair friction 0.171 just under
-// tan 10 deg = 0.176, held by a static post P downhill: without P it slides off slowly
-// (0.05 m/s^2: 2 mm in the first 0.3 s, 10 cm in 2 s). B sits 15 cm below the slab's top
-// corner, so the old early end, which took an object 10 cm below the lowest static top for
-// fallen and stopped watching it, ended the removal of P at 0.3 s with B "not moved". The
-// lowest point of the static objects is what counts now (LowestStaticPoint).
+// testing::TiltedSlabWithPost: B sits 15 cm below the slab's top corner, so the old early
+// end, which took an object 10 cm below the lowest static top for fallen and stopped watching
+// it, ended the removal of P at 0.3 s with B "not moved". The lowest point of the static
+// objects is what counts now (LowestStaticPoint).
 TEST(GroundTruthTest, EarlyEndWatchesObjectsLowOnATiltedSlab) {
   const double theta = 10.0 * M_PI / 180.0;
-  const Eigen::Quaterniond R_WS(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()));
-  const Eigen::Vector3d p_WSo(0, 0, 0.5);
-  const auto place = [&](const Object& o, const Eigen::Vector3d& p_S) {
-    return testing::OnSlab(o, R_WS, p_WSo, p_S);
-  };
-  Object slab = testing::MakeBox("slab", 1.0, 0.4, 0.05, 0, 0, 0, 0, 0.171);
-  slab.is_static = true;
-  Object post = testing::MakeBox("P", 0.04, 0.4, 0.3, 0, 0, 0, 0, 0.171);
-  post.is_static = true;
-  Scene s;
-  s.name = "tilted_slab";
-  s.objects = {place(slab, {0, 0, -0.025}),
-               place(testing::MakeBox("B", 0.1, 0.1, 0.05, 0, 0, 0, 0.5, 0.171), {0.35, 0, 0.025}),
-               place(post, {0.4201, 0, 0.15})};
+  const Scene s = testing::TiltedSlabWithPost();
   const double up_B = s.objects[1].position_WB.z();
   ASSERT_LT(up_B, LowestStaticTop(s) - kFellOff_m);    // where the old rule gave up on B
   ASSERT_GT(up_B, LowestStaticPoint(s) - kFellOff_m);  // still above every static object

@@ -46,6 +46,18 @@ TEST(SettleTest, OffTableNamesTheObject) {
   EXPECT_EQ(OffenderList(scene, result.offenders), "stray");
 }
 
+// Settling keeps what rests low on a tilted slab: B, held by the post, lies 15 cm below the
+// slab's top corner but above the slab's lowest point, so it is on the table, not off it (the
+// rule the ground truth uses, LowestStaticPoint).
+TEST(SettleTest, AnObjectLowOnATiltedSlabIsNotOffTheTable) {
+  const Scene scene = testing::TiltedSlabWithPost();
+  ASSERT_LT(scene.objects[1].position_WB.z(), LowestStaticTop(scene) - kFellOff_m);
+  SettleOptions options;
+  const SettleResult result = SettleToRest(scene, options);
+  EXPECT_EQ(result.status, SettleStatus::kSettled) << OffenderList(scene, result.offenders);
+  EXPECT_LT((result.scene.objects[1].position_WB - scene.objects[1].position_WB).norm(), 2e-3);
+}
+
 // A scene that is still moving at max_s is not settled, and the moving objects are named.
 TEST(SettleTest, NotSettledInTime) {
   Scene scene = testing::Stack3();

@@ -59,6 +59,26 @@ inline Object OnSlab(Object o, const Eigen::Quaterniond& R_WS, const Eigen::Vect
   return o;
 }
 
+// A box B (index 1) on the low end of a static slab (index 0) tilted 10 degrees about y,
+// pair friction 0.171 just under tan 10 deg = 0.176, held by a static post P (index 2)
+// downhill: without P it slides off slowly (0.05 m/s^2: 2 mm in the first 0.3 s, 10 cm in
+// 2 s). B's origin lies 15 cm below the slab's top corner and above its lowest point.
+inline Scene TiltedSlabWithPost() {
+  const Eigen::Quaterniond R_WS(Eigen::AngleAxisd(10.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()));
+  const Eigen::Vector3d p_WSo(0, 0, 0.5);
+  Object slab = MakeBox("slab", 1.0, 0.4, 0.05, 0, 0, 0, 0, 0.171);
+  slab.is_static = true;
+  Object post = MakeBox("P", 0.04, 0.4, 0.3, 0, 0, 0, 0, 0.171);
+  post.is_static = true;
+  Scene s;
+  s.name = "tilted_slab";
+  s.objects = {
+      OnSlab(slab, R_WS, p_WSo, {0, 0, -0.025}),
+      OnSlab(MakeBox("B", 0.1, 0.1, 0.05, 0, 0, 0, 0.5, 0.171), R_WS, p_WSo, {0.35, 0, 0.025}),
+      OnSlab(post, R_WS, p_WSo, {0.4201, 0, 0.15})};
+  return s;
+}
+
 // Board across two boxes.
 inline Scene Bridge() {
   Scene s;
