@@ -11,15 +11,17 @@
 
 #include "bench/draw.h"
 #include "bench/robot_executor.h"
+#include "core/enum_names.h"
 
 namespace supportbench {
 
-TableLayout ParseTableLayout(const std::string& text) {
-  if (text == "auto") return TableLayout::kAuto;
-  if (text == "wide") return TableLayout::kWide;
-  if (text == "compact") return TableLayout::kCompact;
-  throw std::invalid_argument("table layout '" + text + "': expected auto, wide or compact");
-}
+// The names of TableLayout (core/enum_names.h).
+constexpr EnumNames<TableLayout, 3> kTableLayoutNames{"table layout",
+                                                      {{{TableLayout::kAuto, "auto"},
+                                                        {TableLayout::kWide, "wide"},
+                                                        {TableLayout::kCompact, "compact"}}}};
+
+TableLayout ParseTableLayout(const std::string& text) { return kTableLayoutNames.Parse(text); }
 
 std::string Fraction2(double value) { return fmt::format("{:.2f}", value); }
 

@@ -2,18 +2,12 @@
 #include "core/actions.h"
 
 #include <algorithm>
-#include <cctype>
 #include <stdexcept>
+
+#include "core/enum_names.h"
 
 namespace supportbench {
 namespace {
-
-// Lower-case copy for case-insensitive parsing.
-std::string Lower(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // Rejects node indices outside the graph and target == from, naming the values.
 void CheckNodes(const SupportGraph& graph, int target, int from, const char* where) {
@@ -39,34 +33,23 @@ std::string Pair(const SupportGraph& graph, int from, int to) {
 
 }  // namespace
 
-const char* ActionTypeName(ActionType type) {
-  switch (type) {
-    case ActionType::kPush:
-      return "push";
-    case ActionType::kLift:
-      return "lift";
-  }
-  return "push";
-}
+// The names of ActionType, one table both ways (core/enum_names.h).
+constexpr EnumNames<ActionType, 2> kActionTypeNames{
+    "action type",
+    {{{ActionType::kPush, "push"}, {ActionType::kLift, "lift"}}},
+    NameCase::kAnyCase};
 
-ActionType ParseActionType(const std::string& name) {
-  const std::string lower = Lower(name);
-  if (lower == "push") return ActionType::kPush;
-  if (lower == "lift") return ActionType::kLift;
-  throw std::invalid_argument("unknown action type \"" + name + "\" (expected push or lift)");
-}
+const char* ActionTypeName(ActionType type) { return kActionTypeNames.Name(type); }
 
-const char* ActionVerdictName(ActionVerdict verdict) {
-  switch (verdict) {
-    case ActionVerdict::kAllowed:
-      return "allowed";
-    case ActionVerdict::kRefused:
-      return "refused";
-    case ActionVerdict::kUnsafe:
-      return "unsafe";
-  }
-  return "allowed";
-}
+ActionType ParseActionType(const std::string& name) { return kActionTypeNames.Parse(name); }
+
+// The names of ActionVerdict, one table both ways (core/enum_names.h).
+constexpr EnumNames<ActionVerdict, 3> kActionVerdictNames{"action verdict",
+                                                          {{{ActionVerdict::kAllowed, "allowed"},
+                                                            {ActionVerdict::kRefused, "refused"},
+                                                            {ActionVerdict::kUnsafe, "unsafe"}}}};
+
+const char* ActionVerdictName(ActionVerdict verdict) { return kActionVerdictNames.Name(verdict); }
 
 ActionCheck CheckAction(const SupportGraph& graph, ActionType type, int target, int from,
                         const std::vector<bool>& is_static) {

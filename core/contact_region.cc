@@ -17,6 +17,7 @@
 #include <variant>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "core/format.h"
 
 namespace supportbench {
@@ -239,17 +240,13 @@ int Rank(RegionKind kind) {
 
 }  // namespace
 
-const char* RegionKindName(RegionKind kind) {
-  switch (kind) {
-    case RegionKind::kPolygon:
-      return "polygon";
-    case RegionKind::kSegment:
-      return "segment";
-    case RegionKind::kPoint:
-      return "point";
-  }
-  return "point";
-}
+// The names of RegionKind, one table both ways (core/enum_names.h).
+constexpr EnumNames<RegionKind, 3> kRegionKindNames{"region kind",
+                                                    {{{RegionKind::kPolygon, "polygon"},
+                                                      {RegionKind::kSegment, "segment"},
+                                                      {RegionKind::kPoint, "point"}}}};
+
+const char* RegionKindName(RegionKind kind) { return kRegionKindNames.Name(kind); }
 
 void RegionOptions::Validate() const {
   ThrowUnless(std::isfinite(band_m) && band_m > 0, "region options: band_m", "finite and > 0",

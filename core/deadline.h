@@ -1,4 +1,4 @@
-// A time budget for long computations (issue 24, item 14): the ground truth by removal, settling
+// A time budget for long computations: the ground truth by removal, settling
 // and the sea strategy carry one in their options structs. The work checks it at natural
 // boundaries (a simulation step, a removal, a settle round, an LP solve) and, once it has
 // passed, throws DeadlineExceeded saying what had finished; the caller then writes nothing.

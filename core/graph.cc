@@ -6,28 +6,19 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 
 namespace supportbench {
 
-const char* EdgeKindName(EdgeKind kind) {
-  switch (kind) {
-    case EdgeKind::kCertain:
-      return "certain";
-    case EdgeKind::kUnknown:
-      return "unknown";
-    case EdgeKind::kUncertain:
-      return "uncertain";
-  }
-  return "certain";
-}
+// The names of EdgeKind, one table both ways (core/enum_names.h).
+constexpr EnumNames<EdgeKind, 3> kEdgeKindNames{"edge kind",
+                                                {{{EdgeKind::kCertain, "certain"},
+                                                  {EdgeKind::kUnknown, "unknown"},
+                                                  {EdgeKind::kUncertain, "uncertain"}}}};
 
-EdgeKind ParseEdgeKind(const std::string& name) {
-  if (name == "certain") return EdgeKind::kCertain;
-  if (name == "unknown") return EdgeKind::kUnknown;
-  if (name == "uncertain") return EdgeKind::kUncertain;
-  throw std::invalid_argument("unknown edge kind \"" + name +
-                              "\" (expected certain, unknown or uncertain)");
-}
+const char* EdgeKindName(EdgeKind kind) { return kEdgeKindNames.Name(kind); }
+
+EdgeKind ParseEdgeKind(const std::string& name) { return kEdgeKindNames.Parse(name); }
 
 SupportGraph::SupportGraph(std::vector<std::string> nodes) : nodes_(std::move(nodes)) {}
 

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/enum_names.h"
 #include "perception/pcl_util.h"
 
 namespace supportbench {
@@ -105,17 +106,13 @@ double Quantile(std::vector<double> values, double q) {
   return values[k];
 }
 
-const char* PrimitiveKindName(PrimitiveKind kind) {
-  switch (kind) {
-    case PrimitiveKind::kBox:
-      return "box";
-    case PrimitiveKind::kCylinder:
-      return "cylinder";
-    case PrimitiveKind::kSphere:
-      return "sphere";
-  }
-  return "?";
-}
+// The names of PrimitiveKind, one table both ways (core/enum_names.h).
+constexpr EnumNames<PrimitiveKind, 3> kPrimitiveKindNames{"primitive kind",
+                                                          {{{PrimitiveKind::kBox, "box"},
+                                                            {PrimitiveKind::kCylinder, "cylinder"},
+                                                            {PrimitiveKind::kSphere, "sphere"}}}};
+
+const char* PrimitiveKindName(PrimitiveKind kind) { return kPrimitiveKindNames.Name(kind); }
 
 Eigen::Isometry3d PrimitiveFit::X_WB() const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -282,14 +283,17 @@ std::vector<std::vector<int>> MergeFragments(const std::vector<Eigen::Vector3d>&
 
 }  // namespace
 
+// The names of SegmentationMethod, one table both ways (core/enum_names.h).
+constexpr EnumNames<SegmentationMethod, 2> kSegmentationMethodNames{
+    "segmentation method",
+    {{{SegmentationMethod::kPcl, "pcl"}, {SegmentationMethod::kOracle, "oracle"}}}};
+
 SegmentationMethod ParseSegmentationMethod(const std::string& name) {
-  if (name == "pcl") return SegmentationMethod::kPcl;
-  if (name == "oracle") return SegmentationMethod::kOracle;
-  throw std::invalid_argument("segmentation method must be pcl or oracle, got \"" + name + "\"");
+  return kSegmentationMethodNames.Parse(name);
 }
 
 const char* SegmentationMethodName(SegmentationMethod method) {
-  return method == SegmentationMethod::kOracle ? "oracle" : "pcl";
+  return kSegmentationMethodNames.Name(method);
 }
 
 void PerceptionOptions::Validate() const {

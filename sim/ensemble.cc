@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "core/random.h"
 #include "scenes/scene_io.h"
 #include "sim/removal_scope.h"
@@ -50,20 +51,17 @@ void EnsembleOptions::Validate() const {
   }
 }
 
+// The names of PerturbationPart, one table both ways (core/enum_names.h).
+constexpr EnumNames<PerturbationPart, 5> kPerturbationPartNames{
+    "perturbation part",
+    {{{PerturbationPart::kFriction, "friction"},
+      {PerturbationPart::kMass, "mass"},
+      {PerturbationPart::kCom, "center_of_mass"},
+      {PerturbationPart::kSolver, "solver"},
+      {PerturbationPart::kEngine, "engine"}}}};
+
 const char* PerturbationPartName(PerturbationPart part) {
-  switch (part) {
-    case PerturbationPart::kFriction:
-      return "friction";
-    case PerturbationPart::kMass:
-      return "mass";
-    case PerturbationPart::kCom:
-      return "center_of_mass";
-    case PerturbationPart::kSolver:
-      return "solver";
-    case PerturbationPart::kEngine:
-      return "engine";
-  }
-  return "friction";
+  return kPerturbationPartNames.Name(part);
 }
 
 std::uint64_t EnsembleSeed(const Scene& scene) {

@@ -1,4 +1,4 @@
-// A removal ensemble (issue 28): the ground truth by removal run again in K perturbed worlds,
+// A removal ensemble: the ground truth by removal run again in K perturbed worlds,
 // so that every pair says in how many of them its edge holds. Some labels are facts of
 // physics; others are facts of one engine, one friction rule, one set of masses and one
 // solver (a cylinder near its friction limit, a board leaning on an edge). A pair is

@@ -16,30 +16,20 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "scenes/scene_io.h"
 #include "sim/removal_scope.h"
 
 namespace supportbench {
 
-const char* GtModeName(GtMode mode) {
-  switch (mode) {
-    case GtMode::kDirect:
-      return "direct";
-    case GtMode::kReduced:
-      return "reduced";
-    case GtMode::kClosure:
-      return "closure";
-  }
-  return "direct";
-}
+// The names of GtMode, one table both ways (core/enum_names.h).
+constexpr EnumNames<GtMode, 3> kGtModeNames{
+    "ground truth mode",
+    {{{GtMode::kDirect, "direct"}, {GtMode::kReduced, "reduced"}, {GtMode::kClosure, "closure"}}}};
 
-GtMode ParseGtMode(const std::string& name) {
-  if (name == "direct") return GtMode::kDirect;
-  if (name == "reduced") return GtMode::kReduced;
-  if (name == "closure") return GtMode::kClosure;
-  throw std::invalid_argument("unknown ground truth mode '" + name +
-                              "' (expected direct, reduced or closure)");
-}
+const char* GtModeName(GtMode mode) { return kGtModeNames.Name(mode); }
+
+GtMode ParseGtMode(const std::string& name) { return kGtModeNames.Parse(name); }
 
 void GroundTruthOptions::Validate() const {
   ThrowUnless(t_gt_s > 0 && t_gt_s <= 60, "ground truth: t_gt_s", "in (0, 60] seconds", t_gt_s);

@@ -20,7 +20,7 @@ namespace supportbench {
 
 class RemovalScope;  // sim/removal_scope.h
 
-// Which graph the ground truth reports (issue 3):
+// Which graph the ground truth reports:
 //  kDirect:  E = {(X,Y) in R : X, Y touch at rest with normal force > 2 % of the lighter
 //            dynamic object's weight}  (default; keeps mutual top-down support)
 //  kReduced: transitive reduction of R on its condensation (edges in cycles stay),

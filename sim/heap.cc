@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace supportbench {
 namespace {
 
@@ -19,21 +21,15 @@ constexpr double kWallThickness_m = 0.02;
 
 enum class HeapItem { kCube, kBrick, kBoard, kCylinder, kSphere };
 
-const char* HeapItemName(HeapItem item) {
-  switch (item) {
-    case HeapItem::kCube:
-      return "cube";
-    case HeapItem::kBrick:
-      return "brick";
-    case HeapItem::kBoard:
-      return "board";
-    case HeapItem::kCylinder:
-      return "cylinder";
-    case HeapItem::kSphere:
-      return "sphere";
-  }
-  return "cube";
-}
+// The names of HeapItem, one table both ways (core/enum_names.h).
+constexpr EnumNames<HeapItem, 5> kHeapItemNames{"heap item",
+                                                {{{HeapItem::kCube, "cube"},
+                                                  {HeapItem::kBrick, "brick"},
+                                                  {HeapItem::kBoard, "board"},
+                                                  {HeapItem::kCylinder, "cylinder"},
+                                                  {HeapItem::kSphere, "sphere"}}}};
+
+const char* HeapItemName(HeapItem item) { return kHeapItemNames.Name(item); }
 
 // One kind, drawn with the options' shares.
 HeapItem DrawItem(std::mt19937_64& rng, const HeapOptions& h) {

@@ -6,37 +6,26 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "core/format.h"
-#include "scenes/scene_io.h"
 #include "sim/heap.h"
 
 namespace supportbench {
 
-const char* RecipeName(Recipe recipe) {
-  switch (recipe) {
-    case Recipe::kDrop:
-      return "drop";
-    case Recipe::kStack:
-      return "stack";
-    case Recipe::kBridge:
-      return "bridge";
-    case Recipe::kCounterweight:
-      return "counterweight";
-    case Recipe::kShiftedMass:
-      return "shifted_mass";
-    case Recipe::kLeaning:
-      return "leaning";
-    case Recipe::kSideBySide:
-      return "side_by_side";
-    case Recipe::kCylinderUpright:
-      return "cylinder_upright";
-    case Recipe::kCylinderLying:
-      return "cylinder_lying";
-    case Recipe::kCradle:
-      return "cradle";
-  }
-  return "drop";
-}
+// The names of Recipe, one table both ways (core/enum_names.h).
+constexpr EnumNames<Recipe, 10> kRecipeNames{"recipe",
+                                             {{{Recipe::kDrop, "drop"},
+                                               {Recipe::kStack, "stack"},
+                                               {Recipe::kBridge, "bridge"},
+                                               {Recipe::kCounterweight, "counterweight"},
+                                               {Recipe::kShiftedMass, "shifted_mass"},
+                                               {Recipe::kLeaning, "leaning"},
+                                               {Recipe::kSideBySide, "side_by_side"},
+                                               {Recipe::kCylinderUpright, "cylinder_upright"},
+                                               {Recipe::kCylinderLying, "cylinder_lying"},
+                                               {Recipe::kCradle, "cradle"}}}};
+
+const char* RecipeName(Recipe recipe) { return kRecipeNames.Name(recipe); }
 
 Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
   const double u1 = Uniform01(rng), u2 = Uniform01(rng), u3 = Uniform01(rng);
@@ -48,26 +37,15 @@ Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
 
 const char* FamilyName(Family family) { return family == Family::kHeap ? "heap" : "groups"; }
 
-const char* FamilyChoiceName(FamilyChoice choice) {
-  switch (choice) {
-    case FamilyChoice::kGroups:
-      return "groups";
-    case FamilyChoice::kHeap:
-      return "heap";
-    case FamilyChoice::kMixed:
-      return "mixed";
-  }
-  return "groups";
-}
+// The names of FamilyChoice, one table both ways (core/enum_names.h).
+constexpr EnumNames<FamilyChoice, 3> kFamilyChoiceNames{"scene family",
+                                                        {{{FamilyChoice::kGroups, "groups"},
+                                                          {FamilyChoice::kHeap, "heap"},
+                                                          {FamilyChoice::kMixed, "mixed"}}}};
 
-FamilyChoice ParseFamilyChoice(const std::string& name) {
-  if (name == "groups") return FamilyChoice::kGroups;
-  if (name == "heap") return FamilyChoice::kHeap;
-  if (name == "mixed") return FamilyChoice::kMixed;
-  const std::string shown = name.size() > 40 ? name.substr(0, 40) + "..." : name;
-  throw std::invalid_argument("family '" + shown +
-                              "': unknown scene family (expected heap, groups or mixed)");
-}
+const char* FamilyChoiceName(FamilyChoice choice) { return kFamilyChoiceNames.Name(choice); }
+
+FamilyChoice ParseFamilyChoice(const std::string& name) { return kFamilyChoiceNames.Parse(name); }
 
 Family SceneFamily(std::uint64_t seed, FamilyChoice choice) {
   if (choice == FamilyChoice::kGroups) return Family::kGroups;
@@ -521,60 +499,6 @@ bool CountReject(const SettleResult& result, RejectCounts* rejects) {
       break;
   }
   return false;
-}
-
-bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
-                RejectCounts* rejects) {
-  SettleResult result = SettleOnce(drawn, PileSettleOptions(options));
-  if (!CountReject(result, rejects)) return false;
-  *settled = std::move(result.scene);
-  return true;
-}
-
-GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options) {
-  options.Validate();
-  std::mt19937_64 rng(seed);
-  GeneratedPile out;
-  out.family = SceneFamily(seed, options.family);
-  const bool heap = out.family == Family::kHeap;
-  for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
-    PileDraw draw = heap ? DrawHeap(rng, options) : DrawPile(rng, options);
-    draw.scene.name = (heap ? "heap-" : "pile-") + std::to_string(seed);
-    draw.scene.seed = seed;
-    Scene settled;
-    bool creeping = false;
-    const bool ok = heap ? SettleHeap(draw.scene, options, &settled, &out.rejects, &creeping)
-                         : SettlePile(draw.scene, options, &settled, &out.rejects);
-    if (!ok) continue;
-
-    // Ground truth on exactly what the scene file will hold; a heap that was still creeping
-    // must pass the rest check alone first (saves the removals of a draw that is rejected).
-    Scene stored =
-        ParseScene(SceneToJson(settled), "generated scene (seed " + std::to_string(seed) + ")");
-    if (heap && options.heap.rest_horizon_s > 0) {
-      // A heap must hold still over a task's length; what holds passes the rest check too
-      // (its first t_gt seconds are the same simulation).
-      SettleResult held = HoldOverHorizon(stored, options.heap.rest_horizon_s,
-                                          options.heap.rest_rounds, PileSettleOptions(options));
-      if (!CountReject(held, &out.rejects)) continue;
-      stored = std::move(held.scene);
-    } else if (creeping && !CheckRest(stored, options.gt).empty()) {
-      ++out.rejects.not_at_rest;
-      continue;
-    }
-    GroundTruth gt = ComputeGroundTruth(stored, options.gt);
-    if (!gt.at_rest()) {
-      ++out.rejects.not_at_rest;
-      continue;
-    }
-    out.scene = std::move(stored);
-    out.gt = std::move(gt);
-    out.recipes = draw.recipes;
-    out.attempts = attempt;
-    return out;
-  }
-  throw std::runtime_error("seed " + std::to_string(seed) + ": no pile passed in " +
-                           std::to_string(options.max_attempts) + " draws");
 }
 
 std::string PileOptionsJson(const PileOptions& options) {

@@ -118,7 +118,8 @@ struct PileDraw {
 // Draws the next pile from `rng` (unsettled). Pure function of the rng state.
 PileDraw DrawPile(std::mt19937_64& rng, const PileOptions& options);
 
-// Settles a drawn pile; returns false (and counts the reason) if it must be redrawn.
+// Settles a drawn pile; returns false (and counts the reason) if it must be redrawn
+// (sim/generate_pile.cc).
 bool SettlePile(const Scene& drawn, const PileOptions& options, Scene* settled,
                 RejectCounts* rejects);
 
@@ -141,8 +142,9 @@ struct GeneratedPile {
   RejectCounts rejects;
 };
 
-// Draw, settle, check rest and compute ground truth until a draw passes. Throws
-// std::runtime_error naming the seed if max_attempts draws all fail.
+// Draw, settle, check rest and compute ground truth until a draw passes (the pipeline, in
+// sim/generate_pile.cc). Throws std::runtime_error naming the seed if max_attempts draws all
+// fail.
 GeneratedPile GeneratePile(std::uint64_t seed, const PileOptions& options);
 
 // Parameters as JSON text (sorted keys) for manifests.

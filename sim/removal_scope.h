@@ -1,4 +1,4 @@
-// Which objects one removal of the ground truth can move (issue 14, item 5), so that the
+// Which objects one removal of the ground truth can move, so that the
 // removal simulates only those and large scenes cost about n small runs instead of n runs
 // of the whole world.
 //

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "core/format.h"
 #include "scenes/scene_io.h"
 #include "sim/world.h"
@@ -49,21 +50,16 @@ void SettleOptions::Validate() const {
   gt.Validate();
 }
 
-const char* SettleStatusName(SettleStatus status) {
-  switch (status) {
-    case SettleStatus::kSettled:
-      return "settled";
-    case SettleStatus::kExploded:
-      return "exploded";
-    case SettleStatus::kOffTable:
-      return "off table";
-    case SettleStatus::kNotSettled:
-      return "not settled";
-    case SettleStatus::kNotAtRest:
-      return "not at rest";
-  }
-  return "settled";
-}
+// The names of SettleStatus, one table both ways (core/enum_names.h).
+constexpr EnumNames<SettleStatus, 5> kSettleStatusNames{
+    "settle status",
+    {{{SettleStatus::kSettled, "settled"},
+      {SettleStatus::kExploded, "exploded"},
+      {SettleStatus::kOffTable, "off table"},
+      {SettleStatus::kNotSettled, "not settled"},
+      {SettleStatus::kNotAtRest, "not at rest"}}}};
+
+const char* SettleStatusName(SettleStatus status) { return kSettleStatusNames.Name(status); }
 
 double SettleBound_s(const SettleOptions& options) {
   return options.max_rounds * (options.max_s + options.gt.t_gt_s);

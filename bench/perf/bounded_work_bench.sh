@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bounded work on a large heap (issue 24, item 14) through the real command line:
+# Bounded work on a large heap through the real command line:
 #   bench/perf/bounded_work_bench.sh [BINARY] [N] [TIME_LIMIT_S] [SEED] [--regular]
 #   (defaults: build/tools/supportbench, 2000, 300, 1)
 # The heap is bench/perf/write_box_heap.py's: N boxes in a stepped pyramid on one table, all

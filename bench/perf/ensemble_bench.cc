@@ -1,4 +1,4 @@
-// The removal ensemble's cost (issue 28 target: an ensemble of 8 on a 15-object heap takes
+// The removal ensemble's cost (an ensemble of 8 on a 15-object heap takes
 // <= 4x one nominal ground truth, on one core) and what it finds: for --heaps generated heaps
 // of --objects objects, one core each, the nominal ground truth and the ensemble of --members
 // timed (CPU-bound, one thread), their ratio, and the contested share of the direct pairs.
@@ -64,17 +64,19 @@ int main(int argc, char** argv) {
     nominal_sum += nominal_s;
     ensemble_sum += ensemble_s;
     ratios.push_back(ensemble_s / nominal_s);
-    std::printf("heap seed %llu (%zu objects): nominal %.3f s, ensemble of %d %.3f s (%.2fx), "
-                "%d of %zu direct pairs contested, %zu R flips\n",
-                seed + h, p.scene.objects.size(), nominal_s, members, ensemble_s,
-                ensemble_s / nominal_s, c, conf.size(), ens.flips.size());
+    std::printf(
+        "heap seed %llu (%zu objects): nominal %.3f s, ensemble of %d %.3f s (%.2fx), "
+        "%d of %zu direct pairs contested, %zu R flips\n",
+        seed + h, p.scene.objects.size(), nominal_s, members, ensemble_s, ensemble_s / nominal_s, c,
+        conf.size(), ens.flips.size());
   }
   std::sort(ratios.begin(), ratios.end());
-  std::printf("ensemble of %d vs nominal, one core, %d heaps of %d objects: median %.2fx, "
-              "summed %.2fx (%.1f s vs %.1f s); contested %d of %d direct pairs (%.1f %%), "
-              "%d R flips; attribution %s\n",
-              members, heaps, objects, ratios[ratios.size() / 2], ensemble_sum / nominal_sum,
-              ensemble_sum, nominal_sum, contested, pairs, pairs ? 100.0 * contested / pairs : 0.0,
-              flips, attribution ? "on" : "off");
+  std::printf(
+      "ensemble of %d vs nominal, one core, %d heaps of %d objects: median %.2fx, "
+      "summed %.2fx (%.1f s vs %.1f s); contested %d of %d direct pairs (%.1f %%), "
+      "%d R flips; attribution %s\n",
+      members, heaps, objects, ratios[ratios.size() / 2], ensemble_sum / nominal_sum, ensemble_sum,
+      nominal_sum, contested, pairs, pairs ? 100.0 * contested / pairs : 0.0, flips,
+      attribution ? "on" : "off");
   return 0;
 }

@@ -1,5 +1,5 @@
-// Ground truth of a 15-object generated pile with 1 and 2 threads (issue 3 targets: <= 1 s
-// wall with 2 threads on the 2-core machine, speed-up >= 1.6x), and (issue 10) a whole
+// Ground truth of a 15-object generated pile with 1 and 2 threads (<= 1 s
+// wall with 2 threads on the 2-core machine, speed-up >= 1.6x), and a whole
 // 15-object heap, drawn, dropped, settled and with its ground truth, on one core
 // (target <= 1.5 s): the median over --heaps seeds, redraws included.
 //   bench_groundtruth_bench [--family groups|heap] [--objects N] [--seed S] [--reps R]

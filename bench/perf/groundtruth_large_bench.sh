@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Ground truth of large scenes (issue 14, item 5: thousands of objects finish in bounded time
+# Ground truth of large scenes (thousands of objects finish in bounded time
 # and memory) through the real command line, `supportbench groundtruth`:
 #   bench/perf/groundtruth_large_bench.sh [BINARY] [SIZES] [THREADS] [FULL_SIZES]
 #   (defaults: build/tools/supportbench, "200 1000 5000", 1, "200")

@@ -1,4 +1,4 @@
-// Algorithm 1 figures (closing note of issue 5): wall time of one manipulate, and detection
+// Algorithm 1 figures: wall time of one manipulate, and detection
 // accuracy and falls prevented over the validation scenes and a seeded generated set of
 // board-on-box variants (lift and push), each against its removal ground truth.
 //
@@ -177,7 +177,7 @@ void BM_ManipulateSafeLift(benchmark::State& state) {
 }
 BENCHMARK(BM_ManipulateSafeLift)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Median wall time of one execution (issue 11: <= 0.5 s on one core) over the validation
+// Median wall time of one execution (<= 0.5 s on one core) over the validation
 // tasks, each run one-handed and in auto mode (Algorithm 1): 8 executions per iteration.
 void BM_OneExecutionMedian(benchmark::State& state) {
   struct Item {

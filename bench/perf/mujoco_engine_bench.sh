@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The MuJoCo removal engine beside Bullet's (issue 28, item 2) on a generated set, through the
+# The MuJoCo removal engine beside Bullet's on a generated set, through the
 # real command line:
 #   bench/perf/mujoco_engine_bench.sh [--work DIR] [--no-timing] SET_DIR [BINARY] [MAX_SCENES]
 #   (defaults: build/tools/supportbench, every scene of SET_DIR/scenes)

@@ -1,4 +1,4 @@
-// Perception: time to perceive a 15-object, 3-view scene (issue 4 target <= 2 s), and the
+// Perception: time to perceive a 15-object, 3-view scene (target <= 2 s), and the
 // matched-object rate and mean centre/extent errors over N generated piles, clean and noisy
 // depth, oracle and PCL (LCCP) segmentation (targets on noisy 3-view scenes: >= 90 % matched
 // with oracle, >= 75 % with PCL).

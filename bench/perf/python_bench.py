@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""What Python adds over the C++ (issue 27 targets):
+"""What Python adds over the C++ (targets):
   import       `import supportbench` in a fresh interpreter: <= 150 ms (median of RUNS, wall
                and CPU time)
   extract      sb.extract() on a 20-object heap minus the bare C++ extractor on the same scene

@@ -1,5 +1,5 @@
 // Depth frames per second of the OSMesa renderer at 640x480 for a 20-object pile (plus
-// the table), from the three default views. Issue 4 asks for >= 150 depth frames/s.
+// the table), from the three default views. The target is >= 150 depth frames/s.
 //   build-render/bench/bench_render_bench [--benchmark_filter=Depth]
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// The sea strategy on real scene files (issue 13: <= 50 ms per 20-object heap on one core,
+// The sea strategy on real scene files (<= 50 ms per 20-object heap on one core,
 // every removal under every sample included):
 //   build/bench/bench_sea_bench SCENE.json|SCENES_DIR... [--repeats N]
 //   bench/perf/sea_heap_bench.sh      (generates 10 heaps of 20 objects, then runs this)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sea on generated heaps of 20 objects (issue 13: <= 50 ms per heap on one core, every
+# sea on generated heaps of 20 objects (<= 50 ms per heap on one core, every
 # removal under every sample included), through bench_sea_bench:
 #   bench/perf/sea_heap_bench.sh [BUILD_DIR] [COUNT] [REPEATS]   (defaults: build, 10, 5)
 # The heaps (`generate --count COUNT --seed 7 --objects 20:20 --views 0`, the start-up

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Start-up cost of `supportbench` as whole processes (issue 12 targets: `--version` <= 10 ms;
+# Start-up cost of `supportbench` as whole processes (`--version` <= 10 ms;
 # `extract` of a 20-object pile <= 20 ms and <= 30 MB peak RSS; `groundtruth` of one scene
 # loads no GL or PCL: that one is a ctest, tools_main_test).
 #   bench/perf/startup_bench.sh [BINARY] [RUNS]     (default build/tools/supportbench, 21)

@@ -1,4 +1,4 @@
-// UD geometry costs (moved out of tests/core/ud_test.cc, issue 15 item 7): one intersection
+// UD geometry costs: one intersection
 // of two overlapping 64-gons, and a 20-object pile's worth of UD work (20 projections of a
 // tilted cylinder, hull of 128 points, and 30 support-area ratios against two supporters).
 //   build/bench/bench_ud_bench

@@ -1,4 +1,4 @@
-// A second removal engine (issue 28, item 2): a scene as a MuJoCo 2.2 model, built in memory as
+// A second removal engine: a scene as a MuJoCo 2.2 model, built in memory as
 // MJCF and loaded from a virtual file system, behind the ground truth's RunWorld interface
 // (sim/run_world.h). The removal ground truth, its thresholds, early end and bounded removal
 // scope are the engine-independent code of sim/groundtruth.cc; only the world differs.

@@ -83,7 +83,7 @@ TEST_F(BenchCliTest, TableOptions) {
   EXPECT_NE(out_.find("| a0 |"), std::string::npos);
   EXPECT_EQ(out_.find("| a10S |"), std::string::npos);
   EXPECT_NE(out_.find("Mean Prec"), std::string::npos);
-  // A single scene folder and the set that holds it: the scene is scored once (issue 24), and
+  // A single scene folder and the set that holds it: the scene is scored once, and
   // the repeat is said.
   ASSERT_EQ(Run("table " + Set() + "/scenes/000001 " + Set()), 0) << err_;
   EXPECT_EQ(out_.find("heap-8#2"), std::string::npos) << out_;
@@ -103,7 +103,7 @@ TEST_F(BenchCliTest, TableOptions) {
       << out_;
   EXPECT_EQ(out_.find("executor"), std::string::npos) << out_;
   EXPECT_EQ(Run("table " + Set() + " --by colour"), 2);
-  EXPECT_NE(err_.find("--by: split key 'colour'"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--by: unknown split key 'colour'"), std::string::npos) << err_;
   // --gt robust on the set (generated with the default ensemble): the contested share and
   // each strategy's F1 change.
   ASSERT_EQ(Run("table " + Set() + " --gt robust --robot off --strategies a0,sea"), 0) << err_;
@@ -130,8 +130,8 @@ TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {
   EXPECT_EQ(Run("table " + Set() + " --input all"), 2);
   EXPECT_NE(err_.find("--input: input kinds 'all'"), std::string::npos) << err_;
   EXPECT_EQ(Run("table " + Set() + " --layout tall"), 2);
-  EXPECT_NE(err_.find("--layout: table layout 'tall'"), std::string::npos) << err_;
-  // The detection threshold must be finite and > 0 (issue 26), as on `manipulate`.
+  EXPECT_NE(err_.find("--layout: unknown table layout 'tall'"), std::string::npos) << err_;
+  // The detection threshold must be finite and > 0, as on `manipulate`.
   for (const std::string v : {"0", "-0.5", "nan"}) {
     EXPECT_EQ(Run("table " + Set() + " --load-threshold " + v), 2) << v;
     EXPECT_NE(err_.find("--load-threshold '" + v + "'"), std::string::npos) << err_;

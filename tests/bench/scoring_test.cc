@@ -13,77 +13,17 @@
 #include "bench/robot_scoring.h"
 #include "bench/table_output.h"
 #include "scenes/scene_io.h"
+#include "tests/bench/scoring_fixture.h"
 #include "tests/expect_throws.h"
 
 namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Table, box a on it, box b on a: the extractor finds table->a, a->b.
-Scene Stack(std::uint64_t seed) {
-  Scene s;
-  s.name = "stack-" + std::to_string(seed);
-  s.seed = seed;
-  auto box = [](const std::string& id, double z, bool is_static) {
-    Object o;
-    o.id = id;
-    o.shape = Box{is_static ? Eigen::Vector3d(1, 1, 0.1) : Eigen::Vector3d(0.1, 0.1, 0.1)};
-    o.position_WB = Eigen::Vector3d(0, 0, z);
-    o.is_static = is_static;
-    o.mass_kg = is_static ? 0 : 0.5;
-    return o;
-  };
-  s.objects = {box("table", -0.05, true), box("a", 0.05, false), box("b", 0.15, false)};
-  return s;
-}
-
-// Ground-truth graph file text over the scene's ids.
-std::string GtJson(const Scene& scene, const std::vector<NamedEdge>& edges, const char* mode) {
-  std::vector<std::string> ids;
-  for (const Object& o : scene.objects) ids.push_back(o.id);
-  GraphDocument doc;
-  doc.graph = SupportGraph(ids);
-  for (const auto& [f, t] : edges)
-    doc.graph.AddEdge(doc.graph.IndexOf(f), doc.graph.IndexOf(t), EdgeKind::kCertain);
-  doc.kind = "ground_truth";
-  doc.gt_mode = mode;
-  return GraphToJson(doc);
-}
-
-class ScoringTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("supportbench_scoring_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  // Writes a complete scene folder; returns its path.
-  std::string WriteScene(const std::string& rel, std::uint64_t seed) {
-    const std::string dir = (root_ / rel).string();
-    const Scene s = Stack(seed);
-    WriteSceneFile(s, dir + "/scene.json");
-    const std::vector<NamedEdge> direct = {{"a", "b"}, {"table", "a"}};
-    WriteFileAtomic(dir + "/groundtruth.json", GtJson(s, direct, "direct"));
-    WriteFileAtomic(dir + "/groundtruth_reduced.json", GtJson(s, direct, "reduced"));
-    WriteFileAtomic(dir + "/groundtruth_closure.json",
-                    GtJson(s, {{"a", "b"}, {"table", "a"}, {"table", "b"}}, "closure"));
-    return dir;
-  }
-
-  fs::path root_;
-};
-
-TableOptions Only(const std::string& strategies) {
-  TableOptions o;
-  o.strategies = ParseStrategyList(strategies);
-  o.threads = 1;
-  return o;
-}
+using testing::GtJson;
+using testing::Only;
+using testing::ScoringTest;
+using testing::Stack;
 
 TEST_F(ScoringTest, OracleStackScoresPerfectly) {
   const SceneData data = LoadScene(WriteScene("s", 1), GtMode::kDirect, false);
@@ -118,58 +58,6 @@ TEST_F(ScoringTest, UnmatchedPerceivedObjectsCountAgainstPrecisionAndRecall) {
   EXPECT_EQ(s.missed_objects, 1);
 }
 
-// A ground-truth graph of another scene (other ids) is refused naming both files, for each
-// of the three graphs a scene folder holds; so is a perceived scene of another scene.
-TEST_F(ScoringTest, GraphsAndPerceivedScenesOfAnotherSceneAreRefused) {
-  const std::string dir = WriteScene("s", 1);
-  Scene other = Stack(2);
-  other.objects[1].id = "c";
-  for (const auto& [file, mode] : {std::pair{"groundtruth.json", GtMode::kDirect},
-                                   std::pair{"groundtruth_reduced.json", GtMode::kReduced},
-                                   std::pair{"groundtruth_closure.json", GtMode::kReduced}}) {
-    SCOPED_TRACE(file);
-    const std::string mode_name = std::string(file) == "groundtruth_closure.json" ? "closure"
-                                  : mode == GtMode::kDirect                       ? "direct"
-                                                                                  : "reduced";
-    WriteFileAtomic(dir + "/" + file, GtJson(other, {{"c", "b"}}, mode_name.c_str()));
-    EXPECT_THROWS_WITH(LoadScene(dir, mode, false), InputError,
-                       dir + "/" + file + ": does not belong to " + dir + "/scene.json",
-                       "lacks the objects \"a\"",
-                       "has nodes that are no objects of the scene: \"c\"");
-    WriteScene("s", 1);
-  }
-  Scene perceived = other;
-  perceived.name = "stack-2_perceived";
-  WriteSceneFile(perceived, dir + "/perceived_scene.json");
-  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, true), InputError,
-                     dir + "/perceived_scene.json: does not belong to " + dir + "/scene.json",
-                     "neither objects of the scene nor unmatched_K: \"c\"");
-  // Same ids, but named after another scene by perception.
-  perceived = Stack(1);
-  perceived.name = "stack-2_perceived";
-  WriteSceneFile(perceived, dir + "/perceived_scene.json");
-  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, true), InputError,
-                     "is named \"stack-2_perceived\", not \"stack-1_perceived\"");
-  perceived.name = "stack-1_perceived";
-  WriteSceneFile(perceived, dir + "/perceived_scene.json");
-  EXPECT_TRUE(LoadScene(dir, GtMode::kDirect, true).perceived.has_value());
-}
-
-// Folders reached twice (named twice, or a set and one of its scenes) are kept once, in the
-// order they first came, and the later ones are reported.
-TEST_F(ScoringTest, RepeatedSceneFoldersAreKeptOnce) {
-  const std::string a = WriteScene("set/scenes/000000", 1);
-  const std::string b = WriteScene("set/scenes/000001", 2);
-  const std::string set = (root_ / "set").string();
-  std::vector<std::string> repeated;
-  EXPECT_EQ(ResolveSceneDirs({set, b, set + "/", set + "/scenes/../scenes/000000"}, &repeated),
-            (std::vector<std::string>{a, b}));
-  EXPECT_EQ(repeated.size(), 4u);
-  repeated.clear();
-  EXPECT_EQ(ResolveSceneDirs({b, a}, &repeated), (std::vector<std::string>{b, a}));
-  EXPECT_TRUE(repeated.empty());
-}
-
 TEST_F(ScoringTest, MeanIsOverScenesMicroIsOverEdges) {
   SceneScore a, b;
   StrategyScore sa, sb;
@@ -184,31 +72,6 @@ TEST_F(ScoringTest, MeanIsOverScenesMicroIsOverEdges) {
   EXPECT_DOUBLE_EQ(sum[0].mean_recall, 0.625);
   EXPECT_DOUBLE_EQ(sum[0].micro.precision(), 4.0 / 7.0);
   EXPECT_DOUBLE_EQ(sum[0].micro.recall(), 4.0 / 7.0);
-}
-
-TEST_F(ScoringTest, ErrorsNameTheFile) {
-  const std::string dir = WriteScene("s", 1);
-  fs::remove(dir + "/groundtruth_reduced.json");
-  try {
-    LoadScene(dir, GtMode::kReduced, false);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir + "/groundtruth_reduced.json"), std::string::npos)
-        << e.what();
-  }
-  try {
-    LoadScene(dir, GtMode::kDirect, true);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("perceived_scene.json: missing"), std::string::npos)
-        << e.what();
-  }
-  // A graph file with the wrong kind.
-  WriteFileAtomic(dir + "/groundtruth.json", "{\"format\": \"supportbench.graph\"}");
-  EXPECT_THROW(LoadScene(dir, GtMode::kDirect, false), InputError);
-  fs::create_directories(root_ / "empty/scenes");
-  EXPECT_THROW(ResolveSceneDirs({(root_ / "empty").string()}), InputError);
-  EXPECT_THROW(ResolveSceneDirs({(root_ / "nope").string()}), InputError);
 }
 
 TEST_F(ScoringTest, ShardsScoreLikeTheWholeSetForAnyThreadCount) {
@@ -322,46 +185,6 @@ TEST_F(ScoringTest, SplitByFamilyAndRecipe) {
   EXPECT_EQ(names, (std::vector<std::string>{"bridge", "heap", "stack", "unknown"}));
   EXPECT_THROW(ParseSplitBy("colour"), std::invalid_argument);
   EXPECT_EQ(ParseSplitBy("recipe"), SplitBy::kRecipe);
-}
-
-TEST(ParseTest, StrategiesAndInputs) {
-  const auto s = ParseStrategyList("a0,A10n+ud");
-  ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[1].Name(), "a10N+UD");
-  EXPECT_EQ(ParseStrategyList("paper").size(), 6u);
-  const auto d = ParseStrategyList("default");
-  ASSERT_EQ(d.size(), 8u);
-  EXPECT_EQ(d[6].Name(), "sea");
-  EXPECT_EQ(ParseStrategyList("").size(), 8u);
-  EXPECT_EQ(ParseStrategyList("sea-certain,a0")[0].Name(), "sea-certain");
-  EXPECT_THROW(ParseStrategyList("a0,a0"), std::invalid_argument);
-  EXPECT_THROW(ParseStrategyList("b7"), std::invalid_argument);
-  EXPECT_THROW(ParseStrategyList("a0,"), std::invalid_argument);
-  EXPECT_EQ(ParseInputKinds("both").size(), 2u);
-  EXPECT_THROW(ParseInputKinds("truth"), std::invalid_argument);
-}
-
-// Library messages name the value, never a command-line flag (the command line adds those).
-TEST(ParseTest, MessagesNameTheValueNotAFlag) {
-  const auto message = [](auto&& parse) {
-    try {
-      parse();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
-  const std::pair<std::string, std::string> cases[] = {
-      {message([] { ParseInputKinds("truth"); }), "input kinds 'truth'"},
-      {message([] { ParseStrategyList("a0,b7"); }), "strategy list 'a0,b7': bad strategy 'b7'"},
-      {message([] { ParseStrategyList("a0,a0"); }), "'a0' given twice"},
-      {message([] { ParseSplitBy("colour"); }), "split key 'colour'"},
-      {message([] { ParseTableLayout("tall"); }), "table layout 'tall'"},
-  };
-  for (const auto& [text, named] : cases) {
-    EXPECT_NE(text.find(named), std::string::npos) << text;
-    EXPECT_EQ(text.find("--"), std::string::npos) << text;
-  }
 }
 
 // A stand-in executor that only counts calls: checks the seam, not robot behaviour.

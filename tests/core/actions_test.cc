@@ -37,7 +37,7 @@ TEST(Actions, Names) {
     ParseActionType("throw");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("\"throw\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'throw'"), std::string::npos) << e.what();
   }
   EXPECT_STREQ(ActionVerdictName(ActionVerdict::kAllowed), "allowed");
   EXPECT_STREQ(ActionVerdictName(ActionVerdict::kRefused), "refused");

@@ -141,7 +141,7 @@ TEST(SupportGraph, EdgeKindNamesRoundTrip) {
     ParseEdgeKind("maybe");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("\"maybe\""));
+    EXPECT_THAT(e.what(), HasSubstr("'maybe'"));
   }
 }
 

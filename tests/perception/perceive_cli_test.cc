@@ -154,8 +154,8 @@ TEST(PerceiveCli, SetFolderResumesAndReportsBadScenes) {
 TEST(PerceiveCli, BadInputsExitTwo) {
   const auto bad_flag = RunCli("perceive " + SceneDir() + " --segmentation lccp", "perceive_flag");
   EXPECT_EQ(bad_flag.exit_code, 2);
-  EXPECT_NE(bad_flag.err.find("--segmentation: segmentation method must be pcl or oracle, got "
-                              "\"lccp\""),
+  EXPECT_NE(bad_flag.err.find("--segmentation: unknown segmentation method 'lccp' (expected pcl "
+                              "or oracle)"),
             std::string::npos)
       << bad_flag.err;
   const auto bad_threads = RunCli("perceive " + SceneDir() + " --threads -3", "perceive_threads");

@@ -228,7 +228,7 @@ TEST(PerceiveOptions, ParseAndValidate) {
   EXPECT_EQ(ParseSegmentationMethod("oracle"), SegmentationMethod::kOracle);
   EXPECT_EQ(ParseSegmentationMethod("pcl"), SegmentationMethod::kPcl);
   EXPECT_THROWS_WITH(ParseSegmentationMethod("lccp"), std::invalid_argument,
-                     "segmentation method must be pcl or oracle, got \"lccp\"");
+                     "unknown segmentation method 'lccp' (expected pcl or oracle)");
   PerceptionOptions o;
   o.voxel_m = 0;
   EXPECT_THROW(o.Validate(), std::invalid_argument);

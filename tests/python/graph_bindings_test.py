@@ -135,7 +135,7 @@ def test_check_action_errors(bundled):
     graph = sb.extract(bundled / "fig3b.json")
     with pytest.raises(ValueError, match='check_action: target: no node "Z" in the graph'):
         sb.check_action(graph, "lift", "Z", "A")
-    with pytest.raises(ValueError, match='unknown action type "fly"'):
+    with pytest.raises(ValueError, match="unknown action type 'fly'"):
         sb.check_action(graph, "fly", "B", "A")
     with pytest.raises(ValueError, match="target and from are both"):
         sb.check_action(graph, "push", "B", "B")

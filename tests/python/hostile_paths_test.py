@@ -1,4 +1,4 @@
-"""Hostile paths in Python (issue 24): a NUL byte in a path is a ValueError (it must not open
+"""Hostile paths in Python: a NUL byte in a path is a ValueError (it must not open
 the file named by the part before it), and a depth PNG that links to /dev/zero or a FIFO is
 refused at once by views() instead of reading forever."""
 

@@ -98,7 +98,7 @@ def test_scene_properties_twice(bundled):
     values = _check(scene)
     assert values["ids"] == ["table", "C", "A", "B"]
     assert [o["id"] for o in values["objects"]] == values["ids"]
-    # The crash of issue 27: .objects twice, and an element of a fresh read.
+    # The crash: .objects twice, and an element of a fresh read.
     assert scene.objects[0]["id"] == "table"
     assert scene.objects[2]["shape"]["type"] == scene.objects[2]["shape"]["type"]
     assert scene["A"] == scene.objects[2]

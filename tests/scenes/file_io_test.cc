@@ -205,7 +205,7 @@ TEST(FileIo, TemporaryPathNamesHostAndPid) {
   EXPECT_EQ(fs::path(tmp).parent_path(), fs::path("/some/dir"));
 }
 
-// ---- Special files (issue 24): nothing but a regular file is read or replaced ----
+// ---- Special files: nothing but a regular file is read or replaced ----
 
 // A character device node made in `dir` (as root: a copy of /dev/null's numbers), or "" with
 // the reason in *why when mknod is not permitted here.

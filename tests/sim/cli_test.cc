@@ -295,7 +295,7 @@ TEST_F(CliTest, GenerateBadArguments) {
   EXPECT_EQ(Run("generate --count 2 --threads -1" + out), 2);
   EXPECT_EQ(Run("generate --count 2"), 2);  // --out missing
   EXPECT_EQ(Run("generate --count 2 --family pyramid" + out), 2);
-  EXPECT_NE(err_.find("--family 'pyramid'"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--family: unknown scene family 'pyramid'"), std::string::npos) << err_;
   EXPECT_EQ(Run("generate --count 2 --family heap --objects 1:70" + out), 2);
   EXPECT_NE(err_.find("--objects '1:70'"), std::string::npos) << err_;
   EXPECT_NE(err_.find("2 to 60"), std::string::npos) << err_;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A real Slurm array run (issue 14, item 4; opt-in ctest label `slurm`, run by tools/slurm-check):
+# A real Slurm array run (opt-in ctest label `slurm`, run by tools/slurm-check):
 #   slurm_array.sh SUPPORTBENCH WORKDIR [COUNT=40] [SHARDS=4] [SEED=4000] [OBJECTS=6:12]
 # 1. Starts a private single-node Slurm on this machine: munged with its own key and socket,
 #    slurmctld and slurmd with a slurm.conf written here (SLURM_CONF), all state, spool,

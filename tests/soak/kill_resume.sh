@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Kill-and-resume soak (issue 14, item 3; opt-in ctest label `soak`):
+# Kill-and-resume soak (opt-in ctest label `soak`):
 #   kill_resume.sh SUPPORTBENCH WORKDIR [COUNT=200] [KILLS=20] [VIEWS=3] [SEED=7]
 # 1. `generate --count COUNT --views VIEWS` once without interruption (reference), and once
 #    killed with SIGKILL at KILLS seeded random moments, resuming after each kill; the two

@@ -1,8 +1,8 @@
-// Hostile and careless command-line values and mismatched inputs (issue 24, items 3, 5, 6, 7,
-// 12 and 13), run through the built binary: every numeric flag is parsed strictly (exit 2
-// naming the flag and a bounded value, before any file is read), seeds are 64-bit unsigned
-// integers whose range must hold the set, a set without its manifest is not resumed, ground
-// truth and perceived scenes must belong to their scene, and valid nonsense is warned about.
+// Hostile and careless command-line values and mismatched inputs, run through the built binary:
+// every numeric flag is parsed strictly (exit 2 naming the flag and a bounded value, before any
+// file is read), seeds are 64-bit unsigned integers whose range must hold the set, a set without
+// its manifest is not resumed, ground truth and perceived scenes must belong to their scene, and
+// valid nonsense is warned about.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// Hostile paths at the command line (issue 24): nothing of the user's is ever lost or silently
+// Hostile paths at the command line: nothing of the user's is ever lost or silently
 // replaced. A file or foreign folder at SUPPORTBENCH_DEFAULT_SET, a device, FIFO, socket or
 // symlink at an output path, an endless input (/dev/zero, a FIFO with no writer), NUL bytes,
 // a symlink loop in a set and floods of ids: each is exit 2 with a message naming the flag or

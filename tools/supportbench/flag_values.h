@@ -1,4 +1,4 @@
-// The one strict parser of numeric flag values, for every subcommand (issue 24, item 12).
+// The one strict parser of numeric flag values, for every subcommand.
 //
 // CLI11 2.1.2 reads "" as 0 and saturates integers; here a flag's text must be a whole number
 // of its type, nothing before or after it: no empty value, no partial number ("1e", "3x"), no

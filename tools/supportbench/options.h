@@ -178,7 +178,7 @@ inline void ParseFamilyAndObjects(const std::string& family,
   try {
     options->family = ParseFamilyChoice(family);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
+    throw UsageError(std::string("--family: ") + e.what());
   }
   const std::string range = objects                                    ? *objects
                             : options->family == FamilyChoice::kGroups ? "5:15"
