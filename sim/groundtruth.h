@@ -12,6 +12,7 @@
 #include "core/deadline.h"
 #include "core/geometry.h"
 #include "core/graph.h"
+#include "core/name_value.h"
 #include "sim/motion_thresholds.h"
 #include "sim/run_world.h"
 #include "sim/world.h"
@@ -81,6 +82,25 @@ struct GroundTruthOptions {
   // `world` (time step, solver iterations, rolling and spinning friction); what else it
   // reads of it is its own (sim/mujoco/mujoco_world.h).
   RemovalEngine engine;
+
+  // The removal parameters a set's manifest records (scenes/json_archive.h). Not among them:
+  // `world` (PileOptions records it beside these), and the choices of how to run that leave
+  // the result as it is (threads, deadline, engine, bounded removals, ensemble members' rest
+  // rule) or are recorded by the command line (local removals).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(SB_NVP(t_gt_s));
+    a->Visit(SB_NVP(move_mm));
+    a->Visit(SB_NVP(move_deg));
+    a->Visit(SB_NVP(force_window_s));
+    a->Visit(SB_NVP(force_fraction));
+    a->Visit(SB_NVP(contact_margin_m));
+    a->Visit(SB_NVP(early_end));
+    a->Visit(SB_NVP(quiet_s));
+    a->Visit(SB_NVP(quiet_sample_s));
+    a->Visit(SB_NVP(quiet_move_mm));
+    a->Visit(SB_NVP(quiet_deg));
+  }
 
   // move_mm and move_deg as the shared definition of "moved" (sim/motion_thresholds.h).
   MotionThresholds motion() const { return {1e-3 * move_mm, move_deg}; }

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "core/check.h"
 #include "core/enum_names.h"
 #include "core/format.h"
+#include "scenes/json_archive.h"
 #include "sim/heap.h"
 
 namespace supportbench {
@@ -36,12 +36,6 @@ Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
 }
 
 const char* FamilyName(Family family) { return family == Family::kHeap ? "heap" : "groups"; }
-
-// The names of FamilyChoice, one table both ways (core/enum_names.h).
-constexpr EnumNames<FamilyChoice, 3> kFamilyChoiceNames{"scene family",
-                                                        {{{FamilyChoice::kGroups, "groups"},
-                                                          {FamilyChoice::kHeap, "heap"},
-                                                          {FamilyChoice::kMixed, "mixed"}}}};
 
 const char* FamilyChoiceName(FamilyChoice choice) { return kFamilyChoiceNames.Name(choice); }
 
@@ -501,63 +495,6 @@ bool CountReject(const SettleResult& result, RejectCounts* rejects) {
   return false;
 }
 
-std::string PileOptionsJson(const PileOptions& options) {
-  const GroundTruthOptions& gt = options.gt;
-  const WorldOptions& w = gt.world;
-  const HeapOptions& h = options.heap;
-  nlohmann::json j = {{"family", FamilyChoiceName(options.family)},
-                      {"heap",
-                       {{"cube_share", h.cube_share},
-                        {"brick_share", h.brick_share},
-                        {"board_share", h.board_share},
-                        {"cylinder_share", h.cylinder_share},
-                        {"sphere_share", h.sphere_share},
-                        {"min_density", h.min_density},
-                        {"max_density", h.max_density},
-                        {"min_mass_kg", h.min_mass_kg},
-                        {"max_mass_kg", h.max_mass_kg},
-                        {"off_centre_fraction", h.off_centre_fraction},
-                        {"off_centre_extent", h.off_centre_extent},
-                        {"fill", h.fill},
-                        {"wall_height_m", h.wall_height_m},
-                        {"walled_max_s", h.walled_max_s},
-                        {"table_margin_m", h.table_margin_m},
-                        {"rest_horizon_s", h.rest_horizon_s},
-                        {"rest_rounds", h.rest_rounds}}},
-                      {"min_objects", options.min_objects},
-                      {"max_objects", options.max_objects},
-                      {"off_centre_fraction", options.off_centre_fraction},
-                      {"cell_m", options.cell_m},
-                      {"settle_min_s", options.settle_min_s},
-                      {"settle_max_s", options.settle_max_s},
-                      {"settle_quiet_s", options.settle_quiet_s},
-                      {"explode_speed_mps", options.explode_speed_mps},
-                      {"max_attempts", options.max_attempts},
-                      {"groundtruth",
-                       {{"t_gt_s", gt.t_gt_s},
-                        {"move_mm", gt.move_mm},
-                        {"move_deg", gt.move_deg},
-                        {"force_window_s", gt.force_window_s},
-                        {"force_fraction", gt.force_fraction},
-                        {"contact_margin_m", gt.contact_margin_m},
-                        {"early_end", gt.early_end},
-                        {"quiet_s", gt.quiet_s},
-                        {"quiet_sample_s", gt.quiet_sample_s},
-                        {"quiet_move_mm", gt.quiet_move_mm},
-                        {"quiet_deg", gt.quiet_deg}}},
-                      {"world",
-                       {{"time_step_s", w.time_step_s},
-                        {"solver_iterations", w.solver_iterations},
-                        {"collision_margin_m", w.collision_margin_m},
-                        {"split_impulse", w.split_impulse},
-                        {"split_impulse_threshold_m", w.split_impulse_threshold_m},
-                        {"erp", w.erp},
-                        {"erp2", w.erp2},
-                        {"rolling_friction_m", w.rolling_friction_m},
-                        {"spinning_friction_m", w.spinning_friction_m},
-                        {"friction_anchors", w.friction_anchors},
-                        {"ccd", w.ccd}}}};
-  return j.dump(2);
-}
+std::string PileOptionsJson(const PileOptions& options) { return ToJson(options).dump(2); }
 
 }  // namespace supportbench

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/geometry.h"
+#include "core/name_value.h"
 #include "core/random.h"
 #include "sim/groundtruth.h"
 #include "sim/settle.h"
@@ -74,9 +76,37 @@ struct HeapOptions {
   double rest_horizon_s = 16.0;
   int rest_rounds = 3;
 
+  // Every field, for the manifest (scenes/json_archive.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(SB_NVP(cube_share));
+    a->Visit(SB_NVP(brick_share));
+    a->Visit(SB_NVP(board_share));
+    a->Visit(SB_NVP(cylinder_share));
+    a->Visit(SB_NVP(sphere_share));
+    a->Visit(SB_NVP(min_density));
+    a->Visit(SB_NVP(max_density));
+    a->Visit(SB_NVP(min_mass_kg));
+    a->Visit(SB_NVP(max_mass_kg));
+    a->Visit(SB_NVP(off_centre_fraction));
+    a->Visit(SB_NVP(off_centre_extent));
+    a->Visit(SB_NVP(fill));
+    a->Visit(SB_NVP(wall_height_m));
+    a->Visit(SB_NVP(walled_max_s));
+    a->Visit(SB_NVP(table_margin_m));
+    a->Visit(SB_NVP(rest_horizon_s));
+    a->Visit(SB_NVP(rest_rounds));
+  }
+
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;
 };
+
+// The names of FamilyChoice, one table both ways (core/enum_names.h).
+inline constexpr EnumNames<FamilyChoice, 3> kFamilyChoiceNames{"scene family",
+                                                               {{{FamilyChoice::kGroups, "groups"},
+                                                                 {FamilyChoice::kHeap, "heap"},
+                                                                 {FamilyChoice::kMixed, "mixed"}}}};
 
 struct PileOptions {
   FamilyChoice family = FamilyChoice::kGroups;
@@ -93,6 +123,26 @@ struct PileOptions {
   int max_attempts = 100;           // draws per seed before giving up
   HeapOptions heap;
   GroundTruthOptions gt;
+
+  // The parameters of generation, as a set's manifest records them (PileOptionsJson): the
+  // removal parameters under "groundtruth" and its physics world beside them, as "world".
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(NamedEnum<FamilyChoice, decltype(kFamilyChoiceNames)>{"family", &family,
+                                                                   &kFamilyChoiceNames});
+    a->Visit(SB_NVP(min_objects));
+    a->Visit(SB_NVP(max_objects));
+    a->Visit(SB_NVP(off_centre_fraction));
+    a->Visit(SB_NVP(cell_m));
+    a->Visit(SB_NVP(settle_min_s));
+    a->Visit(SB_NVP(settle_max_s));
+    a->Visit(SB_NVP(settle_quiet_s));
+    a->Visit(SB_NVP(explode_speed_mps));
+    a->Visit(SB_NVP(max_attempts));
+    a->Visit(SB_NVP(heap));
+    a->Visit(NameValue<GroundTruthOptions>{"groundtruth", &gt});
+    a->Visit(NameValue<WorldOptions>{"world", &gt.world});
+  }
 
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;

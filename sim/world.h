@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/name_value.h"
 
 class btMultiBodyDynamicsWorld;
 class btRigidBody;
@@ -47,6 +48,22 @@ struct WorldOptions {
   bool friction_anchors = true;
   // Continuous collision detection for fast bodies (drops) to avoid tunnelling.
   bool ccd = true;
+
+  // Every field: the parameters a set's manifest records (scenes/json_archive.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(SB_NVP(time_step_s));
+    a->Visit(SB_NVP(solver_iterations));
+    a->Visit(SB_NVP(collision_margin_m));
+    a->Visit(SB_NVP(split_impulse));
+    a->Visit(SB_NVP(split_impulse_threshold_m));
+    a->Visit(SB_NVP(erp));
+    a->Visit(SB_NVP(erp2));
+    a->Visit(SB_NVP(rolling_friction_m));
+    a->Visit(SB_NVP(spinning_friction_m));
+    a->Visit(SB_NVP(friction_anchors));
+    a->Visit(SB_NVP(ccd));
+  }
 };
 
 // One simulated scene. Objects may be left out (removal runs); their body is then null.

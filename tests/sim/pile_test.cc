@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "scenes/json_archive.h"
 #include "scenes/scene_io.h"
 #include "sim/heap.h"
 
@@ -134,6 +135,34 @@ TEST(PileTest, ValidateNamesField) {
         std::string::npos)
         << e.what();
   }
+}
+
+// The manifest's parameters: every recorded field of the pile, heap, ground-truth and world
+// options, read back equal (the one Serialize list drives both directions).
+TEST(PileOptionsJsonTest, ParametersRoundTrip) {
+  PileOptions o;
+  o.family = FamilyChoice::kMixed;
+  o.max_objects = 19;
+  o.heap.fill = 1.7;
+  o.heap.rest_rounds = 5;
+  o.gt.quiet_deg = 0.75;
+  o.gt.early_end = false;
+  o.gt.world.solver_iterations = 80;
+  o.gt.world.erp2 = 0.6;
+  const nlohmann::json j = nlohmann::json::parse(PileOptionsJson(o));
+  EXPECT_EQ(j["family"], "mixed");
+  EXPECT_EQ(j["heap"]["rest_rounds"], 5);
+  EXPECT_EQ(j["groundtruth"]["early_end"], false);
+  EXPECT_EQ(j["world"]["solver_iterations"], 80);
+  EXPECT_FALSE(j["groundtruth"].contains("world"));  // the world is recorded beside it
+  const PileOptions back = FromJson<PileOptions>(j, "manifest.json: parameters");
+  EXPECT_EQ(PileOptionsJson(back), PileOptionsJson(o));
+  EXPECT_EQ(back.family, FamilyChoice::kMixed);
+  EXPECT_EQ(back.heap.fill, 1.7);
+  EXPECT_EQ(back.gt.world.erp2, 0.6);
+  nlohmann::json bad = j;
+  bad["heap"]["fill"] = "full";
+  EXPECT_THROW(FromJson<PileOptions>(bad, "manifest.json: parameters"), InputError);
 }
 
 }  // namespace
