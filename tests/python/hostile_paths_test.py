@@ -6,7 +6,6 @@ import contextlib
 import os
 import shutil
 import threading
-import time
 
 import pytest
 
@@ -16,7 +15,8 @@ import supportbench as sb
 @contextlib.contextmanager
 def _unblocked_after(fifo, seconds=10):
     """A reader blocked on `fifo` (the bug under test) is released after `seconds` by a writer
-    that opens and closes it, so a regression fails the time check instead of hanging."""
+    that opens and closes it: it then reads an empty file, whose error is not the refusal the
+    test matches, so a regression fails instead of hanging."""
 
     def release():
         with contextlib.suppress(OSError):
@@ -65,21 +65,17 @@ def test_views_refuse_a_depth_png_that_is_not_a_regular_file(generated_set, tmp_
                        (lambda: os.mkfifo(depth), "FIFO")):
         depth.unlink()
         make()
-        start = time.monotonic()
         with _unblocked_after(depth), pytest.raises(ValueError, match=f"{depth}: is a {what}"):
             sb.read_views(scene_dir)
-        assert time.monotonic() - start < 5
 
 
 def test_read_table_refuses_special_files_at_once(tmp_path):
     fifo = tmp_path / "table.json"
     os.mkfifo(fifo)
-    start = time.monotonic()
     with _unblocked_after(fifo), pytest.raises(ValueError, match=f"cannot read {fifo}: is a FIFO"):
         sb.read_table(fifo)
     with pytest.raises(ValueError, match="cannot read /dev/zero: is a character device"):
         sb.read_table("/dev/zero")
-    assert time.monotonic() - start < 5
     text = tmp_path / "nul.json"
     text.write_bytes(b'{"format": "supportbench.table"}\0 garbage')
     with pytest.raises(ValueError, match="contains a NUL byte at byte 32"):

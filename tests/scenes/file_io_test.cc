@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -231,20 +230,20 @@ bool MakeSocketFile(const std::string& path) {
   return ok;
 }
 
-// A FIFO with no writer, /dev/zero and a symlink to it are refused at once (no block, no
-// endless read), naming the path and what it is.
+// A FIFO with no writer, /dev/zero and a symlink to it are refused at once, naming the path
+// and what it is: the kind of file is checked before any open (a blocking open or an endless
+// read would hang here, which ctest's --timeout reports; a read that stopped at the size cap
+// would throw another message).
 TEST_F(FileIoTest, ReadRefusesSpecialFilesWithoutBlocking) {
   const std::string fifo = (dir_ / "fifo.json").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const std::string link = (dir_ / "zero.json").string();
   fs::create_symlink("/dev/zero", link);
-  const auto start = std::chrono::steady_clock::now();
   EXPECT_THROWS_WITH(ReadTextFile(fifo), InputError, fifo, "is a FIFO", "only regular files");
   EXPECT_THROWS_WITH(ReadTextFile("/dev/zero"), InputError, "/dev/zero", "a character device");
   EXPECT_THROWS_WITH(ReadSceneFile(link), InputError, link, "a character device");
   EXPECT_THROWS_WITH(ReadBinaryFile(link), InputError, link, "a character device");
   EXPECT_THROWS_WITH(ReadFileHead(fifo, 24), InputError, fifo, "is a FIFO");
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 
 // A file larger than the cap is refused before it is read (a sparse file: no disk used).

@@ -7,7 +7,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -83,7 +82,9 @@ TEST(ImageIoTest, NotAPngNamesTheFile) {
 }
 
 // A depth PNG that is a symlink to /dev/zero, or a FIFO with no writer, is refused at once
-// naming the file; a PNG file much larger than its header explains is refused unread.
+// naming the file and its kind, checked before any open (a blocking open or an endless read
+// would hang here, which ctest's --timeout reports); a PNG file much larger than its header
+// explains is refused unread.
 TEST(ImageIoTest, SpecialAndOversizedFilesAreRefused) {
   namespace fs = std::filesystem;
   const fs::path dir =
@@ -94,12 +95,10 @@ TEST(ImageIoTest, SpecialAndOversizedFilesAreRefused) {
   fs::create_symlink("/dev/zero", zero);
   const std::string fifo = (dir / "fifo.png").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const auto start = std::chrono::steady_clock::now();
   EXPECT_THROWS_WITH(ReadDepthPng(zero), InputError, zero, "a character device");
   EXPECT_THROWS_WITH(ReadLabelPng(fifo), InputError, fifo, "a FIFO");
   EXPECT_THROWS_WITH(ReadCameraJson(fifo), InputError, fifo, "a FIFO");
   EXPECT_THROWS_WITH(ReadCloudPcd(zero), InputError, zero, "a character device");
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 
   // 8 x 6 pixels explain about 100 bytes; 2 MiB of trailing bytes are refused unread.
   const std::string png = EncodePng16(Ramp(8, 6));

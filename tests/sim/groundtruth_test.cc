@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <set>
 #include <string>
 #include <utility>
@@ -143,6 +144,25 @@ TEST(GroundTruthTest, NotAtRest) {
   EXPECT_NE(message.find(": C (moved "), std::string::npos) << message;
   EXPECT_NE(message.find(" mm, turned "), std::string::npos) << message;
   EXPECT_EQ(message.find(", B"), std::string::npos) << message;
+}
+
+// A large scene that is not at rest costs the rest check alone: one run, not one per object
+// (counted through on_run_done). 40 boxes 5 cm above the table: more than the 32 objects past
+// which the rest check runs first.
+TEST(GroundTruthTest, ALargeSceneNotAtRestTakesOneRun) {
+  Scene s;
+  s.objects = {testing::MakeTable(3.0, 3.0)};
+  for (int k = 0; k < 40; ++k) {
+    s.objects.push_back(testing::MakeBox("b" + std::to_string(k), 0.05, 0.05, 0.05,
+                                         0.3 * (k % 8) - 1.05, 0.3 * (k / 8) - 0.6, 0.075, 0.2));
+  }
+  GroundTruthOptions options = Fast();
+  options.t_gt_s = 0.5;
+  std::atomic<int> runs{0};
+  const GroundTruth gt = ComputeGroundTruth(s, options, [&runs] { ++runs; });
+  EXPECT_EQ(runs.load(), 1);
+  EXPECT_EQ(gt.not_at_rest.size(), 40u);
+  EXPECT_TRUE(gt.removals.empty());
 }
 
 // Rest forces: the table carries the whole stack's weight, B carries C's.

@@ -5,7 +5,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -136,8 +135,10 @@ TEST(HostileCli, UnwritableOutputPathsExitTwo) {
 
 // The symlink loop in a set folder: tests/tools/hostile_paths_test.cc (exit 2 naming it).
 
-// Thousands of objects that are not at rest: the rest check comes first, so the answer
-// (exit 2 naming the objects) takes one run, not one per object.
+// Thousands of objects that are not at rest: exit 2 naming the objects, from the rest check
+// alone (the details file, written even then, holds that run and no removal). That the rest
+// check runs first, so that the answer costs one run and not one per object, is counted in
+// tests/sim/groundtruth_test.cc (ALargeSceneNotAtRestTakesOneRun); a hang is ctest's timeout.
 TEST(HostileCli, LargeSceneNotAtRestFailsFast) {
   nlohmann::json doc = {{"format", "supportbench.scene"}, {"version", 1}, {"name", "rain"}};
   doc["objects"] = nlohmann::json::array();
@@ -152,13 +153,20 @@ TEST(HostileCli, LargeSceneNotAtRestFailsFast) {
                               {"position", {-9.5 + 0.4 * (i % 48), -9.5 + 0.4 * (i / 48), 0.5}},
                               {"orientation_wxyz", {1, 0, 0, 0}}});
   }
-  const std::string path = TempFolder("rain") + "/rain.json";
+  const std::string dir = TempFolder("rain");
+  const std::string path = dir + "/rain.json", details = dir + "/details.json";
   WriteFileAtomic(path, doc.dump());
-  const auto start = std::chrono::steady_clock::now();
-  const auto r = RunCli("groundtruth " + path + " --t-gt 0.5 --threads 1");
+  const auto r = RunCli("groundtruth " + path + " --t-gt 0.5 --threads 1 --details " + details);
   EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 500);
-  EXPECT_THAT(r.err, HasSubstr("scene is not at rest"));
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
+  EXPECT_THAT(r.err, HasSubstr(path + ": scene is not at rest"));
+  EXPECT_THAT(r.err, HasSubstr(": b0 (moved "));
+  EXPECT_TRUE(r.out.empty());
+  // Every box fell in the one rest-check run of 0.5 s; no removal ran.
+  const nlohmann::json d = nlohmann::json::parse(testing::Slurp(details));
+  EXPECT_EQ(d.at("at_rest"), false);
+  EXPECT_EQ(d.at("not_at_rest").size(), 2000u);
+  EXPECT_NEAR(d.at("rest_check").at("simulated_s").get<double>(), 0.5, 1e-9);
+  EXPECT_EQ(d.at("removals"), nlohmann::json::array());
 }
 
 }  // namespace

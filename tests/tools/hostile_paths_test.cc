@@ -14,7 +14,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -128,13 +127,11 @@ TEST(HostilePaths, DefaultSetPathThatIsNotASetIsRefused) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.path);
-    const auto start = std::chrono::steady_clock::now();
     const auto r = RunSb("table --robot off", "SUPPORTBENCH_DEFAULT_SET=" + c.path);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_THAT(r.err, HasSubstr("SUPPORTBENCH_DEFAULT_SET "));
     EXPECT_THAT(r.err, HasSubstr(c.message));
     EXPECT_THAT(r.err, Not(HasSubstr("internal error")));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
   }
   EXPECT_EQ(Snapshot(dir), before);
 }
@@ -242,7 +239,9 @@ TEST(HostilePaths, OutputFlagsNeverReplaceSpecialFiles) {
 // ---- Item 4: endless inputs ----
 
 // /dev/zero, a FIFO with no writer and a depth PNG that links to /dev/zero are exit 2 naming
-// the file, at once: never a hang and never a read of gigabytes.
+// the file, at once: never a hang (RunSb's kill would end it with exit 137) and never a read
+// of gigabytes (the message names the kind of file, which only the check before any read
+// gives).
 TEST(HostilePaths, EndlessInputsAreRefusedAtOnce) {
   const std::string dir = TempFolder("endless");
   const std::string fifo = dir + "/scene_fifo.json";
@@ -265,12 +264,10 @@ TEST(HostilePaths, EndlessInputsAreRefusedAtOnce) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.args);
-    const auto start = std::chrono::steady_clock::now();
     const auto r = RunSb(c.args, "", 20);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_THAT(r.err, HasSubstr(c.path + ": " + c.what));
     EXPECT_THAT(r.err, HasSubstr("only regular files are read"));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
   }
   EXPECT_FALSE(fs::exists(dir + "/settled.json"));
   EXPECT_FALSE(fs::exists(views + "/perceived_scene.json"));
@@ -313,14 +310,12 @@ TEST(HostilePaths, SymlinkLoopInASetFolder) {
   for (const std::string& folder : {set, whole}) {
     for (const std::string& command : std::vector<std::string>{"table ", "report ", "perceive "}) {
       SCOPED_TRACE(command + folder);
-      const auto start = std::chrono::steady_clock::now();
       const auto r =
           RunSb(command + folder + " --threads 1" + (command == "perceive " ? "" : " --robot off"),
                 "", 60);
       EXPECT_EQ(r.exit_code, 2) << r.err;
       EXPECT_THAT(r.err, HasSubstr(folder + "/scenes"));
       EXPECT_THAT(r.err, Not(HasSubstr("internal error")));
-      EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
     }
   }
 }
