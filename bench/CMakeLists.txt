@@ -26,7 +26,6 @@ if(SUPPORTBENCH_BUILD_BENCH)
   foreach(src ${perf_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
-    target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/ fixtures
     target_link_libraries(bench_${name} PRIVATE supportbench_bench_views benchmark::benchmark
       nlohmann_json::nlohmann_json)
   endforeach()

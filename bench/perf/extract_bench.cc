@@ -9,14 +9,14 @@
 #include <cstdio>
 #include <random>
 
+#include "bench/perf/fixtures.h"
 #include "core/extractor.h"
 #include "scenes/scene_io.h"
-#include "tests/core/test_scenes.h"
 
 namespace supportbench {
 namespace {
 
-using testing::MakeObject;
+using perf::MakeObject;
 
 // A pile of 19 mixed objects on a table: three layers of boxes, cylinders and spheres
 // resting on each other with small gaps and overlaps, as perception would give.

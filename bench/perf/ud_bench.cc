@@ -7,15 +7,15 @@
 #include <cmath>
 #include <vector>
 
+#include "bench/perf/fixtures.h"
 #include "core/ud.h"
-#include "tests/core/test_scenes.h"
 
 namespace supportbench {
 namespace {
 
 void BM_IntersectWith64Gons(benchmark::State& state) {
-  const Polygon2 a = testing::RegularPolygon(0, 0, 0.1, 64);
-  const std::vector<Polygon2> others{testing::RegularPolygon(0.07, 0.02, 0.08, 64, 0.3)};
+  const Polygon2 a = perf::RegularPolygon(0, 0, 0.1, 64);
+  const std::vector<Polygon2> others{perf::RegularPolygon(0.07, 0.02, 0.08, 64, 0.3)};
   for (auto _ : state) benchmark::DoNotOptimize(IntersectWith(a, others));
 }
 BENCHMARK(BM_IntersectWith64Gons)->Unit(benchmark::kMicrosecond);

@@ -13,6 +13,12 @@ set(SB_LAYER_PROBES
   "supportbench_robot|robot/safe_manipulation.h|bench/scoring.h,perception/perceive.h"
   "supportbench_bench|bench/scoring.h|perception/perceive.h,tools/supportbench/command.h"
   "supportbench_bench_views|bench/views.h|tools/supportbench/command.h")
+# The benchmarks (bench/perf, when built) take their fixtures from bench/perf/fixtures.h, never
+# from tests/.
+if(TARGET bench_extract_bench)
+  list(APPEND SB_LAYER_PROBES
+    "bench_extract_bench|bench/perf/fixtures.h|tests/core/test_scenes.h,tools/supportbench/command.h")
+endif()
 # The compiler's own include directories: left out, as CMake leaves them out of compile lines
 # (-I/usr/include would break libstdc++'s #include_next).
 string(REPLACE ";" "," implicit "${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}")
