@@ -191,16 +191,27 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
   const Eigen::Isometry3d X_WO = sim_.X_WB(index);
   g.p_OG = X_WO.inverse() * X_WP.translation();
   g.R_PO = X_WP.linear().transpose() * X_WO.linear();
-  // Stiffness and damping, capped by S's mass and smallest principal inertia.
+  // Stiffness and damping, capped so the explicit springs stay stable at the time step. The
+  // force acts at the grip point, off S's centre of mass (r: from it to the grip point), so it
+  // also turns S: a light S gripped far from its centre moves there as a much lighter body,
+  // 1 / m_eff = 1 / m + |r|^2 / I_min at most, and S's turning feels both springs,
+  // k r^2 + k_rot against I_min. Both springs are scaled down together until each of these
+  // stays within kStableSpringFactor (k dt^2 / mass); the dampings follow from them.
   btRigidBody* body = sim_.body(index);
   const double dt = options_.world.time_step_s;
   const double m = 1.0 / body->getInvMass();
   const btVector3 inv_I = body->getInvInertiaDiagLocal();
   const double I_min = 1.0 / std::max({inv_I.x(), inv_I.y(), inv_I.z()});
-  g.k_N_per_m = std::min(kGripStiffness_N_per_m, kStableSpringFactor * m / (dt * dt));
-  g.c_Ns_per_m = 2 * kGripDampingRatio * std::sqrt(g.k_N_per_m * m);
-  g.k_Nm_per_rad = std::min(kGripStiffness_N_per_m * kGripRadius_m * kGripRadius_m,
-                            kStableSpringFactor * I_min / (dt * dt));
+  const btVector3 com_W = body->getWorldTransform().getOrigin();
+  const double r_m = (X_WP.translation() - Eigen::Vector3d(com_W.x(), com_W.y(), com_W.z())).norm();
+  const double m_eff = 1.0 / (1.0 / m + r_m * r_m / I_min);
+  const double k = kGripStiffness_N_per_m,
+               k_rot = kGripStiffness_N_per_m * kGripRadius_m * kGripRadius_m;
+  const double a = std::max(k * dt * dt / m_eff, (k * r_m * r_m + k_rot) * dt * dt / I_min);
+  const double scale = std::min(1.0, kStableSpringFactor / a);
+  g.k_N_per_m = scale * k;
+  g.c_Ns_per_m = 2 * kGripDampingRatio * std::sqrt(g.k_N_per_m * m_eff);
+  g.k_Nm_per_rad = scale * k_rot;
   g.c_Nms_per_rad = 2 * kGripDampingRatio * std::sqrt(g.k_Nm_per_rad * I_min);
   g.max_force_N = max_force_N;
   g.max_torque_Nm = max_force_N * kGripRadius_m;

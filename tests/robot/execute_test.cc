@@ -4,8 +4,10 @@
 // gravity (PeakLoadRiseDown_N) only a rise counts.
 #include "robot/execute.h"
 
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -67,25 +69,27 @@ TEST(PeakLoadRiseDown, OnlyARiseAlongGravityCounts) {
   EXPECT_EQ(PeakLoadRiseDown_N(DownSteps(50, 10, 6.0, 9.0), 50, 11, 101), 0.0);
 }
 
-// A scene of one 0.1 kg, 4 cm cube whose face lies gap_m in front of the left palm of the
-// robot at rest (q = 0), and the run, with the cube grasped by that palm.
+// A scene of one cube (edge edge_m, mass_kg) whose face lies gap_m in front of the left palm
+// of the robot at rest (q = 0), its centre offset_P (palm frame, in the palm plane) from the
+// palm's normal, and the run, with the cube grasped by that palm.
 struct GraspedCube {
   Scene scene;
   std::unique_ptr<supportbench::Run> run;  // qualified: gtest's Test::Run shadows it
 };
-GraspedCube GraspCubeAt(double gap_m) {
+GraspedCube GraspCubeAt(double gap_m, double edge_m = 0.04, double mass_kg = 0.1,
+                        const Eigen::Vector3d& offset_P = Eigen::Vector3d::Zero()) {
   GraspedCube g;
   const ManipulationOptions options;
   Object cube;
   cube.id = "cube";
-  cube.shape = Box{Eigen::Vector3d::Constant(0.04)};
-  cube.mass_kg = 0.1;
+  cube.shape = Box{Eigen::Vector3d::Constant(edge_m)};
+  cube.mass_kg = mass_kg;
   g.scene.objects.push_back(cube);
   {
     supportbench::Run probe(g.scene, options);
     probe.Reset(probe.robot().JointPositions());
     const Eigen::Isometry3d X_WP = probe.robot().PalmPose(Hand::kLeft);
-    g.scene.objects[0].position_WB = X_WP * Eigen::Vector3d(0, 0, gap_m + 0.02);
+    g.scene.objects[0].position_WB = X_WP * (offset_P + Eigen::Vector3d(0, 0, gap_m + edge_m / 2));
     g.scene.objects[0].orientation_WB = Eigen::Quaterniond(X_WP.linear());
   }
   g.run = std::make_unique<supportbench::Run>(g.scene, options);
@@ -112,6 +116,29 @@ TEST(Grasp, HoldsWhatThePalmClosedOnAndReleasesWhatItCannotReach) {
   EXPECT_TRUE(far.run->released());
   // Free fall for 0.5 s: 1.2 m.
   EXPECT_LT(far.run->sim().X_WB(0).translation().z(), far.scene.objects[0].position_WB.z() - 1.0);
+}
+
+// The grip's spring acts at the grip point, off S's centre of mass: a light S held far from
+// its centre moves there as a much lighter body (0.03 kg, 4.7 cm cube held 3.9 cm from its
+// centre: 0.005 kg, as 000003's cube02 was by a palm beside it). Its stiffness and damping are
+// capped by that effective mass, so the explicit spring stays stable: the cube hangs in the
+// grip, slow, and is still held after 1 s. (Capped by the cube's mass alone, the damping
+// overshot: the force flipped sign every step, grew to the 24 N limit within 5 steps, the
+// grip slipped 8.7 cm, let go, and the cube left at 1.1 m/s sideways and 3.9 m/s up.)
+TEST(Grasp, ALightObjectHeldOffItsCentreStaysInTheGrip) {
+  GraspedCube g = GraspCubeAt(0.001, 0.047, 0.03, Eigen::Vector3d(0, 0.03, 0));
+  double top_speed_mps = 0;
+  for (int k = 0; k < 24; ++k) {
+    g.run->Hold(1.0 / 24);
+    const btVector3 v = g.run->sim().body(0)->getLinearVelocity();
+    top_speed_mps = std::max(top_speed_mps, static_cast<double>(v.length()));
+  }
+  EXPECT_EQ(g.run->grasped(), 0);
+  EXPECT_FALSE(g.run->released());
+  EXPECT_LT(g.run->grasp_slip_m(), 0.005);
+  EXPECT_LT(top_speed_mps, 0.3);
+  // Measured 5.7 mm (the grip's sag and the arm settling), 0.16 m/s at most.
+  EXPECT_LT((g.run->sim().X_WB(0).translation() - g.scene.objects[0].position_WB).norm(), 0.015);
 }
 
 }  // namespace
