@@ -271,6 +271,29 @@ std::optional<SecurePose> OnTop(const Object& S, double finger_yaw_rad,
   return top;
 }
 
+std::vector<SecurePose> TopGraspOffsets(const Object& S, double finger_yaw_rad,
+                                        const ManipulationOptions& options) {
+  std::vector<SecurePose> out;
+  const Box* box = std::get_if<Box>(&S.shape);
+  if (!box) return out;
+  const SecurePose centre = TopGrasp(S, finger_yaw_rad, options);
+  const Eigen::Vector3d n_W = -centre.X_WP.linear().col(2);
+  const Eigen::Matrix3d R_WB = S.orientation_WB.toRotationMatrix();
+  for (int i = 0; i < 3; ++i) {
+    // The face's two in-plane axes (the third is its normal).
+    if (std::abs(R_WB.col(i).dot(n_W)) > 0.5) continue;
+    for (double sign : {1.0, -1.0}) {
+      SecurePose p = centre;
+      const Eigen::Vector3d shift = sign * box->size[i] / 4 * R_WB.col(i);
+      p.X_WP.translation() += shift;
+      for (Eigen::Vector3d& a : p.approaches_W) a += shift;
+      p.how = "on top, off centre";
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options) {
   const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
@@ -303,6 +326,19 @@ std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, in
     out.push_back(rule);
     for (SecurePose& p : alternatives) {
       if (p.how != rule.how) out.push_back(WithGrasp(std::move(p), secured, options));
+    }
+  }
+  // For reach, after all of those: on S's top face off its centre (where T or a neighbour
+  // may stand on the centre), then beside S on its other three sides.
+  for (double yaw : yaws_rad) {
+    for (SecurePose& p : TopGraspOffsets(S, yaw, options)) {
+      out.push_back(WithGrasp(std::move(p), secured, options));
+    }
+  }
+  const Vec2 u_perp(-a.u.y(), a.u.x());
+  for (double yaw : yaws_rad) {
+    for (const Vec2& side : {Vec2(-a.u), u_perp, Vec2(-u_perp)}) {
+      out.push_back(WithGrasp(Beside(S, side, yaw, options), secured, options));
     }
   }
   return out;

@@ -95,6 +95,12 @@ SecurePose TopGrasp(const Object& S, double finger_yaw_rad, const ManipulationOp
 std::optional<SecurePose> OnTop(const Object& S, double finger_yaw_rad,
                                 const ManipulationOptions& options);
 
+// TopGrasp moved within S's top face by a quarter of S's extent along each of the face's two
+// axes, either way (4 poses, "on top, off centre"; none for a cylinder or sphere): a grasp of
+// S's top where T or a neighbour covers its centre.
+std::vector<SecurePose> TopGraspOffsets(const Object& S, double finger_yaw_rad,
+                                        const ManipulationOptions& options);
+
 // CalculateSecurePose: OnTop when S leans, else UnderOverhang when there is room, else Beside
 // on the tip side; the grasp pose and S's index filled in.
 // `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W).
@@ -104,7 +110,9 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
 // The securing poses the Plan stage tries, per finger yaw in order: the rule's pose
 // (CalculateSecurePose), then, for reach, the other grasps of S that differ from it: palm
 // down on its top (TopGrasp), under the overhang (when there is room), beside it on the tip
-// side. Grasp poses and S's index filled in.
+// side. After those of every yaw, for reach: on top off centre (TopGraspOffsets) at every
+// yaw, then beside S on its other three sides (away from the tip side and across it) at
+// every yaw. Grasp poses and S's index filled in.
 std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, int target, Hand hand,
                                              const std::vector<double>& yaws_rad,
                                              const ManipulationOptions& options);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <variant>
 
 #include "robot/manipulation_geometry.h"
 #include "robot/safe_manipulation.h"
@@ -155,17 +157,18 @@ TEST(SecurePose, BesideKeepsTheTurnedHandOffTheTable) {
 }
 
 // The Plan stage's candidates per yaw: the rule's pose first (under A's overhang), then the
-// other grasps (on top, beside), each with its grasp pose.
+// other grasps (on top, beside), each with its grasp pose; after those of both yaws, the
+// level board's top off centre (4 per yaw) and beside it on its other three sides.
 TEST(SecurePose, CandidatesPutTheRuleFirst) {
   const Scene scene = Bundled("vl_counterweight");
   const ManipulationOptions options;
   const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
   const std::vector<SecurePose> c =
       SecurePoseCandidates(scene, A, B, Hand::kLeft, {0.0, 0.5}, options);
-  ASSERT_EQ(c.size(), 6u);
+  ASSERT_EQ(c.size(), 6u + 8u + 6u);
   const char* kinds[] = {"under the overhang", "on top", "beside"};
   for (std::size_t i = 0; i < c.size(); ++i) {
-    EXPECT_EQ(c[i].how, kinds[i % 3]) << i;
+    EXPECT_EQ(c[i].how, i < 6 ? kinds[i % 3] : i < 14 ? "on top, off centre" : "beside") << i;
     EXPECT_EQ(c[i].secured, A);
     const double closed =
         (c[i].X_WP_grasp.translation() - c[i].X_WP.translation()).dot(c[i].X_WP.linear().col(2));
@@ -174,6 +177,18 @@ TEST(SecurePose, CandidatesPutTheRuleFirst) {
   // On top of the level board A: palm down, secure_gap_m above its top face.
   EXPECT_NEAR(c[1].X_WP.linear().col(2).z(), -1.0, 1e-9);
   EXPECT_NEAR(c[1].X_WP.translation().z(), MaxZTop(scene.objects[A]) + options.secure_gap_m, 1e-9);
+  // Off centre: the same height and palm, a quarter of A's length or width from the centre.
+  const Eigen::Vector3d size = std::get<Box>(scene.objects[A].shape).size;
+  for (std::size_t i = 6; i < 14; ++i) {
+    EXPECT_NEAR(c[i].X_WP.translation().z(), c[1].X_WP.translation().z(), 1e-9) << i;
+    const double off = (c[i].X_WP.translation() - c[1].X_WP.translation()).norm();
+    EXPECT_TRUE(std::abs(off - size.x() / 4) < 1e-9 || std::abs(off - size.y() / 4) < 1e-9) << i;
+  }
+  // Beside on the other sides: the palm faces A from -u, +u_perp, -u_perp (u: c[2]'s side).
+  const Eigen::Vector3d n_u = c[2].X_WP.linear().col(2);
+  EXPECT_NEAR(c[14].X_WP.linear().col(2).dot(n_u), -1.0, 1e-9);
+  EXPECT_NEAR(c[15].X_WP.linear().col(2).dot(n_u), 0.0, 1e-9);
+  EXPECT_NEAR(c[16].X_WP.linear().col(2).dot(n_u), 0.0, 1e-9);
 }
 
 TEST(SecurePose, ConfigThrowsNamingTheField) {
