@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -71,6 +72,21 @@ struct Object {
   // Pose of the body in the world.
   Eigen::Isometry3d X_WB() const;
 };
+
+// An object of `shape` at p_WB turned by q_WB (normalized); a dynamic one gets the default
+// density's mass, a static one none. For scenes built in code (tests, benchmarks, examples).
+inline Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_WB,
+                         const Eigen::Quaterniond& q_WB = Eigen::Quaterniond::Identity(),
+                         bool is_static = false) {
+  Object o;
+  o.id = id;
+  o.shape = std::move(shape);
+  o.position_WB = p_WB;
+  o.orientation_WB = q_WB.normalized();
+  o.is_static = is_static;
+  o.mass_kg = is_static ? 0.0 : kDefaultDensity * ShapeVolume(o.shape);
+  return o;
+}
 
 // A scene: objects resting under gravity. Immutable description; simulators copy it.
 struct Scene {

@@ -13,20 +13,7 @@
 
 namespace supportbench::perf {
 
-// An object at p_WB with orientation q_WB (normalized); dynamic objects get the default
-// density's mass, static ones none.
-inline Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_WB,
-                         const Eigen::Quaterniond& q_WB = Eigen::Quaterniond::Identity(),
-                         bool is_static = false) {
-  Object o;
-  o.id = id;
-  o.shape = shape;
-  o.position_WB = p_WB;
-  o.orientation_WB = q_WB.normalized();
-  o.is_static = is_static;
-  o.mass_kg = is_static ? 0.0 : kDefaultDensity * ShapeVolume(shape);
-  return o;
-}
+using ::supportbench::MakeObject;  // core/geometry.h
 
 // A regular n-gon of radius r about (cx, cy), counter-clockwise, its first vertex at angle
 // phase (rad).

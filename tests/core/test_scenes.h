@@ -10,18 +10,7 @@
 
 namespace supportbench::testing {
 
-inline Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p_WB,
-                         const Eigen::Quaterniond& q_WB = Eigen::Quaterniond::Identity(),
-                         bool is_static = false) {
-  Object o;
-  o.id = id;
-  o.shape = shape;
-  o.position_WB = p_WB;
-  o.orientation_WB = q_WB.normalized();
-  o.is_static = is_static;
-  o.mass_kg = is_static ? 0.0 : kDefaultDensity * ShapeVolume(shape);
-  return o;
-}
+using ::supportbench::MakeObject;  // core/geometry.h
 
 inline Object MakeBox(const std::string& id, const Eigen::Vector3d& size,
                       const Eigen::Vector3d& p_WB,

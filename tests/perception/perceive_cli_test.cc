@@ -16,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunCli;
 
-Object MakeObject(const std::string& id, Shape shape, const Eigen::Vector3d& p) {
+// An object of 0.4 kg at p.
+Object TestObject(const std::string& id, Shape shape, const Eigen::Vector3d& p) {
   Object o;
   o.id = id;
   o.shape = shape;
@@ -35,12 +36,12 @@ std::string SceneDir() {
     fs::remove_all(d);
     Scene s;
     s.name = "cli_pile";
-    Object table = MakeObject("table", Box{{1.0, 1.0, 0.05}}, {0, 0, -0.025});
+    Object table = TestObject("table", Box{{1.0, 1.0, 0.05}}, {0, 0, -0.025});
     table.is_static = true;
     table.mass_kg = 0;
-    s.objects = {table, MakeObject("box", Box{{0.12, 0.1, 0.06}}, {0, 0, 0.03}),
-                 MakeObject("can", Cylinder{0.03, 0.08}, {0.01, 0.0, 0.1}),
-                 MakeObject("ball", Sphere{0.04}, {0.2, 0.1, 0.04})};
+    s.objects = {table, TestObject("box", Box{{0.12, 0.1, 0.06}}, {0, 0, 0.03}),
+                 TestObject("can", Cylinder{0.03, 0.08}, {0.01, 0.0, 0.1}),
+                 TestObject("ball", Sphere{0.04}, {0.2, 0.1, 0.04})};
     RenderOptions options;
     options.sensor.seed = 3;
     WriteRenderedViews(s, options, d.string());
