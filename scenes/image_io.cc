@@ -211,6 +211,15 @@ std::string EncodePngRgb8(int width, int height, const std::vector<std::uint8_t>
   return EncodePng(width, height, 8, PNG_COLOR_TYPE_RGB, rgb, 3 * static_cast<std::size_t>(width));
 }
 
+std::string EncodePngGray8(int width, int height, const std::vector<std::uint8_t>& gray) {
+  if (width <= 0 || height <= 0 || gray.size() != static_cast<std::size_t>(width) * height) {
+    throw std::invalid_argument("png: 8-bit gray image of " + std::to_string(width) + "x" +
+                                std::to_string(height) + " holds " + std::to_string(gray.size()) +
+                                " bytes");
+  }
+  return EncodePng(width, height, 8, PNG_COLOR_TYPE_GRAY, gray, static_cast<std::size_t>(width));
+}
+
 // A PNG file is read only as far as its header's size can explain: the raw rows (a filter
 // byte each) plus 1/64 for deflate's and the chunks' overhead, plus 1 MiB for other chunks.
 // A file whose first 24 bytes are no PNG header may hold 1 MiB (it is refused when decoded).

@@ -53,6 +53,8 @@ struct RenderedViews {
 // PNG encoding to memory (libpng). Throws std::runtime_error on encoder failure.
 std::string EncodePng16(const Image16& image);
 std::string EncodePngRgb8(int width, int height, const std::vector<std::uint8_t>& rgb);
+// 8-bit single-channel (BOP's mask/ and mask_visib/ images: 255 inside, 0 outside).
+std::string EncodePngGray8(int width, int height, const std::vector<std::uint8_t>& gray);
 // Reads a 16-bit single-channel PNG; `what` ("depth", "label") appears in errors.
 // Throws InputError for a missing/unreadable file, a non-PNG, or another bit depth/format.
 Image16 ReadPng16(const std::string& path, const std::string& what);

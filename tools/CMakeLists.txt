@@ -45,7 +45,7 @@ target_link_libraries(supportbench_sim_cli PRIVATE supportbench_cli_core support
 # The commands only the full binary carries; the Python bindings run them in-process too
 # (python/cli_module.cc).
 add_library(supportbench_cli_full OBJECT ${cli}/render.cc ${cli}/perceive.cc ${cli}/replay.cc
-  ${cli}/report.cc)
+  ${cli}/report.cc ${cli}/export.cc)
 target_link_libraries(supportbench_cli_full PUBLIC supportbench_cli supportbench_bench_views)
 
 add_executable(supportbench_full ${cli}/main_full.cc)

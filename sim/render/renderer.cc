@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/overloaded.h"
+#include "scenes/mesh.h"
 
 namespace supportbench {
 
@@ -119,14 +119,15 @@ void CheckGl(const char* where) {
   }
 }
 
-// Appends a triangle mesh of one object, tessellated in its body frame and posed in W.
+// Appends the mesh of one object (scenes/mesh.h), tessellated in its body frame and posed in W.
 void AppendObject(const Object& object, std::uint32_t label, const Eigen::Vector3f& color,
                   std::vector<Vertex>* vertices, std::vector<std::uint32_t>* indices) {
   const Eigen::Isometry3d X_WB = object.X_WB();
-  const std::uint32_t base = static_cast<std::uint32_t>(vertices->size());
-  auto add_vertex = [&](const Eigen::Vector3d& p_B, const Eigen::Vector3d& n_B) {
-    const Eigen::Vector3d p_W = X_WB * p_B;
-    const Eigen::Vector3d n_W = X_WB.linear() * n_B;
+  const auto base = static_cast<std::uint32_t>(vertices->size());
+  const TriangleMesh mesh = TessellateShape(object.shape);
+  for (std::size_t k = 0; k < mesh.p_B.size(); ++k) {
+    const Eigen::Vector3d p_W = X_WB * mesh.p_B[k];
+    const Eigen::Vector3d n_W = X_WB.linear() * mesh.n_B[k];
     Vertex v;
     for (int i = 0; i < 3; ++i) {
       v.p_W[i] = static_cast<float>(p_W[i]);
@@ -135,97 +136,8 @@ void AppendObject(const Object& object, std::uint32_t label, const Eigen::Vector
     }
     v.label = label;
     vertices->push_back(v);
-  };
-  auto add_triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    indices->push_back(base + a);
-    indices->push_back(base + b);
-    indices->push_back(base + c);
-  };
-  std::visit(
-      Overloaded{
-          // Box: six faces of four vertices with the face normal.
-          [&](const Box& box) {
-            const Eigen::Vector3d h = 0.5 * box.size;
-            for (int axis = 0; axis < 3; ++axis) {
-              for (int sign = -1; sign <= 1; sign += 2) {
-                const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-                Eigen::Vector3d n = Eigen::Vector3d::Zero();
-                n[axis] = sign;
-                const std::uint32_t first = static_cast<std::uint32_t>(vertices->size()) - base;
-                const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-                for (const auto& c : corners) {
-                  Eigen::Vector3d p;
-                  p[axis] = sign * h[axis];
-                  p[a1] = c[0] * h[a1];
-                  p[a2] = c[1] * h[a2];
-                  add_vertex(p, n);
-                }
-                // Counter-clockwise seen from outside (the culling convention).
-                if (sign > 0) {
-                  add_triangle(first, first + 1, first + 2);
-                  add_triangle(first, first + 2, first + 3);
-                } else {
-                  add_triangle(first, first + 2, first + 1);
-                  add_triangle(first, first + 3, first + 2);
-                }
-              }
-            }
-          },
-          // Cylinder: smooth side of kRoundSegments quads, two flat fan caps.
-          [&](const Cylinder& cyl) {
-            const int S = kRoundSegments;
-            const double hz = 0.5 * cyl.height;
-            for (int s = 0; s <= S; ++s) {
-              const double phi = 2 * M_PI * s / S;
-              const Eigen::Vector3d n(std::cos(phi), std::sin(phi), 0);
-              add_vertex(Eigen::Vector3d(cyl.radius * n.x(), cyl.radius * n.y(), -hz), n);
-              add_vertex(Eigen::Vector3d(cyl.radius * n.x(), cyl.radius * n.y(), hz), n);
-            }
-            for (int s = 0; s < S; ++s) {
-              const std::uint32_t b0 = 2 * s, t0 = 2 * s + 1, b1 = 2 * s + 2, t1 = 2 * s + 3;
-              add_triangle(b0, b1, t1);
-              add_triangle(b0, t1, t0);
-            }
-            for (int sign = -1; sign <= 1; sign += 2) {
-              const Eigen::Vector3d n(0, 0, sign);
-              const std::uint32_t centre = static_cast<std::uint32_t>(vertices->size()) - base;
-              add_vertex(Eigen::Vector3d(0, 0, sign * hz), n);
-              for (int s = 0; s <= S; ++s) {
-                const double phi = 2 * M_PI * s / S;
-                add_vertex(Eigen::Vector3d(cyl.radius * std::cos(phi), cyl.radius * std::sin(phi),
-                                           sign * hz),
-                           n);
-              }
-              for (int s = 0; s < S; ++s) {
-                if (sign > 0) {
-                  add_triangle(centre, centre + 1 + s, centre + 2 + s);
-                } else {
-                  add_triangle(centre, centre + 2 + s, centre + 1 + s);
-                }
-              }
-            }
-          },
-          // Sphere: kSphereRings latitude rings by kRoundSegments longitudes, smooth normals.
-          [&](const Sphere& sphere) {
-            const int S = kRoundSegments, R = kSphereRings;
-            for (int r = 0; r <= R; ++r) {
-              const double theta = M_PI * r / R;
-              for (int s = 0; s <= S; ++s) {
-                const double phi = 2 * M_PI * s / S;
-                const Eigen::Vector3d n(std::sin(theta) * std::cos(phi),
-                                        std::sin(theta) * std::sin(phi), std::cos(theta));
-                add_vertex(sphere.radius * n, n);
-              }
-            }
-            for (int r = 0; r < R; ++r) {
-              for (int s = 0; s < S; ++s) {
-                const std::uint32_t a = r * (S + 1) + s, b = a + 1, c = a + (S + 1), d = c + 1;
-                if (r > 0) add_triangle(a, c, b);
-                if (r < R - 1) add_triangle(b, c, d);
-              }
-            }
-          }},
-      object.shape);
+  }
+  for (const std::uint32_t index : mesh.triangles) indices->push_back(base + index);
 }
 
 }  // namespace

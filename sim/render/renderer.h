@@ -14,6 +14,7 @@
 
 #include "core/geometry.h"
 #include "scenes/camera.h"
+#include "scenes/mesh.h"
 
 namespace supportbench {
 
@@ -36,9 +37,7 @@ struct RenderedImages {
   std::vector<std::uint8_t> rgb;     // 8-bit RGB, shaded
 };
 
-// Tessellation of round shapes: segments around the axis (>= 64) and sphere rings.
-inline constexpr int kRoundSegments = 64;
-inline constexpr int kSphereRings = 32;
+// Tessellation of round shapes: kRoundSegments and kSphereRings (scenes/mesh.h).
 
 // Colour of object i (8-bit RGB): distinct hues by the golden ratio; static objects grey.
 Eigen::Vector3d ObjectColor(int index, bool is_static);

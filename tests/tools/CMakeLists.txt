@@ -17,3 +17,13 @@ endforeach()
 add_test(NAME tools_setup_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(tools_setup_test PROPERTIES LABELS tools TIMEOUT 120)
+# `export`: the BOP export of a 3-scene set checked by tools/bop_check.py (an independent
+# reader; numpy and PIL), and the scene exports loaded by Open3D, Assimp and urdfdom's
+# check_urdf (each test skips, naming the Debian package, when its tool is missing).
+if(Python3_EXECUTABLE)
+  add_test(NAME tools_export_cli_test
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(tools_export_cli_test PROPERTIES LABELS tools TIMEOUT 600
+    ENVIRONMENT "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>;SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

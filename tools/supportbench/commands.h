@@ -20,11 +20,12 @@ std::function<int()> RenderSetup(CLI::App& sub, const HeavyLayers& layers);
 std::function<int()> PerceiveSetup(CLI::App& sub, const HeavyLayers& layers);
 std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers);
 std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers);
+std::function<int()> ExportSetup(CLI::App& sub, const HeavyLayers& layers);
 
 // The commands a binary carries; an empty one runs in another binary (routes.h).
 struct CommandSetups {
   CommandSetup extract, groundtruth, generate, settle, render, perceive, manipulate, table, replay,
-      report;
+      report, exports;
 };
 
 // supportbench-core's commands: extract (supportbench::core and scenes only).
@@ -79,6 +80,10 @@ inline std::vector<CommandInfo> Commands(const CommandSetups& setups) {
        setups.replay},
       {"report", "DIR/report.html: tables, precision-recall plots and the worst scenes",
        setups.report},
+      {"export",
+       "A set as a BOP dataset (--format bop), or a scene as PLY, OBJ, URDF or glTF meshes "
+       "with poses",
+       setups.exports},
   };
 }
 

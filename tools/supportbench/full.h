@@ -14,6 +14,7 @@ inline CommandSetups FullSetups() {
   setups.perceive = PerceiveSetup;
   setups.replay = ReplaySetup;
   setups.report = ReportSetup;
+  setups.exports = ExportSetup;
   return setups;
 }
 

@@ -15,7 +15,7 @@
 /* The binary (one of the names above) for a subcommand name; "" (no subcommand, a flag only)
    and unknown names go to supportbench-sim, which prints the help or the usage error. */
 static inline const char* SupportbenchBinaryFor(const char* command) {
-  static const char* const kFullOnly[] = {"render", "perceive", "replay", "report"};
+  static const char* const kFullOnly[] = {"render", "perceive", "replay", "report", "export"};
   if (strcmp(command, "extract") == 0) return SUPPORTBENCH_CORE_BINARY;
   for (unsigned i = 0; i < sizeof(kFullOnly) / sizeof(kFullOnly[0]); ++i) {
     if (strcmp(command, kFullOnly[i]) == 0) return SUPPORTBENCH_FULL_BINARY;
