@@ -17,7 +17,7 @@ endforeach()
 add_test(NAME tools_setup_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(tools_setup_test PROPERTIES LABELS tools TIMEOUT 120)
-# `export`: the BOP export of a 3-scene set checked by tools/bop_check.py (an independent
+# `export`: the BOP export of a 2-scene set checked by tools/bop_check.py (an independent
 # reader; numpy and PIL), and the scene exports loaded by Open3D, Assimp and urdfdom's
 # check_urdf (each test skips, naming the Debian package, when its tool is missing).
 if(Python3_EXECUTABLE)

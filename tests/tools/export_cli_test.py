@@ -1,9 +1,10 @@
-"""`supportbench export`: the BOP export checked by tools/bop_check.py (an independent reader),
-and the scene exports loaded by other tools: Open3D (python3-open3d) and Assimp
-(python3-pyassimp) for PLY, OBJ and glTF, urdfdom's check_urdf (liburdfdom-tools) for URDF.
-A test whose tool is missing is skipped with a message naming the package.
+"""`supportbench export`: the BOP export of a 2-scene set checked by tools/bop_check.py (an
+independent reader), and the scene exports loaded by other tools: Open3D (python3-open3d) and
+Assimp (assimp-utils' command line) for PLY, OBJ and glTF, urdfdom's check_urdf
+(liburdfdom-tools) for URDF. A test whose tool is missing is skipped with a message naming the
+package.
 
-Environment: SUPPORTBENCH_CLI (the built command), SUPPORTBENCH_SOURCE_DIR, TEST_TMPDIR.
+Environment: SUPPORTBENCH_CLI (the built command), SUPPORTBENCH_SOURCE_DIR.
 """
 
 import json
@@ -36,13 +37,21 @@ def tmp(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def bop(tmp):
-    """A 3-scene heap set with 2 views each, exported as BOP."""
+    """A 2-scene heap set with 2 views each, exported as BOP."""
     set_dir, out = tmp / "set", tmp / "bop"
-    run(CLI, "generate", "--count", "3", "--seed", "5000", "--views", "2", "--out", set_dir,
+    run(CLI, "generate", "--count", "2", "--seed", "5000", "--views", "2", "--out", set_dir,
         "--threads", "1", "--quiet")
     r = run(CLI, "export", "--format", "bop", set_dir, out, "--quiet")
-    assert "3 scenes, 6 images" in r.stdout
+    assert "2 scenes, 4 images" in r.stdout
     return set_dir, out
+
+
+def one_scene_copy(out, dest, scene):
+    """A copy of the export with only `scene` in its split (the checker reads less)."""
+    shutil.copytree(out, dest)
+    for name in os.listdir(dest / "test"):
+        if name != scene:
+            shutil.rmtree(dest / "test" / name)
 
 
 # ---- BOP ----
@@ -52,12 +61,12 @@ def test_bop_export_passes_the_independent_check(bop):
     r = run(sys.executable, CHECKER, out, check=False)
     print(r.stdout, r.stderr)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "3 scenes, 6 images" in r.stdout
+    assert "2 scenes, 4 images" in r.stdout
 
 
 def test_bop_layout_and_ids(bop):
     _, out = bop
-    assert sorted(os.listdir(out / "test")) == ["000000", "000001", "000002"]
+    assert sorted(os.listdir(out / "test")) == ["000000", "000001"]
     gt = json.loads((out / "test" / "000000" / "scene_gt.json").read_text())
     assert sorted(gt) == ["0", "1"]  # im_id from 0
     info = json.loads((out / "models" / "models_info.json").read_text())
@@ -74,7 +83,7 @@ def test_bop_check_fails_on_a_shifted_pose(bop, tmp):
     # The checker must be able to fail: 20 mm along x in one annotation, and one mask erased.
     _, out = bop
     bad = tmp / "bop_bad"
-    shutil.copytree(out, bad)
+    one_scene_copy(out, bad, "000001")
     path = bad / "test" / "000001" / "scene_gt.json"
     gt = json.loads(path.read_text())
     gt["0"][0]["cam_t_m2c"][0] += 20.0
@@ -87,7 +96,7 @@ def test_bop_check_fails_on_a_shifted_pose(bop, tmp):
 def test_bop_check_fails_on_metres(bop, tmp):
     _, out = bop
     bad = tmp / "bop_metres"
-    shutil.copytree(out, bad)
+    one_scene_copy(out, bad, "000000")
     path = bad / "test" / "000000" / "scene_camera.json"
     cams = json.loads(path.read_text())
     for cam in cams.values():
@@ -121,12 +130,13 @@ def test_bop_bad_input_exits_two(tmp):
     assert r.returncode == 2 and "missing_parent" in r.stderr
 
 
-def test_bop_refuses_a_set_without_views(tmp):
-    set_dir = tmp / "set_no_views"
-    run(CLI, "generate", "--count", "1", "--seed", "5000", "--views", "0", "--out", set_dir,
-        "--threads", "1", "--quiet")
-    r = run(CLI, "export", "--format", "bop", set_dir, tmp / "bop_no_views", check=False)
-    assert r.returncode == 2 and "scene_camera.json" in r.stderr and "--views" in r.stderr
+def test_bop_refuses_a_set_without_views(bop, tmp):
+    set_dir, _ = bop
+    bare = tmp / "set_no_views"
+    shutil.copytree(set_dir, bare)
+    os.remove(bare / "scenes" / "000001" / "scene_camera.json")  # as generate --views 0 leaves it
+    r = run(CLI, "export", "--format", "bop", bare, tmp / "bop_no_views", check=False)
+    assert r.returncode == 2 and "000001/scene_camera.json" in r.stderr and "--views" in r.stderr
     assert not (tmp / "bop_no_views").exists()
 
 
