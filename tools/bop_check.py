@@ -11,7 +11,8 @@ z-buffer rasterizer. For every annotated instance it
     from the camera is at most delta behind the depth image's, or where the image has no
     reading), and with it px_count_all, px_count_valid, px_count_visib, visib_fract and the
     two boxes,
-  * checks that the model's depth agrees with the depth image where it is visible (units).
+  * checks that the model's depth agrees with the depth image where it is visible (median
+    relative error within 3 %: catches depth_scale, unit and distance errors).
 Plus the folder layout, ids (obj_id >= 1, im_id and gt_id from 0), file names, rotations,
 camera.json, and models_info.json against the PLY vertices.
 
@@ -165,7 +166,7 @@ class Checker:
         self.root, self.args = root, args
         self.failures = []
         self.stats = {"instances": 0, "compared": 0, "min_iou_visib": 1.0, "min_iou_mask": 1.0,
-                      "max_visib_fract_error": 0.0, "max_depth_error_mm": 0.0, "images": 0}
+                      "max_visib_fract_error": 0.0, "max_depth_error": 0.0, "images": 0}
 
     def fail(self, where, message):
         self.failures.append(f"{where}: {message}")
@@ -287,12 +288,14 @@ class Checker:
                 self.fail(where, f"mask/ IoU {iou_mask:.4f} with the re-projected model < {self.args.iou}")
             if iou_visib < self.args.iou:
                 self.fail(where, f"mask_visib/ IoU {iou_visib:.4f} with the re-derived visible part < {self.args.iou}")
+            # Units and distance: the depth image over the visible part, relative to the
+            # model's (an occluder within delta of the surface counts as visible, so not 0).
             seen = visib & (depth_mm > 0)
             if seen.sum() >= 20:
-                err = float(np.median(np.abs(model[seen] - depth_mm[seen])))
-                self.stats["max_depth_error_mm"] = max(self.stats["max_depth_error_mm"], err)
+                err = float(np.median(np.abs(depth_mm[seen] / model[seen] - 1)))
+                self.stats["max_depth_error"] = max(self.stats["max_depth_error"], err)
                 if err > self.args.depth_tolerance:
-                    self.fail(where, f"model depth differs from the depth image by {err:.1f} mm (median)")
+                    self.fail(where, f"the depth image differs from the model's depth by {100 * err:.1f} % (median)")
 
     def compare_info(self, where, info, derived, large, visib, wid, hgt):
         for field in ("bbox_obj", "bbox_visib", "px_count_all", "px_count_valid", "px_count_visib", "visib_fract"):
@@ -323,7 +326,8 @@ def main():
     p.add_argument("--min-visib-fract", type=float, default=0.1,
                    help="compare masks where visib_fract exceeds this")
     p.add_argument("--fract-tolerance", type=float, default=0.02)
-    p.add_argument("--depth-tolerance", type=float, default=8.0, help="median, mm")
+    p.add_argument("--depth-tolerance", type=float, default=0.03,
+                   help="median relative error of the depth image on the visible part")
     args = p.parse_args()
     start = time.monotonic()
     checker = Checker(args.dataset, args)
@@ -343,7 +347,7 @@ def main():
           f"{len(checker.models)} models; masks compared on {s['compared']} instances with "
           f"visib_fract > {args.min_visib_fract}: min IoU mask {s['min_iou_mask']:.4f}, "
           f"mask_visib {s['min_iou_visib']:.4f}; max |visib_fract error| "
-          f"{s['max_visib_fract_error']:.4f}; max median depth error {s['max_depth_error_mm']:.2f} mm; "
+          f"{s['max_visib_fract_error']:.4f}; max median relative depth error {100 * s['max_depth_error']:.2f} %; "
           f"{time.monotonic() - start:.1f} s")
     for f in checker.failures[:50]:
         print(f"FAIL {f}")
