@@ -244,9 +244,13 @@ std::string SupportGraph::ToDot(const std::string& title) const {
     const char* color = e.kind == EdgeKind::kCertain   ? "black"
                         : e.kind == EdgeKind::kUnknown ? "blue"
                                                        : "red";
+    // Certain edges are the rule: only the others carry their kind as a label.
     os << "  " << DotQuote(nodes_[e.from]) << " -> " << DotQuote(nodes_[e.to])
-       << " [color=" << color << ", label=" << DotQuote(EdgeKindName(e.kind))
-       << ", fontcolor=" << color << "];\n";
+       << " [color=" << color;
+    if (e.kind != EdgeKind::kCertain) {
+      os << ", label=" << DotQuote(EdgeKindName(e.kind)) << ", fontcolor=" << color;
+    }
+    os << "];\n";
   }
   os << "}\n";
   return os.str();

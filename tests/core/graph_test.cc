@@ -9,6 +9,7 @@ namespace supportbench {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using Pairs = std::set<std::pair<int, int>>;
 
 SupportGraph Chain() {
@@ -131,6 +132,10 @@ TEST(SupportGraph, DotUsesThePaperColours) {
   EXPECT_THAT(dot, HasSubstr("\"A\" -> \"B\" [color=blue"));
   EXPECT_THAT(dot, HasSubstr("\"B\" -> \"A\" [color=red"));
   EXPECT_THAT(dot, HasSubstr("label=\"fig\""));
+  // Only the doubtful edges carry their kind as a label.
+  EXPECT_THAT(dot, HasSubstr("\"table\" -> \"A\" [color=black];"));
+  EXPECT_THAT(dot, HasSubstr("label=\"unknown\""));
+  EXPECT_THAT(dot, Not(HasSubstr("label=\"certain\"")));
 }
 
 TEST(SupportGraph, EdgeKindNamesRoundTrip) {
