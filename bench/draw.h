@@ -25,7 +25,7 @@ using Rgb = std::array<std::uint8_t, 3>;
 // Width in pixels of `text` in the 5x7 font at `scale` (6 * scale per character).
 int TextWidth(const std::string& text, int scale);
 // Draws `text` with its top-left corner at (x, y) on a filled box of `background`
-// (1 * scale padding); letters are drawn upper-case; unknown characters as '?'. Clips.
+// (1 * scale padding); letters in their own case; unknown characters as '?'. Clips.
 void DrawText(RgbImage* image, int x, int y, const std::string& text, int scale, Rgb foreground,
               Rgb background);
 
@@ -36,6 +36,9 @@ std::string EncodeRgbPng(const RgbImage& image);
 bool HaveDot();
 // `dot -Tsvg` of DOT text; empty if dot is missing or fails.
 std::optional<std::string> DotToSvg(const std::string& dot_text);
+// `dot -T<format>` of DOT text (format: "svg", "plain", ...: letters only); empty if dot is
+// missing or fails.
+std::optional<std::string> DotToFormat(const std::string& dot_text, const std::string& format);
 // An SVG file's text without its XML prolog and DOCTYPE, for inlining into HTML.
 std::string InlineSvg(const std::string& svg);
 

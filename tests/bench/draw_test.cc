@@ -19,6 +19,20 @@ TEST(DrawTest, TextDrawsGlyphPixelsOnItsBox) {
   DrawText(&image, 35, 8, "g1_box", 2, Rgb{1, 2, 3}, Rgb{4, 5, 6});
 }
 
+// Letters keep their case (ids are lower case): 'a' and 'A' differ, and an unknown
+// character is drawn as '?'.
+TEST(DrawTest, TextKeepsTheCaseOfLetters) {
+  auto drawn = [](const std::string& text) {
+    RgbImage image{20, 12, std::vector<std::uint8_t>(20 * 12 * 3, 0)};
+    DrawText(&image, 0, 0, text, 1, Rgb{255, 255, 255}, Rgb{10, 10, 10});
+    return image.rgb;
+  };
+  EXPECT_NE(drawn("a"), drawn("A"));
+  EXPECT_NE(drawn("box"), drawn("BOX"));
+  EXPECT_EQ(drawn("~"), drawn("?"));
+  EXPECT_NE(drawn("a"), drawn("?"));
+}
+
 TEST(DrawTest, Scatter) {
   const std::string svg =
       PrScatterSvg("a10N+UD", {{0.5, 1.0}, {1.0, 0.75}}, {0.75, 0.875}, {0.8, 0.9});
