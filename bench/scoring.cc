@@ -484,6 +484,7 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     s.strategy = strategy.Name();
     s.failed = ex.failed;
     s.failure = ex.failure;
+    s.hypothesis = ex.graph;
     const std::set<NamedEdge> hyp = NamedEdges(ex.graph);  // empty when failed
     s.edges = ScoreEdges(scored(hyp), gt);
     if (options.robust) s.nominal_edges = ScoreEdges(hyp, nominal_gt);

@@ -126,6 +126,7 @@ struct StrategyScore {
   bool failed = false;
   std::string failure;
   std::optional<RobotScore> robot;  // only when TableOptions::robot holds an executor
+  SupportGraph hypothesis;          // the extracted graph (no edges when failed): for pictures
 };
 
 // All strategies on one scene for one input kind.

@@ -317,6 +317,32 @@ std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view) {
   return out;
 }
 
+std::optional<SceneView> RenderSceneView(const Scene& scene, int view) {
+  std::lock_guard<std::mutex> lock(SharedRendererMutex());
+  const std::vector<CameraView> views = DefaultViews(scene, ViewRig{});
+  if (views.empty()) return std::nullopt;
+  SceneView out;
+  out.camera = views[std::min<std::size_t>(view, views.size() - 1)];
+  Renderer& renderer = SharedRenderer();
+  renderer.SetScene(scene);
+  const RenderedImages images =
+      renderer.Render(out.camera, kRenderDepth | kRenderLabel | kRenderColor);
+  // Depth to whole millimetres (0 = background), as the depth PNGs hold it.
+  out.depth_mm = {images.width, images.height, std::vector<std::uint16_t>(images.depth_m.size())};
+  for (std::size_t k = 0; k < images.depth_m.size(); ++k) {
+    out.depth_mm.pixels[k] =
+        static_cast<std::uint16_t>(std::clamp(std::lround(images.depth_m[k] * 1000.0), 0L, 65535L));
+  }
+  out.label = {images.width, images.height, images.label};
+  out.rgb_png = EncodePngRgb8(images.width, images.height, images.rgb);
+  return out;
+}
+
+std::optional<SceneView> SceneViewOf(const std::string& scene_dir, const Scene& scene) {
+  if (std::optional<SceneView> recorded = ReadSceneView(scene_dir)) return recorded;
+  return RenderSceneView(scene);
+}
+
 std::optional<RgbImage> PointCloudImage(const std::string& scene_dir, const Scene& scene) {
   const std::string cloud_path = scene_dir + "/cloud.pcd";
   const std::string camera_path = scene_dir + "/scene_camera.json";

@@ -11,6 +11,7 @@
 
 #include "bench/dataset.h"
 #include "bench/draw.h"
+#include "bench/scene_figures.h"
 #include "bench/scene_folder.h"
 #include "sim/ensemble.h"
 #include "sim/pile.h"
@@ -52,6 +53,14 @@ std::string EnsureDefaultSet(const RunInfo& info, int threads, bool progress,
 // Colour render of view `view` of the default rig with each object's id drawn at the
 // centre of its visible pixels; empty if the rig has no views.
 std::optional<RgbImage> RenderIdsImage(const Scene& scene, int view = 0);
+
+// View `view` of the default rig rendered noise-free (colour, depth in mm, labels), for
+// figures of a scene folder that has no recorded views (ReadSceneView gave none); empty if the
+// rig has no views.
+std::optional<SceneView> RenderSceneView(const Scene& scene, int view = 0);
+
+// The scene's view for figures: the folder's recorded view 0 if it has views, else rendered.
+std::optional<SceneView> SceneViewOf(const std::string& scene_dir, const Scene& scene);
 
 // The registered point cloud SCENE_DIR/cloud.pcd seen from view 0 of scene_camera.json, one
 // pixel per point coloured by label as the renderer colours `scene` (nearest wins). Empty if

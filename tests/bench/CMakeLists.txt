@@ -1,7 +1,7 @@
 # One test executable per tests/bench/*_test.cc (bench_<stem>), linked against
 # supportbench::bench (and supportbench::bench_views for what renders or perceives). CLI tests
 # run the built `supportbench` binary, so they depend on it.
-set(views_tests dataset_test replay_test)
+set(views_tests dataset_test replay_test report_test views_test)
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${tests})
   get_filename_component(name ${src} NAME_WE)
