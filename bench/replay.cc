@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "bench/draw.h"
+#include "bench/scene_figures.h"
 #include "bench/scoring.h"
 #include "bench/table_output.h"
 #include "bench/views.h"
@@ -25,16 +26,11 @@ std::string Card(const std::string& caption, const std::string& body) {
   return "<figure class=\"card\"><figcaption>" + caption + "</figcaption>" + body + "</figure>\n";
 }
 
-// Writes DOT (and SVG when dot exists) of a graph; returns the inline SVG or a <pre> fallback.
-std::string WriteGraphFiles(const SupportGraph& graph, const std::string& title,
-                            const std::string& base, ReplayResult* result) {
+// Writes DOT (and SVG when dot exists) of a graph: base.dot, base.svg.
+void WriteGraphFiles(const SupportGraph& graph, const std::string& title, const std::string& base) {
   const std::string dot = graph.ToDot(title);
   WriteFileAtomic(base + ".dot", dot);
-  if (const auto svg = DotToSvg(dot)) {
-    WriteFileAtomic(base + ".svg", *svg);
-    return InlineSvg(*svg);
-  }
-  return "<pre>" + XmlEscape(dot) + "</pre>";
+  if (const auto svg = DotToSvg(dot)) WriteFileAtomic(base + ".svg", *svg);
 }
 
 std::string Score(const EdgeScore& s) {
@@ -82,12 +78,14 @@ ReplayScores ScoreReplay(const ReplayOptions& options, const std::string& out, b
   return s;
 }
 
-// One input kind's section (Table II row): the pictures, each strategy's hypothesis with its
-// scores (coloured as Fig. 2: black certain, blue unknown, red uncertain) and the ground
-// truth (the paper shows the reduced graph); writes the graph files.
+// One input kind's section (Table II row): the point cloud and the extracted objects, then
+// the figures of bench/scene_figures.h on view 0 (`view`; none: no figures): each strategy's
+// hypothesis over the image and as a graph, judged against the direct ground truth, with its
+// scores, and the ground truth on the same layout. Writes the graph files (DOT coloured as
+// Fig. 2: black certain, blue unknown, red uncertain; SVG by dot).
 std::string InputSection(const ReplayOptions& options, const GeneratedPile& pile,
                          const ReplayScores& scores, std::size_t in, const ReplayPictures& pictures,
-                         const std::string& out, ReplayResult* result) {
+                         const std::optional<SceneView>& view, const std::string& out) {
   const InputKind kind = scores.direct.inputs[in].input;
   const Scene& seen = kind == InputKind::kOracle ? scores.data[0].truth : *scores.data[0].perceived;
   const std::string prefix = kind == InputKind::kOracle ? "" : "perceived_";
@@ -108,6 +106,14 @@ std::string InputSection(const ReplayOptions& options, const GeneratedPile& pile
   const std::vector<Contact> contacts =
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
   std::optional<SeaAnalysis> sea;  // shared by the sea strategies
+  SceneFigureInputs figures;
+  figures.seen = &seen;
+  figures.truth = &scores.data[0].truth;
+  figures.truth_graph = pile.gt.direct;
+  figures.truth_caption = "Ground truth (direct) graph";
+  figures.other_truths = {{"Ground truth (reduced) graph, as the paper shows it", pile.gt.reduced}};
+  figures.open_hypotheses = options.strategies.size();
+  figures.show_images = kind == InputKind::kOracle;  // the same view for both inputs
   for (std::size_t k = 0; k < options.strategies.size(); ++k) {
     ex_options.strategy = options.strategies[k];
     const Extraction ex = ExtractSupport(seen, ex_options, contacts, &sea);
@@ -117,44 +123,40 @@ std::string InputSection(const ReplayOptions& options, const GeneratedPile& pile
     doc.strategy = name;
     const std::string base = out + "/graphs/" + prefix + name;
     WriteFileAtomic(base + ".json", GraphToJson(doc));
-    const std::string svg = WriteGraphFiles(ex.graph, name, base, result);
+    WriteGraphFiles(ex.graph, name, base);
     const StrategyScore& s = scores.direct.inputs[in].scenes[0].strategies[k];
     const StrategyScore& r = scores.reduced.inputs[in].scenes[0].strategies[k];
-    cards += Card(fmt::format("{}<br><small>direct: {} &middot; reduced: {}</small>",
-                              XmlEscape(name), Score(s.edges), Score(r.edges)),
-                  svg);
+    figures.hypotheses.push_back(
+        {XmlEscape(name),
+         fmt::format("direct: {} &middot; reduced: {}", Score(s.edges), Score(r.edges)), ex.graph});
   }
   for (GtMode mode : {GtMode::kReduced, GtMode::kDirect}) {
     const SupportGraph& g = mode == GtMode::kReduced ? pile.gt.reduced : pile.gt.direct;
     const std::string mode_name = GtModeName(mode);
-    const std::string svg = WriteGraphFiles(g, "ground truth (" + mode_name + ")",
-                                            out + "/graphs/groundtruth_" + mode_name, result);
-    if (kind == InputKind::kOracle || mode == GtMode::kReduced) {
-      cards += Card("Ground truth (" + mode_name + ")", svg);
-    }
+    WriteGraphFiles(g, "ground truth (" + mode_name + ")",
+                    out + "/graphs/groundtruth_" + mode_name);
   }
-  return fmt::format("<h2>{} shapes</h2>\n<div class=\"row\">\n{}</div>\n",
-                     kind == InputKind::kOracle ? "True" : "Perceived", cards);
+  std::string html = fmt::format("<h2>{} shapes</h2>\n<div class=\"row\">\n{}</div>\n",
+                                 kind == InputKind::kOracle ? "True" : "Perceived", cards);
+  if (view) html += SceneFiguresHtml(*view, figures, {out, "", "view0_"});
+  return html;
 }
 
 // report.html: the Table II row(s) `rows`, then the scores table and the file list.
 std::string ReportHtml(const ReplayOptions& options, const Scene& scene, const GeneratedPile& pile,
                        const std::string& rows, const TableResult& scores) {
   std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>" +
-                     XmlEscape(scene.name) + " replay</title>\n<style>\n" +
-                     "body{font-family:sans-serif;margin:1.5em}"
-                     ".row{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
-                     ".card{margin:0;border:1px solid #ccc;padding:6px;max-width:420px}"
-                     ".card img{max-width:400px}.card svg{max-width:400px;height:auto}"
-                     "figcaption{font-weight:bold;margin-bottom:4px}"
-                     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;"
-                     "text-align:right}\n</style></head><body>\n";
-  html += fmt::format("<h1>Pile {} (seed {})</h1>\n<p>{} objects; recipes:", XmlEscape(scene.name),
+                     XmlEscape(scene.name) + " replay</title>\n<style>" + FigurePageCss() +
+                     "</style></head><body>\n";
+  html += fmt::format("<h1>Pile {} (seed {})</h1>\n<p>{} objects", XmlEscape(scene.name),
                       options.seed, scene.objects.size());
-  for (Recipe r : pile.recipes) html += std::string(" ") + RecipeName(r);
+  if (!pile.recipes.empty()) {
+    html += "; recipes:";
+    for (Recipe r : pile.recipes) html += std::string(" ") + RecipeName(r);
+  }
   html +=
-      ". Paper Table II layout: point cloud view, extracted objects, each strategy's "
-      "hypothesis (black certain, blue unknown, red uncertain edges), ground truth.</p>\n";
+      ". Paper Table II layout: point cloud view, extracted objects, then each strategy's "
+      "hypothesis over the image and as a graph, on one layout with the ground truth.</p>\n";
   html += rows;
   html +=
       "<h2>Precision and recall (eq. 6) against the direct ground truth</h2>\n<table><tr>"
@@ -172,9 +174,9 @@ std::string ReportHtml(const ReplayOptions& options, const Scene& scene, const G
   }
   html +=
       "</table>\n<p>Files: scene.json, groundtruth*.json, graphs/ (JSON, DOT, SVG), "
-      "scores.csv, manifest.json. Robot runs of this pile: `supportbench table DIR` (robot "
-      "tables, cached in robot_runs.json) and `supportbench report DIR` (with the detection "
-      "ROC).</p>\n</body></html>\n";
+      "scores.csv, manifest.json. Robot runs of this pile: <code>supportbench table DIR</code> "
+      "(robot tables, cached in robot_runs.json) and <code>supportbench report DIR</code> (with "
+      "the detection ROC).</p>\n</body></html>\n";
   return html;
 }
 
@@ -212,14 +214,23 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
   if (!HaveDot())
     result.warnings.push_back("graphviz `dot` not found on PATH: DOT files only, no SVG");
 
+  // Progress: one step at a time (kReplaySteps).
+  const std::unique_ptr<Progress> progress =
+      options.progress ? options.progress("replay steps", kReplaySteps) : nullptr;
+  auto step = [&] {
+    if (progress) progress->Tick();
+  };
+
   // The pile exactly as generate makes scene 0 of a set with this seed.
   const GeneratedPile pile = GeneratePile(options.seed, options.pile);
+  step();
   // Rendered views as generate renders them, then perception from them.
   std::error_code ec;
   fs::remove(out + "/" + kPerceivedSceneFile, ec);  // never score a stale perception
   fs::remove(out + "/" + kPerceptionReportFile, ec);
   WriteGeneratedScene(pile, options.pile, out, /*render=*/true, options.ensemble_members,
                       options.ensemble_engines);
+  step();
   const Scene scene = ReadSceneFile(out + "/" + kSceneFile);
   try {
     PerceiveWithDefaults(out);
@@ -227,19 +238,23 @@ ReplayResult RunReplay(const ReplayOptions& options, const RunInfo& info) {
     result.warnings.push_back(std::string("perception failed: ") + e.what());
   }
   const bool perceived = fs::exists(out + "/" + kPerceivedSceneFile);
+  step();
 
   // Pictures, scores, then a section with graphs for each input kind.
   const ReplayPictures pictures = WritePictures(out, scene);
   const ReplayScores scores = ScoreReplay(options, out, perceived);
   WriteFileAtomic(out + "/scores.csv", TableCsv(scores.direct));
+  step();
+  const std::optional<SceneView> view = SceneViewOf(out, scene);
   std::string rows;
   for (std::size_t in = 0; in < scores.direct.inputs.size(); ++in) {
-    rows += InputSection(options, pile, scores, in, pictures, out, &result);
+    rows += InputSection(options, pile, scores, in, pictures, view, out);
   }
-  WriteGraphFiles(pile.gt.closure, "removal relation R", out + "/graphs/groundtruth_closure",
-                  &result);
+  step();
+  WriteGraphFiles(pile.gt.closure, "removal relation R", out + "/graphs/groundtruth_closure");
   WriteFileAtomic(out + "/report.html", ReportHtml(options, scene, pile, rows, scores.direct));
   WriteReplayManifest(options, info, pile, &result);
+  step();
   return result;
 }
 

@@ -9,6 +9,7 @@
 
 #include "bench/draw.h"
 #include "bench/robot_executor.h"
+#include "bench/scene_figures.h"
 #include "bench/table_output.h"
 #include "bench/views.h"
 #include "core/escape.h"
@@ -21,21 +22,32 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The summary table of one input kind as HTML.
+// A table in its own box, which scrolls sideways if the table is still too wide for the page.
+std::string TableBox(const std::string& table) {
+  return "<div class=\"tablebox\">" + table + "</div>\n";
+}
+
+// The summary table of one input kind as HTML: the columns `table` prints, no-table ones
+// included.
 std::string SummaryHtml(const InputTable& t) {
   std::string h =
-      "<table><tr><th>Strategy</th><th>Mean Prec</th><th>Mean Rec</th><th>Micro "
-      "Prec</th><th>Micro Rec</th><th>Micro F1</th><th>Closure Prec</th><th>Closure "
-      "Rec</th></tr>\n";
+      "<table class=\"summary\"><tr><th>Strategy</th><th>Mean Prec</th><th>Mean Rec</th>"
+      "<th>Micro Prec</th><th>Micro Rec</th><th>Micro F1</th><th>Closure Prec</th>"
+      "<th>Closure Rec</th><th>No-table Prec</th><th>No-table Rec</th><th>No-table F1</th>"
+      "</tr>\n";
   for (const StrategySummary& s : t.summary) {
-    h += fmt::format(
-        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}"
-        "</td><td>{}</td></tr>\n",
-        XmlEscape(s.strategy), Fraction2(s.mean_precision), Fraction2(s.mean_recall),
-        Fraction2(s.micro.precision()), Fraction2(s.micro.recall()), Fraction2(s.micro.f1()),
-        Fraction2(s.closure.precision()), Fraction2(s.closure.recall()));
+    const std::string name = s.failed_scenes
+                                 ? fmt::format("{} (failed on {})", s.strategy, s.failed_scenes)
+                                 : s.strategy;
+    h += fmt::format("<tr><td>{}</td>", XmlEscape(name));
+    for (double v : {s.mean_precision, s.mean_recall, s.micro.precision(), s.micro.recall(),
+                     s.micro.f1(), s.closure.precision(), s.closure.recall(),
+                     s.dynamic_edges.precision(), s.dynamic_edges.recall(), s.dynamic_edges.f1()}) {
+      h += "<td>" + Fraction2(v) + "</td>";
+    }
+    h += "</tr>\n";
   }
-  return h + "</table>\n";
+  return TableBox(h + "</table>");
 }
 
 // Per-scene precision/recall, the paper's Table I transposed (a row per scene).
@@ -51,7 +63,7 @@ std::string PerSceneHtml(const InputTable& t, const std::vector<std::string>& st
     }
     h += "</tr>\n";
   }
-  return h + "</table>\n";
+  return TableBox(h + "</table>");
 }
 
 // Names of the edges in `a` but not in `b`, as "x→y, ...".
@@ -65,8 +77,29 @@ std::string EdgeList(const std::set<NamedEdge>& a, const std::set<NamedEdge>& b)
   return out.empty() ? "none" : out;
 }
 
-// The robot rows as HTML: outcomes and safety figures per decision source, one column per
-// robot column shown in HTML.
+// One robot table: a row per decision source, the robot columns `columns` (RobotColumns()
+// indices), each "n/d (p %)" cell on two lines.
+std::string RobotTable(const std::vector<std::pair<std::string, RobotScore>>& rows,
+                       const std::vector<std::size_t>& columns) {
+  std::string table = "<table class=\"robot\"><tr><th>Decisions</th>";
+  for (std::size_t c : columns) table += "<th>" + XmlEscape(RobotColumns()[c].header) + "</th>";
+  table += "</tr>\n";
+  for (const auto& [name, score] : rows) {
+    table += "<tr><td>" + XmlEscape(name) + "</td>";
+    for (std::size_t c : columns) {
+      std::string cell = XmlEscape(RobotCell(RobotColumns()[c], score));
+      if (const std::size_t at = cell.find(" ("); at != std::string::npos) {
+        cell = cell.substr(0, at) + "<br>" + cell.substr(at + 1);
+      }
+      table += "<td>" + cell + "</td>";
+    }
+    table += "</tr>\n";
+  }
+  return TableBox(table + "</table>");
+}
+
+// The robot rows as HTML: outcomes, safety and hazards per decision source, every robot column
+// shown in HTML once.
 std::string RobotHtml(const InputTable& t) {
   if (t.robot_executor.empty()) return "";
   const auto rows = RobotRows(t);
@@ -78,19 +111,26 @@ std::string RobotHtml(const InputTable& t) {
       "hazards (one-hand execution is a support fall), {} safe tasks.</p>\n",
       XmlEscape(t.robot_executor), any.tasks, any.dropped, any.dropped_unaided,
       any.dropped_truth_unclean, any.hazards, any.safe_tasks);
-  h += "<table><tr><th>Decisions</th>";
-  for (const RobotColumn& c : RobotColumns()) {
-    if (c.shown & kRobotHtml) h += "<th>" + XmlEscape(c.header) + "</th>";
-  }
-  h += "</tr>\n";
-  for (const auto& [name, score] : rows) {
-    h += "<tr><td>" + XmlEscape(name) + "</td>";
-    for (const RobotColumn& c : RobotColumns()) {
-      if (c.shown & kRobotHtml) h += "<td>" + RobotCell(c, score) + "</td>";
+  // The columns shown in HTML in the three groups of the Markdown tables (outcomes, safety,
+  // hazards by kind; any other last), a table each, so that each fits a 1280 px window.
+  const unsigned groups[] = {kRobotMarkdownOutcomes, kRobotMarkdownSafety, kRobotMarkdownHazards,
+                             0u};
+  const char* titles[] = {"Outcomes", "Safety", "Hazards by kind and the cost of securing",
+                          "Other"};
+  std::vector<bool> taken(RobotColumns().size(), false);
+  for (std::size_t g = 0; g < std::size(groups); ++g) {
+    std::vector<std::size_t> columns;
+    for (std::size_t c = 0; c < RobotColumns().size(); ++c) {
+      const unsigned shown = RobotColumns()[c].shown;
+      if (taken[c] || !(shown & kRobotHtml) || (groups[g] && !(shown & groups[g]))) continue;
+      taken[c] = true;
+      columns.push_back(c);
     }
-    h += "</tr>\n";
+    if (!columns.empty()) {
+      h += "<h4>" + std::string(titles[g]) + "</h4>\n" + RobotTable(rows, columns);
+    }
   }
-  return h + "</table>\n";
+  return h;
 }
 
 // The detection ROC over every Algorithm 1 run recorded in the scenes' robot_runs.json.
@@ -112,11 +152,6 @@ std::string RocHtml(const std::vector<SceneData>& scenes, double threshold) {
          "</div>\n";
 }
 
-std::string SvgOrPre(const std::string& dot) {
-  if (const auto svg = DotToSvg(dot)) return InlineSvg(*svg);
-  return "<pre>" + XmlEscape(dot) + "</pre>";
-}
-
 // The index of the strategy whose worst scenes are shown (a10N+UD unless chosen; the first
 // if it was not scored).
 std::size_t FocusStrategy(const TableResult& result, const ReportOptions& options) {
@@ -131,18 +166,16 @@ std::size_t FocusStrategy(const TableResult& result, const ReportOptions& option
 // The page head and the introduction.
 std::string HeadHtml(std::size_t scene_count, const TableResult& result, const RunInfo& info) {
   std::string html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n<title>supportbench report</title>\n"
-      "<style>body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;"
-      "margin-bottom:1em}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
-      ".row{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
-      ".card{margin:0;border:1px solid #ccc;padding:6px;max-width:420px}"
-      ".card img{max-width:400px}.card svg{max-width:400px;height:auto}"
-      "figcaption{font-weight:bold}</style></head><body>\n";
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width\">\n"
+      "<title>supportbench report</title>\n<style>" +
+      FigurePageCss() + "</style></head><body>\n";
   html += fmt::format(
       "<h1>Support hypotheses on {} scenes</h1>\n<p>Ground truth: <b>{}</b>. "
       "supportbench {} ({}). Precision and recall per eq. 6 of the paper; Mean = "
       "mean over scenes, Micro = counts summed over scenes, Closure = transitive "
-      "closure of the hypothesis vs the removal relation R.</p>\n",
+      "closure of the hypothesis vs the removal relation R, No-table = micro scores of the "
+      "edges with no static end.</p>\n",
       scene_count, GtModeName(result.gt), XmlEscape(info.project_version),
       XmlEscape(info.git_commit));
   return html;
@@ -172,54 +205,57 @@ std::string InputHtml(const InputTable& t, const TableResult& result) {
   return html;
 }
 
-// The w-th worst scene of the focus strategy: its picture (ids drawn on a render, written to
-// the page's files folder, else the scene folder's first colour view), the false and missed edges,
-// the hypothesis and the ground truth.
+// The w-th worst scene of the focus strategy: the false and missed edges, every strategy's
+// scores, and the figures (bench/scene_figures.h): the scene folder's view 0 (rendered when it
+// has none) with depth and labels, the focus strategy's graph over the image and beside the
+// ground truth on one layout, the other strategies below. Pictures go to the page's files
+// folder as worst_<w>_*.png.
 std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneData& data,
-                           InputKind input, std::size_t focus, const std::string& focus_name,
-                           const TableResult& result, const TableOptions& table_options,
+                           InputKind input, std::size_t focus, const TableResult& result,
                            const std::string& report_dir, const std::string& files_dir) {
   const Scene& seen = input == InputKind::kOracle ? data.truth : *data.perceived;
-  ExtractorOptions ex_options = table_options.extractor;
-  ex_options.strategy = Strategy::Parse(focus_name);
-  const Extraction ex = ExtractSupport(seen, ex_options);
-  const std::set<NamedEdge> hyp = NamedEdges(ex.graph), gt = NamedEdges(data.gt);
-
-  std::string picture = "<p>(no picture)</p>";
-  if (const auto ids = RenderIdsImage(seen)) {
-    const std::string name = fmt::format("worst_{}.png", w);
-    WriteFileAtomic(report_dir + "/" + files_dir + "/" + name, EncodeRgbPng(*ids));
-    picture = "<img src=\"" + XmlEscape(files_dir + "/" + name) + "\" alt=\"scene\">";
-  } else if (fs::exists(data.dir + "/rgb/000000.png")) {
-    picture = "<img src=\"" +
-              XmlEscape(fs::relative(data.dir + "/rgb/000000.png", report_dir).string()) +
-              "\" alt=\"scene\">";
-  }
+  const StrategyScore& focused = score.strategies[focus];
+  const std::set<NamedEdge> hyp = NamedEdges(focused.hypothesis), gt = NamedEdges(data.gt);
   std::string scores;
   for (const StrategyScore& r : score.strategies) {
     scores += fmt::format("{}: {}/{} ", XmlEscape(r.strategy), Fraction2(r.edges.precision()),
                           Fraction2(r.edges.recall()));
   }
   std::string html = fmt::format(
-      "<h3>{}{}</h3>\n<p>{} &mdash; {}: F1 {}; false edges: {}; missed edges: {}.<br>"
-      "<small>Prec/Rec of all strategies: {}</small></p>\n<div class=\"row\">\n",
-      XmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
-      XmlEscape(data.dir), XmlEscape(focus_name), Fraction2(score.strategies[focus].edges.f1()),
+      "<h3 id=\"worst-{}\">{}{}</h3>\n<p>{} &mdash; {}: F1 {}; false edges: {}; missed edges: "
+      "{}.<br><small>Prec/Rec of all strategies: {}</small></p>\n",
+      w, XmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
+      XmlEscape(data.dir), XmlEscape(focused.strategy), Fraction2(focused.edges.f1()),
       EdgeList(hyp, gt), EdgeList(gt, hyp), scores);
-  html += "<figure class=\"card\"><figcaption>Objects</figcaption>" + picture + "</figure>\n";
-  html += "<figure class=\"card\"><figcaption>" + XmlEscape(focus_name) + "</figcaption>" +
-          SvgOrPre(ex.graph.ToDot(focus_name)) + "</figure>\n";
-  html += "<figure class=\"card\"><figcaption>Ground truth (" + std::string(GtModeName(result.gt)) +
-          ")</figcaption>" +
-          SvgOrPre(data.gt.ToDot(std::string("ground truth ") + GtModeName(result.gt))) +
-          "</figure>\n</div>\n";
-  return html;
+  const std::optional<SceneView> view = SceneViewOf(data.dir, data.truth);
+  if (!view) return html + "<p>(no camera view of this scene)</p>\n";
+
+  // The focus strategy first (drawn openly), then the others in strategy order.
+  SceneFigureInputs inputs;
+  inputs.seen = &seen;
+  inputs.truth = &data.truth;
+  inputs.truth_graph = data.gt;
+  inputs.truth_caption = "Ground truth (" + std::string(GtModeName(result.gt)) + ") graph";
+  std::vector<std::size_t> order{focus};
+  for (std::size_t k = 0; k < score.strategies.size(); ++k) {
+    if (k != focus) order.push_back(k);
+  }
+  for (std::size_t k : order) {
+    const StrategyScore& r = score.strategies[k];
+    inputs.hypotheses.push_back({XmlEscape(r.strategy) + (r.failed ? " (failed)" : ""),
+                                 fmt::format("P {} &middot; R {}", Fraction2(r.edges.precision()),
+                                             Fraction2(r.edges.recall())),
+                                 r.hypothesis});
+  }
+  const std::string files = report_dir + "/" + files_dir;
+  return html +
+         SceneFiguresHtml(*view, inputs, {files, files_dir + "/", fmt::format("worst_{}_", w)});
 }
 
 // The worst scenes of the focus strategy (oracle input first), lowest F1 first.
 std::string WorstScenesHtml(const std::vector<SceneData>& scenes, const TableResult& result,
-                            const TableOptions& table_options, const ReportOptions& options,
-                            std::size_t focus, const std::string& report_dir) {
+                            const ReportOptions& options, std::size_t focus,
+                            const std::string& report_dir) {
   const std::string focus_name = result.strategies.at(focus);
   const InputTable& t = result.inputs.front();
   std::vector<std::size_t> order(t.scenes.size());
@@ -231,8 +267,8 @@ std::string WorstScenesHtml(const std::vector<SceneData>& scenes, const TableRes
   std::string html = fmt::format("<h2>The {} worst scenes of {} ({} shapes, by F1)</h2>\n", shown,
                                  XmlEscape(focus_name), InputKindName(t.input));
   for (std::size_t w = 0; w < shown; ++w) {
-    html += WorstSceneHtml(w, t.scenes[order[w]], scenes[order[w]], t.input, focus, focus_name,
-                           result, table_options, report_dir, ReportFilesFolder(options.page_name));
+    html += WorstSceneHtml(w, t.scenes[order[w]], scenes[order[w]], t.input, focus, result,
+                           report_dir, ReportFilesFolder(options.page_name));
   }
   return html;
 }
@@ -244,14 +280,16 @@ std::string ReportFilesFolder(const std::string& page_name) {
 }
 
 std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
-                           const TableResult& result, const TableOptions& table_options,
-                           const ReportOptions& options, const RunInfo& info) {
+                           const TableResult& result, const ReportOptions& options,
+                           const RunInfo& info) {
   const std::size_t focus = FocusStrategy(result, options);
   std::string html = HeadHtml(scenes.size(), result, info);
   for (const InputTable& t : result.inputs) html += InputHtml(t, result);
   html += RocHtml(scenes, result.load_fraction_threshold);
-  html += WorstScenesHtml(scenes, result, table_options, options, focus, report_dir);
-  if (!HaveDot()) html += "<p>(graphviz `dot` not found: graphs shown as DOT text)</p>\n";
+  html += WorstScenesHtml(scenes, result, options, focus, report_dir);
+  if (!HaveDot()) {
+    html += "<p>(graphviz <code>dot</code> not found: graphs laid out in layers without it)</p>\n";
+  }
   html += "</body></html>\n";
   const std::string path = report_dir + "/" + options.page_name;
   WriteFileAtomic(path, html);

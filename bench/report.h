@@ -1,8 +1,10 @@
 // `supportbench report DIR`: DIR/report.html for a whole scene set — the comparison tables,
 // a precision-recall scatter per strategy (SVG generated here), and the worst scenes of one
-// strategy with their pictures, ground truth and hypothesis graphs. Pictures of the worst
-// scenes go to the files folder beside the page (DIR/report_files/ by default, or beside
-// `report --out FILE`); everything else is inlined, so the page opens offline.
+// strategy with their pictures (bench/scene_figures.h: depth and labels beside the colour
+// image, every strategy's graph over the image and beside the ground truth on one layout,
+// edges judged true, false or missed). Pictures of the worst scenes go to the files folder beside
+// the page (DIR/report_files/ by default, or beside `report --out FILE`); everything else is
+// inlined, so the page opens offline.
 #pragma once
 
 #include <string>
@@ -25,7 +27,7 @@ std::string ReportFilesFolder(const std::string& page_name);
 
 // Writes report_dir/page_name (and its files folder beside it); returns the page's path.
 std::string WriteSetReport(const std::string& report_dir, const std::vector<SceneData>& scenes,
-                           const TableResult& result, const TableOptions& table_options,
-                           const ReportOptions& options, const RunInfo& info);
+                           const TableResult& result, const ReportOptions& options,
+                           const RunInfo& info);
 
 }  // namespace supportbench

@@ -51,7 +51,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
                  "sea-certain")
       ->capture_default_str();
   AddEnsembleOptions(sub, &args->ensemble_flags);
-  return [args]() {
+  return [args, &layers]() {
     // Arguments, parsed as generate parses them.
     ReplayOptions options;
     options.seed = args->seed;
@@ -63,6 +63,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
     if (!options.ensemble_engines.empty()) RouteMujocoMessagesToStderr();
     options.strategies =
         ParseFlag("--strategies", [&] { return ParseStrategyList(args->strategies); });
+    options.progress = ProgressFactory(layers);  // --quiet: none
     RunInfo info{"replay",
                  {{"seed", args->seed},
                   {"family", FamilyChoiceName(options.pile.family)},

@@ -101,7 +101,7 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
     report.worst = args->worst;
     report.focus_strategy = args->focus;
     RunInfo info{"report", {{"dir", args->dir}}, kProjectVersion, kGitCommit};
-    const std::string path = WriteSetReport(report_dir, scenes, result, options, report, info);
+    const std::string path = WriteSetReport(report_dir, scenes, result, report, info);
     std::cout << "supportbench report: " << scenes.size() << " scenes; wrote " << path << "\n";
     return 0;
   };
