@@ -11,7 +11,7 @@ SB_PACKAGES=(build-essential cmake ninja-build pkg-config ccache libbullet-dev l
   graphviz parallel liborocos-kdl-dev liburdfdom-dev coinor-libclp-dev pybind11-dev python3-dev
   python3-pytest python3-numpy libode-dev libompl-dev libmujoco-dev
   python3-pip python3-setuptools python3-wheel python3-pandas python3-networkx python3-matplotlib
-  python3-mypy python3-nbconvert python3-ipykernel)
+  python3-mypy python3-nbconvert python3-ipykernel chromium)
 
 # Packages: one dpkg query says which are missing; install only those (as root), else say how.
 # dpkg-query exits 1 when any named package is unknown or not installed, even though it
