@@ -305,8 +305,12 @@ TEST_F(HostileSetTest, ReportOutWritesOnlyTheNamedPage) {
   EXPECT_FALSE(fs::exists(set + "/report.html"));
   EXPECT_FALSE(fs::exists(set + "/report_files"));
   const std::string html = ReadTextFile(out + "/mine.html");
-  if (fs::exists(out + "/mine_files"))
-    EXPECT_THAT(html, HasSubstr("src=\"mine_files/worst_0.png\""));
+  // The worst scene's pictures, linked relatively from the page's files folder.
+  if (fs::exists(out + "/mine_files")) {
+    EXPECT_THAT(html, HasSubstr("href=\"mine_files/worst_0_rgb.png\""));
+    EXPECT_THAT(html, HasSubstr("src=\"mine_files/worst_0_depth.png\""));
+    EXPECT_TRUE(fs::is_regular_file(out + "/mine_files/worst_0_label.png"));
+  }
   const auto bad = RunCli("report " + set + " --robot off --out " + root_ + "/none/x.html");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_THAT(bad.err, HasSubstr("--out " + root_ + "/none/x.html: the folder"));
