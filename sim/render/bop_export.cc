@@ -351,10 +351,16 @@ json SetCamera(const std::vector<std::pair<long long, std::string>>& scenes) {
           {"width", k.width}};
 }
 
-// OutputError unless `out` is absent, an empty folder or an earlier export (marked).
+// OutputError unless `out` is absent, an empty folder or an earlier export (marked). A
+// symbolic link is refused: the export replaces OUT whole, which would replace the link.
 void CheckExportTarget(const std::string& out) {
   CheckOutputFolder(out, "OUT");
   std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(out, ec))) {
+    throw OutputError("OUT " + out +
+                      ": is a symbolic link; an export replaces its folder whole, so name the "
+                      "folder itself (the link and what it points to are left as they are)");
+  }
   if (fs::symlink_status(out, ec).type() != fs::file_type::directory) return;
   if (!fs::is_empty(out, ec) && !IsOwnedFolder(out)) {
     throw OutputError("OUT " + out +

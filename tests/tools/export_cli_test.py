@@ -119,6 +119,19 @@ def test_bop_refuses_a_foreign_folder_and_replaces_its_own(bop, tmp):
     assert not [n for n in os.listdir(tmp) if ".tmp." in n]
 
 
+def test_bop_refuses_a_symlink_out_and_leaves_it(bop, tmp):
+    set_dir, _ = bop
+    target = tmp / "link_target"
+    target.mkdir()
+    (target / "mine.txt").write_text("keep")
+    link = tmp / "out_link"
+    link.symlink_to(target)
+    r = run(CLI, "export", "--format", "bop", set_dir, link, check=False)
+    assert r.returncode == 2 and "symbolic link" in r.stderr
+    assert link.is_symlink() and (target / "mine.txt").read_text() == "keep"
+    assert sorted(os.listdir(target)) == ["mine.txt"]
+
+
 def test_bop_bad_input_exits_two(tmp):
     r = run(CLI, "export", "--format", "bop", tmp / "no_such_set", tmp / "bop_x", check=False)
     assert r.returncode == 2 and "no_such_set" in r.stderr
