@@ -230,6 +230,15 @@ class Checker:
                 if field not in cam:
                     self.fail(f"{scene_dir}/scene_camera.json: image \"{im_key}\"", f"field \"{field}\" missing")
             K = np.array(cam["cam_K"], dtype=np.float64).reshape(3, 3)
+            # One sensor per dataset (camera.json): every image's camera is that one.
+            c = self.camera
+            if all(f in c for f in ("fx", "fy", "cx", "cy", "depth_scale")):
+                dataset_K = np.array([[c["fx"], 0, c["cx"]], [0, c["fy"], c["cy"]], [0, 0, 1]])
+                if np.abs(K - dataset_K).max() > 1e-6 or abs(float(cam["depth_scale"]) -
+                                                            float(c["depth_scale"])) > 1e-9:
+                    self.fail(f"{scene_dir}/scene_camera.json: image \"{im_key}\"",
+                              f"cam_K {K.ravel().tolist()} / depth_scale {cam['depth_scale']} differ "
+                              f"from camera.json's ({dataset_K.ravel().tolist()} / {c['depth_scale']})")
             depth = load_png(os.path.join(scene_dir, "depth", f"{im_id:06d}.png")).astype(np.float64)
             depth_mm = depth * float(cam["depth_scale"])
             rgb_path = os.path.join(scene_dir, "rgb", f"{im_id:06d}.png")

@@ -105,6 +105,17 @@ def test_bop_check_fails_on_metres(bop, tmp):
     assert run(sys.executable, CHECKER, bad, check=False).returncode == 1
 
 
+def test_bop_check_fails_on_a_dataset_camera_of_another_scale(bop, tmp):
+    _, out = bop
+    bad = tmp / "bad_camera"
+    one_scene_copy(out, bad, "000001")
+    cam = json.loads((bad / "camera.json").read_text())
+    cam["depth_scale"] = 0.1
+    (bad / "camera.json").write_text(json.dumps(cam))
+    r = run(sys.executable, CHECKER, bad, check=False)
+    assert r.returncode == 1 and "differ from camera.json" in r.stdout + r.stderr
+
+
 def test_bop_refuses_a_foreign_folder_and_replaces_its_own(bop, tmp):
     set_dir, out = bop
     foreign = tmp / "foreign"
