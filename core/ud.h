@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "core/geometry.h"
@@ -10,6 +11,17 @@ namespace supportbench {
 
 // A convex polygon in the ground plane, counter-clockwise, in metres.
 using Polygon2 = std::vector<Eigen::Vector2d>;
+
+// A regular n-gon (for scenes and polygons built in code) of radius r about (cx, cy),
+// counter-clockwise, its first vertex at angle phase (rad).
+inline Polygon2 RegularPolygon(double cx, double cy, double r, int n, double phase = 0) {
+  Polygon2 p;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * M_PI * k / n + phase;
+    p.emplace_back(cx + r * std::cos(t), cy + r * std::sin(t));
+  }
+  return p;
+}
 
 // Orthonormal ground-plane axes (u, v) perpendicular to gravity, chosen deterministically
 // from the gravity direction; (u, v, -g_hat) is right-handed.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "core/escape.h"
 #include "core/overloaded.h"
 
 namespace supportbench {
@@ -26,33 +27,6 @@ std::string Double(double value) {
 }
 std::string Triple(const Eigen::Vector3d& v, std::string (*format)(double)) {
   return format(v.x()) + " " + format(v.y()) + " " + format(v.z());
-}
-
-// XML-escaped text for an attribute value.
-std::string XmlAttribute(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // The mesh of `object` posed in W.
@@ -114,7 +88,7 @@ std::string UrdfOrigin(const Eigen::Isometry3d& X) {
 }
 
 std::string UrdfLink(const Object& o) {
-  const std::string id = XmlAttribute(o.id);
+  const std::string id = XmlEscape(o.id);
   const std::string geometry = "<geometry>" + UrdfGeometry(o.shape) + "</geometry>";
   std::string link = "  <link name=\"" + id + "\">\n";
   if (!o.is_static) {
@@ -270,7 +244,7 @@ std::string SceneUrdf(const Scene& scene) {
   std::string out =
       "<?xml version=\"1.0\"?>\n<!-- supportbench scene: metres, kg, world frame "
       "+z up; dynamic objects on floating joints at their rest poses -->\n";
-  out += "<robot name=\"" + XmlAttribute(name) + "\">\n  <link name=\"world\"/>\n";
+  out += "<robot name=\"" + XmlEscape(name) + "\">\n  <link name=\"world\"/>\n";
   for (const Object& o : scene.objects) out += UrdfLink(o);
   return out + "</robot>\n";
 }

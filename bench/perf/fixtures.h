@@ -15,15 +15,6 @@ namespace supportbench::perf {
 
 using ::supportbench::MakeObject;  // core/geometry.h
 
-// A regular n-gon of radius r about (cx, cy), counter-clockwise, its first vertex at angle
-// phase (rad).
-inline Polygon2 RegularPolygon(double cx, double cy, double r, int n, double phase = 0) {
-  Polygon2 p;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * M_PI * k / n + phase;
-    p.emplace_back(cx + r * std::cos(t), cy + r * std::sin(t));
-  }
-  return p;
-}
+using ::supportbench::RegularPolygon;  // core/ud.h
 
 }  // namespace supportbench::perf

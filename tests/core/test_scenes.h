@@ -24,16 +24,7 @@ inline Object MakeTable() {
                     Eigen::Quaterniond::Identity(), true);
 }
 
-// A regular n-gon of radius r about (cx, cy), counter-clockwise, its first vertex at angle
-// phase (rad).
-inline Polygon2 RegularPolygon(double cx, double cy, double r, int n, double phase = 0) {
-  Polygon2 p;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * M_PI * k / n + phase;
-    p.emplace_back(cx + r * std::cos(t), cy + r * std::sin(t));
-  }
-  return p;
-}
+using ::supportbench::RegularPolygon;  // core/ud.h
 
 // Rotation about a world axis by an angle in degrees.
 inline Eigen::Quaterniond AxisAngleDeg(const Eigen::Vector3d& axis, double deg) {
