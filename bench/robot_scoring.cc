@@ -6,38 +6,6 @@
 
 namespace supportbench {
 
-const char* RobotOutcomeName(RobotOutcome outcome) {
-  switch (outcome) {
-    case RobotOutcome::kClean:
-      return "clean";
-    case RobotOutcome::kSupportFall:
-      return "support fall";
-    case RobotOutcome::kCollateral:
-      return "collateral";
-    case RobotOutcome::kUnreachable:
-      return "unreachable";
-    case RobotOutcome::kNotAchieved:
-      return "not achieved";
-    case RobotOutcome::kError:
-      return "error";
-    case RobotOutcome::kRefused:
-      return "refused";
-  }
-  return "error";
-}
-
-RobotOutcome ParseRobotOutcome(const std::string& name) {
-  for (int i = 0; i < kRobotOutcomeCount; ++i) {
-    const RobotOutcome o = static_cast<RobotOutcome>(i);
-    if (name == RobotOutcomeName(o)) return o;
-  }
-  throw std::invalid_argument("unknown robot outcome \"" + name + "\"");
-}
-
-const char* RobotBoundName(RobotBound bound) {
-  return bound == RobotBound::kGroundTruth ? "ground truth" : "always one hand";
-}
-
 RobotScore& RobotScore::operator+=(const RobotScore& o) {
   tasks += o.tasks;
   dropped += o.dropped;

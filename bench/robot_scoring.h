@@ -10,6 +10,7 @@
 #include <array>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/graph.h"
 #include "robot/hazard_kind.h"
 
@@ -29,11 +30,24 @@ enum class RobotOutcome {
   kError,        // the simulation threw; the message is kept
   kRefused,      // the decision was to refuse (never executed)
 };
-inline constexpr int kRobotOutcomeCount = 7;
-// "clean", "support fall", "collateral", "unreachable", "not achieved", "error", "refused".
-const char* RobotOutcomeName(RobotOutcome outcome);
-// Inverse of RobotOutcomeName; throws std::invalid_argument naming the text.
-RobotOutcome ParseRobotOutcome(const std::string& name);
+// The names of RobotOutcome, one table both ways (core/enum_names.h), in enumerator order.
+inline constexpr EnumNames<RobotOutcome, 7> kRobotOutcomeNames{
+    "robot outcome",
+    {{{RobotOutcome::kClean, "clean"},
+      {RobotOutcome::kSupportFall, "support fall"},
+      {RobotOutcome::kCollateral, "collateral"},
+      {RobotOutcome::kUnreachable, "unreachable"},
+      {RobotOutcome::kNotAchieved, "not achieved"},
+      {RobotOutcome::kError, "error"},
+      {RobotOutcome::kRefused, "refused"}}}};
+inline constexpr int kRobotOutcomeCount = static_cast<int>(kRobotOutcomeNames.entries.size());
+inline const char* RobotOutcomeName(RobotOutcome outcome) {
+  return kRobotOutcomeNames.Name(outcome);
+}
+// Inverse of RobotOutcomeName. @throws std::invalid_argument naming the text.
+inline RobotOutcome ParseRobotOutcome(const std::string& name) {
+  return kRobotOutcomeNames.Parse(name);
+}
 
 // Counts for one row (a strategy or a bound) on one scene, or summed over scenes.
 //
@@ -102,8 +116,11 @@ enum class RobotBound {
   kGroundTruth,    // decisions from the direct ground-truth graph through the same check
   kAlwaysOneHand,  // no check at all: every task one-handed
 };
-// "ground truth", "always one hand".
-const char* RobotBoundName(RobotBound bound);
+inline constexpr EnumNames<RobotBound, 2> kRobotBoundNames{
+    "robot bound",
+    {{{RobotBound::kGroundTruth, "ground truth"},
+      {RobotBound::kAlwaysOneHand, "always one hand"}}}};
+inline const char* RobotBoundName(RobotBound bound) { return kRobotBoundNames.Name(bound); }
 
 // Runs a scene's tasks with the decisions a hypothesis graph (or a bound) implies. Must be
 // deterministic (seeded by the scene) and thread-safe for distinct scenes.

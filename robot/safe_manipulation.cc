@@ -43,25 +43,6 @@ void CheckInput(const Scene& scene, const SupportGraph& graph, const Manipulatio
 
 }  // namespace
 
-const char* ManipulationModeName(ManipulationMode mode) {
-  switch (mode) {
-    case ManipulationMode::kAuto:
-      return "auto";
-    case ManipulationMode::kSafe:
-      return "safe";
-    case ManipulationMode::kNaive:
-      return "naive";
-  }
-  return "auto";
-}
-
-ManipulationMode ParseManipulationMode(const std::string& name) {
-  if (name == "auto") return ManipulationMode::kAuto;
-  if (name == "safe") return ManipulationMode::kSafe;
-  if (name == "naive") return ManipulationMode::kNaive;
-  throw std::invalid_argument("unknown mode \"" + name + "\" (expected auto, safe or naive)");
-}
-
 std::string HandNodeName(Hand hand) { return std::string("hand_") + HandName(hand); }
 
 void ManipulationOptions::Validate() const {

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "core/actions.h"
+#include "core/enum_names.h"
 #include "core/geometry.h"
 #include "core/graph.h"
 #include "robot/kinematics.h"
@@ -53,9 +54,18 @@ enum class ManipulationMode {
   kSafe,   // always Algorithm 1 (needs an object to secure)
   kNaive,  // always one hand
 };
-const char* ManipulationModeName(ManipulationMode mode);
-// "auto", "safe", "naive"; throws std::invalid_argument naming the value.
-ManipulationMode ParseManipulationMode(const std::string& name);
+inline constexpr EnumNames<ManipulationMode, 3> kManipulationModeNames{
+    "mode",
+    {{{ManipulationMode::kAuto, "auto"},
+      {ManipulationMode::kSafe, "safe"},
+      {ManipulationMode::kNaive, "naive"}}}};
+inline const char* ManipulationModeName(ManipulationMode mode) {
+  return kManipulationModeNames.Name(mode);
+}
+// "auto", "safe", "naive". @throws std::invalid_argument naming the value.
+inline ManipulationMode ParseManipulationMode(const std::string& name) {
+  return kManipulationModeNames.Parse(name);
+}
 
 // "hand_left" / "hand_right": the hand's node name in support graphs and touch lists.
 std::string HandNodeName(Hand hand);

@@ -212,8 +212,11 @@ RunResult SimulateLocalRemoval(const Scene& scene, int removed, const RemovalSco
 // Rest check, removals (skipped when the scene is not at rest) and all three graphs. With
 // options.bounded_removals each removal simulates only RemovalScope::IncludeMask; runs hold
 // no world beyond their own, so memory grows with the thread count, not with n.
-// `on_run_done`, if given, is called (from worker threads) after each of the n + 1 runs,
-// e.g. to tick a progress bar; it does not change the result.
+// `on_run_done`, if given, is called (from worker threads) after each run that finishes, e.g.
+// to tick a progress bar; it does not change the result. That is n + 1 calls, except: a scene
+// of more than 32 objects runs its rest check first and, found not at rest (without
+// options.removals_when_not_at_rest), makes 1 call; past options.deadline, one per run that
+// finished before DeadlineExceeded is thrown.
 GroundTruth ComputeGroundTruth(const Scene& scene, const GroundTruthOptions& options,
                                const std::function<void()>& on_run_done = {});
 

@@ -13,8 +13,9 @@ namespace {
 
 constexpr double kSideSupportDeg = 10.0;
 
-// Longest chain of dynamic objects in `graph` from a static supporter, counting a strongly
-// connected component (mutual support) once.
+// SceneStats::layers of `graph`: levels of the longest chain of dynamic objects, a dynamic
+// object without dynamic supporters being level 1 and a strongly connected component (mutual
+// support) one level.
 int Layers(const Scene& scene, const SupportGraph& graph) {
   int num_components = 0;
   const std::vector<int> component = graph.StronglyConnectedComponents(&num_components);

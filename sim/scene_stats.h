@@ -18,8 +18,10 @@ struct SceneStats {
   std::string family;                // "heap" or "groups" ("" when not generated)
   std::vector<std::string> recipes;  // groups: the recipes used, in layout order
   int dynamic_objects = 0;
-  // Objects in the longest support chain from a static object in the direct ground truth
-  // (a box on a box on the table is 2; objects supporting each other count once per chain).
+  // Levels of the longest chain of dynamic objects in the direct ground truth: a dynamic
+  // object without a dynamic supporter (on the table, or with no supporter the graph shows) is
+  // level 1, one on it level 2 (a box on a box on the table is 2); objects supporting each
+  // other (a strongly connected component) make one level together.
   int layers = 0;
   // Dynamic objects with >= 2 direct supporters (static ones included).
   int multi_supported = 0;

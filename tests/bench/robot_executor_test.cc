@@ -89,7 +89,6 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_EQ(ud.hazards_contested, 0);
   EXPECT_GE(ud.secured, 1);
   EXPECT_EQ(ud.secured_without_support, ud.secured - ud.hazards_caught);
-  EXPECT_GE(ud.securing_disturbance_max_m, 0.0);
   EXPECT_LT(ud.securing_disturbance_max_m, 0.01);
   ASSERT_EQ(table.robot_bounds.size(), 2u);
   EXPECT_EQ(table.robot_bounds[0].first, "ground truth");
@@ -118,6 +117,8 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_GT(safe.at("peak_load_fraction").get<double>(),
             RobotTaskOptions{}.manipulation.load_fraction_threshold);
   EXPECT_EQ(naive.at("fallen"), nlohmann::json::array({"A"}));
+  // The row's securing disturbance is its Algorithm 1 run's, as cached.
+  EXPECT_EQ(ud.securing_disturbance_max_m, safe.at("securing_disturbance_m").get<double>());
 
   // The detection samples are the Algorithm 1 runs: this one's support existed (A fell in the
   // one-hand run).

@@ -75,15 +75,10 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   EXPECT_FALSE(naive.securing.has_value());
   EXPECT_EQ(naive.objects[S].fell, c.counterweight) << c.scene;
   EXPECT_EQ(naive.objects[S].moved, c.counterweight) << c.scene;
-  // Known executor defect (issue 11, open): in vp_counterweight the one-hand push leaves the
-  // pushing hand under S, so S falls 12 mm onto the hand instead of onto the table. The fall
-  // itself is pinned above; where it lands is pinned for the lift case only.
-  if (c.scene != "vp_counterweight") {
-    if (c.counterweight) {
-      EXPECT_TRUE(Has(naive.objects[S].touches, "table"));
-    }
-    EXPECT_FALSE(naive.objects[S].robot_contact);
+  if (c.counterweight) {
+    EXPECT_TRUE(Has(naive.objects[S].touches, "table")) << c.scene;
   }
+  EXPECT_FALSE(naive.objects[S].robot_contact) << c.scene;
 
   // Auto: the uncertain edge (T, S) makes the check run Algorithm 1 securing S.
   const ManipulationResult r = Manipulate(scene, graph, TaskOf(scene, c), ManipulationMode::kAuto);
