@@ -45,77 +45,99 @@ struct DisjointSets {
   }
 };
 
-}  // namespace
-
-std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
-                                                double tolerance_m, int min_size) {
+// Throws std::invalid_argument for a tolerance that is not finite and > 0, or a point that
+// is not finite.
+void CheckClusterInput(const std::vector<Eigen::Vector3d>& p_W, double tolerance_m) {
   if (!(tolerance_m > 0) || !std::isfinite(tolerance_m)) {
     throw std::invalid_argument("EuclideanClusters: tolerance_m must be > 0, got " +
                                 ExactNumber(tolerance_m));
   }
-  std::vector<std::vector<int>> out;
-  const int n = static_cast<int>(p_W.size());
-  if (n == 0) return out;
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
     if (!p_W[i].allFinite()) {
       throw std::invalid_argument("EuclideanClusters: point " + std::to_string(i) +
                                   " is not finite");
     }
   }
-  // Points sorted by cell (cubes of the tolerance): neighbours lie in the 27 cells around.
+}
+
+// Points sorted by cell (cubes of the tolerance; ties by index): neighbours lie in the 27
+// cells around. keys are the occupied cells in order, ranges[c] their entries [begin, end).
+struct CellGrid {
   struct Entry {
     std::uint64_t cell;
     int index;
   };
-  std::vector<Eigen::Matrix<std::int64_t, 3, 1>> cell_of(n);
-  std::vector<Entry> entries(n);
-  for (int i = 0; i < n; ++i) {
-    cell_of[i] = (p_W[i] / tolerance_m).array().floor().cast<std::int64_t>();
-    entries[i] = {PackCell(cell_of[i].x(), cell_of[i].y(), cell_of[i].z()), i};
-  }
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.cell != b.cell ? a.cell < b.cell : a.index < b.index;
-  });
-  // Occupied cells: key and the range of entries in it.
+  std::vector<Eigen::Matrix<std::int64_t, 3, 1>> cell_of;  // per point
+  std::vector<Entry> entries;
   std::vector<std::uint64_t> keys;
   std::vector<std::pair<int, int>> ranges;
-  for (int begin = 0; begin < n;) {
-    int end = begin;
-    while (end < n && entries[end].cell == entries[begin].cell) ++end;
-    keys.push_back(entries[begin].cell);
-    ranges.push_back({begin, end});
-    begin = end;
+
+  CellGrid(const std::vector<Eigen::Vector3d>& p_W, double cell_m) {
+    const int n = static_cast<int>(p_W.size());
+    cell_of.resize(n);
+    entries.resize(n);
+    for (int i = 0; i < n; ++i) {
+      cell_of[i] = (p_W[i] / cell_m).array().floor().cast<std::int64_t>();
+      entries[i] = {PackCell(cell_of[i].x(), cell_of[i].y(), cell_of[i].z()), i};
+    }
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      return a.cell != b.cell ? a.cell < b.cell : a.index < b.index;
+    });
+    for (int begin = 0; begin < n;) {
+      int end = begin;
+      while (end < n && entries[end].cell == entries[begin].cell) ++end;
+      keys.push_back(entries[begin].cell);
+      ranges.push_back({begin, end});
+      begin = end;
+    }
   }
-  const auto find_cell = [&](std::uint64_t key) {
+
+  // The index of the occupied cell with this key, or -1.
+  int FindCell(std::uint64_t key) const {
     const auto it = std::lower_bound(keys.begin(), keys.end(), key);
     return it != keys.end() && *it == key ? static_cast<int>(it - keys.begin()) : -1;
-  };
+  }
+};
 
-  // Unite every pair closer than the tolerance: each cell with itself and with the
-  // neighbouring cells of larger key (so each pair of cells is visited once).
+// Unites every pair of points at most tolerance_m apart: each cell with itself and with the
+// neighbouring cells of larger key (so each pair of cells is visited once).
+void UniteCloseNeighbours(const CellGrid& grid, const std::vector<Eigen::Vector3d>& p_W,
+                          double tolerance_m, DisjointSets* sets) {
   const double tolerance_sq = tolerance_m * tolerance_m;
-  DisjointSets sets(n);
-  for (std::size_t c = 0; c < keys.size(); ++c) {
-    const auto& cell = cell_of[entries[ranges[c].first].index];
+  for (std::size_t c = 0; c < grid.keys.size(); ++c) {
+    const auto& cell = grid.cell_of[grid.entries[grid.ranges[c].first].index];
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
           const std::uint64_t key = PackCell(cell.x() + dx, cell.y() + dy, cell.z() + dz);
-          if (key < keys[c]) continue;
-          const int other = find_cell(key);
+          if (key < grid.keys[c]) continue;
+          const int other = grid.FindCell(key);
           if (other < 0) continue;
           const bool same = other == static_cast<int>(c);
-          for (int a = ranges[c].first; a < ranges[c].second; ++a) {
-            const int i = entries[a].index;
-            for (int b = same ? a + 1 : ranges[other].first; b < ranges[other].second; ++b) {
-              const int j = entries[b].index;
-              if ((p_W[i] - p_W[j]).squaredNorm() <= tolerance_sq) sets.Unite(i, j);
+          for (int a = grid.ranges[c].first; a < grid.ranges[c].second; ++a) {
+            const int i = grid.entries[a].index;
+            for (int b = same ? a + 1 : grid.ranges[other].first; b < grid.ranges[other].second;
+                 ++b) {
+              const int j = grid.entries[b].index;
+              if ((p_W[i] - p_W[j]).squaredNorm() <= tolerance_sq) sets->Unite(i, j);
             }
           }
         }
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& p_W,
+                                                double tolerance_m, int min_size) {
+  CheckClusterInput(p_W, tolerance_m);
+  std::vector<std::vector<int>> out;
+  const int n = static_cast<int>(p_W.size());
+  if (n == 0) return out;
+  DisjointSets sets(n);
+  UniteCloseNeighbours(CellGrid(p_W, tolerance_m), p_W, tolerance_m, &sets);
 
   // Components of at least min_size points, each in index order; largest first, ties by
   // the smallest first index.

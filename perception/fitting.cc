@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/enum_names.h"
 #include "perception/pcl_util.h"
@@ -190,18 +191,26 @@ void ScoreFit(const SegmentPoints& segment, const FitOptions& options, Primitive
   fit->rms_m = n == 0 ? 0 : std::sqrt(sum_sq / n);
 }
 
-PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
-  QuietPcl();
-  const auto& p_W = segment.p_W;
-  const int n = static_cast<int>(p_W.size());
-  if (n < 10) return Failed(PrimitiveKind::kBox, "fewer than 10 points");
-  auto cloud = ToCloud(p_W);
-  const int min_inliers =
-      std::max(options.min_face_points, static_cast<int>(options.min_face_fraction * n));
-  const double eps = options.face_angle_tolerance_deg * kDeg;
+namespace {
 
-  // Up to three faces: any plane, then one perpendicular to it, then one perpendicular to
-  // both; each face's inliers leave the pool before the next search.
+// Turns face's normal outward: the mean of the points p_W lies behind the face.
+void OrientFaceOutward(const std::vector<Eigen::Vector3d>& p_W, FoundPlane* face) {
+  double mean = 0;
+  for (const auto& p : p_W) mean += face->n_W.dot(p);
+  mean /= static_cast<double>(p_W.size());
+  if (mean > face->offset_m) {
+    face->n_W = -face->n_W;
+    face->offset_m = -face->offset_m;
+  }
+}
+
+// Up to three box faces with outward normals: any plane, then one perpendicular to it
+// (within eps_rad), then one perpendicular to both; each face's inliers (indices into p_W)
+// leave the pool before the next search, which stops at fewer than min_inliers points left.
+std::vector<FoundPlane> FindBoxFaces(const std::vector<Eigen::Vector3d>& p_W,
+                                     const FitOptions& options, int min_inliers, double eps_rad) {
+  const int n = static_cast<int>(p_W.size());
+  auto cloud = ToCloud(p_W);
   std::vector<FoundPlane> faces;
   std::vector<int> remaining(n);
   for (int i = 0; i < n; ++i) remaining[i] = i;
@@ -213,22 +222,15 @@ PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
       found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PLANE, Eigen::Vector3d::UnitZ(), 0,
                           options.distance_threshold_m, options.max_iterations, min_inliers, &face);
     } else if (k == 1) {
-      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PARALLEL_PLANE, faces[0].n_W, eps,
+      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PARALLEL_PLANE, faces[0].n_W, eps_rad,
                           options.distance_threshold_m, options.max_iterations, min_inliers, &face);
     } else {
       const Eigen::Vector3d axis = faces[0].n_W.cross(faces[1].n_W).normalized();
-      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, eps,
+      found = RansacPlane(cloud, &remaining, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, eps_rad,
                           options.distance_threshold_m, options.max_iterations, min_inliers, &face);
     }
     if (!found) break;
-    // Outward normal: the box's points lie behind each face.
-    double mean = 0;
-    for (int i = 0; i < n; ++i) mean += face.n_W.dot(p_W[i]);
-    mean /= n;
-    if (mean > face.offset_m) {
-      face.n_W = -face.n_W;
-      face.offset_m = -face.offset_m;
-    }
+    OrientFaceOutward(p_W, &face);
     std::vector<char> taken(n, 0);
     for (int i : face.inliers) taken[i] = 1;
     std::vector<int> rest;
@@ -238,69 +240,101 @@ PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
     remaining.swap(rest);
     faces.push_back(std::move(face));
   }
-  if (faces.empty()) return Failed(PrimitiveKind::kBox, "no plane with enough inliers");
+  return faces;
+}
 
-  // Orthonormal axes from the faces (Gram-Schmidt); with one face, the in-plane axes of the
-  // minimum-area rectangle around the points.
+// The in-plane axis u (perpendicular to the unit normal n0_W) of the minimum-area rectangle
+// around the points projected on the plane, searched in 0.5 degree steps over 90 degrees.
+Eigen::Vector3d MinAreaRectangleAxis(const Eigen::Vector3d& n0_W,
+                                     const std::vector<Eigen::Vector3d>& p_W) {
+  const Eigen::Vector3d u0 = n0_W.unitOrthogonal();
+  const Eigen::Vector3d v0 = n0_W.cross(u0);
+  double best_area = std::numeric_limits<double>::max();
+  Eigen::Vector3d best_u = u0;
+  for (int step = 0; step < 180; ++step) {
+    const double th = step * 0.5 * kDeg;
+    const Eigen::Vector3d u = std::cos(th) * u0 + std::sin(th) * v0;
+    const Eigen::Vector3d v = n0_W.cross(u);
+    double ulo = 1e9, uhi = -1e9, vlo = 1e9, vhi = -1e9;
+    for (const auto& p : p_W) {
+      const double a = u.dot(p), b = v.dot(p);
+      ulo = std::min(ulo, a);
+      uhi = std::max(uhi, a);
+      vlo = std::min(vlo, b);
+      vhi = std::max(vhi, b);
+    }
+    const double area = (uhi - ulo) * (vhi - vlo);
+    if (area < best_area) {
+      best_area = area;
+      best_u = u;
+    }
+  }
+  return best_u;
+}
+
+// Orthonormal box axes (columns, world frame) from the faces (Gram-Schmidt); with one face,
+// the in-plane axes of the minimum-area rectangle around the points. @pre faces not empty.
+Eigen::Matrix3d BoxAxes(const std::vector<FoundPlane>& faces,
+                        const std::vector<Eigen::Vector3d>& p_W) {
   Eigen::Matrix3d R;
   R.col(0) = faces[0].n_W;
   if (faces.size() >= 2) {
     Eigen::Vector3d a1 = faces[1].n_W - faces[1].n_W.dot(R.col(0)) * R.col(0);
     R.col(1) = a1.normalized();
   } else {
-    const Eigen::Vector3d n0 = R.col(0);
-    const Eigen::Vector3d u0 = n0.unitOrthogonal();
-    const Eigen::Vector3d v0 = n0.cross(u0);
-    double best_area = std::numeric_limits<double>::max();
-    Eigen::Vector3d best_u = u0;
-    for (int step = 0; step < 180; ++step) {
-      const double th = step * 0.5 * kDeg;
-      const Eigen::Vector3d u = std::cos(th) * u0 + std::sin(th) * v0;
-      const Eigen::Vector3d v = n0.cross(u);
-      double ulo = 1e9, uhi = -1e9, vlo = 1e9, vhi = -1e9;
-      for (const auto& p : p_W) {
-        const double a = u.dot(p), b = v.dot(p);
-        ulo = std::min(ulo, a);
-        uhi = std::max(uhi, a);
-        vlo = std::min(vlo, b);
-        vhi = std::max(vhi, b);
-      }
-      const double area = (uhi - ulo) * (vhi - vlo);
-      if (area < best_area) {
-        best_area = area;
-        best_u = u;
-      }
-    }
-    R.col(1) = best_u;
+    R.col(1) = MinAreaRectangleAxis(R.col(0), p_W);
   }
   R.col(2) = R.col(0).cross(R.col(1));
+  return R;
+}
 
-  // Extents per axis: a visible face fixes its side (mean of its inliers along the axis),
-  // hidden sides come from the quantiles of all points.
-  Eigen::Vector3d lo, hi;
+// Box extents [lo, hi] along each axis of R, in metres: a visible face (normal within eps_rad
+// of the axis) fixes its side (mean of its inliers along the axis), hidden sides come from
+// the extent_quantile quantiles of all points; at least kMinThickness_m thick.
+void BoxExtents(const Eigen::Matrix3d& R, const std::vector<FoundPlane>& faces,
+                const std::vector<Eigen::Vector3d>& p_W, const FitOptions& options, double eps_rad,
+                Eigen::Vector3d* lo, Eigen::Vector3d* hi) {
+  const int n = static_cast<int>(p_W.size());
   for (int k = 0; k < 3; ++k) {
     std::vector<double> t(n);
     for (int i = 0; i < n; ++i) t[i] = R.col(k).dot(p_W[i]);
-    lo[k] = Quantile(t, options.extent_quantile);
-    hi[k] = Quantile(t, 1 - options.extent_quantile);
+    (*lo)[k] = Quantile(t, options.extent_quantile);
+    (*hi)[k] = Quantile(t, 1 - options.extent_quantile);
     for (const FoundPlane& face : faces) {
       const double c = face.n_W.dot(R.col(k));
-      if (std::abs(c) < std::cos(eps)) continue;
+      if (std::abs(c) < std::cos(eps_rad)) continue;
       double side = 0;
       for (int i : face.inliers) side += R.col(k).dot(p_W[i]);
       side /= face.inliers.size();
       if (c > 0) {
-        hi[k] = side;
+        (*hi)[k] = side;
       } else {
-        lo[k] = side;
+        (*lo)[k] = side;
       }
     }
-    if (hi[k] - lo[k] < kMinThickness_m) {
-      const double mid = 0.5 * (hi[k] + lo[k]);
-      lo[k] = mid - 0.5 * kMinThickness_m;
-      hi[k] = mid + 0.5 * kMinThickness_m;
+    if ((*hi)[k] - (*lo)[k] < kMinThickness_m) {
+      const double mid = 0.5 * ((*hi)[k] + (*lo)[k]);
+      (*lo)[k] = mid - 0.5 * kMinThickness_m;
+      (*hi)[k] = mid + 0.5 * kMinThickness_m;
     }
   }
+}
+
+}  // namespace
+
+PrimitiveFit FitBox(const SegmentPoints& segment, const FitOptions& options) {
+  QuietPcl();
+  const auto& p_W = segment.p_W;
+  const int n = static_cast<int>(p_W.size());
+  if (n < 10) return Failed(PrimitiveKind::kBox, "fewer than 10 points");
+  const int min_inliers =
+      std::max(options.min_face_points, static_cast<int>(options.min_face_fraction * n));
+  const double eps_rad = options.face_angle_tolerance_deg * kDeg;
+  const std::vector<FoundPlane> faces = FindBoxFaces(p_W, options, min_inliers, eps_rad);
+  if (faces.empty()) return Failed(PrimitiveKind::kBox, "no plane with enough inliers");
+  Eigen::Matrix3d R = BoxAxes(faces, p_W);
+  Eigen::Vector3d lo, hi;
+  BoxExtents(R, faces, p_W, options, eps_rad, &lo, &hi);
 
   // Pose and size, with canonical axis order (body z nearest up).
   Eigen::Vector3d size = hi - lo;
@@ -431,6 +465,93 @@ PrimitiveFit FitBestPrimitive(const SegmentPoints& segment, const FitOptions& op
   return out;
 }
 
+namespace {
+
+// The bottom face of a fit whose body axis k lies within the vertical tolerance: e_up_W is
+// that axis pointing up, |cos_tilt| its cosine to world z, and samples_W a 5 x 5 grid (a
+// disc for cylinders) over 80 % of the bottom face, at height z_bottom_m.
+struct BottomFace {
+  int k = 2;
+  Eigen::Vector3d e_up_W;
+  double cos_tilt = 1;
+  std::vector<Eigen::Vector3d> samples_W;
+  double z_bottom_m = 0;
+};
+
+// The bottom face of a box or cylinder fit standing within vertical_tolerance (cos_vertical);
+// nullopt for spheres, failed fits and tilted ones.
+std::optional<BottomFace> VerticalBottomFace(const PrimitiveFit& fit, double cos_vertical) {
+  if (!fit.ok || fit.kind == PrimitiveKind::kSphere) return std::nullopt;
+  const Eigen::Matrix3d R = fit.orientation_WB.toRotationMatrix();
+  BottomFace face;
+  if (fit.kind == PrimitiveKind::kBox) {
+    R.row(2).cwiseAbs().maxCoeff(&face.k);
+  }
+  const int k = face.k;
+  if (std::abs(R(2, k)) < cos_vertical) return std::nullopt;
+  face.cos_tilt = std::abs(R(2, k));
+  const double sign = R(2, k) > 0 ? 1.0 : -1.0;
+  face.e_up_W = sign * R.col(k);
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  double half_height = 0;
+  if (const auto* box = std::get_if<Box>(&fit.shape)) {
+    half = 0.5 * box->size;
+    half_height = half[k];
+  } else {
+    const auto& cyl = std::get<Cylinder>(fit.shape);
+    half = Eigen::Vector3d(cyl.radius, cyl.radius, 0.5 * cyl.height);
+    half_height = half.z();
+  }
+  const Eigen::Vector3d p_bottom = fit.position_WB - half_height * face.e_up_W;
+  const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+  for (int a = -2; a <= 2; ++a) {
+    for (int b = -2; b <= 2; ++b) {
+      Eigen::Vector3d offset = 0.4 * (a * half[k1] * R.col(k1) + b * half[k2] * R.col(k2));
+      if (fit.kind == PrimitiveKind::kCylinder && (a * a + b * b) > 4) continue;
+      face.samples_W.push_back(p_bottom + offset);
+    }
+  }
+  face.z_bottom_m = p_bottom.z();
+  return face;
+}
+
+// Height (world z, metres) of the highest surface under the bottom face of fit `self`: the
+// table plane, or another fit's surface (tops at most top_tolerance_m above the bottom)
+// found by stepping down the vertical line through each sample in 2 mm steps. -inf if none.
+double HighestSurfaceBelow(const BottomFace& face, std::size_t self, const SupportPlane& table,
+                           const std::vector<PrimitiveFit>& fits, const ExtensionOptions& options) {
+  double z_surface = -std::numeric_limits<double>::infinity();
+  for (const auto& s : face.samples_W) {
+    if (std::abs(table.n_W.z()) > 1e-6) {
+      const double z_table =
+          (table.offset_m - table.n_W.x() * s.x() - table.n_W.y() * s.y()) / table.n_W.z();
+      z_surface = std::max(z_surface, z_table);
+    }
+    for (std::size_t j = 0; j < fits.size(); ++j) {
+      if (j == self || !fits[j].ok) continue;
+      const Eigen::Matrix3d R_j = fits[j].orientation_WB.toRotationMatrix();
+      const Eigen::Vector3d hj = WorldHalfExtents(fits[j].shape, R_j);
+      const double top = fits[j].position_WB.z() + hj.z();
+      const double bottom = fits[j].position_WB.z() - hj.z();
+      if (top > face.z_bottom_m + options.top_tolerance_m || top <= z_surface) continue;
+      if (std::abs(s.x() - fits[j].position_WB.x()) > hj.x() ||
+          std::abs(s.y() - fits[j].position_WB.y()) > hj.y()) {
+        continue;
+      }
+      const Eigen::Isometry3d X_j = fits[j].X_WB();
+      for (double z = top; z >= std::max(bottom, z_surface); z -= 0.002) {
+        if (InsideShape(fits[j].shape, X_j, Eigen::Vector3d(s.x(), s.y(), z), 0.001)) {
+          z_surface = std::max(z_surface, z);
+          break;
+        }
+      }
+    }
+  }
+  return z_surface;
+}
+
+}  // namespace
+
 int ExtendHiddenBottoms(const SupportPlane& table, const ExtensionOptions& options,
                         std::vector<PrimitiveFit>* fits) {
   const double cos_vertical = std::cos(options.vertical_tolerance_deg * kDeg);
@@ -438,78 +559,19 @@ int ExtendHiddenBottoms(const SupportPlane& table, const ExtensionOptions& optio
   int extended = 0;
   for (std::size_t i = 0; i < fits->size(); ++i) {
     PrimitiveFit& fit = (*fits)[i];
-    if (!fit.ok || fit.kind == PrimitiveKind::kSphere) continue;
-    // The vertical body axis, if any, and the bottom face's sample points.
-    const Eigen::Matrix3d R = fit.orientation_WB.toRotationMatrix();
-    int k = 2;
-    if (fit.kind == PrimitiveKind::kBox) {
-      R.row(2).cwiseAbs().maxCoeff(&k);
-    }
-    if (std::abs(R(2, k)) < cos_vertical) continue;
-    const double sign = R(2, k) > 0 ? 1.0 : -1.0;
-    const Eigen::Vector3d e_up = sign * R.col(k);
-    Eigen::Vector3d half = Eigen::Vector3d::Zero();
-    double half_height = 0;
-    if (const auto* box = std::get_if<Box>(&fit.shape)) {
-      half = 0.5 * box->size;
-      half_height = half[k];
-    } else {
-      const auto& cyl = std::get<Cylinder>(fit.shape);
-      half = Eigen::Vector3d(cyl.radius, cyl.radius, 0.5 * cyl.height);
-      half_height = half.z();
-    }
-    const Eigen::Vector3d p_bottom = fit.position_WB - half_height * e_up;
-    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-    std::vector<Eigen::Vector3d> samples;
-    for (int a = -2; a <= 2; ++a) {
-      for (int b = -2; b <= 2; ++b) {
-        Eigen::Vector3d offset = 0.4 * (a * half[k1] * R.col(k1) + b * half[k2] * R.col(k2));
-        if (fit.kind == PrimitiveKind::kCylinder && (a * a + b * b) > 4) continue;
-        samples.push_back(p_bottom + offset);
-      }
-    }
-    const double z_bottom = p_bottom.z();
-
-    // Highest surface under the footprint: the table plane, or another fit's surface found
-    // by stepping down the vertical line through each sample.
-    double z_surface = -std::numeric_limits<double>::infinity();
-    for (const auto& s : samples) {
-      if (std::abs(table.n_W.z()) > 1e-6) {
-        const double z_table =
-            (table.offset_m - table.n_W.x() * s.x() - table.n_W.y() * s.y()) / table.n_W.z();
-        z_surface = std::max(z_surface, z_table);
-      }
-      for (std::size_t j = 0; j < before.size(); ++j) {
-        if (j == i || !before[j].ok) continue;
-        const Eigen::Matrix3d R_j = before[j].orientation_WB.toRotationMatrix();
-        const Eigen::Vector3d hj = WorldHalfExtents(before[j].shape, R_j);
-        const double top = before[j].position_WB.z() + hj.z();
-        const double bottom = before[j].position_WB.z() - hj.z();
-        if (top > z_bottom + options.top_tolerance_m || top <= z_surface) continue;
-        if (std::abs(s.x() - before[j].position_WB.x()) > hj.x() ||
-            std::abs(s.y() - before[j].position_WB.y()) > hj.y()) {
-          continue;
-        }
-        const Eigen::Isometry3d X_j = before[j].X_WB();
-        for (double z = top; z >= std::max(bottom, z_surface); z -= 0.002) {
-          if (InsideShape(before[j].shape, X_j, Eigen::Vector3d(s.x(), s.y(), z), 0.001)) {
-            z_surface = std::max(z_surface, z);
-            break;
-          }
-        }
-      }
-    }
-    const double gap = z_bottom - z_surface;
+    const std::optional<BottomFace> face = VerticalBottomFace(fit, cos_vertical);
+    if (!face) continue;
+    const double gap = face->z_bottom_m - HighestSurfaceBelow(*face, i, table, before, options);
     if (!(gap > options.min_gap_m) || gap > options.max_extension_m) continue;
 
     // Extend downward along the vertical axis, keeping the top.
-    const double along = gap / std::abs(R(2, k));
+    const double along = gap / face->cos_tilt;
     if (auto* box = std::get_if<Box>(&fit.shape)) {
-      box->size[k] += along;
+      box->size[face->k] += along;
     } else {
       std::get<Cylinder>(fit.shape).height += along;
     }
-    fit.position_WB -= 0.5 * along * e_up;
+    fit.position_WB -= 0.5 * along * face->e_up_W;
     fit.bottom_extension_m = along;
     ++extended;
   }
