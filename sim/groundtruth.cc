@@ -198,9 +198,81 @@ RunLimits LimitsOf(const GroundTruthOptions& options) {
   return l;
 }
 
+// The objects a run watches, in index order: the included dynamic objects that are not
+// frozen (static, frozen and removed ones cannot move).
+std::vector<int> WatchedObjects(const Scene& scene, const std::vector<bool>& include,
+                                const std::vector<bool>& frozen) {
+  std::vector<int> watched;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    const bool held = !frozen.empty() && frozen[i];
+    if (include[i] && !scene.objects[i].is_static && !held) watched.push_back(i);
+  }
+  return watched;
+}
+
+// The motion record of the watched objects of a run: the largest motion from the start pose
+// so far per object (into result->simulated_motions); an object past a motion threshold is
+// decided. An object whose origin drops more than kFellOff_m below the lowest point of every
+// static object has left the scene: it no longer needs to be quiet.
+class MotionRecord {
+ public:
+  MotionRecord(const Scene& scene, const RunLimits& limits, RunResult* result)
+      : limits_(limits),
+        result_(result),
+        decided_(result->simulated.size(), false),
+        up_W_(-scene.gravity_W.normalized()),
+        fell_off_height_m_(LowestStaticPoint(scene) - kFellOff_m) {
+    for (int i : result->simulated) X_WB0_.push_back(scene.objects[i].X_WB());
+  }
+
+  // Updates the record from the world after a step. Sets *all_decided if every watched
+  // object is decided, *all_quiet if `sample` and every object still on the scene is quiet
+  // in the window (moved ones too: a knock-on fall, A removed, B slides, C falls off B, can
+  // start after the undecided objects were quiet).
+  void Update(const RunWorld& sim, const QuietWindow& window, bool sample, bool* all_decided,
+              bool* all_quiet) {
+    *all_decided = true;
+    *all_quiet = sample;
+    for (std::size_t k = 0; k < X_WB0_.size(); ++k) {
+      const int i = result_->simulated[k];
+      const Eigen::Isometry3d X = sim.X_WB(i);
+      const Eigen::Isometry3d& X0 = X_WB0_[k];
+      const double d = (X.translation() - X0.translation()).norm();
+      const double a_deg =
+          Eigen::AngleAxisd(X0.linear().transpose() * X.linear()).angle() * 180.0 / M_PI;
+      Motion& motion = result_->simulated_motions[k];
+      motion.move_mm = std::max(motion.move_mm, 1e3 * d);
+      motion.rot_deg = std::max(motion.rot_deg, a_deg);
+      if (limits_.motion.Moved(d, a_deg)) motion.moved = decided_[k] = true;
+      if (!decided_[k]) *all_decided = false;
+      if (*all_quiet && up_W_.dot(X.translation()) > fell_off_height_m_ &&
+          !window.Quiet(i, limits_.quiet_m, limits_.quiet_rad)) {
+        *all_quiet = false;
+      }
+    }
+  }
+
+ private:
+  const RunLimits& limits_;
+  RunResult* result_;
+  std::vector<bool> decided_;
+  std::vector<Eigen::Isometry3d> X_WB0_;
+  Eigen::Vector3d up_W_;
+  double fell_off_height_m_;
+};
+
+// Adds to *touched every (simulated, frozen) pair of the world in contact within margin_m.
+void AddTouchedFrozen(const RunWorld& sim, const std::vector<bool>& frozen, double margin_m,
+                      std::set<std::pair<int, int>>* touched) {
+  for (const auto& [a, b] : sim.TouchingPairs(margin_m)) {
+    if (frozen[a] != frozen[b]) touched->insert(frozen[a] ? std::pair{b, a} : std::pair{a, b});
+  }
+}
+
 // A run with `frozen` objects in the world held still (empty: none); `touched_frozen`, if
 // given, receives every (simulated, frozen) pair in contact within the contact margin at any
-// step. The deadline is checked every step.
+// step. The deadline is checked every step. Throws std::invalid_argument if the removed
+// object is included.
 RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool>& include,
                          const std::vector<bool>& frozen, const GroundTruthOptions& options,
                          bool allow_early_end, std::vector<RestForce>* forces,
@@ -212,25 +284,13 @@ RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool
   const std::unique_ptr<RunWorld> world =
       options.engine.Make(scene, options.world, include, frozen);
   RunWorld& sim = *world;
-
-  // Only the dynamic objects in the world are watched (static, frozen and removed ones cannot
-  // move); an object whose origin drops more than kFellOff_m below the lowest point of every
-  // static object has left the scene: it is moved, and it no longer needs watching.
   RunResult result;
   result.removed = removed;
-  for (int i = 0; i < n; ++i) {
-    const bool held = !frozen.empty() && frozen[i];
-    if (include[i] && !scene.objects[i].is_static && !held) result.simulated.push_back(i);
-  }
-  const int m = static_cast<int>(result.simulated.size());
-  result.simulated_motions.assign(m, Motion{});
+  result.simulated = WatchedObjects(scene, include, frozen);
+  result.simulated_motions.assign(result.simulated.size(), Motion{});
   const RunLimits limits = LimitsOf(options);
   QuietWindow window(result.simulated, n, limits.window_samples);
-  const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
-  const double fell_off_height = LowestStaticPoint(scene) - kFellOff_m;
-  std::vector<bool> decided(m, false);
-  std::vector<Eigen::Isometry3d> X_WB0(m);
-  for (int k = 0; k < m; ++k) X_WB0[k] = scene.objects[result.simulated[k]].X_WB();
+  MotionRecord record(scene, limits, &result);
 
   std::map<std::pair<int, int>, double> impulse_sum;
   int step = 0;
@@ -238,36 +298,12 @@ RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool
     ThrowIfPassed(options.deadline, [] { return std::string("part of a run"); });
     sim.Step();
     if (touched_frozen != nullptr) {
-      for (const auto& [a, b] : sim.TouchingPairs(options.contact_margin_m)) {
-        if (frozen[a] != frozen[b])
-          touched_frozen->insert(frozen[a] ? std::pair{b, a} : std::pair{a, b});
-      }
+      AddTouchedFrozen(sim, frozen, options.contact_margin_m, touched_frozen);
     }
-
-    // Largest motion so far per object; an object past a threshold is decided.
     const bool sample = step % limits.sample_steps == 0;
     if (sample) window.Add(sim);
-    bool all_decided = true;
-    bool all_quiet = sample;
-    for (int k = 0; k < m; ++k) {
-      const int i = result.simulated[k];
-      const Eigen::Isometry3d X = sim.X_WB(i);
-      const Eigen::Isometry3d& X0 = X_WB0[k];
-      const double d = (X.translation() - X0.translation()).norm();
-      const double a_deg =
-          Eigen::AngleAxisd(X0.linear().transpose() * X.linear()).angle() * 180.0 / M_PI;
-      Motion& motion = result.simulated_motions[k];
-      motion.move_mm = std::max(motion.move_mm, 1e3 * d);
-      motion.rot_deg = std::max(motion.rot_deg, a_deg);
-      if (limits.motion.Moved(d, a_deg)) motion.moved = decided[k] = true;
-      if (!decided[k]) all_decided = false;
-      // Every object still on the scene is watched, moved ones too: a knock-on fall (A
-      // removed, B slides, C falls off B) can start after the undecided objects were quiet.
-      if (all_quiet && up_W.dot(X.translation()) > fell_off_height &&
-          !window.Quiet(i, limits.quiet_m, limits.quiet_rad)) {
-        all_quiet = false;
-      }
-    }
+    bool all_decided = true, all_quiet = sample;
+    record.Update(sim, window, sample, &all_decided, &all_quiet);
 
     // Rest forces: applied normal impulses of the last window, summed per pair.
     if (forces != nullptr && step > limits.steps - limits.window_steps) {
@@ -282,6 +318,7 @@ RunResult SimulateMasked(const Scene& scene, int removed, const std::vector<bool
   const double dt = options.world.time_step_s;
   result.simulated_s = std::min(step, limits.steps) * dt;
 
+  // Rest forces (N): the summed impulses over the window's duration.
   if (forces != nullptr) {
     forces->clear();
     const double window_s = limits.window_steps * dt;

@@ -368,30 +368,28 @@ Group Drop(std::mt19937_64& rng, int count, const std::string& g, const PileOpti
   return out;
 }
 
-}  // namespace
+// One planned recipe group: its recipe and object count.
+struct PlannedGroup {
+  Recipe recipe;
+  int count;
+};
 
-PileDraw DrawPile(std::mt19937_64& rng, const PileOptions& options) {
-  PileDraw out;
-  const int n = UniformInt(rng, options.min_objects, options.max_objects);
-
-  // Recipes until the object count is reached; a drop group fills any remainder.
-  struct Planned {
+// Recipes drawn until n objects are planned: each draw picks uniformly among the recipes
+// whose minimum count fits the remainder, then a count within its range and the remainder.
+std::vector<PlannedGroup> PlanGroups(std::mt19937_64& rng, int n) {
+  struct Option {
     Recipe recipe;
-    int count;
+    int min_count, max_count;
   };
-  std::vector<Planned> plan;
+  static const Option kOptions[] = {
+      {Recipe::kDrop, 1, 6},          {Recipe::kStack, 2, 4},
+      {Recipe::kBridge, 3, 3},        {Recipe::kCounterweight, 3, 3},
+      {Recipe::kShiftedMass, 3, 3},   {Recipe::kLeaning, 2, 2},
+      {Recipe::kSideBySide, 2, 3},    {Recipe::kCylinderUpright, 1, 2},
+      {Recipe::kCylinderLying, 1, 1}, {Recipe::kCradle, 3, 3}};
+  std::vector<PlannedGroup> plan;
   int remaining = n;
   while (remaining > 0) {
-    struct Option {
-      Recipe recipe;
-      int min_count, max_count;
-    };
-    static const Option kOptions[] = {
-        {Recipe::kDrop, 1, 6},          {Recipe::kStack, 2, 4},
-        {Recipe::kBridge, 3, 3},        {Recipe::kCounterweight, 3, 3},
-        {Recipe::kShiftedMass, 3, 3},   {Recipe::kLeaning, 2, 2},
-        {Recipe::kSideBySide, 2, 3},    {Recipe::kCylinderUpright, 1, 2},
-        {Recipe::kCylinderLying, 1, 1}, {Recipe::kCradle, 3, 3}};
     std::vector<Option> fit;
     for (const Option& o : kOptions) {
       if (o.min_count <= remaining) fit.push_back(o);
@@ -401,61 +399,72 @@ PileDraw DrawPile(std::mt19937_64& rng, const PileOptions& options) {
     plan.push_back({pick.recipe, count});
     remaining -= count;
   }
+  return plan;
+}
 
-  // A table with one cell per group, in a grid as square as possible; top face at z = 0.
+// The objects of one planned group named g (ids "<g>_..."), in the group's frame.
+Group DrawGroup(std::mt19937_64& rng, const PlannedGroup& planned, const std::string& g,
+                const PileOptions& options) {
+  switch (planned.recipe) {
+    case Recipe::kDrop:
+      return Drop(rng, planned.count, g, options);
+    case Recipe::kStack:
+      return Stack(rng, planned.count, g, options);
+    case Recipe::kBridge:
+      return Bridge(rng, g);
+    case Recipe::kCounterweight:
+      return Counterweight(rng, g, false);
+    case Recipe::kShiftedMass:
+      return Counterweight(rng, g, true);
+    case Recipe::kLeaning:
+      return Leaning(rng, g);
+    case Recipe::kSideBySide:
+      return SideBySide(rng, planned.count, g, options);
+    case Recipe::kCylinderUpright:
+      return CylinderUpright(rng, planned.count, g);
+    case Recipe::kCylinderLying:
+      return CylinderLying(rng, g);
+    case Recipe::kCradle:
+      return Cradle(rng, g);
+  }
+  return Group{};
+}
+
+// The static table "table" under a grid of cols x rows cells of cell_m, with 5 cm to spare
+// on each side; top face at z = 0, 4 cm thick, friction 0.8.
+Object GridTable(int cols, int rows, double cell_m) {
+  Object table;
+  table.id = "table";
+  table.shape = Box{Eigen::Vector3d(cols * cell_m + 0.1, rows * cell_m + 0.1, 0.04)};
+  table.position_WB = Eigen::Vector3d(0, 0, -0.02);
+  table.is_static = true;
+  table.friction = 0.8;
+  return table;
+}
+
+}  // namespace
+
+PileDraw DrawPile(std::mt19937_64& rng, const PileOptions& options) {
+  PileDraw out;
+  const int n = UniformInt(rng, options.min_objects, options.max_objects);
+  // Recipes until the object count is reached; a drop group fills any remainder.
+  const std::vector<PlannedGroup> plan = PlanGroups(rng, n);
+
+  // A table with one cell per group, in a grid as square as possible.
   const int groups = static_cast<int>(plan.size());
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(groups))));
   const int rows = (groups + cols - 1) / cols;
   const double cell = options.cell_m;
-  Object table;
-  table.id = "table";
-  table.shape = Box{Eigen::Vector3d(cols * cell + 0.1, rows * cell + 0.1, 0.04)};
-  table.position_WB = Eigen::Vector3d(0, 0, -0.02);
-  table.is_static = true;
-  table.friction = 0.8;
-  out.scene.objects.push_back(table);
+  out.scene.objects.push_back(GridTable(cols, rows, cell));
 
   // Each group in its cell, turned by a random yaw about the cell centre.
   for (int k = 0; k < groups; ++k) {
-    const std::string g = "g" + std::to_string(k);
-    Group group;
-    switch (plan[k].recipe) {
-      case Recipe::kDrop:
-        group = Drop(rng, plan[k].count, g, options);
-        break;
-      case Recipe::kStack:
-        group = Stack(rng, plan[k].count, g, options);
-        break;
-      case Recipe::kBridge:
-        group = Bridge(rng, g);
-        break;
-      case Recipe::kCounterweight:
-        group = Counterweight(rng, g, false);
-        break;
-      case Recipe::kShiftedMass:
-        group = Counterweight(rng, g, true);
-        break;
-      case Recipe::kLeaning:
-        group = Leaning(rng, g);
-        break;
-      case Recipe::kSideBySide:
-        group = SideBySide(rng, plan[k].count, g, options);
-        break;
-      case Recipe::kCylinderUpright:
-        group = CylinderUpright(rng, plan[k].count, g);
-        break;
-      case Recipe::kCylinderLying:
-        group = CylinderLying(rng, g);
-        break;
-      case Recipe::kCradle:
-        group = Cradle(rng, g);
-        break;
-    }
+    const Group group = DrawGroup(rng, plan[k], "g" + std::to_string(k), options);
     const Eigen::Vector3d p_WG((k % cols - 0.5 * (cols - 1)) * cell,
                                (k / cols - 0.5 * (rows - 1)) * cell, 0);
     const Eigen::Quaterniond R_WG(
         Eigen::AngleAxisd(UniformIn(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
-    for (Object& o : group.objects) {
+    for (Object o : group.objects) {
       o.position_WB = p_WG + R_WG * o.position_WB;
       o.orientation_WB = (R_WG * o.orientation_WB).normalized();
       out.scene.objects.push_back(o);

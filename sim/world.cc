@@ -38,6 +38,26 @@ std::unique_ptr<btConvexShape> MakePrimitive(const Shape& shape, double margin_m
 
 bool IsRound(const Shape& shape) { return !std::holds_alternative<Box>(shape); }
 
+// The smallest half dimension of a shape, in metres (CCD's motion threshold).
+double MinHalfDimension_m(const Shape& shape) {
+  if (const auto* b = std::get_if<Box>(&shape)) return 0.5 * b->size.minCoeff();
+  if (const auto* c = std::get_if<Cylinder>(&shape)) return std::min(c->radius, 0.5 * c->height);
+  return std::get<Sphere>(shape).radius;
+}
+
+// Throws std::invalid_argument unless each mask is empty or has one entry per object.
+void CheckMasks(const Scene& scene, const std::vector<bool>& include,
+                const std::vector<bool>& frozen) {
+  for (const auto* mask : {&include, &frozen}) {
+    if (!mask->empty() && mask->size() != scene.objects.size()) {
+      throw std::invalid_argument(std::string("SimWorld: ") +
+                                  (mask == &include ? "include" : "frozen") + " mask has " +
+                                  std::to_string(mask->size()) + " entries for " +
+                                  std::to_string(scene.objects.size()) + " objects");
+    }
+  }
+}
+
 }  // namespace
 
 // All three shapes are symmetric about the body axes, so the tensor is diagonal there.
@@ -73,74 +93,60 @@ struct SimWorld::Impl {
       if (*it) world->removeRigidBody(it->get());
     }
   }
-};
 
-SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
-                   const std::vector<bool>& include, const std::vector<bool>& frozen)
-    : impl_(std::make_unique<Impl>()), scene_(scene), options_(options) {
-  for (const auto* mask : {&include, &frozen}) {
-    if (!mask->empty() && mask->size() != scene.objects.size()) {
-      throw std::invalid_argument(std::string("SimWorld: ") +
-                                  (mask == &include ? "include" : "frozen") + " mask has " +
-                                  std::to_string(mask->size()) + " entries for " +
-                                  std::to_string(scene.objects.size()) + " objects");
-    }
+  // The empty world: default collision configuration, dynamic AABB tree broadphase, and a
+  // multibody-capable solver so that a robot can join this world later; gravity gravity_W
+  // (m/s^2) and the solver settings of options (see sim/README.md).
+  void CreateWorld(const Eigen::Vector3d& gravity_W, const WorldOptions& options) {
+    config = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+    broadphase = std::make_unique<btDbvtBroadphase>();
+    solver = std::make_unique<btMultiBodyConstraintSolver>();
+    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                       solver.get(), config.get());
+    world->setGravity(ToBt(gravity_W));
+    // Overlapping pairs sorted, so the solver sees constraints in the same order every run.
+    world->getDispatchInfo().m_deterministicOverlappingPairs = true;
+    btContactSolverInfo& info = world->getSolverInfo();
+    info.m_timeStep = options.time_step_s;
+    info.m_numIterations = options.solver_iterations;
+    info.m_splitImpulse = options.split_impulse ? 1 : 0;
+    info.m_splitImpulsePenetrationThreshold = options.split_impulse_threshold_m;
+    info.m_erp = options.erp;
+    info.m_erp2 = options.erp2;
+    info.m_restitution = 0;
+    info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD;
   }
-  Impl& d = *impl_;
 
-  // Collision pipeline: default configuration, dynamic AABB tree broadphase, and a
-  // multibody-capable solver so that a robot can join this world later.
-  d.config = std::make_unique<btDefaultCollisionConfiguration>();
-  d.dispatcher = std::make_unique<btCollisionDispatcher>(d.config.get());
-  d.broadphase = std::make_unique<btDbvtBroadphase>();
-  d.solver = std::make_unique<btMultiBodyConstraintSolver>();
-  d.world = std::make_unique<btMultiBodyDynamicsWorld>(d.dispatcher.get(), d.broadphase.get(),
-                                                       d.solver.get(), d.config.get());
-  d.world->setGravity(ToBt(scene.gravity_W));
-  // Overlapping pairs sorted, so the solver sees constraints in the same order every run.
-  d.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
-
-  // Solver settings (see sim/README.md).
-  btContactSolverInfo& info = d.world->getSolverInfo();
-  info.m_timeStep = options.time_step_s;
-  info.m_numIterations = options.solver_iterations;
-  info.m_splitImpulse = options.split_impulse ? 1 : 0;
-  info.m_splitImpulsePenetrationThreshold = options.split_impulse_threshold_m;
-  info.m_erp = options.erp;
-  info.m_erp2 = options.erp2;
-  info.m_restitution = 0;
-  info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD;
-
-  // One body per object in scene order; the rigid body frame sits at the centre of mass with
-  // the body's axes, the shape is a compound child offset by -p_BoBcm_B.
-  const int n = static_cast<int>(scene.objects.size());
-  d.bodies.resize(n);
-  d.p_BoBcm_B.resize(n, Eigen::Vector3d::Zero());
-  for (int i = 0; i < n; ++i) {
-    if (!include.empty() && !include[i]) continue;
-    const Object& obj = scene.objects[i];
-    // A frozen object is a static body at its scene pose (mass, inertia and centre of mass
-    // play no part).
-    const bool is_static = obj.is_static || (!frozen.empty() && frozen[i]);
-    std::unique_ptr<btConvexShape> primitive = MakePrimitive(obj.shape, options.collision_margin_m);
-    btCollisionShape* shape = primitive.get();
-    const Eigen::Vector3d p_cm = is_static ? Eigen::Vector3d::Zero() : obj.p_BoBcm_B;
-    d.p_BoBcm_B[i] = p_cm;
-    if (!p_cm.isZero(0)) {
+  // The collision shape of a body whose frame sits at the centre of mass p_cm_B: the
+  // primitive itself, or a compound with the primitive offset by -p_cm_B. Owned by shapes.
+  btCollisionShape* ShapeAboutCentreOfMass(const Shape& shape, const Eigen::Vector3d& p_cm_B,
+                                           double margin_m) {
+    std::unique_ptr<btConvexShape> primitive = MakePrimitive(shape, margin_m);
+    btCollisionShape* out = primitive.get();
+    if (!p_cm_B.isZero(0)) {
       auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, 1);
       btTransform X_CmB;
       X_CmB.setIdentity();
-      X_CmB.setOrigin(ToBt(-p_cm));
+      X_CmB.setOrigin(ToBt(-p_cm_B));
       compound->addChildShape(X_CmB, primitive.get());
-      shape = compound.get();
-      d.shapes.push_back(std::move(primitive));
-      d.shapes.push_back(std::move(compound));
+      out = compound.get();
+      shapes.push_back(std::move(primitive));
+      shapes.push_back(std::move(compound));
     } else {
-      d.shapes.push_back(std::move(primitive));
+      shapes.push_back(std::move(primitive));
     }
+    return out;
+  }
 
-    // Mass and inertia: static objects get zero mass; dynamic ones the uniform shape's
-    // principal moments, used about the centre of mass (the true distribution is unknown).
+  // Adds object i as bodies[i]: the rigid body frame at the centre of mass with the body's
+  // axes. A static (or frozen) object is a static body at its scene pose (mass, inertia and
+  // centre of mass play no part); a dynamic one gets the uniform shape's principal moments
+  // about the centre of mass (the true distribution is unknown).
+  void AddObject(int i, const Object& obj, bool is_static, const WorldOptions& options) {
+    const Eigen::Vector3d p_cm = is_static ? Eigen::Vector3d::Zero() : obj.p_BoBcm_B;
+    p_BoBcm_B[i] = p_cm;
+    btCollisionShape* shape = ShapeAboutCentreOfMass(obj.shape, p_cm, options.collision_margin_m);
     const double mass = is_static ? 0.0 : obj.mass_kg;
     const Eigen::Vector3d inertia =
         is_static ? Eigen::Vector3d::Zero() : UniformInertia(obj.shape, mass);
@@ -168,17 +174,29 @@ SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
     if (is_static) {
       body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     } else if (options.ccd) {
-      const double r_min = [&] {
-        if (const auto* b = std::get_if<Box>(&obj.shape)) return 0.5 * b->size.minCoeff();
-        if (const auto* c = std::get_if<Cylinder>(&obj.shape))
-          return std::min(c->radius, 0.5 * c->height);
-        return std::get<Sphere>(obj.shape).radius;
-      }();
+      const double r_min = MinHalfDimension_m(obj.shape);
       body->setCcdMotionThreshold(r_min);
       body->setCcdSweptSphereRadius(0.8 * r_min);
     }
-    d.world->addRigidBody(body.get());
-    d.bodies[i] = std::move(body);
+    world->addRigidBody(body.get());
+    bodies[i] = std::move(body);
+  }
+};
+
+SimWorld::SimWorld(const Scene& scene, const WorldOptions& options,
+                   const std::vector<bool>& include, const std::vector<bool>& frozen)
+    : impl_(std::make_unique<Impl>()), scene_(scene), options_(options) {
+  CheckMasks(scene, include, frozen);
+  Impl& d = *impl_;
+  d.CreateWorld(scene.gravity_W, options);
+  // One body per included object, in scene order; frozen objects are static bodies.
+  const int n = static_cast<int>(scene.objects.size());
+  d.bodies.resize(n);
+  d.p_BoBcm_B.resize(n, Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) {
+    if (!include.empty() && !include[i]) continue;
+    const Object& obj = scene.objects[i];
+    d.AddObject(i, obj, obj.is_static || (!frozen.empty() && frozen[i]), options);
   }
 }
 
