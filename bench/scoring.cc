@@ -67,6 +67,89 @@ static void CountObjects(const Scene& truth, const Scene& seen, SceneScore* out)
   }
 }
 
+namespace {
+
+// The edge sets a scene's hypotheses are scored against, by node name: the ground truth
+// (the robust edges with options.robust, else the nominal ones), the removal relation for
+// closures, and the static ends (static objects of the true scene and of the input).
+struct TruthEdges {
+  // Throws std::invalid_argument for robust scoring of a scene without confidences.
+  TruthEdges(const SceneData& scene, const Scene& seen, bool robust_scoring)
+      : robust(robust_scoring),
+        nominal_gt(NamedEdges(scene.gt)),
+        removal(NamedEdges(scene.removal)) {
+    if (robust && !scene.robust) {
+      throw std::invalid_argument("robust scoring: scene " + scene.dir + " has no confidences");
+    }
+    if (robust) contested = &scene.robust->contested;
+    gt = robust ? scene.robust->edges : nominal_gt;
+    for (const Object& o : scene.truth.objects) all_truth.insert(o.id);
+    for (const Scene* sc : {&scene.truth, &seen}) {
+      for (const Object& o : sc->objects) {
+        if (o.is_static) static_ids.insert(o.id);
+      }
+    }
+    gt_dynamic = WithoutStatic(gt);
+  }
+
+  // Robust: contested pairs count neither way, so they leave the hypothesis.
+  std::set<NamedEdge> Scored(const std::set<NamedEdge>& edges) const {
+    if (!robust) return edges;
+    std::set<NamedEdge> kept;
+    std::set_difference(edges.begin(), edges.end(), contested->begin(), contested->end(),
+                        std::inserter(kept, kept.end()));
+    return kept;
+  }
+
+  // The edges with neither end static.
+  std::set<NamedEdge> WithoutStatic(const std::set<NamedEdge>& edges) const {
+    std::set<NamedEdge> kept;
+    for (const NamedEdge& e : edges) {
+      if (!static_ids.count(e.first) && !static_ids.count(e.second)) kept.insert(e);
+    }
+    return kept;
+  }
+
+  bool robust;
+  std::set<NamedEdge> nominal_gt, removal;
+  std::set<NamedEdge> gt, gt_dynamic;
+  std::set<std::string> all_truth;                 // every object id of the true scene
+  std::set<std::string> static_ids;                // static in the true scene or the input
+  const std::set<NamedEdge>* contested = nullptr;  // robust only
+};
+
+// One strategy's scores on the input `seen` of a scene: edges against the truth (and the
+// nominal truth when robust), closure against removal, dynamic edges, edges naming objects
+// the truth lacks, and the robot run through options.robot. *sea is shared by the sea
+// strategies.
+StrategyScore ScoreStrategy(const SceneData& scene, InputKind input, const Scene& seen,
+                            const ExtractorOptions& ex_options,
+                            const std::vector<Contact>& contacts, const TruthEdges& truth,
+                            const TableOptions& options, std::optional<SeaAnalysis>* sea) {
+  const Extraction ex = ExtractSupport(seen, ex_options, contacts, sea);
+  StrategyScore s;
+  s.strategy = ex_options.strategy.Name();
+  s.failed = ex.failed;
+  s.failure = ex.failure;
+  s.hypothesis = ex.graph;
+  const std::set<NamedEdge> hyp = NamedEdges(ex.graph);  // empty when failed
+  s.edges = ScoreEdges(truth.Scored(hyp), truth.gt);
+  if (options.robust) s.nominal_edges = ScoreEdges(hyp, truth.nominal_gt);
+  s.closure = ScoreEdges(NamedClosure(ex.graph), truth.removal);
+  s.dynamic_edges = ScoreEdges(truth.WithoutStatic(truth.Scored(hyp)), truth.gt_dynamic);
+  for (const NamedEdge& e : hyp) {
+    if (!truth.all_truth.count(e.first) || !truth.all_truth.count(e.second)) ++s.unmatched_edges;
+  }
+  // Robot scoring, only through the executor passed in (see robot_scoring.h).
+  if (options.robot) {
+    s.robot = options.robot->Run(scene, ex.graph, s.strategy,
+                                 input == InputKind::kPerceived ? &seen : nullptr);
+  }
+  return s;
+}
+
+}  // namespace
+
 SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOptions& options) {
   if (input == InputKind::kPerceived && !scene.perceived) {
     throw InputError(scene.dir + "/" + kPerceivedSceneFile + ": not loaded");
@@ -76,73 +159,24 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
   out.label = scene.label;
   out.dir = scene.dir;
   out.seed = scene.truth.seed;
-
   CountObjects(scene.truth, seen, &out);
-  std::set<std::string> all_truth;
-  for (const Object& o : scene.truth.objects) all_truth.insert(o.id);
 
   // Contacts once, then every strategy.
   ExtractorOptions ex_options = options.extractor;
   ex_options.Validate();
   const std::vector<Contact> contacts =
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
-  // Robust: the robust edges are the truth and contested pairs count neither way.
-  if (options.robust && !scene.robust) {
-    throw std::invalid_argument("robust scoring: scene " + scene.dir + " has no confidences");
-  }
-  const std::set<NamedEdge> nominal_gt = NamedEdges(scene.gt);
-  const std::set<NamedEdge> gt = options.robust ? scene.robust->edges : nominal_gt;
-  const std::set<NamedEdge> removal = NamedEdges(scene.removal);
-  const auto scored = [&](const std::set<NamedEdge>& edges) {
-    if (!options.robust) return edges;
-    std::set<NamedEdge> kept;
-    std::set_difference(edges.begin(), edges.end(), scene.robust->contested.begin(),
-                        scene.robust->contested.end(), std::inserter(kept, kept.end()));
-    return kept;
-  };
+  const TruthEdges truth(scene, seen, options.robust);
   out.groups = SceneGroups(scene, options.by);
   if (scene.stats) {
     out.family = scene.stats->family;
     out.recipes = scene.stats->recipes;
   }
-  // Static ends: static objects of the true scene and of the input.
-  std::set<std::string> static_ids;
-  for (const Scene* sc : {&scene.truth, &seen}) {
-    for (const Object& o : sc->objects) {
-      if (o.is_static) static_ids.insert(o.id);
-    }
-  }
-  auto without_static = [&](const std::set<NamedEdge>& edges) {
-    std::set<NamedEdge> kept;
-    for (const NamedEdge& e : edges) {
-      if (!static_ids.count(e.first) && !static_ids.count(e.second)) kept.insert(e);
-    }
-    return kept;
-  };
-  const std::set<NamedEdge> gt_dynamic = without_static(gt);
   std::optional<SeaAnalysis> sea;  // shared by the sea strategies
   for (const Strategy& strategy : options.strategies) {
     ex_options.strategy = strategy;
-    const Extraction ex = ExtractSupport(seen, ex_options, contacts, &sea);
-    StrategyScore s;
-    s.strategy = strategy.Name();
-    s.failed = ex.failed;
-    s.failure = ex.failure;
-    s.hypothesis = ex.graph;
-    const std::set<NamedEdge> hyp = NamedEdges(ex.graph);  // empty when failed
-    s.edges = ScoreEdges(scored(hyp), gt);
-    if (options.robust) s.nominal_edges = ScoreEdges(hyp, nominal_gt);
-    s.closure = ScoreEdges(NamedClosure(ex.graph), removal);
-    s.dynamic_edges = ScoreEdges(without_static(scored(hyp)), gt_dynamic);
-    for (const NamedEdge& e : hyp) {
-      if (!all_truth.count(e.first) || !all_truth.count(e.second)) ++s.unmatched_edges;
-    }
-    // Robot scoring, only through the executor passed in (see robot_scoring.h).
-    if (options.robot) {
-      s.robot = options.robot->Run(scene, ex.graph, s.strategy,
-                                   input == InputKind::kPerceived ? &seen : nullptr);
-    }
-    out.strategies.push_back(s);
+    out.strategies.push_back(
+        ScoreStrategy(scene, input, seen, ex_options, contacts, truth, options, &sea));
   }
   if (options.robot) {
     for (RobotBound b : {RobotBound::kGroundTruth, RobotBound::kAlwaysOneHand}) {

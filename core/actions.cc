@@ -51,6 +51,115 @@ constexpr EnumNames<ActionVerdict, 3> kActionVerdictNames{"action verdict",
 
 const char* ActionVerdictName(ActionVerdict verdict) { return kActionVerdictNames.Name(verdict); }
 
+namespace {
+
+// The checks of one action A = target on B = from, collected into an ActionCheck: each
+// failed certain precondition refuses the action, each doubtful edge makes it unsafe.
+class ActionChecker {
+ public:
+  ActionChecker(const SupportGraph& graph, ActionType type, int target, int from)
+      : graph_(graph),
+        target_(target),
+        from_(from),
+        a_(graph.nodes()[target]),
+        b_(graph.nodes()[from]),
+        action_(std::string(ActionTypeName(type)) + "(" + a_ + ", " + b_ + ")") {}
+
+  // The robot cannot move a static object at all (nodes past the end of is_static count as
+  // movable).
+  void CheckMovable(const std::vector<bool>& is_static) {
+    if (target_ < static_cast<int>(is_static.size()) && is_static[target_]) {
+      refused_ = true;
+      out_.reasons.push_back(action_ + ": target " + a_ + " is static and cannot be moved");
+    }
+  }
+
+  // Precondition SUPP(B, A): A must rest on B. An uncertain or unknown edge: A may not rest
+  // on B after all; nothing extra to secure.
+  void CheckRestsOnFrom() {
+    if (!graph_.HasEdge(from_, target_)) {
+      refused_ = true;
+      out_.reasons.push_back(action_ + ": precondition SUPP(" + b_ + ", " + a_ +
+                             ") fails: no edge " + Pair(graph_, from_, target_) + ", " + a_ +
+                             " does not rest on " + b_);
+    } else if (graph_.Kind(from_, target_) != EdgeKind::kCertain) {
+      const EdgeKind kind = graph_.Kind(from_, target_);
+      unsafe_ = true;
+      out_.uncertain_edges.push_back({from_, target_, kind});
+      out_.reasons.push_back(action_ + ": edge " + Pair(graph_, from_, target_) + " is " +
+                             EdgeKindName(kind) + ": precondition SUPP(" + b_ + ", " + a_ +
+                             ") is not certain");
+    }
+  }
+
+  // Precondition not SUPP(A, B): A must not hold B up; a doubtful edge asks to secure B.
+  void CheckNotHoldingFrom() {
+    if (!graph_.HasEdge(target_, from_)) return;
+    const EdgeKind kind = graph_.Kind(target_, from_);
+    if (kind == EdgeKind::kCertain) {
+      refused_ = true;
+      out_.violating_edges.push_back({target_, from_, kind});
+      out_.reasons.push_back(action_ + ": precondition not SUPP(" + a_ + ", " + b_ +
+                             ") fails: certain edge " + Pair(graph_, target_, from_) + ", " + a_ +
+                             " supports " + b_);
+    } else {
+      Secure(from_, kind);
+    }
+  }
+
+  // Everything else the target supports: doubtful edges need securing, certain ones move.
+  void CheckOthersSupported() {
+    for (int x : graph_.Successors(target_)) {
+      if (x == from_) continue;
+      const EdgeKind kind = graph_.Kind(target_, x);
+      if (kind == EdgeKind::kCertain) {
+        out_.other_supported.push_back(x);
+        out_.reasons.push_back(action_ + ": " + graph_.nodes()[x] + " rests on " + a_ +
+                               " (certain edge " + Pair(graph_, target_, x) +
+                               ") and moves with it");
+      } else {
+        Secure(x, kind);
+      }
+    }
+  }
+
+  // The verdict (certain violations win over doubts) and sorted, unique object lists.
+  ActionCheck Finish() {
+    out_.verdict = refused_  ? ActionVerdict::kRefused
+                   : unsafe_ ? ActionVerdict::kUnsafe
+                             : ActionVerdict::kAllowed;
+    for (std::vector<int>* list : {&out_.objects_to_secure, &out_.other_supported}) {
+      std::sort(list->begin(), list->end());
+      list->erase(std::unique(list->begin(), list->end()), list->end());
+    }
+    return std::move(out_);
+  }
+
+ private:
+  // A doubtful edge (A, x) of `kind`: A may hold x up, so the action is unsafe unless x is
+  // secured.
+  void Secure(int x, EdgeKind kind) {
+    const std::string& name = graph_.nodes()[x];
+    unsafe_ = true;
+    out_.uncertain_edges.push_back({target_, x, kind});
+    out_.objects_to_secure.push_back(x);
+    out_.reasons.push_back(action_ + ": edge " + Pair(graph_, target_, x) + " is " +
+                           EdgeKindName(kind) + ": " + a_ + " may support " + name +
+                           (kind == EdgeKind::kUncertain ? " from above" : "") + "; secure " +
+                           name);
+  }
+
+  const SupportGraph& graph_;
+  const int target_, from_;
+  const std::string& a_;
+  const std::string& b_;
+  const std::string action_;
+  ActionCheck out_;
+  bool refused_ = false, unsafe_ = false;
+};
+
+}  // namespace
+
 ActionCheck CheckAction(const SupportGraph& graph, ActionType type, int target, int from,
                         const std::vector<bool>& is_static) {
   CheckNodes(graph, target, from, "CheckAction");
@@ -60,81 +169,12 @@ ActionCheck CheckAction(const SupportGraph& graph, ActionType type, int target, 
                                 " entries for a graph of " + std::to_string(graph.num_nodes()) +
                                 " nodes");
   }
-  const std::string& a = graph.nodes()[target];
-  const std::string& b = graph.nodes()[from];
-  const std::string action = std::string(ActionTypeName(type)) + "(" + a + ", " + b + ")";
-  ActionCheck out;
-  bool refused = false, unsafe = false;
-  // A doubtful edge (A, x) of `kind`: A may hold x up, so the action is unsafe unless x is
-  // secured.
-  const auto secure = [&](int x, EdgeKind kind) {
-    const std::string& name = graph.nodes()[x];
-    unsafe = true;
-    out.uncertain_edges.push_back({target, x, kind});
-    out.objects_to_secure.push_back(x);
-    out.reasons.push_back(action + ": edge " + Pair(graph, target, x) + " is " +
-                          EdgeKindName(kind) + ": " + a + " may support " + name +
-                          (kind == EdgeKind::kUncertain ? " from above" : "") + "; secure " + name);
-  };
-
-  // The robot cannot move a static object at all.
-  if (target < static_cast<int>(is_static.size()) && is_static[target]) {
-    refused = true;
-    out.reasons.push_back(action + ": target " + a + " is static and cannot be moved");
-  }
-
-  // Precondition SUPP(B, A): A must rest on B.
-  if (!graph.HasEdge(from, target)) {
-    refused = true;
-    out.reasons.push_back(action + ": precondition SUPP(" + b + ", " + a + ") fails: no edge " +
-                          Pair(graph, from, target) + ", " + a + " does not rest on " + b);
-  } else if (graph.Kind(from, target) != EdgeKind::kCertain) {
-    // Uncertain or unknown: A may not rest on B after all; nothing extra to secure.
-    const EdgeKind kind = graph.Kind(from, target);
-    unsafe = true;
-    out.uncertain_edges.push_back({from, target, kind});
-    out.reasons.push_back(action + ": edge " + Pair(graph, from, target) + " is " +
-                          EdgeKindName(kind) + ": precondition SUPP(" + b + ", " + a +
-                          ") is not certain");
-  }
-
-  // Precondition not SUPP(A, B): A must not hold B up.
-  if (graph.HasEdge(target, from)) {
-    const EdgeKind kind = graph.Kind(target, from);
-    if (kind == EdgeKind::kCertain) {
-      refused = true;
-      out.violating_edges.push_back({target, from, kind});
-      out.reasons.push_back(action + ": precondition not SUPP(" + a + ", " + b +
-                            ") fails: certain edge " + Pair(graph, target, from) + ", " + a +
-                            " supports " + b);
-    } else {
-      secure(from, kind);
-    }
-  }
-
-  // Everything else the target supports: doubtful edges need securing, certain ones move.
-  for (int x : graph.Successors(target)) {
-    if (x == from) continue;
-    const EdgeKind kind = graph.Kind(target, x);
-    const std::string& name = graph.nodes()[x];
-    if (kind == EdgeKind::kCertain) {
-      out.other_supported.push_back(x);
-      out.reasons.push_back(action + ": " + name + " rests on " + a + " (certain edge " +
-                            Pair(graph, target, x) + ") and moves with it");
-    } else {
-      secure(x, kind);
-    }
-  }
-
-  // Certain violations win over doubts; sorted, unique object lists.
-  out.verdict = refused  ? ActionVerdict::kRefused
-                : unsafe ? ActionVerdict::kUnsafe
-                         : ActionVerdict::kAllowed;
-  for (std::vector<int>* list : {&out.objects_to_secure, &out.other_supported}) {
-    std::sort(list->begin(), list->end());
-    list->erase(std::unique(list->begin(), list->end()), list->end());
-  }
-  return out;
+  ActionChecker checker(graph, type, target, from);
+  checker.CheckMovable(is_static);
+  checker.CheckRestsOnFrom();
+  checker.CheckNotHoldingFrom();
+  checker.CheckOthersSupported();
+  return checker.Finish();
 }
 
 SupportGraph ApplyEffects(const SupportGraph& graph, ActionType type, int target, int from,

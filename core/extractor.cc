@@ -108,47 +108,35 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
   return ExtractSupport(scene, options, std::move(contacts), &unshared);
 }
 
-Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
-                          std::vector<Contact> contacts, std::optional<SeaAnalysis>* sea_cache) {
-  options.Validate();
+namespace {
+
+// The unit gravity direction of the scene; throws std::invalid_argument unless gravity_W is
+// finite and non-zero.
+Eigen::Vector3d GravityDirection(const Scene& scene) {
   const double g_norm = scene.gravity_W.norm();
   if (!(g_norm > 0) || !std::isfinite(g_norm)) {
     throw std::invalid_argument("gravity must be finite and non-zero");
   }
-  const Eigen::Vector3d g_hat = scene.gravity_W / g_norm;
-  std::vector<std::string> ids;
-  for (const Object& o : scene.objects) ids.push_back(o.id);
+  return scene.gravity_W / g_norm;
+}
 
-  Extraction out;
-  out.graph = SupportGraph(ids);
-  out.contacts = std::move(contacts);
-  // Static equilibrium analysis instead of the geometric rules.
-  if (options.strategy.family == StrategyFamily::kSea) {
-    if (!sea_cache->has_value()) *sea_cache = AnalyzeEquilibrium(scene, out.contacts, options.sea);
-    out.sea = **sea_cache;
-    out.graph = SeaGraph(scene, *out.sea, options.strategy.sea_certain_only);
-    out.failed = out.sea->failed;
-    if (out.failed) out.failure = out.sea->lp_status;
-    return out;
-  }
-  const auto is_static = [&](int i) { return scene.objects[i].is_static; };
-  // Static objects are never supported.
-  auto add = [&](int from, int to, EdgeKind kind) {
-    if (!is_static(to)) out.graph.AddEdge(from, to, kind);
+// Act relations of every contact, with their support edges in out->graph: with the normal n
+// pointing from a to b, a lies above the separating plane iff n points along gravity
+// (g_hat_W). Planes within alpha_max of vertical are unknown: no edge (N), or support both
+// ways labelled unknown (S). Static objects are never supported.
+void AddActRelations(const Scene& scene, const Eigen::Vector3d& g_hat_W, const Strategy& strategy,
+                     Extraction* out) {
+  const auto add = [&](int from, int to, EdgeKind kind) {
+    if (!scene.objects[to].is_static) out->graph.AddEdge(from, to, kind);
   };
-
-  // Act relations: with the normal n pointing from a to b, a lies above the separating
-  // plane iff n points along gravity. Planes within alpha_max of vertical are unknown.
-  const Strategy& strategy = options.strategy;
-  for (size_t k = 0; k < out.contacts.size(); ++k) {
-    const Contact& c = out.contacts[k];
-    const double along_g = c.normal_W.dot(g_hat);
+  for (size_t k = 0; k < out->contacts.size(); ++k) {
+    const Contact& c = out->contacts[k];
+    const double along_g = c.normal_W.dot(g_hat_W);
     ActRelation act;
     act.contact = static_cast<int>(k);
     act.plane_angle_deg = std::asin(std::min(1.0, std::abs(along_g))) * 180.0 / M_PI;
     act.unknown = act.plane_angle_deg < strategy.alpha_max_deg;
     if (act.unknown) {
-      // N: no edge; S: support both ways, labelled unknown.
       if (strategy.unknown == UnknownPolicy::kSupport) {
         add(c.a, c.b, EdgeKind::kUnknown);
         add(c.b, c.a, EdgeKind::kUnknown);
@@ -159,13 +147,16 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
       // SUPP(B, A) <=> ACT(A, B): the reacting object supports the acting one (eq. 2).
       add(act.reacting, act.acting, EdgeKind::kCertain);
     }
-    out.acts.push_back(act);
+    out->acts.push_back(act);
   }
-  if (!strategy.uncertainty_detection) return out;
+}
 
-  // Uncertainty detection: for each base edge (A, B) with A dynamic, if the supporters of
-  // A other than B cover less than rs_min of A's ground projection, B may hold A from above.
-  const SupportGraph base = out.graph;
+// Uncertainty detection: for each edge (B supports A) of the graph so far with A dynamic,
+// if the supporters of A other than B cover less than rs_min of A's ground projection, B may
+// hold A from above: an uncertain edge (A supports B) is added unless it exists. Every check
+// is recorded in out->ud_checks.
+void AddUncertainEdges(const Scene& scene, const ExtractorOptions& options, Extraction* out) {
+  const SupportGraph base = out->graph;
   const int n = base.num_nodes();
   std::vector<Polygon2> projection(n);
   std::vector<char> projected(n, 0);
@@ -177,7 +168,7 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
     return projection[i];
   };
   for (int a = 0; a < n; ++a) {
-    if (is_static(a)) continue;
+    if (scene.objects[a].is_static) continue;
     const std::vector<int> supported = base.Successors(a);
     if (supported.empty()) continue;
     // P_A ∩ P_C for every supporter C of A, computed once for all edges out of A.
@@ -195,10 +186,35 @@ Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
       check.b = b;
       check.support_ratio = HullAreaRatio(project(a), used);
       check.added = check.support_ratio < options.rs_min && !base.HasEdge(b, a);
-      if (check.added) out.graph.AddEdge(b, a, EdgeKind::kUncertain);
-      out.ud_checks.push_back(check);
+      if (check.added) out->graph.AddEdge(b, a, EdgeKind::kUncertain);
+      out->ud_checks.push_back(check);
     }
   }
+}
+
+}  // namespace
+
+Extraction ExtractSupport(const Scene& scene, const ExtractorOptions& options,
+                          std::vector<Contact> contacts, std::optional<SeaAnalysis>* sea_cache) {
+  options.Validate();
+  const Eigen::Vector3d g_hat_W = GravityDirection(scene);
+  std::vector<std::string> ids;
+  for (const Object& o : scene.objects) ids.push_back(o.id);
+
+  Extraction out;
+  out.graph = SupportGraph(ids);
+  out.contacts = std::move(contacts);
+  // Static equilibrium analysis instead of the geometric rules.
+  if (options.strategy.family == StrategyFamily::kSea) {
+    if (!sea_cache->has_value()) *sea_cache = AnalyzeEquilibrium(scene, out.contacts, options.sea);
+    out.sea = **sea_cache;
+    out.graph = SeaGraph(scene, *out.sea, options.strategy.sea_certain_only);
+    out.failed = out.sea->failed;
+    if (out.failed) out.failure = out.sea->lp_status;
+    return out;
+  }
+  AddActRelations(scene, g_hat_W, options.strategy, &out);
+  if (options.strategy.uncertainty_detection) AddUncertainEdges(scene, options, &out);
   return out;
 }
 

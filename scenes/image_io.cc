@@ -295,8 +295,11 @@ std::string CameraJson(const std::vector<RecordedCamera>& cameras) {
   return root.dump(2) + "\n";
 }
 
-std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
-                                            const std::string& source) {
+namespace {
+
+// The root of a scene_camera.json text: an object of views whose keys are the view indices
+// 0..K-1. Throws InputError naming source otherwise (NUL bytes, invalid JSON, other keys).
+json ParseViewsObject(const std::string& json_text, const std::string& source) {
   CheckNoNul(json_text, source);  // the parser would stop there and ignore the rest
   json root;
   try {
@@ -308,7 +311,6 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
     throw InputError(source + ": expected an object of views {\"0\": {...}, ...}, got " +
                      ShownJson(root));
   }
-  // Keys must be the view indices 0..K-1.
   const std::size_t count = root.size();
   for (const auto& item : root.items()) {
     const std::string& key = item.key();
@@ -319,61 +321,86 @@ std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
                        std::to_string(count - 1));
     }
   }
-  std::vector<RecordedCamera> cameras(count);
-  for (std::size_t k = 0; k < count; ++k) {
+  return root;
+}
+
+// Intrinsics of one view entry: cam_K = [fx 0 cx; 0 fy cy; 0 0 1] (no skew, fx, fy > 0) and
+// the positive image width and height. Throws InputError naming `where` and the field.
+CameraIntrinsics ParseIntrinsics(const json& entry, const std::string& where) {
+  const std::vector<double> K = NumberArray(entry, "cam_K", 9, where);
+  if (K[1] != 0 || K[3] != 0 || K[6] != 0 || K[7] != 0 || K[8] != 1) {
+    throw InputError(where + ": field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
+                     ShownJson(entry.at("cam_K")));
+  }
+  if (!(K[0] > 0) || !(K[4] > 0)) {
+    throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " +
+                     ExactNumber(K[0]) + ", fy " + ExactNumber(K[4]));
+  }
+  CameraIntrinsics in;
+  in.fx = K[0];
+  in.cx = K[2];
+  in.fy = K[4];
+  in.cy = K[5];
+  in.width = PositiveInt(entry, "width", where);
+  in.height = PositiveInt(entry, "height", where);
+  return in;
+}
+
+// The camera pose X_WC of one view entry from its extrinsics: cam_R_w2c a proper rotation
+// (row-major, |R R^T - I| <= 1e-5) and cam_t_w2c in mm within the coordinate bound. Throws
+// InputError naming `where` and the field.
+Eigen::Isometry3d ParseX_WC(const json& entry, const std::string& where) {
+  const std::vector<double> R = NumberArray(entry, "cam_R_w2c", 9, where);
+  Eigen::Matrix3d R_CW;
+  R_CW << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+  const double ortho_err = (R_CW * R_CW.transpose() - Eigen::Matrix3d::Identity()).norm();
+  if (ortho_err > 1e-5 || R_CW.determinant() < 0) {
+    throw InputError(where + ": field \"cam_R_w2c\" is not a rotation (|R R^T - I| = " +
+                     ExactNumber(ortho_err) + ", det = " + ExactNumber(R_CW.determinant()) + ")");
+  }
+  const std::vector<double> t = NumberArray(entry, "cam_t_w2c", 3, where);
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::abs(t[i]) <= 1000 * kMaxCoordinate_m)) {
+      throw InputError(where + ": field \"cam_t_w2c\"[" + std::to_string(i) +
+                       "] must be in [-1e7, 1e7] mm (positions are bounded by 1e4 m), got " +
+                       ExactNumber(t[i]));
+    }
+  }
+  Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
+  X_CW.linear() = R_CW;
+  X_CW.translation() = Eigen::Vector3d(t[0], t[1], t[2]) / 1000.0;
+  return X_CW.inverse();
+}
+
+// depth_scale of one view entry (PNG value times depth_scale is millimetres): a finite
+// number > 0. Throws InputError naming `where` otherwise.
+double ParseDepthScale(const json& entry, const std::string& where) {
+  if (!entry.contains("depth_scale")) {
+    throw InputError(where + ": missing field \"depth_scale\"");
+  }
+  const json& scale = entry.at("depth_scale");
+  if (!scale.is_number() || !(scale.get<double>() > 0) || !std::isfinite(scale.get<double>())) {
+    throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " +
+                     ShownJson(scale));
+  }
+  return scale.get<double>();
+}
+
+}  // namespace
+
+std::vector<RecordedCamera> ParseCameraJson(const std::string& json_text,
+                                            const std::string& source) {
+  const json root = ParseViewsObject(json_text, source);
+  std::vector<RecordedCamera> cameras(root.size());
+  for (std::size_t k = 0; k < cameras.size(); ++k) {
     const std::string where = source + ": view \"" + std::to_string(k) + "\"";
     const json& entry = root.at(std::to_string(k));
     if (!entry.is_object())
       throw InputError(where + ": expected an object, got " + ShownJson(entry));
     RecordedCamera& cam = cameras[k];
-    CameraIntrinsics& in = cam.view.intrinsics;
-    // Intrinsics: [fx 0 cx; 0 fy cy; 0 0 1], no skew.
-    const std::vector<double> K = NumberArray(entry, "cam_K", 9, where);
-    if (K[1] != 0 || K[3] != 0 || K[6] != 0 || K[7] != 0 || K[8] != 1) {
-      throw InputError(where + ": field \"cam_K\" must be [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
-                       ShownJson(entry.at("cam_K")));
-    }
-    if (!(K[0] > 0) || !(K[4] > 0)) {
-      throw InputError(where + ": field \"cam_K\" needs fx > 0 and fy > 0, got fx " +
-                       ExactNumber(K[0]) + ", fy " + ExactNumber(K[4]));
-    }
-    in.fx = K[0];
-    in.cx = K[2];
-    in.fy = K[4];
-    in.cy = K[5];
-    in.width = PositiveInt(entry, "width", where);
-    in.height = PositiveInt(entry, "height", where);
-    // Extrinsics: a proper rotation and a translation in mm.
-    const std::vector<double> R = NumberArray(entry, "cam_R_w2c", 9, where);
-    Eigen::Matrix3d R_CW;
-    R_CW << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
-    const double ortho_err = (R_CW * R_CW.transpose() - Eigen::Matrix3d::Identity()).norm();
-    if (ortho_err > 1e-5 || R_CW.determinant() < 0) {
-      throw InputError(where + ": field \"cam_R_w2c\" is not a rotation (|R R^T - I| = " +
-                       ExactNumber(ortho_err) + ", det = " + ExactNumber(R_CW.determinant()) + ")");
-    }
-    const std::vector<double> t = NumberArray(entry, "cam_t_w2c", 3, where);
-    for (int i = 0; i < 3; ++i) {
-      if (!(std::abs(t[i]) <= 1000 * kMaxCoordinate_m)) {
-        throw InputError(where + ": field \"cam_t_w2c\"[" + std::to_string(i) +
-                         "] must be in [-1e7, 1e7] mm (positions are bounded by 1e4 m), got " +
-                         ExactNumber(t[i]));
-      }
-    }
-    Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
-    X_CW.linear() = R_CW;
-    X_CW.translation() = Eigen::Vector3d(t[0], t[1], t[2]) / 1000.0;
-    cam.view.X_WC = X_CW.inverse();
-    // Depth scale: PNG value times depth_scale is millimetres.
-    if (!entry.contains("depth_scale")) {
-      throw InputError(where + ": missing field \"depth_scale\"");
-    }
-    const json& scale = entry.at("depth_scale");
-    if (!scale.is_number() || !(scale.get<double>() > 0) || !std::isfinite(scale.get<double>())) {
-      throw InputError(where + ": field \"depth_scale\" must be a number > 0, got " +
-                       ShownJson(scale));
-    }
-    cam.depth_scale = scale.get<double>();
+    cam.view.intrinsics = ParseIntrinsics(entry, where);
+    cam.view.X_WC = ParseX_WC(entry, where);
+    cam.depth_scale = ParseDepthScale(entry, where);
   }
   return cameras;
 }
