@@ -199,14 +199,13 @@ py::object OptionalText(const std::string& text) {
   return text.empty() ? py::object(py::none()) : py::object(py::str(text));
 }
 
-void BindGraphClass(py::module_& m) {
-  py::class_<PyGraph>(m, "Graph",
-                      "A support graph: `from` supports `to`; edges are certain, unknown or "
-                      "uncertain (paper Fig. 2). kind is 'hypothesis' (with its strategy) or "
-                      "'ground_truth' (with its gt_mode).")
-      .def_static(
-          "from_json", [](const std::string& text) { return GraphFromJson(text, "<json>"); },
-          py::arg("text"), "A graph from supportbench.graph JSON text.")
+using GraphClass = py::class_<PyGraph>;
+
+// Graph.from_json, from_dict and from_file: graphs from JSON text, a dict or a file.
+void BindGraphConstructors(GraphClass& c) {
+  c.def_static(
+       "from_json", [](const std::string& text) { return GraphFromJson(text, "<json>"); },
+       py::arg("text"), "A graph from supportbench.graph JSON text.")
       .def_static(
           "from_dict",
           [](const py::object& d) {
@@ -222,8 +221,13 @@ void BindGraphClass(py::module_& m) {
             const std::string p = PathArgument(path, "Graph.from_file");
             return GraphFromJson(ReadExistingFile(p), p);
           },
-          py::arg("path"), "A graph from a supportbench.graph file (groundtruth.json, ...).")
-      .def_property_readonly("nodes", [](const PyGraph& g) { return g.doc.graph.nodes(); })
+          py::arg("path"), "A graph from a supportbench.graph file (groundtruth.json, ...).");
+}
+
+// Graph's read-only properties: nodes, edges, kind, strategy, gt_mode, static_ids, details,
+// num_edges.
+void BindGraphProperties(GraphClass& c) {
+  c.def_property_readonly("nodes", [](const PyGraph& g) { return g.doc.graph.nodes(); })
       .def_property_readonly(
           "edges",
           [](const PyGraph& g) { return EdgeList(g.doc.graph, g.doc.graph.EdgesByName()); },
@@ -245,14 +249,18 @@ void BindGraphClass(py::module_& m) {
           "acting) and ud_checks (support_ratio, added), as `extract --details` writes them. "
           "groundtruth: R, contact pairs, rest forces and motions. None for graphs read from "
           "files. A fresh copy on each access.")
-      .def_property_readonly("num_edges", [](const PyGraph& g) { return g.doc.graph.num_edges(); })
-      .def(
-          "has_edge",
-          [](const PyGraph& g, const std::string& from, const std::string& to) {
-            const int f = g.doc.graph.IndexOf(from), t = g.doc.graph.IndexOf(to);
-            return f >= 0 && t >= 0 && g.doc.graph.HasEdge(f, t);
-          },
-          py::arg("from_"), py::arg("to"))
+      .def_property_readonly("num_edges", [](const PyGraph& g) { return g.doc.graph.num_edges(); });
+}
+
+// Graph's queries by node name: has_edge, edge_kind, supporters, supported.
+void BindGraphQueries(GraphClass& c) {
+  c.def(
+       "has_edge",
+       [](const PyGraph& g, const std::string& from, const std::string& to) {
+         const int f = g.doc.graph.IndexOf(from), t = g.doc.graph.IndexOf(to);
+         return f >= 0 && t >= 0 && g.doc.graph.HasEdge(f, t);
+       },
+       py::arg("from_"), py::arg("to"))
       .def(
           "edge_kind",
           [](const PyGraph& g, const std::string& from, const std::string& to) -> py::object {
@@ -274,10 +282,14 @@ void BindGraphClass(py::module_& m) {
             const SupportGraph& graph = g.doc.graph;
             return NodeNames(graph, graph.Successors(NodeIndex(graph, id, "supported")));
           },
-          py::arg("id"), "Nodes that `id` supports directly.")
-      .def(
-          "closure", [](const PyGraph& g) { return Derived(g, g.doc.graph.Closure()); },
-          "The transitive closure (all edges certain).")
+          py::arg("id"), "Nodes that `id` supports directly.");
+}
+
+// Graphs derived from a Graph: closure, transitive_reduction, filtered.
+void BindGraphDerived(GraphClass& c) {
+  c.def(
+       "closure", [](const PyGraph& g) { return Derived(g, g.doc.graph.Closure()); },
+       "The transitive closure (all edges certain).")
       .def(
           "transitive_reduction",
           [](const PyGraph& g) { return Derived(g, g.doc.graph.TransitiveReduction()); },
@@ -287,10 +299,14 @@ void BindGraphClass(py::module_& m) {
           [](const PyGraph& g, const std::vector<std::string>& kinds) {
             return Derived(g, g.doc.graph.Filtered(ParseKinds(kinds)));
           },
-          py::arg("kinds"), "Only the edges of these kinds, e.g. ['certain'].")
-      .def(
-          "to_json", [](const PyGraph& g) { return GraphToJson(g.doc); },
-          "The graph file text, exactly as `supportbench extract` prints it.")
+          py::arg("kinds"), "Only the edges of these kinds, e.g. ['certain'].");
+}
+
+// Graph as text and values: to_json, to_dict, to_dot, save, equality, repr and pickling.
+void BindGraphSerialization(GraphClass& c) {
+  c.def(
+       "to_json", [](const PyGraph& g) { return GraphToJson(g.doc); },
+       "The graph file text, exactly as `supportbench extract` prints it.")
       .def("to_dict", [](const PyGraph& g) { return JsonLoads(GraphToJson(g.doc)); })
       .def(
           "to_dot",
@@ -326,6 +342,19 @@ void BindGraphClass(py::module_& m) {
             g.details_json = t[2].cast<std::string>();
             return g;
           }));
+}
+
+// The Graph class: constructors, properties, queries, derived graphs and serialization.
+void BindGraphClass(py::module_& m) {
+  GraphClass c(m, "Graph",
+               "A support graph: `from` supports `to`; edges are certain, unknown or "
+               "uncertain (paper Fig. 2). kind is 'hypothesis' (with its strategy) or "
+               "'ground_truth' (with its gt_mode).");
+  BindGraphConstructors(c);
+  BindGraphProperties(c);
+  BindGraphQueries(c);
+  BindGraphDerived(c);
+  BindGraphSerialization(c);
 }
 
 }  // namespace

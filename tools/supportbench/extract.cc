@@ -29,10 +29,8 @@ struct ExtractArgs {
   bool summary = false;
 };
 
-}  // namespace
-
-std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
-  auto args = std::make_shared<ExtractArgs>();
+// The extract subcommand's options, bound to *args.
+void AddExtractOptions(CLI::App& sub, ExtractArgs* args) {
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--strategy", args->strategy,
                  "a<deg><N|S>[+UD]: a0 a10N a10S a0+UD a10N+UD a10S+UD, or sea, sea-certain "
@@ -56,19 +54,46 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
                  "Also write contacts, plane angles and UD ratios as JSON to this file (sea: also "
                  "contact regions, LP status, object slacks, removals)");
   sub.add_flag("--summary", args->summary, "Print one summary line instead of the graph JSON");
+}
+
+// The extractor options from the flags; throws UsageError (or the strategy's and options'
+// own errors) naming the flag for a bad value.
+ExtractorOptions ResolveExtractorOptions(const ExtractArgs& args) {
+  ExtractorOptions options;
+  options.strategy = Strategy::Parse(args.strategy);
+  options.contact_margin_m = args.contact_margin_m;
+  options.rs_min = args.rs_min;
+  options.sea.lp_iteration_limit = args.lp_iteration_limit;
+  options.sea.threads = args.threads;
+  try {
+    options.sea.deadline = Deadline::After(args.time_limit_s);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--time-limit: ") + e.what());
+  }
+  options.Validate();
+  return options;
+}
+
+// One summary line: scene name, object and contact counts, the strategy, and its edges by
+// kind.
+std::string ExtractionSummaryLine(const Scene& scene, const Extraction& ex,
+                                  const std::string& strategy) {
+  int counts[3] = {0, 0, 0};
+  for (const Edge& e : ex.graph.Edges()) ++counts[static_cast<int>(e.kind)];
+  return fmt::format(
+      "{:<12} {:>3} objects {:>4} contacts  {}: {} edges ({} certain, "
+      "{} unknown, {} uncertain)\n",
+      scene.name, scene.objects.size(), ex.contacts.size(), strategy, ex.graph.num_edges(),
+      counts[0], counts[1], counts[2]);
+}
+
+}  // namespace
+
+std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
+  auto args = std::make_shared<ExtractArgs>();
+  AddExtractOptions(sub, args.get());
   return [args]() {
-    ExtractorOptions options;
-    options.strategy = Strategy::Parse(args->strategy);
-    options.contact_margin_m = args->contact_margin_m;
-    options.rs_min = args->rs_min;
-    options.sea.lp_iteration_limit = args->lp_iteration_limit;
-    options.sea.threads = args->threads;
-    try {
-      options.sea.deadline = Deadline::After(args->time_limit_s);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--time-limit: ") + e.what());
-    }
-    options.Validate();
+    const ExtractorOptions options = ResolveExtractorOptions(*args);
     // A device, FIFO or symlink at an output path is exit 2 naming the flag, before any work.
     if (!args->dot_path.empty()) CheckOutputPath(args->dot_path, "--dot");
     if (!args->details_path.empty()) CheckOutputPath(args->details_path, "--details");
@@ -99,18 +124,8 @@ std::function<int()> ExtractSetup(CLI::App& sub, const HeavyLayers& layers) {
                 << " failed: " << ex.failure << "\n";
       return 1;
     }
-
-    if (args->summary) {
-      int counts[3] = {0, 0, 0};
-      for (const Edge& e : ex.graph.Edges()) ++counts[static_cast<int>(e.kind)];
-      std::cout << fmt::format(
-          "{:<12} {:>3} objects {:>4} contacts  {}: {} edges ({} certain, "
-          "{} unknown, {} uncertain)\n",
-          scene.name, scene.objects.size(), ex.contacts.size(), doc.strategy, ex.graph.num_edges(),
-          counts[0], counts[1], counts[2]);
-    } else {
-      std::cout << GraphToJson(doc);
-    }
+    std::cout << (args->summary ? ExtractionSummaryLine(scene, ex, doc.strategy)
+                                : GraphToJson(doc));
     return 0;
   };
 }

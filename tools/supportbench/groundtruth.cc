@@ -32,10 +32,8 @@ struct GroundTruthArgs {
   EnsembleFlags ensemble_flags;
 };
 
-}  // namespace
-
-std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) {
-  auto args = std::make_shared<GroundTruthArgs>();
+// The groundtruth subcommand's options, bound to *args.
+void AddGroundtruthOptions(CLI::App& sub, GroundTruthArgs* args) {
   sub.add_option("scene", args->scene_path, "Scene file (supportbench.scene JSON)")->required();
   sub.add_option("--gt", args->gt,
                  "direct (removal + touching with force), reduced (paper: transitive reduction "
@@ -63,59 +61,80 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
   AddEnsembleOptions(sub, &args->ensemble_flags);
   sub.add_option("--details", args->details_path,
                  "Also write R, contact pairs, rest forces and per-removal motions (JSON)");
+}
+
+// The ground-truth and ensemble options from the flags; throws UsageError naming the flag
+// for a bad value (before any file is read).
+GroundTruthOptions ResolveGroundtruthOptions(const GroundTruthArgs& args,
+                                             EnsembleOptions* ensemble_options) {
+  GroundTruthOptions options;
+  options.engine = ResolveEngineFlag(args.engine);
+  ensemble_options->other_engines =
+      ResolveGtEnginesFlag(args.ensemble_flags.engines, options.engine.name);
+  if (args.local_removals && !options.engine.local_removals) {
+    throw UsageError("--local-removals: not supported with --engine " + args.engine +
+                     " (Bullet only)");
+  }
+  options.deadline = ParseFlag("--time-limit", [&] { return Deadline::After(args.time_limit_s); });
+  try {
+    options.t_gt_s = args.t_gt_s;
+    options.move_mm = args.move_mm;
+    options.move_deg = args.move_deg;
+    options.threads = args.threads;
+    options.bounded_removals = !args.full_removals;
+    options.local_removals = args.local_removals;
+    options.force_window_s = std::min(options.force_window_s, options.t_gt_s);
+    options.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  ensemble_options->members = args.ensemble_flags.Resolve();
+  return options;
+}
+
+// The removal ground truth of the scene (n + 1 runs: the rest check of the whole scene,
+// then one bounded removal per object, with a bar on a terminal since thousands of objects
+// take minutes, else a plain progress line every 10 s), then, if at rest, the ensemble's K
+// perturbed removal ground truths (sim/ensemble.h). Throws InputError naming the scene file
+// at the time limit or for a scene the engine cannot take (a MuJoCo body below its
+// compiler's minimum inertia).
+void ComputeGroundTruthWithProgress(const Scene& scene, const GroundTruthOptions& options,
+                                    const EnsembleOptions& ensemble_options,
+                                    const GroundTruthArgs& args, const HeavyLayers& layers,
+                                    GroundTruth* gt, Ensemble* ensemble) {
+  try {
+    Progress progress =
+        CommandProgress(layers, "ground-truth runs (rest check + one removal per object)",
+                        static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
+    *gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
+    if (gt->at_rest()) *ensemble = ComputeEnsemble(scene, *gt, options, ensemble_options);
+  } catch (const DeadlineExceeded& e) {
+    throw InputError(args.scene_path + ": stopped at --time-limit " +
+                     SecondsText(args.time_limit_s) + " s after " + e.finished() +
+                     "; nothing written");
+  } catch (const std::invalid_argument& e) {
+    throw InputError(args.scene_path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) {
+  auto args = std::make_shared<GroundTruthArgs>();
+  AddGroundtruthOptions(sub, args.get());
   return [args, &layers]() {
     // Flags first: a bad flag is a usage error (exit 2) before any file is read.
     const GtMode mode = ParseFlag("--gt", [&] { return ParseGtMode(args->gt); });
-    GroundTruthOptions options;
-    options.engine = ResolveEngineFlag(args->engine);
     EnsembleOptions ensemble_options;
-    ensemble_options.other_engines =
-        ResolveGtEnginesFlag(args->ensemble_flags.engines, options.engine.name);
-    if (args->local_removals && !options.engine.local_removals) {
-      throw UsageError("--local-removals: not supported with --engine " + args->engine +
-                       " (Bullet only)");
-    }
-    options.deadline =
-        ParseFlag("--time-limit", [&] { return Deadline::After(args->time_limit_s); });
-    try {
-      options.t_gt_s = args->t_gt_s;
-      options.move_mm = args->move_mm;
-      options.move_deg = args->move_deg;
-      options.threads = args->threads;
-      options.bounded_removals = !args->full_removals;
-      options.local_removals = args->local_removals;
-      options.force_window_s = std::min(options.force_window_s, options.t_gt_s);
-      options.Validate();
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    ensemble_options.members = args->ensemble_flags.Resolve();
+    const GroundTruthOptions options = ResolveGroundtruthOptions(*args, &ensemble_options);
     if (!options.engine.is_bullet() || !ensemble_options.other_engines.empty()) {
       RouteMujocoMessagesToStderr();  // stdout carries the graph
     }
     if (!args->details_path.empty()) CheckOutputPath(args->details_path, "--details");
     const Scene scene = ReadSceneFile(args->scene_path);
-    // A scene the engine cannot take (a MuJoCo body below its compiler's minimum inertia) is
-    // an input error naming the object.
-    // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
-    // object): a bar on a terminal, since thousands of objects take minutes.
-    // Off a terminal, a plain progress line every 10 s.
-    // Then the ensemble's K perturbed removal ground truths (sim/ensemble.h), if at rest.
     GroundTruth gt;
     Ensemble ensemble;
-    try {
-      Progress progress =
-          CommandProgress(layers, "ground-truth runs (rest check + one removal per object)",
-                          static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
-      gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
-      if (gt.at_rest()) ensemble = ComputeEnsemble(scene, gt, options, ensemble_options);
-    } catch (const DeadlineExceeded& e) {
-      throw InputError(args->scene_path + ": stopped at --time-limit " +
-                       SecondsText(args->time_limit_s) + " s after " + e.finished() +
-                       "; nothing written");
-    } catch (const std::invalid_argument& e) {
-      throw InputError(args->scene_path + ": " + e.what());
-    }
+    ComputeGroundTruthWithProgress(scene, options, ensemble_options, *args, layers, &gt, &ensemble);
 
     // Details are written even when the scene is not at rest: they show what moved.
     if (!args->details_path.empty()) {
