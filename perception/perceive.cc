@@ -237,7 +237,8 @@ class FragmentMerger {
 
   // The greedy pass over candidates in order: a pair merges when the union's fit explains it
   // at least merge_min_inlier_fraction and within merge_tolerance of the parts' weighted mean
-  // fraction; the larger segment stays the root. Returns the non-empty segments.
+  // fraction; the larger segment stays the root. Returns the non-empty segments (call once:
+  // they are moved out).
   std::vector<std::vector<int>> Run(const std::vector<std::pair<int, int>>& candidates) {
     for (std::size_t c = 0; c < candidates.size(); ++c) {
       const int a = Find(candidates[c].first), b = Find(candidates[c].second);
