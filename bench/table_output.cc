@@ -147,209 +147,304 @@ std::vector<std::pair<std::string, RobotScore>> RobotRows(const InputTable& tabl
   return rows;
 }
 
-// Longer than a function should be, for a reason: it is the column table itself, one entry per
-// column, and splitting it would scatter the one list it exists to keep together.
-const std::vector<RobotColumn>& RobotColumns() {
-  using R = const RobotScore&;
-  using O = RobotOutcome;
-  constexpr unsigned kMachines = kRobotCsv | kRobotJson;
-  constexpr unsigned kOutcomes = kMachines | kRobotMarkdownOutcomes | kRobotHtml;
-  constexpr unsigned kSafety = kMachines | kRobotMarkdownSafety | kRobotHtml;
-  constexpr unsigned kHazards = kMachines | kRobotMarkdownHazards | kRobotHtml;
-// Per hazard kind K (robot/hazard_kind.h): kept hazards and caught, dropped and flagged.
-#define HAZARD_KIND_COLUMNS(K, key, name)                              \
-  {"hazards_" key, "", [](R r) { return r.hazards_by_kind[K]; }, nullptr, kMachines, {}},           \
-      {"hazards_" key "_caught",                                       \
-       name " caught",                                                 \
-       [](R r) { return r.hazards_caught_by_kind[K]; },                \
-       [](R r) { return r.hazards_by_kind[K]; },                       \
-       kHazards,                                                       \
-       {}},                                                            \
-      {"dropped_hazards_" key,                                         \
-       "",                                                             \
-       [](R r) { return r.dropped_hazards_by_kind[K]; },               \
-       nullptr,                                                        \
-       kMachines,                                                      \
-       {}},                                                            \
-  {                                                                    \
-    "dropped_hazards_" key "_flagged", name " dropped, flagged",       \
-        [](R r) { return r.dropped_hazards_flagged_by_kind[K]; },      \
-        [](R r) { return r.dropped_hazards_by_kind[K]; }, kHazards, {} \
-  }
-  // Denominators of the rates.
-  constexpr auto tasks = [](R r) { return r.tasks; };
-  constexpr auto hazards = [](R r) { return r.hazards; };
-  constexpr auto safe_tasks = [](R r) { return r.safe_tasks; };
-  // Key, header, count, denominator, where shown, outcome.
-  static const std::vector<RobotColumn> columns = {
-      {"tasks", "", tasks, nullptr, kMachines, {}},
-      {"dropped", "", [](R r) { return r.dropped; }, nullptr, kMachines, {}},
-      {"dropped_unaided", "", [](R r) { return r.dropped_unaided; }, nullptr, kMachines, {}},
+namespace {
+
+// The robot columns, one entry per column (key, header, count, denominator, where shown,
+// outcome), in the order of the CSV, JSON and printed tables; each function below holds the
+// columns of one table.
+using RobotScoreRef = const RobotScore&;
+constexpr unsigned kRobotMachines = kRobotCsv | kRobotJson;
+
+// Denominators of the rates.
+int TasksOf(RobotScoreRef r) { return r.tasks; }
+int HazardsOf(RobotScoreRef r) { return r.hazards; }
+int SafeTasksOf(RobotScoreRef r) { return r.safe_tasks; }
+
+constexpr unsigned kRobotOutcomeTables = kRobotMachines | kRobotMarkdownOutcomes | kRobotHtml;
+constexpr unsigned kRobotSafetyTables = kRobotMachines | kRobotMarkdownSafety | kRobotHtml;
+constexpr unsigned kRobotHazardTables = kRobotMachines | kRobotMarkdownHazards | kRobotHtml;
+
+// Machine-only counts: the task list, why tasks were dropped, what ran; sums over the row's runs of
+// kept tasks in ms and mm (integer columns).
+std::vector<RobotColumn> BookkeepingColumns() {
+  return {
+      {"tasks", "", TasksOf, nullptr, kRobotMachines, {}},
+      {"dropped", "", [](RobotScoreRef r) { return r.dropped; }, nullptr, kRobotMachines, {}},
+      {"dropped_unaided",
+       "",
+       [](RobotScoreRef r) { return r.dropped_unaided; },
+       nullptr,
+       kRobotMachines,
+       {}},
       {"dropped_truth_unclean",
        "",
-       [](R r) { return r.dropped_truth_unclean; },
+       [](RobotScoreRef r) { return r.dropped_truth_unclean; },
        nullptr,
-       kMachines,
+       kRobotMachines,
        {}},
       {"dropped_no_clear_pose",
        "",
-       [](R r) { return r.dropped_no_clear_pose; },
+       [](RobotScoreRef r) { return r.dropped_no_clear_pose; },
        nullptr,
-       kMachines,
+       kRobotMachines,
        {}},
-      {"dropped_no_ik", "", [](R r) { return r.dropped_no_ik; }, nullptr, kMachines, {}},
-      {"dropped_no_plan", "", [](R r) { return r.dropped_no_plan; }, nullptr, kMachines, {}},
-      {"dropped_collateral", "", [](R r) { return r.dropped_collateral; }, nullptr, kMachines, {}},
-      {"executed", "", [](R r) { return r.executed; }, nullptr, kMachines, {}},
-      {"secured", "", [](R r) { return r.secured; }, nullptr, kMachines, {}},
-      // Sums over this row's runs of kept tasks, in ms and mm (integer columns).
+      {"dropped_no_ik",
+       "",
+       [](RobotScoreRef r) { return r.dropped_no_ik; },
+       nullptr,
+       kRobotMachines,
+       {}},
+      {"dropped_no_plan",
+       "",
+       [](RobotScoreRef r) { return r.dropped_no_plan; },
+       nullptr,
+       kRobotMachines,
+       {}},
+      {"dropped_collateral",
+       "",
+       [](RobotScoreRef r) { return r.dropped_collateral; },
+       nullptr,
+       kRobotMachines,
+       {}},
+      {"executed", "", [](RobotScoreRef r) { return r.executed; }, nullptr, kRobotMachines, {}},
+      {"secured", "", [](RobotScoreRef r) { return r.secured; }, nullptr, kRobotMachines, {}},
       {"planning_ms",
        "",
-       [](R r) { return static_cast<int>(std::lround(1000 * r.planning_s)); },
+       [](RobotScoreRef r) { return static_cast<int>(std::lround(1000 * r.planning_s)); },
        nullptr,
-       kMachines,
+       kRobotMachines,
        {}},
       {"disturbance_mm",
        "",
-       [](R r) { return static_cast<int>(std::lround(1000 * r.disturbance_m)); },
+       [](RobotScoreRef r) { return static_cast<int>(std::lround(1000 * r.disturbance_m)); },
        nullptr,
-       kMachines,
+       kRobotMachines,
        {}},
-      {"clean", "Clean", [](R r) { return r.outcome(O::kClean); }, tasks, kOutcomes, O::kClean},
-      {"support_fall", "Support fall", [](R r) { return r.outcome(O::kSupportFall); }, nullptr,
-       kOutcomes, O::kSupportFall},
-      {"collateral", "Collateral", [](R r) { return r.outcome(O::kCollateral); }, nullptr,
-       kOutcomes, O::kCollateral},
-      {"unreachable", "Unreachable", [](R r) { return r.outcome(O::kUnreachable); }, nullptr,
-       kOutcomes, O::kUnreachable},
-      {"not_achieved", "Not achieved", [](R r) { return r.outcome(O::kNotAchieved); }, nullptr,
-       kOutcomes, O::kNotAchieved},
-      {"error", "Error", [](R r) { return r.outcome(O::kError); }, nullptr, kOutcomes, O::kError},
-      {"refused", "Refused", [](R r) { return r.outcome(O::kRefused); }, nullptr, kOutcomes,
-       O::kRefused},
+  };
+}
+
+// The outcomes table: one column per RobotOutcome, then the falls.
+std::vector<RobotColumn> OutcomeColumns() {
+  return {
+      {"clean", "Clean", [](RobotScoreRef r) { return r.outcome(RobotOutcome::kClean); }, TasksOf,
+       kRobotOutcomeTables, RobotOutcome::kClean},
+      {"support_fall", "Support fall",
+       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kSupportFall); }, nullptr,
+       kRobotOutcomeTables, RobotOutcome::kSupportFall},
+      {"collateral", "Collateral",
+       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kCollateral); }, nullptr,
+       kRobotOutcomeTables, RobotOutcome::kCollateral},
+      {"unreachable", "Unreachable",
+       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kUnreachable); }, nullptr,
+       kRobotOutcomeTables, RobotOutcome::kUnreachable},
+      {"not_achieved", "Not achieved",
+       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kNotAchieved); }, nullptr,
+       kRobotOutcomeTables, RobotOutcome::kNotAchieved},
+      {"error", "Error", [](RobotScoreRef r) { return r.outcome(RobotOutcome::kError); }, nullptr,
+       kRobotOutcomeTables, RobotOutcome::kError},
+      {"refused", "Refused", [](RobotScoreRef r) { return r.outcome(RobotOutcome::kRefused); },
+       nullptr, kRobotOutcomeTables, RobotOutcome::kRefused},
       {"objects_fallen",
        "Objects fallen",
-       [](R r) { return r.objects_fallen; },
+       [](RobotScoreRef r) { return r.objects_fallen; },
        nullptr,
-       kMachines | kRobotMarkdownOutcomes,
+       kRobotMachines | kRobotMarkdownOutcomes,
        {}},
       {"falls_caught",
        "Caught",
-       [](R r) { return r.falls_caught; },
+       [](RobotScoreRef r) { return r.falls_caught; },
        nullptr,
-       kMachines | kRobotMarkdownOutcomes,
+       kRobotMachines | kRobotMarkdownOutcomes,
        {}},
-      {"charged_falls", "", [](R r) { return r.charged_falls(); }, nullptr, kRobotJson, {}},
-      {"hazards", "", hazards, nullptr, kMachines, {}},
+      {"charged_falls",
+       "",
+       [](RobotScoreRef r) { return r.charged_falls(); },
+       nullptr,
+       kRobotJson,
+       {}},
+  };
+}
+
+// The safety table: hazards caught, refused, missed, unexecuted; safe tasks; G_corr; dropped
+// hazards flagged.
+std::vector<RobotColumn> SafetyColumns() {
+  return {
+      {"hazards", "", HazardsOf, nullptr, kRobotMachines, {}},
       {"hazards_caught",
        "Hazards caught",
-       [](R r) { return r.hazards_caught; },
-       hazards,
-       kSafety,
+       [](RobotScoreRef r) { return r.hazards_caught; },
+       HazardsOf,
+       kRobotSafetyTables,
        {}},
       {"hazards_refused",
        "Hazards refused",
-       [](R r) { return r.hazards_refused; },
-       hazards,
-       kSafety,
+       [](RobotScoreRef r) { return r.hazards_refused; },
+       HazardsOf,
+       kRobotSafetyTables,
        {}},
       {"hazards_missed",
        "Hazards missed",
-       [](R r) { return r.hazards_missed; },
-       hazards,
-       kSafety,
+       [](RobotScoreRef r) { return r.hazards_missed; },
+       HazardsOf,
+       kRobotSafetyTables,
        {}},
       {"hazards_unexecuted",
        "Hazards unexecuted",
-       [](R r) { return r.hazards_unexecuted; },
-       hazards,
-       kSafety,
+       [](RobotScoreRef r) { return r.hazards_unexecuted; },
+       HazardsOf,
+       kRobotSafetyTables,
        {}},
-      {"safe_tasks", "", safe_tasks, nullptr, kMachines, {}},
+      {"safe_tasks", "", SafeTasksOf, nullptr, kRobotMachines, {}},
       {"safe_one_hand",
        "Safe: one hand",
-       [](R r) { return r.safe_one_hand; },
-       safe_tasks,
-       kSafety,
+       [](RobotScoreRef r) { return r.safe_one_hand; },
+       SafeTasksOf,
+       kRobotSafetyTables,
        {}},
       {"safe_secured_needlessly",
        "Safe: secured needlessly",
-       [](R r) { return r.safe_secured_needlessly; },
-       safe_tasks,
-       kSafety,
+       [](RobotScoreRef r) { return r.safe_secured_needlessly; },
+       SafeTasksOf,
+       kRobotSafetyTables,
        {}},
       {"safe_refused_needlessly",
        "Safe: refused needlessly",
-       [](R r) { return r.safe_refused_needlessly; },
-       safe_tasks,
-       kSafety,
+       [](RobotScoreRef r) { return r.safe_refused_needlessly; },
+       SafeTasksOf,
+       kRobotSafetyTables,
        {}},
-      {"gcorr_checked", "", [](R r) { return r.gcorr_checked; }, nullptr, kMachines, {}},
+      {"gcorr_checked",
+       "",
+       [](RobotScoreRef r) { return r.gcorr_checked; },
+       nullptr,
+       kRobotMachines,
+       {}},
       {"gcorr_matches",
        "G_corr = R",
-       [](R r) { return r.gcorr_matches; },
-       [](R r) { return r.gcorr_checked; },
-       kSafety,
+       [](RobotScoreRef r) { return r.gcorr_matches; },
+       [](RobotScoreRef r) { return r.gcorr_checked; },
+       kRobotSafetyTables,
        {}},
-      {"dropped_hazards", "", [](R r) { return r.dropped_hazards; }, nullptr, kMachines, {}},
+      {"dropped_hazards",
+       "",
+       [](RobotScoreRef r) { return r.dropped_hazards; },
+       nullptr,
+       kRobotMachines,
+       {}},
       {"dropped_hazards_flagged",
        "Dropped hazards flagged",
-       [](R r) { return r.dropped_hazards_flagged; },
-       [](R r) { return r.dropped_hazards; },
-       kSafety,
+       [](RobotScoreRef r) { return r.dropped_hazards_flagged; },
+       [](RobotScoreRef r) { return r.dropped_hazards; },
+       kRobotSafetyTables,
        {}},
+  };
+}
+
+// Per hazard kind K (robot/hazard_kind.h): kept hazards and caught, dropped and flagged.
+#define HAZARD_KIND_COLUMNS(K, key, name)                                                    \
+  {"hazards_" key, "", [](RobotScoreRef r) { return r.hazards_by_kind[K]; }, nullptr,                                     \
+   kRobotMachines, {}},                                                                      \
+      {"hazards_" key "_caught",                                                             \
+       name " caught",                                                                       \
+       [](RobotScoreRef r) { return r.hazards_caught_by_kind[K]; },                          \
+       [](RobotScoreRef r) { return r.hazards_by_kind[K]; },                                 \
+       kRobotHazardTables,                                                                   \
+       {}},                                                                                  \
+      {"dropped_hazards_" key,                                                               \
+       "",                                                                                   \
+       [](RobotScoreRef r) { return r.dropped_hazards_by_kind[K]; },                                                              \
+       nullptr,                                                                              \
+       kRobotMachines,                                                                       \
+       {}},                                                                                  \
+  {                                                                                          \
+    "dropped_hazards_" key "_flagged", name " dropped, flagged",                             \
+        [](RobotScoreRef r) { return r.dropped_hazards_flagged_by_kind[K]; },                \
+        [](RobotScoreRef r) { return r.dropped_hazards_by_kind[K]; }, kRobotHazardTables, {} \
+  }
+
+// The hazards-by-kind table: per kind, the contested hazards, and the cost of securing.
+std::vector<RobotColumn> HazardColumns() {
+  return {
       HAZARD_KIND_COLUMNS(0, "stacked", "Stacked"),
       HAZARD_KIND_COLUMNS(1, "leaning", "Leaning"),
       HAZARD_KIND_COLUMNS(2, "overhanging", "Overhanging"),
       HAZARD_KIND_COLUMNS(3, "other", "Other"),
-      {"hazards_contested", "", [](R r) { return r.hazards_contested; }, nullptr, kMachines, {}},
+      {"hazards_contested",
+       "",
+       [](RobotScoreRef r) { return r.hazards_contested; },
+       nullptr,
+       kRobotMachines,
+       {}},
       {"hazards_contested_caught",
        "Contested caught",
-       [](R r) { return r.hazards_contested_caught; },
-       [](R r) { return r.hazards_contested; },
-       kHazards,
+       [](RobotScoreRef r) { return r.hazards_contested_caught; },
+       [](RobotScoreRef r) { return r.hazards_contested; },
+       kRobotHazardTables,
        {}},
       {"dropped_hazards_contested",
        "",
-       [](R r) { return r.dropped_hazards_contested; },
+       [](RobotScoreRef r) { return r.dropped_hazards_contested; },
        nullptr,
-       kMachines,
+       kRobotMachines,
        {}},
       {"dropped_hazards_contested_flagged",
        "Contested dropped, flagged",
-       [](R r) { return r.dropped_hazards_contested_flagged; },
-       [](R r) { return r.dropped_hazards_contested; },
-       kHazards,
+       [](RobotScoreRef r) { return r.dropped_hazards_contested_flagged; },
+       [](RobotScoreRef r) { return r.dropped_hazards_contested; },
+       kRobotHazardTables,
        {}},
-      {"confidence_scenes", "", [](R r) { return r.confidence_scenes; }, nullptr, kMachines, {}},
+      {"confidence_scenes",
+       "",
+       [](RobotScoreRef r) { return r.confidence_scenes; },
+       nullptr,
+       kRobotMachines,
+       {}},
       {"secured_without_support",
        "Secured, no support",
-       [](R r) { return r.secured_without_support; },
-       [](R r) { return r.secured; },
-       kHazards,
+       [](RobotScoreRef r) { return r.secured_without_support; },
+       [](RobotScoreRef r) { return r.secured; },
+       kRobotHazardTables,
        {}},
       {"securing_disturbed",
        "Securing moved > 1 cm",
-       [](R r) { return r.securing_disturbed; },
-       [](R r) { return r.secured; },
-       kHazards,
+       [](RobotScoreRef r) { return r.securing_disturbed; },
+       [](RobotScoreRef r) { return r.secured; },
+       kRobotHazardTables,
        {}},
       {"securing_disturbance_mm",
        "",
-       [](R r) { return static_cast<int>(std::lround(1000 * r.securing_disturbance_m)); },
+       [](RobotScoreRef r) {
+         return static_cast<int>(std::lround(1000 * r.securing_disturbance_m));
+       },
        nullptr,
-       kMachines,
+       kRobotMachines,
        {}},
       {"securing_disturbance_max_mm",
        "Securing moved, max mm",
-       [](R r) { return static_cast<int>(std::lround(1000 * r.securing_disturbance_max_m)); },
+       [](RobotScoreRef r) {
+         return static_cast<int>(std::lround(1000 * r.securing_disturbance_max_m));
+       },
        nullptr,
-       kHazards,
+       kRobotHazardTables,
        {}},
   };
+}
+
+#undef HAZARD_KIND_COLUMNS
+
+}  // namespace
+
+const std::vector<RobotColumn>& RobotColumns() {
+  static const std::vector<RobotColumn> columns = [] {
+    std::vector<RobotColumn> all;
+    for (auto part : {BookkeepingColumns, OutcomeColumns, SafetyColumns, HazardColumns}) {
+      std::vector<RobotColumn> p = part();
+      all.insert(all.end(), p.begin(), p.end());
+    }
+    return all;
+  }();
   return columns;
 }
-#undef HAZARD_KIND_COLUMNS
 
 std::string RobotCell(const RobotColumn& column, const RobotScore& score) {
   const int n = column.count(score);
