@@ -498,6 +498,58 @@ bool PlanTransits(const Kinematics& kin, const RobotCollisionModel& collision, c
   return true;
 }
 
+// The query of the securing grasp: once the securing palm grasps S, it and its wrist may
+// touch S, in that motion and in the approach and action that follow (added to `queries`).
+CollisionQuery AllowSecuredContact(const RobotCollisionModel& collision, const Attempt& at,
+                                   Queries* queries) {
+  CollisionQuery grasp = queries->free;
+  if (!at.secure) return grasp;
+  const std::string side = HandName(at.H_S);
+  std::vector<int> links = {collision.HandLink(at.H_S)};
+  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+    if (const int l = collision.LinkIndex(link); l >= 0) links.push_back(l);
+  }
+  for (int l : links) {
+    for (CollisionQuery* q : {&grasp, &queries->approach, &queries->action}) {
+      q->allowed.push_back({l, at.secure->secured});
+    }
+  }
+  return grasp;
+}
+
+// The key pose's palm targets: the acting palm at its prepose, the other at the securing
+// approach point (or its idle target, or free).
+void KeyPalmPoses(const Attempt& at, std::optional<Eigen::Isometry3d> X_low[2]) {
+  X_low[static_cast<int>(at.H_T)] = at.acting->p_pre;
+  if (at.secure) {
+    Eigen::Isometry3d a = at.secure->X_WP;
+    a.translation() = at.approach_W;
+    X_low[static_cast<int>(at.H_S)] = a;
+  } else {
+    X_low[static_cast<int>(at.H_S)] = at.idle_target;
+  }
+}
+
+// T as carried by the acting hand at configuration q (a lift's raise): the objects touching T
+// may touch it; those within the clearance margin but not touching are passed closely, never hit.
+AttachedObject CarriedTarget(const RobotCollisionModel& collision, const Scene& scene,
+                             const ManipulationTask& task, Hand acting, const Eigen::VectorXd& q,
+                             const std::vector<int>& touching_T,
+                             const ManipulationOptions& options) {
+  const int link = collision.HandLink(acting);
+  AttachedObject carried;
+  carried.link = link;
+  carried.shape = scene.objects[task.target].shape;
+  carried.X_LO = collision.LinkPoses(q)[link].inverse() * scene.objects[task.target].X_WB();
+  carried.scene_index = task.target;
+  carried.allowed_obstacles = touching_T;
+  for (int j : NearT(scene, task.target, options.approach_clearance_m)) {
+    if (std::find(touching_T.begin(), touching_T.end(), j) == touching_T.end())
+      carried.near_obstacles.push_back(j);
+  }
+  return carried;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
 // palm's way in, the approach and the action (Cartesian, checked). Empty on failure, noted.
 std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
@@ -508,20 +560,7 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
                                      const ManipulationOptions& options, PlanStageResult* stage) {
   const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
   Queries queries = MakeQueries(collision, task, at.H_T, rides_on_T, options);
-  // Once the securing palm grasps S, it and its wrist may touch S.
-  CollisionQuery grasp = queries.free;
-  if (at.secure) {
-    const std::string side = HandName(at.H_S);
-    std::vector<int> links = {collision.HandLink(at.H_S)};
-    for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
-      if (const int l = collision.LinkIndex(link); l >= 0) links.push_back(l);
-    }
-    for (int l : links) {
-      for (CollisionQuery* q : {&grasp, &queries.approach, &queries.action}) {
-        q->allowed.push_back({l, at.secure->secured});
-      }
-    }
-  }
+  const CollisionQuery grasp = AllowSecuredContact(collision, at, &queries);
   std::string why;
   // A motion that has no checked plan: noted at the `no plan` stage.
   auto no_plan = [&]() -> std::optional<MotionPlan> {
@@ -531,14 +570,7 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   // Key pose: the acting palm at its prepose, the other at the securing approach point (or
   // its idle target, or free).
   std::optional<Eigen::Isometry3d> X_low[2];
-  X_low[iT] = at.acting->p_pre;
-  if (at.secure) {
-    Eigen::Isometry3d a = at.secure->X_WP;
-    a.translation() = at.approach_W;
-    X_low[iS] = a;
-  } else {
-    X_low[iS] = at.idle_target;
-  }
+  KeyPalmPoses(at, X_low);
   const FreeIkResult ik_low =
       FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free, options);
   if (!ik_low.ok) {
@@ -590,20 +622,7 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   }
   CollisionQuery action = queries.action;
   if (task.action == ActionType::kLift) {
-    // T is carried by the acting hand from here on.
-    const int link = collision.HandLink(at.H_T);
-    AttachedObject carried;
-    carried.link = link;
-    carried.shape = scene.objects[task.target].shape;
-    carried.X_LO = collision.LinkPoses(q)[link].inverse() * scene.objects[task.target].X_WB();
-    carried.scene_index = task.target;
-    carried.allowed_obstacles = touching_T;
-    // Within the margin but not touching: passed closely, never hit.
-    for (int j : NearT(scene, task.target, options.approach_clearance_m)) {
-      if (std::find(touching_T.begin(), touching_T.end(), j) == touching_T.end())
-        carried.near_obstacles.push_back(j);
-    }
-    action.attached = carried;
+    action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
   }
   to[iT] = at.acting->p_end;
   if (!line(to, action,

@@ -235,31 +235,40 @@ RobotModel::RobotModel(btMultiBodyDynamicsWorld* world, const RobotConfig& confi
   }
 }
 
+// Colliders, motors, limits and sensor feedback into the world, then the zero pose (clamped).
 void RobotModel::AttachToWorld() {
+  MarkSelfCheckedPairs();
+  AddLinkColliders();
+  AddMotorsAndLimits();
+  AttachSensorFeedback();
+  ResetJointPositions(description().Clamp(Eigen::VectorXd::Zero(description().num_joints())));
+}
+
+// Which robot link pairs collide in Bullet: those the whole-body checker checks.
+void RobotModel::MarkSelfCheckedPairs() {
+  const int n = static_cast<int>(links_.size());
+  self_checked_.assign(n * n, 0);
+  CollisionModelOptions options;
+  const RobotCollisionModel checker(kinematics_, options);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      self_checked_[a * n + b] = checker.SelfPairChecked(checker.LinkIndex(links_[a].name),
+                                                         checker.LinkIndex(links_[b].name));
+    }
+  }
+}
+
+// Colliders: a compound of the URDF <collision> primitives, in the link's inertial frame,
+// in broadphase group collision_group (the pedestal's mask leaves out static objects: both
+// are welded to the world). Links without <collision> get a 1 mm sphere in broadphase
+// group 0 with mask 0 (it never touches, is never hit by queries and has no contact
+// response): Bullet 3.24 files a joint motor or limit under the island of its own link's
+// collider and never solves constraints of links without one.
+void RobotModel::AddLinkColliders() {
   const RobotDescription& d = description();
   const urdf::ModelInterface& model = *d.urdf;
   const int num_links = static_cast<int>(links_.size()) - 1;
-
-  // Which robot link pairs collide in Bullet: those the whole-body checker checks.
   const int n = num_links + 1;
-  self_checked_.assign(n * n, 0);
-  {
-    CollisionModelOptions options;
-    const RobotCollisionModel checker(kinematics_, options);
-    for (int a = 0; a < n; ++a) {
-      for (int b = 0; b < n; ++b) {
-        self_checked_[a * n + b] = checker.SelfPairChecked(checker.LinkIndex(links_[a].name),
-                                                           checker.LinkIndex(links_[b].name));
-      }
-    }
-  }
-
-  // Colliders: a compound of the URDF <collision> primitives, in the link's inertial frame,
-  // in broadphase group collision_group (the pedestal's mask leaves out static objects: both
-  // are welded to the world). Links without <collision> get a 1 mm sphere in broadphase
-  // group 0 with mask 0 (it never touches, is never hit by queries and has no contact
-  // response): Bullet 3.24 files a joint motor or limit under the island of its own link's
-  // collider and never solves constraints of links without one.
   for (int k = 0; k <= num_links; ++k) {
     const urdf::LinkConstSharedPtr link = model.getLink(links_[k].name);
     if (link->collision_array.empty()) {
@@ -292,8 +301,11 @@ void RobotModel::AttachToWorld() {
     colliders_.push_back(std::move(collider));
     shapes_.push_back(std::move(compound));
   }
+}
 
-  // Motors and limits on every movable joint.
+// Motors and limits on every movable joint.
+void RobotModel::AddMotorsAndLimits() {
+  const RobotDescription& d = description();
   for (int j = 0; j < d.num_joints(); ++j) {
     const int i = joint_link_[j];
     auto motor = std::make_unique<btMultiBodyJointMotor>(multibody_, i, 0, 0.0,
@@ -305,8 +317,13 @@ void RobotModel::AttachToWorld() {
     world_->addMultiBodyConstraint(limit.get());
     limits_.push_back(std::move(limit));
   }
+}
 
-  // Joint feedback on the one link hanging from each sensor frame.
+// Joint feedback on the one link hanging from each sensor frame. @throws std::runtime_error
+// naming the URDF when a sensor link has no child or more than one.
+void RobotModel::AttachSensorFeedback() {
+  const RobotDescription& d = description();
+  const int num_links = static_cast<int>(links_.size()) - 1;
   for (int h = 0; h < 2; ++h) {
     const int sensor = LinkIndex(d.sensor_link[h]) + 1;
     for (int k = 1; k <= num_links; ++k) {
@@ -324,8 +341,6 @@ void RobotModel::AttachToWorld() {
     feedback_[h] = std::make_unique<btMultiBodyJointFeedback>();
     multibody_->getLink(sensor_child_[h]).m_jointFeedback = feedback_[h].get();
   }
-
-  ResetJointPositions(d.Clamp(Eigen::VectorXd::Zero(d.num_joints())));
 }
 
 RobotModel::~RobotModel() { DetachFromWorld(); }

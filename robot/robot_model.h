@@ -99,6 +99,11 @@ class RobotModel {
   struct Link;
   // Adds colliders, motors, limits and feedback; removes everything again (also on failure).
   void AttachToWorld();
+  // The parts of AttachToWorld, in its order.
+  void MarkSelfCheckedPairs();
+  void AddLinkColliders();
+  void AddMotorsAndLimits();
+  void AttachSensorFeedback();
   void DetachFromWorld();
   void UpdateKinematics() const;
 
