@@ -27,3 +27,11 @@ if(Python3_EXECUTABLE)
   set_tests_properties(tools_export_cli_test PROPERTIES LABELS tools TIMEOUT 600
     ENVIRONMENT "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>;SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+# tools/lint/function_lengths.py over the repository: no function outside tests over 80 lines.
+if(Python3_EXECUTABLE)
+  add_test(NAME tools_function_lengths_test
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/function_lengths_test.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(tools_function_lengths_test PROPERTIES LABELS "tools;lint" TIMEOUT 120
+    ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()
