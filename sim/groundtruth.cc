@@ -17,6 +17,7 @@
 
 #include "core/check.h"
 #include "core/enum_names.h"
+#include "scenes/json_archive.h"
 #include "scenes/scene_io.h"
 #include "sim/removal_scope.h"
 
@@ -574,30 +575,11 @@ std::string GroundTruthDetailsJson(const GroundTruth& gt, const GroundTruthOptio
   doc["format"] = "supportbench.groundtruth_details";
   doc["version"] = 1;
   doc["nodes"] = gt.ids;
-  doc["options"] = {{"t_gt_s", options.t_gt_s},
-                    {"move_mm", options.move_mm},
-                    {"move_deg", options.move_deg},
-                    {"force_window_s", options.force_window_s},
-                    {"force_fraction", options.force_fraction},
-                    {"contact_margin_m", options.contact_margin_m},
-                    {"early_end", options.early_end},
-                    {"bounded_removals", options.bounded_removals},
-                    {"quiet_s", options.quiet_s},
-                    {"quiet_sample_s", options.quiet_sample_s},
-                    {"quiet_move_mm", options.quiet_move_mm},
-                    {"quiet_deg", options.quiet_deg},
-                    {"time_step_s", options.world.time_step_s},
-                    {"solver_iterations", options.world.solver_iterations},
-                    {"collision_margin_m", options.world.collision_margin_m},
-                    {"split_impulse", options.world.split_impulse},
-                    {"split_impulse_threshold_m", options.world.split_impulse_threshold_m},
-                    {"erp", options.world.erp},
-                    {"erp2", options.world.erp2},
-                    {"rolling_friction_m", options.world.rolling_friction_m},
-                    {"spinning_friction_m", options.world.spinning_friction_m},
-                    {"friction_anchors", options.world.friction_anchors},
-                    {"ccd", options.world.ccd},
-                    {"bullet_version", BulletVersion()}};
+  // The recorded removal parameters and world, flat, with how removals ran and Bullet's version.
+  doc["options"] = ToJson(options);
+  doc["options"].update(ToJson(options.world));
+  doc["options"]["bounded_removals"] = options.bounded_removals;
+  doc["options"]["bullet_version"] = BulletVersion();
   // Another engine than Bullet: its name (Bullet's details keep their bytes).
   if (!options.engine.is_bullet()) doc["options"]["engine"] = options.engine.name;
   // The local-removal options, when a removal ran locally (sim/README.md, "Local removals").
