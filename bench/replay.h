@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bench/dataset.h"
+#include "bench/progress.h"
 #include "core/extractor.h"
 #include "sim/ensemble.h"
 #include "sim/pile.h"
@@ -35,9 +36,9 @@ struct ReplayOptions {
   std::vector<Strategy> strategies = DefaultTableStrategies();
   ExtractorOptions extractor;
   // Where the steps done are reported (kReplaySteps of them: generate the pile, the ensemble
-  // and views, perceive, score, figures, the page): a Progress (bench/dataset.h) made for
+  // and views, perceive, score, figures, the page): a Progress (bench/progress.h) made for
   // (label, total), as TableOptions::progress; empty: none.
-  std::function<std::unique_ptr<Progress>(const std::string& label, long total)> progress;
+  ProgressFactory progress;
 };
 
 // The steps RunReplay reports to ReplayOptions::progress.

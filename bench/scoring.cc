@@ -9,7 +9,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "bench/dataset.h"
 #include "core/enum_names.h"
 #include "core/parallel.h"
 #include "scenes/scene_io.h"

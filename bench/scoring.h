@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bench/robot_scoring.h"
+#include "bench/progress.h"
 #include "bench/scoring_io.h"
 #include "core/extractor.h"
 #include "core/metrics.h"
@@ -25,8 +26,6 @@
 #include "sim/scene_stats.h"
 
 namespace supportbench {
-
-class Progress;  // bench/dataset.h
 
 // How tables are split into groups of scenes (`table --by`): none, by scene family, or by
 // recipe (a groups scene counts under each recipe it holds; heaps under "heap").
@@ -126,8 +125,8 @@ struct TableOptions {
   // The robot executor (bench/robot_executor.h) for the robot table; null: no robot table.
   std::shared_ptr<RobotExecutor> robot;
   // Where ScoreScenes reports the scenes scored (robot executions included), per input kind:
-  // a Progress (bench/dataset.h) made for (label, total); empty: none.
-  std::function<std::unique_ptr<Progress>(const std::string& label, long total)> progress;
+  // a Progress (bench/progress.h) made for (label, total); empty: none.
+  ProgressFactory progress;
   // The support-detection threshold the executor runs with (a fraction of S's weight,
   // ManipulationOptions::load_fraction_threshold; the same default), at which the detection
   // figures (rates, the ROC's marked point) are read.

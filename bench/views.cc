@@ -15,6 +15,7 @@
 #include <mutex>
 #include <set>
 
+#include "bench/progress.h"
 #include "perception/matching.h"
 #include "perception/perceive.h"
 #include "perception/report.h"
@@ -63,7 +64,9 @@ namespace {
 void GenerateDefaultScenes(const DefaultSetSpec& spec, const PileOptions& options,
                            const std::string& tmp, int threads, bool progress) {
   std::error_code ec;
-  Progress bar("default set", spec.count, Progress::kPlainEvery_s, !progress);
+  ProgressOptions shown;
+  shown.quiet = !progress;
+  Progress bar("default set", spec.count, shown);
   std::vector<std::exception_ptr> errors(spec.count);
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {

@@ -5,14 +5,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <thread>
-#include <tuple>
 #include <vector>
 
 #include "bench/scoring.h"
@@ -23,80 +19,6 @@ namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-// With a sink, every Tick and Set reaches it with the label and total, in order, from any
-// thread (the sink runs under the progress lock), and nothing is printed.
-TEST(ProgressTest, SinkGetsEveryChange) {
-  std::vector<std::tuple<std::string, long, long>> calls;
-  {
-    Progress progress("scenes", 40, [&calls](const std::string& label, long done, long total) {
-      calls.emplace_back(label, done, total);
-    });
-    std::vector<std::thread> workers;
-    for (int t = 0; t < 4; ++t) {
-      workers.emplace_back([&progress] {
-        for (int i = 0; i < 10; ++i) progress.Tick();
-      });
-    }
-    for (std::thread& w : workers) w.join();
-    progress.Set(7);
-  }
-  ASSERT_EQ(calls.size(), 41u);
-  for (long k = 0; k < 40; ++k)
-    EXPECT_EQ(calls[k], std::make_tuple(std::string("scenes"), k + 1, 40L));
-  EXPECT_EQ(calls.back(), std::make_tuple(std::string("scenes"), 7L, 40L));
-}
-
-// What `fn` writes to stderr (fd 2 sent to a file meanwhile: not a terminal, as in a log).
-template <typename Fn>
-std::string StderrOf(Fn fn) {
-  const std::string path = ::testing::TempDir() + "progress_stderr.txt";
-  std::fflush(stderr);
-  const int saved = ::dup(2);
-  FILE* file = std::fopen(path.c_str(), "w");
-  ::dup2(::fileno(file), 2);
-  fn();
-  std::fflush(stderr);
-  ::dup2(saved, 2);
-  ::close(saved);
-  std::fclose(file);
-  return ReadTextFile(path);
-}
-
-TEST(ProgressTest, DurationsReadAsClockTimes) {
-  EXPECT_EQ(FormatDuration(9.4), "0:09");
-  EXPECT_EQ(FormatDuration(725), "12:05");
-  EXPECT_EQ(FormatDuration(3723), "1:02:03");
-  EXPECT_EQ(FormatDuration(-1), "0:00");
-}
-
-// In a log: nothing for a quick run, then plain lines with the rate and ETA, and a last line;
-// --quiet: nothing at all.
-TEST(ProgressTest, LogsGetPlainLinesAfterTheSilentStart) {
-  const std::string quick = StderrOf([] {
-    Progress p("things", 4);
-    for (int i = 0; i < 4; ++i) p.Tick();
-  });
-  EXPECT_EQ(quick, "");
-  const std::string slow = StderrOf([] {
-    Progress p("things", 4);
-    p.Tick();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2100));
-    p.Tick();  // 50 %: a line
-    p.Done();
-    p.Tick();  // after Done: not shown
-  });
-  EXPECT_NE(slow.find("things: 2/4 (50 %), "), std::string::npos) << slow;
-  EXPECT_NE(slow.find(" elapsed, ETA "), std::string::npos) << slow;
-  EXPECT_NE(slow.find("things: 2/4 in 0:02\n"), std::string::npos) << slow;
-  const std::string quiet = StderrOf([] {
-    Progress p("things", 4, Progress::kPlainEvery_s, /*quiet=*/true);
-    p.Tick();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2100));
-    p.Tick();
-  });
-  EXPECT_EQ(quiet, "");
-}
 
 TEST(DatasetTest, DefaultSetIsGeneratedOnceAndReused) {
   const fs::path dir =

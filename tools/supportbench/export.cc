@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "bench/dataset.h"
+#include "bench/progress.h"
 #include "scenes/scene_io.h"
 #include "sim/render/bop_export.h"
 #include "tools/supportbench/commands.h"
@@ -36,7 +36,7 @@ int ExportBop(const ExportArgs& args, const HeavyLayers& layers) {
   std::unique_ptr<Progress> progress;
   const BopExportSummary summary =
       ExportBopDataset(args.input, args.out, options, [&](int done, int total) {
-        if (!progress) progress = ProgressFactory(layers)("scenes", total);
+        if (!progress) progress = std::make_unique<Progress>("scenes", total, CommandProgress(layers));
         progress->Set(done);
       });
   if (progress) progress->Done();

@@ -216,4 +216,14 @@ inline std::pair<int, int> ParseObjectRangeFlag(const std::string& text) {
   return {lo, hi};
 }
 
+// Off a terminal, the seconds between plain progress lines (bench/progress.h), when
+// $SUPPORTBENCH_PROGRESS_EVERY_S is set and not empty: 0.01 to 86400, anything else a
+// UsageError naming the variable and the value. Unset: nullopt (every 10 s). Checked before
+// every command runs (RunCommandLine, RunInProcess), so a bad value stops it before any work.
+inline std::optional<double> ProgressEverySeconds() {
+  const char* text = std::getenv("SUPPORTBENCH_PROGRESS_EVERY_S");
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  return ParseNumber<double>("SUPPORTBENCH_PROGRESS_EVERY_S", text, {0.01, 86400});
+}
+
 }  // namespace supportbench::cli

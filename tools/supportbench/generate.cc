@@ -294,7 +294,7 @@ GenerateRun GenerateScenes(const std::vector<long long>& todo, const GenerateArg
                            const HeavyLayers& layers) {
   GenerateRun run;
   std::mutex mutex;
-  Progress progress = CommandProgress(layers, "scenes", static_cast<long>(todo.size()));
+  Progress progress("scenes", static_cast<long>(todo.size()), CommandProgress(layers));
   auto run_one = [&](long long i) {
     const std::string dir = SceneFolderPath(args.out_dir, i);
     RemoveStrayTemporaries(dir);

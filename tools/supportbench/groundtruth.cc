@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "bench/dataset.h"
+#include "bench/progress.h"
 #include "core/deadline.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
@@ -99,14 +99,13 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     // an input error naming the object.
     // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
     // object): a bar on a terminal, since thousands of objects take minutes.
-    // Off a terminal, a plain progress line every 10 s.
+    // Off a terminal, a plain progress line every 10 s (ProgressEverySeconds).
     // Then the ensemble's K perturbed removal ground truths (sim/ensemble.h), if at rest.
     GroundTruth gt;
     Ensemble ensemble;
     try {
-      Progress progress =
-          CommandProgress(layers, "ground-truth runs (rest check + one removal per object)",
-                          static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
+      Progress progress("ground-truth runs (rest check + one removal per object)",
+                        static_cast<long>(scene.objects.size()) + 1, CommandProgress(layers));
       gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
       if (gt.at_rest()) ensemble = ComputeEnsemble(scene, gt, options, ensemble_options);
     } catch (const DeadlineExceeded& e) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/dataset.h"
+#include "bench/progress.h"
 #include "core/format.h"
 #include "scenes/folder_layout.h"
 #include "scenes/scene_io.h"
@@ -49,22 +50,21 @@ auto ParseFlag(const std::string& flag, Parse&& parse) -> decltype(parse()) {
 // Whether the command runs with --quiet.
 inline bool Quiet(const HeavyLayers& layers) { return layers.quiet != nullptr && *layers.quiet; }
 
-// A command's progress: to the in-process sink when there is one (HeavyLayers::progress, the
-// Python bindings' callback), else the bar on a terminal (with a plain line every
-// plain_every_s seconds off one, when > 0).
-inline Progress CommandProgress(const HeavyLayers& layers, std::string label, long total,
-                                double plain_every_s = Progress::kPlainEvery_s) {
-  if (layers.progress) return Progress(std::move(label), total, layers.progress);
-  return Progress(std::move(label), total, plain_every_s, Quiet(layers));
-}
-
-// TableOptions::progress for a command: CommandProgress's kind of Progress, on the heap.
-inline std::function<std::unique_ptr<Progress>(const std::string&, long)> ProgressFactory(
-    const HeavyLayers& layers) {
-  return [&layers](const std::string& label, long total) {
-    if (layers.progress) return std::make_unique<Progress>(label, total, layers.progress);
-    return std::make_unique<Progress>(label, total, Progress::kPlainEvery_s, Quiet(layers));
-  };
+// How every command shows its progress: to the in-process sink when there is one
+// (HeavyLayers::progress, the Python bindings' callback), else on stderr (the live line on a
+// terminal, plain lines every 10 s or $SUPPORTBENCH_PROGRESS_EVERY_S in a log, with the heartbeat),
+// nothing with --quiet. `Progress p(label, total, CommandProgress(layers))` for a loop of the
+// command's own; MakeProgressFactory(CommandProgress(layers)) for the library's.
+inline ProgressOptions CommandProgress(const HeavyLayers& layers) {
+  ProgressOptions options;
+  if (layers.progress) {
+    options.sink = layers.progress;
+    return options;
+  }
+  options.quiet = Quiet(layers);
+  if (const std::optional<double> every_s = ProgressEverySeconds())
+    options.plain_every_s = *every_s;
+  return options;
 }
 
 // --gt-ensemble K (1 to kMaxEnsembleMembers perturbed removal ground truths, sim/ensemble.h)

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/dataset.h"
+#include "bench/progress.h"
 #include "bench/scoring.h"
 #include "perception/matching.h"
 #include "perception/report.h"
@@ -215,11 +215,11 @@ int PerceiveMany(const std::vector<std::string>& scenes, bool any_set, const Per
   double seconds = 0;
   std::vector<std::string> failed;
   bool internal_error = false;
-  Progress progress = CommandProgress(layers, "scenes perceived", static_cast<long>(scenes.size()));
+  Progress progress("scenes perceived", static_cast<long>(scenes.size()), CommandProgress(layers));
   for (const std::string& dir : scenes) {
     if (any_set && !args.force && AlreadyPerceived(dir, options, args.gate_mm, &tally)) {
       ++skipped;
-      progress.Tick();
+      progress.Skip();
       continue;
     }
     try {

@@ -63,7 +63,7 @@ std::function<int()> ReplaySetup(CLI::App& sub, const HeavyLayers& layers) {
     if (!options.ensemble_engines.empty()) RouteMujocoMessagesToStderr();
     options.strategies =
         ParseFlag("--strategies", [&] { return ParseStrategyList(args->strategies); });
-    options.progress = ProgressFactory(layers);  // --quiet: none
+    options.progress = MakeProgressFactory(CommandProgress(layers));
     RunInfo info{"replay",
                  {{"seed", args->seed},
                   {"family", FamilyChoiceName(options.pile.family)},

@@ -87,7 +87,7 @@ std::function<int()> ReportSetup(CLI::App& sub, const HeavyLayers& layers) {
       report.page_name = out.filename().string();
     }
     if (args->robot == "on") options.robot = MakeTableRobotExecutor();
-    options.progress = ProgressFactory(layers);
+    options.progress = MakeProgressFactory(CommandProgress(layers));
 
     // Score, then write the page.
     const std::vector<std::string> scene_dirs = ResolveSceneDirs({args->dir});

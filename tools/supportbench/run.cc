@@ -14,6 +14,7 @@
 
 #include "scenes/scene_io.h"
 #include "tools/supportbench/command.h"
+#include "tools/supportbench/flag_values.h"
 #include "tools/supportbench/routes.h"
 #include "tools/supportbench/version.h"
 
@@ -85,7 +86,9 @@ struct CommandApp {
     // binary does not carry has its name and description only, for --help).
     for (const CommandInfo& info : commands) {
       CLI::App* sub = app.add_subcommand(info.name, info.description);
-      sub->add_flag("--quiet", quiet, "No progress lines on stderr (errors and warnings stay)");
+      sub->add_flag("--quiet", quiet,
+                    "No progress lines on stderr (errors and warnings stay). Off a terminal "
+                    "they come every 10 s, or every $SUPPORTBENCH_PROGRESS_EVERY_S seconds");
       if (info.setup) runners[info.name] = info.setup(*sub, layers);
     }
   }
@@ -151,6 +154,7 @@ int RunCommandLine(int argc, char** argv, const std::vector<CommandInfo>& comman
   try {
     const auto runner = runners.find(name);
     if (runner == runners.end()) throw NeedsFullBinary(name);
+    ProgressEverySeconds();  // a bad $SUPPORTBENCH_PROGRESS_EVERY_S: exit 2 before any work
     return runner->second();
   } catch (const NeedsFullBinary& e) {
     if (!elsewhere) {
@@ -203,6 +207,7 @@ int RunInProcess(const std::vector<std::string>& args, const std::vector<Command
   const std::string name = app.get_subcommands().front()->get_name();
   const auto runner = runners.find(name);
   if (runner == runners.end()) throw std::logic_error(name + " is not in this module");
+  ProgressEverySeconds();  // a bad $SUPPORTBENCH_PROGRESS_EVERY_S: UsageError before any work
   return runner->second();
 }
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "bench/dataset.h"
+#include "bench/progress.h"
 #include "core/deadline.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
@@ -98,12 +98,11 @@ std::function<int()> SettleSetup(CLI::App& sub, const HeavyLayers& layers) {
     if (!args->report_path.empty()) CheckOutputPath(args->report_path, "--report");
     const Scene scene = ReadSceneFile(args->scene_path);
     // Progress in simulated milliseconds against the most a settle can take; off a terminal
-    // a plain line every 10 s.
+    // a plain line every 10 s (ProgressEverySeconds).
     SettleResult result;
     try {
-      Progress progress =
-          CommandProgress(layers, "ms simulated (at most; settle rounds and rest checks)",
-                          std::lround(1e3 * SettleBound_s(options)), /*plain_every_s=*/10);
+      Progress progress("ms simulated (at most; settle rounds and rest checks)",
+                        std::lround(1e3 * SettleBound_s(options)), CommandProgress(layers));
       result = SettleToRest(scene, options,
                             [&progress](double s) { progress.Set(std::lround(1e3 * s)); });
     } catch (const DeadlineExceeded& e) {

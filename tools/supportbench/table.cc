@@ -151,7 +151,7 @@ std::function<int()> TableSetup(CLI::App& sub, const HeavyLayers& layers) {
   return [args, &layers]() {
     TableLayout layout = TableLayout::kAuto;
     TableOptions options = ParseFlags(*args, &layout);
-    options.progress = ProgressFactory(layers);
+    options.progress = MakeProgressFactory(CommandProgress(layers));
     if (!args->csv_path.empty()) CheckOutputPath(args->csv_path, "--csv");
     if (!args->json_path.empty()) CheckOutputPath(args->json_path, "--json");
 
