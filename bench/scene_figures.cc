@@ -500,6 +500,10 @@ constexpr double kPointsPerInch = 72;
 constexpr double kGraphMargin = 8;
 constexpr double kTitleHeight = 20;
 constexpr double kGraphFont = 12;
+// An edge's kind label: 10 px italic; its box (the white halo included) for placement.
+constexpr int kEdgeLabelFont = 10;
+constexpr double kEdgeLabelCharWidth = 0.6 * kEdgeLabelFont;  // generous for Helvetica
+constexpr double kEdgeLabelHeight = 1.3 * kEdgeLabelFont;
 
 // The nodes and edges of the union of `graphs`: ids in first-seen order, edges by index.
 void UnionOf(const std::vector<const SupportGraph*>& graphs, std::vector<std::string>* ids,
@@ -635,10 +639,11 @@ Eigen::Vector2d Bezier(const Eigen::Vector2d* p, double t) {
 }
 
 // An edge on a layout: dot's curve, or a straight line between the boxes' edges; the path,
-// the arrow's tip and direction, and the curve's middle (where a kind label goes).
+// the arrow's tip and direction, and the drawn line as a polyline (where a kind label may go).
 struct EdgePath {
   std::string d;
-  Eigen::Vector2d tip, dir, middle;
+  Eigen::Vector2d tip, dir;
+  std::vector<Eigen::Vector2d> line;
 };
 EdgePath LayoutEdgePath(const GraphLayout& layout, const JudgedEdge& e, const Eigen::Vector2d& o) {
   EdgePath out;
@@ -655,8 +660,10 @@ EdgePath LayoutEdgePath(const GraphLayout& layout, const JudgedEdge& e, const Ei
     // dot ends the curve where the arrow begins: the tip is one arrow length further.
     out.dir = (p.back() - p[p.size() - 2]).normalized();
     out.tip = p.back() + o + out.dir * 10;
-    const std::size_t pieces = (p.size() - 1) / 3;
-    out.middle = Bezier(&p[3 * (pieces / 2)], pieces % 2 ? 0.5 : 0.0) + o;
+    for (std::size_t k = 0; k + 3 < p.size(); k += 3) {
+      for (int step = k == 0 ? 0 : 1; step <= 8; ++step)
+        out.line.push_back(Bezier(&p[k], step / 8.0) + o);
+    }
     return out;
   }
   const GraphLayout::Node& a = layout.nodes.at(e.from);
@@ -673,8 +680,52 @@ EdgePath LayoutEdgePath(const GraphLayout& layout, const JudgedEdge& e, const Ei
   out.tip = b.centre - out.dir * exit(b, out.dir) + o;
   const Eigen::Vector2d end = out.tip - out.dir * 10;
   out.d = fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", start.x(), start.y(), end.x(), end.y());
-  out.middle = (start + end) / 2;
+  out.line = {start, end};
   return out;
+}
+
+// A kind label's box, w x h, beside `line`: candidates step every 5 px along the line from its
+// middle outwards (over its middle 80 %), on the right of it, then the left, each just clear
+// of the line along its normal. The first that overlaps nothing in `taken` (labels placed
+// before, node boxes) and stays inside `bounds` wins; failing that, the least overlap.
+LabelBox PlaceEdgeLabel(const std::vector<Eigen::Vector2d>& line, double w, double h,
+                        const std::vector<LabelBox>& taken, const LabelBox& bounds) {
+  std::vector<double> at{0};  // arc length at each point of the line
+  for (std::size_t k = 1; k < line.size(); ++k)
+    at.push_back(at.back() + (line[k] - line[k - 1]).norm());
+  const double length = at.back();
+  // The point and unit direction at arc length s.
+  auto along = [&](double s) {
+    std::size_t k = 1;
+    while (k + 1 < line.size() && at[k] < s) ++k;
+    const Eigen::Vector2d d = line[k] - line[k - 1];
+    const double piece = at[k] - at[k - 1];
+    const double f = piece > 1e-9 ? std::clamp((s - at[k - 1]) / piece, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d dir =
+        d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(0, -1);
+    return std::make_pair(Eigen::Vector2d(line[k - 1] + f * d), dir);
+  };
+  LabelBox best{0, 0, 0, 0};
+  double best_cost = std::numeric_limits<double>::infinity();
+  const int steps = static_cast<int>(0.4 * length / 5);
+  for (int k = 0; k <= 2 * steps; ++k) {
+    const double s = length / 2 + (k % 2 ? -1 : 1) * 5.0 * ((k + 1) / 2);
+    const auto [p, dir] = along(s);
+    const Eigen::Vector2d normal(-dir.y(), dir.x());
+    // How far the box's centre sits from the line: its half-extent along the normal, plus 3 px.
+    const double clear = 3 + std::abs(normal.x()) * w / 2 + std::abs(normal.y()) * h / 2;
+    for (double side : {-1.0, 1.0}) {
+      const Eigen::Vector2d c = p + side * clear * normal;
+      const LabelBox b{c.x() - w / 2, c.y() - h / 2, c.x() + w / 2, c.y() + h / 2};
+      double cost = 1e-3 * k;  // nearer the middle first among equals
+      for (const LabelBox& q : taken) cost += q.Overlap(b);
+      if (b.x0 < bounds.x0 || b.y0 < bounds.y0 || b.x1 > bounds.x1 || b.y1 > bounds.y1)
+        cost += w * h;
+      if (cost < best_cost) best_cost = cost, best = b;
+      if (best_cost < 1) return best;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -690,7 +741,15 @@ std::string JudgedGraphSvg(const GraphLayout& layout, const std::vector<JudgedEd
       "sans-serif\" font-size=\"{2}\">\n<text x=\"{3:.1f}\" y=\"14\" text-anchor=\"middle\" "
       "font-weight=\"bold\">{4}</text>\n",
       w, h, kGraphFont, w / 2, XmlEscape(title));
-  // Edges under the nodes; a kind label on unknown and uncertain edges only.
+  // Edges under the nodes; a kind label on unknown and uncertain edges only, each beside its
+  // edge where it covers no node and no other label.
+  std::vector<LabelBox> taken;
+  for (const auto& [id, n] : layout.nodes) {
+    const Eigen::Vector2d c = n.centre + o;
+    taken.push_back(
+        {c.x() - n.width / 2, c.y() - n.height / 2, c.x() + n.width / 2, c.y() + n.height / 2});
+  }
+  const LabelBox bounds{0, kTitleHeight, w, h};
   for (const JudgedEdge& e : edges) {
     if (!layout.nodes.count(e.from) || !layout.nodes.count(e.to)) continue;
     const VerdictStyle st = truth ? VerdictStyle{"#222", "", "truth"} : StyleOf(e.verdict);
@@ -699,10 +758,16 @@ std::string JudgedGraphSvg(const GraphLayout& layout, const std::vector<JudgedEd
                      st.colour, DashAttr(st));
     s += ArrowHead(p.tip, p.dir, 10, st.colour);
     if (e.kind != EdgeKind::kCertain) {
+      const std::string kind = EdgeKindName(e.kind);
+      const LabelBox b = PlaceEdgeLabel(p.line, kEdgeLabelCharWidth * kind.size() + 4,
+                                        kEdgeLabelHeight, taken, bounds);
+      taken.push_back(b);
       s += fmt::format(
-          "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\" fill=\"{}\" font-style=\"italic\" "
-          "paint-order=\"stroke\" stroke=\"#fff\" stroke-width=\"3\">{}</text>\n",
-          p.middle.x() + 4, p.middle.y() + 3, st.colour, EdgeKindName(e.kind));
+          "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"{}\" fill=\"{}\" font-style=\"italic\" "
+          "text-anchor=\"middle\" paint-order=\"stroke\" stroke=\"#fff\" "
+          "stroke-width=\"3\">{}</text>\n",
+          (b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2 + kEdgeLabelFont * 0.35, kEdgeLabelFont, st.colour,
+          kind);
     }
   }
   for (const auto& [id, n] : layout.nodes) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <regex>
@@ -243,6 +244,70 @@ TEST(SceneFigures, GraphsShareOneLayoutAndLabelOnlyDoubtfulEdges) {
   EXPECT_EQ(h.find("certain</text>"), std::string::npos);
   EXPECT_NE(h.find("stroke=\"#0072b2\""), std::string::npos) << "b->c missed";
   EXPECT_EQ(t.find("#d55e00"), std::string::npos) << "the truth has no false edge";
+}
+
+// The box of each edge-kind label of a graph SVG (10 px italic text, x at its start or, with
+// text-anchor="middle", its centre; y its baseline), as (x, y, width, height): 0.55 em a
+// character (Helvetica's lower case is narrower), 7.5 px above the baseline, 2.5 below.
+std::vector<std::array<double, 4>> EdgeLabelBoxes(const std::string& svg) {
+  std::vector<std::array<double, 4>> out;
+  const std::regex text(
+      "<text x=\"([-0-9.]+)\" y=\"([-0-9.]+)\" font-size=\"10\"([^>]*)>(uncertain|unknown)</"
+      "text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator();
+       ++it) {
+    const double w = 0.55 * 10 * (*it)[4].length();
+    const bool middle = (*it)[3].str().find("text-anchor=\"middle\"") != std::string::npos;
+    const double x = std::stod((*it)[1]) - (middle ? w / 2 : 0);
+    out.push_back({x, std::stod((*it)[2]) - 7.5, w, 10});
+  }
+  return out;
+}
+
+// Whether two (x, y, width, height) boxes share any area.
+bool Intersect(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3];
+}
+
+// Four doubtful edges between two nodes below and two above, 40 px apart: two run parallel and
+// close, two cross at the same middle. No kind label covers another or a node, and each stays
+// beside its own edge (within 40 px of the line through its ends).
+TEST(SceneFigures, EdgeLabelsNeverOverlapEachOtherOrTheNodes) {
+  GraphLayout layout;
+  layout.width = 160;
+  layout.height = 160;
+  for (const auto& [id, x, y] : std::vector<std::tuple<std::string, double, double>>{
+           {"p", 60, 145}, {"q", 100, 145}, {"r", 60, 15}, {"s", 100, 15}}) {
+    layout.nodes[id] = {Eigen::Vector2d(x, y), 30, 22};
+  }
+  const std::vector<JudgedEdge> edges{{"p", "r", EdgeVerdict::kTrue, EdgeKind::kUncertain},
+                                      {"p", "s", EdgeVerdict::kFalse, EdgeKind::kUnknown},
+                                      {"q", "r", EdgeVerdict::kTrue, EdgeKind::kUncertain},
+                                      {"q", "s", EdgeVerdict::kFalse, EdgeKind::kUncertain}};
+  const std::string svg = JudgedGraphSvg(layout, edges, "close edges");
+  const auto labels = EdgeLabelBoxes(svg);
+  const auto nodes = LabelBoxes(svg);
+  ASSERT_EQ(labels.size(), 4u) << svg;
+  ASSERT_EQ(nodes.size(), 4u) << svg;
+  // Where the layout sits in the picture: node p's box (the boxes come in id order) around p.
+  const Eigen::Vector2d offset(nodes[0][0] + 15 - 60, nodes[0][1] + 11 - 145);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    for (std::size_t j = i + 1; j < labels.size(); ++j) {
+      EXPECT_FALSE(Intersect(labels[i], labels[j])) << "labels " << i << " and " << j << "\n"
+                                                    << svg;
+    }
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      EXPECT_FALSE(Intersect(labels[i], nodes[k])) << "label " << i << ", node " << k << "\n"
+                                                   << svg;
+    }
+    // Beside its own edge: the label's centre within 40 px of the segment between its nodes
+    // (labels come in edge order).
+    const Eigen::Vector2d c(labels[i][0] + labels[i][2] / 2, labels[i][1] + labels[i][3] / 2);
+    const Eigen::Vector2d a = layout.nodes.at(edges[i].from).centre + offset;
+    const Eigen::Vector2d b = layout.nodes.at(edges[i].to).centre + offset;
+    const double t = std::clamp((c - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    EXPECT_LT((a + t * (b - a) - c).norm(), 40) << "label " << i << "\n" << svg;
+  }
 }
 
 // A recorded view read back from a scene folder; a colour image of another size is refused,
