@@ -100,14 +100,25 @@ std::function<int()> GroundtruthSetup(CLI::App& sub, const HeavyLayers& layers) 
     // n + 1 Bullet runs (the rest check of the whole scene, then one bounded removal per
     // object): a bar on a terminal, since thousands of objects take minutes.
     // Off a terminal, a plain progress line every 10 s (ProgressEverySeconds).
-    // Then the ensemble's K perturbed removal ground truths (sim/ensemble.h), if at rest.
+    // Then the ensemble's K perturbed removal ground truths (sim/ensemble.h), if at rest: a
+    // progress of its own, its members counted when all are done (the heartbeat shows the time
+    // they take meanwhile).
     GroundTruth gt;
     Ensemble ensemble;
     try {
-      Progress progress("ground-truth runs (rest check + one removal per object)",
-                        static_cast<long>(scene.objects.size()) + 1, CommandProgress(layers));
-      gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
-      if (gt.at_rest()) ensemble = ComputeEnsemble(scene, gt, options, ensemble_options);
+      {
+        Progress progress("ground-truth runs (rest check + one removal per object)",
+                          static_cast<long>(scene.objects.size()) + 1, CommandProgress(layers));
+        gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
+      }
+      if (gt.at_rest()) {
+        const long members =
+            ensemble_options.members + static_cast<long>(ensemble_options.other_engines.size());
+        Progress progress("ensemble members (perturbed ground truths)",
+                          ensemble_options.members > 0 ? members : 0, CommandProgress(layers));
+        ensemble = ComputeEnsemble(scene, gt, options, ensemble_options);
+        progress.Set(members);
+      }
     } catch (const DeadlineExceeded& e) {
       throw InputError(args->scene_path + ": stopped at --time-limit " +
                        SecondsText(args->time_limit_s) + " s after " + e.finished() +
