@@ -77,10 +77,6 @@ Progress::Clock::time_point Progress::Now() const {
   return options_.now ? options_.now() : Clock::now();
 }
 
-double Progress::Seconds(Clock::time_point since) const {
-  return std::chrono::duration<double>(Now() - since).count();
-}
-
 void Progress::Write(const std::string& text) const {
   if (options_.write) {
     options_.write(text);

@@ -72,7 +72,6 @@ class Progress {
 
  private:
   Clock::time_point Now() const;
-  double Seconds(Clock::time_point since) const;
   void Write(const std::string& text) const;
   void Changed();                              // with the lock held
   bool PlainDue(Clock::time_point now) const;  // with the lock held
