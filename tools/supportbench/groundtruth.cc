@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "bench/dataset.h"
+#include "bench/progress.h"
 #include "core/deadline.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
@@ -95,19 +95,29 @@ GroundTruthOptions ResolveGroundtruthOptions(const GroundTruthArgs& args,
 // The removal ground truth of the scene (n + 1 runs: the rest check of the whole scene,
 // then one bounded removal per object, with a bar on a terminal since thousands of objects
 // take minutes, else a plain progress line every 10 s), then, if at rest, the ensemble's K
-// perturbed removal ground truths (sim/ensemble.h). Throws InputError naming the scene file
-// at the time limit or for a scene the engine cannot take (a MuJoCo body below its
-// compiler's minimum inertia).
+// perturbed removal ground truths (sim/ensemble.h), with a progress of their own. Throws InputError
+// naming the scene file at the time limit or for a scene the engine cannot take (a MuJoCo body
+// below its compiler's minimum inertia).
 void ComputeGroundTruthWithProgress(const Scene& scene, const GroundTruthOptions& options,
                                     const EnsembleOptions& ensemble_options,
                                     const GroundTruthArgs& args, const HeavyLayers& layers,
                                     GroundTruth* gt, Ensemble* ensemble) {
   try {
-    Progress progress =
-        CommandProgress(layers, "ground-truth runs (rest check + one removal per object)",
-                        static_cast<long>(scene.objects.size()) + 1, /*plain_every_s=*/10);
-    *gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
-    if (gt->at_rest()) *ensemble = ComputeEnsemble(scene, *gt, options, ensemble_options);
+    {
+      Progress progress("ground-truth runs (rest check + one removal per object)",
+                        static_cast<long>(scene.objects.size()) + 1, CommandProgress(layers));
+      *gt = ComputeGroundTruth(scene, options, [&progress] { progress.Tick(); });
+    }
+    if (gt->at_rest()) {
+      // The members are counted when all are done (sim/ensemble.h has no callback); the
+      // heartbeat shows the time they take meanwhile.
+      const long members =
+          ensemble_options.members + static_cast<long>(ensemble_options.other_engines.size());
+      Progress progress("ensemble members (perturbed ground truths)",
+                        ensemble_options.members > 0 ? members : 0, CommandProgress(layers));
+      *ensemble = ComputeEnsemble(scene, *gt, options, ensemble_options);
+      progress.Set(members);
+    }
   } catch (const DeadlineExceeded& e) {
     throw InputError(args.scene_path + ": stopped at --time-limit " +
                      SecondsText(args.time_limit_s) + " s after " + e.finished() +
