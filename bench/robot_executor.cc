@@ -212,6 +212,9 @@ struct RobotSceneRunner {
     out->peak_filtered_force_N = r.peak_filtered_force_N;
     out->peak_load_fraction = r.peak_load_fraction;
     out->peak_load_down_fraction = r.peak_load_down_fraction;
+    out->peak_load_support_fraction = r.peak_load_support_fraction;
+    out->peak_load_off_push_fraction = r.peak_load_off_push_fraction;
+    out->end_load_fraction = r.end_load_fraction;
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;

@@ -39,6 +39,9 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"secured_moved", r.secured_moved},
           {"peak_load_fraction", r.peak_load_fraction},
           {"peak_load_down_fraction", r.peak_load_down_fraction},
+          {"peak_load_support_fraction", r.peak_load_support_fraction},
+          {"peak_load_off_push_fraction", r.peak_load_off_push_fraction},
+          {"end_load_fraction", r.end_load_fraction},
           {"fallen", r.fallen},
           {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
@@ -95,6 +98,11 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.peak_load_fraction = Finite(j, "peak_load_fraction");
   r.peak_load_down_fraction =
       j.contains("peak_load_down_fraction") ? Finite(j, "peak_load_down_fraction") : 0.0;
+  r.peak_load_support_fraction =
+      j.contains("peak_load_support_fraction") ? Finite(j, "peak_load_support_fraction") : 0.0;
+  r.peak_load_off_push_fraction =
+      j.contains("peak_load_off_push_fraction") ? Finite(j, "peak_load_off_push_fraction") : 0.0;
+  r.end_load_fraction = j.contains("end_load_fraction") ? Finite(j, "end_load_fraction") : 0.0;
   r.fallen = j.at("fallen").get<std::vector<std::string>>();
   r.objects_fallen = Count(j, "objects_fallen");
   r.falls_caught = Count(j, "falls_caught");

@@ -22,7 +22,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 6;
+inline constexpr int kRobotRunsVersion = 7;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
@@ -71,6 +71,12 @@ struct RobotRun {
   double peak_load_fraction = 0;
   // Its part along gravity (the hand taking up load), as a fraction of S's weight.
   double peak_load_down_fraction = 0;
+  // Along the pull of T's support, and without a push's share (robot/execute.h
+  // LoadDirections), as fractions of S's weight.
+  double peak_load_support_fraction = 0;
+  double peak_load_off_push_fraction = 0;
+  // The change that stays at the run's end, as a fraction of S's weight.
+  double end_load_fraction = 0;
   // Ids of the objects that fell in this run (uncaught, other than T, not moving unaided):
   // a one-hand run's tell whether the support an Algorithm 1 run secured existed.
   std::vector<std::string> fallen;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <variant>
 
+#include "core/contacts.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/median_filter.h"
 #include "robot/robot_model.h"
@@ -189,7 +190,19 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
   g.link = robot_->LinkIndex(robot_->description().PalmLink(hand));
   const Eigen::Isometry3d X_WP = robot_->PalmPose(hand);
   const Eigen::Isometry3d X_WO = sim_.X_WB(index);
-  g.p_OG = X_WO.inverse() * X_WP.translation();
+  // Where the hand meets S: the witness point on S of the nearest points of the hand box and S
+  // now. The grip ties that point of S (p_OG) to the palm-fixed point where it lies (p_PG), so
+  // it starts without error wherever on the palm S touches. A hand farther than
+  // kGripRelease_m from S closed on air: it holds nothing (released at the first step).
+  const Shape& S_shape = sim_.scene().objects[index].shape;
+  const Separation meet = ComputeSeparation(
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)},
+      manipulation::HandBoxPose(X_WP), S_shape, X_WO);
+  const Eigen::Vector3d p_WG = meet.p_WB;
+  g.p_OG = X_WO.inverse() * p_WG;
+  g.p_PG = X_WP.inverse() * p_WG;
+  g.meet_distance_m = meet.distance_m;
   g.R_PO = X_WP.linear().transpose() * X_WO.linear();
   // Stiffness and damping, capped so the explicit springs stay stable at the time step. The
   // force acts at the grip point, off S's centre of mass (r: from it to the grip point), so it
@@ -203,7 +216,7 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
   const btVector3 inv_I = body->getInvInertiaDiagLocal();
   const double I_min = 1.0 / std::max({inv_I.x(), inv_I.y(), inv_I.z()});
   const btVector3 com_W = body->getWorldTransform().getOrigin();
-  const double r_m = (X_WP.translation() - Eigen::Vector3d(com_W.x(), com_W.y(), com_W.z())).norm();
+  const double r_m = (p_WG - Eigen::Vector3d(com_W.x(), com_W.y(), com_W.z())).norm();
   const double m_eff = 1.0 / (1.0 / m + r_m * r_m / I_min);
   const double k = kGripStiffness_N_per_m,
                k_rot = kGripStiffness_N_per_m * kGripRadius_m * kGripRadius_m;
@@ -215,8 +228,10 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
   g.c_Nms_per_rad = 2 * kGripDampingRatio * std::sqrt(g.k_Nm_per_rad * I_min);
   g.max_force_N = max_force_N;
   g.max_torque_Nm = max_force_N * kGripRadius_m;
-  g.p_WP_prev = X_WP.translation();
+  g.p_WH_prev = p_WG;
   g.R_WP_prev = X_WP.linear();
+  g.released = meet.distance_m > kGripRelease_m;
+  if (g.released) g.released_s = sim_.time_s();
   grasp_ = g;
 }
 
@@ -249,6 +264,7 @@ void Run::ApplyGrasp() {
   // p_OG is in S's body frame (the scene's frame of the object).
   if (OutsideDistance_m(sim_.scene().objects[g.index].shape, g.p_OG) > kGripRelease_m) {
     g.released = true;
+    g.released_s = sim_.time_s();
     return;
   }
   btMultiBody* mb = robot_->multibody();
@@ -262,15 +278,18 @@ void Run::ApplyGrasp() {
   const btVector3 com_O = body->getWorldTransform().getOrigin();
   const Eigen::Vector3d r_G = p_WG - Eigen::Vector3d(com_O.x(), com_O.y(), com_O.z());
   const btVector3 v_G_bt = body->getVelocityInLocalPoint(btVector3(r_G.x(), r_G.y(), r_G.z()));
-  const Eigen::Vector3d v_P = (X_WP.translation() - g.p_WP_prev) / dt;
-  const Eigen::Vector3d e = X_WP.translation() - p_WG;
+  // The palm-fixed point that holds S's grip point, and its velocity.
+  const Eigen::Vector3d p_WH = X_WP * g.p_PG;
+  const Eigen::Vector3d v_P = (p_WH - g.p_WH_prev) / dt;
+  const Eigen::Vector3d e = p_WH - p_WG;
   Eigen::Vector3d F =
       g.k_N_per_m * e + g.c_Ns_per_m * (v_P - Eigen::Vector3d(v_G_bt.x(), v_G_bt.y(), v_G_bt.z()));
+  g.peak_demand_N = std::max(g.peak_demand_N, F.norm());
   if (F.norm() > g.max_force_N) {
     // Slip: the grip point slides towards the palm until the spring alone is at the limit.
     const double e_max = g.max_force_N / g.k_N_per_m;
     if (e.norm() > e_max) {
-      const Eigen::Vector3d p_new = X_WP.translation() - e.normalized() * e_max;
+      const Eigen::Vector3d p_new = p_WH - e.normalized() * e_max;
       g.slip_m += (p_new - p_WG).norm();
       g.p_OG = X_WO.inverse() * p_new;
     }
@@ -285,6 +304,7 @@ void Run::ApplyGrasp() {
   Eigen::Vector3d tau =
       g.k_Nm_per_rad * theta +
       g.c_Nms_per_rad * (w_P - Eigen::Vector3d(w_S_bt.x(), w_S_bt.y(), w_S_bt.z()));
+  g.peak_demand_Nm = std::max(g.peak_demand_Nm, tau.norm());
   if (tau.norm() > g.max_torque_Nm) {
     const double theta_max = g.max_torque_Nm / g.k_Nm_per_rad;
     if (theta.norm() > theta_max) {
@@ -299,13 +319,13 @@ void Run::ApplyGrasp() {
   body->activate(true);
   body->applyForce(btVector3(F.x(), F.y(), F.z()), btVector3(r_G.x(), r_G.y(), r_G.z()));
   body->applyTorque(btVector3(tau.x(), tau.y(), tau.z()));
-  // The palm feels the opposite force at its centre and the opposite torque.
+  // The palm feels the opposite force at the holding point and the opposite torque.
   const Eigen::Vector3d com_L(X_WL_bt.getOrigin().x(), X_WL_bt.getOrigin().y(),
                               X_WL_bt.getOrigin().z());
-  const Eigen::Vector3d tau_L = (X_WP.translation() - com_L).cross(-F) - tau;
+  const Eigen::Vector3d tau_L = (p_WH - com_L).cross(-F) - tau;
   mb->addLinkForce(g.link, btVector3(-F.x(), -F.y(), -F.z()));
   mb->addLinkTorque(g.link, btVector3(tau_L.x(), tau_L.y(), tau_L.z()));
-  g.p_WP_prev = X_WP.translation();
+  g.p_WH_prev = p_WH;
   g.R_WP_prev = X_WP.linear();
 }
 
@@ -418,6 +438,24 @@ double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t sta
   return peak;
 }
 
+double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
+  if (start == 0 || start >= samples.size()) return 0.0;
+  std::vector<double> values;
+  auto median = [&](std::size_t begin, std::size_t end) {
+    Eigen::Vector3d m;
+    for (int a = 0; a < 3; ++a) {
+      values.clear();
+      for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_S_N[a]);
+      m[a] = Median(values);
+    }
+    return m;
+  };
+  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
+  const std::size_t n = samples.size();
+  const std::size_t begin = std::max(start, n > v_u ? n - v_u : 0);
+  return (median(begin, n) - median(start > w_u ? start - w_u : 0, start)).norm();
+}
+
 double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t start, int v,
                           int w) {
   if (start == 0 || start >= samples.size()) return 0.0;
@@ -436,7 +474,59 @@ double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t s
   return peak;
 }
 
-SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N) {
+namespace {
+
+// Component-wise median of force_W_N over samples [begin, end).
+Eigen::Vector3d MedianForce_W(const std::vector<WristSample>& samples, std::size_t begin,
+                              std::size_t end, std::vector<double>* values) {
+  Eigen::Vector3d m;
+  for (int a = 0; a < 3; ++a) {
+    values->clear();
+    for (std::size_t k = begin; k < end; ++k) values->push_back(samples[k].force_W_N[a]);
+    m[a] = Median(*values);
+  }
+  return m;
+}
+
+}  // namespace
+
+double PeakLoadAlong_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
+                       const Eigen::Vector3d& u_W) {
+  if (start == 0 || start >= samples.size() || u_W.isZero()) return 0.0;
+  std::vector<double> values;
+  auto median = [&](std::size_t begin, std::size_t end) {
+    values.clear();
+    for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_W_N.dot(u_W));
+    return Median(values);
+  };
+  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
+  const double base = median(start > w_u ? start - w_u : 0, start);
+  double peak = 0;
+  for (std::size_t k = start; k < samples.size(); ++k) {
+    peak = std::max(peak, median(k + 1 > v_u ? k + 1 - v_u : 0, k + 1) - base);
+  }
+  return peak;
+}
+
+double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
+                         const Eigen::Vector3d& d_W) {
+  if (start == 0 || start >= samples.size()) return 0.0;
+  std::vector<double> values;
+  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
+  const Eigen::Vector3d base =
+      MedianForce_W(samples, start > w_u ? start - w_u : 0, start, &values);
+  double peak = 0;
+  for (std::size_t k = start; k < samples.size(); ++k) {
+    Eigen::Vector3d dF =
+        MedianForce_W(samples, k + 1 > v_u ? k + 1 - v_u : 0, k + 1, &values) - base;
+    dF -= std::max(0.0, dF.dot(d_W)) * d_W;
+    peak = std::max(peak, dF.norm());
+  }
+  return peak;
+}
+
+SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
+                         const LoadDirections& directions) {
   SensorReading out;
   out.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   if (!run.filter()) return out;
@@ -452,6 +542,17 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.peak_load_down_N = PeakLoadRiseDown_N(run.sensor()->samples(), run.action_sample(),
                                             options.filter.v, options.filter.w);
   out.peak_load_down_fraction = S_weight_N > 0 ? out.peak_load_down_N / S_weight_N : 0.0;
+  out.peak_load_support_N =
+      PeakLoadAlong_N(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                      options.filter.w, directions.support_W);
+  out.peak_load_support_fraction = S_weight_N > 0 ? out.peak_load_support_N / S_weight_N : 0.0;
+  out.peak_load_off_push_N =
+      PeakLoadOffPush_N(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                        options.filter.w, directions.push_W);
+  out.peak_load_off_push_fraction = S_weight_N > 0 ? out.peak_load_off_push_N / S_weight_N : 0.0;
+  out.end_load_change_N = EndLoadChange_N(run.sensor()->samples(), run.action_sample(),
+                                          options.filter.v, options.filter.w);
+  out.end_load_fraction = S_weight_N > 0 ? out.end_load_change_N / S_weight_N : 0.0;
   out.fall_detected = out.peak_load_fraction > options.load_fraction_threshold;
   return out;
 }

@@ -95,17 +95,26 @@ class Run {
   int welded() const { return welded_; }
   // The securing grasp: from now on object `index` is held at its current pose relative to
   // the palm of `hand` by a compliant, friction-limited grip (soft fingers): a spring-damper
-  // force at the palm centre and a torsional one, equal and opposite on S and on the palm,
-  // never more than max_force_N (and max_force_N times the grip radius of torque). Beyond it
-  // S slips: the grip point slides so the force stays at the limit. Never a rigid weld. Once
-  // the grip point has slid more than kGripRelease_m off S's surface, the hand has lost S and
-  // the grip acts no more (released() says so).
+  // force at the point where the hand box meets S (nearest points now, wherever on the palm)
+  // and a torsional one, equal and opposite on S and on the palm, never more than max_force_N
+  // (and max_force_N times the grip radius of torque). Beyond it S slips: the grip point
+  // slides so the force stays at the limit. Never a rigid weld. A hand box farther than
+  // kGripRelease_m from S holds nothing; once the grip point has slid more than that off S's
+  // surface, the hand has lost S and the grip acts no more (released() says so).
   void Grasp(Hand hand, int index, double max_force_N);
   int grasped() const { return grasp_ && !grasp_->released ? grasp_->index : -1; }
   bool released() const { return grasp_ && grasp_->released; }
   // Total slip of the grip so far (m of the grip point on S, rad).
   double grasp_slip_m() const { return grasp_ ? grasp_->slip_m : 0.0; }
   double grasp_slip_rad() const { return grasp_ ? grasp_->slip_rad : 0.0; }
+  // How far the hand box was from S when the grip closed (m; negative: pressed into S).
+  double grasp_meet_distance_m() const { return grasp_ ? grasp_->meet_distance_m : 0.0; }
+  // The largest force and torque the grip's springs asked for so far (before the limits clip
+  // them: above max_force_N the grip slipped), and when the grip let go (simulated s, -1: it
+  // holds or there is none).
+  double grasp_peak_demand_N() const { return grasp_ ? grasp_->peak_demand_N : 0.0; }
+  double grasp_peak_demand_Nm() const { return grasp_ ? grasp_->peak_demand_Nm : 0.0; }
+  double grasp_released_s() const { return grasp_ ? grasp_->released_s : -1.0; }
   // Marks the start of the raise or push: the sensor samples before it are the baseline of
   // the load-change signal (ReadSensor).
   void MarkActionStart();
@@ -129,21 +138,26 @@ class Run {
   double detection_time_s_ = -1;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
   int welded_ = -1;
-  // The grip: S's grip point (palm centre at the grasp) and orientation in S's frame O, the
-  // palm link, stiffnesses (limited by S's mass and inertia so the explicit spring is stable
-  // at the time step), dampings, limits, and the slip so far.
+  // The grip: S's grip point (where the hand box met S at the grasp) in S's frame O and
+  // where the palm holds it, S's orientation against the palm, the palm link, stiffnesses (limited
+  // by S's mass and inertia so the explicit spring is stable at the time step), dampings, limits,
+  // and the slip so far.
   struct GraspState {
     Hand hand = Hand::kLeft;
     int index = -1;
     int link = -1;
     Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_PG = Eigen::Vector3d::Zero();  // where the palm holds it (palm frame)
+    double meet_distance_m = 0;                      // hand box to S when the grip closed
     Eigen::Matrix3d R_PO = Eigen::Matrix3d::Identity();
     double k_N_per_m = 0, c_Ns_per_m = 0, k_Nm_per_rad = 0, c_Nms_per_rad = 0;
     double max_force_N = 0, max_torque_Nm = 0;
-    Eigen::Vector3d p_WP_prev = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_WH_prev = Eigen::Vector3d::Zero();
     Eigen::Matrix3d R_WP_prev = Eigen::Matrix3d::Identity();
     double slip_m = 0, slip_rad = 0;
+    double peak_demand_N = 0, peak_demand_Nm = 0;
     bool released = false;
+    double released_s = -1;
   };
   void ApplyGrasp();
   std::optional<GraspState> grasp_;
@@ -193,11 +207,33 @@ struct SensorReading {
   // when it carries S's weight), at its peak, and as a fraction of S's weight.
   double peak_load_down_N = 0;
   double peak_load_down_fraction = 0;
+  // Along the pull of T's support (LoadDirections::support_W), at its peak, and as a fraction.
+  double peak_load_support_N = 0;
+  double peak_load_support_fraction = 0;
+  // The change less its share along a push (LoadDirections::push_W), at its peak, and as a
+  // fraction; the plain change for a lift.
+  double peak_load_off_push_N = 0;
+  double peak_load_off_push_fraction = 0;
+  // The change that stays: at the run's last sample (the heap at rest), N and fraction.
+  double end_load_change_N = 0;
+  double end_load_fraction = 0;
   bool fall_detected = false;
   double detection_time_s = -1;
   std::vector<ForceTraceSample> trace;
 };
-SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N);
+// World directions the directional load signals read along (unit, or zero: that signal reads 0
+// or, for push_W, the plain change).
+// - support_W: where S pulls the hand once T's support is gone: the hand then supplies the
+//   force T gave S, so it is pulled the other way, from S toward T (minus the normal of the
+//   separating plane from T to S, in the decision source's scene).
+// - push_W: the push direction of a push (zero for a lift). T driven into the held S or into
+//   the securing hand loads the hand along the push, whatever S's support.
+struct LoadDirections {
+  Eigen::Vector3d support_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d push_W = Eigen::Vector3d::Zero();
+};
+SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
+                         const LoadDirections& directions = {});
 
 // The peak load change after sample `start` (see SensorReading): baseline the component-wise
 // median of the w samples before it, each later sample's the median of the last v; 0 when
@@ -208,5 +244,23 @@ double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t sta
 // force_down_N over the median of the w samples before `start`; 0 when there is no sample
 // before or after `start` (and never below 0: no rise).
 double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w);
+
+// The change that stays: |median of the last v samples - median of the w samples before
+// `start'| (component-wise, sensor frame, N) at the last sample; 0 as PeakLoadChange_N. A
+// support gone for good leaves S's load in the grip; a knock or a drag passes.
+double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w);
+
+// Along a world direction u_W (unit): the largest rise of the median of the last v samples'
+// force_W_N . u_W over the median of the w samples before `start`; 0 when there is no sample
+// before or after `start` (never below 0).
+double PeakLoadAlong_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
+                       const Eigen::Vector3d& u_W);
+
+// The change without the push's share: dF(k), the component-wise median of the last v samples'
+// force_W_N less that of the w samples before `start`, loses its component along the unit push
+// direction d_W where that is positive; the peak of what is left, in N (0 as above). With
+// d_W zero it is the plain change (PeakLoadChange_N, in the world frame).
+double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
+                         const Eigen::Vector3d& d_W);
 
 }  // namespace supportbench

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/check.h"
+#include "core/contacts.h"
 #include "robot/assess.h"
 #include "robot/collision_model.h"
 #include "robot/decide.h"
@@ -272,6 +273,24 @@ double SeenWeight_N(const Scene& scene, const Scene& seen, int S) {
   return i >= 0 ? seen.objects[i].mass_kg * seen.gravity_W.norm() : 0.0;
 }
 
+// The directions the load signals read along (robot/execute.h LoadDirections): from S toward
+// T, against the normal of their separating plane in `seen` (zero when `seen` lacks either),
+// and a push's direction.
+LoadDirections SignalDirections(const Scene& scene, const Scene& seen, const ManipulationTask& task,
+                                int S) {
+  LoadDirections out;
+  if (task.action == ActionType::kPush) out.push_W = HorizontalDirection(task.direction_W);
+  if (S < 0) return out;
+  const int t = seen.IndexOf(scene.objects[task.target].id);
+  const int s = seen.IndexOf(scene.objects[S].id);
+  if (t < 0 || s < 0) return out;
+  const Object& T_seen = seen.objects[t];
+  const Object& S_seen = seen.objects[s];
+  out.support_W = -ComputeSeparation(T_seen.shape, T_seen.X_WB(), S_seen.shape, S_seen.X_WB())
+                       .normal_W.normalized();
+  return out;
+}
+
 // Plan, Execute, ReadSensor and AssessOutcome in one run of the scene's world; the securing
 // pose and S's weight from `seen`.
 void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
@@ -292,14 +311,27 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
     r->securing_displacement_m = std::move(e.securing_displacement_m);
     r->securing_end_s = e.securing_end_s;
     r->secured_held = S >= 0 && run.grasped() == S;
+    r->grasp_slip_m = run.grasp_slip_m();
+    r->grasp_slip_rad = run.grasp_slip_rad();
+    r->grasp_peak_demand_N = run.grasp_peak_demand_N();
+    r->grasp_peak_demand_Nm = run.grasp_peak_demand_Nm();
+    r->grasp_released_s = run.grasp_released_s();
+    r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
-  SensorReading s = ReadSensor(run, options, SeenWeight_N(scene, seen, S));
+  SensorReading s = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
+                               SignalDirections(scene, seen, task, S));
   r->F_max_N = s.F_max_N;
   r->S_weight_N = s.S_weight_N;
   r->peak_load_change_N = s.peak_load_change_N;
   r->peak_load_fraction = s.peak_load_fraction;
   r->peak_load_down_N = s.peak_load_down_N;
   r->peak_load_down_fraction = s.peak_load_down_fraction;
+  r->peak_load_support_N = s.peak_load_support_N;
+  r->peak_load_support_fraction = s.peak_load_support_fraction;
+  r->peak_load_off_push_N = s.peak_load_off_push_N;
+  r->peak_load_off_push_fraction = s.peak_load_off_push_fraction;
+  r->end_load_change_N = s.end_load_change_N;
+  r->end_load_fraction = s.end_load_fraction;
   r->peak_filtered_force_units = s.peak_filtered_force_units;
   r->peak_filtered_force_N = s.peak_filtered_force_N;
   r->fall_detected = s.fall_detected;

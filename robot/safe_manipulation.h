@@ -217,6 +217,13 @@ struct ManipulationResult {
   // S is still in the securing hand's grip at the end (robot/execute.h Run::Grasp: the grip
   // point has not slid off S): the hand holds it, whatever S touches.
   bool secured_held = false;
+  // The grip on S (robot/execute.h Run::Grasp): its slip (m of the grip point on S, rad), the
+  // largest force (N) and torque (N m) its springs asked for, limits before clipping, and
+  // when it let go of S (simulated s; -1: it held, or no grip).
+  double grasp_slip_m = 0, grasp_slip_rad = 0;
+  double grasp_peak_demand_N = 0, grasp_peak_demand_Nm = 0;
+  double grasp_released_s = -1;
+  double grasp_meet_distance_m = 0;  // hand box to S when the grip closed
   // The Plan stage: wall time, acting candidates taken to IK, the one executed, and for an
   // unreachable task the stage that failed ("no clear pose", "no IK", "no plan").
   double planning_s = 0;
@@ -239,6 +246,15 @@ struct ManipulationResult {
   // The change along gravity alone (robot/execute.h SensorReading), N and fraction.
   double peak_load_down_N = 0;
   double peak_load_down_fraction = 0;
+  // Along the pull of T's support and without a push's share (robot/execute.h
+  // SensorReading, LoadDirections), N and fraction.
+  double peak_load_support_N = 0;
+  double peak_load_support_fraction = 0;
+  double peak_load_off_push_N = 0;
+  double peak_load_off_push_fraction = 0;
+  // The change that stays, at the run's end (robot/execute.h SensorReading), N and fraction.
+  double end_load_change_N = 0;
+  double end_load_fraction = 0;
   bool fall_detected = false;
   double detection_time_s = -1;  // the paper's filter first crossing F_max
   std::vector<ForceTraceSample> trace;

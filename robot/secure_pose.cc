@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "core/check.h"
+#include "core/contacts.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/safe_manipulation.h"
 
@@ -141,17 +142,64 @@ std::vector<Eigen::Vector3d> ApproachesUnder(const Scene& scene, int secured, co
   return out;
 }
 
-// The pose with its grasp: the palm closed along its normal (towards S) to grasp_gap_m
-// from S.
-SecurePose WithGrasp(SecurePose p, int secured, const ManipulationOptions& options) {
+// Whether the hand box at palm pose X_WP comes within margin_m of S.
+bool HandWithin(const Object& S, const Eigen::Isometry3d& X_WP, double margin_m) {
+  static const Shape hand =
+      Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
+  return WithinDistance(hand, HandBoxPose(X_WP), S.shape, S.X_WB(), margin_m);
+}
+
+// The first travel along the palm normal n (2 mm steps up to t_max, then bisected to 0.1 mm)
+// at which the hand box comes within margin_m of S; t_max + 1 when it never does.
+double FirstWithin(const Object& S, const Eigen::Isometry3d& X_WP, double t_max, double margin_m) {
+  const Eigen::Vector3d n = X_WP.linear().col(2);
+  auto within = [&](double t) {
+    Eigen::Isometry3d X = X_WP;
+    X.translation() += t * n;
+    return HandWithin(S, X, margin_m);
+  };
+  for (double hi = 0; hi <= t_max + 1e-12; hi += 0.002) {
+    if (!within(hi)) continue;
+    double lo = std::max(0.0, hi - 0.002);
+    while (hi - lo > 1e-4) {
+      const double mid = 0.5 * (lo + hi);
+      (within(mid) ? hi : lo) = mid;
+    }
+    return lo;
+  }
+  return t_max + 1;
+}
+
+// The pose with its grasp: the palm closed along its normal (towards S) by secure_gap_m -
+// grasp_gap_m, as for a face it stands square to, but no farther than where the hand box
+// first comes within grasp_gap_m of S (the hand meets S there) and at least until it lies
+// within kGraspReach_m of S, wherever on the palm it meets S: a leaning S's surface may lie
+// farther in than its extent at the palm's height, and the grip holds S where the hand meets
+// it, up to 1 cm off (robot/execute.h Run::Grasp). The search goes up to secure_gap_m +
+// kCloseBeyond_m of travel; a hand that meets nothing on the way closes by the plain travel.
+constexpr double kGraspReach_m = 0.005;
+constexpr double kCloseBeyond_m = 0.05;
+SecurePose GraspOf(SecurePose p, const Object& S, int secured, const ManipulationOptions& options) {
   p.secured = secured;
+  const double t_max = options.secure_gap_m + kCloseBeyond_m;
+  double t = options.secure_gap_m - options.grasp_gap_m;
+  const double t_meet = FirstWithin(S, p.X_WP, t_max, options.grasp_gap_m);
+  if (t_meet <= t_max) {
+    // At least to within reach; past the meeting point (beyond the search's 0.1 mm) never.
+    t = std::max(t, std::min(FirstWithin(S, p.X_WP, t_max, kGraspReach_m), t_meet));
+    if (t > t_meet + 1e-4) t = t_meet;
+  }
   p.X_WP_grasp = p.X_WP;
-  p.X_WP_grasp.translation() +=
-      (options.secure_gap_m - options.grasp_gap_m) * p.X_WP.linear().col(2);
+  p.X_WP_grasp.translation() += t * p.X_WP.linear().col(2);
   return p;
 }
 
 }  // namespace
+
+SecurePose WithGrasp(SecurePose pose, const Object& S, int secured,
+                     const ManipulationOptions& options) {
+  return GraspOf(std::move(pose), S, secured, options);
+}
 
 void SecurePoseConfig::Validate() const {
   const std::pair<const char*, double> fields[] = {
@@ -305,7 +353,7 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
   } else {
     out = Beside(scene.objects[secured], a.u, finger_yaw_rad, options);
   }
-  return WithGrasp(std::move(out), secured, options);
+  return WithGrasp(std::move(out), scene.objects[secured], secured, options);
 }
 
 std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, int target, Hand hand,
@@ -325,20 +373,20 @@ std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, in
     alternatives.push_back(Beside(S, a.u, yaw, options));
     out.push_back(rule);
     for (SecurePose& p : alternatives) {
-      if (p.how != rule.how) out.push_back(WithGrasp(std::move(p), secured, options));
+      if (p.how != rule.how) out.push_back(WithGrasp(std::move(p), S, secured, options));
     }
   }
   // For reach, after all of those: on S's top face off its centre (where T or a neighbour
   // may stand on the centre), then beside S on its other three sides.
   for (double yaw : yaws_rad) {
     for (SecurePose& p : TopGraspOffsets(S, yaw, options)) {
-      out.push_back(WithGrasp(std::move(p), secured, options));
+      out.push_back(WithGrasp(std::move(p), S, secured, options));
     }
   }
   const Vec2 u_perp(-a.u.y(), a.u.x());
   for (double yaw : yaws_rad) {
     for (const Vec2& side : {Vec2(-a.u), u_perp, Vec2(-u_perp)}) {
-      out.push_back(WithGrasp(Beside(S, side, yaw, options), secured, options));
+      out.push_back(WithGrasp(Beside(S, side, yaw, options), S, secured, options));
     }
   }
   return out;

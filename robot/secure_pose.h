@@ -101,6 +101,16 @@ std::optional<SecurePose> OnTop(const Object& S, double finger_yaw_rad,
 std::vector<SecurePose> TopGraspOffsets(const Object& S, double finger_yaw_rad,
                                         const ManipulationOptions& options);
 
+// The pose with its grasp pose X_WP_grasp and S's index: the palm closed along its normal
+// (towards S) by secure_gap_m - grasp_gap_m, as for a face it stands square to, but no
+// farther than where the hand box first comes within grasp_gap_m of S and at least until it
+// lies within 5 mm of S, wherever on the palm it meets S (a leaning S's surface may lie
+// farther in than its extent at the palm's height; robot/execute.h's grip holds S where the
+// hand meets it, up to 1 cm off). A hand that meets nothing within secure_gap_m + 5 cm of
+// travel closes by the plain travel.
+SecurePose WithGrasp(SecurePose pose, const Object& S, int secured,
+                     const ManipulationOptions& options);
+
 // CalculateSecurePose: OnTop when S leans, else UnderOverhang when there is room, else Beside
 // on the tip side; the grasp pose and S's index filled in.
 // `finger_yaw_rad` turns the fingers about z_W (0: fingers along +x_W).

@@ -40,7 +40,8 @@ std::optional<WristSample> WristSensor::Update(double t_s) {
   s.force_S_N = s.true_force_S_N + config_.noise_sigma_N * noise +
                 config_.drift_N_per_s * (t_s - t_start_s_) * drift_direction_S_;
   const Eigen::Matrix3d R_WS = robot_->SensorPose(hand_).linear();
-  s.force_down_N = (R_WS * s.force_S_N).dot(config_.gravity_W.normalized());
+  s.force_W_N = R_WS * s.force_S_N;
+  s.force_down_N = s.force_W_N.dot(config_.gravity_W.normalized());
   s.value = s.force_down_N / config_.scale_N_per_unit;
   samples_.push_back(s);
 

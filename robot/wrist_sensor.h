@@ -32,6 +32,7 @@ struct WristSample {
   double t_s = 0;                                            // time of the sample
   Eigen::Vector3d force_S_N = Eigen::Vector3d::Zero();       // measured (noise and drift), in S
   Eigen::Vector3d true_force_S_N = Eigen::Vector3d::Zero();  // period mean without noise
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();       // force_S_N in the world frame
   double force_down_N = 0;  // measured force along gravity (the hand's load is positive)
   double value = 0;         // force_down_N / scale_N_per_unit: the filter input f(k)
 };

@@ -69,6 +69,52 @@ TEST(PeakLoadRiseDown, OnlyARiseAlongGravityCounts) {
   EXPECT_EQ(PeakLoadRiseDown_N(DownSteps(50, 10, 6.0, 9.0), 50, 11, 101), 0.0);
 }
 
+// n samples of world force f_W before `step` and f_W + delta from it on.
+std::vector<WristSample> WorldSteps(int n, int step, const Eigen::Vector3d& f_W,
+                                    const Eigen::Vector3d& delta) {
+  std::vector<WristSample> out(n);
+  for (int k = 0; k < n; ++k) out[k].force_W_N = k < step ? f_W : Eigen::Vector3d(f_W + delta);
+  return out;
+}
+
+// The change that stays: a load that came and went reads nothing at the end, one that stays
+// reads its size.
+TEST(EndLoadChange, OnlyTheChangeThatStaysCounts) {
+  const Eigen::Vector3d f(0, 0, 6.0);
+  auto passing = Steps(300, 150, f, Eigen::Vector3d(0, 0, 3));
+  for (int k = 200; k < 300; ++k) passing[k].force_S_N = f;
+  EXPECT_NEAR(PeakLoadChange_N(passing, 120, 11, 101), 3.0, 1e-12);
+  EXPECT_NEAR(EndLoadChange_N(passing, 120, 11, 101), 0.0, 1e-12);
+  EXPECT_NEAR(EndLoadChange_N(Steps(300, 150, f, Eigen::Vector3d(0, 2, 0)), 120, 11, 101), 2.0,
+              1e-12);
+  EXPECT_EQ(EndLoadChange_N(Steps(50, 10, f, Eigen::Vector3d(0, 0, 5)), 50, 11, 101), 0.0);
+}
+
+// Along a direction only the rise along it counts: a load step of (1, 0, -2) N read along +x
+// is 1 N, along -x nothing; no direction reads nothing.
+TEST(PeakLoadAlong, OnlyTheRiseAlongTheDirectionCounts) {
+  const Eigen::Vector3d f(0, 0, -6.0), delta(1.0, 0, -2.0);
+  const auto samples = WorldSteps(200, 150, f, delta);
+  EXPECT_NEAR(PeakLoadAlong_N(samples, 120, 11, 101, Eigen::Vector3d::UnitX()), 1.0, 1e-12);
+  EXPECT_NEAR(PeakLoadAlong_N(samples, 120, 11, 101, -Eigen::Vector3d::UnitX()), 0.0, 1e-12);
+  EXPECT_NEAR(PeakLoadAlong_N(samples, 120, 11, 101, -Eigen::Vector3d::UnitZ()), 2.0, 1e-12);
+  EXPECT_EQ(PeakLoadAlong_N(samples, 120, 11, 101, Eigen::Vector3d::Zero()), 0.0);
+  EXPECT_EQ(PeakLoadAlong_N(samples, 0, 11, 101, Eigen::Vector3d::UnitX()), 0.0);
+}
+
+// Without the push's share: a hand loaded along the push (T driven into it) reads only what
+// is across the push; a load against the push, or with no push, reads whole.
+TEST(PeakLoadOffPush, TheLoadAlongThePushIsLeftOut) {
+  const Eigen::Vector3d f(0, 0, -6.0), d = Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(PeakLoadOffPush_N(WorldSteps(200, 150, f, {80, 0, -0.5}), 120, 11, 101, d), 0.5,
+              1e-12);
+  EXPECT_NEAR(PeakLoadOffPush_N(WorldSteps(200, 150, f, {-3, 0, 4}), 120, 11, 101, d), 5.0, 1e-12);
+  EXPECT_NEAR(
+      PeakLoadOffPush_N(WorldSteps(200, 150, f, {80, 0, 0}), 120, 11, 101, Eigen::Vector3d::Zero()),
+      80.0, 1e-12);
+  EXPECT_EQ(PeakLoadOffPush_N(WorldSteps(50, 10, f, {0, 0, 5}), 50, 11, 101, d), 0.0);
+}
+
 // A scene of one cube (edge edge_m, mass_kg) whose face lies gap_m in front of the left palm
 // of the robot at rest (q = 0), its centre offset_P (palm frame, in the palm plane) from the
 // palm's normal, and the run, with the cube grasped by that palm.
@@ -139,6 +185,21 @@ TEST(Grasp, ALightObjectHeldOffItsCentreStaysInTheGrip) {
   EXPECT_LT(top_speed_mps, 0.3);
   // Measured 5.7 mm (the grip's sag and the arm settling), 0.16 m/s at most.
   EXPECT_LT((g.run->sim().X_WB(0).translation() - g.scene.objects[0].position_WB).norm(), 0.015);
+}
+
+// The grip holds S where the hand meets it, not only at the palm centre: a cube closed on by
+// the palm (1 mm) under its fingers' end, 5 cm from the palm centre along the fingers (the
+// centre 3 cm from the cube, as a palm beside a leaning board meets it off its centre), is
+// held. (When the grip point was the palm centre, this grasp let go at the first step: the
+// centre lay more than 1 cm off the cube, and the cube fell 1.2 m in 0.5 s. So did 3 of the 5
+// support falls of the default set's hazards, S "held" beside a leaning board or a cylinder.)
+TEST(Grasp, HoldsWhereTheHandMeetsS) {
+  GraspedCube g = GraspCubeAt(0.001, 0.04, 0.1, Eigen::Vector3d(0.05, 0, 0));
+  EXPECT_NEAR(g.run->grasp_meet_distance_m(), 0.001, 1e-6);
+  g.run->Hold(0.5);
+  EXPECT_EQ(g.run->grasped(), 0);
+  EXPECT_FALSE(g.run->released());
+  EXPECT_LT((g.run->sim().X_WB(0).translation() - g.scene.objects[0].position_WB).norm(), 0.02);
 }
 
 }  // namespace

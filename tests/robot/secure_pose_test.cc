@@ -8,6 +8,7 @@
 #include <string>
 #include <variant>
 
+#include "core/contacts.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
@@ -97,6 +98,34 @@ TEST(SecurePose, GraspPoseClosesOnS) {
   const Eigen::Vector3d u(a.u.x(), a.u.y(), 0);
   EXPECT_NEAR((beside.X_WP_grasp.translation() - scene.objects[C].position_WB).dot(u),
               0.06 + options.grasp_gap_m, 1e-9);
+}
+
+// A palm beside a board leaning at 29 deg stands secure_gap_m off the board's extent, a
+// corner above the hand; closed by the plain secure_gap_m - grasp_gap_m it would stop 18 mm
+// (measured) short of the board, where no grip reaches (robot/execute.h: 1 cm). The grasp
+// pose closes on until the hand box lies within 5 mm of the board (measured 5.0), never into
+// it.
+TEST(SecurePose, GraspPoseClosesUntilTheHandMeetsALeaningS) {
+  const ManipulationOptions options;
+  Object board;
+  board.id = "S";
+  board.shape = Box{Eigen::Vector3d(0.3, 0.08, 0.015)};
+  board.position_WB = Eigen::Vector3d(0.0, 0.0, 0.1);
+  board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitY()));
+  const SecurePose beside = WithGrasp(Beside(board, {1, 0}, 0.0, options), board, 0, options);
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  auto gap = [&](const Eigen::Isometry3d& X_WP) {
+    return ComputeSeparation(hand, manipulation::HandBoxPose(X_WP), board.shape, board.X_WB())
+        .distance_m;
+  };
+  Eigen::Isometry3d plain = beside.X_WP;
+  plain.translation() += (options.secure_gap_m - options.grasp_gap_m) * plain.linear().col(2);
+  EXPECT_GT(gap(plain), 0.015);
+  EXPECT_LE(gap(beside.X_WP_grasp), 0.0052);
+  EXPECT_GE(gap(beside.X_WP_grasp), options.grasp_gap_m);
+  EXPECT_TRUE(beside.X_WP_grasp.linear().isApprox(beside.X_WP.linear(), 1e-12));
 }
 
 // A board leaning at 30 deg: the palm goes down on its upward face (normal tilted 30 deg),

@@ -235,6 +235,23 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   j["peak_load_fraction"] = sensed ? Number(r.peak_load_fraction) : nlohmann::json();
   j["peak_load_down_N"] = sensed ? Number(r.peak_load_down_N) : nlohmann::json();
   j["peak_load_down_fraction"] = sensed ? Number(r.peak_load_down_fraction) : nlohmann::json();
+  j["peak_load_support_N"] = sensed ? Number(r.peak_load_support_N) : nlohmann::json();
+  j["peak_load_support_fraction"] =
+      sensed ? Number(r.peak_load_support_fraction) : nlohmann::json();
+  j["peak_load_off_push_N"] = sensed ? Number(r.peak_load_off_push_N) : nlohmann::json();
+  j["peak_load_off_push_fraction"] =
+      sensed ? Number(r.peak_load_off_push_fraction) : nlohmann::json();
+  j["end_load_change_N"] = sensed ? Number(r.end_load_change_N) : nlohmann::json();
+  j["end_load_fraction"] = sensed ? Number(r.end_load_fraction) : nlohmann::json();
+  const bool gripped = r.securing && r.executed;
+  j["grasp_slip_m"] = gripped ? Number(r.grasp_slip_m) : nlohmann::json();
+  j["grasp_slip_rad"] = gripped ? Number(r.grasp_slip_rad) : nlohmann::json();
+  j["grasp_peak_demand_N"] = gripped ? Number(r.grasp_peak_demand_N) : nlohmann::json();
+  j["grasp_peak_demand_Nm"] = gripped ? Number(r.grasp_peak_demand_Nm) : nlohmann::json();
+  j["grasp_released_s"] =
+      gripped && r.grasp_released_s >= 0 ? Number(r.grasp_released_s) : nlohmann::json();
+  j["grasp_meet_distance_m"] = gripped ? Number(r.grasp_meet_distance_m) : nlohmann::json();
+  j["secured_held"] = r.secured_held;
   j["load_fraction_threshold"] = flags.options.load_fraction_threshold;
   j["fall_detected"] = r.fall_detected;
   j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();
