@@ -131,8 +131,8 @@ std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) 
       if (!Executed(naive.outcome)) continue;
       const bool fell =
           std::find(naive.fallen.begin(), naive.fallen.end(), secured) != naive.fallen.end();
-      out.push_back(
-          {r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction});
+      out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction,
+                     r.end_load_fraction});
     }
   } catch (const std::exception&) {
     out.clear();

@@ -56,14 +56,16 @@ struct RobotTaskOptions {
   ManipulationOptions manipulation;
 };
 
-// One Algorithm 1 execution's detection: the securing wrist's peak load change as a
-// fraction of S's weight, the paper's peak filtered force (N), and whether the support
-// existed: S fell in the same task's one-hand run.
+// One Algorithm 1 execution's detection: the detection signal (the securing wrist's load
+// change that stays at the run's end, as a fraction of S's weight), its peak over the run,
+// the paper's peak filtered force (N), and whether the support existed: S fell in the same
+// task's one-hand run.
 struct DetectionSample {
   double peak_load_fraction = 0;
   double peak_filtered_force_N = 0;
   bool fell = false;
-  double peak_load_down_fraction = 0;  // the load change along gravity, / S's weight
+  double peak_load_down_fraction = 0;  // the peak load change along gravity, / S's weight
+  double end_load_fraction = 0;        // the detection signal
 };
 // The executed Algorithm 1 runs recorded in SCENE_DIR/robot_runs.json whose task's one-hand
 // run was executed too (none if the file is absent or unreadable), in key order.

@@ -614,7 +614,7 @@ nlohmann::json DetectionJson(const TableResult& result) {
   std::vector<std::pair<double, bool>> samples;
   for (const std::string& dir : dirs) {
     for (const DetectionSample& d : ReadDetectionSamples(dir)) {
-      samples.emplace_back(d.peak_load_fraction, d.fell);
+      samples.emplace_back(d.end_load_fraction, d.fell);
     }
   }
   if (samples.empty()) return nullptr;
@@ -628,7 +628,7 @@ nlohmann::json DetectionJson(const TableResult& result) {
                    {"false_positive_rate", p.false_positive_rate},
                    {"true_positive_rate", p.true_positive_rate}});
   }
-  return {{"signal", "peak load change / S weight"},
+  return {{"signal", "load change at the end / S weight"},
           {"runs", samples.size()},
           {"support_existed", positives},
           {"auc", DetectionAuc(samples)},

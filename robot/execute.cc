@@ -553,7 +553,7 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.end_load_change_N = EndLoadChange_N(run.sensor()->samples(), run.action_sample(),
                                           options.filter.v, options.filter.w);
   out.end_load_fraction = S_weight_N > 0 ? out.end_load_change_N / S_weight_N : 0.0;
-  out.fall_detected = out.peak_load_fraction > options.load_fraction_threshold;
+  out.fall_detected = out.end_load_fraction > options.load_fraction_threshold;
   return out;
 }
 

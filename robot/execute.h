@@ -189,13 +189,15 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
                   const ManipulationOptions& options);
 
 // The securing hand's sensor after the run. The paper's filter: peak (filter units and
-// newtons), when it first crossed F_max, and the trace. The detection signal with a held S:
-// the load change, |median of the last filter.v force samples - median of the filter.w
-// samples before the raise or push| (force vectors in the sensor frame, N), at its peak over
-// the action and observation, and that peak as a fraction of S's weight (S_weight_N, from
-// the scene the decision source sees); fall_detected when the fraction exceeds
-// options.load_fraction_threshold. Without a sensor (one hand) everything is 0, nothing is
-// detected (detection_time_s -1) and the trace is empty.
+// newtons), when it first crossed F_max, and the trace. The load change, |median of the last
+// filter.v force samples - median of the filter.w samples before the raise or push| (force
+// vectors in the sensor frame, N), at its peak over the action and observation and at the
+// run's end, each also as a fraction of S's weight (S_weight_N, from the scene the decision
+// source sees), and the candidate signals tried on the calibration heaps (robot/README.md).
+// The detection signal with a held S is the change at the end, the load that stays:
+// fall_detected when its fraction exceeds options.load_fraction_threshold. Without a sensor
+// (one hand) everything is 0, nothing is detected (detection_time_s -1) and the trace is
+// empty.
 struct SensorReading {
   double peak_filtered_force_units = 0;
   double peak_filtered_force_N = 0;

@@ -97,10 +97,11 @@ struct ManipulationOptions {
   double grasp_friction = 0.8;
   double grasp_gap_m = 0.001;
   // Detection with a held S (robot/execute.h ReadSensor): S's support existed (T held it)
-  // when the securing wrist's peak load change since the raise or push began exceeds this
-  // fraction of S's weight in the scene the decision source sees. Chosen from the ROC on
-  // calibration heaps of other seeds (robot/README.md), never on the reported sets.
-  double load_fraction_threshold = 0.2;
+  // when the securing wrist's load change that stays at the run's end (against the force
+  // before the raise or push) exceeds this fraction of S's weight in the scene the decision
+  // source sees. Chosen from the ROC on calibration heaps of other seeds (robot/README.md:
+  // the most supports found with at most 5 % false detections), never on the reported sets.
+  double load_fraction_threshold = 0.25;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
@@ -237,9 +238,10 @@ struct ManipulationResult {
   double peak_filtered_force_units = 0;
   double peak_filtered_force_N = 0;
   double F_max_N = 0;
-  // The detection signal with a held S (robot/execute.h SensorReading): S's weight in the
+  // The load signals with a held S (robot/execute.h SensorReading): S's weight in the
   // decision source's scene, the wrist's peak load change since the action began and that
-  // as a fraction of the weight; fall_detected when it exceeds load_fraction_threshold.
+  // as a fraction of the weight; fall_detected when the change at the end (below) exceeds
+  // load_fraction_threshold of the weight.
   double S_weight_N = 0;
   double peak_load_change_N = 0;
   double peak_load_fraction = 0;
@@ -252,7 +254,8 @@ struct ManipulationResult {
   double peak_load_support_fraction = 0;
   double peak_load_off_push_N = 0;
   double peak_load_off_push_fraction = 0;
-  // The change that stays, at the run's end (robot/execute.h SensorReading), N and fraction.
+  // The change that stays, at the run's end (robot/execute.h SensorReading), N and fraction:
+  // the detection signal.
   double end_load_change_N = 0;
   double end_load_fraction = 0;
   bool fall_detected = false;

@@ -115,8 +115,10 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_FALSE(safe.at("secured_moved").get<bool>());
   EXPECT_EQ(safe.at("objects_fallen"), 0);
   EXPECT_TRUE(safe.at("fallen").empty());
-  EXPECT_GT(safe.at("peak_load_fraction").get<double>(),
+  EXPECT_GT(safe.at("end_load_fraction").get<double>(),
             RobotTaskOptions{}.manipulation.load_fraction_threshold);
+  EXPECT_GE(safe.at("peak_load_fraction").get<double>(),
+            safe.at("end_load_fraction").get<double>() - 0.05);
   EXPECT_EQ(naive.at("fallen"), nlohmann::json::array({"A"}));
 
   // The detection samples are the Algorithm 1 runs: this one's support existed (A fell in the
@@ -148,8 +150,8 @@ TEST_F(RobotExecutorTest, PerceivedDecisionsSecureWhatThePerceivedSceneShows) {
   ASSERT_TRUE(runs.contains("lift:B:A|safe:A")) << runs.dump(1);
   ASSERT_TRUE(runs.contains("lift:B:A|safe:A@perceived")) << runs.dump(1);
   EXPECT_FALSE(runs.contains("lift:B:A|naive@perceived"));
-  const double truth_fraction = runs.at("lift:B:A|safe:A").at("peak_load_fraction");
-  const double seen_fraction = runs.at("lift:B:A|safe:A@perceived").at("peak_load_fraction");
+  const double truth_fraction = runs.at("lift:B:A|safe:A").at("end_load_fraction");
+  const double seen_fraction = runs.at("lift:B:A|safe:A@perceived").at("end_load_fraction");
   EXPECT_NEAR(seen_fraction, truth_fraction / 2, 0.1 * truth_fraction);
   // Both runs are detection samples.
   EXPECT_GE(ReadDetectionSamples(scene.dir).size(), 2u);

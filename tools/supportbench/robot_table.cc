@@ -43,8 +43,8 @@ double CheckedGraspForceLimit(double grasp_force_limit_N) {
 
 void AddLoadThresholdOption(CLI::App& sub, double* load_threshold) {
   AddNumberOption(sub, "--load-threshold", load_threshold,
-                  "Support detection threshold: the securing wrist's peak load change as a "
-                  "fraction of S's weight (> 0)");
+                  "Support detection threshold: the securing wrist's load change that stays "
+                  "at the run's end, as a fraction of S's weight (> 0)");
 }
 
 double CheckedLoadThreshold(double load_threshold) {
