@@ -107,10 +107,11 @@ struct ManipulationOptions {
   double grasp_friction = 0.8;
   double grasp_gap_m = 0.001;
   // Detection with a held S (robot/execute.h ReadSensor): S's support existed (T held it)
-  // when the securing wrist's peak load change since the raise or push began exceeds this
-  // fraction of S's weight in the scene the decision source sees. Chosen from the ROC on
-  // calibration heaps of other seeds (robot/README.md), never on the reported sets.
-  double load_fraction_threshold = 0.2;
+  // when the securing wrist's load change that stays at the run's end (against the force
+  // before the raise or push) exceeds this fraction of S's weight in the scene the decision
+  // source sees. Chosen from the ROC on calibration heaps of other seeds (robot/README.md:
+  // the most supports found with at most 5 % false detections), never on the reported sets.
+  double load_fraction_threshold = 0.25;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
@@ -227,6 +228,13 @@ struct ManipulationResult {
   // S is still in the securing hand's grip at the end (robot/execute.h Run::Grasp: the grip
   // point has not slid off S): the hand holds it, whatever S touches.
   bool secured_held = false;
+  // The grip on S (robot/execute.h Run::Grasp): its slip (m of the grip point on S, rad), the
+  // largest force (N) and torque (N m) its springs asked for, limits before clipping, and
+  // when it let go of S (simulated s; -1: it held, or no grip).
+  double grasp_slip_m = 0, grasp_slip_rad = 0;
+  double grasp_peak_demand_N = 0, grasp_peak_demand_Nm = 0;
+  double grasp_released_s = -1;
+  double grasp_meet_distance_m = 0;  // hand box to S when the grip closed
   // The Plan stage: wall time, acting candidates taken to IK, the one executed, and for an
   // unreachable task the stage that failed ("no clear pose", "no IK", "no plan").
   double planning_s = 0;
@@ -240,15 +248,26 @@ struct ManipulationResult {
   double peak_filtered_force_units = 0;
   double peak_filtered_force_N = 0;
   double F_max_N = 0;
-  // The detection signal with a held S (robot/execute.h SensorReading): S's weight in the
+  // The load signals with a held S (robot/execute.h SensorReading): S's weight in the
   // decision source's scene, the wrist's peak load change since the action began and that
-  // as a fraction of the weight; fall_detected when it exceeds load_fraction_threshold.
+  // as a fraction of the weight; fall_detected when the change at the end (below) exceeds
+  // load_fraction_threshold of the weight.
   double S_weight_N = 0;
   double peak_load_change_N = 0;
   double peak_load_fraction = 0;
   // The change along gravity alone (robot/execute.h SensorReading), N and fraction.
   double peak_load_down_N = 0;
   double peak_load_down_fraction = 0;
+  // Along the pull of T's support and without a push's share (robot/execute.h
+  // SensorReading, LoadDirections), N and fraction.
+  double peak_load_support_N = 0;
+  double peak_load_support_fraction = 0;
+  double peak_load_off_push_N = 0;
+  double peak_load_off_push_fraction = 0;
+  // The change that stays, at the run's end (robot/execute.h SensorReading), N and fraction:
+  // the detection signal.
+  double end_load_change_N = 0;
+  double end_load_fraction = 0;
   bool fall_detected = false;
   double detection_time_s = -1;  // the paper's filter first crossing F_max
   std::vector<ForceTraceSample> trace;
