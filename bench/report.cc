@@ -138,13 +138,14 @@ std::string RocHtml(const std::vector<SceneData>& scenes, double threshold) {
   std::vector<std::pair<double, bool>> samples;
   for (const SceneData& s : scenes) {
     for (const DetectionSample& d : ReadDetectionSamples(s.dir)) {
-      samples.emplace_back(d.peak_load_fraction, d.fell);
+      samples.emplace_back(d.end_load_fraction, d.fell);
     }
   }
   if (samples.empty()) return "";
   return "<h2>Support detection</h2>\n<p>Every executed Algorithm 1 run of the set whose "
          "one-hand run was executed too: the support existed (S fell in the one-hand run) "
-         "against the securing wrist's peak load change as a fraction of S's weight; AUC " +
+         "against the securing wrist's load change that stays at the run's end, as a fraction of "
+         "S's weight; AUC " +
          fmt::format("{:.3f}", DetectionAuc(samples)) +
          "; the red dot is the threshold in use.</p>\n<div class=\"row\">" +
          DetectionRocSvg(samples, threshold, 260,
