@@ -456,13 +456,18 @@ double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t star
   return (median(begin, n) - median(start > w_u ? start - w_u : 0, start)).norm();
 }
 
-double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t start, int v,
-                          int w) {
+namespace {
+
+// The peak over k >= start of the median of value(sample) over the last v samples up to k,
+// less its median over the w samples before `start` (0 when start is 0 or past the end).
+template <typename Value>
+double PeakMedianRise(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
+                      const Value& value) {
   if (start == 0 || start >= samples.size()) return 0.0;
   std::vector<double> values;
   auto median = [&](std::size_t begin, std::size_t end) {
     values.clear();
-    for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_down_N);
+    for (std::size_t k = begin; k < end; ++k) values.push_back(value(samples[k]));
     return Median(values);
   };
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
@@ -472,6 +477,13 @@ double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t s
     peak = std::max(peak, median(k + 1 > v_u ? k + 1 - v_u : 0, k + 1) - base);
   }
   return peak;
+}
+
+}  // namespace
+
+double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t start, int v,
+                          int w) {
+  return PeakMedianRise(samples, start, v, w, [](const WristSample& s) { return s.force_down_N; });
 }
 
 namespace {
@@ -492,20 +504,9 @@ Eigen::Vector3d MedianForce_W(const std::vector<WristSample>& samples, std::size
 
 double PeakLoadAlong_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
                        const Eigen::Vector3d& u_W) {
-  if (start == 0 || start >= samples.size() || u_W.isZero()) return 0.0;
-  std::vector<double> values;
-  auto median = [&](std::size_t begin, std::size_t end) {
-    values.clear();
-    for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_W_N.dot(u_W));
-    return Median(values);
-  };
-  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
-  const double base = median(start > w_u ? start - w_u : 0, start);
-  double peak = 0;
-  for (std::size_t k = start; k < samples.size(); ++k) {
-    peak = std::max(peak, median(k + 1 > v_u ? k + 1 - v_u : 0, k + 1) - base);
-  }
-  return peak;
+  if (u_W.isZero()) return 0.0;
+  return PeakMedianRise(samples, start, v, w,
+                        [&u_W](const WristSample& s) { return s.force_W_N.dot(u_W); });
 }
 
 double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
