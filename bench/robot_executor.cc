@@ -208,13 +208,13 @@ struct RobotSceneRunner {
   void Classify(const ManipulationTask& task, const ManipulationResult& r, RobotRun* out) const {
     out->wall_s = r.wall_s;
     out->simulated_s = r.simulated_s;
-    out->fall_detected = r.fall_detected;
-    out->peak_filtered_force_N = r.peak_filtered_force_N;
-    out->peak_load_fraction = r.peak_load_fraction;
-    out->peak_load_down_fraction = r.peak_load_down_fraction;
-    out->peak_load_support_fraction = r.peak_load_support_fraction;
-    out->peak_load_off_push_fraction = r.peak_load_off_push_fraction;
-    out->end_load_fraction = r.end_load_fraction;
+    out->fall_detected = r.sensor.fall_detected;
+    out->peak_filtered_force_N = r.sensor.peak_filtered_force_N;
+    out->peak_load_fraction = r.sensor.peak_load_fraction;
+    out->peak_load_down_fraction = r.sensor.peak_load_down_fraction;
+    out->peak_load_support_fraction = r.sensor.peak_load_support_fraction;
+    out->peak_load_off_push_fraction = r.sensor.peak_load_off_push_fraction;
+    out->end_load_fraction = r.sensor.end_load_fraction;
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;
@@ -255,7 +255,7 @@ struct RobotSceneRunner {
       if (o.fell && !(i == r.secured_object && on_hand)) {
         out->fallen.push_back(st.scene.objects[i].id);
       }
-      if (i == r.secured_object && on_hand && (o.moved || r.fall_detected)) {
+      if (i == r.secured_object && on_hand && (o.moved || r.sensor.fall_detected)) {
         ++out->falls_caught;
       } else if (o.fell && st.removal.HasEdge(task.target, i)) {
         ++out->objects_fallen;

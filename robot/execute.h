@@ -188,41 +188,6 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
                   const ManipulationTask& task, int S, Hand H_S,
                   const ManipulationOptions& options);
 
-// The securing hand's sensor after the run. The paper's filter: peak (filter units and
-// newtons), when it first crossed F_max, and the trace. The load change, |median of the last
-// filter.v force samples - median of the filter.w samples before the raise or push| (force
-// vectors in the sensor frame, N), at its peak over the action and observation and at the
-// run's end, each also as a fraction of S's weight (S_weight_N, from the scene the decision
-// source sees), and the candidate signals tried on the calibration heaps (robot/README.md).
-// The detection signal with a held S is the change at the end, the load that stays:
-// fall_detected when its fraction exceeds options.load_fraction_threshold. Without a sensor
-// (one hand) everything is 0, nothing is detected (detection_time_s -1) and the trace is
-// empty.
-struct SensorReading {
-  double peak_filtered_force_units = 0;
-  double peak_filtered_force_N = 0;
-  double F_max_N = 0;
-  double S_weight_N = 0;
-  double peak_load_change_N = 0;
-  double peak_load_fraction = 0;
-  // The same change along gravity alone (signed: positive when the hand takes up load, as
-  // when it carries S's weight), at its peak, and as a fraction of S's weight.
-  double peak_load_down_N = 0;
-  double peak_load_down_fraction = 0;
-  // Along the pull of T's support (LoadDirections::support_W), at its peak, and as a fraction.
-  double peak_load_support_N = 0;
-  double peak_load_support_fraction = 0;
-  // The change less its share along a push (LoadDirections::push_W), at its peak, and as a
-  // fraction; the plain change for a lift.
-  double peak_load_off_push_N = 0;
-  double peak_load_off_push_fraction = 0;
-  // The change that stays: at the run's last sample (the heap at rest), N and fraction.
-  double end_load_change_N = 0;
-  double end_load_fraction = 0;
-  bool fall_detected = false;
-  double detection_time_s = -1;
-  std::vector<ForceTraceSample> trace;
-};
 // World directions the directional load signals read along (unit, or zero: that signal reads 0
 // or, for push_W, the plain change).
 // - support_W: where S pulls the hand once T's support is gone: the hand then supplies the

@@ -299,25 +299,8 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
     r->grasp_released_s = run.grasp_released_s();
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
-  SensorReading s = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
-                               SignalDirections(scene, seen, task, S));
-  r->F_max_N = s.F_max_N;
-  r->S_weight_N = s.S_weight_N;
-  r->peak_load_change_N = s.peak_load_change_N;
-  r->peak_load_fraction = s.peak_load_fraction;
-  r->peak_load_down_N = s.peak_load_down_N;
-  r->peak_load_down_fraction = s.peak_load_down_fraction;
-  r->peak_load_support_N = s.peak_load_support_N;
-  r->peak_load_support_fraction = s.peak_load_support_fraction;
-  r->peak_load_off_push_N = s.peak_load_off_push_N;
-  r->peak_load_off_push_fraction = s.peak_load_off_push_fraction;
-  r->end_load_change_N = s.end_load_change_N;
-  r->end_load_fraction = s.end_load_fraction;
-  r->peak_filtered_force_units = s.peak_filtered_force_units;
-  r->peak_filtered_force_N = s.peak_filtered_force_N;
-  r->fall_detected = s.fall_detected;
-  r->detection_time_s = s.detection_time_s;
-  r->trace = std::move(s.trace);
+  r->sensor = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
+                         SignalDirections(scene, seen, task, S));
   Assessment a = AssessOutcome(run, scene, task, S, r->acting, r->securing, r->executed, options);
   r->objects = std::move(a.objects);
   r->action_succeeded = a.action_succeeded;
@@ -333,14 +316,15 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
   CheckInput(scene, graph, task, options);
   ManipulationResult r;
   r.objects.resize(scene.objects.size());
-  r.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
+  r.sensor.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   const Decision d = Decide(scene, graph, task, mode);
   Record(scene, task, d, options, &r);
   if (d.act()) {
     RunStages(scene, decision_scene ? *decision_scene : scene, graph, task, d.secured, options, &r);
   }
   const Hand H_S = r.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
-  GraphUpdate g = UpdateGraphs(graph, task, d.secured, r.acting, H_S, r.executed, r.fall_detected);
+  GraphUpdate g =
+      UpdateGraphs(graph, task, d.secured, r.acting, H_S, r.executed, r.sensor.fall_detected);
   r.graph_estimated = graph;
   r.graph_new = std::move(g.graph_new);
   r.graph_corrected = std::move(g.graph_corrected);

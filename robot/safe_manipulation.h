@@ -182,6 +182,42 @@ struct ForceTraceSample {
   double filtered_units = 0;
 };
 
+// The securing hand's sensor after the run. The paper's filter: peak (filter units and
+// newtons), when it first crossed F_max, and the trace. The load change, |median of the last
+// filter.v force samples - median of the filter.w samples before the raise or push| (force
+// vectors in the sensor frame, N), at its peak over the action and observation and at the
+// run's end, each also as a fraction of S's weight (S_weight_N, from the scene the decision
+// source sees), and the candidate signals tried on the calibration heaps (robot/README.md).
+// The detection signal with a held S is the change at the end, the load that stays:
+// fall_detected when its fraction exceeds options.load_fraction_threshold. Without a sensor
+// (one hand) everything is 0, nothing is detected (detection_time_s -1) and the trace is
+// empty.
+struct SensorReading {
+  double peak_filtered_force_units = 0;
+  double peak_filtered_force_N = 0;
+  double F_max_N = 0;
+  double S_weight_N = 0;
+  double peak_load_change_N = 0;
+  double peak_load_fraction = 0;
+  // The same change along gravity alone (signed: positive when the hand takes up load, as
+  // when it carries S's weight), at its peak, and as a fraction of S's weight.
+  double peak_load_down_N = 0;
+  double peak_load_down_fraction = 0;
+  // Along the pull of T's support (LoadDirections::support_W), at its peak, and as a fraction.
+  double peak_load_support_N = 0;
+  double peak_load_support_fraction = 0;
+  // The change less its share along a push (LoadDirections::push_W), at its peak, and as a
+  // fraction; the plain change for a lift.
+  double peak_load_off_push_N = 0;
+  double peak_load_off_push_fraction = 0;
+  // The change that stays: at the run's last sample (the heap at rest), N and fraction.
+  double end_load_change_N = 0;
+  double end_load_fraction = 0;
+  bool fall_detected = false;
+  double detection_time_s = -1;
+  std::vector<ForceTraceSample> trace;
+};
+
 // Where an object ended up.
 struct ObjectOutcome {
   double displacement_m = 0;
@@ -243,34 +279,12 @@ struct ManipulationResult {
   std::string unreachable_stage;
   std::vector<std::string> plan_attempts;  // every failed plan attempt, "<stage>: <why>"
   std::vector<MotionPhase> phases;
-  // Sensor of the securing hand (empty without Algorithm 1). The filter works in filter units
-  // (newtons / scale_N_per_unit); F_max_N is the threshold in newtons.
-  double peak_filtered_force_units = 0;
-  double peak_filtered_force_N = 0;
-  double F_max_N = 0;
-  // The load signals with a held S (robot/execute.h SensorReading): S's weight in the
-  // decision source's scene, the wrist's peak load change since the action began and that
-  // as a fraction of the weight; fall_detected when the change at the end (below) exceeds
+  // The securing hand's wrist sensor (robot/execute.h SensorReading; all defaults without
+  // Algorithm 1): the paper's filtered force in filter units and newtons against F_max_N, and
+  // the load signals with a held S against S's weight in the decision source's scene;
+  // sensor.fall_detected when the change that stays at the end exceeds
   // load_fraction_threshold of the weight.
-  double S_weight_N = 0;
-  double peak_load_change_N = 0;
-  double peak_load_fraction = 0;
-  // The change along gravity alone (robot/execute.h SensorReading), N and fraction.
-  double peak_load_down_N = 0;
-  double peak_load_down_fraction = 0;
-  // Along the pull of T's support and without a push's share (robot/execute.h
-  // SensorReading, LoadDirections), N and fraction.
-  double peak_load_support_N = 0;
-  double peak_load_support_fraction = 0;
-  double peak_load_off_push_N = 0;
-  double peak_load_off_push_fraction = 0;
-  // The change that stays, at the run's end (robot/execute.h SensorReading), N and fraction:
-  // the detection signal.
-  double end_load_change_N = 0;
-  double end_load_fraction = 0;
-  bool fall_detected = false;
-  double detection_time_s = -1;  // the paper's filter first crossing F_max
-  std::vector<ForceTraceSample> trace;
+  SensorReading sensor;
   double action_start_s = 0;  // simulated time ExecuteAction started
   // Graphs: the estimate, Algorithm 1's G_new and G_corr, and G_new with the action's effects.
   SupportGraph graph_estimated, graph_new, graph_corrected, graph_after_action;

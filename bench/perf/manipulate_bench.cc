@@ -117,9 +117,9 @@ void Evaluate(const Task& t, Tally* tally) {
   tally->wall_s += safe.wall_s;
   if (safe.executed && safe.safe_strategy) {
     ++tally->executed;
-    tally->correct += safe.fall_detected == top_down;
-    tally->false_alarms += safe.fall_detected && !top_down;
-    tally->corrected += !safe.fall_detected && !safe.graph_corrected.HasEdge(task.target, S);
+    tally->correct += safe.sensor.fall_detected == top_down;
+    tally->false_alarms += safe.sensor.fall_detected && !top_down;
+    tally->corrected += !safe.sensor.fall_detected && !safe.graph_corrected.HasEdge(task.target, S);
   }
   tally->top_down += top_down;
   tally->caught += top_down && caught && !fell_safe;
@@ -127,8 +127,8 @@ void Evaluate(const Task& t, Tally* tally) {
   std::printf(
       "  %-22s GT(T,S) %d  safe: %s detected %d peak %6.3f caught %d  naive: S moved %d "
       "(%.3f m)  %.2f s\n",
-      t.scene.name.c_str(), top_down, safe.executed ? "ran" : "NOT RUN", safe.fall_detected,
-      safe.peak_filtered_force_units, caught, fell_naive, naive.objects[S].displacement_m,
+      t.scene.name.c_str(), top_down, safe.executed ? "ran" : "NOT RUN", safe.sensor.fall_detected,
+      safe.sensor.peak_filtered_force_units, caught, fell_naive, naive.objects[S].displacement_m,
       safe.wall_s);
   if (!safe.executed) std::printf("    why: %s\n", safe.why.c_str());
 }
@@ -171,7 +171,7 @@ void BM_ManipulateSafeLift(benchmark::State& state) {
   for (auto _ : state) {
     const ManipulationResult r = Manipulate(scene, graph, task, ManipulationMode::kAuto);
     simulated = r.simulated_s;
-    benchmark::DoNotOptimize(r.peak_filtered_force_units);
+    benchmark::DoNotOptimize(r.sensor.peak_filtered_force_units);
   }
   state.counters["simulated_s"] = simulated;
 }

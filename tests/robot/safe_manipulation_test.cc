@@ -85,8 +85,9 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   std::printf(
       "%s: naive S drop %.4f m; safe peak %.3f N (F_max %.2f N), detected %d, S moved "
       "%.4f m %.2f deg, %.1f s simulated in %.2f s\n",
-      c.scene.c_str(), naive.objects[S].drop_m, r.peak_filtered_force_N, r.F_max_N, r.fall_detected,
-      r.objects[S].displacement_m, r.objects[S].rotation_deg, r.simulated_s, r.wall_s);
+      c.scene.c_str(), naive.objects[S].drop_m, r.sensor.peak_filtered_force_N, r.sensor.F_max_N,
+      r.sensor.fall_detected, r.objects[S].displacement_m, r.objects[S].rotation_deg, r.simulated_s,
+      r.wall_s);
   ASSERT_TRUE(r.executed) << r.why;
   EXPECT_TRUE(r.safe_strategy);
   EXPECT_EQ(r.secured_object, S);
@@ -94,9 +95,10 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   EXPECT_EQ(*r.securing, Hand::kLeft);  // targets lie right of the base
   EXPECT_EQ(r.acting, Hand::kRight);
   EXPECT_TRUE(r.action_succeeded) << r.why;
-  EXPECT_NEAR(r.F_max_N, 0.3, 1e-12);
-  EXPECT_NEAR(r.peak_filtered_force_N, 1.5 * r.peak_filtered_force_units, 1e-12);
-  EXPECT_EQ(r.fall_detected, c.counterweight) << "peak " << r.peak_filtered_force_N << " N";
+  EXPECT_NEAR(r.sensor.F_max_N, 0.3, 1e-12);
+  EXPECT_NEAR(r.sensor.peak_filtered_force_N, 1.5 * r.sensor.peak_filtered_force_units, 1e-12);
+  EXPECT_EQ(r.sensor.fall_detected, c.counterweight)
+      << "peak " << r.sensor.peak_filtered_force_N << " N";
   const std::string hand = HandNodeName(Hand::kLeft);
   const std::vector<std::string>& touches = r.objects[S].touches;
   if (c.counterweight) {
@@ -106,7 +108,7 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
     EXPECT_LT(r.objects[S].displacement_m, 0.01);
     EXPECT_TRUE(Has(touches, hand));
     EXPECT_FALSE(Has(touches, "table"));
-    EXPECT_GT(r.peak_filtered_force_N, r.F_max_N);
+    EXPECT_GT(r.sensor.peak_filtered_force_N, r.sensor.F_max_N);
     EXPECT_TRUE(r.graph_new.HasEdge(r.graph_new.IndexOf(hand), S));
     EXPECT_TRUE(r.graph_corrected.HasEdge(T, S));
   } else {
@@ -114,7 +116,7 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
     EXPECT_FALSE(r.objects[S].moved);
     EXPECT_FALSE(r.graph_corrected.HasEdge(T, S));
     EXPECT_EQ(r.graph_new, graph);
-    EXPECT_LT(r.peak_filtered_force_N, r.F_max_N);
+    EXPECT_LT(r.sensor.peak_filtered_force_N, r.sensor.F_max_N);
   }
 }
 
@@ -144,7 +146,7 @@ TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
   const ManipulationResult r =
       Manipulate(truth, Estimate(truth), task, ManipulationMode::kSafe, options, &seen);
   ASSERT_TRUE(r.executed) << r.why;
-  EXPECT_NEAR(r.S_weight_N, 2 * truth.objects[A].mass_kg * 9.81, 1e-9);
+  EXPECT_NEAR(r.sensor.S_weight_N, 2 * truth.objects[A].mass_kg * 9.81, 1e-9);
   const std::vector<double> yaws = {
       0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966, -1.5707963267948966};
   auto nearest_mm = [&](const Scene& scene) {
@@ -259,7 +261,7 @@ TEST(SafeManipulation, RefusedActionIsNotExecuted) {
   EXPECT_FALSE(r.executed);
   EXPECT_NE(r.why.find("refused"), std::string::npos) << r.why;
   EXPECT_EQ(r.simulated_s, 0);
-  EXPECT_TRUE(r.trace.empty());
+  EXPECT_TRUE(r.sensor.trace.empty());
 }
 
 TEST(SafeManipulation, BadTasksThrowNamingTheValue) {

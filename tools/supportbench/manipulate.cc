@@ -225,24 +225,26 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   for (int o : r.not_secured) not_secured.push_back(scene.objects[o].id);
   j["not_secured"] = not_secured;
   j["secure_pose"] = r.secure_how.empty() ? nlohmann::json() : nlohmann::json(r.secure_how);
-  const bool sensed = r.securing && !r.trace.empty();
-  j["peak_filtered_force_units"] = sensed ? Number(r.peak_filtered_force_units) : nlohmann::json();
-  j["peak_filtered_force_N"] = sensed ? Number(r.peak_filtered_force_N) : nlohmann::json();
+  const bool sensed = r.securing && !r.sensor.trace.empty();
+  j["peak_filtered_force_units"] =
+      sensed ? Number(r.sensor.peak_filtered_force_units) : nlohmann::json();
+  j["peak_filtered_force_N"] = sensed ? Number(r.sensor.peak_filtered_force_N) : nlohmann::json();
   j["F_max_units"] = flags.options.filter.F_max_units;
-  j["F_max_N"] = r.F_max_N;
-  j["S_weight_N"] = sensed ? Number(r.S_weight_N) : nlohmann::json();
-  j["peak_load_change_N"] = sensed ? Number(r.peak_load_change_N) : nlohmann::json();
-  j["peak_load_fraction"] = sensed ? Number(r.peak_load_fraction) : nlohmann::json();
-  j["peak_load_down_N"] = sensed ? Number(r.peak_load_down_N) : nlohmann::json();
-  j["peak_load_down_fraction"] = sensed ? Number(r.peak_load_down_fraction) : nlohmann::json();
-  j["peak_load_support_N"] = sensed ? Number(r.peak_load_support_N) : nlohmann::json();
+  j["F_max_N"] = r.sensor.F_max_N;
+  j["S_weight_N"] = sensed ? Number(r.sensor.S_weight_N) : nlohmann::json();
+  j["peak_load_change_N"] = sensed ? Number(r.sensor.peak_load_change_N) : nlohmann::json();
+  j["peak_load_fraction"] = sensed ? Number(r.sensor.peak_load_fraction) : nlohmann::json();
+  j["peak_load_down_N"] = sensed ? Number(r.sensor.peak_load_down_N) : nlohmann::json();
+  j["peak_load_down_fraction"] =
+      sensed ? Number(r.sensor.peak_load_down_fraction) : nlohmann::json();
+  j["peak_load_support_N"] = sensed ? Number(r.sensor.peak_load_support_N) : nlohmann::json();
   j["peak_load_support_fraction"] =
-      sensed ? Number(r.peak_load_support_fraction) : nlohmann::json();
-  j["peak_load_off_push_N"] = sensed ? Number(r.peak_load_off_push_N) : nlohmann::json();
+      sensed ? Number(r.sensor.peak_load_support_fraction) : nlohmann::json();
+  j["peak_load_off_push_N"] = sensed ? Number(r.sensor.peak_load_off_push_N) : nlohmann::json();
   j["peak_load_off_push_fraction"] =
-      sensed ? Number(r.peak_load_off_push_fraction) : nlohmann::json();
-  j["end_load_change_N"] = sensed ? Number(r.end_load_change_N) : nlohmann::json();
-  j["end_load_fraction"] = sensed ? Number(r.end_load_fraction) : nlohmann::json();
+      sensed ? Number(r.sensor.peak_load_off_push_fraction) : nlohmann::json();
+  j["end_load_change_N"] = sensed ? Number(r.sensor.end_load_change_N) : nlohmann::json();
+  j["end_load_fraction"] = sensed ? Number(r.sensor.end_load_fraction) : nlohmann::json();
   const bool gripped = r.securing && r.executed;
   j["grasp_slip_m"] = gripped ? Number(r.grasp_slip_m) : nlohmann::json();
   j["grasp_slip_rad"] = gripped ? Number(r.grasp_slip_rad) : nlohmann::json();
@@ -253,8 +255,9 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   j["grasp_meet_distance_m"] = gripped ? Number(r.grasp_meet_distance_m) : nlohmann::json();
   j["secured_held"] = r.secured_held;
   j["load_fraction_threshold"] = flags.options.load_fraction_threshold;
-  j["fall_detected"] = r.fall_detected;
-  j["detection_time_s"] = r.detection_time_s >= 0 ? Number(r.detection_time_s) : nlohmann::json();
+  j["fall_detected"] = r.sensor.fall_detected;
+  j["detection_time_s"] =
+      r.sensor.detection_time_s >= 0 ? Number(r.sensor.detection_time_s) : nlohmann::json();
   j["action_start_s"] = r.action_start_s;
 }
 
@@ -287,8 +290,8 @@ std::vector<std::string> WriteTraces(const std::string& out_dir, const Scene& sc
                                      const ManipulationResult& r) {
   const std::string csv = out_dir + "/force_trace.csv";
   const std::string svg = out_dir + "/force_trace.svg";
-  WriteFileAtomic(csv, ForceTraceCsv(r.trace));
-  WriteFileAtomic(svg, ForceTraceSvg(r.trace, flags.options.filter.F_max_units,
+  WriteFileAtomic(csv, ForceTraceCsv(r.sensor.trace));
+  WriteFileAtomic(svg, ForceTraceSvg(r.sensor.trace, flags.options.filter.F_max_units,
                                      flags.options.sensor.scale_N_per_unit, r.action_start_s,
                                      scene.name + ": " + ActionTypeName(flags.action) + " " +
                                          scene.objects[task.target].id + ", securing hand " +
