@@ -415,25 +415,34 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
   return out;
 }
 
+namespace {
+
+// Component-wise median of samples[k].*force over k in [begin, end); `values` is scratch.
+Eigen::Vector3d MedianForce(const std::vector<WristSample>& samples,
+                            Eigen::Vector3d WristSample::*force, std::size_t begin, std::size_t end,
+                            std::vector<double>* values) {
+  Eigen::Vector3d m;
+  for (int a = 0; a < 3; ++a) {
+    values->clear();
+    for (std::size_t k = begin; k < end; ++k) values->push_back((samples[k].*force)[a]);
+    m[a] = Median(*values);
+  }
+  return m;
+}
+
+}  // namespace
+
 double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
   if (start == 0 || start >= samples.size()) return 0.0;
-  // Component-wise median of samples [begin, end).
-  auto median = [&](std::size_t begin, std::size_t end) {
-    Eigen::Vector3d m;
-    std::vector<double> values;
-    for (int a = 0; a < 3; ++a) {
-      values.clear();
-      for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_S_N[a]);
-      m[a] = Median(values);
-    }
-    return m;
-  };
+  std::vector<double> values;
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
-  const Eigen::Vector3d base = median(start > w_u ? start - w_u : 0, start);
+  const Eigen::Vector3d base =
+      MedianForce(samples, &WristSample::force_S_N, start > w_u ? start - w_u : 0, start, &values);
   double peak = 0;
   for (std::size_t k = start; k < samples.size(); ++k) {
     const std::size_t begin = k + 1 > v_u ? k + 1 - v_u : 0;
-    peak = std::max(peak, (median(begin, k + 1) - base).norm());
+    peak = std::max(
+        peak, (MedianForce(samples, &WristSample::force_S_N, begin, k + 1, &values) - base).norm());
   }
   return peak;
 }
@@ -441,19 +450,13 @@ double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t sta
 double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
   if (start == 0 || start >= samples.size()) return 0.0;
   std::vector<double> values;
-  auto median = [&](std::size_t begin, std::size_t end) {
-    Eigen::Vector3d m;
-    for (int a = 0; a < 3; ++a) {
-      values.clear();
-      for (std::size_t k = begin; k < end; ++k) values.push_back(samples[k].force_S_N[a]);
-      m[a] = Median(values);
-    }
-    return m;
-  };
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
   const std::size_t n = samples.size();
   const std::size_t begin = std::max(start, n > v_u ? n - v_u : 0);
-  return (median(begin, n) - median(start > w_u ? start - w_u : 0, start)).norm();
+  const Eigen::Vector3d end = MedianForce(samples, &WristSample::force_S_N, begin, n, &values);
+  return (end - MedianForce(samples, &WristSample::force_S_N, start > w_u ? start - w_u : 0, start,
+                            &values))
+      .norm();
 }
 
 namespace {
@@ -486,22 +489,6 @@ double PeakLoadRiseDown_N(const std::vector<WristSample>& samples, std::size_t s
   return PeakMedianRise(samples, start, v, w, [](const WristSample& s) { return s.force_down_N; });
 }
 
-namespace {
-
-// Component-wise median of force_W_N over samples [begin, end).
-Eigen::Vector3d MedianForce_W(const std::vector<WristSample>& samples, std::size_t begin,
-                              std::size_t end, std::vector<double>* values) {
-  Eigen::Vector3d m;
-  for (int a = 0; a < 3; ++a) {
-    values->clear();
-    for (std::size_t k = begin; k < end; ++k) values->push_back(samples[k].force_W_N[a]);
-    m[a] = Median(*values);
-  }
-  return m;
-}
-
-}  // namespace
-
 double PeakLoadAlong_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
                        const Eigen::Vector3d& u_W) {
   if (u_W.isZero()) return 0.0;
@@ -515,11 +502,12 @@ double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t st
   std::vector<double> values;
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
   const Eigen::Vector3d base =
-      MedianForce_W(samples, start > w_u ? start - w_u : 0, start, &values);
+      MedianForce(samples, &WristSample::force_W_N, start > w_u ? start - w_u : 0, start, &values);
   double peak = 0;
   for (std::size_t k = start; k < samples.size(); ++k) {
-    Eigen::Vector3d dF =
-        MedianForce_W(samples, k + 1 > v_u ? k + 1 - v_u : 0, k + 1, &values) - base;
+    Eigen::Vector3d dF = MedianForce(samples, &WristSample::force_W_N,
+                                     k + 1 > v_u ? k + 1 - v_u : 0, k + 1, &values) -
+                         base;
     dF -= std::max(0.0, dF.dot(d_W)) * d_W;
     peak = std::max(peak, dF.norm());
   }
