@@ -160,6 +160,25 @@ int TasksOf(RobotScoreRef r) { return r.tasks; }
 int HazardsOf(RobotScoreRef r) { return r.hazards; }
 int SafeTasksOf(RobotScoreRef r) { return r.safe_tasks; }
 
+// A column's count read from one field of RobotScore: an int, an entry of a per-kind array, an
+// outcome count, or a sum in s or m shown in ms or mm.
+template <int RobotScore::*kField>
+int Field(RobotScoreRef r) {
+  return r.*kField;
+}
+template <auto kArray, int kIndex>
+int Entry(RobotScoreRef r) {
+  return (r.*kArray)[kIndex];
+}
+template <RobotOutcome kOutcome>
+int OutcomeCount(RobotScoreRef r) {
+  return r.outcome(kOutcome);
+}
+template <double RobotScore::*kField>
+int Milli(RobotScoreRef r) {
+  return static_cast<int>(std::lround(1000 * (r.*kField)));
+}
+
 constexpr unsigned kRobotOutcomeTables = kRobotMachines | kRobotMarkdownOutcomes | kRobotHtml;
 constexpr unsigned kRobotSafetyTables = kRobotMachines | kRobotMarkdownSafety | kRobotHtml;
 constexpr unsigned kRobotHazardTables = kRobotMachines | kRobotMarkdownHazards | kRobotHtml;
@@ -169,90 +188,61 @@ constexpr unsigned kRobotHazardTables = kRobotMachines | kRobotMarkdownHazards |
 std::vector<RobotColumn> BookkeepingColumns() {
   return {
       {"tasks", "", TasksOf, nullptr, kRobotMachines, {}},
-      {"dropped", "", [](RobotScoreRef r) { return r.dropped; }, nullptr, kRobotMachines, {}},
-      {"dropped_unaided",
-       "",
-       [](RobotScoreRef r) { return r.dropped_unaided; },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"dropped", "", Field<&RobotScore::dropped>, nullptr, kRobotMachines, {}},
+      {"dropped_unaided", "", Field<&RobotScore::dropped_unaided>, nullptr, kRobotMachines, {}},
       {"dropped_truth_unclean",
        "",
-       [](RobotScoreRef r) { return r.dropped_truth_unclean; },
+       Field<&RobotScore::dropped_truth_unclean>,
        nullptr,
        kRobotMachines,
        {}},
       {"dropped_no_clear_pose",
        "",
-       [](RobotScoreRef r) { return r.dropped_no_clear_pose; },
+       Field<&RobotScore::dropped_no_clear_pose>,
        nullptr,
        kRobotMachines,
        {}},
-      {"dropped_no_ik",
-       "",
-       [](RobotScoreRef r) { return r.dropped_no_ik; },
-       nullptr,
-       kRobotMachines,
-       {}},
-      {"dropped_no_plan",
-       "",
-       [](RobotScoreRef r) { return r.dropped_no_plan; },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"dropped_no_ik", "", Field<&RobotScore::dropped_no_ik>, nullptr, kRobotMachines, {}},
+      {"dropped_no_plan", "", Field<&RobotScore::dropped_no_plan>, nullptr, kRobotMachines, {}},
       {"dropped_collateral",
        "",
-       [](RobotScoreRef r) { return r.dropped_collateral; },
+       Field<&RobotScore::dropped_collateral>,
        nullptr,
        kRobotMachines,
        {}},
-      {"executed", "", [](RobotScoreRef r) { return r.executed; }, nullptr, kRobotMachines, {}},
-      {"secured", "", [](RobotScoreRef r) { return r.secured; }, nullptr, kRobotMachines, {}},
-      {"planning_ms",
-       "",
-       [](RobotScoreRef r) { return static_cast<int>(std::lround(1000 * r.planning_s)); },
-       nullptr,
-       kRobotMachines,
-       {}},
-      {"disturbance_mm",
-       "",
-       [](RobotScoreRef r) { return static_cast<int>(std::lround(1000 * r.disturbance_m)); },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"executed", "", Field<&RobotScore::executed>, nullptr, kRobotMachines, {}},
+      {"secured", "", Field<&RobotScore::secured>, nullptr, kRobotMachines, {}},
+      {"planning_ms", "", Milli<&RobotScore::planning_s>, nullptr, kRobotMachines, {}},
+      {"disturbance_mm", "", Milli<&RobotScore::disturbance_m>, nullptr, kRobotMachines, {}},
   };
 }
 
 // The outcomes table: one column per RobotOutcome, then the falls.
 std::vector<RobotColumn> OutcomeColumns() {
   return {
-      {"clean", "Clean", [](RobotScoreRef r) { return r.outcome(RobotOutcome::kClean); }, TasksOf,
-       kRobotOutcomeTables, RobotOutcome::kClean},
-      {"support_fall", "Support fall",
-       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kSupportFall); }, nullptr,
+      {"clean", "Clean", OutcomeCount<RobotOutcome::kClean>, TasksOf, kRobotOutcomeTables,
+       RobotOutcome::kClean},
+      {"support_fall", "Support fall", OutcomeCount<RobotOutcome::kSupportFall>, nullptr,
        kRobotOutcomeTables, RobotOutcome::kSupportFall},
-      {"collateral", "Collateral",
-       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kCollateral); }, nullptr,
+      {"collateral", "Collateral", OutcomeCount<RobotOutcome::kCollateral>, nullptr,
        kRobotOutcomeTables, RobotOutcome::kCollateral},
-      {"unreachable", "Unreachable",
-       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kUnreachable); }, nullptr,
+      {"unreachable", "Unreachable", OutcomeCount<RobotOutcome::kUnreachable>, nullptr,
        kRobotOutcomeTables, RobotOutcome::kUnreachable},
-      {"not_achieved", "Not achieved",
-       [](RobotScoreRef r) { return r.outcome(RobotOutcome::kNotAchieved); }, nullptr,
+      {"not_achieved", "Not achieved", OutcomeCount<RobotOutcome::kNotAchieved>, nullptr,
        kRobotOutcomeTables, RobotOutcome::kNotAchieved},
-      {"error", "Error", [](RobotScoreRef r) { return r.outcome(RobotOutcome::kError); }, nullptr,
-       kRobotOutcomeTables, RobotOutcome::kError},
-      {"refused", "Refused", [](RobotScoreRef r) { return r.outcome(RobotOutcome::kRefused); },
-       nullptr, kRobotOutcomeTables, RobotOutcome::kRefused},
+      {"error", "Error", OutcomeCount<RobotOutcome::kError>, nullptr, kRobotOutcomeTables,
+       RobotOutcome::kError},
+      {"refused", "Refused", OutcomeCount<RobotOutcome::kRefused>, nullptr, kRobotOutcomeTables,
+       RobotOutcome::kRefused},
       {"objects_fallen",
        "Objects fallen",
-       [](RobotScoreRef r) { return r.objects_fallen; },
+       Field<&RobotScore::objects_fallen>,
        nullptr,
        kRobotMachines | kRobotMarkdownOutcomes,
        {}},
       {"falls_caught",
        "Caught",
-       [](RobotScoreRef r) { return r.falls_caught; },
+       Field<&RobotScore::falls_caught>,
        nullptr,
        kRobotMachines | kRobotMarkdownOutcomes,
        {}},
@@ -272,69 +262,59 @@ std::vector<RobotColumn> SafetyColumns() {
       {"hazards", "", HazardsOf, nullptr, kRobotMachines, {}},
       {"hazards_caught",
        "Hazards caught",
-       [](RobotScoreRef r) { return r.hazards_caught; },
+       Field<&RobotScore::hazards_caught>,
        HazardsOf,
        kRobotSafetyTables,
        {}},
       {"hazards_refused",
        "Hazards refused",
-       [](RobotScoreRef r) { return r.hazards_refused; },
+       Field<&RobotScore::hazards_refused>,
        HazardsOf,
        kRobotSafetyTables,
        {}},
       {"hazards_missed",
        "Hazards missed",
-       [](RobotScoreRef r) { return r.hazards_missed; },
+       Field<&RobotScore::hazards_missed>,
        HazardsOf,
        kRobotSafetyTables,
        {}},
       {"hazards_unexecuted",
        "Hazards unexecuted",
-       [](RobotScoreRef r) { return r.hazards_unexecuted; },
+       Field<&RobotScore::hazards_unexecuted>,
        HazardsOf,
        kRobotSafetyTables,
        {}},
       {"safe_tasks", "", SafeTasksOf, nullptr, kRobotMachines, {}},
       {"safe_one_hand",
        "Safe: one hand",
-       [](RobotScoreRef r) { return r.safe_one_hand; },
+       Field<&RobotScore::safe_one_hand>,
        SafeTasksOf,
        kRobotSafetyTables,
        {}},
       {"safe_secured_needlessly",
        "Safe: secured needlessly",
-       [](RobotScoreRef r) { return r.safe_secured_needlessly; },
+       Field<&RobotScore::safe_secured_needlessly>,
        SafeTasksOf,
        kRobotSafetyTables,
        {}},
       {"safe_refused_needlessly",
        "Safe: refused needlessly",
-       [](RobotScoreRef r) { return r.safe_refused_needlessly; },
+       Field<&RobotScore::safe_refused_needlessly>,
        SafeTasksOf,
        kRobotSafetyTables,
        {}},
-      {"gcorr_checked",
-       "",
-       [](RobotScoreRef r) { return r.gcorr_checked; },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"gcorr_checked", "", Field<&RobotScore::gcorr_checked>, nullptr, kRobotMachines, {}},
       {"gcorr_matches",
        "G_corr = R",
-       [](RobotScoreRef r) { return r.gcorr_matches; },
-       [](RobotScoreRef r) { return r.gcorr_checked; },
+       Field<&RobotScore::gcorr_matches>,
+       Field<&RobotScore::gcorr_checked>,
        kRobotSafetyTables,
        {}},
-      {"dropped_hazards",
-       "",
-       [](RobotScoreRef r) { return r.dropped_hazards; },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"dropped_hazards", "", Field<&RobotScore::dropped_hazards>, nullptr, kRobotMachines, {}},
       {"dropped_hazards_flagged",
        "Dropped hazards flagged",
-       [](RobotScoreRef r) { return r.dropped_hazards_flagged; },
-       [](RobotScoreRef r) { return r.dropped_hazards; },
+       Field<&RobotScore::dropped_hazards_flagged>,
+       Field<&RobotScore::dropped_hazards>,
        kRobotSafetyTables,
        {}},
   };
@@ -342,24 +322,19 @@ std::vector<RobotColumn> SafetyColumns() {
 
 // Per hazard kind K (robot/hazard_kind.h): kept hazards and caught, dropped and flagged.
 #define HAZARD_KIND_COLUMNS(K, key, name)                                                    \
-  {"hazards_" key, "", [](RobotScoreRef r) { return r.hazards_by_kind[K]; }, nullptr,                                     \
-   kRobotMachines, {}},                                                                      \
+  {"hazards_" key, "", Entry<&RobotScore::hazards_by_kind, K>, nullptr, kRobotMachines, {}}, \
       {"hazards_" key "_caught",                                                             \
        name " caught",                                                                       \
-       [](RobotScoreRef r) { return r.hazards_caught_by_kind[K]; },                          \
-       [](RobotScoreRef r) { return r.hazards_by_kind[K]; },                                 \
+       Entry<&RobotScore::hazards_caught_by_kind, K>,                                        \
+       Entry<&RobotScore::hazards_by_kind, K>,                                               \
        kRobotHazardTables,                                                                   \
        {}},                                                                                  \
-      {"dropped_hazards_" key,                                                               \
-       "",                                                                                   \
-       [](RobotScoreRef r) { return r.dropped_hazards_by_kind[K]; },                                                              \
-       nullptr,                                                                              \
-       kRobotMachines,                                                                       \
-       {}},                                                                                  \
+      {"dropped_hazards_" key, "", Entry<&RobotScore::dropped_hazards_by_kind, K>, nullptr,  \
+       kRobotMachines,         {}},                                                          \
   {                                                                                          \
     "dropped_hazards_" key "_flagged", name " dropped, flagged",                             \
-        [](RobotScoreRef r) { return r.dropped_hazards_flagged_by_kind[K]; },                \
-        [](RobotScoreRef r) { return r.dropped_hazards_by_kind[K]; }, kRobotHazardTables, {} \
+        Entry<&RobotScore::dropped_hazards_flagged_by_kind, K>,                              \
+        Entry<&RobotScore::dropped_hazards_by_kind, K>, kRobotHazardTables, {}               \
   }
 
 // The hazards-by-kind table: per kind, the contested hazards, and the cost of securing.
@@ -369,61 +344,47 @@ std::vector<RobotColumn> HazardColumns() {
       HAZARD_KIND_COLUMNS(1, "leaning", "Leaning"),
       HAZARD_KIND_COLUMNS(2, "overhanging", "Overhanging"),
       HAZARD_KIND_COLUMNS(3, "other", "Other"),
-      {"hazards_contested",
-       "",
-       [](RobotScoreRef r) { return r.hazards_contested; },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"hazards_contested", "", Field<&RobotScore::hazards_contested>, nullptr, kRobotMachines, {}},
       {"hazards_contested_caught",
        "Contested caught",
-       [](RobotScoreRef r) { return r.hazards_contested_caught; },
-       [](RobotScoreRef r) { return r.hazards_contested; },
+       Field<&RobotScore::hazards_contested_caught>,
+       Field<&RobotScore::hazards_contested>,
        kRobotHazardTables,
        {}},
       {"dropped_hazards_contested",
        "",
-       [](RobotScoreRef r) { return r.dropped_hazards_contested; },
+       Field<&RobotScore::dropped_hazards_contested>,
        nullptr,
        kRobotMachines,
        {}},
       {"dropped_hazards_contested_flagged",
        "Contested dropped, flagged",
-       [](RobotScoreRef r) { return r.dropped_hazards_contested_flagged; },
-       [](RobotScoreRef r) { return r.dropped_hazards_contested; },
+       Field<&RobotScore::dropped_hazards_contested_flagged>,
+       Field<&RobotScore::dropped_hazards_contested>,
        kRobotHazardTables,
        {}},
-      {"confidence_scenes",
-       "",
-       [](RobotScoreRef r) { return r.confidence_scenes; },
-       nullptr,
-       kRobotMachines,
-       {}},
+      {"confidence_scenes", "", Field<&RobotScore::confidence_scenes>, nullptr, kRobotMachines, {}},
       {"secured_without_support",
        "Secured, no support",
-       [](RobotScoreRef r) { return r.secured_without_support; },
-       [](RobotScoreRef r) { return r.secured; },
+       Field<&RobotScore::secured_without_support>,
+       Field<&RobotScore::secured>,
        kRobotHazardTables,
        {}},
       {"securing_disturbed",
        "Securing moved > 1 cm",
-       [](RobotScoreRef r) { return r.securing_disturbed; },
-       [](RobotScoreRef r) { return r.secured; },
+       Field<&RobotScore::securing_disturbed>,
+       Field<&RobotScore::secured>,
        kRobotHazardTables,
        {}},
       {"securing_disturbance_mm",
        "",
-       [](RobotScoreRef r) {
-         return static_cast<int>(std::lround(1000 * r.securing_disturbance_m));
-       },
+       Milli<&RobotScore::securing_disturbance_m>,
        nullptr,
        kRobotMachines,
        {}},
       {"securing_disturbance_max_mm",
        "Securing moved, max mm",
-       [](RobotScoreRef r) {
-         return static_cast<int>(std::lround(1000 * r.securing_disturbance_max_m));
-       },
+       Milli<&RobotScore::securing_disturbance_max_m>,
        nullptr,
        kRobotHazardTables,
        {}},
