@@ -218,8 +218,12 @@ std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const Scene& 
                                const ManipulationOptions& options, ManipulationResult* r) {
   RobotCollisionModel collision(run.kin());
   collision.SetObstacles(scene);
-  PlanStageResult planned = PlanManipulation(run.kin(), collision, scene, task, S,
-                                             RidesOn(scene, graph, task.target), options, &seen);
+  // A held S stays where the securing hand holds it: it does not ride on T, so neither T's
+  // push nor the acting arm may pass through it.
+  std::vector<int> rides = RidesOn(scene, graph, task.target);
+  rides.erase(std::remove(rides.begin(), rides.end(), S), rides.end());
+  PlanStageResult planned =
+      PlanManipulation(run.kin(), collision, scene, task, S, rides, options, &seen);
   r->planning_s = planned.planning_s;
   r->candidates_tried = planned.candidates_tried;
   r->plan_attempts = planned.attempts;

@@ -250,6 +250,48 @@ TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
   EXPECT_FALSE(ActingPathClear(scene, task));
 }
 
+// A held S does not ride on T: with S secured, a push that would sweep T into S is refused
+// before any arm moves (the securing hand would take the push, not S's load); run one-handed,
+// the same push carries S along as the graph says it rides on T.
+TEST(SafeManipulation, PushIntoTheHeldObjectIsRefused) {
+  Scene scene;
+  Object table;
+  table.id = "table";
+  table.is_static = true;
+  table.shape = Box{Eigen::Vector3d(1.0, 1.0, 0.04)};
+  table.position_WB = Eigen::Vector3d(0, 0, -0.02);
+  scene.objects.push_back(table);
+  for (const auto& [id, x] : {std::make_pair("T", -0.1), std::make_pair("S", -0.1 + 0.0605)}) {
+    Object o;
+    o.id = id;
+    o.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
+    o.position_WB = Eigen::Vector3d(x, 0.1, 0.03);
+    o.mass_kg = 0.2;
+    scene.objects.push_back(o);
+  }
+  const int T = scene.IndexOf("T"), S = scene.IndexOf("S");
+  SupportGraph graph({"table", "T", "S"});
+  graph.AddEdge(0, T, EdgeKind::kCertain);
+  graph.AddEdge(0, S, EdgeKind::kCertain);
+  graph.AddEdge(T, S, EdgeKind::kUncertain);  // S would move with T
+  ManipulationTask task;
+  task.action = ActionType::kPush;
+  task.target = T;
+  task.from = 0;
+  task.direction_W = Eigen::Vector3d::UnitX();
+  task.secure = S;
+  const ManipulationResult held = Manipulate(scene, graph, task, ManipulationMode::kSafe);
+  EXPECT_FALSE(held.feasible);
+  EXPECT_FALSE(held.executed);
+  EXPECT_NE(held.why.find("pushed, T would hit S"), std::string::npos) << held.why;
+  const ManipulationResult one_hand = Manipulate(scene, graph, task, ManipulationMode::kNaive);
+  EXPECT_EQ(one_hand.why.find("would hit"), std::string::npos) << one_hand.why;
+  // Pushed away from S, the held S is no obstacle.
+  task.direction_W = -Eigen::Vector3d::UnitX();
+  const ManipulationResult away = Manipulate(scene, graph, task, ManipulationMode::kSafe);
+  EXPECT_EQ(away.why.find("would hit"), std::string::npos) << away.why;
+}
+
 TEST(SafeManipulation, RefusedActionIsNotExecuted) {
   // B does not rest on the table: lift(B, table) fails SUPP(table, B); nothing is simulated.
   const Scene scene = Bundled("vl_shifted");
