@@ -19,6 +19,7 @@
 #include "bench/scoring.h"
 #include "core/extractor.h"
 #include "core/format.h"
+#include "robot/push_direction.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -480,33 +481,35 @@ struct RobotSceneRunner {
       for (int i : ids) out.push_back(Lift(i, kind));
       return out;
     };
-    static const char* kDirNames[] = {"+x", "-x", "+y", "-y"};
-    static const Eigen::Vector3d kDirs[] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
-                                            Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
     std::vector<RobotTask> pushes;
+    const SupportGraph closure = st.gt.Closure();
     for (int i : targets.push) {
-      // The first of the four directions, from a seeded one on, with a clear approach path.
+      // The first direction with a clear acting path, in PushDirectionsFrom's order from a
+      // seeded axis on: the four axes, then the twelve directions between them (16 in all,
+      // 22.5 degrees apart); the seeded axis when none is clear.
       const int d0 = static_cast<int>(rng() % 4);
       RobotTask t;
       t.kind = "push";
       t.task.action = ActionType::kPush;
       t.task.target = i;
       t.task.from = From(i);
-      // What the push carries along: R(T), objects that fall or move with T.
+      // What the push carries along, as the Plan stage reads it from the graph Manipulate is
+      // given (the direct ground truth): what T supports, directly or through others.
       std::vector<int> rides;
-      for (int j = 0; j < static_cast<int>(s.objects.size()); ++j) {
-        if (st.removal.HasEdge(i, j)) rides.push_back(j);
+      for (int j : closure.Successors(i)) {
+        if (!s.objects[j].is_static) rides.push_back(j);
       }
-      int d = d0;
-      for (int k = 0; k < 4; ++k) {
-        t.task.direction_W = kDirs[(d0 + k) % 4];
+      const std::vector<PushDirection> directions = PushDirectionsFrom(d0);
+      const PushDirection* chosen = &directions.front();
+      for (const PushDirection& d : directions) {
+        t.task.direction_W = d.d_W;
         if (ActingPathClear(s, t.task, cache.options_.manipulation, rides)) {
-          d = (d0 + k) % 4;
+          chosen = &d;
           break;
         }
       }
-      t.task.direction_W = kDirs[d];
-      t.key = "push:" + s.objects[i].id + ":" + s.objects[t.task.from].id + ":" + kDirNames[d];
+      t.task.direction_W = chosen->d_W;
+      t.key = "push:" + s.objects[i].id + ":" + s.objects[t.task.from].id + ":" + chosen->name;
       pushes.push_back(t);
     }
     const RobotTaskOptions& o = cache.options_;

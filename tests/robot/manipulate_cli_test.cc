@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +52,19 @@ TEST_F(ManipulateCli, BadFlagsExitTwo) {
       RunCli("manipulate /nonexistent.json --action lift --target B", "manip_nofile").exit_code, 2);
 }
 
+// --direction takes a push key's direction name as well as X,Y,Z: az45 is the diagonal.
+TEST_F(ManipulateCli, DirectionNameIsTheKeysDirection) {
+  const auto r =
+      RunCli("manipulate " + kScenes +
+                 "vl_shifted.json --action push --target B --mode naive --direction az45",
+             "manip_direction_name");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json d = nlohmann::json::parse(r.out).at("direction");
+  EXPECT_NEAR(d[0].get<double>(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(d[1].get<double>(), std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(d[2].get<double>(), 0.0);
+}
+
 // A robot description without collision shapes is bad input (issue 25): exit 2 naming the file.
 TEST_F(ManipulateCli, RobotWithoutCollisionShapesExitsTwoNamingTheFile) {
   std::string urdf = testing::Slurp(DefaultRobotUrdfPath());
@@ -84,6 +98,10 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
   const std::pair<std::string, std::string> cases[] = {
       {"--action lift --target table", "--target 'table'"},
       {"--action push --target B --direction 0,0,0", "--direction '0,0,0'"},
+      // Direction names as the robot table's push keys spell them (robot/push_direction.h).
+      {"--action push --target B --direction az360", "--direction 'az360'"},
+      {"--action push --target B --direction north", "--direction 'north'"},
+      {"--action push --target B --direction az-45", "--direction 'az-45'"},
       {"--action lift --target B --strategy a10N --mode safe", "--mode 'safe'"},
       {"--action lift --target B --secure A", "--secure needs --mode safe"},
       {"--action lift --target B --mode safe --secure Nope", "--secure 'Nope'"},

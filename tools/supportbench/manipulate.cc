@@ -10,6 +10,7 @@
 
 #include "core/extractor.h"
 #include "robot/force_trace.h"
+#include "robot/push_direction.h"
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
 #include "tools/supportbench/commands.h"
@@ -39,6 +40,20 @@ struct ManipulateArgs {
 // overflow (1e300,1e300,0 did).
 constexpr NumberRange<double> kDirectionComponentRange{-1e6, 1e6};
 
+// --direction: X,Y,Z, or a direction name as the robot table's push keys spell it (+x, -x,
+// +y, -y, az<degrees>; robot/push_direction.h).
+Eigen::Vector3d PushDirectionFlag(const std::string& text) {
+  if (text.find(',') != std::string::npos) {
+    return ParseVectorFlag("--direction", text, kDirectionComponentRange);
+  }
+  try {
+    return ParsePushDirection(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--direction " + QuotedValue(text) +
+                     ": expected X,Y,Z (three numbers) or a direction name; " + e.what());
+  }
+}
+
 // A graph as the JSON object of the graph file format.
 nlohmann::json GraphJson(const SupportGraph& graph, const std::string& strategy) {
   GraphDocument doc;
@@ -66,7 +81,9 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
   sub.add_option("--target", args->target, "Id of the object to lift or push")->required();
   sub.add_option("--from", args->from,
                  "Id of the object the target rests on (default: its supporter in the graph)");
-  sub.add_option("--direction", args->direction, "Push direction X,Y,Z (horizontal part used)")
+  sub.add_option("--direction", args->direction,
+                 "Push direction X,Y,Z (horizontal part used), or a name as in the robot "
+                 "table's push keys: +x, -x, +y, -y, az<degrees> (e.g. az22.5)")
       ->capture_default_str();
   sub.add_option("--strategy", args->strategy, "Extraction strategy whose graph decides")
       ->capture_default_str();
@@ -93,7 +110,7 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
     f.action = ParseActionType(args.action);
     f.mode = ParseManipulationMode(args.mode);
     f.strategy = Strategy::Parse(args.strategy);
-    f.direction = ParseVectorFlag("--direction", args.direction, kDirectionComponentRange);
+    f.direction = PushDirectionFlag(args.direction);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
