@@ -1,5 +1,5 @@
 // robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
-// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 6, "commit",
+// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 8, "commit",
 // "scene_hash", "runs": {"TASK|DECISION" (RunKey): {outcome, message, safe, fall_detected,
 // peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s,
 // planning_s, candidates_tried, acting_candidate, unreachable_stage, plan_attempts,
@@ -22,7 +22,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 7;
+inline constexpr int kRobotRunsVersion = 8;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.

@@ -11,6 +11,7 @@
 #include "core/ud.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_planner.h"
+#include "robot/push_direction.h"
 
 namespace supportbench {
 namespace {
@@ -81,9 +82,10 @@ std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandi
 }
 
 // A candidate from its target pose: lift -> prepose above (top grasp) or out along the palm
-// normal (side grasp), raised by lift_height_m; push -> behind along d, pushed along d.
+// normal (side grasp), raised along raise_W (unit, upward) until it is lift_height_m higher;
+// push -> behind along d, pushed along d.
 ActingCandidate MakeLift(std::string name, const Eigen::Isometry3d& p_T, double prepose_m,
-                         const ManipulationOptions& options) {
+                         const Eigen::Vector3d& raise_W, const ManipulationOptions& options) {
   ActingCandidate c;
   c.name = std::move(name);
   c.p_T = p_T;
@@ -91,13 +93,16 @@ ActingCandidate MakeLift(std::string name, const Eigen::Isometry3d& p_T, double 
   // Back out along the palm normal (a top grasp's normal points down: the prepose is above).
   c.p_pre.translation() -= prepose_m * p_T.linear().col(2);
   c.p_end = p_T;
-  c.p_end.translation().z() += options.lift_height_m;
+  c.p_end.translation() += options.lift_height_m / raise_W.z() * raise_W;
   return c;
 }
 
 // Lift candidates: top grasps (centre at every yaw, then offsets within T's footprint at the
-// axis yaws) and side grasps on faces whose normal is within 20 degrees of horizontal.
+// axis yaws) and side grasps on faces whose normal is within 20 degrees of horizontal, all
+// raised along raise_W (named by `raise_name` when it is not straight up).
 std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
+                                            const Eigen::Vector3d& raise_W,
+                                            const std::string& raise_name,
                                             const ManipulationOptions& options) {
   const Object& T = scene.objects[target];
   std::vector<ActingCandidate> out;
@@ -105,8 +110,8 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
   const Polygon2 foot = ProjectToGround(T, Eigen::Vector3d(0, 0, -1), 48);
   auto top = [&](const Eigen::Vector2d& offset, double yaw, const std::string& name) {
     const Eigen::Vector3d p(T.position_WB.x() + offset.x(), T.position_WB.y() + offset.y(), z_top);
-    out.push_back(MakeLift(name, PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(yaw)),
-                           options.lift_prepose_m, options));
+    out.push_back(MakeLift(name + raise_name, PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(yaw)),
+                           options.lift_prepose_m, raise_W, options));
   };
   for (double yaw : kTopYaws) top(Eigen::Vector2d::Zero(), yaw, "top yaw " + Fixed2(yaw));
   // Offsets: a quarter of T's extent along +-x_W and +-y_W, kept where the palm centre stays
@@ -133,8 +138,9 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
     const double z = std::max(T.position_WB.z(), MinZ(T) + kHandHalfWidth_m + options.push_floor_m);
     const Eigen::Vector3d p = Eigen::Vector3d(T.position_WB.x(), T.position_WB.y(), z) +
                               (Extent(T, n) + options.grasp_clearance_m) * n;
-    out.push_back(MakeLift("side " + Fixed2(k * 45.0) + " deg", PalmFrame(p, -n, Fingers(-n, 0.0)),
-                           options.lift_prepose_m, options));
+    out.push_back(MakeLift("side " + Fixed2(k * 45.0) + " deg" + raise_name,
+                           PalmFrame(p, -n, Fingers(-n, 0.0)), options.lift_prepose_m, raise_W,
+                           options));
   }
   return out;
 }
@@ -237,6 +243,72 @@ std::vector<int> NearT(const Scene& scene, int target, double near_m) {
     if (WithinDistance(T.shape, T.X_WB(), o.shape, o.X_WB(), near_m)) out.push_back(j);
   }
   return out;
+}
+
+// A lift's raise: its unit direction (upward), the suffix it adds to candidate names (empty
+// straight up) and, when no direction is clear, the first object straight up hits.
+struct Raise {
+  Eigen::Vector3d u_W = Eigen::Vector3d::UnitZ();
+  std::string name;
+  int obstacle = -1;
+};
+
+// Tilts from vertical (degrees) of the raise directions tried after straight up, each toward
+// the azimuths 0, 45, ..., 315 degrees in turn.
+const double kRaiseTilts_deg[] = {30.0, 45.0};
+
+// The first object (scene order) that T hits raised along u_W until its centre is
+// lift_height_m higher, or -1: as the plan checks the carried T (CarriedTarget), T shrunk by
+// kTouchInset_m (resting contact is not a collision, penetration is) every 5 mm against every
+// object that does not ride on T, at zero margin for objects within approach_clearance_m of T
+// at rest (what it touches or nearly does) and at approach_clearance_m for the others.
+int RaiseObstacle(const Scene& scene, int target, const Eigen::Vector3d& u_W,
+                  const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
+  const Object& T = scene.objects[target];
+  const Shape carried = ShrunkBy(T.shape, kTouchInset_m);
+  const double length = options.lift_height_m / u_W.z();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.005)));
+  const double r_T = ShapeBoundingRadius(T.shape);
+  const std::vector<int> near = NearT(scene, target, options.approach_clearance_m);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == target || std::find(rides_on_T.begin(), rides_on_T.end(), j) != rides_on_T.end()) {
+      continue;
+    }
+    const Object& o = scene.objects[j];
+    const bool is_near = std::find(near.begin(), near.end(), j) != near.end();
+    const double margin = is_near ? 0.0 : options.approach_clearance_m;
+    if (!SpheresWithin(o, T.position_WB, r_T, length + margin)) continue;
+    for (int k = 1; k <= n; ++k) {
+      Eigen::Isometry3d X = T.X_WB();
+      X.translation() += u_W * (length * k / n);
+      if (WithinDistance(carried, X, o.shape, o.X_WB(), margin)) return j;
+    }
+  }
+  return -1;
+}
+
+// The raise of a lift: straight up when T's sweep is clear (RaiseObstacle), else the first
+// clear tilted direction (kRaiseTilts_deg), else straight up with its obstacle. The raise is
+// a free parameter of "lift T off S", as the direction is of a push: a target whose way
+// straight up is blocked by a neighbour that does not ride on it leaves at an angle.
+Raise LiftRaise(const Scene& scene, int target, const std::vector<int>& rides_on_T,
+                const ManipulationOptions& options) {
+  Raise straight;
+  straight.obstacle = RaiseObstacle(scene, target, straight.u_W, rides_on_T, options);
+  if (straight.obstacle < 0) return straight;
+  for (double tilt_deg : kRaiseTilts_deg) {
+    for (int k = 0; k < 8; ++k) {
+      const double tilt = tilt_deg * kPi / 180, azimuth = k * kPi / 4;
+      Raise r;
+      r.u_W = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth),
+                              std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
+      if (RaiseObstacle(scene, target, r.u_W, rides_on_T, options) >= 0) continue;
+      r.name = ", raised " + std::to_string(static_cast<int>(tilt_deg)) + " deg toward " +
+               PushDirectionName(k * 45.0);
+      return r;
+    }
+  }
+  return straight;
 }
 
 // The longer of the two palms' paths along joint waypoints (forward kinematics at each).
@@ -530,8 +602,11 @@ void KeyPalmPoses(const Attempt& at, std::optional<Eigen::Isometry3d> X_low[2]) 
   }
 }
 
-// T as carried by the acting hand at configuration q (a lift's raise): the objects touching T
-// may touch it; those within the clearance margin but not touching are passed closely, never hit.
+// T as carried by the acting hand at configuration q (a lift's raise), as LiftRaise chose its
+// way: T shrunk by kTouchInset_m (resting contact is not a collision, penetration is), at zero
+// margin against the objects within the clearance margin of T at rest (touching_T among them:
+// a raise that slides along a neighbour passes, one that ploughs into it does not), at the
+// query's margins against the others. Objects that ride on T are the query's ignored ones.
 AttachedObject CarriedTarget(const RobotCollisionModel& collision, const Scene& scene,
                              const ManipulationTask& task, Hand acting, const Eigen::VectorXd& q,
                              const std::vector<int>& touching_T,
@@ -539,12 +614,13 @@ AttachedObject CarriedTarget(const RobotCollisionModel& collision, const Scene& 
   const int link = collision.HandLink(acting);
   AttachedObject carried;
   carried.link = link;
-  carried.shape = scene.objects[task.target].shape;
+  carried.shape = ShrunkBy(scene.objects[task.target].shape, kTouchInset_m);
   carried.X_LO = collision.LinkPoses(q)[link].inverse() * scene.objects[task.target].X_WB();
   carried.scene_index = task.target;
-  carried.allowed_obstacles = touching_T;
-  for (int j : NearT(scene, task.target, options.approach_clearance_m)) {
-    if (std::find(touching_T.begin(), touching_T.end(), j) == touching_T.end())
+  carried.near_obstacles = NearT(scene, task.target, options.approach_clearance_m);
+  for (int j : touching_T) {
+    if (std::find(carried.near_obstacles.begin(), carried.near_obstacles.end(), j) ==
+        carried.near_obstacles.end())
       carried.near_obstacles.push_back(j);
   }
   return carried;
@@ -718,7 +794,18 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
       return done();
     }
   }
-  const std::vector<ActingCandidate> acting = ActingCandidates(scene, task, options);
+  // A lift whose target would hit an object that does not ride on it in every raise
+  // direction (LiftRaise) is refused the same way.
+  if (task.action == ActionType::kLift) {
+    if (const Raise r = LiftRaise(scene, task.target, rides_on_T, options); r.obstacle >= 0) {
+      Note(PlanFailure::kNoClearPose,
+           "lifted, " + scene.objects[task.target].id + " would hit " +
+               scene.objects[r.obstacle].id + " (straight up and at every tilt tried)",
+           &out);
+      return done();
+    }
+  }
+  const std::vector<ActingCandidate> acting = ActingCandidates(scene, task, options, rides_on_T);
   if (acting.empty()) {
     Note(PlanFailure::kNoClearPose,
          std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") + " of " +
@@ -741,10 +828,15 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
 }
 
 std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,
-                                              const ManipulationOptions& options) {
-  std::vector<ActingCandidate> all = task.action == ActionType::kLift
-                                         ? LiftCandidates(scene, task.target, options)
-                                         : PushCandidates(scene, task, options);
+                                              const ManipulationOptions& options,
+                                              const std::vector<int>& rides_on_T) {
+  std::vector<ActingCandidate> all;
+  if (task.action == ActionType::kLift) {
+    const Raise raise = LiftRaise(scene, task.target, rides_on_T, options);
+    all = LiftCandidates(scene, task.target, raise.u_W, raise.name, options);
+  } else {
+    all = PushCandidates(scene, task, options);
+  }
   std::vector<ActingCandidate> out;
   for (ActingCandidate& c : all) {
     if (auto clear = Clear(scene, task.target, std::move(c), options.approach_clearance_m)) {
@@ -779,6 +871,11 @@ int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
     }
   }
   return -1;
+}
+
+int LiftSweepObstacle(const Scene& scene, const ManipulationTask& task,
+                      const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
+  return LiftRaise(scene, task.target, rides_on_T, options).obstacle;
 }
 
 const char* PlanFailureName(PlanFailure f) {

@@ -34,15 +34,28 @@ struct ActingCandidate {
 // first), each pose's hand box kept clear of every object but T by approach_clearance_m
 // (candidates that are not are left out). Lifts: palm down on T's top at its centre and at
 // offsets within T's footprint, at several finger yaws; palm against a side face of a box or
-// a cylinder's side (a side grasp). Pushes: the palm against T's rear face at several heights
-// and lateral offsets, palm flat or fingertips first.
+// a cylinder's side (a side grasp); each raised straight up by lift_height_m or, when T's way
+// up meets an object that does not ride on T (`rides_on_T`), at the first tilt (30 or 45
+// degrees from vertical, toward one of eight azimuths) whose way is clear, T rising
+// lift_height_m either way (the candidate's name then says ", raised 30 deg toward az45").
+// Pushes: the palm against T's rear face at several heights and lateral offsets, palm flat or
+// fingertips first.
 std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,
-                                              const ManipulationOptions& options);
+                                              const ManipulationOptions& options,
+                                              const std::vector<int>& rides_on_T = {});
 
 // Whether T, pushed along the task's direction by push_distance_m, sweeps into an object that
 // does not ride on T (`rides_on_T`: objects the push carries along, e.g. R(T)) and is not what
 // T rests on. Returns the first such object's index, or -1.
 int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
+                      const std::vector<int>& rides_on_T, const ManipulationOptions& options);
+
+// Whether T, lifted, hits an object that does not ride on T (`rides_on_T`) in every raise
+// direction ActingCandidates tries (straight up, then tilted): T shrunk by 1 mm swept every
+// 5 mm, at zero margin against objects within approach_clearance_m of T at rest and at that
+// margin against the others. Returns the object straight up hits, or -1 when some raise is
+// clear.
+int LiftSweepObstacle(const Scene& scene, const ManipulationTask& task,
                       const std::vector<int>& rides_on_T, const ManipulationOptions& options);
 
 // Joint waypoints of one motion, the palm path it moves (m, the longer of the two palms) and

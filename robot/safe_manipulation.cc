@@ -194,7 +194,11 @@ bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
       PushSweepObstacle(scene, task, rides_on_T, options) >= 0) {
     return false;
   }
-  return !ActingCandidates(scene, task, options).empty();
+  if (task.action == ActionType::kLift &&
+      LiftSweepObstacle(scene, task, rides_on_T, options) >= 0) {
+    return false;
+  }
+  return !ActingCandidates(scene, task, options, rides_on_T).empty();
 }
 
 namespace {

@@ -338,8 +338,10 @@ std::vector<double> UnaidedMotionTimes(const Scene& scene, double duration_s,
 // Whether the acting hand has a candidate pose for the task (robot/motion_plan.h
 // ActingCandidates: its hand at the target pose and the prepose keeps approach_clearance_m
 // from everything but the target). Geometry only: no IK, no simulation.
-// For pushes, also that T's swept volume is free of objects that do not ride on it
-// (rides_on_T, e.g. R(T)).
+// Also that T's swept volume is free of objects that do not ride on it (rides_on_T: what T
+// supports, directly or through others, as the Plan stage reads it from its graph): along the
+// push for pushes (PushSweepObstacle), along some raise direction for lifts
+// (LiftSweepObstacle).
 bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
                      const ManipulationOptions& options = {},
                      const std::vector<int>& rides_on_T = {});

@@ -57,16 +57,16 @@ TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
 TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
   for (const std::string& text :
        {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k": 3}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k":
+        std::string(R"({"format": "supportbench.robot_runs", "version": 8, "runs": {"k": 3}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 8, "runs": {"k":
           {"outcome": "clean", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 1e300,
            "falls_caught": 0, "collateral": []}}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k":
+        std::string(R"({"format": "supportbench.robot_runs", "version": 8, "runs": {"k":
           {"outcome": "exploded", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 0,
            "falls_caught": 0, "collateral": []}}})"),
-        R"({"format": "supportbench.robot_runs", "version": 7, "name": ")" +
+        R"({"format": "supportbench.robot_runs", "version": 8, "name": ")" +
             std::string(100000, 'x')}) {
     SCOPED_TRACE(text.substr(0, 80));
     try {

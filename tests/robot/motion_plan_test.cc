@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "robot/manipulation_geometry.h"
@@ -100,6 +101,53 @@ TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
   EXPECT_EQ(PushSweepObstacle(TableAndCube(), Task(TableAndCube(), ActionType::kPush, "T", "table"),
                               {}, {}),
             -1);
+}
+
+// A lift's way up: T (shrunk by 1 mm) sliding along a neighbour that touches its side is
+// clear; T pressing into what rests on it is a hit unless that rides on T; a shelf right
+// above T blocks every raise direction.
+TEST(LiftSweep, SlidingAlongIsClearPloughingIntoIsAHit) {
+  Scene s = TableAndCube();
+  // A tall box touching T's +x face, and a lid resting on T's top.
+  s.objects.push_back(Box("N", Eigen::Vector3d(0.04, 0.2, 0.2), Eigen::Vector3d(0.15, 0, 0.1)));
+  const ManipulationTask lift = Task(s, ActionType::kLift, "T", "table");
+  EXPECT_EQ(LiftSweepObstacle(s, lift, {}, {}), -1);
+  s.objects.push_back(
+      Box("lid", Eigen::Vector3d(0.04, 0.04, 0.01), Eigen::Vector3d(0.1, 0, 0.065)));
+  const int lid = s.IndexOf("lid");
+  EXPECT_EQ(LiftSweepObstacle(s, lift, {}, {}), lid);
+  EXPECT_EQ(LiftSweepObstacle(s, lift, {lid}, {}), -1);
+  // A static shelf 3 mm above T's top, wider than any tilt can escape.
+  Scene shelf = TableAndCube();
+  Object board = Box("shelf", Eigen::Vector3d(0.6, 0.6, 0.01), Eigen::Vector3d(0.1, 0, 0.068));
+  board.is_static = true;
+  shelf.objects.push_back(board);
+  EXPECT_EQ(LiftSweepObstacle(shelf, Task(shelf, ActionType::kLift, "T", "table"), {}, {}),
+            shelf.IndexOf("shelf"));
+}
+
+// A shelf 3 cm above T that overhangs T's -x edge by 1 cm: straight up T would hit it, so
+// every candidate leaves at the first clear tilt, 30 degrees toward +x, and still rises
+// lift_height_m.
+TEST(LiftSweep, ABlockedWayUpTiltsTheRaise) {
+  Scene s = TableAndCube();
+  Object shelf = Box("shelf", Eigen::Vector3d(0.28, 0.6, 0.01), Eigen::Vector3d(-0.06, 0, 0.095));
+  shelf.is_static = true;
+  s.objects.push_back(shelf);
+  const ManipulationTask lift = Task(s, ActionType::kLift, "T", "table");
+  EXPECT_EQ(LiftSweepObstacle(s, lift, {}, {}), -1);
+  const auto c = ActingCandidates(s, lift, {});
+  ASSERT_FALSE(c.empty());
+  const double tan30 = std::tan(30 * M_PI / 180);
+  for (const ActingCandidate& a : c) {
+    const std::string suffix = ", raised 30 deg toward +x";
+    ASSERT_GT(a.name.size(), suffix.size());
+    EXPECT_EQ(a.name.substr(a.name.size() - suffix.size()), suffix) << a.name;
+    const Eigen::Vector3d rise = a.p_end.translation() - a.p_T.translation();
+    EXPECT_NEAR(rise.z(), 0.10, 1e-9) << a.name;
+    EXPECT_NEAR(rise.x(), 0.10 * tan30, 1e-9) << a.name;
+    EXPECT_NEAR(rise.y(), 0.0, 1e-9) << a.name;
+  }
 }
 
 class PlanStage : public ::testing::Test {

@@ -226,8 +226,8 @@ TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
   task.from = scene.IndexOf("A");
   EXPECT_TRUE(ActingPathClear(scene, task));
   const Eigen::Vector3d p_T = scene.objects[task.target].position_WB;
-  auto add_static = [&](const std::string& id, const Eigen::Vector3d& size,
-                        const Eigen::Vector3d& p) {
+  auto add_static = [](Scene& scene, const std::string& id, const Eigen::Vector3d& size,
+                       const Eigen::Vector3d& p) {
     Object o;
     o.id = id;
     o.is_static = true;
@@ -235,14 +235,30 @@ TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
     o.position_WB = p;
     scene.objects.push_back(o);
   };
-  add_static("slab", Eigen::Vector3d(0.4, 0.4, 0.01), p_T + Eigen::Vector3d(0, 0, 0.10));
-  EXPECT_TRUE(ActingPathClear(scene, task));
-  for (const ActingCandidate& c : ActingCandidates(scene, task, {})) {
+  // A slab 4.5 cm above B's top: no top grasp, and B cannot rise 10 cm at any tilt.
+  Scene low = scene;
+  add_static(low, "slab", Eigen::Vector3d(0.4, 0.4, 0.01), p_T + Eigen::Vector3d(0, 0, 0.10));
+  EXPECT_FALSE(ActingPathClear(low, task));
+  for (const ActingCandidate& c : ActingCandidates(low, task, {})) {
     EXPECT_EQ(c.name.rfind("side", 0), 0u) << c.name;
+  }
+  // 8 cm above B's top and over its +x half: still no top grasp, but a side grasp can raise B
+  // at a tilt away from the slab.
+  add_static(scene, "slab", Eigen::Vector3d(0.4, 0.4, 0.01), p_T + Eigen::Vector3d(0.2, 0, 0.135));
+  EXPECT_TRUE(ActingPathClear(scene, task));
+  const std::vector<ActingCandidate> tilted = ActingCandidates(scene, task, {});
+  ASSERT_FALSE(tilted.empty());
+  for (const ActingCandidate& c : tilted) {
+    EXPECT_EQ(c.name.rfind("side", 0), 0u) << c.name;
+    // The first clear direction: 45 degrees from vertical toward azimuth 135 (-x, +y).
+    EXPECT_NE(c.name.find(", raised 45 deg toward az135"), std::string::npos) << c.name;
+    const Eigen::Vector3d rise = c.p_end.translation() - c.p_T.translation();
+    EXPECT_TRUE(rise.isApprox(Eigen::Vector3d(-std::sqrt(0.005), std::sqrt(0.005), 0.1), 1e-9))
+        << c.name << ": " << rise.transpose();
   }
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector3d n(std::cos(k * M_PI / 2), std::sin(k * M_PI / 2), 0);
-    add_static("wall" + std::to_string(k), Eigen::Vector3d(0.01, 0.3, 0.09).cwiseAbs(),
+    add_static(scene, "wall" + std::to_string(k), Eigen::Vector3d(0.01, 0.3, 0.09).cwiseAbs(),
                p_T + 0.06 * n);
     scene.objects.back().orientation_WB =
         Eigen::Quaterniond(Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()));
