@@ -133,14 +133,11 @@ std::string RobotHtml(const InputTable& t) {
   return h;
 }
 
-// The detection ROC over every Algorithm 1 run recorded in the scenes' robot_runs.json.
-std::string RocHtml(const std::vector<SceneData>& scenes, double threshold) {
+// The detection ROC over every Algorithm 1 run the robot executor recorded
+// (TableResult::detection).
+std::string RocHtml(const std::vector<DetectionSample>& detection, double threshold) {
   std::vector<std::pair<double, bool>> samples;
-  for (const SceneData& s : scenes) {
-    for (const DetectionSample& d : ReadDetectionSamples(s.dir)) {
-      samples.emplace_back(d.end_load_fraction, d.fell);
-    }
-  }
+  for (const DetectionSample& d : detection) samples.emplace_back(d.end_load_fraction, d.fell);
   if (samples.empty()) return "";
   return "<h2>Support detection</h2>\n<p>Every executed Algorithm 1 run of the set whose "
          "one-hand run was executed too: the support existed (S fell in the one-hand run) "
@@ -286,7 +283,7 @@ std::string WriteSetReport(const std::string& report_dir, const std::vector<Scen
   const std::size_t focus = FocusStrategy(result, options);
   std::string html = HeadHtml(scenes.size(), result, info);
   for (const InputTable& t : result.inputs) html += InputHtml(t, result);
-  html += RocHtml(scenes, result.load_fraction_threshold);
+  html += RocHtml(result.detection, result.load_fraction_threshold);
   html += WorstScenesHtml(scenes, result, options, focus, report_dir);
   if (!HaveDot()) {
     html += "<p>(graphviz <code>dot</code> not found: graphs laid out in layers without it)</p>\n";

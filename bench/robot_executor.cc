@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -22,8 +21,6 @@
 #include "scenes/scene_io.h"
 
 namespace supportbench {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -51,15 +48,8 @@ constexpr double kSecuringDisturbed_m = 0.01;
 constexpr const char* kUnaidedReason = "moves without the robot (control run)";
 constexpr const char* kTruthUncleanReason = "not clean with ground-truth decisions";
 
-// FNV-1a, stable across platforms (std::hash is not).
-std::uint64_t Fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+// The task list's seed for a scene without one: the cache's own hash (robot_runs_io.h).
+std::uint64_t Fnv1a(const std::string& text) { return RobotRunsHash(text); }
 
 // A graph by node names re-indexed onto the scene's objects (edges to unknown names dropped,
 // e.g. unmatched perceived objects: the robot acts in the true world).
@@ -109,33 +99,29 @@ bool Kept(RobotOutcome naive) {
 
 }  // namespace
 
-std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir) {
-  std::vector<DetectionSample> out;
-  const std::string path = scene_dir + "/" + kRobotRunsFile;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return out;
+std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir,
+                                                  const std::string& commit,
+                                                  const std::string& scene_hash) {
+  std::optional<RobotRunsFile> file;
   try {
-    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
-    if (j.value("version", 0) != kRobotRunsVersion) return out;
-    const nlohmann::json& runs = j.at("runs");
-    for (const auto& [key, run] : runs.items()) {
-      const RobotRun r = RunFromJson(run);
-      // "TASK|safe:ID" against "TASK|naive".
-      const std::size_t bar = key.rfind('|');
-      if (!r.safe || !Executed(r.outcome) || bar == std::string::npos) continue;
-      std::string secured = key.substr(bar + 1 + std::string("safe:").size());
-      secured = secured.substr(0, secured.rfind("@perceived"));
-      const auto naive_it = runs.find(key.substr(0, bar) + "|naive");
-      if (naive_it == runs.end()) continue;
-      const RobotRun naive = RunFromJson(*naive_it);
-      if (!Executed(naive.outcome)) continue;
-      const bool fell =
-          std::find(naive.fallen.begin(), naive.fallen.end(), secured) != naive.fallen.end();
-      out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction,
-                     r.end_load_fraction});
-    }
-  } catch (const std::exception&) {
-    out.clear();
+    file = ReadRobotRuns(scene_dir + "/" + kRobotRunsFile, commit, scene_hash);
+  } catch (const InputError&) {
+  }
+  std::vector<DetectionSample> out;
+  if (!file) return out;
+  const std::map<std::string, RobotRun>& runs = file->runs;
+  for (const auto& [key, r] : runs) {
+    // "TASK|safe:ID" against "TASK|naive".
+    const std::size_t bar = key.rfind('|');
+    if (!r.safe || !Executed(r.outcome) || bar == std::string::npos) continue;
+    std::string secured = key.substr(bar + 1 + std::string("safe:").size());
+    secured = secured.substr(0, secured.rfind("@perceived"));
+    const auto naive_it = runs.find(key.substr(0, bar) + "|naive");
+    if (naive_it == runs.end() || !Executed(naive_it->second.outcome)) continue;
+    const std::vector<std::string>& fallen = naive_it->second.fallen;
+    const bool fell = std::find(fallen.begin(), fallen.end(), secured) != fallen.end();
+    out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction,
+                   r.end_load_fraction});
   }
   return out;
 }
@@ -536,12 +522,10 @@ struct RobotSceneRunner {
   // Loads the on-disk cache when it belongs to this commit and scene.
   void Load() {
     const std::string path = data.dir + "/" + kRobotRunsFile;
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return;
     // A stale cache (other commit or scene) is silently replaced; a damaged one is said.
     try {
-      auto runs = ParseRobotRuns(ReadTextFile(path), path, cache.commit_, st.scene_hash);
-      if (runs) st.runs = std::move(*runs);
+      std::optional<RobotRunsFile> file = ReadRobotRuns(path, cache.commit_, st.scene_hash);
+      if (file) st.runs = std::move(file->runs);
     } catch (const std::exception& e) {
       st.runs.clear();
       std::fprintf(stderr,
@@ -551,36 +535,29 @@ struct RobotSceneRunner {
     }
   }
 
-  void Save() {
-    if (!st.dirty) return;
-    nlohmann::json j;
-    j["format"] = "supportbench.robot_runs";
-    j["version"] = kRobotRunsVersion;
-    j["commit"] = cache.commit_;
-    j["scene_hash"] = st.scene_hash;
-    j["runs"] = nlohmann::json::object();
-    for (const auto& [key, run] : st.runs) j["runs"][key] = RunToJson(run);
-    j["tasks"] = nlohmann::json::array();
+  // The scene's runs and task list as robot_runs.json records them: kept tasks, then the
+  // dropped candidates with their one-hand outcome when that run is known.
+  RobotRunsFile File() const {
+    RobotRunsFile file{cache.commit_, st.scene_hash, st.runs, {}};
     for (const RobotTask& t : st.tasks) {
-      const RobotRun& naive = OneHandRun(t.key);
-      j["tasks"].push_back({{"key", t.key},
-                            {"kind", t.kind},
-                            {"kept", true},
-                            {"hazard", naive.outcome == RobotOutcome::kSupportFall}});
+      const bool hazard = OneHandRun(t.key).outcome == RobotOutcome::kSupportFall;
+      file.tasks.push_back({t.key, t.kind, true, hazard, std::nullopt, "", ""});
     }
     for (const DroppedTask& d : st.dropped) {
-      nlohmann::json entry = {{"key", d.key}, {"kind", d.kind}, {"kept", false}};
+      RobotTaskRecord record{d.key, d.kind, false, false, std::nullopt, d.message, d.reason};
       if (d.reason.empty() || st.runs.count(Key(d.key, RobotDecision::OneHand()))) {
-        entry["one_hand_outcome"] = RobotOutcomeName(d.outcome);
+        record.one_hand_outcome = d.outcome;
       }
-      if (!d.message.empty()) entry["message"] = d.message;
-      if (!d.reason.empty()) entry["reason"] = d.reason;
-      j["tasks"].push_back(entry);
+      file.tasks.push_back(std::move(record));
     }
-    j["moving_unaided_s"] = st.runs.at(kControlRunKey).moved_at_s;
+    return file;
+  }
+
+  void Save() {
+    if (!st.dirty) return;
     // The disk cache is an optimisation: a read-only scene folder only costs re-running.
     try {
-      WriteFileAtomic(data.dir + "/" + kRobotRunsFile, j.dump(1) + "\n");
+      WriteRobotRuns(data.dir + "/" + kRobotRunsFile, File());
       st.dirty = false;
     } catch (const std::exception&) {
     }
@@ -780,10 +757,7 @@ void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
   st.gt = MapToScene(scene.gt_direct, st.scene);
   st.removal = MapToScene(scene.removal, st.scene);
   st.truth_decisions = TruthDecisionGraph(st.gt, st.scene);
-  const std::string scene_path = scene.dir + "/" + kSceneFile;
-  std::error_code ec;
-  st.scene_hash =
-      std::to_string(Fnv1a(fs::exists(scene_path, ec) ? ReadTextFile(scene_path) : std::string()));
+  st.scene_hash = scene.scene_hash;
   RobotSceneRunner runner{*this, st, scene};
   runner.LoadContested();
   runner.Load();
@@ -815,6 +789,10 @@ RobotScore RobotRunCache::ScoreBound(const SceneData& scene, RobotBound bound) {
   return ScoreWith(scene, [&](RobotSceneRunner& r) { return r.ScoreBound(bound); });
 }
 
+std::vector<DetectionSample> RobotRunCache::DetectionSamples(const SceneData& scene) const {
+  return ReadDetectionSamples(scene.dir, commit_, scene.scene_hash);
+}
+
 namespace {
 
 // Thin executor over the shared cache.
@@ -830,6 +808,9 @@ class SimRobotExecutor : public RobotExecutor {
   }
   RobotScore RunBound(const SceneData& scene, RobotBound bound) override {
     return cache_->ScoreBound(scene, bound);
+  }
+  std::vector<DetectionSample> DetectionSamples(const SceneData& scene) override {
+    return cache_->DetectionSamples(scene);
   }
 
  private:

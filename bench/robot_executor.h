@@ -56,20 +56,13 @@ struct RobotTaskOptions {
   ManipulationOptions manipulation;
 };
 
-// One Algorithm 1 execution's detection: the detection signal (the securing wrist's load
-// change that stays at the run's end, as a fraction of S's weight), its peak over the run,
-// the paper's peak filtered force (N), and whether the support existed: S fell in the same
-// task's one-hand run.
-struct DetectionSample {
-  double peak_load_fraction = 0;
-  double peak_filtered_force_N = 0;
-  bool fell = false;
-  double peak_load_down_fraction = 0;  // the peak load change along gravity, / S's weight
-  double end_load_fraction = 0;        // the detection signal
-};
-// The executed Algorithm 1 runs recorded in SCENE_DIR/robot_runs.json whose task's one-hand
-// run was executed too (none if the file is absent or unreadable), in key order.
-std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir);
+// The detection samples (robot_scoring.h DetectionSample) of SCENE_DIR/robot_runs.json: its
+// executed Algorithm 1 runs whose task's one-hand run was executed too, in key order; none if
+// the file is absent, damaged, or not the cache of `commit` and `scene_hash` (the checks of
+// the executor's own cache read, robot_runs_io.h ReadRobotRuns).
+std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir,
+                                                  const std::string& commit,
+                                                  const std::string& scene_hash);
 
 struct RobotSceneRunner;  // robot_executor.cc: the work done with a scene's lock held
 
@@ -85,6 +78,9 @@ class RobotRunCache {
   RobotScore Score(const SceneData& scene, const SupportGraph& hypothesis,
                    const Scene* decision_scene = nullptr);
   RobotScore ScoreBound(const SceneData& scene, RobotBound bound);
+  // ReadDetectionSamples of the scene's folder, as this cache's commit and the scene's hash
+  // (SceneData::scene_hash) key it.
+  std::vector<DetectionSample> DetectionSamples(const SceneData& scene) const;
   // Executions run (not read from a cache) so far.
   int executions() const;
 

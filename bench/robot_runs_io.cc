@@ -132,33 +132,133 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   return r;
 }
 
-// The document must be a robot_runs object whose runs are all well formed; only then do
-// version, commit and scene hash decide whether it is current.
-std::optional<std::map<std::string, RobotRun>> ParseRobotRuns(const std::string& text,
-                                                              const std::string& source,
-                                                              const std::string& commit,
-                                                              const std::string& scene_hash) {
-  std::map<std::string, RobotRun> runs;
-  bool current = false;
+std::uint64_t RobotRunsHash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string SceneFileHash(const std::string& scene_json_text) {
+  return std::to_string(RobotRunsHash(scene_json_text));
+}
+
+namespace {
+
+constexpr const char* kRobotRunsFormat = "supportbench.robot_runs";
+
+// One "tasks" entry: a kept task carries "hazard", a dropped one what is known of it.
+nlohmann::json TaskToJson(const RobotTaskRecord& t) {
+  nlohmann::json j = {{"key", t.key}, {"kind", t.kind}, {"kept", t.kept}};
+  if (t.kept) {
+    j["hazard"] = t.hazard;
+    return j;
+  }
+  if (t.one_hand_outcome) j["one_hand_outcome"] = RobotOutcomeName(*t.one_hand_outcome);
+  if (!t.message.empty()) j["message"] = t.message;
+  if (!t.reason.empty()) j["reason"] = t.reason;
+  return j;
+}
+
+// Inverse of TaskToJson; throws InputError or a nlohmann::json::exception.
+RobotTaskRecord TaskFromJson(const nlohmann::json& j) {
+  if (!j.is_object()) throw InputError("a task must be an object, got " + Excerpt(j.dump()));
+  RobotTaskRecord t;
+  t.key = j.at("key").get<std::string>();
+  t.kind = j.at("kind").get<std::string>();
+  t.kept = j.at("kept").get<bool>();
+  if (t.kept) {
+    t.hazard = j.at("hazard").get<bool>();
+    return t;
+  }
+  if (j.contains("one_hand_outcome")) {
+    try {
+      t.one_hand_outcome = ParseRobotOutcome(j.at("one_hand_outcome").get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("field \"one_hand_outcome\": ") + Excerpt(e.what()));
+    }
+  }
+  if (j.contains("message")) t.message = j.at("message").get<std::string>();
+  if (j.contains("reason")) t.reason = j.at("reason").get<std::string>();
+  return t;
+}
+
+// The control run's moved_at_s, which the file repeats as "moving_unaided_s" (empty without
+// a control run).
+std::map<std::string, double> MovingUnaided(const std::map<std::string, RobotRun>& runs) {
+  const auto it = runs.find(kControlRunKey);
+  return it == runs.end() ? std::map<std::string, double>{} : it->second.moved_at_s;
+}
+
+// The body of a current document: runs, tasks, and "moving_unaided_s", which must repeat the
+// control run. Throws InputError or a nlohmann::json::exception.
+void ParseBody(const nlohmann::json& j, RobotRunsFile* file) {
+  if (!j.contains("runs") || !j.at("runs").is_object()) {
+    throw InputError("field \"runs\" must be an object");
+  }
+  for (const auto& [key, run] : j.at("runs").items()) file->runs[key] = RunFromJson(run);
+  if (!j.contains("tasks") || !j.at("tasks").is_array()) {
+    throw InputError("field \"tasks\" must be an array");
+  }
+  for (const nlohmann::json& t : j.at("tasks")) file->tasks.push_back(TaskFromJson(t));
+  const nlohmann::json unaided = j.value("moving_unaided_s", nlohmann::json());
+  if (unaided != nlohmann::json(MovingUnaided(file->runs))) {
+    throw InputError("field \"moving_unaided_s\" must repeat the moved_at_s of run \"" +
+                     std::string(kControlRunKey) + "\", got " + Excerpt(unaided.dump()));
+  }
+}
+
+}  // namespace
+
+std::string RobotRunsToJson(const RobotRunsFile& file) {
+  nlohmann::json j;
+  j["format"] = kRobotRunsFormat;
+  j["version"] = kRobotRunsVersion;
+  j["commit"] = file.commit;
+  j["scene_hash"] = file.scene_hash;
+  j["runs"] = nlohmann::json::object();
+  for (const auto& [key, run] : file.runs) j["runs"][key] = RunToJson(run);
+  j["tasks"] = nlohmann::json::array();
+  for (const RobotTaskRecord& t : file.tasks) j["tasks"].push_back(TaskToJson(t));
+  j["moving_unaided_s"] = MovingUnaided(file.runs);
+  return j.dump(1) + "\n";
+}
+
+void WriteRobotRuns(const std::string& path, const RobotRunsFile& file) {
+  WriteFileAtomic(path, RobotRunsToJson(file));
+}
+
+// The document must be a robot_runs object; only a document of this version must be well
+// formed throughout, and then commit and scene hash decide whether it is current.
+std::optional<RobotRunsFile> ParseRobotRuns(const std::string& text, const std::string& source,
+                                            const std::string& commit,
+                                            const std::string& scene_hash) {
+  RobotRunsFile file;
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
-    if (!j.is_object() || j.value("format", "") != "supportbench.robot_runs" ||
-        !j.contains("version") || !j.at("version").is_number_integer()) {
+    if (!j.is_object() || j.value("format", "") != kRobotRunsFormat || !j.contains("version") ||
+        !j.at("version").is_number_integer()) {
       throw InputError("not a supportbench.robot_runs document");
     }
     if (j.at("version").get<long long>() != kRobotRunsVersion) return std::nullopt;  // older
-    if (!j.contains("runs") || !j.at("runs").is_object()) {
-      throw InputError("field \"runs\" must be an object");
-    }
-    for (const auto& [key, run] : j.at("runs").items()) runs[key] = RunFromJson(run);
-    current = j.value("commit", "") == commit && j.value("scene_hash", "") == scene_hash;
+    ParseBody(j, &file);
+    file.commit = j.value("commit", "");
+    file.scene_hash = j.value("scene_hash", "");
   } catch (const InputError& e) {
     throw InputError(source + ": " + e.what());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source + ": " + Excerpt(e.what()));
   }
-  if (!current) return std::nullopt;
-  return runs;
+  if (file.commit != commit || file.scene_hash != scene_hash) return std::nullopt;
+  return file;
+}
+
+std::optional<RobotRunsFile> ReadRobotRuns(const std::string& path, const std::string& commit,
+                                           const std::string& scene_hash) {
+  if (!InputExists(path)) return std::nullopt;
+  return ParseRobotRuns(ReadTextFile(path), path, commit, scene_hash);
 }
 
 }  // namespace supportbench

@@ -1,15 +1,16 @@
-// robot_runs.json, the on-disk cache of robot executions of one scene folder (written by
-// bench/robot_executor.cc): {"format": "supportbench.robot_runs", "version": 6, "commit",
-// "scene_hash", "runs": {"TASK|DECISION" (RunKey): {outcome, message, safe, fall_detected,
-// peak_filtered_force_N, secured_moved, objects_fallen, falls_caught, collateral, wall_s,
-// planning_s, candidates_tried, acting_candidate, unreachable_stage, plan_attempts,
-// disturbance_m, securing_disturbance_m}},
-// "tasks": [...], "moving_unaided_s": {id: s}}. The run "unaided|hold" is the scene's control run
-// (no robot): its moved_at_s gives when each object that moved unaided first moved. Only
-// nlohmann_json, scenes/ and the outcome names (bench/robot_scoring) are needed, so the reader can
-// be fuzzed on its own (tests/fuzz).
+// robot_runs.json, the on-disk cache of robot executions of one scene folder (made by
+// bench/robot_executor.cc, written and read only here, RobotRunsFile): {"format":
+// "supportbench.robot_runs", "version": kRobotRunsVersion, "commit", "scene_hash", "runs":
+// {"TASK|DECISION" (RunKey): {outcome, message, safe, fall_detected, peak_filtered_force_N,
+// secured_moved, objects_fallen, falls_caught, collateral, wall_s, planning_s,
+// candidates_tried, acting_candidate, unreachable_stage, plan_attempts, disturbance_m,
+// securing_disturbance_m}}, "tasks": [...], "moving_unaided_s": {id: s}}. The run
+// "unaided|hold" is the scene's control run (no robot): its moved_at_s gives when each object
+// that moved unaided first moved. Only nlohmann_json, scenes/ and the outcome names
+// (bench/robot_scoring) are needed, so the reader can be fuzzed on its own (tests/fuzz).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -108,12 +109,50 @@ struct RobotRun {
 nlohmann::json RunToJson(const RobotRun& r);
 RobotRun RunFromJson(const nlohmann::json& j);
 
-// Reads robot_runs.json text: the cached runs if it belongs to `commit` and `scene_hash`,
-// nullopt if it is a valid cache of another version, commit or scene. Throws InputError
-// naming `source` if the text is not a well-formed robot_runs document.
-std::optional<std::map<std::string, RobotRun>> ParseRobotRuns(const std::string& text,
-                                                              const std::string& source,
-                                                              const std::string& commit,
-                                                              const std::string& scene_hash);
+// One entry of robot_runs.json's "tasks": a kept task {key, kind, kept: true, hazard}, or a
+// dropped candidate {key, kind, kept: false, one_hand_outcome?, message?, reason?}.
+struct RobotTaskRecord {
+  std::string key;   // "lift:B:A", "push:C:table:+x"
+  std::string kind;  // "top-down", "shifted", "lift", "push"
+  bool kept = false;
+  bool hazard = false;  // kept only: the one-hand run is a support fall
+  // Dropped only: the one-hand run's outcome, when it ran; its message and why the task was
+  // dropped when it is not that outcome (empty: not stored).
+  std::optional<RobotOutcome> one_hand_outcome;
+  std::string message;
+  std::string reason;
+};
+
+// The whole robot_runs.json of one scene folder, as written and read back (format and
+// version are constants of this file; "moving_unaided_s" is the control run's moved_at_s).
+struct RobotRunsFile {
+  std::string commit;                    // identity of the build and run options that made the runs
+  std::string scene_hash;                // SceneFileHash of the scene.json the runs were made on
+  std::map<std::string, RobotRun> runs;  // by RunKey, the control run kControlRunKey included
+  std::vector<RobotTaskRecord> tasks;    // the kept tasks, then the dropped candidates
+};
+
+// The 64-bit hash of robot_runs.json: FNV-1a's loop with the offset basis 1469598103934665603
+// (FNV's own is 14695981039346656037; existing caches and the task seeds of scenes without a
+// seed were made with this one). The same on every platform, unlike std::hash.
+std::uint64_t RobotRunsHash(const std::string& text);
+// robot_runs.json's "scene_hash" of scene.json's bytes: RobotRunsHash in decimal.
+std::string SceneFileHash(const std::string& scene_json_text);
+
+// The file's text: sorted keys, one-space indent, a final newline.
+std::string RobotRunsToJson(const RobotRunsFile& file);
+// Writes RobotRunsToJson atomically to `path`. @throws OutputError as WriteFileAtomic.
+void WriteRobotRuns(const std::string& path, const RobotRunsFile& file);
+
+// Reads robot_runs.json text: the file if it belongs to `commit` and `scene_hash`, nullopt if
+// it is a valid cache of another version, commit or scene. @throws InputError naming `source`
+// if the text is not a well-formed robot_runs document.
+std::optional<RobotRunsFile> ParseRobotRuns(const std::string& text, const std::string& source,
+                                            const std::string& commit,
+                                            const std::string& scene_hash);
+// ParseRobotRuns of the file at `path`; nullopt also when there is no file.
+// @throws InputError naming the path if it cannot be read or is not well formed.
+std::optional<RobotRunsFile> ReadRobotRuns(const std::string& path, const std::string& commit,
+                                           const std::string& scene_hash);
 
 }  // namespace supportbench

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "core/enum_names.h"
 #include "core/graph.h"
@@ -122,6 +123,18 @@ inline constexpr EnumNames<RobotBound, 2> kRobotBoundNames{
       {RobotBound::kAlwaysOneHand, "always one hand"}}}};
 inline const char* RobotBoundName(RobotBound bound) { return kRobotBoundNames.Name(bound); }
 
+// One Algorithm 1 execution's detection: the detection signal (the securing wrist's load
+// change that stays at the run's end, as a fraction of S's weight), its peak over the run,
+// the paper's peak filtered force (N), and whether the support existed: S fell in the same
+// task's one-hand run.
+struct DetectionSample {
+  double peak_load_fraction = 0;
+  double peak_filtered_force_N = 0;
+  bool fell = false;
+  double peak_load_down_fraction = 0;  // the peak load change along gravity, / S's weight
+  double end_load_fraction = 0;        // the detection signal
+};
+
 // Runs a scene's tasks with the decisions a hypothesis graph (or a bound) implies. Must be
 // deterministic (seeded by the scene) and thread-safe for distinct scenes.
 class RobotExecutor {
@@ -134,6 +147,10 @@ class RobotExecutor {
   virtual RobotScore Run(const SceneData& scene, const SupportGraph& hypothesis,
                          const std::string& strategy, const Scene* decision_scene = nullptr) = 0;
   virtual RobotScore RunBound(const SceneData& scene, RobotBound bound) = 0;
+  // The detection samples of the scene's executed Algorithm 1 runs whose one-hand run was
+  // executed too, as this executor recorded them (by run key); none for an executor that
+  // records no runs.
+  virtual std::vector<DetectionSample> DetectionSamples(const SceneData& /*scene*/) { return {}; }
 };
 
 }  // namespace supportbench

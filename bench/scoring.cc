@@ -262,6 +262,18 @@ static std::vector<GroupSummary> GroupSummaries(const std::vector<SceneData>& da
   return out;
 }
 
+// The executor's detection samples of each scene folder once, folders in path order.
+std::vector<DetectionSample> RecordedDetection(const std::vector<SceneData>& scenes,
+                                               RobotExecutor& executor) {
+  std::map<std::string, const SceneData*> by_dir;
+  for (const SceneData& s : scenes) by_dir.emplace(s.dir, &s);
+  std::vector<DetectionSample> out;
+  for (const auto& [dir, scene] : by_dir) {
+    for (const DetectionSample& d : executor.DetectionSamples(*scene)) out.push_back(d);
+  }
+  return out;
+}
+
 TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions& options) {
   if (options.strategies.empty()) throw std::invalid_argument("no strategies to score");
   TableResult result;
@@ -309,6 +321,7 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     }
     result.inputs.push_back(std::move(table));
   }
+  if (options.robot) result.detection = RecordedDetection(scenes, *options.robot);
   return result;
 }
 

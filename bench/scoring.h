@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/robot_scoring.h"
 #include "bench/progress.h"
+#include "bench/robot_scoring.h"
 #include "bench/scoring_io.h"
 #include "core/extractor.h"
 #include "core/metrics.h"
@@ -140,6 +140,9 @@ struct TableResult {
   std::vector<std::string> strategies;
   std::vector<InputTable> inputs;
   double load_fraction_threshold = 0.2;  // TableOptions'
+  // The robot executor's detection samples (RobotExecutor::DetectionSamples) of every scene
+  // folder, folders in path order; empty when no executor ran.
+  std::vector<DetectionSample> detection;
 };
 
 // Scores one scene for one input kind (contacts computed once, reused by every strategy).

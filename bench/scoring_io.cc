@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "bench/robot_runs_io.h"
 #include "core/parallel.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
@@ -283,7 +284,9 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived,
   data.dir = dir;
   const std::string scene_path = dir + "/" + kSceneFile;
   if (!InputExists(scene_path)) throw InputError(scene_path + ": missing");
-  data.truth = ReadSceneFile(scene_path);
+  const std::string scene_text = ReadTextFile(scene_path);
+  data.truth = ParseScene(scene_text, scene_path);
+  data.scene_hash = SceneFileHash(scene_text);
   data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
   data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
   data.gt_direct =

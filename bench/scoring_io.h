@@ -69,8 +69,11 @@ RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& so
 // One scene folder read into memory.
 struct SceneData {
   std::string dir;
-  std::string label;                  // column name: the scene name, made unique
-  Scene truth;                        // scene.json
+  std::string label;  // column name: the scene name, made unique
+  Scene truth;        // scene.json
+  // robot_runs.json's key of the scene (bench/robot_runs_io.h SceneFileHash) over the bytes
+  // of scene.json as read; empty for a SceneData made in memory.
+  std::string scene_hash;
   std::optional<Scene> perceived;     // perceived_scene.json, if requested
   SupportGraph gt;                    // the --gt graph
   SupportGraph gt_direct;             // the direct ground truth (robot decisions of the GT row)

@@ -698,19 +698,13 @@ std::string TableCsv(const TableResult& result) {
 
 namespace {
 
-// Support detection over the executed Algorithm 1 runs cached in the scenes' robot_runs.json
-// (bench/robot_executor.h ReadDetectionSamples): runs, supports that existed, AUC, the rates
-// at the threshold in use and the ROC; null without runs.
+// Support detection over the executed Algorithm 1 runs the robot executor recorded
+// (TableResult::detection): runs, supports that existed, AUC, the rates at the threshold in
+// use and the ROC; null without runs.
 nlohmann::json DetectionJson(const TableResult& result) {
-  std::set<std::string> dirs;
-  for (const InputTable& t : result.inputs) {
-    for (const SceneScore& s : t.scenes) dirs.insert(s.dir);
-  }
   std::vector<std::pair<double, bool>> samples;
-  for (const std::string& dir : dirs) {
-    for (const DetectionSample& d : ReadDetectionSamples(dir)) {
-      samples.emplace_back(d.end_load_fraction, d.fell);
-    }
+  for (const DetectionSample& d : result.detection) {
+    samples.emplace_back(d.end_load_fraction, d.fell);
   }
   if (samples.empty()) return nullptr;
   const double threshold = result.load_fraction_threshold;

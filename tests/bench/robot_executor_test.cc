@@ -123,12 +123,18 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_EQ(ud.securing_disturbance_max_m, safe.at("securing_disturbance_m").get<double>());
 
   // The detection samples are the Algorithm 1 runs: this one's support existed (A fell in the
-  // one-hand run).
-  const std::vector<DetectionSample> samples = ReadDetectionSamples(scene.dir);
+  // one-hand run). The table's are the cache file's.
+  const std::vector<DetectionSample> samples =
+      ReadDetectionSamples(scene.dir, "test-commit", scene.scene_hash);
   ASSERT_FALSE(samples.empty());
   bool fell = false;
   for (const DetectionSample& d : samples) fell = fell || d.fell;
   EXPECT_TRUE(fell);
+  ASSERT_EQ(result.detection.size(), samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    EXPECT_EQ(result.detection[i].end_load_fraction, samples[i].end_load_fraction);
+    EXPECT_EQ(result.detection[i].fell, samples[i].fell);
+  }
 }
 
 // A perceived strategy's Algorithm 1 runs are executions of their own ("safe:A@perceived"),
@@ -155,7 +161,7 @@ TEST_F(RobotExecutorTest, PerceivedDecisionsSecureWhatThePerceivedSceneShows) {
   const double seen_fraction = runs.at("lift:B:A|safe:A@perceived").at("end_load_fraction");
   EXPECT_NEAR(seen_fraction, truth_fraction / 2, 0.1 * truth_fraction);
   // Both runs are detection samples.
-  EXPECT_GE(ReadDetectionSamples(scene.dir).size(), 2u);
+  EXPECT_GE(cache->DetectionSamples(scene).size(), 2u);
 }
 
 // The same scene in another folder gets the same tasks and runs: the list is seeded by the
@@ -174,9 +180,13 @@ TEST_F(RobotExecutorTest, TheTaskListDependsOnTheSceneOnly) {
 
 // robot_runs.json is reused by a new cache of the same commit for the same scene file, and
 // replaced (everything runs again) when scene.json changes, even by one byte, or the cache
-// file is damaged.
+// file is damaged. Its detection samples are read with the same checks: none for another
+// commit or scene file, or from a damaged or absent file.
 TEST_F(RobotExecutorTest, TheDiskCacheFollowsTheSceneFile) {
-  const SceneData scene = Counterweight("cw");
+  SceneData scene = Counterweight("cw");
+  const auto samples = [&](const std::string& commit) {
+    return ReadDetectionSamples(scene.dir, commit, scene.scene_hash);
+  };
   const auto run = [&] {
     RobotRunCache cache("test-commit", RobotTaskOptions{});
     cache.ScoreBound(scene, RobotBound::kGroundTruth);
@@ -186,20 +196,27 @@ TEST_F(RobotExecutorTest, TheDiskCacheFollowsTheSceneFile) {
   EXPECT_GT(all, 0);
   EXPECT_EQ(run(), 0);
   const std::string scene_path = scene.dir + "/" + kSceneFile;
+  EXPECT_FALSE(samples("test-commit").empty());
+  EXPECT_TRUE(samples("other-commit").empty());
   WriteFileAtomic(scene_path, ReadTextFile(scene_path) + "\n");
+  const std::string old_hash = scene.scene_hash;
+  scene = LoadScene(scene.dir, GtMode::kDirect, false);
+  ASSERT_NE(scene.scene_hash, old_hash);
+  EXPECT_TRUE(samples("test-commit").empty());  // the file is of the old scene.json
+  EXPECT_FALSE(ReadDetectionSamples(scene.dir, "test-commit", old_hash).empty());
   EXPECT_EQ(run(), all);
   EXPECT_EQ(run(), 0);
 
   WriteFileAtomic(scene.dir + "/" + kRobotRunsFile, "{ damaged");
-  EXPECT_TRUE(ReadDetectionSamples(scene.dir).empty());
+  EXPECT_TRUE(samples("test-commit").empty());
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(run(), all);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("discarding a damaged robot-runs cache"), std::string::npos) << err;
   EXPECT_EQ(Runs(scene).at("version"), kRobotRunsVersion);
-  EXPECT_FALSE(ReadDetectionSamples(scene.dir).empty());
+  EXPECT_FALSE(samples("test-commit").empty());
   fs::remove(scene.dir + "/" + kRobotRunsFile);
-  EXPECT_TRUE(ReadDetectionSamples(scene.dir).empty());
+  EXPECT_TRUE(samples("test-commit").empty());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// The robot-runs cache reader: current caches load, stale ones are ignored, damaged ones
-// throw an InputError naming the file (the executor then warns and re-runs).
+// The robot-runs cache file: written and read back whole (runs, tasks, the control run's
+// moving_unaided_s); current caches load, stale ones are ignored, damaged ones throw an
+// InputError naming the file (the executor then warns and re-runs).
 #include "bench/robot_runs_io.h"
 
 #include <gmock/gmock.h>
@@ -12,15 +13,23 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// A cache of one run written by the executor's own writer.
+// A cache of one run, a control run and two tasks, as the executor writes it.
+RobotRunsFile File(const std::string& commit, const RobotRun& run) {
+  RobotRunsFile file;
+  file.commit = commit;
+  file.scene_hash = "h";
+  file.runs["lift:B:A|naive"] = run;
+  RobotRun control;
+  control.outcome = RobotOutcome::kClean;
+  control.moved_at_s = {{"C", 2.5}};
+  file.runs[kControlRunKey] = control;
+  file.tasks.push_back({"lift:B:A", "top-down", true, true, std::nullopt, "", ""});
+  file.tasks.push_back({"push:C:A:+x", "push", false, false, RobotOutcome::kUnreachable,
+                        "no IK for the approach", ""});
+  return file;
+}
 std::string Cache(const std::string& commit, const RobotRun& run) {
-  nlohmann::json j;
-  j["format"] = "supportbench.robot_runs";
-  j["version"] = kRobotRunsVersion;
-  j["commit"] = commit;
-  j["scene_hash"] = "h";
-  j["runs"]["lift:B:A|naive"] = RunToJson(run);
-  return j.dump(1);
+  return RobotRunsToJson(File(commit, run));
 }
 
 TEST(RobotRunsIo, CurrentCacheRoundTrips) {
@@ -32,10 +41,12 @@ TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   run.collateral = {"C"};
   run.wall_s = 1.5;
   run.securing_disturbance_m = 0.004;
-  const auto runs = ParseRobotRuns(Cache("c1", run), "r.json", "c1", "h");
-  ASSERT_TRUE(runs.has_value());
-  ASSERT_EQ(runs->size(), 1u);
-  const RobotRun& back = runs->at("lift:B:A|naive");
+  const auto file = ParseRobotRuns(Cache("c1", run), "r.json", "c1", "h");
+  ASSERT_TRUE(file.has_value());
+  EXPECT_EQ(file->commit, "c1");
+  EXPECT_EQ(file->scene_hash, "h");
+  ASSERT_EQ(file->runs.size(), 2u);
+  const RobotRun& back = file->runs.at("lift:B:A|naive");
   EXPECT_EQ(back.outcome, RobotOutcome::kSupportFall);
   EXPECT_TRUE(back.safe);
   EXPECT_EQ(back.peak_filtered_force_N, 0.7);
@@ -43,6 +54,34 @@ TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   EXPECT_EQ(back.collateral, std::vector<std::string>{"C"});
   EXPECT_EQ(back.wall_s, 1.5);
   EXPECT_EQ(back.securing_disturbance_m, 0.004);
+  // The task list and the control run come back too, and the text is the writer's again.
+  ASSERT_EQ(file->tasks.size(), 2u);
+  EXPECT_TRUE(file->tasks[0].kept && file->tasks[0].hazard);
+  EXPECT_FALSE(file->tasks[1].kept);
+  EXPECT_EQ(file->tasks[1].one_hand_outcome, RobotOutcome::kUnreachable);
+  EXPECT_EQ(file->tasks[1].message, "no IK for the approach");
+  EXPECT_EQ(file->runs.at(kControlRunKey).moved_at_s.at("C"), 2.5);
+  EXPECT_EQ(RobotRunsToJson(*file), Cache("c1", run));
+}
+
+// The file's layout, key by key, as readers outside C++ (python/supportbench/sets.py) see it.
+TEST(RobotRunsIo, WritesTheDocumentedLayout) {
+  const nlohmann::json j = nlohmann::json::parse(Cache("c1", RobotRun{}));
+  EXPECT_EQ(j.at("format"), "supportbench.robot_runs");
+  EXPECT_EQ(j.at("version"), kRobotRunsVersion);
+  EXPECT_EQ(j.at("moving_unaided_s"), nlohmann::json({{"C", 2.5}}));
+  EXPECT_EQ(j.at("tasks").at(0),
+            nlohmann::json(
+                {{"key", "lift:B:A"}, {"kind", "top-down"}, {"kept", true}, {"hazard", true}}));
+  EXPECT_EQ(j.at("tasks").at(1), nlohmann::json({{"key", "push:C:A:+x"},
+                                                 {"kind", "push"},
+                                                 {"kept", false},
+                                                 {"one_hand_outcome", "unreachable"},
+                                                 {"message", "no IK for the approach"}}));
+  EXPECT_EQ(SceneFileHash("abc"), std::to_string(RobotRunsHash("abc")));
+  // The hash is pinned: caches and seedless scenes' task lists depend on it.
+  EXPECT_EQ(RobotRunsHash(""), 1469598103934665603ull);
+  EXPECT_EQ(RobotRunsHash("scene"), 16943531268580656161ull);
 }
 
 TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
@@ -58,6 +97,12 @@ TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
   for (const std::string& text :
        {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
         std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k": 3}})"),
+        // Runs without tasks, a task without "kept", a moving_unaided_s the control run lacks.
+        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {},
+          "tasks": [{"key": "k", "kind": "lift"}], "moving_unaided_s": {}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {},
+          "tasks": [], "moving_unaided_s": {"A": 1.0}})"),
         std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k":
           {"outcome": "clean", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 1e300,

@@ -90,7 +90,8 @@ TEST(RobotScoring, HazardsCaughtMissedAndCache) {
   EXPECT_EQ(runs.at("runs").at("unaided|hold").at("outcome"), "clean");
   EXPECT_EQ(cw_gt.outcome(RobotOutcome::kClean), cw_gt.tasks);
   EXPECT_EQ(cw_gt.dropped_unaided, 0);
-  EXPECT_FALSE(ReadDetectionSamples(cw.dir).empty());
+  EXPECT_FALSE(cache->DetectionSamples(cw).empty());
+  EXPECT_TRUE(ReadDetectionSamples(cw.dir, "other-commit", cw.scene_hash).empty());
 
   // Scoring again in the same process runs nothing new.
   EXPECT_EQ(cache->Score(cw, Hypothesis(cw, "a10N+UD")).falls_caught, cw_ud.falls_caught);
