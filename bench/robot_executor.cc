@@ -753,7 +753,7 @@ RobotRunCache::SceneState& RobotRunCache::State(const SceneData& scene) {
 void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
   if (st.ready) return;
   st.scene = scene.truth;
-  for (const Object& o : st.scene.objects) st.is_static.push_back(o.is_static);
+  st.is_static = st.scene.StaticMask();
   st.gt = MapToScene(scene.gt_direct, st.scene);
   st.removal = MapToScene(scene.removal, st.scene);
   st.truth_decisions = TruthDecisionGraph(st.gt, st.scene);

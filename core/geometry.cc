@@ -101,6 +101,13 @@ int Scene::IndexOf(const std::string& id) const {
   return -1;
 }
 
+std::vector<bool> Scene::StaticMask() const {
+  std::vector<bool> out;
+  out.reserve(objects.size());
+  for (const Object& o : objects) out.push_back(o.is_static);
+  return out;
+}
+
 Scene TransformScene(const Scene& scene, const Eigen::Isometry3d& X_NW) {
   Scene out = scene;
   const Eigen::Quaterniond q_NW(X_NW.linear());

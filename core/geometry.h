@@ -97,6 +97,9 @@ struct Scene {
 
   // Index of the object with this id, or -1.
   int IndexOf(const std::string& id) const;
+  // is_static of every object, by scene index: the objects a robot cannot move
+  // (core/actions.h CheckAction's mask).
+  std::vector<bool> StaticMask() const;
 };
 
 // Applies a rigid motion X_NW to every object and rotates gravity along (frame change W -> N).

@@ -48,9 +48,7 @@ void CheckSceneIndex(const Scene& scene, int index, const char* what) {
 }
 
 ActionCheck CheckTask(const Scene& scene, const SupportGraph& graph, const ManipulationTask& task) {
-  std::vector<bool> is_static;
-  for (const Object& o : scene.objects) is_static.push_back(o.is_static);
-  return CheckAction(graph, task.action, task.target, task.from, is_static);
+  return CheckAction(graph, task.action, task.target, task.from, scene.StaticMask());
 }
 
 Decision Decide(const Scene& scene, const SupportGraph& graph, const ManipulationTask& task,

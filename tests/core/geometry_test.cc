@@ -19,6 +19,18 @@ TEST(Geometry, ShrunkByMovesEveryFaceInward) {
                   .size.isApprox(Eigen::Vector3d(0.1, 0.05, 0.02)));
 }
 
+// The static mask follows the objects by scene index; an empty scene has an empty mask.
+TEST(Geometry, StaticMaskIsIsStaticByIndex) {
+  Scene scene;
+  EXPECT_TRUE(scene.StaticMask().empty());
+  for (const bool is_static : {false, true, false, true}) {
+    scene.objects.push_back(MakeObject("o" + std::to_string(scene.objects.size()), Sphere{0.01},
+                                       Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(),
+                                       is_static));
+  }
+  EXPECT_EQ(scene.StaticMask(), (std::vector<bool>{false, true, false, true}));
+}
+
 TEST(Geometry, ShrunkByKeepsHalfAMillimetre) {
   const Shape thin = ShrunkBy(Box{Eigen::Vector3d(0.1, 0.05, 0.001)}, 0.001);
   EXPECT_DOUBLE_EQ(std::get<Box>(thin).size.z(), 0.0005);

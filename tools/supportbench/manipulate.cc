@@ -172,9 +172,7 @@ void ResolveSecure(const Scene& scene, const SupportGraph& graph, const Manipula
                        "the target in " + args.scene_path);
     }
   } else if (flags.mode == ManipulationMode::kSafe) {
-    std::vector<bool> is_static;
-    for (const Object& o : scene.objects) is_static.push_back(o.is_static);
-    if (CheckAction(graph, flags.action, task->target, task->from, is_static)
+    if (CheckAction(graph, flags.action, task->target, task->from, scene.StaticMask())
             .objects_to_secure.empty()) {
       throw UsageError("--mode 'safe': the " + flags.strategy.Name() + " graph names no object " +
                        "to secure for " + ActionTypeName(flags.action) + " of '" + args.target +
