@@ -9,7 +9,9 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/geometry.h"
+#include "core/name_value.h"
 
 namespace supportbench {
 
@@ -38,6 +40,10 @@ struct CameraView {
   Eigen::Isometry3d X_CW() const { return X_WC.inverse(); }
 };
 
+// A rig's distance rule by name (ViewRig::fit_to_scene true or false).
+inline constexpr EnumNames<bool, 2> kRigDistanceNames{
+    "rig distance", {{{true, "fitted to the pile"}, {false, "fixed"}}}};
+
 // Default rig: `num_views` cameras on a circle around the pile, looking at its centre.
 // With `fit_to_scene` the distance is fitted to the pile instead: the bounding sphere of the
 // dynamic objects' box, times fit_margin, fills the narrower field of view, within
@@ -55,6 +61,22 @@ struct ViewRig {
   double max_distance_m = 1.6;
   // Throws std::invalid_argument naming the field and value if not usable.
   void Validate() const;
+
+  // Every field, under the names a set's manifest records them in "render"
+  // (scenes/json_archive.h): num_views as "views", fit_to_scene as "distance"
+  // (kRigDistanceNames).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(NameValue<int>{"views", &num_views});
+    a->Visit(SB_NVP(distance_m));
+    a->Visit(SB_NVP(elevation_deg));
+    a->Visit(SB_NVP(azimuth_offset_deg));
+    a->Visit(NamedEnum<bool, decltype(kRigDistanceNames)>{"distance", &fit_to_scene,
+                                                          &kRigDistanceNames});
+    a->Visit(SB_NVP(fit_margin));
+    a->Visit(SB_NVP(min_distance_m));
+    a->Visit(SB_NVP(max_distance_m));
+  }
 };
 
 // The rig of a generated set (`generate --views K`, the default set): K views fitted to each

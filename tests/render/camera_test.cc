@@ -1,14 +1,38 @@
-// Camera model: look-at in the OpenCV convention, the default rig, projection round trips.
+// Camera model: look-at in the OpenCV convention, the default rig, projection round trips,
+// the rig's fields as a set's manifest records them.
 #include "scenes/camera.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scenes/json_archive.h"
 #include "tests/render/render_test_util.h"
 
 namespace supportbench {
 namespace {
+
+// A generated set's rig under the manifest's "render" names, written and read back.
+TEST(CameraTest, ViewRigSerializesUnderTheManifestNames) {
+  const nlohmann::json j = ToJson(GeneratedSetRig(2));
+  EXPECT_EQ(j, nlohmann::json::parse(R"({"views": 2, "distance_m": 1.1, "elevation_deg": 55,
+      "azimuth_offset_deg": 30, "distance": "fitted to the pile", "fit_margin": 1.15,
+      "min_distance_m": 0.7, "max_distance_m": 1.6})"));
+  ViewRig fixed;
+  fixed.distance_m = 0.9;
+  const ViewRig back = FromJson<ViewRig>(ToJson(fixed), "manifest.json: render");
+  EXPECT_FALSE(back.fit_to_scene);
+  EXPECT_EQ(back.distance_m, 0.9);
+  EXPECT_EQ(back.num_views, 3);
+  nlohmann::json bad = j;
+  bad["distance"] = "near";
+  try {
+    FromJson<ViewRig>(bad, "manifest.json: render");
+    ADD_FAILURE() << "no throw for an unknown distance rule";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("render.distance"), std::string::npos) << e.what();
+  }
+}
 
 // +z_C points at the target, +y_C has a downward component, the frame is right-handed.
 TEST(CameraTest, LookAtIsOpenCvConvention) {

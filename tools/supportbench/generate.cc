@@ -31,6 +31,7 @@
 #include "bench/scene_folder.h"
 #include "scenes/camera.h"
 #include "scenes/folder_layout.h"
+#include "scenes/json_archive.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
 #include "sim/groundtruth.h"
@@ -110,16 +111,9 @@ nlohmann::json Manifest(const GenerateArgs& args, const PileOptions& options) {
     m["arguments"]["gt_engines"] = engines;
     m["mujoco_version"] = MujocoVersion();
   }
-  const ViewRig rig = GeneratedSetRig(args.views);
-  m["render"] = {{"views", rig.num_views},
-                 {"elevation_deg", rig.elevation_deg},
-                 {"azimuth_offset_deg", rig.azimuth_offset_deg},
-                 {"distance", rig.fit_to_scene ? "fitted to the pile" : "fixed"},
-                 {"distance_m", rig.distance_m},
-                 {"fit_margin", rig.fit_margin},
-                 {"min_distance_m", rig.min_distance_m},
-                 {"max_distance_m", rig.max_distance_m},
-                 {"sensor_noise", args.noise == "on"}};
+  // The view rig (ViewRig::Serialize) and whether the sensor adds noise.
+  m["render"] = ToJson(GeneratedSetRig(args.views));
+  m["render"]["sensor_noise"] = args.noise == "on";
   m["seed"] = args.seed;
   m["count"] = args.count;
   m["scene_seed"] =
