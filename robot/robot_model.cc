@@ -2,9 +2,7 @@
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -20,6 +18,7 @@
 #include "core/check.h"
 #include "robot/collision_model.h"
 #include "sim/bullet_convert.h"
+#include "sim/bullet_shapes.h"
 
 namespace supportbench {
 namespace {
@@ -133,28 +132,27 @@ std::unique_ptr<btCompoundShape> CollisionCompound(
     const std::string& source, std::vector<std::unique_ptr<btCollisionShape>>* shapes) {
   auto compound = std::make_unique<btCompoundShape>();
   for (const auto& collision : link.collision_array) {
-    std::unique_ptr<btCollisionShape> shape;
     if (!collision->geometry) continue;
+    Shape shape_L;
     switch (collision->geometry->type) {
       case urdf::Geometry::BOX: {
         const auto& s = static_cast<const urdf::Box&>(*collision->geometry).dim;
-        shape = std::make_unique<btBoxShape>(btVector3(s.x / 2, s.y / 2, s.z / 2));
+        shape_L = Box{Eigen::Vector3d(s.x, s.y, s.z)};
         break;
       }
       case urdf::Geometry::CYLINDER: {
         const auto& c = static_cast<const urdf::Cylinder&>(*collision->geometry);
-        shape = std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, c.length / 2));
+        shape_L = Cylinder{c.radius, c.length};
         break;
       }
-      case urdf::Geometry::SPHERE: {
-        const auto& s = static_cast<const urdf::Sphere&>(*collision->geometry);
-        shape = std::make_unique<btSphereShape>(s.radius);
+      case urdf::Geometry::SPHERE:
+        shape_L = Sphere{static_cast<const urdf::Sphere&>(*collision->geometry).radius};
         break;
-      }
       default:
         throw std::runtime_error("robot: URDF '" + source + "': link '" + link.name +
                                  "': only box, cylinder and sphere collisions are supported");
     }
+    std::unique_ptr<btCollisionShape> shape = MakeBulletShape(shape_L);
     shape->setMargin(margin_m);
     compound->addChildShape(ToBt(X_LI.inverse() * ToIsometry(collision->origin)), shape.get());
     shapes->push_back(std::move(shape));

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "sim/bullet_convert.h"
+#include "sim/bullet_shapes.h"
 
 namespace supportbench {
 
@@ -20,18 +21,15 @@ namespace {
 // Tag in m_userIndex3 marking bodies that stand for scene objects (m_userIndex = index).
 constexpr int kObjectTag = 0x5b0b;
 
-// Bullet primitive for a shape with the given margin (outer size kept).
+// Bullet primitive for a shape with the given margin (outer size kept), at most a quarter of
+// the box's smallest extent or of the cylinder's smaller half dimension; a sphere keeps
+// Bullet's (its radius).
 std::unique_ptr<btConvexShape> MakePrimitive(const Shape& shape, double margin_m) {
-  std::unique_ptr<btConvexShape> out;
+  std::unique_ptr<btConvexShape> out = MakeBulletShape(shape);
   if (const auto* box = std::get_if<Box>(&shape)) {
-    out = std::make_unique<btBoxShape>(ToBt(0.5 * box->size));
     out->setMargin(std::min(margin_m, 0.25 * box->size.minCoeff()));
   } else if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
-    out =
-        std::make_unique<btCylinderShapeZ>(btVector3(cyl->radius, cyl->radius, 0.5 * cyl->height));
     out->setMargin(std::min(margin_m, 0.25 * std::min(cyl->radius, 0.5 * cyl->height)));
-  } else {
-    out = std::make_unique<btSphereShape>(std::get<Sphere>(shape).radius);
   }
   return out;
 }
