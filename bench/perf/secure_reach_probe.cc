@@ -1,0 +1,169 @@
+// A debug harness for the securing hand's reach (issue 26): for every hazard of a scored set
+// (a task whose one-hand run in SCENE/robot_runs.json is a support fall) whose ground-truth
+// securing run was unreachable, it re-plans the task and tabulates why the securing hand
+// fails: how many securing pose candidates there are, how many are clear of the heap and
+// what blocks the others, whether the securing palm alone reaches a clear pose (IK with many
+// restarts, the other palm free), and whether that solution is collision-free and what it
+// hits. Nothing here changes a plan; it reads the set and prints.
+//
+//   bench_secure_reach_probe SET_DIR [--restarts N]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/contacts.h"
+#include "robot/manipulation_geometry.h"
+#include "robot/motion_plan.h"
+#include "robot/secure_pose.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::vector<std::string> Split(const std::string& s, char c) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, c);) out.push_back(part);
+  return out;
+}
+
+// The task of a cache key "lift:T:FROM" or "push:T:FROM:+x".
+ManipulationTask TaskOf(const Scene& scene, const std::string& key) {
+  const auto f = Split(key, ':');
+  ManipulationTask t;
+  t.action = f[0] == "push" ? ActionType::kPush : ActionType::kLift;
+  t.target = scene.IndexOf(f[1]);
+  t.from = scene.IndexOf(f[2]);
+  if (f.size() > 3) {
+    const double sign = f[3][0] == '-' ? -1.0 : 1.0;
+    t.direction_W = f[3][1] == 'x' ? Eigen::Vector3d(sign, 0, 0) : Eigen::Vector3d(0, sign, 0);
+  }
+  return t;
+}
+
+// What the hand box at X_WP first meets (other than S) within margin_m: "table", "T", "other"
+// or "" when clear.
+std::string Blocker(const Scene& scene, const Eigen::Isometry3d& X_WP, int S, int T,
+                    double margin_m) {
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  const Eigen::Isometry3d X_WH = manipulation::HandBoxPose(X_WP);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == S) continue;
+    const Object& o = scene.objects[j];
+    if (WithinDistance(hand, X_WH, o.shape, o.X_WB(), margin_m)) {
+      return o.is_static ? "table" : j == T ? "T" : "other";
+    }
+  }
+  return "";
+}
+
+struct Tally {
+  std::map<std::string, int> counts;
+  void Add(const std::string& k, int n = 1) { counts[k] += n; }
+};
+
+void Probe(const fs::path& dir, int restarts, Tally* tally) {
+  const Json runs = Json::parse(std::ifstream(dir / "robot_runs.json"));
+  const Scene scene = ReadSceneFile((dir / "scene.json").string());
+  const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
+  RobotCollisionModel collision(kin);
+  collision.SetObstacles(scene);
+  const ManipulationOptions options;
+  for (const Json& t : runs["tasks"]) {
+    const std::string key = t["key"];
+    const Json& naive = runs["runs"][key + "|naive"];
+    if (naive["outcome"] != "support fall") continue;
+    for (const std::string S_id : naive["fallen"]) {
+      const std::string gt = key + "|safe:" + S_id;
+      if (!runs["runs"].contains(gt)) continue;
+      const Json& r = runs["runs"][gt];
+      if (r["outcome"] != "unreachable") continue;
+      const ManipulationTask task = TaskOf(scene, key);
+      const int S = scene.IndexOf(S_id);
+      const auto hands = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+      std::printf("%s %s [%s]\n", dir.filename().c_str(), gt.c_str(),
+                  r["unreachable_stage"].get<std::string>().c_str());
+      tally->Add("hazards unreachable: " + r["unreachable_stage"].get<std::string>());
+      for (Hand H_S : {hands.second, hands.first}) {
+        const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+        const auto cands = SecurePoseCandidates(scene, S, task.target, H_S, yaws, options);
+        std::map<std::string, int> blocked;
+        int clear = 0, reached = 0, free = 0;
+        std::map<std::string, int> hit;
+        for (const SecurePose& p : cands) {
+          std::string b =
+              Blocker(scene, p.X_WP_grasp, S, task.target, options.approach_clearance_m);
+          if (b.empty()) b = Blocker(scene, p.X_WP, S, task.target, options.approach_clearance_m);
+          if (!b.empty()) {
+            ++blocked[p.how + " by " + b];
+            continue;
+          }
+          ++clear;
+          IkOptions ik = options.ik;
+          ik.max_restarts = restarts;
+          std::optional<Eigen::Isometry3d> X[2];
+          X[static_cast<int>(H_S)] = p.X_WP_grasp;
+          const IkResult sol = kin.SolveBimanual(X[0], X[1], kin.description().MidRange(), ik);
+          if (!sol.success) continue;
+          ++reached;
+          CollisionQuery q;
+          q.margin_m = options.approach_clearance_m;
+          q.allowed.push_back({collision.HandLink(H_S), S});
+          const CollisionResult c = collision.Check(sol.q, q);
+          if (c.free) {
+            ++free;
+          } else {
+            ++hit[collision.Describe(c.hit, &scene)];
+          }
+        }
+        std::printf(
+            "  %s hand: %zu candidates, %d pose clear, %d reached alone (%d restarts), "
+            "%d of those collision-free\n",
+            HandName(H_S), cands.size(), clear, reached, restarts, free);
+        for (const auto& [k, v] : blocked) std::printf("    blocked %d: %s\n", v, k.c_str());
+        for (const auto& [k, v] : hit) std::printf("    IK in collision %d: %s\n", v, k.c_str());
+        const std::string h = H_S == hands.second ? "heuristic hand" : "other hand";
+        tally->Add(h + ": " +
+                   (clear == 0     ? "no clear pose"
+                    : reached == 0 ? "clear, none reached"
+                    : free == 0    ? "reached, all collide"
+                                   : "a free IK pose exists"));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace supportbench
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SET_DIR [--restarts N]\n", argv[0]);
+    return 2;
+  }
+  int restarts = 60;
+  if (argc >= 4 && std::string(argv[2]) == "--restarts") restarts = std::atoi(argv[3]);
+  supportbench::Tally tally;
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(argv[1]) / "scenes")) {
+    if (std::filesystem::exists(e.path() / "robot_runs.json")) dirs.push_back(e.path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  for (const auto& d : dirs) supportbench::Probe(d, restarts, &tally);
+  for (const auto& [k, v] : tally.counts) std::printf("%4d  %s\n", v, k.c_str());
+  return 0;
+}
