@@ -27,6 +27,10 @@ const double kClearanceTiers[] = {0.04, 0.02, 0.01};
 constexpr int kMaxActingTried = 10;
 constexpr int kMaxSecureTried = 4;
 constexpr int kMaxTransitPlans = 6;
+// Securing poses whose reach by the securing arm alone is tested (RankByReach), and the IK
+// restarts of each start of that test.
+constexpr int kMaxPostureChecks = 24;
+constexpr int kPostureRestarts = 3;
 
 // A value with two decimals, for candidate names.
 std::string Fixed2(double v) {
@@ -370,8 +374,9 @@ bool SecurePoseClear(const Scene& scene, int S, const SecurePose& p, const Eigen
 // rule's grasp, then the other grasps of S), chosen in `seen`, the scene the decision source
 // sees (S and T matched by id; none when either is missing there), with S's index in `scene`.
 // Only approaches whose hand keeps approach_clearance_m from everything but S in `seen` are
-// kept, and poses with none are left out: the IK and collision checks then never spend
-// attempts on a palm inside the table or a neighbour.
+// kept, then the standoff pose itself (reached by the transit), and poses with none are left
+// out: the IK and collision checks then never spend attempts on a palm inside the table or a
+// neighbour.
 std::vector<SecurePose> SecurePoses(const Scene& scene, const Scene& seen, int S, int target,
                                     Hand H_S, const ManipulationOptions& options) {
   std::vector<SecurePose> out;
@@ -384,6 +389,13 @@ std::vector<SecurePose> SecurePoses(const Scene& scene, const Scene& seen, int S
     std::vector<Eigen::Vector3d> clear;
     for (const Eigen::Vector3d& a : p.approaches_W) {
       if (SecurePoseClear(seen, S_seen, p, a, options.approach_clearance_m)) clear.push_back(a);
+    }
+    // Last, the standoff itself: the transit reaches it in joint space and only the grasp is
+    // a Cartesian line (where no straight way in from outside is clear or followed).
+    const Eigen::Vector3d standoff = p.X_WP.translation();
+    if (std::find(clear.begin(), clear.end(), standoff) == clear.end() &&
+        SecurePoseClear(seen, S_seen, p, standoff, options.approach_clearance_m)) {
+      clear.push_back(standoff);
     }
     if (clear.empty()) continue;
     p.approaches_W = std::move(clear);
@@ -405,11 +417,12 @@ Eigen::VectorXd ElbowsOut(const RobotDescription& d, Eigen::VectorXd q) {
 }
 
 // IK for both palm targets whose solution is also collision-free under `query`: from q_seed
-// first, then with the elbows out (ElbowsOut(q_seed)), then from seeded random starts within
-// the limits (the IK itself does not know about collisions, so another start is another arm
-// posture: elbow out instead of into the torso, which is where most low, near-body palm poses
-// of the securing arm collide). Tries at most kFreeIkStarts starts; the result says the last
-// reason when none is free.
+// first, then with the elbows out (ElbowsOut(q_seed)), then from `posture` when given (an arm
+// posture known to reach, e.g. the securing arm's own solution at its grasp), then from seeded
+// random starts within the limits (the IK itself does not know about collisions, so another
+// start is another arm posture: elbow out instead of into the torso, which is where most low,
+// near-body palm poses of the securing arm collide). Tries at most kFreeIkStarts starts (one
+// more with a posture); the result says the last reason when none is free.
 constexpr int kFreeIkStarts = 7;
 struct FreeIkResult {
   bool ok = false;
@@ -419,21 +432,33 @@ struct FreeIkResult {
 };
 FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
                     const std::optional<Eigen::Isometry3d> X[2], const Eigen::VectorXd& q_seed,
-                    const CollisionQuery& query, const ManipulationOptions& options) {
+                    const CollisionQuery& query, const ManipulationOptions& options,
+                    const Eigen::VectorXd* posture = nullptr) {
   const RobotDescription& d = kin.description();
   std::mt19937_64 gen(options.ik.seed ^ 0x5851f42d4c957f2dull);
   FreeIkResult out;
-  for (int start = 0; start < kFreeIkStarts; ++start) {
-    Eigen::VectorXd q0 = start == 1 ? ElbowsOut(d, q_seed) : q_seed;
-    if (start > 1) {
-      for (Eigen::Index i = 0; i < q0.size(); ++i) {
-        const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;
-        q0[i] = d.lower[i] + u * (d.upper[i] - d.lower[i]);
-      }
+  // Starts in order: the seed, elbows out, the posture (if any), then random ones, each with
+  // its IK restart seed (the random starts keep theirs whether a posture is given or not).
+  std::vector<std::pair<Eigen::VectorXd, std::uint64_t>> starts = {{q_seed, 0},
+                                                                   {ElbowsOut(d, q_seed), 1}};
+  if (posture) starts.emplace_back(d.Clamp(*posture), kFreeIkStarts);
+  for (int k = 2; k < kFreeIkStarts; ++k) {
+    Eigen::VectorXd q0 = q_seed;
+    for (Eigen::Index i = 0; i < q0.size(); ++i) {
+      const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;
+      q0[i] = d.lower[i] + u * (d.upper[i] - d.lower[i]);
     }
+    starts.emplace_back(std::move(q0), k);
+  }
+  for (std::size_t start = 0; start < starts.size(); ++start) {
+    const Eigen::VectorXd& q0 = starts[start].first;
     IkOptions ik = options.ik;
-    ik.seed = options.ik.seed + static_cast<std::uint64_t>(start);
-    if (start > 0) ik.max_restarts = std::min(ik.max_restarts, 2);
+    ik.seed = options.ik.seed + starts[start].second;
+    // The seed and the posture get every restart (odd restarts redraw only the arm still off
+    // its target), the other starts two.
+    if (start > 0 && starts[start].second != kFreeIkStarts) {
+      ik.max_restarts = std::min(ik.max_restarts, 2);
+    }
     const IkResult r = kin.SolveBimanual(X[0], X[1], q0, ik);
     if (!r.success) {
       if (!out.reached) out.why = r.message;
@@ -452,13 +477,16 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
 }
 
 // One attempt's inputs: the hands, the acting candidate, the securing pose and its approach
-// point (or none), and the other palm's target when it does not secure (none: free).
+// point (or none), the other palm's target when it does not secure (none: free), and the
+// securing arm's posture when known.
 struct Attempt {
   Hand H_T, H_S;
   const ActingCandidate* acting = nullptr;
   const SecurePose* secure = nullptr;
   Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();
   std::optional<Eigen::Isometry3d> idle_target;
+  // The securing arm's own posture at its grasp (SecuringPosture), a start of the key IK.
+  const Eigen::VectorXd* posture = nullptr;
 };
 
 // Records a failed attempt, and raises the failure to `stage` if no attempt got further,
@@ -550,6 +578,104 @@ AttachedObject CarriedTarget(const RobotCollisionModel& collision, const Scene& 
   return carried;
 }
 
+// The securing palm's way in from the key pose (palms at cur, joints *q) to its standoff
+// pose to[iS] (the acting palm stays): a straight Cartesian line when every waypoint has a
+// collision-free IK solution; else planned in joint space, an IK solution at the standoff
+// (FreeIk from *q) and an OMPL transit to it, so that an upper arm that cannot follow the
+// straight line (it swings into the torso or the table) takes another posture. Appends the
+// segment and moves *q and cur; false with *why set (the line's reason and the fallback's).
+bool SecuringPalmIn(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
+                    const Eigen::Isometry3d to[2], const CollisionQuery& free,
+                    const ManipulationOptions& options, Eigen::VectorXd* q,
+                    Eigen::Isometry3d cur[2], MotionPlan* plan, PlanStageResult* stage,
+                    std::string* why) {
+  const std::string what = "MoveBody (securing palm in)";
+  std::optional<Segment> s = CheckedLine(kin, collision, scene, cur, to, *q, free, options, what,
+                                         options.palm_speed_mps, why);
+  // The joint-space way in spends an OMPL call: only while the task's budget of them lasts.
+  if (!s && stage->transits_planned < kMaxTransitPlans) {
+    const std::string line_why = *why;
+    const std::optional<Eigen::Isometry3d> X[2] = {to[0], to[1]};
+    const FreeIkResult ik = FreeIk(kin, collision, scene, X, *q, free, options);
+    if (!ik.ok) {
+      *why =
+          line_why + "; in joint space: no collision-free IK solution at the standoff: " + ik.why;
+      return false;
+    }
+    s = Transit(kin, collision, *q, ik.q, free, options, what + " in joint space", stage, why);
+    if (!s) {
+      *why = line_why + "; " + *why;
+      return false;
+    }
+  }
+  if (!s) return false;
+  *q = s->q.back();
+  cur[0] = to[0];
+  cur[1] = to[1];
+  plan->segments.push_back(std::move(*s));
+  return true;
+}
+
+// The securing arm's own posture at securing pose p: a collision-free IK solution of its palm
+// alone at the grasp pose, from the ready pose and with the elbows out, checked against the
+// robot itself and the static obstacles (the table) only, the heap's movable objects left to
+// the plan; the other arm's joints at the ready pose. None when the arm cannot get there by
+// itself. A cheap test (two starts, few restarts) that ranks the securing poses.
+std::optional<Eigen::VectorXd> SecuringPosture(const Kinematics& kin,
+                                               const RobotCollisionModel& collision,
+                                               const Scene& scene, Hand H_S, const SecurePose& p,
+                                               const Eigen::VectorXd& q_ready,
+                                               const ManipulationOptions& options) {
+  const RobotDescription& d = kin.description();
+  std::optional<Eigen::Isometry3d> X[2];
+  X[static_cast<int>(H_S)] = p.X_WP_grasp;
+  CollisionQuery robot_and_table;
+  robot_and_table.margin_m = options.approach_clearance_m;
+  robot_and_table.static_margin_m = options.approach_clearance_m;
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (!scene.objects[j].is_static) robot_and_table.ignored_obstacles.push_back(j);
+  }
+  const std::string other =
+      std::string(HandName(H_S == Hand::kLeft ? Hand::kRight : Hand::kLeft)) + "_";
+  IkOptions ik = options.ik;
+  ik.max_restarts = std::min(ik.max_restarts, kPostureRestarts);
+  for (const Eigen::VectorXd& q0 : {q_ready, ElbowsOut(d, q_ready)}) {
+    const IkResult r = kin.SolveBimanual(X[0], X[1], q0, ik);
+    if (!r.success) continue;
+    Eigen::VectorXd q = r.q;
+    for (int i = 0; i < d.num_joints(); ++i) {
+      if (d.joint_names[i].rfind(other, 0) == 0) q[i] = q_ready[i];
+    }
+    if (collision.Check(q, robot_and_table).free) return q;
+  }
+  return std::nullopt;
+}
+
+// The securing poses with their postures, in the order the attempts take them: the first
+// kMaxSecureTried poses (in SecurePoses' order, of the first kMaxPostureChecks) that the
+// securing arm reaches by itself (SecuringPosture), then the others in order, without one.
+struct RankedSecurePose {
+  const SecurePose* pose;
+  std::optional<Eigen::VectorXd> posture;
+};
+std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
+                                          const RobotCollisionModel& collision, const Scene& scene,
+                                          Hand H_S, const std::vector<SecurePose>& poses,
+                                          const Eigen::VectorXd& q_ready,
+                                          const ManipulationOptions& options) {
+  std::vector<RankedSecurePose> reached, rest;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    std::optional<Eigen::VectorXd> posture;
+    if (static_cast<int>(reached.size()) < kMaxSecureTried &&
+        static_cast<int>(k) < kMaxPostureChecks) {
+      posture = SecuringPosture(kin, collision, scene, H_S, poses[k], q_ready, options);
+    }
+    (posture ? reached : rest).push_back({&poses[k], std::move(posture)});
+  }
+  reached.insert(reached.end(), rest.begin(), rest.end());
+  return reached;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
 // palm's way in, the approach and the action (Cartesian, checked). Empty on failure, noted.
 std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
@@ -572,7 +698,7 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   std::optional<Eigen::Isometry3d> X_low[2];
   KeyPalmPoses(at, X_low);
   const FreeIkResult ik_low =
-      FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free, options);
+      FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free, options, at.posture);
   if (!ik_low.ok) {
     Note(PlanFailure::kNoIk,
          "no collision-free IK solution with the " + std::string(HandName(at.H_T)) + " palm at " +
@@ -607,7 +733,8 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   Eigen::Isometry3d to[2] = {cur[0], cur[1]};
   if (at.secure) {
     to[iS] = at.secure->X_WP;
-    if (!line(to, queries.free, "MoveBody (securing palm in)", options.palm_speed_mps)) {
+    if (!SecuringPalmIn(kin, collision, scene, to, queries.free, options, &q, cur, &plan, stage,
+                        &why)) {
       return no_plan();
     }
     to[iS] = at.secure->X_WP_grasp;
@@ -657,6 +784,8 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
       return std::nullopt;
     }
   }
+  const std::vector<RankedSecurePose> ranked =
+      RankByReach(kin, collision, scene, H_S, secure, ready.q_ready, options);
   int tried = 0;
   for (const ActingCandidate& c : acting) {
     if (tried++ >= kMaxActingTried || stage->transits_planned >= kMaxTransitPlans) break;
@@ -675,10 +804,11 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
       continue;
     }
     int secure_tried = 0;
-    for (const SecurePose& p : secure) {
+    for (const RankedSecurePose& p : ranked) {
       if (secure_tried++ >= kMaxSecureTried) break;
-      at.secure = &p;
-      for (const Eigen::Vector3d& a : p.approaches_W) {
+      at.secure = p.pose;
+      at.posture = p.posture ? &*p.posture : nullptr;
+      for (const Eigen::Vector3d& a : p.pose->approaches_W) {
         at.approach_W = a;
         if (auto plan = TryAttempt(kin, collision, scene, task, at, ready, rides_on_T, touching_T,
                                    options, stage)) {

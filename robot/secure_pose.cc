@@ -342,6 +342,27 @@ std::vector<SecurePose> TopGraspOffsets(const Object& S, double finger_yaw_rad,
   return out;
 }
 
+std::vector<SecurePose> BesideOffsets(const Object& S, const Vec2& u, double finger_yaw_rad,
+                                      const ManipulationOptions& options) {
+  std::vector<SecurePose> out;
+  const SecurePose centre = Beside(S, u, finger_yaw_rad, options);
+  const Eigen::Vector3d t(-u.y(), u.x(), 0);
+  for (double sign : {1.0, -1.0}) {
+    // S's extent from its origin that way.
+    const double reach = Extent(S, sign * t);
+    for (double fraction : {0.25, 0.5}) {
+      const double shift = fraction * reach;
+      if (shift < 0.01) continue;
+      SecurePose p = centre;
+      p.X_WP.translation() += sign * shift * t;
+      for (Eigen::Vector3d& a : p.approaches_W) a += sign * shift * t;
+      p.how = "beside, off centre";
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options) {
   const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
@@ -387,6 +408,13 @@ std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, in
   for (double yaw : yaws_rad) {
     for (const Vec2& side : {Vec2(-a.u), u_perp, Vec2(-u_perp)}) {
       out.push_back(WithGrasp(Beside(S, side, yaw, options), S, secured, options));
+    }
+  }
+  for (double yaw : yaws_rad) {
+    for (const Vec2& side : {a.u, Vec2(-a.u), u_perp, Vec2(-u_perp)}) {
+      for (SecurePose& p : BesideOffsets(S, side, yaw, options)) {
+        out.push_back(WithGrasp(std::move(p), S, secured, options));
+      }
     }
   }
   return out;

@@ -101,6 +101,14 @@ std::optional<SecurePose> OnTop(const Object& S, double finger_yaw_rad,
 std::vector<SecurePose> TopGraspOffsets(const Object& S, double finger_yaw_rad,
                                         const ManipulationOptions& options);
 
+// Beside(S, u, finger_yaw_rad) moved along S's side, horizontally across u, by a quarter and
+// by half of S's extent that way, either way (4 poses, "beside, off centre"; shifts under
+// 1 cm left out): a grasp of S nearer one end of its long axis where a
+// neighbour stands beside its middle. The palm stays square to u; its grasp (WithGrasp)
+// closes until it meets S there.
+std::vector<SecurePose> BesideOffsets(const Object& S, const Eigen::Vector2d& u,
+                                      double finger_yaw_rad, const ManipulationOptions& options);
+
 // The pose with its grasp pose X_WP_grasp and S's index: the palm closed along its normal
 // (towards S) by secure_gap_m - grasp_gap_m, as for a face it stands square to, but no
 // farther than where the hand box first comes within grasp_gap_m of S and at least until it
@@ -122,7 +130,8 @@ SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand
 // down on its top (TopGrasp), under the overhang (when there is room), beside it on the tip
 // side. After those of every yaw, for reach: on top off centre (TopGraspOffsets) at every
 // yaw, then beside S on its other three sides (away from the tip side and across it) at
-// every yaw. Grasp poses and S's index filled in.
+// every yaw, then beside S off centre along each of its four sides (BesideOffsets; the tip
+// side first) at every yaw. Grasp poses and S's index filled in.
 std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, int target, Hand hand,
                                              const std::vector<double>& yaws_rad,
                                              const ManipulationOptions& options);

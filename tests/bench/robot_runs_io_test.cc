@@ -57,20 +57,26 @@ TEST(RobotRunsIo, StaleCacheIsIgnoredQuietly) {
 TEST(RobotRunsIo, DamagedCacheThrowsNamingTheFile) {
   for (const std::string& text :
        {std::string("garbage{{"), std::string("[1, 2]"), std::string(R"({"format": 5})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k": 3}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k":
+        std::string(
+            R"({"format": "supportbench.robot_runs", "version": VERSION, "runs": {"k": 3}})"),
+        std::string(R"({"format": "supportbench.robot_runs", "version": VERSION, "runs": {"k":
           {"outcome": "clean", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 1e300,
            "falls_caught": 0, "collateral": []}}})"),
-        std::string(R"({"format": "supportbench.robot_runs", "version": 7, "runs": {"k":
+        std::string(R"({"format": "supportbench.robot_runs", "version": VERSION, "runs": {"k":
           {"outcome": "exploded", "message": "", "safe": false, "fall_detected": false,
            "peak_filtered_force_N": 0, "secured_moved": false, "objects_fallen": 0,
            "falls_caught": 0, "collateral": []}}})"),
-        R"({"format": "supportbench.robot_runs", "version": 7, "name": ")" +
+        R"({"format": "supportbench.robot_runs", "version": VERSION, "name": ")" +
             std::string(100000, 'x')}) {
-    SCOPED_TRACE(text.substr(0, 80));
+    // The current version, so that only the damage is wrong.
+    std::string current = text;
+    if (const auto at = current.find("VERSION"); at != std::string::npos) {
+      current.replace(at, 7, std::to_string(kRobotRunsVersion));
+    }
+    SCOPED_TRACE(current.substr(0, 80));
     try {
-      ParseRobotRuns(text, "scene/robot_runs.json", "c1", "h");
+      ParseRobotRuns(current, "scene/robot_runs.json", "c1", "h");
       ADD_FAILURE() << "no exception";
     } catch (const InputError& e) {
       EXPECT_THAT(e.what(), HasSubstr("scene/robot_runs.json: "));

@@ -9,6 +9,7 @@
 
 #include "robot/manipulation_geometry.h"
 #include "scenes/scene_io.h"
+#include "tests/robot/heap_crops.h"
 
 namespace supportbench {
 namespace {
@@ -174,6 +175,74 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
       kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_FALSE(none.plan);
   EXPECT_EQ(none.failure, PlanFailure::kNoClearPose) << none.why;
+}
+
+// The securing arm reaches S in a heap (tests/robot/heap_crops.h: three cut heaps whose
+// securing palm the planner at 0866a67 could not bring in: its straight way in swung the
+// upper arm into the table or the torso, or left the securing sensor in the acting hand's
+// way). Now each plans: the securing poses the securing arm reaches by itself are tried first,
+// from that arm's own posture, and a way in that the upper arm cannot follow in a straight
+// line is planned in joint space. Every configuration is collision-free (the securing hand
+// and wrist may touch S only from the securing grasp on, the acting hand T from the
+// approach on), and the plan repeats exactly.
+TEST_F(PlanStage, TheSecuringArmReachesSInAHeap) {
+  struct Case {
+    const char* json;
+    const char *target, *from, *secured;
+    bool in_joint_space;  // the way in that plans is the joint-space one
+  };
+  for (const Case& c : {Case{test_scenes::kHeap5069, "sphere09", "table", "cylinder03", false},
+                        Case{test_scenes::kHeap5065, "cube06", "brick02", "cylinder18", false},
+                        Case{test_scenes::kHeap5096, "brick04", "board03", "board03", true}}) {
+    const Scene scene = ParseScene(c.json, "heap_crops.h");
+    SCOPED_TRACE(scene.name);
+    RobotCollisionModel model(kin_);
+    model.SetObstacles(scene);
+    const ManipulationTask task = Task(scene, ActionType::kLift, c.target, c.from);
+    const int S = scene.IndexOf(c.secured);
+    ASSERT_GE(S, 0);
+    const PlanStageResult r = PlanManipulation(kin_, model, scene, task, S, {}, {});
+    ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
+    const MotionPlan& plan = *r.plan;
+    const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
+    const std::string side = HandName(H_S);
+    std::vector<int> securing_links = {model.HandLink(H_S)};
+    for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+      if (const int l = model.LinkIndex(link); l >= 0) securing_links.push_back(l);
+    }
+    bool grasping = false, joint_space = false;
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      const Segment& seg = plan.segments[k];
+      grasping = grasping || seg.what == "MoveBody (securing grasp)";
+      joint_space = joint_space || seg.what == "MoveBody (securing palm in) in joint space";
+      CollisionQuery q;
+      q.margin_m = 0.004;  // a little under the planner's 5 mm
+      q.static_margin_m = 0.004;
+      if (grasping) {
+        for (int l : securing_links) q.allowed.push_back({l, S});
+      }
+      if (static_cast<int>(k) >= plan.move_body) {
+        q.allowed.push_back({model.HandLink(plan.acting), task.target});
+        q.ignored_obstacles = {task.target};  // carried
+      }
+      for (const Eigen::VectorXd& config : seg.q) {
+        const CollisionResult hit = model.Check(config, q);
+        EXPECT_TRUE(hit.free) << seg.what << ": " << model.Describe(hit.hit, &scene);
+      }
+    }
+    EXPECT_TRUE(grasping);
+    EXPECT_EQ(joint_space, c.in_joint_space);
+    // The securing palm ends its grasp at the pose the plan names.
+    const Segment& grasp = plan.segments[plan.move_body - 1];
+    EXPECT_EQ(grasp.what, "MoveBody (securing grasp)");
+    EXPECT_LT(PositionError(kin_.PalmPose(H_S, grasp.q.back()), plan.X_WP_secure), 1e-3);
+    const PlanStageResult again = PlanManipulation(kin_, model, scene, task, S, {}, {});
+    ASSERT_TRUE(again.plan);
+    ASSERT_EQ(again.plan->segments.size(), plan.segments.size());
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      EXPECT_EQ(again.plan->segments[k].q, plan.segments[k].q);
+    }
+  }
 }
 
 }  // namespace

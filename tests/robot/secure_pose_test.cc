@@ -187,17 +187,22 @@ TEST(SecurePose, BesideKeepsTheTurnedHandOffTheTable) {
 
 // The Plan stage's candidates per yaw: the rule's pose first (under A's overhang), then the
 // other grasps (on top, beside), each with its grasp pose; after those of both yaws, the
-// level board's top off centre (4 per yaw) and beside it on its other three sides.
+// level board's top off centre (4 per yaw), beside it on its other three sides, and beside
+// it off centre on its four sides (4 per side and yaw).
 TEST(SecurePose, CandidatesPutTheRuleFirst) {
   const Scene scene = Bundled("vl_counterweight");
   const ManipulationOptions options;
   const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
   const std::vector<SecurePose> c =
       SecurePoseCandidates(scene, A, B, Hand::kLeft, {0.0, 0.5}, options);
-  ASSERT_EQ(c.size(), 6u + 8u + 6u);
+  ASSERT_EQ(c.size(), 6u + 8u + 6u + 32u);
   const char* kinds[] = {"under the overhang", "on top", "beside"};
   for (std::size_t i = 0; i < c.size(); ++i) {
-    EXPECT_EQ(c[i].how, i < 6 ? kinds[i % 3] : i < 14 ? "on top, off centre" : "beside") << i;
+    EXPECT_EQ(c[i].how, i < 6    ? kinds[i % 3]
+                        : i < 14 ? "on top, off centre"
+                        : i < 20 ? "beside"
+                                 : "beside, off centre")
+        << i;
     EXPECT_EQ(c[i].secured, A);
     const double closed =
         (c[i].X_WP_grasp.translation() - c[i].X_WP.translation()).dot(c[i].X_WP.linear().col(2));
@@ -218,6 +223,57 @@ TEST(SecurePose, CandidatesPutTheRuleFirst) {
   EXPECT_NEAR(c[14].X_WP.linear().col(2).dot(n_u), -1.0, 1e-9);
   EXPECT_NEAR(c[15].X_WP.linear().col(2).dot(n_u), 0.0, 1e-9);
   EXPECT_NEAR(c[16].X_WP.linear().col(2).dot(n_u), 0.0, 1e-9);
+}
+
+// A 30 cm brick lying along x with a 4 cm neighbour standing in front of its middle on the
+// +y side: the palm beside the brick's middle (fingers up) meets the neighbour, and so does
+// the palm a quarter of the way to either end, but half-way to either end (BesideOffsets) it
+// stands clear, square to the same face, and closes onto it.
+TEST(SecurePose, BesideOffCentreFindsRoomNextToANeighbour) {
+  const ManipulationOptions options;
+  Object brick;
+  brick.id = "S";
+  brick.shape = Box{Eigen::Vector3d(0.3, 0.06, 0.05)};
+  brick.position_WB = Eigen::Vector3d(0.1, 0.0, 0.025);
+  Object neighbour;
+  neighbour.id = "N";
+  neighbour.shape = Box{Eigen::Vector3d(0.04, 0.06, 0.08)};
+  neighbour.position_WB = Eigen::Vector3d(0.1, 0.065, 0.04);
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  auto clear_of_neighbour = [&](const Eigen::Isometry3d& X_WP) {
+    return !WithinDistance(hand, manipulation::HandBoxPose(X_WP), neighbour.shape, neighbour.X_WB(),
+                           options.approach_clearance_m);
+  };
+  const Eigen::Vector2d u(0, 1);
+  const double fingers_up = 1.5707963267948966;
+  const SecurePose centre = Beside(brick, u, fingers_up, options);
+  EXPECT_FALSE(clear_of_neighbour(centre.X_WP));
+  const std::vector<SecurePose> off = BesideOffsets(brick, u, fingers_up, options);
+  ASSERT_EQ(off.size(), 4u);
+  int clear = 0;
+  for (const SecurePose& p : off) {
+    EXPECT_EQ(p.how, "beside, off centre");
+    EXPECT_TRUE(p.X_WP.linear().isApprox(centre.X_WP.linear(), 1e-12));
+    const Eigen::Vector3d shift = p.X_WP.translation() - centre.X_WP.translation();
+    EXPECT_NEAR(shift.y(), 0.0, 1e-12);
+    EXPECT_NEAR(shift.z(), 0.0, 1e-12);
+    EXPECT_TRUE(std::abs(std::abs(shift.x()) - 0.0375) < 1e-9 ||
+                std::abs(std::abs(shift.x()) - 0.075) < 1e-9)
+        << shift.x();
+    ASSERT_EQ(p.approaches_W.size(), 1u);
+    EXPECT_TRUE((p.approaches_W[0] - p.X_WP.translation())
+                    .isApprox(centre.approaches_W[0] - centre.X_WP.translation(), 1e-12));
+    if (clear_of_neighbour(p.X_WP)) {
+      ++clear;
+      EXPECT_NEAR(std::abs(shift.x()), 0.075, 1e-9);
+      const SecurePose g = WithGrasp(p, brick, 0, options);
+      EXPECT_NEAR(g.X_WP_grasp.translation().y(), 0.03 + options.grasp_gap_m, 2e-4);
+      EXPECT_TRUE(clear_of_neighbour(g.X_WP_grasp));
+    }
+  }
+  EXPECT_EQ(clear, 2);
 }
 
 TEST(SecurePose, ConfigThrowsNamingTheField) {

@@ -1,0 +1,58 @@
+// Small Plan-stage test scenes cut from generated heaps (`generate --count 100 --seed 5000`):
+// the table, the target T, the secured S and the objects within 3 cm of either's bounding
+// sphere, positions rounded to 1 um. Each reproduces a securing-reach failure of the planner
+// at 0866a67 (`manipulate SCENE --action lift --target T --from F --mode safe --secure S`).
+#pragma once
+
+namespace supportbench::test_scenes {
+
+// sphere09 off the table, S = cylinder03: the securing palm's straight way in swung the
+// left upper arm into the table (waypoint 2/9) at every pose tried.
+inline constexpr const char* kHeap5069 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5069-crop","seed":5069,"version":1,"objects":[
+{"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.014242,1.014242,0.04],"type":"box"},"static":true},
+{"friction":0.741965,"id":"cube00","mass":0.11943,"orientation_wxyz":[0.315678,-0.315677,-0.632727,0.632734],"position":[0.091376,0.074645,0.028864],"shape":{"size":[0.057728,0.057728,0.057728],"type":"box"},"static":false},
+{"friction":0.543335,"id":"brick01","mass":0.275665,"orientation_wxyz":[1e-06,0.875717,0.482824,0.0],"position":[0.081691,-0.057269,0.019567],"shape":{"size":[0.173668,0.066951,0.039134],"type":"box"},"static":false},
+{"friction":0.308158,"id":"brick02","mass":0.09305,"orientation_wxyz":[4e-06,0.999965,-0.008384,0.0],"position":[0.000505,0.105567,0.015199],"shape":{"size":[0.089532,0.062394,0.030399],"type":"box"},"static":false},
+{"center_of_mass":[0.016065,0.011703,0.008847],"friction":0.421031,"id":"cylinder03","mass":0.896628,"orientation_wxyz":[0.525837,0.252974,0.660311,-0.472746],"position":[-0.066031,-0.024584,0.044911],"shape":{"height":0.172704,"radius":0.044931,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.017293,-0.002865,0.000813],"friction":0.574701,"id":"brick04","mass":0.206245,"orientation_wxyz":[7e-06,0.160243,0.987078,-4e-06],"position":[0.087523,-0.110791,0.063639],"shape":{"size":[0.127707,0.056134,0.049008],"type":"box"},"static":false},
+{"center_of_mass":[-0.000711,0.014113,0.008936],"friction":0.623177,"id":"cube05","mass":0.132437,"orientation_wxyz":[1e-06,0.39968,0.916655,-2e-06],"position":[-0.042887,0.115812,0.059684],"shape":{"size":[0.058571,0.058571,0.058571],"type":"box"},"static":false},
+{"friction":0.710292,"id":"sphere07","mass":0.16478,"orientation_wxyz":[0.889513,-0.142598,-0.35934,-0.24353],"position":[-0.118841,0.094413,0.041044],"shape":{"radius":0.041044,"type":"sphere"},"static":false},
+{"friction":0.540734,"id":"cylinder08","mass":0.208912,"orientation_wxyz":[-0.487225,0.651046,-0.275934,-0.512456],"position":[-0.211461,-0.077788,0.03755],"shape":{"height":0.11886,"radius":0.03755,"type":"cylinder"},"static":false},
+{"friction":0.553265,"id":"sphere09","mass":0.592372,"orientation_wxyz":[0.629085,-0.667297,0.396362,-0.043161],"position":[0.024709,0.020362,0.057045],"shape":{"radius":0.057046,"type":"sphere"},"static":false},
+{"center_of_mass":[0.021779,-0.006473,0.000148],"friction":0.559203,"id":"board10","mass":0.180943,"orientation_wxyz":[0.785596,0.010861,0.040917,-0.61729],"position":[0.103192,0.072338,0.066857],"shape":{"size":[0.295154,0.061495,0.014825],"type":"box"},"static":false}
+]}
+)json";
+
+// cube06 off brick02, S = cylinder18: the straight way in swung the left upper arm into
+// the torso (waypoint 7/9).
+inline constexpr const char* kHeap5065 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5065-crop","seed":5065,"version":1,"objects":[
+{"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.138268,1.138268,0.04],"type":"box"},"static":true},
+{"friction":0.785074,"id":"brick02","mass":0.104298,"orientation_wxyz":[0.912768,3.5e-05,2.4e-05,0.408478],"position":[0.029227,0.110385,0.016339],"shape":{"size":[0.190637,0.040755,0.032682],"type":"box"},"static":false},
+{"center_of_mass":[0.031339,0.010733,-0.003127],"friction":0.476181,"id":"board03","mass":0.330544,"orientation_wxyz":[0.327383,-0.096399,0.039365,0.939137],"position":[-0.06499,0.112612,0.030643],"shape":{"size":[0.211512,0.105443,0.017165],"type":"box"},"static":false},
+{"friction":0.575762,"id":"cube06","mass":0.679822,"orientation_wxyz":[0.696096,0.374962,-0.5995,0.124313],"position":[0.171363,0.15073,0.064466],"shape":{"size":[0.099117,0.099117,0.099117],"type":"box"},"static":false},
+{"friction":0.662098,"id":"cube08","mass":0.063861,"orientation_wxyz":[-0.0,-0.359296,0.933224,0.0],"position":[0.220715,0.211471,0.027281],"shape":{"size":[0.054563,0.054563,0.054563],"type":"box"},"static":false},
+{"friction":0.596719,"id":"board14","mass":0.154702,"orientation_wxyz":[0.922769,-0.377524,-0.029265,0.071533],"position":[0.062523,-0.0033,0.027095],"shape":{"size":[0.295367,0.063614,0.013461],"type":"box"},"static":false},
+{"friction":0.83766,"id":"cylinder18","mass":0.667294,"orientation_wxyz":[-0.482632,0.077773,0.57292,0.65786],"position":[0.086281,0.100291,0.063637],"shape":{"height":0.161371,"radius":0.039252,"type":"cylinder"},"static":false}
+]}
+)json";
+
+// brick04 off board03, S = board03: with the one pose whose straight way in was free, the
+// left (securing) sensor met sphere00 on the acting hand's approach (ft_left vs sphere00);
+// another pose's way in is free only in joint space.
+inline constexpr const char* kHeap5096 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5096-crop","seed":5096,"version":1,"objects":[
+{"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[0.98497,0.98497,0.04],"type":"box"},"static":true},
+{"friction":0.460977,"id":"sphere00","mass":0.266241,"orientation_wxyz":[0.846317,-0.522204,-0.098065,-0.037876],"position":[-0.035993,0.098423,0.051527],"shape":{"radius":0.051527,"type":"sphere"},"static":false},
+{"center_of_mass":[-0.000729,-0.002808,0.000642],"friction":0.655197,"id":"board01","mass":0.08129,"orientation_wxyz":[-4e-06,0.103805,0.994598,-8e-06],"position":[-0.024903,-0.08728,0.005629],"shape":{"size":[0.158121,0.068411,0.011259],"type":"box"},"static":false},
+{"center_of_mass":[-0.024182,0.018914,0.001208],"friction":0.412117,"id":"brick02","mass":0.188546,"orientation_wxyz":[0.697206,-0.0,-0.0,-0.716871],"position":[0.088962,0.148804,0.028775],"shape":{"size":[0.117108,0.091101,0.05755],"type":"box"},"static":false},
+{"friction":0.79395,"id":"board03","mass":0.058039,"orientation_wxyz":[0.152719,0.978834,-0.135161,-0.017075],"position":[0.000181,-0.061394,0.021766],"shape":{"size":[0.2714,0.085214,0.0163],"type":"box"},"static":false},
+{"friction":0.423524,"id":"brick04","mass":0.342335,"orientation_wxyz":[0.987718,-0.149922,0.033495,-0.028554],"position":[0.018578,-0.013327,0.043995],"shape":{"size":[0.096705,0.094014,0.057091],"type":"box"},"static":false},
+{"friction":0.769478,"id":"cylinder05","mass":0.076827,"orientation_wxyz":[-1e-06,0.620101,0.784522,0.0],"position":[0.094333,-0.011583,0.054827],"shape":{"height":0.109655,"radius":0.02541,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.005807,0.008305,0.012492],"friction":0.687239,"id":"cube06","mass":0.08184,"orientation_wxyz":[0.770471,-0.63715,-0.008525,-0.018479],"position":[-0.044691,-0.148094,0.036256],"shape":{"size":[0.060284,0.060284,0.060284],"type":"box"},"static":false},
+{"friction":0.565128,"id":"sphere07","mass":0.03464,"orientation_wxyz":[-0.335318,0.449683,-0.027917,0.827386],"position":[0.163643,0.044763,0.030047],"shape":{"radius":0.030054,"type":"sphere"},"static":false}
+]}
+)json";
+
+}  // namespace supportbench::test_scenes
