@@ -70,6 +70,16 @@ std::string Blocker(const Scene& scene, const Eigen::Isometry3d& X_WP, int S, in
   return "";
 }
 
+// The securing hand's links that may touch S at the grasp (as motion_plan.cc allows them).
+std::vector<int> SecuringLinks(const RobotCollisionModel& collision, Hand H_S) {
+  const std::string side = HandName(H_S);
+  std::vector<int> out = {collision.HandLink(H_S)};
+  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+    if (const int l = collision.LinkIndex(link); l >= 0) out.push_back(l);
+  }
+  return out;
+}
+
 struct Tally {
   std::map<std::string, int> counts;
   void Add(const std::string& k, int n = 1) { counts[k] += n; }
@@ -82,6 +92,18 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
   RobotCollisionModel collision(kin);
   collision.SetObstacles(scene);
   const ManipulationOptions options;
+  // The planner's ready pose (motion_plan.cc PlanReady): both palms down above the pile.
+  std::optional<Eigen::Isometry3d> X_ready[2];
+  for (Hand h : {Hand::kLeft, Hand::kRight}) {
+    const double side = h == Hand::kLeft ? 1.0 : -1.0;
+    Eigen::Vector3d p_W =
+        options.X_WB * Eigen::Vector3d(options.ready_forward_m, side * options.ready_side_m, 0);
+    p_W.z() = options.ready_height_m;
+    X_ready[static_cast<int>(h)] = manipulation::PalmFrame(
+        p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+  }
+  const Eigen::VectorXd q_ready =
+      kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik).q;
   for (const Json& t : runs["tasks"]) {
     const std::string key = t["key"];
     const Json& naive = runs["runs"][key + "|naive"];
@@ -102,7 +124,7 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
         const auto cands = SecurePoseCandidates(scene, S, task.target, H_S, yaws, options);
         std::map<std::string, int> blocked;
         int clear = 0, reached = 0, free = 0;
-        std::map<std::string, int> hit;
+        std::map<std::string, int> hit, seeded;
         for (const SecurePose& p : cands) {
           std::string b =
               Blocker(scene, p.X_WP_grasp, S, task.target, options.approach_clearance_m);
@@ -112,6 +134,26 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
             continue;
           }
           ++clear;
+          // The planner's seed: the securing palm alone from the ready pose (FreeIk's start 0).
+          {
+            std::optional<Eigen::Isometry3d> X[2];
+            X[static_cast<int>(H_S)] = p.X_WP_grasp;
+            const IkResult from_ready = kin.SolveBimanual(X[0], X[1], q_ready, options.ik);
+            if (!from_ready.success) {
+              ++seeded["from the ready pose: not reached"];
+            } else {
+              CollisionQuery q;
+              q.margin_m = options.approach_clearance_m;
+              for (int l : SecuringLinks(collision, H_S)) q.allowed.push_back({l, S});
+              const CollisionResult c = collision.Check(from_ready.q, q);
+              const int roll =
+                  kin.description().JointIndex(std::string(HandName(H_S)) + "_shoulder_roll");
+              const double outward = (H_S == Hand::kLeft ? 1.0 : -1.0) * from_ready.q[roll];
+              ++seeded[std::string("from the ready pose: ") +
+                       (c.free ? "free" : collision.Describe(c.hit, &scene)) +
+                       (outward < 0 ? " (shoulder rolled inward)" : " (shoulder rolled outward)")];
+            }
+          }
           IkOptions ik = options.ik;
           ik.max_restarts = restarts;
           std::optional<Eigen::Isometry3d> X[2];
@@ -121,7 +163,7 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
           ++reached;
           CollisionQuery q;
           q.margin_m = options.approach_clearance_m;
-          q.allowed.push_back({collision.HandLink(H_S), S});
+          for (int l : SecuringLinks(collision, H_S)) q.allowed.push_back({l, S});
           const CollisionResult c = collision.Check(sol.q, q);
           if (c.free) {
             ++free;
@@ -135,6 +177,13 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
             HandName(H_S), cands.size(), clear, reached, restarts, free);
         for (const auto& [k, v] : blocked) std::printf("    blocked %d: %s\n", v, k.c_str());
         for (const auto& [k, v] : hit) std::printf("    IK in collision %d: %s\n", v, k.c_str());
+        for (const auto& [k, v] : seeded) {
+          std::printf("    %d: %s\n", v, k.c_str());
+          tally->Add("clear poses, IK " + k, v);
+        }
+        tally->Add("clear poses", clear);
+        tally->Add("clear poses the arm alone reaches (IK from mid-range)", reached);
+        tally->Add("clear poses the arm alone reaches collision-free (IK from mid-range)", free);
         const std::string h = H_S == hands.second ? "heuristic hand" : "other hand";
         tally->Add(h + ": " +
                    (clear == 0     ? "no clear pose"
