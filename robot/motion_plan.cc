@@ -45,11 +45,17 @@ bool SpheresWithin(const Object& o, const Eigen::Vector3d& c_W, double r_m, doub
   return (o.position_WB - c_W).norm() <= r_m + ShapeBoundingRadius(o.shape) + margin_m;
 }
 
+// The hand box (palm frame: HandBoxPose).
+const Shape& HandShape() {
+  static const Shape hand =
+      Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
+  return hand;
+}
+
 // The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
 // closer to than margin_m, or -1.
 int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
-  static const Shape kHand =
-      Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
+  const Shape& kHand = HandShape();
   const Eigen::Isometry3d X_WH = HandBoxPose(X_WP);
   const double r_hand = ShapeBoundingRadius(kHand);
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
@@ -354,13 +360,22 @@ bool PlanReady(const Kinematics& kin, const ManipulationOptions& options, Motion
   return true;
 }
 
+}  // namespace
+
 // Whether the securing hand at pose p keeps margin_m from every object of `scene` but S
-// (index S there): at its standoff pose, at its grasp pose and along the straight way in from
-// its approach point `a` (every 5 mm), as Clear() demands of the acting hand.
+// (index S there): at its standoff pose, at its grasp pose and on the closing between them,
+// and along the straight way in from its approach point `a` (every 5 mm), as Clear() demands
+// of the acting hand.
 bool SecurePoseClear(const Scene& scene, int S, const SecurePose& p, const Eigen::Vector3d& a,
                      double margin_m) {
-  if (HandObstacle(scene, p.X_WP_grasp, S, margin_m) >= 0) return false;
-  const Eigen::Vector3d b = p.X_WP.translation();
+  // The grasp pose and the closing from the standoff to it (up to 7.5 cm onto a leaning S).
+  const Eigen::Vector3d g = p.X_WP_grasp.translation(), b = p.X_WP.translation();
+  const int m = std::max(1, static_cast<int>(std::ceil((g - b).norm() / 0.005)));
+  for (int k = m; k > 0; --k) {
+    Eigen::Isometry3d X = p.X_WP_grasp;
+    X.translation() = b + (g - b) * (static_cast<double>(k) / m);
+    if (HandObstacle(scene, X, S, margin_m) >= 0) return false;
+  }
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
   for (int k = n; k >= 0; --k) {
     Eigen::Isometry3d X = p.X_WP;
@@ -369,6 +384,8 @@ bool SecurePoseClear(const Scene& scene, int S, const SecurePose& p, const Eigen
   }
   return true;
 }
+
+namespace {
 
 // Securing poses of S for hand H_S (SecurePoseCandidates at the candidate finger yaws: the
 // rule's grasp, then the other grasps of S), chosen in `seen`, the scene the decision source
@@ -616,6 +633,33 @@ bool SecuringPalmIn(const Kinematics& kin, const RobotCollisionModel& collision,
   return true;
 }
 
+}  // namespace
+
+// Whether the securing hand at its grasp pose keeps margin_m from the acting hand along its
+// approach (prepose to target pose, every 5 mm) and from the acting hand and T along the
+// action (T moved with the palm, every 5 mm): else the two hands, or the carried or pushed T
+// and the securing hand, would meet, whatever the arms do.
+bool HandsApart(const Object& T, const ActingCandidate& c, const SecurePose& p, double margin_m) {
+  const Eigen::Isometry3d X_WH_S = HandBoxPose(p.X_WP_grasp);
+  auto apart = [&](const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, bool with_T) {
+    const Eigen::Vector3d d = to.translation() - from.translation();
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / 0.005)));
+    for (int k = 0; k <= n; ++k) {
+      Eigen::Isometry3d X = from;
+      X.translation() += d * (static_cast<double>(k) / n);
+      if (WithinDistance(HandShape(), HandBoxPose(X), HandShape(), X_WH_S, margin_m)) return false;
+      if (!with_T) continue;
+      Eigen::Isometry3d X_WT = T.X_WB();
+      X_WT.translation() += X.translation() - from.translation();
+      if (WithinDistance(T.shape, X_WT, HandShape(), X_WH_S, margin_m)) return false;
+    }
+    return true;
+  };
+  return apart(c.p_pre, c.p_T, false) && apart(c.p_T, c.p_end, true);
+}
+
+namespace {
+
 // The securing arm's own posture at securing pose p: a collision-free IK solution of its palm
 // alone at the grasp pose, from the ready pose and with the elbows out, checked against the
 // robot itself and the static obstacles (the table) only, the heap's movable objects left to
@@ -805,6 +849,9 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
     }
     int secure_tried = 0;
     for (const RankedSecurePose& p : ranked) {
+      if (!HandsApart(scene.objects[task.target], c, *p.pose, options.approach_clearance_m)) {
+        continue;
+      }
       if (secure_tried++ >= kMaxSecureTried) break;
       at.secure = p.pose;
       at.posture = p.posture ? &*p.posture : nullptr;

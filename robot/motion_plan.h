@@ -17,6 +17,7 @@
 #include "robot/collision_model.h"
 #include "robot/kinematics.h"
 #include "robot/safe_manipulation.h"
+#include "robot/secure_pose.h"
 
 namespace supportbench {
 
@@ -44,6 +45,18 @@ std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const Manipula
 // T rests on. Returns the first such object's index, or -1.
 int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,
                       const std::vector<int>& rides_on_T, const ManipulationOptions& options);
+
+// Whether the securing hand at securing pose p keeps margin_m from every object of `scene`
+// but S (index S there): at its grasp pose, on the closing from its standoff pose X_WP to the
+// grasp pose (every 5 mm), and along the straight way in from approach point `a` to X_WP.
+bool SecurePoseClear(const Scene& scene, int S, const SecurePose& p, const Eigen::Vector3d& a,
+                     double margin_m);
+
+// Whether the securing hand at p's grasp pose keeps margin_m from the acting hand along
+// candidate c's approach (p_pre to p_T) and from the acting hand and T along its action (T
+// moved with the palm from p_T to p_end), every 5 mm: else the hands, or T and the securing
+// hand, meet whatever the arms do, and the pair is not tried.
+bool HandsApart(const Object& T, const ActingCandidate& c, const SecurePose& p, double margin_m);
 
 // Joint waypoints of one motion, the palm path it moves (m, the longer of the two palms) and
 // its speed cap.

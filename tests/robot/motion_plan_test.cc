@@ -103,6 +103,55 @@ TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
             -1);
 }
 
+// A securing pose whose palm closes 10 cm from its standoff onto S, and a 1 cm cube between
+// the two: the standoff and the grasp pose are clear of it, the closing is not, and the pose
+// is refused; without the cube it is clear.
+TEST(SecurePoseClear, TheClosingOntoSIsChecked) {
+  Scene s = TableAndCube();  // T, the 6 cm cube, stands in for S here
+  SecurePose p;
+  p.X_WP = manipulation::PalmFrame(Eigen::Vector3d(0.1, 0.2, 0.06), -Eigen::Vector3d::UnitY(),
+                                   manipulation::Fingers(-Eigen::Vector3d::UnitY(), 0.0));
+  p.X_WP_grasp = p.X_WP;
+  p.X_WP_grasp.translation().y() = 0.1;
+  const Eigen::Vector3d a = p.X_WP.translation() + 0.08 * Eigen::Vector3d::UnitY();
+  EXPECT_TRUE(SecurePoseClear(s, 1, p, a, 0.005));
+  s.objects.push_back(Box("N", Eigen::Vector3d::Constant(0.01), Eigen::Vector3d(0.1, 0.15, 0.06)));
+  EXPECT_FALSE(SecurePoseClear(s, 1, p, a, 0.005));
+}
+
+// A 12 cm tall, 12 cm wide T lifted 10 cm by a top grasp, and three securing hands: far to
+// the side (apart); beside T's upper half, 4 mm off its face and 7 mm above its top at rest,
+// which the raised T meets (not apart); palm down 3 mm beyond the acting hand's prepose,
+// which the acting hand meets on its way down (not apart).
+TEST(HandsApart, TheActingHandAndTheRaisedTargetKeepClearOfTheSecuringHand) {
+  Scene s = TableAndCube();
+  s.objects[1].shape = supportbench::Box{Eigen::Vector3d(0.06, 0.12, 0.12)};
+  s.objects[1].position_WB = Eigen::Vector3d(0.1, 0, 0.06);
+  const Object& T = s.objects[1];
+  const ManipulationOptions options;
+  const std::vector<ActingCandidate> acting =
+      ActingCandidates(s, Task(s, ActionType::kLift, "T", "table"), options);
+  ASSERT_FALSE(acting.empty());
+  const ActingCandidate& top = acting.front();
+  ASSERT_EQ(top.name, "top yaw 0.00");
+  auto beside = [](const Eigen::Vector3d& p) {
+    SecurePose out;
+    out.X_WP = manipulation::PalmFrame(p, -Eigen::Vector3d::UnitY(),
+                                       manipulation::Fingers(-Eigen::Vector3d::UnitY(), 0.0));
+    out.X_WP_grasp = out.X_WP;
+    return out;
+  };
+  EXPECT_TRUE(HandsApart(T, top, beside(Eigen::Vector3d(0.1, 0.25, 0.1)), 0.005));
+  EXPECT_FALSE(HandsApart(T, top, beside(Eigen::Vector3d(0.1, 0.064, 0.172)), 0.005));
+  SecurePose above;
+  above.X_WP = manipulation::PalmFrame(top.p_pre.translation() + Eigen::Vector3d(0.143, 0, 0),
+                                       -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  above.X_WP_grasp = above.X_WP;
+  EXPECT_FALSE(HandsApart(T, top, above, 0.005));
+  above.X_WP_grasp.translation().x() += 0.02;
+  EXPECT_TRUE(HandsApart(T, top, above, 0.005));
+}
+
 class PlanStage : public ::testing::Test {
  protected:
   PlanStage() : kin_(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()) {}
