@@ -23,7 +23,8 @@ const double kTopYaws[] = {0.0, 0.5, -0.5, 1.0, -1.0, kPi / 2, -kPi / 2};
 // Clearance tiers used to rank candidates (m): the largest the hand at p_T keeps.
 const double kClearanceTiers[] = {0.04, 0.02, 0.01};
 // Search caps per hand assignment: acting candidates taken to IK, securing poses per acting
-// candidate, and OMPL calls.
+// candidate (in SecurePoses' order; RankByReach adds as many that the securing arm reaches by
+// itself), and OMPL calls.
 constexpr int kMaxActingTried = 10;
 constexpr int kMaxSecureTried = 4;
 constexpr int kMaxTransitPlans = 6;
@@ -31,6 +32,8 @@ constexpr int kMaxTransitPlans = 6;
 // restarts of each start of that test.
 constexpr int kMaxPostureChecks = 24;
 constexpr int kPostureRestarts = 3;
+// IK restarts of the two-palm key pose from the securing arm's posture (FreeIk).
+constexpr int kPostureIkRestarts = 5;
 
 // A value with two decimals, for candidate names.
 std::string Fixed2(double v) {
@@ -471,10 +474,11 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
     const Eigen::VectorXd& q0 = starts[start].first;
     IkOptions ik = options.ik;
     ik.seed = options.ik.seed + starts[start].second;
-    // The seed and the posture get every restart (odd restarts redraw only the arm still off
-    // its target), the other starts two.
-    if (start > 0 && starts[start].second != kFreeIkStarts) {
-      ik.max_restarts = std::min(ik.max_restarts, 2);
+    // The seed gets every restart, the posture kPostureIkRestarts (odd restarts redraw only
+    // the arm still off its target), the other starts two.
+    if (start > 0) {
+      ik.max_restarts =
+          std::min(ik.max_restarts, starts[start].second == kFreeIkStarts ? kPostureIkRestarts : 2);
     }
     const IkResult r = kin.SolveBimanual(X[0], X[1], q0, ik);
     if (!r.success) {
@@ -695,9 +699,11 @@ std::optional<Eigen::VectorXd> SecuringPosture(const Kinematics& kin,
   return std::nullopt;
 }
 
-// The securing poses with their postures, in the order the attempts take them: the first
-// kMaxSecureTried poses (in SecurePoses' order, of the first kMaxPostureChecks) that the
-// securing arm reaches by itself (SecuringPosture), then the others in order, without one.
+// The securing poses an acting candidate is tried with, in order, with their postures: the
+// first kMaxSecureTried poses in SecurePoses' order (the rule's pose first, as before), then up
+// to kMaxSecureTried more, the first of the others (of the first kMaxPostureChecks) that the
+// securing arm reaches by itself (SecuringPosture). The reach test is cheap and may miss a
+// pose that the two-palm IK reaches, so it adds poses and never drops one of the first.
 struct RankedSecurePose {
   const SecurePose* pose;
   std::optional<Eigen::VectorXd> posture;
@@ -707,17 +713,20 @@ std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
                                           Hand H_S, const std::vector<SecurePose>& poses,
                                           const Eigen::VectorXd& q_ready,
                                           const ManipulationOptions& options) {
-  std::vector<RankedSecurePose> reached, rest;
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    std::optional<Eigen::VectorXd> posture;
-    if (static_cast<int>(reached.size()) < kMaxSecureTried &&
-        static_cast<int>(k) < kMaxPostureChecks) {
-      posture = SecuringPosture(kin, collision, scene, H_S, poses[k], q_ready, options);
+  std::vector<RankedSecurePose> out;
+  int added = 0;
+  const int checks = std::min(static_cast<int>(poses.size()), kMaxPostureChecks);
+  for (int k = 0; k < checks && added < kMaxSecureTried; ++k) {
+    std::optional<Eigen::VectorXd> posture =
+        SecuringPosture(kin, collision, scene, H_S, poses[k], q_ready, options);
+    if (k < kMaxSecureTried) {
+      out.push_back({&poses[k], std::move(posture)});
+    } else if (posture) {
+      out.push_back({&poses[k], std::move(posture)});
+      ++added;
     }
-    (posture ? reached : rest).push_back({&poses[k], std::move(posture)});
   }
-  reached.insert(reached.end(), rest.begin(), rest.end());
-  return reached;
+  return out;
 }
 
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
@@ -847,12 +856,10 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
       }
       continue;
     }
-    int secure_tried = 0;
     for (const RankedSecurePose& p : ranked) {
       if (!HandsApart(scene.objects[task.target], c, *p.pose, options.approach_clearance_m)) {
         continue;
       }
-      if (secure_tried++ >= kMaxSecureTried) break;
       at.secure = p.pose;
       at.posture = p.posture ? &*p.posture : nullptr;
       for (const Eigen::Vector3d& a : p.pose->approaches_W) {
