@@ -23,10 +23,11 @@ const double kTopYaws[] = {0.0, 0.5, -0.5, 1.0, -1.0, kPi / 2, -kPi / 2};
 // Clearance tiers used to rank candidates (m): the largest the hand at p_T keeps.
 const double kClearanceTiers[] = {0.04, 0.02, 0.01};
 // Search caps per hand assignment: acting candidates taken to IK, securing poses per acting
-// candidate (in SecurePoses' order; RankByReach adds as many that the securing arm reaches by
-// itself), and OMPL calls.
+// candidate (in SecurePoses' order) and those RankByReach adds (the securing arm reaches them
+// by itself), and OMPL calls.
 constexpr int kMaxActingTried = 10;
 constexpr int kMaxSecureTried = 4;
+constexpr int kMaxSecureAdded = 4;
 constexpr int kMaxTransitPlans = 6;
 // Securing poses whose reach by the securing arm alone is tested (RankByReach), and the IK
 // restarts of each start of that test.
@@ -394,9 +395,9 @@ namespace {
 // rule's grasp, then the other grasps of S), chosen in `seen`, the scene the decision source
 // sees (S and T matched by id; none when either is missing there), with S's index in `scene`.
 // Only approaches whose hand keeps approach_clearance_m from everything but S in `seen` are
-// kept, then the standoff pose itself (reached by the transit), and poses with none are left
-// out: the IK and collision checks then never spend attempts on a palm inside the table or a
-// neighbour.
+// kept, or where none does, the standoff pose itself (reached by the transit); poses with
+// neither are left out: the IK and collision checks then never spend attempts on a palm
+// inside the table or a neighbour.
 std::vector<SecurePose> SecurePoses(const Scene& scene, const Scene& seen, int S, int target,
                                     Hand H_S, const ManipulationOptions& options) {
   std::vector<SecurePose> out;
@@ -410,11 +411,10 @@ std::vector<SecurePose> SecurePoses(const Scene& scene, const Scene& seen, int S
     for (const Eigen::Vector3d& a : p.approaches_W) {
       if (SecurePoseClear(seen, S_seen, p, a, options.approach_clearance_m)) clear.push_back(a);
     }
-    // Last, the standoff itself: the transit reaches it in joint space and only the grasp is
-    // a Cartesian line (where no straight way in from outside is clear or followed).
+    // Without one, the standoff itself: the transit reaches it in joint space and only the
+    // grasp is a Cartesian line.
     const Eigen::Vector3d standoff = p.X_WP.translation();
-    if (std::find(clear.begin(), clear.end(), standoff) == clear.end() &&
-        SecurePoseClear(seen, S_seen, p, standoff, options.approach_clearance_m)) {
+    if (clear.empty() && SecurePoseClear(seen, S_seen, p, standoff, options.approach_clearance_m)) {
       clear.push_back(standoff);
     }
     if (clear.empty()) continue;
@@ -701,7 +701,7 @@ std::optional<Eigen::VectorXd> SecuringPosture(const Kinematics& kin,
 
 // The securing poses an acting candidate is tried with, in order, with their postures: the
 // first kMaxSecureTried poses in SecurePoses' order (the rule's pose first, as before), then up
-// to kMaxSecureTried more, the first of the others (of the first kMaxPostureChecks) that the
+// to kMaxSecureAdded more, the first of the others (of the first kMaxPostureChecks) that the
 // securing arm reaches by itself (SecuringPosture). The reach test is cheap and may miss a
 // pose that the two-palm IK reaches, so it adds poses and never drops one of the first.
 struct RankedSecurePose {
@@ -716,7 +716,7 @@ std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
   std::vector<RankedSecurePose> out;
   int added = 0;
   const int checks = std::min(static_cast<int>(poses.size()), kMaxPostureChecks);
-  for (int k = 0; k < checks && added < kMaxSecureTried; ++k) {
+  for (int k = 0; k < checks && added < kMaxSecureAdded; ++k) {
     std::optional<Eigen::VectorXd> posture =
         SecuringPosture(kin, collision, scene, H_S, poses[k], q_ready, options);
     if (k < kMaxSecureTried) {
