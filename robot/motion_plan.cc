@@ -856,10 +856,14 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
       }
       continue;
     }
+    // Poses whose hand would meet the acting hand or T are not tried; when that leaves none
+    // for this acting candidate, that is its (geometric) failure.
+    int apart = 0;
     for (const RankedSecurePose& p : ranked) {
       if (!HandsApart(scene.objects[task.target], c, *p.pose, options.approach_clearance_m)) {
         continue;
       }
+      ++apart;
       at.secure = p.pose;
       at.posture = p.posture ? &*p.posture : nullptr;
       for (const Eigen::Vector3d& a : p.pose->approaches_W) {
@@ -869,6 +873,13 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
           return plan;
         }
       }
+    }
+    if (apart == 0) {
+      Note(PlanFailure::kNoClearPose,
+           "no securing pose of " + scene.objects[S].id + " for the " + HandName(H_S) +
+               " hand clear of the " + HandName(H_T) + " hand at " + c.name + " and of the moved " +
+               scene.objects[task.target].id,
+           stage);
     }
   }
   return std::nullopt;

@@ -85,25 +85,107 @@ struct Tally {
   void Add(const std::string& k, int n = 1) { counts[k] += n; }
 };
 
+// The robot and the scene of one probe: kinematics, whole-body checker, options, ready pose.
+struct ProbeRobot {
+  const Scene& scene;
+  Kinematics kin{LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()};
+  RobotCollisionModel collision{kin};
+  ManipulationOptions options;
+  Eigen::VectorXd q_ready;
+  int restarts = 60;
+
+  ProbeRobot(const Scene& s, int r) : scene(s), restarts(r) {
+    collision.SetObstacles(scene);
+    // The planner's ready pose (motion_plan.cc PlanReady): both palms down above the pile.
+    std::optional<Eigen::Isometry3d> X_ready[2];
+    for (Hand h : {Hand::kLeft, Hand::kRight}) {
+      const double side = h == Hand::kLeft ? 1.0 : -1.0;
+      Eigen::Vector3d p_W =
+          options.X_WB * Eigen::Vector3d(options.ready_forward_m, side * options.ready_side_m, 0);
+      p_W.z() = options.ready_height_m;
+      X_ready[static_cast<int>(h)] = manipulation::PalmFrame(
+          p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+    }
+    q_ready = kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik).q;
+  }
+
+  // The whole-body check at q with the securing hand's links allowed to touch S.
+  CollisionResult Check(const Eigen::VectorXd& q, Hand H_S, int S) const {
+    CollisionQuery query;
+    query.margin_m = options.approach_clearance_m;
+    for (int l : SecuringLinks(collision, H_S)) query.allowed.push_back({l, S});
+    return collision.Check(q, query);
+  }
+};
+
+// What the securing palm's IK at a clear pose's grasp gives from the planner's seed (the ready
+// pose): not reached, free, or what it hits, and which way the shoulder rolled.
+std::string FromReady(const ProbeRobot& r, Hand H_S, int S, const SecurePose& p) {
+  std::optional<Eigen::Isometry3d> X[2];
+  X[static_cast<int>(H_S)] = p.X_WP_grasp;
+  const IkResult sol = r.kin.SolveBimanual(X[0], X[1], r.q_ready, r.options.ik);
+  if (!sol.success) return "from the ready pose: not reached";
+  const CollisionResult c = r.Check(sol.q, H_S, S);
+  const int roll = r.kin.description().JointIndex(std::string(HandName(H_S)) + "_shoulder_roll");
+  const double outward = (H_S == Hand::kLeft ? 1.0 : -1.0) * sol.q[roll];
+  return std::string("from the ready pose: ") +
+         (c.free ? "free" : r.collision.Describe(c.hit, &r.scene)) +
+         (outward < 0 ? " (shoulder rolled inward)" : " (shoulder rolled outward)");
+}
+
+// One hand's securing poses of S for task: what blocks them, the IK from the ready pose, and
+// whether the arm alone reaches them collision-free from mid-range with many restarts.
+void ProbeHand(const ProbeRobot& r, const ManipulationTask& task, int S, Hand H_S,
+               const std::string& which, Tally* tally) {
+  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  const auto cands = SecurePoseCandidates(r.scene, S, task.target, H_S, yaws, r.options);
+  std::map<std::string, int> blocked, hit, seeded;
+  int clear = 0, reached = 0, free = 0;
+  const double margin = r.options.approach_clearance_m;
+  for (const SecurePose& p : cands) {
+    std::string b = Blocker(r.scene, p.X_WP_grasp, S, task.target, margin);
+    if (b.empty()) b = Blocker(r.scene, p.X_WP, S, task.target, margin);
+    if (!b.empty()) {
+      ++blocked[p.how + " by " + b];
+      continue;
+    }
+    ++clear;
+    ++seeded[FromReady(r, H_S, S, p)];
+    IkOptions ik = r.options.ik;
+    ik.max_restarts = r.restarts;
+    std::optional<Eigen::Isometry3d> X[2];
+    X[static_cast<int>(H_S)] = p.X_WP_grasp;
+    const IkResult sol = r.kin.SolveBimanual(X[0], X[1], r.kin.description().MidRange(), ik);
+    if (!sol.success) continue;
+    ++reached;
+    const CollisionResult c = r.Check(sol.q, H_S, S);
+    c.free ? ++free : ++hit[r.collision.Describe(c.hit, &r.scene)];
+  }
+  std::printf(
+      "  %s hand: %zu candidates, %d pose clear, %d reached alone (%d restarts), "
+      "%d of those collision-free\n",
+      HandName(H_S), cands.size(), clear, reached, r.restarts, free);
+  for (const auto& [k, v] : blocked) std::printf("    blocked %d: %s\n", v, k.c_str());
+  for (const auto& [k, v] : hit) std::printf("    IK in collision %d: %s\n", v, k.c_str());
+  for (const auto& [k, v] : seeded) {
+    std::printf("    %d: %s\n", v, k.c_str());
+    tally->Add("clear poses, IK " + k, v);
+  }
+  tally->Add("clear poses", clear);
+  tally->Add("clear poses the arm alone reaches (IK from mid-range)", reached);
+  tally->Add("clear poses the arm alone reaches collision-free (IK from mid-range)", free);
+  tally->Add(which + ": " +
+             (clear == 0     ? "no clear pose"
+              : reached == 0 ? "clear, none reached"
+              : free == 0    ? "reached, all collide"
+                             : "a free IK pose exists"));
+}
+
+// Every hazard of the scene folder whose ground-truth securing run was unreachable, both hands.
 void Probe(const fs::path& dir, int restarts, Tally* tally) {
   const Json runs = Json::parse(std::ifstream(dir / "robot_runs.json"));
   const Scene scene = ReadSceneFile((dir / "scene.json").string());
-  const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
-  RobotCollisionModel collision(kin);
-  collision.SetObstacles(scene);
-  const ManipulationOptions options;
-  // The planner's ready pose (motion_plan.cc PlanReady): both palms down above the pile.
-  std::optional<Eigen::Isometry3d> X_ready[2];
-  for (Hand h : {Hand::kLeft, Hand::kRight}) {
-    const double side = h == Hand::kLeft ? 1.0 : -1.0;
-    Eigen::Vector3d p_W =
-        options.X_WB * Eigen::Vector3d(options.ready_forward_m, side * options.ready_side_m, 0);
-    p_W.z() = options.ready_height_m;
-    X_ready[static_cast<int>(h)] = manipulation::PalmFrame(
-        p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
-  }
-  const Eigen::VectorXd q_ready =
-      kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik).q;
+  const ProbeRobot robot(scene, restarts);
   for (const Json& t : runs["tasks"]) {
     const std::string key = t["key"];
     const Json& naive = runs["runs"][key + "|naive"];
@@ -115,82 +197,12 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
       if (r["outcome"] != "unreachable") continue;
       const ManipulationTask task = TaskOf(scene, key);
       const int S = scene.IndexOf(S_id);
-      const auto hands = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+      const auto hands = ChooseHands(robot.options.X_WB, scene.objects[task.target].position_WB);
       std::printf("%s %s [%s]\n", dir.filename().c_str(), gt.c_str(),
                   r["unreachable_stage"].get<std::string>().c_str());
       tally->Add("hazards unreachable: " + r["unreachable_stage"].get<std::string>());
-      for (Hand H_S : {hands.second, hands.first}) {
-        const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
-        const auto cands = SecurePoseCandidates(scene, S, task.target, H_S, yaws, options);
-        std::map<std::string, int> blocked;
-        int clear = 0, reached = 0, free = 0;
-        std::map<std::string, int> hit, seeded;
-        for (const SecurePose& p : cands) {
-          std::string b =
-              Blocker(scene, p.X_WP_grasp, S, task.target, options.approach_clearance_m);
-          if (b.empty()) b = Blocker(scene, p.X_WP, S, task.target, options.approach_clearance_m);
-          if (!b.empty()) {
-            ++blocked[p.how + " by " + b];
-            continue;
-          }
-          ++clear;
-          // The planner's seed: the securing palm alone from the ready pose (FreeIk's start 0).
-          {
-            std::optional<Eigen::Isometry3d> X[2];
-            X[static_cast<int>(H_S)] = p.X_WP_grasp;
-            const IkResult from_ready = kin.SolveBimanual(X[0], X[1], q_ready, options.ik);
-            if (!from_ready.success) {
-              ++seeded["from the ready pose: not reached"];
-            } else {
-              CollisionQuery q;
-              q.margin_m = options.approach_clearance_m;
-              for (int l : SecuringLinks(collision, H_S)) q.allowed.push_back({l, S});
-              const CollisionResult c = collision.Check(from_ready.q, q);
-              const int roll =
-                  kin.description().JointIndex(std::string(HandName(H_S)) + "_shoulder_roll");
-              const double outward = (H_S == Hand::kLeft ? 1.0 : -1.0) * from_ready.q[roll];
-              ++seeded[std::string("from the ready pose: ") +
-                       (c.free ? "free" : collision.Describe(c.hit, &scene)) +
-                       (outward < 0 ? " (shoulder rolled inward)" : " (shoulder rolled outward)")];
-            }
-          }
-          IkOptions ik = options.ik;
-          ik.max_restarts = restarts;
-          std::optional<Eigen::Isometry3d> X[2];
-          X[static_cast<int>(H_S)] = p.X_WP_grasp;
-          const IkResult sol = kin.SolveBimanual(X[0], X[1], kin.description().MidRange(), ik);
-          if (!sol.success) continue;
-          ++reached;
-          CollisionQuery q;
-          q.margin_m = options.approach_clearance_m;
-          for (int l : SecuringLinks(collision, H_S)) q.allowed.push_back({l, S});
-          const CollisionResult c = collision.Check(sol.q, q);
-          if (c.free) {
-            ++free;
-          } else {
-            ++hit[collision.Describe(c.hit, &scene)];
-          }
-        }
-        std::printf(
-            "  %s hand: %zu candidates, %d pose clear, %d reached alone (%d restarts), "
-            "%d of those collision-free\n",
-            HandName(H_S), cands.size(), clear, reached, restarts, free);
-        for (const auto& [k, v] : blocked) std::printf("    blocked %d: %s\n", v, k.c_str());
-        for (const auto& [k, v] : hit) std::printf("    IK in collision %d: %s\n", v, k.c_str());
-        for (const auto& [k, v] : seeded) {
-          std::printf("    %d: %s\n", v, k.c_str());
-          tally->Add("clear poses, IK " + k, v);
-        }
-        tally->Add("clear poses", clear);
-        tally->Add("clear poses the arm alone reaches (IK from mid-range)", reached);
-        tally->Add("clear poses the arm alone reaches collision-free (IK from mid-range)", free);
-        const std::string h = H_S == hands.second ? "heuristic hand" : "other hand";
-        tally->Add(h + ": " +
-                   (clear == 0     ? "no clear pose"
-                    : reached == 0 ? "clear, none reached"
-                    : free == 0    ? "reached, all collide"
-                                   : "a free IK pose exists"));
-      }
+      ProbeHand(robot, task, S, hands.second, "heuristic hand", tally);
+      ProbeHand(robot, task, S, hands.first, "other hand", tally);
     }
   }
 }
