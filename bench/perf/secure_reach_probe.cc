@@ -1,0 +1,230 @@
+// A debug harness for the securing hand's reach (issue 26): for every hazard of a scored set
+// (a task whose one-hand run in SCENE/robot_runs.json is a support fall) whose ground-truth
+// securing run was unreachable, it re-plans the task and tabulates why the securing hand
+// fails: how many securing pose candidates there are, how many are clear of the heap and
+// what blocks the others, whether the securing palm alone reaches a clear pose (IK with many
+// restarts, the other palm free), and whether that solution is collision-free and what it
+// hits. Nothing here changes a plan; it reads the set and prints.
+//
+//   bench_secure_reach_probe SET_DIR [--restarts N]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/contacts.h"
+#include "robot/manipulation_geometry.h"
+#include "robot/motion_plan.h"
+#include "robot/secure_pose.h"
+#include "scenes/scene_io.h"
+
+namespace supportbench {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::vector<std::string> Split(const std::string& s, char c) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, c);) out.push_back(part);
+  return out;
+}
+
+// The task of a cache key "lift:T:FROM" or "push:T:FROM:+x".
+ManipulationTask TaskOf(const Scene& scene, const std::string& key) {
+  const auto f = Split(key, ':');
+  ManipulationTask t;
+  t.action = f[0] == "push" ? ActionType::kPush : ActionType::kLift;
+  t.target = scene.IndexOf(f[1]);
+  t.from = scene.IndexOf(f[2]);
+  if (f.size() > 3) {
+    const double sign = f[3][0] == '-' ? -1.0 : 1.0;
+    t.direction_W = f[3][1] == 'x' ? Eigen::Vector3d(sign, 0, 0) : Eigen::Vector3d(0, sign, 0);
+  }
+  return t;
+}
+
+// What the hand box at X_WP first meets (other than S) within margin_m: "table", "T", "other"
+// or "" when clear.
+std::string Blocker(const Scene& scene, const Eigen::Isometry3d& X_WP, int S, int T,
+                    double margin_m) {
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  const Eigen::Isometry3d X_WH = manipulation::HandBoxPose(X_WP);
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    if (j == S) continue;
+    const Object& o = scene.objects[j];
+    if (WithinDistance(hand, X_WH, o.shape, o.X_WB(), margin_m)) {
+      return o.is_static ? "table" : j == T ? "T" : "other";
+    }
+  }
+  return "";
+}
+
+// The securing hand's links that may touch S at the grasp (as motion_plan.cc allows them).
+std::vector<int> SecuringLinks(const RobotCollisionModel& collision, Hand H_S) {
+  const std::string side = HandName(H_S);
+  std::vector<int> out = {collision.HandLink(H_S)};
+  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+    if (const int l = collision.LinkIndex(link); l >= 0) out.push_back(l);
+  }
+  return out;
+}
+
+struct Tally {
+  std::map<std::string, int> counts;
+  void Add(const std::string& k, int n = 1) { counts[k] += n; }
+};
+
+// The robot and the scene of one probe: kinematics, whole-body checker, options, ready pose.
+struct ProbeRobot {
+  const Scene& scene;
+  Kinematics kin{LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()};
+  RobotCollisionModel collision{kin};
+  ManipulationOptions options;
+  Eigen::VectorXd q_ready;
+  int restarts = 60;
+
+  ProbeRobot(const Scene& s, int r) : scene(s), restarts(r) {
+    collision.SetObstacles(scene);
+    // The planner's ready pose (motion_plan.cc PlanReady): both palms down above the pile.
+    std::optional<Eigen::Isometry3d> X_ready[2];
+    for (Hand h : {Hand::kLeft, Hand::kRight}) {
+      const double side = h == Hand::kLeft ? 1.0 : -1.0;
+      Eigen::Vector3d p_W =
+          options.X_WB * Eigen::Vector3d(options.ready_forward_m, side * options.ready_side_m, 0);
+      p_W.z() = options.ready_height_m;
+      X_ready[static_cast<int>(h)] = manipulation::PalmFrame(
+          p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
+    }
+    q_ready = kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik).q;
+  }
+
+  // The whole-body check at q with the securing hand's links allowed to touch S.
+  CollisionResult Check(const Eigen::VectorXd& q, Hand H_S, int S) const {
+    CollisionQuery query;
+    query.margin_m = options.approach_clearance_m;
+    for (int l : SecuringLinks(collision, H_S)) query.allowed.push_back({l, S});
+    return collision.Check(q, query);
+  }
+};
+
+// What the securing palm's IK at a clear pose's grasp gives from the planner's seed (the ready
+// pose): not reached, free, or what it hits, and which way the shoulder rolled.
+std::string FromReady(const ProbeRobot& r, Hand H_S, int S, const SecurePose& p) {
+  std::optional<Eigen::Isometry3d> X[2];
+  X[static_cast<int>(H_S)] = p.X_WP_grasp;
+  const IkResult sol = r.kin.SolveBimanual(X[0], X[1], r.q_ready, r.options.ik);
+  if (!sol.success) return "from the ready pose: not reached";
+  const CollisionResult c = r.Check(sol.q, H_S, S);
+  const int roll = r.kin.description().JointIndex(std::string(HandName(H_S)) + "_shoulder_roll");
+  const double outward = (H_S == Hand::kLeft ? 1.0 : -1.0) * sol.q[roll];
+  return std::string("from the ready pose: ") +
+         (c.free ? "free" : r.collision.Describe(c.hit, &r.scene)) +
+         (outward < 0 ? " (shoulder rolled inward)" : " (shoulder rolled outward)");
+}
+
+// One hand's securing poses of S for task: what blocks them, the IK from the ready pose, and
+// whether the arm alone reaches them collision-free from mid-range with many restarts.
+void ProbeHand(const ProbeRobot& r, const ManipulationTask& task, int S, Hand H_S,
+               const std::string& which, Tally* tally) {
+  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  const auto cands = SecurePoseCandidates(r.scene, S, task.target, H_S, yaws, r.options);
+  std::map<std::string, int> blocked, hit, seeded;
+  int clear = 0, reached = 0, free = 0;
+  const double margin = r.options.approach_clearance_m;
+  for (const SecurePose& p : cands) {
+    std::string b = Blocker(r.scene, p.X_WP_grasp, S, task.target, margin);
+    if (b.empty()) b = Blocker(r.scene, p.X_WP, S, task.target, margin);
+    if (!b.empty()) {
+      ++blocked[p.how + " by " + b];
+      continue;
+    }
+    ++clear;
+    ++seeded[FromReady(r, H_S, S, p)];
+    IkOptions ik = r.options.ik;
+    ik.max_restarts = r.restarts;
+    std::optional<Eigen::Isometry3d> X[2];
+    X[static_cast<int>(H_S)] = p.X_WP_grasp;
+    const IkResult sol = r.kin.SolveBimanual(X[0], X[1], r.kin.description().MidRange(), ik);
+    if (!sol.success) continue;
+    ++reached;
+    const CollisionResult c = r.Check(sol.q, H_S, S);
+    c.free ? ++free : ++hit[r.collision.Describe(c.hit, &r.scene)];
+  }
+  std::printf(
+      "  %s hand: %zu candidates, %d pose clear, %d reached alone (%d restarts), "
+      "%d of those collision-free\n",
+      HandName(H_S), cands.size(), clear, reached, r.restarts, free);
+  for (const auto& [k, v] : blocked) std::printf("    blocked %d: %s\n", v, k.c_str());
+  for (const auto& [k, v] : hit) std::printf("    IK in collision %d: %s\n", v, k.c_str());
+  for (const auto& [k, v] : seeded) {
+    std::printf("    %d: %s\n", v, k.c_str());
+    tally->Add("clear poses, IK " + k, v);
+  }
+  tally->Add("clear poses", clear);
+  tally->Add("clear poses the arm alone reaches (IK from mid-range)", reached);
+  tally->Add("clear poses the arm alone reaches collision-free (IK from mid-range)", free);
+  tally->Add(which + ": " +
+             (clear == 0     ? "no clear pose"
+              : reached == 0 ? "clear, none reached"
+              : free == 0    ? "reached, all collide"
+                             : "a free IK pose exists"));
+}
+
+// Every hazard of the scene folder whose ground-truth securing run was unreachable, both hands.
+void Probe(const fs::path& dir, int restarts, Tally* tally) {
+  const Json runs = Json::parse(std::ifstream(dir / "robot_runs.json"));
+  const Scene scene = ReadSceneFile((dir / "scene.json").string());
+  const ProbeRobot robot(scene, restarts);
+  for (const Json& t : runs["tasks"]) {
+    const std::string key = t["key"];
+    const Json& naive = runs["runs"][key + "|naive"];
+    if (naive["outcome"] != "support fall") continue;
+    for (const std::string S_id : naive["fallen"]) {
+      const std::string gt = key + "|safe:" + S_id;
+      if (!runs["runs"].contains(gt)) continue;
+      const Json& r = runs["runs"][gt];
+      if (r["outcome"] != "unreachable") continue;
+      const ManipulationTask task = TaskOf(scene, key);
+      const int S = scene.IndexOf(S_id);
+      const auto hands = ChooseHands(robot.options.X_WB, scene.objects[task.target].position_WB);
+      std::printf("%s %s [%s]\n", dir.filename().c_str(), gt.c_str(),
+                  r["unreachable_stage"].get<std::string>().c_str());
+      tally->Add("hazards unreachable: " + r["unreachable_stage"].get<std::string>());
+      ProbeHand(robot, task, S, hands.second, "heuristic hand", tally);
+      ProbeHand(robot, task, S, hands.first, "other hand", tally);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace supportbench
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SET_DIR [--restarts N]\n", argv[0]);
+    return 2;
+  }
+  int restarts = 60;
+  if (argc >= 4 && std::string(argv[2]) == "--restarts") restarts = std::atoi(argv[3]);
+  supportbench::Tally tally;
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(argv[1]) / "scenes")) {
+    if (std::filesystem::exists(e.path() / "robot_runs.json")) dirs.push_back(e.path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  for (const auto& d : dirs) supportbench::Probe(d, restarts, &tally);
+  for (const auto& [k, v] : tally.counts) std::printf("%4d  %s\n", v, k.c_str());
+  return 0;
+}
