@@ -110,8 +110,9 @@ struct ManipulationOptions {
   // when the securing wrist's load change that stays at the run's end (against the force
   // before the raise or push) exceeds this fraction of S's weight in the scene the decision
   // source sees. Chosen from the ROC on calibration heaps of other seeds (robot/README.md:
-  // the most supports found with at most 5 % false detections), never on the reported sets.
-  double load_fraction_threshold = 0.25;
+  // the most supports found with at most 5 % false detections, then the fewest false ones,
+  // midway between neighbouring readings), never on the reported sets.
+  double load_fraction_threshold = 0.24;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
