@@ -116,13 +116,15 @@ std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir,
     const std::size_t bar = key.rfind('|');
     if (!r.safe || !Executed(r.outcome) || bar == std::string::npos) continue;
     std::string secured = key.substr(bar + 1 + std::string("safe:").size());
-    secured = secured.substr(0, secured.rfind("@perceived"));
+    const std::size_t at = secured.rfind("@perceived");
+    const bool perceived = at != std::string::npos;
+    secured = secured.substr(0, at);
     const auto naive_it = runs.find(key.substr(0, bar) + "|naive");
     if (naive_it == runs.end() || !Executed(naive_it->second.outcome)) continue;
     const std::vector<std::string>& fallen = naive_it->second.fallen;
     const bool fell = std::find(fallen.begin(), fallen.end(), secured) != fallen.end();
     out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction,
-                   r.end_load_fraction});
+                   r.end_load_fraction, perceived});
   }
   return out;
 }

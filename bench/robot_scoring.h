@@ -133,6 +133,7 @@ struct DetectionSample {
   bool fell = false;
   double peak_load_down_fraction = 0;  // the peak load change along gravity, / S's weight
   double end_load_fraction = 0;        // the detection signal
+  bool perceived = false;              // the decision was made on perceived shapes
 };
 
 // Runs a scene's tasks with the decisions a hypothesis graph (or a bound) implies. Must be

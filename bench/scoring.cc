@@ -262,14 +262,20 @@ static std::vector<GroupSummary> GroupSummaries(const std::vector<SceneData>& da
   return out;
 }
 
-// The executor's detection samples of each scene folder once, folders in path order.
+// The executor's detection samples of each scene folder once, folders in path order: only the
+// runs of decisions made on the inputs this table scores (true shapes, perceived shapes), so
+// the figure does not depend on which other tables filled the cache before.
 std::vector<DetectionSample> RecordedDetection(const std::vector<SceneData>& scenes,
-                                               RobotExecutor& executor) {
+                                               RobotExecutor& executor,
+                                               const std::vector<InputKind>& inputs) {
   std::map<std::string, const SceneData*> by_dir;
   for (const SceneData& s : scenes) by_dir.emplace(s.dir, &s);
   std::vector<DetectionSample> out;
   for (const auto& [dir, scene] : by_dir) {
-    for (const DetectionSample& d : executor.DetectionSamples(*scene)) out.push_back(d);
+    for (const DetectionSample& d : executor.DetectionSamples(*scene)) {
+      const InputKind made_on = d.perceived ? InputKind::kPerceived : InputKind::kOracle;
+      if (std::find(inputs.begin(), inputs.end(), made_on) != inputs.end()) out.push_back(d);
+    }
   }
   return out;
 }
@@ -321,7 +327,9 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
     }
     result.inputs.push_back(std::move(table));
   }
-  if (options.robot) result.detection = RecordedDetection(scenes, *options.robot);
+  if (options.robot) {
+    result.detection = RecordedDetection(scenes, *options.robot, options.inputs);
+  }
   return result;
 }
 

@@ -204,7 +204,28 @@ class CountingExecutor : public RobotExecutor {
     r.hazards = bound == RobotBound::kGroundTruth ? 7 : 9;
     return r;
   }
+  // One run decided on true shapes and one on perceived shapes, as a cache both tables filled.
+  std::vector<DetectionSample> DetectionSamples(const SceneData&) override {
+    DetectionSample oracle, perceived;
+    oracle.end_load_fraction = 0.5;
+    perceived.end_load_fraction = 0.1;
+    perceived.perceived = true;
+    return {oracle, perceived};
+  }
 };
+
+// The detection figure counts only the runs of the inputs the table scores, whatever else the
+// executor recorded.
+TEST_F(ScoringTest, DetectionCountsOnlyTheScoredInputsRuns) {
+  const auto scenes = LoadScenes({WriteScene("s", 1)}, GtMode::kDirect, false, 1);
+  TableOptions oracle = Only("a10N");
+  oracle.inputs = {InputKind::kOracle};
+  oracle.robot = std::make_shared<CountingExecutor>();
+  const TableResult r = ScoreScenes(scenes, oracle);
+  ASSERT_EQ(r.detection.size(), 1u);
+  EXPECT_FALSE(r.detection[0].perceived);
+  EXPECT_EQ(r.detection[0].end_load_fraction, 0.5);
+}
 
 TEST_F(ScoringTest, RobotTableAppearsOnlyWithAnExecutor) {
   const auto scenes = LoadScenes({WriteScene("s", 1)}, GtMode::kDirect, false, 1);
