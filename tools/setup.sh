@@ -57,7 +57,25 @@ if [[ ! -f "$SB_BUILD/CMakeCache.txt" ]]; then
     exit 1
   fi
 fi
-if ! cmake --build "$SB_BUILD" -j "$(nproc)" >"$SB_LOG" 2>&1; then
+# A build that takes longer than 5 s says so, with ninja's [done/total] from the log every
+# 30 s (a fresh machine builds for about 13 min); a no-op build prints nothing. Interrupting
+# this script stops the build too, so no ninja is left running in build/.
+cmake --build "$SB_BUILD" -j "$(nproc)" >"$SB_LOG" 2>&1 &
+sb_build_pid=$!
+trap 'pkill -TERM -P "$sb_build_pid" 2>/dev/null; kill "$sb_build_pid" 2>/dev/null; wait "$sb_build_pid" 2>/dev/null; exit 130' INT TERM
+sb_waited=0
+while kill -0 "$sb_build_pid" 2>/dev/null; do
+  sleep 1
+  sb_waited=$((sb_waited + 1))
+  if ((sb_waited % 30 == 5)); then
+    sb_step=$(tail -c 4096 "$SB_LOG" 2>/dev/null | grep -o '\[[0-9]*/[0-9]*\]' | tail -n 1 || true)
+    echo "supportbench: building ${SB_BUILD#"$SB_ROOT"/}/ ${sb_step:+$sb_step }(${sb_waited} s; log: ${SB_LOG#"$SB_ROOT"/})" >&2
+  fi
+done
+sb_build_status=0
+wait "$sb_build_pid" || sb_build_status=$?
+trap - INT TERM
+if ((sb_build_status != 0)); then
   grep -E "error|Error|FAILED" -A5 "$SB_LOG" | head -60 >&2
   echo "supportbench: build failed; full log in $SB_LOG" >&2
   exit 1
