@@ -430,21 +430,30 @@ Eigen::Vector3d MedianForce(const std::vector<WristSample>& samples,
   return m;
 }
 
-}  // namespace
-
-double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
+// The peak over k >= start of measure(dF_k), dF_k being the component-wise median of
+// samples[].*force over the last v samples up to k less its median over the w samples before
+// `start` (0 when start is 0 or past the end).
+template <typename Measure>
+double PeakMedianChange(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
+                        Eigen::Vector3d WristSample::*force, const Measure& measure) {
   if (start == 0 || start >= samples.size()) return 0.0;
   std::vector<double> values;
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
   const Eigen::Vector3d base =
-      MedianForce(samples, &WristSample::force_S_N, start > w_u ? start - w_u : 0, start, &values);
+      MedianForce(samples, force, start > w_u ? start - w_u : 0, start, &values);
   double peak = 0;
   for (std::size_t k = start; k < samples.size(); ++k) {
     const std::size_t begin = k + 1 > v_u ? k + 1 - v_u : 0;
-    peak = std::max(
-        peak, (MedianForce(samples, &WristSample::force_S_N, begin, k + 1, &values) - base).norm());
+    peak = std::max(peak, measure(MedianForce(samples, force, begin, k + 1, &values) - base));
   }
   return peak;
+}
+
+}  // namespace
+
+double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
+  return PeakMedianChange(samples, start, v, w, &WristSample::force_S_N,
+                          [](const Eigen::Vector3d& dF) { return dF.norm(); });
 }
 
 double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
@@ -498,20 +507,11 @@ double PeakLoadAlong_N(const std::vector<WristSample>& samples, std::size_t star
 
 double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w,
                          const Eigen::Vector3d& d_W) {
-  if (start == 0 || start >= samples.size()) return 0.0;
-  std::vector<double> values;
-  const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
-  const Eigen::Vector3d base =
-      MedianForce(samples, &WristSample::force_W_N, start > w_u ? start - w_u : 0, start, &values);
-  double peak = 0;
-  for (std::size_t k = start; k < samples.size(); ++k) {
-    Eigen::Vector3d dF = MedianForce(samples, &WristSample::force_W_N,
-                                     k + 1 > v_u ? k + 1 - v_u : 0, k + 1, &values) -
-                         base;
-    dF -= std::max(0.0, dF.dot(d_W)) * d_W;
-    peak = std::max(peak, dF.norm());
-  }
-  return peak;
+  return PeakMedianChange(samples, start, v, w, &WristSample::force_W_N,
+                          [&d_W](Eigen::Vector3d dF) {
+                            dF -= std::max(0.0, dF.dot(d_W)) * d_W;
+                            return dF.norm();
+                          });
 }
 
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
