@@ -16,8 +16,10 @@
 #include <vector>
 
 #include "bench/scoring.h"
+#include "core/check.h"
 #include "core/extractor.h"
 #include "core/format.h"
+#include "core/graph_on_scene.h"
 #include "robot/push_direction.h"
 #include "scenes/scene_io.h"
 
@@ -51,20 +53,6 @@ constexpr const char* kTruthUncleanReason = "not clean with ground-truth decisio
 
 // The task list's seed for a scene without one: the cache's own hash (robot_runs_io.h).
 std::uint64_t Fnv1a(const std::string& text) { return RobotRunsHash(text); }
-
-// A graph by node names re-indexed onto the scene's objects (edges to unknown names dropped,
-// e.g. unmatched perceived objects: the robot acts in the true world).
-SupportGraph MapToScene(const SupportGraph& graph, const Scene& scene) {
-  std::vector<std::string> ids;
-  for (const Object& o : scene.objects) ids.push_back(o.id);
-  SupportGraph out(ids);
-  for (const Edge& e : graph.Edges()) {
-    const int u = scene.IndexOf(graph.nodes()[e.from]);
-    const int v = scene.IndexOf(graph.nodes()[e.to]);
-    if (u >= 0 && v >= 0) out.AddEdge(u, v, e.kind);
-  }
-  return out;
-}
 
 // The ground-truth decision graph: the direct ground truth with every edge (T, X) that the
 // action check's "X rests on T and moves with it" reading gets wrong marked uncertain, so the
@@ -717,7 +705,7 @@ struct RobotSceneRunner {
   }
 
   RobotScore Score(const SupportGraph& hypothesis_by_name, bool perceived) {
-    const SupportGraph hyp = MapToScene(hypothesis_by_name, st.scene);
+    const SupportGraph hyp = OnSceneIndices(hypothesis_by_name, st.scene);
     std::vector<RobotDecision> decisions;
     for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t, perceived));
     return ScoreDecisions(decisions, &hyp);
@@ -759,8 +747,14 @@ void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
   if (st.ready) return;
   st.scene = scene.truth;
   st.is_static = st.scene.StaticMask();
-  st.gt = MapToScene(scene.gt_direct, st.scene);
-  st.removal = MapToScene(scene.removal, st.scene);
+  for (const SupportGraph* g : {&scene.gt_direct, &scene.removal}) {
+    SUPPORTBENCH_ASSERT(g->nodes().size() == st.scene.objects.size());
+    for (std::size_t i = 0; i < st.scene.objects.size(); ++i) {
+      SUPPORTBENCH_ASSERT(g->nodes()[i] == st.scene.objects[i].id);
+    }
+  }
+  st.gt = scene.gt_direct;
+  st.removal = scene.removal;
   st.truth_decisions = TruthDecisionGraph(st.gt, st.scene);
   st.scene_hash = scene.scene_hash;
   RobotSceneRunner runner{*this, st, scene};

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "bench/robot_runs_io.h"
+#include "core/graph_on_scene.h"
 #include "core/parallel.h"
 #include "scenes/scene_io.h"
 #include "sim/ensemble.h"
@@ -171,11 +172,11 @@ static std::string IdList(const std::vector<std::string>& ids) {
 
 // A ground-truth graph belongs to its scene: its nodes are exactly the scene's object ids.
 // A graph copied from another scene was otherwise scored without a word (P = R = 0).
-static void CheckGraphNodes(const SupportGraph& graph, const std::string& graph_path,
-                            const Scene& scene, const std::string& scene_path) {
+static SupportGraph OnSceneOf(const SupportGraph& graph, const std::string& graph_path,
+                              const Scene& scene, const std::string& scene_path) {
   std::set<std::string> objects, nodes(graph.nodes().begin(), graph.nodes().end());
   for (const Object& o : scene.objects) objects.insert(o.id);
-  if (nodes == objects) return;
+  if (nodes == objects) return OnSceneIndices(graph, scene);
   std::vector<std::string> missing, extra;
   std::set_difference(objects.begin(), objects.end(), nodes.begin(), nodes.end(),
                       std::back_inserter(missing));
@@ -288,18 +289,14 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived,
   data.truth = ParseScene(scene_text, scene_path);
   data.scene_hash = SceneFileHash(scene_text);
   data.label = data.truth.name.empty() ? fs::path(dir).filename().string() : data.truth.name;
-  data.gt = ReadGroundTruth(dir + "/" + GroundTruthFileName(gt_mode), gt_mode);
-  data.gt_direct =
-      gt_mode == GtMode::kDirect
-          ? data.gt
-          : ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kDirect), GtMode::kDirect);
-  data.removal =
-      ReadGroundTruth(dir + "/" + GroundTruthFileName(GtMode::kClosure), GtMode::kClosure);
-  CheckGraphNodes(data.gt, dir + "/" + GroundTruthFileName(gt_mode), data.truth, scene_path);
-  CheckGraphNodes(data.gt_direct, dir + "/" + GroundTruthFileName(GtMode::kDirect), data.truth,
-                  scene_path);
-  CheckGraphNodes(data.removal, dir + "/" + GroundTruthFileName(GtMode::kClosure), data.truth,
-                  scene_path);
+  // The graph files, on the scene's indices (their nodes must be the scene's objects).
+  const auto read_graph = [&](GtMode mode) {
+    const std::string path = dir + "/" + GroundTruthFileName(mode);
+    return OnSceneOf(ReadGroundTruth(path, mode), path, data.truth, scene_path);
+  };
+  data.gt = read_graph(gt_mode);
+  data.gt_direct = gt_mode == GtMode::kDirect ? data.gt : read_graph(GtMode::kDirect);
+  data.removal = read_graph(GtMode::kClosure);
   // Robust scoring: the direct file's confidences, between the scene's objects.
   if (need_robust) {
     const std::string path = dir + "/" + GroundTruthFileName(GtMode::kDirect);

@@ -74,7 +74,9 @@ struct SceneData {
   // robot_runs.json's key of the scene (bench/robot_runs_io.h SceneFileHash) over the bytes
   // of scene.json as read; empty for a SceneData made in memory.
   std::string scene_hash;
-  std::optional<Scene> perceived;     // perceived_scene.json, if requested
+  std::optional<Scene> perceived;  // perceived_scene.json, if requested
+  // The ground-truth graphs on the scene's indices: node i is truth.objects[i] (LoadScene
+  // re-indexes the files' named nodes; one made in memory must be so too).
   SupportGraph gt;                    // the --gt graph
   SupportGraph gt_direct;             // the direct ground truth (robot decisions of the GT row)
   SupportGraph removal;               // R (groundtruth_closure.json)

@@ -1,9 +1,11 @@
 // Scene folders read for scoring: ground truths and perceived scenes of another scene refused,
-// folders reached twice kept once, errors naming the file, and the strategy and input lists.
+// graph files read onto scene indices, folders reached twice kept once, errors naming the file, and
+// the strategy and input lists.
 #include "bench/scoring_io.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -56,6 +58,23 @@ TEST_F(ScoringTest, GraphsAndPerceivedScenesOfAnotherSceneAreRefused) {
   perceived.name = "stack-1_perceived";
   WriteSceneFile(perceived, dir + "/perceived_scene.json");
   EXPECT_TRUE(LoadScene(dir, GtMode::kDirect, true).perceived.has_value());
+}
+
+// A graph file listing the scene's objects in another order is read onto the scene's indices:
+// node i is the scene's object i, and the edges keep their named ends and kinds.
+TEST_F(ScoringTest, GraphFilesAreReadOntoSceneIndices) {
+  const std::string dir = WriteScene("s", 1);
+  Scene reversed = Stack(1);
+  std::reverse(reversed.objects.begin(), reversed.objects.end());
+  WriteFileAtomic(dir + "/groundtruth.json",
+                  GtJson(reversed, {{"a", "b"}, {"table", "a"}}, "direct"));
+  const SceneData data = LoadScene(dir, GtMode::kDirect, false);
+  const std::vector<std::string> ids = {"table", "a", "b"};
+  for (const SupportGraph* g : {&data.gt, &data.gt_direct, &data.removal}) {
+    EXPECT_EQ(g->nodes(), ids);
+  }
+  EXPECT_EQ(data.gt.Edges(),
+            (std::vector<Edge>{{0, 1, EdgeKind::kCertain}, {1, 2, EdgeKind::kCertain}}));
 }
 
 // Folders reached twice (named twice, or a set and one of its scenes) are kept once, in the
