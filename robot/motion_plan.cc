@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "core/contacts.h"
 #include "core/ud.h"
@@ -57,14 +59,15 @@ const Shape& HandShape() {
   return hand;
 }
 
-// The first object (scene order, `skip` excepted) that the hand at palm pose X_WP comes
-// closer to than margin_m, or -1.
-int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m) {
+// The first object (scene order, `skip` and `also_skip` excepted) that the hand at palm pose
+// X_WP comes closer to than margin_m, or -1.
+int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m,
+                 const std::vector<int>& also_skip = {}) {
   const Shape& kHand = HandShape();
   const Eigen::Isometry3d X_WH = HandBoxPose(X_WP);
   const double r_hand = ShapeBoundingRadius(kHand);
   for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
-    if (j == skip) continue;
+    if (j == skip || std::find(also_skip.begin(), also_skip.end(), j) != also_skip.end()) continue;
     const Object& o = scene.objects[j];
     if (!SpheresWithin(o, X_WH.translation(), r_hand, margin_m)) continue;
     if (WithinDistance(kHand, X_WH, o.shape, o.X_WB(), margin_m)) return j;
@@ -72,18 +75,30 @@ int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, do
   return -1;
 }
 
-// The candidate, if its hand box at p_T and along the approach from p_pre is clear of every
-// object but T by `margin_m`; its clearance is the largest tier p_T keeps.
-std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandidate c,
-                                     double margin_m) {
-  // The hand at the target pose, and along the straight approach from the prepose (every
-  // 5 mm), keeps the margin.
-  const Eigen::Vector3d a = c.p_pre.translation(), b = c.p_T.translation();
+// Whether the hand keeps margin_m from every object but T and `also_skip` on the straight palm
+// line from a to b (orientation X's, every 5 mm, b first).
+bool HandLineClear(const Scene& scene, int target, const Eigen::Isometry3d& X,
+                   const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin_m,
+                   const std::vector<int>& also_skip = {}) {
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
   for (int k = n; k >= 0; --k) {
-    Eigen::Isometry3d X = c.p_T;
-    X.translation() = a + (b - a) * (static_cast<double>(k) / n);
-    if (HandObstacle(scene, X, target, margin_m) >= 0) return std::nullopt;
+    Eigen::Isometry3d X_k = X;
+    X_k.translation() = a + (b - a) * (static_cast<double>(k) / n);
+    if (HandObstacle(scene, X_k, target, margin_m, also_skip) >= 0) return false;
+  }
+  return true;
+}
+
+// The candidate, if its hand box keeps `margin_m` from every object but T at p_T and along
+// the approach from p_pre, and from every object but T and what rides on it (`rides_on_T`,
+// carried or pushed along) along the action to p_end, as the plan's checks will demand; its
+// clearance is the largest tier p_T keeps.
+std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandidate c,
+                                     double margin_m, const std::vector<int>& rides_on_T) {
+  if (!HandLineClear(scene, target, c.p_T, c.p_pre.translation(), c.p_T.translation(), margin_m) ||
+      !HandLineClear(scene, target, c.p_T, c.p_T.translation(), c.p_end.translation(), margin_m,
+                     rides_on_T)) {
+    return std::nullopt;
   }
   c.clearance_m = margin_m;
   for (double tier : kClearanceTiers) {
@@ -159,9 +174,51 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
   return out;
 }
 
-// Push candidates along d: the palm flat against T's rear face (fingers across or up) or the
-// fingertips first (palm down, fingers along d), at the default height and 1-2 cm higher, at
-// the face's centre and a quarter of T's width to either side.
+// The hand styles of a push, each a palm orientation about the push direction d: the palm
+// flat against T's rear face (normal d) with the fingers across d to either side or hanging
+// down, or the fingertips first (fingers along d) with the palm down or facing either side
+// (the hand rolled about d). Which one an arm reaches depends on where the push goes: a push
+// toward the robot is reached with the fingers down or across toward the acting arm, not
+// with the palm down and the fingers pointing back at the body; a wrist below the palm
+// (fingers up) is never taken, it would sit under the table at push heights.
+struct PushStyle {
+  enum Kind { kAcross, kDown, kFingertips } kind;
+  const char* name;
+  double angle_rad;  // kAcross: finger yaw about d (Fingers(d, .)); kFingertips: the palm's
+                     // roll about d from palm down
+};
+const PushStyle kPushStyles[] = {
+    {PushStyle::kAcross, "push palm", 0.0},
+    {PushStyle::kDown, "push palm down", 0.0},
+    {PushStyle::kAcross, "push palm flipped", kPi},
+    {PushStyle::kFingertips, "push fingertips", 0.0},
+    {PushStyle::kFingertips, "push fingertips roll +90", kPi / 2},
+    {PushStyle::kFingertips, "push fingertips roll -90", -kPi / 2},
+};
+
+// The palm pose of push style `st` whose hand meets T's rear face at p (on the face, at the
+// contact height), and the half height of its hand box (world z).
+std::pair<Eigen::Isometry3d, double> PushPalm(const PushStyle& st, const Eigen::Vector3d& d,
+                                              const Eigen::Vector3d& p) {
+  if (st.kind == PushStyle::kFingertips) {
+    // Palm normal -z_W rolled about d; the fingertips at p, the hand box centred on p's height.
+    const Eigen::Vector3d n = Eigen::AngleAxisd(st.angle_rad, d) * -Eigen::Vector3d::UnitZ();
+    Eigen::Isometry3d X = PalmFrame(p, n, d);
+    X.translation() += -kHandThickness_m / 2 * n - kHandHalfLength_m * d;
+    const double half_h = std::abs(n.z()) * kHandThickness_m / 2 +
+                          std::sqrt(std::max(0.0, 1 - n.z() * n.z())) * kHandHalfWidth_m;
+    return {X, half_h};
+  }
+  const bool down = st.kind == PushStyle::kDown;
+  const Eigen::Vector3d fingers =
+      down ? Eigen::Vector3d(-Eigen::Vector3d::UnitZ()) : Fingers(d, st.angle_rad);
+  const double half_h = down ? kHandHalfLength_m : kHandHalfWidth_m;
+  return {PalmFrame(p, d, fingers), half_h};
+}
+
+// Push candidates along d: every PushStyle, at the default height and 1-2 cm higher, at the
+// face's centre and a quarter of T's width to either side (styles innermost, so that the
+// first candidates tried cover every orientation).
 std::vector<ActingCandidate> PushCandidates(const Scene& scene, const ManipulationTask& task,
                                             const ManipulationOptions& options) {
   const Object& T = scene.objects[task.target];
@@ -170,9 +227,10 @@ std::vector<ActingCandidate> PushCandidates(const Scene& scene, const Manipulati
   const double z_com = (T.X_WB() * T.p_BoBcm_B).z();
   const double rear = Extent(T, -d) + options.push_clearance_m;
   std::vector<ActingCandidate> out;
-  auto add = [&](const std::string& name, const Eigen::Isometry3d& p_T) {
+  auto add = [&](const std::string& name, const Eigen::Isometry3d& p_T, int family) {
     ActingCandidate c;
     c.name = name;
+    c.family = family;
     c.p_T = p_T;
     c.p_pre = p_T;
     c.p_pre.translation() -= options.push_prepose_m * d;
@@ -183,30 +241,25 @@ std::vector<ActingCandidate> PushCandidates(const Scene& scene, const Manipulati
   for (double lateral : {0.0, 0.5, -0.5}) {
     const double w = lateral * Extent(T, lateral >= 0 ? side : Eigen::Vector3d(-side));
     for (double raise : {0.0, 0.01, 0.02}) {
-      for (int style = 0; style < 3; ++style) {
-        // style 0/1: palm flat, fingers across (yaw 0) or up (yaw pi/2); 2: fingertips first.
-        const double yaw = style == 1 ? kPi / 2 : 0.0;
-        const double half_h = style == 2 ? kHandThickness_m / 2
-                                         : std::abs(std::cos(yaw)) * kHandHalfWidth_m +
-                                               std::abs(std::sin(yaw)) * kHandHalfLength_m;
-        const double z =
+      for (int family = 0; family < static_cast<int>(std::size(kPushStyles)); ++family) {
+        const PushStyle& st = kPushStyles[family];
+        // The height: the hand's lower edge push_floor_m above T's bottom, the palm centre
+        // push_below_com_m below T's centre of mass, whichever is higher, plus the raise.
+        Eigen::Vector3d p = T.position_WB - rear * d + w * side;
+        const double half_h = PushPalm(st, d, p).second;
+        p.z() =
             std::max(MinZ(T) + half_h + options.push_floor_m, z_com - options.push_below_com_m) +
             raise;
-        if (z - half_h > MaxZ(T) - 0.005) continue;  // the hand would pass over T
-        Eigen::Vector3d p = T.position_WB - rear * d + w * side;
-        p.z() = z;
-        const std::string name = std::string(style == 2 ? "push fingertips" : "push palm") +
-                                 (style == 1 ? " up" : "") + " h+" + Fixed2(raise) + " lateral " +
-                                 Fixed2(w);
-        if (style == 2) {
-          // Palm down, fingers along d, the fingertips at the contact point.
-          Eigen::Isometry3d X = PalmFrame(p, -Eigen::Vector3d::UnitZ(), d);
-          X.translation() +=
-              kHandThickness_m / 2 * Eigen::Vector3d::UnitZ() - kHandHalfLength_m * d;
-          add(name, X);
-        } else {
-          add(name, PalmFrame(p, d, Fingers(d, yaw)));
-        }
+        if (p.z() - half_h > MaxZ(T) - 0.005) continue;  // the hand would pass over T
+        // The hand must cover the line along d through T's centre, else it only turns T
+        // (a hand on its edge, 3 cm across, pushing a brick 3 cm off its centre did).
+        const Eigen::Matrix3d R = PushPalm(st, d, p).first.linear();
+        const double half_across = std::abs(R.col(0).dot(side)) * kHandHalfLength_m +
+                                   std::abs(R.col(1).dot(side)) * kHandHalfWidth_m +
+                                   std::abs(R.col(2).dot(side)) * kHandThickness_m / 2;
+        if (std::abs(w) > half_across) continue;
+        add(std::string(st.name) + " h+" + Fixed2(raise) + " lateral " + Fixed2(w),
+            PushPalm(st, d, p).first, family);
       }
     }
   }
@@ -805,15 +858,49 @@ std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
   return out;
 }
 
+// The acting palm's Cartesian lines from configuration q (palms at cur): the approach to p_T,
+// then the raise (T carried) or the push. Appends them to *out; false with *why set.
+bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
+                 const ManipulationTask& task, const Attempt& at, const Queries& queries,
+                 const std::vector<int>& touching_T, const ManipulationOptions& options,
+                 Eigen::VectorXd q, Eigen::Isometry3d cur[2], std::vector<Segment>* out,
+                 std::string* why) {
+  const int iT = static_cast<int>(at.H_T);
+  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
+  to[iT] = at.acting->p_T;
+  auto s = CheckedLine(kin, collision, scene, cur, to, q, queries.approach, options,
+                       "ExecuteAction (approach)", options.approach_palm_speed_mps, why);
+  if (!s) return false;
+  q = s->q.back();
+  cur[iT] = to[iT];
+  out->push_back(std::move(*s));
+  CollisionQuery action = queries.action;
+  if (task.action == ActionType::kLift) {
+    action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
+  }
+  to[iT] = at.acting->p_end;
+  s = CheckedLine(
+      kin, collision, scene, cur, to, q, action, options,
+      task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
+      options.action_palm_speed_mps, why);
+  if (!s) return false;
+  cur[iT] = to[iT];
+  out->push_back(std::move(*s));
+  return true;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
-// palm's way in, the approach and the action (Cartesian, checked). Empty on failure, noted.
+// palm's way in, the approach and the action (Cartesian, checked). Without a securing palm the
+// approach and the action start where the transits end whatever the transits are, so they
+// are checked first: an attempt whose acting lines fail spends no OMPL call (the task's budget
+// of them, kMaxTransitPlans, is left to the candidates after it). Empty on failure, noted.
 std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
                                      const Scene& scene, const ManipulationTask& task,
                                      const Attempt& at, const MotionPlan& ready,
                                      const std::vector<int>& rides_on_T,
                                      const std::vector<int>& touching_T,
                                      const ManipulationOptions& options, PlanStageResult* stage) {
-  const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
+  const int iS = static_cast<int>(at.H_S);
   Queries queries = MakeQueries(collision, task, at.H_T, rides_on_T, options);
   const CollisionQuery grasp = AllowSecuredContact(collision, at, &queries);
   std::string why;
@@ -844,48 +931,40 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   }
   Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik_low.q),
                               kin.PalmPose(Hand::kRight, ik_low.q)};
+  std::vector<Segment> acting;
+  if (!at.secure) {
+    Eigen::Isometry3d from[2] = {cur[0], cur[1]};
+    if (!ActingLines(kin, collision, scene, task, at, queries, touching_T, options, ik_low.q, from,
+                     &acting, &why)) {
+      return no_plan();
+    }
+  }
   if (!PlanTransits(kin, collision, scene, ik_low.q, cur, queries.free, options, &plan, stage,
                     &why)) {
     return no_plan();
   }
-  Eigen::VectorXd q = ik_low.q;
-  auto line = [&](const Eigen::Isometry3d to[2], const CollisionQuery& query,
-                  const std::string& what, double speed) {
-    auto s = CheckedLine(kin, collision, scene, cur, to, q, query, options, what, speed, &why);
-    if (!s) return false;
-    q = s->q.back();
-    cur[0] = to[0];
-    cur[1] = to[1];
-    plan.segments.push_back(std::move(*s));
-    return true;
-  };
-  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
   if (at.secure) {
+    Eigen::VectorXd q = ik_low.q;
+    Eigen::Isometry3d to[2] = {cur[0], cur[1]};
     to[iS] = at.secure->X_WP;
     if (!SecuringPalmIn(kin, collision, scene, to, queries.free, options, &q, cur, &plan, stage,
                         &why)) {
       return no_plan();
     }
     to[iS] = at.secure->X_WP_grasp;
-    if (!line(to, grasp, "MoveBody (securing grasp)", options.approach_palm_speed_mps)) {
+    auto s = CheckedLine(kin, collision, scene, cur, to, q, grasp, options,
+                         "MoveBody (securing grasp)", options.approach_palm_speed_mps, &why);
+    if (!s) return no_plan();
+    q = s->q.back();
+    cur[iS] = to[iS];
+    plan.segments.push_back(std::move(*s));
+    if (!ActingLines(kin, collision, scene, task, at, queries, touching_T, options, q, cur, &acting,
+                     &why)) {
       return no_plan();
     }
   }
   plan.move_body = static_cast<int>(plan.segments.size());
-  to[iT] = at.acting->p_T;
-  if (!line(to, queries.approach, "ExecuteAction (approach)", options.approach_palm_speed_mps)) {
-    return no_plan();
-  }
-  CollisionQuery action = queries.action;
-  if (task.action == ActionType::kLift) {
-    action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
-  }
-  to[iT] = at.acting->p_end;
-  if (!line(to, action,
-            task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-            options.action_palm_speed_mps)) {
-    return no_plan();
-  }
+  for (Segment& s : acting) plan.segments.push_back(std::move(s));
   return plan;
 }
 
@@ -961,6 +1040,32 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
   return std::nullopt;
 }
 
+// The push's feasibility by the geometric rule alone in each of the kPushDirectionCount
+// directions a task list may pick (robot/push_direction.h), for a refused push's message:
+// "; of 16 push directions: T's sweep blocked in A, no push contact clear in B, clear in C".
+// A = 16 means no robot pushes T without knocking a neighbour (T's swept volume enters an
+// object that does not ride on it whichever way it goes); B counts directions where T could
+// go but this hand finds no contact pose clear of the heap.
+std::string PushDirectionsTally(const Scene& scene, const ManipulationTask& task,
+                                const std::vector<int>& rides_on_T,
+                                const ManipulationOptions& options) {
+  int blocked = 0, no_contact = 0, clear = 0;
+  for (const PushDirection& d : PushDirectionsFrom(0)) {
+    ManipulationTask t = task;
+    t.direction_W = d.d_W;
+    if (PushSweepObstacle(scene, t, rides_on_T, options) >= 0) {
+      ++blocked;
+    } else if (ActingCandidates(scene, t, options, rides_on_T).empty()) {
+      ++no_contact;
+    } else {
+      ++clear;
+    }
+  }
+  return "; of " + std::to_string(kPushDirectionCount) + " push directions: T's sweep blocked in " +
+         std::to_string(blocked) + ", no push contact clear in " + std::to_string(no_contact) +
+         ", clear in " + std::to_string(clear);
+}
+
 }  // namespace
 
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
@@ -985,7 +1090,9 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
   if (task.action == ActionType::kPush) {
     if (const int j = PushSweepObstacle(scene, task, rides_on_T, options); j >= 0) {
       Note(PlanFailure::kNoClearPose,
-           "pushed, " + scene.objects[task.target].id + " would hit " + scene.objects[j].id, &out);
+           "pushed, " + scene.objects[task.target].id + " would hit " + scene.objects[j].id +
+               PushDirectionsTally(scene, task, rides_on_T, options),
+           &out);
       return done();
     }
   }
@@ -1004,7 +1111,10 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
   if (acting.empty()) {
     Note(PlanFailure::kNoClearPose,
          std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") + " of " +
-             scene.objects[task.target].id + " clear of the heap",
+             scene.objects[task.target].id + " clear of the heap" +
+             (task.action == ActionType::kPush
+                  ? PushDirectionsTally(scene, task, rides_on_T, options)
+                  : std::string()),
          &out);
     return done();
   }
@@ -1034,14 +1144,29 @@ std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const Manipula
   }
   std::vector<ActingCandidate> out;
   for (ActingCandidate& c : all) {
-    if (auto clear = Clear(scene, task.target, std::move(c), options.approach_clearance_m)) {
+    if (auto clear =
+            Clear(scene, task.target, std::move(c), options.approach_clearance_m, rides_on_T)) {
       out.push_back(std::move(*clear));
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const ActingCandidate& a, const ActingCandidate& b) {
     return a.clearance_m > b.clearance_m;
   });
-  return out;
+  // Families interleaved: a candidate's rank is its place within its family (ties keep the
+  // clearance order).
+  std::vector<int> seen;
+  std::vector<std::pair<int, std::size_t>> rank;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const int f = out[i].family;
+    if (f >= static_cast<int>(seen.size())) seen.resize(f + 1, 0);
+    rank.emplace_back(seen[f]++, i);
+  }
+  std::stable_sort(rank.begin(), rank.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ActingCandidate> ranked;
+  ranked.reserve(out.size());
+  for (const auto& r : rank) ranked.push_back(std::move(out[r.second]));
+  return ranked;
 }
 
 int PushSweepObstacle(const Scene& scene, const ManipulationTask& task,

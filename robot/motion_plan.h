@@ -29,18 +29,25 @@ struct ActingCandidate {
   Eigen::Isometry3d p_pre = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d p_end = Eigen::Isometry3d::Identity();
   double clearance_m = 0;  // the hand at p_T to the nearest object but T (ranking key)
+  // The candidate's hand orientation family (a push's PushStyle; 0 for every lift): ranking
+  // takes the best of every family before the second best of any, so that the few candidates
+  // taken to IK differ in how the arm must turn, not only in clearance.
+  int family = 0;
 };
 
 // The acting palm's candidates for `task`, best first: clear ones by clearance (largest
-// first), each pose's hand box kept clear of every object but T by approach_clearance_m
-// (candidates that are not are left out). Lifts: palm down on T's top at its centre and at
-// offsets within T's footprint, at several finger yaws; palm against a side face of a box or
-// a cylinder's side (a side grasp); each raised straight up by lift_height_m or, when T's way
-// up meets an object that does not ride on T (`rides_on_T`), at the first tilt (30 or 45
-// degrees from vertical, toward one of eight azimuths) whose way is clear, T rising
-// lift_height_m either way (the candidate's name then says ", raised 30 deg toward az45").
-// Pushes: the palm against T's rear face at several heights and lateral offsets, palm flat or
-// fingertips first.
+// first) within their family, the families interleaved (the best of each, then the second
+// best of each, ...). A candidate is kept only if its hand box keeps approach_clearance_m
+// from every object but T at the pose and along the approach from the prepose, and from
+// every object but T and `rides_on_T` along the action (the raise or the push stroke), as the
+// plan's checks demand. Lifts: palm down on T's top at its centre and at offsets within T's
+// footprint, at several finger yaws; palm against a side face of a box or a cylinder's side
+// (a side grasp); each raised straight up by lift_height_m or, when T's way up meets an
+// object that does not ride on T (`rides_on_T`), at the first tilt (30 or 45 degrees from
+// vertical, toward one of eight azimuths) whose way is clear, T rising lift_height_m either
+// way (the candidate's name then says ", raised 30 deg toward az45"). Pushes: the palm
+// against T's rear face at several heights and lateral offsets, palm flat with the fingers
+// across either way or down, or fingertips first with the palm down or facing either side.
 std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,
                                               const ManipulationOptions& options,
                                               const std::vector<int>& rides_on_T = {});

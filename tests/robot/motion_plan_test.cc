@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/contacts.h"
 #include "robot/manipulation_geometry.h"
 #include "scenes/scene_io.h"
 #include "tests/robot/heap_crops.h"
@@ -85,6 +86,39 @@ TEST(ActingCandidates, ANeighbourRulesOutTheSideItStandsOn) {
   for (const ActingCandidate& a : c) {
     EXPECT_LT(manipulation::HandBoxPose(a.p_T).translation().x(), 0.13 + 0.07) << a.name;
   }
+}
+
+// The hand's own push stroke is checked with the candidates: a low block beside T's path
+// (T's sweep misses it by 1 cm) is in the way of a hand 9 cm across pushing T's rear face
+// (fingers across, or fingertips palm down), not of the hand rolled onto its side. Every
+// candidate kept keeps 5 mm from the block at every 5 mm of its stroke, and some are kept.
+TEST(ActingCandidates, TheHandsPushStrokeIsClear) {
+  Scene s = TableAndCube();
+  const Eigen::Vector3d size(0.03, 0.02, 0.04), at(0.095, 0.05, 0.02);
+  s.objects.push_back(Box("N", size, at));
+  const ManipulationTask push = Task(s, ActionType::kPush, "T", "table");
+  EXPECT_EQ(PushSweepObstacle(s, push, {}, {}), -1);
+  const auto c = ActingCandidates(s, push, {});
+  ASSERT_FALSE(c.empty());
+  const Object& N = s.objects[s.IndexOf("N")];
+  const Shape hand = supportbench::Box{Eigen::Vector3d(0.14, 0.09, 0.03)};
+  bool rolled = false;
+  for (const ActingCandidate& a : c) {
+    rolled = rolled || a.name.find("roll") != std::string::npos;
+    for (int k = 0; k <= 11; ++k) {
+      Eigen::Isometry3d X = a.p_T;
+      X.translation() += (a.p_end.translation() - a.p_T.translation()) * (k / 11.0);
+      EXPECT_FALSE(WithinDistance(hand, manipulation::HandBoxPose(X), N.shape, N.X_WB(), 0.005))
+          << a.name << " at " << k << "/11";
+    }
+  }
+  EXPECT_TRUE(rolled);
+  // Without the block, the hands across T's rear face are candidates too.
+  bool across = false;
+  for (const ActingCandidate& a : ActingCandidates(TableAndCube(), push, {})) {
+    across = across || a.name.rfind("push palm h+", 0) == 0;
+  }
+  EXPECT_TRUE(across);
 }
 
 TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
@@ -272,6 +306,54 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
       kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_FALSE(none.plan);
   EXPECT_EQ(none.failure, PlanFailure::kNoClearPose) << none.why;
+  // Pushed, T would hit a wall whichever way it goes: the message says so for all 16
+  // directions a task list may pick (no robot pushes it clean).
+  const PlanStageResult walled = PlanManipulation(
+      kin_, model, boxed, Task(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
+  EXPECT_EQ(walled.failure, PlanFailure::kNoClearPose);
+  EXPECT_NE(walled.why.find("pushed, T would hit w1; of 16 push directions: T's sweep blocked in "
+                            "16, no push contact clear in 0, clear in 0"),
+            std::string::npos)
+      << walled.why;
+  // One wall taken away: T could go along -x, but the hand finds no room behind it (1 cm to
+  // w1): geometry of this hand, not of T's way.
+  boxed.objects.erase(boxed.objects.begin() + boxed.IndexOf("w2"));
+  model.SetObstacles(boxed);
+  const PlanStageResult one_way = PlanManipulation(
+      kin_, model, boxed, Task(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
+  EXPECT_NE(one_way.why.find("; of 16 push directions: T's sweep blocked in 15, no push contact "
+                             "clear in 1, clear in 0"),
+            std::string::npos)
+      << one_way.why;
+}
+
+// A free cube on the table is pushed in every one of the 16 directions a task list may pick
+// (robot/push_direction.h), toward the robot too: some hand style (palm flat with the fingers
+// across either way or hanging down, fingertips first at three rolls about the push) is
+// reached by one of the arms. With the fingers across one way only and the fingertips palm
+// down only (before), pushes toward the robot and across the body had no IK solution.
+TEST_F(PlanStage, AFreeCubeIsPushedInEveryDirection) {
+  RobotCollisionModel model(kin_);
+  for (const Eigen::Vector3d& at :
+       {Eigen::Vector3d(0.1, 0, 0.03), Eigen::Vector3d(0.2, 0.2, 0.03),
+        Eigen::Vector3d(0.2, -0.2, 0.03), Eigen::Vector3d(-0.1, 0.2, 0.03),
+        Eigen::Vector3d(-0.1, -0.2, 0.03)}) {
+    Scene s = TableAndCube();
+    s.objects[1].position_WB = at;
+    model.SetObstacles(s);
+    for (int k = 0; k < 16; ++k) {
+      const double a = k * 3.14159265358979323846 / 8;
+      const ManipulationTask task =
+          Task(s, ActionType::kPush, "T", "table", Eigen::Vector3d(std::cos(a), std::sin(a), 0));
+      const PlanStageResult r = PlanManipulation(kin_, model, s, task, -1, {}, {});
+      if (!r.plan) {
+        ADD_FAILURE() << "T at " << at.transpose() << ", direction " << k * 22.5
+                      << " deg: " << PlanFailureName(r.failure) << ": " << r.why;
+        continue;
+      }
+      ExpectCollisionFree(model, s, task, *r.plan);
+    }
+  }
 }
 
 // The securing arm reaches S in a heap (tests/robot/heap_crops.h: three cut heaps whose
