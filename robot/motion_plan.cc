@@ -174,6 +174,32 @@ std::vector<ActingCandidate> LiftCandidates(const Scene& scene, int target,
   return out;
 }
 
+// How far inside the hand's end T's top centre stays on an overhanging top grasp (m).
+constexpr double kOverhangInset_m = 0.02;
+
+// Top grasps with the hand overhanging T, for a small T among taller neighbours where no grasp
+// centred on T is clear: the fingers at eight yaws 45 degrees apart, the palm centre moved
+// back toward the wrist until T's top centre lies kOverhangInset_m inside the fingertips' end
+// (the fingers rest on T's top; the palm, the wrist and the forearm stand over the free side,
+// not over the neighbour). Raised as LiftCandidates'.
+std::vector<ActingCandidate> LiftOverhangCandidates(const Scene& scene, int target,
+                                                    const Eigen::Vector3d& raise_W,
+                                                    const std::string& raise_name,
+                                                    const ManipulationOptions& options) {
+  const Object& T = scene.objects[target];
+  std::vector<ActingCandidate> out;
+  const double shift = kHandHalfLength_m - kOverhangInset_m;
+  for (int k = 0; k < 8; ++k) {
+    const double yaw = k * kPi / 4;
+    Eigen::Vector3d p = T.position_WB - shift * Yaw(yaw);
+    p.z() = MaxZ(T) + options.grasp_clearance_m;
+    out.push_back(MakeLift("top overhang yaw " + Fixed2(yaw) + raise_name,
+                           PalmFrame(p, -Eigen::Vector3d::UnitZ(), Yaw(yaw)),
+                           options.lift_prepose_m, raise_W, options));
+  }
+  return out;
+}
+
 // The hand styles of a push, each a palm orientation about the push direction d: the palm
 // flat against T's rear face (normal d) with the fingers across d to either side or hanging
 // down, or the fingertips first (fingers along d) with the palm down or facing either side
@@ -1143,11 +1169,21 @@ std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const Manipula
     all = PushCandidates(scene, task, options);
   }
   std::vector<ActingCandidate> out;
-  for (ActingCandidate& c : all) {
-    if (auto clear =
-            Clear(scene, task.target, std::move(c), options.approach_clearance_m, rides_on_T)) {
-      out.push_back(std::move(*clear));
+  auto keep_clear = [&](std::vector<ActingCandidate>& candidates) {
+    for (ActingCandidate& c : candidates) {
+      if (auto clear =
+              Clear(scene, task.target, std::move(c), options.approach_clearance_m, rides_on_T)) {
+        out.push_back(std::move(*clear));
+      }
     }
+  };
+  keep_clear(all);
+  // A lift with no grasp centred on T clear of the heap tries the hand overhanging T.
+  if (out.empty() && task.action == ActionType::kLift) {
+    const Raise raise = LiftRaise(scene, task.target, rides_on_T, options);
+    std::vector<ActingCandidate> overhang =
+        LiftOverhangCandidates(scene, task.target, raise.u_W, raise.name, options);
+    keep_clear(overhang);
   }
   std::stable_sort(out.begin(), out.end(), [](const ActingCandidate& a, const ActingCandidate& b) {
     return a.clearance_m > b.clearance_m;

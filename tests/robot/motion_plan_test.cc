@@ -121,6 +121,34 @@ TEST(ActingCandidates, TheHandsPushStrokeIsClear) {
   EXPECT_TRUE(across);
 }
 
+// A small T between a tall wall 1 cm beyond it (+x) and a low one 1 cm before it: no grasp
+// centred on T is clear (the hand, 9 cm across, reaches the tall wall at every yaw; side
+// grasps meet one wall or the other), so the fingers rest on T's top (its centre 2 cm inside
+// their end) with the palm and the wrist over the low wall, toward the robot; the plan lifts
+// T with it.
+TEST(ActingCandidates, ASmallTBesideATallWallIsGraspedOverhanging) {
+  Scene s = TableAndCube();
+  s.objects[1] = Box("T", Eigen::Vector3d::Constant(0.04), Eigen::Vector3d(0.1, 0, 0.02));
+  s.objects.push_back(
+      Box("tall", Eigen::Vector3d(0.04, 0.3, 0.12), Eigen::Vector3d(0.15, 0, 0.06)));
+  s.objects.push_back(
+      Box("low", Eigen::Vector3d(0.04, 0.3, 0.025), Eigen::Vector3d(0.05, 0, 0.0125)));
+  const ManipulationTask lift = Task(s, ActionType::kLift, "T", "table");
+  const auto c = ActingCandidates(s, lift, {});
+  ASSERT_FALSE(c.empty());
+  for (const ActingCandidate& a : c) {
+    EXPECT_EQ(a.name, "top overhang yaw 0.00") << a.name;  // fingers along +x, over T
+    EXPECT_NEAR(a.p_T.translation().z(), 0.042, 1e-9) << a.name;
+    EXPECT_NEAR(a.p_T.translation().x(), 0.05, 1e-9) << a.name;
+  }
+  const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
+  RobotCollisionModel model(kin);
+  model.SetObstacles(s);
+  const PlanStageResult r = PlanManipulation(kin, model, s, lift, -1, {}, {});
+  ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
+  EXPECT_EQ(r.plan->acting_candidate.rfind("top overhang", 0), 0u);
+}
+
 TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
   Scene s = TableAndCube();
   s.objects.push_back(
