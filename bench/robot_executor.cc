@@ -204,6 +204,7 @@ struct RobotSceneRunner {
     out->peak_load_support_fraction = r.sensor.peak_load_support_fraction;
     out->peak_load_off_push_fraction = r.sensor.peak_load_off_push_fraction;
     out->end_load_fraction = r.sensor.end_load_fraction;
+    out->candidates = r.sensor.candidates;
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;

@@ -42,6 +42,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"peak_load_support_fraction", r.peak_load_support_fraction},
           {"peak_load_off_push_fraction", r.peak_load_off_push_fraction},
           {"end_load_fraction", r.end_load_fraction},
+          {"candidates", r.candidates},
           {"fallen", r.fallen},
           {"objects_fallen", r.objects_fallen},
           {"falls_caught", r.falls_caught},
@@ -103,6 +104,13 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.peak_load_off_push_fraction =
       j.contains("peak_load_off_push_fraction") ? Finite(j, "peak_load_off_push_fraction") : 0.0;
   r.end_load_fraction = j.contains("end_load_fraction") ? Finite(j, "end_load_fraction") : 0.0;
+  if (j.contains("candidates")) {
+    const nlohmann::json& c = j.at("candidates");
+    if (!c.is_object()) {
+      throw InputError("field \"candidates\" must be an object, got " + Excerpt(c.dump()));
+    }
+    for (const auto& [name, v] : c.items()) r.candidates[name] = Finite(c, name.c_str());
+  }
   r.fallen = j.at("fallen").get<std::vector<std::string>>();
   r.objects_fallen = Count(j, "objects_fallen");
   r.falls_caught = Count(j, "falls_caught");

@@ -23,7 +23,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 8;
+inline constexpr int kRobotRunsVersion = 9;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
@@ -78,6 +78,9 @@ struct RobotRun {
   double peak_load_off_push_fraction = 0;
   // The change that stays at the run's end, as a fraction of S's weight.
   double end_load_fraction = 0;
+  // The candidate readings of the securing wrist (robot/safe_manipulation.h
+  // SensorReading::candidates), by name; empty for one-hand runs.
+  std::map<std::string, double> candidates;
   // Ids of the objects that fell in this run (uncaught, other than T, not moving unaided):
   // a one-hand run's tell whether the support an Algorithm 1 run secured existed.
   std::vector<std::string> fallen;

@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "core/contacts.h"
+#include "core/sea/hand_load.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/median_filter.h"
 #include "robot/robot_model.h"
@@ -201,6 +202,7 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
       manipulation::HandBoxPose(X_WP), S_shape, X_WO);
   const Eigen::Vector3d p_WG = meet.p_WB;
   g.p_OG = X_WO.inverse() * p_WG;
+  g.p_OG0 = g.p_OG;
   g.p_PG = X_WP.inverse() * p_WG;
   g.meet_distance_m = meet.distance_m;
   g.R_PO = X_WP.linear().transpose() * X_WO.linear();
@@ -456,16 +458,19 @@ double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t sta
                           [](const Eigen::Vector3d& dF) { return dF.norm(); });
 }
 
-double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
-  if (start == 0 || start >= samples.size()) return 0.0;
+Eigen::Vector3d EndMedianChange(const std::vector<WristSample>& samples, std::size_t start, int v,
+                                int w, Eigen::Vector3d WristSample::*field) {
+  if (start == 0 || start >= samples.size()) return Eigen::Vector3d::Zero();
   std::vector<double> values;
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
   const std::size_t n = samples.size();
   const std::size_t begin = std::max(start, n > v_u ? n - v_u : 0);
-  const Eigen::Vector3d end = MedianForce(samples, &WristSample::force_S_N, begin, n, &values);
-  return (end - MedianForce(samples, &WristSample::force_S_N, start > w_u ? start - w_u : 0, start,
-                            &values))
-      .norm();
+  return MedianForce(samples, field, begin, n, &values) -
+         MedianForce(samples, field, start > w_u ? start - w_u : 0, start, &values);
+}
+
+double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
+  return EndMedianChange(samples, start, v, w, &WristSample::force_S_N).norm();
 }
 
 namespace {
@@ -514,8 +519,78 @@ double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t st
                           });
 }
 
+ExpectedHandLoad ExpectHandLoad(const Run& run, const Scene& scene, const Scene& seen, int T,
+                                int S) {
+  ExpectedHandLoad out;
+  const std::optional<Eigen::Vector3d> p_OG = run.grasp_point_O();
+  if (S < 0 || T < 0 || !p_OG) return out;
+  const int s = seen.IndexOf(scene.objects[S].id);
+  const int t = seen.IndexOf(scene.objects[T].id);
+  if (s < 0 || t < 0 || seen.objects[s].is_static) return out;
+  const std::vector<Contact> contacts = ComputeContacts(seen, ContactOptions{});
+  const Eigen::Vector3d p_WG = seen.objects[s].X_WB() * *p_OG;
+  HandLoadOptions nominal;
+  const HandLoad load = LeastHandLoad(seen, contacts, s, p_WG, t, nominal);
+  HandLoadOptions pessimistic = nominal;
+  pessimistic.mu = 0.3;
+  const HandLoad low = LeastHandLoad(seen, contacts, s, p_WG, t, pessimistic);
+  HandLoadOptions whole = nominal;
+  whole.whole_scene = true;
+  const HandLoad all = LeastHandLoad(seen, contacts, s, p_WG, t, whole);
+  const HandLoad rest = LeastHandLoad(seen, contacts, s, p_WG, -1, whole);
+  if (!load.ok || !low.ok || !all.ok || !rest.ok) return out;
+  out.whole_force_W_N = all.force_W_N;
+  out.whole_force_N = all.force_W_N.norm();
+  out.whole_rest_force_N = rest.force_W_N.norm();
+  out.valid = true;
+  out.force_W_N = load.force_W_N;
+  out.force_N = load.force_W_N.norm();
+  out.torque_Nm = load.torque_W_Nm.norm();
+  out.force_mu_min_N = low.force_W_N.norm();
+  return out;
+}
+
+namespace {
+
+// The candidate readings tried on calibration (SensorReading::candidates), raw: forces in N,
+// torques in N m, and the expected hand load (ExpectHandLoad). A late baseline takes the
+// median over the last second before the action (33 samples) instead of filter.w samples,
+// when the grip has settled; a long end window the last second of the run.
+std::map<std::string, double> CandidateReadings(const std::vector<WristSample>& samples,
+                                                std::size_t start, int v, int w, double S_weight_N,
+                                                const ExpectedHandLoad& expected) {
+  constexpr int kSecond = 33;
+  std::map<std::string, double> out;
+  out["S_weight_N"] = S_weight_N;
+  out["end_force_late_N"] =
+      EndMedianChange(samples, start, v, kSecond, &WristSample::force_S_N).norm();
+  out["end_force_long_N"] =
+      EndMedianChange(samples, start, kSecond, w, &WristSample::force_S_N).norm();
+  out["end_torque_Nm"] = EndMedianChange(samples, start, v, w, &WristSample::torque_S_Nm).norm();
+  out["end_torque_late_Nm"] =
+      EndMedianChange(samples, start, v, kSecond, &WristSample::torque_S_Nm).norm();
+  out["end_force_down_N"] =
+      EndMedianChange(samples, start, v, w, &WristSample::force_W_N).dot(Eigen::Vector3d(0, 0, -1));
+  out["expected_valid"] = expected.valid ? 1.0 : 0.0;
+  out["expected_force_N"] = expected.force_N;
+  out["expected_force_mu_min_N"] = expected.force_mu_min_N;
+  out["expected_torque_Nm"] = expected.torque_Nm;
+  out["expected_whole_force_N"] = expected.whole_force_N;
+  out["expected_whole_rest_force_N"] = expected.whole_rest_force_N;
+  // The hand feels S's pull, minus the hand's force on S: the change along it.
+  const Eigen::Vector3d dF_W = EndMedianChange(samples, start, v, w, &WristSample::force_W_N);
+  out["end_force_along_expected_N"] =
+      expected.force_N > 0 ? -dF_W.dot(expected.force_W_N) / expected.force_N : 0.0;
+  out["end_force_along_whole_N"] =
+      expected.whole_force_N > 0 ? -dF_W.dot(expected.whole_force_W_N) / expected.whole_force_N
+                                 : 0.0;
+  return out;
+}
+
+}  // namespace
+
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
-                         const LoadDirections& directions) {
+                         const LoadDirections& directions, const ExpectedHandLoad& expected) {
   SensorReading out;
   out.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   if (!run.filter()) return out;
@@ -542,6 +617,8 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.end_load_change_N = EndLoadChange_N(run.sensor()->samples(), run.action_sample(),
                                           options.filter.v, options.filter.w);
   out.end_load_fraction = S_weight_N > 0 ? out.end_load_change_N / S_weight_N : 0.0;
+  out.candidates = CandidateReadings(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                                     options.filter.w, S_weight_N, expected);
   out.fall_detected = out.end_load_fraction > options.load_fraction_threshold;
   return out;
 }

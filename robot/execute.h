@@ -109,6 +109,11 @@ class Run {
   double grasp_slip_rad() const { return grasp_ ? grasp_->slip_rad : 0.0; }
   // How far the hand box was from S when the grip closed (m; negative: pressed into S).
   double grasp_meet_distance_m() const { return grasp_ ? grasp_->meet_distance_m : 0.0; }
+  // Where the grip first held S, in S's frame O (the hand box's nearest point on S when the
+  // grip closed); nullopt without a grasp.
+  std::optional<Eigen::Vector3d> grasp_point_O() const {
+    return grasp_ ? std::optional<Eigen::Vector3d>(grasp_->p_OG0) : std::nullopt;
+  }
   // The largest force and torque the grip's springs asked for so far (before the limits clip
   // them: above max_force_N the grip slipped), and when the grip let go (simulated s, -1: it
   // holds or there is none).
@@ -147,8 +152,9 @@ class Run {
     int index = -1;
     int link = -1;
     Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();
-    Eigen::Vector3d p_PG = Eigen::Vector3d::Zero();  // where the palm holds it (palm frame)
-    double meet_distance_m = 0;                      // hand box to S when the grip closed
+    Eigen::Vector3d p_OG0 = Eigen::Vector3d::Zero();  // p_OG when the grip closed
+    Eigen::Vector3d p_PG = Eigen::Vector3d::Zero();   // where the palm holds it (palm frame)
+    double meet_distance_m = 0;                       // hand box to S when the grip closed
     Eigen::Matrix3d R_PO = Eigen::Matrix3d::Identity();
     double k_N_per_m = 0, c_Ns_per_m = 0, k_Nm_per_rad = 0, c_Nms_per_rad = 0;
     double max_force_N = 0, max_torque_Nm = 0;
@@ -199,8 +205,34 @@ struct LoadDirections {
   Eigen::Vector3d support_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d push_W = Eigen::Vector3d::Zero();
 };
+// The load a held S puts on the securing hand if T was its support: the least hand wrench at
+// the grip point that holds S in equilibrium with T's contacts gone and S's other contacts
+// free (core/sea/hand_load.h LeastHandLoad), in the scene the decision source sees (S and T
+// matched by id; the grip point where the grip closed, in S's frame), at the scenes' friction
+// mu 0.5 and at a pessimistic 0.3. valid = false without a grip, without S or T in `seen`, or
+// when the LP fails.
+struct ExpectedHandLoad {
+  bool valid = false;
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();  // the hand's force on S, mu 0.5
+  double force_N = 0;                                   // |force_W_N|
+  double torque_Nm = 0;                                 // |torque about the grip point|
+  double force_mu_min_N = 0;                            // |force| at mu 0.3
+  // The whole scene balanced (HandLoadOptions::whole_scene), with T gone and at rest.
+  Eigen::Vector3d whole_force_W_N = Eigen::Vector3d::Zero();
+  double whole_force_N = 0, whole_rest_force_N = 0;
+};
+ExpectedHandLoad ExpectHandLoad(const Run& run, const Scene& scene, const Scene& seen, int T,
+                                int S);
+
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
-                         const LoadDirections& directions = {});
+                         const LoadDirections& directions = {},
+                         const ExpectedHandLoad& expected = {});
+
+// The change that stays, as a vector: the component-wise median of the last v samples'
+// `field` less its median over the w samples before `start`, at the last sample; zero when
+// there is no sample before or after `start`.
+Eigen::Vector3d EndMedianChange(const std::vector<WristSample>& samples, std::size_t start, int v,
+                                int w, Eigen::Vector3d WristSample::*field);
 
 // The peak load change after sample `start` (see SensorReading): baseline the component-wise
 // median of the w samples before it, each later sample's the median of the last v; 0 when

@@ -308,7 +308,8 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
   r->sensor = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
-                         SignalDirections(scene, seen, task, S));
+                         SignalDirections(scene, seen, task, S),
+                         ExpectHandLoad(run, scene, seen, task.target, S));
   Assessment a = AssessOutcome(run, scene, task, S, r->acting, r->securing, r->executed, options);
   r->objects = std::move(a.objects);
   r->action_succeeded = a.action_succeeded;

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -214,6 +215,9 @@ struct SensorReading {
   // The change that stays: at the run's last sample (the heap at rest), N and fraction.
   double end_load_change_N = 0;
   double end_load_fraction = 0;
+  // Candidate detection readings explored on calibration (robot/execute.cc ReadSensor names
+  // them), each a dimensionless ratio.
+  std::map<std::string, double> candidates;
   bool fall_detected = false;
   double detection_time_s = -1;
   std::vector<ForceTraceSample> trace;

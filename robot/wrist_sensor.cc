@@ -11,6 +11,7 @@ namespace supportbench {
 void WristSensorConfig::Validate() const {
   ThrowUnless(rate_Hz > 0, "WristSensorConfig: rate_Hz", "> 0", rate_Hz);
   ThrowUnless(noise_sigma_N >= 0, "WristSensorConfig: noise_sigma_N", ">= 0", noise_sigma_N);
+  ThrowUnless(noise_sigma_Nm >= 0, "WristSensorConfig: noise_sigma_Nm", ">= 0", noise_sigma_Nm);
   ThrowUnless(drift_N_per_s >= 0, "WristSensorConfig: drift_N_per_s", ">= 0", drift_N_per_s);
   ThrowUnless(scale_N_per_unit > 0, "WristSensorConfig: scale_N_per_unit", "> 0", scale_N_per_unit);
   ThrowUnless(gravity_W.norm() > 0, "WristSensorConfig: |gravity_W|", "> 0", gravity_W.norm());
@@ -18,7 +19,12 @@ void WristSensorConfig::Validate() const {
 
 WristSensor::WristSensor(const RobotModel& robot, Hand hand, const WristSensorConfig& config,
                          double t_start_s)
-    : robot_(&robot), hand_(hand), config_(config), rng_(config.seed), t_start_s_(t_start_s) {
+    : robot_(&robot),
+      hand_(hand),
+      config_(config),
+      rng_(config.seed),
+      torque_rng_(config.seed ^ 0x9e3779b97f4a7c15ull),
+      t_start_s_(t_start_s) {
   config_.Validate();
   // The drift runs in a seeded direction of the sensor frame.
   Eigen::Vector3d d(StandardNormal(rng_), StandardNormal(rng_), StandardNormal(rng_));
@@ -29,6 +35,7 @@ WristSensor::WristSensor(const RobotModel& robot, Hand hand, const WristSensorCo
 std::optional<WristSample> WristSensor::Update(double t_s) {
   // Accumulate the joint feedback of this step (the sensor's own anti-aliasing mean).
   sum_force_S_N_ += robot_->SensorForce_S(hand_);
+  sum_torque_S_Nm_ += robot_->SensorTorque_S(hand_);
   ++sum_count_;
   if (t_s + 1e-12 < t_next_s_) return std::nullopt;
 
@@ -43,9 +50,13 @@ std::optional<WristSample> WristSensor::Update(double t_s) {
   s.force_W_N = R_WS * s.force_S_N;
   s.force_down_N = s.force_W_N.dot(config_.gravity_W.normalized());
   s.value = s.force_down_N / config_.scale_N_per_unit;
+  const Eigen::Vector3d torque_noise(StandardNormal(torque_rng_), StandardNormal(torque_rng_),
+                                     StandardNormal(torque_rng_));
+  s.torque_S_Nm = sum_torque_S_Nm_ / sum_count_ + config_.noise_sigma_Nm * torque_noise;
   samples_.push_back(s);
 
   sum_force_S_N_.setZero();
+  sum_torque_S_Nm_.setZero();
   sum_count_ = 0;
   while (t_next_s_ <= t_s + 1e-12) t_next_s_ += 1.0 / config_.rate_Hz;
   return s;

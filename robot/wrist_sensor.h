@@ -18,8 +18,11 @@
 namespace supportbench {
 
 struct WristSensorConfig {
-  double rate_Hz = 33.0;                   // sample rate
-  double noise_sigma_N = 0.05;             // white noise per axis, N
+  double rate_Hz = 33.0;        // sample rate
+  double noise_sigma_N = 0.05;  // white noise per axis, N
+  // White noise of the torque channel per axis, N m (a 6-axis wrist F/T sensor; its own
+  // seeded stream, so the force channel reads the same with or without it).
+  double noise_sigma_Nm = 0.0025;
   double drift_N_per_s = 0.005;            // drift speed (a fixed, seeded direction in S), N/s
   double scale_N_per_unit = 1.5;           // filter units: force along gravity (N) / scale
   Eigen::Vector3d gravity_W{0, 0, -9.81};  // defines "down"
@@ -35,6 +38,8 @@ struct WristSample {
   Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();       // force_S_N in the world frame
   double force_down_N = 0;  // measured force along gravity (the hand's load is positive)
   double value = 0;         // force_down_N / scale_N_per_unit: the filter input f(k)
+  // Measured torque (noise, no drift) the hand exerts on the sensor about its origin, in S.
+  Eigen::Vector3d torque_S_Nm = Eigen::Vector3d::Zero();
 };
 
 class WristSensor {
@@ -57,10 +62,12 @@ class WristSensor {
   Hand hand_;
   WristSensorConfig config_;
   std::mt19937_64 rng_;
+  std::mt19937_64 torque_rng_;
   Eigen::Vector3d drift_direction_S_;
   double t_start_s_;
   double t_next_s_;
   Eigen::Vector3d sum_force_S_N_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum_torque_S_Nm_ = Eigen::Vector3d::Zero();
   int sum_count_ = 0;
   std::vector<WristSample> samples_;
 };

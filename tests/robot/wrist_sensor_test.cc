@@ -124,6 +124,58 @@ TEST(WristSensor, ReadsAHeldObjectsWeight) {
               empty_N, held_N, held_N - empty_N, weight_N);
 }
 
+// Mean torque about the sensor origin in the world frame over `seconds`, noise-free.
+Eigen::Vector3d MeanTorque_W(btMultiBodyDynamicsWorld* world, const RobotModel& robot,
+                             double seconds) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  const int steps = static_cast<int>(seconds / kDt);
+  for (int i = 0; i < steps; ++i) {
+    world->stepSimulation(kDt, 0);
+    sum += robot.SensorPose(Hand::kLeft).linear() * robot.SensorTorque_S(Hand::kLeft);
+  }
+  return sum / steps;
+}
+
+// The torque channel: a 0.5 kg body welded 4 cm in front of the palm adds the moment of its
+// weight about the sensor origin, (p_body - p_sensor) x m g (within 5 % of m g times the
+// lever); sampled, it carries its own seeded noise, so the force samples are the same
+// whatever the torque noise.
+TEST(WristSensor, TorqueChannelReadsAHeldObjectsMoment) {
+  auto world = MakeMultiBodyWorld();
+  RobotModel robot(world->get());
+  robot.ResetJointPositions(Holding(robot.description()));
+  MeanTorque_W(world->get(), robot, 0.5);
+  const Eigen::Vector3d empty_Nm = MeanTorque_W(world->get(), robot, 0.5);
+  HeldBox box(world->get(), robot, 0.5);
+  MeanTorque_W(world->get(), robot, 1.0);  // settle
+  const Eigen::Vector3d held_Nm = MeanTorque_W(world->get(), robot, 1.0);
+  const btVector3 p_box = box.body->getWorldTransform().getOrigin();
+  const Eigen::Vector3d lever_W = Eigen::Vector3d(p_box.x(), p_box.y(), p_box.z()) -
+                                  robot.SensorPose(Hand::kLeft).translation();
+  const Eigen::Vector3d expected_Nm = lever_W.cross(Eigen::Vector3d(0, 0, -0.5 * kG));
+  ASSERT_GT(expected_Nm.norm(), 0.3);
+  EXPECT_LT((held_Nm - empty_Nm - expected_Nm).norm(), 0.05 * expected_Nm.norm());
+
+  WristSensorConfig quiet;
+  quiet.noise_sigma_Nm = 0;
+  WristSensor a(robot, Hand::kLeft), b(robot, Hand::kLeft, quiet);
+  double t = 0;
+  for (int i = 0; i < 240; ++i) {
+    world->get()->stepSimulation(kDt, 0);
+    t += kDt;
+    a.Update(t);
+    b.Update(t);
+  }
+  ASSERT_EQ(a.samples().size(), b.samples().size());
+  double force_diff = 0, torque_diff = 0;
+  for (size_t k = 0; k < a.samples().size(); ++k) {
+    force_diff += (a.samples()[k].force_S_N - b.samples()[k].force_S_N).norm();
+    torque_diff += (a.samples()[k].torque_S_Nm - b.samples()[k].torque_S_Nm).norm();
+  }
+  EXPECT_EQ(force_diff, 0.0);
+  EXPECT_GT(torque_diff, 0.0);
+}
+
 // Same seed, same samples; different seed, different noise.
 TEST(WristSensor, SeededNoiseAndDrift) {
   auto world = MakeMultiBodyWorld();
