@@ -64,7 +64,7 @@ struct RobotRun {
   RobotOutcome outcome = RobotOutcome::kError;
   std::string message;         // the error, or why it was unreachable
   bool safe = false;           // Algorithm 1
-  bool fall_detected = false;  // the securing hand's filter crossed F_max
+  bool fall_detected = false;  // the detection signal exceeded its threshold
   double peak_filtered_force_N = 0;
   bool secured_moved = false;  // the secured object moved
   // The detection signal with a held S: the securing wrist's peak load change as a fraction
@@ -78,6 +78,10 @@ struct RobotRun {
   double peak_load_off_push_fraction = 0;
   // The change that stays at the run's end, as a fraction of S's weight.
   double end_load_fraction = 0;
+  // The detection signal: the wrench change that stays at the end, the larger of force over
+  // S's weight and torque over S's weight times the grip radius (robot/execute.h
+  // EndWrenchChange).
+  double end_wrench_fraction = 0;
   // The candidate readings of the securing wrist (robot/safe_manipulation.h
   // SensorReading::candidates), by name; empty for one-hand runs.
   std::map<std::string, double> candidates;

@@ -175,7 +175,6 @@ void Run::Weld(Hand hand, int index) {
 // wrist peak while T was raised was 0.21 N at 1000 N/m and 0.36 N at 3000 N/m (1-3 N swings,
 // the board dragged 4.8 cm), 0.045 / 0.078 / 0.085 N at 300 / 500 / 600 N/m (robot/README.md).
 constexpr double kGripStiffness_N_per_m = 500.0;
-constexpr double kGripRadius_m = 0.045;
 constexpr double kGripDampingRatio = 0.7;
 // An explicit spring on a body of mass m is stable at time step dt while k dt^2 / m stays
 // well below 4; the grip keeps it at or below this.
@@ -469,6 +468,19 @@ Eigen::Vector3d EndMedianChange(const std::vector<WristSample>& samples, std::si
          MedianForce(samples, field, start > w_u ? start - w_u : 0, start, &values);
 }
 
+WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_t start, int v,
+                             int baseline_samples, double S_weight_N, double grip_radius_m) {
+  WrenchChange out;
+  out.force_N =
+      EndMedianChange(samples, start, v, baseline_samples, &WristSample::force_S_N).norm();
+  out.torque_Nm =
+      EndMedianChange(samples, start, v, baseline_samples, &WristSample::torque_S_Nm).norm();
+  if (S_weight_N > 0) {
+    out.fraction = std::max(out.force_N / S_weight_N, out.torque_Nm / (S_weight_N * grip_radius_m));
+  }
+  return out;
+}
+
 double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
   return EndMedianChange(samples, start, v, w, &WristSample::force_S_N).norm();
 }
@@ -619,7 +631,15 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.end_load_fraction = S_weight_N > 0 ? out.end_load_change_N / S_weight_N : 0.0;
   out.candidates = CandidateReadings(run.sensor()->samples(), run.action_sample(), options.filter.v,
                                      options.filter.w, S_weight_N, expected);
-  out.fall_detected = out.end_load_fraction > options.load_fraction_threshold;
+  const int baseline_samples = std::max(
+      1, static_cast<int>(std::lround(options.detection_baseline_s * options.sensor.rate_Hz)));
+  const WrenchChange wrench =
+      EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                      baseline_samples, S_weight_N, kGripRadius_m);
+  out.end_force_change_late_N = wrench.force_N;
+  out.end_torque_change_late_Nm = wrench.torque_Nm;
+  out.end_wrench_fraction = wrench.fraction;
+  out.fall_detected = out.end_wrench_fraction > options.load_fraction_threshold;
   return out;
 }
 

@@ -228,6 +228,26 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
                          const LoadDirections& directions = {},
                          const ExpectedHandLoad& expected = {});
 
+// The detection signal's wrench change that stays: the force and torque changes (norms, N and
+// N m, sensor frame) of the median of the last v samples against the median of the
+// baseline_samples before `start`, at the last sample (0 when there is no sample before or
+// after `start`), and their larger fraction: force / S_weight_N or torque / (S_weight_N x
+// grip_radius_m) (0 when S_weight_N is 0). A held S whose support is gone loads the grip
+// through its force and through its torque (the grip turns about the hand, and the sensor
+// sits a lever away from the palm); a baseline over the last second before the action leaves
+// out the grip's settling after it closed.
+struct WrenchChange {
+  double force_N = 0;
+  double torque_Nm = 0;
+  double fraction = 0;
+};
+WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_t start, int v,
+                             int baseline_samples, double S_weight_N, double grip_radius_m);
+
+// The securing grip's radius (m): its torque limit is its force limit times this (Run::Grasp),
+// and the detection signal's torque scale.
+inline constexpr double kGripRadius_m = 0.045;
+
 // The change that stays, as a vector: the component-wise median of the last v samples'
 // `field` less its median over the w samples before `start`, at the last sample; zero when
 // there is no sample before or after `start`.

@@ -90,6 +90,42 @@ TEST(EndLoadChange, OnlyTheChangeThatStaysCounts) {
   EXPECT_EQ(EndLoadChange_N(Steps(50, 10, f, Eigen::Vector3d(0, 0, 5)), 50, 11, 101), 0.0);
 }
 
+// The detection signal: a torque step that stays reads torque / (W r), a force step force / W,
+// and the larger wins; the grip settling before the last second ahead of the action is
+// baseline, and a change that came and went reads nothing.
+TEST(EndWrenchChange, TheLargerOfForceAndTorqueThatStays) {
+  const int n = 300, start = 200, baseline = 33;
+  const double W = 2.0, r = kGripRadius_m;
+  std::vector<WristSample> samples(n);
+  for (int k = 0; k < n; ++k) {
+    samples[k].force_S_N = Eigen::Vector3d(0, 0, 6);
+    samples[k].torque_S_Nm = Eigen::Vector3d(0.1, 0, 0);
+    // Settling after the grip closed: 1 N and 0.05 N m off until 1.2 s (40 samples) before.
+    if (k < start - 40) {
+      samples[k].force_S_N.z() += 1.0;
+      samples[k].torque_S_Nm.x() += 0.05;
+    }
+    // From 40 samples into the action on: 0.2 N and 0.09 N m more.
+    if (k >= start + 40) {
+      samples[k].force_S_N.x() += 0.2;
+      samples[k].torque_S_Nm.y() += 0.09;
+    }
+  }
+  const WrenchChange w = EndWrenchChange(samples, start, 11, baseline, W, r);
+  EXPECT_NEAR(w.force_N, 0.2, 1e-12);
+  EXPECT_NEAR(w.torque_Nm, 0.09, 1e-12);
+  EXPECT_NEAR(w.fraction, std::max(0.2 / W, 0.09 / (W * r)), 1e-12);
+  EXPECT_NEAR(w.fraction, 1.0, 1e-12);  // the torque's share: 0.09 / (2 x 0.045)
+  // The whole filter window as baseline would read the settling as a change.
+  EXPECT_GT(EndLoadChange_N(samples, start, 11, 101), 0.9);
+  // A change that came and went reads nothing; no weight or no samples, nothing either.
+  std::vector<WristSample> passing = samples;
+  for (int k = start + 60; k < n; ++k) passing[k] = samples[start - 1];
+  EXPECT_NEAR(EndWrenchChange(passing, start, 11, baseline, W, r).fraction, 0.0, 1e-12);
+  EXPECT_EQ(EndWrenchChange(samples, start, 11, baseline, 0.0, r).fraction, 0.0);
+  EXPECT_EQ(EndWrenchChange(samples, n, 11, baseline, W, r).fraction, 0.0);
+}
+
 // Along a direction only the rise along it counts: a load step of (1, 0, -2) N read along +x
 // is 1 N, along -x nothing; no direction reads nothing.
 TEST(PeakLoadAlong, OnlyTheRiseAlongTheDirectionCounts) {

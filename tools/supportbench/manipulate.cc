@@ -260,6 +260,11 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
       sensed ? Number(r.sensor.peak_load_off_push_fraction) : nlohmann::json();
   j["end_load_change_N"] = sensed ? Number(r.sensor.end_load_change_N) : nlohmann::json();
   j["end_load_fraction"] = sensed ? Number(r.sensor.end_load_fraction) : nlohmann::json();
+  j["end_force_change_late_N"] =
+      sensed ? Number(r.sensor.end_force_change_late_N) : nlohmann::json();
+  j["end_torque_change_late_Nm"] =
+      sensed ? Number(r.sensor.end_torque_change_late_Nm) : nlohmann::json();
+  j["end_wrench_fraction"] = sensed ? Number(r.sensor.end_wrench_fraction) : nlohmann::json();
   const bool gripped = r.securing && r.executed;
   j["grasp_slip_m"] = gripped ? Number(r.grasp_slip_m) : nlohmann::json();
   j["grasp_slip_rad"] = gripped ? Number(r.grasp_slip_rad) : nlohmann::json();

@@ -43,8 +43,9 @@ double CheckedGraspForceLimit(double grasp_force_limit_N) {
 
 void AddLoadThresholdOption(CLI::App& sub, double* load_threshold) {
   AddNumberOption(sub, "--load-threshold", load_threshold,
-                  "Support detection threshold: the securing wrist's load change that stays "
-                  "at the run's end, as a fraction of S's weight (> 0)");
+                  "Support detection threshold on the securing wrist's wrench change that "
+                  "stays at the run's end: max(force / S's weight, torque / (S's weight x "
+                  "4.5 cm)) (> 0)");
 }
 
 double CheckedLoadThreshold(double load_threshold) {

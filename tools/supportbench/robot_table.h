@@ -23,8 +23,8 @@ void AddGraspForceLimitOption(CLI::App& sub, double* grasp_force_limit_N);
 // finite.
 double CheckedGraspForceLimit(double grasp_force_limit_N);
 
-// --load-threshold X: the support-detection threshold, a fraction of S's weight
-// (ManipulationOptions::load_fraction_threshold).
+// --load-threshold X: the support-detection threshold on the wrist's wrench change, a
+// fraction of S's weight (ManipulationOptions::load_fraction_threshold).
 void AddLoadThresholdOption(CLI::App& sub, double* load_threshold);
 // The threshold itself; a UsageError (exit 2) naming the flag and value when it is <= 0 or
 // not finite.
