@@ -137,13 +137,15 @@ std::string RobotHtml(const InputTable& t) {
 // (TableResult::detection).
 std::string RocHtml(const std::vector<DetectionSample>& detection, double threshold) {
   std::vector<std::pair<double, bool>> samples;
-  for (const DetectionSample& d : detection) samples.emplace_back(d.end_wrench_fraction, d.fell);
+  for (const DetectionSample& d : detection) samples.emplace_back(d.detection_fraction, d.fell);
   if (samples.empty()) return "";
   return "<h2>Support detection</h2>\n<p>Every executed Algorithm 1 run of the set whose "
          "one-hand run was executed too: the support existed (S fell in the one-hand run) "
-         "against the securing wrist's wrench change that stays at the run's end (against the "
-         "last second before the action): the larger of the force change over S's weight and the "
-         "torque change over S's weight times the grip radius, 4.5 cm; AUC " +
+         "against the detection signal: the larger of the securing wrist's wrench change that "
+         "stays at the run's end (against the last second before the action; force over S's "
+         "weight, torque over S's weight times the 4.5 cm grip radius) and its force change along "
+         "the load the scene expects the hand to take up if T was the support (over that load, "
+         "at least a tenth of S's weight); AUC " +
          fmt::format("{:.3f}", DetectionAuc(samples)) +
          "; the red dot is the threshold in use.</p>\n<div class=\"row\">" +
          DetectionRocSvg(samples, threshold, 260, fmt::format("threshold {:.2f}", threshold)) +

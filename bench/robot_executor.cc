@@ -124,7 +124,7 @@ std::vector<DetectionSample> ReadDetectionSamples(const std::string& scene_dir,
     const std::vector<std::string>& fallen = naive_it->second.fallen;
     const bool fell = std::find(fallen.begin(), fallen.end(), secured) != fallen.end();
     out.push_back({r.peak_load_fraction, r.peak_filtered_force_N, fell, r.peak_load_down_fraction,
-                   r.end_load_fraction, perceived, r.end_wrench_fraction});
+                   r.end_load_fraction, perceived, r.detection_fraction});
   }
   return out;
 }
@@ -204,7 +204,7 @@ struct RobotSceneRunner {
     out->peak_load_support_fraction = r.sensor.peak_load_support_fraction;
     out->peak_load_off_push_fraction = r.sensor.peak_load_off_push_fraction;
     out->end_load_fraction = r.sensor.end_load_fraction;
-    out->end_wrench_fraction = r.sensor.end_wrench_fraction;
+    out->detection_fraction = r.sensor.detection_fraction;
     out->candidates = r.sensor.candidates;
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;

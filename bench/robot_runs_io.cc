@@ -42,7 +42,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"peak_load_support_fraction", r.peak_load_support_fraction},
           {"peak_load_off_push_fraction", r.peak_load_off_push_fraction},
           {"end_load_fraction", r.end_load_fraction},
-          {"end_wrench_fraction", r.end_wrench_fraction},
+          {"detection_fraction", r.detection_fraction},
           {"candidates", r.candidates},
           {"fallen", r.fallen},
           {"objects_fallen", r.objects_fallen},
@@ -105,8 +105,7 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.peak_load_off_push_fraction =
       j.contains("peak_load_off_push_fraction") ? Finite(j, "peak_load_off_push_fraction") : 0.0;
   r.end_load_fraction = j.contains("end_load_fraction") ? Finite(j, "end_load_fraction") : 0.0;
-  r.end_wrench_fraction =
-      j.contains("end_wrench_fraction") ? Finite(j, "end_wrench_fraction") : 0.0;
+  r.detection_fraction = j.contains("detection_fraction") ? Finite(j, "detection_fraction") : 0.0;
   if (j.contains("candidates")) {
     const nlohmann::json& c = j.at("candidates");
     if (!c.is_object()) {

@@ -78,10 +78,10 @@ struct RobotRun {
   double peak_load_off_push_fraction = 0;
   // The change that stays at the run's end, as a fraction of S's weight.
   double end_load_fraction = 0;
-  // The detection signal: the wrench change that stays at the end, the larger of force over
-  // S's weight and torque over S's weight times the grip radius (robot/execute.h
-  // EndWrenchChange).
-  double end_wrench_fraction = 0;
+  // The detection signal (robot/safe_manipulation.h SensorReading::detection_fraction): the
+  // wrench change that stays at the end or the change along the load the scene model
+  // expects, whichever is larger.
+  double detection_fraction = 0;
   // The candidate readings of the securing wrist (robot/safe_manipulation.h
   // SensorReading::candidates), by name; empty for one-hand runs.
   std::map<std::string, double> candidates;

@@ -123,8 +123,9 @@ inline constexpr EnumNames<RobotBound, 2> kRobotBoundNames{
       {RobotBound::kAlwaysOneHand, "always one hand"}}}};
 inline const char* RobotBoundName(RobotBound bound) { return kRobotBoundNames.Name(bound); }
 
-// One Algorithm 1 execution's detection: the detection signal (the securing wrist's wrench
-// change that stays at the run's end, robot/execute.h EndWrenchChange), the force change at
+// One Algorithm 1 execution's detection: the detection signal (SensorReading::
+// detection_fraction: the securing wrist's wrench change that stays at the run's end, or its
+// change along the load the scene model expects, whichever is larger), the force change at
 // the end and at its peak over the run as fractions of S's weight, the paper's peak filtered
 // force (N), and whether the support existed: S fell in the same task's one-hand run.
 struct DetectionSample {
@@ -134,7 +135,7 @@ struct DetectionSample {
   double peak_load_down_fraction = 0;  // the peak load change along gravity, / S's weight
   double end_load_fraction = 0;        // the force change at the end, / S's weight
   bool perceived = false;              // the decision was made on perceived shapes
-  double end_wrench_fraction = 0;      // the detection signal
+  double detection_fraction = 0;       // the detection signal
 };
 
 // Runs a scene's tasks with the decisions a hypothesis graph (or a bound) implies. Must be

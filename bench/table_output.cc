@@ -665,7 +665,7 @@ namespace {
 nlohmann::json DetectionJson(const TableResult& result) {
   std::vector<std::pair<double, bool>> samples;
   for (const DetectionSample& d : result.detection) {
-    samples.emplace_back(d.end_wrench_fraction, d.fell);
+    samples.emplace_back(d.detection_fraction, d.fell);
   }
   if (samples.empty()) return nullptr;
   const double threshold = result.load_fraction_threshold;
@@ -678,15 +678,16 @@ nlohmann::json DetectionJson(const TableResult& result) {
                    {"false_positive_rate", p.false_positive_rate},
                    {"true_positive_rate", p.true_positive_rate}});
   }
-  return {
-      {"signal", "wrench change at the end: max(force / S weight, torque / (S weight x 0.045 m))"},
-      {"runs", samples.size()},
-      {"support_existed", positives},
-      {"auc", DetectionAuc(samples)},
-      {"threshold", threshold},
-      {"true_positive_rate", at.true_positive_rate},
-      {"false_positive_rate", at.false_positive_rate},
-      {"roc", roc}};
+  return {{"signal",
+           "max(wrench change at the end: force / S weight, torque / (S weight x 0.045 m); "
+           "change along the expected load / max(expected load, 0.1 S weight))"},
+          {"runs", samples.size()},
+          {"support_existed", positives},
+          {"auc", DetectionAuc(samples)},
+          {"threshold", threshold},
+          {"true_positive_rate", at.true_positive_rate},
+          {"false_positive_rate", at.false_positive_rate},
+          {"roc", roc}};
 }
 
 }  // namespace

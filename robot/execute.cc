@@ -481,6 +481,15 @@ WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_
   return out;
 }
 
+double ExpectedLoadFraction(const std::vector<WristSample>& samples, std::size_t start, int v,
+                            int w, const Eigen::Vector3d& E_W_N, double S_weight_N,
+                            double floor_fraction) {
+  const double E_N = E_W_N.norm();
+  if (!(E_N > 0) || !(S_weight_N > 0)) return 0.0;
+  const Eigen::Vector3d dF_W = EndMedianChange(samples, start, v, w, &WristSample::force_W_N);
+  return -dF_W.dot(E_W_N / E_N) / std::max(E_N, floor_fraction * S_weight_N);
+}
+
 double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
   return EndMedianChange(samples, start, v, w, &WristSample::force_S_N).norm();
 }
@@ -639,7 +648,11 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.end_force_change_late_N = wrench.force_N;
   out.end_torque_change_late_Nm = wrench.torque_Nm;
   out.end_wrench_fraction = wrench.fraction;
-  out.fall_detected = out.end_wrench_fraction > options.load_fraction_threshold;
+  out.end_expected_fraction = ExpectedLoadFraction(
+      run.sensor()->samples(), run.action_sample(), options.filter.v, options.filter.w,
+      expected.whole_force_W_N, S_weight_N, options.expected_load_floor_fraction);
+  out.detection_fraction = std::max(out.end_wrench_fraction, out.end_expected_fraction);
+  out.fall_detected = out.detection_fraction > options.load_fraction_threshold;
   return out;
 }
 

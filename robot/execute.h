@@ -244,6 +244,15 @@ struct WrenchChange {
 WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_t start, int v,
                              int baseline_samples, double S_weight_N, double grip_radius_m);
 
+// The detection signal's model part: the change that stays at the end (world frame, the
+// median of the last v samples' force_W_N against that of the w samples before `start`)
+// along the pull a held S exerts when T was its support, -E / |E| for the expected hand
+// force E on S (ExpectHandLoad's whole-scene force), over max(|E|, floor_fraction x
+// S_weight_N); 0 when E is zero (the scene model expects no load) or S_weight_N is 0.
+double ExpectedLoadFraction(const std::vector<WristSample>& samples, std::size_t start, int v,
+                            int w, const Eigen::Vector3d& E_W_N, double S_weight_N,
+                            double floor_fraction);
+
 // The securing grip's radius (m): its torque limit is its force limit times this (Run::Grasp),
 // and the detection signal's torque scale.
 inline constexpr double kGripRadius_m = 0.045;

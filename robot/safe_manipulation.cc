@@ -58,6 +58,7 @@ void ManipulationOptions::Validate() const {
       {"ManipulationOptions: grasp_gap_m", grasp_gap_m},
       {"ManipulationOptions: load_fraction_threshold", load_fraction_threshold},
       {"ManipulationOptions: detection_baseline_s", detection_baseline_s},
+      {"ManipulationOptions: expected_load_floor_fraction", expected_load_floor_fraction},
       {"ManipulationOptions: ready_height_m", ready_height_m},
       {"ManipulationOptions: transit_clearance_m", transit_clearance_m},
       {"ManipulationOptions: palm_speed_mps", palm_speed_mps},

@@ -107,16 +107,20 @@ struct ManipulationOptions {
   double grasp_force_limit_N = 30.0;
   double grasp_friction = 0.8;
   double grasp_gap_m = 0.001;
-  // Detection with a held S (robot/execute.h ReadSensor, EndWrenchChange): S's support
-  // existed (T held it) when the securing wrist's wrench change that stays at the run's end
-  // (against the median over the last detection_baseline_s before the raise or push) exceeds
-  // this fraction: the larger of the force change over S's weight and the torque change over
-  // S's weight times the grip radius (4.5 cm), S's weight in the scene the decision source
-  // sees. Chosen from the ROC on calibration heaps of other seeds (robot/README.md: the most
-  // supports found with at most 5 % false detections, then the fewest false ones, midway
-  // between neighbouring readings), never on the reported sets.
-  double load_fraction_threshold = 0.47;
+  // Detection with a held S (robot/execute.h ReadSensor): S's support existed (T held it)
+  // when the detection signal exceeds this. The signal is the larger of (1) the securing
+  // wrist's wrench change that stays at the run's end (EndWrenchChange, against the median
+  // over the last detection_baseline_s before the raise or push): force over S's weight or
+  // torque over S's weight times the grip radius (4.5 cm); (2) the force change along the
+  // load the decision source's scene expects the hand to take up if T was S's support
+  // (ExpectedLoadFraction), over max(that load, expected_load_floor_fraction x S's weight).
+  // S's weight and the expected load come from the scene the decision source sees. Chosen from the
+  // ROC on calibration heaps of other seeds (robot/README.md: the most supports found with at most
+  // 5 % false detections, then the fewest false ones, midway between neighbouring readings), never
+  // on the reported sets.
+  double load_fraction_threshold = 0.48;
   double detection_baseline_s = 1.0;
+  double expected_load_floor_fraction = 0.1;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
   // edge at least push_floor_m above T's lowest point (what T rests on); the floor wins.
   double push_below_com_m = 0.01;
@@ -193,8 +197,9 @@ struct ForceTraceSample {
 // vectors in the sensor frame, N), at its peak over the action and observation and at the
 // run's end, each also as a fraction of S's weight (S_weight_N, from the scene the decision
 // source sees), and the candidate signals tried on the calibration heaps (robot/README.md).
-// The detection signal with a held S is the wrench change at the end, the load that stays:
-// fall_detected when end_wrench_fraction exceeds options.load_fraction_threshold. Without a sensor
+// The detection signal with a held S is detection_fraction (the wrench change at the end, or
+// the change along the load the scene model expects, whichever is larger): fall_detected
+// when it exceeds options.load_fraction_threshold. Without a sensor
 // (one hand) everything is 0, nothing is detected (detection_time_s -1) and the trace is
 // empty.
 struct SensorReading {
@@ -224,6 +229,11 @@ struct SensorReading {
   double end_force_change_late_N = 0;
   double end_torque_change_late_Nm = 0;
   double end_wrench_fraction = 0;
+  // The model part (ExpectedLoadFraction): the change along the pull the decision source's
+  // scene expects of S once T is gone, over max(that load, expected_load_floor_fraction x
+  // S's weight); and the detection signal, the larger of the two.
+  double end_expected_fraction = 0;
+  double detection_fraction = 0;
   // Candidate detection readings explored on calibration (robot/execute.cc ReadSensor names
   // them), each a dimensionless ratio.
   std::map<std::string, double> candidates;
@@ -296,7 +306,7 @@ struct ManipulationResult {
   // The securing hand's wrist sensor (robot/execute.h SensorReading; all defaults without
   // Algorithm 1): the paper's filtered force in filter units and newtons against F_max_N, and
   // the load signals with a held S against S's weight in the decision source's scene;
-  // sensor.fall_detected when the wrench change that stays at the end (end_wrench_fraction)
+  // sensor.fall_detected when the detection signal (SensorReading::detection_fraction)
   // exceeds load_fraction_threshold.
   SensorReading sensor;
   double action_start_s = 0;  // simulated time ExecuteAction started

@@ -126,6 +126,23 @@ TEST(EndWrenchChange, TheLargerOfForceAndTorqueThatStays) {
   EXPECT_EQ(EndWrenchChange(samples, n, 11, baseline, W, r).fraction, 0.0);
 }
 
+// The model part: the change that stays along the pull the scene model expects (-E / |E|)
+// over max(|E|, floor x W); none without an expected load.
+TEST(ExpectedLoadFraction, TheChangeAlongTheExpectedPullOverItsSize) {
+  const Eigen::Vector3d f(0, 0, -6.0);
+  // The hand is expected to push S back along -x with 0.3 N: S then pulls the hand along +x.
+  const Eigen::Vector3d E_W(-0.3, 0, 0);
+  const auto samples = WorldSteps(300, 150, f, {0.24, 0, 0.5});
+  EXPECT_NEAR(ExpectedLoadFraction(samples, 120, 11, 101, E_W, 2.0, 0.1), 0.24 / 0.3, 1e-12);
+  // A small expected load is floored at a tenth of S's weight: 0.24 / 0.2.
+  EXPECT_NEAR(ExpectedLoadFraction(samples, 120, 11, 101, E_W / 3, 2.0, 0.1), 0.24 / 0.2, 1e-12);
+  // The opposite pull reads negative; no expected load, no weight or no samples read 0.
+  EXPECT_NEAR(ExpectedLoadFraction(samples, 120, 11, 101, -E_W, 2.0, 0.1), -0.8, 1e-12);
+  EXPECT_EQ(ExpectedLoadFraction(samples, 120, 11, 101, Eigen::Vector3d::Zero(), 2.0, 0.1), 0.0);
+  EXPECT_EQ(ExpectedLoadFraction(samples, 120, 11, 101, E_W, 0.0, 0.1), 0.0);
+  EXPECT_EQ(ExpectedLoadFraction(samples, 300, 11, 101, E_W, 2.0, 0.1), 0.0);
+}
+
 // Along a direction only the rise along it counts: a load step of (1, 0, -2) N read along +x
 // is 1 N, along -x nothing; no direction reads nothing.
 TEST(PeakLoadAlong, OnlyTheRiseAlongTheDirectionCounts) {

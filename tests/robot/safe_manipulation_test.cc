@@ -83,10 +83,10 @@ TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   // Auto: the uncertain edge (T, S) makes the check run Algorithm 1 securing S.
   const ManipulationResult r = Manipulate(scene, graph, TaskOf(scene, c), ManipulationMode::kAuto);
   std::printf(
-      "%s: naive S drop %.4f m; safe peak %.3f N (F_max %.2f N), wrench change %.3f, detected "
+      "%s: naive S drop %.4f m; safe peak %.3f N (F_max %.2f N), detection %.3f, detected "
       "%d, S moved %.4f m %.2f deg, %.1f s simulated in %.2f s\n",
       c.scene.c_str(), naive.objects[S].drop_m, r.sensor.peak_filtered_force_N, r.sensor.F_max_N,
-      r.sensor.end_wrench_fraction, r.sensor.fall_detected, r.objects[S].displacement_m,
+      r.sensor.detection_fraction, r.sensor.fall_detected, r.objects[S].displacement_m,
       r.objects[S].rotation_deg, r.simulated_s, r.wall_s);
   ASSERT_TRUE(r.executed) << r.why;
   EXPECT_TRUE(r.safe_strategy);

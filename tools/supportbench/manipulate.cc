@@ -265,6 +265,8 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   j["end_torque_change_late_Nm"] =
       sensed ? Number(r.sensor.end_torque_change_late_Nm) : nlohmann::json();
   j["end_wrench_fraction"] = sensed ? Number(r.sensor.end_wrench_fraction) : nlohmann::json();
+  j["end_expected_fraction"] = sensed ? Number(r.sensor.end_expected_fraction) : nlohmann::json();
+  j["detection_fraction"] = sensed ? Number(r.sensor.detection_fraction) : nlohmann::json();
   const bool gripped = r.securing && r.executed;
   j["grasp_slip_m"] = gripped ? Number(r.grasp_slip_m) : nlohmann::json();
   j["grasp_slip_rad"] = gripped ? Number(r.grasp_slip_rad) : nlohmann::json();
