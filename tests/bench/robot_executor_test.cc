@@ -107,14 +107,15 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_EQ(naive.at("objects_fallen"), 1);
   EXPECT_EQ(naive.at("falls_caught"), 0);
   const nlohmann::json& safe = runs.at("runs").at("lift:B:A|safe:A");
-  // The securing hand holds A (issue 26): A stays put, nothing falls, and the wrist's load
-  // change against A's weight detects the support.
+  // The securing hand holds A (issue 26): A stays put, nothing falls, and the detection
+  // signal (the wrist's wrench change, or its change along the load the scene expects)
+  // detects the support.
   EXPECT_EQ(safe.at("outcome"), "clean") << safe.dump(1);
   EXPECT_TRUE(safe.at("fall_detected").get<bool>());
   EXPECT_FALSE(safe.at("secured_moved").get<bool>());
   EXPECT_EQ(safe.at("objects_fallen"), 0);
   EXPECT_TRUE(safe.at("fallen").empty());
-  EXPECT_GT(safe.at("end_load_fraction").get<double>(),
+  EXPECT_GT(safe.at("detection_fraction").get<double>(),
             RobotTaskOptions{}.manipulation.load_fraction_threshold);
   EXPECT_GE(safe.at("peak_load_fraction").get<double>(),
             safe.at("end_load_fraction").get<double>() - 0.05);
@@ -133,6 +134,7 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   ASSERT_EQ(result.detection.size(), samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     EXPECT_EQ(result.detection[i].end_load_fraction, samples[i].end_load_fraction);
+    EXPECT_EQ(result.detection[i].detection_fraction, samples[i].detection_fraction);
     EXPECT_EQ(result.detection[i].fell, samples[i].fell);
   }
 }
