@@ -64,7 +64,7 @@ struct RobotRun {
   RobotOutcome outcome = RobotOutcome::kError;
   std::string message;         // the error, or why it was unreachable
   bool safe = false;           // Algorithm 1
-  bool fall_detected = false;  // the securing hand's filter crossed F_max
+  bool fall_detected = false;  // the detection signal exceeded its threshold
   double peak_filtered_force_N = 0;
   bool secured_moved = false;  // the secured object moved
   // The detection signal with a held S: the securing wrist's peak load change as a fraction
@@ -78,6 +78,13 @@ struct RobotRun {
   double peak_load_off_push_fraction = 0;
   // The change that stays at the run's end, as a fraction of S's weight.
   double end_load_fraction = 0;
+  // The detection signal (robot/safe_manipulation.h SensorReading::detection_fraction): the
+  // wrench change that stays at the end or the change along the load the scene model
+  // expects, whichever is larger.
+  double detection_fraction = 0;
+  // The candidate readings of the securing wrist (robot/safe_manipulation.h
+  // SensorReading::candidates), by name; empty for one-hand runs.
+  std::map<std::string, double> candidates;
   // Ids of the objects that fell in this run (uncaught, other than T, not moving unaided):
   // a one-hand run's tell whether the support an Algorithm 1 run secured existed.
   std::vector<std::string> fallen;

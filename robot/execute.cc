@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "core/contacts.h"
+#include "core/sea/hand_load.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/median_filter.h"
 #include "robot/robot_model.h"
@@ -174,7 +175,6 @@ void Run::Weld(Hand hand, int index) {
 // wrist peak while T was raised was 0.21 N at 1000 N/m and 0.36 N at 3000 N/m (1-3 N swings,
 // the board dragged 4.8 cm), 0.045 / 0.078 / 0.085 N at 300 / 500 / 600 N/m (robot/README.md).
 constexpr double kGripStiffness_N_per_m = 500.0;
-constexpr double kGripRadius_m = 0.045;
 constexpr double kGripDampingRatio = 0.7;
 // An explicit spring on a body of mass m is stable at time step dt while k dt^2 / m stays
 // well below 4; the grip keeps it at or below this.
@@ -201,6 +201,7 @@ void Run::Grasp(Hand hand, int index, double max_force_N) {
       manipulation::HandBoxPose(X_WP), S_shape, X_WO);
   const Eigen::Vector3d p_WG = meet.p_WB;
   g.p_OG = X_WO.inverse() * p_WG;
+  g.p_OG0 = g.p_OG;
   g.p_PG = X_WP.inverse() * p_WG;
   g.meet_distance_m = meet.distance_m;
   g.R_PO = X_WP.linear().transpose() * X_WO.linear();
@@ -456,16 +457,41 @@ double PeakLoadChange_N(const std::vector<WristSample>& samples, std::size_t sta
                           [](const Eigen::Vector3d& dF) { return dF.norm(); });
 }
 
-double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
-  if (start == 0 || start >= samples.size()) return 0.0;
+Eigen::Vector3d EndMedianChange(const std::vector<WristSample>& samples, std::size_t start, int v,
+                                int w, Eigen::Vector3d WristSample::*field) {
+  if (start == 0 || start >= samples.size()) return Eigen::Vector3d::Zero();
   std::vector<double> values;
   const std::size_t w_u = static_cast<std::size_t>(w), v_u = static_cast<std::size_t>(v);
   const std::size_t n = samples.size();
   const std::size_t begin = std::max(start, n > v_u ? n - v_u : 0);
-  const Eigen::Vector3d end = MedianForce(samples, &WristSample::force_S_N, begin, n, &values);
-  return (end - MedianForce(samples, &WristSample::force_S_N, start > w_u ? start - w_u : 0, start,
-                            &values))
-      .norm();
+  return MedianForce(samples, field, begin, n, &values) -
+         MedianForce(samples, field, start > w_u ? start - w_u : 0, start, &values);
+}
+
+WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_t start, int v,
+                             int baseline_samples, double S_weight_N, double grip_radius_m) {
+  WrenchChange out;
+  out.force_N =
+      EndMedianChange(samples, start, v, baseline_samples, &WristSample::force_S_N).norm();
+  out.torque_Nm =
+      EndMedianChange(samples, start, v, baseline_samples, &WristSample::torque_S_Nm).norm();
+  if (S_weight_N > 0) {
+    out.fraction = std::max(out.force_N / S_weight_N, out.torque_Nm / (S_weight_N * grip_radius_m));
+  }
+  return out;
+}
+
+double ExpectedLoadFraction(const std::vector<WristSample>& samples, std::size_t start, int v,
+                            int w, const Eigen::Vector3d& E_W_N, double S_weight_N,
+                            double floor_fraction) {
+  const double E_N = E_W_N.norm();
+  if (!(E_N > 0) || !(S_weight_N > 0)) return 0.0;
+  const Eigen::Vector3d dF_W = EndMedianChange(samples, start, v, w, &WristSample::force_W_N);
+  return -dF_W.dot(E_W_N / E_N) / std::max(E_N, floor_fraction * S_weight_N);
+}
+
+double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
+  return EndMedianChange(samples, start, v, w, &WristSample::force_S_N).norm();
 }
 
 namespace {
@@ -514,8 +540,78 @@ double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t st
                           });
 }
 
+ExpectedHandLoad ExpectHandLoad(const Run& run, const Scene& scene, const Scene& seen, int T,
+                                int S) {
+  ExpectedHandLoad out;
+  const std::optional<Eigen::Vector3d> p_OG = run.grasp_point_O();
+  if (S < 0 || T < 0 || !p_OG) return out;
+  const int s = seen.IndexOf(scene.objects[S].id);
+  const int t = seen.IndexOf(scene.objects[T].id);
+  if (s < 0 || t < 0 || seen.objects[s].is_static) return out;
+  const std::vector<Contact> contacts = ComputeContacts(seen, ContactOptions{});
+  const Eigen::Vector3d p_WG = seen.objects[s].X_WB() * *p_OG;
+  HandLoadOptions nominal;
+  const HandLoad load = LeastHandLoad(seen, contacts, s, p_WG, t, nominal);
+  HandLoadOptions pessimistic = nominal;
+  pessimistic.mu = 0.3;
+  const HandLoad low = LeastHandLoad(seen, contacts, s, p_WG, t, pessimistic);
+  HandLoadOptions whole = nominal;
+  whole.whole_scene = true;
+  const HandLoad all = LeastHandLoad(seen, contacts, s, p_WG, t, whole);
+  const HandLoad rest = LeastHandLoad(seen, contacts, s, p_WG, -1, whole);
+  if (!load.ok || !low.ok || !all.ok || !rest.ok) return out;
+  out.whole_force_W_N = all.force_W_N;
+  out.whole_force_N = all.force_W_N.norm();
+  out.whole_rest_force_N = rest.force_W_N.norm();
+  out.valid = true;
+  out.force_W_N = load.force_W_N;
+  out.force_N = load.force_W_N.norm();
+  out.torque_Nm = load.torque_W_Nm.norm();
+  out.force_mu_min_N = low.force_W_N.norm();
+  return out;
+}
+
+namespace {
+
+// The candidate readings tried on calibration (SensorReading::candidates), raw: forces in N,
+// torques in N m, and the expected hand load (ExpectHandLoad). A late baseline takes the
+// median over the last second before the action (33 samples) instead of filter.w samples,
+// when the grip has settled; a long end window the last second of the run.
+std::map<std::string, double> CandidateReadings(const std::vector<WristSample>& samples,
+                                                std::size_t start, int v, int w, double S_weight_N,
+                                                const ExpectedHandLoad& expected) {
+  constexpr int kSecond = 33;
+  std::map<std::string, double> out;
+  out["S_weight_N"] = S_weight_N;
+  out["end_force_late_N"] =
+      EndMedianChange(samples, start, v, kSecond, &WristSample::force_S_N).norm();
+  out["end_force_long_N"] =
+      EndMedianChange(samples, start, kSecond, w, &WristSample::force_S_N).norm();
+  out["end_torque_Nm"] = EndMedianChange(samples, start, v, w, &WristSample::torque_S_Nm).norm();
+  out["end_torque_late_Nm"] =
+      EndMedianChange(samples, start, v, kSecond, &WristSample::torque_S_Nm).norm();
+  out["end_force_down_N"] =
+      EndMedianChange(samples, start, v, w, &WristSample::force_W_N).dot(Eigen::Vector3d(0, 0, -1));
+  out["expected_valid"] = expected.valid ? 1.0 : 0.0;
+  out["expected_force_N"] = expected.force_N;
+  out["expected_force_mu_min_N"] = expected.force_mu_min_N;
+  out["expected_torque_Nm"] = expected.torque_Nm;
+  out["expected_whole_force_N"] = expected.whole_force_N;
+  out["expected_whole_rest_force_N"] = expected.whole_rest_force_N;
+  // The hand feels S's pull, minus the hand's force on S: the change along it.
+  const Eigen::Vector3d dF_W = EndMedianChange(samples, start, v, w, &WristSample::force_W_N);
+  out["end_force_along_expected_N"] =
+      expected.force_N > 0 ? -dF_W.dot(expected.force_W_N) / expected.force_N : 0.0;
+  out["end_force_along_whole_N"] =
+      expected.whole_force_N > 0 ? -dF_W.dot(expected.whole_force_W_N) / expected.whole_force_N
+                                 : 0.0;
+  return out;
+}
+
+}  // namespace
+
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
-                         const LoadDirections& directions) {
+                         const LoadDirections& directions, const ExpectedHandLoad& expected) {
   SensorReading out;
   out.F_max_N = options.filter.F_max_units * options.sensor.scale_N_per_unit;
   if (!run.filter()) return out;
@@ -542,7 +638,21 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.end_load_change_N = EndLoadChange_N(run.sensor()->samples(), run.action_sample(),
                                           options.filter.v, options.filter.w);
   out.end_load_fraction = S_weight_N > 0 ? out.end_load_change_N / S_weight_N : 0.0;
-  out.fall_detected = out.end_load_fraction > options.load_fraction_threshold;
+  out.candidates = CandidateReadings(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                                     options.filter.w, S_weight_N, expected);
+  const int baseline_samples = std::max(
+      1, static_cast<int>(std::lround(options.detection_baseline_s * options.sensor.rate_Hz)));
+  const WrenchChange wrench =
+      EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                      baseline_samples, S_weight_N, kGripRadius_m);
+  out.end_force_change_late_N = wrench.force_N;
+  out.end_torque_change_late_Nm = wrench.torque_Nm;
+  out.end_wrench_fraction = wrench.fraction;
+  out.end_expected_fraction = ExpectedLoadFraction(
+      run.sensor()->samples(), run.action_sample(), options.filter.v, options.filter.w,
+      expected.whole_force_W_N, S_weight_N, options.expected_load_floor_fraction);
+  out.detection_fraction = std::max(out.end_wrench_fraction, out.end_expected_fraction);
+  out.fall_detected = out.detection_fraction > options.load_fraction_threshold;
   return out;
 }
 

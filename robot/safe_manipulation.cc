@@ -57,6 +57,8 @@ void ManipulationOptions::Validate() const {
       {"ManipulationOptions: grasp_friction", grasp_friction},
       {"ManipulationOptions: grasp_gap_m", grasp_gap_m},
       {"ManipulationOptions: load_fraction_threshold", load_fraction_threshold},
+      {"ManipulationOptions: detection_baseline_s", detection_baseline_s},
+      {"ManipulationOptions: expected_load_floor_fraction", expected_load_floor_fraction},
       {"ManipulationOptions: ready_height_m", ready_height_m},
       {"ManipulationOptions: transit_clearance_m", transit_clearance_m},
       {"ManipulationOptions: palm_speed_mps", palm_speed_mps},
@@ -308,7 +310,8 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
   r->sensor = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
-                         SignalDirections(scene, seen, task, S));
+                         SignalDirections(scene, seen, task, S),
+                         ExpectHandLoad(run, scene, seen, task.target, S));
   Assessment a = AssessOutcome(run, scene, task, S, r->acting, r->securing, r->executed, options);
   r->objects = std::move(a.objects);
   r->action_succeeded = a.action_succeeded;
