@@ -207,6 +207,7 @@ struct RobotSceneRunner {
     out->planning_s = r.planning_s;
     out->candidates_tried = r.candidates_tried;
     out->acting_candidate = r.acting_candidate;
+    out->extraction = r.extraction;
     out->unreachable_stage = r.unreachable_stage;
     out->plan_attempts.assign(
         r.plan_attempts.begin(),

@@ -52,6 +52,7 @@ nlohmann::json RunToJson(const RobotRun& r) {
           {"planning_s", r.planning_s},
           {"candidates_tried", r.candidates_tried},
           {"acting_candidate", r.acting_candidate},
+          {"extraction", r.extraction},
           {"unreachable_stage", r.unreachable_stage},
           {"plan_attempts", r.plan_attempts},
           {"disturbance_m", r.disturbance_m},
@@ -116,6 +117,7 @@ RobotRun RunFromJson(const nlohmann::json& j) {
   r.candidates_tried = j.contains("candidates_tried") ? Count(j, "candidates_tried") : 0;
   if (j.contains("acting_candidate"))
     r.acting_candidate = j.at("acting_candidate").get<std::string>();
+  if (j.contains("extraction")) r.extraction = j.at("extraction").get<std::string>();
   if (j.contains("plan_attempts")) {
     r.plan_attempts = j.at("plan_attempts").get<std::vector<std::string>>();
   }

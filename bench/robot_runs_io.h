@@ -3,7 +3,7 @@
 // "supportbench.robot_runs", "version": kRobotRunsVersion, "commit", "scene_hash", "runs":
 // {"TASK|DECISION" (RunKey): {outcome, message, safe, fall_detected, peak_filtered_force_N,
 // secured_moved, objects_fallen, falls_caught, collateral, wall_s, planning_s,
-// candidates_tried, acting_candidate, unreachable_stage, plan_attempts, disturbance_m,
+// candidates_tried, acting_candidate, extraction, unreachable_stage, plan_attempts, disturbance_m,
 // securing_disturbance_m}}, "tasks": [...], "moving_unaided_s": {id: s}}. The run
 // "unaided|hold" is the scene's control run (no robot): its moved_at_s gives when each object
 // that moved unaided first moved. Only nlohmann_json, scenes/ and the outcome names
@@ -23,7 +23,7 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 8;
+inline constexpr int kRobotRunsVersion = 9;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
@@ -93,6 +93,9 @@ struct RobotRun {
   double planning_s = 0;
   int candidates_tried = 0;
   std::string acting_candidate;
+  // Algorithm 1: how T left the held S when the task's own motion would have moved it into
+  // S (robot/extraction.h; empty: the task's motion).
+  std::string extraction;
   std::string unreachable_stage;
   // Every failed plan attempt ("<stage>: <why>"), at most kMaxPlanAttemptsKept of them.
   std::vector<std::string> plan_attempts;

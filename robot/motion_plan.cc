@@ -9,6 +9,7 @@
 
 #include "core/contacts.h"
 #include "core/ud.h"
+#include "robot/extraction.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_planner.h"
 #include "robot/push_direction.h"
@@ -729,13 +730,22 @@ bool HandsApart(const Object& T, const ActingCandidate& c, const SecurePose& p, 
       X.translation() += d * (static_cast<double>(k) / n);
       if (WithinDistance(HandShape(), HandBoxPose(X), HandShape(), X_WH_S, margin_m)) return false;
       if (!with_T) continue;
+      // T moves with the palm from where it is at p_T.
       Eigen::Isometry3d X_WT = T.X_WB();
-      X_WT.translation() += X.translation() - from.translation();
+      X_WT.translation() += X.translation() - c.p_T.translation();
       if (WithinDistance(T.shape, X_WT, HandShape(), X_WH_S, margin_m)) return false;
     }
     return true;
   };
-  return apart(c.p_pre, c.p_T, false) && apart(c.p_T, c.p_end, true);
+  if (!apart(c.p_pre, c.p_T, false)) return false;
+  // The action, leg by leg: through the via poses (an extraction's slide) to p_end.
+  Eigen::Isometry3d from = c.p_T;
+  for (std::size_t k = 0; k <= c.p_via.size(); ++k) {
+    const Eigen::Isometry3d& to = k < c.p_via.size() ? c.p_via[k] : c.p_end;
+    if (!apart(from, to, true)) return false;
+    from = to;
+  }
+  return true;
 }
 
 namespace {
@@ -880,12 +890,22 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   if (task.action == ActionType::kLift) {
     action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
   }
-  to[iT] = at.acting->p_end;
-  if (!line(to, action,
-            task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-            options.action_palm_speed_mps)) {
-    return no_plan();
+  // The action: one segment, leg by leg through the via poses (an extraction's slide) to
+  // p_end, so that Execute runs it as one motion.
+  const std::string what =
+      task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)";
+  Segment act;
+  act.what = what;
+  act.palm_speed_mps = options.action_palm_speed_mps;
+  for (std::size_t k = 0; k <= at.acting->p_via.size(); ++k) {
+    to[iT] = k < at.acting->p_via.size() ? at.acting->p_via[k] : at.acting->p_end;
+    if (!line(to, action, what, options.action_palm_speed_mps)) return no_plan();
+    const Segment& leg = plan.segments.back();
+    act.q.insert(act.q.end(), leg.q.begin() + (act.q.empty() ? 0 : 1), leg.q.end());
+    act.palm_path_m += leg.palm_path_m;
+    plan.segments.pop_back();
   }
+  plan.segments.push_back(std::move(act));
   return plan;
 }
 
@@ -966,7 +986,8 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
-                                 const ManipulationOptions& options, const Scene* decision_scene) {
+                                 const ManipulationOptions& options, const Scene* decision_scene,
+                                 const Extraction* extraction) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scene& seen = decision_scene ? *decision_scene : scene;
   PlanStageResult out;
@@ -990,8 +1011,9 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
     }
   }
   // A lift whose target would hit an object that does not ride on it in every raise
-  // direction (LiftRaise) is refused the same way.
-  if (task.action == ActionType::kLift) {
+  // direction (LiftRaise) is refused the same way, unless an extraction slides it out first.
+  const bool slide = extraction && task.action == ActionType::kLift;
+  if (task.action == ActionType::kLift && !slide) {
     if (const Raise r = LiftRaise(scene, task.target, rides_on_T, options); r.obstacle >= 0) {
       Note(PlanFailure::kNoClearPose,
            "lifted, " + scene.objects[task.target].id + " would hit " +
@@ -1000,7 +1022,10 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
       return done();
     }
   }
-  const std::vector<ActingCandidate> acting = ActingCandidates(scene, task, options, rides_on_T);
+  const std::vector<ActingCandidate> acting =
+      slide ? FollowExtraction(ActingCandidates(scene, task, options, rides_on_T), *extraction,
+                               options)
+            : ActingCandidates(scene, task, options, rides_on_T);
   if (acting.empty()) {
     Note(PlanFailure::kNoClearPose,
          std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") + " of " +

@@ -28,6 +28,9 @@ struct ActingCandidate {
   Eigen::Isometry3d p_T = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d p_pre = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d p_end = Eigen::Isometry3d::Identity();
+  // Palm poses the action passes through between p_T and p_end (robot/extraction.h: a lift
+  // that slides T out from under a held S first); empty: a straight line.
+  std::vector<Eigen::Isometry3d> p_via;
   double clearance_m = 0;  // the hand at p_T to the nearest object but T (ranking key)
 };
 
@@ -67,8 +70,8 @@ bool SecurePoseClear(const Scene& scene, int S, const SecurePose& p, const Eigen
 
 // Whether the securing hand at p's grasp pose keeps margin_m from the acting hand along
 // candidate c's approach (p_pre to p_T) and from the acting hand and T along its action (T
-// moved with the palm from p_T to p_end), every 5 mm: else the hands, or T and the securing
-// hand, meet whatever the arms do, and the pair is not tried.
+// moved with the palm from p_T through p_via to p_end), every 5 mm: else the hands, or T and the
+// securing hand, meet whatever the arms do, and the pair is not tried.
 bool HandsApart(const Object& T, const ActingCandidate& c, const SecurePose& p, double margin_m);
 
 // Joint waypoints of one motion, the palm path it moves (m, the longer of the two palms) and
@@ -124,11 +127,15 @@ struct PlanStageResult {
 // along, or carried by a push; checked against nothing as T's load). The securing poses are
 // chosen in `decision_scene`, the scene the decision source sees (e.g. perceived shapes; its
 // objects matched to `scene`'s by id; null: `scene`); everything is checked against `scene`.
+// `extraction` (robot/extraction.h, lifts only; null: none): T slides out from under the held S
+// before its raise, so the lift that the held S refuses is planned along the slide instead.
 // Never throws for an unreachable task: that is a PlanFailure.
+struct Extraction;
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
                                  const ManipulationOptions& options,
-                                 const Scene* decision_scene = nullptr);
+                                 const Scene* decision_scene = nullptr,
+                                 const Extraction* extraction = nullptr);
 
 }  // namespace supportbench

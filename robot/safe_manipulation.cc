@@ -14,6 +14,7 @@
 #include "robot/collision_model.h"
 #include "robot/decide.h"
 #include "robot/execute.h"
+#include "robot/extraction.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_plan.h"
 
@@ -216,25 +217,57 @@ std::vector<int> RidesOn(const Scene& scene, const SupportGraph& graph, int targ
 
 // The Plan stage (PlanManipulation with the whole-body collision model of this scene) for the
 // secured object S (-1: one hand), its cost and attempts recorded in *r; a task without a plan
-// is infeasible, named by its stage.
+// is infeasible, named by its stage. *executed is the task as it will be executed: `task`, or
+// with an extraction's push direction.
+constexpr int kMaxExtractionsTried = 3;
 std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const Scene& seen,
                                const SupportGraph& graph, const ManipulationTask& task, int S,
-                               const ManipulationOptions& options, ManipulationResult* r) {
+                               const ManipulationOptions& options, ManipulationResult* r,
+                               ManipulationTask* executed) {
   RobotCollisionModel collision(run.kin());
   collision.SetObstacles(scene);
   // A held S stays where the securing hand holds it: it does not ride on T, so neither T's
   // push nor the acting arm may pass through it.
   std::vector<int> rides = RidesOn(scene, graph, task.target);
   rides.erase(std::remove(rides.begin(), rides.end(), S), rides.end());
-  PlanStageResult planned =
-      PlanManipulation(run.kin(), collision, scene, task, S, rides, options, &seen);
-  r->planning_s = planned.planning_s;
-  r->candidates_tried = planned.candidates_tried;
-  r->plan_attempts = planned.attempts;
+  // Where that rule refuses the task's motion, T leaves S another way (robot/extraction.h): a
+  // lift slides T away from S before its raise, a push goes in a direction away from S; the
+  // first kMaxExtractionsTried are planned in turn (none: the task's motion, refused).
+  std::vector<std::optional<Extraction>> ways = {std::nullopt};
+  std::string no_extraction;
+  if (HeldSRefuses(scene, task, S, rides, options)) {
+    const std::vector<Extraction> found =
+        FindExtractions(scene, task, S, rides, options, kMaxExtractionsTried, &no_extraction);
+    if (!found.empty()) ways.assign(found.begin(), found.end());
+  }
+  PlanStageResult planned;
+  double planning_s = 0;
+  std::vector<std::string> attempts;
+  for (const std::optional<Extraction>& e : ways) {
+    *executed = task;
+    if (e && e->action == ActionType::kPush) executed->direction_W = e->push_W;
+    const Extraction* slide = e && e->action == ActionType::kLift ? &*e : nullptr;
+    planned =
+        PlanManipulation(run.kin(), collision, scene, *executed, S, rides, options, &seen, slide);
+    planning_s += planned.planning_s;
+    r->candidates_tried += planned.candidates_tried;
+    attempts.insert(attempts.end(), planned.attempts.begin(), planned.attempts.end());
+    if (e) r->extraction = e->name;
+    if (!planned.plan) continue;
+    if (e && e->action == ActionType::kPush) planned.plan->acting_candidate += ", " + e->name;
+    break;
+  }
+  r->planning_s = planning_s;
+  r->plan_attempts = std::move(attempts);
   if (!planned.plan) {
     r->feasible = false;
     r->unreachable_stage = PlanFailureName(planned.failure);
     r->why += "; infeasible: unreachable: " + r->unreachable_stage + ": " + planned.why;
+    if (!no_extraction.empty()) r->why += "; " + no_extraction;
+    if (ways.front()) {
+      r->why += " (with " + std::to_string(ways.size()) + " extraction" +
+                (ways.size() > 1 ? "s" : "") + " tried, the last: " + r->extraction + ")";
+    }
   }
   return std::move(planned.plan);
 }
@@ -281,18 +314,21 @@ LoadDirections SignalDirections(const Scene& scene, const Scene& seen, const Man
 }
 
 // Plan, Execute, ReadSensor and AssessOutcome in one run of the scene's world; the securing
-// pose and S's weight from `seen`.
+// pose and S's weight from `seen`; a push extraction's direction is the one executed, sensed
+// along and assessed.
 void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
                const ManipulationTask& task, int S, const ManipulationOptions& options,
                ManipulationResult* r) {
   Run run(scene, options);
-  if (const std::optional<MotionPlan> plan = Plan(run, scene, seen, graph, task, S, options, r)) {
+  ManipulationTask executed = task;
+  if (const std::optional<MotionPlan> plan =
+          Plan(run, scene, seen, graph, task, S, options, r, &executed)) {
     r->acting = plan->acting;
     const Hand H_S = plan->acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
     if (S >= 0) r->securing = H_S;
     r->acting_candidate = plan->acting_candidate;
     r->X_WP_secure = plan->X_WP_secure;
-    Execution e = Execute(run, scene, *plan, task, S, H_S, options);
+    Execution e = Execute(run, scene, *plan, executed, S, H_S, options);
     r->executed = e.executed;
     r->phases = std::move(e.phases);
     r->action_start_s = e.action_start_s;
@@ -308,8 +344,9 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
   r->sensor = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
-                         SignalDirections(scene, seen, task, S));
-  Assessment a = AssessOutcome(run, scene, task, S, r->acting, r->securing, r->executed, options);
+                         SignalDirections(scene, seen, executed, S));
+  Assessment a =
+      AssessOutcome(run, scene, executed, S, r->acting, r->securing, r->executed, options);
   r->objects = std::move(a.objects);
   r->action_succeeded = a.action_succeeded;
   r->simulated_s = a.simulated_s;

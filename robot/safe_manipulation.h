@@ -277,6 +277,10 @@ struct ManipulationResult {
   double planning_s = 0;
   int candidates_tried = 0;
   std::string acting_candidate;
+  // How T left a held S that the task's own motion would have moved it into
+  // (robot/extraction.h Extraction::name; for an unreachable run the last one tried; empty:
+  // the task's motion as given).
+  std::string extraction;
   std::string unreachable_stage;
   std::vector<std::string> plan_attempts;  // every failed plan attempt, "<stage>: <why>"
   std::vector<MotionPhase> phases;

@@ -41,6 +41,7 @@ TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   run.collateral = {"C"};
   run.wall_s = 1.5;
   run.securing_disturbance_m = 0.004;
+  run.extraction = "slid 0.030 m toward -x, then raised straight up (T out from under the held S)";
   const auto file = ParseRobotRuns(Cache("c1", run), "r.json", "c1", "h");
   ASSERT_TRUE(file.has_value());
   EXPECT_EQ(file->commit, "c1");
@@ -54,6 +55,7 @@ TEST(RobotRunsIo, CurrentCacheRoundTrips) {
   EXPECT_EQ(back.collateral, std::vector<std::string>{"C"});
   EXPECT_EQ(back.wall_s, 1.5);
   EXPECT_EQ(back.securing_disturbance_m, 0.004);
+  EXPECT_EQ(back.extraction, run.extraction);
   // The task list and the control run come back too, and the text is the writer's again.
   ASSERT_EQ(file->tasks.size(), 2u);
   EXPECT_TRUE(file->tasks[0].kept && file->tasks[0].hazard);

@@ -267,8 +267,9 @@ TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
 }
 
 // A held S does not ride on T: with S secured, a push that would sweep T into S is refused
-// before any arm moves (the securing hand would take the push, not S's load); run one-handed,
-// the same push carries S along as the graph says it rides on T.
+// before any arm moves (the securing hand would take the push, not S's load), and here so is
+// every extraction that pushes T another way; run one-handed, the same push carries S along
+// as the graph says it rides on T.
 TEST(SafeManipulation, PushIntoTheHeldObjectIsRefused) {
   Scene scene;
   Object table;
@@ -299,7 +300,10 @@ TEST(SafeManipulation, PushIntoTheHeldObjectIsRefused) {
   const ManipulationResult held = Manipulate(scene, graph, task, ManipulationMode::kSafe);
   EXPECT_FALSE(held.feasible);
   EXPECT_FALSE(held.executed);
-  EXPECT_NE(held.why.find("pushed, T would hit S"), std::string::npos) << held.why;
+  // The extractions (robot/extraction.h) are tried: away from S (-x) has no palm contact
+  // between T and S, and sideways the pushing hand meets S; the refusal names them.
+  EXPECT_NE(held.why.find("2 extractions tried"), std::string::npos) << held.why;
+  EXPECT_EQ(held.extraction.rfind("pushed toward ", 0), 0u) << held.extraction;
   const ManipulationResult one_hand = Manipulate(scene, graph, task, ManipulationMode::kNaive);
   EXPECT_EQ(one_hand.why.find("would hit"), std::string::npos) << one_hand.why;
   // Pushed away from S, the held S is no obstacle.

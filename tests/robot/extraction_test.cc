@@ -1,0 +1,164 @@
+// T out from under a held S (robot/extraction.h): where the held-S rule refuses the task's
+// motion, the lift slides T away from S before its raise and the push goes away from S; the
+// rule is never relaxed (no extraction moves T into S, and a T boxed in has none).
+#include "robot/extraction.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/graph.h"
+
+namespace supportbench {
+namespace {
+
+Object Box3(const std::string& id, const Eigen::Vector3d& size_m, const Eigen::Vector3d& p_W,
+            double mass_kg = 0.2) {
+  Object o;
+  o.id = id;
+  o.shape = Box{size_m};
+  o.position_WB = p_W;
+  o.mass_kg = mass_kg;
+  return o;
+}
+
+Scene WithTable() {
+  Scene scene;
+  Object table = Box3("table", Eigen::Vector3d(1.0, 1.0, 0.04), Eigen::Vector3d(0, 0, -0.02), 0);
+  table.is_static = true;
+  scene.objects.push_back(table);
+  return scene;
+}
+
+// A bridge: board S (20 x 6 x 2 cm) lies on brick T (16 x 12 x 6 cm) over T's last 3 cm
+// toward +x and on cube U; lifting T straight up (or tilted) lifts S with it.
+Scene Bridge() {
+  Scene scene = WithTable();
+  scene.objects.push_back(Box3("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
+  scene.objects.push_back(Box3("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
+  scene.objects.push_back(Box3("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
+  return scene;
+}
+
+SupportGraph BridgeGraph(const Scene& scene) {
+  SupportGraph graph({"table", "T", "U", "S"});
+  const int T = scene.IndexOf("T"), U = scene.IndexOf("U"), S = scene.IndexOf("S");
+  graph.AddEdge(0, T, EdgeKind::kCertain);
+  graph.AddEdge(0, U, EdgeKind::kCertain);
+  graph.AddEdge(T, S, EdgeKind::kCertain);
+  graph.AddEdge(U, S, EdgeKind::kCertain);
+  return graph;
+}
+
+ManipulationTask Lift(const Scene& scene, const char* target, const char* from, int S) {
+  ManipulationTask task;
+  task.action = ActionType::kLift;
+  task.target = scene.IndexOf(target);
+  task.from = scene.IndexOf(from);
+  task.secure = S;
+  return task;
+}
+
+// The held S refuses the lift (every raise meets S); the extraction slides T toward -x (the
+// way from S's centre to T's) just far enough for T's raise to clear S at zero margin, and
+// neither the slide nor the raise meets S or U.
+TEST(Extraction, ALiftSlidesTOutFromUnderTheHeldS) {
+  const Scene scene = Bridge();
+  const int S = scene.IndexOf("S");
+  const ManipulationTask task = Lift(scene, "T", "table", S);
+  const ManipulationOptions options;
+  EXPECT_TRUE(HeldSRefuses(scene, task, S, {}, options));
+  EXPECT_FALSE(HeldSRefuses(scene, task, S, {S}, options));  // S riding: the raise is clear
+  const std::optional<Extraction> e = FindExtraction(scene, task, S, {}, options);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->action, ActionType::kLift);
+  // T's +x face (x = 0.13) must pass S's -x end (x = 0.10) less the 1 mm inset: 30 mm, in
+  // 5 mm steps.
+  EXPECT_NEAR(e->slide_W.x(), -0.030, 1e-9);
+  EXPECT_NEAR(e->slide_W.y(), 0.0, 1e-9);
+  EXPECT_NEAR(e->raise_u_W.z(), 1.0, 1e-12);
+  EXPECT_NE(e->name.find("slid 0.030 m toward -x, then raised straight up"), std::string::npos)
+      << e->name;
+  EXPECT_NE(e->name.find("held S"), std::string::npos) << e->name;
+  // Not the task's motion: no extraction for a one-hand run or an S that rides on T.
+  EXPECT_FALSE(FindExtraction(scene, task, -1, {}, options));
+  EXPECT_FALSE(FindExtraction(scene, task, S, {S}, options));
+}
+
+// A T walled in on every side but the one S is on has no slide that leaves S: the rule stays.
+TEST(Extraction, ABoxedInTHasNone) {
+  Scene scene = Bridge();
+  // Walls 0.5 mm off T's -x, +y and -y faces.
+  scene.objects.push_back(
+      Box3("wall_x", Eigen::Vector3d(0.01, 0.40, 0.10), {0.05 - 0.08 - 0.0055, 0.12, 0.05}));
+  scene.objects.push_back(
+      Box3("wall_py", Eigen::Vector3d(0.30, 0.01, 0.10), {0.05, 0.12 + 0.06 + 0.0055, 0.05}));
+  scene.objects.push_back(
+      Box3("wall_my", Eigen::Vector3d(0.30, 0.01, 0.10), {0.05, 0.12 - 0.06 - 0.0055, 0.05}));
+  const int S = scene.IndexOf("S");
+  const ManipulationTask task = Lift(scene, "T", "table", S);
+  EXPECT_TRUE(HeldSRefuses(scene, task, S, {}, ManipulationOptions{}));
+  EXPECT_FALSE(FindExtraction(scene, task, S, {}, ManipulationOptions{}));
+}
+
+// Two cubes, S 10.5 cm off T's +x face: the push toward +x (12 cm here) is refused with S
+// held; the extraction pushes T toward -x, straight away from S (the palm and its 6 cm prepose
+// fit between them); with that way walled off, another with no component toward S.
+TEST(Extraction, APushGoesAwayFromTheHeldS) {
+  Scene scene = WithTable();
+  scene.objects.push_back(Box3("T", Eigen::Vector3d::Constant(0.06), {-0.1, 0.1, 0.03}));
+  scene.objects.push_back(Box3("S", Eigen::Vector3d::Constant(0.06), {-0.1 + 0.165, 0.1, 0.03}));
+  const int S = scene.IndexOf("S");
+  ManipulationTask task;
+  task.action = ActionType::kPush;
+  task.target = scene.IndexOf("T");
+  task.from = 0;
+  task.direction_W = Eigen::Vector3d::UnitX();
+  ManipulationOptions options;
+  options.push_distance_m = 0.12;
+  EXPECT_TRUE(HeldSRefuses(scene, task, S, {}, options));
+  EXPECT_FALSE(HeldSRefuses(scene, task, S, {S}, options));
+  const std::optional<Extraction> e = FindExtraction(scene, task, S, {}, options);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->action, ActionType::kPush);
+  EXPECT_NEAR(e->push_W.x(), -1.0, 1e-12);
+  EXPECT_EQ(e->name, "pushed toward -x instead of +x (T away from the held S)");
+  // A wall 3 cm behind T: the push toward -x would hit it.
+  scene.objects.push_back(
+      Box3("wall", Eigen::Vector3d(0.01, 0.40, 0.10), {-0.1 - 0.03 - 0.035, 0.1, 0.05}));
+  const std::optional<Extraction> other = FindExtraction(scene, task, S, {}, options);
+  ASSERT_TRUE(other);
+  EXPECT_LE(other->push_W.x(), 1e-12);  // nothing toward S
+  EXPECT_GT(other->push_W.x(), -0.99);  // not into the wall
+  ManipulationTask chosen = task;
+  chosen.direction_W = other->push_W;
+  EXPECT_TRUE(ActingPathClear(scene, chosen, options, {}));
+  chosen.direction_W = -Eigen::Vector3d::UnitX();
+  EXPECT_FALSE(ActingPathClear(scene, chosen, options, {}));
+}
+
+// The whole Algorithm 1 run of the bridge: refused by the held-S rule without the extraction,
+// it executes with it: T slides out from under the held S and is lifted; S stays on U and in
+// the securing hand.
+TEST(Extraction, Algorithm1RunsTheBridgeLift) {
+  const Scene scene = Bridge();
+  const int S = scene.IndexOf("S");
+  const ManipulationTask task = Lift(scene, "T", "table", S);
+  const ManipulationResult r = Manipulate(scene, BridgeGraph(scene), task, ManipulationMode::kSafe);
+  std::string attempts;
+  for (const std::string& a : r.plan_attempts) attempts += "\n  " + a;
+  ASSERT_TRUE(r.executed) << r.why << attempts;
+  EXPECT_EQ(r.secured_object, S);
+  EXPECT_NE(r.extraction.find("slid 0.030 m toward -x"), std::string::npos) << r.extraction;
+  EXPECT_NE(r.acting_candidate.find(r.extraction), std::string::npos) << r.acting_candidate;
+  EXPECT_TRUE(r.action_succeeded);
+  EXPECT_FALSE(r.objects[S].fell) << r.objects[S].displacement_m;
+  EXPECT_FALSE(r.objects[scene.IndexOf("U")].moved);
+  // The raise follows the slide in the action's one segment.
+  bool raise = false;
+  for (const MotionPhase& p : r.phases) raise = raise || p.name == "ExecuteAction (raise)";
+  EXPECT_TRUE(raise);
+}
+
+}  // namespace
+}  // namespace supportbench
