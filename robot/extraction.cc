@@ -126,9 +126,24 @@ std::string Metres3(double v) {
   return text;
 }
 
-// A lift's extractions: at each rise (kSlideRises_deg, horizontal first) and in each direction
-// (AwayFromS order) T slides in kSweepStep_m steps while its sweep is clear, up to kMaxSlide_m,
-// until a raise from there is clear; the first such slide of each, at most `max` of them.
+// The upward normal of a box T's faces when T lies tilted (its body axis nearest to +z, more
+// than 0.5 degrees off it); none for other shapes and level boxes.
+std::optional<Eigen::Vector3d> TiltedFaceNormal(const Object& T) {
+  if (!std::holds_alternative<Box>(T.shape)) return std::nullopt;
+  const Eigen::Matrix3d R = T.X_WB().linear();
+  Eigen::Vector3d n = R.col(0);
+  for (int i = 1; i < 3; ++i) {
+    if (std::abs(R.col(i).z()) > std::abs(n.z())) n = R.col(i);
+  }
+  if (n.z() < 0) n = -n;
+  if (n.z() > std::cos(0.5 * kPi / 180)) return std::nullopt;
+  return n;
+}
+
+// A lift's extractions: in T's face plane when T lies tilted, then at each rise (kSlideRises_deg,
+// horizontal first) and in each direction (AwayFromS order) T slides in kSweepStep_m steps while
+// its sweep is clear, up to kMaxSlide_m, until a raise from there is clear; the first such slide of
+// each, at most `max` of them.
 std::vector<Extraction> LiftExtractions(const Scene& scene, const ManipulationTask& task, int S,
                                         const SweepObstacles& obstacles,
                                         const ManipulationOptions& options, int max,
@@ -139,11 +154,29 @@ std::vector<Extraction> LiftExtractions(const Scene& scene, const ManipulationTa
   const int steps = static_cast<int>(std::round(kMaxSlide_m / kSweepStep_m));
   // Why directions failed: what stopped the slide at once, and what the last raise met.
   std::map<std::string, int> stopped, raise_met;
+  // The slide modes in order: along the plane of a tilted box T's faces (what it rests on,
+  // when it lies tilted on a support), then horizontal, then rising.
+  const std::optional<Eigen::Vector3d> n_T = TiltedFaceNormal(T);
+  std::vector<std::pair<double, std::string>> modes;  // rise (deg; NaN: in T's plane), name
+  if (n_T) {
+    const double tilt = std::acos(std::min(1.0, n_T->z())) * 180 / kPi;
+    modes.push_back({std::nan(""), " along T's faces (tilted " +
+                                       std::to_string(static_cast<int>(std::round(tilt))) +
+                                       " deg)"});
+  }
   for (double rise_deg : kSlideRises_deg) {
+    modes.push_back(
+        {rise_deg, rise_deg > 0 ? " rising " + std::to_string(static_cast<int>(rise_deg)) + " deg"
+                                : std::string()});
+  }
+  for (const auto& [rise_deg, mode_name] : modes) {
     const double rise = rise_deg * kPi / 180;
     for (const auto& [d, away] : AwayFromS(T, scene.objects[S])) {
       if (static_cast<int>(out.size()) >= max) break;
-      const Eigen::Vector3d u = std::cos(rise) * d.d_W + std::sin(rise) * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d u =
+          std::isnan(rise_deg)
+              ? Eigen::Vector3d((d.d_W - d.d_W.dot(*n_T) * *n_T).normalized())
+              : Eigen::Vector3d(std::cos(rise) * d.d_W + std::sin(rise) * Eigen::Vector3d::UnitZ());
       int raise_hit = -1;
       for (int k = 1; k <= steps; ++k) {
         Eigen::Isometry3d X = T.X_WB();
@@ -159,9 +192,7 @@ std::vector<Extraction> LiftExtractions(const Scene& scene, const ManipulationTa
         e.action = ActionType::kLift;
         e.slide_W = u * (k * kSweepStep_m);
         e.raise_u_W = raise->first;
-        e.name = "slid " + Metres3(k * kSweepStep_m) + " m toward " + d.name +
-                 (rise_deg > 0 ? " rising " + std::to_string(static_cast<int>(rise_deg)) + " deg"
-                               : std::string()) +
+        e.name = "slid " + Metres3(k * kSweepStep_m) + " m toward " + d.name + mode_name +
                  ", then " + raise->second + " (T out from under the held " + scene.objects[S].id +
                  ")";
         out.push_back(std::move(e));

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "core/graph.h"
@@ -83,6 +84,31 @@ TEST(Extraction, ALiftSlidesTOutFromUnderTheHeldS) {
   // Not the task's motion: no extraction for a one-hand run or an S that rides on T.
   EXPECT_FALSE(FindExtraction(scene, task, -1, {}, options));
   EXPECT_FALSE(FindExtraction(scene, task, S, {S}, options));
+}
+
+// A board T lying tilted 15 degrees (rising toward +x), board S on its top face over its
+// upper end: sliding T horizontally toward -x lifts T's face into S, and rising slides too;
+// sliding along T's own faces (down the slope) keeps the gap, and comes first.
+TEST(Extraction, ATiltedTSlidesAlongItsFaces) {
+  Scene scene = WithTable();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(-15 * M_PI / 180, Eigen::Vector3d::UnitY()).matrix();
+  Object T = Box3("T", Eigen::Vector3d(0.20, 0.10, 0.02), {0.05, 0.12, 0.10});
+  T.orientation_WB = Eigen::Quaterniond(R);
+  Object S = Box3("S", Eigen::Vector3d(0.10, 0.06, 0.02),
+                  T.position_WB + R * Eigen::Vector3d(0.08, 0, 0.02), 0.1);
+  S.orientation_WB = T.orientation_WB;
+  scene.objects.push_back(T);
+  scene.objects.push_back(S);
+  const int iS = scene.IndexOf("S");
+  const ManipulationTask task = Lift(scene, "T", "table", iS);
+  const ManipulationOptions options;
+  ASSERT_TRUE(HeldSRefuses(scene, task, iS, {}, options));
+  const std::optional<Extraction> e = FindExtraction(scene, task, iS, {}, options);
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->name.find("toward -x along T's faces (tilted 15 deg)"), std::string::npos)
+      << e->name;
+  EXPECT_NEAR(e->slide_W.dot(R.col(2)), 0.0, 1e-9);  // in T's face plane
+  EXPECT_LT(e->slide_W.x(), 0.0);
 }
 
 // A T walled in on every side but the one S is on has no slide that leaves S: the rule stays.
