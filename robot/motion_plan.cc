@@ -815,6 +815,34 @@ std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
   return out;
 }
 
+// The action as one segment, so that Execute runs it as one motion: checked Cartesian lines of
+// the acting palm (index iT; the other palm stays at cur) from p_T, where *cur and q_from have
+// it, through c.p_via (an extraction's slide) to c.p_end. Empty with *why set when a leg fails.
+std::optional<Segment> ActionSegment(const Kinematics& kin, const RobotCollisionModel& collision,
+                                     const Scene& scene, const ManipulationTask& task,
+                                     const ActingCandidate& c, int iT,
+                                     const Eigen::Isometry3d cur[2], const Eigen::VectorXd& q_from,
+                                     const CollisionQuery& query,
+                                     const ManipulationOptions& options, std::string* why) {
+  Segment act;
+  act.what = task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)";
+  act.palm_speed_mps = options.action_palm_speed_mps;
+  act.q.push_back(q_from);
+  Eigen::Isometry3d from[2] = {cur[0], cur[1]};
+  for (std::size_t k = 0; k <= c.p_via.size(); ++k) {
+    Eigen::Isometry3d to[2] = {from[0], from[1]};
+    to[iT] = k < c.p_via.size() ? c.p_via[k] : c.p_end;
+    auto leg = CheckedLine(kin, collision, scene, from, to, act.q.back(), query, options, act.what,
+                           options.action_palm_speed_mps, why);
+    if (!leg) return std::nullopt;
+    act.q.insert(act.q.end(), leg->q.begin() + 1, leg->q.end());
+    act.palm_path_m += leg->palm_path_m;
+    from[0] = to[0];
+    from[1] = to[1];
+  }
+  return act;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
 // palm's way in, the approach and the action (Cartesian, checked). Empty on failure, noted.
 std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
@@ -890,22 +918,10 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
   if (task.action == ActionType::kLift) {
     action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
   }
-  // The action: one segment, leg by leg through the via poses (an extraction's slide) to
-  // p_end, so that Execute runs it as one motion.
-  const std::string what =
-      task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)";
-  Segment act;
-  act.what = what;
-  act.palm_speed_mps = options.action_palm_speed_mps;
-  for (std::size_t k = 0; k <= at.acting->p_via.size(); ++k) {
-    to[iT] = k < at.acting->p_via.size() ? at.acting->p_via[k] : at.acting->p_end;
-    if (!line(to, action, what, options.action_palm_speed_mps)) return no_plan();
-    const Segment& leg = plan.segments.back();
-    act.q.insert(act.q.end(), leg.q.begin() + (act.q.empty() ? 0 : 1), leg.q.end());
-    act.palm_path_m += leg.palm_path_m;
-    plan.segments.pop_back();
-  }
-  plan.segments.push_back(std::move(act));
+  auto act =
+      ActionSegment(kin, collision, scene, task, *at.acting, iT, cur, q, action, options, &why);
+  if (!act) return no_plan();
+  plan.segments.push_back(std::move(*act));
   return plan;
 }
 
