@@ -11,6 +11,7 @@
 
 #include "core/contacts.h"
 #include "core/ud.h"
+#include "robot/extraction.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_planner.h"
 #include "robot/push_direction.h"
@@ -808,13 +809,22 @@ bool HandsApart(const Object& T, const ActingCandidate& c, const SecurePose& p, 
       X.translation() += d * (static_cast<double>(k) / n);
       if (WithinDistance(HandShape(), HandBoxPose(X), HandShape(), X_WH_S, margin_m)) return false;
       if (!with_T) continue;
+      // T moves with the palm from where it is at p_T.
       Eigen::Isometry3d X_WT = T.X_WB();
-      X_WT.translation() += X.translation() - from.translation();
+      X_WT.translation() += X.translation() - c.p_T.translation();
       if (WithinDistance(T.shape, X_WT, HandShape(), X_WH_S, margin_m)) return false;
     }
     return true;
   };
-  return apart(c.p_pre, c.p_T, false) && apart(c.p_T, c.p_end, true);
+  if (!apart(c.p_pre, c.p_T, false)) return false;
+  // The action, leg by leg: through the via poses (an extraction's slide) to p_end.
+  Eigen::Isometry3d from = c.p_T;
+  for (std::size_t k = 0; k <= c.p_via.size(); ++k) {
+    const Eigen::Isometry3d& to = k < c.p_via.size() ? c.p_via[k] : c.p_end;
+    if (!apart(from, to, true)) return false;
+    from = to;
+  }
+  return true;
 }
 
 namespace {
@@ -884,8 +894,37 @@ std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
   return out;
 }
 
+// The action as one segment, so that Execute runs it as one motion: checked Cartesian lines of
+// the acting palm (index iT; the other palm stays at cur) from p_T, where *cur and q_from have
+// it, through c.p_via (an extraction's slide) to c.p_end. Empty with *why set when a leg fails.
+std::optional<Segment> ActionSegment(const Kinematics& kin, const RobotCollisionModel& collision,
+                                     const Scene& scene, const ManipulationTask& task,
+                                     const ActingCandidate& c, int iT,
+                                     const Eigen::Isometry3d cur[2], const Eigen::VectorXd& q_from,
+                                     const CollisionQuery& query,
+                                     const ManipulationOptions& options, std::string* why) {
+  Segment act;
+  act.what = task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)";
+  act.palm_speed_mps = options.action_palm_speed_mps;
+  act.q.push_back(q_from);
+  Eigen::Isometry3d from[2] = {cur[0], cur[1]};
+  for (std::size_t k = 0; k <= c.p_via.size(); ++k) {
+    Eigen::Isometry3d to[2] = {from[0], from[1]};
+    to[iT] = k < c.p_via.size() ? c.p_via[k] : c.p_end;
+    auto leg = CheckedLine(kin, collision, scene, from, to, act.q.back(), query, options, act.what,
+                           options.action_palm_speed_mps, why);
+    if (!leg) return std::nullopt;
+    act.q.insert(act.q.end(), leg->q.begin() + 1, leg->q.end());
+    act.palm_path_m += leg->palm_path_m;
+    from[0] = to[0];
+    from[1] = to[1];
+  }
+  return act;
+}
+
 // The acting palm's Cartesian lines from configuration q (palms at cur): the approach to p_T,
-// then the raise (T carried) or the push. Appends them to *out; false with *why set.
+// then the raise (T carried) or the push through any via poses (ActionSegment). Appends them to
+// *out; false with *why set.
 bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
                  const ManipulationTask& task, const Attempt& at, const Queries& queries,
                  const std::vector<int>& touching_T, const ManipulationOptions& options,
@@ -904,14 +943,10 @@ bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, co
   if (task.action == ActionType::kLift) {
     action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
   }
-  to[iT] = at.acting->p_end;
-  s = CheckedLine(
-      kin, collision, scene, cur, to, q, action, options,
-      task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)",
-      options.action_palm_speed_mps, why);
-  if (!s) return false;
-  cur[iT] = to[iT];
-  out->push_back(std::move(*s));
+  auto act = ActionSegment(kin, collision, scene, task, *at.acting, iT, cur, q, action, options, why);
+  if (!act) return false;
+  cur[iT] = at.acting->p_end;
+  out->push_back(std::move(*act));
   return true;
 }
 
@@ -1097,7 +1132,8 @@ std::string PushDirectionsTally(const Scene& scene, const ManipulationTask& task
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
-                                 const ManipulationOptions& options, const Scene* decision_scene) {
+                                 const ManipulationOptions& options, const Scene* decision_scene,
+                                 const Extraction* extraction) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scene& seen = decision_scene ? *decision_scene : scene;
   PlanStageResult out;
@@ -1123,8 +1159,9 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
     }
   }
   // A lift whose target would hit an object that does not ride on it in every raise
-  // direction (LiftRaise) is refused the same way.
-  if (task.action == ActionType::kLift) {
+  // direction (LiftRaise) is refused the same way, unless an extraction slides it out first.
+  const bool slide = extraction && task.action == ActionType::kLift;
+  if (task.action == ActionType::kLift && !slide) {
     if (const Raise r = LiftRaise(scene, task.target, rides_on_T, options); r.obstacle >= 0) {
       Note(PlanFailure::kNoClearPose,
            "lifted, " + scene.objects[task.target].id + " would hit " +
@@ -1133,7 +1170,10 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
       return done();
     }
   }
-  const std::vector<ActingCandidate> acting = ActingCandidates(scene, task, options, rides_on_T);
+  const std::vector<ActingCandidate> acting =
+      slide ? FollowExtraction(ActingCandidates(scene, task, options, rides_on_T), *extraction,
+                               options)
+            : ActingCandidates(scene, task, options, rides_on_T);
   if (acting.empty()) {
     Note(PlanFailure::kNoClearPose,
          std::string(task.action == ActionType::kLift ? "no grasp" : "no push contact") + " of " +
