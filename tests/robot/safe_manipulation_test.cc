@@ -300,9 +300,11 @@ TEST(SafeManipulation, PushIntoTheHeldObjectIsRefused) {
   const ManipulationResult held = Manipulate(scene, graph, task, ManipulationMode::kSafe);
   EXPECT_FALSE(held.feasible);
   EXPECT_FALSE(held.executed);
-  // The extractions (robot/extraction.h) are tried: away from S (-x) has no palm contact
-  // between T and S, and sideways the pushing hand meets S; the refusal names them.
-  EXPECT_NE(held.why.find("2 extractions tried"), std::string::npos) << held.why;
+  // The extractions (robot/extraction.h) are tried and fail: away from S (-x) has no palm
+  // contact between T and S, sideways the pushing hand meets S, and the one that is left
+  // leaves the securing arm no way in; the refusal names them.
+  EXPECT_NE(held.why.find(" extractions tried, the last: pushed toward "), std::string::npos)
+      << held.why;
   EXPECT_EQ(held.extraction.rfind("pushed toward ", 0), 0u) << held.extraction;
   const ManipulationResult one_hand = Manipulate(scene, graph, task, ManipulationMode::kNaive);
   EXPECT_EQ(one_hand.why.find("would hit"), std::string::npos) << one_hand.why;
