@@ -1,4 +1,4 @@
-// The kind of a hazard (issue 26): how the object S that falls when T is lifted or pushed
+// The kind of a hazard: how the object S that falls when T is lifted or pushed
 // depended on T, classified from the geometry of S and T in one scene (no simulation, no
 // graph). The rule, in this order:
 //   stacked      S rests on T: S's lowest point lies no lower than supporter_band_m below

@@ -943,7 +943,8 @@ bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, co
   if (task.action == ActionType::kLift) {
     action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
   }
-  auto act = ActionSegment(kin, collision, scene, task, *at.acting, iT, cur, q, action, options, why);
+  auto act =
+      ActionSegment(kin, collision, scene, task, *at.acting, iT, cur, q, action, options, why);
   if (!act) return false;
   cur[iT] = at.acting->p_end;
   out->push_back(std::move(*act));

@@ -1,4 +1,4 @@
-// A debug harness for the securing hand's reach (issue 26): for every hazard of a scored set
+// A debug harness for the securing hand's reach: for every hazard of a scored set
 // (a task whose one-hand run in SCENE/robot_runs.json is a support fall) whose ground-truth
 // securing run was unreachable, it re-plans the task and tabulates why the securing hand
 // fails: how many securing pose candidates there are, how many are clear of the heap and
