@@ -575,6 +575,28 @@ std::string RobustSection(const InputTable& table) {
   return out + "\n";
 }
 
+// One line under the tables: support detection over the executed Algorithm 1 runs of the
+// scored inputs (what DetectionJson writes, without the ROC); empty without runs.
+std::string DetectionLine(const TableResult& result) {
+  if (result.detection.empty()) return "";
+  int supports = 0, found = 0, false_detections = 0;
+  std::vector<std::pair<double, bool>> samples;
+  for (const DetectionSample& d : result.detection) {
+    samples.emplace_back(d.detection_fraction, d.fell);
+    const bool detected = d.detection_fraction > result.load_fraction_threshold;
+    supports += d.fell;
+    found += d.fell && detected;
+    false_detections += !d.fell && detected;
+  }
+  const int others = static_cast<int>(samples.size()) - supports;
+  return fmt::format(
+      "Support detection over the {} executed Algorithm 1 runs (the securing wrist's signal, "
+      "robot/README.md \"The detection signal\"; the support existed in {}): AUC {:.2f}; at the "
+      "threshold {:g}, {} of {} supports found and {} of {} false detections.\n\n",
+      samples.size(), supports, DetectionAuc(samples), result.load_fraction_threshold, found,
+      supports, false_detections, others);
+}
+
 }  // namespace
 
 std::string TableMarkdown(const TableResult& result, const MarkdownOptions& options) {
@@ -608,7 +630,7 @@ std::string TableMarkdown(const TableResult& result, const MarkdownOptions& opti
     out += GroupTables(table, result.by);
     out += RobotTable(table, options.robot_off_caption);
   }
-  return out;
+  return out + DetectionLine(result);
 }
 
 std::string TableCsv(const TableResult& result) {

@@ -1,7 +1,7 @@
 // The table writers (bench/table_output.h) on a hand-made TableResult: the layout parser,
 // two-decimal fractions, Markdown (wide up to max_wide_scenes, compact beyond, best values
-// bold, failed strategies named), CSV quoting and field counts, JSON format and sorted keys,
-// the robot column list.
+// bold, failed strategies named, the detection line), CSV quoting and field counts, JSON format and
+// sorted keys, the robot column list.
 #include "bench/table_output.h"
 
 #include <gtest/gtest.h>
@@ -90,6 +90,30 @@ TEST(TableOutput, MarkdownIsWideForFewScenesAndCompactForMany) {
   forced.layout = TableLayout::kWide;
   forced.max_wide_scenes = 1;
   EXPECT_NE(TableMarkdown(r, forced).find("| pile-1 |"), std::string::npos);
+}
+
+// Under the tables, one line says how the securing wrist's detection did over the executed
+// Algorithm 1 runs, at the threshold in use (a reading equal to it is not a detection); no
+// line without runs.
+TEST(TableOutput, MarkdownEndsWithTheDetectionLine) {
+  TableResult r = TwoScenes();
+  EXPECT_EQ(TableMarkdown(r).find("Support detection"), std::string::npos);
+  r.load_fraction_threshold = 0.42;
+  for (const auto& [fraction, fell] : std::vector<std::pair<double, bool>>{
+           {0.9, true}, {0.42, true}, {0.1, true}, {0.5, false}, {0.05, false}, {0.0, false}}) {
+    DetectionSample d;
+    d.detection_fraction = fraction;
+    d.fell = fell;
+    r.detection.push_back(d);
+  }
+  const std::string md = TableMarkdown(r);
+  // AUC: of the 9 (support, non-support) pairs, 0.9 beats all 3, 0.42 and 0.1 beat 2 each.
+  EXPECT_NE(md.find("Support detection over the 6 executed Algorithm 1 runs"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("the support existed in 3): AUC 0.78; at the threshold 0.42, 1 of 3 "
+                    "supports found and 1 of 3 false detections."),
+            std::string::npos)
+      << md;
 }
 
 TEST(TableOutput, CsvHasOneRowPerSceneAndStrategyAndQuotesCommas) {
