@@ -94,7 +94,9 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
                  "With --mode safe: id of the object Algorithm 1 secures (default: the graph's "
                  "first object at risk), as the robot table's 'safe:ID' runs do");
   AddNumberOption(sub, "--f-max", &args->f_max,
-                  "Fall detection threshold F_max in filter units (1 unit = 1.5 N of wrist force)");
+                  "The paper's threshold F_max on the filtered wrist force, in filter units (1 "
+                  "unit = 1.5 N): reported (detection time, the force trace's line); whether a "
+                  "held S's support existed is decided by --load-threshold");
   AddNumberOption(sub, "--planner-time-budget", &args->planner_time_budget_s,
                   "Wall-clock safety budget of each OMPL transit in seconds (> 0; the plan is "
                   "bounded by an iteration count first, so results repeat)");

@@ -43,9 +43,11 @@ double CheckedGraspForceLimit(double grasp_force_limit_N) {
 
 void AddLoadThresholdOption(CLI::App& sub, double* load_threshold) {
   AddNumberOption(sub, "--load-threshold", load_threshold,
-                  "Support detection threshold on the securing wrist's wrench change that "
-                  "stays at the run's end: max(force / S's weight, torque / (S's weight x "
-                  "4.5 cm)) (> 0)");
+                  "Support detection threshold (> 0) on the securing wrist's signal, a "
+                  "fraction: the larger of its wrench change that stays at the run's end "
+                  "(force / S's weight, torque / (S's weight x 4.5 cm)) and its force change "
+                  "along the hand load the scene expects (robot/README.md, 'The detection "
+                  "signal')");
 }
 
 double CheckedLoadThreshold(double load_threshold) {
