@@ -8,6 +8,7 @@
 #include "core/contacts.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/push_direction.h"
+#include "robot/raise_direction.h"
 
 namespace supportbench {
 namespace {
@@ -17,9 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 // stage's sweeps: resting contact is not a collision, penetration is), and the sweep's step.
 constexpr double kTouchInset_m = 0.001;
 constexpr double kSweepStep_m = 0.005;
-// The raises tried after a slide, as LiftRaise tries them: straight up, then tilted from
-// vertical by these angles toward the azimuths 0, 45, ..., 315 degrees.
-const double kRaiseTilts_deg[] = {30.0, 45.0};
 // A lift's slide: along the table (horizontal) first, then rising by these angles (degrees),
 // which lifts a T that rests tilted on its support off it as it leaves S.
 const double kSlideRises_deg[] = {0.0, 20.0, 40.0};
@@ -79,25 +77,16 @@ int SweepHit(const Scene& scene, const Shape& swept, const Eigen::Isometry3d& X_
   return -1;
 }
 
-// The first clear raise of T from X_WT (straight up, then the tilts), with its name; none
-// when every raise meets an obstacle (*straight_up_hit: what the raise straight up meets).
+// The first clear raise of T from X_WT (RaiseDirections' order, as LiftRaise tries them), with
+// its name; none when every raise meets an obstacle (*straight_up_hit: what the raise straight
+// up meets).
 std::optional<std::pair<Eigen::Vector3d, std::string>> ClearRaise(
     const Scene& scene, const Shape& swept, const Eigen::Isometry3d& X_WT,
     const SweepObstacles& obstacles, double lift_height_m, int* straight_up_hit) {
-  std::vector<std::pair<Eigen::Vector3d, std::string>> raises = {
-      {Eigen::Vector3d::UnitZ(), "raised straight up"}};
-  for (double tilt_deg : kRaiseTilts_deg) {
-    for (int k = 0; k < 8; ++k) {
-      const double tilt = tilt_deg * kPi / 180, azimuth = k * kPi / 4;
-      raises.push_back({Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth),
-                                        std::sin(tilt) * std::sin(azimuth), std::cos(tilt)),
-                        "raised " + std::to_string(static_cast<int>(tilt_deg)) + " deg toward " +
-                            PushDirectionName(k * 45.0)});
-    }
-  }
-  for (const auto& [u, name] : raises) {
+  for (const RaiseDirection& r : RaiseDirections()) {
+    const Eigen::Vector3d& u = r.u_W;
     const int hit = SweepHit(scene, swept, X_WT, lift_height_m / u.z() * u, obstacles);
-    if (hit < 0) return std::make_pair(u, name);
+    if (hit < 0) return std::make_pair(u, r.name);
     if (u.z() == 1.0) *straight_up_hit = hit;
   }
   return std::nullopt;

@@ -15,6 +15,7 @@
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_planner.h"
 #include "robot/push_direction.h"
+#include "robot/raise_direction.h"
 
 namespace supportbench {
 namespace {
@@ -347,10 +348,6 @@ struct Raise {
   int obstacle = -1;
 };
 
-// Tilts from vertical (degrees) of the raise directions tried after straight up, each toward
-// the azimuths 0, 45, ..., 315 degrees in turn.
-const double kRaiseTilts_deg[] = {30.0, 45.0};
-
 // The first object (scene order) that T hits raised along u_W until its centre is
 // lift_height_m higher, or -1: as the plan checks the carried T (CarriedTarget), T shrunk by
 // kTouchInset_m (resting contact is not a collision, penetration is) every 5 mm against every
@@ -382,25 +379,20 @@ int RaiseObstacle(const Scene& scene, int target, const Eigen::Vector3d& u_W,
 }
 
 // The raise of a lift: straight up when T's sweep is clear (RaiseObstacle), else the first
-// clear tilted direction (kRaiseTilts_deg), else straight up with its obstacle. The raise is
-// a free parameter of "lift T off S", as the direction is of a push: a target whose way
-// straight up is blocked by a neighbour that does not ride on it leaves at an angle.
+// clear tilted direction (RaiseDirections), else straight up with its obstacle: a target whose
+// way straight up is blocked by a neighbour that does not ride on it leaves at an angle.
 Raise LiftRaise(const Scene& scene, int target, const std::vector<int>& rides_on_T,
                 const ManipulationOptions& options) {
+  const std::vector<RaiseDirection> raises = RaiseDirections();
   Raise straight;
   straight.obstacle = RaiseObstacle(scene, target, straight.u_W, rides_on_T, options);
   if (straight.obstacle < 0) return straight;
-  for (double tilt_deg : kRaiseTilts_deg) {
-    for (int k = 0; k < 8; ++k) {
-      const double tilt = tilt_deg * kPi / 180, azimuth = k * kPi / 4;
-      Raise r;
-      r.u_W = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth),
-                              std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
-      if (RaiseObstacle(scene, target, r.u_W, rides_on_T, options) >= 0) continue;
-      r.name = ", raised " + std::to_string(static_cast<int>(tilt_deg)) + " deg toward " +
-               PushDirectionName(k * 45.0);
-      return r;
-    }
+  for (std::size_t i = 1; i < raises.size(); ++i) {
+    if (RaiseObstacle(scene, target, raises[i].u_W, rides_on_T, options) >= 0) continue;
+    Raise r;
+    r.u_W = raises[i].u_W;
+    r.name = ", " + raises[i].name;
+    return r;
   }
   return straight;
 }
