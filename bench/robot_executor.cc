@@ -162,15 +162,18 @@ struct RobotSceneRunner {
     }
     try {
       // A perceived decision secures S as the perceived scene shows it.
-      const Scene* seen = nullptr;
+      std::optional<SeenScene> seen;
       if (decision.perceived) {
         if (!data.perceived) {
           throw std::invalid_argument("a perceived decision without " +
                                       std::string(kPerceivedSceneFile) + " loaded");
         }
-        seen = &*data.perceived;
+        seen.emplace(SeenScene{*data.perceived, PerceivedMatch(data)});
       }
-      Classify(task, Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation, seen), &out);
+      Classify(task,
+               Manipulate(st.scene, st.gt, t, mode, cache.options_.manipulation,
+                          seen ? &*seen : nullptr),
+               &out);
     } catch (const std::exception& e) {
       out.outcome = RobotOutcome::kError;
       out.message = e.what();
@@ -707,8 +710,11 @@ struct RobotSceneRunner {
     }
   }
 
-  RobotScore Score(const SupportGraph& hypothesis_by_name, bool perceived) {
-    const SupportGraph hyp = OnSceneIndices(hypothesis_by_name, st.scene);
+  // `hypothesis` is on the perceived scene's indices when `perceived`, else on the truth's.
+  RobotScore Score(const SupportGraph& hypothesis, bool perceived) {
+    const SupportGraph hyp =
+        perceived ? OnTrueIndices(hypothesis, PerceivedMatch(data), st.scene)
+                  : OnTrueIndices(hypothesis, IdentityCorrespondence(st.scene), st.scene);
     std::vector<RobotDecision> decisions;
     for (const RobotTask& t : st.tasks) decisions.push_back(Decision(hyp, t, perceived));
     return ScoreDecisions(decisions, &hyp);

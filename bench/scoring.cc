@@ -1,5 +1,6 @@
 // Table I scoring: run every strategy on loaded scenes (bench/scoring_io.h), compare edge
-// sets by name, and summarize per strategy and group.
+// sets on the true scene's indices (a perceived scene's through its correspondence), and
+// summarize per strategy and group.
 #include "bench/scoring.h"
 
 #include <algorithm>
@@ -32,89 +33,103 @@ std::vector<std::string> SceneGroups(const SceneData& scene, SplitBy by) {
   return {unique.begin(), unique.end()};
 }
 
-// Dynamic object ids of a scene.
-static std::set<std::string> DynamicIds(const Scene& scene) {
-  std::set<std::string> ids;
-  for (const Object& o : scene.objects) {
-    if (!o.is_static) ids.insert(o.id);
-  }
-  return ids;
-}
-
-// Closure pairs of a graph by node name.
-static std::set<NamedEdge> NamedClosure(const SupportGraph& graph) {
-  std::set<NamedEdge> out;
-  for (const auto& [u, v] : graph.ClosurePairs()) out.emplace(graph.nodes()[u], graph.nodes()[v]);
-  return out;
-}
-
-// Object bookkeeping of `out`: perceived ids equal to a true id are matched.
-static void CountObjects(const Scene& truth, const Scene& seen, SceneScore* out) {
-  const std::set<std::string> truth_ids = DynamicIds(truth);
-  const std::set<std::string> seen_ids = DynamicIds(seen);
-  out->true_objects = static_cast<int>(truth_ids.size());
-  out->input_objects = static_cast<int>(seen_ids.size());
-  for (const std::string& id : seen_ids) {
-    if (truth_ids.count(id)) {
+// Object bookkeeping of `out`: a dynamic perceived object is matched when its true object is
+// dynamic; a dynamic true object is missed when no dynamic perceived object is it.
+static void CountObjects(const Scene& truth, const Scene& seen, const SceneCorrespondence& match,
+                         SceneScore* out) {
+  for (const Object& o : truth.objects) out->true_objects += o.is_static ? 0 : 1;
+  for (int i = 0; i < static_cast<int>(seen.objects.size()); ++i) {
+    if (seen.objects[i].is_static) continue;
+    ++out->input_objects;
+    const int j = match.TrueOf(i);
+    if (j >= 0 && !truth.objects[j].is_static) {
       ++out->matched_objects;
     } else {
       ++out->unmatched_objects;
     }
   }
-  for (const std::string& id : truth_ids) {
-    if (!seen_ids.count(id)) ++out->missed_objects;
+  for (int j = 0; j < static_cast<int>(truth.objects.size()); ++j) {
+    if (truth.objects[j].is_static) continue;
+    const int i = match.SeenOf(j);
+    if (i < 0 || seen.objects[i].is_static) ++out->missed_objects;
   }
+}
+
+// Pairs of true object ids on the truth's indices (the names were checked at load).
+static std::set<IndexEdge> OnTruthIndices(const std::set<NamedEdge>& edges, const Scene& truth) {
+  std::set<IndexEdge> out;
+  for (const NamedEdge& e : edges) out.emplace(truth.IndexOf(e.first), truth.IndexOf(e.second));
+  return out;
 }
 
 namespace {
 
-// The edge sets a scene's hypotheses are scored against, by node name: the ground truth
-// (the robust edges with options.robust, else the nominal ones), the removal relation for
-// closures, and the static ends (static objects of the true scene and of the input).
+// The edge sets a scene's hypotheses are scored against, on scored indices: a true object's
+// index, and for a perceived object without a true one, true object count + its own index, so
+// its edges match nothing. Sets: the ground truth (the robust edges with options.robust, else
+// the nominal ones), the removal relation for closures, and the static ends (static objects
+// of the true scene and of the input).
 struct TruthEdges {
   // Throws std::invalid_argument for robust scoring of a scene without confidences.
-  TruthEdges(const SceneData& scene, const Scene& seen, bool robust_scoring)
+  TruthEdges(const SceneData& scene, const Scene& seen, const SceneCorrespondence& match,
+             bool robust_scoring)
       : robust(robust_scoring),
-        nominal_gt(NamedEdges(scene.gt)),
-        removal(NamedEdges(scene.removal)) {
+        true_objects(static_cast<int>(scene.truth.objects.size())),
+        match(&match),
+        nominal_gt(IndexEdges(scene.gt)),
+        removal(IndexEdges(scene.removal)) {
     if (robust && !scene.robust) {
       throw std::invalid_argument("robust scoring: scene " + scene.dir + " has no confidences");
     }
-    if (robust) contested = &scene.robust->contested;
-    gt = robust ? scene.robust->edges : nominal_gt;
-    for (const Object& o : scene.truth.objects) all_truth.insert(o.id);
-    for (const Scene* sc : {&scene.truth, &seen}) {
-      for (const Object& o : sc->objects) {
-        if (o.is_static) static_ids.insert(o.id);
-      }
+    if (robust) contested = OnTruthIndices(scene.robust->contested, scene.truth);
+    gt = robust ? OnTruthIndices(scene.robust->edges, scene.truth) : nominal_gt;
+    is_static.assign(true_objects + seen.objects.size(), false);
+    for (int j = 0; j < true_objects; ++j) is_static[j] = scene.truth.objects[j].is_static;
+    for (int i = 0; i < static_cast<int>(seen.objects.size()); ++i) {
+      if (seen.objects[i].is_static) is_static[ScoredIndex(i)] = true;
     }
     gt_dynamic = WithoutStatic(gt);
   }
 
+  // The scored index of perceived object i.
+  int ScoredIndex(int i) const {
+    const int j = match->TrueOf(i);
+    return j >= 0 ? j : true_objects + i;
+  }
+  // Pairs of perceived indices (a hypothesis, its closure) on scored indices.
+  std::set<IndexEdge> Scoring(const std::set<IndexEdge>& seen_edges) const {
+    std::set<IndexEdge> out;
+    for (const auto& [u, v] : seen_edges) out.emplace(ScoredIndex(u), ScoredIndex(v));
+    return out;
+  }
+  // Whether a scored index is an object of the true scene.
+  bool InTruth(int k) const { return k < true_objects; }
+
   // Robust: contested pairs count neither way, so they leave the hypothesis.
-  std::set<NamedEdge> Scored(const std::set<NamedEdge>& edges) const {
+  std::set<IndexEdge> Scored(const std::set<IndexEdge>& edges) const {
     if (!robust) return edges;
-    std::set<NamedEdge> kept;
-    std::set_difference(edges.begin(), edges.end(), contested->begin(), contested->end(),
+    std::set<IndexEdge> kept;
+    std::set_difference(edges.begin(), edges.end(), contested.begin(), contested.end(),
                         std::inserter(kept, kept.end()));
     return kept;
   }
 
   // The edges with neither end static.
-  std::set<NamedEdge> WithoutStatic(const std::set<NamedEdge>& edges) const {
-    std::set<NamedEdge> kept;
-    for (const NamedEdge& e : edges) {
-      if (!static_ids.count(e.first) && !static_ids.count(e.second)) kept.insert(e);
+  std::set<IndexEdge> WithoutStatic(const std::set<IndexEdge>& edges) const {
+    std::set<IndexEdge> kept;
+    for (const IndexEdge& e : edges) {
+      if (!is_static[e.first] && !is_static[e.second]) kept.insert(e);
     }
     return kept;
   }
 
   bool robust;
-  std::set<NamedEdge> nominal_gt, removal;
-  std::set<NamedEdge> gt, gt_dynamic;
-  std::set<std::string> all_truth;                 // every object id of the true scene
-  std::set<std::string> static_ids;                // static in the true scene or the input
-  const std::set<NamedEdge>* contested = nullptr;  // robust only
+  int true_objects;                  // objects of the true scene
+  const SceneCorrespondence* match;  // perceived <-> true
+  std::set<IndexEdge> nominal_gt, removal;
+  std::set<IndexEdge> gt, gt_dynamic;
+  std::vector<bool> is_static;    // by scored index: static in the true scene or the input
+  std::set<IndexEdge> contested;  // robust only
 };
 
 // One strategy's scores on the input `seen` of a scene: edges against the truth (and the
@@ -131,13 +146,13 @@ StrategyScore ScoreStrategy(const SceneData& scene, InputKind input, const Scene
   s.failed = ex.failed;
   s.failure = ex.failure;
   s.hypothesis = ex.graph;
-  const std::set<NamedEdge> hyp = NamedEdges(ex.graph);  // empty when failed
+  const std::set<IndexEdge> hyp = truth.Scoring(IndexEdges(ex.graph));  // empty when failed
   s.edges = ScoreEdges(truth.Scored(hyp), truth.gt);
   if (options.robust) s.nominal_edges = ScoreEdges(hyp, truth.nominal_gt);
-  s.closure = ScoreEdges(NamedClosure(ex.graph), truth.removal);
+  s.closure = ScoreEdges(truth.Scoring(ex.graph.ClosurePairs()), truth.removal);
   s.dynamic_edges = ScoreEdges(truth.WithoutStatic(truth.Scored(hyp)), truth.gt_dynamic);
-  for (const NamedEdge& e : hyp) {
-    if (!truth.all_truth.count(e.first) || !truth.all_truth.count(e.second)) ++s.unmatched_edges;
+  for (const IndexEdge& e : hyp) {
+    if (!truth.InTruth(e.first) || !truth.InTruth(e.second)) ++s.unmatched_edges;
   }
   // Robot scoring, only through the executor passed in (see robot_scoring.h).
   if (options.robot) {
@@ -154,18 +169,20 @@ SceneScore ScoreScene(const SceneData& scene, InputKind input, const TableOption
     throw InputError(scene.dir + "/" + kPerceivedSceneFile + ": not loaded");
   }
   const Scene& seen = input == InputKind::kOracle ? scene.truth : *scene.perceived;
+  const SceneCorrespondence itself = IdentityCorrespondence(scene.truth);
+  const SceneCorrespondence& match = input == InputKind::kOracle ? itself : PerceivedMatch(scene);
   SceneScore out;
   out.label = scene.label;
   out.dir = scene.dir;
   out.seed = scene.truth.seed;
-  CountObjects(scene.truth, seen, &out);
+  CountObjects(scene.truth, seen, match, &out);
 
   // Contacts once, then every strategy.
   ExtractorOptions ex_options = options.extractor;
   ex_options.Validate();
   const std::vector<Contact> contacts =
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
-  const TruthEdges truth(scene, seen, options.robust);
+  const TruthEdges truth(scene, seen, match, options.robust);
   out.groups = SceneGroups(scene, options.by);
   if (scene.stats) {
     out.family = scene.stats->family;

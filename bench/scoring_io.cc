@@ -280,6 +280,18 @@ RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& so
   return out;
 }
 
+const SceneCorrespondence& PerceivedMatch(const SceneData& scene) {
+  const SceneCorrespondence& m = scene.perceived_match;
+  if (!scene.perceived || m.true_of_seen.size() != scene.perceived->objects.size() ||
+      m.seen_of_true.size() != scene.truth.objects.size()) {
+    throw std::invalid_argument(
+        scene.dir + ": perceived_match does not fit " +
+        (scene.perceived ? "its scenes" : "a scene without a perceived one") +
+        " (build it with CorrespondenceById)");
+  }
+  return m;
+}
+
 SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived, bool need_robust) {
   SceneData data;
   data.dir = dir;
@@ -322,6 +334,7 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived,
     }
     data.perceived = ReadSceneFile(path);
     CheckPerceivedIds(*data.perceived, path, data.truth, scene_path);
+    data.perceived_match = CorrespondenceById(data.truth, *data.perceived);
   }
   const std::string stats_path = dir + "/" + kSceneStatsFile;
   if (InputExists(stats_path)) {

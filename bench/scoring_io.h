@@ -16,6 +16,7 @@
 
 #include "core/extractor.h"
 #include "core/metrics.h"
+#include "core/scene_correspondence.h"
 #include "scenes/folder_layout.h"
 #include "sim/groundtruth.h"
 #include "sim/scene_stats.h"
@@ -75,6 +76,9 @@ struct SceneData {
   // of scene.json as read; empty for a SceneData made in memory.
   std::string scene_hash;
   std::optional<Scene> perceived;  // perceived_scene.json, if requested
+  // Which perceived object is which true object, by index: LoadScene reads it from the
+  // perceived ids once (CorrespondenceById); one made in memory must set it with `perceived`.
+  SceneCorrespondence perceived_match;
   // The ground-truth graphs on the scene's indices: node i is truth.objects[i] (LoadScene
   // re-indexes the files' named nodes; one made in memory must be so too).
   SupportGraph gt;                    // the --gt graph
@@ -85,6 +89,10 @@ struct SceneData {
   // older versions: their family is "unknown".
   std::optional<SceneStats> stats;
 };
+
+// The perceived scene's correspondence to the truth. Throws std::invalid_argument when
+// `scene` has no perceived scene or perceived_match does not fit both scenes' object counts.
+const SceneCorrespondence& PerceivedMatch(const SceneData& scene);
 
 // Reads one scene folder. Throws InputError naming the missing or bad file; a missing
 // perceived_scene.json is an error only when `need_perceived`, missing confidences only when

@@ -25,7 +25,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS supportbench_core EXPORT supportbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES actions.h check.h contact_region.h contacts.h deadline.h extractor.h format.h geometry.h graph.h graph_on_scene.h
-  metrics.h parallel.h sea.h ud.h
+  metrics.h parallel.h scene_correspondence.h sea.h ud.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/supportbench/core)
 install(EXPORT supportbenchTargets NAMESPACE supportbench::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/supportbench)

@@ -5,6 +5,7 @@
 
 #include "core/geometry.h"
 #include "core/graph.h"
+#include "core/scene_correspondence.h"
 
 namespace supportbench {
 
@@ -12,5 +13,11 @@ namespace supportbench {
 // edge whose two end names are objects of the scene is kept with its kind. Edges naming
 // something else (an unmatched perceived object, a hand) are dropped.
 SupportGraph OnSceneIndices(const SupportGraph& graph, const Scene& scene);
+
+// A graph on a seen scene's indices (node i is seen object i, as the extractor makes it)
+// carried onto the true scene's indices through `match`: nodes are the truth's object ids in
+// scene order, and an edge is kept with its kind when both its ends are matched.
+SupportGraph OnTrueIndices(const SupportGraph& seen_graph, const SceneCorrespondence& match,
+                           const Scene& truth);
 
 }  // namespace supportbench

@@ -33,16 +33,32 @@ std::set<NamedEdge> NamedEdges(const SupportGraph& graph) {
   return out;
 }
 
+// Every edge, whatever its kind, as a (from index, to index) pair.
+std::set<IndexEdge> IndexEdges(const SupportGraph& graph) {
+  std::set<IndexEdge> out;
+  for (const Edge& e : graph.Edges()) out.emplace(e.from, e.to);
+  return out;
+}
+
 // Counts the edges of both sets and those they share.
-EdgeScore ScoreEdges(const std::set<NamedEdge>& hypothesis, const std::set<NamedEdge>& truth) {
+template <typename E>
+static EdgeScore CountShared(const std::set<E>& hypothesis, const std::set<E>& truth) {
   EdgeScore score;
   score.hypothesis_edges = static_cast<int>(hypothesis.size());
   score.ground_truth_edges = static_cast<int>(truth.size());
-  std::vector<NamedEdge> common;
+  std::vector<E> common;
   std::set_intersection(hypothesis.begin(), hypothesis.end(), truth.begin(), truth.end(),
                         std::back_inserter(common));
   score.true_positives = static_cast<int>(common.size());
   return score;
+}
+
+EdgeScore ScoreEdges(const std::set<NamedEdge>& hypothesis, const std::set<NamedEdge>& truth) {
+  return CountShared(hypothesis, truth);
+}
+
+EdgeScore ScoreEdges(const std::set<IndexEdge>& hypothesis, const std::set<IndexEdge>& truth) {
+  return CountShared(hypothesis, truth);
 }
 
 }  // namespace supportbench

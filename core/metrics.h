@@ -11,6 +11,7 @@
 namespace supportbench {
 
 using NamedEdge = std::pair<std::string, std::string>;  // (from id, to id)
+using IndexEdge = std::pair<int, int>;                  // (from index, to index)
 
 struct EdgeScore {
   int true_positives = 0;
@@ -22,8 +23,12 @@ struct EdgeScore {
   double f1() const;
 };
 
-// Edge sets by node name, so graphs over different node lists compare.
+// Edge sets by node name, so graphs over different node lists compare (graph files, drawings).
 std::set<NamedEdge> NamedEdges(const SupportGraph& graph);
 EdgeScore ScoreEdges(const std::set<NamedEdge>& hypothesis, const std::set<NamedEdge>& truth);
+
+// Edge sets by node index, for graphs whose indices mean the same objects.
+std::set<IndexEdge> IndexEdges(const SupportGraph& graph);
+EdgeScore ScoreEdges(const std::set<IndexEdge>& hypothesis, const std::set<IndexEdge>& truth);
 
 }  // namespace supportbench

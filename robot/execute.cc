@@ -540,13 +540,13 @@ double PeakLoadOffPush_N(const std::vector<WristSample>& samples, std::size_t st
                           });
 }
 
-ExpectedHandLoad ExpectHandLoad(const Run& run, const Scene& scene, const Scene& seen, int T,
-                                int S) {
+ExpectedHandLoad ExpectHandLoad(const Run& run, const SeenScene& decision, int T, int S) {
   ExpectedHandLoad out;
   const std::optional<Eigen::Vector3d> p_OG = run.grasp_point_O();
   if (S < 0 || T < 0 || !p_OG) return out;
-  const int s = seen.IndexOf(scene.objects[S].id);
-  const int t = seen.IndexOf(scene.objects[T].id);
+  const Scene& seen = decision.scene;
+  const int s = decision.match.SeenOf(S);
+  const int t = decision.match.SeenOf(T);
   if (s < 0 || t < 0 || seen.objects[s].is_static) return out;
   const std::vector<Contact> contacts = ComputeContacts(seen, ContactOptions{});
   const Eigen::Vector3d p_WG = seen.objects[s].X_WB() * *p_OG;

@@ -221,8 +221,7 @@ struct ExpectedHandLoad {
   Eigen::Vector3d whole_force_W_N = Eigen::Vector3d::Zero();
   double whole_force_N = 0, whole_rest_force_N = 0;
 };
-ExpectedHandLoad ExpectHandLoad(const Run& run, const Scene& scene, const Scene& seen, int T,
-                                int S);
+ExpectedHandLoad ExpectHandLoad(const Run& run, const SeenScene& decision, int T, int S);
 
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
                          const LoadDirections& directions = {},

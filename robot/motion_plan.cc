@@ -537,16 +537,17 @@ namespace {
 
 // Securing poses of S for hand H_S (SecurePoseCandidates at the candidate finger yaws: the
 // rule's grasp, then the other grasps of S), chosen in `seen`, the scene the decision source
-// sees (S and T matched by id; none when either is missing there), with S's index in `scene`.
+// sees (none when S or T is missing there), with S's and T's indices in the true scene.
 // Only approaches whose hand keeps approach_clearance_m from everything but S in `seen` are
 // kept, or where none does, the standoff pose itself (reached by the transit); poses with
 // neither are left out: the IK and collision checks then never spend attempts on a palm
 // inside the table or a neighbour.
-std::vector<SecurePose> SecurePoses(const Scene& scene, const Scene& seen, int S, int target,
-                                    Hand H_S, const ManipulationOptions& options) {
+std::vector<SecurePose> SecurePoses(const SeenScene& decision, int S, int target, Hand H_S,
+                                    const ManipulationOptions& options) {
   std::vector<SecurePose> out;
-  const int S_seen = seen.IndexOf(scene.objects[S].id);
-  const int T_seen = seen.IndexOf(scene.objects[target].id);
+  const Scene& seen = decision.scene;
+  const int S_seen = decision.match.SeenOf(S);
+  const int T_seen = decision.match.SeenOf(target);
   if (S_seen < 0 || T_seen < 0 || S_seen == T_seen) return out;
   for (SecurePose& p : SecurePoseCandidates(
            seen, S_seen, T_seen, H_S, std::vector<double>(std::begin(kTopYaws), std::end(kTopYaws)),
@@ -1025,7 +1026,7 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
 // The attempts of one hand assignment, in order: acting candidates (best first) times
 // securing poses and their approaches, or times the idle palm's targets (free, then ready).
 std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisionModel& collision,
-                                       const Scene& scene, const Scene& seen,
+                                       const Scene& scene, const SeenScene& seen,
                                        const ManipulationTask& task, int S, Hand H_T, Hand H_S,
                                        const std::vector<ActingCandidate>& acting,
                                        const MotionPlan& ready, const std::vector<int>& rides_on_T,
@@ -1033,13 +1034,12 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
                                        const ManipulationOptions& options, PlanStageResult* stage) {
   std::vector<SecurePose> secure;
   if (S >= 0) {
-    secure = SecurePoses(scene, seen, S, task.target, H_S, options);
+    secure = SecurePoses(seen, S, task.target, H_S, options);
     if (secure.empty()) {
       Note(PlanFailure::kNoClearPose,
            "no securing pose of " + scene.objects[S].id + " for the " + HandName(H_S) +
                " hand clear of the heap" +
-               (seen.IndexOf(scene.objects[S].id) < 0 ||
-                        seen.IndexOf(scene.objects[task.target].id) < 0
+               (seen.match.SeenOf(S) < 0 || seen.match.SeenOf(task.target) < 0
                     ? " (S or T is not in the decision scene)"
                     : ""),
            stage);
@@ -1125,10 +1125,12 @@ std::string PushDirectionsTally(const Scene& scene, const ManipulationTask& task
 PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionModel& collision,
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
-                                 const ManipulationOptions& options, const Scene* decision_scene,
-                                 const Extraction* extraction) {
+                                 const ManipulationOptions& options,
+                                 const SeenScene* decision_scene, const Extraction* extraction) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Scene& seen = decision_scene ? *decision_scene : scene;
+  const SceneCorrespondence itself =
+      decision_scene ? SceneCorrespondence{} : IdentityCorrespondence(scene);
+  const SeenScene seen = decision_scene ? *decision_scene : SeenScene{scene, itself};
   PlanStageResult out;
   auto done = [&]() -> PlanStageResult {
     out.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -132,8 +132,8 @@ struct PlanStageResult {
 // Plans the task for the securing object S (-1: one hand). Hands: the side heuristic
 // (ChooseHands) first, then the other arm. `rides_on_T`: objects that move with T (lifted
 // along, or carried by a push; checked against nothing as T's load). The securing poses are
-// chosen in `decision_scene`, the scene the decision source sees (e.g. perceived shapes; its
-// objects matched to `scene`'s by id; null: `scene`); everything is checked against `scene`.
+// chosen in `decision_scene`, the scene the decision source sees (e.g. perceived shapes, with
+// its correspondence to `scene`; null: `scene`); everything is checked against `scene`.
 // `extraction` (robot/extraction.h, lifts only; null: none): T slides out from under the held S
 // before its raise, so the lift that the held S refuses is planned along the slide instead.
 // Never throws for an unreachable task: that is a PlanFailure.
@@ -142,7 +142,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
                                  const Scene& scene, const ManipulationTask& task, int S,
                                  const std::vector<int>& rides_on_T,
                                  const ManipulationOptions& options,
-                                 const Scene* decision_scene = nullptr,
+                                 const SeenScene* decision_scene = nullptr,
                                  const Extraction* extraction = nullptr);
 
 }  // namespace supportbench

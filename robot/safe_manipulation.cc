@@ -222,7 +222,7 @@ std::vector<int> RidesOn(const Scene& scene, const SupportGraph& graph, int targ
 // is infeasible, named by its stage. *executed is the task as it will be executed: `task`, or
 // with an extraction's push direction.
 constexpr int kMaxExtractionsTried = 3;
-std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const Scene& seen,
+std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SeenScene& seen,
                                const SupportGraph& graph, const ManipulationTask& task, int S,
                                const ManipulationOptions& options, ManipulationResult* r,
                                ManipulationTask* executed) {
@@ -289,27 +289,26 @@ void Record(const Scene& scene, const ManipulationTask& task, const Decision& d,
   if (d.secured >= 0) r->securing = hands.second;
 }
 
-// S's weight (N) as the decision source's scene `seen` gives it (S matched by id; 0 when
-// `seen` lacks it, so nothing is detected).
-double SeenWeight_N(const Scene& scene, const Scene& seen, int S) {
+// S's weight (N) as the decision source's scene `seen` gives it (0 when `seen` lacks it, so
+// nothing is detected).
+double SeenWeight_N(const SeenScene& seen, int S) {
   if (S < 0) return 0.0;
-  const int i = seen.IndexOf(scene.objects[S].id);
-  return i >= 0 ? seen.objects[i].mass_kg * seen.gravity_W.norm() : 0.0;
+  const int i = seen.match.SeenOf(S);
+  return i >= 0 ? seen.scene.objects[i].mass_kg * seen.scene.gravity_W.norm() : 0.0;
 }
 
 // The directions the load signals read along (robot/execute.h LoadDirections): from S toward
 // T, against the normal of their separating plane in `seen` (zero when `seen` lacks either),
 // and a push's direction.
-LoadDirections SignalDirections(const Scene& scene, const Scene& seen, const ManipulationTask& task,
-                                int S) {
+LoadDirections SignalDirections(const SeenScene& seen, const ManipulationTask& task, int S) {
   LoadDirections out;
   if (task.action == ActionType::kPush) out.push_W = HorizontalDirection(task.direction_W);
   if (S < 0) return out;
-  const int t = seen.IndexOf(scene.objects[task.target].id);
-  const int s = seen.IndexOf(scene.objects[S].id);
+  const int t = seen.match.SeenOf(task.target);
+  const int s = seen.match.SeenOf(S);
   if (t < 0 || s < 0) return out;
-  const Object& T_seen = seen.objects[t];
-  const Object& S_seen = seen.objects[s];
+  const Object& T_seen = seen.scene.objects[t];
+  const Object& S_seen = seen.scene.objects[s];
   out.support_W = -ComputeSeparation(T_seen.shape, T_seen.X_WB(), S_seen.shape, S_seen.X_WB())
                        .normal_W.normalized();
   return out;
@@ -318,7 +317,7 @@ LoadDirections SignalDirections(const Scene& scene, const Scene& seen, const Man
 // Plan, Execute, ReadSensor and AssessOutcome in one run of the scene's world; the securing
 // pose and S's weight from `seen`; a push extraction's direction is the one executed, sensed
 // along and assessed.
-void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
+void RunStages(const Scene& scene, const SeenScene& seen, const SupportGraph& graph,
                const ManipulationTask& task, int S, const ManipulationOptions& options,
                ManipulationResult* r) {
   Run run(scene, options);
@@ -345,9 +344,8 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
     r->grasp_released_s = run.grasp_released_s();
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
-  r->sensor = ReadSensor(run, options, SeenWeight_N(scene, seen, S),
-                         SignalDirections(scene, seen, executed, S),
-                         ExpectHandLoad(run, scene, seen, task.target, S));
+  r->sensor = ReadSensor(run, options, SeenWeight_N(seen, S), SignalDirections(seen, executed, S),
+                         ExpectHandLoad(run, seen, task.target, S));
   Assessment a =
       AssessOutcome(run, scene, executed, S, r->acting, r->securing, r->executed, options);
   r->objects = std::move(a.objects);
@@ -359,7 +357,8 @@ void RunStages(const Scene& scene, const Scene& seen, const SupportGraph& graph,
 
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
-                              const ManipulationOptions& options, const Scene* decision_scene) {
+                              const ManipulationOptions& options,
+                              const SeenScene* decision_scene) {
   const auto wall_start = std::chrono::steady_clock::now();
   CheckInput(scene, graph, task, options);
   ManipulationResult r;
@@ -368,7 +367,10 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
   const Decision d = Decide(scene, graph, task, mode);
   Record(scene, task, d, options, &r);
   if (d.act()) {
-    RunStages(scene, decision_scene ? *decision_scene : scene, graph, task, d.secured, options, &r);
+    const SceneCorrespondence itself =
+        decision_scene ? SceneCorrespondence{} : IdentityCorrespondence(scene);
+    RunStages(scene, decision_scene ? *decision_scene : SeenScene{scene, itself}, graph, task,
+              d.secured, options, &r);
   }
   const Hand H_S = r.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
   GraphUpdate g =

@@ -38,6 +38,7 @@
 #include "core/enum_names.h"
 #include "core/geometry.h"
 #include "core/graph.h"
+#include "core/scene_correspondence.h"
 #include "robot/kinematics.h"
 #include "robot/median_filter.h"
 #include "robot/motion_planner.h"
@@ -343,7 +344,7 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 // Runs the task on `scene` with the decisions `graph` (the strategy's estimate, nodes in scene
 // order) implies: Decide, Plan (PlanManipulation), Execute, ReadSensor, AssessOutcome and
 // UpdateGraphs. `decision_scene` is the scene the decision source sees (perceived shapes for
-// a perceived strategy; objects matched to `scene`'s by id; null: `scene` itself): the
+// a perceived strategy, with its correspondence to `scene`; null: `scene` itself): the
 // securing pose is chosen in it and S's weight, the detection signal's scale, is read from it;
 // the simulation and the collision checks run in `scene`. Throws std::invalid_argument for bad
 // indices or options, a static or unknown target, a push direction without horizontal part,
@@ -351,7 +352,7 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
                               const ManipulationOptions& options = {},
-                              const Scene* decision_scene = nullptr);
+                              const SeenScene* decision_scene = nullptr);
 
 // The control run of a scene: duration_s of simulated time in the world every task runs in,
 // without the robot (standing at its ready pose it touches nothing). Returns per scene object

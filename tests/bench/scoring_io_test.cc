@@ -60,6 +60,23 @@ TEST_F(ScoringTest, GraphsAndPerceivedScenesOfAnotherSceneAreRefused) {
   EXPECT_TRUE(LoadScene(dir, GtMode::kDirect, true).perceived.has_value());
 }
 
+// LoadScene reads the perceived ids into the correspondence once; a perceived scene made in
+// memory without one is refused by PerceivedMatch rather than scored by accident.
+TEST_F(ScoringTest, LoadSceneBuildsThePerceivedCorrespondence) {
+  const std::string dir = WriteScene("s", 1);
+  Scene perceived = Stack(1);  // table, a, b
+  std::reverse(perceived.objects.begin(), perceived.objects.end());
+  perceived.objects[0].id = "unmatched_0";  // b, not matched
+  WriteSceneFile(perceived, dir + "/perceived_scene.json");
+  SceneData data = LoadScene(dir, GtMode::kDirect, true);
+  EXPECT_EQ(PerceivedMatch(data).true_of_seen, (std::vector<int>{-1, 1, 0}));
+  EXPECT_EQ(PerceivedMatch(data).seen_of_true, (std::vector<int>{2, 1, -1}));
+  data.perceived_match = SceneCorrespondence{};
+  EXPECT_THROWS_WITH(PerceivedMatch(data), std::invalid_argument, "perceived_match does not fit");
+  data.perceived.reset();
+  EXPECT_THROW(PerceivedMatch(data), std::invalid_argument);
+}
+
 // A graph file listing the scene's objects in another order is read onto the scene's indices:
 // node i is the scene's object i, and the edges keep their named ends and kinds.
 TEST_F(ScoringTest, GraphFilesAreReadOntoSceneIndices) {

@@ -34,5 +34,21 @@ TEST(GraphOnScene, AGraphAlreadyOnTheSceneIsUnchanged) {
   EXPECT_EQ(OnSceneIndices(SupportGraph(), ThreeObjects()).num_edges(), 0);
 }
 
+// A graph on a seen scene's indices reaches the truth's through the correspondence alone (the
+// seen graph's names are not read); edges with an unmatched end are dropped.
+TEST(GraphOnScene, OnTrueIndicesFollowsTheCorrespondence) {
+  SupportGraph seen({"p0", "p1", "p2", "p3"});
+  seen.AddEdge(2, 1, EdgeKind::kCertain);  // table -> a
+  seen.AddEdge(1, 0, EdgeKind::kUnknown);  // a -> b
+  seen.AddEdge(3, 0, EdgeKind::kCertain);  // unmatched -> b
+  SceneCorrespondence match;
+  match.true_of_seen = {2, 1, 0, -1};
+  match.seen_of_true = {2, 1, 0};
+  const SupportGraph on = OnTrueIndices(seen, match, ThreeObjects());
+  EXPECT_EQ(on.nodes(), (std::vector<std::string>{"table", "a", "b"}));
+  EXPECT_EQ(on.Edges(),
+            (std::vector<Edge>{{0, 1, EdgeKind::kCertain}, {1, 2, EdgeKind::kUnknown}}));
+}
+
 }  // namespace
 }  // namespace supportbench

@@ -39,7 +39,7 @@ TEST(ScoreEdges, ByNameAcrossNodeOrders) {
 
 // Empty denominators score 1; no overlap scores 0 with f1 0.
 TEST(ScoreEdges, EdgeCases) {
-  const EdgeScore empty = ScoreEdges({}, {});
+  const EdgeScore empty = ScoreEdges(std::set<NamedEdge>{}, {});
   EXPECT_EQ(empty.precision(), 1.0);
   EXPECT_EQ(empty.recall(), 1.0);
   EXPECT_EQ(empty.f1(), 1.0);
@@ -54,6 +54,19 @@ TEST(ScoreEdges, EdgeCases) {
   const EdgeScore perfect = ScoreEdges({{"a", "b"}}, {{"a", "b"}});
   EXPECT_EQ(perfect.f1(), 1.0);
   EXPECT_EQ(EdgeScore{}.f1(), 1.0);
+}
+
+// By index: the same counts as by name for graphs on one node list; kinds do not matter.
+TEST(ScoreEdges, ByIndex) {
+  SupportGraph g({"table", "a", "b"});
+  g.AddEdge(0, 1, EdgeKind::kCertain);
+  g.AddEdge(1, 2, EdgeKind::kUncertain);
+  EXPECT_EQ(IndexEdges(g), (std::set<IndexEdge>{{0, 1}, {1, 2}}));
+  EXPECT_TRUE(IndexEdges(SupportGraph({"x"})).empty());
+  const EdgeScore s = ScoreEdges(IndexEdges(g), std::set<IndexEdge>{{0, 1}, {0, 2}, {2, 1}});
+  EXPECT_EQ(s.true_positives, 1);
+  EXPECT_EQ(s.hypothesis_edges, 2);
+  EXPECT_EQ(s.ground_truth_edges, 3);
 }
 
 }  // namespace

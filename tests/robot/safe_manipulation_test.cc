@@ -131,34 +131,46 @@ INSTANTIATE_TEST_SUITE_P(
 // A perceived decision secures S as the decision source sees it: with the decision scene's A
 // 15 mm off its true pose and twice as heavy, the securing grasp is one of the poses
 // computed in that scene (none of the true scene's) and the detection signal is scaled by
-// that scene's weight of A; the run itself is simulated in the true scene.
+// that scene's weight of A; the run itself is simulated in the true scene. The decision
+// scene's objects come in reverse order under other ids: only the correspondence says which
+// is which.
 TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
   const Scene truth = Bundled("vl_counterweight");
   const int A = truth.IndexOf("A"), B = truth.IndexOf("B");
+  const int n = static_cast<int>(truth.objects.size());
   Scene seen = truth;
-  seen.objects[A].position_WB += Eigen::Vector3d(0.015, 0, 0);
-  seen.objects[A].mass_kg *= 2;
+  std::reverse(seen.objects.begin(), seen.objects.end());
+  SceneCorrespondence match;
+  for (int i = 0; i < n; ++i) {
+    seen.objects[i].id = "seen_" + std::to_string(i);
+    match.true_of_seen.push_back(n - 1 - i);
+    match.seen_of_true.push_back(n - 1 - i);
+  }
+  const int A_seen = n - 1 - A, B_seen = n - 1 - B;
+  seen.objects[A_seen].position_WB += Eigen::Vector3d(0.015, 0, 0);
+  seen.objects[A_seen].mass_kg *= 2;
   ManipulationTask task;
   task.target = B;
   task.from = A;
   task.secure = A;
   const ManipulationOptions options;
+  const SeenScene decision{seen, match};
   const ManipulationResult r =
-      Manipulate(truth, Estimate(truth), task, ManipulationMode::kSafe, options, &seen);
+      Manipulate(truth, Estimate(truth), task, ManipulationMode::kSafe, options, &decision);
   ASSERT_TRUE(r.executed) << r.why;
   EXPECT_NEAR(r.sensor.S_weight_N, 2 * truth.objects[A].mass_kg * 9.81, 1e-9);
   const std::vector<double> yaws = {
       0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966, -1.5707963267948966};
-  auto nearest_mm = [&](const Scene& scene) {
+  auto nearest_mm = [&](const Scene& scene, int S, int T) {
     double best = 1e9;
-    for (const SecurePose& p : SecurePoseCandidates(scene, A, B, *r.securing, yaws, options)) {
+    for (const SecurePose& p : SecurePoseCandidates(scene, S, T, *r.securing, yaws, options)) {
       best =
           std::min(best, 1e3 * (p.X_WP_grasp.translation() - r.X_WP_secure.translation()).norm());
     }
     return best;
   };
-  EXPECT_LT(nearest_mm(seen), 1e-6);
-  EXPECT_GT(nearest_mm(truth), 5.0);
+  EXPECT_LT(nearest_mm(seen, A_seen, B_seen), 1e-6);
+  EXPECT_GT(nearest_mm(truth, A, B), 5.0);
 }
 
 TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
