@@ -404,7 +404,7 @@ struct RobotSceneRunner {
       if (s.objects[j].position_WB.z() >= s.objects[target].position_WB.z()) continue;
       if (best < 0 || s.objects[j].position_WB.z() > s.objects[best].position_WB.z()) best = j;
     }
-    return best >= 0 ? best : DefaultFrom(st.gt, target);
+    return best >= 0 ? best : DefaultFrom(s, st.gt, target);
   }
 
   RobotTask Lift(int target, const std::string& kind) const {

@@ -148,10 +148,10 @@ Eigen::Isometry3d CalculatePrepose(const ManipulationTask& task, const Eigen::Is
   return X;
 }
 
-int DefaultFrom(const SupportGraph& graph, int target) {
+int DefaultFrom(const Scene& scene, const SupportGraph& graph, int target) {
   int any = -1;
   for (int p : graph.Predecessors(target)) {
-    if (graph.nodes()[p].rfind("hand_", 0) == 0) continue;
+    if (p >= static_cast<int>(scene.objects.size())) continue;  // a hand
     if (graph.Kind(p, target) == EdgeKind::kCertain) return p;
     if (any < 0) any = p;
   }

@@ -375,8 +375,9 @@ bool ActingPathClear(const Scene& scene, const ManipulationTask& task,
                      const ManipulationOptions& options = {},
                      const std::vector<int>& rides_on_T = {});
 
-// The object T rests on: its first certain supporter that is not a hand, else the first
-// supporter of any kind; -1 when the graph has none.
-int DefaultFrom(const SupportGraph& graph, int target);
+// The object T rests on in `graph` (on `scene`'s indices; nodes past its objects are hands,
+// which UpdateGraphs appends): its first certain supporter that is an object, else its first
+// supporter of any kind that is one; -1 when the graph has none.
+int DefaultFrom(const Scene& scene, const SupportGraph& graph, int target);
 
 }  // namespace supportbench

@@ -389,6 +389,22 @@ TEST(SafeManipulation, OptionsAndIndicesThrowNamingTheField) {
                      "Manipulate: target index must be within a scene of 4 objects, got 9");
 }
 
+// Nodes past the scene's objects are hands (UpdateGraphs appends them), whatever their names:
+// the default supporter is the first certain object, else the first object of any kind.
+TEST(SafeManipulation, DefaultFromSkipsHandNodesByIndex) {
+  Scene scene;
+  for (const char* id : {"table", "hand_box", "T"}) {
+    scene.objects.push_back(MakeObject(id, Sphere{0.01}, Eigen::Vector3d::Zero()));
+  }
+  SupportGraph g({"table", "hand_box", "T", "grip"});
+  g.AddEdge(3, 2, EdgeKind::kCertain);    // a hand node, under any name
+  g.AddEdge(0, 2, EdgeKind::kUncertain);  // an object, uncertain
+  EXPECT_EQ(DefaultFrom(scene, g, 2), 0);
+  g.AddEdge(1, 2, EdgeKind::kCertain);  // an object whose id starts with "hand_"
+  EXPECT_EQ(DefaultFrom(scene, g, 2), 1);
+  EXPECT_EQ(DefaultFrom(scene, g, 0), -1);
+}
+
 TEST(SafeManipulation, ChooseHandsBySideOfTheBase) {
   const Eigen::Isometry3d X_WB(Eigen::Translation3d(-0.65, 0, 0));
   EXPECT_EQ(ChooseHands(X_WB, {0, -0.1, 0.1}).first, Hand::kRight);

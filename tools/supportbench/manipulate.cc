@@ -171,7 +171,7 @@ int FromIndex(const Scene& scene, const SupportGraph& graph, int target, const M
     if (from == target) throw UsageError("--from and --target are both \"" + args.from + "\"");
     return from;
   }
-  const int from = DefaultFrom(graph, target);
+  const int from = DefaultFrom(scene, graph, target);
   if (from < 0) {
     throw InputError(args.scene_path + ": target \"" + args.target + "\" rests on nothing " +
                      "in the " + strategy.Name() + " graph; pass --from");
