@@ -481,13 +481,24 @@ WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_
   return out;
 }
 
+namespace {
+
+// ExpectedLoadFraction of the change that stays dF_W (EndMedianChange of force_W_N).
+double LoadFractionAlong(const Eigen::Vector3d& dF_W, const Eigen::Vector3d& E_W_N,
+                         double S_weight_N, double floor_fraction) {
+  const double E_N = E_W_N.norm();
+  if (!(E_N > 0) || !(S_weight_N > 0)) return 0.0;
+  return -dF_W.dot(E_W_N / E_N) / std::max(E_N, floor_fraction * S_weight_N);
+}
+
+}  // namespace
+
 double ExpectedLoadFraction(const std::vector<WristSample>& samples, std::size_t start, int v,
                             int w, const Eigen::Vector3d& E_W_N, double S_weight_N,
                             double floor_fraction) {
-  const double E_N = E_W_N.norm();
-  if (!(E_N > 0) || !(S_weight_N > 0)) return 0.0;
+  if (!(E_W_N.norm() > 0) || !(S_weight_N > 0)) return 0.0;
   const Eigen::Vector3d dF_W = EndMedianChange(samples, start, v, w, &WristSample::force_W_N);
-  return -dF_W.dot(E_W_N / E_N) / std::max(E_N, floor_fraction * S_weight_N);
+  return LoadFractionAlong(dF_W, E_W_N, S_weight_N, floor_fraction);
 }
 
 double EndLoadChange_N(const std::vector<WristSample>& samples, std::size_t start, int v, int w) {
@@ -575,23 +586,23 @@ namespace {
 
 // The candidate readings tried on calibration (SensorReading::candidates), raw: forces in N,
 // torques in N m, and the expected hand load (ExpectHandLoad). A late baseline takes the
-// median over the last second before the action (33 samples) instead of filter.w samples,
-// when the grip has settled; a long end window the last second of the run.
+// median over the last second before the action (kSecond samples) instead of filter.w
+// samples, when the grip has settled (`late`: EndWrenchChange against it); a long end window
+// the last second of the run. dF_W: EndMedianChange of force_W_N over (v, w).
+constexpr int kSecond = 33;
 std::map<std::string, double> CandidateReadings(const std::vector<WristSample>& samples,
                                                 std::size_t start, int v, int w, double S_weight_N,
-                                                const ExpectedHandLoad& expected) {
-  constexpr int kSecond = 33;
+                                                const ExpectedHandLoad& expected,
+                                                const WrenchChange& late,
+                                                const Eigen::Vector3d& dF_W) {
   std::map<std::string, double> out;
   out["S_weight_N"] = S_weight_N;
-  out["end_force_late_N"] =
-      EndMedianChange(samples, start, v, kSecond, &WristSample::force_S_N).norm();
+  out["end_force_late_N"] = late.force_N;
   out["end_force_long_N"] =
       EndMedianChange(samples, start, kSecond, w, &WristSample::force_S_N).norm();
   out["end_torque_Nm"] = EndMedianChange(samples, start, v, w, &WristSample::torque_S_Nm).norm();
-  out["end_torque_late_Nm"] =
-      EndMedianChange(samples, start, v, kSecond, &WristSample::torque_S_Nm).norm();
-  out["end_force_down_N"] =
-      EndMedianChange(samples, start, v, w, &WristSample::force_W_N).dot(Eigen::Vector3d(0, 0, -1));
+  out["end_torque_late_Nm"] = late.torque_Nm;
+  out["end_force_down_N"] = dF_W.dot(Eigen::Vector3d(0, 0, -1));
   out["expected_valid"] = expected.valid ? 1.0 : 0.0;
   out["expected_force_N"] = expected.force_N;
   out["expected_force_mu_min_N"] = expected.force_mu_min_N;
@@ -599,7 +610,6 @@ std::map<std::string, double> CandidateReadings(const std::vector<WristSample>& 
   out["expected_whole_force_N"] = expected.whole_force_N;
   out["expected_whole_rest_force_N"] = expected.whole_rest_force_N;
   // The hand feels S's pull, minus the hand's force on S: the change along it.
-  const Eigen::Vector3d dF_W = EndMedianChange(samples, start, v, w, &WristSample::force_W_N);
   out["end_force_along_expected_N"] =
       expected.force_N > 0 ? -dF_W.dot(expected.force_W_N) / expected.force_N : 0.0;
   out["end_force_along_whole_N"] =
@@ -638,19 +648,27 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.end_load_change_N = EndLoadChange_N(run.sensor()->samples(), run.action_sample(),
                                           options.filter.v, options.filter.w);
   out.end_load_fraction = S_weight_N > 0 ? out.end_load_change_N / S_weight_N : 0.0;
-  out.candidates = CandidateReadings(run.sensor()->samples(), run.action_sample(), options.filter.v,
-                                     options.filter.w, S_weight_N, expected);
+  // The medians the detection signal and the candidates share, each computed once.
   const int baseline_samples = std::max(
       1, static_cast<int>(std::lround(options.detection_baseline_s * options.sensor.rate_Hz)));
   const WrenchChange wrench =
       EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
                       baseline_samples, S_weight_N, kGripRadius_m);
+  const WrenchChange late =
+      baseline_samples == kSecond
+          ? wrench
+          : EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                            kSecond, S_weight_N, kGripRadius_m);
+  const Eigen::Vector3d dF_W =
+      EndMedianChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                      options.filter.w, &WristSample::force_W_N);
+  out.candidates = CandidateReadings(run.sensor()->samples(), run.action_sample(), options.filter.v,
+                                     options.filter.w, S_weight_N, expected, late, dF_W);
   out.end_force_change_late_N = wrench.force_N;
   out.end_torque_change_late_Nm = wrench.torque_Nm;
   out.end_wrench_fraction = wrench.fraction;
-  out.end_expected_fraction = ExpectedLoadFraction(
-      run.sensor()->samples(), run.action_sample(), options.filter.v, options.filter.w,
-      expected.whole_force_W_N, S_weight_N, options.expected_load_floor_fraction);
+  out.end_expected_fraction = LoadFractionAlong(dF_W, expected.whole_force_W_N, S_weight_N,
+                                                options.expected_load_floor_fraction);
   out.detection_fraction = std::max(out.end_wrench_fraction, out.end_expected_fraction);
   out.fall_detected = out.detection_fraction > options.load_fraction_threshold;
   return out;
