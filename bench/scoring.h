@@ -2,10 +2,11 @@
 // (§V-A, eq. 6) per scene and strategy, micro averages, and closure scores against the
 // removal relation R ("what falls if X is removed").
 //
-// Scene folders are read by bench/scoring_io.h. Edges are compared by node name. Perception gives
-// matched objects their true id and the others `unmatched_K`, so edges touching unmatched objects
-// never match (they count against precision) and edges of missed true objects are never found (they
-// count against recall).
+// Scene folders are read by bench/scoring_io.h. Edges are compared on the true scene's indices:
+// a perceived scene's objects reach them through SceneData::perceived_match (read from the ids
+// perception gives: the true id when matched, `unmatched_K` otherwise), so edges touching
+// unmatched objects never match (they count against precision) and edges of missed true objects
+// are never found (they count against recall).
 #pragma once
 
 #include <cstdint>
