@@ -287,18 +287,29 @@ std::optional<Extraction> FindExtraction(const Scene& scene, const ManipulationT
   return std::move(all.front());
 }
 
+std::vector<Eigen::Vector3d> ExtractionVia_W(const Extraction& e) {
+  if (e.action == ActionType::kPush) return {};
+  return {e.slide_W};
+}
+
 std::vector<ActingCandidate> FollowExtraction(std::vector<ActingCandidate> candidates,
                                               const Extraction& e,
                                               const ManipulationOptions& options) {
+  const std::vector<Eigen::Vector3d> via_W = ExtractionVia_W(e);
   for (ActingCandidate& c : candidates) {
     if (const std::size_t raise = c.name.find(", raised "); raise != std::string::npos) {
       c.name.erase(raise);
     }
     c.name += ", " + e.name;
-    Eigen::Isometry3d via = c.p_T;
-    via.translation() += e.slide_W;
-    c.p_via = {via};
-    c.p_end = via;
+    // Through the slide's end (a lift's only via pose), then raised lift_height_m along the
+    // raise direction.
+    c.p_via.clear();
+    for (const Eigen::Vector3d& d_W : via_W) {
+      Eigen::Isometry3d via = c.p_T;
+      via.translation() += d_W;
+      c.p_via.push_back(via);
+    }
+    c.p_end = c.p_via.empty() ? c.p_T : c.p_via.back();
     c.p_end.translation() += options.lift_height_m / e.raise_u_W.z() * e.raise_u_W;
   }
   return candidates;

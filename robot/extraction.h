@@ -62,6 +62,11 @@ std::optional<Extraction> FindExtraction(const Scene& scene, const ManipulationT
                                          const std::vector<int>& rides_on_T,
                                          const ManipulationOptions& options);
 
+// The palm poses an extraction's action passes through between p_T and its end, as offsets
+// from p_T (world frame, m): a lift's slide end (one; FollowExtraction), none for a push (its
+// stroke is straight).
+std::vector<Eigen::Vector3d> ExtractionVia_W(const Extraction& e);
+
 // Lift candidates made to follow a lift extraction: each candidate's action goes from p_T
 // through p_T moved by the slide (its only via pose) to there raised lift_height_m along the
 // raise direction; the extraction's name is appended to the candidate's (after any raise

@@ -254,7 +254,13 @@ std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const Scene& 
     planning_s += planned.planning_s;
     r->candidates_tried += planned.candidates_tried;
     attempts.insert(attempts.end(), planned.attempts.begin(), planned.attempts.end());
-    if (e) r->extraction = e->name;
+    if (e) {
+      r->extraction = e->name;
+      r->extraction_action = e->action;
+      r->extraction_via_poses = static_cast<int>(ExtractionVia_W(*e).size());
+      r->extraction_planned = planned.plan.has_value();
+      ++r->extractions_tried;
+    }
     if (!planned.plan) continue;
     if (e && e->action == ActionType::kPush) planned.plan->acting_candidate += ", " + e->name;
     break;

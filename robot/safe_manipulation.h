@@ -304,6 +304,14 @@ struct ManipulationResult {
   // (robot/extraction.h Extraction::name; for an unreachable run the last one tried; empty:
   // the task's motion as given).
   std::string extraction;
+  // The Plan stage's extractions (empty `extraction`: none tried): the kind of the one named
+  // above (lift: a slide, then the raise; push: another push direction), the palm poses its
+  // action passes through between p_T and the end (ExtractionVia_W: a lift's slide end),
+  // how many were planned in turn, and whether the plan took it (then the run executed it).
+  ActionType extraction_action = ActionType::kLift;
+  int extraction_via_poses = 0;
+  int extractions_tried = 0;
+  bool extraction_planned = false;
   std::string unreachable_stage;
   std::vector<std::string> plan_attempts;  // every failed plan attempt, "<stage>: <why>"
   std::vector<MotionPhase> phases;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "robot/robot_description.h"
+#include "scenes/scene_io.h"
 
 #define SUPPORTBENCH_CLI SUPPORTBENCH_BINARY_DIR "/tools/supportbench"
 #include "tests/tools/cli_test.h"
@@ -173,6 +174,66 @@ TEST_F(ManipulateCli, SecureChoosesTheSecuredObject) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("secured_object"), "C");
   EXPECT_TRUE(j.at("safe_strategy").get<bool>());
+}
+
+// A box of size_m at p_W (scene frame), 0.2 kg unless given.
+Object Box3(const std::string& id, const Eigen::Vector3d& size_m, const Eigen::Vector3d& p_W,
+            double mass_kg = 0.2) {
+  Object o;
+  o.id = id;
+  o.shape = Box{size_m};
+  o.position_WB = p_W;
+  o.mass_kg = mass_kg;
+  return o;
+}
+
+// The report names the acting candidate the plan used and how T left the held S: the bridge
+// of extraction_test (board S on brick T's last 3 cm and on cube U) lifted with S secured
+// slides T out from under S, one via pose, and executes; a one-hand lift of the same T has an
+// acting candidate and no extraction.
+TEST_F(ManipulateCli, ReportNamesTheActingCandidateAndTheExtraction) {
+  Scene scene;
+  Object table = Box3("table", Eigen::Vector3d(1.0, 1.0, 0.04), Eigen::Vector3d(0, 0, -0.02), 0);
+  table.is_static = true;
+  scene.objects.push_back(table);
+  scene.objects.push_back(Box3("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
+  scene.objects.push_back(Box3("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
+  scene.objects.push_back(Box3("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
+  const std::string path = ::testing::TempDir() + "manip_bridge.json";
+  WriteSceneFile(scene, path);
+
+  const auto safe =
+      RunCli("manipulate " + path + " --action lift --target T --from table --mode safe --secure S",
+             "manip_bridge_safe");
+  ASSERT_EQ(safe.exit_code, 0) << safe.err;
+  const nlohmann::json j = nlohmann::json::parse(safe.out);
+  ASSERT_TRUE(j.at("executed").get<bool>()) << j.at("why");
+  const nlohmann::json& e = j.at("extraction");
+  ASSERT_TRUE(e.is_object()) << j.dump(1);
+  EXPECT_EQ(e.at("action"), "lift");
+  EXPECT_EQ(e.at("kind"), "slide, then raise");
+  EXPECT_EQ(e.at("via_poses"), 1);
+  EXPECT_GE(e.at("tried").get<int>(), 1);
+  EXPECT_EQ(e.at("outcome"), "executed");
+  EXPECT_NE(e.at("name").get<std::string>().find("slid 0.030 m toward -x"), std::string::npos)
+      << e.at("name");
+  const nlohmann::json& c = j.at("acting_candidate");
+  ASSERT_TRUE(c.is_object());
+  // The candidate's name ends with the extraction's; its kind is a top or a side grasp.
+  const std::string name = c.at("name");
+  EXPECT_NE(name.find(e.at("name").get<std::string>()), std::string::npos) << name;
+  const std::string kind = c.at("kind");
+  EXPECT_TRUE(kind == "top" || kind == "top offset" || kind == "side") << kind;
+  EXPECT_EQ(name.rfind(kind + " ", 0), 0u) << name << " / " << kind;
+
+  const auto naive =
+      RunCli("manipulate " + path + " --action lift --target T --from table " + "--mode naive",
+             "manip_bridge_naive");
+  ASSERT_EQ(naive.exit_code, 0) << naive.err;
+  const nlohmann::json n = nlohmann::json::parse(naive.out);
+  EXPECT_TRUE(n.at("extraction").is_null());
+  ASSERT_TRUE(n.at("acting_candidate").is_object()) << n.at("why");
+  EXPECT_FALSE(n.at("acting_candidate").at("kind").get<std::string>().empty());
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // `supportbench manipulate`: lift or push one object with the simulated robot, one-handed or
 // with the safe bimanual strategy (Algorithm 1), and report what happened as JSON
 // ({"format": "supportbench.manipulation_report", "version": 1, ...}, keys sorted).
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "core/extractor.h"
@@ -285,6 +287,48 @@ void AddDecision(const Scene& scene, const ManipulationTask& task, const Manipul
   j["action_start_s"] = r.action_start_s;
 }
 
+// The kind of an acting candidate, from its name (robot/motion_plan.h ActingCandidate::name):
+// the words before its first parameter, i.e. before a word that starts with a digit or '('
+// or is "yaw" or a push height "h+...", and before any ", " suffix (a tilted raise, an
+// extraction). "top yaw 1.57" -> "top", "top offset (+0.02, 0) yaw 0" -> "top offset",
+// "side 225.00 deg" -> "side", "push fingertips roll +90 h+0.02 lateral 0.00" -> "push
+// fingertips roll +90".
+std::string ActingCandidateKind(const std::string& name) {
+  std::istringstream words(name.substr(0, name.find(", ")));
+  std::string kind, w;
+  while (words >> w) {
+    const bool parameter = std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '(' ||
+                           w == "yaw" || w.rfind("h+", 0) == 0;
+    if (parameter) break;
+    kind += (kind.empty() ? "" : " ") + w;
+  }
+  return kind;
+}
+
+// The acting candidate the plan used (null without a plan) and the extraction of T from
+// under a held S (null when none was tried): its name, kind, the via poses of its action,
+// how many were planned, and its outcome ("executed", or the stage that stopped the plan).
+void AddActingAndExtraction(const ManipulationResult& r, nlohmann::json* report) {
+  nlohmann::json& j = *report;
+  j["acting_candidate"] = r.acting_candidate.empty()
+                              ? nlohmann::json()
+                              : nlohmann::json{{"name", r.acting_candidate},
+                                               {"kind", ActingCandidateKind(r.acting_candidate)}};
+  if (r.extraction.empty()) {
+    j["extraction"] = nlohmann::json();
+    return;
+  }
+  const bool lift = r.extraction_action == ActionType::kLift;
+  j["extraction"] = {
+      {"name", r.extraction},
+      {"action", ActionTypeName(r.extraction_action)},
+      {"kind", lift ? "slide, then raise" : "another push direction"},
+      {"via_poses", r.extraction_via_poses},
+      {"tried", r.extractions_tried},
+      {"outcome", r.extraction_planned && r.executed ? std::string("executed")
+                                                     : "unreachable: " + r.unreachable_stage}};
+}
+
 // The four graphs, success, the motion phases and the time taken.
 void AddGraphsAndMotion(const ManipulateFlags& flags, const ManipulationResult& r,
                         nlohmann::json* report) {
@@ -363,6 +407,7 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
     j["format"] = "supportbench.manipulation_report";
     j["version"] = 1;
     AddDecision(scene, task, flags, r, &j);
+    AddActingAndExtraction(r, &j);
     AddGraphsAndMotion(flags, r, &j);
     if (!args->out_dir.empty()) j["outputs"] = WriteTraces(args->out_dir, scene, task, flags, r);
     j["objects"] = ObjectsJson(scene, r);
