@@ -6,7 +6,10 @@
 // restarts, the other palm free), and whether that solution is collision-free and what it
 // hits. Nothing here changes a plan; it reads the set and prints.
 //
-//   bench_secure_reach_probe SET_DIR [--restarts N]
+//   bench_secure_reach_probe SET_DIR [--restarts N] [--blockers]
+//
+// --blockers adds, per hazard, S's kind and per hand how many candidates are blocked, how
+// deep the hand would sink into the nearest blocker (median), and which neighbours block.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "core/contacts.h"
+#include "robot/hazard_kind.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_plan.h"
 #include "robot/secure_pose.h"
@@ -68,6 +72,32 @@ std::string Blocker(const Scene& scene, const Eigen::Isometry3d& X_WP, int S, in
     }
   }
   return "";
+}
+
+// The nearest object (other than S) the hand box at X_WP comes within margin_m of: its index
+// and signed distance (negative: the depth the hand box would sink into it), or index -1.
+std::pair<int, double> NearestBlocker(const Scene& scene, const Eigen::Isometry3d& X_WP, int S,
+                                      double margin_m) {
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  const Eigen::Isometry3d X_WH = manipulation::HandBoxPose(X_WP);
+  std::pair<int, double> out{-1, margin_m};
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    const Object& o = scene.objects[j];
+    if (j == S || !WithinDistance(hand, X_WH, o.shape, o.X_WB(), margin_m)) continue;
+    const double d = ComputeSeparation(hand, X_WH, o.shape, o.X_WB()).distance_m;
+    if (out.first < 0 || d < out.second) out = {j, d};
+  }
+  return out;
+}
+
+// A signed distance's bin: how deep the hand would sink into what blocks it.
+std::string DepthBin(double d_m) {
+  if (d_m >= 0) return "gap 0-5 mm";
+  if (d_m > -0.01) return "sunk 0-1 cm";
+  if (d_m > -0.03) return "sunk 1-3 cm";
+  return "sunk > 3 cm";
 }
 
 // The securing hand's links that may touch S at the grasp (as motion_plan.cc allows them).
@@ -181,8 +211,40 @@ void ProbeHand(const ProbeRobot& r, const ManipulationTask& task, int S, Hand H_
                              : "a free IK pose exists"));
 }
 
+// --blockers: for every securing pose candidate blocked at its grasp or its standoff, the pose
+// kind (SecurePose::how), the nearest blocker (T, the table, or which neighbour) and how deep
+// the hand box would sink into it; tallied as "blocked: KIND by WHAT, DEPTH" and, per S,
+// the neighbours that block most.
+void ProbeBlockers(const ProbeRobot& r, const ManipulationTask& task, int S, Hand H_S,
+                   Tally* tally) {
+  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  const auto cands = SecurePoseCandidates(r.scene, S, task.target, H_S, yaws, r.options);
+  std::map<std::string, int> by_neighbour;
+  std::vector<double> depths;
+  int blocked = 0;
+  for (const SecurePose& p : cands) {
+    std::pair<int, double> b =
+        NearestBlocker(r.scene, p.X_WP_grasp, S, r.options.approach_clearance_m);
+    if (b.first < 0) b = NearestBlocker(r.scene, p.X_WP, S, r.options.approach_clearance_m);
+    if (b.first < 0) continue;
+    ++blocked;
+    const Object& o = r.scene.objects[b.first];
+    const std::string what = o.is_static ? "table" : b.first == task.target ? "T" : "neighbour";
+    std::string how = p.how.substr(0, p.how.find(','));
+    tally->Add("blocked: " + how + " by " + what + ", " + DepthBin(b.second));
+    if (what == "neighbour") ++by_neighbour[o.id];
+    depths.push_back(b.second);
+  }
+  std::sort(depths.begin(), depths.end());
+  std::string top;
+  for (const auto& [id, n] : by_neighbour) top += " " + id + " " + std::to_string(n);
+  std::printf("    %s hand blockers: %d of %zu blocked, depth median %.1f mm, neighbours:%s\n",
+              HandName(H_S), blocked, cands.size(),
+              depths.empty() ? 0.0 : 1000 * depths[depths.size() / 2], top.c_str());
+}
+
 // Every hazard of the scene folder whose ground-truth securing run was unreachable, both hands.
-void Probe(const fs::path& dir, int restarts, Tally* tally) {
+void Probe(const fs::path& dir, int restarts, bool blockers, Tally* tally) {
   const Json runs = Json::parse(std::ifstream(dir / "robot_runs.json"));
   const Scene scene = ReadSceneFile((dir / "scene.json").string());
   const ProbeRobot robot(scene, restarts);
@@ -203,6 +265,12 @@ void Probe(const fs::path& dir, int restarts, Tally* tally) {
       tally->Add("hazards unreachable: " + r["unreachable_stage"].get<std::string>());
       ProbeHand(robot, task, S, hands.second, "heuristic hand", tally);
       ProbeHand(robot, task, S, hands.first, "other hand", tally);
+      if (blockers) {
+        std::printf("    S %s: %s\n", S_id.c_str(),
+                    HazardKindName(ClassifyHazard(scene, S, task.target)));
+        ProbeBlockers(robot, task, S, hands.second, tally);
+        ProbeBlockers(robot, task, S, hands.first, tally);
+      }
     }
   }
 }
@@ -216,7 +284,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   int restarts = 60;
-  if (argc >= 4 && std::string(argv[2]) == "--restarts") restarts = std::atoi(argv[3]);
+  bool blockers = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--restarts" && i + 1 < argc) {
+      restarts = std::atoi(argv[++i]);
+    } else if (flag == "--blockers") {
+      blockers = true;
+    } else {
+      std::fprintf(stderr, "%s: unknown flag '%s'\n", argv[0], flag.c_str());
+      return 2;
+    }
+  }
   supportbench::Tally tally;
   std::vector<std::filesystem::path> dirs;
   for (const auto& e :
@@ -224,7 +303,7 @@ int main(int argc, char** argv) {
     if (std::filesystem::exists(e.path() / "robot_runs.json")) dirs.push_back(e.path());
   }
   std::sort(dirs.begin(), dirs.end());
-  for (const auto& d : dirs) supportbench::Probe(d, restarts, &tally);
+  for (const auto& d : dirs) supportbench::Probe(d, restarts, blockers, &tally);
   for (const auto& [k, v] : tally.counts) std::printf("%4d  %s\n", v, k.c_str());
   return 0;
 }
