@@ -92,6 +92,24 @@ std::pair<int, double> NearestBlocker(const Scene& scene, const Eigen::Isometry3
   return out;
 }
 
+// Whether the hand turned edge-on at a palm pose fits: the hand box turned 90 degrees about
+// the fingers, so that its 3 cm edge (not its 9 cm face) lies where the palm face was, the
+// hand reaching back 9 cm along the palm normal; clear when it keeps margin_m from every
+// object but S. A brace with the palm's edge against S's side.
+bool EdgeOnClear(const Scene& scene, const Eigen::Isometry3d& X_WP, int S, double margin_m) {
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  const Eigen::Isometry3d X_WH = X_WP *
+                                 Eigen::Translation3d(0, 0, -manipulation::kHandHalfWidth_m) *
+                                 Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+    const Object& o = scene.objects[j];
+    if (j != S && WithinDistance(hand, X_WH, o.shape, o.X_WB(), margin_m)) return false;
+  }
+  return true;
+}
+
 // A signed distance's bin: how deep the hand would sink into what blocks it.
 std::string DepthBin(double d_m) {
   if (d_m >= 0) return "gap 0-5 mm";
@@ -221,7 +239,7 @@ void ProbeBlockers(const ProbeRobot& r, const ManipulationTask& task, int S, Han
   const auto cands = SecurePoseCandidates(r.scene, S, task.target, H_S, yaws, r.options);
   std::map<std::string, int> by_neighbour;
   std::vector<double> depths;
-  int blocked = 0;
+  int blocked = 0, beside_blocked = 0, edge_clear = 0;
   for (const SecurePose& p : cands) {
     std::pair<int, double> b =
         NearestBlocker(r.scene, p.X_WP_grasp, S, r.options.approach_clearance_m);
@@ -234,13 +252,23 @@ void ProbeBlockers(const ProbeRobot& r, const ManipulationTask& task, int S, Han
     tally->Add("blocked: " + how + " by " + what + ", " + DepthBin(b.second));
     if (what == "neighbour") ++by_neighbour[o.id];
     depths.push_back(b.second);
+    if (how != "beside") continue;
+    ++beside_blocked;
+    const double margin = r.options.approach_clearance_m;
+    if (EdgeOnClear(r.scene, p.X_WP_grasp, S, margin) && EdgeOnClear(r.scene, p.X_WP, S, margin)) {
+      ++edge_clear;
+    }
   }
+  tally->Add("blocked beside poses", beside_blocked);
+  tally->Add("blocked beside poses whose hand turned edge-on is clear", edge_clear);
   std::sort(depths.begin(), depths.end());
   std::string top;
   for (const auto& [id, n] : by_neighbour) top += " " + id + " " + std::to_string(n);
-  std::printf("    %s hand blockers: %d of %zu blocked, depth median %.1f mm, neighbours:%s\n",
-              HandName(H_S), blocked, cands.size(),
-              depths.empty() ? 0.0 : 1000 * depths[depths.size() / 2], top.c_str());
+  std::printf(
+      "    %s hand blockers: %d of %zu blocked, depth median %.1f mm, neighbours:%s; "
+      "edge-on clear %d of %d blocked beside\n",
+      HandName(H_S), blocked, cands.size(), depths.empty() ? 0.0 : 1000 * depths[depths.size() / 2],
+      top.c_str(), edge_clear, beside_blocked);
 }
 
 // Every hazard of the scene folder whose ground-truth securing run was unreachable, both hands.
