@@ -133,9 +133,10 @@ struct RobotRunCache::SceneState {
   std::vector<RobotTask> dropped_hazards;
   std::map<std::string, RobotRun> runs;
   bool dirty = false;
-  // groundtruth_closure.json's contested pairs (sim/ensemble.h), when it has confidences.
+  // groundtruth_closure.json's contested pairs (sim/ensemble.h) on the scene's indices, when
+  // it has confidences.
   bool has_confidence = false;
-  std::set<NamedEdge> contested;
+  std::set<IndexEdge> contested;
 };
 
 // Everything that runs with a scene's lock held.
@@ -503,14 +504,14 @@ struct RobotSceneRunner {
   }
 
   // The contested pairs of the scene's removal ground truth, when groundtruth_closure.json
-  // carries the ensemble's confidences (a file without them, or an unreadable one, adds none:
-  // LoadScene has checked the graph itself).
+  // carries the ensemble's confidences (a file without them, or an unreadable one or one naming
+  // an object the scene lacks, adds none: LoadScene has checked the graph itself).
   void LoadContested() {
     const std::string path = data.dir + "/" + GroundTruthFileName(GtMode::kClosure);
     try {
       const std::string text = ReadTextFile(path);
       if (!nlohmann::json::parse(text).contains("confidence")) return;
-      st.contested = ParseRobustTruth(text, path).contested;
+      st.contested = ParseRobustTruth(text, path, st.scene, data.dir + "/" + kSceneFile).contested;
       st.has_confidence = true;
     } catch (const std::exception&) {
       st.contested.clear();
@@ -594,7 +595,7 @@ struct RobotSceneRunner {
     }
     if (h.S < 0) return h;
     h.kind = ClassifyHazard(st.scene, h.S, T);
-    h.contested = st.contested.count({st.scene.objects[T].id, st.scene.objects[h.S].id}) > 0;
+    h.contested = st.contested.count({T, h.S}) > 0;
     return h;
   }
 
@@ -750,18 +751,24 @@ RobotRunCache::SceneState& RobotRunCache::State(const SceneData& scene) {
   return *st;
 }
 
+// Whether node i of `graph` is object i of `scene` for every object, and no node is more
+// (asserted: Release builds leave it unused).
+[[maybe_unused]] static bool IsOnSceneIndices(const SupportGraph& graph, const Scene& scene) {
+  if (graph.nodes().size() != scene.objects.size()) return false;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (graph.nodes()[i] != scene.objects[i].id) return false;
+  }
+  return true;
+}
+
 // First use of a scene, with its lock held: graphs on scene indices, the disk cache, the task
 // list.
 void RobotRunCache::Prepare(SceneState& st, const SceneData& scene) {
   if (st.ready) return;
   st.scene = scene.truth;
   st.is_static = st.scene.StaticMask();
-  for (const SupportGraph* g : {&scene.gt_direct, &scene.removal}) {
-    SUPPORTBENCH_ASSERT(g->nodes().size() == st.scene.objects.size());
-    for (std::size_t i = 0; i < st.scene.objects.size(); ++i) {
-      SUPPORTBENCH_ASSERT(g->nodes()[i] == st.scene.objects[i].id);
-    }
-  }
+  SUPPORTBENCH_ASSERT(IsOnSceneIndices(scene.gt_direct, st.scene));
+  SUPPORTBENCH_ASSERT(IsOnSceneIndices(scene.removal, st.scene));
   st.gt = scene.gt_direct;
   st.removal = scene.removal;
   st.truth_decisions = TruthDecisionGraph(st.gt, st.scene);

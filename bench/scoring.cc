@@ -55,13 +55,6 @@ static void CountObjects(const Scene& truth, const Scene& seen, const SceneCorre
   }
 }
 
-// Pairs of true object ids on the truth's indices (the names were checked at load).
-static std::set<IndexEdge> OnTruthIndices(const std::set<NamedEdge>& edges, const Scene& truth) {
-  std::set<IndexEdge> out;
-  for (const NamedEdge& e : edges) out.emplace(truth.IndexOf(e.first), truth.IndexOf(e.second));
-  return out;
-}
-
 namespace {
 
 // The edge sets a scene's hypotheses are scored against, on scored indices: a true object's
@@ -81,8 +74,8 @@ struct TruthEdges {
     if (robust && !scene.robust) {
       throw std::invalid_argument("robust scoring: scene " + scene.dir + " has no confidences");
     }
-    if (robust) contested = OnTruthIndices(scene.robust->contested, scene.truth);
-    gt = robust ? OnTruthIndices(scene.robust->edges, scene.truth) : nominal_gt;
+    if (robust) contested = scene.robust->contested;
+    gt = robust ? scene.robust->edges : nominal_gt;
     is_static.assign(true_objects + seen.objects.size(), false);
     for (int j = 0; j < true_objects; ++j) is_static[j] = scene.truth.objects[j].is_static;
     for (int i = 0; i < static_cast<int>(seen.objects.size()); ++i) {

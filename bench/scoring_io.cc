@@ -222,7 +222,8 @@ static void CheckPerceivedIds(const Scene& perceived, const std::string& perceiv
                    fs::path(scene_path).parent_path().string() + "`");
 }
 
-RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& source) {
+RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& source,
+                             const Scene& scene, const std::string& scene_path) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(json_text);
@@ -241,14 +242,21 @@ RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& so
   for (std::size_t i = 0; i < it->size(); ++i) {
     const nlohmann::json& c = (*it)[i];
     const std::string field = "confidence[" + std::to_string(i) + "]";
-    const auto text = [&](const char* key) {
+    // An end: an object id of the scene, as its index.
+    const auto end = [&](const char* key) {
       if (!c.is_object() || !c.contains(key) || !c[key].is_string() ||
           c[key].get<std::string>().empty()) {
         throw InputError(source + ": field '" + field + "." + key + "' must be a node name");
       }
-      return c[key].get<std::string>();
+      const std::string id = c[key].get<std::string>();
+      const int index = scene.IndexOf(id);
+      if (index < 0) {
+        throw InputError(source + ": field '" + field + "." + key + "' names \"" + Excerpt(id, 80) +
+                         "\", no object of " + scene_path);
+      }
+      return index;
     };
-    const NamedEdge e{text("from"), text("to")};
+    const IndexEdge e{end("from"), end("to")};
     const nlohmann::json f = c.value("fraction", nlohmann::json());
     const nlohmann::json m = c.value("members", nlohmann::json());
     const nlohmann::json nominal = c.value("nominal", nlohmann::json());
@@ -312,17 +320,7 @@ SceneData LoadScene(const std::string& dir, GtMode gt_mode, bool need_perceived,
   // Robust scoring: the direct file's confidences, between the scene's objects.
   if (need_robust) {
     const std::string path = dir + "/" + GroundTruthFileName(GtMode::kDirect);
-    data.robust = ParseRobustTruth(ReadTextFile(path), path);
-    for (const auto* set : {&data.robust->edges, &data.robust->contested}) {
-      for (const NamedEdge& e : *set) {
-        for (const std::string& id : {e.first, e.second}) {
-          if (data.truth.IndexOf(id) < 0) {
-            throw InputError(path + ": field 'confidence' names \"" + Excerpt(id, 80) +
-                             "\", no object of " + scene_path);
-          }
-        }
-      }
-    }
+    data.robust = ParseRobustTruth(ReadTextFile(path), path, data.truth, scene_path);
   }
   // Perceived shapes come from the perception layer (`supportbench perceive SCENE_DIR`).
   if (need_perceived) {

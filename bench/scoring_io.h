@@ -55,17 +55,21 @@ std::vector<std::string> KeepFirstOfEach(const std::vector<std::string>& dirs,
 // `table --gt robust`: the confidences a removal ensemble wrote into
 // groundtruth.json (sim/ensemble.h). Pairs whose fraction lies in (0.1, 0.9), or that no
 // member voted on, are contested and left out of both the false positives and the false
-// negatives; the ground truth is every pair with fraction >= 0.9.
+// negatives; the ground truth is every pair with fraction >= 0.9. Pairs are (from, to) on the
+// true scene's indices (the file names them by object id).
 struct RobustTruth {
-  std::set<NamedEdge> edges;      // fraction >= kRobustMin
-  std::set<NamedEdge> contested;  // scored neither way
+  std::set<IndexEdge> edges;      // fraction >= kRobustMin
+  std::set<IndexEdge> contested;  // scored neither way
   int pairs = 0;                  // pairs the file lists (nominal edges and member edges)
   int nominal_edges = 0;          // the nominal direct edges among them
   int nominal_contested = 0;      // ... of which contested
 };
-// Reads the "confidence" list of a graph file's text; InputError naming `source` and the
-// field (a file without one: written without an ensemble, say how to get one).
-RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& source);
+// Reads the "confidence" list of a graph file's text, its node names resolved to indices of
+// `scene` (read from `scene_path`). InputError naming `source` and the field: a file without
+// one (written without an ensemble: say how to get one), a bad value, or a name that is no
+// object of the scene.
+RobustTruth ParseRobustTruth(const std::string& json_text, const std::string& source,
+                             const Scene& scene, const std::string& scene_path);
 
 // One scene folder read into memory.
 struct SceneData {

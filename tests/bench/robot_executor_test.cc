@@ -139,6 +139,35 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   }
 }
 
+// A hazard is contested when groundtruth_closure.json's confidences contest its (T, S), the
+// pair as directed: contesting (A, B) leaves the hazard (T = B, S = A) uncontested, contesting
+// (B, A) contests it. The second score reuses the first one's cached runs.
+TEST_F(RobotExecutorTest, AHazardIsContestedWhenTheEnsembleContestsItsPair) {
+  const SceneData scene = Counterweight("cw");
+  const std::string closure_path = scene.dir + "/" + GroundTruthFileName(GtMode::kClosure);
+  const nlohmann::json closure = nlohmann::json::parse(ReadTextFile(closure_path));
+  const auto score_contesting = [&](const char* from, const char* to) {
+    nlohmann::json doc = closure;
+    doc["confidence"] = {{{"from", from},
+                          {"to", to},
+                          {"fraction", 0.5},
+                          {"members", 4},
+                          {"nominal", true},
+                          {"contested", true}}};
+    WriteFileAtomic(closure_path, doc.dump(1));
+    TableOptions options;
+    options.strategies = ParseStrategyList("a10N");
+    options.robot =
+        MakeSimRobotExecutor(std::make_shared<RobotRunCache>("test-commit", RobotTaskOptions{}));
+    const RobotScore score = *ScoreScenes({scene}, options).inputs.at(0).summary.at(0).robot;
+    EXPECT_EQ(score.confidence_scenes, 1);
+    EXPECT_GE(score.hazards, 1);
+    return score.hazards_contested;
+  };
+  EXPECT_EQ(score_contesting("A", "B"), 0);
+  EXPECT_GE(score_contesting("B", "A"), 1);
+}
+
 // A perceived strategy's Algorithm 1 runs are executions of their own ("safe:A@perceived"),
 // securing A as perceived_scene.json shows it: here A perceived twice as heavy, so the same
 // load change is half the fraction of A's weight. One-hand runs are shared.

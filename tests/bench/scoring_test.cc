@@ -284,8 +284,11 @@ TEST_F(ScoringTest, RobustLeavesContestedPairsOutOfBothErrors) {
   WriteFileAtomic(dir + "/groundtruth.json", RobustGtJson(Stack(1)));
   const SceneData data = LoadScene(dir, GtMode::kDirect, false, /*need_robust=*/true);
   ASSERT_TRUE(data.robust);
-  EXPECT_EQ(data.robust->contested, (std::set<NamedEdge>{{"a", "b"}}));
-  EXPECT_EQ(data.robust->edges, (std::set<NamedEdge>{{"table", "a"}, {"table", "b"}}));
+  // On the scene's indices: table 0, a 1, b 2.
+  ASSERT_EQ(data.truth.IndexOf("a"), 1);
+  ASSERT_EQ(data.truth.IndexOf("b"), 2);
+  EXPECT_EQ(data.robust->contested, (std::set<IndexEdge>{{1, 2}}));
+  EXPECT_EQ(data.robust->edges, (std::set<IndexEdge>{{0, 1}, {0, 2}}));
   EXPECT_EQ(data.robust->nominal_contested, 1);
   TableOptions options = Only("a10N");
   options.robust = true;
@@ -322,8 +325,8 @@ TEST_F(ScoringTest, RobustNeedsConfidencesAndNamesTheBadField) {
   doc = nlohmann::json::parse(RobustGtJson(Stack(1)));
   doc["confidence"][0]["to"] = "z";
   WriteFileAtomic(dir + "/groundtruth.json", doc.dump());
-  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, false, true), InputError, "\"z\"",
-                     "no object of");
+  EXPECT_THROWS_WITH(LoadScene(dir, GtMode::kDirect, false, true), InputError, "confidence[0].to",
+                     "\"z\"", "no object of", dir + "/scene.json");
 }
 
 }  // namespace
