@@ -107,8 +107,10 @@ std::string InputSection(const ReplayOptions& options, const GeneratedPile& pile
       ComputeContacts(seen, ContactOptions{ex_options.contact_margin_m});
   std::optional<SeaAnalysis> sea;  // shared by the sea strategies
   SceneFigureInputs figures;
+  const SceneCorrespondence itself = IdentityCorrespondence(scores.data[0].truth);
   figures.seen = &seen;
   figures.truth = &scores.data[0].truth;
+  figures.match = kind == InputKind::kOracle ? &itself : &PerceivedMatch(scores.data[0]);
   figures.truth_graph = pile.gt.direct;
   figures.truth_caption = "Ground truth (direct) graph";
   figures.other_truths = {{"Ground truth (reduced) graph, as the paper shows it", pile.gt.reduced}};

@@ -66,13 +66,13 @@ std::string PerSceneHtml(const InputTable& t, const std::vector<std::string>& st
   return TableBox(h + "</table>");
 }
 
-// Names of the edges in `a` but not in `b`, as "x→y, ...".
-std::string EdgeList(const std::set<NamedEdge>& a, const std::set<NamedEdge>& b) {
+// Names of the judged edges with verdict `v`, in their order, as "x→y, ..." ("none": none).
+std::string EdgeList(const std::vector<JudgedEdge>& judged, EdgeVerdict v) {
   std::string out;
-  for (const NamedEdge& e : a) {
-    if (b.count(e)) continue;
+  for (const JudgedEdge& e : judged) {
+    if (e.verdict != v) continue;
     if (!out.empty()) out += ", ";
-    out += XmlEscape(e.first) + "&rarr;" + XmlEscape(e.second);
+    out += XmlEscape(e.from) + "&rarr;" + XmlEscape(e.to);
   }
   return out.empty() ? "none" : out;
 }
@@ -214,8 +214,11 @@ std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneDa
                            InputKind input, std::size_t focus, const TableResult& result,
                            const std::string& report_dir, const std::string& files_dir) {
   const Scene& seen = input == InputKind::kOracle ? data.truth : *data.perceived;
+  const SceneCorrespondence itself = IdentityCorrespondence(data.truth);
+  const SceneCorrespondence& match = input == InputKind::kOracle ? itself : PerceivedMatch(data);
   const StrategyScore& focused = score.strategies[focus];
-  const std::set<NamedEdge> hyp = NamedEdges(focused.hypothesis), gt = NamedEdges(data.gt);
+  // The focus strategy's edges judged on the truth's indices (bench/scoring.h's comparison).
+  const std::vector<JudgedEdge> judged = JudgeEdges(focused.hypothesis, data.gt, match);
   std::string scores;
   for (const StrategyScore& r : score.strategies) {
     scores += fmt::format("{}: {}/{} ", XmlEscape(r.strategy), Fraction2(r.edges.precision()),
@@ -226,7 +229,7 @@ std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneDa
       "{}.<br><small>Prec/Rec of all strategies: {}</small></p>\n",
       w, XmlEscape(score.label), score.seed ? fmt::format(" (seed {})", *score.seed) : "",
       XmlEscape(data.dir), XmlEscape(focused.strategy), Fraction2(focused.edges.f1()),
-      EdgeList(hyp, gt), EdgeList(gt, hyp), scores);
+      EdgeList(judged, EdgeVerdict::kFalse), EdgeList(judged, EdgeVerdict::kMissed), scores);
   const std::optional<SceneView> view = SceneViewOf(data.dir, data.truth);
   if (!view) return html + "<p>(no camera view of this scene)</p>\n";
 
@@ -234,6 +237,7 @@ std::string WorstSceneHtml(std::size_t w, const SceneScore& score, const SceneDa
   SceneFigureInputs inputs;
   inputs.seen = &seen;
   inputs.truth = &data.truth;
+  inputs.match = &match;
   inputs.truth_graph = data.gt;
   inputs.truth_caption = "Ground truth (" + std::string(GtModeName(result.gt)) + ") graph";
   std::vector<std::size_t> order{focus};

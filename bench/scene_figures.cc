@@ -183,18 +183,32 @@ RgbImage LabelColorImage(const Image16& label, const Scene& scene) {
   return out;
 }
 
-std::vector<JudgedEdge> JudgeEdges(const SupportGraph& hypothesis, const SupportGraph& truth) {
-  const std::set<NamedEdge> gt = NamedEdges(truth);
-  std::set<NamedEdge> hyp;
-  std::vector<JudgedEdge> out;
-  for (const Edge& e : hypothesis.Edges()) {
-    const NamedEdge named{hypothesis.nodes()[e.from], hypothesis.nodes()[e.to]};
-    hyp.insert(named);
-    out.push_back({named.first, named.second,
-                   gt.count(named) ? EdgeVerdict::kTrue : EdgeVerdict::kFalse, e.kind});
+std::vector<JudgedEdge> JudgeEdges(const SupportGraph& hypothesis, const SupportGraph& truth,
+                                   const SceneCorrespondence& match) {
+  if (match.true_of_seen.size() != hypothesis.nodes().size() ||
+      match.seen_of_true.size() != truth.nodes().size()) {
+    throw std::invalid_argument(fmt::format(
+        "JudgeEdges: a correspondence of {} seen and {} true objects does not fit a hypothesis "
+        "of {} nodes and a ground truth of {}",
+        match.true_of_seen.size(), match.seen_of_true.size(), hypothesis.nodes().size(),
+        truth.nodes().size()));
   }
-  for (const NamedEdge& e : gt) {
-    if (!hyp.count(e)) out.push_back({e.first, e.second, EdgeVerdict::kMissed, EdgeKind::kCertain});
+  // Hypothesis edges on the truth's indices: true when the truth has the pair (an unmatched
+  // end, -1, never), the truth's pairs no hypothesis edge reached missed.
+  std::vector<JudgedEdge> out;
+  std::set<IndexEdge> found;
+  for (const Edge& e : hypothesis.Edges()) {
+    const IndexEdge on_truth{match.TrueOf(e.from), match.TrueOf(e.to)};
+    const bool in_truth = on_truth.first >= 0 && on_truth.second >= 0 &&
+                          truth.HasEdge(on_truth.first, on_truth.second);
+    if (in_truth) found.insert(on_truth);
+    out.push_back({hypothesis.nodes()[e.from], hypothesis.nodes()[e.to],
+                   in_truth ? EdgeVerdict::kTrue : EdgeVerdict::kFalse, e.kind});
+  }
+  for (const Edge& e : truth.Edges()) {
+    if (found.count({e.from, e.to})) continue;
+    out.push_back(
+        {truth.nodes()[e.from], truth.nodes()[e.to], EdgeVerdict::kMissed, EdgeKind::kCertain});
   }
   std::sort(out.begin(), out.end(), [](const JudgedEdge& a, const JudgedEdge& b) {
     return std::tie(a.from, a.to) < std::tie(b.from, b.to);
@@ -204,8 +218,9 @@ std::vector<JudgedEdge> JudgeEdges(const SupportGraph& hypothesis, const Support
 
 std::vector<JudgedEdge> TruthEdges(const SupportGraph& truth) {
   std::vector<JudgedEdge> out;
-  for (const NamedEdge& e : NamedEdges(truth)) {
-    out.push_back({e.first, e.second, EdgeVerdict::kTrue, EdgeKind::kCertain});
+  for (const Edge& e : truth.EdgesByName()) {
+    out.push_back(
+        {truth.nodes()[e.from], truth.nodes()[e.to], EdgeVerdict::kTrue, EdgeKind::kCertain});
   }
   return out;
 }
@@ -817,6 +832,9 @@ std::string CountsText(const std::vector<JudgedEdge>& edges) {
 
 std::string SceneFiguresHtml(const SceneView& view, const SceneFigureInputs& inputs,
                              const SceneFigureFiles& files) {
+  if (!inputs.seen || !inputs.truth || !inputs.match) {
+    throw std::invalid_argument("SceneFiguresHtml: seen, truth and match must be set");
+  }
   // The three images of the view.
   const int w = view.camera.intrinsics.width, h = view.camera.intrinsics.height;
   // Depth coloured over the range of the pile's objects (the table clamps to far).
@@ -863,7 +881,7 @@ std::string SceneFiguresHtml(const SceneView& view, const SceneFigureInputs& inp
   std::string open, closed;
   for (std::size_t k = 0; k < inputs.hypotheses.size(); ++k) {
     const FigureHypothesis& hyp = inputs.hypotheses[k];
-    const std::vector<JudgedEdge> judged = JudgeEdges(hyp.graph, inputs.truth_graph);
+    const std::vector<JudgedEdge> judged = JudgeEdges(hyp.graph, inputs.truth_graph, *inputs.match);
     const std::string detail = "<br><small>" + CountsText(judged) +
                                (hyp.detail_html.empty() ? "" : "; " + hyp.detail_html) + "</small>";
     const std::string cards =

@@ -21,6 +21,7 @@
 #include "bench/draw.h"
 #include "core/geometry.h"
 #include "core/graph.h"
+#include "core/scene_correspondence.h"
 #include "scenes/camera.h"
 #include "scenes/image_io.h"
 
@@ -59,9 +60,14 @@ struct JudgedEdge {
   EdgeVerdict verdict = EdgeVerdict::kTrue;
   EdgeKind kind = EdgeKind::kCertain;
 };
-// Every edge of `hypothesis` and `truth`, judged, sorted by (from, to).
-std::vector<JudgedEdge> JudgeEdges(const SupportGraph& hypothesis, const SupportGraph& truth);
-// The edges of `truth` alone, all true: the ground truth drawn with JudgedGraphSvg.
+// Every edge of `hypothesis` (node i: seen object i) and `truth` (node j: true object j),
+// judged on the truth's indices through `match` (seen -> true; an edge touching an unmatched
+// seen object is false), named by their own graph's nodes and sorted by (from, to). Throws
+// std::invalid_argument when `match` does not fit the graphs' node counts.
+std::vector<JudgedEdge> JudgeEdges(const SupportGraph& hypothesis, const SupportGraph& truth,
+                                   const SceneCorrespondence& match);
+// The edges of `truth` alone, all true, sorted by (from, to): the ground truth drawn with
+// JudgedGraphSvg.
 std::vector<JudgedEdge> TruthEdges(const SupportGraph& truth);
 
 // An object's node in the image: its centroid (the body origin, where the primitives are
@@ -127,7 +133,9 @@ VerdictCounts CountVerdicts(const std::vector<JudgedEdge>& edges);
 //     linked as href_dir + name: pages stay self-contained beside their folder);
 //   * per hypothesis: its edges over the colour image and its graph, judged against `truth`;
 //   * the ground truth's graph (and other_truths), on the same layout.
-// `seen` is the input scene (oracle: the true scene), `truth` the true one.
+// `seen` is the input scene (oracle: the true scene), `truth` the true one, `match` which
+// seen object is which true one (the hypotheses are on seen's indices, truth_graph and
+// other_truths on truth's).
 struct FigureHypothesis {
   std::string name_html;    // the strategy, as HTML
   std::string detail_html;  // e.g. its scores (HTML); may be empty
@@ -136,6 +144,7 @@ struct FigureHypothesis {
 struct SceneFigureInputs {
   const Scene* seen = nullptr;
   const Scene* truth = nullptr;
+  const SceneCorrespondence* match = nullptr;  // seen -> truth (IdentityCorrespondence: oracle)
   std::vector<FigureHypothesis> hypotheses;
   SupportGraph truth_graph;
   std::string truth_caption;  // HTML

@@ -31,12 +31,22 @@ SupportGraph Graph(const std::vector<std::string>& nodes,
   return g;
 }
 
+// Every one of n objects is itself.
+SceneCorrespondence Identity(int n) {
+  SceneCorrespondence m;
+  for (int i = 0; i < n; ++i) {
+    m.true_of_seen.push_back(i);
+    m.seen_of_true.push_back(i);
+  }
+  return m;
+}
+
 // table->a is found, a->b is made up, b->c is missed.
 TEST(SceneFigures, JudgesEveryEdgeTrueFalseOrMissed) {
   const std::vector<std::string> nodes{"table", "a", "b", "c"};
   const SupportGraph hyp = Graph(nodes, {{0, 1, EdgeKind::kCertain}, {1, 2, EdgeKind::kUnknown}});
   const SupportGraph gt = Graph(nodes, {{0, 1, EdgeKind::kCertain}, {2, 3, EdgeKind::kCertain}});
-  const std::vector<JudgedEdge> judged = JudgeEdges(hyp, gt);
+  const std::vector<JudgedEdge> judged = JudgeEdges(hyp, gt, Identity(4));
   ASSERT_EQ(judged.size(), 3u);
   EXPECT_EQ(judged[0].from, "a");  // sorted by (from, to)
   EXPECT_EQ(judged[0].to, "b");
@@ -51,6 +61,35 @@ TEST(SceneFigures, JudgesEveryEdgeTrueFalseOrMissed) {
   EXPECT_EQ(c.false_edges, 1);
   EXPECT_EQ(c.missed_edges, 1);
   EXPECT_EQ(TruthEdges(gt).size(), 2u);
+}
+
+// A perceived hypothesis is judged through the correspondence, not by names: "x" is true a,
+// the seen object named "a" is unmatched, so table->x and x->b are true and table->"a" false;
+// a correspondence that does not fit the graphs is refused.
+TEST(SceneFigures, JudgesOnTheTruthsIndicesThroughTheCorrespondence) {
+  const SupportGraph gt =
+      Graph({"table", "a", "b"}, {{0, 1, EdgeKind::kCertain}, {1, 2, EdgeKind::kCertain}});
+  const SupportGraph hyp =
+      Graph({"table", "x", "a", "b"},
+            {{0, 1, EdgeKind::kCertain}, {1, 3, EdgeKind::kUncertain}, {0, 2, EdgeKind::kCertain}});
+  const SceneCorrespondence match{{0, 1, -1, 2}, {0, 1, 3}};
+  const std::vector<JudgedEdge> judged = JudgeEdges(hyp, gt, match);
+  ASSERT_EQ(judged.size(), 3u);
+  EXPECT_EQ(std::tie(judged[0].from, judged[0].to), std::make_tuple("table", "a"));
+  EXPECT_EQ(judged[0].verdict, EdgeVerdict::kFalse);
+  EXPECT_EQ(std::tie(judged[1].from, judged[1].to), std::make_tuple("table", "x"));
+  EXPECT_EQ(judged[1].verdict, EdgeVerdict::kTrue);
+  EXPECT_EQ(std::tie(judged[2].from, judged[2].to), std::make_tuple("x", "b"));
+  EXPECT_EQ(judged[2].verdict, EdgeVerdict::kTrue);
+  EXPECT_EQ(judged[2].kind, EdgeKind::kUncertain);
+  // Only the unmatched "a" claimed: both true edges missed, named by the truth.
+  const SupportGraph wrong = Graph({"table", "x", "a", "b"}, {{0, 2, EdgeKind::kCertain}});
+  const VerdictCounts c = CountVerdicts(JudgeEdges(wrong, gt, match));
+  EXPECT_EQ(c.true_edges, 0);
+  EXPECT_EQ(c.false_edges, 1);
+  EXPECT_EQ(c.missed_edges, 2);
+  EXPECT_THROWS_WITH(JudgeEdges(hyp, gt, Identity(3)), std::invalid_argument,
+                     "3 seen and 3 true objects", "hypothesis of 4 nodes");
 }
 
 // Depth from 1000 to 2000 mm across a row, one missing reading: near red, far blue, no
@@ -227,7 +266,7 @@ TEST(SceneFigures, GraphsShareOneLayoutAndLabelOnlyDoubtfulEdges) {
   // Supporters below what they support.
   EXPECT_GT(layout.nodes.at("table").centre.y(), layout.nodes.at("a").centre.y());
   EXPECT_GT(layout.nodes.at("b").centre.y(), layout.nodes.at("c").centre.y());
-  const std::string h = JudgedGraphSvg(layout, JudgeEdges(hyp, gt), "hypothesis");
+  const std::string h = JudgedGraphSvg(layout, JudgeEdges(hyp, gt, Identity(4)), "hypothesis");
   const std::string t = JudgedGraphSvg(layout, TruthEdges(gt), "truth");
   const std::regex node_rect("<rect [^>]*/><text x=\"[^\"]+\" y=\"[^\"]+\" text-anchor");
   auto rects = [&](const std::string& svg) {
