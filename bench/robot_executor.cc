@@ -20,7 +20,9 @@
 #include "core/extractor.h"
 #include "core/format.h"
 #include "core/graph_on_scene.h"
+#include "robot/motion_plan.h"
 #include "robot/push_direction.h"
+#include "robot/robot_description.h"
 #include "scenes/scene_io.h"
 
 namespace supportbench {
@@ -32,6 +34,9 @@ struct RobotTask {
   ManipulationTask task;
   std::string kind;  // "top-down", "shifted", "lift", "push"
   std::string key;
+  // Planning done while the task list was built (a push's direction, ChoosePushDirection),
+  // added to the planning time of every run of the task (s).
+  double choice_s = 0;
 };
 
 // A candidate dropped as infeasible: its key, kind, one-hand outcome (if it ran) and message,
@@ -263,6 +268,7 @@ struct RobotSceneRunner {
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t i) {
         results[i] = Execute(missing[i].first->task, missing[i].second);
+        results[i].planning_s += missing[i].first->choice_s;
       });
     });
     for (std::size_t i = 0; i < missing.size(); ++i) {
@@ -462,11 +468,25 @@ struct RobotSceneRunner {
     };
     std::vector<RobotTask> pushes;
     const SupportGraph closure = st.gt.Closure();
+    const RobotTaskOptions& o = cache.options_;
+    // The robot that chooses the pushes' directions, against this scene (built on first use).
+    std::optional<Kinematics> kin;
+    std::optional<RobotCollisionModel> collision;
+    int settled = 0;
     for (int i : targets.push) {
-      // The first direction with a clear acting path, in PushDirectionsFrom's order from a
-      // seeded axis on: the four axes, then the twelve directions between them (16 in all,
-      // 22.5 degrees apart); the seeded axis when none is clear.
+      // The seeded axis is drawn for every target, so that the list does not depend on which
+      // directions are chosen.
       const int d0 = static_cast<int>(rng() % 4);
+      // Keep tries the first pushes + extra_candidates settled pushes and drops every unsettled
+      // one: later settled ones are never looked at, so their directions are not chosen.
+      const bool unsettled = !Unsettled(i, o.min_task_s).empty();
+      if (!unsettled && settled >= o.pushes + o.extra_candidates) continue;
+      settled += unsettled ? 0 : 1;
+      if (!kin) {
+        kin.emplace(LoadRobotDescription(DefaultRobotUrdfPath()), o.manipulation.X_WB);
+        collision.emplace(*kin);
+        collision->SetObstacles(s);
+      }
       RobotTask t;
       t.kind = "push";
       t.task.action = ActionType::kPush;
@@ -478,20 +498,17 @@ struct RobotSceneRunner {
       for (int j : closure.Successors(i)) {
         if (!s.objects[j].is_static) rides.push_back(j);
       }
-      const std::vector<PushDirection> directions = PushDirectionsFrom(d0);
-      const PushDirection* chosen = &directions.front();
-      for (const PushDirection& d : directions) {
-        t.task.direction_W = d.d_W;
-        if (ActingPathClear(s, t.task, cache.options_.manipulation, rides)) {
-          chosen = &d;
-          break;
-        }
-      }
-      t.task.direction_W = chosen->d_W;
-      t.key = "push:" + s.objects[i].id + ":" + s.objects[t.task.from].id + ":" + chosen->name;
+      // The first clear direction an arm reaches, in PushDirectionsFrom's order from the seeded
+      // axis on (the four axes, then the twelve between them, 22.5 degrees apart); else the
+      // first clear one; else the seeded axis.
+      const PushDirectionChoice chosen =
+          ChoosePushDirection(*kin, *collision, s, t.task, d0, rides, o.manipulation);
+      t.task.direction_W = chosen.direction.d_W;
+      t.choice_s = chosen.choice_s;
+      t.key =
+          "push:" + s.objects[i].id + ":" + s.objects[t.task.from].id + ":" + chosen.direction.name;
       pushes.push_back(t);
     }
-    const RobotTaskOptions& o = cache.options_;
     std::set<std::string> taken;
     Keep(lifts(targets.top_down, "top-down"), o.top_down, &taken);
     Keep(lifts(targets.shifted, "shifted"), o.shifted, &taken);

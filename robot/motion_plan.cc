@@ -11,6 +11,7 @@
 
 #include "core/contacts.h"
 #include "core/ud.h"
+#include "robot/decide.h"
 #include "robot/extraction.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_planner.h"
@@ -1189,6 +1190,99 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
     }
   }
   return done();
+}
+
+namespace {
+
+// ActingReach from the ready pose q_ready (PlanReady's).
+std::string ActingReachFrom(const Kinematics& kin, const RobotCollisionModel& collision,
+                            const Scene& scene, const ManipulationTask& task,
+                            const std::vector<ActingCandidate>& candidates,
+                            const std::vector<int>& rides_on_T, const ManipulationOptions& options,
+                            const Eigen::VectorXd& q_ready, int max_candidates, int* ik_solves) {
+  const std::vector<int> touching_T = NearT(scene, task.target, kTouching_m);
+  const auto heuristic = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+  for (const auto& [H_T, H_S] : {heuristic, std::make_pair(heuristic.second, heuristic.first)}) {
+    const Queries queries = MakeQueries(collision, task, H_T, rides_on_T, options);
+    const int tried = std::min(static_cast<int>(candidates.size()), max_candidates);
+    for (int k = 0; k < tried; ++k) {
+      // The plan's key pose (acting palm at the prepose, the other free), then its acting
+      // lines from there (TryAttempt without a securing palm, transits aside).
+      Attempt at{H_T, H_S, &candidates[k], nullptr, Eigen::Vector3d::Zero(), std::nullopt};
+      std::optional<Eigen::Isometry3d> X_low[2];
+      KeyPalmPoses(at, X_low);
+      if (ik_solves) ++*ik_solves;
+      const FreeIkResult ik = FreeIk(kin, collision, scene, X_low, q_ready, queries.free, options);
+      if (!ik.ok) continue;
+      Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik.q),
+                                  kin.PalmPose(Hand::kRight, ik.q)};
+      std::vector<Segment> lines;
+      std::string why;
+      if (ActingLines(kin, collision, scene, task, at, queries, touching_T, options, ik.q, cur,
+                      &lines, &why)) {
+        return std::string(HandName(H_T)) + " hand at " + candidates[k].name;
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ActingReach(const Kinematics& kin, const RobotCollisionModel& collision,
+                        const Scene& scene, const ManipulationTask& task,
+                        const std::vector<ActingCandidate>& candidates,
+                        const std::vector<int>& rides_on_T, const ManipulationOptions& options,
+                        int* ik_solves) {
+  CheckSceneIndex(scene, task.target, "target");
+  MotionPlan ready;
+  std::string why;
+  if (!PlanReady(kin, options, &ready, &why)) return "";
+  return ActingReachFrom(kin, collision, scene, task, candidates, rides_on_T, options,
+                         ready.q_ready, kMaxActingTried, ik_solves);
+}
+
+// Candidates per arm a direction's reach check takes (ActingCandidates interleaves the hand
+// styles: the best of each style), so that a target out of reach costs 16 directions times
+// two arms times this many failed IK starts sets, not the plan's kMaxActingTried.
+constexpr int kReachCandidates = static_cast<int>(std::size(kPushStyles));
+
+PushDirectionChoice ChoosePushDirection(const Kinematics& kin, const RobotCollisionModel& collision,
+                                        const Scene& scene, ManipulationTask task, int first_axis,
+                                        const std::vector<int>& rides_on_T,
+                                        const ManipulationOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CheckSceneIndex(scene, task.target, "target");
+  const std::vector<PushDirection> directions = PushDirectionsFrom(first_axis);
+  PushDirectionChoice out;
+  out.direction = directions.front();
+  MotionPlan ready;
+  std::string why;
+  const bool have_ready = PlanReady(kin, options, &ready, &why);
+  // In the seeded order: the first clear direction an arm reaches, else the first clear one.
+  for (const PushDirection& d : directions) {
+    task.direction_W = d.d_W;
+    if (PushSweepObstacle(scene, task, rides_on_T, options) >= 0) continue;
+    const std::vector<ActingCandidate> candidates =
+        ActingCandidates(scene, task, options, rides_on_T);
+    if (candidates.empty()) continue;
+    if (!out.clear) {
+      out.direction = d;
+      out.clear = true;
+    }
+    if (!have_ready) break;
+    ++out.reach_checked;
+    const std::string reach = ActingReachFrom(kin, collision, scene, task, candidates, rides_on_T,
+                                              options, ready.q_ready, kReachCandidates, nullptr);
+    if (!reach.empty()) {
+      out.direction = d;
+      out.reached = true;
+      out.reach = reach;
+      break;
+    }
+  }
+  out.choice_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
 }
 
 std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,

@@ -16,6 +16,7 @@
 #include "core/graph.h"
 #include "robot/collision_model.h"
 #include "robot/kinematics.h"
+#include "robot/push_direction.h"
 #include "robot/safe_manipulation.h"
 #include "robot/secure_pose.h"
 
@@ -144,5 +145,39 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
                                  const ManipulationOptions& options,
                                  const Scene* decision_scene = nullptr,
                                  const Extraction* extraction = nullptr);
+
+// Whether an arm reaches the task's acting pose as a one-hand plan's acting checks demand,
+// without the transits: for the side heuristic's arm, then the other, and the first candidates
+// (at most as many as the plan takes to IK, in `candidates`' order, e.g. ActingCandidates'),
+// a collision-free IK solution with the acting palm at the candidate's prepose and the other
+// palm free (the plan's key pose), then the checked Cartesian approach to the contact and the
+// action from there (the push stroke, or the raise with T carried). `collision` must hold
+// `scene`'s obstacles. Returns "<hand> hand at <candidate>" for the first reached, or empty;
+// *ik_solves (optional) counts the key-pose IK calls.
+std::string ActingReach(const Kinematics& kin, const RobotCollisionModel& collision,
+                        const Scene& scene, const ManipulationTask& task,
+                        const std::vector<ActingCandidate>& candidates,
+                        const std::vector<int>& rides_on_T, const ManipulationOptions& options,
+                        int* ik_solves = nullptr);
+
+// A push task's direction as the robot chooses it (the task list is "push T off S"; which way
+// is the robot's choice): in PushDirectionsFrom(first_axis)'s order, the first direction whose
+// acting path is clear (ActingPathClear: T's sweep free of objects that do not ride on T, and
+// some push contact clear of the heap) and that an arm reaches (ActingReach, with the best
+// candidate of each hand style, not the plan's ten); else the first
+// clear one; else the seeded axis (the first of the order). The choice's wall time counts as
+// planning time of the task.
+struct PushDirectionChoice {
+  PushDirection direction;
+  bool clear = false;     // the chosen direction's acting path is clear
+  bool reached = false;   // and an arm reaches it
+  std::string reach;      // ActingReach's answer for the chosen direction ("" when not reached)
+  int reach_checked = 0;  // directions whose reach was checked
+  double choice_s = 0;    // wall time (s)
+};
+PushDirectionChoice ChoosePushDirection(const Kinematics& kin, const RobotCollisionModel& collision,
+                                        const Scene& scene, ManipulationTask task, int first_axis,
+                                        const std::vector<int>& rides_on_T,
+                                        const ManipulationOptions& options);
 
 }  // namespace supportbench

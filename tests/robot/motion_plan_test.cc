@@ -384,6 +384,41 @@ TEST_F(PlanStage, AFreeCubeIsPushedInEveryDirection) {
   }
 }
 
+// A push's direction is the robot's choice (ChoosePushDirection): in the seeded order, the
+// first direction whose acting path is clear and that an arm reaches. A cube at the table's
+// far edge pushed toward the robot (-x, the seeded axis here) needs the hand behind it, out
+// of reach; the choice goes on to a direction an arm reaches, and that push plans. Out of
+// every arm's reach, the first clear direction is kept (the seeded axis: all are clear).
+TEST_F(PlanStage, APushGoesTheWayAnArmReaches) {
+  RobotCollisionModel model(kin_);
+  Scene edge = TableAndCube();
+  edge.objects[1].position_WB = Eigen::Vector3d(0.44, 0, 0.03);
+  model.SetObstacles(edge);
+  ManipulationTask task = Task(edge, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX());
+  EXPECT_EQ(ActingReach(kin_, model, edge, task, ActingCandidates(edge, task, {}), {}, {}), "");
+  const PushDirectionChoice c = ChoosePushDirection(kin_, model, edge, task, 1, {}, {});
+  EXPECT_TRUE(c.clear);
+  ASSERT_TRUE(c.reached);
+  EXPECT_NE(c.direction.name, "-x");
+  EXPECT_GE(c.reach_checked, 2);
+  EXPECT_NE(c.reach.find(" hand at push "), std::string::npos) << c.reach;
+  task.direction_W = c.direction.d_W;
+  const PlanStageResult r = PlanManipulation(kin_, model, edge, task, -1, {}, {});
+  ASSERT_TRUE(r.plan) << c.direction.name << ": " << PlanFailureName(r.failure) << ": " << r.why;
+  ExpectCollisionFree(model, edge, task, *r.plan);
+
+  Scene far = TableAndCube();
+  far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
+  model.SetObstacles(far);
+  const PushDirectionChoice none =
+      ChoosePushDirection(kin_, model, far, Task(far, ActionType::kPush, "T", "table"), 2, {}, {});
+  EXPECT_TRUE(none.clear);
+  EXPECT_FALSE(none.reached);
+  EXPECT_EQ(none.direction.name, "+y");
+  EXPECT_EQ(none.reach_checked, 16);
+  EXPECT_GE(none.choice_s, 0);
+}
+
 // The securing arm reaches S in a heap (tests/robot/heap_crops.h: three cut heaps whose
 // securing palm the planner at 0866a67 could not bring in: its straight way in swung the
 // upper arm into the table or the torso, or left the securing sensor in the acting hand's
