@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <set>
 #include <utility>
@@ -113,6 +114,68 @@ std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandi
   return c;
 }
 
+// Where a candidate's hand meets the heap, as Clear checks it: the first check that fails (the
+// hand at the target pose, then the approach from the prepose, then the action, each walked
+// from the target pose outward every 5 mm), the object the hand comes within margin_m of there
+// and the hand's signed distance to it (m; negative: overlapping). obstacle -1: clear.
+struct HandBlock {
+  std::string where;
+  int obstacle = -1;
+  double distance_m = 0;
+};
+HandBlock BlockOf(const Scene& scene, int target, const ActingCandidate& c, double margin_m,
+                  const std::vector<int>& rides_on_T) {
+  HandBlock b;
+  auto first = [&](const Eigen::Vector3d& to, const std::vector<int>& skip, const char* where) {
+    const Eigen::Vector3d from = c.p_T.translation();
+    const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / 0.005)));
+    for (int k = 0; k <= n; ++k) {
+      Eigen::Isometry3d X = c.p_T;
+      X.translation() = from + (to - from) * (static_cast<double>(k) / n);
+      const int j = HandObstacle(scene, X, target, margin_m, skip);
+      if (j < 0) continue;
+      const Object& o = scene.objects[j];
+      b.where = where;
+      b.obstacle = j;
+      b.distance_m = ComputeSeparation(HandShape(), HandBoxPose(X), o.shape, o.X_WB()).distance_m;
+      return true;
+    }
+    return false;
+  };
+  if (first(c.p_T.translation(), {}, "at the pose")) return b;
+  if (first(c.p_pre.translation(), {}, "on the approach")) return b;
+  first(c.p_end.translation(), rides_on_T, "along the action");
+  return b;
+}
+
+// The least blocked of `candidates` (none clear), for a refused task's message: the one whose
+// hand keeps the largest distance to what it meets (BlockOf), as "<prefix><name> <where>,
+// 12.3 mm into brick03 (5 mm needed)"; *distance_m (optional) gets that distance (unchanged
+// when every candidate is clear or there is none).
+std::string LeastBlocked(const Scene& scene, int target,
+                         const std::vector<ActingCandidate>& candidates, double margin_m,
+                         const std::vector<int>& rides_on_T, const std::string& prefix,
+                         double* distance_m) {
+  HandBlock best;
+  const ActingCandidate* at = nullptr;
+  for (const ActingCandidate& c : candidates) {
+    const HandBlock b = BlockOf(scene, target, c, margin_m, rides_on_T);
+    if (b.obstacle < 0) continue;
+    if (!at || b.distance_m > best.distance_m) {
+      best = b;
+      at = &c;
+    }
+  }
+  if (!at) return "";
+  if (distance_m) *distance_m = best.distance_m;
+  char mm[64];
+  std::snprintf(mm, sizeof(mm), "%.1f mm %s ", std::abs(best.distance_m) * 1000,
+                best.distance_m < 0 ? "into" : "from");
+  char need[32];
+  std::snprintf(need, sizeof(need), " (%.0f mm needed)", margin_m * 1000);
+  return prefix + at->name + " " + best.where + ", " + mm + scene.objects[best.obstacle].id + need;
+}
+
 // A candidate from its target pose: lift -> prepose above (top grasp) or out along the palm
 // normal (side grasp), raised along raise_W (unit, upward) until it is lift_height_m higher;
 // push -> behind along d, pushed along d.
@@ -205,16 +268,19 @@ std::vector<ActingCandidate> LiftOverhangCandidates(const Scene& scene, int targ
 
 // The hand styles of a push, each a palm orientation about the push direction d: the palm
 // flat against T's rear face (normal d) with the fingers across d to either side or hanging
-// down, or the fingertips first (fingers along d) with the palm down or facing either side
-// (the hand rolled about d). Which one an arm reaches depends on where the push goes: a push
-// toward the robot is reached with the fingers down or across toward the acting arm, not
-// with the palm down and the fingers pointing back at the body; a wrist below the palm
-// (fingers up) is never taken, it would sit under the table at push heights.
+// down, the fingertips first (fingers along d) with the palm down or facing either side (the
+// hand rolled about d), or the hand's edge first (fingers down, the palm facing either side:
+// its 3 cm edge against T, 9 cm of hand behind it along d, for a gap behind T too narrow for
+// the palm across and too short for the fingers along). Which one an arm reaches depends on
+// where the push goes: a push toward the robot is reached with the fingers down or across
+// toward the acting arm, not with the palm down and the fingers pointing back at the body; a
+// wrist below the palm (fingers up) is never taken, it would sit under the table at push
+// heights.
 struct PushStyle {
-  enum Kind { kAcross, kDown, kFingertips } kind;
+  enum Kind { kAcross, kDown, kFingertips, kEdge } kind;
   const char* name;
   double angle_rad;  // kAcross: finger yaw about d (Fingers(d, .)); kFingertips: the palm's
-                     // roll about d from palm down
+                     // roll about d from palm down; kEdge: the palm normal's yaw from d
 };
 const PushStyle kPushStyles[] = {
     {PushStyle::kAcross, "push palm", 0.0},
@@ -223,20 +289,39 @@ const PushStyle kPushStyles[] = {
     {PushStyle::kFingertips, "push fingertips", 0.0},
     {PushStyle::kFingertips, "push fingertips roll +90", kPi / 2},
     {PushStyle::kFingertips, "push fingertips roll -90", -kPi / 2},
+    {PushStyle::kEdge, "push edge palm left", kPi / 2},
+    {PushStyle::kEdge, "push edge palm right", -kPi / 2},
 };
 
 // The palm pose of push style `st` whose hand meets T's rear face at p (on the face, at the
-// contact height), and the half height of its hand box (world z).
+// contact height), and the half height of its hand box (world z). The hand box (behind the
+// palm face, HandBoxPose) is centred on the line along d through p across d, its leading face
+// at p; fingertips palm down, it stands a hand thickness higher (see below).
 std::pair<Eigen::Isometry3d, double> PushPalm(const PushStyle& st, const Eigen::Vector3d& d,
                                               const Eigen::Vector3d& p) {
   if (st.kind == PushStyle::kFingertips) {
-    // Palm normal -z_W rolled about d; the fingertips at p, the hand box centred on p's height.
+    // Palm normal -z_W rolled about d; the fingertips at p. Rolled, the hand box is centred on
+    // the line along d through p (its palm face half the thickness from p along the normal).
+    // Palm down, the palm face is half the thickness above p, the box 3 cm above the height
+    // rule's: lower, the hand stands where a counterweight S falling off the pushed T lands
+    // (vp_counterweight: S came to rest on the hand, not on the table).
     const Eigen::Vector3d n = Eigen::AngleAxisd(st.angle_rad, d) * -Eigen::Vector3d::UnitZ();
     Eigen::Isometry3d X = PalmFrame(p, n, d);
-    X.translation() += -kHandThickness_m / 2 * n - kHandHalfLength_m * d;
+    const Eigen::Vector3d n_across(n.x(), n.y(), 0);
+    X.translation() +=
+        kHandThickness_m / 2 * (n_across + std::abs(n.z()) * Eigen::Vector3d::UnitZ()) -
+        kHandHalfLength_m * d;
     const double half_h = std::abs(n.z()) * kHandThickness_m / 2 +
                           std::sqrt(std::max(0.0, 1 - n.z() * n.z())) * kHandHalfWidth_m;
     return {X, half_h};
+  }
+  if (st.kind == PushStyle::kEdge) {
+    // Palm normal horizontal across d, fingers down: the hand's width lies along d, its
+    // leading edge at p; the palm face half the thickness from p along the normal.
+    const Eigen::Vector3d n = Eigen::AngleAxisd(st.angle_rad, Eigen::Vector3d::UnitZ()) * d;
+    Eigen::Isometry3d X = PalmFrame(p, n, -Eigen::Vector3d::UnitZ());
+    X.translation() += kHandThickness_m / 2 * n - kHandHalfWidth_m * d;
+    return {X, kHandHalfLength_m};
   }
   const bool down = st.kind == PushStyle::kDown;
   const Eigen::Vector3d fingers =
@@ -245,7 +330,7 @@ std::pair<Eigen::Isometry3d, double> PushPalm(const PushStyle& st, const Eigen::
   return {PalmFrame(p, d, fingers), half_h};
 }
 
-// Push candidates along d: every PushStyle, at the default height and 1-2 cm higher, at the
+// Push candidates along d: every PushStyle, at the default height and 1-3 cm higher, at the
 // face's centre and a quarter of T's width to either side (styles innermost, so that the
 // first candidates tried cover every orientation).
 std::vector<ActingCandidate> PushCandidates(const Scene& scene, const ManipulationTask& task,
@@ -269,7 +354,7 @@ std::vector<ActingCandidate> PushCandidates(const Scene& scene, const Manipulati
   };
   for (double lateral : {0.0, 0.5, -0.5}) {
     const double w = lateral * Extent(T, lateral >= 0 ? side : Eigen::Vector3d(-side));
-    for (double raise : {0.0, 0.01, 0.02}) {
+    for (double raise : {0.0, 0.01, 0.02, 0.03}) {
       for (int family = 0; family < static_cast<int>(std::size(kPushStyles)); ++family) {
         const PushStyle& st = kPushStyles[family];
         // The height: the hand's lower edge push_floor_m above T's bottom, the palm centre
@@ -1095,6 +1180,20 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
   return std::nullopt;
 }
 
+// For a lift with no grasp clear of the heap: "; least blocked grasp: <LeastBlocked>" over
+// every grasp ActingCandidates tries (centred and overhanging), or empty.
+std::string LiftLeastBlocked(const Scene& scene, int target, const std::vector<int>& rides_on_T,
+                             const ManipulationOptions& options) {
+  const Raise raise = LiftRaise(scene, target, rides_on_T, options);
+  std::vector<ActingCandidate> all = LiftCandidates(scene, target, raise.u_W, raise.name, options);
+  for (ActingCandidate& c : LiftOverhangCandidates(scene, target, raise.u_W, raise.name, options)) {
+    all.push_back(std::move(c));
+  }
+  const std::string least =
+      LeastBlocked(scene, target, all, options.approach_clearance_m, rides_on_T, "", nullptr);
+  return least.empty() ? "" : "; least blocked grasp: " + least;
+}
+
 // The push's feasibility by the geometric rule alone in each of the kPushDirectionCount
 // directions a task list may pick (robot/push_direction.h), for a refused push's message:
 // "; of 16 push directions: T's sweep blocked in A, no push contact clear in B, clear in C".
@@ -1105,6 +1204,9 @@ std::string PushDirectionsTally(const Scene& scene, const ManipulationTask& task
                                 const std::vector<int>& rides_on_T,
                                 const ManipulationOptions& options) {
   int blocked = 0, no_contact = 0, clear = 0;
+  // Over the directions T could go but no contact is clear: the least blocked contact.
+  std::string least;
+  double least_m = -std::numeric_limits<double>::infinity();
   for (const PushDirection& d : PushDirectionsFrom(0)) {
     ManipulationTask t = task;
     t.direction_W = d.d_W;
@@ -1112,13 +1214,22 @@ std::string PushDirectionsTally(const Scene& scene, const ManipulationTask& task
       ++blocked;
     } else if (ActingCandidates(scene, t, options, rides_on_T).empty()) {
       ++no_contact;
+      double m = -std::numeric_limits<double>::infinity();
+      const std::string here =
+          LeastBlocked(scene, task.target, PushCandidates(scene, t, options),
+                       options.approach_clearance_m, rides_on_T, d.name + " ", &m);
+      if (!here.empty() && (least.empty() || m > least_m)) {
+        least = here;
+        least_m = m;
+      }
     } else {
       ++clear;
     }
   }
   return "; of " + std::to_string(kPushDirectionCount) + " push directions: T's sweep blocked in " +
          std::to_string(blocked) + ", no push contact clear in " + std::to_string(no_contact) +
-         ", clear in " + std::to_string(clear);
+         ", clear in " + std::to_string(clear) +
+         (least.empty() ? std::string() : "; least blocked contact: " + least);
 }
 
 }  // namespace
@@ -1174,7 +1285,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
              scene.objects[task.target].id + " clear of the heap" +
              (task.action == ActionType::kPush
                   ? PushDirectionsTally(scene, task, rides_on_T, options)
-                  : std::string()),
+                  : LiftLeastBlocked(scene, task.target, rides_on_T, options)),
          &out);
     return done();
   }

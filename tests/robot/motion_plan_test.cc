@@ -121,6 +121,49 @@ TEST(ActingCandidates, TheHandsPushStrokeIsClear) {
   EXPECT_TRUE(across);
 }
 
+// Every push style's hand box meets T's rear face: its leading face push_clearance_m short of
+// the face, centred across d on the candidate's lateral offset (the line it pushes along), its
+// lower edge push_floor_m above T's bottom (and the candidate's raise; fingertips palm down, a
+// hand thickness more). Before, the rolled fingertip styles' box sat a hand thickness (3 cm)
+// beside that line, so such a push struck T off its centre and turned it. The edge styles
+// (fingers down, palm sideways) lead with the hand's 3 cm edge and need 9 cm behind T.
+TEST(ActingCandidates, PushHandBoxesMeetTheRearFaceOnTheirLine) {
+  const Scene s = TableAndCube();
+  const ManipulationOptions options;
+  const Object& T = s.objects[1];
+  for (const Eigen::Vector3d& d :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(-0.6, 0.8, 0)}) {
+    const ManipulationTask push = Task(s, ActionType::kPush, "T", "table", d);
+    const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
+    const auto c = ActingCandidates(s, push, options);
+    int edge = 0;
+    for (const ActingCandidate& a : c) {
+      SCOPED_TRACE(a.name);
+      edge += a.name.rfind("push edge palm ", 0) == 0;
+      const Eigen::Isometry3d X_WH = manipulation::HandBoxPose(a.p_T);
+      const Eigen::Vector3d half(0.07, 0.045, 0.015);
+      auto reach = [&](const Eigen::Vector3d& u) {
+        return std::abs(X_WH.linear().col(0).dot(u)) * half.x() +
+               std::abs(X_WH.linear().col(1).dot(u)) * half.y() +
+               std::abs(X_WH.linear().col(2).dot(u)) * half.z();
+      };
+      const Eigen::Vector3d c_W = X_WH.translation() - T.position_WB;
+      EXPECT_NEAR(c_W.dot(d) + reach(d), -manipulation::Extent(T, -d) - options.push_clearance_m,
+                  1e-9);
+      const double lateral = std::stod(a.name.substr(a.name.rfind(' ') + 1));
+      EXPECT_NEAR(c_W.dot(side), lateral, 0.005 + 1e-9);
+      // A 6 cm cube: the floor rule sets the height (then raised by the candidate's h+).
+      const double raise = std::stod(a.name.substr(a.name.find(" h+") + 3, 4));
+      // Fingertips palm down, the hand box stands a hand thickness higher (its palm face half
+      // that above the contact height).
+      const double up = a.name.rfind("push fingertips h+", 0) == 0 ? 0.03 : 0.0;
+      EXPECT_NEAR(X_WH.translation().z() - reach(Eigen::Vector3d::UnitZ()),
+                  options.push_floor_m + raise + up, 1e-9);
+    }
+    EXPECT_GE(edge, 8) << "two edge styles at four heights";
+  }
+}
+
 // A small T between a tall wall 1 cm beyond it (+x) and a low one 1 cm before it: no grasp
 // centred on T is clear (the hand, 9 cm across, reaches the tall wall at every yaw; side
 // grasps meet one wall or the other), so the fingers rest on T's top (its centre 2 cm inside
@@ -334,6 +377,11 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
       kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_FALSE(none.plan);
   EXPECT_EQ(none.failure, PlanFailure::kNoClearPose) << none.why;
+  // The message names the least blocked grasp: where its hand meets which wall, how closely.
+  EXPECT_NE(none.why.find("; least blocked grasp: "), std::string::npos) << none.why;
+  // The hand 9 cm across T's 6 cm between walls 1 cm off each side: 5 mm into one of them.
+  EXPECT_NE(none.why.find("top yaw 1.57 at the pose, 5.0 mm into w"), std::string::npos)
+      << none.why;
   // Pushed, T would hit a wall whichever way it goes: the message says so for all 16
   // directions a task list may pick (no robot pushes it clean).
   const PlanStageResult walled = PlanManipulation(
@@ -344,13 +392,14 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
             std::string::npos)
       << walled.why;
   // One wall taken away: T could go along -x, but the hand finds no room behind it (1 cm to
-  // w1): geometry of this hand, not of T's way.
+  // w1): geometry of this hand, not of T's way. The palm, 3 cm thick, would sit 2.5 cm in w1.
   boxed.objects.erase(boxed.objects.begin() + boxed.IndexOf("w2"));
   model.SetObstacles(boxed);
   const PlanStageResult one_way = PlanManipulation(
       kin_, model, boxed, Task(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
   EXPECT_NE(one_way.why.find("; of 16 push directions: T's sweep blocked in 15, no push contact "
-                             "clear in 1, clear in 0"),
+                             "clear in 1, clear in 0; least blocked contact: -x push palm h+0.00 "
+                             "lateral 0.00 at the pose, 25.0 mm into w1 (5 mm needed)"),
             std::string::npos)
       << one_way.why;
 }
@@ -388,7 +437,7 @@ TEST_F(PlanStage, AFreeCubeIsPushedInEveryDirection) {
 // first direction whose acting path is clear and that an arm reaches. A cube at the table's
 // far edge pushed toward the robot (-x, the seeded axis here) needs the hand behind it, out
 // of reach; the choice goes on to a direction an arm reaches, and that push plans. Out of
-// every arm's reach, the first clear direction is kept (the seeded axis: all are clear).
+// every arm's reach, the first clear direction is kept.
 TEST_F(PlanStage, APushGoesTheWayAnArmReaches) {
   RobotCollisionModel model(kin_);
   Scene edge = TableAndCube();
@@ -407,15 +456,29 @@ TEST_F(PlanStage, APushGoesTheWayAnArmReaches) {
   ASSERT_TRUE(r.plan) << c.direction.name << ": " << PlanFailureName(r.failure) << ": " << r.why;
   ExpectCollisionFree(model, edge, task, *r.plan);
 
+  // Far beyond the table between two walls 3 cm off its sides: T's way is clear only within
+  // about 36 degrees of +-x, and no arm reaches any of those pushes.
   Scene far = TableAndCube();
   far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
+  far.objects.push_back(
+      Box("wl", Eigen::Vector3d(0.3, 0.02, 0.1), Eigen::Vector3d(1.2, 0.07, 0.05)));
+  far.objects.push_back(
+      Box("wr", Eigen::Vector3d(0.3, 0.02, 0.1), Eigen::Vector3d(1.2, -0.07, 0.05)));
   model.SetObstacles(far);
-  const PushDirectionChoice none =
-      ChoosePushDirection(kin_, model, far, Task(far, ActionType::kPush, "T", "table"), 2, {}, {});
+  ManipulationTask away = Task(far, ActionType::kPush, "T", "table");
+  int clear = 0;
+  for (const PushDirection& d : PushDirectionsFrom(2)) {
+    away.direction_W = d.d_W;
+    clear += ActingPathClear(far, away);
+  }
+  EXPECT_GE(clear, 2);
+  EXPECT_LE(clear, 8);
+  const PushDirectionChoice none = ChoosePushDirection(kin_, model, far, away, 2, {}, {});
   EXPECT_TRUE(none.clear);
   EXPECT_FALSE(none.reached);
-  EXPECT_EQ(none.direction.name, "+y");
-  EXPECT_EQ(none.reach_checked, 16);
+  EXPECT_EQ(none.reach, "");
+  EXPECT_EQ(none.direction.name, "+x") << "+y and -y are blocked: the first clear direction";
+  EXPECT_EQ(none.reach_checked, clear);
   EXPECT_GE(none.choice_s, 0);
 }
 
