@@ -50,8 +50,9 @@ struct ActingCandidate {
 // object that does not ride on T (`rides_on_T`), at the first tilt (30 or 45 degrees from
 // vertical, toward one of eight azimuths) whose way is clear, T rising lift_height_m either
 // way (the candidate's name then says ", raised 30 deg toward az45"). Pushes: the palm
-// against T's rear face at several heights and lateral offsets, palm flat with the fingers
-// across either way or down, or fingertips first with the palm down or facing either side.
+// against T's rear face at four heights and three lateral offsets, palm flat with the fingers
+// across either way or down, fingertips first with the palm down or facing either side, or the
+// hand's edge first (fingers down, the palm facing either side).
 std::vector<ActingCandidate> ActingCandidates(const Scene& scene, const ManipulationTask& task,
                                               const ManipulationOptions& options,
                                               const std::vector<int>& rides_on_T = {});
