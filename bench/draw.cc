@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include "core/escape.h"
@@ -267,7 +269,11 @@ double DetectionAuc(const std::vector<std::pair<double, bool>>& peak_fell) {
       ++pairs;
     }
   }
-  return pairs ? wins / static_cast<double>(pairs) : 0.0;
+  return pairs ? wins / static_cast<double>(pairs) : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string AucText(double auc, int decimals) {
+  return std::isnan(auc) ? "undefined" : fmt::format("{:.{}f}", auc, decimals);
 }
 
 std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fell,

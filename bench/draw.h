@@ -60,8 +60,10 @@ RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double thr
 // The ROC of (peak filtered force in N, true fall) pairs, from the highest threshold down.
 std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& peak_fell);
 // The area under the ROC: the chance that a run where S fell scores above one where it did
-// not (ties count half; Mann-Whitney). 0 without runs of both kinds.
+// not (ties count half; Mann-Whitney). NaN (undefined) without runs of both kinds.
 double DetectionAuc(const std::vector<std::pair<double, bool>>& peak_fell);
+// An AUC as text: two decimals, or "undefined" for DetectionAuc's NaN.
+std::string AucText(double auc, int decimals = 2);
 // The ROC as standalone SVG, with the point of the threshold in use (threshold_N) marked and
 // labelled `threshold_label` (default "F_max = <threshold_N> N").
 std::string DetectionRocSvg(const std::vector<std::pair<double, bool>>& peak_fell,

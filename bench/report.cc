@@ -146,7 +146,7 @@ std::string RocHtml(const std::vector<DetectionSample>& detection, double thresh
          "weight, torque over S's weight times the 4.5 cm grip radius) and its force change along "
          "the load the scene expects the hand to take up if T was the support (over that load, "
          "at least a tenth of S's weight); AUC " +
-         fmt::format("{:.3f}", DetectionAuc(samples)) +
+         AucText(DetectionAuc(samples), 3) +
          "; the red dot is the threshold in use.</p>\n<div class=\"row\">" +
          DetectionRocSvg(samples, threshold, 260, fmt::format("threshold {:.2f}", threshold)) +
          "</div>\n";

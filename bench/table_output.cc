@@ -575,26 +575,33 @@ std::string RobustSection(const InputTable& table) {
   return out + "\n";
 }
 
-// One line under the tables: support detection over the executed Algorithm 1 runs of the
-// scored inputs (what DetectionJson writes, without the ROC); empty without runs.
+// Lines under the tables: support detection over the executed Algorithm 1 runs of the scored
+// inputs, one line per input (true shapes, perceived shapes), as DetectionJson's "by_input"
+// holds them (without the ROC); empty without runs.
 std::string DetectionLine(const TableResult& result) {
-  if (result.detection.empty()) return "";
-  int supports = 0, found = 0, false_detections = 0;
-  std::vector<std::pair<double, bool>> samples;
-  for (const DetectionSample& d : result.detection) {
-    samples.emplace_back(d.detection_fraction, d.fell);
-    const bool detected = d.detection_fraction > result.load_fraction_threshold;
-    supports += d.fell;
-    found += d.fell && detected;
-    false_detections += !d.fell && detected;
+  std::string out;
+  for (const bool perceived : {false, true}) {
+    int supports = 0, found = 0, false_detections = 0;
+    std::vector<std::pair<double, bool>> samples;
+    for (const DetectionSample& d : result.detection) {
+      if (d.perceived != perceived) continue;
+      samples.emplace_back(d.detection_fraction, d.fell);
+      const bool detected = d.detection_fraction > result.load_fraction_threshold;
+      supports += d.fell;
+      found += d.fell && detected;
+      false_detections += !d.fell && detected;
+    }
+    if (samples.empty()) continue;
+    const int others = static_cast<int>(samples.size()) - supports;
+    out += fmt::format(
+        "Support detection over the {} executed Algorithm 1 runs on {} shapes (the securing "
+        "wrist's signal, robot/README.md \"The detection signal\"; the support existed in {}): "
+        "AUC {}; at the threshold {:g}, {} of {} supports found and {} of {} false "
+        "detections.\n\n",
+        samples.size(), perceived ? "perceived" : "true", supports, AucText(DetectionAuc(samples)),
+        result.load_fraction_threshold, found, supports, false_detections, others);
   }
-  const int others = static_cast<int>(samples.size()) - supports;
-  return fmt::format(
-      "Support detection over the {} executed Algorithm 1 runs (the securing wrist's signal, "
-      "robot/README.md \"The detection signal\"; the support existed in {}): AUC {:.2f}; at the "
-      "threshold {:g}, {} of {} supports found and {} of {} false detections.\n\n",
-      samples.size(), supports, DetectionAuc(samples), result.load_fraction_threshold, found,
-      supports, false_detections, others);
+  return out;
 }
 
 }  // namespace
@@ -681,35 +688,58 @@ std::string TableCsv(const TableResult& result) {
 
 namespace {
 
-// Support detection over the executed Algorithm 1 runs the robot executor recorded
-// (TableResult::detection): runs, supports that existed, AUC, the rates at the threshold in
-// use and the ROC; null without runs.
-nlohmann::json DetectionJson(const TableResult& result) {
-  std::vector<std::pair<double, bool>> samples;
+// The (signal, support existed) pairs of the runs `keep` accepts.
+template <typename Keep>
+std::vector<std::pair<double, bool>> DetectionPairs(const TableResult& result, Keep keep) {
+  std::vector<std::pair<double, bool>> out;
   for (const DetectionSample& d : result.detection) {
-    samples.emplace_back(d.detection_fraction, d.fell);
+    if (keep(d)) out.emplace_back(d.detection_fraction, d.fell);
   }
-  if (samples.empty()) return nullptr;
-  const double threshold = result.load_fraction_threshold;
+  return out;
+}
+
+// Runs, supports that existed, AUC (null when undefined) and the rates at `threshold`.
+nlohmann::json DetectionRates(const std::vector<std::pair<double, bool>>& samples,
+                              double threshold) {
   int positives = 0;
   for (const auto& sample : samples) positives += sample.second;
   const RocPoint at = RocAt(samples, threshold);
+  return {{"runs", samples.size()},
+          {"support_existed", positives},
+          {"auc", DetectionAuc(samples)},
+          {"true_positive_rate", at.true_positive_rate},
+          {"false_positive_rate", at.false_positive_rate}};
+}
+
+// Support detection over the executed Algorithm 1 runs the robot executor recorded
+// (TableResult::detection), both inputs pooled: runs, supports that existed, AUC, the rates at
+// the threshold in use and the ROC; "by_input" the same without the ROC per input ("oracle",
+// "perceived"); null without runs.
+nlohmann::json DetectionJson(const TableResult& result) {
+  const auto samples = DetectionPairs(result, [](const DetectionSample&) { return true; });
+  if (samples.empty()) return nullptr;
+  const double threshold = result.load_fraction_threshold;
+  nlohmann::json by_input = nlohmann::json::object();
+  for (const bool perceived : {false, true}) {
+    const auto part = DetectionPairs(
+        result, [perceived](const DetectionSample& d) { return d.perceived == perceived; });
+    if (!part.empty())
+      by_input[perceived ? "perceived" : "oracle"] = DetectionRates(part, threshold);
+  }
   nlohmann::json roc = nlohmann::json::array();
   for (const RocPoint& p : DetectionRoc(samples)) {
     roc.push_back({{"threshold", p.threshold_N},
                    {"false_positive_rate", p.false_positive_rate},
                    {"true_positive_rate", p.true_positive_rate}});
   }
-  return {{"signal",
-           "max(wrench change at the end: force / S weight, torque / (S weight x 0.045 m); "
-           "change along the expected load / max(expected load, 0.1 S weight))"},
-          {"runs", samples.size()},
-          {"support_existed", positives},
-          {"auc", DetectionAuc(samples)},
-          {"threshold", threshold},
-          {"true_positive_rate", at.true_positive_rate},
-          {"false_positive_rate", at.false_positive_rate},
-          {"roc", roc}};
+  nlohmann::json j = DetectionRates(samples, threshold);
+  j["signal"] =
+      "max(wrench change at the end: force / S weight, torque / (S weight x 0.045 m); "
+      "change along the expected load / max(expected load, 0.1 S weight))";
+  j["by_input"] = by_input;
+  j["threshold"] = threshold;
+  j["roc"] = roc;
+  return j;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace supportbench {
 namespace {
 
@@ -71,7 +73,9 @@ TEST(DetectionRoc, AucCountsPairsRankedRight) {
   EXPECT_DOUBLE_EQ(DetectionAuc({{0.1, false}, {0.5, false}, {1.0, true}, {2.0, true}}), 1.0);
   EXPECT_DOUBLE_EQ(DetectionAuc({{0.1, true}, {0.5, false}, {1.0, true}}), 0.5);
   EXPECT_DOUBLE_EQ(DetectionAuc({{0.5, true}, {0.5, false}}), 0.5);
-  EXPECT_DOUBLE_EQ(DetectionAuc({{0.5, true}, {0.7, true}}), 0.0);
+  EXPECT_TRUE(std::isnan(DetectionAuc({{0.5, true}, {0.7, true}})));
+  EXPECT_EQ(AucText(DetectionAuc({{0.5, true}, {0.7, true}})), "undefined");
+  EXPECT_EQ(AucText(0.7777, 3), "0.778");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace supportbench {
@@ -108,12 +109,49 @@ TEST(TableOutput, MarkdownEndsWithTheDetectionLine) {
   }
   const std::string md = TableMarkdown(r);
   // AUC: of the 9 (support, non-support) pairs, 0.9 beats all 3, 0.42 and 0.1 beat 2 each.
-  EXPECT_NE(md.find("Support detection over the 6 executed Algorithm 1 runs"), std::string::npos)
+  EXPECT_NE(md.find("Support detection over the 6 executed Algorithm 1 runs on true shapes"),
+            std::string::npos)
       << md;
+  EXPECT_EQ(md.find("perceived shapes"), std::string::npos) << md;
   EXPECT_NE(md.find("the support existed in 3): AUC 0.78; at the threshold 0.42, 1 of 3 "
                     "supports found and 1 of 3 false detections."),
             std::string::npos)
       << md;
+}
+
+// Each input gets its own detection line and "by_input" entry; an input whose runs all
+// lacked (or all had) the support has no AUC: "undefined" in the text, null in the JSON.
+TEST(TableOutput, DetectionIsReportedPerInputAndAnAucWithoutBothKindsIsUndefined) {
+  TableResult r = TwoScenes();
+  r.load_fraction_threshold = 0.42;
+  for (const auto& [fraction, fell, perceived] : std::vector<std::tuple<double, bool, bool>>{
+           {0.9, true, false}, {0.1, false, false}, {0.3, false, true}, {0.6, false, true}}) {
+    DetectionSample d;
+    d.detection_fraction = fraction;
+    d.fell = fell;
+    d.perceived = perceived;
+    r.detection.push_back(d);
+  }
+  const std::string md = TableMarkdown(r);
+  EXPECT_NE(md.find("over the 2 executed Algorithm 1 runs on true shapes (the securing wrist's "
+                    "signal, robot/README.md \"The detection signal\"; the support existed in "
+                    "1): AUC 1.00; at the threshold 0.42, 1 of 1 supports found and 0 of 1"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("over the 2 executed Algorithm 1 runs on perceived shapes (the securing "
+                    "wrist's signal, robot/README.md \"The detection signal\"; the support "
+                    "existed in 0): AUC undefined; at the threshold 0.42, 0 of 0 supports found "
+                    "and 1 of 2 false detections."),
+            std::string::npos)
+      << md;
+  const nlohmann::json j = nlohmann::json::parse(TableJson(r));
+  EXPECT_EQ(j["detection"]["runs"], 4);
+  EXPECT_DOUBLE_EQ(j["detection"]["auc"].get<double>(), 1.0);
+  EXPECT_EQ(j["detection"]["by_input"]["oracle"]["runs"], 2);
+  EXPECT_DOUBLE_EQ(j["detection"]["by_input"]["oracle"]["auc"].get<double>(), 1.0);
+  EXPECT_TRUE(j["detection"]["by_input"]["perceived"]["auc"].is_null());
+  EXPECT_DOUBLE_EQ(j["detection"]["by_input"]["perceived"]["false_positive_rate"].get<double>(),
+                   0.5);
 }
 
 TEST(TableOutput, CsvHasOneRowPerSceneAndStrategyAndQuotesCommas) {
