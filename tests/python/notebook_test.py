@@ -22,7 +22,9 @@ def test_quickstart_runs_without_errors(tmp_path):
     out, plot = tmp_path / "executed.ipynb", tmp_path / "pr.png"
     # The kernel draws with its inline backend (no display needed; MPLBACKEND would override it).
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
-    env.update(SUPPORTBENCH_QUICKSTART_PLOT=str(plot),
+    # The heaps go under pytest's tmp_path (pruned by pytest), not a new /tmp folder per run.
+    work = tmp_path / "work"
+    env.update(SUPPORTBENCH_QUICKSTART_PLOT=str(plot), SUPPORTBENCH_QUICKSTART_OUT=str(work),
                PYDEVD_DISABLE_FILE_VALIDATION="1")
     r = subprocess.run(
         [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
@@ -38,6 +40,7 @@ def test_quickstart_runs_without_errors(tmp_path):
     images = [o for c in cells for o in c.outputs if "image/png" in o.get("data", {})]
     assert len(images) == 3  # depth and labels, the graph, precision/recall
     assert plot.stat().st_size > 10_000
+    assert len(list((work / "heaps" / "scenes").iterdir())) == 5
     # The robot task ran: its report says the lift was checked and executed.
     robot = "".join(o.get("data", {}).get("text/plain", "") for o in cells[-2].outputs)
     assert "'action': 'lift'" in robot and "'executed'" in robot
