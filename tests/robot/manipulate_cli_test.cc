@@ -109,7 +109,8 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
       {"--action lift --target B --mode safe --secure table", "--secure 'table'"},
       {"--action lift --target B --mode safe --secure B", "--secure 'B'"},
       // The planner's time budget must be > 0 (issue 25).
-      {"--action lift --target B --planner-time-budget 0", "--planner-time-budget '0'"},
+      {"--action lift --target B --planner-time-budget 0",
+       "--planner-time-budget '0': must be finite and > 0 (seconds)"},
       {"--action lift --target B --planner-time-budget -1", "--planner-time-budget '-1'"},
       // The securing grasp's force limit and the detection threshold must be finite and > 0
       // (issue 26).

@@ -134,9 +134,10 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
   try {
     f.options.planner.time_budget_s = args.planner_time_budget_s;
     f.options.planner.Validate();
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument&) {
     throw UsageError("--planner-time-budget " +
-                     QuotedValue(NumberText(args.planner_time_budget_s)) + ": " + e.what());
+                     QuotedValue(NumberText(args.planner_time_budget_s)) +
+                     ": must be finite and > 0 (seconds)");
   }
   return f;
 }
