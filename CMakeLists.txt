@@ -130,7 +130,8 @@ function(supportbench_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SUPPORTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    SUPPORTBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    SUPPORTBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    SUPPORTBENCH_BUNDLED_SCENES_DIR="${SUPPORTBENCH_BUNDLED_SCENES_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}"
     ENVIRONMENT "TEST_TMPDIR=${SUPPORTBENCH_TEST_TMPDIR}/")
 endfunction()

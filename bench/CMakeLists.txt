@@ -28,5 +28,7 @@ if(SUPPORTBENCH_BUILD_BENCH)
     add_executable(bench_${name} ${src})
     target_link_libraries(bench_${name} PRIVATE supportbench_bench_views benchmark::benchmark
       nlohmann_json::nlohmann_json)
+    target_compile_definitions(bench_${name} PRIVATE
+      SUPPORTBENCH_BUNDLED_SCENES_DIR="${SUPPORTBENCH_BUNDLED_SCENES_DIR}")
   endforeach()
 endif()

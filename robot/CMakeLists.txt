@@ -21,8 +21,9 @@ supportbench_include_root(supportbench_robot PUBLIC core scenes sim robot)
 target_include_directories(supportbench_robot PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_include_directories(supportbench_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
   ${OMPL_INCLUDE_DIR})
-target_compile_definitions(supportbench_robot PRIVATE
-  SUPPORTBENCH_ROBOT_DIR="${SUPPORTBENCH_ROBOT_DIR}")
+# Only the one source that reads it carries the absolute path (ccache hits in other clones).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/robot_description.cc PROPERTIES
+  COMPILE_DEFINITIONS "SUPPORTBENCH_ROBOT_DIR=\"${SUPPORTBENCH_ROBOT_DIR}\"")
 target_link_libraries(supportbench_robot
   PUBLIC supportbench_sim supportbench_core PkgConfig::BULLET Eigen3::Eigen ${urdfdom_LIBRARIES}
   PRIVATE ${orocos_kdl_LIBRARIES} ${OMPL_LIBRARIES} fcl)

@@ -7,5 +7,8 @@ supportbench_include_root(supportbench_scenes PUBLIC core scenes)
 find_package(PNG REQUIRED)
 target_link_libraries(supportbench_scenes PUBLIC supportbench_core
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
-target_compile_definitions(supportbench_scenes PUBLIC
-  SUPPORTBENCH_BUNDLED_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bundled")
+# The bundled scenes' folder, for the targets that read them by path (tests, benchmarks): they
+# define SUPPORTBENCH_BUNDLED_SCENES_DIR to this themselves. Not a PUBLIC definition: an
+# absolute path on every dependent object's command line makes ccache miss in another clone.
+set(SUPPORTBENCH_BUNDLED_SCENES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/bundled" CACHE INTERNAL
+  "The bundled scenes' folder")
