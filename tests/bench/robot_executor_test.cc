@@ -107,7 +107,7 @@ TEST_F(RobotExecutorTest, CounterweightLiftFallsOneHandedAndIsCaughtByAlgorithm1
   EXPECT_EQ(naive.at("objects_fallen"), 1);
   EXPECT_EQ(naive.at("falls_caught"), 0);
   const nlohmann::json& safe = runs.at("runs").at("lift:B:A|safe:A");
-  // The securing hand holds A (issue 26): A stays put, nothing falls, and the detection
+  // The securing hand holds A: A stays put, nothing falls, and the detection
   // signal (the wrist's wrench change, or its change along the load the scene expects)
   // detects the support.
   EXPECT_EQ(safe.at("outcome"), "clean") << safe.dump(1);

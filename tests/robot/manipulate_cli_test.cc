@@ -66,7 +66,7 @@ TEST_F(ManipulateCli, DirectionNameIsTheKeysDirection) {
   EXPECT_EQ(d[2].get<double>(), 0.0);
 }
 
-// A robot description without collision shapes is bad input (issue 25): exit 2 naming the file.
+// A robot description without collision shapes is bad input: exit 2 naming the file.
 TEST_F(ManipulateCli, RobotWithoutCollisionShapesExitsTwoNamingTheFile) {
   std::string urdf = testing::Slurp(DefaultRobotUrdfPath());
   for (size_t a; (a = urdf.find("<collision>")) != std::string::npos;) {
@@ -108,12 +108,11 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
       {"--action lift --target B --mode safe --secure Nope", "--secure 'Nope'"},
       {"--action lift --target B --mode safe --secure table", "--secure 'table'"},
       {"--action lift --target B --mode safe --secure B", "--secure 'B'"},
-      // The planner's time budget must be > 0 (issue 25).
+      // The planner's time budget must be > 0.
       {"--action lift --target B --planner-time-budget 0",
        "--planner-time-budget '0': must be finite and > 0 (seconds)"},
       {"--action lift --target B --planner-time-budget -1", "--planner-time-budget '-1'"},
-      // The securing grasp's force limit and the detection threshold must be finite and > 0
-      // (issue 26).
+      // The securing grasp's force limit and the detection threshold must be finite and > 0.
       {"--action lift --target B --grasp-force-limit 0", "--grasp-force-limit '0'"},
       {"--action lift --target B --grasp-force-limit -3", "--grasp-force-limit '-3'"},
       {"--action lift --target B --grasp-force-limit inf", "--grasp-force-limit 'inf'"},

@@ -1,4 +1,4 @@
-// Hostile inputs at the command line (issue 14, item 5): values far outside sane bounds,
+// Hostile inputs at the command line: values far outside sane bounds,
 // floods of text, unusable output paths, a symlink loop and a scene of thousands of objects.
 // Each must end with exit 2 and a message naming file, object, field and value, never a
 // crash, a hang or a partial file.
@@ -28,8 +28,8 @@ std::string TempFolder(const std::string& name) {
   return testing::FreshFolder("supportbench_hostile_", name);
 }
 
-// The seven scenes that crashed extract and groundtruth with SIGSEGV (issue 14): finite
-// numbers far outside the bounds. Exit 2, naming file, object "A", field and value.
+// Seven scenes of finite numbers far outside the bounds (each once crashed extract or
+// groundtruth). Exit 2, naming file, object "A", field and value.
 TEST(HostileCli, ScenesThatCrashedAreRejectedWithTheField) {
   const struct {
     const char* file;
