@@ -241,7 +241,7 @@ std::vector<RobotColumn> OutcomeColumns() {
        kRobotMachines | kRobotMarkdownOutcomes,
        {}},
       {"falls_caught",
-       "Caught",
+       "Caught in the hand",
        Field<&RobotScore::falls_caught>,
        nullptr,
        kRobotMachines | kRobotMarkdownOutcomes,

@@ -107,7 +107,8 @@ std::string ForceTraceSvg(const std::vector<ForceTraceSample>& trace, double F_m
       << "\" stroke=\"#d62728\" stroke-dasharray=\"6,4\"/><text x=\"" << right - 4 << "\" y=\""
       << Fixed(Y(F_max_units) - 5, 1)
       << "\" text-anchor=\"end\" fill=\"#d62728\">F_max = " << Num(F_max_units) << " ("
-      << Fixed(F_max_units * scale_N_per_unit, 2) << " N)</text>\n";
+      << Fixed(F_max_units * scale_N_per_unit, 2)
+      << " N): the paper's threshold, shown; the detection signal decides</text>\n";
   if (action_start_s >= t0 && action_start_s <= t1) {
     svg << "<line x1=\"" << Fixed(X(action_start_s), 1) << "\" y1=\"" << top << "\" x2=\""
         << Fixed(X(action_start_s), 1) << "\" y2=\"" << bottom

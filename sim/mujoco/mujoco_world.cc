@@ -45,7 +45,7 @@ std::string Quat(const Eigen::Quaterniond& q) {
 // edge (bundled fig3b, the board once its counterweight is removed), which threw both into the
 // air; the general convex collider (MPR, with multiccd) has no such case on the bundled scenes.
 std::string GeomShape(const Shape& shape, int index) {
-  if (const auto* box = std::get_if<Box>(&shape)) {
+  if (std::holds_alternative<Box>(shape)) {
     return "type=\"mesh\" mesh=\"m" + std::to_string(index) + "\"";
   }
   if (const auto* cyl = std::get_if<Cylinder>(&shape)) {

@@ -59,7 +59,9 @@ TEST(ParallelFor, StopsAfterTheSmallestFalse) {
       EXPECT_LE(runs[i].load(), 1) << i;
       started_above += runs[i].load();
     }
-    if (threads == 1) EXPECT_EQ(started_above, 0);
+    if (threads == 1) {
+      EXPECT_EQ(started_above, 0);
+    }
   }
 }
 

@@ -144,7 +144,10 @@ TEST(ForceTraceSvg, ThresholdAndZeroLinesSitAtTheirValues) {
   EXPECT_NEAR(HorizontalLineY(svg, "stroke=\"#d62728\" stroke-dasharray=\"6,4\""),
               points[10].second, 0.051);
   EXPECT_NEAR(HorizontalLineY(svg, "stroke=\"#bbbbbb\""), points[0].second, 0.051);
-  EXPECT_NE(svg.find(">F_max = 0.2 (2.94 N)</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(">F_max = 0.2 (2.94 N): the paper's threshold, shown; the detection signal "
+                     "decides</text>"),
+            std::string::npos)
+      << svg;
   EXPECT_NE(svg.find("filtered force (units of 14.715 N)"), std::string::npos);
   EXPECT_NE(svg.find(">time (s)</text>"), std::string::npos);
   // Time ticks cover the trace, at a round step.
@@ -193,7 +196,9 @@ TEST(ForceTraceSvg, EmptyTraceIsAWholePlot) {
   const std::string svg = ForceTraceSvg({}, 0.2, 14.715, 0.5, "empty");
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
   EXPECT_TRUE(PolylinePoints(svg).empty());
-  EXPECT_NE(svg.find(">F_max = 0.2 (2.94 N)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">F_max = 0.2 (2.94 N): the paper's threshold, shown; the detection signal "
+                     "decides</text>"),
+            std::string::npos);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
   EXPECT_EQ(svg.find("inf"), std::string::npos);
 }

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -280,6 +281,25 @@ TEST_F(CliTest, GenerateResume) {
   }
   ASSERT_EQ(Run("generate --count 3 --seed 3 --out " + Path("k") + groups), 0) << err_;
   EXPECT_EQ(Tree(Path("k")), reference);
+}
+
+// A complete scene whose scene.json was damaged afterwards is neither skipped nor
+// overwritten: exit 2 naming the file, and the file stays as it was.
+TEST_F(CliTest, GenerateRefusesACompleteSceneWhoseSceneJsonIsDamaged) {
+  const std::string args = "generate --count 2 --seed 3 --family groups --out " + Path("d");
+  ASSERT_EQ(Run(args), 0) << err_;
+  const std::string scene = Path("d/scenes/000001/scene.json");
+  std::string text;
+  {
+    std::ifstream in(scene);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(scene, std::ios::trunc) << text.substr(0, text.size() / 2);
+  EXPECT_EQ(Run(args), 2);
+  EXPECT_NE(err_.find("000001/scene.json"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("to generate it again"), std::string::npos) << err_;
+  std::ifstream in(scene);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), text.substr(0, text.size() / 2));
 }
 
 // Bad arguments exit 2; a folder made with other arguments is refused.

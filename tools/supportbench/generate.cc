@@ -261,12 +261,26 @@ struct Shard {
   int total = 1;
 };
 
+// A complete scene folder's scene.json must read (this program writes it atomically, so a
+// damaged one is someone else's doing and not overwritten). @throws InputError naming the
+// file, what is wrong and how to regenerate it.
+void CheckCompleteScene(const std::string& dir) {
+  try {
+    ReadSceneFile(dir + "/scene.json");
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) +
+                     " (the scene folder has all its files, so generate would skip it; delete " +
+                     dir + " to generate it again)");
+  }
+}
+
 // This shard's scenes that are not complete yet; `skipped` counts the complete ones.
 std::vector<long long> PendingScenes(const GenerateArgs& args, const Shard& shard,
                                      long long* skipped) {
   std::vector<long long> todo;
   for (long long i = shard.index; i < args.count; i += shard.total) {
     if (SceneComplete(SceneFolderPath(args.out_dir, i))) {
+      CheckCompleteScene(SceneFolderPath(args.out_dir, i));
       ++*skipped;
     } else {
       todo.push_back(i);
