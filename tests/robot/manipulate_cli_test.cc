@@ -232,6 +232,12 @@ TEST_F(ManipulateCli, ReportNamesTheActingCandidateAndTheExtraction) {
   ASSERT_EQ(naive.exit_code, 0) << naive.err;
   const nlohmann::json n = nlohmann::json::parse(naive.out);
   EXPECT_TRUE(n.at("extraction").is_null());
+  // "fallen" lists, in scene order, exactly the objects whose outcome says they fell.
+  std::vector<std::string> fell;
+  for (const char* id : {"table", "T", "U", "S"}) {
+    if (n.at("objects").at(id).at("fell").get<bool>()) fell.push_back(id);
+  }
+  EXPECT_EQ(n.at("fallen").get<std::vector<std::string>>(), fell);
   ASSERT_TRUE(n.at("acting_candidate").is_object()) << n.at("why");
   EXPECT_FALSE(n.at("acting_candidate").at("kind").get<std::string>().empty());
 }

@@ -384,6 +384,16 @@ nlohmann::json ObjectsJson(const Scene& scene, const ManipulationResult& r) {
   return objects;
 }
 
+// The ids of the objects that fell in the run (`objects.ID.fell`), in scene order: whatever
+// fell, into the securing hand or not; the robot table's outcome also weighs the ground truth.
+std::vector<std::string> FallenIds(const Scene& scene, const ManipulationResult& r) {
+  std::vector<std::string> ids;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (r.objects[i].fell) ids.push_back(scene.objects[i].id);
+  }
+  return ids;
+}
+
 }  // namespace
 
 std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
@@ -412,6 +422,7 @@ std::function<int()> ManipulateSetup(CLI::App& sub, const HeavyLayers& layers) {
     AddGraphsAndMotion(flags, r, &j);
     if (!args->out_dir.empty()) j["outputs"] = WriteTraces(args->out_dir, scene, task, flags, r);
     j["objects"] = ObjectsJson(scene, r);
+    j["fallen"] = FallenIds(scene, r);
     std::cout << j.dump(2) << "\n";
     return 0;
   };
