@@ -227,6 +227,11 @@ void CheckNamedParent(const std::string& path, const std::string& flag) {
 }  // namespace
 
 void CheckOutputPath(const std::string& path, const std::string& flag) {
+  // "-" names standard output in many tools; here it would become a file named "-".
+  if (path == "-") {
+    throw OutputError(Named(flag, path) +
+                      ": standard output is not an output file here; give a file path");
+  }
   // symlink_status: a symlink is refused as such, not judged by what it points at.
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(path, ec);

@@ -307,6 +307,9 @@ TEST_F(FileIoTest, AtomicWriteRefusesSpecialFiles) {
   EXPECT_EQ(Entries(dir_), before);
   EXPECT_EQ(ReadTextFile(victim), "keep");
   EXPECT_EQ(fs::read_symlink(link), victim);
+  // "-" is not standard output here: refused rather than written as a file named "-".
+  EXPECT_THROWS_WITH(CheckOutputPath("-", "--json"), OutputError,
+                     "--json -: standard output is not an output file here");
   CheckOutputPath(victim, "--csv");                        // a regular file may be replaced
   CheckOutputPath((dir_ / "new.json").string(), "--csv");  // so may a new path
   // A named path's folder must exist (only what is named is created); unnamed paths (files
