@@ -235,14 +235,19 @@ std::string UnitSquareFrame(const std::string& title, const std::string& x_label
 
 }  // namespace
 
-RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N) {
-  int pos = 0, neg = 0, tp = 0, fp = 0;
+RocCounts CountAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N) {
+  RocCounts c;
   for (const auto& [peak, fell] : peak_fell) {
-    ++(fell ? pos : neg);
-    if (peak > threshold_N) ++(fell ? tp : fp);
+    ++(fell ? c.positives : c.negatives);
+    if (peak > threshold_N) ++(fell ? c.true_positives : c.false_positives);
   }
-  return {threshold_N, neg ? static_cast<double>(fp) / neg : 0.0,
-          pos ? static_cast<double>(tp) / pos : 0.0};
+  return c;
+}
+
+RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N) {
+  const RocCounts c = CountAt(peak_fell, threshold_N);
+  return {threshold_N, c.negatives ? static_cast<double>(c.false_positives) / c.negatives : 0.0,
+          c.positives ? static_cast<double>(c.true_positives) / c.positives : 0.0};
 }
 
 std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& peak_fell) {

@@ -55,7 +55,16 @@ struct RocPoint {
   double false_positive_rate = 0;  // detected among the runs where nothing fell
   double true_positive_rate = 0;   // detected among the runs where the secured object fell
 };
-// The ROC point of one threshold (runs with peak > threshold_N count as detected).
+// The runs of each kind, and those detected, at one threshold (a run with peak > threshold_N
+// counts as detected).
+struct RocCounts {
+  int positives = 0;  // runs where the secured object fell
+  int negatives = 0;
+  int true_positives = 0;
+  int false_positives = 0;
+};
+RocCounts CountAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N);
+// The ROC point of one threshold: CountAt's counts as rates.
 RocPoint RocAt(const std::vector<std::pair<double, bool>>& peak_fell, double threshold_N);
 // The ROC of (peak filtered force in N, true fall) pairs, from the highest threshold down.
 std::vector<RocPoint> DetectionRoc(const std::vector<std::pair<double, bool>>& peak_fell);

@@ -575,31 +575,34 @@ std::string RobustSection(const InputTable& table) {
   return out + "\n";
 }
 
+// The (signal, support existed) pairs of the runs `keep` accepts.
+template <typename Keep>
+std::vector<std::pair<double, bool>> DetectionPairs(const TableResult& result, Keep keep) {
+  std::vector<std::pair<double, bool>> out;
+  for (const DetectionSample& d : result.detection) {
+    if (keep(d)) out.emplace_back(d.detection_fraction, d.fell);
+  }
+  return out;
+}
+
 // Lines under the tables: support detection over the executed Algorithm 1 runs of the scored
 // inputs, one line per input (true shapes, perceived shapes), as DetectionJson's "by_input"
 // holds them (without the ROC); empty without runs.
 std::string DetectionLine(const TableResult& result) {
   std::string out;
   for (const bool perceived : {false, true}) {
-    int supports = 0, found = 0, false_detections = 0;
-    std::vector<std::pair<double, bool>> samples;
-    for (const DetectionSample& d : result.detection) {
-      if (d.perceived != perceived) continue;
-      samples.emplace_back(d.detection_fraction, d.fell);
-      const bool detected = d.detection_fraction > result.load_fraction_threshold;
-      supports += d.fell;
-      found += d.fell && detected;
-      false_detections += !d.fell && detected;
-    }
+    const auto samples = DetectionPairs(
+        result, [perceived](const DetectionSample& d) { return d.perceived == perceived; });
     if (samples.empty()) continue;
-    const int others = static_cast<int>(samples.size()) - supports;
+    const RocCounts c = CountAt(samples, result.load_fraction_threshold);
     out += fmt::format(
         "Support detection over the {} executed Algorithm 1 runs on {} shapes (the securing "
         "wrist's signal, robot/README.md \"The detection signal\"; the support existed in {}): "
         "AUC {}; at the threshold {:g}, {} of {} supports found and {} of {} false "
         "detections.\n\n",
-        samples.size(), perceived ? "perceived" : "true", supports, AucText(DetectionAuc(samples)),
-        result.load_fraction_threshold, found, supports, false_detections, others);
+        samples.size(), perceived ? "perceived" : "true", c.positives,
+        AucText(DetectionAuc(samples)), result.load_fraction_threshold, c.true_positives,
+        c.positives, c.false_positives, c.negatives);
   }
   return out;
 }
@@ -688,24 +691,12 @@ std::string TableCsv(const TableResult& result) {
 
 namespace {
 
-// The (signal, support existed) pairs of the runs `keep` accepts.
-template <typename Keep>
-std::vector<std::pair<double, bool>> DetectionPairs(const TableResult& result, Keep keep) {
-  std::vector<std::pair<double, bool>> out;
-  for (const DetectionSample& d : result.detection) {
-    if (keep(d)) out.emplace_back(d.detection_fraction, d.fell);
-  }
-  return out;
-}
-
 // Runs, supports that existed, AUC (null when undefined) and the rates at `threshold`.
 nlohmann::json DetectionRates(const std::vector<std::pair<double, bool>>& samples,
                               double threshold) {
-  int positives = 0;
-  for (const auto& sample : samples) positives += sample.second;
   const RocPoint at = RocAt(samples, threshold);
   return {{"runs", samples.size()},
-          {"support_existed", positives},
+          {"support_existed", CountAt(samples, threshold).positives},
           {"auc", DetectionAuc(samples)},
           {"true_positive_rate", at.true_positive_rate},
           {"false_positive_rate", at.false_positive_rate}};
