@@ -9,23 +9,15 @@
 #include <string>
 
 #include "core/graph.h"
+#include "tests/core/test_scenes.h"
 
 namespace supportbench {
 namespace {
 
-Object Box3(const std::string& id, const Eigen::Vector3d& size_m, const Eigen::Vector3d& p_W,
-            double mass_kg = 0.2) {
-  Object o;
-  o.id = id;
-  o.shape = Box{size_m};
-  o.position_WB = p_W;
-  o.mass_kg = mass_kg;
-  return o;
-}
-
 Scene WithTable() {
   Scene scene;
-  Object table = Box3("table", Eigen::Vector3d(1.0, 1.0, 0.04), Eigen::Vector3d(0, 0, -0.02), 0);
+  Object table = testing::MakeBoxOfMass("table", Eigen::Vector3d(1.0, 1.0, 0.04),
+                                        Eigen::Vector3d(0, 0, -0.02), 0);
   table.is_static = true;
   scene.objects.push_back(table);
   return scene;
@@ -35,9 +27,12 @@ Scene WithTable() {
 // toward +x and on cube U; lifting T straight up (or tilted) lifts S with it.
 Scene Bridge() {
   Scene scene = WithTable();
-  scene.objects.push_back(Box3("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
-  scene.objects.push_back(Box3("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
-  scene.objects.push_back(Box3("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
   return scene;
 }
 
@@ -92,10 +87,10 @@ TEST(Extraction, ALiftSlidesTOutFromUnderTheHeldS) {
 TEST(Extraction, ATiltedTSlidesAlongItsFaces) {
   Scene scene = WithTable();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(-15 * M_PI / 180, Eigen::Vector3d::UnitY()).matrix();
-  Object T = Box3("T", Eigen::Vector3d(0.20, 0.10, 0.02), {0.05, 0.12, 0.10});
+  Object T = testing::MakeBoxOfMass("T", Eigen::Vector3d(0.20, 0.10, 0.02), {0.05, 0.12, 0.10});
   T.orientation_WB = Eigen::Quaterniond(R);
-  Object S = Box3("S", Eigen::Vector3d(0.10, 0.06, 0.02),
-                  T.position_WB + R * Eigen::Vector3d(0.08, 0, 0.02), 0.1);
+  Object S = testing::MakeBoxOfMass("S", Eigen::Vector3d(0.10, 0.06, 0.02),
+                                    T.position_WB + R * Eigen::Vector3d(0.08, 0, 0.02), 0.1);
   S.orientation_WB = T.orientation_WB;
   scene.objects.push_back(T);
   scene.objects.push_back(S);
@@ -115,12 +110,12 @@ TEST(Extraction, ATiltedTSlidesAlongItsFaces) {
 TEST(Extraction, ABoxedInTHasNone) {
   Scene scene = Bridge();
   // Walls 0.5 mm off T's -x, +y and -y faces.
-  scene.objects.push_back(
-      Box3("wall_x", Eigen::Vector3d(0.01, 0.40, 0.10), {0.05 - 0.08 - 0.0055, 0.12, 0.05}));
-  scene.objects.push_back(
-      Box3("wall_py", Eigen::Vector3d(0.30, 0.01, 0.10), {0.05, 0.12 + 0.06 + 0.0055, 0.05}));
-  scene.objects.push_back(
-      Box3("wall_my", Eigen::Vector3d(0.30, 0.01, 0.10), {0.05, 0.12 - 0.06 - 0.0055, 0.05}));
+  scene.objects.push_back(testing::MakeBoxOfMass("wall_x", Eigen::Vector3d(0.01, 0.40, 0.10),
+                                                 {0.05 - 0.08 - 0.0055, 0.12, 0.05}));
+  scene.objects.push_back(testing::MakeBoxOfMass("wall_py", Eigen::Vector3d(0.30, 0.01, 0.10),
+                                                 {0.05, 0.12 + 0.06 + 0.0055, 0.05}));
+  scene.objects.push_back(testing::MakeBoxOfMass("wall_my", Eigen::Vector3d(0.30, 0.01, 0.10),
+                                                 {0.05, 0.12 - 0.06 - 0.0055, 0.05}));
   const int S = scene.IndexOf("S");
   const ManipulationTask task = Lift(scene, "T", "table", S);
   EXPECT_TRUE(HeldSRefuses(scene, task, S, {}, ManipulationOptions{}));
@@ -132,8 +127,10 @@ TEST(Extraction, ABoxedInTHasNone) {
 // fit between them); with that way walled off, another with no component toward S.
 TEST(Extraction, APushGoesAwayFromTheHeldS) {
   Scene scene = WithTable();
-  scene.objects.push_back(Box3("T", Eigen::Vector3d::Constant(0.06), {-0.1, 0.1, 0.03}));
-  scene.objects.push_back(Box3("S", Eigen::Vector3d::Constant(0.06), {-0.1 + 0.165, 0.1, 0.03}));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("T", Eigen::Vector3d::Constant(0.06), {-0.1, 0.1, 0.03}));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("S", Eigen::Vector3d::Constant(0.06), {-0.1 + 0.165, 0.1, 0.03}));
   const int S = scene.IndexOf("S");
   ManipulationTask task;
   task.action = ActionType::kPush;
@@ -150,8 +147,8 @@ TEST(Extraction, APushGoesAwayFromTheHeldS) {
   EXPECT_NEAR(e->push_W.x(), -1.0, 1e-12);
   EXPECT_EQ(e->name, "pushed toward -x instead of +x (T away from the held S)");
   // A wall 3 cm behind T: the push toward -x would hit it.
-  scene.objects.push_back(
-      Box3("wall", Eigen::Vector3d(0.01, 0.40, 0.10), {-0.1 - 0.03 - 0.035, 0.1, 0.05}));
+  scene.objects.push_back(testing::MakeBoxOfMass("wall", Eigen::Vector3d(0.01, 0.40, 0.10),
+                                                 {-0.1 - 0.03 - 0.035, 0.1, 0.05}));
   const std::optional<Extraction> other = FindExtraction(scene, task, S, {}, options);
   ASSERT_TRUE(other);
   EXPECT_LE(other->push_W.x(), 1e-12);  // nothing toward S

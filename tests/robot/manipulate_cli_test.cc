@@ -13,6 +13,7 @@
 #include "scenes/scene_io.h"
 
 #define SUPPORTBENCH_CLI SUPPORTBENCH_BINARY_DIR "/tools/supportbench"
+#include "tests/core/test_scenes.h"
 #include "tests/tools/cli_test.h"
 
 namespace supportbench {
@@ -176,29 +177,22 @@ TEST_F(ManipulateCli, SecureChoosesTheSecuredObject) {
   EXPECT_TRUE(j.at("safe_strategy").get<bool>());
 }
 
-// A box of size_m at p_W (scene frame), 0.2 kg unless given.
-Object Box3(const std::string& id, const Eigen::Vector3d& size_m, const Eigen::Vector3d& p_W,
-            double mass_kg = 0.2) {
-  Object o;
-  o.id = id;
-  o.shape = Box{size_m};
-  o.position_WB = p_W;
-  o.mass_kg = mass_kg;
-  return o;
-}
-
 // The report names the acting candidate the plan used and how T left the held S: the bridge
 // of extraction_test (board S on brick T's last 3 cm and on cube U) lifted with S secured
 // slides T out from under S, one via pose, and executes; a one-hand lift of the same T has an
 // acting candidate and no extraction.
 TEST_F(ManipulateCli, ReportNamesTheActingCandidateAndTheExtraction) {
   Scene scene;
-  Object table = Box3("table", Eigen::Vector3d(1.0, 1.0, 0.04), Eigen::Vector3d(0, 0, -0.02), 0);
+  Object table = testing::MakeBoxOfMass("table", Eigen::Vector3d(1.0, 1.0, 0.04),
+                                        Eigen::Vector3d(0, 0, -0.02), 0);
   table.is_static = true;
   scene.objects.push_back(table);
-  scene.objects.push_back(Box3("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
-  scene.objects.push_back(Box3("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
-  scene.objects.push_back(Box3("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
   const std::string path = ::testing::TempDir() + "manip_bridge.json";
   WriteSceneFile(scene, path);
 
