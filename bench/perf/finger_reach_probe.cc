@@ -84,6 +84,7 @@ struct HandBox {
 // action's end from there (the hand keeps its orientation, as the plan's lines do).
 struct HandPose {
   std::string name;
+  std::string kind;  // its family in the report ("finger 45 deg down, roll 0, from above")
   std::vector<HandBox> boxes;
   Eigen::Vector3d pre_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_W = Eigen::Vector3d::Zero();
@@ -155,6 +156,23 @@ Verdict CheckHand(const Scene& scene, int target, const HandPose& h, double marg
   line(h.pre_W, {});
   line(h.end_W, rides_on_T);
   return v;
+}
+
+// How close the boxes of `parts` of a hand at its pose come to the heap (T excepted), in whole
+// millimetres: the largest of 0, 1, ... mm up to margin_m that they all keep (-1: they overlap
+// an object). For a pose that is blocked: how far the threshold is from clearing it.
+int PoseClearance_mm(const Scene& scene, int target, const HandPose& h, int parts,
+                     double margin_m) {
+  std::vector<HandBox> boxes;
+  for (const HandBox& b : h.boxes) {
+    if (b.part & parts) boxes.push_back(b);
+  }
+  int mm = -1;
+  for (int m = 0; m <= std::lround(margin_m * 1000); ++m) {
+    if (BlockedParts(scene, target, boxes, Eigen::Vector3d::Zero(), m / 1000.0, {}) != 0) break;
+    mm = m;
+  }
+  return mm;
 }
 
 // The flat hand box of a plan candidate (HandBoxPose at its palm pose) as a HandPose.
@@ -296,21 +314,27 @@ int ClearFlat(const Scene& scene, const ManipulationTask& task, const PlanRaise&
 // (b) The finger poke.
 
 // A finger hand with the fingertip's centre at t_W: the finger box along u_W (unit), its
-// sides along y_W (unit, across u) and u x y; the palm box (the flat hand's) behind the
+// sides along y_W (unit, across u) and n = u x y; the palm box (the flat hand's) behind the
 // finger's base in line with it, its length along u and its width along y, the finger
-// `offset_m` along y from the middle of the palm's end.
+// `offset_m` along y from the middle of the palm's end and flush with the palm's face on the
+// side of n away from `back_W` (the palm set back toward back_W by the half difference of the
+// palm's and the finger's thickness; toward +n when n is across back_W), as an index finger
+// continues the palm's surface.
 std::vector<HandBox> FingerHand(const Eigen::Vector3d& t_W, const Eigen::Vector3d& u_W,
-                                const Eigen::Vector3d& y_W, double offset_m, const HandSizes& s) {
+                                const Eigen::Vector3d& y_W, double offset_m,
+                                const Eigen::Vector3d& back_W, const HandSizes& s) {
   Eigen::Matrix3d R;
   R.col(0) = u_W;
   R.col(1) = y_W;
   R.col(2) = u_W.cross(y_W);
   const double L = s.finger_length_m;
+  const double toward = R.col(2).dot(back_W) < -1e-9 ? -1.0 : 1.0;
+  const double flush = std::max(0.0, (kHandThickness_m - s.finger_width_m) / 2);
   return {
       MakeBox(kFinger, Eigen::Vector3d(L, s.finger_width_m, s.finger_width_m), R,
               t_W - L / 2 * u_W),
       MakeBox(kPalm, Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m),
-              R, t_W - (L + kHandHalfLength_m) * u_W - offset_m * y_W)};
+              R, t_W - (L + kHandHalfLength_m) * u_W - offset_m * y_W + toward * flush * R.col(2))};
 }
 
 // The lowest world z of a hand's boxes of `parts`.
@@ -326,10 +350,11 @@ double LowestZ(const std::vector<HandBox>& boxes, int parts) {
 // T's width to either side or none, the height rule plus 0-3 cm, push_clearance_m short of
 // T's rear face): the finger 0, 45 or 90 degrees below d, the palm's width across d or in the
 // vertical plane of d (roll 0 / 90), the finger in the middle of the palm's end or at either
-// corner. As the plan's: the hand's lowest point push_floor_m above T's bottom (or its centre
-// push_below_com_m below T's centre of mass), the finger covering the line along d through
-// T's centre and below T's top; and the finger leads (no palm beyond it along d), its front
-// at the contact point. Each pose twice: approached from behind along d (the plan's way),
+// corner (FingerHand, the palm set back and up). As the plan's: the hand's lowest point
+// push_floor_m above T's bottom or the fingertip's centre push_below_com_m below T's centre of
+// mass, whichever is higher; the finger covering the line along d through T's centre, and
+// reaching below T's top; and the finger leads (no palm beyond it along d), its front at the
+// contact point. Each pose twice: approached from behind along d (the plan's way),
 // and from above; pushed push_distance_m + push_clearance_m along d.
 std::vector<HandPose> FingerPokes(const Object& T, const Eigen::Vector3d& d_W,
                                   const ManipulationOptions& options, const HandSizes& s) {
@@ -350,7 +375,7 @@ std::vector<HandPose> FingerPokes(const Object& T, const Eigen::Vector3d& d_W,
         for (double offset : {0.0, corner, -corner}) {
           // At height 0 first: the lowest points and the lead along d fix the placement.
           std::vector<HandBox> hand =
-              FingerHand(Eigen::Vector3d(p0.x(), p0.y(), 0), u, y, offset, s);
+              FingerHand(Eigen::Vector3d(p0.x(), p0.y(), 0), u, y, offset, z - d, s);
           const double lead = Support(hand[0], d);
           if (Support(hand[1], d) > lead + 1e-6) continue;  // the palm would lead
           if (std::abs(w) > Support(hand[0], side) - hand[0].X_WB.translation().dot(side) + 1e-9) {
@@ -376,10 +401,13 @@ std::vector<HandPose> FingerPokes(const Object& T, const Eigen::Vector3d& d_W,
                           "lateral %.2f",
                           angle_deg, roll, offset, raise, w);
             pose.name = name;
+            pose.kind = "finger " + std::to_string(angle_deg) + " deg down, roll " +
+                        std::to_string(roll) + ", from behind";
             pose.end_W = (options.push_distance_m + options.push_clearance_m) * d;
             pose.pre_W = -options.push_prepose_m * d;
             out.push_back(pose);
             pose.name += ", from above";
+            pose.kind.replace(pose.kind.size() - 6, 6, "above");
             pose.pre_W = options.push_prepose_m * z;
             pose.plan_approach = false;
             out.push_back(pose);
@@ -463,6 +491,7 @@ std::vector<HandPose> JawGrasps(const Object& T, const PlanRaise& raise,
       std::snprintf(name, sizeof(name), "jaws along az%.1f across %+.3f",
                     std::atan2(a.y(), a.x()) * 180 / kPi, (across >= 0 ? reach : -reach));
       pose.name = name + raise.suffix;
+      pose.kind = across == 0 ? "jaws through T's centre" : "jaws off T's centre";
       pose.pre_W = options.lift_prepose_m * z;
       pose.end_W = options.lift_height_m / raise.u_W.z() * raise.u_W;
       out.push_back(pose);
@@ -477,23 +506,38 @@ std::vector<HandPose> JawGrasps(const Object& T, const PlanRaise& raise,
 // A geometry's result on one task (over every push direction the task may take).
 struct Tally {
   int poses = 0;
-  bool pose_clear = false;   // some pose is clear where it stands
-  bool plan_clear = false;   // some pose is clear with the plan's approach and the action
-  bool any_clear = false;    // ... with either approach
-  bool finger_fits = false;  // some pose has its fingers clear and only the palm blocked
-  bool palm_fits = false;    // some pose has its palm clear and only the fingers blocked
-  std::string first_clear;   // the first clear pose (the plan's approach first)
-  void Add(const HandPose& h, const Verdict& v) {
+  bool pose_clear = false;            // some pose is clear where it stands
+  bool plan_clear = false;            // some pose is clear with the plan's approach and the action
+  bool any_clear = false;             // ... with either approach
+  bool finger_fits = false;           // some pose has its fingers clear and only the palm blocked
+  bool palm_fits = false;             // some pose has its palm clear and only the fingers blocked
+  std::string first_clear;            // the first clear pose (generation order)
+  std::set<std::string> clear_kinds;  // the kinds (HandPose::kind) of the clear poses
+  // The largest PoseClearance_mm over the poses: of the whole hand, of its fingers alone (-2:
+  // no pose).
+  int best_hand_mm = -2, best_finger_mm = -2;
+  void Add(const HandPose& h, const Verdict& v, int hand_mm, int finger_mm) {
     ++poses;
+    best_hand_mm = std::max(best_hand_mm, hand_mm);
+    best_finger_mm = std::max(best_finger_mm, finger_mm);
     pose_clear |= v.pose_clear;
     if (v.parts == 0 && first_clear.empty()) first_clear = h.name;
+    if (v.parts == 0) clear_kinds.insert(h.kind);
     plan_clear |= v.parts == 0 && h.plan_approach;
     any_clear |= v.parts == 0;
     finger_fits |= v.parts == kPalm;
     palm_fits |= v.parts == kFinger;
   }
+  // Where no pose is clear, what blocks: "palm" (some pose has only its palm blocked), else
+  // "finger" (some pose only its fingers), else "both"; "no contact" when the plan's contact
+  // rules leave no pose at all (T too thin to push at its side below its top and above the
+  // push floor).
   const char* Blocks() const {
-    return any_clear ? "" : finger_fits ? "palm" : palm_fits ? "finger" : "both";
+    return any_clear     ? ""
+           : poses == 0  ? "no contact"
+           : finger_fits ? "palm"
+           : palm_fits   ? "finger"
+                         : "both";
   }
 };
 
@@ -598,7 +642,10 @@ void ProbePush(const SceneData& data, ManipulationTask task, const std::vector<i
           0;
     }
     for (const HandPose& h : FingerPokes(scene.objects[task.target], d.d_W, options, sizes)) {
-      r->alt.Add(h, CheckHand(scene, task.target, h, options.approach_clearance_m, rides));
+      const double margin = options.approach_clearance_m;
+      r->alt.Add(h, CheckHand(scene, task.target, h, margin, rides),
+                 PoseClearance_mm(scene, task.target, h, kFinger | kPalm, margin),
+                 PoseClearance_mm(scene, task.target, h, kFinger, margin));
     }
   }
   set->plan_keeps += keeps;
@@ -629,7 +676,10 @@ void ProbeLift(const SceneData& data, const ManipulationTask& task, const std::v
         CheckHand(scene, task.target, FlatHand(c), options.approach_clearance_m, rides).parts == 0;
   }
   for (const HandPose& h : JawGrasps(scene.objects[task.target], raise, options, sizes)) {
-    r->alt.Add(h, CheckHand(scene, task.target, h, options.approach_clearance_m, rides));
+    const double margin = options.approach_clearance_m;
+    r->alt.Add(h, CheckHand(scene, task.target, h, margin, rides),
+               PoseClearance_mm(scene, task.target, h, kFinger | kPalm, margin),
+               PoseClearance_mm(scene, task.target, h, kFinger, margin));
   }
 }
 
@@ -719,7 +769,8 @@ std::string Percent(int n, int of) {
 
 // One table row over the tasks of one kind (push, lift, or both: kind < 0).
 void Row(const char* hand, const SetResult& set, int kind) {
-  int n = 0, flat = 0, pose = 0, plan = 0, any = 0, palm = 0, finger = 0, both = 0;
+  int n = 0, flat = 0, pose = 0, plan = 0, any = 0;
+  std::map<std::string, int> blocks;
   for (const TaskResult& r : set.tasks) {
     if (kind >= 0 && r.push != (kind == 1)) continue;
     ++n;
@@ -727,22 +778,23 @@ void Row(const char* hand, const SetResult& set, int kind) {
     pose += r.alt.pose_clear;
     plan += r.alt.plan_clear;
     any += r.alt.any_clear;
-    const std::string b = r.alt.Blocks();
-    palm += b == "palm";
-    finger += b == "finger";
-    both += b == "both";
+    ++blocks[r.alt.Blocks()];
   }
-  std::printf("| %s | %d | %d | %d | %d | %d | %d / %d / %d |\n", hand, n, flat, pose, plan, any,
-              palm, finger, both);
+  std::printf("| %s | %d | %d | %d | %d | %d | %d / %d / %d / %d |\n", hand, n, flat, pose, plan,
+              any, blocks["palm"], blocks["finger"], blocks["both"], blocks["no contact"]);
 }
 
-// The Markdown report of one set: the checks, the table, and what the clear tasks would do to
-// the one-hand unreachable share; with `per_task`, one line per task.
+// The Markdown report of one set: the checks, the table, the tasks clear per pose kind, and
+// what the clear tasks would do to the one-hand unreachable share; with `per_task`, one line
+// per task.
 void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
-  int pushes = 0, plan_clear = 0;
+  int pushes = 0, plan_clear = 0, any_clear = 0;
+  std::map<std::string, int> kinds;
   for (const TaskResult& r : set.tasks) {
     pushes += r.push;
     plan_clear += r.alt.plan_clear;
+    any_clear += r.alt.any_clear;
+    for (const std::string& k : r.alt.clear_kinds) ++kinds[k];
   }
   const int lifts = static_cast<int>(set.tasks.size()) - pushes;
   std::printf(
@@ -751,9 +803,9 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
       set_dir.c_str(), set.candidates, set.unreachable, set.tasks.size(), pushes, lifts);
   std::printf(
       "Checks: the flat hand box is clear at %d of the plan's %d candidates (must be 0); "
-      "the plan today keeps a candidate in %d tasks (a stale cache; must be 0); sweep-clear "
-      "push directions differ from the run's tally in %d of %d pushes; the raise differs "
-      "from the run's in %d of %d lifts",
+      "the plan today keeps a candidate in %d tasks (a stale cache; must be 0); "
+      "sweep-clear push directions differ from the run's tally in %d of %d pushes; the "
+      "raise differs from the run's in %d of %d lifts",
       set.flat_clear, set.flat_poses, set.plan_keeps, set.tally_mismatch, pushes,
       set.raise_mismatch, lifts);
   if (set.checked > 0) {
@@ -765,26 +817,49 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
   std::printf(".\n\n");
   std::printf(
       "| hand | tasks | (a) flat box clear | pose clear | clear (plan's approach, "
-      "action) | clear (behind or above) | none clear: palm / finger / both block |\n");
+      "action) | clear (behind or above) | none clear: palm / finger / both block / no "
+      "contact point |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   Row("(b) finger poke, pushes", set, 1);
   Row("(c) parallel jaws, lifts", set, 0);
   Row("all", set, -1);
   std::printf(
-      "\nClear with (b) or (c), the plan's approach: %d of %zu tasks (%s of the "
-      "candidates). If each were reached, one-hand unreachable would go from %d (%s) to "
-      "%d (%s).\n\n",
-      plan_clear, set.tasks.size(), Percent(plan_clear, set.candidates).c_str(), set.unreachable,
-      Percent(set.unreachable, set.candidates).c_str(), set.unreachable - plan_clear,
-      Percent(set.unreachable - plan_clear, set.candidates).c_str());
+      "\nThe best pose's clearance from the heap where it stands (whole mm, tasks; %.0f mm "
+      "needed): the whole hand, and its fingers alone.\n\n| hand | no pose | overlap | 0 "
+      "mm | 1 mm | 2 mm | 3 mm | 4 mm | 5 mm |\n|---|---|---|---|---|---|---|---|---|\n",
+      1000 * ManipulationOptions().approach_clearance_m);
+  for (const auto& [hand, push] :
+       {std::make_pair("(b) finger poke", true), std::make_pair("(c) parallel jaws", false)}) {
+    for (const bool fingers : {false, true}) {
+      std::map<int, int> bins;
+      for (const TaskResult& r : set.tasks) {
+        if (r.push == push) ++bins[fingers ? r.alt.best_finger_mm : r.alt.best_hand_mm];
+      }
+      std::printf("| %s, %s |", hand, fingers ? (push ? "finger alone" : "jaws alone") : "hand");
+      for (int mm = -2; mm <= 5; ++mm) std::printf(" %d |", bins[mm]);
+      std::printf("\n");
+    }
+  }
+  std::printf("\n| clear pose kind | tasks |\n|---|---|\n");
+  for (const auto& [k, n] : kinds) std::printf("| %s | %d |\n", k.c_str(), n);
+  for (const auto& [what, n] : {std::make_pair("the plan's approach", plan_clear),
+                                std::make_pair("either approach", any_clear)}) {
+    std::printf(
+        "\nClear with (b) or (c), %s: %d of %zu tasks (%s of the candidates); if each "
+        "were reached, one-hand unreachable would go from %d (%s) to %d (%s).",
+        what, n, set.tasks.size(), Percent(n, set.candidates).c_str(), set.unreachable,
+        Percent(set.unreachable, set.candidates).c_str(), set.unreachable - n,
+        Percent(set.unreachable - n, set.candidates).c_str());
+  }
+  std::printf("\n\n");
   if (!per_task) return;
   for (const TaskResult& r : set.tasks) {
+    const std::string verdict = r.alt.any_clear    ? "clear at " + r.alt.first_clear
+                                : r.alt.pose_clear ? "a pose is clear, no way in or out"
+                                                   : std::string(r.alt.Blocks()) + " blocks";
     std::printf("- %s %s: %d directions, flat %d/%d clear, %d %s poses: %s\n", r.scene.c_str(),
                 r.key.c_str(), r.directions, r.flat_clear, r.flat_poses, r.alt.poses,
-                r.push ? "finger" : "jaw",
-                r.alt.any_clear    ? ("clear at " + r.alt.first_clear).c_str()
-                : r.alt.pose_clear ? "a pose is clear, no way in or out"
-                                   : (std::string(r.alt.Blocks()) + " blocks").c_str());
+                r.push ? "finger" : "jaw", verdict.c_str());
   }
   std::printf("\n");
 }
@@ -792,12 +867,15 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
 // A flag's value as a length in metres: positive (or, with `zero_ok`, non-negative) and below
 // 1 m; exit 2 naming the flag and the value otherwise.
 double Length(const char* flag, const char* text, bool zero_ok) {
+  if (!text) {
+    std::fprintf(stderr, "bench_finger_reach_probe: %s needs a value (a length in metres)\n", flag);
+    std::exit(2);
+  }
   char* end = nullptr;
-  const double v = text ? std::strtod(text, &end) : 0;
-  if (!text || end == text || *end != '\0' || !std::isfinite(v) || v < 0 || (v == 0 && !zero_ok) ||
-      v >= 1) {
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || v < 0 || (v == 0 && !zero_ok) || v >= 1) {
     std::fprintf(stderr, "bench_finger_reach_probe: %s: '%s' is not a length in metres in %s1)\n",
-                 flag, text ? text : "", zero_ok ? "[0, " : "(0, ");
+                 flag, text, zero_ok ? "[0, " : "(0, ");
     std::exit(2);
   }
   return v;
