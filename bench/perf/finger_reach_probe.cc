@@ -21,7 +21,9 @@
 //       from it, approached from above and raised as the plan raises T.
 // Where a geometry finds no clear pose, the part that blocks: "palm" when some pose has its
 // fingers clear and only the palm blocked, else "finger" when some pose has only the fingers
-// blocked, else "both". Nothing here changes a plan: it reads the sets and prints Markdown.
+// blocked, else "both", or "no contact point" when the plan's contact rules leave no pose; and
+// per task the best pose's clearance where it stands (whole hand, fingers alone, whole mm).
+// Nothing here changes a plan: it reads the sets and prints Markdown on stdout.
 //
 //   bench_finger_reach_probe SET_DIR [SET_DIR ...] [--finger-length-m L] [--jaw-length-m L]
 //       [--finger-width-m W] [--jaw-gap-m G] [--gripper-palm-width-m W] [--tasks] [--check-all]
