@@ -22,14 +22,19 @@
 // Where a geometry finds no clear pose, the part that blocks: "palm" when some pose has its
 // fingers clear and only the palm blocked, else "finger" when some pose has only the fingers
 // blocked, else "both", or "no contact point" when the plan's contact rules leave no pose; and
-// per task the best pose's clearance where it stands (whole hand, fingers alone, whole mm).
+// per task the best pose's clearance where it stands (whole hand, fingers alone, whole mm);
+// the tasks clear per pose kind, and per place of the finger on the palm's end.
 // Nothing here changes a plan: it reads the sets and prints Markdown on stdout.
 //
 //   bench_finger_reach_probe SET_DIR [SET_DIR ...] [--finger-length-m L] [--jaw-length-m L]
 //       [--finger-width-m W] [--jaw-gap-m G] [--gripper-palm-width-m W] [--tasks] [--check-all]
+//       [--finger-cost]
 //
 // --tasks adds one line per task; --check-all also checks, for every one-hand run of the set,
-// that the probe's box check keeps exactly the candidates the plan keeps (ActingCandidates).
+// that the probe's box check keeps exactly the candidates the plan keeps (ActingCandidates);
+// --finger-cost counts, over every one-hand run where the flat hand has a clear candidate, the
+// runs that keep one when the hand carries a rigid finger on its end (what a fixed finger
+// costs the grasps and pushes the flat hand reaches today).
 // Exit 2 for bad input (naming the flag or file, the field and the value), 1 when a check of
 // the probe fails.
 #include <algorithm>
@@ -39,6 +44,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <string>
 #include <vector>
@@ -90,7 +96,8 @@ struct HandPose {
   std::vector<HandBox> boxes;
   Eigen::Vector3d pre_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_W = Eigen::Vector3d::Zero();
-  bool plan_approach = true;  // approached as the plan approaches (pushes: from behind)
+  bool plan_approach = true;   // approached as the plan approaches (pushes: from behind)
+  double finger_offset_m = 0;  // a finger poke's finger across the palm's end (FingerHand)
 };
 
 // A box of size s_m with its axes the columns of R_W (a rotation) at centre c_W.
@@ -177,14 +184,26 @@ int PoseClearance_mm(const Scene& scene, int target, const HandPose& h, int part
   return mm;
 }
 
-// The flat hand box of a plan candidate (HandBoxPose at its palm pose) as a HandPose.
-HandPose FlatHand(const ActingCandidate& c) {
+// The flat hand box of a plan candidate (HandBoxPose at its palm pose) as a HandPose; with a
+// fixed finger (`finger_offset_m` given), also a finger box beyond the hand's end along the
+// fingers (+x_P), `finger_offset_m` across it (y_P) and flush with the palm face (z_P = 0), as
+// a rigid index finger would sit on the flat hand (the finger of FingerHand).
+HandPose FlatHand(const ActingCandidate& c, std::optional<double> finger_offset_m = std::nullopt,
+                  const HandSizes& s = {}) {
   HandPose h;
   h.name = c.name;
   HandBox b;
   b.box = Box{Eigen::Vector3d(2 * kHandHalfLength_m, 2 * kHandHalfWidth_m, kHandThickness_m)};
   b.X_WB = HandBoxPose(c.p_T);
   h.boxes = {b};
+  if (finger_offset_m) {
+    HandBox f;
+    f.part = kFinger;
+    f.box = Box{Eigen::Vector3d(s.finger_length_m, s.finger_width_m, s.finger_width_m)};
+    f.X_WB = c.p_T * Eigen::Translation3d(kHandHalfLength_m + s.finger_length_m / 2,
+                                          *finger_offset_m, -s.finger_width_m / 2);
+    h.boxes.push_back(f);
+  }
   h.pre_W = c.p_pre.translation() - c.p_T.translation();
   h.end_W = c.p_end.translation() - c.p_T.translation();
   return h;
@@ -297,14 +316,22 @@ std::vector<ActingCandidate> PlanCandidates(const Scene& scene, const Manipulati
 
 // How many of the plan's candidates the probe's box check keeps: the main set, or where none
 // is clear and the task is a lift, the overhanging grasps (as ActingCandidates keeps them).
+// With `finger_offset_m`, the flat hand carries a fixed finger (FlatHand), and a candidate
+// whose finger overlaps T (a fingertips-first push: the finger would be inside T) is not kept.
 int ClearFlat(const Scene& scene, const ManipulationTask& task, const PlanRaise& raise,
-              const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
+              const std::vector<int>& rides_on_T, const ManipulationOptions& options,
+              std::optional<double> finger_offset_m = std::nullopt, const HandSizes& sizes = {}) {
+  const Object& T = scene.objects[task.target];
   std::vector<ActingCandidate> overhang;
   const auto count = [&](const std::vector<ActingCandidate>& cs) {
     int n = 0;
     for (const ActingCandidate& c : cs) {
-      n += CheckHand(scene, task.target, FlatHand(c), options.approach_clearance_m, rides_on_T)
-               .parts == 0;
+      const HandPose h = FlatHand(c, finger_offset_m, sizes);
+      if (finger_offset_m &&
+          WithinDistance(h.boxes.back().box, h.boxes.back().X_WB, T.shape, T.X_WB(), 0.0)) {
+        continue;
+      }
+      n += CheckHand(scene, task.target, h, options.approach_clearance_m, rides_on_T).parts == 0;
     }
     return n;
   };
@@ -403,6 +430,7 @@ std::vector<HandPose> FingerPokes(const Object& T, const Eigen::Vector3d& d_W,
                           "lateral %.2f",
                           angle_deg, roll, offset, raise, w);
             pose.name = name;
+            pose.finger_offset_m = offset;
             pose.kind = "finger " + std::to_string(angle_deg) + " deg down, roll " +
                         std::to_string(roll) + ", from behind";
             pose.end_W = (options.push_distance_m + options.push_clearance_m) * d;
@@ -518,8 +546,16 @@ struct Tally {
   // The largest PoseClearance_mm over the poses: of the whole hand, of its fingers alone (-2:
   // no pose).
   int best_hand_mm = -2, best_finger_mm = -2;
+  // Finger pokes clear with the finger in the middle of the palm's end [0] or at a corner [1],
+  // with the plan's approach [..][0] or either [..][1].
+  bool clear_at[2][2] = {{false, false}, {false, false}};
   void Add(const HandPose& h, const Verdict& v, int hand_mm, int finger_mm) {
     ++poses;
+    if (v.parts == 0) {
+      const int place = std::abs(h.finger_offset_m) > 1e-9 ? 1 : 0;
+      clear_at[place][0] |= h.plan_approach;
+      clear_at[place][1] = true;
+    }
     best_hand_mm = std::max(best_hand_mm, hand_mm);
     best_finger_mm = std::max(best_finger_mm, finger_mm);
     pose_clear |= v.pose_clear;
@@ -621,7 +657,43 @@ struct SetResult {
   int tally_mismatch = 0;              // pushes whose sweep-clear directions differ from the run's
   int raise_mismatch = 0;  // lifts whose raise differs from the run's least blocked grasp
   int checked = 0, check_mismatch = 0;  // --check-all: one-hand runs compared, and differing
+  // --finger-cost, per kind (0 lift, 1 push): one-hand runs where the flat hand has a clear
+  // candidate; of those, the ones still with one when the hand carries a fixed finger in the
+  // middle of its end, at its +y corner or at its -y corner (FingerCost); and with a finger
+  // poke of that finger allowed to stand in (pushes).
+  int flat_has[2] = {0, 0};
+  int finger_keeps[2][3] = {{0, 0, 0}, {0, 0, 0}};
+  int poke_keeps[2][3] = {{0, 0, 0}, {0, 0, 0}};
 };
+
+// What a fixed finger costs one one-hand run (--finger-cost): whether the flat hand has a
+// clear candidate of the plan, and whether it keeps one with the finger in the middle of the
+// hand's end, at its +y corner or at its -y corner (FlatHand); failing that, for a push,
+// whether a finger poke (FingerPokes along the task's direction, either approach) with the
+// finger at that place stands in (for a corner, the pokes with the finger at either corner:
+// they roll the palm by 0 or 90 degrees only, and a corner finger rolled 180 degrees is the
+// other corner's).
+void FingerCost(const Scene& scene, const ManipulationTask& task, const std::vector<int>& rides,
+                const ManipulationOptions& options, const HandSizes& sizes, SetResult* set) {
+  const PlanRaise raise = RaiseOf(scene, task.target, rides, options);
+  const bool push = task.action == ActionType::kPush;
+  if (ClearFlat(scene, task, raise, rides, options) == 0) return;
+  ++set->flat_has[push];
+  const double corner = kHandHalfWidth_m - sizes.finger_width_m / 2;
+  std::vector<HandPose> pokes;
+  if (push) pokes = FingerPokes(scene.objects[task.target], task.direction_W, options, sizes);
+  const double offsets[3] = {0.0, corner, -corner};
+  for (int k = 0; k < 3; ++k) {
+    bool keeps = ClearFlat(scene, task, raise, rides, options, offsets[k], sizes) > 0;
+    set->finger_keeps[push][k] += keeps;
+    for (const HandPose& h : pokes) {
+      if (keeps) break;
+      if (std::abs(std::abs(h.finger_offset_m) - std::abs(offsets[k])) > 1e-9) continue;
+      keeps = CheckHand(scene, task.target, h, options.approach_clearance_m, rides).parts == 0;
+    }
+    set->poke_keeps[push][k] += keeps;
+  }
+}
 
 // (a) and (b) of a "this hand" push: over every direction whose sweep is clear, the plan's
 // candidates with the flat box and the finger pokes; the plan's own verdict there (no clear
@@ -717,7 +789,7 @@ Json ReadRuns(const std::string& file) {
 // One scene folder: every one-hand run counted, the "this hand" ones probed; with
 // `check_all`, every one-hand run's plan candidates compared with the probe's box check.
 void ProbeScene(const fs::path& dir, const ManipulationOptions& options, const HandSizes& sizes,
-                bool check_all, SetResult* set) {
+                bool check_all, bool finger_cost, SetResult* set) {
   const std::string file = (dir / "robot_runs.json").string();
   const Json doc = ReadRuns(file);
   const SceneData data = LoadScene(dir.string(), GtMode::kDirect, false);
@@ -739,6 +811,7 @@ void ProbeScene(const fs::path& dir, const ManipulationOptions& options, const H
                     dir.filename().c_str(), key.c_str(), plan, probe);
       }
     }
+    if (finger_cost) FingerCost(data.truth, task, rides, options, sizes, set);
     if (Field(run, "outcome", file, key) != "unreachable") continue;
     ++set->unreachable;
     const std::string message = Field(run, "message", file, key);
@@ -844,6 +917,19 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
   }
   std::printf("\n| clear pose kind | tasks |\n|---|---|\n");
   for (const auto& [k, n] : kinds) std::printf("| %s | %d |\n", k.c_str(), n);
+  int at[2][2] = {{0, 0}, {0, 0}};
+  for (const TaskResult& r : set.tasks) {
+    for (int place = 0; place < 2; ++place) {
+      for (int approach = 0; approach < 2; ++approach) {
+        at[place][approach] += r.push && r.alt.clear_at[place][approach];
+      }
+    }
+  }
+  std::printf(
+      "\nFinger pokes by the finger's place on the palm's end (one hand carries one): in "
+      "the middle %d (plan's approach) / %d (either approach) pushes, at a corner %d / %d."
+      "\n",
+      at[0][0], at[0][1], at[1][0], at[1][1]);
   for (const auto& [what, n] : {std::make_pair("the plan's approach", plan_clear),
                                 std::make_pair("either approach", any_clear)}) {
     std::printf(
@@ -858,10 +944,30 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
   for (const TaskResult& r : set.tasks) {
     const std::string verdict = r.alt.any_clear    ? "clear at " + r.alt.first_clear
                                 : r.alt.pose_clear ? "a pose is clear, no way in or out"
+                                : r.alt.poses == 0 ? "no contact point"
                                                    : std::string(r.alt.Blocks()) + " blocks";
     std::printf("- %s %s: %d directions, flat %d/%d clear, %d %s poses: %s\n", r.scene.c_str(),
                 r.key.c_str(), r.directions, r.flat_clear, r.flat_poses, r.alt.poses,
                 r.push ? "finger" : "jaw", verdict.c_str());
+  }
+  std::printf("\n");
+}
+
+// --finger-cost's table: what a fixed finger on the flat hand costs the tasks the flat hand
+// reaches today (a clear candidate of the plan, with the plan's fallbacks).
+void FingerCostReport(const SetResult& set) {
+  std::printf(
+      "What a fixed finger costs: one-hand runs where the flat hand has a clear "
+      "candidate, and how many keep one with a rigid finger on the hand's end (the "
+      "plan's candidates; a finger inside T not allowed), and with finger pokes too.\n\n"
+      "| kind | flat hand clear | finger in the middle | at the +y corner | at the -y "
+      "corner | with pokes: middle | +y corner | -y corner |\n"
+      "|---|---|---|---|---|---|---|---|\n");
+  for (const int push : {0, 1}) {
+    std::printf("| %s | %d | %d | %d | %d | %d | %d | %d |\n", push ? "pushes" : "lifts",
+                set.flat_has[push], set.finger_keeps[push][0], set.finger_keeps[push][1],
+                set.finger_keeps[push][2], set.poke_keeps[push][0], set.poke_keeps[push][1],
+                set.poke_keeps[push][2]);
   }
   std::printf("\n");
 }
@@ -889,7 +995,7 @@ double Length(const char* flag, const char* text, bool zero_ok) {
 int main(int argc, char** argv) {
   using namespace supportbench;
   HandSizes sizes;
-  bool per_task = false, check_all = false;
+  bool per_task = false, check_all = false, finger_cost = false;
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -908,6 +1014,8 @@ int main(int argc, char** argv) {
       per_task = true;
     } else if (flag == "--check-all") {
       check_all = true;
+    } else if (flag == "--finger-cost") {
+      finger_cost = true;
     } else if (flag.rfind("--", 0) == 0) {
       std::fprintf(stderr, "bench_finger_reach_probe: unknown flag '%s'\n", flag.c_str());
       return 2;
@@ -919,7 +1027,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: bench_finger_reach_probe SET_DIR [SET_DIR ...] [--finger-length-m L] "
                  "[--finger-width-m W] [--jaw-length-m L] [--jaw-gap-m G] "
-                 "[--gripper-palm-width-m W] [--tasks] [--check-all]\n");
+                 "[--gripper-palm-width-m W] [--tasks] [--check-all] [--finger-cost]\n");
     return 2;
   }
   const ManipulationOptions options;
@@ -940,12 +1048,13 @@ int main(int argc, char** argv) {
                          "first)");
       }
       std::sort(dirs.begin(), dirs.end());
-      for (const auto& d : dirs) ProbeScene(d, options, sizes, check_all, &set);
+      for (const auto& d : dirs) ProbeScene(d, options, sizes, check_all, finger_cost, &set);
     } catch (const InputError& e) {
       std::fprintf(stderr, "bench_finger_reach_probe: %s\n", e.what());
       return 2;
     }
     Report(set_dir, set, per_task);
+    if (finger_cost) FingerCostReport(set);
     failed |= set.flat_clear > 0 || set.plan_keeps > 0 || set.tally_mismatch > 0 ||
               set.raise_mismatch > 0 || set.check_mismatch > 0;
   }
