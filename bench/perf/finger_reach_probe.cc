@@ -859,17 +859,56 @@ void Row(const char* hand, const SetResult& set, int kind) {
               any, blocks["palm"], blocks["finger"], blocks["both"], blocks["no contact"]);
 }
 
+// The report's details: the best pose's clearance per task (whole hand, fingers alone), the
+// tasks clear per pose kind, and the pushes clear per place of the finger on the palm's end.
+void ReportDetails(const SetResult& set) {
+  std::printf(
+      "\nThe best pose's clearance from the heap where it stands (whole mm, tasks; %.0f mm "
+      "needed): the whole hand, and its fingers alone.\n\n| hand | no pose | overlap | 0 "
+      "mm | 1 mm | 2 mm | 3 mm | 4 mm | 5 mm |\n|---|---|---|---|---|---|---|---|---|\n",
+      1000 * ManipulationOptions().approach_clearance_m);
+  for (const auto& [hand, push] :
+       {std::make_pair("(b) finger poke", true), std::make_pair("(c) parallel jaws", false)}) {
+    for (const bool fingers : {false, true}) {
+      std::map<int, int> bins;
+      for (const TaskResult& r : set.tasks) {
+        if (r.push == push) ++bins[fingers ? r.alt.best_finger_mm : r.alt.best_hand_mm];
+      }
+      std::printf("| %s, %s |", hand, fingers ? (push ? "finger alone" : "jaws alone") : "hand");
+      for (int mm = -2; mm <= 5; ++mm) std::printf(" %d |", bins[mm]);
+      std::printf("\n");
+    }
+  }
+  std::map<std::string, int> kinds;
+  for (const TaskResult& r : set.tasks) {
+    for (const std::string& k : r.alt.clear_kinds) ++kinds[k];
+  }
+  std::printf("\n| clear pose kind | tasks |\n|---|---|\n");
+  for (const auto& [k, n] : kinds) std::printf("| %s | %d |\n", k.c_str(), n);
+  int at[2][2] = {{0, 0}, {0, 0}};
+  for (const TaskResult& r : set.tasks) {
+    for (int place = 0; place < 2; ++place) {
+      for (int approach = 0; approach < 2; ++approach) {
+        at[place][approach] += r.push && r.alt.clear_at[place][approach];
+      }
+    }
+  }
+  std::printf(
+      "\nFinger pokes by the finger's place on the palm's end (one hand carries one): in "
+      "the middle %d (plan's approach) / %d (either approach) pushes, at a corner %d / %d."
+      "\n",
+      at[0][0], at[0][1], at[1][0], at[1][1]);
+}
+
 // The Markdown report of one set: the checks, the table, the tasks clear per pose kind, and
 // what the clear tasks would do to the one-hand unreachable share; with `per_task`, one line
 // per task.
 void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
   int pushes = 0, plan_clear = 0, any_clear = 0;
-  std::map<std::string, int> kinds;
   for (const TaskResult& r : set.tasks) {
     pushes += r.push;
     plan_clear += r.alt.plan_clear;
     any_clear += r.alt.any_clear;
-    for (const std::string& k : r.alt.clear_kinds) ++kinds[k];
   }
   const int lifts = static_cast<int>(set.tasks.size()) - pushes;
   std::printf(
@@ -898,38 +937,7 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
   Row("(b) finger poke, pushes", set, 1);
   Row("(c) parallel jaws, lifts", set, 0);
   Row("all", set, -1);
-  std::printf(
-      "\nThe best pose's clearance from the heap where it stands (whole mm, tasks; %.0f mm "
-      "needed): the whole hand, and its fingers alone.\n\n| hand | no pose | overlap | 0 "
-      "mm | 1 mm | 2 mm | 3 mm | 4 mm | 5 mm |\n|---|---|---|---|---|---|---|---|---|\n",
-      1000 * ManipulationOptions().approach_clearance_m);
-  for (const auto& [hand, push] :
-       {std::make_pair("(b) finger poke", true), std::make_pair("(c) parallel jaws", false)}) {
-    for (const bool fingers : {false, true}) {
-      std::map<int, int> bins;
-      for (const TaskResult& r : set.tasks) {
-        if (r.push == push) ++bins[fingers ? r.alt.best_finger_mm : r.alt.best_hand_mm];
-      }
-      std::printf("| %s, %s |", hand, fingers ? (push ? "finger alone" : "jaws alone") : "hand");
-      for (int mm = -2; mm <= 5; ++mm) std::printf(" %d |", bins[mm]);
-      std::printf("\n");
-    }
-  }
-  std::printf("\n| clear pose kind | tasks |\n|---|---|\n");
-  for (const auto& [k, n] : kinds) std::printf("| %s | %d |\n", k.c_str(), n);
-  int at[2][2] = {{0, 0}, {0, 0}};
-  for (const TaskResult& r : set.tasks) {
-    for (int place = 0; place < 2; ++place) {
-      for (int approach = 0; approach < 2; ++approach) {
-        at[place][approach] += r.push && r.alt.clear_at[place][approach];
-      }
-    }
-  }
-  std::printf(
-      "\nFinger pokes by the finger's place on the palm's end (one hand carries one): in "
-      "the middle %d (plan's approach) / %d (either approach) pushes, at a corner %d / %d."
-      "\n",
-      at[0][0], at[0][1], at[1][0], at[1][1]);
+  ReportDetails(set);
   for (const auto& [what, n] : {std::make_pair("the plan's approach", plan_clear),
                                 std::make_pair("either approach", any_clear)}) {
     std::printf(
