@@ -35,7 +35,7 @@ struct RobotTask {
   std::string kind;  // "top-down", "shifted", "lift", "push"
   std::string key;
   // Planning done while the task list was built (a push's direction, ChoosePushDirection),
-  // added to the planning time of every run of the task (s).
+  // added once to the task's planning time: to its one-hand run, which every task has (s).
   double choice_s = 0;
 };
 
@@ -272,7 +272,9 @@ struct RobotSceneRunner {
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t i) {
         results[i] = Execute(missing[i].first->task, missing[i].second);
-        results[i].planning_s += missing[i].first->choice_s;
+        if (missing[i].second == RobotDecision::OneHand()) {
+          results[i].planning_s += missing[i].first->choice_s;
+        }
       });
     });
     for (std::size_t i = 0; i < missing.size(); ++i) {

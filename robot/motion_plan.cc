@@ -12,6 +12,7 @@
 
 #include "core/contacts.h"
 #include "core/ud.h"
+#include "robot/arm_reach.h"
 #include "robot/decide.h"
 #include "robot/extraction.h"
 #include "robot/manipulation_geometry.h"
@@ -25,6 +26,13 @@ namespace {
 using namespace manipulation;  // NOLINT: the shared palm and extent helpers
 
 constexpr double kPi = 3.14159265358979323846;
+// The words that mark a plan failure caused by the scene reaching into the robot at its ready
+// pose (ReadyBlocked; tools/unreachable_split.py counts these apart).
+constexpr const char* kHeapInRobot = "the heap reaches into the robot's body";
+// Appended to a `no IK` failure where no key pose's IK reached its targets, collisions aside
+// (tools/unreachable_split.py counts these apart).
+constexpr const char* kOutOfReachNote =
+    " (no IK start reached any candidate's key pose, collisions aside: out of reach)";
 // Finger yaws of top grasps (0 first: fingers along +x_W).
 const double kTopYaws[] = {0.0, 0.5, -0.5, 1.0, -1.0, kPi / 2, -kPi / 2};
 // Clearance tiers used to rank candidates (m): the largest the hand at p_T keeps.
@@ -594,6 +602,22 @@ bool PlanReady(const Kinematics& kin, const ManipulationOptions& options, Motion
   return true;
 }
 
+// Where the robot at its ready pose q_ready (every transit's start) is in collision with the
+// scene under the transits' query: "the robot at its ready pose: hip_link vs sphere17 (the heap
+// reaches into the robot's body)", or empty. Such an object lies where the robot stands (a
+// link that no joint moves out of its way, such as the hip): no motion can start.
+std::string ReadyBlocked(const RobotCollisionModel& collision, const Scene& scene,
+                         const Eigen::VectorXd& q_ready, const ManipulationOptions& options) {
+  CollisionQuery free;
+  free.margin_m = options.approach_clearance_m;
+  free.static_margin_m = options.approach_clearance_m;
+  free.hand_static_margin_m = 0.0;
+  const CollisionResult c = collision.Check(q_ready, free);
+  if (c.free) return "";
+  return "the robot at its ready pose: " + collision.Describe(c.hit, &scene) + " (" +
+         std::string(kHeapInRobot) + ")";
+}
+
 }  // namespace
 
 // Whether the securing hand at pose p keeps margin_m from every object of `scene` but S
@@ -667,13 +691,48 @@ Eigen::VectorXd ElbowsOut(const RobotDescription& d, Eigen::VectorXd q) {
   return d.Clamp(q);
 }
 
-// IK for both palm targets whose solution is also collision-free under `query`: from q_seed
-// first, then with the elbows out (ElbowsOut(q_seed)), then from `posture` when given (an arm
-// posture known to reach, e.g. the securing arm's own solution at its grasp), then from seeded
-// random starts within the limits (the IK itself does not know about collisions, so another
-// start is another arm posture: elbow out instead of into the torso, which is where most low,
-// near-body palm poses of the securing arm collide). Tries at most kFreeIkStarts starts (one
-// more with a posture); the result says the last reason when none is free.
+// Postures searched near an IK solution that reaches the targets but collides
+// (NearbyFreePosture): samples per solution, the solutions searched, and the perturbation of
+// the first sample (rad per joint; sample k perturbs by (1 + k / 4) times it).
+constexpr int kPostureSamples = 12;
+constexpr int kPostureSeeds = 2;
+constexpr double kPostureStep_rad = 0.3;
+
+// A collision-free IK solution near q_hit, a solution of the palm targets X that collides:
+// seeded perturbations of every joint (uniform, growing from kPostureStep_rad), each projected
+// back onto the targets by IK from there without restarts. The projection keeps the palms and
+// moves what they leave free (the elbows' swivel, the hip, a free palm): a walk over the arms'
+// self-motion, where random restarts would mostly land in another solution family or nowhere.
+std::optional<Eigen::VectorXd> NearbyFreePosture(
+    const Kinematics& kin, const RobotCollisionModel& collision,
+    const std::optional<Eigen::Isometry3d> X[2], const Eigen::VectorXd& q_hit,
+    const CollisionQuery& query, const ManipulationOptions& options, std::mt19937_64* gen) {
+  const RobotDescription& d = kin.description();
+  IkOptions ik = options.ik;
+  ik.max_restarts = 0;
+  for (int k = 0; k < kPostureSamples; ++k) {
+    const double step = kPostureStep_rad * (1.0 + k / 4.0);
+    Eigen::VectorXd q0 = q_hit;
+    for (Eigen::Index i = 0; i < q0.size(); ++i) {
+      const double u = static_cast<double>((*gen)() >> 11) * 0x1.0p-53;
+      q0[i] += step * (2 * u - 1);
+    }
+    const IkResult r = kin.SolveBimanual(X[0], X[1], d.Clamp(q0), ik);
+    if (r.success && collision.Check(r.q, query).free) return r.q;
+  }
+  return std::nullopt;
+}
+
+// IK for both palm targets whose solution is also collision-free under `query`. When `reach`
+// is given, a target it proves out of reach (ArmReach) fails at once, without an IK call. Then
+// from q_seed first, with the elbows out (ElbowsOut(q_seed)), from `posture` when given (an
+// arm posture known to reach, e.g. the securing arm's own solution at its grasp), then from
+// seeded random starts within the limits (the IK itself does not know about collisions, so
+// another start is another arm posture: elbow out instead of into the torso, which is where
+// most low, near-body palm poses of the securing arm collide). Tries at most kFreeIkStarts
+// starts (one more with a posture); with `search_postures`, the first kPostureSeeds solutions
+// that reach but collide are then searched for a free posture nearby (NearbyFreePosture). The
+// result says the last reason when none is free.
 constexpr int kFreeIkStarts = 7;
 struct FreeIkResult {
   bool ok = false;
@@ -684,10 +743,22 @@ struct FreeIkResult {
 FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
                     const std::optional<Eigen::Isometry3d> X[2], const Eigen::VectorXd& q_seed,
                     const CollisionQuery& query, const ManipulationOptions& options,
-                    const Eigen::VectorXd* posture = nullptr) {
+                    const Eigen::VectorXd* posture = nullptr, const ArmReach* reach = nullptr,
+                    bool search_postures = false) {
   const RobotDescription& d = kin.description();
-  std::mt19937_64 gen(options.ik.seed ^ 0x5851f42d4c957f2dull);
   FreeIkResult out;
+  for (Hand h : {Hand::kLeft, Hand::kRight}) {
+    const std::optional<Eigen::Isometry3d>& X_h = X[static_cast<int>(h)];
+    if (!reach || !X_h) continue;
+    if (const double excess = reach->Excess(h, *X_h); excess > 0) {
+      char mm[32];
+      std::snprintf(mm, sizeof(mm), "%.0f mm", 1000 * excess);
+      out.why = std::string("out of reach: the ") + HandName(h) + " wrist would be " + mm +
+                " beyond the arm's length from any shoulder position";
+      return out;
+    }
+  }
+  std::mt19937_64 gen(options.ik.seed ^ 0x5851f42d4c957f2dull);
   // Starts in order: the seed, elbows out, the posture (if any), then random ones, each with
   // its IK restart seed (the random starts keep theirs whether a posture is given or not).
   std::vector<std::pair<Eigen::VectorXd, std::uint64_t>> starts = {{q_seed, 0},
@@ -701,6 +772,7 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
     }
     starts.emplace_back(std::move(q0), k);
   }
+  std::vector<Eigen::VectorXd> hit;  // solutions that reach but collide
   for (std::size_t start = 0; start < starts.size(); ++start) {
     const Eigen::VectorXd& q0 = starts[start].first;
     IkOptions ik = options.ik;
@@ -723,7 +795,20 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
       out.q = r.q;
       return out;
     }
+    if (static_cast<int>(hit.size()) < kPostureSeeds) hit.push_back(r.q);
     out.why = "in collision: " + collision.Describe(c.hit, &scene);
+  }
+  if (!search_postures) return out;
+  std::mt19937_64 walk(options.ik.seed ^ 0x2545f4914f6cdd1dull);
+  for (const Eigen::VectorXd& q_hit : hit) {
+    if (auto q = NearbyFreePosture(kin, collision, X, q_hit, query, options, &walk)) {
+      out.ok = true;
+      out.q = std::move(*q);
+      return out;
+    }
+  }
+  if (!hit.empty()) {
+    out.why += " (and " + std::to_string(kPostureSamples * hit.size()) + " postures nearby)";
   }
   return out;
 }
@@ -739,6 +824,8 @@ struct Attempt {
   std::optional<Eigen::Isometry3d> idle_target;
   // The securing arm's own posture at its grasp (SecuringPosture), a start of the key IK.
   const Eigen::VectorXd* posture = nullptr;
+  // The plan's kinematic reach test (FreeIk skips what it proves out of reach); null: none.
+  const ArmReach* reach = nullptr;
 };
 
 // Records a failed attempt, and raises the failure to `stage` if no attempt got further,
@@ -1030,6 +1117,111 @@ bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, co
   return true;
 }
 
+// The acting palm's lines planned from the contact: a collision-free posture with the palm at
+// p_T (FreeIk under the approach query, the other palm at its idle target or free, postures
+// searched), the approach walked backward from it to the prepose and reversed, then the action
+// from the contact posture. For an arm whose posture from the prepose's IK runs its wrist or
+// forearm into a neighbour on the way down: here the posture at the contact decides, and the
+// prepose is reached in whatever posture the line back leads to. *q_key gets the key pose (the
+// reversed line's start, checked under the free query); false with *why set, *reached_T
+// telling whether a free contact posture was found.
+bool ContactFirstLines(const Kinematics& kin, const RobotCollisionModel& collision,
+                       const Scene& scene, const ManipulationTask& task, const Attempt& at,
+                       const Eigen::VectorXd& q_seed, const Queries& queries,
+                       const std::vector<int>& touching_T, const ManipulationOptions& options,
+                       Eigen::VectorXd* q_key, std::vector<Segment>* out, bool* reached_T,
+                       std::string* why) {
+  const int iT = static_cast<int>(at.H_T);
+  std::optional<Eigen::Isometry3d> X_T[2];
+  X_T[iT] = at.acting->p_T;
+  X_T[static_cast<int>(at.H_S)] = at.idle_target;
+  const FreeIkResult ik = FreeIk(kin, collision, scene, X_T, q_seed, queries.approach, options,
+                                 nullptr, at.reach, true);
+  *reached_T = ik.ok;
+  if (!ik.ok) {
+    *why = "at the contact: " + ik.why;
+    return false;
+  }
+  Eigen::Isometry3d at_T[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
+  Eigen::Isometry3d at_pre[2] = {at_T[0], at_T[1]};
+  at_pre[iT] = at.acting->p_pre;
+  std::optional<Segment> approach =
+      CheckedLine(kin, collision, scene, at_T, at_pre, ik.q, queries.approach, options,
+                  "ExecuteAction (approach)", options.approach_palm_speed_mps, why);
+  if (!approach) {
+    *why = "backward from the contact: " + *why;
+    return false;
+  }
+  std::reverse(approach->q.begin(), approach->q.end());
+  if (const CollisionResult c = collision.Check(approach->q.front(), queries.free); !c.free) {
+    *why =
+        "backward from the contact: the prepose posture meets " + collision.Describe(c.hit, &scene);
+    return false;
+  }
+  CollisionQuery action = queries.action;
+  if (task.action == ActionType::kLift) {
+    action.attached = CarriedTarget(collision, scene, task, at.H_T, ik.q, touching_T, options);
+  }
+  auto act =
+      ActionSegment(kin, collision, scene, task, *at.acting, iT, at_T, ik.q, action, options, why);
+  if (!act) {
+    *why = "from the contact: " + *why;
+    return false;
+  }
+  *q_key = approach->q.front();
+  out->push_back(std::move(*approach));
+  out->push_back(std::move(*act));
+  return true;
+}
+
+// A one-hand attempt's key pose and acting lines (no securing palm): the key pose's
+// collision-free IK from q_seed (postures searched) and the acting lines from there; where
+// the key pose is reached but every posture found collides, or its lines fail, the lines
+// planned from the contact (ContactFirstLines). The failure's stage
+// is no IK when neither found a free posture (at the prepose or the contact), else no plan;
+// *why names both reasons. *reached (optional) is set when the key pose's IK reached its
+// targets, collisions aside.
+PlanFailure OneHandLines(const Kinematics& kin, const RobotCollisionModel& collision,
+                         const Scene& scene, const ManipulationTask& task, const Attempt& at,
+                         const Eigen::VectorXd& q_seed, const Queries& queries,
+                         const std::vector<int>& touching_T, const ManipulationOptions& options,
+                         Eigen::VectorXd* q_key, std::vector<Segment>* out, std::string* why,
+                         bool* reached = nullptr) {
+  std::optional<Eigen::Isometry3d> X_low[2];
+  KeyPalmPoses(at, X_low);
+  const FreeIkResult ik =
+      FreeIk(kin, collision, scene, X_low, q_seed, queries.free, options, nullptr, at.reach, true);
+  if (reached && ik.reached) *reached = true;
+  std::string first;
+  if (ik.ok) {
+    Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
+    if (ActingLines(kin, collision, scene, task, at, queries, touching_T, options, ik.q, cur, out,
+                    &first)) {
+      *q_key = ik.q;
+      return PlanFailure::kNone;
+    }
+    out->clear();
+  } else {
+    first = "no collision-free IK solution with the " + std::string(HandName(at.H_T)) +
+            " palm at " + at.acting->name + ": " + ik.why;
+  }
+  // A prepose no start reached (out of reach, or the IK's starts missed it) is not tried from
+  // the contact: the line back would have to reach it too.
+  if (!ik.reached) {
+    *why = first;
+    return PlanFailure::kNoIk;
+  }
+  bool reached_T = false;
+  std::string second;
+  if (ContactFirstLines(kin, collision, scene, task, at, q_seed, queries, touching_T, options,
+                        q_key, out, &reached_T, &second)) {
+    return PlanFailure::kNone;
+  }
+  out->clear();
+  *why = first + "; planned from the contact: " + second;
+  return ik.ok || reached_T ? PlanFailure::kNoPlan : PlanFailure::kNoIk;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
 // palm's way in, the approach and the action (Cartesian, checked). Without a securing palm the
 // approach and the action start where the transits end whatever the transits are, so they
@@ -1051,17 +1243,32 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
     return std::nullopt;
   };
   // Key pose: the acting palm at its prepose, the other at the securing approach point (or
-  // its idle target, or free).
-  std::optional<Eigen::Isometry3d> X_low[2];
-  KeyPalmPoses(at, X_low);
-  const FreeIkResult ik_low =
-      FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free, options, at.posture);
-  if (!ik_low.ok) {
-    Note(PlanFailure::kNoIk,
-         "no collision-free IK solution with the " + std::string(HandName(at.H_T)) + " palm at " +
-             at.acting->name + ": " + ik_low.why,
-         stage);
-    return std::nullopt;
+  // its idle target, or free). Without a securing palm, the acting lines are planned with it
+  // (OneHandLines).
+  Eigen::VectorXd q_low;
+  std::vector<Segment> acting;
+  if (!at.secure) {
+    const PlanFailure f =
+        OneHandLines(kin, collision, scene, task, at, ready.q_ready, queries, touching_T, options,
+                     &q_low, &acting, &why, &stage->key_pose_reached);
+    if (f != PlanFailure::kNone) {
+      Note(f, why, stage);
+      return std::nullopt;
+    }
+  } else {
+    std::optional<Eigen::Isometry3d> X_low[2];
+    KeyPalmPoses(at, X_low);
+    const FreeIkResult ik_low = FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free,
+                                       options, at.posture, at.reach);
+    stage->key_pose_reached = stage->key_pose_reached || ik_low.reached;
+    if (!ik_low.ok) {
+      Note(PlanFailure::kNoIk,
+           "no collision-free IK solution with the " + std::string(HandName(at.H_T)) + " palm at " +
+               at.acting->name + ": " + ik_low.why,
+           stage);
+      return std::nullopt;
+    }
+    q_low = ik_low.q;
   }
   MotionPlan plan = ready;
   plan.acting = at.H_T;
@@ -1070,22 +1277,12 @@ std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollision
     plan.secure_how = at.secure->how;
     plan.X_WP_secure = at.secure->X_WP_grasp;
   }
-  Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik_low.q),
-                              kin.PalmPose(Hand::kRight, ik_low.q)};
-  std::vector<Segment> acting;
-  if (!at.secure) {
-    Eigen::Isometry3d from[2] = {cur[0], cur[1]};
-    if (!ActingLines(kin, collision, scene, task, at, queries, touching_T, options, ik_low.q, from,
-                     &acting, &why)) {
-      return no_plan();
-    }
-  }
-  if (!PlanTransits(kin, collision, scene, ik_low.q, cur, queries.free, options, &plan, stage,
-                    &why)) {
+  Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, q_low), kin.PalmPose(Hand::kRight, q_low)};
+  if (!PlanTransits(kin, collision, scene, q_low, cur, queries.free, options, &plan, stage, &why)) {
     return no_plan();
   }
   if (at.secure) {
-    Eigen::VectorXd q = ik_low.q;
+    Eigen::VectorXd q = q_low;
     Eigen::Isometry3d to[2] = {cur[0], cur[1]};
     to[iS] = at.secure->X_WP;
     if (!SecuringPalmIn(kin, collision, scene, to, queries.free, options, &q, cur, &plan, stage,
@@ -1117,7 +1314,8 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
                                        const std::vector<ActingCandidate>& acting,
                                        const MotionPlan& ready, const std::vector<int>& rides_on_T,
                                        const std::vector<int>& touching_T,
-                                       const ManipulationOptions& options, PlanStageResult* stage) {
+                                       const ManipulationOptions& options, const ArmReach& reach,
+                                       PlanStageResult* stage) {
   std::vector<SecurePose> secure;
   if (S >= 0) {
     secure = SecurePoses(seen, S, task.target, H_S, options);
@@ -1139,6 +1337,7 @@ std::optional<MotionPlan> PlanForHands(const Kinematics& kin, const RobotCollisi
     if (tried++ >= kMaxActingTried || stage->transits_planned >= kMaxTransitPlans) break;
     ++stage->candidates_tried;
     Attempt at{H_T, H_S, &c, nullptr, Eigen::Vector3d::Zero(), std::nullopt};
+    at.reach = &reach;
     if (S < 0) {
       for (const std::optional<Eigen::Isometry3d>& idle :
            {std::optional<Eigen::Isometry3d>(),
@@ -1291,48 +1490,52 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
          &out);
     return done();
   }
+  if (const std::string blocked = ReadyBlocked(collision, scene, ready.q_ready, options);
+      !blocked.empty()) {
+    Note(PlanFailure::kNoPlan, blocked, &out);
+    return done();
+  }
   const std::vector<int> touching_T = NearT(scene, task.target, kTouching_m);
   const auto heuristic = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
+  const ArmReach reach(kin);
   for (const auto& [H_T, H_S] : {heuristic, std::make_pair(heuristic.second, heuristic.first)}) {
     if (auto plan = PlanForHands(kin, collision, scene, seen, task, S, H_T, H_S, acting, ready,
-                                 rides_on_T, touching_T, options, &out)) {
+                                 rides_on_T, touching_T, options, reach, &out)) {
       out.plan = std::move(plan);
       out.failure = PlanFailure::kNone;
       out.why.clear();
       return done();
     }
   }
+  if (out.failure == PlanFailure::kNoIk && !out.key_pose_reached) out.why += kOutOfReachNote;
   return done();
 }
 
 namespace {
 
-// ActingReach from the ready pose q_ready (PlanReady's).
+// ActingReach from the ready pose q_ready (PlanReady's): the plan's one-hand key pose and
+// acting lines (OneHandLines, the other palm free), for at most max_candidates candidates per
+// arm; *ik_solves counts the candidates tried.
 std::string ActingReachFrom(const Kinematics& kin, const RobotCollisionModel& collision,
                             const Scene& scene, const ManipulationTask& task,
                             const std::vector<ActingCandidate>& candidates,
                             const std::vector<int>& rides_on_T, const ManipulationOptions& options,
-                            const Eigen::VectorXd& q_ready, int max_candidates, int* ik_solves) {
+                            const Eigen::VectorXd& q_ready, const ArmReach& reach,
+                            int max_candidates, int* ik_solves) {
   const std::vector<int> touching_T = NearT(scene, task.target, kTouching_m);
   const auto heuristic = ChooseHands(options.X_WB, scene.objects[task.target].position_WB);
   for (const auto& [H_T, H_S] : {heuristic, std::make_pair(heuristic.second, heuristic.first)}) {
     const Queries queries = MakeQueries(collision, task, H_T, rides_on_T, options);
     const int tried = std::min(static_cast<int>(candidates.size()), max_candidates);
     for (int k = 0; k < tried; ++k) {
-      // The plan's key pose (acting palm at the prepose, the other free), then its acting
-      // lines from there (TryAttempt without a securing palm, transits aside).
       Attempt at{H_T, H_S, &candidates[k], nullptr, Eigen::Vector3d::Zero(), std::nullopt};
-      std::optional<Eigen::Isometry3d> X_low[2];
-      KeyPalmPoses(at, X_low);
+      at.reach = &reach;
       if (ik_solves) ++*ik_solves;
-      const FreeIkResult ik = FreeIk(kin, collision, scene, X_low, q_ready, queries.free, options);
-      if (!ik.ok) continue;
-      Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik.q),
-                                  kin.PalmPose(Hand::kRight, ik.q)};
+      Eigen::VectorXd q_key;
       std::vector<Segment> lines;
       std::string why;
-      if (ActingLines(kin, collision, scene, task, at, queries, touching_T, options, ik.q, cur,
-                      &lines, &why)) {
+      if (OneHandLines(kin, collision, scene, task, at, q_ready, queries, touching_T, options,
+                       &q_key, &lines, &why) == PlanFailure::kNone) {
         return std::string(HandName(H_T)) + " hand at " + candidates[k].name;
       }
     }
@@ -1352,13 +1555,34 @@ std::string ActingReach(const Kinematics& kin, const RobotCollisionModel& collis
   std::string why;
   if (!PlanReady(kin, options, &ready, &why)) return "";
   return ActingReachFrom(kin, collision, scene, task, candidates, rides_on_T, options,
-                         ready.q_ready, kMaxActingTried, ik_solves);
+                         ready.q_ready, ArmReach(kin), kMaxActingTried, ik_solves);
 }
 
 // Candidates per arm a direction's reach check takes (ActingCandidates interleaves the hand
 // styles: the best of each style), so that a target out of reach costs 16 directions times
 // two arms times this many failed IK starts sets, not the plan's kMaxActingTried.
 constexpr int kReachCandidates = static_cast<int>(std::size(kPushStyles));
+// Directions whose reach is checked with IK (those the kinematic test leaves some candidate
+// of): beyond them the choice falls back to the first clear direction.
+constexpr int kMaxReachIkDirections = 4;
+
+namespace {
+
+// Whether the kinematic test (ArmReach) leaves some arm a chance at one of the first
+// kReachCandidates candidates: its prepose and its contact both within reach.
+bool AnyMayReach(const ArmReach& reach, const std::vector<ActingCandidate>& candidates) {
+  const int n = std::min(static_cast<int>(candidates.size()), kReachCandidates);
+  for (int k = 0; k < n; ++k) {
+    for (Hand h : {Hand::kLeft, Hand::kRight}) {
+      if (reach.MayReach(h, candidates[k].p_pre) && reach.MayReach(h, candidates[k].p_T)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 PushDirectionChoice ChoosePushDirection(const Kinematics& kin, const RobotCollisionModel& collision,
                                         const Scene& scene, ManipulationTask task, int first_axis,
@@ -1371,7 +1595,10 @@ PushDirectionChoice ChoosePushDirection(const Kinematics& kin, const RobotCollis
   out.direction = directions.front();
   MotionPlan ready;
   std::string why;
-  const bool have_ready = PlanReady(kin, options, &ready, &why);
+  // No reach is checked when the ready pose has no IK or is in collision (no plan starts).
+  const bool have_ready = PlanReady(kin, options, &ready, &why) &&
+                          ReadyBlocked(collision, scene, ready.q_ready, options).empty();
+  const ArmReach reach(kin);
   // In the seeded order: the first clear direction an arm reaches, else the first clear one.
   for (const PushDirection& d : directions) {
     task.direction_W = d.d_W;
@@ -1385,12 +1612,16 @@ PushDirectionChoice ChoosePushDirection(const Kinematics& kin, const RobotCollis
     }
     if (!have_ready) break;
     ++out.reach_checked;
-    const std::string reach = ActingReachFrom(kin, collision, scene, task, candidates, rides_on_T,
-                                              options, ready.q_ready, kReachCandidates, nullptr);
-    if (!reach.empty()) {
+    if (!AnyMayReach(reach, candidates)) continue;
+    if (out.reach_ik_checked >= kMaxReachIkDirections) break;
+    ++out.reach_ik_checked;
+    const std::string reached =
+        ActingReachFrom(kin, collision, scene, task, candidates, rides_on_T, options, ready.q_ready,
+                        reach, kReachCandidates, nullptr);
+    if (!reached.empty()) {
       out.direction = d;
       out.reached = true;
-      out.reach = reach;
+      out.reach = reached;
       break;
     }
   }

@@ -127,6 +127,9 @@ struct PlanStageResult {
   double planning_s = 0;
   int candidates_tried = 0;  // acting candidates that reached IK
   int transits_planned = 0;  // OMPL calls
+  // Some attempt's key-pose IK reached its palm targets, collisions aside (false with a
+  // `no IK` failure: every candidate was out of reach, and `why` says so).
+  bool key_pose_reached = false;
   // Every failed attempt in order, "<stage>: <why>" (candidate, securing pose, what failed).
   std::vector<std::string> attempts;
 };
@@ -165,16 +168,21 @@ std::string ActingReach(const Kinematics& kin, const RobotCollisionModel& collis
 // is the robot's choice): in PushDirectionsFrom(first_axis)'s order, the first direction whose
 // acting path is clear (ActingPathClear: T's sweep free of objects that do not ride on T, and
 // some push contact clear of the heap) and that an arm reaches (ActingReach, with the best
-// candidate of each hand style, not the plan's ten); else the first
-// clear one; else the seeded axis (the first of the order). The choice's wall time counts as
-// planning time of the task.
+// candidate of each hand style, not the plan's ten); else the first clear one; else the
+// seeded axis (the first of the order). The reach check's cost is capped: a direction whose
+// candidates a cheap kinematic test (robot/arm_reach.h) proves out of reach of both arms costs
+// no IK, and at most four directions get the IK check (beyond them: the first clear one). No
+// reach is checked when the robot's ready pose is in collision with the scene (no plan could
+// start). The choice's wall time counts as planning time of the task, once (the table adds it
+// to the task's one-hand run).
 struct PushDirectionChoice {
   PushDirection direction;
-  bool clear = false;     // the chosen direction's acting path is clear
-  bool reached = false;   // and an arm reaches it
-  std::string reach;      // ActingReach's answer for the chosen direction ("" when not reached)
-  int reach_checked = 0;  // directions whose reach was checked
-  double choice_s = 0;    // wall time (s)
+  bool clear = false;        // the chosen direction's acting path is clear
+  bool reached = false;      // and an arm reaches it
+  std::string reach;         // ActingReach's answer for the chosen direction ("" when not reached)
+  int reach_checked = 0;     // clear directions whose reach was considered
+  int reach_ik_checked = 0;  // of those, the ones checked with IK (at most four)
+  double choice_s = 0;       // wall time (s)
 };
 PushDirectionChoice ChoosePushDirection(const Kinematics& kin, const RobotCollisionModel& collision,
                                         const Scene& scene, ManipulationTask task, int first_axis,

@@ -10,8 +10,13 @@ is clear of the heap), from the Plan stage's messages (robot/motion_plan.cc):
                  tried; a push's sweep is blocked in all 16 directions a task list may pick.
   this hand      T's way is clear somewhere, but no grasp or push-contact pose of this hand is
                  clear of the heap there (the candidate set and the hand's size).
-  executor       clear poses exist, but no collision-free IK solution ("no IK") or no
-                 collision-free motion to them or along the action ("no plan").
+  arm reach      clear poses exist, but no IK start reached any of them, collisions aside
+                 (the plan says "out of reach"): the arms' kinematics, not the planner.
+  placement      the robot at its ready pose already meets an object (the plan says "the heap
+                 reaches into the robot's body"): the heap lies where the robot stands.
+  executor       clear poses within reach, but no collision-free IK solution ("no IK") or no
+                 collision-free motion to them or along the action ("no plan"): the planner's
+                 share. Reasons by the failing segment or the colliding link.
   unknown        a refused push from a cache without the per-direction tally (version < 9).
 
 Usage: unreachable_split.py SET [SET ...]   (one table per set, Markdown on stdout)
@@ -26,7 +31,20 @@ import re
 import sys
 
 TALLY = re.compile(r"T's sweep blocked in (\d+), no push contact clear in (\d+), clear in (\d+)")
-GROUPS = ["any robot", "this hand", "executor", "unknown"]
+GROUPS = ["any robot", "this hand", "arm reach", "placement", "executor", "unknown"]
+OUT_OF_REACH = "collisions aside: out of reach"
+HEAP_IN_ROBOT = "the heap reaches into the robot's body"
+SEGMENT = re.compile(r"(ExecuteAction \((?:approach|raise|push)\)|MoveBody \([^)]*\))")
+HIT = re.compile(r"in collision: (\w+?)(?:_link\d*)? vs")
+
+
+def executor_reason(stage, why):
+    """The executor failure's reason: the segment of a `no plan`, the colliding link of a `no IK`."""
+    if stage == "no plan":
+        m = SEGMENT.search(why)
+        return f"no plan: {m.group(1)}" if m else "no plan"
+    m = HIT.search(why)
+    return f"no IK: {m.group(1)} in collision" if m else "no IK: not reached"
 
 
 def die(message):
@@ -37,9 +55,14 @@ def die(message):
 def classify(run):
     """The group and the reason (one line) of a one-hand unreachable run."""
     stage = run.get("unreachable_stage", "")
+    message = run.get("message", "")
     if stage in ("no IK", "no plan"):
-        return "executor", stage
-    why = run.get("message", "").split("no clear pose: ", 1)[-1]
+        if OUT_OF_REACH in message:
+            return "arm reach", "no IK: every clear pose out of both arms' reach"
+        if HEAP_IN_ROBOT in message:
+            return "placement", "no plan: the robot at its ready pose meets the heap"
+        return "executor", executor_reason(stage, message.split(stage + ": ", 1)[-1])
+    why = message.split("no clear pose: ", 1)[-1]
     if why.startswith("lifted, "):
         return "any robot", "lift: T hits a neighbour straight up and at every tilt"
     if why.startswith("no grasp of "):

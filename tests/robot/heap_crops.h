@@ -1,7 +1,8 @@
 // Small Plan-stage test scenes cut from generated heaps (`generate --count 100 --seed 5000`):
 // the table, the target T, the secured S and the objects within 3 cm of either's bounding
 // sphere, positions rounded to 1 um. Each reproduces a securing-reach failure of the planner
-// at 0866a67 (`manipulate SCENE --action lift --target T --from F --mode safe --secure S`).
+// at 0866a67 (`manipulate SCENE --action lift --target T --from F --mode safe --secure S`),
+// or a one-hand failure where it says so.
 #pragma once
 
 namespace supportbench::test_scenes {
@@ -52,6 +53,24 @@ inline constexpr const char* kHeap5096 = R"json(
 {"friction":0.769478,"id":"cylinder05","mass":0.076827,"orientation_wxyz":[-1e-06,0.620101,0.784522,0.0],"position":[0.094333,-0.011583,0.054827],"shape":{"height":0.109655,"radius":0.02541,"type":"cylinder"},"static":false},
 {"center_of_mass":[0.005807,0.008305,0.012492],"friction":0.687239,"id":"cube06","mass":0.08184,"orientation_wxyz":[0.770471,-0.63715,-0.008525,-0.018479],"position":[-0.044691,-0.148094,0.036256],"shape":{"size":[0.060284,0.060284,0.060284],"type":"box"},"static":false},
 {"friction":0.565128,"id":"sphere07","mass":0.03464,"orientation_wxyz":[-0.335318,0.449683,-0.027917,0.827386],"position":[0.163643,0.044763,0.030047],"shape":{"radius":0.030054,"type":"sphere"},"static":false}
+]}
+)json";
+
+// brick04 off the table, one hand (`--mode naive`; objects within 10 cm of T's bounding
+// sphere): from the prepose's IK, the approach of the one clear grasp (side 315 deg) runs the
+// left wrist into cylinder09 (waypoint 5/6: no plan at 70f74b2); planned from a free posture
+// at the contact, it clears.
+inline constexpr const char* kHeap5010 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5010-crop","seed":5010,"version":1,"objects":[
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.011761,1.011761,0.04],"type":"box"},"static":true},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.310224,"id":"board00","mass":0.154276,"orientation_wxyz":[0.728691,-1e-06,1e-06,-0.684843],"position":[0.015599,0.014266,0.008125],"shape":{"size":[0.210615,0.095108,0.01625],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.643264,"id":"sphere01","mass":0.055099,"orientation_wxyz":[0.793049,0.245156,-0.54819,0.102273],"position":[0.096124,-0.030779,0.025735],"shape":{"radius":0.02574,"type":"sphere"},"static":false},
+{"center_of_mass":[0.012555,-0.005561,0.011416],"friction":0.811557,"id":"brick03","mass":0.424689,"orientation_wxyz":[0.74358,-0.0,1e-06,-0.668647],"position":[0.016855,0.011906,0.045214],"shape":{"size":[0.187413,0.097136,0.057928],"type":"box"},"static":false},
+{"center_of_mass":[-0.012985,0.00572,0.005377],"friction":0.399231,"id":"brick04","mass":0.101888,"orientation_wxyz":[0.495245,0.495256,0.50471,0.5047],"position":[0.137645,-0.049003,0.027143],"shape":{"size":[0.108295,0.054285,0.03086],"type":"box"},"static":false},
+{"center_of_mass":[-0.006807,-0.012468,0.004105],"friction":0.59144,"id":"board05","mass":0.084653,"orientation_wxyz":[0.524954,0.520883,-0.358715,-0.569586],"position":[-0.04867,0.033688,0.052962],"shape":{"size":[0.232329,0.054348,0.018173],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.464156,"id":"cube08","mass":0.526981,"orientation_wxyz":[0.0,0.684537,0.728978,0.0],"position":[0.112061,0.050348,0.045976],"shape":{"size":[0.091952,0.091952,0.091952],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.566507,"id":"cylinder09","mass":0.10353,"orientation_wxyz":[0.910099,0.099259,0.089329,-0.392285],"position":[0.080557,-0.11974,0.038276],"shape":{"height":0.0606,"radius":0.034653,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.436065,"id":"brick11","mass":0.286856,"orientation_wxyz":[0.556556,0.011781,-0.020423,0.830476],"position":[-0.075645,-0.118068,0.047146],"shape":{"size":[0.136169,0.079701,0.050452],"type":"box"},"static":false}
 ]}
 )json";
 

@@ -409,6 +409,71 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
 // across either way or hanging down, fingertips first at three rolls about the push) is
 // reached by one of the arms. With the fingers across one way only and the fingertips palm
 // down only (before), pushes toward the robot and across the body had no IK solution.
+// What no planner fixes is named as such: a target beyond both arms (no IK start reaches a
+// key pose: "out of reach"), and an object inside the robot's hip at its ready pose, where no
+// motion can start (no plan, "the heap reaches into the robot's body"), found before any IK.
+TEST_F(PlanStage, OutOfReachAndAHeapInTheRobotAreNamed) {
+  RobotCollisionModel model(kin_);
+  Scene far = TableAndCube();
+  far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
+  model.SetObstacles(far);
+  const PlanStageResult out =
+      PlanManipulation(kin_, model, far, Task(far, ActionType::kLift, "T", "table"), -1, {}, {});
+  EXPECT_EQ(out.failure, PlanFailure::kNoIk);
+  EXPECT_FALSE(out.key_pose_reached);
+  EXPECT_NE(out.why.find("collisions aside: out of reach"), std::string::npos) << out.why;
+  // The pedestal's hip ring (r 9.5 cm at x = -0.6 m) with a ball against it on the table.
+  Scene heap = TableAndCube();
+  Object ball;
+  ball.id = "ball";
+  ball.shape = Sphere{0.05};
+  ball.position_WB = Eigen::Vector3d(-0.47, 0.0, 0.05);
+  ball.mass_kg = 0.2;
+  heap.objects.push_back(ball);
+  model.SetObstacles(heap);
+  const PlanStageResult blocked =
+      PlanManipulation(kin_, model, heap, Task(heap, ActionType::kLift, "T", "table"), -1, {}, {});
+  EXPECT_EQ(blocked.failure, PlanFailure::kNoPlan);
+  EXPECT_EQ(blocked.candidates_tried, 0);
+  EXPECT_NE(blocked.why.find("the robot at its ready pose: hip_link vs ball (the heap reaches "
+                             "into the robot's body)"),
+            std::string::npos)
+      << blocked.why;
+  // The push direction's reach check is skipped there: the first clear direction is taken.
+  const PushDirectionChoice c = ChoosePushDirection(
+      kin_, model, heap, Task(heap, ActionType::kPush, "T", "table"), 0, {}, {});
+  EXPECT_TRUE(c.clear);
+  EXPECT_FALSE(c.reached);
+  EXPECT_EQ(c.reach_ik_checked, 0);
+}
+
+// One hand in a heap: the approach from the prepose's IK posture runs the wrist into a
+// neighbour; planned from a collision-free posture at the contact (ContactFirstLines), the
+// lift plans, every configuration free, the same plan twice.
+TEST_F(PlanStage, TheApproachIsPlannedFromTheContactWhenThePreposePostureMeetsTheHeap) {
+  const Scene scene = ParseScene(test_scenes::kHeap5010, "heap_crops.h");
+  RobotCollisionModel model(kin_);
+  model.SetObstacles(scene);
+  const ManipulationTask task = Task(scene, ActionType::kLift, "brick04", "table");
+  const PlanStageResult r = PlanManipulation(kin_, model, scene, task, -1, {}, {});
+  ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
+  EXPECT_EQ(r.plan->acting_candidate, "side 315.00 deg");
+  ExpectCollisionFree(model, scene, task, *r.plan);
+  // The approach ends at the grasp pose.
+  const Segment& approach = r.plan->segments[r.plan->move_body];
+  EXPECT_EQ(approach.what, "ExecuteAction (approach)");
+  const Eigen::Isometry3d X = kin_.PalmPose(r.plan->acting, approach.q.back());
+  const auto c = ActingCandidates(scene, task, {});
+  ASSERT_FALSE(c.empty());
+  EXPECT_LT(PositionError(X, c.front().p_T), 1e-3);
+  const PlanStageResult again = PlanManipulation(kin_, model, scene, task, -1, {}, {});
+  ASSERT_TRUE(again.plan);
+  ASSERT_EQ(again.plan->segments.size(), r.plan->segments.size());
+  for (std::size_t k = 0; k < r.plan->segments.size(); ++k) {
+    EXPECT_EQ(again.plan->segments[k].q, r.plan->segments[k].q);
+  }
+}
+
 TEST_F(PlanStage, AFreeCubeIsPushedInEveryDirection) {
   RobotCollisionModel model(kin_);
   for (const Eigen::Vector3d& at :

@@ -1,6 +1,6 @@
 """tools/unreachable_split.py: one-hand unreachable candidates sorted into geometry for any
-robot, geometry of this hand, and the executor, from robot_runs.json messages; bad input exits 2
-naming the path.
+robot, geometry of this hand, the arms' reach, the robot's placement and the executor, from
+robot_runs.json messages; bad input exits 2 naming the path.
 
 Environment: SUPPORTBENCH_SOURCE_DIR.
 """
@@ -40,6 +40,14 @@ def test_groups_and_reasons(tmp_path):
         "push:e:t:+x|naive": unreachable("no clear pose", "no push contact of e clear of the heap" + tally.format(10, 6)),
         "push:f:t:+x|naive": unreachable("no IK", "no collision-free IK solution"),
         "push:g:t:+x|naive": unreachable("no plan", "ExecuteAction (push): left_hand vs h"),
+        "push:k:t:+x|naive": unreachable(
+            "no IK", "no collision-free IK solution with the left palm at push palm: in collision: "
+            "left_upper_arm vs b (and 24 postures nearby)"),
+        "push:l:t:+x|naive": unreachable(
+            "no IK", "no collision-free IK solution with the left palm at push palm: IK: no joint "
+            "configuration (no IK start reached any candidate's key pose, collisions aside: out of reach)"),
+        "lift:m:t|naive": unreachable(
+            "no plan", "the robot at its ready pose: hip_link vs b (the heap reaches into the robot's body)"),
         "push:h:t:+x|naive": {"outcome": "clean"},
         "push:i:t:+x|naive": unreachable("no clear pose", "pushed, i would hit j"),
     }
@@ -47,10 +55,15 @@ def test_groups_and_reasons(tmp_path):
     out = run(write_set(tmp_path, {"000000": (tasks, runs)}))
     assert out.returncode == 0, out.stderr
     text = out.stdout
-    assert "9 candidates, 8 one-hand unreachable" in text
+    assert "12 candidates, 11 one-hand unreachable" in text
     assert "| **any robot** | all | **2** |" in text
     assert "| **this hand** | all | **3** |" in text
-    assert "| **executor** | all | **2** |" in text
+    assert "| **arm reach** | all | **1** |" in text
+    assert "| **placement** | all | **1** |" in text
+    assert "| **executor** | all | **3** |" in text
+    assert "| executor | no plan: ExecuteAction (push) | 1 |" in text
+    assert "| executor | no IK: left_upper_arm in collision | 1 |" in text
+    assert "| executor | no IK: not reached | 1 |" in text
     assert "| **unknown** | all | **1** |" in text
     assert "| this hand | push: sweep clear in 4 directions, no contact clear there | 1 |" in text
     assert "| this hand | push: sweep clear in 6 directions, no contact clear there | 1 |" in text
