@@ -44,7 +44,7 @@ def executor_reason(stage, why):
         m = SEGMENT.search(why)
         return f"no plan: {m.group(1)}" if m else "no plan"
     m = HIT.search(why)
-    return f"no IK: {m.group(1)} in collision" if m else "no IK: not reached"
+    return f"no IK: {m.group(1)} in collision" if m else "no IK: no collision-free solution found"
 
 
 def die(message):

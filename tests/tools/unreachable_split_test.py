@@ -63,7 +63,7 @@ def test_groups_and_reasons(tmp_path):
     assert "| **executor** | all | **3** |" in text
     assert "| executor | no plan: ExecuteAction (push) | 1 |" in text
     assert "| executor | no IK: left_upper_arm in collision | 1 |" in text
-    assert "| executor | no IK: not reached | 1 |" in text
+    assert "| executor | no IK: no collision-free solution found | 1 |" in text
     assert "| **unknown** | all | **1** |" in text
     assert "| this hand | push: sweep clear in 4 directions, no contact clear there | 1 |" in text
     assert "| this hand | push: sweep clear in 6 directions, no contact clear there | 1 |" in text
