@@ -20,6 +20,7 @@
 #include "core/extractor.h"
 #include "core/format.h"
 #include "core/graph_on_scene.h"
+#include "robot/base_placement.h"
 #include "robot/motion_plan.h"
 #include "robot/push_direction.h"
 #include "robot/robot_description.h"
@@ -475,6 +476,9 @@ struct RobotSceneRunner {
     std::vector<RobotTask> pushes;
     const SupportGraph closure = st.gt.Closure();
     const RobotTaskOptions& o = cache.options_;
+    // The robot where Manipulate puts it for this scene (robot/base_placement.h).
+    ManipulationOptions placed = o.manipulation;
+    placed.X_WB = StandBehind(s, o.manipulation.X_WB);
     // The robot that chooses the pushes' directions, against this scene (built on first use).
     std::optional<Kinematics> kin;
     std::optional<RobotCollisionModel> collision;
@@ -489,7 +493,7 @@ struct RobotSceneRunner {
       if (!unsettled && settled >= o.pushes + o.extra_candidates) continue;
       settled += unsettled ? 0 : 1;
       if (!kin) {
-        kin.emplace(LoadRobotDescription(DefaultRobotUrdfPath()), o.manipulation.X_WB);
+        kin.emplace(LoadRobotDescription(DefaultRobotUrdfPath()), placed.X_WB);
         collision.emplace(*kin);
         collision->SetObstacles(s);
       }
@@ -508,7 +512,7 @@ struct RobotSceneRunner {
       // axis on (the four axes, then the twelve between them, 22.5 degrees apart); else the
       // first clear one; else the seeded axis.
       const PushDirectionChoice chosen =
-          ChoosePushDirection(*kin, *collision, s, t.task, d0, rides, o.manipulation);
+          ChoosePushDirection(*kin, *collision, s, t.task, d0, rides, placed);
       t.task.direction_W = chosen.direction.d_W;
       t.choice_s = chosen.choice_s;
       t.key =

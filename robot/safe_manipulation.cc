@@ -11,6 +11,7 @@
 #include "core/check.h"
 #include "core/contacts.h"
 #include "robot/assess.h"
+#include "robot/base_placement.h"
 #include "robot/collision_model.h"
 #include "robot/decide.h"
 #include "robot/execute.h"
@@ -359,13 +360,11 @@ void RunStages(const Scene& scene, const SeenScene& seen, const SupportGraph& gr
   r->simulated_s = a.simulated_s;
 }
 
-}  // namespace
-
-ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
-                              const ManipulationTask& task, ManipulationMode mode,
-                              const ManipulationOptions& options,
-                              const SeenScene* decision_scene) {
-  const auto wall_start = std::chrono::steady_clock::now();
+// Manipulate with the robot already placed (options.X_WB); wall_s counts from wall_start.
+ManipulationResult ManipulateAt(const Scene& scene, const SupportGraph& graph,
+                                const ManipulationTask& task, ManipulationMode mode,
+                                const ManipulationOptions& options, const SeenScene* decision_scene,
+                                std::chrono::steady_clock::time_point wall_start) {
   CheckInput(scene, graph, task, options);
   ManipulationResult r;
   r.objects.resize(scene.objects.size());
@@ -387,6 +386,18 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
   r.graph_after_action = std::move(g.graph_after_action);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
+}
+
+}  // namespace
+
+ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
+                              const ManipulationTask& task, ManipulationMode mode,
+                              const ManipulationOptions& options, const SeenScene* decision_scene) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  // The robot stands where its body clears the table and the heap (robot/base_placement.h).
+  ManipulationOptions placed = options;
+  placed.X_WB = StandBehind(scene, options.X_WB);
+  return ManipulateAt(scene, graph, task, mode, placed, decision_scene, wall_start);
 }
 
 }  // namespace supportbench

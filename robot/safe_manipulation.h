@@ -354,7 +354,9 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 // UpdateGraphs. `decision_scene` is the scene the decision source sees (perceived shapes for
 // a perceived strategy, with its correspondence to `scene`; null: `scene` itself): the
 // securing pose is chosen in it and S's weight, the detection signal's scale, is read from it;
-// the simulation and the collision checks run in `scene`. Throws std::invalid_argument for bad
+// the simulation and the collision checks run in `scene`. The robot stands at
+// StandBehind(scene, options.X_WB) (robot/base_placement.h: moved back where the table or the
+// heap reaches past the pedestal's front). Throws std::invalid_argument for bad
 // indices or options, a static or unknown target, a push direction without horizontal part,
 // and kSafe with no object to secure (neither task.secure nor the check names one).
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
