@@ -7,6 +7,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <variant>
@@ -35,8 +36,9 @@ JointPath::JointPath(std::vector<Eigen::VectorXd> q, const Eigen::VectorXd& velo
     s_.push_back(s_.back() + seg);
   }
   // Minimum jerk peaks at 1.875 times the mean speed.
-  duration_s_ =
-      std::max({0.3, 1.875 * s_.back() / speed_fraction, 1.875 * palm_length_m / palm_speed_mps});
+  joint_bound_s_ = 1.875 * s_.back() / speed_fraction;
+  palm_bound_s_ = 1.875 * palm_length_m / palm_speed_mps;
+  duration_s_ = std::max({0.3, joint_bound_s_, palm_bound_s_});
 }
 
 void JointPath::At(double t_s, Eigen::VectorXd* q, Eigen::VectorXd* qd) const {
@@ -87,11 +89,17 @@ void Run::Reset(const Eigen::VectorXd& q) {
   q_ = q;
 }
 
+void Run::BeginPart(const std::string& part) {
+  if (tally_.empty() || tally_.back().part != part) tally_.push_back({part, 0, 0.0});
+}
+
 void Run::Track(const Segment& seg, std::vector<MotionPhase>* phases) {
+  BeginPart(seg.what);
   const JointPath path(seg.q, robot_->description().velocity, options_.speed_fraction,
                        seg.palm_path_m, seg.palm_speed_mps, sim_.time_s());
   phases->push_back({seg.what, sim_.time_s(), path.end_time_s() - sim_.time_s(),
-                     static_cast<int>(seg.q.size()), seg.palm_path_m});
+                     static_cast<int>(seg.q.size()), seg.palm_path_m, path.joint_bound_s(),
+                     path.palm_bound_s()});
   Eigen::VectorXd q, qd;
   while (sim_.time_s() < path.end_time_s()) {
     path.At(sim_.time_s() + options_.world.time_step_s, &q, &qd);
@@ -109,6 +117,7 @@ void Run::Hold(double seconds) {
 }
 
 void Run::Observe(double max_s) {
+  BeginPart("observe");
   robot_->SetJointTargets(q_);
   const double t0 = sim_.time_s(), end = t0 + max_s;
   std::vector<Eigen::Isometry3d> window_start = Poses();
@@ -354,9 +363,19 @@ void Run::RecordRobotContacts() {
   }
 }
 
+// One step (StepOnce), counted with its wall time under the current part.
+void Run::Step() {
+  if (tally_.empty()) BeginPart("");
+  const auto t0 = std::chrono::steady_clock::now();
+  StepOnce();
+  StepTally& part = tally_.back();
+  ++part.steps;
+  part.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // One physics step, the robot's contacts and, with the sensor on, one sensor update and
 // filter push.
-void Run::Step() {
+void Run::StepOnce() {
   if (grasp_) ApplyGrasp();
   sim_.Step();
   RecordRobotContacts();
@@ -381,6 +400,7 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
                             plan.move_body > 1 &&
                             top_m < options.ready_height_m - options.transit_clearance_m;
   run.Reset(skip_transit ? plan.segments[0].q.back() : plan.q_ready);
+  run.BeginPart("settle");
   run.Hold(options.settle_s);
   for (int k = skip_transit ? 1 : 0; k < plan.move_body; ++k) {
     run.Track(plan.segments[k], &out.phases);
@@ -405,6 +425,7 @@ Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
   if (S >= 0) {
     const double warmup_s =
         (options.filter.w + options.filter_warmup_extra) / options.sensor.rate_Hz;
+    run.BeginPart("sensor warm-up");
     run.Hold(std::max(0.0, sensor_on_s + warmup_s - run.sim().time_s()));
   }
   run.MarkActionStart();
@@ -657,8 +678,8 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   const WrenchChange late =
       baseline_samples == kSecond
           ? wrench
-          : EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
-                            kSecond, S_weight_N, kGripRadius_m);
+          : EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v, kSecond,
+                            S_weight_N, kGripRadius_m);
   const Eigen::Vector3d dF_W =
       EndMedianChange(run.sensor()->samples(), run.action_sample(), options.filter.v,
                       options.filter.w, &WristSample::force_W_N);

@@ -38,6 +38,9 @@ class JointPath {
   JointPath(std::vector<Eigen::VectorXd> q, const Eigen::VectorXd& velocity_limit,
             double speed_fraction, double palm_length_m, double palm_speed_mps, double t0_s);
   double end_time_s() const { return t0_s_ + duration_s_; }
+  // The durations the joint limits (at speed_fraction) and the palm cap alone ask for.
+  double joint_bound_s() const { return joint_bound_s_; }
+  double palm_bound_s() const { return palm_bound_s_; }
   // Position and velocity at time t_s (held at the ends outside [t0, end]).
   void At(double t_s, Eigen::VectorXd* q, Eigen::VectorXd* qd) const;
 
@@ -46,6 +49,7 @@ class JointPath {
   std::vector<double> s_;  // arc length at each waypoint
   double t0_s_;
   double duration_s_ = 0;
+  double joint_bound_s_ = 0, palm_bound_s_ = 0;
 };
 
 // One run: the scene world, the robot in it, the securing hand's sensor and filter, the weld
@@ -66,6 +70,11 @@ class Run {
 
   // Places the robot at q (before anything moves).
   void Reset(const Eigen::VectorXd& q);
+  // Names the part of the run the next steps belong to in step_tally() (Track and Observe
+  // name their own: the segment's name, "observe").
+  void BeginPart(const std::string& part);
+  // The steps taken so far by part, in order, with their wall time (StepTally).
+  const std::vector<StepTally>& step_tally() const { return tally_; }
   // Tracks a planned segment with the motors, then holds its end for hold_s; appends the
   // phase it ran.
   void Track(const Segment& seg, std::vector<MotionPhase>* phases);
@@ -132,6 +141,8 @@ class Run {
   unsigned PartBit(const btCollisionObject* part) const;
   void RecordRobotContacts();
   void Step();
+  // Step's work: the grip's forces, one physics step, contacts, the sensor.
+  void StepOnce();
 
   ManipulationOptions options_;
   SimWorld sim_;
@@ -169,6 +180,7 @@ class Run {
   std::optional<GraspState> grasp_;
   std::size_t action_sample_ = 0;
   std::vector<unsigned> robot_contacts_;
+  std::vector<StepTally> tally_;
 };
 
 // What the Execute stage ran: its motion phases, when ExecuteAction started (simulated s) and

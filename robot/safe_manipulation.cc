@@ -350,6 +350,7 @@ void RunStages(const Scene& scene, const SeenScene& seen, const SupportGraph& gr
     r->grasp_released_s = run.grasp_released_s();
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
+  r->step_tally = run.step_tally();
   r->sensor = ReadSensor(run, options, SeenWeight_N(seen, S), SignalDirections(seen, executed, S),
                          ExpectHandLoad(run, seen, task.target, S));
   Assessment a =

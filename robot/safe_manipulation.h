@@ -258,13 +258,27 @@ struct ObjectOutcome {
   std::vector<std::string> touches;  // ids (scene ids, "hand_left", "hand_right"), sorted
 };
 
-// One planned or executed motion phase.
+// One planned or executed motion phase; joint_bound_s and palm_bound_s are the durations
+// the joint velocity limits and the palm speed cap alone ask for (robot/execute.h JointPath:
+// the phase lasts the longer of them, at least 0.3 s).
 struct MotionPhase {
   std::string name;
   double start_s = 0;
   double duration_s = 0;
   int waypoints = 0;
   double palm_path_m = 0;
+  double joint_bound_s = 0;
+  double palm_bound_s = 0;
+};
+
+// The physics steps of one part of an executed run and their wall time (robot/execute.h
+// Run::step_tally): part is a segment's name (its tracking and its hold), "settle",
+// "sensor warm-up" or "observe"; parts in the order they ran, consecutive steps of one part
+// in one entry. For profiling only: no outcome depends on it.
+struct StepTally {
+  std::string part;
+  int steps = 0;
+  double wall_s = 0;
 };
 
 struct ManipulationResult {
@@ -316,6 +330,7 @@ struct ManipulationResult {
   std::string unreachable_stage;
   std::vector<std::string> plan_attempts;  // every failed plan attempt, "<stage>: <why>"
   std::vector<MotionPhase> phases;
+  std::vector<StepTally> step_tally;
   // The securing hand's wrist sensor (robot/execute.h SensorReading; all defaults without
   // Algorithm 1): the paper's filtered force in filter units and newtons against F_max_N, and
   // the load signals with a held S against S's weight in the decision source's scene;

@@ -255,5 +255,49 @@ TEST(Grasp, HoldsWhereTheHandMeetsS) {
   EXPECT_LT((g.run->sim().X_WB(0).translation() - g.scene.objects[0].position_WB).norm(), 0.02);
 }
 
+// The step tally counts every step under the part it ran in, in order, consecutive steps of
+// one part in one entry: a hold before any part is named goes to "", Track to the segment's
+// name (its hold included), Observe to "observe"; together they are the simulated time.
+TEST(StepTally, CountsEveryStepUnderItsPart) {
+  GraspedCube g = GraspCubeAt(0.001);
+  supportbench::Run& run = *g.run;
+  run.Hold(0.1);
+  run.BeginPart("settle");
+  run.Hold(0.05);
+  run.BeginPart("settle");  // the same part again: one entry
+  run.Hold(0.05);
+  Segment seg;
+  seg.what = "MoveBody (test)";
+  const Eigen::VectorXd q0 = run.robot().JointPositions();
+  Eigen::VectorXd q1 = q0;
+  q1(3) += 0.1;
+  seg.q = {q0, q1};
+  seg.palm_path_m = 0.02;
+  std::vector<MotionPhase> phases;
+  run.Track(seg, &phases);
+  run.Observe(0.5);
+  const std::vector<StepTally>& tally = run.step_tally();
+  ASSERT_EQ(tally.size(), 4u);
+  EXPECT_EQ(tally[0].part, "");
+  EXPECT_EQ(tally[1].part, "settle");
+  EXPECT_EQ(tally[2].part, "MoveBody (test)");
+  EXPECT_EQ(tally[3].part, "observe");
+  const double dt = ManipulationOptions{}.world.time_step_s;
+  EXPECT_EQ(tally[0].steps, 24);
+  EXPECT_EQ(tally[1].steps, 24);
+  int steps = 0;
+  for (const StepTally& t : tally) {
+    steps += t.steps;
+    EXPECT_GE(t.wall_s, 0.0);
+  }
+  EXPECT_NEAR(steps * dt, run.sim().time_s(), 1e-9);
+  // The phase's duration is the longer of its two bounds (and at least 0.3 s): 0.02 m at the
+  // segment's default 0.1 m/s cap asks for 1.875 x 0.2 = 0.375 s.
+  ASSERT_EQ(phases.size(), 1u);
+  EXPECT_NEAR(phases[0].palm_bound_s, 0.375, 1e-12);
+  EXPECT_NEAR(phases[0].duration_s,
+              std::max({0.3, phases[0].joint_bound_s, phases[0].palm_bound_s}), dt + 1e-9);
+}
+
 }  // namespace
 }  // namespace supportbench
