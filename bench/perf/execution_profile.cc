@@ -12,6 +12,7 @@
 
 // Perceived decisions ("@perceived" keys) are skipped. Single-threaded: run it with `nice`.
 #include <LinearMath/btQuickprof.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -66,6 +67,13 @@ void LeaveZone() {
   p.stack.pop_back();
 }
 
+// CPU time of the calling thread (s): what one execution costs, whatever else loads the machine.
+double ThreadCpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::vector<std::string> Split(const std::string& s, char c) {
   std::vector<std::string> out;
   std::stringstream in(s);
@@ -106,7 +114,7 @@ struct PhaseTotal {
 // order, the Bullet zones.
 struct KindTotal {
   int runs = 0, mismatches = 0;
-  std::vector<double> wall_s, step_wall_s;
+  std::vector<double> wall_s, cpu_s, step_wall_s;
   std::vector<long> steps;
   std::vector<std::string> order;
   std::map<std::string, PartTotal> parts;
@@ -138,8 +146,10 @@ void Profile(const SceneData& data, const std::string& key, const Json& cached,
   ZoneProfile zones;
   g_profile = &zones;
   const auto t0 = Clock::now();
+  const double cpu0_s = ThreadCpu_s();
   const ManipulationResult r = Manipulate(data.truth, data.gt_direct, task, mode, options);
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  kind->cpu_s.push_back(ThreadCpu_s() - cpu0_s);
   g_profile = &kind->idle;  // zones entered between runs (none expected) go nowhere
   const bool same = Same(cached, "simulated_s", r.simulated_s) &&
                     Same(cached, "detection_fraction", r.sensor.detection_fraction) &&
@@ -189,10 +199,11 @@ void Print(const std::string& name, const KindTotal& k) {
   }
   std::vector<double> steps_d(k.steps.begin(), k.steps.end());
   std::printf(
-      "\n%s: %d runs (%d differ from the cache); wall median %.3f s (Manipulate, planning "
-      "included), stepping median %.3f s, steps median %.0f; %.1f us per step (Run::Step)\n",
-      name.c_str(), k.runs, k.mismatches, Median(k.wall_s), Median(k.step_wall_s), Median(steps_d),
-      1e6 * step_wall / std::max(1L, steps));
+      "\n%s: %d runs (%d differ from the cache); Manipulate (planning included) median %.3f s "
+      "thread CPU, %.3f s wall; stepping median %.3f s wall, steps median %.0f; %.1f us per "
+      "step (Run::Step, wall)\n",
+      name.c_str(), k.runs, k.mismatches, Median(k.cpu_s), Median(k.wall_s), Median(k.step_wall_s),
+      Median(steps_d), 1e6 * step_wall / std::max(1L, steps));
   std::printf("  %-40s %8s %8s %7s %9s\n", "part", "runs", "steps/run", "steps %", "us/step");
   for (const std::string& part : k.order) {
     const PartTotal& p = k.parts.at(part);
@@ -217,16 +228,31 @@ void Print(const std::string& name, const KindTotal& k) {
 
 int Main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SET_DIR [--max-runs N] [--scene NAME]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s SET_DIR [--max-runs N] [--scene NAME] [--speed-fraction F] "
+                 "[--palm-speed-mps V]\n",
+                 argv[0]);
     return 2;
   }
   const fs::path set = argv[1];
   int max_runs = 1 << 30;
   std::string only;
   ManipulationOptions options;
-  for (int i = 2; i + 1 < argc; i += 2) {
+  for (int i = 2; i < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--max-runs") {
+    if (i + 1 == argc) {
+      std::fprintf(stderr, "%s: needs a value\n", flag.c_str());
+      return 2;
+    }
+    if (flag == "--speed-fraction" || flag == "--palm-speed-mps") {
+      char* end = nullptr;
+      const double v = std::strtod(argv[i + 1], &end);
+      if (end == argv[i + 1] || *end != '\0' || !(v > 0) || !std::isfinite(v)) {
+        std::fprintf(stderr, "%s: '%s' must be a positive number\n", flag.c_str(), argv[i + 1]);
+        return 2;
+      }
+      (flag == "--speed-fraction" ? options.speed_fraction : options.palm_speed_mps) = v;
+    } else if (flag == "--max-runs") {
       max_runs = std::atoi(argv[i + 1]);
       if (max_runs <= 0) {
         std::fprintf(stderr, "--max-runs: '%s' must be a positive integer\n", argv[i + 1]);
