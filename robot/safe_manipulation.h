@@ -143,12 +143,16 @@ struct ManipulationOptions {
   bool start_above_pile = true;
   double transit_clearance_m = 0.05;
   // Motion: joint speed as a fraction of the velocity limits, Cartesian palm speed cap and the
-  // spacing of IK waypoints along straight palm paths.
+  // spacing of IK waypoints along straight palm paths (robot/execute.h JointPath: each
+  // minimum-jerk segment lasts the longer of what the two ask for at its peak).
+  // Free-space transits (OMPL, palm_speed_mps) run at the arm's joint velocity limits
+  // (speed_fraction 1) with a 0.5 m/s palm cap; at 0.7 and 0.25 m/s they took a third of
+  // every run (robot/README.md, Execution time).
   // The acting palm's approach to the target (contact-free until its end, where the
   // minimum-jerk profile comes to rest) runs at approach_palm_speed_mps; the raise or push
   // itself at action_palm_speed_mps.
-  double speed_fraction = 0.7;
-  double palm_speed_mps = 0.25;
+  double speed_fraction = 1.0;
+  double palm_speed_mps = 0.5;
   double approach_palm_speed_mps = 0.1;
   double action_palm_speed_mps = 0.06;
   double waypoint_spacing_m = 0.01;
