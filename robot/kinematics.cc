@@ -99,11 +99,235 @@ KDL::Frame ChainFk(const LinkChain& c, const Eigen::VectorXd& q) {
   return F;
 }
 
+namespace {
+
+// The origins of a chain's movable joints in the root frame at q, in chain order. A revolute
+// joint's origin lies on its axis, so it stays put when that joint turns.
+std::vector<Eigen::Vector3d> JointOriginsB(const LinkChain& c, const Eigen::VectorXd& q) {
+  std::vector<Eigen::Vector3d> out;
+  KDL::Frame F = KDL::Frame::Identity();
+  std::size_t j = 0;
+  for (const KDL::Segment& s : c.chain.segments) {
+    double q_j = 0;
+    if (s.getJoint().getType() != KDL::Joint::Fixed) {
+      const KDL::Vector o = F * s.getJoint().JointOrigin();
+      out.emplace_back(o.x(), o.y(), o.z());
+      q_j = q(c.q_index[j++]);
+    }
+    F = F * s.pose(q_j);
+  }
+  return out;
+}
+
+// A conservative reach bound of both palms' chains, from the chain's lengths alone. Each
+// chain's last movable joint has its origin o_last fixed in the palm frame (at p_last_P), and
+// o_last lies within reach_m of o_root, the origin of the arm's first joint that the other
+// palm's chain does not share (the shoulder; the shared joints are the hip): the sum of the
+// distances between consecutive joint origins from o_root on, which no joint value changes.
+// Where the shared joints put both o_root is sampled on one grid over their limits (root_B[h]
+// per hand, the same samples; the one nearest mid-range first), every pair of o_root that the
+// range gives within slack_m[h] of one sample's pair. So palm poses whose o_last are not all
+// within reach_m + slack_m of one sample's o_root have no joint solution together.
+// `valid` is false for a robot with a prismatic joint on a palm's chain or an arm without an
+// unshared movable joint: then nothing is ever ruled out.
+struct ReachBounds {
+  bool valid = false;
+  Eigen::Vector3d p_last_P[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double reach_m[2] = {0, 0};
+  double slack_m[2] = {0, 0};
+  std::vector<Eigen::Vector3d> root_B[2];
+  // Consecutive samples in blocks of block_size, each with the bounding sphere of its o_root
+  // per hand (for passing a block over at once).
+  struct Block {
+    Eigen::Vector3d centre_B[2];
+    double radius_m[2] = {0, 0};
+  };
+  std::size_t block_size = 1;
+  std::vector<Block> blocks;
+};
+
+// A palm target for the bound: the hand and its pose in the root frame.
+struct ReachTarget {
+  int hand;
+  Eigen::Isometry3d X_BP;
+};
+
+// Each target's o_last and how far from its o_root it may lie: reach_m + slack_m, and the
+// IK's tolerances (a converged palm is within tolerance_m and tolerance_rad of its target, so
+// its o_last within tolerance_m + tolerance_rad |p_last_P| of the target's).
+struct ReachLimits {
+  Eigen::Vector3d p_B[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double limit_m[2] = {0, 0};
+};
+ReachLimits LimitsOf(const ReachBounds& r, const std::vector<ReachTarget>& targets,
+                     const IkOptions& o) {
+  ReachLimits out;
+  for (const ReachTarget& t : targets) {
+    out.p_B[t.hand] = t.X_BP * r.p_last_P[t.hand];
+    out.limit_m[t.hand] = r.reach_m[t.hand] + r.slack_m[t.hand] + o.tolerance_m +
+                          o.tolerance_rad * r.p_last_P[t.hand].norm() + 1e-9;
+  }
+  return out;
+}
+
+// Whether sample g reaches every target.
+bool SampleReaches(const ReachBounds& r, const std::vector<ReachTarget>& targets,
+                   const ReachLimits& l, std::size_t g) {
+  for (const ReachTarget& t : targets) {
+    if ((l.p_B[t.hand] - r.root_B[t.hand][g]).squaredNorm() >
+        l.limit_m[t.hand] * l.limit_m[t.hand]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether the bound rules `targets` out together: no sample reaches them all. The mid-range
+// sample first (most targets end there), then block by block, a block passed over when one
+// target lies beyond reach of its bounding sphere.
+bool RuledOut(const ReachBounds& r, const std::vector<ReachTarget>& targets, const IkOptions& o) {
+  if (!r.valid || targets.empty()) return false;
+  const ReachLimits l = LimitsOf(r, targets, o);
+  if (SampleReaches(r, targets, l, 0)) return false;
+  const std::size_t n = r.root_B[0].size();
+  for (std::size_t b = 0; b < r.blocks.size(); ++b) {
+    bool maybe = true;
+    for (const ReachTarget& t : targets) {
+      const ReachBounds::Block& k = r.blocks[b];
+      maybe = maybe &&
+              (l.p_B[t.hand] - k.centre_B[t.hand]).norm() - k.radius_m[t.hand] <= l.limit_m[t.hand];
+    }
+    if (!maybe) continue;
+    for (std::size_t g = b * r.block_size; g < std::min(n, (b + 1) * r.block_size); ++g) {
+      if (SampleReaches(r, targets, l, g)) return false;
+    }
+  }
+  return true;
+}
+
+// For a message: at the sample whose worst excess is least, how far (m) each target's o_last
+// lies beyond its limit (excess_m, <= 0 within it) and from its o_root (distance_m).
+struct ReachExcess {
+  double excess_m[2] = {0, 0};
+  double distance_m[2] = {0, 0};
+};
+ReachExcess LeastExcess(const ReachBounds& r, const std::vector<ReachTarget>& targets,
+                        const IkOptions& o) {
+  const ReachLimits l = LimitsOf(r, targets, o);
+  ReachExcess out;
+  double least_worst = std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < r.root_B[0].size(); ++g) {
+    double worst = -std::numeric_limits<double>::infinity(), d[2] = {0, 0};
+    for (const ReachTarget& t : targets) {
+      d[t.hand] = (l.p_B[t.hand] - r.root_B[t.hand][g]).norm();
+      worst = std::max(worst, d[t.hand] - l.limit_m[t.hand]);
+    }
+    if (worst >= least_worst) continue;
+    least_worst = worst;
+    for (const ReachTarget& t : targets) {
+      out.distance_m[t.hand] = d[t.hand];
+      out.excess_m[t.hand] = d[t.hand] - l.limit_m[t.hand];
+    }
+  }
+  return out;
+}
+
+// Samples per shared joint so that each o_root moves at most kReachSlackPerJoint_m from the
+// nearest sample along that joint, at most kReachSamplesMax in all (coarser, with more slack,
+// beyond that).
+constexpr double kReachSlackPerJoint_m = 0.005;
+constexpr double kReachSamplesMax = 20000;
+
+// The ReachBounds of the two palms' chains (chains[h] of hand h).
+ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2]) {
+  ReachBounds out;
+  for (int h = 0; h < 2; ++h) {
+    for (const KDL::Segment& s : chains[h]->chain.segments) {
+      if (s.getJoint().getType() == KDL::Joint::TransAxis) return out;
+    }
+  }
+  // The shared joints lead both chains (a tree): their count is the common prefix.
+  const std::vector<int>& q0 = chains[0]->q_index;
+  const std::vector<int>& q1 = chains[1]->q_index;
+  int root = 0;
+  while (root < static_cast<int>(std::min(q0.size(), q1.size())) && q0[root] == q1[root]) ++root;
+  if (root >= static_cast<int>(q0.size()) || root >= static_cast<int>(q1.size())) return out;
+  const Eigen::VectorXd mid = d.MidRange();
+  // Per shared joint i and hand: o_root moves at most L_i per radian of joint i (its distance
+  // from o_i is at most the chain's length from o_i to o_root); samples h_i apart leave it
+  // within L_i h_i / 2 of the nearest.
+  std::vector<double> L[2], range(root, 0.0);
+  std::vector<int> intervals(root, 1);
+  for (int h = 0; h < 2; ++h) {
+    const std::vector<Eigen::Vector3d> o = JointOriginsB(*chains[h], mid);
+    const int n = static_cast<int>(o.size());
+    for (int k = root; k + 1 < n; ++k) out.reach_m[h] += (o[k + 1] - o[k]).norm();
+    out.p_last_P[h] = ToEigen(ChainFk(*chains[h], mid)).inverse() * o[n - 1];
+    L[h].assign(root, 0.0);
+    for (int i = 0; i < root; ++i) {
+      for (int k = i; k < root; ++k) L[h][i] += (o[k + 1] - o[k]).norm();
+    }
+  }
+  double samples = 1;
+  for (int i = 0; i < root; ++i) {
+    range[i] = std::min(d.upper(q0[i]) - d.lower(q0[i]), 2 * M_PI);
+    const double L_i = std::max(L[0][i], L[1][i]);
+    intervals[i] =
+        std::max(1, static_cast<int>(std::ceil(range[i] * L_i / (2 * kReachSlackPerJoint_m))));
+    samples *= intervals[i] + 1;
+  }
+  const double coarsen =
+      samples > kReachSamplesMax ? std::pow(samples / kReachSamplesMax, 1.0 / root) : 1.0;
+  samples = 1;
+  for (int i = 0; i < root; ++i) {
+    intervals[i] = std::max(1, static_cast<int>(std::floor(intervals[i] / coarsen)));
+    for (int h = 0; h < 2; ++h) out.slack_m[h] += L[h][i] * range[i] / intervals[i] / 2;
+    samples *= intervals[i] + 1;
+  }
+  // Every grid point (odometer order over the shared joints), then the mid-range one first.
+  std::vector<int> at(root, 0);
+  Eigen::VectorXd q = mid;
+  std::size_t nearest = 0;
+  double nearest_rad = std::numeric_limits<double>::infinity();
+  for (long k = 0; k < static_cast<long>(samples); ++k) {
+    double from_mid_rad = 0;
+    for (int i = 0; i < root; ++i) {
+      q(q0[i]) = d.lower(q0[i]) + range[i] * at[i] / intervals[i];
+      from_mid_rad += std::abs(q(q0[i]) - mid(q0[i]));
+    }
+    for (int h = 0; h < 2; ++h) out.root_B[h].push_back(JointOriginsB(*chains[h], q)[root]);
+    if (from_mid_rad < nearest_rad) nearest_rad = from_mid_rad, nearest = out.root_B[0].size() - 1;
+    for (int i = 0; i < root && ++at[i] > intervals[i]; ++i) at[i] = 0;
+  }
+  for (int h = 0; h < 2; ++h) std::swap(out.root_B[h][0], out.root_B[h][nearest]);
+  // Blocks of about the square root of the sample count, each with its bounding spheres.
+  const std::size_t n = out.root_B[0].size();
+  out.block_size = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(n))));
+  for (std::size_t b = 0; b * out.block_size < n; ++b) {
+    ReachBounds::Block k;
+    const std::size_t end = std::min(n, (b + 1) * out.block_size);
+    for (int h = 0; h < 2; ++h) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t g = b * out.block_size; g < end; ++g) sum += out.root_B[h][g];
+      k.centre_B[h] = sum / static_cast<double>(end - b * out.block_size);
+      for (std::size_t g = b * out.block_size; g < end; ++g) {
+        k.radius_m[h] = std::max(k.radius_m[h], (out.root_B[h][g] - k.centre_B[h]).norm());
+      }
+    }
+    out.blocks.push_back(k);
+  }
+  out.valid = true;
+  return out;
+}
+
+}  // namespace
+
 struct Kinematics::Impl {
   RobotDescription description;
   Eigen::Isometry3d X_WB;
   KDL::Tree tree;
   std::map<std::string, std::unique_ptr<LinkChain>> chains;
+  ReachBounds reach;
 
   const LinkChain& Chain(const std::string& link) const {
     const auto it = chains.find(link);
@@ -170,6 +394,13 @@ Kinematics::Kinematics(RobotDescription description, const Eigen::Isometry3d& X_
     c->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(c->chain);
     c->jac = std::make_unique<KDL::ChainJntToJacSolver>(c->chain);
     m.chains[name] = std::move(c);
+  }
+
+  // The reach bound of both palms' chains (their shared joints the hip).
+  const auto palm = [&](int h) { return m.chains.find(m.description.palm_link[h]); };
+  if (palm(0) != m.chains.end() && palm(1) != m.chains.end()) {
+    const LinkChain* chains[2] = {palm(0)->second.get(), palm(1)->second.get()};
+    m.reach = MakeReachBounds(m.description, chains);
   }
 }
 
@@ -370,7 +601,38 @@ class BimanualIk {
   std::vector<bool> shared_;
 };
 
+// Why the bound rules the targets out: "; out of reach: the left palm's last joint would lie
+// 742 mm from the arm's first joint, which reaches 600 mm" per hand beyond reach at the best
+// sample (", with the shared joints anywhere within their limits" when several are targeted).
+std::string OutOfReachMessage(const ReachBounds& r, const std::vector<ReachTarget>& targets,
+                              const ReachExcess& v) {
+  std::ostringstream msg;
+  msg.precision(0);
+  msg << std::fixed << "; out of reach:";
+  const char* sep = " ";
+  for (const ReachTarget& t : targets) {
+    if (v.excess_m[t.hand] <= 0) continue;
+    msg << sep << "the " << HandName(static_cast<Hand>(t.hand)) << " palm's last joint would lie "
+        << v.distance_m[t.hand] * 1000 << " mm from the arm's first joint, which reaches "
+        << (r.reach_m[t.hand] + r.slack_m[t.hand]) * 1000 << " mm";
+    sep = "; ";
+  }
+  if (targets.size() > 1) msg << " (at the best hip position for both palms)";
+  return msg.str();
+}
+
 }  // namespace
+
+bool Kinematics::OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
+                            const std::optional<Eigen::Isometry3d>& X_WP_right,
+                            const IkOptions& options) const {
+  std::vector<ReachTarget> targets;
+  const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
+  for (int h = 0; h < 2; ++h) {
+    if (*requested[h]) targets.push_back({h, impl_->X_WB.inverse() * **requested[h]});
+  }
+  return RuledOut(impl_->reach, targets, options);
+}
 
 IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
                                    const std::optional<Eigen::Isometry3d>& X_WP_right,
@@ -392,6 +654,19 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
   if (targets.empty()) {
     result.success = true;
     result.message = "no targets";
+    return result;
+  }
+  // Targets that no joint values reach together (the reach bound) fail at once: no descent
+  // could converge there.
+  std::vector<ReachTarget> reach_targets;
+  for (const PalmTarget& t : targets) reach_targets.push_back({t.hand, t.X_BP});
+  if (RuledOut(m.reach, reach_targets, options)) {
+    const ReachExcess excess = LeastExcess(m.reach, reach_targets, options);
+    for (const ReachTarget& t : reach_targets) {
+      result.position_error_m[t.hand] = std::max(0.0, excess.excess_m[t.hand]);
+    }
+    result.message = "IK: no joint configuration within limits reaches the palm target(s)" +
+                     OutOfReachMessage(m.reach, reach_targets, excess);
     return result;
   }
   const BimanualIk ik(d, std::move(targets), options);

@@ -63,9 +63,23 @@ class Kinematics {
   // World pose of a palm frame X_WP at q.
   Eigen::Isometry3d PalmPose(Hand hand, const Eigen::VectorXd& q) const;
 
+  // Whether no joint values within the limits place the palms at X_WP_left and X_WP_right
+  // together (within the options' tolerances), by a conservative bound from the chains'
+  // lengths alone: the last joint of each palm's chain (the wrist centre), fixed in the palm
+  // frame, lies farther from the arm's first unshared joint (the shoulder) than the links
+  // between them reach, wherever the shared joints (the hip) put the shoulders, sampled over
+  // their limits with the sampling's slack added. True proves the palms unreachable; false
+  // proves nothing (a pose out of the wrist's or the elbow's range, or too near the shoulder,
+  // passes). A hand without a target is free.
+  bool OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
+                  const std::optional<Eigen::Isometry3d>& X_WP_right,
+                  const IkOptions& options = {}) const;
+
   // Bimanual IK: joint values placing the left and right palms at X_WP_left and X_WP_right at
   // once, with the hip shared by both. A hand without a target is free. Starts from q_seed
-  // (clamped into the limits), then from seeded random configurations.
+  // (clamped into the limits), then from seeded random configurations. Palms that OutOfReach
+  // rules out fail at once, with no attempt: their message says how far each lies beyond
+  // reach, and position_error_m is that excess (a lower bound of any attempt's error).
   IkResult SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
                          const std::optional<Eigen::Isometry3d>& X_WP_right,
                          const Eigen::VectorXd& q_seed, const IkOptions& options = {}) const;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/random.h"
 #include "tests/robot/robot_postures.h"
 
 namespace supportbench {
@@ -167,6 +168,73 @@ TEST(Kinematics, UnreachablePoseReportsFailure) {
   Eigen::Isometry3d up = PalmDown({0.45, 0.0, 0.02}, 0.0);
   up.linear() = Eigen::Matrix3d::Identity();
   EXPECT_FALSE(k.SolveBimanual(up, std::nullopt, Ready(d)).success);
+}
+
+// The reach bound proves unreachability only: the palms of 3000 seeded random configurations
+// within the limits (half of them with the elbows straight, the arms at full stretch, and the
+// hip at a limit), moved by just under the IK's position tolerance, are never ruled out,
+// alone or together.
+TEST(Kinematics, ReachBoundNeverRulesOutAReachablePose) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  const IkOptions options;
+  std::mt19937_64 rng(2605);
+  for (int n = 0; n < 3000; ++n) {
+    Eigen::VectorXd q = RandomQ(d, rng);
+    if (n % 2 == 1) {
+      q(d.JointIndex("left_elbow")) = q(d.JointIndex("right_elbow")) = 0;
+      const int hip = d.JointIndex(n % 4 == 1 ? "hip_yaw" : "hip_pitch");
+      q(hip) = (n % 8 < 4) ? d.lower(hip) : d.upper(hip);
+    }
+    Eigen::Isometry3d X[2] = {k.PalmPose(Hand::kLeft, q), k.PalmPose(Hand::kRight, q)};
+    for (Eigen::Isometry3d& x : X) {
+      const Eigen::Vector3d away =
+          Eigen::Vector3d(UniformIn(rng, -1, 1), UniformIn(rng, -1, 1), UniformIn(rng, -1, 1))
+              .normalized();
+      x.translation() += 0.99 * options.tolerance_m * away;
+    }
+    ASSERT_FALSE(k.OutOfReach(X[0], X[1], options)) << "q " << q.transpose();
+    ASSERT_FALSE(k.OutOfReach(X[0], std::nullopt, options));
+    ASSERT_FALSE(k.OutOfReach(std::nullopt, X[1], options));
+  }
+}
+
+// Far palms fail at once, with no attempt, saying which palm lies how far beyond reach; two
+// palms each within reach alone but at opposite limits of the hip's yaw are ruled out together.
+TEST(Kinematics, ReachBoundRulesOutFarPalmsAtOnce) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  const IkResult far = k.SolveBimanual(PalmDown({0.9, 0.2, 0.1}, 0.0), std::nullopt, Ready(d));
+  EXPECT_FALSE(far.success);
+  EXPECT_EQ(far.attempts, 0);
+  EXPECT_NE(far.message.find("out of reach: the left palm's last joint would lie"),
+            std::string::npos)
+      << far.message;
+  EXPECT_GT(far.position_error_m[0], 0.3);
+  const IkResult mixed =
+      k.SolveBimanual(PalmDown({0.0, 0.2, 0.15}, 0.0), PalmDown({0.0, -1.5, 0.1}, 0.0), Ready(d));
+  EXPECT_EQ(mixed.attempts, 0);
+  EXPECT_EQ(mixed.message.find("the left palm"), std::string::npos) << mixed.message;
+  EXPECT_NE(mixed.message.find("the right palm"), std::string::npos) << mixed.message;
+  EXPECT_EQ(mixed.position_error_m[0], 0.0);
+
+  // Arms straight out sideways at full stretch, the hip yawed to either limit.
+  auto stretched = [&](double hip_yaw) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(d.num_joints());
+    q(d.JointIndex("hip_yaw")) = hip_yaw;
+    q(d.JointIndex("left_shoulder_roll")) = 1.57;
+    q(d.JointIndex("right_shoulder_roll")) = -1.57;
+    return q;
+  };
+  const Eigen::Isometry3d left = k.PalmPose(Hand::kLeft, stretched(d.upper(0)));
+  const Eigen::Isometry3d right = k.PalmPose(Hand::kRight, stretched(d.lower(0)));
+  EXPECT_FALSE(k.OutOfReach(left, std::nullopt));
+  EXPECT_FALSE(k.OutOfReach(std::nullopt, right));
+  EXPECT_TRUE(k.OutOfReach(left, right));
+  const IkResult apart = k.SolveBimanual(left, right, Ready(d));
+  EXPECT_FALSE(apart.success);
+  EXPECT_NE(apart.message.find("at the best hip position for both palms"), std::string::npos)
+      << apart.message;
 }
 
 TEST(Kinematics, SolvesFromItsOwnSolutionImmediately) {
