@@ -23,7 +23,8 @@
 
 namespace supportbench {
 
-inline constexpr int kRobotRunsVersion = 10;
+// 11: the securing hand falls back to the edge-on brace where no palm-face pose is clear.
+inline constexpr int kRobotRunsVersion = 11;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.

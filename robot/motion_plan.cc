@@ -627,7 +627,8 @@ namespace {
 // Only approaches whose hand keeps approach_clearance_m from everything but S in `seen` are
 // kept, or where none does, the standoff pose itself (reached by the transit); poses with
 // neither are left out: the IK and collision checks then never spend attempts on a palm
-// inside the table or a neighbour.
+// inside the table or a neighbour. When no pose of those is clear, the edge-on braces
+// (EdgeOnCandidates) by the same rule: they change nothing where a palm-face pose is clear.
 std::vector<SecurePose> SecurePoses(const SeenScene& decision, int S, int target, Hand H_S,
                                     const ManipulationOptions& options) {
   std::vector<SecurePose> out;
@@ -635,24 +636,29 @@ std::vector<SecurePose> SecurePoses(const SeenScene& decision, int S, int target
   const int S_seen = decision.match.SeenOf(S);
   const int T_seen = decision.match.SeenOf(target);
   if (S_seen < 0 || T_seen < 0 || S_seen == T_seen) return out;
-  for (SecurePose& p : SecurePoseCandidates(
-           seen, S_seen, T_seen, H_S, std::vector<double>(std::begin(kTopYaws), std::end(kTopYaws)),
-           options)) {
-    std::vector<Eigen::Vector3d> clear;
-    for (const Eigen::Vector3d& a : p.approaches_W) {
-      if (SecurePoseClear(seen, S_seen, p, a, options.approach_clearance_m)) clear.push_back(a);
+  const std::vector<double> yaws(std::begin(kTopYaws), std::end(kTopYaws));
+  // The clear ones of `poses`, with their clear approaches, in order, into `out`.
+  auto keep_clear = [&](std::vector<SecurePose> poses) {
+    for (SecurePose& p : poses) {
+      std::vector<Eigen::Vector3d> clear;
+      for (const Eigen::Vector3d& a : p.approaches_W) {
+        if (SecurePoseClear(seen, S_seen, p, a, options.approach_clearance_m)) clear.push_back(a);
+      }
+      // Without one, the standoff itself: the transit reaches it in joint space and only the
+      // grasp is a Cartesian line.
+      const Eigen::Vector3d standoff = p.X_WP.translation();
+      if (clear.empty() &&
+          SecurePoseClear(seen, S_seen, p, standoff, options.approach_clearance_m)) {
+        clear.push_back(standoff);
+      }
+      if (clear.empty()) continue;
+      p.approaches_W = std::move(clear);
+      p.secured = S;
+      out.push_back(std::move(p));
     }
-    // Without one, the standoff itself: the transit reaches it in joint space and only the
-    // grasp is a Cartesian line.
-    const Eigen::Vector3d standoff = p.X_WP.translation();
-    if (clear.empty() && SecurePoseClear(seen, S_seen, p, standoff, options.approach_clearance_m)) {
-      clear.push_back(standoff);
-    }
-    if (clear.empty()) continue;
-    p.approaches_W = std::move(clear);
-    p.secured = S;
-    out.push_back(std::move(p));
-  }
+  };
+  keep_clear(SecurePoseCandidates(seen, S_seen, T_seen, H_S, yaws, options));
+  if (out.empty()) keep_clear(EdgeOnCandidates(seen, S_seen, T_seen, yaws, options));
   return out;
 }
 

@@ -149,10 +149,10 @@ bool HandWithin(const Object& S, const Eigen::Isometry3d& X_WP, double margin_m)
   return WithinDistance(hand, HandBoxPose(X_WP), S.shape, S.X_WB(), margin_m);
 }
 
-// The first travel along the palm normal n (2 mm steps up to t_max, then bisected to 0.1 mm)
-// at which the hand box comes within margin_m of S; t_max + 1 when it never does.
-double FirstWithin(const Object& S, const Eigen::Isometry3d& X_WP, double t_max, double margin_m) {
-  const Eigen::Vector3d n = X_WP.linear().col(2);
+// The first travel along the closing direction n (2 mm steps up to t_max, then bisected to
+// 0.1 mm) at which the hand box comes within margin_m of S; t_max + 1 when it never does.
+double FirstWithin(const Object& S, const Eigen::Isometry3d& X_WP, const Eigen::Vector3d& n,
+                   double t_max, double margin_m) {
   auto within = [&](double t) {
     Eigen::Isometry3d X = X_WP;
     X.translation() += t * n;
@@ -179,26 +179,79 @@ double FirstWithin(const Object& S, const Eigen::Isometry3d& X_WP, double t_max,
 // kCloseBeyond_m of travel; a hand that meets nothing on the way closes by the plain travel.
 constexpr double kGraspReach_m = 0.005;
 constexpr double kCloseBeyond_m = 0.05;
-SecurePose GraspOf(SecurePose p, const Object& S, int secured, const ManipulationOptions& options) {
+SecurePose GraspOf(SecurePose p, const Object& S, int secured, const ManipulationOptions& options,
+                   const Eigen::Vector3d& n) {
   p.secured = secured;
   const double t_max = options.secure_gap_m + kCloseBeyond_m;
   double t = options.secure_gap_m - options.grasp_gap_m;
-  const double t_meet = FirstWithin(S, p.X_WP, t_max, options.grasp_gap_m);
+  const double t_meet = FirstWithin(S, p.X_WP, n, t_max, options.grasp_gap_m);
   if (t_meet <= t_max) {
     // At least to within reach; past the meeting point (beyond the search's 0.1 mm) never.
-    t = std::max(t, std::min(FirstWithin(S, p.X_WP, t_max, kGraspReach_m), t_meet));
+    t = std::max(t, std::min(FirstWithin(S, p.X_WP, n, t_max, kGraspReach_m), t_meet));
     if (t > t_meet + 1e-4) t = t_meet;
   }
   p.X_WP_grasp = p.X_WP;
-  p.X_WP_grasp.translation() += t * p.X_WP.linear().col(2);
+  p.X_WP_grasp.translation() += t * n;
   return p;
+}
+
+// The edge-on brace at one place beside S: the Beside pose `beside` (palm facing S on the tip
+// side u) turned 90 degrees about its fingers, so that the hand's side face, 3 cm thick and
+// 14 cm long, lies where the palm face was, secure_gap_m off S, and the hand reaches back its
+// 9 cm width along u; the palm faces down where the fingers are not vertical. Its lowest point
+// at least beside_floor_m above the table; one approach beside_approach_m farther out along u.
+SecurePose EdgeOn(const Object& S, const SecurePose& beside, const Eigen::Vector2d& u,
+                  const ManipulationOptions& options) {
+  const Eigen::Vector3d u3(u.x(), u.y(), 0);
+  const Eigen::Vector3d f = beside.X_WP.linear().col(0);
+  // The hand's width axis y_P along u or against it, whichever turns the palm down.
+  Eigen::Vector3d y = u3;
+  if (f.cross(y).z() > 1e-9) y = -u3;
+  const Eigen::Vector3d z = f.cross(y);
+  // The side face toward S where the palm face was (at S's centre height): the box centre
+  // half a width out from it.
+  Eigen::Vector3d c = beside.X_WP.translation() + kHandHalfWidth_m * u3;
+  const double half_height_m = std::abs(f.z()) * kHandHalfLength_m +
+                               std::abs(y.z()) * kHandHalfWidth_m +
+                               std::abs(z.z()) * kHandThickness_m / 2;
+  c.z() = std::max(S.position_WB.z(), half_height_m + options.secure.beside_floor_m);
+  SecurePose out;
+  out.X_WP.linear().col(0) = f;
+  out.X_WP.linear().col(1) = y;
+  out.X_WP.linear().col(2) = z;
+  out.X_WP.translation() = c + z * (kHandThickness_m / 2);
+  out.approaches_W = {out.X_WP.translation() + options.secure.beside_approach_m * u3};
+  out.how = beside.how == "beside" ? "edge-on" : "edge-on, off centre";
+  return out;
 }
 
 }  // namespace
 
 SecurePose WithGrasp(SecurePose pose, const Object& S, int secured,
                      const ManipulationOptions& options) {
-  return GraspOf(std::move(pose), S, secured, options);
+  const Eigen::Vector3d n = pose.X_WP.linear().col(2);
+  return GraspOf(std::move(pose), S, secured, options, n);
+}
+
+std::vector<SecurePose> EdgeOnCandidates(const Scene& scene, int secured, int target,
+                                         const std::vector<double>& yaws_rad,
+                                         const ManipulationOptions& options) {
+  const SupportOfS a = AnalyseSupport(scene, secured, target, options.secure);
+  const Object& S = scene.objects[secured];
+  const Eigen::Vector3d toward_S(-a.u.x(), -a.u.y(), 0);
+  std::vector<SecurePose> out;
+  // A brace whose closed hand does not come within kGraspReach_m of S (the side face passes
+  // S's end, or S's side lies deeper than the closing reaches) braces nothing: left out.
+  auto add = [&](const SecurePose& beside) {
+    SecurePose p = GraspOf(EdgeOn(S, beside, a.u, options), S, secured, options, toward_S);
+    if (HandWithin(S, p.X_WP_grasp, kGraspReach_m + 1e-4)) out.push_back(std::move(p));
+  };
+  // Centred first, at every yaw; then off centre along S's side, at every yaw.
+  for (double yaw : yaws_rad) add(Beside(S, a.u, yaw, options));
+  for (double yaw : yaws_rad) {
+    for (const SecurePose& b : BesideOffsets(S, a.u, yaw, options)) add(b);
+  }
+  return out;
 }
 
 void SecurePoseConfig::Validate() const {

@@ -125,6 +125,20 @@ SecurePose WithGrasp(SecurePose pose, const Object& S, int secured,
 SecurePose CalculateSecurePose(const Scene& scene, int secured, int target, Hand hand,
                                double finger_yaw_rad, const ManipulationOptions& options);
 
+// The edge-on brace, for S boxed in where the 9 cm palm face cannot go: each Beside pose on
+// the tip side u (centred, then BesideOffsets; per finger yaw in order) turned 90 degrees
+// about its fingers, so that the hand's side face (3 cm by 14 cm) stands secure_gap_m off S
+// where the palm face stood and the hand reaches back 9 cm along u, palm down unless the
+// fingers are vertical, its lowest point at least beside_floor_m above the table; one approach
+// beside_approach_m farther out along u. The grasp closes along -u (toward S) as WithGrasp
+// closes along the palm normal; robot/execute.h's grip holds S where the side face meets it.
+// A brace whose closed hand stays farther than 5 mm from S (its side face passes S's end, or
+// S's side lies deeper than the closing reaches) braces nothing and is left out.
+// "edge-on" / "edge-on, off centre"; grasp poses and S's index filled in.
+std::vector<SecurePose> EdgeOnCandidates(const Scene& scene, int secured, int target,
+                                         const std::vector<double>& yaws_rad,
+                                         const ManipulationOptions& options);
+
 // The securing poses the Plan stage tries, per finger yaw in order: the rule's pose
 // (CalculateSecurePose), then, for reach, the other grasps of S that differ from it: palm
 // down on its top (TopGrasp), under the overhang (when there is room), beside it on the tip

@@ -9,7 +9,8 @@
 //   bench_secure_reach_probe SET_DIR [--restarts N] [--blockers]
 //
 // --blockers adds, per hazard, S's kind and per hand how many candidates are blocked, how
-// deep the hand would sink into the nearest blocker (median), and which neighbours block.
+// deep the hand would sink into the nearest blocker (median), which neighbours block, and how
+// many of the edge-on braces (EdgeOnCandidates, the plan's fallback) are clear.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -90,24 +91,6 @@ std::pair<int, double> NearestBlocker(const Scene& scene, const Eigen::Isometry3
     if (out.first < 0 || d < out.second) out = {j, d};
   }
   return out;
-}
-
-// Whether the hand turned edge-on at a palm pose fits: the hand box turned 90 degrees about
-// the fingers, so that its 3 cm edge (not its 9 cm face) lies where the palm face was, the
-// hand reaching back 9 cm along the palm normal; clear when it keeps margin_m from every
-// object but S. A brace with the palm's edge against S's side.
-bool EdgeOnClear(const Scene& scene, const Eigen::Isometry3d& X_WP, int S, double margin_m) {
-  const Shape hand =
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)};
-  const Eigen::Isometry3d X_WH = X_WP *
-                                 Eigen::Translation3d(0, 0, -manipulation::kHandHalfWidth_m) *
-                                 Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
-  for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
-    const Object& o = scene.objects[j];
-    if (j != S && WithinDistance(hand, X_WH, o.shape, o.X_WB(), margin_m)) return false;
-  }
-  return true;
 }
 
 // A signed distance's bin: how deep the hand would sink into what blocks it.
@@ -239,7 +222,7 @@ void ProbeBlockers(const ProbeRobot& r, const ManipulationTask& task, int S, Han
   const auto cands = SecurePoseCandidates(r.scene, S, task.target, H_S, yaws, r.options);
   std::map<std::string, int> by_neighbour;
   std::vector<double> depths;
-  int blocked = 0, beside_blocked = 0, edge_clear = 0;
+  int blocked = 0, beside_blocked = 0;
   for (const SecurePose& p : cands) {
     std::pair<int, double> b =
         NearestBlocker(r.scene, p.X_WP_grasp, S, r.options.approach_clearance_m);
@@ -252,23 +235,30 @@ void ProbeBlockers(const ProbeRobot& r, const ManipulationTask& task, int S, Han
     tally->Add("blocked: " + how + " by " + what + ", " + DepthBin(b.second));
     if (what == "neighbour") ++by_neighbour[o.id];
     depths.push_back(b.second);
-    if (how != "beside") continue;
-    ++beside_blocked;
+    if (how == "beside") ++beside_blocked;
+  }
+  // The edge-on braces the plan falls back to (EdgeOnCandidates: the tip side only), clear at
+  // their grasp and their standoff.
+  const auto edge = EdgeOnCandidates(r.scene, S, task.target, yaws, r.options);
+  int edge_clear = 0;
+  for (const SecurePose& p : edge) {
     const double margin = r.options.approach_clearance_m;
-    if (EdgeOnClear(r.scene, p.X_WP_grasp, S, margin) && EdgeOnClear(r.scene, p.X_WP, S, margin)) {
+    if (Blocker(r.scene, p.X_WP_grasp, S, task.target, margin).empty() &&
+        Blocker(r.scene, p.X_WP, S, task.target, margin).empty()) {
       ++edge_clear;
     }
   }
   tally->Add("blocked beside poses", beside_blocked);
-  tally->Add("blocked beside poses whose hand turned edge-on is clear", edge_clear);
+  tally->Add("edge-on braces", static_cast<int>(edge.size()));
+  tally->Add("edge-on braces clear at grasp and standoff", edge_clear);
   std::sort(depths.begin(), depths.end());
   std::string top;
   for (const auto& [id, n] : by_neighbour) top += " " + id + " " + std::to_string(n);
   std::printf(
       "    %s hand blockers: %d of %zu blocked, depth median %.1f mm, neighbours:%s; "
-      "edge-on clear %d of %d blocked beside\n",
+      "%d blocked beside; edge-on braces clear %d of %zu\n",
       HandName(H_S), blocked, cands.size(), depths.empty() ? 0.0 : 1000 * depths[depths.size() / 2],
-      top.c_str(), edge_clear, beside_blocked);
+      top.c_str(), beside_blocked, edge_clear, edge.size());
 }
 
 // Every hazard of the scene folder whose ground-truth securing run was unreachable, both hands.

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "core/contacts.h"
 #include "robot/manipulation_geometry.h"
@@ -274,6 +276,112 @@ TEST(SecurePose, BesideOffCentreFindsRoomNextToANeighbour) {
     }
   }
   EXPECT_EQ(clear, 2);
+}
+
+// A 6 cm cube S beside T, under a board 7.5 cm above the table that roofs the side S would
+// move toward (+y): every palm-face pose there (the 9 cm hand facing S) meets the board, the
+// edge-on brace (the hand's 3 cm side face toward S, palm down) passes under it. Its side face
+// stands secure_gap_m off S along u, its width along u, and its grasp closes along -u to
+// grasp_gap_m from S.
+TEST(SecurePose, EdgeOnBraceFitsUnderARoofWhereThePalmFaceCannot) {
+  const ManipulationOptions options;
+  Scene scene;
+  Object T, S, roof;
+  T.id = "T";
+  T.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
+  T.position_WB = Eigen::Vector3d(0.1, -0.07, 0.03);
+  S.id = "S";
+  S.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
+  S.position_WB = Eigen::Vector3d(0.1, 0.0, 0.03);
+  roof.id = "roof";
+  roof.shape = Box{Eigen::Vector3d(0.3, 0.2, 0.02)};
+  roof.position_WB = Eigen::Vector3d(0.1, 0.14, 0.085);
+  scene.objects = {T, S, roof};
+  const SupportOfS a = AnalyseSupport(scene, 1, 0, options.secure);
+  ASSERT_NEAR(a.u.y(), 1.0, 1e-9);
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  auto clear_of_roof = [&](const Eigen::Isometry3d& X_WP) {
+    return !WithinDistance(hand, manipulation::HandBoxPose(X_WP), roof.shape, roof.X_WB(),
+                           options.approach_clearance_m);
+  };
+  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  for (double yaw : yaws) {
+    EXPECT_FALSE(clear_of_roof(Beside(scene.objects[1], a.u, yaw, options).X_WP)) << yaw;
+  }
+  const std::vector<SecurePose> edge = EdgeOnCandidates(scene, 1, 0, yaws, options);
+  // Per yaw centred, then 1.5 cm off centre either way (BesideOffsets: S is 6 cm wide, so the
+  // quarter shifts, under 1 cm, are left out).
+  ASSERT_EQ(edge.size(), yaws.size() * 3);
+  const SecurePose& p = edge[0];
+  EXPECT_EQ(p.how, "edge-on");
+  EXPECT_EQ(edge[yaws.size()].how, "edge-on, off centre");
+  EXPECT_EQ(p.secured, 1);
+  // Palm down, fingers across u, the hand's width along u.
+  EXPECT_NEAR(p.X_WP.linear().col(2).z(), -1.0, 1e-9);
+  EXPECT_NEAR(std::abs(p.X_WP.linear().col(1).y()), 1.0, 1e-9);
+  // The hand box's face toward S stands secure_gap_m off S's +y face (y = 0.03), at S's
+  // centre height.
+  const Eigen::Isometry3d X_WH = manipulation::HandBoxPose(p.X_WP);
+  EXPECT_NEAR(X_WH.translation().y() - manipulation::kHandHalfWidth_m, 0.03 + options.secure_gap_m,
+              1e-9);
+  EXPECT_NEAR(X_WH.translation().z(), 0.03, 1e-9);
+  EXPECT_TRUE(clear_of_roof(p.X_WP));
+  ASSERT_EQ(p.approaches_W.size(), 1u);
+  EXPECT_NEAR((p.approaches_W[0] - p.X_WP.translation()).y(), options.secure.beside_approach_m,
+              1e-9);
+  // The grasp closes along -u until the side face is grasp_gap_m from S, turning nothing.
+  const Eigen::Vector3d close = p.X_WP_grasp.translation() - p.X_WP.translation();
+  EXPECT_NEAR(close.x(), 0.0, 1e-12);
+  EXPECT_NEAR(close.z(), 0.0, 1e-12);
+  EXPECT_NEAR(
+      manipulation::HandBoxPose(p.X_WP_grasp).translation().y() - manipulation::kHandHalfWidth_m,
+      0.03 + options.grasp_gap_m, 2e-4);
+  EXPECT_TRUE(p.X_WP_grasp.linear().isApprox(p.X_WP.linear(), 1e-12));
+  EXPECT_TRUE(clear_of_roof(p.X_WP_grasp));
+  // Fingers vertical: the palm faces across u and the hand's lowest corner stays off the table.
+  for (const SecurePose& e : edge) {
+    const Eigen::Isometry3d X = manipulation::HandBoxPose(e.X_WP);
+    double low = X.translation().z();
+    for (int i = 0; i < 3; ++i) {
+      const double half[3] = {manipulation::kHandHalfLength_m, manipulation::kHandHalfWidth_m,
+                              manipulation::kHandThickness_m / 2};
+      low -= std::abs(X.linear()(2, i)) * half[i];
+    }
+    EXPECT_GE(low, options.secure.beside_floor_m - 1e-9) << e.how;
+  }
+}
+
+// Beside a 50 cm board turned 45 degrees about z, the hand stands off its corner (its extent
+// along u); shifted along the side, away from that corner, the side face closes on air: the
+// board's side lies 20 cm back there, beyond the closing's reach. Those braces brace nothing
+// and are left out; every brace kept ends within 5 mm of S.
+TEST(SecurePose, EdgeOnBracesThatMissSAreLeftOut) {
+  const ManipulationOptions options;
+  Scene scene;
+  Object T, S;
+  T.id = "T";
+  T.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
+  T.position_WB = Eigen::Vector3d(0.1, -0.3, 0.03);
+  S.id = "S";
+  S.shape = Box{Eigen::Vector3d(0.5, 0.04, 0.04)};
+  S.position_WB = Eigen::Vector3d(0.1, 0.0, 0.02);
+  S.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
+  scene.objects = {T, S};
+  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  const std::vector<SecurePose> edge = EdgeOnCandidates(scene, 1, 0, yaws, options);
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  EXPECT_GT(edge.size(), 0u);
+  EXPECT_LT(edge.size(), yaws.size() * 5);  // centred and 4 off centre per yaw before the test
+  for (const SecurePose& e : edge) {
+    EXPECT_TRUE(
+        WithinDistance(hand, manipulation::HandBoxPose(e.X_WP_grasp), S.shape, S.X_WB(), 0.0051))
+        << e.how;
+  }
+  std::printf("turned board: %zu of %zu braces kept\n", edge.size(), yaws.size() * 5);
 }
 
 TEST(SecurePose, ConfigThrowsNamingTheField) {
