@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/perf/probe_robot.h"
 #include "bench/scoring_io.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_plan.h"
@@ -34,30 +35,9 @@ namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
+using probe::Tally;
+using probe::TaskOf;
 using Json = nlohmann::json;
-
-std::vector<std::string> Split(const std::string& s, char c) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, c);) out.push_back(part);
-  return out;
-}
-
-// The task of a cache key "lift:T:FROM" or "push:T:FROM:DIRECTION".
-ManipulationTask TaskOf(const Scene& scene, const std::string& key) {
-  const auto f = Split(key, ':');
-  ManipulationTask t;
-  t.action = f[0] == "push" ? ActionType::kPush : ActionType::kLift;
-  t.target = scene.IndexOf(f[1]);
-  t.from = scene.IndexOf(f[2]);
-  if (f.size() > 3) t.direction_W = ParsePushDirection(f[3]);
-  return t;
-}
-
-struct Tally {
-  std::map<std::string, int> counts;
-  void Add(const std::string& k, int n = 1) { counts[k] += n; }
-};
 
 // The kind of a collision pair: "<link> vs heap", "<link> vs table", "arm vs arm" or "self".
 std::string HitKind(const RobotCollisionModel& collision, const Scene& scene,
@@ -75,27 +55,11 @@ std::string HitKind(const RobotCollisionModel& collision, const Scene& scene,
   return "self (" + link + ", " + other + ")";
 }
 
-// The robot of one scene: kinematics, checker, options, the planner's ready pose.
-struct ProbeRobot {
-  Kinematics kin{LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()};
-  RobotCollisionModel collision{kin};
-  ManipulationOptions options;
-  Eigen::VectorXd q_ready;
+// The robot of one scene (probe_robot.h) and the probe's IK budgets.
+struct ProbeRobot : probe::SceneRobot {
   int restarts = 60, samples = 30;
 
-  explicit ProbeRobot(const Scene& scene) {
-    collision.SetObstacles(scene);
-    std::optional<Eigen::Isometry3d> X_ready[2];
-    for (Hand h : {Hand::kLeft, Hand::kRight}) {
-      const double side = h == Hand::kLeft ? 1.0 : -1.0;
-      Eigen::Vector3d p_W =
-          options.X_WB * Eigen::Vector3d(options.ready_forward_m, side * options.ready_side_m, 0);
-      p_W.z() = options.ready_height_m;
-      X_ready[static_cast<int>(h)] = manipulation::PalmFrame(
-          p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
-    }
-    q_ready = kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik).q;
-  }
+  explicit ProbeRobot(const Scene& scene) : SceneRobot(scene) {}
 
   // The acting palm alone at X (the other free): the best of the ready and mid-range starts.
   IkResult Reach(Hand h, const Eigen::Isometry3d& X) const {

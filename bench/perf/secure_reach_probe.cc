@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/perf/probe_robot.h"
 #include "core/contacts.h"
 #include "robot/hazard_kind.h"
 #include "robot/manipulation_geometry.h"
@@ -34,28 +35,9 @@ namespace supportbench {
 namespace {
 
 namespace fs = std::filesystem;
+using probe::Tally;
+using probe::TaskOf;
 using Json = nlohmann::json;
-
-std::vector<std::string> Split(const std::string& s, char c) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, c);) out.push_back(part);
-  return out;
-}
-
-// The task of a cache key "lift:T:FROM" or "push:T:FROM:+x".
-ManipulationTask TaskOf(const Scene& scene, const std::string& key) {
-  const auto f = Split(key, ':');
-  ManipulationTask t;
-  t.action = f[0] == "push" ? ActionType::kPush : ActionType::kLift;
-  t.target = scene.IndexOf(f[1]);
-  t.from = scene.IndexOf(f[2]);
-  if (f.size() > 3) {
-    const double sign = f[3][0] == '-' ? -1.0 : 1.0;
-    t.direction_W = f[3][1] == 'x' ? Eigen::Vector3d(sign, 0, 0) : Eigen::Vector3d(0, sign, 0);
-  }
-  return t;
-}
 
 // What the hand box at X_WP first meets (other than S) within margin_m: "table", "T", "other"
 // or "" when clear.
@@ -111,34 +93,12 @@ std::vector<int> SecuringLinks(const RobotCollisionModel& collision, Hand H_S) {
   return out;
 }
 
-struct Tally {
-  std::map<std::string, int> counts;
-  void Add(const std::string& k, int n = 1) { counts[k] += n; }
-};
-
-// The robot and the scene of one probe: kinematics, whole-body checker, options, ready pose.
-struct ProbeRobot {
+// The robot of one scene (probe_robot.h), the scene and the probe's IK restarts.
+struct ProbeRobot : probe::SceneRobot {
   const Scene& scene;
-  Kinematics kin{LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()};
-  RobotCollisionModel collision{kin};
-  ManipulationOptions options;
-  Eigen::VectorXd q_ready;
   int restarts = 60;
 
-  ProbeRobot(const Scene& s, int r) : scene(s), restarts(r) {
-    collision.SetObstacles(scene);
-    // The planner's ready pose (motion_plan.cc PlanReady): both palms down above the pile.
-    std::optional<Eigen::Isometry3d> X_ready[2];
-    for (Hand h : {Hand::kLeft, Hand::kRight}) {
-      const double side = h == Hand::kLeft ? 1.0 : -1.0;
-      Eigen::Vector3d p_W =
-          options.X_WB * Eigen::Vector3d(options.ready_forward_m, side * options.ready_side_m, 0);
-      p_W.z() = options.ready_height_m;
-      X_ready[static_cast<int>(h)] = manipulation::PalmFrame(
-          p_W, -Eigen::Vector3d::UnitZ(), options.X_WB.linear() * Eigen::Vector3d::UnitX());
-    }
-    q_ready = kin.SolveBimanual(X_ready[0], X_ready[1], kin.description().MidRange(), options.ik).q;
-  }
+  ProbeRobot(const Scene& s, int r) : SceneRobot(s), scene(s), restarts(r) {}
 
   // The whole-body check at q with the securing hand's links allowed to touch S.
   CollisionResult Check(const Eigen::VectorXd& q, Hand H_S, int S) const {
