@@ -634,6 +634,13 @@ bool Kinematics::OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
   return RuledOut(impl_->reach, targets, options);
 }
 
+double Kinematics::ReachExcess_m(Hand hand, const Eigen::Isometry3d& X_WP,
+                                 const IkOptions& options) const {
+  if (!impl_->reach.valid) return -std::numeric_limits<double>::infinity();
+  const int h = static_cast<int>(hand);
+  return LeastExcess(impl_->reach, {{h, impl_->X_WB.inverse() * X_WP}}, options).excess_m[h];
+}
+
 IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
                                    const std::optional<Eigen::Isometry3d>& X_WP_right,
                                    const Eigen::VectorXd& q_seed, const IkOptions& options) const {

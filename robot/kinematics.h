@@ -74,6 +74,12 @@ class Kinematics {
   bool OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
                   const std::optional<Eigen::Isometry3d>& X_WP_right,
                   const IkOptions& options = {}) const;
+  // The same bound for one palm, the other free, as a distance: how far (m) the palm's last
+  // joint at X_WP lies beyond what its arm reaches from the nearest hip sample (slack and
+  // tolerances included). > 0 proves X_WP unreachable (OutOfReach says true); <= 0 proves
+  // nothing. Minus infinity for a robot the bound does not cover.
+  double ReachExcess_m(Hand hand, const Eigen::Isometry3d& X_WP,
+                       const IkOptions& options = {}) const;
 
   // Bimanual IK: joint values placing the left and right palms at X_WP_left and X_WP_right at
   // once, with the hip shared by both. A hand without a target is free. Starts from q_seed

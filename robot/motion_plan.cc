@@ -755,10 +755,10 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
   FreeIkResult out;
   for (Hand h : {Hand::kLeft, Hand::kRight}) {
     const std::optional<Eigen::Isometry3d>& X_h = X[static_cast<int>(h)];
-    if (!reach || !X_h) continue;
-    if (const double excess = reach->Excess(h, *X_h); excess > 0) {
+    if (!reach || !X_h || reach->MayReach(h, *X_h)) continue;
+    {
       char mm[32];
-      std::snprintf(mm, sizeof(mm), "%.0f mm", 1000 * excess);
+      std::snprintf(mm, sizeof(mm), "%.0f mm", 1000 * reach->Excess(h, *X_h));
       out.why = std::string("out of reach: the ") + HandName(h) + " wrist would be " + mm +
                 " beyond the arm's length from any shoulder position";
       return out;

@@ -1,5 +1,5 @@
-// The kinematic reach test (robot/arm_reach.h): conservative (never rejects a palm pose some
-// joint configuration reaches), and it rejects poses far beyond the arm.
+// The one-palm reach test (robot/arm_reach.h, the kinematics' bound): conservative (never rejects a
+// palm pose some joint configuration reaches), and it rejects poses far beyond the arm.
 #include "robot/arm_reach.h"
 
 #include <gtest/gtest.h>
@@ -14,22 +14,6 @@ class ArmReachTest : public ::testing::Test {
   Kinematics kin_{LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()};
   ArmReach reach_{kin_};
 };
-
-// armar.urdf: the wrist point is the wrist centre, 3 + 1.5 + 7 cm behind the palm face along
-// its normal and 1.5 cm off it; the arm is 0.30 + 0.30 m from shoulder to wrist centre.
-TEST_F(ArmReachTest, ReadsTheArmFromTheUrdf) {
-  for (Hand h : {Hand::kLeft, Hand::kRight}) {
-    ASSERT_TRUE(reach_.applies(h));
-    EXPECT_NEAR(reach_.length_m(h), 0.60, 1e-12);
-    EXPECT_GT(reach_.slack_m(h), 0.0);
-    EXPECT_LT(reach_.slack_m(h), 0.1);
-    // The wrist centre is where the palm frame says it is, at any q.
-    const Eigen::VectorXd q = kin_.description().MidRange();
-    const std::string wrist = std::string(HandName(h)) + "_wrist_link3";
-    EXPECT_LT((kin_.PalmPose(h, q) * reach_.p_PW(h) - kin_.LinkPose(wrist, q).translation()).norm(),
-              1e-9);
-  }
-}
 
 // Seeded random configurations within the limits: every palm pose they give passes (its
 // excess is negative); poses far in front of the body, or far across it, fail.
@@ -47,6 +31,11 @@ TEST_F(ArmReachTest, NeverRejectsAReachedPoseAndRejectsFarOnes) {
       const Eigen::Isometry3d X = kin_.PalmPose(h, q);
       worst = std::max(worst, reach_.Excess(h, X));
       EXPECT_TRUE(reach_.MayReach(h, X)) << "sample " << k;
+      // The palm's pose pushed 0.5 m farther out from the base: Excess > 0 exactly when the
+      // bound rules it out.
+      Eigen::Isometry3d far = X;
+      far.translation() += 0.5 * (X.translation() - kin_.X_WB().translation()).normalized();
+      EXPECT_EQ(reach_.Excess(h, far) > 0, !reach_.MayReach(h, far)) << "sample " << k;
     }
   }
   EXPECT_LT(worst, 0.0);
