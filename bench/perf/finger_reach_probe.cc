@@ -18,7 +18,11 @@
 //   (c) lifts: a parallel-jaw grasp, two finger boxes (2 x 2 x 6 cm) at T's two opposite sides
 //       (a box's horizontal face pairs, eight yaws on round sides), the grip through T's centre
 //       or half its extent to either side, the palm box above T's top where the fingers hang
-//       from it, approached from above and raised as the plan raises T.
+//       from it, approached from above and raised as the plan raises T;
+//   (d) pushes: a slide, the flat hand box palm down on T's top at the plan's top-grasp poses
+//       (LiftCandidates' top styles, every finger yaw and offset), pressed kSlidePress_m into T,
+//       approached from lift_prepose_m above and dragged with T along the push direction over
+//       push_distance_m (what rides on T skipped along the drag, as the plan skips it).
 // Where a geometry finds no clear pose, the part that blocks: "palm" when some pose has its
 // fingers clear and only the palm blocked, else "finger" when some pose has only the fingers
 // blocked, else "both", or "no contact point" when the plan's contact rules leave no pose; and
@@ -450,6 +454,42 @@ std::vector<HandPose> FingerPokes(const Object& T, const Eigen::Vector3d& d_W,
 }
 
 // ---------------------------------------------------------------------------------------------
+// (d) The slide.
+
+// How far the palm presses into T's top in a slide (m): the palm face this far below T's top.
+constexpr double kSlidePress_m = 0.004;
+
+// The slide poses of a push along d_W: the plan's top grasps of T (every candidate of
+// LiftCandidates' top styles, from ActingCandidates on a scene holding T alone, whose name
+// starts with "top"), the palm moved down from grasp_clearance_m above T's top to
+// kSlidePress_m into it, approached from lift_prepose_m above, dragged push_distance_m along
+// d_W.
+std::vector<HandPose> SlidePoses(const Object& T, const Eigen::Vector3d& d_W,
+                                 const ManipulationOptions& options) {
+  Scene alone;
+  alone.objects = {T};
+  ManipulationTask t;
+  t.action = ActionType::kLift;
+  t.target = 0;
+  t.from = -1;
+  std::vector<HandPose> out;
+  const Eigen::Vector3d d = HorizontalDirection(d_W);
+  for (ActingCandidate c : ActingCandidates(alone, t, options, {})) {
+    if (c.name.rfind("top", 0) != 0) continue;
+    c.p_T.translation().z() -= options.grasp_clearance_m + kSlidePress_m;
+    c.p_pre = c.p_T;
+    c.p_pre.translation().z() += options.lift_prepose_m;
+    c.p_end = c.p_T;
+    c.p_end.translation() += options.push_distance_m * d;
+    HandPose h = FlatHand(c);
+    h.name = "slide " + c.name;
+    h.kind = "slide palm on top";
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // (c) The parallel-jaw grasp.
 
 // The horizontal closing axes of a parallel-jaw grasp of T: a box's body axes within 20
@@ -587,6 +627,7 @@ struct TaskResult {
   int flat_poses = 0;  // the plan's candidates there
   int flat_clear = 0;  // ... that the probe's box check keeps (must be 0)
   Tally alt;           // (b) for a push, (c) for a lift
+  Tally slide;         // (d), pushes only
 };
 
 // The group of a one-hand unreachable run as tools/unreachable_split.py sorts it: "any
@@ -721,6 +762,11 @@ void ProbePush(const SceneData& data, ManipulationTask task, const std::vector<i
                  PoseClearance_mm(scene, task.target, h, kFinger | kPalm, margin),
                  PoseClearance_mm(scene, task.target, h, kFinger, margin));
     }
+    for (const HandPose& h : SlidePoses(scene.objects[task.target], d.d_W, options)) {
+      const double margin = options.approach_clearance_m;
+      r->slide.Add(h, CheckHand(scene, task.target, h, margin, rides),
+                   PoseClearance_mm(scene, task.target, h, kPalm, margin), -2);
+    }
   }
   set->plan_keeps += keeps;
 }
@@ -843,17 +889,19 @@ std::string Percent(int n, int of) {
 }
 
 // One table row over the tasks of one kind (push, lift, or both: kind < 0).
-void Row(const char* hand, const SetResult& set, int kind) {
+void Row(const char* hand, const SetResult& set, int kind,
+         Tally TaskResult::*tally = &TaskResult::alt) {
   int n = 0, flat = 0, pose = 0, plan = 0, any = 0;
   std::map<std::string, int> blocks;
   for (const TaskResult& r : set.tasks) {
     if (kind >= 0 && r.push != (kind == 1)) continue;
     ++n;
+    const Tally& a = r.*tally;
     flat += r.flat_clear > 0;
-    pose += r.alt.pose_clear;
-    plan += r.alt.plan_clear;
-    any += r.alt.any_clear;
-    ++blocks[r.alt.Blocks()];
+    pose += a.pose_clear;
+    plan += a.plan_clear;
+    any += a.any_clear;
+    ++blocks[a.Blocks()];
   }
   std::printf("| %s | %d | %d | %d | %d | %d | %d / %d / %d / %d |\n", hand, n, flat, pose, plan,
               any, blocks["palm"], blocks["finger"], blocks["both"], blocks["no contact"]);
@@ -937,6 +985,7 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
   Row("(b) finger poke, pushes", set, 1);
   Row("(c) parallel jaws, lifts", set, 0);
   Row("all", set, -1);
+  Row("(d) slide, pushes", set, 1, &TaskResult::slide);
   ReportDetails(set);
   for (const auto& [what, n] : {std::make_pair("the plan's approach", plan_clear),
                                 std::make_pair("either approach", any_clear)}) {
@@ -947,6 +996,19 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
         Percent(set.unreachable, set.candidates).c_str(), set.unreachable - n,
         Percent(set.unreachable - n, set.candidates).c_str());
   }
+  int slide_pose = 0, slide_clear = 0, slide_only = 0;
+  for (const TaskResult& r : set.tasks) {
+    slide_pose += r.slide.pose_clear;
+    slide_clear += r.slide.any_clear;
+    slide_only += r.slide.any_clear && !r.alt.any_clear;
+  }
+  std::printf(
+      "\n\n(d) slide, palm %.0f mm into T's top: clear where it stands in %d of %d pushes, with "
+      "its descent from above and the drag along d in %d (%d of them with no (b) pose clear); "
+      "if each were reached, one-hand unreachable would go from %d to %d (%s).",
+      1000 * kSlidePress_m, slide_pose, pushes, slide_clear, slide_only, set.unreachable,
+      set.unreachable - slide_clear,
+      Percent(set.unreachable - slide_clear, set.candidates).c_str());
   std::printf("\n\n");
   if (!per_task) return;
   for (const TaskResult& r : set.tasks) {
@@ -954,9 +1016,16 @@ void Report(const std::string& set_dir, const SetResult& set, bool per_task) {
                                 : r.alt.pose_clear ? "a pose is clear, no way in or out"
                                 : r.alt.poses == 0 ? "no contact point"
                                                    : std::string(r.alt.Blocks()) + " blocks";
-    std::printf("- %s %s: %d directions, flat %d/%d clear, %d %s poses: %s\n", r.scene.c_str(),
+    std::printf("- %s %s: %d directions, flat %d/%d clear, %d %s poses: %s", r.scene.c_str(),
                 r.key.c_str(), r.directions, r.flat_clear, r.flat_poses, r.alt.poses,
                 r.push ? "finger" : "jaw", verdict.c_str());
+    if (r.push) {
+      std::printf("; %d slide poses: %s", r.slide.poses,
+                  r.slide.any_clear    ? ("clear at " + r.slide.first_clear).c_str()
+                  : r.slide.pose_clear ? "a pose is clear, no way in or along"
+                                       : "blocked");
+    }
+    std::printf("\n");
   }
   std::printf("\n");
 }
