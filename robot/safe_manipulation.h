@@ -119,7 +119,7 @@ struct ManipulationOptions {
   // ROC on calibration heaps of other seeds (robot/README.md: the most supports found with at most
   // 5 % false detections, then the fewest false ones, midway between neighbouring readings), never
   // on the reported sets.
-  double load_fraction_threshold = 0.42;
+  double load_fraction_threshold = 0.39;  // since 6582545's calibration (was 0.42)
   double detection_baseline_s = 1.0;
   double expected_load_floor_fraction = 0.1;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower
