@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -37,6 +39,19 @@ inline ManipulationTask TaskOf(const Scene& scene, const std::string& key) {
   t.from = scene.IndexOf(f[2]);
   if (f.size() > 3) t.direction_W = ParsePushDirection(f[3]);
   return t;
+}
+
+// The scene folders of SET (SET/scenes/*) that hold a robot_runs.json, sorted; only the one
+// named `only` when it is not empty.
+inline std::vector<std::filesystem::path> SceneDirs(const std::filesystem::path& set,
+                                                    const std::string& only = "") {
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& e : std::filesystem::directory_iterator(set / "scenes")) {
+    if (!only.empty() && e.path().filename() != only) continue;
+    if (std::filesystem::exists(e.path() / "robot_runs.json")) dirs.push_back(e.path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
 }
 
 struct Tally {

@@ -275,13 +275,8 @@ int main(int argc, char** argv) {
     }
   }
   supportbench::Tally tally;
-  std::vector<std::filesystem::path> dirs;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::filesystem::path(argv[1]) / "scenes")) {
-    if (std::filesystem::exists(e.path() / "robot_runs.json")) dirs.push_back(e.path());
-  }
-  std::sort(dirs.begin(), dirs.end());
-  for (const auto& d : dirs) supportbench::Probe(d, restarts, blockers, &tally);
+  for (const auto& d : supportbench::probe::SceneDirs(argv[1]))
+    supportbench::Probe(d, restarts, blockers, &tally);
   for (const auto& [k, v] : tally.counts) std::printf("%4d  %s\n", v, k.c_str());
   return 0;
 }
