@@ -10,31 +10,13 @@
 
 #include "core/graph.h"
 #include "tests/core/test_scenes.h"
+#include "tests/robot/bridge_scene.h"
 
 namespace supportbench {
 namespace {
 
-Scene WithTable() {
-  Scene scene;
-  Object table = testing::MakeBoxOfMass("table", Eigen::Vector3d(1.0, 1.0, 0.04),
-                                        Eigen::Vector3d(0, 0, -0.02), 0);
-  table.is_static = true;
-  scene.objects.push_back(table);
-  return scene;
-}
-
-// A bridge: board S (20 x 6 x 2 cm) lies on brick T (16 x 12 x 6 cm) over T's last 3 cm
-// toward +x and on cube U; lifting T straight up (or tilted) lifts S with it.
-Scene Bridge() {
-  Scene scene = WithTable();
-  scene.objects.push_back(
-      testing::MakeBoxOfMass("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
-  scene.objects.push_back(
-      testing::MakeBoxOfMass("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
-  scene.objects.push_back(
-      testing::MakeBoxOfMass("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
-  return scene;
-}
+using testing::Bridge;     // tests/robot/bridge_scene.h
+using testing::TableOnly;  // tests/robot/bridge_scene.h
 
 SupportGraph BridgeGraph(const Scene& scene) {
   SupportGraph graph({"table", "T", "U", "S"});
@@ -85,7 +67,7 @@ TEST(Extraction, ALiftSlidesTOutFromUnderTheHeldS) {
 // upper end: sliding T horizontally toward -x lifts T's face into S, and rising slides too;
 // sliding along T's own faces (down the slope) keeps the gap, and comes first.
 TEST(Extraction, ATiltedTSlidesAlongItsFaces) {
-  Scene scene = WithTable();
+  Scene scene = TableOnly();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(-15 * M_PI / 180, Eigen::Vector3d::UnitY()).matrix();
   Object T = testing::MakeBoxOfMass("T", Eigen::Vector3d(0.20, 0.10, 0.02), {0.05, 0.12, 0.10});
   T.orientation_WB = Eigen::Quaterniond(R);
@@ -126,7 +108,7 @@ TEST(Extraction, ABoxedInTHasNone) {
 // held; the extraction pushes T toward -x, straight away from S (the palm and its 6 cm prepose
 // fit between them); with that way walled off, another with no component toward S.
 TEST(Extraction, APushGoesAwayFromTheHeldS) {
-  Scene scene = WithTable();
+  Scene scene = TableOnly();
   scene.objects.push_back(
       testing::MakeBoxOfMass("T", Eigen::Vector3d::Constant(0.06), {-0.1, 0.1, 0.03}));
   scene.objects.push_back(

@@ -14,6 +14,7 @@
 
 #define SUPPORTBENCH_CLI SUPPORTBENCH_BINARY_DIR "/tools/supportbench"
 #include "tests/core/test_scenes.h"
+#include "tests/robot/bridge_scene.h"
 #include "tests/tools/cli_test.h"
 
 namespace supportbench {
@@ -182,17 +183,7 @@ TEST_F(ManipulateCli, SecureChoosesTheSecuredObject) {
 // slides T out from under S, one via pose, and executes; a one-hand lift of the same T has an
 // acting candidate and no extraction.
 TEST_F(ManipulateCli, ReportNamesTheActingCandidateAndTheExtraction) {
-  Scene scene;
-  Object table = testing::MakeBoxOfMass("table", Eigen::Vector3d(1.0, 1.0, 0.04),
-                                        Eigen::Vector3d(0, 0, -0.02), 0);
-  table.is_static = true;
-  scene.objects.push_back(table);
-  scene.objects.push_back(
-      testing::MakeBoxOfMass("T", Eigen::Vector3d(0.16, 0.12, 0.06), {0.05, 0.12, 0.03}, 0.3));
-  scene.objects.push_back(
-      testing::MakeBoxOfMass("U", Eigen::Vector3d::Constant(0.06), {0.26, 0.12, 0.03}));
-  scene.objects.push_back(
-      testing::MakeBoxOfMass("S", Eigen::Vector3d(0.20, 0.06, 0.02), {0.20, 0.12, 0.07}, 0.15));
+  const Scene scene = testing::Bridge();
   const std::string path = ::testing::TempDir() + "manip_bridge.json";
   WriteSceneFile(scene, path);
 
