@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -90,6 +91,49 @@ bool Executed(RobotOutcome o) {
 // Kept for scoring: the one-hand run is clean or a support fall.
 bool Kept(RobotOutcome naive) {
   return naive == RobotOutcome::kClean || naive == RobotOutcome::kSupportFall;
+}
+
+// The robot at one stand that chooses push directions: kinematics and the whole-body checker
+// against the scene.
+struct StandRobot {
+  Kinematics kin;
+  RobotCollisionModel collision;
+  StandRobot(const Scene& scene, const Eigen::Isometry3d& X_WB)
+      : kin(LoadRobotDescription(DefaultRobotUrdfPath()), X_WB), collision(kin) {
+    collision.SetObstacles(scene);
+  }
+};
+
+// A push task's direction (ChoosePushDirection) from the stands in Manipulate's order: the
+// first stand's choice when an arm reaches it from there, else the first other stand's whose
+// choice an arm reaches, else the first stand's (the first clear direction, else the seeded
+// axis). (*robots)[k] is the robot at stands[k], built on first use. choice_s sums every
+// stand's time.
+PushDirectionChoice ChooseFromStands(const Scene& scene, const ManipulationOptions& options,
+                                     const std::vector<Stand>& stands,
+                                     std::vector<std::unique_ptr<StandRobot>>* robots,
+                                     const ManipulationTask& task, int first_axis,
+                                     const std::vector<int>& rides_on_T) {
+  PushDirectionChoice first;
+  double choice_s = 0;
+  for (std::size_t k = 0; k < stands.size(); ++k) {
+    std::unique_ptr<StandRobot>& robot = (*robots)[k];
+    if (!robot) robot = std::make_unique<StandRobot>(scene, stands[k].X_WB);
+    ManipulationOptions placed = options;
+    placed.X_WB = stands[k].X_WB;
+    PushDirectionChoice c = ChoosePushDirection(robot->kin, robot->collision, scene, task,
+                                                first_axis, rides_on_T, placed);
+    choice_s += c.choice_s;
+    // No clear direction at the first stand: none is clear anywhere (geometry alone).
+    if (k == 0 && !c.clear) return c;
+    if (k == 0) first = c;
+    if (c.reached) {
+      c.choice_s = choice_s;
+      return c;
+    }
+  }
+  first.choice_s = choice_s;
+  return first;
 }
 
 }  // namespace
@@ -476,12 +520,11 @@ struct RobotSceneRunner {
     std::vector<RobotTask> pushes;
     const SupportGraph closure = st.gt.Closure();
     const RobotTaskOptions& o = cache.options_;
-    // The robot where Manipulate puts it for this scene (robot/base_placement.h).
-    ManipulationOptions placed = o.manipulation;
-    placed.X_WB = StandBehind(s, o.manipulation.X_WB);
-    // The robot that chooses the pushes' directions, against this scene (built on first use).
-    std::optional<Kinematics> kin;
-    std::optional<RobotCollisionModel> collision;
+    // The places Manipulate may stand the robot at for this scene, in its order
+    // (robot/base_placement.h), and the robot at each that chooses the pushes' directions,
+    // against this scene (built on first use).
+    const std::vector<Stand> stands = Stands(s, o.manipulation.X_WB);
+    std::vector<std::unique_ptr<StandRobot>> robots(stands.size());
     int settled = 0;
     for (int i : targets.push) {
       // The seeded axis is drawn for every target, so that the list does not depend on which
@@ -492,11 +535,6 @@ struct RobotSceneRunner {
       const bool unsettled = !Unsettled(i, o.min_task_s).empty();
       if (!unsettled && settled >= o.pushes + o.extra_candidates) continue;
       settled += unsettled ? 0 : 1;
-      if (!kin) {
-        kin.emplace(LoadRobotDescription(DefaultRobotUrdfPath()), placed.X_WB);
-        collision.emplace(*kin);
-        collision->SetObstacles(s);
-      }
       RobotTask t;
       t.kind = "push";
       t.task.action = ActionType::kPush;
@@ -509,10 +547,11 @@ struct RobotSceneRunner {
         if (!s.objects[j].is_static) rides.push_back(j);
       }
       // The first clear direction an arm reaches, in PushDirectionsFrom's order from the seeded
-      // axis on (the four axes, then the twelve between them, 22.5 degrees apart); else the
-      // first clear one; else the seeded axis.
+      // axis on (the four axes, then the twelve between them, 22.5 degrees apart), from the
+      // first stand, else from the next ones in turn; else the first stand's choice: the first
+      // clear one, else the seeded axis.
       const PushDirectionChoice chosen =
-          ChoosePushDirection(*kin, *collision, s, t.task, d0, rides, placed);
+          ChooseFromStands(s, o.manipulation, stands, &robots, t.task, d0, rides);
       t.task.direction_W = chosen.direction.d_W;
       t.choice_s = chosen.choice_s;
       t.key =

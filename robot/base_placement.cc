@@ -1,6 +1,7 @@
 #include "robot/base_placement.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/geometry.h"
 
@@ -22,6 +23,21 @@ Eigen::Isometry3d StandBehind(const Scene& scene, const Eigen::Isometry3d& X_WB)
   }
   Eigen::Isometry3d out = X_WB;
   out.translation() -= (front - nearest) * f_W;
+  return out;
+}
+
+std::vector<Stand> Stands(const Scene& scene, const Eigen::Isometry3d& X_WB) {
+  // The turns about W's vertical axis, in the order tried.
+  const std::pair<const char*, double> turns_rad[kStandCount] = {
+      {"behind", 0.0}, {"far side", M_PI}, {"left side", -M_PI / 2}, {"right side", M_PI / 2}};
+  std::vector<Stand> out;
+  for (const auto& [name, turn_rad] : turns_rad) {
+    const Eigen::Isometry3d turned =
+        turn_rad == 0.0
+            ? X_WB
+            : Eigen::Isometry3d(Eigen::AngleAxisd(turn_rad, Eigen::Vector3d::UnitZ())) * X_WB;
+    out.push_back({name, StandBehind(scene, turned)});
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/geometry.h"
 #include "core/ud.h"
@@ -83,6 +84,30 @@ inline bool Inside(const Polygon2& poly, const Eigen::Vector2d& p, double margin
 // The hand's box pose (robot/armar.urdf: behind the palm surface) at palm pose X_WP.
 inline Eigen::Isometry3d HandBoxPose(const Eigen::Isometry3d& X_WP) {
   return X_WP * Eigen::Translation3d(0, 0, -kHandThickness_m / 2);
+}
+
+// A part of the arm rigid with the palm behind the hand (robot/armar.urdf's ft_* link: no
+// joint moves it against the palm), its shape at X_PS in the palm frame P.
+struct WristPart {
+  const char* name;
+  Shape shape;
+  Eigen::Isometry3d X_PS;
+};
+
+// The wrist parts rigid with the palm (robot/armar.urdf ft_left / ft_right collision shapes):
+// the sensor box just past the hand's heel (0.015 x 0.076 x 0.042 m, from 3 mm to 45 mm behind
+// the palm surface) and the sphere at the wrist centre (r 0.015 m). Wherever the hand is, they
+// are there in every arm posture; the wrist's moving links are not among them.
+inline const std::vector<WristPart>& WristParts() {
+  static const std::vector<WristPart> parts = [] {
+    const auto at = [](double x, double y, double z) {
+      return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
+    };
+    return std::vector<WristPart>{
+        {"sensor", Box{Eigen::Vector3d(0.015, 0.076, 0.042)}, at(-0.0775, 0, -0.024)},
+        {"wrist centre", Sphere{0.015}, at(-0.115, 0, -0.015)}};
+  }();
+  return parts;
 }
 
 }  // namespace supportbench::manipulation

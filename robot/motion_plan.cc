@@ -87,29 +87,55 @@ int HandObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, do
   return -1;
 }
 
-// Whether the hand keeps margin_m from every object but T and `also_skip` on the straight palm
-// line from a to b (orientation X's, every 5 mm, b first).
+// The first object (scene order, `skip` and `also_skip` excepted) that a wrist part rigid with
+// the palm (WristParts, part by part) at palm pose X_WP comes closer to than margin_m, or -1;
+// *part (optional) gets that part.
+int WristObstacle(const Scene& scene, const Eigen::Isometry3d& X_WP, int skip, double margin_m,
+                  const std::vector<int>& also_skip = {}, const WristPart** part = nullptr) {
+  for (const WristPart& w : WristParts()) {
+    const Eigen::Isometry3d X_WS = X_WP * w.X_PS;
+    const double r = ShapeBoundingRadius(w.shape);
+    for (int j = 0; j < static_cast<int>(scene.objects.size()); ++j) {
+      if (j == skip || std::find(also_skip.begin(), also_skip.end(), j) != also_skip.end()) {
+        continue;
+      }
+      const Object& o = scene.objects[j];
+      if (!SpheresWithin(o, X_WS.translation(), r, margin_m)) continue;
+      if (!WithinDistance(w.shape, X_WS, o.shape, o.X_WB(), margin_m)) continue;
+      if (part) *part = &w;
+      return j;
+    }
+  }
+  return -1;
+}
+
+// Whether the hand (and, with_wrist, the wrist parts rigid with the palm) keeps margin_m from
+// every object but T and `also_skip` on the straight palm line from a to b (orientation X's,
+// every 5 mm, b first).
 bool HandLineClear(const Scene& scene, int target, const Eigen::Isometry3d& X,
                    const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin_m,
-                   const std::vector<int>& also_skip = {}) {
+                   const std::vector<int>& also_skip = {}, bool with_wrist = false) {
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
   for (int k = n; k >= 0; --k) {
     Eigen::Isometry3d X_k = X;
     X_k.translation() = a + (b - a) * (static_cast<double>(k) / n);
     if (HandObstacle(scene, X_k, target, margin_m, also_skip) >= 0) return false;
+    if (with_wrist && WristObstacle(scene, X_k, target, margin_m, also_skip) >= 0) return false;
   }
   return true;
 }
 
-// The candidate, if its hand box keeps `margin_m` from every object but T at p_T and along
-// the approach from p_pre, and from every object but T and what rides on it (`rides_on_T`,
-// carried or pushed along) along the action to p_end, as the plan's checks will demand; its
-// clearance is the largest tier p_T keeps.
+// The candidate, if its hand box and the wrist parts rigid with the palm (WristParts: they
+// are where the hand puts them in every arm posture) keep `margin_m` from every object but T
+// at p_T and along the approach from p_pre, and from every object but T and what rides on it
+// (`rides_on_T`, carried or pushed along) along the action to p_end, as the plan's checks
+// will demand; its clearance is the largest tier the hand box at p_T keeps.
 std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandidate c,
                                      double margin_m, const std::vector<int>& rides_on_T) {
-  if (!HandLineClear(scene, target, c.p_T, c.p_pre.translation(), c.p_T.translation(), margin_m) ||
+  if (!HandLineClear(scene, target, c.p_T, c.p_pre.translation(), c.p_T.translation(), margin_m, {},
+                     true) ||
       !HandLineClear(scene, target, c.p_T, c.p_T.translation(), c.p_end.translation(), margin_m,
-                     rides_on_T)) {
+                     rides_on_T, true)) {
     return std::nullopt;
   }
   c.clearance_m = margin_m;
@@ -127,7 +153,8 @@ std::optional<ActingCandidate> Clear(const Scene& scene, int target, ActingCandi
 // from the target pose outward every 5 mm), the object the hand comes within margin_m of there
 // and the hand's signed distance to it (m; negative: overlapping). obstacle -1: clear.
 struct HandBlock {
-  std::string where;
+  std::string where;  // "at the pose", "on the approach", "along the action"; "(sensor)" after
+                      // it when a wrist part, not the hand box, meets the object
   int obstacle = -1;
   double distance_m = 0;
 };
@@ -140,12 +167,16 @@ HandBlock BlockOf(const Scene& scene, int target, const ActingCandidate& c, doub
     for (int k = 0; k <= n; ++k) {
       Eigen::Isometry3d X = c.p_T;
       X.translation() = from + (to - from) * (static_cast<double>(k) / n);
-      const int j = HandObstacle(scene, X, target, margin_m, skip);
+      const WristPart* part = nullptr;
+      int j = HandObstacle(scene, X, target, margin_m, skip);
+      if (j < 0) j = WristObstacle(scene, X, target, margin_m, skip, &part);
       if (j < 0) continue;
       const Object& o = scene.objects[j];
-      b.where = where;
+      b.where = part ? std::string(where) + " (" + part->name + ")" : std::string(where);
       b.obstacle = j;
-      b.distance_m = ComputeSeparation(HandShape(), HandBoxPose(X), o.shape, o.X_WB()).distance_m;
+      b.distance_m =
+          part ? ComputeSeparation(part->shape, X * part->X_PS, o.shape, o.X_WB()).distance_m
+               : ComputeSeparation(HandShape(), HandBoxPose(X), o.shape, o.X_WB()).distance_m;
       return true;
     }
     return false;
@@ -1467,6 +1498,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
            "pushed, " + scene.objects[task.target].id + " would hit " + scene.objects[j].id +
                PushDirectionsTally(scene, task, rides_on_T, options),
            &out);
+      out.geometry_only = true;
       return done();
     }
   }
@@ -1479,6 +1511,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
            "lifted, " + scene.objects[task.target].id + " would hit " +
                scene.objects[r.obstacle].id + " (straight up and at every tilt tried)",
            &out);
+      out.geometry_only = true;
       return done();
     }
   }
@@ -1494,6 +1527,7 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
                   ? PushDirectionsTally(scene, task, rides_on_T, options)
                   : LiftLeastBlocked(scene, task.target, rides_on_T, options)),
          &out);
+    out.geometry_only = true;
     return done();
   }
   if (const std::string blocked = ReadyBlocked(collision, scene, ready.q_ready, options);

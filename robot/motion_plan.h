@@ -130,6 +130,10 @@ struct PlanStageResult {
   // Some attempt's key-pose IK reached its palm targets, collisions aside (false with a
   // `no IK` failure: every candidate was out of reach, and `why` says so).
   bool key_pose_reached = false;
+  // The failure is the geometry of T and the heap alone (T's sweep blocked, or no acting hand
+  // pose clear of the heap), found before any robot was asked: no place the robot stands at
+  // changes it.
+  bool geometry_only = false;
   // Every failed attempt in order, "<stage>: <why>" (candidate, securing pose, what failed).
   std::vector<std::string> attempts;
 };

@@ -16,8 +16,10 @@
 #include "robot/decide.h"
 #include "robot/execute.h"
 #include "robot/extraction.h"
+#include "robot/kinematics.h"
 #include "robot/manipulation_geometry.h"
 #include "robot/motion_plan.h"
+#include "robot/robot_description.h"
 
 namespace supportbench {
 namespace {
@@ -218,16 +220,30 @@ std::vector<int> RidesOn(const Scene& scene, const SupportGraph& graph, int targ
   return out;
 }
 
-// The Plan stage (PlanManipulation with the whole-body collision model of this scene) for the
-// secured object S (-1: one hand), its cost and attempts recorded in *r; a task without a plan
-// is infeasible, named by its stage. *executed is the task as it will be executed: `task`, or
+// What planning from one stand gave (PlanFromStand): the Plan stage's result of the last
+// way tried (its plan, or its failure and reason) with the cost and the failed attempts of
+// every way, the task as it will be executed, and the extraction tried last.
+struct StandPlan {
+  PlanStageResult planned;
+  ManipulationTask executed;
+  // Some way's failure depends on the robot (not PlanStageResult::geometry_only): another
+  // stand may reach the task.
+  bool robot_matters = false;
+  std::string notes;  // appended to a failure's reason (the extractions found and tried)
+  std::string extraction;
+  ActionType extraction_action = ActionType::kLift;
+  int extraction_via_poses = 0, extractions_tried = 0;
+  bool extraction_planned = false;
+};
+
+// The Plan stage (PlanManipulation with the whole-body collision model of this scene) with the
+// robot at kin.X_WB() for the secured object S (-1: one hand). The executed task is `task`, or
 // with an extraction's push direction.
 constexpr int kMaxExtractionsTried = 3;
-std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SeenScene& seen,
-                               const SupportGraph& graph, const ManipulationTask& task, int S,
-                               const ManipulationOptions& options, ManipulationResult* r,
-                               ManipulationTask* executed) {
-  RobotCollisionModel collision(run.kin());
+StandPlan PlanFromStand(const Kinematics& kin, const Scene& scene, const SeenScene& seen,
+                        const SupportGraph& graph, const ManipulationTask& task, int S,
+                        const ManipulationOptions& options) {
+  RobotCollisionModel collision(kin);
   collision.SetObstacles(scene);
   // A held S stays where the securing hand holds it: it does not ride on T, so neither T's
   // push nor the acting arm may pass through it.
@@ -243,42 +259,103 @@ std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SeenSce
         FindExtractions(scene, task, S, rides, options, kMaxExtractionsTried, &no_extraction);
     if (!found.empty()) ways.assign(found.begin(), found.end());
   }
-  PlanStageResult planned;
+  StandPlan out;
   double planning_s = 0;
+  int candidates_tried = 0;
   std::vector<std::string> attempts;
   for (const std::optional<Extraction>& e : ways) {
-    *executed = task;
-    if (e && e->action == ActionType::kPush) executed->direction_W = e->push_W;
+    out.executed = task;
+    if (e && e->action == ActionType::kPush) out.executed.direction_W = e->push_W;
     const Extraction* slide = e && e->action == ActionType::kLift ? &*e : nullptr;
-    planned =
-        PlanManipulation(run.kin(), collision, scene, *executed, S, rides, options, &seen, slide);
-    planning_s += planned.planning_s;
-    r->candidates_tried += planned.candidates_tried;
-    attempts.insert(attempts.end(), planned.attempts.begin(), planned.attempts.end());
+    out.planned =
+        PlanManipulation(kin, collision, scene, out.executed, S, rides, options, &seen, slide);
+    planning_s += out.planned.planning_s;
+    candidates_tried += out.planned.candidates_tried;
+    attempts.insert(attempts.end(), out.planned.attempts.begin(), out.planned.attempts.end());
+    out.robot_matters = out.robot_matters || !out.planned.geometry_only;
     if (e) {
-      r->extraction = e->name;
-      r->extraction_action = e->action;
-      r->extraction_via_poses = static_cast<int>(ExtractionVia_W(*e).size());
-      r->extraction_planned = planned.plan.has_value();
-      ++r->extractions_tried;
+      out.extraction = e->name;
+      out.extraction_action = e->action;
+      out.extraction_via_poses = static_cast<int>(ExtractionVia_W(*e).size());
+      out.extraction_planned = out.planned.plan.has_value();
+      ++out.extractions_tried;
     }
-    if (!planned.plan) continue;
-    if (e && e->action == ActionType::kPush) planned.plan->acting_candidate += ", " + e->name;
+    if (!out.planned.plan) continue;
+    if (e && e->action == ActionType::kPush) out.planned.plan->acting_candidate += ", " + e->name;
     break;
   }
-  r->planning_s = planning_s;
-  r->plan_attempts = std::move(attempts);
-  if (!planned.plan) {
-    r->feasible = false;
-    r->unreachable_stage = PlanFailureName(planned.failure);
-    r->why += "; infeasible: unreachable: " + r->unreachable_stage + ": " + planned.why;
-    if (!no_extraction.empty()) r->why += "; " + no_extraction;
-    if (ways.front()) {
-      r->why += " (with " + std::to_string(ways.size()) + " extraction" +
-                (ways.size() > 1 ? "s" : "") + " tried, the last: " + r->extraction + ")";
+  out.planned.planning_s = planning_s;
+  out.planned.candidates_tried = candidates_tried;
+  out.planned.attempts = std::move(attempts);
+  if (!no_extraction.empty()) out.notes += "; " + no_extraction;
+  if (ways.front()) {
+    out.notes += " (with " + std::to_string(ways.size()) + " extraction" +
+                 (ways.size() > 1 ? "s" : "") + " tried, the last: " + out.extraction + ")";
+  }
+  return out;
+}
+
+// Whether failure a got further than b: the later stage, then (no IK) a key pose reached.
+bool FurtherThan(const PlanStageResult& a, const PlanStageResult& b) {
+  if (a.failure != b.failure) return static_cast<int>(a.failure) > static_cast<int>(b.failure);
+  return a.key_pose_reached && !b.key_pose_reached;
+}
+
+// The Plan stage from the stands in order (robot/base_placement.h Stands): the first, and the
+// next ones only while every way's failure so far depends on the robot (arm reach, IK, motion,
+// the robot in the heap), until one plans. Records cost, attempts (prefixed by their stand's
+// name after the first) and the extraction in *r; a task no stand plans is infeasible, named
+// by the furthest stage any stand reached (the first such stand's reason), and lists what each
+// stand reached. *stand is the index of the stand planned from (0 without a plan).
+std::optional<MotionPlan> Plan(const Scene& scene, const SeenScene& seen, const SupportGraph& graph,
+                               const ManipulationTask& task, int S,
+                               const std::vector<Stand>& stands, const ManipulationOptions& options,
+                               ManipulationResult* r, ManipulationTask* executed, int* stand) {
+  const RobotDescription description = LoadRobotDescription(DefaultRobotUrdfPath());
+  std::vector<StandPlan> tried;
+  for (const Stand& at : stands) {
+    const int k = static_cast<int>(tried.size());
+    if (k > 0 && !tried.back().robot_matters) break;
+    ManipulationOptions placed = options;
+    placed.X_WB = at.X_WB;
+    tried.push_back(
+        PlanFromStand(Kinematics(description, at.X_WB), scene, seen, graph, task, S, placed));
+    const StandPlan& p = tried.back();
+    r->planning_s += p.planned.planning_s;
+    r->candidates_tried += p.planned.candidates_tried;
+    for (const std::string& a : p.planned.attempts) {
+      r->plan_attempts.push_back(k == 0 ? a : at.name + ": " + a);
+    }
+    if (p.planned.plan) break;
+  }
+  // The stand to report: the one that planned, else the furthest failure.
+  int best = 0;
+  for (int k = 1; k < static_cast<int>(tried.size()); ++k) {
+    if (tried[k].planned.plan || FurtherThan(tried[k].planned, tried[best].planned)) best = k;
+  }
+  StandPlan& p = tried[best];
+  *stand = p.planned.plan ? best : 0;
+  *executed = p.planned.plan ? p.executed : tried.front().executed;
+  r->extraction = p.extraction;
+  r->extraction_action = p.extraction_action;
+  r->extraction_via_poses = p.extraction_via_poses;
+  r->extraction_planned = p.extraction_planned;
+  r->extractions_tried = p.extractions_tried;
+  if (p.planned.plan) {
+    if (best > 0) p.planned.plan->acting_candidate += ", standing at the " + stands[best].name;
+    return std::move(p.planned.plan);
+  }
+  r->feasible = false;
+  r->unreachable_stage = PlanFailureName(p.planned.failure);
+  r->why += "; infeasible: unreachable: " + r->unreachable_stage + ": " + p.planned.why + p.notes;
+  if (tried.size() > 1) {
+    r->why += "; stands tried:";
+    for (std::size_t k = 0; k < tried.size(); ++k) {
+      r->why += std::string(k ? "," : "") + " " + stands[k].name + " " +
+                PlanFailureName(tried[k].planned.failure);
     }
   }
-  return std::move(planned.plan);
+  return std::nullopt;
 }
 
 // The decision's fields of the result; the hands are the side heuristic's until the plan
@@ -321,22 +398,29 @@ LoadDirections SignalDirections(const SeenScene& seen, const ManipulationTask& t
   return out;
 }
 
-// Plan, Execute, ReadSensor and AssessOutcome in one run of the scene's world; the securing
-// pose and S's weight from `seen`; a push extraction's direction is the one executed, sensed
-// along and assessed.
+// Plan (from the stands in order), Execute, ReadSensor and AssessOutcome in one run of the
+// scene's world with the robot where it planned from (the first stand without a plan); the
+// securing pose and S's weight from `seen`; a push extraction's direction is the one
+// executed, sensed along and assessed.
 void RunStages(const Scene& scene, const SeenScene& seen, const SupportGraph& graph,
-               const ManipulationTask& task, int S, const ManipulationOptions& options,
-               ManipulationResult* r) {
-  Run run(scene, options);
+               const ManipulationTask& task, int S, const std::vector<Stand>& stands,
+               const ManipulationOptions& options, ManipulationResult* r) {
   ManipulationTask executed = task;
-  if (const std::optional<MotionPlan> plan =
-          Plan(run, scene, seen, graph, task, S, options, r, &executed)) {
+  int stand = 0;
+  const std::optional<MotionPlan> plan =
+      Plan(scene, seen, graph, task, S, stands, options, r, &executed, &stand);
+  ManipulationOptions placed = options;
+  placed.X_WB = stands[stand].X_WB;
+  r->stand = stands[stand].name;
+  r->X_WB_stand = placed.X_WB;
+  Run run(scene, placed);
+  if (plan) {
     r->acting = plan->acting;
     const Hand H_S = plan->acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
     if (S >= 0) r->securing = H_S;
     r->acting_candidate = plan->acting_candidate;
     r->X_WP_secure = plan->X_WP_secure;
-    Execution e = Execute(run, scene, *plan, executed, S, H_S, options);
+    Execution e = Execute(run, scene, *plan, executed, S, H_S, placed);
     r->executed = e.executed;
     r->phases = std::move(e.phases);
     r->action_start_s = e.action_start_s;
@@ -352,18 +436,20 @@ void RunStages(const Scene& scene, const SeenScene& seen, const SupportGraph& gr
     r->grasp_meet_distance_m = run.grasp_meet_distance_m();
   }
   r->step_tally = run.step_tally();
-  r->sensor = ReadSensor(run, options, SeenWeight_N(seen, S), SignalDirections(seen, executed, S),
+  r->sensor = ReadSensor(run, placed, SeenWeight_N(seen, S), SignalDirections(seen, executed, S),
                          ExpectHandLoad(run, seen, task.target, S));
   Assessment a =
-      AssessOutcome(run, scene, executed, S, r->acting, r->securing, r->executed, options);
+      AssessOutcome(run, scene, executed, S, r->acting, r->securing, r->executed, placed);
   r->objects = std::move(a.objects);
   r->action_succeeded = a.action_succeeded;
   r->simulated_s = a.simulated_s;
 }
 
-// Manipulate with the robot already placed (options.X_WB); wall_s counts from wall_start.
+// Manipulate with the robot's stands placed (stands; options.X_WB is the first one's pose);
+// wall_s counts from wall_start.
 ManipulationResult ManipulateAt(const Scene& scene, const SupportGraph& graph,
                                 const ManipulationTask& task, ManipulationMode mode,
+                                const std::vector<Stand>& stands,
                                 const ManipulationOptions& options, const SeenScene* decision_scene,
                                 std::chrono::steady_clock::time_point wall_start) {
   CheckInput(scene, graph, task, options);
@@ -376,7 +462,7 @@ ManipulationResult ManipulateAt(const Scene& scene, const SupportGraph& graph,
     const SceneCorrespondence itself =
         decision_scene ? SceneCorrespondence{} : IdentityCorrespondence(scene);
     RunStages(scene, decision_scene ? *decision_scene : SeenScene{scene, itself}, graph, task,
-              d.secured, options, &r);
+              d.secured, stands, options, &r);
   }
   const Hand H_S = r.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
   GraphUpdate g =
@@ -395,10 +481,12 @@ ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,
                               const ManipulationTask& task, ManipulationMode mode,
                               const ManipulationOptions& options, const SeenScene* decision_scene) {
   const auto wall_start = std::chrono::steady_clock::now();
-  // The robot stands where its body clears the table and the heap (robot/base_placement.h).
+  // The robot stands where its body clears the table and the heap, behind the table first,
+  // at another side only when the task is out of its reach from there (robot/base_placement.h).
+  const std::vector<Stand> stands = Stands(scene, options.X_WB);
   ManipulationOptions placed = options;
-  placed.X_WB = StandBehind(scene, options.X_WB);
-  return ManipulateAt(scene, graph, task, mode, placed, decision_scene, wall_start);
+  placed.X_WB = stands.front().X_WB;
+  return ManipulateAt(scene, graph, task, mode, stands, placed, decision_scene, wall_start);
 }
 
 }  // namespace supportbench

@@ -319,6 +319,11 @@ struct ManipulationResult {
   double planning_s = 0;
   int candidates_tried = 0;
   std::string acting_candidate;
+  // Where the robot stood (robot/base_placement.h Stands): the stand's name and base pose, the
+  // one it planned from (its name also ends acting_candidate, ", standing at the far side",
+  // when it is not the first), or the first one when no stand planned.
+  std::string stand;
+  Eigen::Isometry3d X_WB_stand = Eigen::Isometry3d::Identity();
   // How T left a held S that the task's own motion would have moved it into
   // (robot/extraction.h Extraction::name; for an unreachable run the last one tried; empty:
   // the task's motion as given).
@@ -373,9 +378,13 @@ Eigen::Vector3d HorizontalDirection(const Eigen::Vector3d& direction_W);
 // UpdateGraphs. `decision_scene` is the scene the decision source sees (perceived shapes for
 // a perceived strategy, with its correspondence to `scene`; null: `scene` itself): the
 // securing pose is chosen in it and S's weight, the detection signal's scale, is read from it;
-// the simulation and the collision checks run in `scene`. The robot stands at
-// StandBehind(scene, options.X_WB) (robot/base_placement.h: moved back where the table or the
-// heap reaches past the pedestal's front). Throws std::invalid_argument for bad
+// the simulation and the collision checks run in `scene`. The robot's base is mobile: it
+// stands at Stands(scene, options.X_WB) in turn (robot/base_placement.h: behind the table at
+// StandBehind(scene, options.X_WB), moved back where the table or the heap reaches past the
+// pedestal's front, then the far side, the left and the right side, each placed the same
+// way), planning from the next one only while the task has no plan from those before and
+// their failures depend on the robot (not T's blocked sweep or no hand pose clear of the
+// heap); the task is executed from the first stand that plans. Throws std::invalid_argument for bad
 // indices or options, a static or unknown target, a push direction without horizontal part,
 // and kSafe with no object to secure (neither task.secure nor the check names one).
 ManipulationResult Manipulate(const Scene& scene, const SupportGraph& graph,

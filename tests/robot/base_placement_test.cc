@@ -79,5 +79,47 @@ TEST(BasePlacement, StepsBackTheWayItFaces) {
   EXPECT_TRUE(placed.linear().isApprox(X_WB.linear()));
 }
 
+// The four stands of a 1.6 x 1.1 m table (the recipe groups'), in the order tried: behind the
+// near edge facing +x as StandBehind puts it, across the far edge facing -x, at the left end
+// (+y) facing -y and at the right end (-y) facing +y, each pedestal front on its edge.
+TEST(BasePlacement, StandsOnEachSideOfTheTableFacingIt) {
+  const std::vector<Stand> stands = Stands(SceneOf({Table(1.6, 1.1)}), DefaultRobotBasePose());
+  ASSERT_EQ(stands.size(), static_cast<std::size_t>(kStandCount));
+  const double back = kPedestalFront_m;
+  const struct {
+    const char* name;
+    Eigen::Vector3d p_WB, forward_W;
+  } expected[] = {{"behind", {-0.8 - back, 0, 0}, Eigen::Vector3d::UnitX()},
+                  {"far side", {0.8 + back, 0, 0}, -Eigen::Vector3d::UnitX()},
+                  {"left side", {0, 0.55 + back, 0}, -Eigen::Vector3d::UnitY()},
+                  {"right side", {0, -0.55 - back, 0}, Eigen::Vector3d::UnitY()}};
+  for (int k = 0; k < kStandCount; ++k) {
+    EXPECT_EQ(stands[k].name, expected[k].name);
+    EXPECT_LT((stands[k].X_WB.translation() - expected[k].p_WB).norm(), 1e-12)
+        << expected[k].name << ": " << stands[k].X_WB.translation().transpose();
+    EXPECT_NEAR((stands[k].X_WB.linear() * Eigen::Vector3d::UnitX() - expected[k].forward_W).norm(),
+                0.0, 1e-12)
+        << expected[k].name;
+    // Upright: the base's z stays the world's.
+    EXPECT_NEAR(
+        (stands[k].X_WB.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0,
+        1e-12);
+  }
+  // The first stand is StandBehind's pose.
+  EXPECT_TRUE(stands[0].X_WB.isApprox(
+      StandBehind(SceneOf({Table(1.6, 1.1)}), DefaultRobotBasePose()), 1e-12));
+}
+
+// An object over the far edge moves only the far stand back, by its overhang.
+TEST(BasePlacement, AnObjectPastOneEdgeMovesOnlyThatStand) {
+  Object board = MakeObject("board", Box{Eigen::Vector3d(0.2, 0.1, 0.02)},
+                            Eigen::Vector3d(0.55, 0.0, 0.01));  // 5 cm past x = 0.5
+  const std::vector<Stand> plain = Stands(SceneOf({Table(1, 1)}), DefaultRobotBasePose());
+  const std::vector<Stand> over = Stands(SceneOf({Table(1, 1), board}), DefaultRobotBasePose());
+  EXPECT_NEAR(over[1].X_WB.translation().x(), 0.65 + kPedestalFront_m, 1e-12);
+  EXPECT_NEAR(plain[1].X_WB.translation().x(), 0.6, 1e-12);
+  for (int k : {0, 2, 3}) EXPECT_TRUE(over[k].X_WB.isApprox(plain[k].X_WB, 1e-12)) << k;
+}
+
 }  // namespace
 }  // namespace supportbench

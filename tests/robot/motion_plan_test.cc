@@ -75,6 +75,41 @@ TEST(ActingCandidates, AFreeCubeHasTopSideAndOffsetGrasps) {
   EXPECT_EQ(side, 8);
 }
 
+// The sensor rides behind the hand's heel in every arm posture: a static bead (r 2 mm) inside
+// the sensor box of the best grasp, 12 mm from the hand box, rules that grasp out; beside the
+// sensor (20 mm from it, 19 mm from the hand box) it does not.
+TEST(ActingCandidates, TheSensorBehindTheHeelCountsLikeTheHand) {
+  const Scene s = TableAndCube();
+  const ManipulationTask task = Task(s, ActionType::kLift, "T", "table");
+  const std::vector<ActingCandidate> free = ActingCandidates(s, task, {});
+  ASSERT_FALSE(free.empty());
+  const ActingCandidate best = free.front();
+  auto has = [&](const std::vector<ActingCandidate>& c) {
+    for (const ActingCandidate& a : c) {
+      if (a.name == best.name) return true;
+    }
+    return false;
+  };
+  for (const auto& [p_P, ruled_out] :
+       {std::make_pair(Eigen::Vector3d(-0.08, 0, -0.04), true),
+        std::make_pair(Eigen::Vector3d(-0.08, 0.06, -0.04), false)}) {
+    Scene with = s;
+    Object bead;
+    bead.id = "bead";
+    bead.shape = Sphere{0.002};
+    bead.position_WB = best.p_T * p_P;
+    bead.is_static = true;
+    with.objects.push_back(bead);
+    const int j = with.IndexOf("bead");
+    const double hand_m =
+        ComputeSeparation(supportbench::Box{Eigen::Vector3d(0.14, 0.09, 0.03)},
+                          manipulation::HandBoxPose(best.p_T), bead.shape, bead.X_WB())
+            .distance_m;
+    EXPECT_GT(hand_m, 0.01) << j;
+    EXPECT_EQ(has(ActingCandidates(with, task, {})), !ruled_out) << p_P.transpose();
+  }
+}
+
 TEST(ActingCandidates, ANeighbourRulesOutTheSideItStandsOn) {
   Scene s = TableAndCube();
   // A tall box touching T's +x face.

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/extractor.h"
+#include "robot/base_placement.h"
 #include "robot/force_trace.h"
 #include "robot/motion_plan.h"
 #include "scenes/scene_io.h"
@@ -173,27 +174,105 @@ TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
   EXPECT_GT(nearest_mm(truth, A, B), 5.0);
 }
 
-TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
-  // A box at the far corner of the table, 1.1 m in front of the base: out of reach.
-  Scene scene = Bundled("vl_shifted");
-  Object far;
-  far.id = "far";
-  far.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
-  far.position_WB = Eigen::Vector3d(0.45, -0.45, 0.03);
-  far.mass_kg = 0.2;
-  scene.objects.push_back(far);
-  const SupportGraph graph = Estimate(scene);
+// A scene of one static table (size_x_m x size_y_m, top at z = 0) and 6 cm cubes at p_W.
+Scene TableWithCubes(double size_x_m, double size_y_m, const std::vector<Eigen::Vector3d>& p_W) {
+  Scene scene;
+  scene.objects.push_back(MakeObject("table", Box{Eigen::Vector3d(size_x_m, size_y_m, 0.04)},
+                                     Eigen::Vector3d(0, 0, -0.02), Eigen::Quaterniond::Identity(),
+                                     true));
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
+    Object cube = MakeObject("cube" + std::to_string(i), Box{Eigen::Vector3d(0.06, 0.06, 0.06)},
+                             p_W[i] + Eigen::Vector3d(0, 0, 0.03));
+    cube.mass_kg = 0.2;
+    scene.objects.push_back(cube);
+  }
+  return scene;
+}
+
+ManipulationTask LiftOffTable(const Scene& scene, const std::string& target) {
   ManipulationTask task;
-  task.target = scene.IndexOf("far");
+  task.target = scene.IndexOf(target);
   task.from = scene.IndexOf("table");
+  return task;
+}
+
+TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
+  // A box in the middle of a 2.6 m table, 1.3 m from every edge: out of reach from every
+  // side the robot may stand at, each of which is tried.
+  const Scene scene = TableWithCubes(2.6, 2.6, {Eigen::Vector3d(0.1, -0.1, 0)});
+  const SupportGraph graph = Estimate(scene);
+  const ManipulationTask task = LiftOffTable(scene, "cube0");
   for (ManipulationMode mode : {ManipulationMode::kNaive, ManipulationMode::kAuto}) {
     const ManipulationResult r = Manipulate(scene, graph, task, mode);
     EXPECT_FALSE(r.feasible);
     EXPECT_FALSE(r.executed);
     EXPECT_FALSE(r.action_succeeded);
     EXPECT_NE(r.why.find("unreachable"), std::string::npos) << r.why;
+    EXPECT_NE(r.why.find("; stands tried: behind no IK, far side no IK, left side no IK, right "
+                         "side no IK"),
+              std::string::npos)
+        << r.why;
+    EXPECT_EQ(r.stand, "behind");
     EXPECT_LT(r.objects[task.target].displacement_m, 0.005);
   }
+}
+
+// On the 1.6 m table of the recipe groups a cube on the far half (x = 0.6 m, 1.5 m from the
+// robot behind the table) is out of reach from behind: the robot lifts it from the far side,
+// having tried behind first. A cube on the near half is lifted from behind, as before the
+// base could move, and no other stand is tried.
+TEST(SafeManipulation, ATaskOutOfReachFromBehindIsDoneFromTheFarSide) {
+  const Scene scene =
+      TableWithCubes(1.6, 1.1, {Eigen::Vector3d(0.6, 0.1, 0), Eigen::Vector3d(-0.5, -0.1, 0)});
+  const SupportGraph graph = Estimate(scene);
+  const std::vector<Stand> stands = Stands(scene, DefaultRobotBasePose());
+  const ManipulationResult far =
+      Manipulate(scene, graph, LiftOffTable(scene, "cube0"), ManipulationMode::kNaive);
+  ASSERT_TRUE(far.executed) << far.why;
+  EXPECT_TRUE(far.action_succeeded) << far.why;
+  EXPECT_EQ(far.stand, "far side");
+  EXPECT_TRUE(far.X_WB_stand.isApprox(stands[1].X_WB, 1e-12));
+  EXPECT_NE(far.acting_candidate.find(", standing at the far side"), std::string::npos)
+      << far.acting_candidate;
+  // Behind's attempts come first, unprefixed; none of the far side's failed before it planned
+  // or they carry its name.
+  ASSERT_FALSE(far.plan_attempts.empty());
+  EXPECT_EQ(far.plan_attempts.front().rfind("no IK: ", 0), 0u) << far.plan_attempts.front();
+  const ManipulationResult near =
+      Manipulate(scene, graph, LiftOffTable(scene, "cube1"), ManipulationMode::kNaive);
+  ASSERT_TRUE(near.executed) << near.why;
+  EXPECT_TRUE(near.action_succeeded) << near.why;
+  EXPECT_EQ(near.stand, "behind");
+  EXPECT_TRUE(near.X_WB_stand.isApprox(stands[0].X_WB, 1e-12));
+  EXPECT_EQ(near.acting_candidate.find("standing at"), std::string::npos) << near.acting_candidate;
+  for (const std::string& a : near.plan_attempts) {
+    EXPECT_EQ(a.find("side: "), std::string::npos) << a;
+  }
+}
+
+// A task refused by the geometry of T and the heap alone (no grasp clear of the heap) is not
+// tried from the other stands: no robot changes it.
+TEST(SafeManipulation, AGeometricRefusalTriesNoOtherStand) {
+  Scene scene = TableWithCubes(1.6, 1.1, {Eigen::Vector3d(0.6, 0.1, 0)});
+  // A static slab 5 mm above the cube's top and walls 5 mm from its sides: no hand fits.
+  const Eigen::Vector3d c(0.6, 0.1, 0);
+  scene.objects.push_back(MakeObject("slab", Box{Eigen::Vector3d(0.3, 0.3, 0.02)},
+                                     c + Eigen::Vector3d(0, 0, 0.075),
+                                     Eigen::Quaterniond::Identity(), true));
+  for (int k = 0; k < 4; ++k) {
+    const double a = k * M_PI / 2;
+    const Eigen::Vector3d u(std::cos(a), std::sin(a), 0);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+    scene.objects.push_back(MakeObject("wall" + std::to_string(k),
+                                       Box{Eigen::Vector3d(0.01, 0.3, 0.06)},
+                                       c + 0.04 * u + Eigen::Vector3d(0, 0, 0.03), q, true));
+  }
+  const ManipulationResult r =
+      Manipulate(scene, Estimate(scene), LiftOffTable(scene, "cube0"), ManipulationMode::kNaive);
+  EXPECT_FALSE(r.executed);
+  EXPECT_EQ(r.unreachable_stage, "no clear pose") << r.why;
+  EXPECT_EQ(r.why.find("stands tried"), std::string::npos) << r.why;
+  EXPECT_EQ(r.stand, "behind");
 }
 
 // The control run: nothing moves in a validation scene left alone; a ball set on a static

@@ -306,7 +306,9 @@ std::string ActingCandidateKind(const std::string& name) {
   return kind;
 }
 
-// The acting candidate the plan used (null without a plan) and the extraction of T from
+// The acting candidate the plan used (null without a plan), where the robot stood (the stand
+// it planned from, the first one when none planned; null when the task was refused before
+// any planning) and the extraction of T from
 // under a held S (null when none was tried): its name, kind, the via poses of its action,
 // how many were planned, and its outcome ("executed", or the stage that stopped the plan).
 void AddActingAndExtraction(const ManipulationResult& r, nlohmann::json* report) {
@@ -315,6 +317,14 @@ void AddActingAndExtraction(const ManipulationResult& r, nlohmann::json* report)
                               ? nlohmann::json()
                               : nlohmann::json{{"name", r.acting_candidate},
                                                {"kind", ActingCandidateKind(r.acting_candidate)}};
+  // robot/base_placement.h Stands: the stand's name and its base position in W.
+  j["stand"] =
+      r.stand.empty()
+          ? nlohmann::json()
+          : nlohmann::json{{"name", r.stand},
+                           {"p_WB_m",
+                            {r.X_WB_stand.translation().x(), r.X_WB_stand.translation().y(),
+                             r.X_WB_stand.translation().z()}}};
   if (r.extraction.empty()) {
     j["extraction"] = nlohmann::json();
     return;
