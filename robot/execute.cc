@@ -383,8 +383,29 @@ void Run::StepOnce() {
   if (const auto s = sensor_->Update(sim_.time_s())) {
     const double f_hat = filter_->Push(s->value);
     trace_.push_back({s->t_s, s->force_down_N, f_hat});
+    RecordHeld(*s);
     if (filter_->detected() && detection_time_s_ < 0) detection_time_s_ = s->t_s;
   }
+}
+
+// The held S with this sensor sample (HeldTraceSample): its centre of mass, its turn since the
+// first sample, whether the grip holds it. Nothing without a grip.
+void Run::RecordHeld(const WristSample& s) {
+  if (!grasp_ || !sim_.body(grasp_->index)) return;
+  const btRigidBody* body = sim_.body(grasp_->index);
+  const btVector3 com = body->getWorldTransform().getOrigin();
+  const Eigen::Matrix3d R_WO = sim_.X_WB(grasp_->index).linear();
+  if (held_trace_.empty()) R_WS0_ = R_WO;
+  HeldTraceSample h;
+  h.t_s = s.t_s;
+  h.force_S_N = s.force_S_N;
+  h.torque_S_Nm = s.torque_S_Nm;
+  h.force_W_N = s.force_W_N;
+  h.torque_W_Nm = s.torque_W_Nm;
+  h.p_WScm_m = Eigen::Vector3d(com.x(), com.y(), com.z());
+  h.S_turn_deg = Eigen::AngleAxisd(R_WS0_.transpose() * R_WO).angle() * 180.0 / kPi;
+  h.gripped = !grasp_->released;
+  held_trace_.push_back(h);
 }
 
 Execution Execute(Run& run, const Scene& scene, const MotionPlan& plan,
@@ -490,12 +511,16 @@ Eigen::Vector3d EndMedianChange(const std::vector<WristSample>& samples, std::si
 }
 
 WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_t start, int v,
-                             int baseline_samples, double S_weight_N, double grip_radius_m) {
+                             int baseline_samples, double S_weight_N, double grip_radius_m,
+                             const Eigen::Vector3d& p_SG_S) {
   WrenchChange out;
   out.force_N =
       EndMedianChange(samples, start, v, baseline_samples, &WristSample::force_S_N).norm();
+  // The torque about p_SG_S, sample by sample, then its change that stays.
+  std::vector<WristSample> about = samples;
+  for (WristSample& s : about) s.torque_S_Nm -= p_SG_S.cross(s.force_S_N);
   out.torque_Nm =
-      EndMedianChange(samples, start, v, baseline_samples, &WristSample::torque_S_Nm).norm();
+      EndMedianChange(about, start, v, baseline_samples, &WristSample::torque_S_Nm).norm();
   if (S_weight_N > 0) {
     out.fraction = std::max(out.force_N / S_weight_N, out.torque_Nm / (S_weight_N * grip_radius_m));
   }
@@ -641,6 +666,25 @@ std::map<std::string, double> CandidateReadings(const std::vector<WristSample>& 
 
 }  // namespace
 
+namespace {
+
+// Where the securing hand holds S, in its wrist sensor's frame (m): the grip's palm-fixed
+// point (Run::grasp_point_P) through the hand's fixed transform from sensor to palm (the hand
+// hangs rigidly from the sensor, so any joint values give it); zero without a grip (the
+// torque is then taken about the sensor origin).
+Eigen::Vector3d GripPoint_S(const Run& run) {
+  const std::optional<Eigen::Vector3d> p_PG = run.grasp_point_P();
+  if (!p_PG || !run.sensor()) return Eigen::Vector3d::Zero();
+  const Hand hand = run.sensor()->hand();
+  const RobotDescription& d = run.kin().description();
+  const Eigen::VectorXd q = d.MidRange();
+  const Eigen::Isometry3d X_SP =
+      run.kin().LinkPose(d.SensorLink(hand), q).inverse() * run.kin().PalmPose(hand, q);
+  return X_SP * *p_PG;
+}
+
+}  // namespace
+
 SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, double S_weight_N,
                          const LoadDirections& directions, const ExpectedHandLoad& expected) {
   SensorReading out;
@@ -650,6 +694,10 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
   out.peak_filtered_force_N = out.peak_filtered_force_units * options.sensor.scale_N_per_unit;
   out.detection_time_s = run.detection_time_s();
   out.trace = run.trace();
+  out.held_trace = run.held_trace();
+  out.action_sample = run.action_sample();
+  out.expected_force_W_N = expected.force_W_N;
+  out.expected_whole_force_W_N = expected.whole_force_W_N;
   // The load-change signal against S's weight.
   out.S_weight_N = S_weight_N;
   out.peak_load_change_N = PeakLoadChange_N(run.sensor()->samples(), run.action_sample(),
@@ -685,6 +733,11 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
                       options.filter.w, &WristSample::force_W_N);
   out.candidates = CandidateReadings(run.sensor()->samples(), run.action_sample(), options.filter.v,
                                      options.filter.w, S_weight_N, expected, late, dF_W);
+  // The torque about the grip point (EndWrenchChange with the grip point), late baseline.
+  const WrenchChange at_grip =
+      EndWrenchChange(run.sensor()->samples(), run.action_sample(), options.filter.v, kSecond,
+                      S_weight_N, kGripRadius_m, GripPoint_S(run));
+  out.candidates["end_torque_grip_late_Nm"] = at_grip.torque_Nm;
   out.end_force_change_late_N = wrench.force_N;
   out.end_torque_change_late_Nm = wrench.torque_Nm;
   out.end_wrench_fraction = wrench.fraction;

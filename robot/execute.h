@@ -97,6 +97,8 @@ class Run {
   void StartSensor(Hand hand);
   const MedianDerivativeFilter* filter() const { return filter_.get(); }
   const std::vector<ForceTraceSample>& trace() const { return trace_; }
+  // Every sensor sample with the held S's pose and grip (diagnosis; empty without a grip).
+  const std::vector<HeldTraceSample>& held_trace() const { return held_trace_; }
   double detection_time_s() const { return detection_time_s_; }
 
   // Welds object `index` to the palm of `hand` at their current relative pose.
@@ -122,6 +124,11 @@ class Run {
   // grip closed); nullopt without a grasp.
   std::optional<Eigen::Vector3d> grasp_point_O() const {
     return grasp_ ? std::optional<Eigen::Vector3d>(grasp_->p_OG0) : std::nullopt;
+  }
+  // The palm-fixed point that holds S's grip point, in the palm frame P (where the hand box met
+  // S when the grip closed); nullopt without a grasp.
+  std::optional<Eigen::Vector3d> grasp_point_P() const {
+    return grasp_ ? std::optional<Eigen::Vector3d>(grasp_->p_PG) : std::nullopt;
   }
   // The largest force and torque the grip's springs asked for so far (before the limits clip
   // them: above max_force_N the grip slipped), and when the grip let go (simulated s, -1: it
@@ -151,6 +158,9 @@ class Run {
   std::unique_ptr<WristSensor> sensor_;
   std::unique_ptr<MedianDerivativeFilter> filter_;
   std::vector<ForceTraceSample> trace_;
+  std::vector<HeldTraceSample> held_trace_;
+  Eigen::Matrix3d R_WS0_ = Eigen::Matrix3d::Identity();  // S's orientation at the first sample
+  void RecordHeld(const WristSample& s);
   double detection_time_s_ = -1;
   std::unique_ptr<btMultiBodyFixedConstraint> weld_;
   int welded_ = -1;
@@ -243,9 +253,13 @@ SensorReading ReadSensor(const Run& run, const ManipulationOptions& options, dou
 // N m, sensor frame) of the median of the last v samples against the median of the
 // baseline_samples before `start`, at the last sample (0 when there is no sample before or
 // after `start`), and their larger fraction: force / S_weight_N or torque / (S_weight_N x
-// grip_radius_m) (0 when S_weight_N is 0). A held S whose support is gone loads the grip
-// through its force and through its torque (the grip turns about the hand, and the sensor
-// sits a lever away from the palm); a baseline over the last second before the action leaves
+// grip_radius_m) (0 when S_weight_N is 0). The torque is taken about p_SG_S (sensor frame, m;
+// each sample's torque_S_Nm - p_SG_S x force_S_N): about the grip point, where the hand holds
+// S, it is the moment S's load puts on the grip, whose own limit is its force limit times
+// grip_radius_m; about the sensor origin (p_SG_S zero) it also holds the force's lever from
+// the grip to the sensor (9-15 cm along the hand), which reads any force change two to three
+// times over. A held S whose support is gone loads the grip through its force and through its
+// torque (S turns about the hand); a baseline over the last second before the action leaves
 // out the grip's settling after it closed.
 struct WrenchChange {
   double force_N = 0;
@@ -253,7 +267,8 @@ struct WrenchChange {
   double fraction = 0;
 };
 WrenchChange EndWrenchChange(const std::vector<WristSample>& samples, std::size_t start, int v,
-                             int baseline_samples, double S_weight_N, double grip_radius_m);
+                             int baseline_samples, double S_weight_N, double grip_radius_m,
+                             const Eigen::Vector3d& p_SG_S = Eigen::Vector3d::Zero());
 
 // The detection signal's model part: the change that stays at the end (world frame, the
 // median of the last v samples' force_W_N against that of the w samples before `start`)

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
@@ -196,6 +197,21 @@ struct ForceTraceSample {
   double filtered_units = 0;
 };
 
+// One sensor sample of the securing hand with S held, for diagnosis (robot/README.md, the
+// detection signal): the measured wrist force (N) and torque (N m, about the sensor origin) in
+// the sensor frame S and in the world W, where S's centre of mass is (W, m) and how far S has
+// turned since the grip closed (deg), and whether the grip still holds S. Not cached.
+struct HeldTraceSample {
+  double t_s = 0;
+  Eigen::Vector3d force_S_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_S_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_W_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WScm_m = Eigen::Vector3d::Zero();
+  double S_turn_deg = 0;
+  bool gripped = false;
+};
+
 // The securing hand's sensor after the run. The paper's filter: peak (filter units and
 // newtons), when it first crossed F_max, and the trace. The load change, |median of the last
 // filter.v force samples - median of the filter.w samples before the raise or push| (force
@@ -245,6 +261,14 @@ struct SensorReading {
   bool fall_detected = false;
   double detection_time_s = -1;
   std::vector<ForceTraceSample> trace;
+  // Every sensor sample with the held S's pose (HeldTraceSample), for diagnosis only; the
+  // first sample of the raise or push in it (the baseline ends there); the hand's force on S
+  // that the decision source's scene expects once T is gone (robot/execute.h
+  // ExpectedHandLoad: S alone, and the whole scene; W, N).
+  std::vector<HeldTraceSample> held_trace;
+  std::size_t action_sample = 0;
+  Eigen::Vector3d expected_force_W_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d expected_whole_force_W_N = Eigen::Vector3d::Zero();
 };
 
 // Where an object ended up.

@@ -53,6 +53,7 @@ std::optional<WristSample> WristSensor::Update(double t_s) {
   const Eigen::Vector3d torque_noise(StandardNormal(torque_rng_), StandardNormal(torque_rng_),
                                      StandardNormal(torque_rng_));
   s.torque_S_Nm = sum_torque_S_Nm_ / sum_count_ + config_.noise_sigma_Nm * torque_noise;
+  s.torque_W_Nm = R_WS * s.torque_S_Nm;
   samples_.push_back(s);
 
   sum_force_S_N_.setZero();

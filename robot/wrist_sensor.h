@@ -40,6 +40,7 @@ struct WristSample {
   double value = 0;         // force_down_N / scale_N_per_unit: the filter input f(k)
   // Measured torque (noise, no drift) the hand exerts on the sensor about its origin, in S.
   Eigen::Vector3d torque_S_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_W_Nm = Eigen::Vector3d::Zero();  // torque_S_Nm in the world frame
 };
 
 class WristSensor {

@@ -300,4 +300,41 @@ TEST(StepTally, CountsEveryStepUnderItsPart) {
 }
 
 }  // namespace
+
+// The held trace (diagnosis): one entry per sensor sample while S is gripped, with the
+// sample's wrench in both frames (the world torque the sensor torque turned into W), S's
+// centre of mass where the simulation has it and its turn since the first sample; empty
+// without a grip.
+TEST(HeldTrace, OneEntryPerSensorSampleWithTheHeldObject) {
+  GraspedCube g = GraspCubeAt(0.001);
+  supportbench::Run& run = *g.run;
+  run.StartSensor(Hand::kLeft);
+  run.Hold(1.0);
+  const std::vector<WristSample>& samples = run.sensor()->samples();
+  const std::vector<HeldTraceSample>& held = run.held_trace();
+  ASSERT_GE(samples.size(), 30u);
+  ASSERT_EQ(held.size(), samples.size());
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    EXPECT_EQ(held[k].t_s, samples[k].t_s);
+    EXPECT_EQ(held[k].force_S_N, samples[k].force_S_N);
+    EXPECT_EQ(held[k].force_W_N, samples[k].force_W_N);
+    EXPECT_NEAR(held[k].torque_W_Nm.norm(), samples[k].torque_S_Nm.norm(), 1e-12);
+    EXPECT_TRUE(held[k].gripped);
+  }
+  EXPECT_EQ(held.front().S_turn_deg, 0.0);
+  const btVector3 com = run.sim().body(0)->getWorldTransform().getOrigin();
+  EXPECT_NEAR((held.back().p_WScm_m - Eigen::Vector3d(com.x(), com.y(), com.z())).norm(), 0.0,
+              1e-12);
+  // Held, the cube turns little (a free cube would not be in the grip at all).
+  EXPECT_LT(held.back().S_turn_deg, 10.0);
+
+  Scene empty_scene = g.scene;
+  supportbench::Run bare(empty_scene, ManipulationOptions{});
+  bare.Reset(bare.robot().JointPositions());
+  bare.StartSensor(Hand::kLeft);
+  bare.Hold(0.2);
+  EXPECT_FALSE(bare.sensor()->samples().empty());
+  EXPECT_TRUE(bare.held_trace().empty());
+}
+
 }  // namespace supportbench
