@@ -4,7 +4,8 @@
 // as `table --input oracle` runs them), checks the detection signal against the cache, and
 // writes one JSON document: per run the label (S fell in the one-hand run), how S was held, what
 // became of S and of the grip, the readings and every sensor sample with S's pose
-// (SensorReading::held_trace). Nothing in the product reads it.
+// (SensorReading::held_trace; the candidates include the torque about the grip point). Written
+// after every scene. Nothing in the product reads it.
 //
 //   bench_detect_probe SET_DIR OUT.json [--scene NAME]
 //
@@ -19,10 +20,6 @@
 
 #include "bench/perf/probe_robot.h"
 #include "bench/scoring_io.h"
-#include "core/contacts.h"
-#include "robot/kinematics.h"
-#include "robot/manipulation_geometry.h"
-#include "robot/robot_description.h"
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
 
@@ -57,23 +54,6 @@ Json OutcomeOf(const ManipulationResult& r, int i) {
           {"touches", o.touches}};
 }
 
-// Where the securing hand holds S, in the securing wrist sensor's frame (m): the nearest
-// point on S (at its scene pose) of the hand box at the planned grasp pose, as Run::Grasp
-// finds it with the simulated poses (so within the palm's tracking error of it).
-Eigen::Vector3d GripPoint_S(const Scene& scene, int S, const Eigen::Isometry3d& X_WP, Hand hand) {
-  static const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()),
-                              Eigen::Isometry3d::Identity());
-  const Eigen::VectorXd q = kin.description().MidRange();
-  const Eigen::Isometry3d X_SP =
-      kin.LinkPose(kin.description().SensorLink(hand), q).inverse() * kin.PalmPose(hand, q);
-  const Object& o = scene.objects[S];
-  const Separation meet = ComputeSeparation(
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)},
-      manipulation::HandBoxPose(X_WP), o.shape, o.X_WB());
-  return X_SP * (X_WP.inverse() * meet.p_WB);
-}
-
 // Re-runs one Algorithm 1 run; the record of it.
 Json Probe(const SceneData& data, const std::string& key, const Json& cached, bool fell) {
   const std::size_t bar = key.rfind('|');
@@ -91,9 +71,6 @@ Json Probe(const SceneData& data, const std::string& key, const Json& cached, bo
   const Object& S = data.truth.objects[task.secure];
   Json phases = Json::array();
   for (const MotionPhase& p : r.phases) phases.push_back({p.name, p.start_s, p.duration_s});
-  const Eigen::Vector3d r_SG =
-      r.securing ? GripPoint_S(data.truth, task.secure, r.X_WP_secure, *r.securing)
-                 : Eigen::Vector3d::Zero();
   Json samples = Json::array();
   for (const HeldTraceSample& s : r.sensor.held_trace) samples.push_back(Row(s));
   return {{"scene", data.label},
@@ -124,7 +101,6 @@ Json Probe(const SceneData& data, const std::string& key, const Json& cached, bo
           {"expected_force_W_N", Vec(r.sensor.expected_force_W_N)},
           {"expected_whole_force_W_N", Vec(r.sensor.expected_whole_force_W_N)},
           {"action_sample", r.sensor.action_sample},
-          {"grip_point_S_m", Vec(r_SG)},
           {"phases", phases},
           {"samples", samples}};
 }
@@ -170,6 +146,8 @@ int Main(int argc, char** argv) {
       out["runs"].push_back(Probe(data, key, r, fell));
       std::fprintf(stderr, "%s %s fell=%d\n", data.label.c_str(), key.c_str(), fell ? 1 : 0);
     }
+    // Written after every scene, so a probe stopped early leaves the scenes it finished.
+    WriteFileAtomic(argv[2], out.dump() + "\n");
   }
   WriteFileAtomic(argv[2], out.dump() + "\n");
   return 0;

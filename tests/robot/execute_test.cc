@@ -126,6 +126,32 @@ TEST(EndWrenchChange, TheLargerOfForceAndTorqueThatStays) {
   EXPECT_EQ(EndWrenchChange(samples, n, 11, baseline, W, r).fraction, 0.0);
 }
 
+// The torque about the grip point: a force change applied at the grip point p (sensor frame)
+// reads at the sensor origin as p x F, the lever along the hand; about p itself it reads no
+// torque, and a moment S puts on the grip reads as itself either way.
+TEST(EndWrenchChange, TheTorqueAboutTheGripPointLeavesOutTheForcesLever) {
+  const int n = 300, start = 200, baseline = 33;
+  const double W = 2.0, r = kGripRadius_m;
+  const Eigen::Vector3d p_SG(0.015, 0.0, -0.12);
+  const Eigen::Vector3d dF(0.3, 0.0, 0.0), moment(0.02, 0, 0);
+  std::vector<WristSample> samples(n);
+  for (int k = 0; k < n; ++k) {
+    samples[k].force_S_N = Eigen::Vector3d(0, 0, 6);
+    samples[k].torque_S_Nm = p_SG.cross(samples[k].force_S_N);
+    if (k >= start + 20) {
+      samples[k].force_S_N += dF;
+      samples[k].torque_S_Nm += p_SG.cross(dF) + moment;
+    }
+  }
+  const WrenchChange at_origin = EndWrenchChange(samples, start, 11, baseline, W, r);
+  const WrenchChange at_grip = EndWrenchChange(samples, start, 11, baseline, W, r, p_SG);
+  EXPECT_NEAR(at_origin.torque_Nm, (p_SG.cross(dF) + moment).norm(), 1e-12);
+  EXPECT_NEAR(at_grip.torque_Nm, moment.norm(), 1e-12);
+  EXPECT_NEAR(at_grip.force_N, dF.norm(), 1e-12);
+  EXPECT_NEAR(at_grip.fraction, std::max(0.3 / W, 0.02 / (W * r)), 1e-12);
+  EXPECT_GT(at_origin.fraction, 1.5 * at_grip.fraction);
+}
+
 // The model part: the change that stays along the pull the scene model expects (-E / |E|)
 // over max(|E|, floor x W); none without an expected load.
 TEST(ExpectedLoadFraction, TheChangeAlongTheExpectedPullOverItsSize) {
