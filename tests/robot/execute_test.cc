@@ -126,6 +126,32 @@ TEST(EndWrenchChange, TheLargerOfForceAndTorqueThatStays) {
   EXPECT_EQ(EndWrenchChange(samples, n, 11, baseline, W, r).fraction, 0.0);
 }
 
+// The torque about the grip point: a force change applied at the grip point p (sensor frame)
+// reads at the sensor origin as p x F, the lever along the hand; about p itself it reads no
+// torque, and a moment S puts on the grip reads as itself either way.
+TEST(EndWrenchChange, TheTorqueAboutTheGripPointLeavesOutTheForcesLever) {
+  const int n = 300, start = 200, baseline = 33;
+  const double W = 2.0, r = kGripRadius_m;
+  const Eigen::Vector3d p_SG(0.015, 0.0, -0.12);
+  const Eigen::Vector3d dF(0.3, 0.0, 0.0), moment(0.02, 0, 0);
+  std::vector<WristSample> samples(n);
+  for (int k = 0; k < n; ++k) {
+    samples[k].force_S_N = Eigen::Vector3d(0, 0, 6);
+    samples[k].torque_S_Nm = p_SG.cross(samples[k].force_S_N);
+    if (k >= start + 20) {
+      samples[k].force_S_N += dF;
+      samples[k].torque_S_Nm += p_SG.cross(dF) + moment;
+    }
+  }
+  const WrenchChange at_origin = EndWrenchChange(samples, start, 11, baseline, W, r);
+  const WrenchChange at_grip = EndWrenchChange(samples, start, 11, baseline, W, r, p_SG);
+  EXPECT_NEAR(at_origin.torque_Nm, (p_SG.cross(dF) + moment).norm(), 1e-12);
+  EXPECT_NEAR(at_grip.torque_Nm, moment.norm(), 1e-12);
+  EXPECT_NEAR(at_grip.force_N, dF.norm(), 1e-12);
+  EXPECT_NEAR(at_grip.fraction, std::max(0.3 / W, 0.02 / (W * r)), 1e-12);
+  EXPECT_GT(at_origin.fraction, 1.5 * at_grip.fraction);
+}
+
 // The model part: the change that stays along the pull the scene model expects (-E / |E|)
 // over max(|E|, floor x W); none without an expected load.
 TEST(ExpectedLoadFraction, TheChangeAlongTheExpectedPullOverItsSize) {
@@ -300,4 +326,41 @@ TEST(StepTally, CountsEveryStepUnderItsPart) {
 }
 
 }  // namespace
+
+// The held trace (diagnosis): one entry per sensor sample while S is gripped, with the
+// sample's wrench in both frames (the world torque the sensor torque turned into W), S's
+// centre of mass where the simulation has it and its turn since the first sample; empty
+// without a grip.
+TEST(HeldTrace, OneEntryPerSensorSampleWithTheHeldObject) {
+  GraspedCube g = GraspCubeAt(0.001);
+  supportbench::Run& run = *g.run;
+  run.StartSensor(Hand::kLeft);
+  run.Hold(1.0);
+  const std::vector<WristSample>& samples = run.sensor()->samples();
+  const std::vector<HeldTraceSample>& held = run.held_trace();
+  ASSERT_GE(samples.size(), 30u);
+  ASSERT_EQ(held.size(), samples.size());
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    EXPECT_EQ(held[k].t_s, samples[k].t_s);
+    EXPECT_EQ(held[k].force_S_N, samples[k].force_S_N);
+    EXPECT_EQ(held[k].force_W_N, samples[k].force_W_N);
+    EXPECT_NEAR(held[k].torque_W_Nm.norm(), samples[k].torque_S_Nm.norm(), 1e-12);
+    EXPECT_TRUE(held[k].gripped);
+  }
+  EXPECT_EQ(held.front().S_turn_deg, 0.0);
+  const btVector3 com = run.sim().body(0)->getWorldTransform().getOrigin();
+  EXPECT_NEAR((held.back().p_WScm_m - Eigen::Vector3d(com.x(), com.y(), com.z())).norm(), 0.0,
+              1e-12);
+  // Held, the cube turns little (a free cube would not be in the grip at all).
+  EXPECT_LT(held.back().S_turn_deg, 10.0);
+
+  Scene empty_scene = g.scene;
+  supportbench::Run bare(empty_scene, ManipulationOptions{});
+  bare.Reset(bare.robot().JointPositions());
+  bare.StartSensor(Hand::kLeft);
+  bare.Hold(0.2);
+  EXPECT_FALSE(bare.sensor()->samples().empty());
+  EXPECT_TRUE(bare.held_trace().empty());
+}
+
 }  // namespace supportbench
