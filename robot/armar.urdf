@@ -33,8 +33,8 @@
   Algorithm 1 do with shoulder roll up to 0.25 rad inwards); per arm a shoulder sphere r 0.05 at the shoulder centre, the upper arm cylinder
   r 0.04 from 2 cm below the shoulder centre to the elbow plus an elbow sphere r 0.04, the
   forearm cylinder r 0.04 (0.12 m) and wrist cylinder r 0.035 (0.16 m, ending 2 cm short of
-  the wrist centre), the sensor disc r 0.038 with a sphere r 0.03 at the wrist centre (on
-  the sensor link: the pitch and roll axes pass through it) and the hand box.
+  the wrist centre), the sensor box 4.2 x 7.6 x 1.5 cm (3 mm short of the palm plane) with a sphere r 0.015
+  at the wrist centre (on the sensor link: the pitch and roll axes pass through it) and the hand box.
   Shapes of links joined by one joint overlap at that joint; no other pair touches at q = 0
   or at the ready pose (robot/README.md).
 -->

@@ -69,7 +69,8 @@ struct RobotDescription {
 // Default pose of the robot's root link in the world: 0.6 m behind the table centre (0.1 m
 // behind the edge of the 1 m table), on the table-top plane z = 0, facing +x. From there each
 // hand reaches the table up to about x = +0.45 m (robot/README.md). Manipulate moves it back
-// for a larger table (robot/base_placement.h StandBehind).
+// for a larger table, and to the table's other sides for a task out of reach from here
+// (robot/base_placement.h StandBehind, Stands).
 Eigen::Isometry3d DefaultRobotBasePose();
 
 // Path of the bundled ARMAR-like URDF: $SUPPORTBENCH_ROBOT_DIR/armar.urdf, where the environment
