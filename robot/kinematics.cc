@@ -119,6 +119,175 @@ std::vector<Eigen::Vector3d> JointOriginsB(const LinkChain& c, const Eigen::Vect
   return out;
 }
 
+// The origins and unit axes of a chain's movable joints in the root frame at q, in chain order.
+struct JointFrameB {
+  Eigen::Vector3d o_B, axis_B;
+};
+std::vector<JointFrameB> JointFramesB(const LinkChain& c, const Eigen::VectorXd& q) {
+  std::vector<JointFrameB> out;
+  KDL::Frame F = KDL::Frame::Identity();
+  std::size_t j = 0;
+  for (const KDL::Segment& s : c.chain.segments) {
+    double q_j = 0;
+    if (s.getJoint().getType() != KDL::Joint::Fixed) {
+      const KDL::Vector o = F * s.getJoint().JointOrigin();
+      KDL::Vector a = F.M * s.getJoint().JointAxis();
+      a.Normalize();
+      out.push_back({Eigen::Vector3d(o.x(), o.y(), o.z()), Eigen::Vector3d(a.x(), a.y(), a.z())});
+      q_j = q(c.q_index[j++]);
+    }
+    F = F * s.pose(q_j);
+  }
+  return out;
+}
+
+// The arm past the shared joints as a spherical shoulder, an elbow and a spherical wrist
+// (armar.urdf's arms): three revolute joints whose origins meet at the shoulder S, an elbow at
+// E whose axis is normal to S-E and E-W, a joint turning the forearm about E-W, and two wrist
+// joints meeting at the wrist centre W (the chain's last joint, p_last_P in the palm frame),
+// the first (pitch) normal to the forearm, the second (roll) normal to both at zero pitch.
+// Then the wrist centre lies between reach_lo_m and reach_hi_m from S (the elbow's range), the
+// forearm direction u = (E - W) / |E - W| makes with W->S the angle alpha of the triangle of
+// sides upper_m, fore_m and |S - W|, and in the palm frame u can only point where the wrist's
+// pitch and roll put it: u . n = z . Ry(pitch) Rx(roll) R_EP n_P for a unit n (palm frame n_P;
+// E the wrist basis x = pitch axis x forearm, y = pitch axis, z = u at zero pitch and roll,
+// roll_sign the roll axis' sign along x). `valid` is false for any other arm.
+struct ArmShape {
+  bool valid = false;
+  double upper_m = 0, fore_m = 0;
+  double reach_lo_m = 0, reach_hi_m = 0;
+  Eigen::Matrix3d R_EP = Eigen::Matrix3d::Identity();
+  double pitch_lo = 0, pitch_hi = 0, roll_lo = 0, roll_hi = 0;
+};
+
+// Whether the joints of `f` (indices k of the arm part) fit ArmShape's pattern at this q.
+bool ShapeFits(const std::vector<JointFrameB>& f, std::size_t root) {
+  constexpr double kTol = 1e-9;
+  const auto at = [&](int k) -> const JointFrameB& { return f[root + k]; };
+  const Eigen::Vector3d S = at(0).o_B, E = at(3).o_B, W = at(6).o_B;
+  const Eigen::Vector3d se = (E - S).normalized(), ew = (W - E).normalized();
+  const bool shoulder = (at(1).o_B - S).norm() < kTol && (at(2).o_B - S).norm() < kTol;
+  const bool lengths = (E - S).norm() > 1e-3 && (W - E).norm() > 1e-3;
+  const bool elbow = std::abs(at(3).axis_B.dot(se)) < kTol && std::abs(at(3).axis_B.dot(ew)) < kTol;
+  const bool yaw =
+      at(4).axis_B.cross(ew).norm() < kTol && ((at(4).o_B - E).cross(ew)).norm() < kTol;
+  const bool wrist = (at(5).o_B - W).norm() < kTol && std::abs(at(5).axis_B.dot(ew)) < kTol &&
+                     std::abs(at(6).axis_B.dot(at(5).axis_B)) < kTol &&
+                     std::abs(at(6).axis_B.dot(ew)) < kTol;
+  return shoulder && lengths && elbow && yaw && wrist;
+}
+
+// The ArmShape of chain c, whose movable joints from index root on are the arm's.
+ArmShape MakeArmShape(const RobotDescription& d, const LinkChain& c, std::size_t root) {
+  ArmShape out;
+  if (c.q_index.size() != root + 7) return out;
+  for (const KDL::Segment& s : c.chain.segments) {
+    const KDL::Joint::JointType type = s.getJoint().getType();
+    if (type != KDL::Joint::Fixed && type != KDL::Joint::RotAxis) return out;
+  }
+  const int i_elbow = c.q_index[root + 3], i_pitch = c.q_index[root + 5],
+            i_roll = c.q_index[root + 6];
+  out.pitch_lo = d.lower(i_pitch);
+  out.pitch_hi = d.upper(i_pitch);
+  if (out.pitch_lo <= -M_PI / 2 || out.pitch_hi >= M_PI / 2) return out;  // cos(pitch) > 0
+  // The pattern must hold wherever the joints are: checked at the mid-range and at two more
+  // configurations, the wrist's pitch and roll at zero (where the wrist basis is defined).
+  Eigen::VectorXd q = d.MidRange();
+  q(i_pitch) = q(i_roll) = 0;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::VectorXd q_k = q;
+    for (int i = 0; i < q_k.size() && k > 0; ++i) {
+      if (i == i_pitch || i == i_roll) continue;
+      q_k(i) = d.lower(i) + (d.upper(i) - d.lower(i)) * (k == 1 ? 0.2 : 0.7);
+    }
+    if (!ShapeFits(JointFramesB(c, q_k), root)) return out;
+  }
+  const std::vector<JointFrameB> f = JointFramesB(c, q);
+  const Eigen::Vector3d S = f[root].o_B, E = f[root + 3].o_B, W = f[root + 6].o_B;
+  out.upper_m = (E - S).norm();
+  out.fore_m = (W - E).norm();
+  // The wrist basis at zero pitch and roll, and the palm's rotation in it.
+  Eigen::Matrix3d R_BE;
+  R_BE.col(2) = (E - W).normalized();
+  R_BE.col(1) = f[root + 5].axis_B;
+  R_BE.col(0) = R_BE.col(1).cross(R_BE.col(2));
+  out.R_EP = R_BE.transpose() * ToEigen(ChainFk(c, q)).linear();
+  const double roll_sign = f[root + 6].axis_B.dot(R_BE.col(0)) > 0 ? 1.0 : -1.0;
+  out.roll_lo = roll_sign > 0 ? d.lower(i_roll) : -d.upper(i_roll);
+  out.roll_hi = roll_sign > 0 ? d.upper(i_roll) : -d.lower(i_roll);
+  // |S - W| over the elbow's range, sampled finely: W moves at most fore_m per radian of the
+  // elbow, so the extremes lie within fore_m h / 2 of the samples' (h the step).
+  constexpr int kElbowSamples = 2000;
+  const double h = (d.upper(i_elbow) - d.lower(i_elbow)) / kElbowSamples;
+  out.reach_lo_m = std::numeric_limits<double>::infinity();
+  out.reach_hi_m = 0;
+  for (int k = 0; k <= kElbowSamples; ++k) {
+    Eigen::VectorXd q_k = q;
+    q_k(i_elbow) = d.lower(i_elbow) + k * h;
+    const std::vector<JointFrameB> g = JointFramesB(c, q_k);
+    const double s_m = (g[root + 6].o_B - g[root].o_B).norm();
+    out.reach_lo_m = std::min(out.reach_lo_m, s_m);
+    out.reach_hi_m = std::max(out.reach_hi_m, s_m);
+  }
+  out.reach_lo_m = std::max(0.0, out.reach_lo_m - out.fore_m * h / 2 - 1e-9);
+  out.reach_hi_m += out.fore_m * h / 2 + 1e-9;
+  out.valid = true;
+  return out;
+}
+
+// The largest A sin(x) + B cos(x) over x in [lo, hi].
+double MaxSinusoid(double A, double B, double lo, double hi) {
+  const double phase = std::atan2(A, B);  // A sin x + B cos x = R cos(x - phase)
+  for (int k = -1; k <= 1; ++k) {
+    const double x = phase + 2 * M_PI * k;
+    if (x >= lo && x <= hi) return std::hypot(A, B);
+  }
+  return std::max(A * std::sin(lo) + B * std::cos(lo), A * std::sin(hi) + B * std::cos(hi));
+}
+
+// The largest cosine between the forearm direction and unit vector c (wrist basis), over the
+// wrist's pitch and roll: z . Ry(p) Rx(r) c = -c_x sin p + (c_y sin r + c_z cos r) cos p,
+// maximised over r first (cos p > 0 on the pitch range).
+double WristCosMax(const ArmShape& a, const Eigen::Vector3d& c) {
+  const double m = MaxSinusoid(c.y(), c.z(), a.roll_lo, a.roll_hi);
+  return MaxSinusoid(-c.x(), m, a.pitch_lo, a.pitch_hi);
+}
+
+// The triangle's angle at W (between W->E and W->S) at shoulder distance s_m, as a cosine.
+double ElbowCos(const ArmShape& a, double s_m) {
+  const double c = (a.fore_m * a.fore_m + s_m * s_m - a.upper_m * a.upper_m) / (2 * a.fore_m * s_m);
+  return std::clamp(c, -1.0, 1.0);
+}
+
+// A palm target for the arm's shape: the wrist centre W_B and the map M_EB of root-frame
+// vectors into the wrist basis (R_EP R_BP^T).
+struct ShapeTarget {
+  int hand;
+  Eigen::Vector3d W_B;
+  Eigen::Matrix3d M_EB;
+};
+
+// Whether arm a may put its wrist centre at t.W_B with the palm at its target's rotation, the
+// shoulder anywhere within delta_m of S_B (delta_m also covering the wrist centre's own
+// tolerance) and the palm's rotation within tol_rad: the distance within the elbow's range,
+// and the forearm direction the wrist allows within the triangle's angle (both the angle
+// between W->S and its sample and the palm's rotation error widen it).
+bool ShapeAllows(const ArmShape& a, const ShapeTarget& t, const Eigen::Vector3d& S_B,
+                 double delta_m, double tol_rad) {
+  const Eigen::Vector3d v = S_B - t.W_B;
+  const double s_m = v.norm();
+  if (s_m <= delta_m) return true;
+  const double lo = std::max(s_m - delta_m, a.reach_lo_m),
+               hi = std::min(s_m + delta_m, a.reach_hi_m);
+  if (lo > hi) return false;
+  double cos_alpha = std::min(ElbowCos(a, lo), ElbowCos(a, hi));
+  const double d_star2 = a.fore_m * a.fore_m - a.upper_m * a.upper_m;  // the cosine's minimum
+  if (d_star2 > lo * lo && d_star2 < hi * hi) cos_alpha = ElbowCos(a, std::sqrt(d_star2));
+  const double alpha_max = std::acos(cos_alpha);
+  const double least_rad = std::acos(std::clamp(WristCosMax(a, t.M_EB * (v / s_m)), -1.0, 1.0));
+  return least_rad <= alpha_max + std::asin(delta_m / s_m) + tol_rad + 1e-9;
+}
+
 // A conservative reach bound of both palms' chains, from the chain's lengths alone. Each
 // chain's last movable joint has its origin o_last fixed in the palm frame (at p_last_P), and
 // o_last lies within reach_m of o_root, the origin of the arm's first joint that the other
@@ -144,6 +313,16 @@ struct ReachBounds {
   };
   std::size_t block_size = 1;
   std::vector<Block> blocks;
+  // Each arm's shape (ArmShape), and the samples again in tiles of neighbouring grid points
+  // (kTileSide per shared joint), each with the bounding sphere of its o_root per hand: the
+  // shape test passes a tile over when one target fails it from the sphere.
+  ArmShape shape[2];
+  struct Tile {
+    std::vector<std::size_t> samples;
+    Eigen::Vector3d centre_B[2];
+    double radius_m[2] = {0, 0};
+  };
+  std::vector<Tile> tiles;
 };
 
 // A palm target for the bound: the hand and its pose in the root frame.
@@ -205,6 +384,48 @@ bool RuledOut(const ReachBounds& r, const std::vector<ReachTarget>& targets, con
   return true;
 }
 
+// Whether the arms' shapes (ArmShape) rule `targets` out together: at no sample do they all
+// pass both the reach bound and their arm's ShapeAllows, the shoulder anywhere within the
+// sampling's slack of the sample's and the wrist centre within the IK's tolerances of the
+// target's. The mid-range sample first, then tile by tile, a tile passed over when one target
+// fails from its bounding sphere. False (nothing proved) for an arm whose shape is not known.
+bool ShapeRuledOut(const ReachBounds& r, const std::vector<ReachTarget>& targets,
+                   const IkOptions& o) {
+  if (!r.valid || targets.empty()) return false;
+  std::vector<ShapeTarget> shape_targets;
+  double delta_m[2] = {0, 0};
+  for (const ReachTarget& t : targets) {
+    if (!r.shape[t.hand].valid) return false;
+    shape_targets.push_back(
+        {t.hand, t.X_BP * r.p_last_P[t.hand], r.shape[t.hand].R_EP * t.X_BP.linear().transpose()});
+    delta_m[t.hand] =
+        r.slack_m[t.hand] + o.tolerance_m + o.tolerance_rad * r.p_last_P[t.hand].norm() + 1e-9;
+  }
+  const ReachLimits l = LimitsOf(r, targets, o);
+  auto sample_passes = [&](std::size_t g) {
+    if (!SampleReaches(r, targets, l, g)) return false;
+    for (const ShapeTarget& t : shape_targets) {
+      if (!ShapeAllows(r.shape[t.hand], t, r.root_B[t.hand][g], delta_m[t.hand], o.tolerance_rad)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (sample_passes(0)) return false;
+  for (const ReachBounds::Tile& k : r.tiles) {
+    bool maybe = true;
+    for (const ShapeTarget& t : shape_targets) {
+      maybe = maybe && ShapeAllows(r.shape[t.hand], t, k.centre_B[t.hand],
+                                   delta_m[t.hand] + k.radius_m[t.hand], o.tolerance_rad);
+    }
+    if (!maybe) continue;
+    for (std::size_t g : k.samples) {
+      if (sample_passes(g)) return false;
+    }
+  }
+  return true;
+}
+
 // For a message: at the sample whose worst excess is least, how far (m) each target's o_last
 // lies beyond its limit (excess_m, <= 0 within it) and from its o_root (distance_m).
 struct ReachExcess {
@@ -237,6 +458,8 @@ ReachExcess LeastExcess(const ReachBounds& r, const std::vector<ReachTarget>& ta
 // beyond that).
 constexpr double kReachSlackPerJoint_m = 0.005;
 constexpr double kReachSamplesMax = 20000;
+// Grid points per shared joint in a tile of the shape test.
+constexpr int kTileSide = 4;
 
 // The ReachBounds of the two palms' chains (chains[h] of hand h).
 ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2]) {
@@ -286,6 +509,7 @@ ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2
   }
   // Every grid point (odometer order over the shared joints), then the mid-range one first.
   std::vector<int> at(root, 0);
+  std::vector<std::vector<int>> grid;  // each sample's grid point
   Eigen::VectorXd q = mid;
   std::size_t nearest = 0;
   double nearest_rad = std::numeric_limits<double>::infinity();
@@ -296,10 +520,12 @@ ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2
       from_mid_rad += std::abs(q(q0[i]) - mid(q0[i]));
     }
     for (int h = 0; h < 2; ++h) out.root_B[h].push_back(JointOriginsB(*chains[h], q)[root]);
+    grid.push_back(at);
     if (from_mid_rad < nearest_rad) nearest_rad = from_mid_rad, nearest = out.root_B[0].size() - 1;
     for (int i = 0; i < root && ++at[i] > intervals[i]; ++i) at[i] = 0;
   }
   for (int h = 0; h < 2; ++h) std::swap(out.root_B[h][0], out.root_B[h][nearest]);
+  std::swap(grid[0], grid[nearest]);
   // Blocks of about the square root of the sample count, each with its bounding spheres.
   const std::size_t n = out.root_B[0].size();
   out.block_size = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(n))));
@@ -316,6 +542,26 @@ ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2
     }
     out.blocks.push_back(k);
   }
+  // The tiles of the shape test: the samples grouped by their grid point divided by kTileSide.
+  std::map<std::vector<int>, std::size_t> tile_of;
+  for (std::size_t g = 0; g < n; ++g) {
+    std::vector<int> key = grid[g];
+    for (int& k : key) k /= kTileSide;
+    const auto [it, added] = tile_of.emplace(key, out.tiles.size());
+    if (added) out.tiles.emplace_back();
+    out.tiles[it->second].samples.push_back(g);
+  }
+  for (ReachBounds::Tile& k : out.tiles) {
+    for (int h = 0; h < 2; ++h) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t g : k.samples) sum += out.root_B[h][g];
+      k.centre_B[h] = sum / static_cast<double>(k.samples.size());
+      for (std::size_t g : k.samples) {
+        k.radius_m[h] = std::max(k.radius_m[h], (out.root_B[h][g] - k.centre_B[h]).norm());
+      }
+    }
+  }
+  for (int h = 0; h < 2; ++h) out.shape[h] = MakeArmShape(d, *chains[h], root);
   out.valid = true;
   return out;
 }
@@ -621,6 +867,21 @@ std::string OutOfReachMessage(const ReachBounds& r, const std::vector<ReachTarge
   return msg.str();
 }
 
+// Why the arms' shapes rule the targets out: "; outside the arm's range: the left palm ..."
+// naming each palm ruled out alone, or both together when neither is alone.
+std::string OutOfShapeMessage(const ReachBounds& r, const std::vector<ReachTarget>& targets,
+                              const IkOptions& o) {
+  std::string alone;
+  for (const ReachTarget& t : targets) {
+    if (targets.size() > 1 && !ShapeRuledOut(r, {t}, o)) continue;
+    alone += std::string(alone.empty() ? "the " : " and the ") +
+             HandName(static_cast<Hand>(t.hand)) + " palm";
+  }
+  return "; outside the arm's range: " + (alone.empty() ? "the two palms together" : alone) +
+         " (no shoulder position from the hip's range leaves the wrist centre within the "
+         "elbow's range and the forearm where the wrist's pitch and roll limits allow)";
+}
+
 }  // namespace
 
 bool Kinematics::OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
@@ -632,6 +893,17 @@ bool Kinematics::OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
     if (*requested[h]) targets.push_back({h, impl_->X_WB.inverse() * **requested[h]});
   }
   return RuledOut(impl_->reach, targets, options);
+}
+
+bool Kinematics::OutOfRange(const std::optional<Eigen::Isometry3d>& X_WP_left,
+                            const std::optional<Eigen::Isometry3d>& X_WP_right,
+                            const IkOptions& options) const {
+  std::vector<ReachTarget> targets;
+  const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
+  for (int h = 0; h < 2; ++h) {
+    if (*requested[h]) targets.push_back({h, impl_->X_WB.inverse() * **requested[h]});
+  }
+  return RuledOut(impl_->reach, targets, options) || ShapeRuledOut(impl_->reach, targets, options);
 }
 
 double Kinematics::ReachExcess_m(Hand hand, const Eigen::Isometry3d& X_WP,
@@ -674,6 +946,7 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
     }
     result.message = "IK: no joint configuration within limits reaches the palm target(s)" +
                      OutOfReachMessage(m.reach, reach_targets, excess);
+    result.proven_unreachable = true;
     return result;
   }
   const BimanualIk ik(d, std::move(targets), options);
@@ -694,6 +967,15 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
     if (ik.Converged(r.pos_err, r.rot_err)) {
       result.success = true;
       result.message = "converged";
+      return result;
+    }
+    // The seeded attempt failed: before the restarts, the arms' shapes may prove that none
+    // could converge (ShapeRuledOut; no restart draws from rng then).
+    if (attempt == 0 && options.max_restarts > 0 && options.shape_bound &&
+        ShapeRuledOut(m.reach, reach_targets, options)) {
+      result.proven_unreachable = true;
+      result.message = "IK: no joint configuration within limits reaches the palm target(s)" +
+                       OutOfShapeMessage(m.reach, reach_targets, options);
       return result;
     }
   }

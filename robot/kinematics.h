@@ -28,6 +28,10 @@ struct IkOptions {
   double initial_damping = 1e-2;
   // Seed of the restart generator (std::mt19937_64 raw draws).
   std::uint64_t seed = 1;
+  // Whether a failed seeded attempt is followed by the arms' shape bound before the restarts
+  // (SolveBimanual): it stops at once when the bound proves that no restart could converge.
+  // Off: every restart runs, as for a best-error probe.
+  bool shape_bound = true;
   // Throws std::invalid_argument naming the offending value.
   void Validate() const;
 };
@@ -42,6 +46,9 @@ struct IkResult {
   double rotation_error_rad[2] = {0, 0};
   int iterations = 0;  // summed over attempts
   int attempts = 0;
+  // True when a bound proved that no joint values within the limits reach the targets (the
+  // reach bound, or the arms' shapes): no start or restart could succeed.
+  bool proven_unreachable = false;
   std::string message;
 };
 
@@ -74,6 +81,12 @@ class Kinematics {
   bool OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
                   const std::optional<Eigen::Isometry3d>& X_WP_right,
                   const IkOptions& options = {}) const;
+  // Whether the reach bound or the arms' shapes (the bound SolveBimanual tests after a failed
+  // seeded attempt; see there) prove that no joint values within the limits place the palms at
+  // X_WP_left and X_WP_right together. True proves them unreachable; false proves nothing.
+  bool OutOfRange(const std::optional<Eigen::Isometry3d>& X_WP_left,
+                  const std::optional<Eigen::Isometry3d>& X_WP_right,
+                  const IkOptions& options = {}) const;
   // The same bound for one palm, the other free, as a distance: how far (m) the palm's last
   // joint at X_WP lies beyond what its arm reaches from the nearest hip sample (slack and
   // tolerances included). > 0 proves X_WP unreachable (OutOfReach says true); <= 0 proves
@@ -86,6 +99,13 @@ class Kinematics {
   // (clamped into the limits), then from seeded random configurations. Palms that OutOfReach
   // rules out fail at once, with no attempt: their message says how far each lies beyond
   // reach, and position_error_m is that excess (a lower bound of any attempt's error).
+  // When the seeded attempt fails, the arms' shapes are tested before the restarts (with
+  // options.shape_bound): where each arm is a spherical shoulder, an elbow and a two-joint
+  // wrist (armar.urdf), the wrist centre must lie within the elbow's range of a shoulder
+  // position the hip allows, with the forearm where the wrist's pitch and roll limits let it
+  // point and at the angle the elbow's triangle asks for. Targets that fails stop there (the
+  // seeded attempt's q and errors, proven_unreachable set): a sound bound, so the outcome is
+  // the restarts' own (they would all fail), only sooner.
   IkResult SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
                          const std::optional<Eigen::Isometry3d>& X_WP_right,
                          const Eigen::VectorXd& q_seed, const IkOptions& options = {}) const;

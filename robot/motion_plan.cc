@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iterator>
 #include <limits>
 #include <random>
@@ -50,6 +51,13 @@ constexpr int kMaxPostureChecks = 24;
 constexpr int kPostureRestarts = 3;
 // IK restarts of the two-palm key pose from the securing arm's posture (FreeIk).
 constexpr int kPostureIkRestarts = 5;
+
+// CPU time of the calling thread (s), for the planning cost whatever else loads the machine.
+double ThreadCpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // A value with two decimals, for candidate names.
 std::string Fixed2(double v) {
@@ -792,6 +800,8 @@ FreeIkResult FreeIk(const Kinematics& kin, const RobotCollisionModel& collision,
     const IkResult r = kin.SolveBimanual(X[0], X[1], q0, ik);
     if (!r.success) {
       if (!out.reached) out.why = r.message;
+      // A proof holds for every start (the targets are the same): the rest would fail too.
+      if (r.proven_unreachable) break;
       continue;
     }
     out.reached = true;
@@ -1445,12 +1455,14 @@ PlanStageResult PlanManipulation(const Kinematics& kin, const RobotCollisionMode
                                  const ManipulationOptions& options,
                                  const SeenScene* decision_scene, const Extraction* extraction) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0_s = ThreadCpu_s();
   const SceneCorrespondence itself =
       decision_scene ? SceneCorrespondence{} : IdentityCorrespondence(scene);
   const SeenScene seen = decision_scene ? *decision_scene : SeenScene{scene, itself};
   PlanStageResult out;
   auto done = [&]() -> PlanStageResult {
     out.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.planning_cpu_s = ThreadCpu_s() - cpu0_s;
     return std::move(out);
   };
   MotionPlan ready;

@@ -125,8 +125,9 @@ struct PlanStageResult {
   PlanFailure failure = PlanFailure::kNone;
   std::string why;
   double planning_s = 0;
-  int candidates_tried = 0;  // acting candidates that reached IK
-  int transits_planned = 0;  // OMPL calls
+  double planning_cpu_s = 0;  // the calling thread's CPU time of the same (not cached)
+  int candidates_tried = 0;   // acting candidates that reached IK
+  int transits_planned = 0;   // OMPL calls
   // Some attempt's key-pose IK reached its palm targets, collisions aside (false with a
   // `no IK` failure: every candidate was out of reach, and `why` says so).
   bool key_pose_reached = false;

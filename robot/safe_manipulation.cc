@@ -244,7 +244,7 @@ std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SeenSce
     if (!found.empty()) ways.assign(found.begin(), found.end());
   }
   PlanStageResult planned;
-  double planning_s = 0;
+  double planning_s = 0, planning_cpu_s = 0;
   std::vector<std::string> attempts;
   for (const std::optional<Extraction>& e : ways) {
     *executed = task;
@@ -253,6 +253,7 @@ std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SeenSce
     planned =
         PlanManipulation(run.kin(), collision, scene, *executed, S, rides, options, &seen, slide);
     planning_s += planned.planning_s;
+    planning_cpu_s += planned.planning_cpu_s;
     r->candidates_tried += planned.candidates_tried;
     attempts.insert(attempts.end(), planned.attempts.begin(), planned.attempts.end());
     if (e) {
@@ -267,6 +268,7 @@ std::optional<MotionPlan> Plan(const Run& run, const Scene& scene, const SeenSce
     break;
   }
   r->planning_s = planning_s;
+  r->planning_cpu_s = planning_cpu_s;
   r->plan_attempts = std::move(attempts);
   if (!planned.plan) {
     r->feasible = false;

@@ -317,6 +317,7 @@ struct ManipulationResult {
   // The Plan stage: wall time, acting candidates taken to IK, the one executed, and for an
   // unreachable task the stage that failed ("no clear pose", "no IK", "no plan").
   double planning_s = 0;
+  double planning_cpu_s = 0;  // the planning thread's CPU time of the same (not cached)
   int candidates_tried = 0;
   std::string acting_candidate;
   // How T left a held S that the task's own motion would have moved it into

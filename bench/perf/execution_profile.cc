@@ -8,7 +8,10 @@
 // signal and the peak filtered force must be equal to the cache's printed digits, so a
 // change meant to keep executions byte-identical can be checked on a set scored before it.
 //
-//   bench_execution_profile SET_DIR [--max-runs N] [--scene NAME]
+//   bench_execution_profile SET_DIR [--max-runs N] [--scene NAME] [--unreachable yes|no]
+//
+// With --unreachable yes the runs the cache says were unreachable are re-run too (planning
+// only, reported apart), and every kind reports the Plan stage's thread CPU.
 
 // Perceived decisions ("@perceived" keys) are skipped. Single-threaded: run it with `nice`.
 #include <LinearMath/btQuickprof.h>
@@ -114,7 +117,7 @@ struct PhaseTotal {
 // order, the Bullet zones.
 struct KindTotal {
   int runs = 0, mismatches = 0;
-  std::vector<double> wall_s, cpu_s, step_wall_s;
+  std::vector<double> wall_s, cpu_s, step_wall_s, plan_cpu_s;
   std::vector<long> steps;
   std::vector<std::string> order;
   std::map<std::string, PartTotal> parts;
@@ -150,6 +153,7 @@ void Profile(const SceneData& data, const std::string& key, const Json& cached,
   const ManipulationResult r = Manipulate(data.truth, data.gt_direct, task, mode, options);
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   kind->cpu_s.push_back(ThreadCpu_s() - cpu0_s);
+  kind->plan_cpu_s.push_back(r.planning_cpu_s);
   g_profile = &kind->idle;  // zones entered between runs (none expected) go nowhere
   const bool same = Same(cached, "simulated_s", r.simulated_s) &&
                     Same(cached, "detection_fraction", r.sensor.detection_fraction) &&
@@ -204,6 +208,10 @@ void Print(const std::string& name, const KindTotal& k) {
       "step (Run::Step, wall)\n",
       name.c_str(), k.runs, k.mismatches, Median(k.cpu_s), Median(k.wall_s), Median(k.step_wall_s),
       Median(steps_d), 1e6 * step_wall / std::max(1L, steps));
+  double plan_total_s = 0;
+  for (double t : k.plan_cpu_s) plan_total_s += t;
+  std::printf("  planning (Plan stage) thread CPU: median %.3f s, mean %.3f s, total %.2f s\n",
+              Median(k.plan_cpu_s), plan_total_s / k.runs, plan_total_s);
   std::printf("  %-40s %8s %8s %7s %9s\n", "part", "runs", "steps/run", "steps %", "us/step");
   for (const std::string& part : k.order) {
     const PartTotal& p = k.parts.at(part);
@@ -230,13 +238,14 @@ int Main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s SET_DIR [--max-runs N] [--scene NAME] [--speed-fraction F] "
-                 "[--palm-speed-mps V]\n",
+                 "[--palm-speed-mps V] [--unreachable yes|no]\n",
                  argv[0]);
     return 2;
   }
   const fs::path set = argv[1];
   int max_runs = 1 << 30;
   std::string only;
+  bool unreachable = false;  // also the unreachable runs (planning only)
   ManipulationOptions options;
   for (int i = 2; i < argc; i += 2) {
     const std::string flag = argv[i];
@@ -260,6 +269,13 @@ int Main(int argc, char** argv) {
       }
     } else if (flag == "--scene") {
       only = argv[i + 1];
+    } else if (flag == "--unreachable") {
+      const std::string v = argv[i + 1];
+      if (v != "yes" && v != "no") {
+        std::fprintf(stderr, "--unreachable: '%s' must be yes or no\n", argv[i + 1]);
+        return 2;
+      }
+      unreachable = v == "yes";
     } else {
       std::fprintf(stderr, "unknown flag '%s'\n", flag.c_str());
       return 2;
@@ -288,12 +304,15 @@ int Main(int argc, char** argv) {
     for (const auto& [key, r] : runs.items()) {
       const std::string outcome = r.value("outcome", "");
       if (key.rfind("unaided|", 0) == 0 || key.find("@perceived") != std::string::npos ||
-          outcome == "unreachable" || outcome == "error" || outcome == "refused") {
+          (outcome == "unreachable" && !unreachable) || outcome == "error" ||
+          outcome == "refused") {
         continue;
       }
       if (done++ >= max_runs) break;
       const bool safe = key.find("|safe:") != std::string::npos;
-      Profile(data, key, r, options, &kinds[safe ? "Algorithm 1" : "one hand"]);
+      Profile(data, key, r, options,
+              &kinds[std::string(safe ? "Algorithm 1" : "one hand") +
+                     (outcome == "unreachable" ? " (unreachable: planning only)" : "")]);
     }
   }
   btSetCustomEnterProfileZoneFunc(enter_before);

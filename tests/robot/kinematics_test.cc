@@ -237,6 +237,125 @@ TEST(Kinematics, ReachBoundRulesOutFarPalmsAtOnce) {
       << apart.message;
 }
 
+// The arms' shape bound proves unreachability only: the palms of 4000 seeded random
+// configurations, half of them with the elbows, the wrists' pitch and roll and the hip at
+// limits (where the bound is tightest), moved by just under the IK's position and rotation
+// tolerances, are never ruled out, alone or together.
+TEST(Kinematics, ShapeBoundNeverRulesOutAReachablePose) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  const IkOptions options;
+  std::mt19937_64 rng(2606);
+  const auto at_limit = [&](Eigen::VectorXd* q, const std::string& joint) {
+    const int i = d.JointIndex(joint);
+    (*q)(i) = Chance(rng, 0.5) ? d.lower(i) : d.upper(i);
+  };
+  for (int n = 0; n < 4000; ++n) {
+    Eigen::VectorXd q = RandomQ(d, rng);
+    if (n % 2 == 1) {
+      for (const char* side : {"left_", "right_"}) {
+        for (const char* joint : {"elbow", "wrist_pitch", "wrist_roll"}) {
+          if (Chance(rng, 0.6)) at_limit(&q, std::string(side) + joint);
+        }
+      }
+      if (Chance(rng, 0.5)) at_limit(&q, Chance(rng, 0.5) ? "hip_yaw" : "hip_pitch");
+    }
+    Eigen::Isometry3d X[2] = {k.PalmPose(Hand::kLeft, q), k.PalmPose(Hand::kRight, q)};
+    for (Eigen::Isometry3d& x : X) {
+      const auto unit = [&] {
+        return Eigen::Vector3d(UniformIn(rng, -1, 1), UniformIn(rng, -1, 1), UniformIn(rng, -1, 1))
+            .normalized();
+      };
+      x.translation() += 0.99 * options.tolerance_m * unit();
+      x.linear() =
+          Eigen::AngleAxisd(0.99 * options.tolerance_rad, unit()).toRotationMatrix() * x.linear();
+    }
+    ASSERT_FALSE(k.OutOfRange(X[0], X[1], options)) << "q " << q.transpose();
+    ASSERT_FALSE(k.OutOfRange(X[0], std::nullopt, options)) << "q " << q.transpose();
+    ASSERT_FALSE(k.OutOfRange(std::nullopt, X[1], options)) << "q " << q.transpose();
+  }
+}
+
+// Palm poses over the tabletop and near the body at random orientations: every one the shape
+// bound rules out also defeats the IK with 60 restarts from the ready pose and from the
+// mid-range (the bound off), and the bound catches a good share of the IK's failures that the
+// reach bound passes (measured: printed).
+TEST(Kinematics, ShapeBoundRulesOutPosesTheIkCannotReach) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  IkOptions full;
+  full.max_restarts = 60;
+  full.shape_bound = false;
+  std::mt19937_64 rng(2607);
+  int ruled_out = 0, ik_failed = 0, ik_failed_ruled_out = 0;
+  for (int n = 0; n < 150; ++n) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() =
+        k.X_WB() * Eigen::Vector3d(UniformIn(rng, 0.0, 0.7), UniformIn(rng, -0.2, 0.6),
+                                   UniformIn(rng, 0.0, 0.8));
+    X.linear() = Eigen::Quaterniond(UniformIn(rng, -1, 1), UniformIn(rng, -1, 1),
+                                    UniformIn(rng, -1, 1), UniformIn(rng, -1, 1))
+                     .normalized()
+                     .toRotationMatrix();
+    if (k.OutOfReach(X, std::nullopt)) continue;
+    const bool out = k.OutOfRange(X, std::nullopt);
+    bool solved = false;
+    for (const Eigen::VectorXd& q0 : {Ready(d), d.MidRange()}) {
+      solved = solved || k.SolveBimanual(X, std::nullopt, q0, full).success;
+    }
+    ASSERT_FALSE(out && solved) << "ruled out but solved: " << X.translation().transpose();
+    ruled_out += out;
+    ik_failed += !solved;
+    ik_failed_ruled_out += !solved && out;
+  }
+  std::printf("shape bound: %d ruled out; the IK failed %d, of them %d ruled out\n", ruled_out,
+              ik_failed, ik_failed_ruled_out);
+  EXPECT_GT(ik_failed, 20);
+  EXPECT_GT(ik_failed_ruled_out, ik_failed / 3);
+}
+
+// Seeded random palm poses in front of the robot until one that the reach bound passes and
+// the shape bound rules out.
+Eigen::Isometry3d ShapeRuledOutPose(const Kinematics& k, std::mt19937_64& rng) {
+  for (;;) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() =
+        k.X_WB() * Eigen::Vector3d(UniformIn(rng, 0.0, 0.7), UniformIn(rng, -0.2, 0.6),
+                                   UniformIn(rng, 0.0, 0.8));
+    X.linear() = Eigen::Quaterniond(UniformIn(rng, -1, 1), UniformIn(rng, -1, 1),
+                                    UniformIn(rng, -1, 1), UniformIn(rng, -1, 1))
+                     .normalized()
+                     .toRotationMatrix();
+    if (!k.OutOfReach(X, std::nullopt) && k.OutOfRange(X, std::nullopt)) return X;
+  }
+}
+
+// A palm pose the reach bound passes but the shape bound rules out stops after the seeded
+// attempt, saying so, and proven unreachable; the same call without the bound runs every
+// restart; with the other palm at a reachable pose the pair is ruled out by the first alone.
+TEST(Kinematics, ShapeBoundStopsAfterTheSeededAttempt) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  std::mt19937_64 rng(2608);
+  const Eigen::Isometry3d X = ShapeRuledOutPose(k, rng);
+  const IkResult r = k.SolveBimanual(X, std::nullopt, Ready(d));
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.proven_unreachable);
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_NE(r.message.find("outside the arm's range: the left palm ("), std::string::npos)
+      << r.message;
+  IkOptions off;
+  off.shape_bound = false;
+  const IkResult all = k.SolveBimanual(X, std::nullopt, Ready(d), off);
+  EXPECT_FALSE(all.success);
+  EXPECT_FALSE(all.proven_unreachable);
+  EXPECT_EQ(all.attempts, off.max_restarts + 1);
+  const IkResult pair = k.SolveBimanual(X, k.PalmPose(Hand::kRight, Ready(d)), Ready(d));
+  EXPECT_TRUE(pair.proven_unreachable);
+  EXPECT_NE(pair.message.find("the left palm ("), std::string::npos) << pair.message;
+  EXPECT_EQ(pair.message.find("right palm"), std::string::npos) << pair.message;
+}
+
 TEST(Kinematics, SolvesFromItsOwnSolutionImmediately) {
   const Kinematics k = MakeKinematics();
   const RobotDescription& d = k.description();
