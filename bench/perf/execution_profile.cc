@@ -9,9 +9,11 @@
 // change meant to keep executions byte-identical can be checked on a set scored before it.
 //
 //   bench_execution_profile SET_DIR [--max-runs N] [--scene NAME] [--unreachable yes|no]
+//                           [--shape-bound yes|no]
 //
 // With --unreachable yes the runs the cache says were unreachable are re-run too (planning
-// only, reported apart), and every kind reports the Plan stage's thread CPU.
+// only, reported apart), and every kind reports the Plan stage's thread CPU; --shape-bound no
+// turns the IK's arm-shape bound off (IkOptions::shape_bound: the planning as before it).
 
 // Perceived decisions ("@perceived" keys) are skipped. Single-threaded: run it with `nice`.
 #include <LinearMath/btQuickprof.h>
@@ -238,7 +240,7 @@ int Main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s SET_DIR [--max-runs N] [--scene NAME] [--speed-fraction F] "
-                 "[--palm-speed-mps V] [--unreachable yes|no]\n",
+                 "[--palm-speed-mps V] [--unreachable yes|no] [--shape-bound yes|no]\n",
                  argv[0]);
     return 2;
   }
@@ -269,13 +271,13 @@ int Main(int argc, char** argv) {
       }
     } else if (flag == "--scene") {
       only = argv[i + 1];
-    } else if (flag == "--unreachable") {
+    } else if (flag == "--unreachable" || flag == "--shape-bound") {
       const std::string v = argv[i + 1];
       if (v != "yes" && v != "no") {
-        std::fprintf(stderr, "--unreachable: '%s' must be yes or no\n", argv[i + 1]);
+        std::fprintf(stderr, "%s: '%s' must be yes or no\n", flag.c_str(), argv[i + 1]);
         return 2;
       }
-      unreachable = v == "yes";
+      (flag == "--unreachable" ? unreachable : options.ik.shape_bound) = v == "yes";
     } else {
       std::fprintf(stderr, "unknown flag '%s'\n", flag.c_str());
       return 2;
