@@ -461,6 +461,32 @@ constexpr double kReachSamplesMax = 20000;
 // Grid points per shared joint in a tile of the shape test.
 constexpr int kTileSide = 4;
 
+// The tiles of the shape test: samples (o_root per hand, root_B) grouped by their grid point
+// (grid) divided by kTileSide, each with its bounding spheres.
+std::vector<ReachBounds::Tile> MakeTiles(const std::vector<Eigen::Vector3d> root_B[2],
+                                         const std::vector<std::vector<int>>& grid) {
+  std::vector<ReachBounds::Tile> tiles;
+  std::map<std::vector<int>, std::size_t> tile_of;
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    std::vector<int> key = grid[g];
+    for (int& k : key) k /= kTileSide;
+    const auto [it, added] = tile_of.emplace(key, tiles.size());
+    if (added) tiles.emplace_back();
+    tiles[it->second].samples.push_back(g);
+  }
+  for (ReachBounds::Tile& k : tiles) {
+    for (int h = 0; h < 2; ++h) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t g : k.samples) sum += root_B[h][g];
+      k.centre_B[h] = sum / static_cast<double>(k.samples.size());
+      for (std::size_t g : k.samples) {
+        k.radius_m[h] = std::max(k.radius_m[h], (root_B[h][g] - k.centre_B[h]).norm());
+      }
+    }
+  }
+  return tiles;
+}
+
 // The ReachBounds of the two palms' chains (chains[h] of hand h).
 ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2]) {
   ReachBounds out;
@@ -542,25 +568,7 @@ ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2
     }
     out.blocks.push_back(k);
   }
-  // The tiles of the shape test: the samples grouped by their grid point divided by kTileSide.
-  std::map<std::vector<int>, std::size_t> tile_of;
-  for (std::size_t g = 0; g < n; ++g) {
-    std::vector<int> key = grid[g];
-    for (int& k : key) k /= kTileSide;
-    const auto [it, added] = tile_of.emplace(key, out.tiles.size());
-    if (added) out.tiles.emplace_back();
-    out.tiles[it->second].samples.push_back(g);
-  }
-  for (ReachBounds::Tile& k : out.tiles) {
-    for (int h = 0; h < 2; ++h) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (std::size_t g : k.samples) sum += out.root_B[h][g];
-      k.centre_B[h] = sum / static_cast<double>(k.samples.size());
-      for (std::size_t g : k.samples) {
-        k.radius_m[h] = std::max(k.radius_m[h], (out.root_B[h][g] - k.centre_B[h]).norm());
-      }
-    }
-  }
+  out.tiles = MakeTiles(out.root_B, grid);
   for (int h = 0; h < 2; ++h) out.shape[h] = MakeArmShape(d, *chains[h], root);
   out.valid = true;
   return out;

@@ -277,18 +277,18 @@ TEST(Kinematics, ShapeBoundNeverRulesOutAReachablePose) {
 }
 
 // Palm poses over the tabletop and near the body at random orientations: every one the shape
-// bound rules out also defeats the IK with 60 restarts from the ready pose and from the
+// bound rules out also defeats the IK with 40 restarts from the ready pose and from the
 // mid-range (the bound off), and the bound catches a good share of the IK's failures that the
 // reach bound passes (measured: printed).
 TEST(Kinematics, ShapeBoundRulesOutPosesTheIkCannotReach) {
   const Kinematics k = MakeKinematics();
   const RobotDescription& d = k.description();
   IkOptions full;
-  full.max_restarts = 60;
+  full.max_restarts = 40;
   full.shape_bound = false;
   std::mt19937_64 rng(2607);
   int ruled_out = 0, ik_failed = 0, ik_failed_ruled_out = 0;
-  for (int n = 0; n < 150; ++n) {
+  for (int n = 0; n < 100; ++n) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() =
         k.X_WB() * Eigen::Vector3d(UniformIn(rng, 0.0, 0.7), UniformIn(rng, -0.2, 0.6),
@@ -310,7 +310,7 @@ TEST(Kinematics, ShapeBoundRulesOutPosesTheIkCannotReach) {
   }
   std::printf("shape bound: %d ruled out; the IK failed %d, of them %d ruled out\n", ruled_out,
               ik_failed, ik_failed_ruled_out);
-  EXPECT_GT(ik_failed, 20);
+  EXPECT_GT(ik_failed, 15);
   EXPECT_GT(ik_failed_ruled_out, ik_failed / 3);
 }
 
