@@ -260,7 +260,7 @@ StandPlan PlanFromStand(const Kinematics& kin, const Scene& scene, const SeenSce
     if (!found.empty()) ways.assign(found.begin(), found.end());
   }
   StandPlan out;
-  double planning_s = 0;
+  double planning_s = 0, planning_cpu_s = 0;
   int candidates_tried = 0;
   std::vector<std::string> attempts;
   for (const std::optional<Extraction>& e : ways) {
@@ -270,6 +270,7 @@ StandPlan PlanFromStand(const Kinematics& kin, const Scene& scene, const SeenSce
     out.planned =
         PlanManipulation(kin, collision, scene, out.executed, S, rides, options, &seen, slide);
     planning_s += out.planned.planning_s;
+    planning_cpu_s += out.planned.planning_cpu_s;
     candidates_tried += out.planned.candidates_tried;
     attempts.insert(attempts.end(), out.planned.attempts.begin(), out.planned.attempts.end());
     out.robot_matters = out.robot_matters || !out.planned.geometry_only;
@@ -285,6 +286,7 @@ StandPlan PlanFromStand(const Kinematics& kin, const Scene& scene, const SeenSce
     break;
   }
   out.planned.planning_s = planning_s;
+  out.planned.planning_cpu_s = planning_cpu_s;
   out.planned.candidates_tried = candidates_tried;
   out.planned.attempts = std::move(attempts);
   if (!no_extraction.empty()) out.notes += "; " + no_extraction;
@@ -322,6 +324,7 @@ std::optional<MotionPlan> Plan(const Scene& scene, const SeenScene& seen, const 
         PlanFromStand(Kinematics(description, at.X_WB), scene, seen, graph, task, S, placed));
     const StandPlan& p = tried.back();
     r->planning_s += p.planned.planning_s;
+    r->planning_cpu_s += p.planned.planning_cpu_s;
     r->candidates_tried += p.planned.candidates_tried;
     for (const std::string& a : p.planned.attempts) {
       r->plan_attempts.push_back(k == 0 ? a : at.name + ": " + a);
