@@ -26,7 +26,9 @@ namespace supportbench {
 // 11: the robot stands behind the table (robot/base_placement.h); the executor's reach fixes
 // (motion_plan.cc); transits at the joint velocity limits; the securing hand falls back to the
 // edge-on brace where no palm-face pose is clear.
-inline constexpr int kRobotRunsVersion = 11;
+// 12: the mobile base plans from the table's other sides when a task is out of reach from
+// behind (robot/base_placement.h Stands); acting candidates filtered with the wrist parts too.
+inline constexpr int kRobotRunsVersion = 12;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
