@@ -932,11 +932,12 @@ AttachedObject CarriedTarget(const RobotCollisionModel& collision, const Scene& 
 // collision-free IK solution; else planned in joint space, an IK solution at the standoff
 // (FreeIk from *q) and an OMPL transit to it, so that an upper arm that cannot follow the
 // straight line (it swings into the torso or the table) takes another posture. Appends the
-// segment and moves *q and cur; false with *why set (the line's reason and the fallback's).
+// segment to *out and moves *q and cur; false with *why set (the line's reason and the
+// fallback's).
 bool SecuringPalmIn(const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
                     const Eigen::Isometry3d to[2], const CollisionQuery& free,
                     const ManipulationOptions& options, Eigen::VectorXd* q,
-                    Eigen::Isometry3d cur[2], MotionPlan* plan, PlanStageResult* stage,
+                    Eigen::Isometry3d cur[2], std::vector<Segment>* out, PlanStageResult* stage,
                     std::string* why) {
   const std::string what = "MoveBody (securing palm in)";
   std::optional<Segment> s = CheckedLine(kin, collision, scene, cur, to, *q, free, options, what,
@@ -961,7 +962,7 @@ bool SecuringPalmIn(const Kinematics& kin, const RobotCollisionModel& collision,
   *q = s->q.back();
   cur[0] = to[0];
   cur[1] = to[1];
-  plan->segments.push_back(std::move(*s));
+  out->push_back(std::move(*s));
   return true;
 }
 
@@ -1228,84 +1229,217 @@ PlanFailure OneHandLines(const Kinematics& kin, const RobotCollisionModel& colli
   return ik.ok || reached_T ? PlanFailure::kNoPlan : PlanFailure::kNoIk;
 }
 
+// Algorithm 1's lines planned from the contact, for an attempt whose plan from the key pose
+// failed (its posture collides, or the securing palm's way in, the closing onto S, the acting
+// approach or the action fails from it): a collision-free posture with the acting palm at p_T
+// and the securing palm at its grasp (FreeIk under the approach query, in which the acting hand
+// may touch T and the securing hand S; postures searched), then, walked backward from it as
+// checked Cartesian lines and reversed: the acting approach (prepose -> p_T, the securing palm
+// holding), the securing grasp (standoff -> grasp) and the securing palm's way in (approach
+// point -> standoff). The key pose is where the lines back arrive (checked free), the transits
+// lead there, and the action starts from the contact posture. As ContactFirstLines for one
+// hand: the posture at the contact decides, where the key pose's posture led an arm into the
+// heap, the torso or the table on the way. Empty with *why set.
+std::optional<MotionPlan> SecuredFromContact(
+    const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
+    const ManipulationTask& task, const Attempt& at, const MotionPlan& ready,
+    const Queries& queries, const CollisionQuery& grasp, const std::vector<int>& touching_T,
+    const ManipulationOptions& options, PlanStageResult* stage, std::string* why) {
+  const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
+  std::optional<Eigen::Isometry3d> X_T[2];
+  X_T[iT] = at.acting->p_T;
+  X_T[iS] = at.secure->X_WP_grasp;
+  const FreeIkResult ik = FreeIk(kin, collision, scene, X_T, ready.q_ready, queries.approach,
+                                 options, at.posture, at.reach, true);
+  if (!ik.ok) {
+    *why = "at the contact: " + ik.why;
+    return std::nullopt;
+  }
+  // Backward: acting palm p_T -> prepose, then securing palm grasp -> standoff -> approach point.
+  Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
+  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
+  to[iT] = at.acting->p_pre;
+  std::optional<Segment> approach =
+      CheckedLine(kin, collision, scene, cur, to, ik.q, queries.approach, options,
+                  "ExecuteAction (approach)", options.approach_palm_speed_mps, why);
+  if (!approach) return std::nullopt;
+  cur[iT] = to[iT];
+  to[iS] = at.secure->X_WP;
+  std::optional<Segment> closing =
+      CheckedLine(kin, collision, scene, cur, to, approach->q.back(), grasp, options,
+                  "MoveBody (securing grasp)", options.approach_palm_speed_mps, why);
+  if (!closing) return std::nullopt;
+  cur[iS] = to[iS];
+  to[iS].translation() = at.approach_W;
+  std::optional<Segment> palm_in =
+      CheckedLine(kin, collision, scene, cur, to, closing->q.back(), queries.free, options,
+                  "MoveBody (securing palm in)", options.palm_speed_mps, why);
+  if (!palm_in) return std::nullopt;
+  // The ends the lines back start from are checked under the queries of the forward motion:
+  // the acting prepose with the securing palm closed (the closing's), the standoff (free).
+  for (const auto& [q, query] :
+       {std::pair<const Eigen::VectorXd*, const CollisionQuery*>{&approach->q.back(), &grasp},
+        {&closing->q.back(), &queries.free}}) {
+    if (const CollisionResult c = collision.Check(*q, *query); !c.free) {
+      *why = "backward from the contact: " + collision.Describe(c.hit, &scene);
+      return std::nullopt;
+    }
+  }
+  CollisionQuery action = queries.action;
+  if (task.action == ActionType::kLift) {
+    action.attached = CarriedTarget(collision, scene, task, at.H_T, ik.q, touching_T, options);
+  }
+  Eigen::Isometry3d at_T[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
+  auto act =
+      ActionSegment(kin, collision, scene, task, *at.acting, iT, at_T, ik.q, action, options, why);
+  if (!act) {
+    *why = "from the contact: " + *why;
+    return std::nullopt;
+  }
+  for (Segment* s : {&*approach, &*closing, &*palm_in}) std::reverse(s->q.begin(), s->q.end());
+  MotionPlan plan = ready;
+  plan.acting = at.H_T;
+  plan.acting_candidate = at.acting->name;
+  plan.secure_how = at.secure->how;
+  plan.X_WP_secure = at.secure->X_WP_grasp;
+  plan.planned_from_contact = true;
+  const Eigen::VectorXd& q_low = palm_in->q.front();
+  Eigen::Isometry3d low[2] = {kin.PalmPose(Hand::kLeft, q_low), kin.PalmPose(Hand::kRight, q_low)};
+  if (!PlanTransits(kin, collision, scene, q_low, low, queries.free, options, &plan, stage, why)) {
+    return std::nullopt;
+  }
+  plan.segments.push_back(std::move(*palm_in));
+  plan.segments.push_back(std::move(*closing));
+  plan.move_body = static_cast<int>(plan.segments.size());
+  plan.segments.push_back(std::move(*approach));
+  plan.segments.push_back(std::move(*act));
+  return plan;
+}
+
+// The plan of an Algorithm 1 attempt from its key pose q_low: the transits there, the
+// securing palm's way in (SecuringPalmIn) and its closing onto S (a checked line under the
+// grasp query), then the acting approach and action (ActingLines). Empty with *why set.
+std::optional<MotionPlan> FromKeyPose(const Kinematics& kin, const RobotCollisionModel& collision,
+                                      const Scene& scene, const ManipulationTask& task,
+                                      const Attempt& at, const MotionPlan& ready,
+                                      const Queries& queries, const CollisionQuery& grasp,
+                                      const std::vector<int>& touching_T,
+                                      const ManipulationOptions& options,
+                                      const Eigen::VectorXd& q_low, PlanStageResult* stage,
+                                      std::string* why) {
+  const int iS = static_cast<int>(at.H_S);
+  MotionPlan plan = ready;
+  plan.acting = at.H_T;
+  plan.acting_candidate = at.acting->name;
+  plan.secure_how = at.secure->how;
+  plan.X_WP_secure = at.secure->X_WP_grasp;
+  Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, q_low), kin.PalmPose(Hand::kRight, q_low)};
+  if (!PlanTransits(kin, collision, scene, q_low, cur, queries.free, options, &plan, stage, why)) {
+    return std::nullopt;
+  }
+  Eigen::VectorXd q = q_low;
+  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
+  to[iS] = at.secure->X_WP;
+  if (!SecuringPalmIn(kin, collision, scene, to, queries.free, options, &q, cur, &plan.segments,
+                      stage, why)) {
+    return std::nullopt;
+  }
+  to[iS] = at.secure->X_WP_grasp;
+  auto s = CheckedLine(kin, collision, scene, cur, to, q, grasp, options,
+                       "MoveBody (securing grasp)", options.approach_palm_speed_mps, why);
+  if (!s) return std::nullopt;
+  q = s->q.back();
+  cur[iS] = to[iS];
+  plan.segments.push_back(std::move(*s));
+  std::vector<Segment> acting;
+  if (!ActingLines(kin, collision, scene, task, at, queries, touching_T, options, q, cur, &acting,
+                   why)) {
+    return std::nullopt;
+  }
+  plan.move_body = static_cast<int>(plan.segments.size());
+  for (Segment& a : acting) plan.segments.push_back(std::move(a));
+  return plan;
+}
+
+// An Algorithm 1 attempt (a securing palm): the key pose's collision-free IK from the ready
+// pose (the acting palm at its prepose, the securing palm at its approach point), the transits
+// there, the securing palm's way in and its closing onto S, then the acting approach and
+// action. Where the key pose is reached but its posture collides or something after it fails,
+// the lines are planned from the contact (SecuredFromContact; an attempt that plans from the
+// key pose plans as before). Empty on failure, noted at the stage of the plan from the key
+// pose (`no IK` when no posture there is free, else `no plan`), with both reasons.
+std::optional<MotionPlan> SecuredAttempt(
+    const Kinematics& kin, const RobotCollisionModel& collision, const Scene& scene,
+    const ManipulationTask& task, const Attempt& at, const MotionPlan& ready,
+    const Queries& queries, const CollisionQuery& grasp, const std::vector<int>& touching_T,
+    const ManipulationOptions& options, PlanStageResult* stage) {
+  std::optional<Eigen::Isometry3d> X_low[2];
+  KeyPalmPoses(at, X_low);
+  const FreeIkResult ik_low = FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free,
+                                     options, at.posture, at.reach);
+  stage->key_pose_reached = stage->key_pose_reached || ik_low.reached;
+  PlanFailure failure = PlanFailure::kNoIk;
+  std::string why;
+  if (!ik_low.ok) {
+    why = "no collision-free IK solution with the " + std::string(HandName(at.H_T)) + " palm at " +
+          at.acting->name + ": " + ik_low.why;
+  } else {
+    failure = PlanFailure::kNoPlan;
+    if (auto plan = FromKeyPose(kin, collision, scene, task, at, ready, queries, grasp, touching_T,
+                                options, ik_low.q, stage, &why)) {
+      return plan;
+    }
+  }
+  // A key pose no start reached is not tried from the contact: the lines back end there too.
+  if (ik_low.reached && stage->transits_planned < kMaxTransitPlans) {
+    std::string second;
+    if (auto plan = SecuredFromContact(kin, collision, scene, task, at, ready, queries, grasp,
+                                       touching_T, options, stage, &second)) {
+      return plan;
+    }
+    why += "; planned from the contact: " + second;
+  }
+  Note(failure, why, stage);
+  return std::nullopt;
+}
+
 // Plans one attempt in full: key poses (IK, whole-body free), transits (OMPL), the securing
-// palm's way in, the approach and the action (Cartesian, checked). Without a securing palm the
-// approach and the action start where the transits end whatever the transits are, so they
-// are checked first: an attempt whose acting lines fail spends no OMPL call (the task's budget
-// of them, kMaxTransitPlans, is left to the candidates after it). Empty on failure, noted.
+// palm's way in, the approach and the action (Cartesian, checked); with a securing palm,
+// SecuredAttempt. Without one the approach and the action start where the transits end
+// whatever the transits are, so they are checked first: an attempt whose acting lines fail
+// spends no OMPL call (the task's budget of them, kMaxTransitPlans, is left to the candidates
+// after it). Empty on failure, noted.
 std::optional<MotionPlan> TryAttempt(const Kinematics& kin, const RobotCollisionModel& collision,
                                      const Scene& scene, const ManipulationTask& task,
                                      const Attempt& at, const MotionPlan& ready,
                                      const std::vector<int>& rides_on_T,
                                      const std::vector<int>& touching_T,
                                      const ManipulationOptions& options, PlanStageResult* stage) {
-  const int iS = static_cast<int>(at.H_S);
   Queries queries = MakeQueries(collision, task, at.H_T, rides_on_T, options);
   const CollisionQuery grasp = AllowSecuredContact(collision, at, &queries);
+  if (at.secure) {
+    return SecuredAttempt(kin, collision, scene, task, at, ready, queries, grasp, touching_T,
+                          options, stage);
+  }
+  // Key pose: the acting palm at its prepose, the other at its idle target (or free); the
+  // acting lines are planned with it (OneHandLines).
   std::string why;
-  // A motion that has no checked plan: noted at the `no plan` stage.
-  auto no_plan = [&]() -> std::optional<MotionPlan> {
-    Note(PlanFailure::kNoPlan, why, stage);
-    return std::nullopt;
-  };
-  // Key pose: the acting palm at its prepose, the other at the securing approach point (or
-  // its idle target, or free). Without a securing palm, the acting lines are planned with it
-  // (OneHandLines).
   Eigen::VectorXd q_low;
   std::vector<Segment> acting;
-  if (!at.secure) {
-    const PlanFailure f =
-        OneHandLines(kin, collision, scene, task, at, ready.q_ready, queries, touching_T, options,
-                     &q_low, &acting, &why, &stage->key_pose_reached);
-    if (f != PlanFailure::kNone) {
-      Note(f, why, stage);
-      return std::nullopt;
-    }
-  } else {
-    std::optional<Eigen::Isometry3d> X_low[2];
-    KeyPalmPoses(at, X_low);
-    const FreeIkResult ik_low = FreeIk(kin, collision, scene, X_low, ready.q_ready, queries.free,
-                                       options, at.posture, at.reach);
-    stage->key_pose_reached = stage->key_pose_reached || ik_low.reached;
-    if (!ik_low.ok) {
-      Note(PlanFailure::kNoIk,
-           "no collision-free IK solution with the " + std::string(HandName(at.H_T)) + " palm at " +
-               at.acting->name + ": " + ik_low.why,
-           stage);
-      return std::nullopt;
-    }
-    q_low = ik_low.q;
+  const PlanFailure f =
+      OneHandLines(kin, collision, scene, task, at, ready.q_ready, queries, touching_T, options,
+                   &q_low, &acting, &why, &stage->key_pose_reached);
+  if (f != PlanFailure::kNone) {
+    Note(f, why, stage);
+    return std::nullopt;
   }
   MotionPlan plan = ready;
   plan.acting = at.H_T;
   plan.acting_candidate = at.acting->name;
-  if (at.secure) {
-    plan.secure_how = at.secure->how;
-    plan.X_WP_secure = at.secure->X_WP_grasp;
-  }
   Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, q_low), kin.PalmPose(Hand::kRight, q_low)};
   if (!PlanTransits(kin, collision, scene, q_low, cur, queries.free, options, &plan, stage, &why)) {
-    return no_plan();
-  }
-  if (at.secure) {
-    Eigen::VectorXd q = q_low;
-    Eigen::Isometry3d to[2] = {cur[0], cur[1]};
-    to[iS] = at.secure->X_WP;
-    if (!SecuringPalmIn(kin, collision, scene, to, queries.free, options, &q, cur, &plan, stage,
-                        &why)) {
-      return no_plan();
-    }
-    to[iS] = at.secure->X_WP_grasp;
-    auto s = CheckedLine(kin, collision, scene, cur, to, q, grasp, options,
-                         "MoveBody (securing grasp)", options.approach_palm_speed_mps, &why);
-    if (!s) return no_plan();
-    q = s->q.back();
-    cur[iS] = to[iS];
-    plan.segments.push_back(std::move(*s));
-    if (!ActingLines(kin, collision, scene, task, at, queries, touching_T, options, q, cur, &acting,
-                     &why)) {
-      return no_plan();
-    }
+    Note(PlanFailure::kNoPlan, why, stage);
+    return std::nullopt;
   }
   plan.move_body = static_cast<int>(plan.segments.size());
   for (Segment& s : acting) plan.segments.push_back(std::move(s));

@@ -117,6 +117,9 @@ struct MotionPlan {
   // The securing palm's grasp pose (X_WP_grasp of the SecurePose taken; identity without S).
   Eigen::Isometry3d X_WP_secure = Eigen::Isometry3d::Identity();
   std::string acting_candidate;
+  // Algorithm 1: the lines were planned backward from a posture at the contact (the key pose's
+  // own posture led nowhere; robot/motion_plan.cc SecuredFromContact).
+  bool planned_from_contact = false;
 };
 
 // What the Plan stage returns: a plan, or the failure with its stage and reason, and its cost.

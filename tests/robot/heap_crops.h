@@ -74,4 +74,32 @@ inline constexpr const char* kHeap5010 = R"json(
 ]}
 )json";
 
+// board17 off cube05, S = board07 (the whole heap, positions rounded to 1 um: a crop to T's
+// and S's neighbours plans from the key pose): from every key pose the planner reached at
+// 410de32, the acting or securing arm met the torso, the table or a neighbour on the lines
+// that follow (e.g. `ExecuteAction (approach): torso_link vs left_upper_arm`); a posture found
+// at the contact, with the securing palm at its grasp, plans (SecuredFromContact).
+inline constexpr const char* kHeap5017 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5017","objects":[
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.061189,1.061189,0.04],"type":"box"},"static":true},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.813298,"id":"board00","mass":0.101602,"orientation_wxyz":[-0.219972,-1e-06,1.3e-05,0.975506],"position":[0.063231,-0.033395,0.0073],"shape":{"size":[0.175129,0.059759,0.014601],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.802406,"id":"brick01","mass":0.151344,"orientation_wxyz":[0.981859,1e-06,-1e-06,0.189611],"position":[0.103298,-0.106345,0.020742],"shape":{"size":[0.12775,0.097899,0.041484],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.306253,"id":"brick02","mass":0.177557,"orientation_wxyz":[0.704318,0.704318,0.062743,0.062743],"position":[0.116035,0.07099,0.032181],"shape":{"size":[0.11586,0.064361,0.052676],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.662775,"id":"sphere03","mass":0.03544,"orientation_wxyz":[0.736806,-0.310009,0.582783,-0.146202],"position":[-0.113886,0.035321,0.033256],"shape":{"radius":0.033272,"type":"sphere"},"static":false},
+{"center_of_mass":[-0.020116,-0.005248,-0.004755],"friction":0.707189,"id":"brick04","mass":0.326545,"orientation_wxyz":[0.700654,-0.700654,-0.095311,0.095311],"position":[-0.054607,-0.002628,0.033777],"shape":{"size":[0.176828,0.067555,0.038256],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.708405,"id":"cube05","mass":0.265535,"orientation_wxyz":[0.495876,-0.495876,-0.50409,0.50409],"position":[0.036797,0.135448,0.044474],"shape":{"size":[0.088948,0.088948,0.088948],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.498874,"id":"cylinder06","mass":0.156453,"orientation_wxyz":[0.475999,-0.507578,-0.492316,0.52289],"position":[-0.084446,0.172735,0.031294],"shape":{"height":0.085483,"radius":0.0313,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.604575,"id":"board07","mass":0.103554,"orientation_wxyz":[0.878963,0.026131,0.025152,-0.475509],"position":[-0.056405,-0.025052,0.075594],"shape":{"size":[0.270654,0.050874,0.016324],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.382399,"id":"board08","mass":0.03,"orientation_wxyz":[0.999799,0.012132,0.005084,-0.015152],"position":[0.117912,-0.152802,0.048242],"shape":{"size":[0.121417,0.055882,0.013496],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.792593,"id":"cube09","mass":0.07645,"orientation_wxyz":[0.017639,0.0,0.0,0.999844],"position":[-0.011036,0.065653,0.024153],"shape":{"size":[0.048305,0.048305,0.048305],"type":"box"},"static":false},
+{"center_of_mass":[0.016482,0.011691,-0.009678],"friction":0.872456,"id":"brick10","mass":0.098954,"orientation_wxyz":[0.61993,-0.619933,0.340126,-0.340123],"position":[-0.097666,-0.089116,0.042795],"shape":{"size":[0.097659,0.085589,0.041169],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.879309,"id":"sphere11","mass":0.170064,"orientation_wxyz":[-0.144246,0.916812,-0.170781,0.330882],"position":[0.019561,-0.313514,0.037427],"shape":{"radius":0.037427,"type":"sphere"},"static":false},
+{"center_of_mass":[0.008677,-0.008179,0.008553],"friction":0.402163,"id":"cylinder12","mass":0.062572,"orientation_wxyz":[0.339539,-0.341819,0.619133,0.620118],"position":[-0.145966,-0.148536,0.041577],"shape":{"height":0.063967,"radius":0.04159,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.004354,-0.007263,-0.016316],"friction":0.838853,"id":"cylinder13","mass":0.133246,"orientation_wxyz":[0.688226,0.688624,0.160636,-0.162292],"position":[-0.057829,0.081582,0.021897],"shape":{"height":0.106882,"radius":0.021897,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.49683,"id":"cylinder14","mass":0.082133,"orientation_wxyz":[-0.425128,0.693946,-0.135788,0.565036],"position":[-0.234761,-0.08088,0.024608],"shape":{"height":0.095031,"radius":0.024608,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.814662,"id":"brick15","mass":0.213656,"orientation_wxyz":[-0.072763,0.901073,-0.166554,-0.393741],"position":[0.043603,5.8e-05,0.085407],"shape":{"size":[0.159333,0.061274,0.036348],"type":"box"},"static":false},
+{"center_of_mass":[0.014964,-0.001907,0.007541],"friction":0.759392,"id":"brick16","mass":0.144708,"orientation_wxyz":[-0.052151,-0.136592,0.848574,0.508474],"position":[0.099154,-0.057278,0.097775],"shape":{"size":[0.122292,0.096962,0.065264],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.322247,"id":"board17","mass":0.244212,"orientation_wxyz":[0.004291,-0.587669,0.809067,0.006116],"position":[-0.035887,0.005362,0.094325],"shape":{"size":[0.295296,0.07361,0.013275],"type":"box"},"static":false}],"seed":5017,"version":1}
+)json";
+
 }  // namespace supportbench::test_scenes

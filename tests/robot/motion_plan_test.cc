@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/contacts.h"
+#include "robot/base_placement.h"
 #include "robot/manipulation_geometry.h"
 #include "scenes/scene_io.h"
 #include "tests/robot/heap_crops.h"
@@ -616,4 +617,69 @@ TEST_F(PlanStage, TheSecuringArmReachesSInAHeap) {
 }
 
 }  // namespace
+// Where every key pose's posture leads an arm into the torso, the table or a neighbour on the
+// securing palm's way in or the acting approach (a heap crop that 410de32's planner could not
+// plan), the lines are planned backward from a posture at the contact with the securing palm at
+// its grasp: the plan exists, says so, runs the securing phase before the acting lines, every
+// configuration is collision-free and it repeats exactly.
+TEST_F(PlanStage, TheSecuredLinesArePlannedFromTheContactWhereTheKeyPosturesFail) {
+  const Scene scene = ParseScene(test_scenes::kHeap5017, "heap_crops.h");
+  // The robot stands where the table run puts it: behind this 1.06 m table.
+  const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()),
+                       StandBehind(scene, DefaultRobotBasePose()));
+  RobotCollisionModel model(kin);
+  model.SetObstacles(scene);
+  const ManipulationTask task = Task(scene, ActionType::kLift, "board17", "cube05");
+  const int S = scene.IndexOf("board07");
+  ASSERT_GE(S, 0);
+  const PlanStageResult r = PlanManipulation(kin, model, scene, task, S, {}, {});
+  ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
+  const MotionPlan& plan = *r.plan;
+  EXPECT_TRUE(plan.planned_from_contact);
+  ASSERT_GE(plan.move_body, 2);
+  EXPECT_EQ(plan.segments[plan.move_body - 2].what, "MoveBody (securing palm in)");
+  EXPECT_EQ(plan.segments[plan.move_body - 1].what, "MoveBody (securing grasp)");
+  ASSERT_EQ(plan.segments.size(), static_cast<std::size_t>(plan.move_body + 2));
+  EXPECT_EQ(plan.segments[plan.move_body].what, "ExecuteAction (approach)");
+  const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
+  const std::string side = HandName(H_S);
+  std::vector<int> securing_links = {model.HandLink(H_S)};
+  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+    if (const int l = model.LinkIndex(link); l >= 0) securing_links.push_back(l);
+  }
+  // Consecutive segments join, and each configuration is free under the motion's rules.
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    const Segment& seg = plan.segments[k];
+    if (k > 0) {
+      EXPECT_LT((seg.q.front() - plan.segments[k - 1].q.back()).norm(), 1e-9) << seg.what;
+    }
+    CollisionQuery q;
+    q.margin_m = 0.004;  // a little under the planner's 5 mm
+    q.static_margin_m = 0.004;
+    if (static_cast<int>(k) >= plan.move_body - 1) {
+      for (int l : securing_links) q.allowed.push_back({l, S});
+    }
+    if (static_cast<int>(k) >= plan.move_body) {
+      q.allowed.push_back({model.HandLink(plan.acting), task.target});
+      q.ignored_obstacles = {task.target};  // carried
+    }
+    for (const Eigen::VectorXd& config : seg.q) {
+      const CollisionResult hit = model.Check(config, q);
+      EXPECT_TRUE(hit.free) << seg.what << ": " << model.Describe(hit.hit, &scene);
+    }
+  }
+  // The securing palm ends its grasp at the pose the plan names, and holds it after.
+  EXPECT_LT(PositionError(kin.PalmPose(H_S, plan.segments[plan.move_body - 1].q.back()),
+                          plan.X_WP_secure),
+            1e-3);
+  EXPECT_LT(PositionError(kin.PalmPose(H_S, plan.segments.back().q.back()), plan.X_WP_secure),
+            1e-3);
+  const PlanStageResult again = PlanManipulation(kin, model, scene, task, S, {}, {});
+  ASSERT_TRUE(again.plan);
+  ASSERT_EQ(again.plan->segments.size(), plan.segments.size());
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    EXPECT_EQ(again.plan->segments[k].q, plan.segments[k].q);
+  }
+}
+
 }  // namespace supportbench
