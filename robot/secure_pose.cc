@@ -179,6 +179,9 @@ double FirstWithin(const Object& S, const Eigen::Isometry3d& X_WP, const Eigen::
 // kCloseBeyond_m of travel; a hand that meets nothing on the way closes by the plain travel.
 constexpr double kGraspReach_m = 0.005;
 constexpr double kCloseBeyond_m = 0.05;
+// How far from S a closed hand still holds it (robot/execute.cc kGripRelease_m: the grip
+// releases a grip point farther than this off S's surface).
+constexpr double kGripReach_m = 0.01;
 SecurePose GraspOf(SecurePose p, const Object& S, int secured, const ManipulationOptions& options,
                    const Eigen::Vector3d& n) {
   p.secured = secured;
@@ -470,6 +473,14 @@ std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, in
       }
     }
   }
+  // A pose whose closed hand stays farther than the grip reaches from S (robot/execute.h
+  // Run::Grasp holds nothing beyond kGripReach_m: e.g. a palm beside a thin cylinder, off
+  // centre past its end, that meets nothing on its closing) would hold nothing: left out, as
+  // EdgeOnCandidates leaves out braces that miss S.
+  out.erase(std::remove_if(
+                out.begin(), out.end(),
+                [&](const SecurePose& p) { return !HandWithin(S, p.X_WP_grasp, kGripReach_m); }),
+            out.end());
   return out;
 }
 

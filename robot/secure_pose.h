@@ -145,7 +145,8 @@ std::vector<SecurePose> EdgeOnCandidates(const Scene& scene, int secured, int ta
 // side. After those of every yaw, for reach: on top off centre (TopGraspOffsets) at every
 // yaw, then beside S on its other three sides (away from the tip side and across it) at
 // every yaw, then beside S off centre along each of its four sides (BesideOffsets; the tip
-// side first) at every yaw. Grasp poses and S's index filled in.
+// side first) at every yaw. Grasp poses and S's index filled in; a pose whose closed hand
+// stays farther than 1 cm from S (the grip's reach, robot/execute.h) is left out.
 std::vector<SecurePose> SecurePoseCandidates(const Scene& scene, int secured, int target, Hand hand,
                                              const std::vector<double>& yaws_rad,
                                              const ManipulationOptions& options);

@@ -102,4 +102,25 @@ inline constexpr const char* kHeap5017 = R"json(
 {"center_of_mass":[0.0,0.0,0.0],"friction":0.322247,"id":"board17","mass":0.244212,"orientation_wxyz":[0.004291,-0.587669,0.809067,0.006116],"position":[-0.035887,0.005362,0.094325],"shape":{"size":[0.295296,0.07361,0.013275],"type":"box"},"static":false}],"seed":5017,"version":1}
 )json";
 
+// brick07 off board00, S = cylinder05 (the whole heap, positions rounded to 1 um), a thin
+// cylinder (r 2 cm) leaning on T: at 410de32 the securing pose the plan took, beside S off
+// centre, closed on air 4 cm from S (the grip let go at once) and S fell as T rose.
+inline constexpr const char* kHeap5083 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5083","objects":[
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.012553,1.012553,0.04],"type":"box"},"static":true},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.42726,"id":"board00","mass":0.116065,"orientation_wxyz":[0.960273,6e-06,-2e-06,0.279061],"position":[-0.008136,-0.047137,0.007766],"shape":{"size":[0.168933,0.090051,0.015535],"type":"box"},"static":false},
+{"center_of_mass":[-0.008841,-0.007047,0.000528],"friction":0.848515,"id":"cylinder01","mass":0.170246,"orientation_wxyz":[0.033874,0.706756,0.021828,0.706309],"position":[0.047787,-0.165667,0.022287],"shape":{"height":0.149415,"radius":0.022292,"type":"cylinder"},"static":false},
+{"center_of_mass":[-0.016945,0.018569,0.006819],"friction":0.54527,"id":"brick02","mass":0.073984,"orientation_wxyz":[0.0,0.705545,0.708665,0.0],"position":[0.144656,0.05189,0.019751],"shape":{"size":[0.134315,0.076961,0.039502],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.825179,"id":"brick03","mass":0.137336,"orientation_wxyz":[-0.014579,-0.704993,0.706027,-0.065566],"position":[-0.109894,-0.005478,0.036143],"shape":{"size":[0.120127,0.088372,0.052819],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.605216,"id":"board04","mass":0.042494,"orientation_wxyz":[-0.025072,-0.078054,0.977001,0.196843],"position":[0.086163,-0.067273,0.024519],"shape":{"size":[0.135213,0.083186,0.015466],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.587399,"id":"cylinder05","mass":0.164812,"orientation_wxyz":[0.081993,0.572528,-0.175462,0.796682],"position":[0.050679,0.080247,0.04303],"shape":{"height":0.166847,"radius":0.020421,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.00109,-0.004801,-0.013508],"friction":0.447369,"id":"cylinder06","mass":0.139614,"orientation_wxyz":[0.544581,0.4514,0.544277,0.451034],"position":[-0.084052,0.152846,0.025221],"shape":{"height":0.129722,"radius":0.025222,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.019386,-0.006992,0.006521],"friction":0.879484,"id":"brick07","mass":0.436763,"orientation_wxyz":[0.733356,0.141264,0.618886,-0.243336],"position":[-0.022885,0.0492,0.090439],"shape":{"size":[0.165344,0.080665,0.061012],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.865851,"id":"brick08","mass":0.085444,"orientation_wxyz":[0.002745,-0.002744,-0.7071,0.707103],"position":[-0.095023,0.08096,0.02473],"shape":{"size":[0.097273,0.04946,0.048981],"type":"box"},"static":false},
+{"center_of_mass":[-0.014364,-0.01014,0.005248],"friction":0.697246,"id":"cube09","mass":0.124887,"orientation_wxyz":[0.349585,0.621742,0.396486,0.57795],"position":[0.038913,-0.120545,0.047134],"shape":{"size":[0.057917,0.057917,0.057917],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.509415,"id":"cylinder10","mass":0.104933,"orientation_wxyz":[0.150079,0.136467,0.693811,-0.690999],"position":[-0.31573,0.024309,0.030199],"shape":{"height":0.121937,"radius":0.030199,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.013741,0.001229,0.000791],"friction":0.322438,"id":"board11","mass":0.150835,"orientation_wxyz":[0.016734,0.093883,-0.183725,0.978341],"position":[0.043084,-0.057245,0.060528],"shape":{"size":[0.238726,0.06325,0.014463],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.88699,"id":"brick12","mass":0.322743,"orientation_wxyz":[0.748117,-0.654698,-0.085554,-0.066118],"position":[-0.082572,-0.121088,0.047003],"shape":{"size":[0.083315,0.069945,0.065578],"type":"box"},"static":false}],"seed":5083,"version":1}
+)json";
+
 }  // namespace supportbench::test_scenes

@@ -15,6 +15,7 @@
 #include "robot/safe_manipulation.h"
 #include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
+#include "tests/robot/heap_crops.h"
 
 namespace supportbench {
 namespace {
@@ -393,6 +394,33 @@ TEST(SecurePose, ConfigThrowsNamingTheField) {
   o.secure.approach_max_m = -1;
   EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
                      "SecurePoseConfig: approach_max_m must be finite and > 0, got -1");
+}
+
+// A thin cylinder leaning on T (heap 5083): every securing candidate's closed hand lies within
+// the grip's 1 cm of S, at every finger yaw the plan tries, for both hands; at 410de32 the
+// plan's pose (beside, off centre) closed on air 4 cm from S and the grip let go at once.
+TEST(SecurePose, CandidatesThatCloseOnAirAreLeftOut) {
+  const Scene scene = ParseScene(test_scenes::kHeap5083, "heap_crops.h");
+  const ManipulationOptions options;
+  const int S = scene.IndexOf("cylinder05"), T = scene.IndexOf("brick07");
+  ASSERT_GE(S, 0);
+  ASSERT_GE(T, 0);
+  const Shape hand =
+      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
+                          manipulation::kHandThickness_m)};
+  for (Hand h : {Hand::kLeft, Hand::kRight}) {
+    const std::vector<SecurePose> c =
+        SecurePoseCandidates(scene, S, T, h, {0.0, 0.5, -0.5, 1.0, -1.0, 1.5708, -1.5708}, options);
+    EXPECT_GT(c.size(), 10u);
+    int beside_off_centre = 0;
+    for (const SecurePose& p : c) {
+      beside_off_centre += p.how == "beside, off centre";
+      EXPECT_TRUE(WithinDistance(hand, manipulation::HandBoxPose(p.X_WP_grasp),
+                                 scene.objects[S].shape, scene.objects[S].X_WB(), 0.01))
+          << p.how;
+    }
+    EXPECT_GT(beside_off_centre, 0);  // the off-centre grasps that do meet S stay
+  }
 }
 
 }  // namespace
