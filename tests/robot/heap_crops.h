@@ -74,4 +74,53 @@ inline constexpr const char* kHeap5010 = R"json(
 ]}
 )json";
 
+// board17 off cube05, S = board07 (the whole heap, positions rounded to 1 um: a crop to T's
+// and S's neighbours plans from the key pose): from every key pose the planner reached at
+// 410de32, the acting or securing arm met the torso, the table or a neighbour on the lines
+// that follow (e.g. `ExecuteAction (approach): torso_link vs left_upper_arm`); a posture found
+// at the contact, with the securing palm at its grasp, plans (SecuredFromContact).
+inline constexpr const char* kHeap5017 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5017","objects":[
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.061189,1.061189,0.04],"type":"box"},"static":true},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.813298,"id":"board00","mass":0.101602,"orientation_wxyz":[-0.219972,-1e-06,1.3e-05,0.975506],"position":[0.063231,-0.033395,0.0073],"shape":{"size":[0.175129,0.059759,0.014601],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.802406,"id":"brick01","mass":0.151344,"orientation_wxyz":[0.981859,1e-06,-1e-06,0.189611],"position":[0.103298,-0.106345,0.020742],"shape":{"size":[0.12775,0.097899,0.041484],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.306253,"id":"brick02","mass":0.177557,"orientation_wxyz":[0.704318,0.704318,0.062743,0.062743],"position":[0.116035,0.07099,0.032181],"shape":{"size":[0.11586,0.064361,0.052676],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.662775,"id":"sphere03","mass":0.03544,"orientation_wxyz":[0.736806,-0.310009,0.582783,-0.146202],"position":[-0.113886,0.035321,0.033256],"shape":{"radius":0.033272,"type":"sphere"},"static":false},
+{"center_of_mass":[-0.020116,-0.005248,-0.004755],"friction":0.707189,"id":"brick04","mass":0.326545,"orientation_wxyz":[0.700654,-0.700654,-0.095311,0.095311],"position":[-0.054607,-0.002628,0.033777],"shape":{"size":[0.176828,0.067555,0.038256],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.708405,"id":"cube05","mass":0.265535,"orientation_wxyz":[0.495876,-0.495876,-0.50409,0.50409],"position":[0.036797,0.135448,0.044474],"shape":{"size":[0.088948,0.088948,0.088948],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.498874,"id":"cylinder06","mass":0.156453,"orientation_wxyz":[0.475999,-0.507578,-0.492316,0.52289],"position":[-0.084446,0.172735,0.031294],"shape":{"height":0.085483,"radius":0.0313,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.604575,"id":"board07","mass":0.103554,"orientation_wxyz":[0.878963,0.026131,0.025152,-0.475509],"position":[-0.056405,-0.025052,0.075594],"shape":{"size":[0.270654,0.050874,0.016324],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.382399,"id":"board08","mass":0.03,"orientation_wxyz":[0.999799,0.012132,0.005084,-0.015152],"position":[0.117912,-0.152802,0.048242],"shape":{"size":[0.121417,0.055882,0.013496],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.792593,"id":"cube09","mass":0.07645,"orientation_wxyz":[0.017639,0.0,0.0,0.999844],"position":[-0.011036,0.065653,0.024153],"shape":{"size":[0.048305,0.048305,0.048305],"type":"box"},"static":false},
+{"center_of_mass":[0.016482,0.011691,-0.009678],"friction":0.872456,"id":"brick10","mass":0.098954,"orientation_wxyz":[0.61993,-0.619933,0.340126,-0.340123],"position":[-0.097666,-0.089116,0.042795],"shape":{"size":[0.097659,0.085589,0.041169],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.879309,"id":"sphere11","mass":0.170064,"orientation_wxyz":[-0.144246,0.916812,-0.170781,0.330882],"position":[0.019561,-0.313514,0.037427],"shape":{"radius":0.037427,"type":"sphere"},"static":false},
+{"center_of_mass":[0.008677,-0.008179,0.008553],"friction":0.402163,"id":"cylinder12","mass":0.062572,"orientation_wxyz":[0.339539,-0.341819,0.619133,0.620118],"position":[-0.145966,-0.148536,0.041577],"shape":{"height":0.063967,"radius":0.04159,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.004354,-0.007263,-0.016316],"friction":0.838853,"id":"cylinder13","mass":0.133246,"orientation_wxyz":[0.688226,0.688624,0.160636,-0.162292],"position":[-0.057829,0.081582,0.021897],"shape":{"height":0.106882,"radius":0.021897,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.49683,"id":"cylinder14","mass":0.082133,"orientation_wxyz":[-0.425128,0.693946,-0.135788,0.565036],"position":[-0.234761,-0.08088,0.024608],"shape":{"height":0.095031,"radius":0.024608,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.814662,"id":"brick15","mass":0.213656,"orientation_wxyz":[-0.072763,0.901073,-0.166554,-0.393741],"position":[0.043603,5.8e-05,0.085407],"shape":{"size":[0.159333,0.061274,0.036348],"type":"box"},"static":false},
+{"center_of_mass":[0.014964,-0.001907,0.007541],"friction":0.759392,"id":"brick16","mass":0.144708,"orientation_wxyz":[-0.052151,-0.136592,0.848574,0.508474],"position":[0.099154,-0.057278,0.097775],"shape":{"size":[0.122292,0.096962,0.065264],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.322247,"id":"board17","mass":0.244212,"orientation_wxyz":[0.004291,-0.587669,0.809067,0.006116],"position":[-0.035887,0.005362,0.094325],"shape":{"size":[0.295296,0.07361,0.013275],"type":"box"},"static":false}],"seed":5017,"version":1}
+)json";
+
+// brick07 off board00, S = cylinder05 (the whole heap, positions rounded to 1 um), a thin
+// cylinder (r 2 cm) leaning on T: at 410de32 the securing pose the plan took, beside S off
+// centre, closed on air 4 cm from S (the grip let go at once) and S fell as T rose.
+inline constexpr const char* kHeap5083 = R"json(
+{"format":"supportbench.scene","gravity":[0.0,0.0,-9.81],"name":"heap-5083","objects":[
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.8,"id":"table","mass":0.0,"orientation_wxyz":[1.0,0.0,0.0,0.0],"position":[0.0,0.0,-0.02],"shape":{"size":[1.012553,1.012553,0.04],"type":"box"},"static":true},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.42726,"id":"board00","mass":0.116065,"orientation_wxyz":[0.960273,6e-06,-2e-06,0.279061],"position":[-0.008136,-0.047137,0.007766],"shape":{"size":[0.168933,0.090051,0.015535],"type":"box"},"static":false},
+{"center_of_mass":[-0.008841,-0.007047,0.000528],"friction":0.848515,"id":"cylinder01","mass":0.170246,"orientation_wxyz":[0.033874,0.706756,0.021828,0.706309],"position":[0.047787,-0.165667,0.022287],"shape":{"height":0.149415,"radius":0.022292,"type":"cylinder"},"static":false},
+{"center_of_mass":[-0.016945,0.018569,0.006819],"friction":0.54527,"id":"brick02","mass":0.073984,"orientation_wxyz":[0.0,0.705545,0.708665,0.0],"position":[0.144656,0.05189,0.019751],"shape":{"size":[0.134315,0.076961,0.039502],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.825179,"id":"brick03","mass":0.137336,"orientation_wxyz":[-0.014579,-0.704993,0.706027,-0.065566],"position":[-0.109894,-0.005478,0.036143],"shape":{"size":[0.120127,0.088372,0.052819],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.605216,"id":"board04","mass":0.042494,"orientation_wxyz":[-0.025072,-0.078054,0.977001,0.196843],"position":[0.086163,-0.067273,0.024519],"shape":{"size":[0.135213,0.083186,0.015466],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.587399,"id":"cylinder05","mass":0.164812,"orientation_wxyz":[0.081993,0.572528,-0.175462,0.796682],"position":[0.050679,0.080247,0.04303],"shape":{"height":0.166847,"radius":0.020421,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.00109,-0.004801,-0.013508],"friction":0.447369,"id":"cylinder06","mass":0.139614,"orientation_wxyz":[0.544581,0.4514,0.544277,0.451034],"position":[-0.084052,0.152846,0.025221],"shape":{"height":0.129722,"radius":0.025222,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.019386,-0.006992,0.006521],"friction":0.879484,"id":"brick07","mass":0.436763,"orientation_wxyz":[0.733356,0.141264,0.618886,-0.243336],"position":[-0.022885,0.0492,0.090439],"shape":{"size":[0.165344,0.080665,0.061012],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.865851,"id":"brick08","mass":0.085444,"orientation_wxyz":[0.002745,-0.002744,-0.7071,0.707103],"position":[-0.095023,0.08096,0.02473],"shape":{"size":[0.097273,0.04946,0.048981],"type":"box"},"static":false},
+{"center_of_mass":[-0.014364,-0.01014,0.005248],"friction":0.697246,"id":"cube09","mass":0.124887,"orientation_wxyz":[0.349585,0.621742,0.396486,0.57795],"position":[0.038913,-0.120545,0.047134],"shape":{"size":[0.057917,0.057917,0.057917],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.509415,"id":"cylinder10","mass":0.104933,"orientation_wxyz":[0.150079,0.136467,0.693811,-0.690999],"position":[-0.31573,0.024309,0.030199],"shape":{"height":0.121937,"radius":0.030199,"type":"cylinder"},"static":false},
+{"center_of_mass":[0.013741,0.001229,0.000791],"friction":0.322438,"id":"board11","mass":0.150835,"orientation_wxyz":[0.016734,0.093883,-0.183725,0.978341],"position":[0.043084,-0.057245,0.060528],"shape":{"size":[0.238726,0.06325,0.014463],"type":"box"},"static":false},
+{"center_of_mass":[0.0,0.0,0.0],"friction":0.88699,"id":"brick12","mass":0.322743,"orientation_wxyz":[0.748117,-0.654698,-0.085554,-0.066118],"position":[-0.082572,-0.121088,0.047003],"shape":{"size":[0.083315,0.069945,0.065578],"type":"box"},"static":false}],"seed":5083,"version":1}
+)json";
+
 }  // namespace supportbench::test_scenes
