@@ -27,7 +27,9 @@ namespace supportbench {
 // (motion_plan.cc); transits at the joint velocity limits; the securing hand falls back to the
 // edge-on brace where no palm-face pose is clear.
 // 12: the mobile base plans from the table's other sides when a task is out of reach from
-// behind (robot/base_placement.h Stands); acting candidates filtered with the wrist parts too.
+// behind (robot/base_placement.h Stands); acting candidates filtered with the wrist parts too;
+// Algorithm 1's lines planned from the contact where the key posture leads nowhere, and
+// securing poses that close on air left out.
 inline constexpr int kRobotRunsVersion = 12;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
