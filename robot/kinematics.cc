@@ -487,6 +487,26 @@ std::vector<ReachBounds::Tile> MakeTiles(const std::vector<Eigen::Vector3d> root
   return tiles;
 }
 
+// Groups out->root_B's samples into blocks of about the square root of their count, each with
+// the bounding sphere of its samples per hand (out->blocks, out->block_size).
+void AddBlocks(ReachBounds* out) {
+  const std::size_t n = out->root_B[0].size();
+  out->block_size = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(n))));
+  for (std::size_t b = 0; b * out->block_size < n; ++b) {
+    ReachBounds::Block k;
+    const std::size_t end = std::min(n, (b + 1) * out->block_size);
+    for (int h = 0; h < 2; ++h) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t g = b * out->block_size; g < end; ++g) sum += out->root_B[h][g];
+      k.centre_B[h] = sum / static_cast<double>(end - b * out->block_size);
+      for (std::size_t g = b * out->block_size; g < end; ++g) {
+        k.radius_m[h] = std::max(k.radius_m[h], (out->root_B[h][g] - k.centre_B[h]).norm());
+      }
+    }
+    out->blocks.push_back(k);
+  }
+}
+
 // The ReachBounds of the two palms' chains (chains[h] of hand h).
 ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2]) {
   ReachBounds out;
@@ -552,22 +572,7 @@ ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2
   }
   for (int h = 0; h < 2; ++h) std::swap(out.root_B[h][0], out.root_B[h][nearest]);
   std::swap(grid[0], grid[nearest]);
-  // Blocks of about the square root of the sample count, each with its bounding spheres.
-  const std::size_t n = out.root_B[0].size();
-  out.block_size = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(n))));
-  for (std::size_t b = 0; b * out.block_size < n; ++b) {
-    ReachBounds::Block k;
-    const std::size_t end = std::min(n, (b + 1) * out.block_size);
-    for (int h = 0; h < 2; ++h) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (std::size_t g = b * out.block_size; g < end; ++g) sum += out.root_B[h][g];
-      k.centre_B[h] = sum / static_cast<double>(end - b * out.block_size);
-      for (std::size_t g = b * out.block_size; g < end; ++g) {
-        k.radius_m[h] = std::max(k.radius_m[h], (out.root_B[h][g] - k.centre_B[h]).norm());
-      }
-    }
-    out.blocks.push_back(k);
-  }
+  AddBlocks(&out);
   out.tiles = MakeTiles(out.root_B, grid);
   for (int h = 0; h < 2; ++h) out.shape[h] = MakeArmShape(d, *chains[h], root);
   out.valid = true;

@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -236,53 +237,69 @@ void Print(const std::string& name, const KindTotal& k) {
   }
 }
 
-int Main(int argc, char** argv) {
+// The bench's flags (the usage line below); nullopt once it has printed what is wrong.
+struct Args {
+  fs::path set;
+  int max_runs = 1 << 30;
+  std::string only;          // one scene folder's name, or all
+  bool unreachable = false;  // also the unreachable runs (planning only)
+  ManipulationOptions options;
+};
+std::optional<Args> ParseArgs(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s SET_DIR [--max-runs N] [--scene NAME] [--speed-fraction F] "
                  "[--palm-speed-mps V] [--unreachable yes|no] [--shape-bound yes|no]\n",
                  argv[0]);
-    return 2;
+    return std::nullopt;
   }
-  const fs::path set = argv[1];
-  int max_runs = 1 << 30;
-  std::string only;
-  bool unreachable = false;  // also the unreachable runs (planning only)
-  ManipulationOptions options;
+  Args args;
+  args.set = argv[1];
   for (int i = 2; i < argc; i += 2) {
     const std::string flag = argv[i];
     if (i + 1 == argc) {
       std::fprintf(stderr, "%s: needs a value\n", flag.c_str());
-      return 2;
+      return std::nullopt;
     }
     if (flag == "--speed-fraction" || flag == "--palm-speed-mps") {
       char* end = nullptr;
       const double v = std::strtod(argv[i + 1], &end);
       if (end == argv[i + 1] || *end != '\0' || !(v > 0) || !std::isfinite(v)) {
         std::fprintf(stderr, "%s: '%s' must be a positive number\n", flag.c_str(), argv[i + 1]);
-        return 2;
+        return std::nullopt;
       }
-      (flag == "--speed-fraction" ? options.speed_fraction : options.palm_speed_mps) = v;
+      (flag == "--speed-fraction" ? args.options.speed_fraction : args.options.palm_speed_mps) = v;
     } else if (flag == "--max-runs") {
-      max_runs = std::atoi(argv[i + 1]);
-      if (max_runs <= 0) {
+      args.max_runs = std::atoi(argv[i + 1]);
+      if (args.max_runs <= 0) {
         std::fprintf(stderr, "--max-runs: '%s' must be a positive integer\n", argv[i + 1]);
-        return 2;
+        return std::nullopt;
       }
     } else if (flag == "--scene") {
-      only = argv[i + 1];
+      args.only = argv[i + 1];
     } else if (flag == "--unreachable" || flag == "--shape-bound") {
       const std::string v = argv[i + 1];
       if (v != "yes" && v != "no") {
         std::fprintf(stderr, "%s: '%s' must be yes or no\n", flag.c_str(), argv[i + 1]);
-        return 2;
+        return std::nullopt;
       }
-      (flag == "--unreachable" ? unreachable : options.ik.shape_bound) = v == "yes";
+      (flag == "--unreachable" ? args.unreachable : args.options.ik.shape_bound) = v == "yes";
     } else {
       std::fprintf(stderr, "unknown flag '%s'\n", flag.c_str());
-      return 2;
+      return std::nullopt;
     }
   }
+  return args;
+}
+
+int Main(int argc, char** argv) {
+  const std::optional<Args> parsed = ParseArgs(argc, argv);
+  if (!parsed) return 2;
+  const fs::path& set = parsed->set;
+  const int max_runs = parsed->max_runs;
+  const std::string& only = parsed->only;
+  const bool unreachable = parsed->unreachable;
+  const ManipulationOptions& options = parsed->options;
   if (!fs::is_directory(set / "scenes")) {
     std::fprintf(stderr, "%s: no scenes/ folder\n", set.c_str());
     return 2;
