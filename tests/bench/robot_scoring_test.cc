@@ -114,16 +114,25 @@ TEST(RobotScoring, HazardsCaughtMissedAndCache) {
 }
 
 // A candidate the executor cannot do (a box out of the robot's reach) is dropped with its
-// one-hand outcome, the same for every row, and scoring goes on with the others.
+// one-hand outcome, the same for every row, and scoring goes on with the others. The box lies
+// on a second table 3 m along both axes: the robot, standing behind the scene's table or at
+// any other side (robot/base_placement.h Stands, each moved back past every object), never
+// comes within reach of it.
 TEST(RobotScoring, AnUnreachableCandidateIsDroppedNotScored) {
   const fs::path root =
       fs::temp_directory_path() / ("robot_scoring_drop_" + std::to_string(getpid()));
   fs::remove_all(root);
   Scene scene = ReadSceneFile(kBundled + "vl_shifted.json");
+  Object stand;
+  stand.id = "far_table";
+  stand.shape = Box{Eigen::Vector3d(0.3, 0.3, 0.1)};
+  stand.position_WB = Eigen::Vector3d(3.0, -3.0, -0.05);
+  stand.is_static = true;
+  scene.objects.push_back(stand);
   Object far;
   far.id = "far";
   far.shape = Box{Eigen::Vector3d(0.06, 0.06, 0.06)};
-  far.position_WB = Eigen::Vector3d(0.45, -0.45, 0.03);
+  far.position_WB = Eigen::Vector3d(3.0, -3.0, 0.03);
   far.mass_kg = 0.2;
   scene.objects.push_back(far);
   const SceneData data = LoadScene(MakeSceneDirFor(root, "far", scene), GtMode::kDirect, false);
