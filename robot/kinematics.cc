@@ -895,27 +895,31 @@ std::string OutOfShapeMessage(const ReachBounds& r, const std::vector<ReachTarge
          "elbow's range and the forearm where the wrist's pitch and roll limits allow)";
 }
 
+// The requested palms' targets in the root frame B (X_WB the robot's base pose).
+std::vector<ReachTarget> TargetsB(const Eigen::Isometry3d& X_WB,
+                                  const std::optional<Eigen::Isometry3d>& X_WP_left,
+                                  const std::optional<Eigen::Isometry3d>& X_WP_right) {
+  std::vector<ReachTarget> targets;
+  const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
+  for (int h = 0; h < 2; ++h) {
+    if (*requested[h]) targets.push_back({h, X_WB.inverse() * **requested[h]});
+  }
+  return targets;
+}
+
 }  // namespace
 
 bool Kinematics::OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
                             const std::optional<Eigen::Isometry3d>& X_WP_right,
                             const IkOptions& options) const {
-  std::vector<ReachTarget> targets;
-  const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
-  for (int h = 0; h < 2; ++h) {
-    if (*requested[h]) targets.push_back({h, impl_->X_WB.inverse() * **requested[h]});
-  }
+  const std::vector<ReachTarget> targets = TargetsB(impl_->X_WB, X_WP_left, X_WP_right);
   return RuledOut(impl_->reach, targets, options);
 }
 
 bool Kinematics::OutOfRange(const std::optional<Eigen::Isometry3d>& X_WP_left,
                             const std::optional<Eigen::Isometry3d>& X_WP_right,
                             const IkOptions& options) const {
-  std::vector<ReachTarget> targets;
-  const std::optional<Eigen::Isometry3d>* requested[2] = {&X_WP_left, &X_WP_right};
-  for (int h = 0; h < 2; ++h) {
-    if (*requested[h]) targets.push_back({h, impl_->X_WB.inverse() * **requested[h]});
-  }
+  const std::vector<ReachTarget> targets = TargetsB(impl_->X_WB, X_WP_left, X_WP_right);
   return RuledOut(impl_->reach, targets, options) || ShapeRuledOut(impl_->reach, targets, options);
 }
 
