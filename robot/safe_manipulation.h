@@ -120,7 +120,8 @@ struct ManipulationOptions {
   // ROC on calibration heaps of other seeds (robot/README.md: the most supports found with at most
   // 5 % false detections, then the fewest false ones, midway between neighbouring readings), never
   // on the reported sets.
-  double load_fraction_threshold = 0.39;  // since 6582545's calibration (was 0.42)
+  // 0.472: the rule on 4a8b63a's calibration (tools/choose_threshold.py; 460 runs, 73 supports).
+  double load_fraction_threshold = 0.472;  // was 0.39 (6582545), 0.42 before
   double detection_baseline_s = 1.0;
   double expected_load_floor_fraction = 0.1;
   // Push height: the palm centre at least push_below_com_m below T's centre of mass, its lower

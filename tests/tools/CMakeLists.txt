@@ -35,6 +35,14 @@ if(Python3_EXECUTABLE)
   set_tests_properties(tools_function_lengths_test PROPERTIES LABELS "tools;lint" TIMEOUT 120
     ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+# tools/choose_threshold.py (the detection threshold's rule) on synthetic caches.
+if(Python3_EXECUTABLE)
+  add_test(NAME tools_choose_threshold_test
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/choose_threshold_test.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(tools_choose_threshold_test PROPERTIES LABELS tools TIMEOUT 60
+    ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()
 # tools/unreachable_split.py (geometry vs executor among the unreachable) on synthetic caches.
 if(Python3_EXECUTABLE)
   add_test(NAME tools_unreachable_split_test
