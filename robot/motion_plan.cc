@@ -1108,19 +1108,29 @@ std::vector<RankedSecurePose> RankByReach(const Kinematics& kin,
   return out;
 }
 
-// The action as one segment, so that Execute runs it as one motion: checked Cartesian lines of
-// the acting palm (index iT; the other palm stays at cur) from p_T, where *cur and q_from have
-// it, through c.p_via (an extraction's slide) to c.p_end. Empty with *why set when a leg fails.
+// The action from a contact posture, as one segment so that Execute runs it as one motion:
+// the acting palm at p_T where cur and q_T have it (the other palm stays at cur), under the
+// action query with a lift's T carried by the acting hand as it holds T at q_T
+// (CarriedTarget), checked Cartesian lines of the acting palm through the candidate's via
+// poses (an extraction's slide) to its p_end. The one-hand lines, the lines planned from the
+// contact and the secured lines planned from the contact all end with it. Empty with *why set
+// when a leg fails.
 std::optional<Segment> ActionSegment(const Kinematics& kin, const RobotCollisionModel& collision,
                                      const Scene& scene, const ManipulationTask& task,
-                                     const ActingCandidate& c, int iT,
-                                     const Eigen::Isometry3d cur[2], const Eigen::VectorXd& q_from,
-                                     const CollisionQuery& query,
+                                     const Attempt& at, const Queries& queries,
+                                     const std::vector<int>& touching_T,
+                                     const Eigen::Isometry3d cur[2], const Eigen::VectorXd& q_T,
                                      const ManipulationOptions& options, std::string* why) {
+  const ActingCandidate& c = *at.acting;
+  const int iT = static_cast<int>(at.H_T);
+  CollisionQuery query = queries.action;
+  if (task.action == ActionType::kLift) {
+    query.attached = CarriedTarget(collision, scene, task, at.H_T, q_T, touching_T, options);
+  }
   Segment act;
   act.what = task.action == ActionType::kLift ? "ExecuteAction (raise)" : "ExecuteAction (push)";
   act.palm_speed_mps = options.action_palm_speed_mps;
-  act.q.push_back(q_from);
+  act.q.push_back(q_T);
   Eigen::Isometry3d from[2] = {cur[0], cur[1]};
   for (std::size_t k = 0; k <= c.p_via.size(); ++k) {
     Eigen::Isometry3d to[2] = {from[0], from[1]};
@@ -1153,12 +1163,8 @@ bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, co
   q = s->q.back();
   cur[iT] = to[iT];
   out->push_back(std::move(*s));
-  CollisionQuery action = queries.action;
-  if (task.action == ActionType::kLift) {
-    action.attached = CarriedTarget(collision, scene, task, at.H_T, q, touching_T, options);
-  }
   auto act =
-      ActionSegment(kin, collision, scene, task, *at.acting, iT, cur, q, action, options, why);
+      ActionSegment(kin, collision, scene, task, at, queries, touching_T, cur, q, options, why);
   if (!act) return false;
   cur[iT] = at.acting->p_end;
   out->push_back(std::move(*act));
@@ -1206,12 +1212,8 @@ bool ContactFirstLines(const Kinematics& kin, const RobotCollisionModel& collisi
         "backward from the contact: the prepose posture meets " + collision.Describe(c.hit, &scene);
     return false;
   }
-  CollisionQuery action = queries.action;
-  if (task.action == ActionType::kLift) {
-    action.attached = CarriedTarget(collision, scene, task, at.H_T, ik.q, touching_T, options);
-  }
   auto act =
-      ActionSegment(kin, collision, scene, task, *at.acting, iT, at_T, ik.q, action, options, why);
+      ActionSegment(kin, collision, scene, task, at, queries, touching_T, at_T, ik.q, options, why);
   if (!act) {
     *why = "from the contact: " + *why;
     return false;
@@ -1326,13 +1328,9 @@ std::optional<MotionPlan> SecuredFromContact(
       return std::nullopt;
     }
   }
-  CollisionQuery action = queries.action;
-  if (task.action == ActionType::kLift) {
-    action.attached = CarriedTarget(collision, scene, task, at.H_T, ik.q, touching_T, options);
-  }
   Eigen::Isometry3d at_T[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
   auto act =
-      ActionSegment(kin, collision, scene, task, *at.acting, iT, at_T, ik.q, action, options, why);
+      ActionSegment(kin, collision, scene, task, at, queries, touching_T, at_T, ik.q, options, why);
   if (!act) {
     *why = "from the contact: " + *why;
     return std::nullopt;
