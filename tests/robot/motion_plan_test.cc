@@ -13,47 +13,29 @@
 #include "robot/manipulation_geometry.h"
 #include "scenes/scene_io.h"
 #include "tests/robot/heap_crops.h"
+#include "tests/robot/robot_fixtures.h"
 
 namespace supportbench {
 namespace {
 
-Scene Bundled(const std::string& name) {
-  return ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/" + name + ".json");
-}
-
-Object Box(const std::string& id, const Eigen::Vector3d& size, const Eigen::Vector3d& p) {
-  Object o;
-  o.id = id;
-  o.shape = supportbench::Box{size};
-  o.position_WB = p;
-  o.mass_kg = 500 * size.prod();
-  return o;
-}
+using testing::BundledScene;     // tests/robot/robot_fixtures.h
+using testing::HandBoxShape;     // tests/robot/robot_fixtures.h
+using testing::MakeBox;          // tests/core/test_scenes.h
+using testing::RobotKinematics;  // tests/robot/robot_fixtures.h
+using testing::TaskOf;           // tests/robot/robot_fixtures.h
 
 // A table and a 6 cm cube T at (0.1, 0, 0.03).
 Scene TableAndCube() {
   Scene s;
   s.name = "cube";
-  Object table = Box("table", Eigen::Vector3d(1, 1, 0.1), Eigen::Vector3d(0, 0, -0.05));
-  table.is_static = true;
-  s.objects = {table, Box("T", Eigen::Vector3d::Constant(0.06), Eigen::Vector3d(0.1, 0, 0.03))};
+  s.objects = {testing::MakeTable(),
+               MakeBox("T", Eigen::Vector3d::Constant(0.06), Eigen::Vector3d(0.1, 0, 0.03))};
   return s;
-}
-
-ManipulationTask Task(const Scene& s, ActionType action, const std::string& target,
-                      const std::string& from,
-                      const Eigen::Vector3d& d = Eigen::Vector3d::UnitX()) {
-  ManipulationTask t;
-  t.action = action;
-  t.target = s.IndexOf(target);
-  t.from = s.IndexOf(from);
-  t.direction_W = d;
-  return t;
 }
 
 TEST(ActingCandidates, AFreeCubeHasTopSideAndOffsetGrasps) {
   const Scene s = TableAndCube();
-  const auto c = ActingCandidates(s, Task(s, ActionType::kLift, "T", "table"), {});
+  const auto c = ActingCandidates(s, TaskOf(s, ActionType::kLift, "T", "table"), {});
   ASSERT_FALSE(c.empty());
   EXPECT_EQ(c.front().name, "top yaw 0.00");
   int top = 0, side = 0, offset = 0;
@@ -81,7 +63,7 @@ TEST(ActingCandidates, AFreeCubeHasTopSideAndOffsetGrasps) {
 // sensor (20 mm from it, 19 mm from the hand box) it does not.
 TEST(ActingCandidates, TheSensorBehindTheHeelCountsLikeTheHand) {
   const Scene s = TableAndCube();
-  const ManipulationTask task = Task(s, ActionType::kLift, "T", "table");
+  const ManipulationTask task = TaskOf(s, ActionType::kLift, "T", "table");
   const std::vector<ActingCandidate> free = ActingCandidates(s, task, {});
   ASSERT_FALSE(free.empty());
   const ActingCandidate best = free.front();
@@ -102,10 +84,9 @@ TEST(ActingCandidates, TheSensorBehindTheHeelCountsLikeTheHand) {
     bead.is_static = true;
     with.objects.push_back(bead);
     const int j = with.IndexOf("bead");
-    const double hand_m =
-        ComputeSeparation(supportbench::Box{Eigen::Vector3d(0.14, 0.09, 0.03)},
-                          manipulation::HandBoxPose(best.p_T), bead.shape, bead.X_WB())
-            .distance_m;
+    const double hand_m = ComputeSeparation(HandBoxShape(), manipulation::HandBoxPose(best.p_T),
+                                            bead.shape, bead.X_WB())
+                              .distance_m;
     EXPECT_GT(hand_m, 0.01) << j;
     EXPECT_EQ(has(ActingCandidates(with, task, {})), !ruled_out) << p_P.transpose();
   }
@@ -114,8 +95,8 @@ TEST(ActingCandidates, TheSensorBehindTheHeelCountsLikeTheHand) {
 TEST(ActingCandidates, ANeighbourRulesOutTheSideItStandsOn) {
   Scene s = TableAndCube();
   // A tall box touching T's +x face.
-  s.objects.push_back(Box("N", Eigen::Vector3d(0.04, 0.2, 0.2), Eigen::Vector3d(0.15, 0, 0.1)));
-  const auto c = ActingCandidates(s, Task(s, ActionType::kLift, "T", "table"), {});
+  s.objects.push_back(MakeBox("N", Eigen::Vector3d(0.04, 0.2, 0.2), Eigen::Vector3d(0.15, 0, 0.1)));
+  const auto c = ActingCandidates(s, TaskOf(s, ActionType::kLift, "T", "table"), {});
   for (const ActingCandidate& a : c) EXPECT_NE(a.name, "side 0.00 deg");
   // The top grasp at yaw 0 puts the fingers over N's top? N is 20 cm tall: the hand 2 mm above
   // T's top would pass through N wherever it overhangs +x.
@@ -131,13 +112,13 @@ TEST(ActingCandidates, ANeighbourRulesOutTheSideItStandsOn) {
 TEST(ActingCandidates, TheHandsPushStrokeIsClear) {
   Scene s = TableAndCube();
   const Eigen::Vector3d size(0.03, 0.02, 0.04), at(0.095, 0.05, 0.02);
-  s.objects.push_back(Box("N", size, at));
-  const ManipulationTask push = Task(s, ActionType::kPush, "T", "table");
+  s.objects.push_back(MakeBox("N", size, at));
+  const ManipulationTask push = TaskOf(s, ActionType::kPush, "T", "table");
   EXPECT_EQ(PushSweepObstacle(s, push, {}, {}), -1);
   const auto c = ActingCandidates(s, push, {});
   ASSERT_FALSE(c.empty());
   const Object& N = s.objects[s.IndexOf("N")];
-  const Shape hand = supportbench::Box{Eigen::Vector3d(0.14, 0.09, 0.03)};
+  const Shape hand = HandBoxShape();
   bool rolled = false;
   for (const ActingCandidate& a : c) {
     rolled = rolled || a.name.find("roll") != std::string::npos;
@@ -169,7 +150,7 @@ TEST(ActingCandidates, PushHandBoxesMeetTheRearFaceOnTheirLine) {
   const Object& T = s.objects[1];
   for (const Eigen::Vector3d& d :
        {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(-0.6, 0.8, 0)}) {
-    const ManipulationTask push = Task(s, ActionType::kPush, "T", "table", d);
+    const ManipulationTask push = TaskOf(s, ActionType::kPush, "T", "table", d);
     const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
     const auto c = ActingCandidates(s, push, options);
     int edge = 0;
@@ -207,12 +188,12 @@ TEST(ActingCandidates, PushHandBoxesMeetTheRearFaceOnTheirLine) {
 // T with it.
 TEST(ActingCandidates, ASmallTBesideATallWallIsGraspedOverhanging) {
   Scene s = TableAndCube();
-  s.objects[1] = Box("T", Eigen::Vector3d::Constant(0.04), Eigen::Vector3d(0.1, 0, 0.02));
+  s.objects[1] = MakeBox("T", Eigen::Vector3d::Constant(0.04), Eigen::Vector3d(0.1, 0, 0.02));
   s.objects.push_back(
-      Box("tall", Eigen::Vector3d(0.04, 0.3, 0.12), Eigen::Vector3d(0.15, 0, 0.06)));
+      MakeBox("tall", Eigen::Vector3d(0.04, 0.3, 0.12), Eigen::Vector3d(0.15, 0, 0.06)));
   s.objects.push_back(
-      Box("low", Eigen::Vector3d(0.04, 0.3, 0.025), Eigen::Vector3d(0.05, 0, 0.0125)));
-  const ManipulationTask lift = Task(s, ActionType::kLift, "T", "table");
+      MakeBox("low", Eigen::Vector3d(0.04, 0.3, 0.025), Eigen::Vector3d(0.05, 0, 0.0125)));
+  const ManipulationTask lift = TaskOf(s, ActionType::kLift, "T", "table");
   const auto c = ActingCandidates(s, lift, {});
   ASSERT_FALSE(c.empty());
   for (const ActingCandidate& a : c) {
@@ -220,7 +201,7 @@ TEST(ActingCandidates, ASmallTBesideATallWallIsGraspedOverhanging) {
     EXPECT_NEAR(a.p_T.translation().z(), 0.042, 1e-9) << a.name;
     EXPECT_NEAR(a.p_T.translation().x(), 0.05, 1e-9) << a.name;
   }
-  const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose());
+  const Kinematics kin = RobotKinematics();
   RobotCollisionModel model(kin);
   model.SetObstacles(s);
   const PlanStageResult r = PlanManipulation(kin, model, s, lift, -1, {}, {});
@@ -231,17 +212,17 @@ TEST(ActingCandidates, ASmallTBesideATallWallIsGraspedOverhanging) {
 TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
   Scene s = TableAndCube();
   s.objects.push_back(
-      Box("ahead", Eigen::Vector3d::Constant(0.05), Eigen::Vector3d(0.16, 0, 0.025)));
+      MakeBox("ahead", Eigen::Vector3d::Constant(0.05), Eigen::Vector3d(0.16, 0, 0.025)));
   const int ahead = s.IndexOf("ahead");
-  EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table"), {}, {}), ahead);
+  EXPECT_EQ(PushSweepObstacle(s, TaskOf(s, ActionType::kPush, "T", "table"), {}, {}), ahead);
   // Pushing the other way sweeps into nothing; an object that rides on T is not an obstacle.
   EXPECT_EQ(PushSweepObstacle(
-                s, Task(s, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX()), {}, {}),
+                s, TaskOf(s, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX()), {}, {}),
             -1);
-  EXPECT_EQ(PushSweepObstacle(s, Task(s, ActionType::kPush, "T", "table"), {ahead}, {}), -1);
+  EXPECT_EQ(PushSweepObstacle(s, TaskOf(s, ActionType::kPush, "T", "table"), {ahead}, {}), -1);
   // Resting on the table is not a hit.
-  EXPECT_EQ(PushSweepObstacle(TableAndCube(), Task(TableAndCube(), ActionType::kPush, "T", "table"),
-                              {}, {}),
+  EXPECT_EQ(PushSweepObstacle(TableAndCube(),
+                              TaskOf(TableAndCube(), ActionType::kPush, "T", "table"), {}, {}),
             -1);
 }
 
@@ -251,20 +232,20 @@ TEST(PushSweep, FindsWhatThePushedTargetWouldHit) {
 TEST(LiftSweep, SlidingAlongIsClearPloughingIntoIsAHit) {
   Scene s = TableAndCube();
   // A tall box touching T's +x face, and a lid resting on T's top.
-  s.objects.push_back(Box("N", Eigen::Vector3d(0.04, 0.2, 0.2), Eigen::Vector3d(0.15, 0, 0.1)));
-  const ManipulationTask lift = Task(s, ActionType::kLift, "T", "table");
+  s.objects.push_back(MakeBox("N", Eigen::Vector3d(0.04, 0.2, 0.2), Eigen::Vector3d(0.15, 0, 0.1)));
+  const ManipulationTask lift = TaskOf(s, ActionType::kLift, "T", "table");
   EXPECT_EQ(LiftSweepObstacle(s, lift, {}, {}), -1);
   s.objects.push_back(
-      Box("lid", Eigen::Vector3d(0.04, 0.04, 0.01), Eigen::Vector3d(0.1, 0, 0.065)));
+      MakeBox("lid", Eigen::Vector3d(0.04, 0.04, 0.01), Eigen::Vector3d(0.1, 0, 0.065)));
   const int lid = s.IndexOf("lid");
   EXPECT_EQ(LiftSweepObstacle(s, lift, {}, {}), lid);
   EXPECT_EQ(LiftSweepObstacle(s, lift, {lid}, {}), -1);
   // A static shelf 3 mm above T's top, wider than any tilt can escape.
   Scene shelf = TableAndCube();
-  Object board = Box("shelf", Eigen::Vector3d(0.6, 0.6, 0.01), Eigen::Vector3d(0.1, 0, 0.068));
+  Object board = MakeBox("shelf", Eigen::Vector3d(0.6, 0.6, 0.01), Eigen::Vector3d(0.1, 0, 0.068));
   board.is_static = true;
   shelf.objects.push_back(board);
-  EXPECT_EQ(LiftSweepObstacle(shelf, Task(shelf, ActionType::kLift, "T", "table"), {}, {}),
+  EXPECT_EQ(LiftSweepObstacle(shelf, TaskOf(shelf, ActionType::kLift, "T", "table"), {}, {}),
             shelf.IndexOf("shelf"));
 }
 
@@ -273,10 +254,11 @@ TEST(LiftSweep, SlidingAlongIsClearPloughingIntoIsAHit) {
 // lift_height_m.
 TEST(LiftSweep, ABlockedWayUpTiltsTheRaise) {
   Scene s = TableAndCube();
-  Object shelf = Box("shelf", Eigen::Vector3d(0.28, 0.6, 0.01), Eigen::Vector3d(-0.06, 0, 0.095));
+  Object shelf =
+      MakeBox("shelf", Eigen::Vector3d(0.28, 0.6, 0.01), Eigen::Vector3d(-0.06, 0, 0.095));
   shelf.is_static = true;
   s.objects.push_back(shelf);
-  const ManipulationTask lift = Task(s, ActionType::kLift, "T", "table");
+  const ManipulationTask lift = TaskOf(s, ActionType::kLift, "T", "table");
   EXPECT_EQ(LiftSweepObstacle(s, lift, {}, {}), -1);
   const auto c = ActingCandidates(s, lift, {});
   ASSERT_FALSE(c.empty());
@@ -304,7 +286,8 @@ TEST(SecurePoseClear, TheClosingOntoSIsChecked) {
   p.X_WP_grasp.translation().y() = 0.1;
   const Eigen::Vector3d a = p.X_WP.translation() + 0.08 * Eigen::Vector3d::UnitY();
   EXPECT_TRUE(SecurePoseClear(s, 1, p, a, 0.005));
-  s.objects.push_back(Box("N", Eigen::Vector3d::Constant(0.01), Eigen::Vector3d(0.1, 0.15, 0.06)));
+  s.objects.push_back(
+      MakeBox("N", Eigen::Vector3d::Constant(0.01), Eigen::Vector3d(0.1, 0.15, 0.06)));
   EXPECT_FALSE(SecurePoseClear(s, 1, p, a, 0.005));
 }
 
@@ -319,7 +302,7 @@ TEST(HandsApart, TheActingHandAndTheRaisedTargetKeepClearOfTheSecuringHand) {
   const Object& T = s.objects[1];
   const ManipulationOptions options;
   const std::vector<ActingCandidate> acting =
-      ActingCandidates(s, Task(s, ActionType::kLift, "T", "table"), options);
+      ActingCandidates(s, TaskOf(s, ActionType::kLift, "T", "table"), options);
   ASSERT_FALSE(acting.empty());
   const ActingCandidate& top = acting.front();
   ASSERT_EQ(top.name, "top yaw 0.00");
@@ -343,7 +326,7 @@ TEST(HandsApart, TheActingHandAndTheRaisedTargetKeepClearOfTheSecuringHand) {
 
 class PlanStage : public ::testing::Test {
  protected:
-  PlanStage() : kin_(LoadRobotDescription(DefaultRobotUrdfPath()), DefaultRobotBasePose()) {}
+  PlanStage() : kin_(RobotKinematics()) {}
   // Every configuration of every segment is collision-free under the free-motion margins
   // with the allowances of its stage (checked again here, independently of the planner).
   void ExpectCollisionFree(const RobotCollisionModel& model, const Scene& scene,
@@ -362,17 +345,35 @@ class PlanStage : public ::testing::Test {
       }
     }
   }
+  // A second plan of the same inputs (again) is the first one, configuration by configuration.
+  static void ExpectSamePlan(const MotionPlan& plan, const PlanStageResult& again) {
+    ASSERT_TRUE(again.plan);
+    ASSERT_EQ(again.plan->segments.size(), plan.segments.size());
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      EXPECT_EQ(again.plan->segments[k].q, plan.segments[k].q);
+    }
+  }
+  // The securing hand's links that may touch S once it grasps S: the hand, its sensor and
+  // wrist links (as the planner allows them).
+  static std::vector<int> SecuringLinks(const RobotCollisionModel& model, Hand H_S) {
+    const std::string side = HandName(H_S);
+    std::vector<int> links = {model.HandLink(H_S)};
+    for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+      if (const int l = model.LinkIndex(link); l >= 0) links.push_back(l);
+    }
+    return links;
+  }
   Kinematics kin_;
 };
 
 TEST_F(PlanStage, LiftsTheValidationTargetWithEveryConfigurationFree) {
   for (const char* name : {"vl_counterweight", "fig3a"}) {
     SCOPED_TRACE(name);
-    const Scene scene = Bundled(name);
+    const Scene scene = BundledScene(name);
     RobotCollisionModel model(kin_);
     model.SetObstacles(scene);
     // fig3a: B off the board A; vl_counterweight: B off A (as the validation task).
-    const ManipulationTask task = Task(scene, ActionType::kLift, "B", "A");
+    const ManipulationTask task = TaskOf(scene, ActionType::kLift, "B", "A");
     ASSERT_GE(task.target, 0);
     const PlanStageResult r = PlanManipulation(kin_, model, scene, task, -1, {}, {});
     ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
@@ -380,12 +381,7 @@ TEST_F(PlanStage, LiftsTheValidationTargetWithEveryConfigurationFree) {
     EXPECT_GE(r.plan->segments.size(), 3u);
     ExpectCollisionFree(model, scene, task, *r.plan);
     // The same inputs give the same plan.
-    const PlanStageResult again = PlanManipulation(kin_, model, scene, task, -1, {}, {});
-    ASSERT_TRUE(again.plan);
-    ASSERT_EQ(again.plan->segments.size(), r.plan->segments.size());
-    for (std::size_t k = 0; k < r.plan->segments.size(); ++k) {
-      EXPECT_EQ(again.plan->segments[k].q, r.plan->segments[k].q);
-    }
+    ExpectSamePlan(*r.plan, PlanManipulation(kin_, model, scene, task, -1, {}, {}));
   }
 }
 
@@ -396,7 +392,7 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
   far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
   model.SetObstacles(far);
   const PlanStageResult unreachable =
-      PlanManipulation(kin_, model, far, Task(far, ActionType::kLift, "T", "table"), -1, {}, {});
+      PlanManipulation(kin_, model, far, TaskOf(far, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_FALSE(unreachable.plan);
   EXPECT_EQ(unreachable.failure, PlanFailure::kNoIk) << unreachable.why;
   // Boxed in: four tall walls around T leave no grasp clear of the heap.
@@ -406,11 +402,11 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
         std::tuple{"w2", Eigen::Vector3d(0.04, 0, 0.1), Eigen::Vector3d(0.04, 0.3, 0.2)},
         std::tuple{"w3", Eigen::Vector3d(0.1, 0.06, 0.1), Eigen::Vector3d(0.08, 0.04, 0.2)},
         std::tuple{"w4", Eigen::Vector3d(0.1, -0.06, 0.1), Eigen::Vector3d(0.08, 0.04, 0.2)}}) {
-    boxed.objects.push_back(Box(id, size, p));
+    boxed.objects.push_back(MakeBox(id, size, p));
   }
   model.SetObstacles(boxed);
   const PlanStageResult none = PlanManipulation(
-      kin_, model, boxed, Task(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
+      kin_, model, boxed, TaskOf(boxed, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_FALSE(none.plan);
   EXPECT_EQ(none.failure, PlanFailure::kNoClearPose) << none.why;
   // The message names the least blocked grasp: where its hand meets which wall, how closely.
@@ -421,7 +417,7 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
   // Pushed, T would hit a wall whichever way it goes: the message says so for all 16
   // directions a task list may pick (no robot pushes it clean).
   const PlanStageResult walled = PlanManipulation(
-      kin_, model, boxed, Task(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
+      kin_, model, boxed, TaskOf(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
   EXPECT_EQ(walled.failure, PlanFailure::kNoClearPose);
   EXPECT_NE(walled.why.find("pushed, T would hit w1; of 16 push directions: T's sweep blocked in "
                             "16, no push contact clear in 0, clear in 0"),
@@ -432,7 +428,7 @@ TEST_F(PlanStage, FailuresNameTheirStage) {
   boxed.objects.erase(boxed.objects.begin() + boxed.IndexOf("w2"));
   model.SetObstacles(boxed);
   const PlanStageResult one_way = PlanManipulation(
-      kin_, model, boxed, Task(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
+      kin_, model, boxed, TaskOf(boxed, ActionType::kPush, "T", "table"), -1, {}, {});
   EXPECT_NE(one_way.why.find("; of 16 push directions: T's sweep blocked in 15, no push contact "
                              "clear in 1, clear in 0; least blocked contact: -x push palm h+0.00 "
                              "lateral 0.00 at the pose, 25.0 mm into w1 (5 mm needed)"),
@@ -454,7 +450,7 @@ TEST_F(PlanStage, OutOfReachAndAHeapInTheRobotAreNamed) {
   far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
   model.SetObstacles(far);
   const PlanStageResult out =
-      PlanManipulation(kin_, model, far, Task(far, ActionType::kLift, "T", "table"), -1, {}, {});
+      PlanManipulation(kin_, model, far, TaskOf(far, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_EQ(out.failure, PlanFailure::kNoIk);
   EXPECT_FALSE(out.key_pose_reached);
   EXPECT_NE(out.why.find("collisions aside: out of reach"), std::string::npos) << out.why;
@@ -467,8 +463,8 @@ TEST_F(PlanStage, OutOfReachAndAHeapInTheRobotAreNamed) {
   ball.mass_kg = 0.2;
   heap.objects.push_back(ball);
   model.SetObstacles(heap);
-  const PlanStageResult blocked =
-      PlanManipulation(kin_, model, heap, Task(heap, ActionType::kLift, "T", "table"), -1, {}, {});
+  const PlanStageResult blocked = PlanManipulation(
+      kin_, model, heap, TaskOf(heap, ActionType::kLift, "T", "table"), -1, {}, {});
   EXPECT_EQ(blocked.failure, PlanFailure::kNoPlan);
   EXPECT_EQ(blocked.candidates_tried, 0);
   EXPECT_NE(blocked.why.find("the robot at its ready pose: hip_link vs ball (the heap reaches "
@@ -477,7 +473,7 @@ TEST_F(PlanStage, OutOfReachAndAHeapInTheRobotAreNamed) {
       << blocked.why;
   // The push direction's reach check is skipped there: the first clear direction is taken.
   const PushDirectionChoice c = ChoosePushDirection(
-      kin_, model, heap, Task(heap, ActionType::kPush, "T", "table"), 0, {}, {});
+      kin_, model, heap, TaskOf(heap, ActionType::kPush, "T", "table"), 0, {}, {});
   EXPECT_TRUE(c.clear);
   EXPECT_FALSE(c.reached);
   EXPECT_EQ(c.reach_ik_checked, 0);
@@ -490,7 +486,7 @@ TEST_F(PlanStage, TheApproachIsPlannedFromTheContactWhenThePreposePostureMeetsTh
   const Scene scene = ParseScene(test_scenes::kHeap5010, "heap_crops.h");
   RobotCollisionModel model(kin_);
   model.SetObstacles(scene);
-  const ManipulationTask task = Task(scene, ActionType::kLift, "brick04", "table");
+  const ManipulationTask task = TaskOf(scene, ActionType::kLift, "brick04", "table");
   const PlanStageResult r = PlanManipulation(kin_, model, scene, task, -1, {}, {});
   ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
   EXPECT_EQ(r.plan->acting_candidate, "side 315.00 deg");
@@ -502,12 +498,7 @@ TEST_F(PlanStage, TheApproachIsPlannedFromTheContactWhenThePreposePostureMeetsTh
   const auto c = ActingCandidates(scene, task, {});
   ASSERT_FALSE(c.empty());
   EXPECT_LT(PositionError(X, c.front().p_T), 1e-3);
-  const PlanStageResult again = PlanManipulation(kin_, model, scene, task, -1, {}, {});
-  ASSERT_TRUE(again.plan);
-  ASSERT_EQ(again.plan->segments.size(), r.plan->segments.size());
-  for (std::size_t k = 0; k < r.plan->segments.size(); ++k) {
-    EXPECT_EQ(again.plan->segments[k].q, r.plan->segments[k].q);
-  }
+  ExpectSamePlan(*r.plan, PlanManipulation(kin_, model, scene, task, -1, {}, {}));
 }
 
 TEST_F(PlanStage, AFreeCubeIsPushedInEveryDirection) {
@@ -522,7 +513,7 @@ TEST_F(PlanStage, AFreeCubeIsPushedInEveryDirection) {
     for (int k = 0; k < 16; ++k) {
       const double a = k * 3.14159265358979323846 / 8;
       const ManipulationTask task =
-          Task(s, ActionType::kPush, "T", "table", Eigen::Vector3d(std::cos(a), std::sin(a), 0));
+          TaskOf(s, ActionType::kPush, "T", "table", Eigen::Vector3d(std::cos(a), std::sin(a), 0));
       const PlanStageResult r = PlanManipulation(kin_, model, s, task, -1, {}, {});
       if (!r.plan) {
         ADD_FAILURE() << "T at " << at.transpose() << ", direction " << k * 22.5
@@ -544,7 +535,7 @@ TEST_F(PlanStage, APushGoesTheWayAnArmReaches) {
   Scene edge = TableAndCube();
   edge.objects[1].position_WB = Eigen::Vector3d(0.44, 0, 0.03);
   model.SetObstacles(edge);
-  ManipulationTask task = Task(edge, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX());
+  ManipulationTask task = TaskOf(edge, ActionType::kPush, "T", "table", -Eigen::Vector3d::UnitX());
   EXPECT_EQ(ActingReach(kin_, model, edge, task, ActingCandidates(edge, task, {}), {}, {}), "");
   const PushDirectionChoice c = ChoosePushDirection(kin_, model, edge, task, 1, {}, {});
   EXPECT_TRUE(c.clear);
@@ -562,11 +553,11 @@ TEST_F(PlanStage, APushGoesTheWayAnArmReaches) {
   Scene far = TableAndCube();
   far.objects[1].position_WB = Eigen::Vector3d(1.2, 0, 0.03);
   far.objects.push_back(
-      Box("wl", Eigen::Vector3d(0.3, 0.02, 0.1), Eigen::Vector3d(1.2, 0.07, 0.05)));
+      MakeBox("wl", Eigen::Vector3d(0.3, 0.02, 0.1), Eigen::Vector3d(1.2, 0.07, 0.05)));
   far.objects.push_back(
-      Box("wr", Eigen::Vector3d(0.3, 0.02, 0.1), Eigen::Vector3d(1.2, -0.07, 0.05)));
+      MakeBox("wr", Eigen::Vector3d(0.3, 0.02, 0.1), Eigen::Vector3d(1.2, -0.07, 0.05)));
   model.SetObstacles(far);
-  ManipulationTask away = Task(far, ActionType::kPush, "T", "table");
+  ManipulationTask away = TaskOf(far, ActionType::kPush, "T", "table");
   int clear = 0;
   for (const PushDirection& d : PushDirectionsFrom(2)) {
     away.direction_W = d.d_W;
@@ -604,18 +595,14 @@ TEST_F(PlanStage, TheSecuringArmReachesSInAHeap) {
     SCOPED_TRACE(scene.name);
     RobotCollisionModel model(kin_);
     model.SetObstacles(scene);
-    const ManipulationTask task = Task(scene, ActionType::kLift, c.target, c.from);
+    const ManipulationTask task = TaskOf(scene, ActionType::kLift, c.target, c.from);
     const int S = scene.IndexOf(c.secured);
     ASSERT_GE(S, 0);
     const PlanStageResult r = PlanManipulation(kin_, model, scene, task, S, {}, {});
     ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
     const MotionPlan& plan = *r.plan;
     const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
-    const std::string side = HandName(H_S);
-    std::vector<int> securing_links = {model.HandLink(H_S)};
-    for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
-      if (const int l = model.LinkIndex(link); l >= 0) securing_links.push_back(l);
-    }
+    const std::vector<int> securing_links = SecuringLinks(model, H_S);
     bool grasping = false, joint_space = false;
     for (std::size_t k = 0; k < plan.segments.size(); ++k) {
       const Segment& seg = plan.segments[k];
@@ -642,12 +629,7 @@ TEST_F(PlanStage, TheSecuringArmReachesSInAHeap) {
     const Segment& grasp = plan.segments[plan.move_body - 1];
     EXPECT_EQ(grasp.what, "MoveBody (securing grasp)");
     EXPECT_LT(PositionError(kin_.PalmPose(H_S, grasp.q.back()), plan.X_WP_secure), 1e-3);
-    const PlanStageResult again = PlanManipulation(kin_, model, scene, task, S, {}, {});
-    ASSERT_TRUE(again.plan);
-    ASSERT_EQ(again.plan->segments.size(), plan.segments.size());
-    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
-      EXPECT_EQ(again.plan->segments[k].q, plan.segments[k].q);
-    }
+    ExpectSamePlan(plan, PlanManipulation(kin_, model, scene, task, S, {}, {}));
   }
 }
 
@@ -660,11 +642,10 @@ TEST_F(PlanStage, TheSecuringArmReachesSInAHeap) {
 TEST_F(PlanStage, TheSecuredLinesArePlannedFromTheContactWhereTheKeyPosturesFail) {
   const Scene scene = ParseScene(test_scenes::kHeap5017, "heap_crops.h");
   // The robot stands where the table run puts it: behind this 1.06 m table.
-  const Kinematics kin(LoadRobotDescription(DefaultRobotUrdfPath()),
-                       StandBehind(scene, DefaultRobotBasePose()));
+  const Kinematics kin = RobotKinematics(StandBehind(scene, DefaultRobotBasePose()));
   RobotCollisionModel model(kin);
   model.SetObstacles(scene);
-  const ManipulationTask task = Task(scene, ActionType::kLift, "board17", "cube05");
+  const ManipulationTask task = TaskOf(scene, ActionType::kLift, "board17", "cube05");
   const int S = scene.IndexOf("board07");
   ASSERT_GE(S, 0);
   const PlanStageResult r = PlanManipulation(kin, model, scene, task, S, {}, {});
@@ -677,11 +658,7 @@ TEST_F(PlanStage, TheSecuredLinesArePlannedFromTheContactWhereTheKeyPosturesFail
   ASSERT_EQ(plan.segments.size(), static_cast<std::size_t>(plan.move_body + 2));
   EXPECT_EQ(plan.segments[plan.move_body].what, "ExecuteAction (approach)");
   const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
-  const std::string side = HandName(H_S);
-  std::vector<int> securing_links = {model.HandLink(H_S)};
-  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
-    if (const int l = model.LinkIndex(link); l >= 0) securing_links.push_back(l);
-  }
+  const std::vector<int> securing_links = SecuringLinks(model, H_S);
   // Consecutive segments join, and each configuration is free under the motion's rules.
   for (std::size_t k = 0; k < plan.segments.size(); ++k) {
     const Segment& seg = plan.segments[k];
@@ -709,12 +686,7 @@ TEST_F(PlanStage, TheSecuredLinesArePlannedFromTheContactWhereTheKeyPosturesFail
             1e-3);
   EXPECT_LT(PositionError(kin.PalmPose(H_S, plan.segments.back().q.back()), plan.X_WP_secure),
             1e-3);
-  const PlanStageResult again = PlanManipulation(kin, model, scene, task, S, {}, {});
-  ASSERT_TRUE(again.plan);
-  ASSERT_EQ(again.plan->segments.size(), plan.segments.size());
-  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
-    EXPECT_EQ(again.plan->segments[k].q, plan.segments[k].q);
-  }
+  ExpectSamePlan(plan, PlanManipulation(kin, model, scene, task, S, {}, {}));
 }
 
 }  // namespace supportbench

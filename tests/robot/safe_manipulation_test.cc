@@ -21,13 +21,14 @@
 #include "robot/motion_plan.h"
 #include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
+#include "tests/robot/robot_fixtures.h"
 
 namespace supportbench {
 namespace {
 
-Scene Bundled(const std::string& name) {
-  return ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/" + name + ".json");
-}
+using testing::BundledScene;  // tests/robot/robot_fixtures.h
+using testing::StaticTable;   // tests/robot/robot_fixtures.h
+using testing::TaskOf;        // tests/robot/robot_fixtures.h
 
 SupportGraph Estimate(const Scene& scene) {
   return ExtractSupport(scene, ExtractorOptions{}).graph;  // a10N+UD
@@ -50,19 +51,14 @@ struct Case {
 void PrintTo(const Case& c, std::ostream* os) { *os << c.scene; }
 
 ManipulationTask TaskOf(const Scene& scene, const Case& c) {
-  ManipulationTask task;
-  task.action = c.action;
-  task.target = scene.IndexOf(c.target);
-  task.from = scene.IndexOf(c.secured);
-  task.direction_W = c.direction_W;
-  return task;
+  return TaskOf(scene, c.action, c.target, c.secured, c.direction_W);
 }
 
 class ValidationScene : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ValidationScene, PinnedOutcomesNaiveAndSafe) {
   const Case& c = GetParam();
-  const Scene scene = Bundled(c.scene);
+  const Scene scene = BundledScene(c.scene);
   const int T = scene.IndexOf(c.target), S = scene.IndexOf(c.secured);
   const SupportGraph graph = Estimate(scene);
   ASSERT_TRUE(graph.HasEdge(T, S)) << c.scene;
@@ -136,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
 // scene's objects come in reverse order under other ids: only the correspondence says which
 // is which.
 TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
-  const Scene truth = Bundled("vl_counterweight");
+  const Scene truth = BundledScene("vl_counterweight");
   const int A = truth.IndexOf("A"), B = truth.IndexOf("B");
   const int n = static_cast<int>(truth.objects.size());
   Scene seen = truth;
@@ -160,8 +156,7 @@ TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
       Manipulate(truth, Estimate(truth), task, ManipulationMode::kSafe, options, &decision);
   ASSERT_TRUE(r.executed) << r.why;
   EXPECT_NEAR(r.sensor.S_weight_N, 2 * truth.objects[A].mass_kg * 9.81, 1e-9);
-  const std::vector<double> yaws = {
-      0.0, 0.5, -0.5, 1.0, -1.0, 1.5707963267948966, -1.5707963267948966};
+  const std::vector<double> yaws = testing::PlanFingerYaws();
   auto nearest_mm = [&](const Scene& scene, int S, int T) {
     double best = 1e9;
     for (const SecurePose& p : SecurePoseCandidates(scene, S, T, *r.securing, yaws, options)) {
@@ -177,9 +172,7 @@ TEST(SafeManipulation, TheSecuringPoseAndWeightComeFromTheDecisionScene) {
 // A scene of one static table (size_x_m x size_y_m, top at z = 0) and 6 cm cubes at p_W.
 Scene TableWithCubes(double size_x_m, double size_y_m, const std::vector<Eigen::Vector3d>& p_W) {
   Scene scene;
-  scene.objects.push_back(MakeObject("table", Box{Eigen::Vector3d(size_x_m, size_y_m, 0.04)},
-                                     Eigen::Vector3d(0, 0, -0.02), Eigen::Quaterniond::Identity(),
-                                     true));
+  scene.objects.push_back(StaticTable(size_x_m, size_y_m));
   for (std::size_t i = 0; i < p_W.size(); ++i) {
     Object cube = MakeObject("cube" + std::to_string(i), Box{Eigen::Vector3d(0.06, 0.06, 0.06)},
                              p_W[i] + Eigen::Vector3d(0, 0, 0.03));
@@ -190,10 +183,7 @@ Scene TableWithCubes(double size_x_m, double size_y_m, const std::vector<Eigen::
 }
 
 ManipulationTask LiftOffTable(const Scene& scene, const std::string& target) {
-  ManipulationTask task;
-  task.target = scene.IndexOf(target);
-  task.from = scene.IndexOf("table");
-  return task;
+  return TaskOf(scene, ActionType::kLift, target, "table");
 }
 
 TEST(SafeManipulation, UnreachableTargetIsInfeasible) {
@@ -278,7 +268,7 @@ TEST(SafeManipulation, AGeometricRefusalTriesNoOtherStand) {
 // The control run: nothing moves in a validation scene left alone; a ball set on a static
 // ramp rolls, and it is the only object reported.
 TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
-  Scene scene = Bundled("vl_shifted");
+  Scene scene = BundledScene("vl_shifted");
   for (double t : UnaidedMotionTimes(scene, 3.0)) EXPECT_TRUE(std::isinf(t));
   Object ramp;
   ramp.id = "ramp";
@@ -310,11 +300,8 @@ TEST(SafeManipulation, ControlRunFindsWhatMovesUnaided) {
 // hangs 10 cm above its centre (5 cm above its top) no top grasp is left, only side grasps;
 // once static walls close in on every side as well, nothing is.
 TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
-  Scene scene = Bundled("vl_shifted");
-  ManipulationTask task;
-  task.action = ActionType::kLift;
-  task.target = scene.IndexOf("B");
-  task.from = scene.IndexOf("A");
+  Scene scene = BundledScene("vl_shifted");
+  const ManipulationTask task = TaskOf(scene, ActionType::kLift, "B", "A");
   EXPECT_TRUE(ActingPathClear(scene, task));
   const Eigen::Vector3d p_T = scene.objects[task.target].position_WB;
   auto add_static = [](Scene& scene, const std::string& id, const Eigen::Vector3d& size,
@@ -363,12 +350,7 @@ TEST(SafeManipulation, ActingPathClearSeesABlockedDescent) {
 // as the graph says it rides on T.
 TEST(SafeManipulation, PushIntoTheHeldObjectIsRefused) {
   Scene scene;
-  Object table;
-  table.id = "table";
-  table.is_static = true;
-  table.shape = Box{Eigen::Vector3d(1.0, 1.0, 0.04)};
-  table.position_WB = Eigen::Vector3d(0, 0, -0.02);
-  scene.objects.push_back(table);
+  scene.objects.push_back(StaticTable(1.0, 1.0));
   for (const auto& [id, x] : {std::make_pair("T", -0.1), std::make_pair("S", -0.1 + 0.0605)}) {
     Object o;
     o.id = id;
@@ -407,10 +389,8 @@ TEST(SafeManipulation, PushIntoTheHeldObjectIsRefused) {
 
 TEST(SafeManipulation, RefusedActionIsNotExecuted) {
   // B does not rest on the table: lift(B, table) fails SUPP(table, B); nothing is simulated.
-  const Scene scene = Bundled("vl_shifted");
-  ManipulationTask task;
-  task.target = scene.IndexOf("B");
-  task.from = scene.IndexOf("table");
+  const Scene scene = BundledScene("vl_shifted");
+  const ManipulationTask task = TaskOf(scene, ActionType::kLift, "B", "table");
   const ManipulationResult r = Manipulate(scene, Estimate(scene), task, ManipulationMode::kAuto);
   EXPECT_EQ(r.check.verdict, ActionVerdict::kRefused);
   EXPECT_FALSE(r.executed);
@@ -420,7 +400,7 @@ TEST(SafeManipulation, RefusedActionIsNotExecuted) {
 }
 
 TEST(SafeManipulation, BadTasksThrowNamingTheValue) {
-  const Scene scene = Bundled("vl_shifted");
+  const Scene scene = BundledScene("vl_shifted");
   const SupportGraph graph = Estimate(scene);
   auto message = [&](ManipulationTask task, ManipulationMode mode, const SupportGraph& g) {
     try {
@@ -430,16 +410,10 @@ TEST(SafeManipulation, BadTasksThrowNamingTheValue) {
     }
     return std::string("no throw");
   };
-  ManipulationTask lift_table;
-  lift_table.target = scene.IndexOf("table");
-  lift_table.from = scene.IndexOf("C");
+  const ManipulationTask lift_table = TaskOf(scene, ActionType::kLift, "table", "C");
   EXPECT_NE(message(lift_table, ManipulationMode::kAuto, graph).find("table is static"),
             std::string::npos);
-  ManipulationTask push;
-  push.action = ActionType::kPush;
-  push.target = scene.IndexOf("B");
-  push.from = scene.IndexOf("A");
-  push.direction_W = Eigen::Vector3d::Zero();
+  const ManipulationTask push = TaskOf(scene, ActionType::kPush, "B", "A", Eigen::Vector3d::Zero());
   EXPECT_NE(message(push, ManipulationMode::kAuto, graph).find("no horizontal part"),
             std::string::npos);
 }
@@ -459,7 +433,7 @@ TEST(SafeManipulation, OptionsAndIndicesThrowNamingTheField) {
   o.speed_fraction = 1.5;
   EXPECT_THROWS_WITH(o.Validate(), std::invalid_argument,
                      "ManipulationOptions: speed_fraction must be in (0, 1], got 1.5");
-  const Scene scene = Bundled("vl_shifted");
+  const Scene scene = BundledScene("vl_shifted");
   ManipulationTask task;
   task.target = 9;
   task.from = 0;
@@ -492,13 +466,10 @@ TEST(SafeManipulation, ChooseHandsBySideOfTheBase) {
 }
 
 TEST(SafeManipulation, TargetPoseAndPrepose) {
-  const Scene scene = Bundled("vp_counterweight");
+  const Scene scene = BundledScene("vp_counterweight");
   const ManipulationOptions options;
-  ManipulationTask push;
-  push.action = ActionType::kPush;
-  push.target = scene.IndexOf("T");
-  push.from = scene.IndexOf("S");
-  push.direction_W = Eigen::Vector3d(0, 2, 0);
+  const ManipulationTask push =
+      TaskOf(scene, ActionType::kPush, "T", "S", Eigen::Vector3d(0, 2, 0));
   const Eigen::Isometry3d p_T = CalculateTargetPose(scene, push, Hand::kRight, 0.0, options);
   // T's back face is at y = -0.15; the palm faces +y just short of it.
   EXPECT_NEAR(p_T.translation().y(), -0.15 - options.push_clearance_m, 1e-9);

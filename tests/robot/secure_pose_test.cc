@@ -16,6 +16,7 @@
 #include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
 #include "tests/robot/heap_crops.h"
+#include "tests/robot/robot_fixtures.h"
 
 namespace supportbench {
 namespace {
@@ -26,15 +27,14 @@ double MaxZTop(const Object& o) {
          ShapeSupport(o.shape, o.orientation_WB.inverse() * Eigen::Vector3d::UnitZ());
 }
 
-Scene Bundled(const std::string& name) {
-  return ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/" + name + ".json");
-}
+using testing::BundledScene;  // tests/robot/robot_fixtures.h
+using testing::HandBoxShape;  // tests/robot/robot_fixtures.h
 
 // A (x in [-0.2, -0.1], y in [-0.17, 0.23], bottom z = 0.12) rests on C (y in [-0.17, -0.05],
 // top z = 0.12); B, the target, is left out of the supporters. C covers 0.12 of A's 0.4 m,
 // and A would tip towards +y.
 TEST(SecurePose, AnalyseSupportFindsTheOverhangAndTipSide) {
-  const Scene scene = Bundled("vl_counterweight");
+  const Scene scene = BundledScene("vl_counterweight");
   const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
   const SecurePoseConfig config;
   const SupportOfS a = AnalyseSupport(scene, A, B, config);
@@ -51,7 +51,7 @@ TEST(SecurePose, AnalyseSupportFindsTheOverhangAndTipSide) {
 }
 
 TEST(SecurePose, PalmUpUnderTheOverhang) {
-  const Scene scene = Bundled("vl_counterweight");
+  const Scene scene = BundledScene("vl_counterweight");
   const ManipulationOptions options;
   const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
   const SecurePose p = CalculateSecurePose(scene, A, B, Hand::kLeft, 0.0, options);
@@ -70,7 +70,7 @@ TEST(SecurePose, PalmUpUnderTheOverhang) {
 // Nothing overhangs a box standing on the table: the palm stands beside it, facing it,
 // secure_gap_m off its face, on the side away from the target.
 TEST(SecurePose, BesideWhatDoesNotOverhang) {
-  const Scene scene = Bundled("vl_counterweight");
+  const Scene scene = BundledScene("vl_counterweight");
   const ManipulationOptions options;
   const int C = scene.IndexOf("C"), B = scene.IndexOf("B");
   const SecurePose q = CalculateSecurePose(scene, C, B, Hand::kLeft, 0.0, options);
@@ -89,7 +89,7 @@ TEST(SecurePose, BesideWhatDoesNotOverhang) {
 // Every securing pose has a grasp pose: the same palm, closed along its normal to grasp_gap_m
 // from S (under the overhang: up to A's bottom; beside: onto C's face).
 TEST(SecurePose, GraspPoseClosesOnS) {
-  const Scene scene = Bundled("vl_counterweight");
+  const Scene scene = BundledScene("vl_counterweight");
   const ManipulationOptions options;
   const int A = scene.IndexOf("A"), B = scene.IndexOf("B"), C = scene.IndexOf("C");
   const SecurePose under = CalculateSecurePose(scene, A, B, Hand::kLeft, 0.0, options);
@@ -116,9 +116,7 @@ TEST(SecurePose, GraspPoseClosesUntilTheHandMeetsALeaningS) {
   board.position_WB = Eigen::Vector3d(0.0, 0.0, 0.1);
   board.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitY()));
   const SecurePose beside = WithGrasp(Beside(board, {1, 0}, 0.0, options), board, 0, options);
-  const Shape hand =
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)};
+  const Shape hand = HandBoxShape();
   auto gap = [&](const Eigen::Isometry3d& X_WP) {
     return ComputeSeparation(hand, manipulation::HandBoxPose(X_WP), board.shape, board.X_WB())
         .distance_m;
@@ -193,7 +191,7 @@ TEST(SecurePose, BesideKeepsTheTurnedHandOffTheTable) {
 // level board's top off centre (4 per yaw), beside it on its other three sides, and beside
 // it off centre on its four sides (4 per side and yaw).
 TEST(SecurePose, CandidatesPutTheRuleFirst) {
-  const Scene scene = Bundled("vl_counterweight");
+  const Scene scene = BundledScene("vl_counterweight");
   const ManipulationOptions options;
   const int A = scene.IndexOf("A"), B = scene.IndexOf("B");
   const std::vector<SecurePose> c =
@@ -242,9 +240,7 @@ TEST(SecurePose, BesideOffCentreFindsRoomNextToANeighbour) {
   neighbour.id = "N";
   neighbour.shape = Box{Eigen::Vector3d(0.04, 0.06, 0.08)};
   neighbour.position_WB = Eigen::Vector3d(0.1, 0.065, 0.04);
-  const Shape hand =
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)};
+  const Shape hand = HandBoxShape();
   auto clear_of_neighbour = [&](const Eigen::Isometry3d& X_WP) {
     return !WithinDistance(hand, manipulation::HandBoxPose(X_WP), neighbour.shape, neighbour.X_WB(),
                            options.approach_clearance_m);
@@ -300,14 +296,12 @@ TEST(SecurePose, EdgeOnBraceFitsUnderARoofWhereThePalmFaceCannot) {
   scene.objects = {T, S, roof};
   const SupportOfS a = AnalyseSupport(scene, 1, 0, options.secure);
   ASSERT_NEAR(a.u.y(), 1.0, 1e-9);
-  const Shape hand =
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)};
+  const Shape hand = HandBoxShape();
   auto clear_of_roof = [&](const Eigen::Isometry3d& X_WP) {
     return !WithinDistance(hand, manipulation::HandBoxPose(X_WP), roof.shape, roof.X_WB(),
                            options.approach_clearance_m);
   };
-  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  const std::vector<double> yaws = testing::PlanFingerYaws();
   for (double yaw : yaws) {
     EXPECT_FALSE(clear_of_roof(Beside(scene.objects[1], a.u, yaw, options).X_WP)) << yaw;
   }
@@ -343,14 +337,7 @@ TEST(SecurePose, EdgeOnBraceFitsUnderARoofWhereThePalmFaceCannot) {
   EXPECT_TRUE(clear_of_roof(p.X_WP_grasp));
   // Fingers vertical: the palm faces across u and the hand's lowest corner stays off the table.
   for (const SecurePose& e : edge) {
-    const Eigen::Isometry3d X = manipulation::HandBoxPose(e.X_WP);
-    double low = X.translation().z();
-    for (int i = 0; i < 3; ++i) {
-      const double half[3] = {manipulation::kHandHalfLength_m, manipulation::kHandHalfWidth_m,
-                              manipulation::kHandThickness_m / 2};
-      low -= std::abs(X.linear()(2, i)) * half[i];
-    }
-    EXPECT_GE(low, options.secure.beside_floor_m - 1e-9) << e.how;
+    EXPECT_GE(HandLowestZ(e.X_WP), options.secure.beside_floor_m - 1e-9) << e.how;
   }
 }
 
@@ -370,11 +357,9 @@ TEST(SecurePose, EdgeOnBracesThatMissSAreLeftOut) {
   S.position_WB = Eigen::Vector3d(0.1, 0.0, 0.02);
   S.orientation_WB = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
   scene.objects = {T, S};
-  const std::vector<double> yaws = {0.0, 0.5, -0.5, 1.0, -1.0, M_PI / 2, -M_PI / 2};
+  const std::vector<double> yaws = testing::PlanFingerYaws();
   const std::vector<SecurePose> edge = EdgeOnCandidates(scene, 1, 0, yaws, options);
-  const Shape hand =
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)};
+  const Shape hand = HandBoxShape();
   EXPECT_GT(edge.size(), 0u);
   EXPECT_LT(edge.size(), yaws.size() * 5);  // centred and 4 off centre per yaw before the test
   for (const SecurePose& e : edge) {
@@ -405,9 +390,7 @@ TEST(SecurePose, CandidatesThatCloseOnAirAreLeftOut) {
   const int S = scene.IndexOf("cylinder05"), T = scene.IndexOf("brick07");
   ASSERT_GE(S, 0);
   ASSERT_GE(T, 0);
-  const Shape hand =
-      Box{Eigen::Vector3d(2 * manipulation::kHandHalfLength_m, 2 * manipulation::kHandHalfWidth_m,
-                          manipulation::kHandThickness_m)};
+  const Shape hand = HandBoxShape();
   for (Hand h : {Hand::kLeft, Hand::kRight}) {
     const std::vector<SecurePose> c =
         SecurePoseCandidates(scene, S, T, h, {0.0, 0.5, -0.5, 1.0, -1.0, 1.5708, -1.5708}, options);
