@@ -328,20 +328,31 @@ class PlanStage : public ::testing::Test {
  protected:
   PlanStage() : kin_(RobotKinematics()) {}
   // Every configuration of every segment is collision-free under the free-motion margins
-  // with the allowances of its stage (checked again here, independently of the planner).
-  void ExpectCollisionFree(const RobotCollisionModel& model, const Scene& scene,
-                           const ManipulationTask& task, const MotionPlan& plan) {
+  // with the allowances of its stage (checked again here, independently of the planner): the
+  // acting hand may touch T (carried or pushed) from the approach on; with a securing hand
+  // (S >= 0) its hand, sensor and wrist may touch S from the securing grasp on.
+  static void ExpectCollisionFree(const RobotCollisionModel& model, const Scene& scene,
+                                  const ManipulationTask& task, const MotionPlan& plan,
+                                  int S = -1) {
+    const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
+    const std::vector<int> securing_links = SecuringLinks(model, H_S);
+    bool grasping = false;
     for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      const Segment& seg = plan.segments[k];
+      grasping = grasping || (S >= 0 && seg.what == "MoveBody (securing grasp)");
       CollisionQuery q;
       q.margin_m = 0.004;  // a little under the planner's 5 mm
       q.static_margin_m = 0.004;
+      if (grasping) {
+        for (int l : securing_links) q.allowed.push_back({l, S});
+      }
       if (static_cast<int>(k) >= plan.move_body) {
         q.allowed.push_back({model.HandLink(plan.acting), task.target});
         q.ignored_obstacles = {task.target};  // carried or pushed
       }
-      for (const Eigen::VectorXd& c : plan.segments[k].q) {
+      for (const Eigen::VectorXd& c : seg.q) {
         const CollisionResult r = model.Check(c, q);
-        EXPECT_TRUE(r.free) << plan.segments[k].what << ": " << model.Describe(r.hit, &scene);
+        EXPECT_TRUE(r.free) << seg.what << ": " << model.Describe(r.hit, &scene);
       }
     }
   }
@@ -602,26 +613,11 @@ TEST_F(PlanStage, TheSecuringArmReachesSInAHeap) {
     ASSERT_TRUE(r.plan) << PlanFailureName(r.failure) << ": " << r.why;
     const MotionPlan& plan = *r.plan;
     const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
-    const std::vector<int> securing_links = SecuringLinks(model, H_S);
+    ExpectCollisionFree(model, scene, task, plan, S);
     bool grasping = false, joint_space = false;
-    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
-      const Segment& seg = plan.segments[k];
+    for (const Segment& seg : plan.segments) {
       grasping = grasping || seg.what == "MoveBody (securing grasp)";
       joint_space = joint_space || seg.what == "MoveBody (securing palm in) in joint space";
-      CollisionQuery q;
-      q.margin_m = 0.004;  // a little under the planner's 5 mm
-      q.static_margin_m = 0.004;
-      if (grasping) {
-        for (int l : securing_links) q.allowed.push_back({l, S});
-      }
-      if (static_cast<int>(k) >= plan.move_body) {
-        q.allowed.push_back({model.HandLink(plan.acting), task.target});
-        q.ignored_obstacles = {task.target};  // carried
-      }
-      for (const Eigen::VectorXd& config : seg.q) {
-        const CollisionResult hit = model.Check(config, q);
-        EXPECT_TRUE(hit.free) << seg.what << ": " << model.Describe(hit.hit, &scene);
-      }
     }
     EXPECT_TRUE(grasping);
     EXPECT_EQ(joint_space, c.in_joint_space);
@@ -658,28 +654,12 @@ TEST_F(PlanStage, TheSecuredLinesArePlannedFromTheContactWhereTheKeyPosturesFail
   ASSERT_EQ(plan.segments.size(), static_cast<std::size_t>(plan.move_body + 2));
   EXPECT_EQ(plan.segments[plan.move_body].what, "ExecuteAction (approach)");
   const Hand H_S = plan.acting == Hand::kLeft ? Hand::kRight : Hand::kLeft;
-  const std::vector<int> securing_links = SecuringLinks(model, H_S);
   // Consecutive segments join, and each configuration is free under the motion's rules.
-  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
-    const Segment& seg = plan.segments[k];
-    if (k > 0) {
-      EXPECT_LT((seg.q.front() - plan.segments[k - 1].q.back()).norm(), 1e-9) << seg.what;
-    }
-    CollisionQuery q;
-    q.margin_m = 0.004;  // a little under the planner's 5 mm
-    q.static_margin_m = 0.004;
-    if (static_cast<int>(k) >= plan.move_body - 1) {
-      for (int l : securing_links) q.allowed.push_back({l, S});
-    }
-    if (static_cast<int>(k) >= plan.move_body) {
-      q.allowed.push_back({model.HandLink(plan.acting), task.target});
-      q.ignored_obstacles = {task.target};  // carried
-    }
-    for (const Eigen::VectorXd& config : seg.q) {
-      const CollisionResult hit = model.Check(config, q);
-      EXPECT_TRUE(hit.free) << seg.what << ": " << model.Describe(hit.hit, &scene);
-    }
+  for (std::size_t k = 1; k < plan.segments.size(); ++k) {
+    EXPECT_LT((plan.segments[k].q.front() - plan.segments[k - 1].q.back()).norm(), 1e-9)
+        << plan.segments[k].what;
   }
+  ExpectCollisionFree(model, scene, task, plan, S);
   // The securing palm ends its grasp at the pose the plan names, and holds it after.
   EXPECT_LT(PositionError(kin.PalmPose(H_S, plan.segments[plan.move_body - 1].q.back()),
                           plan.X_WP_secure),
