@@ -101,24 +101,6 @@ KDL::Frame ChainFk(const LinkChain& c, const Eigen::VectorXd& q) {
 
 namespace {
 
-// The origins of a chain's movable joints in the root frame at q, in chain order. A revolute
-// joint's origin lies on its axis, so it stays put when that joint turns.
-std::vector<Eigen::Vector3d> JointOriginsB(const LinkChain& c, const Eigen::VectorXd& q) {
-  std::vector<Eigen::Vector3d> out;
-  KDL::Frame F = KDL::Frame::Identity();
-  std::size_t j = 0;
-  for (const KDL::Segment& s : c.chain.segments) {
-    double q_j = 0;
-    if (s.getJoint().getType() != KDL::Joint::Fixed) {
-      const KDL::Vector o = F * s.getJoint().JointOrigin();
-      out.emplace_back(o.x(), o.y(), o.z());
-      q_j = q(c.q_index[j++]);
-    }
-    F = F * s.pose(q_j);
-  }
-  return out;
-}
-
 // The origins and unit axes of a chain's movable joints in the root frame at q, in chain order.
 struct JointFrameB {
   Eigen::Vector3d o_B, axis_B;
@@ -138,6 +120,14 @@ std::vector<JointFrameB> JointFramesB(const LinkChain& c, const Eigen::VectorXd&
     }
     F = F * s.pose(q_j);
   }
+  return out;
+}
+
+// The origins of a chain's movable joints in the root frame at q, in chain order (JointFramesB's
+// o_B). A revolute joint's origin lies on its axis, so it stays put when that joint turns.
+std::vector<Eigen::Vector3d> JointOriginsB(const LinkChain& c, const Eigen::VectorXd& q) {
+  std::vector<Eigen::Vector3d> out;
+  for (const JointFrameB& f : JointFramesB(c, q)) out.push_back(f.o_B);
   return out;
 }
 
