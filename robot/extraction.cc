@@ -64,6 +64,24 @@ int HitAt(const Scene& scene, const Shape& swept, const Eigen::Isometry3d& X_WT,
   return -1;
 }
 
+// The first movable obstacle that T (shrunk by kTouchInset_m) at pose X_WT bears on, or -1:
+// lowered by twice the inset, T meets it (what T rests on there, or lies on). A slide that
+// keeps T on such an object drags it along by friction (the hand carries T sideways, not off
+// it), as the table, static, is not.
+int BearsOn(const Scene& scene, const Shape& swept, const Eigen::Isometry3d& X_WT,
+            const SweepObstacles& obstacles) {
+  Eigen::Isometry3d X = X_WT;
+  X.translation().z() -= 2 * kTouchInset_m;
+  const double r_T = ShapeBoundingRadius(swept);
+  for (int j : obstacles.index) {
+    const Object& o = scene.objects[j];
+    if (o.is_static) continue;
+    if ((o.position_WB - X.translation()).norm() > r_T + ShapeBoundingRadius(o.shape)) continue;
+    if (WithinDistance(swept, X, o.shape, o.X_WB(), 0.0)) return j;
+  }
+  return -1;
+}
+
 // The first obstacle T meets moved from X_WT along motion_W (every kSweepStep_m, the start
 // excluded), or -1.
 int SweepHit(const Scene& scene, const Shape& swept, const Eigen::Isometry3d& X_WT,
@@ -129,18 +147,50 @@ std::optional<Eigen::Vector3d> TiltedFaceNormal(const Object& T) {
   return n;
 }
 
+// One slide of T along unit u_W (5 mm steps up to kMaxSlide_m) to the first pose whose raise
+// is clear: its displacement and raise (none when a step meets an obstacle or no raise clears),
+// what stopped its first step, what the last raise tried met, and the first movable object T
+// bears on at a step of the slide (BearsOn; -1: none), which the slide would drag.
+struct Slide {
+  std::optional<std::pair<Eigen::Vector3d, std::pair<Eigen::Vector3d, std::string>>> found;
+  double length_m = 0;
+  int stopped_at_once = -1, raise_hit = -1, drags = -1;
+};
+Slide SlideOut(const Scene& scene, const Shape& swept, const Eigen::Isometry3d& X_WT,
+               const Eigen::Vector3d& u_W, const SweepObstacles& obstacles,
+               const ManipulationOptions& options) {
+  Slide out;
+  const int steps = static_cast<int>(std::round(kMaxSlide_m / kSweepStep_m));
+  for (int k = 1; k <= steps; ++k) {
+    Eigen::Isometry3d X = X_WT;
+    X.translation() += u_W * (k * kSweepStep_m);
+    if (const int j = HitAt(scene, swept, X, obstacles); j >= 0) {
+      if (k == 1) out.stopped_at_once = j;
+      return out;
+    }
+    if (out.drags < 0) out.drags = BearsOn(scene, swept, X, obstacles);
+    const auto raise =
+        ClearRaise(scene, swept, X, obstacles, options.lift_height_m, &out.raise_hit);
+    if (!raise) continue;
+    out.found = std::make_pair(Eigen::Vector3d(u_W * (k * kSweepStep_m)), *raise);
+    out.length_m = k * kSweepStep_m;
+    out.raise_hit = -1;
+    return out;
+  }
+  return out;
+}
+
 // A lift's extractions: in T's face plane when T lies tilted, then at each rise (kSlideRises_deg,
-// horizontal first) and in each direction (AwayFromS order) T slides in kSweepStep_m steps while
-// its sweep is clear, up to kMaxSlide_m, until a raise from there is clear; the first such slide of
-// each, at most `max` of them.
+// horizontal first) and in each direction (AwayFromS order) the shortest clear slide after which
+// a raise is clear (SlideOut), at most `max` of them; slides during which T bears on a movable
+// object (which the slide would drag along) come after those that leave it.
 std::vector<Extraction> LiftExtractions(const Scene& scene, const ManipulationTask& task, int S,
                                         const SweepObstacles& obstacles,
                                         const ManipulationOptions& options, int max,
                                         std::string* why) {
-  std::vector<Extraction> out;
+  std::vector<Extraction> out, dragging;
   const Object& T = scene.objects[task.target];
   const Shape swept = ShrunkBy(T.shape, kTouchInset_m);
-  const int steps = static_cast<int>(std::round(kMaxSlide_m / kSweepStep_m));
   // Why directions failed: what stopped the slide at once, and what the last raise met.
   std::map<std::string, int> stopped, raise_met;
   // The slide modes in order: along the plane of a tilted box T's faces (what it rests on,
@@ -166,31 +216,23 @@ std::vector<Extraction> LiftExtractions(const Scene& scene, const ManipulationTa
           std::isnan(rise_deg)
               ? Eigen::Vector3d((d.d_W - d.d_W.dot(*n_T) * *n_T).normalized())
               : Eigen::Vector3d(std::cos(rise) * d.d_W + std::sin(rise) * Eigen::Vector3d::UnitZ());
-      int raise_hit = -1;
-      for (int k = 1; k <= steps; ++k) {
-        Eigen::Isometry3d X = T.X_WB();
-        X.translation() += u * (k * kSweepStep_m);
-        if (const int j = HitAt(scene, swept, X, obstacles); j >= 0) {
-          if (k == 1) ++stopped[scene.objects[j].id];  // the slide is blocked at once
-          break;
-        }
-        const auto raise =
-            ClearRaise(scene, swept, X, obstacles, options.lift_height_m, &raise_hit);
-        if (!raise) continue;
-        Extraction e;
-        e.action = ActionType::kLift;
-        e.slide_W = u * (k * kSweepStep_m);
-        e.raise_u_W = raise->first;
-        e.name = "slid " + Metres3(k * kSweepStep_m) + " m toward " + d.name + mode_name +
-                 ", then " + raise->second + " (T out from under the held " + scene.objects[S].id +
-                 ")";
-        out.push_back(std::move(e));
-        raise_hit = -1;
-        break;
-      }
-      if (raise_hit >= 0) ++raise_met[scene.objects[raise_hit].id];
+      const Slide slide = SlideOut(scene, swept, T.X_WB(), u, obstacles, options);
+      if (slide.stopped_at_once >= 0) ++stopped[scene.objects[slide.stopped_at_once].id];
+      if (slide.raise_hit >= 0) ++raise_met[scene.objects[slide.raise_hit].id];
+      if (!slide.found) continue;
+      Extraction e;
+      e.action = ActionType::kLift;
+      e.slide_W = slide.found->first;
+      e.raise_u_W = slide.found->second.first;
+      e.name = "slid " + Metres3(slide.length_m) + " m toward " + d.name + mode_name +
+               (slide.drags >= 0 ? ", bearing on " + scene.objects[slide.drags].id : "") +
+               ", then " + slide.found->second.second + " (T out from under the held " +
+               scene.objects[S].id + ")";
+      (slide.drags >= 0 ? dragging : out).push_back(std::move(e));
     }
   }
+  for (Extraction& e : dragging) out.push_back(std::move(e));
+  if (static_cast<int>(out.size()) > max) out.resize(max);
   if (out.empty() && why) {
     auto list = [](const std::map<std::string, int>& m) {
       std::string text;

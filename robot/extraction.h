@@ -3,7 +3,10 @@
 // not move into it), an extraction that takes T away from S instead:
 // - lift: T, held by the acting palm, slides horizontally along what it rests on (else rising
 //   20 or 40 degrees, off a support it rests on tilted), away from S, until its raise
-//   (straight up, else tilted) is clear; then it rises lift_height_m.
+//   (straight up, else tilted) is clear; then it rises lift_height_m. Slides during which T
+//   bears on a movable object (T, lowered 2 mm, meets it: what T rests or lies on), which the
+//   hand would drag along by friction, come after those that leave it (the static table is
+//   slid on freely).
 // - push: T is pushed along another of the 16 push directions, those away from S first.
 // The STRIPS effect is the task's (lift: T leaves the pile; push: T off what it rests on).
 // Every sweep checks T, shrunk by 1 mm, against every object that does not ride on T, the
