@@ -104,6 +104,56 @@ TEST(Extraction, ABoxedInTHasNone) {
   EXPECT_FALSE(FindExtraction(scene, task, S, {}, ManipulationOptions{}));
 }
 
+// T (10 x 8 x 5 cm) lies on plate U; board S hangs 3 mm over T's last 1 cm toward +x, held up
+// by post P, so every raise of T meets the held S. Sliding T 1 cm toward -x clears S, but
+// horizontally T bears on U all the way and the hand would drag U along: the slide rising
+// 20 degrees (off U at its first step, still under S) comes first, the horizontal one after it
+// (named for what it bears on). With U static (a table) the horizontal slide comes first.
+TEST(Extraction, ASlideThatWouldDragWhatTRestsOnComesLast) {
+  Scene scene = TableOnly();
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("U", Eigen::Vector3d(0.30, 0.20, 0.02), {0.05, 0.12, 0.01}, 0.5));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("T", Eigen::Vector3d(0.10, 0.08, 0.05), {0.05, 0.12, 0.045}, 0.3));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("S", Eigen::Vector3d(0.16, 0.06, 0.01), {0.17, 0.12, 0.078}, 0.1));
+  scene.objects.push_back(
+      testing::MakeBoxOfMass("P", Eigen::Vector3d(0.04, 0.06, 0.073), {0.23, 0.12, 0.0365}, 0.3));
+  const int iS = scene.IndexOf("S");
+  const ManipulationTask task = Lift(scene, "T", "U", iS);
+  const ManipulationOptions options;
+  ASSERT_TRUE(HeldSRefuses(scene, task, iS, {}, options));
+  const std::vector<Extraction> found = FindExtractions(scene, task, iS, {}, options, 40);
+  ASSERT_FALSE(found.empty());
+  EXPECT_NE(
+      found.front().name.find("slid 0.010 m toward -x rising 20 deg, then raised straight up"),
+      std::string::npos)
+      << found.front().name;
+  EXPECT_GT(found.front().slide_W.z(), 0.0);
+  // The horizontal slide (5 mm, then the raise toward az135 clears S's -x edge) is still
+  // found, after the rising one, and named for what it would drag.
+  const std::string horizontal =
+      "slid 0.005 m toward -x, bearing on U, then raised 45 deg toward az135 (T out from under "
+      "the held S)";
+  int at = -1;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (found[i].name == horizontal) at = static_cast<int>(i);
+  }
+  EXPECT_GT(at, 0) << "not after the rising slide";
+  for (const Extraction& e : found)
+    EXPECT_EQ(e.name.find("rising") != std::string::npos,
+              e.name.find("bearing on U") == std::string::npos)
+        << e.name;
+  // The same heap on a static U: sliding on it drags nothing, and the horizontal slide leads.
+  scene.objects[scene.IndexOf("U")].is_static = true;
+  const std::optional<Extraction> on_static = FindExtraction(scene, task, iS, {}, options);
+  ASSERT_TRUE(on_static);
+  EXPECT_EQ(on_static->name,
+            "slid 0.005 m toward -x, then raised 45 deg toward az135 (T out from under the held "
+            "S)");
+  EXPECT_NEAR(on_static->slide_W.z(), 0.0, 1e-12);
+}
+
 // Two cubes, S 10.5 cm off T's +x face: the push toward +x (12 cm here) is refused with S
 // held; the extraction pushes T toward -x, straight away from S (the palm and its 6 cm prepose
 // fit between them); with that way walled off, another with no component toward S.
