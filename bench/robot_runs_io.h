@@ -30,7 +30,9 @@ namespace supportbench {
 // behind (robot/base_placement.h Stands); acting candidates filtered with the wrist parts too;
 // Algorithm 1's lines planned from the contact where the key posture leads nowhere, and
 // securing poses that close on air left out.
-inline constexpr int kRobotRunsVersion = 12;
+// 13: a lift's extraction tries slides that drag what T rests on last (robot/extraction.h);
+// the detection threshold 0.472 (fall_detected and the graphs' updates follow it).
+inline constexpr int kRobotRunsVersion = 13;
 inline constexpr int kMaxPlanAttemptsKept = 40;
 // The key of a scene's control run in "runs": its moved_at_s says when each object that moved
 // unaided first moved.
