@@ -151,8 +151,13 @@ std::optional<Eigen::Vector3d> TiltedFaceNormal(const Object& T) {
 // is clear: its displacement and raise (none when a step meets an obstacle or no raise clears),
 // what stopped its first step, what the last raise tried met, and the first movable object T
 // bears on at a step of the slide (BearsOn; -1: none), which the slide would drag.
+struct SlideEnd {
+  Eigen::Vector3d slide_W;    // T's displacement along the slide
+  Eigen::Vector3d raise_u_W;  // the clear raise's direction there
+  std::string raise_name;     // how that raise is named (ClearRaise)
+};
 struct Slide {
-  std::optional<std::pair<Eigen::Vector3d, std::pair<Eigen::Vector3d, std::string>>> found;
+  std::optional<SlideEnd> found;
   double length_m = 0;
   int stopped_at_once = -1, raise_hit = -1, drags = -1;
 };
@@ -172,7 +177,7 @@ Slide SlideOut(const Scene& scene, const Shape& swept, const Eigen::Isometry3d& 
     const auto raise =
         ClearRaise(scene, swept, X, obstacles, options.lift_height_m, &out.raise_hit);
     if (!raise) continue;
-    out.found = std::make_pair(Eigen::Vector3d(u_W * (k * kSweepStep_m)), *raise);
+    out.found = SlideEnd{u_W * (k * kSweepStep_m), raise->first, raise->second};
     out.length_m = k * kSweepStep_m;
     out.raise_hit = -1;
     return out;
@@ -222,11 +227,11 @@ std::vector<Extraction> LiftExtractions(const Scene& scene, const ManipulationTa
       if (!slide.found) continue;
       Extraction e;
       e.action = ActionType::kLift;
-      e.slide_W = slide.found->first;
-      e.raise_u_W = slide.found->second.first;
+      e.slide_W = slide.found->slide_W;
+      e.raise_u_W = slide.found->raise_u_W;
       e.name = "slid " + Metres3(slide.length_m) + " m toward " + d.name + mode_name +
                (slide.drags >= 0 ? ", bearing on " + scene.objects[slide.drags].id : "") +
-               ", then " + slide.found->second.second + " (T out from under the held " +
+               ", then " + slide.found->raise_name + " (T out from under the held " +
                scene.objects[S].id + ")";
       (slide.drags >= 0 ? dragging : out).push_back(std::move(e));
     }

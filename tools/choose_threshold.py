@@ -18,14 +18,16 @@ the label (T -> S in the scene's groundtruth_closure.json: T's removal moves S),
 whether the one-hand label and the static support relation disagree.
 
 Usage: choose_threshold.py [--at T ...] [--json] SET [SET ...]
-Never run it on the sets you report on: the threshold is chosen on calibration scenes of
-other seeds. Exit 2 with a message naming the path when a set has no executed Algorithm 1
+Never choose on the sets you report on: the threshold is chosen on calibration scenes of
+other seeds (`--at` reads a held-out set at a given threshold). Every cache pooled must come
+from one build (the same robot-runs version and commit). Exit 2 with a message naming the path when a set has no executed Algorithm 1
 run or a file is not a robot-runs file.
 """
 
 import argparse
 import glob
 import json
+import math
 import os
 import random
 import sys
@@ -50,42 +52,92 @@ def load_json(path):
 
 
 def closure_edges(scene_dir):
-    """(from, to) pairs of the scene's removal closure, empty without the file."""
+    """(from, to) pairs of the scene's removal closure (every edge is a removal result), empty
+    without the file."""
     path = os.path.join(scene_dir, "groundtruth_closure.json")
     if not os.path.exists(path):
         return set()
-    edges = load_json(path).get("edges")
+    graph = load_json(path)
+    edges = graph.get("edges") if isinstance(graph, dict) else None
     if not isinstance(edges, list):
-        fail(f"{path}: field 'edges' is not a list")
-    return {(e.get("from"), e.get("to")) for e in edges}
-
-
-def scene_samples(path):
-    """(signal, fell, in_closure, run key) of one robot_runs.json's executed Algorithm 1 runs."""
-    runs = load_json(path).get("runs")
-    if not isinstance(runs, dict):
-        fail(f"{path}: field 'runs' is missing or not an object")
-    closure = closure_edges(os.path.dirname(path))
-    out = []
-    for key, run in sorted(runs.items()):
-        if "|safe:" not in key or "@perceived" in key or run.get("outcome") in NOT_EXECUTED:
-            continue
-        task, secured = key.split("|safe:", 1)
-        naive = runs.get(task + "|naive")
-        if naive is None or naive.get("outcome") in NOT_EXECUTED:
-            continue
-        signal = run.get("detection_fraction")
-        if not isinstance(signal, (int, float)):
-            fail(f"{path}: run '{key}' field 'detection_fraction' is {signal!r}, not a number")
-        target = task.split(":")[1] if task.count(":") >= 1 else ""
-        out.append((float(signal), secured in naive.get("fallen", []), (target, secured) in closure, key))
+        fail(f"{path}: field 'edges' is missing or not a list")
+    out = set()
+    for e in edges:
+        if not isinstance(e, dict) or not isinstance(e.get("from"), str) or not isinstance(e.get("to"), str):
+            fail(f"{path}: an entry of 'edges' is {e!r}, not an object with string 'from' and 'to'")
+        out.add((e["from"], e["to"]))
     return out
 
 
-def set_samples(set_dir):
-    """Scene folder -> its samples, for one set."""
+def executed(run):
+    return run.get("outcome") not in NOT_EXECUTED
+
+
+def checked_run(path, key, run):
+    """The run object, or exit 2 naming the field that is not what the table writes."""
+    if not isinstance(run, dict):
+        fail(f"{path}: run '{key}' is {run!r}, not an object")
+    if not isinstance(run.get("outcome"), str):
+        fail(f"{path}: run '{key}' field 'outcome' is {run.get('outcome')!r}, not a string")
+    return run
+
+
+def detection_signal(path, key, run):
+    signal = run.get("detection_fraction")
+    if isinstance(signal, bool) or not isinstance(signal, (int, float)) or not math.isfinite(signal):
+        fail(f"{path}: run '{key}' field 'detection_fraction' is {signal!r}, not a finite number")
+    return float(signal)
+
+
+def fallen_list(path, key, run):
+    fallen = run.get("fallen", [])
+    if not isinstance(fallen, list) or not all(isinstance(f, str) for f in fallen):
+        fail(f"{path}: run '{key}' field 'fallen' is {fallen!r}, not a list of object ids")
+    return fallen
+
+
+def read_runs(path):
+    """(runs, (version, commit)) of one robot_runs.json, or exit 2 naming the field."""
+    data = load_json(path)
+    if not isinstance(data, dict) or data.get("format") != "supportbench.robot_runs":
+        fail(f"{path}: field 'format' is not 'supportbench.robot_runs'")
+    runs = data.get("runs")
+    if not isinstance(runs, dict):
+        fail(f"{path}: field 'runs' is missing or not an object")
+    return {k: checked_run(path, k, r) for k, r in runs.items()}, (data.get("version"), data.get("commit"))
+
+
+def scene_samples(path, runs):
+    """(signal, fell, in_closure, run key) of one scene's executed Algorithm 1 runs."""
+    closure = closure_edges(os.path.dirname(path))
+    out = []
+    for key, run in sorted(runs.items()):
+        if "|safe:" not in key or "@perceived" in key or not executed(run):
+            continue
+        task, secured = key.split("|safe:", 1)
+        naive = runs.get(task + "|naive")
+        if naive is None or not executed(naive):
+            continue
+        target = task.split(":")[1] if task.count(":") >= 1 else ""
+        fell = secured in fallen_list(path, task + "|naive", naive)
+        out.append((detection_signal(path, key, run), fell, (target, secured) in closure, key))
+    return out
+
+
+def set_samples(set_dir, identity):
+    """Scene folder -> its samples, for one set. All caches pooled must come from one build:
+    `identity` holds the first file's (path, (version, commit)) and is filled on first use."""
     files = sorted(glob.glob(os.path.join(set_dir, "scenes", "*", "robot_runs.json")))
-    by_scene = {os.path.dirname(f): scene_samples(f) for f in files}
+    by_scene = {}
+    for f in files:
+        runs, ident = read_runs(f)
+        if not identity:
+            identity.append((f, ident))
+        elif identity[0][1] != ident:
+            first, (version, commit) = identity[0]
+            fail(f"{f}: version {ident[0]} commit {ident[1]}, but {first} has version {version} commit "
+                 f"{commit}: pool caches of one build (re-run `supportbench table` with one build)")
+        by_scene[os.path.dirname(f)] = scene_samples(f, runs)
     if not any(by_scene.values()):
         fail(f"{set_dir}: no executed Algorithm 1 run with its one-hand run in scenes/*/robot_runs.json "
              "(run `supportbench table SET --input oracle` first)")
@@ -135,7 +187,8 @@ def rule(pos, neg):
         if false > MAX_FALSE_SHARE * len(neg):
             continue
         if best is None or (found, -false) > (best[1], -best[2]):
-            below = readings[i - 1] if i else 0.0
+            # Below the lowest reading: halfway to zero when it is positive, else just under it.
+            below = readings[i - 1] if i else (0.0 if r > 0 else r - 1e-9)
             best = ((below + r) / 2, found, false)
     return best
 
@@ -150,9 +203,9 @@ def main():
     for t in args.at:
         if not (t > 0 and t < float("inf")):
             fail(f"--at: {t} is not a positive finite threshold")
-    by_scene = {}
+    by_scene, identity = {}, []
     for d in args.sets:
-        by_scene.update(set_samples(d))
+        by_scene.update(set_samples(d, identity))
     samples = [s for scene in sorted(by_scene) for s in by_scene[scene]]
     pos = [s[0] for s in samples if s[1]]
     neg = [s[0] for s in samples if not s[1]]
@@ -162,6 +215,7 @@ def main():
     at = [{"threshold": t, "found": sum(v > t for v in pos), "false": sum(v > t for v in neg)}
           for t in args.at]
     result = {
+        "version": identity[0][1][0], "commit": identity[0][1][1],
         "runs": len(samples), "supports": len(pos), "auc": auc(pos, neg),
         "auc_95": bootstrap_auc(by_scene),
         "threshold": chosen[0] if chosen else None,
@@ -175,6 +229,7 @@ def main():
         print(json.dumps(result, indent=1))
         return
     lo, hi = result["auc_95"]
+    print(f"robot runs of version {result['version']}, commit {result['commit']}")
     print(f"{result['runs']} executed Algorithm 1 runs, {len(pos)} supports, AUC {result['auc']:.3f} "
           f"(95 % over scenes resampled: {lo:.3f}-{hi:.3f})")
     if chosen:

@@ -12,10 +12,11 @@ import sys
 SCRIPT = os.path.join(os.environ["SUPPORTBENCH_SOURCE_DIR"], "tools", "choose_threshold.py")
 
 
-def write_scene(root, name, runs, closure=None):
+def write_scene(root, name, runs, closure=None, commit="abc123"):
     d = root / "scenes" / name
     d.mkdir(parents=True)
-    (d / "robot_runs.json").write_text(json.dumps({"runs": runs}))
+    header = {"format": "supportbench.robot_runs", "version": 13, "commit": commit}
+    (d / "robot_runs.json").write_text(json.dumps({**header, "runs": runs}))
     if closure is not None:
         edges = [{"from": a, "to": b, "kind": "certain"} for a, b in closure]
         (d / "groundtruth_closure.json").write_text(json.dumps({"edges": edges}))
@@ -31,7 +32,7 @@ def task_runs(i, signal, fell):
 
 
 def run(*args):
-    return subprocess.run([sys.executable, SCRIPT, *map(str, args)], capture_output=True, text=True)
+    return subprocess.run([sys.executable, SCRIPT, *map(str, args)], capture_output=True, text=True, timeout=60)
 
 
 def test_the_rule_finds_most_supports_within_five_percent_false(tmp_path):
@@ -80,22 +81,44 @@ def test_the_midpoint_lies_between_neighbouring_readings(tmp_path):
     assert "rule: threshold 0.4950: 2 of 2 supports found, 0 of 20 false" in out.stdout
 
 
+def bad_run_file(tmp_path, name, text):
+    d = tmp_path / name / "scenes" / "000000"
+    d.mkdir(parents=True)
+    (d / "robot_runs.json").write_text(text)
+    return tmp_path / name
+
+
 def test_bad_input_exits_2_naming_the_path_or_flag(tmp_path):
     empty = tmp_path / "empty"
     empty.mkdir()
     out = run(empty)
     assert out.returncode == 2 and str(empty) in out.stderr
-    bad = tmp_path / "bad"
-    d = bad / "scenes" / "000000"
-    d.mkdir(parents=True)
-    (d / "robot_runs.json").write_text("{not json")
-    out = run(bad)
-    assert out.returncode == 2 and "robot_runs.json" in out.stderr
-    nan = write_scene(tmp_path / "nan", "000000", {"lift:t:table|naive": {"outcome": "clean"},
-                                                   "lift:t:table|safe:s": {"outcome": "clean",
-                                                                           "detection_fraction": "x"}})
-    out = run(nan)
-    assert out.returncode == 2 and "detection_fraction" in out.stderr
+    header = '"format": "supportbench.robot_runs", "version": 13, "commit": "c", '
+    naive = '"lift:t:table|naive": {"outcome": "support fall", "fallen": ["s"]}'
+    cases = {
+        "not_json": ("{not json", "robot_runs.json"),
+        "a_list": ("[]", "'format'"),
+        "no_format": ('{"runs": {}}', "'format'"),
+        "runs_a_list": ("{" + header + '"runs": []}', "'runs'"),
+        "run_not_object": ("{" + header + '"runs": {"lift:t:table|safe:s": 3}}', "lift:t:table|safe:s"),
+        "signal_text": ("{" + header + '"runs": {' + naive + ', "lift:t:table|safe:s": '
+                        '{"outcome": "clean", "detection_fraction": "x"}}}', "detection_fraction"),
+        "signal_nan": ("{" + header + '"runs": {' + naive + ', "lift:t:table|safe:s": '
+                       '{"outcome": "clean", "detection_fraction": NaN}}}', "detection_fraction"),
+        "signal_bool": ("{" + header + '"runs": {' + naive + ', "lift:t:table|safe:s": '
+                        '{"outcome": "clean", "detection_fraction": true}}}', "detection_fraction"),
+        "fallen_null": ("{" + header + '"runs": {"lift:t:table|naive": {"outcome": "clean", "fallen": null}, '
+                        '"lift:t:table|safe:s": {"outcome": "clean", "detection_fraction": 0.1}}}', "'fallen'"),
+    }
+    for name, (text, field) in cases.items():
+        out = subprocess.run([sys.executable, SCRIPT, str(bad_run_file(tmp_path, name, text))],
+                             capture_output=True, text=True, timeout=20)
+        assert out.returncode == 2, (name, out.stderr)
+        assert field in out.stderr and "robot_runs.json" in out.stderr, (name, out.stderr)
     good = write_scene(tmp_path / "good", "000000", task_runs(0, 0.5, True))
     out = run("--at", "0", good)
     assert out.returncode == 2 and "--at" in out.stderr
+    # Caches of two builds are not pooled.
+    other = write_scene(tmp_path / "other", "000000", task_runs(0, 0.5, True), commit="def456")
+    out = run(good, other)
+    assert out.returncode == 2 and "commit def456" in out.stderr and "commit abc123" in out.stderr
