@@ -8,10 +8,13 @@
 #include <string>
 
 #include "robot/robot_model.h"
-#include "scenes/scene_io.h"
+#include "tests/robot/robot_fixtures.h"
 
 namespace supportbench {
 namespace {
+
+using testing::BundledScene;  // tests/robot/robot_fixtures.h
+using testing::TaskOf;        // tests/robot/robot_fixtures.h
 
 bool Has(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
@@ -53,7 +56,7 @@ TEST(Assess, MeasureMotionMovedAndFell) {
 // A run with the robot standing far off: B, lifted 1.5 cm off A, drops back onto it. It moved
 // and fell, lies on B, and no robot part touched anything; an unexecuted run has no success.
 TEST(Assess, AssessOutcomeOfARun) {
-  Scene scene = ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/vl_shifted.json");
+  Scene scene = BundledScene("vl_shifted");
   const int B = scene.IndexOf("B"), A = scene.IndexOf("A");
   scene.objects[B].position_WB.z() += 0.015;
   ManipulationOptions options;
@@ -61,9 +64,7 @@ TEST(Assess, AssessOutcomeOfARun) {
   supportbench::Run run(scene, options);  // qualified: gtest's Test::Run shadows it
   run.Reset(run.robot().JointPositions());
   run.Hold(0.5);
-  ManipulationTask task;
-  task.target = B;
-  task.from = A;
+  const ManipulationTask task = TaskOf(scene, ActionType::kLift, "B", "A");
   const Assessment a =
       AssessOutcome(run, scene, task, -1, Hand::kRight, std::nullopt, false, options);
   ASSERT_EQ(a.objects.size(), scene.objects.size());

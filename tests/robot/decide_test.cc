@@ -8,22 +8,22 @@
 #include <string>
 
 #include "core/extractor.h"
-#include "scenes/scene_io.h"
 #include "tests/expect_throws.h"
+#include "tests/robot/robot_fixtures.h"
 
 namespace supportbench {
 namespace {
 
+using testing::BundledScene;  // tests/robot/robot_fixtures.h
+using testing::TaskOf;        // tests/robot/robot_fixtures.h
+
 class DecideTest : public ::testing::Test {
  protected:
   DecideTest()
-      : scene_(ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/vl_shifted.json")),
+      : scene_(BundledScene("vl_shifted")),
         graph_(ExtractSupport(scene_, ExtractorOptions{}).graph) {}
   ManipulationTask Lift(const std::string& target, const std::string& from) const {
-    ManipulationTask t;
-    t.target = scene_.IndexOf(target);
-    t.from = scene_.IndexOf(from);
-    return t;
+    return TaskOf(scene_, ActionType::kLift, target, from);
   }
   Scene scene_;
   SupportGraph graph_;

@@ -6,10 +6,13 @@
 
 #include <string>
 
-#include "scenes/scene_io.h"
+#include "tests/robot/robot_fixtures.h"
 
 namespace supportbench {
 namespace {
+
+using testing::BundledScene;  // tests/robot/robot_fixtures.h
+using testing::StaticTable;   // tests/robot/robot_fixtures.h
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -25,13 +28,10 @@ Object BoxAt(const std::string& id, const Eigen::Vector3d& size, const Eigen::Ve
   return o;
 }
 
-// The table: a static 1 x 1 m slab whose top is z = 0.
+// The table: a static 1 x 1 x 0.04 m slab whose top is z = 0 (StaticTable).
 Scene WithTable(std::vector<Object> objects) {
   Scene s;
-  Object table = BoxAt("table", {1, 1, 0.04}, {0, 0, -0.02});
-  table.is_static = true;
-  table.mass_kg = 0;
-  s.objects.push_back(table);
+  s.objects.push_back(StaticTable(1, 1, 0.04));
   for (Object& o : objects) s.objects.push_back(std::move(o));
   return s;
 }
@@ -90,8 +90,7 @@ TEST(HazardKind, TiltOfRoundShapes) {
 
 // The paper's counterweight: A overhangs C towards +y, and B on A's C end holds it.
 TEST(HazardKind, TheBundledCounterweightIsOverhanging) {
-  const Scene scene =
-      ReadSceneFile(std::string(SUPPORTBENCH_BUNDLED_SCENES_DIR) + "/vl_counterweight.json");
+  const Scene scene = BundledScene("vl_counterweight");
   EXPECT_EQ(ClassifyHazard(scene, scene.IndexOf("A"), scene.IndexOf("B")),
             HazardKind::kOverhanging);
 }
