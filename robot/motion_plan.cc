@@ -440,6 +440,18 @@ struct Queries {
   CollisionQuery free, approach, action;
 };
 
+// The links of hand H that may touch what its palm holds: the hand, then its wrist sensor
+// (ft_SIDE) and wrist links 1 and 3, those the collision model has. At a grasp the palm is
+// grasp_clearance_m from the object and the sensor only a few mm behind the palm plane.
+std::vector<int> HoldingLinks(const RobotCollisionModel& collision, Hand H) {
+  std::vector<int> links = {collision.HandLink(H)};
+  const std::string side = HandName(H);
+  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
+    if (const int l = collision.LinkIndex(link); l >= 0) links.push_back(l);
+  }
+  return links;
+}
+
 Queries MakeQueries(const RobotCollisionModel& collision, const ManipulationTask& task, Hand H_T,
                     const std::vector<int>& rides_on_T, const ManipulationOptions& options) {
   Queries q;
@@ -447,14 +459,8 @@ Queries MakeQueries(const RobotCollisionModel& collision, const ManipulationTask
   q.free.static_margin_m = options.approach_clearance_m;
   q.free.hand_static_margin_m = 0.0;
   q.approach = q.free;
-  // The acting hand and its wrist (sensor and wrist links) may touch T: at a grasp the palm is
-  // grasp_clearance_m above T and the sensor only a few mm behind the palm plane.
-  const std::string side = HandName(H_T);
-  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
-    if (const int l = collision.LinkIndex(link); l >= 0)
-      q.approach.allowed.push_back({l, task.target});
-  }
-  q.approach.allowed.push_back({collision.HandLink(H_T), task.target});
+  // The acting hand and its wrist may touch T (HoldingLinks).
+  for (const int l : HoldingLinks(collision, H_T)) q.approach.allowed.push_back({l, task.target});
   q.action = q.approach;
   q.action.ignored_obstacles = rides_on_T;
   return q;
@@ -918,12 +924,7 @@ CollisionQuery AllowSecuredContact(const RobotCollisionModel& collision, const A
                                    Queries* queries) {
   CollisionQuery grasp = queries->free;
   if (!at.secure) return grasp;
-  const std::string side = HandName(at.H_S);
-  std::vector<int> links = {collision.HandLink(at.H_S)};
-  for (const std::string& link : {"ft_" + side, side + "_wrist_link1", side + "_wrist_link3"}) {
-    if (const int l = collision.LinkIndex(link); l >= 0) links.push_back(l);
-  }
-  for (int l : links) {
+  for (const int l : HoldingLinks(collision, at.H_S)) {
     for (CollisionQuery* q : {&grasp, &queries->approach, &queries->action}) {
       q->allowed.push_back({l, at.secure->secured});
     }
