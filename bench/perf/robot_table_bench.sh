@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The robot part of the default table (<= 40 s on 2 cores) and the median
+# The robot part of the default table (issue 25: <= 60 s on 2 cores) and the median
 # execution on heaps (target <= 0.5 s on one core, also BM_OneExecutionMedian in
 # bench_manipulate_bench on the validation scenes):
 #   bench/perf/robot_table_bench.sh [BINARY] [THREADS]   (default build/tools/supportbench, 2)
