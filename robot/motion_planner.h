@@ -22,8 +22,12 @@
 namespace supportbench {
 
 struct PlannerOptions {
-  // Wall-clock safety budget per plan (s). Must be > 0 and finite.
-  double time_budget_s = 2.0;
+  // Wall-clock safety budget per plan (s). Must be > 0 and finite. Only a safety net: the
+  // iteration budget ends a search deterministically, and a clock stop makes a run's record
+  // depend on the machine's load (at 2 s, one of the default set's 227 runs stopped by the clock
+  // with a build beside it; none of 1479 idle runs of three sets did), so it sits far above 4000
+  // iterations' time on an idle machine.
+  double time_budget_s = 10.0;
   // RRT-Connect iterations (one sample, two tree extensions each) before giving up.
   int max_iterations = 4000;
   // RRT-Connect's extension length, in joint space (rad, Euclidean over all joints).
