@@ -27,27 +27,21 @@ if(Python3_EXECUTABLE)
   set_tests_properties(tools_export_cli_test PROPERTIES LABELS tools TIMEOUT 600
     ENVIRONMENT "SUPPORTBENCH_CLI=$<TARGET_FILE:supportbench>;SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+# A pytest file of a tools/ script as test tools_NAME: run from the build folder with the source
+# tree in SUPPORTBENCH_SOURCE_DIR, under LABELS (a ;-list) and TIMEOUT seconds.
+function(supportbench_add_tool_pytest name file labels timeout)
+  if(NOT Python3_EXECUTABLE)
+    return()
+  endif()
+  add_test(NAME tools_${name}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(tools_${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
+    ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endfunction()
 # tools/lint/function_lengths.py over the repository: no function outside tests over 80 lines.
-if(Python3_EXECUTABLE)
-  add_test(NAME tools_function_lengths_test
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/function_lengths_test.py
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(tools_function_lengths_test PROPERTIES LABELS "tools;lint" TIMEOUT 120
-    ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
-endif()
+supportbench_add_tool_pytest(function_lengths_test function_lengths_test.py "tools;lint" 120)
 # tools/choose_threshold.py (the detection threshold's rule) on synthetic caches.
-if(Python3_EXECUTABLE)
-  add_test(NAME tools_choose_threshold_test
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/choose_threshold_test.py
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(tools_choose_threshold_test PROPERTIES LABELS tools TIMEOUT 60
-    ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
-endif()
+supportbench_add_tool_pytest(choose_threshold_test choose_threshold_test.py tools 60)
 # tools/unreachable_split.py (geometry vs executor among the unreachable) on synthetic caches.
-if(Python3_EXECUTABLE)
-  add_test(NAME tools_unreachable_split_test
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/unreachable_split_test.py
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(tools_unreachable_split_test PROPERTIES LABELS tools TIMEOUT 60
-    ENVIRONMENT "SUPPORTBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
-endif()
+supportbench_add_tool_pytest(unreachable_split_test unreachable_split_test.py tools 60)
