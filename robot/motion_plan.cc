@@ -1172,6 +1172,47 @@ bool ActingLines(const Kinematics& kin, const RobotCollisionModel& collision, co
   return true;
 }
 
+// A posture at the contact and the approach line from there: collision-free IK (postures
+// searched, from q_seed and `posture`) with the acting palm at its contact p_T and the other
+// palm at X_other (none: free), and the acting palm's checked line from the contact back to
+// its prepose p_pre, the other palm still (contact first; the caller reverses it). `reached`
+// false with *why "at the contact: ..." when the IK fails; `approach` empty with the line's
+// *why when the line fails.
+struct ContactPosture {
+  bool reached = false;
+  Eigen::VectorXd q;          // the posture at the contact
+  Eigen::Isometry3d at_T[2];  // both palms there
+  std::optional<Segment> approach;
+};
+ContactPosture AtTheContact(const Kinematics& kin, const RobotCollisionModel& collision,
+                            const Scene& scene, const Attempt& at,
+                            const std::optional<Eigen::Isometry3d>& X_other,
+                            const Eigen::VectorXd& q_seed, const Queries& queries,
+                            const ManipulationOptions& options, const Eigen::VectorXd* posture,
+                            std::string* why) {
+  const int iT = static_cast<int>(at.H_T);
+  std::optional<Eigen::Isometry3d> X_T[2];
+  X_T[iT] = at.acting->p_T;
+  X_T[static_cast<int>(at.H_S)] = X_other;
+  const FreeIkResult ik = FreeIk(kin, collision, scene, X_T, q_seed, queries.approach, options,
+                                 posture, at.reach, true);
+  ContactPosture out;
+  if (!ik.ok) {
+    *why = "at the contact: " + ik.why;
+    return out;
+  }
+  out.reached = true;
+  out.q = ik.q;
+  out.at_T[0] = kin.PalmPose(Hand::kLeft, ik.q);
+  out.at_T[1] = kin.PalmPose(Hand::kRight, ik.q);
+  Eigen::Isometry3d at_pre[2] = {out.at_T[0], out.at_T[1]};
+  at_pre[iT] = at.acting->p_pre;
+  out.approach =
+      CheckedLine(kin, collision, scene, out.at_T, at_pre, ik.q, queries.approach, options,
+                  "ExecuteAction (approach)", options.approach_palm_speed_mps, why);
+  return out;
+}
+
 // The acting palm's lines planned from the contact: a collision-free posture with the palm at
 // p_T (FreeIk under the approach query, the other palm at its idle target or free, postures
 // searched), the approach walked backward from it to the prepose and reversed, then the action
@@ -1186,23 +1227,11 @@ bool ContactFirstLines(const Kinematics& kin, const RobotCollisionModel& collisi
                        const std::vector<int>& touching_T, const ManipulationOptions& options,
                        Eigen::VectorXd* q_key, std::vector<Segment>* out, bool* reached_T,
                        std::string* why) {
-  const int iT = static_cast<int>(at.H_T);
-  std::optional<Eigen::Isometry3d> X_T[2];
-  X_T[iT] = at.acting->p_T;
-  X_T[static_cast<int>(at.H_S)] = at.idle_target;
-  const FreeIkResult ik = FreeIk(kin, collision, scene, X_T, q_seed, queries.approach, options,
-                                 nullptr, at.reach, true);
-  *reached_T = ik.ok;
-  if (!ik.ok) {
-    *why = "at the contact: " + ik.why;
-    return false;
-  }
-  Eigen::Isometry3d at_T[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
-  Eigen::Isometry3d at_pre[2] = {at_T[0], at_T[1]};
-  at_pre[iT] = at.acting->p_pre;
-  std::optional<Segment> approach =
-      CheckedLine(kin, collision, scene, at_T, at_pre, ik.q, queries.approach, options,
-                  "ExecuteAction (approach)", options.approach_palm_speed_mps, why);
+  ContactPosture c = AtTheContact(kin, collision, scene, at, at.idle_target, q_seed, queries,
+                                  options, nullptr, why);
+  *reached_T = c.reached;
+  if (!c.reached) return false;
+  std::optional<Segment>& approach = c.approach;
   if (!approach) {
     *why = "backward from the contact: " + *why;
     return false;
@@ -1213,8 +1242,8 @@ bool ContactFirstLines(const Kinematics& kin, const RobotCollisionModel& collisi
         "backward from the contact: the prepose posture meets " + collision.Describe(c.hit, &scene);
     return false;
   }
-  auto act =
-      ActionSegment(kin, collision, scene, task, at, queries, touching_T, at_T, ik.q, options, why);
+  auto act = ActionSegment(kin, collision, scene, task, at, queries, touching_T, c.at_T, c.q,
+                           options, why);
   if (!act) {
     *why = "from the contact: " + *why;
     return false;
@@ -1290,24 +1319,14 @@ std::optional<MotionPlan> SecuredFromContact(
     const Queries& queries, const CollisionQuery& grasp, const std::vector<int>& touching_T,
     const ManipulationOptions& options, PlanStageResult* stage, std::string* why) {
   const int iT = static_cast<int>(at.H_T), iS = static_cast<int>(at.H_S);
-  std::optional<Eigen::Isometry3d> X_T[2];
-  X_T[iT] = at.acting->p_T;
-  X_T[iS] = at.secure->X_WP_grasp;
-  const FreeIkResult ik = FreeIk(kin, collision, scene, X_T, ready.q_ready, queries.approach,
-                                 options, at.posture, at.reach, true);
-  if (!ik.ok) {
-    *why = "at the contact: " + ik.why;
-    return std::nullopt;
-  }
   // Backward: acting palm p_T -> prepose, then securing palm grasp -> standoff -> approach point.
-  Eigen::Isometry3d cur[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
-  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
-  to[iT] = at.acting->p_pre;
-  std::optional<Segment> approach =
-      CheckedLine(kin, collision, scene, cur, to, ik.q, queries.approach, options,
-                  "ExecuteAction (approach)", options.approach_palm_speed_mps, why);
+  ContactPosture c = AtTheContact(kin, collision, scene, at, at.secure->X_WP_grasp, ready.q_ready,
+                                  queries, options, at.posture, why);
+  std::optional<Segment>& approach = c.approach;
   if (!approach) return std::nullopt;
-  cur[iT] = to[iT];
+  Eigen::Isometry3d cur[2] = {c.at_T[0], c.at_T[1]};
+  cur[iT] = at.acting->p_pre;
+  Eigen::Isometry3d to[2] = {cur[0], cur[1]};
   to[iS] = at.secure->X_WP;
   std::optional<Segment> closing =
       CheckedLine(kin, collision, scene, cur, to, approach->q.back(), grasp, options,
@@ -1329,9 +1348,8 @@ std::optional<MotionPlan> SecuredFromContact(
       return std::nullopt;
     }
   }
-  Eigen::Isometry3d at_T[2] = {kin.PalmPose(Hand::kLeft, ik.q), kin.PalmPose(Hand::kRight, ik.q)};
-  auto act =
-      ActionSegment(kin, collision, scene, task, at, queries, touching_T, at_T, ik.q, options, why);
+  auto act = ActionSegment(kin, collision, scene, task, at, queries, touching_T, c.at_T, c.q,
+                           options, why);
   if (!act) {
     *why = "from the contact: " + *why;
     return std::nullopt;
