@@ -687,8 +687,72 @@ struct Descent {
   double rot_err[2] = {0, 0};
 };
 
+// The root-frame pose after each segment of `chain` at its joint values q (after[i], the tip
+// last), by the products of KDL's ChainFkSolverPos_recursive::JntToCart in its order, so
+// the tip is bit-identical to it.
+void ChainFramesAt(const KDL::Chain& chain, const KDL::JntArray& q,
+                   std::vector<KDL::Frame>* after) {
+  after->resize(chain.getNrOfSegments());
+  KDL::Frame T = KDL::Frame::Identity();
+  unsigned int j = 0;
+  for (unsigned int i = 0; i < chain.getNrOfSegments(); ++i) {
+    const KDL::Segment& s = chain.getSegment(i);
+    T = s.getJoint().getType() != KDL::Joint::None ? T * s.pose(q(j++)) : T * s.pose(0.0);
+    (*after)[i] = T;
+  }
+}
+
+// *J := the chain's Jacobian at q (reference point at the tip, base frame), from the frames
+// ChainFramesAt computed at the same q: KDL's ChainJntToJacSolver::JntToJac arithmetic in
+// its order (each segment's twist in the base frame, then every column so far moved to the
+// new tip), bit-identical to it, less the columns not yet set, which KDL moves while zero.
+void ChainJacobianAt(const KDL::Chain& chain, const KDL::JntArray& q,
+                     const std::vector<KDL::Frame>& after, KDL::Jacobian* J) {
+  SetToZero(*J);
+  KDL::Frame T = KDL::Frame::Identity();
+  unsigned int j = 0, set = 0;
+  for (unsigned int i = 0; i < chain.getNrOfSegments(); ++i) {
+    const KDL::Segment& s = chain.getSegment(i);
+    const bool moves = s.getJoint().getType() != KDL::Joint::None;
+    KDL::Twist t_B;
+    if (moves) t_B = T.M * s.twist(q(j), 1.0);
+    const KDL::Vector p_TT2_B = after[i].p - T.p;
+    for (unsigned int c = 0; c < set; ++c) J->setColumn(c, J->getColumn(c).RefPoint(p_TT2_B));
+    if (moves) {
+      J->setColumn(set++, t_B);
+      ++j;
+    }
+    T = after[i];
+  }
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> Kinematics::PalmJacobian_W(
+    Hand hand, const Eigen::VectorXd& q) const {
+  impl_->CheckSize(q);
+  const LinkChain& c = impl_->Chain(impl_->description.PalmLink(hand));
+  KDL::JntArray qc(c.chain.getNrOfJoints());
+  for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+  std::vector<KDL::Frame> after;
+  ChainFramesAt(c.chain, qc, &after);
+  KDL::Jacobian J_B(c.chain.getNrOfJoints());
+  ChainJacobianAt(c.chain, qc, after, &J_B);
+  const Eigen::Matrix3d R_WB = impl_->X_WB.linear();
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_W = Eigen::MatrixXd::Zero(6, num_joints());
+  for (size_t i = 0; i < c.q_index.size(); ++i) {
+    J_W.block<3, 1>(0, c.q_index[i]) = R_WB * J_B.data.block<3, 1>(0, i);
+    J_W.block<3, 1>(3, c.q_index[i]) = R_WB * J_B.data.block<3, 1>(3, i);
+  }
+  return J_W;
+}
+
+namespace {
+
 // The bimanual IK problem over one or two palm targets: residual, Jacobian, convergence, the
 // start point of each attempt and one damped least-squares (Levenberg-Marquardt) descent.
+// Holds per-call scratch (KDL joint arrays and Jacobians, the Jacobian at the descent's
+// current point), so one instance serves one SolveBimanual call on one thread.
 class BimanualIk {
  public:
   BimanualIk(const RobotDescription& d, std::vector<PalmTarget> targets, const IkOptions& options)
@@ -704,35 +768,28 @@ class BimanualIk {
         for (int j : targets_[1].chain->q_index) shared_[i] = shared_[i] || i == j;
       }
     }
+    for (const PalmTarget& t : targets_) {
+      const unsigned int n = t.chain->chain.getNrOfJoints();
+      chain_q_.emplace_back(n);
+      chain_J_.emplace_back(n);
+      frames_.emplace_back();
+      trial_frames_.emplace_back();
+    }
   }
 
-  // Residual (position, rotation per target) at q; also the per-hand errors.
-  Eigen::VectorXd Residual(const Eigen::VectorXd& q, double* pos_err, double* rot_err) const {
-    Eigen::VectorXd e(rows_);
+  // *e := the residual (position, rotation per target) at q; also the per-hand errors, and
+  // each target chain's segment frames at q in (*frames)[t].
+  void Residual(const Eigen::VectorXd& q, Eigen::VectorXd* e, double* pos_err, double* rot_err,
+                std::vector<std::vector<KDL::Frame>>* frames) {
+    e->resize(rows_);
     for (size_t t = 0; t < targets_.size(); ++t) {
-      const Eigen::Isometry3d X = ToEigen(ChainFk(*targets_[t].chain, q));
-      e.segment<3>(6 * t) = targets_[t].X_BP.translation() - X.translation();
-      e.segment<3>(6 * t + 3) = RotationErrorVector(targets_[t].X_BP.linear(), X.linear());
-      pos_err[targets_[t].hand] = e.segment<3>(6 * t).norm();
-      rot_err[targets_[t].hand] = e.segment<3>(6 * t + 3).norm();
+      ChainFramesAt(targets_[t].chain->chain, ChainJoints(t, q), &(*frames)[t]);
+      const Eigen::Isometry3d X = ToEigen((*frames)[t].back());
+      e->segment<3>(6 * t) = targets_[t].X_BP.translation() - X.translation();
+      e->segment<3>(6 * t + 3) = RotationErrorVector(targets_[t].X_BP.linear(), X.linear());
+      pos_err[targets_[t].hand] = e->segment<3>(6 * t).norm();
+      rot_err[targets_[t].hand] = e->segment<3>(6 * t + 3).norm();
     }
-    return e;
-  }
-
-  // Jacobian of all targets with respect to the full q (reference point at each palm).
-  Eigen::MatrixXd Jacobian(const Eigen::VectorXd& q) const {
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows_, n_);
-    for (size_t t = 0; t < targets_.size(); ++t) {
-      const LinkChain& c = *targets_[t].chain;
-      KDL::JntArray qc(c.chain.getNrOfJoints());
-      for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
-      KDL::Jacobian Jc(c.chain.getNrOfJoints());
-      c.jac->JntToJac(qc, Jc);
-      for (size_t i = 0; i < c.q_index.size(); ++i) {
-        J.block<6, 1>(6 * t, c.q_index[i]) = Jc.data.col(i);
-      }
-    }
-    return J;
   }
 
   bool Converged(const double* pos_err, const double* rot_err) const {
@@ -774,27 +831,35 @@ class BimanualIk {
 
   // One Levenberg-Marquardt run from q; joints at a limit that the step pushes further out
   // are frozen for that step, and every iterate is clamped into the limits. Counts the
-  // iterations in `iterations`.
-  Descent Descend(const Eigen::VectorXd& q0, int* iterations) const {
+  // iterations in `iterations`. A rejected step leaves q where it was, so the Jacobian (and
+  // J J^T) computed there serves the retries with more damping.
+  Descent Descend(const Eigen::VectorXd& q0, int* iterations) {
     Descent r;
     r.q = q0;
-    Eigen::VectorXd e = Residual(r.q, r.pos_err, r.rot_err);
-    r.cost = e.squaredNorm();
+    Residual(r.q, &e_, r.pos_err, r.rot_err, &frames_);
+    r.cost = e_.squaredNorm();
     double lambda = options_.initial_damping;
+    bool jacobian_at_q = false;
     for (int it = 0; it < options_.max_iterations && !Converged(r.pos_err, r.rot_err); ++it) {
       ++*iterations;
-      const Eigen::VectorXd dq = Step(r.q, e, lambda);
-      const Eigen::VectorXd q_new = d_.Clamp(r.q + dq);
+      if (!jacobian_at_q) {
+        Jacobian(r.q);
+        jacobian_at_q = true;
+      }
+      Step(r.q, e_, lambda);
+      q_new_ = (r.q + dq_).cwiseMax(d_.lower).cwiseMin(d_.upper);
       double pos_new[2] = {0, 0}, rot_new[2] = {0, 0};
-      const Eigen::VectorXd e_new = Residual(q_new, pos_new, rot_new);
-      const double cost_new = e_new.squaredNorm();
+      Residual(q_new_, &e_new_, pos_new, rot_new, &trial_frames_);
+      const double cost_new = e_new_.squaredNorm();
       if (cost_new < r.cost) {
-        r.q = q_new;
-        e = e_new;
+        r.q.swap(q_new_);
+        e_.swap(e_new_);
+        frames_.swap(trial_frames_);
         r.cost = cost_new;
         std::copy(pos_new, pos_new + 2, r.pos_err);
         std::copy(rot_new, rot_new + 2, r.rot_err);
         lambda = std::max(lambda * 0.3, 1e-9);
+        jacobian_at_q = false;
       } else {
         lambda *= 4.0;
         if (lambda > 1e4) break;  // stuck in a local minimum or at the limits
@@ -817,29 +882,57 @@ class BimanualIk {
   }
 
  private:
-  // The damped least-squares step at q for residual e, limited to max_step_rad per joint;
-  // up to three passes freeze the joints it pushes past their limits.
-  Eigen::VectorXd Step(const Eigen::VectorXd& q, const Eigen::VectorXd& e, double lambda) const {
-    Eigen::MatrixXd J = Jacobian(q);
-    Eigen::VectorXd dq;
+  // Target t's chain joints taken from the full q, in the chain's scratch array.
+  const KDL::JntArray& ChainJoints(size_t t, const Eigen::VectorXd& q) {
+    const LinkChain& c = *targets_[t].chain;
+    for (size_t i = 0; i < c.q_index.size(); ++i) chain_q_[t](i) = q(c.q_index[i]);
+    return chain_q_[t];
+  }
+
+  // J_ := the Jacobian of all targets with respect to the full q (reference point at each
+  // palm), from the segment frames at q (frames_), and JJt_ := J_ J_^T.
+  void Jacobian(const Eigen::VectorXd& q) {
+    J_.setZero(rows_, n_);
+    for (size_t t = 0; t < targets_.size(); ++t) {
+      const LinkChain& c = *targets_[t].chain;
+      ChainJacobianAt(c.chain, ChainJoints(t, q), frames_[t], &chain_J_[t]);
+      for (size_t i = 0; i < c.q_index.size(); ++i) {
+        J_.block<6, 1>(6 * t, c.q_index[i]) = chain_J_[t].data.col(i);
+      }
+    }
+    JJt_ = J_ * J_.transpose();
+  }
+
+  // dq_ := the damped least-squares step for residual e with the Jacobian J_ at q, limited
+  // to max_step_rad per joint; up to three passes freeze the joints it pushes past their limits.
+  void Step(const Eigen::VectorXd& q, const Eigen::VectorXd& e, double lambda) {
+    const Eigen::MatrixXd* J = &J_;
     for (int pass = 0; pass < 3; ++pass) {
-      const Eigen::MatrixXd A =
-          J * J.transpose() + lambda * Eigen::MatrixXd::Identity(rows_, rows_);
-      dq = J.transpose() * A.ldlt().solve(e);
+      if (J == &J_) {
+        A_ = JJt_ + lambda * Eigen::MatrixXd::Identity(rows_, rows_);
+      } else {
+        A_ = J_frozen_ * J_frozen_.transpose() + lambda * Eigen::MatrixXd::Identity(rows_, rows_);
+      }
+      ldlt_.compute(A_);
+      y_ = ldlt_.solve(e);
+      dq_.noalias() = J->transpose() * y_;
       bool frozen = false;
       for (int i = 0; i < n_; ++i) {
-        const bool at_lower = q(i) <= d_.lower(i) + 1e-12 && dq(i) < 0;
-        const bool at_upper = q(i) >= d_.upper(i) - 1e-12 && dq(i) > 0;
-        if ((at_lower || at_upper) && J.col(i).squaredNorm() > 0) {
-          J.col(i).setZero();
+        const bool at_lower = q(i) <= d_.lower(i) + 1e-12 && dq_(i) < 0;
+        const bool at_upper = q(i) >= d_.upper(i) - 1e-12 && dq_(i) > 0;
+        if ((at_lower || at_upper) && J->col(i).squaredNorm() > 0) {
+          if (J == &J_) {
+            J_frozen_ = J_;
+            J = &J_frozen_;
+          }
+          J_frozen_.col(i).setZero();
           frozen = true;
         }
       }
       if (!frozen) break;
     }
-    const double step = dq.cwiseAbs().maxCoeff();
-    if (step > options_.max_step_rad) dq *= options_.max_step_rad / step;
-    return dq;
+    const double step = dq_.cwiseAbs().maxCoeff();
+    if (step > options_.max_step_rad) dq_ *= options_.max_step_rad / step;
   }
 
   const RobotDescription& d_;
@@ -848,6 +941,15 @@ class BimanualIk {
   const int n_;
   const int rows_;
   std::vector<bool> shared_;
+  std::vector<KDL::JntArray> chain_q_;
+  std::vector<KDL::Jacobian> chain_J_;
+  // Each target chain's segment frames at the descent's current point and at the trial one.
+  std::vector<std::vector<KDL::Frame>> frames_, trial_frames_;
+  // Scratch of one descent: the Jacobian at its current point and J J^T, J with frozen
+  // columns, the damped normal matrix and its factorization, the step and the residuals.
+  Eigen::MatrixXd J_, JJt_, J_frozen_, A_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::VectorXd y_, dq_, q_new_, e_, e_new_;
 };
 
 // Why the bound rules the targets out: "; out of reach: the left palm's last joint would lie
@@ -956,8 +1058,17 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
     result.proven_unreachable = true;
     return result;
   }
-  const BimanualIk ik(d, std::move(targets), options);
+  BimanualIk ik(d, std::move(targets), options);
 
+  // When restarts would follow a failed seeded attempt, the arms' shapes may prove first that
+  // no attempt could converge (ShapeRuledOut is a proof: the seeded attempt would fail too).
+  if (options.max_restarts > 0 && options.shape_bound &&
+      ShapeRuledOut(m.reach, reach_targets, options)) {
+    result.proven_unreachable = true;
+    result.message = "IK: no joint configuration within limits reaches the palm target(s)" +
+                     OutOfShapeMessage(m.reach, reach_targets, options);
+    return result;
+  }
   // Attempts from the seed, then restarts; the best one is kept.
   std::mt19937_64 rng(options.seed);
   double best_cost = std::numeric_limits<double>::infinity();
@@ -974,15 +1085,6 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
     if (ik.Converged(r.pos_err, r.rot_err)) {
       result.success = true;
       result.message = "converged";
-      return result;
-    }
-    // The seeded attempt failed: before the restarts, the arms' shapes may prove that none
-    // could converge (ShapeRuledOut; no restart draws from rng then).
-    if (attempt == 0 && options.max_restarts > 0 && options.shape_bound &&
-        ShapeRuledOut(m.reach, reach_targets, options)) {
-      result.proven_unreachable = true;
-      result.message = "IK: no joint configuration within limits reaches the palm target(s)" +
-                       OutOfShapeMessage(m.reach, reach_targets, options);
       return result;
     }
   }

@@ -28,8 +28,8 @@ struct IkOptions {
   double initial_damping = 1e-2;
   // Seed of the restart generator (std::mt19937_64 raw draws).
   std::uint64_t seed = 1;
-  // Whether a failed seeded attempt is followed by the arms' shape bound before the restarts
-  // (SolveBimanual): it stops at once when the bound proves that no restart could converge.
+  // Whether the arms' shape bound is asked before the attempts when restarts are allowed
+  // (SolveBimanual): it stops at once when the bound proves that no attempt could converge.
   // Off: every restart runs, as for a best-error probe.
   bool shape_bound = true;
   // Throws std::invalid_argument naming the offending value.
@@ -69,6 +69,12 @@ class Kinematics {
   Eigen::Isometry3d LinkPose(const std::string& link, const Eigen::VectorXd& q) const;
   // World pose of a palm frame X_WP at q.
   Eigen::Isometry3d PalmPose(Hand hand, const Eigen::VectorXd& q) const;
+  // The palm's geometric Jacobian at q, the one the IK descends with: rows the palm origin's
+  // linear velocity (m/s) then its angular velocity (rad/s), both in the world frame W;
+  // columns the full q (zero for a joint not on the palm's chain). Throws
+  // std::invalid_argument for a q of the wrong size.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> PalmJacobian_W(Hand hand,
+                                                          const Eigen::VectorXd& q) const;
 
   // Whether no joint values within the limits place the palms at X_WP_left and X_WP_right
   // together (within the options' tolerances), by a conservative bound from the chains'
@@ -81,8 +87,8 @@ class Kinematics {
   bool OutOfReach(const std::optional<Eigen::Isometry3d>& X_WP_left,
                   const std::optional<Eigen::Isometry3d>& X_WP_right,
                   const IkOptions& options = {}) const;
-  // Whether the reach bound or the arms' shapes (the bound SolveBimanual tests after a failed
-  // seeded attempt; see there) prove that no joint values within the limits place the palms at
+  // Whether the reach bound or the arms' shapes (the bound SolveBimanual tests before its
+  // attempts; see there) prove that no joint values within the limits place the palms at
   // X_WP_left and X_WP_right together. True proves them unreachable; false proves nothing.
   bool OutOfRange(const std::optional<Eigen::Isometry3d>& X_WP_left,
                   const std::optional<Eigen::Isometry3d>& X_WP_right,

@@ -58,6 +58,43 @@ TEST(Kinematics, JointOrderAndZeroPose) {
   EXPECT_THROW(k.LinkPose("palm_left", Eigen::VectorXd::Zero(3)), std::invalid_argument);
 }
 
+// The IK's Jacobian (PalmJacobian_W) against central differences of PalmPose at random
+// configurations: linear rows the palm origin's velocity, angular rows the rotation's, in W;
+// joints off the palm's chain (the other arm) have zero columns.
+TEST(Kinematics, PalmJacobianMatchesFiniteDifferences) {
+  const Kinematics k = MakeKinematics();
+  const RobotDescription& d = k.description();
+  std::mt19937_64 rng(11);
+  const double h = 1e-6;
+  double worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = RandomQ(d, rng);
+    for (Hand hand : {Hand::kLeft, Hand::kRight}) {
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> J = k.PalmJacobian_W(hand, q);
+      ASSERT_EQ(J.cols(), d.num_joints());
+      for (int i = 0; i < d.num_joints(); ++i) {
+        Eigen::VectorXd q_plus = q, q_minus = q;
+        q_plus[i] += h;
+        q_minus[i] -= h;
+        const Eigen::Isometry3d X_plus = k.PalmPose(hand, q_plus);
+        const Eigen::Isometry3d X_minus = k.PalmPose(hand, q_minus);
+        Eigen::Matrix<double, 6, 1> fd;
+        fd.head<3>() = (X_plus.translation() - X_minus.translation()) / (2 * h);
+        const Eigen::AngleAxisd turn(X_plus.linear() * X_minus.linear().transpose());
+        fd.tail<3>() = turn.angle() * turn.axis() / (2 * h);
+        worst = std::max(worst, (J.col(i) - fd).cwiseAbs().maxCoeff());
+      }
+      // The other arm's joints do not move this palm.
+      const std::string other = hand == Hand::kLeft ? "right_" : "left_";
+      for (int i = 0; i < d.num_joints(); ++i) {
+        if (d.joint_names[i].rfind(other, 0) == 0) EXPECT_TRUE(J.col(i).isZero(0)) << i;
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_THROW(k.PalmJacobian_W(Hand::kLeft, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
 // Random reachable targets: both palms from one random configuration over the tabletop,
 // solved together from the ready posture to < 1 mm and < 1 degree, within the joint limits.
 TEST(Kinematics, BimanualIkReachesRandomTabletopPoses) {
@@ -330,10 +367,11 @@ Eigen::Isometry3d ShapeRuledOutPose(const Kinematics& k, std::mt19937_64& rng) {
   }
 }
 
-// A palm pose the reach bound passes but the shape bound rules out stops after the seeded
-// attempt, saying so, and proven unreachable; the same call without the bound runs every
-// restart; with the other palm at a reachable pose the pair is ruled out by the first alone.
-TEST(Kinematics, ShapeBoundStopsAfterTheSeededAttempt) {
+// A palm pose the reach bound passes but the shape bound rules out stops before any attempt,
+// saying so, and proven unreachable; the same call without the bound runs every restart; with
+// the other palm at a reachable pose the pair is ruled out by the first alone. Without
+// restarts the bound is not asked: the one attempt runs.
+TEST(Kinematics, ShapeBoundStopsBeforeTheAttempts) {
   const Kinematics k = MakeKinematics();
   const RobotDescription& d = k.description();
   std::mt19937_64 rng(2608);
@@ -341,9 +379,16 @@ TEST(Kinematics, ShapeBoundStopsAfterTheSeededAttempt) {
   const IkResult r = k.SolveBimanual(X, std::nullopt, Ready(d));
   EXPECT_FALSE(r.success);
   EXPECT_TRUE(r.proven_unreachable);
-  EXPECT_EQ(r.attempts, 1);
+  EXPECT_EQ(r.attempts, 0);
+  EXPECT_EQ(r.iterations, 0);
   EXPECT_NE(r.message.find("outside the arm's range: the left palm ("), std::string::npos)
       << r.message;
+  IkOptions once;
+  once.max_restarts = 0;
+  const IkResult one = k.SolveBimanual(X, std::nullopt, Ready(d), once);
+  EXPECT_FALSE(one.success);
+  EXPECT_FALSE(one.proven_unreachable);
+  EXPECT_EQ(one.attempts, 1);
   IkOptions off;
   off.shape_bound = false;
   const IkResult all = k.SolveBimanual(X, std::nullopt, Ready(d), off);
