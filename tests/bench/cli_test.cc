@@ -131,11 +131,14 @@ TEST_F(BenchCliTest, TableErrorsExit2NamingTheFile) {
   EXPECT_NE(err_.find("--input: input kinds 'all'"), std::string::npos) << err_;
   EXPECT_EQ(Run("table " + Set() + " --layout tall"), 2);
   EXPECT_NE(err_.find("--layout: unknown table layout 'tall'"), std::string::npos) << err_;
-  // The detection threshold must be finite and > 0, as on `manipulate`.
-  for (const std::string v : {"0", "-0.5", "nan"}) {
-    EXPECT_EQ(Run("table " + Set() + " --load-threshold " + v), 2) << v;
-    EXPECT_NE(err_.find("--load-threshold '" + v + "'"), std::string::npos) << err_;
-    EXPECT_TRUE(out_.empty()) << out_;
+  // The detection threshold and the approach clearance must be finite and > 0, as on
+  // `manipulate`.
+  for (const std::string flag : {"--load-threshold", "--approach-clearance"}) {
+    for (const std::string v : {"0", "-0.5", "nan"}) {
+      EXPECT_EQ(Run("table " + Set() + " " + flag + " " + v), 2) << flag << " " << v;
+      EXPECT_NE(err_.find(flag + " '" + v + "'"), std::string::npos) << err_;
+      EXPECT_TRUE(out_.empty()) << out_;
+    }
   }
   // A broken ground-truth file in a copy of one scene.
   const fs::path bad = root_ / "bad";

@@ -120,7 +120,11 @@ TEST_F(ManipulateCli, BadTasksExitTwoNamingFlagAndValue) {
       {"--action lift --target B --grasp-force-limit inf", "--grasp-force-limit 'inf'"},
       {"--action lift --target B --load-threshold 0", "--load-threshold '0'"},
       {"--action lift --target B --load-threshold -0.5", "--load-threshold '-0.5'"},
-      {"--action lift --target B --load-threshold nan", "--load-threshold 'nan'"}};
+      {"--action lift --target B --load-threshold nan", "--load-threshold 'nan'"},
+      // The approach clearance too.
+      {"--action lift --target B --approach-clearance 0",
+       "--approach-clearance '0': must be finite and > 0 (metres)"},
+      {"--action lift --target B --approach-clearance -0.002", "--approach-clearance '-0.002'"}};
   for (const auto& [flags, named] : cases) {
     const auto r = RunCli("manipulate " + scene + " " + flags, "manip_bad_task");
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;

@@ -36,6 +36,7 @@ struct ManipulateArgs {
   double planner_time_budget_s = PlannerOptions{}.time_budget_s;
   double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N;
   double load_threshold = ManipulationOptions{}.load_fraction_threshold;
+  double approach_clearance_m = ManipulationOptions{}.approach_clearance_m;
 };
 
 // --direction components: only the direction counts, and beyond 1e6 its norm could
@@ -104,6 +105,7 @@ void AddManipulateOptions(CLI::App& sub, ManipulateArgs* args) {
                   "bounded by an iteration count first, so results repeat)");
   AddGraspForceLimitOption(sub, &args->grasp_force_limit_N);
   AddLoadThresholdOption(sub, &args->load_threshold);
+  AddApproachClearanceOption(sub, &args->approach_clearance_m);
   sub.add_option("--out", args->out_dir,
                  "Folder for force_trace.csv (t_s, raw_N, filtered_units) and force_trace.svg");
 }
@@ -125,6 +127,7 @@ ManipulateFlags ParseFlags(const ManipulateArgs& args) {
   }
   f.options.grasp_force_limit_N = CheckedGraspForceLimit(args.grasp_force_limit_N);
   f.options.load_fraction_threshold = CheckedLoadThreshold(args.load_threshold);
+  f.options.approach_clearance_m = CheckedApproachClearance(args.approach_clearance_m);
   try {
     f.options.filter.F_max_units = args.f_max;
     f.options.Validate();

@@ -13,7 +13,8 @@
 namespace supportbench::cli {
 
 std::shared_ptr<RobotExecutor> MakeTableRobotExecutor(double grasp_force_limit_N,
-                                                      double load_threshold) {
+                                                      double load_threshold,
+                                                      double approach_clearance_m) {
   RobotTaskOptions options;
   std::string identity = kGitCommit;
   if (grasp_force_limit_N != options.manipulation.grasp_force_limit_N) {
@@ -22,10 +23,28 @@ std::shared_ptr<RobotExecutor> MakeTableRobotExecutor(double grasp_force_limit_N
   if (load_threshold != options.manipulation.load_fraction_threshold) {
     identity += " load-threshold " + NumberText(load_threshold);
   }
+  if (approach_clearance_m != options.manipulation.approach_clearance_m) {
+    identity += " approach-clearance " + NumberText(approach_clearance_m);
+  }
   options.manipulation.grasp_force_limit_N = grasp_force_limit_N;
   options.manipulation.load_fraction_threshold = load_threshold;
+  options.manipulation.approach_clearance_m = approach_clearance_m;
   return MakeSimRobotExecutor(std::make_shared<RobotRunCache>(identity, options));
 }
+
+namespace {
+
+// The value of a flag that must be finite and > 0; a UsageError naming the flag, the value
+// and `unit` otherwise.
+double CheckedPositive(const char* flag, double value, const char* unit) {
+  if (!(value > 0 && std::isfinite(value))) {
+    throw UsageError(std::string(flag) + " " + QuotedValue(NumberText(value)) +
+                     ": must be finite and > 0 (" + unit + ")");
+  }
+  return value;
+}
+
+}  // namespace
 
 void AddGraspForceLimitOption(CLI::App& sub, double* grasp_force_limit_N) {
   AddNumberOption(sub, "--grasp-force-limit", grasp_force_limit_N,
@@ -34,11 +53,7 @@ void AddGraspForceLimitOption(CLI::App& sub, double* grasp_force_limit_N) {
 }
 
 double CheckedGraspForceLimit(double grasp_force_limit_N) {
-  if (!(grasp_force_limit_N > 0 && std::isfinite(grasp_force_limit_N))) {
-    throw UsageError("--grasp-force-limit " + QuotedValue(NumberText(grasp_force_limit_N)) +
-                     ": must be finite and > 0 (newtons)");
-  }
-  return grasp_force_limit_N;
+  return CheckedPositive("--grasp-force-limit", grasp_force_limit_N, "newtons");
 }
 
 void AddLoadThresholdOption(CLI::App& sub, double* load_threshold) {
@@ -51,11 +66,19 @@ void AddLoadThresholdOption(CLI::App& sub, double* load_threshold) {
 }
 
 double CheckedLoadThreshold(double load_threshold) {
-  if (!(load_threshold > 0 && std::isfinite(load_threshold))) {
-    throw UsageError("--load-threshold " + QuotedValue(NumberText(load_threshold)) +
-                     ": must be finite and > 0 (a fraction of S's weight)");
-  }
-  return load_threshold;
+  return CheckedPositive("--load-threshold", load_threshold, "a fraction of S's weight");
+}
+
+void AddApproachClearanceOption(CLI::App& sub, double* approach_clearance_m) {
+  AddNumberOption(sub, "--approach-clearance", approach_clearance_m,
+                  "Clearance in metres (> 0) every robot link keeps from every object in every "
+                  "planned configuration (the acting hand from all but T), else the task is "
+                  "unreachable; also how near T an object counts as touching it (T's swept "
+                  "volume ignores those at rest against it)");
+}
+
+double CheckedApproachClearance(double approach_clearance_m) {
+  return CheckedPositive("--approach-clearance", approach_clearance_m, "metres");
 }
 
 }  // namespace supportbench::cli

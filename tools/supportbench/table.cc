@@ -41,6 +41,7 @@ struct TableArgs {
   std::string by = "none";
   double grasp_force_limit_N = ManipulationOptions{}.grasp_force_limit_N;
   double load_threshold = ManipulationOptions{}.load_fraction_threshold;
+  double approach_clearance_m = ManipulationOptions{}.approach_clearance_m;
 };
 
 // The default set's folder: the cached one, else generated (rendered and perceived) by the
@@ -86,6 +87,7 @@ void AddTableOptions(CLI::App& sub, TableArgs* args) {
       ->capture_default_str();
   AddGraspForceLimitOption(sub, &args->grasp_force_limit_N);
   AddLoadThresholdOption(sub, &args->load_threshold);
+  AddApproachClearanceOption(sub, &args->approach_clearance_m);
   sub.add_option("--robot", args->robot,
                  "Robot scoring table (seeded lift/push tasks executed in simulation, cached in "
                  "SCENE_DIR/robot_runs.json): on or off")
@@ -124,8 +126,10 @@ TableOptions ParseFlags(const TableArgs& args, TableLayout* layout) {
   }
   const double grasp_force_limit_N = CheckedGraspForceLimit(args.grasp_force_limit_N);
   options.load_fraction_threshold = CheckedLoadThreshold(args.load_threshold);
+  const double approach_clearance_m = CheckedApproachClearance(args.approach_clearance_m);
   if (args.robot == "on") {
-    options.robot = MakeTableRobotExecutor(grasp_force_limit_N, options.load_fraction_threshold);
+    options.robot = MakeTableRobotExecutor(grasp_force_limit_N, options.load_fraction_threshold,
+                                           approach_clearance_m);
   }
   return options;
 }
