@@ -5,7 +5,6 @@
 #include <cmath>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
 #include <limits>
 #include <map>
@@ -15,6 +14,7 @@
 
 #include "core/check.h"
 #include "core/random.h"
+#include "robot/kdl_chain.h"
 
 namespace supportbench {
 namespace {
@@ -87,13 +87,17 @@ struct LinkChain {
   KDL::Chain chain;
   std::vector<int> q_index;
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
-  std::unique_ptr<KDL::ChainJntToJacSolver> jac;
 };
+
+// *qc := the chain's joint values taken from the full joint vector q (qc sized by the chain).
+void FillChainQ(const LinkChain& c, const Eigen::VectorXd& q, KDL::JntArray* qc) {
+  for (size_t i = 0; i < c.q_index.size(); ++i) (*qc)(i) = q(c.q_index[i]);
+}
 
 // Root-frame pose of a chain's tip at the full joint vector q.
 KDL::Frame ChainFk(const LinkChain& c, const Eigen::VectorXd& q) {
   KDL::JntArray qc(c.chain.getNrOfJoints());
-  for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+  FillChainQ(c, q, &qc);
   KDL::Frame F;
   c.fk->JntToCart(qc, F);
   return F;
@@ -641,7 +645,6 @@ Kinematics::Kinematics(RobotDescription description, const Eigen::Isometry3d& X_
       c->q_index.push_back(index);
     }
     c->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(c->chain);
-    c->jac = std::make_unique<KDL::ChainJntToJacSolver>(c->chain);
     m.chains[name] = std::move(c);
   }
 
@@ -687,45 +690,6 @@ struct Descent {
   double rot_err[2] = {0, 0};
 };
 
-// The root-frame pose after each segment of `chain` at its joint values q (after[i], the tip
-// last), by the products of KDL's ChainFkSolverPos_recursive::JntToCart in its order, so
-// the tip is bit-identical to it.
-void ChainFramesAt(const KDL::Chain& chain, const KDL::JntArray& q,
-                   std::vector<KDL::Frame>* after) {
-  after->resize(chain.getNrOfSegments());
-  KDL::Frame T = KDL::Frame::Identity();
-  unsigned int j = 0;
-  for (unsigned int i = 0; i < chain.getNrOfSegments(); ++i) {
-    const KDL::Segment& s = chain.getSegment(i);
-    T = s.getJoint().getType() != KDL::Joint::None ? T * s.pose(q(j++)) : T * s.pose(0.0);
-    (*after)[i] = T;
-  }
-}
-
-// *J := the chain's Jacobian at q (reference point at the tip, base frame), from the frames
-// ChainFramesAt computed at the same q: KDL's ChainJntToJacSolver::JntToJac arithmetic in
-// its order (each segment's twist in the base frame, then every column so far moved to the
-// new tip), bit-identical to it, less the columns not yet set, which KDL moves while zero.
-void ChainJacobianAt(const KDL::Chain& chain, const KDL::JntArray& q,
-                     const std::vector<KDL::Frame>& after, KDL::Jacobian* J) {
-  SetToZero(*J);
-  KDL::Frame T = KDL::Frame::Identity();
-  unsigned int j = 0, set = 0;
-  for (unsigned int i = 0; i < chain.getNrOfSegments(); ++i) {
-    const KDL::Segment& s = chain.getSegment(i);
-    const bool moves = s.getJoint().getType() != KDL::Joint::None;
-    KDL::Twist t_B;
-    if (moves) t_B = T.M * s.twist(q(j), 1.0);
-    const KDL::Vector p_TT2_B = after[i].p - T.p;
-    for (unsigned int c = 0; c < set; ++c) J->setColumn(c, J->getColumn(c).RefPoint(p_TT2_B));
-    if (moves) {
-      J->setColumn(set++, t_B);
-      ++j;
-    }
-    T = after[i];
-  }
-}
-
 }  // namespace
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> Kinematics::PalmJacobian_W(
@@ -733,7 +697,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> Kinematics::PalmJacobian_W(
   impl_->CheckSize(q);
   const LinkChain& c = impl_->Chain(impl_->description.PalmLink(hand));
   KDL::JntArray qc(c.chain.getNrOfJoints());
-  for (size_t i = 0; i < c.q_index.size(); ++i) qc(i) = q(c.q_index[i]);
+  FillChainQ(c, q, &qc);
   std::vector<KDL::Frame> after;
   ChainFramesAt(c.chain, qc, &after);
   KDL::Jacobian J_B(c.chain.getNrOfJoints());
@@ -790,6 +754,11 @@ class BimanualIk {
       pos_err[targets_[t].hand] = e->segment<3>(6 * t).norm();
       rot_err[targets_[t].hand] = e->segment<3>(6 * t + 3).norm();
     }
+  }
+
+  // The per-hand errors at result->q, into result->position_error_m and rotation_error_rad.
+  void ErrorsAt(IkResult* result) {
+    Residual(result->q, &e_, result->position_error_m, result->rotation_error_rad, &frames_);
   }
 
   bool Converged(const double* pos_err, const double* rot_err) const {
@@ -885,7 +854,7 @@ class BimanualIk {
   // Target t's chain joints taken from the full q, in the chain's scratch array.
   const KDL::JntArray& ChainJoints(size_t t, const Eigen::VectorXd& q) {
     const LinkChain& c = *targets_[t].chain;
-    for (size_t i = 0; i < c.q_index.size(); ++i) chain_q_[t](i) = q(c.q_index[i]);
+    FillChainQ(c, q, &chain_q_[t]);
     return chain_q_[t];
   }
 
@@ -1062,8 +1031,10 @@ IkResult Kinematics::SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_
 
   // When restarts would follow a failed seeded attempt, the arms' shapes may prove first that
   // no attempt could converge (ShapeRuledOut is a proof: the seeded attempt would fail too).
+  // The result then holds the clamped seed and its errors.
   if (options.max_restarts > 0 && options.shape_bound &&
       ShapeRuledOut(m.reach, reach_targets, options)) {
+    ik.ErrorsAt(&result);
     result.proven_unreachable = true;
     result.message = "IK: no joint configuration within limits reaches the palm target(s)" +
                      OutOfShapeMessage(m.reach, reach_targets, options);

@@ -105,13 +105,13 @@ class Kinematics {
   // (clamped into the limits), then from seeded random configurations. Palms that OutOfReach
   // rules out fail at once, with no attempt: their message says how far each lies beyond
   // reach, and position_error_m is that excess (a lower bound of any attempt's error).
-  // When the seeded attempt fails, the arms' shapes are tested before the restarts (with
-  // options.shape_bound): where each arm is a spherical shoulder, an elbow and a two-joint
-  // wrist (armar.urdf), the wrist centre must lie within the elbow's range of a shoulder
-  // position the hip allows, with the forearm where the wrist's pitch and roll limits let it
-  // point and at the angle the elbow's triangle asks for. Targets that fails stop there (the
-  // seeded attempt's q and errors, proven_unreachable set): a sound bound, so the outcome is
-  // the restarts' own (they would all fail), only sooner.
+  // When restarts may follow (options.max_restarts > 0, with options.shape_bound), the arms'
+  // shapes are tested before any attempt: where each arm is a spherical shoulder, an elbow and
+  // a two-joint wrist (armar.urdf), the wrist centre must lie within the elbow's range of a
+  // shoulder position the hip allows, with the forearm where the wrist's pitch and roll limits
+  // let it point and at the angle the elbow's triangle asks for. Targets that fail it stop
+  // there, with no attempt (the clamped seed as q with its errors, proven_unreachable set): a
+  // sound bound, so the outcome is the attempts' own (they would all fail), only sooner.
   IkResult SolveBimanual(const std::optional<Eigen::Isometry3d>& X_WP_left,
                          const std::optional<Eigen::Isometry3d>& X_WP_right,
                          const Eigen::VectorXd& q_seed, const IkOptions& options = {}) const;

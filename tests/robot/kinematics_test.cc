@@ -383,6 +383,11 @@ TEST(Kinematics, ShapeBoundStopsBeforeTheAttempts) {
   EXPECT_EQ(r.iterations, 0);
   EXPECT_NE(r.message.find("outside the arm's range: the left palm ("), std::string::npos)
       << r.message;
+  // The result holds the seed and its own errors (the palm's distance there from X).
+  EXPECT_EQ(r.q, d.Clamp(Ready(d)));
+  EXPECT_NEAR(r.position_error_m[0], PositionError(k.PalmPose(Hand::kLeft, r.q), X), 1e-9);
+  EXPECT_NEAR(r.rotation_error_rad[0], RotationError(k.PalmPose(Hand::kLeft, r.q), X), 1e-9);
+  EXPECT_GT(r.position_error_m[0], 0);
   IkOptions once;
   once.max_restarts = 0;
   const IkResult one = k.SolveBimanual(X, std::nullopt, Ready(d), once);
