@@ -290,6 +290,23 @@ std::vector<DetectionSample> RecordedDetection(const std::vector<SceneData>& sce
   return out;
 }
 
+namespace {
+
+// The progress of scoring every (input, scene) pair: one line over all inputs, labelled with
+// their shapes ("scenes scored (oracle shapes)", "... (oracle and perceived shapes)").
+std::unique_ptr<Progress> ScoringProgress(const TableOptions& options, std::size_t scenes) {
+  if (!options.progress) return nullptr;
+  std::string shapes;
+  for (std::size_t k = 0; k < options.inputs.size(); ++k) {
+    if (k > 0) shapes += k + 1 == options.inputs.size() ? " and " : ", ";
+    shapes += InputKindName(options.inputs[k]);
+  }
+  return options.progress("scenes scored (" + shapes + " shapes)",
+                          static_cast<long>(scenes * options.inputs.size()));
+}
+
+}  // namespace
+
 TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions& options) {
   if (options.strategies.empty()) throw std::invalid_argument("no strategies to score");
   TableResult result;
@@ -298,20 +315,22 @@ TableResult ScoreScenes(const std::vector<SceneData>& scenes, const TableOptions
   result.by = options.by;
   result.load_fraction_threshold = options.load_fraction_threshold;
   for (const Strategy& s : options.strategies) result.strategies.push_back(s.Name());
-  for (InputKind input : options.inputs) {
-    InputTable table;
-    table.input = input;
-    table.scenes.resize(scenes.size());
-    const std::unique_ptr<Progress> progress =
-        options.progress
-            ? options.progress(std::string("scenes scored (") + InputKindName(input) + " shapes)",
-                               static_cast<long>(scenes.size()))
-            : nullptr;
-    ParallelForEach(0, scenes.size(), options.threads, [&](std::size_t i) {
-      table.scenes[i] = ScoreScene(scenes[i], input, options);
-      if (progress) progress->Tick();
-    });
-    if (progress) progress->Done();
+  // Every input's scenes in one pool (input-major, as a loop over inputs would take them), so
+  // that no core waits at the end of one input for the last scene of it; the robot's cache
+  // serialises the calls for one scene, and its runs do not depend on their order.
+  std::vector<InputTable> tables(options.inputs.size());
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    tables[k].input = options.inputs[k];
+    tables[k].scenes.resize(scenes.size());
+  }
+  const std::unique_ptr<Progress> progress = ScoringProgress(options, scenes.size());
+  ParallelForEach(0, tables.size() * scenes.size(), options.threads, [&](std::size_t n) {
+    const std::size_t k = n / scenes.size(), i = n % scenes.size();
+    tables[k].scenes[i] = ScoreScene(scenes[i], tables[k].input, options);
+    if (progress) progress->Tick();
+  });
+  if (progress) progress->Done();
+  for (InputTable& table : tables) {
     table.summary = Summarize(table.scenes, result.strategies);
     table.stats = StatsOf(scenes, [](std::size_t) { return true; });
     if (options.robust) {

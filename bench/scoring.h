@@ -125,8 +125,9 @@ struct TableOptions {
   SplitBy by = SplitBy::kNone;
   // The robot executor (bench/robot_executor.h) for the robot table; null: no robot table.
   std::shared_ptr<RobotExecutor> robot;
-  // Where ScoreScenes reports the scenes scored (robot executions included), per input kind:
-  // a Progress (bench/progress.h) made for (label, total); empty: none.
+  // Where ScoreScenes reports the scenes scored (robot executions included), one count over
+  // every input kind (a scene counts once per input): a Progress (bench/progress.h) made for
+  // (label, total); empty: none.
   ProgressFactory progress;
   // The support-detection threshold the executor runs with (a fraction of S's weight,
   // ManipulationOptions::load_fraction_threshold; the same default), at which the detection
