@@ -5,8 +5,8 @@
 #   bench/perf/robot_table_bench.sh [BINARY] [THREADS]   (default build/tools/supportbench, 2)
 # Copies the default set (built once by `supportbench table`, $SUPPORTBENCH_DEFAULT_SET or
 # ~/.cache/supportbench/default-v2) into a temporary folder without its robot caches, then
-# times `table --robot off` and `table --robot on` on the copy; the difference is the robot
-# part (every execution runs: nothing is cached). Prints the per-execution wall and simulated
+# times `table --robot off` and `table --robot on` on the copy (wall and CPU seconds); the
+# difference is the robot part (every execution runs: nothing is cached). Prints the per-execution wall and simulated
 # times recorded in the copies' robot_runs.json (median over executions that ran, the
 # unreachable ones excepted: they stop at planning). Run it on an idle machine.
 set -euo pipefail
@@ -22,16 +22,23 @@ work="$(mktemp -d /tmp/supportbench_robot_table_bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 cp -r "$set_dir" "$work/set"
 rm -f "$work"/set/scenes/*/robot_runs.json
-elapsed_ms() {  # milliseconds of wall time of "$@", output discarded
-  local t0
-  t0="$(date +%s%N)"
-  "$@" >/dev/null 2>&1
-  echo $((($(date +%s%N) - t0) / 1000000))
+timed() {  # "WALL_S CPU_S" of "$@" (CPU: user + system), output discarded; fails with it
+  local TIMEFORMAT='%3R %3U %3S' t rc=0
+  t="$({ time "$@" >/dev/null 2>&1; } 2>&1)" || rc=$?
+  if ((rc != 0)); then
+    echo "robot_table_bench: '$*' failed (exit $rc)" >&2
+    return "$rc"
+  fi
+  awk '{ printf "%.3f %.3f\n", $1, $2 + $3 }' <<<"$t"
 }
-off="$(elapsed_ms "$sb" table "$work/set" --robot off --threads "$threads")"
-on="$(elapsed_ms "$sb" table "$work/set" --robot on --threads "$threads")"
-echo "table --robot off: ${off} ms; --robot on: ${on} ms; robot part: $((on - off)) ms" \
-  "(${threads} threads, $(nproc) cores)"
+t_off="$(timed "$sb" table "$work/set" --robot off --threads "$threads")"
+t_on="$(timed "$sb" table "$work/set" --robot on --threads "$threads")"
+read -r off off_cpu <<<"$t_off"
+read -r on on_cpu <<<"$t_on"
+# CPU seconds drift less than wall seconds when other machines share the host.
+awk -v off="$off" -v on="$on" -v off_cpu="$off_cpu" -v on_cpu="$on_cpu" -v t="$threads" \
+  -v c="$(nproc)" 'BEGIN { printf "table --robot off: %.2f s; --robot on: %.2f s; robot part: " \
+  "%.2f s wall, %.1f s CPU (%d threads, %d cores)\n", off, on, on - off, on_cpu - off_cpu, t, c }'
 python3 - "$work/set" <<'EOF'
 import glob, json, sys
 wall, sim, control = [], [], []
