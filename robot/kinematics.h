@@ -52,6 +52,9 @@ struct IkResult {
   std::string message;
 };
 
+// Forward kinematics, Jacobians and IK of one robot at one base pose. The const methods are
+// not safe to call concurrently on one instance: KDL's joints cache their last pose in mutable
+// members. Use one instance per thread.
 class Kinematics {
  public:
   // Builds the KDL tree from `description` (kept by value); the root link is placed at X_WB.
