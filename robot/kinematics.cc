@@ -105,11 +105,13 @@ KDL::Frame ChainFk(const LinkChain& c, const Eigen::VectorXd& q) {
 
 namespace {
 
-// The origins and unit axes of a chain's movable joints in the root frame at q, in chain order.
+// The origins and unit axes of a chain's movable joints in the root frame at q, in chain order:
+// the first `count` of them (all by default), the segments after the last one not computed.
 struct JointFrameB {
   Eigen::Vector3d o_B, axis_B;
 };
-std::vector<JointFrameB> JointFramesB(const LinkChain& c, const Eigen::VectorXd& q) {
+std::vector<JointFrameB> JointFramesB(const LinkChain& c, const Eigen::VectorXd& q,
+                                      std::size_t count = std::numeric_limits<std::size_t>::max()) {
   std::vector<JointFrameB> out;
   KDL::Frame F = KDL::Frame::Identity();
   std::size_t j = 0;
@@ -120,30 +122,12 @@ std::vector<JointFrameB> JointFramesB(const LinkChain& c, const Eigen::VectorXd&
       KDL::Vector a = F.M * s.getJoint().JointAxis();
       a.Normalize();
       out.push_back({Eigen::Vector3d(o.x(), o.y(), o.z()), Eigen::Vector3d(a.x(), a.y(), a.z())});
+      if (out.size() == count) break;
       q_j = q(c.q_index[j++]);
     }
     F = F * s.pose(q_j);
   }
   return out;
-}
-
-// The origin of a chain's movable joint `index` (chain order) in the root frame at q:
-// JointFramesB's o_B of it, computed the same way, without the axes and the segments after it.
-Eigen::Vector3d JointOriginB(const LinkChain& c, const Eigen::VectorXd& q, std::size_t index) {
-  KDL::Frame F = KDL::Frame::Identity();
-  std::size_t j = 0;
-  for (const KDL::Segment& s : c.chain.segments) {
-    double q_j = 0;
-    if (s.getJoint().getType() != KDL::Joint::Fixed) {
-      if (j == index) {
-        const KDL::Vector o = F * s.getJoint().JointOrigin();
-        return Eigen::Vector3d(o.x(), o.y(), o.z());
-      }
-      q_j = q(c.q_index[j++]);
-    }
-    F = F * s.pose(q_j);
-  }
-  throw std::out_of_range("JointOriginB: the chain has no movable joint " + std::to_string(index));
 }
 
 // The origins of a chain's movable joints in the root frame at q, in chain order (JointFramesB's
@@ -578,7 +562,9 @@ ReachBounds MakeReachBounds(const RobotDescription& d, const LinkChain* chains[2
       q(q0[i]) = d.lower(q0[i]) + range[i] * at[i] / intervals[i];
       from_mid_rad += std::abs(q(q0[i]) - mid(q0[i]));
     }
-    for (int h = 0; h < 2; ++h) out.root_B[h].push_back(JointOriginB(*chains[h], q, root));
+    for (int h = 0; h < 2; ++h) {
+      out.root_B[h].push_back(JointFramesB(*chains[h], q, root + 1)[root].o_B);
+    }
     grid.push_back(at);
     if (from_mid_rad < nearest_rad) nearest_rad = from_mid_rad, nearest = out.root_B[0].size() - 1;
     for (int i = 0; i < root && ++at[i] > intervals[i]; ++i) at[i] = 0;
